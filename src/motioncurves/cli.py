@@ -1,0 +1,330 @@
+"""The ``motioncurves`` command line.
+
+Every user error exits 1 with one clear line on stderr (``FILE: channel NAME, key I, field F:
+message``) and no traceback; usage errors exit 2 (argparse). Machine-readable output (JSON, CSV)
+goes to stdout and nothing else does.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .errors import FormatError
+
+
+class UserError(Exception):
+    """A mistake of the user's (bad option value, missing channel...): exit 1, one line."""
+
+
+# -------------------------------------------------------------------------------------------------
+# helpers
+# -------------------------------------------------------------------------------------------------
+
+
+def read_clip(path: str, clip_name: str | None = None, fmt: str | None = None) -> Any:
+    """Read any file motioncurves understands (its own format, or what ``mc.io`` reads)."""
+    from . import io as mcio
+
+    return mcio.read_any(Path(path), clip=clip_name, fmt=fmt)
+
+
+def _floats(text: str, what: str) -> list[float]:
+    try:
+        vals = [float(x) for x in text.split(",") if x.strip() != ""]
+    except ValueError:
+        raise UserError(f"{what} must be comma-separated numbers, got {text!r}") from None
+    if not vals:
+        raise UserError(f"{what} is empty")
+    bad = [v for v in vals if not math.isfinite(v)]
+    if bad:
+        raise UserError(f"{what} must be finite numbers, got {bad[0]!r}")
+    return vals
+
+
+def parse_range(text: str, what: str = "--range", integer: bool = False) -> np.ndarray:
+    """START:STOP[:STEP], STOP included when it falls on the grid."""
+    parts = text.split(":")
+    if len(parts) not in (2, 3):
+        raise UserError(f"{what} must be START:STOP or START:STOP:STEP, got {text!r}")
+    try:
+        nums = [float(p) for p in parts]
+    except ValueError:
+        raise UserError(f"{what} must be START:STOP[:STEP] with numbers, got {text!r}") from None
+    if not all(math.isfinite(x) for x in nums):
+        raise UserError(f"{what} must contain finite numbers, got {text!r}")
+    start, stop = nums[0], nums[1]
+    step = nums[2] if len(nums) == 3 else 1.0
+    if step <= 0:
+        raise UserError(f"{what}: STEP must be > 0, got {step:g}")
+    if stop < start:
+        raise UserError(f"{what}: STOP ({stop:g}) is before START ({start:g})")
+    n = int(math.floor((stop - start) / step * (1 + 1e-12) + 1e-9)) + 1
+    if n > 50_000_000:
+        raise UserError(f"{what} asks for {n} samples; at most 50,000,000")
+    return start + np.arange(n) * step
+
+
+def sample_times(args: argparse.Namespace, clip: Any) -> np.ndarray:
+    if args.times is not None:
+        return np.array(_floats(args.times, "--times"))
+    if args.range is not None:
+        return parse_range(args.range, "--range")
+    if args.frames is not None:
+        return np.asarray(clip.frames_to_times(parse_range(args.frames, "--frames")))
+    return clip.frames_to_times(key_frames(clip))
+
+
+def key_frames(clip: Any) -> np.ndarray:
+    """Whole frames covering the clip's keyed range."""
+    lo, hi = clip.time_range
+    per = clip.fps if clip.time_unit == "second" else 1.0
+    return np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
+
+
+def select_channels(clip: Any, names: Sequence[str] | None) -> list[str]:
+    if not names:
+        return list(clip.names)
+    for n in names:
+        if n not in clip:
+            raise UserError(f"no channel {n!r}; channels are: {', '.join(clip.names[:20])}"
+                            + (" ..." if len(clip.names) > 20 else ""))
+    return list(names)
+
+
+def _json_floats(a: np.ndarray) -> list[float | None]:
+    return [None if not math.isfinite(x) else float(x) for x in a.tolist()]
+
+
+# -------------------------------------------------------------------------------------------------
+# verbs
+# -------------------------------------------------------------------------------------------------
+
+
+def cmd_sample(args: argparse.Namespace) -> int:
+    clip = read_clip(args.file, args.clip)
+    names = select_channels(clip, args.channel)
+    times = sample_times(args, clip)
+    if args.derivative < 0:
+        raise UserError("--derivative must be >= 0")
+    if len(names) == len(clip.names) and list(names) == list(clip.names):
+        values = clip.sample(times, args.derivative)
+    else:
+        values = np.array([np.asarray(clip[n](times, args.derivative), dtype=float).reshape(-1) for n in names])
+    out = sys.stdout
+    if args.format == "csv":
+        import csv
+
+        w = csv.writer(out, lineterminator="\n")
+        w.writerow(["time", *names])
+        for i, t in enumerate(times):
+            w.writerow([repr(float(t)), *(repr(float(values[j, i])) for j in range(len(names)))])
+    else:
+        doc = {"times": _json_floats(times), "channels": {n: _json_floats(values[j]) for j, n in enumerate(names)}}
+        json.dump(doc, out)
+        out.write("\n")
+    return 0
+
+
+def describe_clip(clip: Any) -> dict[str, Any]:
+    """The facts ``info`` prints: per channel keys, ranges, continuity, overshoot."""
+    from .analysis import continuity_name, overshoots
+    from .curve import Curve
+    from .quaternion import QuaternionCurve
+
+    chans: dict[str, Any] = {}
+    for name, ch in clip.channels.items():
+        if isinstance(ch, QuaternionCurve):
+            chans[name] = {"kind": "quaternion", "keys": len(ch.keys),
+                           "time_range": [ch.keys[0].t, ch.keys[-1].t]}
+            continue
+        pw = ch.piecewise
+        d: dict[str, Any] = {"kind": "keys" if isinstance(ch, Curve) else "bspline"}
+        if isinstance(ch, Curve):
+            d["keys"] = len(ch.keys)
+            d["time_range"] = [ch.keys[0].t, ch.keys[-1].t]
+            d["interps"] = sorted({k.interp for k in ch.keys[:-1]}) if len(ch.keys) > 1 else []
+        else:
+            d["control_points"] = len(ch.control)
+            d["time_range"] = list(pw.domain)
+        lo, hi = pw.value_range()
+        d["value_range"] = [lo, hi]
+        d["pre"], d["post"] = ch.pre.mode, ch.post.mode
+        if getattr(ch, "unit", None):
+            d["unit"] = ch.unit
+        cont = pw.continuity(max_order=2)
+        d["continuity"] = [{"t": float(t), "class": continuity_name(int(o))}
+                           for t, o in zip(pw.breaks[1:-1], cont, strict=True)]
+        d["overshoot"] = [o.to_dict() for o in overshoots(pw)]
+        chans[name] = d
+    return {"fps": clip.fps, "time_unit": clip.time_unit, "channels": chans}
+
+
+def cmd_info(args: argparse.Namespace) -> int:
+    clip = read_clip(args.file, args.clip)
+    facts = describe_clip(clip)
+    if args.format == "json":
+        json.dump(facts, sys.stdout, indent=1)
+        sys.stdout.write("\n")
+        return 0
+    print(f"{args.file}: {len(facts['channels'])} channels ({len(clip.names)} sampled), "
+          f"fps {clip.fps:g}, time unit {clip.time_unit}")
+    for name, d in facts["channels"].items():
+        t0, t1 = d["time_range"]
+        line = f"  {name}: {d.get('keys', d.get('control_points'))} {'keys' if 'keys' in d else 'control points'}, " \
+               f"t {t0:g}..{t1:g}"
+        if "value_range" in d:
+            lo, hi = d["value_range"]
+            line += f", values {lo:.6g}..{hi:.6g}{' ' + d['unit'] if d.get('unit') else ''}"
+            line += f", pre {d['pre']}, post {d['post']}"
+        print(line)
+        if d.get("continuity"):
+            counts: dict[str, int] = {}
+            for c in d["continuity"]:
+                counts[c["class"]] = counts.get(c["class"], 0) + 1
+            print("    continuity at knots: " + ", ".join(f"{v} x {k}" for k, v in sorted(counts.items())))
+        for o in d.get("overshoot", []):
+            print(f"    warning: overshoot in segment {o['segment']} at t={o['t']:.6g}: {o['value']:.6g} "
+                  f"outside [{o['low']:.6g}, {o['high']:.6g}] by {o['amount']:.3g}")
+    return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    read_clip(args.file, args.clip)
+    print("ok")
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from importlib import resources
+
+    from . import format as fmt
+
+    folder = resources.files("motioncurves") / "examples"
+    files = sorted(p for p in folder.iterdir() if p.name.endswith(".json"))
+    if not files:
+        raise UserError("no bundled examples found (is the package installed completely?)")
+    print("motioncurves demo: sampling the bundled example clips\n")
+    for f in files:
+        clip = fmt.loads(f.read_bytes(), file=f.name)
+        frames = key_frames(clip)
+        times = clip.frames_to_times(frames)
+        vals = clip.sample(times)
+        vel = clip.sample(times, 1)
+        print(f"{f.name}: {len(clip.names)} channels, {len(frames)} frames at {clip.fps:g} fps")
+        for j, name in enumerate(clip.names):
+            v = vals[j]
+            print(f"  {name:<28} min {np.min(v):>10.4f}  max {np.max(v):>10.4f}  "
+                  f"peak speed {np.max(np.abs(vel[j])):>9.4f}/{clip.time_unit}  "
+                  f"{_sparkline(v)}")
+        print()
+    print("Try: motioncurves info FILE, motioncurves sample FILE --frames 0:48 --format csv")
+    return 0
+
+
+def _sparkline(v: np.ndarray, width: int = 32) -> str:
+    bars = "▁▂▃▄▅▆▇█"
+    if len(v) == 0:
+        return ""
+    idx = np.linspace(0, len(v) - 1, min(width, len(v))).round().astype(int)
+    s = v[idx]
+    lo, hi = float(np.min(s)), float(np.max(s))
+    if hi - lo <= 1e-12 * max(1.0, abs(hi)):
+        return bars[0] * len(s)
+    q = ((s - lo) / (hi - lo) * (len(bars) - 1)).round().astype(int)
+    return "".join(bars[i] for i in q)
+
+
+# -------------------------------------------------------------------------------------------------
+# parser
+# -------------------------------------------------------------------------------------------------
+
+VERBS: dict[str, Callable[[argparse.Namespace], int]] = {}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="motioncurves", description="Animation motion curves: sample, inspect, check.")
+    p.add_argument("--version", action="version", version=f"motioncurves {_version()}")
+    sub = p.add_subparsers(dest="verb", metavar="VERB")
+    sub.required = True
+
+    def verb(name: str, func: Callable[[argparse.Namespace], int], help: str) -> argparse.ArgumentParser:
+        sp = sub.add_parser(name, help=help, description=help)
+        sp.set_defaults(func=func)
+        return sp
+
+    s = verb("sample", cmd_sample, "Sample channels at given times (JSON or CSV on stdout).")
+    s.add_argument("file")
+    s.add_argument("--channel", action="append", metavar="NAME", help="a channel to sample (repeatable; default all)")
+    g = s.add_mutually_exclusive_group()
+    g.add_argument("--times", help="comma-separated times in the clip's time unit, e.g. 0,0.5,1")
+    g.add_argument("--range", help="START:STOP:STEP in the clip's time unit (STOP included on the grid)")
+    g.add_argument("--frames", help="A:B[:STEP] in frames, converted with the clip's fps (B included)")
+    s.add_argument("--derivative", type=int, default=0, help="derivative order (per time unit)")
+    s.add_argument("--format", choices=("json", "csv"), default="json")
+    s.add_argument("--clip", help="which clip of a file holding several (default: the first)")
+
+    i = verb("info", cmd_info, "Channels, keys, ranges, continuity at each knot, overshoot warnings.")
+    i.add_argument("file")
+    i.add_argument("--format", choices=("text", "json"), default="text")
+    i.add_argument("--clip")
+
+    c = verb("check", cmd_check, "Validate a file: prints ok, or one line naming the problem (exit 1).")
+    c.add_argument("file")
+    c.add_argument("--clip")
+
+    verb("demo", cmd_demo, "Sample and summarise the bundled example clips.")
+    for extra in _extra_verbs():
+        extra(sub)
+    return p
+
+
+def _extra_verbs() -> list[Callable[[Any], None]]:
+    """Verbs contributed by other modules (each registers its own subparser)."""
+    out: list[Callable[[Any], None]] = []
+    for modname in ("motioncurves.io.cli", "motioncurves.edit_cli", "motioncurves.editor.cli"):
+        try:
+            mod = __import__(modname, fromlist=["register"])
+        except ImportError:
+            continue
+        out.append(mod.register)
+    return out
+
+
+def _version() -> str:
+    from . import __version__
+
+    return __version__
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except FormatError as e:
+        print(str(e), file=sys.stderr)
+        return 1
+    except UserError as e:
+        print(f"motioncurves {args.verb}: {e}", file=sys.stderr)
+        return 1
+    except (ValueError, OSError) as e:
+        where = getattr(args, "file", None)
+        print(f"{where}: {e}" if where else f"motioncurves: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("motioncurves: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,198 @@
+"""Clips: many named channels sampled together, the seed's P(t) = [p1(t), ..., pn(t)].
+
+A :class:`Clip` maps channel names to channels (keyed :class:`~motioncurves.curve.Curve`,
+:class:`~motioncurves.bspline.BSplineCurve` or :class:`~motioncurves.quaternion.QuaternionCurve`)
+and carries the frame rate and time unit. Its scalar channels are packed once into one engine
+table, so :meth:`Clip.sample` evaluates every channel in a single call. A rotation channel
+``NAME`` is sampled as ``NAME.x``, ``NAME.y``, ``NAME.z``, ``NAME.w``; names are split at the
+last dot (node names may contain dots: ``Cube.001.rotation.x``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+from pathlib import Path
+from typing import Any, Protocol, Union
+
+import numpy as np
+
+from .curve import Curve
+from .errors import FormatError
+from .piecewise import Piecewise, SegmentTable, evaluate
+from .quaternion import COMPONENTS, QuaternionComponent, QuaternionCurve
+
+TIME_UNITS = ("frame", "second")
+
+
+class ScalarChannel(Protocol):
+    """What a scalar channel offers the clip: compiled engine segments and evaluation."""
+
+    @property
+    def piecewise(self) -> Piecewise: ...
+
+    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float: ...
+
+
+Channel = Union[Curve, QuaternionCurve, Any]
+
+
+@dataclass(frozen=True, eq=False)
+class Clip:
+    """Named channels with a frame rate and a time unit (immutable; edits return new clips)."""
+
+    channels: Mapping[str, Channel]
+    fps: float = 24.0
+    time_unit: str = "frame"
+    meta: Mapping[str, Any] | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        if not (isinstance(self.fps, (int, float)) and not isinstance(self.fps, bool)) or not self.fps > 0 \
+                or not np.isfinite(self.fps):
+            raise FormatError(f"fps must be a positive number, found {self.fps!r}", field="fps")
+        if self.time_unit not in TIME_UNITS:
+            raise FormatError(f"unknown time_unit {self.time_unit!r}; expected frame or second", field="time_unit")
+        object.__setattr__(self, "fps", float(self.fps))
+        chans = dict(self.channels)
+        scale = 1.0 if self.time_unit == "frame" else self.fps
+        for name, ch in chans.items():
+            if not isinstance(name, str) or not name:
+                raise FormatError(f"channel names must be non-empty strings, found {name!r}", field="channels")
+            if isinstance(ch, Curve) and ch.frames_per_unit != scale:
+                chans[name] = ch.replace(frames_per_unit=scale)
+        object.__setattr__(self, "channels", chans)
+
+    # -- names ----------------------------------------------------------------------------------
+    @cached_property
+    def names(self) -> tuple[str, ...]:
+        """Scalar channel names in sampling order (rotations expanded to .x .y .z .w)."""
+        out: list[str] = []
+        for name, ch in self.channels.items():
+            if isinstance(ch, QuaternionCurve):
+                out.extend(f"{name}.{c}" for c in COMPONENTS)
+            else:
+                out.append(name)
+        return tuple(out)
+
+    def __getitem__(self, name: str) -> Any:
+        if name in self.channels:
+            return self.channels[name]
+        base, _, comp = name.rpartition(".")
+        ch = self.channels.get(base)
+        if isinstance(ch, QuaternionCurve) and comp in COMPONENTS:
+            return QuaternionComponent(ch, COMPONENTS.index(comp))
+        raise KeyError(f"no channel {name!r} in this clip (channels: {', '.join(self.names[:8])}"
+                       f"{', ...' if len(self.names) > 8 else ''})")
+
+    def __contains__(self, name: object) -> bool:
+        try:
+            self[name]  # type: ignore[index]
+        except KeyError:
+            return False
+        return True
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names)
+
+    def __len__(self) -> int:
+        return len(self.names)
+
+    # -- evaluation -----------------------------------------------------------------------------
+    @cached_property
+    def _layout(self) -> tuple[list[int], SegmentTable | None, list[tuple[int, QuaternionCurve]]]:
+        rows: list[int] = []
+        pieces: list[Piecewise] = []
+        quats: list[tuple[int, QuaternionCurve]] = []
+        r = 0
+        for ch in self.channels.values():
+            if isinstance(ch, QuaternionCurve):
+                quats.append((r, ch))
+                r += 4
+            else:
+                rows.append(r)
+                pieces.append(ch.piecewise)
+                r += 1
+        table = SegmentTable.pack(pieces) if pieces else None
+        return rows, table, quats
+
+    @property
+    def table(self) -> SegmentTable | None:
+        """The packed engine table of the scalar (non-rotation) channels."""
+        return self._layout[1]
+
+    def sample(self, times: object, derivative: int = 0, out: np.ndarray | None = None) -> np.ndarray:
+        """Every channel at ``times`` (in the clip's time unit): shape (len(names), len(times))."""
+        t = np.asarray(times, dtype=float).ravel()
+        n = len(self.names)
+        if out is None:
+            out = np.empty((n, len(t)))
+        elif out.shape != (n, len(t)):
+            raise ValueError(f"out must have shape {(n, len(t))}, got {out.shape}")
+        rows, table, quats = self._layout
+        if table is not None:
+            if len(rows) == n:
+                evaluate(table, t, derivative, out=out)
+            else:
+                out[rows] = evaluate(table, t, derivative)
+        for r, q in quats:
+            out[r:r + 4] = q.evaluate(t, derivative)
+        return out
+
+    def sample_dict(self, times: object, derivative: int = 0) -> dict[str, np.ndarray]:
+        vals = self.sample(times, derivative)
+        return dict(zip(self.names, vals, strict=True))
+
+    @property
+    def time_range(self) -> tuple[float, float]:
+        """First and last key time over all channels."""
+        lo, hi = np.inf, -np.inf
+        for ch in self.channels.values():
+            if isinstance(ch, QuaternionCurve):
+                a, b = ch.keys[0].t, ch.keys[-1].t
+            else:
+                a, b = ch.piecewise.domain
+                if isinstance(ch, Curve) and len(ch.keys) == 1:
+                    b = a
+            lo, hi = min(lo, a), max(hi, b)
+        return float(lo), float(hi)
+
+    def frames_to_times(self, frames: object) -> np.ndarray:
+        """Convert frame numbers into this clip's time unit."""
+        f = np.asarray(frames, dtype=float)
+        return f if self.time_unit == "frame" else f / self.fps
+
+    # -- building -------------------------------------------------------------------------------
+    def replace(self, **changes: Any) -> Clip:
+        return replace(self, **changes)
+
+    def with_channel(self, name: str, channel: Channel) -> Clip:
+        chans = dict(self.channels)
+        chans[name] = channel
+        return replace(self, channels=chans)
+
+    def without_channel(self, name: str) -> Clip:
+        chans = dict(self.channels)
+        del chans[name]
+        return replace(self, channels=chans)
+
+    # -- files ----------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        from . import format as fmt
+
+        return fmt.clip_to_dict(self)
+
+    @classmethod
+    def from_dict(cls, data: Any, *, file: str | None = None) -> Clip:
+        from . import format as fmt
+
+        return fmt.clip_from_dict(data, file=file)
+
+    def save(self, path: str | Path) -> None:
+        """Write the clip to ``path`` atomically (temporary file + rename)."""
+        from . import format as fmt
+
+        fmt.save(self, path)
+
+    def __repr__(self) -> str:
+        return f"Clip({len(self.names)} channels, fps={self.fps:g}, time_unit={self.time_unit!r})"

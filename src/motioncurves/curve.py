@@ -1,0 +1,316 @@
+"""Keyed curves: keys and channel settings, compiled into the engine's segments.
+
+A :class:`Curve` is an immutable value: keys (strictly increasing in time) plus the channel's
+settings. It compiles itself once into a :class:`~motioncurves.piecewise.Piecewise`:
+
+* handles are resolved from the tangent modes (:mod:`motioncurves.tangents`);
+* each segment comes from the ``interp`` of the key that starts it: ``constant`` holds the key's
+  value; ``step_next`` holds the next key's value (and passes through its own key); ``linear``
+  lerps; ``bezier`` is a parametric cubic Bezier through the key points and handles in a weighted
+  channel (compiled as a polynomial in t when both handles are a third of the interval, where the
+  two agree exactly) and a cubic Hermite polynomial using only the handles' slopes in an
+  unweighted one; the easing families are the engine's easing segments;
+* where weighted handles would make time run backwards, the channel's ``anti_regression`` rule
+  shortens them (``contain``, ``keep_ratio``, ``keep_start``; see :func:`anti_regression`);
+* pre/post extrapolation become the engine's end rules (:mod:`motioncurves.extrapolation`).
+
+Continuity: constant/step segments C^-1 at keys, linear C0; bezier segments are C-infinity inside,
+and at a key C1 when its handles are collinear with equal slope (aligned/automatic modes).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, replace
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+
+from . import basis, tangents
+from .errors import FormatError
+from .extrapolation import MODE_CODES, Extrapolation
+from .keys import EASING_INTERPS, EASINGS, GIVEN_TANGENTS, INTERPS, TANGENTS, Key
+from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise
+
+ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
+AUTO_SMOOTHING = ("none", "continuous_acceleration")
+
+__all__ = ["Curve", "anti_regression", "ANTI_REGRESSION", "AUTO_SMOOTHING"]
+
+
+def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
+    """Scale factors (fa, fb) for the two handles of a weighted segment normalised to [0, 1].
+
+    ``a`` is the out handle's time extent and ``b`` the in handle's, as fractions of the
+    segment. x(u) is monotone iff a + b <= 1 or (1 - a - b)^2 <= a b.
+
+    * ``contain`` (Blender): each handle whose extent exceeds the segment is scaled back along its
+      direction to the segment's length, on its own (then x is always monotone).
+    * ``keep_ratio`` (USD): only when the pair is regressive, both are scaled by the same
+      lambda = 1 / (a + b - sqrt(a b)), which puts them exactly on the monotonicity limit.
+    * ``keep_start`` (Maya, per USD's analysis): when regressive, the start handle is kept (at
+      most the segment's length) and the end handle is shortened to the limit. For a given a the
+      monotone b are exactly [0, b+] with b+ = ((2 - a) + sqrt(a (4 - 3 a))) / 2, the larger root
+      of (1 - a - b)^2 = a b.
+    """
+    if rule == "contain":
+        return (1.0 / a if a > 1 else 1.0), (1.0 / b if b > 1 else 1.0)
+    if a + b <= 1 or (1 - a - b) ** 2 <= a * b:
+        return 1.0, 1.0
+    if rule == "keep_ratio":
+        lam = 1.0 / (a + b - math.sqrt(a * b))
+        return lam, lam
+    if rule == "keep_start":
+        fa = 1.0 / a if a > 1 else 1.0
+        a2 = a * fa
+        # boundary (1 - a - b)^2 = a b  <=>  b^2 - (2 - a) b + (1 - a)^2 = 0
+        disc = max((2 - a2) ** 2 - 4 * (1 - a2) ** 2, 0.0)
+        b_lim = ((2 - a2) + math.sqrt(disc)) / 2
+        return fa, (min(b, b_lim) / b if b > 0 else 1.0)
+    raise ValueError(f"unknown anti_regression rule {rule!r}")
+
+
+@dataclass(frozen=True, eq=False)
+class Curve:
+    """A scalar motion curve: keys plus channel settings (see the module docstring).
+
+    ``frames_per_unit`` converts easing periods (given in frames, as Blender does) into the
+    curve's time unit: 1 for frame time, the fps for second time.
+    """
+
+    keys: tuple[Key, ...]
+    weighted: bool = True
+    auto_smoothing: str = "continuous_acceleration"
+    anti_regression: str = "contain"
+    pre: Extrapolation = Extrapolation()
+    post: Extrapolation = Extrapolation()
+    unit: str | None = None
+    rotation_order: str | None = None
+    frames_per_unit: float = 1.0
+    meta: Mapping[str, Any] | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "keys", tuple(self.keys))
+        object.__setattr__(self, "pre", Extrapolation.of(self.pre))
+        object.__setattr__(self, "post", Extrapolation.of(self.post))
+        self._validate()
+
+    # -- validation ----------------------------------------------------------------------------
+    def _validate(self) -> None:
+        if not self.keys:
+            raise FormatError("a curve needs at least one key", field="keys")
+        if not isinstance(self.weighted, bool):
+            raise FormatError(f"expected true or false, found {self.weighted!r}", field="weighted")
+        if self.auto_smoothing not in AUTO_SMOOTHING:
+            raise FormatError(f"unknown auto_smoothing {self.auto_smoothing!r}; expected one of "
+                              f"{', '.join(AUTO_SMOOTHING)}", field="auto_smoothing")
+        if self.anti_regression not in ANTI_REGRESSION:
+            raise FormatError(f"unknown anti_regression {self.anti_regression!r}; expected one of "
+                              f"{', '.join(ANTI_REGRESSION)}", field="anti_regression")
+        prev = -math.inf
+        for i, k in enumerate(self.keys):
+            if not isinstance(k, Key):
+                raise FormatError(f"expected a Key, found {type(k).__name__}", key=i)
+            for name in ("t", "v", "v_in", "back", "amplitude", "period", "tension", "continuity", "bias"):
+                x = getattr(k, name)
+                if x is not None and not math.isfinite(x):
+                    raise FormatError(f"{x!r} is not a finite number", key=i, field=name)
+            if k.t <= prev:
+                what = "duplicate" if k.t == prev else "unsorted"
+                raise FormatError(f"{what} key time {k.t!r} (previous key at {prev!r}); key times must "
+                                  "be strictly increasing", key=i, field="t")
+            prev = k.t
+            if k.interp not in INTERPS:
+                raise FormatError(f"unknown interp {k.interp!r}; expected one of {', '.join(INTERPS)}",
+                                  key=i, field="interp")
+            if k.easing not in EASINGS:
+                raise FormatError(f"unknown easing {k.easing!r}; expected one of {', '.join(EASINGS)}",
+                                  key=i, field="easing")
+            for side, mode in zip(("in", "out"), k.tangent, strict=True):
+                if mode not in TANGENTS:
+                    raise FormatError(f"unknown tangent mode {mode!r}; expected one of {', '.join(TANGENTS)}",
+                                      key=i, field="tangent")
+                h = k.in_handle if side == "in" else k.out_handle
+                if mode in GIVEN_TANGENTS and h is None:
+                    raise FormatError(f"a {mode} tangent needs its handle: give \"{side}\": [dt, dv]",
+                                      key=i, field=side)
+                if h is not None:
+                    if not (math.isfinite(h[0]) and math.isfinite(h[1])):
+                        raise FormatError(f"handle {list(h)!r} is not finite", key=i, field=side)
+                    if (side == "in" and h[0] > 0) or (side == "out" and h[0] < 0):
+                        need = "<= 0" if side == "in" else ">= 0"
+                        raise FormatError(f"handle {list(h)!r} points the wrong way: its dt must be {need}",
+                                          key=i, field=side)
+
+    # -- derived data --------------------------------------------------------------------------
+    @property
+    def times(self) -> np.ndarray:
+        return np.array([k.t for k in self.keys])
+
+    @property
+    def values(self) -> np.ndarray:
+        return np.array([k.v for k in self.keys])
+
+    @cached_property
+    def handles(self) -> tuple[np.ndarray, np.ndarray]:
+        """Resolved (in, out) handle offsets, each (n, 2), whatever the tangent modes."""
+        hin, hout = tangents.resolve(self.keys, pre=self.pre, post=self.post,
+                                     auto_smoothing=self.auto_smoothing)
+        return hin, hout
+
+    def resolved_keys(self) -> tuple[Key, ...]:
+        """The keys with their resolved ``in``/``out`` handles filled in (tangent modes kept)."""
+        hin, hout = self.handles
+        return tuple(k.replace(in_handle=(float(hin[i, 0]), float(hin[i, 1])),
+                               out_handle=(float(hout[i, 0]), float(hout[i, 1])))
+                     for i, k in enumerate(self.keys))
+
+    @cached_property
+    def piecewise(self) -> Piecewise:
+        """The compiled engine segments of this curve (one channel)."""
+        return _compile(self)
+
+    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+        """Value (or a derivative, per time unit) at ``times``; scalar in, float out."""
+        return self.piecewise(times, derivative)
+
+    def replace(self, **changes: Any) -> Curve:
+        """A copy with some fields changed (curves are immutable values)."""
+        return replace(self, **changes)
+
+    def with_keys(self, keys: Sequence[Key]) -> Curve:
+        return replace(self, keys=tuple(keys))
+
+    def __repr__(self) -> str:
+        return (f"Curve({len(self.keys)} keys, t=[{self.keys[0].t:g}, {self.keys[-1].t:g}], "
+                f"pre={self.pre.mode}, post={self.post.mode})")
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Curve):
+            return NotImplemented
+        return all(getattr(self, f) == getattr(other, f) for f in (
+            "keys", "weighted", "auto_smoothing", "anti_regression", "pre", "post", "unit",
+            "rotation_order", "frames_per_unit", "meta"))
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+def _slope(h: np.ndarray) -> float:
+    return float(h[1] / h[0]) if h[0] != 0 else 0.0
+
+
+def _end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:
+    """Slopes of linear extrapolation decided by the end keys' interpolation (Blender's rule)."""
+    keys = c.keys
+    n = len(keys)
+
+    def rule(i: int, outward: np.ndarray, neighbour: int | None) -> float:
+        interp = keys[i].interp
+        if interp in ("constant", "step_next"):
+            return 0.0
+        if interp == "linear":
+            if neighbour is None:
+                return 0.0
+            j0, j1 = sorted((i, neighbour))
+            return (keys[j1].value_in - keys[j0].v) / (keys[j1].t - keys[j0].t)
+        return _slope(outward)
+
+    pre = c.pre.slope if c.pre.slope is not None else rule(0, hin[0], 1 if n > 1 else None)
+    post = c.post.slope if c.post.slope is not None else rule(n - 1, hout[-1], n - 2 if n > 1 else None)
+    return pre, post
+
+
+def _end_rule(side: Extrapolation, value: float, slope: float, single: bool) -> EndRule:
+    mode = side.mode
+    if single and side.cyclic:
+        mode = side.base
+    code = MODE_CODES[mode]
+    return EndRule(mode=code, value=value, slope=slope, count=int(side.count or 0),
+                   beyond=MODE_CODES[side.beyond])
+
+
+def _compile(c: Curve) -> Piecewise:
+    keys = c.keys
+    n = len(keys)
+    hin, hout = c.handles
+    pre_slope, post_slope = _end_slopes(c, hin, hout)
+    single = n == 1
+    pre = _end_rule(c.pre, keys[0].value_in, pre_slope, single)
+    post = _end_rule(c.post, keys[-1].v, post_slope, single)
+    delta = keys[-1].v - keys[0].v
+    if single:
+        # One key: a unit segment carrying the post line; the end rules do the rest.
+        k = keys[0]
+        line = post_slope if c.post.base == "linear" else 0.0
+        rows = np.zeros((1, 2))
+        rows[0] = (k.v, line)
+        post = replace(post, value=k.v + line)
+        return Piecewise(np.array([k.t, k.t + 1.0]), np.zeros(1, np.int8), rows, pre, post, 0.0)
+
+    t = np.array([k.t for k in keys])
+    v = np.array([k.v for k in keys])
+    vin = np.array([k.value_in for k in keys])
+    kinds = np.zeros(n - 1, np.int8)
+    coef = np.zeros((n - 1, MIN_WIDTH))
+    knot_values = np.full(n - 1, np.nan)
+    herm = basis.hermite_to_power
+    for i in range(n - 1):
+        k = keys[i]
+        h = t[i + 1] - t[i]
+        v0, v1 = v[i], vin[i + 1]
+        interp = k.interp
+        if interp == "constant":
+            coef[i, 0] = v0
+        elif interp == "step_next":
+            coef[i, 0] = v[i + 1]
+            knot_values[i] = v0
+        elif interp == "linear":
+            coef[i, :2] = (v0, (v1 - v0) / h)
+        elif interp == "bezier":
+            ho = hout[i].copy()
+            hi = hin[i + 1].copy()
+            if c.weighted:
+                a, b = ho[0] / h, -hi[0] / h
+                fa, fb = anti_regression(a, b, c.anti_regression)
+                ho *= fa
+                hi *= fb
+                a, b = a * fa, b * fb
+                third = 1.0 / 3.0
+                if abs(a - third) <= 1e-12 and abs(b - third) <= 1e-12:
+                    m0, m1 = ho[1] / ho[0], hi[1] / hi[0]
+                    coef[i, :4] = herm(h) @ np.array([v0, v1, m0, m1])
+                else:
+                    kinds[i] = BEZIER
+                    coef[i, :8] = (t[i], t[i] + ho[0], t[i + 1] + hi[0], t[i + 1],
+                                   v0, v0 + ho[1], v1 + hi[1], v1)
+            else:
+                m0 = _unweighted_slope(ho, i, "out")
+                m1 = _unweighted_slope(hi, i + 1, "in")
+                coef[i, :4] = herm(h) @ np.array([v0, v1, m0, m1])
+        elif interp in EASING_INTERPS:
+            from . import easing
+
+            kinds[i] = EASING
+            coef[i, :7] = (EASING_INTERPS.index(interp), easing.direction_code(interp, k.easing), v0, v1,
+                           k.back, k.amplitude, k.period / c.frames_per_unit)
+        else:  # pragma: no cover - validated on construction
+            raise FormatError(f"unknown interp {interp!r}", key=i, field="interp")
+    if not np.isfinite(knot_values).any():
+        kv = None
+    else:
+        kv = knot_values
+    if not (kinds != POLY).any():
+        coef = coef[:, :4] if not np.any(coef[:, 4:]) else coef
+    return Piecewise(t, kinds, coef, pre, post, float(delta), kv)
+
+
+def _unweighted_slope(h: np.ndarray, i: int, side: str) -> float:
+    if h[0] == 0:
+        if h[1] == 0:
+            return 0.0
+        raise FormatError(f"handle {list(map(float, h))!r} is vertical: an unweighted channel needs a finite "
+                          "slope dv/dt", key=i, field=side)
+    return float(h[1] / h[0])
+

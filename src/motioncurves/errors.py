@@ -1,0 +1,39 @@
+"""The error every user-facing check raises: :class:`FormatError`, a ValueError that knows where.
+
+Its message reads ``FILE: channel NAME, key I, field F: what was found and what was expected``,
+with the parts that are known. Lower layers (keys, curves) raise it with the key index and field;
+the loader adds the file and channel with :meth:`FormatError.within`.
+"""
+
+from __future__ import annotations
+
+
+class FormatError(ValueError):
+    """Invalid motion-curve data, with its place: file, channel, key index and field."""
+
+    def __init__(self, message: str, *, file: str | None = None, channel: str | None = None,
+                 key: int | None = None, field: str | None = None) -> None:
+        self.message = message
+        self.file = file
+        self.channel = channel
+        self.key = key
+        self.field = field
+        super().__init__(str(self))
+
+    def __str__(self) -> str:
+        where = []
+        if self.channel is not None:
+            where.append(f"channel {self.channel}")
+        if self.key is not None:
+            where.append(f"key {self.key}")
+        if self.field is not None:
+            where.append(f"field {self.field}")
+        text = ", ".join(where)
+        text = f"{text}: {self.message}" if text else self.message
+        return f"{self.file}: {text}" if self.file else text
+
+    def within(self, *, file: str | None = None, channel: str | None = None) -> FormatError:
+        """The same error with the file and/or channel filled in where still unknown."""
+        return FormatError(self.message, file=self.file or file,
+                           channel=self.channel if self.channel is not None else channel,
+                           key=self.key, field=self.field)

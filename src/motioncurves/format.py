@@ -1,0 +1,532 @@
+"""The motioncurves JSON file format (version 1): load, validate, save.
+
+The format is documented field by field in docs/format.md and published as a JSON Schema
+(``motioncurves/schema/motioncurves-1.schema.json``). It is a contract: it is extended, never
+renamed. The loader validates everything and raises :class:`~motioncurves.errors.FormatError`
+naming the file, channel, key index and field, the value found and what was expected. Saving is
+atomic (a temporary file in the same folder, flushed, then renamed over the target), so a failed
+save never harms the existing file; load -> save -> load is lossless.
+"""
+
+from __future__ import annotations
+
+import difflib
+import json
+import math
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+from .clip import TIME_UNITS, Clip
+from .curve import ANTI_REGRESSION, AUTO_SMOOTHING, Curve
+from .errors import FormatError
+from .extrapolation import BEYOND_MODES, MODES, Extrapolation
+from .keys import (
+    DEFAULT_AMPLITUDE,
+    DEFAULT_BACK,
+    DEFAULT_PERIOD,
+    EASING_INTERPS,
+    EASINGS,
+    INTERPS,
+    TANGENTS,
+    Key,
+)
+from .quaternion import QUAT_INTERPS, QuaternionCurve, QuaternionKey
+
+VERSION = 1
+
+TOP_FIELDS = ("motioncurves", "fps", "time_unit", "meta", "channels")
+KEYED_FIELDS = ("keys", "weighted", "auto_smoothing", "anti_regression", "pre", "post", "unit",
+                "rotation_order", "meta")
+BSPLINE_FIELDS = ("bspline", "pre", "post", "unit", "meta")
+QUAT_FIELDS = ("quaternion", "pre", "post", "meta")
+KEY_FIELDS = ("t", "v", "v_in", "interp", "tangent", "in", "out", "easing", "back", "amplitude", "period",
+              "tension", "continuity", "bias", "meta")
+QKEY_FIELDS = ("t", "q", "interp", "in", "out", "meta")
+EXTRAP_FIELDS = ("mode", "slope", "count", "beyond")
+BSPLINE_DATA_FIELDS = ("degree", "knots", "control")
+
+__all__ = ["load", "loads", "save", "dumps", "clip_from_dict", "clip_to_dict", "VERSION"]
+
+
+# -------------------------------------------------------------------------------------------------
+# small validators
+# -------------------------------------------------------------------------------------------------
+
+
+class _Ctx:
+    """Where we are in the document, for error messages."""
+
+    def __init__(self, file: str | None, channel: str | None = None, key: int | None = None) -> None:
+        self.file, self.channel, self.key = file, channel, key
+
+    def error(self, message: str, field: str | None = None) -> FormatError:
+        return FormatError(message, file=self.file, channel=self.channel, key=self.key, field=field)
+
+
+def _describe(x: Any) -> str:
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if x is None:
+        return "null"
+    if isinstance(x, str):
+        return repr(x) if len(x) < 60 else repr(x[:57] + "...")
+    if isinstance(x, (int, float)):
+        return repr(x)
+    return {dict: "an object", list: "a list"}.get(type(x), type(x).__name__)
+
+
+def _check_fields(obj: Mapping[str, Any], allowed: tuple[str, ...], ctx: _Ctx, what: str,
+                  prefix: str = "") -> None:
+    for name in obj:
+        if name not in allowed:
+            near = difflib.get_close_matches(str(name), allowed, n=1, cutoff=0.5)
+            hint = f"; did you mean {near[0]!r}?" if near else f"; valid fields: {', '.join(allowed)}"
+            raise ctx.error(f"unknown field {name!r} in {what}{hint} (free-form data belongs in \"meta\")",
+                            field=prefix + str(name))
+
+
+def _number(x: Any, ctx: _Ctx, field: str) -> float:
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        raise ctx.error(f"expected a number, found {_describe(x)}", field)
+    try:
+        f = float(x)
+    except OverflowError:
+        raise ctx.error("number too large", field) from None
+    if not math.isfinite(f):
+        raise ctx.error(f"expected a finite number, found {x!r}", field)
+    return f
+
+
+def _string(x: Any, ctx: _Ctx, field: str, choices: tuple[str, ...] | None = None) -> str:
+    if not isinstance(x, str):
+        raise ctx.error(f"expected a string, found {_describe(x)}", field)
+    if choices is not None and x not in choices:
+        near = difflib.get_close_matches(x, choices, n=1, cutoff=0.6)
+        hint = f" (did you mean {near[0]!r}?)" if near else ""
+        raise ctx.error(f"unknown {field} {x!r}{hint}; expected one of {', '.join(choices)}", field)
+    return x
+
+
+def _object(x: Any, ctx: _Ctx, field: str | None, what: str) -> Mapping[str, Any]:
+    if not isinstance(x, dict):
+        raise ctx.error(f"{what} must be an object, found {_describe(x)}", field)
+    return x
+
+
+def _list(x: Any, ctx: _Ctx, field: str, what: str) -> list[Any]:
+    if not isinstance(x, list):
+        raise ctx.error(f"{what} must be a list, found {_describe(x)}", field)
+    return x
+
+
+def _vector(x: Any, n: int, ctx: _Ctx, field: str) -> tuple[float, ...]:
+    if not isinstance(x, list) or len(x) != n:
+        raise ctx.error(f"expected a list of {n} numbers, found {_describe(x)}"
+                        + (f" of length {len(x)}" if isinstance(x, list) else ""), field)
+    return tuple(_number(v, ctx, field) for v in x)
+
+
+def _meta(x: Any, ctx: _Ctx) -> dict[str, Any]:
+    return dict(_object(x, ctx, "meta", "meta"))
+
+
+# -------------------------------------------------------------------------------------------------
+# reading
+# -------------------------------------------------------------------------------------------------
+
+
+def _extrapolation(x: Any, ctx: _Ctx, field: str) -> Extrapolation:
+    if isinstance(x, str):
+        return Extrapolation(_string(x, ctx, field, MODES))
+    obj = _object(x, ctx, field, f"{field} (an extrapolation mode or an object)")
+    _check_fields(obj, EXTRAP_FIELDS, ctx, f"the {field} extrapolation", prefix=f"{field}.")
+    if "mode" not in obj:
+        raise ctx.error("an extrapolation object needs a \"mode\"", f"{field}.mode")
+    mode = _string(obj["mode"], ctx, f"{field}.mode", MODES)
+    slope = None
+    if "slope" in obj:
+        if mode != "linear":
+            raise ctx.error(f"\"slope\" only applies to linear extrapolation, not {mode!r}", f"{field}.slope")
+        slope = _number(obj["slope"], ctx, f"{field}.slope")
+    count = None
+    if "count" in obj:
+        c = obj["count"]
+        if isinstance(c, bool) or not isinstance(c, (int, float)) or (isinstance(c, float) and not c.is_integer()):
+            raise ctx.error(f"count must be an integer >= 1, found {_describe(c)}", f"{field}.count")
+        if c < 1:
+            raise ctx.error(f"count must be an integer >= 1, found {c!r}", f"{field}.count")
+        if mode not in ("cycle", "cycle_offset", "oscillate"):
+            raise ctx.error(f"\"count\" only applies to cycling modes, not {mode!r}", f"{field}.count")
+        count = int(c)
+    beyond = "constant"
+    if "beyond" in obj:
+        beyond = _string(obj["beyond"], ctx, f"{field}.beyond", BEYOND_MODES)
+    return Extrapolation(mode, slope=slope, count=count, beyond=beyond)
+
+
+def _key(x: Any, ctx: _Ctx) -> Key:
+    obj = _object(x, ctx, None, "a key")
+    _check_fields(obj, KEY_FIELDS, ctx, "a key")
+    for req in ("t", "v"):
+        if req not in obj:
+            raise ctx.error(f"a key needs \"{req}\"", req)
+    kw: dict[str, Any] = {"t": _number(obj["t"], ctx, "t"), "v": _number(obj["v"], ctx, "v")}
+    if "v_in" in obj:
+        kw["v_in"] = _number(obj["v_in"], ctx, "v_in")
+    if "interp" in obj:
+        kw["interp"] = _string(obj["interp"], ctx, "interp", INTERPS)
+    if "tangent" in obj:
+        tg = obj["tangent"]
+        if isinstance(tg, list):
+            if len(tg) != 2:
+                raise ctx.error(f"tangent must be a mode or a pair [in, out], found a list of {len(tg)}",
+                                "tangent")
+            kw["tangent"] = (_string(tg[0], ctx, "tangent", TANGENTS), _string(tg[1], ctx, "tangent", TANGENTS))
+        else:
+            mode = _string(tg, ctx, "tangent", TANGENTS)
+            kw["tangent"] = (mode, mode)
+    for side, attr in (("in", "in_handle"), ("out", "out_handle")):
+        if side in obj:
+            kw[attr] = _vector(obj[side], 2, ctx, side)
+    if "easing" in obj:
+        kw["easing"] = _string(obj["easing"], ctx, "easing", EASINGS)
+    for name in ("back", "amplitude", "period", "tension", "continuity", "bias"):
+        if name in obj:
+            kw[name] = _number(obj[name], ctx, name)
+    if "meta" in obj:
+        kw["meta"] = _meta(obj["meta"], ctx)
+    return Key(**kw)
+
+
+def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
+    _check_fields(obj, KEYED_FIELDS, ctx, "a keyed channel")
+    keys_raw = _list(obj["keys"], ctx, "keys", "keys")
+    keys = []
+    for i, kx in enumerate(keys_raw):
+        ctx.key = i
+        keys.append(_key(kx, ctx))
+    ctx.key = None
+    kw: dict[str, Any] = {}
+    if "weighted" in obj:
+        if not isinstance(obj["weighted"], bool):
+            raise ctx.error(f"weighted must be true or false, found {_describe(obj['weighted'])}", "weighted")
+        kw["weighted"] = obj["weighted"]
+    if "auto_smoothing" in obj:
+        kw["auto_smoothing"] = _string(obj["auto_smoothing"], ctx, "auto_smoothing", AUTO_SMOOTHING)
+    if "anti_regression" in obj:
+        kw["anti_regression"] = _string(obj["anti_regression"], ctx, "anti_regression", ANTI_REGRESSION)
+    for side in ("pre", "post"):
+        if side in obj:
+            kw[side] = _extrapolation(obj[side], ctx, side)
+    for name in ("unit", "rotation_order"):
+        if name in obj:
+            kw[name] = _string(obj[name], ctx, name)
+    if "meta" in obj:
+        kw["meta"] = _meta(obj["meta"], ctx)
+    try:
+        curve = Curve(tuple(keys), frames_per_unit=fpu, **kw)
+        curve.piecewise  # noqa: B018 - compile now so that every error surfaces at load time
+    except FormatError as e:
+        raise e.within(file=ctx.file, channel=ctx.channel) from None
+    except ValueError as e:
+        raise ctx.error(str(e)) from None
+    return curve
+
+
+def _bspline_channel(obj: Mapping[str, Any], ctx: _Ctx) -> Any:
+    from .bspline import BSplineCurve
+
+    _check_fields(obj, BSPLINE_FIELDS, ctx, "a B-spline channel")
+    data = _object(obj["bspline"], ctx, "bspline", "bspline")
+    _check_fields(data, BSPLINE_DATA_FIELDS, ctx, "bspline", prefix="bspline.")
+    for req in BSPLINE_DATA_FIELDS:
+        if req not in data:
+            raise ctx.error(f"a B-spline needs \"{req}\"", f"bspline.{req}")
+    deg = data["degree"]
+    if isinstance(deg, bool) or not isinstance(deg, int) or deg < 0:
+        raise ctx.error(f"degree must be an integer >= 0, found {_describe(deg)}", "bspline.degree")
+    knots = [_number(x, ctx, "bspline.knots") for x in _list(data["knots"], ctx, "bspline.knots", "knots")]
+    control = [_number(x, ctx, "bspline.control")
+               for x in _list(data["control"], ctx, "bspline.control", "control")]
+    if len(knots) != len(control) + deg + 1:
+        raise ctx.error(f"a degree-{deg} B-spline with {len(control)} control values needs "
+                        f"{len(control) + deg + 1} knots, found {len(knots)}", "bspline.knots")
+    for i in range(1, len(knots)):
+        if knots[i] < knots[i - 1]:
+            raise ctx.error(f"knots must be non-decreasing: knots[{i}] = {knots[i]!r} < knots[{i - 1}] = "
+                            f"{knots[i - 1]!r}", "bspline.knots")
+    kw: dict[str, Any] = {}
+    for side in ("pre", "post"):
+        if side in obj:
+            kw[side] = _extrapolation(obj[side], ctx, side)
+    if "unit" in obj:
+        kw["unit"] = _string(obj["unit"], ctx, "unit")
+    if "meta" in obj:
+        kw["meta"] = _meta(obj["meta"], ctx)
+    try:
+        curve = BSplineCurve(deg, tuple(knots), tuple(control), **kw)
+        curve.piecewise  # noqa: B018
+    except FormatError as e:
+        raise e.within(file=ctx.file, channel=ctx.channel) from None
+    except ValueError as e:
+        raise ctx.error(str(e), "bspline") from None
+    return curve
+
+
+def _quaternion_channel(obj: Mapping[str, Any], ctx: _Ctx) -> QuaternionCurve:
+    _check_fields(obj, QUAT_FIELDS, ctx, "a rotation channel")
+    data = _object(obj["quaternion"], ctx, "quaternion", "quaternion")
+    _check_fields(data, ("keys",), ctx, "quaternion", prefix="quaternion.")
+    if "keys" not in data:
+        raise ctx.error("a rotation channel needs \"keys\"", "quaternion.keys")
+    keys = []
+    for i, kx in enumerate(_list(data["keys"], ctx, "quaternion.keys", "keys")):
+        ctx.key = i
+        k = _object(kx, ctx, None, "a key")
+        _check_fields(k, QKEY_FIELDS, ctx, "a rotation key")
+        for req in ("t", "q"):
+            if req not in k:
+                raise ctx.error(f"a rotation key needs \"{req}\"", req)
+        kw: dict[str, Any] = {"t": _number(k["t"], ctx, "t"), "q": _vector(k["q"], 4, ctx, "q")}
+        if "interp" in k:
+            kw["interp"] = _string(k["interp"], ctx, "interp", QUAT_INTERPS)
+        if "in" in k:
+            kw["in_tangent"] = _vector(k["in"], 4, ctx, "in")
+        if "out" in k:
+            kw["out_tangent"] = _vector(k["out"], 4, ctx, "out")
+        if "meta" in k:
+            kw["meta"] = _meta(k["meta"], ctx)
+        keys.append(QuaternionKey(**kw))
+    ctx.key = None
+    kw2: dict[str, Any] = {}
+    for side in ("pre", "post"):
+        if side in obj:
+            kw2[side] = _extrapolation(obj[side], ctx, side)
+    if "meta" in obj:
+        kw2["meta"] = _meta(obj["meta"], ctx)
+    try:
+        return QuaternionCurve(tuple(keys), **kw2)
+    except FormatError as e:
+        raise e.within(file=ctx.file, channel=ctx.channel) from None
+
+
+def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
+    """Validate a decoded document and build its :class:`Clip`."""
+    ctx = _Ctx(file)
+    top = _object(data, ctx, None, "the document")
+    if "motioncurves" not in top:
+        raise ctx.error("not a motioncurves document: the \"motioncurves\" version field is missing",
+                        "motioncurves")
+    ver = top["motioncurves"]
+    if isinstance(ver, bool) or not isinstance(ver, int):
+        raise ctx.error(f"the format version must be an integer, found {_describe(ver)}", "motioncurves")
+    if ver > VERSION or ver < 1:
+        raise ctx.error(f"format version {ver} is not supported (this motioncurves reads version {VERSION})",
+                        "motioncurves")
+    _check_fields(top, TOP_FIELDS, ctx, "the document")
+    fps = _number(top.get("fps", 24), ctx, "fps")
+    if fps <= 0:
+        raise ctx.error(f"fps must be > 0, found {top['fps']!r}", "fps")
+    time_unit = _string(top.get("time_unit", "frame"), ctx, "time_unit", TIME_UNITS)
+    fpu = 1.0 if time_unit == "frame" else fps
+    meta = _meta(top["meta"], ctx) if "meta" in top else None
+    if "channels" not in top:
+        raise ctx.error("the document has no \"channels\"", "channels")
+    chans_raw = _object(top["channels"], ctx, "channels", "channels")
+    channels: dict[str, Any] = {}
+    for name, ch in chans_raw.items():
+        cctx = _Ctx(file, channel=name)
+        if not name:
+            raise cctx.error("channel names must not be empty")
+        obj = _object(ch, cctx, None, "a channel")
+        kinds = [k for k in ("keys", "bspline", "quaternion") if k in obj]
+        if not kinds:
+            raise cctx.error("a channel needs \"keys\", \"bspline\" or \"quaternion\"")
+        if len(kinds) > 1:
+            raise cctx.error(f"a channel has one of \"keys\", \"bspline\", \"quaternion\", found {kinds}")
+        if kinds[0] == "keys":
+            channels[name] = _keyed_channel(obj, cctx, fpu)
+        elif kinds[0] == "bspline":
+            channels[name] = _bspline_channel(obj, cctx)
+        else:
+            channels[name] = _quaternion_channel(obj, cctx)
+    try:
+        return Clip(channels, fps=fps, time_unit=time_unit, meta=meta)
+    except FormatError as e:
+        raise e.within(file=file) from None
+
+
+def loads(text: str | bytes, *, file: str | None = None) -> Clip:
+    """Parse and validate a document from a string (or UTF-8 bytes)."""
+    if isinstance(text, (bytes, bytearray)):
+        try:
+            text = bytes(text).decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise FormatError(f"not UTF-8 text (byte {e.start} is 0x{bytes(text)[e.start]:02x})", file=file) from None
+    if not text.strip():
+        raise FormatError("the document is empty", file=file)
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise FormatError(f"not valid JSON: {e.msg} at line {e.lineno}, column {e.colno}", file=file) from None
+    except RecursionError:
+        raise FormatError("not valid JSON: nested too deeply", file=file) from None
+    return clip_from_dict(data, file=file)
+
+
+def load(path: str | os.PathLike[str]) -> Clip:
+    """Read and validate a motioncurves file."""
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise FormatError("no such file", file=str(p)) from None
+    except IsADirectoryError:
+        raise FormatError("is a directory, not a file", file=str(p)) from None
+    except OSError as e:
+        raise FormatError(f"cannot read: {e.strerror}", file=str(p)) from None
+    return loads(raw, file=str(p))
+
+
+# -------------------------------------------------------------------------------------------------
+# writing
+# -------------------------------------------------------------------------------------------------
+
+
+def _extrap_to_json(e: Extrapolation) -> Any:
+    if e.slope is None and e.count is None and e.beyond == "constant":
+        return e.mode
+    out: dict[str, Any] = {"mode": e.mode}
+    if e.slope is not None:
+        out["slope"] = e.slope
+    if e.count is not None:
+        out["count"] = e.count
+    if e.beyond != "constant":
+        out["beyond"] = e.beyond
+    return out
+
+
+def _key_to_json(k: Key, hin: Any, hout: Any) -> dict[str, Any]:
+    d: dict[str, Any] = {"t": k.t, "v": k.v}
+    if k.v_in is not None:
+        d["v_in"] = k.v_in
+    d["interp"] = k.interp
+    d["tangent"] = k.tangent[0] if k.tangent[0] == k.tangent[1] else list(k.tangent)
+    d["in"] = [float(hin[0]), float(hin[1])]
+    d["out"] = [float(hout[0]), float(hout[1])]
+    if k.interp in EASING_INTERPS:
+        d["easing"] = k.easing
+    elif k.easing != "auto":
+        d["easing"] = k.easing
+    for name, default in (("back", DEFAULT_BACK), ("amplitude", DEFAULT_AMPLITUDE), ("period", DEFAULT_PERIOD),
+                          ("tension", 0.0), ("continuity", 0.0), ("bias", 0.0)):
+        val = getattr(k, name)
+        if val != default:
+            d[name] = val
+    if k.meta is not None:
+        d["meta"] = dict(k.meta)
+    return d
+
+
+def _channel_to_json(ch: Any) -> dict[str, Any]:
+    if isinstance(ch, Curve):
+        hin, hout = ch.handles
+        d: dict[str, Any] = {"keys": [_key_to_json(k, hin[i], hout[i]) for i, k in enumerate(ch.keys)]}
+        if not ch.weighted:
+            d["weighted"] = False
+        if ch.auto_smoothing != "continuous_acceleration":
+            d["auto_smoothing"] = ch.auto_smoothing
+        if ch.anti_regression != "contain":
+            d["anti_regression"] = ch.anti_regression
+        if ch.unit is not None:
+            d["unit"] = ch.unit
+        if ch.rotation_order is not None:
+            d["rotation_order"] = ch.rotation_order
+    elif isinstance(ch, QuaternionCurve):
+        keys = []
+        for k in ch.keys:
+            kd: dict[str, Any] = {"t": k.t, "q": list(k.q), "interp": k.interp}
+            if k.in_tangent is not None:
+                kd["in"] = list(k.in_tangent)
+            if k.out_tangent is not None:
+                kd["out"] = list(k.out_tangent)
+            if k.meta is not None:
+                kd["meta"] = dict(k.meta)
+            keys.append(kd)
+        d = {"quaternion": {"keys": keys}}
+    else:  # B-spline
+        d = {"bspline": {"degree": int(ch.degree), "knots": [float(x) for x in ch.knots],
+                         "control": [float(x) for x in ch.control]}}
+        if getattr(ch, "unit", None) is not None:
+            d["unit"] = ch.unit
+    for side in ("pre", "post"):
+        e = getattr(ch, side)
+        if e != Extrapolation():
+            d[side] = _extrap_to_json(e)
+    if getattr(ch, "meta", None) is not None:
+        d["meta"] = dict(ch.meta)
+    return d
+
+
+def clip_to_dict(clip: Clip) -> dict[str, Any]:
+    """The document for ``clip`` (resolved handles of every key included)."""
+    d: dict[str, Any] = {"motioncurves": VERSION, "fps": clip.fps, "time_unit": clip.time_unit}
+    if clip.meta is not None:
+        d["meta"] = dict(clip.meta)
+    d["channels"] = {name: _channel_to_json(ch) for name, ch in clip.channels.items()}
+    return d
+
+
+def _pretty(obj: Any, depth: int, inline_at: int) -> str:
+    """JSON with one line per key (objects and lists deeper than ``inline_at`` stay inline)."""
+    pad = " " * (depth + 1)
+    end = " " * depth
+    if isinstance(obj, dict) and obj and depth < inline_at:
+        items = [f"{pad}{json.dumps(k)}: {_pretty(v, depth + 1, inline_at)}" for k, v in obj.items()]
+        return "{\n" + ",\n".join(items) + "\n" + end + "}"
+    if isinstance(obj, list) and obj and depth <= inline_at and isinstance(obj[0], dict):
+        items = [pad + _pretty(v, depth + 1, inline_at) for v in obj]
+        return "[\n" + ",\n".join(items) + "\n" + end + "]"
+    return json.dumps(obj, allow_nan=False)
+
+
+def dumps(clip: Clip) -> str:
+    """The document as JSON text: readable, one key per line, floats written exactly."""
+    return _pretty(clip_to_dict(clip), 0, 4) + "\n"
+
+
+def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
+    """Write ``data`` to ``path`` via a temporary file in the same folder and a rename."""
+    p = Path(path)
+    raw = data.encode("utf-8") if isinstance(data, str) else data
+    folder = p.parent if str(p.parent) else Path(".")
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(raw)
+            f.flush()
+            os.fsync(f.fileno())
+        if p.exists():
+            try:
+                os.chmod(tmp, p.stat().st_mode & 0o7777)
+            except OSError:
+                pass
+        os.replace(tmp, p)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+
+
+def save(clip: Clip, path: str | os.PathLike[str]) -> None:
+    """Save ``clip`` to ``path`` atomically; the existing file is untouched on any failure."""
+    text = dumps(clip)  # serialise fully before touching the disk
+    try:
+        write_atomic(path, text)
+    except OSError as e:
+        raise FormatError(f"cannot write: {e.strerror or e}", file=str(path)) from None

@@ -1,0 +1,78 @@
+"""Interchange with other tools' files.
+
+Every reader returns :class:`~motioncurves.clip.Clip` objects, every writer takes them; errors
+are :class:`~motioncurves.errors.FormatError` naming the file and the place. :func:`read_any`
+and :func:`write_any` pick the format from the file extension (or an explicit ``fmt``); a source
+holding several clips (a glTF file with several animations) gives the one named by ``clip``, by
+default the first.
+
+Formats are registered in ``READERS`` / ``WRITERS`` as ``"module:function"`` so that importing
+``motioncurves.io`` stays cheap; each format lives in its own module of this package.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+from pathlib import Path
+from typing import Any
+
+from ..errors import FormatError
+
+#: format name -> file extensions
+FORMATS: dict[str, tuple[str, ...]] = {
+    "motioncurves": (".json", ".mc"),
+}
+#: format name -> "module:function" returning a Clip or a dict of clips
+READERS: dict[str, str] = {
+    "motioncurves": "motioncurves.format:load",
+}
+#: format name -> "module:function" taking (clip, path)
+WRITERS: dict[str, str] = {
+    "motioncurves": "motioncurves.format:save",
+}
+
+
+def _resolve(spec: str) -> Any:
+    mod, _, func = spec.partition(":")
+    return getattr(importlib.import_module(mod), func)
+
+
+def format_of(path: str | os.PathLike[str], fmt: str | None = None) -> str:
+    """The format name for ``path`` (from ``fmt`` if given, else from the extension)."""
+    if fmt is not None:
+        if fmt not in FORMATS:
+            raise FormatError(f"unknown format {fmt!r}; known: {', '.join(FORMATS)}", file=str(path))
+        return fmt
+    suffix = Path(path).suffix.lower()
+    for name, exts in FORMATS.items():
+        if suffix in exts:
+            return name
+    known = ", ".join(e for exts in FORMATS.values() for e in exts)
+    raise FormatError(f"cannot tell the format from the extension {suffix!r} (known: {known}); "
+                      "name it with --from/--to", file=str(path))
+
+
+def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None) -> Any:
+    """Read one clip from any supported file."""
+    name = format_of(path, fmt)
+    result = _resolve(READERS[name])(path)
+    if isinstance(result, dict):
+        if not result:
+            raise FormatError("the file holds no animation", file=str(path))
+        if clip is None:
+            return next(iter(result.values()))
+        if clip not in result:
+            raise FormatError(f"no clip named {clip!r}; clips: {', '.join(result)}", file=str(path))
+        return result[clip]
+    if clip is not None:
+        raise FormatError("this file holds a single clip: --clip does not apply", file=str(path))
+    return result
+
+
+def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None, **options: Any) -> Any:
+    """Write ``clip`` to any supported file format (atomically)."""
+    name = format_of(path, fmt)
+    if name not in WRITERS:
+        raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
+    return _resolve(WRITERS[name])(clip, path, **options)

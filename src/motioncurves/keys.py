@@ -1,0 +1,97 @@
+"""Keys: the animator's control points.
+
+A key is a control point (t, v) of a motion curve, the interpolation of the segment that starts
+at it, and its tangents: a mode per side and, where the mode needs them, handles. Handles are
+offsets from the key point: ``in_handle = (dt, dv)`` with ``dt <= 0`` (towards the previous key)
+and ``out_handle = (dt, dv)`` with ``dt >= 0``.
+
+A dual-valued key (``v_in``, USD's pre-value) is approached from the left at ``v_in`` and takes
+the value ``v`` at ``t`` itself: the curve is right-continuous.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+#: Interpolations of the segment that starts at a key.
+BASIC_INTERPS = ("constant", "step_next", "linear", "bezier")
+EASING_INTERPS = ("sine", "quad", "cubic", "quart", "quint", "expo", "circ", "back", "bounce", "elastic")
+INTERPS = BASIC_INTERPS + EASING_INTERPS
+
+#: Tangent modes. Explicit modes keep or derive handles locally; the others are automatic and are
+#: recomputed from the neighbouring keys whenever the curve changes.
+EXPLICIT_TANGENTS = ("free", "aligned", "vector", "flat")
+BLENDER_TANGENTS = ("auto", "auto_clamped")
+CLASSIC_TANGENTS = ("catmull_rom", "cardinal", "tcb", "monotone", "natural", "plateau")
+TANGENTS = EXPLICIT_TANGENTS + BLENDER_TANGENTS + CLASSIC_TANGENTS
+#: Modes whose handles come from the file (they must be present there).
+GIVEN_TANGENTS = ("free", "aligned")
+
+EASINGS = ("auto", "in", "out", "in_out")
+
+DEFAULT_BACK = 1.70158
+DEFAULT_AMPLITUDE = 0.8
+DEFAULT_PERIOD = 4.1
+
+Handle = tuple[float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class Key:
+    """One key of a scalar motion curve.
+
+    ``tangent`` is a pair ``(in_mode, out_mode)``; pass a single string for both sides.
+    ``in_handle``/``out_handle`` are required for ``free``/``aligned`` sides and ignored (then
+    recomputed) for automatic modes. Easing parameters (``easing``, ``back``, ``amplitude``,
+    ``period``) apply to easing interpolations, ``tension``/``continuity``/``bias`` to the
+    ``cardinal`` and ``tcb`` modes.
+    """
+
+    t: float
+    v: float
+    interp: str = "bezier"
+    tangent: tuple[str, str] = ("auto_clamped", "auto_clamped")
+    in_handle: Handle | None = None
+    out_handle: Handle | None = None
+    v_in: float | None = None
+    easing: str = "auto"
+    back: float = DEFAULT_BACK
+    amplitude: float = DEFAULT_AMPLITUDE
+    period: float = DEFAULT_PERIOD
+    tension: float = 0.0
+    continuity: float = 0.0
+    bias: float = 0.0
+    meta: Mapping[str, Any] | None = field(default=None, compare=True)
+
+    def __post_init__(self) -> None:
+        if isinstance(self.tangent, str):
+            object.__setattr__(self, "tangent", (self.tangent, self.tangent))
+        else:
+            object.__setattr__(self, "tangent", (str(self.tangent[0]), str(self.tangent[1])))
+        object.__setattr__(self, "t", float(self.t))
+        object.__setattr__(self, "v", float(self.v))
+        if self.v_in is not None:
+            object.__setattr__(self, "v_in", float(self.v_in))
+        for name in ("in_handle", "out_handle"):
+            h = getattr(self, name)
+            if h is not None:
+                object.__setattr__(self, name, (float(h[0]), float(h[1])))
+
+    @property
+    def value_in(self) -> float:
+        """The value the curve approaches from the left (``v_in`` if dual valued, else ``v``)."""
+        return self.v if self.v_in is None else self.v_in
+
+    @property
+    def in_mode(self) -> str:
+        return self.tangent[0]
+
+    @property
+    def out_mode(self) -> str:
+        return self.tangent[1]
+
+    def replace(self, **changes: Any) -> Key:
+        """A copy with some fields changed (keys are immutable values)."""
+        return replace(self, **changes)

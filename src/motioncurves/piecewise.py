@@ -1,0 +1,934 @@
+"""The evaluation engine: one packed table of segments, one place that evaluates.
+
+A motion curve is a spline: a piecewise function over breakpoints t_0 < t_1 < ... < t_n, whose
+segment s holds for t_s <= t < t_{s+1} (right-continuous). Segments come in three kinds:
+
+``POLY``
+    a polynomial in (t - t_s), coefficients lowest power first (numpy.polynomial's order; scipy's
+    PPoly lists them highest first), any degree. Step, linear, Hermite, natural and B-spline
+    pieces are all of this kind.
+``BEZIER``
+    a parametric cubic Bezier (x(u), y(u)), u in [0, 1], with x(0) = t_s and x(1) = t_{s+1};
+    evaluated at t by solving x(u) = t (a safeguarded Newton iteration, accurate to about 1e-15
+    in u) then y(u). x must be monotone in u (anti-regression is the caller's job). Derivatives
+    follow from the chain rule, dy/dt = y'(u) / x'(u), up to the third.
+``EASING``
+    one of Penner's easing families between two values (:mod:`motioncurves.easing`).
+
+Many channels live in one :class:`SegmentTable` of flat contiguous arrays (breakpoints, kinds,
+coefficient rows, offsets per channel) with each channel's extrapolation rule (constant, linear,
+cycle, cycle with offset, ping-pong, with repetition counts, or ``EXTEND``: the end segments
+continued, as PPoly(extrapolate=True)), and :func:`evaluate` evaluates every channel at a set of
+times without a Python loop per sample or per segment. A single channel is a :class:`Piecewise`,
+which also offers the calculus: exact derivative, antiderivative and integrals, real roots,
+extrema and value ranges for polynomial segments (numerical, documented, for the others),
+continuity at every knot, splitting (Taylor shift / de Casteljau), joining, restriction, and
+conversion to and from scipy's PPoly and BPoly.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from math import factorial
+
+import numpy as np
+
+from . import basis
+from .extrapolation import CONSTANT, CYCLE, CYCLE_OFFSET, EXTEND, LINEAR, OSCILLATE
+
+POLY, BEZIER, EASING = 0, 1, 2
+KIND_NAMES = ("poly", "bezier", "easing")
+MIN_WIDTH = 8
+#: samples evaluated per chunk: bounds the temporaries of the numpy path.
+CHUNK = 1 << 16
+#: the maximum derivative order for Bezier and easing segments.
+MAX_NONPOLY_DERIVATIVE = 3
+
+__all__ = [
+    "POLY", "BEZIER", "EASING", "EndRule", "Piecewise", "SegmentTable", "evaluate", "solve_bezier_x",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class EndRule:
+    """The engine's extrapolation of one side of one channel.
+
+    ``mode`` is an engine code from :mod:`motioncurves.extrapolation` (``EXTEND`` continues the
+    end segment). ``value`` is the anchor value (the held value for constant, the start of the
+    line for linear), ``slope`` the line's slope. Cycling modes repeat ``count`` times (0: forever)
+    and then apply ``beyond`` (``CONSTANT`` or ``LINEAR``, with ``value`` and ``slope``).
+    """
+
+    mode: int = EXTEND
+    value: float = 0.0
+    slope: float = 0.0
+    count: int = 0
+    beyond: int = CONSTANT
+
+
+def _as_breaks(breaks: object, name: str = "breaks") -> np.ndarray:
+    b = np.asarray(breaks, dtype=float)
+    if b.ndim != 1 or len(b) < 2:
+        raise ValueError(f"{name} must be a 1-D array of at least 2 breakpoints, got shape {b.shape}")
+    bad = np.flatnonzero(~np.isfinite(b))
+    if len(bad):
+        raise ValueError(f"{name}[{bad[0]}] is {b[bad[0]]!r}: breakpoints must be finite")
+    d = np.diff(b)
+    bad = np.flatnonzero(d <= 0)
+    if len(bad):
+        i = bad[0]
+        what = "duplicate" if d[i] == 0 else "unsorted"
+        raise ValueError(
+            f"{name}[{i + 1}] = {b[i + 1]!r} is {what}: breakpoints must be strictly increasing "
+            f"(previous {b[i]!r})"
+        )
+    return b
+
+
+@dataclass(frozen=True, eq=False)
+class Piecewise:
+    """One channel: breakpoints, a kind and a coefficient row per segment, and end rules.
+
+    ``coef`` has shape (n_segments, W); for POLY rows the first ``degree + 1`` entries are the
+    coefficients in (t - t_s), lowest power first. ``knot_values`` (optional, NaN = none) is the
+    value a segment takes exactly at its left breakpoint when that differs from its polynomial
+    (Maya's step-next segments hold the next key's value but pass through their own key).
+    """
+
+    breaks: np.ndarray
+    kinds: np.ndarray
+    coef: np.ndarray
+    pre: EndRule = EndRule()
+    post: EndRule = EndRule()
+    cycle_delta: float = 0.0
+    knot_values: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        b = _as_breaks(self.breaks)
+        n = len(b) - 1
+        c = np.asarray(self.coef, dtype=float)
+        if c.ndim == 1:
+            c = c[:, None]
+        if c.ndim != 2 or c.shape[0] != n:
+            raise ValueError(f"coef must have shape (n_segments={n}, width), got {c.shape}")
+        bad = np.argwhere(~np.isfinite(c))
+        if len(bad):
+            s, j = bad[0]
+            raise ValueError(f"coef[{s}, {j}] is {c[s, j]!r}: coefficients must be finite")
+        k = np.asarray(self.kinds, dtype=np.int8)
+        if k.shape != (n,):
+            raise ValueError(f"kinds must have shape ({n},), got {k.shape}")
+        bad1 = np.flatnonzero((k < POLY) | (k > EASING))
+        if len(bad1):
+            raise ValueError(f"kinds[{bad1[0]}] is {k[bad1[0]]}: expected 0 (poly), 1 (bezier) or 2 (easing)")
+        nonpoly = k != POLY
+        if nonpoly.any() and c.shape[1] < MIN_WIDTH:
+            raise ValueError(f"bezier and easing rows need width >= {MIN_WIDTH}, got {c.shape[1]}")
+        for s in np.flatnonzero(k == BEZIER):
+            x = c[s, :4]
+            if not (np.isclose(x[0], b[s], rtol=1e-12, atol=0) and np.isclose(x[3], b[s + 1], rtol=1e-12, atol=0)):
+                raise ValueError(
+                    f"bezier segment {s}: x0, x3 = {x[0]!r}, {x[3]!r} must equal its breakpoints "
+                    f"{b[s]!r}, {b[s + 1]!r}"
+                )
+        kv = None
+        if self.knot_values is not None:
+            kv = np.asarray(self.knot_values, dtype=float)
+            if kv.shape != (n,):
+                raise ValueError(f"knot_values must have shape ({n},), got {kv.shape}")
+        object.__setattr__(self, "breaks", b)
+        object.__setattr__(self, "coef", c)
+        object.__setattr__(self, "kinds", k)
+        object.__setattr__(self, "knot_values", kv)
+
+    # -- construction ------------------------------------------------------------------------
+    @classmethod
+    def from_poly(cls, breaks: Sequence[float] | np.ndarray, coef: Sequence[Sequence[float]] | np.ndarray,
+                  **kw: object) -> Piecewise:
+        """Polynomial segments; ``coef[s]`` lowest power first in (t - breaks[s])."""
+        c = np.atleast_2d(np.asarray(coef, dtype=float))
+        b = np.asarray(breaks, dtype=float)
+        return cls(b, np.zeros(len(b) - 1, np.int8), c, **kw)  # type: ignore[arg-type]
+
+    @classmethod
+    def from_ppoly(cls, pp: object) -> Piecewise:
+        """From scipy.interpolate.PPoly (its ``c`` is highest power first, shape (k+1, n))."""
+        c = np.asarray(pp.c, dtype=float)  # type: ignore[attr-defined]
+        if c.ndim != 2:
+            raise ValueError("only scalar-valued PPoly can be converted")
+        return cls.from_poly(np.asarray(pp.x, dtype=float), c[::-1].T.copy(),  # type: ignore[attr-defined]
+                             pre=EndRule(EXTEND), post=EndRule(EXTEND))
+
+    @classmethod
+    def from_bpoly(cls, bp: object) -> Piecewise:
+        """From scipy.interpolate.BPoly (Bernstein coefficients per interval)."""
+        c = np.asarray(bp.c, dtype=float)  # type: ignore[attr-defined]
+        x = np.asarray(bp.x, dtype=float)  # type: ignore[attr-defined]
+        k = c.shape[0] - 1
+        h = np.diff(x)
+        power_u = basis.bernstein_to_power(k) @ c  # (k+1, n) coefficients in u
+        scale = h[None, :] ** -np.arange(k + 1)[:, None]
+        return cls.from_poly(x, (power_u * scale).T.copy())
+
+    # -- properties ----------------------------------------------------------------------------
+    @property
+    def n_segments(self) -> int:
+        return len(self.breaks) - 1
+
+    @property
+    def domain(self) -> tuple[float, float]:
+        return float(self.breaks[0]), float(self.breaks[-1])
+
+    @property
+    def is_polynomial(self) -> bool:
+        return bool(np.all(self.kinds == POLY))
+
+    @property
+    def degree(self) -> int:
+        """Highest non-zero power over the polynomial segments (3 for Bezier/easing ones)."""
+        if not self.is_polynomial:
+            return max(3, _poly_degree(self.coef[self.kinds == POLY]))
+        return _poly_degree(self.coef)
+
+    @cached_property
+    def table(self) -> SegmentTable:
+        return SegmentTable.pack([self])
+
+    # -- evaluation ----------------------------------------------------------------------------
+    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+        t = np.asarray(times, dtype=float)
+        out = evaluate(self.table, t.ravel(), derivative)[0]
+        if t.ndim == 0:
+            return float(out[0])
+        return out.reshape(t.shape)
+
+    # -- calculus (polynomial) -----------------------------------------------------------------
+    def _require_poly(self, what: str) -> None:
+        if not self.is_polynomial:
+            s = int(np.flatnonzero(self.kinds != POLY)[0])
+            raise ValueError(f"{what} is exact only for polynomial segments; segment {s} is "
+                             f"{KIND_NAMES[self.kinds[s]]}")
+
+    def derivative(self, n: int = 1) -> Piecewise:
+        """The n-th derivative as polynomial segments (exact)."""
+        self._require_poly("derivative()")
+        c = self.coef
+        for _ in range(n):
+            k = c.shape[1]
+            if k == 1:
+                c = np.zeros_like(c)
+                break
+            c = c[:, 1:] * np.arange(1, k)[None, :]
+        return Piecewise.from_poly(self.breaks, c)
+
+    def antiderivative(self, n: int = 1) -> Piecewise:
+        """An n-th antiderivative, continuous across knots, zero at the first breakpoint (exact)."""
+        self._require_poly("antiderivative()")
+        c = self.coef
+        for _ in range(n):
+            k = c.shape[1]
+            new = np.zeros((c.shape[0], k + 1))
+            new[:, 1:] = c / np.arange(1, k + 1)[None, :]
+            h = np.diff(self.breaks)
+            seg_int = basis.horner(new.T, h)  # integral over each full segment
+            new[:, 0] = np.concatenate([[0.0], np.cumsum(seg_int)[:-1]])
+            c = new
+        return Piecewise.from_poly(self.breaks, c)
+
+    def integrate(self, a: float, b: float) -> float:
+        """The definite integral over [a, b] inside the domain.
+
+        Exact for polynomial segments; Bezier segments are integrated exactly too (y(u) x'(u) is
+        a quintic in u: 3-point Gauss-Legendre); easing segments by 64-point Gauss-Legendre per
+        segment (error below 1e-10 of the value range for every family but elastic/bounce with
+        many oscillations).
+        """
+        lo, hi = self.domain
+        sign = 1.0
+        if b < a:
+            a, b, sign = b, a, -1.0
+        if a < lo - 1e-12 * max(1.0, abs(lo)) or b > hi + 1e-12 * max(1.0, abs(hi)):
+            raise ValueError(f"integration bounds [{a}, {b}] leave the domain [{lo}, {hi}]")
+        a, b = max(a, lo), min(b, hi)
+        if self.is_polynomial:
+            anti = self.antiderivative()
+            return sign * float(anti(b) - anti(a))  # type: ignore[operator]
+        nodes, weights = np.polynomial.legendre.leggauss(64)
+        edges = np.unique(np.clip(np.concatenate([[a, b], self.breaks]), a, b))
+        lo_e, hi_e = edges[:-1], edges[1:]
+        mid, half = (lo_e + hi_e) / 2, (hi_e - lo_e) / 2
+        ts = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()
+        vals = np.asarray(self(ts)).reshape(len(mid), len(nodes))
+        return sign * float(np.sum(half * (vals @ weights)))
+
+    def roots(self, y: float = 0.0, derivative: int = 0) -> np.ndarray:
+        """Sorted real times in the domain where the curve (or a derivative) equals ``y``.
+
+        Polynomial and Bezier segments: eigenvalues of batched companion matrices (exact up to
+        rounding), Bezier roots mapped through x(u). Easing segments: sign changes on 512 samples
+        per segment refined by bisection. Segments identically equal to ``y`` contribute their
+        left breakpoint only.
+        """
+        out: list[np.ndarray] = []
+        kinds = self.kinds
+        b = self.breaks
+        poly = np.flatnonzero(kinds == POLY)
+        if len(poly):
+            c = _poly_derivative_rows(self.coef[poly], derivative)
+            c[:, 0] -= y
+            h = b[poly + 1] - b[poly]
+            u = _real_roots_rows(c, 0.0, h)
+            out.append((b[poly][:, None] + u).ravel())
+        bez = np.flatnonzero(kinds == BEZIER)
+        if len(bez):
+            if derivative == 0:
+                rows = self.coef[bez]
+                py = _bezier_power(rows[:, 4:8])
+                py[:, 0] -= y
+                u = _real_roots_rows(py, 0.0, 1.0)
+                px = _bezier_power(rows[:, 0:4])
+                out.append(_poly_rows_eval(px, u).ravel())
+            else:
+                out.append(self._numeric_roots(bez, y, derivative))
+        eas = np.flatnonzero(kinds == EASING)
+        if len(eas):
+            out.append(self._numeric_roots(eas, y, derivative))
+        r = np.concatenate(out) if out else np.zeros(0)
+        r = r[np.isfinite(r)]
+        r = np.sort(r)
+        if len(r) > 1:
+            scale = max(1.0, float(np.max(np.abs(b))))
+            keep = np.concatenate([[True], np.diff(r) > 1e-12 * scale])
+            r = r[keep]
+        return r
+
+    def _numeric_roots(self, segs: np.ndarray, y: float, derivative: int) -> np.ndarray:
+        m = 512
+        b = self.breaks
+        s = np.linspace(0.0, 1.0, m + 1)
+        ts = b[segs][:, None] + (b[segs + 1] - b[segs])[:, None] * s[None, :]
+        ts[:, -1] = np.nextafter(b[segs + 1], -np.inf)
+        f = np.asarray(self(ts.ravel(), derivative)).reshape(ts.shape) - y
+        lo_i, hi_i = np.nonzero((f[:, :-1] == 0) | (np.sign(f[:, :-1]) * np.sign(f[:, 1:]) < 0))
+        lo = ts[lo_i, hi_i]
+        hi = ts[lo_i, hi_i + 1]
+        flo = f[lo_i, hi_i]
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            fm = np.asarray(self(mid, derivative)) - y
+            left = np.sign(fm) == np.sign(flo)
+            lo = np.where(left, mid, lo)
+            flo = np.where(left, fm, flo)
+            hi = np.where(left, hi, mid)
+        return np.where(f[lo_i, hi_i] == 0, ts[lo_i, hi_i], 0.5 * (lo + hi))
+
+    def extrema(self) -> tuple[np.ndarray, np.ndarray]:
+        """Times and values of the local extrema inside the domain (zeros of the first derivative
+        where it changes sign), plus the domain's end points."""
+        r = self.roots(0.0, derivative=1)
+        lo, hi = self.domain
+        eps = 1e-9 * max(1.0, hi - lo)
+        if len(r):
+            d_left = np.asarray(self(np.maximum(r - eps, lo), 1))
+            d_right = np.asarray(self(np.minimum(r + eps, np.nextafter(hi, -np.inf)), 1))
+            r = r[np.sign(d_left) * np.sign(d_right) < 0]
+        t = np.unique(np.concatenate([[lo], r, [np.nextafter(hi, -np.inf)]]))
+        return t, np.asarray(self(t))
+
+    def value_range(self) -> tuple[float, float]:
+        """Minimum and maximum over the domain (end values, knot values and extrema)."""
+        t, vals = self.extrema()
+        allv = np.concatenate([vals, np.asarray(self(self.breaks))])
+        if self.knot_values is not None:
+            kv = self.knot_values[np.isfinite(self.knot_values)]
+            allv = np.concatenate([allv, kv])
+        return float(np.min(allv)), float(np.max(allv))
+
+    # -- continuity ----------------------------------------------------------------------------
+    def one_sided(self, times: np.ndarray, derivative: int, side: str) -> np.ndarray:
+        """Left ("left") or right ("right") limits at the given interior times."""
+        times = np.asarray(times, dtype=float)
+        seg = np.searchsorted(self.breaks, times, side="right" if side == "right" else "left") - 1
+        seg = np.clip(seg, 0, self.n_segments - 1)
+        return _evaluate_segments(self, seg, times, derivative)
+
+    def continuity(self, tol: float = 1e-9, max_order: int | None = None) -> np.ndarray:
+        """Continuity order at every interior knot: -1 (value jump), 0 (C0), 1 (C1), 2 (C2) ...
+
+        The k-th derivative counts as continuous when its left and right limits differ by at
+        most ``tol`` times its own scale (the larger of the two limits and the channel's value
+        range over the mean segment length to the k-th power). The order reported is capped at
+        ``max_order`` (default: the degree for polynomial curves, 3 otherwise).
+        """
+        knots = self.breaks[1:-1]
+        if max_order is None:
+            max_order = self.degree if self.is_polynomial else MAX_NONPOLY_DERIVATIVE
+        order = np.full(len(knots), max_order, dtype=int)
+        if not len(knots):
+            return order
+        vals = np.asarray(self(self.breaks))
+        span = float(np.ptp(vals)) or 1.0
+        hmean = float(np.mean(np.diff(self.breaks)))
+        decided = np.zeros(len(knots), bool)
+        for d in range(max_order + 1):
+            left = self.one_sided(knots, d, "left")
+            right = self.one_sided(knots, d, "right")
+            if d == 0 and self.knot_values is not None:
+                kv = self.knot_values[1:]
+                right = np.where(np.isfinite(kv), kv, right)
+            scale = np.maximum(np.maximum(np.abs(left), np.abs(right)), span / hmean**d)
+            jump = ~(np.abs(left - right) <= tol * scale)
+            newly = jump & ~decided
+            order[newly] = d - 1
+            decided |= jump
+        return order
+
+    # -- restructuring -------------------------------------------------------------------------
+    def split(self, t: float) -> Piecewise:
+        """The same curve with a new breakpoint at ``t`` (Taylor shift for polynomial segments,
+        de Casteljau for Bezier segments). Easing segments cannot be split exactly."""
+        t = float(t)
+        b = self.breaks
+        if not (b[0] < t < b[-1]):
+            raise ValueError(f"split time {t} must be inside the domain ({b[0]}, {b[-1]})")
+        s = int(np.searchsorted(b, t, side="right") - 1)
+        if t == b[s]:
+            return self
+        kind = self.kinds[s]
+        row = self.coef[s]
+        if kind == POLY:
+            left = row.copy()
+            right = basis.shift_power(row, t - b[s])
+        elif kind == BEZIER:
+            u = float(solve_bezier_x(row[None, :4], np.array([t]))[0])
+            lx, rx = _de_casteljau(row[0:4], u)
+            ly, ry = _de_casteljau(row[4:8], u)
+            lx[3] = rx[0] = t
+            left = row.copy()
+            right = row.copy()
+            left[0:4], left[4:8] = lx, ly
+            right[0:4], right[4:8] = rx, ry
+        else:
+            raise ValueError(f"segment {s} is an easing segment, which cannot be split exactly")
+        breaks = np.insert(b, s + 1, t)
+        kinds = np.insert(self.kinds, s + 1, kind)
+        coef = np.insert(self.coef, s + 1, right, axis=0)
+        coef[s] = left
+        kv = None if self.knot_values is None else np.insert(self.knot_values, s + 1, np.nan)
+        return Piecewise(breaks, kinds, coef, self.pre, self.post, self.cycle_delta, kv)
+
+    def restrict(self, a: float, b: float) -> Piecewise:
+        """The curve on [a, b] only (split at a and b, keep the inside)."""
+        lo, hi = self.domain
+        if not (lo <= a < b <= hi):
+            raise ValueError(f"window [{a}, {b}] must be increasing and inside the domain [{lo}, {hi}]")
+        p = self
+        if a > lo:
+            p = p.split(a)
+        if b < hi:
+            p = p.split(b)
+        i0 = int(np.searchsorted(p.breaks, a))
+        i1 = int(np.searchsorted(p.breaks, b))
+        kv = None if p.knot_values is None else p.knot_values[i0:i1]
+        return Piecewise(p.breaks[i0:i1 + 1], p.kinds[i0:i1], p.coef[i0:i1], p.pre, p.post, p.cycle_delta, kv)
+
+    def join(self, other: Piecewise) -> Piecewise:
+        """This curve followed by ``other``, which must start where this one ends."""
+        if other.breaks[0] != self.breaks[-1]:
+            raise ValueError(f"cannot join: the second curve starts at {other.breaks[0]}, "
+                             f"the first ends at {self.breaks[-1]}")
+        w = max(self.coef.shape[1], other.coef.shape[1])
+        c = np.zeros((self.n_segments + other.n_segments, w))
+        c[:self.n_segments, :self.coef.shape[1]] = self.coef
+        c[self.n_segments:, :other.coef.shape[1]] = other.coef
+        kv = None
+        if self.knot_values is not None or other.knot_values is not None:
+            kv = np.concatenate([
+                self.knot_values if self.knot_values is not None else np.full(self.n_segments, np.nan),
+                other.knot_values if other.knot_values is not None else np.full(other.n_segments, np.nan),
+            ])
+        return Piecewise(np.concatenate([self.breaks, other.breaks[1:]]),
+                         np.concatenate([self.kinds, other.kinds]), c, self.pre, other.post,
+                         self.cycle_delta, kv)
+
+    # -- scipy ---------------------------------------------------------------------------------
+    def to_ppoly(self) -> object:
+        """scipy.interpolate.PPoly with the same polynomial pieces (highest power first)."""
+        from scipy.interpolate import PPoly
+
+        self._require_poly("to_ppoly()")
+        k = max(_poly_degree(self.coef), 0) + 1
+        return PPoly(self.coef[:, :k][:, ::-1].T.copy(), self.breaks, extrapolate=True)
+
+    def to_bpoly(self) -> object:
+        """scipy.interpolate.BPoly (Bernstein coefficients on each interval)."""
+        from scipy.interpolate import BPoly
+
+        self._require_poly("to_bpoly()")
+        k = max(_poly_degree(self.coef), 0)
+        h = np.diff(self.breaks)
+        cu = self.coef[:, :k + 1] * h[:, None] ** np.arange(k + 1)[None, :]  # coefficients in u
+        bern = basis.power_to_bernstein(k) @ cu.T
+        return BPoly(bern, self.breaks, extrapolate=True)
+
+
+def _poly_degree(coef: np.ndarray) -> int:
+    if coef.size == 0:
+        return 0
+    nz = np.flatnonzero(np.any(coef != 0, axis=0))
+    return int(nz[-1]) if len(nz) else 0
+
+
+def _poly_derivative_rows(c: np.ndarray, d: int) -> np.ndarray:
+    c = np.array(c, dtype=float)
+    for _ in range(d):
+        k = c.shape[1]
+        if k == 1:
+            return np.zeros_like(c)
+        c = c[:, 1:] * np.arange(1, k)[None, :]
+    return c
+
+
+def _real_roots_rows(c: np.ndarray, lo: float | np.ndarray, hi: float | np.ndarray) -> np.ndarray:
+    """Real roots in [lo, hi) of each row's polynomial (lowest power first), NaN padded.
+
+    Batched companion-matrix eigenvalues; a row that is identically zero yields ``lo``.
+    """
+    n, w = c.shape
+    lo = np.broadcast_to(np.asarray(lo, dtype=float), (n,))
+    hi = np.broadcast_to(np.asarray(hi, dtype=float), (n,))
+    out = np.full((n, max(w - 1, 1)), np.nan)
+    scale = np.max(np.abs(c), axis=1)
+    tiny = 1e-14 * np.where(scale > 0, scale, 1.0)
+    deg = np.full(n, -1)
+    for j in range(w):
+        deg = np.where(np.abs(c[:, j]) > tiny, j, deg)
+    zero_rows = deg < 0
+    out[zero_rows, 0] = lo[zero_rows]
+    for d in range(1, w):
+        rows = np.flatnonzero(deg == d)
+        if not len(rows):
+            continue
+        cc = c[rows, :d + 1]
+        comp = np.zeros((len(rows), d, d))
+        comp[:, 0, :] = -cc[:, d - 1::-1] / cc[:, d:d + 1]
+        if d > 1:
+            comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
+        ev = np.linalg.eigvals(comp)
+        mag = np.maximum(1.0, np.abs(ev))
+        real = np.abs(ev.imag) <= 1e-8 * mag
+        r = np.where(real, ev.real, np.nan)
+        # one Newton polish step on the real roots
+        f = np.zeros_like(r)
+        fp = np.zeros_like(r)
+        for j in range(d, -1, -1):
+            fp = fp * r + f
+            f = f * r + cc[:, j:j + 1]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(fp != 0, f / fp, 0.0)
+        r = r - np.where(np.abs(step) < 1e-6 * mag.real, step, 0.0)
+        span = hi[rows] - lo[rows]
+        eps = 1e-12 * np.maximum(1.0, np.abs(span))
+        inside = (r >= lo[rows, None] - eps[:, None]) & (r < hi[rows, None] - eps[:, None] * 0)
+        r = np.where(inside, np.clip(r, lo[rows, None], hi[rows, None]), np.nan)
+        out[rows, :d] = r
+    return out
+
+
+def _bezier_power(ctrl: np.ndarray) -> np.ndarray:
+    """Rows of 4 Bernstein control values -> rows of power coefficients in u (lowest first)."""
+    return ctrl @ basis.bernstein_to_power(3).T
+
+
+def _poly_rows_eval(c: np.ndarray, u: np.ndarray) -> np.ndarray:
+    acc = np.zeros_like(u)
+    for j in range(c.shape[1] - 1, -1, -1):
+        acc = acc * u + c[:, j:j + 1]
+    return acc
+
+
+def _de_casteljau(p: np.ndarray, u: float) -> tuple[np.ndarray, np.ndarray]:
+    a = np.array(p, dtype=float)
+    left = [a[0]]
+    right = [a[-1]]
+    while len(a) > 1:
+        a = (1 - u) * a[:-1] + u * a[1:]
+        left.append(a[0])
+        right.append(a[-1])
+    return np.array(left), np.array(right[::-1])
+
+
+# ------------------------------------------------------------------------------------------------
+# The packed table
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class SegmentTable:
+    """Many channels' segments in flat contiguous arrays (see docs/architecture.md)."""
+
+    seg_offsets: np.ndarray  # (C+1,) int64
+    breaks: np.ndarray  # (S+C,) float64
+    kinds: np.ndarray  # (S,) int8
+    coef: np.ndarray  # (S, W) float64
+    knot_values: np.ndarray  # (S,) float64, NaN where none
+    pre_mode: np.ndarray  # (C,) int8
+    post_mode: np.ndarray
+    pre_value: np.ndarray  # (C,) float64
+    post_value: np.ndarray
+    pre_slope: np.ndarray
+    post_slope: np.ndarray
+    pre_count: np.ndarray  # (C,) int64, 0 = forever
+    post_count: np.ndarray
+    pre_beyond: np.ndarray  # (C,) int8
+    post_beyond: np.ndarray
+    cycle_delta: np.ndarray  # (C,) float64
+    extras: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def n_channels(self) -> int:
+        return len(self.seg_offsets) - 1
+
+    @cached_property
+    def break_offsets(self) -> np.ndarray:
+        return self.seg_offsets + np.arange(self.n_channels + 1)
+
+    @cached_property
+    def t_first(self) -> np.ndarray:
+        return self.breaks[self.break_offsets[:-1]]
+
+    @cached_property
+    def t_last(self) -> np.ndarray:
+        return self.breaks[self.break_offsets[1:] - 1]
+
+    @cached_property
+    def break_channel(self) -> np.ndarray:
+        return np.repeat(np.arange(self.n_channels), np.diff(self.break_offsets))
+
+    @cached_property
+    def all_poly(self) -> bool:
+        return bool(np.all(self.kinds == POLY))
+
+    @classmethod
+    def pack(cls, channels: Sequence[Piecewise]) -> SegmentTable:
+        """Pack single channels into one table (coefficient rows padded to a common width)."""
+        if not channels:
+            raise ValueError("a segment table needs at least one channel")
+        counts = np.array([p.n_segments for p in channels], dtype=np.int64)
+        seg_offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+        width = max(p.coef.shape[1] for p in channels)
+        if any(np.any(p.kinds != POLY) for p in channels):
+            width = max(width, MIN_WIDTH)
+        coef = np.zeros((int(seg_offsets[-1]), width))
+        for p, s0 in zip(channels, seg_offsets[:-1], strict=False):
+            coef[s0:s0 + p.n_segments, :p.coef.shape[1]] = p.coef
+        kv = np.concatenate([
+            p.knot_values if p.knot_values is not None else np.full(p.n_segments, np.nan) for p in channels
+        ])
+
+        def arr(attr: str, dtype: type) -> np.ndarray:
+            side, name = attr.split("_", 1)
+            return np.array([getattr(getattr(p, side), name) for p in channels], dtype=dtype)
+
+        return cls(
+            seg_offsets=seg_offsets,
+            breaks=np.concatenate([p.breaks for p in channels]),
+            kinds=np.concatenate([p.kinds for p in channels]).astype(np.int8),
+            coef=coef,
+            knot_values=kv,
+            pre_mode=arr("pre_mode", np.int8), post_mode=arr("post_mode", np.int8),
+            pre_value=arr("pre_value", np.float64), post_value=arr("post_value", np.float64),
+            pre_slope=arr("pre_slope", np.float64), post_slope=arr("post_slope", np.float64),
+            pre_count=arr("pre_count", np.int64), post_count=arr("post_count", np.int64),
+            pre_beyond=arr("pre_beyond", np.int8), post_beyond=arr("post_beyond", np.int8),
+            cycle_delta=np.array([p.cycle_delta for p in channels], dtype=np.float64),
+        )
+
+    def channel(self, c: int) -> Piecewise:
+        s0, s1 = int(self.seg_offsets[c]), int(self.seg_offsets[c + 1])
+        b0 = s0 + c
+        kv = self.knot_values[s0:s1]
+        return Piecewise(
+            self.breaks[b0:b0 + s1 - s0 + 1], self.kinds[s0:s1], self.coef[s0:s1],
+            EndRule(int(self.pre_mode[c]), float(self.pre_value[c]), float(self.pre_slope[c]),
+                    int(self.pre_count[c]), int(self.pre_beyond[c])),
+            EndRule(int(self.post_mode[c]), float(self.post_value[c]), float(self.post_slope[c]),
+                    int(self.post_count[c]), int(self.post_beyond[c])),
+            float(self.cycle_delta[c]),
+            kv if np.isfinite(kv).any() else None,
+        )
+
+
+# ------------------------------------------------------------------------------------------------
+# Evaluation: the one place
+# ------------------------------------------------------------------------------------------------
+
+
+def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
+             out: np.ndarray | None = None, *, fast: bool | None = None) -> np.ndarray:
+    """Evaluate every channel of ``table`` (or a derivative) at ``times``: shape (C, len(times)).
+
+    NaN times give NaN. ``out`` (C, m) float64 may be given to avoid the allocation. ``fast``
+    selects the compiled kernels (default: when available and the table qualifies); the numpy
+    path is the reference and both agree to 1e-12.
+    """
+    t = np.ascontiguousarray(times, dtype=np.float64).ravel()
+    if derivative < 0 or int(derivative) != derivative:
+        raise ValueError(f"derivative must be a non-negative integer, got {derivative!r}")
+    if derivative > MAX_NONPOLY_DERIVATIVE and not table.all_poly:
+        raise ValueError(f"derivatives above {MAX_NONPOLY_DERIVATIVE} are only available for "
+                         "polynomial segments")
+    C, m = table.n_channels, len(t)
+    if out is None:
+        out = np.empty((C, m))
+    elif out.shape != (C, m) or out.dtype != np.float64:
+        raise ValueError(f"out must be float64 of shape {(C, m)}, got {out.dtype} {out.shape}")
+    if m == 0 or C == 0:
+        return out
+    if fast is not False:
+        from . import _kernels
+
+        if _kernels.evaluate_into(table, t, derivative, out, required=bool(fast)):
+            return out
+    if C == 1 or m >= CHUNK // 8:
+        for c in range(C):
+            for i0 in range(0, m, CHUNK):
+                tt = t[i0:i0 + CHUNK]
+                out[c, i0:i0 + CHUNK] = _evaluate_pairs(table, np.full(len(tt), c, np.int64), tt, derivative)
+        return out
+    # many channels, few times: flatten the (channel, time) pairs in chunks
+    per = max(1, CHUNK // m)
+    for c0 in range(0, C, per):
+        c1 = min(C, c0 + per)
+        ch = np.repeat(np.arange(c0, c1, dtype=np.int64), m)
+        tt = np.tile(t, c1 - c0)
+        out[c0:c1] = _evaluate_pairs(table, ch, tt, derivative).reshape(c1 - c0, m)
+    return out
+
+
+def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
+    """Value (or derivative d) of channel ch[i] at time t[i], for every i (numpy reference)."""
+    res = np.full(len(t), np.nan)
+    t0 = table.t_first[ch]
+    t1 = table.t_last[ch]
+    period = t1 - t0
+    finite = ~np.isnan(t)
+    tm = t.copy()  # the mapped time inside [t0, t1]
+    sign = np.ones(len(t))  # derivative sign (reflections)
+    offset = np.zeros(len(t))  # value offset (cycle with offset)
+    direct = np.zeros(len(t), bool)  # evaluated by the end rule, not by a segment
+    direct_val = np.zeros(len(t))
+
+    for side in ("pre", "post"):
+        mode = getattr(table, f"{side}_mode")[ch]
+        value = getattr(table, f"{side}_value")[ch]
+        slope = getattr(table, f"{side}_slope")[ch]
+        count = getattr(table, f"{side}_count")[ch]
+        beyond = getattr(table, f"{side}_beyond")[ch]
+        if side == "pre":
+            outside = finite & (t < t0)
+            dist = t0 - t
+            anchor = t0
+        else:
+            outside = finite & (t >= t1)
+            dist = t - t1
+            anchor = t1
+        if not outside.any():
+            continue
+        cyc = outside & ((mode == CYCLE) | (mode == CYCLE_OFFSET) | (mode == OSCILLATE)) & (period > 0)
+        if cyc.any():
+            with np.errstate(divide="ignore", invalid="ignore"):
+                k = np.ceil(dist / period)
+            if side == "post":
+                k = np.where(dist == 0, 0.0, k)  # exactly at the last key: inside the keyed range
+            k = np.maximum(k, 0.0)
+            limit = (count > 0) & (k > count)
+            cyc_in = cyc & ~limit
+            r = dist - (k - 1) * period  # distance into repetition k, in (0, P]
+            osc = mode == OSCILLATE
+            odd = (k % 2) == 1
+            if side == "post":
+                straight = t - k * period
+                reflected = t1 - r
+            else:
+                straight = t + k * period
+                reflected = t0 + r
+            refl = osc & odd
+            mapped = np.where(refl, reflected, straight)
+            mapped = np.clip(mapped, t0, t1)
+            tm = np.where(cyc_in, mapped, tm)
+            sign = np.where(cyc_in & refl & (d % 2 == 1), -1.0, sign)
+            delta = table.cycle_delta[ch]
+            off = np.where(mode == CYCLE_OFFSET, (k if side == "post" else -k) * delta, 0.0)
+            offset = np.where(cyc_in, off, offset)
+            # past the count: the beyond rule from the original end key
+            held = cyc & limit
+            line = held & (beyond == LINEAR)
+            rule_mode = np.where(held, np.where(line, LINEAR, CONSTANT), mode)
+        else:
+            rule_mode = mode
+        const = outside & ((rule_mode == CONSTANT) | ((rule_mode >= CYCLE) & (rule_mode <= OSCILLATE)
+                                                      & (period <= 0)))
+        lin = outside & (rule_mode == LINEAR)
+        if const.any() or lin.any():
+            if d == 0:
+                v = np.where(lin, value + slope * (t - anchor), value)
+            elif d == 1:
+                v = np.where(lin, slope, 0.0)
+            else:
+                v = np.zeros(len(t))
+            sel = const | lin
+            direct |= sel
+            direct_val = np.where(sel, v, direct_val)
+        # EXTEND: evaluate the end segment beyond its interval: tm stays t
+
+    seg_mask = finite & ~direct
+    if seg_mask.any():
+        idx = np.flatnonzero(seg_mask)
+        cc = ch[idx]
+        tt = tm[idx]
+        seg = _locate(table, cc, tt)
+        val = _evaluate_table_segments(table, seg, tt, d)
+        # exact end of the keyed range (mapped there by a cycle, or an EXTEND channel): the last
+        # key's value from the post rule when it has one
+        at_end = (tt == table.t_last[cc]) & (table.post_mode[cc] != EXTEND)
+        if d == 0 and at_end.any():
+            val = np.where(at_end, table.post_value[cc], val)
+        if d == 0:
+            kv = table.knot_values[seg]
+            left = table.breaks[seg + cc]
+            hit = (tt == left) & np.isfinite(kv)
+            val = np.where(hit, kv, val)
+        res[idx] = val * sign[idx] + (offset[idx] if d == 0 else 0.0)
+    res[direct] = direct_val[direct]
+    return res
+
+
+def _locate(table: SegmentTable, ch: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Global segment index holding t[i] in channel ch[i] (clipped to the channel's segments)."""
+    if table.n_channels == 1:
+        b = table.breaks
+        j = np.searchsorted(b, t, side="right") - 1
+        return np.clip(j, 0, len(b) - 2)
+    # Exact vectorised search over all channels: rank times and breakpoints in one sorted set,
+    # then search integer keys (channel, rank), which are globally sorted.
+    uniq = np.unique(np.concatenate([table.breaks, t]))
+    big = np.int64(len(uniq) + 1)
+    kb = table.break_channel.astype(np.int64) * big + np.searchsorted(uniq, table.breaks)
+    kt = ch * big + np.searchsorted(uniq, t)
+    pos = np.searchsorted(kb, kt, side="right") - 1  # index into breaks
+    lo = table.break_offsets[ch]
+    hi = table.break_offsets[ch + 1] - 2
+    pos = np.clip(pos, lo, hi)
+    return pos - ch
+
+
+def _evaluate_segments(p: Piecewise, seg: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
+    return _evaluate_table_segments(p.table, seg, t, d)
+
+
+def _evaluate_table_segments(table: SegmentTable, seg: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
+    """Evaluate segment seg[i] (global index) at t[i] (any time: polynomials extend)."""
+    kinds = table.kinds[seg]
+    out = np.empty(len(t))
+    left = table.breaks[seg + _channel_of_segment(table, seg)]
+    poly = kinds == POLY
+    if poly.all():
+        return _horner_rows(table.coef, seg, t - left, d)
+    if poly.any():
+        out[poly] = _horner_rows(table.coef, seg[poly], (t - left)[poly], d)
+    bez = kinds == BEZIER
+    if bez.any():
+        out[bez] = _bezier_eval(table.coef[seg[bez]], t[bez], d)
+    eas = kinds == EASING
+    if eas.any():
+        from . import easing
+
+        rows = table.coef[seg[eas]]
+        right = table.breaks[seg[eas] + _channel_of_segment(table, seg[eas]) + 1]
+        lt = left[eas]
+        out[eas] = easing.evaluate(
+            rows[:, 0].astype(np.int64), rows[:, 1].astype(np.int64), np.clip(t[eas], lt, right) - lt,
+            right - lt, rows[:, 2], rows[:, 3] - rows[:, 2], rows[:, 4], rows[:, 5], rows[:, 6], d,
+        )
+    return out
+
+
+def _channel_of_segment(table: SegmentTable, seg: np.ndarray) -> np.ndarray:
+    if table.n_channels == 1:
+        return np.zeros(len(seg), np.int64)
+    return np.searchsorted(table.seg_offsets, seg, side="right") - 1
+
+
+def _horner_rows(coef: np.ndarray, seg: np.ndarray, u: np.ndarray, d: int) -> np.ndarray:
+    w = coef.shape[1]
+    acc = np.zeros(len(u))
+    for j in range(w - 1, d - 1, -1):
+        fall = factorial(j) // factorial(j - d)
+        acc = acc * u + coef[seg, j] * fall
+    return acc
+
+
+def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """Parameters u in [0, 1] with x(u) = t for rows of Bezier x control points (x0..x3).
+
+    x is assumed monotone. Safeguarded Newton: a Newton step from u = (t - x0)/(x3 - x0), with
+    bisection whenever the step leaves the bracket; converges to |x(u) - t| <= 1e-15 (x3 - x0).
+    """
+    x0, x1, x2, x3 = (xctrl[:, i] for i in range(4))
+    h = x3 - x0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.clip((t - x0) / h, 0.0, 1.0)
+        a = (x1 - x0) / h
+        b = (x2 - x0) / h
+    c1, c2, c3 = 3 * a, 3 * b - 6 * a, 1 + 3 * a - 3 * b
+    u = s.copy()
+    lo = np.zeros_like(u)
+    hi = np.ones_like(u)
+    active = np.ones(len(u), bool)
+    for _ in range(100):
+        ua = u[active]
+        f = ((c3[active] * ua + c2[active]) * ua + c1[active]) * ua - s[active]
+        fp = (3 * c3[active] * ua + 2 * c2[active]) * ua + c1[active]
+        pos = f > 0
+        hi[active] = np.where(pos, ua, hi[active])
+        lo[active] = np.where(pos, lo[active], ua)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            un = ua - f / fp
+        bad = ~((un > lo[active]) & (un < hi[active]))
+        un = np.where(bad, 0.5 * (lo[active] + hi[active]), un)
+        done = (np.abs(f) <= 1e-15) | (np.abs(un - ua) <= 1e-16) | (hi[active] - lo[active] <= 1e-16)
+        u[active] = np.where(np.abs(f) <= 1e-15, ua, un)
+        idx = np.flatnonzero(active)
+        active[idx[done]] = False
+        if not active.any():
+            break
+    return u
+
+
+def _bezier_eval(rows: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
+    u = solve_bezier_x(rows[:, 0:4], t)
+    px = _bezier_power(rows[:, 0:4])
+    py = _bezier_power(rows[:, 4:8])
+
+    def ev(c: np.ndarray, k: int) -> np.ndarray:
+        acc = np.zeros(len(u))
+        for j in range(3, k - 1, -1):
+            acc = acc * u + c[:, j] * (factorial(j) // factorial(j - k))
+        return acc
+
+    if d == 0:
+        return ev(py, 0)
+    x1, y1 = ev(px, 1), ev(py, 1)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        if d == 1:
+            return y1 / x1
+        x2, y2 = ev(px, 2), ev(py, 2)
+        n = y2 * x1 - y1 * x2
+        if d == 2:
+            return n / x1**3
+        x3, y3 = ev(px, 3), ev(py, 3)
+        n_u = y3 * x1 - y1 * x3
+        return (n_u * x1 - 3 * n * x2) / x1**5

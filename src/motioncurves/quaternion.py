@@ -1,0 +1,260 @@
+"""Rotation channels: unit quaternions [x, y, z, w] keyed in time.
+
+Interpolation per segment (set on the key that starts it), as glTF 2.0 defines it:
+
+* ``constant``: hold the key's rotation;
+* ``linear``: spherical linear interpolation along the shortest path (the second quaternion is
+  negated when the dot product is negative): q(u) = sin((1-u)θ)/sin θ q0 + sin(uθ)/sin θ q1;
+* ``cubic``: component-wise cubic Hermite with the keys' ``in``/``out`` tangents (4-vectors per
+  time unit, scaled by the interval as glTF's CUBICSPLINE), then normalised.
+
+A quaternion channel ``NAME`` is sampled as four scalar channels ``NAME.x``, ``NAME.y``,
+``NAME.z``, ``NAME.w``. Outside the keys it holds the end rotations (``constant``), or repeats
+(``cycle``) or ping-pongs (``oscillate``) the keyed range, without counts. Derivatives (per time
+unit) are analytic up to the third.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .errors import FormatError
+from .extrapolation import Extrapolation
+
+QUAT_INTERPS = ("constant", "linear", "cubic")
+QUAT_EXTRAPOLATION = ("constant", "cycle", "oscillate")
+COMPONENTS = ("x", "y", "z", "w")
+
+Quat = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class QuaternionKey:
+    """A rotation key; ``in_tangent``/``out_tangent`` only for ``cubic`` segments."""
+
+    t: float
+    q: Quat
+    interp: str = "linear"
+    in_tangent: Quat | None = None
+    out_tangent: Quat | None = None
+    meta: Mapping[str, Any] | None = None
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "t", float(self.t))
+        object.__setattr__(self, "q", tuple(float(x) for x in self.q))
+        for name in ("in_tangent", "out_tangent"):
+            v = getattr(self, name)
+            if v is not None:
+                object.__setattr__(self, name, tuple(float(x) for x in v))
+
+
+@dataclass(frozen=True, eq=False)
+class QuaternionCurve:
+    """A rotation channel (see the module docstring)."""
+
+    keys: tuple[QuaternionKey, ...]
+    pre: Extrapolation = Extrapolation()
+    post: Extrapolation = Extrapolation()
+    meta: Mapping[str, Any] | None = field(default=None)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "keys", tuple(self.keys))
+        object.__setattr__(self, "pre", Extrapolation.of(self.pre))
+        object.__setattr__(self, "post", Extrapolation.of(self.post))
+        if not self.keys:
+            raise FormatError("a quaternion channel needs at least one key", field="keys")
+        prev = -math.inf
+        for i, k in enumerate(self.keys):
+            if not math.isfinite(k.t):
+                raise FormatError(f"{k.t!r} is not a finite number", key=i, field="t")
+            if k.t <= prev:
+                raise FormatError(f"key time {k.t!r} is not after the previous key's {prev!r}", key=i, field="t")
+            prev = k.t
+            if len(k.q) != 4 or not all(math.isfinite(x) for x in k.q):
+                raise FormatError(f"expected 4 finite numbers [x, y, z, w], found {list(k.q)!r}", key=i, field="q")
+            norm = math.sqrt(sum(x * x for x in k.q))
+            if abs(norm - 1.0) > 1e-3:
+                raise FormatError(f"quaternion {list(k.q)!r} is not unit length (|q| = {norm:.6g})",
+                                  key=i, field="q")
+            if k.interp not in QUAT_INTERPS:
+                raise FormatError(f"unknown interp {k.interp!r}; expected one of {', '.join(QUAT_INTERPS)}",
+                                  key=i, field="interp")
+            for name, side in (("in_tangent", "in"), ("out_tangent", "out")):
+                v = getattr(k, name)
+                if v is not None and (len(v) != 4 or not all(math.isfinite(x) for x in v)):
+                    raise FormatError(f"expected 4 finite numbers, found {list(v)!r}", key=i, field=side)
+        for side in ("pre", "post"):
+            e = getattr(self, side)
+            if e.mode not in QUAT_EXTRAPOLATION or e.count is not None:
+                raise FormatError(f"rotation channels extrapolate with {', '.join(QUAT_EXTRAPOLATION)} "
+                                  f"(no count), found {e.mode!r}", field=side)
+
+    @property
+    def times(self) -> np.ndarray:
+        return np.array([k.t for k in self.keys])
+
+    def _arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        t = self.times
+        q = np.array([k.q for k in self.keys])
+        # shortest path: flip each key into the hemisphere of the previous one (for slerp only)
+        interp = np.array([QUAT_INTERPS.index(k.interp) for k in self.keys])
+        tin = np.array([k.in_tangent or (0.0, 0.0, 0.0, 0.0) for k in self.keys])
+        tout = np.array([k.out_tangent or (0.0, 0.0, 0.0, 0.0) for k in self.keys])
+        return t, q, interp, tin, tout
+
+    def _map(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Map times into the keyed range; returns (mapped times, derivative sign)."""
+        t0, t1 = self.keys[0].t, self.keys[-1].t
+        period = t1 - t0
+        tm = t.copy()
+        sign = np.ones_like(t)
+        if period <= 0:
+            return np.full_like(t, t0), sign
+        for side, mask in (("pre", t < t0), ("post", t > t1)):
+            mode = getattr(self, side).mode
+            if mode == "constant" or not mask.any():
+                continue
+            dist = (t0 - t) if side == "pre" else (t - t1)
+            k = np.ceil(dist / period)
+            r = dist - (k - 1) * period
+            if side == "post":
+                straight = t - k * period
+                refl = t1 - r
+            else:
+                straight = t + k * period
+                refl = t0 + r
+            odd = (k % 2) == 1
+            use_refl = (mode == "oscillate") & odd
+            tm = np.where(mask, np.clip(np.where(use_refl, refl, straight), t0, t1), tm)
+            sign = np.where(mask & use_refl, -1.0, sign)
+        return tm, sign
+
+    def evaluate(self, times: object, derivative: int = 0) -> np.ndarray:
+        """Shape (4, m): the x, y, z, w components (or their derivatives) at ``times``."""
+        if derivative < 0 or derivative > 3:
+            raise ValueError("rotation channels offer derivatives 0 to 3")
+        t = np.asarray(times, dtype=float).ravel()
+        out = np.full((4, len(t)), np.nan)
+        ok = ~np.isnan(t)
+        tt = t[ok]
+        kt, q, interp, tin, tout = self._arrays()
+        n = len(kt)
+        tm, sign = self._map(tt)
+        t0, t1 = kt[0], kt[-1]
+        held = ((tt < t0) & (self.pre.mode == "constant")) | ((tt > t1) & (self.post.mode == "constant"))
+        if n == 1:
+            res = np.repeat(q[:1].T, len(tt), axis=1) if derivative == 0 else np.zeros((4, len(tt)))
+            out[:, ok] = res
+            return out
+        seg = np.clip(np.searchsorted(kt, tm, side="right") - 1, 0, n - 2)
+        h = kt[seg + 1] - kt[seg]
+        u = (tm - kt[seg]) / h
+        q0 = q[seg]
+        q1 = q[seg + 1]
+        res = np.zeros((len(tt), 4))
+        kind = interp[seg]
+        at_end = tm >= t1
+        # constant
+        c = kind == 0
+        if c.any():
+            res[c] = q0[c] if derivative == 0 else 0.0
+        lin = kind == 1
+        if lin.any():
+            res[lin] = _slerp(q0[lin], q1[lin], u[lin], derivative) / h[lin, None] ** derivative
+        cub = kind == 2
+        if cub.any():
+            res[cub] = _hermite_normalised(q0[cub], q1[cub], tout[seg][cub] * h[cub, None],
+                                           tin[seg + 1][cub] * h[cub, None], u[cub], derivative,
+                                           h[cub])
+        if derivative == 0:
+            res[at_end] = q[-1]
+        if derivative % 2:
+            res *= sign[:, None]
+        if held.any():
+            if derivative:
+                res[held] = 0.0
+            else:
+                res[held] = np.where((tt[held] < t0)[:, None], q[0], q[-1])
+        out[:, ok] = res.T
+        return out
+
+    def component(self, i: int) -> QuaternionComponent:
+        return QuaternionComponent(self, i)
+
+
+@dataclass(frozen=True, eq=False)
+class QuaternionComponent:
+    """One component of a rotation channel, callable like a :class:`~motioncurves.curve.Curve`."""
+
+    rotation: QuaternionCurve
+    index: int
+
+    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+        t = np.asarray(times, dtype=float)
+        r = self.rotation.evaluate(t.ravel(), derivative)[self.index]
+        return float(r[0]) if t.ndim == 0 else r.reshape(t.shape)
+
+    @property
+    def keys(self) -> tuple[QuaternionKey, ...]:
+        return self.rotation.keys
+
+
+def _slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray, d: int) -> np.ndarray:
+    dot = np.sum(q0 * q1, axis=1)
+    q1 = np.where((dot < 0)[:, None], -q1, q1)
+    dot = np.abs(dot)
+    theta = np.arccos(np.clip(dot, -1.0, 1.0))
+    small = theta < 1e-8
+    st = np.sin(theta)
+    res = np.empty_like(q0)
+    if (~small).any():
+        th = theta[~small, None]
+        uu = u[~small, None]
+        k = d
+        a = (-th) ** k * np.sin((1 - uu) * th + k * np.pi / 2) / st[~small, None]
+        b = th**k * np.sin(uu * th + k * np.pi / 2) / st[~small, None]
+        res[~small] = a * q0[~small] + b * q1[~small]
+    if small.any():
+        uu = u[small, None]
+        if d == 0:
+            r = (1 - uu) * q0[small] + uu * q1[small]
+            res[small] = r / np.linalg.norm(r, axis=1, keepdims=True)
+        elif d == 1:
+            res[small] = q1[small] - q0[small]
+        else:
+            res[small] = 0.0
+    return res
+
+
+def _hermite_normalised(p0: np.ndarray, p1: np.ndarray, m0: np.ndarray, m1: np.ndarray, u: np.ndarray,
+                        d: int, h: np.ndarray) -> np.ndarray:
+    """Normalised component-wise cubic Hermite (glTF CUBICSPLINE) and its t-derivatives."""
+    uu = u[:, None]
+    # power coefficients in u of p(u) = (2u^3-3u^2+1) p0 + (u^3-2u^2+u) m0 + (-2u^3+3u^2) p1 + (u^3-u^2) m1
+    c0 = p0
+    c1 = m0
+    c2 = -3 * p0 - 2 * m0 + 3 * p1 - m1
+    c3 = 2 * p0 + m0 - 2 * p1 + m1
+    derivs = [((c3 * uu + c2) * uu + c1) * uu + c0, (3 * c3 * uu + 2 * c2) * uu + c1, 6 * c3 * uu + 2 * c2,
+              6 * c3 + 0 * uu]
+    p = derivs
+    s = [np.sum(p[0] * p[0], axis=1, keepdims=True)]
+    s.append(2 * np.sum(p[0] * p[1], axis=1, keepdims=True))
+    s.append(2 * (np.sum(p[1] * p[1], axis=1, keepdims=True) + np.sum(p[0] * p[2], axis=1, keepdims=True)))
+    s.append(2 * (3 * np.sum(p[1] * p[2], axis=1, keepdims=True) + np.sum(p[0] * p[3], axis=1, keepdims=True)))
+    g = [s[0] ** -0.5]
+    g.append(-0.5 * s[0] ** -1.5 * s[1])
+    g.append(0.75 * s[0] ** -2.5 * s[1] ** 2 - 0.5 * s[0] ** -1.5 * s[2])
+    g.append(-15 / 8 * s[0] ** -3.5 * s[1] ** 3 + 9 / 4 * s[0] ** -2.5 * s[1] * s[2] - 0.5 * s[0] ** -1.5 * s[3])
+    res = sum(math.comb(d, j) * p[j] * g[d - j] for j in range(d + 1))
+    return np.asarray(res) / h[:, None] ** d
+
+
+def quaternion_keys(data: Sequence[tuple[float, Quat]], interp: str = "linear") -> tuple[QuaternionKey, ...]:
+    """Convenience: keys from (t, q) pairs with one interpolation."""
+    return tuple(QuaternionKey(t, q, interp) for t, q in data)

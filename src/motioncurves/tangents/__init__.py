@@ -1,0 +1,53 @@
+"""Handle resolution: from each key's tangent modes to concrete handle offsets.
+
+:func:`resolve` returns the resolved ``in`` and ``out`` handles of every key as two (n, 2) arrays
+of offsets (dt, dv) from the key point. Each family of modes lives in its own module:
+
+* :mod:`.explicit`: ``free``, ``aligned``, ``vector``, ``flat``;
+* :mod:`.classic`: ``catmull_rom``, ``cardinal``, ``tcb``, ``monotone``, ``natural``, ``plateau``
+  (handles a third of the adjacent interval, so segments are polynomials in t);
+* :mod:`.blender`: Blender's ``auto`` and ``auto_clamped`` with both auto-smoothing modes and
+  cycle-aware end keys.
+
+They run in that order: automatic handles may depend on the neighbours' resolved handles.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from ..extrapolation import Extrapolation
+from ..keys import BLENDER_TANGENTS, CLASSIC_TANGENTS, Key
+from . import explicit
+
+__all__ = ["resolve"]
+
+
+def resolve(
+    keys: Sequence[Key],
+    *,
+    pre: Extrapolation = Extrapolation(),
+    post: Extrapolation = Extrapolation(),
+    auto_smoothing: str = "continuous_acceleration",
+) -> tuple[np.ndarray, np.ndarray]:
+    """Resolved (in, out) handle offsets, each of shape (n, 2), for every key of a curve."""
+    n = len(keys)
+    t = np.array([k.t for k in keys], dtype=float)
+    v = np.array([k.v for k in keys], dtype=float)
+    vin = np.array([k.value_in for k in keys], dtype=float)
+    hin = np.full((n, 2), np.nan)
+    hout = np.full((n, 2), np.nan)
+    modes = {m for k in keys for m in k.tangent}
+    explicit.resolve_explicit(keys, t, v, vin, hin, hout)
+    if modes & set(CLASSIC_TANGENTS):
+        from . import classic
+
+        classic.resolve_classic(keys, t, v, vin, hin, hout, pre=pre, post=post)
+    if modes & set(BLENDER_TANGENTS):
+        from . import blender
+
+        blender.resolve_auto(keys, t, v, vin, hin, hout, pre=pre, post=post, smoothing=auto_smoothing)
+    explicit.align(keys, hin, hout)
+    return hin, hout
