@@ -40,35 +40,51 @@ AUTO_SMOOTHING = ("none", "continuous_acceleration")
 __all__ = ["Curve", "anti_regression", "ANTI_REGRESSION", "AUTO_SMOOTHING"]
 
 
+#: Ts keeps repaired tangents this fraction of the segment inside the monotonicity limit, so that
+#: x'(u) never reaches 0 inside the segment (an infinite slope); motioncurves does the same.
+REGRESSION_PAD = 1e-5
+
+
 def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
-    """Scale factors (fa, fb) for the two handles of a weighted segment normalised to [0, 1].
+    """Repaired time extents (a', b') of the two handles of a weighted segment normalised to [0, 1].
 
     ``a`` is the out handle's time extent and ``b`` the in handle's, as fractions of the
-    segment. x(u) is monotone iff a + b <= 1 or (1 - a - b)^2 <= a b.
+    segment. x(u) is monotone iff a + b <= 1 or (1 - a - b)^2 <= a b (the "ellipse" of USD's
+    analysis; its widest point is a = 4/3 with b = 1/3).
 
-    * ``contain`` (Blender): each handle whose extent exceeds the segment is scaled back along its
-      direction to the segment's length, on its own (then x is always monotone).
-    * ``keep_ratio`` (USD): only when the pair is regressive, both are scaled by the same
-      lambda = 1 / (a + b - sqrt(a b)), which puts them exactly on the monotonicity limit.
-    * ``keep_start`` (Maya, per USD's analysis): when regressive, the start handle is kept (at
-      most the segment's length) and the end handle is shortened to the limit. For a given a the
-      monotone b are exactly [0, b+] with b+ = ((2 - a) + sqrt(a (4 - 3 a))) / 2, the larger root
-      of (1 - a - b)^2 = a b.
+    * ``contain`` (Blender, and Ts's Contain): each handle whose extent exceeds the segment is
+      scaled back along its direction to the segment's length, on its own (then x is always
+      monotone). Applied whether or not the pair is regressive.
+    * ``keep_ratio`` (USD's default): only when the pair is regressive, both are scaled by the
+      same lambda = 1 / (a + b - sqrt(a b)), which puts them on the limit, then each is pulled
+      ``REGRESSION_PAD`` inside it, as Ts does.
+    * ``keep_start`` (Maya, per USD's analysis): only when regressive, the start handle is kept,
+      capped at the ellipse's widest 4/3, and the end handle is moved to the nearest monotone
+      extent for it, [b-, b+] with b± = ((2 - a) ± sqrt(a (4 - 3 a))) / 2, then pulled
+      ``REGRESSION_PAD`` inside, as Ts does.
     """
     if rule == "contain":
-        return (1.0 / a if a > 1 else 1.0), (1.0 / b if b > 1 else 1.0)
+        return min(a, 1.0), min(b, 1.0)
     if a + b <= 1 or (1 - a - b) ** 2 <= a * b:
-        return 1.0, 1.0
+        return a, b
+    pad = REGRESSION_PAD
     if rule == "keep_ratio":
         lam = 1.0 / (a + b - math.sqrt(a * b))
-        return lam, lam
+        return (max(lam * a - pad, 0.0) if a > 0 else 0.0), (max(lam * b - pad, 0.0) if b > 0 else 0.0)
     if rule == "keep_start":
-        fa = 1.0 / a if a > 1 else 1.0
-        a2 = a * fa
-        # boundary (1 - a - b)^2 = a b  <=>  b^2 - (2 - a) b + (1 - a)^2 = 0
-        disc = max((2 - a2) ** 2 - 4 * (1 - a2) ** 2, 0.0)
-        b_lim = ((2 - a2) + math.sqrt(disc)) / 2
-        return fa, (min(b, b_lim) / b if b > 0 else 1.0)
+        a_lim = min(a, 4.0 / 3.0)
+        root = math.sqrt(max(a_lim * (4 - 3 * a_lim), 0.0))
+        lo, hi = ((2 - a_lim) - root) / 2, ((2 - a_lim) + root) / 2
+        if a_lim <= 1:
+            lo = 0.0
+        a_new = a_lim - pad if a_lim < a else a
+        if b > hi:
+            b_new = hi - pad
+        elif b < lo:
+            b_new = lo + pad if a_lim == a else lo - pad
+        else:
+            b_new = b - pad if a_lim < a else b
+        return a_new, max(b_new, 0.0)
     raise ValueError(f"unknown anti_regression rule {rule!r}")
 
 
@@ -273,10 +289,10 @@ def _compile(c: Curve) -> Piecewise:
             hi = hin[i + 1].copy()
             if c.weighted:
                 a, b = ho[0] / h, -hi[0] / h
-                fa, fb = anti_regression(a, b, c.anti_regression)
-                ho *= fa
-                hi *= fb
-                a, b = a * fa, b * fb
+                a2, b2 = anti_regression(a, b, c.anti_regression)
+                ho = _rescale(ho, a, a2, h, 1.0)
+                hi = _rescale(hi, b, b2, h, -1.0)
+                a, b = a2, b2
                 third = 1.0 / 3.0
                 if abs(a - third) <= 1e-12 and abs(b - third) <= 1e-12:
                     m0, m1 = ho[1] / ho[0], hi[1] / hi[0]
@@ -304,6 +320,16 @@ def _compile(c: Curve) -> Piecewise:
     if not (kinds != POLY).any():
         coef = coef[:, :4] if not np.any(coef[:, 4:]) else coef
     return Piecewise(t, kinds, coef, pre, post, float(delta), kv)
+
+
+def _rescale(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:
+    """A handle scaled along its direction from a time extent of ``frac`` to ``new_frac`` of the
+    segment (a handle without extent grows horizontally)."""
+    if new_frac == frac:
+        return handle
+    if frac > 0:
+        return handle * (new_frac / frac)
+    return np.array([sign * new_frac * h, 0.0])
 
 
 def _unweighted_slope(h: np.ndarray, i: int, side: str) -> float:

@@ -732,7 +732,9 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
             dist = t0 - t
             anchor = t0
         else:
-            outside = finite & (t >= t1)
+            # the last key's value comes from the post rule (a dual-valued last key is right-
+            # continuous), its derivatives from the last segment (the left limit)
+            outside = finite & ((t > t1) | ((t == t1) & (d == 0)))
             dist = t - t1
             anchor = t1
         if not outside.any():

@@ -1,0 +1,498 @@
+"""Classic spline tangent modes: ``catmull_rom``, ``cardinal``, ``tcb``, ``monotone``, ``natural``,
+``plateau``.
+
+Every mode chooses a slope ``m`` per key side; the handles are then a third of the adjacent interval,
+
+    out_i = (h_i / 3, m_i h_i / 3),   in_i = (-h_{i-1} / 3, -m_i h_{i-1} / 3),   h_i = t_{i+1} - t_i,
+
+so each bezier segment between two such handles is exactly the cubic Hermite polynomial in t with
+end slopes ``m_i`` and ``m_{i+1}`` (the engine compiles it as a POLY segment). The outer sides of
+the end keys (the first key's ``in``, the last key's ``out``) have no interval of their own: they
+take the key's slope and the length of the other side's interval (they only matter to linear
+extrapolation). A single key gets zero handles.
+
+Notation. All formulas are written with the segment secants
+
+    delta_i = (vin_{i+1} - v_i) / h_i,
+
+where ``vin`` is the value arriving at a key (``Key.value_in``: ``v_in`` for a dual-valued key,
+else ``v``). A segment runs from its key's value ``v_i`` to the next key's arriving value
+``vin_{i+1}``, so a dual-valued key simply has a jump that no slope formula sees: for keys that
+are not dual valued, ``h_{i-1} delta_{i-1} + h_i delta_i = v_{i+1} - v_{i-1}`` and the formulas
+reduce to the textbook ones.
+
+Cyclic channels. When both sides of the channel cycle forever (``pre`` and ``post`` in ``cycle`` or
+``cycle_offset``, ``count`` None) the curve has no ends: the key before the first is the
+second-to-last one, one period earlier, and the key after the last is the second one, one period
+later. In secant terms ``delta_{-1} = delta_{n-2}`` and ``delta_{n-1} = delta_0`` (also with
+``cycle_offset``: the offset cancels in a secant). ``catmull_rom``, ``cardinal``, ``tcb`` and
+``monotone`` then use their interior formula at the end keys, and ``natural`` becomes the periodic
+spline, so the seam is as smooth as any other key. ``plateau`` keeps flat end keys (Maya), which is
+C1 at the seam anyway. Otherwise end keys use the one-sided rules below.
+
+The modes (``T``, ``C``, ``B`` are the key's ``tension``, ``continuity``, ``bias``):
+
+* ``catmull_rom``: ``cardinal`` with ``T = 0``.
+* ``cardinal``: ``m_i = (1 - T_i) (v_{i+1} - v_{i-1}) / (t_{i+1} - t_{i-1})``, i.e.
+  ``(1 - T_i)(h_{i-1} delta_{i-1} + h_i delta_i) / (h_{i-1} + h_i)``; at an end key the one-sided
+  difference ``(1 - T_i) delta`` of its only interval. ``T = 1`` gives flat keys. C1.
+* ``tcb``: Kochanek-Bartels (SIGGRAPH 1984) with their adjustment for uneven key spacing. With
+  ``A = h_{i-1} delta_{i-1}`` and ``D = h_i delta_i`` (the value changes over the two intervals)
+  and ``H = h_{i-1} + h_i``::
+
+      m_out_i = (1 - T) [(1 + B)(1 + C) A + (1 - B)(1 - C) D] / H     (leaves key i)
+      m_in_i  = (1 - T) [(1 + B)(1 - C) A + (1 - B)(1 + C) D] / H     (arrives at key i)
+
+  Kochanek and Bartels write the tangents per unit of each segment's own parameter, ``TD_i`` and
+  ``TS_i`` = ``(1-T)/2 [...]`` above, and adjust them by ``2 h_i / H`` and ``2 h_{i-1} / H`` so
+  that a key between a short and a long interval keeps its speed; dividing by the interval to
+  get a slope in t gives the ``1 / H`` above. ``C = B = 0`` is exactly ``cardinal``. End keys:
+  ``(1 - T) delta`` on both sides (continuity and bias need both neighbours). C1 when
+  ``C = 0``, only C0 otherwise (``m_in != m_out``).
+* ``monotone``: the slopes of scipy's ``PchipInterpolator`` (Fritsch-Butland): zero where the
+  secants change sign or one is zero, else the weighted harmonic mean
+  ``(w1 + w2) / m_i = w1 / delta_{i-1} + w2 / delta_i``, ``w1 = 2 h_i + h_{i-1}``,
+  ``w2 = h_i + 2 h_{i-1}``; at an end key scipy's three-point rule
+  ``m = ((2 h_0 + h_1) delta_0 - h_0 delta_1) / (h_0 + h_1)``, set to 0 if its sign differs from
+  ``delta_0`` and to ``3 delta_0`` if the secants change sign and ``|m| > 3 |delta_0|``; two keys
+  are joined by a straight line. Every slope lies in ``[0, 3 delta]`` (same sign) on both of its
+  intervals, so each segment is monotone between its keys: no overshoot. C1.
+* ``natural``: the C2 cubic spline. Keys are grouped in *runs*: maximal chains of consecutive
+  bezier segments whose two end sides (the key's ``out`` and the next key's ``in``) are both
+  ``natural``. Each run is the interpolating cubic spline through its keys with continuous first
+  and second derivatives at its interior keys and zero second derivative at the run's two end
+  keys (scipy's ``bc_type='natural'`` on the run's keys), whatever the neighbouring segments do:
+  a run never depends on the handles of other modes. One tridiagonal solve per run
+  (``scipy.linalg.solve_banded``, O(n)). A natural side that is in no run takes the slope of the
+  key's other side if that one is in a run (C1 at the key, e.g. the first key's ``in``), else the
+  secant of its interval (a single segment with zero second derivative at both ends is the
+  straight line). Periodic case: when the channel is cyclic (above) and every segment is in one
+  run, the periodic spline: C2 everywhere including the seam (``CubicSpline(bc_type='periodic')``,
+  a cyclic tridiagonal system solved by Sherman-Morrison with two banded solves). scipy requires
+  the first and last values to be equal; here they may differ, and the seam is then treated as a
+  dual-valued key: first and second derivatives are periodic while the value jumps from the last
+  key's value to the first's, as the cycle extrapolation itself does. A dual-valued key inside a
+  run is C2 in its derivatives, with the jump in value. C2.
+* ``plateau``: Maya's plateau tangent, as described by Autodesk (spline-like, but flat at local
+  extrema and at the first and last keys, and never overshooting the neighbouring keys) and as
+  reconstructed in OpenDCC's AnimX-based animation engine (``AnimCurve::clump_spline_plateau``):
+  an end key is flat; an interior key whose secants do not have the same strict sign
+  (``delta_{i-1} delta_i <= 0``: an extremum or a key level with a neighbour) is flat; otherwise
+  the spline slope ``s = (h_{i-1} delta_{i-1} + h_i delta_i) / (h_{i-1} + h_i)`` (Maya's smooth
+  tangent, the Catmull-Rom slope) is kept unless its handle would pass the neighbouring key's
+  value, measured against the gentler of the two sides (Maya scales the steeper side's value
+  change to the gentler slope before comparing): ``|s| > 3 min(|delta_{i-1}|, |delta_i|)``, in
+  which case the key is made flat. The test is the same for both sides of a key, so a plateau key
+  is either flat or smooth on both. Every segment between plateau sides then has end slopes in
+  ``[0, 3 delta]``, hence is monotone: it never leaves the range of its two keys. C1.
+
+Dual-valued keys (``v_in != v``): ``v_in`` is the value arriving at the key (see Notation); the
+curve is discontinuous there whatever the mode, and the continuity statements above are about the
+derivatives.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.linalg import solve_banded
+
+from ..extrapolation import Extrapolation
+from ..keys import CLASSIC_TANGENTS, Key
+
+__all__ = [
+    "resolve_classic",
+    "cardinal_slopes",
+    "tcb_slopes",
+    "monotone_slopes",
+    "natural_slopes",
+    "plateau_slopes",
+    "natural_runs",
+    "is_cyclic",
+]
+
+_CLASSIC = frozenset(CLASSIC_TANGENTS)
+_CYCLIC_SEAM_MODES = ("cycle", "cycle_offset")
+
+
+# -- helpers ------------------------------------------------------------------------------------
+
+
+def is_cyclic(pre: Extrapolation, post: Extrapolation) -> bool:
+    """Whether a channel has no ends: both sides repeat forever with ``cycle`` or ``cycle_offset``."""
+    return (
+        pre.mode in _CYCLIC_SEAM_MODES
+        and post.mode in _CYCLIC_SEAM_MODES
+        and pre.count is None
+        and post.count is None
+    )
+
+
+def _prepare(t: object, v: object, vin: object | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    tt = np.asarray(t, dtype=float)
+    vv = np.asarray(v, dtype=float)
+    if tt.ndim != 1 or vv.shape != tt.shape:
+        raise ValueError(f"t and v must be 1-D arrays of the same length, got shapes {tt.shape} and "
+                         f"{vv.shape}")
+    vi = vv if vin is None else np.asarray(vin, dtype=float)
+    if vi.shape != tt.shape:
+        raise ValueError(f"vin must have the shape of t {tt.shape}, got {vi.shape}")
+    if len(tt) > 1:
+        bad = np.flatnonzero(~(np.diff(tt) > 0))
+        if len(bad):
+            i = int(bad[0])
+            raise ValueError(
+                f"key times must be strictly increasing: t[{i + 1}] = {float(tt[i + 1])!r} after "
+                f"t[{i}] = {float(tt[i])!r}"
+            )
+    return tt, vv, vi
+
+
+def _secants(t: np.ndarray, v: np.ndarray, vin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Interval lengths ``h_i`` and secants ``delta_i = (vin_{i+1} - v_i) / h_i``."""
+    h = np.diff(t)
+    return h, (vin[1:] - v[:-1]) / h
+
+
+def _neighbours(
+    h: np.ndarray, d: np.ndarray, periodic: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per key: (h_prev, d_prev, h_next, d_next); NaN where a key has no such interval."""
+    nan = np.array([np.nan])
+    hp = np.concatenate([h[-1:] if periodic else nan, h])
+    dp = np.concatenate([d[-1:] if periodic else nan, d])
+    hn = np.concatenate([h, h[:1] if periodic else nan])
+    dn = np.concatenate([d, d[:1] if periodic else nan])
+    return hp, dp, hn, dn
+
+
+def _per_key(x: object, n: int, name: str) -> np.ndarray:
+    a = np.asarray(x, dtype=float)
+    if a.ndim == 0:
+        return np.full(n, float(a))
+    if a.shape != (n,):
+        raise ValueError(f"{name} must be a scalar or have one value per key ({n}), got shape {a.shape}")
+    return a
+
+
+def _end_fill(m: np.ndarray, dp: np.ndarray, dn: np.ndarray, scale: np.ndarray) -> None:
+    """One-sided ends: ``scale * delta`` of the key's only interval."""
+    first = np.isnan(dp) & ~np.isnan(dn)
+    last = np.isnan(dn) & ~np.isnan(dp)
+    m[first] = (scale * dn)[first]
+    m[last] = (scale * dp)[last]
+
+
+# -- pure slope functions -------------------------------------------------------------------------
+
+
+def cardinal_slopes(
+    t: object, v: object, tension: object = 0.0, *, vin: object | None = None, periodic: bool = False
+) -> np.ndarray:
+    """Cardinal (``tension = 0``: Catmull-Rom) slopes ``(1 - T)(v_{i+1} - v_{i-1}) / (t_{i+1} - t_{i-1})``.
+
+    End keys: ``(1 - T) delta`` of their interval, unless ``periodic`` (interior formula with the
+    wrapped neighbours). ``tension`` is a scalar or one value per key. C1. See the module docstring.
+    """
+    tt, vv, vi = _prepare(t, v, vin)
+    n = len(tt)
+    if n < 2:
+        return np.zeros(n)
+    scale = 1.0 - _per_key(tension, n, "tension")
+    h, d = _secants(tt, vv, vi)
+    hp, dp, hn, dn = _neighbours(h, d, periodic)
+    with np.errstate(invalid="ignore"):
+        m = scale * (hp * dp + hn * dn) / (hp + hn)
+    _end_fill(m, dp, dn, scale)
+    return m
+
+
+def tcb_slopes(
+    t: object,
+    v: object,
+    tension: object = 0.0,
+    continuity: object = 0.0,
+    bias: object = 0.0,
+    *,
+    vin: object | None = None,
+    periodic: bool = False,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Kochanek-Bartels slopes ``(m_in, m_out)``: arriving at and leaving each key.
+
+    With ``A = h_{i-1} delta_{i-1}``, ``D = h_i delta_i``, ``H = h_{i-1} + h_i``:
+    ``m_out = (1-T)[(1+B)(1+C) A + (1-B)(1-C) D] / H``,
+    ``m_in = (1-T)[(1+B)(1-C) A + (1-B)(1+C) D] / H``
+    (Kochanek-Bartels' tangents with their uneven-spacing adjustment, as slopes in t). End keys:
+    ``(1 - T) delta`` on both sides unless ``periodic``. Parameters are scalars or one per key.
+    C1 where ``C = 0``, C0 otherwise.
+    """
+    tt, vv, vi = _prepare(t, v, vin)
+    n = len(tt)
+    if n < 2:
+        return np.zeros(n), np.zeros(n)
+    s = 1.0 - _per_key(tension, n, "tension")
+    c = _per_key(continuity, n, "continuity")
+    b = _per_key(bias, n, "bias")
+    h, d = _secants(tt, vv, vi)
+    hp, dp, hn, dn = _neighbours(h, d, periodic)
+    a_prev = hp * dp
+    a_next = hn * dn
+    with np.errstate(invalid="ignore"):
+        big_h = hp + hn
+        m_out = s * ((1 + b) * (1 + c) * a_prev + (1 - b) * (1 - c) * a_next) / big_h
+        m_in = s * ((1 + b) * (1 - c) * a_prev + (1 - b) * (1 + c) * a_next) / big_h
+    _end_fill(m_out, dp, dn, s)
+    _end_fill(m_in, dp, dn, s)
+    return m_in, m_out
+
+
+def _pchip_edge(h0: float, h1: float, m0: float, m1: float) -> float:
+    """scipy's one-sided three-point end slope for PCHIP (shape preserving)."""
+    d = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1)
+    if np.sign(d) != np.sign(m0):
+        return 0.0
+    if np.sign(m0) != np.sign(m1) and abs(d) > 3.0 * abs(m0):
+        return 3.0 * m0
+    return float(d)
+
+
+def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic: bool = False) -> np.ndarray:
+    """PCHIP slopes, as scipy's ``PchipInterpolator`` (interior and end rules). C1, no overshoot.
+
+    ``periodic``: the interior rule at the end keys too, with the wrapped neighbours.
+    """
+    tt, vv, vi = _prepare(t, v, vin)
+    n = len(tt)
+    if n < 2:
+        return np.zeros(n)
+    h, d = _secants(tt, vv, vi)
+    if n == 2 and not periodic:
+        return np.array([d[0], d[0]])
+    hp, dp, hn, dn = _neighbours(h, d, periodic)
+    w1 = 2.0 * hn + hp
+    w2 = hn + 2.0 * hp
+    zero = (np.sign(dp) != np.sign(dn)) | (dp == 0) | (dn == 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        m = (w1 + w2) / (w1 / dp + w2 / dn)
+    m = np.where(zero, 0.0, m)
+    if not periodic:
+        m[0] = _pchip_edge(h[0], h[1], d[0], d[1])
+        m[-1] = _pchip_edge(h[-1], h[-2], d[-1], d[-2])
+    return m
+
+
+def plateau_slopes(t: object, v: object, *, vin: object | None = None) -> np.ndarray:
+    """Maya's plateau slopes: flat at the end keys and at extrema; elsewhere the spline slope
+    ``s`` unless it would overshoot (``|s| > 3 min(|delta_{i-1}|, |delta_i|)``), then flat.
+    C1, no overshoot. See the module docstring."""
+    tt, vv, vi = _prepare(t, v, vin)
+    n = len(tt)
+    m = np.zeros(n)
+    if n < 3:
+        return m
+    h, d = _secants(tt, vv, vi)
+    hp, dp, hn, dn = h[:-1], d[:-1], h[1:], d[1:]
+    s = (hp * dp + hn * dn) / (hp + hn)
+    smooth = (dp * dn > 0) & ~(np.abs(s) > 3.0 * np.minimum(np.abs(dp), np.abs(dn)))
+    m[1:-1] = np.where(smooth, s, 0.0)
+    return m
+
+
+def _c2_rows(
+    hp: np.ndarray, dp: np.ndarray, hn: np.ndarray, dn: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """C2 rows ``hn m_{i-1} + 2 (hp + hn) m_i + hp m_{i+1} = 3 (hn dp + hp dn)`` (sub, diag, super, rhs)."""
+    return hn, 2.0 * (hp + hn), hp, 3.0 * (hn * dp + hp * dn)
+
+
+def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object | None = None) -> np.ndarray:
+    """Slopes of the C2 cubic spline through the keys.
+
+    Not periodic: zero second derivative at both ends (``CubicSpline(bc_type='natural')``).
+    Periodic: first and second derivatives periodic (``CubicSpline(bc_type='periodic')`` when the
+    first and last values are equal; otherwise the value jumps at the seam, see the module
+    docstring). One banded solve (two for the periodic case), O(n). C2.
+    """
+    tt, vv, vi = _prepare(t, v, vin)
+    n = len(tt)
+    if n < 2:
+        return np.zeros(n)
+    h, d = _secants(tt, vv, vi)
+    if periodic:
+        return _periodic_natural(h, d)
+    if n == 2:
+        return np.array([d[0], d[0]])
+    sub = np.empty(n)
+    diag = np.empty(n)
+    sup = np.empty(n)
+    rhs = np.empty(n)
+    a, b, c, r = _c2_rows(h[:-1], d[:-1], h[1:], d[1:])
+    sub[1:-1], diag[1:-1], sup[1:-1], rhs[1:-1] = a, b, c, r
+    # Natural ends (rows scaled by the interval): 2 h m_0 + h m_1 = 3 h delta_0, and alike at the end.
+    diag[0], sup[0], rhs[0] = 2.0 * h[0], h[0], 3.0 * h[0] * d[0]
+    sub[-1], diag[-1], rhs[-1] = h[-1], 2.0 * h[-1], 3.0 * h[-1] * d[-1]
+    ab = np.zeros((3, n))
+    ab[0, 1:] = sup[:-1]
+    ab[1] = diag
+    ab[2, :-1] = sub[1:]
+    return np.asarray(solve_banded((1, 1), ab, rhs, check_finite=False), dtype=float)
+
+
+def _periodic_natural(h: np.ndarray, d: np.ndarray) -> np.ndarray:
+    """The periodic C2 spline's slopes; unknowns m_0..m_{N-1}, m_N = m_0 (N = number of intervals)."""
+    big_n = len(h)
+    a, b, c, r = _c2_rows(np.roll(h, 1), np.roll(d, 1), h, d)  # a_i m_{i-1} + b_i m_i + c_i m_{i+1} = r_i
+    if big_n <= 2:
+        mat = np.zeros((big_n, big_n))
+        for i in range(big_n):
+            mat[i, i] += b[i]
+            mat[i, (i - 1) % big_n] += a[i]
+            mat[i, (i + 1) % big_n] += c[i]
+        m = np.linalg.solve(mat, r)
+    else:
+        # Sherman-Morrison: A = T + u w^T, T tridiagonal, u = (g, 0, ..., c_{N-1}), w = (1, 0, ..., a_0 / g).
+        g = -b[0]
+        diag = b.copy()
+        diag[0] -= g
+        diag[-1] -= a[0] * c[-1] / g
+        ab = np.zeros((3, big_n))
+        ab[0, 1:] = c[:-1]
+        ab[1] = diag
+        ab[2, :-1] = a[1:]
+        u = np.zeros(big_n)
+        u[0] = g
+        u[-1] = c[-1]
+        sol = solve_banded((1, 1), ab, np.column_stack([r, u]), check_finite=False)
+        y, z = sol[:, 0], sol[:, 1]
+        wy = y[0] + a[0] / g * y[-1]
+        wz = z[0] + a[0] / g * z[-1]
+        m = y - (wy / (1.0 + wz)) * z
+    return np.concatenate([m, m[:1]])
+
+
+# -- entry point ----------------------------------------------------------------------------------
+
+
+def natural_runs(keys: Sequence[Key]) -> list[tuple[int, int]]:
+    """The natural runs as (first key, last key) pairs: maximal chains of bezier segments whose
+    two end sides are ``natural``."""
+    n = len(keys)
+    in_run = [
+        keys[k].interp == "bezier" and keys[k].out_mode == "natural" and keys[k + 1].in_mode == "natural"
+        for k in range(n - 1)
+    ]
+    runs = []
+    k = 0
+    while k < n - 1:
+        if not in_run[k]:
+            k += 1
+            continue
+        j = k
+        while j < n - 1 and in_run[j]:
+            j += 1
+        runs.append((k, j))
+        k = j
+    return runs
+
+
+def _natural_sides(
+    keys: Sequence[Key], t: np.ndarray, v: np.ndarray, vin: np.ndarray, periodic: bool
+) -> tuple[np.ndarray, np.ndarray]:
+    """Slopes (m_in, m_out) for every natural side (NaN elsewhere), by runs; see the module docstring."""
+    n = len(keys)
+    run_in = np.full(n, np.nan)
+    run_out = np.full(n, np.nan)
+    runs = natural_runs(keys)
+    if periodic and runs == [(0, n - 1)]:
+        m = natural_slopes(t, v, periodic=True, vin=vin)
+        run_in[:] = m
+        run_out[:] = m
+    else:
+        for a, b in runs:
+            m = natural_slopes(t[a : b + 1], v[a : b + 1], vin=vin[a : b + 1])
+            run_out[a:b] = m[:-1]
+            run_in[a + 1 : b + 1] = m[1:]
+    _, d = _secants(t, v, vin)
+    m_in = run_in.copy()
+    m_out = run_out.copy()
+    for i, key in enumerate(keys):
+        if key.in_mode == "natural" and np.isnan(run_in[i]):
+            if key.out_mode == "natural" and not np.isnan(run_out[i]):
+                m_in[i] = run_out[i]
+            else:
+                m_in[i] = d[i - 1] if i > 0 else d[0]
+        if key.out_mode == "natural" and np.isnan(run_out[i]):
+            if key.in_mode == "natural" and not np.isnan(run_in[i]):
+                m_out[i] = run_in[i]
+            else:
+                m_out[i] = d[i] if i < n - 1 else d[-1]
+    return m_in, m_out
+
+
+def resolve_classic(
+    keys: Sequence[Key],
+    t: np.ndarray,
+    v: np.ndarray,
+    vin: np.ndarray,
+    hin: np.ndarray,
+    hout: np.ndarray,
+    *,
+    pre: Extrapolation,
+    post: Extrapolation,
+) -> None:
+    """Fill ``hin``/``hout`` in place for every key side whose mode is a classic one.
+
+    Handles are a third of the adjacent interval with the mode's slope (module docstring); sides
+    of other modes are left untouched.
+    """
+    n = len(keys)
+    present = {m for k in keys for m in k.tangent} & _CLASSIC
+    if n == 0 or not present:
+        return
+    if n == 1:
+        for side, mode in zip((hin, hout), keys[0].tangent, strict=True):
+            if mode in _CLASSIC:
+                side[0] = (0.0, 0.0)
+        return
+    t = np.asarray(t, dtype=float)
+    v = np.asarray(v, dtype=float)
+    vin = np.asarray(vin, dtype=float)
+    periodic = is_cyclic(pre, post)
+    slopes: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    if "catmull_rom" in present:
+        m = cardinal_slopes(t, v, 0.0, vin=vin, periodic=periodic)
+        slopes["catmull_rom"] = (m, m)
+    if "cardinal" in present:
+        tension = np.array([k.tension for k in keys], dtype=float)
+        m = cardinal_slopes(t, v, tension, vin=vin, periodic=periodic)
+        slopes["cardinal"] = (m, m)
+    if "tcb" in present:
+        slopes["tcb"] = tcb_slopes(
+            t,
+            v,
+            np.array([k.tension for k in keys], dtype=float),
+            np.array([k.continuity for k in keys], dtype=float),
+            np.array([k.bias for k in keys], dtype=float),
+            vin=vin,
+            periodic=periodic,
+        )
+    if "monotone" in present:
+        m = monotone_slopes(t, v, vin=vin, periodic=periodic)
+        slopes["monotone"] = (m, m)
+    if "plateau" in present:
+        m = plateau_slopes(t, v, vin=vin)
+        slopes["plateau"] = (m, m)
+    if "natural" in present:
+        slopes["natural"] = _natural_sides(keys, t, v, vin, periodic)
+    h = np.diff(t)
+    for i, key in enumerate(keys):
+        mode_in, mode_out = key.tangent
+        if mode_in in _CLASSIC:
+            hh = h[i - 1] if i > 0 else h[0]
+            s = float(slopes[mode_in][0][i])
+            hin[i] = (-hh / 3.0, -s * hh / 3.0)
+        if mode_out in _CLASSIC:
+            hh = h[i] if i < n - 1 else h[-1]
+            s = float(slopes[mode_out][1][i])
+            hout[i] = (hh / 3.0, s * hh / 3.0)
