@@ -18,18 +18,45 @@ import motioncurves as mc
 
 DATA = load_reference("usd_ts.json")
 CASES = DATA["cases"]
-APPROXIMATE = ("vertical",)
+#: Cases where Ts's own Bezier root finder is approximate (near-vertical tangents, including the
+#: tangents that anti-regression leaves just inside the monotonicity limit): 1e-4 of the range.
+APPROXIMATE = ("vertical", "antiregression")
+#: Ts's root finder on a ten-knot spline evaluated backwards under loopOscillate: 1e-6.
+LOOSE = {"random_ten_knots_bezier": 1e-6}
+#: Differences motioncurves keeps on purpose (docs/format.md):
+#: a zero-width tangent carries no slope in motioncurves (it is an offset [0, 0]); Ts keeps the
+#: slope and keepStart may lengthen such a tangent along it.
+UNREPRESENTABLE = {"antiregression_start_only_keepStart"}
+
+
+def loop_boundaries(case: dict[str, Any], times: np.ndarray) -> np.ndarray:
+    """Times at exact loop-iteration boundaries, where Ts takes the later repetition's value and
+    motioncurves (as Blender) the one nearer the keys."""
+    usd = case["usd"]
+    knots = usd["knots"]
+    t0, t1 = knots[0]["time"], knots[-1]["time"]
+    looping = [usd[f"{s}Extrapolation"]["mode"].startswith("loop") for s in ("pre", "post")]
+    if t1 <= t0 or not any(looping):
+        return np.zeros(len(times), bool)
+    k = (times - t0) / (t1 - t0)
+    on = np.isclose(k, np.round(k), rtol=0, atol=1e-12)
+    return on & (((times <= t0) & looping[0]) | ((times >= t1) & looping[1]))
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: str(c["name"]))
 def test_evaluation_matches_usd_ts(case: dict[str, Any]) -> None:
+    if case["name"] in UNREPRESENTABLE:
+        pytest.skip("a zero-width tangent has no slope in motioncurves' handles")
     clip = mc.Clip.from_dict(channel_doc(case["channel"]))
     curve = clip["c"]
     times = np.asarray(case["times"], dtype=float)
     expected = np.asarray(case["values"], dtype=float)
+    keep = ~loop_boundaries(case, times)
+    assert keep.sum() > 0.9 * len(times)
+    times, expected = times[keep], expected[keep]
     got = np.asarray(curve(times))
     scale = max(float(case.get("value_range") or 0.0), float(np.ptp(expected)), 1e-12)
-    tol = 1e-4 if any(w in case["name"] for w in APPROXIMATE) else 1e-9
+    tol = 1e-4 if any(w in case["name"] for w in APPROXIMATE) else LOOSE.get(case["name"], 1e-9)
     err = np.abs(got - expected) / scale
     worst = int(np.argmax(err))
     assert err[worst] <= tol, (

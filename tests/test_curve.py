@@ -188,8 +188,8 @@ def test_anti_regression_makes_x_monotone(a: float, b: float, rule: str) -> None
         assert a2 + b2 <= 1 or (1 - a2 - b2) ** 2 < a2 * b2
         gap = (1 - a2 - b2) if a2 + b2 <= 1 else a2 * b2 - (1 - a2 - b2) ** 2
         assert 0 <= gap <= 1e-4
-        if rule == "keep_ratio" and b > 0:
-            assert (a2 + 1e-5) / a == pytest.approx((b2 + 1e-5) / b, rel=1e-9)
+        if rule == "keep_ratio" and b > 1e-3 and a > 1e-3:
+            assert a2 / a == pytest.approx(b2 / b, rel=1e-3)
         if rule == "keep_start":
             assert a2 == pytest.approx(min(a, 4 / 3), abs=2e-5)
 

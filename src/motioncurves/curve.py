@@ -57,7 +57,8 @@ def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
       monotone). Applied whether or not the pair is regressive.
     * ``keep_ratio`` (USD's default): only when the pair is regressive, both are scaled by the
       same lambda = 1 / (a + b - sqrt(a b)), which puts them on the limit, then each is pulled
-      ``REGRESSION_PAD`` inside it, as Ts does.
+      ``REGRESSION_PAD`` inside it, as Ts does (or, where that would still regress, both scaled
+      by 1 - ``REGRESSION_PAD``).
     * ``keep_start`` (Maya, per USD's analysis): only when regressive, the start handle is kept,
       capped at the ellipse's widest 4/3, and the end handle is moved to the nearest monotone
       extent for it, [b-, b+] with b± = ((2 - a) ± sqrt(a (4 - 3 a))) / 2, then pulled
@@ -70,7 +71,12 @@ def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
     pad = REGRESSION_PAD
     if rule == "keep_ratio":
         lam = 1.0 / (a + b - math.sqrt(a * b))
-        return (max(lam * a - pad, 0.0) if a > 0 else 0.0), (max(lam * b - pad, 0.0) if b > 0 else 0.0)
+        a2, b2 = max(lam * a - pad, 0.0), max(lam * b - pad, 0.0)
+        if not (a2 + b2 <= 1 or (1 - a2 - b2) ** 2 <= a2 * b2):
+            # very unequal handles: the subtractive pad can leave the pair a hair outside the
+            # limit; shrinking towards the origin always lands inside it
+            a2, b2 = lam * a * (1 - pad), lam * b * (1 - pad)
+        return a2, b2
     if rule == "keep_start":
         a_lim = min(a, 4.0 / 3.0)
         root = math.sqrt(max(a_lim * (4 - 3 * a_lim), 0.0))
@@ -319,7 +325,10 @@ def _compile(c: Curve) -> Piecewise:
         kv = knot_values
     if not (kinds != POLY).any():
         coef = coef[:, :4] if not np.any(coef[:, 4:]) else coef
-    return Piecewise(t, kinds, coef, pre, post, float(delta), kv)
+    # cycle_offset: each side's repetitions join the values the keyed range is approached with
+    # (after: v_last - v_first; before: the arriving values, v_in, of the two end keys)
+    pre_delta = keys[-1].value_in - keys[0].value_in
+    return Piecewise(t, kinds, coef, pre, post, float(delta), kv, float(pre_delta))
 
 
 def _rescale(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:

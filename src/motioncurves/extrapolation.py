@@ -9,7 +9,8 @@ Modes (per side, ``pre`` and ``post``):
   last key's ``out``). ``slope`` given: exactly that slope (USD's sloped extrapolation).
 * ``cycle``: repeat the keyed range, period P = t_last - t_first.
 * ``cycle_offset``: repeat, each repetition shifted by the value change over one cycle
-  (v_last - v_first), so the motion accumulates.
+  (v_last - v_first after the keys; v_in_last - v_in_first before them, which differ only for
+  dual-valued end keys), so the motion accumulates.
 * ``oscillate``: ping-pong: every other repetition runs backwards in time.
 
 A cycling mode may carry ``count`` (>= 1, repetitions on that side; ``None`` is forever) and

@@ -95,6 +95,9 @@ class Piecewise:
     coefficients in (t - t_s), lowest power first. ``knot_values`` (optional, NaN = none) is the
     value a segment takes exactly at its left breakpoint when that differs from its polynomial
     (Maya's step-next segments hold the next key's value but pass through their own key).
+    ``cycle_delta`` is the value offset per repetition of ``cycle_offset`` after the domain and
+    ``pre_cycle_delta`` the one before it (default: the same; they differ for dual-valued end keys,
+    where each side's repetitions join the values the keyed range is approached with).
     """
 
     breaks: np.ndarray
@@ -104,6 +107,7 @@ class Piecewise:
     post: EndRule = EndRule()
     cycle_delta: float = 0.0
     knot_values: np.ndarray | None = None
+    pre_cycle_delta: float | None = None
 
     def __post_init__(self) -> None:
         b = _as_breaks(self.breaks)
@@ -417,7 +421,7 @@ class Piecewise:
         coef = np.insert(self.coef, s + 1, right, axis=0)
         coef[s] = left
         kv = None if self.knot_values is None else np.insert(self.knot_values, s + 1, np.nan)
-        return Piecewise(breaks, kinds, coef, self.pre, self.post, self.cycle_delta, kv)
+        return Piecewise(breaks, kinds, coef, self.pre, self.post, self.cycle_delta, kv, self.pre_cycle_delta)
 
     def restrict(self, a: float, b: float) -> Piecewise:
         """The curve on [a, b] only (split at a and b, keep the inside)."""
@@ -432,7 +436,8 @@ class Piecewise:
         i0 = int(np.searchsorted(p.breaks, a))
         i1 = int(np.searchsorted(p.breaks, b))
         kv = None if p.knot_values is None else p.knot_values[i0:i1]
-        return Piecewise(p.breaks[i0:i1 + 1], p.kinds[i0:i1], p.coef[i0:i1], p.pre, p.post, p.cycle_delta, kv)
+        return Piecewise(p.breaks[i0:i1 + 1], p.kinds[i0:i1], p.coef[i0:i1], p.pre, p.post, p.cycle_delta, kv,
+                         p.pre_cycle_delta)
 
     def join(self, other: Piecewise) -> Piecewise:
         """This curve followed by ``other``, which must start where this one ends."""
@@ -451,7 +456,7 @@ class Piecewise:
             ])
         return Piecewise(np.concatenate([self.breaks, other.breaks[1:]]),
                          np.concatenate([self.kinds, other.kinds]), c, self.pre, other.post,
-                         self.cycle_delta, kv)
+                         self.cycle_delta, kv, self.pre_cycle_delta)
 
     # -- scipy ---------------------------------------------------------------------------------
     def to_ppoly(self) -> object:
@@ -584,8 +589,9 @@ class SegmentTable:
     post_count: np.ndarray
     pre_beyond: np.ndarray  # (C,) int8
     post_beyond: np.ndarray
-    cycle_delta: np.ndarray  # (C,) float64
+    cycle_delta: np.ndarray  # (C,) float64, per repetition after the domain
     extras: dict[str, object] = field(default_factory=dict)
+    pre_cycle_delta: np.ndarray | None = None  # (C,) float64, before the domain (None: cycle_delta)
 
     @property
     def n_channels(self) -> int:
@@ -644,6 +650,8 @@ class SegmentTable:
             pre_count=arr("pre_count", np.int64), post_count=arr("post_count", np.int64),
             pre_beyond=arr("pre_beyond", np.int8), post_beyond=arr("post_beyond", np.int8),
             cycle_delta=np.array([p.cycle_delta for p in channels], dtype=np.float64),
+            pre_cycle_delta=np.array([p.cycle_delta if p.pre_cycle_delta is None else p.pre_cycle_delta
+                                      for p in channels], dtype=np.float64),
         )
 
     def channel(self, c: int) -> Piecewise:
@@ -658,6 +666,7 @@ class SegmentTable:
                     int(self.post_count[c]), int(self.post_beyond[c])),
             float(self.cycle_delta[c]),
             kv if np.isfinite(kv).any() else None,
+            None if self.pre_cycle_delta is None else float(self.pre_cycle_delta[c]),
         )
 
 
@@ -762,7 +771,10 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
             mapped = np.clip(mapped, t0, t1)
             tm = np.where(cyc_in, mapped, tm)
             sign = np.where(cyc_in & refl & (d % 2 == 1), -1.0, sign)
-            delta = table.cycle_delta[ch]
+            if side == "pre" and table.pre_cycle_delta is not None:
+                delta = table.pre_cycle_delta[ch]
+            else:
+                delta = table.cycle_delta[ch]
             off = np.where(mode == CYCLE_OFFSET, (k if side == "post" else -k) * delta, 0.0)
             offset = np.where(cyc_in, off, offset)
             # past the count: the beyond rule from the original end key
