@@ -12,10 +12,9 @@ from typing import Any
 
 import numpy as np
 import pytest
+from conftest import channel_doc, load_reference
 
 import motioncurves as mc
-
-from conftest import channel_doc, load_reference
 
 DATA = load_reference("blender_fcurves.json")
 CASES = DATA["cases"]

@@ -208,7 +208,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     from . import format as fmt
 
     folder = resources.files("motioncurves") / "examples"
-    files = sorted(p for p in folder.iterdir() if p.name.endswith(".json"))
+    files = sorted((p for p in folder.iterdir() if p.name.endswith(".json")), key=lambda p: p.name)
     if not files:
         raise UserError("no bundled examples found (is the package installed completely?)")
     print("motioncurves demo: sampling the bundled example clips\n")

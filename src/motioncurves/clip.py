@@ -14,7 +14,7 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
-from typing import Any, Protocol, Union
+from typing import Any, Protocol
 
 import numpy as np
 
@@ -35,7 +35,8 @@ class ScalarChannel(Protocol):
     def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float: ...
 
 
-Channel = Union[Curve, QuaternionCurve, Any]
+#: A channel of a clip: a keyed Curve, a BSplineCurve or a QuaternionCurve.
+Channel = Any
 
 
 @dataclass(frozen=True, eq=False)

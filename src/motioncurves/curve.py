@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, fields, replace
 from functools import cached_property
 from typing import Any
 
@@ -94,29 +94,47 @@ def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
     raise ValueError(f"unknown anti_regression rule {rule!r}")
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, init=False)
 class Curve:
     """A scalar motion curve: keys plus channel settings (see the module docstring).
 
+    ``pre``/``post`` take an :class:`~motioncurves.extrapolation.Extrapolation` or a mode name.
     ``frames_per_unit`` converts easing periods (given in frames, as Blender does) into the
     curve's time unit: 1 for frame time, the fps for second time.
     """
 
     keys: tuple[Key, ...]
-    weighted: bool = True
-    auto_smoothing: str = "continuous_acceleration"
-    anti_regression: str = "contain"
-    pre: Extrapolation = Extrapolation()
-    post: Extrapolation = Extrapolation()
-    unit: str | None = None
-    rotation_order: str | None = None
-    frames_per_unit: float = 1.0
-    meta: Mapping[str, Any] | None = field(default=None)
+    weighted: bool
+    auto_smoothing: str
+    anti_regression: str
+    pre: Extrapolation
+    post: Extrapolation
+    unit: str | None
+    rotation_order: str | None
+    frames_per_unit: float
+    meta: Mapping[str, Any] | None
 
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "keys", tuple(self.keys))
-        object.__setattr__(self, "pre", Extrapolation.of(self.pre))
-        object.__setattr__(self, "post", Extrapolation.of(self.post))
+    def __init__(
+        self,
+        keys: Sequence[Key],
+        weighted: bool = True,
+        auto_smoothing: str = "continuous_acceleration",
+        anti_regression: str = "contain",
+        pre: Extrapolation | str = "constant",
+        post: Extrapolation | str = "constant",
+        unit: str | None = None,
+        rotation_order: str | None = None,
+        frames_per_unit: float = 1.0,
+        meta: Mapping[str, Any] | None = None,
+    ) -> None:
+        fields = {
+            "keys": tuple(keys), "weighted": weighted, "auto_smoothing": auto_smoothing,
+            "anti_regression": anti_regression, "pre": Extrapolation.of(pre), "post": Extrapolation.of(post),
+            "unit": unit, "rotation_order": rotation_order, "frames_per_unit": float(frames_per_unit),
+            "meta": meta,
+        }
+        for name, value in fields.items():
+            object.__setattr__(self, name, value)
         self._validate()
 
     # -- validation ----------------------------------------------------------------------------
@@ -200,10 +218,12 @@ class Curve:
 
     def replace(self, **changes: Any) -> Curve:
         """A copy with some fields changed (curves are immutable values)."""
-        return replace(self, **changes)
+        current = {f.name: getattr(self, f.name) for f in fields(self)}
+        current.update(changes)
+        return Curve(**current)
 
     def with_keys(self, keys: Sequence[Key]) -> Curve:
-        return replace(self, keys=tuple(keys))
+        return self.replace(keys=tuple(keys))
 
     def __repr__(self) -> str:
         return (f"Curve({len(self.keys)} keys, t=[{self.keys[0].t:g}, {self.keys[-1].t:g}], "

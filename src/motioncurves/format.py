@@ -75,7 +75,11 @@ def _describe(x: Any) -> str:
         return repr(x) if len(x) < 60 else repr(x[:57] + "...")
     if isinstance(x, (int, float)):
         return repr(x)
-    return {dict: "an object", list: "a list"}.get(type(x), type(x).__name__)
+    if isinstance(x, dict):
+        return "an object"
+    if isinstance(x, list):
+        return "a list"
+    return type(x).__name__
 
 
 def _check_fields(obj: Mapping[str, Any], allowed: tuple[str, ...], ctx: _Ctx, what: str,
@@ -362,10 +366,11 @@ def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
 def loads(text: str | bytes, *, file: str | None = None) -> Clip:
     """Parse and validate a document from a string (or UTF-8 bytes)."""
     if isinstance(text, (bytes, bytearray)):
+        raw = bytes(text)
         try:
-            text = bytes(text).decode("utf-8")
+            text = raw.decode("utf-8")
         except UnicodeDecodeError as e:
-            raise FormatError(f"not UTF-8 text (byte {e.start} is 0x{bytes(text)[e.start]:02x})", file=file) from None
+            raise FormatError(f"not UTF-8 text (byte {e.start} is 0x{raw[e.start]:02x})", file=file) from None
     if not text.strip():
         raise FormatError("the document is empty", file=file)
     try:

@@ -11,8 +11,8 @@ the value ``v`` at ``t`` itself: the curve is right-continuous.
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass, field, replace
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
 from typing import Any
 
 #: Interpolations of the segment that starts at a key.
@@ -38,7 +38,7 @@ DEFAULT_PERIOD = 4.1
 Handle = tuple[float, float]
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True, slots=True, init=False)
 class Key:
     """One key of a scalar motion curve.
 
@@ -51,33 +51,49 @@ class Key:
 
     t: float
     v: float
-    interp: str = "bezier"
-    tangent: tuple[str, str] = ("auto_clamped", "auto_clamped")
-    in_handle: Handle | None = None
-    out_handle: Handle | None = None
-    v_in: float | None = None
-    easing: str = "auto"
-    back: float = DEFAULT_BACK
-    amplitude: float = DEFAULT_AMPLITUDE
-    period: float = DEFAULT_PERIOD
-    tension: float = 0.0
-    continuity: float = 0.0
-    bias: float = 0.0
-    meta: Mapping[str, Any] | None = field(default=None, compare=True)
+    interp: str
+    tangent: tuple[str, str]
+    in_handle: Handle | None
+    out_handle: Handle | None
+    v_in: float | None
+    easing: str
+    back: float
+    amplitude: float
+    period: float
+    tension: float
+    continuity: float
+    bias: float
+    meta: Mapping[str, Any] | None
 
-    def __post_init__(self) -> None:
-        if isinstance(self.tangent, str):
-            object.__setattr__(self, "tangent", (self.tangent, self.tangent))
-        else:
-            object.__setattr__(self, "tangent", (str(self.tangent[0]), str(self.tangent[1])))
-        object.__setattr__(self, "t", float(self.t))
-        object.__setattr__(self, "v", float(self.v))
-        if self.v_in is not None:
-            object.__setattr__(self, "v_in", float(self.v_in))
-        for name in ("in_handle", "out_handle"):
-            h = getattr(self, name)
-            if h is not None:
-                object.__setattr__(self, name, (float(h[0]), float(h[1])))
+    def __init__(
+        self,
+        t: float,
+        v: float,
+        interp: str = "bezier",
+        tangent: str | tuple[str, str] | Sequence[str] = ("auto_clamped", "auto_clamped"),
+        in_handle: Sequence[float] | None = None,
+        out_handle: Sequence[float] | None = None,
+        v_in: float | None = None,
+        easing: str = "auto",
+        back: float = DEFAULT_BACK,
+        amplitude: float = DEFAULT_AMPLITUDE,
+        period: float = DEFAULT_PERIOD,
+        tension: float = 0.0,
+        continuity: float = 0.0,
+        bias: float = 0.0,
+        meta: Mapping[str, Any] | None = None,
+    ) -> None:
+        pair = (tangent, tangent) if isinstance(tangent, str) else (str(tangent[0]), str(tangent[1]))
+        fields = {
+            "t": float(t), "v": float(v), "interp": interp, "tangent": pair,
+            "in_handle": None if in_handle is None else (float(in_handle[0]), float(in_handle[1])),
+            "out_handle": None if out_handle is None else (float(out_handle[0]), float(out_handle[1])),
+            "v_in": None if v_in is None else float(v_in), "easing": easing, "back": float(back),
+            "amplitude": float(amplitude), "period": float(period), "tension": float(tension),
+            "continuity": float(continuity), "bias": float(bias), "meta": meta,
+        }
+        for name, value in fields.items():
+            object.__setattr__(self, name, value)
 
     @property
     def value_in(self) -> float:

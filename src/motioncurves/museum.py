@@ -61,7 +61,7 @@ def bouncing_ball() -> Curve:
     """Parabolic arcs with vector handles at the contacts: C0 collisions between smooth flights."""
     keys = []
     t, h = 0.0, 2.0
-    for i in range(4):
+    for _ in range(4):
         keys.append(Key(t, 0.0, tangent="vector"))
         dur = 8.0 * np.sqrt(h)
         keys.append(Key(t + dur / 2, h, tangent="flat"))
@@ -123,7 +123,8 @@ def near_vertical_handles() -> Curve:
 @exhibit
 def overshoot() -> Curve:
     """Long free handles that leave the keys' value range (an overshoot the report flags)."""
-    return Curve([_free(0, 0.0, (-3, 0), (3, 4.0)), _free(10, 1.0, (-3, 2.0), (3, -2.0)), _free(20, 0.0, (-3, 0), (3, 0))])
+    return Curve([_free(0, 0.0, (-3, 0), (3, 4.0)), _free(10, 1.0, (-3, 2.0), (3, -2.0)),
+                  _free(20, 0.0, (-3, 0), (3, 0))])
 
 
 @exhibit

@@ -32,6 +32,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from math import factorial
+from typing import Any
 
 import numpy as np
 
@@ -157,19 +158,19 @@ class Piecewise:
         return cls(b, np.zeros(len(b) - 1, np.int8), c, **kw)  # type: ignore[arg-type]
 
     @classmethod
-    def from_ppoly(cls, pp: object) -> Piecewise:
+    def from_ppoly(cls, pp: Any) -> Piecewise:
         """From scipy.interpolate.PPoly (its ``c`` is highest power first, shape (k+1, n))."""
-        c = np.asarray(pp.c, dtype=float)  # type: ignore[attr-defined]
+        c = np.asarray(pp.c, dtype=float)
         if c.ndim != 2:
             raise ValueError("only scalar-valued PPoly can be converted")
-        return cls.from_poly(np.asarray(pp.x, dtype=float), c[::-1].T.copy(),  # type: ignore[attr-defined]
+        return cls.from_poly(np.asarray(pp.x, dtype=float), c[::-1].T.copy(),
                              pre=EndRule(EXTEND), post=EndRule(EXTEND))
 
     @classmethod
-    def from_bpoly(cls, bp: object) -> Piecewise:
+    def from_bpoly(cls, bp: Any) -> Piecewise:
         """From scipy.interpolate.BPoly (Bernstein coefficients per interval)."""
-        c = np.asarray(bp.c, dtype=float)  # type: ignore[attr-defined]
-        x = np.asarray(bp.x, dtype=float)  # type: ignore[attr-defined]
+        c = np.asarray(bp.c, dtype=float)
+        x = np.asarray(bp.x, dtype=float)
         k = c.shape[0] - 1
         h = np.diff(x)
         power_u = basis.bernstein_to_power(k) @ c  # (k+1, n) coefficients in u
