@@ -31,7 +31,7 @@ import numpy as np
 from . import basis, tangents
 from .errors import FormatError
 from .extrapolation import MODE_CODES, Extrapolation
-from .keys import EASING_INTERPS, EASINGS, GIVEN_TANGENTS, INTERPS, TANGENTS, Key
+from .keys import BASIC_INTERPS, EASING_INTERPS, EASINGS, GIVEN_TANGENTS, INTERPS, TANGENTS, Key
 from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise
 
 ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
@@ -64,34 +64,45 @@ def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
       extent for it, [b-, b+] with b± = ((2 - a) ± sqrt(a (4 - 3 a))) / 2, then pulled
       ``REGRESSION_PAD`` inside, as Ts does.
     """
+    a2, b2 = anti_regression_arrays(np.array([a], dtype=float), np.array([b], dtype=float), rule)
+    return float(a2[0]), float(b2[0])
+
+
+def anti_regression_arrays(a: np.ndarray, b: np.ndarray, rule: str) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`anti_regression` for arrays of segments at once."""
+    a = np.asarray(a, dtype=float)
+    b = np.asarray(b, dtype=float)
     if rule == "contain":
-        return min(a, 1.0), min(b, 1.0)
-    if a + b <= 1 or (1 - a - b) ** 2 <= a * b:
-        return a, b
-    pad = REGRESSION_PAD
-    if rule == "keep_ratio":
-        lam = 1.0 / (a + b - math.sqrt(a * b))
-        a2, b2 = max(lam * a - pad, 0.0), max(lam * b - pad, 0.0)
-        if not (a2 + b2 <= 1 or (1 - a2 - b2) ** 2 <= a2 * b2):
-            # very unequal handles: the subtractive pad can leave the pair a hair outside the
-            # limit; shrinking towards the origin always lands inside it
-            a2, b2 = lam * a * (1 - pad), lam * b * (1 - pad)
+        return np.minimum(a, 1.0), np.minimum(b, 1.0)
+    if rule not in ("keep_ratio", "keep_start"):
+        raise ValueError(f"unknown anti_regression rule {rule!r}")
+    bad = ~((a + b <= 1) | ((1 - a - b) ** 2 <= a * b))
+    a2, b2 = a.copy(), b.copy()
+    if not bad.any():
         return a2, b2
-    if rule == "keep_start":
-        a_lim = min(a, 4.0 / 3.0)
-        root = math.sqrt(max(a_lim * (4 - 3 * a_lim), 0.0))
-        lo, hi = ((2 - a_lim) - root) / 2, ((2 - a_lim) + root) / 2
-        if a_lim <= 1:
-            lo = 0.0
-        a_new = a_lim - pad if a_lim < a else a
-        if b > hi:
-            b_new = hi - pad
-        elif b < lo:
-            b_new = lo + pad if a_lim == a else lo - pad
-        else:
-            b_new = b - pad if a_lim < a else b
-        return a_new, max(b_new, 0.0)
-    raise ValueError(f"unknown anti_regression rule {rule!r}")
+    pad = REGRESSION_PAD
+    A, B = a[bad], b[bad]
+    if rule == "keep_ratio":
+        lam = 1.0 / (A + B - np.sqrt(A * B))
+        na = np.where(A > 0, np.maximum(lam * A - pad, 0.0), 0.0)
+        nb = np.where(B > 0, np.maximum(lam * B - pad, 0.0), 0.0)
+        # very unequal handles: the subtractive pad can leave the pair a hair outside the limit;
+        # shrinking towards the origin always lands inside it
+        still = ~((na + nb <= 1) | ((1 - na - nb) ** 2 <= na * nb))
+        na = np.where(still, lam * A * (1 - pad), na)
+        nb = np.where(still, lam * B * (1 - pad), nb)
+    else:
+        a_lim = np.minimum(A, 4.0 / 3.0)
+        root = np.sqrt(np.maximum(a_lim * (4 - 3 * a_lim), 0.0))
+        lo = np.where(a_lim <= 1, 0.0, ((2 - a_lim) - root) / 2)
+        hi = ((2 - a_lim) + root) / 2
+        capped = a_lim < A
+        na = np.where(capped, a_lim - pad, A)
+        nb = np.where(B > hi, hi - pad, np.where(B < lo, np.where(capped, lo - pad, lo + pad),
+                                                  np.where(capped, B - pad, B)))
+        nb = np.maximum(nb, 0.0)
+    a2[bad], b2[bad] = na, nb
+    return a2, b2
 
 
 @dataclass(frozen=True, eq=False, init=False)
@@ -294,78 +305,90 @@ def _compile(c: Curve) -> Piecewise:
     t = np.array([k.t for k in keys])
     v = np.array([k.v for k in keys])
     vin = np.array([k.value_in for k in keys])
-    kinds = np.zeros(n - 1, np.int8)
-    coef = np.zeros((n - 1, MIN_WIDTH))
-    knot_values = np.full(n - 1, np.nan)
-    herm = basis.hermite_to_power
-    for i in range(n - 1):
-        k = keys[i]
-        h = t[i + 1] - t[i]
-        v0, v1 = v[i], vin[i + 1]
-        interp = k.interp
-        if interp == "constant":
-            coef[i, 0] = v0
-        elif interp == "step_next":
-            coef[i, 0] = v[i + 1]
-            knot_values[i] = v0
-        elif interp == "linear":
-            coef[i, :2] = (v0, (v1 - v0) / h)
-        elif interp == "bezier":
-            ho = hout[i].copy()
-            hi = hin[i + 1].copy()
-            if c.weighted:
-                a, b = ho[0] / h, -hi[0] / h
-                a2, b2 = anti_regression(a, b, c.anti_regression)
-                ho = _rescale(ho, a, a2, h, 1.0)
-                hi = _rescale(hi, b, b2, h, -1.0)
-                a, b = a2, b2
-                third = 1.0 / 3.0
-                if abs(a - third) <= 1e-12 and abs(b - third) <= 1e-12:
-                    m0, m1 = ho[1] / ho[0], hi[1] / hi[0]
-                    coef[i, :4] = herm(h) @ np.array([v0, v1, m0, m1])
-                else:
-                    kinds[i] = BEZIER
-                    coef[i, :8] = (t[i], t[i] + ho[0], t[i + 1] + hi[0], t[i + 1],
-                                   v0, v0 + ho[1], v1 + hi[1], v1)
-            else:
-                m0 = _unweighted_slope(ho, i, "out")
-                m1 = _unweighted_slope(hi, i + 1, "in")
-                coef[i, :4] = herm(h) @ np.array([v0, v1, m0, m1])
-        elif interp in EASING_INTERPS:
-            from . import easing
+    code = np.array([INTERP_CODES[k.interp] for k in keys[:-1]], dtype=np.int64)
+    m = n - 1
+    h = np.diff(t)
+    v0, v1 = v[:-1], vin[1:]
+    kinds = np.zeros(m, np.int8)
+    coef = np.zeros((m, MIN_WIDTH))
+    knot_values = np.full(m, np.nan)
+    is_const = code == INTERP_CODES["constant"]
+    is_next = code == INTERP_CODES["step_next"]
+    is_lin = code == INTERP_CODES["linear"]
+    is_bez = code == INTERP_CODES["bezier"]
+    is_ease = code >= len(BASIC_INTERPS)
+    coef[is_const, 0] = v0[is_const]
+    coef[is_next, 0] = v[1:][is_next]
+    knot_values[is_next] = v0[is_next]
+    coef[is_lin, 0] = v0[is_lin]
+    coef[is_lin, 1] = ((v1 - v0) / h)[is_lin]
+    if is_bez.any():
+        idx = np.flatnonzero(is_bez)
+        ho = hout[:-1][idx].copy()
+        hi = hin[1:][idx].copy()
+        hh = h[idx]
+        if c.weighted:
+            a, b = ho[:, 0] / hh, -hi[:, 0] / hh
+            a2, b2 = anti_regression_arrays(a, b, c.anti_regression)
+            ho = _rescale_rows(ho, a, a2, hh, 1.0)
+            hi = _rescale_rows(hi, b, b2, hh, -1.0)
+            third = 1.0 / 3.0
+            poly = (np.abs(a2 - third) <= 1e-12) & (np.abs(b2 - third) <= 1e-12)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                m0, m1 = ho[:, 1] / ho[:, 0], hi[:, 1] / hi[:, 0]
+        else:
+            poly = np.ones(len(idx), bool)
+            m0 = _unweighted_slopes(ho, idx, "out")
+            m1 = _unweighted_slopes(hi, idx + 1, "in")
+        if poly.any():
+            p = idx[poly]
+            data = np.stack([v0[p], v1[p], m0[poly], m1[poly]], axis=1)
+            coef[p, :4] = np.einsum("sij,sj->si", basis.hermite_to_power(h[p]), data)
+        if (~poly).any():
+            q = idx[~poly]
+            kinds[q] = BEZIER
+            hq, iq = ho[~poly], hi[~poly]
+            coef[q, :8] = np.stack([t[q], t[q] + hq[:, 0], t[q + 1] + iq[:, 0], t[q + 1],
+                                    v0[q], v0[q] + hq[:, 1], v1[q] + iq[:, 1], v1[q]], axis=1)
+    if is_ease.any():
+        from . import easing
 
+        for i in np.flatnonzero(is_ease):
+            k = keys[i]
             kinds[i] = EASING
-            coef[i, :7] = (EASING_INTERPS.index(interp), easing.direction_code(interp, k.easing), v0, v1,
+            coef[i, :7] = (EASING_INTERPS.index(k.interp), easing.direction_code(k.interp, k.easing), v0[i], v1[i],
                            k.back, k.amplitude, k.period / c.frames_per_unit)
-        else:  # pragma: no cover - validated on construction
-            raise FormatError(f"unknown interp {interp!r}", key=i, field="interp")
-    if not np.isfinite(knot_values).any():
-        kv = None
-    else:
-        kv = knot_values
-    if not (kinds != POLY).any():
-        coef = coef[:, :4] if not np.any(coef[:, 4:]) else coef
+    kv = knot_values if np.isfinite(knot_values).any() else None
+    if not (kinds != POLY).any() and not np.any(coef[:, 4:]):
+        coef = coef[:, :4]
     # cycle_offset: each side's repetitions join the values the keyed range is approached with
     # (after: v_last - v_first; before: the arriving values, v_in, of the two end keys)
     pre_delta = keys[-1].value_in - keys[0].value_in
     return Piecewise(t, kinds, coef, pre, post, float(delta), kv, float(pre_delta))
 
 
-def _rescale(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:
-    """A handle scaled along its direction from a time extent of ``frac`` to ``new_frac`` of the
+INTERP_CODES = {name: i for i, name in enumerate(INTERPS)}
+
+
+def _rescale_rows(handles: np.ndarray, frac: np.ndarray, new_frac: np.ndarray, h: np.ndarray,
+                  sign: float) -> np.ndarray:
+    """Handles scaled along their direction from a time extent of ``frac`` to ``new_frac`` of the
     segment (a handle without extent grows horizontally)."""
-    if new_frac == frac:
-        return handle
-    if frac > 0:
-        return handle * (new_frac / frac)
-    return np.array([sign * new_frac * h, 0.0])
+    out = handles.copy()
+    change = new_frac != frac
+    grow = change & (frac <= 0)
+    scale = change & (frac > 0)
+    out[scale] *= (new_frac[scale] / frac[scale])[:, None]
+    out[grow, 0] = sign * new_frac[grow] * h[grow]
+    out[grow, 1] = 0.0
+    return out
 
 
-def _unweighted_slope(h: np.ndarray, i: int, side: str) -> float:
-    if h[0] == 0:
-        if h[1] == 0:
-            return 0.0
-        raise FormatError(f"handle {list(map(float, h))!r} is vertical: an unweighted channel needs a finite "
-                          "slope dv/dt", key=i, field=side)
-    return float(h[1] / h[0])
-
+def _unweighted_slopes(handles: np.ndarray, key_index: np.ndarray, side: str) -> np.ndarray:
+    vertical = (handles[:, 0] == 0) & (handles[:, 1] != 0)
+    if vertical.any():
+        j = int(np.flatnonzero(vertical)[0])
+        raise FormatError(f"handle {list(map(float, handles[j]))!r} is vertical: an unweighted channel needs a "
+                          "finite slope dv/dt", key=int(key_index[j]), field=side)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(handles[:, 0] != 0, handles[:, 1] / handles[:, 0], 0.0)
