@@ -196,10 +196,16 @@ def cmd_info(args: argparse.Namespace) -> int:
     return 0
 
 
-def cmd_check(args: argparse.Namespace) -> int:
+def check_one(args: argparse.Namespace) -> int:
     read_clip(args.file, args.clip)
     print("ok")
     return 0
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from . import batch
+
+    return batch.dispatch(args, "check", check_one)
 
 
 def cmd_demo(args: argparse.Namespace) -> int:
@@ -276,9 +282,11 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("--format", choices=("text", "json"), default="text")
     i.add_argument("--clip")
 
-    c = verb("check", cmd_check, "Validate a file: prints ok, or one line naming the problem (exit 1).")
-    c.add_argument("file")
+    c = verb("check", cmd_check, "Validate files: prints ok, or one line naming the problem (exit 1).")
     c.add_argument("--clip")
+    from . import batch
+
+    batch.add_io_arguments(c, transform=False)
 
     verb("demo", cmd_demo, "Sample and summarise the bundled example clips.")
     for extra in _extra_verbs():

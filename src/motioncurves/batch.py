@@ -1,0 +1,392 @@
+"""Batch work: many files through one verb, on every core or on a Dask cluster.
+
+The transforming verbs (``convert``, ``bake``, ``fit``, ``simplify``) and the inspecting ones
+(``report``, ``check``) accept many inputs: globs, directories and list files (``@list.txt``, one
+path per line). With ``--out-dir DIR`` every positional argument is an input and each input's
+output is written to DIR under a name pattern; without it the transforming verbs keep their
+``IN OUT`` form.
+
+Work runs through Dask (dask.distributed): a ``LocalCluster`` of worker processes on the local
+cores for many inputs, or an existing cluster given by ``--scheduler tcp://HOST:PORT``;
+``--workers N`` bounds it. A single input never starts a cluster. Workers read and write files by
+path (shared storage), never through the scheduler's memory: a task is (verb, options, input
+path, output path) and returns a small result record.
+
+Nothing is lost on failure: every output is written atomically by the verb itself (temporary
+file + rename), so an interrupted run (Ctrl-C, a worker killed) leaves complete outputs and no
+partial ones, and ``--resume`` skips inputs whose outputs exist and are newer. A bad file is
+reported, counted and skipped; the run exits 1 at the end if any input failed. A summary (JSON
+and text: per file status, time, key counts, errors) is written beside the outputs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import glob
+import io
+import json
+import os
+import sys
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import FormatError
+
+#: extensions of files a directory input contributes
+INPUT_EXTENSIONS = (".json", ".mc", ".gltf", ".glb", ".bvh", ".csv", ".usd", ".usda", ".usdc", ".ma", ".anim",
+                    ".fbx")
+
+Verb = Callable[[argparse.Namespace], int]
+
+
+class BatchError(Exception):
+    """A mistake in how the batch was asked for (no inputs, bad pattern, ...): exit 1."""
+
+
+@dataclass
+class Job:
+    input: str
+    output: str | None
+
+
+@dataclass
+class Result:
+    input: str
+    output: str | None
+    status: str  # "ok", "error", "skipped"
+    seconds: float = 0.0
+    message: str = ""
+    keys_in: int | None = None
+    keys_out: int | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass
+class Summary:
+    verb: str
+    results: list[Result] = field(default_factory=list)
+    seconds: float = 0.0
+    workers: int = 1
+    scheduler: str = "in-process"
+    interrupted: bool = False
+
+    @property
+    def counts(self) -> dict[str, int]:
+        out = {"ok": 0, "error": 0, "skipped": 0}
+        for r in self.results:
+            out[r.status] = out.get(r.status, 0) + 1
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"verb": self.verb, "seconds": self.seconds, "workers": self.workers, "scheduler": self.scheduler,
+                "interrupted": self.interrupted, "counts": self.counts,
+                "files": [r.to_dict() for r in sorted(self.results, key=lambda r: r.input)]}
+
+    def to_text(self) -> str:
+        c = self.counts
+        lines = [f"motioncurves {self.verb}: {len(self.results)} inputs, {c['ok']} ok, {c['error']} failed, "
+                 f"{c['skipped']} skipped in {self.seconds:.2f} s ({self.scheduler}, {self.workers} workers)"
+                 + (" — INTERRUPTED" if self.interrupted else "")]
+        for r in sorted(self.results, key=lambda r: r.input):
+            keys = ""
+            if r.keys_in is not None:
+                keys = f"  keys {r.keys_in}" + (f" -> {r.keys_out}" if r.keys_out is not None else "")
+            msg = f"  {r.message}" if r.message else ""
+            lines.append(f"{r.status:<8} {r.seconds:7.3f} s  {r.input}{keys}{msg}")
+        return "\n".join(lines) + "\n"
+
+
+# -------------------------------------------------------------------------------------------------
+# inputs and outputs
+# -------------------------------------------------------------------------------------------------
+
+
+def expand_inputs(paths: Sequence[str]) -> list[Path]:
+    """Globs, directories (their motion files, recursively) and ``@list`` files -> sorted unique paths."""
+    found: list[Path] = []
+    for spec in paths:
+        if spec.startswith("@"):
+            lst = Path(spec[1:])
+            try:
+                lines = lst.read_text(encoding="utf-8").splitlines()
+            except OSError as e:
+                raise BatchError(f"{lst}: cannot read the list file: {e.strerror}") from None
+            found.extend(expand_inputs([ln.strip() for ln in lines if ln.strip() and not ln.startswith("#")]))
+            continue
+        p = Path(spec)
+        if p.is_dir():
+            found.extend(q for q in sorted(p.rglob("*")) if q.is_file() and q.suffix.lower() in INPUT_EXTENSIONS
+                         and not q.name.startswith("."))
+        elif any(ch in spec for ch in "*?["):
+            matches = sorted(glob.glob(spec, recursive=True))
+            if not matches:
+                raise BatchError(f"{spec}: no file matches")
+            found.extend(Path(m) for m in matches if Path(m).is_file())
+        else:
+            found.append(p)
+    seen: set[str] = set()
+    unique = []
+    for p in found:
+        key = str(p.resolve()) if p.exists() else str(p)
+        if key not in seen:
+            seen.add(key)
+            unique.append(p)
+    return unique
+
+
+def output_path(src: Path, out_dir: Path, pattern: str, ext: str) -> Path:
+    """The output for ``src``: ``pattern`` with {stem}, {name}, {ext} (with the dot) and {parent}."""
+    try:
+        name = pattern.format(stem=src.stem, name=src.name, ext=ext, parent=src.parent.name)
+    except (KeyError, IndexError, ValueError) as e:
+        raise BatchError(f"bad --name pattern {pattern!r}: {e}; use {{stem}}, {{name}}, {{ext}}, {{parent}}") from None
+    if not name or "/" in name or name in (".", ".."):
+        raise BatchError(f"--name pattern {pattern!r} gives the bad file name {name!r} for {src}")
+    return out_dir / name
+
+
+def up_to_date(src: Path, dst: Path) -> bool:
+    try:
+        return dst.stat().st_mtime >= src.stat().st_mtime and dst.stat().st_size > 0
+    except OSError:
+        return False
+
+
+# -------------------------------------------------------------------------------------------------
+# running one job (in a worker process or in-process)
+# -------------------------------------------------------------------------------------------------
+
+
+def _count_keys(path: str | None) -> int | None:
+    if path is None or not path.lower().endswith(".json") or not os.path.exists(path):
+        return None
+    try:
+        from .format import load
+
+        clip = load(path)
+    except (FormatError, OSError):
+        return None
+    total = 0
+    for ch in clip.channels.values():
+        total += len(getattr(ch, "keys", ()) or getattr(ch, "control", ()))
+    return total
+
+
+def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
+    """Run ``verb`` on one input; every failure becomes an ``error`` result, never an exception."""
+    from .cli import UserError
+
+    start = time.perf_counter()
+    ns = argparse.Namespace(**options)
+    ns.input = job.input
+    ns.file = job.input
+    if job.output is not None:
+        ns.output = job.output
+    out, err = io.StringIO(), io.StringIO()
+    status, message = "ok", ""
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            code = int(verb(ns) or 0)
+        if code != 0:
+            status = "error"
+            message = err.getvalue().strip().splitlines()[-1] if err.getvalue().strip() else f"exit code {code}"
+    except (FormatError, UserError, BatchError) as e:
+        status, message = "error", str(e)
+    except (ValueError, OSError) as e:
+        status, message = "error", f"{job.input}: {e}"
+    except Exception as e:  # a bug must not stop the batch; report it with its type
+        status, message = "error", f"{job.input}: internal error {type(e).__name__}: {e}"
+    res = Result(job.input, job.output, status, time.perf_counter() - start, message)
+    res.keys_in = _count_keys(job.input)
+    if status == "ok":
+        res.keys_out = _count_keys(job.output)
+        first = out.getvalue().strip().splitlines()[0][:200] if out.getvalue().strip() else ""
+        if job.output is None and first and first != "ok":
+            res.message = first
+    return res
+
+
+# -------------------------------------------------------------------------------------------------
+# the batch driver
+# -------------------------------------------------------------------------------------------------
+
+
+def _progress(total: int, verb: str) -> Any:
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=f"motioncurves {verb}", unit="file", file=sys.stderr,
+                disable=total <= 1 or not sys.stderr.isatty() and os.environ.get("MOTIONCURVES_PROGRESS") != "1")
+
+
+def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequence[Job], *,
+              workers: int | None = None, scheduler: str | None = None,
+              on_result: Callable[[Result], None] | None = None) -> Summary:
+    """Run ``jobs`` through ``verb``: in-process for one job, else on a Dask cluster."""
+    summary = Summary(verb_name)
+    start = time.perf_counter()
+    if not jobs:
+        return summary
+    bar = _progress(len(jobs), verb_name)
+
+    def record(res: Result) -> None:
+        summary.results.append(res)
+        bar.update(1)
+        if on_result is not None:
+            on_result(res)
+
+    try:
+        if len(jobs) == 1 and scheduler is None:
+            record(run_job(verb, options, jobs[0]))
+        else:
+            _run_dask(verb, options, jobs, workers, scheduler, summary, record)
+    except KeyboardInterrupt:
+        summary.interrupted = True
+    finally:
+        bar.close()
+        summary.seconds = time.perf_counter() - start
+    return summary
+
+
+def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers: int | None,
+              scheduler: str | None, summary: Summary, record: Callable[[Result], None]) -> None:
+    import logging
+
+    from dask.distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if scheduler is not None:
+        client = Client(scheduler, timeout="20s")
+        summary.scheduler = scheduler
+        summary.workers = len(client.scheduler_info().get("workers", {}))
+    else:
+        n = workers or os.cpu_count() or 1
+        n = max(1, min(n, len(jobs)))
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
+        client = Client(cluster)
+        summary.scheduler = "dask LocalCluster"
+        summary.workers = n
+    futures = []
+    try:
+        futures = client.map(run_job, [verb] * len(jobs), [options] * len(jobs), list(jobs), pure=False,
+                             retries=2, key=[f"motioncurves-{i}-{Path(j.input).name}" for i, j in enumerate(jobs)])
+        by_key = {f.key: j for f, j in zip(futures, jobs, strict=True)}
+        for fut in as_completed(futures):
+            try:
+                record(fut.result())
+            except Exception as e:  # the task itself could not run (worker lost too often, ...)
+                job = by_key[fut.key]
+                record(Result(job.input, job.output, "error", 0.0, f"{job.input}: task failed: {e}"))
+    except KeyboardInterrupt:
+        client.cancel(futures)
+        raise
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+# -------------------------------------------------------------------------------------------------
+# CLI glue
+# -------------------------------------------------------------------------------------------------
+
+
+def add_io_arguments(parser: argparse.ArgumentParser, *, transform: bool, default_ext: str = ".json") -> None:
+    """Positionals and batch options for a verb: ``IN OUT`` (transform) or ``FILE`` (inspect)."""
+    if transform:
+        parser.add_argument("paths", nargs="+", metavar="IN [OUT]",
+                            help="IN OUT; with --out-dir, every path is an input (globs, folders, @list files)")
+    else:
+        parser.add_argument("paths", nargs="+", metavar="FILE",
+                            help="one file, or many (globs, folders, @list files)")
+    g = parser.add_argument_group("batch")
+    g.add_argument("--out-dir", metavar="DIR", help="write one output per input into DIR (many inputs)")
+    g.add_argument("--name", metavar="PATTERN", default="{stem}{ext}",
+                   help="output name pattern in --out-dir: {stem} {name} {ext} {parent} (default {stem}{ext})")
+    g.add_argument("--workers", type=int, metavar="N", help="at most N parallel workers (default: all cores)")
+    g.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="send the work to an existing Dask cluster")
+    g.add_argument("--resume", action="store_true", help="skip inputs whose outputs are complete and newer")
+    g.add_argument("--summary", metavar="PATH", help="where to write the JSON summary (default DIR/summary.json)")
+    parser.set_defaults(_batch_transform=transform, _batch_ext=default_ext)
+
+
+def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str | None = None) -> int:
+    """Run a verb declared with :func:`add_io_arguments` on one input or many."""
+    from .cli import UserError
+
+    transform = args._batch_transform
+    paths: list[str] = list(args.paths)
+    if args.workers is not None and args.workers < 1:
+        raise UserError("--workers must be >= 1")
+    options = {k: v for k, v in vars(args).items() if k not in ("paths", "func")}
+    if args.out_dir is None:
+        single = (len(paths) == 2) if transform else (len(paths) == 1 and not _is_multi(paths[0]))
+        if single and args.scheduler is None:
+            if transform:
+                args.input, args.output = paths
+                args.file = paths[0]
+            else:
+                args.file = args.input = paths[0]
+            return int(verb(args) or 0)
+        if transform:
+            raise UserError(f"expected IN OUT, got {len(paths)} paths; for many inputs give --out-dir DIR")
+    inputs = expand_inputs(paths)
+    if not inputs:
+        raise UserError("no input files")
+    out_dir = Path(args.out_dir) if args.out_dir else None
+    if out_dir is not None:
+        try:
+            out_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise UserError(f"{out_dir}: cannot create the output folder: {e.strerror}") from None
+    out_ext = ext or args._batch_ext
+    jobs: list[Job] = []
+    skipped: list[Result] = []
+    seen_out: dict[str, str] = {}
+    for src in inputs:
+        dst = output_path(src, out_dir, args.name, out_ext) if (out_dir is not None and transform) else None
+        if dst is not None:
+            if str(dst) in seen_out:
+                raise UserError(f"{src} and {seen_out[str(dst)]} would both write {dst}; use --name with {{parent}}")
+            seen_out[str(dst)] = str(src)
+            if args.resume and up_to_date(src, dst):
+                skipped.append(Result(str(src), str(dst), "skipped", 0.0, "output complete and newer"))
+                continue
+        jobs.append(Job(str(src), None if dst is None else str(dst)))
+    summary = run_batch(verb_name, verb, options, jobs, workers=args.workers, scheduler=args.scheduler)
+    summary.results.extend(skipped)
+    _write_summary(summary, args, out_dir)
+    if summary.interrupted:
+        print(f"motioncurves {verb_name}: interrupted; complete outputs are kept, rerun with --resume",
+              file=sys.stderr)
+        return 130
+    return 1 if summary.counts["error"] else 0
+
+
+def _is_multi(path: str) -> bool:
+    return path.startswith("@") or any(ch in path for ch in "*?[") or Path(path).is_dir()
+
+
+def _write_summary(summary: Summary, args: argparse.Namespace, out_dir: Path | None) -> None:
+    """The summary as JSON and text beside the outputs (or --summary PATH); on stderr otherwise."""
+    from .format import write_atomic
+
+    text = summary.to_text()
+    target = Path(args.summary) if args.summary else (out_dir / "summary.json" if out_dir is not None else None)
+    if target is None:
+        sys.stderr.write(text)
+        return
+    write_atomic(target, json.dumps(summary.to_dict(), indent=1) + "\n")
+    write_atomic(target.with_suffix(".txt"), text)
+    print(text.splitlines()[0] + f" (summary: {target})", file=sys.stderr)
+
+
+def jobs_for(inputs: Iterable[Path], out_dir: Path, pattern: str = "{stem}{ext}", ext: str = ".json") -> list[Job]:
+    """Jobs writing each input's output into ``out_dir`` (for library use)."""
+    return [Job(str(p), str(output_path(p, out_dir, pattern, ext))) for p in inputs]
