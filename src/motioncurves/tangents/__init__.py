@@ -19,7 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..extrapolation import Extrapolation
-from ..keys import BLENDER_TANGENTS, CLASSIC_TANGENTS, Key
+from ..keys import BLENDER_TANGENTS, CLASSIC_TANGENTS, MAYA_TANGENTS, Key
 from . import explicit
 
 __all__ = ["resolve"]
@@ -45,7 +45,13 @@ def resolve(
         from . import classic
 
         classic.resolve_classic(keys, t, v, vin, hin, hout, pre=pre, post=post)
-    if modes & set(BLENDER_TANGENTS):
+    if modes & set(MAYA_TANGENTS):
+        from . import maya
+
+        maya.resolve_maya(keys, t, v, vin, hin, hout)
+    # Blender's handle pass also touches vector sides (re-solved where they bound a smoothing run,
+    # mirrored at curve ends) and aligned sides next to vector ones; it returns early otherwise.
+    if modes & set(BLENDER_TANGENTS) or "vector" in modes:
         from . import blender
 
         blender.resolve_auto(keys, t, v, vin, hin, hout, pre=pre, post=post, smoothing=auto_smoothing)
