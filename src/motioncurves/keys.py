@@ -25,7 +25,8 @@ INTERPS = BASIC_INTERPS + EASING_INTERPS
 EXPLICIT_TANGENTS = ("free", "aligned", "vector", "flat")
 BLENDER_TANGENTS = ("auto", "auto_clamped")
 CLASSIC_TANGENTS = ("catmull_rom", "cardinal", "tcb", "monotone", "natural", "plateau")
-TANGENTS = EXPLICIT_TANGENTS + BLENDER_TANGENTS + CLASSIC_TANGENTS
+MAYA_TANGENTS = ("maya_spline", "maya_clamped", "maya_auto")
+TANGENTS = EXPLICIT_TANGENTS + BLENDER_TANGENTS + CLASSIC_TANGENTS + MAYA_TANGENTS
 #: Modes whose handles come from the file (they must be present there).
 GIVEN_TANGENTS = ("free", "aligned")
 
@@ -84,16 +85,22 @@ class Key:
         meta: Mapping[str, Any] | None = None,
     ) -> None:
         pair = (tangent, tangent) if isinstance(tangent, str) else (str(tangent[0]), str(tangent[1]))
-        fields = {
-            "t": float(t), "v": float(v), "interp": interp, "tangent": pair,
-            "in_handle": None if in_handle is None else (float(in_handle[0]), float(in_handle[1])),
-            "out_handle": None if out_handle is None else (float(out_handle[0]), float(out_handle[1])),
-            "v_in": None if v_in is None else float(v_in), "easing": easing, "back": float(back),
-            "amplitude": float(amplitude), "period": float(period), "tension": float(tension),
-            "continuity": float(continuity), "bias": float(bias), "meta": meta,
-        }
-        for name, value in fields.items():
-            object.__setattr__(self, name, value)
+        s = object.__setattr__
+        s(self, "t", float(t))
+        s(self, "v", float(v))
+        s(self, "interp", interp)
+        s(self, "tangent", pair)
+        s(self, "in_handle", None if in_handle is None else (float(in_handle[0]), float(in_handle[1])))
+        s(self, "out_handle", None if out_handle is None else (float(out_handle[0]), float(out_handle[1])))
+        s(self, "v_in", None if v_in is None else float(v_in))
+        s(self, "easing", easing)
+        s(self, "back", float(back))
+        s(self, "amplitude", float(amplitude))
+        s(self, "period", float(period))
+        s(self, "tension", float(tension))
+        s(self, "continuity", float(continuity))
+        s(self, "bias", float(bias))
+        s(self, "meta", meta)
 
     @property
     def value_in(self) -> float:

@@ -22,14 +22,31 @@ from ..errors import FormatError
 #: format name -> file extensions
 FORMATS: dict[str, tuple[str, ...]] = {
     "motioncurves": (".json", ".mc"),
+    "gltf": (".gltf", ".glb"),
+    "bvh": (".bvh",),
+    "csv": (".csv",),
+    "usd": (".usda", ".usdc", ".usd"),
+    "maya": (".ma", ".anim"),
+    "fbx": (".fbx",),
 }
 #: format name -> "module:function" returning a Clip or a dict of clips
 READERS: dict[str, str] = {
     "motioncurves": "motioncurves.format:load",
+    "gltf": "motioncurves.io.gltf:read_gltf",
+    "bvh": "motioncurves.io.bvh:read_bvh",
+    "csv": "motioncurves.io.csv:read_csv",
+    "usd": "motioncurves.io.usd:read_usd",
+    "maya": "motioncurves.io.maya:read_maya",
+    "fbx": "motioncurves.io.fbx:read_fbx",
 }
 #: format name -> "module:function" taking (clip, path)
 WRITERS: dict[str, str] = {
     "motioncurves": "motioncurves.format:save",
+    "gltf": "motioncurves.io.gltf:write_gltf",
+    "bvh": "motioncurves.io.bvh:write_bvh",
+    "csv": "motioncurves.io.csv:write_csv",
+    "usd": "motioncurves.io.usd:write_usd",
+    "maya": "motioncurves.io.maya:write_maya",
 }
 
 
@@ -76,3 +93,15 @@ def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None
     if name not in WRITERS:
         raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
     return _resolve(WRITERS[name])(clip, path, **options)
+
+
+#: public readers and writers, imported on first use: ``mc.io.read_gltf`` etc.
+_PUBLIC = {"read_gltf": "gltf", "write_gltf": "gltf", "read_bvh": "bvh", "write_bvh": "bvh",
+           "read_csv": "csv", "write_csv": "csv", "read_usd": "usd", "write_usd": "usd",
+           "read_maya": "maya", "write_maya": "maya", "read_fbx": "fbx"}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _PUBLIC:
+        return getattr(importlib.import_module(f"{__name__}.{_PUBLIC[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

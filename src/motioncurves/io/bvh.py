@@ -1,0 +1,506 @@
+"""BVH motion capture (Biovision Hierarchy): import and export.
+
+:func:`read_bvh` makes one dense channel per joint channel, named ``JOINT.CHANNEL``
+(``Hips.Xposition``, ``LeftArm.Zrotation``), with one ``linear`` key per frame at t = 0, 1, ...
+(``time_unit`` ``frame``) and the clip's fps from ``Frame Time`` (snapped to the whole or NTSC rate
+the printed frame time stands for: ``0.033333`` is 30 fps, ``.0083333`` is 120). Rotation
+channels carry ``unit="degree"`` and ``rotation_order`` = the order of that joint's rotation
+channels in the file (``"ZXY"``: the channels read Zrotation Xrotation Yrotation); position
+channels carry the file's length unit when the caller names it (BVH does not record one). The
+hierarchy (joint names, parents, children, offsets, channel lists, End Sites), the frame count and
+frame time and the number of decimals printed per column go into ``clip.meta["bvh"]`` (plain JSON).
+
+The parser takes any channel order, ``End Site`` blocks, CRLF line ends, tabs, frame times
+without a leading zero, and reads the MOTION block with numpy in one pass. Malformed files
+(unbalanced braces, a CHANNELS count that does not match its names, unknown channels, missing
+OFFSET, ragged or missing frame rows, non-numbers) raise :class:`~motioncurves.errors.FormatError`
+with the file and line number.
+
+:func:`write_bvh` writes a clip back with the hierarchy from its meta; each column is printed with
+the file's own number of decimals when known (else the shortest exact ``repr``), so
+BVH -> clip -> BVH -> clip is bitwise stable.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..clip import Clip
+from ..curve import Curve
+from ..errors import FormatError
+from .csv import keyed_curve, numeric_table, read_bytes
+
+__all__ = ["read_bvh", "write_bvh", "CHANNEL_NAMES"]
+
+CHANNEL_NAMES = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
+_CANON = {c.lower(): c for c in CHANNEL_NAMES}
+
+_MOTION = re.compile(rb"^[ \t]*MOTION[ \t]*\r?$", re.M)
+_FRAMES = re.compile(rb"^[ \t]*Frames[ \t]*:[ \t]*(\S*)[ \t]*\r?$")
+_FTIME = re.compile(rb"^[ \t]*Frame[ \t]+Time[ \t]*:[ \t]*(\S*)[ \t]*\r?$")
+
+
+def _decode(raw: bytes) -> str:
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError:
+        return raw.decode("latin-1")
+
+
+def snap_fps(frame_time: float, text: str | None = None) -> float:
+    """The frame rate a printed frame time stands for (30 for 0.0333333, 120 for .0083333)."""
+    fps = 1.0 / frame_time
+    decimals = 7
+    if text is not None and "." in text and "e" not in text.lower():
+        decimals = len(text.split(".", 1)[1])
+    tol = 10.0**-decimals
+    for cand in (round(fps), 24000 / 1001, 30000 / 1001, 60000 / 1001, 120000 / 1001):
+        if cand > 0 and abs(1.0 / cand - frame_time) < tol and abs(cand - fps) <= 1e-3 * fps:
+            return float(cand)
+    return fps
+
+
+# -------------------------------------------------------------------------------------------------
+# hierarchy
+# -------------------------------------------------------------------------------------------------
+
+
+class _Tokens:
+    """The hierarchy's tokens with their line numbers; JOINT/ROOT names are the rest of the line."""
+
+    def __init__(self, text: str, file: str) -> None:
+        self.file = file
+        self.items: list[tuple[str, int]] = []
+        for no, line in enumerate(text.splitlines(), start=1):  # one loop per hierarchy line
+            parts = line.split()
+            if not parts:
+                continue
+            if parts[0] in ("ROOT", "JOINT"):
+                name = line.strip()[len(parts[0]) :].strip()
+                opens = name.endswith("{")
+                if opens:
+                    name = name[:-1].rstrip()
+                self.items.append((parts[0], no))
+                self.items.append(("\0" + name, no))  # a name, whatever it holds
+                if opens:
+                    self.items.append(("{", no))
+            else:
+                self.items.extend((p, no) for p in parts)
+        self.pos = 0
+        self.last_line = text.count("\n") + 1
+
+    def error(self, message: str, line: int | None = None) -> FormatError:
+        if line is None:
+            line = self.items[self.pos][1] if self.pos < len(self.items) else self.last_line
+        return FormatError(f"line {line}: {message}", file=self.file)
+
+    def peek(self) -> str | None:
+        return self.items[self.pos][0] if self.pos < len(self.items) else None
+
+    def next(self, what: str) -> tuple[str, int]:
+        if self.pos >= len(self.items):
+            raise self.error(f"the hierarchy ends early: expected {what}")
+        tok = self.items[self.pos]
+        self.pos += 1
+        return tok
+
+    def expect(self, word: str) -> int:
+        tok, line = self.next(repr(word))
+        if tok != word:
+            raise self.error(f"expected {word!r}, found {_show(tok)}", line)
+        return line
+
+    def number(self, what: str) -> float:
+        tok, line = self.next(what)
+        try:
+            x = float(tok)
+        except ValueError:
+            raise self.error(f"expected {what} (a number), found {_show(tok)}", line) from None
+        if not math.isfinite(x):
+            raise self.error(f"{what} must be finite, found {tok}", line)
+        return x
+
+
+def _show(tok: str) -> str:
+    return repr(tok[1:]) if tok.startswith("\0") else repr(tok)
+
+
+def _parse_hierarchy(text: str, file: str) -> list[dict[str, Any]]:
+    tk = _Tokens(text, file)
+    tk.expect("HIERARCHY")
+    joints: list[dict[str, Any]] = []
+    names: dict[str, int] = {}
+
+    def joint(parent: int | None, kw_line: int) -> None:
+        tok, line = tk.next("a joint name")
+        if not tok.startswith("\0") or not tok[1:]:
+            raise tk.error("a ROOT/JOINT needs a name", kw_line)
+        name = tok[1:]
+        if name in names:
+            raise tk.error(
+                f"duplicate joint name {name!r} (first at line {joints[names[name]]['line']})", line
+            )
+        index = len(joints)
+        names[name] = index
+        j: dict[str, Any] = {
+            "name": name,
+            "parent": None if parent is None else joints[parent]["name"],
+            "offset": None,
+            "channels": [],
+            "children": [],
+            "end_sites": [],
+            "line": line,
+        }
+        joints.append(j)
+        if parent is not None:
+            joints[parent]["children"].append(name)
+        tk.expect("{")
+        while True:
+            tok, line = tk.next(f"'}}' closing joint {name!r}")
+            if tok == "OFFSET":
+                if j["offset"] is not None:
+                    raise tk.error(f"joint {name!r} has a second OFFSET", line)
+                j["offset"] = [tk.number("an OFFSET value") for _ in range(3)]
+            elif tok == "CHANNELS":
+                if j["channels"]:
+                    raise tk.error(f"joint {name!r} has a second CHANNELS line", line)
+                ntok, nline = tk.next("the channel count")
+                if not ntok.isdigit():
+                    raise tk.error(f"CHANNELS needs a count, found {_show(ntok)}", nline)
+                for _ in range(int(ntok)):
+                    ctok, cline = tk.next("a channel name")
+                    canon = _CANON.get(ctok.lower())
+                    if canon is None:
+                        raise tk.error(
+                            f"joint {name!r}: {_show(ctok)} is not a channel (CHANNELS {ntok} "
+                            f"needs {ntok} of {', '.join(CHANNEL_NAMES)})",
+                            cline,
+                        )
+                    if canon in j["channels"]:
+                        raise tk.error(f"joint {name!r}: channel {canon} appears twice", cline)
+                    j["channels"].append(canon)
+                nxt = tk.peek()
+                if nxt is not None and _CANON.get(nxt.lower()) is not None:
+                    raise tk.error(f"joint {name!r}: CHANNELS {ntok} is followed by more channel names")
+            elif tok == "JOINT":
+                joint(index, line)
+            elif tok == "End":
+                tk.expect("Site")
+                tk.expect("{")
+                tk.expect("OFFSET")
+                j["end_sites"].append([tk.number("an End Site OFFSET value") for _ in range(3)])
+                tk.expect("}")
+            elif tok == "}":
+                break
+            else:
+                raise tk.error(
+                    f"unexpected {_show(tok)} in joint {name!r} (expected OFFSET, CHANNELS, "
+                    "JOINT, End Site or '}')",
+                    line,
+                )
+        if j["offset"] is None:
+            raise tk.error(f"joint {name!r} has no OFFSET", j["line"])
+
+    if tk.peek() != "ROOT":
+        raise tk.error("expected ROOT after HIERARCHY")
+    try:
+        while tk.peek() == "ROOT":
+            _, line = tk.next("ROOT")
+            joint(None, line)
+    except RecursionError:
+        raise tk.error("the hierarchy is nested too deeply") from None
+    if tk.pos < len(tk.items):
+        tok, line = tk.items[tk.pos]
+        raise tk.error(f"unexpected {_show(tok)} after the hierarchy (unbalanced braces?)", line)
+    for j in joints:
+        del j["line"]
+        rot = "".join(c[0] for c in j["channels"] if c.endswith("rotation"))
+        j["rotation_order"] = rot or None
+    return joints
+
+
+# -------------------------------------------------------------------------------------------------
+# reading
+# -------------------------------------------------------------------------------------------------
+
+
+def _column_decimals(tokens: np.ndarray, shape: tuple[int, int]) -> list[int] | None:
+    """Digits after the point, the most in each column (None when any number has an exponent)."""
+    if tokens.size != shape[0] * shape[1] or not shape[0]:
+        return None
+    if np.any(np.char.find(tokens, b"e") >= 0) or np.any(np.char.find(tokens, b"E") >= 0):
+        return None
+    length = np.char.str_len(tokens)
+    dot = np.char.find(tokens, b".")
+    dec = np.where(dot >= 0, length - dot - 1, 0).reshape(shape)
+    return [int(x) for x in dec.max(axis=0)]
+
+
+def read_bvh(path: str | os.PathLike[str], length_unit: str | None = None) -> Clip:
+    """Read a BVH file into a clip of dense per-frame channels (see the module docstring)."""
+    file = str(path)
+    raw = read_bytes(path)
+    if raw.startswith(b"\xef\xbb\xbf"):
+        raw = raw[3:]
+    if not raw.strip():
+        raise FormatError("the file is empty", file=file)
+    m = _MOTION.search(raw)
+    if m is None:
+        if not raw.lstrip().startswith(b"HIERARCHY"):
+            raise FormatError("not a BVH file: it does not start with HIERARCHY", file=file)
+        _parse_hierarchy(_decode(raw), file)  # a broken hierarchy is the first problem to report
+        last = raw.count(b"\n") + 1
+        raise FormatError(f"line {last}: no MOTION section (the file is truncated?)", file=file)
+    hier_text = _decode(raw[: m.start()])
+    joints = _parse_hierarchy(hier_text, file)
+    motion_line = raw.count(b"\n", 0, m.start()) + 1
+    # "Frames:" and "Frame Time:" on the next non-blank lines
+    nl = raw.find(b"\n", m.end())
+    pos = len(raw) if nl < 0 else nl + 1
+    line_no = motion_line
+    header: list[tuple[bytes, int]] = []
+    while len(header) < 2:
+        if pos >= len(raw):
+            raise FormatError(
+                f'line {line_no}: the MOTION section ends before "Frames:" and "Frame Time:"',
+                file=file,
+            )
+        line_no += 1
+        nl = raw.find(b"\n", pos)
+        end = len(raw) if nl < 0 else nl
+        line = raw[pos:end]
+        pos = end + 1
+        if line.strip():
+            header.append((line, line_no))
+    if _FTIME.match(header[0][0]) and _FRAMES.match(header[1][0]):
+        header.reverse()
+    (fl, fno), (tl, tno) = header
+    fm = _FRAMES.match(fl)
+    if fm is None or not fm.group(1).isdigit():
+        raise FormatError(
+            f'line {fno}: expected "Frames: N", found {fl.decode("latin-1").strip()!r}',
+            file=file,
+        )
+    n_frames = int(fm.group(1))
+    tm = _FTIME.match(tl)
+    ft_text = tm.group(1).decode("latin-1") if tm else ""
+    try:
+        frame_time = float(ft_text)
+    except ValueError:
+        frame_time = math.nan
+    if tm is None or not math.isfinite(frame_time) or frame_time <= 0:
+        raise FormatError(
+            f'line {tno}: expected "Frame Time: SECONDS" (> 0), found {tl.decode("latin-1").strip()!r}',
+            file=file,
+        )
+    n_channels = sum(len(j["channels"]) for j in joints)
+    if n_channels == 0:
+        raise FormatError("the hierarchy declares no CHANNELS", file=file)
+    if n_frames == 0:
+        raise FormatError(f"line {fno}: the file holds no frames (Frames: 0)", file=file)
+    data = raw[pos:] if pos < len(raw) else b""
+    table, lines, tokens = numeric_table(
+        data, sep=None, first_line=line_no + 1, file=file, columns=n_channels, what="frame"
+    )
+    if len(table) != n_frames:
+        if len(table) < n_frames:
+            end = raw.count(b"\n") + 1
+            raise FormatError(
+                f'line {end}: the file ends after {len(table)} frame rows; "Frames: {n_frames}" '
+                f"(line {fno}) declares {n_frames} (truncated?)",
+                file=file,
+            )
+        raise FormatError(
+            f"line {lines[n_frames]}: more frame rows than the {n_frames} declared on line {fno}",
+            file=file,
+        )
+    decimals = _column_decimals(tokens, table.shape)
+    fps = snap_fps(frame_time, ft_text)
+    times = np.arange(n_frames, dtype=float).tolist()
+    channels: dict[str, Curve] = {}
+    col = 0
+    for j in joints:  # one loop per joint, then per channel
+        order = j["rotation_order"]
+        for ch in j["channels"]:
+            rot = ch.endswith("rotation")
+            channels[f"{j['name']}.{ch}"] = keyed_curve(
+                times,
+                table[:, col].tolist(),
+                "linear",
+                unit="degree" if rot else length_unit,
+                rotation_order=order if rot else None,
+            )
+            col += 1
+    meta: dict[str, Any] = {
+        "source": {"format": "bvh", "file": Path(path).name},
+        "bvh": {
+            "joints": joints,
+            "frames": n_frames,
+            "frame_time": frame_time,
+            "frame_time_text": ft_text,
+            "decimals": decimals,
+            "length_unit": length_unit,
+        },
+    }
+    return Clip(channels, fps=fps, time_unit="frame", meta=meta)
+
+
+# -------------------------------------------------------------------------------------------------
+# writing
+# -------------------------------------------------------------------------------------------------
+
+
+def _num(x: float) -> str:
+    return repr(float(x))
+
+
+def _hierarchy_text(joints: list[Mapping[str, Any]], file: str) -> str:
+    by_name = {j["name"]: j for j in joints}
+    out: list[str] = ["HIERARCHY"]
+
+    def emit(j: Mapping[str, Any], depth: int) -> None:
+        pad = "\t" * depth
+        out.append(f"{pad}{'ROOT' if j.get('parent') is None else 'JOINT'} {j['name']}")
+        out.append(pad + "{")
+        out.append(f"{pad}\tOFFSET {' '.join(_num(x) for x in j['offset'])}")
+        if j["channels"]:
+            out.append(f"{pad}\tCHANNELS {len(j['channels'])} {' '.join(j['channels'])}")
+        for c in j.get("children", []):
+            if c not in by_name:
+                raise FormatError(
+                    f"the BVH hierarchy in meta names an unknown child joint {c!r}",
+                    file=file,
+                    field="meta.bvh.joints",
+                )
+            emit(by_name[c], depth + 1)
+        for site in j.get("end_sites", []):
+            out.append(f"{pad}\tEnd Site")
+            out.append(pad + "\t{")
+            out.append(f"{pad}\t\tOFFSET {' '.join(_num(x) for x in site)}")
+            out.append(pad + "\t}")
+        out.append(pad + "}")
+
+    for j in joints:
+        if j.get("parent") is None:
+            emit(j, 0)
+    return "\n".join(out) + "\n"
+
+
+def _check_joints(joints: Any, file: str) -> list[Mapping[str, Any]]:
+    if not isinstance(joints, list) or not joints:
+        raise FormatError(
+            "the clip's meta holds no BVH hierarchy (meta.bvh.joints): read it from a BVH file "
+            "to keep the skeleton",
+            file=file,
+            field="meta.bvh.joints",
+        )
+    for i, j in enumerate(joints):
+        ok = (
+            isinstance(j, Mapping)
+            and isinstance(j.get("name"), str)
+            and isinstance(j.get("channels"), list)
+            and isinstance(j.get("offset"), list)
+            and len(j["offset"]) == 3
+            and all(c in CHANNEL_NAMES for c in j["channels"])
+        )
+        if not ok:
+            raise FormatError(
+                f"meta.bvh.joints[{i}] is not a joint (name, offset, channels)",
+                file=file,
+                field="meta.bvh.joints",
+            )
+    return joints
+
+
+def write_bvh(clip: Clip, path: str | os.PathLike[str], precision: int | str | None = None) -> None:
+    """Write ``clip`` as BVH (atomically) with the hierarchy kept in ``clip.meta["bvh"]``.
+
+    Frames are the whole frames of the keyed range, at the clip's fps. ``precision``: digits after
+    the point for every value; ``"repr"`` for the shortest exact text; ``None`` (default) for the
+    source file's digits per column when the clip came from BVH, else ``"repr"``.
+    """
+    from ..format import write_atomic
+
+    file = str(path)
+    bvh = (clip.meta or {}).get("bvh") if isinstance(clip.meta, Mapping) else None
+    if not isinstance(bvh, Mapping):
+        raise FormatError(
+            "the clip's meta holds no BVH hierarchy (meta.bvh): read it from a BVH file to keep the skeleton",
+            file=file,
+            field="meta.bvh",
+        )
+    joints = _check_joints(bvh.get("joints"), file)
+    names = [f"{j['name']}.{c}" for j in joints for c in j["channels"]]
+    missing = [n for n in names if n not in clip.channels]
+    if missing:
+        raise FormatError(
+            f"the clip has no channel {missing[0]!r} for the BVH hierarchy"
+            + (f" (and {len(missing) - 1} more)" if len(missing) > 1 else ""),
+            file=file,
+            channel=missing[0],
+        )
+    lo, hi = clip.time_range
+    per = 1.0 if clip.time_unit == "frame" else clip.fps
+    f0, f1 = math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9)
+    frames = np.arange(f0, f1 + 1, dtype=float)
+    times = frames if clip.time_unit == "frame" else frames / clip.fps
+    values = np.empty((len(names), len(times)))
+    for r, n in enumerate(names):  # one loop per channel
+        ch = clip.channels[n]
+        if isinstance(ch, Curve) and len(ch.keys) == len(times) and np.array_equal(ch.times, times):
+            values[r] = ch.values  # the keys themselves: exact whatever the interpolation
+        else:
+            values[r] = np.asarray(ch(times), dtype=float)
+    if not np.all(np.isfinite(values)):
+        r = int(np.argwhere(~np.isfinite(values))[0][0])
+        raise FormatError("a value is not finite", file=file, channel=names[r])
+    # number formats, per column
+    decs: list[int | None]
+    if precision is None:
+        known = bvh.get("decimals")
+        if isinstance(known, list) and len(known) == len(names) and all(isinstance(d, int) for d in known):
+            decs = list(known)
+        else:
+            decs = [None] * len(names)
+    elif precision == "repr":
+        decs = [None] * len(names)
+    elif isinstance(precision, int) and not isinstance(precision, bool) and 0 <= precision <= 17:
+        decs = [precision] * len(names)
+    else:
+        raise FormatError(f"precision must be 0..17, 'repr' or None, got {precision!r}", file=file)
+    cols = np.empty((len(times), len(names)), dtype=object)
+    for r, d in enumerate(decs):  # one loop per channel; map() formats the column in C
+        col = values[r].tolist()
+        cols[:, r] = list(map(repr, col)) if d is None else list(map(f"%.{d}f".__mod__, col))
+    seps = np.full(cols.shape, " ", dtype=object)
+    seps[:, -1] = "\n"
+    flat = np.empty(2 * cols.size, dtype=object)
+    flat[0::2] = cols.ravel()
+    flat[1::2] = seps.ravel()
+    ft_text = bvh.get("frame_time_text")
+    ft_val = bvh.get("frame_time")
+    if (
+        isinstance(ft_text, str)
+        and isinstance(ft_val, (int, float))
+        and ft_val > 0
+        and snap_fps(float(ft_val), ft_text) == clip.fps
+    ):
+        frame_time = ft_text
+    else:
+        frame_time = f"{1.0 / clip.fps:.7f}"
+    text = (
+        _hierarchy_text(joints, file)
+        + f"MOTION\nFrames: {len(times)}\nFrame Time: {frame_time}\n"
+        + "".join(flat.tolist())
+    )
+    try:
+        write_atomic(path, text)
+    except OSError as e:
+        raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None

@@ -1,0 +1,277 @@
+"""CSV: one column per channel, one row per time.
+
+The file is ``time,NAME,NAME,...`` followed by one row of numbers per time::
+
+    time,ball.tx,ball.ty
+    0,0.0,1.0
+    1,0.25,0.9375
+
+:func:`read_csv` makes one key per row and column (``linear`` or ``constant``, chosen by
+``interp``), in ``time_unit`` with ``fps``. :func:`write_csv` samples every channel (rotations as
+``NAME.x`` ... ``NAME.w``) at given times, given frames, or by default at every whole frame of the
+keyed range, and prints each number with ``repr`` (the shortest text that reads back to the same
+float), so export -> import is exact.
+
+Refused, with the line number (and column): a missing or bad header, duplicate or empty names,
+ragged rows, empty or non-numeric cells, NaN and infinities, and times that do not strictly
+increase. The numbers are parsed with numpy in one pass (no Python loop per value or row);
+:func:`numeric_table` is shared with the BVH reader.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..clip import TIME_UNITS, Clip
+from ..curve import Curve
+from ..errors import FormatError
+from ..keys import Key
+
+__all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve"]
+
+#: key interpolations a CSV import can make
+CSV_INTERPS = ("linear", "constant")
+
+_SPACE = np.array([ord(c) for c in " \t\r\n\v\f"], dtype=np.uint8)
+
+
+def read_bytes(path: str | os.PathLike[str]) -> bytes:
+    """The file's bytes, or a FormatError naming the file."""
+    p = Path(path)
+    try:
+        return p.read_bytes()
+    except FileNotFoundError:
+        raise FormatError("no such file", file=str(p)) from None
+    except IsADirectoryError:
+        raise FormatError("is a directory, not a file", file=str(p)) from None
+    except OSError as e:
+        raise FormatError(f"cannot read: {e.strerror or e}", file=str(p)) from None
+
+
+def numeric_table(
+    data: bytes,
+    *,
+    sep: str | None,
+    first_line: int,
+    file: str | None,
+    columns: int | None = None,
+    what: str = "row",
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Parse rows of numbers in one vectorised pass.
+
+    ``data`` is the text of the rows (blank lines are skipped), ``sep`` ``","`` or ``None`` for
+    whitespace; ``first_line`` the file's line number of the first line of ``data``. Returns the
+    (rows, columns) float array, the file line number of every row and the cells' text (bytes).
+    Every row must have the same number of cells (``columns`` when given); every cell must be a
+    finite number.
+    """
+    buf = np.frombuffer(data, dtype=np.uint8)
+    nl_pos = np.flatnonzero(buf == 10)
+    n_lines = len(nl_pos) + 1
+    is_space = np.isin(buf, _SPACE)
+    starts = ~is_space
+    starts[1:] &= is_space[:-1]
+    start_line = np.searchsorted(nl_pos, np.flatnonzero(starts))  # newlines before each token start
+    filled = np.bincount(start_line, minlength=n_lines) > 0  # non-blank lines
+    if sep is None:
+        cells = np.bincount(start_line, minlength=n_lines)
+    else:
+        sep_line = np.searchsorted(nl_pos, np.flatnonzero(buf == ord(sep)))
+        cells = np.bincount(sep_line, minlength=n_lines) + 1
+    rows = np.flatnonzero(filled)
+    if len(rows) == 0:
+        return np.zeros((0, columns or 0)), np.zeros(0, np.int64), np.zeros(0, "S1")
+    width = int(cells[rows[0]]) if columns is None else columns
+    bad = np.flatnonzero(cells[rows] != width)
+    if len(bad):
+        r = rows[bad[0]]
+        raise FormatError(
+            f"line {r + first_line}: {what} has {cells[r]} values, expected {width}",
+            file=file,
+        )
+    if sep is None:
+        tokens = np.array(data.split())
+    else:
+        all_cells = re.split(rb"[,\n]", data)
+        cell_line = np.repeat(np.arange(n_lines), cells)
+        keep = filled[cell_line]
+        tokens = np.array(all_cells)[keep]
+    try:
+        if b"_" in data:  # Python's float() accepts 1_000; a table cell must not
+            raise ValueError
+        values = tokens.astype(np.float64)
+    except ValueError:
+        values = None
+    if values is None:  # error path only: find the first bad cell
+        for i, tok in enumerate(tokens.tolist()):
+            try:
+                if b"_" in tok:
+                    raise ValueError
+                float(tok)
+            except ValueError:
+                r, c = divmod(i, width)
+                line = int(rows[r]) + first_line
+                shown = tok.decode("utf-8", "replace").strip()
+                text = f"{shown!r} is not a number" if shown else "an empty cell"
+                raise FormatError(f"line {line}, column {c + 1}: {text}", file=file) from None
+        raise FormatError("cannot parse the numbers", file=file)  # pragma: no cover
+    table = values.reshape(len(rows), width)
+    nonfinite = np.argwhere(~np.isfinite(table))
+    if len(nonfinite):
+        r, c = (int(x) for x in nonfinite[0])
+        line = int(rows[r]) + first_line
+        raise FormatError(
+            f"line {line}, column {c + 1}: {float(table[r, c])!r} is not a finite number",
+            file=file,
+        )
+    return table, rows + first_line, tokens
+
+
+def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any) -> Curve:
+    """A curve with one ``interp`` key per (time, value); tangents ``vector`` (Maya's linear)."""
+    tg = ("vector", "vector")
+    return Curve(tuple(Key(t, v, interp, tg) for t, v in zip(times, values, strict=True)), **kw)
+
+
+def read_csv(
+    path: str | os.PathLike[str], interp: str = "linear", time_unit: str = "frame", fps: float = 24
+) -> Clip:
+    """Read a ``time,NAME,...`` table into a clip with one ``interp`` key per row and channel."""
+    file = str(path)
+    if interp not in CSV_INTERPS:
+        raise FormatError(f"interp must be one of {', '.join(CSV_INTERPS)}, got {interp!r}", file=file)
+    if time_unit not in TIME_UNITS:
+        raise FormatError(f"time_unit must be frame or second, got {time_unit!r}", file=file)
+    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not math.isfinite(fps) or fps <= 0:
+        raise FormatError(f"fps must be a positive number, got {fps!r}", file=file)
+    raw = read_bytes(path)
+    if raw.startswith(b"\xef\xbb\xbf"):
+        raw = raw[3:]
+    try:
+        raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise FormatError(f"not UTF-8 text (byte {e.start})", file=file) from None
+    # header: the first non-blank line
+    lines_before = 0
+    rest = raw
+    while True:
+        head, nlc, tail = rest.partition(b"\n")
+        lines_before += 1
+        if head.strip() or not nlc:
+            break
+        rest = tail
+    if not head.strip():
+        raise FormatError("the file is empty (expected a header time,NAME,...)", file=file)
+    import csv as _csv
+
+    header = next(_csv.reader([head.decode("utf-8").rstrip("\r")]))
+    hl = lines_before
+    names = [h.strip() for h in header]
+    if not names or names[0].lower() != "time":
+        raise FormatError(f'line {hl}: the header must start with "time", found {names[0]!r}', file=file)
+    if len(names) < 2:
+        raise FormatError(f"line {hl}: the header names no channel (expected time,NAME,...)", file=file)
+    seen: set[str] = set()
+    for j, n in enumerate(names[1:], start=2):
+        if not n:
+            raise FormatError(f"line {hl}, column {j}: empty channel name", file=file)
+        if n in seen:
+            raise FormatError(f"line {hl}, column {j}: duplicate channel name {n!r}", file=file)
+        seen.add(n)
+    table, line_no, _ = numeric_table(tail, sep=",", first_line=hl + 1, file=file, columns=len(names))
+    if len(table) == 0:
+        raise FormatError("no data rows after the header", file=file)
+    t = table[:, 0]
+    d = np.diff(t)
+    bad = np.flatnonzero(d <= 0)
+    if len(bad):
+        i = int(bad[0]) + 1
+        what = "duplicate" if d[i - 1] == 0 else "unsorted"
+        raise FormatError(
+            f"line {line_no[i]}: {what} time {float(t[i])!r} (previous row, line {line_no[i - 1]}, "
+            f"has {float(t[i - 1])!r}); times must strictly increase",
+            file=file,
+        )
+    tl = t.tolist()
+    fpu = 1.0 if time_unit == "frame" else float(fps)
+    channels: dict[str, Curve] = {}
+    for j, name in enumerate(names[1:], start=1):  # one loop per channel
+        channels[name] = keyed_curve(tl, table[:, j].tolist(), interp, frames_per_unit=fpu)
+    meta = {"source": {"format": "csv", "file": Path(path).name, "rows": len(table)}}
+    return Clip(channels, fps=float(fps), time_unit=time_unit, meta=meta)
+
+
+def _key_range_times(clip: Clip) -> np.ndarray:
+    lo, hi = clip.time_range
+    per = clip.fps if clip.time_unit == "second" else 1.0
+    frames = np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
+    return np.asarray(clip.frames_to_times(frames), dtype=float)
+
+
+def format_rows(table: np.ndarray, sep: str = ",") -> str:
+    """Rows of floats as text, each with repr (exact), without a Python loop per value or row."""
+    r, c = table.shape
+    if r == 0 or c == 0:
+        return ""
+    tokens = np.array(list(map(repr, table.ravel().tolist())), dtype=object)
+    seps = np.full((r, c), sep, dtype=object)
+    seps[:, -1] = "\n"
+    out = np.empty(2 * r * c, dtype=object)
+    out[0::2] = tokens
+    out[1::2] = seps.ravel()
+    return "".join(out.tolist())
+
+
+def write_csv(
+    clip: Clip,
+    path: str | os.PathLike[str],
+    times: Sequence[float] | np.ndarray | None = None,
+    frames: Sequence[float] | np.ndarray | None = None,
+) -> None:
+    """Sample every channel and write ``time,NAME,...`` (atomically).
+
+    ``times`` are in the clip's time unit; ``frames`` are converted with its fps; by default every
+    whole frame of the keyed range.
+    """
+    from ..format import write_atomic
+
+    file = str(path)
+    if times is not None and frames is not None:
+        raise FormatError("give times or frames, not both", file=file)
+    if times is not None:
+        t = np.asarray(times, dtype=float).ravel()
+    elif frames is not None:
+        t = np.asarray(clip.frames_to_times(np.asarray(frames, dtype=float).ravel()), dtype=float)
+    else:
+        if not clip.channels:
+            raise FormatError("the clip has no channels to write", file=file)
+        t = _key_range_times(clip)
+    if len(t) == 0:
+        raise FormatError("no times to sample", file=file)
+    if not np.all(np.isfinite(t)):
+        raise FormatError("sample times must be finite", file=file)
+    if np.any(np.diff(t) <= 0):
+        raise FormatError("sample times must strictly increase", file=file)
+    names = list(clip.names)
+    for n in names:
+        if any(ch in n for ch in ',"\n\r'):
+            raise FormatError(
+                f"channel name {n!r} cannot be a CSV column (comma, quote or newline)", file=file, channel=n
+            )
+    values = clip.sample(t)
+    if not np.all(np.isfinite(values)):
+        r, c = np.argwhere(~np.isfinite(values))[0]
+        raise FormatError(f"the value at time {t[c]!r} is not finite", file=file, channel=names[r])
+    table = np.concatenate([t[None, :], values], axis=0).T
+    text = ",".join(["time", *names]) + "\n" + format_rows(table)
+    try:
+        write_atomic(path, text)
+    except OSError as e:
+        raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None

@@ -1,0 +1,1464 @@
+"""glTF 2.0 animations: import (``.gltf``, ``.glb``, embedded ``data:`` buffers) and export.
+
+Import (:func:`read_gltf`) gives one :class:`~motioncurves.clip.Clip` per animation, keyed by the
+animation's name (``animation<i>`` when it has none), in seconds with the sampler times unchanged.
+Channels are named ``NODE.PATH.COMPONENT`` after the node's name (``node<i>`` when it has none,
+``NAME[i]`` when several nodes share the name): ``Cube.translation.x``, ``Cube.scale.z``,
+``Face.weights.3``; rotations are quaternion channels ``NODE.rotation`` (sampled as
+``NODE.rotation.x`` ... ``.w``). Interpolation is the specification's:
+
+* ``STEP`` -> keys ``constant`` (the previous key holds);
+* ``LINEAR`` -> ``linear``; rotations slerp along the shortest path;
+* ``CUBICSPLINE`` -> a cubic Hermite in t with the sampler's in/out tangents (per second) scaled
+  by the interval: scalar components become an unweighted channel of ``bezier`` keys with
+  ``free`` handles (-h_prev/3, -a h_prev/3) and (h_next/3, b h_next/3) (the end keys use their one
+  adjacent interval); rotations become ``cubic`` quaternion keys (normalised after the Hermite);
+* before the first key and after the last the values hold (``constant`` extrapolation).
+
+Accessors are decoded per the specification: byteOffset and byteStride, normalized integers
+(for rotations and weights), sparse substitution, accessors without a bufferView (zeros). Every
+inconsistency (truncated files or buffers, accessors reaching past their bufferView, wrong counts or
+types, times that do not increase, bad indices) raises :class:`~motioncurves.errors.FormatError`
+naming the file and the place (animation, sampler, accessor, bufferView).
+
+Export (:func:`write_gltf`) writes clips as animations into a new file, or into a copy of a
+``base`` model whose nodes the channels name. Each target (node and path) becomes one sampler:
+
+* the components' keys map exactly where they can: all ``constant`` -> ``STEP``, all ``linear``
+  -> ``LINEAR``, ``linear`` mixed with Hermite ``bezier`` segments (unweighted, or weighted with
+  handles a third of the interval) -> ``CUBICSPLINE`` with the handles' slopes as tangents; keys
+  at different times per component are merged (exact for polynomial segments up to cubic);
+* anything else (weighted Bezier, easing, step-next, dual values, constant mixed with other
+  interpolations, B-splines above cubic) is resampled: Hermite nodes with the curve's own
+  derivatives at the key times and every frame, refined until the error at check points is within
+  ``tolerance``; value jumps become ramps 1e-5 s wide; mixed rotations are resampled as slerp.
+
+The returned report gives, per channel, the interpolation written, whether it is exact or
+resampled, the key count and the maximum error measured by reading the written file back
+(float32 rounding included), plus notes (extrapolation glTF cannot hold, components filled in
+from the base node). Files are written atomically and pass the Khronos glTF validator.
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import json
+import math
+import os
+import re
+import struct
+import urllib.parse
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..clip import Clip
+from ..curve import Curve
+from ..errors import FormatError
+from ..keys import Key
+from ..piecewise import POLY
+from ..quaternion import QuaternionCurve, QuaternionKey
+from .csv import keyed_curve, read_bytes
+
+__all__ = ["read_gltf", "write_gltf", "GLTF_PATHS"]
+
+GLTF_PATHS = ("translation", "rotation", "scale", "weights")
+INTERPOLATIONS = ("LINEAR", "STEP", "CUBICSPLINE")
+COMPONENT_TYPES: dict[int, np.dtype[Any]] = {
+    5120: np.dtype("<i1"),
+    5121: np.dtype("<u1"),
+    5122: np.dtype("<i2"),
+    5123: np.dtype("<u2"),
+    5125: np.dtype("<u4"),
+    5126: np.dtype("<f4"),
+}
+TYPE_SIZES = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4, "MAT2": 4, "MAT3": 9, "MAT4": 16}
+_NORM_DIV = {5120: 127.0, 5121: 255.0, 5122: 32767.0, 5123: 65535.0}
+_XYZ = ("x", "y", "z")
+_PATH_TYPE = {"translation": "VEC3", "rotation": "VEC4", "scale": "VEC3", "weights": "SCALAR"}
+_DEFAULTS = {"translation": (0.0, 0.0, 0.0), "scale": (1.0, 1.0, 1.0), "rotation": (0.0, 0.0, 0.0, 1.0)}
+GLB_MAGIC = b"glTF"
+CHUNK_JSON = 0x4E4F534A
+CHUNK_BIN = 0x004E4942
+#: width of the ramp that stands for a value jump in resampled channels, in seconds
+JUMP_RAMP = 1e-5
+FPS_CANDIDATES = (24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 120.0, 24000 / 1001, 30000 / 1001, 60000 / 1001)
+
+
+# =================================================================================================
+# the document: JSON, buffers, accessors
+# =================================================================================================
+
+
+def _int(x: Any, where: str, file: str, lo: int = 0) -> int:
+    if isinstance(x, bool) or not isinstance(x, int) or x < lo:
+        raise FormatError(f"{where} must be an integer >= {lo}, found {x!r}", file=file, field=where)
+    return x
+
+
+class _Doc:
+    """A loaded glTF: the pygltflib document, the raw JSON and the buffers' bytes."""
+
+    def __init__(self, raw: bytes, file: str, base_dir: Path) -> None:
+        from pygltflib import GLTF2
+
+        self.file = file
+        self.base_dir = base_dir
+        self.glb_bin: bytes | None = None
+        self.binary = raw[:4] == GLB_MAGIC
+        text = self._split_glb(raw) if self.binary else raw
+        if text.startswith(b"\xef\xbb\xbf"):
+            text = text[3:]
+        try:
+            decoded = text.decode("utf-8")
+        except UnicodeDecodeError as e:
+            raise FormatError(
+                f"the JSON is not UTF-8 (byte {e.start}); not a glTF file?", file=file
+            ) from None
+        if not decoded.strip():
+            raise FormatError("the file is empty", file=file)
+        try:
+            self.json = json.loads(decoded)
+        except json.JSONDecodeError as e:
+            raise FormatError(
+                f"not valid JSON: {e.msg} at line {e.lineno}, column {e.colno} (truncated?)", file=file
+            ) from None
+        except RecursionError:
+            raise FormatError("not valid JSON: nested too deeply", file=file) from None
+        if not isinstance(self.json, dict):
+            raise FormatError("not a glTF document: the JSON is not an object", file=file)
+        asset = self.json.get("asset")
+        version = asset.get("version") if isinstance(asset, dict) else None
+        if not isinstance(version, str):
+            raise FormatError(
+                "not a glTF 2.0 document: asset.version is missing", file=file, field="asset.version"
+            )
+        if not version.startswith("2."):
+            raise FormatError(
+                f"glTF version {version!r} is not supported (2.x is)", file=file, field="asset.version"
+            )
+        try:
+            self.gltf = GLTF2.from_json(decoded, infer_missing=True)
+        except Exception as e:  # pygltflib raises whatever its decoder meets
+            raise FormatError(f"not a valid glTF document: {type(e).__name__}: {e}", file=file) from None
+        self._buffers: dict[int, bytes] = {}
+        self._accessors: dict[int, np.ndarray] = {}
+
+    # -- container ------------------------------------------------------------------------------
+    def _split_glb(self, raw: bytes) -> bytes:
+        f = self.file
+        if len(raw) < 20:
+            raise FormatError(f"truncated GLB: {len(raw)} bytes, not even a header and a chunk", file=f)
+        _, version, length = struct.unpack_from("<4sII", raw, 0)
+        if version != 2:
+            raise FormatError(
+                f"GLB container version {version} is not supported (2 is)", file=f, field="header"
+            )
+        if length > len(raw):
+            raise FormatError(
+                f"truncated GLB: the header declares {length} bytes, the file has {len(raw)}",
+                file=f,
+                field="header",
+            )
+        pos = 12
+        json_chunk: bytes | None = None
+        index = 0
+        while pos < length:
+            if pos + 8 > length:
+                raise FormatError(
+                    f"truncated GLB: chunk {index} header at byte {pos} is cut off",
+                    file=f,
+                    field=f"chunk {index}",
+                )
+            clen, ctype = struct.unpack_from("<II", raw, pos)
+            start, end = pos + 8, pos + 8 + clen
+            if end > length:
+                raise FormatError(
+                    f"truncated GLB: chunk {index} declares {clen} bytes, only {length - start} remain",
+                    file=f,
+                    field=f"chunk {index}",
+                )
+            if index == 0 and ctype != CHUNK_JSON:
+                raise FormatError("GLB: the first chunk is not JSON", file=f, field="chunk 0")
+            if ctype == CHUNK_JSON and index == 0:
+                json_chunk = raw[start:end]
+            elif ctype == CHUNK_BIN and index == 1:
+                self.glb_bin = raw[start:end]
+            pos = end + (-clen % 4 if ctype not in (CHUNK_JSON, CHUNK_BIN) else 0)
+            index += 1
+        if json_chunk is None:
+            raise FormatError("GLB holds no JSON chunk", file=f, field="chunk 0")
+        return json_chunk.rstrip(b" \x00")
+
+    # -- buffers --------------------------------------------------------------------------------
+    def buffer(self, i: int, where: str) -> bytes:
+        if i in self._buffers:
+            return self._buffers[i]
+        bufs = self.gltf.buffers or []
+        if not 0 <= i < len(bufs):
+            raise FormatError(
+                f"{where}: buffer {i} does not exist ({len(bufs)} buffers)", file=self.file, field=where
+            )
+        b = bufs[i]
+        declared = _int(b.byteLength, f"buffers[{i}].byteLength", self.file, 1)
+        uri = b.uri
+        label = f"buffer {i}"
+        if uri is None:
+            if i != 0 or self.glb_bin is None:
+                raise FormatError(
+                    f"buffer {i} has no uri and the file has no GLB binary chunk",
+                    file=self.file,
+                    field=f"buffers[{i}]",
+                )
+            data = self.glb_bin
+            label += " (GLB binary chunk)"
+        elif uri.startswith("data:"):
+            head, comma, payload = uri.partition(",")
+            if not comma or ";base64" not in head:
+                raise FormatError(
+                    f"buffer {i}: a data URI must be base64 encoded",
+                    file=self.file,
+                    field=f"buffers[{i}].uri",
+                )
+            try:
+                data = base64.b64decode(payload, validate=True)
+            except (binascii.Error, ValueError):
+                raise FormatError(
+                    f"buffer {i}: the base64 data URI is corrupt (truncated?)",
+                    file=self.file,
+                    field=f"buffers[{i}].uri",
+                ) from None
+            label += " (data URI)"
+        else:
+            if re.match(r"^[a-zA-Z][a-zA-Z0-9+.-]*:", uri):
+                raise FormatError(
+                    f"buffer {i}: external URI {uri!r} is not a relative file path",
+                    file=self.file,
+                    field=f"buffers[{i}].uri",
+                )
+            p = self.base_dir / urllib.parse.unquote(uri)
+            try:
+                data = p.read_bytes()
+            except OSError as e:
+                raise FormatError(
+                    f"buffer {i}: cannot read {uri!r}: {e.strerror or e}",
+                    file=self.file,
+                    field=f"buffers[{i}].uri",
+                ) from None
+            label += f" ({uri!r})"
+        if len(data) < declared:
+            raise FormatError(
+                f"{label} holds {len(data)} bytes but its byteLength is {declared} (truncated?)",
+                file=self.file,
+                field=f"buffers[{i}]",
+            )
+        data = data[:declared]
+        self._buffers[i] = data
+        return data
+
+    def view(self, i: int, where: str) -> tuple[bytes, int, int, int | None]:
+        """(buffer bytes, byteOffset, byteLength, byteStride) of bufferView ``i``."""
+        views = self.gltf.bufferViews or []
+        if not 0 <= i < len(views):
+            raise FormatError(
+                f"{where}: bufferView {i} does not exist ({len(views)} bufferViews)",
+                file=self.file,
+                field=where,
+            )
+        v = views[i]
+        w = f"bufferViews[{i}]"
+        buf = self.buffer(_int(v.buffer, f"{w}.buffer", self.file), w)
+        off = _int(v.byteOffset or 0, f"{w}.byteOffset", self.file)
+        length = _int(v.byteLength, f"{w}.byteLength", self.file, 1)
+        stride = v.byteStride
+        if stride is not None:
+            stride = _int(stride, f"{w}.byteStride", self.file, 4)
+        if off + length > len(buf):
+            raise FormatError(
+                f"bufferView {i} (bytes {off}..{off + length}) reaches past the end of buffer "
+                f"{v.buffer} ({len(buf)} bytes)",
+                file=self.file,
+                field=w,
+            )
+        return buf, off, length, stride
+
+    # -- accessors ------------------------------------------------------------------------------
+    def accessor(self, i: int, where: str) -> np.ndarray:
+        """Accessor ``i`` as float64 of shape (count, components), normalized and sparse applied."""
+        if i in self._accessors:
+            return self._accessors[i]
+        accs = self.gltf.accessors or []
+        f = self.file
+        if not isinstance(i, int) or not 0 <= i < len(accs):
+            raise FormatError(
+                f"{where}: accessor {i!r} does not exist ({len(accs)} accessors)", file=f, field=where
+            )
+        a = accs[i]
+        w = f"accessors[{i}]"
+        ct = a.componentType
+        if ct not in COMPONENT_TYPES:
+            raise FormatError(
+                f"accessor {i}: unknown componentType {ct!r}", file=f, field=f"{w}.componentType"
+            )
+        if a.type not in TYPE_SIZES:
+            raise FormatError(f"accessor {i}: unknown type {a.type!r}", file=f, field=f"{w}.type")
+        count = _int(a.count, f"{w}.count", f, 1)
+        nc = TYPE_SIZES[a.type]
+        dt = COMPONENT_TYPES[ct]
+        if a.type.startswith("MAT"):
+            raise FormatError(
+                f"accessor {i}: matrix accessors are not animation data", file=f, field=f"{w}.type"
+            )
+        if a.bufferView is None:
+            data = np.zeros((count, nc), dt)
+        else:
+            buf, voff, vlen, stride = self.view(_int(a.bufferView, f"{w}.bufferView", f), f"{w}.bufferView")
+            aoff = _int(a.byteOffset or 0, f"{w}.byteOffset", f)
+            elem = dt.itemsize * nc
+            step = stride or elem
+            need = aoff + step * (count - 1) + elem
+            if need > vlen:
+                raise FormatError(
+                    f"accessor {i}: {count} elements of {elem} bytes (stride {step}) from offset "
+                    f"{aoff} need {need} bytes, bufferView {a.bufferView} holds {vlen} "
+                    "(wrong count or truncated buffer)",
+                    file=f,
+                    field=w,
+                )
+            if aoff % dt.itemsize or (voff + aoff) % dt.itemsize:
+                raise FormatError(
+                    f"accessor {i}: byteOffset {aoff} is not a multiple of the component size {dt.itemsize}",
+                    file=f,
+                    field=f"{w}.byteOffset",
+                )
+            data = np.ndarray(
+                (count, nc), dt, buffer=buf, offset=voff + aoff, strides=(step, dt.itemsize)
+            ).copy()
+        if a.sparse is not None and a.sparse.count:
+            data = self._sparse(i, a, data, nc, dt)
+        out = data.astype(np.float64)
+        if a.normalized:
+            if ct not in _NORM_DIV:
+                raise FormatError(
+                    f"accessor {i}: normalized is only valid for byte and short components",
+                    file=f,
+                    field=f"{w}.normalized",
+                )
+            out = out / _NORM_DIV[ct]
+            if ct in (5120, 5122):
+                out = np.maximum(out, -1.0)
+        bad = np.argwhere(~np.isfinite(out))
+        if len(bad):
+            raise FormatError(f"accessor {i}: element {bad[0][0]} is not a finite number", file=f, field=w)
+        self._accessors[i] = out
+        return out
+
+    def _sparse(self, i: int, a: Any, data: np.ndarray, nc: int, dt: np.dtype[Any]) -> np.ndarray:
+        f = self.file
+        w = f"accessors[{i}].sparse"
+        sp = a.sparse
+        n = _int(sp.count, f"{w}.count", f, 1)
+        if n > len(data):
+            raise FormatError(
+                f"accessor {i}: sparse count {n} exceeds the accessor count {len(data)}",
+                file=f,
+                field=f"{w}.count",
+            )
+        ict = sp.indices.componentType
+        if ict not in (5121, 5123, 5125):
+            raise FormatError(
+                f"accessor {i}: sparse indices componentType {ict!r} must be an unsigned int type",
+                file=f,
+                field=f"{w}.indices.componentType",
+            )
+        idt = COMPONENT_TYPES[ict]
+        parts = []
+        for what, dtype, width in (("indices", idt, 1), ("values", dt, nc)):
+            obj = getattr(sp, what)
+            buf, voff, vlen, _ = self.view(_int(obj.bufferView, f"{w}.{what}.bufferView", f), f"{w}.{what}")
+            off = _int(obj.byteOffset or 0, f"{w}.{what}.byteOffset", f)
+            need = off + n * width * dtype.itemsize
+            if need > vlen:
+                raise FormatError(
+                    f"accessor {i}: sparse {what} need {need} bytes, bufferView {obj.bufferView} "
+                    f"holds {vlen}",
+                    file=f,
+                    field=f"{w}.{what}",
+                )
+            parts.append(np.frombuffer(buf, dtype, n * width, voff + off).reshape(n, width))
+        idx = parts[0][:, 0].astype(np.int64)
+        if np.any(idx >= len(data)) or np.any(np.diff(idx) <= 0):
+            raise FormatError(
+                f"accessor {i}: sparse indices must strictly increase and stay below {len(data)}",
+                file=f,
+                field=f"{w}.indices",
+            )
+        data = data.copy()
+        data[idx] = parts[1]
+        return data
+
+    # -- names ----------------------------------------------------------------------------------
+    def node_labels(self) -> list[str]:
+        nodes = self.gltf.nodes or []
+        names = [n.name if isinstance(n.name, str) and n.name else None for n in nodes]
+        counts: dict[str, int] = {}
+        for n in names:
+            if n is not None:
+                counts[n] = counts.get(n, 0) + 1
+        return [
+            f"node{i}" if n is None else (f"{n}[{i}]" if counts[n] > 1 else n) for i, n in enumerate(names)
+        ]
+
+    def morph_targets(self, node: int) -> int | None:
+        nodes = self.gltf.nodes or []
+        mesh_i = nodes[node].mesh
+        meshes = self.gltf.meshes or []
+        if mesh_i is None or not isinstance(mesh_i, int) or not 0 <= mesh_i < len(meshes):
+            return None
+        prims = meshes[mesh_i].primitives or []
+        if prims and prims[0].targets:
+            return len(prims[0].targets)
+        weights = meshes[mesh_i].weights
+        return len(weights) if weights else None
+
+
+def _load(path: str | os.PathLike[str]) -> _Doc:
+    raw = read_bytes(path)
+    if not raw:
+        raise FormatError("the file is empty", file=str(path))
+    return _Doc(raw, str(path), Path(path).parent)
+
+
+# =================================================================================================
+# reading
+# =================================================================================================
+
+
+def _guess_fps(times: list[np.ndarray]) -> float | None:
+    if not times:
+        return None
+    t = np.concatenate(times)
+    for fps in FPS_CANDIDATES:
+        x = t * fps
+        if np.all(np.abs(x - np.round(x)) < 2e-3):
+            return fps
+    return None
+
+
+def _scalar_curves(t: np.ndarray, vals: np.ndarray, interp: str, unit: str | None) -> list[Curve]:
+    """One curve per column of ``vals`` (n keys, W columns; for CUBICSPLINE (n, 3, W))."""
+    tl = t.tolist()
+    if interp in ("STEP", "LINEAR"):
+        kind = "constant" if interp == "STEP" else "linear"
+        return [keyed_curve(tl, vals[:, c].tolist(), kind, unit=unit) for c in range(vals.shape[1])]
+    n = len(t)
+    h = np.diff(t)
+    h_prev = np.concatenate([h[:1], h]) if n > 1 else np.ones(1)
+    h_next = np.concatenate([h, h[-1:]]) if n > 1 else np.ones(1)
+    din, dout = -h_prev / 3.0, h_next / 3.0
+    out = []
+    for c in range(vals.shape[2]):  # one loop per component
+        a, v, b = vals[:, 0, c], vals[:, 1, c], vals[:, 2, c]
+        rows = zip(
+            tl, v.tolist(), din.tolist(), (a * din).tolist(), dout.tolist(), (b * dout).tolist(), strict=True
+        )
+        keys = tuple(
+            Key(tk, vk, "bezier", ("free", "free"), (i0, i1), (o0, o1)) for tk, vk, i0, i1, o0, o1 in rows
+        )
+        out.append(Curve(keys, weighted=False, unit=unit))
+    return out
+
+
+def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str) -> QuaternionCurve:
+    tl = t.tolist()
+    if interp == "CUBICSPLINE":
+        rows = zip(tl, vals[:, 1].tolist(), vals[:, 0].tolist(), vals[:, 2].tolist(), strict=True)
+        keys = tuple(QuaternionKey(tk, q, "cubic", a, b) for tk, q, a, b in rows)
+    else:
+        kind = "constant" if interp == "STEP" else "linear"
+        keys = tuple(QuaternionKey(tk, q, kind) for tk, q in zip(tl, vals.tolist(), strict=True))
+    return QuaternionCurve(keys)
+
+
+def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
+    f = doc.file
+    anim = doc.gltf.animations[ai]
+    samplers = anim.samplers or []
+    channels: dict[str, Any] = {}
+    seen: dict[tuple[int, str], int] = {}
+    all_times: list[np.ndarray] = []
+    skipped: list[str] = []
+    nodes_meta: dict[str, int] = {}
+    for ci, ch in enumerate(anim.channels or []):
+        where = f"animations[{ai}].channels[{ci}]"
+        tgt = ch.target
+        if tgt is None:
+            raise FormatError(f"animation {name!r} channel {ci} has no target", file=f, field=where)
+        path = tgt.path
+        if tgt.node is None or path == "pointer":
+            skipped.append(f"channel {ci} ({'no node' if tgt.node is None else 'KHR_animation_pointer'})")
+            continue
+        node = _int(tgt.node, f"{where}.target.node", f)
+        if node >= len(doc.gltf.nodes or []):
+            raise FormatError(
+                f"animation {name!r} channel {ci} targets node {node}, which does not exist",
+                file=f,
+                field=f"{where}.target.node",
+            )
+        if path not in GLTF_PATHS:
+            raise FormatError(
+                f"animation {name!r} channel {ci}: unknown target path {path!r}; expected one of "
+                f"{', '.join(GLTF_PATHS)}",
+                file=f,
+                field=f"{where}.target.path",
+            )
+        if (node, path) in seen:
+            raise FormatError(
+                f"animation {name!r} channels {seen[(node, path)]} and {ci} both target node {node} {path}",
+                file=f,
+                field=where,
+            )
+        seen[(node, path)] = ci
+        si = ch.sampler
+        if not isinstance(si, int) or not 0 <= si < len(samplers):
+            raise FormatError(
+                f"animation {name!r} channel {ci}: sampler {si!r} does not exist",
+                file=f,
+                field=f"{where}.sampler",
+            )
+        s = samplers[si]
+        sw = f"animations[{ai}].samplers[{si}]"
+        interp = s.interpolation or "LINEAR"
+        if interp not in INTERPOLATIONS:
+            raise FormatError(
+                f"animation {name!r} sampler {si}: unknown interpolation {interp!r}",
+                file=f,
+                field=f"{sw}.interpolation",
+            )
+        acc_in = (
+            doc.gltf.accessors[s.input]
+            if isinstance(s.input, int) and 0 <= s.input < len(doc.gltf.accessors or [])
+            else None
+        )
+        t2 = doc.accessor(s.input, f"{sw}.input")
+        if acc_in is None or acc_in.type != "SCALAR" or acc_in.componentType != 5126:
+            raise FormatError(
+                f"accessor {s.input} (input of animation {name!r} sampler {si}) must be SCALAR float times",
+                file=f,
+                field=f"{sw}.input",
+            )
+        t = t2[:, 0]
+        d = np.diff(t)
+        bad = np.flatnonzero(d <= 0)
+        if len(bad):
+            k = int(bad[0]) + 1
+            raise FormatError(
+                f"accessor {s.input} (input of animation {name!r} sampler {si}): times must strictly "
+                f"increase; element {k} ({float(t[k])!r}) follows {float(t[k - 1])!r}",
+                file=f,
+                field=f"{sw}.input",
+            )
+        if not isinstance(s.output, int) or not 0 <= s.output < len(doc.gltf.accessors or []):
+            doc.accessor(s.output, f"{sw}.output")  # raises: no such accessor
+        acc_out = doc.gltf.accessors[s.output]
+        need_type = _PATH_TYPE[path]
+        if acc_out.type != need_type:
+            raise FormatError(
+                f"accessor {s.output} (output of animation {name!r} sampler {si}, {path}) must be "
+                f"{need_type}, found {acc_out.type}",
+                file=f,
+                field=f"{sw}.output",
+            )
+        if path in ("rotation", "weights") and acc_out.componentType != 5126 and not acc_out.normalized:
+            raise FormatError(
+                f"accessor {s.output} ({path} output of animation {name!r} sampler {si}) must be float "
+                "or normalized integers",
+                file=f,
+                field=f"{sw}.output",
+            )
+        out = doc.accessor(s.output, f"{sw}.output")
+        mult = 3 if interp == "CUBICSPLINE" else 1
+        n = len(t)
+        if path == "weights":
+            targets = doc.morph_targets(node)
+            if targets is None:
+                if len(out) % (n * mult):
+                    raise FormatError(
+                        f"accessor {s.output} (weights output of animation {name!r} sampler {si}): "
+                        f"count {len(out)} is not a multiple of {n * mult} keys",
+                        file=f,
+                        field=f"{sw}.output",
+                    )
+                targets = len(out) // (n * mult)
+            width = targets
+            expected = n * mult * targets
+            detail = f"{n} keys{' x 3 (CUBICSPLINE)' if mult == 3 else ''} x {targets} morph targets"
+        else:
+            width = TYPE_SIZES[need_type]
+            expected = n * mult
+            detail = f"{n} keys{' x 3 (CUBICSPLINE)' if mult == 3 else ''}"
+        if len(out) != expected:
+            raise FormatError(
+                f"accessor {s.output} (output of animation {name!r} sampler {si}): count {len(out)}, "
+                f"expected {expected} = {detail} from input accessor {s.input}",
+                file=f,
+                field=f"{sw}.output",
+            )
+        vals = out.reshape(n, mult, width) if mult == 3 else out.reshape(n, width)
+        label = labels[node]
+        nodes_meta[label] = node
+        all_times.append(t)
+        try:
+            if path == "rotation":
+                channels[f"{label}.rotation"] = _rotation_curve(t, vals, interp)
+            else:
+                comps = _XYZ if path != "weights" else tuple(str(j) for j in range(width))
+                unit = "meter" if path == "translation" else None
+                for comp, curve in zip(comps, _scalar_curves(t, vals, interp, unit), strict=True):
+                    channels[f"{label}.{path}.{comp}"] = curve
+        except FormatError as e:
+            raise FormatError(
+                f"accessor {s.output} (output of animation {name!r} sampler {si}): {e.message}",
+                file=f,
+                key=e.key,
+                field=f"{sw}.output",
+            ) from None
+    fps = _guess_fps(all_times)
+    meta: dict[str, Any] = {
+        "source": {"format": "gltf", "file": Path(f).name},
+        "gltf": {"animation": ai, "name": name, "nodes": nodes_meta},
+    }
+    if skipped:
+        meta["gltf"]["skipped"] = skipped
+    return Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+
+
+def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:
+    """Every animation of a glTF 2.0 file (``.gltf`` or ``.glb``) as a clip, keyed by name."""
+    doc = _load(path)
+    return _read_doc(doc)
+
+
+def _read_doc(doc: _Doc) -> dict[str, Clip]:
+    labels = doc.node_labels()
+    clips: dict[str, Clip] = {}
+    try:
+        for ai, anim in enumerate(doc.gltf.animations or []):
+            name = anim.name if isinstance(anim.name, str) and anim.name else f"animation{ai}"
+            if name in clips:
+                name = f"{name}[{ai}]"
+            clips[name] = _read_animation(doc, ai, labels, name)
+    except FormatError:
+        raise
+    except (ValueError, TypeError, KeyError, IndexError, AttributeError) as e:
+        raise FormatError(f"malformed glTF: {type(e).__name__}: {e}", file=doc.file) from None
+    return clips
+
+
+# =================================================================================================
+# writing
+# =================================================================================================
+
+
+@dataclass
+class _Sampler:
+    """One output sampler: times in seconds, values (n, W) or (n, 3, W) for CUBICSPLINE."""
+
+    interpolation: str
+    times: np.ndarray
+    values: np.ndarray
+    method: str  # "exact" or "resampled"
+    notes: list[str] = field(default_factory=list)
+    ramps: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+
+
+def _f32(x: np.ndarray) -> np.ndarray:
+    return np.asarray(x, dtype=np.float64).astype(np.float32).astype(np.float64)
+
+
+def _slope(h: np.ndarray) -> np.ndarray:
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = h[:, 1] / h[:, 0]
+    return np.where(h[:, 0] != 0, s, 0.0)
+
+
+def _exact_from_keys(curves: list[Curve | None], defaults: list[float], scale: float) -> _Sampler | None:
+    """STEP / LINEAR / CUBICSPLINE straight from the keys, when all components share key times."""
+    present = [c for c in curves if c is not None]
+    if not present or not all(isinstance(c, Curve) for c in present):
+        return None
+    t = present[0].times
+    if any(len(c.keys) != len(t) or not np.array_equal(c.times, t) for c in present):
+        return None
+    for c in present:
+        if any(k.v_in is not None and k.v_in != k.v for k in c.keys):
+            return None
+    n = len(t)
+    interps = {k.interp for c in present for k in c.keys[:-1]} if n > 1 else {"linear"}
+    w = len(curves)
+    if interps <= {"constant"} or interps <= {"linear"}:
+        vals = np.empty((n, w))
+        for j, cj in enumerate(curves):
+            vals[:, j] = cj.values if cj is not None else defaults[j]
+        return _Sampler("STEP" if "constant" in interps else "LINEAR", t / scale, vals, "exact")
+    if not interps <= {"linear", "bezier"}:
+        return None
+    vals3 = np.zeros((n, 3, w))
+    for j, cj in enumerate(curves):
+        if cj is None:
+            vals3[:, 1, j] = defaults[j]
+            continue
+        c = cj
+        hin, hout = c.handles
+        h = np.diff(t)
+        lin = np.array([k.interp == "linear" for k in c.keys[:-1]])
+        if c.weighted:
+            # a weighted bezier segment is a Hermite in t only with both handles a third of the interval
+            third = np.abs(hout[:-1, 0] / h - 1 / 3) <= 1e-12
+            third &= np.abs(-hin[1:, 0] / h - 1 / 3) <= 1e-12
+            if not np.all(third | lin):
+                return None
+        elif np.any(
+            ((hout[:-1, 0] == 0) & (hout[:-1, 1] != 0) | (hin[1:, 0] == 0) & (hin[1:, 1] != 0)) & ~lin
+        ):
+            return None
+        a = _slope(hin)
+        b = _slope(hout)
+        chord = np.diff(c.values) / h
+        b[:-1] = np.where(lin, chord, b[:-1])
+        a[1:] = np.where(lin, chord, a[1:])
+        vals3[:, 0, j] = a
+        vals3[:, 1, j] = c.values
+        vals3[:, 2, j] = b
+    vals3[:, [0, 2], :] *= scale  # per time unit -> per second
+    return _Sampler("CUBICSPLINE", t / scale, vals3, "exact")
+
+
+def _limits(
+    curves: list[Any], defaults: list[float], tt: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Left and right limits of the values and first derivatives of every component at ``tt``."""
+    w = len(curves)
+    vr = np.empty((len(tt), w))
+    dr = np.zeros((len(tt), w))
+    for j, c in enumerate(curves):
+        if c is None:
+            vr[:, j] = defaults[j]
+            continue
+        p = c.piecewise
+        vr[:, j] = np.asarray(p(tt), dtype=float)
+        dr[:, j] = np.asarray(p(tt, 1), dtype=float)
+    vl, dl = vr.copy(), dr.copy()
+    for j, c in enumerate(curves):
+        if c is None:
+            continue
+        p = c.piecewise
+        t0, t1 = p.domain
+        inside = (tt > t0) & (tt <= t1)
+        if inside.any():
+            vl[inside, j] = p.one_sided(tt[inside], 0, "left")
+            dl[inside, j] = p.one_sided(tt[inside], 1, "left")
+        start = tt == t0
+        if start.any():
+            before = np.array([t0 - max(1.0, abs(t0))])
+            vl[start, j] = float(np.asarray(p(before), dtype=float)[0]) if p.pre.mode != 0 else p.pre.value
+            dl[start, j] = float(np.asarray(p(before, 1), dtype=float)[0])
+    return vl, vr, dl, dr
+
+
+def _merged_poly(curves: list[Any], defaults: list[float], scale: float) -> _Sampler | None:
+    """Exact sampler on the union of the components' breakpoints (polynomial segments up to cubic)."""
+    present = [c for c in curves if c is not None]
+    pws = [c.piecewise for c in present]
+    if any(
+        p.knot_values is not None
+        or np.any(p.kinds != POLY)
+        or p.degree > 3
+        or p.pre.mode != 0
+        or p.post.mode != 0
+        for p in pws
+    ):
+        return None
+    tt = np.unique(np.concatenate([p.breaks for p in pws]))
+    deg = max(p.degree for p in pws)
+    vl, vr, dl, dr = _limits(curves, defaults, tt)
+    scale_v = max(1.0, float(np.max(np.abs(vr))))
+    jumps = np.max(np.abs(vl - vr)) > 1e-12 * scale_v
+    if jumps and (deg > 0 or abs(vl[0] - vr[0]).max() > 1e-12 * scale_v):
+        return None
+    if deg == 0:
+        return _Sampler("STEP", tt / scale, vr, "exact")
+    if deg == 1:
+        return _Sampler("LINEAR", tt / scale, vr, "exact")
+    vals3 = np.stack([dl * scale, vr, dr * scale], axis=1)
+    vals3[0, 0] = vals3[0, 2]
+    vals3[-1, 2] = vals3[-1, 0]
+    return _Sampler("CUBICSPLINE", tt / scale, vals3, "exact")
+
+
+def _eval_components(curves: list[Any], defaults: list[float], t: np.ndarray, d: int) -> np.ndarray:
+    out = np.empty((len(t), len(curves)))
+    for j, c in enumerate(curves):
+        if c is None:
+            out[:, j] = defaults[j] if d == 0 else 0.0
+        else:
+            out[:, j] = np.asarray(c.piecewise(t, d), dtype=float).reshape(-1)
+    return out
+
+
+def _hermite(
+    t0: np.ndarray,
+    t1: np.ndarray,
+    v0: np.ndarray,
+    v1: np.ndarray,
+    m0: np.ndarray,
+    m1: np.ndarray,
+    t: np.ndarray,
+) -> np.ndarray:
+    h = (t1 - t0)[:, None]
+    u = ((t - t0) / (t1 - t0))[:, None]
+    u2, u3 = u * u, u * u * u
+    return (
+        (2 * u3 - 3 * u2 + 1) * v0 + (u3 - 2 * u2 + u) * h * m0 + (-2 * u3 + 3 * u2) * v1 + (u3 - u2) * h * m1
+    )
+
+
+def _grid(lo: float, hi: float, per: float) -> np.ndarray:
+    """Whole frames within [lo, hi] in the clip's time unit (``per`` frames per time unit)."""
+    f0, f1 = math.ceil(lo * per), math.floor(hi * per)
+    if f1 - f0 > 2_000_000:
+        return np.zeros(0)
+    return np.arange(f0, f1 + 1, dtype=float) / per
+
+
+def _ramp_width(t: np.ndarray, scale: float) -> np.ndarray:
+    """Jump ramps: JUMP_RAMP seconds, and at least a few float32 steps of the time."""
+    secs = np.abs(t / scale).astype(np.float32)
+    return np.maximum(JUMP_RAMP, 8 * np.spacing(secs).astype(np.float64)) * scale
+
+
+def _breaks_of(c: Any) -> np.ndarray:
+    if isinstance(c, (QuaternionCurve, Curve)):
+        return c.times
+    return np.asarray(c.piecewise.breaks, dtype=float)
+
+
+def _in_ramps(t: np.ndarray, ramps: np.ndarray) -> np.ndarray:
+    if not len(ramps):
+        return np.zeros(len(t), bool)
+    order = np.argsort(ramps[:, 0])
+    r = ramps[order]
+    i = np.searchsorted(r[:, 0], t, side="right") - 1
+    ok = i >= 0
+    ic = np.clip(i, 0, None)
+    return ok & (t > r[ic, 0]) & (t < r[ic, 1])
+
+
+def _refine(nodes: np.ndarray, ramps: np.ndarray, tol: float, err_of: Any, notes: list[str]) -> np.ndarray:
+    """Split the intervals whose error at 7 check points exceeds ``tol`` until none does."""
+    us = np.linspace(0, 1, 9)[1:-1]
+    for _ in range(48):
+        t0, t1 = nodes[:-1], nodes[1:]
+        err = err_of(nodes, us)
+        err[_in_ramps(0.5 * (t0 + t1), ramps)] = 0.0
+        bad = err > tol
+        if not bad.any():
+            return nodes
+        split = 0.5 * (t0[bad] + t1[bad])
+        split = split[(split > t0[bad]) & (split < t1[bad])]
+        if len(nodes) + len(split) > 200_000 or not len(split):
+            break
+        nodes = np.unique(np.concatenate([nodes, split]))
+    notes.append(f"resampling stopped at {len(nodes)} keys before reaching the tolerance {tol:g}")
+    return nodes
+
+
+def _fit_scalar(curves: list[Any], defaults: list[float], scale: float, per: float, tol: float) -> _Sampler:
+    """Hermite resampling: nodes at breaks and frames, refined where the error exceeds ``tol``."""
+    present = [c for c in curves if c is not None]
+    br = np.unique(np.concatenate([_breaks_of(c) for c in present]))
+    vl, vr, _, _ = _limits(curves, defaults, br)
+    jump = np.max(np.abs(vl - vr), axis=1) > tol
+    jump[0] = False  # before the first key glTF holds the first value
+    eps = _ramp_width(br[jump], scale)
+    ramps = np.stack([br[jump] - eps, br[jump]], axis=1)
+    nodes = np.unique(np.concatenate([br, _grid(float(br[0]), float(br[-1]), per), ramps[:, 0]]))
+
+    def tangents(nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        v = _eval_components(curves, defaults, nodes, 0)
+        m = _eval_components(curves, defaults, nodes, 1)
+        a, b = m.copy(), m.copy()
+        idx = np.flatnonzero(np.isin(nodes[:-1], ramps[:, 0]))
+        chord = (v[idx + 1] - v[idx]) / (nodes[idx + 1] - nodes[idx])[:, None]
+        b[idx] = chord
+        a[idx + 1] = chord
+        return v, a, b
+
+    def err_of(nodes: np.ndarray, us: np.ndarray) -> np.ndarray:
+        v, a, b = tangents(nodes)
+        t0, t1 = nodes[:-1], nodes[1:]
+        rep = np.repeat(np.arange(len(t0)), len(us))
+        tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
+        approx = _hermite(t0[rep], t1[rep], v[:-1][rep], v[1:][rep], b[:-1][rep], a[1:][rep], tc)
+        true = _eval_components(curves, defaults, tc, 0)
+        return np.max(np.abs(approx - true), axis=1).reshape(len(t0), len(us)).max(axis=1)
+
+    notes: list[str] = []
+    nodes = _refine(nodes, ramps, tol, err_of, notes)
+    v, a, b = tangents(nodes)
+    if len(ramps):
+        notes.append(
+            f"{len(ramps)} value jump(s) written as ramps {JUMP_RAMP:g} s wide (not measured inside)"
+        )
+    vals3 = np.stack([a * scale, v, b * scale], axis=1)
+    return _Sampler("CUBICSPLINE", nodes / scale, vals3, "resampled", notes, ramps / scale)
+
+
+def _quat_dist(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Component distance between rotations, sign invariant (q and -q are the same rotation)."""
+    return np.minimum(np.max(np.abs(p - q), axis=-1), np.max(np.abs(p + q), axis=-1))
+
+
+def _slerp_rows(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """glTF's LINEAR rotation: shortest-path slerp, row by row."""
+    dot = np.sum(q0 * q1, axis=1)
+    q1 = np.where((dot < 0)[:, None], -q1, q1)
+    th = np.arccos(np.clip(np.abs(dot), -1.0, 1.0))
+    st = np.sin(th)
+    small = st < 1e-9
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a = np.where(small, 1 - u, np.sin((1 - u) * th) / st)
+        b = np.where(small, u, np.sin(u * th) / st)
+    r = a[:, None] * q0 + b[:, None] * q1
+    return r / np.linalg.norm(r, axis=1, keepdims=True)
+
+
+def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) -> _Sampler:
+    t = c.times
+    n = len(t)
+    q = np.array([k.q for k in c.keys])
+    interps = {k.interp for k in c.keys[:-1]} if n > 1 else {"linear"}
+    if interps == {"constant"}:
+        return _Sampler("STEP", t / scale, q, "exact")
+    if interps == {"linear"}:
+        return _Sampler("LINEAR", t / scale, q, "exact")
+    if interps == {"cubic"}:
+        vals = np.zeros((n, 3, 4))
+        vals[:, 1] = q
+        vals[:, 0] = [k.in_tangent or (0.0, 0.0, 0.0, 0.0) for k in c.keys]
+        vals[:, 2] = [k.out_tangent or (0.0, 0.0, 0.0, 0.0) for k in c.keys]
+        vals[:, [0, 2]] *= scale
+        return _Sampler("CUBICSPLINE", t / scale, vals, "exact")
+    # mixed interpolations: resample as slerp; constant segments jump at their end key
+    held = np.array([k.interp == "constant" for k in c.keys[:-1]])
+    jumps = t[1:][held & (_quat_dist(q[:-1], q[1:]) > tol)]
+    eps = _ramp_width(jumps, scale)
+    ramps = np.stack([jumps - eps, jumps], axis=1)
+    nodes = np.unique(np.concatenate([t, _grid(float(t[0]), float(t[-1]), per), ramps[:, 0]]))
+
+    def err_of(nodes: np.ndarray, us: np.ndarray) -> np.ndarray:
+        v = c.evaluate(nodes).T
+        t0, t1 = nodes[:-1], nodes[1:]
+        rep = np.repeat(np.arange(len(t0)), len(us))
+        tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
+        approx = _slerp_rows(v[:-1][rep], v[1:][rep], np.tile(us, len(t0)))
+        return _quat_dist(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1)
+
+    notes = [f"mixed interpolations ({', '.join(sorted(interps))}) resampled as LINEAR"]
+    nodes = _refine(nodes, ramps, tol, err_of, notes)
+    if len(ramps):
+        notes.append(
+            f"{len(ramps)} rotation jump(s) written as ramps {JUMP_RAMP:g} s wide (not measured inside)"
+        )
+    return _Sampler("LINEAR", nodes / scale, c.evaluate(nodes).T, "resampled", notes, ramps / scale)
+
+
+def _parse_target(name: str, ch: Any) -> tuple[str, str, int | None] | str:
+    """(node label, path, component index) for a channel name, or the reason it is not a target."""
+    if isinstance(ch, QuaternionCurve):
+        if name.endswith(".rotation") and len(name) > len(".rotation"):
+            return name[: -len(".rotation")], "rotation", None
+        return "a rotation channel must be named NODE.rotation"
+    rest, _, comp = name.rpartition(".")
+    node, _, path = rest.rpartition(".")
+    if node and path in ("translation", "scale") and comp in _XYZ:
+        return node, path, _XYZ.index(comp)
+    if node and path == "weights" and comp.isdigit():
+        return node, path, int(comp)
+    if node and path == "rotation":
+        return "rotations are written from quaternion channels named NODE.rotation, not scalar components"
+    return (
+        "not a glTF target: expected NODE.translation.x|y|z, NODE.scale.x|y|z, NODE.weights.N or a "
+        "quaternion channel NODE.rotation"
+    )
+
+
+def _channel_meta_error(e: FormatError, file: str, channel: str) -> FormatError:
+    return FormatError(e.message, file=file, channel=e.channel or channel, key=e.key, field=e.field)
+
+
+def _build_samplers(
+    clip: Clip,
+    file: str,
+    base: _Doc | None,
+    labels: dict[str, int] | None,
+    tol: float,
+    skip_unknown: bool,
+    notes: list[str],
+) -> list[tuple[str, str, _Sampler, list[str]]]:
+    """(node label, path, sampler, source channel names) per target of ``clip``."""
+    scale = clip.fps if clip.time_unit == "frame" else 1.0  # time units per second
+    per = 1.0 if clip.time_unit == "frame" else clip.fps  # frames per time unit
+    targets: dict[tuple[str, str], dict[int | None, tuple[str, Any]]] = {}
+    for name, ch in clip.channels.items():
+        parsed = _parse_target(name, ch)
+        if isinstance(parsed, str):
+            if skip_unknown:
+                notes.append(f"channel {name!r} skipped: {parsed}")
+                continue
+            raise FormatError(parsed, file=file, channel=name)
+        node, path, comp = parsed
+        if labels is not None and node not in labels:
+            near = ", ".join(list(labels)[:12])
+            raise FormatError(
+                f"the base model has no node {node!r} (nodes: {near}{', ...' if len(labels) > 12 else ''})",
+                file=file,
+                channel=name,
+            )
+        targets.setdefault((node, path), {})[comp] = (name, ch)
+    out = []
+    for (node, path), comps in targets.items():  # one loop per target
+        tnotes: list[str] = []
+        names = [nm for nm, _ in comps.values()]
+        if path == "rotation":
+            name, ch = comps[None]
+            for side in ("pre", "post"):
+                if getattr(ch, side).mode != "constant":
+                    tnotes.append(
+                        f"{side} extrapolation {getattr(ch, side).mode!r} cannot be written (glTF holds)"
+                    )
+            s = _rotation_sampler(ch, scale, per, tol)
+            out.append((node, path, s, names))
+            s.notes[:0] = tnotes
+            continue
+        base_node: dict[str, Any] = {}
+        if base is not None and labels is not None:
+            raw_nodes = base.json.get("nodes")
+            base_node = raw_nodes[labels[node]] if isinstance(raw_nodes, list) else {}
+        if base_node.get("matrix") is not None:
+            raise FormatError(
+                f"node {node!r} of the base model has a matrix: glTF allows animating only nodes "
+                "with translation/rotation/scale",
+                file=file,
+                channel=names[0],
+            )
+        if path == "weights":
+            width = max(c for c in comps if c is not None) + 1
+            if base is not None and labels is not None:
+                known = base.morph_targets(labels[node])
+                if known is None:
+                    raise FormatError(
+                        f"node {node!r} of the base model has no mesh with morph targets to weight",
+                        file=file,
+                        channel=names[0],
+                    )
+                if width > known:
+                    raise FormatError(
+                        f"node {node!r} has {known} morph targets; there is no weights.{width - 1}",
+                        file=file,
+                        channel=names[0],
+                    )
+                width = known
+                meshes = base.json.get("meshes") or []
+                mesh = meshes[base_node["mesh"]] if isinstance(base_node.get("mesh"), int) else {}
+                static = base_node.get("weights") or mesh.get("weights")
+            else:
+                static = None
+            defaults = [float(x) for x in static] if static and len(static) == width else [0.0] * width
+        else:
+            width = 3
+            static = base_node.get(path)
+            defaults = [float(x) for x in static] if static else list(_DEFAULTS[path])
+        curves: list[Any] = [comps[j][1] if j in comps else None for j in range(width)]
+        single_t = []
+        for j, c in enumerate(curves):
+            if isinstance(c, Curve) and len(c.keys) == 1:
+                defaults[j] = c.keys[0].v  # one key: a constant
+                single_t.append(c.keys[0].t)
+                curves[j] = None
+        missing = [j for j in range(width) if j not in comps]
+        if missing:
+            tnotes.append(
+                f"{node}.{path}: component(s) {', '.join(_comp_name(path, j) for j in missing)} not in the "
+                f"clip, held at {', '.join(repr(defaults[j]) for j in missing)}"
+            )
+        for nm, c in comps.values():
+            for side in ("pre", "post"):
+                e = getattr(c, side)
+                if e.mode != "constant":
+                    tnotes.append(
+                        f"{nm}: {side} extrapolation {e.mode!r} cannot be written (glTF holds the end value)"
+                    )
+        if all(c is None for c in curves):
+            out.append(
+                (
+                    node,
+                    path,
+                    _Sampler(
+                        "STEP",
+                        np.array([min(single_t)]) / scale,
+                        np.array([defaults], float),
+                        "exact",
+                        tnotes,
+                    ),
+                    names,
+                )
+            )
+            continue
+        try:
+            found = _exact_from_keys(curves, defaults, scale) or _merged_poly(curves, defaults, scale)
+            if found is None:
+                s = _fit_scalar(curves, defaults, scale, per, tol)
+                s.notes.insert(0, f"resampled: {_why_resampled(curves)}")
+            else:
+                s = found
+        except FormatError as e:
+            raise _channel_meta_error(e, file, names[0]) from None
+        s.notes[:0] = tnotes
+        out.append((node, path, s, names))
+    return out
+
+
+def _why_resampled(curves: list[Any]) -> str:
+    """Why a target's components cannot be written exactly (for the report)."""
+    reasons: list[str] = []
+    interps: set[str] = set()
+    for c in curves:
+        if c is None:
+            continue
+        if not isinstance(c, Curve):
+            reasons.append(f"{type(c).__name__} segments above cubic or not polynomial")
+            continue
+        own = [k.interp for k in c.keys[:-1]]
+        interps |= set(own)
+        if any(k.v_in is not None and k.v_in != k.v for k in c.keys):
+            reasons.append("dual-valued keys")
+        if c.weighted and "bezier" in own:
+            hin, hout = c.handles
+            h = np.diff(c.times)
+            third = (np.abs(hout[:-1, 0] / h - 1 / 3) <= 1e-12) & (np.abs(-hin[1:, 0] / h - 1 / 3) <= 1e-12)
+            if not np.all(third[np.array(own) == "bezier"]):
+                reasons.append("weighted Bezier handles (not a cubic in t)")
+        for side in ("pre", "post"):
+            if getattr(c, side).mode != "constant":
+                reasons.append(f"{side} extrapolation inside the merged key range")
+    easing = sorted(i for i in interps if i not in ("constant", "linear", "bezier"))
+    if easing:
+        reasons.append(f"{', '.join(easing)} segments")
+    if "constant" in interps and len(interps) > 1:
+        reasons.append(f"mixed interpolations ({', '.join(sorted(interps))}) in one sampler")
+    return "; ".join(dict.fromkeys(reasons)) or "the segments are not cubic polynomials in t"
+
+
+def _comp_name(path: str, j: int) -> str:
+    return _XYZ[j] if path != "weights" else str(j)
+
+
+class _Blob:
+    """The binary buffer being written: aligned appends, deduplicated accessors."""
+
+    def __init__(self, start: bytes = b"") -> None:
+        self.data = bytearray(start)
+        self.views: list[dict[str, Any]] = []
+        self.accessors: list[dict[str, Any]] = []
+        self._dedupe: dict[tuple[str, bytes], int] = {}
+        self.view_base = 0
+        self.accessor_base = 0
+
+    def add(self, arr: np.ndarray, typ: str, minmax: bool = False) -> int:
+        a = np.ascontiguousarray(arr, dtype="<f4")
+        raw = a.tobytes()
+        key = (typ, raw)
+        if key in self._dedupe:
+            return self._dedupe[key]
+        self.data.extend(b"\x00" * (-len(self.data) % 4))
+        off = len(self.data)
+        self.data.extend(raw)
+        self.views.append({"buffer": 0, "byteOffset": off, "byteLength": len(raw)})
+        n = TYPE_SIZES[typ]
+        acc: dict[str, Any] = {
+            "bufferView": self.view_base + len(self.views) - 1,
+            "componentType": 5126,
+            "count": len(a) // n if a.ndim == 1 else len(a),
+            "type": typ,
+        }
+        if minmax:
+            flat = a.reshape(-1, n).astype(np.float64)
+            acc["min"] = [float(x) for x in flat.min(axis=0)]
+            acc["max"] = [float(x) for x in flat.max(axis=0)]
+        self.accessors.append(acc)
+        index = self.accessor_base + len(self.accessors) - 1
+        self._dedupe[key] = index
+        return index
+
+
+def _relocate_uri(uri: str, src_dir: Path, out_dir: Path) -> str:
+    if uri.startswith("data:") or re.match(r"^[a-zA-Z][a-zA-Z0-9+.-]*:", uri) or uri.startswith("/"):
+        return uri
+    target = (src_dir / urllib.parse.unquote(uri)).resolve()
+    try:
+        rel = os.path.relpath(target, out_dir.resolve())
+    except ValueError:
+        return uri
+    return urllib.parse.quote(Path(rel).as_posix())
+
+
+def _base_document(
+    base: _Doc, out_path: Path, blob: _Blob, keep: set[str] | None, binary: bool
+) -> dict[str, Any]:
+    """A copy of the base JSON with all its buffers merged into buffer 0 of ``blob``.
+
+    Relative image URIs are rewritten for the output's folder; in a GLB, data-URI images move into
+    the binary chunk (data URIs in a GLB draw a validator warning).
+    """
+    doc = json.loads(json.dumps(base.json))
+    for i in range(len(base.gltf.bufferViews or [])):
+        base.view(i, f"bufferViews[{i}]")  # every view must fit its buffer
+    offsets = []
+    for i in range(len(base.gltf.buffers or [])):
+        blob.data.extend(b"\x00" * (-len(blob.data) % 16))
+        offsets.append(len(blob.data))
+        blob.data.extend(base.buffer(i, f"buffers[{i}]"))
+    for v in doc.get("bufferViews", []):
+        v["byteOffset"] = offsets[v["buffer"]] + v.get("byteOffset", 0)
+        v["buffer"] = 0
+    views = doc.setdefault("bufferViews", [])
+    for i, img in enumerate(doc.get("images", [])):
+        uri = img.get("uri")
+        if not isinstance(uri, str):
+            continue
+        if binary and uri.startswith("data:") and ";base64," in uri:
+            head, _, payload = uri.partition(",")
+            try:
+                raw = base64.b64decode(payload, validate=True)
+            except (binascii.Error, ValueError):
+                raise FormatError(
+                    f"image {i}: the base64 data URI is corrupt", file=base.file, field=f"images[{i}].uri"
+                ) from None
+            blob.data.extend(b"\x00" * (-len(blob.data) % 4))
+            views.append({"buffer": 0, "byteOffset": len(blob.data), "byteLength": len(raw)})
+            blob.data.extend(raw)
+            del img["uri"]
+            img["bufferView"] = len(views) - 1
+            img.setdefault("mimeType", head[5:].split(";")[0] or "image/png")
+        else:
+            img["uri"] = _relocate_uri(uri, base.base_dir, out_path.parent)
+    if not views:
+        del doc["bufferViews"]
+    anims = doc.get("animations", [])
+    doc["animations"] = [a for a in anims if keep is not None and a.get("name") not in keep]
+    blob.view_base = len(doc.get("bufferViews", []))
+    blob.accessor_base = len(doc.get("accessors", []))
+    return doc
+
+
+def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob) -> dict[str, Any]:
+    nodes: list[dict[str, Any]] = [{"name": n} for n in labels]
+    doc: dict[str, Any] = {
+        "asset": {"version": "2.0", "generator": "motioncurves"},
+        "scene": 0,
+        "scenes": [{"nodes": list(range(len(nodes)))}],
+        "nodes": nodes,
+    }
+    if weights:
+        # a single triangle with zero morph targets, so that weights have something to drive
+        pos = blob.add(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), "VEC3", minmax=True)
+        zero = blob.add(np.zeros((3, 3)), "VEC3", minmax=True)
+        doc["meshes"] = []
+        for name, count in weights.items():
+            nodes[labels.index(name)]["mesh"] = len(doc["meshes"])
+            doc["meshes"].append(
+                {
+                    "name": name,
+                    "weights": [0.0] * count,
+                    "primitives": [
+                        {
+                            "attributes": {"POSITION": pos},
+                            "targets": [{"POSITION": zero} for _ in range(count)],
+                        }
+                    ],
+                }
+            )
+    return doc
+
+
+def _write_container(doc: dict[str, Any], blob: bytes, binary: bool) -> bytes:
+    if blob:
+        doc["buffers"] = [{"byteLength": len(blob)}]
+    else:
+        doc.pop("buffers", None)
+    if not binary:
+        if blob:
+            doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(
+                blob
+            ).decode("ascii")
+        return (json.dumps(doc, indent=1, allow_nan=False) + "\n").encode("utf-8")
+    js = json.dumps(doc, separators=(",", ":"), allow_nan=False).encode("utf-8")
+    js += b" " * (-len(js) % 4)
+    body = struct.pack("<II", len(js), CHUNK_JSON) + js
+    if blob:
+        b = bytes(blob) + b"\x00" * (-len(blob) % 4)
+        body += struct.pack("<II", len(b), CHUNK_BIN) + b
+    return struct.pack("<4sII", GLB_MAGIC, 2, 12 + len(body)) + body
+
+
+def _max_errors(
+    clip: Clip,
+    back: Clip,
+    names_by_target: list[tuple[list[str], np.ndarray]],
+) -> dict[str, float]:
+    """Max error of every channel: the written file (read back) against the source clip."""
+    scale = clip.fps if clip.time_unit == "frame" else 1.0
+    out: dict[str, float] = {}
+    us = np.linspace(0, 1, 9)[1:-1]
+    for names, ramps in names_by_target:
+        for name in names:
+            src = clip.channels[name]
+            dst = back.channels.get(name)
+            if dst is None:
+                out[name] = math.inf
+                continue
+            tb = np.unique(np.concatenate([_breaks_of(src) / scale, _breaks_of(dst)]))
+            inner = (tb[:-1, None] + np.diff(tb)[:, None] * us[None, :]).ravel()
+            tt = np.unique(np.concatenate([tb, inner]))
+            tt = tt[~_in_ramps(tt, ramps)]
+            if isinstance(src, QuaternionCurve):
+                err = _quat_dist(src.evaluate(tt * scale).T, dst.evaluate(tt).T)
+            else:
+                err = np.abs(np.asarray(src(tt * scale), float) - np.asarray(dst(tt), float))
+            out[name] = float(np.max(err)) if len(err) else 0.0
+    return out
+
+
+def write_gltf(
+    clips: Clip | Mapping[str, Clip],
+    path: str | os.PathLike[str],
+    base: str | os.PathLike[str] | None = None,
+    *,
+    tolerance: float = 1e-5,
+    keep_animations: bool = False,
+    binary: bool | None = None,
+    skip_unknown: bool = False,
+) -> dict[str, Any]:
+    """Write clips as glTF animations (atomically) and return the report (see the module docstring).
+
+    ``clips``: one clip or a mapping name -> clip (one animation each; a single clip is named after
+    its ``meta["gltf"]["name"]``, else ``animation``). ``base``: a ``.gltf``/``.glb`` model whose
+    nodes the channels name; its buffers are merged into the output and relative image URIs are
+    rewritten for the new location; its animations are dropped unless ``keep_animations`` (then
+    only those named like a written clip are replaced). ``binary``: GLB; default from the
+    extension (``.glb``). ``tolerance``: the error allowed where a channel must be resampled, in
+    the channel's units. ``skip_unknown``: skip channels that name no glTF target instead of failing.
+    """
+    from ..format import write_atomic
+
+    file = str(path)
+    out_path = Path(path)
+    if isinstance(clips, Clip):
+        meta: Mapping[str, Any] = clips.meta if isinstance(clips.meta, Mapping) else {}
+        g = meta.get("gltf")
+        gname = g.get("name") if isinstance(g, Mapping) else None
+        clip_map: dict[str, Clip] = {gname if isinstance(gname, str) and gname else "animation": clips}
+    else:
+        clip_map = dict(clips)
+    if not clip_map:
+        raise FormatError("no clip to write", file=file)
+    if not (isinstance(tolerance, (int, float)) and math.isfinite(tolerance) and tolerance > 0):
+        raise FormatError(f"tolerance must be a positive number, got {tolerance!r}", file=file)
+    if binary is None:
+        binary = out_path.suffix.lower() == ".glb"
+    base_doc = _load(base) if base is not None else None
+    labels = {lab: i for i, lab in enumerate(base_doc.node_labels())} if base_doc is not None else None
+    notes: list[str] = []
+    built: dict[str, list[tuple[str, str, _Sampler, list[str]]]] = {}
+    for aname, clip in clip_map.items():
+        if not isinstance(clip, Clip):
+            raise FormatError(f"animation {aname!r}: expected a Clip, got {type(clip).__name__}", file=file)
+        built[aname] = _build_samplers(clip, file, base_doc, labels, float(tolerance), skip_unknown, notes)
+        if not built[aname]:
+            raise FormatError(f"animation {aname!r} has no channel that targets a glTF node", file=file)
+    blob = _Blob()
+    if base_doc is not None:
+        doc = _base_document(base_doc, out_path, blob, set(clip_map) if keep_animations else None, binary)
+        node_index = dict(labels or {})
+    else:
+        order: list[str] = []
+        weights: dict[str, int] = {}
+        for samplers in built.values():
+            for node, p, s, _ in samplers:
+                if node not in order:
+                    order.append(node)
+                if p == "weights":
+                    weights[node] = max(weights.get(node, 0), s.values.shape[-1])
+        doc = _new_document(order, weights, blob)
+        node_index = {n: i for i, n in enumerate(order)}
+    for aname, samplers in built.items():
+        anim: dict[str, Any] = {"name": aname, "channels": [], "samplers": []}
+        for node, p, s, _ in samplers:
+            times = _f32(s.times)
+            if np.any(np.diff(times) <= 0):
+                raise FormatError(
+                    f"node {node!r} {p}: key times collide once rounded to float32 seconds", file=file
+                )
+            if times[0] < 0:
+                raise FormatError(
+                    f"node {node!r} {p}: glTF times must be >= 0, the first key is at "
+                    f"{float(s.times[0])!r} s",
+                    file=file,
+                )
+            if not np.all(np.isfinite(s.values)):
+                raise FormatError(f"node {node!r} {p}: a value or tangent is not finite", file=file)
+            inp = blob.add(s.times, "SCALAR", minmax=True)
+            typ = _PATH_TYPE[p]
+            vals = s.values.reshape(-1) if p == "weights" else s.values.reshape(-1, TYPE_SIZES[typ])
+            outp = blob.add(vals, typ)
+            anim["samplers"].append({"input": inp, "interpolation": s.interpolation, "output": outp})
+            anim["channels"].append(
+                {"sampler": len(anim["samplers"]) - 1, "target": {"node": node_index[node], "path": p}}
+            )
+        doc.setdefault("animations", []).append(anim)
+    doc.setdefault("bufferViews", []).extend(blob.views)
+    doc.setdefault("accessors", []).extend(blob.accessors)
+    data = _write_container(doc, bytes(blob.data), binary)
+    # measure: read what we wrote back, compare with the sources
+    back_doc = _Doc(data, file, out_path.parent)
+    back = _read_doc(back_doc)
+    report: dict[str, Any] = {"file": file, "tolerance": float(tolerance), "animations": {}, "notes": notes}
+    worst = 0.0
+    back_by_index = list(back.values())[len(back) - len(built) :]
+    for (aname, samplers), bclip in zip(built.items(), back_by_index, strict=True):
+        src = clip_map[aname]
+        errs = _max_errors(src, bclip, [(names, s.ramps) for _, _, s, names in samplers])
+        chans: dict[str, Any] = {}
+        for node, p, s, names in samplers:
+            for nm in names:
+                chans[nm] = {
+                    "target": f"{node}/{p}",
+                    "interpolation": s.interpolation,
+                    "method": s.method,
+                    "keys": len(s.times),
+                    "max_error": errs[nm],
+                    "notes": list(s.notes),
+                }
+                worst = max(worst, errs[nm])
+        report["animations"][aname] = {"channels": chans}
+    report["max_error"] = worst
+    try:
+        write_atomic(path, data)
+    except OSError as e:
+        raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
+    return report

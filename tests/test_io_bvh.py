@@ -1,0 +1,433 @@
+"""BVH import and export against real motion-capture takes (Mixamo, CMU, MocapBank, a 120 fps walk).
+
+The expectations come from tests/data/bvh/bvh-python_expected.json (transcribed from the
+bvh-python project's tests) and from a deliberately naive reference parser in this file (line by
+line, token by token), which the library's vectorised reader must agree with exactly.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+import motioncurves as mc
+from motioncurves.curve import Curve
+from motioncurves.errors import FormatError
+from motioncurves.io.bvh import read_bvh, snap_fps, write_bvh
+from motioncurves.io.csv import read_csv, write_csv
+
+DATA = Path(__file__).parent / "data" / "bvh"
+FILES = {
+    "freebvh": DATA / "bvh-python_test_freebvh.bvh",
+    "mocapbank": DATA / "bvh-python_test_mocapbank.bvh",
+    "walk": DATA / "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh",
+    "cmu": DATA / "npybvh_example_cmu.bvh",
+}
+# joints, channels, rotation order (of the root), frames, fps, duration (s), from tests/data/bvh/README
+TABLE = {
+    "freebvh": (55, 168, "ZYX", 69, 30.0, 2.3),
+    "mocapbank": (19, 60, "ZXY", 455, 30.0, 15.2),
+    "walk": (23, 72, "XYZ", 1064, 120.0, 8.9),
+    "cmu": (31, 96, "ZYX", 75, 120.0, 0.63),
+}
+EXPECTED = json.loads((DATA / "bvh-python_expected.json").read_text())["files"]
+
+
+def naive_parse(path: Path) -> tuple[list[tuple[str, list[str]]], list[list[float]], str]:
+    """Joints with their channels in file order, the frame rows, and the frame time text."""
+    joints: list[tuple[str, list[str]]] = []
+    lines = path.read_text().splitlines()
+    i = 0
+    while lines[i].strip() != "MOTION":
+        words = lines[i].split()
+        if words and words[0] in ("ROOT", "JOINT"):
+            joints.append((lines[i].strip().split(None, 1)[1], []))
+        if words and words[0] == "CHANNELS":
+            joints[-1][1].extend(words[2:])
+        i += 1
+    frame_time = lines[i + 2].split(":", 1)[1].strip()
+    rows = [[float(x) for x in line.split()] for line in lines[i + 3 :] if line.strip()]
+    return joints, rows, frame_time
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_counts_fps_and_orders(name: str) -> None:
+    clip = read_bvh(FILES[name])
+    joints_n, channels_n, order, frames, fps, duration = TABLE[name]
+    meta = clip.meta["bvh"]
+    assert len(meta["joints"]) == joints_n
+    assert len(clip.channels) == len(clip.names) == channels_n
+    assert meta["frames"] == frames
+    assert clip.fps == fps and clip.time_unit == "frame"
+    assert frames / clip.fps == pytest.approx(duration, abs=0.05)
+    assert clip.time_range == (0.0, frames - 1.0)
+    root = meta["joints"][0]
+    assert root["parent"] is None and root["rotation_order"] == order
+    for j in meta["joints"]:
+        for ch in j["channels"]:
+            curve = clip.channels[f"{j['name']}.{ch}"]
+            assert isinstance(curve, Curve) and len(curve.keys) == frames
+            assert {k.interp for k in curve.keys} == {"linear"}
+            if ch.endswith("rotation"):
+                assert curve.unit == "degree" and curve.rotation_order == j["rotation_order"]
+                assert curve.rotation_order == "".join(c[0] for c in j["channels"] if c.endswith("rotation"))
+            else:
+                assert curve.unit is None and curve.rotation_order is None
+    json.dumps(clip.meta)  # the hierarchy is plain JSON
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_every_frame_reproduced_exactly(name: str) -> None:
+    path = FILES[name]
+    clip = read_bvh(path)
+    joints, rows, _ = naive_parse(path)
+    table = np.array(rows)
+    names = [f"{j}.{c}" for j, chans in joints for c in chans]
+    assert list(clip.channels) == names
+    frames = np.arange(len(rows), dtype=float)
+    sampled = clip.sample(frames)
+    np.testing.assert_array_equal(sampled, table.T)  # bitwise
+    for j, n in enumerate(names):
+        np.testing.assert_array_equal(clip.channels[n].values, table[:, j])
+    # linear in between frames
+    mid = clip.sample(frames[:-1] + 0.5)
+    np.testing.assert_allclose(mid, 0.5 * (table[:-1] + table[1:]).T, rtol=1e-12, atol=1e-9)
+
+
+@pytest.mark.parametrize("name", ["freebvh", "mocapbank"])
+def test_bvh_python_expectations(name: str) -> None:
+    exp = EXPECTED[FILES[name].name]
+    clip = read_bvh(FILES[name])
+    meta = clip.meta["bvh"]
+    joints = meta["joints"]
+    by_name = {j["name"]: j for j in joints}
+    order = [j["name"] for j in joints]
+    assert order[0] == exp["root"]
+    assert meta["frames"] == exp["frames"]
+    assert meta["frame_time"] == exp["frame_time"]
+    if "joint_count_incl_root" in exp:
+        assert len(joints) == exp["joint_count_incl_root"]
+    if "joint_count_excl_root" in exp:
+        assert len(joints) - 1 == exp["joint_count_excl_root"]
+    for idx, jn in exp.get("joint_order_index", {}).items():
+        assert order[int(idx)] == jn
+    for idx, jn in exp.get("joint_names_index", {}).items():
+        assert order[int(idx)] == jn
+    for jn, off in exp.get("joint_offset", {}).items():
+        assert by_name[jn]["offset"] == off
+    if "root_offset" in exp:
+        assert joints[0]["offset"] == exp["root_offset"]
+    for jn, chans in exp.get("joint_channels", {}).items():
+        assert by_name[jn]["channels"] == chans
+    for frame, jn, ch, value in exp["frame_channel"]:
+        assert clip.channels[f"{jn}.{ch}"](float(frame)) == value
+        assert clip.channels[f"{jn}.{ch}"].keys[frame].v == value
+    if "sum_over_frames_Hips_Xposition" in exp:
+        total = float(np.sum(clip.channels["Hips.Xposition"].values))
+        assert total == pytest.approx(exp["sum_over_frames_Hips_Xposition"], abs=exp["sum_tolerance"])
+    for jn, parent in exp.get("joint_parent", {}).items():
+        assert by_name[jn]["parent"] == parent
+    for jn, pidx in exp.get("joint_parent_index", {}).items():
+        p = by_name[jn]["parent"]
+        assert (order.index(p) if p is not None else -1) == pidx
+    for jn, kids in exp.get("joint_direct_children", {}).items():
+        assert by_name[jn]["children"] == kids
+
+
+def test_edge_cases_of_real_files() -> None:
+    cmu = read_bvh(FILES["cmu"])
+    assert cmu.meta["bvh"]["frame_time_text"] == ".0083333"  # no leading zero
+    assert cmu.fps == 120.0
+    ends = [j for j in cmu.meta["bvh"]["joints"] if j["end_sites"]]
+    assert ends and all(len(j["end_sites"][0]) == 3 for j in ends)
+    assert ends[0]["end_sites"][0] == [0.0, -0.0, 0.85167]
+    mb = read_bvh(FILES["mocapbank"])  # tab-separated "Frames:" / "Frame Time:" lines
+    assert mb.meta["bvh"]["frame_time_text"] == "0.033333" and mb.fps == 30.0
+    assert mb.meta["bvh"]["decimals"][:6] == [4, 4, 4, 2, 2, 2]
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_forward_kinematics_from_the_meta(name: str) -> None:
+    """The hierarchy in meta drives a skeleton: joint positions are finite and move continuously."""
+    from scipy.spatial.transform import Rotation
+
+    clip = read_bvh(FILES[name])
+    meta = clip.meta["bvh"]
+    n = meta["frames"]
+    rot: dict[str, Rotation] = {}
+    pos: dict[str, np.ndarray] = {}
+    for j in meta["joints"]:  # parents come before their children
+        local = np.tile(np.array(j["offset"], float), (n, 1))
+        for axis, c in enumerate("XYZ"):
+            if f"{c}position" in j["channels"]:
+                local[:, axis] += clip.channels[f"{j['name']}.{c}position"].values
+        order = j["rotation_order"] or ""
+        if order:
+            angles = np.stack([clip.channels[f"{j['name']}.{c}rotation"].values for c in order], axis=1)
+            r = Rotation.from_euler(order, angles, degrees=True)  # intrinsic, in the channels' order
+        else:
+            r = Rotation.identity(n)
+        if j["parent"] is None:
+            pos[j["name"]], rot[j["name"]] = local, r
+        else:
+            p = j["parent"]
+            pos[j["name"]] = pos[p] + rot[p].apply(local)
+            rot[j["name"]] = rot[p] * r
+    allp = np.stack(list(pos.values()))  # (joints, frames, 3)
+    assert np.all(np.isfinite(allp))
+    size = np.max(np.linalg.norm(allp - allp[:1], axis=2))  # the skeleton's extent from the root
+    first = 1 if name == "cmu" else 0  # the CMU take starts with a T-pose frame
+    step = np.max(np.linalg.norm(np.diff(allp[:, first:], axis=1), axis=2))
+    assert size > 0 and step < 0.25 * size, (step, size)
+
+
+def test_snap_fps() -> None:
+    assert snap_fps(0.0333333, "0.0333333") == 30.0
+    assert snap_fps(0.008333, "0.008333") == 120.0
+    assert snap_fps(0.0083333, ".0083333") == 120.0
+    assert snap_fps(1 / 29.97, "0.0333667") == pytest.approx(30000 / 1001)
+    assert snap_fps(0.04, "0.04") == 25.0
+    assert snap_fps(0.0123, "0.0123") == pytest.approx(1 / 0.0123)  # no nice rate: kept as is
+
+
+def test_crlf_and_any_channel_order(tmp_path: Path) -> None:
+    text = FILES["cmu"].read_text().replace("\n", "\r\n")
+    p = tmp_path / "crlf.bvh"
+    p.write_bytes(text.encode())
+    a, b = read_bvh(FILES["cmu"]), read_bvh(p)
+    assert a.meta["bvh"]["joints"] == b.meta["bvh"]["joints"]
+    for n in a.channels:
+        assert a.channels[n].keys == b.channels[n].keys
+    odd = tmp_path / "odd.bvh"
+    odd.write_text(
+        "HIERARCHY\nROOT Pelvis {\n OFFSET 1 2 3\n CHANNELS 6 Yrotation Zposition Xrotation Xposition "
+        "Zrotation Yposition\n JOINT Spine\n {\n  OFFSET 0 5 0\n  CHANNELS 1 xrotation\n  End Site\n  {\n"
+        "   OFFSET 0 1 0\n  }\n }\n}\nMOTION\nFrames: 2\nFrame Time: 0.5\n1 2 3 4 5 6 7\n8 9 10 11 12 13 14\n"
+    )
+    c = read_bvh(odd, length_unit="cm")
+    assert list(c.channels) == [
+        "Pelvis.Yrotation",
+        "Pelvis.Zposition",
+        "Pelvis.Xrotation",
+        "Pelvis.Xposition",
+        "Pelvis.Zrotation",
+        "Pelvis.Yposition",
+        "Spine.Xrotation",
+    ]
+    assert c.channels["Pelvis.Xposition"].values.tolist() == [4, 11]
+    assert c.channels["Pelvis.Xposition"].unit == "cm"
+    assert c.channels["Pelvis.Zrotation"].rotation_order == "YXZ"
+    assert c.fps == 2.0
+    j = c.meta["bvh"]["joints"]
+    assert j[1] == {
+        "name": "Spine",
+        "parent": "Pelvis",
+        "offset": [0.0, 5.0, 0.0],
+        "channels": ["Xrotation"],
+        "children": [],
+        "end_sites": [[0.0, 1.0, 0.0]],
+        "rotation_order": "X",
+    }
+
+
+def test_resample_120_to_30_fps(tmp_path: Path) -> None:
+    for name in ("walk", "cmu"):
+        clip = read_bvh(FILES[name])
+        _, rows, _ = naive_parse(FILES[name])
+        table = np.array(rows)
+        # 30 fps frame k is 120 fps frame 4k
+        n30 = (len(rows) - 1) // 4 + 1
+        frames120 = 4.0 * np.arange(n30)
+        np.testing.assert_array_equal(clip.sample(frames120), table[::4].T)
+        # at 30 fps in seconds (k / 30 s) the values agree to rounding of the time conversion
+        np.testing.assert_allclose(
+            clip.sample(np.arange(n30) / 30.0 * clip.fps), table[::4].T, rtol=0, atol=1e-9
+        )
+        # exported at those times and read back: the 30 fps samples, then re-timed as a 30 fps clip
+        out = tmp_path / f"{name}30.csv"
+        write_csv(clip, out, frames=frames120)
+        back = read_csv(out, fps=120)
+        np.testing.assert_array_equal(back.channels["Hips.Xposition"].times, frames120)
+        np.testing.assert_array_equal(back.sample(frames120), table[::4].T)
+        c30 = mc.Clip(
+            {n: Curve([k.replace(t=k.t / 4) for k in ch.keys]) for n, ch in back.channels.items()}, fps=30
+        )
+        np.testing.assert_array_equal(c30.sample(np.arange(n30, dtype=float)), table[::4].T)
+
+
+def test_round_trip_bitwise(tmp_path: Path) -> None:
+    for name, path in FILES.items():
+        clip = read_bvh(path)
+        out = tmp_path / f"{name}.bvh"
+        write_bvh(clip, out)
+        again = read_bvh(out)
+        assert again.meta["bvh"]["joints"] == clip.meta["bvh"]["joints"]
+        assert again.meta["bvh"]["frame_time_text"] == clip.meta["bvh"]["frame_time_text"]
+        assert again.meta["bvh"]["decimals"] == clip.meta["bvh"]["decimals"]
+        assert again.fps == clip.fps
+        for n, ch in clip.channels.items():
+            assert again.channels[n].keys == ch.keys, (name, n)
+        out2 = tmp_path / f"{name}2.bvh"
+        write_bvh(again, out2)
+        assert out2.read_bytes() == out.read_bytes()  # stable
+        # the motion block prints each number with the file's own digits
+        _, rows_a, _ = naive_parse(path)
+        _, rows_b, _ = naive_parse(out)
+        assert rows_a == rows_b
+        if name == "walk":  # every column printed with 4 decimals: the text itself is reproduced
+            motion = path.read_text().split("Frame Time:")[1].split()
+            assert out.read_text().split("Frame Time:")[1].split() == motion
+
+
+def test_write_options_and_errors(tmp_path: Path) -> None:
+    clip = read_bvh(FILES["cmu"])
+    p = tmp_path / "r.bvh"
+    write_bvh(clip, p, precision="repr")
+    assert read_bvh(p).channels["Hips.Xposition"].keys == clip.channels["Hips.Xposition"].keys
+    write_bvh(clip, p, precision=2)
+    assert read_bvh(p).channels["Hips.Xposition"].values[0] == round(34.0924, 2)
+    # an edited clip (values no longer on the file's grid) is written with repr when asked
+    edited = clip.with_channel(
+        "Hips.Xposition", Curve([k.replace(v=k.v / 3) for k in clip.channels["Hips.Xposition"].keys])
+    )
+    write_bvh(edited, p, precision="repr")
+    assert read_bvh(p).channels["Hips.Xposition"].keys == edited.channels["Hips.Xposition"].keys
+    p.write_text("keep me")
+    with pytest.raises(FormatError, match="no channel 'Hips.Yposition'"):
+        write_bvh(clip.without_channel("Hips.Yposition"), p)
+    with pytest.raises(FormatError, match="no BVH hierarchy"):
+        write_bvh(mc.Clip(dict(clip.channels), fps=120), p)
+    with pytest.raises(FormatError, match="precision"):
+        write_bvh(clip, p, precision=99)
+    assert p.read_text() == "keep me"
+    assert sorted(x.name for x in tmp_path.iterdir()) == ["r.bvh"]
+
+
+GOOD = (
+    "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 3 Xposition Yposition Zposition\n\tJOINT Leg\n\t{\n"
+    "\t\tOFFSET 0 -1 0\n\t\tCHANNELS 2 Zrotation Xrotation\n\t\tEnd Site\n\t\t{\n"
+    "\t\t\tOFFSET 0 -1 0\n\t\t}\n\t}\n}\n"
+    "MOTION\nFrames: 3\nFrame Time: 0.04\n1 2 3 4 5\n6 7 8 9 10\n11 12 13 14 15\n"
+)
+
+
+@pytest.mark.parametrize(
+    "case",
+    [
+        (
+            "missing brace",
+            lambda s: s.replace("\t}\n}\nMOTION", "\t}\nMOTION"),
+            "line 15: the hierarchy ends early",
+        ),
+        (
+            "extra brace",
+            lambda s: s.replace("}\nMOTION", "}\n}\nMOTION"),
+            "line 16: unexpected '}' after the hierarchy",
+        ),
+        (
+            "channel count",
+            lambda s: s.replace("CHANNELS 2 Zrotation", "CHANNELS 3 Zrotation"),
+            "line 10: joint 'Leg': 'End' is not a channel",
+        ),
+        (
+            "channel count low",
+            lambda s: s.replace("CHANNELS 2 Zrotation Xrotation", "CHANNELS 1 Zrotation Xrotation"),
+            "line 9: joint 'Leg': CHANNELS 1 is followed by more channel names",
+        ),
+        (
+            "unknown channel",
+            lambda s: s.replace("Zrotation Xrotation", "Zrotation Wrotation"),
+            "line 9: joint 'Leg': 'Wrotation' is not a channel",
+        ),
+        (
+            "missing offset",
+            lambda s: s.replace("\t\tOFFSET 0 -1 0\n\t\tCHANNELS", "\t\tCHANNELS"),
+            "line 6: joint 'Leg' has no OFFSET",
+        ),
+        (
+            "bad offset",
+            lambda s: s.replace("OFFSET 0 -1 0\n\t\tCHANNELS", "OFFSET 0 x 0\n\t\tCHANNELS"),
+            "line 8: expected an OFFSET value (a number), found 'x'",
+        ),
+        ("no root", lambda s: s.replace("ROOT Hips", "JOINT Hips"), "line 2: expected ROOT after HIERARCHY"),
+        (
+            "duplicate joint",
+            lambda s: s.replace("JOINT Leg", "JOINT Hips"),
+            "line 6: duplicate joint name 'Hips'",
+        ),
+        ("no motion", lambda s: s.split("MOTION")[0], "no MOTION section"),
+        ("frames", lambda s: s.replace("Frames: 3", "Frames: three"), 'line 17: expected "Frames: N"'),
+        (
+            "frame time",
+            lambda s: s.replace("Frame Time: 0.04", "Frame Time: -1"),
+            'line 18: expected "Frame Time',
+        ),
+        (
+            "truncated",
+            lambda s: s[: s.index("11 12")],
+            'line 21: the file ends after 2 frame rows; "Frames: 3" (line 17) declares 3 (truncated?)',
+        ),
+        ("cut row", lambda s: s[:-4] + "\n", "line 21: frame has 4 values, expected 5"),
+        ("ragged", lambda s: s.replace("6 7 8 9 10", "6 7 8 9"), "line 20: frame has 4 values, expected 5"),
+        (
+            "extra rows",
+            lambda s: s + "1 1 1 1 1\n",
+            "line 22: more frame rows than the 3 declared on line 17",
+        ),
+        (
+            "not a number",
+            lambda s: s.replace("6 7 8 9 10", "6 7 eight 9 10"),
+            "line 20, column 3: 'eight' is not a number",
+        ),
+        (
+            "nan",
+            lambda s: s.replace("6 7 8 9 10", "6 7 nan 9 10"),
+            "line 20, column 3: nan is not a finite number",
+        ),
+        ("zero frames", lambda s: s.replace("Frames: 3", "Frames: 0"), "the file holds no frames"),
+        ("not bvh", lambda s: "hello\n", "not a BVH file"),
+    ],
+    ids=lambda c: c[0],
+)
+def test_malformed_files(tmp_path: Path, case: tuple[str, Any, str]) -> None:
+    good = tmp_path / "good.bvh"
+    good.write_text(GOOD)
+    assert len(read_bvh(good).channels) == 5
+    _, mutate, message = case
+    p = tmp_path / "bad.bvh"
+    p.write_text(mutate(GOOD))
+    with pytest.raises(FormatError) as e:
+        read_bvh(p)
+    assert str(e.value).startswith(str(p) + ": ") and message in str(e.value), str(e.value)
+
+
+def test_missing_file(tmp_path: Path) -> None:
+    with pytest.raises(FormatError, match="no such file"):
+        read_bvh(tmp_path / "nope.bvh")
+
+
+def test_read_speed_of_the_big_take() -> None:
+    """Thousands of frames: the motion block is parsed with numpy; the figure is printed."""
+    path = FILES["walk"]
+    best = min(_timed(lambda: read_bvh(path)) for _ in range(3))
+    from motioncurves.io.csv import numeric_table
+
+    raw = path.read_bytes()
+    body = raw[raw.index(b"Frame Time") :].split(b"\n", 1)[1]
+    parse = min(
+        _timed(lambda: numeric_table(body, sep=None, first_line=1, file=None, columns=72)) for _ in range(3)
+    )
+    print(f"read_bvh(walk, 72 x 1064): {best:.3f} s, of which parsing the motion block {parse:.4f} s")
+    assert parse < 0.5
+    assert best < 10.0  # generous: the Key/Curve construction dominates (see the report)
+
+
+def _timed(f: Any) -> float:
+    t = time.perf_counter()
+    f()
+    return time.perf_counter() - t
