@@ -30,8 +30,6 @@ def register(subparsers: Any) -> None:
         description="Convert IN to OUT; formats from the extensions (.json .gltf .glb .bvh .csv) "
         "or --from/--to.",
     )
-    p.add_argument("input", metavar="IN")
-    p.add_argument("output", metavar="OUT")
     p.add_argument(
         "--from", dest="from_format", metavar="F", help="the format of IN (json/motioncurves, gltf, bvh, csv)"
     )
@@ -48,7 +46,26 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--report", action="store_true", help="glTF target: print the export report (JSON) on stdout"
     )
-    p.set_defaults(func=cmd_convert, file=None)
+    from .. import batch
+
+    batch.add_io_arguments(p, transform=True)
+    p.set_defaults(func=cmd_convert_many, file=None)
+
+
+#: the extension batch outputs get for a --to format
+TARGET_EXTENSIONS = {"motioncurves": ".json", "json": ".json", "gltf": ".gltf", "glb": ".glb", "bvh": ".bvh",
+                     "csv": ".csv", "usd": ".usda", "usda": ".usda", "usdc": ".usdc", "maya": ".ma", "ma": ".ma",
+                     "anim": ".anim"}
+
+
+def cmd_convert_many(args: argparse.Namespace) -> int:
+    """``convert IN OUT``, or many inputs with ``--out-dir`` (see :mod:`motioncurves.batch`)."""
+    from .. import batch
+
+    ext = TARGET_EXTENSIONS.get((args.to_format or "json").lower())
+    if ext is None:
+        raise UserError(f"unknown --to format {args.to_format!r}; known: {', '.join(sorted(TARGET_EXTENSIONS))}")
+    return batch.dispatch(args, "convert", cmd_convert, ext=ext)
 
 
 def _format_name(fmt: str | None) -> str | None:

@@ -1,0 +1,135 @@
+"""Batch work: many inputs, a real Dask LocalCluster, a killed worker, resume."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import signal
+import threading
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import motioncurves as mc
+from motioncurves import batch
+from motioncurves.cli import main
+
+EXAMPLES = Path(mc.__file__).parent / "examples"
+BVH = Path(__file__).parent / "data" / "bvh" / "npybvh_example_cmu.bvh"
+
+
+def make_inputs(folder: Path, n: int) -> list[Path]:
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for i in range(n):
+        p = folder / f"take_{i:03d}.bvh"
+        shutil.copyfile(BVH, p)
+        paths.append(p)
+    return paths
+
+
+def test_expand_inputs_globs_dirs_and_lists(tmp_path: Path) -> None:
+    ins = make_inputs(tmp_path / "in", 3)
+    (tmp_path / "in" / "notes.txt").write_text("not a motion file")
+    lst = tmp_path / "list.txt"
+    lst.write_text(f"# takes\n{ins[0]}\n\n{ins[2]}\n")
+    assert batch.expand_inputs([str(tmp_path / "in")]) == ins
+    assert batch.expand_inputs([str(tmp_path / "in" / "take_00[01].bvh")]) == ins[:2]
+    assert batch.expand_inputs([f"@{lst}"]) == [ins[0], ins[2]]
+    assert batch.expand_inputs([str(ins[0]), str(tmp_path / "in")]) == ins  # duplicates dropped
+    with pytest.raises(batch.BatchError, match="no file matches"):
+        batch.expand_inputs([str(tmp_path / "*.nothing")])
+
+
+def test_output_names(tmp_path: Path) -> None:
+    src = Path("shots/sh010/anim.bvh")
+    assert batch.output_path(src, tmp_path, "{stem}{ext}", ".json") == tmp_path / "anim.json"
+    assert batch.output_path(src, tmp_path, "{parent}_{stem}.fit{ext}", ".json") == tmp_path / "sh010_anim.fit.json"
+    with pytest.raises(batch.BatchError, match="pattern"):
+        batch.output_path(src, tmp_path, "{nope}", ".json")
+
+
+def test_many_inputs_continue_past_a_bad_file(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    ins = make_inputs(tmp_path / "in", 2)
+    bad = tmp_path / "in" / "broken.bvh"
+    bad.write_text("HIERARCHY\nROOT Hips\n{\n")
+    out = tmp_path / "out"
+    code = main(["convert", str(tmp_path / "in"), "--out-dir", str(out), "--workers", "2"])
+    assert code == 1
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["counts"] == {"ok": 2, "error": 1, "skipped": 0}
+    failed = [f for f in summary["files"] if f["status"] == "error"]
+    assert failed[0]["input"] == str(bad) and "broken.bvh" in failed[0]["message"]
+    assert not (out / "broken.json").exists()
+    for p in ins:
+        clip = mc.load(out / f"{p.stem}.json")
+        ref = mc.io.read_bvh(p)
+        np.testing.assert_array_equal(clip.sample([0.0, 10.0]), ref.sample([0.0, 10.0]))
+    assert (out / "summary.txt").read_text().startswith("motioncurves convert: 3 inputs, 2 ok, 1 failed")
+    # resume: everything complete and newer is skipped
+    code = main(["convert", str(ins[0]), str(ins[1]), "--out-dir", str(out), "--resume"])
+    assert code == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["counts"]["skipped"] == 2
+
+
+def test_single_input_runs_in_process_and_keeps_in_out_form(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    def no_cluster(*a: object, **k: object) -> None:
+        raise AssertionError("a single input must not start a cluster")
+
+    monkeypatch.setattr(batch, "_run_dask", no_cluster)
+    out = tmp_path / "walk.json"
+    assert main(["convert", str(EXAMPLES / "walk_cycle.json"), str(out)]) == 0
+    assert mc.load(out).names == mc.load(EXAMPLES / "walk_cycle.json").names
+    assert main(["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", str(tmp_path / "o")]) == 0
+    assert (tmp_path / "o" / "walk_cycle.json").exists()
+
+
+def test_transform_needs_in_out_without_out_dir(capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["convert", "a.json", "b.json", "c.json"])
+    assert code == 1
+    assert "--out-dir" in capsys.readouterr().err
+
+
+def test_killed_worker_leaves_complete_or_absent_outputs_and_resume_finishes(tmp_path: Path) -> None:
+    from dask.distributed import Client, LocalCluster
+
+    ins = make_inputs(tmp_path / "in", 16)
+    out = tmp_path / "out"
+    out.mkdir()
+    jobs = batch.jobs_for(ins, out)
+    options = {"from_format": None, "to_format": None, "clip": None, "fps": None, "time_unit": None, "interp": None,
+               "length_unit": None, "base": None, "tolerance": None, "report": False}
+    from motioncurves.io.cli import cmd_convert
+
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    try:
+        with Client(cluster) as client:
+            pids = list(client.run(os.getpid).values())
+            killed = threading.Event()
+
+            def kill_one(res: batch.Result) -> None:
+                if not killed.is_set():
+                    killed.set()
+                    os.kill(pids[0], signal.SIGKILL)
+
+            summary = batch.run_batch("convert", cmd_convert, options, jobs, scheduler=cluster.scheduler_address,
+                                      on_result=kill_one)
+    finally:
+        cluster.close()
+    assert killed.is_set()
+    assert len(summary.results) == len(jobs)
+    done = [Path(j.output) for j in jobs if Path(j.output).exists()]  # type: ignore[arg-type]
+    for p in done:  # every output that exists is complete
+        assert mc.load(p).names
+    assert not list(out.glob(".*.tmp"))  # no partial temporary files left behind
+    # a rerun with --resume finishes whatever is missing and skips the rest
+    code = main(["convert", str(tmp_path / "in"), "--out-dir", str(out), "--resume", "--workers", "2"])
+    assert code == 0
+    summary2 = json.loads((out / "summary.json").read_text())
+    assert summary2["counts"]["skipped"] == len(done)
+    assert summary2["counts"]["ok"] == len(jobs) - len(done)
+    for j in jobs:
+        assert mc.load(j.output).names  # type: ignore[arg-type]
