@@ -24,12 +24,14 @@ from . import explicit
 
 __all__ = ["resolve"]
 
+_HOLD = Extrapolation()
+
 
 def resolve(
     keys: Sequence[Key],
     *,
-    pre: Extrapolation = Extrapolation(),
-    post: Extrapolation = Extrapolation(),
+    pre: Extrapolation = _HOLD,
+    post: Extrapolation = _HOLD,
     auto_smoothing: str = "continuous_acceleration",
 ) -> tuple[np.ndarray, np.ndarray]:
     """Resolved (in, out) handle offsets, each of shape (n, 2), for every key of a curve."""

@@ -1,0 +1,332 @@
+"""Blender bridge: F-curves of an Action <-> a clip (run inside Blender, or with ``bpy==4.5.15``).
+
+* :func:`action_to_clip(action, fps=24, slot=None)` exports every F-curve of an Action (legacy
+  ``action.fcurves`` and Blender 4.4+ layered/slotted actions: every layer's keyframe strips,
+  the channelbag of ``slot`` or of every slot) into a clip in frame time. Channels are named
+  ``DATA_PATH.INDEX`` (``location.0``, ``pose.bones["Hips"].rotation_quaternion.3``), prefixed with
+  the slot's identifier (``OBCube/location.0``) when the action has more than one slot.
+* :func:`clip_to_action(clip, action=None, name="motioncurves")` imports a clip into F-curves,
+  creating the action (and, on a layered action, a layer, a keyframe strip and a slot) as needed.
+
+The mapping between Blender's data and motioncurves' channel format is the pure part of this
+module (:func:`fcurve_to_channel`, :func:`channel_to_fcurve`, the ``*_TO_OURS`` tables), so it is
+tested without Blender on committed fixtures; the two functions above only move that data in and
+out of ``bpy``. Mapping (Blender -> motioncurves):
+
+* ``handle_left_type``/``handle_right_type`` FREE, ALIGNED, VECTOR, AUTO, AUTO_CLAMPED ->
+  ``free``, ``aligned``, ``vector``, ``auto``, ``auto_clamped`` (a pair when the sides differ);
+  handles as offsets from the key (``in = handle_left - co``, ``out = handle_right - co``);
+* ``interpolation`` CONSTANT, LINEAR, BEZIER and the easing families (SINE ... ELASTIC) -> the
+  same names in lower case; ``easing`` AUTO/EASE_IN/EASE_OUT/EASE_IN_OUT -> auto/in/out/in_out;
+  ``back``, ``amplitude``, ``period`` as stored;
+* ``auto_smoothing`` NONE/CONT_ACCEL -> ``none``/``continuous_acceleration``;
+  ``weighted: true``, ``anti_regression: "contain"`` (what Blender applies when it evaluates);
+* ``extrapolation`` CONSTANT/LINEAR -> both sides' base mode; a Cycles modifier (the first in
+  the stack) REPEAT, REPEAT_OFFSET, MIRROR -> ``cycle``, ``cycle_offset``, ``oscillate`` with
+  ``count`` = ``cycles_before``/``cycles_after`` when > 0 and ``beyond`` the base mode; NONE keeps
+  the base mode. Other modifiers are not exported (listed in the channel's ``meta.blender``).
+
+What Blender cannot hold (export to Blender refuses or converts, and says so in the report):
+
+* one extrapolation flag for both sides: pre and post must share their base mode (``constant`` or
+  ``linear``; linear with an explicit slope only where it equals Blender's own end slope);
+  differing sides are refused;
+* no dual values (``v_in``): refused; no ``step_next`` interpolation and no B-spline, quaternion or
+  Maya/classic tangent modes: written as FREE handles holding the resolved handles (exact for
+  Bezier segments; ``step_next`` is refused);
+* keys are merged by Blender when they are less than 0.01 frames apart: refused;
+* a cycle count applies per side (Cycles modifier), so counts are kept; ``beyond`` must be the
+  base mode.
+
+At an exact cycle boundary where the curve jumps, Blender (like motioncurves) takes the
+repetition nearer the keys.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+from .clip import Clip
+from .curve import Curve
+from .errors import FormatError
+from .format import clip_from_dict, clip_to_dict
+
+__all__ = ["HANDLE_TO_OURS", "INTERP_TO_OURS", "EASING_TO_OURS", "SMOOTHING_TO_OURS", "CYCLE_TO_OURS",
+           "fcurve_to_channel", "channel_to_fcurve", "action_to_clip", "clip_to_action", "MERGE_DISTANCE"]
+
+HANDLE_TO_OURS = {"FREE": "free", "ALIGNED": "aligned", "VECTOR": "vector", "AUTO": "auto",
+                  "AUTO_CLAMPED": "auto_clamped"}
+HANDLE_FROM_OURS = {v: k for k, v in HANDLE_TO_OURS.items()}
+INTERP_TO_OURS = {n: n.lower() for n in ("CONSTANT", "LINEAR", "BEZIER", "SINE", "QUAD", "CUBIC", "QUART",
+                                           "QUINT", "EXPO", "CIRC", "BACK", "BOUNCE", "ELASTIC")}
+INTERP_FROM_OURS = {v: k for k, v in INTERP_TO_OURS.items()}
+EASING_TO_OURS = {"AUTO": "auto", "EASE_IN": "in", "EASE_OUT": "out", "EASE_IN_OUT": "in_out"}
+EASING_FROM_OURS = {v: k for k, v in EASING_TO_OURS.items()}
+SMOOTHING_TO_OURS = {"NONE": "none", "CONT_ACCEL": "continuous_acceleration"}
+SMOOTHING_FROM_OURS = {v: k for k, v in SMOOTHING_TO_OURS.items()}
+CYCLE_TO_OURS = {"REPEAT": "cycle", "REPEAT_OFFSET": "cycle_offset", "MIRROR": "oscillate"}
+CYCLE_FROM_OURS = {v: k for k, v in CYCLE_TO_OURS.items()}
+#: Blender merges keys closer than this (frames) when inserting them.
+MERGE_DISTANCE = 0.01
+
+
+# -------------------------------------------------------------------------------------------------
+# pure mapping: Blender F-curve data (plain dicts) <-> our channel documents
+# -------------------------------------------------------------------------------------------------
+
+
+def _side(base: str, mode: str | None, count: int) -> Any:
+    if not mode or mode == "NONE":
+        return base
+    if mode not in CYCLE_TO_OURS:
+        raise FormatError(f"unknown Cycles mode {mode!r}", field="cycles")
+    ours = CYCLE_TO_OURS[mode]
+    if count:
+        return {"mode": ours, "count": int(count), "beyond": base}
+    return ours if base == "constant" else {"mode": ours, "beyond": base}
+
+
+def fcurve_to_channel(data: Mapping[str, Any]) -> dict[str, Any]:
+    """Our channel document for Blender F-curve data.
+
+    ``data``: ``keyframes`` (each ``co``, ``handle_left``, ``handle_right``, ``handle_left_type``,
+    ``handle_right_type``, ``interpolation``, ``easing``, ``back``, ``amplitude``, ``period``),
+    ``extrapolation``, ``auto_smoothing``, ``cycles`` (None or ``mode_before``, ``mode_after``,
+    ``cycles_before``, ``cycles_after``), optional ``modifiers`` (other modifier types).
+    """
+    keys = []
+    for p in data["keyframes"]:
+        t, v = float(p["co"][0]), float(p["co"][1])
+        hl, hr = HANDLE_TO_OURS[p["handle_left_type"]], HANDLE_TO_OURS[p["handle_right_type"]]
+        key: dict[str, Any] = {"t": t, "v": v, "interp": INTERP_TO_OURS[p["interpolation"]],
+                               "tangent": hl if hl == hr else [hl, hr],
+                               "in": [float(p["handle_left"][0]) - t, float(p["handle_left"][1]) - v],
+                               "out": [float(p["handle_right"][0]) - t, float(p["handle_right"][1]) - v],
+                               "easing": EASING_TO_OURS[p.get("easing", "AUTO")]}
+        for name in ("back", "amplitude", "period"):
+            if name in p:
+                key[name] = float(p[name])
+        keys.append(key)
+    base = str(data.get("extrapolation", "CONSTANT")).lower()
+    cyc = data.get("cycles")
+    pre = post = base
+    if cyc:
+        pre = _side(base, cyc.get("mode_before"), int(cyc.get("cycles_before", 0)))
+        post = _side(base, cyc.get("mode_after"), int(cyc.get("cycles_after", 0)))
+    ch: dict[str, Any] = {"keys": keys, "weighted": True,
+                          "auto_smoothing": SMOOTHING_TO_OURS[data.get("auto_smoothing", "CONT_ACCEL")],
+                          "anti_regression": "contain", "pre": pre, "post": post}
+    if data.get("modifiers"):
+        ch["meta"] = {"blender": {"modifiers_not_exported": list(data["modifiers"])}}
+    return ch
+
+
+def _base_and_cycle(e: Any, side: str, name: str) -> tuple[str, str, int]:
+    if e.cyclic:
+        return e.beyond, CYCLE_FROM_OURS[e.mode], int(e.count or 0)
+    return e.mode, "NONE", 0
+
+
+def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any], list[str]]:
+    """Blender F-curve data for one of our channels, and notes on what was converted; FormatError
+    for what Blender cannot hold (see the module docstring)."""
+    if not isinstance(curve, Curve):
+        raise FormatError(f"Blender F-curves hold keyed channels, not {type(curve).__name__} (convert B-splines "
+                          "and rotations to keyed channels first)", channel=name)
+    notes: list[str] = []
+    keys = curve.keys
+    for i in range(1, len(keys)):
+        if keys[i].t - keys[i - 1].t < MERGE_DISTANCE:
+            raise FormatError(f"keys {i - 1} and {i} are {keys[i].t - keys[i - 1].t:.3g} frames apart: Blender merges "
+                              f"keys closer than {MERGE_DISTANCE} frames", channel=name, key=i, field="t")
+    pre_base, pre_cyc, pre_n = _base_and_cycle(curve.pre, "pre", name)
+    post_base, post_cyc, post_n = _base_and_cycle(curve.post, "post", name)
+    if pre_base != post_base:
+        raise FormatError(f"Blender has one extrapolation for both sides: pre is {pre_base}, post is {post_base}",
+                          channel=name, field="pre")
+    hin, hout = curve.handles
+    for side, e in (("pre", curve.pre), ("post", curve.post)):
+        if e.slope is not None:
+            probe = curve.replace(**{side: type(e)("linear")})
+            from .io.usd import _end_slopes
+
+            natural = _end_slopes(probe, hin, hout)[0 if side == "pre" else 1]
+            if not math.isclose(natural, e.slope, rel_tol=1e-9, abs_tol=1e-12):
+                raise FormatError(f"Blender's linear extrapolation follows the end key; it cannot hold the {side} "
+                                  f"slope {e.slope!r} (the end key gives {natural!r})", channel=name, field=side)
+    kps = []
+    for i, k in enumerate(keys):
+        if k.v_in is not None:
+            raise FormatError("Blender keys hold one value: dual values (v_in) cannot be written", channel=name,
+                              key=i, field="v_in")
+        if k.interp == "step_next":
+            raise FormatError("Blender has no step_next interpolation", channel=name, key=i, field="interp")
+        sides = []
+        for m in k.tangent:
+            if m in HANDLE_FROM_OURS:
+                sides.append(HANDLE_FROM_OURS[m])
+            else:
+                sides.append("FREE")
+                notes.append(f"key {i}: tangent mode {m} written as a FREE handle (its resolved handle)")
+        kps.append({"co": [k.t, k.v],
+                    "handle_left": [k.t + float(hin[i, 0]), k.v + float(hin[i, 1])],
+                    "handle_right": [k.t + float(hout[i, 0]), k.v + float(hout[i, 1])],
+                    "handle_left_type": sides[0], "handle_right_type": sides[1],
+                    "interpolation": INTERP_FROM_OURS[k.interp], "easing": EASING_FROM_OURS[k.easing],
+                    "back": k.back, "amplitude": k.amplitude, "period": k.period})
+    data: dict[str, Any] = {"keyframes": kps, "extrapolation": pre_base.upper(),
+                            "auto_smoothing": SMOOTHING_FROM_OURS[curve.auto_smoothing], "cycles": None}
+    if not curve.weighted:
+        notes.append("non-weighted channel: Blender's handles are 2-D; written as its resolved handles (same "
+                     "values only where they are a third of the interval)")
+    if curve.anti_regression != "contain":
+        notes.append(f"anti_regression {curve.anti_regression}: Blender applies contain")
+    if pre_cyc != "NONE" or post_cyc != "NONE":
+        data["cycles"] = {"mode_before": pre_cyc, "mode_after": post_cyc, "cycles_before": pre_n,
+                          "cycles_after": post_n}
+    return data, notes
+
+
+def clip_from_fcurves(fcurves: Mapping[str, Mapping[str, Any]], fps: float = 24.0) -> Clip:
+    """A frame-time clip from named Blender F-curve data (the pure half of :func:`action_to_clip`)."""
+    doc = {"motioncurves": 1, "fps": fps, "time_unit": "frame",
+           "channels": {name: fcurve_to_channel(d) for name, d in fcurves.items()}}
+    return clip_from_dict(doc)
+
+
+def fcurves_from_clip(clip: Clip) -> tuple[dict[str, dict[str, Any]], dict[str, list[str]]]:
+    """Named Blender F-curve data for a clip (frame time), and the notes per channel."""
+    if clip.time_unit != "frame":
+        raise FormatError("Blender works in frames: convert the clip to frame time first", field="time_unit")
+    out, notes = {}, {}
+    for name, ch in clip.channels.items():
+        out[name], notes[name] = channel_to_fcurve(ch, name)
+    return out, notes
+
+
+# -------------------------------------------------------------------------------------------------
+# bpy side
+# -------------------------------------------------------------------------------------------------
+
+
+def _fcurve_data(fc: Any) -> dict[str, Any]:
+    kps = []
+    for p in fc.keyframe_points:
+        kps.append({"co": list(p.co), "handle_left": list(p.handle_left), "handle_right": list(p.handle_right),
+                    "handle_left_type": p.handle_left_type, "handle_right_type": p.handle_right_type,
+                    "interpolation": p.interpolation, "easing": p.easing, "back": p.back,
+                    "amplitude": p.amplitude, "period": p.period})
+    cyc = None
+    others = []
+    for i, m in enumerate(fc.modifiers):
+        if m.type == "CYCLES" and i == 0:
+            cyc = {"mode_before": m.mode_before, "mode_after": m.mode_after, "cycles_before": m.cycles_before,
+                   "cycles_after": m.cycles_after}
+        else:
+            others.append(m.type)
+    return {"keyframes": kps, "extrapolation": fc.extrapolation, "auto_smoothing": fc.auto_smoothing,
+            "cycles": cyc, "modifiers": others}
+
+
+def _channelbags(action: Any, slot: Any = None) -> list[tuple[str | None, Any]]:
+    """(slot identifier, fcurve collection) pairs of an action, layered or legacy."""
+    layers = getattr(action, "layers", None)
+    bags: list[tuple[str | None, Any]] = []
+    if layers is not None and len(layers):
+        slots = [slot] if slot is not None else list(action.slots)
+        for layer in layers:
+            for strip in layer.strips:
+                for s in slots:
+                    bag = strip.channelbag(s) if hasattr(strip, "channelbag") else None
+                    if bag is not None:
+                        bags.append((s.identifier, bag.fcurves))
+    if not bags:
+        bags.append((None, action.fcurves))
+    return bags
+
+
+def action_to_clip(action: Any, fps: float | None = None, slot: Any = None) -> Clip:
+    """Export an Action's F-curves to a clip (see the module docstring)."""
+    if fps is None:
+        try:
+            import bpy
+
+            r = bpy.context.scene.render
+            fps = r.fps / r.fps_base
+        except Exception:
+            fps = 24.0
+    bags = _channelbags(action, slot)
+    many = len({s for s, _ in bags}) > 1
+    fcs: dict[str, dict[str, Any]] = {}
+    for ident, fcurves in bags:
+        for fc in fcurves:
+            name = f"{fc.data_path}.{fc.array_index}"
+            if many and ident:
+                name = f"{ident}/{name}"
+            fcs[name] = _fcurve_data(fc)
+    return clip_from_fcurves(fcs, fps=float(fps))
+
+
+def _split(name: str) -> tuple[str | None, str, int]:
+    ident = None
+    if "/" in name.split("[")[0]:
+        ident, _, name = name.partition("/")
+    path, _, idx = name.rpartition(".")
+    if not path or not idx.isdigit():
+        return ident, name, 0
+    return ident, path, int(idx)
+
+
+def clip_to_action(clip: Clip, action: Any = None, name: str = "motioncurves") -> tuple[Any, dict[str, list[str]]]:
+    """Import a clip into an Action's F-curves; returns the action and the notes per channel."""
+    import bpy
+
+    data, notes = fcurves_from_clip(clip)
+    if action is None:
+        action = bpy.data.actions.new(name)
+    layered = hasattr(action, "layers") and hasattr(action, "slots")
+    for cname, d in data.items():
+        ident, path, index = _split(cname)
+        if layered:
+            slot = next((s for s in action.slots if s.identifier == ident), None) if ident else None
+            if slot is None:
+                slot = action.slots[0] if len(action.slots) else action.slots.new("OBJECT", ident or "motioncurves")
+            layer = action.layers[0] if len(action.layers) else action.layers.new("Layer")
+            strip = layer.strips[0] if len(layer.strips) else layer.strips.new(type="KEYFRAME")
+            bag = strip.channelbag(slot, ensure=True)
+            fcurves = bag.fcurves
+        else:
+            fcurves = action.fcurves
+        fc = fcurves.find(path, index=index) or fcurves.new(path, index=index)
+        fc.keyframe_points.clear()
+        fc.extrapolation = d["extrapolation"]
+        fc.auto_smoothing = d["auto_smoothing"]
+        kp = fc.keyframe_points
+        kp.add(len(d["keyframes"]))
+        for i, k in enumerate(d["keyframes"]):
+            p = kp[i]
+            p.co = k["co"]
+            p.interpolation = k["interpolation"]
+            p.easing = k["easing"]
+            p.back, p.amplitude, p.period = k["back"], k["amplitude"], k["period"]
+            p.handle_left_type = k["handle_left_type"]
+            p.handle_right_type = k["handle_right_type"]
+            p.handle_left = k["handle_left"]
+            p.handle_right = k["handle_right"]
+        for m in list(fc.modifiers):
+            if m.type == "CYCLES":
+                fc.modifiers.remove(m)
+        if d["cycles"]:
+            m = fc.modifiers.new("CYCLES")
+            c = d["cycles"]
+            m.mode_before, m.mode_after = c["mode_before"], c["mode_after"]
+            m.cycles_before, m.cycles_after = c["cycles_before"], c["cycles_after"]
+        fc.update()
+    return action, notes
+
+
+def clip_document(clip: Clip) -> dict[str, Any]:
+    """The clip as our JSON document (convenience for scripts run inside Blender)."""
+    return clip_to_dict(clip)

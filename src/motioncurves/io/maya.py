@@ -1,0 +1,776 @@
+"""Maya ASCII animation curves: ``animCurveT*`` nodes in ``.ma`` scenes and ``.anim`` files
+(animImportExport): ``read_maya(path)`` and ``write_maya(clip, path)``.
+
+Channels are named ``NODE.ATTRIBUTE`` with Maya's long attribute name (``pCube1.translateX``):
+from the curve's ``connectAttr`` destination in a ``.ma`` (DAG paths shortened to the node's own
+name, short attribute names made long: ``tx`` -> ``translateX``, ``fl`` -> ``focalLength``, ...),
+from the node name of an unconnected curve named ``NODE_ATTRIBUTE``, or from the ``anim`` lines
+of an ``.anim`` file. Times are frames in the file's time unit (``currentUnit -t`` / ``timeUnit``:
+game 15, film 24, pal 25, ntsc 30, show 48, palf 50, ntscf 60, ``Nfps``), so the clip is in frame
+time with that fps. Values are in the file's units (``animCurveTA`` in degrees for
+``-a degree``); each channel's ``meta.maya`` records the curve type, node and attribute.
+
+Tangent types (``.ma`` codes / ``.anim`` names) and their motioncurves modes:
+
+=========  ======  ==================================================================
+code       name    motioncurves
+=========  ======  ==================================================================
+1          fixed   ``free`` (``aligned`` where the tangents are locked), handles from
+                   the stored tangent
+2          linear  ``vector`` (a third of the way to the neighbour: the chord slope)
+3          flat    ``flat``
+5          step    out side: ``constant`` interpolation of the segment
+17         stepnext out side: ``step_next`` interpolation
+9          spline  ``maya_spline``
+10         clamped ``maya_clamped``
+16         plateau ``plateau``
+18         auto    ``maya_auto`` (AnimX's autoTangent)
+6, 7       slow, fast  ``maya_spline`` (Maya does not document their shape; noted in meta)
+=========  ======  ==================================================================
+
+Tangent units, as AnimX evaluates them: a tangent is a vector (x, y) with x in **seconds**; the
+Bezier control point is the key plus a third of it. A weighted curve (``.wgt yes`` / ``weighted
+1``) keeps the vector's length, so a handle is ``(x fps / 3, y / 3)`` in (frames, value); a
+non-weighted curve uses only its slope ``y / (x fps)`` per frame, with the handle a third of the
+interval (``weighted: false``). ``.anim`` files store the tangent as an angle (degrees, in the same
+seconds-by-value space) and a weight: x = w cos(angle), y = w sin(angle).
+
+Infinity (``.pre``/``.pst``; ``preInfinity``/``postInfinity``): 0 constant -> ``constant``,
+1 linear -> ``linear`` with the slope of the end key's outward tangent (Maya's rule, stated
+explicitly), 3 cycle -> ``cycle``, 4 cycleRelative -> ``cycle_offset``, 5 oscillate ->
+``oscillate``.
+
+Writing keeps Maya's own tangent types where a channel's keys all use modes Maya has (the list
+above); any other channel is written with fixed tangents holding its resolved handles, after
+:func:`motioncurves.io.usd.prepare` (easing fitted within ``tolerance`` and reported, counted
+cycles written out as keys; dual values, which Maya cannot hold, are refused). Writing is atomic.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+from ..clip import Clip
+from ..curve import Curve
+from ..errors import FormatError
+from ..extrapolation import Extrapolation
+from ..keys import Key
+
+__all__ = ["read_maya", "write_maya", "TIME_UNITS", "TANGENT_CODES"]
+
+TIME_UNITS = {"game": 15.0, "film": 24.0, "pal": 25.0, "ntsc": 30.0, "show": 48.0, "palf": 50.0, "ntscf": 60.0}
+TANGENT_CODES = {1: "fixed", 2: "linear", 3: "flat", 5: "step", 6: "slow", 7: "fast", 9: "spline", 10: "clamped",
+                 16: "plateau", 17: "stepnext", 18: "auto"}
+_NAME_CODES = {v: k for k, v in TANGENT_CODES.items()}
+_MODE = {"linear": "vector", "flat": "flat", "spline": "maya_spline", "clamped": "maya_clamped",
+         "plateau": "plateau", "auto": "maya_auto", "slow": "maya_spline", "fast": "maya_spline",
+         "step": "flat", "stepnext": "flat"}
+_TO_MAYA = {"vector": "linear", "flat": "flat", "maya_spline": "spline", "maya_clamped": "clamped",
+            "plateau": "plateau", "maya_auto": "auto", "free": "fixed", "aligned": "fixed"}
+INFINITY = {0: "constant", 1: "linear", 3: "cycle", 4: "cycle_offset", 5: "oscillate"}
+_INF_NAMES = {"constant": 0, "linear": 1, "cycle": 3, "cycleRelative": 4, "oscillate": 5}
+_INF_TO_MAYA = {"constant": "constant", "linear": "linear", "cycle": "cycle", "cycle_offset": "cycleRelative",
+                "oscillate": "oscillate"}
+LONG_NAMES = {
+    "tx": "translateX", "ty": "translateY", "tz": "translateZ", "rx": "rotateX", "ry": "rotateY",
+    "rz": "rotateZ", "sx": "scaleX", "sy": "scaleY", "sz": "scaleZ", "v": "visibility", "fl": "focalLength",
+    "fs": "fStop", "fd": "focusDistance", "ow": "orthographicWidth", "hfa": "horizontalFilmAperture",
+    "vfa": "verticalFilmAperture", "hfo": "horizontalFilmOffset", "vfo": "verticalFilmOffset",
+    "hs": "horizontalShake", "vs": "verticalShake", "ncp": "nearClipPlane", "fcp": "farClipPlane",
+    "i": "intensity", "cl": "color", "shxy": "shearXY", "shxz": "shearXZ", "shyz": "shearYZ",
+}
+_SHORT = {v: k for k, v in LONG_NAMES.items()}
+
+
+def _fps_of(unit: str, ctx: dict[str, Any]) -> float:
+    if unit in TIME_UNITS:
+        return TIME_UNITS[unit]
+    m = re.fullmatch(r"(\d+(?:\.\d+)?)fps", unit)
+    if m:
+        return float(m.group(1))
+    raise FormatError(f"unsupported Maya time unit {unit!r}; expected one of {', '.join(TIME_UNITS)} or Nfps", **ctx)
+
+
+def _unit_name(fps: float) -> str:
+    for k, v in TIME_UNITS.items():
+        if v == fps:
+            return k
+    return f"{fps:g}fps"
+
+
+# -------------------------------------------------------------------------------------------------
+# .ma tokenising
+# -------------------------------------------------------------------------------------------------
+
+_TOKEN = re.compile(r'"((?:[^"\\]|\\.)*)"|([^\s;"]+)|(;)')
+
+
+def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
+    """(line, tokens) of every MEL statement (strings unquoted; comments skipped)."""
+    toks: list[str] = []
+    start = 1
+    line = 1
+    for raw in text.splitlines():
+        s = raw.strip()
+        if s.startswith("//") and not toks:
+            line += 1
+            continue
+        pos = 0
+        for m in _TOKEN.finditer(raw):
+            if m.group(3):
+                if toks:
+                    yield start, toks
+                toks = []
+                continue
+            if not toks:
+                start = line
+            toks.append(m.group(1) if m.group(1) is not None else m.group(2))
+            pos = m.end()
+        del pos
+        line += 1
+    if toks:
+        yield start, toks
+
+
+def _indices(spec: str, n: int, ctx: dict[str, Any]) -> range:
+    m = re.fullmatch(r"\[(\d+)(?::(\d+))?\]", spec)
+    if not m:
+        raise FormatError(f"bad index {spec!r}", **ctx)
+    a = int(m.group(1))
+    b = int(m.group(2)) if m.group(2) else a
+    if b < a:
+        raise FormatError(f"bad index range {spec!r}", **ctx)
+    return range(a, b + 1)
+
+
+def _num(x: str, ctx: dict[str, Any]) -> float:
+    try:
+        v = float(x)
+    except ValueError:
+        raise FormatError(f"expected a number, found {x!r}", **ctx) from None
+    if not math.isfinite(v):
+        raise FormatError(f"{x!r} is not a finite number", **ctx)
+    return v
+
+
+def _bool(x: str) -> bool:
+    return x in ("yes", "true", "1", "on")
+
+
+class _Raw:
+    def __init__(self, name: str, kind: str, line: int) -> None:
+        self.name, self.kind, self.line = name, kind, line
+        self.default_tan = 18
+        self.weighted = False
+        self.times: dict[int, float] = {}
+        self.values: dict[int, float] = {}
+        self.arrays: dict[str, dict[int, float]] = {k: {} for k in ("kit", "kot", "kix", "kiy", "kox", "koy",
+                                                                     "kl", "kwl", "kbd")}
+        self.pre = 0
+        self.post = 0
+        self.fullname: str | None = None
+
+
+def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
+    fps = 24.0
+    curves: list[_Raw] = []
+    cur: _Raw | None = None
+    conns: dict[str, str] = {}
+    for line, tk in _statements(text, file):
+        ctx: dict[str, Any] = {"file": file}
+        cmd = tk[0]
+        if cmd == "currentUnit":
+            for i, t in enumerate(tk):
+                if t == "-t" and i + 1 < len(tk):
+                    fps = _fps_of(tk[i + 1], {"file": file, "field": f"line {line}"})
+            continue
+        if cmd == "createNode":
+            typ = tk[1] if len(tk) > 1 else ""
+            name = tk[tk.index("-n") + 1] if "-n" in tk and tk.index("-n") + 1 < len(tk) else typ
+            if re.fullmatch(r"animCurveT[LAUT]", typ):
+                cur = _Raw(name, typ, line)
+                curves.append(cur)
+            else:
+                cur = None
+            continue
+        if cmd in ("select", "requires", "fileInfo", "file", "relationship"):
+            if cmd == "select":
+                cur = None
+            continue
+        if cmd == "connectAttr" and len(tk) >= 3:
+            src = [t for t in tk[1:] if not t.startswith("-")]
+            if len(src) >= 2 and src[0].endswith(".o"):
+                conns.setdefault(src[0][:-2], src[1])
+            continue
+        if cmd != "setAttr" or cur is None:
+            continue
+        ctx = {"file": file, "channel": cur.name, "field": f"line {line}"}
+        args = [t for t in tk[1:]]
+        # drop flags: -s N, -k on, -type T, -l on, -cb on, -av
+        vals: list[str] = []
+        attr = None
+        i = 0
+        while i < len(args):
+            a = args[i]
+            if a in ("-s", "-k", "-type", "-l", "-cb", "-ch", "-c"):
+                i += 2
+                continue
+            if a.startswith("-") and not re.fullmatch(r"-?\d.*|-?\.\d.*|-?inf|-?nan", a):
+                i += 1
+                continue
+            if attr is None:
+                attr = a
+            else:
+                vals.append(a)
+            i += 1
+        if attr is None:
+            continue
+        m = re.fullmatch(r"\.(\w+)(\[[\d:]+\])?", attr)
+        if not m:
+            continue
+        name, idx = m.group(1), m.group(2)
+        if name == "fullname" and vals:
+            cur.fullname = vals[0]
+        elif name == "tan" and vals:
+            cur.default_tan = int(_num(vals[0], ctx))
+        elif name == "wgt" and vals:
+            cur.weighted = _bool(vals[0])
+        elif name == "pre" and vals:
+            cur.pre = int(_num(vals[0], ctx))
+        elif name == "pst" and vals:
+            cur.post = int(_num(vals[0], ctx))
+        elif name == "ktv":
+            if idx is None:
+                raise FormatError("ktv without an index", **ctx)
+            rng = _indices(idx, 0, ctx)
+            if len(vals) != 2 * len(rng):
+                raise FormatError(f"ktv{idx} needs {2 * len(rng)} numbers (time, value pairs), found {len(vals)}",
+                                  **ctx)
+            for j, k in enumerate(rng):
+                cur.times[k] = _num(vals[2 * j], ctx)
+                cur.values[k] = _num(vals[2 * j + 1], ctx)
+        elif name in cur.arrays:
+            if idx is None:
+                continue
+            rng = _indices(idx, 0, ctx)
+            if len(vals) != len(rng):
+                raise FormatError(f"{name}{idx} needs {len(rng)} values, found {len(vals)}", **ctx)
+            for j, k in enumerate(rng):
+                v = vals[j]
+                cur.arrays[name][k] = float(_bool(v)) if v in ("yes", "no", "true", "false", "on", "off") \
+                    else _num(v, ctx)
+    return fps, curves, conns
+
+
+# -------------------------------------------------------------------------------------------------
+# raw keys -> curves
+# -------------------------------------------------------------------------------------------------
+
+
+def _long(attr: str, hint: str | None = None) -> str:
+    if attr in LONG_NAMES:
+        return LONG_NAMES[attr]
+    if hint and hint.lower().startswith(attr[:1].lower()) and len(hint) > len(attr):
+        return hint
+    return attr
+
+
+def _where(ctx: dict[str, Any]) -> dict[str, Any]:
+    """The file and channel of an error context."""
+    return {"file": ctx.get("file"), "channel": ctx.get("channel")}
+
+
+def _build(times: list[float], values: list[float], in_types: list[str], out_types: list[str],
+           tin: list[tuple[float, float] | None], tout: list[tuple[float, float] | None], locked: list[bool],
+           weighted: bool, fps: float, pre: str, post: str, ctx: dict[str, Any], meta: dict[str, Any]) -> Curve:
+    n = len(times)
+    keys: list[Key] = []
+    for i in range(n):
+        if i and times[i] <= times[i - 1]:
+            raise FormatError(f"key time {times[i]!r} does not follow the previous key ({times[i - 1]!r})",
+                              **_where(ctx), key=i, field="t")
+        ot, it = out_types[i], in_types[i]
+        interp = {"step": "constant", "stepnext": "step_next"}.get(ot, "bezier")
+        if ot == "linear" and i + 1 < n and in_types[i + 1] == "linear":
+            interp = "linear"
+        sides = []
+        handles: list[tuple[float, float] | None] = []
+        for side, typ, tan in (("in", it, tin[i]), ("out", ot, tout[i])):
+            if typ == "fixed":
+                if tan is None:
+                    raise FormatError(f"a fixed {side} tangent needs its tangent values", **_where(ctx), key=i,
+                                      field=side)
+                x, y = tan
+                if weighted:
+                    h = (x * fps / 3.0, y / 3.0)
+                else:
+                    if x == 0 and y != 0:
+                        raise FormatError("a vertical non-weighted tangent has no finite slope", **_where(ctx), key=i,
+                                          field=side)
+                    slope = y / (x * fps) if x != 0 else 0.0
+                    if side == "in":
+                        span = times[i] - times[i - 1] if i > 0 else (times[1] - times[0] if n > 1 else 1.0)
+                    else:
+                        span = times[i + 1] - times[i] if i + 1 < n else (times[i] - times[i - 1] if n > 1 else 1.0)
+                    h = (span / 3.0, slope * span / 3.0)
+                h = (-h[0], -h[1]) if side == "in" else h
+                sides.append("free")  # locking is an editing rule; the stored tangents are what Maya evaluates
+                handles.append(h)
+            else:
+                sides.append(_MODE.get(typ, "maya_auto"))
+                handles.append(None)
+        if sides[0] == "aligned" and sides[1] != "aligned":
+            sides[0] = "free"
+        if sides[1] == "aligned" and sides[0] != "aligned":
+            sides[1] = "free"
+        keys.append(Key(times[i], values[i], interp=interp, tangent=(sides[0], sides[1]), in_handle=handles[0],
+                        out_handle=handles[1]))
+    if not keys:
+        raise FormatError("the curve has no keys", **_where(ctx))
+    base = Curve(keys, weighted=weighted, anti_regression="keep_start", meta=meta)
+    hin, hout = base.handles
+
+    def extrapolation(mode: str, which: str) -> Extrapolation:
+        if mode == "linear":
+            h = hin[0] if which == "pre" else hout[-1]
+            return Extrapolation("linear", slope=float(h[1] / h[0]) if h[0] != 0 else 0.0)
+        if len(keys) < 2 and mode != "constant":
+            return Extrapolation()
+        return Extrapolation(mode)
+
+    try:
+        return base.replace(pre=extrapolation(pre, "pre"), post=extrapolation(post, "post"))
+    except FormatError as e:
+        raise e.within(file=ctx.get("file"), channel=ctx.get("channel")) from None
+
+
+def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]) -> Curve:
+    ctx = {"file": file, "channel": channel}
+    idx = sorted(r.times)
+    if not idx:
+        raise FormatError("the curve has no keys (.ktv)", **_where(ctx))
+    times = [r.times[i] for i in idx]
+    values = [r.values[i] for i in idx]
+    a = r.arrays
+
+    def typ(arr: str, i: int) -> str:
+        code = int(a[arr].get(i, r.default_tan))
+        if code not in TANGENT_CODES:
+            raise FormatError(f"unknown Maya tangent type {code}", **_where(ctx), key=idx.index(i), field=arr)
+        return TANGENT_CODES[code]
+
+    in_types = [typ("kit", i) for i in idx]
+    out_types = [typ("kot", i) for i in idx]
+    tin = [(a["kix"][i], a["kiy"][i]) if i in a["kix"] and i in a["kiy"] else None for i in idx]
+    tout = [(a["kox"][i], a["koy"][i]) if i in a["kox"] and i in a["koy"] else None for i in idx]
+    for j, (it, ot) in enumerate(zip(in_types, out_types, strict=True)):
+        if it == "fixed" and tin[j] is None:
+            tin[j] = (1.0, 0.0)
+        if ot == "fixed" and tout[j] is None:
+            tout[j] = (1.0, 0.0)
+    locked = [bool(a["kl"].get(i, 1.0)) for i in idx]
+    for code, name in (("pre", r.pre), ("pst", r.post)):
+        if name not in INFINITY:
+            raise FormatError(f"unknown Maya infinity type {name}", **_where(ctx), field=code)
+    meta = {"maya": {**meta, "type": r.kind, "tangent_types": [[x, y] for x, y in zip(in_types, out_types,
+                                                                                        strict=True)]}}
+    return _build(times, values, in_types, out_types, tin, tout, locked, r.weighted, fps, INFINITY[r.pre],
+                  INFINITY[r.post], ctx, meta)
+
+
+def _read_ma(text: str, file: str) -> Clip:
+    fps, curves, conns = _parse_ma(text, file)
+    channels: dict[str, Curve] = {}
+    for r in curves:
+        dest = conns.get(r.name) or r.fullname
+        hint = r.name.rpartition("_")[2] if "_" in r.name else None
+        if dest and "." in dest:
+            node, _, attr = dest.rpartition(".")
+            node = node.rpartition("|")[2]
+            name = f"{node}.{_long(attr, hint)}"
+        elif "_" in r.name and (r.name.rpartition("_")[2] in LONG_NAMES or r.name.rpartition("_")[2] in _SHORT):
+            node, _, attr = r.name.rpartition("_")
+            name = f"{node}.{_long(attr)}"
+        else:
+            node, attr, name = r.name, "", r.name
+        if name in channels:
+            name = f"{name}#{r.name}"
+        channels[name] = _ma_curve(r, fps, file, name, {"node": r.name, "destination": dest})
+    return Clip(channels, fps=fps, time_unit="frame", meta={"maya": {"format": "ma"}})
+
+
+# -------------------------------------------------------------------------------------------------
+# .anim
+# -------------------------------------------------------------------------------------------------
+
+
+def _read_anim(text: str, file: str) -> Clip:
+    fps = 24.0
+    channels: dict[str, Curve] = {}
+    lines = text.splitlines()
+    i = 0
+    current: str | None = None
+    ang_deg = True
+    while i < len(lines):
+        raw = lines[i].strip()
+        ln = i + 1
+        i += 1
+        if not raw or raw.startswith("//"):
+            continue
+        tk = raw.rstrip(";").split()
+        head = tk[0]
+        ctx: dict[str, Any] = {"file": file, "field": f"line {ln}"}
+        if head == "timeUnit" and len(tk) > 1:
+            fps = _fps_of(tk[1], ctx)
+        elif head == "angularUnit" and len(tk) > 1:
+            ang_deg = tk[1].startswith("deg")
+        elif head == "anim":
+            # anim [attrPath attrName] node row child attrIndex;
+            if len(tk) >= 7:
+                current = f"{tk[3]}.{tk[1].rpartition('.')[2]}"
+            else:
+                current = tk[1] if len(tk) > 1 else None
+        elif head == "animData":
+            name = current or f"curve{len(channels)}"
+            i, curve = _anim_block(lines, i, fps, ang_deg, file, name)
+            channels[name] = curve
+            current = None
+    return Clip(channels, fps=fps, time_unit="frame", meta={"maya": {"format": "anim"}})
+
+
+def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, name: str) -> tuple[int, Curve]:
+    ctx: dict[str, Any] = {"file": file, "channel": name}
+    weighted = False
+    pre = post = "constant"
+    kind = "animCurveTU"
+    times: list[float] = []
+    values: list[float] = []
+    its: list[str] = []
+    ots: list[str] = []
+    tin: list[tuple[float, float] | None] = []
+    tout: list[tuple[float, float] | None] = []
+    locked: list[bool] = []
+    in_keys = False
+    while i < len(lines):
+        raw = lines[i].strip()
+        ln = i + 1
+        i += 1
+        if not raw:
+            continue
+        if raw.startswith("}"):
+            if in_keys:
+                in_keys = False
+                continue
+            break
+        tk = raw.rstrip(";").split()
+        c = {**ctx, "field": f"line {ln}"}
+        if in_keys:
+            if len(tk) < 7:
+                raise FormatError("a key line needs time value inType outType tanLock weightLock breakdown", **c)
+            t, v = _num(tk[0], c), _num(tk[1], c)
+            it, ot = tk[2], tk[3]
+            for typ in (it, ot):
+                if typ not in _NAME_CODES:
+                    raise FormatError(f"unknown Maya tangent type {typ!r}", **c, key=len(times))
+            rest = [_num(x, c) for x in tk[7:]]
+            tn: list[tuple[float, float] | None] = [None, None]
+            for s, typ in ((0, it), (1, ot)):
+                if typ == "fixed":
+                    if len(rest) < 2:
+                        raise FormatError("a fixed tangent needs its angle and weight", **c, key=len(times))
+                    a, w = rest[0], rest[1]
+                    rest = rest[2:]
+                    ar = math.radians(a) if ang_deg else a
+                    tn[s] = (w * math.cos(ar), w * math.sin(ar))
+            times.append(t)
+            values.append(v)
+            its.append(it)
+            ots.append(ot)
+            tin.append(tn[0])
+            tout.append(tn[1])
+            locked.append(bool(int(_num(tk[4], c))))
+            continue
+        head = tk[0]
+        if head == "keys" and raw.endswith("{"):
+            in_keys = True
+        elif head == "weighted" and len(tk) > 1:
+            weighted = tk[1] in ("1", "true")
+        elif head in ("preInfinity", "postInfinity") and len(tk) > 1:
+            if tk[1] not in _INF_NAMES:
+                raise FormatError(f"unknown infinity {tk[1]!r}", **c)
+            val = INFINITY[_INF_NAMES[tk[1]]]
+            if head == "preInfinity":
+                pre = val
+            else:
+                post = val
+        elif head == "output" and len(tk) > 1:
+            kind = {"linear": "animCurveTL", "angular": "animCurveTA", "time": "animCurveTT"}.get(tk[1], "animCurveTU")
+    meta = {"maya": {"type": kind, "tangent_types": [[x, y] for x, y in zip(its, ots, strict=True)]}}
+    return i, _build(times, values, its, ots, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
+
+
+def read_maya(path: str | os.PathLike[str]) -> Clip:
+    """The animation curves of a Maya ASCII ``.ma`` scene or ``.anim`` file as one clip."""
+    file = str(path)
+    p = Path(path)
+    try:
+        raw = p.read_bytes()
+    except FileNotFoundError:
+        raise FormatError("no such file", file=file) from None
+    except IsADirectoryError:
+        raise FormatError("is a directory, not a file", file=file) from None
+    except OSError as e:
+        raise FormatError(f"cannot read: {e.strerror}", file=file) from None
+    if raw[:4] in (b"FOR4", b"FOR8"):
+        raise FormatError("a binary Maya file (.mb): save it as Maya ASCII (.ma)", file=file)
+    text = raw.decode("utf-8", errors="replace")
+    if p.suffix.lower() == ".anim" or text.lstrip().startswith("animVersion"):
+        return _read_anim(text, file)
+    if "createNode" not in text and not text.lstrip().startswith("//Maya"):
+        raise FormatError("not a Maya ASCII file (no //Maya header, no createNode)", file=file)
+    return _read_ma(text, file)
+
+
+# -------------------------------------------------------------------------------------------------
+# writing
+# -------------------------------------------------------------------------------------------------
+
+
+def _fmt(x: float) -> str:
+    return repr(float(x)) if not float(x).is_integer() else str(int(x)) if abs(x) < 1e15 else repr(float(x))
+
+
+def _maya_native(ch: Any) -> bool:
+    """Whether a keyed channel uses only what Maya holds as is (its own tangent types)."""
+    if not isinstance(ch, Curve):
+        return False
+    if ch.pre.count or ch.post.count:
+        return False
+    for k in ch.keys:
+        if k.v_in is not None or k.interp not in ("constant", "step_next", "linear", "bezier"):
+            return False
+        if any(m not in _TO_MAYA for m in k.tangent):
+            return False
+    return True
+
+
+def _tangent_vec(h: tuple[float, float], weighted: bool, fps: float, side: str) -> tuple[float, float]:
+    dt, dv = (-h[0], -h[1]) if side == "in" else h
+    x, y = 3.0 * dt / fps, 3.0 * dv
+    if not weighted:
+        n = math.hypot(x, y)
+        if n > 0:
+            x, y = x / n, y / n
+        else:
+            x, y = 1.0, 0.0
+    return x, y
+
+
+def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None) -> tuple[dict[str, Any], dict[str, Any]]:
+    """Per-key Maya data for a channel: times, values, in/out type names, tangent vectors."""
+    from .usd import prepare
+
+    report: dict[str, Any] = {"notes": [], "max_error": 0.0, "fitted": False}
+    if _maya_native(ch):
+        curve: Curve = ch
+        hin, hout = curve.handles
+        keys = list(curve.keys)
+        weighted = curve.weighted
+        pre, post = curve.pre, curve.post
+        types = []
+        for i, k in enumerate(keys):
+            it = _TO_MAYA[k.tangent[0]]
+            ot = _TO_MAYA[k.tangent[1]]
+            if k.interp == "constant":
+                ot = "step"
+            elif k.interp == "step_next":
+                ot = "stepnext"
+            elif k.interp == "linear":
+                ot = "linear"
+                if i + 1 < len(keys):
+                    pass
+            if i > 0 and keys[i - 1].interp == "linear":
+                it = "linear"
+            types.append((it, ot))
+        hin_l = [(float(h[0]), float(h[1])) for h in hin]
+        hout_l = [(float(h[0]), float(h[1])) for h in hout]
+    else:
+        p = prepare(ch, name, tolerance=tolerance, target="Maya")
+        for k in p.keys:
+            if k.v_in is not None:
+                raise FormatError("Maya keys hold one value: a dual-valued key (a jump at a key, also made by counted "
+                                  "cycles) cannot be written", channel=name, key=p.keys.index(k), field="v_in")
+        keys, weighted, pre, post = p.keys, p.weighted, p.pre, p.post
+        report.update(p.report())
+        types = []
+        for i, k in enumerate(keys):
+            ot = {"constant": "step", "step_next": "stepnext", "linear": "linear"}.get(k.interp, "fixed")
+            it = "linear" if i > 0 and keys[i - 1].interp == "linear" else "fixed"
+            types.append((it, ot))
+        hin_l = [k.in_handle or (0.0, 0.0) for k in keys]
+        hout_l = [k.out_handle or (0.0, 0.0) for k in keys]
+    # linear infinity: Maya continues the end key's outward tangent; make it carry the slope
+    n = len(keys)
+    for side, e in (("pre", pre), ("post", post)):
+        if e.mode != "linear":
+            continue
+        curve_slope = e.slope
+        if curve_slope is None:
+            from .usd import _end_slopes
+
+            if isinstance(ch, Curve):
+                curve_slope = _end_slopes(ch, *ch.handles)[0 if side == "pre" else 1]
+            else:
+                curve_slope = 0.0
+        j = 0 if side == "pre" else n - 1
+        h = hin_l[j] if side == "pre" else hout_l[j]
+        have = h[1] / h[0] if h[0] != 0 else None
+        if have is None or not math.isclose(have, curve_slope, rel_tol=1e-12, abs_tol=1e-15):
+            span = (keys[1].t - keys[0].t if side == "pre" else keys[-1].t - keys[-2].t) if n > 1 else 1.0
+            new = (-span / 3.0, -curve_slope * span / 3.0) if side == "pre" else (span / 3.0, curve_slope * span / 3.0)
+            if side == "pre":
+                hin_l[j] = new
+                types[j] = ("fixed", types[j][1])
+            else:
+                hout_l[j] = new
+                types[j] = (types[j][0], "fixed" if types[j][1] not in ("step", "stepnext") else types[j][1])
+    rows = {"t": [k.t for k in keys], "v": [k.v for k in keys], "types": types, "hin": hin_l, "hout": hout_l,
+            "locked": [k.tangent == ("aligned", "aligned") for k in keys], "weighted": weighted,
+            "pre": pre, "post": post}
+    return rows, report
+
+
+def _infinity_code(e: Extrapolation, name: str) -> str:
+    if e.count is not None:
+        raise FormatError("Maya infinity has no cycle count", channel=name, field="count")
+    return _INF_TO_MAYA[e.mode]
+
+
+def _node_attr(name: str) -> tuple[str, str]:
+    node, dot, attr = name.rpartition(".")
+    if not dot:
+        return name, "value"
+    return node, attr
+
+
+def _ma_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any]) -> str:
+    out = ["//Maya ASCII 2020 scene", "//Name: motioncurves export", "//Codeset: UTF-8", 'requires maya "2020";',
+           f"currentUnit -l centimeter -a degree -t {_unit_name(fps)};"]
+    conns = []
+    used: set[str] = set()
+    for name, ch in clip.channels.items():
+        rows, rep = _channel_rows(ch, name, fps, tolerance)
+        report[name] = rep
+        node, attr = _node_attr(name)
+        kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
+        cname = re.sub(r"[^A-Za-z0-9_]", "_", f"{node}_{attr}" if "." in name else name)
+        while cname in used:
+            cname += "_"
+        used.add(cname)
+        n = len(rows["t"])
+        out.append(f'createNode {kind} -n "{cname}";')
+        out.append('\tsetAttr ".tan" 1;')
+        out.append(f'\tsetAttr ".wgt" {"yes" if rows["weighted"] else "no"};')
+        ktv = " ".join(f"{_fmt(t)} {_fmt(v)}" for t, v in zip(rows["t"], rows["v"], strict=True))
+        out.append(f'\tsetAttr -s {n} ".ktv[0:{n - 1}]" {ktv};')
+        codes_in = " ".join(str(_NAME_CODES[a]) for a, _ in rows["types"])
+        codes_out = " ".join(str(_NAME_CODES[b]) for _, b in rows["types"])
+        out.append(f'\tsetAttr -s {n} ".kit[0:{n - 1}]" {codes_in};')
+        out.append(f'\tsetAttr -s {n} ".kot[0:{n - 1}]" {codes_out};')
+        vi = [_tangent_vec(h, rows["weighted"], fps, "in") for h in rows["hin"]]
+        vo = [_tangent_vec(h, rows["weighted"], fps, "out") for h in rows["hout"]]
+        if any(rows["locked"]) or True:
+            out.append(f'\tsetAttr -s {n} ".kl[0:{n - 1}]" ' + " ".join("yes" if x else "no" for x in rows["locked"])
+                       + ";")
+        for key, vals in (("kix", [x for x, _ in vi]), ("kiy", [y for _, y in vi]), ("kox", [x for x, _ in vo]),
+                          ("koy", [y for _, y in vo])):
+            out.append(f'\tsetAttr -s {n} ".{key}[0:{n - 1}]" ' + " ".join(repr(float(x)) for x in vals) + ";")
+        out.append(f'\tsetAttr ".pre" {_INF_NAMES[_infinity_code(rows["pre"], name)]};')
+        out.append(f'\tsetAttr ".pst" {_INF_NAMES[_infinity_code(rows["post"], name)]};')
+        if "." in name:
+            conns.append(f'connectAttr "{cname}.o" "{node}.{_SHORT.get(attr, attr)}";')
+    out.extend(conns)
+    out.append("// End of motioncurves export")
+    return "\n".join(out) + "\n"
+
+
+def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any]) -> str:
+    lo, hi = clip.time_range
+    out = ["animVersion 1.1;", "mayaVersion 2020;", f"timeUnit {_unit_name(fps)};", "linearUnit cm;",
+           "angularUnit deg;", f"startTime {_fmt(lo)};", f"endTime {_fmt(hi)};"]
+    for name, ch in clip.channels.items():
+        rows, rep = _channel_rows(ch, name, fps, tolerance)
+        report[name] = rep
+        node, attr = _node_attr(name)
+        kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
+        output = {"animCurveTL": "linear", "animCurveTA": "angular", "animCurveTT": "time"}.get(kind, "unitless")
+        out.append(f"anim {attr} {attr} {node} 0 0 0;" if "." in name else f"anim {name};")
+        out.append("animData {")
+        out.append("  input time;")
+        out.append(f"  output {output};")
+        out.append(f"  weighted {1 if rows['weighted'] else 0};")
+        out.append(f"  preInfinity {_infinity_code(rows['pre'], name)};")
+        out.append(f"  postInfinity {_infinity_code(rows['post'], name)};")
+        out.append("  keys {")
+        for i, t in enumerate(rows["t"]):
+            it, ot = rows["types"][i]
+            parts = [_fmt(t), repr(float(rows["v"][i])), it, ot, "1" if rows["locked"][i] else "0", "0", "0"]
+            for typ, h, side in ((it, rows["hin"][i], "in"), (ot, rows["hout"][i], "out")):
+                if typ == "fixed":
+                    x, y = _tangent_vec(h, rows["weighted"], fps, side)
+                    parts += [repr(math.degrees(math.atan2(y, x))), repr(math.hypot(x, y))]
+            out.append("    " + " ".join(parts) + ";")
+        out.append("  }")
+        out.append("}")
+    return "\n".join(out) + "\n"
+
+
+def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None) -> dict[str, Any]:
+    """Write ``clip`` as a Maya ASCII ``.ma`` (animCurve nodes) or ``.anim`` file, atomically;
+    returns the conversion report (channel -> keys, max_error, fitted, notes)."""
+    from ..format import write_atomic
+
+    file = str(path)
+    suffix = Path(file).suffix.lower()
+    if suffix not in (".ma", ".anim"):
+        raise FormatError(f"a Maya file ends in .ma or .anim, not {suffix!r}", file=file)
+    if clip.time_unit == "second":
+        from .usd import _scaled  # noqa: F401  (seconds are converted below)
+
+        clip = _to_frames(clip)
+    fps = clip.fps
+    report: dict[str, Any] = {}
+    try:
+        text = _ma_text(clip, fps, tolerance, report) if suffix == ".ma" else _anim_text(clip, fps, tolerance, report)
+    except FormatError as e:
+        raise e.within(file=file) from None
+    try:
+        write_atomic(file, text)
+    except OSError as e:
+        raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
+    return report
+
+
+def _to_frames(clip: Clip) -> Clip:
+    """A second-time clip converted to frame time (keys and handles scaled by fps)."""
+    from .usd import prepare
+
+    fps = clip.fps
+    chans = {}
+    for name, ch in clip.channels.items():
+        p = prepare(ch, name, target="Maya")
+        keys = [k.replace(t=k.t * fps, in_handle=(k.in_handle[0] * fps, k.in_handle[1]) if k.in_handle else None,
+                          out_handle=(k.out_handle[0] * fps, k.out_handle[1]) if k.out_handle else None)
+                for k in p.keys]
+
+        def ex(e: Extrapolation) -> Extrapolation:
+            return Extrapolation("linear", slope=e.slope / fps) if e.slope is not None else e
+
+        chans[name] = Curve(keys, weighted=p.weighted, anti_regression="keep_ratio", pre=ex(p.pre), post=ex(p.post),
+                            meta=getattr(ch, "meta", None))
+    return Clip(chans, fps=fps, time_unit="frame", meta=clip.meta)

@@ -1,0 +1,151 @@
+"""Maya ASCII (.ma animCurve nodes, .anim): maya-usd's expected knots, real scenes, Maya tangent
+types, round trips, and errors."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import motioncurves as mc
+from motioncurves.io.maya import read_maya, write_maya
+from motioncurves.tangents.maya import maya_slopes
+
+DATA = Path(__file__).parent / "data" / "maya"
+SCENE = DATA / "maya-usd_UsdExportCameraAttrSplineTest.ma"
+EXPECTED = json.loads((DATA / "maya-usd_UsdExportCameraAttrSplineTest_expected_usd_knots.json").read_text())
+#: maya-usd's USD attribute -> the Maya channel it comes from and the unit factor applied
+SOURCE = {"focalLength": ("orthoCamera.focalLength", 1.0), "focusDistance": ("orthoCamera.focusDistance", 1.0),
+          "fStop": ("orthoCamera.fStop", 1.0), "horizontalAperture": ("orthoCamera.orthographicWidth", 10.0),
+          "verticalAperture": ("orthoCamera.orthographicWidth", 10.0)}
+
+
+def _knots(curve: mc.Curve) -> dict[float, dict[str, float]]:
+    hin, hout = curve.handles
+    out = {}
+    for k, hi, ho in zip(curve.keys, hin, hout, strict=True):
+        out[k.t] = {"Value": k.v, "PreTanWidth": -hi[0], "PostTanWidth": ho[0],
+                    "PreTanSlope": hi[1] / hi[0] if hi[0] else 0.0, "PostTanSlope": ho[1] / ho[0] if ho[0] else 0.0}
+    return out
+
+
+def test_maya_usd_expected_knots() -> None:
+    clip = read_maya(SCENE)
+    assert clip.fps == 24 and clip.time_unit == "frame"
+    checked = 0
+    for attr in EXPECTED["attributes"]:
+        if attr["camera"] == "perspCamera":
+            # aperture offsets: (film offset + shake) * 25.4; both curves share key times
+            base = "horizontal" if attr["usd_attribute"].startswith("horizontal") else "vertical"
+            a, b = clip[f"perspCamera.{base}FilmOffset"], clip[f"perspCamera.{base}Shake"]
+            got = {k.t: {"Value": (k.v + kb.v) * 25.4} for k, kb in zip(a.keys, b.keys, strict=True)}
+            widths = _knots(a)
+            for t in got:
+                got[t].update({f: widths[t][f] for f in ("PreTanWidth", "PostTanWidth", "PreTanSlope", "PostTanSlope")})
+            if attr["extrapolation"]:
+                assert a.pre.mode == "cycle_offset" and a.post.mode == "oscillate"
+        else:
+            name, factor = SOURCE[attr["usd_attribute"]]
+            got = _knots(clip[name])
+            for t in got:
+                got[t]["Value"] *= factor
+        assert len(got) == attr["knot_count"]
+        for knot in attr["knots"].values():
+            mine = got[knot["Time"]]
+            for field, want in knot.items():
+                if field == "Time":
+                    continue
+                if field in ("PreTanWidth", "PostTanWidth") and want == 8.0:
+                    continue  # maya-usd's outer (unused) end widths, exporter specific
+                assert mine[field] == pytest.approx(want, abs=1e-3), (attr["usd_attribute"], knot["Time"], field)
+                checked += 1
+    assert checked > 40
+
+
+def test_real_scenes_import() -> None:
+    big = read_maya(DATA / "studiolibrary_test_older_version_animation.ma")
+    assert len(big.names) == 881
+    kinds = [big[n].meta["maya"]["type"] for n in big.names]
+    assert (kinds.count("animCurveTA"), kinds.count("animCurveTL"), kinds.count("animCurveTU")) == (276, 276, 329)
+    assert all(big[n].pre.mode == big[n].post.mode == "cycle_offset" for n in big.names)  # .pre 4 / .pst 4
+    assert all(2 <= len(big[n].keys) <= 3 for n in big.names)
+    assert big.sample(np.linspace(-10, 30, 41)).shape == (881, 41)
+    anim = read_maya(DATA / "studiolibrary_anim.ma")
+    assert len(anim.names) == 17
+    steps = [n for n in anim.names if anim[n].keys[0].interp == "constant"]
+    assert steps  # .kot 5 on bool/enum channels
+    bake = read_maya(DATA / "studiolibrary_test_bake_connected_animation.ma")
+    c2 = bake["CURVE2"]
+    assert len(c2.keys) == 10 and c2.keys[0].tangent[1] == "free" and c2.keys[1].tangent[1] == "maya_auto"
+
+
+@pytest.mark.parametrize("path", sorted(DATA.glob("*.ma")), ids=lambda p: p.stem)
+@pytest.mark.parametrize("ext", [".ma", ".anim"])
+def test_round_trip_is_lossless(path: Path, ext: str, tmp_path: Path) -> None:
+    clip = read_maya(path)
+    out = tmp_path / f"rt{ext}"
+    write_maya(clip, out)
+    again = read_maya(out)
+    assert again.names == clip.names
+    lo, hi = clip.time_range
+    t = np.linspace(lo - 25, hi + 25, 257)
+    for n in clip.names:
+        a, b = clip[n], again[n]
+        assert [(k.t, k.v, k.interp, k.tangent) for k in a.keys] == [(k.t, k.v, k.interp, k.tangent) for k in b.keys]
+        assert np.max(np.abs(a(t) - b(t))) <= 1e-9 * max(1.0, float(np.ptp(a(t))))
+
+
+def test_auto_tangent_rule() -> None:
+    t = np.array([0.0, 10, 20, 30, 40])
+    v = np.array([0.0, 5, 6, 2, 2])
+    m = maya_slopes("maya_auto", t, v)
+    assert m[0] == 0 and m[-1] == 0          # ends flat
+    assert m[3] == 0                          # a minimum
+    assert m[2] == 0                          # an extremum (5 -> 6 -> 2)
+    assert m[1] == pytest.approx(min(6 / 20, 3 * 1 / 10, 3 * 5 / 10))
+    s = maya_slopes("maya_spline", t, v)
+    assert s[1] == pytest.approx(0.3) and s[0] == pytest.approx(0.5)
+    c = maya_slopes("maya_clamped", t, np.array([0.0, 5, 5.02, 2, 0]))
+    assert c[1] == 0 and c[2] == 0
+
+
+def test_export_converts_and_reports(tmp_path: Path) -> None:
+    clip = mc.load(Path(mc.__file__).parent / "examples" / "camera_move.json")
+    report = write_maya(clip, tmp_path / "cam.ma")
+    again = read_maya(tmp_path / "cam.ma")
+    t = np.linspace(-10, 120, 521)
+    for (n, ch), m in zip(clip.channels.items(), again.names, strict=True):
+        err = float(np.max(np.abs(ch(t) - again[m](t))))
+        assert err <= max(report[n]["max_error"] * 1.5, 1e-9)
+
+
+def test_dual_values_are_refused(tmp_path: Path) -> None:
+    clip = mc.Clip({"a.tx": mc.Curve([mc.Key(0, 0, interp="linear"), mc.Key(10, 1, v_in=2)])})
+    with pytest.raises(mc.FormatError, match="dual-valued"):
+        write_maya(clip, tmp_path / "x.ma")
+    assert not (tmp_path / "x.ma").exists()
+
+
+def test_malformed_files_name_the_place(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.ma"
+    bad.write_text('//Maya ASCII 2020 scene\ncreateNode animCurveTL -n "a_translateX";\n'
+                   '\tsetAttr -s 2 ".ktv[0:1]"  1 0 10;\n')
+    with pytest.raises(mc.FormatError) as e:
+        read_maya(bad)
+    assert str(bad) in str(e.value) and "line 3" in str(e.value) and "ktv" in str(e.value)
+    with pytest.raises(mc.FormatError, match="no such file"):
+        read_maya(tmp_path / "none.ma")
+    anim = tmp_path / "bad.anim"
+    anim.write_text("animVersion 1.1;\ntimeUnit film;\nanim translate.translateX translateX a 0 0 0;\n"
+                    "animData {\n  keys {\n    1 0 bogus auto 1 1 0;\n  }\n}\n")
+    with pytest.raises(mc.FormatError, match="bogus"):
+        read_maya(anim)
+
+
+def test_time_units(tmp_path: Path) -> None:
+    f = tmp_path / "u.ma"
+    f.write_text('//Maya ASCII\ncurrentUnit -t ntsc;\ncreateNode animCurveTU -n "n_v";\n'
+                 '\tsetAttr -s 2 ".ktv[0:1]"  0 0 30 1;\n')
+    assert read_maya(f).fps == 30
