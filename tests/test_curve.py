@@ -270,3 +270,37 @@ def test_chromium_out_of_range_extrapolation() -> None:
         assert c(x) == pytest.approx(case["y"], abs=1e-12), case
         checked += 1
     assert checked >= 4
+
+
+def test_inner_loop_evaluates_as_its_expansion_and_round_trips(tmp_path: Path) -> None:
+    doc = {"motioncurves": 1, "channels": {"c": {
+        "inner_loop": {"proto_start": 2, "proto_end": 6, "num_pre_loops": 1, "num_post_loops": 2, "value_offset": 0.5},
+        "keys": [{"t": 0, "v": 5.0, "tangent": "flat"},  # hidden: inside the looped interval [-2, 14]
+                 {"t": 2, "v": 0.0, "tangent": "flat"}, {"t": 4, "v": 1.0, "tangent": "flat"},
+                 {"t": 20, "v": 3.0, "tangent": "flat"}]}}}
+    clip = mc.Clip.from_dict(doc)
+    c = clip["c"]
+    # the explicit equivalent: copies r = -1..2 of the prototype keys, closed by the start key at 14
+    explicit = []
+    for r in range(-1, 3):
+        explicit += [Key(2 + 4 * r, 0.5 * r, tangent="flat"), Key(4 + 4 * r, 1.0 + 0.5 * r, tangent="flat")]
+    explicit += [Key(14, 1.5, tangent="flat"), Key(20, 3.0, tangent="flat")]
+    ref = mc.Curve(explicit)
+    t = np.linspace(-5, 25, 601)
+    np.testing.assert_allclose(c(t), ref(t), atol=1e-12)
+    assert c(0.0) == pytest.approx(ref(0.0))  # the hidden key is not passed through
+    out = tmp_path / "loop.json"
+    clip.save(out)
+    saved = json.loads(out.read_text())["channels"]["c"]
+    assert saved["inner_loop"]["num_post_loops"] == 2 and len(saved["keys"]) == 4
+    np.testing.assert_array_equal(mc.load(out)["c"](t), c(t))
+
+
+def test_inner_loop_needs_a_key_at_its_start() -> None:
+    doc = {"motioncurves": 1, "channels": {"c": {"inner_loop": {"proto_start": 1, "proto_end": 3},
+                                                  "keys": [{"t": 0, "v": 0}, {"t": 2, "v": 1}]}}}
+    with pytest.raises(mc.FormatError, match="channel c, field inner_loop.proto_start: inner loop: no key"):
+        mc.Clip.from_dict(doc)
+    doc["channels"]["c"]["inner_loop"] = {"proto_start": 1, "proto_end": 0}
+    with pytest.raises(mc.FormatError, match="inner_loop.proto_end"):
+        mc.Clip.from_dict(doc)

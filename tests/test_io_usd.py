@@ -101,7 +101,7 @@ def test_committed_fixture_evaluates_as_ts() -> None:
             keep = t >= clip[name].keys[0].t
             t, ref, got = t[keep], ref[keep], got[keep]
         assert np.max(np.abs(got - ref)) <= 1e-9 * max(1.0, float(np.ptp(ref))), name
-    assert clip["/World/Thing.inner_loop"].meta["usd"]["inner_loop"]["num_post_loops"] == 2
+    assert clip["/World/Thing.inner_loop"].inner_loop.num_post_loops == 2
     ease = clip["/World/Thing.auto_ease"]
     assert ease.keys[0].meta["usd"]["post_algorithm"] == "autoEase"
 

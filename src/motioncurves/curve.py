@@ -32,6 +32,7 @@ from . import basis, tangents
 from .errors import FormatError
 from .extrapolation import MODE_CODES, Extrapolation
 from .keys import BASIC_INTERPS, EASING_INTERPS, EASINGS, GIVEN_TANGENTS, INTERPS, TANGENTS, Key
+from .loops import InnerLoop, expand_inner_loop
 from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise
 
 ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
@@ -124,6 +125,7 @@ class Curve:
     rotation_order: str | None
     frames_per_unit: float
     meta: Mapping[str, Any] | None
+    inner_loop: InnerLoop | None
 
     def __init__(
         self,
@@ -137,12 +139,13 @@ class Curve:
         rotation_order: str | None = None,
         frames_per_unit: float = 1.0,
         meta: Mapping[str, Any] | None = None,
+        inner_loop: InnerLoop | Mapping[str, Any] | None = None,
     ) -> None:
         fields = {
             "keys": tuple(keys), "weighted": weighted, "auto_smoothing": auto_smoothing,
             "anti_regression": anti_regression, "pre": Extrapolation.of(pre), "post": Extrapolation.of(post),
             "unit": unit, "rotation_order": rotation_order, "frames_per_unit": float(frames_per_unit),
-            "meta": meta,
+            "meta": meta, "inner_loop": None if inner_loop is None else InnerLoop.of(inner_loop),
         }
         for name, value in fields.items():
             object.__setattr__(self, name, value)
@@ -205,8 +208,35 @@ class Curve:
         return np.array([k.v for k in self.keys])
 
     @cached_property
+    def expanded(self) -> Curve:
+        """The curve its segments come from: this one, or with the inner loop written out as keys."""
+        if self.inner_loop is None:
+            return self
+        try:
+            keys = expand_inner_loop(self.keys, self.inner_loop)
+        except FormatError as e:
+            raise FormatError(e.message, field=e.field) from None
+        return self.replace(keys=keys, inner_loop=None)
+
+    @cached_property
     def handles(self) -> tuple[np.ndarray, np.ndarray]:
-        """Resolved (in, out) handle offsets, each (n, 2), whatever the tangent modes."""
+        """Resolved (in, out) handle offsets, each (n, 2), whatever the tangent modes.
+
+        With an inner loop, a key's handles are those of its place in the expanded curve; a key
+        the loop hides keeps the handles it would have without the loop.
+        """
+        if self.inner_loop is not None:
+            exp = self.expanded
+            ehin, ehout = exp.handles
+            plain_in, plain_out = self.replace(inner_loop=None).handles
+            where = {k.t: i for i, k in enumerate(exp.keys)}
+            hin, hout = plain_in.copy(), plain_out.copy()
+            lo, hi = self.inner_loop.looped_interval
+            for i, k in enumerate(self.keys):
+                hidden = lo <= k.t <= hi and not (self.inner_loop.proto_start <= k.t < self.inner_loop.proto_end)
+                if not hidden and k.t in where:
+                    hin[i], hout[i] = ehin[where[k.t]], ehout[where[k.t]]
+            return hin, hout
         hin, hout = tangents.resolve(self.keys, pre=self.pre, post=self.post,
                                      auto_smoothing=self.auto_smoothing)
         return hin, hout
@@ -221,11 +251,16 @@ class Curve:
     @cached_property
     def piecewise(self) -> Piecewise:
         """The compiled engine segments of this curve (one channel)."""
-        return _compile(self)
+        return _compile(self.expanded)
 
     def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
         """Value (or a derivative, per time unit) at ``times``; scalar in, float out."""
-        return self.piecewise(times, derivative)
+        pw = self.piecewise
+        if times.__class__ is float and derivative.__class__ is int and 0 <= derivative <= 3:
+            sc = pw.__dict__.get("_scalar")  # the compiled scalar path (see Piecewise.__call__)
+            if sc:
+                return sc(times, derivative)  # type: ignore[no-any-return]
+        return pw(times, derivative)
 
     def replace(self, **changes: Any) -> Curve:
         """A copy with some fields changed (curves are immutable values)."""
@@ -245,7 +280,7 @@ class Curve:
             return NotImplemented
         return all(getattr(self, f) == getattr(other, f) for f in (
             "keys", "weighted", "auto_smoothing", "anti_regression", "pre", "post", "unit",
-            "rotation_order", "frames_per_unit", "meta"))
+            "rotation_order", "frames_per_unit", "meta", "inner_loop"))
 
     __hash__ = None  # type: ignore[assignment]
 

@@ -39,7 +39,8 @@ VERSION = 1
 
 TOP_FIELDS = ("motioncurves", "fps", "time_unit", "meta", "channels")
 KEYED_FIELDS = ("keys", "weighted", "auto_smoothing", "anti_regression", "pre", "post", "unit",
-                "rotation_order", "meta")
+                "rotation_order", "inner_loop", "meta")
+INNER_LOOP_FIELDS = ("proto_start", "proto_end", "num_pre_loops", "num_post_loops", "value_offset")
 BSPLINE_FIELDS = ("bspline", "pre", "post", "unit", "meta")
 QUAT_FIELDS = ("quaternion", "pre", "post", "meta")
 KEY_FIELDS = ("t", "v", "v_in", "interp", "tangent", "in", "out", "easing", "back", "amplitude", "period",
@@ -228,6 +229,13 @@ def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
     for name in ("unit", "rotation_order"):
         if name in obj:
             kw[name] = _string(obj[name], ctx, name)
+    if "inner_loop" in obj:
+        loop = _object(obj["inner_loop"], ctx, "inner_loop", "inner_loop")
+        _check_fields(loop, INNER_LOOP_FIELDS, ctx, "inner_loop", prefix="inner_loop.")
+        for req in ("proto_start", "proto_end"):
+            if req not in loop:
+                raise ctx.error(f"an inner loop needs \"{req}\"", f"inner_loop.{req}")
+        kw["inner_loop"] = dict(loop)
     if "meta" in obj:
         kw["meta"] = _meta(obj["meta"], ctx)
     try:
@@ -450,6 +458,8 @@ def _channel_to_json(ch: Any) -> dict[str, Any]:
             d["unit"] = ch.unit
         if ch.rotation_order is not None:
             d["rotation_order"] = ch.rotation_order
+        if ch.inner_loop is not None:
+            d["inner_loop"] = ch.inner_loop.to_dict()
     elif isinstance(ch, QuaternionCurve):
         keys = []
         for k in ch.keys:

@@ -332,7 +332,8 @@ def _build(times: list[float], values: list[float], in_types: list[str], out_typ
                         out_handle=handles[1]))
     if not keys:
         raise FormatError("the curve has no keys", **_where(ctx))
-    base = Curve(keys, weighted=weighted, anti_regression="keep_start", meta=meta)
+    # Maya has no auto-smoothing pass: its linear tangents stay vectors to the neighbours
+    base = Curve(keys, weighted=weighted, auto_smoothing="none", anti_regression="keep_start", meta=meta)
     hin, hout = base.handles
 
     def extrapolation(mode: str, which: str) -> Extrapolation:

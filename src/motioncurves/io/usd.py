@@ -58,7 +58,7 @@ from __future__ import annotations
 import math
 import os
 import tempfile
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -71,6 +71,7 @@ from ..curve import Curve, anti_regression
 from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
 from ..keys import EASING_INTERPS, Key
+from ..loops import InnerLoop, expand_inner_loop
 from ..piecewise import BEZIER, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 
@@ -352,6 +353,7 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
                      + (f" (fitted, max error {worst:.3g})" if fitted else " (exact)"))
         pre, post = channel.pre, channel.post
     elif isinstance(channel, Curve):
+        channel = channel.expanded  # an inner loop as explicit keys (the USD writer restores it)
         keys = _resolved_keys(channel)
         weighted = channel.weighted
         hin, hout = channel.handles
@@ -410,41 +412,6 @@ def _verify(channel: Any, p: Prepared, grid: np.ndarray, ref: np.ndarray) -> flo
 # -------------------------------------------------------------------------------------------------
 # Inner loops
 # -------------------------------------------------------------------------------------------------
-
-
-def expand_inner_loop(keys: Sequence[Key], loop: Mapping[str, Any]) -> list[Key]:
-    """USD's inner loop written out as explicit keys (the exact equivalent).
-
-    ``loop`` holds ``proto_start``, ``proto_end`` (the prototype interval [start, end), which must
-    hold a key at ``proto_start``), ``num_pre_loops``, ``num_post_loops`` (whole copies of the
-    prototype before and after it) and ``value_offset`` (added per copy). With the period
-    P = end - start, the looped interval is [start - pre P, end + post P]: keys inside it other
-    than the prototype's are hidden; copy r (r = -pre .. post) of every prototype key is shifted
-    by (r P, r offset); a last copy of the start key closes the looped interval at end + post P
-    (value + (post + 1) offset). Keys outside the looped interval are kept.
-    """
-    ps, pe = float(loop["proto_start"]), float(loop["proto_end"])
-    npre, npost = int(loop.get("num_pre_loops", 0)), int(loop.get("num_post_loops", 0))
-    off = float(loop.get("value_offset", 0.0))
-    if not pe > ps:
-        raise FormatError(f"inner loop: proto end {pe!r} must be after proto start {ps!r}", field="inner_loop")
-    if npre < 0 or npost < 0:
-        raise FormatError("inner loop: loop counts must be >= 0", field="inner_loop")
-    proto = [k for k in keys if ps <= k.t < pe]
-    if not proto or proto[0].t != ps:
-        raise FormatError(f"inner loop: no key at the proto start {ps!r}", field="inner_loop")
-    period = pe - ps
-    lo, hi = ps - npre * period, pe + npost * period
-    out = [k for k in keys if k.t < lo]
-    for r in range(-npre, npost + 1):
-        for k in proto:
-            vin = None if k.v_in is None else k.v_in + r * off
-            out.append(k.replace(t=k.t + r * period, v=k.v + r * off, v_in=vin))
-    s = proto[0]
-    r = npost + 1
-    out.append(s.replace(t=s.t + r * period, v=s.v + r * off, v_in=None if s.v_in is None else s.v_in + r * off))
-    out.extend(k for k in keys if k.t > hi)
-    return out
 
 
 def _loop_meta(lp: Any) -> dict[str, Any]:
@@ -523,19 +490,21 @@ def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None
                         v_in=float(kn.GetPreValue()) if kn.IsDualValued() else None,
                         meta={"usd": meta} if meta else None))
     cmeta: dict[str, Any] = {}
+    loop: InnerLoop | None = None
+    baked = keys
     if _quiet(spline.HasInnerLoops):
-        lp = _loop_meta(_quiet(spline.GetInnerLoopParams))
         try:
-            keys = expand_inner_loop(keys, lp)
+            loop = InnerLoop.of(_loop_meta(_quiet(spline.GetInnerLoopParams)))
+            baked = expand_inner_loop(keys, loop)
         except FormatError as e:
             raise e.within(file=file, channel=channel) from None
-        cmeta["inner_loop"] = lp
     sides = {}
     for side, ex in (("pre", spline.GetPreExtrapolation()), ("post", spline.GetPostExtrapolation())):
-        sides[side] = _extrap(Ts, spline, ex, side, keys, cmeta, ctx)
+        sides[side] = _extrap(Ts, spline, ex, side, baked, cmeta, ctx)
     try:
         return Curve(keys, weighted=weighted, auto_smoothing="none", anti_regression="keep_ratio",
-                     pre=sides["pre"], post=sides["post"], meta={"usd": cmeta} if cmeta else None)
+                     pre=sides["pre"], post=sides["post"], meta={"usd": cmeta} if cmeta else None,
+                     inner_loop=loop)
     except FormatError as e:
         raise e.within(file=file, channel=channel) from None
 
@@ -839,7 +808,12 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
             prepared.keys = _step_next_to_held(prepared.keys, prepared.notes)
             meta_type = ((getattr(ch, "meta", None) or {}).get("usd", {}) or {}).get("type")
             tname = meta_type if meta_type in _SCALAR_TYPES else type_name
-            spline = curve_to_spline(prepared, meta=getattr(ch, "meta", None), type_name=tname)
+            meta = getattr(ch, "meta", None)
+            if isinstance(ch, Curve) and ch.inner_loop is not None:
+                usd_meta = dict((meta or {}).get("usd", {}))
+                usd_meta["inner_loop"] = ch.inner_loop.to_dict()
+                meta = {**(meta or {}), "usd": usd_meta}
+            spline = curve_to_spline(prepared, meta=meta, type_name=tname)
         except FormatError as e:
             raise e.within(file=file, channel=name) from None
         prim = stage.GetPrimAtPath(prim_path) or stage.DefinePrim(prim_path)
