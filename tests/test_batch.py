@@ -104,7 +104,8 @@ def test_killed_worker_leaves_complete_or_absent_outputs_and_resume_finishes(tmp
                "length_unit": None, "base": None, "tolerance": None, "report": False}
     from motioncurves.io.cli import cmd_convert
 
-    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None)
+    cluster = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                           dashboard_address="127.0.0.1:0")
     try:
         with Client(cluster) as client:
             pids = list(client.run(os.getpid).values())

@@ -164,18 +164,23 @@ def up_to_date(src: Path, dst: Path) -> bool:
 
 
 def _count_keys(path: str | None) -> int | None:
+    """Keys (or B-spline control points) in a motioncurves file, read without building curves."""
     if path is None or not path.lower().endswith(".json") or not os.path.exists(path):
         return None
     try:
-        from .format import load
-
-        clip = load(path)
-    except (FormatError, OSError):
+        with open(path, encoding="utf-8") as f:
+            doc = json.load(f)
+        total = 0
+        for ch in doc["channels"].values():
+            if "keys" in ch:
+                total += len(ch["keys"])
+            elif "bspline" in ch:
+                total += len(ch["bspline"]["control"])
+            elif "quaternion" in ch:
+                total += len(ch["quaternion"]["keys"])
+        return total
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
-    total = 0
-    for ch in clip.channels.values():
-        total += len(getattr(ch, "keys", ()) or getattr(ch, "control", ()))
-    return total
 
 
 def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
@@ -210,6 +215,11 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
         if job.output is None and first and first != "ok":
             res.message = first
     return res
+
+
+def run_jobs(verb: Verb, options: dict[str, Any], jobs: Sequence[Job]) -> list[Result]:
+    """Several jobs in one task (each one still atomic and reported on its own)."""
+    return [run_job(verb, options, j) for j in jobs]
 
 
 # -------------------------------------------------------------------------------------------------
@@ -267,22 +277,28 @@ def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers:
     else:
         n = workers or os.cpu_count() or 1
         n = max(1, min(n, len(jobs)))
-        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=logging.ERROR)
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               dashboard_address="127.0.0.1:0", silence_logs=logging.ERROR)
         client = Client(cluster)
         summary.scheduler = "dask LocalCluster"
         summary.workers = n
     futures = []
+    # small files: several jobs per task, so the scheduler's per-task cost is amortised; a chunk
+    # still records one result per job, and a lost worker's chunk is retried elsewhere
+    size = max(1, min(16, len(jobs) // (summary.workers * 8)))
+    chunks = [list(jobs[i:i + size]) for i in range(0, len(jobs), size)]
     try:
-        futures = client.map(run_job, [verb] * len(jobs), [options] * len(jobs), list(jobs), pure=False,
-                             retries=2, key=[f"motioncurves-{i}-{Path(j.input).name}" for i, j in enumerate(jobs)])
-        by_key = {f.key: j for f, j in zip(futures, jobs, strict=True)}
+        futures = client.map(run_jobs, [verb] * len(chunks), [options] * len(chunks), chunks, pure=False,
+                             retries=2, key=[f"motioncurves-{i}-{Path(c[0].input).name}" for i, c in enumerate(chunks)])
+        by_key = {f.key: c for f, c in zip(futures, chunks, strict=True)}
         for fut in as_completed(futures):
             try:
-                record(fut.result())
+                results = fut.result()
             except Exception as e:  # the task itself could not run (worker lost too often, ...)
-                job = by_key[fut.key]
-                record(Result(job.input, job.output, "error", 0.0, f"{job.input}: task failed: {e}"))
+                results = [Result(j.input, j.output, "error", 0.0, f"{j.input}: task failed: {e}")
+                           for j in by_key[fut.key]]
+            for res in results:
+                record(res)
     except KeyboardInterrupt:
         client.cancel(futures)
         raise
