@@ -26,10 +26,9 @@ The mapping (knot <-> key), exactly as the USD conformance tests establish it:
   (exact); ``meta.usd`` on the key remembers the algorithm, and writing restores it when the
   handles still are what Ts computes;
 * inner loops (``Ts.LoopParams``: proto start/end, loops before/after, value offset; deprecated
-  in 26.11 but still read) are expanded into explicit keys by :func:`expand_inner_loop`, the exact
-  equivalent (the keys Ts's ``GetKnotsWithInnerLoopsBaked`` gives); the parameters are kept in
-  the channel's ``meta.usd.inner_loop`` and writing restores the loop when the keys still are its
-  expansion;
+  in 26.11 but still read) become the channel's ``inner_loop`` (:mod:`motioncurves.loops`), with
+  the authored knots as keys; motioncurves evaluates it exactly by writing it out as keys (what
+  Ts's ``GetKnotsWithInnerLoopsBaked`` gives), and writing restores the loop;
 * value blocks (``InterpValueBlock``, ``ExtrapValueBlock``, blocked time samples) have no
   equivalent (a motion curve has a value everywhere): refused with a FormatError naming the file,
   channel and key.
