@@ -41,6 +41,7 @@ INPUT_EXTENSIONS = (".json", ".mc", ".gltf", ".glb", ".bvh", ".csv", ".usd", ".u
                     ".fbx")
 
 Verb = Callable[[argparse.Namespace], int]
+SUMMARY_NAME = "summary.json"
 
 
 class BatchError(Exception):
@@ -121,8 +122,9 @@ def expand_inputs(paths: Sequence[str]) -> list[Path]:
             continue
         p = Path(spec)
         if p.is_dir():
+            # a folder gives its motion files, not hidden files nor a previous batch's summary
             found.extend(q for q in sorted(p.rglob("*")) if q.is_file() and q.suffix.lower() in INPUT_EXTENSIONS
-                         and not q.name.startswith("."))
+                         and not q.name.startswith(".") and q.name != SUMMARY_NAME)
         elif any(ch in spec for ch in "*?["):
             matches = sorted(glob.glob(spec, recursive=True))
             if not matches:
@@ -188,10 +190,11 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
     from .cli import UserError
 
     start = time.perf_counter()
-    ns = argparse.Namespace(**options)
+    stdout_output = bool(options.get("_batch_stdout_output"))
+    ns = argparse.Namespace(**{k: v for k, v in options.items() if k != "_batch_stdout_output"})
     ns.input = job.input
     ns.file = job.input
-    if job.output is not None:
+    if job.output is not None and not stdout_output:
         ns.output = job.output
     out, err = io.StringIO(), io.StringIO()
     status, message = "ok", ""
@@ -207,6 +210,13 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
         status, message = "error", f"{job.input}: {e}"
     except Exception as e:  # a bug must not stop the batch; report it with its type
         status, message = "error", f"{job.input}: internal error {type(e).__name__}: {e}"
+    if status == "ok" and stdout_output and job.output is not None:
+        from .format import write_atomic
+
+        try:
+            write_atomic(job.output, out.getvalue())
+        except OSError as e:
+            status, message = "error", f"{job.output}: cannot write: {e.strerror}"
     res = Result(job.input, job.output, status, time.perf_counter() - start, message)
     res.keys_in = _count_keys(job.input)
     if status == "ok":
@@ -332,8 +342,14 @@ def add_io_arguments(parser: argparse.ArgumentParser, *, transform: bool, defaul
     parser.set_defaults(_batch_transform=transform, _batch_ext=default_ext)
 
 
-def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str | None = None) -> int:
-    """Run a verb declared with :func:`add_io_arguments` on one input or many."""
+def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str | None = None,
+             stdout_output: bool = False) -> int:
+    """Run a verb declared with :func:`add_io_arguments` on one input or many.
+
+    Transforming verbs write their OUT themselves. For an inspecting verb with ``stdout_output``
+    (``report``), each input's standard output becomes its output file in ``--out-dir`` (with
+    extension ``ext``); without it (``check``) the summary is the only output.
+    """
     from .cli import UserError
 
     transform = args._batch_transform
@@ -341,6 +357,7 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
     if args.workers is not None and args.workers < 1:
         raise UserError("--workers must be >= 1")
     options = {k: v for k, v in vars(args).items() if k not in ("paths", "func")}
+    options["_batch_stdout_output"] = stdout_output and not transform
     if args.out_dir is None:
         single = (len(paths) == 2) if transform else (len(paths) == 1 and not _is_multi(paths[0]))
         if single and args.scheduler is None:
@@ -362,11 +379,12 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
         except OSError as e:
             raise UserError(f"{out_dir}: cannot create the output folder: {e.strerror}") from None
     out_ext = ext or args._batch_ext
+    writes = out_dir is not None and (transform or stdout_output)
     jobs: list[Job] = []
     skipped: list[Result] = []
     seen_out: dict[str, str] = {}
     for src in inputs:
-        dst = output_path(src, out_dir, args.name, out_ext) if (out_dir is not None and transform) else None
+        dst = output_path(src, out_dir, args.name, out_ext) if writes and out_dir is not None else None
         if dst is not None:
             if str(dst) in seen_out:
                 raise UserError(f"{src} and {seen_out[str(dst)]} would both write {dst}; use --name with {{parent}}")
@@ -394,7 +412,7 @@ def _write_summary(summary: Summary, args: argparse.Namespace, out_dir: Path | N
     from .format import write_atomic
 
     text = summary.to_text()
-    target = Path(args.summary) if args.summary else (out_dir / "summary.json" if out_dir is not None else None)
+    target = Path(args.summary) if args.summary else (out_dir / SUMMARY_NAME if out_dir is not None else None)
     if target is None:
         sys.stderr.write(text)
         return

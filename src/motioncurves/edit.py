@@ -1,0 +1,915 @@
+"""Editing keyed curves and clips: every operation returns a new value (undo is keeping the old one).
+
+* :func:`insert_key`: a key at any time without changing the curve's shape. A bezier segment is
+  split by de Casteljau (weighted) or at the Hermite polynomial's value and slope (unweighted);
+  ``linear``, ``constant`` and ``step_next`` segments insert trivially (a weighted segment with
+  overlapping handles switches a ``contain`` channel to ``keep_ratio`` anti-regression, with the
+  compiled handles made explicit, where a half needs a handle longer than itself); outside the keys the
+  extrapolation is continued (constant and linear sides). Easing segments cannot be split into
+  keys exactly (a ``ValueError`` says so); B-spline channels get a knot (Boehm's insertion) and
+  linear/constant quaternion channels a slerp/held key. Neighbouring handles that change, and any
+  automatic handle elsewhere that the new key would make the modes recompute differently, become
+  explicit (``aligned`` where the key was smooth, else ``free``), so nothing else moves.
+* :func:`delete_keys`: remove keys; each gap is bridged by one segment whose handles (the facing
+  handles of the surviving neighbours) are refitted by least squares to the old curve; returns the
+  new curve and the maximum deviation.
+* :func:`move_keys`, :func:`retime` (offset, scale about a pivot, reverse, a time warp),
+  :func:`snap_to_frames`, :func:`change_fps`, :func:`to_seconds` / :func:`to_frames`.
+* :func:`bake`: a curve or clip sampled at every frame (or sub-frame) into linear or automatic keys.
+* :func:`set_interpolation`, :func:`set_tangents`: change a selection of keys.
+
+Selections of keys are an index, a sequence of indices, a slice, a boolean mask, or ``None`` (all).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from . import basis
+from .curve import Curve
+from .extrapolation import Extrapolation
+from .keys import (
+    BLENDER_TANGENTS,
+    CLASSIC_TANGENTS,
+    EASING_INTERPS,
+    GIVEN_TANGENTS,
+    INTERPS,
+    TANGENTS,
+    Key,
+)
+from .piecewise import BEZIER, POLY, solve_bezier_x
+
+__all__ = [
+    "insert_key", "insert_keys", "delete_keys", "move_keys", "retime", "snap_to_frames", "change_fps",
+    "to_seconds", "to_frames", "bake", "set_interpolation", "set_tangents", "select_keys", "Selection",
+]
+
+Selection = Any  # int | Sequence[int] | slice | np.ndarray (bool mask) | None
+
+AUTOMATIC = BLENDER_TANGENTS + CLASSIC_TANGENTS + ("vector", "flat")
+SMOOTH_MODES = BLENDER_TANGENTS + CLASSIC_TANGENTS + ("aligned",)
+
+
+# -------------------------------------------------------------------------------------------------
+# selections and small helpers
+# -------------------------------------------------------------------------------------------------
+
+
+def select_keys(curve: Curve, sel: Selection = None) -> np.ndarray:
+    """Sorted unique key indices of a selection (see the module docstring)."""
+    n = len(curve.keys)
+    if sel is None:
+        return np.arange(n)
+    if isinstance(sel, slice):
+        return np.arange(n)[sel]
+    a = np.asarray(sel)
+    if a.dtype == bool:
+        if a.shape != (n,):
+            raise ValueError(f"a boolean key mask must have {n} entries, got {a.shape}")
+        return np.flatnonzero(a)
+    a = np.atleast_1d(a)
+    if a.size and not np.issubdtype(a.dtype, np.integer):
+        if np.all(np.mod(a, 1) == 0):
+            a = a.astype(np.int64)
+        else:
+            raise ValueError(f"key indices must be integers, got {sel!r}")
+    a = a.astype(np.int64)
+    bad = a[(a < -n) | (a >= n)]
+    if len(bad):
+        raise ValueError(f"key index {int(bad[0])} is out of range: the curve has {n} keys")
+    return np.unique(np.where(a < 0, a + n, a))
+
+
+def _de_casteljau(p: np.ndarray, u: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two halves' control points of a cubic split at parameter u."""
+    a = np.asarray(p, dtype=float)
+    left, right = [a[0]], [a[-1]]
+    while len(a) > 1:
+        a = (1 - u) * a[:-1] + u * a[1:]
+        left.append(a[0])
+        right.append(a[-1])
+    return np.array(left), np.array(right[::-1])
+
+
+def _slope(h: np.ndarray | tuple[float, float]) -> float:
+    return float(h[1] / h[0]) if h[0] != 0 else 0.0
+
+
+def _scale(curve: Curve) -> float:
+    v = curve.values
+    return max(1.0, float(np.max(np.abs(v))),
+               float(np.max(np.abs(np.diff(curve.times)))) if len(v) > 1 else 1.0)
+
+
+def _collinear(hi: np.ndarray, ho: np.ndarray) -> bool:
+    li, lo = float(np.hypot(*hi)), float(np.hypot(*ho))
+    if li == 0 or lo == 0:
+        return False
+    return abs(hi[0] * ho[1] - hi[1] * ho[0]) <= 1e-12 * li * lo and float(np.dot(hi, ho)) < 0
+
+
+def _pin(keys: list[Key], i: int, hin: np.ndarray, hout: np.ndarray) -> None:
+    """Make key i's handles explicit (both sides, so that no automatic rule touches them again):
+    ``aligned`` when the key was smooth and the handles are collinear, else ``free``."""
+    k = keys[i]
+    hi = (float(hin[0]), float(hin[1]))
+    ho = (float(hout[0]), float(hout[1]))
+    smooth = k.in_mode in SMOOTH_MODES and k.out_mode in SMOOTH_MODES
+    mode = "aligned" if smooth and _collinear(np.asarray(hi), np.asarray(ho)) else "free"
+    keys[i] = k.replace(tangent=(mode, mode), in_handle=hi, out_handle=ho)
+
+
+def _handle_use(curve: Curve, keys: Sequence[Key]) -> tuple[np.ndarray, np.ndarray]:
+    """Per key: whether its in / out handle shapes the curve (a bezier segment on that side, or the
+    slope of linear extrapolation taken from it)."""
+    n = len(keys)
+    bez = np.array([k.interp == "bezier" for k in keys], bool)
+    use_in = np.zeros(n, bool)
+    use_out = np.zeros(n, bool)
+    use_in[1:] = bez[:-1]
+    use_out[:-1] = bez[:-1]
+    not_line = ("constant", "step_next", "linear")
+    if curve.pre.base == "linear" and curve.pre.slope is None and keys[0].interp not in not_line:
+        use_in[0] = True
+    if curve.post.base == "linear" and curve.post.slope is None and keys[-1].interp not in not_line:
+        use_out[-1] = True
+    return use_in, use_out
+
+
+def _wrong(h: np.ndarray, target: np.ndarray, use: np.ndarray, weighted: bool, scale: float) -> np.ndarray:
+    known = np.all(np.isfinite(target), axis=1)
+    t = np.where(known[:, None], target, 0.0)
+    if weighted:
+        bad = np.any(np.abs(h - t) > 1e-12 * np.maximum(np.abs(t), scale), axis=1)
+    else:
+        with np.errstate(divide="ignore", invalid="ignore"):
+            sh = np.where(h[:, 0] != 0, h[:, 1] / h[:, 0], 0.0)
+            st = np.where(t[:, 0] != 0, t[:, 1] / t[:, 0], 0.0)
+        bad = np.abs(sh - st) > 1e-12 * np.maximum(np.abs(st), scale)
+    return use & known & bad
+
+
+def _settle(curve: Curve, keys: list[Key], hin_t: np.ndarray, hout_t: np.ndarray) -> Curve:
+    """``curve`` with ``keys``, where every key whose handles matter is pinned to the target handles
+    (``hin_t``/``hout_t``, NaN = don't care) if its modes would resolve them otherwise."""
+    scale = 1e-300
+    for _ in range(len(keys) + 2):
+        cand = curve.with_keys(keys)
+        hin, hout = cand.handles
+        scale = max(scale, 1e-3 * float(np.max(np.abs(np.concatenate([hin, hout])), initial=0.0)))
+        use_in, use_out = _handle_use(cand, keys)
+        w_in = _wrong(hin, hin_t, use_in, cand.weighted, scale)
+        w_out = _wrong(hout, hout_t, use_out, cand.weighted, scale)
+        bad = np.flatnonzero(w_in | w_out)
+        if not len(bad):
+            return cand
+        for i in bad:
+            ti = hin_t[i] if np.all(np.isfinite(hin_t[i])) else hin[i]
+            to = hout_t[i] if np.all(np.isfinite(hout_t[i])) else hout[i]
+            _pin(keys, int(i), ti, to)
+    return curve.with_keys(keys)  # pragma: no cover - every pass pins at least one key
+
+
+def _check_same(old: Curve, new: Curve, lo: float, hi: float, what: str, tol: float = 1e-9) -> None:
+    """Raise if ``new`` differs from ``old`` on [lo, hi] (a guard: shape must be preserved)."""
+    if hi <= lo:
+        return
+    ts = np.linspace(lo, hi, int(min(20000, max(257, 16 * len(new.keys)))))
+    a = np.asarray(old(ts))
+    b = np.asarray(new(ts))
+    scale = max(1.0, float(np.max(np.abs(a))))
+    err = float(np.max(np.abs(a - b)))
+    if err > tol * scale:
+        raise ValueError(f"{what} would change the curve's shape (by {err:.3g}); "
+                         "the curve was left as it was")
+
+
+# -------------------------------------------------------------------------------------------------
+# insert
+# -------------------------------------------------------------------------------------------------
+
+
+def insert_key(channel: Any, t: float) -> Any:
+    """``channel`` with a key at time ``t`` and the same shape (see the module docstring).
+
+    A key already at ``t`` leaves the channel as it is. Raises ``ValueError`` where the shape
+    cannot be kept: easing segments, cycling extrapolation outside the keys, cubic quaternion
+    segments.
+    """
+    from .bspline import BSplineCurve
+    from .quaternion import QuaternionCurve
+
+    t = float(t)
+    if not math.isfinite(t):
+        raise ValueError(f"cannot insert a key at t={t!r}")
+    if isinstance(channel, BSplineCurve):
+        if any(k == t for k in channel.knots[channel.degree:len(channel.control) + 1]):
+            return channel
+        return channel.insert_knot(t)
+    if isinstance(channel, QuaternionCurve):
+        return _insert_quaternion(channel, t)
+    if not isinstance(channel, Curve):
+        raise TypeError(f"cannot insert keys into a {type(channel).__name__}")
+    return _insert_curve(channel, t)
+
+
+def insert_keys(channel: Any, times: Sequence[float]) -> Any:
+    """:func:`insert_key` at each of ``times``."""
+    for t in times:
+        channel = insert_key(channel, t)
+    return channel
+
+
+def _insert_curve(c: Curve, t: float) -> Curve:
+    original = c
+    keys = list(c.keys)
+    times = c.times
+    n = len(keys)
+    if np.any(times == t):
+        return c
+    hin, hout = c.handles
+    hin_t = np.asarray(hin, dtype=float).copy()
+    hout_t = np.asarray(hout, dtype=float).copy()
+    if n == 1 or t < times[0] or t > times[-1]:
+        return _insert_outside(c, t)
+    i = int(np.searchsorted(times, t) - 1)
+    k0, k1 = keys[i], keys[i + 1]
+    t0, t1 = k0.t, k1.t
+    interp = k0.interp
+    pw = c.piecewise
+    if interp in EASING_INTERPS:
+        raise ValueError(f"cannot insert a key at t={t:g} without changing the curve: segment {i} uses the "
+                         f"{interp!r} easing, which no keyed segments reproduce exactly; bake the segment or "
+                         "change its interpolation first")
+    new_in = np.array([np.nan, np.nan])
+    new_out = np.array([np.nan, np.nan])
+    if interp == "constant":
+        new = Key(t, k0.v, interp="constant", tangent=("vector", "vector"))
+    elif interp == "step_next":
+        new = Key(t, k1.v, interp="step_next", tangent=("vector", "vector"))
+    elif interp == "linear":
+        v = k0.v + (k1.value_in - k0.v) * (t - t0) / (t1 - t0)
+        new = Key(t, float(v), interp="linear", tangent=("vector", "vector"))
+    else:  # bezier
+        s = i
+        kind = pw.kinds[s]
+        row = pw.coef[s]
+        if kind == BEZIER:
+            u = float(solve_bezier_x(row[None, :4], np.array([t]))[0])
+            lx, rx = _de_casteljau(row[0:4], u)
+            ly, ry = _de_casteljau(row[4:8], u)
+            mx, my = t, float(ly[3])
+            ext = max((lx[1] - lx[0]) / (t - t0), (lx[3] - lx[2]) / (t - t0),
+                      (rx[1] - rx[0]) / (t1 - t), (rx[3] - rx[2]) / (t1 - t))
+            if c.anti_regression == "contain" and ext > 1.0 + 1e-12:
+                # the halves of a segment with overlapping handles may need handles longer than
+                # their own segment, which "contain" would shorten; "keep_ratio" leaves monotone
+                # segments (all halves of a monotone one are) as they are, so switch to it with
+                # every handle pinned at what "contain" compiled
+                c, hin_t, hout_t = _as_keep_ratio(c, hin_t, hout_t)
+            hout_t[i] = (lx[1] - lx[0], ly[1] - ly[0])
+            hin_t[i + 1] = (rx[2] - rx[3], ry[2] - ry[3])
+            new_in = np.array([lx[2] - mx, ly[2] - my])
+            new_out = np.array([rx[1] - mx, ry[1] - my])
+            v = my
+        else:  # a polynomial (Hermite) segment: value and slope at t, handles a third of each side
+            assert kind == POLY
+            d = t - t0
+            v = float(basis.horner(row, np.array([d]))[0])
+            m = float(basis.horner(row, np.array([d]), 1)[0])
+            m0 = float(row[1])
+            m1 = float(basis.horner(row, np.array([t1 - t0]), 1)[0])
+            hl, hr = (t - t0) / 3.0, (t1 - t) / 3.0
+            new_in = np.array([-hl, -m * hl])
+            new_out = np.array([hr, m * hr])
+            if c.weighted:
+                hout_t[i] = (hl, m0 * hl)
+                hin_t[i + 1] = (-hr, -m1 * hr)
+            # unweighted: only slopes matter, the neighbours keep their handles (slopes m0, m1)
+        new = Key(t, v, interp="bezier", tangent=("aligned", "aligned"),
+                  in_handle=(float(new_in[0]), float(new_in[1])),
+                  out_handle=(float(new_out[0]), float(new_out[1])))
+    keys.insert(i + 1, new)
+    hin_t = np.insert(hin_t, i + 1, new_in, axis=0)
+    hout_t = np.insert(hout_t, i + 1, new_out, axis=0)
+    out = _settle(c, keys, hin_t, hout_t)
+    lo, hi = original.times[0], original.times[-1]
+    _check_same(original, out, lo, hi, f"inserting a key at t={t:g}")
+    return out
+
+
+def _as_keep_ratio(c: Curve, hin_t: np.ndarray, hout_t: np.ndarray) -> tuple[Curve, np.ndarray, np.ndarray]:
+    """The same curve under ``keep_ratio`` anti-regression: targets are the compiled handles."""
+    pw = c.piecewise
+    hin_t, hout_t = hin_t.copy(), hout_t.copy()
+    for s in np.flatnonzero(pw.kinds == BEZIER):
+        row = pw.coef[s]
+        hout_t[s] = (row[1] - row[0], row[5] - row[4])
+        hin_t[s + 1] = (row[2] - row[3], row[6] - row[7])
+    return c.replace(anti_regression="keep_ratio"), hin_t, hout_t
+
+
+def _insert_outside(c: Curve, t: float) -> Curve:
+    """A key outside the keyed range, on the extrapolation (constant and linear sides only)."""
+    keys = list(c.keys)
+    hin, hout = c.handles
+    hin_t, hout_t = np.asarray(hin, float).copy(), np.asarray(hout, float).copy()
+    before = t < keys[0].t
+    side = c.pre if before else c.post
+    if side.cyclic:
+        raise ValueError(f"cannot insert a key at t={t:g} outside the keys of a curve whose "
+                         f"{'pre' if before else 'post'} extrapolation cycles: the cycle would change")
+    pw = c.piecewise
+    v = float(pw(t))
+    nan2 = np.array([[np.nan, np.nan]])
+    if before:
+        interp = "linear" if side.mode == "linear" else "constant"
+        if len(keys) == 1 and side.mode != "linear":
+            interp = "constant"
+        new = Key(t, v, interp=interp, tangent=("vector", "vector"))
+        keys.insert(0, new)
+        hin_t = np.concatenate([nan2, hin_t])
+        hout_t = np.concatenate([nan2, hout_t])
+    else:
+        last = keys[-1]
+        keys[-1] = last.replace(interp="linear" if side.mode == "linear" else "constant")
+        if last.interp in EASING_INTERPS:
+            keys[-1] = keys[-1].replace(easing="auto")
+        keys.append(Key(t, v, interp="linear" if side.mode == "linear" else "constant",
+                        tangent=("vector", "vector")))
+        hin_t = np.concatenate([hin_t, nan2])
+        hout_t = np.concatenate([hout_t, nan2])
+    # the new end key is on the extrapolation line and linear: the derived slope is the same line
+    out = _settle(c, keys, hin_t, hout_t)
+    lo = min(t, c.times[0]) - 1.0
+    hi = max(t, c.times[-1]) + 1.0
+    _check_same(c, out, lo, hi, f"inserting a key at t={t:g}")
+    return out
+
+
+def _insert_quaternion(q: Any, t: float) -> Any:
+    from .quaternion import QuaternionKey
+
+    keys = list(q.keys)
+    times = np.array([k.t for k in keys])
+    if np.any(times == t):
+        return q
+    if t < times[0] or t > times[-1]:
+        if (t < times[0] and q.pre.mode != "constant") or (t > times[-1] and q.post.mode != "constant"):
+            raise ValueError("cannot insert a rotation key outside the keys of a cycling channel")
+    i = int(np.clip(np.searchsorted(times, t) - 1, -1, len(keys) - 1))
+    seg = keys[i] if 0 <= i < len(keys) - 1 else None
+    if seg is not None and seg.interp == "cubic":
+        raise ValueError(f"cannot insert a rotation key at t={t:g} exactly: segment {i} is a "
+                         "normalised cubic")
+    val = q.evaluate(np.array([t]))[:, 0]
+    interp = seg.interp if seg is not None else (keys[0].interp if t < times[0] else "constant")
+    q4 = (float(val[0]), float(val[1]), float(val[2]), float(val[3]))
+    new = QuaternionKey(t, q4, interp=interp if interp != "cubic" else "linear")
+    keys.insert(i + 1, new)
+    return replace(q, keys=tuple(keys))
+
+
+# -------------------------------------------------------------------------------------------------
+# delete
+# -------------------------------------------------------------------------------------------------
+
+
+def delete_keys(curve: Curve, sel: Selection, *, keep_smooth: bool = True,
+                samples_per_segment: int = 32) -> tuple[Curve, float]:
+    """``curve`` without the selected keys, and the largest deviation from the old curve over the
+    old keyed range.
+
+    Each gap is bridged by the segment of the surviving key before it; if that is a bezier segment,
+    its two handles are refitted by least squares to the old curve over the gap (``scipy.optimize
+    .least_squares``, handles kept inside the gap so time never runs backwards). With
+    ``keep_smooth`` a surviving key that was smooth (collinear handles) keeps its handle direction
+    and only the length is fitted (weighted channels), so it stays smooth; otherwise the handle is
+    free. Automatic handles elsewhere that would change are pinned (as for :func:`insert_key`).
+    """
+    idx = select_keys(curve, sel)
+    n = len(curve.keys)
+    if len(idx) == 0:
+        return curve, 0.0
+    if len(idx) >= n:
+        raise ValueError("cannot delete every key: a curve needs at least one key")
+    keep = np.ones(n, bool)
+    keep[idx] = False
+    old_keys = curve.keys
+    hin, hout = (np.asarray(a, float).copy() for a in curve.handles)
+    survivors = np.flatnonzero(keep)
+    keys = [old_keys[i] for i in survivors]
+    hin_t, hout_t = hin[survivors].copy(), hout[survivors].copy()
+    fitted: list[tuple[int, np.ndarray, np.ndarray]] = []
+    for j in range(len(survivors) - 1):
+        a, b = survivors[j], survivors[j + 1]
+        if b == a + 1 or old_keys[a].interp != "bezier":
+            continue
+        ho, hi = _refit_gap(curve, a, b, keep_smooth, samples_per_segment)
+        hout_t[j], hin_t[j + 1] = ho, hi
+        fitted.append((j, ho, hi))
+    base = curve
+    # pin the fitted handles (the settle pass pins anything else that would move)
+    for j, _ho, _hi in fitted:
+        _pin(keys, j, hin_t[j], hout_t[j])
+        _pin(keys, j + 1, hin_t[j + 1], hout_t[j + 1])
+    new = _settle(base, keys, hin_t, hout_t)
+    lo, hi_t = curve.times[0], curve.times[-1]
+    ts = _dense(curve.times, samples_per_segment)
+    dev = float(np.max(np.abs(np.asarray(curve(ts)) - np.asarray(new(ts))))) if hi_t > lo else 0.0
+    return new, dev
+
+
+def _dense(times: np.ndarray, per: int) -> np.ndarray:
+    if len(times) < 2:
+        return times.copy()
+    s = np.arange(per) / per
+    ts = (times[:-1, None] + np.diff(times)[:, None] * s[None, :]).ravel()
+    return np.concatenate([ts, times[-1:]])
+
+
+def _refit_gap(c: Curve, a: int, b: int, keep_smooth: bool, per: int) -> tuple[np.ndarray, np.ndarray]:
+    """Least-squares handles (out of key a, in of key b) for one segment replacing keys a+1..b-1."""
+    keys = c.keys
+    hin, hout = c.handles
+    t0, t1 = keys[a].t, keys[b].t
+    v0, v1 = keys[a].v, keys[b].value_in
+    h = t1 - t0
+    third = h / 3.0
+    ts = _dense(c.times[a:b + 1], per)[1:-1]
+    target = np.asarray(c(ts), dtype=float)
+    ho0, hi0 = np.asarray(hout[a], float), np.asarray(hin[b], float)
+    smooth_a = keep_smooth and a > 0 and _collinear(np.asarray(hin[a], float), ho0) and ho0[0] > 0
+    smooth_b = (keep_smooth and b < len(keys) - 1 and _collinear(hi0, np.asarray(hout[b], float))
+                and hi0[0] < 0)
+    sa, sb = _slope(ho0), _slope(hi0)
+    if not c.weighted:
+        # a Hermite segment: linear least squares in the slopes that are free
+        u = (ts - t0) / h
+        b0, b1, b2, b3 = (1 - 3 * u * u + 2 * u ** 3, u ** 3 - 2 * u * u + u, 3 * u * u - 2 * u ** 3,
+                          u ** 3 - u * u)
+        base = v0 * b0 + v1 * b2
+        cols, names = [], []
+        if smooth_a:
+            base = base + h * sa * b1
+        else:
+            cols.append(h * b1)
+            names.append("a")
+        if smooth_b:
+            base = base + h * sb * b3
+        else:
+            cols.append(h * b3)
+            names.append("b")
+        m = {"a": sa, "b": sb}
+        if cols and len(ts):
+            sol = np.linalg.lstsq(np.stack(cols, axis=1), target - base, rcond=None)[0]
+            m.update(zip(names, (float(x) for x in sol), strict=True))
+        return np.array([third, m["a"] * third]), np.array([-third, -m["b"] * third])
+    from scipy.optimize import least_squares
+
+    span = max(float(np.ptp(np.concatenate([target, [v0, v1]]))), 1e-12)
+    da = ho0 / ho0[0] if smooth_a else None  # (1, slope): the handle for a unit time extent
+    db = hi0 / -hi0[0] if smooth_b else None
+
+    def handles(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        i = 0
+        if da is not None:
+            ho = da * x[0]
+            i = 1
+        else:
+            ho = np.array([x[0], x[1]])
+            i = 2
+        hi = db * x[i] if db is not None else np.array([-x[i], x[i + 1]])
+        return ho, hi
+
+    def resid(x: np.ndarray) -> np.ndarray:
+        ho, hi = handles(x)
+        u = solve_bezier_x(np.repeat(np.array([[t0, t0 + ho[0], t1 + hi[0], t1]]), len(ts), axis=0), ts)
+        y = (1 - u) ** 3 * v0 + 3 * u * (1 - u) ** 2 * (v0 + ho[1]) + 3 * u * u * (1 - u) * (v1 + hi[1]) \
+            + u ** 3 * v1
+        return (y - target) / span
+
+    x0: list[float] = [third] if da is not None else [third, sa * third]
+    lo: list[float] = [1e-6 * h] if da is not None else [1e-6 * h, -np.inf]
+    hi_: list[float] = [h] if da is not None else [h, np.inf]
+    x0 += [third] if db is not None else [third, -sb * third]
+    lo += [1e-6 * h] if db is not None else [1e-6 * h, -np.inf]
+    hi_ += [h] if db is not None else [h, np.inf]
+    if not len(ts):
+        return handles(np.array(x0))
+    res = least_squares(resid, np.array(x0), bounds=(np.array(lo), np.array(hi_)))
+    return handles(res.x)
+
+
+# -------------------------------------------------------------------------------------------------
+# move, retime
+# -------------------------------------------------------------------------------------------------
+
+
+def move_keys(curve: Curve, sel: Selection, dt: float = 0.0, dv: float = 0.0) -> Curve:
+    """Move the selected keys by ``dt`` in time and ``dv`` in value; their handles follow (they are
+    offsets) and automatic handles are recomputed as the modes say. Keys may not pass their
+    unselected neighbours."""
+    idx = select_keys(curve, sel)
+    if not (math.isfinite(dt) and math.isfinite(dv)):
+        raise ValueError("dt and dv must be finite numbers")
+    mask = np.zeros(len(curve.keys), bool)
+    mask[idx] = True
+    keys = []
+    for i, k in enumerate(curve.keys):
+        if mask[i]:
+            k = k.replace(t=k.t + dt, v=k.v + dv, v_in=None if k.v_in is None else k.v_in + dv)
+        keys.append(k)
+    t = np.array([k.t for k in keys])
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if len(bad):
+        j = int(bad[0])
+        raise ValueError(f"moving by dt={dt:g} would put key {j + 1} (t={t[j + 1]:g}) at or before key {j} "
+                         f"(t={t[j]:g}); keys must stay in order")
+    return curve.with_keys(keys)
+
+
+def _reverse_interp(k: Key) -> tuple[str, str]:
+    """(interp, easing) of the segment ``k`` starts, run backwards."""
+    from . import easing as easing_mod
+
+    if k.interp == "constant":
+        return "step_next", k.easing
+    if k.interp == "step_next":
+        return "constant", k.easing
+    if k.interp in EASING_INTERPS:
+        code = easing_mod.direction_code(k.interp, k.easing)
+        return k.interp, ("out", "in", "in_out")[code]
+    return k.interp, k.easing
+
+
+def _flip_extrapolation(e: Extrapolation, s: float) -> Extrapolation:
+    return e if e.slope is None else replace(e, slope=e.slope / s)
+
+
+def _affine_curve(c: Curve, s: float, offset: float, period_scale: float) -> Curve:
+    """Keys at s t + offset (s != 0); s < 0 runs the curve backwards."""
+    def h(x: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if x is None else (x[0] * s, x[1])
+
+    if s > 0:
+        keys = [k.replace(t=k.t * s + offset, in_handle=h(k.in_handle), out_handle=h(k.out_handle),
+                          period=k.period * period_scale) for k in c.keys]
+        return c.replace(keys=tuple(keys), pre=_flip_extrapolation(c.pre, s),
+                         post=_flip_extrapolation(c.post, s))
+    old = c.keys
+    n = len(old)
+    keys = []
+    for j in range(n):
+        i = n - 1 - j
+        k = old[i]
+        src = old[i - 1] if i > 0 else k  # the segment that now starts at this key
+        interp, easing = _reverse_interp(src)
+        v, v_in = (k.v_in, k.v) if k.v_in is not None else (k.v, None)
+        keys.append(k.replace(t=k.t * s + offset, v=v, v_in=v_in, tangent=(k.out_mode, k.in_mode),
+                              in_handle=h(k.out_handle), out_handle=h(k.in_handle), interp=interp,
+                              easing=easing, back=src.back, amplitude=src.amplitude,
+                              period=src.period * period_scale))
+    # a derived linear-extrapolation slope comes from the end key's interpolation, which changes
+    # when the curve runs backwards: keep the line by making its slope explicit
+    pw = c.piecewise
+    pre, post = c.pre, c.post
+    if pre.mode == "linear" and pre.slope is None:
+        pre = replace(pre, slope=float(pw.pre.slope))
+    if post.mode == "linear" and post.slope is None:
+        post = replace(post, slope=float(pw.post.slope))
+    return c.replace(keys=tuple(keys), pre=_flip_extrapolation(post, s), post=_flip_extrapolation(pre, s))
+
+
+def _affine_channel(ch: Any, s: float, offset: float, period_scale: float) -> Any:
+    from .bspline import BSplineCurve
+    from .quaternion import QuaternionCurve
+
+    if isinstance(ch, Curve):
+        return _affine_curve(ch, s, offset, period_scale)
+    if isinstance(ch, BSplineCurve):
+        knots = np.asarray(ch.knots) * s + offset
+        ctrl = np.asarray(ch.control)
+        pre, post = ch.pre, ch.post
+        if s < 0:
+            knots, ctrl, pre, post = knots[::-1], ctrl[::-1], post, pre
+        return replace(ch, knots=tuple(knots.tolist()), control=tuple(ctrl.tolist()),
+                       pre=_flip_extrapolation(pre, s), post=_flip_extrapolation(post, s))
+    if isinstance(ch, QuaternionCurve):
+        def tan(x: Any) -> Any:
+            return None if x is None else tuple(float(a) / s for a in x)
+
+        ks = list(ch.keys)
+        if s > 0:
+            new = [replace(k, t=k.t * s + offset, in_tangent=tan(k.in_tangent),
+                           out_tangent=tan(k.out_tangent))
+                   for k in ks]
+            return replace(ch, keys=tuple(new))
+        n = len(ks)
+        new = []
+        for j in range(n):
+            i = n - 1 - j
+            k = ks[i]
+            src = ks[i - 1] if i > 0 else k
+            if src.interp == "constant" and i > 0:
+                raise ValueError("cannot reverse a rotation channel with constant segments exactly")
+            new.append(replace(k, t=k.t * s + offset, interp=src.interp, in_tangent=tan(k.out_tangent),
+                               out_tangent=tan(k.in_tangent)))
+        return replace(ch, keys=tuple(new), pre=ch.post, post=ch.pre)
+    raise TypeError(f"cannot retime a {type(ch).__name__}")
+
+
+def retime(obj: Any, *, offset: float = 0.0, scale: float = 1.0, pivot: float = 0.0, reverse: bool = False,
+           warp: Curve | None = None) -> Any:
+    """A curve, channel or clip retimed: t -> pivot + scale (t - pivot) + offset (``reverse`` runs it
+    backwards about the pivot: scale -> -scale). Handles scale with time and easing periods with
+    it; pre and post extrapolation swap when reversed.
+
+    ``warp`` (a curve mapping new time to old time, strictly increasing, as Maya's time warp) moves
+    every key to the new time T with warp(T) = its old time, and scales its explicit handles by
+    1 / warp'(T): the result equals old(warp(T)) at every key with the same slope; between keys it
+    is the keyed approximation of that composition (bake the composition for exactness).
+    """
+    from .clip import Clip
+
+    if warp is not None:
+        if offset != 0 or scale != 1 or reverse:
+            raise ValueError("give either a time warp or offset/scale/reverse, not both")
+        if isinstance(obj, Clip):
+            return obj.replace(channels={n: _warp_channel(ch, warp) for n, ch in obj.channels.items()})
+        return _warp_channel(obj, warp)
+    if not (math.isfinite(offset) and math.isfinite(scale) and math.isfinite(pivot)):
+        raise ValueError("offset, scale and pivot must be finite numbers")
+    if scale <= 0:
+        raise ValueError(f"scale must be > 0 (use reverse to run backwards), got {scale:g}")
+    s = -scale if reverse else scale
+    off = pivot - s * pivot + offset
+    if isinstance(obj, Clip):
+        return obj.replace(channels={n: _affine_channel(ch, s, off, scale) for n, ch in obj.channels.items()})
+    return _affine_channel(obj, s, off, scale)
+
+
+def _invert_warp(warp: Curve, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Times T with warp(T) = targets, and warp'(T); warp must be strictly increasing."""
+    pw = warp.piecewise
+    lo, hi = pw.domain
+    span = max(hi - lo, 1.0)
+    grid = np.linspace(lo, hi, max(64 * pw.n_segments, 256))
+    vals = np.asarray(warp(grid))
+    slopes = np.asarray(warp(grid, 1))
+    if np.any(np.diff(vals) <= 0) or np.any(slopes < -1e-12):
+        raise ValueError("the time warp must be strictly increasing over its keys")
+    out = np.empty(len(targets))
+    for j, y in enumerate(targets):
+        if y < vals[0] or y > vals[-1]:
+            s = float(warp(lo if y < vals[0] else hi, 1))
+            side = warp.pre if y < vals[0] else warp.post
+            if side.base != "linear" or not s > 0:
+                raise ValueError(f"time {y:g} lies outside the time warp's range [{vals[0]:g}, {vals[-1]:g}] "
+                                 "and the warp does not extrapolate linearly upwards there")
+            out[j] = (lo if y < vals[0] else hi) + (y - (vals[0] if y < vals[0] else vals[-1])) / s
+        else:
+            x = float(np.interp(y, vals, grid))
+            for _ in range(50):
+                f = float(warp(x)) - y
+                d = float(warp(x, 1))
+                if abs(f) <= 1e-13 * span or d <= 0:
+                    break
+                x = min(max(x - f / d, lo), hi)
+            out[j] = x
+    return out, np.asarray(warp(out, 1))
+
+
+def _warp_channel(ch: Any, warp: Curve) -> Any:
+    from .quaternion import QuaternionCurve
+
+    if isinstance(ch, QuaternionCurve):
+        tk = np.array([k.t for k in ch.keys])
+        new_t, d = _invert_warp(warp, tk)
+        def scaled(v: Any, f: float) -> Any:
+            return None if v is None else tuple(x * f for x in v)
+
+        return replace(ch, keys=tuple(replace(k, t=float(T), in_tangent=scaled(k.in_tangent, float(di)),
+                                              out_tangent=scaled(k.out_tangent, float(di)))
+                                      for k, T, di in zip(ch.keys, new_t, d, strict=True)))
+    if not isinstance(ch, Curve):
+        raise ValueError(f"a time warp applies to keyed channels; bake the {type(ch).__name__} first")
+    new_t, d = _invert_warp(warp, ch.times)
+    if np.any(d <= 0):
+        raise ValueError("the time warp's slope must be positive at every key")
+
+    def h(x: tuple[float, float] | None, di: float) -> tuple[float, float] | None:
+        return None if x is None else (x[0] / di, x[1])
+
+    keys = [k.replace(t=float(T), in_handle=h(k.in_handle, float(di)), out_handle=h(k.out_handle, float(di)))
+            for k, T, di in zip(ch.keys, new_t, d, strict=True)]
+    return ch.with_keys(keys)
+
+
+# -------------------------------------------------------------------------------------------------
+# frames and seconds
+# -------------------------------------------------------------------------------------------------
+
+
+def snap_to_frames(obj: Any, *, frame: float | None = None, on_collision: str = "error") -> Any:
+    """Key times rounded to whole frames. For a clip the frame follows from its fps and time unit;
+    for a curve give ``frame`` (the length of one frame in the curve's time unit, default 1).
+    Keys that land on the same frame: ``on_collision`` ``"error"`` (default), ``"keep_first"`` or
+    ``"keep_last"``."""
+    from .clip import Clip
+
+    if on_collision not in ("error", "keep_first", "keep_last"):
+        raise ValueError(f"on_collision must be error, keep_first or keep_last, got {on_collision!r}")
+    if isinstance(obj, Clip):
+        fr = 1.0 if obj.time_unit == "frame" else 1.0 / obj.fps
+        chans = {}
+        for n, ch in obj.channels.items():
+            try:
+                chans[n] = _snap_channel(ch, fr, on_collision)
+            except ValueError as e:
+                raise ValueError(f"channel {n}: {e}") from None
+        return obj.replace(channels=chans)
+    return _snap_channel(obj, 1.0 if frame is None else float(frame), on_collision)
+
+
+def _snap_channel(ch: Any, fr: float, on_collision: str) -> Any:
+    from .quaternion import QuaternionCurve
+
+    if not (isinstance(ch, (Curve, QuaternionCurve))):
+        return ch
+    keys: list[Any] = list(ch.keys)
+    snapped = [round(k.t / fr) * fr for k in keys]
+    out: list[Any] = []
+    for k, t in zip(keys, snapped, strict=True):
+        k2 = k.replace(t=float(t)) if isinstance(k, Key) else replace(k, t=float(t))
+        if out and out[-1].t == t:
+            if on_collision == "error":
+                raise ValueError(f"keys at t={out[-1].t:g} and t={k.t:g} snap to the same frame; pass "
+                                 "on_collision='keep_first' or 'keep_last'")
+            if on_collision == "keep_last":
+                out[-1] = k2
+            continue
+        out.append(k2)
+    return ch.with_keys(out) if isinstance(ch, Curve) else replace(ch, keys=tuple(out))
+
+
+def change_fps(clip: Any, fps: float, *, keep: str = "time") -> Any:
+    """The clip at a new frame rate. ``keep="time"``: keys stay at the same moments in seconds (a
+    frame-unit clip's key frames scale by new/old); ``keep="frames"``: keys stay on their frame
+    numbers (the motion plays faster or slower)."""
+    if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
+        raise ValueError(f"fps must be a positive number, got {fps!r}")
+    if keep not in ("time", "frames"):
+        raise ValueError(f"keep must be time or frames, got {keep!r}")
+    r = fps / clip.fps
+    if (keep == "time") == (clip.time_unit == "frame"):
+        s = r if keep == "time" else 1.0 / r
+        # frame clip keeping time: frame numbers scale, easing periods (frames) too;
+        # second clip keeping frames: seconds scale by old/new, periods (frames) stay
+        ps = r if keep == "time" else 1.0
+        clip = clip.replace(channels={n: _affine_channel(ch, s, 0.0, ps) for n, ch in clip.channels.items()})
+    return clip.replace(fps=float(fps))
+
+
+def to_seconds(clip: Any) -> Any:
+    """A frame-unit clip converted to seconds (times / fps; handles and slopes follow)."""
+    if clip.time_unit == "second":
+        return clip
+    s = 1.0 / clip.fps
+    return clip.replace(time_unit="second",
+                        channels={n: _affine_channel(ch, s, 0.0, 1.0) for n, ch in clip.channels.items()})
+
+
+def to_frames(clip: Any) -> Any:
+    """A second-unit clip converted to frames (times x fps)."""
+    if clip.time_unit == "frame":
+        return clip
+    s = clip.fps
+    return clip.replace(time_unit="frame",
+                        channels={n: _affine_channel(ch, s, 0.0, 1.0) for n, ch in clip.channels.items()})
+
+
+# -------------------------------------------------------------------------------------------------
+# bake
+# -------------------------------------------------------------------------------------------------
+
+
+def bake(obj: Any, *, step: float = 1.0, start: float | None = None, stop: float | None = None,
+         interp: str = "linear", tangent: str = "auto_clamped", channels: Sequence[str] | None = None) -> Any:
+    """Sample a curve or clip at every ``step`` frames (``step`` < 1: sub-frames) into keys.
+
+    ``interp="linear"``: linear keys; ``interp="auto"``: bezier keys with ``tangent`` (an automatic
+    mode, by default Blender's ``auto_clamped``). ``start``/``stop`` are frames (for a clip) or
+    times (for a curve, where ``step`` is in its time unit too); by default the multiples of
+    ``step`` frames within the keyed range (a curve: from its first key).
+    Rotation channels are baked as linear (slerp) keys; the extrapolation is kept.
+    """
+    from .clip import Clip
+
+    if interp not in ("linear", "auto"):
+        raise ValueError(f"interp must be linear or auto, got {interp!r}")
+    if interp == "auto" and tangent not in AUTOMATIC:
+        raise ValueError(f"tangent must be an automatic mode ({', '.join(AUTOMATIC)}), got {tangent!r}")
+    if not step > 0:
+        raise ValueError(f"step must be > 0, got {step!r}")
+    if isinstance(obj, Clip):
+        from .analysis import frame_grid
+
+        whole = frame_grid(obj, step) * (obj.fps if obj.time_unit == "second" else 1.0)
+        f0 = float(whole[0]) if start is None else float(start)
+        f1 = float(whole[-1]) if stop is None else float(stop)
+        if f1 < f0:
+            raise ValueError(f"stop ({f1:g}) is before start ({f0:g})")
+        times = frame_grid(obj, step, (f0, f1))
+        names = list(channels) if channels else list(obj.channels)
+        chans = dict(obj.channels)
+        vals = obj.sample(times)
+        for n in names:
+            ch = obj.channels[n]
+            from .quaternion import QuaternionCurve
+
+            if isinstance(ch, QuaternionCurve):
+                r = obj.names.index(f"{n}.x")
+                chans[n] = _bake_quat(ch, times, vals[r:r + 4])
+            else:
+                chans[n] = _bake_values(ch, times, vals[obj.names.index(n)], interp, tangent)
+        return obj.replace(channels=chans)
+    lo, hi = (float(x) for x in obj.piecewise.domain)
+    if isinstance(obj, Curve) and len(obj.keys) == 1:
+        hi = lo
+    t0: float = lo if start is None else float(start)
+    t1: float = hi if stop is None else float(stop)
+    count = int(math.floor((t1 - t0) / step * (1 + 1e-12) + 1e-9)) + 1
+    grid = t0 + np.arange(max(count, 1)) * step
+    return _bake_values(obj, grid, np.asarray(obj(grid), dtype=float), interp, tangent)
+
+
+def _bake_values(ch: Any, times: np.ndarray, values: np.ndarray, interp: str, tangent: str) -> Curve:
+    if interp == "linear":
+        keys = [Key(float(t), float(v), interp="linear", tangent="vector")
+                for t, v in zip(times, values, strict=True)]
+    else:
+        keys = [Key(float(t), float(v), interp="bezier", tangent=tangent)
+                for t, v in zip(times, values, strict=True)]
+    kw: dict[str, Any] = {"pre": ch.pre, "post": ch.post}
+    for name in ("unit", "rotation_order", "meta", "weighted", "frames_per_unit"):
+        if getattr(ch, name, None) is not None:
+            kw[name] = getattr(ch, name)
+    return Curve(keys, **kw)
+
+
+def _bake_quat(ch: Any, times: np.ndarray, q: np.ndarray) -> Any:
+    from .quaternion import QuaternionKey
+
+    q = q / np.linalg.norm(q, axis=0, keepdims=True)
+    keys = tuple(QuaternionKey(float(t), (float(q[0, i]), float(q[1, i]), float(q[2, i]), float(q[3, i])),
+                              interp="linear") for i, t in enumerate(times))
+    return replace(ch, keys=keys)
+
+
+# -------------------------------------------------------------------------------------------------
+# interpolation and tangent modes
+# -------------------------------------------------------------------------------------------------
+
+
+def set_interpolation(curve: Curve, sel: Selection, interp: str, *, easing: str | None = None) -> Curve:
+    """The selected keys' segments use ``interp`` (and ``easing`` for easing interpolations)."""
+    if interp not in INTERPS:
+        raise ValueError(f"unknown interp {interp!r}; expected one of {', '.join(INTERPS)}")
+    idx = set(select_keys(curve, sel).tolist())
+    keys = [k.replace(interp=interp, easing=easing if easing is not None else k.easing) if i in idx else k
+            for i, k in enumerate(curve.keys)]
+    return curve.with_keys(keys)
+
+
+def set_tangents(curve: Curve, sel: Selection, mode: str, *, side: str = "both") -> Curve:
+    """The selected keys' tangent mode on ``side`` (``in``, ``out`` or ``both``). Switching to
+    ``free``/``aligned`` keeps the current (resolved) handles, so the shape does not jump; other
+    modes compute their handles (automatic modes from the neighbouring keys)."""
+    if mode not in TANGENTS:
+        raise ValueError(f"unknown tangent mode {mode!r}; expected one of {', '.join(TANGENTS)}")
+    if side not in ("in", "out", "both"):
+        raise ValueError(f"side must be in, out or both, got {side!r}")
+    hin, hout = curve.handles
+    idx = set(select_keys(curve, sel).tolist())
+    keys = []
+    for i, k in enumerate(curve.keys):
+        if i in idx:
+            m_in, m_out = k.tangent
+            if side in ("in", "both"):
+                m_in = mode
+            if side in ("out", "both"):
+                m_out = mode
+            keys.append(k.replace(
+                tangent=(m_in, m_out),
+                in_handle=(float(hin[i, 0]), float(hin[i, 1])) if m_in in GIVEN_TANGENTS else None,
+                out_handle=(float(hout[i, 0]), float(hout[i, 1])) if m_out in GIVEN_TANGENTS else None))
+        else:
+            keys.append(k)
+    return curve.with_keys(keys)
+

@@ -1,0 +1,383 @@
+"""The motion report: where a clip moves too fast, too abruptly, not at all, or leaves its keys.
+
+:func:`motion_report` samples every channel at every frame and flags, per channel:
+
+* ``speed`` / ``acceleration`` / ``jerk``: spans of frames where the first, second or third
+  derivative (per second) exceeds a threshold, absolute (``"250"``) or relative to the channel's
+  own distribution (``"10sigma"``, the default: above the median of |x| by ten robust standard deviations,
+  1.4826 times the median absolute deviation; ``"off"`` disables);
+* ``discontinuity``: a significant jump of the value, velocity or acceleration at a knot
+  (:func:`motioncurves.analysis.discontinuities`, the lowest order at each knot);
+* ``overshoot``: a segment that leaves the value range of its two keys by more than
+  ``overshoot_tolerance`` (default 0.1%) of the channel's range (:func:`motioncurves.analysis.overshoots`),
+  by default only where a handle of the segment is automatic (``overshoot="automatic"``: the
+  surprise of automatic tangents; explicit handles, such as a fit's, put extremes between keys on
+  purpose), ``"all"`` or ``"off"``;
+* ``hold``: at least ``hold_frames`` frames over which the value changes by no more than
+  ``hold_tolerance`` per frame (default 1e-6 of the channel's range): a dead hold.
+
+Channels that do not move (a value range below 1e-6 of their magnitude: constant, or rounding
+noise of single-precision storage) are listed as constant and not flagged.
+
+Densely keyed linear channels (raw samples) have no exact acceleration between their keys; their
+derivatives are taken from the frame samples (Savitzky-Golay cubic fits over about 1/15 s, at
+least 5 frames, so sensor noise is not amplified three times over).
+
+Derivative spans that only restate a discontinuity (they lie within the two segments that touch
+a flagged discontinuity of lower order on the same channel) are folded into it (its detail says
+so). The report renders as text
+(:func:`format_text`), JSON (:meth:`MotionReport.to_dict`) and a plot (:func:`motioncurves.plot.
+plot_clip` with ``report=``).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from .analysis import discontinuities, overshoots, robust_level, spans_where
+
+__all__ = ["Threshold", "Flag", "ChannelSummary", "MotionReport", "motion_report", "format_text",
+           "FLAG_KINDS", "DEFAULT_THRESHOLD"]
+
+FLAG_KINDS = ("speed", "acceleration", "jerk", "discontinuity", "overshoot", "hold")
+DEFAULT_THRESHOLD = "10sigma"
+_DERIV = {"speed": 1, "acceleration": 2, "jerk": 3}
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """An absolute limit (``value`` in channel units per second^d) or a relative one (``value``
+    robust standard deviations above the median of |x|); ``None`` value: off."""
+
+    value: float | None
+    relative: bool = False
+
+    @classmethod
+    def parse(cls, spec: str | float | Threshold | None) -> Threshold:
+        if isinstance(spec, Threshold):
+            return spec
+        if spec is None:
+            return cls(None)
+        if isinstance(spec, (int, float)):
+            v = float(spec)
+            rel = False
+        else:
+            s = str(spec).strip().lower()
+            if s in ("off", "none", ""):
+                return cls(None)
+            m = re.fullmatch(r"([0-9.eE+-]+)\s*(sigma|σ)?", s)
+            if not m:
+                raise ValueError("a threshold is a number (absolute, per second) or Nsigma (relative), "
+                                 f"got {spec!r}")
+            try:
+                v = float(m.group(1))
+            except ValueError:
+                raise ValueError(f"a threshold is a number or Nsigma, got {spec!r}") from None
+            rel = m.group(2) is not None
+        if not math.isfinite(v) or v < 0:
+            raise ValueError(f"a threshold must be a finite number >= 0, got {spec!r}")
+        return cls(v, rel)
+
+    def resolve(self, x: np.ndarray) -> float | None:
+        """The absolute limit for samples ``x`` (None: off)."""
+        if self.value is None:
+            return None
+        if not self.relative:
+            return self.value
+        med, sigma = robust_level(x)
+        return med + self.value * sigma
+
+    def __str__(self) -> str:
+        if self.value is None:
+            return "off"
+        return f"{self.value:g}sigma" if self.relative else f"{self.value:g}"
+
+
+@dataclass(frozen=True)
+class Flag:
+    """One finding: a span (or instant) of one channel, with the frames affected."""
+
+    kind: str
+    channel: str
+    t0: float  # in the clip's time unit
+    t1: float
+    frames: tuple[int, int]  # first and last frame affected
+    peak_t: float
+    peak: float  # derivative (per second^d), jump, overshoot amount or held value
+    threshold: float | None
+    detail: str
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"kind": self.kind, "channel": self.channel, "t0": self.t0, "t1": self.t1,
+                "frames": list(self.frames), "peak_t": self.peak_t, "peak": self.peak,
+                "threshold": self.threshold, "detail": self.detail}
+
+
+@dataclass(frozen=True)
+class ChannelSummary:
+    name: str
+    unit: str | None
+    constant: bool
+    value_range: tuple[float, float]
+    peak: dict[str, float]  # speed/acceleration/jerk: largest |derivative| per second^d
+    thresholds: dict[str, float | None]
+    flags: int
+    derivatives: str = "exact"  # or "from samples" (densely keyed linear channels)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "unit": self.unit, "constant": self.constant,
+                "value_range": list(self.value_range), "peak": dict(self.peak),
+                "thresholds": dict(self.thresholds), "flags": self.flags, "derivatives": self.derivatives}
+
+
+@dataclass(frozen=True)
+class MotionReport:
+    source: str | None
+    fps: float
+    time_unit: str
+    frame_range: tuple[float, float]
+    n_frames: int
+    settings: dict[str, Any]
+    channels: list[ChannelSummary]
+    flags: list[Flag] = field(default_factory=list)
+
+    def flags_for(self, channel: str) -> list[Flag]:
+        return [f for f in self.flags if f.channel == channel]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"source": self.source, "fps": self.fps, "time_unit": self.time_unit,
+                "frame_range": list(self.frame_range), "frames": self.n_frames,
+                "settings": dict(self.settings),
+                "summary": {k: sum(1 for f in self.flags if f.kind == k) for k in FLAG_KINDS},
+                "channels": [c.to_dict() for c in self.channels], "flags": [f.to_dict() for f in self.flags]}
+
+
+def _unit_label(unit: str | None, d: int) -> str:
+    u = unit or "units"
+    return u if d == 0 else f"{u}/s" if d == 1 else f"{u}/s^{d}"
+
+
+def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: Any = DEFAULT_THRESHOLD,
+                  acceleration: Any = DEFAULT_THRESHOLD, jerk: Any = DEFAULT_THRESHOLD, hold_frames: int = 6,
+                  hold_tolerance: float | None = None, significance: float = 10.0,
+                  overshoot_tolerance: float = 1e-3, overshoot: str = "automatic",
+                  frames: tuple[float, float] | None = None, source: str | None = None,
+                  progress: Callable[[float], None] | None = None) -> MotionReport:
+    """The motion report of ``clip`` (see the module docstring); ``channels`` are sampled names
+    (rotation channels as NAME.x ... NAME.w), ``frames`` a (first, last) frame window."""
+    from .analysis import frame_grid
+
+    if overshoot not in ("automatic", "all", "off"):
+        raise ValueError(f"overshoot must be automatic, all or off, got {overshoot!r}")
+    thr = {"speed": Threshold.parse(speed), "acceleration": Threshold.parse(acceleration),
+           "jerk": Threshold.parse(jerk)}
+    if int(hold_frames) != hold_frames or hold_frames < 2:
+        raise ValueError(f"hold_frames must be an integer >= 2, got {hold_frames!r}")
+    names = list(clip.names) if not channels else list(channels)
+    for n in names:
+        if n not in clip:
+            raise KeyError(f"no channel {n!r} in this clip")
+    per = clip.fps if clip.time_unit == "frame" else 1.0  # time units -> seconds factor for derivatives
+    to_frame = 1.0 if clip.time_unit == "frame" else clip.fps
+    times = frame_grid(clip, 1.0, frames)
+    fr = times * to_frame
+    rows = [clip.names.index(n) for n in names]
+    data = {d: clip.sample(times, d)[rows] * (per ** d) for d in range(4)}
+    # densely keyed linear channels (raw samples: mocap, simulation, bakes): their exact
+    # acceleration is zero between keys, so take derivatives of the frame samples instead
+    sampled = [_is_sampled(clip[n], len(times)) for n in names]
+    if any(sampled):
+        from scipy.signal import savgol_filter
+
+        win = max(5, int(round(clip.fps / 15.0)) | 1)
+        js = np.flatnonzero(sampled)
+        if len(times) >= win:
+            for d in (1, 2, 3):
+                data[d][js] = savgol_filter(data[0][js], win, 3, deriv=d, delta=1.0 / clip.fps, axis=-1,
+                                            mode="interp")
+    flags: list[Flag] = []
+    summaries: list[ChannelSummary] = []
+    lo_f, hi_f = float(fr[0]), float(fr[-1])
+
+    def fspan(t0: float, t1: float) -> tuple[int, int]:
+        a, b = t0 * to_frame, t1 * to_frame
+        return int(math.floor(a + 1e-9)), int(math.ceil(b - 1e-9))
+
+    for j, name in enumerate(names):
+        if progress is not None:
+            progress(j / max(1, len(names)))
+        ch = clip[name]
+        unit = getattr(ch, "unit", None)
+        v = data[0][j]
+        vr = (float(np.min(v)), float(np.max(v)))
+        rng = vr[1] - vr[0]
+        # constant, or only rounding noise (float32 storage): nothing to report
+        constant = rng <= 1e-6 * max(1.0, float(np.max(np.abs(v))))
+        peaks = {k: float(np.max(np.abs(data[d][j]))) for k, d in _DERIV.items()}
+        used: dict[str, float | None] = {}
+        mine: list[Flag] = []
+        if not constant:
+            # discontinuities and overshoots on the exact segments (keyed and B-spline channels)
+            pw = getattr(ch, "piecewise", None)
+            # per discontinuity: its order, its flag's index and its footprint (the two segments
+            # that touch the knot, in frames)
+            discs: list[tuple[int, int, float, float]] = []
+            if pw is not None:
+                br = pw.breaks
+                for dsc in discontinuities(pw, significance=significance):
+                    t = dsc.t
+                    if not (lo_f - 1e-9 <= t * to_frame <= hi_f + 1e-9):
+                        continue
+                    jump = dsc.jump * per ** dsc.order
+                    f0, f1 = fspan(t, t)
+                    k = int(np.searchsorted(br, t))
+                    a = float(br[max(k - 1, 0)]) * to_frame
+                    b = float(br[min(k + 1, len(br) - 1)]) * to_frame
+                    discs.append((dsc.order, len(mine), a, b))
+                    mine.append(Flag("discontinuity", name, t, t, (f0, f1), t, jump, None,
+                                     f"{dsc.what} jumps by {jump:+.4g} {_unit_label(unit, dsc.order)} "
+                                     f"({dsc.left * per ** dsc.order:.4g} -> "
+                                     f"{dsc.right * per ** dsc.order:.4g})"))
+                from .curve import Curve
+
+                if isinstance(ch, Curve) and overshoot != "off":
+                    kt = ch.times
+                    for o in overshoots(pw):
+                        if o.amount <= overshoot_tolerance * rng:
+                            continue
+                        if overshoot == "automatic" and not _automatic(ch, o.segment):
+                            continue
+                        t0, t1 = float(kt[o.segment]), float(kt[o.segment + 1])
+                        if not (lo_f - 1e-9 <= o.t * to_frame <= hi_f + 1e-9):
+                            continue
+                        mine.append(Flag("overshoot", name, t0, t1, fspan(t0, t1), o.t, o.amount, None,
+                                         f"reaches {o.value:.4g} {unit or ''}".rstrip()
+                                         + f", {o.amount:.4g} outside its keys' range "
+                                         f"[{o.low:.4g}, {o.high:.4g}]"))
+            for kind, d in _DERIV.items():
+                x = data[d][j]
+                limit = thr[kind].resolve(x)
+                used[kind] = limit
+                if limit is None:
+                    continue
+                floor = 1e-9 * max(peaks[kind], 1e-300)
+                mask = np.abs(x) > max(limit, floor)
+                for i0, i1 in spans_where(fr, mask):
+                    ip = i0 + int(np.argmax(np.abs(x[i0:i1 + 1])))
+                    host = next((q for q in discs
+                                 if q[0] < d and q[2] - 1e-9 <= fr[i0] and fr[i1] <= q[3] + 1e-9), None)
+                    if host is not None:  # the footprint of a discontinuity: say so there
+                        hf = mine[host[1]]
+                        mine[host[1]] = replace(hf, detail=hf.detail + f"; {kind} up to {abs(x[ip]):.4g} "
+                                                f"{_unit_label(unit, d)} beside it")
+                        continue
+                    mine.append(Flag(kind, name, float(times[i0]), float(times[i1]),
+                                     (int(round(fr[i0])), int(round(fr[i1]))),
+                                     float(times[ip]), float(x[ip]), limit,
+                                     f"{kind} up to {abs(x[ip]):.4g} {_unit_label(unit, d)} "
+                                     f"(limit {limit:.4g}"
+                                     f"{', ' + str(thr[kind]) if thr[kind].relative else ''})"))
+            # dead holds
+            if len(v) >= hold_frames:
+                eps = hold_tolerance if hold_tolerance is not None else 1e-6 * rng
+                still = np.abs(np.diff(v)) <= eps
+                for i0, i1 in spans_where(fr[:-1], still):
+                    if i1 - i0 + 2 >= hold_frames:
+                        a, b = i0, i1 + 1
+                        mine.append(Flag("hold", name, float(times[a]), float(times[b]),
+                                         (int(round(fr[a])), int(round(fr[b]))),
+                                         float(times[a]), float(v[a]), eps,
+                                         f"holds at {v[a]:.4g} {unit or ''}".rstrip()
+                                         + f" for {b - a + 1} frames"))
+        mine.sort(key=lambda f: (f.t0, FLAG_KINDS.index(f.kind)))
+        flags.extend(mine)
+        summaries.append(ChannelSummary(name, unit, bool(constant), vr, peaks, used, len(mine),
+                                        "from samples" if sampled[j] else "exact"))
+    if progress is not None:
+        progress(1.0)
+    settings = {"speed": str(thr["speed"]), "acceleration": str(thr["acceleration"]),
+                "jerk": str(thr["jerk"]), "hold_frames": int(hold_frames), "hold_tolerance": hold_tolerance,
+                "significance": significance,
+                "overshoot_tolerance": overshoot_tolerance, "overshoot": overshoot,
+                "derivatives": "per second"}
+    return MotionReport(source, clip.fps, clip.time_unit, (lo_f, hi_f), len(times), settings, summaries,
+                        flags)
+
+
+def _automatic(ch: Any, seg: int) -> bool:
+    """Whether segment ``seg`` of a keyed curve has an automatically computed handle."""
+    from .keys import GIVEN_TANGENTS
+
+    k0, k1 = ch.keys[seg], ch.keys[seg + 1]
+    return k0.interp == "bezier" and (k0.out_mode not in GIVEN_TANGENTS or k1.in_mode not in GIVEN_TANGENTS)
+
+
+def _is_sampled(ch: Any, n_frames: int) -> bool:
+    """A keyed channel of linear keys at (about) every frame: raw samples rather than animation."""
+    from .curve import Curve
+
+    if not isinstance(ch, Curve) or len(ch.keys) < max(8, n_frames // 2):
+        return False
+    return all(k.interp == "linear" for k in ch.keys[:-1])
+
+
+def _frames(f: Flag) -> str:
+    a, b = f.frames
+    return f"frame {a}" if a == b else f"frames {a}-{b}"
+
+
+def format_text(rep: MotionReport, max_per_kind: int | None = 6) -> str:
+    """The report as readable text: a summary line, the thresholds, then per channel its flags
+    (at most ``max_per_kind`` of each kind: the largest, in time order; the JSON has them all)."""
+    lines = []
+    n_ch = len({f.channel for f in rep.flags})
+    head = rep.source or "clip"
+    lines.append(f"{head}: {len(rep.channels)} channels, {rep.n_frames} frames "
+                 f"({rep.frame_range[0]:g}-{rep.frame_range[1]:g}) at {rep.fps:g} fps; "
+                 f"{len(rep.flags)} flag{'s' if len(rep.flags) != 1 else ''} "
+                 f"in {n_ch} channel{'s' if n_ch != 1 else ''}")
+    s = rep.settings
+    lines.append(f"thresholds: speed {s['speed']}, acceleration {s['acceleration']}, jerk {s['jerk']} "
+                 "(per second; Nsigma = median + N robust sigma of the channel); "
+                 f"holds >= {s['hold_frames']} frames")
+    counts = {k: sum(1 for f in rep.flags if f.kind == k) for k in FLAG_KINDS}
+    lines.append("found: " + ", ".join(f"{v} {k}" for k, v in counts.items()))
+    const = [c.name for c in rep.channels if c.constant]
+    for c in rep.channels:
+        fl = rep.flags_for(c.name)
+        if not fl:
+            continue
+        lo, hi = c.value_range
+        lines.append(f"  {c.name}{' (' + c.unit + ')' if c.unit else ''}: values {lo:.4g}..{hi:.4g}, "
+                     f"peak speed {c.peak['speed']:.4g}/s, acceleration {c.peak['acceleration']:.4g}/s^2, "
+                     f"jerk {c.peak['jerk']:.4g}/s^3")
+        shown = fl
+        hidden: dict[str, int] = {}
+        if max_per_kind is not None:
+            keep: list[Flag] = []
+            for kind in FLAG_KINDS:
+                of = [f for f in fl if f.kind == kind]
+                if len(of) > max_per_kind:
+                    top = sorted(of, key=lambda f: -abs(f.peak))[:max_per_kind]
+                    hidden[kind] = len(of) - max_per_kind
+                    of = top
+                keep.extend(of)
+            shown = sorted(keep, key=lambda f: (f.t0, FLAG_KINDS.index(f.kind)))
+        for f in shown:
+            lines.append(f"    {_frames(f):<16} {f.kind:<13} {f.detail}")
+        for kind, n in hidden.items():
+            lines.append(f"    ... and {n} more {kind} flag{'s' if n != 1 else ''} (the largest are shown; "
+                         "--format json lists all)")
+    quiet = [c.name for c in rep.channels if not c.constant and not rep.flags_for(c.name)]
+    if quiet:
+        lines.append(f"  no flags: {len(quiet)} channel{'s' if len(quiet) != 1 else ''}")
+    if const:
+        lines.append(f"  constant: {len(const)} channel{'s' if len(const) != 1 else ''}"
+                     + (f" ({', '.join(const[:6])}{', ...' if len(const) > 6 else ''})" if const else ""))
+    return "\n".join(lines) + "\n"
