@@ -94,3 +94,10 @@ def test_clip_validation() -> None:
         mc.Clip({}, fps=0)
     with pytest.raises(mc.FormatError, match="time_unit"):
         mc.Clip({}, time_unit="tick")
+
+
+def test_notebook_display_is_a_png() -> None:
+    clip = mc.load(str(__import__("pathlib").Path(mc.__file__).parent / "examples" / "bouncing_ball.json"))
+    for obj in (clip, clip["ball.ty"]):
+        png = obj._repr_png_()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000

@@ -240,3 +240,17 @@ def test_fuzz_random_bytes(raw: bytes) -> None:
         mc.loads(raw)
     except mc.FormatError:
         pass
+
+
+def test_new_files_get_ordinary_permissions(tmp_path: Path) -> None:
+    clip = mc.loads(json.dumps(doc()))
+    old = os.umask(0o022)
+    try:
+        clip.save(tmp_path / "new.json")
+    finally:
+        os.umask(old)
+    assert (tmp_path / "new.json").stat().st_mode & 0o777 == 0o644
+    (tmp_path / "kept.json").write_text("x")
+    os.chmod(tmp_path / "kept.json", 0o600)
+    clip.save(tmp_path / "kept.json")
+    assert (tmp_path / "kept.json").stat().st_mode & 0o777 == 0o600

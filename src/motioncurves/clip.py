@@ -140,6 +140,42 @@ class Clip:
             out[r:r + 4] = q.evaluate(t, derivative)
         return out
 
+    def sample_frames(self, start: float, stop: float, subframes: int = 1, shutter: float = 0.5,
+                      centered: bool = True, derivative: int = 0,
+                      out: np.ndarray | None = None) -> np.ndarray:
+        """Every channel at sub-frames of the frames start, start + 1, ..., stop (inclusive), for
+        motion blur: shape (len(names), frames, subframes).
+
+        With N = ``subframes`` and the shutter open ``shutter`` of a frame, sub-frame i of frame f
+        is at ``f + shutter * ((i + 0.5) / N - 0.5)`` when the shutter is centred on the frame
+        (``centered``), at ``f + shutter * (i + 0.5) / N`` when it opens on the frame. Times are
+        in frames, converted with the clip's fps (:meth:`frames_to_times`); derivatives are per
+        the clip's time unit, as in :meth:`sample`. ``out`` (C-contiguous float64 of the result's
+        shape) avoids the allocation.
+        """
+        for name, x in (("start", start), ("stop", stop), ("shutter", shutter)):
+            if isinstance(x, bool) or not isinstance(x, (int, float, np.integer, np.floating)) \
+                    or not np.isfinite(x):
+                raise ValueError(f"{name} must be a finite number, got {x!r}")
+        if stop < start:
+            raise ValueError(f"stop ({stop}) is before start ({start})")
+        if isinstance(subframes, bool) or int(subframes) != subframes or subframes < 1:
+            raise ValueError(f"subframes must be an integer >= 1, got {subframes!r}")
+        if shutter < 0:
+            raise ValueError(f"shutter must be >= 0 (a fraction of a frame), got {shutter!r}")
+        n = int(subframes)
+        frames = float(start) + np.arange(int(np.floor(float(stop) - float(start) + 1e-9)) + 1)
+        offsets = float(shutter) * ((np.arange(n) + 0.5) / n - (0.5 if centered else 0.0))
+        times = self.frames_to_times((frames[:, None] + offsets[None, :]).ravel())
+        shape = (len(self.names), len(frames), n)
+        flat = None
+        if out is not None:
+            if out.shape != shape or out.dtype != np.float64 or not out.flags.c_contiguous:
+                raise ValueError(f"out must be C-contiguous float64 of shape {shape}, "
+                                 f"got {out.dtype} {out.shape}")
+            flat = out.reshape(shape[0], -1)
+        return self.sample(times, derivative, out=flat).reshape(shape)
+
     def sample_dict(self, times: object, derivative: int = 0) -> dict[str, np.ndarray]:
         vals = self.sample(times, derivative)
         return dict(zip(self.names, vals, strict=True))
@@ -149,12 +185,11 @@ class Clip:
         """First and last key time over all channels."""
         lo, hi = np.inf, -np.inf
         for ch in self.channels.values():
-            if isinstance(ch, QuaternionCurve):
-                a, b = ch.keys[0].t, ch.keys[-1].t
+            if isinstance(ch, (QuaternionCurve, Curve)):
+                keys = ch.expanded.keys if isinstance(ch, Curve) else ch.keys
+                a, b = keys[0].t, keys[-1].t  # no need to compile the curve
             else:
                 a, b = ch.piecewise.domain
-                if isinstance(ch, Curve) and len(ch.keys) == 1:
-                    b = a
             lo, hi = min(lo, a), max(hi, b)
         return float(lo), float(hi)
 
@@ -197,3 +232,9 @@ class Clip:
 
     def __repr__(self) -> str:
         return f"Clip({len(self.names)} channels, fps={self.fps:g}, time_unit={self.time_unit!r})"
+
+    def _repr_png_(self) -> bytes:
+        """Jupyter shows a clip as its plot (curves, keys and handles)."""
+        from . import plot
+
+        return plot.clip_png(self)

@@ -271,6 +271,12 @@ class Curve:
     def with_keys(self, keys: Sequence[Key]) -> Curve:
         return self.replace(keys=tuple(keys))
 
+    def _repr_png_(self) -> bytes:
+        """Jupyter shows a curve as its plot (keys, handles, derivative panels)."""
+        from . import plot
+
+        return plot.curve_png(self)
+
     def __repr__(self) -> str:
         return (f"Curve({len(self.keys)} keys, t=[{self.keys[0].t:g}, {self.keys[-1].t:g}], "
                 f"pre={self.pre.mode}, post={self.post.mode})")

@@ -524,11 +524,17 @@ def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
             f.write(raw)
             f.flush()
             os.fsync(f.fileno())
-        if p.exists():
-            try:
+        # keep an existing file's permissions; a new file gets the usual ones (0666 less the umask)
+        # rather than mkstemp's private 0600
+        try:
+            if p.exists():
                 os.chmod(tmp, p.stat().st_mode & 0o7777)
-            except OSError:
-                pass
+            else:
+                umask = os.umask(0)
+                os.umask(umask)
+                os.chmod(tmp, 0o666 & ~umask)
+        except OSError:
+            pass
         os.replace(tmp, p)
     except BaseException:
         try:
