@@ -1,0 +1,43 @@
+"""The ``motioncurves edit FILE`` verb (registered by :mod:`motioncurves.cli`)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+from typing import Any
+
+EDITABLE_SUFFIXES = (".json", ".mc")
+
+
+def register(subparsers: Any) -> None:
+    """Add the ``edit`` verb to the main parser's subparsers."""
+    p = subparsers.add_parser(
+        "edit", help="Edit a clip's curves in the browser (a local graph editor).",
+        description="Start the curve editor on FILE: a local server on 127.0.0.1 whose URL (with a secret "
+                    "token) is printed as the first line; the default browser opens it unless --no-browser. "
+                    "A new FILE is created on first save.")
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--port", type=int, default=0, help="port on 127.0.0.1 (default: a random free port)")
+    p.add_argument("--no-browser", action="store_true", help="do not open a browser; just print the URL")
+    p.set_defaults(func=cmd_edit)
+
+
+def cmd_edit(args: argparse.Namespace) -> int:
+    from ..cli import UserError
+
+    path = Path(args.file)
+    if path.suffix.lower() not in EDITABLE_SUFFIXES:
+        raise UserError(f"{args.file}: the editor edits motioncurves files (.json, .mc); "
+                        "convert other formats first")
+    if path.is_dir():
+        raise UserError(f"{args.file}: is a directory, not a file")
+    if not 0 <= args.port <= 65535:
+        raise UserError(f"--port must be in 0..65535, got {args.port}")
+    from .server import serve
+
+    try:
+        return serve(path, port=args.port, open_browser=not args.no_browser)
+    except OSError as e:
+        if e.errno is not None and e.filename is None:
+            raise UserError(f"cannot listen on 127.0.0.1:{args.port}: {e.strerror}") from None
+        raise

@@ -1,0 +1,407 @@
+"""Draw models: every scalar channel of a clip as cubic Bézier segments in time, for the browser.
+
+The Python engine decides what a curve is; the browser only draws and evaluates what this module
+sends it. Each scalar channel becomes a list of parametric cubic Bézier segments
+``(x0, x1, x2, x3, y0, y1, y2, y3)`` with ``x0`` and ``x3`` the segment's ends in time:
+
+* weighted Bézier segments of the engine (``BEZIER``) are sent exactly as compiled (handles
+  already repaired by the channel's anti-regression rule);
+* polynomial segments of degree <= 3 (``POLY``: constant, linear, unweighted Hermite, classic
+  tangent modes, B-splines up to cubic) are converted exactly to their Bernstein form on the
+  segment, with ``x`` control points at thirds (so ``x(u)`` is linear in u);
+* everything else (easing segments, polynomials above degree 3, rotation components) is
+  approximated by adaptively subdivided cubic Hermite pieces built from the engine's own values
+  and first derivatives, until the error at several test points per piece is below
+  ``APPROX_TOL`` times the channel's value span.
+
+End rules (extrapolation) are sent as the engine's :class:`~motioncurves.piecewise.EndRule`
+fields, so the browser maps times outside the keyed range exactly as
+:func:`motioncurves.piecewise.evaluate` does. Key data (times, values, resolved handles, modes)
+travel as float64 columns.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .. import basis
+from ..bspline import BSplineCurve
+from ..curve import Curve
+from ..extrapolation import CONSTANT, CYCLE, OSCILLATE, Extrapolation
+from ..keys import EASINGS, INTERPS, TANGENTS, Key
+from ..piecewise import BEZIER, POLY, EndRule, Piecewise
+from ..quaternion import COMPONENTS, QuaternionCurve
+
+#: Relative error allowed in approximated segments (the browser must agree with the engine to
+#: 1e-6 of the value range; this leaves a wide margin).
+APPROX_TOL = 1e-9
+#: Key columns, in order, in the float64 key block of every channel.
+KEY_COLUMNS = ("t", "v", "v_in", "in_dt", "in_dv", "out_dt", "out_dv", "interp", "in_mode", "out_mode", "easing")
+SEG_COLUMNS = ("x0", "x1", "x2", "x3", "y0", "y1", "y2", "y3")
+#: Code in the mode columns of keys that cannot be edited (B-spline knots, rotation keys).
+READ_ONLY = 255.0
+
+_KEY_PARAM_DEFAULTS = {"back": 1.70158, "amplitude": 0.8, "period": 4.1, "tension": 0.0, "continuity": 0.0,
+                       "bias": 0.0}
+
+
+@dataclass
+class ChannelModel:
+    """What the browser needs to draw, evaluate and edit one scalar channel."""
+
+    name: str  # scalar name (rotation components expanded: NAME.x)
+    channel: str  # the channel's name in the clip
+    kind: str  # "keys", "bspline" or "quaternion"
+    editable: bool
+    keys: np.ndarray  # (n, len(KEY_COLUMNS)) float64
+    segs: np.ndarray  # (m, 8) float64
+    ends: dict[str, Any]
+    value_range: tuple[float, float]
+    info: dict[str, Any] = field(default_factory=dict)
+    knot_values: list[list[float]] = field(default_factory=list)  # [segment index, value]
+
+    def descriptor(self) -> dict[str, Any]:
+        """The JSON part (the arrays travel in the binary block)."""
+        return {
+            "name": self.name, "channel": self.channel, "kind": self.kind, "editable": self.editable,
+            "nkeys": int(self.keys.shape[0]), "nseg": int(self.segs.shape[0]), "ends": self.ends,
+            "range": [self.value_range[0], self.value_range[1]], "kv": self.knot_values, **self.info,
+        }
+
+
+def tables() -> dict[str, Any]:
+    """The name tables the key code columns index into."""
+    return {"interps": list(INTERPS), "tangents": list(TANGENTS), "easings": list(EASINGS),
+            "key_columns": list(KEY_COLUMNS), "read_only": READ_ONLY}
+
+
+# -------------------------------------------------------------------------------------------------
+# building
+# -------------------------------------------------------------------------------------------------
+
+
+def channel_models(name: str, channel: Any) -> list[ChannelModel]:
+    """The draw models of one channel of a clip (four for a rotation channel)."""
+    if isinstance(channel, Curve):
+        return [_keyed_model(name, channel)]
+    if isinstance(channel, QuaternionCurve):
+        return [_quaternion_model(name, channel, i) for i in range(4)]
+    if isinstance(channel, BSplineCurve):
+        return [_bspline_model(name, channel)]
+    raise TypeError(f"cannot draw a channel of type {type(channel).__name__}")
+
+
+def _extrap_json(e: Extrapolation) -> Any:
+    if e.slope is None and e.count is None and e.beyond == "constant":
+        return e.mode
+    out: dict[str, Any] = {"mode": e.mode}
+    if e.slope is not None:
+        out["slope"] = e.slope
+    if e.count is not None:
+        out["count"] = e.count
+    if e.beyond != "constant":
+        out["beyond"] = e.beyond
+    return out
+
+
+def _rule(r: EndRule) -> dict[str, Any]:
+    return {"mode": int(r.mode), "value": float(r.value), "slope": float(r.slope), "count": int(r.count),
+            "beyond": int(r.beyond)}
+
+
+def _ends(pw: Piecewise) -> dict[str, Any]:
+    pre_delta = pw.cycle_delta if pw.pre_cycle_delta is None else pw.pre_cycle_delta
+    return {"t0": float(pw.breaks[0]), "t1": float(pw.breaks[-1]), "pre": _rule(pw.pre), "post": _rule(pw.post),
+            "delta": float(pw.cycle_delta), "pre_delta": float(pre_delta)}
+
+
+def _keyed_model(name: str, c: Curve) -> ChannelModel:
+    pw = c.piecewise
+    hin, hout = c.handles
+    n = len(c.keys)
+    keys = np.empty((n, len(KEY_COLUMNS)))
+    keys[:, 0] = c.times
+    keys[:, 1] = c.values
+    keys[:, 2] = [np.nan if k.v_in is None else k.v_in for k in c.keys]
+    keys[:, 3:5] = hin
+    keys[:, 5:7] = hout
+    tan_index = {m: i for i, m in enumerate(TANGENTS)}
+    interp_index = {m: i for i, m in enumerate(INTERPS)}
+    easing_index = {m: i for i, m in enumerate(EASINGS)}
+    keys[:, 7] = [interp_index[k.interp] for k in c.keys]
+    keys[:, 8] = [tan_index[k.tangent[0]] for k in c.keys]
+    keys[:, 9] = [tan_index[k.tangent[1]] for k in c.keys]
+    keys[:, 10] = [easing_index[k.easing] for k in c.keys]
+    segs, kv = _segments(pw)
+    info = {
+        "weighted": c.weighted, "auto_smoothing": c.auto_smoothing, "anti_regression": c.anti_regression,
+        "pre": _extrap_json(c.pre), "post": _extrap_json(c.post), "unit": c.unit,
+        "rotation_order": c.rotation_order, "params": _key_params(c.keys),
+    }
+    ends = _ends(pw)
+    return ChannelModel(name, name, "keys", True, keys, segs, ends, _seg_range(segs, kv, ends), info, kv)
+
+
+def _key_params(keys: tuple[Key, ...]) -> dict[str, dict[str, float]]:
+    out: dict[str, dict[str, float]] = {}
+    for i, k in enumerate(keys):
+        extra = {p: getattr(k, p) for p, default in _KEY_PARAM_DEFAULTS.items() if getattr(k, p) != default}
+        if extra:
+            out[str(i)] = extra
+    return out
+
+
+def _bspline_model(name: str, c: BSplineCurve) -> ChannelModel:
+    pw = c.piecewise
+    segs, kv = _segments(pw)
+    b = pw.breaks
+    keys = _marker_keys(b, np.asarray(pw(b), dtype=float))
+    info = {"pre": _extrap_json(c.pre), "post": _extrap_json(c.post), "unit": getattr(c, "unit", None),
+            "degree": int(c.degree)}
+    ends = _ends(pw)
+    return ChannelModel(name, name, "bspline", False, keys, segs, ends, _seg_range(segs, kv, ends), info, kv)
+
+
+def _marker_keys(t: np.ndarray, v: np.ndarray) -> np.ndarray:
+    keys = np.zeros((len(t), len(KEY_COLUMNS)))
+    keys[:, 0] = t
+    keys[:, 1] = v
+    keys[:, 2] = np.nan
+    keys[:, 7:11] = READ_ONLY
+    return keys
+
+
+def _quaternion_model(name: str, q: QuaternionCurve, comp: int) -> ChannelModel:
+    t = q.times
+    qs = np.array([k.q for k in q.keys])
+    sname = f"{name}.{COMPONENTS[comp]}"
+
+    def f(times: np.ndarray, d: int) -> np.ndarray:
+        return np.asarray(q.evaluate(times, d)[comp], dtype=float)
+
+    codes = {"constant": CONSTANT, "cycle": CYCLE, "oscillate": OSCILLATE}
+    if len(t) == 1:
+        breaks = np.array([t[0], t[0] + 1.0])
+        segs = np.zeros((1, 8))
+        segs[0, :4] = (breaks[0], breaks[0] + 1 / 3, breaks[1] - 1 / 3, breaks[1])
+        segs[0, 4:] = qs[0, comp]
+        pre = post = {"mode": CONSTANT, "value": float(qs[0, comp]), "slope": 0.0, "count": 0, "beyond": CONSTANT}
+        ends = {"t0": float(breaks[0]), "t1": float(breaks[1]), "pre": pre, "post": post, "delta": 0.0,
+                "pre_delta": 0.0}
+    else:
+        pieces = []
+        for s in range(len(t) - 1):
+            a, b = float(t[s]), float(t[s + 1])
+            if q.keys[s].interp == "constant":
+                row = np.array([[a, a + (b - a) / 3, b - (b - a) / 3, b, *([qs[s, comp]] * 4)]])
+            else:
+                row = _approximate(f, a, b, _tol(qs[:, comp]), inside_left=True)
+            pieces.append(row)
+        segs = np.concatenate(pieces)
+        ends = {"t0": float(t[0]), "t1": float(t[-1]),
+                "pre": {"mode": codes[q.pre.mode], "value": float(qs[0, comp]), "slope": 0.0, "count": 0,
+                        "beyond": CONSTANT},
+                "post": {"mode": codes[q.post.mode], "value": float(qs[-1, comp]), "slope": 0.0, "count": 0,
+                         "beyond": CONSTANT},
+                "delta": 0.0, "pre_delta": 0.0}
+    keys = _marker_keys(t, qs[:, comp])
+    info = {"pre": _extrap_json(q.pre), "post": _extrap_json(q.post), "component": COMPONENTS[comp]}
+    return ChannelModel(sname, name, "quaternion", False, keys, segs, ends, _seg_range(segs, [], ends), info, [])
+
+
+# -------------------------------------------------------------------------------------------------
+# segments
+# -------------------------------------------------------------------------------------------------
+
+
+def _seg_eval(pw: Piecewise, a: float, t: np.ndarray, d: int) -> np.ndarray:
+    """Values (or derivatives) of the segment starting at ``a``, at times inside it: the right
+    limit at ``a`` itself, the left limit everywhere else (so its right end belongs to it)."""
+    t = np.asarray(t, dtype=float)
+    right = np.asarray(pw.one_sided(t, d, "right"), dtype=float)
+    left = np.asarray(pw.one_sided(t, d, "left"), dtype=float)
+    return np.where(t <= a, right, left)
+
+
+def _tol(values: np.ndarray) -> float:
+    v = np.asarray(values, dtype=float)
+    span = float(np.ptp(v)) if len(v) else 0.0
+    scale = max(span, float(np.max(np.abs(v))) * 1e-3 if len(v) else 0.0, 1e-12)
+    return APPROX_TOL * scale
+
+
+def _segments(pw: Piecewise) -> tuple[np.ndarray, list[list[float]]]:
+    """Bézier rows for every engine segment (several rows for approximated ones), and the knot
+    values ([row index, value]) of segments whose value at their left end differs."""
+    b = pw.breaks
+    n = pw.n_segments
+    kinds = pw.kinds
+    coef = pw.coef
+    h = np.diff(b)
+    rows = np.zeros((n, 8))
+    rows[:, 0] = b[:-1]
+    rows[:, 1] = b[:-1] + h / 3
+    rows[:, 2] = b[1:] - h / 3
+    rows[:, 3] = b[1:]
+    poly = kinds == POLY
+    if coef.shape[1] > 4:
+        high = poly & np.any(coef[:, 4:] != 0, axis=1)
+    else:
+        high = np.zeros(n, bool)
+    exact_poly = poly & ~high
+    if exact_poly.any():
+        c = np.zeros((int(exact_poly.sum()), 4))
+        w = min(4, coef.shape[1])
+        c[:, :w] = coef[exact_poly, :w]
+        hh = h[exact_poly]
+        p = c * hh[:, None] ** np.arange(4)  # coefficients in u = (t - t_s) / h
+        rows[exact_poly, 4:] = p @ basis.power_to_bernstein(3).T
+    bez = kinds == BEZIER
+    if bez.any():
+        rows[bez] = coef[bez, :8]
+    approx = ~exact_poly & ~bez
+    kv_raw = pw.knot_values
+    kv: list[list[float]]
+    if not approx.any():
+        kv = [] if kv_raw is None else [[int(s), float(kv_raw[s])] for s in np.flatnonzero(np.isfinite(kv_raw))]
+        return rows, kv
+    # some segments need several rows: rebuild the list in order
+    tol = _tol(np.concatenate([rows[~approx, 4], rows[~approx, 7], np.asarray(pw(b), dtype=float)]))
+    out: list[np.ndarray] = []
+    kv = []
+    count = 0
+    for s in range(n):
+        if kv_raw is not None and math.isfinite(kv_raw[s]):
+            kv.append([count, float(kv_raw[s])])
+        if approx[s]:
+            a = float(b[s])
+            piece = _approximate(lambda t, d, a=a: _seg_eval(pw, a, t, d), a, float(b[s + 1]), tol)
+        else:
+            piece = rows[s:s + 1]
+        out.append(piece)
+        count += len(piece)
+    return np.concatenate(out), kv
+
+
+def _approximate(f: Any, a: float, b: float, tol: float, *, inside_left: bool = False,
+                 max_depth: int = 48, initial: int = 4) -> np.ndarray:
+    """Cubic Hermite pieces (as Bézier rows) approximating f on [a, b] within ``tol``.
+
+    ``f(t, d)`` evaluates the function (d = 0) or its first derivative (d = 1) inside the segment.
+    ``inside_left``: evaluate the right end slightly inside (for callables that are
+    right-continuous at b and have no left-limit evaluation).
+    """
+    end = np.nextafter(b, -math.inf) if inside_left else b
+
+    def ev(t: np.ndarray, d: int) -> np.ndarray:
+        tt = np.where(t >= b, end, t)
+        return np.asarray(f(tt, d), dtype=float)
+
+    edges = np.linspace(a, b, initial + 1)
+    lo, hi = edges[:-1], edges[1:]
+    depth = 0
+    done: list[np.ndarray] = []
+    probe = np.array([0.1, 0.25, 0.5, 0.75, 0.9])
+    while len(lo):
+        grid = np.unique(np.concatenate([lo, hi]))
+        vals = ev(grid, 0)
+        ders = ev(grid, 1)
+        i0 = np.searchsorted(grid, lo)
+        i1 = np.searchsorted(grid, hi)
+        y0, y1, m0, m1 = vals[i0], vals[i1], ders[i0], ders[i1]
+        hh = hi - lo
+        tp = lo[:, None] + hh[:, None] * probe[None, :]
+        exact = ev(tp.ravel(), 0).reshape(tp.shape)
+        u = probe[None, :]
+        h00 = 2 * u**3 - 3 * u**2 + 1
+        h10 = u**3 - 2 * u**2 + u
+        h01 = -2 * u**3 + 3 * u**2
+        h11 = u**3 - u**2
+        approx = (h00 * y0[:, None] + h10 * (hh * m0)[:, None] + h01 * y1[:, None] + h11 * (hh * m1)[:, None])
+        err = np.max(np.abs(approx - exact), axis=1)
+        ok = (err <= tol) | ~np.isfinite(err) | (depth >= max_depth) | (hh <= 1e-12 * max(1.0, abs(b - a)))
+        if ok.any():
+            r = np.empty((int(ok.sum()), 8))
+            lo_ok, hi_ok, h_ok = lo[ok], hi[ok], hh[ok]
+            r[:, 0] = lo_ok
+            r[:, 1] = lo_ok + h_ok / 3
+            r[:, 2] = hi_ok - h_ok / 3
+            r[:, 3] = hi_ok
+            r[:, 4] = y0[ok]
+            r[:, 5] = y0[ok] + m0[ok] * h_ok / 3
+            r[:, 6] = y1[ok] - m1[ok] * h_ok / 3
+            r[:, 7] = y1[ok]
+            done.append(r)
+        bad = ~ok
+        mid = 0.5 * (lo[bad] + hi[bad])
+        lo, hi = np.concatenate([lo[bad], mid]), np.concatenate([mid, hi[bad]])
+        depth += 1
+    rows = np.concatenate(done)
+    rows = rows[np.argsort(rows[:, 0], kind="stable")]
+    # make the pieces join exactly in time
+    rows[0, 0] = a
+    rows[-1, 3] = b
+    return rows
+
+
+def _seg_range(segs: np.ndarray, kv: list[list[float]], ends: dict[str, Any] | None = None) -> tuple[float, float]:
+    """Exact minimum and maximum of the drawn Bézier segments (interior extrema, knot values and
+    the end values included)."""
+    if len(segs) == 0:
+        return (0.0, 0.0)
+    y0, y1, y2, y3 = (segs[:, 4 + i] for i in range(4))
+    cand = [y0, y3]
+    if ends is not None:
+        cand.append(np.array([ends["pre"]["value"], ends["post"]["value"]]))
+    # dy/du = 3[(y1-y0)(1-u)^2 + 2(y2-y1)(1-u)u + (y3-y2)u^2] = A u^2 + B u + C
+    a = y1 - y0
+    b = y2 - y1
+    c = y3 - y2
+    qa = a - 2 * b + c
+    qb = 2 * (b - a)
+    qc = a
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disc = qb * qb - 4 * qa * qc
+        sq = np.sqrt(np.where(disc >= 0, disc, np.nan))
+        r1 = np.where(np.abs(qa) > 1e-300, (-qb + sq) / (2 * qa), -qc / qb)
+        r2 = np.where(np.abs(qa) > 1e-300, (-qb - sq) / (2 * qa), np.nan)
+    for r in (r1, r2):
+        ok = np.isfinite(r) & (r > 0) & (r < 1)
+        if ok.any():
+            u = r[ok]
+            mu = 1 - u
+            cand.append(mu**3 * y0[ok] + 3 * mu * mu * u * y1[ok] + 3 * mu * u * u * y2[ok] + u**3 * y3[ok])
+    if kv:
+        cand.append(np.array([v for _, v in kv]))
+    allv = np.concatenate(cand)
+    return float(np.min(allv)), float(np.max(allv))
+
+
+# -------------------------------------------------------------------------------------------------
+# packing for the wire
+# -------------------------------------------------------------------------------------------------
+
+
+def pack(models: list[ChannelModel]) -> tuple[list[dict[str, Any]], bytes]:
+    """Descriptors (with offsets into the block, in float64 units) and the float64 block."""
+    descs = []
+    blocks = []
+    off = 0
+    for m in models:
+        d = m.descriptor()
+        k = np.ascontiguousarray(m.keys, dtype="<f8")
+        s = np.ascontiguousarray(m.segs, dtype="<f8")
+        d["keyOff"] = off
+        off += k.size
+        d["segOff"] = off
+        off += s.size
+        blocks.append(k.ravel())
+        blocks.append(s.ravel())
+        descs.append(d)
+    data = np.concatenate(blocks).astype("<f8").tobytes() if blocks else b""
+    return descs, data
+

@@ -1,0 +1,510 @@
+"""The edits the browser asks for, applied to immutable clips.
+
+Every request is a JSON object ``{"type": ..., ...}`` from the browser; :func:`apply` validates it
+completely (channel names, key indices, finite numbers) and returns the new clip, or raises
+:class:`EditError` with a message for the status bar. Nothing here mutates: clips, curves and keys
+are immutable values, so an undo step is just the previous clip.
+
+The shape-changing operations (inserting a key without changing the shape, deleting keys with a
+least-squares refit, moving keys, baking, changing interpolation and tangent modes) are
+:mod:`motioncurves.edit`'s; this module only maps requests onto them. What is specific to direct
+manipulation lives here: the Blender rules for dragging a handle (automatic handles become
+aligned, vector handles free, aligned handles mirror, broken ones move alone) with live
+anti-regression on the exact monotonicity condition, and pasting keys.
+
+Every document the browser sends (key objects, channel settings, pasted keys, new channels) goes
+through :func:`motioncurves.format.clip_from_dict`, the loader files go through.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from .. import format as fmt
+from ..bspline import BSplineCurve
+from ..clip import Clip
+from ..curve import Curve
+from ..errors import FormatError
+from ..keys import BLENDER_TANGENTS, CLASSIC_TANGENTS, EASINGS, INTERPS, TANGENTS, Key
+
+#: How far inside the monotonicity limit a dragged handle is kept (as a fraction of the segment).
+HANDLE_PAD = 1e-5
+#: Modes that become ``aligned`` when their handle is dragged (Blender: auto and auto-clamped).
+SMOOTH_MODES = (*BLENDER_TANGENTS, *CLASSIC_TANGENTS, "flat")
+MAX_NAME = 200
+
+
+class EditError(ValueError):
+    """A request that cannot be applied; the message is shown to the user."""
+
+
+class Result:
+    """The outcome of an edit: the new clip, an undo label and the selection to show."""
+
+    def __init__(self, clip: Clip, label: str, select: dict[str, list[int]] | None = None) -> None:
+        self.clip = clip
+        self.label = label
+        self.select = select
+        self.info: dict[str, Any] = {}
+
+
+# -------------------------------------------------------------------------------------------------
+# request validation
+# -------------------------------------------------------------------------------------------------
+
+
+def _obj(x: Any, what: str) -> Mapping[str, Any]:
+    if not isinstance(x, dict):
+        raise EditError(f"{what} must be an object")
+    return x
+
+
+def _num(x: Any, what: str) -> float:
+    if isinstance(x, bool) or not isinstance(x, (int, float)):
+        raise EditError(f"{what} must be a number")
+    f = float(x)
+    if not math.isfinite(f):
+        raise EditError(f"{what} must be a finite number")
+    return f
+
+
+def _str(x: Any, what: str, choices: tuple[str, ...] | None = None) -> str:
+    if not isinstance(x, str) or not x or len(x) > MAX_NAME:
+        raise EditError(f"{what} must be a non-empty string")
+    if choices is not None and x not in choices:
+        raise EditError(f"unknown {what} {x!r}; expected one of {', '.join(choices)}")
+    return x
+
+
+def _index(x: Any, n: int, what: str) -> int:
+    if isinstance(x, bool) or not isinstance(x, int) or not 0 <= x < n:
+        raise EditError(f"{what} must be a key index in 0..{n - 1}")
+    return x
+
+
+def _indices(x: Any, n: int, what: str) -> list[int]:
+    if not isinstance(x, list) or not x:
+        raise EditError(f"{what} must be a non-empty list of key indices")
+    out = sorted({_index(i, n, what) for i in x})
+    return out
+
+
+def keyed(clip: Clip, name: Any) -> Curve:
+    """The keyed channel ``name`` (only keyed channels can be edited key by key)."""
+    n = _str(name, "channel")
+    ch = clip.channels.get(n)
+    if ch is None:
+        raise EditError(f"no channel {n!r}")
+    if not isinstance(ch, Curve):
+        kind = "B-spline" if isinstance(ch, BSplineCurve) else "rotation"
+        raise EditError(f"{n} is a {kind} channel: its keys cannot be edited here")
+    return ch
+
+
+def _per_channel(clip: Clip, spec: Any, what: str) -> dict[str, list[int]]:
+    """{channel: [key indices]} from the request, validated."""
+    obj = _obj(spec, what)
+    if not obj:
+        raise EditError(f"{what}: nothing selected")
+    return {name: _indices(idx, len(keyed(clip, name).keys), f"{what}[{name}]") for name, idx in obj.items()}
+
+
+# -------------------------------------------------------------------------------------------------
+# documents from the browser: the file loader validates them
+# -------------------------------------------------------------------------------------------------
+
+
+def load_channel(clip: Clip, name: str, doc: Any) -> Any:
+    """Validate one channel document (file format) with the file loader; return the channel."""
+    d = {"motioncurves": fmt.VERSION, "fps": clip.fps, "time_unit": clip.time_unit, "channels": {name: doc}}
+    try:
+        return fmt.clip_from_dict(d).channels[name]
+    except FormatError as e:
+        raise EditError(str(e)) from None
+
+
+def channel_doc(clip: Clip, name: str) -> dict[str, Any]:
+    """The file-format document of one channel (resolved handles included)."""
+    one = Clip({name: clip.channels[name]}, fps=clip.fps, time_unit=clip.time_unit)
+    doc: dict[str, Any] = fmt.clip_to_dict(one)["channels"][name]
+    return doc
+
+
+def _keys_from_docs(clip: Clip, name: str, docs: Any, template: Curve | None) -> tuple[Key, ...]:
+    """Keys from a list of key documents, validated by the loader inside a channel like ``template``."""
+    if not isinstance(docs, list) or not docs:
+        raise EditError("keys must be a non-empty list of key objects")
+    chdoc: dict[str, Any] = {"keys": docs}
+    if template is not None:
+        if not template.weighted:
+            chdoc["weighted"] = False
+    ch = load_channel(clip, name, chdoc)
+    return tuple(ch.keys)
+
+
+def _with_keys(curve: Curve, keys: Any) -> Curve:
+    try:
+        c = curve.replace(keys=tuple(keys))
+        c.piecewise  # noqa: B018 - compile now: every error surfaces here
+    except FormatError as e:
+        raise EditError(str(e)) from None
+    return c
+
+
+# -------------------------------------------------------------------------------------------------
+# motioncurves.edit
+# -------------------------------------------------------------------------------------------------
+
+
+def edit_module() -> Any:
+    """:mod:`motioncurves.edit`, or an :class:`EditError` naming what is missing."""
+    try:
+        from .. import edit
+    except ImportError:
+        raise EditError("this edit needs motioncurves.edit, which this installation does not have") from None
+    return edit
+
+
+def _call_edit(func: Callable[..., Any], *args: Any, **kw: Any) -> Any:
+    try:
+        return func(*args, **kw)
+    except FormatError as e:
+        raise EditError(str(e)) from None
+    except (ValueError, IndexError, KeyError) as e:
+        raise EditError(str(e)) from None
+
+
+# -------------------------------------------------------------------------------------------------
+# handle dragging
+# -------------------------------------------------------------------------------------------------
+
+
+def monotone_extent_limits(b: float) -> tuple[float, float]:
+    """The time extents a in [lo, hi] that keep a weighted segment monotone, for the other handle's
+    extent b (both as fractions of the segment): a + b <= 1 or (1 - a - b)^2 <= a b, i.e.
+    a <= ((2 - b) + sqrt(b (4 - 3 b))) / 2, and, when b > 1, a >= ((2 - b) - sqrt(b (4 - 3 b))) / 2.
+    """
+    b = max(b, 0.0)
+    disc = b * (4 - 3 * b)
+    if disc < 0:  # b > 4/3: no extent helps; keep the handle as short as allowed
+        return 0.0, 0.0
+    root = math.sqrt(disc)
+    hi = ((2 - b) + root) / 2
+    lo = ((2 - b) - root) / 2 if b > 1 else 0.0
+    return lo, hi
+
+
+def constrain_handle(h: tuple[float, float], side: str, seg: float | None, other_extent: float,
+                     weighted: bool) -> tuple[float, float]:
+    """A dragged handle offset made valid: pointing its own way in time and, for weighted
+    channels, inside the exact monotonicity region of its segment (scaled along its direction,
+    ``HANDLE_PAD`` inside the limit), never clamped to the segment's length."""
+    dt, dv = h
+    sign = 1.0 if side == "out" else -1.0
+    if dt * sign < 0:
+        dt = 0.0
+    if seg is None or seg <= 0:
+        return dt, dv
+    if not weighted:
+        if dt == 0.0 and dv != 0.0:
+            dt = sign * seg * 1e-3
+        return dt, dv
+    a = abs(dt) / seg
+    lo, hi = monotone_extent_limits(other_extent / seg)
+    hi = max(hi - HANDLE_PAD, 0.0)
+    lo = lo + HANDLE_PAD if lo > 0 else 0.0
+    target = min(max(a, lo), hi)
+    if target == a:
+        return dt, dv
+    if a > 0:
+        lam = target / a
+        return dt * lam, dv * lam
+    return sign * target * seg, dv
+
+
+def drag_handle(curve: Curve, i: int, side: str, dt: float, dv: float) -> Curve:
+    """Key ``i``'s ``side`` handle moved to the offset (dt, dv), as Blender's graph editor does:
+    automatic (and other computed smooth) handles become aligned, a vector handle becomes free;
+    when both sides are aligned the other handle turns to stay collinear (keeping its length);
+    a free (broken) pair moves alone. Both handles are kept monotone in their segments."""
+    keys = list(curve.keys)
+    k = keys[i]
+    hin, hout = curve.handles
+    modes = {"in": k.tangent[0], "out": k.tangent[1]}
+    other = "out" if side == "in" else "in"
+    mine = modes[side]
+    if mine in SMOOTH_MODES:
+        modes[side] = "aligned"
+        if modes[other] in SMOOTH_MODES:
+            modes[other] = "aligned"
+    elif mine == "vector":
+        modes[side] = "free"
+    handles = {"in": (float(hin[i, 0]), float(hin[i, 1])), "out": (float(hout[i, 0]), float(hout[i, 1]))}
+    n = len(keys)
+
+    def segment(s: str) -> tuple[float | None, float]:
+        if s == "out":
+            if i + 1 >= n:
+                return None, 0.0
+            return keys[i + 1].t - k.t, -float(hin[i + 1, 0])
+        if i == 0:
+            return None, 0.0
+        return k.t - keys[i - 1].t, float(hout[i - 1, 0])
+
+    seg, other_ext = segment(side)
+    new = constrain_handle((dt, dv), side, seg, other_ext, curve.weighted)
+    handles[side] = new
+    if modes[side] == "aligned" and modes[other] == "aligned":
+        length = math.hypot(*handles[other])
+        norm = math.hypot(*new)
+        if norm > 0 and length > 0:
+            mirrored = (-new[0] / norm * length, -new[1] / norm * length)
+            oseg, oext = segment(other)
+            handles[other] = constrain_handle(mirrored, other, oseg, oext, curve.weighted)
+    keys[i] = k.replace(tangent=(modes["in"], modes["out"]),
+                        in_handle=handles["in"] if modes["in"] in ("free", "aligned") else k.in_handle,
+                        out_handle=handles["out"] if modes["out"] in ("free", "aligned") else k.out_handle)
+    return _with_keys(curve, keys)
+
+
+# -------------------------------------------------------------------------------------------------
+# the requests
+# -------------------------------------------------------------------------------------------------
+
+
+def _replace_channels(clip: Clip, changes: Mapping[str, Any]) -> Clip:
+    chans = dict(clip.channels)
+    for name, ch in changes.items():
+        if ch is None:
+            chans.pop(name, None)
+        else:
+            chans[name] = ch
+    return clip.replace(channels=chans)
+
+
+def op_move(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: {"idx": [...], "dt": dt, "dv": dv}}}: keys moved by (dt, dv) with
+    :func:`motioncurves.edit.move_keys` (the browser computes snapping and axis constraints; the
+    value offset may differ per channel, as in the normalised view)."""
+    edit = edit_module()
+    spec = _obj(req.get("channels"), "channels")
+    if not spec:
+        raise EditError("nothing to move")
+    changes: dict[str, Any] = {}
+    select: dict[str, list[int]] = {}
+    for name, m in spec.items():
+        curve = keyed(clip, name)
+        m = _obj(m, f"channels[{name}]")
+        idx = _indices(m.get("idx"), len(curve.keys), f"channels[{name}].idx")
+        dt, dv = _num(m.get("dt", 0.0), "dt"), _num(m.get("dv", 0.0), "dv")
+        changes[name] = _call_edit(edit.move_keys, curve, idx, dt, dv)
+        select[name] = idx
+    return Result(_replace_channels(clip, changes), "Move keys", select)
+
+
+def op_handle(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channel", "key", "side": "in"|"out", "dt", "dv"}: drag (or type) one handle."""
+    name = _str(req.get("channel"), "channel")
+    curve = keyed(clip, name)
+    i = _index(req.get("key"), len(curve.keys), "key")
+    side = _str(req.get("side"), "side", ("in", "out"))
+    dt, dv = _num(req.get("dt"), "dt"), _num(req.get("dv"), "dv")
+    c = drag_handle(curve, i, side, dt, dv)
+    return Result(_replace_channels(clip, {name: c}), "Move handle", {name: [i]})
+
+
+def op_keys(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channel", "keys": {index: key document}}: keys replaced by typed documents (the side
+    panel); each document is validated by the file loader in the channel's context."""
+    name = _str(req.get("channel"), "channel")
+    curve = keyed(clip, name)
+    docs = _obj(req.get("keys"), "keys")
+    if not docs:
+        raise EditError("no keys given")
+    keys = list(curve.keys)
+    for si, kd in docs.items():
+        try:
+            i = int(si)
+        except (TypeError, ValueError):
+            raise EditError(f"{si!r} is not a key index") from None
+        _index(i, len(keys), "key")
+        (k,) = _keys_from_docs(clip, name, [kd], curve)
+        keys[i] = k
+    order = sorted(range(len(keys)), key=lambda j: keys[j].t)
+    if order != list(range(len(keys))):
+        raise EditError("a key cannot be moved past its neighbours here; drag it instead")
+    c = _with_keys(curve, keys)
+    return Result(_replace_channels(clip, {name: c}), "Edit keys", {name: sorted(int(i) for i in docs)})
+
+
+def op_insert(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": [names], "t": time}: a key inserted without changing the curve's shape."""
+    edit = edit_module()
+    names = req.get("channels")
+    if not isinstance(names, list) or not names:
+        raise EditError("channels must be a non-empty list")
+    t = _num(req.get("t"), "t")
+    changes: dict[str, Any] = {}
+    select: dict[str, list[int]] = {}
+    for name in names:
+        curve = keyed(clip, name)
+        c = _call_edit(edit.insert_key, curve, t)
+        changes[name] = c
+        select[name] = [j for j, k in enumerate(c.keys) if k.t == t]
+    return Result(_replace_channels(clip, changes), "Insert key", select)
+
+
+def op_delete(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}}: keys deleted, the rest refitted by least squares; a channel
+    that loses all its keys is removed (as Blender does)."""
+    edit = edit_module()
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    changes: dict[str, Any] = {}
+    deviation = 0.0
+    for name, idx in spec.items():
+        curve = keyed(clip, name)
+        if len(idx) == len(curve.keys):
+            changes[name] = None
+            continue
+        new, dev = _call_edit(edit.delete_keys, curve, idx)
+        changes[name] = new
+        deviation = max(deviation, float(dev))
+    res = Result(_replace_channels(clip, changes), "Delete keys", {})
+    res.info["deviation"] = deviation
+    return res
+
+
+def op_interp(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}, "interp": name, "easing"?: direction}."""
+    edit = edit_module()
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    interp = _str(req.get("interp"), "interpolation", INTERPS)
+    easing = req.get("easing")
+    kw: dict[str, Any] = {}
+    if easing is not None:
+        kw["easing"] = _str(easing, "easing", EASINGS)
+    changes = {name: _call_edit(edit.set_interpolation, keyed(clip, name), idx, interp, **kw)
+               for name, idx in spec.items()}
+    return Result(_replace_channels(clip, changes), "Set interpolation", spec)
+
+
+def op_tangent(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}, "mode": name, "side": "both"|"in"|"out" or
+    "sides": {name: [side per index]}}."""
+    edit = edit_module()
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    mode = _str(req.get("mode"), "tangent mode", TANGENTS)
+    side = req.get("side", "both")
+    side = _str(side, "side", ("both", "in", "out"))
+    changes = {name: _call_edit(edit.set_tangents, keyed(clip, name), idx, mode, side=side)
+               for name, idx in spec.items()}
+    return Result(_replace_channels(clip, changes), "Set tangents", spec)
+
+
+def op_bake(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": [names], "step"?: frames}: channels baked to a linear key per step (default
+    every frame) over their keyed range, with :func:`motioncurves.edit.bake`."""
+    edit = edit_module()
+    names = req.get("channels")
+    if not isinstance(names, list) or not names:
+        raise EditError("channels must be a non-empty list")
+    step = _num(req.get("step", 1.0), "step")
+    if step <= 0:
+        raise EditError("step must be > 0")
+    per_unit = clip.fps if clip.time_unit == "second" else 1.0
+    changes = {name: _call_edit(edit.bake, keyed(clip, name), step=step / per_unit) for name in names}
+    return Result(_replace_channels(clip, changes), "Bake", {})
+
+
+def op_paste(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"at": time, "channels": {name: [key documents, times relative to the copied block]}}:
+    keys pasted at the playhead; a pasted key replaces an existing key at the same time."""
+    at = _num(req.get("at"), "at")
+    spec = _obj(req.get("channels"), "channels")
+    if not spec:
+        raise EditError("nothing to paste")
+    changes: dict[str, Any] = {}
+    select: dict[str, list[int]] = {}
+    for name, docs in spec.items():
+        curve = keyed(clip, name)
+        if not isinstance(docs, list) or not docs:
+            raise EditError(f"channels[{name}] must be a non-empty list of keys")
+        shifted = []
+        for d in docs:
+            d = dict(_obj(d, "a pasted key"))
+            d["t"] = _num(d.get("t"), "t") + at
+            shifted.append(d)
+        new_keys = _keys_from_docs(clip, name, shifted, curve)
+        times = {k.t for k in new_keys}
+        merged = sorted([k for k in curve.keys if k.t not in times] + list(new_keys), key=lambda k: k.t)
+        c = _with_keys(curve, merged)
+        changes[name] = c
+        select[name] = [j for j, k in enumerate(c.keys) if k.t in times]
+    return Result(_replace_channels(clip, changes), "Paste keys", select)
+
+
+SETTINGS = ("weighted", "auto_smoothing", "anti_regression", "pre", "post", "unit", "rotation_order")
+
+
+def op_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"name", "settings": {field: value or null}}: channel settings (file-format fields)."""
+    name = _str(req.get("name"), "name")
+    if name not in clip.channels:
+        raise EditError(f"no channel {name!r}")
+    settings = _obj(req.get("settings"), "settings")
+    doc = channel_doc(clip, name)
+    for f, v in settings.items():
+        if f not in SETTINGS:
+            raise EditError(f"{f!r} is not a channel setting")
+        if v is None:
+            doc.pop(f, None)
+        else:
+            doc[f] = v
+    ch = load_channel(clip, name, doc)
+    return Result(_replace_channels(clip, {name: ch}), "Channel settings")
+
+
+def op_add_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"name", "doc": channel document}: a new channel, validated by the loader."""
+    name = _str(req.get("name"), "name")
+    if name in clip.channels:
+        raise EditError(f"there is already a channel {name!r}")
+    ch = load_channel(clip, name, req.get("doc"))
+    return Result(_replace_channels(clip, {name: ch}), "Add channel", {})
+
+
+def op_remove_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
+    name = _str(req.get("name"), "name")
+    if name not in clip.channels:
+        raise EditError(f"no channel {name!r}")
+    return Result(_replace_channels(clip, {name: None}), "Remove channel", {})
+
+
+def op_rename_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
+    name = _str(req.get("name"), "name")
+    to = _str(req.get("to"), "new name")
+    if name not in clip.channels:
+        raise EditError(f"no channel {name!r}")
+    if to in clip.channels:
+        raise EditError(f"there is already a channel {to!r}")
+    chans = {(to if n == name else n): ch for n, ch in clip.channels.items()}
+    load_channel(clip, to, channel_doc(clip, name))  # the new name must be a valid name
+    return Result(clip.replace(channels=chans), "Rename channel", {})
+
+
+OPS: dict[str, Callable[[Clip, Mapping[str, Any]], Result]] = {
+    "move": op_move, "handle": op_handle, "keys": op_keys, "insert": op_insert, "delete": op_delete,
+    "interp": op_interp, "tangent": op_tangent, "bake": op_bake, "paste": op_paste, "channel": op_channel,
+    "add_channel": op_add_channel, "remove_channel": op_remove_channel, "rename_channel": op_rename_channel,
+}
+
+
+def apply(clip: Clip, req: Any) -> Result:
+    """Apply one edit request to ``clip`` (validated; raises :class:`EditError`)."""
+    r = _obj(req, "an edit")
+    kind = r.get("type")
+    if not isinstance(kind, str) or kind not in OPS:
+        raise EditError(f"unknown edit {kind!r}")
+    return OPS[kind](clip, r)
