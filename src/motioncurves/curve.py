@@ -36,6 +36,9 @@ from .loops import InnerLoop, expand_inner_loop
 from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise
 
 ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
+_INTERP_SET = frozenset(INTERPS)
+_EASING_SET = frozenset(EASINGS)
+_TANGENT_SET = frozenset(TANGENTS)
 AUTO_SMOOTHING = ("none", "continuous_acceleration")
 
 __all__ = ["Curve", "anti_regression", "ANTI_REGRESSION", "AUTO_SMOOTHING"]
@@ -163,6 +166,37 @@ class Curve:
         if self.anti_regression not in ANTI_REGRESSION:
             raise FormatError(f"unknown anti_regression {self.anti_regression!r}; expected one of "
                               f"{', '.join(ANTI_REGRESSION)}", field="anti_regression")
+        if not self._keys_look_valid():
+            self._validate_keys()
+
+    def _keys_look_valid(self) -> bool:
+        """A bulk check of every key (numbers finite, times increasing, names known, handles
+        present and pointing the right way); False sends the keys to the exact per-key check,
+        which names the first problem."""
+        keys = self.keys
+        if not all(type(k) is Key for k in keys):
+            return False
+        nums = np.array([(k.t, k.v, k.back, k.amplitude, k.period, k.tension, k.continuity, k.bias) for k in keys])
+        if not np.isfinite(nums).all() or not np.all(np.diff(nums[:, 0]) > 0):
+            return False
+        if any(k.v_in is not None and not math.isfinite(k.v_in) for k in keys):
+            return False
+        if not ({k.interp for k in keys} <= _INTERP_SET and {k.easing for k in keys} <= _EASING_SET
+                and {m for k in keys for m in k.tangent} <= _TANGENT_SET):
+            return False
+        for k in keys:
+            hi, ho = k.in_handle, k.out_handle
+            if hi is None and ho is None and k.tangent[0] not in GIVEN_TANGENTS and k.tangent[1] not in GIVEN_TANGENTS:
+                continue
+            for mode, h, sign in ((k.tangent[0], hi, -1.0), (k.tangent[1], ho, 1.0)):
+                if h is None:
+                    if mode in GIVEN_TANGENTS:
+                        return False
+                elif not (math.isfinite(h[0]) and math.isfinite(h[1])) or h[0] * sign < 0:
+                    return False
+        return True
+
+    def _validate_keys(self) -> None:
         prev = -math.inf
         for i, k in enumerate(self.keys):
             if not isinstance(k, Key):

@@ -172,9 +172,55 @@ def _extrapolation(x: Any, ctx: _Ctx, field: str) -> Extrapolation:
     return Extrapolation(mode, slope=slope, count=count, beyond=beyond)
 
 
+_KEY_FIELD_SET = frozenset(KEY_FIELDS)
+_INTERP_SET = frozenset(INTERPS)
+_TANGENT_SET = frozenset(TANGENTS)
+_NUMBER = (int, float)
+
+
+def _ok_number(x: Any) -> bool:
+    return x.__class__ in _NUMBER and math.isfinite(x)
+
+
+def _ok_handle(h: Any) -> bool:
+    return h.__class__ is list and len(h) == 2 and _ok_number(h[0]) and _ok_number(h[1])
+
+
+def _fast_key(obj: Mapping[str, Any]) -> Key | None:
+    """The key if it is of the common, plainly valid shape (t, v, interp, tangent, handles); None
+    sends it to the full check, which names any problem."""
+    t, v = obj.get("t"), obj.get("v")
+    if not (_ok_number(t) and _ok_number(v)) or not obj.keys() <= _FAST_FIELDS:
+        return None
+    interp = obj.get("interp", "bezier")
+    tangent = obj.get("tangent", "auto_clamped")
+    if interp.__class__ is not str or interp not in _INTERP_SET:
+        return None
+    if tangent.__class__ is str:
+        if tangent not in _TANGENT_SET:
+            return None
+        pair = (tangent, tangent)
+    elif tangent.__class__ is list and len(tangent) == 2 and all(m.__class__ is str and m in _TANGENT_SET
+                                                                 for m in tangent):
+        pair = (tangent[0], tangent[1])
+    else:
+        return None
+    hin, hout = obj.get("in"), obj.get("out")
+    if (hin is not None and not _ok_handle(hin)) or (hout is not None and not _ok_handle(hout)):
+        return None
+    return Key(t, v, interp, pair, hin, hout)
+
+
+_FAST_FIELDS = frozenset(("t", "v", "interp", "tangent", "in", "out"))
+
+
 def _key(x: Any, ctx: _Ctx) -> Key:
     obj = _object(x, ctx, None, "a key")
-    _check_fields(obj, KEY_FIELDS, ctx, "a key")
+    if not obj.keys() <= _KEY_FIELD_SET:
+        _check_fields(obj, KEY_FIELDS, ctx, "a key")
+    fast = _fast_key(obj)
+    if fast is not None:
+        return fast
     for req in ("t", "v"):
         if req not in obj:
             raise ctx.error(f"a key needs \"{req}\"", req)

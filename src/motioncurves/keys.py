@@ -39,7 +39,7 @@ DEFAULT_PERIOD = 4.1
 Handle = tuple[float, float]
 
 
-@dataclass(frozen=True, slots=True, init=False)
+@dataclass(frozen=True, init=False)
 class Key:
     """One key of a scalar motion curve.
 
@@ -84,23 +84,16 @@ class Key:
         bias: float = 0.0,
         meta: Mapping[str, Any] | None = None,
     ) -> None:
-        pair = (tangent, tangent) if isinstance(tangent, str) else (str(tangent[0]), str(tangent[1]))
-        s = object.__setattr__
-        s(self, "t", float(t))
-        s(self, "v", float(v))
-        s(self, "interp", interp)
-        s(self, "tangent", pair)
-        s(self, "in_handle", None if in_handle is None else (float(in_handle[0]), float(in_handle[1])))
-        s(self, "out_handle", None if out_handle is None else (float(out_handle[0]), float(out_handle[1])))
-        s(self, "v_in", None if v_in is None else float(v_in))
-        s(self, "easing", easing)
-        s(self, "back", float(back))
-        s(self, "amplitude", float(amplitude))
-        s(self, "period", float(period))
-        s(self, "tension", float(tension))
-        s(self, "continuity", float(continuity))
-        s(self, "bias", float(bias))
-        s(self, "meta", meta)
+        pair = (tangent, tangent) if tangent.__class__ is str else (str(tangent[0]), str(tangent[1]))  # type: ignore[index]
+        # frozen: fill the instance dict directly (one call, the fast way to build many keys)
+        self.__dict__.update({
+            "t": float(t), "v": float(v), "interp": interp, "tangent": pair,
+            "in_handle": None if in_handle is None else (float(in_handle[0]), float(in_handle[1])),
+            "out_handle": None if out_handle is None else (float(out_handle[0]), float(out_handle[1])),
+            "v_in": None if v_in is None else float(v_in), "easing": easing, "back": float(back),
+            "amplitude": float(amplitude), "period": float(period), "tension": float(tension),
+            "continuity": float(continuity), "bias": float(bias), "meta": meta,
+        })
 
     @property
     def value_in(self) -> float:

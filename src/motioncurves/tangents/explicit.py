@@ -19,7 +19,9 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..keys import Key
+from ..keys import EXPLICIT_TANGENTS, Key
+
+_EXPLICIT = frozenset(EXPLICIT_TANGENTS)
 
 
 def resolve_explicit(
@@ -29,6 +31,8 @@ def resolve_explicit(
     n = len(keys)
     for i, k in enumerate(keys):
         m_in, m_out = k.tangent
+        if m_in not in _EXPLICIT and m_out not in _EXPLICIT:
+            continue  # automatic on both sides: resolved elsewhere
         if m_in in ("free", "aligned") and k.in_handle is not None:
             hin[i] = k.in_handle
         if m_out in ("free", "aligned") and k.out_handle is not None:
