@@ -1,15 +1,1076 @@
 """Compiled evaluation kernels (numba), used by :func:`motioncurves.piecewise.evaluate`.
 
-The numpy code in :mod:`motioncurves.piecewise` is the reference; these kernels must agree with
-it to 1e-12. ``evaluate_into`` returns False when no kernel applies, and the caller falls back.
+The numpy code in :mod:`motioncurves.piecewise` is the reference and the specification: these
+kernels implement the semantics of ``piecewise._evaluate_pairs`` (every extrapolation mode with
+counts and beyond rules, ``EXTEND``, knot values, the post rule's value at the exact last key,
+NaN in -> NaN out, derivatives of any order for polynomial segments and up to the third for
+Bezier segments) and agree with it to 1e-12 (tests/test_kernels.py). ``evaluate_into`` returns
+False when it does not apply, and the caller takes the numpy path.
+
+How the work is done (docs/performance.md has the measurements):
+
+* one call evaluates every channel of a packed table. Work of more than :data:`PARALLEL_WORK`
+  samples is split into tasks (channel blocks, or time blocks for few channels) that the calling
+  thread and pool threads take in turn, each running the same nogil kernel; the caller waits
+  only for tasks that were started, and if a started one kept it waiting (the machine busy
+  elsewhere) the next calls run on the calling thread alone for a while;
+* times are taken in blocks of :data:`TIME_BLOCK`, each checked once for being sorted. Sorted
+  times are evaluated segment by segment: the end of the run of samples in the current segment
+  is found by arithmetic as if the times were uniform (frames), corrected against the times,
+  and the run goes through a branch-free loop that LLVM vectorises (Horner with the segment's
+  coefficients, already scaled for the derivative). Constant and linear end rules are filled
+  the same way; cycles and ``EXTEND`` go sample by sample, with the previous segment as a hint;
+* unsorted times go sample by sample: a per-channel bucket table (2n equal buckets over the
+  keyed range, each knowing the segments it meets) finds the segment in O(1) for any spacing;
+* a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches: a
+  few nodes u(k/K) per segment (K = 1..16 by run length), a cubic Hermite guess between them,
+  a Newton step and chord steps (one division per sample), vectorised; a sample whose last step
+  is above :data:`_NEWTON_ACCEPT` is re-solved by the reference's own safeguarded iteration, as
+  are all samples of a segment whose x'(u) comes near 0 (near-vertical handles, where any other
+  solver would differ from the reference by more than 1e-12) and of short runs;
+* channels with easing segments are evaluated by the numpy reference (the kernel skips them);
+* a one-channel table also gets a scalar kernel (``scalar_evaluator``) on one packed array, so
+  that ``curve(3.5)`` costs one compiled call.
+
+numba is imported lazily, the first time a kernel is needed: ``import motioncurves`` and the CLI
+on small files never import it. With ``evaluate(..., fast=None)`` the kernels are loaded once the
+process has spent :data:`LOAD_SECONDS` in the numpy path (about what loading them costs), or at
+once for a call of :data:`LOAD_WORK` samples or more; ``fast=True`` loads them at once;
+:func:`load` loads them explicitly (e.g. at application start-up). Compiled code is cached on disk
+(numba's ``cache=True``). ``MOTIONCURVES_KERNELS=0`` disables the kernels;
+``MOTIONCURVES_THREADS=N`` sets the number of threads (default: the CPUs this process may use).
 """
 
 from __future__ import annotations
 
+import functools
+import math
+import os
+import threading
+import time
+from typing import Any
+
 import numpy as np
 
+# Engine codes, repeated here as compile-time constants of the kernels (checked against the
+# engine's own at load time: the compile cache must not outlive a change of them).
+_POLY, _BEZIER, _EASING = 0, 1, 2
+_CONSTANT, _LINEAR, _CYCLE, _CYCLE_OFFSET, _OSCILLATE, _EXTEND = 0, 1, 2, 3, 4, 5
 
-def evaluate_into(table: object, t: np.ndarray, derivative: int, out: np.ndarray, required: bool = False) -> bool:
+# Per-channel parameter rows ("ext", float64 (C, _NEXT)).
+_T0, _T1 = 0, 1
+_PRE_MODE, _POST_MODE, _PRE_VALUE, _POST_VALUE, _PRE_SLOPE, _POST_SLOPE = 2, 3, 4, 5, 6, 7
+_PRE_COUNT, _POST_COUNT, _PRE_BEYOND, _POST_BEYOND, _DELTA, _INV_W, _FLAGS = 8, 9, 10, 11, 12, 13, 14
+_PRE_DELTA = 15
+_NEXT = 16
+_SKIP = 1  # flag: the channel has easing segments (numpy path)
+
+#: With ``fast=None`` the kernels are loaded (numba imported, the compiled code loaded from its
+#: cache: ~0.3-0.6 s) once the process has spent this long in the numpy path...
+LOAD_SECONDS = 0.25
+#: ... or for a call of this many samples (channels x times; numpy: ~0.4 s or more).
+LOAD_WORK = 1 << 22
+#: Below this many samples a call runs on the calling thread only (handing work to another
+#: thread costs ~20-50 us).
+PARALLEL_WORK = 1 << 16
+#: Times are taken in blocks of this many; each block is checked for order once.
+TIME_BLOCK = 1 << 16
+#: A vectorised Bezier sample whose last (chord) step is larger than this is re-solved by the
+#: reference iteration (after it the error is ~ step * C * e0, below 1e-15 for the segments that
+#: take this path, x'(u) / h >= _WELL_CONDITIONED).
+_NEWTON_ACCEPT = 1e-11
+#: Bezier segments whose x'(u) / (x3 - x0) falls below this somewhere use the reference's solver.
+_WELL_CONDITIONED = 0.05
+_NAN = math.nan
+
+
+# ------------------------------------------------------------------------------------------------
+# kernel code (plain Python until load() compiles it with numba)
+# ------------------------------------------------------------------------------------------------
+
+
+def _find(breaks, b0, n, x, hint, bstart, bo, t0, inv_w):  # type: ignore[no-untyped-def]
+    """Local segment j in [0, n) with breaks[b0+j] <= x < breaks[b0+j+1] (clipped to the ends).
+
+    Tries the hint (the previous sample's segment) and its successor first, then the channel's
+    bucket table: bucket k of 2n equal buckets over [t0, t1] meets the segments
+    bstart[bo+k] .. bstart[bo+k+1] (usually one or two), searched by bisection; the result is
+    corrected against the breakpoints themselves, so rounding in the bucket index is harmless.
+    """
+    if hint >= 0:
+        if breaks[b0 + hint] <= x:
+            if x < breaks[b0 + hint + 1]:
+                return hint
+            if hint + 2 <= n and x < breaks[b0 + hint + 2]:
+                return hint + 1
+    nb = 2 * n
+    qb = (x - t0) * inv_w
+    if not qb >= 0.0:
+        qb = 0.0
+    if qb > nb - 1:
+        qb = nb - 1.0
+    kb = int(qb)
+    lo = int(bstart[bo + kb])
+    hi = int(bstart[bo + kb + 1])
+    while lo < hi:
+        mid = (lo + hi + 1) >> 1
+        if breaks[b0 + mid] <= x:
+            lo = mid
+        else:
+            hi = mid - 1
+    while lo > 0 and x < breaks[b0 + lo]:
+        lo -= 1
+    while lo < n - 1 and x >= breaks[b0 + lo + 1]:
+        lo += 1
+    return lo
+
+
+def _build_buckets(breaks, seg_offsets, boffs, bstart):  # type: ignore[no-untyped-def]
+    """bstart[boffs[c] + k] = the segment of channel c holding t0 + k (t1 - t0) / (2 n), k <= 2n."""
+    nc = seg_offsets.shape[0] - 1
+    for c in range(nc):
+        s0 = seg_offsets[c]
+        n = seg_offsets[c + 1] - s0
+        b0 = s0 + c
+        t0 = breaks[b0]
+        t1 = breaks[b0 + n]
+        nb = 2 * n
+        w = (t1 - t0) / nb
+        bo = boffs[c]
+        j = 0
+        for k in range(nb + 1):
+            edge = t0 + k * w
+            while j < n - 1 and breaks[b0 + j + 1] <= edge:
+                j += 1
+            bstart[bo + k] = j
+        bstart[bo + nb] = n - 1
+
+
+def _first_ge(t, lo, hi, v):  # type: ignore[no-untyped-def]
+    """First index in [lo, hi) with t[i] >= v (t sorted), hi if none."""
+    while lo < hi:
+        mid = (lo + hi) >> 1
+        if t[mid] < v:
+            lo = mid + 1
+        else:
+            hi = mid
+    return lo
+
+
+def _first_ge_u(t, lo, hi, v, ta, ia, inv_dt):  # type: ignore[no-untyped-def]
+    """``_first_ge`` guessing the index as if t were uniform, t[i] ~ ta + (i - ia) / inv_dt, then
+    walking a few steps from the guess, then bisecting what is left: exact for any sorted t, and
+    O(1) for (near) uniform times such as frames."""
+    g = (v - ta) * inv_dt + ia
+    if not g > lo:
+        k = lo
+    elif g >= hi:
+        k = hi
+    else:
+        k = int(np.ceil(g))
+        k = hi if k > hi else k
+    for _ in range(4):
+        if k > lo and t[k - 1] >= v:
+            k -= 1
+        elif k < hi and t[k] < v:
+            k += 1
+        else:
+            return k
+    if k > lo and t[k - 1] >= v:
+        return _first_ge(t, lo, k - 1, v)
+    if k < hi and t[k] < v:
+        return _first_ge(t, k + 1, hi, v)
+    return k
+
+
+def _is_sorted(t, i0, i1):  # type: ignore[no-untyped-def]
+    """t[i0:i1] non-decreasing (and so free of NaN)?"""
+    if i1 - i0 < 2:
+        return i1 - i0 < 1 or t[i0] == t[i0]
+    a = t[i0:i1 - 1]
+    b = t[i0 + 1:i1]
+    bad = 0
+    for k in range(np.uint64(a.shape[0])):
+        bad += 0 if b[k] >= a[k] else 1
+    return bad == 0
+
+
+def _fall_weights(pw, d):  # type: ignore[no-untyped-def]
+    """fw[j] = j! / (j - d)! for d <= j < pw (the factors of the d-th derivative's Horner)."""
+    fw = np.zeros(max(pw, 1))
+    for j in range(d, pw):
+        f = 1.0
+        for i in range(d):
+            f *= j - i
+        fw[j] = f
+    return fw
+
+
+def _newton_ref(s, c1, c2, c3, u):  # type: ignore[no-untyped-def]
+    """The reference's safeguarded Newton iteration for x(u) = s (normalised), from u."""
+    lo = 0.0
+    hi = 1.0
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    for _ in range(100):
+        f = ((c3 * u + c2) * u + c1) * u - s
+        fp = (c3x3 * u + c2x2) * u + c1
+        if f > 0:
+            hi = u
+        else:
+            lo = u
+        un = u - f / fp
+        if not (un > lo and un < hi):
+            un = 0.5 * (lo + hi)
+        if abs(f) <= 1e-15:
+            return u
+        if abs(un - u) <= 1e-16 or hi - lo <= 1e-16:
+            return un
+        u = un
+    return u
+
+
+def _bez_consts(x0, x1, x2, x3):  # type: ignore[no-untyped-def]
+    """h = x3 - x0 and the normalised x cubic s(u) = c1 u + c2 u^2 + c3 u^3, as the reference."""
+    h = x3 - x0
+    a = (x1 - x0) / h
+    b = (x2 - x0) / h
+    return h, 3 * a, 3 * b - 6 * a, 1 + 3 * a - 3 * b
+
+
+def _bez_y(u, d, py0, py1, py2, py3, px1, px2, px3):  # type: ignore[no-untyped-def]
+    """y (d = 0) or d y / d t^d (chain rule through x(u)) at parameter u, the reference's way."""
+    if d == 0:
+        return ((py3 * u + py2) * u + py1) * u + py0
+    x1 = (px3 * 3 * u + px2 * 2) * u + px1
+    y1 = (py3 * 3 * u + py2 * 2) * u + py1
+    if d == 1:
+        return y1 / x1
+    x2 = px3 * 6 * u + px2 * 2
+    y2 = py3 * 6 * u + py2 * 2
+    nn = y2 * x1 - y1 * x2
+    if d == 2:
+        return nn / (x1 * x1 * x1)
+    x3 = px3 * 6
+    y3 = py3 * 6
+    n_u = y3 * x1 - y1 * x3
+    return (n_u * x1 - 3 * nn * x2) / (x1 * x1 * x1 * x1 * x1)
+
+
+def _bez_eval(coef, s, x, d):  # type: ignore[no-untyped-def]
+    """Bezier row s at time x the reference's way: Newton from s = (x - x0) / h clipped to [0, 1].
+
+    Columns 8..15 of a kernel coefficient row hold the power coefficients of y and x in u,
+    computed by the reference's own ``_bezier_power`` (so that even where they lose digits to
+    cancellation, near-vertical handles far from t = 0, they are the reference's digits).
+    """
+    x0 = coef[s, 0]
+    h, c1, c2, c3 = _bez_consts(x0, coef[s, 1], coef[s, 2], coef[s, 3])
+    v = (x - x0) / h
+    v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+    u = _newton_ref(v, c1, c2, c3, v)
+    return _bez_y(u, d, coef[s, 8], coef[s, 9], coef[s, 10], coef[s, 11], coef[s, 13], coef[s, 14],
+                  coef[s, 15])
+
+
+def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta):  # type: ignore[no-untyped-def]
+    """The end rule of a sample outside [t0, t1): (direct, value, mapped time, sign, offset).
+
+    ``direct``: the rule gives the value itself (constant, linear, or past a cycle count);
+    otherwise the sample is the segment value at the mapped time, times sign, plus offset.
+    """
+    rule = mode
+    if post:
+        dist = x - t1
+        anchor = t1
+    else:
+        dist = t0 - x
+        anchor = t0
+    if mode == _CYCLE or mode == _CYCLE_OFFSET or mode == _OSCILLATE:
+        period = t1 - t0
+        if period > 0:
+            k = np.ceil(dist / period)
+            if post and dist == 0:
+                k = 0.0
+            if k < 0.0:
+                k = 0.0
+            if count > 0 and k > count:
+                rule = _LINEAR if beyond == _LINEAR else _CONSTANT
+            else:
+                r = dist - (k - 1) * period
+                refl = mode == _OSCILLATE and np.fmod(k, 2.0) == 1.0
+                if refl:
+                    tm = t1 - r if post else t0 + r
+                else:
+                    tm = x - k * period if post else x + k * period
+                if tm < t0:
+                    tm = t0
+                elif tm > t1:
+                    tm = t1
+                sgn = -1.0 if (refl and d % 2 == 1) else 1.0
+                off = ((k if post else -k) * delta) if mode == _CYCLE_OFFSET else 0.0
+                return False, 0.0, tm, sgn, off
+        else:
+            rule = _CONSTANT
+    if rule == _CONSTANT:
+        return True, (value if d == 0 else 0.0), x, 1.0, 0.0
+    if rule == _LINEAR:
+        if d == 0:
+            return True, value + slope * (x - anchor), x, 1.0, 0.0
+        return True, (slope if d == 1 else 0.0), x, 1.0, 0.0
+    return False, 0.0, x, 1.0, 0.0  # EXTEND: the end segment, continued
+
+
+def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
+             fw):  # type: ignore[no-untyped-def]
+    """Channel c at t[i0:i1], sample by sample (any order, NaN, outside the keyed range)."""
+    t0 = ext[c, _T0]
+    t1 = ext[c, _T1]
+    inv_w = ext[c, _INV_W]
+    post_mode = int(ext[c, _POST_MODE])
+    post_value = ext[c, _POST_VALUE]
+    nb = 2 * n
+    hint = -1
+    for i in range(i0, i1):
+        x = t[i]
+        tm = x
+        sgn = 1.0
+        off = 0.0
+        if not (t0 <= x < t1):
+            if x != x:
+                orow[i] = _NAN
+                continue
+            direct = False
+            v = 0.0
+            if x > t1 or (x == t1 and d == 0):
+                # (the last key's value is the post rule's; its derivatives the last segment's)
+                direct, v, tm, sgn, off = _map(x, d, t0, t1, True, post_mode, post_value, ext[c, _POST_SLOPE],
+                                               ext[c, _POST_COUNT], int(ext[c, _POST_BEYOND]), ext[c, _DELTA])
+            elif x < t0:
+                direct, v, tm, sgn, off = _map(x, d, t0, t1, False, int(ext[c, _PRE_MODE]),
+                                               ext[c, _PRE_VALUE], ext[c, _PRE_SLOPE], ext[c, _PRE_COUNT],
+                                               int(ext[c, _PRE_BEYOND]), ext[c, _PRE_DELTA])
+            if direct:
+                orow[i] = v
+                continue
+        # the segment holding tm: the previous one or its successor, else the bucket table
+        j = -1
+        if hint >= 0 and breaks[b0 + hint] <= tm:
+            if tm < breaks[b0 + hint + 1]:
+                j = hint
+            elif hint + 2 <= n and tm < breaks[b0 + hint + 2]:
+                j = hint + 1
+        if j < 0:
+            qb = (tm - t0) * inv_w
+            if not qb >= 0.0:
+                qb = 0.0
+            if qb > nb - 1:
+                qb = nb - 1.0
+            kb = int(qb)
+            lo = int(bstart[bo + kb])
+            hi = int(bstart[bo + kb + 1])
+            while lo < hi:
+                mid = (lo + hi + 1) >> 1
+                if breaks[b0 + mid] <= tm:
+                    lo = mid
+                else:
+                    hi = mid - 1
+            while lo > 0 and tm < breaks[b0 + lo]:
+                lo -= 1
+            while lo < n - 1 and tm >= breaks[b0 + lo + 1]:
+                lo += 1
+            j = lo
+        s = s0 + j
+        left = breaks[b0 + j]
+        if kinds[s] == _BEZIER:
+            val = _bez_eval(coef, s, tm, d)
+        else:
+            u = tm - left
+            val = 0.0
+            for jj in range(pw - 1, d - 1, -1):
+                val = val * u + coef[s, jj] * fw[jj]
+        if d == 0:
+            if tm == t1 and post_mode != _EXTEND:
+                val = post_value
+            kvs = kv[s]
+            if tm == left and math.isfinite(kvs):
+                val = kvs
+            orow[i] = val * sgn + off
+        else:
+            orow[i] = val * sgn + 0.0
+        if use_hint:
+            hint = j
+
+
+def _poly_span(t, orow, i, e, left, coef, s, pw, d, fw):  # type: ignore[no-untyped-def]
+    """POLY segment s (left breakpoint ``left``) at t[i:e], wherever those are (EXTEND)."""
+    if pw <= 4:
+        a0 = coef[s, d] * fw[d] if d < pw else 0.0
+        a1 = coef[s, d + 1] * fw[d + 1] if d + 1 < pw else 0.0
+        a2 = coef[s, d + 2] * fw[d + 2] if d + 2 < pw else 0.0
+        a3 = coef[s, d + 3] * fw[d + 3] if d + 3 < pw else 0.0
+        for k in range(np.uint64(i), np.uint64(e)):
+            u = t[k] - left
+            orow[k] = ((a3 * u + a2) * u + a1) * u + a0
+    else:
+        for k in range(np.uint64(i), np.uint64(e)):
+            u = t[k] - left
+            acc = 0.0
+            for jj in range(pw - 1, d - 1, -1):
+                acc = acc * u + coef[s, jj] * fw[jj]
+            orow[k] = acc
+
+
+def _fill_rule(t, orow, i, e, d, mode, anchor, value, slope):  # type: ignore[no-untyped-def]
+    """A constant or linear end rule over t[i:e] (sorted, no NaN, all on that side)."""
+    if mode == _LINEAR and d == 0:
+        for k in range(np.uint64(i), np.uint64(e)):
+            orow[k] = value + slope * (t[k] - anchor)
+    else:
+        v = value if d == 0 else (slope if (d == 1 and mode == _LINEAR) else 0.0)
+        for k in range(np.uint64(i), np.uint64(e)):
+            orow[k] = v
+
+
+def _bez_y_run(orow, lo, hi, d, py0, py1, py2, py3, px1, px2, px3):  # type: ignore[no-untyped-def]
+    """orow[lo:hi] holds parameters u: replace them by y(u) or its d-th time derivative, one loop
+    per order (a branch on d inside the loop would be if-converted: every order's divisions)."""
+    if d == 0:
+        for k in range(np.uint64(lo), np.uint64(hi)):
+            u = orow[k]
+            orow[k] = ((py3 * u + py2) * u + py1) * u + py0
+    elif d == 1:
+        for k in range(np.uint64(lo), np.uint64(hi)):
+            u = orow[k]
+            orow[k] = ((py3 * 3 * u + py2 * 2) * u + py1) / ((px3 * 3 * u + px2 * 2) * u + px1)
+    elif d == 2:
+        for k in range(np.uint64(lo), np.uint64(hi)):
+            orow[k] = _bez_y(orow[k], 2, py0, py1, py2, py3, px1, px2, px3)
+    else:
+        for k in range(np.uint64(lo), np.uint64(hi)):
+            orow[k] = _bez_y(orow[k], 3, py0, py1, py2, py3, px1, px2, px3)
+
+
+def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
+    """Samples t[i:e], all inside BEZIER segment s: node table + fixed Newton steps (see top).
+
+    (Hot loops run over unsigned indices: with signed ones numba must allow for negative
+    indices, and LLVM then vectorises the loads and stores as gathers and scatters.)
+    """
+    x0 = coef[s, 0]
+    h, c1, c2, c3 = _bez_consts(x0, coef[s, 1], coef[s, 2], coef[s, 3])
+    py0 = coef[s, 8]
+    py1 = coef[s, 9]
+    py2 = coef[s, 10]
+    py3 = coef[s, 11]
+    px1 = coef[s, 13]
+    px2 = coef[s, 14]
+    px3 = coef[s, 15]
+    n = e - i
+    # min over [0, 1] of x'(u) / h = c1 + 2 c2 u + 3 c3 u^2: near 0 (a near-vertical handle, a
+    # cusp in x) the result is ill-conditioned and any other solver would differ from the
+    # reference by more than 1e-12: there, the reference's own iteration, sample by sample
+    qmin = min(c1, c1 + 2 * c2 + 3 * c3)
+    if c3 > 0:
+        uv = -c2 / (3 * c3)
+        if 0 < uv < 1:
+            qmin = min(qmin, c1 - c2 * c2 / (3 * c3))
+    if n < 8 or not qmin >= _WELL_CONDITIONED:
+        for k in range(i, e):
+            orow[k] = _bez_eval(coef, s, t[k], d)
+        return
+    # nodes: u at s = q / kn, by fixed Newton steps from u = s (independent: they pipeline);
+    # the few that have not settled by then by the safeguarded iteration (they only seed guesses)
+    kn = 16 if n >= 512 else (8 if n >= 128 else (4 if n >= 32 else (2 if n >= 16 else 1)))
+    w = 1.0 / kn
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    for q in range(kn + 1):
+        v = q * w
+        u = v
+        step = 0.0
+        for _ in range(6):
+            un = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
+            un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+            step = abs(un - u)
+            u = un
+        nodes[q] = u if step <= 1e-9 else _newton_ref(v, c1, c2, c3, v)
+    lo = i
+    for q in range(kn):
+        # the sub-run of samples with s about in [q w, (q + 1) w) (only the guess depends on it)
+        hi = e if q == kn - 1 else _first_ge(t, lo, e, x0 + h * ((q + 1) * w))
+        # initial guess: the cubic Hermite interpolant of u(s) over the node interval, in
+        # r = (s - q w) / w: u0 + m0 r + g2 r^2 + g3 r^3 with m = w / x'(u) (normalised)
+        u0 = nodes[q]
+        u1 = nodes[q + 1]
+        m0 = w / (c1 + (c2x2 + c3x3 * u0) * u0)
+        m1 = w / (c1 + (c2x2 + c3x3 * u1) * u1)
+        g2 = 3 * (u1 - u0) - 2 * m0 - m1
+        g3 = 2 * (u0 - u1) + m0 + m1
+        sq = q * w
+        nbad = 0
+        if kn >= 16:
+            # guess good to ~1e-6: a Newton step, then chord steps with the same slope
+            # (e_{n+1} ~ e_n * C e_0): one division per sample
+            for k in range(np.uint64(lo), np.uint64(hi)):
+                v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
+                v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+                r = (v - sq) * kn
+                u = ((g3 * r + g2) * r + m0) * r + u0
+                rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+                for _ in range(3):
+                    u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+                    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+                un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+                un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+                ok = abs(un - u) <= _NEWTON_ACCEPT
+                orow[k] = un if ok else _NAN
+                nbad += 0 if ok else 1
+        else:
+            # coarser guess: a Newton step, the slope again, then chord steps with it
+            for k in range(np.uint64(lo), np.uint64(hi)):
+                v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
+                v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+                r = (v - sq) * kn
+                u = ((g3 * r + g2) * r + m0) * r + u0
+                u = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
+                u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+                rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+                for _ in range(2):
+                    u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+                    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+                un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+                un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+                ok = abs(un - u) <= _NEWTON_ACCEPT
+                orow[k] = un if ok else _NAN
+                nbad += 0 if ok else 1
+        # orow[lo:hi] holds u (NaN: not accepted): y or its derivative, then the rejected samples
+        _bez_y_run(orow, lo, hi, d, py0, py1, py2, py3, px1, px2, px3)
+        if nbad:
+            for k in range(lo, hi):
+                if orow[k] != orow[k]:
+                    orow[k] = _bez_eval(coef, s, t[k], d)
+        lo = hi
+
+
+def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, fw,
+          nodes):  # type: ignore[no-untyped-def]
+    """Channel c at times t[i0:i1] into out[c, i0:i1]; sorted times segment by segment (run ends
+    guessed as if the times were uniform with 1 / step = ``inv_dt`` > 0, else by galloping)."""
+    if int(ext[c, _FLAGS]) & _SKIP:
+        return
+    orow = out[c]
+    s0 = seg_offsets[c]
+    n = seg_offsets[c + 1] - s0
+    b0 = s0 + c
+    bo = boffs[c]
+    if not srt:
+        _samples(c, i0, i1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        return
+    t0 = ext[c, _T0]
+    t1 = ext[c, _T1]
+    ta = t[i0]
+    if inv_dt > 0:
+        p = _first_ge_u(t, i0, i1, t0, ta, i0, inv_dt)
+        q = _first_ge_u(t, p, i1, t1, ta, i0, inv_dt)
+    else:
+        p = _first_ge(t, i0, i1, t0)
+        q = _first_ge(t, p, i1, t1)
+    if p > i0:
+        mode = int(ext[c, _PRE_MODE])
+        if mode == _CONSTANT or mode == _LINEAR:
+            _fill_rule(t, orow, i0, p, d, mode, t0, ext[c, _PRE_VALUE], ext[c, _PRE_SLOPE])
+        elif mode == _EXTEND and kinds[s0] != _BEZIER:
+            _poly_span(t, orow, i0, p, t0, coef, s0, pw, d, fw)  # the first polynomial, continued
+        else:
+            _samples(c, i0, p, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+    if p < q:
+        j = _find(breaks, b0, n, t[p], -1, bstart, bo, t0, ext[c, _INV_W])
+        i = p
+        while i < q:
+            # e: the end of the run of samples in segment j (galloping search)
+            if j >= n - 1:
+                e = q
+            elif inv_dt > 0:
+                e = _first_ge_u(t, i, q, breaks[b0 + j + 1], ta, i0, inv_dt)
+            else:
+                right = breaks[b0 + j + 1]
+                if t[i] >= right:
+                    e = i
+                else:
+                    lo = i
+                    step = 1
+                    hi = q
+                    while True:
+                        nxt = lo + step
+                        if nxt >= q:
+                            break
+                        if t[nxt] >= right:
+                            hi = nxt
+                            break
+                        lo = nxt
+                        step *= 2
+                    lo += 1
+                    while lo < hi:
+                        mid = (lo + hi) >> 1
+                        if t[mid] < right:
+                            lo = mid + 1
+                        else:
+                            hi = mid
+                    e = lo
+            if e > i:
+                s = s0 + j
+                left = breaks[b0 + j]
+                if kinds[s] == _BEZIER:
+                    _bez_run(t, orow, i, e, coef, s, d, nodes)
+                elif pw <= 4:
+                    # the derivative's coefficients, then a loop that vectorises
+                    a0 = coef[s, d] * fw[d] if d < pw else 0.0
+                    a1 = coef[s, d + 1] * fw[d + 1] if d + 1 < pw else 0.0
+                    a2 = coef[s, d + 2] * fw[d + 2] if d + 2 < pw else 0.0
+                    a3 = coef[s, d + 3] * fw[d + 3] if d + 3 < pw else 0.0
+                    for k in range(np.uint64(i), np.uint64(e)):
+                        u = t[k] - left
+                        orow[k] = ((a3 * u + a2) * u + a1) * u + a0
+                else:
+                    for k in range(np.uint64(i), np.uint64(e)):
+                        u = t[k] - left
+                        acc = 0.0
+                        for jj in range(pw - 1, d - 1, -1):
+                            acc = acc * u + coef[s, jj] * fw[jj]
+                        orow[k] = acc
+                if d == 0:
+                    kvs = kv[s]
+                    if math.isfinite(kvs):
+                        k = i
+                        while k < e and t[k] == left:
+                            orow[k] = kvs
+                            k += 1
+            i = e
+            j += 1
+    if q < i1:
+        mode = int(ext[c, _POST_MODE])
+        if mode == _CONSTANT or mode == _LINEAR:
+            # (at t1 itself a derivative is the last segment's: those few go sample by sample)
+            r = q
+            if d > 0:
+                while r < i1 and t[r] == t1:
+                    r += 1
+                if r > q:
+                    _samples(c, q, r, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo,
+                             pw, fw)
+            _fill_rule(t, orow, r, i1, d, mode, t1, ext[c, _POST_VALUE], ext[c, _POST_SLOPE])
+        elif mode == _EXTEND and kinds[s0 + n - 1] != _BEZIER:
+            # the last polynomial, continued (at t1 too: EXTEND has no post value)
+            _poly_span(t, orow, q, i1, breaks[b0 + n - 1], coef, s0 + n - 1, pw, d, fw)
+        else:
+            _samples(c, q, i1, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+
+
+def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, c0, c1, i0, i1,
+           chunk):  # type: ignore[no-untyped-def]
+    """Channels c0..c1 at times t[i0:i1] into out: blocks of ``chunk`` times, each checked for
+    order once, then evaluated for every channel."""
+    fw = _fall_weights(pw, d)
+    nodes = np.empty(17)
+    for j0 in range(i0, i1, chunk):
+        j1 = min(i1, j0 + chunk)
+        srt = _is_sorted(t, j0, j1)
+        inv_dt = 0.0
+        if srt and j1 - j0 > 1 and t[j1 - 1] > t[j0]:
+            inv_dt = (j1 - j0 - 1) / (t[j1 - 1] - t[j0])
+        for c in range(c0, c1):
+            _item(c, j0, j1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs,
+                  pw, fw, nodes)
+
+
+def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
+    """One channel packed in one array (see _pack_scalar) at one time; holds the GIL (it uses
+    the array's last two slots as the sample's input and output)."""
+    n = int(pk[0])
+    w = int(pk[1])
+    pw = int(pk[2])
+    o = 3 + max(pw, 1)
+    fw = pk[3:o]
+    ext = pk[o:o + _NEXT].reshape((1, _NEXT))
+    o += _NEXT
+    breaks = pk[o:o + n + 1]
+    o += n + 1
+    kinds = pk[o:o + n]
+    o += n
+    kv = pk[o:o + n]
+    o += n
+    bstart = pk[o:o + 2 * n + 1]
+    o += 2 * n + 1
+    coef = pk[o:o + n * w].reshape((n, w))
+    o += n * w
+    io = pk[o:o + 2]
+    io[0] = x
+    if d > 0:
+        fw = _fall_weights(pw, d)
+    _samples(0, 0, 1, False, io, io[1:], d, ext, breaks, kinds, coef, kv, 0, n, 0, bstart, 0, pw, fw)
+    return io[1]
+
+
+_HELPERS = ("_find", "_first_ge", "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref",
+            "_bez_consts", "_bez_y", "_bez_eval", "_map", "_samples", "_poly_span", "_fill_rule",
+            "_bez_y_run", "_bez_run", "_item")
+
+
+# ------------------------------------------------------------------------------------------------
+# loading
+# ------------------------------------------------------------------------------------------------
+
+
+class _State:
+    loaded = False
+    failed: str | None = None
+    load_seconds = 0.0
+    numpy_seconds = 0.0
+    drive: Any = None
+    pool: Any = None
+    pool_pid = 0
+    serial_until = 0.0  # perf_counter time before which calls run on the calling thread only
+    backoff = 0.05
+    scalar: Any = None
+    buckets: Any = None
+    threads = 1
+
+
+_LOAD_LOCK = threading.Lock()
+
+
+def enabled() -> bool:
+    """False when ``MOTIONCURVES_KERNELS=0`` (or numba's JIT is disabled)."""
+    return os.environ.get("MOTIONCURVES_KERNELS", "auto").strip().lower() not in ("0", "off", "false", "no")
+
+
+def load() -> bool:
+    """Import numba and compile (or load from the cache) the kernels; True when available.
+
+    Idempotent and thread safe. The time it took is :func:`stats`\\ ``()["load_seconds"]``.
+    """
+    if _State.loaded:
+        return True
+    if _State.failed is not None or not enabled():
+        return False
+    with _LOAD_LOCK:
+        if _State.loaded or _State.failed is not None:
+            return _State.loaded
+        start = time.perf_counter()
+        try:
+            _compile()
+        except Exception as e:  # pragma: no cover - depends on the installation
+            first = str(e).strip().splitlines()[0] if str(e).strip() else ""
+            _State.failed = f"{type(e).__name__}: {first}"[:300]
+            return False
+        _State.load_seconds = time.perf_counter() - start
+        _State.loaded = True
+        return True
+
+
+def _compile() -> None:
+    import numba
+
+    from . import extrapolation as ex
+    from . import piecewise as pw
+
+    if getattr(numba.config, "DISABLE_JIT", False):
+        raise RuntimeError("numba's JIT is disabled (NUMBA_DISABLE_JIT)")
+    codes = (pw.POLY, pw.BEZIER, pw.EASING, ex.CONSTANT, ex.LINEAR, ex.CYCLE, ex.CYCLE_OFFSET, ex.OSCILLATE,
+             ex.EXTEND)
+    if codes != (_POLY, _BEZIER, _EASING, _CONSTANT, _LINEAR, _CYCLE, _CYCLE_OFFSET, _OSCILLATE, _EXTEND):
+        raise RuntimeError("engine codes changed: update motioncurves._kernels")
+    g = globals()
+    opts: dict[str, Any] = {"cache": True, "error_model": "numpy", "nogil": True}
+    for name in _HELPERS:
+        if not isinstance(g[name], numba.core.registry.CPUDispatcher):
+            g[name] = numba.njit(**opts)(g[name])
+    f8, i8 = numba.float64, numba.int64
+    sig = numba.void(f8[::1], f8[:, ::1], i8, f8[:, ::1], f8[::1], numba.int8[::1], f8[:, ::1], f8[::1],
+                     i8[::1], i8[::1], i8[::1], i8, i8, i8, i8, i8, i8)
+    _State.drive = numba.njit(sig, **opts)(_drive)
+    _State.scalar = numba.njit(f8(f8[::1], f8, i8), cache=True, error_model="numpy")(_scalar)
+    _State.buckets = numba.njit(numba.void(f8[::1], i8[::1], i8[::1], i8[::1]), **opts)(_build_buckets)
+    _State.threads = _threads()
+
+
+def stats() -> dict[str, Any]:
+    """Whether the kernels are loaded, why not, and what loading them cost."""
+    return {"enabled": enabled(), "loaded": _State.loaded, "failed": _State.failed,
+            "load_seconds": _State.load_seconds, "numpy_seconds": _State.numpy_seconds,
+            "threads": _State.threads}
+
+
+def note_numpy_seconds(seconds: float) -> None:
+    """``evaluate(fast=None)`` reports the time its numpy path took (see LOAD_SECONDS)."""
+    _State.numpy_seconds += seconds
+
+
+def _want(work: int, required: bool) -> bool:
+    """Decide whether to use (and if need be load) the kernels for ``work`` samples."""
+    if not enabled():
+        if required:
+            raise RuntimeError("compiled kernels are disabled (MOTIONCURVES_KERNELS=0)")
+        return False
+    if _State.loaded:
+        return True
     if required:
-        raise RuntimeError("compiled kernels are not available in this build")
+        if not load():
+            raise RuntimeError(f"compiled kernels are not available: {_State.failed}")
+        return True
+    if _State.failed is not None:
+        return False
+    if work >= LOAD_WORK or _State.numpy_seconds >= LOAD_SECONDS:
+        return load()
     return False
+
+
+# ------------------------------------------------------------------------------------------------
+# per-table preparation (cached in table.extras)
+# ------------------------------------------------------------------------------------------------
+
+
+class _Prep:
+    """A table's arrays as the kernels take them (``tb``), and what the dispatch needs."""
+
+    __slots__ = ("tb", "skip", "any_run", "n_channels")
+
+    def __init__(self, table: Any) -> None:
+        seg_offsets = np.ascontiguousarray(table.seg_offsets, dtype=np.int64)
+        breaks = np.ascontiguousarray(table.breaks, dtype=np.float64)
+        kinds = np.ascontiguousarray(table.kinds, dtype=np.int8)
+        coef = np.ascontiguousarray(table.coef, dtype=np.float64)
+        if coef.ndim != 2:
+            coef = coef.reshape(len(kinds), -1)
+        C = len(seg_offsets) - 1
+        counts = np.diff(seg_offsets)
+        boff = seg_offsets + np.arange(C + 1)
+        t0 = breaks[boff[:-1]]
+        t1 = breaks[boff[1:] - 1]
+        ext = np.zeros((C, _NEXT))
+        ext[:, _T0] = t0
+        ext[:, _T1] = t1
+        for col, name in ((_PRE_MODE, "pre_mode"), (_POST_MODE, "post_mode"), (_PRE_VALUE, "pre_value"),
+                          (_POST_VALUE, "post_value"), (_PRE_SLOPE, "pre_slope"), (_POST_SLOPE, "post_slope"),
+                          (_PRE_COUNT, "pre_count"), (_POST_COUNT, "post_count"), (_PRE_BEYOND, "pre_beyond"),
+                          (_POST_BEYOND, "post_beyond"), (_DELTA, "cycle_delta")):
+            ext[:, col] = np.asarray(getattr(table, name), dtype=np.float64)
+        pre_delta = getattr(table, "pre_cycle_delta", None)
+        ext[:, _PRE_DELTA] = ext[:, _DELTA] if pre_delta is None else np.asarray(pre_delta, dtype=np.float64)
+        starts = seg_offsets[:-1]
+        has_eas = np.maximum.reduceat((kinds == _EASING).astype(np.int8), starts) > 0
+        has_bez = np.maximum.reduceat((kinds == _BEZIER).astype(np.int8), starts) > 0
+        ext[:, _FLAGS] = np.where(has_eas, _SKIP, 0)
+        ext[:, _INV_W] = 2 * counts / (t1 - t0)
+        # bucket tables: 2 n + 1 entries per channel
+        boffs = np.concatenate([[0], np.cumsum(2 * counts + 1)]).astype(np.int64)
+        bstart = np.zeros(int(boffs[-1]), dtype=np.int64)
+        _State.buckets(breaks, seg_offsets, boffs, bstart)
+        poly = kinds == _POLY
+        pw = 1
+        if poly.any():
+            nz = np.flatnonzero(np.any(coef[poly] != 0, axis=0))
+            pw = int(nz[-1]) + 1 if len(nz) else 1
+        if has_bez.any():
+            # kernel rows: columns 8..15 of a Bezier row are the reference's power coefficients
+            from .piecewise import _bezier_power
+
+            wide = np.zeros((len(kinds), max(coef.shape[1], 16)))
+            wide[:, :coef.shape[1]] = coef
+            bez = np.flatnonzero(kinds == _BEZIER)
+            wide[bez, 8:12] = _bezier_power(coef[bez, 4:8])
+            wide[bez, 12:16] = _bezier_power(coef[bez, 0:4])
+            coef = wide
+        kv = np.ascontiguousarray(table.knot_values, dtype=np.float64)
+        self.tb = (ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw)  # the kernels' arguments
+        self.skip = np.flatnonzero(has_eas)
+        self.any_run = len(self.skip) < C
+        self.n_channels = C
+
+
+def _prep(table: Any) -> _Prep:
+    p = table.extras.get("_kernels_prep")
+    if p is None:
+        p = _Prep(table)
+        table.extras["_kernels_prep"] = p
+    return p  # type: ignore[no-any-return]
+
+
+# ------------------------------------------------------------------------------------------------
+# entry points
+# ------------------------------------------------------------------------------------------------
+
+
+def _threads() -> int:
+    env = os.environ.get("MOTIONCURVES_THREADS", "").strip()
+    if env.isdigit():
+        return max(1, int(env))
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class _Job:
+    """Tasks shared by the calling thread and pool threads.
+
+    Each thread takes the next task until none is left; the caller then waits only for the
+    tasks that were started. A pool thread that wakes up late (its core busy with another
+    process) finds nothing left and costs nothing: a parallel call is never slower than a serial
+    one by more than the hand-off, unlike a fork-join parallel loop, whose barrier waits for every
+    worker to be scheduled (milliseconds on a loaded machine).
+    """
+
+    __slots__ = ("args", "tasks", "next", "running", "cond", "error")
+
+    def __init__(self, args: tuple[Any, ...], tasks: list[tuple[int, int, int, int]]) -> None:
+        self.args = args
+        self.tasks = tasks
+        self.next = 0
+        self.running = 0
+        self.cond = threading.Condition()
+        self.error: BaseException | None = None
+
+    def work(self) -> None:
+        drive = _State.drive
+        while True:
+            with self.cond:
+                if self.next >= len(self.tasks) or self.error is not None:
+                    return
+                task = self.tasks[self.next]
+                self.next += 1
+                self.running += 1
+            try:
+                drive(*self.args, *task, TIME_BLOCK)
+            except BaseException as e:  # pragma: no cover - the kernels do not raise
+                with self.cond:
+                    self.error = e
+            finally:
+                with self.cond:
+                    self.running -= 1
+                    self.cond.notify_all()
+
+    def run(self, pool: Any, helpers: int) -> None:
+        start = time.perf_counter()
+        for _ in range(helpers):
+            pool.submit(self.work)
+        self.work()
+        mine = time.perf_counter()
+        with self.cond:
+            while self.running:
+                self.cond.wait()
+        late = time.perf_counter() - mine
+        # a helper that took a task and was then preempted (the machine busy with other
+        # processes) made us wait: run serially for a while (doubling while it recurs)
+        if late > max(0.25 * (mine - start), 2e-4):
+            _State.serial_until = time.perf_counter() + _State.backoff
+            _State.backoff = min(2.0 * _State.backoff, 5.0)
+        else:
+            _State.backoff = max(0.5 * _State.backoff, 0.05)
+        if self.error is not None:  # pragma: no cover
+            raise self.error
+
+
+def _pool() -> Any:
+    pid = os.getpid()
+    if _State.pool is None or _State.pool_pid != pid:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _State.pool = ThreadPoolExecutor(max_workers=max(1, _State.threads - 1),
+                                         thread_name_prefix="motioncurves-kernels")
+        _State.pool_pid = pid
+    return _State.pool
+
+
+def _tasks(C: int, m: int, nth: int) -> list[tuple[int, int, int, int]]:
+    """Split C channels x m times into about 8 tasks per thread (channel blocks, or time blocks
+    of at least 8192 samples when there are few channels)."""
+    want = 8 * nth
+    if C >= want:
+        edges = np.linspace(0, C, want + 1).astype(np.int64)
+        return [(int(a), int(b), 0, m) for a, b in zip(edges[:-1], edges[1:], strict=True) if b > a]
+    pieces = max(1, min(-(-want // C), m // 8192))
+    edges = np.linspace(0, m, pieces + 1).astype(np.int64)
+    return [(c, c + 1, int(a), int(b)) for c in range(C) for a, b in zip(edges[:-1], edges[1:], strict=True)
+            if b > a]
+
+
+def evaluate_into(table: Any, t: np.ndarray, derivative: int, out: np.ndarray,
+                  required: bool = False) -> bool:
+    """Fill ``out`` (C, m) with every channel of ``table`` at ``t`` (m,); False: not done here.
+
+    ``t`` must be contiguous float64 and ``derivative`` valid (``evaluate`` checks both).
+    """
+    C, m = out.shape
+    if not _want(C * m, required):
+        return False
+    p = _prep(table)
+    d = int(derivative)
+    if p.any_run:
+        target = out if out.flags.c_contiguous else np.empty((C, m))
+        args = (t, target, d, *p.tb)
+        nth = _State.threads
+        if C * m < PARALLEL_WORK or nth == 1 or time.perf_counter() < _State.serial_until:
+            _State.drive(*args, 0, C, 0, m, TIME_BLOCK)
+        else:
+            tasks = _tasks(C, m, nth)
+            if len(tasks) == 1:
+                _State.drive(*args, *tasks[0], TIME_BLOCK)
+            else:
+                _Job(args, tasks).run(_pool(), nth - 1)
+        if target is not out:
+            out[...] = target
+    if len(p.skip):
+        from .piecewise import CHUNK, _evaluate_pairs
+
+        for c in p.skip:
+            for i0 in range(0, m, CHUNK):
+                tt = t[i0:i0 + CHUNK]
+                out[c, i0:i0 + CHUNK] = _evaluate_pairs(table, np.full(len(tt), c, np.int64), tt, d)
+    return True
+
+
+class _Scalar(functools.partial):  # type: ignore[type-arg]
+    """``f(time, derivative)`` for one channel: the compiled scalar kernel bound to its data."""
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        return _rebuild_scalar, (self.args[0],)
+
+
+def _rebuild_scalar(pk: np.ndarray) -> None:
+    """Unpickled as None: ``scalar_evaluator`` rebuilds it on the first scalar call (so that
+    unpickling never loads the kernels)."""
+    return None
+
+
+def _pack_scalar(p: _Prep) -> np.ndarray:
+    """One channel's arrays in one float64 array (the layout ``_scalar`` unpacks), plus two
+    slots for the sample's time and value."""
+    ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw = p.tb
+    n, w = coef.shape
+    return np.concatenate([np.array([n, w, pw], dtype=np.float64), np.ones(max(pw, 1)), ext[0], breaks,
+                           kinds.astype(np.float64), kv, bstart.astype(np.float64), coef.ravel(),
+                           np.zeros(2)])
+
+
+def scalar_evaluator(table: Any) -> Any:
+    """A fast ``f(time, derivative)`` for a one-channel table, False if there is none for it,
+    None if there is none yet (the kernels are not loaded; the call counts towards loading them).
+
+    The result is cached in ``table.extras["scalar"]`` (except None). ``f`` takes a float time
+    and a derivative order 0..3 and returns a float, as ``evaluate`` would.
+    """
+    ex = table.extras
+    sc = ex.get("scalar")
+    if sc is not None:
+        return sc
+    if not _State.loaded and not _want(1, False):
+        return False if (_State.failed is not None or not enabled()) else None
+    p = _prep(table)
+    if table.n_channels != 1 or len(p.skip):
+        ex["scalar"] = False
+        return False
+    sc = _Scalar(_State.scalar, _pack_scalar(p))
+    ex["scalar"] = sc
+    return sc

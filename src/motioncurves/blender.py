@@ -150,9 +150,9 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
     for side, e in (("pre", curve.pre), ("post", curve.post)):
         if e.slope is not None:
             probe = curve.replace(**{side: type(e)("linear")})
-            from .io.usd import _end_slopes
+            from .curve import end_slopes
 
-            natural = _end_slopes(probe, hin, hout)[0 if side == "pre" else 1]
+            natural = end_slopes(probe, hin, hout)[0 if side == "pre" else 1]
             if not math.isclose(natural, e.slope, rel_tol=1e-9, abs_tol=1e-12):
                 raise FormatError(f"Blender's linear extrapolation follows the end key; it cannot hold the {side} "
                                   f"slope {e.slope!r} (the end key gives {natural!r})", channel=name, field=side)

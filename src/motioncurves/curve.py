@@ -41,7 +41,8 @@ _EASING_SET = frozenset(EASINGS)
 _TANGENT_SET = frozenset(TANGENTS)
 AUTO_SMOOTHING = ("none", "continuous_acceleration")
 
-__all__ = ["Curve", "anti_regression", "ANTI_REGRESSION", "AUTO_SMOOTHING"]
+__all__ = ["Curve", "anti_regression", "anti_regression_arrays", "end_slopes", "rescale_handle", "ANTI_REGRESSION",
+           "AUTO_SMOOTHING"]
 
 
 #: Ts keeps repaired tangents this fraction of the segment inside the monotonicity limit, so that
@@ -329,7 +330,7 @@ def _slope(h: np.ndarray) -> float:
     return float(h[1] / h[0]) if h[0] != 0 else 0.0
 
 
-def _end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:
+def end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:
     """Slopes of linear extrapolation decided by the end keys' interpolation (Blender's rule)."""
     keys = c.keys
     n = len(keys)
@@ -363,7 +364,7 @@ def _compile(c: Curve) -> Piecewise:
     keys = c.keys
     n = len(keys)
     hin, hout = c.handles
-    pre_slope, post_slope = _end_slopes(c, hin, hout)
+    pre_slope, post_slope = end_slopes(c, hin, hout)
     single = n == 1
     pre = _end_rule(c.pre, keys[0].value_in, pre_slope, single)
     post = _end_rule(c.post, keys[-1].v, post_slope, single)
@@ -443,6 +444,13 @@ def _compile(c: Curve) -> Piecewise:
 
 
 INTERP_CODES = {name: i for i, name in enumerate(INTERPS)}
+
+
+def rescale_handle(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:
+    """One handle scaled along its direction from a time extent ``frac`` to ``new_frac`` of a segment
+    of length ``h`` (``sign`` -1 for an in handle, +1 for an out handle)."""
+    return _rescale_rows(np.asarray(handle, dtype=float)[None, :], np.array([frac]), np.array([new_frac]),
+                         np.array([h]), sign)[0]
 
 
 def _rescale_rows(handles: np.ndarray, frac: np.ndarray, new_frac: np.ndarray, h: np.ndarray,

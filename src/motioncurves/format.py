@@ -208,7 +208,7 @@ def _fast_key(obj: Mapping[str, Any]) -> Key | None:
     hin, hout = obj.get("in"), obj.get("out")
     if (hin is not None and not _ok_handle(hin)) or (hout is not None and not _ok_handle(hout)):
         return None
-    return Key(t, v, interp, pair, hin, hout)
+    return Key(float(t), float(v), interp, pair, hin, hout)  # type: ignore[arg-type]
 
 
 _FAST_FIELDS = frozenset(("t", "v", "interp", "tangent", "in", "out"))
@@ -438,16 +438,20 @@ def loads(text: str | bytes, *, file: str | None = None) -> Clip:
 
 def load(path: str | os.PathLike[str]) -> Clip:
     """Read and validate a motioncurves file."""
+    return loads(read_file_bytes(path), file=str(path))
+
+
+def read_file_bytes(path: str | os.PathLike[str]) -> bytes:
+    """A file's bytes, or a FormatError naming the file (for every reader)."""
     p = Path(path)
     try:
-        raw = p.read_bytes()
+        return p.read_bytes()
     except FileNotFoundError:
         raise FormatError("no such file", file=str(p)) from None
     except IsADirectoryError:
         raise FormatError("is a directory, not a file", file=str(p)) from None
     except OSError as e:
-        raise FormatError(f"cannot read: {e.strerror}", file=str(p)) from None
-    return loads(raw, file=str(p))
+        raise FormatError(f"cannot read: {e.strerror or e}", file=str(p)) from None
 
 
 # -------------------------------------------------------------------------------------------------
@@ -455,7 +459,8 @@ def load(path: str | os.PathLike[str]) -> Clip:
 # -------------------------------------------------------------------------------------------------
 
 
-def _extrap_to_json(e: Extrapolation) -> Any:
+def extrapolation_to_json(e: Extrapolation) -> Any:
+    """An extrapolation as the file writes it (a mode name, or an object with its parameters)."""
     if e.slope is None and e.count is None and e.beyond == "constant":
         return e.mode
     out: dict[str, Any] = {"mode": e.mode}
@@ -526,7 +531,7 @@ def _channel_to_json(ch: Any) -> dict[str, Any]:
     for side in ("pre", "post"):
         e = getattr(ch, side)
         if e != Extrapolation():
-            d[side] = _extrap_to_json(e)
+            d[side] = extrapolation_to_json(e)
     if getattr(ch, "meta", None) is not None:
         d["meta"] = dict(ch.meta)
     return d

@@ -203,6 +203,21 @@ class Piecewise:
 
     # -- evaluation ----------------------------------------------------------------------------
     def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+        cls = times.__class__
+        if (cls is float or cls is int or isinstance(times, float)) and derivative.__class__ is int \
+                and 0 <= derivative <= 3:
+            # one number: the compiled scalar kernel, no arrays (kept in the instance dict, like
+            # the cached table; None: the kernels are not loaded yet, False: none for this curve)
+            sc = self.__dict__.get("_scalar")
+            if sc is None:
+                from . import _kernels
+
+                sc = _kernels.scalar_evaluator(self.table)
+                if sc is not None:
+                    self.__dict__["_scalar"] = sc
+            if sc:
+                x = times if cls is float else float(times)  # type: ignore[arg-type]
+                return sc(x, derivative)  # type: ignore[no-any-return]
         t = np.asarray(times, dtype=float)
         out = evaluate(self.table, t.ravel(), derivative)[0]
         if t.ndim == 0:
@@ -681,8 +696,11 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
     """Evaluate every channel of ``table`` (or a derivative) at ``times``: shape (C, len(times)).
 
     NaN times give NaN. ``out`` (C, m) float64 may be given to avoid the allocation. ``fast``
-    selects the compiled kernels (default: when available and the table qualifies); the numpy
-    path is the reference and both agree to 1e-12.
+    selects the compiled kernels of :mod:`motioncurves._kernels`: ``None`` (default) uses them
+    once they are loaded, which happens when a call is large or this numpy path has cost about
+    what loading them does (numba is imported only then); ``True`` loads and uses them now;
+    ``False`` is the numpy path, the reference. Both agree to 1e-12 (channels with easing
+    segments always take the numpy path).
     """
     t = np.ascontiguousarray(times, dtype=np.float64).ravel()
     if derivative < 0 or int(derivative) != derivative:
@@ -697,24 +715,31 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
         raise ValueError(f"out must be float64 of shape {(C, m)}, got {out.dtype} {out.shape}")
     if m == 0 or C == 0:
         return out
+    start = None
     if fast is not False:
         from . import _kernels
 
         if _kernels.evaluate_into(table, t, derivative, out, required=bool(fast)):
             return out
+        if fast is None:  # the kernels load once this path has cost about what loading them does
+            from time import perf_counter
+
+            start = perf_counter()
     if C == 1 or m >= CHUNK // 8:
         for c in range(C):
             for i0 in range(0, m, CHUNK):
                 tt = t[i0:i0 + CHUNK]
                 out[c, i0:i0 + CHUNK] = _evaluate_pairs(table, np.full(len(tt), c, np.int64), tt, derivative)
-        return out
-    # many channels, few times: flatten the (channel, time) pairs in chunks
-    per = max(1, CHUNK // m)
-    for c0 in range(0, C, per):
-        c1 = min(C, c0 + per)
-        ch = np.repeat(np.arange(c0, c1, dtype=np.int64), m)
-        tt = np.tile(t, c1 - c0)
-        out[c0:c1] = _evaluate_pairs(table, ch, tt, derivative).reshape(c1 - c0, m)
+    else:
+        # many channels, few times: flatten the (channel, time) pairs in chunks
+        per = max(1, CHUNK // m)
+        for c0 in range(0, C, per):
+            c1 = min(C, c0 + per)
+            ch = np.repeat(np.arange(c0, c1, dtype=np.int64), m)
+            tt = np.tile(t, c1 - c0)
+            out[c0:c1] = _evaluate_pairs(table, ch, tt, derivative).reshape(c1 - c0, m)
+    if start is not None:
+        _kernels.note_numpy_seconds(perf_counter() - start)
     return out
 
 

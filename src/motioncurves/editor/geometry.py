@@ -31,7 +31,8 @@ import numpy as np
 from .. import basis
 from ..bspline import BSplineCurve
 from ..curve import Curve
-from ..extrapolation import CONSTANT, CYCLE, OSCILLATE, Extrapolation
+from ..extrapolation import CONSTANT, CYCLE, OSCILLATE
+from ..format import extrapolation_to_json
 from ..keys import EASINGS, INTERPS, TANGENTS, Key
 from ..piecewise import BEZIER, POLY, EndRule, Piecewise
 from ..quaternion import COMPONENTS, QuaternionCurve
@@ -95,19 +96,6 @@ def channel_models(name: str, channel: Any) -> list[ChannelModel]:
     raise TypeError(f"cannot draw a channel of type {type(channel).__name__}")
 
 
-def _extrap_json(e: Extrapolation) -> Any:
-    if e.slope is None and e.count is None and e.beyond == "constant":
-        return e.mode
-    out: dict[str, Any] = {"mode": e.mode}
-    if e.slope is not None:
-        out["slope"] = e.slope
-    if e.count is not None:
-        out["count"] = e.count
-    if e.beyond != "constant":
-        out["beyond"] = e.beyond
-    return out
-
-
 def _rule(r: EndRule) -> dict[str, Any]:
     return {"mode": int(r.mode), "value": float(r.value), "slope": float(r.slope), "count": int(r.count),
             "beyond": int(r.beyond)}
@@ -139,7 +127,7 @@ def _keyed_model(name: str, c: Curve) -> ChannelModel:
     segs, kv = _segments(pw)
     info = {
         "weighted": c.weighted, "auto_smoothing": c.auto_smoothing, "anti_regression": c.anti_regression,
-        "pre": _extrap_json(c.pre), "post": _extrap_json(c.post), "unit": c.unit,
+        "pre": extrapolation_to_json(c.pre), "post": extrapolation_to_json(c.post), "unit": c.unit,
         "rotation_order": c.rotation_order, "params": _key_params(c.keys),
     }
     ends = _ends(pw)
@@ -160,8 +148,8 @@ def _bspline_model(name: str, c: BSplineCurve) -> ChannelModel:
     segs, kv = _segments(pw)
     b = pw.breaks
     keys = _marker_keys(b, np.asarray(pw(b), dtype=float))
-    info = {"pre": _extrap_json(c.pre), "post": _extrap_json(c.post), "unit": getattr(c, "unit", None),
-            "degree": int(c.degree)}
+    info = {"pre": extrapolation_to_json(c.pre), "post": extrapolation_to_json(c.post),
+            "unit": getattr(c, "unit", None), "degree": int(c.degree)}
     ends = _ends(pw)
     return ChannelModel(name, name, "bspline", False, keys, segs, ends, _seg_range(segs, kv, ends), info, kv)
 
@@ -209,7 +197,7 @@ def _quaternion_model(name: str, q: QuaternionCurve, comp: int) -> ChannelModel:
                          "beyond": CONSTANT},
                 "delta": 0.0, "pre_delta": 0.0}
     keys = _marker_keys(t, qs[:, comp])
-    info = {"pre": _extrap_json(q.pre), "post": _extrap_json(q.post), "component": COMPONENTS[comp]}
+    info = {"pre": extrapolation_to_json(q.pre), "post": extrapolation_to_json(q.post), "component": COMPONENTS[comp]}
     return ChannelModel(sname, name, "quaternion", False, keys, segs, ends, _seg_range(segs, [], ends), info, [])
 
 

@@ -32,6 +32,7 @@ import numpy as np
 from ..clip import TIME_UNITS, Clip
 from ..curve import Curve
 from ..errors import FormatError
+from ..format import read_file_bytes
 from ..keys import Key
 
 __all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve"]
@@ -42,18 +43,7 @@ CSV_INTERPS = ("linear", "constant")
 _SPACE = np.array([ord(c) for c in " \t\r\n\v\f"], dtype=np.uint8)
 
 
-def read_bytes(path: str | os.PathLike[str]) -> bytes:
-    """The file's bytes, or a FormatError naming the file."""
-    p = Path(path)
-    try:
-        return p.read_bytes()
-    except FileNotFoundError:
-        raise FormatError("no such file", file=str(p)) from None
-    except IsADirectoryError:
-        raise FormatError("is a directory, not a file", file=str(p)) from None
-    except OSError as e:
-        raise FormatError(f"cannot read: {e.strerror or e}", file=str(p)) from None
-
+read_bytes = read_file_bytes  # the readers' shared way to read a file
 
 def numeric_table(
     data: bytes,

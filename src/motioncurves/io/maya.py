@@ -622,10 +622,10 @@ def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None) -> tu
             continue
         curve_slope = e.slope
         if curve_slope is None:
-            from .usd import _end_slopes
+            from ..curve import end_slopes
 
             if isinstance(ch, Curve):
-                curve_slope = _end_slopes(ch, *ch.handles)[0 if side == "pre" else 1]
+                curve_slope = end_slopes(ch, *ch.handles)[0 if side == "pre" else 1]
             else:
                 curve_slope = 0.0
         j = 0 if side == "pre" else n - 1

@@ -66,7 +66,7 @@ import numpy as np
 
 from ..bspline import BSplineCurve
 from ..clip import Clip
-from ..curve import Curve, anti_regression
+from ..curve import Curve, anti_regression, end_slopes, rescale_handle
 from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
 from ..keys import EASING_INTERPS, Key
@@ -101,41 +101,6 @@ class Prepared:
 
     def report(self) -> dict[str, Any]:
         return {"keys": len(self.keys), "max_error": self.max_error, "fitted": self.fitted, "notes": list(self.notes)}
-
-
-def _rescale(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:
-    """A handle scaled along its direction from a time extent ``frac`` to ``new_frac`` of the segment."""
-    if new_frac == frac:
-        return handle
-    if frac > 0:
-        return handle * (new_frac / frac)
-    return np.array([sign * new_frac * h, 0.0])
-
-
-def _end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:
-    """The slopes of the curve's linear extrapolation (docs/format.md: an explicit ``slope``, else
-    decided by the end key's interp: flat after constant/step_next, the chord after linear, else the
-    outward handle's slope)."""
-    keys = c.keys
-    n = len(keys)
-
-    def slope(h: np.ndarray) -> float:
-        return float(h[1] / h[0]) if h[0] != 0 else 0.0
-
-    def rule(i: int, outward: np.ndarray, nb: int | None) -> float:
-        interp = keys[i].interp
-        if interp in ("constant", "step_next"):
-            return 0.0
-        if interp == "linear":
-            if nb is None:
-                return 0.0
-            j0, j1 = sorted((i, nb))
-            return (keys[j1].value_in - keys[j0].v) / (keys[j1].t - keys[j0].t)
-        return slope(outward)
-
-    pre = c.pre.slope if c.pre.slope is not None else rule(0, hin[0], 1 if n > 1 else None)
-    post = c.post.slope if c.post.slope is not None else rule(n - 1, hout[-1], n - 2 if n > 1 else None)
-    return pre, post
 
 
 def _segment_fn(pw: Piecewise, s: int) -> Piecewise:
@@ -264,8 +229,8 @@ def _resolved_keys(c: Curve) -> list[Key]:
             h = keys[i + 1].t - keys[i].t
             a, b = hout[i][0] / h, -hin[i + 1][0] / h
             a2, b2 = anti_regression(a, b, c.anti_regression)
-            hout[i] = _rescale(hout[i], a, a2, h, 1.0)
-            hin[i + 1] = _rescale(hin[i + 1], b, b2, h, -1.0)
+            hout[i] = rescale_handle(hout[i], a, a2, h, 1.0)
+            hin[i + 1] = rescale_handle(hin[i + 1], b, b2, h, -1.0)
     return [k.replace(tangent="free", in_handle=(float(hin[i, 0]), float(hin[i, 1])),
                       out_handle=(float(hout[i, 0]), float(hout[i, 1])))
             for i, k in enumerate(keys)]
@@ -356,7 +321,7 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
         keys = _resolved_keys(channel)
         weighted = channel.weighted
         hin, hout = channel.handles
-        pre_slope, post_slope = _end_slopes(channel, hin, hout)
+        pre_slope, post_slope = end_slopes(channel, hin, hout)
         if any(k.interp in EASING_INTERPS for k in keys[:-1]):
             n0 = len(keys)
             keys, worst = _fit_easing(channel, keys, tol)

@@ -1,0 +1,312 @@
+"""The compiled kernels (motioncurves._kernels) against the numpy reference path.
+
+Every fast path must return what ``evaluate(..., fast=False)`` returns, to 1e-12 relative to the
+scale of the values: sorted, random, uniform, repeated, out-of-range and NaN times, empty inputs,
+every extrapolation mode with counts and beyond rules, knot values, Bezier segments with
+near-vertical handles, multi-channel tables with different segment counts, derivatives, the
+scalar fast path of ``Piecewise.__call__``, and tables with easing channels (numpy for those).
+No timing here: benchmarks/ measures speed.
+"""
+
+from __future__ import annotations
+
+import pickle
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from motioncurves import _kernels
+from motioncurves.extrapolation import CONSTANT, CYCLE, CYCLE_OFFSET, EXTEND, LINEAR, OSCILLATE
+from motioncurves.piecewise import BEZIER, EASING, POLY, EndRule, Piecewise, SegmentTable, evaluate
+
+pytestmark = pytest.mark.skipif(not _kernels.load(),
+                                reason=f"compiled kernels unavailable: {_kernels.stats()}")
+
+MODES = (CONSTANT, LINEAR, CYCLE, CYCLE_OFFSET, OSCILLATE, EXTEND)
+HYPO = settings(deadline=None, max_examples=60)
+
+
+# ------------------------------------------------------------------------------------------------
+# builders
+# ------------------------------------------------------------------------------------------------
+
+
+def rule(rng: np.random.Generator, mode: int | None = None) -> EndRule:
+    mode = int(rng.choice(MODES)) if mode is None else mode
+    cyclic = mode in (CYCLE, CYCLE_OFFSET, OSCILLATE)
+    return EndRule(mode=mode, value=float(rng.normal()), slope=float(rng.normal()),
+                   count=int(rng.integers(0, 4)) if cyclic else 0,
+                   beyond=int(rng.choice((CONSTANT, LINEAR))))
+
+
+def bezier_row(rng: np.random.Generator, t0: float, t1: float, steep: bool = False) -> np.ndarray:
+    h = t1 - t0
+    if steep:  # near-vertical handles: time extents of ~1e-9 of the segment (or exactly 0)
+        a, b = (float(rng.choice([0.0, 1e-12, 1e-9, 1e-6])) for _ in range(2))
+    else:
+        a, b = rng.uniform(0, 1, 2)
+    y = rng.normal(size=4) * 3
+    return np.array([t0, t0 + a * h, t1 - b * h, t1, *y])
+
+
+def channel(rng: np.random.Generator, n: int, kinds: str = "poly", *, degree: int = 3, knots: bool = False,
+            pre: EndRule | None = None, post: EndRule | None = None, uniform: bool = False,
+            steep: bool = False, start: float = 0.0) -> Piecewise:
+    if uniform:
+        b = start + np.arange(n + 1) * 0.75
+    else:
+        b = start + np.concatenate([[0.0], np.cumsum(rng.uniform(0.05, 2.0, n))])
+    width = max(degree + 1, 8)
+    coef = np.zeros((n, width))
+    k = np.zeros(n, np.int8)
+    for s in range(n):
+        bez = kinds == "bezier" or (kinds == "mixed" and rng.random() < 0.5)
+        if bez:
+            k[s] = BEZIER
+            coef[s, :8] = bezier_row(rng, b[s], b[s + 1], steep and rng.random() < 0.7)
+        else:
+            coef[s, :degree + 1] = rng.normal(size=degree + 1)
+    kv = None
+    if knots:
+        kv = np.where(rng.random(n) < 0.5, rng.normal(size=n), np.nan)
+    return Piecewise(b, k, coef, pre or rule(rng), post or rule(rng), float(rng.normal()), kv)
+
+
+def times_for(p: SegmentTable, rng: np.random.Generator, m: int = 400) -> dict[str, np.ndarray]:
+    lo = float(np.min(p.t_first))
+    hi = float(np.max(p.t_last))
+    span = hi - lo
+    grid = np.linspace(lo - 3.3 * span, hi + 3.3 * span, m)
+    # breakpoints and repetition boundaries of the cycles, exactly
+    period = (p.t_last - p.t_first)[:, None]
+    exact = np.unique(np.concatenate([p.breaks, (p.t_first[:, None] + period * np.arange(-4, 6)).ravel()]))
+    rnd = rng.uniform(lo - 3 * span, hi + 3 * span, m)
+    nan = rnd.copy()
+    nan[::7] = np.nan
+    rep = np.repeat(np.sort(rng.uniform(lo - span, hi + span, m // 8)), 8)
+    return {
+        "sorted": grid,
+        "random": rnd,
+        "exact": exact,
+        "exact_shuffled": rng.permutation(exact),
+        "repeated": rep,
+        "reversed": grid[::-1].copy(),
+        "nan": nan,
+        "inside": np.sort(rng.uniform(lo, hi, 4 * m)),
+        "single": np.array([0.5 * (lo + hi)]),
+    }
+
+
+#: Tolerance of Bezier derivatives of order d. The reference's Newton iteration stops once
+#: |x(u) - s| <= 1e-15, so its u is uncertain by up to 1e-15 / x'(u), and so is the kernels'. Each
+#: order of derivative amplifies that by about x'' / x' (the d-th derivative has x'(u)^(2d-1) in its
+#: denominator), so where handles are short two correct solvers differ by more than 1e-12 in the
+#: second and third derivatives (the conditioning of the problem; see docs/performance.md).
+BEZIER_RTOL = {0: 1e-12, 1: 1e-12, 2: 1e-11, 3: 1e-10}
+
+
+def check(table: SegmentTable, t: np.ndarray, d: int = 0, rtol: float | None = None) -> None:
+    if rtol is None:
+        rtol = BEZIER_RTOL[d] if (table.kinds == BEZIER).any() else 1e-12
+    ref = evaluate(table, t, d, fast=False)
+    got = evaluate(table, t, d, fast=True)
+    assert got.shape == ref.shape
+    np.testing.assert_array_equal(np.isnan(got), np.isnan(ref))
+    fin = np.isfinite(ref)
+    np.testing.assert_array_equal(got[~fin & ~np.isnan(ref)], ref[~fin & ~np.isnan(ref)])
+    scale = np.max(np.abs(ref[fin]), initial=1.0)
+    np.testing.assert_allclose(got[fin], ref[fin], rtol=rtol, atol=rtol * scale)
+
+
+# ------------------------------------------------------------------------------------------------
+# tests
+# ------------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("mode_pre", MODES)
+@pytest.mark.parametrize("mode_post", MODES)
+def test_every_extrapolation_mode(mode_pre: int, mode_post: int) -> None:
+    rng = np.random.default_rng(100 * mode_pre + mode_post)
+    for count in (0, 1, 2):
+        for beyond in (CONSTANT, LINEAR):
+            cyc = (CYCLE, CYCLE_OFFSET, OSCILLATE)
+            pre = EndRule(mode_pre, 1.5, -0.25, count if mode_pre in cyc else 0, beyond)
+            post = EndRule(mode_post, -0.5, 0.75, count if mode_post in cyc else 0, beyond)
+            p = channel(rng, 5, "mixed", pre=pre, post=post, knots=True)
+            for t in times_for(p.table, rng).values():
+                for d in (0, 1, 2, 3):
+                    check(p.table, t, d)
+
+
+@pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed"])
+@pytest.mark.parametrize("uniform", [False, True])
+def test_time_patterns(kinds: str, uniform: bool) -> None:
+    rng = np.random.default_rng(7)
+    for n in (1, 2, 3, 17, 200):
+        p = channel(rng, n, kinds, uniform=uniform, knots=True)
+        for t in times_for(p.table, rng, 3000).values():
+            for d in (0, 1, 2):
+                check(p.table, t, d)
+
+
+def test_long_sorted_runs_use_every_node_table_size() -> None:
+    # runs of < 8, 8..47, 48..255 and >= 256 samples per Bezier segment
+    rng = np.random.default_rng(3)
+    p = channel(rng, 6, "bezier", pre=EndRule(EXTEND), post=EndRule(EXTEND))
+    lo, hi = p.domain
+    for m in (30, 200, 1000, 5000, 100_000):
+        t = np.linspace(lo, hi, m)
+        for d in (0, 1, 2, 3):
+            check(p.table, t, d)
+
+
+def test_near_vertical_bezier_handles() -> None:
+    rng = np.random.default_rng(11)
+    for _ in range(20):
+        p = channel(rng, 8, "bezier", steep=True, pre=EndRule(EXTEND), post=EndRule(CYCLE))
+        lo, hi = p.domain
+        t = np.concatenate([np.linspace(lo - 1, hi + 5, 20_000), p.breaks, np.nextafter(p.breaks, np.inf)])
+        check(p.table, np.sort(t), 0)
+        check(p.table, rng.permutation(t), 0)
+        check(p.table, np.sort(t), 1)
+
+
+def test_polynomial_degrees_and_high_derivatives() -> None:
+    rng = np.random.default_rng(5)
+    for degree in (0, 1, 2, 3, 4, 5, 7, 11):
+        p = channel(rng, 30, "poly", degree=degree, knots=True)
+        for t in times_for(p.table, rng).values():
+            for d in range(0, degree + 3):
+                check(p.table, t, d)
+
+
+def test_multi_channel_tables() -> None:
+    rng = np.random.default_rng(9)
+    chans = [channel(rng, int(n), str(rng.choice(["poly", "bezier", "mixed"])),
+                     knots=bool(rng.random() < 0.5), uniform=bool(rng.random() < 0.3),
+                     start=float(rng.uniform(-20, 20)))
+             for n in rng.integers(1, 40, 64)]
+    table = SegmentTable.pack(chans)
+    for t in times_for(table, rng, 2000).values():
+        for d in (0, 1, 2):
+            check(table, t, d)
+    # many channels and few times, many times and few channels: the parallel split both ways
+    check(table, np.linspace(-30, 80, 24), 0)
+    small = SegmentTable.pack(chans[:2])
+    check(small, np.linspace(-30, 80, 200_000), 0)
+    check(small, rng.uniform(-30, 80, 200_000), 1)
+
+
+def test_knot_values_at_exact_breakpoints() -> None:
+    b = np.array([0.0, 1.0, 2.0, 3.0])
+    coef = np.array([[5.0, 0, 0, 0], [7.0, 0, 0, 0], [9.0, 0, 0, 0]])
+    p = Piecewise(b, np.zeros(3, np.int8), coef, EndRule(CONSTANT, 1.0), EndRule(CYCLE, 2.0), 0.5,
+                  np.array([1.0, np.nan, 8.0]))
+    t = np.array([0.0, 0.5, 1.0, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 9.0])
+    check(p.table, t)
+    check(p.table, t[::-1].copy())
+    got = evaluate(p.table, t, fast=True)[0]
+    assert got[0] == 1.0 and got[2] == 7.0 and got[3] == 8.0 and got[5] == 2.0
+
+
+def test_empty_and_nan_inputs() -> None:
+    rng = np.random.default_rng(1)
+    p = channel(rng, 4, "mixed")
+    assert evaluate(p.table, np.zeros(0), fast=True).shape == (1, 0)
+    got = evaluate(p.table, np.full(10, np.nan), fast=True)
+    assert np.isnan(got).all()
+    table = SegmentTable.pack([p, channel(rng, 3)])
+    assert evaluate(table, np.zeros(0), fast=True).shape == (2, 0)
+
+
+def test_infinite_times_match_the_reference() -> None:
+    rng = np.random.default_rng(4)
+    for mode in MODES:
+        p = channel(rng, 4, "poly", degree=0, pre=rule(rng, mode), post=rule(rng, mode))
+        check(p.table, np.array([-np.inf, 0.5, np.inf]))
+
+
+def test_out_buffer_and_non_contiguous_out() -> None:
+    rng = np.random.default_rng(2)
+    table = SegmentTable.pack([channel(rng, 5, "mixed") for _ in range(3)])
+    t = np.linspace(-5, 15, 1000)
+    ref = evaluate(table, t, fast=False)
+    out = np.empty((3, 1000))
+    assert evaluate(table, t, out=out, fast=True) is out
+    np.testing.assert_allclose(out, ref, rtol=1e-12, atol=1e-12)
+    big = np.zeros((3, 2000))
+    view = big[:, ::2]
+    evaluate(table, t, out=view, fast=True)
+    np.testing.assert_allclose(view, ref, rtol=1e-12, atol=1e-12)
+
+
+def test_easing_channels_fall_back_to_numpy() -> None:
+    rng = np.random.default_rng(6)
+    b = np.array([0.0, 1.0, 3.0])
+    coef = np.zeros((2, 8))
+    coef[0, :7] = (0, 0, 0.0, 1.0, 1.70158, 0.8, 0.3)
+    coef[1, :4] = (1.0, 0.5, 0, 0)
+    eas = Piecewise(b, np.array([EASING, POLY], np.int8), coef, EndRule(CONSTANT, 0.0), EndRule(CYCLE, 2.0),
+                    1.0)
+    table = SegmentTable.pack([channel(rng, 5, "mixed"), eas, channel(rng, 3, "bezier")])
+    for t in times_for(table, rng).values():
+        check(table, t)
+    assert _kernels.scalar_evaluator(eas.table) is False
+    assert eas(0.5) == pytest.approx(float(evaluate(eas.table, np.array([0.5]), fast=False)[0, 0]), abs=1e-12)
+
+
+def test_scalar_fast_path() -> None:
+    rng = np.random.default_rng(8)
+    for kinds in ("poly", "bezier", "mixed"):
+        for _ in range(10):
+            p = channel(rng, int(rng.integers(1, 12)), kinds, knots=True)
+            lo, hi = p.domain
+            ts = np.concatenate([rng.uniform(lo - 3 * (hi - lo), hi + 3 * (hi - lo), 50), p.breaks, [np.nan]])
+            for d in (0, 1, 2, 3):
+                ref = evaluate(p.table, ts, d, fast=False)[0]
+                got = np.array([p(float(x), d) for x in ts])
+                assert all(isinstance(p(float(x), d), float) for x in ts[:3])
+                scale = max(1.0, np.nanmax(np.abs(ref)))
+                np.testing.assert_allclose(got, ref, rtol=1e-12, atol=1e-12 * scale)
+    assert _kernels.scalar_evaluator(p.table) not in (None, False)
+    # numpy scalars and ints take the same path; derivatives > 3 of polynomials the general one
+    poly = channel(rng, 5, "poly", degree=5)
+    assert poly(np.float64(1.25)) == pytest.approx(float(poly(np.array([1.25]))[0]), rel=1e-12)
+    assert poly(2) == pytest.approx(float(poly(np.array([2.0]))[0]), rel=1e-12)
+    assert poly(1.25, 4) == pytest.approx(float(evaluate(poly.table, np.array([1.25]), 4, fast=False)[0, 0]))
+    with pytest.raises(ValueError):
+        poly(1.0, -1)
+
+
+def test_scalar_evaluator_survives_pickling() -> None:
+    rng = np.random.default_rng(12)
+    p = channel(rng, 6, "mixed")
+    v = p(1.5)
+    q = pickle.loads(pickle.dumps(p))
+    assert q(1.5) == v
+
+
+@HYPO
+@given(st.integers(0, 2**32 - 1), st.integers(1, 30), st.sampled_from(["poly", "bezier", "mixed"]),
+       st.integers(0, 3), st.booleans())
+def test_random_tables(seed: int, n: int, kinds: str, d: int, knots: bool) -> None:
+    rng = np.random.default_rng(seed)
+    p = channel(rng, n, kinds, knots=knots, uniform=bool(seed % 3 == 0))
+    for t in times_for(p.table, rng, 300).values():
+        check(p.table, t, d)
+
+
+def test_size_threshold_and_disabled(monkeypatch: pytest.MonkeyPatch) -> None:
+    rng = np.random.default_rng(13)
+    p = channel(rng, 5)
+    t = np.linspace(-1, 10, 50)
+    ref = evaluate(p.table, t, fast=False)
+    np.testing.assert_allclose(evaluate(p.table, t), ref, rtol=1e-12, atol=1e-12)
+    monkeypatch.setenv("MOTIONCURVES_KERNELS", "0")
+    assert not _kernels.enabled()
+    assert _kernels.evaluate_into(p.table, t, 0, np.empty((1, 50))) is False
+    np.testing.assert_array_equal(evaluate(p.table, t), ref)
+    with pytest.raises(RuntimeError):
+        evaluate(p.table, t, fast=True)
