@@ -128,7 +128,8 @@ def test_expand_inner_loop_matches_ts_bake() -> None:
     ours = expand_inner_loop(keys, {"proto_start": lp.protoStart, "proto_end": lp.protoEnd,
                                     "num_pre_loops": lp.numPreLoops, "num_post_loops": lp.numPostLoops,
                                     "value_offset": lp.valueOffset})
-    assert [(k.t, k.v) for k in ours] == pytest.approx([(k.GetTime(), k.GetValue()) for k in baked])
+    np.testing.assert_allclose([(k.t, k.v) for k in ours], [(k.GetTime(), k.GetValue()) for k in baked],
+                               rtol=1e-12, atol=1e-12)
 
 
 def test_export_of_what_usd_lacks(tmp_path: Path) -> None:
