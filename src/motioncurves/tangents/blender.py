@@ -120,7 +120,6 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from ..extrapolation import Extrapolation
 from ..keys import Key
@@ -620,6 +619,8 @@ def _output(ctx: _Ctx, key: int, right: bool, dy: float, endpoint: bool) -> None
 
 def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: bool) -> np.ndarray:
     """Solve the (cyclic) tridiagonal system a x[i-1] + b x[i] + c x[i+1] = d."""
+    from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
+
     m = len(b)
     if cyclic and m <= 3:
         mat = np.zeros((m, m))

@@ -96,7 +96,6 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import numpy as np
-from scipy.linalg import solve_banded
 
 from ..extrapolation import Extrapolation
 from ..keys import CLASSIC_TANGENTS, Key
@@ -314,6 +313,8 @@ def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object 
     first and last values are equal; otherwise the value jumps at the seam, see the module
     docstring). One banded solve (two for the periodic case), O(n). C2.
     """
+    from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
+
     tt, vv, vi = _prepare(t, v, vin)
     n = len(tt)
     if n < 2:
@@ -341,6 +342,8 @@ def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object 
 
 def _periodic_natural(h: np.ndarray, d: np.ndarray) -> np.ndarray:
     """The periodic C2 spline's slopes; unknowns m_0..m_{N-1}, m_N = m_0 (N = number of intervals)."""
+    from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
+
     big_n = len(h)
     a, b, c, r = _c2_rows(np.roll(h, 1), np.roll(d, 1), h, d)  # a_i m_{i-1} + b_i m_i + c_i m_{i+1} = r_i
     if big_n <= 2:
