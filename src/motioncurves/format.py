@@ -182,15 +182,14 @@ def _ok_number(x: Any) -> bool:
     return x.__class__ in _NUMBER and math.isfinite(x)
 
 
-def _ok_handle(h: Any) -> bool:
-    return h.__class__ is list and len(h) == 2 and _ok_number(h[0]) and _ok_number(h[1])
-
-
 def _fast_key(obj: Mapping[str, Any]) -> Key | None:
     """The key if it is of the common, plainly valid shape (t, v, interp, tangent, handles); None
     sends it to the full check, which names any problem."""
     t, v = obj.get("t"), obj.get("v")
-    if not (_ok_number(t) and _ok_number(v)) or not obj.keys() <= _FAST_FIELDS:
+    if t.__class__ not in _NUMBER or v.__class__ not in _NUMBER or not obj.keys() <= _FAST_FIELDS:
+        return None
+    t, v = float(t), float(v)
+    if not (math.isfinite(t) and math.isfinite(v)):
         return None
     interp = obj.get("interp", "bezier")
     tangent = obj.get("tangent", "auto_clamped")
@@ -205,10 +204,15 @@ def _fast_key(obj: Mapping[str, Any]) -> Key | None:
         pair = (tangent[0], tangent[1])
     else:
         return None
-    hin, hout = obj.get("in"), obj.get("out")
-    if (hin is not None and not _ok_handle(hin)) or (hout is not None and not _ok_handle(hout)):
-        return None
-    return Key(float(t), float(v), interp, pair, hin, hout)  # type: ignore[arg-type]
+    handles: list[tuple[float, float] | None] = []
+    for h in (obj.get("in"), obj.get("out")):
+        if h is None:
+            handles.append(None)
+        elif h.__class__ is list and len(h) == 2 and _ok_number(h[0]) and _ok_number(h[1]):
+            handles.append((float(h[0]), float(h[1])))
+        else:
+            return None
+    return Key.plain(t, v, interp, pair, handles[0], handles[1])
 
 
 _FAST_FIELDS = frozenset(("t", "v", "interp", "tangent", "in", "out"))

@@ -95,6 +95,20 @@ class Key:
             "continuity": float(continuity), "bias": float(bias), "meta": meta,
         })
 
+    @classmethod
+    def plain(cls, t: float, v: float, interp: str = "bezier",
+              tangent: tuple[str, str] = ("auto_clamped", "auto_clamped"),
+              in_handle: Handle | None = None, out_handle: Handle | None = None) -> Key:
+        """A key from values already checked and converted (floats, a mode pair, float pairs):
+        the loader's fast path for the common key; everything else at its default."""
+        key = object.__new__(cls)
+        key.__dict__.update({
+            "t": t, "v": v, "interp": interp, "tangent": tangent, "in_handle": in_handle, "out_handle": out_handle,
+            "v_in": None, "easing": "auto", "back": DEFAULT_BACK, "amplitude": DEFAULT_AMPLITUDE,
+            "period": DEFAULT_PERIOD, "tension": 0.0, "continuity": 0.0, "bias": 0.0, "meta": None,
+        })
+        return key
+
     @property
     def value_in(self) -> float:
         """The value the curve approaches from the left (``v_in`` if dual valued, else ``v``)."""
