@@ -19,6 +19,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from .clip import TIME_UNITS, Clip
 from .curve import ANTI_REGRESSION, AUTO_SMOOTHING, Curve
 from .errors import FormatError
@@ -218,6 +220,41 @@ def _fast_key(obj: Mapping[str, Any]) -> Key | None:
 _FAST_FIELDS = frozenset(("t", "v", "interp", "tangent", "in", "out"))
 
 
+def _bulk_keys(raw: list[Any]) -> list[Key] | None:
+    """All keys of a channel at once when every one is of the common shape (t, v, interp, tangent,
+    handles) and plainly valid, checked column by column; None sends them to the key-by-key check."""
+    if not raw or not all(k.__class__ is dict and k.keys() <= _FAST_FIELDS for k in raw):
+        return None
+    ts = [k.get("t") for k in raw]
+    vs = [k.get("v") for k in raw]
+    if not all(x.__class__ in _NUMBER for x in ts) or not all(x.__class__ in _NUMBER for x in vs):
+        return None
+    t = np.array(ts, dtype=float)
+    v = np.array(vs, dtype=float)
+    if not (np.isfinite(t).all() and np.isfinite(v).all()):
+        return None
+    interps = [k.get("interp", "bezier") for k in raw]
+    tangents = [k.get("tangent", "auto_clamped") for k in raw]
+    if not all(x.__class__ is str for x in interps) or not set(interps) <= _INTERP_SET:
+        return None
+    if not all(x.__class__ is str for x in tangents) or not set(tangents) <= _TANGENT_SET:
+        return None  # (pairs of modes take the key-by-key path)
+    handles: list[list[tuple[float, float] | None]] = []
+    for side in ("in", "out"):
+        col = [k.get(side) for k in raw]
+        given = [h for h in col if h is not None]
+        if given:
+            if not all(h.__class__ is list and len(h) == 2 for h in given):
+                return None
+            flat = [x for h in given for x in h]
+            if not all(x.__class__ in _NUMBER for x in flat) or not np.isfinite(np.array(flat, dtype=float)).all():
+                return None
+        handles.append([None if h is None else (float(h[0]), float(h[1])) for h in col])
+    return [Key.plain(a, b, i, (g, g), hi, ho)
+            for a, b, i, g, hi, ho in zip(t.tolist(), v.tolist(), interps, tangents, handles[0], handles[1],
+                                          strict=True)]
+
+
 def _key(x: Any, ctx: _Ctx) -> Key:
     obj = _object(x, ctx, None, "a key")
     if not obj.keys() <= _KEY_FIELD_SET:
@@ -259,11 +296,13 @@ def _key(x: Any, ctx: _Ctx) -> Key:
 def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
     _check_fields(obj, KEYED_FIELDS, ctx, "a keyed channel")
     keys_raw = _list(obj["keys"], ctx, "keys", "keys")
-    keys = []
-    for i, kx in enumerate(keys_raw):
-        ctx.key = i
-        keys.append(_key(kx, ctx))
-    ctx.key = None
+    keys = _bulk_keys(keys_raw)
+    if keys is None:  # something unusual: key by key, naming the first problem
+        keys = []
+        for i, kx in enumerate(keys_raw):
+            ctx.key = i
+            keys.append(_key(kx, ctx))
+        ctx.key = None
     kw: dict[str, Any] = {}
     if "weighted" in obj:
         if not isinstance(obj["weighted"], bool):
