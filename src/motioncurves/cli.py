@@ -323,6 +323,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     except UserError as e:
         print(f"motioncurves {args.verb}: {e}", file=sys.stderr)
         return 1
+    except BrokenPipeError:
+        # the reader went away (``| head``): stop quietly, as Unix tools do
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (ValueError, OSError) as e:
         where = getattr(args, "file", None)
         print(f"{where}: {e}" if where else f"motioncurves: {e}", file=sys.stderr)
@@ -330,8 +336,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("motioncurves: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        return 0
 
 
 if __name__ == "__main__":  # pragma: no cover
