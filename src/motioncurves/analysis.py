@@ -191,11 +191,7 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
     b = pw.breaks
     dense = (b[:-1, None] + np.diff(b)[:, None] * (np.arange(16) / 16.0)[None, :]).ravel()
     for d in range(max_order + 1):
-        left = pw.one_sided(knots, d, "left")
-        right = pw.one_sided(knots, d, "right")
-        if d == 0 and pw.knot_values is not None:
-            kv = pw.knot_values[1:]
-            right = np.where(np.isfinite(kv), kv, right)
+        left, right = pw.knot_limits(d)
         jump = np.abs(right - left)
         scale = span / hmean ** d
         level = significance * float(np.median(jump))

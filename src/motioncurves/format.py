@@ -484,15 +484,22 @@ def load(path: str | os.PathLike[str]) -> Clip:
     return loads(read_file_bytes(path), file=str(path))
 
 
+def require_file(path: str | os.PathLike[str]) -> Path:
+    """The path, if it names an existing file; else a FormatError naming it (for readers that hand
+    the path to another library)."""
+    p = Path(path)
+    if not p.exists():
+        raise FormatError("no such file", file=str(p))
+    if p.is_dir():
+        raise FormatError("is a directory, not a file", file=str(p))
+    return p
+
+
 def read_file_bytes(path: str | os.PathLike[str]) -> bytes:
     """A file's bytes, or a FormatError naming the file (for every reader)."""
-    p = Path(path)
+    p = require_file(path)
     try:
         return p.read_bytes()
-    except FileNotFoundError:
-        raise FormatError("no such file", file=str(p)) from None
-    except IsADirectoryError:
-        raise FormatError("is a directory, not a file", file=str(p)) from None
     except OSError as e:
         raise FormatError(f"cannot read: {e.strerror or e}", file=str(p)) from None
 

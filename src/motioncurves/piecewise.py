@@ -374,6 +374,17 @@ class Piecewise:
         seg = np.clip(seg, 0, self.n_segments - 1)
         return _evaluate_segments(self, seg, times, derivative)
 
+    def knot_limits(self, derivative: int = 0) -> tuple[np.ndarray, np.ndarray]:
+        """Left and right limits of the curve (or a derivative) at every interior knot; the right
+        value at a knot with a knot value (a step-next key) is that value."""
+        knots = self.breaks[1:-1]
+        left = self.one_sided(knots, derivative, "left")
+        right = self.one_sided(knots, derivative, "right")
+        if derivative == 0 and self.knot_values is not None:
+            kv = self.knot_values[1:]
+            right = np.where(np.isfinite(kv), kv, right)
+        return left, right
+
     def continuity(self, tol: float = 1e-9, max_order: int | None = None) -> np.ndarray:
         """Continuity order at every interior knot: -1 (value jump), 0 (C0), 1 (C1), 2 (C2) ...
 
@@ -393,11 +404,7 @@ class Piecewise:
         hmean = float(np.mean(np.diff(self.breaks)))
         decided = np.zeros(len(knots), bool)
         for d in range(max_order + 1):
-            left = self.one_sided(knots, d, "left")
-            right = self.one_sided(knots, d, "right")
-            if d == 0 and self.knot_values is not None:
-                kv = self.knot_values[1:]
-                right = np.where(np.isfinite(kv), kv, right)
+            left, right = self.knot_limits(d)
             scale = np.maximum(np.maximum(np.abs(left), np.abs(right)), span / hmean**d)
             jump = ~(np.abs(left - right) <= tol * scale)
             newly = jump & ~decided

@@ -48,6 +48,7 @@ from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
 from ..extrapolation import Extrapolation
+from ..format import require_file
 from ..keys import Key
 
 __all__ = ["read_fbx", "unroll", "UFBX_PIP"]
@@ -264,11 +265,7 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> di
     take the caller's process down; a failure becomes a FormatError naming the file.
     """
     file = str(path)
-    p = Path(path)
-    if not p.exists():
-        raise FormatError("no such file", file=file)
-    if p.is_dir():
-        raise FormatError("is a directory, not a file", file=file)
+    p = require_file(path)
     _ufbx(file)
     root = str(Path(__file__).resolve().parents[2])  # the folder holding the motioncurves package
     env = dict(os.environ)

@@ -69,6 +69,7 @@ from ..clip import Clip
 from ..curve import Curve, anti_regression, end_slopes, rescale_handle
 from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
+from ..format import require_file
 from ..keys import EASING_INTERPS, Key
 from ..loops import InnerLoop, expand_inner_loop
 from ..piecewise import BEZIER, POLY, EndRule, Piecewise
@@ -539,11 +540,7 @@ def _under(path: str, prims: Iterable[str] | None) -> bool:
 def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -> Clip:
     """The spline-valued (and time-sampled scalar) attributes of a USD file as one clip."""
     file = str(path)
-    p = Path(path)
-    if not p.exists():
-        raise FormatError("no such file", file=file)
-    if p.is_dir():
-        raise FormatError("is a directory, not a file", file=file)
+    require_file(path)
     Usd, Sdf, Ts = _pxr(file)
     prim_list = None if prims is None else [str(x) for x in ([prims] if isinstance(prims, str) else prims)]
     try:
