@@ -15,27 +15,15 @@ where Blender snaps). Deterministic.
 from __future__ import annotations
 
 import json
+import sys
 from pathlib import Path
 
 import bpy
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))
+from motioncurves.blender import _fcurve_data as fdata  # noqa: E402  (what the bridge reads is recorded)
+
 OUT = Path(__file__).resolve().parents[1] / "data" / "blender" / "bridge_actions.json"
-
-
-def fdata(fc):
-    kps = [{"co": list(p.co), "handle_left": list(p.handle_left), "handle_right": list(p.handle_right),
-            "handle_left_type": p.handle_left_type, "handle_right_type": p.handle_right_type,
-            "interpolation": p.interpolation, "easing": p.easing, "back": p.back, "amplitude": p.amplitude,
-            "period": p.period} for p in fc.keyframe_points]
-    cyc, others = None, []
-    for i, m in enumerate(fc.modifiers):
-        if m.type == "CYCLES" and i == 0:
-            cyc = {"mode_before": m.mode_before, "mode_after": m.mode_after, "cycles_before": m.cycles_before,
-                   "cycles_after": m.cycles_after}
-        else:
-            others.append(m.type)
-    return {"keyframes": kps, "extrapolation": fc.extrapolation, "auto_smoothing": fc.auto_smoothing,
-            "cycles": cyc, "modifiers": others}
 
 
 def fill(fc, keys, extrap="CONSTANT", smoothing="CONT_ACCEL", cycles=None):
