@@ -134,3 +134,22 @@ def test_killed_worker_leaves_complete_or_absent_outputs_and_resume_finishes(tmp
     assert summary2["counts"]["ok"] == len(jobs) - len(done)
     for j in jobs:
         assert mc.load(j.output).names  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["check", "@missing-list.txt"], "cannot read the list file"),
+    (["convert", "nothing-here-*.bvh", "--out-dir", "OUT"], "no file matches"),
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--name", "{nope}"], "bad --name pattern"),
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--workers", "0"], "--workers must be >= 1"),
+])
+def test_batch_mistakes_are_one_line_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str],
+                                            message: str) -> None:
+    argv = [a.replace("OUT", str(tmp_path / "out")) for a in argv]
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        code = main(argv)
+    finally:
+        os.chdir(cwd)
+    err = capsys.readouterr().err
+    assert code == 1 and message in err and err.count("\n") == 1 and "Traceback" not in err

@@ -17,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from .batch import BatchError
 from .errors import FormatError
 
 
@@ -320,7 +321,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     except FormatError as e:
         print(str(e), file=sys.stderr)
         return 1
-    except UserError as e:
+    except (UserError, BatchError) as e:
         print(f"motioncurves {args.verb}: {e}", file=sys.stderr)
         return 1
     except BrokenPipeError:
