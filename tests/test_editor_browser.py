@@ -292,7 +292,9 @@ def test_edit_session_end_to_end(open_editor: Any) -> None:
     saved = mc.load(ed.path)
     assert fmt.clip_to_dict(saved) == fmt.clip_to_dict(expected)
     times = np.linspace(-10, 70, 801)
-    assert np.array_equal(saved.sample(times), expected.sample(times))
+    # bit for bit through the same (reference) evaluation path: the compiled kernels may load in
+    # between two calls, and they agree with the reference to 1e-12, not to the last bit
+    assert np.array_equal(mc.evaluate(saved.table, times, fast=False), mc.evaluate(expected.table, times, fast=False))
     assert_model_matches(ed, saved, times)
     assert [e["op"] for e in ed.log()] == ["commit"] * 5 + ["undo", "commit", "commit"]
 

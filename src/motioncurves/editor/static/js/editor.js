@@ -711,11 +711,31 @@ export class App {
 
   // -- commands -------------------------------------------------------------------------------
   // Commit an edit (queued: edits apply in order); resolves with the reply header.
+  // An edit may be a function: it is then built when its turn comes, after every earlier edit
+  // has been applied, so that it starts from the current keys (two quick typed edits of one key
+  // must not undo each other).
   commit(edit, op = "commit") {
     this.queued++;
     const sel = this.selectedItems(false);
-    this.log.push({ op, edit: edit === undefined ? null : JSON.parse(JSON.stringify(edit)) });
-    const run = () => this.wire.request(op, { edit, sel }).then((msg) => {
+    const run = () => {
+      let payload;
+      try {
+        payload = typeof edit === "function" ? edit() : edit;
+      } catch (err) {  // the key it named is gone (deleted by an earlier edit)
+        this.queued--;
+        this.emit("error", err.message);
+        return Promise.resolve({ ok: false });
+      }
+      this.log.push({ op, edit: payload === undefined ? null : JSON.parse(JSON.stringify(payload)) });
+      return this.send(op, payload, sel);
+    };
+    const p = this.commitQueue.then(run, run);
+    this.commitQueue = p;
+    return p;
+  }
+
+  send(op, edit, sel) {
+    return this.wire.request(op, { edit, sel }).then((msg) => {
       const h = msg.header;
       if (!h.ok) { this.emit("error", h.error); return h; }
       this.applyChanges(msg);
@@ -724,9 +744,6 @@ export class App {
       return h;
     }).catch((err) => { this.emit("error", err.message); return { ok: false }; })
       .finally(() => { this.queued--; });
-    const p = this.commitQueue.then(run, run);
-    this.commitQueue = p;
-    return p;
   }
 
   undo() { return this.commit(undefined, "undo"); }
@@ -840,9 +857,10 @@ export class App {
   }
 
   // keys typed in the side panel
-  setKeyPosition(name, i, t, v) {
-    const ch = this.byName.get(name);
-    this.setKeyDoc(name, i, { ...keyDoc(ch, i, 0), t, v });
+  setKeyPosition(name, i, t, v) { this.updateKey(name, i, { t, v }); }
+  // change some fields of a key, starting from the key as it is when the edit runs
+  updateKey(name, i, changes) {
+    this.commit(() => ({ type: "keys", channel: name, keys: { [i]: { ...keyDoc(this.byName.get(name), i, 0), ...changes } } }));
   }
   setHandle(name, i, side, dt, dv) { this.commit({ type: "handle", channel: name, key: i, side, dt, dv }); }
   setKeyDoc(name, i, doc) { this.commit({ type: "keys", channel: name, keys: { [i]: doc } }); }

@@ -1,7 +1,6 @@
 // The DOM around the graph: toolbar, channel list, properties panel, menus, help, banners, status.
 // Channel names come from the file: they are only ever set as text, never as markup.
 
-import { keyDoc } from "./editor.js";
 import { formatValue } from "./view.js";
 import { HANDLE_COLORS } from "./render.js";
 
@@ -431,16 +430,16 @@ export class UI {
     s.appendChild(h);
     const ro = !app.editableVisible(ch) || !!app.gesture;
     const frame = ch.t(i) * app.fpu;
-    s.appendChild(this.numField("Frame", frame, ro, (f) => app.setKeyPosition(ch.name, i, f / app.fpu, ch.v(i)), "key-frame"));
-    s.appendChild(this.numField("Value", ch.v(i), ro, (v) => app.setKeyPosition(ch.name, i, ch.t(i), v), "key-value"));
+    s.appendChild(this.numField("Frame", frame, ro, (f) => app.updateKey(ch.name, i, { t: f / app.fpu }), "key-frame"));
+    s.appendChild(this.numField("Value", ch.v(i), ro, (v) => app.updateKey(ch.name, i, { v }), "key-value"));
     if (ch.dual(i)) {
-      s.appendChild(this.numField("Value in", ch.vin(i), ro, (v) => app.setKeyDoc(ch.name, i, { ...keyDoc(ch, i, 0), v_in: v }), "key-vin"));
+      s.appendChild(this.numField("Value in", ch.vin(i), ro, (v) => app.updateKey(ch.name, i, { v_in: v }), "key-vin"));
     }
     s.appendChild(this.selectField("Interpolation", ch.tables.interps, ch.interp(i), ro || i === ch.nkeys - 1 && false,
       (v) => app.commit({ type: "interp", channels: { [ch.name]: [i] }, interp: v }), "key-interp"));
     if (ch.tables.interps.indexOf(ch.interp(i)) >= 4) {
       s.appendChild(this.selectField("Easing", ch.tables.easings, ch.easing(i), ro,
-        (v) => app.setKeyDoc(ch.name, i, { ...keyDoc(ch, i, 0), easing: v }), "key-easing"));
+        (v) => app.updateKey(ch.name, i, { easing: v }), "key-easing"));
     }
     for (const side of ["in", "out"]) {
       const label = side === "in" ? "Left" : "Right";
