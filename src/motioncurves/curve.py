@@ -31,7 +31,17 @@ import numpy as np
 from . import basis, tangents
 from .errors import FormatError
 from .extrapolation import MODE_CODES, Extrapolation
-from .keys import BASIC_INTERPS, EASING_INTERPS, EASINGS, GIVEN_TANGENTS, INTERPS, TANGENTS, Key
+from .keys import (
+    BASIC_INTERPS,
+    EASING_INTERPS,
+    EASINGS,
+    GIVEN_TANGENTS,
+    INTERPS,
+    TANGENTS,
+    Key,
+    KeyColumns,
+    key_columns,
+)
 from .loops import InnerLoop, expand_inner_loop
 from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise
 
@@ -145,6 +155,24 @@ class Curve:
         meta: Mapping[str, Any] | None = None,
         inner_loop: InnerLoop | Mapping[str, Any] | None = None,
     ) -> None:
+        self._assign(keys, weighted, auto_smoothing, anti_regression, pre, post, unit, rotation_order,
+                     frames_per_unit, meta, inner_loop)
+        self._validate()
+
+    def _assign(
+        self,
+        keys: Sequence[Key],
+        weighted: bool = True,
+        auto_smoothing: str = "continuous_acceleration",
+        anti_regression: str = "contain",
+        pre: Extrapolation | str = "constant",
+        post: Extrapolation | str = "constant",
+        unit: str | None = None,
+        rotation_order: str | None = None,
+        frames_per_unit: float = 1.0,
+        meta: Mapping[str, Any] | None = None,
+        inner_loop: InnerLoop | Mapping[str, Any] | None = None,
+    ) -> None:
         fields = {
             "keys": tuple(keys), "weighted": weighted, "auto_smoothing": auto_smoothing,
             "anti_regression": anti_regression, "pre": Extrapolation.of(pre), "post": Extrapolation.of(post),
@@ -153,10 +181,19 @@ class Curve:
         }
         for name, value in fields.items():
             object.__setattr__(self, name, value)
-        self._validate()
+
+    @classmethod
+    def of_checked_keys(cls, keys: tuple[Key, ...], **fields: Any) -> Curve:
+        """A curve of keys that already passed the checks ``Curve`` makes on keys (the loader
+        checks a whole channel's keys column by column); the other fields are checked as usual.
+        The fast way to build a curve of many keys."""
+        self = cls.__new__(cls)
+        self._assign(keys, **fields)
+        self._validate(check_keys=False)
+        return self
 
     # -- validation ----------------------------------------------------------------------------
-    def _validate(self) -> None:
+    def _validate(self, check_keys: bool = True) -> None:
         if not self.keys:
             raise FormatError("a curve needs at least one key", field="keys")
         if not isinstance(self.weighted, bool):
@@ -167,7 +204,7 @@ class Curve:
         if self.anti_regression not in ANTI_REGRESSION:
             raise FormatError(f"unknown anti_regression {self.anti_regression!r}; expected one of "
                               f"{', '.join(ANTI_REGRESSION)}", field="anti_regression")
-        if not self._keys_look_valid():
+        if check_keys and not self._keys_look_valid():
             self._validate_keys()
 
     def _keys_look_valid(self) -> bool:
@@ -234,13 +271,18 @@ class Curve:
                                           key=i, field=side)
 
     # -- derived data --------------------------------------------------------------------------
+    @cached_property
+    def columns(self) -> KeyColumns:
+        """The keys as read-only columns (times, values, arriving values, modes)."""
+        return key_columns(self.keys)
+
     @property
     def times(self) -> np.ndarray:
-        return np.array([k.t for k in self.keys])
+        return self.columns.t.copy()
 
     @property
     def values(self) -> np.ndarray:
-        return np.array([k.v for k in self.keys])
+        return self.columns.v.copy()
 
     @cached_property
     def expanded(self) -> Curve:
@@ -273,7 +315,7 @@ class Curve:
                     hin[i], hout[i] = ehin[where[k.t]], ehout[where[k.t]]
             return hin, hout
         hin, hout = tangents.resolve(self.keys, pre=self.pre, post=self.post,
-                                     auto_smoothing=self.auto_smoothing)
+                                     auto_smoothing=self.auto_smoothing, columns=self.columns)
         return hin, hout
 
     def resolved_keys(self) -> tuple[Key, ...]:
@@ -378,10 +420,8 @@ def _compile(c: Curve) -> Piecewise:
         post = replace(post, value=k.v + line)
         return Piecewise(np.array([k.t, k.t + 1.0]), np.zeros(1, np.int8), rows, pre, post, 0.0)
 
-    t = np.array([k.t for k in keys])
-    v = np.array([k.v for k in keys])
-    vin = np.array([k.value_in for k in keys])
-    code = np.array([INTERP_CODES[k.interp] for k in keys[:-1]], dtype=np.int64)
+    t, v, vin = c.columns.t.copy(), c.columns.v, c.columns.vin  # (t: the breaks, a writable array)
+    code = np.fromiter(map(INTERP_CODES.__getitem__, c.columns.interp[:-1]), np.int64, n - 1)
     m = n - 1
     h = np.diff(t)
     v0, v1 = v[:-1], vin[1:]

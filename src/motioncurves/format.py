@@ -10,12 +10,14 @@ save never harms the existing file; load -> save -> load is lossless.
 
 from __future__ import annotations
 
+import contextlib
 import difflib
+import gc
 import json
 import math
 import os
 import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +33,7 @@ from .keys import (
     DEFAULT_PERIOD,
     EASING_INTERPS,
     EASINGS,
+    GIVEN_TANGENTS,
     INTERPS,
     TANGENTS,
     Key,
@@ -222,7 +225,10 @@ _FAST_FIELDS = frozenset(("t", "v", "interp", "tangent", "in", "out"))
 
 def _bulk_keys(raw: list[Any]) -> list[Key] | None:
     """All keys of a channel at once when every one is of the common shape (t, v, interp, tangent,
-    handles) and plainly valid, checked column by column; None sends them to the key-by-key check."""
+    handles) and valid, checked column by column; None sends them to the key-by-key check.
+
+    The keys returned pass every check of :class:`~motioncurves.curve.Curve` on its keys (finite
+    numbers, strictly increasing times, known names, handles present and pointing the right way)."""
     if not raw or not all(k.__class__ is dict and k.keys() <= _FAST_FIELDS for k in raw):
         return None
     ts = [k.get("t") for k in raw]
@@ -249,7 +255,14 @@ def _bulk_keys(raw: list[Any]) -> list[Key] | None:
             flat = [x for h in given for x in h]
             if not all(x.__class__ in _NUMBER for x in flat) or not np.isfinite(np.array(flat, dtype=float)).all():
                 return None
+        if given and not all((h[0] <= 0) if side == "in" else (h[0] >= 0) for h in given):
+            return None  # a handle pointing the wrong way
+        if len(given) < len(col) and not set(tangents).isdisjoint(GIVEN_TANGENTS) and any(
+                h is None and g in GIVEN_TANGENTS for h, g in zip(col, tangents, strict=True)):
+            return None  # a free or aligned side without its handle
         handles.append([None if h is None else (float(h[0]), float(h[1])) for h in col])
+    if not (np.diff(t) > 0).all():
+        return None  # unsorted or duplicate times
     return [Key.plain(a, b, i, (g, g), hi, ho)
             for a, b, i, g, hi, ho in zip(t.tolist(), v.tolist(), interps, tangents, handles[0], handles[1],
                                           strict=True)]
@@ -297,6 +310,7 @@ def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
     _check_fields(obj, KEYED_FIELDS, ctx, "a keyed channel")
     keys_raw = _list(obj["keys"], ctx, "keys", "keys")
     keys = _bulk_keys(keys_raw)
+    checked = keys is not None
     if keys is None:  # something unusual: key by key, naming the first problem
         keys = []
         for i, kx in enumerate(keys_raw):
@@ -328,7 +342,10 @@ def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
     if "meta" in obj:
         kw["meta"] = _meta(obj["meta"], ctx)
     try:
-        curve = Curve(tuple(keys), frames_per_unit=fpu, **kw)
+        if checked:
+            curve = Curve.of_checked_keys(tuple(keys), frames_per_unit=fpu, **kw)
+        else:
+            curve = Curve(tuple(keys), frames_per_unit=fpu, **kw)
         curve.piecewise  # noqa: B018 - compile now so that every error surfaces at load time
     except FormatError as e:
         raise e.within(file=ctx.file, channel=ctx.channel) from None
@@ -460,8 +477,27 @@ def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
         raise e.within(file=file) from None
 
 
+@contextlib.contextmanager
+def _gc_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while a document is built: it makes hundreds of
+    thousands of small objects (JSON values, keys) that hold no cycles, and the collector's
+    repeated passes over them cost a quarter of the load time of a large clip."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
 def loads(text: str | bytes, *, file: str | None = None) -> Clip:
     """Parse and validate a document from a string (or UTF-8 bytes)."""
+    with _gc_paused():
+        return _loads(text, file)
+
+
+def _loads(text: str | bytes, file: str | None) -> Clip:
     if isinstance(text, (bytes, bytearray)):
         raw = bytes(text)
         try:

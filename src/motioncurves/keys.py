@@ -13,7 +13,10 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
-from typing import Any
+from operator import attrgetter
+from typing import Any, NamedTuple
+
+import numpy as np
 
 #: Interpolations of the segment that starts at a key.
 BASIC_INTERPS = ("constant", "step_next", "linear", "bezier")
@@ -56,15 +59,17 @@ class Key:
     tangent: tuple[str, str]
     in_handle: Handle | None
     out_handle: Handle | None
-    v_in: float | None
-    easing: str
-    back: float
-    amplitude: float
-    period: float
-    tension: float
-    continuity: float
-    bias: float
-    meta: Mapping[str, Any] | None
+    # The defaults below are also class attributes: a key built by :meth:`plain` stores only
+    # the six fields above and reads these from the class.
+    v_in: float | None = None
+    easing: str = "auto"
+    back: float = DEFAULT_BACK
+    amplitude: float = DEFAULT_AMPLITUDE
+    period: float = DEFAULT_PERIOD
+    tension: float = 0.0
+    continuity: float = 0.0
+    bias: float = 0.0
+    meta: Mapping[str, Any] | None = None
 
     def __init__(
         self,
@@ -102,11 +107,13 @@ class Key:
         """A key from values already checked and converted (floats, a mode pair, float pairs):
         the loader's fast path for the common key; everything else at its default."""
         key = object.__new__(cls)
-        key.__dict__.update({
-            "t": t, "v": v, "interp": interp, "tangent": tangent, "in_handle": in_handle, "out_handle": out_handle,
-            "v_in": None, "easing": "auto", "back": DEFAULT_BACK, "amplitude": DEFAULT_AMPLITUDE,
-            "period": DEFAULT_PERIOD, "tension": 0.0, "continuity": 0.0, "bias": 0.0, "meta": None,
-        })
+        d = key.__dict__
+        d["t"] = t
+        d["v"] = v
+        d["interp"] = interp
+        d["tangent"] = tangent
+        d["in_handle"] = in_handle
+        d["out_handle"] = out_handle
         return key
 
     @property
@@ -125,3 +132,39 @@ class Key:
     def replace(self, **changes: Any) -> Key:
         """A copy with some fields changed (keys are immutable values)."""
         return replace(self, **changes)
+
+
+class KeyColumns(NamedTuple):
+    """The keys of a curve as columns, for vectorised work (read-only arrays of length n)."""
+
+    t: np.ndarray
+    v: np.ndarray
+    #: the value each key is approached with (``Key.value_in``: ``v_in`` if dual valued, else ``v``)
+    vin: np.ndarray
+    #: tangent modes per side and segment interpolations, as object arrays of names
+    m_in: np.ndarray
+    m_out: np.ndarray
+    interp: np.ndarray
+
+
+_T, _V, _V_IN, _TANGENT, _INTERP = (attrgetter(a) for a in ("t", "v", "v_in", "tangent", "interp"))
+
+
+def key_columns(keys: Sequence[Key]) -> KeyColumns:
+    """The columns of ``keys`` (one pass per column, no per-key Python work beyond reading)."""
+    n = len(keys)
+    t = np.fromiter(map(_T, keys), float, n)
+    v = np.fromiter(map(_V, keys), float, n)
+    dual = [x for x in map(_V_IN, keys) if x is not None]
+    vin = np.array([k.value_in for k in keys], dtype=float) if dual else v
+    tangents = list(map(_TANGENT, keys))
+    m_in = np.empty(n, dtype=object)
+    m_out = np.empty(n, dtype=object)
+    m_in[:] = [a for a, _ in tangents]
+    m_out[:] = [b for _, b in tangents]
+    interp = np.empty(n, dtype=object)
+    interp[:] = list(map(_INTERP, keys))
+    cols = KeyColumns(t, v, vin, m_in, m_out, interp)
+    for a in cols:
+        a.setflags(write=False)
+    return cols

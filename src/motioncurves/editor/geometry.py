@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from operator import attrgetter
 from typing import Any
 
 import numpy as np
@@ -33,7 +34,7 @@ from ..bspline import BSplineCurve
 from ..curve import Curve
 from ..extrapolation import CONSTANT, CYCLE, OSCILLATE
 from ..format import extrapolation_to_json
-from ..keys import EASINGS, INTERPS, TANGENTS, Key
+from ..keys import DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD, EASINGS, INTERPS, TANGENTS, Key
 from ..piecewise import BEZIER, POLY, EndRule, Piecewise
 from ..quaternion import COMPONENTS, QuaternionCurve
 
@@ -46,8 +47,9 @@ SEG_COLUMNS = ("x0", "x1", "x2", "x3", "y0", "y1", "y2", "y3")
 #: Code in the mode columns of keys that cannot be edited (B-spline knots, rotation keys).
 READ_ONLY = 255.0
 
-_KEY_PARAM_DEFAULTS = {"back": 1.70158, "amplitude": 0.8, "period": 4.1, "tension": 0.0, "continuity": 0.0,
-                       "bias": 0.0}
+_PARAM_NAMES = ("back", "amplitude", "period", "tension", "continuity", "bias")
+_PARAM_DEFAULTS = (DEFAULT_BACK, DEFAULT_AMPLITUDE, DEFAULT_PERIOD, 0.0, 0.0, 0.0)
+_PARAMS_OF = attrgetter(*_PARAM_NAMES)
 
 
 @dataclass
@@ -135,11 +137,11 @@ def _keyed_model(name: str, c: Curve) -> ChannelModel:
 
 
 def _key_params(keys: tuple[Key, ...]) -> dict[str, dict[str, float]]:
+    """The easing and TCB parameters of the keys that do not keep the defaults, by key index."""
     out: dict[str, dict[str, float]] = {}
-    for i, k in enumerate(keys):
-        extra = {p: getattr(k, p) for p, default in _KEY_PARAM_DEFAULTS.items() if getattr(k, p) != default}
-        if extra:
-            out[str(i)] = extra
+    for i, vals in enumerate(map(_PARAMS_OF, keys)):
+        if vals != _PARAM_DEFAULTS:
+            out[str(i)] = {p: x for p, x, d in zip(_PARAM_NAMES, vals, _PARAM_DEFAULTS, strict=True) if x != d}
     return out
 
 

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..extrapolation import Extrapolation
-from ..keys import BLENDER_TANGENTS, CLASSIC_TANGENTS, MAYA_TANGENTS, Key
+from ..keys import BLENDER_TANGENTS, CLASSIC_TANGENTS, MAYA_TANGENTS, Key, KeyColumns, key_columns
 from . import explicit
 
 __all__ = ["resolve"]
@@ -33,16 +33,19 @@ def resolve(
     pre: Extrapolation = _HOLD,
     post: Extrapolation = _HOLD,
     auto_smoothing: str = "continuous_acceleration",
+    columns: KeyColumns | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Resolved (in, out) handle offsets, each of shape (n, 2), for every key of a curve."""
+    """Resolved (in, out) handle offsets, each of shape (n, 2), for every key of a curve.
+
+    ``columns`` are the keys' columns if the caller has them (:func:`~motioncurves.keys.key_columns`).
+    """
     n = len(keys)
-    t = np.array([k.t for k in keys], dtype=float)
-    v = np.array([k.v for k in keys], dtype=float)
-    vin = np.array([k.value_in for k in keys], dtype=float)
+    cols = key_columns(keys) if columns is None else columns
+    t, v, vin = cols.t, cols.v, cols.vin
     hin = np.full((n, 2), np.nan)
     hout = np.full((n, 2), np.nan)
-    modes = {m for k in keys for m in k.tangent}
-    explicit.resolve_explicit(keys, t, v, vin, hin, hout)
+    modes = set(np.unique(np.concatenate((cols.m_in, cols.m_out))).tolist()) if n else set()
+    explicit.resolve_explicit(keys, t, v, vin, hin, hout, cols.m_in, cols.m_out)
     if modes & set(CLASSIC_TANGENTS):
         from . import classic
 
@@ -56,6 +59,7 @@ def resolve(
     if modes & set(BLENDER_TANGENTS) or "vector" in modes:
         from . import blender
 
-        blender.resolve_auto(keys, t, v, vin, hin, hout, pre=pre, post=post, smoothing=auto_smoothing)
-    explicit.align(keys, hin, hout)
+        blender.resolve_auto(keys, t, v, vin, hin, hout, pre=pre, post=post, smoothing=auto_smoothing,
+                             modes=(cols.m_in, cols.m_out))
+    explicit.align(keys, hin, hout, cols.m_in, cols.m_out)
     return hin, hout

@@ -122,7 +122,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..extrapolation import Extrapolation
-from ..keys import Key
+from ..keys import Key, key_columns
 from . import explicit
 
 __all__ = ["resolve_auto", "is_cycle_aware", "SMOOTHINGS"]
@@ -156,8 +156,11 @@ def resolve_auto(
     pre: Extrapolation,
     post: Extrapolation,
     smoothing: str,
+    modes: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> None:
     """Fill ``hin``/``hout`` in place for every ``auto``/``auto_clamped`` side, as Blender does.
+
+    ``modes`` are the keys' (in, out) tangent mode columns if the caller has them.
 
     Other sides are read as already resolved. As in Blender, a few of them change too: an
     ``aligned`` side of a key whose other side is automatic is turned to line up with it, a
@@ -169,10 +172,12 @@ def resolve_auto(
     n = len(keys)
     if n == 0:
         return
-    m_in = np.array([k.tangent[0] for k in keys], dtype=object)
-    m_out = np.array([k.tangent[1] for k in keys], dtype=object)
-    auto_in = np.isin(m_in, _AUTO)
-    auto_out = np.isin(m_out, _AUTO)
+    if modes is None:
+        cols = key_columns(keys)
+        modes = (cols.m_in, cols.m_out)
+    m_in, m_out = modes
+    auto_in = (m_in == "auto") | (m_in == "auto_clamped")
+    auto_out = (m_out == "auto") | (m_out == "auto_clamped")
     smooth = smoothing == "continuous_acceleration"
     # Without automatic sides Blender still aligns an aligned side to a vector side, and its
     # continuous acceleration re-solves vector sides next to a fixed handle.
@@ -189,7 +194,7 @@ def resolve_auto(
             hout[0] = (1.0, 0.0)
         return
     # Blender aligns keys aligned on both sides before it smooths (they bound runs).
-    explicit.align(keys, hin, hout)
+    explicit.align(keys, hin, hout, m_in, m_out)
     cycle = is_cycle_aware(keys, pre, post)
     locked = _local_pass(t, v, vin, hin, hout, m_in, m_out, auto_in, auto_out, cycle, smooth)
     both = auto_in & auto_out
@@ -324,7 +329,7 @@ def _smooth(
                 _solve_batch(ctx, full)
             return
         search_base = int(inner[0]) + 1
-    runs = np.array(_find_runs(free, search_base, cyclic), dtype=np.int64).reshape(-1, 2)
+    runs = _find_runs(free, search_base, cyclic)
     # Blender solves the runs one after the other. They are independent unless one reads a
     # boundary handle that the one before it wrote: solve them together (one block-tridiagonal
     # system) up to such a run, then set the rest up again from the updated handles.
@@ -335,8 +340,9 @@ def _smooth(
         runs = runs[used:]
 
 
-def _find_runs(free: np.ndarray, search_base: int, cyclic: bool) -> list[tuple[int, int]]:
-    """Runs (start, count) of free keys with their bounding keys, in Blender's order."""
+def _find_runs(free: np.ndarray, search_base: int, cyclic: bool) -> np.ndarray:
+    """Runs (start, count) of free keys with their bounding keys, in Blender's order, as an
+    ``(m, 2)`` array: run j starts at the key before it (a bound) and counts both bounds."""
     n = len(free)
     # The walk visits keys search_base+1, ..., in a cycle skipping n-1 (it is key 0).
     if cyclic:
@@ -344,15 +350,12 @@ def _find_runs(free: np.ndarray, search_base: int, cyclic: bool) -> list[tuple[i
     else:
         seq = np.arange(search_base + 1, n)
     breaks = np.nonzero(~free[seq])[0]
-    runs: list[tuple[int, int]] = []
-    start, prev = search_base, -1
-    for b in breaks:
-        runs.append((start, int(b - prev) + 1))
-        start, prev = int(seq[b]), int(b)
-    count = len(seq) - prev
-    if count > 1:
-        runs.append((start, count))
-    return runs
+    # a run ends at each bound; the next one starts there
+    prev = np.concatenate(([-1], breaks))
+    starts = np.concatenate(([search_base], seq[breaks]))
+    counts = np.concatenate((breaks - prev[:-1] + 1, [len(seq) - prev[-1]]))
+    runs = np.stack((starts, counts), axis=1).astype(np.int64)
+    return runs if runs[-1, 1] > 1 else runs[:-1]
 
 
 class _Ctx:
@@ -366,8 +369,8 @@ class _Ctx:
         self.m_in, self.m_out, self.normal, self.free, self.cyclic = m_in, m_out, normal, free, cyclic
         self.n = len(t)
         self.clamped = (m_in == "auto_clamped") | (m_out == "auto_clamped")
-        self.auto_in = np.isin(m_in, _AUTO)
-        self.auto_out = np.isin(m_out, _AUTO)
+        self.auto_in = (m_in == "auto") | (m_in == "auto_clamped")
+        self.auto_out = (m_out == "auto") | (m_out == "auto_clamped")
 
 
 @dataclass(slots=True)

@@ -19,60 +19,74 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..keys import EXPLICIT_TANGENTS, Key
+from ..keys import GIVEN_TANGENTS, Key, key_columns
 
-_EXPLICIT = frozenset(EXPLICIT_TANGENTS)
+
+def _modes(keys: Sequence[Key], m_in: np.ndarray | None, m_out: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    if m_in is not None and m_out is not None:
+        return m_in, m_out
+    cols = key_columns(keys)
+    return cols.m_in, cols.m_out
 
 
 def resolve_explicit(
-    keys: Sequence[Key], t: np.ndarray, v: np.ndarray, vin: np.ndarray, hin: np.ndarray, hout: np.ndarray
+    keys: Sequence[Key], t: np.ndarray, v: np.ndarray, vin: np.ndarray, hin: np.ndarray, hout: np.ndarray,
+    m_in: np.ndarray | None = None, m_out: np.ndarray | None = None,
 ) -> None:
-    """Fill ``hin``/``hout`` in place for every side whose mode is explicit."""
+    """Fill ``hin``/``hout`` in place for every side whose mode is explicit (all keys at once;
+    ``m_in``/``m_out`` are the keys' mode columns if the caller has them)."""
     n = len(keys)
-    for i, k in enumerate(keys):
-        m_in, m_out = k.tangent
-        if m_in not in _EXPLICIT and m_out not in _EXPLICIT:
-            continue  # automatic on both sides: resolved elsewhere
-        if m_in in ("free", "aligned") and k.in_handle is not None:
-            hin[i] = k.in_handle
-        if m_out in ("free", "aligned") and k.out_handle is not None:
-            hout[i] = k.out_handle
-        if n == 1:
-            if m_in in ("vector", "flat"):
-                hin[i] = (0.0, 0.0)
-            if m_out in ("vector", "flat"):
-                hout[i] = (0.0, 0.0)
-            continue
-        # Vectors to the neighbouring key points (the previous key ends its segment at v, the
-        # next key is approached at its v_in).
-        to_next = (t[i + 1] - t[i], vin[i + 1] - v[i]) if i + 1 < n else None
-        to_prev = (t[i - 1] - t[i], v[i - 1] - vin[i]) if i > 0 else None
-        if m_out == "vector":
-            d = to_next if to_next is not None else (-to_prev[0], -to_prev[1])  # type: ignore[index]
-            hout[i] = (d[0] / 3.0, d[1] / 3.0)
-        if m_in == "vector":
-            d = to_prev if to_prev is not None else (-to_next[0], -to_next[1])  # type: ignore[index]
-            hin[i] = (d[0] / 3.0, d[1] / 3.0)
-        if m_out == "flat":
-            h = t[i + 1] - t[i] if i + 1 < n else t[i] - t[i - 1]
-            hout[i] = (h / 3.0, 0.0)
-        if m_in == "flat":
-            h = t[i] - t[i - 1] if i > 0 else t[i + 1] - t[i]
-            hin[i] = (-h / 3.0, 0.0)
+    m_in, m_out = _modes(keys, m_in, m_out)
+    for modes, attr, h in ((m_in, "in_handle", hin), (m_out, "out_handle", hout)):
+        given = np.flatnonzero(np.isin(modes, GIVEN_TANGENTS))
+        if len(given):
+            rows = [(i, getattr(keys[i], attr)) for i in given.tolist()]
+            rows = [(i, x) for i, x in rows if x is not None]
+            if rows:
+                h[[i for i, _ in rows]] = [x for _, x in rows]
+    vec_in, vec_out = m_in == "vector", m_out == "vector"
+    flat_in, flat_out = m_in == "flat", m_out == "flat"
+    if not (vec_in.any() or vec_out.any() or flat_in.any() or flat_out.any()):
+        return
+    if n == 1:
+        hin[vec_in | flat_in] = 0.0
+        hout[vec_out | flat_out] = 0.0
+        return
+    # Vectors to the next key point (the segment leaves a key at v and arrives at the next one's
+    # v_in); an end key mirrors its one neighbour through itself.
+    dt = t[1:] - t[:-1]
+    dv = vin[1:] - v[:-1]
+    nxt = np.empty((n, 2))  # to the next key; the last key: away from the previous one
+    nxt[:-1, 0], nxt[:-1, 1] = dt, dv
+    nxt[-1] = (dt[-1], dv[-1])
+    prv = np.empty((n, 2))  # to the previous key; the first key: away from the next one
+    prv[1:, 0], prv[1:, 1] = -dt, -dv
+    prv[0] = (-dt[0], -dv[0])
+    hout[vec_out] = nxt[vec_out] / 3.0
+    hin[vec_in] = prv[vec_in] / 3.0
+    w_out = np.append(dt, dt[-1])  # the interval after a key (before it, at the last key)
+    w_in = np.insert(dt, 0, dt[0])  # the interval before a key (after it, at the first key)
+    hout[flat_out, 0] = w_out[flat_out] / 3.0
+    hout[flat_out, 1] = 0.0
+    hin[flat_in, 0] = -w_in[flat_in] / 3.0
+    hin[flat_in, 1] = 0.0
 
 
-def align(keys: Sequence[Key], hin: np.ndarray, hout: np.ndarray) -> None:
+def align(keys: Sequence[Key], hin: np.ndarray, hout: np.ndarray,
+          m_in: np.ndarray | None = None, m_out: np.ndarray | None = None) -> None:
     """Turn ``in`` handles of keys aligned on both sides to line up with their ``out`` handle."""
-    for i, k in enumerate(keys):
-        if k.tangent != ("aligned", "aligned"):
-            continue
-        ox, oy = hout[i]
-        ix, iy = hin[i]
-        lo = float(np.hypot(ox, oy))
-        li = float(np.hypot(ix, iy))
-        if lo == 0.0 or li == 0.0:
-            continue
-        # Already collinear (pointing opposite ways) within rounding: keep the exact values.
-        if abs(ix * oy - iy * ox) <= 1e-12 * lo * li and ix * ox + iy * oy < 0:
-            continue
-        hin[i] = (-ox * li / lo, -oy * li / lo)
+    m_in, m_out = _modes(keys, m_in, m_out)
+    idx = np.flatnonzero((m_in == "aligned") & (m_out == "aligned"))
+    if not len(idx):
+        return
+    ox, oy = hout[idx, 0], hout[idx, 1]
+    ix, iy = hin[idx, 0], hin[idx, 1]
+    lo = np.hypot(ox, oy)
+    li = np.hypot(ix, iy)
+    # Already collinear (pointing opposite ways) within rounding: keep the exact values.
+    keep = (lo == 0.0) | (li == 0.0) | ((np.abs(ix * oy - iy * ox) <= 1e-12 * lo * li) & (ix * ox + iy * oy < 0))
+    turn = idx[~keep]
+    if len(turn):
+        li, lo = li[~keep], lo[~keep]
+        hin[turn, 0] = -ox[~keep] * li / lo
+        hin[turn, 1] = -oy[~keep] * li / lo
