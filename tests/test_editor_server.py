@@ -110,7 +110,8 @@ def test_security_headers(client: TestClient) -> None:
 
 def test_every_path_needs_the_token(clip_file: Path) -> None:
     with TestClient(create_app(clip_file, TOKEN, port=PORT), base_url=BASE) as c:
-        for path in ("/", "/static/js/main.js", "/static/editor.css", "/nothing", "/ws", "/static/../server.py"):
+        for path in ("/", "/static/js/main.js", "/static/editor.css", "/document", "/nothing", "/ws",
+                     "/static/../server.py"):
             assert c.get(path).status_code == 403, path
 
 
@@ -160,8 +161,15 @@ def test_websocket_needs_token_and_origin(client: TestClient) -> None:
             pass
     with client.websocket_connect(f"{WS}?token={TOKEN}", headers=ORIGIN) as ws:
         h, data = decode(ws.receive_bytes())
-        assert h["type"] == "hello"
-        assert [c["name"] for c in h["channels"]] == ["ball.tx", "ball.ty", "ball.sy"]
+        assert h["type"] == "hello" and h["document"] == "/document" and len(data) == 0
+        version = h["version"]
+    # the document it announces, over HTTP (with the token)
+    r = client.get(f"/document?token={TOKEN}")
+    assert r.status_code == 200 and r.headers["content-type"] == "application/octet-stream"
+    h, data = decode(r.content)
+    assert h["type"] == "document" and h["version"] == version
+    assert [c["name"] for c in h["channels"]] == ["ball.tx", "ball.ty", "ball.sy"]
+    assert len(data) == sum(c["nkeys"] * 11 + c["nseg"] * 8 for c in h["channels"])
 
 
 def test_websocket_rejects_non_json_and_binary(client: TestClient) -> None:

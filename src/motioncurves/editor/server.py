@@ -1,8 +1,9 @@
 """The editor's local web server: a Starlette app, served by uvicorn on 127.0.0.1 only.
 
 :func:`create_app` builds the app for one file and one secret token; :func:`serve` is what
-``motioncurves edit`` runs. The browser gets one document (``/``), the bundled static files
-(``/static/...``) and one WebSocket (``/ws``) over which every edit travels. Server messages are
+``motioncurves edit`` runs. The browser gets one page (``/``), the bundled static files
+(``/static/...``), the document being edited (``/document``: every channel's draw model, in
+the binary frame described below) and one WebSocket (``/ws``) over which every edit travels. Server messages are
 binary frames: a little-endian uint32 header length, the JSON header, padding to 8 bytes, then
 float64 arrays (keys and Bézier segments of the channels the header describes, see
 :mod:`.geometry`). Browser messages are JSON text.
@@ -322,12 +323,21 @@ class Protocol:
         self._tasks: set[asyncio.Task[None]] = set()
 
     def hello(self, kind: str = "hello") -> bytes:
+        """The whole document: every channel's draw model (the page's ``/document``, a ``reset``)."""
         s = self.session
         with s.lock:
             descs, data = _channels_header(s.models())
             header = {"type": kind, "tables": geometry.tables(), "order": s.order(), "channels": descs,
-                      "state": s.state()}
+                      "state": s.state(), "version": s.state_id}
         return frame(header, data)
+
+    def greeting(self) -> bytes:
+        """What a new WebSocket gets first: the state, and where to fetch the document. The
+        document travels over HTTP (``GET /document``): the page starts fetching it while the
+        socket connects, and megabytes of channel data stay off the message channel."""
+        s = self.session
+        with s.lock:
+            return frame({"type": "hello", "document": "/document", "version": s.state_id, "state": s.state()})
 
     def outcome_frame(self, kind: str, out: Outcome, msg_id: Any = None, preview_clip: Any = None,
                       extra: dict[str, Any] | None = None) -> bytes:
@@ -364,7 +374,7 @@ class Protocol:
         await ws.accept()
         self.hub.clients.add(ws)
         try:
-            await ws.send_bytes(await asyncio.to_thread(self.hello))
+            await ws.send_bytes(self.greeting())
             if not self.warmed:
                 self.warmed = True
                 threading.Thread(target=self.session.warm_fragments, daemon=True, name="editor-warm-up").start()
@@ -499,6 +509,9 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
             return PlainTextResponse("not found\n", status_code=404)
         return Response(hit[0], media_type=hit[1])
 
+    async def document(request: Request) -> Response:
+        return Response(await asyncio.to_thread(proto.hello, "document"), media_type="application/octet-stream")
+
     async def ws_endpoint(ws: WebSocket) -> None:
         await proto.run(ws)
 
@@ -522,6 +535,7 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
     app = Starlette(
         routes=[Route("/", page, methods=["GET", "HEAD"]),
                 Route("/static/{path:path}", static, methods=["GET", "HEAD"]),
+                Route("/document", document, methods=["GET"]),
                 WebSocketRoute("/ws", ws_endpoint)],
         exception_handlers={404: not_found},
         lifespan=lifespan,

@@ -44,7 +44,7 @@ def resolve(
     t, v, vin = cols.t, cols.v, cols.vin
     hin = np.full((n, 2), np.nan)
     hout = np.full((n, 2), np.nan)
-    modes = set(np.unique(np.concatenate((cols.m_in, cols.m_out))).tolist()) if n else set()
+    modes = set(cols.m_in.tolist()) | set(cols.m_out.tolist())
     explicit.resolve_explicit(keys, t, v, vin, hin, hout, cols.m_in, cols.m_out)
     if modes & set(CLASSIC_TANGENTS):
         from . import classic

@@ -19,7 +19,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from ..keys import GIVEN_TANGENTS, Key, key_columns
+from ..keys import Key, key_columns
 
 
 def _modes(keys: Sequence[Key], m_in: np.ndarray | None, m_out: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
@@ -38,7 +38,7 @@ def resolve_explicit(
     n = len(keys)
     m_in, m_out = _modes(keys, m_in, m_out)
     for modes, attr, h in ((m_in, "in_handle", hin), (m_out, "out_handle", hout)):
-        given = np.flatnonzero(np.isin(modes, GIVEN_TANGENTS))
+        given = np.flatnonzero((modes == "free") | (modes == "aligned"))
         if len(given):
             rows = [(i, getattr(keys[i], attr)) for i in given.tolist()]
             rows = [(i, x) for i, x in rows if x is not None]

@@ -3,7 +3,7 @@
 // locally (moved keys and the segments they bound), sends previews, and shows the server's
 // answer (recomputed automatic tangents included) as soon as it arrives.
 
-import { Channel, defaultColor, constrainHandle, KEY_COLS } from "./model.js";
+import { Channel, defaultColor, constrainHandle, decodeFrame, KEY_COLS } from "./model.js";
 import { View, RULER_H } from "./view.js";
 import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
@@ -45,8 +45,10 @@ export class App {
     this.listeners = [];
     this.stats = { frames: 0, previews: 0, previewMs: [], frameTimes: [] };
     this.log = [];               // committed requests, in order (tests replay them)
+    this.doc = null;             // the document being fetched: a promise of {header, data}
+    this.inbox = Promise.resolve();  // server messages, handled in order (a hello waits for its document)
     this.wire = new Wire(token, {
-      message: (m) => this.onMessage(m),
+      message: (m) => { this.inbox = this.inbox.then(() => this.onMessage(m)).catch((e) => this.emit("error", e.message || String(e))); },
       open: () => this.emit("connection", true),
       close: () => this.emit("connection", false),
       settled: () => {},
@@ -60,6 +62,7 @@ export class App {
   emit(what, arg) { for (const fn of this.listeners) fn(what, arg); }
 
   start() {
+    this.doc = this.fetchDocument();  // while the socket connects
     this.wire.connect();
     this.bindInput();
     new ResizeObserver(() => { this.renderer.resize(); this.rect = null; this.render(); }).observe(this.canvas.parentElement);
@@ -69,9 +72,24 @@ export class App {
   }
 
   // -- messages ------------------------------------------------------------------------------
-  onMessage(msg) {
+  // The document (every channel's draw model) comes over HTTP, in the same binary frame format.
+  async fetchDocument() {
+    const r = await fetch("/document", { credentials: "same-origin", cache: "no-store" });
+    if (!r.ok) throw new Error(`the editor server refused the document (${r.status})`);
+    const msg = decodeFrame(await r.arrayBuffer());
+    msg.received = performance.now();
+    return msg;
+  }
+
+  async onMessage(msg) {
     const h = msg.header;
-    if (h.type === "hello" || h.type === "reset") this.loadAll(msg, h.type === "hello" && !this.ready);
+    if (h.type === "hello" && h.document) {
+      // a socket (re)connected: load the document it announces (fetched again if it changed)
+      let doc = this.doc ? await this.doc.catch(() => null) : null;
+      this.doc = null;
+      if (!doc || doc.header.version !== h.version) doc = await this.fetchDocument();
+      this.loadAll(doc, !this.ready);
+    } else if (h.type === "reset") this.loadAll(msg, false);
     else if (h.type === "update") this.applyChanges(msg);
     else if (h.type === "state") this.setState(h.state);
     else if (h.type === "reply" && h.state) this.setState(h.state);
