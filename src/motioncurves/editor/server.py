@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import gc
 import hashlib
 import json
 import mimetypes
@@ -609,6 +610,9 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
     import uvicorn
 
     session = EditorSession(file)
+    # The clip's keys live as long as the session: keep the cyclic collector from rescanning them
+    # (a full pass over 100,000 keys is a visible pause during a drag).
+    gc.freeze()
     sock = bind(port)
     token = secrets.token_urlsafe(32)
     actual = sock.getsockname()[1]
