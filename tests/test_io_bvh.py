@@ -431,3 +431,120 @@ def _timed(f: Any) -> float:
     t = time.perf_counter()
     f()
     return time.perf_counter() - t
+
+
+# -------------------------------------------------------------------------------------------------
+# BVH -> glTF: the skeleton as nodes, rotations as quaternions
+# -------------------------------------------------------------------------------------------------
+
+
+def _axis_matrix(axis: str, deg: np.ndarray) -> np.ndarray:
+    c, s = np.cos(np.radians(deg)), np.sin(np.radians(deg))
+    m = np.zeros((len(deg), 3, 3))
+    i = "XYZ".index(axis)
+    j, k = (i + 1) % 3, (i + 2) % 3
+    m[:, i, i] = 1.0
+    m[:, j, j] = c
+    m[:, k, k] = c
+    m[:, j, k] = -s
+    m[:, k, j] = s
+    return m
+
+
+def _bvh_world_positions(path: Path, scale: float) -> dict[str, np.ndarray]:
+    """Forward kinematics straight from the BVH text's numbers with rotation matrices:
+    world = parent_world * T(OFFSET + position channels) * R(channel 1) R(channel 2) R(channel 3)."""
+    clip = read_bvh(path)
+    joints = clip.meta["bvh"]["joints"]
+    n = len(clip.channels[next(iter(clip.channels))].keys)
+    out: dict[str, np.ndarray] = {}
+    frames: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    for j in joints:
+        r = np.tile(np.eye(3), (n, 1, 1))
+        t = np.tile(np.array(j["offset"], float), (n, 1))
+        for ch in j["channels"]:
+            vals = clip.channels[f"{j['name']}.{ch}"].values
+            if ch.endswith("rotation"):
+                r = r @ _axis_matrix(ch[0], vals)
+            else:
+                t[:, "XYZ".index(ch[0])] += vals
+        t = t * scale
+        if j["parent"] is None:
+            wr, wt = r, t
+        else:
+            pr, pt = frames[j["parent"]]
+            wr, wt = pr @ r, pt + np.einsum("nij,nj->ni", pr, t)
+        frames[j["name"]] = (wr, wt)
+        out[j["name"]] = wt
+        for k, end in enumerate(j["end_sites"]):
+            out[f"{j['name']}_end" if k == 0 else f"{j['name']}_end{k + 1}"] = wt + np.einsum(
+                "nij,j->ni", wr, np.array(end) * scale)
+    return out
+
+
+def _gltf_world_positions(path: Path, times: np.ndarray) -> dict[str, np.ndarray]:
+    """Forward kinematics of the written file's nodes: the JSON hierarchy (pygltflib) and each
+    node's TRS, animated where a channel targets it, sampled with the library's glTF reader."""
+    import pygltflib
+    from scipy.spatial.transform import Rotation
+
+    from motioncurves.io.gltf import read_gltf
+
+    g = pygltflib.GLTF2().load(str(path))
+    clip = next(iter(read_gltf(path).values()))
+    n = len(times)
+    out: dict[str, np.ndarray] = {}
+
+    def walk(i: int, pr: np.ndarray, pt: np.ndarray) -> None:
+        node = g.nodes[i]
+        t = np.tile(np.array(node.translation or [0.0, 0.0, 0.0]), (n, 1))
+        if f"{node.name}.translation.x" in clip.channels:
+            t = np.stack([clip.channels[f"{node.name}.translation.{a}"](times) for a in "xyz"], axis=1)
+        r = np.tile(np.eye(3), (n, 1, 1))
+        if f"{node.name}.rotation" in clip.channels:
+            q = np.asarray(clip.channels[f"{node.name}.rotation"].evaluate(times)).T
+            r = Rotation.from_quat(q).as_matrix()
+        wr, wt = pr @ r, pt + np.einsum("nij,nj->ni", pr, t)
+        out[node.name] = wt
+        for c in node.children or []:
+            walk(c, wr, wt)
+
+    for root in g.scenes[g.scene].nodes:
+        walk(root, np.tile(np.eye(3), (n, 1, 1)), np.zeros((n, 3)))
+    return out
+
+
+@pytest.mark.parametrize("name", list(FILES))
+def test_bvh_to_gltf_keeps_every_joint_where_the_take_puts_it(tmp_path: Path, name: str) -> None:
+    out = tmp_path / f"{name}.glb"
+    report = mc.io.write_gltf(read_bvh(FILES[name], length_unit="cm"), out)
+    assert report["max_error"] < 1e-5, "exact keys, float32 in the file"
+    want = _bvh_world_positions(FILES[name], 0.01)
+    fps = TABLE[name][4]
+    frames = np.arange(TABLE[name][3])
+    got = _gltf_world_positions(out, frames / fps)
+    assert set(got) == set(want), "one node per joint and End Site"
+    extent = max(float(np.ptp(np.concatenate(list(want.values())), axis=0).max()), 1e-3)
+    worst = max(float(np.abs(got[k] - want[k]).max()) for k in want)
+    assert worst < 2e-6 * max(extent, 1.0), f"joint positions off by {worst} m (extent {extent} m)"
+
+
+def test_bvh_to_gltf_through_the_cli_validates(tmp_path: Path) -> None:
+    from test_io_gltf import VALIDATOR, validate
+
+    out = tmp_path / "walk.gltf"
+    from motioncurves.cli import main
+
+    assert main(["convert", str(FILES["walk"]), str(out), "--length-unit", "cm"]) == 0
+    doc = json.loads(out.read_text())
+    hips = next(n for n in doc["nodes"] if n["name"] == "Hips")
+    assert doc["scenes"][0]["nodes"] == [doc["nodes"].index(hips)] and hips["children"]
+    paths = {(c["target"]["node"], c["target"]["path"]) for c in doc["animations"][0]["channels"]}
+    assert (doc["nodes"].index(hips), "translation") in paths and (doc["nodes"].index(hips), "rotation") in paths
+    assert all(s["interpolation"] == "LINEAR" for s in doc["animations"][0]["samplers"])
+    if VALIDATOR is not None:
+        issues = validate(out, tmp_path)
+        assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"][:5]
+    # without a length unit the lengths stay as in the file, with a note
+    report = mc.io.write_gltf(read_bvh(FILES["walk"]), tmp_path / "raw.glb")
+    assert any("no length unit" in n for n in report["notes"])

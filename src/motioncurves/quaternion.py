@@ -258,3 +258,56 @@ def _hermite_normalised(p0: np.ndarray, p1: np.ndarray, m0: np.ndarray, m1: np.n
 def quaternion_keys(data: Sequence[tuple[float, Quat]], interp: str = "linear") -> tuple[QuaternionKey, ...]:
     """Convenience: keys from (t, q) pairs with one interpolation."""
     return tuple(QuaternionKey(t, q, interp) for t, q in data)
+
+
+_AXES = {"X": 0, "Y": 1, "Z": 2}
+
+
+def euler_to_quaternion(angles: Any, order: str, degrees: bool = True) -> np.ndarray:
+    """Unit quaternions [x, y, z, w] of Euler rotations, one row per row of ``angles``.
+
+    ``angles[:, k]`` is the rotation about axis ``order[k]`` (``order`` such as ``"ZXY"``; one to
+    three axes, repeats allowed). The rotations compose in the listed order, as BVH channels and
+    intrinsic Euler angles do: the matrix is ``R = R_order[0] @ R_order[1] @ R_order[2]`` (column
+    vectors; the last axis acts first), the quaternion ``q = q_0 q_1 q_2`` (Hamilton product).
+    Consecutive rows are kept in one hemisphere (``q`` and ``-q`` are the same rotation; glTF and
+    slerp interpolate between the stored signs, so a flipped sign would turn the long way round).
+    """
+    a = np.asarray(angles, dtype=float)
+    if a.ndim == 1:
+        a = a[:, None] if len(order) == 1 else a[None, :]
+    order = order.upper()
+    if a.shape[-1] != len(order) or not order or any(c not in _AXES for c in order):
+        raise ValueError(f"rotation order {order!r} does not name one axis (X, Y, Z) per angle column "
+                         f"(angles of shape {a.shape})")
+    half = (np.radians(a) if degrees else a) / 2.0
+    q = np.zeros((a.shape[0], 4))
+    q[:, 3] = 1.0
+    for k, axis in enumerate(order):
+        s, c = np.sin(half[:, k]), np.cos(half[:, k])
+        r = np.zeros_like(q)
+        r[:, _AXES[axis]] = s
+        r[:, 3] = c
+        q = quaternion_multiply(q, r)
+    return continuous_signs(q)
+
+
+def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """Hamilton products ``p q`` of rows [x, y, z, w] (``p q`` rotates by ``q`` first, then ``p``)."""
+    px, py, pz, pw = p[..., 0], p[..., 1], p[..., 2], p[..., 3]
+    qx, qy, qz, qw = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    return np.stack([pw * qx + px * qw + py * qz - pz * qy,
+                     pw * qy - px * qz + py * qw + pz * qx,
+                     pw * qz + px * qy - py * qx + pz * qw,
+                     pw * qw - px * qx - py * qy - pz * qz], axis=-1)
+
+
+def continuous_signs(q: np.ndarray) -> np.ndarray:
+    """``q`` with rows negated where needed so that each row's dot product with the previous
+    one is >= 0 (the same rotations, interpolated the short way)."""
+    q = np.array(q, dtype=float)
+    if len(q) > 1:
+        flip = np.einsum("ij,ij->i", q[1:], q[:-1]) < 0
+        sign = np.concatenate(([1.0], np.where(np.cumsum(flip) % 2 == 1, -1.0, 1.0)))
+        q *= sign[:, None]
+    return q

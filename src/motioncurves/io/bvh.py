@@ -37,7 +37,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from .csv import keyed_curve, numeric_table, read_bytes
 
-__all__ = ["read_bvh", "write_bvh", "CHANNEL_NAMES"]
+__all__ = ["read_bvh", "write_bvh", "skeleton_clip", "CHANNEL_NAMES"]
 
 CHANNEL_NAMES = ("Xposition", "Yposition", "Zposition", "Xrotation", "Yrotation", "Zrotation")
 _CANON = {c.lower(): c for c in CHANNEL_NAMES}
@@ -504,3 +504,92 @@ def write_bvh(clip: Clip, path: str | os.PathLike[str], precision: int | str | N
         write_atomic(path, text)
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
+
+
+# -------------------------------------------------------------------------------------------------
+# the skeleton as node transforms (for glTF and other scene formats)
+# -------------------------------------------------------------------------------------------------
+
+#: Metres per length unit, for the units BVH files are commonly in.
+METRES = {"m": 1.0, "meter": 1.0, "metre": 1.0, "meters": 1.0, "metres": 1.0,
+          "cm": 0.01, "centimeter": 0.01, "centimetre": 0.01, "centimeters": 0.01, "centimetres": 0.01,
+          "mm": 0.001, "millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, "millimetres": 0.001,
+          "in": 0.0254, "inch": 0.0254, "inches": 0.0254, "ft": 0.3048, "foot": 0.3048, "feet": 0.3048}
+
+
+def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = None) -> Clip:
+    """A BVH clip as node transforms: per joint a ``JOINT.rotation`` quaternion channel and, for
+    joints with position channels, ``JOINT.translation.x|y|z``; the hierarchy goes into
+    ``meta["gltf"]["skeleton"]`` (nodes with their rest translation and children, End Sites as
+    leaf nodes ``JOINT_end``, ``_end2`` ...), which :func:`~motioncurves.io.gltf.write_gltf` writes
+    as the document's nodes.
+
+    The joint transforms are BVH's: a joint's local translation is its ``OFFSET`` plus its position
+    channels, its rotation the product of its rotation channels in the order the file lists them
+    (``CHANNELS 3 Zrotation Xrotation Yrotation``: ``R = Rz Rx Ry``, see
+    :func:`~motioncurves.quaternion.euler_to_quaternion`). Every frame becomes a key (linear for
+    translations, slerp for rotations), exact at the frames. ``scale`` multiplies lengths (default:
+    to metres, glTF's unit, when the clip knows its length unit, else 1).
+    """
+    from ..quaternion import QuaternionCurve, QuaternionKey, euler_to_quaternion
+
+    meta = clip.meta if isinstance(clip.meta, Mapping) else {}
+    bvh = meta.get("bvh")
+    if not isinstance(bvh, Mapping):
+        raise FormatError("the clip's meta holds no BVH hierarchy (meta.bvh): read it from a BVH file",
+                          file=file, field="meta.bvh")
+    joints = _check_joints(bvh.get("joints"), file or "")
+    notes: list[str] = []
+    if scale is None:
+        unit = bvh.get("length_unit")
+        scale = METRES.get(str(unit).lower()) if unit is not None else None
+        if scale is None:
+            scale = 1.0
+            notes.append("BVH records no length unit: lengths written as in the file (glTF expects metres; "
+                         "give the unit with --length-unit)" if unit is None else
+                         f"unknown length unit {unit!r}: lengths written as in the file")
+    names = [f"{j['name']}.{c}" for j in joints for c in j["channels"]]
+    missing = [n for n in names if n not in clip.channels]
+    if missing:
+        raise FormatError(f"the clip has no channel {missing[0]!r} for the BVH hierarchy", file=file,
+                          channel=missing[0])
+    lo, hi = clip.time_range
+    per = 1.0 if clip.time_unit == "frame" else clip.fps
+    frames = np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
+    times = frames if clip.time_unit == "frame" else frames / clip.fps
+    tl = times.tolist()
+
+    def column(name: str) -> np.ndarray:
+        ch = clip.channels[name]
+        return np.asarray(ch(times), dtype=float).reshape(len(times))
+
+    channels: dict[str, Any] = {}
+    nodes: list[dict[str, Any]] = []
+    for j in joints:  # one loop per joint
+        name = j["name"]
+        offset = [float(x) * scale for x in j["offset"]]
+        node: dict[str, Any] = {"name": name, "translation": offset, "children": list(j.get("children", []))}
+        for k, end in enumerate(j.get("end_sites", [])):
+            end_name = f"{name}_end" if k == 0 else f"{name}_end{k + 1}"
+            node["children"].append(end_name)
+            nodes.append({"name": end_name, "translation": [float(x) * scale for x in end], "children": []})
+        nodes.append(node)
+        pos = [c for c in j["channels"] if c.endswith("position")]
+        if pos:
+            for axis, base in zip("xyz", offset, strict=True):
+                ch_name = f"{name}.{axis.upper()}position"
+                vals = base + scale * column(ch_name) if ch_name in clip.channels else np.full(len(tl), base)
+                channels[f"{name}.translation.{axis}"] = keyed_curve(tl, vals.tolist(), "linear")
+        rot = [c for c in j["channels"] if c.endswith("rotation")]
+        if rot:
+            angles = np.stack([column(f"{name}.{c}") for c in rot], axis=1)
+            q = euler_to_quaternion(angles, "".join(c[0] for c in rot))
+            channels[f"{name}.rotation"] = QuaternionCurve(
+                tuple(QuaternionKey(t, tuple(row)) for t, row in zip(tl, q.tolist(), strict=True)))
+    roots = [j["name"] for j in joints if j.get("parent") is None]
+    src = meta.get("source")
+    source: Mapping[str, Any] = src if isinstance(src, Mapping) else {}
+    gmeta = {"name": Path(str(source.get("file") or "animation")).stem or "animation",
+             "skeleton": {"nodes": nodes, "roots": roots}, "notes": notes}
+    return Clip(channels, fps=clip.fps, time_unit=clip.time_unit,
+                meta={"source": meta.get("source"), "gltf": gmeta})

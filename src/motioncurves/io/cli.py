@@ -117,6 +117,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
     args.file = args.output
     result = mcio.write_any(clip, args.output, fmt=dst, **write_opts)
     if dst == "gltf" and isinstance(result, dict):
+        for note in result.get("notes", []):
+            print(f"motioncurves convert: note: {note}", file=sys.stderr)
         for aname, anim in result.get("animations", {}).items():
             for name, ch in anim.get("channels", {}).items():
                 if ch.get("method") == "resampled":

@@ -33,6 +33,12 @@ Export (:func:`write_gltf`) writes clips as animations into a new file, or into 
   derivatives at the key times and every frame, refined until the error at check points is within
   ``tolerance``; value jumps become ramps 1e-5 s wide; mixed rotations are resampled as slerp.
 
+A clip read from BVH is written as its skeleton (:func:`motioncurves.io.bvh.skeleton_clip`):
+nodes per joint and End Site with their offsets and children, joint rotations as quaternions. Any
+clip may carry a node hierarchy in ``meta["gltf"]["skeleton"]`` (``nodes``: ``name``,
+``translation``, ``children``; ``roots``); without a ``base`` model it becomes the new document's
+nodes, with the channels' other nodes added at the root.
+
 The returned report gives, per channel, the interpolation written, whether it is exact or
 resampled, the key count and the maximum error measured by reading the written file back
 (float32 rounding included), plus notes (extrapolation glTF cannot hold, components filled in
@@ -1266,12 +1272,33 @@ def _base_document(
     return doc
 
 
-def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob) -> dict[str, Any]:
-    nodes: list[dict[str, Any]] = [{"name": n} for n in labels]
+def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob,
+                  skeleton: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """A new document with a node per label; with a ``skeleton`` (``meta["gltf"]["skeleton"]``:
+    ``nodes`` with ``name``, ``translation``, ``children`` and the ``roots``), its hierarchy first."""
+    nodes: list[dict[str, Any]] = []
+    roots: list[int] = []
+    if skeleton:
+        index = {n["name"]: i for i, n in enumerate(skeleton["nodes"])}
+        for n in skeleton["nodes"]:
+            node: dict[str, Any] = {"name": n["name"]}
+            tr = [float(x) for x in n.get("translation") or (0.0, 0.0, 0.0)]
+            if any(tr):
+                node["translation"] = tr
+            kids = [index[c] for c in n.get("children", [])]
+            if kids:
+                node["children"] = kids
+            nodes.append(node)
+        roots = [index[r] for r in skeleton["roots"]]
+    known = {n["name"] for n in nodes}
+    for n in labels:
+        if n not in known:
+            roots.append(len(nodes))
+            nodes.append({"name": n})
     doc: dict[str, Any] = {
         "asset": {"version": "2.0", "generator": "motioncurves"},
         "scene": 0,
-        "scenes": [{"nodes": list(range(len(nodes)))}],
+        "scenes": [{"nodes": roots}],
         "nodes": nodes,
     }
     if weights:
@@ -1279,8 +1306,9 @@ def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob) -> di
         pos = blob.add(np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0]], float), "VEC3", minmax=True)
         zero = blob.add(np.zeros((3, 3)), "VEC3", minmax=True)
         doc["meshes"] = []
+        at = {n["name"]: i for i, n in enumerate(nodes)}
         for name, count in weights.items():
-            nodes[labels.index(name)]["mesh"] = len(doc["meshes"])
+            nodes[at[name]]["mesh"] = len(doc["meshes"])
             doc["meshes"].append(
                 {
                     "name": name,
@@ -1294,6 +1322,69 @@ def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob) -> di
                 }
             )
     return doc
+
+
+def _is_bvh(clip: Clip) -> bool:
+    """A clip read from BVH (Euler channels and the hierarchy in ``meta["bvh"]``), to be written as
+    its skeleton's node transforms."""
+    meta = clip.meta if isinstance(clip.meta, Mapping) else {}
+    bvh = meta.get("bvh")
+    return isinstance(bvh, Mapping) and "joints" in bvh and not isinstance(meta.get("gltf"), Mapping)
+
+
+def _skeleton_notes(clips: Mapping[str, Clip]) -> list[str]:
+    out: list[str] = []
+    for c in clips.values():
+        g = c.meta.get("gltf") if isinstance(c.meta, Mapping) else None
+        if isinstance(g, Mapping) and isinstance(g.get("notes"), list):
+            out.extend(str(n) for n in g["notes"])
+    return out
+
+
+def _skeleton_of(clips: Mapping[str, Clip], file: str) -> Mapping[str, Any] | None:
+    """The node hierarchy a clip carries (``meta["gltf"]["skeleton"]``), checked; the first found."""
+    for c in clips.values():
+        g = c.meta.get("gltf") if isinstance(c.meta, Mapping) else None
+        sk = g.get("skeleton") if isinstance(g, Mapping) else None
+        if sk is None:
+            continue
+        where = "meta.gltf.skeleton"
+        nodes = sk.get("nodes") if isinstance(sk, Mapping) else None
+        if not isinstance(nodes, list) or not all(isinstance(n, Mapping) and isinstance(n.get("name"), str)
+                                                  for n in nodes):
+            raise FormatError("the skeleton's nodes must be a list of {name, translation, children}",
+                              file=file, field=where)
+        names = [n["name"] for n in nodes]
+        if len(set(names)) != len(names):
+            raise FormatError("the skeleton names a node twice", file=file, field=where)
+        known = set(names)
+        parents: dict[str, str] = {}
+        for n in nodes:
+            tr = n.get("translation")
+            if tr is not None and not (isinstance(tr, (list, tuple)) and len(tr) == 3
+                                       and all(isinstance(x, (int, float)) and math.isfinite(x) for x in tr)):
+                raise FormatError(f"node {n['name']!r}: translation must be 3 finite numbers", file=file,
+                                  field=where)
+            for ch in n.get("children", []):
+                if ch not in known or ch in parents:
+                    raise FormatError(f"node {n['name']!r}: child {ch!r} is unknown or has two parents",
+                                      file=file, field=where)
+                parents[ch] = n["name"]
+        roots = sk.get("roots")
+        if not isinstance(roots, list) or sorted(roots) != sorted(n for n in names if n not in parents):
+            raise FormatError("the skeleton's roots must be exactly its nodes without a parent", file=file,
+                              field=where)
+        kids = {n["name"]: list(n.get("children", [])) for n in nodes}
+        seen, todo = set(roots), list(roots)
+        while todo:
+            for ch in kids[todo.pop()]:
+                if ch not in seen:
+                    seen.add(ch)
+                    todo.append(ch)
+        if len(seen) != len(names):
+            raise FormatError("the skeleton's children form a cycle", file=file, field=where)
+        return sk
+    return None
 
 
 def _write_container(doc: dict[str, Any], blob: bytes, binary: bool) -> bytes:
@@ -1368,6 +1459,10 @@ def write_gltf(
 
     file = str(path)
     out_path = Path(path)
+    if isinstance(clips, Clip) and _is_bvh(clips):
+        from .bvh import skeleton_clip
+
+        clips = skeleton_clip(clips, file=file)
     if isinstance(clips, Clip):
         meta: Mapping[str, Any] = clips.meta if isinstance(clips.meta, Mapping) else {}
         g = meta.get("gltf")
@@ -1391,6 +1486,10 @@ def write_gltf(
         built[aname] = _build_samplers(clip, file, base_doc, labels, float(tolerance), skip_unknown, notes)
         if not built[aname]:
             raise FormatError(f"animation {aname!r} has no channel that targets a glTF node", file=file)
+    skeleton = None
+    notes.extend(_skeleton_notes(clip_map))
+    if base_doc is None:
+        skeleton = _skeleton_of(clip_map, file)
     blob = _Blob()
     if base_doc is not None:
         doc = _base_document(base_doc, out_path, blob, set(clip_map) if keep_animations else None, binary)
@@ -1404,8 +1503,8 @@ def write_gltf(
                     order.append(node)
                 if p == "weights":
                     weights[node] = max(weights.get(node, 0), s.values.shape[-1])
-        doc = _new_document(order, weights, blob)
-        node_index = {n: i for i, n in enumerate(order)}
+        doc = _new_document(order, weights, blob, skeleton)
+        node_index = {n["name"]: i for i, n in enumerate(doc["nodes"])}
     for aname, samplers in built.items():
         anim: dict[str, Any] = {"name": aname, "channels": [], "samplers": []}
         for node, p, s, _ in samplers:
