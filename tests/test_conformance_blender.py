@@ -1,7 +1,8 @@
 """Conformance with the real Blender 4.5: F-curves evaluated by ``fcurve.evaluate``.
 
-The fixture ``tests/data/reference/blender_fcurves.json`` was made by
-``tests/reference/make_blender_fixtures.py`` with ``bpy==4.5.15``. Every case is rebuilt from its
+The fixtures ``tests/data/reference/blender_fcurves.json`` (hand-made cases) and
+``blender_random.json`` (300 random F-curves) were made by ``tests/reference/make_blender_fixtures.py``
+and ``make_blender_random_fixtures.py`` with ``bpy==4.5.15``. Every case is rebuilt from its
 channel description in motioncurves' format and evaluated at the same times; the values must
 agree to 2e-4 of the case's value range (Blender evaluates in float32).
 """
@@ -17,7 +18,9 @@ from conftest import channel_doc, load_reference
 import motioncurves as mc
 
 DATA = load_reference("blender_fcurves.json")
-CASES = DATA["cases"]
+#: hand-made cases, one behaviour each, then random F-curves mixing them all
+#: (tests/reference/make_blender_random_fixtures.py)
+CASES = DATA["cases"] + load_reference("blender_random.json")["cases"]
 #: Blender behaviour that depends on editor state motioncurves' data model does not hold.
 SELECTION_DEPENDENT = {"aligned_left_selected_left_wins"}  # which aligned handle wins follows selection
 FLOAT32_EPS = 2.0**-23
