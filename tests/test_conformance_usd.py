@@ -18,6 +18,13 @@ import motioncurves as mc
 
 DATA = load_reference("usd_ts.json")
 CASES = DATA["cases"]
+#: 200 random splines mixing every feature (tests/reference/make_usd_random_fixtures.py). Random
+#: tangents often meet anti-regression, whose repairs sit on the edge of monotonicity, where x(u)
+#: is nearly vertical and Ts's root finder approximate: each case may differ by twice the deviation
+#: of an independent float64 re-evaluation from Ts (its rtol; most agree to 1e-13), and by 1e-7
+#: anywhere: a contained segment whose handles both span it has a vertical inflection, where u is
+#: determined by a float64 time only to about cbrt(eps) (each evaluator lands elsewhere there).
+RANDOM = load_reference("usd_random.json")["cases"]
 #: Cases where Ts's own Bezier root finder is approximate (near-vertical tangents, including the
 #: tangents that anti-regression leaves just inside the monotonicity limit): 1e-4 of the range.
 APPROXIMATE = ("vertical", "antiregression")
@@ -63,3 +70,31 @@ def test_evaluation_matches_usd_ts(case: dict[str, Any]) -> None:
         f"{case['name']}: at t={times[worst]!r} motioncurves {got[worst]!r}, Ts {expected[worst]!r} "
         f"(error {err[worst]:.2e} of the range)"
     )
+
+
+@pytest.mark.parametrize("case", RANDOM, ids=lambda c: str(c["name"]))
+def test_random_splines_match_usd_ts(case: dict[str, Any]) -> None:
+    curve = mc.Clip.from_dict(channel_doc(case["channel"]))["c"]
+    times = np.asarray(case["times"], dtype=float)
+    expected = np.asarray(case["values"], dtype=float)
+    keep = ~loop_boundaries(case, times)
+    times, expected = times[keep], expected[keep]
+    got = np.asarray(curve(times))
+    scale = max(float(case["value_range"]), 1e-12)
+    err = np.abs(got - expected) / scale
+    worst = int(np.argmax(err))
+    assert err[worst] <= max(2 * case["rtol"], 1e-7), (
+        f"{case['name']}: at t={times[worst]!r} motioncurves {got[worst]!r}, Ts {expected[worst]!r} "
+        f"(error {err[worst]:.2e} of the range, rtol {case['rtol']})"
+    )
+
+
+def test_random_splines_mostly_agree_to_rounding() -> None:
+    errs = []
+    for case in RANDOM:
+        curve = mc.Clip.from_dict(channel_doc(case["channel"]))["c"]
+        times = np.asarray(case["times"], dtype=float)
+        keep = ~loop_boundaries(case, times)
+        got = np.asarray(curve(times[keep]))
+        errs.append(float(np.max(np.abs(got - np.asarray(case["values"])[keep]))) / max(case["value_range"], 1e-12))
+    assert np.median(errs) < 1e-12

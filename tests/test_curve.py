@@ -177,20 +177,35 @@ def test_anti_regression_makes_x_monotone(a: float, b: float, rule: str) -> None
     a2, b2 = anti_regression(a, b, rule)
     u = np.linspace(0, 1, 2001)
     x = 3 * a2 * u * (1 - u) ** 2 + 3 * (1 - b2) * u**2 * (1 - u) + u**3
+    if rule == "keep_ratio":
+        # Ts's rule verbatim (pxr/base/ts: a pair within 1e-6 of the limit counts as regressive;
+        # padded pairs of very unequal handles may turn back by a hair, as in Ts)
+        r1, r2 = a + 1e-6, b + 1e-6
+        if not (a <= 1 and b <= 1) and r1 * r1 + r2 * r2 - 2 * (r1 + r2) + r1 * r2 + 1 > 0:
+            if a < 1e-6:
+                want = (a, 1 - 1e-5)
+            elif b < 1e-6:
+                want = (1 - 1e-5, b)
+            else:
+                r = a / b
+                ob = (np.sqrt(r) + r + 1) / (r * r + r + 1)
+                want = (r * ob - 1e-5, ob - 1e-5)
+        else:
+            want = (a, b)
+        assert (a2, b2) == pytest.approx(want, rel=1e-14, abs=1e-15)
+        assert float(np.max(np.maximum.accumulate(x) - x)) <= 1e-5, "turns back by less than the pad"
+        return
     assert np.all(np.diff(x) >= -1e-12)
     monotone = a + b <= 1 or (1 - a - b) ** 2 <= a * b
     if rule == "contain":
         assert (a2, b2) == (min(a, 1.0), min(b, 1.0))
     elif monotone:
         assert (a2, b2) == (a, b)
-    else:  # keep_ratio and keep_start land just inside the limit (Ts's padding)
+    else:  # keep_start lands just inside the limit (Ts's padding)
         assert a2 + b2 <= 1 or (1 - a2 - b2) ** 2 < a2 * b2
         gap = (1 - a2 - b2) if a2 + b2 <= 1 else a2 * b2 - (1 - a2 - b2) ** 2
         assert 0 <= gap <= 1e-4
-        if rule == "keep_ratio" and b > 1e-3 and a > 1e-3:
-            assert a2 / a == pytest.approx(b2 / b, rel=1e-3)
-        if rule == "keep_start":
-            assert a2 == pytest.approx(min(a, 4 / 3), abs=2e-5)
+        assert a2 == pytest.approx(min(a, 4 / 3), abs=2e-5)
 
 
 def test_contain_scales_each_handle_along_its_direction() -> None:

@@ -72,8 +72,9 @@ def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
       monotone). Applied whether or not the pair is regressive.
     * ``keep_ratio`` (USD's default): only when the pair is regressive, both are scaled by the
       same lambda = 1 / (a + b - sqrt(a b)), which puts them on the limit, then each is pulled
-      ``REGRESSION_PAD`` inside it, as Ts does (or, where that would still regress, both scaled
-      by 1 - ``REGRESSION_PAD``).
+      ``REGRESSION_PAD`` inside it, exactly as Ts does (Ts counts a pair within 1e-6 of the limit
+      as regressive; with very unequal handles its padded pair can stay a hair outside, x(u)
+      turning back by less than 1e-5 of the segment: kept, to evaluate as Ts does).
     * ``keep_start`` (Maya, per USD's analysis): only when regressive, the start handle is kept,
       capped at the ellipse's widest 4/3, and the end handle is moved to the nearest monotone
       extent for it, [b-, b+] with b± = ((2 - a) ± sqrt(a (4 - 3 a))) / 2, then pulled
@@ -91,31 +92,42 @@ def anti_regression_arrays(a: np.ndarray, b: np.ndarray, rule: str) -> tuple[np.
         return np.minimum(a, 1.0), np.minimum(b, 1.0)
     if rule not in ("keep_ratio", "keep_start"):
         raise ValueError(f"unknown anti_regression rule {rule!r}")
+    pad = REGRESSION_PAD
+    if rule == "keep_ratio":
+        # Ts's rule, exactly: a pair counts as regressive within 1e-6 of the limit; a vanishing
+        # handle leaves the other just inside the segment; otherwise both are scaled onto the
+        # limit, lambda = 1 / (a + b - sqrt(a b)) written as Ts writes it, and pulled in by the pad.
+        # (With very unequal handles the pulled-in pair can stay a hair outside: Ts evaluates it so,
+        # its x(u) turning back by less than 1e-5 of the segment.)
+        r1, r2 = a + 1e-6, b + 1e-6
+        bad = ~((a <= 1) & (b <= 1)) & ((1 - r1 - r2) ** 2 - r1 * r2 > 0)
+        a2, b2 = a.copy(), b.copy()
+        if not bad.any():
+            return a2, b2
+        A, B = a[bad], b[bad]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            r = A / B
+            ob = (np.sqrt(r) + r + 1) / (r * r + r + 1)
+            na, nb = r * ob - pad, ob - pad
+        na = np.where(A < 1e-6, A, np.where(B < 1e-6, 1 - pad, na))
+        nb = np.where(A < 1e-6, 1 - pad, np.where(B < 1e-6, B, nb))
+        a2[bad], b2[bad] = na, nb
+        return a2, b2
     bad = ~((a + b <= 1) | ((1 - a - b) ** 2 <= a * b))
     a2, b2 = a.copy(), b.copy()
     if not bad.any():
         return a2, b2
-    pad = REGRESSION_PAD
     A, B = a[bad], b[bad]
-    if rule == "keep_ratio":
-        lam = 1.0 / (A + B - np.sqrt(A * B))
-        na = np.where(A > 0, np.maximum(lam * A - pad, 0.0), 0.0)
-        nb = np.where(B > 0, np.maximum(lam * B - pad, 0.0), 0.0)
-        # very unequal handles: the subtractive pad can leave the pair a hair outside the limit;
-        # shrinking towards the origin always lands inside it
-        still = ~((na + nb <= 1) | ((1 - na - nb) ** 2 <= na * nb))
-        na = np.where(still, lam * A * (1 - pad), na)
-        nb = np.where(still, lam * B * (1 - pad), nb)
-    else:
-        a_lim = np.minimum(A, 4.0 / 3.0)
-        root = np.sqrt(np.maximum(a_lim * (4 - 3 * a_lim), 0.0))
-        lo = np.where(a_lim <= 1, 0.0, ((2 - a_lim) - root) / 2)
-        hi = ((2 - a_lim) + root) / 2
-        capped = a_lim < A
-        na = np.where(capped, a_lim - pad, A)
-        nb = np.where(B > hi, hi - pad, np.where(B < lo, np.where(capped, lo - pad, lo + pad),
-                                                  np.where(capped, B - pad, B)))
-        nb = np.maximum(nb, 0.0)
+    # keep_start
+    a_lim = np.minimum(A, 4.0 / 3.0)
+    root = np.sqrt(np.maximum(a_lim * (4 - 3 * a_lim), 0.0))
+    lo = np.where(a_lim <= 1, 0.0, ((2 - a_lim) - root) / 2)
+    hi = ((2 - a_lim) + root) / 2
+    capped = a_lim < A
+    na = np.where(capped, a_lim - pad, A)
+    nb = np.where(B > hi, hi - pad, np.where(B < lo, np.where(capped, lo - pad, lo + pad),
+                                              np.where(capped, B - pad, B)))
+    nb = np.maximum(nb, 0.0)
     a2[bad], b2[bad] = na, nb
     return a2, b2
 
