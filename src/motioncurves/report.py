@@ -5,7 +5,8 @@
 * ``speed`` / ``acceleration`` / ``jerk``: spans of frames where the first, second or third
   derivative (per second) exceeds a threshold, absolute (``"250"``) or relative to the channel's
   own distribution (``"10sigma"``, the default: above the median of |x| by ten robust standard deviations,
-  1.4826 times the median absolute deviation; ``"off"`` disables);
+  1.4826 times the median absolute deviation, over the frames where the channel moves, so that
+  holds do not make every motion an outlier; ``"off"`` disables);
 * ``discontinuity``: a significant jump of the value, velocity or acceleration at a knot
   (:func:`motioncurves.analysis.discontinuities`, the lowest order at each knot);
 * ``overshoot``: a segment that leaves the value range of its two keys by more than
@@ -90,7 +91,13 @@ class Threshold:
             return None
         if not self.relative:
             return self.value
-        med, sigma = robust_level(x)
+        # the distribution of the channel while it moves: samples of a hold (a foot planted for
+        # half a walk cycle) would otherwise pull the median and its spread to zero, and every
+        # step would count as an outlier
+        a = np.abs(np.asarray(x, dtype=float))
+        a = a[np.isfinite(a)]
+        moving = a[a > 1e-6 * a.max()] if len(a) else a
+        med, sigma = robust_level(moving if len(moving) >= 8 else a)
         return med + self.value * sigma
 
     def __str__(self) -> str:
