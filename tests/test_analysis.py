@@ -123,6 +123,32 @@ def test_report_thresholds() -> None:
     assert lim is not None and 1.0 <= lim < 50.0
 
 
+def test_relative_thresholds_ignore_holds() -> None:
+    # a foot planted for half the cycle, then one step: the step is not an outlier of the channel
+    t = np.arange(60, dtype=float)
+    v = np.where(t < 30, 0.0, 0.2 * np.sin(np.pi * (t - 30) / 30) ** 2)
+    step = Clip({"foot.ty": Curve([Key(a, b, "linear") for a, b in zip(t, v, strict=True)])}, fps=30)
+    flags = motion_report(step).flags
+    assert {f.kind for f in flags} == {"hold"}, [f.detail for f in flags]
+    # a real spike during the moving part still is
+    v2 = v.copy()
+    v2[45] += 0.2
+    spiked = Clip({"foot.ty": Curve([Key(a, b, "linear") for a, b in zip(t, v2, strict=True)])}, fps=30)
+    kinds = {f.kind for f in motion_report(spiked).flags if f.t0 <= 45 <= f.t1}
+    assert kinds & {"speed", "acceleration", "jerk", "discontinuity"}, kinds
+
+
+def test_raw_samples_flag_their_jumps_not_their_kinks() -> None:
+    t = np.arange(120, dtype=float)
+    v = 30 * np.sin(t / 12) + np.random.default_rng(5).normal(0, 0.05, len(t))
+    v[70:] += 180.0  # an Euler flip from frame 70 on
+    c = Clip({"hips.rz": Curve([Key(a, b, "linear") for a, b in zip(t, v, strict=True)], unit="degree")}, fps=120)
+    flags = [f for f in motion_report(c).flags if f.kind == "discontinuity"]
+    assert [f.frames for f in flags] == [(69, 70)] and "value jumps by +1" in flags[0].detail
+    assert all(f.kind == "discontinuity" or not (66 <= f.t0 <= 73) for f in motion_report(c).flags), \
+        "derivative spans beside the jump are folded into it"
+
+
 def test_report_on_dense_samples_uses_sample_derivatives() -> None:
     t = np.arange(0, 240.0)
     y = 5 * np.sin(t / 15)

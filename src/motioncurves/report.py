@@ -22,7 +22,8 @@ noise of single-precision storage) are listed as constant and not flagged.
 
 Densely keyed linear channels (raw samples) have no exact acceleration between their keys; their
 derivatives are taken from the frame samples (Savitzky-Golay cubic fits over about 1/15 s, at
-least 5 frames, so sensor noise is not amplified three times over).
+least 5 frames, so sensor noise is not amplified three times over), and only their value jumps
+count as discontinuities (they kink at every key).
 
 Derivative spans that only restate a discontinuity (they lie within the two segments that touch
 a flagged discontinuity of lower order on the same channel) are folded into it (its detail says
@@ -199,10 +200,10 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
     # densely keyed linear channels (raw samples: mocap, simulation, bakes): their exact
     # acceleration is zero between keys, so take derivatives of the frame samples instead
     sampled = [_is_sampled(clip[n], len(times)) for n in names]
+    win = max(5, int(round(clip.fps / 15.0)) | 1)
     if any(sampled):
         from scipy.signal import savgol_filter
 
-        win = max(5, int(round(clip.fps / 15.0)) | 1)
         js = np.flatnonzero(sampled)
         if len(times) >= win:
             for d in (1, 2, 3):
@@ -241,6 +242,8 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                     t = dsc.t
                     if not (lo_f - 1e-9 <= t * to_frame <= hi_f + 1e-9):
                         continue
+                    if sampled[j] and dsc.order > 0:
+                        continue  # raw samples kink at every key: their derivatives come from the samples
                     jump = dsc.jump * per ** dsc.order
                     f0, f1 = fspan(t, t)
                     k = int(np.searchsorted(br, t))
@@ -251,6 +254,8 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                                      f"{dsc.what} jumps by {jump:+.4g} {_unit_label(unit, dsc.order)} "
                                      f"({dsc.left * per ** dsc.order:.4g} -> "
                                      f"{dsc.right * per ** dsc.order:.4g})"))
+                if sampled[j]:
+                    _sample_jumps(name, unit, v, times, fr, discs, mine, reach=win // 2)
                 from .curve import Curve
 
                 if isinstance(ch, Curve) and overshoot != "off":
@@ -337,6 +342,28 @@ def _is_sampled(ch: Any, n_frames: int) -> bool:
 def _frames(f: Flag) -> str:
     a, b = f.frames
     return f"frame {a}" if a == b else f"frames {a}-{b}"
+
+
+def _sample_jumps(name: str, unit: str | None, v: np.ndarray, times: np.ndarray, fr: np.ndarray,
+                  discs: list[tuple[int, int, float, float]], mine: list[Flag], reach: int) -> None:
+    """Jumps between consecutive frame samples of a raw channel (an Euler flip, a swapped
+    marker): a step both larger than a tenth of the channel's range and ten robust standard
+    deviations above its typical frame-to-frame step. Its footprint (where derivative spans are
+    folded into it) reaches ``reach`` frames on each side: the derivative filter's half window."""
+    if len(v) < 3:
+        return
+    d = np.diff(v)
+    a = np.abs(d)
+    moving = a[a > 1e-6 * a.max()] if a.max() > 0 else a
+    med, sigma = robust_level(moving if len(moving) >= 8 else a)
+    limit = max(med + 10 * sigma, 0.1 * float(np.ptp(v)))
+    for i in np.flatnonzero(a > limit):
+        f0, f1 = int(round(fr[i])), int(round(fr[i + 1]))
+        discs.append((0, len(mine), float(fr[i]) - reach, float(fr[i + 1]) + reach))
+        mine.append(Flag("discontinuity", name, float(times[i]), float(times[i + 1]), (f0, f1),
+                         float(times[i + 1]), float(d[i]), limit,
+                         f"value jumps by {d[i]:+.4g} {unit or ''} between frames {f0} and {f1} "
+                         f"({a[i] / max(med, 1e-300):.3g}x the typical step)".replace("  ", " ")))
 
 
 def format_text(rep: MotionReport, max_per_kind: int | None = 6) -> str:
