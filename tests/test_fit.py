@@ -258,3 +258,52 @@ def test_rotation_channel_names() -> None:
         assert F.is_rotation_channel(name, c), name
     for name in ("Hips.Xposition", "scale.x", "rotation_speed", "weight"):
         assert not F.is_rotation_channel(name, c), name
+
+
+@pytest.mark.parametrize("order", ["XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "ZXZ"])
+def test_euler_filter_undoes_flips_and_turns(order: str) -> None:
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(sum(map(ord, order)))
+    t = np.linspace(0, 1, 240)
+    rot = Rotation.from_rotvec(np.stack([2 * np.sin(3 * t), 1.4 * np.cos(2 * t), 1.0 * t], axis=1))
+    clean = np.unwrap(rot.as_euler(order, degrees=True), period=360, axis=0)
+    bad = clean.copy()
+    idx = rng.choice(np.arange(1, 240), 40, replace=False)  # the other Euler solution here and there
+    bad[idx, 0] += 180
+    bad[idx, 1] = (180 - bad[idx, 1]) if order[0] != order[2] else -bad[idx, 1]
+    bad[idx, 2] += 180
+    bad += 360 * rng.integers(-2, 3, bad.shape)  # and whole turns
+    assert np.allclose(Rotation.from_euler(order, bad, degrees=True).as_matrix(), rot.as_matrix(), atol=1e-12)
+    states = F.euler_flip_states(bad, order)
+    assert set(np.flatnonzero(states).tolist()) == set(idx.tolist()), "exactly the flipped rows"
+    if order[0] == order[2]:
+        return  # the clip path groups joints by channel names X/Y/Z; proper Euler orders repeat an axis
+    cols = {a: bad[:, order.index(a)] for a in "XYZ"}
+    clip = Clip({f"j.{a}rotation": Curve([Key(float(i), float(v), "linear") for i, v in enumerate(cols[a])],
+                                         rotation_order=order, unit="degree") for a in "XYZ"})
+    out, changed = F.euler_filter_clip(clip)
+    assert sorted(changed) == sorted(clip.names)
+    fixed = np.stack([out[f"j.{a}rotation"].values for a in order], axis=1)
+    np.testing.assert_allclose(Rotation.from_euler(order, fixed, degrees=True).as_matrix(), rot.as_matrix(),
+                               atol=1e-12)
+    # continuous again: the same steps as the clean sequence, up to a whole turn of the start
+    np.testing.assert_allclose(np.diff(fixed, axis=0), np.diff(clean, axis=0), atol=1e-9)
+    out2, _ = F.euler_filter_clip(clip, flips=False)
+    assert np.abs(np.diff(np.stack([out2[f"j.{a}rotation"].values for a in order], axis=1), axis=0)).max() > 90
+
+
+def test_euler_filter_on_a_mocap_take_keeps_every_rotation() -> None:
+    from scipy.spatial.transform import Rotation
+
+    from motioncurves.io.bvh import read_bvh
+
+    clip = read_bvh(Path(__file__).parent / "data" / "bvh" / "bvh-python_test_mocapbank.bvh")
+    out, changed = F.euler_filter_clip(clip)
+    assert "LeftKnee.Zrotation" in changed
+    order = clip["LeftKnee.Xrotation"].rotation_order
+    b = np.stack([clip[f"LeftKnee.{a}rotation"].values for a in order], axis=1)
+    a = np.stack([out[f"LeftKnee.{a}rotation"].values for a in order], axis=1)
+    np.testing.assert_allclose(Rotation.from_euler(order, a, degrees=True).as_matrix(),
+                               Rotation.from_euler(order, b, degrees=True).as_matrix(), atol=1e-12)
+    assert np.abs(np.diff(a, axis=0)).max() < 0.5 * np.abs(np.diff(b, axis=0)).max()

@@ -1523,20 +1523,137 @@ def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
     return curve.with_keys(out) if changed else curve
 
 
+def _wrapped(d: np.ndarray, period: float) -> np.ndarray:
+    """Differences folded into [-period/2, period/2)."""
+    return (d + period / 2) % period - period / 2
+
+
+def euler_flip_states(angles: Any, order: str, period: float = 360.0) -> np.ndarray:
+    """For rows of Euler triples (angles about ``order[0]``, ``order[1]``, ``order[2]``, composed in
+    that order), whether each row is best written as its other solution: for three distinct axes
+    (a, b, c) -> (a + half, half - b, c + half), for a repeated first axis (a, b, c) -> (a + half,
+    -b, c + half), half a turn being ``period / 2``; both give the same rotation matrix.
+
+    Greedy, as animators' Euler filters are: each row takes the solution nearer (summed
+    whole-turn-folded distance) to the previous row as written; the first row stays. Vectorised: the
+    choice at row i, given the previous state, is one of keep / switch / force 0 / force 1, and
+    the states follow from those by a parity count since the last forced row.
+    """
+    e = np.asarray(angles, dtype=float)
+    order = order.upper()
+    if e.ndim != 2 or e.shape[1] != 3 or len(order) != 3 or set(order) - set("XYZ") or order[0] == order[1] \
+            or order[1] == order[2]:
+        raise ValueError(f"Euler flips need rows of three angles and an order of three axes (XYZ, ZXY, ZXZ, ...), "
+                         f"got {e.shape} and {order!r}")
+    n = len(e)
+    if n < 2:
+        return np.zeros(n, bool)
+    half = period / 2
+    alt = e.copy()
+    alt[:, 0] += half
+    alt[:, 1] = (half - e[:, 1]) if order[0] != order[2] else -e[:, 1]
+    alt[:, 2] += half
+    cand = (e, alt)
+    # cost[sp][sc][i-1]: from row i-1 in state sp to row i in state sc
+    cost = [[np.abs(_wrapped(cand[sc][1:] - cand[sp][:-1], period)).sum(axis=1) for sc in (0, 1)]
+            for sp in (0, 1)]
+    nxt0 = cost[0][1] < cost[0][0]  # the state after a row in state 0 (ties keep the state)
+    nxt1 = ~(cost[1][0] < cost[1][1])  # ... after a row in state 1
+    forced = nxt0 == nxt1
+    switch = nxt0 & ~nxt1
+    idx = np.arange(1, n)
+    last = np.maximum.accumulate(np.where(forced, idx, 0))  # the last forced row (0: none)
+    base = np.where(last > 0, nxt0[np.maximum(last - 1, 0)], False)
+    flips = np.concatenate(([0], np.cumsum(switch & ~forced)))
+    parity = (flips[idx] - flips[last]) % 2 == 1
+    return np.concatenate(([False], base ^ parity))
+
+
+_AXIS_TOKEN = re.compile(r"^(?P<pre>.*?)(?:(?P<a>[xyz])rotation|rotation[._]?(?P<b>[xyz])|rotate(?P<c>[xyz])"
+                         r"|r(?P<d>[xyz]))$", re.I)
+
+
+def _euler_triples(clip: Any, names: Sequence[str]) -> list[tuple[str, str, str, str]]:
+    """(channel about order[0], order[1], order[2], order) for each joint whose three rotation
+    channels share a known rotation order and their key times (per-frame keys, as BVH)."""
+    groups: dict[str, dict[str, str]] = {}
+    for n in names:
+        m = _AXIS_TOKEN.match(n)
+        if m is None:
+            continue
+        axis = next(g for g in (m.group("a"), m.group("b"), m.group("c"), m.group("d")) if g).upper()
+        groups.setdefault(m.group("pre"), {})[axis] = n
+    out = []
+    for axes in groups.values():
+        if len(axes) != 3:
+            continue
+        chans = [clip.channels[axes[a]] for a in "XYZ"]
+        orders = {getattr(c, "rotation_order", None) for c in chans}
+        if len(orders) != 1 or not all(isinstance(c, Curve) for c in chans):
+            continue
+        order = next(iter(orders))
+        if not isinstance(order, str) or sorted(order.upper()) != ["X", "Y", "Z"]:
+            continue
+        if not all(np.array_equal(chans[0].times, c.times) for c in chans[1:]):
+            continue
+        if any(k.v_in is not None for c in chans for k in c.keys):
+            continue
+        order = order.upper()
+        out.append((axes[order[0]], axes[order[1]], axes[order[2]], order))
+    return out
+
+
+def _flip_curves(curves: list[Curve], flips: np.ndarray, period: float, distinct: bool) -> list[Curve]:
+    """The three channels with the flipped keys rewritten as the other Euler solution (the middle
+    angle's handles mirrored: its value runs the other way)."""
+    half = period / 2
+    out = []
+    for j, c in enumerate(curves):
+        keys = list(c.keys)
+        for i in np.flatnonzero(flips):
+            k = keys[i]
+            if j == 1:
+                mirror = {"in_handle": None if k.in_handle is None else (k.in_handle[0], -k.in_handle[1]),
+                          "out_handle": None if k.out_handle is None else (k.out_handle[0], -k.out_handle[1])}
+                keys[i] = k.replace(v=(half - k.v) if distinct else -k.v, **mirror)
+            else:
+                keys[i] = k.replace(v=k.v + half)
+        out.append(c.with_keys(keys))
+    return out
+
+
 def euler_filter_clip(clip: Any, channels: Sequence[str] | None = None,
-                      period: float | None = None) -> tuple[Any, list[str]]:
+                      period: float | None = None, flips: bool = True) -> tuple[Any, list[str]]:
     """Euler-filter the rotation channels (``channels``, default those :func:`is_rotation_channel`
-    recognises); returns the clip and the names of the channels that changed."""
+    recognises); returns the clip and the names of the channels that changed.
+
+    With ``flips`` (the default), each joint whose three rotation channels carry a rotation order
+    and share their key times (mocap: a key per frame) first has every key written as whichever of
+    its two Euler solutions is nearer the previous key (:func:`euler_flip_states`: gimbal flips
+    such as (10, 170, 20) -> (190, 10, 200) undone, the rotation unchanged); then every channel
+    loses its whole-turn jumps (:func:`euler_filter_curve`).
+    """
     names = list(channels) if channels else [n for n, ch in clip.channels.items()
                                              if is_rotation_channel(n, ch)]
     chans = dict(clip.channels)
     changed = []
     for n in names:
-        ch = clip.channels[n]
-        if not isinstance(ch, Curve):
+        if not isinstance(clip.channels[n], Curve):
             raise ValueError(f"channel {n!r} is not a keyed scalar channel; the Euler filter needs keys")
+    if flips:
+        for a, b, c, order in _euler_triples(clip, names):
+            curves = [chans[a], chans[b], chans[c]]
+            per = _period(curves[0], period)
+            states = euler_flip_states(np.stack([cv.values for cv in curves], axis=1), order, per)
+            if states.any():
+                for nm, cv in zip((a, b, c), _flip_curves(curves, states, per, order[0] != order[2]), strict=True):
+                    chans[nm] = cv
+                    changed.append(nm)
+    for n in names:
+        ch = chans[n]
         new = euler_filter_curve(ch, period)
         if new is not ch:
             chans[n] = new
-            changed.append(n)
+            if n not in changed:
+                changed.append(n)
     return (clip.replace(channels=chans) if changed else clip), changed
