@@ -115,7 +115,7 @@ def test_fit_clip_relative_tolerance_and_passthrough() -> None:
     clip = Clip({"a": a, "b": b, "rot": q}, fps=30)
     out, stats = F.fit_clip(clip, "0.5%")
     by = {s.name: s for s in stats}
-    assert by["rot"].skipped and out.channels["rot"] is q
+    assert by["rot"].skipped is None and out.channels["rot"] is q  # two keys: nothing to remove
     assert by["b"].constant and len(out["b"].keys) == 1 and float(out["b"](57.0)) == 3.0
     err = np.abs(np.asarray(out["a"](t)) - np.asarray(a(t)))
     assert err.max() <= 0.005 * 100 * (1 + 1e-6)
@@ -307,3 +307,33 @@ def test_euler_filter_on_a_mocap_take_keeps_every_rotation() -> None:
     np.testing.assert_allclose(Rotation.from_euler(order, a, degrees=True).as_matrix(),
                                Rotation.from_euler(order, b, degrees=True).as_matrix(), atol=1e-12)
     assert np.abs(np.diff(a, axis=0)).max() < 0.5 * np.abs(np.diff(b, axis=0)).max()
+
+
+def test_simplify_rotation_keeps_what_slerp_needs() -> None:
+    from scipy.spatial.transform import Rotation
+
+    from motioncurves.quaternion import QuaternionCurve, QuaternionKey
+
+    t = np.arange(0, 240.0)
+    # one turn about a fixed axis, keyed every frame: two keys per half turn are enough for slerp
+    straight = Rotation.from_rotvec(np.outer(t / 239 * 1.2, [0.0, 0.6, 0.8])).as_quat()
+    c = QuaternionCurve(tuple(QuaternionKey(x, tuple(q)) for x, q in zip(t, straight, strict=True)))
+    s, err = F.simplify_rotation(c, 0.01)
+    assert len(s.keys) == 2 and err < 1e-6
+    # a wobbling rotation: within the angle at every original key, far fewer keys
+    wob = Rotation.from_rotvec(np.stack([0.5 * np.sin(t / 17), 0.3 * np.cos(t / 11), t / 100], axis=1)).as_quat()
+    keys = [QuaternionKey(x, tuple(q), "constant" if 100 <= x < 110 else "linear") for x, q in zip(t, wob, strict=True)]
+    c = QuaternionCurve(tuple(keys))
+    s, err = F.simplify_rotation(c, 0.2)
+    assert 10 < len(s.keys) < 120 and err <= 0.2
+    got = np.asarray(s.evaluate(t)).T
+    ang = np.degrees(2 * np.arccos(np.clip(np.abs(np.einsum("ij,ij->i", got, wob)), 0, 1)))
+    assert ang.max() <= 0.2 + 1e-9
+    kt = set(s.times.tolist())
+    assert all(x in kt for x in range(100, 111)), "held keys stay"
+    # through the clip: cubic keys are passed through
+    cubic = QuaternionCurve(tuple(QuaternionKey(x, tuple(q), "cubic", (0, 0, 0, 0), (0, 0, 0, 0))
+                                  for x, q in zip(t[:5], wob[:5], strict=True)))
+    out, stats = F.simplify_clip(Clip({"r": c, "k": cubic}, fps=30), "1%", max_angle=0.2)
+    by = {st.name: st for st in stats}
+    assert by["k"].skipped and out.channels["k"] is cubic and len(out["r"].keys) == len(s.keys)

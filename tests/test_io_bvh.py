@@ -548,3 +548,24 @@ def test_bvh_to_gltf_through_the_cli_validates(tmp_path: Path) -> None:
     # without a length unit the lengths stay as in the file, with a note
     report = mc.io.write_gltf(read_bvh(FILES["walk"]), tmp_path / "raw.glb")
     assert any("no length unit" in n for n in report["notes"])
+
+
+def test_gltf_round_trip_keeps_the_skeleton_and_simplify_keeps_the_pose(tmp_path: Path) -> None:
+    from motioncurves import fit
+    from motioncurves.io.gltf import read_gltf
+
+    first = tmp_path / "walk.glb"
+    mc.io.write_gltf(read_bvh(FILES["walk"], length_unit="cm"), first)
+    clip = next(iter(read_gltf(first).values()))
+    again = tmp_path / "again.glb"
+    mc.io.write_gltf(clip, again)  # no base: the hierarchy travels in the clip's meta
+    times = np.arange(TABLE["walk"][3]) / TABLE["walk"][4]
+    a, b = _gltf_world_positions(first, times), _gltf_world_positions(again, times)
+    assert set(a) == set(b) and max(float(np.abs(a[k] - b[k]).max()) for k in a) < 1e-6
+    # rotation keys simplified within 0.1 degree: every joint stays within a few millimetres
+    small, stats = fit.simplify_clip(clip, "0.1%", max_angle=0.1)
+    assert sum(s.keys for s in stats) < 0.7 * sum(s.samples for s in stats)
+    simple = tmp_path / "simple.glb"
+    mc.io.write_gltf(small, simple)
+    c = _gltf_world_positions(simple, times)
+    assert max(float(np.abs(a[k] - c[k]).max()) for k in a) < 0.01

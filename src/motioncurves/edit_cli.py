@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import math
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
@@ -105,6 +106,15 @@ def _tolerance(text: str) -> tuple[float, bool]:
         raise _error(str(e)) from None
 
 
+def _max_angle(args: argparse.Namespace) -> float:
+    from .fit import DEFAULT_MAX_ANGLE
+
+    a = DEFAULT_MAX_ANGLE if args.max_angle is None else args.max_angle
+    if not (math.isfinite(a) and a >= 0):
+        raise _error(f"--max-angle must be a number of degrees >= 0, got {a:g}")
+    return float(a)
+
+
 def _summary(stats: Sequence[Any], verb: str, fmt: str) -> None:
     fitted = [s for s in stats if s.skipped is None]
     if fmt == "json":
@@ -141,7 +151,8 @@ def cmd_fit(args: argparse.Namespace) -> int:
         prog(0.1)
         names = _names(clip, args.channel)
         out, stats = fit.fit_clip(clip, args.max_error, channels=names, smooth=smooth, step=args.step,
-                                  corners=not args.no_corners, progress=lambda f: prog(0.1 + 0.8 * f))
+                                  corners=not args.no_corners, max_angle=_max_angle(args),
+                                  progress=lambda f: prog(0.1 + 0.8 * f))
         _write(args, out)
         prog(1.0)
     _summary(stats, "fit", args.format)
@@ -159,18 +170,21 @@ def cmd_simplify(args: argparse.Namespace) -> int:
         clip = _read(args)
         prog(0.1)
         out, stats = fit.simplify_clip(clip, args.max_error, n_keys=args.keys,
-                                       channels=_names(clip, args.channel),
+                                       channels=_names(clip, args.channel), max_angle=_max_angle(args),
                                        progress=lambda f: prog(0.1 + 0.8 * f))
         _write(args, out)
         prog(1.0)
     if args.format == "json":
         _summary(stats, "simplify", "json")
     else:
+        rot = {n for n, ch in clip.channels.items() if not isinstance(ch, fit.Curve)}
         before = sum(s.samples for s in stats)
         after = sum(s.keys for s in stats)
-        worst = max((s.max_error for s in stats), default=0.0)
+        worst = max((s.max_error for s in stats if s.name not in rot), default=0.0)
+        worst_angle = max((s.max_error for s in stats if s.name in rot), default=None)
         print(f"motioncurves simplify: {len(stats)} channels, {before} -> {after} keys; largest deviation "
-              f"{worst:.4g}", file=sys.stderr)
+              f"{worst:.4g}" + (f", rotations within {worst_angle:.3g} degrees" if worst_angle is not None else ""),
+              file=sys.stderr)
     return 0
 
 
@@ -477,6 +491,12 @@ def _channel_arg(p: argparse.ArgumentParser, what: str = "a channel to work on")
     p.add_argument("--channel", action="append", metavar="NAME", help=f"{what} (repeatable; default all)")
 
 
+def _max_angle_arg(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--max-angle", type=float, metavar="DEG",
+                   help="rotation (quaternion) channels: largest rotation error in degrees "
+                        "(default 0.1: motioncurves.fit.DEFAULT_MAX_ANGLE)")
+
+
 def _report_args(p: argparse.ArgumentParser) -> None:
     from .report import DEFAULT_THRESHOLD
 
@@ -526,6 +546,7 @@ def register(sub: Any) -> None:
                    help="smooth the samples first: butterworth[:CUTOFF_HZ], gaussian[:SIGMA_FRAMES] or "
                         "spline[:LAMBDA]")
     p.add_argument("--no-corners", action="store_true", help="keep every key smooth (no broken tangents)")
+    _max_angle_arg(p)
     p.add_argument("--format", choices=("text", "json"), default="text",
                    help="json: per-channel results on stdout")
 
@@ -537,6 +558,7 @@ def register(sub: Any) -> None:
                    help="largest deviation: absolute, or a percentage of each channel's range")
     g.add_argument("--keys", type=int, metavar="N", help="keep N keys per channel")
     _channel_arg(p, "a channel to simplify")
+    _max_angle_arg(p)
     p.add_argument("--format", choices=("text", "json"), default="text")
 
     p = verb("insert", cmd_insert, "Insert keys without changing the curves' shape.")

@@ -51,7 +51,7 @@ import math
 import os
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -64,9 +64,12 @@ from .keys import Key
 __all__ = [
     "ChannelFit", "parse_tolerance", "fit_samples", "fit_arrays", "fit_clip", "simplify", "simplify_clip",
     "smooth_values", "smooth_clip", "euler_filter", "euler_filter_curve", "euler_filter_clip",
+    "simplify_rotation", "euler_flip_states", "DEFAULT_MAX_ANGLE",
     "is_rotation_channel", "SMOOTHING_METHODS",
 ]
 
+#: Default largest rotation error of simplified or fitted quaternion channels, in degrees.
+DEFAULT_MAX_ANGLE = 0.1
 BAND = 4  # upper bandwidth of the normal matrix (columns vL, mL, vR, mR of a segment)
 RIDGE = 1e-9  # slopes without data are pulled towards finite differences with this weight
 SPLIT_EXP = 0.35  # pieces per bad segment: (error / tolerance) ** SPLIT_EXP, 2..8
@@ -910,18 +913,19 @@ def _sample_channels(clip: Any, names: Sequence[str], times: np.ndarray) -> np.n
 
 def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | None = None,
              smooth: dict[str, Any] | None = None, step: float = 1.0, corners: bool = True,
+             max_angle: float = DEFAULT_MAX_ANGLE,
              progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
     """Fit the clip's scalar channels, sampled every ``step`` frames, within ``max_error``
     (absolute in each channel's units, or ``"0.5%"`` of each channel's value range over the
-    samples). Quaternion channels are passed through. ``smooth`` (keywords of
-    :func:`smooth_values`) filters the samples first."""
+    samples). Quaternion channels keep the keys slerp needs to stay within ``max_angle`` degrees
+    (:func:`simplify_rotation`). ``smooth`` (keywords of :func:`smooth_values`) filters the
+    samples first."""
     value, rel = parse_tolerance(max_error)
-    names, skipped = _fittable(clip, channels)
+    names, rotations = _fittable(clip, channels)
     times = frame_grid(clip, step)
-    stats: list[ChannelFit] = [ChannelFit(n, 0, len(clip.channels[n].keys), 0.0, 0.0, 0.0,
-                                          skipped="quaternion channels are not fitted") for n in skipped]
+    rot_chans, stats = _simplify_rotations(clip, rotations, max_angle)
     if not names:
-        return clip, stats
+        return (clip.replace(channels={**clip.channels, **rot_chans}) if rot_chans else clip), stats
     Y = _sample_channels(clip, names, times)
     if smooth:
         Y = smooth_values(Y, fps=clip.fps / step, times=times, **smooth)
@@ -929,6 +933,7 @@ def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | Non
     curves, st = fit_arrays(times, Y, tol, names=names, templates=[clip.channels[n] for n in names],
                             corners=corners, progress=progress)
     chans = dict(clip.channels)
+    chans.update(rot_chans)
     for n, cv in zip(names, curves, strict=True):
         chans[n] = cv
     return clip.replace(channels=chans), st + stats
@@ -1320,11 +1325,16 @@ def simplify(curve: Curve, max_error: float | None = None, *, n_keys: int | None
 
 
 def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: int | None = None,
-                  channels: Sequence[str] | None = None,
+                  channels: Sequence[str] | None = None, max_angle: float = DEFAULT_MAX_ANGLE,
                   progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
-    """:func:`simplify` every keyed channel (``max_error`` may be ``"0.5%"`` of each channel's range)."""
+    """:func:`simplify` every keyed channel (``max_error`` may be ``"0.5%"`` of each channel's range)
+    and :func:`simplify_rotation` every quaternion channel (within ``max_angle`` degrees)."""
+    from .quaternion import QuaternionCurve
+
     if (max_error is None) == (n_keys is None):
         raise ValueError("give exactly one of max_error and n_keys")
+    rot_names = [n for n in (channels or list(clip.channels)) if isinstance(clip.channels[n], QuaternionCurve)]
+    rot_chans, rot_stats = _simplify_rotations(clip, rot_names, max_angle)
     names = [n for n in (channels or list(clip.channels)) if isinstance(clip.channels[n], Curve)]
     tols: list[float | None] = []
     if max_error is not None:
@@ -1339,13 +1349,105 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
              for n, tol in zip(names, tols, strict=True)]
     res = _simplify_plans(plans, tols, [n_keys] * len(names), 24)
     chans = dict(clip.channels)
-    stats = []
+    chans.update(rot_chans)
+    stats = rot_stats
     for n, pl, tol, (cv, err) in zip(names, plans, tols, res, strict=True):
         chans[n] = cv
         stats.append(ChannelFit(n, len(pl.curve.keys), len(cv.keys), float(tol or 0.0), err, float("nan")))
     if progress is not None:
         progress(1.0)
     return clip.replace(channels=chans), stats
+
+
+# ================================================================================================
+# Rotation channels: keep the keys slerp needs
+# ================================================================================================
+
+def _slerp_rows(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Shortest-path slerp from q0 to q1 (one pair) at parameters u, as the channels evaluate."""
+    d = float(np.dot(q0, q1))
+    if d < 0:
+        q1, d = -q1, -d
+    theta = math.acos(min(d, 1.0))
+    if theta < 1e-9:
+        out = q0[None] + u[:, None] * (q1 - q0)[None]
+    else:
+        s = math.sin(theta)
+        out = (np.sin((1 - u) * theta) / s)[:, None] * q0[None] + (np.sin(u * theta) / s)[:, None] * q1[None]
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def _angle_deg(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """The rotation angle between rows of unit quaternions (sign invariant), in degrees."""
+    q = np.where((np.einsum("ij,ij->i", p, q) < 0)[:, None], -q, q)
+    # 4 asin(|p - q| / 2): the same as 2 acos(|p . q|), but exact for small angles
+    return np.degrees(4 * np.arcsin(np.minimum(np.linalg.norm(p - q, axis=1) / 2, 1.0)))
+
+
+def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Any, float]:
+    """A quaternion channel with the keys slerp can do without: within ``max_angle`` degrees of
+    every original key (Douglas-Peucker on the runs of ``linear`` keys: a run keeps its end keys
+    and, recursively, the key farthest from the slerp between the kept ones while that is above
+    the tolerance). ``constant`` segments and ``cubic`` keys are kept as they are. Returns the
+    channel and the largest angle (degrees) between an original key and the simplified channel.
+    """
+    from .quaternion import QuaternionCurve
+
+    if not isinstance(curve, QuaternionCurve):
+        raise ValueError("simplify_rotation takes a quaternion channel")
+    if not (math.isfinite(max_angle) and max_angle >= 0):
+        raise ValueError(f"max_angle must be a finite number of degrees >= 0, got {max_angle!r}")
+    keys = curve.keys
+    n = len(keys)
+    if n < 3:
+        return curve, 0.0
+    t = curve.times
+    q = np.array([k.q for k in keys], dtype=float)
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    lin = np.array([k.interp == "linear" for k in keys[:-1]], bool)
+    keep = np.ones(n, bool)
+    worst = 0.0
+    i = 0
+    while i < n - 1:  # one pass per run of linear segments
+        if not lin[i]:
+            i += 1
+            continue
+        j = i
+        while j < n - 1 and lin[j]:
+            j += 1
+        keep[i + 1:j] = False
+        stack = [(i, j)]
+        while stack:  # one step per kept key: the split is vectorised over the span
+            a, b = stack.pop()
+            if b - a < 2:
+                continue
+            u = (t[a + 1:b] - t[a]) / (t[b] - t[a])
+            err = _angle_deg(_slerp_rows(q[a], q[b], u), q[a + 1:b])
+            m = int(np.argmax(err))
+            if err[m] > max_angle:
+                keep[a + 1 + m] = True
+                stack.extend(((a, a + 1 + m), (a + 1 + m, b)))
+            else:
+                worst = max(worst, float(err[m]))
+        i = j
+    if keep.all():
+        return curve, 0.0
+    return replace(curve, keys=tuple(k for k, kp in zip(keys, keep, strict=True) if kp)), worst
+
+
+def _simplify_rotations(clip: Any, names: Sequence[str], max_angle: float) -> tuple[dict[str, Any], list[ChannelFit]]:
+    chans: dict[str, Any] = {}
+    stats: list[ChannelFit] = []
+    for n in names:
+        ch = clip.channels[n]
+        if any(k.interp == "cubic" for k in ch.keys):
+            stats.append(ChannelFit(n, len(ch.keys), len(ch.keys), max_angle, 0.0, float("nan"),
+                                    skipped="cubic rotation keys are kept as they are"))
+            continue
+        new, err = simplify_rotation(ch, max_angle)
+        chans[n] = new
+        stats.append(ChannelFit(n, len(ch.keys), len(new.keys), max_angle, err, float("nan")))
+    return chans, stats
 
 
 # ================================================================================================

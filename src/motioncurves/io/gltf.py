@@ -636,11 +636,31 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
     fps = _guess_fps(all_times)
     meta: dict[str, Any] = {
         "source": {"format": "gltf", "file": Path(f).name},
-        "gltf": {"animation": ai, "name": name, "nodes": nodes_meta},
+        "gltf": {"animation": ai, "name": name, "nodes": nodes_meta, "skeleton": _skeleton_meta(doc, labels)},
     }
     if skipped:
         meta["gltf"]["skipped"] = skipped
     return Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+
+
+def _skeleton_meta(doc: _Doc, labels: list[str]) -> dict[str, Any]:
+    """The document's node tree as ``meta["gltf"]["skeleton"]``: every node's label, rest transform
+    (``translation``/``rotation``/``scale``, or ``matrix``) and children, and the scene's roots, so
+    that writing the clip without a ``base`` keeps the hierarchy the animation moves."""
+    nodes = []
+    for i, n in enumerate(doc.gltf.nodes or []):
+        node: dict[str, Any] = {"name": labels[i], "children": [labels[c] for c in (n.children or [])
+                                                                 if isinstance(c, int) and 0 <= c < len(labels)]}
+        for attr in ("translation", "rotation", "scale", "matrix"):
+            v = getattr(n, attr, None)
+            if isinstance(v, list) and all(isinstance(x, (int, float)) and math.isfinite(x) for x in v):
+                node[attr] = [float(x) for x in v]
+        nodes.append(node)
+    scenes = doc.gltf.scenes or []
+    si = doc.gltf.scene if isinstance(doc.gltf.scene, int) and 0 <= doc.gltf.scene < len(scenes) else 0
+    top = (scenes[si].nodes or []) if scenes else []
+    roots = [labels[r] for r in top if isinstance(r, int) and 0 <= r < len(labels)]
+    return {"nodes": nodes, "roots": roots}
 
 
 def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:
@@ -1282,9 +1302,13 @@ def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob,
         index = {n["name"]: i for i, n in enumerate(skeleton["nodes"])}
         for n in skeleton["nodes"]:
             node: dict[str, Any] = {"name": n["name"]}
-            tr = [float(x) for x in n.get("translation") or (0.0, 0.0, 0.0)]
-            if any(tr):
-                node["translation"] = tr
+            if n.get("matrix") is not None:
+                node["matrix"] = [float(x) for x in n["matrix"]]
+            rest = {"translation": (0.0, 0.0, 0.0), "rotation": (0.0, 0.0, 0.0, 1.0), "scale": (1.0, 1.0, 1.0)}
+            for attr, identity in rest.items():
+                v = [float(x) for x in n.get(attr) or identity]
+                if v != list(identity):
+                    node[attr] = v
             kids = [index[c] for c in n.get("children", [])]
             if kids:
                 node["children"] = kids
@@ -1360,22 +1384,23 @@ def _skeleton_of(clips: Mapping[str, Clip], file: str) -> Mapping[str, Any] | No
         known = set(names)
         parents: dict[str, str] = {}
         for n in nodes:
-            tr = n.get("translation")
-            if tr is not None and not (isinstance(tr, (list, tuple)) and len(tr) == 3
-                                       and all(isinstance(x, (int, float)) and math.isfinite(x) for x in tr)):
-                raise FormatError(f"node {n['name']!r}: translation must be 3 finite numbers", file=file,
-                                  field=where)
+            for attr, size in (("translation", 3), ("rotation", 4), ("scale", 3), ("matrix", 16)):
+                v = n.get(attr)
+                if v is not None and not (isinstance(v, (list, tuple)) and len(v) == size
+                                          and all(isinstance(x, (int, float)) and math.isfinite(x) for x in v)):
+                    raise FormatError(f"node {n['name']!r}: {attr} must be {size} finite numbers", file=file,
+                                      field=where)
             for ch in n.get("children", []):
                 if ch not in known or ch in parents:
                     raise FormatError(f"node {n['name']!r}: child {ch!r} is unknown or has two parents",
                                       file=file, field=where)
                 parents[ch] = n["name"]
         roots = sk.get("roots")
-        if not isinstance(roots, list) or sorted(roots) != sorted(n for n in names if n not in parents):
-            raise FormatError("the skeleton's roots must be exactly its nodes without a parent", file=file,
-                              field=where)
+        tops = [n for n in names if n not in parents]
+        if not isinstance(roots, list) or not set(roots) <= set(tops):
+            raise FormatError("the skeleton's roots must be nodes without a parent", file=file, field=where)
         kids = {n["name"]: list(n.get("children", [])) for n in nodes}
-        seen, todo = set(roots), list(roots)
+        seen, todo = set(tops), list(tops)
         while todo:
             for ch in kids[todo.pop()]:
                 if ch not in seen:
