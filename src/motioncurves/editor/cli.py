@@ -31,6 +31,11 @@ def cmd_edit(args: argparse.Namespace) -> int:
                         "convert other formats first")
     if path.is_dir():
         raise UserError(f"{args.file}: is a directory, not a file")
+    from ..io import format_of
+
+    if path.exists() and format_of(path) == "lottie":
+        raise UserError(f"{args.file}: a Lottie animation; the editor edits motioncurves files: "
+                        f"motioncurves convert {args.file} clip.json, then edit clip.json")
     if not 0 <= args.port <= 65535:
         raise UserError(f"--port must be in 0..65535, got {args.port}")
     from .server import serve

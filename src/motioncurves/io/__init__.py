@@ -4,7 +4,7 @@ Every reader returns :class:`~motioncurves.clip.Clip` objects, every writer take
 are :class:`~motioncurves.errors.FormatError` naming the file and the place. :func:`read_any`
 and :func:`write_any` pick the format from the file extension (or an explicit ``fmt``); a source
 holding several clips (a glTF file with several animations) gives the one named by ``clip``, by
-default the first.
+default the first. A ``.json`` file is a motioncurves document unless its content is a Lottie one.
 
 Formats are registered in ``READERS`` / ``WRITERS`` as ``"module:function"`` so that importing
 ``motioncurves.io`` stays cheap; each format lives in its own module of this package.
@@ -28,6 +28,7 @@ FORMATS: dict[str, tuple[str, ...]] = {
     "usd": (".usda", ".usdc", ".usd"),
     "maya": (".ma", ".anim"),
     "fbx": (".fbx",),
+    "lottie": (),  # .json files, told from motioncurves documents by their content
 }
 #: format name -> "module:function" returning a Clip or a dict of clips
 READERS: dict[str, str] = {
@@ -38,6 +39,7 @@ READERS: dict[str, str] = {
     "usd": "motioncurves.io.usd:read_usd",
     "maya": "motioncurves.io.maya:read_maya",
     "fbx": "motioncurves.io.fbx:read_fbx",
+    "lottie": "motioncurves.io.lottie:read_lottie",
 }
 #: format name -> "module:function" taking (clip, path)
 WRITERS: dict[str, str] = {
@@ -47,6 +49,7 @@ WRITERS: dict[str, str] = {
     "csv": "motioncurves.io.csv:write_csv",
     "usd": "motioncurves.io.usd:write_usd",
     "maya": "motioncurves.io.maya:write_maya",
+    "lottie": "motioncurves.io.lottie:write_lottie",
 }
 
 
@@ -62,12 +65,26 @@ def format_of(path: str | os.PathLike[str], fmt: str | None = None) -> str:
             raise FormatError(f"unknown format {fmt!r}; known: {', '.join(FORMATS)}", file=str(path))
         return fmt
     suffix = Path(path).suffix.lower()
+    if suffix == ".json" and _is_lottie(path):
+        return "lottie"
     for name, exts in FORMATS.items():
         if suffix in exts:
             return name
     known = ", ".join(e for exts in FORMATS.values() for e in exts)
     raise FormatError(f"cannot tell the format from the extension {suffix!r} (known: {known}); "
                       "name it with --from/--to", file=str(path))
+
+
+def _is_lottie(path: str | os.PathLike[str]) -> bool:
+    """Whether an existing .json file is a Lottie document (by its first 64 KiB)."""
+    try:
+        with open(path, "rb") as f:
+            head = f.read(65536)
+    except OSError:
+        return False
+    from .lottie import looks_like_lottie
+
+    return looks_like_lottie(head)
 
 
 def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None) -> Any:
@@ -98,7 +115,8 @@ def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None
 #: public readers and writers, imported on first use: ``mc.io.read_gltf`` etc.
 _PUBLIC = {"read_gltf": "gltf", "write_gltf": "gltf", "read_bvh": "bvh", "write_bvh": "bvh",
            "read_csv": "csv", "write_csv": "csv", "read_usd": "usd", "write_usd": "usd",
-           "read_maya": "maya", "write_maya": "maya", "read_fbx": "fbx"}
+           "read_maya": "maya", "write_maya": "maya", "read_fbx": "fbx", "read_lottie": "lottie",
+           "write_lottie": "lottie"}
 
 
 def __getattr__(name: str) -> Any:

@@ -26,12 +26,13 @@ def register(subparsers: Any) -> None:
     """Add the ``convert`` verb to the main parser's subparsers."""
     p = subparsers.add_parser(
         "convert",
-        help="Convert between motioncurves JSON, glTF 2.0, BVH and CSV.",
+        help="Convert between motioncurves JSON, glTF 2.0, BVH, CSV, USD, Maya, FBX (read) and Lottie.",
         description="Convert IN to OUT; formats from the extensions (.json .gltf .glb .bvh .csv) "
         "or --from/--to.",
     )
     p.add_argument(
-        "--from", dest="from_format", metavar="F", help="the format of IN (json/motioncurves, gltf, bvh, csv)"
+        "--from", dest="from_format", metavar="F",
+        help="the format of IN (motioncurves, gltf, bvh, csv, usd, maya, fbx, lottie)"
     )
     p.add_argument("--to", dest="to_format", metavar="F", help="the format of OUT")
     p.add_argument("--clip", help="which clip of a source holding several (default: the first)")
@@ -40,7 +41,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--interp", choices=("linear", "constant"), help="CSV source: the keys' interpolation")
     p.add_argument("--length-unit", help="BVH source: the unit of the position channels (e.g. cm)")
     p.add_argument(
-        "--base", metavar="MODEL", help="glTF target: a .gltf/.glb model whose nodes the channels name"
+        "--base", metavar="MODEL",
+        help="glTF target: a .gltf/.glb model whose nodes the channels name; Lottie target: the Lottie "
+             "document whose properties they name"
     )
     p.add_argument("--tolerance", type=float, help="glTF target: error allowed where a channel is resampled")
     p.add_argument(
@@ -55,7 +58,7 @@ def register(subparsers: Any) -> None:
 #: the extension batch outputs get for a --to format
 TARGET_EXTENSIONS = {"motioncurves": ".json", "json": ".json", "gltf": ".gltf", "glb": ".glb", "bvh": ".bvh",
                      "csv": ".csv", "usd": ".usda", "usda": ".usda", "usdc": ".usdc", "maya": ".ma", "ma": ".ma",
-                     "anim": ".anim"}
+                     "anim": ".anim", "lottie": ".json"}
 
 
 def cmd_convert_many(args: argparse.Namespace) -> int:
@@ -93,13 +96,15 @@ def cmd_convert(args: argparse.Namespace) -> int:
     if dst == "gltf" and args.to_format is not None and args.to_format.lower() in ("glb", "gltf"):
         write_opts["binary"] = args.to_format.lower() == "glb"
     if args.base is not None:
+        if dst not in ("gltf", "lottie"):
+            raise UserError(f"--base applies to a glTF or Lottie target, not {dst}")
         write_opts["base"] = args.base
     if args.tolerance is not None:
         if not (math.isfinite(args.tolerance) and args.tolerance > 0):
             raise UserError(f"--tolerance must be a positive number, got {args.tolerance!r}")
         write_opts["tolerance"] = args.tolerance
-    if (args.base is not None or args.tolerance is not None or args.report) and dst != "gltf":
-        raise UserError(f"--base, --tolerance and --report apply to a glTF target, not {dst}")
+    if (args.tolerance is not None or args.report) and dst != "gltf":
+        raise UserError(f"--tolerance and --report apply to a glTF target, not {dst}")
     if src == "csv" and csv_opts:
         if args.clip is not None:
             raise UserError("a CSV file holds a single clip: --clip does not apply")
@@ -116,6 +121,9 @@ def cmd_convert(args: argparse.Namespace) -> int:
         clip = read_clip(args.input, args.clip, src)
     args.file = args.output
     result = mcio.write_any(clip, args.output, fmt=dst, **write_opts)
+    if dst == "lottie" and isinstance(result, list):
+        for note in result:
+            print(f"motioncurves convert: note: {note}", file=sys.stderr)
     if dst == "gltf" and isinstance(result, dict):
         for note in result.get("notes", []):
             print(f"motioncurves convert: note: {note}", file=sys.stderr)
