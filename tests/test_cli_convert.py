@@ -170,7 +170,7 @@ def test_unwritable_targets_keep_out(capsys: pytest.CaptureFixture[str], tmp_pat
     assert code == 1 and "no BVH hierarchy" in err
     assert bvh.read_bytes() == b"precious"
     code, _, err = run(capsys, "convert", BALL, tmp_path / "x.csv", "--base", BOX)
-    assert code == 1 and "apply to a glTF target" in err
+    assert code == 1 and "applies to a glTF or Lottie target" in err
     code, _, err = run(capsys, "convert", BALL, tmp_path / "x.gltf", "--tolerance", "-1")
     assert code == 1 and "--tolerance must be a positive number" in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["existing.bvh", "existing.glb"]

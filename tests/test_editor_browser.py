@@ -420,7 +420,7 @@ def test_snapping_shift_constraint_and_typed_values(open_editor: Any) -> None:
     page.press("#key-frame", "Enter")
     ed.idle()
     k = ed.js("() => window.mcEditor.keys('hips.ty')[1]")
-    assert (k["t"], k["v"]) == (7.5, 0.0625), ed.log()[-3:]
+    assert (k["t"], k["v"]) == (7.5, 0.0625), (json.dumps(ed.log()[-3:]), ed.js("() => document.getElementById('status-msg').textContent"))
     page.select_option("#key-out-mode", "free")
     ed.idle()
     page.fill("#key-out-frame", "9")

@@ -177,7 +177,9 @@ def cmd_simplify(args: argparse.Namespace) -> int:
     if args.format == "json":
         _summary(stats, "simplify", "json")
     else:
-        rot = {n for n, ch in clip.channels.items() if not isinstance(ch, fit.Curve)}
+        from .quaternion import QuaternionCurve
+
+        rot = {n for n, ch in clip.channels.items() if isinstance(ch, QuaternionCurve)}
         before = sum(s.samples for s in stats)
         after = sum(s.keys for s in stats)
         worst = max((s.max_error for s in stats if s.name not in rot), default=0.0)
