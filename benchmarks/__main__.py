@@ -169,6 +169,18 @@ def run_cases(tab: Table, repeat: int, quick: bool) -> dict[str, Any]:
     a, b = interleaved([lambda: evaluate(bz, random_t), lambda: cs(random_t)], max(3, repeat // 2))
     tab.add("weighted Bezier, 10^6 random times", m, a, b, "scipy: cubic, random")
 
+    # easing presets (Penner's families, every direction), 100 channels: kernels against the numpy
+    # reference (scipy has no easing; its cubic throughput on the same times is the yardstick)
+    ez = cases.easing_clip(100, 120, seed=4)
+    te = np.linspace(-5.0, 245.0, 20_000)
+    ez_table = ez.table
+    ts_cubic = np.linspace(0.0, 1000.0, 100 * len(te))
+    a, r, b = interleaved([lambda: evaluate(ez_table, te), lambda: evaluate(ez_table, te, fast=False),
+                           lambda: cs(ts_cubic)], max(3, repeat // 2))
+    tab.add("easing presets, 100 channels x 2x10^4 times", 100 * len(te), a, b,
+            f"scipy: cubic values; the numpy reference {100 * len(te) / r / 1e6:.1f} M/s")
+    extra["easing"] = {"kernels_M_per_s": 100 * len(te) / a / 1e6, "numpy_M_per_s": 100 * len(te) / r / 1e6}
+
     # issue 3: a 100-channel clip at 10^5 times, weighted Bezier channels included
     clip3, splines3 = cases.clip(100, 240, seed=3, bezier_every=2)
     t3 = np.linspace(-10.0, 250.0, 100_000)

@@ -71,3 +71,17 @@ def clip(n_channels: int, frames: int, seed: int = 0, bezier_every: int = 0,
         chans[f"node{c}.ch{c % 10}"] = mc.Curve(ks)
         splines.append(CubicSpline(t, v))
     return mc.Clip(chans, fps=24.0), splines
+
+
+def easing_clip(n_channels: int, keys: int, seed: int = 0) -> mc.Clip:
+    """A clip whose keys take easing presets (every family and direction, Blender's parameters)."""
+    from motioncurves.keys import EASING_INTERPS
+
+    rng = np.random.default_rng(seed)
+    chans = {}
+    for c in range(n_channels):
+        t = np.cumsum(rng.uniform(1.0, 3.0, keys))
+        chans[f"ease{c}"] = mc.Curve([mc.Key(float(x), float(rng.normal() * 3), str(rng.choice(EASING_INTERPS)),
+                                             easing=str(rng.choice(["in", "out", "in_out"])))
+                                      for x in t], post="cycle")
+    return mc.Clip(chans)

@@ -4,7 +4,7 @@ Every fast path must return what ``evaluate(..., fast=False)`` returns, to 1e-12
 scale of the values: sorted, random, uniform, repeated, out-of-range and NaN times, empty inputs,
 every extrapolation mode with counts and beyond rules, knot values, Bezier segments with
 near-vertical handles, multi-channel tables with different segment counts, derivatives, the
-scalar fast path of ``Piecewise.__call__``, and tables with easing channels (numpy for those).
+scalar fast path of ``Piecewise.__call__``, and easing segments of every family and direction.
 No timing here: benchmarks/ measures speed.
 """
 
@@ -51,6 +51,15 @@ def bezier_row(rng: np.random.Generator, t0: float, t1: float, steep: bool = Fal
     return np.array([t0, t0 + a * h, t1 - b * h, t1, *y])
 
 
+def easing_row(rng: np.random.Generator) -> np.ndarray:
+    """An EASING row: family, direction, begin, end, back, amplitude, period (0: the default)."""
+    v0, v1 = rng.normal(size=2) * 3
+    if rng.random() < 0.1:
+        v1 = v0  # no change (elastic's blend divides by it)
+    return np.array([rng.integers(0, 10), rng.integers(0, 3), v0, v1, rng.uniform(0, 3),
+                     rng.choice([0.0, rng.uniform(0, 5)]), rng.choice([0.0, rng.uniform(0.2, 3)])])
+
+
 def channel(rng: np.random.Generator, n: int, kinds: str = "poly", *, degree: int = 3, knots: bool = False,
             pre: EndRule | None = None, post: EndRule | None = None, uniform: bool = False,
             steep: bool = False, start: float = 0.0) -> Piecewise:
@@ -62,8 +71,12 @@ def channel(rng: np.random.Generator, n: int, kinds: str = "poly", *, degree: in
     coef = np.zeros((n, width))
     k = np.zeros(n, np.int8)
     for s in range(n):
-        bez = kinds == "bezier" or (kinds == "mixed" and rng.random() < 0.5)
-        if bez:
+        r = rng.random()
+        bez = kinds == "bezier" or (kinds == "mixed" and r < 0.5) or (kinds == "easing" and r < 0.2)
+        if kinds == "easing" and r >= 0.4:
+            k[s] = EASING
+            coef[s, :7] = easing_row(rng)
+        elif bez:
             k[s] = BEZIER
             coef[s, :8] = bezier_row(rng, b[s], b[s + 1], steep and rng.random() < 0.7)
         else:
@@ -109,7 +122,9 @@ BEZIER_RTOL = {0: 1e-12, 1: 1e-12, 2: 1e-11, 3: 1e-10}
 
 def check(table: SegmentTable, t: np.ndarray, d: int = 0, rtol: float | None = None) -> None:
     if rtol is None:
-        rtol = BEZIER_RTOL[d] if (table.kinds == BEZIER).any() else 1e-12
+        # easing: the same formulas, in scalar libm calls instead of numpy's vector ones; elastic's
+        # third derivatives reach 1e6 of its value, so they carry the last bits of larger numbers
+        rtol = BEZIER_RTOL[d] if ((table.kinds == BEZIER) | (table.kinds == EASING)).any() else 1e-12
     ref = evaluate(table, t, d, fast=False)
     got = evaluate(table, t, d, fast=True)
     assert got.shape == ref.shape
@@ -140,7 +155,7 @@ def test_every_extrapolation_mode(mode_pre: int, mode_post: int) -> None:
                     check(p.table, t, d)
 
 
-@pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed"])
+@pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed", "easing"])
 @pytest.mark.parametrize("uniform", [False, True])
 def test_time_patterns(kinds: str, uniform: bool) -> None:
     rng = np.random.default_rng(7)
@@ -242,7 +257,7 @@ def test_out_buffer_and_non_contiguous_out() -> None:
     np.testing.assert_allclose(view, ref, rtol=1e-12, atol=1e-12)
 
 
-def test_easing_channels_fall_back_to_numpy() -> None:
+def test_easing_channels_run_in_the_kernels() -> None:
     rng = np.random.default_rng(6)
     b = np.array([0.0, 1.0, 3.0])
     coef = np.zeros((2, 8))
@@ -253,13 +268,34 @@ def test_easing_channels_fall_back_to_numpy() -> None:
     table = SegmentTable.pack([channel(rng, 5, "mixed"), eas, channel(rng, 3, "bezier")])
     for t in times_for(table, rng).values():
         check(table, t)
-    assert _kernels.scalar_evaluator(eas.table) is False
-    assert eas(0.5) == pytest.approx(float(evaluate(eas.table, np.array([0.5]), fast=False)[0, 0]), abs=1e-12)
+    assert _kernels.scalar_evaluator(eas.table) not in (None, False)
+    for x in (0.0, 0.5, 1.0, 2.0, 7.3, -0.5):
+        for d in (0, 1, 2, 3):
+            assert eas(x, d) == pytest.approx(float(evaluate(eas.table, np.array([x]), d, fast=False)[0, 0]),
+                                              rel=1e-12, abs=1e-12)
+
+
+@pytest.mark.parametrize("d", [0, 1, 2, 3])
+def test_every_easing_family_and_direction(d: int) -> None:
+    rng = np.random.default_rng(40 + d)
+    chans = []
+    for fam in range(10):
+        for direction in range(3):
+            b = np.array([0.0, 1.5, 2.0, 4.0])
+            coef = np.zeros((3, 8))
+            for s in range(3):
+                row = easing_row(rng)
+                row[0], row[1] = fam, direction
+                coef[s, :7] = row
+            chans.append(Piecewise(b, np.full(3, EASING, np.int8), coef, rule(rng), rule(rng), 1.0))
+    table = SegmentTable.pack(chans)
+    for t in times_for(table, rng, 600).values():
+        check(table, t, d)
 
 
 def test_scalar_fast_path() -> None:
     rng = np.random.default_rng(8)
-    for kinds in ("poly", "bezier", "mixed"):
+    for kinds in ("poly", "bezier", "mixed", "easing"):
         for _ in range(10):
             p = channel(rng, int(rng.integers(1, 12)), kinds, knots=True)
             lo, hi = p.domain
@@ -289,7 +325,7 @@ def test_scalar_evaluator_survives_pickling() -> None:
 
 
 @HYPO
-@given(st.integers(0, 2**32 - 1), st.integers(1, 30), st.sampled_from(["poly", "bezier", "mixed"]),
+@given(st.integers(0, 2**32 - 1), st.integers(1, 30), st.sampled_from(["poly", "bezier", "mixed", "easing"]),
        st.integers(0, 3), st.booleans())
 def test_random_tables(seed: int, n: int, kinds: str, d: int, knots: bool) -> None:
     rng = np.random.default_rng(seed)

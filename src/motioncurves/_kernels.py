@@ -28,7 +28,8 @@ How the work is done (docs/performance.md has the measurements):
   is above :data:`_NEWTON_ACCEPT` is re-solved by the reference's own safeguarded iteration, as
   are all samples of a segment whose x'(u) comes near 0 (near-vertical handles, where any other
   solver would differ from the reference by more than 1e-12) and of short runs;
-* channels with easing segments are evaluated by the numpy reference (the kernel skips them);
+* easing segments are evaluated sample by sample with the formulas of :mod:`motioncurves.easing`
+  written out for one sample (Penner's families as Blender defines them, derivatives to the third);
 * a one-channel table also gets a scalar kernel (``scalar_evaluator``) on one packed array, so
   that ``curve(3.5)`` costs one compiled call.
 
@@ -63,7 +64,6 @@ _PRE_MODE, _POST_MODE, _PRE_VALUE, _POST_VALUE, _PRE_SLOPE, _POST_SLOPE = 2, 3, 
 _PRE_COUNT, _POST_COUNT, _PRE_BEYOND, _POST_BEYOND, _DELTA, _INV_W, _FLAGS = 8, 9, 10, 11, 12, 13, 14
 _PRE_DELTA = 15
 _NEXT = 16
-_SKIP = 1  # flag: the channel has easing segments (numpy path)
 
 #: With ``fast=None`` the kernels are loaded (numba imported, the compiled code loaded from its
 #: cache: ~0.3-0.6 s) once the process has spent this long in the numpy path...
@@ -273,6 +273,167 @@ def _bez_eval(coef, s, x, d):  # type: ignore[no-untyped-def]
                   coef[s, 15])
 
 
+# Easing segments: motioncurves.easing's formulas, one sample at a time (same ids and order).
+_E_SINE, _E_EXPO, _E_CIRC, _E_BACK, _E_BOUNCE, _E_ELASTIC = 0, 5, 6, 7, 8, 9
+_E_IN, _E_OUT, _E_IN_OUT = 0, 1, 2
+_POW_MIN = 2.0**-10
+_POW_SCALE = 1.0 / (1.0 - _POW_MIN)
+_LN2_10 = 10.0 * math.log(2.0)
+
+
+def _bounce_out(u, k):  # type: ignore[no-untyped-def]
+    """Penner's bounce-out parabolas 7.5625 (u - c)^2 + h and their derivatives."""
+    if u < 1 / 2.75:
+        c, h = 0.0, 0.0
+    elif u < 2 / 2.75:
+        c, h = 1.5 / 2.75, 0.75
+    elif u < 2.5 / 2.75:
+        c, h = 2.25 / 2.75, 0.9375
+    else:
+        c, h = 2.625 / 2.75, 0.984375
+    w = u - c
+    if k == 0:
+        return 7.5625 * w * w + h
+    if k == 1:
+        return 2.0 * 7.5625 * w
+    if k == 2:
+        return 2.0 * 7.5625
+    return 0.0
+
+
+def _g_in(fam, u, k, s):  # type: ignore[no-untyped-def]
+    """k-th derivative of a family's ``in`` curve at u (s: back overshoot)."""
+    if fam == _E_SINE:
+        a = 0.5 * math.pi
+        if k == 0:
+            return 1.0 - math.cos(a * u)
+        if k == 1:
+            return a * math.sin(a * u)
+        if k == 2:
+            return a * a * math.cos(a * u)
+        return -(a * a * a) * math.sin(a * u)
+    if 1 <= fam <= 4:  # quad, cubic, quart, quint
+        n = fam + 1
+        if k > n:
+            return 0.0
+        f = 1.0
+        for j in range(k):
+            f *= n - j
+        return f * u ** (n - k)
+    if fam == _E_EXPO:
+        e = 2.0 ** (10.0 * (u - 1.0))
+        if k == 0:
+            return (e - _POW_MIN) * _POW_SCALE
+        return _POW_SCALE * _LN2_10**k * e
+    if fam == _E_CIRC:
+        q = 1.0 - u * u
+        if k == 0:
+            return 1.0 - math.sqrt(q) if q >= 0 else _NAN
+        if q <= 0:
+            return math.inf if q == 0 else _NAN
+        if k == 1:
+            return u / math.sqrt(q)
+        if k == 2:
+            return q**-1.5
+        return 3.0 * u * q**-2.5
+    if fam == _E_BACK:
+        if k == 0:
+            return u * u * ((s + 1.0) * u - s)
+        if k == 1:
+            return 3.0 * (s + 1.0) * u * u - 2.0 * s * u
+        if k == 2:
+            return 6.0 * (s + 1.0) * u - 2.0 * s
+        return 6.0 * (s + 1.0)
+    # bounce
+    b = _bounce_out(1.0 - u, k)
+    return 1.0 - b if k == 0 else -((-1.0) ** k) * b
+
+
+def _g_ease(fam, direction, u, k, back):  # type: ignore[no-untyped-def]
+    """k-th derivative of the normalised easing curve g(u), as easing._g."""
+    if direction == _E_IN:
+        return _g_in(fam, u, k, back)
+    if direction == _E_OUT:
+        r = _g_in(fam, 1.0 - u, k, back)
+        return 1.0 - r if k == 0 else -((-1.0) ** k) * r
+    s = back * 1.525 if fam == _E_BACK else back
+    if u < 0.5:
+        return 0.5 * 2.0**k * _g_in(fam, 2.0 * u, k, s)
+    r = _g_in(fam, 2.0 - 2.0 * u, k, s)
+    return 1.0 - 0.5 * r if k == 0 else -0.5 * (-2.0) ** k * r
+
+
+def _elastic(direction, time, duration, begin, change, amplitude, period, k):  # type: ignore[no-untyped-def]
+    """Blender's elastic easing and its derivatives, as easing._elastic."""
+    p = period
+    if period == 0.0:
+        p = duration * (0.45 if direction == _E_IN_OUT else 0.3)
+    abs_change = abs(change)
+    blended = amplitude == 0.0 or amplitude < abs_change
+    if blended:
+        s = p / 4.0
+        amp = change
+    else:
+        ratio = change / amplitude
+        ratio = -1.0 if ratio < -1.0 else (1.0 if ratio > 1.0 else ratio)
+        s = p / (2.0 * math.pi) * math.asin(ratio)
+        amp = amplitude
+    use_blend = blended and change != 0.0
+    f0 = 1.0
+    if use_blend:
+        f0 = amplitude / abs_change if amplitude != 0.0 else 0.0
+    if direction == _E_OUT:
+        x, alpha, kk, const = -time, -1.0, 1.0, change
+    elif direction == _E_IN:
+        x, alpha, kk, const = time - duration, 1.0, -1.0, 0.0
+    elif 2.0 * time < duration:
+        x, alpha, kk, const = 2.0 * time - duration, 2.0, -0.5, 0.0
+    else:
+        x, alpha, kk, const = duration - 2.0 * time, -2.0, 0.5, change
+    abs_s = abs(s)
+    f = f0
+    df = 0.0
+    if use_blend and abs(x) < abs_s:
+        lam = abs(x) / abs_s
+        f = f0 * lam + (1.0 - lam)
+        sign = 1.0 if x > 0 else (-1.0 if x < 0 else 0.0)
+        df = -(1.0 - f0) * sign / abs_s
+    mu = _LN2_10 / duration
+    omega = 2.0 * math.pi / p
+    z = complex(mu, omega)
+    base = 2.0 ** (10.0 * x / duration)
+    ph = omega * (x - s)
+    phase = complex(math.cos(ph), math.sin(ph))
+    term = f * base * (z**k * phase).imag
+    if k >= 1:
+        term = term + k * df * base * (z ** (k - 1) * phase).imag
+    term = kk * amp * term * alpha**k
+    if k == 0:
+        return begin + const + term
+    return term
+
+
+def _ease_eval(coef, s, left, right, x, d):  # type: ignore[no-untyped-def]
+    """EASING row s (from ``left`` to ``right``) at time x: easing.evaluate for one sample."""
+    fam = int(coef[s, 0])
+    direction = int(coef[s, 1])
+    begin = coef[s, 2]
+    change = coef[s, 3] - coef[s, 2]
+    duration = right - left
+    time = (x if x < right else right) - left
+    if time < 0.0:
+        time = 0.0
+    if d == 0:
+        if time == 0.0:
+            return begin
+        if time == duration:
+            return begin + change
+    if fam == _E_ELASTIC:
+        return _elastic(direction, time, duration, begin, change, coef[s, 5], coef[s, 6], d)
+    g = _g_ease(fam, direction, time / duration, d, coef[s, 4])
+    return begin + change * g if d == 0 else change * g / duration**d
+
+
 def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta):  # type: ignore[no-untyped-def]
     """The end rule of a sample outside [t0, t1): (direct, value, mapped time, sign, offset).
 
@@ -386,6 +547,8 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
         left = breaks[b0 + j]
         if kinds[s] == _BEZIER:
             val = _bez_eval(coef, s, tm, d)
+        elif kinds[s] == _EASING:
+            val = _ease_eval(coef, s, left, breaks[b0 + j + 1], tm, d)
         else:
             u = tm - left
             val = 0.0
@@ -559,8 +722,6 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
           nodes):  # type: ignore[no-untyped-def]
     """Channel c at times t[i0:i1] into out[c, i0:i1]; sorted times segment by segment (run ends
     guessed as if the times were uniform with 1 / step = ``inv_dt`` > 0, else by galloping)."""
-    if int(ext[c, _FLAGS]) & _SKIP:
-        return
     orow = out[c]
     s0 = seg_offsets[c]
     n = seg_offsets[c + 1] - s0
@@ -582,7 +743,7 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
         mode = int(ext[c, _PRE_MODE])
         if mode == _CONSTANT or mode == _LINEAR:
             _fill_rule(t, orow, i0, p, d, mode, t0, ext[c, _PRE_VALUE], ext[c, _PRE_SLOPE])
-        elif mode == _EXTEND and kinds[s0] != _BEZIER:
+        elif mode == _EXTEND and kinds[s0] == _POLY:
             _poly_span(t, orow, i0, p, t0, coef, s0, pw, d, fw)  # the first polynomial, continued
         else:
             _samples(c, i0, p, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
@@ -625,6 +786,10 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
                 left = breaks[b0 + j]
                 if kinds[s] == _BEZIER:
                     _bez_run(t, orow, i, e, coef, s, d, nodes)
+                elif kinds[s] == _EASING:
+                    right = breaks[b0 + j + 1]
+                    for k in range(np.uint64(i), np.uint64(e)):
+                        orow[k] = _ease_eval(coef, s, left, right, t[k], d)
                 elif pw <= 4:
                     # the derivative's coefficients, then a loop that vectorises
                     a0 = coef[s, d] * fw[d] if d < pw else 0.0
@@ -662,7 +827,7 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
                     _samples(c, q, r, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo,
                              pw, fw)
             _fill_rule(t, orow, r, i1, d, mode, t1, ext[c, _POST_VALUE], ext[c, _POST_SLOPE])
-        elif mode == _EXTEND and kinds[s0 + n - 1] != _BEZIER:
+        elif mode == _EXTEND and kinds[s0 + n - 1] == _POLY:
             # the last polynomial, continued (at t1 too: EXTEND has no post value)
             _poly_span(t, orow, q, i1, breaks[b0 + n - 1], coef, s0 + n - 1, pw, d, fw)
         else:
@@ -715,8 +880,8 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 
 
 _HELPERS = ("_find", "_first_ge", "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref",
-            "_bez_consts", "_bez_y", "_bez_eval", "_map", "_samples", "_poly_span", "_fill_rule",
-            "_bez_y_run", "_bez_run", "_item")
+            "_bez_consts", "_bez_y", "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval",
+            "_map", "_samples", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -861,9 +1026,8 @@ class _Prep:
         pre_delta = getattr(table, "pre_cycle_delta", None)
         ext[:, _PRE_DELTA] = ext[:, _DELTA] if pre_delta is None else np.asarray(pre_delta, dtype=np.float64)
         starts = seg_offsets[:-1]
-        has_eas = np.maximum.reduceat((kinds == _EASING).astype(np.int8), starts) > 0
         has_bez = np.maximum.reduceat((kinds == _BEZIER).astype(np.int8), starts) > 0
-        ext[:, _FLAGS] = np.where(has_eas, _SKIP, 0)
+
         ext[:, _INV_W] = 2 * counts / (t1 - t0)
         # bucket tables: 2 n + 1 entries per channel
         boffs = np.concatenate([[0], np.cumsum(2 * counts + 1)]).astype(np.int64)
@@ -886,8 +1050,8 @@ class _Prep:
             coef = wide
         kv = np.ascontiguousarray(table.knot_values, dtype=np.float64)
         self.tb = (ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw)  # the kernels' arguments
-        self.skip = np.flatnonzero(has_eas)
-        self.any_run = len(self.skip) < C
+        self.skip = np.zeros(0, np.int64)  # (every channel runs in the kernels, easing ones too)
+        self.any_run = C > 0
         self.n_channels = C
 
 
