@@ -202,8 +202,10 @@ def test_move_undo_redo_save(client: TestClient, clip_file: Path) -> None:
         assert h["select"] == {"ball.ty": [2]}
         assert [c["name"] for c in h["channels"]] == ["ball.ty"]
         assert rec.exists(), "a recovery copy is written after each edit"
+        v_commit = h["state"]["version"]
         h = request(ws, "undo")
         assert h["ok"] and not h["state"]["dirty"] and h["state"]["can_redo"]
+        assert h["state"]["version"] > v_commit, "the document's version only grows (undo too)"
         assert not rec.exists(), "back at the saved state: no recovery copy"
         h = request(ws, "redo")
         assert h["state"]["dirty"]

@@ -329,7 +329,7 @@ class Protocol:
         with s.lock:
             descs, data = _channels_header(s.models())
             header = {"type": kind, "tables": geometry.tables(), "order": s.order(), "channels": descs,
-                      "state": s.state(), "version": s.state_id}
+                      "state": s.state(), "version": s.revision}
         return frame(header, data)
 
     def greeting(self) -> bytes:
@@ -338,7 +338,7 @@ class Protocol:
         socket connects, and megabytes of channel data stay off the message channel."""
         s = self.session
         with s.lock:
-            return frame({"type": "hello", "document": "/document", "version": s.state_id, "state": s.state()})
+            return frame({"type": "hello", "document": "/document", "version": s.revision, "state": s.state()})
 
     def outcome_frame(self, kind: str, out: Outcome, msg_id: Any = None, preview_clip: Any = None,
                       extra: dict[str, Any] | None = None) -> bytes:

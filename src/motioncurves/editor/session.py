@@ -80,6 +80,7 @@ class EditorSession:
     def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = Path(path).absolute()
         self.lock = threading.RLock()
+        self.revision = 0  # counts every change of the clip (undo too): the documents' version
         if self.path.exists():
             self.clip = fmt.load(self.path)
             self.new = False
@@ -102,6 +103,15 @@ class EditorSession:
         self.recovery = self._inspect_recovery()
         self.last_saved: float | None = None
 
+    @property
+    def clip(self) -> Clip:
+        return self._clip
+
+    @clip.setter
+    def clip(self, clip: Clip) -> None:
+        self._clip = clip
+        self.revision += 1
+
     # -- identity -------------------------------------------------------------------------------
     def _new_id(self) -> int:
         self._next_id += 1
@@ -118,7 +128,7 @@ class EditorSession:
                 "can_undo": bool(self.undo_stack), "can_redo": bool(self.redo_stack),
                 "undo_label": self.undo_stack[-1].label if self.undo_stack else None,
                 "redo_label": self.redo_stack[-1].label if self.redo_stack else None,
-                "disk": self.disk_state, "recovery": self.recovery, "fps": self.clip.fps,
+                "disk": self.disk_state, "recovery": self.recovery, "fps": self.clip.fps, "version": self.revision,
                 "time_unit": self.clip.time_unit, "meta": dict(self.clip.meta) if self.clip.meta else None,
             }
 

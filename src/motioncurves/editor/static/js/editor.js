@@ -46,6 +46,7 @@ export class App {
     this.stats = { frames: 0, previews: 0, previewMs: [], frameTimes: [] };
     this.log = [];               // committed requests, in order (tests replay them)
     this.doc = null;             // the document being fetched: a promise of {header, data}
+    this.version = -1;           // the newest server state this page has applied
     this.inbox = Promise.resolve();  // server messages, handled in order (a hello waits for its document)
     this.wire = new Wire(token, {
       message: (m) => { this.inbox = this.inbox.then(() => this.onMessage(m)).catch((e) => this.emit("error", e.message || String(e))); },
@@ -87,7 +88,12 @@ export class App {
       // a socket (re)connected: load the document it announces (fetched again if it changed)
       let doc = this.doc ? await this.doc.catch(() => null) : null;
       this.doc = null;
-      if (!doc || doc.header.version !== h.version) doc = await this.fetchDocument();
+      // never older than the hello, nor than what this page has already applied (a reply that
+      // arrived while the document was on its way)
+      for (let tries = 0; tries < 5; tries++) {
+        if (doc && doc.header.version >= h.version && doc.header.version >= this.version) break;
+        doc = await this.fetchDocument();
+      }
       this.loadAll(doc, !this.ready);
     } else if (h.type === "reset") this.loadAll(msg, false);
     else if (h.type === "update") this.applyChanges(msg);
@@ -132,6 +138,7 @@ export class App {
 
   setState(s) {
     if (!s) return;
+    if (Number.isFinite(s.version)) this.version = Math.max(this.version, s.version);
     const firstState = !this.state.file;
     this.state = s;
     this.fps = s.fps;
