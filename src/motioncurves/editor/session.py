@@ -129,7 +129,7 @@ class EditorSession:
                 "undo_label": self.undo_stack[-1].label if self.undo_stack else None,
                 "redo_label": self.redo_stack[-1].label if self.redo_stack else None,
                 "disk": self.disk_state, "recovery": self.recovery, "fps": self.clip.fps, "version": self.revision,
-                "time_unit": self.clip.time_unit, "meta": dict(self.clip.meta) if self.clip.meta else None,
+                "time_unit": self.clip.time_unit,
             }
 
     # -- draw models ----------------------------------------------------------------------------
