@@ -166,9 +166,22 @@ def test_bad_lottie_names_the_layer_and_property(tmp_path: Path) -> None:
     with pytest.raises(FormatError, match=r"bad.json: layer 'Layer' property Ellipse Group.transform.position "
                                           r"keyframe 1: t must be a number"):
         read_lottie(bad)
-    doc["layers"][0]["shapes"][0]["it"][2]["p"]["k"][1]["t"] = 0
+    doc["layers"][0]["shapes"][0]["it"][2]["p"]["k"][1]["t"] = -5
     bad.write_text(json.dumps(doc))
-    with pytest.raises(FormatError, match="not after the previous keyframe"):
+    with pytest.raises(FormatError, match="before the previous keyframe"):
         read_lottie(bad)
     with pytest.raises(FormatError, match="needs the document"):
         write_lottie(mc.load(Path(__file__).parents[1] / "examples" / "bouncing_ball.json"), tmp_path / "o.json")
+
+
+def test_keyframes_at_the_same_time_are_a_jump(tmp_path: Path) -> None:
+    doc = json.loads(EASING.read_text())
+    k = doc["layers"][0]["ks"]["p"]["k"]
+    k.insert(2, {"t": 90, "s": [100, 300], "o": {"x": [0, 0], "y": [0, 0]}, "i": {"x": [1, 1], "y": [1, 1]}})
+    path = tmp_path / "jump.json"
+    path.write_text(json.dumps(doc))
+    x = read_lottie(path)["layer0.transform.position.x"]
+    assert [key.t for key in x.keys] == [0, 90, 180]
+    assert x.keys[1].v == 100 and x.keys[1].v_in == 447  # arrives at 447, leaves from 100
+    assert float(x(89.999999)) == pytest.approx(447, abs=1e-3) and float(x(90)) == 100
+    assert float(x(135)) == pytest.approx(100 + (65 - 100) * 0.5)  # linear easing after the jump

@@ -11,7 +11,8 @@ A Lottie keyframe eases each dimension from its value ``s`` to the next keyframe
 cubic Bezier in normalised time and value, ``o = (x1, y1)`` leaving, ``i = (x2, y2)`` arriving
 (per dimension, or one pair for all): exactly a weighted Bezier segment of motioncurves with
 handles ``out = (x1 dt, y1 dv)`` and ``in = ((x2 - 1) dt, (y2 - 1) dv)``. Hold keyframes
-(``h: 1``) become ``constant`` keys. Old files (Bodymovin 4) give the end value ``e`` on the
+(``h: 1``) become ``constant`` keys; two keyframes at the same time are a jump (one dual-valued
+key: it arrives at the first's value and leaves from the second's). Old files (Bodymovin 4) give the end value ``e`` on the
 keyframe instead of the next one's ``s``; both forms are read, as are scalar and per-dimension
 easing. A spatial position path (keyframes with ``to``/``ti`` tangents: the value travels along
 the 2-D/3-D Bezier from ``s`` through ``s + to`` and ``s' + ti`` to ``s'``, the easing giving the
@@ -212,8 +213,8 @@ def _property_curves(prop: Mapping[str, Any], where: str, st: float, sr: float, 
             raise ctx.error(f"{where} keyframe {k}", f"t must be a number, found {json.dumps(t)}")
         times.append(float(t) * sr + st)
         values.append(_numbers(kf["s"], f"{where} keyframe {k}.s", ctx) if "s" in kf else None)
-        if k and times[k] <= times[k - 1]:
-            raise ctx.error(f"{where} keyframe {k}", f"time {t!r} is not after the previous keyframe's")
+        if k and times[k] < times[k - 1]:
+            raise ctx.error(f"{where} keyframe {k}", f"time {t!r} is before the previous keyframe's")
     # Bodymovin 4: the end value on the keyframe, the last keyframe without one
     for k in range(n):
         if values[k] is None:
@@ -232,6 +233,18 @@ def _property_curves(prop: Mapping[str, Any], where: str, st: float, sr: float, 
     for k in range(n - 1):
         e = frames[k].get("e")
         ends[k + 1] = _numbers(e, f"{where} keyframe {k}.e", ctx) if e is not None else v[k + 1]
+    # keyframes at the same time: a jump; the later one keeps its value and easing, the value
+    # arriving there becomes its v_in
+    same = [k for k in range(1, n) if times[k] == times[k - 1]]
+    if same:
+        keep = [k for k in range(n) if k + 1 not in same]
+        arriving = ends.copy()
+        for k in same:
+            arriving[k] = ends[k - 1]
+        frames = [frames[k] for k in keep]
+        times = [times[k] for k in keep]
+        v, ends = v[keep], arriving[keep]
+        n = len(frames)
     spatial = any(isinstance(kf.get("to"), list) and any(x != 0 for x in kf["to"]) or
                   isinstance(kf.get("ti"), list) and any(x != 0 for x in kf["ti"]) for kf in frames[:-1])
     if spatial and dims >= 2:
