@@ -16,7 +16,11 @@ DATA = json.loads((Path(__file__).parent / "data" / "blender" / "bridge_actions.
 CASES = DATA["cases"]
 
 
-@pytest.mark.parametrize("case", CASES, ids=lambda c: c["name"])
+KEYED = [c for c in CASES if not c.get("baked")]
+BAKED = [c for c in CASES if c.get("baked")]
+
+
+@pytest.mark.parametrize("case", KEYED, ids=lambda c: c["name"])
 def test_fcurve_mapping_evaluates_as_blender(case: dict) -> None:
     clip = blender.clip_from_fcurves({case["channel_name"]: case["fcurve"]}, fps=DATA["fps"])
     got = np.asarray(clip[case["channel_name"]](np.asarray(case["times"])))
@@ -37,6 +41,22 @@ def test_mapping_round_trip_is_lossless(case: dict) -> None:
     t = np.asarray(case["times"])
     # aligned handles authored in float32 are re-aligned once: equal to rounding
     assert np.max(np.abs(a(t) - b(t))) <= 1e-9 * max(1.0, float(np.ptp(b(t))))
+
+
+@pytest.mark.parametrize("case", BAKED, ids=lambda c: c["name"])
+def test_modifiers_are_baked_as_blender_evaluates_them(case: dict) -> None:
+    clip = blender.clip_from_fcurves({case["channel_name"]: case["fcurve"]}, fps=DATA["fps"])
+    ch = clip[case["channel_name"]]
+    mods = case["fcurve"]["modifiers"]
+    assert ch.meta == {"blender": {"baked_modifiers": mods, "frame_range": [0.0, 24.0]}}
+    assert [k.t for k in ch.keys] == [float(f) for f in range(0, 25)]
+    t, ref = np.asarray(case["times"]), np.asarray(case["values"])
+    inside = (t >= 0) & (t <= 24)
+    at_frames = inside & (t == np.round(t))
+    got = np.asarray(ch(t))
+    assert np.array_equal(got[at_frames], ref[at_frames]), "exactly Blender's values at every frame"
+    if mods == ["STEPPED"]:
+        assert np.array_equal(got[inside], ref[inside]), "a stepped curve holds between frames, as in Blender"
 
 
 def test_enum_tables_are_inverse() -> None:

@@ -24,7 +24,11 @@ out of ``bpy``. Mapping (Blender -> motioncurves):
 * ``extrapolation`` CONSTANT/LINEAR -> both sides' base mode; a Cycles modifier (the first in
   the stack) REPEAT, REPEAT_OFFSET, MIRROR -> ``cycle``, ``cycle_offset``, ``oscillate`` with
   ``count`` = ``cycles_before``/``cycles_after`` when > 0 and ``beyond`` the base mode; NONE keeps
-  the base mode. Other modifiers are not exported (listed in the channel's ``meta.blender``).
+  the base mode. An F-curve with other modifiers (Noise, Stepped, Generator, Envelope, Limits,
+  or a Cycles modifier that is not first) is exported as what Blender evaluates: a key at every
+  frame of the action's frame range (with the keys' range), sampled with ``fcurve.evaluate``
+  (linear keys; constant ones under a Stepped modifier), the modifiers listed in the channel's
+  ``meta.blender`` (``bake_modifiers=False`` exports the keys alone instead).
 
 What Blender cannot hold (export to Blender refuses or converts, and says so in the report):
 
@@ -96,6 +100,9 @@ def fcurve_to_channel(data: Mapping[str, Any]) -> dict[str, Any]:
     ``extrapolation``, ``auto_smoothing``, ``cycles`` (None or ``mode_before``, ``mode_after``,
     ``cycles_before``, ``cycles_after``), optional ``modifiers`` (other modifier types).
     """
+    baked = data.get("baked")
+    if baked:
+        return _baked_channel(data, baked)
     keys = []
     for p in data["keyframes"]:
         t, v = float(p["co"][0]), float(p["co"][1])
@@ -121,6 +128,19 @@ def fcurve_to_channel(data: Mapping[str, Any]) -> dict[str, Any]:
     if data.get("modifiers"):
         ch["meta"] = {"blender": {"modifiers_not_exported": list(data["modifiers"])}}
     return ch
+
+
+def _baked_channel(data: Mapping[str, Any], baked: Mapping[str, Any]) -> dict[str, Any]:
+    """The channel of an F-curve baked with its modifiers (``baked``: ``frames``, ``values``)."""
+    frames, values = list(baked["frames"]), list(baked["values"])
+    if not frames or len(frames) != len(values):
+        raise FormatError("baked F-curve data needs as many values as frames", field="baked")
+    mods = list(data.get("modifiers") or [])
+    interp = "constant" if "STEPPED" in mods else "linear"
+    keys = [{"t": float(t), "v": float(v), "interp": interp, "tangent": "vector"}
+            for t, v in zip(frames, values, strict=True)]
+    return {"keys": keys, "weighted": True, "anti_regression": "contain", "pre": "constant", "post": "constant",
+            "meta": {"blender": {"baked_modifiers": mods, "frame_range": [float(frames[0]), float(frames[-1])]}}}
 
 
 def _base_and_cycle(e: Any, side: str, name: str) -> tuple[str, str, int]:
@@ -211,7 +231,10 @@ def fcurves_from_clip(clip: Clip) -> tuple[dict[str, dict[str, Any]], dict[str, 
 # -------------------------------------------------------------------------------------------------
 
 
-def _fcurve_data(fc: Any) -> dict[str, Any]:
+def _fcurve_data(fc: Any, bake: tuple[float, float] | None = None) -> dict[str, Any]:
+    """What the bridge reads of an F-curve; with ``bake`` (a frame range), an F-curve whose
+    modifiers the channel format cannot hold is also sampled at every frame of the range and of
+    its keys' range."""
     kps = []
     for p in fc.keyframe_points:
         kps.append({"co": list(p.co), "handle_left": list(p.handle_left), "handle_right": list(p.handle_right),
@@ -226,8 +249,16 @@ def _fcurve_data(fc: Any) -> dict[str, Any]:
                    "cycles_after": m.cycles_after}
         else:
             others.append(m.type)
-    return {"keyframes": kps, "extrapolation": fc.extrapolation, "auto_smoothing": fc.auto_smoothing,
-            "cycles": cyc, "modifiers": others}
+    data: dict[str, Any] = {"keyframes": kps, "extrapolation": fc.extrapolation, "auto_smoothing": fc.auto_smoothing,
+                            "cycles": cyc, "modifiers": others}
+    if others and bake is not None:
+        ks = [p.co[0] for p in fc.keyframe_points]
+        lo, hi = min([bake[0], *ks]), max([bake[1], *ks])
+        if not (math.isfinite(lo) and math.isfinite(hi)):
+            lo = hi = 0.0
+        frames = [float(f) for f in range(math.floor(lo), math.ceil(hi) + 1)]
+        data["baked"] = {"frames": frames, "values": [float(fc.evaluate(f)) for f in frames]}
+    return data
 
 
 def _channelbags(action: Any, slot: Any = None) -> list[tuple[str | None, Any]]:
@@ -247,7 +278,7 @@ def _channelbags(action: Any, slot: Any = None) -> list[tuple[str | None, Any]]:
     return bags
 
 
-def action_to_clip(action: Any, fps: float | None = None, slot: Any = None) -> Clip:
+def action_to_clip(action: Any, fps: float | None = None, slot: Any = None, bake_modifiers: bool = True) -> Clip:
     """Export an Action's F-curves to a clip (see the module docstring)."""
     if fps is None:
         try:
@@ -259,13 +290,17 @@ def action_to_clip(action: Any, fps: float | None = None, slot: Any = None) -> C
             fps = 24.0
     bags = _channelbags(action, slot)
     many = len({s for s, _ in bags}) > 1
+    bake = None
+    if bake_modifiers:
+        fr = getattr(action, "frame_range", None)
+        bake = (float(fr[0]), float(fr[1])) if fr is not None else (math.inf, -math.inf)
     fcs: dict[str, dict[str, Any]] = {}
     for ident, fcurves in bags:
         for fc in fcurves:
             name = f"{fc.data_path}.{fc.array_index}"
             if many and ident:
                 name = f"{ident}/{name}"
-            fcs[name] = _fcurve_data(fc)
+            fcs[name] = _fcurve_data(fc, bake)
     return clip_from_fcurves(fcs, fps=float(fps))
 
 

@@ -88,6 +88,27 @@ def main():
         ts = times_for(fc)
         cases.append({"name": name, "action": "legacy", "channel_name": f"{fc.data_path}.{fc.array_index}",
                       "fcurve": fdata(fc), "times": ts, "values": [fc.evaluate(t) for t in ts]})
+    # modifiers the channel format cannot hold: baked at every frame by the bridge
+    mod = bpy.data.actions.new("modifiers")
+    mod_cases = [("noise", ["NOISE"]), ("stepped", ["STEPPED"]), ("generator", ["GENERATOR"]),
+                 ("cycles_then_noise", ["CYCLES", "NOISE"])]
+    for j, (name, types) in enumerate(mod_cases):
+        fc = mod.fcurves.new("location", index=j)
+        fill(fc, [(1, 0), (9, 4), (20, -1)])
+        for ty in types:
+            m = fc.modifiers.new(ty)
+            if ty == "NOISE":
+                m.scale, m.strength, m.phase = 3.0, 2.0, 1.0
+            elif ty == "STEPPED":
+                m.frame_step, m.frame_offset = 3.0, 1.0
+            elif ty == "GENERATOR":
+                m.mode = "POLYNOMIAL"
+                m.use_additive = True
+                m.coefficients = (0.5, 0.1)
+        ts = [f + fr for f in range(-2, 26) for fr in (0.0, 0.25, 0.5)]
+        cases.append({"name": f"modifier_{name}", "action": "legacy", "channel_name": f"location.{j}",
+                      "fcurve": fdata(fc, (0.0, 24.0)), "times": ts, "values": [fc.evaluate(t) for t in ts],
+                      "baked": True})
     # layered/slotted action (Blender 4.4+): two slots, one layer, one keyframe strip
     lay = bpy.data.actions.new("layered")
     slots = [lay.slots.new("OBJECT", "Cube"), lay.slots.new("OBJECT", "Lamp")]

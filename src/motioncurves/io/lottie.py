@@ -12,13 +12,15 @@ cubic Bezier in normalised time and value, ``o = (x1, y1)`` leaving, ``i = (x2, 
 (per dimension, or one pair for all): exactly a weighted Bezier segment of motioncurves with
 handles ``out = (x1 dt, y1 dv)`` and ``in = ((x2 - 1) dt, (y2 - 1) dv)``. Hold keyframes
 (``h: 1``) become ``constant`` keys; two keyframes at the same time are a jump (one dual-valued
-key: it arrives at the first's value and leaves from the second's). Old files (Bodymovin 4) give the end value ``e`` on the
-keyframe instead of the next one's ``s``; both forms are read, as are scalar and per-dimension
-easing. A spatial position path (keyframes with ``to``/``ti`` tangents: the value travels along
-the 2-D/3-D Bezier from ``s`` through ``s + to`` and ``s' + ti`` to ``s'``, the easing giving the
-fraction of its arc length, as lottie-web does) cannot be split into independent dimensions: it is
-baked into keys at every frame with their exact velocities (cubic Hermite between frames), noted
-in ``meta["lottie"]["notes"]``.
+key: it arrives at the first's value and leaves from the second's). Old files (Bodymovin 4)
+give the end value ``e`` on the keyframe instead of the next one's ``s``; both forms are read, as
+are scalar and per-dimension easing.
+
+A spatial position path (keyframes with ``to``/``ti`` tangents) travels along the 2-D or 3-D
+Bezier from ``s`` through ``s + to`` and ``s' + ti`` to ``s'``, the easing giving the fraction of
+its arc length, as lottie-web does. That cannot be split into independent dimensions: it is baked
+into keys at every frame with their exact velocities (cubic Hermite between frames), noted in
+``meta["lottie"]["notes"]``.
 
 :func:`write_lottie` writes the channels back into a Lottie document: the one the clip was read
 from (kept in ``meta["lottie"]``) or a ``base`` file, with the other layers, shapes and assets as
