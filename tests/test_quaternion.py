@@ -35,3 +35,20 @@ def test_bad_orders_are_refused() -> None:
         euler_to_quaternion(np.zeros((3, 3)), "XW")
     with pytest.raises(ValueError, match="rotation order"):
         euler_to_quaternion(np.zeros((3, 2)), "XYZ")
+
+
+def test_slerp_and_rotation_angle_against_scipy() -> None:
+    from scipy.spatial.transform import Slerp
+
+    from motioncurves.quaternion import rotation_angle, slerp
+
+    rng = np.random.default_rng(9)
+    r = Rotation.random(2, random_state=rng)
+    u = np.linspace(0, 1, 33)
+    got = slerp(r[0].as_quat(), r[1].as_quat(), u)
+    want = Slerp([0, 1], r)(u)
+    assert np.all(rotation_angle(got, want.as_quat()) < 1e-12)
+    ang = rotation_angle(r[0].as_quat()[None], r[1].as_quat()[None])[0]
+    assert ang == pytest.approx((r[0].inv() * r[1]).magnitude(), rel=1e-12)
+    tiny = Rotation.from_rotvec([1e-9, 0, 0]).as_quat()
+    assert rotation_angle(np.array([[0, 0, 0, 1.0]]), -tiny[None])[0] == pytest.approx(1e-9, rel=1e-6)

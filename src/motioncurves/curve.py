@@ -20,6 +20,7 @@ and at a key C1 when its handles are collinear with equal slope (aligned/automat
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields, replace
@@ -171,20 +172,10 @@ class Curve:
                      frames_per_unit, meta, inner_loop)
         self._validate()
 
-    def _assign(
-        self,
-        keys: Sequence[Key],
-        weighted: bool = True,
-        auto_smoothing: str = "continuous_acceleration",
-        anti_regression: str = "contain",
-        pre: Extrapolation | str = "constant",
-        post: Extrapolation | str = "constant",
-        unit: str | None = None,
-        rotation_order: str | None = None,
-        frames_per_unit: float = 1.0,
-        meta: Mapping[str, Any] | None = None,
-        inner_loop: InnerLoop | Mapping[str, Any] | None = None,
-    ) -> None:
+    def _assign(self, keys: Sequence[Key], weighted: bool, auto_smoothing: str, anti_regression: str,
+                pre: Extrapolation | str, post: Extrapolation | str, unit: str | None, rotation_order: str | None,
+                frames_per_unit: float, meta: Mapping[str, Any] | None,
+                inner_loop: InnerLoop | Mapping[str, Any] | None) -> None:
         fields = {
             "keys": tuple(keys), "weighted": weighted, "auto_smoothing": auto_smoothing,
             "anti_regression": anti_regression, "pre": Extrapolation.of(pre), "post": Extrapolation.of(post),
@@ -199,8 +190,10 @@ class Curve:
         """A curve of keys that already passed the checks ``Curve`` makes on keys (the loader
         checks a whole channel's keys column by column); the other fields are checked as usual.
         The fast way to build a curve of many keys."""
+        bound = _INIT_SIGNATURE.bind(None, keys, **fields)  # __init__'s defaults for the rest
+        bound.apply_defaults()
         self = cls.__new__(cls)
-        self._assign(keys, **fields)
+        self._assign(*bound.args[1:])
         self._validate(check_keys=False)
         return self
 
@@ -382,6 +375,9 @@ class Curve:
 
 def _slope(h: np.ndarray) -> float:
     return float(h[1] / h[0]) if h[0] != 0 else 0.0
+
+
+_INIT_SIGNATURE = inspect.signature(Curve.__init__)
 
 
 def end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:

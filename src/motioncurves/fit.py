@@ -57,7 +57,7 @@ from typing import Any
 import numpy as np
 from scipy.linalg import solveh_banded
 
-from .analysis import frame_grid
+from .analysis import frame_grid, spans_where
 from .curve import Curve
 from .keys import Key
 
@@ -1363,27 +1363,6 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
 # Rotation channels: keep the keys slerp needs
 # ================================================================================================
 
-def _slerp_rows(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Shortest-path slerp from q0 to q1 (one pair) at parameters u, as the channels evaluate."""
-    d = float(np.dot(q0, q1))
-    if d < 0:
-        q1, d = -q1, -d
-    theta = math.acos(min(d, 1.0))
-    if theta < 1e-9:
-        out = q0[None] + u[:, None] * (q1 - q0)[None]
-    else:
-        s = math.sin(theta)
-        out = (np.sin((1 - u) * theta) / s)[:, None] * q0[None] + (np.sin(u * theta) / s)[:, None] * q1[None]
-    return out / np.linalg.norm(out, axis=1, keepdims=True)
-
-
-def _angle_deg(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """The rotation angle between rows of unit quaternions (sign invariant), in degrees."""
-    q = np.where((np.einsum("ij,ij->i", p, q) < 0)[:, None], -q, q)
-    # 4 asin(|p - q| / 2): the same as 2 acos(|p . q|), but exact for small angles
-    return np.degrees(4 * np.arcsin(np.minimum(np.linalg.norm(p - q, axis=1) / 2, 1.0)))
-
-
 def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Any, float]:
     """A quaternion channel with the keys slerp can do without: within ``max_angle`` degrees of
     every original key (Douglas-Peucker on the runs of ``linear`` keys: a run keeps its end keys
@@ -1391,7 +1370,7 @@ def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple
     the tolerance). ``constant`` segments and ``cubic`` keys are kept as they are. Returns the
     channel and the largest angle (degrees) between an original key and the simplified channel.
     """
-    from .quaternion import QuaternionCurve
+    from .quaternion import QuaternionCurve, rotation_angle, slerp
 
     if not isinstance(curve, QuaternionCurve):
         raise ValueError("simplify_rotation takes a quaternion channel")
@@ -1407,14 +1386,8 @@ def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple
     lin = np.array([k.interp == "linear" for k in keys[:-1]], bool)
     keep = np.ones(n, bool)
     worst = 0.0
-    i = 0
-    while i < n - 1:  # one pass per run of linear segments
-        if not lin[i]:
-            i += 1
-            continue
-        j = i
-        while j < n - 1 and lin[j]:
-            j += 1
+    for i, last in spans_where(t[:-1], lin):  # one pass per run of linear segments: keys i..j
+        j = last + 1
         keep[i + 1:j] = False
         stack = [(i, j)]
         while stack:  # one step per kept key: the split is vectorised over the span
@@ -1422,14 +1395,13 @@ def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple
             if b - a < 2:
                 continue
             u = (t[a + 1:b] - t[a]) / (t[b] - t[a])
-            err = _angle_deg(_slerp_rows(q[a], q[b], u), q[a + 1:b])
+            err = np.degrees(rotation_angle(slerp(q[a], q[b], u), q[a + 1:b]))
             m = int(np.argmax(err))
             if err[m] > max_angle:
                 keep[a + 1 + m] = True
                 stack.extend(((a, a + 1 + m), (a + 1 + m, b)))
             else:
                 worst = max(worst, float(err[m]))
-        i = j
     if keep.all():
         return curve, 0.0
     return replace(curve, keys=tuple(k for k, kp in zip(keys, keep, strict=True) if kp)), worst

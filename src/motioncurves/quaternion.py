@@ -204,6 +204,24 @@ class QuaternionComponent:
         return self.rotation.keys
 
 
+def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """Shortest-path spherical interpolation of rows [x, y, z, w] (q0, q1 broadcast against u):
+    what a ``linear`` rotation segment evaluates to."""
+    u = np.asarray(u, dtype=float).ravel()
+    q0 = np.broadcast_to(np.asarray(q0, dtype=float), (len(u), 4))
+    q1 = np.broadcast_to(np.asarray(q1, dtype=float), (len(u), 4))
+    return _slerp(q0, q1, u, 0)
+
+
+def rotation_angle(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+    """The angle (radians) of the rotation between rows of unit quaternions, sign invariant:
+    ``4 asin(|p - q| / 2)`` with q in p's hemisphere (``2 acos |p . q|``, exact for small angles)."""
+    p = np.asarray(p, dtype=float)
+    q = np.asarray(q, dtype=float)
+    q = np.where((np.sum(p * q, axis=-1) < 0)[..., None], -q, q)
+    return 4 * np.arcsin(np.minimum(np.linalg.norm(p - q, axis=-1) / 2, 1.0))
+
+
 def _slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray, d: int) -> np.ndarray:
     dot = np.sum(q0 * q1, axis=1)
     q1 = np.where((dot < 0)[:, None], -q1, q1)

@@ -67,7 +67,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from ..keys import Key
 from ..piecewise import POLY
-from ..quaternion import QuaternionCurve, QuaternionKey
+from ..quaternion import QuaternionCurve, QuaternionKey, slerp
 from .csv import keyed_curve, read_bytes
 
 __all__ = ["read_gltf", "write_gltf", "GLTF_PATHS"]
@@ -949,20 +949,6 @@ def _quat_dist(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     return np.minimum(np.max(np.abs(p - q), axis=-1), np.max(np.abs(p + q), axis=-1))
 
 
-def _slerp_rows(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """glTF's LINEAR rotation: shortest-path slerp, row by row."""
-    dot = np.sum(q0 * q1, axis=1)
-    q1 = np.where((dot < 0)[:, None], -q1, q1)
-    th = np.arccos(np.clip(np.abs(dot), -1.0, 1.0))
-    st = np.sin(th)
-    small = st < 1e-9
-    with np.errstate(divide="ignore", invalid="ignore"):
-        a = np.where(small, 1 - u, np.sin((1 - u) * th) / st)
-        b = np.where(small, u, np.sin(u * th) / st)
-    r = a[:, None] * q0 + b[:, None] * q1
-    return r / np.linalg.norm(r, axis=1, keepdims=True)
-
-
 def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) -> _Sampler:
     t = c.times
     n = len(t)
@@ -991,7 +977,7 @@ def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) 
         t0, t1 = nodes[:-1], nodes[1:]
         rep = np.repeat(np.arange(len(t0)), len(us))
         tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
-        approx = _slerp_rows(v[:-1][rep], v[1:][rep], np.tile(us, len(t0)))
+        approx = slerp(v[:-1][rep], v[1:][rep], np.tile(us, len(t0)))
         return _quat_dist(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1)
 
     notes = [f"mixed interpolations ({', '.join(sorted(interps))}) resampled as LINEAR"]
