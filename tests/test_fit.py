@@ -282,14 +282,14 @@ def test_euler_filter_undoes_flips_and_turns(order: str) -> None:
     cols = {a: bad[:, order.index(a)] for a in "XYZ"}
     clip = Clip({f"j.{a}rotation": Curve([Key(float(i), float(v), "linear") for i, v in enumerate(cols[a])],
                                          rotation_order=order, unit="degree") for a in "XYZ"})
-    out, changed = F.euler_filter_clip(clip)
+    out, changed = F.euler_filter_clip(clip, flips=True)
     assert sorted(changed) == sorted(clip.names)
     fixed = np.stack([out[f"j.{a}rotation"].values for a in order], axis=1)
     np.testing.assert_allclose(Rotation.from_euler(order, fixed, degrees=True).as_matrix(), rot.as_matrix(),
                                atol=1e-12)
     # continuous again: the same steps as the clean sequence, up to a whole turn of the start
     np.testing.assert_allclose(np.diff(fixed, axis=0), np.diff(clean, axis=0), atol=1e-9)
-    out2, _ = F.euler_filter_clip(clip, flips=False)
+    out2, _ = F.euler_filter_clip(clip)  # whole turns only (the default)
     assert np.abs(np.diff(np.stack([out2[f"j.{a}rotation"].values for a in order], axis=1), axis=0)).max() > 90
 
 
@@ -299,7 +299,7 @@ def test_euler_filter_on_a_mocap_take_keeps_every_rotation() -> None:
     from motioncurves.io.bvh import read_bvh
 
     clip = read_bvh(Path(__file__).parent / "data" / "bvh" / "bvh-python_test_mocapbank.bvh")
-    out, changed = F.euler_filter_clip(clip)
+    out, changed = F.euler_filter_clip(clip, flips=True)
     assert "LeftKnee.Zrotation" in changed
     order = clip["LeftKnee.Xrotation"].rotation_order
     b = np.stack([clip[f"LeftKnee.{a}rotation"].values for a in order], axis=1)

@@ -397,7 +397,7 @@ def cmd_euler_filter(args: argparse.Namespace) -> int:
     clip = _read(args)
     names = _names(clip, args.channel) if args.channel else None
     try:
-        out, changed = fit.euler_filter_clip(clip, names, period=args.period, flips=not args.no_flips)
+        out, changed = fit.euler_filter_clip(clip, names, period=args.period, flips=args.flips)
     except ValueError as e:
         raise _error(str(e)) from None
     _write(args, out)
@@ -625,14 +625,14 @@ def register(sub: Any) -> None:
     _channel_arg(p, "a channel to smooth")
 
     p = verb("euler-filter", cmd_euler_filter,
-             "Remove 360-degree jumps and Euler flips between neighbouring keys of rotation channels.")
+             "Remove 360-degree jumps (and, with --flips, Euler flips) between neighbouring keys of rotation "
+             "channels.")
     _io_args(p)
     p.add_argument("--period", type=float,
                    help="a whole turn in the channels' unit (default 360, 2 pi for radians)")
-    p.add_argument("--no-flips", action="store_true",
-                   help="only remove whole turns; keep each key's Euler solution (by default a joint's "
-                        "three channels with a rotation order take, key by key, the solution nearer the "
-                        "previous key)")
+    p.add_argument("--flips", action="store_true",
+                   help="also undo gimbal flips: a joint's three channels with a rotation order take, key by "
+                        "key, whichever of the two Euler solutions of the same rotation is nearer the previous key")
     _channel_arg(p, "a rotation channel (default: every channel recognised as an Euler angle)")
 
     p = verb("report", cmd_report,

@@ -1697,15 +1697,15 @@ def _flip_curves(curves: list[Curve], flips: np.ndarray, period: float, distinct
 
 
 def euler_filter_clip(clip: Any, channels: Sequence[str] | None = None,
-                      period: float | None = None, flips: bool = True) -> tuple[Any, list[str]]:
+                      period: float | None = None, flips: bool = False) -> tuple[Any, list[str]]:
     """Euler-filter the rotation channels (``channels``, default those :func:`is_rotation_channel`
     recognises); returns the clip and the names of the channels that changed.
 
-    With ``flips`` (the default), each joint whose three rotation channels carry a rotation order
+    Every channel loses its whole-turn jumps (:func:`euler_filter_curve`). With ``flips``, each
+    joint whose three rotation channels carry a rotation order
     and share their key times (mocap: a key per frame) first has every key written as whichever of
     its two Euler solutions is nearer the previous key (:func:`euler_flip_states`: gimbal flips
-    such as (10, 170, 20) -> (190, 10, 200) undone, the rotation unchanged); then every channel
-    loses its whole-turn jumps (:func:`euler_filter_curve`).
+    such as (10, 170, 20) -> (190, 10, 200) undone, the rotation unchanged) before that.
     """
     names = list(channels) if channels else [n for n, ch in clip.channels.items()
                                              if is_rotation_channel(n, ch)]
