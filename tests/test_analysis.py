@@ -149,6 +149,16 @@ def test_raw_samples_flag_their_jumps_not_their_kinks() -> None:
         "derivative spans beside the jump are folded into it"
 
 
+def test_raw_samples_flag_an_injected_kink_and_nothing_else() -> None:
+    t = np.arange(0, 240, dtype=float)
+    v = 10 * np.sin(t / 40) + np.random.default_rng(2).normal(0, 1e-3, len(t))
+    v[120:] += 0.4 * (t[120:] - 120)  # the velocity jumps at frame 120
+    c = Clip({"a": Curve([Key(a, b, "linear") for a, b in zip(t, v, strict=True)])}, fps=24)
+    flags = motion_report(c).flags
+    assert [(f.kind, f.frames) for f in flags] == [("discontinuity", (120, 120))], [f.detail for f in flags]
+    assert flags[0].peak == pytest.approx(0.4 * 24, rel=0.05) and "velocity jumps" in flags[0].detail
+
+
 def test_report_on_dense_samples_uses_sample_derivatives() -> None:
     t = np.arange(0, 240.0)
     y = 5 * np.sin(t / 15)

@@ -23,7 +23,8 @@ noise of single-precision storage) are listed as constant and not flagged.
 Densely keyed linear channels (raw samples) have no exact acceleration between their keys; their
 derivatives are taken from the frame samples (Savitzky-Golay cubic fits over about 1/15 s, at
 least 5 frames, so sensor noise is not amplified three times over), and only their value jumps
-count as discontinuities (they kink at every key).
+count as discontinuities, with kinks (velocity jumps) that stand out among the sample's changes of
+step (every key of such a channel is a small kink).
 
 Derivative spans that only restate a discontinuity (they lie within the two segments that touch
 a flagged discontinuity of lower order on the same channel) are folded into it (its detail says
@@ -255,7 +256,7 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                                      f"({dsc.left * per ** dsc.order:.4g} -> "
                                      f"{dsc.right * per ** dsc.order:.4g})"))
                 if sampled[j]:
-                    _sample_jumps(name, unit, v, times, fr, discs, mine, reach=win // 2)
+                    _sample_jumps(name, unit, v, times, fr, discs, mine, reach=win // 2, per=per)
                 from .curve import Curve
 
                 if isinstance(ch, Curve) and overshoot != "off":
@@ -345,10 +346,11 @@ def _frames(f: Flag) -> str:
 
 
 def _sample_jumps(name: str, unit: str | None, v: np.ndarray, times: np.ndarray, fr: np.ndarray,
-                  discs: list[tuple[int, int, float, float]], mine: list[Flag], reach: int) -> None:
+                  discs: list[tuple[int, int, float, float]], mine: list[Flag], reach: int, per: float) -> None:
     """Jumps between consecutive frame samples of a raw channel (an Euler flip, a swapped
     marker): a step both larger than a tenth of the channel's range and ten robust standard
-    deviations above its typical frame-to-frame step. Its footprint (where derivative spans are
+    deviations above its typical frame-to-frame step; and kinks (velocity jumps) that stand out
+    likewise among the changes of step. A flag's footprint (where derivative spans are
     folded into it) reaches ``reach`` frames on each side: the derivative filter's half window."""
     if len(v) < 3:
         return
@@ -357,13 +359,48 @@ def _sample_jumps(name: str, unit: str | None, v: np.ndarray, times: np.ndarray,
     moving = a[a > 1e-6 * a.max()] if a.max() > 0 else a
     med, sigma = robust_level(moving if len(moving) >= 8 else a)
     limit = max(med + 10 * sigma, 0.1 * float(np.ptp(v)))
-    for i in np.flatnonzero(a > limit):
+    jumps = np.flatnonzero(a > limit)
+    for i in jumps:
         f0, f1 = int(round(fr[i])), int(round(fr[i + 1]))
         discs.append((0, len(mine), float(fr[i]) - reach, float(fr[i + 1]) + reach))
         mine.append(Flag("discontinuity", name, float(times[i]), float(times[i + 1]), (f0, f1),
                          float(times[i + 1]), float(d[i]), limit,
                          f"value jumps by {d[i]:+.4g} {unit or ''} between frames {f0} and {f1} "
                          f"({a[i] / max(med, 1e-300):.3g}x the typical step)".replace("  ", " ")))
+    # a kink: the change of step at a sample that stands out the same way (ten robust sigma above
+    # the typical change, and at least 2% of the largest step), away from the value jumps
+    if len(v) < 5 or a.max() == 0:
+        return
+    dd = np.diff(d)  # at samples 1 .. n-2
+    b = np.abs(dd)
+    moving2 = b[b > 1e-6 * b.max()] if b.max() > 0 else b
+    med2, sigma2 = robust_level(moving2 if len(moving2) >= 8 else b)
+    limit2 = max(med2 + 10 * sigma2, 0.02 * float(a.max()))
+    kinks = np.flatnonzero(b > limit2)
+    if len(jumps):
+        kinks = kinks[np.min(np.abs(kinks[:, None] - jumps[None, :]), axis=1) > 1]  # not a jump's sides
+    # consecutive kinks (a burst of glitches) make one flag, at its largest
+    for k0, k1 in _consecutive(kinks):
+        k = k0 + int(np.argmax(b[k0:k1 + 1]))
+        m = k + 1  # the sample where the step changes most
+        vl = d[k] / (times[m] - times[m - 1]) * per
+        vr = d[k + 1] / (times[m + 1] - times[m]) * per
+        fa, fb = int(round(fr[k0 + 1])), int(round(fr[k1 + 1]))
+        discs.append((1, len(mine), float(fr[k0 + 1]) - reach, float(fr[k1 + 1]) + reach))
+        where = f"at frame {fa}" if fa == fb else f"in frames {fa}-{fb}, largest at frame {int(round(fr[m]))}"
+        mine.append(Flag("discontinuity", name, float(times[k0 + 1]), float(times[k1 + 1]), (fa, fb),
+                         float(times[m]), float(vr - vl), limit2,
+                         f"velocity jumps by {vr - vl:+.4g} {_unit_label(unit, 1)} ({vl:.4g} -> {vr:.4g}) {where}"))
+
+
+def _consecutive(idx: np.ndarray) -> list[tuple[int, int]]:
+    """Runs of consecutive integers in sorted ``idx``, as (first, last)."""
+    if not len(idx):
+        return []
+    cut = np.flatnonzero(np.diff(idx) > 1)
+    starts = np.concatenate(([idx[0]], idx[cut + 1]))
+    ends = np.concatenate((idx[cut], [idx[-1]]))
+    return [(int(a), int(z)) for a, z in zip(starts, ends, strict=True)]
 
 
 def format_text(rep: MotionReport, max_per_kind: int | None = 6) -> str:
