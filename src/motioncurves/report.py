@@ -22,9 +22,9 @@ noise of single-precision storage) are listed as constant and not flagged.
 
 Densely keyed linear channels (raw samples) have no exact acceleration between their keys; their
 derivatives are taken from the frame samples (Savitzky-Golay cubic fits over about 1/15 s, at
-least 5 frames, so sensor noise is not amplified three times over), and only their value jumps
-count as discontinuities, with kinks (velocity jumps) that stand out among the sample's changes of
-step (every key of such a channel is a small kink).
+least 5 frames, so sensor noise is not amplified three times over); their discontinuities are
+the value jumps and the kinks (velocity jumps) that stand out among the samples' steps and
+changes of step (every key of such a channel is a small kink).
 
 Derivative spans that only restate a discontinuity (they lie within the two segments that touch
 a flagged discontinuity of lower order on the same channel) are folded into it (its detail says
