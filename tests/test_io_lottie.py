@@ -156,6 +156,9 @@ def test_cli_tells_lottie_from_motioncurves_json(tmp_path: Path, capsys: pytest.
     assert main(["convert", str(mine), str(again), "--to", "lottie"]) == 0
     assert json.loads(again.read_text())["layers"][0]["shapes"][0]["it"][2]["p"]["a"] == 1
     assert main(["convert", str(tmp_path / "x.csv"), str(again), "--to", "lottie"]) == 1
+    # an existing Lottie file as OUT is overwritten with a motioncurves document unless --to lottie
+    assert main(["convert", str(mine), str(again)]) == 0
+    assert mc.load(again).names == read_lottie(BALL).names
 
 
 def test_bad_lottie_names_the_layer_and_property(tmp_path: Path) -> None:

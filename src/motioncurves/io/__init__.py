@@ -58,14 +58,15 @@ def _resolve(spec: str) -> Any:
     return getattr(importlib.import_module(mod), func)
 
 
-def format_of(path: str | os.PathLike[str], fmt: str | None = None) -> str:
-    """The format name for ``path`` (from ``fmt`` if given, else from the extension)."""
+def format_of(path: str | os.PathLike[str], fmt: str | None = None, *, reading: bool = True) -> str:
+    """The format name for ``path`` (from ``fmt`` if given, else from the extension; a ``.json``
+    file to be read is a Lottie document when its content is one)."""
     if fmt is not None:
         if fmt not in FORMATS:
             raise FormatError(f"unknown format {fmt!r}; known: {', '.join(FORMATS)}", file=str(path))
         return fmt
     suffix = Path(path).suffix.lower()
-    if suffix == ".json" and _is_lottie(path):
+    if suffix == ".json" and reading and _is_lottie(path):
         return "lottie"
     for name, exts in FORMATS.items():
         if suffix in exts:
@@ -105,8 +106,9 @@ def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str 
 
 
 def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None, **options: Any) -> Any:
-    """Write ``clip`` to any supported file format (atomically)."""
-    name = format_of(path, fmt)
+    """Write ``clip`` to any supported file format (atomically); ``.json`` is motioncurves unless
+    ``fmt="lottie"``."""
+    name = format_of(path, fmt, reading=False)
     if name not in WRITERS:
         raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
     return _resolve(WRITERS[name])(clip, path, **options)

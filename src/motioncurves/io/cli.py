@@ -82,7 +82,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
 
     args.file = args.input  # for the main error handler
     src = mcio.format_of(args.input, _format_name(args.from_format))
-    dst = mcio.format_of(args.output, _format_name(args.to_format))
+    dst = mcio.format_of(args.output, _format_name(args.to_format), reading=False)
     csv_opts = {
         k: v
         for k, v in (("fps", args.fps), ("time_unit", args.time_unit), ("interp", args.interp))
