@@ -208,3 +208,27 @@ def test_fit_the_bvh_walk(tmp_path: Path, capsys: pytest.CaptureFixture[str]) ->
     fitted = mc.load(out)
     assert len(fitted.names) == 72
     assert "8." in err or "%" in err
+
+
+def test_euler_flips_and_rotation_tolerance_on_the_command_line(tmp_path: Path,
+                                                              capsys: pytest.CaptureFixture[str]) -> None:
+    from motioncurves.io.gltf import read_gltf
+
+    take = Path(__file__).parent / "data" / "bvh" / "bvh-python_test_mocapbank.bvh"
+    plain, flipped = tmp_path / "plain.json", tmp_path / "flipped.json"
+    code, _, err = run(capsys, "euler-filter", take, plain)
+    assert code == 0 and "LeftKnee.Xrotation" not in err, err
+    code, _, err = run(capsys, "euler-filter", take, flipped, "--flips")
+    assert code == 0 and "LeftKnee.Xrotation" in err, err
+    a, b = mc.load(plain)["LeftKnee.Zrotation"], mc.load(flipped)["LeftKnee.Zrotation"]
+    assert np.abs(np.diff(b.values)).max() < np.abs(np.diff(a.values)).max()
+    glb, small = tmp_path / "take.glb", tmp_path / "small.glb"
+    assert run(capsys, "convert", take, glb, "--length-unit", "cm")[0] == 0
+    code, _, err = run(capsys, "simplify", glb, small, "--max-error", "0.1%", "--max-angle", "0.5")
+    assert code == 0 and "rotations within" in err, err
+    before = sum(len(c.keys) for c in next(iter(read_gltf(glb).values())).channels.values())
+    after = sum(len(c.keys) for c in next(iter(read_gltf(small).values())).channels.values())
+    assert after < before
+    untouched = small.read_bytes()
+    code, _, err = run(capsys, "simplify", glb, small, "--max-error", "0.1%", "--max-angle", "-1")
+    assert code == 1 and "--max-angle" in err and small.read_bytes() == untouched
