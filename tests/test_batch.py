@@ -136,6 +136,30 @@ def test_killed_worker_leaves_complete_or_absent_outputs_and_resume_finishes(tmp
         assert mc.load(j.output).names  # type: ignore[arg-type]
 
 
+def test_a_killed_writers_temporary_files_are_removed_by_the_next_run(tmp_path: Path) -> None:
+    """SIGKILL between mkstemp and rename leaves a hidden temporary; the next run over that output removes it."""
+    from motioncurves.format import stale_temporaries, temporary_for
+
+    ins = make_inputs(tmp_path / "in", 2)
+    out = tmp_path / "out"
+    out.mkdir()
+    fd, name = temporary_for(out / "take_000.json")  # what a killed worker leaves
+    os.write(fd, b'{"partial')
+    os.close(fd)
+    fd, usd_name = temporary_for(out / "take_001.json", ".usdc")
+    os.close(fd)
+    keep = [out / ".take_000.json.notes", out / ".other.json.abcdefgh.tmp", out / ".take_000.json.abc.tmp"]
+    for p in keep:  # a user's own dot files, and temporaries of files this run does not write
+        p.write_text("mine")
+    assert stale_temporaries(out / "take_000.json") == [Path(name)]
+    assert stale_temporaries(out / "take_001.json") == [Path(usd_name)]
+    assert main(["convert", str(tmp_path / "in"), "--out-dir", str(out), "--workers", "2"]) == 0
+    assert not Path(name).exists() and not Path(usd_name).exists()
+    assert all(p.read_text() == "mine" for p in keep)
+    for p in ins:
+        assert mc.load(out / f"{p.stem}.json").names
+
+
 @pytest.mark.parametrize("argv, message", [
     (["check", "@missing-list.txt"], "cannot read the list file"),
     (["convert", "nothing-here-*.bvh", "--out-dir", "OUT"], "no file matches"),

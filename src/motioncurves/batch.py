@@ -14,7 +14,9 @@ path, output path) and returns a small result record.
 
 Nothing is lost on failure: every output is written atomically by the verb itself (temporary
 file + rename), so an interrupted run (Ctrl-C, a worker killed) leaves complete outputs and no
-partial ones, and ``--resume`` skips inputs whose outputs exist and are newer. A bad file is
+partial ones, and ``--resume`` skips inputs whose outputs exist and are newer. A worker killed
+outright cannot remove its hidden temporary file; the run removes such leftovers beside its
+outputs when its tasks have ended, and again before the next run starts. A bad file is
 reported, counted and skipped; the run exits 1 at the end if any input failed. A summary (JSON
 and text: per file status, time, key counts, errors) is written beside the outputs.
 """
@@ -260,6 +262,7 @@ def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequenc
         if on_result is not None:
             on_result(res)
 
+    _remove_stale_temporaries(jobs)  # left by an earlier run whose worker was killed
     try:
         if len(jobs) == 1 and scheduler is None:
             record(run_job(verb, options, jobs[0]))
@@ -270,7 +273,25 @@ def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequenc
     finally:
         bar.close()
         summary.seconds = time.perf_counter() - start
+    if not summary.interrupted:  # every task has ended: any temporary file left is a killed worker's
+        _remove_stale_temporaries(jobs)
     return summary
+
+
+def _remove_stale_temporaries(jobs: Sequence[Job]) -> None:
+    """Remove the temporary files of atomic writes to the jobs' outputs that a killed process left.
+
+    Outputs themselves are never partial (they appear by rename); this removes only the hidden
+    ``.NAME.XXXXXXXX.tmp`` files beside them, which nothing else would ever clean up.
+    """
+    from .format import stale_temporaries
+
+    for job in jobs:
+        if job.output is None:
+            continue
+        for tmp in stale_temporaries(job.output):
+            with contextlib.suppress(OSError):
+                tmp.unlink()
 
 
 def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers: int | None,

@@ -650,12 +650,43 @@ def dumps(clip: Clip) -> str:
     return _pretty(clip_to_dict(clip), 0, 4) + "\n"
 
 
+#: suffixes of the temporary files atomic writes use (``.tmp``; USD's binary export needs ``.usdc``)
+TEMPORARY_SUFFIXES = (".tmp", ".usdc")
+
+
+def temporary_for(path: str | os.PathLike[str], suffix: str = ".tmp") -> tuple[int, str]:
+    """A new temporary file beside ``path`` for an atomic write: ``(fd, name)``.
+
+    Its name is ``.NAME.XXXXXXXX<suffix>`` in the same folder (so the final rename stays on one
+    file system); :func:`stale_temporaries` finds the ones a killed process left behind.
+    """
+    p = Path(path)
+    folder = p.parent if str(p.parent) else Path(".")
+    return tempfile.mkstemp(prefix=f".{p.name}.", suffix=suffix, dir=folder)
+
+
+def stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
+    """Temporary files of atomic writes to ``path`` that still exist.
+
+    A write removes its temporary file on any error it can see; only a process killed outright
+    (SIGKILL, power loss) between creating and renaming it leaves one. Callers that own ``path``
+    (a batch run, before and after its jobs) remove them.
+    """
+    import glob as _glob
+
+    p = Path(path)
+    folder = p.parent if str(p.parent) else Path(".")
+    stem = _glob.escape(f".{p.name}.")
+    # mkstemp's random part is 8 characters of [a-z0-9_]
+    return sorted(q for suffix in TEMPORARY_SUFFIXES for q in folder.glob(f"{stem}{'[a-z0-9_]' * 8}{suffix}")
+                  if q.is_file())
+
+
 def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
     """Write ``data`` to ``path`` via a temporary file in the same folder and a rename."""
     p = Path(path)
     raw = data.encode("utf-8") if isinstance(data, str) else data
-    folder = p.parent if str(p.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
+    fd, tmp = temporary_for(p)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(raw)

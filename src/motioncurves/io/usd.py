@@ -56,7 +56,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -791,7 +790,7 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
 
 
 def _export_atomic(stage: Any, file: str, suffix: str) -> None:
-    from ..format import write_atomic
+    from ..format import temporary_for, write_atomic
 
     if suffix == ".usda":
         try:
@@ -800,8 +799,7 @@ def _export_atomic(stage: Any, file: str, suffix: str) -> None:
             raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
         return
     target = Path(file)
-    folder = target.parent if str(target.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".usdc", dir=folder)
+    fd, tmp = temporary_for(target, ".usdc")
     os.close(fd)
     try:
         if not stage.GetRootLayer().Export(tmp):
