@@ -36,18 +36,45 @@ LOOSE = {"random_ten_knots_bezier": 1e-6}
 UNREPRESENTABLE = {"antiregression_start_only_keepStart"}
 
 
-def loop_boundaries(case: dict[str, Any], times: np.ndarray) -> np.ndarray:
-    """Times at exact loop-iteration boundaries, where Ts takes the later repetition's value and
-    motioncurves (as Blender) the one nearer the keys."""
+LOOPS = ("loopRepeat", "loopReset", "loopOscillate")
+
+
+def hop_rounds_outside(case: dict[str, Any], times: np.ndarray) -> np.ndarray:
+    """Times where Ts's own floating-point hop into the keyed range lands outside it.
+
+    Ts maps a looping time by ``t + hop P`` (and reflects with ``t0 + (P - (t - t0))``). At a time
+    within an ulp of a repetition boundary (not on it) that sum can fall an ulp before the first
+    knot, where Ts then evaluates its pre-extrapolation (the first knot's pre-value, held), or a
+    reflection can round onto the first knot, where Ts reads its pre side. motioncurves keeps the
+    mapped time inside the keys, on the side the repetition approaches from; the seam rule itself
+    (``start``: every repetition owns its start) is what the exact boundary times check.
+    """
     usd = case["usd"]
     knots = usd["knots"]
     t0, t1 = knots[0]["time"], knots[-1]["time"]
-    looping = [usd[f"{s}Extrapolation"]["mode"].startswith("loop") for s in ("pre", "post")]
-    if t1 <= t0 or not any(looping):
-        return np.zeros(len(times), bool)
-    k = (times - t0) / (t1 - t0)
-    on = np.isclose(k, np.round(k), rtol=0, atol=1e-12)
-    return on & (((times <= t0) & looping[0]) | ((times >= t1) & looping[1]))
+    period = t1 - t0
+    out = np.zeros(len(times), bool)
+    if period <= 0:
+        return out
+    for i, t in enumerate(times):
+        pre = t < t0 and usd["preExtrapolation"]["mode"] in LOOPS
+        post = t >= t1 and usd["postExtrapolation"]["mode"] in LOOPS
+        if not (pre or post):
+            continue
+        frac = ((t0 - t) if pre else (t - t1)) / period
+        n = int(frac)
+        if not (pre and n == frac):
+            n += 1
+        hop = n if pre else -n
+        tm = t + hop * period
+        mode = usd["preExtrapolation" if pre else "postExtrapolation"]["mode"]
+        reflected = mode == "loopOscillate" and hop % 2 != 0
+        if reflected:
+            tm = t0 + (period - (tm - t0))
+        # outside the knots, or reflected onto the first knot, whose side Ts then reads is the
+        # pre side (the reflection flips Ts's evaluation side): its pre-value
+        out[i] = not (t0 <= tm <= t1) or (reflected and tm == t0)
+    return out
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: str(c["name"]))
@@ -58,9 +85,6 @@ def test_evaluation_matches_usd_ts(case: dict[str, Any]) -> None:
     curve = clip["c"]
     times = np.asarray(case["times"], dtype=float)
     expected = np.asarray(case["values"], dtype=float)
-    keep = ~loop_boundaries(case, times)
-    assert keep.sum() > 0.9 * len(times)
-    times, expected = times[keep], expected[keep]
     got = np.asarray(curve(times))
     scale = max(float(case.get("value_range") or 0.0), float(np.ptp(expected)), 1e-12)
     tol = 1e-4 if any(w in case["name"] for w in APPROXIMATE) else LOOSE.get(case["name"], 1e-9)
@@ -77,7 +101,7 @@ def test_random_splines_match_usd_ts(case: dict[str, Any]) -> None:
     curve = mc.Clip.from_dict(channel_doc(case["channel"]))["c"]
     times = np.asarray(case["times"], dtype=float)
     expected = np.asarray(case["values"], dtype=float)
-    keep = ~loop_boundaries(case, times)
+    keep = ~hop_rounds_outside(case, times)
     times, expected = times[keep], expected[keep]
     got = np.asarray(curve(times))
     scale = max(float(case["value_range"]), 1e-12)
@@ -94,7 +118,7 @@ def test_random_splines_mostly_agree_to_rounding() -> None:
     for case in RANDOM:
         curve = mc.Clip.from_dict(channel_doc(case["channel"]))["c"]
         times = np.asarray(case["times"], dtype=float)
-        keep = ~loop_boundaries(case, times)
+        keep = ~hop_rounds_outside(case, times)
         got = np.asarray(curve(times[keep]))
         errs.append(float(np.max(np.abs(got - np.asarray(case["values"])[keep]))) / max(case["value_range"], 1e-12))
     assert np.median(errs) < 1e-12

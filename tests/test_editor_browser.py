@@ -179,6 +179,28 @@ def test_drawn_curves_equal_motioncurves_sample(open_editor: Any, example: str) 
     ed.shot(f"open-{example.removesuffix('.json')}")
 
 
+def test_drawn_cycles_follow_each_seam_rule(open_editor: Any, tmp_path: Path) -> None:
+    """At exact repetition boundaries of jumping cycles (unequal ends, a dual-valued first key, a
+    held last segment) the page draws what the engine evaluates, for every seam rule."""
+    keys = [{"t": 0, "v": 0.0, "v_in": 3.0, "interp": "bezier"}, {"t": 4, "v": 2.0, "interp": "constant"},
+            {"t": 10, "v": 5.0}]
+    channels = {f"{mode}.{seam}": {"keys": keys, "pre": {"mode": mode, "seam": seam},
+                                   "post": {"mode": mode, "seam": seam}}
+                for mode in ("cycle", "cycle_offset", "oscillate") for seam in ("near", "far", "start")}
+    (tmp_path / "seams.json").write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": channels}))
+    ed = open_editor("seams.json")
+    times = np.concatenate([10.0 * np.arange(-4, 6), 10.0 * np.arange(-4, 6) + 0.25, np.linspace(-40, 50, 181)])
+    expected = cli_sample(ed.path, times)
+    at_seams = {name: vals[:10] for name, vals in expected.items()}
+    assert not np.array_equal(at_seams["cycle.near"], at_seams["cycle.start"])  # the rules differ here
+    assert not np.array_equal(at_seams["cycle.near"], at_seams["cycle.far"])
+    assert not np.array_equal(at_seams["oscillate.near"], at_seams["oscillate.start"])
+    for name, vals in expected.items():
+        got = ed.model(name, times)
+        err = float(np.max(np.abs(got - vals)))
+        assert err <= 1e-6 * _span(vals), (name, err)
+
+
 # -------------------------------------------------------------------------------------------------
 # the editing session of the issue: drag, handle, box select + delete, insert, interpolation,
 # undo, save

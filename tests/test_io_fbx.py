@@ -4,6 +4,7 @@ suite) at ufbx's tolerances, ufbx's evaluation itself, layers, and errors."""
 from __future__ import annotations
 
 import json
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -53,17 +54,19 @@ def test_extrapolation_matches_ufbx_expected(case: dict) -> None:
     assert np.all(np.abs(got - fv[:, 1]) <= tol)
 
 
-def test_exact_loop_boundaries_keep_the_keyed_curves_rule() -> None:
-    """ufbx (like USD) returns the later repetition at an exact boundary; motioncurves the one nearer
-    the keys (docs/format.md). The three samples ufbx only asserts in exact double evaluation sit
-    on such boundaries."""
+def test_exact_loop_boundaries_follow_ufbx() -> None:
+    """ufbx (as Maya) gives an exact repetition boundary to the repetition farther from the keys:
+    the channels are read with ``seam: "far"``, so the three samples ufbx asserts only in exact
+    double evaluation, which sit on such boundaries, match too (the nearer repetition would not)."""
     case = next(c for c in EXPECTED if c["test"] == "maya_anim_extrapolation")
     clip = next(iter(read_fbx(DATA / case["file"]).values()))
     ch = clip[CHANNEL]
+    assert ch.pre.seam == ch.post.seam == "far"
+    near = ch.replace(pre=replace(ch.pre, seam="near"), post=replace(ch.post, seam="near"))
     for frame, value in case["expected_frame_value_only_with_exact_double_eval"]:
         t = frame / 24
-        assert abs(float(ch(t + 1e-9)) - value) < 1e-3   # just after the boundary: ufbx's value
-        assert abs(float(ch(t)) - ch.keys[-1].v) < 1e-9   # at it: the end of the previous repetition
+        assert abs(float(ch(t)) - value) < 1e-6
+        assert abs(float(near(t)) - value) > 1e-3
 
 
 @pytest.mark.parametrize("path", sorted(DATA.glob("*.fbx")), ids=lambda p: p.stem)

@@ -22,7 +22,7 @@ from motioncurves.io.usd import expand_inner_loop, read_usd, write_usd  # noqa: 
 
 sys.path.insert(0, str(Path(__file__).parent / "reference"))
 import make_usd_fixtures as M  # noqa: E402
-from test_conformance_usd import APPROXIMATE, LOOSE, loop_boundaries  # noqa: E402
+from test_conformance_usd import APPROXIMATE, LOOSE, hop_rounds_outside  # noqa: E402
 
 DATA = Path(__file__).parent / "data" / "usd"
 CASES = load_reference("usd_ts.json")["cases"]
@@ -69,7 +69,7 @@ def test_read_evaluates_as_ts_and_round_trips(case: dict[str, Any], tmp_path: Pa
     clip = read_usd(src)
     ch = clip["/A.x"]
     t = np.asarray(case["times"], float)
-    keep = ~loop_boundaries(case, t)
+    keep = ~hop_rounds_outside(case, t)
     t = t[keep]
     ref = np.array([spline.Eval(float(x)) for x in t])
     scale = max(float(np.ptp(ref)), 1e-12)

@@ -18,7 +18,17 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from motioncurves import _kernels
-from motioncurves.extrapolation import CONSTANT, CYCLE, CYCLE_OFFSET, EXTEND, LINEAR, OSCILLATE
+from motioncurves.extrapolation import (
+    CONSTANT,
+    CYCLE,
+    CYCLE_OFFSET,
+    EXTEND,
+    LINEAR,
+    OSCILLATE,
+    SEAM_FAR,
+    SEAM_NEAR,
+    SEAM_START,
+)
 from motioncurves.piecewise import BEZIER, EASING, POLY, EndRule, Piecewise, SegmentTable, evaluate
 
 pytestmark = pytest.mark.skipif(not _kernels.load(),
@@ -38,7 +48,7 @@ def rule(rng: np.random.Generator, mode: int | None = None) -> EndRule:
     cyclic = mode in (CYCLE, CYCLE_OFFSET, OSCILLATE)
     return EndRule(mode=mode, value=float(rng.normal()), slope=float(rng.normal()),
                    count=int(rng.integers(0, 4)) if cyclic else 0,
-                   beyond=int(rng.choice((CONSTANT, LINEAR))))
+                   beyond=int(rng.choice((CONSTANT, LINEAR))), seam=int(rng.integers(0, 3)))
 
 
 def bezier_row(rng: np.random.Generator, t0: float, t1: float, steep: bool = False) -> np.ndarray:
@@ -153,6 +163,25 @@ def test_every_extrapolation_mode(mode_pre: int, mode_post: int) -> None:
             for t in times_for(p.table, rng).values():
                 for d in (0, 1, 2, 3):
                     check(p.table, t, d)
+
+
+@pytest.mark.parametrize("seam", [SEAM_NEAR, SEAM_FAR, SEAM_START])
+@pytest.mark.parametrize("mode", [CYCLE, CYCLE_OFFSET, OSCILLATE])
+def test_every_seam_rule(mode: int, seam: int) -> None:
+    """Exact repetition boundaries (where the seam rule decides) agree with the reference, on jumping
+    cycles (unequal ends, dual-valued first knots), counted and forever, for every derivative."""
+    rng = np.random.default_rng(10 * mode + seam)
+    for count in (0, 1, 3):
+        pre = EndRule(mode, 1.5, -0.25, count, LINEAR, seam)
+        post = EndRule(mode, -0.5, 0.75, count, CONSTANT, seam)
+        for knots in (False, True):
+            p = channel(rng, 4, "mixed", pre=pre, post=post, knots=knots, uniform=True)
+            tb = p.table
+            period = float(tb.t_last[0] - tb.t_first[0])
+            seams = tb.t_first[0] + period * np.arange(-5, 7)
+            for t in (seams, seams[::-1].copy(), np.sort(np.concatenate([seams, seams + 1e-9, seams - 1e-9]))):
+                for d in (0, 1, 2, 3):
+                    check(tb, t, d)
 
 
 @pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed", "easing"])

@@ -57,13 +57,15 @@ import numpy as np
 # engine's own at load time: the compile cache must not outlive a change of them).
 _POLY, _BEZIER, _EASING = 0, 1, 2
 _CONSTANT, _LINEAR, _CYCLE, _CYCLE_OFFSET, _OSCILLATE, _EXTEND = 0, 1, 2, 3, 4, 5
+_SEAM_NEAR, _SEAM_FAR, _SEAM_START = 0, 1, 2
+_FAR_SNAP = 1e-12  # motioncurves.extrapolation.FAR_SNAP
 
 # Per-channel parameter rows ("ext", float64 (C, _NEXT)).
 _T0, _T1 = 0, 1
 _PRE_MODE, _POST_MODE, _PRE_VALUE, _POST_VALUE, _PRE_SLOPE, _POST_SLOPE = 2, 3, 4, 5, 6, 7
 _PRE_COUNT, _POST_COUNT, _PRE_BEYOND, _POST_BEYOND, _DELTA, _INV_W, _FLAGS = 8, 9, 10, 11, 12, 13, 14
-_PRE_DELTA = 15
-_NEXT = 16
+_PRE_DELTA, _PRE_SEAM, _POST_SEAM = 15, 16, 17
+_NEXT = 18
 
 #: With ``fast=None`` the kernels are loaded (numba imported, the compiled code loaded from its
 #: cache: ~0.3-0.6 s) once the process has spent this long in the numpy path...
@@ -434,11 +436,15 @@ def _ease_eval(coef, s, left, right, x, d):  # type: ignore[no-untyped-def]
     return begin + change * g if d == 0 else change * g / duration**d
 
 
-def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta):  # type: ignore[no-untyped-def]
-    """The end rule of a sample outside [t0, t1): (direct, value, mapped time, sign, offset).
+def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta, seam):  # type: ignore[no-untyped-def]
+    """The end rule of a sample outside [t0, t1): (direct, value, mapped time, sign, offset, left).
+
+    The repetition index follows :func:`motioncurves.extrapolation.repetition_index`.
 
     ``direct``: the rule gives the value itself (constant, linear, or past a cycle count);
     otherwise the sample is the segment value at the mapped time, times sign, plus offset.
+    ``left``: reflected into a repetition that owns its start (seam start), where t1 is the
+    keyed curve's left limit (the last segment's end), not the last key's value.
     """
     rule = mode
     if post:
@@ -450,8 +456,15 @@ def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta):  # type:
     if mode == _CYCLE or mode == _CYCLE_OFFSET or mode == _OSCILLATE:
         period = t1 - t0
         if period > 0:
-            k = np.ceil(dist / period)
-            if post and dist == 0:
+            q = dist / period
+            if seam == _SEAM_FAR:
+                whole = np.round(q)
+                k = np.floor(whole if abs(q - whole) <= _FAR_SNAP * max(1.0, abs(q)) else q) + 1.0
+            elif seam == _SEAM_START and post:
+                k = np.floor(q) + 1.0
+            else:
+                k = np.ceil(q)
+            if post and q == 0 and seam != _SEAM_START:
                 k = 0.0
             if k < 0.0:
                 k = 0.0
@@ -470,16 +483,16 @@ def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta):  # type:
                     tm = t1
                 sgn = -1.0 if (refl and d % 2 == 1) else 1.0
                 off = ((k if post else -k) * delta) if mode == _CYCLE_OFFSET else 0.0
-                return False, 0.0, tm, sgn, off
+                return False, 0.0, tm, sgn, off, refl and seam == _SEAM_START
         else:
             rule = _CONSTANT
     if rule == _CONSTANT:
-        return True, (value if d == 0 else 0.0), x, 1.0, 0.0
+        return True, (value if d == 0 else 0.0), x, 1.0, 0.0, False
     if rule == _LINEAR:
         if d == 0:
-            return True, value + slope * (x - anchor), x, 1.0, 0.0
-        return True, (slope if d == 1 else 0.0), x, 1.0, 0.0
-    return False, 0.0, x, 1.0, 0.0  # EXTEND: the end segment, continued
+            return True, value + slope * (x - anchor), x, 1.0, 0.0, False
+        return True, (slope if d == 1 else 0.0), x, 1.0, 0.0, False
+    return False, 0.0, x, 1.0, 0.0, False  # EXTEND: the end segment, continued
 
 
 def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
@@ -490,6 +503,10 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
     inv_w = ext[c, _INV_W]
     post_mode = int(ext[c, _POST_MODE])
     post_value = ext[c, _POST_VALUE]
+    post_seam = int(ext[c, _POST_SEAM])
+    # the last key's time belongs to the first repetition (for every derivative) with seam start
+    start_owns_t1 = post_seam == _SEAM_START and (post_mode == _CYCLE or post_mode == _CYCLE_OFFSET
+                                                  or post_mode == _OSCILLATE)
     nb = 2 * n
     hint = -1
     for i in range(i0, i1):
@@ -497,20 +514,22 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
         tm = x
         sgn = 1.0
         off = 0.0
+        left_end = False
         if not (t0 <= x < t1):
             if x != x:
                 orow[i] = _NAN
                 continue
             direct = False
             v = 0.0
-            if x > t1 or (x == t1 and d == 0):
+            if x > t1 or (x == t1 and (d == 0 or start_owns_t1)):
                 # (the last key's value is the post rule's; its derivatives the last segment's)
-                direct, v, tm, sgn, off = _map(x, d, t0, t1, True, post_mode, post_value, ext[c, _POST_SLOPE],
-                                               ext[c, _POST_COUNT], int(ext[c, _POST_BEYOND]), ext[c, _DELTA])
+                direct, v, tm, sgn, off, left_end = _map(
+                    x, d, t0, t1, True, post_mode, post_value, ext[c, _POST_SLOPE], ext[c, _POST_COUNT],
+                    int(ext[c, _POST_BEYOND]), ext[c, _DELTA], post_seam)
             elif x < t0:
-                direct, v, tm, sgn, off = _map(x, d, t0, t1, False, int(ext[c, _PRE_MODE]),
-                                               ext[c, _PRE_VALUE], ext[c, _PRE_SLOPE], ext[c, _PRE_COUNT],
-                                               int(ext[c, _PRE_BEYOND]), ext[c, _PRE_DELTA])
+                direct, v, tm, sgn, off, left_end = _map(
+                    x, d, t0, t1, False, int(ext[c, _PRE_MODE]), ext[c, _PRE_VALUE], ext[c, _PRE_SLOPE],
+                    ext[c, _PRE_COUNT], int(ext[c, _PRE_BEYOND]), ext[c, _PRE_DELTA], int(ext[c, _PRE_SEAM]))
             if direct:
                 orow[i] = v
                 continue
@@ -555,7 +574,7 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
             for jj in range(pw - 1, d - 1, -1):
                 val = val * u + coef[s, jj] * fw[jj]
         if d == 0:
-            if tm == t1 and post_mode != _EXTEND:
+            if tm == t1 and post_mode != _EXTEND and not left_end:
                 val = post_value
             kvs = kv[s]
             if tm == left and math.isfinite(kvs):
@@ -945,8 +964,9 @@ def _compile() -> None:
     if getattr(numba.config, "DISABLE_JIT", False):
         raise RuntimeError("numba's JIT is disabled (NUMBA_DISABLE_JIT)")
     codes = (pw.POLY, pw.BEZIER, pw.EASING, ex.CONSTANT, ex.LINEAR, ex.CYCLE, ex.CYCLE_OFFSET, ex.OSCILLATE,
-             ex.EXTEND)
-    if codes != (_POLY, _BEZIER, _EASING, _CONSTANT, _LINEAR, _CYCLE, _CYCLE_OFFSET, _OSCILLATE, _EXTEND):
+             ex.EXTEND, ex.SEAM_NEAR, ex.SEAM_FAR, ex.SEAM_START)
+    if codes != (_POLY, _BEZIER, _EASING, _CONSTANT, _LINEAR, _CYCLE, _CYCLE_OFFSET, _OSCILLATE, _EXTEND,
+                 _SEAM_NEAR, _SEAM_FAR, _SEAM_START) or ex.FAR_SNAP != _FAR_SNAP:
         raise RuntimeError("engine codes changed: update motioncurves._kernels")
     g = globals()
     opts: dict[str, Any] = {"cache": True, "error_model": "numpy", "nogil": True}
@@ -1025,6 +1045,8 @@ class _Prep:
             ext[:, col] = np.asarray(getattr(table, name), dtype=np.float64)
         pre_delta = getattr(table, "pre_cycle_delta", None)
         ext[:, _PRE_DELTA] = ext[:, _DELTA] if pre_delta is None else np.asarray(pre_delta, dtype=np.float64)
+        ext[:, _PRE_SEAM] = table.seams("pre")
+        ext[:, _POST_SEAM] = table.seams("post")
         starts = seg_offsets[:-1]
         has_bez = np.maximum.reduceat((kinds == _BEZIER).astype(np.int8), starts) > 0
 

@@ -42,8 +42,8 @@ What Blender cannot hold (export to Blender refuses or converts, and says so in 
 * a cycle count applies per side (Cycles modifier), so counts are kept; ``beyond`` must be the
   base mode.
 
-At an exact cycle boundary where the curve jumps, Blender (like motioncurves) takes the
-repetition nearer the keys.
+At an exact cycle boundary where the curve jumps, Blender takes the repetition nearer the keys
+(``seam: "near"``, the default); a channel following another seam rule is written with a note.
 """
 
 from __future__ import annotations
@@ -55,6 +55,7 @@ from typing import Any
 from .clip import Clip
 from .curve import Curve
 from .errors import FormatError
+from .extrapolation import seam_note
 from .format import clip_from_dict, clip_to_dict
 
 __all__ = ["HANDLE_TO_OURS", "INTERP_TO_OURS", "EASING_TO_OURS", "SMOOTHING_TO_OURS", "CYCLE_TO_OURS",
@@ -203,6 +204,9 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
                      "values only where they are a third of the interval)")
     if curve.anti_regression != "contain":
         notes.append(f"anti_regression {curve.anti_regression}: Blender applies contain")
+    seams = seam_note(curve, "near", "Blender") if len(curve.keys) > 1 else None
+    if seams:
+        notes.append(seams)
     if pre_cyc != "NONE" or post_cyc != "NONE":
         data["cycles"] = {"mode_before": pre_cyc, "mode_after": post_cyc, "cycles_before": pre_n,
                           "cycles_after": post_n}

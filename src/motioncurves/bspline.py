@@ -32,7 +32,7 @@ from typing import Any
 
 import numpy as np
 
-from .extrapolation import MODE_CODES, Extrapolation
+from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
 
 __all__ = ["BSplineCurve", "bspline_to_pieces", "insert_knot", "from_pieces", "from_curve"]
 
@@ -413,5 +413,5 @@ def _end_rule(side: Extrapolation, value: float, slope: float) -> Any:
     from .piecewise import EndRule
 
     return EndRule(mode=MODE_CODES[side.mode], value=value, slope=slope, count=int(side.count or 0),
-                   beyond=MODE_CODES[side.beyond])
+                   beyond=MODE_CODES[side.beyond], seam=SEAM_CODES[side.seam])
 

@@ -31,7 +31,7 @@ import numpy as np
 
 from . import basis, tangents
 from .errors import FormatError
-from .extrapolation import MODE_CODES, Extrapolation
+from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
 from .keys import (
     BASIC_INTERPS,
     EASING_INTERPS,
@@ -407,7 +407,7 @@ def _end_rule(side: Extrapolation, value: float, slope: float, single: bool) -> 
         mode = side.base
     code = MODE_CODES[mode]
     return EndRule(mode=code, value=value, slope=slope, count=int(side.count or 0),
-                   beyond=MODE_CODES[side.beyond])
+                   beyond=MODE_CODES[side.beyond], seam=SEAM_CODES[side.seam])
 
 
 def _compile(c: Curve) -> Piecewise:

@@ -26,7 +26,7 @@ import numpy as np
 from .clip import TIME_UNITS, Clip
 from .curve import ANTI_REGRESSION, AUTO_SMOOTHING, Curve
 from .errors import FormatError
-from .extrapolation import BEYOND_MODES, MODES, Extrapolation
+from .extrapolation import BEYOND_MODES, MODES, SEAMS, Extrapolation
 from .keys import (
     DEFAULT_AMPLITUDE,
     DEFAULT_BACK,
@@ -51,7 +51,7 @@ QUAT_FIELDS = ("quaternion", "pre", "post", "meta")
 KEY_FIELDS = ("t", "v", "v_in", "interp", "tangent", "in", "out", "easing", "back", "amplitude", "period",
               "tension", "continuity", "bias", "meta")
 QKEY_FIELDS = ("t", "q", "interp", "in", "out", "meta")
-EXTRAP_FIELDS = ("mode", "slope", "count", "beyond")
+EXTRAP_FIELDS = ("mode", "slope", "count", "beyond", "seam")
 BSPLINE_DATA_FIELDS = ("degree", "knots", "control")
 
 __all__ = ["load", "loads", "save", "dumps", "clip_from_dict", "clip_to_dict", "VERSION"]
@@ -174,7 +174,12 @@ def _extrapolation(x: Any, ctx: _Ctx, field: str) -> Extrapolation:
     beyond = "constant"
     if "beyond" in obj:
         beyond = _string(obj["beyond"], ctx, f"{field}.beyond", BEYOND_MODES)
-    return Extrapolation(mode, slope=slope, count=count, beyond=beyond)
+    seam = "near"
+    if "seam" in obj:
+        seam = _string(obj["seam"], ctx, f"{field}.seam", SEAMS)
+        if mode not in ("cycle", "cycle_offset", "oscillate"):
+            raise ctx.error(f"\"seam\" only applies to cycling modes, not {mode!r}", f"{field}.seam")
+    return Extrapolation(mode, slope=slope, count=count, beyond=beyond, seam=seam)
 
 
 _KEY_FIELD_SET = frozenset(KEY_FIELDS)
@@ -547,7 +552,7 @@ def read_file_bytes(path: str | os.PathLike[str]) -> bytes:
 
 def extrapolation_to_json(e: Extrapolation) -> Any:
     """An extrapolation as the file writes it (a mode name, or an object with its parameters)."""
-    if e.slope is None and e.count is None and e.beyond == "constant":
+    if e.slope is None and e.count is None and e.beyond == "constant" and e.seam == "near":
         return e.mode
     out: dict[str, Any] = {"mode": e.mode}
     if e.slope is not None:
@@ -556,6 +561,8 @@ def extrapolation_to_json(e: Extrapolation) -> Any:
         out["count"] = e.count
     if e.beyond != "constant":
         out["beyond"] = e.beyond
+    if e.seam != "near":
+        out["seam"] = e.seam
     return out
 
 

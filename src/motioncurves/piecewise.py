@@ -37,7 +37,17 @@ from typing import Any
 import numpy as np
 
 from . import basis
-from .extrapolation import CONSTANT, CYCLE, CYCLE_OFFSET, EXTEND, LINEAR, OSCILLATE
+from .extrapolation import (
+    CONSTANT,
+    CYCLE,
+    CYCLE_OFFSET,
+    EXTEND,
+    LINEAR,
+    OSCILLATE,
+    SEAM_NEAR,
+    SEAM_START,
+    repetition_index,
+)
 
 POLY, BEZIER, EASING = 0, 1, 2
 KIND_NAMES = ("poly", "bezier", "easing")
@@ -59,7 +69,8 @@ class EndRule:
     ``mode`` is an engine code from :mod:`motioncurves.extrapolation` (``EXTEND`` continues the
     end segment). ``value`` is the anchor value (the held value for constant, the start of the
     line for linear), ``slope`` the line's slope. Cycling modes repeat ``count`` times (0: forever)
-    and then apply ``beyond`` (``CONSTANT`` or ``LINEAR``, with ``value`` and ``slope``).
+    and then apply ``beyond`` (``CONSTANT`` or ``LINEAR``, with ``value`` and ``slope``); ``seam``
+    (an engine seam code) says which repetition owns an exact boundary.
     """
 
     mode: int = EXTEND
@@ -67,6 +78,7 @@ class EndRule:
     slope: float = 0.0
     count: int = 0
     beyond: int = CONSTANT
+    seam: int = SEAM_NEAR
 
 
 def _as_breaks(breaks: object, name: str = "breaks") -> np.ndarray:
@@ -615,6 +627,8 @@ class SegmentTable:
     cycle_delta: np.ndarray  # (C,) float64, per repetition after the domain
     extras: dict[str, object] = field(default_factory=dict)
     pre_cycle_delta: np.ndarray | None = None  # (C,) float64, before the domain (None: cycle_delta)
+    pre_seam: np.ndarray | None = None  # (C,) int8 seam codes (None: all near)
+    post_seam: np.ndarray | None = None
 
     @property
     def n_channels(self) -> int:
@@ -675,7 +689,13 @@ class SegmentTable:
             cycle_delta=np.array([p.cycle_delta for p in channels], dtype=np.float64),
             pre_cycle_delta=np.array([p.cycle_delta if p.pre_cycle_delta is None else p.pre_cycle_delta
                                       for p in channels], dtype=np.float64),
+            pre_seam=arr("pre_seam", np.int8), post_seam=arr("post_seam", np.int8),
         )
+
+    def seams(self, side: str) -> np.ndarray:
+        """Per-channel seam codes of one side (``pre`` or ``post``)."""
+        s = getattr(self, f"{side}_seam")
+        return np.zeros(self.n_channels, np.int8) if s is None else s
 
     def channel(self, c: int) -> Piecewise:
         s0, s1 = int(self.seg_offsets[c]), int(self.seg_offsets[c + 1])
@@ -684,9 +704,9 @@ class SegmentTable:
         return Piecewise(
             self.breaks[b0:b0 + s1 - s0 + 1], self.kinds[s0:s1], self.coef[s0:s1],
             EndRule(int(self.pre_mode[c]), float(self.pre_value[c]), float(self.pre_slope[c]),
-                    int(self.pre_count[c]), int(self.pre_beyond[c])),
+                    int(self.pre_count[c]), int(self.pre_beyond[c]), int(self.seams("pre")[c])),
             EndRule(int(self.post_mode[c]), float(self.post_value[c]), float(self.post_slope[c]),
-                    int(self.post_count[c]), int(self.post_beyond[c])),
+                    int(self.post_count[c]), int(self.post_beyond[c]), int(self.seams("post")[c])),
             float(self.cycle_delta[c]),
             kv if np.isfinite(kv).any() else None,
             None if self.pre_cycle_delta is None else float(self.pre_cycle_delta[c]),
@@ -761,6 +781,9 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
     sign = np.ones(len(t))  # derivative sign (reflections)
     offset = np.zeros(len(t))  # value offset (cycle with offset)
     direct = np.zeros(len(t), bool)  # evaluated by the end rule, not by a segment
+    # reflected into a repetition that owns its start (seam "start"): at t1 that start is the
+    # keyed curve's left limit there, the segment's own end (not the last key's right value)
+    left_end = np.zeros(len(t), bool)
     direct_val = np.zeros(len(t))
 
     for side in ("pre", "post"):
@@ -769,28 +792,27 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
         slope = getattr(table, f"{side}_slope")[ch]
         count = getattr(table, f"{side}_count")[ch]
         beyond = getattr(table, f"{side}_beyond")[ch]
+        seam = table.seams(side)[ch]
         if side == "pre":
             outside = finite & (t < t0)
             dist = t0 - t
             anchor = t0
         else:
             # the last key's value comes from the post rule (a dual-valued last key is right-
-            # continuous), its derivatives from the last segment (the left limit)
-            outside = finite & ((t > t1) | ((t == t1) & (d == 0)))
+            # continuous), its derivatives from the last segment (the left limit), unless the
+            # first repetition owns that time (seam "start")
+            cyclic_start = (seam == SEAM_START) & (mode >= CYCLE) & (mode <= OSCILLATE)
+            outside = finite & ((t > t1) | ((t == t1) & ((d == 0) | cyclic_start)))
             dist = t - t1
             anchor = t1
         if not outside.any():
             continue
         cyc = outside & ((mode == CYCLE) | (mode == CYCLE_OFFSET) | (mode == OSCILLATE)) & (period > 0)
         if cyc.any():
-            with np.errstate(divide="ignore", invalid="ignore"):
-                k = np.ceil(dist / period)
-            if side == "post":
-                k = np.where(dist == 0, 0.0, k)  # exactly at the last key: inside the keyed range
-            k = np.maximum(k, 0.0)
+            k = repetition_index(dist, period, seam, side == "post")
             limit = (count > 0) & (k > count)
             cyc_in = cyc & ~limit
-            r = dist - (k - 1) * period  # distance into repetition k, in (0, P]
+            r = dist - (k - 1) * period  # distance into repetition k, in [0, P]
             osc = mode == OSCILLATE
             odd = (k % 2) == 1
             if side == "post":
@@ -803,6 +825,7 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
             mapped = np.where(refl, reflected, straight)
             mapped = np.clip(mapped, t0, t1)
             tm = np.where(cyc_in, mapped, tm)
+            left_end |= cyc_in & refl & (seam == SEAM_START)
             sign = np.where(cyc_in & refl & (d % 2 == 1), -1.0, sign)
             if side == "pre" and table.pre_cycle_delta is not None:
                 delta = table.pre_cycle_delta[ch]
@@ -840,7 +863,7 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
         val = _evaluate_table_segments(table, seg, tt, d)
         # exact end of the keyed range (mapped there by a cycle, or an EXTEND channel): the last
         # key's value from the post rule when it has one
-        at_end = (tt == table.t_last[cc]) & (table.post_mode[cc] != EXTEND)
+        at_end = (tt == table.t_last[cc]) & (table.post_mode[cc] != EXTEND) & ~left_end[idx]
         if d == 0 and at_end.any():
             val = np.where(at_end, table.post_value[cc], val)
         if d == 0:

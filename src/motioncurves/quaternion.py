@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from .errors import FormatError
-from .extrapolation import Extrapolation
+from .extrapolation import SEAM_CODES, Extrapolation, repetition_index
 
 QUAT_INTERPS = ("constant", "linear", "cubic")
 QUAT_EXTRAPOLATION = ("constant", "cycle", "oscillate")
@@ -115,12 +115,13 @@ class QuaternionCurve:
         sign = np.ones_like(t)
         if period <= 0:
             return np.full_like(t, t0), sign
-        for side, mask in (("pre", t < t0), ("post", t > t1)):
+        post_owns_t1 = self.post.seam == "start" and self.post.cyclic
+        for side, mask in (("pre", t < t0), ("post", (t > t1) | ((t == t1) & post_owns_t1))):
             mode = getattr(self, side).mode
             if mode == "constant" or not mask.any():
                 continue
             dist = (t0 - t) if side == "pre" else (t - t1)
-            k = np.ceil(dist / period)
+            k = repetition_index(dist, period, SEAM_CODES[getattr(self, side).seam], side == "post")
             r = dist - (k - 1) * period
             if side == "post":
                 straight = t - k * period

@@ -204,7 +204,8 @@ def our_extrap(spec, s, knots, side, notes):
         if len(knots) < 2:
             notes.append(f"{side}: a loop with a single knot is held by Ts")
             return "constant"
-        return LOOP_TO_OURS[m]
+        # Ts's repetitions own their start (right-continuous at every boundary): seam "start"
+        return {"mode": LOOP_TO_OURS[m], "seam": "start"}
     # linear: find the slope Ts really uses, by a derivative just outside the knot range
     t = knots[0]["time"] - 1.0 if side == "pre" else knots[-1]["time"] + 1.0
     ts_slope = s.EvalDerivative(t)

@@ -32,7 +32,7 @@ import numpy as np
 from .. import basis
 from ..bspline import BSplineCurve
 from ..curve import Curve
-from ..extrapolation import CONSTANT, CYCLE, OSCILLATE
+from ..extrapolation import CONSTANT, CYCLE, OSCILLATE, SEAM_CODES
 from ..format import extrapolation_to_json
 from ..keys import DEFAULT_AMPLITUDE, DEFAULT_BACK, DEFAULT_PERIOD, EASINGS, INTERPS, TANGENTS, Key
 from ..piecewise import BEZIER, POLY, EndRule, Piecewise
@@ -100,7 +100,7 @@ def channel_models(name: str, channel: Any) -> list[ChannelModel]:
 
 def _rule(r: EndRule) -> dict[str, Any]:
     return {"mode": int(r.mode), "value": float(r.value), "slope": float(r.slope), "count": int(r.count),
-            "beyond": int(r.beyond)}
+            "beyond": int(r.beyond), "seam": int(r.seam)}
 
 
 def _ends(pw: Piecewise) -> dict[str, Any]:
@@ -194,9 +194,9 @@ def _quaternion_model(name: str, q: QuaternionCurve, comp: int) -> ChannelModel:
         segs = np.concatenate(pieces)
         ends = {"t0": float(t[0]), "t1": float(t[-1]),
                 "pre": {"mode": codes[q.pre.mode], "value": float(qs[0, comp]), "slope": 0.0, "count": 0,
-                        "beyond": CONSTANT},
+                        "beyond": CONSTANT, "seam": SEAM_CODES[q.pre.seam]},
                 "post": {"mode": codes[q.post.mode], "value": float(qs[-1, comp]), "slope": 0.0, "count": 0,
-                         "beyond": CONSTANT},
+                         "beyond": CONSTANT, "seam": SEAM_CODES[q.post.seam]},
                 "delta": 0.0, "pre_delta": 0.0}
     keys = _marker_keys(t, qs[:, comp])
     info = {"pre": extrapolation_to_json(q.pre), "post": extrapolation_to_json(q.post), "component": COMPONENTS[comp]}

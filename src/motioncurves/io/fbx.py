@@ -26,7 +26,8 @@ Interpolations: constant-previous -> ``constant``, constant-next -> ``step_next`
 ``linear``, cubic -> ``bezier``. Extrapolation (``Pre-/Post-Extrapolation``): constant ->
 ``constant``, repeat -> ``cycle``, mirror -> ``oscillate``, keep slope -> ``linear`` (the slope of
 the end key's outer handle, as ufbx), relative repeat -> ``cycle_offset``; a repetition count N
-becomes ``count`` N with ``beyond: "constant"``.
+becomes ``count`` N with ``beyond: "constant"``. Cycles get ``seam: "far"``: at an exact repetition
+boundary where a cycle jumps, ufbx (as Maya) takes the repetition farther from the keys.
 
 Each channel's ``meta`` records ``{"fbx": {"node", "property", "component", "layer"}}``; the
 clip's ``meta`` records the stack, its time span and the layer read. motioncurves does not write
@@ -92,8 +93,9 @@ def _extrapolation(e: Sequence[int], keys: list[Key], file: str, channel: str, s
         return Extrapolation("linear", slope=_slope(h) if h is not None and len(keys) > 1 else 0.0)
     if name in ("cycle", "cycle_offset", "oscillate") and count >= 0:
         # Repetition 0 means no repetition at all: the end value is held.
-        return Extrapolation(name, count=count) if count >= 1 else Extrapolation("constant")
-    return Extrapolation(name)
+        return Extrapolation(name, count=count, seam="far") if count >= 1 else Extrapolation("constant")
+    # ufbx, as Maya, gives an exact repetition boundary to the repetition farther from the keys
+    return Extrapolation(name, seam="far") if name in ("cycle", "cycle_offset", "oscillate") else Extrapolation(name)
 
 
 def _holds_differently(e: Extrapolation) -> bool:

@@ -38,7 +38,9 @@ seconds-by-value space) and a weight: x = w cos(angle), y = w sin(angle).
 Infinity (``.pre``/``.pst``; ``preInfinity``/``postInfinity``): 0 constant -> ``constant``,
 1 linear -> ``linear`` with the slope of the end key's outward tangent (Maya's rule, stated
 explicitly), 3 cycle -> ``cycle``, 4 cycleRelative -> ``cycle_offset``, 5 oscillate ->
-``oscillate``.
+``oscillate``, each with ``seam: "far"``: at an exact repetition boundary where a cycle jumps,
+Maya takes the repetition farther from the keys (AnimX's infinity evaluation; the keys keep their
+own ends). Writing a cycle with another seam notes that Maya changes those instants.
 
 Writing keeps Maya's own tangent types where a channel's keys all use modes Maya has (the list
 above); any other channel is written with fixed tangents holding its resolved handles, after
@@ -58,7 +60,7 @@ from typing import Any
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
-from ..extrapolation import Extrapolation
+from ..extrapolation import CYCLIC_MODES, Extrapolation, seam_note
 from ..keys import Key
 
 __all__ = ["read_maya", "write_maya", "TIME_UNITS", "TANGENT_CODES"]
@@ -342,7 +344,8 @@ def _build(times: list[float], values: list[float], in_types: list[str], out_typ
             return Extrapolation("linear", slope=float(h[1] / h[0]) if h[0] != 0 else 0.0)
         if len(keys) < 2 and mode != "constant":
             return Extrapolation()
-        return Extrapolation(mode)
+        # Maya gives an exact repetition boundary to the repetition farther from the keys
+        return Extrapolation(mode, seam="far") if mode in CYCLIC_MODES else Extrapolation(mode)
 
     try:
         return base.replace(pre=extrapolation(pre, "pre"), post=extrapolation(post, "post"))
@@ -600,8 +603,11 @@ def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None) -> tu
             types.append((it, ot))
         hin_l = [(float(h[0]), float(h[1])) for h in hin]
         hout_l = [(float(h[0]), float(h[1])) for h in hout]
+        note = seam_note(ch, "far", "Maya") if len(keys) > 1 else None
+        if note:
+            report["notes"].append(note)
     else:
-        p = prepare(ch, name, tolerance=tolerance, target="Maya")
+        p = prepare(ch, name, tolerance=tolerance, target="Maya", seam="far")
         for k in p.keys:
             if k.v_in is not None:
                 raise FormatError("Maya keys hold one value: a dual-valued key (a jump at a key, also made by counted "

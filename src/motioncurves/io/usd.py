@@ -21,7 +21,9 @@ The mapping (knot <-> key), exactly as the USD conformance tests establish it:
   ``{"mode": "linear", "slope": s}`` with Ts's slope (the INWARD tangent slope after a curve
   segment, the segment's slope after a linear one, 0 after a held one, at a dual-valued end knot
   or for one knot; ``meta.usd`` remembers it was "linear"); loopRepeat -> ``cycle_offset``,
-  loopReset -> ``cycle``, loopOscillate -> ``oscillate``;
+  loopReset -> ``cycle``, loopOscillate -> ``oscillate``, each with ``seam: "start"`` (Ts's
+  repetitions own their start time: loopReset returns the first knot's value at the last knot's
+  time and at every later boundary);
 * tangent algorithm autoEase: Ts stores the tangents it computed, which are imported as they are
   (exact); ``meta.usd`` on the key remembers the algorithm, and writing restores it when the
   handles still are what Ts computes;
@@ -33,9 +35,7 @@ The mapping (knot <-> key), exactly as the USD conformance tests establish it:
   equivalent (a motion curve has a value everywhere): refused with a FormatError naming the file,
   channel and key.
 
-At an exact loop-iteration boundary where the curve jumps Ts returns the later repetition's value;
-motioncurves keeps its keyed-curves rule (the repetition nearer the keys, as Blender). Ts's
-``Eval`` before a first knot hidden by an inner pre-loop holds the hidden knot's value; the baked
+Ts's ``Eval`` before a first knot hidden by an inner pre-loop holds the hidden knot's value; the baked
 knots (and motioncurves) hold the first baked knot's.
 
 Writing: each channel ``PRIM.ATTR`` becomes a double-valued spline attribute on prim ``PRIM``
@@ -67,7 +67,7 @@ from ..bspline import BSplineCurve
 from ..clip import Clip
 from ..curve import Curve, anti_regression, end_slopes, rescale_handle
 from ..errors import FormatError
-from ..extrapolation import EXTEND, Extrapolation
+from ..extrapolation import EXTEND, Extrapolation, seam_note
 from ..format import require_file
 from ..keys import EASING_INTERPS, Key
 from ..loops import InnerLoop, expand_inner_loop
@@ -295,8 +295,13 @@ def _explicit_linear(e: Extrapolation, slope: float) -> Extrapolation:
     return e
 
 
-def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: str = "the target") -> Prepared:
-    """A channel as plain free keys (see the module docstring); FormatError where impossible."""
+def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: str = "the target",
+            seam: str | None = None) -> Prepared:
+    """A channel as plain free keys (see the module docstring); FormatError where impossible.
+
+    ``seam``: the target's own seam rule (:mod:`motioncurves.extrapolation`), noted where a
+    cycling side follows another one.
+    """
     if isinstance(channel, QuaternionCurve):
         raise FormatError(f"{target} has no rotation (quaternion) channels; split it into scalar channels first",
                           channel=name)
@@ -345,6 +350,10 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
                               channel=name)
         keys, pre, post = unroll_counted(keys, pre, post, float(pre_slope), float(post_slope))
         notes.append("counted cycles written out as keys")
+    if seam is not None and len(keys) > 1:
+        note = seam_note(channel.replace(pre=pre, post=post), seam, target)
+        if note:
+            notes.append(note)
     prepared = Prepared(keys, weighted, pre, post, notes, 0.0, fitted)
     prepared.max_error = _verify(channel, prepared, grid, ref)
     return prepared
@@ -478,9 +487,6 @@ def _last_interp(Ts: Any, kn: Any) -> str:
     return {Ts.InterpHeld: "constant", Ts.InterpLinear: "linear"}.get(m, "bezier")
 
 
-_LOOPS = {"loopRepeat": "cycle_offset", "loopReset": "cycle", "loopOscillate": "oscillate"}
-
-
 def _extrap(Ts: Any, spline: Any, ex: Any, side: str, keys: list[Key], cmeta: dict[str, Any],
             ctx: dict[str, Any]) -> Extrapolation:
     mode = ex.mode
@@ -501,7 +507,7 @@ def _extrap(Ts: Any, spline: Any, ex: Any, side: str, keys: list[Key], cmeta: di
         raise FormatError(f"unknown USD extrapolation mode {mode}", **ctx, field=side)
     if len(keys) < 2:
         return Extrapolation()
-    return Extrapolation(name)
+    return Extrapolation(name, seam="start")  # Ts's repetitions are half-open, [start, end)
 
 
 def _time_samples_curve(attr: Any, held: bool, ctx: dict[str, Any]) -> Curve | None:
@@ -764,7 +770,7 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
             if not Sdf.Path.IsValidPathString(prim_path) or not Sdf.Path.IsValidNamespacedIdentifier(attr_name):
                 raise FormatError(f"{prim_path!r}.{attr_name!r} is not a valid USD prim path and attribute name",
                                   channel=name)
-            prepared = _scaled(prepare(ch, name, tolerance=tolerance, target="USD"), scale)
+            prepared = _scaled(prepare(ch, name, tolerance=tolerance, target="USD", seam="start"), scale)
             prepared.keys = _step_next_to_held(prepared.keys, prepared.notes)
             meta_type = ((getattr(ch, "meta", None) or {}).get("usd", {}) or {}).get("type")
             tname = meta_type if meta_type in _SCALAR_TYPES else type_name

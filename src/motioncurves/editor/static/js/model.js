@@ -3,10 +3,11 @@
 // Every scalar channel arrives as cubic Bézier segments in time (x0..x3, y0..y3, x0 and x3 the
 // segment ends) plus the engine's end rules. evaluate() maps a time into the keyed range exactly as
 // motioncurves.piecewise.evaluate does (constant / linear / cycle / cycle with offset / oscillate,
-// counts and the beyond rule, the repetition nearer the keyed range at exact boundaries, knot
-// values, right-continuity) and evaluates the segment's Bézier by solving x(u) = t.
+// counts and the beyond rule, the seam rule at exact repetition boundaries, knot values,
+// right-continuity) and evaluates the segment's Bézier by solving x(u) = t.
 
 export const CONSTANT = 0, LINEAR = 1, CYCLE = 2, CYCLE_OFFSET = 3, OSCILLATE = 4, EXTEND = 5;
+export const SEAM_NEAR = 0, SEAM_FAR = 1, SEAM_START = 2, FAR_SNAP = 1e-12;
 export const KEY_COLS = 11;
 export const K = { t: 0, v: 1, vin: 2, inDt: 3, inDv: 4, outDt: 5, outDv: 6, interp: 7, inMode: 8, outMode: 9, easing: 10 };
 
@@ -143,19 +144,32 @@ export class Channel {
     return bez(S[o + 4], S[o + 5], S[o + 6], S[o + 7], u);
   }
 
-  // Map t to the keyed range: {tm, off, sign} or {direct: value}
+  // Map t to the keyed range: {tm, off, sign, left} or {direct: value}. The repetition follows
+  // motioncurves.extrapolation.repetition_index; left: reflected into a repetition that owns its
+  // start (seam start), where t1 is the keyed curve's left limit.
   map(t, d = 0) {
     const e = this.ends, t0 = e.t0, t1 = e.t1, P = t1 - t0;
     for (const side of ["pre", "post"]) {
       const r = e[side];
+      const seam = r.seam || SEAM_NEAR;
+      const cyclic = r.mode === CYCLE || r.mode === CYCLE_OFFSET || r.mode === OSCILLATE;
       let outside, dist, anchor;
       if (side === "pre") { outside = t < t0; dist = t0 - t; anchor = t0; }
-      else { outside = t > t1 || (t === t1 && d === 0); dist = t - t1; anchor = t1; }
+      else {
+        outside = t > t1 || (t === t1 && (d === 0 || (cyclic && seam === SEAM_START)));
+        dist = t - t1; anchor = t1;
+      }
       if (!outside) continue;
       let mode = r.mode;
-      if ((mode === CYCLE || mode === CYCLE_OFFSET || mode === OSCILLATE) && P > 0) {
-        let k = Math.ceil(dist / P);
-        if (side === "post" && dist === 0) k = 0;
+      if (cyclic && P > 0) {
+        const q = dist / P;
+        let k;
+        if (seam === SEAM_FAR) {  // a rounding error from a boundary is on it (integer ticks)
+          const whole = Math.round(q);
+          k = Math.floor(Math.abs(q - whole) <= FAR_SNAP * Math.max(1, Math.abs(q)) ? whole : q) + 1;
+        } else if (seam === SEAM_START && side === "post") k = Math.floor(q) + 1;
+        else k = Math.ceil(q);
+        if (side === "post" && q === 0 && seam !== SEAM_START) k = 0;
         k = Math.max(k, 0);
         if (r.count > 0 && k > r.count) {
           mode = r.beyond === LINEAR ? LINEAR : CONSTANT;
@@ -168,7 +182,7 @@ export class Channel {
           mapped = Math.min(Math.max(mapped, t0), t1);
           let off = 0;
           if (mode === CYCLE_OFFSET) off = side === "post" ? k * e.delta : -k * e.pre_delta;
-          return { tm: mapped, off, sign: refl && d % 2 === 1 ? -1 : 1 };
+          return { tm: mapped, off, sign: refl && d % 2 === 1 ? -1 : 1, left: refl && seam === SEAM_START };
         }
       }
       if (mode === CONSTANT || mode === CYCLE || mode === CYCLE_OFFSET || mode === OSCILLATE) {
@@ -201,7 +215,7 @@ export class Channel {
       const s = m.extend === "pre" ? 0 : this.nseg - 1;
       return this.segExtend(s, tm);
     }
-    if (tm === this.ends.t1 && this.ends.post.mode !== EXTEND) return this.ends.post.value + m.off;
+    if (tm === this.ends.t1 && this.ends.post.mode !== EXTEND && !m.left) return this.ends.post.value + m.off;
     const s = this.segAt(tm);
     if (this.kv.size && tm === this.segStart(s) && this.kv.has(s)) return this.kv.get(s) + m.off;
     return this.segValue(s, tm) + m.off;

@@ -500,13 +500,16 @@ export class UI {
     const ro = !app.editableVisible(ch) && ch.kind === "keys";
     const settings = (obj) => app.setChannelSettings(ch.channel, obj);
     const modeOf = (x) => (typeof x === "string" ? x : (x && x.mode) || "constant");
+    // a change between cycling modes keeps the side's count, beyond rule and seam
+    const cyclic = (m) => m === "cycle" || m === "cycle_offset" || m === "oscillate";
+    const withMode = (x, m) => (x && typeof x === "object" && cyclic(x.mode) && cyclic(m) ? { ...x, mode: m } : m);
     const f = el("div", "field");
     f.appendChild(el("label", "", "Kind"));
     f.appendChild(el("span", "", ch.kind === "keys" ? `keyed, ${ch.nkeys} keys` : ch.kind === "bspline" ? `B-spline, degree ${d.degree}` : "rotation (quaternion)"));
     s.appendChild(f);
     if (ch.kind !== "quaternion") {
-      s.appendChild(this.selectField("Before", EXTRAP, modeOf(d.pre), ro, (m) => settings({ pre: m }), "ch-pre"));
-      s.appendChild(this.selectField("After", EXTRAP, modeOf(d.post), ro, (m) => settings({ post: m }), "ch-post"));
+      s.appendChild(this.selectField("Before", EXTRAP, modeOf(d.pre), ro, (m) => settings({ pre: withMode(d.pre, m) }), "ch-pre"));
+      s.appendChild(this.selectField("After", EXTRAP, modeOf(d.post), ro, (m) => settings({ post: withMode(d.post, m) }), "ch-post"));
     }
     if (ch.kind === "keys") {
       const w = el("div", "field");
