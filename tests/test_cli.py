@@ -74,6 +74,21 @@ def test_info_text_and_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert {c["class"] for c in ty["continuity"]} >= {"C0"}
 
 
+def test_info_states_extrapolation_parameters(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    doc = {"motioncurves": 1, "channels": {"a.x": {
+        "keys": [{"t": 0, "v": 0, "interp": "linear"}, {"t": 10, "v": 5}],
+        "pre": {"mode": "cycle", "count": 2, "beyond": "linear", "seam": "far"},
+        "post": {"mode": "linear", "slope": 0.5}}}}
+    path = tmp_path / "a.json"
+    path.write_text(json.dumps(doc))
+    code, out, _ = run(capsys, "info", str(path))
+    assert code == 0
+    assert "pre cycle x2 then linear (seam far), post linear slope 0.5" in out
+    code, out, _ = run(capsys, "info", str(path), "--format", "json")
+    ex = json.loads(out)["channels"]["a.x"]["extrapolation"]
+    assert ex == {"pre": doc["channels"]["a.x"]["pre"], "post": doc["channels"]["a.x"]["post"]}
+
+
 def test_check_ok_and_error_line(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     code, out, err = run(capsys, "check", BALL)
     assert (code, out.strip(), err) == (0, "ok", "")

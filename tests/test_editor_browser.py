@@ -488,6 +488,27 @@ def test_copy_paste_at_playhead_and_channel_list(open_editor: Any) -> None:
     assert page.locator("#channel-list .row.channel").count() == 1
 
 
+def test_seam_rule_of_a_cycling_side_is_edited_in_the_channel_panel(open_editor: Any) -> None:
+    ed = open_editor("walk_cycle.json")
+    page = ed.page
+    page.click("#channel-list .row.channel[data-name='hips.ty'] .name")
+    ed.idle()
+    assert page.input_value("#ch-post-seam") == "near"
+    page.select_option("#ch-post-seam", "start")
+    ed.idle()
+    ed.shot("channel-seam")
+    page.select_option("#ch-post", "oscillate")  # between cycling modes the seam stays
+    ed.idle()
+    page.keyboard.press("Control+s")
+    ed.idle()
+    ed.wait("() => window.mcEditor.state().dirty === false")
+    saved = mc.load(ed.path)["hips.ty"]
+    assert saved.post == mc.Extrapolation("oscillate", seam="start") and saved.pre == mc.Extrapolation("cycle")
+    page.select_option("#ch-post", "constant")  # a side that does not cycle has no seam
+    ed.idle()
+    assert page.locator("#ch-post-seam").count() == 0 and page.locator("#ch-pre-seam").count() == 1
+
+
 def test_help_normalize_and_unsaved_warning(open_editor: Any) -> None:
     ed = open_editor("camera_move.json")
     page = ed.page

@@ -138,6 +138,7 @@ def describe_clip(clip: Any) -> dict[str, Any]:
     """The facts ``info`` prints: per channel keys, ranges, continuity, overshoot."""
     from .analysis import continuity_name, overshoots
     from .curve import Curve
+    from .format import extrapolation_to_json
     from .quaternion import QuaternionCurve
 
     chans: dict[str, Any] = {}
@@ -158,6 +159,7 @@ def describe_clip(clip: Any) -> dict[str, Any]:
         lo, hi = pw.value_range()
         d["value_range"] = [lo, hi]
         d["pre"], d["post"] = ch.pre.mode, ch.post.mode
+        d["extrapolation"] = {"pre": extrapolation_to_json(ch.pre), "post": extrapolation_to_json(ch.post)}
         if getattr(ch, "unit", None):
             d["unit"] = ch.unit
         cont = pw.continuity(max_order=2)
@@ -166,6 +168,20 @@ def describe_clip(clip: Any) -> dict[str, Any]:
         d["overshoot"] = [o.to_dict() for o in overshoots(pw)]
         chans[name] = d
     return {"fps": clip.fps, "time_unit": clip.time_unit, "channels": chans}
+
+
+def _extrapolation_text(e: Any) -> str:
+    """``cycle``, ``cycle x2 then linear``, ``cycle (seam far)``, ``linear slope 0.5``."""
+    if isinstance(e, str):
+        return e
+    text = e["mode"]
+    if "slope" in e:
+        text += f" slope {e['slope']:g}"
+    if "count" in e:
+        text += f" x{e['count']} then {e.get('beyond', 'constant')}"
+    if "seam" in e:
+        text += f" (seam {e['seam']})"
+    return text
 
 
 def cmd_info(args: argparse.Namespace) -> int:
@@ -184,7 +200,8 @@ def cmd_info(args: argparse.Namespace) -> int:
         if "value_range" in d:
             lo, hi = d["value_range"]
             line += f", values {lo:.6g}..{hi:.6g}{' ' + d['unit'] if d.get('unit') else ''}"
-            line += f", pre {d['pre']}, post {d['post']}"
+            ex = d["extrapolation"]
+            line += f", pre {_extrapolation_text(ex['pre'])}, post {_extrapolation_text(ex['post'])}"
         print(line)
         if d.get("continuity"):
             counts: dict[str, int] = {}

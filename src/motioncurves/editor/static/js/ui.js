@@ -23,6 +23,7 @@ const TANGENT_MENU = [
   ["catmull_rom", "Catmull-Rom"], ["cardinal", "Cardinal"], ["tcb", "TCB"], ["monotone", "Monotone"], ["natural", "Natural"], ["plateau", "Plateau"],
 ];
 const EXTRAP = ["constant", "linear", "cycle", "cycle_offset", "oscillate"];
+const SEAMS = ["near", "far", "start"];
 
 export const SHORTCUTS = [
   ["View", [
@@ -508,8 +509,20 @@ export class UI {
     f.appendChild(el("span", "", ch.kind === "keys" ? `keyed, ${ch.nkeys} keys` : ch.kind === "bspline" ? `B-spline, degree ${d.degree}` : "rotation (quaternion)"));
     s.appendChild(f);
     if (ch.kind !== "quaternion") {
+      // a cycling side also shows which repetition owns an exact boundary (Blender near, Maya far, USD start)
+      const seamField = (side, label) => {
+        const x = d[side];
+        if (!cyclic(modeOf(x))) return;
+        const obj = typeof x === "string" ? { mode: x } : x;
+        const fn = (m) => { const o = { ...obj, seam: m }; if (m === "near") delete o.seam; settings({ [side]: o }); };
+        const f = this.selectField(label, SEAMS, obj.seam || "near", ro, fn, `ch-${side}-seam`);
+        f.title = "Which repetition owns an exact boundary where the cycle jumps: near (Blender), far (Maya, FBX), start (USD)";
+        s.appendChild(f);
+      };
       s.appendChild(this.selectField("Before", EXTRAP, modeOf(d.pre), ro, (m) => settings({ pre: withMode(d.pre, m) }), "ch-pre"));
+      seamField("pre", "Before seam");
       s.appendChild(this.selectField("After", EXTRAP, modeOf(d.post), ro, (m) => settings({ post: withMode(d.post, m) }), "ch-post"));
+      seamField("post", "After seam");
     }
     if (ch.kind === "keys") {
       const w = el("div", "field");
