@@ -458,6 +458,29 @@ def test_snapping_shift_constraint_and_typed_values(open_editor: Any) -> None:
     assert (saved.t, saved.v, saved.out_handle) == (7.5, 0.0625, (1.5, 0.1875))
 
 
+def test_a_late_drag_update_never_overwrites_a_typed_value(open_editor: Any) -> None:
+    """The side panel's numbers follow a drag up to 100 ms late; a value the user types right after
+    the drag (or while a field has focus) must survive that update (it once did not: the first
+    typed value after a drag was lost about one time in five)."""
+    ed = open_editor("walk_cycle.json")
+    page = ed.page
+    ed.set_view(-3.0, 20.0, 1.2, 200.0)
+    ed.idle()
+    x, y = ed.pos("keyPos", "hips.ty", 1)
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 40, y, steps=4)
+    page.mouse.up()
+    ed.idle()
+    page.fill("#key-value", "0.0625")
+    ed.js("() => window.mcEditor.ui.queueLiveValues()")  # the update still pending from the drag
+    page.wait_for_timeout(200)
+    assert page.input_value("#key-value") == "0.0625"
+    page.press("#key-value", "Enter")
+    ed.idle()
+    assert ed.js("() => window.mcEditor.keys('hips.ty')[1].v") == 0.0625
+
+
 def test_copy_paste_at_playhead_and_channel_list(open_editor: Any) -> None:
     ed = open_editor("camera_move.json")
     page = ed.page

@@ -381,12 +381,17 @@ export class UI {
     this.timers[key] = setTimeout(() => { this.timers[key] = 0; fn(); }, 100);
   }
 
-  // during a drag only the active key's numbers change: update them in place (no rebuild)
+  // during a drag only the active key's numbers change: update them in place (no rebuild). The
+  // update runs up to 100 ms later: once the drag is over the panel is rebuilt instead, and a
+  // field the user is typing into is never overwritten.
   queueLiveValues() {
     this.throttled("live", () => {
       const app = this.app, a = app.activeKey, ch = a && app.channel(a.name);
-      if (!ch || a.i >= ch.nkeys) return;
-      const set = (id, x) => { const e = document.getElementById(id); if (e) { e.value = formatField(x); e.dataset.shown = e.value; } };
+      if (!app.gesture || !ch || a.i >= ch.nkeys) return;
+      const set = (id, x) => {
+        const e = document.getElementById(id);
+        if (e && e !== document.activeElement) { e.value = formatField(x); e.dataset.shown = e.value; }
+      };
       set("key-frame", ch.t(a.i) * app.fpu);
       set("key-value", ch.v(a.i));
       for (const side of ["in", "out"]) {
