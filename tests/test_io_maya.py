@@ -4,6 +4,7 @@ types, round trips, and errors."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -149,3 +150,82 @@ def test_time_units(tmp_path: Path) -> None:
     f.write_text('//Maya ASCII\ncurrentUnit -t ntsc;\ncreateNode animCurveTU -n "n_v";\n'
                  '\tsetAttr -s 2 ".ktv[0:1]"  0 0 30 1;\n')
     assert read_maya(f).fps == 30
+
+
+def animx_weighted_segment(t: float, p0: tuple[float, float], p1: tuple[float, float], p2: tuple[float, float],
+                           p3: tuple[float, float]) -> float:
+    """An independent re-statement of AnimX's weighted (Bezier) segment: the inner control times are
+    normalised to the interval, a handle reaching past the interval is repaired keeping the first
+    (the monotonicity ellipse x1^2 + x2^2 + x1 x2 - 2 (x1 + x2) + 1 <= 0 in the symmetric control
+    vector [0, x1, 1 - x2, 1]), its value scaled along, then x(u) = t is solved on [0, 1]."""
+    eps = 2.220446049250313e-16
+    h = p3[0] - p0[0]
+    n1, n2 = (p1[0] - p0[0]) / h, (p2[0] - p0[0]) / h
+    o1, o2 = n1, n2
+    n1, n2 = max(n1, 0.0), min(n2, 1.0)
+    if n1 > 1.0 or n2 < 0.0:
+        a, b = max(n1, 0.0), max(1.0 - n2, 0.0)
+        if (a > 1.0 or b > 1.0) and a * (a - 2.0 + b) + b * (b - 2.0) + 1.0 + eps > 0.0:
+            if a + eps < 4.0 / 3.0:
+                disc = math.sqrt((a - 2.0) ** 2 - 4.0 * (a - 1.0) ** 2)
+                hi, lo = (2.0 - a + disc) / 2.0, (2.0 - a - disc) / 2.0
+                if b + eps > hi:
+                    b = hi - eps
+                elif b < lo + eps:
+                    b = lo + eps
+            else:
+                a, b = 4.0 / 3.0 - eps, 1.0 / 3.0 - eps
+        n1, n2 = a, 1.0 - b
+    y1 = p1[1] if n1 == o1 or o1 == 0 else p0[1] + (p1[1] - p0[1]) * n1 / o1
+    y2 = p2[1] if n2 == o2 or o2 == 1 else p3[1] - (p3[1] - p2[1]) * (1.0 - n2) / (1.0 - o2)
+    s = (t - p0[0]) / h
+    lo_u, hi_u = 0.0, 1.0
+    for _ in range(200):  # x(u) is monotone after the repair: bisection
+        u = 0.5 * (lo_u + hi_u)
+        x = 3 * (1 - u) ** 2 * u * n1 + 3 * (1 - u) * u * u * n2 + u ** 3
+        lo_u, hi_u = (u, hi_u) if x < s else (lo_u, u)
+    u = 0.5 * (lo_u + hi_u)
+    return float((1 - u) ** 3 * p0[1] + 3 * (1 - u) ** 2 * u * y1 + 3 * (1 - u) * u * u * y2 + u ** 3 * p3[1])
+
+
+def test_weighted_fixed_tangents_evaluate_as_animx(tmp_path: Path) -> None:
+    """A weighted .anim curve with fixed tangents (angles and weights in seconds-by-value space),
+    short, long and interval-overshooting ones, against a re-statement of AnimX's evaluation."""
+    fps = 24.0
+    keys = [  # frame, value, in angle, in weight, out angle, out weight
+        (0, 0.0, 0.0, 1.0, 30.0, 0.4),
+        (12, 5.0, 60.0, 0.2, -10.0, 0.9),
+        (20, 1.0, -45.0, 0.05, 80.0, 2.5),  # the out tangent reaches past the next key: repaired
+        (30, 4.0, 15.0, 3.0, 0.0, 0.3),  # the in tangent reaches past the previous key too
+    ]
+    lines = ["animVersion 1.1;", "mayaVersion 2024;", "timeUnit film;", "linearUnit cm;", "angularUnit deg;",
+             "startTime 0;", "endTime 30;", "anim translate.translateX translateX cube 0 0 0;", "animData {",
+             "  input time;", "  output linear;", "  weighted 1;", "  preInfinity constant;",
+             "  postInfinity constant;", "  keys {"]
+    lines += [f"    {f} {v} fixed fixed 0 0 0 {ia} {iw} {oa} {ow};" for f, v, ia, iw, oa, ow in keys]
+    lines += ["  }", "}"]
+    (tmp_path / "w.anim").write_text("\n".join(lines) + "\n")
+    ch = read_maya(tmp_path / "w.anim")["cube.translateX"]
+    assert ch.weighted
+
+    def tan(angle: float, weight: float) -> tuple[float, float]:
+        a = math.radians(angle)
+        return weight * math.cos(a), weight * math.sin(a)
+
+    ref, times = [], []
+    for (f0, v0, _, _, oa, ow), (f1, v1, ia, iw, _, _) in zip(keys[:-1], keys[1:], strict=True):
+        t0, t1 = f0 / fps, f1 / fps
+        ox, oy = tan(oa, ow)
+        ix, iy = tan(ia, iw)
+        for f in np.linspace(f0, f1, 97)[1:-1]:
+            times.append(f)
+            ref.append(animx_weighted_segment(f / fps, (t0, v0), (t0 + ox / 3, v0 + oy / 3),
+                                              (t1 - ix / 3, v1 - iy / 3), (t1, v1)))
+    got = np.asarray(ch(np.array(times)))
+    span = float(np.ptp(ref))
+    # AnimX repairs onto the monotonicity limit (less an epsilon), motioncurves' keep_start as Ts
+    # does, 1e-5 inside it: the repaired segment differs by that much of a handle
+    err = np.abs(got - np.array(ref)) / span
+    plain = np.array([f < 20 for f in times])
+    assert err[plain].max() <= 1e-12
+    assert err.max() <= 1e-4
