@@ -229,3 +229,31 @@ def test_weighted_fixed_tangents_evaluate_as_animx(tmp_path: Path) -> None:
     plain = np.array([f < 20 for f in times])
     assert err[plain].max() <= 1e-12
     assert err.max() <= 1e-4
+
+
+def test_non_weighted_fixed_tangents_evaluate_as_animx(tmp_path: Path) -> None:
+    """Non-weighted: AnimX uses only each tangent's slope y / x (per second) in a cubic Hermite over
+    the interval, whatever the tangent's length."""
+    fps = 30.0
+    keys = [(0, 0.0, 0.0, 1.0, 30.0, 0.4), (9, 5.0, 60.0, 0.2, -10.0, 9.0), (21, 1.0, -45.0, 0.05, 80.0, 2.5)]
+    lines = ["animVersion 1.1;", "mayaVersion 2024;", "timeUnit ntsc;", "linearUnit cm;", "angularUnit deg;",
+             "startTime 0;", "endTime 21;", "anim translate.translateY translateY cube 0 0 0;", "animData {",
+             "  input time;", "  output linear;", "  weighted 0;", "  preInfinity constant;",
+             "  postInfinity constant;", "  keys {"]
+    lines += [f"    {f} {v} fixed fixed 0 0 0 {ia} {iw} {oa} {ow};" for f, v, ia, iw, oa, ow in keys]
+    lines += ["  }", "}"]
+    (tmp_path / "h.anim").write_text("\n".join(lines) + "\n")
+    ch = read_maya(tmp_path / "h.anim")["cube.translateY"]
+    assert not ch.weighted
+    times, ref = [], []
+    for (f0, v0, _, _, oa, _), (f1, v1, ia, _, _, _) in zip(keys[:-1], keys[1:], strict=True):
+        t0, t1 = f0 / fps, f1 / fps
+        h = t1 - t0
+        m0, m1 = math.tan(math.radians(oa)), math.tan(math.radians(ia))  # per second
+        for f in np.linspace(f0, f1, 61):
+            s = (f / fps - t0) / h
+            h00, h10, h01, h11 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s, -2 * s**3 + 3 * s**2, s**3 - s**2
+            times.append(f)
+            ref.append(h00 * v0 + h10 * h * m0 + h01 * v1 + h11 * h * m1)
+    got = np.asarray(ch(np.array(times)))
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12 * float(np.ptp(ref)))
