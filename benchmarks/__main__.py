@@ -38,7 +38,7 @@ if str(SRC) not in sys.path:  # run from a checkout without installing
     sys.path.insert(0, str(SRC))
 
 import motioncurves as mc  # noqa: E402
-from motioncurves import _kernels  # noqa: E402
+from motioncurves import _kernels, museum  # noqa: E402
 from motioncurves.piecewise import evaluate  # noqa: E402
 
 from . import cases  # noqa: E402
@@ -180,6 +180,19 @@ def run_cases(tab: Table, repeat: int, quick: bool) -> dict[str, Any]:
     tab.add("easing presets, 100 channels x 2x10^4 times", 100 * len(te), a, b,
             f"scipy: cubic values; the numpy reference {100 * len(te) / r / 1e6:.1f} M/s")
     extra["easing"] = {"kernels_M_per_s": 100 * len(te) / a / 1e6, "numpy_M_per_s": 100 * len(te) / r / 1e6}
+
+    # the museum: every canonical and pathological exhibit (cusps, near-vertical handles, tiny
+    # spacing, huge times, jumping cycles, easing, dual values) in one clip, over and past its keys
+    mus = museum.clip()
+    mus_table = mus.table
+    tm = np.linspace(-48.0, 96.0, 100_000)
+    n_mus = len(mus.names)
+    ts_mus = np.linspace(0.0, 1000.0, n_mus * len(tm))
+    a, r, b = interleaved([lambda: evaluate(mus_table, tm), lambda: evaluate(mus_table, tm, fast=False),
+                           lambda: cs(ts_mus)], max(3, repeat // 2))
+    tab.add(f"museum, {n_mus} exhibits x 10^5 times", n_mus * len(tm), a, b,
+            f"scipy: cubic values; the numpy reference {n_mus * len(tm) / r / 1e6:.1f} M/s")
+    extra["museum"] = {"kernels_M_per_s": n_mus * len(tm) / a / 1e6, "numpy_M_per_s": n_mus * len(tm) / r / 1e6}
 
     # issue 3: a 100-channel clip at 10^5 times, weighted Bezier channels included
     clip3, splines3 = cases.clip(100, 240, seed=3, bezier_every=2)

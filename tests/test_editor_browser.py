@@ -179,6 +179,25 @@ def test_drawn_curves_equal_motioncurves_sample(open_editor: Any, example: str) 
     ed.shot(f"open-{example.removesuffix('.json')}")
 
 
+def test_drawn_museum_equals_motioncurves_sample(open_editor: Any, tmp_path: Path) -> None:
+    """Every museum exhibit (cusps, near-vertical handles, tiny spacing, huge times, easing, dual
+    values, a jumping cycle) as the page draws it."""
+    from motioncurves import museum
+
+    mc.save(museum.clip(), tmp_path / "museum.json")
+    ed = open_editor("museum.json")
+    clip = mc.load(ed.path)
+    for name in clip.names:
+        c = clip[name]
+        lo, hi = float(c.times[0]), float(c.times[-1])
+        span = hi - lo
+        grid = np.linspace(lo - span, hi + span, 301)
+        times = np.unique(np.concatenate([c.times, lo + span * np.arange(-2, 4), grid]))
+        expected = np.asarray(c(times))
+        err = float(np.max(np.abs(ed.model(name, times) - expected)))
+        assert err <= 1e-6 * _span(expected), (name, err)
+
+
 def test_drawn_cycles_follow_each_seam_rule(open_editor: Any, tmp_path: Path) -> None:
     """At exact repetition boundaries of jumping cycles (unequal ends, a dual-valued first key, a
     held last segment) the page draws what the engine evaluates, for every seam rule."""

@@ -2,9 +2,14 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
 import numpy as np
 import pytest
 
+import motioncurves as mc
 from motioncurves import museum
 from motioncurves.analysis import overshoots
 
@@ -25,6 +30,11 @@ def test_pathologies_show() -> None:
     assert museum.get("cusp").piecewise.continuity().tolist() == [0]
     assert np.all(museum.get("natural_spline").piecewise.continuity() >= 2)
     assert museum.get("dual_valued_jump").piecewise.continuity().tolist() == [-1]
+    saw = museum.get("sawtooth_cycle")
+    boundaries = np.array([-48.0, -24.0, 48.0, 72.0])
+    assert np.asarray(saw(boundaries)).tolist() == [1.0, 1.0, 0.0, 0.0]  # far: the repetition away from the keys
+    near = saw.replace(pre=replace(saw.pre, seam="near"), post=replace(saw.post, seam="near"))
+    assert np.asarray(near(boundaries)).tolist() == [0.0, 0.0, 1.0, 1.0]
     with pytest.raises(KeyError, match="museum holds"):
         museum.get("nope")
 
@@ -33,3 +43,144 @@ def test_museum_clip() -> None:
     clip = museum.clip()
     assert len(clip.names) == len(museum.exhibits())
     assert clip.sample(np.arange(0, 48.0)).shape == (len(clip.names), 48)
+
+
+def _times(c: mc.Curve, n: int = 1500, seed: int = 0) -> np.ndarray:
+    """Keys, repetition boundaries, and random times over the keys and two spans either side."""
+    lo, hi = float(c.times[0]), float(c.times[-1])
+    span = hi - lo if hi > lo else 1.0
+    rng = np.random.default_rng(seed)
+    bounds = lo + span * np.arange(-3, 4)
+    return np.sort(np.concatenate([c.times, bounds, rng.uniform(lo - 2 * span, hi + 2 * span, n)]))
+
+
+@pytest.mark.parametrize("name", sorted(museum.exhibits()))
+def test_kernels_match_the_reference_on_every_exhibit(name: str) -> None:
+    from motioncurves.piecewise import evaluate
+
+    c = museum.get(name)
+    table = c.piecewise.table
+    t = _times(c)
+    # derivatives at a near-vertical handle's key (x'(u) ~ 1e-6) carry the conditioning of the
+    # y(x) solve: the two paths' u differ there by ~1e-15, which x'' / x' amplifies (see
+    # tests/test_kernels.py); values agree to rounding everywhere
+    for d, rtol in ((0, 1e-12), (1, 1e-8), (2, 1e-8)):
+        ref = evaluate(table, t, d, fast=False)
+        got = evaluate(table, t, d, fast=True)
+        scale = max(1.0, float(np.max(np.abs(ref))))
+        np.testing.assert_allclose(got, ref, rtol=rtol, atol=rtol * scale)
+
+
+def test_the_museum_survives_the_file_format(tmp_path: Path) -> None:
+    clip = museum.clip()
+    mc.save(clip, tmp_path / "museum.json")
+    again = mc.load(tmp_path / "museum.json")
+    assert again.names == clip.names
+    for name in clip.names:
+        t = _times(clip[name])
+        np.testing.assert_array_equal(again[name](t), clip[name](t))
+
+
+#: exhibits a format cannot hold, and why (the writer refuses them with a FormatError)
+UNWRITABLE = {
+    ("usd", "huge_times"): "cycle counts on one side, forever on the other",
+    ("maya", "huge_times"): "cycle counts on one side, forever on the other",
+    ("maya", "dual_valued_jump"): "Maya keys hold one value",
+}
+
+
+@pytest.mark.parametrize("target", ["usd", "maya"])
+@pytest.mark.parametrize("name", sorted(museum.exhibits()))
+def test_exports_evaluate_as_the_exhibit_or_say_why_not(tmp_path: Path, target: str, name: str) -> None:
+    """Written to USD or Maya and read back, each exhibit evaluates as before within the error the
+    writer reports (0 when nothing was fitted), or the writer refuses it; only the instants where a
+    noted seam rule differs may differ more."""
+    if target == "usd":
+        pytest.importorskip("pxr")
+        from motioncurves.io.usd import read_usd as read
+        from motioncurves.io.usd import write_usd as write
+        path, channel = tmp_path / "m.usda", f"/museum.{name}"
+    else:
+        from motioncurves.io.maya import read_maya as read
+        from motioncurves.io.maya import write_maya as write
+        path, channel = tmp_path / "m.ma", f"museum.{name}"
+    c = museum.get(name)
+    clip = mc.Clip({channel: c}, fps=24)
+    if (target, name) in UNWRITABLE:
+        with pytest.raises(mc.FormatError):
+            write(clip, path)
+        assert not path.exists()
+        return
+    report = write(clip, path)[channel]
+    back = read(path)
+    got_curve = back[back.names[0]]
+    t = _times(c, seed=1)
+    seam_noted = any("repetition boundary" in n for n in report["notes"])
+    if seam_noted:  # the boundaries themselves follow the target's rule
+        lo, hi = float(c.times[0]), float(c.times[-1])
+        q = (t - lo) / (hi - lo)
+        t = t[~np.isclose(q, np.round(q), rtol=0, atol=1e-9)]
+    if any("key instant" in n for n in report["notes"]):  # step_next as USD holds it: all but the instant
+        t = t[~np.isin(t, c.times)]
+    ref = np.asarray(c(t))
+    err = float(np.max(np.abs(np.asarray(got_curve(t)) - ref))) / max(float(np.ptp(ref)), 1e-12)
+    assert err <= 1.5 * report["max_error"] + 1e-12, (err, report)
+
+
+def test_the_museum_plots_and_reports(tmp_path: Path) -> None:
+    from motioncurves.plot import plot_clip
+    from motioncurves.report import motion_report
+
+    clip = museum.clip()
+    fig = plot_clip(clip, tmp_path / "museum.png", derivatives=(1,), max_channels=len(clip.names))
+    assert (tmp_path / "museum.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert len(fig.axes) >= 2
+    report = motion_report(clip, frames=(-48, 96))  # (the whole clip spans 10^7 frames: huge_times)
+    flagged = {f.channel for f in report.flags}
+    assert "museum.overshoot" in flagged and "museum.steps" in flagged
+
+
+def test_the_report_samples_long_clips_a_block_of_channels_at_a_time(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Values and three derivatives at every frame are held for a block of channels at a time (a
+    channel keyed near frame 10^7 would otherwise need 32 bytes per frame per channel); the report
+    is the same either way."""
+    from motioncurves import report as rp
+
+    clip = mc.Clip({n: c for n, c in museum.clip().channels.items() if not n.endswith("huge_times")}, fps=24)
+    whole = rp.motion_report(clip)
+    calls: list[int] = []
+    original = rp._derivative_rows
+
+    def counted(clip: Any, names: Any, *a: Any) -> Any:
+        calls.append(len(names))
+        return original(clip, names, *a)
+
+    monkeypatch.setattr(rp, "_derivative_rows", counted)
+    monkeypatch.setattr(rp, "BLOCK_SAMPLES", 3 * whole.n_frames)
+    blocked = rp.motion_report(clip)
+    assert calls and max(calls) == 3 and sum(calls) == len(clip.names)
+    # the same flags; a peak at a near-vertical handle's key agrees to its conditioning (the
+    # kernels and the numpy path, which a smaller call may take, solve y(x) there to ~1e-15 in u)
+    def where(r: Any) -> list[tuple[str, str, tuple[int, int]]]:
+        return [(f.kind, f.channel, f.frames) for f in r.flags]
+
+    assert where(blocked) == where(whole)
+    np.testing.assert_allclose([f.peak for f in blocked.flags], [f.peak for f in whole.flags], rtol=1e-8)
+    assert [c.name for c in blocked.channels] == [c.name for c in whole.channels]
+
+
+def test_the_museum_command_lists_saves_and_plots(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from motioncurves.cli import main
+
+    assert main(["museum"]) == 0
+    listing = capsys.readouterr().out
+    assert all(listing.count(f"{name} ") >= 1 for name in museum.exhibits())
+    assert main(["museum", "--save", str(tmp_path / "m.json"), "--plot", str(tmp_path / "m.png")]) == 0
+    assert list(mc.load(tmp_path / "m.json").names) == [f"museum.{n}" for n in museum.exhibits()]
+    assert (tmp_path / "m.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_the_docs_describe_every_exhibit() -> None:
+    text = (Path(__file__).parents[1] / "docs" / "museum.md").read_text()
+    for name in museum.exhibits():
+        assert f"| `{name}` |" in text, f"docs/museum.md does not describe {name} (regenerate its table)"

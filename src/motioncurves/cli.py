@@ -253,6 +253,31 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_museum(args: argparse.Namespace) -> int:
+    """The museum of canonical and pathological curves: listed, saved as a clip, or plotted."""
+    import inspect
+
+    from . import museum
+
+    clip = museum.clip(fps=args.fps)
+    if args.save:
+        from .format import save
+
+        save(clip, args.save)
+        print(f"{args.save}: {len(clip.names)} exhibits (try: motioncurves edit {args.save})")
+    if args.plot:
+        from .plot import plot_gallery
+
+        plot_gallery({name: f() for name, f in museum.exhibits().items()}, args.plot,
+                     title="The motioncurves museum: canonical and pathological curves")
+        print(f"{args.plot}: a plot of every exhibit")
+    if not (args.save or args.plot):
+        for name, f in museum.exhibits().items():
+            doc = " ".join((inspect.getdoc(f) or "").split())
+            print(f"{name:<24} {doc}")
+    return 0
+
+
 def _sparkline(v: np.ndarray, width: int = 32) -> str:
     bars = "▁▂▃▄▅▆▇█"
     if len(v) == 0:
@@ -307,6 +332,10 @@ def build_parser() -> argparse.ArgumentParser:
     batch.add_io_arguments(c, transform=False)
 
     verb("demo", cmd_demo, "Sample and summarise the bundled example clips.")
+    m = verb("museum", cmd_museum, "The named canonical and pathological curves: list, --save or --plot them.")
+    m.add_argument("--save", metavar="FILE", help="write every exhibit as a channel of one clip (museum.NAME)")
+    m.add_argument("--plot", metavar="FILE", help="plot every exhibit (PNG, SVG or PDF by extension)")
+    m.add_argument("--fps", type=float, default=24.0)
     for extra in _extra_verbs():
         extra(sub)
     return p

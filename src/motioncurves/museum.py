@@ -150,3 +150,12 @@ def huge_times() -> Curve:
 def dual_valued_jump() -> Curve:
     """A dual-valued key (USD's pre-value): a value jump inside a smooth-looking curve."""
     return Curve([Key(0, 0.0, tangent="flat"), Key(10, 1.0, tangent="flat", v_in=2.0), Key(20, 0.0, tangent="flat")])
+
+
+@exhibit
+def sawtooth_cycle() -> Curve:
+    """A ramp repeated by ``cycle``: it jumps at every repetition boundary, where Blender, Maya and
+    USD disagree on the value (here Maya's rule, ``seam: "far"``: the later repetition after the
+    keys, the earlier one before them; the keys keep their own ends)."""
+    side = Extrapolation("cycle", seam="far")
+    return Curve([Key(0, 0.0, "linear"), Key(24, 1.0, "linear")], pre=side, post=side)

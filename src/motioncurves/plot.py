@@ -7,7 +7,8 @@ shaded in every panel and its discontinuities as dashed lines. Channels whose va
 by more than ten times are drawn normalised (each to [-1, 1], derivatives scaled alike), as a
 graph editor's normalise toggle does; the axis label says so.
 
-:func:`curve_png` / :func:`clip_png` return PNG bytes (a notebook's ``_repr_png_``);
+:func:`plot_gallery` draws small multiples, one panel per curve over its own keys (the museum's
+plot). :func:`curve_png` / :func:`clip_png` return PNG bytes (a notebook's ``_repr_png_``);
 :func:`save_plot` writes PNG, SVG or PDF atomically. matplotlib is imported lazily and always
 with the Agg canvas (no display, no global pyplot state).
 """
@@ -21,13 +22,15 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["plot_clip", "plot_curve", "curve_png", "clip_png", "save_plot", "FORMATS"]
+__all__ = ["plot_clip", "plot_curve", "plot_gallery", "curve_png", "clip_png", "save_plot", "FORMATS"]
 
 FORMATS = ("png", "svg", "pdf")
 DERIV_LABELS = {1: "velocity", 2: "acceleration", 3: "jerk"}
 #: Colour-blind-safe palette (Okabe-Ito, then Tableau).
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#F0E442", "#000000",
            "#4E79A7", "#F28E2B", "#59A14F", "#B07AA1")
+#: The palette without its yellow, which is too faint for a panel's only curve on white.
+GALLERY_PALETTE = tuple(c for c in PALETTE if c != "#F0E442")
 FLAG_STYLE = {
     "speed": ("#E69F00", "speed over limit"),
     "acceleration": ("#D55E00", "acceleration over limit"),
@@ -373,6 +376,49 @@ def _legend(fig: Any, ax: Any, names: Sequence[str], kinds: Sequence[str]) -> No
     ncol = 1 if len(labels) <= 10 else 2
     ax.legend(hs, labels, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8.5,
               ncol=ncol, borderaxespad=0.0, handlelength=1.8)
+
+
+def plot_gallery(curves: Any, path: str | Path | None = None, *, columns: int = 3, margin: float = 0.35,
+                 samples: int = 1200, panel: tuple[float, float] = (3.6, 2.2), dpi: float = 110.0,
+                 title: str | None = None) -> Any:
+    """Small multiples: one panel per curve, each over its own keys (``margin`` of their span
+    either side, so extrapolation shows), with its keys and handles; ``curves`` maps names to
+    curves (a :class:`~motioncurves.clip.Clip`'s channels, or the museum's exhibits). Returns the
+    Figure and, with ``path``, saves it. Exact jumps (steps, dual values, cycle seams) are drawn
+    as jumps: the samples include each key time and repetition boundary from both sides."""
+    items = list(curves.items())
+    if not items:
+        raise ValueError("nothing to plot")
+    cols = max(1, min(columns, len(items)))
+    rows = -(-len(items) // cols)
+    fig = _figure(panel[0] * cols, panel[1] * rows + (0.4 if title else 0.0), dpi)
+    axes = fig.subplots(rows, cols, squeeze=False)
+    for k, (name, ch) in enumerate(items):
+        ax = axes[k // cols][k % cols]
+        kt = _key_times(ch)
+        lo, hi = (float(kt[0]), float(kt[-1])) if len(kt) else (0.0, 1.0)
+        span = hi - lo if hi > lo else 1.0
+        t0, t1 = lo - margin * span, hi + margin * span
+        marks = np.concatenate([kt, lo + span * np.arange(-2, 3)])
+        eps = 1e-9 * max(span, abs(lo), abs(hi), 1.0)
+        t = np.unique(np.concatenate([np.linspace(t0, t1, samples), marks - eps, marks + eps]))
+        t = t[(t >= t0) & (t <= t1)]
+        color = GALLERY_PALETTE[k % len(GALLERY_PALETTE)]
+        v = np.asarray(ch(t), dtype=float)
+        ax.plot(t, v, color=color, lw=1.5)
+        ax.axvspan(lo, hi, color="#888888", alpha=0.08, lw=0)  # the keyed range
+        _draw_keys(ax, ch, kt, t0, t1, 1.0, color, None, None)
+        ax.set_xlim(t0, t1)
+        ax.set_title(name, fontsize=9, loc="left")
+        ax.tick_params(labelsize=7)
+        ax.grid(True, lw=0.4, alpha=0.5)
+    for k in range(len(items), rows * cols):
+        axes[k // cols][k % cols].set_visible(False)
+    if title:
+        fig.suptitle(title, fontsize=11, x=0.01, ha="left")
+    if path is not None:
+        save_plot(fig, path)
+    return fig
 
 
 def save_plot(fig: Any, path: str | Path) -> None:

@@ -196,20 +196,22 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
     to_frame = 1.0 if clip.time_unit == "frame" else clip.fps
     times = frame_grid(clip, 1.0, frames)
     fr = times * to_frame
-    rows = [clip.names.index(n) for n in names]
-    data = {d: clip.sample(times, d)[rows] * (per ** d) for d in range(4)}
     # densely keyed linear channels (raw samples: mocap, simulation, bakes): their exact
     # acceleration is zero between keys, so take derivatives of the frame samples instead
     sampled = [_is_sampled(clip[n], len(times)) for n in names]
     win = max(5, int(round(clip.fps / 15.0)) | 1)
-    if any(sampled):
-        from scipy.signal import savgol_filter
+    # channels are sampled a block at a time: values and three derivatives of every frame of a
+    # long clip (a channel keyed near frame 1e7) would otherwise take 32 bytes per frame each
+    block = max(1, BLOCK_SAMPLES // max(1, len(times)))
+    cache: dict[int, dict[int, np.ndarray]] = {}
 
-        js = np.flatnonzero(sampled)
-        if len(times) >= win:
-            for d in (1, 2, 3):
-                data[d][js] = savgol_filter(data[0][js], win, 3, deriv=d, delta=1.0 / clip.fps, axis=-1,
-                                            mode="interp")
+    def rows_of(j: int) -> tuple[dict[int, np.ndarray], int]:
+        b0 = j - j % block
+        if b0 not in cache:
+            cache.clear()
+            cache[b0] = _derivative_rows(clip, names[b0:b0 + block], sampled[b0:b0 + block], times, per, win)
+        return cache[b0], j - b0
+
     flags: list[Flag] = []
     summaries: list[ChannelSummary] = []
     lo_f, hi_f = float(fr[0]), float(fr[-1])
@@ -223,12 +225,13 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
             progress(j / max(1, len(names)))
         ch = clip[name]
         unit = getattr(ch, "unit", None)
-        v = data[0][j]
+        data, jj = rows_of(j)
+        v = data[0][jj]
         vr = (float(np.min(v)), float(np.max(v)))
         rng = vr[1] - vr[0]
         # constant, or only rounding noise (float32 storage): nothing to report
         constant = rng <= 1e-6 * max(1.0, float(np.max(np.abs(v))))
-        peaks = {k: float(np.max(np.abs(data[d][j]))) for k, d in _DERIV.items()}
+        peaks = {k: float(np.max(np.abs(data[d][jj]))) for k, d in _DERIV.items()}
         used: dict[str, float | None] = {}
         mine: list[Flag] = []
         if not constant:
@@ -274,7 +277,7 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                                          + f", {o.amount:.4g} outside its keys' range "
                                          f"[{o.low:.4g}, {o.high:.4g}]"))
             for kind, d in _DERIV.items():
-                x = data[d][j]
+                x = data[d][jj]
                 limit = thr[kind].resolve(x)
                 used[kind] = limit
                 if limit is None:
@@ -321,6 +324,28 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                 "derivatives": "per second"}
     return MotionReport(source, clip.fps, clip.time_unit, (lo_f, hi_f), len(times), settings, summaries,
                         flags)
+
+
+#: samples (channels x frames) of one block of channels the report holds at once, per derivative
+BLOCK_SAMPLES = 1 << 22
+
+
+def _derivative_rows(clip: Any, names: Sequence[str], sampled: Sequence[bool], times: np.ndarray, per: float,
+                     win: int) -> dict[int, np.ndarray]:
+    """Values and derivatives 1..3 (per second) of ``names`` at ``times``; for raw sampled channels
+    the derivatives come from a Savitzky-Golay fit of the frame samples."""
+    if len(names) < len(clip.names):  # a block: sample only its channels (a rotation's components together)
+        bases = dict.fromkeys(n if n in clip.channels else n.rpartition(".")[0] for n in names)
+        clip = clip.replace(channels={b: clip.channels[b] for b in bases})
+    rows = [clip.names.index(n) for n in names]
+    data = {d: clip.sample(times, d)[rows] * (per ** d) for d in range(4)}
+    if any(sampled) and len(times) >= win:
+        from scipy.signal import savgol_filter
+
+        js = np.flatnonzero(sampled)
+        for d in (1, 2, 3):
+            data[d][js] = savgol_filter(data[0][js], win, 3, deriv=d, delta=1.0 / clip.fps, axis=-1, mode="interp")
+    return data
 
 
 def _automatic(ch: Any, seg: int) -> bool:

@@ -57,6 +57,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
@@ -575,12 +577,37 @@ def _tangent_vec(h: tuple[float, float], weighted: bool, fps: float, side: str) 
     return x, y
 
 
+#: Maya's own tangent types are written only when Maya evaluates them as the channel, to this
+#: fraction of the value range; otherwise the resolved handles are written as fixed tangents
+NATIVE_TOLERANCE = 1e-9
+
+
 def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None) -> tuple[dict[str, Any], dict[str, Any]]:
-    """Per-key Maya data for a channel: times, values, in/out type names, tangent vectors."""
+    """Per-key Maya data for a channel: times, values, in/out type names, tangent vectors.
+
+    A channel whose keys use Maya's tangent types keeps them when Maya, reading them, evaluates
+    the same curve (checked by reading the written node back). Maya recomputes its tangent types
+    with its own rules (no Blender smoothing) and repairs overreaching handles its own way, so
+    otherwise the channel is written as it evaluates here: its resolved handles, fixed.
+    """
+    if _maya_native(ch):
+        rows, report = _channel_rows_as(ch, name, fps, tolerance, native=True)
+        err = _maya_error(ch, name, rows, fps)
+        if err <= NATIVE_TOLERANCE:
+            return rows, report
+        rows, report = _channel_rows_as(ch, name, fps, tolerance, native=False)
+        report["notes"].insert(0, f"Maya's own tangent types would evaluate differently here (by {err:.3g} of the "
+                                  "range: its rules, anti-regression or smoothing differ): written as fixed tangents")
+        return rows, report
+    return _channel_rows_as(ch, name, fps, tolerance, native=False)
+
+
+def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
+                     native: bool) -> tuple[dict[str, Any], dict[str, Any]]:
     from .usd import prepare
 
     report: dict[str, Any] = {"notes": [], "max_error": 0.0, "fitted": False}
-    if _maya_native(ch):
+    if native:
         curve: Curve = ch
         hin, hout = curve.handles
         keys = list(curve.keys)
@@ -665,45 +692,71 @@ def _node_attr(name: str) -> tuple[str, str]:
     return node, attr
 
 
+def _ma_node(name: str, ch: Any, rows: dict[str, Any], fps: float, used: set[str]) -> tuple[list[str], str | None]:
+    """One channel's animCurve node (its lines) and the connection to its attribute."""
+    node, attr = _node_attr(name)
+    kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
+    cname = re.sub(r"[^A-Za-z0-9_]", "_", f"{node}_{attr}" if "." in name else name)
+    while cname in used:
+        cname += "_"
+    used.add(cname)
+    n = len(rows["t"])
+    out = [f'createNode {kind} -n "{cname}";', '\tsetAttr ".tan" 1;',
+           f'\tsetAttr ".wgt" {"yes" if rows["weighted"] else "no"};']
+    ktv = " ".join(f"{_fmt(t)} {_fmt(v)}" for t, v in zip(rows["t"], rows["v"], strict=True))
+    out.append(f'\tsetAttr -s {n} ".ktv[0:{n - 1}]" {ktv};')
+    codes_in = " ".join(str(_NAME_CODES[a]) for a, _ in rows["types"])
+    codes_out = " ".join(str(_NAME_CODES[b]) for _, b in rows["types"])
+    out.append(f'\tsetAttr -s {n} ".kit[0:{n - 1}]" {codes_in};')
+    out.append(f'\tsetAttr -s {n} ".kot[0:{n - 1}]" {codes_out};')
+    vi = [_tangent_vec(h, rows["weighted"], fps, "in") for h in rows["hin"]]
+    vo = [_tangent_vec(h, rows["weighted"], fps, "out") for h in rows["hout"]]
+    out.append(f'\tsetAttr -s {n} ".kl[0:{n - 1}]" ' + " ".join("yes" if x else "no" for x in rows["locked"]) + ";")
+    for key, vals in (("kix", [x for x, _ in vi]), ("kiy", [y for _, y in vi]), ("kox", [x for x, _ in vo]),
+                      ("koy", [y for _, y in vo])):
+        out.append(f'\tsetAttr -s {n} ".{key}[0:{n - 1}]" ' + " ".join(repr(float(x)) for x in vals) + ";")
+    out.append(f'\tsetAttr ".pre" {_INF_NAMES[_infinity_code(rows["pre"], name)]};')
+    out.append(f'\tsetAttr ".pst" {_INF_NAMES[_infinity_code(rows["post"], name)]};')
+    conn = f'connectAttr "{cname}.o" "{node}.{_SHORT.get(attr, attr)}";' if "." in name else None
+    return out, conn
+
+
+def _ma_header(fps: float) -> list[str]:
+    return ["//Maya ASCII 2020 scene", "//Name: motioncurves export", "//Codeset: UTF-8", 'requires maya "2020";',
+            f"currentUnit -l centimeter -a degree -t {_unit_name(fps)};"]
+
+
 def _ma_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any]) -> str:
-    out = ["//Maya ASCII 2020 scene", "//Name: motioncurves export", "//Codeset: UTF-8", 'requires maya "2020";',
-           f"currentUnit -l centimeter -a degree -t {_unit_name(fps)};"]
+    out = _ma_header(fps)
     conns = []
     used: set[str] = set()
     for name, ch in clip.channels.items():
         rows, rep = _channel_rows(ch, name, fps, tolerance)
         report[name] = rep
-        node, attr = _node_attr(name)
-        kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
-        cname = re.sub(r"[^A-Za-z0-9_]", "_", f"{node}_{attr}" if "." in name else name)
-        while cname in used:
-            cname += "_"
-        used.add(cname)
-        n = len(rows["t"])
-        out.append(f'createNode {kind} -n "{cname}";')
-        out.append('\tsetAttr ".tan" 1;')
-        out.append(f'\tsetAttr ".wgt" {"yes" if rows["weighted"] else "no"};')
-        ktv = " ".join(f"{_fmt(t)} {_fmt(v)}" for t, v in zip(rows["t"], rows["v"], strict=True))
-        out.append(f'\tsetAttr -s {n} ".ktv[0:{n - 1}]" {ktv};')
-        codes_in = " ".join(str(_NAME_CODES[a]) for a, _ in rows["types"])
-        codes_out = " ".join(str(_NAME_CODES[b]) for _, b in rows["types"])
-        out.append(f'\tsetAttr -s {n} ".kit[0:{n - 1}]" {codes_in};')
-        out.append(f'\tsetAttr -s {n} ".kot[0:{n - 1}]" {codes_out};')
-        vi = [_tangent_vec(h, rows["weighted"], fps, "in") for h in rows["hin"]]
-        vo = [_tangent_vec(h, rows["weighted"], fps, "out") for h in rows["hout"]]
-        if any(rows["locked"]) or True:
-            out.append(f'\tsetAttr -s {n} ".kl[0:{n - 1}]" ' + " ".join("yes" if x else "no" for x in rows["locked"])
-                       + ";")
-        for key, vals in (("kix", [x for x, _ in vi]), ("kiy", [y for _, y in vi]), ("kox", [x for x, _ in vo]),
-                          ("koy", [y for _, y in vo])):
-            out.append(f'\tsetAttr -s {n} ".{key}[0:{n - 1}]" ' + " ".join(repr(float(x)) for x in vals) + ";")
-        out.append(f'\tsetAttr ".pre" {_INF_NAMES[_infinity_code(rows["pre"], name)]};')
-        out.append(f'\tsetAttr ".pst" {_INF_NAMES[_infinity_code(rows["post"], name)]};')
-        if "." in name:
-            conns.append(f'connectAttr "{cname}.o" "{node}.{_SHORT.get(attr, attr)}";')
+        lines, conn = _ma_node(name, ch, rows, fps, used)
+        out.extend(lines)
+        if conn:
+            conns.append(conn)
     out.extend(conns)
     out.append("// End of motioncurves export")
     return "\n".join(out) + "\n"
+
+
+def _maya_error(ch: Any, name: str, rows: dict[str, Any], fps: float) -> float:
+    """How far what Maya evaluates from ``rows`` (as this module reads it back) is from ``ch``:
+    the largest difference over breakpoints, segment interiors and repetitions, relative to the
+    channel's value range."""
+    from .usd import _check_times
+
+    lines, conn = _ma_node(name, ch, rows, fps, set())
+    text = "\n".join(_ma_header(fps) + lines + ([conn] if conn else [])) + "\n"
+    back = _read_ma(text, "<verify>")
+    got = back[back.names[0]]
+    t = _check_times(ch)
+    ref = np.asarray(ch(t), dtype=float)
+    err = np.abs(np.asarray(got(t), dtype=float) - ref)
+    scale = float(np.ptp(ref)) if len(ref) and np.ptp(ref) > 0 else max(1.0, float(np.max(np.abs(ref), initial=0.0)))
+    return float(np.max(err, initial=0.0)) / scale
 
 
 def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any]) -> str:
