@@ -127,6 +127,36 @@ def test_exports_evaluate_as_the_exhibit_or_say_why_not(tmp_path: Path, target: 
     assert err <= 1.5 * report["max_error"] + 1e-12, (err, report)
 
 
+BLENDER_UNWRITABLE = {
+    "steps": "Blender has no step_next interpolation",
+    "tiny_spacing": "Blender merges keys closer than",
+    "huge_times": "one extrapolation for both sides",
+    "dual_valued_jump": "dual values",
+}
+
+
+@pytest.mark.parametrize("name", sorted(museum.exhibits()))
+def test_blender_fcurve_data_evaluates_as_the_exhibit_or_says_why_not(name: str) -> None:
+    """The F-curve data the Blender bridge writes, read back with Blender's rules (contain, its
+    handle types, one extrapolation), is the exhibit; or the bridge refuses it, naming why."""
+    from motioncurves.blender import channel_to_fcurve, fcurve_to_channel
+
+    c = museum.get(name)
+    if name in BLENDER_UNWRITABLE:
+        with pytest.raises(mc.FormatError, match=BLENDER_UNWRITABLE[name]):
+            channel_to_fcurve(c, name)
+        return
+    data, notes = channel_to_fcurve(c, name)
+    back = mc.Clip.from_dict({"motioncurves": 1, "channels": {"c": fcurve_to_channel(data)}})["c"]
+    t = _times(c, seed=2)
+    if any("repetition boundary" in n for n in notes):
+        lo, hi = float(c.times[0]), float(c.times[-1])
+        q = (t - lo) / (hi - lo)
+        t = t[~np.isclose(q, np.round(q), rtol=0, atol=1e-9)]
+    ref = np.asarray(c(t))
+    assert float(np.max(np.abs(np.asarray(back(t)) - ref))) <= 1e-12 * max(1.0, float(np.ptp(ref)))
+
+
 def test_the_museum_plots_and_reports(tmp_path: Path) -> None:
     from motioncurves.plot import plot_clip
     from motioncurves.report import motion_report

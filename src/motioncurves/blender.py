@@ -178,6 +178,7 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
                 raise FormatError(f"Blender's linear extrapolation follows the end key; it cannot hold the {side} "
                                   f"slope {e.slope!r} (the end key gives {natural!r})", channel=name, field=side)
     kps = []
+    freed: dict[str, list[int]] = {}  # tangent modes Blender lacks -> the keys written with FREE handles
     for i, k in enumerate(keys):
         if k.v_in is not None:
             raise FormatError("Blender keys hold one value: dual values (v_in) cannot be written", channel=name,
@@ -190,13 +191,19 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
                 sides.append(HANDLE_FROM_OURS[m])
             else:
                 sides.append("FREE")
-                notes.append(f"key {i}: tangent mode {m} written as a FREE handle (its resolved handle)")
+                at = freed.setdefault(m, [])
+                if not at or at[-1] != i:
+                    at.append(i)
         kps.append({"co": [k.t, k.v],
                     "handle_left": [k.t + float(hin[i, 0]), k.v + float(hin[i, 1])],
                     "handle_right": [k.t + float(hout[i, 0]), k.v + float(hout[i, 1])],
                     "handle_left_type": sides[0], "handle_right_type": sides[1],
                     "interpolation": INTERP_FROM_OURS[k.interp], "easing": EASING_FROM_OURS[k.easing],
                     "back": k.back, "amplitude": k.amplitude, "period": k.period})
+    for m, at in freed.items():
+        shown = ", ".join(str(i) for i in at[:12]) + (f" and {len(at) - 12} more" if len(at) > 12 else "")
+        notes.append(f"tangent mode {m} (key{'s' if len(at) > 1 else ''} {shown}) written as FREE handles "
+                     "(the resolved handles)")
     data: dict[str, Any] = {"keyframes": kps, "extrapolation": pre_base.upper(),
                             "auto_smoothing": SMOOTHING_FROM_OURS[curve.auto_smoothing], "cycles": None}
     if not curve.weighted:
