@@ -981,6 +981,19 @@ def _errors(issues: dict[str, Any]) -> set[str]:
 
 
 @needs_validator
+def test_the_museum_exported_passes_the_khronos_validator(tmp_path: Path) -> None:
+    """Every exhibit as one node's translation.x: near-vertical handles, float32 collisions,
+    step_next instants, keys near 10^7 frames (times as float32 seconds)."""
+    from motioncurves import museum
+
+    clip = mc.Clip({f"{n}.translation.x": f() for n, f in museum.exhibits().items()}, fps=24)
+    out = tmp_path / "museum.glb"
+    write_gltf(clip, out)
+    issues = validate(out, tmp_path)
+    assert not _errors(issues), issues["messages"][:5]
+
+
+@needs_validator
 @pytest.mark.parametrize("ext", [".gltf", ".glb"])
 @pytest.mark.parametrize("model", list(MODELS))
 def test_exports_pass_the_khronos_validator(tmp_path: Path, model: str, ext: str) -> None:

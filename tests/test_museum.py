@@ -127,6 +127,35 @@ def test_exports_evaluate_as_the_exhibit_or_say_why_not(tmp_path: Path, target: 
     assert err <= 1.5 * report["max_error"] + 1e-12, (err, report)
 
 
+@pytest.mark.parametrize("name", sorted(museum.exhibits()))
+def test_gltf_export_evaluates_as_the_exhibit_within_its_reported_error(tmp_path: Path, name: str) -> None:
+    """Each exhibit as a node's translation.x, written to glTF (float32 seconds, no extrapolation)
+    and read back: over its keys it is the exhibit within the error the report states (exact
+    samplers, resampling, merged float32 collisions, ramps at jumps excluded as stated)."""
+    from motioncurves.io.gltf import read_gltf, write_gltf
+
+    c = museum.get(name)
+    channel = f"{name}.translation.x"
+    report = write_gltf(mc.Clip({channel: c}, fps=24), tmp_path / "m.gltf")
+    info = report["animations"]["animation"]["channels"][channel]
+    back = next(iter(read_gltf(tmp_path / "m.gltf").values()))[channel]
+    lo, hi = float(c.times[0]), float(c.times[-1])
+    t = np.linspace(lo, hi, 2001)
+    ramps = [n for n in info["notes"] if "ramps" in n]
+    if ramps:  # a jump is a ramp JUMP_RAMP seconds wide before its key: not measured inside
+        from motioncurves.io.gltf import JUMP_RAMP
+
+        near = np.min(np.abs(t[:, None] - c.times[None, :]), axis=1) <= 2 * JUMP_RAMP * 24
+        t = t[~near]
+    ref = np.asarray(c(t))
+    err = float(np.max(np.abs(np.asarray(back(t / 24)) - ref)))
+    # (values are float32 too: between the report's check points the rounding may reach a little further)
+    f32 = 2 * float(np.finfo(np.float32).eps) * float(np.max(np.abs(ref)))
+    assert err <= 1.5 * info["max_error"] + f32, (err, info)
+    if info["max_error"] > report["tolerance"]:  # over the tolerance: the report says why
+        assert any(w in n for n in info["notes"] for w in ("stopped", "merged", "float32 seconds")), info
+
+
 BLENDER_UNWRITABLE = {
     "steps": "Blender has no step_next interpolation",
     "tiny_spacing": "Blender merges keys closer than",

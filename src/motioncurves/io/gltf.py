@@ -884,8 +884,10 @@ def _in_ramps(t: np.ndarray, ramps: np.ndarray) -> np.ndarray:
     return ok & (t > r[ic, 0]) & (t < r[ic, 1])
 
 
-def _refine(nodes: np.ndarray, ramps: np.ndarray, tol: float, err_of: Any, notes: list[str]) -> np.ndarray:
-    """Split the intervals whose error at 7 check points exceeds ``tol`` until none does."""
+def _refine(nodes: np.ndarray, ramps: np.ndarray, tol: float, err_of: Any, notes: list[str],
+            scale: float) -> np.ndarray:
+    """Split the intervals whose error at 7 check points exceeds ``tol`` until none does (or until
+    an interval is one float32 step of the time in seconds, glTF's time type, wide)."""
     us = np.linspace(0, 1, 9)[1:-1]
     for _ in range(48):
         t0, t1 = nodes[:-1], nodes[1:]
@@ -894,8 +896,10 @@ def _refine(nodes: np.ndarray, ramps: np.ndarray, tol: float, err_of: Any, notes
         bad = err > tol
         if not bad.any():
             return nodes
-        split = 0.5 * (t0[bad] + t1[bad])
-        split = split[(split > t0[bad]) & (split < t1[bad])]
+        a, b = t0[bad], t1[bad]
+        split = 0.5 * (a + b)
+        s32, a32, b32 = _f32(split / scale), _f32(a / scale), _f32(b / scale)
+        split = split[(s32 > a32) & (s32 < b32)]
         if len(nodes) + len(split) > 200_000 or not len(split):
             break
         nodes = np.unique(np.concatenate([nodes, split]))
@@ -917,6 +921,11 @@ def _fit_scalar(curves: list[Any], defaults: list[float], scale: float, per: flo
     def tangents(nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         v = _eval_components(curves, defaults, nodes, 0)
         m = _eval_components(curves, defaults, nodes, 1)
+        bad = ~np.isfinite(m)
+        if bad.any():  # a vertical tangent (x'(u) = 0 inside a segment): the chord through the neighbours
+            i, j = np.nonzero(bad)
+            lo, hi = np.maximum(i - 1, 0), np.minimum(i + 1, len(nodes) - 1)
+            m[i, j] = (v[hi, j] - v[lo, j]) / (nodes[hi] - nodes[lo])
         a, b = m.copy(), m.copy()
         idx = np.flatnonzero(np.isin(nodes[:-1], ramps[:, 0]))
         chord = (v[idx + 1] - v[idx]) / (nodes[idx + 1] - nodes[idx])[:, None]
@@ -934,7 +943,7 @@ def _fit_scalar(curves: list[Any], defaults: list[float], scale: float, per: flo
         return np.max(np.abs(approx - true), axis=1).reshape(len(t0), len(us)).max(axis=1)
 
     notes: list[str] = []
-    nodes = _refine(nodes, ramps, tol, err_of, notes)
+    nodes = _refine(nodes, ramps, tol, err_of, notes, scale)
     v, a, b = tangents(nodes)
     if len(ramps):
         notes.append(
@@ -981,7 +990,7 @@ def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) 
         return _quat_dist(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1)
 
     notes = [f"mixed interpolations ({', '.join(sorted(interps))}) resampled as LINEAR"]
-    nodes = _refine(nodes, ramps, tol, err_of, notes)
+    nodes = _refine(nodes, ramps, tol, err_of, notes, scale)
     if len(ramps):
         notes.append(
             f"{len(ramps)} rotation jump(s) written as ramps {JUMP_RAMP:g} s wide (not measured inside)"
@@ -1141,8 +1150,30 @@ def _build_samplers(
         except FormatError as e:
             raise _channel_meta_error(e, file, names[0]) from None
         s.notes[:0] = tnotes
-        out.append((node, path, s, names))
+        out.append((node, path, _merge_float32(s), names))
     return out
+
+
+def _merge_float32(s: _Sampler) -> _Sampler:
+    """Keys whose times are equal once rounded to float32 seconds (glTF's time type), merged.
+
+    glTF times must increase strictly. Keys that close are a value held for a single instant (a
+    step_next key's own value) or a jump ramp, or resampling nodes, narrower than one float32
+    step: the last key of each group is kept (the value after the instant), with the first one's
+    incoming tangent; the written file's error is measured as usual.
+    """
+    t32 = _f32(s.times)
+    if not len(t32) or np.all(np.diff(t32) > 0):
+        return s
+    last = np.flatnonzero(np.append(np.diff(t32) > 0, True))  # last of each group of equal times
+    first = np.concatenate([[0], last[:-1] + 1])
+    values = s.values[last].copy()
+    if s.interpolation == "CUBICSPLINE":
+        values[:, 0] = s.values[first, 0]
+    n = len(t32) - len(last)
+    note = (f"{n} key(s) closer than float32 seconds can tell apart merged (a value held for a single "
+            "instant, or a ramp narrower than one float32 step, is not kept)")
+    return _Sampler(s.interpolation, t32[last], values, s.method, [*s.notes, note], s.ramps)
 
 
 def _why_resampled(curves: list[Any]) -> str:
@@ -1520,9 +1551,9 @@ def write_gltf(
         anim: dict[str, Any] = {"name": aname, "channels": [], "samplers": []}
         for node, p, s, _ in samplers:
             times = _f32(s.times)
-            if np.any(np.diff(times) <= 0):
+            if np.any(np.diff(times) < 0):
                 raise FormatError(
-                    f"node {node!r} {p}: key times collide once rounded to float32 seconds", file=file
+                    f"node {node!r} {p}: key times run backwards once rounded to float32 seconds", file=file
                 )
             if times[0] < 0:
                 raise FormatError(
@@ -1556,13 +1587,19 @@ def write_gltf(
         chans: dict[str, Any] = {}
         for node, p, s, names in samplers:
             for nm in names:
+                cnotes = list(s.notes)
+                if errs[nm] > tolerance and not any("stopped" in n or "merged" in n for n in cnotes):
+                    late = float(np.max(np.abs(s.times)))
+                    step = float(np.spacing(np.float32(late)))
+                    cnotes.append(f"error {errs[nm]:.3g} over the tolerance: glTF stores times as float32 seconds, "
+                                  f"one step of {step:.3g} s at {late:.6g} s, which moves the keys")
                 chans[nm] = {
                     "target": f"{node}/{p}",
                     "interpolation": s.interpolation,
                     "method": s.method,
                     "keys": len(s.times),
                     "max_error": errs[nm],
-                    "notes": list(s.notes),
+                    "notes": cnotes,
                 }
                 worst = max(worst, errs[nm])
         report["animations"][aname] = {"channels": chans}
