@@ -156,6 +156,19 @@ def test_gltf_export_evaluates_as_the_exhibit_within_its_reported_error(tmp_path
         assert any(w in n for n in info["notes"] for w in ("stopped", "merged", "float32 seconds")), info
 
 
+def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path) -> None:
+    """The museum as a CSV table at every exhibit's keys and a frame grid (huge_times' keys near
+    10^7 frames included): read back, each column is the exhibit at those times, bit for bit."""
+    from motioncurves.io.csv import read_csv, write_csv
+
+    clip = museum.clip()
+    times = np.unique(np.concatenate([np.arange(-24.0, 72.0, 0.5)] + [clip[n].times for n in clip.names]))
+    write_csv(clip, tmp_path / "m.csv", times=times)
+    back = read_csv(tmp_path / "m.csv")
+    assert list(back.names) == list(clip.names)
+    np.testing.assert_array_equal(back.sample(times), clip.sample(times))
+
+
 BLENDER_UNWRITABLE = {
     "steps": "Blender has no step_next interpolation",
     "tiny_spacing": "Blender merges keys closer than",
