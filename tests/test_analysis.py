@@ -74,6 +74,37 @@ def test_discontinuities_lowest_order_only_and_significance() -> None:
     assert [(x.t, x.what) for x in A.discontinuities(lin2)] == [(150.0, "velocity")]
 
 
+def test_a_lone_cusp_or_jump_is_a_discontinuity() -> None:
+    """With few knots there is no distribution of jumps to stand out of: one cusp is one flag."""
+    from motioncurves import museum
+
+    assert [(d.t, d.order) for d in A.discontinuities(museum.get("cusp"))] == [(6.0, 1)]
+    assert [(d.t, d.order) for d in A.discontinuities(museum.get("dual_valued_jump"))] == [(10.0, 0)]
+    assert [d.t for d in A.discontinuities(museum.get("steps")) if d.order == 0] == [6.0, 12.0, 24.0]
+
+
+def test_jumps_where_the_keys_meet_the_extrapolation() -> None:
+    from motioncurves import museum
+    from motioncurves.extrapolation import Extrapolation
+
+    saw = A.discontinuities(museum.get("sawtooth_cycle"))  # the cycle's seam, at both ends
+    assert [(d.t, d.order, d.left, d.right) for d in saw] == [(0.0, 0, 1.0, 0.0), (24.0, 0, 1.0, 0.0)]
+    # a step into the last key; a dual-valued first key whose pre-value is held before it
+    step = Curve([Key(0, 0.0, "linear"), Key(10, 1.0, "constant"), Key(20, 3.0)])
+    assert [(d.t, d.order, d.left, d.right) for d in A.discontinuities(step)] == [(10.0, 1, 0.1, 0.0),
+                                                                                  (20.0, 0, 1.0, 3.0)]
+    dual = Curve([Key(0, 1.0, "linear", v_in=4.0), Key(10, 2.0)])
+    assert [(d.t, d.left, d.right) for d in A.discontinuities(dual)] == [(0.0, 4.0, 1.0)]
+    # smooth ends: nothing (held, straight, a cycle whose ends meet, an offset cycle)
+    for pre, post in (("constant", "constant"), ("linear", "linear"), ("cycle", "cycle"),
+                      ("cycle_offset", "cycle_offset")):
+        c = Curve([Key(0, 0.0), Key(10, 2.0), Key(20, 0.0 if pre == "cycle" else 4.0)], pre=pre, post=post)
+        assert not [d for d in A.discontinuities(c) if d.order == 0], (pre, post)
+    loop = Curve([Key(0, 0.0, "linear"), Key(10, 1.0)], pre=Extrapolation("cycle_offset"),
+                 post=Extrapolation("oscillate"))
+    assert not A.discontinuities(loop)
+
+
 def test_report_flags_injected_velocity_discontinuity_and_nothing_else() -> None:
     clip = Clip({"smooth": smooth_curve(), "kinked": kinked_curve(at=12)}, fps=24)
     rep = motion_report(clip)

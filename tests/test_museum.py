@@ -207,9 +207,15 @@ def test_the_museum_plots_and_reports(tmp_path: Path) -> None:
     fig = plot_clip(clip, tmp_path / "museum.png", derivatives=(1,), max_channels=len(clip.names))
     assert (tmp_path / "museum.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert len(fig.axes) >= 2
-    report = motion_report(clip, frames=(-48, 96))  # (the whole clip spans 10^7 frames: huge_times)
-    flagged = {f.channel for f in report.flags}
-    assert "museum.overshoot" in flagged and "museum.steps" in flagged
+    # (the whole clip spans 10^7 frames: huge_times); the overshoot exhibit's handles are given,
+    # not automatic, so only overshoot="all" reports them
+    report = motion_report(clip, frames=(-48, 96), overshoot="all")
+    flagged = {(f.kind, f.channel) for f in report.flags}
+    assert ("overshoot", "museum.overshoot") in flagged
+    assert ("discontinuity", "museum.steps") in flagged and ("discontinuity", "museum.cusp") in flagged
+    assert ("hold", "museum.steps") in flagged  # its held values, inside its keys
+    # before a channel's first key and after its last one, holding still is not a finding
+    assert not [f for f in report.flags if f.kind == "hold" and f.channel != "museum.steps"]
 
 
 def test_the_report_samples_long_clips_a_block_of_channels_at_a_time(monkeypatch: pytest.MonkeyPatch) -> None:

@@ -164,21 +164,25 @@ class Discontinuity:
 MIN_JUMP = (0.0, 0.1, 0.5)
 
 
+#: fewest interior knots for which a jump must also stand out of the channel's own jumps
+RELATIVE_MIN_KNOTS = 8
+
+
 def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 10.0,
                     floor: float = 1e-6, min_jump: Sequence[float] = MIN_JUMP) -> list[Discontinuity]:
     """Significant jumps at the knots, the lowest order only at each knot.
 
     The jump of derivative d at a knot counts when it exceeds ``significance`` times the median
     jump of that order over the channel's knots (so that a densely keyed linear channel, where every
-    knot has a small velocity jump, reports only the outliers), ``floor`` times the scale of that
+    knot has a small velocity jump, reports only the outliers; with fewer than
+    ``RELATIVE_MIN_KNOTS`` interior knots there is no distribution to stand out of, and this test
+    is skipped: a single cusp or jump is a discontinuity), ``floor`` times the scale of that
     derivative (the channel's value range over its mean segment length to the d-th power) and
     ``min_jump[d]`` times the largest |d-th derivative| (16 samples per segment and both sides of
     every knot).
     """
     pw = channel.piecewise if hasattr(channel, "piecewise") else channel
     knots = pw.breaks[1:-1]
-    if not len(knots):
-        return []
     vals = np.asarray(pw(pw.breaks))
     span = float(np.ptp(vals))
     if pw.knot_values is not None:
@@ -186,6 +190,8 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
         span = max(span, float(np.ptp(np.concatenate([vals, kv]))))
     span = span or max(1.0, float(np.max(np.abs(vals))))
     hmean = float(np.mean(np.diff(pw.breaks)))
+    if not len(knots):
+        return _end_jumps(pw, span, hmean, floor)
     decided = np.zeros(len(knots), bool)
     out: list[Discontinuity] = []
     b = pw.breaks
@@ -194,7 +200,7 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
         left, right = pw.knot_limits(d)
         jump = np.abs(right - left)
         scale = span / hmean ** d
-        level = significance * float(np.median(jump))
+        level = significance * float(np.median(jump)) if len(knots) >= RELATIVE_MIN_KNOTS else 0.0
         frac = float(min_jump[d]) if d < len(min_jump) else 0.0
         peak = float(np.max(np.abs(np.asarray(pw(dense, d))))) if d > 0 and frac > 0 else 0.0
         peak = max(peak, float(np.max(np.maximum(np.abs(left), np.abs(right))))) if d > 0 else 0.0
@@ -202,7 +208,42 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
         for i in np.flatnonzero(sig):
             out.append(Discontinuity(float(knots[i]), d, float(left[i]), float(right[i])))
         decided |= sig
+    out.extend(_end_jumps(pw, span, hmean, floor))
     out.sort(key=lambda x: x.t)
+    return out
+
+
+def _end_jumps(pw: Any, span: float, hmean: float, floor: float) -> list[Discontinuity]:
+    """Value jumps at the first and last knots, where the keys meet the extrapolation: a step into
+    the last key, a held value that is not the end value, the seam of a cycle whose ends differ."""
+    from .extrapolation import CONSTANT, CYCLE, CYCLE_OFFSET, LINEAR, OSCILLATE
+
+    b = pw.breaks
+    t0, t1 = np.array([b[0]]), np.array([b[-1]])
+    start = float(pw.one_sided(t0, 0, "right")[0])  # the keys' own values at their ends
+    end = float(pw.one_sided(t1, 0, "left")[0])
+    if pw.knot_values is not None and np.isfinite(pw.knot_values[0]):
+        start = float(pw.knot_values[0])
+    pre_delta = pw.cycle_delta if pw.pre_cycle_delta is None else pw.pre_cycle_delta
+
+    def outside(rule: Any, pre: bool) -> float | None:
+        """The limit from outside the keys, or None where the curve runs on (EXTEND, one key)."""
+        if rule.mode in (CONSTANT, LINEAR):
+            return float(rule.value)
+        if rule.mode == CYCLE:
+            return end if pre else start
+        if rule.mode == CYCLE_OFFSET:
+            return end - pre_delta if pre else start + pw.cycle_delta
+        if rule.mode == OSCILLATE:
+            return start if pre else end
+        return None
+
+    out: list[Discontinuity] = []
+    for t, left, right in ((float(b[0]), outside(pw.pre, True), start), (float(b[-1]), end, outside(pw.post, False))):
+        if left is None or right is None:
+            continue
+        if abs(right - left) > max(floor, 1e-6) * span:
+            out.append(Discontinuity(t, 0, left, right))
     return out
 
 

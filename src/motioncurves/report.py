@@ -299,13 +299,15 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                                      f"{kind} up to {abs(x[ip]):.4g} {_unit_label(unit, d)} "
                                      f"(limit {limit:.4g}"
                                      f"{', ' + str(thr[kind]) if thr[kind].relative else ''})"))
-            # dead holds
+            # dead holds, within the channel's keyed range (or its repetitions): before its first
+            # key and after its last one a held or straight extrapolation is not a finding
             if len(v) >= hold_frames:
                 eps = hold_tolerance if hold_tolerance is not None else 1e-6 * rng
                 still = np.abs(np.diff(v)) <= eps
+                first, last = _held_range(ch, times)
                 for i0, i1 in spans_where(fr[:-1], still):
-                    if i1 - i0 + 2 >= hold_frames:
-                        a, b = i0, i1 + 1
+                    a, b = max(i0, first), min(i1 + 1, last)
+                    if b - a + 1 >= hold_frames:
                         mine.append(Flag("hold", name, float(times[a]), float(times[b]),
                                          (int(round(fr[a])), int(round(fr[b]))),
                                          float(times[a]), float(v[a]), eps,
@@ -324,6 +326,23 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                 "derivatives": "per second"}
     return MotionReport(source, clip.fps, clip.time_unit, (lo_f, hi_f), len(times), settings, summaries,
                         flags)
+
+
+def _held_range(ch: Any, times: np.ndarray) -> tuple[int, int]:
+    """Indices of ``times`` where a hold counts: from the first key to the last, extended over a
+    side whose extrapolation cycles (its repetitions move like the keys)."""
+    rot = getattr(ch, "rotation", None)  # a rotation channel's component
+    src = rot if rot is not None else ch
+    pw = getattr(src, "piecewise", None)
+    if pw is not None:
+        t0, t1 = pw.domain
+    else:
+        kt = [k.t for k in src.keys]
+        t0, t1 = kt[0], kt[-1]
+    pre, post = getattr(src, "pre", None), getattr(src, "post", None)
+    first = 0 if pre is not None and pre.cyclic else int(np.searchsorted(times, t0, side="left"))
+    last = len(times) - 1 if post is not None and post.cyclic else int(np.searchsorted(times, t1, side="right")) - 1
+    return first, last
 
 
 #: samples (channels x frames) of one block of channels the report holds at once, per derivative
