@@ -152,6 +152,19 @@ def test_time_units(tmp_path: Path) -> None:
     assert read_maya(f).fps == 30
 
 
+def fixed_tangent_anim(path: Path, keys: list[tuple[float, ...]], time_unit: str, weighted: bool) -> Path:
+    """An .anim file of one curve (cube.translateX) with fixed tangents: per key (frame, value, in
+    angle, in weight, out angle, out weight), angles in degrees."""
+    lines = ["animVersion 1.1;", "mayaVersion 2024;", f"timeUnit {time_unit};", "linearUnit cm;",
+             "angularUnit deg;", f"startTime {keys[0][0]};", f"endTime {keys[-1][0]};",
+             "anim translate.translateX translateX cube 0 0 0;", "animData {", "  input time;", "  output linear;",
+             f"  weighted {int(weighted)};", "  preInfinity constant;", "  postInfinity constant;", "  keys {"]
+    lines += [f"    {f} {v} fixed fixed 0 0 0 {ia} {iw} {oa} {ow};" for f, v, ia, iw, oa, ow in keys]
+    lines += ["  }", "}"]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
 def animx_weighted_segment(t: float, p0: tuple[float, float], p1: tuple[float, float], p2: tuple[float, float],
                            p3: tuple[float, float]) -> float:
     """An independent re-statement of AnimX's weighted (Bezier) segment: the inner control times are
@@ -198,14 +211,7 @@ def test_weighted_fixed_tangents_evaluate_as_animx(tmp_path: Path) -> None:
         (20, 1.0, -45.0, 0.05, 80.0, 2.5),  # the out tangent reaches past the next key: repaired
         (30, 4.0, 15.0, 3.0, 0.0, 0.3),  # the in tangent reaches past the previous key too
     ]
-    lines = ["animVersion 1.1;", "mayaVersion 2024;", "timeUnit film;", "linearUnit cm;", "angularUnit deg;",
-             "startTime 0;", "endTime 30;", "anim translate.translateX translateX cube 0 0 0;", "animData {",
-             "  input time;", "  output linear;", "  weighted 1;", "  preInfinity constant;",
-             "  postInfinity constant;", "  keys {"]
-    lines += [f"    {f} {v} fixed fixed 0 0 0 {ia} {iw} {oa} {ow};" for f, v, ia, iw, oa, ow in keys]
-    lines += ["  }", "}"]
-    (tmp_path / "w.anim").write_text("\n".join(lines) + "\n")
-    ch = read_maya(tmp_path / "w.anim")["cube.translateX"]
+    ch = read_maya(fixed_tangent_anim(tmp_path / "w.anim", keys, "film", weighted=True))["cube.translateX"]
     assert ch.weighted
 
     def tan(angle: float, weight: float) -> tuple[float, float]:
@@ -236,14 +242,7 @@ def test_non_weighted_fixed_tangents_evaluate_as_animx(tmp_path: Path) -> None:
     the interval, whatever the tangent's length."""
     fps = 30.0
     keys = [(0, 0.0, 0.0, 1.0, 30.0, 0.4), (9, 5.0, 60.0, 0.2, -10.0, 9.0), (21, 1.0, -45.0, 0.05, 80.0, 2.5)]
-    lines = ["animVersion 1.1;", "mayaVersion 2024;", "timeUnit ntsc;", "linearUnit cm;", "angularUnit deg;",
-             "startTime 0;", "endTime 21;", "anim translate.translateY translateY cube 0 0 0;", "animData {",
-             "  input time;", "  output linear;", "  weighted 0;", "  preInfinity constant;",
-             "  postInfinity constant;", "  keys {"]
-    lines += [f"    {f} {v} fixed fixed 0 0 0 {ia} {iw} {oa} {ow};" for f, v, ia, iw, oa, ow in keys]
-    lines += ["  }", "}"]
-    (tmp_path / "h.anim").write_text("\n".join(lines) + "\n")
-    ch = read_maya(tmp_path / "h.anim")["cube.translateY"]
+    ch = read_maya(fixed_tangent_anim(tmp_path / "h.anim", keys, "ntsc", weighted=False))["cube.translateX"]
     assert not ch.weighted
     times, ref = [], []
     for (f0, v0, _, _, oa, _), (f1, v1, ia, _, _, _) in zip(keys[:-1], keys[1:], strict=True):
