@@ -337,3 +337,32 @@ def test_simplify_rotation_keeps_what_slerp_needs() -> None:
     out, stats = F.simplify_clip(Clip({"r": c, "k": cubic}, fps=30), "1%", max_angle=0.2)
     by = {st.name: st for st in stats}
     assert by["k"].skipped and out.channels["k"] is cubic and len(out["r"].keys) == len(s.keys)
+
+
+def test_redundant_hold_keys_are_dropped_exactly() -> None:
+    from motioncurves.fit import drop_redundant_holds
+
+    c = Curve([Key(0, 1.0, "constant"), Key(5, 1.0, "constant"), Key(8, 1.0, "constant"),
+                  Key(10, 2.0, "step_next"), Key(12, 3.0, "step_next"), Key(14, 3.0, "linear"),
+                  Key(20, 0.0)])
+    slim = drop_redundant_holds(c)
+    assert [k.t for k in slim.keys] == [0, 10, 14, 20]
+    t = np.linspace(-5, 25, 3001)
+    np.testing.assert_array_equal(slim(np.concatenate([t, c.times])), c(np.concatenate([t, c.times])))
+    # a dual-valued key is a jump, not a repeat
+    d = Curve([Key(0, 1.0, "constant"), Key(5, 1.0, "constant", v_in=3.0), Key(9, 0.0)])
+    assert len(drop_redundant_holds(d).keys) == 3
+
+
+def test_a_hold_key_an_automatic_neighbour_leans_on_is_kept() -> None:
+    """Blender's automatic handle of the key after a hold looks at the key before it: removing that
+    key would change the next segment, so nothing is dropped."""
+    from motioncurves.fit import drop_redundant_holds
+
+    c = Curve([Key(0, 1.0, "constant"), Key(4, 1.0, "constant"), Key(6, 3.0, tangent="auto"),
+                  Key(9, 0.0, tangent="auto")])
+    t = np.linspace(-2, 11, 1301)
+    naive = c.replace(keys=(c.keys[0], c.keys[2], c.keys[3]))
+    assert not np.allclose(naive(t), c(t))  # the key matters to its neighbour's handle
+    slim = drop_redundant_holds(c)
+    assert [k.t for k in slim.keys] == [0, 4, 6, 9]

@@ -71,6 +71,32 @@ def test_kernels_match_the_reference_on_every_exhibit(name: str) -> None:
         np.testing.assert_allclose(got, ref, rtol=rtol, atol=rtol * scale)
 
 
+@pytest.mark.parametrize("name", sorted(museum.exhibits()))
+def test_insert_then_simplify_keeps_every_exhibit(name: str) -> None:
+    """Keys inserted without changing the shape (7 per segment), then simplified within 1e-4 of the
+    range: the exhibit within the tolerance, no more keys than inserted; a stepped exhibit comes
+    back to its own keys exactly. Exhibits whose shape no key can be inserted into refuse."""
+    from motioncurves import edit, fit
+
+    c = museum.get(name)
+    extra = np.concatenate([np.linspace(a, b, 9)[1:-1] for a, b in zip(c.times[:-1], c.times[1:], strict=True)])
+    try:
+        dense = edit.insert_keys(c, extra)
+    except ValueError as e:
+        assert name in ("elastic_settle", "overreaching_handles"), e  # easing; contain-repaired handles
+        return
+    t = _times(c, seed=3)
+    span = max(float(np.ptp(np.asarray(c(t)))), 1e-12)
+    np.testing.assert_allclose(dense(t), c(t), rtol=0, atol=1e-12 * span)
+    tol = 1e-4 * span
+    slim = fit.simplify(dense, tol)
+    inside = t[(t >= c.times[0]) & (t <= c.times[-1])]
+    assert float(np.max(np.abs(np.asarray(slim(inside)) - np.asarray(c(inside))))) <= tol
+    assert len(slim.keys) <= len(dense.keys)
+    if name == "steps":
+        assert [(k.t, k.v, k.interp) for k in slim.keys] == [(k.t, k.v, k.interp) for k in c.keys]
+
+
 def test_the_museum_survives_the_file_format(tmp_path: Path) -> None:
     clip = museum.clip()
     mc.save(clip, tmp_path / "museum.json")

@@ -1321,7 +1321,40 @@ def simplify(curve: Curve, max_error: float | None = None, *, n_keys: int | None
         raise ValueError(f"n_keys must be an integer >= 1, got {n_keys!r}")
     prom = max_error if max_error is not None else 0.01 * float(np.ptp(curve.values))
     (cv, _), = _simplify_plans([_plan(curve, prom)], [max_error], [n_keys], samples_per_segment)
-    return cv
+    return drop_redundant_holds(cv)
+
+
+def drop_redundant_holds(curve: Curve) -> Curve:
+    """``curve`` without the keys that only repeat a held value: a ``constant`` key with the value
+    of the ``constant`` key before it, or a ``step_next`` key after a ``step_next`` one with the
+    value of the key after it (not dual valued), changes nothing where it stands. The
+    result is checked to evaluate exactly as ``curve`` (automatic handles of neighbouring bezier
+    keys can depend on a key's position); where it does not, ``curve`` is returned."""
+    cols = curve.columns
+    n = len(cols.t)
+    if n < 3:
+        return curve
+    held = cols.interp == "constant"
+    nxt = cols.interp == "step_next"
+    single = cols.vin == cols.v
+    same = cols.v[1:] == cols.v[:-1]  # key k+1 repeats key k
+    drop = np.zeros(n, bool)
+    # constant after constant, same value: the hold runs on through it
+    drop[1:-1] = held[:-2] & held[1:-1] & same[:-1] & single[1:-1]
+    # step_next after step_next, holding the value of the key after it: the same
+    drop[1:-1] |= nxt[:-2] & nxt[1:-1] & same[1:] & single[1:-1]
+    if not drop.any():
+        return curve
+    slim = curve.replace(keys=tuple(k for k, d in zip(curve.keys, drop, strict=True) if not d))
+    b = np.asarray(curve.piecewise.breaks, dtype=float)
+    lo, hi = float(b[0]), float(b[-1])
+    span = hi - lo if hi > lo else 1.0
+    check = np.unique(np.concatenate([b, 0.5 * (b[:-1] + b[1:]), np.linspace(lo - span, hi + span, 257)]))
+    for d in (0, 1):
+        a, z = np.asarray(curve(check, d), dtype=float), np.asarray(slim(check, d), dtype=float)
+        if not np.array_equal(a, z) and not np.allclose(a, z, rtol=1e-12, atol=1e-12 * max(1.0, float(np.ptp(a)))):
+            return curve
+    return slim
 
 
 def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: int | None = None,
@@ -1352,6 +1385,7 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
     chans.update(rot_chans)
     stats = rot_stats
     for n, pl, tol, (cv, err) in zip(names, plans, tols, res, strict=True):
+        cv = drop_redundant_holds(cv)
         chans[n] = cv
         stats.append(ChannelFit(n, len(pl.curve.keys), len(cv.keys), float(tol or 0.0), err, float("nan")))
     if progress is not None:
