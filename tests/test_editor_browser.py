@@ -189,10 +189,11 @@ def test_drawn_museum_equals_motioncurves_sample(open_editor: Any, tmp_path: Pat
     clip = mc.load(ed.path)
     for name in clip.names:
         c = clip[name]
-        lo, hi = float(c.times[0]), float(c.times[-1])
+        kt = np.asarray(c.piecewise.breaks, dtype=float)  # key times (a B-spline's breakpoints)
+        lo, hi = float(kt[0]), float(kt[-1])
         span = hi - lo
         grid = np.linspace(lo - span, hi + span, 301)
-        times = np.unique(np.concatenate([c.times, lo + span * np.arange(-2, 4), grid]))
+        times = np.unique(np.concatenate([kt, lo + span * np.arange(-2, 4), grid]))
         expected = np.asarray(c(times))
         err = float(np.max(np.abs(ed.model(name, times) - expected)))
         assert err <= 1e-6 * _span(expected), (name, err)

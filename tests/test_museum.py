@@ -17,8 +17,9 @@ from motioncurves.analysis import overshoots
 @pytest.mark.parametrize("name", sorted(museum.exhibits()))
 def test_exhibit_passes_through_keys_and_samples_finitely(name: str) -> None:
     c = museum.get(name)
-    np.testing.assert_allclose(c(c.times), c.values, atol=1e-9 * max(1.0, float(np.max(np.abs(c.values)))))
-    lo, hi = c.times[0], c.times[-1]
+    if isinstance(c, mc.Curve):  # (a B-spline's control values are not on the curve)
+        np.testing.assert_allclose(c(c.times), c.values, atol=1e-9 * max(1.0, float(np.max(np.abs(c.values)))))
+    lo, hi = knots(c)[0], knots(c)[-1]
     t = np.linspace(lo - (hi - lo), hi + (hi - lo), 999)
     assert np.all(np.isfinite(np.asarray(c(t))))
 
@@ -45,13 +46,18 @@ def test_museum_clip() -> None:
     assert clip.sample(np.arange(0, 48.0)).shape == (len(clip.names), 48)
 
 
-def _times(c: mc.Curve, n: int = 1500, seed: int = 0) -> np.ndarray:
+def knots(c: Any) -> np.ndarray:
+    """An exhibit's key times (a B-spline's breakpoints)."""
+    return np.asarray(c.piecewise.breaks, dtype=float)
+
+
+def _times(c: Any, n: int = 1500, seed: int = 0) -> np.ndarray:
     """Keys, repetition boundaries, and random times over the keys and two spans either side."""
-    lo, hi = float(c.times[0]), float(c.times[-1])
+    lo, hi = float(knots(c)[0]), float(knots(c)[-1])
     span = hi - lo if hi > lo else 1.0
     rng = np.random.default_rng(seed)
     bounds = lo + span * np.arange(-3, 4)
-    return np.sort(np.concatenate([c.times, bounds, rng.uniform(lo - 2 * span, hi + 2 * span, n)]))
+    return np.sort(np.concatenate([knots(c), bounds, rng.uniform(lo - 2 * span, hi + 2 * span, n)]))
 
 
 @pytest.mark.parametrize("name", sorted(museum.exhibits()))
@@ -79,7 +85,7 @@ def test_insert_then_simplify_keeps_every_exhibit(name: str) -> None:
     from motioncurves import edit, fit
 
     c = museum.get(name)
-    extra = np.concatenate([np.linspace(a, b, 9)[1:-1] for a, b in zip(c.times[:-1], c.times[1:], strict=True)])
+    extra = np.concatenate([np.linspace(a, b, 9)[1:-1] for a, b in zip(knots(c)[:-1], knots(c)[1:], strict=True)])
     try:
         dense = edit.insert_keys(c, extra)
     except ValueError as e:
@@ -88,9 +94,12 @@ def test_insert_then_simplify_keeps_every_exhibit(name: str) -> None:
     t = _times(c, seed=3)
     span = max(float(np.ptp(np.asarray(c(t)))), 1e-12)
     np.testing.assert_allclose(dense(t), c(t), rtol=0, atol=1e-12 * span)
+    if not isinstance(c, mc.Curve):  # a B-spline takes knots (Boehm); simplify works on keys
+        assert len(dense.control) == len(c.control) + len(extra)
+        return
     tol = 1e-4 * span
     slim = fit.simplify(dense, tol)
-    inside = t[(t >= c.times[0]) & (t <= c.times[-1])]
+    inside = t[(t >= knots(c)[0]) & (t <= knots(c)[-1])]
     assert float(np.max(np.abs(np.asarray(slim(inside)) - np.asarray(c(inside))))) <= tol
     assert len(slim.keys) <= len(dense.keys)
     if name == "steps":
@@ -143,11 +152,11 @@ def test_exports_evaluate_as_the_exhibit_or_say_why_not(tmp_path: Path, target: 
     t = _times(c, seed=1)
     seam_noted = any("repetition boundary" in n for n in report["notes"])
     if seam_noted:  # the boundaries themselves follow the target's rule
-        lo, hi = float(c.times[0]), float(c.times[-1])
+        lo, hi = float(knots(c)[0]), float(knots(c)[-1])
         q = (t - lo) / (hi - lo)
         t = t[~np.isclose(q, np.round(q), rtol=0, atol=1e-9)]
     if any("key instant" in n for n in report["notes"]):  # step_next as USD holds it: all but the instant
-        t = t[~np.isin(t, c.times)]
+        t = t[~np.isin(t, knots(c))]
     ref = np.asarray(c(t))
     err = float(np.max(np.abs(np.asarray(got_curve(t)) - ref))) / max(float(np.ptp(ref)), 1e-12)
     assert err <= 1.5 * report["max_error"] + 1e-12, (err, report)
@@ -165,13 +174,13 @@ def test_gltf_export_evaluates_as_the_exhibit_within_its_reported_error(tmp_path
     report = write_gltf(mc.Clip({channel: c}, fps=24), tmp_path / "m.gltf")
     info = report["animations"]["animation"]["channels"][channel]
     back = next(iter(read_gltf(tmp_path / "m.gltf").values()))[channel]
-    lo, hi = float(c.times[0]), float(c.times[-1])
+    lo, hi = float(knots(c)[0]), float(knots(c)[-1])
     t = np.linspace(lo, hi, 2001)
     ramps = [n for n in info["notes"] if "ramps" in n]
     if ramps:  # a jump is a ramp JUMP_RAMP seconds wide before its key: not measured inside
         from motioncurves.io.gltf import JUMP_RAMP
 
-        near = np.min(np.abs(t[:, None] - c.times[None, :]), axis=1) <= 2 * JUMP_RAMP * 24
+        near = np.min(np.abs(t[:, None] - knots(c)[None, :]), axis=1) <= 2 * JUMP_RAMP * 24
         t = t[~near]
     ref = np.asarray(c(t))
     err = float(np.max(np.abs(np.asarray(back(t / 24)) - ref)))
@@ -188,7 +197,7 @@ def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path) -> 
     from motioncurves.io.csv import read_csv, write_csv
 
     clip = museum.clip()
-    times = np.unique(np.concatenate([np.arange(-24.0, 72.0, 0.5)] + [clip[n].times for n in clip.names]))
+    times = np.unique(np.concatenate([np.arange(-24.0, 72.0, 0.5)] + [knots(clip[n]) for n in clip.names]))
     write_csv(clip, tmp_path / "m.csv", times=times)
     back = read_csv(tmp_path / "m.csv")
     assert list(back.names) == list(clip.names)
@@ -196,6 +205,7 @@ def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path) -> 
 
 
 BLENDER_UNWRITABLE = {
+    "quintic_bspline": "Blender F-curves hold keyed channels",
     "steps": "Blender has no step_next interpolation",
     "tiny_spacing": "Blender merges keys closer than",
     "huge_times": "one extrapolation for both sides",
@@ -218,7 +228,7 @@ def test_blender_fcurve_data_evaluates_as_the_exhibit_or_says_why_not(name: str)
     back = mc.Clip.from_dict({"motioncurves": 1, "channels": {"c": fcurve_to_channel(data)}})["c"]
     t = _times(c, seed=2)
     if any("repetition boundary" in n for n in notes):
-        lo, hi = float(c.times[0]), float(c.times[-1])
+        lo, hi = float(knots(c)[0]), float(knots(c)[-1])
         q = (t - lo) / (hi - lo)
         t = t[~np.isclose(q, np.round(q), rtol=0, atol=1e-9)]
     ref = np.asarray(c(t))

@@ -2,7 +2,8 @@
 
 Tests, docs, plots and benchmarks draw their curves from here, so that every part of the project
 is exercised on the same cusps, near-vertical handles, overshoots, tiny spacings and huge times.
-Each exhibit is a function returning a fresh :class:`~motioncurves.curve.Curve`; :func:`exhibits`
+Each exhibit is a function returning a fresh :class:`~motioncurves.curve.Curve` (or, for the
+B-spline exhibit, a :class:`~motioncurves.bspline.BSplineCurve`); :func:`exhibits`
 lists them and :func:`clip` gathers them into one clip.
 """
 
@@ -12,12 +13,13 @@ from collections.abc import Callable
 
 import numpy as np
 
+from .bspline import BSplineCurve
 from .clip import Clip
 from .curve import Curve
 from .extrapolation import Extrapolation
 from .keys import Key
 
-Exhibit = Callable[[], Curve]
+Exhibit = Callable[[], "Curve | BSplineCurve"]
 _EXHIBITS: dict[str, Exhibit] = {}
 
 
@@ -31,7 +33,7 @@ def exhibits() -> dict[str, Exhibit]:
     return dict(_EXHIBITS)
 
 
-def get(name: str) -> Curve:
+def get(name: str) -> Curve | BSplineCurve:
     try:
         return _EXHIBITS[name]()
     except KeyError:
@@ -159,3 +161,11 @@ def sawtooth_cycle() -> Curve:
     keys, the earlier one before them; the keys keep their own ends)."""
     side = Extrapolation("cycle", seam="far")
     return Curve([Key(0, 0.0, "linear"), Key(24, 1.0, "linear")], pre=side, post=side)
+
+
+@exhibit
+def quintic_bspline() -> BSplineCurve:
+    """A clamped quintic B-spline (C4 at its interior knots, uneven knot spacing): polynomial
+    segments of degree 5, which formats with cubic segments only must fit."""
+    knots = (0.0,) * 6 + (4.0, 7.0, 15.0) + (24.0,) * 6
+    return BSplineCurve(5, knots, (0.0, 0.4, 2.0, -1.0, 1.5, 0.2, 1.0, 0.5, 0.0))

@@ -157,6 +157,8 @@ def _pieces_to_keys(pw: Piecewise, tol: float) -> tuple[list[Key], float, bool]:
     n = len(b) - 1
     pending_in: tuple[float, float] | None = None
     pending_vin: float | None = None
+    # pieces of a continuous curve meet to rounding (1e-16): that is not a jump (a dual value)
+    same = 1e-12 * max(1.0, float(np.max(np.abs(np.asarray(pw(b), dtype=float)))))
     for s in range(n):
         a, e = float(b[s]), float(b[s + 1])
         kind = int(pw.kinds[s])
@@ -206,7 +208,7 @@ def _pieces_to_keys(pw: Piecewise, tol: float) -> tuple[list[Key], float, bool]:
             hin = item[4] if len(item) > 4 else (0.0, 0.0)  # type: ignore[misc]
             if j == 0:
                 hin = pending_in if pending_in is not None else (0.0, 0.0)
-                vin = pending_vin if pending_vin is not None and pending_vin != v0 else None
+                vin = pending_vin if pending_vin is not None and abs(pending_vin - v0) > same else None
             else:
                 vin = None
             keys.append(Key(t0, v0, interp=interp, tangent="free", in_handle=hin, out_handle=hout, v_in=vin))
@@ -214,7 +216,8 @@ def _pieces_to_keys(pw: Piecewise, tol: float) -> tuple[list[Key], float, bool]:
     last_v = float(np.asarray(pw(np.array([b[-1]])))[0]) if pw.post.mode != EXTEND else pending_vin
     keys.append(Key(float(b[-1]), float(last_v if last_v is not None else 0.0), interp="bezier", tangent="free",
                     in_handle=pending_in or (0.0, 0.0), out_handle=(0.0, 0.0),
-                    v_in=pending_vin if pending_vin is not None and pending_vin != last_v else None))
+                    v_in=pending_vin if pending_vin is not None and last_v is not None
+                    and abs(pending_vin - last_v) > same else None))
     return keys, worst, fitted
 
 
