@@ -106,6 +106,25 @@ def test_insert_then_simplify_keeps_every_exhibit(name: str) -> None:
         assert [(k.t, k.v, k.interp) for k in slim.keys] == [(k.t, k.v, k.interp) for k in c.keys]
 
 
+@pytest.mark.parametrize("name", sorted(museum.exhibits()))
+def test_retiming_every_exhibit(name: str) -> None:
+    """Scaled about a pivot, and run backwards (twice: the exhibit again), the exhibit is the same
+    curve in the new time; backwards, a jump's own instant takes the other side's value (every
+    curve is right-continuous)."""
+    from motioncurves import edit
+
+    c = museum.get(name)
+    t = _times(c, seed=4)
+    span = max(float(np.ptp(np.asarray(c(t)))), 1e-12)
+    scaled = edit.retime(c, scale=2.0, pivot=3.0)
+    np.testing.assert_allclose(scaled(3.0 + 2.0 * (t - 3.0)), c(t), rtol=0, atol=1e-12 * span)
+    back = edit.retime(c, reverse=True, pivot=0.0)
+    instants = np.isin(t, knots(c))
+    np.testing.assert_allclose(np.asarray(back(-t))[~instants], np.asarray(c(t))[~instants], rtol=0,
+                               atol=1e-12 * span)
+    np.testing.assert_array_equal(edit.retime(back, reverse=True, pivot=0.0)(t), c(t))
+
+
 def test_the_museum_survives_the_file_format(tmp_path: Path) -> None:
     clip = museum.clip()
     mc.save(clip, tmp_path / "museum.json")
