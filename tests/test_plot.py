@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+import motioncurves as mc
 from motioncurves import Clip, Curve, Key
 from motioncurves import plot as P
 from motioncurves.report import motion_report
@@ -92,3 +93,25 @@ def test_normalised_when_scales_differ() -> None:
     clip = Clip({"big": Curve([Key(0, 0), Key(10, 500)]), "small": Curve([Key(0, 0), Key(10, 1)])}, fps=24)
     fig = P.plot_clip(clip)
     assert any("normalised" in ax.get_ylabel() for ax in fig.axes)
+
+
+def test_gallery_gives_each_channel_its_own_panel(tmp_path: Path) -> None:
+    """Channels far apart in time (frame 0 and frame 10^7) each get a panel over their own keys; a
+    rotation's components and a B-spline plot too; ``plot --gallery`` writes it."""
+    from motioncurves import museum
+    from motioncurves.cli import main
+    from motioncurves.plot import plot_gallery
+
+    rot = mc.QuaternionCurve((mc.QuaternionKey(0, (0.0, 0.0, 0.0, 1.0)),
+                              mc.QuaternionKey(10, (0.0, 0.0, 0.7071067811865476, 0.7071067811865476))))
+    clip = mc.Clip({"a.tx": museum.get("cusp"), "far.tx": museum.get("huge_times"),
+                    "spline.ty": museum.get("quintic_bspline"), "arm.rot": rot}, fps=24)
+    fig = plot_gallery({n: clip[n] for n in clip.names}, tmp_path / "g.png", columns=2)
+    panels = [ax for ax in fig.axes if ax.get_visible()]
+    assert [ax.get_title(loc="left") for ax in panels] == list(clip.names)
+    lo, hi = panels[1].get_xlim()  # the far channel's panel is over its own keys
+    assert 1e7 - 48 < lo < 1e7 and 1e7 + 48 < hi < 1e7 + 100
+    assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
+    mc.save(clip, tmp_path / "c.json")
+    assert main(["plot", str(tmp_path / "c.json"), "-o", str(tmp_path / "cli.svg"), "--gallery"]) == 0
+    assert (tmp_path / "cli.svg").read_text().lstrip().startswith("<?xml")

@@ -462,6 +462,13 @@ def cmd_plot(args: argparse.Namespace) -> int:
         clip = _read(args, args.file)
         if args.channel:
             _cli().select_channels(clip, args.channel)
+        if args.gallery:  # one panel per channel, each over its own keys
+            names = args.channel or list(clip.names)
+            plot.plot_gallery({n: clip[n] for n in names}, args.output,
+                              title=args.title if args.title is not None else Path(args.file).name)
+            prog(1.0)
+            print(f"motioncurves plot: wrote {args.output}", file=sys.stderr)
+            return 0
         rep = None if args.no_report else _report(args, clip, lambda f: prog(0.5 * f))
         plot.plot_clip(clip, args.output, channels=args.channel, derivatives=ders,
                        frames=_frame_pair(args.frames),
@@ -658,6 +665,8 @@ def register(sub: Any) -> None:
     p.add_argument("--frames", metavar="A:B", help="the frame window")
     p.add_argument("--title", help="the plot's title (default: the file name)")
     p.add_argument("--no-report", action="store_true", help="do not shade the motion report's flags")
+    p.add_argument("--gallery", action="store_true",
+                   help="small multiples: one panel per channel over its own keys (channels far apart in time)")
     g = p.add_mutually_exclusive_group()
     g.add_argument("--normalize", action="store_true", default=None, help="scale each channel to [-1, 1]")
     g.add_argument("--no-normalize", action="store_false", dest="normalize", help="plot raw values")
