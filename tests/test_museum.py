@@ -317,3 +317,18 @@ def test_the_docs_describe_every_exhibit() -> None:
     text = (Path(__file__).parents[1] / "docs" / "museum.md").read_text()
     for name in museum.exhibits():
         assert f"| `{name}` |" in text, f"docs/museum.md does not describe {name} (regenerate its table)"
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["museum", "--fps", "-1", "--save", "OUT/m.json"], "--fps must be a positive number"),
+    (["museum", "--save", "OUT/missing/m.json"], "cannot write"),
+    (["museum", "--plot", "OUT/m.txt"], ".png, .svg or .pdf"),
+])
+def test_museum_command_mistakes_are_one_line_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                    argv: list[str], message: str) -> None:
+    from motioncurves.cli import main
+
+    code = main([a.replace("OUT", str(tmp_path)) for a in argv])
+    err = capsys.readouterr().err
+    assert code == 1 and message in err and err.count("\n") == 1 and "Traceback" not in err
+    assert not list(tmp_path.iterdir())  # nothing written

@@ -259,6 +259,8 @@ def cmd_museum(args: argparse.Namespace) -> int:
 
     from . import museum
 
+    if not (math.isfinite(args.fps) and args.fps > 0):
+        raise UserError(f"--fps must be a positive number, got {args.fps!r}")
     clip = museum.clip(fps=args.fps)
     if args.save:
         from .format import save
