@@ -623,8 +623,6 @@ def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
                 ot = "stepnext"
             elif k.interp == "linear":
                 ot = "linear"
-                if i + 1 < len(keys):
-                    pass
             if i > 0 and keys[i - 1].interp == "linear":
                 it = "linear"
             types.append((it, ot))
