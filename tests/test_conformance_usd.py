@@ -8,6 +8,8 @@ vertical tangents: Ts solves the Bezier with a fixed-iteration method there).
 
 from __future__ import annotations
 
+import sys
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -15,6 +17,9 @@ import pytest
 from conftest import channel_doc, load_reference
 
 import motioncurves as mc
+
+sys.path.insert(0, str(Path(__file__).parent / "reference"))
+from check_blender_usd_fixtures import ts_hop  # noqa: E402  (Ts's loop hop, as the fixtures' checker does it)
 
 DATA = load_reference("usd_ts.json")
 CASES = DATA["cases"]
@@ -36,9 +41,6 @@ LOOSE = {"random_ten_knots_bezier": 1e-6}
 UNREPRESENTABLE = {"antiregression_start_only_keepStart"}
 
 
-LOOPS = ("loopRepeat", "loopReset", "loopOscillate")
-
-
 def hop_rounds_outside(case: dict[str, Any], times: np.ndarray) -> np.ndarray:
     """Times where Ts's own floating-point hop into the keyed range lands outside it.
 
@@ -52,25 +54,13 @@ def hop_rounds_outside(case: dict[str, Any], times: np.ndarray) -> np.ndarray:
     usd = case["usd"]
     knots = usd["knots"]
     t0, t1 = knots[0]["time"], knots[-1]["time"]
-    period = t1 - t0
+    modes = usd["preExtrapolation"]["mode"], usd["postExtrapolation"]["mode"]
     out = np.zeros(len(times), bool)
-    if period <= 0:
-        return out
     for i, t in enumerate(times):
-        pre = t < t0 and usd["preExtrapolation"]["mode"] in LOOPS
-        post = t >= t1 and usd["postExtrapolation"]["mode"] in LOOPS
-        if not (pre or post):
+        tm, hop, mode = ts_hop(float(t), t0, t1, *modes)
+        if mode is None:
             continue
-        frac = ((t0 - t) if pre else (t - t1)) / period
-        n = int(frac)
-        if not (pre and n == frac):
-            n += 1
-        hop = n if pre else -n
-        tm = t + hop * period
-        mode = usd["preExtrapolation" if pre else "postExtrapolation"]["mode"]
         reflected = mode == "loopOscillate" and hop % 2 != 0
-        if reflected:
-            tm = t0 + (period - (tm - t0))
         # outside the knots, or reflected onto the first knot, whose side Ts then reads is the
         # pre side (the reflection flips Ts's evaluation side): its pre-value
         out[i] = not (t0 <= tm <= t1) or (reflected and tm == t0)

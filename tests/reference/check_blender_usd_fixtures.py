@@ -360,6 +360,26 @@ def usd_extrap_slope(knots, ex, pre):
 LOOPS = ("loopRepeat", "loopReset", "loopOscillate")
 
 
+def ts_hop(t, t0, t1, pre_mode, post_mode):
+    """Ts's extrapolating-loop hop into [t0, t1), in plain float64 as Ts does it (right-continuous
+    at every boundary): (mapped time, hop in periods, loop mode), or (t, 0, None) without a loop."""
+    is_pre = t < t0 and pre_mode in LOOPS
+    is_post = t >= t1 and post_mode in LOOPS
+    if t1 <= t0 or not (is_pre or is_post):
+        return t, 0, None
+    P = t1 - t0
+    frac = ((t0 - t) if is_pre else (t - t1)) / P
+    n = int(frac)
+    if not (is_pre and n == frac):
+        n += 1
+    hop = n if is_pre else -n
+    mode = pre_mode if is_pre else post_mode
+    t = t + hop * P
+    if mode == "loopOscillate" and hop % 2:
+        t = t0 + (P - (t - t0))
+    return t, hop, mode
+
+
 def usd_eval(case, t):
     u = case["usd"]
     knots = case["resolved"]
@@ -367,28 +387,14 @@ def usd_eval(case, t):
     t0, t1 = knots[0]["time"], knots[-1]["time"]
     location_pre = False
     off = 0.0
-    # extrapolating loops: hop into [t0, t1) (right-continuous at every boundary)
     if len(knots) > 1 and not (t0 <= t < t1):
-        is_pre = t < t0 and pre_ex["mode"] in LOOPS
-        is_post = t >= t1 and post_ex["mode"] in LOOPS
-        if is_pre or is_post:
-            mode = (pre_ex if is_pre else post_ex)["mode"]
-            P = t1 - t0
-            frac = ((t0 - t) if is_pre else (t - t1)) / P
-            n = int(frac)
-            if not (is_pre and n == frac):
-                n += 1
-            hop = n if is_pre else -n
-            t = t + hop * P
-            if mode == "loopRepeat":
-                # per-iteration offset: right-side values after, left-side (pre) values before
-                step = (
-                    (_pv(knots[-1]) - _pv(knots[0])) if is_pre else (knots[-1]["value"] - knots[0]["value"])
-                )
-                off = -hop * step
-            elif mode == "loopOscillate" and hop % 2:
-                t = t0 + (P - (t - t0))
-                location_pre = True
+        t, hop, mode = ts_hop(t, t0, t1, pre_ex["mode"], post_ex["mode"])
+        if mode == "loopRepeat":
+            # per-iteration offset: right-side values after, left-side (pre) values before
+            step = (_pv(knots[-1]) - _pv(knots[0])) if hop > 0 else (knots[-1]["value"] - knots[0]["value"])
+            off = -hop * step
+        elif mode == "loopOscillate" and hop % 2:
+            location_pre = True  # a reflected iteration reads the other side of a knot
     times = [k["time"] for k in knots]
     j = int(np.searchsorted(times, t, side="left"))
     if j < len(times) and times[j] == t:  # at a knot
