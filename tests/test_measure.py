@@ -1,0 +1,77 @@
+"""The honest-error measurement: the grid visits what a reader sees between samples."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import motioncurves as mc
+from motioncurves.measure import angle_deviation, dense_times, deviation
+from motioncurves.quaternion import QuaternionCurve, quaternion_keys
+
+
+def test_grid_has_every_break_eight_points_per_interval_and_one_sided_limits() -> None:
+    c = mc.Curve([mc.Key(0, 0.0), mc.Key(3, 1.0), mc.Key(10, 0.0)])
+    t = dense_times(c)
+    for k in (0.0, 3.0, 10.0):
+        assert k in t
+    inner = t[(t > 0) & (t < 3)]
+    assert len(inner) >= 8
+    assert inner.min() - 0 < 1e-6 and 3 - inner.max() < 1e-6
+
+
+def test_grid_reaches_two_periods_of_each_extrapolation_and_their_boundaries() -> None:
+    c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)], pre="oscillate", post="cycle")
+    t = dense_times(c)
+    assert t.min() <= -20 and t.max() >= 30
+    for b in (-20.0, -10.0, 20.0, 30.0):
+        assert b in t
+    counted = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)],
+                       post=mc.Extrapolation("cycle", count=5, beyond="linear"))
+    tc = dense_times(counted)
+    assert 60.0 in tc and tc.max() >= 70
+
+
+def test_an_error_between_samples_is_found() -> None:
+    """Two curves equal at every key but different between: the measurement sees it."""
+    a = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(1, 1.0, interp="linear"), mc.Key(2, 0.0)])
+    b = mc.Curve([mc.Key(0, 0.0, interp="bezier", tangent="flat"), mc.Key(1, 1.0, tangent="flat"),
+                  mc.Key(2, 0.0, tangent="flat")])
+    keys = np.array([0.0, 1.0, 2.0])
+    assert np.max(np.abs(a(keys) - b(keys))) == 0
+    d = deviation(a, b)
+    assert d.value > 0.09 and 0 < d.at < 2  # the true maximum is 0.0962
+
+
+def test_a_ramp_in_the_output_is_measured_inside_the_ramp() -> None:
+    """A jump replaced by a steep ramp: the output's own breaks put points inside the ramp."""
+    a = mc.Curve([mc.Key(0, 0.0, interp="constant"), mc.Key(1, 1.0, interp="constant"), mc.Key(2, 1.0)])
+    b = mc.Curve([mc.Key(0, 0.0, interp="constant"), mc.Key(1 - 1e-3, 0.0, interp="linear"),
+                  mc.Key(1, 1.0, interp="constant"), mc.Key(2, 1.0)])
+    d = deviation(a, b)
+    assert d.value > 0.8 and 1 - 1e-3 < d.at < 1
+
+
+def test_errors_in_the_extrapolation_count() -> None:
+    a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)], post="cycle")
+    b = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)], post="constant")
+    assert deviation(a, b).value > 0.5
+
+
+def test_nan_in_a_reader_counts_as_infinite() -> None:
+    a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    assert deviation(a, lambda t: np.where(np.asarray(t) > 5, np.nan, a(t))).value == np.inf
+
+
+def test_per_below_eight_is_refused() -> None:
+    with pytest.raises(ValueError, match="at least 8"):
+        dense_times(mc.Curve([mc.Key(0, 0.0), mc.Key(1, 1.0)]), per=4)
+
+
+def test_rotation_angle_on_the_dense_grid() -> None:
+    s = np.sqrt(0.5)
+    q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, s, s))]))
+    r = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, s, s))], interp="constant"))
+    d = angle_deviation(q, r)
+    assert abs(d.value - np.pi / 2) < 1e-6
+    assert angle_deviation(q, q).value < 1e-12
