@@ -140,7 +140,18 @@ def _vector(x: Any, n: int, ctx: _Ctx, field: str) -> tuple[float, ...]:
 
 
 def _meta(x: Any, ctx: _Ctx) -> dict[str, Any]:
-    return dict(_object(x, ctx, "meta", "meta"))
+    """Free-form data: any JSON, except numbers that cannot be written back (NaN, infinities)."""
+    obj = dict(_object(x, ctx, "meta", "meta"))
+    stack: list[tuple[Any, str]] = [(obj, "meta")]
+    while stack:  # iterative: meta may nest as deep as JSON allows
+        node, where = stack.pop()
+        if isinstance(node, float) and not math.isfinite(node):
+            raise ctx.error(f"meta must hold finite numbers, found {node!r}", where)
+        if isinstance(node, dict):
+            stack.extend((v, f"{where}.{k}") for k, v in node.items())
+        elif isinstance(node, list):
+            stack.extend((v, f"{where}[{i}]") for i, v in enumerate(node))
+    return obj
 
 
 # -------------------------------------------------------------------------------------------------
@@ -189,7 +200,10 @@ _NUMBER = (int, float)
 
 
 def _ok_number(x: Any) -> bool:
-    return x.__class__ in _NUMBER and math.isfinite(x)
+    try:
+        return x.__class__ in _NUMBER and math.isfinite(x)
+    except OverflowError:  # an integer beyond float64
+        return False
 
 
 def _fast_key(obj: Mapping[str, Any]) -> Key | None:
@@ -198,7 +212,10 @@ def _fast_key(obj: Mapping[str, Any]) -> Key | None:
     t, v = obj.get("t"), obj.get("v")
     if t.__class__ not in _NUMBER or v.__class__ not in _NUMBER or not obj.keys() <= _FAST_FIELDS:
         return None
-    t, v = float(t), float(v)
+    try:
+        t, v = float(t), float(v)
+    except OverflowError:  # an integer beyond float64: the full check names it
+        return None
     if not (math.isfinite(t) and math.isfinite(v)):
         return None
     interp = obj.get("interp", "bezier")
@@ -240,8 +257,11 @@ def _bulk_keys(raw: list[Any]) -> list[Key] | None:
     vs = [k.get("v") for k in raw]
     if not all(x.__class__ in _NUMBER for x in ts) or not all(x.__class__ in _NUMBER for x in vs):
         return None
-    t = np.array(ts, dtype=float)
-    v = np.array(vs, dtype=float)
+    try:
+        t = np.array(ts, dtype=float)
+        v = np.array(vs, dtype=float)
+    except OverflowError:  # an integer beyond float64: the key-by-key check names it
+        return None
     if not (np.isfinite(t).all() and np.isfinite(v).all()):
         return None
     interps = [k.get("interp", "bezier") for k in raw]
@@ -258,7 +278,12 @@ def _bulk_keys(raw: list[Any]) -> list[Key] | None:
             if not all(h.__class__ is list and len(h) == 2 for h in given):
                 return None
             flat = [x for h in given for x in h]
-            if not all(x.__class__ in _NUMBER for x in flat) or not np.isfinite(np.array(flat, dtype=float)).all():
+            if not all(x.__class__ in _NUMBER for x in flat):
+                return None
+            try:
+                if not np.isfinite(np.array(flat, dtype=float)).all():
+                    return None
+            except OverflowError:
                 return None
         if given and not all((h[0] <= 0) if side == "in" else (h[0] >= 0) for h in given):
             return None  # a handle pointing the wrong way
@@ -354,6 +379,8 @@ def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
         curve.piecewise  # noqa: B018 - compile now so that every error surfaces at load time
     except FormatError as e:
         raise e.within(file=ctx.file, channel=ctx.channel) from None
+    except OverflowError:
+        raise ctx.error("a number is too large for a float64") from None
     except ValueError as e:
         raise ctx.error(str(e)) from None
     return curve
@@ -517,6 +544,8 @@ def _loads(text: str | bytes, file: str | None) -> Clip:
         raise FormatError(f"not valid JSON: {e.msg} at line {e.lineno}, column {e.colno}", file=file) from None
     except RecursionError:
         raise FormatError("not valid JSON: nested too deeply", file=file) from None
+    except ValueError as e:  # an integer of more digits than Python converts (sys.get_int_max_str_digits)
+        raise FormatError(f"not valid JSON: {str(e).split(';')[0]}", file=file) from None
     return clip_from_dict(data, file=file)
 
 
