@@ -34,7 +34,7 @@ from starlette.websockets import WebSocketDisconnect  # noqa: E402
 import motioncurves as mc  # noqa: E402
 from motioncurves import format as fmt  # noqa: E402
 from motioncurves.editor import geometry, ops  # noqa: E402
-from motioncurves.editor.server import MAX_BODY, cookie_name, create_app  # noqa: E402
+from motioncurves.editor.server import MAX_BODY, create_app  # noqa: E402
 from motioncurves.editor.session import EditorSession, recovery_path  # noqa: E402
 from motioncurves.extrapolation import CONSTANT, CYCLE, CYCLE_OFFSET, EXTEND, LINEAR, OSCILLATE  # noqa: E402
 
@@ -83,20 +83,30 @@ def request(ws: Any, op: str, **payload: Any) -> dict[str, Any]:
 # -------------------------------------------------------------------------------------------------
 
 
-def test_page_needs_the_token(client: TestClient) -> None:
-    assert client.get("/").status_code == 403
-    assert client.get("/?token=wrong").status_code == 403
-    r = client.get(f"/?token={TOKEN}")
-    assert r.status_code == 200
-    assert r.headers["content-type"].startswith("text/html")
-    assert "<canvas" in r.text
-    assert not r.history  # answered directly, no redirect
-    assert cookie_name(TOKEN) in r.headers.get("set-cookie", "")
-    assert "httponly" in r.headers["set-cookie"].lower()
-    assert "samesite=strict" in r.headers["set-cookie"].lower()
-    # the cookie carries the token afterwards
-    assert client.get("/").status_code == 200
-    assert client.get("/static/js/main.js").status_code == 200
+def test_the_page_is_public_and_sets_no_cookie(client: TestClient) -> None:
+    """The page and the static files are the package's own files: they need no token, and no
+    response ever sets a cookie (a cookie would reach every other server on 127.0.0.1)."""
+    for path in ("/", f"/?token={TOKEN}", "/static/js/main.js", "/static/editor.css"):
+        r = client.get(path)
+        assert r.status_code == 200, path
+        assert "set-cookie" not in r.headers, path
+        assert not r.history  # answered directly, no redirect
+    r = client.get("/")
+    assert r.headers["content-type"].startswith("text/html") and "<canvas" in r.text
+    assert not client.cookies
+
+
+def test_the_document_needs_the_token(client: TestClient) -> None:
+    assert client.get("/document").status_code == 403
+    assert client.get("/document", headers={"authorization": "Bearer wrong"}).status_code == 403
+    assert client.get("/document?token=wrong").status_code == 403
+    for auth in (f"Bearer {TOKEN}", f"bearer {TOKEN}"):
+        r = client.get("/document", headers={"authorization": auth})
+        assert r.status_code == 200 and r.headers["content-type"] == "application/octet-stream"
+        assert "set-cookie" not in r.headers
+    assert client.get(f"/document?token={TOKEN}").status_code == 200  # for scripts
+    # a token in a cookie is not a token
+    assert client.get("/document", headers={"cookie": f"token={TOKEN}; mc_editor={TOKEN}"}).status_code == 403
 
 
 def test_security_headers(client: TestClient) -> None:
@@ -108,19 +118,22 @@ def test_security_headers(client: TestClient) -> None:
     assert r.headers["cache-control"] == "no-store"
 
 
-def test_every_path_needs_the_token(clip_file: Path) -> None:
+def test_every_other_path_needs_the_token(clip_file: Path) -> None:
     with TestClient(create_app(clip_file, TOKEN, port=PORT), base_url=BASE) as c:
-        for path in ("/", "/static/js/main.js", "/static/editor.css", "/document", "/nothing", "/ws",
-                     "/static/../server.py"):
+        for path in ("/document", "/nothing", "/ws", "/static/../server.py", "/index.html", "/document/",
+                     "/static", "/static/nothing.js"):
             assert c.get(path).status_code == 403, path
+        assert c.post("/", content=b"{}").status_code == 403
 
 
 def test_unknown_paths_are_404(client: TestClient) -> None:
     q = f"?token={TOKEN}"
     for path in ("/nothing", "/index.html", "/static/", "/static/nothing.js", "/static/../server.py",
                  "/static/%2e%2e/server.py", "/static/js/../../server.py", "/etc/passwd", "/static/index.html",
-                 "/favicon.ico", "/static/js/main.js/x"):
-        assert client.get(path + q).status_code == 404, path
+                 "/favicon.ico", "/static/js/main.js/x", "/document/", "/static", "/ws/"):
+        r = client.get(path + q, follow_redirects=False)
+        assert r.status_code == 404, path
+        assert "location" not in r.headers and TOKEN not in r.text, path
     r = client.get("/static/js/main.js" + q)
     assert r.status_code == 200
     assert r.headers["content-type"].startswith("text/javascript")
@@ -129,27 +142,43 @@ def test_unknown_paths_are_404(client: TestClient) -> None:
 
 def test_foreign_host_is_refused(clip_file: Path) -> None:
     app = create_app(clip_file, TOKEN, port=PORT)
+    # only the host the printed URL names: "localhost" may resolve to another address (::1) that
+    # another process holds, so the server never answers to it
     for base in ("http://evil.example:8765", "http://127.0.0.1:9999", "http://localhost.evil.example:8765",
-                 "http://127.0.0.2:8765"):
+                 "http://127.0.0.2:8765", f"http://localhost:{PORT}", f"http://[::1]:{PORT}", "http://127.0.0.1",
+                 f"http://0.0.0.0:{PORT}", f"http://127.1:{PORT}"):
         with TestClient(app, base_url=base) as c:
-            assert c.get(f"/?token={TOKEN}").status_code == 403, base
-    with TestClient(app, base_url=f"http://localhost:{PORT}") as c:
-        assert c.get(f"/?token={TOKEN}").status_code == 200
+            assert c.get("/").status_code == 403, base
+            assert c.get(f"/document?token={TOKEN}").status_code == 403, base
+    with TestClient(app, base_url=BASE) as c:
+        assert c.get("/").status_code == 200
 
 
 def test_foreign_origin_is_refused(client: TestClient) -> None:
-    q = f"/?token={TOKEN}"
+    q = f"/document?token={TOKEN}"
     for origin in ("http://evil.example", f"http://evil.example:{PORT}", "null", f"https://127.0.0.1:{PORT}",
-                   "http://127.0.0.1:1"):
+                   "http://127.0.0.1:1", f"http://localhost:{PORT}"):
         assert client.get(q, headers={"origin": origin}).status_code == 403, origin
+        assert client.get("/static/js/main.js", headers={"origin": origin}).status_code == 403, origin
     assert client.get(q, headers={"origin": BASE}).status_code == 200
     assert client.get(q, headers={"sec-fetch-site": "cross-site"}).status_code == 403
+    assert client.get("/static/js/main.js", headers={"sec-fetch-site": "cross-site"}).status_code == 403
+    # opening the printed URL from elsewhere (another page, the redirect file) is a navigation to /
+    nav = {"sec-fetch-site": "cross-site", "sec-fetch-mode": "navigate"}
+    assert client.get("/", headers=nav).status_code == 200
+    assert client.get(q, headers=nav).status_code == 403
 
 
 def test_request_bodies_are_limited(client: TestClient) -> None:
-    q = f"/?token={TOKEN}"
+    q = f"/document?token={TOKEN}"
     assert client.post(q, content=b"x" * (MAX_BODY + 1)).status_code == 413
     assert client.post(q, content=b"{}").status_code == 405
+
+    def chunks() -> Any:  # no Content-Length: the limit holds on the bytes received
+        for _ in range(MAX_BODY // 1024 + 2):
+            yield b"x" * 1024
+
+    assert client.post(q, content=chunks()).status_code == 413
 
 
 def test_websocket_needs_token_and_origin(client: TestClient) -> None:
@@ -159,12 +188,21 @@ def test_websocket_needs_token_and_origin(client: TestClient) -> None:
     with pytest.raises(WebSocketDisconnect):
         with client.websocket_connect(f"{WS}?token={TOKEN}", headers={"origin": "http://evil.example"}):
             pass
+    with pytest.raises(WebSocketDisconnect):
+        with client.websocket_connect(WS, headers=dict(ORIGIN), subprotocols=["motioncurves", "motioncurves.token.x"]):
+            pass
+    # the page's way: the token as a subprotocol beside the one the server selects
+    offer = ["motioncurves", f"motioncurves.token.{TOKEN}"]
+    with client.websocket_connect(WS, headers=dict(ORIGIN), subprotocols=offer) as ws:
+        assert ws.accepted_subprotocol == "motioncurves"
+        h, data = decode(ws.receive_bytes())
+        assert h["type"] == "hello" and h["document"] == "/document" and len(data) == 0
     with client.websocket_connect(f"{WS}?token={TOKEN}", headers=ORIGIN) as ws:
         h, data = decode(ws.receive_bytes())
         assert h["type"] == "hello" and h["document"] == "/document" and len(data) == 0
         version = h["version"]
     # the document it announces, over HTTP (with the token)
-    r = client.get(f"/document?token={TOKEN}")
+    r = client.get("/document", headers={"authorization": f"Bearer {TOKEN}"})
     assert r.status_code == 200 and r.headers["content-type"] == "application/octet-stream"
     h, data = decode(r.content)
     assert h["type"] == "document" and h["version"] == version
@@ -621,8 +659,8 @@ def test_edit_verb_prints_the_url_first(clip_file: Path) -> None:
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_src_env())
     try:
         line = proc.stdout.readline().strip() if proc.stdout else ""
-        assert line.startswith("http://127.0.0.1:") and "/?token=" in line, line
-        token = line.split("token=", 1)[1]
+        assert line.startswith("http://127.0.0.1:") and "/#token=" in line, line
+        base, token = line.split("#token=", 1)
         assert len(token) >= 32
         deadline = time.time() + 20
         while True:
@@ -634,10 +672,12 @@ def test_edit_verb_prints_the_url_first(clip_file: Path) -> None:
                 if time.time() > deadline:
                     raise
                 time.sleep(0.1)
-        bad = line.split("?")[0]
         with pytest.raises(urllib.error.HTTPError) as e:
-            urllib.request.urlopen(bad, timeout=5)
+            urllib.request.urlopen(base + "document", timeout=5)
         assert e.value.code == 403
+        req = urllib.request.Request(base + "document", headers={"Authorization": f"Bearer {token}"})
+        with urllib.request.urlopen(req, timeout=5) as r:
+            assert r.status == 200 and r.headers["content-type"] == "application/octet-stream"
     finally:
         proc.terminate()
         proc.wait(10)

@@ -3,38 +3,55 @@
 :func:`create_app` builds the app for one file and one secret token; :func:`serve` is what
 ``motioncurves edit`` runs. The browser gets one page (``/``), the bundled static files
 (``/static/...``), the document being edited (``/document``: every channel's draw model, in
-the binary frame described below) and one WebSocket (``/ws``) over which every edit travels. Server messages are
-binary frames: a little-endian uint32 header length, the JSON header, padding to 8 bytes, then
-float64 arrays (keys and Bézier segments of the channels the header describes, see
-:mod:`.geometry`). Browser messages are JSON text.
+the binary frame described below) and one WebSocket (``/ws``) over which every edit travels.
+Server messages are binary frames: a little-endian uint32 header length, the JSON header,
+padding to 8 bytes, then float64 arrays (keys and Bézier segments of the channels the header
+describes, see :mod:`.geometry`). Browser messages are JSON text.
 
-Security (see docs/editor.md): every HTTP request and WebSocket handshake needs the session's
-token (``?token=`` in the URL, or the cookie set by the first page load), a local ``Host``
-(127.0.0.1 or localhost on the server's port: no DNS rebinding) and, when an ``Origin`` is sent,
-the server's own origin; anything else is refused with 403. Unknown paths are 404, request bodies
-and WebSocket messages have size limits, and every document the browser sends is validated by the
-file loader before it can reach the clip, so the server never writes an invalid file.
+Security (see docs/editor.md, "Security"):
+
+* The token never travels in a cookie (browsers send cookies to every port of a host). The
+  printed URL carries it in its fragment (``/#token=...``, which browsers never send to any
+  server); the page keeps it (session storage, per origin) and presents it as
+  ``Authorization: Bearer <token>`` on ``/document`` and as the WebSocket subprotocol
+  ``motioncurves.token.<token>`` beside ``motioncurves`` (the one the server selects). Scripts may
+  also pass ``?token=``. The page and the static files are the package's public files and need no
+  token; every other path does (403 without it).
+* Only the Host the printed URL names is accepted (``127.0.0.1:PORT``: no DNS rebinding, and a
+  process squatting another address of "localhost" never receives the page's requests); an
+  ``Origin``, when sent, must be that origin; cross-site requests are refused (403).
+* Unknown paths are 404, never a redirect. Request bodies are limited on the bytes received
+  whatever their framing (413), and must arrive in time (408).
+* Nothing on the event loop waits for the session's lock; edits run in worker threads with a
+  time limit; each WebSocket client has a bounded send queue, and a client that falls behind is
+  dropped (its page reconnects and loads the document again). Sockets have header deadlines,
+  write-stall limits and a cap (:mod:`.connections`).
 """
 
 from __future__ import annotations
 
 import asyncio
+import collections
+import concurrent.futures
 import contextlib
 import gc
-import hashlib
 import json
+import logging
 import mimetypes
 import os
 import secrets
+import signal
 import socket
 import struct
 import sys
+import tempfile
 import threading
 import time
 import webbrowser
 from collections.abc import AsyncIterator, Callable
-from http.cookies import SimpleCookie
+from html import escape
 from importlib import resources
+from pathlib import Path
 from typing import Any
 from urllib.parse import parse_qs, urlsplit
 
@@ -47,16 +64,29 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from ..errors import FormatError
 from . import geometry
+from .connections import Limits, uvicorn_config
 from .ops import EditError
-from .session import EditorSession, Outcome
+from .session import EditorSession, Outcome, Ticket
+
+__all__ = ["Limits", "ServerThread", "bind", "create_app", "serve", "url_for", "uvicorn_config"]
 
 #: Largest request body accepted (the editor's HTTP routes take none).
-MAX_BODY = 64 * 1024
+MAX_BODY = Limits.max_body
 #: Largest WebSocket message accepted from the browser.
-MAX_MESSAGE = 32 * 1024 * 1024
+MAX_MESSAGE = Limits.max_message
 #: How often the file on disk is checked for changes (seconds).
 DISK_POLL = 1.0
-LOCAL_HOSTS = ("127.0.0.1", "localhost")
+#: The only host the server answers to (the printed URL's).
+HOST = "127.0.0.1"
+#: The WebSocket subprotocol the server selects; the page offers the token beside it.
+SUBPROTOCOL = "motioncurves"
+TOKEN_SUBPROTOCOL = "motioncurves.token."
+#: Longest request id echoed back.
+MAX_ID = 64
+#: Messages larger than this are parsed in a worker thread.
+PARSE_ASIDE = 64 * 1024
+
+log = logging.getLogger("motioncurves.editor")
 
 _SECURITY_HEADERS = {
     "x-content-type-options": "nosniff",
@@ -69,40 +99,43 @@ _SECURITY_HEADERS = {
 
 
 def _csp(port: int | None) -> str:
-    ws = " ".join(f"ws://{h}:{port}" for h in LOCAL_HOSTS) if port else "ws:"
+    ws = f"ws://{HOST}:{port}" if port else "ws:"
     return ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; font-src 'self'; "
             f"connect-src 'self' {ws}; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
 
 
-def cookie_name(token: str) -> str:
-    """The session cookie's name (distinct per token: cookies do not tell ports apart)."""
-    return "mc_editor_" + hashlib.sha256(token.encode()).hexdigest()[:12]
+# -------------------------------------------------------------------------------------------------
+# the guard: host, origin, token, bodies
+# -------------------------------------------------------------------------------------------------
 
 
-# -------------------------------------------------------------------------------------------------
-# the guard: host, origin, token, sizes
-# -------------------------------------------------------------------------------------------------
+def _public(scope: Scope, files: frozenset[str]) -> bool:
+    """The page and the bundled static files: the package's own public files, no token needed."""
+    if scope["type"] != "http" or scope.get("method") not in ("GET", "HEAD"):
+        return False
+    path = scope.get("path", "")
+    return path == "/" or path in files
 
 
 class Guard:
-    """ASGI middleware refusing (403) requests without the token or with a foreign Host/Origin,
-    and (413) oversized bodies."""
+    """ASGI middleware: 403 for a foreign Host or Origin, a cross-site request or a missing token
+    (on everything but the public files), 413/408 for request bodies too large or too slow."""
 
-    def __init__(self, app: ASGIApp, token: str, port: int | None) -> None:
+    def __init__(self, app: ASGIApp, token: str, port: int | None, limits: Limits,
+                 public: frozenset[str] = frozenset()) -> None:
         self.app = app
-        self.token = token
+        self.token = token.encode()
         self.port = port
-        self.cookie = cookie_name(token)
+        self.limits = limits
+        self.public = public
 
     def host_ok(self, host: str | None) -> bool:
         if not host:
             return False
-        name, _, port = host.rpartition(":") if host.count(":") == 1 else (host, "", "")
-        if name not in LOCAL_HOSTS:
-            return False
         if self.port is None:
-            return True
-        return port == str(self.port)
+            name, _, port = host.partition(":")
+            return name == HOST and (not port or port.isdigit())
+        return host == f"{HOST}:{self.port}"
 
     def origin_ok(self, origin: str) -> bool:
         parts = urlsplit(origin)
@@ -110,22 +143,18 @@ class Guard:
             return False
         return self.host_ok(parts.netloc)
 
-    def token_of(self, scope: Scope, headers: dict[str, str]) -> bool:
+    def _match(self, candidate: str) -> bool:
+        return secrets.compare_digest(candidate.encode("utf-8", "replace"), self.token)
+
+    def token_ok(self, scope: Scope, headers: dict[str, str]) -> bool:
+        auth = headers.get("authorization", "")
+        if auth[:7].lower() == "bearer " and self._match(auth[7:].strip()):
+            return True
+        for proto in scope.get("subprotocols", ()) if scope["type"] == "websocket" else ():
+            if proto.startswith(TOKEN_SUBPROTOCOL) and self._match(proto[len(TOKEN_SUBPROTOCOL):]):
+                return True
         qs = parse_qs(scope.get("query_string", b"").decode("latin-1"))
-        for t in qs.get("token", []):
-            if secrets.compare_digest(t.encode(), self.token.encode()):
-                return True
-        raw = headers.get("cookie")
-        if raw:
-            jar: SimpleCookie = SimpleCookie()
-            try:
-                jar.load(raw)
-            except Exception:  # noqa: BLE001 - a malformed cookie header is just no cookie
-                return False
-            morsel = jar.get(self.cookie)
-            if morsel is not None and secrets.compare_digest(morsel.value.encode(), self.token.encode()):
-                return True
-        return False
+        return any(self._match(t) for t in qs.get("token", []))
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] not in ("http", "websocket"):
@@ -134,33 +163,77 @@ class Guard:
         headers: dict[str, str] = {}
         for k, v in scope.get("headers", []):
             name = k.decode("latin-1").lower()
-            if name in headers:  # a repeated Host or Origin is suspicious: refuse
-                if name in ("host", "origin"):
+            if name in headers:  # a repeated Host, Origin or Authorization is suspicious: refuse
+                if name in ("host", "origin", "authorization"):
                     await self._deny(scope, send, 403, "forbidden")
                     return
                 headers[name] += "; " + v.decode("latin-1")
             else:
                 headers[name] = v.decode("latin-1")
         if not self.host_ok(headers.get("host")):
-            await self._deny(scope, send, 403, "forbidden: not a local host")
+            where = f"http://{HOST}:{self.port}/" if self.port else f"http://{HOST}/"
+            await self._deny(scope, send, 403, f"forbidden: this editor answers at {where} only")
             return
         origin = headers.get("origin")
         if origin is not None and not self.origin_ok(origin):
             await self._deny(scope, send, 403, "forbidden: foreign origin")
             return
-        if headers.get("sec-fetch-site") == "cross-site":
+        public = _public(scope, self.public)
+        site = headers.get("sec-fetch-site")
+        navigation = public and scope["path"] == "/" and headers.get("sec-fetch-mode") == "navigate"
+        if site == "cross-site" and not navigation:
+            # (opening the printed URL from another page or a file is a top-level navigation to /)
             await self._deny(scope, send, 403, "forbidden: cross-site request")
             return
-        if not self.token_of(scope, headers):
+        if not public and not self.token_ok(scope, headers):
             await self._deny(scope, send, 403, "forbidden: this editor session needs its token")
             return
         if scope["type"] == "http":
-            length = headers.get("content-length")
-            if length is not None and (not length.isdigit() or int(length) > MAX_BODY):
-                await self._deny(scope, send, 413, "request too large")
+            replay = await self._read_body(scope, receive, send, headers)
+            if replay is None:
                 return
-            receive = _limited(receive, MAX_BODY)
+            receive = replay
         await self.app(scope, receive, self._with_headers(send))
+
+    async def _read_body(self, scope: Scope, receive: Receive, send: Send,
+                         headers: dict[str, str]) -> Receive | None:
+        """Read the whole request body (any framing: Content-Length or chunked) before the app
+        runs, counting the bytes received: 413 beyond the limit, 408 when too slow."""
+        limit = self.limits.max_body
+        length = headers.get("content-length")
+        if length is not None and (not length.isdigit() or int(length) > limit):
+            await self._deny(scope, send, 413, "request too large", close=True)
+            return None
+        body = bytearray()
+        deadline = time.monotonic() + self.limits.body_timeout
+        first: Message | None = None
+        while True:
+            try:
+                message = await asyncio.wait_for(receive(), max(deadline - time.monotonic(), 0.0))
+            except TimeoutError:
+                await self._deny(scope, send, 408, "request body too slow", close=True)
+                return None
+            if message["type"] != "http.request":
+                first = message  # the client went away
+                break
+            body += message.get("body", b"")
+            if len(body) > limit:
+                await self._deny(scope, send, 413, "request too large", close=True)
+                return None
+            if not message.get("more_body", False):
+                break
+        sent = False
+
+        async def replay() -> Message:
+            nonlocal sent
+            if first is not None:
+                return first
+            if not sent:
+                sent = True
+                return {"type": "http.request", "body": bytes(body), "more_body": False}
+            return await receive()
+
+        return replay
 
     def _with_headers(self, send: Send) -> Send:
         csp = _csp(self.port)
@@ -178,32 +251,18 @@ class Guard:
 
         return wrapped
 
-    async def _deny(self, scope: Scope, send: Send, status: int, text: str) -> None:
+    async def _deny(self, scope: Scope, send: Send, status: int, text: str, close: bool = False) -> None:
         if scope["type"] == "websocket":
             # closing before accepting makes the server answer the handshake with 403
             await send({"type": "websocket.close", "code": 1008})
             return
         body = (text + "\n").encode()
-        await send({"type": "http.response.start", "status": status,
-                    "headers": [(b"content-type", b"text/plain; charset=utf-8"),
-                                (b"content-length", str(len(body)).encode()),
-                                *((k.encode(), v.encode()) for k, v in _SECURITY_HEADERS.items())]})
+        hdrs = [(b"content-type", b"text/plain; charset=utf-8"), (b"content-length", str(len(body)).encode()),
+                *((k.encode(), v.encode()) for k, v in _SECURITY_HEADERS.items())]
+        if close:
+            hdrs.append((b"connection", b"close"))
+        await send({"type": "http.response.start", "status": status, "headers": hdrs})
         await send({"type": "http.response.body", "body": body})
-
-
-def _limited(receive: Receive, limit: int) -> Receive:
-    seen = 0
-
-    async def wrapped() -> Message:
-        nonlocal seen
-        message = await receive()
-        if message["type"] == "http.request":
-            seen += len(message.get("body", b""))
-            if seen > limit:
-                raise ValueError("request body too large")
-        return message
-
-    return wrapped
 
 
 # -------------------------------------------------------------------------------------------------
@@ -251,20 +310,88 @@ def _channels_header(models: list[geometry.ChannelModel]) -> tuple[list[dict[str
     return geometry.pack(models)
 
 
+class Client:
+    """One connected browser: its WebSocket and a bounded queue of messages for it, sent by its
+    own task, so that a client that does not read holds up nobody else. A client whose queue
+    overflows, or whose oldest message cannot be sent within the write limit, is dropped: its
+    socket is cut (the page reconnects and loads the document again)."""
+
+    def __init__(self, ws: WebSocket, limits: Limits) -> None:
+        self.ws = ws
+        self.limits = limits
+        self.queue: collections.deque[bytes] = collections.deque()
+        self.queued = 0
+        self.ready = asyncio.Event()
+        self.dropped: str | None = None
+        self.sent = 0
+        self.reader: asyncio.Task[Any] | None = None
+        self.sender = asyncio.create_task(self._send_loop())
+        ext = ws.scope.get("extensions") or {}
+        self._abort: Callable[[], None] | None = (ext.get("motioncurves.transport") or {}).get("abort")
+
+    def send(self, payload: bytes) -> None:
+        """Queue ``payload`` (never waits); drop the client when it is too far behind."""
+        if self.dropped:
+            return
+        if self.queue and (len(self.queue) >= self.limits.send_queue_frames
+                           or self.queued + len(payload) > self.limits.send_queue_bytes):
+            self.drop("too far behind")
+            return
+        self.queue.append(payload)
+        self.queued += len(payload)
+        self.ready.set()
+
+    async def _send_loop(self) -> None:
+        try:
+            while True:
+                await self.ready.wait()
+                while self.queue:
+                    payload = self.queue.popleft()
+                    self.queued -= len(payload)
+                    try:
+                        await asyncio.wait_for(self.ws.send_bytes(payload), self.limits.write_timeout)
+                    except TimeoutError:
+                        self.drop("stopped reading")
+                        return
+                    except Exception:  # noqa: BLE001 - a closed tab
+                        self.drop("gone")
+                        return
+                    self.sent += 1
+                self.ready.clear()
+        except asyncio.CancelledError:
+            pass
+
+    def drop(self, reason: str) -> None:
+        if self.dropped:
+            return
+        self.dropped = reason
+        self.queue.clear()
+        self.queued = 0
+        if self._abort is not None:
+            self._abort()
+        if self.reader is not None and self.reader is not asyncio.current_task():
+            self.reader.cancel()
+        if self.sender is not asyncio.current_task():
+            self.sender.cancel()
+
+    def close(self) -> None:
+        if self.sender is not asyncio.current_task():
+            self.sender.cancel()
+
+
 class Hub:
     """The connected browsers of one session (edits made in one tab show in the others)."""
 
     def __init__(self) -> None:
-        self.clients: set[WebSocket] = set()
+        self.clients: set[Client] = set()
 
-    async def broadcast(self, payload: bytes, skip: WebSocket | None = None) -> None:
-        for ws in list(self.clients):
-            if ws is skip:
-                continue
-            try:
-                await ws.send_bytes(payload)
-            except Exception:  # noqa: BLE001 - a closed tab
-                self.clients.discard(ws)
+    def broadcast(self, payload: bytes, skip: Client | None = None) -> None:
+        """Queue ``payload`` for every client but ``skip`` (never waits for any of them)."""
+        for c in list(self.clients):
+            if c is not skip:
+                c.send(payload)
+                if c.dropped:
+                    self.clients.discard(c)
 
 
 class ReportCache:
@@ -313,15 +440,47 @@ def _flag(f: dict[str, Any]) -> dict[str, Any]:
             "message": str(f.get("detail", "")), "severity": "error" if kind == "discontinuity" else "warning"}
 
 
-class Protocol:
-    """Handles the messages of one session's WebSockets."""
 
-    def __init__(self, session: EditorSession) -> None:
+
+class Protocol:
+    """Handles the messages of one session's WebSockets.
+
+    Session work runs in worker threads (``pool``); the event loop only parses small messages,
+    queues replies and never waits for the session's lock. Previews and commits have a time
+    limit: past it the client gets an error and the edit, when it finishes, is not committed.
+    """
+
+    def __init__(self, session: EditorSession, limits: Limits | None = None) -> None:
         self.session = session
+        self.limits = limits or Limits()
         self.hub = Hub()
         self.reports = ReportCache()
         self.warmed = False
-        self._tasks: set[asyncio.Task[None]] = set()
+        self.pool = concurrent.futures.ThreadPoolExecutor(max_workers=4, thread_name_prefix="editor-session")
+        self.report_pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="editor-report")
+        self._doc: tuple[int, bytes] | None = None
+        self._doc_lock: asyncio.Lock | None = None
+        self._report: tuple[Any, asyncio.Future[Any]] | None = None
+
+    async def _call(self, fn: Callable[..., Any], *args: Any, pool: Any = None) -> Any:
+        loop = asyncio.get_running_loop()
+        return await loop.run_in_executor(pool or self.pool, fn, *args)
+
+    async def _limited(self, fn: Callable[[Ticket], Any]) -> Any:
+        """Run ``fn(ticket)`` in a worker thread; past the time limit, abandon it (an edit that
+        has not committed yet then never does) and raise :class:`EditError`."""
+        ticket = Ticket()
+        loop = asyncio.get_running_loop()
+        fut = loop.run_in_executor(self.pool, fn, ticket)
+        limit = self.limits.edit_time_limit
+        try:
+            return await asyncio.wait_for(asyncio.shield(fut), limit)
+        except TimeoutError:
+            if ticket.abandon():
+                fut.add_done_callback(lambda f: f.cancelled() or f.exception())  # collect it quietly
+                raise EditError(f"the edit took longer than {limit:g} s and was abandoned; "
+                                "nothing was changed") from None
+            return await fut  # it committed just in time: its result stands
 
     def hello(self, kind: str = "hello") -> bytes:
         """The whole document: every channel's draw model (the page's ``/document``, a ``reset``)."""
@@ -332,13 +491,26 @@ class Protocol:
                       "state": s.state(), "version": s.revision}
         return frame(header, data)
 
+    async def document(self) -> bytes:
+        """The ``/document`` frame, built once per revision however many ask for it."""
+        if self._doc_lock is None:
+            self._doc_lock = asyncio.Lock()
+        async with self._doc_lock:
+            hit = self._doc
+            if hit is not None and hit[0] == self.session.revision:
+                return hit[1]
+            rev = self.session.revision
+            payload = await self._call(self.hello, "document")
+            self._doc = (rev, payload)
+            return payload
+
     def greeting(self) -> bytes:
         """What a new WebSocket gets first: the state, and where to fetch the document. The
         document travels over HTTP (``GET /document``): the page starts fetching it while the
-        socket connects, and megabytes of channel data stay off the message channel."""
+        socket connects, and megabytes of channel data stay off the message channel. Never
+        waits for the session's lock."""
         s = self.session
-        with s.lock:
-            return frame({"type": "hello", "document": "/document", "version": s.revision, "state": s.state()})
+        return frame({"type": "hello", "document": "/document", "version": s.revision, "state": s.state()})
 
     def outcome_frame(self, kind: str, out: Outcome, msg_id: Any = None, preview_clip: Any = None,
                       extra: dict[str, Any] | None = None) -> bytes:
@@ -368,18 +540,25 @@ class Protocol:
         return frame(header, data)
 
     def error_frame(self, msg_id: Any, message: str, code: str = "error") -> bytes:
+        """An error reply (never waits for the session's lock)."""
         return frame({"type": "reply", "id": msg_id, "ok": False, "error": message, "code": code,
                       "state": self.session.state()})
 
     async def run(self, ws: WebSocket) -> None:
-        await ws.accept()
-        self.hub.clients.add(ws)
+        if len(self.hub.clients) >= self.limits.max_clients:
+            await ws.close(code=1013)  # before accepting: the handshake is refused
+            return
+        offered = ws.scope.get("subprotocols") or []
+        await ws.accept(subprotocol=SUBPROTOCOL if SUBPROTOCOL in offered else None)
+        client = Client(ws, self.limits)
+        client.reader = asyncio.current_task()
+        self.hub.clients.add(client)
         try:
-            await ws.send_bytes(self.greeting())
+            client.send(self.greeting())
             if not self.warmed:
                 self.warmed = True
                 threading.Thread(target=self.session.warm_fragments, daemon=True, name="editor-warm-up").start()
-            while True:
+            while not client.dropped:
                 message = await ws.receive()
                 if message["type"] == "websocket.disconnect":
                     break
@@ -387,97 +566,139 @@ class Protocol:
                 if text is None:
                     await ws.close(code=1003)
                     break
-                if len(text) > MAX_MESSAGE:
+                if len(text) > self.limits.max_message:
                     await ws.close(code=1009)
                     break
-                await self.handle(ws, text)
-        except WebSocketDisconnect:
+                await self.handle(client, text)
+        except (WebSocketDisconnect, asyncio.CancelledError):
             pass
         finally:
-            self.hub.clients.discard(ws)
+            self.hub.clients.discard(client)
+            client.close()
 
-    async def handle(self, ws: WebSocket, text: str) -> None:
+    async def handle(self, client: Client, text: str) -> None:
         try:
-            msg = json.loads(text)
+            msg = json.loads(text) if len(text) <= PARSE_ASIDE else await self._call(json.loads, text)
         except (ValueError, RecursionError):
-            await ws.send_bytes(self.error_frame(None, "not valid JSON"))
+            client.send(self.error_frame(None, "not valid JSON"))
             return
         if not isinstance(msg, dict):
-            await ws.send_bytes(self.error_frame(None, "a message must be an object"))
+            client.send(self.error_frame(None, "a message must be an object"))
             return
         msg_id = msg.get("id")
-        if not isinstance(msg_id, (int, str, type(None))):
+        if isinstance(msg_id, bool) or not isinstance(msg_id, (int, str, type(None))) or (
+                isinstance(msg_id, str) and len(msg_id) > MAX_ID) or (
+                isinstance(msg_id, int) and abs(msg_id) > 2**53):
             msg_id = None
         op = msg.get("op")
-        s = self.session
         try:
-            if op == "hello":
-                await ws.send_bytes(await asyncio.to_thread(self.hello))
-            elif op == "preview":
-                out, clip = await asyncio.to_thread(s.preview, msg.get("edit"))
-                await ws.send_bytes(await asyncio.to_thread(self.outcome_frame, "reply", out, msg_id, clip,
-                                                            {"preview": True}))
-            elif op in ("commit", "undo", "redo", "restore_recovery"):
-                if op == "commit":
-                    out = await asyncio.to_thread(s.commit, msg.get("edit"), msg.get("sel"))
-                elif op == "undo":
-                    out = await asyncio.to_thread(s.undo)
-                elif op == "redo":
-                    out = await asyncio.to_thread(s.redo)
-                else:
-                    out = await asyncio.to_thread(s.restore_recovery, msg.get("sel"))
-                await ws.send_bytes(await asyncio.to_thread(self.outcome_frame, "reply", out, msg_id))
-                others = await asyncio.to_thread(self.outcome_frame, "update", Outcome(out.changed, out.removed,
-                                                                                       out.order_changed))
-                await self.hub.broadcast(others, skip=ws)
-            elif op == "revert":
-                names = msg.get("channels")
-                if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
-                    raise EditError("channels must be a list of names")
-                out = Outcome([n for n in names if n in s.clip.channels])
-                await ws.send_bytes(await asyncio.to_thread(self.outcome_frame, "reply", out, msg_id))
-            elif op == "save":
-                out = await asyncio.to_thread(s.save, bool(msg.get("force", False)))
-                await ws.send_bytes(self.outcome_frame("reply", out, msg_id))
-                await self.hub.broadcast(frame({"type": "state", "state": s.state()}), skip=ws)
-            elif op == "reload":
-                await asyncio.to_thread(s.reload)
-                payload = await asyncio.to_thread(self.hello, "reset")
-                await ws.send_bytes(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
-                await self.hub.broadcast(payload)
-            elif op == "discard_recovery":
-                await asyncio.to_thread(s.discard_recovery)
-                await ws.send_bytes(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
-            elif op == "report":
-                # analysed aside, so that previews and edits are not queued behind it
-                task = asyncio.create_task(self.send_report(ws, msg_id))
-                self._tasks.add(task)
-                task.add_done_callback(self._tasks.discard)
-            elif op == "state":
-                await ws.send_bytes(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
-            else:
-                raise EditError(f"unknown request {op!r}")
-        except EditError as e:
-            await ws.send_bytes(self.error_frame(msg_id, str(e)))
-        except FormatError as e:
-            await ws.send_bytes(self.error_frame(msg_id, str(e)))
+            await self._dispatch(client, op, msg, msg_id)
+        except (EditError, FormatError) as e:
+            client.send(self.error_frame(msg_id, str(e)))
+        except Exception as e:  # noqa: BLE001 - a bug must not cost the user the connection
+            log.exception("editor request %r failed", op)
+            client.send(self.error_frame(msg_id, f"internal error ({type(e).__name__}: {e}); nothing was changed",
+                                         "internal"))
 
-    async def send_report(self, ws: WebSocket, msg_id: Any) -> None:
+    async def _dispatch(self, client: Client, op: Any, msg: dict[str, Any], msg_id: Any) -> None:
+        s = self.session
+        if op == "hello":
+            client.send(await self._call(self.hello))
+        elif op == "preview":
+            edit = msg.get("edit")
+
+            def preview(ticket: Ticket) -> bytes:
+                out, clip = s.preview(edit)
+                return self.outcome_frame("reply", out, msg_id, clip, {"preview": True})
+
+            client.send(await self._limited(preview))
+        elif op == "commit":
+            edit, sel = msg.get("edit"), msg.get("sel")
+
+            def commit(ticket: Ticket) -> tuple[bytes, bytes]:
+                out = s.commit(edit, sel, ticket=ticket)
+                return self._replies(out, msg_id)
+
+            reply, update = await self._limited(commit)
+            client.send(reply)
+            self.hub.broadcast(update, skip=client)
+        elif op in ("undo", "redo", "restore_recovery"):
+            def change() -> tuple[bytes, bytes]:
+                if op == "undo":
+                    out = s.undo()
+                elif op == "redo":
+                    out = s.redo()
+                else:
+                    out = s.restore_recovery(msg.get("sel"))
+                return self._replies(out, msg_id)
+
+            reply, update = await self._call(change)
+            client.send(reply)
+            self.hub.broadcast(update, skip=client)
+        elif op == "revert":
+            names = msg.get("channels")
+            if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
+                raise EditError("channels must be a list of names")
+            chans = s.clip.channels
+            out = Outcome([n for n in dict.fromkeys(names) if n in chans])
+            client.send(await self._call(self.outcome_frame, "reply", out, msg_id))
+        elif op == "save":
+            force = bool(msg.get("force", False))
+
+            def save() -> bytes:
+                return self.outcome_frame("reply", s.save(force), msg_id)
+
+            client.send(await self._call(save))
+            self.hub.broadcast(frame({"type": "state", "state": s.state()}), skip=client)
+        elif op == "reload":
+            await self._call(s.reload)
+            payload = await self._call(self.hello, "reset")
+            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
+            self.hub.broadcast(payload)
+        elif op == "discard_recovery":
+            await self._call(s.discard_recovery)
+            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
+        elif op == "report":
+            # analysed aside, so that previews and edits are not queued behind it; one analysis
+            # at a time, shared by every request for the same clip
+            asyncio.create_task(self.send_report(client, msg_id))
+        elif op == "state":
+            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
+        else:
+            raise EditError(f"unknown request {str(op)[:MAX_ID]!r}")
+
+    def _replies(self, out: Outcome, msg_id: Any) -> tuple[bytes, bytes]:
+        """The reply to the editing client and the update for the others (in a worker thread)."""
+        reply = self.outcome_frame("reply", out, msg_id)
+        update = self.outcome_frame("update", Outcome(out.changed, out.removed, out.order_changed))
+        return reply, update
+
+    async def send_report(self, client: Client, msg_id: Any) -> None:
         clip = self.session.clip
-        spans = await asyncio.to_thread(self.reports.compute, clip)
+        if self._report is None or self._report[0] is not clip:
+            loop = asyncio.get_running_loop()
+            self._report = (clip, loop.run_in_executor(self.report_pool, self.reports.compute, clip))
+        fut = self._report[1]
         with contextlib.suppress(Exception):
-            await ws.send_bytes(frame({"type": "reply", "id": msg_id, "ok": True, "report": spans,
-                                       "available": spans is not None}))
+            spans = await asyncio.shield(fut)
+            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "report": spans,
+                               "available": spans is not None}))
 
     async def watch_disk(self) -> None:
         while True:
             await asyncio.sleep(DISK_POLL)
             try:
-                changed = await asyncio.to_thread(self.session.check_disk)
+                changed = await self._call(self.session.check_disk)
             except OSError:
                 continue
             if changed:
-                await self.hub.broadcast(frame({"type": "state", "state": self.session.state()}))
+                self.hub.broadcast(frame({"type": "state", "state": self.session.state()}))
+
+    def shutdown(self) -> None:
+        for c in list(self.hub.clients):
+            c.close()
+        self.pool.shutdown(wait=False, cancel_futures=True)
+        self.report_pool.shutdown(wait=False, cancel_futures=True)
 
 
 # -------------------------------------------------------------------------------------------------
@@ -486,23 +707,22 @@ class Protocol:
 
 
 def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port: int | None = None,
-               on_ready: Callable[[], None] | None = None) -> ASGIApp:
+               on_ready: Callable[[], None] | None = None, limits: Limits | None = None) -> Guard:
     """The editor's ASGI app for one file and one secret token.
 
-    ``port`` (when known) pins the accepted Host and Origin to that port; ``on_ready`` runs once
-    the server has started (the CLI opens the browser there).
+    ``port`` (when known) pins the accepted Host and Origin to ``127.0.0.1:port``; ``on_ready``
+    runs once the server has started (the CLI opens the browser there); ``limits`` are the
+    server's sizes and timeouts (:class:`.connections.Limits`; :func:`uvicorn_config` reads them
+    from the app).
     """
+    limits = limits or Limits()
     session = path if isinstance(path, EditorSession) else EditorSession(path)
     files = static_files()
     index = files.pop("/static/index.html")[0]
-    proto = Protocol(session)
-    cname = cookie_name(token)
+    proto = Protocol(session, limits)
 
     async def page(request: Request) -> Response:
-        resp = Response(index, media_type="text/html; charset=utf-8")
-        if request.query_params.get("token"):
-            resp.set_cookie(cname, token, httponly=True, samesite="strict", path="/")
-        return resp
+        return Response(index, media_type="text/html; charset=utf-8")
 
     async def static(request: Request) -> Response:
         hit = files.get(request.url.path)
@@ -511,7 +731,7 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
         return Response(hit[0], media_type=hit[1])
 
     async def document(request: Request) -> Response:
-        return Response(await asyncio.to_thread(proto.hello, "document"), media_type="application/octet-stream")
+        return Response(await proto.document(), media_type="application/octet-stream")
 
     async def ws_endpoint(ws: WebSocket) -> None:
         await proto.run(ws)
@@ -532,6 +752,7 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
             task.cancel()
             with contextlib.suppress(asyncio.CancelledError, Exception):
                 await task
+            proto.shutdown()
 
     app = Starlette(
         routes=[Route("/", page, methods=["GET", "HEAD"]),
@@ -541,9 +762,13 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
         exception_handlers={404: not_found},
         lifespan=lifespan,
     )
+    app.router.redirect_slashes = False  # "/document/" is 404, never a redirect repeating the URL
     app.state.session = session
     app.state.protocol = proto
-    return Guard(app, token, port)
+    guard = Guard(app, token, port, limits, frozenset(files))
+    guard.session = session  # type: ignore[attr-defined]
+    guard.protocol = proto  # type: ignore[attr-defined]
+    return guard
 
 
 # -------------------------------------------------------------------------------------------------
@@ -556,33 +781,25 @@ def bind(port: int = 0) -> socket.socket:
     sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
     sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
     try:
-        sock.bind(("127.0.0.1", port))
+        sock.bind((HOST, port))
     except OSError:
         sock.close()
         raise
-    sock.listen(64)
+    sock.listen(Limits.max_connections)
     return sock
-
-
-def uvicorn_config(app: ASGIApp, log_level: str = "warning") -> Any:
-    import uvicorn
-
-    # no permessage-deflate: compressing megabytes of float64 costs more than sending them locally
-    return uvicorn.Config(app, log_level=log_level, ws="websockets-sansio", ws_max_size=MAX_MESSAGE,
-                          ws_per_message_deflate=False,
-                          lifespan="on", server_header=False, date_header=False, access_log=False,
-                          h11_max_incomplete_event_size=64 * 1024)
 
 
 class ServerThread:
     """uvicorn serving ``app`` on ``sock`` in a background thread (tests, benchmarks)."""
 
-    def __init__(self, app: ASGIApp, sock: socket.socket) -> None:
+    def __init__(self, app: ASGIApp, sock: socket.socket, limits: Limits | None = None) -> None:
         import uvicorn
 
         self.sock = sock
         self.port = sock.getsockname()[1]
-        self.server = uvicorn.Server(uvicorn_config(app))
+        self.config = uvicorn_config(app, limits)
+        self.policy = self.config.connection_policy
+        self.server = uvicorn.Server(self.config)
         self.thread = threading.Thread(target=self.server.run, kwargs={"sockets": [sock]}, daemon=True)
 
     def start(self, timeout: float = 10.0) -> ServerThread:
@@ -602,11 +819,32 @@ class ServerThread:
 
 
 def url_for(port: int, token: str) -> str:
-    return f"http://127.0.0.1:{port}/?token={token}"
+    """The editor's URL: the token in the fragment, which browsers never send to any server."""
+    return f"http://{HOST}:{port}/#token={token}"
+
+
+def redirect_file(url: str) -> Path:
+    """A temporary HTML file, readable by the user only (0600), that sends the browser on to
+    ``url``: the browser is started on this file, so the token never appears on a command line
+    (``/proc/PID/cmdline`` is world-readable)."""
+    fd, name = tempfile.mkstemp(prefix="motioncurves-edit-", suffix=".html")
+    link = escape(url, quote=True)
+    text = ("<!doctype html>\n<html><head><meta charset=\"utf-8\">"
+            f"<meta http-equiv=\"refresh\" content=\"0;url={link}\">"
+            "<meta name=\"referrer\" content=\"no-referrer\"><title>motioncurves editor</title></head>\n"
+            f"<body><p>Opening the editor: <a href=\"{link}\" rel=\"noreferrer\">{escape(url.split('#')[0])}</a>"
+            "</p></body></html>\n")
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        f.write(text)
+    return Path(name)
 
 
 def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = True) -> int:
-    """Run the editor on ``file`` until interrupted (``motioncurves edit``). Prints the URL first."""
+    """Run the editor on ``file`` until interrupted (``motioncurves edit``). Prints the URL first.
+
+    Ctrl+C and SIGTERM both stop it cleanly; either way it says where unsaved changes are kept
+    (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number.
+    """
     import uvicorn
 
     session = EditorSession(file)
@@ -617,10 +855,13 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
     token = secrets.token_urlsafe(32)
     actual = sock.getsockname()[1]
     url = url_for(actual, token)
+    opened: list[Path] = []
 
     def ready() -> None:
         if open_browser:
-            threading.Thread(target=webbrowser.open, args=(url,), daemon=True).start()
+            path = redirect_file(url)
+            opened.append(path)
+            threading.Thread(target=webbrowser.open, args=(path.as_uri(),), daemon=True).start()
 
     app = create_app(session, token, port=actual, on_ready=ready)
     sys.stdout.write(url + "\n")
@@ -629,10 +870,28 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
         print(f"motioncurves edit: unsaved edits from an earlier session were found "
               f"({session.recovery_file.name}); the editor offers to restore them", file=sys.stderr)
     server = uvicorn.Server(uvicorn_config(app))
+    stopped_by: list[int] = []
+    previous = signal.getsignal(signal.SIGTERM)
+    # uvicorn stops on SIGTERM, then raises it again with the handler it found: let that be this
+    # one (record it) rather than the default, which would end the process before it says where
+    # the unsaved changes are
+    signal.signal(signal.SIGTERM, lambda sig, frm: stopped_by.append(sig))
     try:
         server.run(sockets=[sock])
+    except KeyboardInterrupt:
+        stopped_by.append(signal.SIGINT)
     finally:
+        signal.signal(signal.SIGTERM, previous)
         sock.close()
-    if session.dirty:
-        print(f"motioncurves edit: unsaved changes are kept in {session.recovery_file}", file=sys.stderr)
+        for path in opened:
+            with contextlib.suppress(OSError):
+                path.unlink()
+    kept = session.keep_recovery()
+    if kept is not None:
+        print(f"motioncurves edit: unsaved changes are kept in {kept}", file=sys.stderr)
+    elif session.dirty:
+        print("motioncurves edit: unsaved changes could not be kept (the recovery copy cannot be written)",
+              file=sys.stderr)
+    if stopped_by:
+        return 128 + stopped_by[0]
     return 0

@@ -75,7 +75,7 @@ export class App {
   // -- messages ------------------------------------------------------------------------------
   // The document (every channel's draw model) comes over HTTP, in the same binary frame format.
   async fetchDocument() {
-    const r = await fetch("/document", { credentials: "same-origin", cache: "no-store" });
+    const r = await this.wire.get("/document");
     if (!r.ok) throw new Error(`the editor server refused the document (${r.status})`);
     const msg = decodeFrame(await r.arrayBuffer());
     msg.received = performance.now();

@@ -1,12 +1,12 @@
-// Bootstrap: take the session token from the URL (then drop it from the address bar; a cookie
-// carries it from now on), connect, and expose a small API for tests and benchmarks.
+// Bootstrap: take the session token from the URL (then drop it from the address bar; the tab's
+// session storage keeps it for reloads, see wire.js), connect, and expose a small API for tests
+// and benchmarks.
 
 import { App } from "./editor.js";
 import { UI } from "./ui.js";
+import { takeToken } from "./wire.js";
 
-const params = new URLSearchParams(location.search);
-const token = params.get("token");
-if (token) history.replaceState(null, "", location.pathname);
+const token = takeToken();
 
 const app = new App(document.getElementById("canvas"), token);
 const ui = new UI(app);
