@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from editor_support import browser, open_editor  # noqa: F401 - the editor's browser-test fixtures
 
 DATA = Path(__file__).parent / "data"
 REFERENCE = DATA / "reference"

@@ -445,6 +445,68 @@ def op_paste(clip: Clip, req: Mapping[str, Any]) -> Result:
     return Result(_replace_channels(clip, changes), "Paste keys", select)
 
 
+MAX_MARKERS = 10_000
+
+
+def markers_of(clip: Clip) -> list[dict[str, Any]]:
+    """The clip's timeline markers, ``meta["markers"]``: ``[{"frame": number, "name": str}]``
+    sorted by frame (entries that are not such objects are left out)."""
+    raw = (clip.meta or {}).get("markers")
+    out: list[dict[str, Any]] = []
+    if isinstance(raw, list):
+        for m in raw:
+            if not isinstance(m, dict):
+                continue
+            f, name = m.get("frame"), m.get("name", "")
+            if isinstance(f, (int, float)) and not isinstance(f, bool) and math.isfinite(f) and isinstance(name, str):
+                out.append({"frame": f, "name": name})
+    out.sort(key=lambda m: m["frame"])
+    return out
+
+
+def op_marker(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"action": "add" | "remove" | "rename" | "move", "frame", "name", "to"?}: a timeline
+    marker (saved in the clip's ``meta["markers"]``), named by its frame and name: a marker
+    another tab has changed meanwhile is not found, and the edit is refused."""
+    action = _str(req.get("action"), "marker action", ("add", "remove", "rename", "move"))
+    frame = _num(req.get("frame"), "frame")
+    name = req.get("name", "")
+    if not isinstance(name, str) or len(name) > MAX_NAME:
+        raise EditError(f"a marker name must be a string of at most {MAX_NAME} characters")
+    raw = (clip.meta or {}).get("markers")
+    if raw is not None and (not isinstance(raw, list) or len(markers_of(clip)) != len(raw)):
+        raise EditError("the file's meta.markers is not a list of {frame, name} objects; fix it in the file first")
+    ms = markers_of(clip)
+    found = next((j for j, m in enumerate(ms) if m["frame"] == frame and m["name"] == name), None)
+    if action == "add":
+        if len(ms) >= MAX_MARKERS:
+            raise EditError(f"at most {MAX_MARKERS} markers")
+        ms.append({"frame": frame, "name": name})
+        label = "Add marker"
+    else:
+        if found is None:
+            raise EditError(f"no marker {name!r} at frame {frame:g} (another tab may have changed it)")
+        if action == "remove":
+            del ms[found]
+            label = "Delete marker"
+        elif action == "rename":
+            to = req.get("to")
+            if not isinstance(to, str) or len(to) > MAX_NAME:
+                raise EditError(f"a marker name must be a string of at most {MAX_NAME} characters")
+            ms[found] = {"frame": frame, "name": to}
+            label = "Rename marker"
+        else:
+            ms[found] = {"frame": _num(req.get("to"), "to"), "name": name}
+            label = "Move marker"
+    ms.sort(key=lambda m: m["frame"])
+    meta = dict(clip.meta or {})
+    if ms:
+        meta["markers"] = ms
+    else:
+        meta.pop("markers", None)
+    return Result(clip.replace(meta=meta or None), label)
+
+
 SETTINGS = ("weighted", "auto_smoothing", "anti_regression", "pre", "post", "unit", "rotation_order")
 
 
@@ -498,6 +560,7 @@ OPS: dict[str, Callable[[Clip, Mapping[str, Any]], Result]] = {
     "move": op_move, "handle": op_handle, "keys": op_keys, "insert": op_insert, "delete": op_delete,
     "interp": op_interp, "tangent": op_tangent, "bake": op_bake, "paste": op_paste, "channel": op_channel,
     "add_channel": op_add_channel, "remove_channel": op_remove_channel, "rename_channel": op_rename_channel,
+    "marker": op_marker,
 }
 
 

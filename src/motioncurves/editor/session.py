@@ -254,7 +254,7 @@ class EditorSession:
             "undo_label": self.undo_stack[-1].label if self.undo_stack else None,
             "redo_label": self.redo_stack[-1].label if self.redo_stack else None,
             "disk": self.disk_state, "recovery": self.recovery, "fps": self.clip.fps, "version": self.revision,
-            "time_unit": self.clip.time_unit,
+            "time_unit": self.clip.time_unit, "markers": ops.markers_of(self.clip),
         }
         self._published = st
         return st

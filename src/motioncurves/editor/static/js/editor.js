@@ -4,9 +4,10 @@
 // answer (recomputed automatic tangents included) as soon as it arrives.
 
 import { Channel, defaultColor, constrainHandle, decodeFrame, KEY_COLS } from "./model.js";
-import { View, RULER_H } from "./view.js";
+import { View, RULER_H, MARKER_BAND } from "./view.js";
 import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
+import { Timeline } from "./timeline.js";
 
 const HIT_KEY = 8, HIT_CURVE = 6;
 const SMOOTH_MODES = new Set(["auto", "auto_clamped", "catmull_rom", "cardinal", "tcb", "monotone", "natural", "plateau", "flat"]);
@@ -27,7 +28,12 @@ export class App {
     this.activeChannel = null;
     this.live = new Set();       // channels being dragged (drawn outside the cached layer)
     this.layerVersion = 1;
-    this.playhead = 0;
+    this.timeline = new Timeline(this);
+    this.timeline.subscribe((what) => {
+      if (what === "playhead") { this.emit("playhead"); this.render(); }
+      else if (what === "play") { this.emit("play"); this.render(); }
+      else if (what === "range" || what === "markers") { this.savePrefs(); this.touch(); this.emit(what); }
+    });
     this.settings = { snap: true, normalize: false, velocity: false, acceleration: false, report: true };
     this.prefs = { hidden: new Set(), solo: new Set(), locked: new Set(), colors: {}, collapsed: new Set(), filter: "" };
     this.report = null;
@@ -112,9 +118,10 @@ export class App {
     this.setState(h.state);
     this.loadPrefs();
     this.touch();
+    this.timeline.clipChanged(null);
     if (first) {
       this.frameAll();
-      this.playhead = this.keyRange() ? Math.round(this.keyRange()[0]) : 0;
+      this.timeline.frame = this.keyRange() ? Math.round(this.keyRange()[0]) : 0;
     }
     const tEmit0 = performance.now();
     this.emit("channels");
@@ -145,6 +152,7 @@ export class App {
     this.timeUnit = s.time_unit;
     this.fpu = s.time_unit === "second" ? s.fps : 1;
     if (s.disk === "ok") this.forceSave = false;
+    if (s.markers) this.timeline.setMarkers(s.markers);
     this.emit("state", firstState);
   }
 
@@ -167,6 +175,7 @@ export class App {
     if (this.activeKey && (!this.byName.get(this.activeKey.name) || this.activeKey.i >= this.byName.get(this.activeKey.name).nkeys)) this.activeKey = null;
     if (h.state) this.setState(h.state);
     this.touch();
+    this.timeline.clipChanged([...(h.channels || []).map((d) => d.name), ...(h.removed || [])]);
     this.emit("channels");
   }
 
@@ -387,8 +396,20 @@ export class App {
     c.addEventListener("wheel", (e) => this.onWheel(e), { passive: false });
     c.addEventListener("contextmenu", (e) => { e.preventDefault(); if (!this.gesture) this.emit("contextmenu", e); });
     c.addEventListener("auxclick", (e) => e.preventDefault());
+    c.addEventListener("dblclick", (e) => {
+      const [x, y] = this.pos(e, true);
+      const m = this.markerHit(x, y);
+      if (m) this.emit("renamemarker", m);
+    });
     window.addEventListener("keydown", (e) => this.onKey(e));
-    window.addEventListener("keyup", (e) => { if (e.code === "Space") { this.spaceDown = false; this.updateCursor(); } });
+    window.addEventListener("keyup", (e) => {
+      if (e.code !== "Space") return;
+      const tag = (e.target && e.target.tagName) || "";
+      const typing = tag === "INPUT" || tag === "SELECT" || tag === "TEXTAREA";
+      if (this.spaceDown && !this.spaceUsed && !typing && !this.gesture) this.timeline.toggle();
+      this.spaceDown = false;
+      this.updateCursor();
+    });
     window.addEventListener("blur", () => { this.spaceDown = false; });
   }
 
@@ -411,6 +432,7 @@ export class App {
     const [x, y] = this.pos(e, true);
     if (e.button === 1 || (e.button === 0 && this.spaceDown)) {
       e.preventDefault();
+      if (this.spaceDown) this.spaceUsed = true;
       this.canvas.setPointerCapture(e.pointerId);
       this.gesture = e.ctrlKey ? { type: "zoom", x0: x, y0: y, x, y, view: this.view.snapshot() } : { type: "pan", x, y };
       this.updateCursor();
@@ -418,9 +440,22 @@ export class App {
     }
     if (e.button !== 0) return;
     this.canvas.setPointerCapture(e.pointerId);
+    if (this.rangePick || (y < RULER_H && (e.ctrlKey || e.altKey || e.metaKey))) {
+      // the preview range: Ctrl/Alt-drag on the ruler, or a drag anywhere after P
+      const f = Math.round(this.view.xf(x));
+      this.rangePick = false;
+      this.gesture = { type: "range", f0: f, f1: f, old: this.timeline.preview };
+      this.timeline.setPreview(f, f);
+      return;
+    }
     if (y < RULER_H) {
       this.gesture = { type: "scrub" };
-      this.setPlayhead(this.snapFrame(this.view.xf(x), e.ctrlKey));
+      this.setPlayhead(this.snapFrame(this.view.xf(x)));
+      return;
+    }
+    const mk = this.markerHit(x, y);
+    if (mk) {
+      this.gesture = { type: "marker", marker: mk, x0: x, moved: false, frame: mk.frame };
       return;
     }
     if (e.ctrlKey || e.metaKey) { this.insertAtCursor(x, y, e); return; }
@@ -478,7 +513,14 @@ export class App {
       this.view.restore(g.view);
       this.view.zoomAt(g.x0, g.y0, Math.exp((x - g.x0) * 0.01), Math.exp(-(y - g.y0) * 0.01));
       this.render();
-    } else if (g.type === "scrub") this.setPlayhead(this.snapFrame(this.view.xf(x), e.ctrlKey));
+    } else if (g.type === "scrub") this.setPlayhead(this.snapFrame(this.view.xf(x)));
+    else if (g.type === "range") { g.f1 = Math.round(this.view.xf(x)); this.timeline.setPreview(g.f0, g.f1); }
+    else if (g.type === "marker") {
+      if (!g.moved && Math.abs(x - g.x0) < 3) return;
+      g.moved = true;
+      g.frame = Math.round(g.marker.frame + (x - g.x0) / this.view.sx);
+      this.render();
+    }
     else if (g.type === "box") { this.box.x1 = x; this.box.y1 = y; this.render(); }
     else if (g.type === "keys") this.moveKeyDrag(g, x, y, e);
     else if (g.type === "handle") this.moveHandleDrag(g, x, y, e);
@@ -496,6 +538,15 @@ export class App {
     if (g.type === "handle") { this.endHandleDrag(g); return; }
     this.gesture = null;
     if (g.type === "box") { this.finishBox(g); this.box = null; this.render(); }
+    if (g.type === "range") {
+      if (g.f1 === g.f0) { this.timeline.setPreview(g.old ? g.old[0] : null, g.old ? g.old[1] : null); this.emit("status", "Preview range unchanged (drag across frames to set it)"); }
+      else this.emit("status", `Preview range ${this.timeline.preview[0]}–${this.timeline.preview[1]}`);
+    }
+    if (g.type === "marker") {
+      if (g.moved && g.frame !== g.marker.frame) this.moveMarker(g.marker, g.frame);
+      else if (!g.moved) this.setPlayhead(g.marker.frame);
+      this.render();
+    }
     if (g.type === "click-toggle") this.selectKey(g.hit.name, g.hit.i, "toggle");
     this.updateCursor();
   }
@@ -532,12 +583,8 @@ export class App {
     this.selectionChanged();
   }
 
-  setPlayhead(f) {
-    if (!Number.isFinite(f)) return;
-    this.playhead = f;
-    this.emit("playhead");
-    this.render();
-  }
+  get playhead() { return this.timeline.frame; }
+  setPlayhead(f) { this.timeline.setFrame(f); }
 
   // -- key drags ----------------------------------------------------------------------------------
   startKeyDrag(hit, x, y) {
@@ -614,6 +661,7 @@ export class App {
         this.byName.set(name, base.translated(to.dt, to.dv));
       } else this.byName.set(name, predictMove(base, c.idx, from.t, from.v, to.t, to.v));
     }
+    this.timeline.clipChanged(Object.keys(g.chans));
     this.render();
   }
 
@@ -675,6 +723,7 @@ export class App {
     if (this.gesture === g) this.gesture = null;
     if (!committed) for (const [name, c] of Object.entries(g.chans || {})) this.byName.set(name, c.base);
     if (!committed && g.type === "handle") this.byName.set(g.name, g.base);
+    if (!committed) this.timeline.clipChanged(g.type === "handle" ? [g.name] : Object.keys(g.chans || {}));
     this.live = new Set();
     this.frozenDisp = null;
     this.touch();
@@ -687,6 +736,7 @@ export class App {
     this.gesture = null;
     this.box = null;
     if (g.type === "keys" || g.type === "handle") this.finishGesture(g, false);
+    if (g.type === "range") this.timeline.setPreview(g.old ? g.old[0] : null, g.old ? g.old[1] : null);
     this.render();
   }
 
@@ -724,6 +774,7 @@ export class App {
     const srv = g.server[g.name];
     const base = srv ? srv.model : g.base;
     this.byName.set(g.name, predictHandle(base, g.i, g.side, g.dt, g.dv));
+    this.timeline.clipChanged([g.name]);
     this.render();
   }
 
@@ -921,6 +972,37 @@ export class App {
     this.emit("settings");
   }
 
+  // -- preview range and markers -------------------------------------------------------------
+  startRangePick() {
+    this.rangePick = true;
+    this.canvas.style.cursor = "col-resize";
+    this.emit("status", "Drag across the frames of the preview range (Esc cancels; Alt+P clears it)");
+  }
+
+  // the marker drawn under (x, y): markers sit in a band along the bottom of the graph
+  markerHit(x, y) {
+    if (y < this.view.h - MARKER_BAND) return null;
+    let best = null, bestD = 7;
+    for (const m of this.timeline.markers) {
+      const d = Math.abs(this.view.fx(m.frame) - x);
+      if (d < bestD) { bestD = d; best = m; }
+    }
+    return best;
+  }
+
+  markerEdit(action, fields) { return this.commit({ type: "marker", action, ...fields }); }
+  addMarker(frame) {
+    if (this.timeline.markerAt(frame)) { this.emit("status", `There is a marker at frame ${frame} already`); return null; }
+    return this.markerEdit("add", { frame, name: `F_${frame}` });
+  }
+  removeMarker(frame) {
+    const m = this.timeline.markerAt(frame);
+    if (!m) { this.emit("status", `No marker at frame ${frame}`); return null; }
+    return this.markerEdit("remove", { frame: m.frame, name: m.name });
+  }
+  renameMarker(m, to) { return this.markerEdit("rename", { frame: m.frame, name: m.name, to }); }
+  moveMarker(m, frame) { return this.markerEdit("move", { frame: m.frame, name: m.name, to: frame }); }
+
   // -- keyboard --------------------------------------------------------------------------------
   onKey(e) {
     const tag = (e.target && e.target.tagName) || "";
@@ -928,7 +1010,13 @@ export class App {
     const ctrl = e.ctrlKey || e.metaKey;
     if (ctrl && e.key.toLowerCase() === "s") { e.preventDefault(); this.save(); return; }
     if (typing) return;
-    if (e.key === "Escape") { if (this.gesture) this.cancelGesture(); this.emit("escape"); return; }
+    if (e.key === "Escape") {
+      if (this.gesture) this.cancelGesture();
+      else if (this.rangePick) { this.rangePick = false; this.updateCursor(); this.emit("status", "Preview range unchanged"); }
+      else if (this.timeline.playing) this.timeline.stop({ restore: true });
+      this.emit("escape");
+      return;
+    }
     if (ctrl && e.key.toLowerCase() === "z") { e.preventDefault(); if (e.shiftKey) this.redo(); else this.undo(); return; }
     if (ctrl && e.key.toLowerCase() === "y") { e.preventDefault(); this.redo(); return; }
     if (ctrl && e.key.toLowerCase() === "c") { e.preventDefault(); this.copy(); return; }
@@ -936,7 +1024,12 @@ export class App {
     if (ctrl && e.key.toLowerCase() === "a") { e.preventDefault(); this.selectAll(); return; }
     if (ctrl && e.key.toLowerCase() === "i") { e.preventDefault(); this.invertSelection(); return; }
     if (ctrl) return;
-    if (e.code === "Space") { e.preventDefault(); if (!this.spaceDown) { this.spaceDown = true; this.canvas.style.cursor = "grab"; } return; }
+    if (e.code === "Space") {
+      // a tap plays / pauses; held down, it turns a drag into a pan
+      e.preventDefault();
+      if (!this.spaceDown && !e.repeat) { this.spaceDown = true; this.spaceUsed = false; this.canvas.style.cursor = "grab"; }
+      return;
+    }
     if (e.key === "Tab" && e.shiftKey) { e.preventDefault(); this.toggle("snap"); return; }
     const k = e.key;
     const handled = () => e.preventDefault();
@@ -955,8 +1048,15 @@ export class App {
     else if (k === "h" && !e.altKey) { handled(); this.hideSelectedChannels(false); }
     else if (k === "H") { handled(); this.hideSelectedChannels(true); }
     else if (k === "h" && e.altKey) { handled(); this.prefs.hidden.clear(); this.savePrefs(); this.touch(); this.emit("channels"); }
-    else if (k === "ArrowLeft") { handled(); this.setPlayhead(e.shiftKey ? (this.keyRange() || [0])[0] : this.playhead - 1); }
-    else if (k === "ArrowRight") { handled(); this.setPlayhead(e.shiftKey ? (this.keyRange() || [0, 0])[1] : this.playhead + 1); }
+    else if (k === "ArrowLeft") { handled(); this.setPlayhead(e.shiftKey ? this.timeline.range()[0] : Math.round(this.playhead) - 1); }
+    else if (k === "ArrowRight") { handled(); this.setPlayhead(e.shiftKey ? this.timeline.range()[1] : Math.round(this.playhead) + 1); }
+    else if (k === "j" || k === "J") { handled(); this.timeline.shuttle(-1); }
+    else if (k === "k" || k === "K") { handled(); this.timeline.stop(); }
+    else if (k === "l" || k === "L") { handled(); this.timeline.shuttle(1); }
+    else if ((k === "p" || k === "P" || k === "π") && e.altKey) { handled(); this.timeline.setPreview(null); this.emit("status", "Preview range cleared"); }
+    else if (k === "p" || k === "P") { handled(); this.startRangePick(); }
+    else if ((k === "m" || k === "M" || k === "µ") && e.altKey) { handled(); this.removeMarker(Math.round(this.playhead)); }
+    else if (k === "m" || k === "M") { handled(); this.addMarker(Math.round(this.playhead)); }
     else if (k === "ArrowUp") { handled(); this.jumpKey(1); }
     else if (k === "ArrowDown") { handled(); this.jumpKey(-1); }
     else if (k === "?" || k === "F1") { handled(); this.emit("help"); }
@@ -994,12 +1094,13 @@ export class App {
       const p = JSON.parse(raw);
       for (const k of ["hidden", "solo", "locked", "collapsed"]) this.prefs[k] = new Set(p[k] || []);
       this.prefs.colors = p.colors || {};
+      if (Array.isArray(p.preview) && p.preview.length === 2 && p.preview.every(Number.isFinite)) this.timeline.preview = p.preview.slice();
       Object.assign(this.settings, p.settings || {});
     } catch { /* private mode */ }
   }
   savePrefs() {
     try {
-      const p = { colors: this.prefs.colors, settings: this.settings };
+      const p = { colors: this.prefs.colors, settings: this.settings, preview: this.timeline.preview };
       for (const k of ["hidden", "solo", "locked", "collapsed"]) p[k] = [...this.prefs[k]];
       localStorage.setItem(this.prefsKey(), JSON.stringify(p));
     } catch { /* private mode */ }

@@ -16,6 +16,7 @@ app.start();
 window.mcEditor = {
   app,
   ui,
+  timeline: app.timeline,
   get ready() { return app.ready; },
   get openTime() { return app.openTime; },
   channels: () => app.order.slice(),

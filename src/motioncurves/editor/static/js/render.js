@@ -3,7 +3,7 @@
 // not being dragged are cached in an offscreen layer so a drag only redraws what moves.
 
 import { LINEAR, CYCLE, CYCLE_OFFSET, OSCILLATE, EXTEND, KEY_COLS } from "./model.js";
-import { RULER_H, GUTTER_W, niceStep, formatNumber, formatValue } from "./view.js";
+import { RULER_H, GUTTER_W, MARKER_BAND, niceStep, formatNumber, formatValue } from "./view.js";
 
 const C = {
   bg: "#1c1d20", plot: "#1e1f23", gridMinor: "#25262b", grid: "#2d2f35", zero: "#41444c",
@@ -11,7 +11,9 @@ const C = {
   label: "#8d919a", range: "rgba(90,140,255,0.035)", rangeEdge: "rgba(110,150,255,0.35)",
   playhead: "#4d8dff", playheadText: "#ffffff", keyFill: "#16171a", keyStroke: "#d8d8d8",
   keySel: "#ffae3d", keySelStroke: "#fff6e0", active: "#ffffff", box: "rgba(255,255,255,0.75)",
-  boxFill: "rgba(120,160,255,0.10)", readonly: "#8a8d94",
+  boxFill: "rgba(120,160,255,0.10)", readonly: "#8a8d94", outside: "rgba(8,9,11,0.34)",
+  marker: "rgba(255,255,255,0.16)", markerFlag: "#c9ccd3", markerText: "#c9ccd3",
+  preview: "rgba(255,160,50,0.16)", previewEdge: "#d98a35",
 };
 export const HANDLE_COLORS = {
   free: "#cfcfcf", aligned: "#e07fe0", vector: "#74c96b", flat: "#58c1de", auto: "#e3ce5b",
@@ -89,6 +91,7 @@ export class Renderer {
       if (manyLive) this.liveDense.finish(ctx, v.w, v.h);
     }
     this.drawOverlays(ctx);
+    this.drawMarkers(ctx);
     this.drawPlayhead(ctx);
     if (app.box) this.drawBox(ctx, app.box);
     this.drawRuler(ctx);
@@ -150,6 +153,48 @@ export class Renderer {
     const x0 = v.fx(r[0]), x1 = v.fx(r[1]);
     ctx.fillStyle = C.range;
     ctx.fillRect(x0, RULER_H, x1 - x0, v.h - RULER_H);
+    // outside the preview range the graph is dimmed (as Blender does)
+    const pr = app.timeline.preview;
+    if (pr) {
+      const a = v.fx(pr[0]), b = v.fx(pr[1]);
+      ctx.fillStyle = C.outside;
+      if (a > 0) ctx.fillRect(0, RULER_H, a, v.h - RULER_H);
+      if (b < v.w) ctx.fillRect(b, RULER_H, v.w - b, v.h - RULER_H);
+    }
+  }
+
+  // Timeline markers: a faint line through the graph, a flag and its name in the bottom band
+  drawMarkers(ctx) {
+    const app = this.app, v = app.view, tl = app.timeline;
+    if (!tl.markers.length) return;
+    const g = app.gesture && app.gesture.type === "marker" && app.gesture.moved ? app.gesture : null;
+    const y1 = v.h - MARKER_BAND;
+    ctx.font = FONT;
+    ctx.textBaseline = "middle";
+    ctx.textAlign = "left";
+    for (const m of tl.markers) {
+      const f = g && g.marker === m ? g.frame : m.frame;
+      const x = this.px(v.fx(f));
+      if (x < -200 || x > v.w + 4) continue;
+      const current = Math.round(tl.frame) === f;
+      ctx.strokeStyle = current ? "rgba(255,255,255,0.45)" : C.marker;
+      ctx.lineWidth = 1;
+      ctx.setLineDash([3, 4]);
+      ctx.beginPath(); ctx.moveTo(x, RULER_H); ctx.lineTo(x, y1); ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillStyle = current ? "#ffffff" : C.markerFlag;
+      ctx.beginPath();
+      ctx.moveTo(x - 5, y1 + 2); ctx.lineTo(x + 5, y1 + 2); ctx.lineTo(x + 5, y1 + 9); ctx.lineTo(x, y1 + 14); ctx.lineTo(x - 5, y1 + 9);
+      ctx.closePath();
+      ctx.fill();
+      if (m.name) {
+        const w = ctx.measureText(m.name).width;
+        ctx.fillStyle = "rgba(20,21,24,0.78)";
+        ctx.fillRect(x + 8, y1 + 2, w + 8, 13);
+        ctx.fillStyle = current ? "#ffffff" : C.markerText;
+        ctx.fillText(m.name, x + 12, y1 + 9);
+      }
+    }
   }
 
   drawGrid(ctx) {
@@ -576,6 +621,15 @@ export class Renderer {
     if (r) {
       ctx.fillStyle = "rgba(90,140,255,0.16)";
       ctx.fillRect(v.fx(r[0]), RULER_H - 4, v.fx(r[1]) - v.fx(r[0]), 4);
+    }
+    const pr = app.timeline.preview;
+    if (pr) {
+      const a = v.fx(pr[0]), b = v.fx(pr[1]);
+      ctx.fillStyle = C.preview;
+      ctx.fillRect(a, 0, b - a, RULER_H - 1);
+      ctx.fillStyle = C.previewEdge;
+      ctx.fillRect(this.px(a) - 0.5, 0, 1.5, RULER_H - 1);
+      ctx.fillRect(this.px(b) - 1, 0, 1.5, RULER_H - 1);
     }
     ctx.strokeStyle = "#111214";
     ctx.lineWidth = 1;

@@ -48,8 +48,12 @@ export const SHORTCUTS = [
     ["Undo / redo", "Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y"], ["Save", "Ctrl+S"],
   ]],
   ["Time", [
+    ["Play / pause", "Space (tap)"], ["Play backwards / stop / forwards (again: faster)", "J / K / L"],
+    ["Stop and go back to where playback started", "Esc"],
     ["Move the playhead", "Click or drag the ruler"], ["Previous / next frame", "← / →"],
-    ["First / last key", "Shift+← / Shift+→"], ["Previous / next key", "↓ / ↑"],
+    ["Start / end of the range", "Shift+← / Shift+→"], ["Previous / next key", "↓ / ↑"],
+    ["Set the preview range", "Ctrl+drag or Alt+drag the ruler / P, then drag"], ["Clear the preview range", "Alt+P"],
+    ["Add a marker at the playhead / delete it", "M / Alt+M"], ["Rename / move a marker", "Double-click / drag it"],
     ["This help", "? / F1"], ["Close menus and dialogs", "Esc"],
   ]],
 ];
@@ -84,7 +88,10 @@ export class UI {
       case "state": this.updateState(); break;
       case "channels": this.renderChannels(); this.queueProps(); this.updateSelStatus(); break;
       case "selection": this.updateRows(); this.queueProps(); this.updateSelStatus(); break;
-      case "playhead": this.updateValues(); this.queueProps(); break;
+      case "playhead": this.updateValues(); this.updateCounter(); break;
+      case "play": this.updateCounter(); break;
+      case "range": this.updateCounter(); break;
+      case "renamemarker": this.promptRenameMarker(arg); break;
       case "drag": this.queueLiveValues(); break;
       case "cursor": this.cursor = arg; this.throttled("cursor", () => {
         $("status-cursor").textContent = `frame ${this.cursor[0].toFixed(1)}  value ${formatValue(this.cursor[1])}`;
@@ -100,7 +107,7 @@ export class UI {
       case "diskconflict": this.diskConflict(arg); break;
       case "settings": this.updateToggles(); break;
       case "report": this.queueProps(); break;
-      case "ready": this.status(`Opened ${app.state.file}`); this.updateToggles(); break;
+      case "ready": this.status(`Opened ${app.state.file}`); this.updateToggles(); this.updateCounter(); break;
       default: break;
     }
   }
@@ -130,6 +137,48 @@ export class UI {
       this.renderChannels();
     });
     $("btn-add-channel").onclick = () => this.promptAddChannel();
+    const tl = app.timeline;
+    $("btn-play").onclick = () => tl.toggle();
+    $("btn-play-back").onclick = () => tl.shuttle(-1);
+    $("btn-start").onclick = () => app.setPlayhead(tl.range()[0]);
+    $("btn-end").onclick = () => app.setPlayhead(tl.range()[1]);
+    // a clicked toolbar button gives the focus back (Space then plays, instead of clicking it)
+    document.addEventListener("click", (e) => {
+      const b = e.target.closest && e.target.closest("button");
+      if (b && e.detail > 0) b.blur();
+    });
+  }
+
+  // the transport's frame counter: playhead frame, the range playback loops over, and while
+  // playing the frames shown per second (amber when drawing cannot keep up and frames are dropped)
+  updateCounter() {
+    const app = this.app, tl = app.timeline;
+    const f = tl.frame;
+    $("fc-frame").textContent = Number.isInteger(f) ? String(f) : f.toFixed(2);
+    const [a, b] = tl.range();
+    $("fc-range").textContent = `${a}–${b}${tl.preview ? " preview" : ""}`;
+    const rate = $("fc-rate");
+    $("btn-play").classList.toggle("playing", !!tl.playing);
+    if (!tl.playing) {
+      rate.textContent = app.timeLabel();
+      rate.classList.remove("dropping");
+      rate.title = "The clip's frame rate";
+      return;
+    }
+    const now = performance.now();
+    if (this._rateAt && now - this._rateAt < 250) return;
+    this._rateAt = now;
+    const shown = tl.displayRate(now);
+    const speed = tl.playing === 1 ? "" : ` ${tl.playing > 0 ? "" : "−"}${Math.abs(tl.playing)}×`;
+    const dropping = tl.dropped > 0 && shown !== null && shown < app.fps * Math.abs(tl.playing) * 0.97;
+    rate.classList.toggle("dropping", dropping);
+    rate.textContent = `▶${speed} ${shown === null ? app.timeLabel() : `${shown.toFixed(1)} fps`}${tl.dropped ? ` · ${tl.dropped} dropped` : ""}`;
+    rate.title = dropping ? `Drawing cannot keep up with ${app.timeLabel()}: frames are skipped to stay in real time` : "Playing in real time";
+  }
+
+  promptRenameMarker(m) {
+    const to = window.prompt(`Rename the marker at frame ${m.frame}:`, m.name);
+    if (to !== null && to !== m.name) this.app.renameMarker(m, to.trim());
   }
 
   updateToggles() {
@@ -352,13 +401,16 @@ export class UI {
     }
   }
 
+  // each channel's value at the playhead (every shown frame while playing)
   updateValues() {
     if (!this.rows) return;
     const app = this.app, t = app.playhead / app.fpu;
     for (const [name, row] of this.rows) {
       const ch = app.channel(name);
       if (!ch) continue;
-      row.querySelector(".value").textContent = formatValue(ch.evaluate(t));
+      const text = formatValue(ch.evaluate(t));
+      const cell = row.valueCell || (row.valueCell = row.querySelector(".value"));
+      if (cell.textContent !== text) cell.textContent = text;
     }
   }
 

@@ -2,6 +2,7 @@
 
 export const RULER_H = 26;   // time ruler band at the top of the canvas (CSS px)
 export const GUTTER_W = 58;  // value labels band at the left
+export const MARKER_BAND = 18;  // markers: a band along the bottom of the graph
 
 export class View {
   constructor() {
