@@ -18,7 +18,7 @@ from .keys import Key
 from .piecewise import Piecewise, SegmentTable, evaluate
 from .quaternion import QuaternionCurve, QuaternionKey
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 __all__ = [
     "Clip", "Curve", "Extrapolation", "FormatError", "Key", "Piecewise", "QuaternionCurve", "QuaternionKey",

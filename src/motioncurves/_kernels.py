@@ -45,6 +45,7 @@ once for a call of :data:`LOAD_WORK` samples or more; ``fast=True`` loads them a
 from __future__ import annotations
 
 import functools
+import logging
 import math
 import os
 import threading
@@ -69,9 +70,11 @@ _NEXT = 18
 
 #: With ``fast=None`` the kernels are loaded (numba imported, the compiled code loaded from its
 #: cache: ~0.3-0.6 s) once the process has spent this long in the numpy path...
-LOAD_SECONDS = 0.25
-#: ... or for a call of this many samples (channels x times; numpy: ~0.4 s or more).
-LOAD_WORK = 1 << 22
+LOAD_SECONDS = 0.1
+#: ... or for a call of this many samples (channels x times; numpy: ~25 ms or more).
+LOAD_WORK = 1 << 18
+#: A call of this many samples (numpy: ~0.4 s or more) waits for kernels that load from the cache.
+WAIT_WORK = 1 << 22
 #: Below this many samples a call runs on the calling thread only (handing work to another
 #: thread costs ~20-50 us).
 PARALLEL_WORK = 1 << 16
@@ -921,9 +924,21 @@ class _State:
     scalar: Any = None
     buckets: Any = None
     threads = 1
+    # loading (see "When the kernels load" in docs/performance.md)
+    phase = "idle"  # idle -> probing -> loading (from the cache) | compiling -> ready | failed
+    cache: str | None = None  # the directory holding the compiled code; None: compiled in memory
+    compiled = False  # True when this process (or its compile child) compiled them
+    compile_child: Any = None  # the Popen of the background compile, if one was started
+    thread: threading.Thread | None = None
+    probed = threading.Event()  # set once the phase after "probing" is known
+    done = threading.Event()  # set when loading ended (ready or failed)
 
 
 _LOAD_LOCK = threading.Lock()
+_log = logging.getLogger("motioncurves.kernels")
+
+#: The entry points numba compiles (and caches); the helpers are compiled into them.
+_ENTRIES = ("_drive", "_scalar", "_build_buckets")
 
 
 def enabled() -> bool:
@@ -931,33 +946,81 @@ def enabled() -> bool:
     return os.environ.get("MOTIONCURVES_KERNELS", "auto").strip().lower() not in ("0", "off", "false", "no")
 
 
-def load() -> bool:
-    """Import numba and compile (or load from the cache) the kernels; True when available.
+def start() -> None:
+    """Start loading the kernels in the background (a daemon thread) and return at once.
 
-    Idempotent and thread safe. The time it took is :func:`stats`\\ ``()["load_seconds"]``.
+    Idempotent. Where the compiled code is in the cache, the thread loads it (0.3-0.8 s);
+    otherwise a child process compiles it into the cache (once per installation; the calling
+    process keeps working, its numpy path unslowed, and the child finishes even if this process
+    exits first) and the thread then loads it; with no writable cache location at all it
+    compiles in this process, in memory. Meanwhile every call takes the numpy path.
+    """
+    if _State.phase != "idle" or not enabled():
+        return
+    with _LOAD_LOCK:
+        if _State.phase != "idle":
+            return
+        _State.phase = "probing"
+        th = threading.Thread(target=_load_quietly, args=(True,), name="motioncurves-kernels-load", daemon=True)
+        _State.thread = th
+    th.start()
+
+
+def load(timeout: float | None = None) -> bool:
+    """Load the kernels now (compile them if need be) and wait; True when they are available.
+
+    Idempotent and thread safe; joins a background load already under way. The time loading
+    took is :func:`stats`\\ ``()["load_seconds"]``. ``timeout``: give up waiting after this many
+    seconds (the load goes on in the background) and return False.
     """
     if _State.loaded:
         return True
     if _State.failed is not None or not enabled():
         return False
+    run_here = False
     with _LOAD_LOCK:
-        if _State.loaded or _State.failed is not None:
-            return _State.loaded
-        start = time.perf_counter()
-        try:
-            _compile()
-        except Exception as e:  # pragma: no cover - depends on the installation
-            first = str(e).strip().splitlines()[0] if str(e).strip() else ""
-            _State.failed = f"{type(e).__name__}: {first}"[:300]
-            return False
-        _State.load_seconds = time.perf_counter() - start
+        if _State.phase == "idle":
+            _State.phase = "probing"
+            run_here = True
+    if run_here:
+        _load_quietly(False)
+    else:
+        _State.done.wait(timeout)
+    return _State.loaded
+
+
+def _load_quietly(background: bool) -> None:
+    start_time = time.perf_counter()
+    try:
+        _compile(background)
+    except Exception as e:  # pragma: no cover - depends on the installation
+        first = str(e).strip().splitlines()[0] if str(e).strip() else ""
+        _State.failed = f"{type(e).__name__}: {first}"[:300]
+        _State.phase = "failed"
+        _log.debug("compiled kernels unavailable: %s", _State.failed)
+    else:
+        _State.load_seconds = time.perf_counter() - start_time
+        _State.phase = "ready"
         _State.loaded = True
-        return True
+        _log.debug("kernels ready in %.2f s (%s)", _State.load_seconds,
+                   "compiled" if _State.compiled else "from the cache")
+    finally:
+        _State.probed.set()
+        _State.done.set()
 
 
-def _compile() -> None:
-    import numba
+def _signatures(numba: Any) -> dict[str, Any]:
+    f8, i8 = numba.float64, numba.int64
+    return {"_drive": numba.void(f8[::1], f8[:, ::1], i8, f8[:, ::1], f8[::1], numba.int8[::1], f8[:, ::1],
+                                 f8[::1], i8[::1], i8[::1], i8[::1], i8, i8, i8, i8, i8, i8),
+            "_scalar": f8(f8[::1], f8, i8),
+            "_build_buckets": numba.void(f8[::1], i8[::1], i8[::1], i8[::1])}
 
+
+def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
+    """The helpers jitted (module globals, so that the entry points call them compiled) and the
+    entry points as lazy dispatchers with their on-disk cache attached: ({name: dispatcher},
+    cache directory or None when there is no usable location: compile in memory)."""
     from . import extrapolation as ex
     from . import piecewise as pw
 
@@ -969,22 +1032,138 @@ def _compile() -> None:
                  _SEAM_NEAR, _SEAM_FAR, _SEAM_START) or ex.FAR_SNAP != _FAR_SNAP:
         raise RuntimeError("engine codes changed: update motioncurves._kernels")
     g = globals()
-    opts: dict[str, Any] = {"cache": True, "error_model": "numpy", "nogil": True}
+    opts: dict[str, Any] = {"error_model": "numpy", "nogil": True}
     for name in _HELPERS:
         if not isinstance(g[name], numba.core.registry.CPUDispatcher):
             g[name] = numba.njit(**opts)(g[name])
-    f8, i8 = numba.float64, numba.int64
-    sig = numba.void(f8[::1], f8[:, ::1], i8, f8[:, ::1], f8[::1], numba.int8[::1], f8[:, ::1], f8[::1],
-                     i8[::1], i8[::1], i8[::1], i8, i8, i8, i8, i8, i8)
-    _State.drive = numba.njit(sig, **opts)(_drive)
-    _State.scalar = numba.njit(f8(f8[::1], f8, i8), cache=True, error_model="numpy")(_scalar)
-    _State.buckets = numba.njit(numba.void(f8[::1], i8[::1], i8[::1], i8[::1]), **opts)(_build_buckets)
+    disps = {"_drive": numba.njit(**opts)(_drive), "_scalar": numba.njit(error_model="numpy")(_scalar),
+             "_build_buckets": numba.njit(**opts)(_build_buckets)}
+    where: str | None = None
+    try:
+        from ._kernel_cache import function_cache
+
+        for d in disps.values():
+            d._cache = function_cache(d.py_func)
+        where = disps["_drive"]._cache._cache_path
+    except Exception as e:  # no writable (or warm read-only) location: compile in memory
+        from numba.core.caching import NullCache
+
+        for d in disps.values():
+            d._cache = NullCache()
+        _log.debug("no cache location for the kernels (%s): compiling in memory", e)
+    return disps, where
+
+
+def _cached(disps: dict[str, Any], sigs: dict[str, Any]) -> bool:
+    """Is every entry point's compiled code in its cache (fresh for this source)? Reads the
+    cache's index only (numba's own key and index; False when anything about it is unexpected)."""
+    try:
+        for name, d in disps.items():
+            d.targetctx.refresh()
+            key = d._cache._index_key(sigs[name], d.targetctx.codegen())
+            if key not in d._cache._cache_file._load_index():
+                return False
+        return True
+    except Exception:
+        return False
+
+
+def _compile(background: bool) -> None:
+    import numba
+
+    disps, where = _dispatchers(numba)
+    sigs = _signatures(numba)
+    _State.cache = where
+    warm = where is not None and _cached(disps, sigs)
+    writable = where is not None and os.access(where, os.W_OK)
+    _State.phase = "loading" if warm else "compiling"
+    _State.probed.set()
+    if not warm:
+        _State.compiled = True
+        if background and writable:
+            _log.info("compiling the evaluation kernels in the background, once per installation "
+                      "(about 10-20 s; `motioncurves warmup` does it ahead of time)")
+            _compile_in_child(where)  # type: ignore[arg-type]
+        elif background:
+            _log.info("compiling the evaluation kernels in the background, in memory (no writable "
+                      "cache location; set NUMBA_CACHE_DIR to keep them)")
+    with _compile_lock(where if (writable and not warm) else None):
+        for name, d in disps.items():
+            d.compile(sigs[name])
+    _State.drive = disps["_drive"]
+    _State.scalar = disps["_scalar"]
+    _State.buckets = disps["_build_buckets"]
     _State.threads = _threads()
 
 
+class _compile_lock:
+    """An exclusive lock on the cache directory while compiling into it, so that processes
+    starting together (batch workers) compile once: the others then load from the cache."""
+
+    def __init__(self, where: str | None) -> None:
+        self.where = where
+        self.fd: int | None = None
+
+    def __enter__(self) -> None:
+        if self.where is None:
+            return
+        try:
+            import fcntl
+
+            self.fd = os.open(os.path.join(self.where, "motioncurves-kernels.lock"), os.O_RDWR | os.O_CREAT, 0o600)
+            fcntl.flock(self.fd, fcntl.LOCK_EX)
+        except (ImportError, OSError):  # pragma: no cover - not POSIX, or the lock file refused
+            self.fd = None
+
+    def __exit__(self, *exc: object) -> None:
+        if self.fd is not None:
+            os.close(self.fd)  # (closing releases the lock)
+
+
+def _compile_in_child(where: str) -> None:
+    """Compile the kernels into the cache in a child process and wait for it (this thread only).
+
+    The child is its own session, so it finishes (and fills the cache for the next process) even
+    when this process exits or is interrupted first. It imports this very package (the parent
+    directory of this file first on its path), so that it compiles the same source.
+    """
+    import subprocess
+    import sys
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    code = f"import sys; sys.path.insert(0, {root!r}); from motioncurves import _kernels; _kernels._child()"
+    try:
+        proc = subprocess.Popen([sys.executable, "-c", code], stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                stderr=subprocess.DEVNULL, start_new_session=True, close_fds=True)
+    except OSError as e:  # pragma: no cover - cannot start a process: compile here instead
+        _log.debug("cannot start the compile process (%s): compiling in this process", e)
+        return
+    _State.compile_child = proc
+    proc.wait()
+    if proc.returncode != 0:  # pragma: no cover - then this process compiles (or fails) itself
+        _log.debug("the compile process exited with %s: compiling in this process", proc.returncode)
+
+
+def _child() -> None:
+    """The compile child's work: compile into the cache (under the cache directory's lock)."""
+    import numba
+
+    disps, where = _dispatchers(numba)
+    if where is None:
+        raise SystemExit(3)
+    sigs = _signatures(numba)
+    with _compile_lock(where):
+        for name, d in disps.items():
+            d.compile(sigs[name])
+
+
 def stats() -> dict[str, Any]:
-    """Whether the kernels are loaded, why not, and what loading them cost."""
-    return {"enabled": enabled(), "loaded": _State.loaded, "failed": _State.failed,
+    """Whether the kernels are loaded, why not, where their compiled code lives and what loading
+    them cost. ``phase``: idle, probing, loading (from the cache), compiling, ready or failed."""
+    child = _State.compile_child
+    return {"enabled": enabled(), "loaded": _State.loaded, "failed": _State.failed, "phase": _State.phase,
+            "cache": _State.cache, "compiled": _State.compiled,
+            "compile_pid": None if child is None else child.pid,
             "load_seconds": _State.load_seconds, "numpy_seconds": _State.numpy_seconds,
             "threads": _State.threads}
 
@@ -995,7 +1174,14 @@ def note_numpy_seconds(seconds: float) -> None:
 
 
 def _want(work: int, required: bool) -> bool:
-    """Decide whether to use (and if need be load) the kernels for ``work`` samples."""
+    """Decide, once for a whole call, whether it runs in the kernels (loading them if need be).
+
+    ``required`` (``fast=True``): load them now and wait. Otherwise start loading them in the
+    background once a call has :data:`LOAD_WORK` samples or the numpy path has taken
+    :data:`LOAD_SECONDS`, and use the numpy path until they are ready; a call of
+    :data:`WAIT_WORK` samples or more waits for them when they come from the cache (about what
+    the numpy path would take), never for a compile.
+    """
     if not enabled():
         if required:
             raise RuntimeError("compiled kernels are disabled (MOTIONCURVES_KERNELS=0)")
@@ -1009,8 +1195,12 @@ def _want(work: int, required: bool) -> bool:
     if _State.failed is not None:
         return False
     if work >= LOAD_WORK or _State.numpy_seconds >= LOAD_SECONDS:
-        return load()
-    return False
+        start()
+        if work >= WAIT_WORK:
+            _State.probed.wait(5.0)
+            if _State.phase == "loading":
+                return load(timeout=5.0)
+    return _State.loaded
 
 
 # ------------------------------------------------------------------------------------------------

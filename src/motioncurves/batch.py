@@ -6,11 +6,13 @@ path per line). With ``--out-dir DIR`` every positional argument is an input and
 output is written to DIR under a name pattern; without it the transforming verbs keep their
 ``IN OUT`` form.
 
-Work runs through Dask (dask.distributed): a ``LocalCluster`` of worker processes on the local
-cores for many inputs, or an existing cluster given by ``--scheduler tcp://HOST:PORT``;
-``--workers N`` bounds it. A single input never starts a cluster. Workers read and write files by
-path (shared storage), never through the scheduler's memory: a task is (verb, options, input
-path, output path) and returns a small result record.
+Work runs through Dask (dask.distributed, the ``[batch]`` extra) when it is installed: a
+``LocalCluster`` of worker processes on the local cores for many inputs, or an existing cluster
+given by ``--scheduler tcp://HOST:PORT`` (which needs Dask); without Dask, many inputs run on a
+local pool of worker processes (:mod:`concurrent.futures`). ``--workers N`` bounds either. A
+single input never starts a cluster. Workers read and write files by path (shared storage),
+never through the scheduler's memory: a task is (verb, options, input path, output path) and
+returns a small result record.
 
 Nothing is lost on failure: every output is written atomically by the verb itself (temporary
 file + rename), so an interrupted run (Ctrl-C, a worker killed) leaves complete outputs and no
@@ -249,7 +251,8 @@ def _progress(total: int, verb: str) -> Any:
 def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequence[Job], *,
               workers: int | None = None, scheduler: str | None = None,
               on_result: Callable[[Result], None] | None = None) -> Summary:
-    """Run ``jobs`` through ``verb``: in-process for one job, else on a Dask cluster."""
+    """Run ``jobs`` through ``verb``: in-process for one job, else on a Dask cluster (a local
+    process pool when Dask is not installed and no ``scheduler`` is given)."""
     summary = Summary(verb_name)
     start = time.perf_counter()
     if not jobs:
@@ -266,6 +269,8 @@ def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequenc
     try:
         if len(jobs) == 1 and scheduler is None:
             record(run_job(verb, options, jobs[0]))
+        elif scheduler is None and not have_dask():
+            _run_pool(verb, options, jobs, workers, summary, record)
         else:
             _run_dask(verb, options, jobs, workers, scheduler, summary, record)
     except KeyboardInterrupt:
@@ -294,10 +299,58 @@ def _remove_stale_temporaries(jobs: Sequence[Job]) -> None:
                 tmp.unlink()
 
 
+def have_dask() -> bool:
+    """Is dask.distributed installed (the ``[batch]`` extra)?"""
+    import importlib.util
+
+    try:
+        return importlib.util.find_spec("distributed") is not None
+    except (ImportError, ValueError):
+        return False
+
+
+def _chunks(jobs: Sequence[Job], workers: int) -> list[list[Job]]:
+    # small files: several jobs per task, so the per-task cost is amortised; a chunk still
+    # records one result per job
+    size = max(1, min(16, len(jobs) // (workers * 8)))
+    return [list(jobs[i:i + size]) for i in range(0, len(jobs), size)]
+
+
+def _run_pool(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers: int | None,
+              summary: Summary, record: Callable[[Result], None]) -> None:
+    """Many jobs on a local pool of worker processes (no Dask): the same tasks and results."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    n = max(1, min(workers or os.cpu_count() or 1, len(jobs)))
+    summary.scheduler = "local process pool"
+    summary.workers = n
+    chunks = _chunks(jobs, n)
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"))
+    try:
+        by_future = {pool.submit(run_jobs, verb, options, c): c for c in chunks}
+        for fut in as_completed(by_future):
+            try:
+                results = fut.result()
+            except Exception as e:  # the task itself could not run (its worker died, ...)
+                results = [Result(j.input, j.output, "error", 0.0, f"{j.input}: task failed: {e}")
+                           for j in by_future[fut]]
+            for res in results:
+                record(res)
+    except KeyboardInterrupt:
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
 def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers: int | None,
               scheduler: str | None, summary: Summary, record: Callable[[Result], None]) -> None:
     import logging
 
+    from .errors import require
+
+    require("dask.distributed", "batch", "--scheduler (a Dask cluster)" if scheduler else "a Dask cluster")
     from dask.distributed import Client, LocalCluster, as_completed
 
     cluster = None
@@ -314,10 +367,7 @@ def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers:
         summary.scheduler = "dask LocalCluster"
         summary.workers = n
     futures = []
-    # small files: several jobs per task, so the scheduler's per-task cost is amortised; a chunk
-    # still records one result per job, and a lost worker's chunk is retried elsewhere
-    size = max(1, min(16, len(jobs) // (summary.workers * 8)))
-    chunks = [list(jobs[i:i + size]) for i in range(0, len(jobs), size)]
+    chunks = _chunks(jobs, summary.workers)  # (a lost worker's chunk is retried elsewhere)
     try:
         futures = client.map(run_jobs, [verb] * len(chunks), [options] * len(chunks), chunks, pure=False,
                              retries=2, key=[f"motioncurves-{i}-{Path(c[0].input).name}" for i, c in enumerate(chunks)])

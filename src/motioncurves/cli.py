@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from .batch import BatchError
-from .errors import FormatError
+from .errors import FormatError, MissingExtra
 
 
 class UserError(Exception):
@@ -261,6 +261,10 @@ def cmd_museum(args: argparse.Namespace) -> int:
 
     if not (math.isfinite(args.fps) and args.fps > 0):
         raise UserError(f"--fps must be a positive number, got {args.fps!r}")
+    if args.plot:
+        from .plot import require_matplotlib
+
+        require_matplotlib()
     clip = museum.clip(fps=args.fps)
     if args.save:
         from .format import save
@@ -277,6 +281,29 @@ def cmd_museum(args: argparse.Namespace) -> int:
         for name, f in museum.exhibits().items():
             doc = " ".join((inspect.getdoc(f) or "").split())
             print(f"{name:<24} {doc}")
+    return 0
+
+
+def cmd_warmup(args: argparse.Namespace) -> int:
+    """Compile the evaluation kernels now, into numba's on-disk cache (for container images, CI)."""
+    import time
+
+    from . import _kernels
+
+    if not _kernels.enabled():
+        raise UserError("the compiled kernels are disabled (MOTIONCURVES_KERNELS=0)")
+    start = time.perf_counter()
+    ok = _kernels.load()
+    st = _kernels.stats()
+    if not ok:
+        raise UserError(f"the compiled kernels are not available: {st['failed']}")
+    took = time.perf_counter() - start
+    if st["cache"] is None:
+        raise UserError(f"compiled in {took:.1f} s, but there is no writable cache location (the package's "
+                        "__pycache__, ~/.cache/numba, the temporary directory): every process will compile "
+                        "them again; set NUMBA_CACHE_DIR to a writable directory")
+    how = "compiled" if st["compiled"] else "already compiled, loaded"
+    print(f"kernels {how} in {took:.1f} s; cache: {st['cache']}")
     return 0
 
 
@@ -334,6 +361,8 @@ def build_parser() -> argparse.ArgumentParser:
     batch.add_io_arguments(c, transform=False)
 
     verb("demo", cmd_demo, "Sample and summarise the bundled example clips.")
+    verb("warmup", cmd_warmup, "Compile the fast evaluation kernels now, into the cache (e.g. when building a "
+                               "container image); otherwise the first large evaluation does it in the background.")
     m = verb("museum", cmd_museum, "The named canonical and pathological curves: list, --save or --plot them.")
     m.add_argument("--save", metavar="FILE", help="write every exhibit as a channel of one clip (museum.NAME)")
     m.add_argument("--plot", metavar="FILE", help="plot every exhibit (PNG, SVG or PDF by extension)")
@@ -344,15 +373,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _extra_verbs() -> list[Callable[[Any], None]]:
-    """Verbs contributed by other modules (each registers its own subparser)."""
-    out: list[Callable[[Any], None]] = []
-    for modname in ("motioncurves.io.cli", "motioncurves.edit_cli", "motioncurves.editor.cli"):
-        try:
-            mod = __import__(modname, fromlist=["register"])
-        except ImportError:
-            continue
-        out.append(mod.register)
-    return out
+    """Verbs contributed by other modules (each registers its own subparser). These modules
+    import no optional dependency at module level, so that every verb is listed whatever is
+    installed; a verb whose extra is missing says so when it runs."""
+    import importlib
+
+    return [importlib.import_module(m).register
+            for m in ("motioncurves.io.cli", "motioncurves.edit_cli", "motioncurves.editor.cli")]
 
 
 def _version() -> str:
@@ -361,13 +388,43 @@ def _version() -> str:
     return __version__
 
 
+_ANNOUNCER: Any = None
+
+
+def _announce_compiles() -> None:
+    """On a terminal, say (once, one line on stderr) that the kernels are being compiled: the
+    library logs it on the ``motioncurves.kernels`` logger and prints nothing by itself."""
+    global _ANNOUNCER
+    if _ANNOUNCER is not None or not sys.stderr.isatty():
+        return
+    import logging
+
+    class Once(logging.Handler):
+        said = False
+
+        def emit(self, record: logging.LogRecord) -> None:
+            if record.levelno >= logging.INFO and not self.said:
+                self.said = True
+                print(f"motioncurves: {record.getMessage()}", file=sys.stderr, flush=True)
+
+    _ANNOUNCER = Once(logging.INFO)
+    log = logging.getLogger("motioncurves.kernels")
+    log.addHandler(_ANNOUNCER)
+    if log.getEffectiveLevel() > logging.INFO:
+        log.setLevel(logging.INFO)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    _announce_compiles()
     try:
         return int(args.func(args) or 0)
     except FormatError as e:
         print(str(e), file=sys.stderr)
+        return 1
+    except MissingExtra as e:
+        print(f"motioncurves {args.verb}: {e}", file=sys.stderr)
         return 1
     except (UserError, BatchError) as e:
         print(f"motioncurves {args.verb}: {e}", file=sys.stderr)

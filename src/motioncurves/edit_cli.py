@@ -39,7 +39,8 @@ def _progress(desc: str) -> Iterator[Callable[[float], None]]:
     from tqdm import tqdm
 
     bar = tqdm(total=1000, desc=desc, file=sys.stderr, delay=1.0, leave=False, unit="‰",
-               bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}")
+               bar_format="{desc}: {percentage:3.0f}%|{bar}| {elapsed}<{remaining}",
+               disable=not sys.stderr.isatty())  # (stderr of a script keeps its one-line errors)
     state = {"n": 0}
 
     def update(frac: float) -> None:
@@ -422,6 +423,10 @@ def _report(args: argparse.Namespace, clip: Any, prog: Callable[[float], None] |
 def cmd_report(args: argparse.Namespace) -> int:
     from .report import format_text
 
+    if args.plot:
+        from .plot import require_matplotlib
+
+        require_matplotlib()
     with _progress("report") as prog:
         clip = _read(args, args.file)
         rep = _report(args, clip, lambda f: prog(0.7 * f))
@@ -444,6 +449,8 @@ def cmd_report(args: argparse.Namespace) -> int:
 
 def cmd_plot(args: argparse.Namespace) -> int:
     from . import plot
+
+    plot.require_matplotlib()
 
     ders: list[int] = []
     if args.derivatives:

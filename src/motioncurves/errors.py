@@ -1,4 +1,5 @@
-"""The error every user-facing check raises: :class:`FormatError`, a ValueError that knows where.
+"""The error every user-facing check raises: :class:`FormatError`, a ValueError that knows where;
+and :class:`MissingExtra`, the ImportError of a feature whose optional dependency is not installed.
 
 Its message reads ``FILE: channel NAME, key I, field F: what was found and what was expected``,
 with the parts that are known. Lower layers (keys, curves) raise it with the key index and field;
@@ -6,6 +7,8 @@ the loader adds the file and channel with :meth:`FormatError.within`.
 """
 
 from __future__ import annotations
+
+from types import ModuleType
 
 
 class FormatError(ValueError):
@@ -37,3 +40,43 @@ class FormatError(ValueError):
         return FormatError(self.message, file=self.file or file,
                            channel=self.channel if self.channel is not None else channel,
                            key=self.key, field=self.field)
+
+
+class MissingExtra(ImportError):
+    """A feature needs an optional dependency that is not installed.
+
+    The message is one line naming the command that installs it, e.g. ``plotting needs
+    matplotlib, which is not installed: pip install 'motioncurves[plot]'``; the CLI prints it and
+    exits 1.
+
+    Parameters
+    ----------
+    feature : str
+        What the user asked for ("plotting", "the graph editor", "reading glTF").
+    module : str
+        The module that could not be imported.
+    extra : str
+        The extra of ``motioncurves`` that installs it (``plot``, ``editor``, ``gltf``...).
+    """
+
+    def __init__(self, feature: str, module: str, extra: str) -> None:
+        self.feature = feature
+        self.extra = extra
+        super().__init__(f"{feature} needs {module}, which is not installed: pip install 'motioncurves[{extra}]'",
+                         name=module)
+
+
+def require(module: str, extra: str, feature: str) -> ModuleType:
+    """Import an optional dependency, or raise :class:`MissingExtra` naming its extra.
+
+    Examples
+    --------
+    >>> require("numpy", "core", "arrays").__name__
+    'numpy'
+    """
+    import importlib
+
+    try:
+        return importlib.import_module(module)
+    except ImportError as e:  # (also: installed, but something it needs is not: the extra mends it)
+        raise MissingExtra(feature, module, extra) from e

@@ -44,7 +44,16 @@ MAX_HANDLE_KEYS = 120  # per channel in view: more keys than this are drawn with
 MAX_KEY_MARKERS = 600
 
 
+def require_matplotlib() -> None:
+    """Raise :class:`motioncurves.errors.MissingExtra` unless matplotlib (the ``[plot]`` extra)
+    is installed (the CLI checks before any work)."""
+    from .errors import require
+
+    require("matplotlib", "plot", "plotting")
+
+
 def _figure(width: float, height: float, dpi: float) -> Any:
+    require_matplotlib()
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 

@@ -38,6 +38,9 @@ def cmd_edit(args: argparse.Namespace) -> int:
                         f"motioncurves convert {args.file} clip.json, then edit clip.json")
     if not 0 <= args.port <= 65535:
         raise UserError(f"--port must be in 0..65535, got {args.port}")
+    from . import require_extra
+
+    require_extra()
     from .server import serve
 
     try:

@@ -62,10 +62,9 @@ _EXTRAP = {0: "constant", 1: "cycle", 2: "oscillate", 3: "linear", 4: "cycle_off
 
 
 def _ufbx(file: str) -> Any:
-    try:
-        import ufbx
-    except ImportError:
-        raise FormatError(f"reading FBX needs the ufbx binding: pip install {UFBX_PIP}", file=file) from None
+    from ..errors import require
+
+    ufbx = require("ufbx", "fbx", "reading FBX")
     if not hasattr(ufbx, "load_file") or not hasattr(ufbx, "ExtrapolationMode"):
         raise FormatError(f"the installed 'ufbx' module is not the ufbx binding this reader uses "
                           f"(pip install {UFBX_PIP})", file=file)

@@ -110,7 +110,9 @@ class _Doc:
     """A loaded glTF: the pygltflib document, the raw JSON and the buffers' bytes."""
 
     def __init__(self, raw: bytes, file: str, base_dir: Path) -> None:
-        from pygltflib import GLTF2
+        from ..errors import require
+
+        GLTF2 = require("pygltflib", "gltf", "reading glTF").GLTF2
 
         self.file = file
         self.base_dir = base_dir

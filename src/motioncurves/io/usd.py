@@ -402,10 +402,11 @@ def _loop_meta(lp: Any) -> dict[str, Any]:
 
 
 def _pxr(file: str) -> Any:
-    try:
-        from pxr import Sdf, Ts, Usd
-    except ImportError:
-        raise FormatError(f"reading and writing USD needs usd-core: pip install {USD_PIP}", file=file) from None
+    from ..errors import require
+
+    require("pxr", "usd", "reading and writing USD")
+    from pxr import Sdf, Ts, Usd
+
     return Usd, Sdf, Ts
 
 
