@@ -8,13 +8,19 @@ is in test_editor_browser_security.py.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import shutil
+import signal
+import socket
 import stat
 import struct
+import subprocess
+import sys
 import threading
+import time
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -28,9 +34,11 @@ websockets_sync = pytest.importorskip("websockets.sync.client")
 import motioncurves as mc  # noqa: E402
 from motioncurves import format as fmt  # noqa: E402
 from motioncurves.clip import Clip  # noqa: E402
+from motioncurves.editor import geometry, ops  # noqa: E402
 from motioncurves.editor import session as session_mod  # noqa: E402
+from motioncurves.editor.connections import Limits  # noqa: E402
 from motioncurves.editor.ops import EditError  # noqa: E402
-from motioncurves.editor.server import ServerThread, bind, create_app  # noqa: E402
+from motioncurves.editor.server import MAX_BODY, ServerThread, bind, create_app  # noqa: E402
 from motioncurves.editor.session import EditorSession, Ticket, recovery_path  # noqa: E402
 
 EXAMPLES = Path(mc.__file__).parent / "examples"
@@ -58,12 +66,27 @@ class Live:
         self.port = sock.getsockname()[1]
         self.origin = f"http://127.0.0.1:{self.port}"
         self.app = create_app(self.session, TOKEN, port=self.port, **kw)
+        self.protocol = self.app.protocol  # type: ignore[attr-defined]
         self.server = ServerThread(self.app, sock).start()
+        self.policy = self.server.policy
 
     def ws(self, **kw: Any) -> Any:
+        """A WebSocket authenticated as the page does: the token as a subprotocol."""
         kw.setdefault("origin", self.origin)
-        return websockets_sync.connect(f"ws://127.0.0.1:{self.port}/ws?token={TOKEN}", compression=None,
+        kw.setdefault("subprotocols", ["motioncurves", f"motioncurves.token.{TOKEN}"])
+        return websockets_sync.connect(f"ws://127.0.0.1:{self.port}/ws", compression=None,
                                        max_size=None, open_timeout=10, **kw)
+
+    def raw(self, request: bytes, timeout: float = 10) -> tuple[int, dict[str, str], bytes]:
+        """Send raw bytes, read one response: (status, headers, body)."""
+        with socket.create_connection(("127.0.0.1", self.port), timeout=timeout) as sock:
+            sock.sendall(request)
+            return read_response(sock)
+
+    def get(self, path: str, headers: dict[str, str] | None = None) -> tuple[int, dict[str, str], bytes]:
+        hdrs = {"Host": f"127.0.0.1:{self.port}", **(headers or {})}
+        head = "".join(f"{k}: {v}\r\n" for k, v in hdrs.items())
+        return self.raw(f"GET {path} HTTP/1.1\r\n{head}Connection: close\r\n\r\n".encode())
 
     def stop(self) -> None:
         self.server.stop()
@@ -76,6 +99,43 @@ def live(clip_file: Path) -> Iterator[Live]:
         yield srv
     finally:
         srv.stop()
+
+
+def read_response(sock: socket.socket) -> tuple[int, dict[str, str], bytes]:
+    data = b""
+    while b"\r\n\r\n" not in data:
+        b = sock.recv(65536)
+        if not b:
+            raise ConnectionError(f"closed before a response: {data!r}")
+        data += b
+    head, _, body = data.partition(b"\r\n\r\n")
+    lines = head.decode("latin-1").split("\r\n")
+    status = int(lines[0].split()[1])
+    headers: dict[str, str] = {}
+    for line in lines[1:]:
+        k, _, v = line.partition(":")
+        name = k.strip().lower()
+        headers[name] = (headers[name] + ", " if name in headers else "") + v.strip()
+    n = int(headers.get("content-length", "0"))
+    while len(body) < n:
+        b = sock.recv(65536)
+        if not b:
+            break
+        body += b
+    return status, headers, body
+
+
+def closed_by_server(sock: socket.socket, timeout: float) -> bool:
+    """True when the server closes (or resets) the connection within ``timeout`` seconds."""
+    sock.settimeout(timeout)
+    try:
+        while sock.recv(65536):
+            pass
+        return True
+    except (ConnectionResetError, BrokenPipeError):
+        return True
+    except TimeoutError:
+        return False
 
 
 class Client:
@@ -94,6 +154,47 @@ class Client:
             h, _ = decode(self.conn.recv(timeout=timeout))
             if h.get("id") == rid or (raw is not None and h.get("type") == "reply"):
                 return h
+
+
+# -------------------------------------------------------------------------------------------------
+# 1. the token: never a cookie, never in a redirect; only the printed host
+# -------------------------------------------------------------------------------------------------
+
+
+def test_the_token_is_presented_by_the_page_never_a_cookie(live: Live) -> None:
+    for path in ("/", "/static/js/main.js", "/static/js/wire.js"):
+        status, headers, _ = live.get(path)
+        assert status == 200 and "set-cookie" not in headers, path
+    assert live.get("/document")[0] == 403
+    assert live.get("/document", {"Cookie": f"token={TOKEN}"})[0] == 403
+    status, headers, body = live.get("/document", {"Authorization": f"Bearer {TOKEN}"})
+    assert status == 200 and "set-cookie" not in headers
+    assert decode(body)[0]["type"] == "document"
+    with live.ws() as conn:
+        assert conn.subprotocol == "motioncurves", "the server selects the protocol, never echoes the token"
+        assert Client(conn).greeting["type"] == "hello"
+    with pytest.raises(Exception, match="403"):
+        live.ws(subprotocols=["motioncurves", "motioncurves.token.wrong"])
+
+
+def test_no_redirect_repeats_the_url(live: Live) -> None:
+    for path in ("/document/", "/static", "/static/", "/ws/", "/document//", "/static/js/", "/index.html"):
+        for query in (f"?token={TOKEN}", ""):
+            status, headers, body = live.get(path + query, {"Authorization": f"Bearer {TOKEN}"})
+            assert status == 404, path + query
+            assert "location" not in headers and TOKEN.encode() not in body, path + query
+
+
+@pytest.mark.parametrize("host", ["localhost:{port}", "[::1]:{port}", "127.0.0.1", "127.0.0.1:{other}",
+                                  "127.1:{port}", "0.0.0.0:{port}", "evil.example:{port}", "LOCALHOST:{port}", ""])
+def test_only_the_host_of_the_printed_url_is_answered(live: Live, host: str) -> None:
+    h = host.format(port=live.port, other=live.port + 1)
+    for path in ("/", "/document"):
+        status, _, body = live.raw(f"GET {path} HTTP/1.1\r\nHost: {h}\r\nAuthorization: Bearer {TOKEN}\r\n"
+                                   f"Connection: close\r\n\r\n".encode())
+        assert status in (400, 403), (h, path)
+        assert b"<canvas" not in body and not body.startswith(b"\x00")
+    assert live.get("/")[0] == 200
 
 
 # -------------------------------------------------------------------------------------------------
@@ -300,3 +401,333 @@ def test_the_disk_watcher_reads_no_more_than_it_expects(clip_file: Path, monkeyp
     # back to the saved bytes (another mtime): ok again
     clip_file.write_bytes(original)
     assert s.check_disk() is True and s.state()["disk"] == "ok"
+
+
+# -------------------------------------------------------------------------------------------------
+# 2. nothing on the event loop waits for the session's lock
+# -------------------------------------------------------------------------------------------------
+
+
+def test_a_held_session_lock_freezes_nothing(live: Live) -> None:
+    """While an edit holds the session's lock (here: the test holds it), the server still
+    greets new sockets, serves files and answers what needs no edit, promptly."""
+    with live.ws() as first:
+        c1 = Client(first)
+        assert live.session.lock.acquire(timeout=5)
+        held = True
+        try:
+            commit = threading.Thread(target=lambda: c1.request(
+                "commit", edit={"type": "move", "channels": {"ball.tx": {"idx": [1], "dt": 0, "dv": 1}}}),
+                daemon=True)
+            commit.start()  # queued behind the lock, in a worker thread
+            t0 = time.monotonic()
+            assert live.get("/static/js/main.js")[0] == 200
+            with live.ws() as second:
+                c2 = Client(second)
+                assert c2.greeting["type"] == "hello" and not c2.greeting["state"]["dirty"]
+                assert c2.request("state", timeout=5)["ok"]
+                assert c2.request("x", raw="not json", timeout=5)["ok"] is False
+                assert c2.request("nonsense", timeout=5)["ok"] is False
+            elapsed = time.monotonic() - t0
+            assert elapsed < 5, f"the server stalled {elapsed:.1f} s behind the session lock"
+            assert commit.is_alive(), "the commit waits for the lock, off the event loop"
+        finally:
+            if held:
+                live.session.lock.release()
+        commit.join(30)
+        assert not commit.is_alive() and live.session.dirty
+
+
+# -------------------------------------------------------------------------------------------------
+# 2. the work one message may cause is bounded
+# -------------------------------------------------------------------------------------------------
+
+#: zero in 20 scripts (and "0"): Python's int() reads any string of them as 0
+ZEROS = ("0\u0660\u06f0\u07c0\u0966\u09e6\u0a66\u0ae6\u0b66\u0be6\u0c66"
+         "\u0ce6\u0d66\u0de6\u0e50\u0ed0\u0f20\u1040\u1090\u17e0\u1810")
+
+COSTLY = {
+    "an inner loop of 10^6 repetitions": (
+        {"type": "add_channel", "name": "cube.tx", "doc": {
+            "keys": [{"t": 0, "v": 0}, {"t": 1, "v": 1}],
+            "inner_loop": {"proto_start": 0, "proto_end": 1, "num_pre_loops": 0, "num_post_loops": 1_000_000}}},
+        "repetitions"),
+    "a bake every 1e-4 frames": ({"type": "bake", "channels": ["ball.tx"], "step": 1e-4}, "one edit makes at most"),
+    "a bake every 1e-6 frames": ({"type": "bake", "channels": ["ball.tx", "ball.ty"], "step": 1e-6},
+                                 "one edit makes at most"),
+    "10^5 aliases of key 0": ({"type": "keys", "channel": "ball.ty",  # int() reads each as 0
+                               "keys": {"".join(ZEROS[(i // len(ZEROS) ** j) % len(ZEROS)] for j in range(4)):
+                                        {"t": 0, "v": 1} for i in range(100_000)}},
+                              "keys given for a channel of"),
+    "a few aliases of key 2": ({"type": "keys", "channel": "ball.ty",
+                                "keys": {"2": {"t": 22, "v": 1}, "\u0662": {"t": 22, "v": 1}}}, "not a key index"),
+    "unicode digits as an index": ({"type": "keys", "channel": "ball.ty", "keys": {"\u0662": {"t": 22, "v": 1}}},
+                                   "not a key index"),
+    "a padded index": ({"type": "keys", "channel": "ball.ty", "keys": {" 2": {"t": 22, "v": 1}}}, "not a key index"),
+    "a zero-padded index": ({"type": "keys", "channel": "ball.ty", "keys": {"02": {"t": 22, "v": 1}}},
+                            "not a key index"),
+    "an underscored index": ({"type": "keys", "channel": "ball.ty", "keys": {"1_0": {"t": 22, "v": 1}}},
+                             "not a key index"),
+    "one index 10^5 times": ({"type": "move", "channels": {"ball.ty": {"idx": [2] * 100_000, "dt": 0, "dv": 1}}},
+                             "key indices for"),
+    "one index twice": ({"type": "delete", "channels": {"ball.ty": [2, 3, 2]}}, "given twice"),
+    "one channel 10^5 times": ({"type": "insert", "channels": ["ball.ty"] * 100_000, "t": 13}, "named twice"),
+    "a bake naming a channel twice": ({"type": "bake", "channels": ["ball.tx", "ball.tx"]}, "named twice"),
+    "a paste of 300,000 keys": ({"type": "paste", "at": 100, "channels": {"ball.ty": [{"t": i, "v": 0}
+                                                                                    for i in range(300_000)]}},
+                                "one edit makes at most"),
+}
+
+
+@pytest.mark.parametrize("op", ["preview", "commit"])
+@pytest.mark.parametrize("case", COSTLY.values(), ids=COSTLY.keys())
+def test_costly_requests_are_refused_before_the_work(live: Live, clip_file: Path, case: Any, op: str) -> None:
+    edit, message = case
+    doc_before = fmt.clip_to_dict(live.session.clip)
+    with live.ws() as conn:
+        c = Client(conn)
+        cpu0 = time.process_time()
+        h = c.request(op, edit=edit)
+        cpu = time.process_time() - cpu0
+        assert h["ok"] is False and message in h["error"], h["error"]
+        assert "\n" not in h["error"]
+        assert c.request("state")["ok"], "the connection stays open"
+    assert fmt.clip_to_dict(live.session.clip) == doc_before and not live.session.dirty
+    # (the refusals cost little: what they refuse took 4.5-20 s of CPU before; this is the whole
+    # test process, client and JSON included)
+    assert cpu < 15, cpu
+
+
+def test_a_curve_that_needs_millions_of_pieces_is_drawn_with_a_bounded_number(live: Live) -> None:
+    """An elastic easing with a period of 1e-4 frames over 100 frames (10^6 oscillations): the
+    draw model is cut at the piece budget instead of growing without bound (it took 25 s and
+    2 GB at a period of 1e-2 before)."""
+    edit = {"type": "add_channel", "name": "cube.tx",
+            "doc": {"keys": [{"t": 0, "v": 0, "interp": "elastic", "period": 1e-4}, {"t": 100, "v": 1}]}}
+    with live.ws() as conn:
+        c = Client(conn)
+        h = c.request("preview", edit=edit)
+        assert h["ok"] and h["channels"][0]["nseg"] <= geometry.MAX_PIECES
+    # a normal easing is still drawn within the tolerance
+    m = geometry.channel_models("a", ops.load_channel(live.session.clip, "a", {
+        "keys": [{"t": 0, "v": 0, "interp": "elastic"}, {"t": 24, "v": 1}]}))[0]
+    assert len(m.segs) < geometry.MAX_PIECES
+
+
+def test_typed_keys_are_validated_together(live: Live) -> None:
+    """Many keys typed at once go through the loader in one call, errors named by the channel's
+    own key index."""
+    with live.ws() as conn:
+        c = Client(conn)
+        h = c.request("commit", edit={"type": "keys", "channel": "ball.ty",
+                                      "keys": {"3": {"t": 22, "v": 1}, "5": {"t": 40, "v": "high"}}})
+        assert h["ok"] is False and "key 5" in h["error"] and "field v" in h["error"], h["error"]
+        ty = live.session.clip["ball.ty"]
+        keys = {str(i): {"t": k.t, "v": k.v + 1} for i, k in enumerate(ty.keys)}
+        h = c.request("commit", edit={"type": "keys", "channel": "ball.ty", "keys": keys})
+        assert h["ok"], h
+        assert [k.v for k in live.session.clip["ball.ty"].keys] == [k.v + 1 for k in ty.keys]
+
+
+def test_an_edit_past_its_time_limit_is_abandoned_and_never_committed(clip_file: Path) -> None:
+    srv = Live(clip_file, limits=Limits(edit_time_limit=0.5))
+    try:
+        with srv.ws() as conn:
+            c = Client(conn)
+            assert srv.session.lock.acquire(timeout=5)  # the edit cannot finish: the lock is busy
+            try:
+                t0 = time.monotonic()
+                h = c.request("commit", edit={"type": "move", "channels": {"ball.tx": {"idx": [1], "dt": 0, "dv": 1}}})
+                waited = time.monotonic() - t0
+                assert h["ok"] is False and "abandoned" in h["error"], h
+                assert waited < 5
+            finally:
+                srv.session.lock.release()
+            time.sleep(0.3)  # the worker now runs the edit: it sees the abandoned ticket
+            assert not srv.session.dirty and not srv.session.undo_stack
+            h = c.request("commit", edit={"type": "move", "channels": {"ball.tx": {"idx": [1], "dt": 0, "dv": 1}}})
+            assert h["ok"] and srv.session.dirty, "the connection and the session carry on"
+    finally:
+        srv.stop()
+
+
+# -------------------------------------------------------------------------------------------------
+# 2. a client that does not read holds up nobody, and is dropped
+# -------------------------------------------------------------------------------------------------
+
+
+def _stalled_websocket(port: int, origin: str) -> socket.socket:
+    """A WebSocket handshake on a raw socket with a tiny receive buffer, then no reading at all."""
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+    sock.connect(("127.0.0.1", port))
+    sock.sendall((f"GET /ws HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+                  f"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n"
+                  f"Sec-WebSocket-Protocol: motioncurves, motioncurves.token.{TOKEN}\r\n"
+                  f"Origin: {origin}\r\n\r\n").encode())
+    head = b""
+    while b"\r\n\r\n" not in head:
+        head += sock.recv(1)
+    assert head.startswith(b"HTTP/1.1 101"), head
+    return sock
+
+
+def test_a_client_that_never_reads_is_dropped_and_blocks_no_one(tmp_path: Path) -> None:
+    path = tmp_path / "big.json"
+    chans = {f"obj.c{c}": {"keys": [{"t": 2 * i, "v": math.sin(0.1 * i + c)} for i in range(2000)]} for c in range(4)}
+    path.write_text(json.dumps({"motioncurves": 1, "channels": chans}))
+    srv = Live(path, limits=Limits(send_queue_frames=8, write_timeout=3))
+    stalled = [_stalled_websocket(srv.port, srv.origin) for _ in range(3)]
+    try:
+        deadline = time.monotonic() + 10
+        while len(srv.protocol.hub.clients) < 3 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        with srv.ws() as conn:
+            c = Client(conn)
+            waits = []
+            for i in range(30):  # each commit broadcasts a 2,000-key channel (~200 KB) to the stalled tabs
+                t0 = time.monotonic()
+                h = c.request("commit", edit={"type": "move", "channels": {f"obj.c{i % 4}": {
+                    "idx": [5], "dt": 0, "dv": 0.01}}})
+                waits.append(time.monotonic() - t0)
+                assert h["ok"]
+            assert max(waits) < 5, waits  # before: the third commit waited 15 s for a tab that never read
+            assert len(srv.protocol.hub.clients) == 1, "the stalled tabs were dropped"
+        for s in stalled:
+            assert closed_by_server(s, 10), "a dropped client's socket is cut"
+    finally:
+        for s in stalled:
+            s.close()
+        srv.stop()
+
+
+# -------------------------------------------------------------------------------------------------
+# 2. idle and slow connections, the connection cap, request bodies
+# -------------------------------------------------------------------------------------------------
+
+
+def test_idle_and_slow_header_connections_are_closed(clip_file: Path) -> None:
+    srv = Live(clip_file, limits=Limits(header_timeout=1.0, keep_alive=1.0))
+    socks: list[socket.socket] = []
+    try:
+        for _ in range(60):  # connected, silent
+            socks.append(socket.create_connection(("127.0.0.1", srv.port)))
+        slow = []
+        for _ in range(60):  # headers a byte at a time, never finished
+            s = socket.create_connection(("127.0.0.1", srv.port))
+            s.sendall(b"GET / HTTP/1.1\r\nHost: 127.0.0.1:")
+            slow.append(s)
+        socks += slow
+        kept_alive = socket.create_connection(("127.0.0.1", srv.port))  # one request, then idle
+        kept_alive.sendall(f"GET / HTTP/1.1\r\nHost: 127.0.0.1:{srv.port}\r\n\r\n".encode())
+        assert read_response(kept_alive)[0] == 200
+        socks.append(kept_alive)
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 2.5:  # the slow ones keep sending, inside every keep-alive window
+            for s in slow:
+                with contextlib.suppress(OSError):
+                    s.send(b"1")
+            assert srv.get("/")[0] == 200, "a normal client is served meanwhile"
+            time.sleep(0.3)
+        assert all(closed_by_server(s, 3) for s in socks)
+        assert len(srv.policy.live) <= 1 and srv.policy.timed_out >= 120
+    finally:
+        for s in socks:
+            s.close()
+        srv.stop()
+
+
+def test_connections_are_capped_and_new_clients_still_get_in(clip_file: Path) -> None:
+    srv = Live(clip_file, limits=Limits(max_connections=32, header_timeout=30))
+    socks: list[socket.socket] = []
+    try:
+        for _ in range(100):
+            socks.append(socket.create_connection(("127.0.0.1", srv.port)))
+        time.sleep(0.5)
+        assert len(srv.policy.live) <= 32
+        for _ in range(5):  # each new client takes the place of the connection idle the longest
+            assert srv.get("/")[0] == 200
+        assert srv.policy.evicted >= 68
+        closed = sum(closed_by_server(s, 0.2) for s in socks)
+        assert closed >= 68
+        # an editor's WebSocket is never evicted for an idle one
+        with srv.ws() as conn:
+            c = Client(conn)
+            for _ in range(64):
+                socks.append(socket.create_connection(("127.0.0.1", srv.port)))
+            time.sleep(0.5)
+            assert c.request("state", timeout=5)["ok"]
+    finally:
+        for s in socks:
+            s.close()
+        srv.stop()
+
+
+def test_request_bodies_are_limited_on_the_bytes_received(live: Live) -> None:
+    head = (f"POST /document HTTP/1.1\r\nHost: 127.0.0.1:{live.port}\r\nAuthorization: Bearer {TOKEN}\r\n"
+            "Transfer-Encoding: chunked\r\n\r\n").encode()
+    chunk = b"%x\r\n%s\r\n" % (4096, b"x" * 4096)
+    with socket.create_connection(("127.0.0.1", live.port), timeout=10) as sock:
+        sock.sendall(head)
+        with contextlib.suppress(OSError):  # the server may answer and close before the last chunk
+            for _ in range(MAX_BODY // 4096 + 4):
+                sock.sendall(chunk)
+        status, headers, _ = read_response(sock)
+        assert status == 413 and headers.get("connection") == "close"
+    status, _, _ = live.raw(head + chunk + b"0\r\n\r\n")
+    assert status == 405, "a small body is read, and the method then refused"
+    status, _, _ = live.raw(f"POST /document HTTP/1.1\r\nHost: 127.0.0.1:{live.port}\r\n"
+                            f"Authorization: Bearer {TOKEN}\r\nContent-Length: {MAX_BODY + 1}\r\n\r\n".encode())
+    assert status == 413
+
+
+def test_a_body_that_never_arrives_times_out(clip_file: Path) -> None:
+    srv = Live(clip_file, limits=Limits(body_timeout=0.5))
+    try:
+        status, headers, _ = srv.raw(f"POST /document HTTP/1.1\r\nHost: 127.0.0.1:{srv.port}\r\n"
+                                     f"Authorization: Bearer {TOKEN}\r\nContent-Length: 100\r\n\r\nabc".encode())
+        assert status == 408 and headers.get("connection") == "close"
+    finally:
+        srv.stop()
+
+
+# -------------------------------------------------------------------------------------------------
+# 3. SIGTERM keeps unsaved changes in the recovery copy, and says so
+# -------------------------------------------------------------------------------------------------
+
+
+def _src_env() -> dict[str, str]:
+    env = dict(os.environ)
+    src = str(Path(mc.__file__).resolve().parents[1])
+    env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+    return env
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT], ids=["SIGTERM", "SIGINT"])
+def test_stopping_the_server_keeps_and_reports_the_unsaved_changes(clip_file: Path, sig: int) -> None:
+    proc = subprocess.Popen([sys.executable, "-m", "motioncurves", "edit", str(clip_file), "--no-browser"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_src_env())
+    try:
+        assert proc.stdout is not None
+        url = proc.stdout.readline().strip()
+        base, token = url.split("#token=")
+        port = int(base.rsplit(":", 1)[1].strip("/"))
+        with websockets_sync.connect(f"ws://127.0.0.1:{port}/ws", origin=f"http://127.0.0.1:{port}",
+                                     subprotocols=["motioncurves", f"motioncurves.token.{token}"],
+                                     compression=None, max_size=None, open_timeout=30) as conn:
+            c = Client(conn)
+            h = c.request("commit", edit={"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0, "dv": 0.5}}})
+            assert h["ok"] and h["state"]["dirty"]
+        proc.send_signal(sig)
+        _, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    rec = recovery_path(clip_file)
+    assert f"unsaved changes are kept in {rec}" in err, err
+    assert "Traceback" not in err
+    assert proc.returncode == 128 + sig
+    data = json.loads(rec.read_text())
+    assert fmt.clip_from_dict(data["document"])["ball.ty"].keys[2].v == mc.load(clip_file)["ball.ty"].keys[2].v + 0.5
+    assert stat.S_IMODE(rec.stat().st_mode) == 0o600, "the recovery copy is the user's alone"

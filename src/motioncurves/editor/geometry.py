@@ -12,7 +12,10 @@ sends it. Each scalar channel becomes a list of parametric cubic Bézier segment
 * everything else (easing segments, polynomials above degree 3, rotation components) is
   approximated by adaptively subdivided cubic Hermite pieces built from the engine's own values
   and first derivatives, until the error at several test points per piece is below
-  ``APPROX_TOL`` times the channel's value span.
+  ``APPROX_TOL`` times the channel's value span, within a budget of ``MAX_PIECES`` pieces per
+  channel (at least 32 per segment): a curve that would need more (an elastic easing with a
+  period of a hundredth of a frame over a long segment) is drawn with that many pieces, coarser
+  than the tolerance, rather than costing unbounded time and memory.
 
 End rules (extrapolation) are sent as the engine's :class:`~motioncurves.piecewise.EndRule`
 fields, so the browser maps times outside the keyed range exactly as
@@ -41,6 +44,8 @@ from ..quaternion import COMPONENTS, QuaternionCurve
 #: Relative error allowed in approximated segments (the browser must agree with the engine to
 #: 1e-6 of the value range; this leaves a wide margin).
 APPROX_TOL = 1e-9
+#: The most approximating pieces one channel's drawing may have (the work one edit can cause).
+MAX_PIECES = 100_000
 #: Key columns, in order, in the float64 key block of every channel.
 KEY_COLUMNS = ("t", "v", "v_in", "in_dt", "in_dv", "out_dt", "out_dv", "interp", "in_mode", "out_mode", "easing")
 SEG_COLUMNS = ("x0", "x1", "x2", "x3", "y0", "y1", "y2", "y3")
@@ -184,12 +189,13 @@ def _quaternion_model(name: str, q: QuaternionCurve, comp: int) -> ChannelModel:
                 "pre_delta": 0.0}
     else:
         pieces = []
+        share = max(32, MAX_PIECES // max(len(t) - 1, 1))
         for s in range(len(t) - 1):
             a, b = float(t[s]), float(t[s + 1])
             if q.keys[s].interp == "constant":
                 row = np.array([[a, a + (b - a) / 3, b - (b - a) / 3, b, *([qs[s, comp]] * 4)]])
             else:
-                row = _approximate(f, a, b, _tol(qs[:, comp]), inside_left=True)
+                row = _approximate(f, a, b, _tol(qs[:, comp]), inside_left=True, max_pieces=share)
             pieces.append(row)
         segs = np.concatenate(pieces)
         ends = {"t0": float(t[0]), "t1": float(t[-1]),
@@ -264,12 +270,14 @@ def _segments(pw: Piecewise) -> tuple[np.ndarray, list[list[float]]]:
     out: list[np.ndarray] = []
     kv = []
     count = 0
+    share = max(32, MAX_PIECES // int(approx.sum()))
     for s in range(n):
         if kv_raw is not None and math.isfinite(kv_raw[s]):
             kv.append([count, float(kv_raw[s])])
         if approx[s]:
             a = float(b[s])
-            piece = _approximate(lambda t, d, a=a: _seg_eval(pw, a, t, d), a, float(b[s + 1]), tol)
+            piece = _approximate(lambda t, d, a=a: _seg_eval(pw, a, t, d), a, float(b[s + 1]), tol,
+                                 max_pieces=share)
         else:
             piece = rows[s:s + 1]
         out.append(piece)
@@ -278,8 +286,9 @@ def _segments(pw: Piecewise) -> tuple[np.ndarray, list[list[float]]]:
 
 
 def _approximate(f: Any, a: float, b: float, tol: float, *, inside_left: bool = False,
-                 max_depth: int = 48, initial: int = 4) -> np.ndarray:
-    """Cubic Hermite pieces (as Bézier rows) approximating f on [a, b] within ``tol``.
+                 max_depth: int = 48, initial: int = 4, max_pieces: int = MAX_PIECES) -> np.ndarray:
+    """Cubic Hermite pieces (as Bézier rows) approximating f on [a, b] within ``tol``, at most
+    ``max_pieces`` of them (beyond, the pieces reached are kept, coarser than ``tol``).
 
     ``f(t, d)`` evaluates the function (d = 0) or its first derivative (d = 1) inside the segment.
     ``inside_left``: evaluate the right end slightly inside (for callables that are
@@ -295,6 +304,7 @@ def _approximate(f: Any, a: float, b: float, tol: float, *, inside_left: bool = 
     lo, hi = edges[:-1], edges[1:]
     depth = 0
     done: list[np.ndarray] = []
+    finished = 0
     probe = np.array([0.1, 0.25, 0.5, 0.75, 0.9])
     while len(lo):
         grid = np.unique(np.concatenate([lo, hi]))
@@ -314,6 +324,9 @@ def _approximate(f: Any, a: float, b: float, tol: float, *, inside_left: bool = 
         approx = (h00 * y0[:, None] + h10 * (hh * m0)[:, None] + h01 * y1[:, None] + h11 * (hh * m1)[:, None])
         err = np.max(np.abs(approx - exact), axis=1)
         ok = (err <= tol) | ~np.isfinite(err) | (depth >= max_depth) | (hh <= 1e-12 * max(1.0, abs(b - a)))
+        if finished + len(lo) + int((~ok).sum()) > max_pieces:
+            ok[:] = True  # out of budget: keep these pieces as they are
+        finished += int(ok.sum())
         if ok.any():
             r = np.empty((int(ok.sum()), 8))
             lo_ok, hi_ok, h_ok = lo[ok], hi[ok], hh[ok]

@@ -14,6 +14,11 @@ anti-regression on the exact monotonicity condition, and pasting keys.
 
 Every document the browser sends (key objects, channel settings, pasted keys, new channels) goes
 through :func:`motioncurves.format.clip_from_dict`, the loader files go through.
+
+The work one request may cause is bounded before it is done: key indices are plain integers
+(JSON numbers, or plain ASCII decimals as object keys), each at most once; channel names at most
+once; an edit makes at most :data:`MAX_EDIT_KEYS` keys (baked, pasted, typed, or written out by an
+inner loop's repetitions). Beyond that the request is refused with a message saying so.
 """
 
 from __future__ import annotations
@@ -34,6 +39,8 @@ HANDLE_PAD = 1e-5
 #: Modes that become ``aligned`` when their handle is dragged (Blender: auto and auto-clamped).
 SMOOTH_MODES = (*BLENDER_TANGENTS, *CLASSIC_TANGENTS, "flat")
 MAX_NAME = 200
+#: The most keys one edit may make (baked, pasted, typed, or written out by an inner loop).
+MAX_EDIT_KEYS = 250_000
 
 
 class EditError(ValueError):
@@ -85,10 +92,39 @@ def _index(x: Any, n: int, what: str) -> int:
 
 
 def _indices(x: Any, n: int, what: str) -> list[int]:
+    """Sorted key indices: integers in 0..n-1, each at most once."""
     if not isinstance(x, list) or not x:
         raise EditError(f"{what} must be a non-empty list of key indices")
-    out = sorted({_index(i, n, what) for i in x})
+    if len(x) > n:
+        raise EditError(f"{what}: {len(x)} key indices for {n} keys")
+    out = sorted(_index(i, n, what) for i in x)
+    for a, b in zip(out, out[1:], strict=False):
+        if a == b:
+            raise EditError(f"{what}: key index {a} is given twice")
     return out
+
+
+def _names(x: Any, what: str) -> list[str]:
+    """A non-empty list of channel names, each at most once."""
+    if not isinstance(x, list) or not x:
+        raise EditError(f"{what} must be a non-empty list")
+    names = [_str(n, "channel") for n in x]
+    if len(set(names)) != len(names):
+        raise EditError(f"{what}: a channel is named twice")
+    return names
+
+
+def _index_key(x: Any, n: int) -> int:
+    """A key index written as an object key: a plain ASCII decimal ("0", "12"; not " 1", "01",
+    "1_0" or other digits that ``int`` would accept)."""
+    if not isinstance(x, str) or not (x.isascii() and x.isdigit()) or (len(x) > 1 and x[0] == "0") or len(x) > 18:
+        raise EditError(f"{str(x)[:24]!r} is not a key index (a plain decimal number)")
+    return _index(int(x), n, "key")
+
+
+def _budget(count: int, what: str) -> None:
+    if count > MAX_EDIT_KEYS:
+        raise EditError(f"{what} would make {count:,} keys; one edit makes at most {MAX_EDIT_KEYS:,}")
 
 
 def keyed(clip: Clip, name: Any) -> Curve:
@@ -116,8 +152,29 @@ def _per_channel(clip: Clip, spec: Any, what: str) -> dict[str, list[int]]:
 # -------------------------------------------------------------------------------------------------
 
 
+def _doc_budget(doc: Any) -> None:
+    """Refuse a channel document that would make too many keys (its keys, its inner loop's)."""
+    if not isinstance(doc, dict):
+        return
+    keys = doc.get("keys")
+    n = len(keys) if isinstance(keys, list) else 0
+    _budget(n, "this channel")
+    bs = doc.get("bspline")
+    if isinstance(bs, dict):
+        _budget(max((len(v) for v in bs.values() if isinstance(v, list)), default=0), "this channel")
+    loop = doc.get("inner_loop")
+    if isinstance(loop, dict):
+        reps = 1
+        for f in ("num_pre_loops", "num_post_loops"):
+            c = loop.get(f, 0)
+            if isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) and c > 0:
+                reps += int(min(c, 1e18))
+        _budget(reps * max(n, 1), f"an inner loop of {reps:,} repetitions of up to {n:,} keys")
+
+
 def load_channel(clip: Clip, name: str, doc: Any) -> Any:
     """Validate one channel document (file format) with the file loader; return the channel."""
+    _doc_budget(doc)
     d = {"motioncurves": fmt.VERSION, "fps": clip.fps, "time_unit": clip.time_unit, "channels": {name: doc}}
     try:
         return fmt.clip_from_dict(d).channels[name]
@@ -317,34 +374,46 @@ def op_handle(clip: Clip, req: Mapping[str, Any]) -> Result:
 
 def op_keys(clip: Clip, req: Mapping[str, Any]) -> Result:
     """{"channel", "keys": {index: key document}}: keys replaced by typed documents (the side
-    panel); each document is validated by the file loader in the channel's context."""
+    panel); the documents are validated together by the file loader in the channel's context."""
     name = _str(req.get("channel"), "channel")
     curve = keyed(clip, name)
     docs = _obj(req.get("keys"), "keys")
     if not docs:
         raise EditError("no keys given")
-    keys = list(curve.keys)
-    for si, kd in docs.items():
+    n = len(curve.keys)
+    if len(docs) > n:
+        raise EditError(f"{len(docs)} keys given for a channel of {n}")
+    items = sorted((_index_key(si, n), kd) for si, kd in docs.items())
+    times: list[Any] = [kd.get("t") if isinstance(kd, dict) else None for _, kd in items]
+    if all(isinstance(t, (int, float)) and not isinstance(t, bool) for t in times):
         try:
-            i = int(si)
-        except (TypeError, ValueError):
-            raise EditError(f"{si!r} is not a key index") from None
-        _index(i, len(keys), "key")
-        (k,) = _keys_from_docs(clip, name, [kd], curve)
+            if any(not float(b) > float(a) for a, b in zip(times, times[1:], strict=False)):
+                raise EditError("a key cannot be moved past its neighbours here; drag it instead")
+        except OverflowError:
+            pass  # the loader names the number
+    chdoc: dict[str, Any] = {"keys": [kd for _, kd in items]}
+    if not curve.weighted:
+        chdoc["weighted"] = False
+    d = {"motioncurves": fmt.VERSION, "fps": clip.fps, "time_unit": clip.time_unit, "channels": {name: chdoc}}
+    try:
+        typed = fmt.clip_from_dict(d).channels[name].keys
+    except FormatError as e:  # name the channel's own key index, not the position in the request
+        at = items[e.key][0] if e.key is not None and 0 <= e.key < len(items) else None
+        raise EditError(str(FormatError(e.message, channel=name, key=at, field=e.field))) from None
+    keys = list(curve.keys)
+    for (i, _), k in zip(items, typed, strict=True):
         keys[i] = k
     order = sorted(range(len(keys)), key=lambda j: keys[j].t)
     if order != list(range(len(keys))):
         raise EditError("a key cannot be moved past its neighbours here; drag it instead")
     c = _with_keys(curve, keys)
-    return Result(_replace_channels(clip, {name: c}), "Edit keys", {name: sorted(int(i) for i in docs)})
+    return Result(_replace_channels(clip, {name: c}), "Edit keys", {name: [i for i, _ in items]})
 
 
 def op_insert(clip: Clip, req: Mapping[str, Any]) -> Result:
     """{"channels": [names], "t": time}: a key inserted without changing the curve's shape."""
     edit = edit_module()
-    names = req.get("channels")
-    if not isinstance(names, list) or not names:
-        raise EditError("channels must be a non-empty list")
+    names = _names(req.get("channels"), "channels")
     t = _num(req.get("t"), "t")
     changes: dict[str, Any] = {}
     select: dict[str, list[int]] = {}
@@ -407,14 +476,18 @@ def op_bake(clip: Clip, req: Mapping[str, Any]) -> Result:
     """{"channels": [names], "step"?: frames}: channels baked to a linear key per step (default
     every frame) over their keyed range, with :func:`motioncurves.edit.bake`."""
     edit = edit_module()
-    names = req.get("channels")
-    if not isinstance(names, list) or not names:
-        raise EditError("channels must be a non-empty list")
+    names = _names(req.get("channels"), "channels")
     step = _num(req.get("step", 1.0), "step")
     if step <= 0:
         raise EditError("step must be > 0")
     per_unit = clip.fps if clip.time_unit == "second" else 1.0
-    changes = {name: _call_edit(edit.bake, keyed(clip, name), step=step / per_unit) for name in names}
+    curves = {name: keyed(clip, name) for name in names}
+    made = 0
+    for curve in curves.values():  # the keys the bake makes, counted before it is done
+        span = float(curve.keys[-1].t - curve.keys[0].t) * per_unit if curve.keys else 0.0
+        made += int(min(span / step, 1e18)) + 2
+    _budget(made, f"baking every {step:g} frames")
+    changes = {name: _call_edit(edit.bake, curve, step=step / per_unit) for name, curve in curves.items()}
     return Result(_replace_channels(clip, changes), "Bake", {})
 
 
@@ -425,6 +498,7 @@ def op_paste(clip: Clip, req: Mapping[str, Any]) -> Result:
     spec = _obj(req.get("channels"), "channels")
     if not spec:
         raise EditError("nothing to paste")
+    _budget(sum(len(d) for d in spec.values() if isinstance(d, list)), "this paste")
     changes: dict[str, Any] = {}
     select: dict[str, list[int]] = {}
     for name, docs in spec.items():
