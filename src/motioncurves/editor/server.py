@@ -461,6 +461,7 @@ class Protocol:
         self._doc: tuple[int, bytes] | None = None
         self._doc_lock: asyncio.Lock | None = None
         self._report: tuple[Any, asyncio.Future[Any]] | None = None
+        self.loop: asyncio.AbstractEventLoop | None = None  # the server's, once a client connected
 
     async def _call(self, fn: Callable[..., Any], *args: Any, pool: Any = None) -> Any:
         loop = asyncio.get_running_loop()
@@ -545,6 +546,7 @@ class Protocol:
                       "state": self.session.state()})
 
     async def run(self, ws: WebSocket) -> None:
+        self.loop = asyncio.get_running_loop()
         if len(self.hub.clients) >= self.limits.max_clients:
             await ws.close(code=1013)  # before accepting: the handshake is refused
             return
