@@ -446,8 +446,9 @@ def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta, seam):  #
 
     ``direct``: the rule gives the value itself (constant, linear, or past a cycle count);
     otherwise the sample is the segment value at the mapped time, times sign, plus offset.
-    ``left``: reflected into a repetition that owns its start (seam start), where t1 is the
-    keyed curve's left limit (the last segment's end), not the last key's value.
+    ``left``: reflected into a repetition that owns its start (seam start), where time runs
+    backwards: at t1, and at the image of every breakpoint, the keyed curve's left limit (the
+    segment ending there), not the key's own value.
     """
     rule = mode
     if post:
@@ -565,6 +566,8 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
             while lo < n - 1 and tm >= breaks[b0 + lo + 1]:
                 lo += 1
             j = lo
+        if left_end and j > 0 and tm == breaks[b0 + j]:
+            j -= 1  # reflected, seam start: the left limit at the image of a breakpoint
         s = s0 + j
         left = breaks[b0 + j]
         if kinds[s] == _BEZIER:

@@ -28,6 +28,9 @@ disagree. ``seam`` (per side, cycling modes) says which:
 * ``start`` (USD Ts): every repetition, the keyed range included, owns its start and not its end
   (half-open [start, end)). After the keys this gives the last key's own time to the first
   repetition (Ts's loopReset returns the first key's value there); before the keys it is ``near``.
+  An ``oscillate`` repetition that runs backwards is right-continuous in time too: at the image
+  of a jump inside it (a dual-valued key, a held segment's end) it takes the value just after
+  that instant, which is the keyed curve's value just before the key (Ts's rule).
 
 With ``k`` the repetition a time falls in (0 the keyed range, 1 the nearest repetition) and
 ``q = dist / P`` its distance past the keyed end in periods: ``near`` takes ``k = ceil(q)``,

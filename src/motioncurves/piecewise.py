@@ -860,6 +860,11 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
         cc = ch[idx]
         tt = tm[idx]
         seg = _locate(table, cc, tt)
+        # reflected into a repetition that owns its start (seam "start", USD): time runs backwards
+        # there, so the value just after t is the keyed curve's just BEFORE the mapped time: at
+        # the image of a breakpoint, the left limit (the segment ending there)
+        back = left_end[idx] & (tt == table.breaks[seg + cc]) & (seg > table.seg_offsets[cc])
+        seg = np.where(back, seg - 1, seg)
         val = _evaluate_table_segments(table, seg, tt, d)
         # exact end of the keyed range (mapped there by a cycle, or an EXTEND channel): the last
         # key's value from the post rule when it has one
