@@ -122,11 +122,21 @@ def test_export_converts_and_reports(tmp_path: Path) -> None:
         assert err <= max(report[n]["max_error"] * 1.5, 1e-9)
 
 
-def test_dual_values_are_refused(tmp_path: Path) -> None:
-    clip = mc.Clip({"a.tx": mc.Curve([mc.Key(0, 0, interp="linear"), mc.Key(10, 1, v_in=2)])})
-    with pytest.raises(mc.FormatError, match="dual-valued"):
-        write_maya(clip, tmp_path / "x.ma")
-    assert not (tmp_path / "x.ma").exists()
+@pytest.mark.parametrize("suffix", [".ma", ".anim"])
+def test_a_jump_is_a_stepped_key_one_tick_before(tmp_path: Path, suffix: str) -> None:
+    """Maya keys hold one value: a dual-valued key is written as a stepped key 1/6000 s before it
+    holding the arriving value; read back, the curve is the clip but in that tick, and the report
+    says what that tick costs (the slope there times a tick), measured."""
+    from motioncurves.measure import deviation
+
+    clip = mc.Clip({"a.tx": mc.Curve([mc.Key(0, 0, interp="linear"), mc.Key(10, 1, v_in=2)])}, fps=24)
+    rep = write_maya(clip, tmp_path / f"x{suffix}")["a.tx"]
+    back = next(iter(read_maya(tmp_path / f"x{suffix}").channels.values()))
+    assert [k.t for k in back.keys] == [0, 10 - 24 / 6000, 10]
+    assert any("one tick" in n for n in rep["notes"])
+    measured = deviation(clip["a.tx"], back).value
+    assert measured <= rep["max_error"] <= 1.0001 * measured
+    assert 0.2 * 24 / 6000 * 0.99 <= measured <= 0.2 * 24 / 6000 * 1.01  # the slope (0.2 / frame) x a tick
 
 
 def test_malformed_files_name_the_place(tmp_path: Path) -> None:

@@ -76,8 +76,11 @@ def test_read_evaluates_as_ts_and_round_trips(case: dict[str, Any], tmp_path: Pa
     assert np.max(np.abs(np.asarray(ch(t)) - ref)) / scale <= _tol(case["name"])
     # export -> Ts evaluates the written spline as the original
     out = tmp_path / "out.usdc"
-    report = write_usd(clip, out)
-    assert report["/A.x"]["max_error"] <= 1e-9 * scale
+    report = write_usd(clip, out)["/A.x"]
+    # (measured on the file, Ts included: where Ts's own root finder is approximate, so is the figure)
+    assert report["max_error"] <= _tol(case["name"]) * scale
+    if report["readers"]["pxr.Ts"] > 1e-6 * scale:
+        assert any("Ts's own" in n for n in report["notes"]), report
     stage, written = _ts(out, "/A", "x")
     again = np.array([written.Eval(float(x)) for x in t])
     assert np.max(np.abs(again - ref)) / scale <= _tol(case["name"])

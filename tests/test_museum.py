@@ -139,7 +139,6 @@ def test_the_museum_survives_the_file_format(tmp_path: Path) -> None:
 UNWRITABLE = {
     ("usd", "huge_times"): "cycle counts on one side, forever on the other",
     ("maya", "huge_times"): "cycle counts on one side, forever on the other",
-    ("maya", "dual_valued_jump"): "Maya keys hold one value",
 }
 
 

@@ -241,6 +241,8 @@ def evaluate(
     amplitude: npt.ArrayLike,
     period: npt.ArrayLike,
     derivative: int = 0,
+    *,
+    exact_ends: bool = True,
 ) -> np.ndarray:
     """Easing values (or the ``derivative``-th time derivative, 0..3) for arrays of samples.
 
@@ -249,6 +251,8 @@ def evaluate(
     ``time`` is the time since the segment start, ``begin``/``change`` the start value and value
     change, ``back`` the overshoot of ``back``, ``amplitude``/``period`` those of ``elastic``
     (``period`` in the unit of ``time``; 0 means Blender's default, 0.3 of the duration).
+    ``exact_ends=False`` gives the formula itself at ``time == 0`` and ``time == duration`` (the
+    one-sided limits there; they miss ``begin`` and ``begin + change`` for ``elastic``).
     """
     d = int(derivative)
     if d != derivative or not 0 <= d <= 3:
@@ -273,7 +277,7 @@ def evaluate(
                 continue
             g = _g(f_id, d_id, tm[m] / dur[m], d, bk[m])
             out[m] = b0[m] + ch[m] * g if d == 0 else ch[m] * g / dur[m] ** d
-    if d == 0:
+    if d == 0 and exact_ends:
         out = np.where(tm == 0.0, b0, out)
         out = np.where(tm == dur, b0 + ch, out)
     return out.reshape(shape)

@@ -57,8 +57,6 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
@@ -582,7 +580,8 @@ def _tangent_vec(h: tuple[float, float], weighted: bool, fps: float, side: str) 
 NATIVE_TOLERANCE = 1e-9
 
 
-def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None) -> tuple[dict[str, Any], dict[str, Any]]:
+def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None,
+                  fit_share: float = 0.5) -> tuple[dict[str, Any], dict[str, Any]]:
     """Per-key Maya data for a channel: times, values, in/out type names, tangent vectors.
 
     A channel whose keys use Maya's tangent types keeps them when Maya, reading them, evaluates
@@ -595,15 +594,52 @@ def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None) -> tu
         err = _maya_error(ch, name, rows, fps)
         if err <= NATIVE_TOLERANCE:
             return rows, report
-        rows, report = _channel_rows_as(ch, name, fps, tolerance, native=False)
+        rows, report = _channel_rows_as(ch, name, fps, tolerance, native=False, fit_share=fit_share)
         report["notes"].insert(0, f"Maya's own tangent types would evaluate differently here (by {err:.3g} of the "
                                   "range: its rules, anti-regression or smoothing differ): written as fixed tangents")
         return rows, report
-    return _channel_rows_as(ch, name, fps, tolerance, native=False)
+    return _channel_rows_as(ch, name, fps, tolerance, native=False, fit_share=fit_share)
+
+
+#: Maya counts time in ticks of 1/6000 s: the shortest gap between two keys it keeps
+TICKS_PER_SECOND = 6000.0
+
+
+def _steps_for_jumps(keys: list[Key], fps: float, notes: list[str]) -> list[Key]:
+    """Maya keys hold one value: a jump at a key (a dual-valued key) becomes a stepped key one tick
+    (1/6000 s) before it that holds the value arriving there, then the key itself. The curve
+    before the jump ends a tick early (its error, about the slope there times a tick, is measured)."""
+    if not any(k.v_in is not None for k in keys):
+        return keys
+    tick = fps / TICKS_PER_SECOND
+    out: list[Key] = []
+    at: list[str] = []
+    for k in keys:
+        if k.v_in is None:
+            out.append(k)
+            continue
+        gap = k.t - out[-1].t if out else math.inf
+        eps = min(tick, gap / 3.0)
+        if out:
+            prev = out[-1]
+            h_old, h_new = gap, gap - eps
+            hout = prev.out_handle or (0.0, 0.0)
+            hin = k.in_handle or (0.0, 0.0)
+            shrink = h_new / h_old if h_old > 0 else 1.0
+            out[-1] = prev.replace(out_handle=(hout[0] * shrink, hout[1] * shrink))
+            hin = (hin[0] * shrink, hin[1] * shrink)
+        else:
+            hin = k.in_handle or (0.0, 0.0)
+        out.append(Key(k.t - eps, k.v_in, interp="constant", tangent="free", in_handle=hin, out_handle=(0.0, 0.0)))
+        out.append(k.replace(v_in=None, in_handle=(0.0, 0.0)))
+        at.append(f"{k.t:g}")
+    notes.append(f"Maya keys hold one value: the jump{'s' if len(at) > 1 else ''} at t={', '.join(at[:6])}"
+                 f"{', ...' if len(at) > 6 else ''} written as a stepped key one tick (1/6000 s) before")
+    return out
 
 
 def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
-                     native: bool) -> tuple[dict[str, Any], dict[str, Any]]:
+                     native: bool, fit_share: float = 0.5) -> tuple[dict[str, Any], dict[str, Any]]:
     from .usd import prepare
 
     report: dict[str, Any] = {"notes": [], "max_error": 0.0, "fitted": False}
@@ -632,13 +668,10 @@ def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
         if note:
             report["notes"].append(note)
     else:
-        p = prepare(ch, name, tolerance=tolerance, target="Maya", seam="far")
-        for k in p.keys:
-            if k.v_in is not None:
-                raise FormatError("Maya keys hold one value: a dual-valued key (a jump at a key, also made by counted "
-                                  "cycles) cannot be written", channel=name, key=p.keys.index(k), field="v_in")
-        keys, weighted, pre, post = p.keys, p.weighted, p.pre, p.post
+        p = prepare(ch, name, tolerance=tolerance, target="Maya", seam="far", fit_share=fit_share)
+        keys, weighted, pre, post = _steps_for_jumps(p.keys, fps, p.notes), p.weighted, p.pre, p.post
         report.update(p.report())
+        report["tolerance"] = p.tolerance
         types = []
         for i, k in enumerate(keys):
             ot = {"constant": "step", "step_next": "stepnext", "linear": "linear"}.get(k.interp, "fixed")
@@ -724,12 +757,13 @@ def _ma_header(fps: float) -> list[str]:
             f"currentUnit -l centimeter -a degree -t {_unit_name(fps)};"]
 
 
-def _ma_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any]) -> str:
+def _ma_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any],
+             shares: dict[str, float] | None = None) -> str:
     out = _ma_header(fps)
     conns = []
     used: set[str] = set()
     for name, ch in clip.channels.items():
-        rows, rep = _channel_rows(ch, name, fps, tolerance)
+        rows, rep = _channel_rows(ch, name, fps, tolerance, (shares or {}).get(name, 0.5))
         report[name] = rep
         lines, conn = _ma_node(name, ch, rows, fps, used)
         out.extend(lines)
@@ -741,28 +775,26 @@ def _ma_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, 
 
 
 def _maya_error(ch: Any, name: str, rows: dict[str, Any], fps: float) -> float:
-    """How far what Maya evaluates from ``rows`` (as this module reads it back) is from ``ch``:
-    the largest difference over breakpoints, segment interiors and repetitions, relative to the
+    """How far what Maya evaluates from ``rows`` (as this module reads it back) is from ``ch``
+    under Maya's seam rule: the dense measure (:mod:`motioncurves.measure`), relative to the
     channel's value range."""
-    from .usd import _check_times
+    from .readback import measure, value_range, with_seam
 
     lines, conn = _ma_node(name, ch, rows, fps, set())
     text = "\n".join(_ma_header(fps) + lines + ([conn] if conn else [])) + "\n"
     back = _read_ma(text, "<verify>")
-    got = back[back.names[0]]
-    t = _check_times(ch)
-    ref = np.asarray(ch(t), dtype=float)
-    err = np.abs(np.asarray(got(t), dtype=float) - ref)
-    scale = float(np.ptp(ref)) if len(ref) and np.ptp(ref) > 0 else max(1.0, float(np.max(np.abs(ref), initial=0.0)))
-    return float(np.max(err, initial=0.0)) / scale
+    ref = with_seam(ch, "far")
+    worst, _ = measure(ref, {"maya": back[back.names[0]]})
+    return worst.value / max(value_range(ref), 1e-12)
 
 
-def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any]) -> str:
+def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any],
+               shares: dict[str, float] | None = None) -> str:
     lo, hi = clip.time_range
     out = ["animVersion 1.1;", "mayaVersion 2020;", f"timeUnit {_unit_name(fps)};", "linearUnit cm;",
            "angularUnit deg;", f"startTime {_fmt(lo)};", f"endTime {_fmt(hi)};"]
     for name, ch in clip.channels.items():
-        rows, rep = _channel_rows(ch, name, fps, tolerance)
+        rows, rep = _channel_rows(ch, name, fps, tolerance, (shares or {}).get(name, 0.5))
         report[name] = rep
         node, attr = _node_attr(name)
         kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
@@ -788,47 +820,64 @@ def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str
     return "\n".join(out) + "\n"
 
 
+#: rounds of writing, measuring and refitting before a channel's figure is reported as it is
+MAX_ROUNDS = 5
+
+
 def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None) -> dict[str, Any]:
     """Write ``clip`` as a Maya ASCII ``.ma`` (animCurve nodes) or ``.anim`` file, atomically;
-    returns the conversion report (channel -> keys, max_error, fitted, notes)."""
+    returns the conversion report (channel -> keys, max_error, at, readers, fitted, notes).
+
+    ``max_error`` is measured on the text written, read back with :func:`read_maya`, on the dense
+    grid against the channel under Maya's seam rule (``far``); a fitted channel over its
+    tolerance (relative to its range, default 1e-6) is fitted again more tightly."""
     from ..format import write_atomic
+    from .readback import in_frames, measure, report_entry, with_seam
 
     file = str(path)
     suffix = Path(file).suffix.lower()
     if suffix not in (".ma", ".anim"):
         raise FormatError(f"a Maya file ends in .ma or .anim, not {suffix!r}", file=file)
+    source = clip
     if clip.time_unit == "second":
-        from .usd import _scaled  # noqa: F401  (seconds are converted below)
-
-        clip = _to_frames(clip)
+        clip = clip.replace(channels={n: in_frames(ch, clip.fps) if isinstance(ch, Curve) else ch
+                                      for n, ch in clip.channels.items()}, time_unit="frame")
     fps = clip.fps
-    report: dict[str, Any] = {}
-    try:
-        text = _ma_text(clip, fps, tolerance, report) if suffix == ".ma" else _anim_text(clip, fps, tolerance, report)
-    except FormatError as e:
-        raise e.within(file=file) from None
+    shares = {name: 0.5 for name in clip.channels}
+    final: dict[str, Any] = {}
+    for rnd in range(MAX_ROUNDS):
+        report: dict[str, Any] = {}
+        try:
+            text = (_ma_text(clip, fps, tolerance, report, shares) if suffix == ".ma"
+                    else _anim_text(clip, fps, tolerance, report, shares))
+            back = _read_ma(text, file) if suffix == ".ma" else _read_anim(text, file)
+        except FormatError as e:
+            raise e.within(file=file) from None
+        got = list(back.channels.values())
+        again = False
+        for i, (name, ch) in enumerate(clip.channels.items()):
+            rep = report[name]
+            ours = back.channels.get(name, got[i] if i < len(got) else None)
+            if ours is None:
+                raise FormatError("the written channel does not read back", file=file, channel=name)
+            ref = with_seam(ch, "far")
+            worst, each = measure(ref, {"motioncurves": ours})
+            tol = rep.pop("tolerance", None)
+            if tol is None:
+                from .readback import tolerance_of
+
+                tol = tolerance_of(ref, 1e-6 if tolerance is None else tolerance)
+            if worst.value > tol and rep.get("fitted") and shares[name] > 1e-5 and rnd + 1 < MAX_ROUNDS:
+                shares[name] /= 16.0
+                again = True
+            notes = list(rep["notes"])
+            if worst.value > tol:
+                notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
+            final[name] = report_entry(worst, each, keys=len(ours.keys), fitted=bool(rep.get("fitted")), notes=notes)
+        if not again:
+            break
     try:
         write_atomic(file, text)
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
-    return report
-
-
-def _to_frames(clip: Clip) -> Clip:
-    """A second-time clip converted to frame time (keys and handles scaled by fps)."""
-    from .usd import prepare
-
-    fps = clip.fps
-    chans = {}
-    for name, ch in clip.channels.items():
-        p = prepare(ch, name, target="Maya")
-        keys = [k.replace(t=k.t * fps, in_handle=(k.in_handle[0] * fps, k.in_handle[1]) if k.in_handle else None,
-                          out_handle=(k.out_handle[0] * fps, k.out_handle[1]) if k.out_handle else None)
-                for k in p.keys]
-
-        def ex(e: Extrapolation) -> Extrapolation:
-            return Extrapolation("linear", slope=e.slope / fps) if e.slope is not None else e
-
-        chans[name] = Curve(keys, weighted=p.weighted, anti_regression="keep_ratio", pre=ex(p.pre), post=ex(p.post),
-                            meta=getattr(ch, "meta", None))
-    return Clip(chans, fps=fps, time_unit="frame", meta=clip.meta)
+    return {name: final[name] for name in source.channels}

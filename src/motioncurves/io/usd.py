@@ -44,11 +44,16 @@ handles after the channel's anti-regression rule (so Ts evaluates exactly what m
 evaluates; authoring happens with Ts anti-regression off). Frame-time clips are written with
 ``timeCodesPerSecond = framesPerSecond = fps``; second-time clips are converted to frames. What
 USD cannot hold is converted and reported by the returned dict (channel -> ``{"keys",
-"max_error", "fitted", "notes"}``): easing segments and B-splines of degree > 3 are fitted within
-``tolerance`` (relative to the channel's value range, default 1e-6) with the measured error;
+"max_error", "at", "readers", "fitted", "notes"}``): easing segments and B-splines of degree > 3
+are fitted by cubic Hermite pieces (from the formula's one-sided limits, so a jump at an easing's
+end is a dual-valued knot; toward a vertical tangent, circ's, the pieces shrink geometrically);
 ``step_next`` segments become held segments ending in a dual-valued knot (identical except at the
 key instant itself, where USD takes the next value); counted cycles are written out as knots
-(exact); rotation channels, and a counted side next to a side that cycles forever, are refused.
+(exact). ``max_error`` is measured on the file written, read back with :func:`read_usd` and with
+``pxr.Ts``, on the dense grid (:mod:`motioncurves.measure`) against the channel under USD's seam
+rule; a channel over its tolerance (relative to its range, default 1e-6) is written again (see
+:func:`write_usd`). Refused, in one line "USD cannot hold ...": rotation channels, and a counted
+side next to a side that cycles forever.
 The file is written atomically (a temporary file in the same folder, then renamed).
 """
 
@@ -67,11 +72,11 @@ from ..bspline import BSplineCurve
 from ..clip import Clip
 from ..curve import Curve, anti_regression, end_slopes, rescale_handle
 from ..errors import FormatError
-from ..extrapolation import EXTEND, Extrapolation, seam_note
+from ..extrapolation import EXTEND, Extrapolation
 from ..format import require_file
 from ..keys import EASING_INTERPS, Key
 from ..loops import InnerLoop, expand_inner_loop
-from ..piecewise import BEZIER, POLY, EndRule, Piecewise
+from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 
 __all__ = ["read_usd", "write_usd", "expand_inner_loop", "prepare", "Prepared", "fit_segment",
@@ -98,15 +103,52 @@ class Prepared:
     notes: list[str] = field(default_factory=list)
     max_error: float = 0.0
     fitted: bool = False
+    tolerance: float = 0.0  # absolute: the relative tolerance times the channel's range
 
     def report(self) -> dict[str, Any]:
         return {"keys": len(self.keys), "max_error": self.max_error, "fitted": self.fitted, "notes": list(self.notes)}
+
+    def curve(self) -> Curve:
+        """The prepared keys as this package evaluates them (the handles are already safe)."""
+        return Curve(self.keys, weighted=self.weighted, anti_regression="keep_ratio", pre=self.pre, post=self.post)
 
 
 def _segment_fn(pw: Piecewise, s: int) -> Piecewise:
     """Segment ``s`` of ``pw`` alone, continued beyond its ends (gives exact one-sided limits)."""
     return Piecewise(pw.breaks[s:s + 2], pw.kinds[s:s + 1], pw.coef[s:s + 1], EndRule(mode=EXTEND),
                      EndRule(mode=EXTEND))
+
+
+def _raw_segment(pw: Piecewise, s: int) -> Any:
+    """Segment ``s`` as a function ``f(t, d)`` whose values at the segment's ends are its one-sided
+    limits there (an easing formula without its exact-end rule: elastic misses its ends by
+    ``2^-10`` of its amplitude, a jump the written curve must keep)."""
+    if int(pw.kinds[s]) != EASING:
+        fn = _segment_fn(pw, s)
+        return lambda t, d=0: np.asarray(fn(np.asarray(t, float), d), float)
+    from .. import easing
+
+    a, e = float(pw.breaks[s]), float(pw.breaks[s + 1])
+    row = pw.coef[s]
+
+    def f(t: Any, d: int = 0) -> np.ndarray:
+        tt = np.clip(np.asarray(t, float), a, e) - a
+        return np.asarray(easing.evaluate(int(row[0]), int(row[1]), tt, e - a, row[2], row[3] - row[2], row[4],
+                                          row[5], row[6], d, exact_ends=False), float)
+
+    return f
+
+
+@dataclass(frozen=True, slots=True)
+class HermitePiece:
+    """One cubic Hermite piece: from (lo, v0) with slope m0 to (hi, v1) with slope m1."""
+
+    lo: float
+    hi: float
+    v0: float
+    v1: float
+    m0: float
+    m1: float
 
 
 def _hermite(t: np.ndarray, a: float, b: float, va: float, vb: float, ma: float, mb: float) -> np.ndarray:
@@ -119,28 +161,62 @@ def _hermite(t: np.ndarray, a: float, b: float, va: float, vb: float, ma: float,
     return h00 * va + h10 * h * ma + h01 * vb + h11 * h * mb
 
 
-def fit_segment(fn: Piecewise, a: float, b: float, tol: float, depth: int = 18) -> tuple[list[float], float]:
-    """Times splitting [a, b] into cubic Hermite pieces that match ``fn`` within ``tol``, and the
-    largest error measured (32 interior points per piece)."""
-    out: list[float] = [a]
+#: where a piece is checked, as fractions of it: 32 interior points and the one-sided approaches
+#: the dense measure visits (a square-root end, circ's vertical tangent, lives there)
+_CHECK = np.unique(np.concatenate([np.linspace(0, 1, 34)[1:-1], [1e-9, 1e-6, 1e-3, 1 - 1e-3, 1 - 1e-6, 1 - 1e-9]]))
+
+
+def _piece(f: Any, lo: float, hi: float) -> tuple[HermitePiece, float]:
+    """The Hermite piece of ``f`` over [lo, hi] (values and slopes at the ends; an infinite slope,
+    a vertical tangent, is replaced by the least-squares slope over the check points) and its
+    largest error at them."""
+    v = f(np.array([lo, hi]))
+    m = f(np.array([lo, hi]), 1)
+    tc = lo + (hi - lo) * _CHECK
+    y = f(tc)
+    h = hi - lo
+    u = _CHECK
+    bad = ~np.isfinite(m)
+    if bad.any():
+        mm = np.where(bad, 0.0, m)
+        base = _hermite(tc, lo, hi, float(v[0]), float(v[1]), float(mm[0]), float(mm[1]))
+        cols = [h * (u**3 - 2 * u**2 + u), h * (u**3 - u**2)]
+        a = np.stack([cols[j] for j in (0, 1) if bad[j]], axis=1)
+        sol = np.linalg.lstsq(a, y - base, rcond=None)[0]
+        it = iter(sol)
+        m = np.array([float(next(it)) if bad[j] else float(m[j]) for j in (0, 1)])
+    p = HermitePiece(lo, hi, float(v[0]), float(v[1]), float(m[0]), float(m[1]))
+    err = float(np.max(np.abs(y - _hermite(tc, lo, hi, p.v0, p.v1, p.m0, p.m1))))
+    return p, err if np.isfinite(err) else float("inf")
+
+
+def hermite_pieces(f: Any, a: float, b: float, tol: float, max_depth: int = 64,
+                   min_width: float = 0.0) -> tuple[list[HermitePiece], float]:
+    """Cubic Hermite pieces matching ``f(t, d)`` on [a, b] within ``tol`` at the check points,
+    bisecting where they do not (toward a vertical tangent the pieces shrink geometrically, down
+    to 64 float64 steps of the time, or ``min_width``), and the largest error found."""
+    out: list[HermitePiece] = []
     worst = 0.0
-
-    def rec(lo: float, hi: float, d: int) -> None:
-        nonlocal worst
-        v = np.asarray(fn(np.array([lo, hi])), float)
-        m = np.asarray(fn(np.array([lo, hi]), 1), float)
-        ts = np.linspace(lo, hi, 34)[1:-1]
-        err = float(np.max(np.abs(np.asarray(fn(ts), float) - _hermite(ts, lo, hi, v[0], v[1], m[0], m[1]))))
-        if err <= tol or d == 0 or (hi - lo) <= 1e-9 * max(1.0, abs(hi)):
+    todo = [(a, b, max_depth)]  # a stack of pieces to try, leftmost on top
+    while todo:
+        lo, hi, depth = todo.pop()
+        p, err = _piece(f, lo, hi)
+        tiny = (hi - lo) <= max(64 * np.spacing(max(abs(lo), abs(hi), 1e-300)), 2 * min_width)
+        if err <= tol or depth == 0 or tiny:
+            out.append(p)
             worst = max(worst, err)
-            out.append(hi)
-            return
+            continue
         mid = 0.5 * (lo + hi)
-        rec(lo, mid, d - 1)
-        rec(mid, hi, d - 1)
-
-    rec(a, b, depth)
+        todo.append((mid, hi, depth - 1))
+        todo.append((lo, mid, depth - 1))
     return out, worst
+
+
+def fit_segment(fn: Any, a: float, b: float, tol: float, depth: int = 64) -> tuple[list[float], float]:
+    """Times splitting [a, b] into cubic Hermite pieces that match ``fn`` within ``tol`` (see
+    :func:`hermite_pieces`), and the largest error found."""
+    pieces, worst = hermite_pieces(lambda t, d=0: np.asarray(fn(np.asarray(t, float), d), float), a, b, tol, depth)
+    return [pieces[0].lo] + [p.hi for p in pieces], worst
 
 
 def _third(h: float, m: float, side: str) -> tuple[float, float]:
@@ -162,11 +238,12 @@ def _pieces_to_keys(pw: Piecewise, tol: float) -> tuple[list[Key], float, bool]:
     for s in range(n):
         a, e = float(b[s]), float(b[s + 1])
         kind = int(pw.kinds[s])
-        fn = _segment_fn(pw, s)
+        fn = _raw_segment(pw, s)
         row = pw.coef[s]
         deg = int(np.max(np.nonzero(row)[0])) if kind == POLY and np.any(row) else 0
         kv = None if pw.knot_values is None or not np.isfinite(pw.knot_values[s]) else float(pw.knot_values[s])
-        start_v = float(np.asarray(fn(np.array([a])))[0])
+        start_v = float(fn(np.array([a]))[0])
+        seg: list[tuple[Any, ...]]
         if kind == BEZIER:
             x0, x1, x2, x3, y0, y1, y2, y3 = (float(x) for x in row[:8])
             seg = [(a, y0, "bezier", (x1 - x0, y1 - y0))]
@@ -178,34 +255,30 @@ def _pieces_to_keys(pw: Piecewise, tol: float) -> tuple[list[Key], float, bool]:
             else:
                 seg = [(a, start_v, "constant", (0.0, 0.0))]
             end_in = (0.0, 0.0)
-            end_v = float(np.asarray(fn(np.array([e])))[0])
+            end_v = float(fn(np.array([e]))[0])
         elif kind == POLY and deg == 1:
             seg = [(a, start_v, "linear", (0.0, 0.0))]
             end_in = (0.0, 0.0)
-            end_v = float(np.asarray(fn(np.array([e])))[0])
+            end_v = float(fn(np.array([e]))[0])
         else:
             if kind == POLY and deg <= 3:
-                times = [a, e]
+                tv, tm = fn(np.array([a, e])), fn(np.array([a, e]), 1)
+                pieces = [HermitePiece(a, e, float(tv[0]), float(tv[1]), float(tm[0]), float(tm[1]))]
             else:
-                times, err = fit_segment(fn, a, e, tol)
+                pieces, err = hermite_pieces(fn, a, e, tol)
                 worst = max(worst, err)
                 fitted = True
-            tv = np.asarray(fn(np.array(times)), float)
-            tm = np.asarray(fn(np.array(times), 1), float)
             seg = []
-            for j in range(len(times) - 1):
-                h = times[j + 1] - times[j]
-                seg.append((times[j], float(tv[j]), "bezier", _third(h, float(tm[j]), "out")))
-            h = times[-1] - times[-2]
-            end_in = _third(h, float(tm[-1]), "in")
-            end_v = float(tv[-1])
-            # inner keys' in handles
-            for j in range(1, len(times) - 1):
-                hp = times[j] - times[j - 1]
-                seg[j] = seg[j] + (_third(hp, float(tm[j]), "in"),)  # type: ignore[assignment]
+            for j, p in enumerate(pieces):
+                hin = _third(pieces[j - 1].hi - pieces[j - 1].lo, pieces[j - 1].m1, "in") if j else None
+                item: tuple[Any, ...] = (p.lo, p.v0, "bezier", _third(p.hi - p.lo, p.m0, "out"))
+                seg.append(item + ((hin,) if hin is not None else ()))
+            last = pieces[-1]
+            end_in = _third(last.hi - last.lo, last.m1, "in")
+            end_v = last.v1
         for j, item in enumerate(seg):
             t0, v0, interp, hout = item[0], item[1], item[2], item[3]
-            hin = item[4] if len(item) > 4 else (0.0, 0.0)  # type: ignore[misc]
+            hin = item[4] if len(item) > 4 else (0.0, 0.0)
             if j == 0:
                 hin = pending_in if pending_in is not None else (0.0, 0.0)
                 vin = pending_vin if pending_vin is not None and abs(pending_vin - v0) > same else None
@@ -239,31 +312,64 @@ def _resolved_keys(c: Curve) -> list[Key]:
             for i, k in enumerate(keys)]
 
 
-def _fit_easing(c: Curve, keys: list[Key], tol: float) -> tuple[list[Key], float]:
+#: Ts cannot evaluate Bezier (weighted) segments narrower than about 1e-10 time codes
+#: (``_FindMonotonicZero`` fails): fitted pieces of a channel that stays weighted are no narrower
+BEZIER_MIN_WIDTH = 1e-9
+
+
+def _thirds(keys: list[Key], skip: set[int] | None = None) -> bool:
+    """Whether every bezier segment of ``keys`` (but those in ``skip``) has both handles a third
+    of its interval in time: a Hermite in t, the same curve weighted or not."""
+    for i in range(len(keys) - 1):
+        k, n = keys[i], keys[i + 1]
+        if k.interp != "bezier" or (skip and i in skip):
+            continue
+        h = n.t - k.t
+        if not (math.isclose((k.out_handle or (0, 0))[0], h / 3, rel_tol=1e-12)
+                and math.isclose(-(n.in_handle or (0, 0))[0], h / 3, rel_tol=1e-12)):
+            return False
+    return True
+
+
+def _fit_easing(c: Curve, keys: list[Key], tol: float, notes: list[str],
+                min_width: float = 0.0) -> tuple[list[Key], float]:
+    """Easing segments as Hermite pieces within ``tol``: from the formula's one-sided limits at the
+    segment's ends, so that a jump there (elastic misses an end by ``2^-10`` of its amplitude)
+    becomes a dual-valued key; a vertical end tangent (circ) is approached by pieces that shrink
+    toward it. Where the key's own value differs from the value just after it (elastic ``in``),
+    a format whose knots hold the value after a jump cannot keep that instant: noted."""
     pw = c.piecewise
     out: list[Key] = []
     worst = 0.0
     n = len(keys)
-    for i, k in enumerate(keys):
+    same = 1e-12 * max(1.0, max(abs(k.v) for k in keys))
+    for i in range(n):
+        k = keys[i]
         if k.interp not in EASING_INTERPS or i == n - 1:
             out.append(k)
             continue
-        fn = _segment_fn(pw, i)
-        a, e = k.t, keys[i + 1].t
-        times, err = fit_segment(fn, a, e, tol)
+        fn = _raw_segment(pw, i)
+        pieces, err = hermite_pieces(fn, k.t, keys[i + 1].t, tol, min_width=min_width)
         worst = max(worst, err)
-        tv = np.asarray(fn(np.array(times)), float)
-        tm = np.asarray(fn(np.array(times), 1), float)
-        for j in range(len(times) - 1):
-            h = times[j + 1] - times[j]
-            hout = _third(h, float(tm[j]), "out")
+        first = pieces[0]
+        start = k
+        if abs(first.v0 - k.v) > same:  # the formula leaves its key with a jump (elastic in)
+            start = k.replace(v=first.v0, v_in=k.value_in)
+            notes.append(f"key {i} (t={k.t:g}): the {k.interp} segment leaves its value {k.v:g} at once for "
+                         f"{first.v0:g}; the key's own instant takes the value after it")
+        for j, p in enumerate(pieces):
+            hout = _third(p.hi - p.lo, p.m0, "out")
             if j == 0:
-                out.append(k.replace(interp="bezier", out_handle=hout))
+                out.append(start.replace(interp="bezier", out_handle=hout))
             else:
-                hp = times[j] - times[j - 1]
-                out.append(Key(times[j], float(tv[j]), interp="bezier", tangent="free",
-                               in_handle=_third(hp, float(tm[j]), "in"), out_handle=hout))
-        keys[i + 1] = keys[i + 1].replace(in_handle=_third(times[-1] - times[-2], float(tm[-1]), "in"))
+                prev = pieces[j - 1]
+                out.append(Key(p.lo, p.v0, interp="bezier", tangent="free",
+                               in_handle=_third(prev.hi - prev.lo, prev.m1, "in"), out_handle=hout))
+        last = pieces[-1]
+        nxt = keys[i + 1].replace(in_handle=_third(last.hi - last.lo, last.m1, "in"))
+        if abs(last.v1 - nxt.value_in) > same:  # the formula arrives beside its end key (elastic out)
+            nxt = nxt.replace(v_in=last.v1)
+        keys[i + 1] = nxt
     return out, worst
 
 
@@ -290,31 +396,28 @@ def unroll_counted(keys: list[Key], pre: Extrapolation, post: Extrapolation, pre
     return out, pre, post
 
 
-def _explicit_linear(e: Extrapolation, slope: float) -> Extrapolation:
-    if e.mode == "linear":
-        return Extrapolation("linear", slope=slope)
-    if e.cyclic and e.count is not None and e.beyond == "linear":
-        return e
-    return e
-
-
 def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: str = "the target",
-            seam: str | None = None) -> Prepared:
+            seam: str | None = None, fit_share: float = 0.5) -> Prepared:
     """A channel as plain free keys (see the module docstring); FormatError where impossible.
 
-    ``seam``: the target's own seam rule (:mod:`motioncurves.extrapolation`), noted where a
-    cycling side follows another one.
+    ``tolerance`` is relative to the channel's value range (:func:`readback.value_range`); fitted
+    segments aim at ``fit_share`` of it (the writer measures the file it wrote and asks for a
+    smaller share where that is over the tolerance). ``seam``: the target's own seam rule
+    (:mod:`motioncurves.extrapolation`), noted where it changes any value. ``max_error`` is the
+    dense measure of the prepared keys as this package evaluates them, against the channel under
+    ``seam``; writers replace it by the measure of the file they wrote.
     """
+    from .readback import measure, seam_change, with_seam
+
     if isinstance(channel, QuaternionCurve):
-        raise FormatError(f"{target} has no rotation (quaternion) channels; split it into scalar channels first",
-                          channel=name)
+        raise FormatError(f"{target} cannot hold rotation (quaternion) channels; split it into scalar channels "
+                          "first", channel=name)
     rel = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
     notes: list[str] = []
     pw = channel.piecewise
-    grid = _check_times(channel)
-    ref = np.asarray(channel(grid), float)
-    vrange = float(np.ptp(ref)) if len(ref) else 0.0
-    tol = max(rel * vrange, 1e-12)
+    vrange = _range(channel)
+    tol_abs = max(rel * vrange, 1e-12)
+    tol = tol_abs * fit_share
     fitted = False
     worst = 0.0
     if isinstance(channel, BSplineCurve):
@@ -322,7 +425,7 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
         weighted = True
         pre_slope, post_slope = pw.pre.slope, pw.post.slope
         notes.append(f"B-spline of degree {channel.degree} written as {len(keys)} keys"
-                     + (f" (fitted, max error {worst:.3g})" if fitted else " (exact)"))
+                     + (" (fitted)" if fitted else " (exact)"))
         pre, post = channel.pre, channel.post
     elif isinstance(channel, Curve):
         channel = channel.expanded  # an inner loop as explicit keys (the USD writer restores it)
@@ -330,16 +433,19 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
         weighted = channel.weighted
         hin, hout = channel.handles
         pre_slope, post_slope = end_slopes(channel, hin, hout)
-        if any(k.interp in EASING_INTERPS for k in keys[:-1]):
+        easing_at = {i for i, k in enumerate(keys[:-1]) if k.interp in EASING_INTERPS}
+        if weighted and easing_at and _thirds(keys, easing_at):
+            weighted = False  # every bezier segment is a Hermite in t (as fitted pieces are): Ts's Hermite
+        if easing_at:
             n0 = len(keys)
-            keys, worst = _fit_easing(channel, keys, tol)
+            keys, worst = _fit_easing(channel, keys, tol, notes, BEZIER_MIN_WIDTH if weighted else 0.0)
             fitted = True
-            notes.append(f"easing segments fitted with {len(keys) - n0} extra keys (max error {worst:.3g})")
+            notes.insert(0, f"easing segments fitted with {len(keys) - n0} extra keys")
         if keys[-1].interp in EASING_INTERPS:
             keys[-1] = keys[-1].replace(interp="bezier")
         pre, post = channel.pre, channel.post
     else:
-        raise FormatError(f"cannot export a {type(channel).__name__} channel", channel=name)
+        raise FormatError(f"{target} cannot hold a {type(channel).__name__} channel", channel=name)
     pre = Extrapolation("linear", slope=float(pre_slope)) if pre.mode == "linear" else pre
     post = Extrapolation("linear", slope=float(post_slope)) if post.mode == "linear" else post
     if len(keys) == 1:
@@ -347,42 +453,31 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
         post = post if post.mode == "linear" else Extrapolation()
     if (pre.count or post.count) and len(keys) > 1:
         if (pre.count and post.forever_cyclic) or (post.count and pre.forever_cyclic):
-            raise FormatError(f"{target} has no cycle counts and this channel cycles forever on one side and a "
-                              "counted number of times on the other: the repetitions cannot be written out as keys "
-                              "without changing the other side's period; remove the count or make both sides counted",
-                              channel=name)
+            raise FormatError(f"{target} cannot hold a channel that cycles forever on one side and a counted "
+                              "number of times on the other (no cycle counts: the repetitions cannot be written out "
+                              "as keys without changing the other side's period); remove the count or count both "
+                              "sides", channel=name)
         keys, pre, post = unroll_counted(keys, pre, post, float(pre_slope), float(post_slope))
         notes.append("counted cycles written out as keys")
+    reference = channel
     if seam is not None and len(keys) > 1:
-        note = seam_note(channel.replace(pre=pre, post=post), seam, target)
-        if note:
-            notes.append(note)
+        reference = with_seam(channel, seam)
+        change = seam_change(channel, seam)
+        if change > 0:
+            notes.append(f"{target} gives an exact repetition boundary to a different repetition (seam {seam!r}, "
+                         f"not the channel's): where the cycle jumps, the value at those instants (and at the "
+                         f"images of jumps in repetitions that run backwards) changes by up to {change:.3g}; "
+                         f"max_error is measured under {target}'s rule")
     prepared = Prepared(keys, weighted, pre, post, notes, 0.0, fitted)
-    prepared.max_error = _verify(channel, prepared, grid, ref)
+    prepared.max_error = measure(reference, {"keys": prepared.curve()})[0].value
+    prepared.tolerance = tol_abs
     return prepared
 
 
-def _check_times(channel: Any) -> np.ndarray:
-    lo, hi = channel.piecewise.domain
-    span = hi - lo if hi > lo else 1.0
-    ext = [channel.pre, channel.post]
-    reps = max([(e.count or 2) + 1 if e.cyclic else 1 for e in ext])
-    bk = np.asarray(channel.piecewise.breaks, float)
-    inner = np.concatenate([np.linspace(a, b, 12)[1:-1] for a, b in zip(bk[:-1], bk[1:], strict=True)]) \
-        if len(bk) > 1 else np.array([])
-    outer = np.linspace(lo - reps * span, hi + reps * span, 400)
-    return np.unique(np.concatenate([inner, outer]))
+def _range(channel: Any) -> float:
+    from .readback import value_range
 
-
-def _verify(channel: Any, p: Prepared, grid: np.ndarray, ref: np.ndarray) -> float:
-    c = Curve(p.keys, weighted=p.weighted, anti_regression="keep_ratio", pre=p.pre, post=p.post)
-    got = np.asarray(c(grid), float)
-    # exact repetition boundaries: one-sided values may legitimately differ; compare off them
-    err = np.abs(got - ref)
-    bk = set(np.asarray(channel.piecewise.breaks, float).tolist())
-    mask = np.array([t not in bk for t in grid.tolist()])
-    e = float(np.max(err[mask])) if mask.any() else 0.0
-    return 0.0 if not math.isfinite(e) else e
+    return value_range(channel.expanded if isinstance(channel, Curve) else channel)
 
 
 # -------------------------------------------------------------------------------------------------
@@ -754,9 +849,69 @@ def _prim_and_attr(name: str) -> tuple[str, str]:
     return prim, attr
 
 
+#: rounds of writing, measuring and refining before a channel's figure is reported as it is
+MAX_ROUNDS = 6
+
+
+@dataclass
+class _Plan:
+    """How one channel is being written: its share of the tolerance for fitting, and whether an
+    inner loop is authored as a loop (else as the knots it bakes to)."""
+
+    name: str
+    channel: Any
+    prim: str
+    attr: str
+    type_name: str
+    fit_share: float = 0.5
+    loop: bool = True
+    prepared: Prepared | None = None
+    looped: bool = False
+    history: list[str] = field(default_factory=list)
+
+
+def _author(plan: _Plan, scale: float, tolerance: float | None) -> Any:
+    ch = plan.channel
+    try:
+        prepared = _scaled(prepare(ch, plan.name, tolerance=tolerance, target="USD", seam="start",
+                                   fit_share=plan.fit_share), scale)
+        prepared.keys = _step_next_to_held(prepared.keys, prepared.notes)
+        meta = getattr(ch, "meta", None)
+        if isinstance(ch, Curve) and ch.inner_loop is not None and plan.loop:
+            usd_meta = dict((meta or {}).get("usd", {}))
+            usd_meta["inner_loop"] = ch.inner_loop.to_dict()
+            meta = {**(meta or {}), "usd": usd_meta}
+        elif meta and "inner_loop" in (meta.get("usd") or {}):
+            meta = {**meta, "usd": {k: v for k, v in meta["usd"].items() if k != "inner_loop"}}
+        spline = curve_to_spline(prepared, meta=meta, type_name=plan.type_name)
+    except FormatError as e:
+        raise e.within(channel=plan.name) from None
+    plan.prepared = prepared
+    plan.looped = bool(_quiet(spline.HasInnerLoops))
+    return spline
+
+
+def _ts_spline(stage: Any, prim: str, attr: str) -> Any:
+    p = stage.GetPrimAtPath(prim)
+    a = p.GetAttribute(attr) if p else None
+    return a.GetSpline() if a and a.HasSpline() else None
+
+
 def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None,
               type_name: str = "double") -> dict[str, dict[str, Any]]:
-    """Write ``clip`` as spline-valued attributes (atomically); returns the conversion report."""
+    """Write ``clip`` as spline-valued attributes (atomically); returns the conversion report.
+
+    Each channel's ``max_error`` is measured on the file written: read back both with
+    :func:`read_usd` and with ``pxr.Ts`` itself, on the dense grid (:mod:`motioncurves.measure`)
+    against the channel under USD's seam rule (``start``). A channel over its tolerance (relative
+    to its range, default 1e-6) is written again: fitted segments with a smaller share of the
+    tolerance, an inner loop Ts evaluates otherwise (an in-handle longer than the segment that
+    reuses it, a slope ``.usda`` does not keep after a held segment, a pre-loop hiding the first
+    knot) as the knots it bakes to. What no knot can hold (a value at a single instant) is
+    reported, with a note saying where.
+    """
+    from .readback import Evaluator, at_instants_only, in_frames, measure, report_entry, with_seam
+
     file = str(path)
     Usd, Sdf, Ts = _pxr(file)
     suffix = Path(file).suffix.lower()
@@ -766,59 +921,118 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     stage = Usd.Stage.CreateInMemory()
     stage.SetTimeCodesPerSecond(clip.fps)
     stage.SetFramesPerSecond(clip.fps)
-    report: dict[str, dict[str, Any]] = {}
-    lo, hi = math.inf, -math.inf
+    plans: list[_Plan] = []
     for name, ch in clip.channels.items():
         try:
             prim_path, attr_name = _prim_and_attr(name)
             if not Sdf.Path.IsValidPathString(prim_path) or not Sdf.Path.IsValidNamespacedIdentifier(attr_name):
                 raise FormatError(f"{prim_path!r}.{attr_name!r} is not a valid USD prim path and attribute name",
                                   channel=name)
-            prepared = _scaled(prepare(ch, name, tolerance=tolerance, target="USD", seam="start"), scale)
-            prepared.keys = _step_next_to_held(prepared.keys, prepared.notes)
-            meta_type = ((getattr(ch, "meta", None) or {}).get("usd", {}) or {}).get("type")
-            tname = meta_type if meta_type in _SCALAR_TYPES else type_name
-            meta = getattr(ch, "meta", None)
-            if isinstance(ch, Curve) and ch.inner_loop is not None:
-                usd_meta = dict((meta or {}).get("usd", {}))
-                usd_meta["inner_loop"] = ch.inner_loop.to_dict()
-                meta = {**(meta or {}), "usd": usd_meta}
-            spline = curve_to_spline(prepared, meta=meta, type_name=tname)
         except FormatError as e:
             raise e.within(file=file, channel=name) from None
-        prim = stage.GetPrimAtPath(prim_path) or stage.DefinePrim(prim_path)
-        attr = prim.CreateAttribute(attr_name, getattr(Sdf.ValueTypeNames, tname.capitalize()))
-        if not attr.SetSpline(spline):
-            raise FormatError("USD refused the spline", file=file, channel=name)
-        report[name] = prepared.report()
-        lo, hi = min(lo, prepared.keys[0].t), max(hi, prepared.keys[-1].t)
-    if math.isfinite(lo):
-        stage.SetStartTimeCode(lo)
-        stage.SetEndTimeCode(hi)
-    _export_atomic(stage, file, suffix)
-    return report
-
-
-def _export_atomic(stage: Any, file: str, suffix: str) -> None:
-    from ..format import temporary_for, write_atomic
-
-    if suffix == ".usda":
-        try:
-            write_atomic(file, stage.GetRootLayer().ExportToString())
-        except OSError as e:
-            raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
-        return
-    target = Path(file)
-    fd, tmp = temporary_for(target, ".usdc")
-    os.close(fd)
+        meta_type = ((getattr(ch, "meta", None) or {}).get("usd", {}) or {}).get("type")
+        plans.append(_Plan(name, ch, prim_path, attr_name, meta_type if meta_type in _SCALAR_TYPES else type_name))
+    attrs: dict[str, Any] = {}
+    todo = list(plans)
+    report: dict[str, dict[str, Any]] = {}
+    tmp: str | None = None
     try:
-        if not stage.GetRootLayer().Export(tmp):
-            raise FormatError("USD could not export the layer", file=file)
-        with open(tmp, "rb") as f:
-            os.fsync(f.fileno())
-        os.replace(tmp, target)
+        for rnd in range(MAX_ROUNDS):
+            for plan in todo:
+                try:
+                    spline = _author(plan, scale, tolerance)
+                except FormatError as e:
+                    raise e.within(file=file, channel=plan.name) from None
+                if plan.name not in attrs:
+                    prim = stage.GetPrimAtPath(plan.prim) or stage.DefinePrim(plan.prim)
+                    attrs[plan.name] = prim.CreateAttribute(plan.attr,
+                                                            getattr(Sdf.ValueTypeNames, plan.type_name.capitalize()))
+                if not attrs[plan.name].SetSpline(spline):
+                    raise FormatError("USD refused the spline", file=file, channel=plan.name)
+            lo = min(p.prepared.keys[0].t for p in plans if p.prepared)
+            hi = max(p.prepared.keys[-1].t for p in plans if p.prepared)
+            stage.SetStartTimeCode(lo)
+            stage.SetEndTimeCode(hi)
+            if tmp is not None:
+                _unlink(tmp)
+            tmp = _export_temporary(stage, file, suffix)
+            back = read_usd(tmp)
+            written = Usd.Stage.Open(tmp)
+            again: list[_Plan] = []
+            for plan in todo:
+                p = plan.prepared
+                assert p is not None
+                ref = with_seam(in_frames(plan.channel, scale), "start")
+                ours = back[f"{plan.prim}.{plan.attr}"]
+                spline = _ts_spline(written, plan.prim, plan.attr)
+                readers = {"motioncurves": ours, "pxr.Ts": Evaluator(spline.Eval, ours)}
+                worst, each = measure(ref, readers, times=np.array([k.t for k in p.keys]))
+                tol = p.tolerance
+                over = worst.value > tol
+                if over and plan.looped and rnd + 1 < MAX_ROUNDS:
+                    plan.loop = False
+                    plan.history.append(f"the inner loop written as the knots it bakes to: as a loop, Ts evaluates "
+                                        f"the written file {worst.value:.3g} away (at t={worst.at:g})")
+                    again.append(plan)
+                    continue
+                if over and p.fitted and plan.fit_share > 1e-5 and rnd + 1 < MAX_ROUNDS:
+                    plan.fit_share /= 16.0
+                    again.append(plan)
+                    continue
+                notes = list(p.notes) + plan.history
+                if each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
+                    notes.append(f"Ts's own evaluation is approximate here (its Bezier root finder, near a vertical "
+                                 f"x(u)): Ts reads the written knots {each['pxr.Ts']:.3g} away from the exact curve, "
+                                 f"which motioncurves' reader gives within {each['motioncurves']:.3g}")
+                elif over:
+                    if at_instants_only(ref, readers["pxr.Ts"], tol) and at_instants_only(ref, ours, tol):
+                        notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants: USD's knots "
+                                     "take the value after a jump at its own time, and a value held for an instant "
+                                     "alone has no knot")
+                    else:
+                        notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
+                report[plan.name] = report_entry(worst, each, keys=len(p.keys), fitted=p.fitted, notes=notes)
+            del written
+            todo = again
+            if not todo:
+                break
+        assert tmp is not None
+        os.replace(tmp, file)
+        tmp = None
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
     finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        if tmp is not None:
+            _unlink(tmp)
+    return {name: report[name] for name in clip.channels}
+
+
+def _unlink(path: str) -> None:
+    try:
+        os.unlink(path)
+    except FileNotFoundError:
+        pass
+
+
+def _export_temporary(stage: Any, file: str, suffix: str) -> str:
+    """The stage exported to a new temporary file beside ``file`` (same format); its path."""
+    from ..format import temporary_for
+
+    target = Path(file)
+    fd, tmp = temporary_for(target, suffix if suffix != ".usd" else ".usdc")
+    os.close(fd)
+    try:
+        if suffix == ".usda":
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(stage.GetRootLayer().ExportToString())
+                f.flush()
+                os.fsync(f.fileno())
+        else:
+            if not stage.GetRootLayer().Export(tmp):
+                raise FormatError("USD could not export the layer", file=file)
+            with open(tmp, "rb") as f:
+                os.fsync(f.fileno())
+    except BaseException:
+        _unlink(tmp)
+        raise
+    return tmp
