@@ -74,10 +74,20 @@ class Evaluator:
     def piecewise(self) -> Any:
         return _Breaks(breaks_of(self.like))
 
+    #: the first failure of the reader (time, message), if it failed to evaluate somewhere
+    failure: tuple[float, str] | None = None
+
+    def _one(self, x: float) -> float:
+        try:
+            return float(self._fn(x))
+        except Exception as e:  # a reader that cannot evaluate there is infinitely wrong there
+            if self.failure is None:
+                self.failure = (x, " ".join(str(e).split())[:200])
+            return float("nan")
+
     def __call__(self, t: Any) -> np.ndarray:
         tt = np.atleast_1d(np.asarray(t, dtype=float)).ravel()
-        fn = self._fn
-        return np.fromiter((fn(float(x)) for x in tt), dtype=float, count=len(tt))
+        return np.fromiter((self._one(float(x)) for x in tt), dtype=float, count=len(tt))
 
 
 class _Breaks:

@@ -980,7 +980,11 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                     again.append(plan)
                     continue
                 notes = list(p.notes) + plan.history
-                if each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
+                failed = readers["pxr.Ts"].failure
+                if failed is not None:
+                    notes.append(f"pxr.Ts fails to evaluate the written spline (first at t={failed[0]:g}: {failed[1]}); "
+                                 "max_error counts that as infinite")
+                elif each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
                     notes.append(f"Ts's own evaluation is approximate here (its Bezier root finder, near a vertical "
                                  f"x(u)): Ts reads the written knots {each['pxr.Ts']:.3g} away from the exact curve, "
                                  f"which motioncurves' reader gives within {each['motioncurves']:.3g}")
