@@ -74,7 +74,8 @@ def _random_curve(seed: int) -> mc.Curve:
 
     pre, post = side(), side()
     if rng.uniform() < 0.2 and post.cyclic:
-        post = mc.Extrapolation(post.mode, count=int(rng.integers(1, 3)), beyond=str(rng.choice(["constant", "linear"])))
+        beyond = str(rng.choice(["constant", "linear"]))
+        post = mc.Extrapolation(post.mode, count=int(rng.integers(1, 3)), beyond=beyond)
         if pre.cyclic:
             pre = mc.Extrapolation(pre.mode, count=int(rng.integers(1, 3)))
     return mc.Curve(keys, weighted=bool(rng.uniform() < 0.7), pre=pre, post=post)

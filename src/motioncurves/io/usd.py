@@ -982,7 +982,8 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                 notes = list(p.notes) + plan.history
                 failed = readers["pxr.Ts"].failure
                 if failed is not None:
-                    notes.append(f"pxr.Ts fails to evaluate the written spline (first at t={failed[0]:g}: {failed[1]}); "
+                    notes.append(f"pxr.Ts fails to evaluate the written spline (first at t={failed[0]:g}: "
+                                 f"{failed[1]}); "
                                  "max_error counts that as infinite")
                 elif each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
                     notes.append(f"Ts's own evaluation is approximate here (its Bezier root finder, near a vertical "
