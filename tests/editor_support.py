@@ -48,16 +48,21 @@ def browser() -> Iterator[Any]:
 
 
 class Editor:
-    """One served file and one page on it."""
+    """One served file and one page on it (``same_server``: another page, a second tab, on the
+    server of that Editor)."""
 
-    def __init__(self, browser: Any, path: Path, dpr: float = 1.0) -> None:
+    def __init__(self, browser: Any, path: Path, dpr: float = 1.0, same_server: Editor | None = None) -> None:
         from motioncurves.editor.server import ServerThread, bind, create_app, url_for
 
         self.path = path
         self.token = "browser-test-token"
-        sock = bind(0)
-        self.port = sock.getsockname()[1]
-        self.server = ServerThread(create_app(path, self.token, port=self.port), sock).start()
+        self.owns_server = same_server is None
+        if same_server is None:
+            sock = bind(0)
+            self.port = sock.getsockname()[1]
+            self.server = ServerThread(create_app(path, self.token, port=self.port), sock).start()
+        else:
+            self.port, self.server = same_server.port, same_server.server
         self.url = url_for(self.port, self.token)
         self.page = browser.new_page(viewport=VIEWPORT, device_scale_factor=dpr)
         self.errors: list[str] = []
@@ -107,25 +112,27 @@ class Editor:
     def close(self) -> None:
         with contextlib.suppress(Exception):
             self.page.close()
-        self.server.stop()
+        if self.owns_server:
+            self.server.stop()
 
 
 @pytest.fixture
 def open_editor(browser: Any, tmp_path: Path) -> Iterator[Any]:
     editors: list[Editor] = []
 
-    def open_(example: str, dpr: float = 1.0) -> Editor:
+    def open_(example: str, dpr: float = 1.0, same_server: Editor | None = None) -> Editor:
         dst = tmp_path / example
         if not dst.exists():
             shutil.copy(EXAMPLES / example, dst)
-        ed = Editor(browser, dst, dpr)
+        ed = Editor(browser, dst, dpr, same_server)
         editors.append(ed)
         return ed
 
     yield open_
-    for ed in editors:
+    errors = [e for ed in editors for e in ed.errors]
+    for ed in sorted(editors, key=lambda e: e.owns_server):  # pages of a shared server first
         ed.close()
-        assert not ed.errors, ed.errors
+    assert not errors, errors
 
 
 def _span(v: np.ndarray) -> float:

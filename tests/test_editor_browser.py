@@ -150,8 +150,8 @@ def test_edit_session_end_to_end(open_editor: Any) -> None:
     assert ed.js("() => window.mcEditor.selection()") == {"ball.ty": [5, 6]}
     page.keyboard.press("x")
     ed.idle()
-    assert ed.log()[-1]["edit"] == {"type": "delete", "channels": {"ball.ty": [5, 6]}}
-    new, _ = mc_edit.delete_keys(expected["ball.ty"], [5, 6])
+    assert ed.log()[-1]["edit"] == {"type": "delete", "channels": {"ball.ty": [5, 6]}, "refit": False}
+    new, _ = mc_edit.delete_keys(expected["ball.ty"], [5, 6], refit=False)
     expected = expected.with_channel("ball.ty", new)
     assert len(ed.js("() => window.mcEditor.keys('ball.ty')")) == 7
 

@@ -380,14 +380,19 @@ def _insert_quaternion(q: Any, t: float) -> Any:
 # -------------------------------------------------------------------------------------------------
 
 
-def delete_keys(curve: Curve, sel: Selection, *, keep_smooth: bool = True,
+def delete_keys(curve: Curve, sel: Selection, *, refit: bool = True, keep_smooth: bool = True,
                 samples_per_segment: int = 32) -> tuple[Curve, float]:
     """``curve`` without the selected keys, and the largest deviation from the old curve over the
     old keyed range.
 
-    Each gap is bridged by the segment of the surviving key before it; if that is a bezier segment,
-    its two handles are refitted by least squares to the old curve over the gap (``scipy.optimize
-    .least_squares``, handles kept inside the gap so time never runs backwards). With
+    ``refit=False``: the keys are removed and nothing else changes: every surviving key keeps its
+    tangent modes (and explicit handles); automatic handles are recomputed by their modes over the
+    new neighbours, as Blender's and Maya's delete does.
+
+    ``refit=True`` (the default): each gap is bridged by the segment of the surviving key before
+    it; if that is a bezier segment, its two handles are refitted by least squares to the old
+    curve over the gap (``scipy.optimize.least_squares``, handles kept inside the gap so time
+    never runs backwards). With
     ``keep_smooth`` a surviving key that was smooth (collinear handles) keeps its handle direction
     and only the length is fitted (weighted channels), so it stays smooth; otherwise the handle is
     free. Automatic handles elsewhere that would change are pinned (as for :func:`insert_key`).
@@ -400,6 +405,11 @@ def delete_keys(curve: Curve, sel: Selection, *, keep_smooth: bool = True,
         raise ValueError("cannot delete every key: a curve needs at least one key")
     keep = np.ones(n, bool)
     keep[idx] = False
+    if not refit:
+        plain = curve.with_keys([k for k, kept in zip(curve.keys, keep, strict=True) if kept])
+        ts = _dense(curve.times, samples_per_segment)
+        dev = float(np.max(np.abs(np.asarray(curve(ts)) - np.asarray(plain(ts))))) if n > 1 else 0.0
+        return plain, dev
     old_keys = curve.keys
     hin, hout = (np.asarray(a, float).copy() for a in curve.handles)
     survivors = np.flatnonzero(keep)

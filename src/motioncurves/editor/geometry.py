@@ -47,7 +47,8 @@ APPROX_TOL = 1e-9
 #: The most approximating pieces one channel's drawing may have (the work one edit can cause).
 MAX_PIECES = 100_000
 #: Key columns, in order, in the float64 key block of every channel.
-KEY_COLUMNS = ("t", "v", "v_in", "in_dt", "in_dv", "out_dt", "out_dv", "interp", "in_mode", "out_mode", "easing")
+KEY_COLUMNS = ("t", "v", "v_in", "in_dt", "in_dv", "out_dt", "out_dv", "interp", "in_mode", "out_mode", "easing",
+               "id")
 SEG_COLUMNS = ("x0", "x1", "x2", "x3", "y0", "y1", "y2", "y3")
 #: Code in the mode columns of keys that cannot be edited (B-spline knots, rotation keys).
 READ_ONLY = 255.0
@@ -92,15 +93,21 @@ def tables() -> dict[str, Any]:
 # -------------------------------------------------------------------------------------------------
 
 
-def channel_models(name: str, channel: Any) -> list[ChannelModel]:
-    """The draw models of one channel of a clip (four for a rotation channel)."""
+def channel_models(name: str, channel: Any, ids: np.ndarray | None = None) -> list[ChannelModel]:
+    """The draw models of one channel of a clip (four for a rotation channel); ``ids``: the
+    keys' stable ids (the ``id`` column; -1 without them)."""
     if isinstance(channel, Curve):
-        return [_keyed_model(name, channel)]
-    if isinstance(channel, QuaternionCurve):
-        return [_quaternion_model(name, channel, i) for i in range(4)]
-    if isinstance(channel, BSplineCurve):
-        return [_bspline_model(name, channel)]
-    raise TypeError(f"cannot draw a channel of type {type(channel).__name__}")
+        models = [_keyed_model(name, channel)]
+    elif isinstance(channel, QuaternionCurve):
+        models = [_quaternion_model(name, channel, i) for i in range(4)]
+    elif isinstance(channel, BSplineCurve):
+        models = [_bspline_model(name, channel)]
+    else:
+        raise TypeError(f"cannot draw a channel of type {type(channel).__name__}")
+    col = KEY_COLUMNS.index("id")
+    for m in models:
+        m.keys[:, col] = -1 if ids is None or len(ids) != m.keys.shape[0] else ids
+    return models
 
 
 def _rule(r: EndRule) -> dict[str, Any]:

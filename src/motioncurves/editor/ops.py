@@ -27,6 +27,8 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
+import numpy as np
+
 from .. import format as fmt
 from ..bspline import BSplineCurve
 from ..clip import Clip
@@ -48,13 +50,115 @@ class EditError(ValueError):
 
 
 class Result:
-    """The outcome of an edit: the new clip, an undo label and the selection to show."""
+    """The outcome of an edit: the new clip, an undo label and the selection to show.
 
-    def __init__(self, clip: Clip, label: str, select: dict[str, list[int]] | None = None) -> None:
+    ``origins[name]`` says where each key of a channel the edit changed came from: the index of
+    the old key it is (moved, retimed, re-moded), or -1 for a new key (inserted, pasted, baked);
+    left out, a channel with as many keys as before keeps them in order. ``renamed`` maps a new
+    channel name to its old one. The session carries each key's stable id across with them.
+    """
+
+    def __init__(self, clip: Clip, label: str, select: dict[str, list[int]] | None = None,
+                 origins: dict[str, np.ndarray] | None = None) -> None:
         self.clip = clip
         self.label = label
         self.select = select
         self.info: dict[str, Any] = {}
+        self.origins: dict[str, np.ndarray] = origins or {}
+        self.renamed: dict[str, str] = {}
+
+
+def origins_by_time(old: Any, new: Any, fresh: set[float] | frozenset[float] = frozenset()) -> np.ndarray:
+    """For each key of ``new``, the index of the key of ``old`` at exactly the same time (-1 where
+    there is none, or where the time is in ``fresh``: a key replaced by a pasted one is new)."""
+    ot = np.array([k.t for k in old.keys], dtype=float)
+    nt = np.array([k.t for k in new.keys], dtype=float)
+    pos = np.clip(np.searchsorted(ot, nt), 0, max(len(ot) - 1, 0))
+    hit = (len(ot) > 0) & (ot[pos] == nt) if len(ot) else np.zeros(len(nt), bool)
+    if fresh:
+        hit &= ~np.isin(nt, np.array(sorted(fresh), dtype=float))
+    return np.where(hit, pos, -1).astype(np.int64)
+
+
+# -------------------------------------------------------------------------------------------------
+# keys named by stable id (what the page sends) -> indices of the current document
+# -------------------------------------------------------------------------------------------------
+
+#: How each edit names keys: "move" (channels: {name: {idx | ids, ...}}), "handle" (key | key_id),
+#: "keys" (keys: {index: doc} | key_ids: {id: doc}) or "lists" (channels: {name: [keys]}).
+KEY_REFS = {"move": "move", "handle": "handle", "keys": "keys", "delete": "lists", "interp": "lists",
+            "tangent": "lists", "scale": "lists", "set_keys": "lists", "rotate": "lists", "duplicate": "lists"}
+
+
+def names_keys_by_index(req: Any) -> bool:
+    """Whether an edit names keys by their position (meaningful on one revision only)."""
+    return isinstance(req, dict) and req.get("type") in KEY_REFS and req.get("by") != "id"
+
+
+def _ids_list(x: Any, what: str) -> list[int]:
+    if not isinstance(x, list) or not x or not all(isinstance(i, int) and not isinstance(i, bool) for i in x):
+        raise EditError(f"{what} must be a non-empty list of key ids")
+    return x
+
+
+def resolve_ids(clip: Clip, req: Any, key_ids: Callable[[Any], np.ndarray | None]) -> Any:
+    """``req`` with every key it names by stable id (``"by": "id"``) replaced by that key's
+    index in ``clip``; an :class:`EditError` when a key or a channel it names is gone."""
+    if not isinstance(req, dict) or req.get("by") != "id" or req.get("type") not in KEY_REFS:
+        return req
+
+    def index(name: Any, ids: list[int]) -> list[int]:
+        n = _str(name, "channel")
+        ch = clip.channels.get(n)
+        if ch is None:
+            raise EditError(f"there is no channel {n!r} any more (removed or renamed in another tab?)")
+        have = key_ids(ch)
+        if have is None:
+            raise EditError(f"{n}: this channel's keys cannot be edited here")
+        order = np.argsort(have, kind="stable")
+        sorted_ids = have[order]
+        q = np.asarray(ids, dtype=np.int64)
+        pos = np.clip(np.searchsorted(sorted_ids, q), 0, len(sorted_ids) - 1)
+        found = sorted_ids[pos] == q
+        if not np.all(found):
+            missing = int(np.sum(~found))
+            raise EditError(f"{n}: {missing} of the keys this edit names {'is' if missing == 1 else 'are'} gone "
+                            "(deleted in another tab?)")
+        return [int(i) for i in order[pos]]
+
+    kind = KEY_REFS[req["type"]]
+    out = dict(req)
+    out.pop("by")
+    if kind == "move":
+        spec = _obj(req.get("channels"), "channels")
+        out["channels"] = {}
+        for name, m in spec.items():
+            m = dict(_obj(m, f"channels[{name}]"))
+            m["idx"] = index(name, _ids_list(m.pop("ids", None), f"channels[{name}].ids"))
+            out["channels"][name] = m
+    elif kind == "handle":
+        kid = req.get("key_id")
+        if not isinstance(kid, int) or isinstance(kid, bool):
+            raise EditError("key_id must be a key id")
+        out.pop("key_id")
+        out["key"] = index(req.get("channel"), [kid])[0]
+    elif kind == "keys":
+        docs = _obj(req.get("key_ids"), "key_ids")
+        out.pop("key_ids")
+        ids: list[int] = []
+        for k in docs:
+            try:
+                ids.append(int(k))
+            except (TypeError, ValueError):
+                raise EditError(f"{k!r} is not a key id") from None
+        if not ids:
+            raise EditError("no keys given")
+        idx = index(req.get("channel"), ids)
+        out["keys"] = {str(i): d for i, d in zip(idx, docs.values(), strict=True)}
+    else:
+        spec = _obj(req.get("channels"), "channels")
+        out["channels"] = {name: index(name, _ids_list(v, f"channels[{name}]")) for name, v in spec.items()}
+    return out
 
 
 # -------------------------------------------------------------------------------------------------
@@ -422,14 +526,21 @@ def op_insert(clip: Clip, req: Mapping[str, Any]) -> Result:
         c = _call_edit(edit.insert_key, curve, t)
         changes[name] = c
         select[name] = [j for j, k in enumerate(c.keys) if k.t == t]
-    return Result(_replace_channels(clip, changes), "Insert key", select)
+    origins = {n: origins_by_time(clip.channels[n], c) for n, c in changes.items()}
+    return Result(_replace_channels(clip, changes), "Insert key", select, origins)
 
 
 def op_delete(clip: Clip, req: Mapping[str, Any]) -> Result:
-    """{"channels": {name: [indices]}}: keys deleted, the rest refitted by least squares; a channel
-    that loses all its keys is removed (as Blender does)."""
+    """{"channels": {name: [indices]}, "refit"?: bool}: keys deleted with
+    :func:`motioncurves.edit.delete_keys`: ``refit`` true (the default) refits the surviving
+    neighbours by least squares to keep the shape; false removes the keys and nothing else (every
+    other key keeps its tangent modes). A channel that loses all its keys is removed (as Blender
+    does)."""
     edit = edit_module()
     spec = _per_channel(clip, req.get("channels"), "channels")
+    refit = req.get("refit", True)
+    if not isinstance(refit, bool):
+        raise EditError("refit must be true or false")
     changes: dict[str, Any] = {}
     deviation = 0.0
     for name, idx in spec.items():
@@ -437,10 +548,12 @@ def op_delete(clip: Clip, req: Mapping[str, Any]) -> Result:
         if len(idx) == len(curve.keys):
             changes[name] = None
             continue
-        new, dev = _call_edit(edit.delete_keys, curve, idx)
+        new, dev = _call_edit(edit.delete_keys, curve, idx, refit=refit)
         changes[name] = new
         deviation = max(deviation, float(dev))
-    res = Result(_replace_channels(clip, changes), "Delete keys", {})
+    origins = {n: origins_by_time(clip.channels[n], c) for n, c in changes.items() if c is not None}
+    res = Result(_replace_channels(clip, changes), "Delete keys" if not refit else "Delete keys (refit)", {},
+                 origins)
     res.info["deviation"] = deviation
     return res
 
@@ -488,7 +601,8 @@ def op_bake(clip: Clip, req: Mapping[str, Any]) -> Result:
         made += int(min(span / step, 1e18)) + 2
     _budget(made, f"baking every {step:g} frames")
     changes = {name: _call_edit(edit.bake, curve, step=step / per_unit) for name, curve in curves.items()}
-    return Result(_replace_channels(clip, changes), "Bake", {})
+    origins = {n: np.full(len(c.keys), -1, dtype=np.int64) for n, c in changes.items()}
+    return Result(_replace_channels(clip, changes), "Bake", {}, origins)
 
 
 def op_paste(clip: Clip, req: Mapping[str, Any]) -> Result:
@@ -501,6 +615,7 @@ def op_paste(clip: Clip, req: Mapping[str, Any]) -> Result:
     _budget(sum(len(d) for d in spec.values() if isinstance(d, list)), "this paste")
     changes: dict[str, Any] = {}
     select: dict[str, list[int]] = {}
+    pasted: dict[str, set[float]] = {}
     for name, docs in spec.items():
         curve = keyed(clip, name)
         if not isinstance(docs, list) or not docs:
@@ -516,7 +631,9 @@ def op_paste(clip: Clip, req: Mapping[str, Any]) -> Result:
         c = _with_keys(curve, merged)
         changes[name] = c
         select[name] = [j for j, k in enumerate(c.keys) if k.t in times]
-    return Result(_replace_channels(clip, changes), "Paste keys", select)
+        pasted[name] = times
+    origins = {n: origins_by_time(clip.channels[n], c, pasted[n]) for n, c in changes.items()}
+    return Result(_replace_channels(clip, changes), "Paste keys", select, origins)
 
 
 MAX_MARKERS = 10_000
@@ -608,7 +725,8 @@ def op_add_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
     if name in clip.channels:
         raise EditError(f"there is already a channel {name!r}")
     ch = load_channel(clip, name, req.get("doc"))
-    return Result(_replace_channels(clip, {name: ch}), "Add channel", {})
+    origins = {name: np.full(len(ch.keys), -1, dtype=np.int64)} if hasattr(ch, "keys") else {}
+    return Result(_replace_channels(clip, {name: ch}), "Add channel", {}, origins)
 
 
 def op_remove_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
@@ -627,7 +745,9 @@ def op_rename_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
         raise EditError(f"there is already a channel {to!r}")
     chans = {(to if n == name else n): ch for n, ch in clip.channels.items()}
     load_channel(clip, to, channel_doc(clip, name))  # the new name must be a valid name
-    return Result(clip.replace(channels=chans), "Rename channel", {})
+    res = Result(clip.replace(channels=chans), "Rename channel", {})
+    res.renamed[to] = name
+    return res
 
 
 OPS: dict[str, Callable[[Clip, Mapping[str, Any]], Result]] = {

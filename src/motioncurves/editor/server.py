@@ -524,10 +524,12 @@ class Protocol:
                     if preview_clip is None:
                         models.extend(s.models([name]))
                     else:
-                        models.extend(geometry.channel_models(name, clip.channels[name]))
+                        ch = clip.channels[name]
+                        models.extend(geometry.channel_models(name, ch, s.key_ids(ch)))
             descs, data = _channels_header(models)
+            # rev: the revision these channel models are of (a page keeps the newest per channel)
             header: dict[str, Any] = {"type": kind, "ok": True, "channels": descs, "removed": out.removed,
-                                      "state": s.state()}
+                                      "state": s.state(), "rev": s.revision}
             if out.order_changed or out.removed:
                 header["order"] = list(clip.names)
             if msg_id is not None:
@@ -610,7 +612,7 @@ class Protocol:
             edit = msg.get("edit")
 
             def preview(ticket: Ticket) -> bytes:
-                out, clip = s.preview(edit)
+                out, clip = s.preview(edit, base=msg.get("base"))
                 return self.outcome_frame("reply", out, msg_id, clip, {"preview": True})
 
             client.send(await self._limited(preview))
@@ -618,21 +620,23 @@ class Protocol:
             edit, sel = msg.get("edit"), msg.get("sel")
 
             def commit(ticket: Ticket) -> tuple[bytes, bytes]:
-                out = s.commit(edit, sel, ticket=ticket)
-                return self._replies(out, msg_id)
+                with s.lock:  # the replies show the revision this edit made
+                    out = s.commit(edit, sel, ticket=ticket, base=msg.get("base"), client=msg.get("client"))
+                    return self._replies(out, msg_id)
 
             reply, update = await self._limited(commit)
             client.send(reply)
             self.hub.broadcast(update, skip=client)
         elif op in ("undo", "redo", "restore_recovery"):
             def change() -> tuple[bytes, bytes]:
-                if op == "undo":
-                    out = s.undo()
-                elif op == "redo":
-                    out = s.redo()
-                else:
-                    out = s.restore_recovery(msg.get("sel"))
-                return self._replies(out, msg_id)
+                with s.lock:
+                    if op == "undo":
+                        out = s.undo(msg.get("client"))
+                    elif op == "redo":
+                        out = s.redo(msg.get("client"))
+                    else:
+                        out = s.restore_recovery(msg.get("sel"), msg.get("client"))
+                    return self._replies(out, msg_id)
 
             reply, update = await self._call(change)
             client.send(reply)

@@ -31,6 +31,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from .. import format as fmt
 from ..clip import Clip
 from ..errors import FormatError
@@ -125,16 +127,24 @@ class Ticket:
             return True
 
 
+_ABSENT = object()  # a channel that did not exist (before an add, after a remove)
+
+
 @dataclass
 class UndoStep:
+    """One committed edit, as what it changed: each channel it touched (the channel object before
+    and after, or ``_ABSENT``), the clip's meta (markers) when it changed, and the channel order.
+    Undoing it puts those pieces back; it needs them to be exactly as the edit left them (no other
+    edit touched them since), so an undo never overwrites another tab's work."""
+
     label: str
-    before: Clip
-    after: Clip
-    before_id: int
-    after_id: int
+    changes: dict[str, tuple[Any, Any]]
+    meta: tuple[Any, Any] | None
+    order: tuple[tuple[str, ...], tuple[str, ...]]
     sel_before: Any = None
     sel_after: Any = None
     weight: int = 0  # keys in the channels this step changed (before and after)
+    seq: int = 0  # commit order over every tab (the history bound forgets the oldest first)
 
 
 @dataclass
@@ -166,9 +176,73 @@ def _weight(a: Clip, b: Clip) -> int:
     return total + sum(_size(ch) for n, ch in a.channels.items() if n not in b.channels)
 
 
+def _step(label: str, a: Clip, b: Clip, sel_before: Any, sel_after: Any, seq: int) -> UndoStep:
+    changes = {n: (a.channels.get(n, _ABSENT), ch) for n, ch in b.channels.items() if a.channels.get(n) is not ch}
+    changes.update({n: (ch, _ABSENT) for n, ch in a.channels.items() if n not in b.channels})
+    meta = (a.meta, b.meta) if a.meta is not b.meta else None
+    return UndoStep(label, changes, meta, (tuple(a.channels), tuple(b.channels)), sel_before, sel_after,
+                    _weight(a, b), seq)
+
+
+def _apply_step(clip: Clip, step: UndoStep, backwards: bool) -> Clip:
+    """``clip`` with the step's pieces put back (``backwards``: undo) or put again (redo)."""
+    k = 0 if backwards else 1
+    chans = dict(clip.channels)
+    for name, pair in step.changes.items():
+        if pair[k] is _ABSENT:
+            chans.pop(name, None)
+        else:
+            chans[name] = pair[k]
+    order = step.order[k]
+    names = [n for n in order if n in chans] + [n for n in chans if n not in order]
+    meta = clip.meta if step.meta is None else step.meta[k]
+    return clip.replace(channels={n: chans[n] for n in names}, meta=meta)
+
+
+def _conflicts(clip: Clip, step: UndoStep, backwards: bool) -> list[str]:
+    """What changed since the step (or since it was undone): channel names and "markers"."""
+    k = 1 if backwards else 0
+    out = [n for n, pair in step.changes.items() if clip.channels.get(n, _ABSENT) is not pair[k]]
+    if step.meta is not None and clip.meta is not step.meta[k]:
+        out.append("markers")
+    return out
+
+
+def _same_document(a: Clip, b: Clip) -> bool:
+    return (a.fps == b.fps and a.time_unit == b.time_unit and a.meta is b.meta
+            and list(a.channels) == list(b.channels)
+            and all(ch is b.channels[n] for n, ch in a.channels.items()))
+
+
+def _key_count(ch: Any) -> int | None:
+    from ..curve import Curve
+    from ..quaternion import QuaternionCurve
+
+    return len(ch.keys) if isinstance(ch, (Curve, QuaternionCurve)) else None
+
+
+#: Undo histories kept (one per tab; the least recently used is forgotten first).
+MAX_TABS = 64
+#: A tab's id: what the page sends as "client".
+MAX_TAB_ID = 64
+
+
 class EditorSession:
     """The state of one file being edited (thread-safe: every public method takes the lock;
-    :meth:`state` never waits for it)."""
+    :meth:`state` never waits for it).
+
+    Revisions and key identity: ``revision`` counts every change of the document; every key of
+    a keyed or rotation channel has a stable integer id (:meth:`key_ids`) that follows it
+    through every edit (a moved key keeps its id, an inserted or pasted key gets a new one). An
+    edit names the revision it was made on (``base``) and its keys by id; made on an older
+    revision, it is applied to the current document when every key and channel it names still
+    exists (and the result is valid), and refused with a message otherwise, never applied to
+    other keys.
+
+    Undo is per tab: each tab (``client``, the id the page sends) undoes and redoes its own edits,
+    most recent first; an undo puts back exactly what the edit changed, and is refused (with the
+    reason) when another tab has edited those channels or markers since.
+    """
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
         self.path = Path(path).absolute()
@@ -185,11 +259,12 @@ class EditorSession:
             self.new = True
         self.disk_state = "ok"  # ok | changed | deleted
         self._seen: tuple[int, int, int, int] | None = None  # the file as the watcher last saw it
-        self.undo_stack: list[UndoStep] = []
-        self.redo_stack: list[UndoStep] = []
-        self._next_id = 1
-        self.state_id = 0
-        self.saved_id = 0
+        self._undo: dict[str, list[UndoStep]] = {"": []}  # per tab ("" is any client without an id)
+        self._redo: dict[str, list[UndoStep]] = {"": []}
+        self._seq = 0
+        self.saved_clip = self.clip
+        self._key_ids: dict[int, tuple[Any, np.ndarray]] = {}
+        self._next_key = 1
         self.recovery_file = recovery_path(self.path)
         self._fragments: dict[str, tuple[Any, str]] = {}
         self._models: dict[int, tuple[Any, list[geometry.ChannelModel]]] = {}
@@ -229,13 +304,92 @@ class EditorSession:
         return Path(os.path.realpath(self.path))
 
     # -- identity -------------------------------------------------------------------------------
-    def _new_id(self) -> int:
-        self._next_id += 1
-        return self._next_id
-
     @property
     def dirty(self) -> bool:
-        return self.state_id != self.saved_id
+        return not _same_document(self.clip, self.saved_clip)
+
+    @property
+    def undo_stack(self) -> list[UndoStep]:
+        """The undo history of clients that send no tab id (scripts, tests)."""
+        return self._undo[""]
+
+    @property
+    def redo_stack(self) -> list[UndoStep]:
+        return self._redo[""]
+
+    def _tab(self, client: Any) -> str:
+        if client is None or client == "":
+            return ""
+        if not isinstance(client, str) or len(client) > MAX_TAB_ID:
+            raise EditError(f"client must be a string of at most {MAX_TAB_ID} characters")
+        if client not in self._undo:
+            if len(self._undo) > MAX_TABS:  # forget the tab that edited least recently
+                def last(t: str) -> int:
+                    steps = self._undo[t] + self._redo[t]
+                    return max((st.seq for st in steps), default=-1)
+                oldest = min((t for t in self._undo if t), key=last)
+                del self._undo[oldest], self._redo[oldest]
+            self._undo[client] = []
+            self._redo[client] = []
+        return client
+
+    def key_ids(self, ch: Any) -> np.ndarray | None:
+        """The stable ids of a channel's keys (keyed and rotation channels; None for others)."""
+        hit = self._key_ids.get(id(ch))
+        if hit is not None and hit[0] is ch:
+            return hit[1]
+        n = _key_count(ch)
+        if n is None:
+            return None
+        return self._register(ch, self._fresh(n))
+
+    def _fresh(self, n: int) -> np.ndarray:
+        ids = np.arange(self._next_key, self._next_key + n, dtype=np.int64)
+        self._next_key += n
+        return ids
+
+    def _register(self, ch: Any, ids: np.ndarray) -> np.ndarray:
+        ids.setflags(write=False)
+        self._key_ids[id(ch)] = (ch, ids)
+        return ids
+
+    def _inherit(self, old: Clip, res: ops.Result) -> None:
+        """Give the keys of every channel the edit made their ids: a key the edit kept (``origins``:
+        the old index of each new key, -1 for a new key; by default the same keys when the count
+        is the same) keeps its id; a new key gets a new one."""
+        for name, ch in res.clip.channels.items():
+            hit = self._key_ids.get(id(ch))
+            if (hit is not None and hit[0] is ch) or old.channels.get(name) is ch:
+                continue
+            n = _key_count(ch)
+            if n is None:
+                continue
+            prev = old.channels.get(res.renamed.get(name, name))
+            prev_ids = self.key_ids(prev) if prev is not None else None
+            origin = res.origins.get(name)
+            if prev_ids is None:
+                ids = self._fresh(n)
+            elif origin is None:
+                ids = prev_ids.copy() if len(prev_ids) == n else self._fresh(n)
+            else:
+                origin = np.asarray(origin, dtype=np.int64)
+                ids = np.where(origin >= 0, prev_ids[np.clip(origin, 0, max(len(prev_ids) - 1, 0))], 0)
+                new = origin < 0
+                ids[new] = self._fresh(int(new.sum()))
+            self._register(ch, ids)
+
+    def _prune_ids(self) -> None:
+        if len(self._key_ids) <= 4 * max(len(self.clip.channels), 64):
+            return
+        live: set[int] = {id(c) for c in self.clip.channels.values()}
+        live.update(id(c) for c in self.saved_clip.channels.values())
+        if self._recovered is not None:
+            live.update(id(c) for c in self._recovered.channels.values())
+        for stack in (*self._undo.values(), *self._redo.values()):
+            for st in stack:
+                for pair in st.changes.values():
+                    live.update(id(c) for c in pair if c is not _ABSENT)
+        self._key_ids = {k: v for k, v in self._key_ids.items() if k in live}
 
     def state(self) -> dict[str, Any]:
         """The session's state for the page. Never waits for the lock: while another thread holds
@@ -253,6 +407,11 @@ class EditorSession:
             "can_undo": bool(self.undo_stack), "can_redo": bool(self.redo_stack),
             "undo_label": self.undo_stack[-1].label if self.undo_stack else None,
             "redo_label": self.redo_stack[-1].label if self.redo_stack else None,
+            # every tab's own undo history (a tab shows its entry: undo is per tab)
+            "history": {t: {"can_undo": bool(u), "can_redo": bool(self._redo[t]),
+                            "undo_label": u[-1].label if u else None,
+                            "redo_label": self._redo[t][-1].label if self._redo[t] else None}
+                        for t, u in self._undo.items() if t},
             "disk": self.disk_state, "recovery": self.recovery, "fps": self.clip.fps, "version": self.revision,
             "time_unit": self.clip.time_unit, "markers": ops.markers_of(self.clip),
         }
@@ -273,7 +432,7 @@ class EditorSession:
         hit = self._models.get(id(ch))
         if hit is not None and hit[0] is ch and hit[1][0].channel == name:
             return hit[1]
-        ms = geometry.channel_models(name, ch)
+        ms = geometry.channel_models(name, ch, self.key_ids(ch))
         self._models[id(ch)] = (ch, ms)
         if len(self._models) > 4 * max(len(self.clip.channels), 16):
             live = {id(c) for c in self.clip.channels.values()}
@@ -284,66 +443,110 @@ class EditorSession:
         return list(self.clip.names)
 
     # -- edits ------------------------------------------------------------------------------------
-    def preview(self, req: Any) -> tuple[Outcome, Clip]:
+    def _resolve(self, req: Any, base: Any) -> tuple[Any, bool]:
+        """The request with its key ids turned into the current document's indices, and whether
+        it is rebased (made on an older revision). Refused: a request from an older revision
+        that names keys by position, or names keys or channels that are gone."""
+        if base is not None and (isinstance(base, bool) or not isinstance(base, int) or base < 0
+                                 or base > self.revision):
+            raise EditError(f"base must be a revision of this document (0..{self.revision})")
+        stale = base is not None and base < self.revision
+        if stale and ops.names_keys_by_index(req):
+            raise EditError(f"this edit was made on revision {base} and names keys by position; the document "
+                            f"is at revision {self.revision} now, so nothing was changed")
+        return ops.resolve_ids(self.clip, req, self.key_ids), stale
+
+    def _apply(self, req: Any, base: Any) -> tuple[ops.Result, bool]:
+        req, stale = self._resolve(req, base)
+        try:
+            return ops.apply(self.clip, req), stale
+        except EditError as e:
+            if stale:
+                raise EditError(f"another tab changed the document since this edit was made, and it no longer "
+                                f"applies: {e}; nothing was changed") from None
+            raise
+
+    def preview(self, req: Any, *, base: Any = None) -> tuple[Outcome, Clip]:
         """The result of an edit without committing it (a drag in progress)."""
         with self.lock:
-            res = ops.apply(self.clip, req)
+            res, _ = self._apply(req, base)
+            self._inherit(self.clip, res)
             return self._diff(self.clip, res.clip, res.select), res.clip
 
-    def commit(self, req: Any, sel_before: Any = None, *, ticket: Ticket | None = None) -> Outcome:
-        """Apply and commit one edit; with a ``ticket``, only if the server has not abandoned it."""
+    def commit(self, req: Any, sel_before: Any = None, *, ticket: Ticket | None = None, base: Any = None,
+               client: Any = None) -> Outcome:
+        """Apply and commit one edit made on revision ``base`` (default: the current one) by tab
+        ``client``; with a ``ticket``, only if the server has not abandoned it."""
         with self.lock:
-            res = ops.apply(self.clip, req)
-            out = self._push(res.label, res.clip, sel_before, res.select, ticket=ticket)
+            tab = self._tab(client)
+            res, stale = self._apply(req, base)
+            out = self._push(res.label, res.clip, sel_before, res.select, ticket=ticket, client=tab, result=res)
             out.info.update(res.info)
+            if stale:
+                out.info["rebased"] = {"from": base, "to": self.revision - 1}
             return out
 
     def _push(self, label: str, clip: Clip, sel_before: Any = None, sel_after: Any = None, *,
-              ticket: Ticket | None = None) -> Outcome:
-        before, before_id = self.clip, self.state_id
+              ticket: Ticket | None = None, client: str = "", result: ops.Result | None = None) -> Outcome:
+        before = self.clip
         out = self._diff(before, clip, sel_after)
         recovery = self._recovery_text(clip)  # the new document must be writable: checked before any change
         if ticket is not None:
             ticket.claim()
+        self._inherit(before, result if result is not None else ops.Result(clip, label))
         self.clip = clip
-        self.state_id = self._new_id()
-        self.undo_stack.append(UndoStep(label, before, clip, before_id, self.state_id, sel_before, sel_after,
-                                        _weight(before, clip)))
-        del self.undo_stack[:-MAX_UNDO]
-        held = sum(step.weight for step in self.undo_stack)
-        while len(self.undo_stack) > 1 and held > MAX_HISTORY_KEYS:
-            held -= self.undo_stack.pop(0).weight
-        self.redo_stack.clear()
+        self._seq += 1
+        stack = self._undo[client]
+        stack.append(_step(label, before, clip, sel_before, sel_after, self._seq))
+        del stack[:-MAX_UNDO]
+        self._bound_history()
+        self._redo[client].clear()
         self._after_change(recovery)
+        self._prune_ids()
         return out
 
-    def undo(self) -> Outcome:
+    def _bound_history(self) -> None:
+        """Forget the oldest steps (of any tab) while the history holds more than MAX_HISTORY_KEYS
+        keys; the newest step is always kept."""
+        stacks = [st for st in (*self._undo.values(), *self._redo.values()) if st]
+        held = sum(step.weight for st in stacks for step in st)
+        while held > MAX_HISTORY_KEYS:
+            steps = [(step.seq, st, i) for st in stacks for i, step in enumerate(st)]
+            if len(steps) <= 1:
+                return
+            _, st, i = min(steps, key=lambda x: x[0])
+            held -= st.pop(i).weight
+            stacks = [x for x in stacks if x]
+
+    def _undo_redo(self, client: Any, backwards: bool) -> Outcome:
         with self.lock:
-            if not self.undo_stack:
-                raise EditError("nothing to undo")
-            step = self.undo_stack[-1]
-            recovery = self._recovery_text(step.before) if step.before_id != self.saved_id else None
-            self.undo_stack.pop()
-            out = self._diff(self.clip, step.before, step.sel_before)
+            tab = self._tab(client)
+            src, dst = (self._undo[tab], self._redo[tab]) if backwards else (self._redo[tab], self._undo[tab])
+            verb = "undo" if backwards else "redo"
+            if not src:
+                raise EditError(f"nothing to {verb}")
+            step = src[-1]
+            gone = _conflicts(self.clip, step, backwards)
+            if gone:
+                raise EditError(f"cannot {verb} \u201c{step.label}\u201d: {', '.join(gone[:3])}"
+                                f"{' and more' if len(gone) > 3 else ''} changed since, in another tab; "
+                                f"nothing was changed")
+            clip = _apply_step(self.clip, step, backwards)
+            recovery = self._recovery_text(clip) if not _same_document(clip, self.saved_clip) else None
+            src.pop()
+            out = self._diff(self.clip, clip, step.sel_before if backwards else step.sel_after)
             out.info["label"] = step.label
-            self.clip, self.state_id = step.before, step.before_id
-            self.redo_stack.append(step)
+            self.clip = clip
+            dst.append(step)
             self._after_change(recovery)
             return out
 
-    def redo(self) -> Outcome:
-        with self.lock:
-            if not self.redo_stack:
-                raise EditError("nothing to redo")
-            step = self.redo_stack[-1]
-            recovery = self._recovery_text(step.after) if step.after_id != self.saved_id else None
-            self.redo_stack.pop()
-            out = self._diff(self.clip, step.after, step.sel_after)
-            out.info["label"] = step.label
-            self.clip, self.state_id = step.after, step.after_id
-            self.undo_stack.append(step)
-            self._after_change(recovery)
-            return out
+    def undo(self, client: Any = None) -> Outcome:
+        """Undo this tab's most recent edit (refused if another tab changed what it changed)."""
+        return self._undo_redo(client, True)
+
+    def redo(self, client: Any = None) -> Outcome:
+        return self._undo_redo(client, False)
 
     @staticmethod
     def _diff(a: Clip, b: Clip, select: Any = None) -> Outcome:
@@ -462,14 +665,14 @@ class EditorSession:
         return {"written": written if isinstance(written, (int, float)) else None,
                 "channels": len(clip.channels), "matches_file": base == current, "path": str(self.recovery_file)}
 
-    def restore_recovery(self, sel_before: Any = None) -> Outcome:
+    def restore_recovery(self, sel_before: Any = None, client: Any = None) -> Outcome:
         with self.lock:
             clip = self._recovered
             if clip is None:
                 self.recovery = None
                 self._publish()
                 raise EditError("there are no recovered edits to restore")
-            out = self._push("Restore recovered edits", clip, sel_before, {})
+            out = self._push("Restore recovered edits", clip, sel_before, {}, client=self._tab(client))
             self.recovery = None
             self._recovered = None
             self._publish()
@@ -547,7 +750,7 @@ class EditorSession:
             self.disk = DiskSignature(st.st_mtime_ns, st.st_size, hashlib.sha256(text.encode("utf-8")).hexdigest())
             self.disk_state = "ok"
             self._seen = None
-            self.saved_id = self.state_id
+            self.saved_clip = self.clip
             self.new = False
             self.last_saved = time.time()
             self._remove_recovery()
@@ -564,10 +767,9 @@ class EditorSession:
             self.disk = disk
             self.disk_state = "ok"
             self._seen = None
-            self.undo_stack.clear()
-            self.redo_stack.clear()
-            self.state_id = self._new_id()
-            self.saved_id = self.state_id
+            self._undo = {t: [] for t in self._undo}
+            self._redo = {t: [] for t in self._redo}
+            self.saved_clip = clip
             self._remove_recovery()
             self.recovery = None
             self._publish()

@@ -10,6 +10,19 @@ import { Wire } from "./wire.js";
 import { Timeline } from "./timeline.js";
 
 const HIT_KEY = 8, HIT_CURVE = 6;
+// How each edit names keys (as the server's ops.KEY_REFS): the page always sends stable key ids
+const KEY_REFS = { move: "move", handle: "handle", keys: "keys", delete: "lists", interp: "lists", tangent: "lists",
+  scale: "lists", set_keys: "lists", rotate: "lists", duplicate: "lists" };
+
+// This tab's id (kept across reloads of the tab): the server keeps an undo history per tab
+function tabId() {
+  const key = "motioncurves.editor.tab";
+  try {
+    let id = sessionStorage.getItem(key);
+    if (!id) { id = (crypto.randomUUID ? crypto.randomUUID() : String(Math.random()).slice(2)).slice(0, 36); sessionStorage.setItem(key, id); }
+    return id;
+  } catch { return String(Math.random()).slice(2, 18); }
+}
 const SMOOTH_MODES = new Set(["auto", "auto_clamped", "catmull_rom", "cardinal", "tcb", "monotone", "natural", "plateau", "flat"]);
 
 export class App {
@@ -53,11 +66,15 @@ export class App {
     this.log = [];               // committed requests, in order (tests replay them)
     this.doc = null;             // the document being fetched: a promise of {header, data}
     this.version = -1;           // the newest server state this page has applied
+    this.chRev = new Map();      // per channel: the revision its model is of (never go back)
+    this.orderRev = -1;
+    this.tabId = tabId();
+    this.history = { can_undo: false, can_redo: false, undo_label: null, redo_label: null };
     this.inbox = Promise.resolve();  // server messages, handled in order (a hello waits for its document)
     this.wire = new Wire(token, {
       message: (m) => { this.inbox = this.inbox.then(() => this.onMessage(m)).catch((e) => this.emit("error", e.message || String(e))); },
-      open: () => this.emit("connection", true),
-      close: () => this.emit("connection", false),
+      open: () => { this.emit("connection", true); this.probing = false; },
+      close: () => { this.emit("connection", false); this.probeServer(); },
       settled: () => {},
     });
     this._raf = 0;
@@ -112,8 +129,10 @@ export class App {
     const tLoad = performance.now();
     this.tables = h.tables;
     this.byName.clear();
-    for (const d of h.channels) this.byName.set(d.name, new Channel(d, msg.data, this.tables));
+    this.chRev.clear();
+    for (const d of h.channels) { this.byName.set(d.name, new Channel(d, msg.data, this.tables)); this.chRev.set(d.name, h.version); }
     this.order = h.order;
+    this.orderRev = h.version;
     this.sel.clear(); this.hsel.clear(); this.activeKey = null;
     this.setState(h.state);
     this.loadPrefs();
@@ -153,18 +172,36 @@ export class App {
     this.fpu = s.time_unit === "second" ? s.fps : 1;
     if (s.disk === "ok") this.forceSave = false;
     if (s.markers) this.timeline.setMarkers(s.markers);
+    // undo is per tab: this tab's own history
+    this.history = (s.history && s.history[this.tabId]) || { can_undo: false, can_redo: false, undo_label: null, redo_label: null };
     this.emit("state", firstState);
   }
 
+  // Channels from a reply or from another tab's edit. Each frame says which revision its models
+  // are of (rev): a model older than the one shown is ignored (frames may arrive out of order).
+  // The selection follows the keys by their ids (another tab's insert or delete shifts indices).
   applyChanges(msg) {
     const h = msg.header;
-    for (const d of h.channels || []) this.byName.set(d.name, new Channel(d, msg.data, this.tables));
+    const rev = Number.isFinite(h.rev) ? h.rev : null;
+    const fresh = (n) => rev === null || !(this.chRev.get(n) > rev);
+    const applied = [];
+    for (const d of h.channels || []) {
+      if (!fresh(d.name)) continue;
+      const old = this.byName.get(d.name);
+      const ch = new Channel(d, msg.data, this.tables);
+      this.byName.set(d.name, ch);
+      if (rev !== null) this.chRev.set(d.name, rev);
+      if (old) this.remapSelection(d.name, old, ch);
+      applied.push(d.name);
+    }
     for (const n of h.removed || []) {
+      if (!fresh(n)) continue;
+      if (rev !== null) this.chRev.set(n, rev);
       this.byName.delete(n); this.sel.delete(n);
       for (const k of [...this.hsel]) if (k.startsWith(n + "|")) this.hsel.delete(k);
     }
-    if (h.order) this.order = h.order;
-    else for (const d of h.channels || []) if (!this.order.includes(d.name)) this.order.push(d.name);
+    if (h.order && (rev === null || rev >= this.orderRev)) { this.order = h.order; if (rev !== null) this.orderRev = rev; }
+    else for (const d of h.channels || []) if (this.byName.has(d.name) && !this.order.includes(d.name)) this.order.push(d.name);
     if (h.select) this.setSelection(h.select);
     // drop selections of keys that no longer exist
     for (const [n, s] of this.sel) {
@@ -177,6 +214,80 @@ export class App {
     this.touch();
     this.timeline.clipChanged([...(h.channels || []).map((d) => d.name), ...(h.removed || [])]);
     this.emit("channels");
+  }
+
+  // the same keys selected in a channel's new model (matched by id)
+  remapSelection(name, old, ch) {
+    const map = (i) => (i < old.nkeys ? ch.indexOf(old.id(i)) : -1);
+    const s = this.sel.get(name);
+    if (s && s.size) {
+      const ns = new Set();
+      for (const i of s) { const j = map(i); if (j >= 0) ns.add(j); }
+      this.sel.set(name, ns);
+    }
+    if (this.activeKey && this.activeKey.name === name) {
+      const j = map(this.activeKey.i);
+      this.activeKey = j >= 0 ? { name, i: j } : null;
+    }
+    for (const k of [...this.hsel]) {
+      const [n, i, side] = k.split("|");
+      if (n !== name) continue;
+      this.hsel.delete(k);
+      const j = map(Number(i));
+      if (j >= 0) this.hsel.add(`${n}|${j}|${side}`);
+    }
+  }
+
+  // An edit that names keys by index (as the page holds them) naming them by stable id instead,
+  // with the revision it was made on: the server applies it to those keys whatever other tabs
+  // did meanwhile, or refuses it.
+  withIds(edit) {
+    if (!edit || typeof edit !== "object" || edit.by === "id" || !KEY_REFS[edit.type]) return edit;
+    const idOf = (name, i) => {
+      const ch = this.byName.get(name);
+      if (!ch || !(i >= 0 && i < ch.nkeys)) throw new Error(`${name}: that key is gone`);
+      return ch.id(i);
+    };
+    const out = { ...edit, by: "id" };
+    const kind = KEY_REFS[edit.type];
+    if (kind === "move") {
+      out.channels = {};
+      for (const [n, m] of Object.entries(edit.channels)) {
+        const { idx, ...rest } = m;
+        out.channels[n] = { ...rest, ids: idx.map((i) => idOf(n, i)) };
+      }
+    } else if (kind === "handle") {
+      delete out.key;
+      out.key_id = idOf(edit.channel, edit.key);
+    } else if (kind === "keys") {
+      delete out.keys;
+      out.key_ids = {};
+      for (const [i, d] of Object.entries(edit.keys)) out.key_ids[idOf(edit.channel, Number(i))] = d;
+    } else {
+      out.channels = {};
+      for (const [n, idx] of Object.entries(edit.channels)) out.channels[n] = idx.map((i) => idOf(n, i));
+    }
+    return out;
+  }
+
+  // After the socket closed: is the server there, and does it still know this tab's token? A
+  // restarted server has a new token (and a new URL): this tab can never reconnect.
+  async probeServer() {
+    if (this.probing || this.restarted) return;
+    this.probing = true;
+    try {
+      while (!this.wire.connected && !this.restarted) {
+        let status = 0;
+        try { status = (await this.wire.get("/token-check")).status; } catch { status = 0; }
+        if (status === 401 || status === 403) {
+          this.restarted = true;
+          this.wire.closedByUs = true;
+          this.emit("restarted");
+          break;
+        }
+        await new Promise((r) => setTimeout(r, 1000));
+      }
+    } finally { this.probing = false; }
   }
 
   // -- channels and display ---------------------------------------------------------------------
@@ -468,6 +579,12 @@ export class App {
       this.startHandleDrag(hit, x, y);
       return;
     }
+    if (hit && hit.kind === "key" && !this.byName.get(hit.name).editable) {
+      this.emit("status", readOnlyReason(this.byName.get(hit.name)));
+      this.selectKey(hit.name, hit.i, e.shiftKey ? "add" : "set");
+      this.gesture = { type: "curve-click" };
+      return;
+    }
     if (hit && hit.kind === "key") {
       const s = this.sel.get(hit.name);
       const was = !!(s && s.has(hit.i));
@@ -594,7 +711,8 @@ export class App {
     let lo = -Infinity, hi = Infinity;
     for (const [name, idx] of Object.entries(items)) {
       const ch = this.byName.get(name);
-      chans[name] = { idx, base: ch, t: idx.map((i) => ch.t(i)), v: idx.map((i) => ch.v(i)) };
+      // the keys by id from the start: other tabs' edits may shift indices during the drag
+      chans[name] = { idx, ids: idx.map((i) => ch.id(i)), base: ch, t: idx.map((i) => ch.t(i)), v: idx.map((i) => ch.v(i)) };
       const set = new Set(idx);
       for (const i of idx) {
         if (i > 0 && !set.has(i - 1)) lo = Math.max(lo, ch.t(i - 1) - ch.t(i));
@@ -608,7 +726,7 @@ export class App {
     // a big selection is predicted locally only (the server recomputes it once, on release)
     const nkeys = Object.values(items).reduce((a, idx) => a + idx.length, 0);
     this.gesture = {
-      type: "keys", x0: x, y0: y, chans, lo, hi, measure: true,
+      type: "keys", x0: x, y0: y, chans, lo, hi, measure: true, rev: this.version,
       previews: Object.keys(items).length <= 8 && nkeys <= 5000,
       anchorFrame: anchor.t(hit.i) * this.fpu, moved: false, targets: null,
       server: {}, inflight: false, dirty: false,
@@ -673,7 +791,9 @@ export class App {
     g.inflight = true; g.dirty = false;
     const sent = g.type === "keys" ? JSON.parse(JSON.stringify(g.targets)) : { dt: g.dt, dv: g.dv };
     const t0 = performance.now();
-    this.wire.request("preview", { edit }).then((msg) => {
+    let sentEdit;
+    try { sentEdit = this.withIds(edit); } catch { g.inflight = false; return; }
+    this.wire.request("preview", { edit: sentEdit, base: g.rev, client: this.tabId }).then((msg) => {
       g.inflight = false;
       this.stats.previews++;
       this.stats.previewMs.push(performance.now() - t0);
@@ -699,12 +819,12 @@ export class App {
     if (g.type === "keys") {
       if (!g.targets) return null;
       const channels = {};
-      for (const [name, m] of Object.entries(g.targets)) channels[name] = { idx: m.idx, dt: m.dt, dv: m.dv };
-      return { type: "move", channels };
+      for (const [name, m] of Object.entries(g.targets)) channels[name] = { idx: m.idx, ids: g.chans[name].ids, dt: m.dt, dv: m.dv };
+      return { type: "move", by: "id", channels };
     }
     if (g.type === "handle") {
       if (g.dt === undefined) return null;
-      return { type: "handle", channel: g.name, key: g.i, side: g.side, dt: g.dt, dv: g.dv };
+      return { type: "handle", by: "id", channel: g.name, key: g.i, key_id: g.base.id(g.i), side: g.side, dt: g.dt, dv: g.dv };
     }
     return null;
   }
@@ -716,7 +836,7 @@ export class App {
     }
     const edit = this.gestureEdit(g);
     this.gesture = null;
-    this.commit(edit).then((h) => this.finishGesture(g, !!(h && h.ok)));
+    this.commit(edit, "commit", g.rev).then((h) => this.finishGesture(g, !!(h && h.ok)));
   }
 
   finishGesture(g, committed) {
@@ -746,7 +866,7 @@ export class App {
     if (!this.editableVisible(ch)) return;
     this.frozenDisp = new Map();
     for (const c of this.visibleChannels()) this.frozenDisp.set(c.name, this.disp(c));
-    this.gesture = { type: "handle", name: hit.name, i: hit.i, side: hit.side, base: ch, x0: x, y0: y,
+    this.gesture = { type: "handle", name: hit.name, i: hit.i, side: hit.side, base: ch, rev: this.version, x0: x, y0: y,
       moved: false, server: {}, measure: true, affine: this.affine(ch) };
     this.live = new Set([hit.name]);
     this.touch();
@@ -782,7 +902,7 @@ export class App {
     if (!g.moved || g.dt === undefined) { this.finishGesture(g, false); return; }
     const edit = this.gestureEdit(g);
     this.gesture = null;
-    this.commit(edit).then((h) => this.finishGesture(g, !!(h && h.ok)));
+    this.commit(edit, "commit", g.rev).then((h) => this.finishGesture(g, !!(h && h.ok)));
   }
 
   // -- commands -------------------------------------------------------------------------------
@@ -790,32 +910,44 @@ export class App {
   // An edit may be a function: it is then built when its turn comes, after every earlier edit
   // has been applied, so that it starts from the current keys (two quick typed edits of one key
   // must not undo each other).
-  commit(edit, op = "commit") {
+  commit(edit, op = "commit", base = null) {
     this.queued++;
     const sel = this.selectedItems(false);
+    // keys are named by id from the moment of the request (what the user saw), with its revision
+    let early = null;
+    if (typeof edit !== "function") {
+      try { early = { payload: this.withIds(edit), base: base ?? this.version }; } catch (err) { early = { error: err }; }
+    }
     const run = () => {
-      let payload;
+      let payload, rev, plain;
       try {
-        payload = typeof edit === "function" ? edit() : edit;
+        if (early && early.error) throw early.error;
+        if (early) { ({ payload, base: rev } = early); plain = edit; }
+        else { plain = edit(); payload = this.withIds(plain); rev = this.version; }
       } catch (err) {  // the key it named is gone (deleted by an earlier edit)
         this.queued--;
         this.emit("error", err.message);
         return Promise.resolve({ ok: false });
       }
-      this.log.push({ op, edit: payload === undefined ? null : JSON.parse(JSON.stringify(payload)) });
-      return this.send(op, payload, sel);
+      // the log (for tests): the edit as the page meant it (key indices) and as it was sent (ids)
+      this.log.push({ op, edit: plain === undefined ? null : JSON.parse(JSON.stringify(plain)),
+        sent: payload === undefined ? null : JSON.parse(JSON.stringify(payload)), base: rev });
+      return this.send(op, payload, sel, rev);
     };
     const p = this.commitQueue.then(run, run);
     this.commitQueue = p;
     return p;
   }
 
-  send(op, edit, sel) {
-    return this.wire.request(op, { edit, sel }).then((msg) => {
+  send(op, edit, sel, base) {
+    const payload = { edit, sel, client: this.tabId };
+    if (op === "commit" && Number.isFinite(base) && base >= 0) payload.base = base;
+    return this.wire.request(op, payload).then((msg) => {
       const h = msg.header;
-      if (!h.ok) { this.emit("error", h.error); return h; }
+      if (!h.ok) { if (h.state) this.setState(h.state); this.emit("error", h.error); return h; }
       this.applyChanges(msg);
       if (h.info && h.info.label) this.emit("status", `${op === "undo" ? "Undid" : "Redid"} ${h.info.label.toLowerCase()}`);
+      else if (h.info && h.info.rebased) this.emit("status", "Applied on top of another tab's edits");
       this.refreshReportSoon();
       return h;
     }).catch((err) => { this.emit("error", err.message); return { ok: false }; })
@@ -847,10 +979,12 @@ export class App {
     return Object.keys(items).length ? items : null;
   }
 
-  deleteSelected() {
+  // Delete: the keys go, every other key keeps its tangent modes; refit: the neighbours are
+  // refitted by least squares to keep the curve's shape (its own command)
+  deleteSelected(refit = false) {
     const items = this.itemsOrActive();
     if (!items) { this.emit("status", "Nothing selected to delete"); return; }
-    this.commit({ type: "delete", channels: items });
+    this.commit({ type: "delete", channels: items, refit });
   }
 
   setInterpolation(interp) {
@@ -1023,6 +1157,7 @@ export class App {
     if (ctrl && e.key.toLowerCase() === "v") { e.preventDefault(); this.paste(); return; }
     if (ctrl && e.key.toLowerCase() === "a") { e.preventDefault(); this.selectAll(); return; }
     if (ctrl && e.key.toLowerCase() === "i") { e.preventDefault(); this.invertSelection(); return; }
+    if (ctrl && (e.key.toLowerCase() === "x" || e.key === "Delete" || e.key === "Backspace")) { e.preventDefault(); this.deleteSelected(true); return; }
     if (ctrl) return;
     if (e.code === "Space") {
       // a tap plays / pauses; held down, it turns a drag into a pan
@@ -1038,7 +1173,7 @@ export class App {
     else if (k === "a" && !e.altKey) { handled(); this.selectAll(); }
     else if ((k === "a" || k === "å") && e.altKey) { handled(); this.clearSelection(); }
     else if (k === "A" && e.shiftKey) { handled(); this.toggle("acceleration"); }
-    else if (k === "x" || k === "Delete" || k === "Backspace") { handled(); this.deleteSelected(); }
+    else if (k === "x" || k === "X" || k === "Delete" || k === "Backspace") { handled(); this.deleteSelected(false); }
     else if (k === "i" || k === "I") { handled(); this.insertAtPlayhead(); }
     else if (k === "t" || k === "T") { handled(); this.emit("menu", "interp"); }
     else if (k === "v") { handled(); this.emit("menu", "tangent"); }
@@ -1116,6 +1251,19 @@ export class App {
       check();
     });
   }
+}
+
+// Why a channel's keys cannot be dragged (shown when one is clicked)
+export function readOnlyReason(ch) {
+  if (ch.kind === "quaternion") {
+    return `${ch.channel} is a rotation (quaternion): its x, y, z, w change together to stay a unit rotation, `
+      + "so one component's key cannot be dragged alone. Convert it to Euler channels to edit it here.";
+  }
+  if (ch.kind === "bspline") {
+    return `${ch.channel} is a B-spline: its shape comes from control points, not keys through the curve, `
+      + "so these points cannot be dragged. Convert it to keys to edit it here.";
+  }
+  return `${ch.name} cannot be edited here`;
 }
 
 export function groupKey(name) {

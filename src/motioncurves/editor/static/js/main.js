@@ -52,7 +52,7 @@ window.mcEditor = {
       inflight: !!g.inflight, dirty: !!g.dirty };
   },
   busy: () => app.wire.busy,
-  state: () => ({ ...app.state }),
+  state: () => ({ ...app.state, ...app.history }),
   selection: () => app.selectedItems(false),
   view: () => app.view.snapshot(),
   setView: (v) => { app.view.restore(v); app.touch(); },

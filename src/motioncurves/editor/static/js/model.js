@@ -8,8 +8,8 @@
 
 export const CONSTANT = 0, LINEAR = 1, CYCLE = 2, CYCLE_OFFSET = 3, OSCILLATE = 4, EXTEND = 5;
 export const SEAM_NEAR = 0, SEAM_FAR = 1, SEAM_START = 2, FAR_SNAP = 1e-12;
-export const KEY_COLS = 11;
-export const K = { t: 0, v: 1, vin: 2, inDt: 3, inDv: 4, outDt: 5, outDv: 6, interp: 7, inMode: 8, outMode: 9, easing: 10 };
+export const KEY_COLS = 12;
+export const K = { t: 0, v: 1, vin: 2, inDt: 3, inDv: 4, outDt: 5, outDv: 6, interp: 7, inMode: 8, outMode: 9, easing: 10, id: 11 };
 
 export function decodeFrame(buf) {
   const dv = new DataView(buf);
@@ -82,6 +82,7 @@ export class Channel {
     Object.assign(c, this);
     c.keys = this.keys.slice();
     c.segs = this.segs.slice();
+    c._ids = null;
     return c;
   }
 
@@ -97,6 +98,17 @@ export class Channel {
   inMode(i) { return this.tables.tangents[this.keys[i * KEY_COLS + 8]]; }
   outMode(i) { return this.tables.tangents[this.keys[i * KEY_COLS + 9]]; }
   easing(i) { return this.tables.easings[this.keys[i * KEY_COLS + 10]]; }
+  // the key's stable id: it follows the key through every edit, in every tab
+  id(i) { return this.keys[i * KEY_COLS + 11]; }
+  // key index of an id (-1: no such key any more)
+  indexOf(id) {
+    if (!this._ids) {
+      this._ids = new Map();
+      for (let i = 0; i < this.nkeys; i++) this._ids.set(this.keys[i * KEY_COLS + 11], i);
+    }
+    const i = this._ids.get(id);
+    return i === undefined ? -1 : i;
+  }
   readOnly() { return !this.editable; }
   // the in handle matters when the segment arriving at key i is Bézier; the out handle when
   // the segment leaving it is

@@ -43,7 +43,8 @@ export const SHORTCUTS = [
     ["Toggle snapping while dragging", "Ctrl while dragging"], ["Snapping on/off", "Shift+Tab"],
     ["Move a handle", "Drag a handle"], ["Cancel the drag", "Esc / right click"],
     ["Insert a key on a curve (shape kept)", "Ctrl+Click"], ["Insert keys at the playhead", "I"],
-    ["Delete keys (the rest refitted)", "X / Delete"], ["Interpolation menu", "T"], ["Tangent mode menu", "V"],
+    ["Delete keys (the others keep their tangent modes)", "X / Delete"],
+    ["Delete keys and refit the neighbours (shape kept)", "Ctrl+X / Ctrl+Delete"], ["Interpolation menu", "T"], ["Tangent mode menu", "V"],
     ["Copy / paste keys at the playhead", "Ctrl+C / Ctrl+V"],
     ["Undo / redo", "Ctrl+Z / Ctrl+Shift+Z, Ctrl+Y"], ["Save", "Ctrl+S"],
   ]],
@@ -104,6 +105,7 @@ export class UI {
       case "help": this.toggleHelp(); break;
       case "escape": this.closeMenu(); $("help").hidden = true; break;
       case "connection": this.connection(arg); break;
+      case "restarted": this.banner("conn", { kind: "error", text: "The editor server was restarted, so this tab's session is over and it cannot reconnect: open the new URL that motioncurves edit printed. Edits that were not saved are in the recovery copy beside the file, which the new session offers to restore.", buttons: [] }); break;
       case "diskconflict": this.diskConflict(arg); break;
       case "settings": this.updateToggles(); break;
       case "report": this.queueProps(); break;
@@ -196,13 +198,18 @@ export class UI {
     $("btn-save").classList.toggle("attention", !!s.dirty);
     $("file-note").textContent = s.new ? "new file" : "";
     document.title = `${s.dirty ? "● " : ""}${s.file || "motioncurves"} — motioncurves editor`;
-    $("btn-undo").disabled = !s.can_undo;
-    $("btn-redo").disabled = !s.can_redo;
-    $("btn-undo").title = s.can_undo ? `Undo ${s.undo_label} (Ctrl+Z)` : "Nothing to undo";
-    $("btn-redo").title = s.can_redo ? `Redo ${s.redo_label} (Ctrl+Shift+Z)` : "Nothing to redo";
+    // undo is per tab: this tab undoes its own edits (other tabs' edits show here live)
+    const hst = this.app.history;
+    $("btn-undo").disabled = !hst.can_undo;
+    $("btn-redo").disabled = !hst.can_redo;
+    $("btn-undo").title = hst.can_undo ? `Undo ${hst.undo_label}: this tab's last edit (Ctrl+Z). Each tab undoes its own edits.`
+      : "Nothing to undo in this tab (each tab undoes its own edits)";
+    $("btn-redo").title = hst.can_redo ? `Redo ${hst.redo_label} in this tab (Ctrl+Shift+Z)` : "Nothing to redo in this tab";
     $("status-clip").textContent = `${s.fps} fps · ${s.time_unit}`;
     this.banner("recovery", s.recovery ? this.recoveryBanner(s.recovery) : null);
-    if (s.disk === "changed" && !this.app.forceSave) this.banner("disk", this.diskBanner());
+    // a conflict is resolved once the file on disk is ours again (saved, reloaded, put back)
+    if (s.disk !== "changed") this.banner("conflict", null);
+    if (s.disk === "changed" && !this.app.forceSave) { if (!this.banners.has("disk") || this.bannerKind.disk !== "changed") this.banner("disk", this.diskBanner()); }
     else if (s.disk === "deleted") this.banner("disk", { kind: "warn", text: `${s.file} was deleted on disk; saving creates it again.`, buttons: [["Dismiss", () => this.banner("disk", null)]] });
     else this.banner("disk", null);
   }
@@ -226,8 +233,13 @@ export class UI {
       kind: "warn",
       text: `${app.state.file} changed on disk since it was opened.`,
       buttons: [
-        ["Reload from disk", () => app.wire.request("reload").then(() => this.status("Reloaded from disk")), true],
-        ["Keep my version", () => { app.forceSave = true; this.banner("disk", null); this.status("Saving will overwrite the file on disk"); }],
+        ["Reload from disk", () => app.wire.request("reload").then((m) => {
+          if (!m.header.ok) { this.status(m.header.error, true); return; }
+          this.banner("disk", null); this.banner("conflict", null);
+          app.setState(m.header.state);
+          this.status("Reloaded from disk");
+        }), true],
+        ["Keep my version", () => { app.forceSave = true; this.banner("disk", null); this.banner("conflict", null); this.status("Saving will overwrite the file on disk"); }],
       ],
     };
   }
@@ -244,6 +256,7 @@ export class UI {
   }
 
   connection(up) {
+    if (this.app.restarted) return;
     $("status-conn").classList.toggle("off", !up);
     $("status-conn").textContent = up ? "connected" : "offline";
     this.banner("conn", up ? null : { kind: "error", text: "Lost the connection to the editor server. Edits made so far are kept in the recovery copy beside the file. Reconnecting…", buttons: [] });
@@ -256,6 +269,8 @@ export class UI {
     if (!spec) return;
     const b = el("div", `banner ${spec.kind || ""}`);
     b.dataset.banner = key;
+    this.bannerKind = this.bannerKind || {};
+    this.bannerKind[key] = key === "disk" ? this.app.state.disk : spec.kind;
     b.appendChild(el("span", "msg", spec.text));
     for (const [label, fn, primary] of spec.buttons) {
       const btn = el("button", primary ? "primary" : "", label);
@@ -542,7 +557,7 @@ export class UI {
     btn("Insert at playhead", () => app.insertAtPlayhead());
     btn("Copy", () => app.copy());
     btn("Paste", () => app.paste());
-    btn("Delete", () => app.deleteSelected(), "danger");
+    btn("Delete", () => app.deleteSelected(false), "danger");
     btn("Interpolation…", (e) => { const r = e.target.getBoundingClientRect(); this.openMenu("interp", r.left, r.bottom + 2); });
     btn("Tangents…", (e) => { const r = e.target.getBoundingClientRect(); this.openMenu("tangent", r.left, r.bottom + 2); });
     s.appendChild(b);
@@ -721,7 +736,8 @@ export class UI {
     if (kind === "key" || kind === "context") {
       title("Keys");
       add("Insert at playhead", () => app.insertAtPlayhead(), "I");
-      add("Delete", () => app.deleteSelected(), "X");
+      add("Delete", () => app.deleteSelected(false), "X");
+      add("Delete and refit (keep the shape)", () => app.deleteSelected(true), "Ctrl+X");
       add("Copy", () => app.copy(), "Ctrl+C");
       add("Paste at playhead", () => app.paste(), "Ctrl+V");
       sep();
