@@ -1,19 +1,25 @@
 """Fitting benchmark on real motion capture: ``python -m benchmarks.bench_fit [--json OUT] [--quick]``.
 
-The 8.9 s, 120 fps, 72-channel walk (PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh, read with the BVH
-interchange reader) is fitted through the command line (start-up included), then repeated to a
-60-second take (7200 frames, the loop seams included) which is fitted to 0.5% of each channel's
-value range. Per channel it reports key counts, max and RMS error, beside
+Each of the four BVH takes of ``../shared/data/external/bvh`` (copies in ``tests/data/bvh``) is fitted
+through the command line (``motioncurves fit TAKE OUT --max-error 0.5%``, start-up included, in a fresh
+interpreter) and read back as a user would (the BVH reader for the input, ``motioncurves.load`` for
+the fit). Per take it reports
 
-* ``lsq-bspline@same``: :func:`scipy.interpolate.make_lsq_spline` (C2 cubic) with as many
-  uniformly placed breakpoints as the fit has keys: the error at the same key budget;
-* ``lsq-bspline adaptive``: the same C2 least-squares B-splines with the fit's knot placement
-  (top-down insertion until every sample is within tolerance): the keys C2 needs;
-* ``smoothing-spline``: :func:`scipy.interpolate.make_smoothing_spline` (lambda by GCV), a
-  knot at every sample (on the 8.9 s walk: GCV on the 60 s take takes minutes);
+* the keys kept, as a count and a share of the samples (targets: <= 10 % for the walk, <= 25 % for
+  the others);
+* the worst error on the 1/8-frame grid and on the grid of :func:`motioncurves.measure.dense_times`
+  (every key of both curves, 8 points per interval, one-sided limits, two periods of each
+  extrapolation), as a share of the channel's value range (target: <= 0.5 % on both);
+* the command line's wall and CPU time (targets: < 5 s for the walk, < 10 s for the others), with the
+  load average beside them (the machine is shared: CPU time is the steadier figure);
 
-and the fit without its bottom-up pass (``insertion only``). Not a unit test: timings depend on
-the machine.
+then, for the walk, the motion report's flags (``motioncurves report``) on the raw take and on the fit,
+by kind, and, without ``--quick``, the walk repeated to a 60-second take (7200 frames, the loop seams
+included) fitted in process, beside least-squares C2 cubic B-splines
+(:func:`scipy.interpolate.make_lsq_spline`): with as many uniformly placed breakpoints as the fit has
+keys (their worst error on the 1/8-frame grid at the same budget), and with breakpoints inserted
+top-down until that error is within the tolerance (the breakpoints C2 needs). Not a unit test:
+timings depend on the machine.
 """
 
 from __future__ import annotations
@@ -21,6 +27,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import resource
 import subprocess
 import sys
 import tempfile
@@ -31,9 +38,17 @@ from typing import Any
 import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
-WALK = ROOT.parent / "shared" / "data" / "external" / "bvh" / "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
-SECONDS = 60.0
+EXTERNAL = ROOT.parent / "shared" / "data" / "external" / "bvh"
+LOCAL = ROOT / "tests" / "data" / "bvh"
+TAKES = {  # take -> (largest share of samples as keys, CLI seconds)
+    "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh": (0.10, 5.0),
+    "npybvh_example_cmu.bvh": (0.25, 10.0),
+    "bvh-python_test_mocapbank.bvh": (0.25, 10.0),
+    "bvh-python_test_freebvh.bvh": (0.25, 10.0),
+}
+WALK = "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
 REL = 0.005
+SECONDS = 60.0
 
 
 def _src_path() -> None:
@@ -42,236 +57,227 @@ def _src_path() -> None:
         sys.path.insert(0, src)
 
 
-def load_walk() -> tuple[list[str], np.ndarray, float]:
-    """Channel names, samples (C, N) at every frame, fps: read with mc.io.read_any."""
-    _src_path()
-    import motioncurves as mc
-
-    clip = mc.io.read_any(WALK)
-    n = max(len(clip.channels[c].keys) for c in clip.channels)
-    frames = np.arange(n, dtype=float)
-    return list(clip.names), clip.sample(clip.frames_to_times(frames)), float(clip.fps)
+def take_path(name: str) -> Path:
+    p = EXTERNAL / name
+    return p if p.exists() else LOCAL / name
 
 
-def cli_fit_seconds(path: Path, reps: int = 3) -> tuple[float, str]:
-    """Wall time of ``motioncurves fit WALK OUT --max-error 0.5%`` in a fresh interpreter (best of reps)."""
+def _env() -> dict[str, str]:
     env = dict(os.environ)
     env["PYTHONPATH"] = str(ROOT / "src") + os.pathsep + env.get("PYTHONPATH", "")
-    best = float("inf")
-    err = ""
-    with tempfile.TemporaryDirectory() as d:
-        out = Path(d) / "walk_fit.json"
-        for _ in range(reps):
-            t0 = time.perf_counter()
-            r = subprocess.run([sys.executable, "-m", "motioncurves.cli", "fit", str(path), str(out),
-                                "--max-error", "0.5%"], env=env, capture_output=True, text=True)
-            best = min(best, time.perf_counter() - t0)
-            err = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ""
-            if r.returncode != 0:
-                raise RuntimeError(f"the CLI fit failed: {r.stderr}")
-    return best, err
+    return env
 
 
-def errors(fit: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    e = np.abs(fit - y)
-    return float(e.max()), float(np.sqrt(np.mean(e * e)))
+def cli(args: list[str]) -> tuple[float, float, subprocess.CompletedProcess[str]]:
+    """(wall seconds, CPU seconds of the child, the finished process) of ``motioncurves ARGS``."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.perf_counter()
+    r = subprocess.run([sys.executable, "-m", "motioncurves.cli", *args], env=_env(), capture_output=True,
+                       text=True)
+    wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    if r.returncode != 0:
+        raise RuntimeError(f"motioncurves {' '.join(args)} failed: {r.stderr}")
+    return wall, cpu, r
 
 
-def lsq_uniform(t: np.ndarray, y: np.ndarray, n_breaks: int) -> np.ndarray:
+def eighth_grid(times: np.ndarray) -> np.ndarray:
+    return np.concatenate([(times[:-1, None] + np.diff(times)[:, None] * (np.arange(8) / 8.0)[None, :]).ravel(),
+                           times[-1:]])
+
+
+def worst_errors(src: Any, fitted: Any) -> dict[str, Any]:
+    """The worst error of every channel on the 1/8-frame grid and on the measure's grid, as a share
+    of the channel's value range."""
+    from motioncurves.measure import deviation
+
+    out: dict[str, Any] = {"eighth": (0.0, "", 0.0), "measure": (0.0, "", 0.0)}
+    for n in src.names:
+        a, b = src.channels[n], fitted.channels[n]
+        rng = float(np.ptp(a.values))
+        if rng == 0:
+            continue
+        g = eighth_grid(a.times)
+        e = np.abs(np.asarray(a(g)) - np.asarray(b(g)))
+        i = int(np.argmax(e))
+        if e[i] / rng > out["eighth"][0]:
+            out["eighth"] = (float(e[i] / rng), n, float(g[i]))
+        d = deviation(a, b)
+        if d.value / rng > out["measure"][0]:
+            out["measure"] = (float(d.value / rng), n, float(d.at))
+    return out
+
+
+def bench_take(name: str, reps: int, tmp: Path) -> dict[str, Any]:
+    import motioncurves as mc
+
+    path = take_path(name)
+    out = tmp / (Path(name).stem + "_fit.json")
+    best: tuple[float, float] | None = None
+    summary = ""
+    for _ in range(reps):
+        wall, cpu, r = cli(["fit", str(path), str(out), "--max-error", f"{REL * 100:g}%"])
+        if best is None or wall < best[0]:
+            best = (wall, cpu)
+        summary = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ""
+    assert best is not None
+    src, fitted = mc.io.read_any(path), mc.load(out)
+    samples = sum(len(src.channels[n].keys) for n in src.names)
+    keys = sum(len(fitted.channels[n].keys) for n in fitted.names)
+    err = worst_errors(src, fitted)
+    share, seconds = TAKES[name]
+    return {"take": name, "channels": len(src.names), "frames": len(src.channels[src.names[0]].keys),
+            "fps": src.fps, "samples": samples, "keys": keys, "keys_fraction": keys / samples,
+            "worst_eighth": err["eighth"], "worst_measure": err["measure"],
+            "cli_wall_seconds": best[0], "cli_cpu_seconds": best[1], "cli_summary": summary,
+            "targets": {"keys_fraction": share, "error": REL, "cli_seconds": seconds},
+            "fit_path": str(out)}
+
+
+def report_flags(path: Path) -> dict[str, int]:
+    _, _, r = cli(["report", str(path), "--format", "json"])
+    return dict(json.loads(r.stdout)["summary"])
+
+
+# -------------------------------------------------------------------------------------------------
+# the 60-second take and the least-squares B-spline baselines
+# -------------------------------------------------------------------------------------------------
+
+
+def lsq_uniform(t: np.ndarray, y: np.ndarray, n_breaks: int, grid: np.ndarray) -> np.ndarray:
     from scipy.interpolate import make_lsq_spline
 
     k = 3
     n_breaks = max(2, min(n_breaks, len(t) // 2))
     inner = np.linspace(t[0], t[-1], n_breaks)[1:-1]
     knots = np.concatenate([[t[0]] * (k + 1), inner, [t[-1]] * (k + 1)])
-    return np.asarray(make_lsq_spline(t, y, knots, k=k)(t))
+    return np.asarray(make_lsq_spline(t, y, knots, k=k)(grid))
 
 
-def lsq_adaptive(t: np.ndarray, y: np.ndarray, tol: float, grid: int = 32) -> tuple[int, np.ndarray]:
-    """C2 least-squares cubic B-spline with top-down knot insertion (midpoints of intervals out of
-    tolerance) until every sample is within ``tol``; returns (breakpoints, fitted)."""
+def lsq_adaptive(t: np.ndarray, y: np.ndarray, tol: float, grid: np.ndarray, base: int = 32) -> int:
+    """Breakpoints of a C2 least-squares cubic B-spline with top-down insertion (midpoints of
+    intervals out of tolerance on the 1/8-sample grid against the samples' polyline) until it is
+    within ``tol`` there; a breakpoint at every sample when Schoenberg-Whitney fails first."""
     from scipy.interpolate import make_lsq_spline
 
     k = 3
     n = len(t)
-    idx = np.unique(np.concatenate([np.arange(0, n, grid), [n - 1]]))
+    lin = np.interp(grid, t, y)
+    idx = np.unique(np.concatenate([np.arange(0, n, base), [n - 1]]))
     for _ in range(200):
-        # interior knots half a sample after their sample: never on a data point
-        inner = 0.5 * (t[idx[1:-1]] + t[idx[1:-1] + 1])
+        inner = 0.5 * (t[idx[1:-1]] + t[idx[1:-1] + 1])  # never on a sample
         knots = np.concatenate([[t[0]] * (k + 1), inner, [t[-1]] * (k + 1)])
         try:
-            f = np.asarray(make_lsq_spline(t, y, knots, k=k)(t))
+            f = np.asarray(make_lsq_spline(t, y, knots, k=k)(grid))
         except (np.linalg.LinAlgError, ValueError):
-            # Schoenberg-Whitney fails on too-dense knots: every sample a breakpoint is exact
-            return n, y.copy()
-        e = np.abs(f - y)
-        seg = np.clip(np.searchsorted(idx, np.arange(n), side="right") - 1, 0, len(idx) - 2)
+            return n
+        e = np.abs(f - lin)
+        seg = np.clip(np.searchsorted(t[idx], grid, side="right") - 1, 0, len(idx) - 2)
         worst = np.zeros(len(idx) - 1)
         np.maximum.at(worst, seg, np.where(np.isfinite(e), e, np.inf))
-        out = ~(worst <= tol)  # NaN (an ill-conditioned fit) counts as out of tolerance
+        out = ~(worst <= tol)
         if not out.any():
-            return len(idx), f
-        # an interval between two samples out of tolerance: split its neighbours instead
+            return len(idx)
         tight = np.flatnonzero(out & (np.diff(idx) < 2))
         near = np.zeros(len(out), bool)
         near[np.clip(np.concatenate([tight - 1, tight + 1]), 0, len(out) - 1)] = True
         bad = np.flatnonzero((out | near) & (np.diff(idx) >= 2))
         if not len(bad):
-            return n, y.copy()
+            return n
         idx = np.unique(np.concatenate([idx, (idx[bad] + idx[bad + 1]) // 2]))
-    return len(idx), f
+    return len(idx)
 
 
-def smoothing_spline(t: np.ndarray, y: np.ndarray) -> np.ndarray:
-    from scipy.interpolate import make_smoothing_spline
+def bench_long_take() -> dict[str, Any]:
+    import motioncurves as mc
+    from motioncurves import fit as F
 
-    return np.asarray(make_smoothing_spline(t, y)(t))
+    walk = mc.io.read_any(take_path(WALK))
+    names = list(walk.names)
+    frames = np.arange(len(walk.channels[names[0]].keys), dtype=float)
+    raw = walk.sample(walk.frames_to_times(frames))
+    n = int(round(SECONDS * walk.fps))
+    take = np.tile(raw, int(np.ceil(n / raw.shape[1])))[:, :n]
+    t = np.arange(n, dtype=float)
+    tol = REL * np.ptp(take, axis=1)
+    cpu0, t0 = time.process_time(), time.perf_counter()
+    curves, stats = F.fit_arrays(t, take, tol, names=names)
+    wall, cpu = time.perf_counter() - t0, time.process_time() - cpu0
+    grid = eighth_grid(t)
+    keys = sum(s.keys for s in stats)
+    worst = max(s.max_error / s.tolerance for s in stats if s.tolerance > 0)
+    lsq_same = 0.0
+    lsq_keys = 0
+    for c in range(len(names)):
+        if tol[c] == 0:
+            lsq_keys += 1
+            continue
+        lin = np.interp(grid, t, take[c])
+        lsq_same = max(lsq_same, float(np.max(np.abs(lsq_uniform(t, take[c], stats[c].keys, grid) - lin))) / tol[c])
+        lsq_keys += lsq_adaptive(t, take[c], float(tol[c]), grid)
+    return {"frames": n, "channels": len(names), "samples": take.size, "fit_wall_seconds": wall,
+            "fit_cpu_seconds": cpu, "keys": keys, "keys_fraction": keys / take.size,
+            "worst_over_tolerance": worst, "lsq_same_budget_worst_over_tolerance": lsq_same,
+            "lsq_adaptive_breakpoints": lsq_keys, "lsq_adaptive_fraction": lsq_keys / take.size}
 
 
 def bench(quick: bool = False) -> dict[str, Any]:
     _src_path()
-    from motioncurves import fit as F
-
-    names, walk, fps = load_walk()
-    C, n_walk = walk.shape
-    result: dict[str, Any] = {"source": WALK.name, "channels": C, "walk_frames": n_walk, "fps": fps,
-                              "tolerance": f"{REL:.1%} of each channel's value range"}
-    # 1. the walk through the CLI, start-up included
-    cli_s, cli_line = cli_fit_seconds(WALK, reps=1 if quick else 3)
-    result["cli_walk_seconds"] = cli_s
-    result["cli_walk_summary"] = cli_line
-    # 2. the 60-second take
-    n = int(round(SECONDS * fps))
-    reps = int(np.ceil(n / n_walk))
-    take = np.tile(walk, reps)[:, :n]
-    t = np.arange(n) / fps
-    tol = REL * np.ptp(take, axis=1)
-    runs = 1 if quick else 3
-    best = float("inf")
-    for _ in range(runs):
-        t0 = time.perf_counter()
-        curves, stats = F.fit_arrays(t, take, tol, names=names)
-        best = min(best, time.perf_counter() - t0)
-    t0 = time.perf_counter()
-    _, stats_ins = F.fit_arrays(t, take, tol, names=names, prune=False)
-    ins_s = time.perf_counter() - t0
-    # the fit on a clip, end to end (sampling the clip's linear channels included)
-    import motioncurves as mc
-
-    clip = mc.Clip({nm: mc.Curve([mc.Key(float(a), float(b), interp="linear", tangent="vector")
-                                  for a, b in zip(np.arange(n, dtype=float), row, strict=True)])
-                    for nm, row in zip(names, take, strict=True)}, fps=fps)
-    t0 = time.perf_counter()
-    _, clip_stats = F.fit_clip(clip, f"{REL * 100:g}%")
-    clip_s = time.perf_counter() - t0
-    rows = []
-    tot = {"fit": 0, "insertion only": 0, "lsq adaptive": 0}
-    lsq_time = sm_time = ad_time = 0.0
-    for c in range(C):
-        y = take[c]
-        s = stats[c]
-        fitted = np.asarray(curves[c](t))
-        row: dict[str, Any] = {"name": names[c], "range": float(np.ptp(y)), "tolerance": float(tol[c]),
-                               "keys": s.keys, "max": errors(fitted, y)[0], "rms": errors(fitted, y)[1],
-                               "steps": s.steps, "corners": s.corners,
-                               "keys_insertion_only": stats_ins[c].keys}
-        tot["fit"] += s.keys
-        tot["insertion only"] += stats_ins[c].keys
-        if np.ptp(y) == 0:
-            row.update(lsq_same=(0.0, 0.0), lsq_adaptive_keys=1, smoothing=(0.0, 0.0))
-            tot["lsq adaptive"] += 1
-            rows.append(row)
-            continue
-        a = time.perf_counter()
-        row["lsq_same"] = errors(lsq_uniform(t, y, s.keys), y)
-        lsq_time += time.perf_counter() - a
-        if not quick:
-            a = time.perf_counter()
-            nb, fa = lsq_adaptive(t, y, float(tol[c]))
-            ad_time += time.perf_counter() - a
-            row["lsq_adaptive_keys"] = nb
-            row["lsq_adaptive"] = errors(fa, y)
-            tot["lsq adaptive"] += nb
-            # the smoothing spline on the 8.9 s walk itself (GCV on 7200 samples takes minutes)
-            yw, tw = walk[c], np.arange(n_walk) / fps
-            a = time.perf_counter()
-            row["smoothing"] = errors(smoothing_spline(tw, yw), yw)
-            sm_time += time.perf_counter() - a
-            row["smoothing_tolerance"] = float(REL * np.ptp(yw))
-        rows.append(row)
-    samples = take.size
-    result.update({
-        "take_frames": n, "take_seconds": n / fps, "samples": samples,
-        "fit_seconds": best, "fit_clip_seconds": clip_s, "insertion_only_seconds": ins_s,
-        "keys": tot["fit"], "keys_fraction": tot["fit"] / samples,
-        "keys_insertion_only": tot["insertion only"],
-        "keys_insertion_only_fraction": tot["insertion only"] / samples,
-        "lsq_same_seconds": lsq_time,
-        "max_error_over_tolerance": max(r["max"] / r["tolerance"] for r in rows if r["tolerance"] > 0),
-        "constant_channels_exact": all(r["max"] == 0.0 for r in rows if r["range"] == 0),
-        "clip_fit_keys": sum(s.keys for s in clip_stats),
-        "channels_detail": rows,
-    })
-    # the walk itself, without loop seams: the fit against the adaptive C2 B-spline
-    tw = np.arange(n_walk) / fps
-    tol_w = REL * np.ptp(walk, axis=1)
-    _, stats_w = F.fit_arrays(tw, walk, tol_w, names=names)
-    result["walk_keys_fraction"] = sum(s.keys for s in stats_w) / walk.size
+    with open("/proc/loadavg") as f:
+        load_before = f.read().split()[:3]
+    result: dict[str, Any] = {"tolerance": f"{REL:.1%} of each channel's value range", "takes": []}
+    with tempfile.TemporaryDirectory() as d:
+        tmp = Path(d)
+        for name in TAKES:
+            result["takes"].append(bench_take(name, 1 if quick else 3, tmp))
+        walk_fit = Path(result["takes"][0]["fit_path"])
+        result["flags_raw"] = report_flags(take_path(WALK))
+        result["flags_fit"] = report_flags(walk_fit)
     if not quick:
-        result.update({"lsq_adaptive_keys": tot["lsq adaptive"],
-                       "lsq_adaptive_fraction": tot["lsq adaptive"] / samples,
-                       "lsq_adaptive_seconds": ad_time, "smoothing_spline_seconds": sm_time})
-        nb_w = sum(lsq_adaptive(tw, walk[c], float(tol_w[c]))[0] if tol_w[c] > 0 else 1 for c in range(C))
-        result["lsq_adaptive_walk_fraction"] = nb_w / walk.size
+        result["long_take"] = bench_long_take()
+    with open("/proc/loadavg") as f:
+        result["loadavg"] = {"before": load_before, "after": f.read().split()[:3]}
     return result
 
 
 def report(r: dict[str, Any]) -> str:
-    lines = [f"{r['source']}: {r['channels']} channels, {r['walk_frames']} frames at {r['fps']:g} fps",
-             f"CLI fit of the walk (start-up included, best of runs): {r['cli_walk_seconds']:.2f} s",
-             f"  {r['cli_walk_summary']}",
-             f"60 s take: {r['take_frames']} frames x {r['channels']} channels = {r['samples']} samples, "
-             f"tolerance {r['tolerance']}",
-             f"  fit (samples -> keyed curves):      {r['fit_seconds']:.2f} s, {r['keys']} keys "
-             f"({r['keys_fraction']:.2%} of the samples), "
-             f"largest error {r['max_error_over_tolerance']:.4f} of "
-             f"the tolerance, constant channels exact: {r['constant_channels_exact']}",
-             f"  fit_clip (sampling the clip too):   {r['fit_clip_seconds']:.2f} s, "
-             f"{r['clip_fit_keys']} keys",
-             f"  insertion only (no bottom-up pass): {r['insertion_only_seconds']:.2f} s, "
-             f"{r['keys_insertion_only']} "
-             f"keys ({r['keys_insertion_only_fraction']:.2%})"]
-    lines.append(f"the walk alone (no loop seams): fit {r['walk_keys_fraction']:.2%} of the samples as keys"
-                 + (", C2 least-squares B-spline with the same placement "
-                    f"{r['lsq_adaptive_walk_fraction']:.2%}" if "lsq_adaptive_walk_fraction" in r else ""))
-    if "lsq_adaptive_keys" in r:
-        lines.append(f"  lsq C2 B-spline, same placement:    {r['lsq_adaptive_seconds']:.2f} s, "
-                     f"{r['lsq_adaptive_keys']} breakpoints ({r['lsq_adaptive_fraction']:.2%})")
-        lines.append("  scipy smoothing spline (GCV), on the 8.9 s walk: "
-                     f"{r['smoothing_spline_seconds']:.2f} s, a knot per sample")
-    lines.append("")
-    head = (f"{'channel':<26}{'range':>9}{'keys':>6}{'max':>9}{'rms':>9} | {'lsq@same max':>12}{'rms':>9} | "
-            f"{'lsq adapt':>9} | {'smooth max':>10}{'rms':>9}")
-    lines.append(head)
-    lines.append("-" * len(head))
-    for row in r["channels_detail"]:
-        ls = row.get("lsq_same", (np.nan, np.nan))
-        sm = row.get("smoothing", (np.nan, np.nan))
-        ad = row.get("lsq_adaptive_keys", "")
-        lines.append(f"{row['name'][:25]:<26}{row['range']:>9.3g}{row['keys']:>6}"
-                     f"{row['max']:>9.3g}{row['rms']:>9.3g} | "
-                     f"{ls[0]:>12.3g}{ls[1]:>9.3g} | {ad!s:>9} | {sm[0]:>10.3g}{sm[1]:>9.3g}")
+    lines = [f"fit at {r['tolerance']}; load average {' '.join(r['loadavg']['before'])} before, "
+             f"{' '.join(r['loadavg']['after'])} after",
+             f"{'take':<38}{'keys':>7}{'of':>8}{'kept':>8}{'1/8 frame':>11}{'measure':>9}"
+             f"{'CLI wall':>10}{'CPU':>7}  worst at"]
+    for tk in r["takes"]:
+        e8, em = tk["worst_eighth"], tk["worst_measure"]
+        tgt = tk["targets"]
+        flag = "" if (tk["keys_fraction"] <= tgt["keys_fraction"] and e8[0] <= REL * (1 + 1e-9)
+                      and em[0] <= REL * (1 + 1e-9)) else "  (misses a target)"
+        lines.append(f"{tk['take']:<38}{tk['keys']:>7}{tk['samples']:>8}{tk['keys_fraction']:>8.1%}"
+                     f"{e8[0]:>11.3%}{em[0]:>9.3%}{tk['cli_wall_seconds']:>9.2f}s{tk['cli_cpu_seconds']:>6.2f}s"
+                     f"  {em[1]} t={em[2]:g}{flag}")
+        lines.append(f"    {tk['cli_summary']}")
+    kinds = list(r["flags_raw"])
+    lines.append("motion report flags on the walk: " + ", ".join(
+        f"{k} {r['flags_raw'][k]} -> {r['flags_fit'][k]}" for k in kinds)
+        + f"; total {sum(r['flags_raw'].values())} -> {sum(r['flags_fit'].values())} (raw -> fit)")
+    if "long_take" in r:
+        lt = r["long_take"]
+        lines.append(f"60 s take ({lt['frames']} frames x {lt['channels']} channels, in process): "
+                     f"{lt['fit_wall_seconds']:.2f} s wall, {lt['fit_cpu_seconds']:.2f} s CPU, {lt['keys']} keys "
+                     f"({lt['keys_fraction']:.2%}), worst {lt['worst_over_tolerance']:.4f} of the tolerance")
+        lines.append(f"  lsq C2 B-spline, as many uniform breakpoints: worst "
+                     f"{lt['lsq_same_budget_worst_over_tolerance']:.1f} of the tolerance on the 1/8-frame grid; "
+                     f"within it: {lt['lsq_adaptive_breakpoints']} breakpoints ({lt['lsq_adaptive_fraction']:.2%})")
     return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     p.add_argument("--json", help="also write the results as JSON to this file")
-    p.add_argument("--quick", action="store_true",
-                   help="one run, no adaptive B-spline or smoothing baselines")
+    p.add_argument("--quick", action="store_true", help="one run per take, no 60 s take or B-spline baselines")
     args = p.parse_args(argv)
-    if not WALK.exists():
-        print(f"the walk is missing: {WALK}", file=sys.stderr)
+    missing = [n for n in TAKES if not take_path(n).exists()]
+    if missing:
+        print(f"takes missing: {', '.join(missing)}", file=sys.stderr)
         return 1
     r = bench(quick=args.quick)
     print(report(r))

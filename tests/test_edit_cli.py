@@ -12,8 +12,7 @@ import motioncurves as mc
 from motioncurves import Clip, Curve, Key
 from motioncurves.cli import main
 
-WALK = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "external" / "bvh" / \
-    "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
+WALK = Path(__file__).resolve().parent / "data" / "bvh" / "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
 
 
 def dense_clip() -> Clip:

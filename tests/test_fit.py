@@ -12,9 +12,7 @@ from hypothesis import strategies as st
 
 from motioncurves import Clip, Curve, Key
 from motioncurves import fit as F
-
-WALK = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "external" / "bvh" / \
-    "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
+from motioncurves.measure import dense_times
 
 
 def known_curve() -> Curve:
@@ -41,15 +39,27 @@ def test_fit_recovers_known_keys_within_a_frame() -> None:
     y = np.asarray(c(frames))
     tol = 0.001 * float(np.ptp(y))
     (cv,), (stat,) = F.fit_arrays(frames, y[None], [tol])
-    err = np.abs(np.asarray(cv(frames)) - y)
+    # the samples stand for the curve straight between them: the reported error is measured
+    # on the continuous curve (the honest grid), and within the tolerance
+    lin = Curve([Key(float(a), float(b), interp="linear") for a, b in zip(frames, y, strict=True)])
+    grid = dense_times(lin, cv)
+    err = np.abs(np.asarray(cv(grid)) - np.asarray(lin(grid)))
     assert err.max() <= tol * (1 + 1e-9)
     assert stat.max_error == pytest.approx(err.max(), rel=1e-9, abs=1e-12)
     for t in c.times:
         assert np.min(np.abs(cv.times - t)) <= 1.0, f"no fitted key within a frame of {t}"
     assert len(cv.keys) <= 4 * len(c.keys)
-    # the step became a held (constant) key before the jump at 110
-    held = [k for k in cv.keys if k.interp == "constant"]
-    assert held and any(abs(k.t - 109) <= 1 for k in held)
+    # the jump between frames 109 and 110 stays a one-frame ramp (a linear key at 109)
+    by_t = {k.t: k for k in cv.keys}
+    assert by_t[109.0].interp == "linear" and 110.0 in by_t
+    assert not any(k.interp == "constant" for k in cv.keys)
+    # asked for steps, it is held until 110, and the error says what the step costs
+    (cs,), (ss,) = F.fit_arrays(frames, y[None], [tol], steps=True)
+    held = [k for k in cs.keys if k.interp == "constant"]
+    assert [k.t for k in held] == [109.0]
+    jump = abs(y[110] - y[109])
+    assert ss.step_cost == pytest.approx(ss.max_error) and ss.max_error > 0.99 * jump - tol
+    assert ss.at == pytest.approx(110.0)
 
 
 def test_fit_smooth_keys_few_and_within_tolerance() -> None:
@@ -120,24 +130,6 @@ def test_fit_clip_relative_tolerance_and_passthrough() -> None:
     err = np.abs(np.asarray(out["a"](t)) - np.asarray(a(t)))
     assert err.max() <= 0.005 * 100 * (1 + 1e-6)
     assert by["a"].keys < 20
-
-
-@pytest.mark.skipif(not WALK.exists(), reason="the BVH walk is not available")
-def test_fit_real_walk_within_tolerance() -> None:
-    mcio = pytest.importorskip("motioncurves.io")
-    try:
-        clip = mcio.read_any(WALK)
-    except Exception as e:  # pragma: no cover - the reader is another module's
-        pytest.skip(f"cannot read the BVH walk: {e}")
-    frames = np.arange(len(clip[clip.names[0]].keys), dtype=float)
-    raw = clip.sample(frames)
-    out, stats = F.fit_clip(clip, "0.5%")
-    fitted = out.sample(frames)
-    tol = 0.005 * np.ptp(raw, axis=1)
-    assert np.all(np.abs(fitted - raw).max(axis=1) <= tol * (1 + 1e-9) + 1e-12)
-    const = np.ptp(raw, axis=1) == 0
-    assert np.array_equal(fitted[const], raw[const])
-    assert sum(s.keys for s in stats) < 0.10 * raw.size
 
 
 # -------------------------------------------------------------------------------------------------

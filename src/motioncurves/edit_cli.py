@@ -127,12 +127,43 @@ def _summary(stats: Sequence[Any], verb: str, fmt: str) -> None:
     keys = sum(s.keys for s in fitted)
     what = "samples" if verb == "fit" else "keys"
     pct = f" ({100.0 * keys / samples:.1f}%)" if samples else ""
-    worst = max((s.max_error / s.tolerance for s in fitted if s.tolerance > 0), default=0.0)
     print(f"motioncurves {verb}: {len(fitted)} channels, {samples} {what} -> {keys} keys{pct}; "
-          f"largest error {worst:.3f} of the tolerance", file=sys.stderr)
+          f"{_largest(fitted)}", file=sys.stderr)
+    _report_steps_and_misses(fitted)
     for s in stats:
         if s.skipped:
             print(f"  {s.name}: passed through ({s.skipped})", file=sys.stderr)
+
+
+def _ratio(s: Any) -> float:
+    return s.max_error / s.tolerance if s.tolerance > 0 else (0.0 if s.max_error == 0 else math.inf)
+
+
+def _largest(stats: Sequence[Any]) -> str:
+    """The largest error (measured on the continuous curve), relative to the tolerance, and where."""
+    worst = max(stats, key=_ratio, default=None)
+    if worst is None:
+        return "largest error 0 of the tolerance"
+    where = f" ({worst.name} at t={worst.at:.6g})" if worst.at is not None and worst.max_error > 0 else ""
+    return (f"largest error {_ratio(worst):.3f} of the tolerance{where}, measured on the continuous curve")
+
+
+def _report_steps_and_misses(stats: Sequence[Any]) -> None:
+    """What asked-for steps cost, and every channel the fit could not bring within its tolerance."""
+    stepped = [s for s in stats if getattr(s, "steps", 0) and getattr(s, "step_cost", 0.0) > 0]
+    if stepped:
+        n = sum(s.steps for s in stepped)
+        worst = max(stepped, key=lambda s: s.step_cost / s.tolerance if s.tolerance > 0 else math.inf)
+        rel = worst.step_cost / worst.tolerance if worst.tolerance > 0 else math.inf
+        print(f"  {n} step{'s' if n != 1 else ''} (--steps) in {len(stepped)} channel"
+              f"{'s' if len(stepped) != 1 else ''}: a step holds its value through the input's one-frame ramp, "
+              f"costing up to {rel:.3g} of the tolerance ({worst.name})", file=sys.stderr)
+    over = [s for s in stats if _ratio(s) > 1 + 1e-9 and not (getattr(s, "steps", 0) and
+                                                              s.max_error <= s.step_cost * (1 + 1e-12))]
+    for s in over[:10]:
+        print(f"  {s.name}: {_ratio(s):.3g} of its tolerance at t={s.at:.6g}", file=sys.stderr)
+    if len(over) > 10:
+        print(f"  ... and {len(over) - 10} more channels over their tolerance", file=sys.stderr)
 
 
 # -------------------------------------------------------------------------------------------------
@@ -152,7 +183,7 @@ def cmd_fit(args: argparse.Namespace) -> int:
         prog(0.1)
         names = _names(clip, args.channel)
         out, stats = fit.fit_clip(clip, args.max_error, channels=names, smooth=smooth, step=args.step,
-                                  corners=not args.no_corners, max_angle=_max_angle(args),
+                                  corners=not args.no_corners, steps=args.steps, max_angle=_max_angle(args),
                                   progress=lambda f: prog(0.1 + 0.8 * f))
         _write(args, out)
         prog(1.0)
@@ -181,13 +212,22 @@ def cmd_simplify(args: argparse.Namespace) -> int:
         from .quaternion import QuaternionCurve
 
         rot = {n for n, ch in clip.channels.items() if isinstance(ch, QuaternionCurve)}
-        before = sum(s.samples for s in stats)
-        after = sum(s.keys for s in stats)
-        worst = max((s.max_error for s in stats if s.name not in rot), default=0.0)
-        worst_angle = max((s.max_error for s in stats if s.name in rot), default=None)
-        print(f"motioncurves simplify: {len(stats)} channels, {before} -> {after} keys; largest deviation "
-              f"{worst:.4g}" + (f", rotations within {worst_angle:.3g} degrees" if worst_angle is not None else ""),
-              file=sys.stderr)
+        done = [s for s in stats if s.skipped is None]
+        before = sum(s.samples for s in done)
+        after = sum(s.keys for s in done)
+        scalar = [s for s in done if s.name not in rot]
+        worst = max(scalar, key=lambda s: s.max_error, default=None)
+        worst_angle = max((s.max_error for s in done if s.name in rot), default=None)
+        where = f" ({worst.name} at t={worst.at:.6g})" if worst is not None and worst.at is not None else ""
+        print(f"motioncurves simplify: {len(done)} channels, {before} -> {after} keys; largest deviation "
+              f"{worst.max_error if worst is not None else 0.0:.4g}{where}"
+              + (f", rotations within {worst_angle:.3g} degrees" if worst_angle is not None else "")
+              + ", measured on the continuous curve", file=sys.stderr)
+        if args.max_error is not None:
+            _report_steps_and_misses(done)
+        for s in stats:
+            if s.skipped:
+                print(f"  {s.name}: passed through ({s.skipped})", file=sys.stderr)
     return 0
 
 
@@ -562,6 +602,9 @@ def register(sub: Any) -> None:
                    help="smooth the samples first: butterworth[:CUTOFF_HZ], gaussian[:SIGMA_FRAMES] or "
                         "spline[:LAMBDA]")
     p.add_argument("--no-corners", action="store_true", help="keep every key smooth (no broken tangents)")
+    p.add_argument("--steps", action="store_true",
+                   help="make one-frame jumps steps (constant keys) instead of one-frame ramps as in the input; "
+                        "the reported error then includes what the steps cost")
     _max_angle_arg(p)
     p.add_argument("--format", choices=("text", "json"), default="text",
                    help="json: per-channel results on stdout")

@@ -1,48 +1,78 @@
-"""Fitting and simplifying: dense samples to a few cubic keys, within a maximum error.
+"""Fitting and simplifying: dense samples to a few cubic keys, within a maximum error on the whole curve.
 
-* :func:`fit_clip` / :func:`fit_samples`: dense samples (mocap at 30-240 fps, simulation output, a
-  baked channel) to few cubic keys whose curve stays within a maximum absolute error of every
-  sample, with keys placed where the motion needs them; steps (a jump between two samples) become
-  ``constant`` keys and corners (a slope break at a sample) keys with broken (``free``) tangents;
-  every other key is smooth (``aligned`` handles, C1). Constant channels become one exact key.
-* :func:`simplify`: remove keys of a keyed curve while it stays within a maximum error of the
-  original (or down to a target key count), keeping extrema that stand out from their neighbours
-  by more than the tolerance, and the ends of holds (kept with their exact values, and flat when
-  they were flat), and steps (constant, step-next and easing segments are kept as they
-  are, with their keys).
+* :func:`fit` (and :func:`fit_clip`, :func:`fit_arrays`, :func:`fit_samples`): dense samples (mocap
+  at 30-240 fps, simulation output, a baked channel) to few cubic keys that stay within a maximum
+  error of the input *curve*: samples stand for the curve straight between them (as BVH and CSV
+  are read), a keyed channel for its own curve. Keys go where the motion needs them; a one-sample
+  jump stays a one-sample ramp (a ``linear`` key) unless steps are asked for (``steps``: a
+  ``constant`` key, whose cost is reported); the input's holds stay holds; keys are smooth
+  (``aligned`` handles, C1) except where the input turns by more than the tolerance at one sample
+  (broken, ``free`` tangents). Constant channels become one exact key.
+* :func:`simplify` (and :func:`simplify_clip`): remove keys of a keyed curve while it stays within
+  a maximum error of the original (or down to a target key count), keeping extrema that stand
+  out from their neighbours by more than the tolerance, and the ends of holds (kept with their
+  exact values, and flat when they were flat), and steps (constant, step-next and easing segments
+  are kept as they are, with their keys).
+* :func:`simplify_rotation`: the keys of a quaternion channel that slerp needs within an angle.
 * :func:`smooth_values` / :func:`smooth_clip`: Gaussian, zero-phase Butterworth or smoothing-spline
   filtering of noisy samples before fitting, piece by piece between detected steps.
 * :func:`euler_filter` / :func:`euler_filter_clip`: remove 360-degree (2 pi) jumps between
   neighbouring keys of Euler rotation channels.
 
+Every error these report (:class:`ChannelFit` ``max_error``, the command line's "largest error") is
+measured between the input and the result on the grid of :func:`motioncurves.measure.dense_times`
+(every key of both, 8 points per interval and the one-sided limits, two periods of each
+extrapolation), in degrees of rotation for quaternion channels.
+
 The fitting method
 ------------------
-The model is a C1 piecewise cubic Hermite spline (value and slope at every key; C0 at detected
-corners): each key is two numbers plus its time, the handles a third of the neighbouring
-intervals, so the keys are ordinary ``bezier`` keys that compile to exact polynomial segments.
+The model is a piecewise cubic Hermite spline (value and slope at every key; C0 at corners),
+straight over ramps and held over steps: each key is two numbers plus its time, the handles a
+third of the neighbouring intervals, so the keys are ordinary ``bezier`` keys that compile to
+exact polynomial segments. The input between two consecutive samples is a line (or held), so on
+each sample interval the difference of the fit and the input is a cubic, whose largest magnitude
+is at an end of the interval or at a root of its derivative: every segment is checked against the
+input *exactly* on the whole interval, not at points (:func:`_interval_errors`).
 
-1. Steps and corners are detected from first and second differences that stand out from both the
-   tolerance and the channel's own noise level (its median departure).
+1. Jumps and corners are detected from first and second differences that stand out from both the
+   tolerance and the channel's own noise level (its median departure); a jump's two samples
+   become the ends of a ramp (or of a step, with ``steps``).
 2. Least squares on fixed knots is linear: the values and slopes of all knots of all channels are
-   solved in one banded system (upper bandwidth 4), assembled from per-segment power moments.
+   solved in one banded system (upper bandwidth 4), assembled from per-segment power moments, with
+   a small bending energy (``BENDING`` times the integral of f''^2, in cubed sample intervals) so
+   that of the fits of the samples the smoother is taken: it keeps the fit from bending harder
+   than the motion between two keys.
 3. Knots are inserted top-down (starting from a coarse grid) into every segment whose largest
-   error exceeds the tolerance, more than one where it is far out (cubic error ~ h^4), re-solving
-   only the channels still out of tolerance, until every sample is within tolerance.
+   error on the continuous curve exceeds the tolerance, more than one where it is far out (cubic
+   error ~ h^4), re-solving only the channels still out of tolerance. A segment of one sample
+   interval that is out (its slopes, shared with its neighbours, make it bulge) gets its
+   neighbours split; where they cannot be, it becomes a ramp, which is within tolerance wherever
+   its two knots are. So every sample interval ends within the tolerance.
 4. Knots are then removed bottom-up: every fourth knot at once, each removal refitting the values
    and slopes of its two neighbours on the three segments they touch (a 4x4 least-squares problem
-   per window, the outer knots fixed, so the rest of the curve is unchanged) and kept only when
-   that window stays within tolerance. Only windows that changed are tried again. The curve is
-   within tolerance after every step, so the result is guaranteed within tolerance.
+   per window, the outer knots fixed, so the rest of the curve is unchanged; up to ``LAWSON``
+   reweighted solves towards the minimax refit, then, where the input turns there by more than
+   the tolerance, with the neighbours as corners) and kept only when that window stays within
+   tolerance on the continuous curve. The curve is within tolerance after every step, so the result
+   is guaranteed within tolerance; the measure on the honest grid confirms it.
 
-Why this and not least-squares B-splines: measured with ``benchmarks/bench_fit.py`` on the 120 fps,
-72-channel walk (PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh; 52 channels move) at 0.5% of each channel's
-value range. Top-down insertion alone keeps 10.9% of the samples as keys, and the bottom-up pass
-brings that to 8.6% (8.5% on the walk repeated to 60 s, fitted in about a second). Least-squares C2
-cubic B-splines (:func:`scipy.interpolate.make_lsq_spline`) with the same top-down placement need
-20% on the walk, and 29% on the 60 s take, whose loop seams are steps a C2 spline can only follow
-with a knot at every sample: a C2 spline has one degree of freedom per knot where a C1 Hermite
-key has two, and cannot follow noisy capture within a tight tolerance without dense knots. With
-as many uniform knots as the fit has keys, their largest error is 5 to 100 times the tolerance.
+A channel that is curved between its keys (bezier, easing, B-spline) is sampled every frame, at
+its keys, and more densely where the straight line between two samples would leave it by more than
+an eighth of the tolerance; it is split where it jumps (dual-valued keys, the ends of held
+segments, which are kept exactly), and refitted within a tighter tolerance where the measure still
+finds it out. A ``linear`` side of the extrapolation continues with the input's slope, a
+``cycle_offset`` side from the input's end values.
+
+Figures (``benchmarks/bench_fit.py``, 0.5% of each channel's value range, on the 1/8-frame grid and
+the measure's grid): see docs/editing.md. The 120 fps walk keeps 7.9% of its samples as keys, the
+30 fps MocapBank take 8.5%, the Mixamo take 21.7%; the CMU example keeps 34.2%: two samples in
+three of its channels turn by more than the tolerance between frames (capture noise), and a
+greedy search for the longest segments under a linear program (minimax, with the joint values
+free within the tolerance) finds 22% possible with broken tangents at nearly every key, which
+these least-squares refits do not reach. Least-squares C2 cubic B-splines
+(:func:`scipy.interpolate.make_lsq_spline`) need more breakpoints than the fit has keys (a C2
+spline has one degree of freedom per knot where a C1 Hermite key has two), and with as many
+uniform breakpoints their largest error is many times the tolerance.
 """
 
 from __future__ import annotations
@@ -62,7 +92,8 @@ from .curve import Curve
 from .keys import Key
 
 __all__ = [
-    "ChannelFit", "parse_tolerance", "fit_samples", "fit_arrays", "fit_clip", "simplify", "simplify_clip",
+    "ChannelFit", "parse_tolerance", "fit", "fit_samples", "fit_arrays", "fit_clip", "simplify", "simplify_clip",
+    "measured_error",
     "smooth_values", "smooth_clip", "euler_filter", "euler_filter_curve", "euler_filter_clip",
     "simplify_rotation", "euler_flip_states", "DEFAULT_MAX_ANGLE",
     "is_rotation_channel", "SMOOTHING_METHODS",
@@ -75,6 +106,7 @@ RIDGE = 1e-9  # slopes without data are pulled towards finite differences with t
 SPLIT_EXP = 0.35  # pieces per bad segment: (error / tolerance) ** SPLIT_EXP, 2..8
 PENALTY = 1e10  # weight that pins fixed values and slopes (then set exactly)
 GRID = 32  # initial knot spacing in samples
+CORNER_KINK = 1.0  # a knot may become a corner where the input turns by more than this many tolerances
 THREADS = min(2, os.cpu_count() or 1)  # channels are fitted in this many groups at once
 SMOOTHING_METHODS = ("gaussian", "butterworth", "spline")
 
@@ -102,7 +134,13 @@ def parse_tolerance(text: str | float) -> tuple[float, bool]:
 
 @dataclass(frozen=True)
 class ChannelFit:
-    """What fitting (or simplifying) did to one channel."""
+    """What fitting (or simplifying) did to one channel.
+
+    ``max_error`` is measured between the input channel and the result on the grid of
+    :func:`motioncurves.measure.dense_times` (every key of both, 8+ points per interval, one-sided
+    limits, two periods of each extrapolation), in the channel's units (degrees for quaternion
+    channels), ``at`` the time where it is largest; ``rms_error`` is the RMS on the same grid.
+    ``step_cost`` is the largest error on the steps a fit was asked to make (``steps=True``)."""
 
     name: str
     samples: int  # samples fitted (keys before, for simplify)
@@ -114,11 +152,15 @@ class ChannelFit:
     corners: int = 0
     constant: bool = False
     skipped: str | None = None  # why a channel was passed through unchanged
+    ramps: int = 0
+    step_cost: float = 0.0
+    at: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         return {"name": self.name, "samples": self.samples, "keys": self.keys, "tolerance": self.tolerance,
-                "max_error": self.max_error, "rms_error": self.rms_error, "steps": self.steps,
-                "corners": self.corners, "constant": self.constant, "skipped": self.skipped}
+                "max_error": self.max_error, "at": self.at, "rms_error": self.rms_error, "steps": self.steps,
+                "step_cost": self.step_cost, "ramps": self.ramps, "corners": self.corners,
+                "constant": self.constant, "skipped": self.skipped}
 
 
 # ================================================================================================
@@ -134,6 +176,12 @@ class _Samples:
     y: np.ndarray
     off: np.ndarray
     tol: np.ndarray  # (C,)
+    #: per sample: the input holds ``y`` until the next sample and jumps there (a ``constant``
+    #: segment); otherwise it is linear to the next sample. None: linear everywhere.
+    held: np.ndarray | None = None
+    kink: np.ndarray | None = None  # per sample, :func:`_kinks` (computed when needed)
+    bend: np.ndarray | None = None  # per channel, :func:`_bending_weight`
+    dt: np.ndarray | None = None  # per channel, :func:`_typical_dt`
 
     @property
     def n_channels(self) -> int:
@@ -147,15 +195,17 @@ class _Samples:
         idx = np.concatenate([np.arange(self.off[c], self.off[c + 1]) for c in chans])
         lens = self.off[chans + 1] - self.off[chans]
         off = np.concatenate([[0], np.cumsum(lens)])
-        return _Samples(self.t[idx], self.y[idx], off, self.tol[chans]), idx
+        held = None if self.held is None else self.held[idx]
+        return _Samples(self.t[idx], self.y[idx], off, self.tol[chans], held), idx
 
 
 @dataclass
 class _State:
-    """A C1 cubic Hermite spline per channel (C0 at corners, held over step segments).
+    """A C1 cubic Hermite spline per channel (C0 at corners, held over step segments, straight
+    over ramp segments).
 
     ``fix_v``/``fix_m`` knots keep the value/slope held in ``v``/``mi``/``mo``; ``protect``ed knots
-    are never removed."""
+    are never removed. Step and ramp segments span one sample interval."""
 
     knots: np.ndarray  # global sample indices, sorted; every channel's first and last sample
     corner: np.ndarray  # bool per knot: separate in/out slopes
@@ -166,19 +216,22 @@ class _State:
     fix_v: np.ndarray
     fix_m: np.ndarray
     protect: np.ndarray
+    ramp: np.ndarray  # bool per knot: the segment starting here is straight (a one-sample ramp)
 
     def take(self, sel: np.ndarray) -> _State:
         return _State(*(getattr(self, f)[sel] for f in _STATE_FIELDS))
 
 
-_STATE_FIELDS = ("knots", "corner", "step", "v", "mi", "mo", "fix_v", "fix_m", "protect")
+_STATE_FIELDS = ("knots", "corner", "step", "v", "mi", "mo", "fix_v", "fix_m", "protect", "ramp")
 
 
-def _new_state(knots: np.ndarray, corner: np.ndarray | None = None, step: np.ndarray | None = None) -> _State:
+def _new_state(knots: np.ndarray, corner: np.ndarray | None = None, step: np.ndarray | None = None,
+               ramp: np.ndarray | None = None) -> _State:
     n = len(knots)
     z = np.zeros(n, bool)
     return _State(knots, z.copy() if corner is None else corner, z.copy() if step is None else step,
-                  np.zeros(n), np.zeros(n), np.zeros(n), z.copy(), z.copy(), z.copy())
+                  np.zeros(n), np.zeros(n), np.zeros(n), z.copy(), z.copy(), z.copy(),
+                  z.copy() if ramp is None else ramp)
 
 
 def _merge(st: _State, add: np.ndarray) -> _State:
@@ -216,18 +269,107 @@ def _hermite(u: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndar
     return 1.0 - h01, u3 - 2 * u2 + u, h01, u3 - u2
 
 
-def _evaluate(p: _Samples, st: _State, seg: np.ndarray | None = None) -> np.ndarray:
-    """The fitted values at every sample."""
-    if seg is None:
-        seg = _layout(p, st.knots)[2]
+def _segment_poly(p: _Samples, st: _State, seg: np.ndarray, last: np.ndarray
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """For samples in segments ``seg`` (knot indices): the segment's polynomial in its parameter
+    u = (t - t_left) / h, lowest power first (a0..a3), its left time and length h. Step segments
+    hold the left value, ramps are straight."""
     kt = p.t[st.knots]
-    r = np.minimum(seg + 1, len(kt) - 1)
+    r = np.where(last[seg], seg, seg + 1)  # a channel's last knot: a one-sample channel
     tl = kt[seg]
     h = kt[r] - tl
     h = np.where(h > 0, h, 1.0)
+    v0, v1 = st.v[seg], st.v[r]
+    m0, m1 = h * st.mo[seg], h * st.mi[r]
+    a2 = -3.0 * v0 - 2.0 * m0 + 3.0 * v1 - m1
+    a3 = 2.0 * v0 + m0 - 2.0 * v1 + m1
+    a1 = m0
+    step, ramp = st.step[seg], st.ramp[seg]
+    flat = step | ramp
+    a1 = np.where(step, 0.0, np.where(ramp, v1 - v0, a1))
+    a2 = np.where(flat, 0.0, a2)
+    a3 = np.where(flat, 0.0, a3)
+    return v0, a1, a2, a3, tl, h
+
+
+def _evaluate(p: _Samples, st: _State, seg: np.ndarray | None = None) -> np.ndarray:
+    """The fitted values at every sample."""
+    last, _, seg_ = _layout(p, st.knots)
+    seg = seg_ if seg is None else seg
+    a0, a1, a2, a3, tl, h = _segment_poly(p, st, seg, last)
     u = (p.t - tl) / h
-    b0, b1, b2, b3 = _hermite(u)
-    return st.v[seg] * b0 + (h * st.mo[seg]) * b1 + st.v[r] * b2 + (h * st.mi[r]) * b3
+    return ((a3 * u + a2) * u + a1) * u + a0
+
+
+def _cubic_absmax(b0: np.ndarray, b1: np.ndarray, b2: np.ndarray, b3: np.ndarray) -> np.ndarray:
+    """max over x in [0, 1] of |b0 + b1 x + b2 x^2 + b3 x^3|, exactly: the ends and the roots of
+    the derivative 3 b3 x^2 + 2 b2 x + b1 inside (the stable quadratic formula)."""
+    out = np.maximum(np.abs(b0), np.abs(b0 + b1 + b2 + b3))
+    A, B, C = 3.0 * b3, 2.0 * b2, b1
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        disc = B * B - 4.0 * A * C
+        sq = np.sqrt(np.maximum(disc, 0.0))
+        q = -0.5 * (B + np.where(B >= 0, sq, -sq))
+        x1 = np.where(A != 0, q / A, np.where(B != 0, -C / B, np.nan))
+        x2 = np.where(q != 0, C / q, np.nan)
+        real = disc >= 0
+        for x in (x1, x2):
+            ok = real & (x > 0) & (x < 1)
+            val = ((b3 * x + b2) * x + b1) * x + b0
+            out = np.where(ok & np.isfinite(val), np.maximum(out, np.abs(val)), out)
+    return out
+
+
+def _interval_errors(p: _Samples, st: _State) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The fit against the input taken continuously: linear between consecutive samples (held
+    where ``p.held``), the fit's own steps and ramps as they are.
+
+    Returns (per sample i: the largest |fit - input| over [t_i, t_i+1], one-sided limit included;
+    for a channel's last sample its own error), and per knot the largest of those over its
+    segment and the largest that more knots could reduce (a step segment's jump is what the step
+    costs: only the error at its sample counts there); 0 for a channel's last knot.
+
+    On an interval the difference of the segment's cubic and the input's line is a cubic in the
+    interval's own parameter x in [0, 1], whose largest magnitude is at an end or a root of its
+    derivative (:func:`_cubic_absmax`): the error is exact, not sampled.
+    """
+    last, seglen, seg = _layout(p, st.knots)
+    t, y = p.t, p.y
+    n = len(t)
+    a0, a1, a2, a3, tl, h = _segment_poly(p, st, seg, last)
+    u0 = (t - tl) / h
+    ch = p.channel_of(np.arange(n))
+    has_next = np.zeros(n, bool)
+    has_next[:-1] = ch[1:] == ch[:-1]
+    nxt = np.minimum(np.arange(n) + 1, n - 1)
+    u1 = np.where(has_next, (t[nxt] - tl) / h, u0)
+    w = u1 - u0
+    # Taylor coefficients of the segment's polynomial at u0, scaled to x = (u - u0) / w
+    P0 = ((a3 * u0 + a2) * u0 + a1) * u0 + a0
+    P1 = (3.0 * a3 * u0 + 2.0 * a2) * u0 + a1
+    P2 = 3.0 * a3 * u0 + a2
+    held = np.zeros(n, bool) if p.held is None else p.held
+    dy = np.where(has_next & ~held, y[nxt] - y, 0.0)
+    err = _cubic_absmax(P0 - y, P1 * w - dy, P2 * w * w, a3 * w * w * w)
+    err = np.where(has_next, err, np.abs(P0 - y))
+    point = np.abs(P0 - y)
+    starts = np.concatenate([[0], np.cumsum(seglen)[:-1]])
+    nk = len(st.knots)
+    seg_err = np.zeros(nk)
+    fixable = np.zeros(nk)
+    inner = np.flatnonzero(~last)
+    if len(inner):
+        seg_err[inner] = np.maximum.reduceat(err, starts[inner])
+        # a step segment (one sample interval): its jump is its cost, its sample's error is not
+        fix = np.where(st.step[seg], point, err)
+        fixable[inner] = np.maximum.reduceat(fix, starts[inner])
+    return err, seg_err, fixable
+
+
+def _segment_errors(p: _Samples, st: _State) -> tuple[np.ndarray, np.ndarray]:
+    """(continuous error per sample interval, the part more knots can reduce per segment)."""
+    err, _, fixable = _interval_errors(p, st)
+    return err, fixable
 
 
 def _slope_guess(p: _Samples, knots: np.ndarray, last: np.ndarray) -> np.ndarray:
@@ -251,14 +393,36 @@ _HB = np.array([[1.0, 0.0, -3.0, 2.0], [0.0, 1.0, -2.0, 1.0], [0.0, 0.0, 3.0, -2
 _HP = np.array([[np.convolve(_HB[a], _HB[b]) for b in range(4)] for a in range(4)])
 
 
-def _moments(seg: np.ndarray, u: np.ndarray, y: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
-    """Per group: sum of u^q (q = 0..6) and of y u^q (q = 0..3): shapes (n, 7) and (n, 4)."""
+#: integral over [0, 1] of the products of the Hermite basis' second derivatives
+_HG = np.array([[12.0, 6.0, -12.0, 6.0], [6.0, 4.0, -6.0, 2.0], [-12.0, -6.0, 12.0, -6.0], [6.0, 2.0, -6.0, 4.0]])
+#: the same in the power basis (a0..a3): integral of (2 a2 + 6 a3 u)^2
+_PE = np.array([[0.0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 4.0, 6.0], [0, 0, 6.0, 12.0]])
+#: weight of the bending energy (integral of f''^2) against the squared residuals, in cubed
+#: sample intervals: the fit is the smoothest least-squares fit of its knots at this weight
+BENDING = 0.3
+#: Lawson iterations (weighted least squares towards the minimax refit) of a pruning window that
+#: the least-squares refit leaves out of tolerance
+LAWSON = 3
+
+
+def _bending_weight(p: _Samples) -> np.ndarray:
+    """Per channel: the weight of the bending energy against the squared residuals,
+    ``BENDING`` times the cube of the channel's typical sample interval."""
+    if p.bend is None:
+        p.bend = BENDING * _typical_dt(p) ** 3
+    return p.bend
+
+
+def _moments(seg: np.ndarray, u: np.ndarray, y: np.ndarray, n: int,
+             weight: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Per group: sum of w u^q (q = 0..6) and of w y u^q (q = 0..3) (w = ``weight``, default 1):
+    shapes (n, 7) and (n, 4)."""
     m = np.empty((n, 7))
     yq = np.empty((n, 4))
-    m[:, 0] = np.bincount(seg, minlength=n)
-    w = u.copy()
-    yw = y * u
-    yq[:, 0] = np.bincount(seg, weights=y, minlength=n)
+    m[:, 0] = np.bincount(seg, weights=weight, minlength=n)
+    w = u.copy() if weight is None else u * weight
+    yw = y * w
+    yq[:, 0] = np.bincount(seg, weights=y if weight is None else y * weight, minlength=n)
     for q in range(1, 7):
         m[:, q] = np.bincount(seg, weights=w, minlength=n)
         if q < 4:
@@ -305,10 +469,14 @@ def _solve(p: _Samples, st: _State) -> _State:
     ymom = ymom + (add * y[knots[inner + 1]])[:, None]
     hpow = np.stack([np.ones_like(h), h, np.ones_like(h), h])  # (4, S)
     cols = (col0[inner], c_mo[inner], col0[inner + 1], c_mi[inner + 1])
+    # the bending energy lam * integral of f''^2 over each smooth segment: (lam / h^3) c^T G c
+    kci = p.channel_of(knots[inner])
+    lam = _bending_weight(p)[kci] / np.maximum(h, 1e-2 * _typical_dt(p)[kci]) ** 3
+    lam = np.where(st.step[inner] | st.ramp[inner], 0.0, lam)
     for a in range(4):
         np.add.at(rhs, cols[a], hpow[a] * (ymom @ _HB[a]))
         for b in range(a, 4):
-            vals.append(hpow[a] * hpow[b] * (mom @ _HP[a, b]))
+            vals.append(hpow[a] * hpow[b] * (mom @ _HP[a, b] + lam * _HG[a, b]))
             idx.append((BAND + cols[a] - cols[b]) * n_unknown + cols[b])
     # ridge on slopes towards finite differences: keeps slopes without data determined
     hl = np.concatenate([[0.0], hseg[:-1]])
@@ -339,19 +507,7 @@ def _solve(p: _Samples, st: _State) -> _State:
     v = np.where(fv, st.v, v)
     mi = np.where(fm, st.mi, mi)
     mo = np.where(fm, st.mo, mo)
-    return _State(knots, corner, st.step, v, mi, mo, fv, fm, st.protect)
-
-
-def _segment_errors(p: _Samples, st: _State) -> tuple[np.ndarray, np.ndarray]:
-    """(|fit - y| per sample, max of it per segment: per knot, 0 for a channel's last knot)."""
-    last, seglen, seg = _layout(p, st.knots)
-    err = np.abs(_evaluate(p, st, seg) - p.y)
-    starts = np.concatenate([[0], np.cumsum(seglen)[:-1]])
-    seg_err = np.zeros(len(st.knots))
-    inner = np.flatnonzero(~last)
-    if len(inner):
-        seg_err[inner] = np.maximum.reduceat(err, starts[inner])
-    return err, seg_err
+    return _State(knots, corner, st.step, v, mi, mo, fv, fm, st.protect, st.ramp)
 
 
 def _detect(p: _Samples) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -462,11 +618,15 @@ def _departure(d: np.ndarray, same: np.ndarray) -> np.ndarray:
 
 
 def _typical_dt(p: _Samples) -> np.ndarray:
+    """Per channel: the median sample interval (cached on ``p``)."""
+    if p.dt is not None:
+        return p.dt
     out = np.ones(p.n_channels)
     for c in range(p.n_channels):
         tt = p.t[p.off[c]:p.off[c + 1]]
         if len(tt) > 1:
             out[c] = float(np.median(np.diff(tt)))
+    p.dt = out
     return out
 
 
@@ -504,9 +664,12 @@ def _split_points(k: np.ndarray, b: np.ndarray, pieces: np.ndarray, allowed: np.
 
 
 def _fit_insert(p: _Samples, st: _State, slack: np.ndarray, allowed: np.ndarray | None = None,
-                max_rounds: int = 200, progress: Progress | None = None) -> _State:
-    """Insert knots until every segment is within tolerance, re-solving only the channels that
-    still have segments out of tolerance."""
+                max_rounds: int = 200, progress: Progress | None = None, ramps: bool = True) -> _State:
+    """Insert knots until every segment is within tolerance on the continuous curve
+    (:func:`_interval_errors`), re-solving only the channels that still have segments out of
+    tolerance. A segment between consecutive samples that is out of tolerance gets its
+    neighbours split; where they cannot be (one sample interval too), it becomes a ramp (straight,
+    as the input is there; with ``ramps``), which is within tolerance wherever its two knots are."""
     st = _solve(p, st)
     for r in range(max_rounds):
         err, seg_err = _segment_errors(p, st)
@@ -517,26 +680,35 @@ def _fit_insert(p: _Samples, st: _State, slack: np.ndarray, allowed: np.ndarray 
         if not bad.any():
             return st
         k = st.knots
+        nk = len(k)
         b = np.flatnonzero(bad)
-        length = k[np.minimum(b + 1, len(k) - 1)] - k[b]
+        length = k[np.minimum(b + 1, nk - 1)] - k[b]
         ratio = seg_err[b] / np.maximum(p.tol[kc[b]], 1e-300)
         pieces = np.clip(np.ceil(ratio ** SPLIT_EXP), 2, 8).astype(np.int64)
         pieces = np.minimum(pieces, length)
         sel = length >= 2
         new = [_split_points(k, b[sel], pieces[sel], allowed)]
         nb = b[~sel]
+        changed: np.ndarray | None = None
         if len(nb):  # a bad segment between consecutive samples: split its neighbours
-            cand = np.concatenate([nb - 1, nb + 1])
-            cand = cand[(cand >= 0) & (cand < len(k) - 1)]
-            cand = cand[kc[cand] == kc[cand + 1]]
-            cand = cand[k[cand + 1] - k[cand] >= 2]
+            splittable = np.zeros(nk, bool)
+            splittable[:-1] = (kc[1:] == kc[:-1]) & (k[1:] - k[:-1] >= 2)
+            left = np.where(nb > 0, splittable[np.maximum(nb - 1, 0)], False)
+            right = np.where(nb + 1 < nk, splittable[np.minimum(nb + 1, nk - 1)], False)
+            cand = np.concatenate([nb[left] - 1, nb[right] + 1])
             new.append(_split_points(k, cand, np.full(len(cand), 2), allowed))
+            if ramps:
+                stuck = nb[~left & ~right & ~st.step[nb] & ~st.ramp[nb]]
+                if len(stuck):
+                    st = st.take(np.arange(nk))
+                    st.ramp[stuck] = True
+                    changed = np.unique(kc[stuck])
         add = np.unique(np.concatenate(new))
         add = add[(add >= 0) & ~np.isin(add, k)]
-        if not len(add):
+        if not len(add) and changed is None:
             return st
-        st2 = _merge(st, add)
-        active = np.unique(p.channel_of(add))
+        active = np.unique(np.concatenate([p.channel_of(add), [] if changed is None else changed])).astype(np.int64)
+        st2 = _merge(st, add) if len(add) else st
         st = _resolve_channels(p, st2, st, active)
     return st
 
@@ -591,14 +763,19 @@ def _budget_insert(p: _Samples, st: _State, budget: int, allowed: np.ndarray | N
 _HANKEL = np.add.outer(np.arange(4), np.arange(4))
 
 
-def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray,
-                 dirty: np.ndarray) -> tuple[_State, int, np.ndarray]:
+def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray, dirty: np.ndarray,
+                 corners: bool = True) -> tuple[_State, int, np.ndarray]:
     """Remove knots (every fourth candidate, by ``phase``) whose removal keeps the curve within
-    tolerance after refitting the two neighbouring knots' values and slopes on the window of the
-    three segments they touch (the outer knots fixed: the rest of the curve is unchanged).
+    tolerance on the continuous curve after refitting the two neighbouring knots' values and
+    slopes on the window of the three segments they touch (the outer knots fixed: the rest of the
+    curve is unchanged). Where the smooth (C1) refit is out of tolerance and ``corners`` is true,
+    the neighbours may become corners (their slopes inside the window independent of those
+    outside); the merged segment is smooth. A step segment is never merged; a ramp that is not
+    protected (one made where a one-sample segment could not be smooth) may be.
 
     Windows of candidates four knots apart share no segment, so all are decided at once; each is
-    a 4x4 least-squares problem assembled from power moments of its three parts."""
+    a 4x4 least-squares problem assembled from power moments of its three parts, whose outer
+    parts may be smooth, ramps or steps."""
     k = st.knots
     nk = len(k)
     kc_all = p.channel_of(k)
@@ -608,8 +785,8 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray,
     first[1:] = last[:-1]
     chan_first = np.maximum.accumulate(np.where(first, np.arange(nk), 0))
     pos = np.arange(nk) - chan_first
-    step_end = np.concatenate([[False], st.step[:-1]])
-    cand = (~first & ~last & (pos % 4 == phase) & ~st.corner & ~st.step & ~step_end & dirty & ~st.protect
+    step_before = np.concatenate([[False], st.step[:-1]])
+    cand = (~first & ~last & (pos % 4 == phase) & ~st.step & ~step_before & dirty & ~st.protect
             & ~st.fix_v & ~st.fix_m)
     c = np.flatnonzero(cand)
     if not len(c):
@@ -639,70 +816,141 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray,
     tl = np.stack([kt[ia], kt[i1], kt[i2]], axis=1).ravel()
     u = (t[gi] - tl[part]) / hp.ravel()[part]
     yy = y[gi]
-    mom, ymom = _moments(part, u, yy, 3 * nw)
-    # polynomial coefficients of each unknown's column (v1, m1, v2, m2) and of the fixed part
-    Q = np.zeros((nw, 3, 4, 4))
-    K = np.zeros((nw, 3, 4))
-    cor1 = st.corner[i1][:, None]
-    cor2 = st.corner[i2][:, None]
+
+    def moments(weight: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        mom, ymom = _moments(part, u, yy, 3 * nw, weight)
+        return mom.reshape(nw, 3, 7)[:, :, _HANKEL], ymom.reshape(nw, 3, 4)  # sums of u^(r+s), y u^r
+
+    # the outer parts' kinds: smooth, straight (ramp) or held (step)
+    ramp_a = (a_has & st.ramp[ia])[:, None]
+    step_a = (a_has & st.step[ia])[:, None]
+    ramp_b = (b_has & st.ramp[i2])[:, None]
+    step_b = (b_has & st.step[i2])[:, None]
     hl, hm, hr = hp[:, 0:1], hp[:, 1:2], hp[:, 2:3]
-    Q[:, 0, 0] = _HB[2]
-    Q[:, 0, 1] = np.where(cor1, 0.0, hl * _HB[3])
-    K[:, 0] = (st.v[ia][:, None] * _HB[0] + (hl * st.mo[ia][:, None]) * _HB[1]
-               + np.where(cor1, hl * st.mi[i1][:, None], 0.0) * _HB[3])
-    Q[:, 1, 0] = _HB[0]
-    Q[:, 1, 1] = hm * _HB[1]
-    Q[:, 1, 2] = _HB[2]
-    Q[:, 1, 3] = hm * _HB[3]
-    Q[:, 2, 2] = _HB[0]
-    Q[:, 2, 3] = np.where(cor2, 0.0, hr * _HB[1])
-    K[:, 2] = (st.v[ib][:, None] * _HB[2] + (hr * st.mi[ib][:, None]) * _HB[3]
-               + np.where(cor2, hr * st.mo[i2][:, None], 0.0) * _HB[1])
-    mom = mom.reshape(nw, 3, 7)
-    ymom = ymom.reshape(nw, 3, 4)
-    hank = mom[:, :, _HANKEL]  # (nw, 3, 4, 4): sums of u^(r+s)
-    QW = Q @ hank
-    M = (QW @ Q.transpose(0, 1, 3, 2)).sum(axis=1)
-    rhs = ((Q @ ymom[..., None]) - (QW @ K[..., None]))[..., 0].sum(axis=1)
-    lam = RIDGE * hm[:, 0] ** 2
-    M[:, 1, 1] += lam
-    M[:, 3, 3] += lam
-    rhs[:, 1] += lam * st.mo[i1]
-    rhs[:, 3] += lam * st.mi[i2]
-    # fixed values/slopes of the two neighbours
-    targets = np.stack([st.v[i1], st.mo[i1], st.v[i2], st.mi[i2]], axis=1)
-    fixed = np.stack([st.fix_v[i1], st.fix_m[i1], st.fix_v[i2], st.fix_m[i2]], axis=1)
-    if fixed.any():
-        diag = np.diagonal(M, axis1=1, axis2=2)
-        w = np.where(fixed, PENALTY * np.maximum(diag, 1.0), 0.0)
-        M += w[:, :, None] * np.eye(4)[None]
-        rhs += w * targets
-    try:
-        x = np.linalg.solve(M, rhs[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        return st, 0, dirty
-    x = np.where(fixed, targets, x)
-    coef = ((x[:, None, None, :] @ Q)[:, :, 0, :] + K).reshape(3 * nw, 4)
-    cf = coef[part]
-    fit = ((cf[:, 3] * u + cf[:, 2]) * u + cf[:, 1]) * u + cf[:, 0]
-    res = np.abs(fit - yy)
+    # the window's continuous error: each sample interval of a part against the input's line
+    n_all = len(t)
+    nxt = np.minimum(gi + 1, n_all - 1)
+    has_next = (gi + 1 < n_all) & (p.channel_of(nxt) == p.channel_of(gi))
+    u1 = np.where(has_next, (t[nxt] - tl[part]) / hp.ravel()[part], u)
+    w = u1 - u
+    held = np.zeros(len(gi), bool) if p.held is None else p.held[gi]
+    dy = np.where(has_next & ~held, y[nxt] - yy, 0.0)
     wstart = pstart.reshape(nw, 3)[:, 0]
-    wmax = np.maximum.reduceat(res, wstart) if len(res) else np.zeros(nw)
-    ok = (wmax <= p.tol[kc] + slack[kc]) & np.all(np.isfinite(x), axis=1)
+    bend = _bending_weight(p)[kc][:, None] / np.maximum(hp, 1e-2 * _typical_dt(p)[kc][:, None]) ** 3  # per part
+    lin_u = np.array([0.0, 1.0, 0.0, 0.0])
+    lin_1mu = np.array([1.0, -1.0, 0.0, 0.0])
+    one = np.array([1.0, 0.0, 0.0, 0.0])
+
+    plain = moments(None)
+
+    def attempt(cor1: np.ndarray, cor2: np.ndarray, mo: tuple[np.ndarray, np.ndarray] = plain
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The refit (v1, m1, v2, m2) of every window, whether it is within tolerance, and the
+        error of each sample interval, with the neighbours' other-side slopes kept where
+        ``cor1``/``cor2`` (weighted least squares with the moments ``mo``)."""
+        hank, ymom = mo
+        cor1, cor2 = cor1[:, None], cor2[:, None]
+        Q = np.zeros((nw, 3, 4, 4))
+        K = np.zeros((nw, 3, 4))
+        va, vb = st.v[ia][:, None], st.v[ib][:, None]
+        Q[:, 0, 0] = np.where(step_a, 0.0, np.where(ramp_a, lin_u, _HB[2]))
+        Q[:, 0, 1] = np.where(cor1 | ramp_a | step_a, 0.0, hl * _HB[3])
+        K[:, 0] = np.where(step_a, va * one, np.where(
+            ramp_a, va * lin_1mu,
+            va * _HB[0] + (hl * st.mo[ia][:, None]) * _HB[1] + np.where(cor1, hl * st.mi[i1][:, None], 0.0) * _HB[3]))
+        Q[:, 1, 0] = _HB[0]
+        Q[:, 1, 1] = hm * _HB[1]
+        Q[:, 1, 2] = _HB[2]
+        Q[:, 1, 3] = hm * _HB[3]
+        Q[:, 2, 2] = np.where(step_b, one, np.where(ramp_b, lin_1mu, _HB[0]))
+        Q[:, 2, 3] = np.where(cor2 | ramp_b | step_b, 0.0, hr * _HB[1])
+        K[:, 2] = np.where(step_b, 0.0, np.where(
+            ramp_b, vb * lin_u,
+            vb * _HB[2] + (hr * st.mi[ib][:, None]) * _HB[3] + np.where(cor2, hr * st.mo[i2][:, None], 0.0) * _HB[1]))
+        QW = Q @ hank + bend[:, :, None, None] * (Q @ _PE)
+        M = (QW @ Q.transpose(0, 1, 3, 2)).sum(axis=1)
+        rhs = ((Q @ ymom[..., None]) - (QW @ K[..., None]))[..., 0].sum(axis=1)
+        lam = RIDGE * hm[:, 0] ** 2
+        M[:, 1, 1] += lam
+        M[:, 3, 3] += lam
+        rhs[:, 1] += lam * st.mo[i1]
+        rhs[:, 3] += lam * st.mi[i2]
+        # fixed values/slopes of the two neighbours
+        targets = np.stack([st.v[i1], st.mo[i1], st.v[i2], st.mi[i2]], axis=1)
+        fixed = np.stack([st.fix_v[i1], st.fix_m[i1], st.fix_v[i2], st.fix_m[i2]], axis=1)
+        if fixed.any():
+            diag = np.diagonal(M, axis1=1, axis2=2)
+            wt = np.where(fixed, PENALTY * np.maximum(diag, 1.0), 0.0)
+            M = M + wt[:, :, None] * np.eye(4)[None]
+            rhs = rhs + wt * targets
+        with np.errstate(all="ignore"):
+            try:
+                x = np.linalg.solve(M, rhs[..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                return np.zeros((nw, 4)), np.zeros(nw, bool), np.zeros(len(gi))
+            x = np.where(fixed, targets, x)
+            coef = ((x[:, None, None, :] @ Q)[:, :, 0, :] + K).reshape(3 * nw, 4)
+            cf = coef[part]
+            a0, a1, a2, a3 = cf[:, 0], cf[:, 1], cf[:, 2], cf[:, 3]
+            P0 = ((a3 * u + a2) * u + a1) * u + a0
+            P1 = (3.0 * a3 * u + 2.0 * a2) * u + a1
+            P2 = 3.0 * a3 * u + a2
+            res = np.where(has_next, _cubic_absmax(P0 - yy, P1 * w - dy, P2 * w * w, a3 * w * w * w),
+                           np.abs(P0 - yy))
+            wmax = np.maximum.reduceat(res, wstart) if len(res) else np.zeros(nw)
+        ok = (wmax <= p.tol[kc] + slack[kc]) & np.all(np.isfinite(x), axis=1)
+        return x, ok, res
+
+    cor1, cor2 = st.corner[i1].copy(), st.corner[i2].copy()
+    x, ok, res = attempt(cor1, cor2)
+    if LAWSON and not ok.all():
+        # Lawson's iteration towards the minimax refit: weights grow where the error is large
+        wt = np.ones(len(gi))
+        win = part // 3
+        for _ in range(LAWSON):
+            wt = wt * (res + 1e-3 * p.tol[kc][win])
+            wt /= (np.bincount(win, weights=wt, minlength=nw) / np.maximum(np.bincount(win, minlength=nw), 1))[win]
+            x2, ok2, res = attempt(cor1, cor2, moments(wt))
+            use = ~ok & ok2
+            x = np.where(use[:, None], x2, x)
+            ok = ok | ok2
+            if ok.all():
+                break
+    if corners and not ok.all():
+        # the neighbours as corners where they are not yet, and where the input itself turns
+        # there by more than the tolerance (its sample is farther than that from the chord of
+        # the samples either side): the input has a corner at the tolerance's scale
+        if p.kink is None:
+            p.kink = _kinks(p)
+        kink = p.kink
+        may1 = kink[k[i1]] > CORNER_KINK * p.tol[kc]
+        may2 = kink[k[i2]] > CORNER_KINK * p.tol[kc]
+        c1 = cor1 | (~ok & may1)
+        c2 = cor2 | (~ok & may2)
+        x2, ok2, _ = attempt(c1, c2)
+        use = ~ok & ok2
+        x = np.where(use[:, None], x2, x)
+        cor1 = np.where(use, c1, cor1)
+        cor2 = np.where(use, c2, cor2)
+        ok = ok | ok2
     dirty = dirty.copy()
     dirty[c[~ok]] = False
     if not ok.any():
         return st, 0, dirty
     acc = c[ok]
     xa = x[ok]
+    ca, cb = cor1[ok], cor2[ok]
     out = st.take(np.arange(nk))
     j1, j2 = acc - 1, acc + 1
+    out.corner[j1] = ca
+    out.corner[j2] = cb
     out.v[j1] = xa[:, 0]
     out.mo[j1] = xa[:, 1]
-    out.mi[j1] = np.where(st.corner[j1], st.mi[j1], xa[:, 1])
+    out.mi[j1] = np.where(ca, st.mi[j1], xa[:, 1])
     out.v[j2] = xa[:, 2]
     out.mi[j2] = xa[:, 3]
-    out.mo[j2] = np.where(st.corner[j2], st.mo[j2], xa[:, 3])
+    out.mo[j2] = np.where(cb, st.mo[j2], xa[:, 3])
+    out.ramp[j1] = False  # the merged segment is smooth
     keep = np.ones(nk, bool)
     keep[acc] = False
     for d in range(-3, 4):
@@ -711,12 +959,30 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray,
     return out.take(keep), len(acc), dirty[keep]
 
 
+def _kinks(p: _Samples) -> np.ndarray:
+    """Per sample: how far it lies from the chord of its two neighbours (0 at a channel's ends and
+    beside a held interval): the corner the input (straight between samples) turns there."""
+    n = len(p.t)
+    out = np.zeros(n)
+    if n < 3:
+        return out
+    ch = p.channel_of(np.arange(n))
+    ok = np.zeros(n, bool)
+    ok[1:-1] = (ch[:-2] == ch[1:-1]) & (ch[2:] == ch[1:-1])
+    if p.held is not None:
+        ok[1:-1] &= ~p.held[:-2] & ~p.held[1:-1]
+    t, y = p.t, p.y
+    u = (t[1:-1] - t[:-2]) / (t[2:] - t[:-2])
+    out[1:-1] = np.where(ok[1:-1], np.abs(y[1:-1] - (y[:-2] + u * (y[2:] - y[:-2]))), 0.0)
+    return out
+
+
 def _prune(p: _Samples, st: _State, slack: np.ndarray, max_cycles: int = 8,
-           progress: Progress | None = None) -> _State:
+           progress: Progress | None = None, corners: bool = True) -> _State:
     dirty = np.ones(len(st.knots), bool)
     for cycle in range(max_cycles):
         for phase in range(4):
-            st, _, dirty = _prune_phase(p, st, phase, slack, dirty)
+            st, _, dirty = _prune_phase(p, st, phase, slack, dirty, corners)
         if progress is not None:
             progress(min(1.0, (cycle + 1) / 4))
         if not dirty.any():
@@ -735,36 +1001,51 @@ def _slack(p: _Samples) -> np.ndarray:
 
 
 def _initial_state(p: _Samples, *, corners: bool, steps: bool, grid: int) -> _State:
+    """Knots on a coarse grid plus the features: both samples of every jump (a step with
+    ``steps``, else a ramp, as the input has it: straight over its one sample interval), of every
+    held input interval (a step: the input holds there) and the corners (with ``corners``)."""
     step_s, corner_s, ch = _detect(p)
-    if not steps:
-        step_s[:] = False
     if not corners:
         corner_s[:] = False
+    jump_s = step_s.copy()
+    held = np.zeros(len(p.t), bool) if p.held is None else p.held.copy()
+    step_s = held | (jump_s if steps else False)
+    ramp_s = jump_s & ~step_s
     parts = [p.off[:-1], p.off[1:] - 1]
-    js = np.flatnonzero(step_s)
+    js = np.flatnonzero(step_s | ramp_s)
     parts += [js, js + 1, np.flatnonzero(corner_s)]
     if grid > 1:
         local = np.arange(len(p.t)) - p.off[ch]
         parts.append(np.flatnonzero(local % grid == 0))
     knots = np.unique(np.concatenate(parts)).astype(np.int64)
-    st = _new_state(knots, corner_s[knots], step_s[knots])
-    st.protect = st.corner | st.step | np.isin(knots, js + 1)
+    st = _new_state(knots, corner_s[knots], step_s[knots], ramp_s[knots])
+    st.protect = st.corner | st.step | st.ramp | np.isin(knots, js + 1)
     return st
 
 
 def _keys_from_fit(t: np.ndarray, v: np.ndarray, mi: np.ndarray, mo: np.ndarray, corner: np.ndarray,
-                   step: np.ndarray) -> list[Key]:
-    """Bezier keys with handles a third of the neighbouring intervals (exact polynomial segments)."""
+                   step: np.ndarray, ramp: np.ndarray | None = None) -> list[Key]:
+    """Bezier keys with handles a third of the neighbouring intervals (exact polynomial segments);
+    ``constant`` keys start steps, ``linear`` keys ramps (their handles on the ramp's chord);
+    keys whose two slopes differ have broken (``free``) tangents."""
     n = len(t)
     if n == 1:
         return [Key(float(t[0]), float(v[0]), interp="constant", tangent="flat")]
+    ramp = np.zeros(n, bool) if ramp is None else np.asarray(ramp, bool)
     h = np.diff(t)
     hin = np.concatenate([[h[0]], h]) / 3.0
     hout = np.concatenate([h, [h[-1]]]) / 3.0
+    mi, mo = np.array(mi, dtype=float), np.array(mo, dtype=float)
+    r = np.flatnonzero(ramp[:-1])
+    chord = (v[r + 1] - v[r]) / h[r]
+    mo[r] = chord
+    mi[r + 1] = chord
+    broken = corner | (mi != mo)
+    interp = np.where(step, "constant", np.where(ramp, "linear", "bezier"))
     keys = []
     for i in range(n):
-        keys.append(Key(float(t[i]), float(v[i]), interp="constant" if step[i] else "bezier",
-                        tangent=("free", "free") if corner[i] else ("aligned", "aligned"),
+        keys.append(Key(float(t[i]), float(v[i]), interp=str(interp[i]),
+                        tangent=("free", "free") if broken[i] else ("aligned", "aligned"),
                         in_handle=(-float(hin[i]), -float(mi[i] * hin[i])),
                         out_handle=(float(hout[i]), float(mo[i] * hout[i]))))
     return keys
@@ -782,11 +1063,263 @@ def _settings(template: Any) -> dict[str, Any]:
     return out
 
 
+# ------------------------------------------------------------------------------------------------
+# The fit of many channels' rows (each with its own sample times)
+# ------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class _RowFit:
+    """One channel's fit: knot sample indices, values, in/out slopes, corner/step/ramp flags, and
+    the continuous error of every sample interval (:func:`_interval_errors`)."""
+
+    knots: np.ndarray
+    v: np.ndarray
+    mi: np.ndarray
+    mo: np.ndarray
+    corner: np.ndarray
+    step: np.ndarray
+    ramp: np.ndarray
+    err: np.ndarray
+    step_cost: float  # the largest error over the step segments (what --steps costs)
+
+
+def _fit_rows(ts: Sequence[np.ndarray], ys: Sequence[np.ndarray], helds: Sequence[np.ndarray | None],
+              tol: np.ndarray, pins: np.ndarray, corners: bool, steps: bool, prune: bool,
+              progress: Progress | None) -> list[_RowFit]:
+    """Fit moving channels (each at least two samples): ``pins`` (C, 4) are the value and slope of
+    the first and of the last knot kept exactly (NaN: free). Channels are fitted in up to
+    ``THREADS`` groups at once (numpy releases the GIL in the heavy loops) when there is enough
+    work for it to pay."""
+    C = len(ts)
+    chans = np.arange(C)
+    groups = [chans]
+    total = sum(len(t) for t in ts)
+    if THREADS > 1 and C >= 8 and total >= 100_000:
+        groups = [g for g in np.array_split(chans, THREADS) if len(g)]
+
+    def run(g: np.ndarray, prog: Progress | None) -> list[_RowFit]:
+        return _fit_group([ts[i] for i in g], [ys[i] for i in g], [helds[i] for i in g], tol[g], pins[g],
+                          corners, steps, prune, prog)
+
+    if len(groups) > 1:
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(len(groups)) as pool:
+            futs = [pool.submit(run, g, progress if i == 0 else None) for i, g in enumerate(groups)]
+            results = [f.result() for f in futs]
+    else:
+        results = [run(groups[0], progress)]
+    out: list[_RowFit | None] = [None] * C
+    for g, res in zip(groups, results, strict=True):
+        for c, r in zip(g, res, strict=True):
+            out[c] = r
+    return out  # type: ignore[return-value]
+
+
+def _fit_group(ts: Sequence[np.ndarray], ys: Sequence[np.ndarray], helds: Sequence[np.ndarray | None],
+               tol: np.ndarray, pins: np.ndarray, corners: bool, steps: bool, prune: bool,
+               progress: Progress | None) -> list[_RowFit]:
+    """Fit channels in one problem (their samples flattened)."""
+    C = len(ts)
+    lens = np.array([len(t) for t in ts], np.int64)
+    off = np.concatenate([[0], np.cumsum(lens)])
+    held = None
+    if any(h is not None and h.any() for h in helds):
+        held = np.concatenate([np.zeros(n, bool) if h is None else h for h, n in zip(helds, lens, strict=True)])
+    p = _Samples(np.concatenate(ts), np.concatenate(ys), off, np.asarray(tol, float), held)
+    slack = _slack(p)
+    st = _initial_state(p, corners=corners, steps=steps, grid=GRID)
+    _pin_ends(p, st, pins)
+
+    def part(a: float, b: float) -> Progress | None:
+        return None if progress is None else (lambda f: progress(a + (b - a) * f))
+
+    st = _fit_insert(p, st, slack, progress=part(0.0, 0.6), ramps=corners)
+    if prune:
+        st = _prune(p, st, slack, progress=part(0.6, 0.9), corners=corners)
+    err, seg_err, _ = _interval_errors(p, st)
+    kc = p.channel_of(st.knots)
+    bounds = np.searchsorted(kc, np.arange(C + 1))
+    out: list[_RowFit] = []
+    for i in range(C):
+        sl = slice(bounds[i], bounds[i + 1])
+        cost = seg_err[sl][st.step[sl]]
+        out.append(_RowFit(np.asarray(st.knots[sl] - p.off[i]), st.v[sl], st.mi[sl], st.mo[sl], st.corner[sl],
+                           st.step[sl], st.ramp[sl], err[p.off[i]:p.off[i + 1]],
+                           float(cost.max()) if len(cost) else 0.0))
+    return out
+
+
+def _pin_ends(p: _Samples, st: _State, pins: np.ndarray) -> None:
+    """Keep the first/last knot's value and slope where ``pins`` gives them (a linear or
+    offset-cycling extrapolation continues from them: the fit must end as the input does)."""
+    if not np.isfinite(pins).any():
+        return
+    first = np.searchsorted(st.knots, p.off[:-1])
+    last = np.searchsorted(st.knots, p.off[1:] - 1)
+    for col, idx in ((0, first), (2, last)):
+        vv, mm = pins[:, col], pins[:, col + 1]
+        fv, fm = np.isfinite(vv), np.isfinite(mm)
+        st.v[idx[fv]] = vv[fv]
+        st.fix_v[idx[fv]] = True
+        st.mi[idx[fm]] = mm[fm]
+        st.mo[idx[fm]] = mm[fm]
+        st.fix_m[idx[fm]] = True
+
+
+def _curve_from(t: np.ndarray, r: _RowFit, template: Any) -> Curve:
+    kk = r.knots
+    return Curve(_keys_from_fit(t[kk], r.v, r.mi, r.mo, r.corner, r.step, r.ramp), **_settings(template))
+
+
+def _linear_curve(t: np.ndarray, y: np.ndarray, template: Any = None, held: np.ndarray | None = None) -> Curve:
+    """The samples as the curve they stand for: linear keys (``constant`` where ``held``)."""
+    hd = np.zeros(len(t), bool) if held is None else held
+    keys = tuple(Key.plain(float(a), float(b), "constant" if h else "linear", ("vector", "vector"))
+                 for a, b, h in zip(t, y, hd, strict=True))
+    return Curve.of_checked_keys(keys, **_settings(template))
+
+
+def measured_error(reference: Any, result: Any) -> tuple[float, float, float]:
+    """(largest, where, RMS) difference of ``result`` from ``reference`` on the honest grid of
+    :func:`motioncurves.measure.dense_times` (:func:`motioncurves.measure.deviation`); for
+    quaternion channels the rotation angle in degrees (:func:`~motioncurves.measure.angle_deviation`)."""
+    return _measure_all([reference], [result])[0]
+
+
+def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, float, float]]:
+    """:func:`measured_error` of many pairs. Scalar pairs sharing their grid (an output whose
+    breakpoints are among its input's and whose extrapolation modes are its input's has the
+    grid of :func:`~motioncurves.measure.dense_times` of its input: the union of breakpoints and
+    the sides visited are the same) are evaluated together, in one packed engine call per side;
+    a NaN or infinite difference counts as infinite, as in :func:`~motioncurves.measure.deviation`."""
+    from .measure import angle_deviation, breaks_of, dense_times
+    from .piecewise import SegmentTable, evaluate
+    from .quaternion import QuaternionCurve, rotation_angle
+
+    out: list[tuple[float, float, float] | None] = [None] * len(refs)
+    grids: dict[tuple[Any, ...], np.ndarray] = {}
+    groups: dict[int, list[int]] = {}
+    by_id: dict[int, np.ndarray] = {}
+    for i, (a, b) in enumerate(zip(refs, outs, strict=True)):
+        if isinstance(a, QuaternionCurve):
+            grid = dense_times(a, b)
+            d = angle_deviation(a, b, grid)
+            ang = rotation_angle(np.asarray(a.evaluate(grid)).T, np.asarray(b.evaluate(grid)).T)
+            out[i] = (math.degrees(d.value), d.at, math.degrees(float(np.sqrt(np.mean(ang * ang)))))
+            continue
+        ba, bb = breaks_of(a), breaks_of(b)
+        sides = tuple((getattr(c, "pre", None), getattr(c, "post", None)) for c in (a, b))
+        same = sides[0] == sides[1] and bool(np.all(np.isin(bb, ba)))
+        if same:
+            key = (len(ba), float(ba[0]), float(ba[-1]), hash(ba.tobytes()), sides[0])
+            cached = grids.get(key)
+            if cached is None:
+                cached = grids[key] = dense_times(a)
+            grid = cached
+        else:
+            grid = dense_times(a, b)
+        by_id[id(grid)] = grid
+        groups.setdefault(id(grid), []).append(i)
+    from . import _kernels
+
+    work = 2 * sum(len(by_id[g]) * len(idx) for g, idx in groups.items())
+    # moderate work on the numpy path, channel by channel (the compiled kernels are not loaded
+    # for it: loading them costs more than this evaluation); much work in packed tables on the
+    # compiled kernels, loaded for it
+    numpy_path = not _kernels.stats()["loaded"] and (work < 2 * _kernels.LOAD_WORK or not _kernels.enabled())
+    for gid, idx in groups.items():
+        grid = by_id[gid]
+        if numpy_path:
+            va = np.array([evaluate(refs[i].piecewise.table, grid, fast=False)[0] for i in idx])
+            vb = np.array([evaluate(outs[i].piecewise.table, grid, fast=False)[0] for i in idx])
+        else:
+            fast = True if _kernels.enabled() and _kernels.load() else None
+            va = evaluate(SegmentTable.pack([refs[i].piecewise for i in idx]), grid, fast=fast)
+            vb = evaluate(SegmentTable.pack([outs[i].piecewise for i in idx]), grid, fast=fast)
+        e = np.abs(va - vb)
+        e = np.where(np.isfinite(e), e, np.inf)
+        if not len(grid):
+            for i in idx:
+                out[i] = (0.0, float("nan"), 0.0)
+            continue
+        j = np.argmax(e, axis=1)
+        worst = e[np.arange(len(idx)), j]
+        with np.errstate(over="ignore", invalid="ignore"):
+            rms = np.sqrt(np.mean(e * e, axis=1))
+        for r, i in enumerate(idx):
+            out[i] = (float(worst[r]), float(grid[j[r]]), float(rms[r]))
+    return out  # type: ignore[return-value]
+
+
+def _check_samples(t: np.ndarray, Y: np.ndarray, names: Sequence[str] | None) -> None:
+    if not np.all(np.isfinite(t)) or (len(t) > 1 and not np.all(np.diff(t) > 0)):
+        raise ValueError("sample times must be finite and strictly increasing")
+    bad = np.argwhere(~np.isfinite(Y))
+    if len(bad):
+        c, j = bad[0]
+        who = names[c] if names is not None else f"channel {c}"
+        raise ValueError(f"{who}: sample {j} (t={t[j]:g}) is {Y[c, j]!r}; samples must be finite")
+
+
+def _end_pins(template: Any, t: np.ndarray, y: np.ndarray, reference: Any = None) -> np.ndarray:
+    """(v0, m0, v1, m1) the fit must keep at its ends (NaN: free) for the channel's extrapolation:
+    a ``cycle_offset`` side adds the input's end-to-end change per period, so both end values are
+    the input's. (A ``linear`` side continues with the input's own slope: the end keys' outward
+    handles are set to it, see :func:`_outward_slopes`.)"""
+    out = np.full(4, np.nan)
+    if template is None or len(t) < 2:
+        return out
+    modes = (getattr(getattr(template, "pre", None), "mode", "constant"),
+             getattr(getattr(template, "post", None), "mode", "constant"))
+    if "cycle_offset" in modes:
+        out[0], out[2] = y[0], y[-1]
+    return out
+
+
+def _outward_slopes(curve: Curve, reference: Any) -> Curve:
+    """``curve`` with the input's linear extrapolation slopes (its end rules) where a side is
+    ``linear``: the first key's in-handle or the last key's out-handle along it where that key is
+    a bezier key, else the slope given on the side itself. The fit's lines then run parallel to
+    the input's, apart by the end values' difference (within the tolerance)."""
+    pw = getattr(reference, "piecewise", None)
+    keys = list(curve.keys)
+    if pw is None or len(keys) < 2:
+        return curve
+    from .extrapolation import LINEAR
+
+    mine = curve.piecewise
+    sides = {}
+    for i, rule, own, side in ((0, pw.pre, mine.pre, "pre"), (-1, pw.post, mine.post, "post")):
+        if rule.mode != LINEAR or own.slope == rule.slope:
+            continue
+        k = keys[i]
+        if k.interp == "bezier" and k.in_handle is not None and k.out_handle is not None:
+            if side == "pre":
+                dt = k.in_handle[0] or -1.0
+                keys[i] = k.replace(tangent=("free", "free"), in_handle=(dt, dt * rule.slope))
+            else:
+                dt = k.out_handle[0] or 1.0
+                keys[i] = k.replace(tangent=("free", "free"), out_handle=(dt, dt * rule.slope))
+        else:
+            sides[side] = replace(getattr(curve, side), slope=float(rule.slope))
+    return curve.replace(keys=tuple(keys), **sides)
+
+
 def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str] | None = None,
-               templates: Sequence[Any] | None = None, corners: bool = True, steps: bool = True,
+               templates: Sequence[Any] | None = None, corners: bool = True, steps: bool = False,
                prune: bool = True, progress: Progress | None = None) -> tuple[list[Curve], list[ChannelFit]]:
     """Fit every row of ``values`` (C, N), sampled at ``times`` (N,), within ``tolerances`` (C,)
-    absolute errors; returns the curves and what was done. All channels are fitted together."""
+    absolute errors; returns the curves and what was done. All channels are fitted together.
+
+    The input is the curve the samples stand for: linear between them (as BVH and CSV are read),
+    with the ``templates``' extrapolation. The fit stays within the tolerance of it on the
+    continuous curve, and each :class:`ChannelFit`'s ``max_error`` is the difference measured on
+    the grid of :func:`motioncurves.measure.dense_times` between that curve and the fit. With
+    ``steps``, a one-sample jump becomes a step (a ``constant`` key) instead of a ramp, and the
+    error reports what it costs.
+    """
     t = np.asarray(times, dtype=float).ravel()
     Y = np.atleast_2d(np.asarray(values, dtype=float))
     C, N = Y.shape
@@ -794,81 +1327,161 @@ def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str]
         raise ValueError(f"times has {len(t)} entries but values have {N} samples per channel")
     if N == 0:
         raise ValueError("nothing to fit: no samples")
-    if not np.all(np.isfinite(t)) or (N > 1 and not np.all(np.diff(t) > 0)):
-        raise ValueError("sample times must be finite and strictly increasing")
-    bad = np.argwhere(~np.isfinite(Y))
-    if len(bad):
-        c, j = bad[0]
-        who = names[c] if names is not None else f"channel {c}"
-        raise ValueError(f"{who}: sample {j} (t={t[j]:g}) is {Y[c, j]!r}; samples must be finite")
+    _check_samples(t, Y, names)
     tol = np.broadcast_to(np.asarray(tolerances, dtype=float), (C,)).copy()
     if np.any(~np.isfinite(tol) | (tol < 0)):
         raise ValueError("tolerances must be finite and >= 0")
     names = list(names) if names is not None else [f"channel {c}" for c in range(C)]
     templates = list(templates) if templates is not None else [None] * C
-    constant = np.ptp(Y, axis=1) == 0 if N > 1 else np.ones(C, bool)
-    moving = np.flatnonzero(~constant)
-    curves: list[Curve | None] = [None] * C
-    stats: list[ChannelFit | None] = [None] * C
-    for c in np.flatnonzero(constant):
-        curves[c] = Curve([Key(float(t[0]), float(Y[c, 0]), interp="constant", tangent="flat")],
-                          **_settings(templates[c]))
-        stats[c] = ChannelFit(names[c], N, 1, float(tol[c]), 0.0, 0.0, constant=True)
-    if len(moving):
-        # two halves of the channels in two threads (numpy releases the GIL in the heavy loops)
-        # when there is enough work for it to pay
-        groups = [moving]
-        if THREADS > 1 and len(moving) >= 8 and len(moving) * N >= 100_000:
-            groups = [g for g in np.array_split(moving, THREADS) if len(g)]
-        if len(groups) > 1:
-            from concurrent.futures import ThreadPoolExecutor
+    refs = [_linear_curve(t, Y[c], templates[c]) for c in range(C)]
+    rows = [_Row(t, Y[c], None, c) for c in range(C)]
+    return _fit_and_measure(rows, tol, names, templates, refs, corners, steps, prune, progress)
 
-            with ThreadPoolExecutor(len(groups)) as pool:
-                futs = [pool.submit(_fit_group, t, Y[g], tol[g], corners, steps, prune,
-                                    progress if i == 0 else None) for i, g in enumerate(groups)]
-                results = [f.result() for f in futs]
-        else:
-            results = [_fit_group(t, Y[moving], tol[moving], corners, steps, prune, progress)]
-        for g, res in zip(groups, results, strict=True):
-            for c, (kk, v, mi, mo, corner, step, e) in zip(g, res, strict=True):
-                keys = _keys_from_fit(t[kk], v, mi, mo, corner, step)
-                curves[c] = Curve(keys, **_settings(templates[c]))
-                stats[c] = ChannelFit(names[c], N, len(keys), float(tol[c]), float(e.max()),
-                                      float(np.sqrt(np.mean(e * e))), steps=int(step.sum()),
-                                      corners=int(corner.sum()))
+
+@dataclass
+class _Row:
+    """One continuous piece of one channel's input, as samples (straight between them, held
+    where ``held``); ``owner`` is its channel, pieces of a channel in time order."""
+
+    t: np.ndarray
+    y: np.ndarray
+    held: np.ndarray | None
+    owner: int
+    start: float | None = None  # the input's own value at t[0] where the piece starts after it (step_next)
+    pin_start: bool = False  # the first/last value is kept exactly (a continuous joint with a neighbour)
+    pin_end: bool = False
+
+
+def _fit_and_measure(rows: Sequence[_Row], tol: np.ndarray, names: Sequence[str], templates: Sequence[Any],
+                     refs: Sequence[Any], corners: bool, steps: bool, prune: bool, progress: Progress | None,
+                     retry: Sequence[bool] | None = None) -> tuple[list[Curve], list[ChannelFit]]:
+    """Fit the rows, build each channel's curve from its pieces (joined by dual-valued keys where
+    the input jumps) and measure it against its reference (the input curve) with
+    :func:`_measure_all`. Channels marked in ``retry`` (inputs curved between their samples) are
+    refitted, with the tolerance reduced by the measured excess, where the measure breaks it."""
+    C = len(names)
+    R = len(rows)
+    owner = np.array([r.owner for r in rows], np.int64)
+    by_channel: list[list[int]] = [[] for _ in range(C)]
+    for i, r in enumerate(rows):
+        by_channel[r.owner].append(i)
+    constant = np.array([len(r.y) < 2 or np.ptp(r.y) == 0 for r in rows], bool)
+    pins = np.full((R, 4), np.nan)
+    for c, idx in enumerate(by_channel):
+        first, last = rows[idx[0]], rows[idx[-1]]
+        pins[idx[0], :2] = _end_pins(templates[c], first.t, first.y, refs[c])[:2]
+        pins[idx[-1], 2:] = _end_pins(templates[c], last.t, last.y, refs[c])[2:]
+    for i, r in enumerate(rows):
+        if r.pin_start:
+            pins[i, 0] = r.y[0]
+        if r.pin_end:
+            pins[i, 2] = r.y[-1]
+    work_tol = tol[owner].astype(float)
+    fits: dict[int, _RowFit] = {}
+    curves: list[Curve | None] = [None] * C
+    todo = [int(i) for i in np.flatnonzero(~constant)]
+    redo = list(range(C))
+    for attempt in range(3):
+        if todo:
+            res = _fit_rows([rows[i].t for i in todo], [rows[i].y for i in todo], [rows[i].held for i in todo],
+                            work_tol[todo], pins[todo], corners, steps, prune, progress if attempt == 0 else None)
+            fits.update(zip(todo, res, strict=True))
+        for c in redo:
+            curves[c] = _assemble([rows[i] for i in by_channel[c]], [fits.get(i) for i in by_channel[c]],
+                                  templates[c])
+        if attempt == 2 or retry is None:
+            break
+        again = [c for c in redo if retry[c]]
+        errs = _measure_all([refs[c] for c in again], [curves[c] for c in again]) if again else []
+        redo = []
+        for c, (err, _, _) in zip(again, errs, strict=True):
+            if err > tol[c] * (1 + 1e-9) + _slack_of(rows[by_channel[c][0]].y):
+                for i in by_channel[c]:
+                    work_tol[i] *= max(0.25, 0.95 * tol[c] / err) if err > 0 else 1.0
+                redo.append(c)
+        todo = [i for c in redo for i in by_channel[c] if not constant[i]]
+        if not redo:
+            break
+    measured = _measure_all(refs, curves)
+    stats: list[ChannelFit] = []
+    for c in range(C):
+        cv = curves[c]
+        assert cv is not None
+        err, at, rms = measured[c]
+        idx = by_channel[c]
+        n_samples = sum(len(rows[i].t) for i in idx) - (len(idx) - 1)
+        rf = [fits[i] for i in idx if i in fits]
+        if not rf:
+            stats.append(ChannelFit(names[c], n_samples, len(cv.keys), float(tol[c]), err, rms,
+                                    constant=len(cv.keys) == 1, at=None if err == 0 else at))
+            continue
+        stats.append(ChannelFit(names[c], n_samples, len(cv.keys), float(tol[c]), err, rms,
+                                steps=sum(int(r.step.sum()) for r in rf),
+                                corners=sum(int((r.corner | r.ramp).sum()) for r in rf),
+                                ramps=sum(int(r.ramp.sum()) for r in rf),
+                                step_cost=max(r.step_cost for r in rf) if steps else 0.0, at=at))
     if progress is not None:
         progress(1.0)
     return curves, stats  # type: ignore[return-value]
 
 
-def _fit_group(t: np.ndarray, Y: np.ndarray, tol: np.ndarray, corners: bool, steps: bool, prune: bool,
-               progress: Progress | None) -> list[tuple[np.ndarray, ...]]:
-    """Fit channels sharing the sample times ``t``: per channel (knot sample indices, values,
-    in slopes, out slopes, corner flags, step flags, |error| per sample)."""
-    C, N = Y.shape
-    p = _Samples(np.tile(t, C), Y.ravel(), np.arange(C + 1) * N, tol)
-    slack = _slack(p)
-    st = _initial_state(p, corners=corners, steps=steps, grid=GRID)
+def _assemble(rows: Sequence[_Row], fits: Sequence[_RowFit | None], template: Any) -> Curve:
+    """A channel's curve from the fits of its pieces: consecutive pieces share their boundary
+    time, where one dual-valued key joins them (``v_in`` the left piece's end, ``v`` the right
+    piece's start; broken tangents). A constant piece is held; a channel of one constant piece
+    is one key."""
+    ends_differ = False
+    if isinstance(template, Curve) and len(template.keys) > 1:
+        cols = template.columns
+        ends_differ = bool(np.ptp(np.concatenate([cols.v, cols.vin])) > 0)
+    if len(rows) == 1 and fits[0] is None and rows[0].start is None and not ends_differ:
+        r = rows[0]
+        return Curve([Key(float(r.t[0]), float(r.y[0]), interp="constant", tangent="flat")], **_settings(template))
+    keys: list[Key] = []
+    for r, f in zip(rows, fits, strict=True):
+        if f is None:  # a constant piece (two samples at least)
+            part = [Key(float(r.t[0]), float(r.y[0]), interp="constant", tangent="flat"),
+                    Key(float(r.t[-1]), float(r.y[0]), interp="constant", tangent="flat")]
+            if r.start is not None:  # after its own start value: step_next to the next sample
+                part[:1] = [Key(float(r.t[0]), r.start, interp="step_next", tangent="flat")] + (
+                    [Key(float(r.t[1]), float(r.y[0]), interp="constant", tangent="flat")] if len(r.t) > 2 else [])
+        else:
+            part = _keys_from_fit(r.t[f.knots], f.v, f.mi, f.mo, f.corner, f.step, f.ramp)
+        if keys:
+            left, right = keys[-1], part[0]
+            modes = ("free" if left.in_handle is not None else left.tangent[0],
+                     "free" if right.out_handle is not None else right.tangent[1])
+            # a held segment runs into the joint by itself (its key's value, then the jump)
+            held = len(keys) >= 2 and keys[-2].interp == "constant"
+            keys[-1] = right.replace(v_in=None if held or left.v == right.v else float(left.v), tangent=modes,
+                                     in_handle=left.in_handle)
+            part = part[1:]
+        keys.extend(part)
+    ref_keys = getattr(template, "keys", None)
+    if isinstance(template, Curve) and ref_keys:
+        # the input's own end values where they are not its one-sided limits: a dual-valued first
+        # key (the pre side holds its v_in), a jump into the last key (its v, after a hold)
+        k0, k1 = ref_keys[0], ref_keys[-1]
+        if k0.v_in is not None and len(keys) > 1:
+            keys[0] = keys[0].replace(v_in=float(k0.v_in))
+        left_end = float(template.piecewise.one_sided(np.array([k1.t]), 0, "left")[0])
+        scale = 1e-12 * max(1.0, abs(left_end), abs(float(k1.v)))
+        if len(keys) > 1 and keys[-1].t == k1.t and (abs(float(k1.v) - left_end) > scale or k1.v_in is not None):
+            # a held segment runs into the jump by itself, unless the input's key is dual valued
+            # (its v_in is what the repetitions before the keys join: USD's and Blender's offsets)
+            held = keys[-2].interp in ("constant", "step_next")
+            v_in = (None if k1.v_in is None else float(k1.v_in)) if held else float(keys[-1].v)
+            keys[-1] = keys[-1].replace(v=float(k1.v), v_in=v_in)
+    return _outward_slopes(Curve(keys, **_settings(template)), template)
 
-    def part(a: float, b: float) -> Progress | None:
-        return None if progress is None else (lambda f: progress(a + (b - a) * f))
 
-    st = _fit_insert(p, st, slack, progress=part(0.0, 0.6))
-    if prune:
-        st = _prune(p, st, slack, progress=part(0.6, 0.9))
-    err, _ = _segment_errors(p, st)
-    kc = p.channel_of(st.knots)
-    bounds = np.searchsorted(kc, np.arange(C + 1))
-    out: list[tuple[np.ndarray, ...]] = []
-    for i in range(C):
-        sl = slice(bounds[i], bounds[i + 1])
-        out.append((np.asarray(st.knots[sl] - p.off[i]), st.v[sl], st.mi[sl], st.mo[sl], st.corner[sl],
-                    st.step[sl], err[p.off[i]:p.off[i + 1]]))
-    return out
+def _slack_of(y: np.ndarray) -> float:
+    return 1e-12 * max(1.0, float(np.max(np.abs(y)))) if len(y) else 0.0
 
 
 def fit_samples(times: Any, values: Any, max_error: float | str, **kw: Any) -> Curve:
-    """One channel's samples to a fitted curve; ``max_error`` absolute, or ``"0.5%"`` of the range."""
+    """One channel's samples to a fitted curve; ``max_error`` absolute, or ``"0.5%"`` of the range
+    (:func:`fit` on arrays)."""
     value, rel = parse_tolerance(max_error)
     y = np.asarray(values, dtype=float).ravel()
     tol = value * float(np.ptp(y)) if rel and len(y) else value
@@ -911,27 +1524,161 @@ def _sample_channels(clip: Any, names: Sequence[str], times: np.ndarray) -> np.n
     return out
 
 
+def _piecewise_linear(ch: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+    """(times, values, held) of a keyed channel that is straight or held between its keys (raw
+    samples: BVH, CSV, baked or stepped channels): its keys are exactly the curve; None otherwise."""
+    if not isinstance(ch, Curve) or ch.inner_loop is not None:
+        return None
+    cols = ch.columns
+    if len(cols.t) < 2:
+        return None
+    interp = cols.interp[:-1]
+    if not np.all((interp == "linear") | (interp == "constant")) or not np.array_equal(cols.vin, cols.v):
+        return None
+    t = np.asarray(cols.t, float)
+    y = np.asarray(cols.v, float)
+    held = np.zeros(len(t), bool)
+    held[:-1] = (interp == "constant") & (y[1:] != y[:-1])
+    return t, y, held
+
+
+#: the share of the tolerance the straight lines between the samples of a curved input may take
+CHORD_SHARE = 0.125
+#: where the straight line between two samples is compared with a curved input (the middle one,
+#: index 2, is the new sample where the interval is halved)
+_PROBES = np.array([0.125, 0.25, 0.5, 0.75, 0.875])
+#: rounds of halving the sample intervals of a curved input where its chords are too far out
+DENSE_ROUNDS = 40
+
+
+def _curved_pieces(ch: Any, grid: np.ndarray, rel: float | None, tol_abs: float) -> tuple[list[_Row], float]:
+    """Samples of a channel that is curved between its keys, as pieces (rows of channel 0): split
+    where the channel jumps (a dual-valued key, the end of a ``constant`` segment) and around
+    every held segment (``constant``, ``step_next``: a piece of its own, two samples, with the
+    key's own value where that is neither one-sided limit: a ``step_next`` key), and the
+    channel's value range over them. A piece's end samples are the one-sided limits there, pinned
+    where the channel is continuous. A curved piece holds ``grid`` within its span, the channel's
+    breakpoints, and more samples where the straight line between two samples leaves the curve by
+    more than ``CHORD_SHARE`` of the tolerance (intervals halved, at most ``DENSE_ROUNDS`` times,
+    down to a millionth of the grid's step)."""
+    from .measure import breaks_of
+    from .piecewise import POLY
+
+    b = breaks_of(ch)
+    lo, hi = float(b[0]), float(b[-1])
+    pw = ch.piecewise
+    if len(b) < 2:
+        y0 = float(np.asarray(ch(lo)))
+        return [_Row(np.array([lo]), np.array([y0]), None, 0)], 0.0
+    left = pw.one_sided(b, 0, "left")
+    right = pw.one_sided(b, 0, "right")
+    here = np.asarray(pw(b), float)
+    scale = 1e-12 * max(1.0, float(np.max(np.abs(here))))
+    held = (pw.kinds == POLY) & np.all(pw.coef[:, 1:] == 0, axis=1)  # per segment
+    jump = np.zeros(len(b), bool)
+    jump[1:-1] = np.abs(right[1:-1] - left[1:-1]) > scale
+    cut = jump.copy()
+    cut[:-1] |= held
+    cut[1:] |= held
+    cut[0] = cut[-1] = True
+    edges = np.flatnonzero(cut)
+    pieces: list[_Row] = []
+    step = float(np.median(np.diff(grid))) if len(grid) > 1 else max(hi - lo, 1.0)
+    for ia, iz in zip(edges[:-1], edges[1:], strict=True):
+        a, z = float(b[ia]), float(b[iz])
+        const = iz == ia + 1 and bool(held[ia])
+        if const:
+            t = np.array([a, z])
+        else:
+            t = np.unique(np.concatenate([[a, z], grid[(grid > a) & (grid < z)], b[ia + 1:iz]]))
+        y = np.asarray(ch(t), float)
+        y[0] = right[ia] if ia > 0 or const else here[ia]
+        y[-1] = left[iz]
+        start = float(here[ia]) if const and abs(here[ia] - right[ia]) > scale else None
+        pieces.append(_Row(t, y, None, 0, start, pin_start=ia > 0 and not jump[ia] and not const,
+                           pin_end=iz < len(b) - 1 and not jump[iz] and not const))
+    rng = float(np.ptp(np.concatenate([r.y for r in pieces] + [here])))
+    for _ in range(DENSE_ROUNDS):
+        tol = rel * rng if rel is not None else tol_abs
+        grew = False
+        for r in pieces:
+            if len(r.t) < 2 or (len(r.t) == 2 and r.start is not None) or np.ptp(r.y) == 0:
+                continue
+            h = np.diff(r.t)
+            probe = (r.t[:-1, None] + h[:, None] * _PROBES[None, :])
+            yp = np.asarray(ch(probe.ravel()), float).reshape(probe.shape)
+            chord = r.y[:-1, None] + (r.y[1:] - r.y[:-1])[:, None] * _PROBES[None, :]
+            far = (np.max(np.abs(yp - chord), axis=1) > CHORD_SHARE * tol) & (h > 1e-6 * step)
+            mid = 0.5 * (r.t[:-1] + r.t[1:])
+            ym = yp[:, 2]
+            if far.any():
+                t2 = np.concatenate([r.t, mid[far]])
+                order = np.argsort(t2, kind="stable")
+                r.t, r.y = t2[order], np.concatenate([r.y, ym[far]])[order]
+                grew = True
+        if not grew:
+            break
+        if rel is not None:
+            rng = float(np.ptp(np.concatenate([r.y for r in pieces] + [here])))
+    return pieces, rng
+
+
 def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | None = None,
              smooth: dict[str, Any] | None = None, step: float = 1.0, corners: bool = True,
-             max_angle: float = DEFAULT_MAX_ANGLE,
+             steps: bool = False, max_angle: float = DEFAULT_MAX_ANGLE,
              progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
-    """Fit the clip's scalar channels, sampled every ``step`` frames, within ``max_error``
-    (absolute in each channel's units, or ``"0.5%"`` of each channel's value range over the
-    samples). Quaternion channels keep the keys slerp needs to stay within ``max_angle`` degrees
-    (:func:`simplify_rotation`). ``smooth`` (keywords of :func:`smooth_values`) filters the
-    samples first."""
+    """Fit the clip's scalar channels within ``max_error`` (absolute in each channel's units, or
+    ``"0.5%"`` of each channel's value range); returns the clip and a :class:`ChannelFit` per
+    channel, whose ``max_error`` is measured between the channel and its fit on the grid of
+    :func:`motioncurves.measure.dense_times`.
+
+    A channel straight (or held) between its keys (raw samples: BVH, CSV, bakes) is fitted to
+    its keys, which are exactly the curve; any other is sampled every ``step`` frames within its
+    keyed span, at its keys, and more densely where the straight line between two samples would
+    leave it by more than an eighth of the tolerance (a fit that still misses is refitted within
+    a tighter tolerance). Quaternion channels keep the keys slerp needs to stay within
+    ``max_angle`` degrees (:func:`simplify_rotation`). ``smooth`` (keywords of
+    :func:`smooth_values`) filters samples every ``step`` frames first; the error is then
+    measured against the smoothed samples. ``steps``: one-sample jumps become steps.
+    """
     value, rel = parse_tolerance(max_error)
     names, rotations = _fittable(clip, channels)
-    times = frame_grid(clip, step)
     rot_chans, stats = _simplify_rotations(clip, rotations, max_angle)
     if not names:
         return (clip.replace(channels={**clip.channels, **rot_chans}) if rot_chans else clip), stats
-    Y = _sample_channels(clip, names, times)
+    templates = [clip.channels[n] for n in names]
+    rows: list[_Row] = []
+    refs: list[Any] = []
+    retry: list[bool] = []
+    tol = np.zeros(len(names))
     if smooth:
-        Y = smooth_values(Y, fps=clip.fps / step, times=times, **smooth)
-    tol = value * np.ptp(Y, axis=1) if rel else np.full(len(names), value)
-    curves, st = fit_arrays(times, Y, tol, names=names, templates=[clip.channels[n] for n in names],
-                            corners=corners, progress=progress)
+        times = frame_grid(clip, step)
+        Y = smooth_values(_sample_channels(clip, names, times), fps=clip.fps / step, times=times, **smooth)
+        for c, (n, y) in enumerate(zip(names, Y, strict=True)):
+            rows.append(_Row(times, y, None, c))
+            refs.append(_linear_curve(times, y, clip.channels[n]))
+            retry.append(False)
+            tol[c] = value * float(np.ptp(y)) if rel else value
+    else:
+        grid = None
+        for c, n in enumerate(names):
+            ch = clip.channels[n]
+            lin = _piecewise_linear(ch)
+            if lin is not None:
+                rows.append(_Row(lin[0], lin[1], lin[2] if lin[2].any() else None, c))
+                retry.append(False)
+                tol[c] = value * float(np.ptp(lin[1])) if rel else value
+            else:
+                if grid is None:
+                    grid = frame_grid(clip, step)
+                pieces, rng = _curved_pieces(ch, grid, value if rel else None, value)
+                for r in pieces:
+                    r.owner = c
+                rows.extend(pieces)
+                retry.append(True)
+                tol[c] = value * rng if rel else value
+            refs.append(ch)
+    curves, st = _fit_and_measure(rows, tol, names, templates, refs, corners, steps, True, progress, retry=retry)
     chans = dict(clip.channels)
     chans.update(rot_chans)
     for n, cv in zip(names, curves, strict=True):
@@ -1016,13 +1763,14 @@ def _run_samples(plan: _Plan,
 
 
 def _simplify_plans(plans: list[_Plan], tols: Sequence[float | None], n_keys: Sequence[int | None],
-                    per_segment: int) -> list[tuple[Curve, float]]:
-    """Simplify each plan's curve; returns (curve, max error on the check grid) per plan."""
-    results: list[tuple[Curve, float] | None] = [None] * len(plans)
+                    per_segment: int) -> list[tuple[Curve, tuple[float, float | None, float]]]:
+    """Simplify each plan's curve; returns (curve, (largest error, where, RMS) measured against
+    the original by :func:`measured_error`) per plan."""
+    results: list[tuple[Curve, tuple[float, float | None, float]] | None] = [None] * len(plans)
     todo = [i for i, pl in enumerate(plans) if pl.runs and len(pl.curve.keys) > 2]
     for i, pl in enumerate(plans):
         if i not in todo:
-            results[i] = (pl.curve, 0.0)
+            results[i] = _unchanged(pl.curve)
     sps = per_segment
     for _attempt in range(3):
         if not todo:
@@ -1043,12 +1791,18 @@ def _simplify_plans(plans: list[_Plan], tols: Sequence[float | None], n_keys: Se
         todo = retry
         sps *= 2
     for i in todo:  # could not stay within tolerance even with more samples: keep the original
-        results[i] = (plans[i].curve, 0.0)
+        results[i] = _unchanged(plans[i].curve)
     return results  # type: ignore[return-value]
 
 
+def _unchanged(curve: Curve) -> tuple[Curve, tuple[float, float | None, float]]:
+    """A curve whose runs are not refitted: only its redundant hold keys go (checked exact)."""
+    slim = drop_redundant_holds(curve)
+    return (slim, (0.0, None, 0.0)) if slim is curve else (slim, measured_error(curve, slim))
+
+
 def _simplify_group(plans: list[_Plan], tols: list[float | None], n_keys: list[int | None],
-                    sps: int) -> list[tuple[Curve, float, bool]]:
+                    sps: int) -> list[tuple[Curve, tuple[float, float | None, float], bool]]:
     ts, ys, tol_list, allowed_all, fixed_all, flat_all = [], [], [], [], [], []
     off = 0
     for pi, pl in enumerate(plans):
@@ -1081,23 +1835,21 @@ def _simplify_group(plans: list[_Plan], tols: list[float | None], n_keys: list[i
         st = _budget_insert(p, st, max(0, int(n_keys[0]) - base), allowed)
     else:
         for _ in range(8):
-            st = _fit_insert(p, st, slack, allowed=allowed)
+            st = _fit_insert(p, st, slack, allowed=allowed, ramps=False)
             new_frozen = _unfittable(p, st, slack, allowed, frozen)
             if not len(new_frozen):
                 break
             frozen = np.union1d(frozen, new_frozen)
             st = _freeze_segments(p, st, frozen, plans)
-        st = _prune(p, st, slack)
-    # check on the samples and the midpoints between them, against the original curves
+        st = _prune(p, st, slack, corners=False)
+    # the result measured against the original on the honest grid (motioncurves.measure)
     kc = p.channel_of(st.knots)
-    out: list[tuple[Curve, float, bool]] = []
+    built: list[Curve] = []
     run_i = 0
-    for pi, pl in enumerate(plans):
+    for pl in plans:
         fits: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
         frozen_times: list[tuple[float, float]] = []
-        worst = 0.0
-        ok = True
-        for _a, b in pl.runs:
+        for _run in pl.runs:
             c = run_i
             run_i += 1
             sel = kc == c
@@ -1105,14 +1857,13 @@ def _simplify_group(plans: list[_Plan], tols: list[float | None], n_keys: list[i
             tk = tt[st.knots[sel] - p.off[c]]
             fits.append((tk, st.v[sel], st.mi[sel], st.mo[sel]))
             fz = frozen[(frozen >= p.off[c]) & (frozen < p.off[c + 1])] - p.off[c]
-            spans = [(tt[i], tt[i + sps]) for i in fz]
-            frozen_times.extend(spans)
-            e = _max_deviation(pl.curve, b, tt, tk, st.v[sel], st.mi[sel], st.mo[sel], spans, tols[pi])
-            worst = max(worst, e)
-            tol = tols[pi]
-            if tol is not None and e > tol + slack[c]:
-                ok = False
-        out.append((_rebuild(pl, fits, frozen_times), worst, ok))
+            frozen_times.extend((tt[i], tt[i + sps]) for i in fz)
+        built.append(drop_redundant_holds(_rebuild(pl, fits, frozen_times)))
+    measured = _measure_all([pl.curve for pl in plans], built)
+    out: list[tuple[Curve, tuple[float, float | None, float], bool]] = []
+    for pl, cv, tol, m in zip(plans, built, tols, measured, strict=True):
+        scale = 1e-12 * max(1.0, float(np.max(np.abs(pl.curve.values))))
+        out.append((cv, m, tol is None or m[0] <= tol + scale))
     return out
 
 
@@ -1176,60 +1927,12 @@ def _run_owner(plans: list[_Plan], channel: int) -> Curve:
     raise IndexError(channel)  # pragma: no cover
 
 
-def _max_deviation(curve: Curve, last_key: int, tt: np.ndarray, tk: np.ndarray, v: np.ndarray,
-                   mi: np.ndarray, mo: np.ndarray, skip: Sequence[tuple[float, float]] = (),
-                   tol: float | None = None) -> float:
-    """The largest |fit - curve| over a run: on four points per sample interval, then (when that
-    comes within half the tolerance) refined around the largest ones by golden-section search (the
-    deviation is smooth between knots, which the grid includes)."""
-    sub = (tt[:-1, None] + np.diff(tt)[:, None] * (np.arange(4) / 4.0)[None, :]).ravel()
-    grid = np.concatenate([sub, tt[-1:]])
-
-    def dev(x: np.ndarray) -> np.ndarray:
-        ref = np.asarray(curve(x), dtype=float)
-        ref = np.where(x >= tt[-1], curve.keys[last_key].value_in, ref)
-        d = np.abs(_hermite_eval(tk, v, mi, mo, x) - ref)
-        for a, b in skip:  # segments kept as they were
-            d = np.where((x > a) & (x < b), 0.0, d)
-        return d
-
-    e = dev(grid)
-    worst = float(e.max())
-    if len(grid) < 3 or (tol is not None and worst < 0.5 * tol):
-        return worst
-    # refine the eight largest local maxima inside their neighbouring intervals
-    interior = np.flatnonzero((e[1:-1] >= e[:-2]) & (e[1:-1] >= e[2:])) + 1
-    top = interior[np.argsort(-e[interior])[:8]]
-    if not len(top):
-        return worst
-    a, b = grid[top - 1], grid[top + 1]
-    g = (np.sqrt(5.0) - 1) / 2
-    for _ in range(24):
-        c1 = b - g * (b - a)
-        c2 = a + g * (b - a)
-        both = dev(np.concatenate([c1, c2]))
-        f1, f2 = both[:len(c1)], both[len(c1):]
-        left = f1 >= f2
-        b = np.where(left, c2, b)
-        a = np.where(left, a, c1)
-        worst = max(worst, float(f1.max()), float(f2.max()))
-    return worst
-
-
 def _outside_keys(pl: _Plan) -> int:
     """Keys of a plan's curve that are in no run (kept as they are)."""
     inside = np.zeros(len(pl.curve.keys), bool)
     for a, b in pl.runs:
         inside[a:b + 1] = True
     return int((~inside).sum())
-
-
-def _hermite_eval(tk: np.ndarray, v: np.ndarray, mi: np.ndarray, mo: np.ndarray, t: np.ndarray) -> np.ndarray:
-    s = np.clip(np.searchsorted(tk, t, side="right") - 1, 0, len(tk) - 2)
-    h = tk[s + 1] - tk[s]
-    u = (t - tk[s]) / h
-    b0, b1, b2, b3 = _hermite(u)
-    return v[s] * b0 + h * mo[s] * b1 + v[s + 1] * b2 + h * mi[s + 1] * b3
 
 
 def _rebuild(pl: _Plan, fits: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]],
@@ -1298,32 +2001,6 @@ def _rebuild(pl: _Plan, fits: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.
     return c.with_keys(out)
 
 
-def simplify(curve: Curve, max_error: float | None = None, *, n_keys: int | None = None,
-             samples_per_segment: int = 24) -> Curve:
-    """Remove keys while the curve stays within ``max_error`` (absolute) of the original, or down to
-    ``n_keys`` keys (the worst segments get keys first; the error is then whatever it is).
-
-    The kept keys are a subset of the original keys (their times unchanged). Runs of ``bezier``
-    and ``linear`` segments are refitted as smooth (C1, ``aligned``) bezier segments; extrema of the
-    key values that differ from both neighbours by more than ``max_error`` (1% of the range with
-    ``n_keys``) and the ends of holds are kept with their exact values (and flat tangents if they
-    were flat); ``constant``,
-    ``step_next`` and easing segments are kept with their keys, and so are dual-valued keys.
-    The error is checked on ``samples_per_segment`` samples per original segment and the midpoints
-    between them; where that is not met with twice and four times as many samples the original
-    curve is returned.
-    """
-    if (max_error is None) == (n_keys is None):
-        raise ValueError("give exactly one of max_error and n_keys")
-    if max_error is not None and (not math.isfinite(max_error) or max_error < 0):
-        raise ValueError(f"max_error must be a finite number >= 0, got {max_error!r}")
-    if n_keys is not None and (int(n_keys) != n_keys or n_keys < 1):
-        raise ValueError(f"n_keys must be an integer >= 1, got {n_keys!r}")
-    prom = max_error if max_error is not None else 0.01 * float(np.ptp(curve.values))
-    (cv, _), = _simplify_plans([_plan(curve, prom)], [max_error], [n_keys], samples_per_segment)
-    return drop_redundant_holds(cv)
-
-
 def drop_redundant_holds(curve: Curve) -> Curve:
     """``curve`` without the keys that only repeat a held value: a ``constant`` key with the value
     of the ``constant`` key before it, or a ``step_next`` key after a ``step_next`` one with the
@@ -1384,13 +2061,214 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
     chans = dict(clip.channels)
     chans.update(rot_chans)
     stats = rot_stats
-    for n, pl, tol, (cv, err) in zip(names, plans, tols, res, strict=True):
-        cv = drop_redundant_holds(cv)
+    for n, pl, tol, (cv, (err, at, rms)) in zip(names, plans, tols, res, strict=True):
         chans[n] = cv
-        stats.append(ChannelFit(n, len(pl.curve.keys), len(cv.keys), float(tol or 0.0), err, float("nan")))
+        stats.append(ChannelFit(n, len(pl.curve.keys), len(cv.keys), float(tol or 0.0), err, rms, at=at))
+    for n in (channels or list(clip.channels)):
+        if not isinstance(clip.channels[n], (Curve, QuaternionCurve)):
+            stats.append(ChannelFit(n, 0, 0, 0.0, 0.0, 0.0,
+                                    skipped=f"a {type(clip.channels[n]).__name__} channel has no keys to remove"))
     if progress is not None:
         progress(1.0)
     return clip.replace(channels=chans), stats
+
+
+# ================================================================================================
+# One function per verb: fit and simplify, on a curve, a clip or arrays
+# ================================================================================================
+
+
+def _as_rows(values: Any, times: Any) -> tuple[np.ndarray, np.ndarray, bool]:
+    """(times (N,), values (C, N), one row given) of array input; ``times`` defaults to the
+    sample indices (frames 0, 1, ...)."""
+    Y = np.asarray(values, dtype=float)
+    if Y.ndim not in (1, 2):
+        raise ValueError(f"values must have shape (N,) or (channels, N), got {Y.shape}")
+    one = Y.ndim == 1
+    Y2 = np.atleast_2d(Y)
+    t = np.arange(Y2.shape[1], dtype=float) if times is None else np.asarray(times, dtype=float).ravel()
+    return t, Y2, one
+
+
+def _tolerances(max_error: float | str, rows: np.ndarray) -> np.ndarray:
+    value, rel = parse_tolerance(max_error)
+    return value * np.ptp(rows, axis=1) if rel and rows.shape[1] else np.full(len(rows), value)
+
+
+def fit(data: Any, max_error: float | str, *, times: Any = None, channels: Sequence[str] | None = None,
+        step: float = 1.0, smooth: dict[str, Any] | None = None, corners: bool = True, steps: bool = False,
+        max_angle: float = DEFAULT_MAX_ANGLE, full_output: bool = False,
+        progress: Progress | None = None) -> Any:
+    """Fit dense samples (mocap, simulation, a bake) with few cubic keys within ``max_error``:
+    the ``motioncurves fit`` verb.
+
+    Parameters
+    ----------
+    data : Clip, Curve, QuaternionCurve or array_like
+        A clip (its scalar channels fitted, quaternion channels simplified within ``max_angle``),
+        one channel, or samples: ``values`` of shape (N,) or (C, N) at ``times``.
+    max_error : float or str
+        The largest error, absolute in the channel's units, or ``"0.5%"`` of each channel's
+        value range.
+    times : array_like, optional
+        Sample times of array input (default ``0, 1, ..., N - 1``).
+    channels : sequence of str, optional
+        The clip's channels to fit (default all).
+    step, smooth : optional
+        Sampling step (frames) of channels that are curved between their keys, and smoothing
+        of the samples first (keywords of :func:`smooth_values`); see :func:`fit_clip`.
+    corners : bool
+        Allow broken tangents where the input turns by more than the tolerance at a sample.
+    steps : bool
+        One-sample jumps become steps (``constant`` keys) instead of one-sample ramps, as the
+        input has them; the reported error then includes what the steps cost.
+    max_angle : float
+        Largest rotation error of quaternion channels, in degrees.
+    full_output : bool
+        Also return what was done: a :class:`ChannelFit` (one channel) or a list of them.
+
+    Returns
+    -------
+    fitted : same kind as ``data``
+        A clip, a curve, or a curve (a list of curves for 2-D ``values``).
+    report : ChannelFit or list of ChannelFit
+        Only with ``full_output``.
+
+    Notes
+    -----
+    The input is the continuous curve: samples (BVH, CSV) are straight between them, as they are
+    read. The fit stays within ``max_error`` of it everywhere (each fitted segment is checked
+    against the input between samples exactly, as the largest magnitude of a cubic on every
+    sample interval, and refined where it is out), and the reported ``max_error`` is measured on
+    the grid of :func:`motioncurves.measure.dense_times`. See the module docstring for the method.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = np.arange(240.0)
+    >>> curve, report = fit(np.sin(t / 20), "0.5%", times=t, full_output=True)
+    >>> len(curve.keys) < 24 and report.max_error <= report.tolerance * (1 + 1e-9)
+    True
+    """
+    from .clip import Clip
+    from .quaternion import QuaternionCurve
+
+    if isinstance(data, Clip):
+        out, stats = fit_clip(data, max_error, channels=channels, smooth=smooth, step=step, corners=corners,
+                              steps=steps, max_angle=max_angle, progress=progress)
+        return (out, stats) if full_output else out
+    if isinstance(data, QuaternionCurve):
+        new, _ = simplify_rotation(data, max_angle)
+        err, at, rms = measured_error(data, new) if new is not data else (0.0, None, 0.0)
+        stat = ChannelFit("rotation", len(data.keys), len(new.keys), max_angle, err, rms, at=at)
+        return (new, stat) if full_output else new
+    if hasattr(data, "piecewise"):  # one scalar channel: a one-channel clip in frames
+        clip = Clip({"curve": data})
+        out, stats = fit_clip(clip, max_error, smooth=smooth, step=step, corners=corners, steps=steps,
+                              progress=progress)
+        cv = out.channels["curve"]
+        return (cv, replace(stats[0], name="curve")) if full_output else cv
+    t, Y, one = _as_rows(data, times)
+    curves, stats = fit_arrays(t, Y, _tolerances(max_error, Y), corners=corners, steps=steps, progress=progress)
+    if one:
+        return (curves[0], stats[0]) if full_output else curves[0]
+    return (curves, stats) if full_output else curves
+
+
+def simplify(data: Any, max_error: float | str | None = None, *, n_keys: int | None = None,
+             times: Any = None, channels: Sequence[str] | None = None, max_angle: float = DEFAULT_MAX_ANGLE,
+             samples_per_segment: int = 24, full_output: bool = False, progress: Progress | None = None) -> Any:
+    """Remove keys while the curve stays within ``max_error`` of the original, or down to
+    ``n_keys`` keys: the ``motioncurves simplify`` verb.
+
+    Parameters
+    ----------
+    data : Curve, Clip, QuaternionCurve or array_like
+        A keyed curve, a clip (every keyed channel, and every quaternion channel within
+        ``max_angle``), a quaternion channel, or samples (``values`` (N,) or (C, N) at ``times``,
+        straight between them) whose keys are to be thinned.
+    max_error : float or str, optional
+        The largest deviation, absolute, or ``"1%"`` of each channel's value range (degrees for
+        a quaternion channel given alone; default ``max_angle``).
+    n_keys : int, optional
+        Instead of ``max_error``: keep this many keys per channel (the worst segments get keys
+        first; the error is then what it is, and reported).
+    full_output : bool
+        Also return what was done: a :class:`ChannelFit` or a list of them.
+
+    Returns
+    -------
+    simplified : same kind as ``data``
+    report : ChannelFit or list of ChannelFit
+        Only with ``full_output``; ``max_error`` is measured between the original and the result
+        on the grid of :func:`motioncurves.measure.dense_times`.
+
+    Notes
+    -----
+    The kept keys are a subset of the original keys (their times unchanged). Runs of ``bezier``
+    and ``linear`` segments are refitted as smooth (C1, ``aligned``) bezier segments; extrema of
+    the key values that differ from both neighbours by more than ``max_error`` (1% of the range
+    with ``n_keys``) and the ends of holds are kept with their exact values (and flat tangents if
+    they were flat); ``constant``, ``step_next`` and easing segments are kept with their keys, and
+    so are dual-valued keys. The refit is made on ``samples_per_segment`` samples per original
+    segment; the result is then measured on the honest grid, and where that breaks the tolerance
+    it is refitted on twice and four times as many samples, then the original is kept.
+
+    Examples
+    --------
+    >>> from motioncurves import Curve, Key
+    >>> c = Curve([Key(float(t), float(t % 7), interp="linear") for t in range(50)])
+    >>> s, report = simplify(c, "1%", full_output=True)
+    >>> report.keys < report.samples and report.max_error <= report.tolerance * (1 + 1e-9)
+    True
+    """
+    from .clip import Clip
+    from .quaternion import QuaternionCurve
+
+    if isinstance(data, Clip):
+        out, stats = simplify_clip(data, max_error, n_keys=n_keys, channels=channels, max_angle=max_angle,
+                                   progress=progress)
+        return (out, stats) if full_output else out
+    if isinstance(data, QuaternionCurve):
+        angle = max_angle if max_error is None else parse_tolerance(max_error)[0]
+        if isinstance(max_error, str) and parse_tolerance(max_error)[1]:
+            raise ValueError("a quaternion channel's tolerance is an angle in degrees, not a percentage")
+        new, _ = simplify_rotation(data, angle)
+        err, at, rms = measured_error(data, new) if new is not data else (0.0, None, 0.0)
+        stat = ChannelFit("rotation", len(data.keys), len(new.keys), angle, err, rms, at=at)
+        return (new, stat) if full_output else new
+    if isinstance(data, Curve):
+        cv, stat = _simplify_curve(data, max_error, n_keys, samples_per_segment)
+        return (cv, stat) if full_output else cv
+    t, Y, one = _as_rows(data, times)
+    _check_samples(t, Y, None)
+    results = [_simplify_curve(_linear_curve(t, row), max_error, n_keys, samples_per_segment) for row in Y]
+    curves = [r[0] for r in results]
+    stats = [replace(r[1], name=f"channel {i}") for i, r in enumerate(results)]
+    if one:
+        return (curves[0], stats[0]) if full_output else curves[0]
+    return (curves, stats) if full_output else curves
+
+
+def _simplify_curve(curve: Curve, max_error: float | str | None, n_keys: int | None,
+                    samples_per_segment: int) -> tuple[Curve, ChannelFit]:
+    if (max_error is None) == (n_keys is None):
+        raise ValueError("give exactly one of max_error and n_keys")
+    tol: float | None = None
+    if max_error is not None:
+        if isinstance(max_error, bool) or not isinstance(max_error, (int, float, str, np.floating, np.integer)):
+            raise TypeError(f"max_error must be a number or a percentage such as '1%', got {max_error!r}")
+        value, rel = parse_tolerance(max_error if isinstance(max_error, str) else float(max_error))
+        if rel:
+            lo, hi = curve.piecewise.value_range()
+            tol = value * (hi - lo)
+        else:
+            tol = value
+    if n_keys is not None and (int(n_keys) != n_keys or n_keys < 1):
+        raise ValueError(f"n_keys must be an integer >= 1, got {n_keys!r}")
+    prom = tol if tol is not None else 0.01 * float(np.ptp(curve.values))
+    (cv, (err, at, rms)), = _simplify_plans([_plan(curve, prom)], [tol], [n_keys], samples_per_segment)
+    return cv, ChannelFit("curve", len(curve.keys), len(cv.keys), float(tol or 0.0), err, rms, at=at)
 
 
 # ================================================================================================
@@ -1398,12 +2276,16 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
 # ================================================================================================
 
 def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Any, float]:
-    """A quaternion channel with the keys slerp can do without: within ``max_angle`` degrees of
-    every original key (Douglas-Peucker on the runs of ``linear`` keys: a run keeps its end keys
-    and, recursively, the key farthest from the slerp between the kept ones while that is above
-    the tolerance). ``constant`` segments and ``cubic`` keys are kept as they are. Returns the
-    channel and the largest angle (degrees) between an original key and the simplified channel.
+    """A quaternion channel with the keys slerp can do without, within ``max_angle`` degrees of
+    the original on the continuous curve: Douglas-Peucker on each run of ``linear`` keys, checked
+    at every original key and ``motioncurves.measure.PER_INTERVAL`` points of every original
+    interval (a run keeps its end keys and, recursively, the interior key nearest to where the
+    slerp between the kept ones is farthest from the original, while that is above the
+    tolerance). ``constant`` segments and ``cubic`` keys are kept as they are. Returns the
+    channel and its largest rotation angle (degrees) from the original, measured on the grid of
+    :func:`motioncurves.measure.dense_times`.
     """
+    from .measure import PER_INTERVAL
     from .quaternion import QuaternionCurve, rotation_angle, slerp
 
     if not isinstance(curve, QuaternionCurve):
@@ -1419,7 +2301,12 @@ def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple
     q /= np.linalg.norm(q, axis=1, keepdims=True)
     lin = np.array([k.interp == "linear" for k in keys[:-1]], bool)
     keep = np.ones(n, bool)
-    worst = 0.0
+    # the check grid: every key and PER_INTERVAL points of every interval, with the original there
+    s = np.arange(PER_INTERVAL) / PER_INTERVAL
+    grid = np.concatenate([(t[:-1, None] + np.diff(t)[:, None] * s[None, :]).ravel(), t[-1:]])
+    key_at = np.arange(n) * PER_INTERVAL  # index of each key in grid
+    orig = np.asarray(curve.evaluate(grid), dtype=float).T
+    orig /= np.linalg.norm(orig, axis=1, keepdims=True)
     for i, last in spans_where(t[:-1], lin):  # one pass per run of linear segments: keys i..j
         j = last + 1
         keep[i + 1:j] = False
@@ -1428,17 +2315,20 @@ def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple
             a, b = stack.pop()
             if b - a < 2:
                 continue
-            u = (t[a + 1:b] - t[a]) / (t[b] - t[a])
-            err = np.degrees(rotation_angle(slerp(q[a], q[b], u), q[a + 1:b]))
+            g0, g1 = key_at[a], key_at[b]
+            tt = grid[g0:g1 + 1]
+            u = (tt - t[a]) / (t[b] - t[a])
+            err = np.degrees(rotation_angle(slerp(q[a], q[b], u), orig[g0:g1 + 1]))
             m = int(np.argmax(err))
             if err[m] > max_angle:
-                keep[a + 1 + m] = True
-                stack.extend(((a, a + 1 + m), (a + 1 + m, b)))
-            else:
-                worst = max(worst, float(err[m]))
+                # the interior key nearest the worst point
+                kk = a + int(np.clip(np.rint(m / PER_INTERVAL), 1, b - a - 1))
+                keep[kk] = True
+                stack.extend(((a, kk), (kk, b)))
     if keep.all():
         return curve, 0.0
-    return replace(curve, keys=tuple(k for k, kp in zip(keys, keep, strict=True) if kp)), worst
+    out = replace(curve, keys=tuple(k for k, kp in zip(keys, keep, strict=True) if kp))
+    return out, measured_error(curve, out)[0]
 
 
 def _simplify_rotations(clip: Any, names: Sequence[str], max_angle: float) -> tuple[dict[str, Any], list[ChannelFit]]:
@@ -1450,9 +2340,10 @@ def _simplify_rotations(clip: Any, names: Sequence[str], max_angle: float) -> tu
             stats.append(ChannelFit(n, len(ch.keys), len(ch.keys), max_angle, 0.0, float("nan"),
                                     skipped="cubic rotation keys are kept as they are"))
             continue
-        new, err = simplify_rotation(ch, max_angle)
+        new, _ = simplify_rotation(ch, max_angle)
         chans[n] = new
-        stats.append(ChannelFit(n, len(ch.keys), len(new.keys), max_angle, err, float("nan")))
+        err, at, rms = measured_error(ch, new) if new is not ch else (0.0, None, 0.0)
+        stats.append(ChannelFit(n, len(ch.keys), len(new.keys), max_angle, err, rms, at=at))
     return chans, stats
 
 
