@@ -1224,20 +1224,14 @@ def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, 
         groups.setdefault(id(grid), []).append(i)
     from . import _kernels
 
-    work = 2 * sum(len(by_id[g]) * len(idx) for g, idx in groups.items())
-    # moderate work on the numpy path, channel by channel (the compiled kernels are not loaded
-    # for it: loading them costs more than this evaluation); much work in packed tables on the
-    # compiled kernels, loaded for it
-    numpy_path = not _kernels.stats()["loaded"] and (work < 2 * _kernels.LOAD_WORK or not _kernels.enabled())
     for gid, idx in groups.items():
         grid = by_id[gid]
-        if numpy_path:
+        if _kernels.stats()["loaded"]:  # one packed call per side in the compiled kernels
+            va = evaluate(SegmentTable.pack([refs[i].piecewise for i in idx]), grid)
+            vb = evaluate(SegmentTable.pack([outs[i].piecewise for i in idx]), grid)
+        else:  # the numpy path, channel by channel (its search is cheapest for one channel)
             va = np.array([evaluate(refs[i].piecewise.table, grid, fast=False)[0] for i in idx])
             vb = np.array([evaluate(outs[i].piecewise.table, grid, fast=False)[0] for i in idx])
-        else:
-            fast = True if _kernels.enabled() and _kernels.load() else None
-            va = evaluate(SegmentTable.pack([refs[i].piecewise for i in idx]), grid, fast=fast)
-            vb = evaluate(SegmentTable.pack([outs[i].piecewise for i in idx]), grid, fast=fast)
         e = np.abs(va - vb)
         e = np.where(np.isfinite(e), e, np.inf)
         if not len(grid):
