@@ -33,7 +33,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import motioncurves as mc
 from motioncurves import _kernels, cli, museum
 from motioncurves.piecewise import evaluate
 

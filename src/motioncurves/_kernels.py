@@ -33,13 +33,15 @@ How the work is done (docs/performance.md has the measurements):
 * a one-channel table also gets a scalar kernel (``scalar_evaluator``) on one packed array, so
   that ``curve(3.5)`` costs one compiled call.
 
-numba is imported lazily, the first time a kernel is needed: ``import motioncurves`` and the CLI
-on small files never import it. With ``evaluate(..., fast=None)`` the kernels are loaded once the
-process has spent :data:`LOAD_SECONDS` in the numpy path (about what loading them costs), or at
-once for a call of :data:`LOAD_WORK` samples or more; ``fast=True`` loads them at once;
-:func:`load` loads them explicitly (e.g. at application start-up). Compiled code is cached on disk
-(numba's ``cache=True``). ``MOTIONCURVES_KERNELS=0`` disables the kernels;
-``MOTIONCURVES_THREADS=N`` sets the number of threads (default: the CPUs this process may use).
+numba is imported lazily: ``import motioncurves`` and the CLI on small files never import it.
+With ``evaluate(..., fast=None)`` a call never waits for a compile: once a call has
+:data:`LOAD_WORK` samples or the numpy path has taken :data:`LOAD_SECONDS`, the kernels start
+loading in the background (:func:`start`: from numba's cache, or compiled into it by a child
+process, or compiled in memory where no cache location is usable) and calls take the numpy
+path until they are ready; ``fast=True`` and :func:`load` load them now and wait
+(``motioncurves warmup`` does so ahead of time). The policy is in docs/performance.md.
+``MOTIONCURVES_KERNELS=0`` disables the kernels; ``MOTIONCURVES_THREADS=N`` sets the number of
+threads (default: the CPUs this process may use).
 """
 
 from __future__ import annotations
@@ -68,8 +70,9 @@ _PRE_COUNT, _POST_COUNT, _PRE_BEYOND, _POST_BEYOND, _DELTA, _INV_W, _FLAGS = 8, 
 _PRE_DELTA, _PRE_SEAM, _POST_SEAM = 15, 16, 17
 _NEXT = 18
 
-#: With ``fast=None`` the kernels are loaded (numba imported, the compiled code loaded from its
-#: cache: ~0.3-0.6 s) once the process has spent this long in the numpy path...
+#: With ``fast=None`` the kernels start loading in the background (numba imported, the compiled
+#: code loaded from its cache: ~0.3-0.8 s, or compiled) once the process has spent this long in
+#: the numpy path...
 LOAD_SECONDS = 0.1
 #: ... or for a call of this many samples (channels x times; numpy: ~25 ms or more).
 LOAD_WORK = 1 << 18
