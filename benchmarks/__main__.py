@@ -269,7 +269,67 @@ def compile_costs(quick: bool) -> dict[str, Any]:
             ok, imp, load, first = cold.split()
             res["cold"] = {"numba_import_s": float(imp), "compile_s": float(load),
                            "first_call_s": float(first)}
+        # the policy on a fresh install: the first large call (10^6 samples, default fast=None)
+        # with an empty cache returns after its numpy path while a child process compiles
+        with tempfile.TemporaryDirectory() as tmp:
+            _, out = _py(POLICY, {"NUMBA_CACHE_DIR": tmp})
+            res["policy"] = dict(zip(("first_call_s", "numpy_call_s", "ready_after_s"),
+                                     map(float, out.split()), strict=True))
     return res
+
+
+POLICY = """
+import time
+t0 = time.perf_counter()
+import numpy as np
+from motioncurves import _kernels
+from motioncurves.piecewise import Piecewise, evaluate
+rng = np.random.default_rng(0)
+b = np.concatenate([[0.0], np.cumsum(rng.uniform(0.25, 1.75, 1000))])
+p = Piecewise.from_poly(b, rng.normal(size=(1000, 4)))
+t = np.linspace(b[0], b[-1], 10**6)
+t1 = time.perf_counter(); evaluate(p.table, t); first = time.perf_counter() - t1
+t1 = time.perf_counter(); evaluate(p.table, t, fast=False); np_s = time.perf_counter() - t1
+_kernels.load(timeout=900)
+print(first, np_s, time.perf_counter() - t0)
+"""
+
+
+#: issue 17's targets: (label, row case, what, goal); what is "ratio" (vs scipy in the same run) or
+#: "ceiling" (fraction of the write ceiling measured in the same run)
+TARGETS = [
+    ("weighted Bezier at random times vs scipy's cubic at random times", "weighted Bezier, 10^6 random times",
+     "ratio", 2.0),
+    ("polynomial at random times vs scipy", "issue-2 cubic, 1,000 segments, 10^6 random times", "ratio", 6.0),
+    ("weighted Bezier on sorted times vs scipy's cubic", "weighted Bezier, 1,000 segments, 10^6 sorted, values",
+     "ratio", 3.0),
+    ("sorted polynomial, fraction of the write ceiling", "issue-2 cubic, 1,000 segments, 10^6 sorted times",
+     "ceiling", 0.65),
+]
+
+
+def targets(rows: list[dict[str, Any]], comp: dict[str, Any], loads: tuple[float, float]) -> list[dict[str, Any]]:
+    """Each target of issue 17 as a ratio to its same-run peer, with the load averages."""
+    by = {r["case"].strip(): r for r in rows}
+    out = []
+    for label, case, what, goal in TARGETS:
+        r = by.get(case)
+        if r is None:
+            continue
+        val = r["ratio"] if what == "ratio" else r["ceiling_frac"]
+        out.append({"target": label, "value": val, "goal": goal, "what": what, "met": val >= goal})
+    pol = comp.get("policy")
+    if pol:
+        out.append({"target": "first 10^6-sample call, empty cache (s)", "value": pol["first_call_s"],
+                    "goal": 2.0, "what": "seconds", "met": pol["first_call_s"] <= 2.0})
+    print(f"targets (issue 17; load average {loads[0]:.2f} at the start, {loads[1]:.2f} at the end):")
+    for t in out:
+        v = f"{t['value']:.2f}x" if t["what"] == "ratio" else (f"{t['value']:.1%}" if t["what"] == "ceiling"
+                                                                  else f"{t['value']:.2f} s")
+        g = f">= {t['goal']:g}x" if t["what"] == "ratio" else (f">= {t['goal']:.0%}" if t["what"] == "ceiling"
+                                                               else f"<= {t['goal']:g} s")
+        print(f"  {t['target']:<66} {v:>8}  goal {g:<7} {'met' if t['met'] else 'NOT met'}")
+    return out
 
 
 def startup_costs(repeat: int, quick: bool) -> dict[str, Any]:
@@ -371,6 +431,7 @@ def main(argv: list[str] | None = None) -> int:
     repeat = args.repeat or (5 if args.quick else 15)
     global CLOCK
 
+    load_start = os.getloadavg()[0]
     t0 = time.perf_counter()
     loaded = _kernels.load()
     load_s = time.perf_counter() - t0
@@ -401,7 +462,9 @@ def main(argv: list[str] | None = None) -> int:
     mem = memory_costs(big=not args.quick)
     for k, v in mem.items():
         print(f"  {k}: {v:.3f}" if isinstance(v, float) else f"  {k}: {v:,}")
-    print(f"load average at the end {os.getloadavg()[0]:.2f}")
+    load_end = os.getloadavg()[0]
+    print(f"load average at the end {load_end:.2f}")
+    goals = targets(tab.rows, comp, (load_start, load_end))
     if args.markdown:
         print()
         print(markdown(tab.rows))
@@ -409,6 +472,7 @@ def main(argv: list[str] | None = None) -> int:
         Path(args.json).write_text(json.dumps({
             "ceiling_Ms": {"one_thread": one, "threads": many, "n_threads": threads}, "rows": tab.rows,
             "extra": extra, "compile": comp, "startup": start, "memory": mem, "load_seconds": load_s,
+            "targets": goals,
             "loadavg": os.getloadavg()}, indent=2))
     return 0
 

@@ -375,3 +375,23 @@ def test_size_threshold_and_disabled(monkeypatch: pytest.MonkeyPatch) -> None:
     np.testing.assert_array_equal(evaluate(p.table, t), ref)
     with pytest.raises(RuntimeError):
         evaluate(p.table, t, fast=True)
+
+
+@pytest.mark.parametrize("kinds", ["poly", "mixed"])
+def test_random_times_inside_the_keys_at_breakpoints_and_bucket_edges(kinds: str) -> None:
+    # unsorted times mostly inside the keys take the bucket table's one-comparison path: exact
+    # breakpoints (knot values), their neighbouring floats, and the buckets' own edges, shuffled
+    rng = np.random.default_rng(77)
+    chans = [channel(rng, int(rng.integers(1, 40)), kinds, knots=bool(i % 2), uniform=i % 3 == 0,
+                     degree=int(rng.integers(0, 6))) for i in range(12)]
+    table = SegmentTable.pack(chans)
+    b = table.breaks
+    n = np.diff(table.seg_offsets)
+    t0, t1 = table.t_first, table.t_last
+    bucket_edges = np.concatenate([t0[c] + np.arange(2 * n[c] + 1) * (t1[c] - t0[c]) / (2 * n[c])
+                                   for c in range(len(n))])
+    pts = np.concatenate([b, bucket_edges])
+    t = rng.permutation(np.concatenate([rng.uniform(float(t0.min()), float(t1.max()), 6000), pts,
+                                        np.nextafter(pts, -np.inf), np.nextafter(pts, np.inf)]))
+    for d in (0, 1, 2):
+        check(table, t, d)

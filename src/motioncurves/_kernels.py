@@ -595,6 +595,66 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
             hint = j
 
 
+def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
+                fw):  # type: ignore[no-untyped-def]
+    """Channel c at unsorted times t[i0:i1]: the samples inside the keys without a search.
+
+    The second half of ``bstart`` holds, per bucket k of the channel's 2n equal buckets, the
+    segment lo where the bucket starts when the bucket holds at most one breakpoint and lo and
+    lo + 1 are polynomial segments without knot values, else -1 - lo. The segment of x is then lo
+    or lo + 1, decided by one comparison, and a polynomial segment's value is computed without a
+    branch (a loop LLVM vectorises with gathers: random times have no locality to exploit). A
+    sample that is not certainly in that segment (outside the keys, NaN, rounding at a bucket
+    edge) or whose bucket is not of that kind is marked NaN and then evaluated by
+    :func:`_samples`, exactly as before.
+    """
+    t0 = ext[c, _T0]
+    t1 = ext[c, _T1]
+    inv_w = ext[c, _INV_W]
+    nb1 = float(2 * n - 1)
+    half = bstart.shape[0] >> 1
+    fo = half + bo
+    last = n - 1
+    todo = 0
+    if pw <= 4:
+        a0c = d
+        f0 = fw[a0c] if a0c < pw else 0.0
+        f1 = fw[a0c + 1] if a0c + 1 < pw else 0.0
+        f2 = fw[a0c + 2] if a0c + 2 < pw else 0.0
+        f3 = fw[a0c + 3] if a0c + 3 < pw else 0.0
+        w = coef.shape[1]
+        k1 = a0c + 1 if a0c + 1 < w else w - 1
+        k2 = a0c + 2 if a0c + 2 < w else w - 1
+        k3 = a0c + 3 if a0c + 3 < w else w - 1
+        k0 = a0c if a0c < w else w - 1
+        for i in range(np.uint64(i0), np.uint64(i1)):
+            x = t[i]
+            qb = (x - t0) * inv_w
+            qb = qb if qb > 0.0 else 0.0
+            qb = qb if qb < nb1 else nb1
+            code = bstart[fo + int(qb)]
+            lo = code if code >= 0 else -1 - code
+            j = lo + 1 if x >= breaks[b0 + lo + 1] else lo
+            j = j if j < last else last
+            left = breaks[b0 + j]
+            right = breaks[b0 + j + 1]
+            sg = s0 + j
+            u = x - left
+            val = (((coef[sg, k3] * f3) * u + coef[sg, k2] * f2) * u + coef[sg, k1] * f1) * u + coef[sg, k0] * f0
+            ok = (code >= 0) & (x >= left) & (x < right) & (x >= t0) & (x < t1)
+            orow[i] = val + 0.0 if ok else _NAN
+            todo += 0 if ok else 1
+    else:
+        todo = i1 - i0
+        for i in range(i0, i1):
+            orow[i] = _NAN
+    if todo:
+        for i in range(i0, i1):
+            if orow[i] != orow[i]:
+                _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
+                         fw)
+
+
 def _poly_span(t, orow, i, e, left, coef, s, pw, d, fw):  # type: ignore[no-untyped-def]
     """POLY segment s (left breakpoint ``left``) at t[i:e], wherever those are (EXTEND)."""
     if pw <= 4:
@@ -756,7 +816,7 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
     b0 = s0 + c
     bo = boffs[c]
     if not srt:
-        _samples(c, i0, i1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
         return
     t0 = ext[c, _T0]
     t1 = ext[c, _T1]
@@ -909,7 +969,7 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 
 _HELPERS = ("_find", "_first_ge", "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref",
             "_bez_consts", "_bez_y", "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval",
-            "_map", "_samples", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
+            "_map", "_samples", "_random_run", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1251,6 +1311,7 @@ class _Prep:
         boffs = np.concatenate([[0], np.cumsum(2 * counts + 1)]).astype(np.int64)
         bstart = np.zeros(int(boffs[-1]), dtype=np.int64)
         _State.buckets(breaks, seg_offsets, boffs, bstart)
+        bstart = np.concatenate([bstart, _fast_buckets(bstart, boffs, seg_offsets, kinds, table.knot_values)])
         poly = kinds == _POLY
         pw = 1
         if poly.any():
@@ -1271,6 +1332,27 @@ class _Prep:
         self.skip = np.zeros(0, np.int64)  # (every channel runs in the kernels, easing ones too)
         self.any_run = C > 0
         self.n_channels = C
+
+
+def _fast_buckets(bstart: np.ndarray, boffs: np.ndarray, seg_offsets: np.ndarray, kinds: np.ndarray,
+                  knot_values: Any) -> np.ndarray:
+    """The second half of ``bstart`` (see :func:`_random_run`): per bucket its first segment lo,
+    or -1 - lo unless the bucket holds at most one breakpoint and lo and lo + 1 (within the
+    channel) are polynomial segments without knot values. Vectorised over every bucket."""
+    L = len(bstart)
+    nbk = np.diff(boffs)  # 2 n + 1 per channel
+    chan = np.repeat(np.arange(len(nbk)), nbk)
+    local = np.arange(L) - np.repeat(boffs[:-1], nbk)
+    is_last = local == nbk[chan] - 1  # the closing entry of each channel (never a bucket)
+    nxt = np.where(is_last, bstart, np.roll(bstart, -1))
+    lo = bstart
+    n = np.diff(seg_offsets)[chan]
+    s_lo = seg_offsets[:-1][chan] + lo
+    s_hi = seg_offsets[:-1][chan] + np.minimum(lo + 1, n - 1)
+    kv = np.asarray(knot_values, dtype=np.float64)
+    plain = (kinds == _POLY) & ~np.isfinite(kv) if len(kv) == len(kinds) else kinds == _POLY
+    ok = (nxt <= lo + 1) & plain[s_lo] & plain[s_hi] & ~is_last
+    return np.where(ok, lo, -1 - lo).astype(np.int64)
 
 
 def _prep(table: Any) -> _Prep:
@@ -1434,7 +1516,7 @@ def _pack_scalar(p: _Prep) -> np.ndarray:
     ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw = p.tb
     n, w = coef.shape
     return np.concatenate([np.array([n, w, pw], dtype=np.float64), np.ones(max(pw, 1)), ext[0], breaks,
-                           kinds.astype(np.float64), kv, bstart.astype(np.float64), coef.ravel(),
+                           kinds.astype(np.float64), kv, bstart[:len(bstart) // 2].astype(np.float64), coef.ravel(),
                            np.zeros(2)])
 
 
