@@ -616,6 +616,9 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
     fo = half + bo
     last = n - 1
     todo = 0
+    if ext[c, _FLAGS] < 0.5:  # most buckets not of that kind (Bezier, easing): the general loop
+        _samples(c, i0, i1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        return
     if pw <= 4:
         a0c = d
         f0 = fw[a0c] if a0c < pw else 0.0
@@ -998,6 +1001,7 @@ class _State:
     thread: threading.Thread | None = None
     probed = threading.Event()  # set once the phase after "probing" is known
     done = threading.Event()  # set when loading ended (ready or failed)
+    start_pending = False  # a call asked for the load: start it when its numpy path is done
 
 
 _LOAD_LOCK = threading.Lock()
@@ -1235,8 +1239,13 @@ def stats() -> dict[str, Any]:
 
 
 def note_numpy_seconds(seconds: float) -> None:
-    """``evaluate(fast=None)`` reports the time its numpy path took (see LOAD_SECONDS)."""
+    """``evaluate(fast=None)`` reports the time its numpy path took (see LOAD_SECONDS); the
+    background load a call asked for starts here, once that call is done (so that importing
+    numba does not compete with it for the GIL)."""
     _State.numpy_seconds += seconds
+    if _State.start_pending or _State.numpy_seconds >= LOAD_SECONDS:
+        _State.start_pending = False
+        start()
 
 
 def _want(work: int, required: bool) -> bool:
@@ -1261,6 +1270,9 @@ def _want(work: int, required: bool) -> bool:
     if _State.failed is not None:
         return False
     if work >= LOAD_WORK or _State.numpy_seconds >= LOAD_SECONDS:
+        if work < WAIT_WORK:
+            _State.start_pending = True  # started when this call's numpy path is done
+            return _State.loaded
         start()
         if work >= WAIT_WORK:
             _State.probed.wait(5.0)
@@ -1311,7 +1323,10 @@ class _Prep:
         boffs = np.concatenate([[0], np.cumsum(2 * counts + 1)]).astype(np.int64)
         bstart = np.zeros(int(boffs[-1]), dtype=np.int64)
         _State.buckets(breaks, seg_offsets, boffs, bstart)
-        bstart = np.concatenate([bstart, _fast_buckets(bstart, boffs, seg_offsets, kinds, table.knot_values)])
+        fast = _fast_buckets(bstart, boffs, seg_offsets, kinds, table.knot_values)
+        bstart = np.concatenate([bstart, fast])
+        # per channel: the fraction of its buckets that take _random_run's one-comparison path
+        ext[:, _FLAGS] = np.add.reduceat((fast >= 0).astype(np.float64), boffs[:-1]) / (2 * counts + 1)
         poly = kinds == _POLY
         pw = 1
         if poly.any():
