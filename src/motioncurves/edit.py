@@ -13,7 +13,9 @@
 * :func:`delete_keys`: remove keys; each gap is bridged by one segment whose handles (the facing
   handles of the surviving neighbours) are refitted by least squares to the old curve; returns the
   new curve and the maximum deviation.
-* :func:`move_keys`, :func:`retime` (offset, scale about a pivot, reverse, a time warp),
+* :func:`move_keys`, :func:`scale_keys` (a selection scaled in time about a pivot time and in
+  value about a pivot value, handles with it), :func:`set_keys` (typed times or values for a
+  selection), :func:`duplicate_keys`, :func:`retime` (offset, scale about a pivot, reverse, a time warp),
   :func:`snap_to_frames`, :func:`change_fps`, :func:`to_seconds` / :func:`to_frames`.
 * :func:`bake`: a curve or clip sampled at every frame (or sub-frame) into linear or automatic keys.
 * :func:`set_interpolation`, :func:`set_tangents`: change a selection of keys.
@@ -45,8 +47,9 @@ from .keys import (
 from .piecewise import BEZIER, POLY, solve_bezier_x
 
 __all__ = [
-    "insert_key", "insert_keys", "delete_keys", "move_keys", "retime", "snap_to_frames", "change_fps",
-    "to_seconds", "to_frames", "bake", "set_interpolation", "set_tangents", "select_keys", "Selection",
+    "insert_key", "insert_keys", "delete_keys", "move_keys", "scale_keys", "set_keys", "duplicate_keys",
+    "retime", "snap_to_frames", "change_fps", "to_seconds", "to_frames", "bake", "set_interpolation",
+    "set_tangents", "select_keys", "Selection",
 ]
 
 Selection = Any  # int | Sequence[int] | slice | np.ndarray (bool mask) | None
@@ -542,6 +545,100 @@ def move_keys(curve: Curve, sel: Selection, dt: float = 0.0, dv: float = 0.0) ->
         raise ValueError(f"moving by dt={dt:g} would put key {j + 1} (t={t[j + 1]:g}) at or before key {j} "
                          f"(t={t[j]:g}); keys must stay in order")
     return curve.with_keys(keys)
+
+
+def _check_order(keys: Sequence[Key], what: str) -> None:
+    t = np.array([k.t for k in keys])
+    bad = np.flatnonzero(np.diff(t) <= 0)
+    if len(bad):
+        j = int(bad[0])
+        raise ValueError(f"{what} would put key {j + 1} (t={t[j + 1]:g}) at or before key {j} (t={t[j]:g}); "
+                         "keys must stay in order")
+
+
+def scale_keys(curve: Curve, sel: Selection, *, time_scale: float = 1.0, time_pivot: float = 0.0,
+               value_scale: float = 1.0, value_pivot: float = 0.0) -> Curve:
+    """The selected keys scaled in time about ``time_pivot`` and in value about ``value_pivot``;
+    their handles scale with them.
+
+    Notes
+    -----
+    A selected key moves to ``t s + (p - s p)``, ``v k + (q - k q)`` (s = ``time_scale`` > 0,
+    p = ``time_pivot``, k = ``value_scale``, any finite number: negative mirrors, q =
+    ``value_pivot``; the dual value ``v_in`` too). Its explicit handles become ``(dt s, dv k)``;
+    automatic handles are recomputed by their modes. Easing periods of segments whose two keys
+    are both selected (and of a selected last key) scale by s. With every key selected, the
+    time part is exactly :func:`retime` (``scale=s, pivot=p``: the same arithmetic, explicit
+    linear extrapolation slopes divided by s) and the value part multiplies those slopes by k.
+    Keys may not pass unselected ones (``ValueError``).
+    """
+    for name, x in (("time_scale", time_scale), ("time_pivot", time_pivot), ("value_scale", value_scale),
+                    ("value_pivot", value_pivot)):
+        if not math.isfinite(x):
+            raise ValueError(f"{name} must be a finite number, got {x!r}")
+    if not time_scale > 0:
+        raise ValueError(f"time_scale must be > 0 (keys must stay in order), got {time_scale:g}")
+    idx = select_keys(curve, sel)
+    n = len(curve.keys)
+    mask = np.zeros(n, bool)
+    mask[idx] = True
+    s, k = float(time_scale), float(value_scale)
+    toff, voff = time_pivot - s * time_pivot, value_pivot - k * value_pivot
+
+    def h(x: tuple[float, float] | None) -> tuple[float, float] | None:
+        return None if x is None else (x[0] * s, x[1] * k)
+
+    keys = list(curve.keys)
+    for i in idx:
+        key = keys[i]
+        uniform = i == n - 1 or mask[i + 1]
+        keys[i] = key.replace(t=key.t * s + toff, v=key.v * k + voff,
+                              v_in=None if key.v_in is None else key.v_in * k + voff,
+                              in_handle=h(key.in_handle), out_handle=h(key.out_handle),
+                              period=key.period * s if uniform else key.period)
+    _check_order(keys, f"scaling by {s:g} about t={time_pivot:g}")
+    pre, post = curve.pre, curve.post
+    if mask.all():
+        def slope(e: Extrapolation) -> Extrapolation:
+            return e if e.slope is None else replace(e, slope=e.slope / s * k)
+        pre, post = slope(pre), slope(post)
+    return curve.replace(keys=tuple(keys), pre=pre, post=post)
+
+
+def set_keys(curve: Curve, sel: Selection, *, times: Sequence[float] | np.ndarray | None = None,
+             values: Sequence[float] | np.ndarray | None = None) -> Curve:
+    """The selected keys (in index order) put at the given ``times`` and/or ``values`` (one per
+    selected key): typed numbers. Their handles follow them (they are offsets); a dual-valued
+    key's ``v_in`` moves by as much as its value. Keys must stay in order (``ValueError``)."""
+    idx = select_keys(curve, sel)
+    keys = list(curve.keys)
+    for what, arr in (("times", times), ("values", values)):
+        if arr is None:
+            continue
+        a = np.asarray(arr, dtype=float)
+        if a.shape != (len(idx),):
+            raise ValueError(f"{what}: expected {len(idx)} numbers (one per selected key), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{what} must be finite numbers")
+    for j, i in enumerate(idx):
+        key = keys[i]
+        t = key.t if times is None else float(times[j])
+        v = key.v if values is None else float(values[j])
+        keys[i] = key.replace(t=t, v=v, v_in=None if key.v_in is None else key.v_in + (v - key.v))
+    _check_order(keys, "these times")
+    return curve.with_keys(keys)
+
+
+def duplicate_keys(curve: Curve, sel: Selection, dt: float) -> Curve:
+    """Copies of the selected keys, ``dt`` later (earlier when negative), added to the curve; a copy
+    that lands exactly on an existing key's time replaces that key (as pasting does)."""
+    if not math.isfinite(dt) or dt == 0:
+        raise ValueError(f"dt must be a finite non-zero time, got {dt!r}")
+    idx = select_keys(curve, sel)
+    copies = [curve.keys[i].replace(t=curve.keys[i].t + dt) for i in idx]
+    times = {k.t for k in copies}
+    merged = sorted([k for k in curve.keys if k.t not in times] + copies, key=lambda k: k.t)
+    return curve.with_keys(merged)
 
 
 def _reverse_interp(k: Key) -> tuple[str, str]:

@@ -465,6 +465,132 @@ def op_move(clip: Clip, req: Mapping[str, Any]) -> Result:
     return Result(_replace_channels(clip, changes), "Move keys", select)
 
 
+def _pivot_of(x: Any, name: str, what: str) -> float:
+    """A pivot: one number, or {channel: number} (the normalised view's per-channel pivots)."""
+    if isinstance(x, dict):
+        if name not in x:
+            raise EditError(f"{what}: no pivot for {name}")
+        return _num(x[name], f"{what}[{name}]")
+    return _num(x if x is not None else 0.0, what)
+
+
+def op_scale(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}, "time_scale", "time_pivot", "value_scale", "value_pivot"}:
+    the keys scaled with :func:`motioncurves.edit.scale_keys` (S in the graph and the dope sheet;
+    the time pivot is the playhead, in the clip's time unit; a value pivot may be given per
+    channel)."""
+    edit = edit_module()
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    ts = _num(req.get("time_scale", 1.0), "time_scale")
+    vs = _num(req.get("value_scale", 1.0), "value_scale")
+    tp = _num(req.get("time_pivot", 0.0), "time_pivot")
+    changes = {name: _call_edit(edit.scale_keys, keyed(clip, name), idx, time_scale=ts, time_pivot=tp,
+                                value_scale=vs, value_pivot=_pivot_of(req.get("value_pivot"), name, "value_pivot"))
+               for name, idx in spec.items()}
+    return Result(_replace_channels(clip, changes), "Scale keys", spec)
+
+
+SET_MODES = ("set", "add", "mul", "div")
+
+
+def op_set_keys(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}, "field": "frame" | "value", "mode": "set" | "add" | "mul" |
+    "div", "value"}: a typed number for every selected key (the selection panel), with
+    :func:`motioncurves.edit.set_keys`: ``set`` puts every key at the number, ``add`` adds it to
+    each key's own frame or value, ``mul`` / ``div`` multiply / divide it. Frames are the clip's
+    frames (a clip in seconds: t = frame / fps)."""
+    edit = edit_module()
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    f = _str(req.get("field"), "field", ("frame", "value"))
+    mode = _str(req.get("mode", "set"), "mode", SET_MODES)
+    x = _num(req.get("value"), "value")
+    if mode == "div" and x == 0:
+        raise EditError("cannot divide by 0")
+    per = clip.fps if clip.time_unit == "second" else 1.0
+    changes: dict[str, Any] = {}
+    for name, idx in spec.items():
+        curve = keyed(clip, name)
+        old = np.array([curve.keys[i].t if f == "frame" else curve.keys[i].v for i in idx], dtype=float)
+        y = x / per if f == "frame" and mode in ("set", "add") else x
+        new = {"set": np.full(len(idx), y), "add": old + y, "mul": old * y, "div": old / y}[mode]
+        if not np.all(np.isfinite(new)):
+            raise EditError(f"{name}: the result is not a finite number")
+        kw = {"times": new} if f == "frame" else {"values": new}
+        changes[name] = _call_edit(edit.set_keys, curve, idx, **kw)
+    return Result(_replace_channels(clip, changes), "Set key frames" if f == "frame" else "Set key values", spec)
+
+
+def rotate_handles(curve: Curve, idx: list[int], angle: float, aspect: float) -> Curve:
+    """The handles of keys ``idx`` turned by ``angle`` (radians) about their key, as seen on a
+    screen where a value unit is ``aspect`` times as long as a time unit (R in the graph).
+
+    Notes
+    -----
+    With ``k = aspect`` a handle (dt, dv) is the screen vector (dt, k dv); turned by the angle it
+    is (dt cos a - k dv sin a, dt sin a + k dv cos a), i.e. the handle
+    ``(dt cos a - k dv sin a, (dt sin a + k dv cos a) / k)``. As for a drag, automatic handles
+    become aligned and vector handles free; each handle is then kept pointing its own way in time
+    and inside its segment's monotonicity region (:func:`constrain_handle`).
+    """
+    keys = list(curve.keys)
+    hin, hout = curve.handles
+    n = len(keys)
+    c, sn = math.cos(angle), math.sin(angle)
+
+    def turn(h: Any) -> tuple[float, float]:
+        dt, dv = float(h[0]), float(h[1])
+        return dt * c - aspect * dv * sn, (dt * sn + aspect * dv * c) / aspect
+
+    for i in idx:
+        k = keys[i]
+        modes = list(k.tangent)
+        for j in (0, 1):
+            if modes[j] in SMOOTH_MODES:
+                modes[j] = "aligned"
+            elif modes[j] == "vector":
+                modes[j] = "free"
+        seg_in = (k.t - keys[i - 1].t, float(hout[i - 1, 0])) if i > 0 else (None, 0.0)
+        seg_out = (keys[i + 1].t - k.t, -float(hin[i + 1, 0])) if i + 1 < n else (None, 0.0)
+        new_in = constrain_handle(turn(hin[i]), "in", seg_in[0], seg_in[1], curve.weighted)
+        new_out = constrain_handle(turn(hout[i]), "out", seg_out[0], seg_out[1], curve.weighted)
+        keys[i] = k.replace(tangent=(modes[0], modes[1]), in_handle=new_in, out_handle=new_out)
+    return _with_keys(curve, keys)
+
+
+def op_rotate(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}, "angle": radians, "aspect": value px per time px (sign
+    included)}: the selected keys' handles turned about their keys (:func:`rotate_handles`)."""
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    angle = _num(req.get("angle"), "angle")
+    changes = {}
+    for name, idx in spec.items():
+        a = _pivot_of(req.get("aspect", 1.0), name, "aspect")
+        if a == 0:
+            raise EditError("aspect must not be 0")
+        changes[name] = rotate_handles(keyed(clip, name), idx, angle, a)
+    return Result(_replace_channels(clip, changes), "Rotate handles", spec)
+
+
+def op_duplicate(clip: Clip, req: Mapping[str, Any]) -> Result:
+    """{"channels": {name: [indices]}, "dt": time}: copies of the keys ``dt`` later, with
+    :func:`motioncurves.edit.duplicate_keys` (Shift+D, then moved: one step); the copies are
+    selected."""
+    edit = edit_module()
+    spec = _per_channel(clip, req.get("channels"), "channels")
+    dt = _num(req.get("dt"), "dt")
+    changes: dict[str, Any] = {}
+    select: dict[str, list[int]] = {}
+    origins: dict[str, np.ndarray] = {}
+    for name, idx in spec.items():
+        curve = keyed(clip, name)
+        c = _call_edit(edit.duplicate_keys, curve, idx, dt)
+        times = {curve.keys[i].t + dt for i in idx}
+        changes[name] = c
+        select[name] = [j for j, k in enumerate(c.keys) if k.t in times]
+        origins[name] = origins_by_time(curve, c, times)
+    return Result(_replace_channels(clip, changes), "Duplicate keys", select, origins)
+
+
 def op_handle(clip: Clip, req: Mapping[str, Any]) -> Result:
     """{"channel", "key", "side": "in"|"out", "dt", "dv"}: drag (or type) one handle."""
     name = _str(req.get("channel"), "channel")
@@ -754,7 +880,8 @@ OPS: dict[str, Callable[[Clip, Mapping[str, Any]], Result]] = {
     "move": op_move, "handle": op_handle, "keys": op_keys, "insert": op_insert, "delete": op_delete,
     "interp": op_interp, "tangent": op_tangent, "bake": op_bake, "paste": op_paste, "channel": op_channel,
     "add_channel": op_add_channel, "remove_channel": op_remove_channel, "rename_channel": op_rename_channel,
-    "marker": op_marker,
+    "marker": op_marker, "scale": op_scale, "set_keys": op_set_keys, "rotate": op_rotate,
+    "duplicate": op_duplicate,
 }
 
 

@@ -8,6 +8,7 @@ import { View, RULER_H, MARKER_BAND } from "./view.js";
 import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
 import { Timeline } from "./timeline.js";
+import { Modal } from "./modal.js";
 
 const HIT_KEY = 8, HIT_CURVE = 6;
 // How each edit names keys (as the server's ops.KEY_REFS): the page always sends stable key ids
@@ -42,12 +43,16 @@ export class App {
     this.live = new Set();       // channels being dragged (drawn outside the cached layer)
     this.layerVersion = 1;
     this.timeline = new Timeline(this);
+    this.modal = new Modal(this);
+    this.mouseXY = null;         // the pointer over the graph (canvas coordinates)
+    this.cursorValue = 0;        // the 2-D cursor's value (its frame is the playhead): S's value pivot
+    this.activeView = "graph";   // the view under the pointer: its hotkeys apply
     this.timeline.subscribe((what) => {
       if (what === "playhead") { this.emit("playhead"); this.render(); }
       else if (what === "play") { this.emit("play"); this.render(); }
       else if (what === "range" || what === "markers") { this.savePrefs(); this.touch(); this.emit(what); }
     });
-    this.settings = { snap: true, normalize: false, velocity: false, acceleration: false, report: true };
+    this.settings = { snap: true, normalize: false, velocity: false, acceleration: false, report: true, mayaNav: false };
     this.prefs = { hidden: new Set(), solo: new Set(), locked: new Set(), colors: {}, collapsed: new Set(), filter: "" };
     this.report = null;
     this.box = null;
@@ -505,7 +510,12 @@ export class App {
     c.addEventListener("pointerup", (e) => this.onUp(e));
     c.addEventListener("pointercancel", () => this.cancelGesture());
     c.addEventListener("wheel", (e) => this.onWheel(e), { passive: false });
-    c.addEventListener("contextmenu", (e) => { e.preventDefault(); if (!this.gesture) this.emit("contextmenu", e); });
+    c.addEventListener("contextmenu", (e) => {
+      e.preventDefault();
+      // not after a right click that cancelled a transform or a drag, nor for the 2-D cursor
+      const cancelled = performance.now() - (this.rightCancelAt || -1e9) < 600;
+      if (!this.gesture && !e.shiftKey && !this.modal.active && !cancelled) this.emit("contextmenu", e);
+    });
     c.addEventListener("auxclick", (e) => e.preventDefault());
     c.addEventListener("dblclick", (e) => {
       const [x, y] = this.pos(e, true);
@@ -513,6 +523,26 @@ export class App {
       if (m) this.emit("renamemarker", m);
     });
     window.addEventListener("keydown", (e) => this.onKey(e));
+    // while a modal transform runs the pointer anywhere moves it, a left click confirms and a
+    // right click cancels (captured before the views see them)
+    window.addEventListener("pointermove", (e) => {
+      if (!this.modal.active) return;
+      const r = this.canvasRect();
+      this.modal.move(e.clientX - r.left, e.clientY - r.top, e);
+    }, true);
+    window.addEventListener("pointerdown", (e) => {
+      if (!this.modal.active) return;
+      e.preventDefault(); e.stopPropagation();
+      if (e.button === 2) { this.rightCancelAt = performance.now(); this.modal.cancel(); } else if (e.button === 0) this.modal.confirm();
+    }, true);
+    window.addEventListener("contextmenu", (e) => { if (this.modal.active || this.gesture) e.preventDefault(); }, true);
+    // a right click while the left button drags cancels the drag (chorded buttons give no second
+    // pointerdown: mousedown and the pointer's button state tell)
+    window.addEventListener("mousedown", (e) => {
+      if (e.button === 2 && this.gesture && !this.gesture.modal && !this.gesture.maya) {
+        e.preventDefault(); this.rightCancelAt = performance.now(); this.cancelGesture(); this.emit("status", "Cancelled");
+      }
+    }, true);
     window.addEventListener("keyup", (e) => {
       if (e.code !== "Space") return;
       const tag = (e.target && e.target.tagName) || "";
@@ -539,8 +569,26 @@ export class App {
   onDown(e) {
     this.canvas.focus();
     this.emit("closemenus");
+    if (this.modal.active) return;
     if (this.gesture) { if (e.button === 2) this.cancelGesture(); return; }
     const [x, y] = this.pos(e, true);
+    if (e.button === 2 && e.shiftKey) {
+      // Shift+right click places the 2-D cursor: the playhead there, and S's value pivot
+      e.preventDefault();
+      this.setPlayhead(this.snapFrame(this.view.xf(x)));
+      this.cursorValue = this.view.yv(y);
+      this.render();
+      return;
+    }
+    if (this.settings.mayaNav && e.altKey && (e.button === 1 || e.button === 2 || e.button === 0)) {
+      // Maya's navigation: Alt+middle (or left) drag tracks, Alt+right drag dollies (zooms)
+      e.preventDefault();
+      this.canvas.setPointerCapture(e.pointerId);
+      this.gesture = e.button === 2 ? { type: "zoom", x0: x, y0: y, x, y, view: this.view.snapshot(), maya: true, axis: e.shiftKey }
+        : { type: "pan", x, y, maya: true };
+      this.updateCursor();
+      return;
+    }
     if (e.button === 1 || (e.button === 0 && this.spaceDown)) {
       e.preventDefault();
       if (this.spaceDown) this.spaceUsed = true;
@@ -616,7 +664,11 @@ export class App {
 
   onMove(e) {
     const [x, y] = this.pos(e);
+    this.mouseXY = [x, y];
+    this.activeView = "graph";
+    if (this.modal.active) return;
     const g = this.gesture;
+    if (g && !g.modal && !g.maya && (e.buttons & 2) && g.type !== "pan" && g.type !== "zoom") { this.rightCancelAt = performance.now(); this.cancelGesture(); this.emit("status", "Cancelled"); return; }
     this.emit("cursor", [this.view.xf(x), this.view.yv(y)]);
     if (!g) {
       const hit = y > RULER_H ? this.hitTest(x, y) : null;
@@ -626,7 +678,15 @@ export class App {
       return;
     }
     if (g.type === "pan") { this.view.pan(x - g.x, y - g.y); g.x = x; g.y = y; this.render(); }
-    else if (g.type === "zoom") {
+    else if (g.type === "zoom" && g.maya) {
+      // Alt+right drag: right or up zooms in, both axes together (Shift: the axis dragged along)
+      this.view.restore(g.view);
+      const d = (x - g.x0) - (y - g.y0);
+      let kx = Math.exp(d * 0.006), ky = kx;
+      if (g.axis) { if (Math.abs(x - g.x0) >= Math.abs(y - g.y0)) ky = 1; else kx = 1; }
+      this.view.zoomAt(g.x0, g.y0, kx, ky);
+      this.render();
+    } else if (g.type === "zoom") {
       this.view.restore(g.view);
       this.view.zoomAt(g.x0, g.y0, Math.exp((x - g.x0) * 0.01), Math.exp(-(y - g.y0) * 0.01));
       this.render();
@@ -649,7 +709,7 @@ export class App {
 
   onUp(e) {
     const g = this.gesture;
-    if (!g) return;
+    if (!g || g.modal) return;
     try { this.canvas.releasePointerCapture(e.pointerId); } catch { /* already released */ }
     if (g.type === "keys") { this.endKeyDrag(g); return; }
     if (g.type === "handle") { this.endHandleDrag(g); return; }
@@ -670,11 +730,15 @@ export class App {
 
   updateCursor() { this.canvas.style.cursor = this.spaceDown || (this.gesture && this.gesture.type === "pan") ? "grabbing" : "default"; }
 
+  // the wheel zooms about the pointer: Shift+wheel time only, Ctrl+wheel values only (with
+  // Shift the browser reports the wheel as horizontal: deltaX)
   onWheel(e) {
     e.preventDefault();
+    if (this.modal.active) return;
     const [x, y] = this.pos(e, true);
-    const k = Math.exp(-e.deltaY * (e.deltaMode === 1 ? 0.05 : 0.0015));
-    const kx = e.shiftKey ? 1 : k, ky = e.ctrlKey ? 1 : k;
+    const delta = e.deltaY || e.deltaX;
+    const k = Math.exp(-delta * (e.deltaMode === 1 ? 0.05 : 0.0015));
+    const kx = e.ctrlKey || e.metaKey ? 1 : k, ky = e.shiftKey ? 1 : k;
     this.view.zoomAt(x, y, kx, ky);
     this.render();
   }
@@ -746,15 +810,23 @@ export class App {
     let dx = x - g.x0, dy = y - g.y0;
     if (!g.moved && Math.hypot(dx, dy) < 3) return;
     g.moved = true;
-    if (e.shiftKey) { if (Math.abs(dx) >= Math.abs(dy)) dy = 0; else dx = 0; }
+    if (e.shiftKey || g.timeOnly) { if (Math.abs(dx) >= Math.abs(dy) || g.timeOnly) dy = 0; else dx = 0; }
     let df = dx / this.view.sx;
     if (this.settings.snap !== e.ctrlKey) df = Math.round(g.anchorFrame + df) - g.anchorFrame;
-    let dt = df / this.fpu;
+    const dt = df / this.fpu;
     const gap = (this.settings.snap !== e.ctrlKey ? 1 : 1e-3) / this.fpu;
-    if (dt <= g.lo) dt = Math.min(g.lo + gap, 0);
-    if (dt >= g.hi) dt = Math.max(g.hi - gap, 0);
-    if (dt <= g.lo || dt >= g.hi) dt = 0;
-    const ddisp = -dy / this.view.sy;
+    this.setKeyOffset(g, dt, -dy / this.view.sy, true, gap);
+  }
+
+  // The keys of a key gesture moved by dt (time unit) and ddisp (display value units); with
+  // clamp, dt stops short of the unselected neighbours (a typed number is taken as it is: the
+  // server refuses a move past a neighbour)
+  setKeyOffset(g, dt, ddisp, clamp = true, gap = 1 / this.fpu) {
+    if (clamp) {
+      if (dt <= g.lo) dt = Math.min(g.lo + gap, 0);
+      if (dt >= g.hi) dt = Math.max(g.hi - gap, 0);
+      if (dt <= g.lo || dt >= g.hi) dt = 0;
+    }
     const targets = {};
     for (const [name, c] of Object.entries(g.chans)) {
       const d = this.frozenDisp.get(name) || { scale: 1 };
@@ -789,7 +861,7 @@ export class App {
     const edit = this.gestureEdit(g);
     if (!edit) return;
     g.inflight = true; g.dirty = false;
-    const sent = g.type === "keys" ? JSON.parse(JSON.stringify(g.targets)) : { dt: g.dt, dv: g.dv };
+    const sent = g.type === "keys" ? JSON.parse(JSON.stringify(g.targets)) : g.type === "modal" ? null : { dt: g.dt, dv: g.dv };
     const t0 = performance.now();
     let sentEdit;
     try { sentEdit = this.withIds(edit); } catch { g.inflight = false; return; }
@@ -799,7 +871,8 @@ export class App {
       this.stats.previewMs.push(performance.now() - t0);
       if (this.gesture !== g) return;
       const h = msg.header;
-      if (!h.ok) { this.emit("error", h.error); }
+      if (!h.ok) { if (g.type !== "modal") this.emit("error", h.error); }
+      else if (g.type === "modal") this.modal.previewed(msg);
       else {
         for (const d of h.channels || []) {
           const model = new Channel(d, msg.data, this.tables);
@@ -816,6 +889,7 @@ export class App {
   }
 
   gestureEdit(g) {
+    if (g.type === "modal") return this.modal.edit();
     if (g.type === "keys") {
       if (!g.targets) return null;
       const channels = {};
@@ -987,6 +1061,13 @@ export class App {
     this.commit({ type: "delete", channels: items, refit });
   }
 
+  // a typed number for every selected key: field "frame" | "value", mode set | add | mul | div
+  setKeys(field, mode, value) {
+    const items = this.itemsOrActive();
+    if (!items) { this.emit("status", "Select keys to type their " + field); return null; }
+    return this.commit({ type: "set_keys", channels: items, field, mode, value });
+  }
+
   setInterpolation(interp) {
     const items = this.itemsOrActive();
     if (!items) { this.emit("status", "Select keys to change their interpolation"); return; }
@@ -1106,6 +1187,11 @@ export class App {
     this.emit("settings");
   }
 
+  focusGraph() {
+    if (document.activeElement && document.activeElement.blur) document.activeElement.blur();
+    this.canvas.focus({ preventScroll: true });
+  }
+
   // -- preview range and markers -------------------------------------------------------------
   startRangePick() {
     this.rangePick = true;
@@ -1142,6 +1228,8 @@ export class App {
     const tag = (e.target && e.target.tagName) || "";
     const typing = tag === "INPUT" || tag === "SELECT" || tag === "TEXTAREA";
     const ctrl = e.ctrlKey || e.metaKey;
+    if (this.modal.active && !typing) { this.modal.key(e); return; }
+    if (typing && e.key === "Escape" && e.target.closest && e.target.closest("#help")) { this.emit("escape"); this.focusGraph(); return; }
     if (ctrl && e.key.toLowerCase() === "s") { e.preventDefault(); this.save(); return; }
     if (typing) return;
     if (e.key === "Escape") {
@@ -1168,8 +1256,15 @@ export class App {
     if (e.key === "Tab" && e.shiftKey) { e.preventDefault(); this.toggle("snap"); return; }
     const k = e.key;
     const handled = () => e.preventDefault();
+    // numpad period frames the selection (with NumLock off it arrives as "Delete": by its code)
+    if (e.code === "NumpadDecimal") { handled(); this.frameSelected(); return; }
+    if (this.gesture && !this.gesture.modal && (k === "g" || k === "s" || k === "r" || k === "D")) return;
     if (k === "Home") { handled(); this.frameAll(); }
-    else if (k === "f" || k === "F" || (k === "." && e.location === 3)) { handled(); this.frameSelected(); }
+    else if (k === "f" || k === "F") { handled(); this.frameSelected(); }
+    else if (k === "g" || k === "G") { handled(); this.modal.start("grab", this.activeView); }
+    else if (k === "s" && !e.altKey) { handled(); this.modal.start("scale", this.activeView); }
+    else if (k === "r" && !e.altKey && this.activeView === "graph") { handled(); this.modal.start("rotate", "graph"); }
+    else if (k === "D" && e.shiftKey) { handled(); this.modal.start("dup", this.activeView); }
     else if (k === "a" && !e.altKey) { handled(); this.selectAll(); }
     else if ((k === "a" || k === "å") && e.altKey) { handled(); this.clearSelection(); }
     else if (k === "A" && e.shiftKey) { handled(); this.toggle("acceleration"); }

@@ -93,6 +93,8 @@ export class Renderer {
     this.drawOverlays(ctx);
     this.drawMarkers(ctx);
     this.drawPlayhead(ctx);
+    this.drawCursor(ctx);
+    if (app.modal.active) this.drawModal(ctx, app.modal.g);
     if (app.box) this.drawBox(ctx, app.box);
     this.drawRuler(ctx);
     this.drawGutter(ctx);
@@ -529,6 +531,44 @@ export class Renderer {
       ctx.fillStyle = app.colorOf(ch.name);
       ctx.fillText(text, x + 10, y);
     }
+  }
+
+  // the 2-D cursor: the playhead's frame and the cursor value (S scales values about it)
+  drawCursor(ctx) {
+    const app = this.app, v = app.view;
+    const y = v.vy(app.cursorValue);
+    if (y < RULER_H || y > v.h) return;
+    const x = this.px(v.fx(app.playhead)), yy = this.px(y);
+    ctx.strokeStyle = "rgba(77,141,255,0.9)";
+    ctx.lineWidth = 1;
+    ctx.beginPath(); ctx.moveTo(x - 9, yy); ctx.lineTo(x + 9, yy); ctx.stroke();
+    ctx.beginPath(); ctx.arc(x, yy, 4.5, 0, 2 * Math.PI); ctx.stroke();
+  }
+
+  // a modal transform: a dashed line from its pivot to the pointer, and the constraint's axis
+  drawModal(ctx, g) {
+    const app = this.app, v = app.view;
+    let px = null, py = null;
+    if (g.kind === "scale") { px = v.fx(g.pivotFrame); py = g.pivotY; }
+    else if (g.kind === "rotate") { px = g.cx; py = g.cy; }
+    ctx.save();
+    if (px !== null) {
+      ctx.strokeStyle = "rgba(255,255,255,0.55)";
+      ctx.lineWidth = 1;
+      ctx.setLineDash([4, 4]);
+      ctx.beginPath(); ctx.moveTo(px, py); ctx.lineTo(g.x, g.y); ctx.stroke();
+      ctx.setLineDash([]);
+    }
+    if (g.axis && !g.timeOnly) {
+      const ax = g.axis === "x";
+      ctx.strokeStyle = ax ? "rgba(232,87,90,0.7)" : "rgba(122,199,79,0.7)";
+      ctx.lineWidth = 1;
+      const cx = px ?? g.x0, cy = py ?? g.y0;
+      ctx.beginPath();
+      if (ax) { ctx.moveTo(0, this.px(cy)); ctx.lineTo(v.w, this.px(cy)); } else { ctx.moveTo(this.px(cx), RULER_H); ctx.lineTo(this.px(cx), v.h); }
+      ctx.stroke();
+    }
+    ctx.restore();
   }
 
   drawOverlays(ctx) {

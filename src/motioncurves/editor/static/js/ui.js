@@ -3,6 +3,7 @@
 
 import { formatValue } from "./view.js";
 import { HANDLE_COLORS } from "./render.js";
+import { parseTyped, applyTyped } from "./expr.js";
 
 const $ = (id) => document.getElementById(id);
 const ICON = {
@@ -29,7 +30,8 @@ export const SHORTCUTS = [
   ["View", [
     ["Zoom around the cursor", "Wheel"], ["Zoom time only / values only", "Shift+Wheel / Ctrl+Wheel"],
     ["Pan", "Middle drag / Space+drag"], ["Zoom by dragging", "Ctrl+Middle drag"],
-    ["Frame all", "Home"], ["Frame selected", "F"], ["Normalised view (-1..1)", "N"],
+    ["Maya navigation (option below): pan / zoom", "Alt+middle drag / Alt+right drag"],
+    ["Frame all", "Home"], ["Frame selected", "F / Numpad ."], ["Normalised view (-1..1)", "N"],
     ["Velocity overlay", "Shift+V"], ["Acceleration overlay", "Shift+A"], ["Report shading", "Shift+R"],
     ["Hide selected / unselected channels", "H / Shift+H"], ["Reveal all channels", "Alt+H"],
   ]],
@@ -38,10 +40,19 @@ export const SHORTCUTS = [
     ["Select a curve's keys", "Click the curve"], ["Box select (add, remove)", "Drag (Shift, Alt)"],
     ["Select all", "A / Ctrl+A"], ["Deselect all", "Alt+A / click empty"], ["Invert selection", "Ctrl+I"],
   ]],
+  ["Transform (as Blender)", [
+    ["Move the selected keys", "G"], ["Scale: values about the 2-D cursor, times about the playhead", "S"],
+    ["Rotate the selected keys' handles", "R"], ["Duplicate and move the copies in time", "Shift+D"],
+    ["…time only / value only", "X / Y"], ["…by a typed amount (frames, factor, degrees)", "a number, Backspace"],
+    ["…confirm / cancel", "Enter or click / Esc or right click"],
+    ["Place the 2-D cursor (playhead and value)", "Shift+right click"],
+  ]],
   ["Edit", [
     ["Move keys (snaps to frames)", "Drag"], ["Constrain to one axis", "Shift while dragging"],
     ["Toggle snapping while dragging", "Ctrl while dragging"], ["Snapping on/off", "Shift+Tab"],
-    ["Move a handle", "Drag a handle"], ["Cancel the drag", "Esc / right click"],
+    ["Move a handle", "Drag a handle"], ["Cancel the drag", "Esc / right click (also with the left button held)"],
+    ["Typed values for every selected key (absolute or offset, arithmetic: 1.5+0.25, *2)", "Selection panel"],
+    ["Next / previous field; out of the panel to the graph", "Tab / Shift+Tab"],
     ["Insert a key on a curve (shape kept)", "Ctrl+Click"], ["Insert keys at the playhead", "I"],
     ["Delete keys (the others keep their tangent modes)", "X / Delete"],
     ["Delete keys and refit the neighbours (shape kept)", "Ctrl+X / Ctrl+Delete"], ["Interpolation menu", "T"], ["Tangent mode menu", "V"],
@@ -78,6 +89,27 @@ export class UI {
     app.on((what, arg) => this.onEvent(what, arg));
     window.addEventListener("mousemove", (e) => { this.mouse = [e.clientX, e.clientY]; });
     window.addEventListener("pointerdown", (e) => { if (!e.target.closest || !e.target.closest("#menu")) this.closeMenu(); });
+    // Tab never traps the focus in a text field: it goes to the next (Shift: previous) field of
+    // the panel, and past the panel's last field back to the graph (where the shortcuts work);
+    // Enter and Esc leave a field for the graph too
+    for (const id of ["props", "channels"]) {
+      const host = $(id);
+      host.addEventListener("keydown", (e) => {
+        const t = e.target;
+        if (!(t.tagName === "INPUT" || t.tagName === "SELECT")) return;
+        if (e.key === "Tab") {
+          e.preventDefault();
+          const fields = [...host.querySelectorAll("input:not([disabled]):not([type=color]), select:not([disabled])")];
+          const j = fields.indexOf(t) + (e.shiftKey ? -1 : 1);
+          if (j >= 0 && j < fields.length) { fields[j].focus(); if (fields[j].select) fields[j].select(); }
+          else this.app.focusGraph();
+        } else if ((e.key === "Enter" || e.key === "Escape") && t.tagName === "INPUT") {
+          setTimeout(() => { if (!host.contains(document.activeElement) || document.activeElement === document.body) this.app.focusGraph(); }, 0);
+        }
+      }, true);
+      // a panel left with fields showing old numbers (edits made while one had the focus) is redrawn
+      host.addEventListener("focusout", () => setTimeout(() => { if (!host.contains(document.activeElement)) this.queueProps(); }, 0));
+    }
     window.addEventListener("beforeunload", (e) => {
       if (this.app.state.dirty) { e.preventDefault(); e.returnValue = ""; }
     });
@@ -552,6 +584,7 @@ export class UI {
     const h = el("h3", "", "Selection");
     h.appendChild(el("span", "sub", n ? `${n} key${n === 1 ? "" : "s"} in ${names.length} channel${names.length === 1 ? "" : "s"}` : "nothing"));
     s.appendChild(h);
+    if (n) s.appendChild(this.typedForSelection(items));
     const b = el("div", "buttons");
     const btn = (label, fn, cls = "") => { const x = el("button", cls, label); x.onclick = fn; b.appendChild(x); };
     btn("Insert at playhead", () => app.insertAtPlayhead());
@@ -562,6 +595,55 @@ export class UI {
     btn("Tangents…", (e) => { const r = e.target.getBoundingClientRect(); this.openMenu("tangent", r.left, r.bottom + 2); });
     s.appendChild(b);
     return s;
+  }
+
+  // Frame and value typed for every selected key at once: absolute (every key gets the number) or
+  // as an offset (added to each key's own), with arithmetic; "*2", "/2", "+1" change each key's own
+  typedForSelection(items) {
+    const app = this.app, box = el("div", "typed-all");
+    const common = (get) => {
+      let v = null;
+      for (const [n, idx] of Object.entries(items)) {
+        const ch = app.channel(n);
+        for (const i of idx) { const x = get(ch, i); if (v === null) v = x; else if (v !== x) return null; }
+      }
+      return v;
+    };
+    const mode = el("select");
+    mode.id = "sel-mode";
+    for (const [val, label] of [["set", "absolute"], ["add", "offset"]]) { const o = el("option", "", label); o.value = val; mode.appendChild(o); }
+    mode.value = this.typedMode || "set";
+    mode.title = "Absolute: every selected key gets the number; offset: it is added to each key's own";
+    mode.onchange = () => { this.typedMode = mode.value; };
+    const field = (label, id, value, what) => {
+      const f = el("div", "field");
+      f.appendChild(el("label", "", label));
+      const i = el("input");
+      i.type = "text"; i.id = id; i.spellcheck = false; i.inputMode = "decimal";
+      i.value = value === null ? "" : formatField(value);
+      i.placeholder = value === null ? "mixed" : "";
+      i.dataset.shown = i.value;
+      i.title = "A number or arithmetic (1.5+0.25); *2, /2, +1 change each key's own";
+      const editable = Object.keys(items).every((n) => app.editableVisible(app.channel(n)));
+      i.disabled = !editable;
+      i.onkeydown = (e) => { if (e.key === "Enter") i.blur(); if (e.key === "Escape") { i.value = i.dataset.shown; i.blur(); } };
+      i.onchange = () => {
+        if (i.value === i.dataset.shown || !i.value.trim()) return;
+        let p;
+        try { p = parseTyped(i.value); } catch (err) { this.status(`${label}: ${err.message}`, true); i.value = i.dataset.shown; return; }
+        if (p.mode === "set" && mode.value === "add") p = { mode: "add", value: p.value };
+        app.setKeys(what, p.mode, p.value);
+      };
+      f.appendChild(i);
+      return f;
+    };
+    const head = el("div", "field");
+    head.appendChild(el("label", "", "Typed as"));
+    head.appendChild(mode);
+    box.appendChild(head);
+    box.appendChild(field("Frame", "sel-frame", common((ch, i) => ch.t(i) * app.fpu), "frame"));
+    box.appendChild(field("Value", "sel-value", common((ch, i) => ch.v(i)), "value"));
+    return box;
   }
 
   channelSection(ch) {
@@ -681,8 +763,10 @@ export class UI {
     const i = this.input(value, ro, id);
     i.onchange = () => {
       if (i.value === i.dataset.shown) return;
-      const x = Number(i.value);
-      if (i.value.trim() === "" || !Number.isFinite(x)) { this.status(`${label} needs a number`, true); i.value = formatField(value); return; }
+      // arithmetic is welcome: "1.5+0.25", and "*2", "+0.25", "/2" change the shown value
+      let x;
+      try { x = applyTyped(parseTyped(i.value), value); } catch (err) { this.status(`${label}: ${err.message}`, true); i.value = formatField(value); return; }
+      if (!Number.isFinite(x)) { this.status(`${label} needs a number`, true); i.value = formatField(value); return; }
       fn(x);
     };
     f.appendChild(i);
@@ -764,6 +848,14 @@ export class UI {
   // -- help ----------------------------------------------------------------------------------
   buildHelp() {
     const body = $("help-body");
+    const opt = el("label", "help-option");
+    const cb = el("input");
+    cb.type = "checkbox"; cb.id = "opt-maya";
+    cb.checked = !!this.app.settings.mayaNav;
+    cb.onchange = () => { this.app.settings.mayaNav = cb.checked; this.app.savePrefs(); };
+    opt.appendChild(cb);
+    opt.appendChild(document.createTextNode(" Maya navigation: Alt+middle (or left) drag pans, Alt+right drag zooms (Shift: one axis)"));
+    body.appendChild(opt);
     for (const [section, rows] of SHORTCUTS) {
       body.appendChild(el("h4", "", section));
       for (const [what, keys] of rows) {
@@ -779,7 +871,7 @@ export class UI {
       }
     }
   }
-  toggleHelp() { $("help").hidden = !$("help").hidden; }
+  toggleHelp() { $("opt-maya").checked = !!this.app.settings.mayaNav; $("help").hidden = !$("help").hidden; }
 }
 
 function toggleSet(s, k) { if (s.has(k)) s.delete(k); else s.add(k); }
