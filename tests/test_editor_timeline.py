@@ -126,12 +126,14 @@ def test_frames_are_dropped_never_slowed_and_the_counter_says_so(open_editor: An
     rec = _frames(ed)
     start = ed.js("() => window.mcEditor.timeline.lastStart")
     dropped = ed.js("() => window.mcEditor.timeline.dropped")
-    shown = len(rec)
-    elapsed = (rec[-1, 0] - start["now"]) / 1000
-    steps = np.floor(elapsed * 24 + 1e-9)
-    assert shown < 0.75 * steps, (shown, steps)  # frames were skipped ...
-    assert dropped == steps - (shown - 1)  # ... and counted (the first frame shown is step 0)
-    assert np.all(np.diff(rec[:, 1]) >= 1)  # never a frame shown twice (not slowed)
+    first, last = ed.js("() => window.mcEditor.timeline.range()")
+    steps = np.floor((rec[:, 0] - start["now"]) / 1000 * 24 + 1e-9)
+    n = last - first + 1
+    # every frame shown is the one the clock says (real time, whatever the drawing costs) ...
+    assert np.array_equal(rec[:, 1], first + (start["frame"] - first + steps) % n)
+    # ... so frames were skipped, and counted
+    assert len(rec) <= 0.8 * steps[-1] + 1, (len(rec), steps[-1])
+    assert dropped == steps[-1] - (len(rec) - 1)
     assert dropped > 0 and dropping and "dropped" in counter, counter
 
 

@@ -9,6 +9,7 @@ import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
 import { Timeline } from "./timeline.js";
 import { Modal } from "./modal.js";
+import { NAMES_W as DOPE_NAMES_W } from "./dopesheet.js";
 
 const HIT_KEY = 8, HIT_CURVE = 6;
 // How each edit names keys (as the server's ops.KEY_REFS): the page always sends stable key ids
@@ -43,6 +44,8 @@ export class App {
     this.live = new Set();       // channels being dragged (drawn outside the cached layer)
     this.layerVersion = 1;
     this.timeline = new Timeline(this);
+    this.layout = "graph";
+    this.dope = null;
     this.modal = new Modal(this);
     this.mouseXY = null;         // the pointer over the graph (canvas coordinates)
     this.cursorValue = 0;        // the 2-D cursor's value (its frame is the playhead): S's value pivot
@@ -94,7 +97,7 @@ export class App {
     this.doc = this.fetchDocument();  // while the socket connects
     this.wire.connect();
     this.bindInput();
-    new ResizeObserver(() => { this.renderer.resize(); this.rect = null; this.render(); }).observe(this.canvas.parentElement);
+    new ResizeObserver(() => { this.resizeViews(); this.render(); }).observe(document.getElementById("views"));
     window.addEventListener("resize", () => { this.rect = null; });
     window.addEventListener("scroll", () => { this.rect = null; }, true);
     this.renderer.resize();
@@ -398,6 +401,36 @@ export class App {
   }
   selectionChanged() { this.touch(); this.emit("selection"); }
 
+  // -- views: the graph, the dope sheet, or both (split) -------------------------------------------
+  setLayout(mode) {
+    if (!["graph", "dope", "split"].includes(mode)) return;
+    this.layout = mode;
+    document.getElementById("views").dataset.layout = mode;
+    if (mode === "graph") this.activeView = "graph";
+    if (mode === "dope") this.activeView = "dope";
+    this.resizeViews();
+    this.savePrefs();
+    this.touch();
+    this.emit("layout", mode);
+  }
+  get graphShown() { return this.layout !== "dope"; }
+  // the graph's share of the height in the split layout (percent)
+  setSplit(pct, save = true) {
+    this.split = Math.min(85, Math.max(15, pct));
+    document.getElementById("views").style.setProperty("--split", `${this.split}%`);
+    this.resizeViews();
+    if (save) this.savePrefs();
+    this.render();
+  }
+  readOnlyReason(ch) { return readOnlyReason(ch); }
+  resizeViews() {
+    this.renderer.resize();
+    if (this.dope) this.dope.resize();
+    // with the graph hidden its width follows the dope sheet's (they share the time axis)
+    if (!this.graphShown && this.dope) this.view.w = this.dope.w;
+    this.rect = null;
+  }
+
   // -- rendering ---------------------------------------------------------------------------------
   touch() { this.layerVersion++; this.render(); }
   render() {
@@ -405,7 +438,8 @@ export class App {
     this._raf = requestAnimationFrame((ts) => {
       this._raf = 0;
       const t0 = performance.now();
-      this.renderer.draw();
+      if (this.graphShown) this.renderer.draw();
+      if (this.dope && this.layout !== "graph") this.dope.draw();
       if (this.gesture && this.gesture.measure) this.stats.frameTimes.push({ ts, ms: performance.now() - t0 });
       this.stats.frames++;
       this.emit("frame");
@@ -442,7 +476,9 @@ export class App {
       }
     }
     if (!Number.isFinite(f0)) { f0 = 0; f1 = 100; v0 = -1; v1 = 1; }
-    this.view.fit(f0, f1, v0, v1);
+    // the dope sheet's names cover its left: frame the keys right of them when it is shown
+    const left = this.layout === "graph" ? undefined : DOPE_NAMES_W + 24;
+    this.view.fit(f0, f1, v0, v1, left);
     this.touch();
   }
 
@@ -1239,6 +1275,13 @@ export class App {
       this.emit("escape");
       return;
     }
+    if (ctrl && e.key === "Tab") {
+      // Ctrl+Tab: the graph <-> the dope sheet (as Blender); from the split, the graph alone
+      e.preventDefault();
+      this.setLayout(this.layout === "graph" ? "dope" : "graph");
+      this.emit("status", this.layout === "dope" ? "Dope sheet" : "Graph editor");
+      return;
+    }
     if (ctrl && e.key.toLowerCase() === "z") { e.preventDefault(); if (e.shiftKey) this.redo(); else this.undo(); return; }
     if (ctrl && e.key.toLowerCase() === "y") { e.preventDefault(); this.redo(); return; }
     if (ctrl && e.key.toLowerCase() === "c") { e.preventDefault(); this.copy(); return; }
@@ -1260,6 +1303,7 @@ export class App {
     if (e.code === "NumpadDecimal") { handled(); this.frameSelected(); return; }
     if (this.gesture && !this.gesture.modal && (k === "g" || k === "s" || k === "r" || k === "D")) return;
     if (k === "Home") { handled(); this.frameAll(); }
+    else if ((k === "r" || k === "R") && !e.shiftKey && this.activeView === "dope") { handled(); this.emit("status", "R turns handles: it works in the graph"); }
     else if (k === "f" || k === "F") { handled(); this.frameSelected(); }
     else if (k === "g" || k === "G") { handled(); this.modal.start("grab", this.activeView); }
     else if (k === "s" && !e.altKey) { handled(); this.modal.start("scale", this.activeView); }
@@ -1326,11 +1370,20 @@ export class App {
       this.prefs.colors = p.colors || {};
       if (Array.isArray(p.preview) && p.preview.length === 2 && p.preview.every(Number.isFinite)) this.timeline.preview = p.preview.slice();
       Object.assign(this.settings, p.settings || {});
+      if (Number.isFinite(p.split)) this.setSplit(p.split, false);
+      if (["graph", "dope", "split"].includes(p.layout) && p.layout !== this.layout) {
+        this.layout = p.layout;
+        document.getElementById("views").dataset.layout = p.layout;
+        this.activeView = p.layout === "dope" ? "dope" : "graph";
+        this.resizeViews();
+        this.emit("layout", p.layout);
+      }
     } catch { /* private mode */ }
   }
   savePrefs() {
     try {
-      const p = { colors: this.prefs.colors, settings: this.settings, preview: this.timeline.preview };
+      const p = { colors: this.prefs.colors, settings: this.settings, preview: this.timeline.preview,
+        layout: this.layout, split: this.split };
       for (const k of ["hidden", "solo", "locked", "collapsed"]) p[k] = [...this.prefs[k]];
       localStorage.setItem(this.prefsKey(), JSON.stringify(p));
     } catch { /* private mode */ }

@@ -4,11 +4,13 @@
 
 import { App } from "./editor.js";
 import { UI } from "./ui.js";
+import { DopeSheet } from "./dopesheet.js";
 import { takeToken } from "./wire.js";
 
 const token = takeToken();
 
 const app = new App(document.getElementById("canvas"), token);
+const dope = new DopeSheet(app, document.getElementById("dope-canvas"));
 const ui = new UI(app);
 app.start();
 
@@ -17,6 +19,10 @@ window.mcEditor = {
   app,
   ui,
   timeline: app.timeline,
+  dope,
+  dopeKeyPos: (name, i) => dope.keyPos(name, i),
+  dopeRowPos: (label, frame) => dope.rowPos(label, frame),
+  setLayout: (mode) => app.setLayout(mode),
   get ready() { return app.ready; },
   get openTime() { return app.openTime; },
   channels: () => app.order.slice(),

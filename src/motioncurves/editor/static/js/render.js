@@ -39,6 +39,7 @@ export class Renderer {
 
   resize() {
     const r = this.canvas.parentElement.getBoundingClientRect();
+    if (r.width < 2 || r.height < 2) return false;  // hidden (the dope sheet alone): keep the size
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(Math.floor(r.width), 10), h = Math.max(Math.floor(r.height), 10);
     if (w === this.app.view.w && h === this.app.view.h && dpr === this.dpr && this.canvas.width) return false;
@@ -653,8 +654,9 @@ export class Renderer {
     ctx.beginPath(); ctx.arc(x, y, 7, 0, 2 * Math.PI); ctx.stroke();
   }
 
-  drawRuler(ctx) {
-    const app = this.app, v = app.view;
+  // the time ruler (v: the graph's view, or another view's axis with the same frames: the dope sheet)
+  drawRuler(ctx, v = this.app.view) {
+    const app = this.app;
     ctx.fillStyle = C.ruler;
     ctx.fillRect(0, 0, v.w, RULER_H);
     const r = app.keyRange();

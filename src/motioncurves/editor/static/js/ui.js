@@ -125,6 +125,7 @@ export class UI {
       case "play": this.updateCounter(); break;
       case "range": this.updateCounter(); break;
       case "renamemarker": this.promptRenameMarker(arg); break;
+      case "layout": this.updateLayout(); break;
       case "drag": this.queueLiveValues(); break;
       case "cursor": this.cursor = arg; this.throttled("cursor", () => {
         $("status-cursor").textContent = `frame ${this.cursor[0].toFixed(1)}  value ${formatValue(this.cursor[1])}`;
@@ -141,7 +142,7 @@ export class UI {
       case "diskconflict": this.diskConflict(arg); break;
       case "settings": this.updateToggles(); break;
       case "report": this.queueProps(); break;
-      case "ready": this.status(`Opened ${app.state.file}`); this.updateToggles(); this.updateCounter(); break;
+      case "ready": this.status(`Opened ${app.state.file}`); this.updateToggles(); this.updateCounter(); this.updateLayout(); break;
       default: break;
     }
   }
@@ -171,6 +172,16 @@ export class UI {
       this.renderChannels();
     });
     $("btn-add-channel").onclick = () => this.promptAddChannel();
+    for (const b of document.querySelectorAll(".layout button.seg")) b.onclick = () => app.setLayout(b.dataset.layout);
+    // the split's divider: drag to share the height
+    $("splitter").addEventListener("pointerdown", (e) => {
+      const sp = $("splitter"), host = $("views");
+      sp.setPointerCapture(e.pointerId);
+      const move = (ev) => { const r = host.getBoundingClientRect(); app.setSplit(((ev.clientY - r.top) / r.height) * 100, false); };
+      const up = () => { sp.removeEventListener("pointermove", move); sp.removeEventListener("pointerup", up); app.savePrefs(); };
+      sp.addEventListener("pointermove", move);
+      sp.addEventListener("pointerup", up);
+    });
     const tl = app.timeline;
     $("btn-play").onclick = () => tl.toggle();
     $("btn-play-back").onclick = () => tl.shuttle(-1);
@@ -208,6 +219,10 @@ export class UI {
     rate.classList.toggle("dropping", dropping);
     rate.textContent = `▶${speed} ${shown === null ? app.timeLabel() : `${shown.toFixed(1)} fps`}${tl.dropped ? ` · ${tl.dropped} dropped` : ""}`;
     rate.title = dropping ? `Drawing cannot keep up with ${app.timeLabel()}: frames are skipped to stay in real time` : "Playing in real time";
+  }
+
+  updateLayout() {
+    for (const b of document.querySelectorAll(".layout button.seg")) b.classList.toggle("on", b.dataset.layout === this.app.layout);
   }
 
   promptRenameMarker(m) {
