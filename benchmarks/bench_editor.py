@@ -1,18 +1,27 @@
-"""Curve editor benchmark: how fast a big clip opens and how smoothly a key drag redraws.
+"""Curve editor benchmark: how fast a big clip opens, pans, zooms, drags and plays, in headless
+Chromium with software rendering, side by side with another version of the editor.
 
 Drives the real thing: ``motioncurves edit FILE --no-browser`` as a subprocess (the command a user
-runs), headless Chromium through Playwright on the printed URL, and a mouse drag of a key.
+runs), headless Chromium through Playwright on the printed URL, and input events dispatched in the
+page at every animation frame (as a mouse held down and moving, or a wheel, delivers them).
 
-    python -m benchmarks.bench_editor [--channels 100] [--keys 1000] [--drag-seconds 3] [--json]
+    python -m benchmarks.bench_editor [--channels 100] [--keys 1000] [--seconds 2]
+                                      [--against PATH_TO_OTHER_SRC] [--json]
 
-Reports
+``--against`` names the ``src`` folder of another version (for example the previous release,
+``git archive <commit> | tar -x -C /tmp/prev`` then ``--against /tmp/prev/src``): both are run in
+this process, in turn, on the same clip and browser, and each figure is printed beside the
+other's (the machine is shared and noisy: only same-run comparisons mean anything).
 
-* open time: from starting the command to the first complete frame of the editor with every
-  channel drawn, split into the server's start-up (until the URL is printed) and the page (until
-  the first frame); the browser's own launch is excluded (it is already running for a user);
-* drag: frames redrawn per second while a key of a 1,000-key channel is dragged (the page redraws
-  on every animation frame that has a change), the time one redraw takes, and the server's
-  preview round trip (recomputing the channel, automatic tangents included).
+Figures (frames per second are draws of the page per second of real time; a draw happens on an
+animation frame that has a change):
+
+* open: from starting the command to the first complete frame (server start-up + page);
+* pan / zoom at device scale factor 1 and 2, with the whole clip in view ("all") and zoomed to
+  100 frames ("100 frames"): a middle-button drag, and the wheel zooming in and out;
+* drag: redraws per second while a key of a 1,000-key channel is dragged;
+* playback: frames shown per second while playing (Space) at the clip's 24 fps... and with the
+  3-D view when the page has one (a version without playback reports nothing).
 
 Needs Playwright and /usr/bin/chromium (``apt-get install chromium``); nothing leaves 127.0.0.1.
 """
@@ -35,6 +44,8 @@ from typing import Any
 CHROMIUM = "/usr/bin/chromium"
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--disable-background-networking",
         "--disable-component-update", "--disable-sync"]
+VIEWPORT = {"width": 1600, "height": 900}
+HERE = Path(__file__).resolve().parents[1] / "src"
 
 
 def make_clip(path: Path, channels: int, keys: int, seed: int = 7) -> None:
@@ -50,7 +61,7 @@ def make_clip(path: Path, channels: int, keys: int, seed: int = 7) -> None:
     path.write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": chans}))
 
 
-def _wait(page: Any, expr: str, timeout: float = 60.0) -> None:
+def _wait(page: Any, expr: str, timeout: float = 90.0) -> None:
     deadline = time.monotonic() + timeout
     while not page.evaluate(expr):
         if time.monotonic() > deadline:
@@ -58,64 +69,106 @@ def _wait(page: Any, expr: str, timeout: float = 60.0) -> None:
         time.sleep(0.005)
 
 
-def run(channels: int = 100, keys: int = 1000, drag_seconds: float = 3.0) -> dict[str, Any]:
-    from playwright.sync_api import sync_playwright
+class Session:
+    """One ``motioncurves edit`` process of a version (its ``src``) and one page on it."""
 
-    if not os.path.exists(CHROMIUM):
-        raise SystemExit(f"needs Chromium at {CHROMIUM} (apt-get install chromium)")
-    tmp = Path(tempfile.mkdtemp(prefix="mc-bench-editor-"))
-    clip = tmp / "big.json"
-    make_clip(clip, channels, keys)
-    env = dict(os.environ)
-    src = Path(__file__).resolve().parents[1] / "src"
-    if src.is_dir():
+    def __init__(self, browser: Any, src: Path, clip: Path, dpr: float) -> None:
+        env = dict(os.environ)
         env["PYTHONPATH"] = str(src) + os.pathsep + env.get("PYTHONPATH", "")
-    out: dict[str, Any] = {"channels": channels, "keys_per_channel": keys, "file_bytes": clip.stat().st_size}
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-        page = browser.new_page(viewport={"width": 1600, "height": 900})
+        self.page = browser.new_page(viewport=VIEWPORT, device_scale_factor=dpr)
         t0 = time.perf_counter()
-        proc = subprocess.Popen([sys.executable, "-m", "motioncurves", "edit", str(clip), "--no-browser"],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-        try:
-            assert proc.stdout is not None
-            url = proc.stdout.readline().strip()
-            if not url.startswith("http://127.0.0.1:"):
-                raise SystemExit(f"the editor did not start: {url!r} {proc.stderr.read() if proc.stderr else ''}")
-            t_url = time.perf_counter()
-            page.goto(url)
-            _wait(page, "() => !!(window.mcEditor && window.mcEditor.ready)")
-            t_ready = time.perf_counter()
-            out["open_s"] = t_ready - t0
-            out["server_start_s"] = t_url - t0
-            out["page_s"] = t_ready - t_url
-            out["drawn_channels"] = len(page.evaluate("() => window.mcEditor.channels()"))
+        self.proc = subprocess.Popen([sys.executable, "-m", "motioncurves", "edit", str(clip), "--no-browser"],
+                                     stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        assert self.proc.stdout is not None
+        url = self.proc.stdout.readline().strip()
+        if not url.startswith("http://127.0.0.1:"):
+            self.close()
+            raise SystemExit(f"the editor did not start: {url!r}")
+        t_url = time.perf_counter()
+        self.page.goto(url)
+        _wait(self.page, "() => !!(window.mcEditor && window.mcEditor.ready)")
+        t_ready = time.perf_counter()
+        self.open = {"open_s": t_ready - t0, "server_start_s": t_url - t0, "page_s": t_ready - t_url}
+        self.js("() => window.mcEditor.idle()")
 
-            # a key in the middle of the middle channel, zoomed so the neighbourhood is visible
-            name = f"object{channels // 20:02d}.channel{(channels // 2) % 10}"
-            mid = keys // 2
-            page.evaluate("([n, i]) => { const a = window.mcEditor.app; a.selectKey(n, i, 'set'); }", [name, mid])
-            page.evaluate("() => window.mcEditor.idle()")
-            out["frame_all"] = _drag(page, name, mid, drag_seconds)
-            page.keyboard.press("Home")
-            # zoomed in on the key (the usual editing view): fewer segments on screen
-            page.keyboard.press("f")
-            page.evaluate("() => { const v = window.mcEditor.app.view; v.zoomAt(v.w / 2, v.h / 2, 0.05, 0.5); "
-                          "window.mcEditor.app.touch(); }")
-            page.evaluate("() => window.mcEditor.idle()")
-            out["zoomed"] = _drag(page, name, mid, drag_seconds)
+    def js(self, expr: str, arg: Any = None) -> Any:
+        return self.page.evaluate(expr, arg)
+
+    def close(self) -> None:
+        try:
+            self.page.close()
         finally:
-            proc.terminate()
+            self.proc.terminate()
             try:
-                proc.wait(10)
+                self.proc.wait(10)
             except subprocess.TimeoutExpired:
-                proc.kill()
-            browser.close()
+                self.proc.kill()
+
+
+# Counts the page's draws (whatever version: the renderer's draw is wrapped) while input events
+# are dispatched at every animation frame for `seconds`.
+_PUMP = """async ([kind, seconds]) => {
+  const app = window.mcEditor.app, r = app.renderer, c = document.getElementById("canvas");
+  const draws = [];
+  const draw = r.draw.bind(r);
+  r.draw = () => { const t0 = performance.now(); draw(); draws.push([t0, performance.now() - t0]); };
+  const box = c.getBoundingClientRect();
+  const x0 = box.left + box.width / 2, y0 = box.top + box.height / 2;
+  const ev = (type, x, y, extra) => c.dispatchEvent(new PointerEvent(type, { clientX: x, clientY: y, pointerId: 1,
+    bubbles: true, isPrimary: true, pointerType: "mouse", ...extra }));
+  if (kind === "pan") ev("pointerdown", x0, y0, { button: 1, buttons: 4 });
+  await new Promise((resolve) => {
+    const t0 = performance.now();
+    let k = 0;
+    const step = () => {
+      const t = (performance.now() - t0) / 1000;
+      if (t > seconds) { resolve(); return; }
+      k++;
+      if (kind === "pan") ev("pointermove", x0 + 120 * Math.sin(t * 4), y0 + 60 * Math.sin(t * 2.7), { buttons: 4 });
+      else c.dispatchEvent(new WheelEvent("wheel", { clientX: x0 + 40 * Math.sin(t * 3), clientY: y0,
+        deltaY: (Math.floor(k / 12) % 2 ? 40 : -40), bubbles: true, cancelable: true }));
+      requestAnimationFrame(step);
+    };
+    requestAnimationFrame(step);
+  });
+  if (kind === "pan") ev("pointerup", x0, y0, { button: 1, buttons: 0 });
+  r.draw = draw;
+  return draws;
+}"""
+
+
+def _rate(draws: list[list[float]]) -> dict[str, Any]:
+    ts = [d[0] for d in draws]
+    ms = sorted(d[1] for d in draws)
+    span = (ts[-1] - ts[0]) / 1000 if len(ts) > 1 else float("nan")
+    return {"fps": (len(ts) - 1) / span if len(ts) > 1 else 0.0, "frames": len(ts),
+            "draw_ms_median": statistics.median(ms) if ms else None,
+            "draw_ms_p95": ms[int(0.95 * (len(ms) - 1))] if ms else None}
+
+
+def _views(s: Session) -> dict[str, dict[str, float]]:
+    """The two views measured: every key in view, and 100 frames wide (values as framed)."""
+    s.js("() => { window.mcEditor.app.frameAll(); }")
+    s.js("() => window.mcEditor.idle()")
+    whole = s.js("() => window.mcEditor.view()")
+    w = s.js("() => window.mcEditor.app.view.w")
+    mid = s.js("() => { const r = window.mcEditor.app.keyRange(); return (r[0] + r[1]) / 2; }")
+    sx = w / 100
+    return {"all": whole, "100 frames": {**whole, "sx": sx, "fx0": mid - 50 - 82 / sx}}
+
+
+def navigate(s: Session, seconds: float) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for label, view in _views(s).items():
+        for kind in ("pan", "zoom"):
+            s.js("(v) => window.mcEditor.setView(v)", view)
+            s.js("() => window.mcEditor.idle()")
+            out[f"{kind}, {label}"] = _rate(s.js(_PUMP, [kind, seconds]))
+    s.js("(v) => window.mcEditor.setView(v)", _views(s)["all"])
     return out
 
 
-_PUMP = """async ([x0, y0, seconds]) => {
-  // pointer moves at every animation frame, as a mouse held down and moving delivers them
+_DRAG = """async ([x0, y0, seconds]) => {
   const c = document.getElementById("canvas");
   return await new Promise((resolve) => {
     const t0 = performance.now();
@@ -134,64 +187,156 @@ _PUMP = """async ([x0, y0, seconds]) => {
 }"""
 
 
-def _drag(page: Any, name: str, i: int, seconds: float) -> dict[str, Any]:
-    """Press the mouse on key ``i`` of ``name``, move it for ``seconds`` (a pointer move per
-    animation frame, from inside the page: Playwright's own mouse moves wait a frame or more
-    each), release it; the figures come from the page's own frame log."""
-    pos = page.evaluate("([n, i]) => window.mcEditor.keyPos(n, i)", [name, i])
-    x, y = round(pos["x"]), round(pos["y"])
-    page.mouse.move(x, y)
-    page.mouse.down()
-    page.evaluate("() => window.mcEditor.resetStats()")
-    t0 = time.perf_counter()
-    moves = page.evaluate(_PUMP, [x, y, seconds])
-    elapsed = time.perf_counter() - t0
-    stats = page.evaluate("() => window.mcEditor.stats()")
-    page.mouse.up()
-    page.evaluate("() => window.mcEditor.idle()")
-    page.keyboard.press("Control+z")
-    page.evaluate("() => window.mcEditor.idle()")
-    frames = stats["frameTimes"]
-    draw = sorted(f["ms"] for f in frames)
-    ts = [f["ts"] for f in frames]
-    span = (ts[-1] - ts[0]) / 1000 if len(ts) > 1 else elapsed
-    gaps = sorted(b - a for a, b in zip(ts, ts[1:], strict=False))
-    prev = stats["previewMs"]
-    return {
-        "pointer_moves": moves, "seconds": elapsed, "frames": len(frames),
-        "fps": (len(frames) - 1) / span if len(frames) > 1 else 0.0,
-        "frame_interval_ms_p95": gaps[int(0.95 * (len(gaps) - 1))] if gaps else None,
-        "draw_ms_median": statistics.median(draw) if draw else None,
-        "draw_ms_p95": draw[int(0.95 * (len(draw) - 1))] if draw else None,
-        "previews": stats["previews"],
-        "preview_ms_median": statistics.median(prev) if prev else None,
-        "previews_per_s": stats["previews"] / elapsed,
-    }
+def drag(s: Session, channels: int, keys: int, seconds: float) -> dict[str, Any]:
+    """Redraws per second while a key of a 1,000-key channel is dragged (whole clip in view, and
+    zoomed on the key)."""
+    page = s.page
+    name = f"object{channels // 20:02d}.channel{(channels // 2) % 10}"
+    mid = keys // 2
+    s.js("([n, i]) => { const a = window.mcEditor.app; a.selectKey(n, i, 'set'); }", [name, mid])
+    s.js("() => window.mcEditor.idle()")
+    out = {}
+    for label in ("drag, all", "drag, zoomed"):
+        if label == "drag, zoomed":
+            page.keyboard.press("f")
+            s.js("() => { const v = window.mcEditor.app.view; v.zoomAt(v.w / 2, v.h / 2, 0.05, 0.5); "
+                 "window.mcEditor.app.touch(); }")
+            s.js("() => window.mcEditor.idle()")
+        pos = s.js("([n, i]) => window.mcEditor.keyPos(n, i)", [name, mid])
+        x, y = round(pos["x"]), round(pos["y"])
+        page.mouse.move(x, y)
+        page.mouse.down()
+        s.js("() => window.mcEditor.resetStats()")
+        t0 = time.perf_counter()
+        s.js(_DRAG, [x, y, seconds])
+        elapsed = time.perf_counter() - t0
+        stats = s.js("() => window.mcEditor.stats()")
+        page.mouse.up()
+        s.js("() => window.mcEditor.idle()")
+        page.keyboard.press("Control+z")
+        s.js("() => window.mcEditor.idle()")
+        frames = stats["frameTimes"]
+        ts = [f["ts"] for f in frames]
+        span = (ts[-1] - ts[0]) / 1000 if len(ts) > 1 else elapsed
+        prev = stats["previewMs"]
+        out[label] = {"fps": (len(ts) - 1) / span if len(ts) > 1 else 0.0,
+                      "draw_ms_median": statistics.median(f["ms"] for f in frames) if frames else None,
+                      "preview_ms_median": statistics.median(prev) if prev else None,
+                      "previews_per_s": stats["previews"] / elapsed}
+    return out
+
+
+_PLAY = """async ([seconds]) => {
+  const tl = window.mcEditor.timeline;
+  const shown = [];
+  const off = tl.subscribe((ev) => { if (ev === "playhead" && tl.playing) shown.push(performance.now()); });
+  tl.play(1);
+  await new Promise((r) => setTimeout(r, seconds * 1000));
+  tl.stop();
+  off();
+  const span = (shown[shown.length - 1] - shown[0]) / 1000;
+  return { fps: (shown.length - 1) / span, dropped: tl.dropped, shown: shown.length };
+}"""
+
+
+def playback(s: Session, seconds: float) -> dict[str, Any]:
+    """Frames shown per second while playing 100 channels at the clip's fps, with the channel
+    list's values, the graph and (when the page has one) the 3-D view."""
+    if not s.js("() => !!window.mcEditor.timeline"):
+        return {}
+    s.js("() => window.mcEditor.app.frameAll()")
+    s.js("() => window.mcEditor.idle()")
+    out = {"play": s.js(_PLAY, [seconds])}
+    has3d = s.js("() => !!(window.mcEditor.preview && window.mcEditor.preview.setShown)")
+    if has3d:
+        for shown in (True, False):
+            s.js("(b) => window.mcEditor.preview.setShown(b)", shown)
+            s.js("() => window.mcEditor.idle()")
+            out["play, 3-D view " + ("on" if shown else "off")] = s.js(_PLAY, [seconds])
+    return out
+
+
+def run_version(browser: Any, src: Path, clip: Path, channels: int, keys: int, seconds: float) -> dict[str, Any]:
+    out: dict[str, Any] = {"src": str(src)}
+    opens = []
+    for dpr in (1, 2):
+        s = Session(browser, src, clip, dpr)
+        try:
+            opens.append(s.open)
+            for k, v in navigate(s, seconds).items():
+                out[f"{k}, DSF {dpr}"] = v
+            if dpr == 1:
+                out.update(drag(s, channels, keys, seconds))
+                s.js("() => window.mcEditor.app.frameAll()")
+                out.update(playback(s, seconds))
+        finally:
+            s.close()
+    out["open"] = min(opens, key=lambda o: o["open_s"])
+    out["opens_s"] = [o["open_s"] for o in opens]
+    return out
+
+
+def run(channels: int = 100, keys: int = 1000, seconds: float = 2.0, against: Path | None = None) -> dict[str, Any]:
+    from playwright.sync_api import sync_playwright
+
+    if not os.path.exists(CHROMIUM):
+        raise SystemExit(f"needs Chromium at {CHROMIUM} (apt-get install chromium)")
+    tmp = Path(tempfile.mkdtemp(prefix="mc-bench-editor-"))
+    clip = tmp / "big.json"
+    make_clip(clip, channels, keys)
+    out: dict[str, Any] = {"channels": channels, "keys_per_channel": keys, "file_bytes": clip.stat().st_size,
+                           "loadavg_before": os.getloadavg()}
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+        try:
+            out["this"] = run_version(browser, HERE, clip, channels, keys, seconds)
+            if against is not None:
+                out["other"] = run_version(browser, against, clip, channels, keys, seconds)
+        finally:
+            browser.close()
+    out["loadavg_after"] = os.getloadavg()
+    return out
+
+
+def _fmt(x: Any, unit: str = "") -> str:
+    return "—" if x is None or (isinstance(x, float) and not math.isfinite(x)) else f"{x:.1f}{unit}"
+
+
+def report(r: dict[str, Any]) -> str:
+    this, other = r["this"], r.get("other")
+    lines = [f"curve editor, {r['channels']} channels x {r['keys_per_channel']} keys "
+             f"({r['file_bytes'] / 1e6:.1f} MB), headless Chromium, software rendering; load average "
+             f"{r['loadavg_before'][0]:.1f} before, {r['loadavg_after'][0]:.1f} after"]
+    head = f"  {'':34} {'this':>10}" + (f" {'other':>10} {'ratio':>7}" if other else "")
+    lines.append(head)
+
+    def row(label: str, a: Any, b: Any, unit: str, better_low: bool = False) -> None:
+        s = f"  {label:34} {_fmt(a, unit):>10}"
+        if other:
+            ratio = (b / a if better_low else a / b) if a and b else None
+            s += f" {_fmt(b, unit):>10} {('—' if ratio is None else f'{ratio:.2f}x'):>7}"
+        lines.append(s)
+
+    o = other or {}
+    row("open, command to first frame", this["open"]["open_s"], o.get("open", {}).get("open_s"), " s", True)
+    row("  server start-up", this["open"]["server_start_s"], o.get("open", {}).get("server_start_s"), " s", True)
+    row("  page", this["open"]["page_s"], o.get("open", {}).get("page_s"), " s", True)
+    keys = [k for k in this if isinstance(this[k], dict) and "fps" in this[k]]
+    for k in keys:
+        row(f"{k} (frames/s)", this[k]["fps"], o.get(k, {}).get("fps") if k in o else None, "")
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_editor", description=__doc__.split("\n")[0])
     ap.add_argument("--channels", type=int, default=100)
     ap.add_argument("--keys", type=int, default=1000)
-    ap.add_argument("--drag-seconds", type=float, default=3.0)
+    ap.add_argument("--seconds", type=float, default=2.0, help="how long each gesture is measured")
+    ap.add_argument("--against", type=Path, help="the src folder of another version, run side by side")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     a = ap.parse_args(argv)
-    r = run(a.channels, a.keys, a.drag_seconds)
-    if a.json:
-        print(json.dumps(r, indent=1))
-        return 0
-    print(f"curve editor, {r['channels']} channels x {r['keys_per_channel']} keys "
-          f"({r['file_bytes'] / 1e6:.1f} MB file), headless Chromium")
-    print(f"  open: {r['open_s']:.2f} s from the command to the first frame "
-          f"(server start-up {r['server_start_s']:.2f} s, page {r['page_s']:.2f} s; "
-          f"{r['drawn_channels']} channels drawn)")
-    for label in ("frame_all", "zoomed"):
-        d = r[label]
-        view = "whole clip in view" if label == "frame_all" else "zoomed on the key"
-        print(f"  drag ({view}): {d['fps']:.1f} frames/s redrawn (p95 frame interval "
-              f"{d['frame_interval_ms_p95']:.0f} ms), draw {d['draw_ms_median']:.1f} ms median "
-              f"({d['draw_ms_p95']:.1f} ms p95); server previews {d['previews_per_s']:.1f}/s, "
-              f"round trip {d['preview_ms_median']:.0f} ms median")
+    r = run(a.channels, a.keys, a.seconds, a.against)
+    print(json.dumps(r, indent=1) if a.json else report(r))
     return 0
 
 
