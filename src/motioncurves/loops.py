@@ -86,3 +86,111 @@ def expand_inner_loop(keys: Sequence[Key], loop: InnerLoop | Mapping[str, Any]) 
     out.append(s.replace(t=s.t + r * period, v=s.v + r * off, v_in=None if s.v_in is None else s.v_in + r * off))
     out.extend(k for k in keys if k.t > hi)
     return out
+
+
+# -------------------------------------------------------------------------------------------------
+# Counted repetitions (extrapolation with a count) written out as keys
+# -------------------------------------------------------------------------------------------------
+
+#: interpolations whose segment runs backwards as a segment of the same kind (see unroll_repetitions)
+_REVERSIBLE = ("constant", "step_next", "linear", "bezier")
+
+
+def left_limit(keys: Sequence[Key], j: int) -> float:
+    """The value key ``j`` (>= 1) is approached with from the left: the held value after a
+    ``constant`` segment, the key's own value after ``step_next`` (which holds the next key's
+    value), its ``v_in`` (if dual valued) after any other segment."""
+    prev = keys[j - 1].interp
+    if prev == "constant":
+        return keys[j - 1].v
+    if prev == "step_next":
+        return keys[j].v
+    return keys[j].value_in
+
+
+def right_limit(keys: Sequence[Key], j: int) -> float:
+    """The value just after key ``j`` (< n - 1): the next key's value after a ``step_next`` key
+    (which passes through its own value only at its instant), else the key's own value."""
+    return keys[j + 1].v if keys[j].interp == "step_next" else keys[j].v
+
+
+def _forward(keys: Sequence[Key], r: int, period: float, shift: float) -> list[Key]:
+    return [k.replace(t=k.t + r * period, v=k.v + shift, v_in=None if k.v_in is None else k.v_in + shift)
+            for k in keys]
+
+
+def _backward(keys: Sequence[Key], r: int, period: float) -> list[Key]:
+    """Repetition ``r`` run backwards in time (oscillate): key j's image at base - (t_j - t_0) is
+    right-continuous in time: its value is the left limit of key j, its ``v_in`` the right limit;
+    each segment is the mirrored segment (handles mirrored in time; a held segment, ``constant``
+    or ``step_next``, becomes ``constant`` holding the same value)."""
+    n = len(keys)
+    t0 = keys[0].t
+    base = t0 + (r + 1) * period
+    out: list[Key] = []
+    for j in range(n - 1, -1, -1):
+        k = keys[j]
+        if j < n - 1 and k.interp not in _REVERSIBLE:
+            raise ValueError(f"a {k.interp} segment has no reversed segment of the same kind")
+        hin, hout = k.in_handle or (0.0, 0.0), k.out_handle or (0.0, 0.0)
+        v = left_limit(keys, j) if j > 0 else k.v
+        vin = right_limit(keys, j) if j < n - 1 else k.v
+        seg = keys[j - 1].interp if j > 0 else k.interp  # the segment that now starts here
+        interp = "constant" if seg in ("constant", "step_next") else seg
+        tan = (k.tangent[1], k.tangent[0])
+        out.append(k.replace(t=base - (k.t - t0), v=v, v_in=vin if vin != v else None, interp=interp, tangent=tan,
+                             in_handle=(-hout[0], hout[1]), out_handle=(-hin[0], hin[1])))
+    return out
+
+
+def unroll_repetitions(keys: Sequence[Key], pre: Any, post: Any, *, pre_delta: float, post_delta: float,
+                       pre_slope: float = 0.0, post_slope: float = 0.0) -> list[Key]:
+    """The counted repetitions of ``pre`` and ``post`` (:class:`motioncurves.Extrapolation` with a
+    ``count``) written out as explicit keys, then each side's ``beyond`` from the original end key.
+
+    Repetition r (r = 1..N after the keys, -1..-N before them) of the keyed range [t_0, t_n],
+    P = t_n - t_0, is the keyed curve moved by r P in time and, for ``cycle_offset``, by
+    r ``post_delta`` (after) or r ``pre_delta`` (before; the caller passes the channel's own
+    offsets, :attr:`Piecewise.cycle_delta` and ``pre_cycle_delta``) in value; ``oscillate`` runs
+    every odd repetition backwards (:func:`_backward`). Neighbouring repetitions share their
+    boundary key, dual valued where they jump: its ``v_in`` is the left limit of the repetition
+    ending there, its value the start of the one beginning there (every repetition owns its start,
+    as USD's seam rule ``start``; other seams differ only at those instants). Past the last
+    repetition the curve continues from the original end key: after the keys a last key at
+    t_n + N P holds v_n (+ ``post_slope`` N P when ``beyond`` is linear), before them the first
+    key is approached with v_in_0 (- ``pre_slope`` N P).
+
+    The keys must be plain (constant, step_next, linear or bezier segments) when a side
+    oscillates. The caller replaces a counted side's extrapolation by its ``beyond`` (with the
+    end slope for ``linear``).
+    """
+    keys = list(keys)
+    if len(keys) < 2:
+        return keys
+    t0, tn = keys[0].t, keys[-1].t
+    period = tn - t0
+
+    def copy(r: int, mode: str) -> list[Key]:
+        if mode == "oscillate" and r % 2:
+            return _backward(keys, r, period)
+        shift = r * (post_delta if r > 0 else pre_delta) if mode == "cycle_offset" else 0.0
+        return _forward(keys, r, period, shift)
+
+    copies: list[list[Key]] = [copy(r, pre.mode) for r in range(-(pre.count or 0), 0)]
+    copies.append(list(keys))
+    copies += [copy(r, post.mode) for r in range(1, (post.count or 0) + 1)]
+    out: list[Key] = list(copies[0])
+    for c in copies[1:]:
+        last, first = out[-1], c[0]
+        arrive = left_limit(out, len(out) - 1)
+        out[-1] = first.replace(t=last.t, v_in=arrive if arrive != first.v else None, in_handle=last.in_handle,
+                                tangent=(last.tangent[0], first.tangent[1]))
+        out.extend(c[1:])
+    if post.count:
+        target = keys[-1].v + (post_slope * post.count * period if post.beyond == "linear" else 0.0)
+        arrive = left_limit(out, len(out) - 1)
+        out[-1] = out[-1].replace(v=target, v_in=arrive if arrive != target else None)
+    if pre.count:
+        target = keys[0].value_in - (pre_slope * pre.count * period if pre.beyond == "linear" else 0.0)
+        out[0] = out[0].replace(v_in=target if target != out[0].v else None)
+    return out

@@ -57,6 +57,8 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
@@ -605,37 +607,176 @@ def _channel_rows(ch: Any, name: str, fps: float, tolerance: float | None,
 TICKS_PER_SECOND = 6000.0
 
 
-def _steps_for_jumps(keys: list[Key], fps: float, notes: list[str]) -> list[Key]:
-    """Maya keys hold one value: a jump at a key (a dual-valued key) becomes a stepped key one tick
-    (1/6000 s) before it that holds the value arriving there, then the key itself. The curve
-    before the jump ends a tick early (its error, about the slope there times a tick, is measured)."""
-    if not any(k.v_in is not None for k in keys):
-        return keys
+def _bezier_split(p: list[tuple[float, float]], t: float) -> list[tuple[float, float]]:
+    """The part of the cubic Bezier ``p`` (four (time, value) control points, x monotone) up to
+    time ``t``: its four control points (de Casteljau at the u where x(u) = t)."""
+    x = np.array([q[0] for q in p])
+    coeffs = [x[0] - t, 3 * (x[1] - x[0]), 3 * (x[2] - 2 * x[1] + x[0]), x[3] - 3 * x[2] + 3 * x[1] - x[0]]
+    roots = np.polynomial.polynomial.polyroots(coeffs)
+    real = [float(r.real) for r in np.atleast_1d(roots) if abs(r.imag) <= 1e-9 and -1e-9 <= r.real <= 1 + 1e-9]
+    u = min(real, key=lambda r: abs(r - (t - x[0]) / (x[3] - x[0]))) if real else (t - x[0]) / (x[3] - x[0])
+    u = min(max(u, 0.0), 1.0)
+    pts = [np.array(q, float) for q in p]
+    a = [pts[i] + u * (pts[i + 1] - pts[i]) for i in range(3)]
+    b = [a[i] + u * (a[i + 1] - a[i]) for i in range(2)]
+    c = b[0] + u * (b[1] - b[0])
+    return [tuple(pts[0]), tuple(a[0]), tuple(b[0]), (t, float(c[1]))]
+
+
+def _split_before(keys: list[Key], i: int, at: float, weighted: bool) -> tuple[Key, Key]:
+    """Key ``i - 1`` with its segment ending at time ``at`` (< t_i) instead of at key ``i``, exactly
+    (the same curve up to ``at``), and the key at ``at`` that ends it (holding its value)."""
+    prev, k = keys[i - 1], keys[i]
+    arrive = k.value_in
+    if prev.interp == "linear":
+        u = (at - prev.t) / (k.t - prev.t)
+        return prev, Key(at, prev.v + u * (arrive - prev.v), interp="constant", tangent="free",
+                         in_handle=(0.0, 0.0), out_handle=(0.0, 0.0))
+    hout, hin = prev.out_handle or (0.0, 0.0), k.in_handle or (0.0, 0.0)
+    h = k.t - prev.t
+    if weighted:
+        p = [(prev.t, prev.v), (prev.t + hout[0], prev.v + hout[1]), (k.t + hin[0], arrive + hin[1]), (k.t, arrive)]
+        q = _bezier_split(p, at)
+        return (prev.replace(out_handle=(q[1][0] - q[0][0], q[1][1] - q[0][1])),
+                Key(at, q[3][1], interp="constant", tangent="free", in_handle=(q[2][0] - at, q[2][1] - q[3][1]),
+                    out_handle=(0.0, 0.0)))
+    # a Hermite in t: the same polynomial with the slope it has at ``at``
+    m0 = hout[1] / hout[0] if hout[0] else 0.0
+    m1 = hin[1] / hin[0] if hin[0] else 0.0
+    u = (at - prev.t) / h
+    h00, h10, h01, h11 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u, -2 * u**3 + 3 * u**2, u**3 - u**2
+    v = h00 * prev.v + h10 * h * m0 + h01 * arrive + h11 * h * m1
+    d00, d10, d01, d11 = 6 * u**2 - 6 * u, 3 * u**2 - 4 * u + 1, -6 * u**2 + 6 * u, 3 * u**2 - 2 * u
+    m = (d00 * prev.v + d01 * arrive) / h + d10 * m0 + d11 * m1
+    h2 = at - prev.t
+    return (prev.replace(out_handle=(h2 / 3.0, m0 * h2 / 3.0)),
+            Key(at, float(v), interp="constant", tangent="free", in_handle=(-h2 / 3.0, -m * h2 / 3.0),
+                out_handle=(0.0, 0.0)))
+
+
+def single_valued(keys: list[Key], weighted: bool, pre: Extrapolation, post: Extrapolation, fps: float,
+                  pre_delta: float, post_delta: float, name: str,
+                  notes: list[str]) -> tuple[list[Key], list[tuple[float, float]]]:
+    """Maya keys hold one value: prepared keys (:func:`motioncurves.io.usd.prepare`) rewritten
+    without dual values, and the tick windows where the result differs from them.
+
+    A jump at a key (a dual-valued key after a linear or Bezier segment) becomes a stepped key one
+    tick (1/6000 s, Maya's time step) before it: the segment before ends there exactly (split,
+    not squeezed) and holds its value until the key, so the curve differs only in that tick, by
+    at most how far it moves in a tick. After a held segment the key's ``v_in`` means nothing and
+    is dropped. A jump at the first key is written the same way a tick before it when nothing
+    repeats the keyed range; when the keys cycle after it (the period is the keyed range), the
+    first key holds the value before the jump and a key a tick after it starts the curve.
+    ``cycleRelative`` offsets are last - first on both sides: the last key's value (seen alone
+    only at its own instant when the keys cycle after it) is set to carry the channel's offset.
+    Refused, in one line "Maya cannot hold ...", where no single-valued keys can: offsets that
+    differ before and after the keys, or an offset the held last value contradicts.
+    """
     tick = fps / TICKS_PER_SECOND
     out: list[Key] = []
+    windows: list[tuple[float, float]] = []
     at: list[str] = []
-    for k in keys:
-        if k.v_in is None:
+    for i, k in enumerate(keys):
+        if k.v_in is None or i == 0:
             out.append(k)
             continue
-        gap = k.t - out[-1].t if out else math.inf
-        eps = min(tick, gap / 3.0)
-        if out:
-            prev = out[-1]
-            h_old, h_new = gap, gap - eps
-            hout = prev.out_handle or (0.0, 0.0)
-            hin = k.in_handle or (0.0, 0.0)
-            shrink = h_new / h_old if h_old > 0 else 1.0
-            out[-1] = prev.replace(out_handle=(hout[0] * shrink, hout[1] * shrink))
-            hin = (hin[0] * shrink, hin[1] * shrink)
-        else:
-            hin = k.in_handle or (0.0, 0.0)
-        out.append(Key(k.t - eps, k.v_in, interp="constant", tangent="free", in_handle=hin, out_handle=(0.0, 0.0)))
+        prev = out[-1]
+        if prev.interp not in ("linear", "bezier") or k.v_in == k.v:
+            out.append(k.replace(v_in=None))
+            continue
+        eps = min(tick, (k.t - prev.t) / 3.0)
+        head, step = _split_before([prev, k], 1, k.t - eps, weighted)
+        out[-1] = head
+        out.append(step)
         out.append(k.replace(v_in=None, in_handle=(0.0, 0.0)))
+        windows.append((k.t - eps, k.t))
         at.append(f"{k.t:g}")
-    notes.append(f"Maya keys hold one value: the jump{'s' if len(at) > 1 else ''} at t={', '.join(at[:6])}"
-                 f"{', ...' if len(at) > 6 else ''} written as a stepped key one tick (1/6000 s) before")
-    return out
+    first = out[0]
+    n = len(out)
+    if first.v_in is not None and first.v_in != first.v and n > 1:
+        if pre.cyclic:
+            out[0] = first.replace(v_in=None)  # v_in only says what the offset before the keys is
+        elif not post.cyclic:
+            eps = min(tick, (out[1].t - first.t) / 3.0)
+            value = first.v_in + (pre.slope or 0.0) * (-eps if pre.mode == "linear" else 0.0)
+            slope = pre.slope or 0.0
+            lead = Key(first.t - eps, value, interp="constant", tangent="free",
+                       in_handle=(-eps, -slope * eps) if pre.mode == "linear" else (0.0, 0.0), out_handle=(0.0, 0.0))
+            out = [lead, first.replace(v_in=None, in_handle=(0.0, 0.0))] + out[1:]
+            windows.append((first.t - eps, first.t))
+            at.append(f"{first.t:g}")
+        else:
+            # the keyed range is the period: the first key holds the value before the jump and the
+            # curve starts a tick later, on the segment split there
+            nxt = out[1]
+            eps = min(tick, (nxt.t - first.t) / 3.0)
+            tail = _split_after(first.replace(v_in=None), nxt, first.t + eps, weighted)
+            out = [first.replace(v=first.v_in, v_in=None, interp="constant", in_handle=first.in_handle,
+                                 out_handle=(0.0, 0.0)), *tail] + out[2:]
+            windows.append((first.t, first.t + eps))
+            at.append(f"{first.t:g}")
+    if at:
+        notes.append(f"Maya keys hold one value: the jump{'s' if len(at) > 1 else ''} at t={', '.join(at[:6])}"
+                     f"{', ...' if len(at) > 6 else ''} written across one tick (1/6000 s) beside the key")
+    if len(out) > 1:
+        out = _maya_offsets(out, weighted, pre, post, pre_delta, post_delta, tick, name, notes, windows)
+    return out, windows
+
+
+def _split_after(first: Key, nxt: Key, at: float, weighted: bool) -> list[Key]:
+    """The segment from ``first`` to ``nxt`` from time ``at`` on (the same curve), as the key at
+    ``at`` starting it and ``nxt`` with its in handle for that part."""
+    # the part after ``at`` of the segment, reversed in time, is the part before ``at`` of the
+    # reversed segment
+    span = first.t + nxt.t
+    rev_prev = nxt.replace(t=span - nxt.t, v_in=None, interp=first.interp,
+                           out_handle=(-(nxt.in_handle or (0.0, 0.0))[0], (nxt.in_handle or (0.0, 0.0))[1]))
+    rev_k = first.replace(t=span - first.t, v_in=None,
+                          in_handle=(-(first.out_handle or (0.0, 0.0))[0], (first.out_handle or (0.0, 0.0))[1]))
+    head, cut = _split_before([rev_prev, rev_k], 1, span - at, weighted)
+    new_nxt = nxt.replace(in_handle=(-head.out_handle[0], head.out_handle[1]) if head.out_handle else (0.0, 0.0))
+    hin = cut.in_handle or (0.0, 0.0)
+    start = Key(at, cut.v, interp=first.interp, tangent="free", in_handle=(0.0, 0.0), out_handle=(-hin[0], hin[1]))
+    return [start, new_nxt]
+
+
+def _maya_offsets(keys: list[Key], weighted: bool, pre: Extrapolation, post: Extrapolation, pre_delta: float,
+                  post_delta: float, tick: float, name: str, notes: list[str],
+                  windows: list[tuple[float, float]]) -> list[Key]:
+    """The last key's value set so that Maya's ``cycleRelative`` (last - first, both sides) repeats
+    with the channel's offsets (see :func:`single_valued`)."""
+    want = []
+    if post.mode == "cycle_offset":
+        want.append(("after", post_delta))
+    if pre.mode == "cycle_offset":
+        want.append(("before", pre_delta))
+    if not want:
+        return keys
+    scale = 1e-12 * max(1.0, max(abs(k.v) for k in keys), max(abs(d) for _, d in want))
+    if len(want) == 2 and abs(want[0][1] - want[1][1]) > scale:
+        raise FormatError(f"Maya cannot hold a cycle with offset {pre_delta:.6g} before the keys and {post_delta:.6g} "
+                          "after them (its keys hold one value and cycleRelative repeats last - first on both sides)",
+                          channel=name)
+    delta = want[0][1]
+    first, last = keys[0], keys[-1]
+    target = first.v + delta
+    if abs((last.v - first.v) - delta) <= scale:
+        return keys
+    if not post.cyclic:
+        raise FormatError(f"Maya cannot hold a cycle with offset {delta:.6g} before the keys whose last key holds "
+                          f"{last.v:.6g} after them (its cycleRelative repeats last - first)", channel=name)
+    # the keys cycle after the last key too: its own value is seen only at its instant
+    prev = keys[-2]
+    if prev.interp in ("linear", "bezier"):
+        eps = min(tick, (last.t - prev.t) / 3.0)
+        head, step = _split_before(keys[-2:], 1, last.t - eps, weighted)
+        keys = keys[:-2] + [head, step, last.replace(v=target, in_handle=(0.0, 0.0))]
+        windows.append((last.t - eps, last.t))
+    else:
+        keys = keys[:-1] + [last.replace(v=target)]
+    notes.append(f"the last key's own value written as {target:.6g} so that Maya's cycleRelative repeats with the "
+                 f"channel's offset {delta:.6g}")
+    return keys
 
 
 def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
@@ -668,8 +809,14 @@ def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
         if note:
             report["notes"].append(note)
     else:
-        p = prepare(ch, name, tolerance=tolerance, target="Maya", seam="far", fit_share=fit_share)
-        keys, weighted, pre, post = _steps_for_jumps(p.keys, fps, p.notes), p.weighted, p.pre, p.post
+        p = prepare(ch, name, tolerance=tolerance, target="Maya", seam="far", fit_share=fit_share,
+                    dual_offsets=False)
+        pw = ch.piecewise
+        pre_delta = float(pw.cycle_delta if pw.pre_cycle_delta is None else pw.pre_cycle_delta)
+        keys, windows = single_valued(p.keys, p.weighted, p.pre, p.post, fps, pre_delta, float(pw.cycle_delta),
+                                      name, p.notes)
+        weighted, pre, post = p.weighted, p.pre, p.post
+        report["windows"] = windows
         report.update(p.report())
         report["tolerance"] = p.tolerance
         types = []
@@ -832,7 +979,7 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     grid against the channel under Maya's seam rule (``far``); a fitted channel over its
     tolerance (relative to its range, default 1e-6) is fitted again more tightly."""
     from ..format import write_atomic
-    from .readback import in_frames, measure, report_entry, with_seam
+    from .readback import in_frames, in_windows, read_back, report_entry, tolerance_of, with_seam
 
     file = str(path)
     suffix = Path(file).suffix.lower()
@@ -844,6 +991,7 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
                                       for n, ch in clip.channels.items()}, time_unit="frame")
     fps = clip.fps
     shares = {name: 0.5 for name in clip.channels}
+    errors: dict[str, float] = {}
     final: dict[str, Any] = {}
     for rnd in range(MAX_ROUNDS):
         report: dict[str, Any] = {}
@@ -861,19 +1009,27 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
             if ours is None:
                 raise FormatError("the written channel does not read back", file=file, channel=name)
             ref = with_seam(ch, "far")
-            worst, each = measure(ref, {"motioncurves": ours})
             tol = rep.pop("tolerance", None)
+            windows = rep.pop("windows", [])
             if tol is None:
-                from .readback import tolerance_of
-
                 tol = tolerance_of(ref, 1e-6 if tolerance is None else tolerance)
-            if worst.value > tol and rep.get("fitted") and shares[name] > 1e-5 and rnd + 1 < MAX_ROUNDS:
+            m = read_back(ref, {"motioncurves": ours}, excluded=None)
+            excluded = m.excluded | in_windows(ref, m.grid, windows)
+            worst, between = m.worst, m.where(~excluded)
+            if (between.value > tol and rep.get("fitted") and shares[name] > 1e-5 and rnd + 1 < MAX_ROUNDS
+                    and between.value < 0.5 * errors.get(name, math.inf)):
+                errors[name] = between.value
                 shares[name] /= 16.0
                 again = True
             notes = list(rep["notes"])
             if worst.value > tol:
-                notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
-            final[name] = report_entry(worst, each, keys=len(ours.keys), fitted=bool(rep.get("fitted")), notes=notes)
+                if between.value <= tol:
+                    where = " and the ticks beside jumps" if windows else ""
+                    notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants{where} "
+                                 f"(between them: {between.value:.3g}): Maya's keys hold one value")
+                else:
+                    notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
+            final[name] = report_entry(worst, m.each, keys=len(ours.keys), fitted=bool(rep.get("fitted")), notes=notes)
         if not again:
             break
     try:

@@ -19,7 +19,7 @@ is over its tolerance.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -27,7 +27,7 @@ import numpy as np
 from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviation
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
-           "tolerance_of", "report_entry"]
+           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows"]
 
 
 def with_seam(channel: Any, seam: str) -> Any:
@@ -63,19 +63,22 @@ def tolerance_of(channel: Any, relative: float) -> float:
 
 class Evaluator:
     """A reader's evaluation as a callable on arrays (``fn`` takes one float time), with the
-    breakpoints of the channel it evaluates (so that the dense grid visits them)."""
+    breakpoints of the channel it evaluates (so that the dense grid visits them).
+
+    A time where ``fn`` raises evaluates to NaN (infinitely wrong, :func:`measure`); ``failures``
+    lists those times and ``failure`` is the first with its message."""
 
     def __init__(self, fn: Callable[[float], float], like: Any) -> None:
         self._fn = fn
         self.like = like
         self.pre, self.post = getattr(like, "pre", None), getattr(like, "post", None)
+        self.failures: list[float] = []
+        #: the first failure of the reader (time, message), if it failed to evaluate somewhere
+        self.failure: tuple[float, str] | None = None
 
     @property
     def piecewise(self) -> Any:
         return _Breaks(breaks_of(self.like))
-
-    #: the first failure of the reader (time, message), if it failed to evaluate somewhere
-    failure: tuple[float, str] | None = None
 
     def _one(self, x: float) -> float:
         try:
@@ -83,11 +86,12 @@ class Evaluator:
         except Exception as e:  # a reader that cannot evaluate there is infinitely wrong there
             if self.failure is None:
                 self.failure = (x, " ".join(str(e).split())[:200])
+            self.failures.append(x)
             return float("nan")
 
     def __call__(self, t: Any) -> np.ndarray:
         tt = np.atleast_1d(np.asarray(t, dtype=float)).ravel()
-        return np.fromiter((self._one(float(x)) for x in tt), dtype=float, count=len(tt))
+        return np.fromiter(map(self._one, tt.tolist()), dtype=float, count=len(tt))
 
 
 class _Breaks:
@@ -121,23 +125,191 @@ def seam_change(channel: Any, seam: str) -> float:
     return deviation(channel, other).value
 
 
+def images(reference: Any, marks: np.ndarray, lo: float, hi: float, unique: bool = True) -> np.ndarray:
+    """``marks`` (times inside the keyed range of ``reference``) and their images in every
+    repetition of its cycling sides that reaches into [lo, hi] (counted sides: their count), in
+    reflected repetitions too: a jump at t_j repeats at t_j + k P, and at t_n + k P - (t_j - t_0)
+    in the odd repetitions of ``oscillate``."""
+    own = np.asarray(breaks_of(reference), dtype=float)
+    t0, tn = float(own[0]), float(own[-1])
+    marks = np.asarray(marks, dtype=float).ravel()
+    period = tn - t0
+    out = [marks]
+    if period > 0:
+        for side, e in (("pre", getattr(reference, "pre", None)), ("post", getattr(reference, "post", None))):
+            if e is None or not getattr(e, "cyclic", False):
+                continue
+            reach = (t0 - lo) if side == "pre" else (hi - tn)
+            k_max = min(int(np.ceil(max(reach, 0.0) / period)) + 1, 100_000)
+            if e.count is not None:
+                k_max = min(k_max, int(e.count))
+            k = np.arange(1, k_max + 1, dtype=float)[:, None]
+            if side == "post":
+                fwd = marks[None, :] + k * period
+                bwd = tn + k * period - (marks[None, :] - t0)
+            else:
+                fwd = marks[None, :] - k * period
+                bwd = t0 - (k - 1) * period - (marks[None, :] - t0)
+            odd = (np.arange(1, k_max + 1) % 2 == 1)[:, None] & (e.mode == "oscillate")
+            out.append(np.where(odd, bwd, fwd).ravel())
+    both = np.concatenate(out)
+    return np.unique(both) if unique else both
+
+
+def near_marks(grid: np.ndarray, times: np.ndarray, before: float = 0.0, after: float = 0.0,
+               slack: np.ndarray | float | None = None) -> np.ndarray:
+    """Which ``grid`` times lie in [m - before, m + after] of some ``m`` in ``times`` (sorted), up to
+    ``slack`` (default a few float64 steps: images are computed in another order than the grid's
+    own times)."""
+    grid = np.asarray(grid, dtype=float)
+    if not len(times) or not len(grid):
+        return np.zeros(len(grid), bool)
+    if slack is None:
+        slack = 8 * np.spacing(np.maximum(np.abs(grid), 1.0))
+    # the nearest mark at or after g - after - slack
+    j = np.searchsorted(times, grid - after - slack, side="left")
+    j = np.minimum(j, len(times) - 1)
+    m = times[j]
+    return (m <= grid + before + slack) & (m >= grid - after - slack)
+
+
+def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, float]]) -> np.ndarray:
+    """Which ``grid`` times lie in one of ``windows`` ((a, b) inside the keyed range of
+    ``reference``) or in one of their images in its repetitions (:func:`images`)."""
+    grid = np.asarray(grid, dtype=float)
+    mask = np.zeros(len(grid), bool)
+    if not windows or not len(grid):
+        return mask
+    lo, hi = float(grid[0]), float(grid[-1])
+    for a, b in windows:
+        ia = images(reference, np.array([a]), lo, hi, unique=False)
+        ib = images(reference, np.array([b]), lo, hi, unique=False)
+        for x, y in zip(ia, ib, strict=True):
+            u, w = min(x, y), max(x, y)
+            slack = 8 * np.spacing(max(abs(u), abs(w), 1.0))
+            mask |= (grid >= u - slack) & (grid <= w + slack)
+    return mask
+
+
+def instants_of(reference: Any, grid: np.ndarray) -> np.ndarray:
+    """The ``grid`` times that are breakpoints of ``reference`` or their images in its
+    repetitions: instants a format may be unable to hold (a value at a single instant). Under the
+    ``far`` seam a time within :data:`~motioncurves.extrapolation.FAR_SNAP` of a repetition
+    boundary is on it (Maya's and FBX's integer ticks), so that neighbourhood is the instant."""
+    from ..extrapolation import FAR_SNAP
+
+    grid = np.asarray(grid, dtype=float)
+    if not len(grid):
+        return np.zeros(0, bool)
+    own = np.asarray(breaks_of(reference), dtype=float)
+    marks = images(reference, own, float(grid[0]), float(grid[-1]))
+    slack = 8 * np.spacing(np.maximum(np.abs(grid), 1.0))
+    period = float(own[-1] - own[0])
+    if period > 0 and any(getattr(e, "seam", None) == "far" and getattr(e, "cyclic", False)
+                          for e in (getattr(reference, "pre", None), getattr(reference, "post", None))):
+        q = np.maximum(own[0] - grid, grid - own[-1]) / period
+        slack = slack + 2 * FAR_SNAP * np.maximum(1.0, q) * period
+    return near_marks(grid, marks, slack=slack)
+
+
+@dataclass(frozen=True)
+class Measured:
+    """What the readers of a written file evaluate, against the reference, on ``grid``.
+
+    ``errors`` is the largest difference over every reader at each grid time (a time a reader
+    cannot evaluate counts as infinitely wrong), ``each`` each reader's figure, ``failures`` each
+    failing reader's times where it raised, ``excluded`` the grid times that are instants (by
+    default the reference's breakpoints and their images in its repetitions: an error only there
+    is a value at a single instant)."""
+
+    grid: np.ndarray
+    errors: np.ndarray
+    each: dict[str, float]
+    failures: dict[str, list[float]]
+    excluded: np.ndarray
+    per: dict[str, np.ndarray]
+
+    def where(self, keep: np.ndarray, reader: str | None = None) -> Deviation:
+        """The worst over the grid times ``keep`` selects (of one reader, or of all)."""
+        err = self.errors if reader is None else self.per[reader]
+        err, t = err[keep], self.grid[keep]
+        if not len(err):
+            return Deviation(0.0, float("nan"), 0)
+        bad = ~np.isfinite(err)
+        i = int(np.flatnonzero(bad)[0]) if bad.any() else int(np.argmax(err))
+        return Deviation(float("inf") if bad.any() else float(err[i]), float(t[i]), len(t))
+
+    @property
+    def worst(self) -> Deviation:
+        """The worst over every grid time."""
+        return self.where(np.ones(len(self.grid), bool))
+
+    @property
+    def between(self) -> Deviation:
+        """The worst away from the excluded instants."""
+        return self.where(~self.excluded)
+
+    @property
+    def failed(self) -> np.ndarray:
+        """The grid times where some reader failed to evaluate."""
+        bad = np.zeros(len(self.grid), bool)
+        for times in self.failures.values():
+            bad |= np.isin(self.grid, np.asarray(times, dtype=float))
+        return bad
+
+    def evaluable(self) -> Deviation:
+        """The worst over the grid times where every reader evaluates."""
+        return self.where(~self.failed)
+
+
+def read_back(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | None = None,
+              rotation: bool = False, excluded: np.ndarray | None = None) -> Measured:
+    """Measure every reader (name -> channel or :class:`Evaluator`) against ``reference`` on the
+    dense grid of the reference and every reader's breakpoints (plus ``times``): see
+    :class:`Measured`. ``excluded``: a boolean mask over that grid, or None for
+    :func:`instants_of` the reference."""
+    chans = [r.like if isinstance(r, Evaluator) else r for r in readers.values()]
+    grid = dense_times(reference, *chans, times=times)
+    if rotation:
+        errs = [np.asarray(_angles(reference, r, grid), float) for r in readers.values()]
+    else:
+        rv = np.asarray(reference(grid), dtype=float).reshape(-1)
+        errs = [np.abs(rv - np.asarray(r(grid), dtype=float).reshape(-1)) for r in readers.values()]
+    each: dict[str, float] = {}
+    per: dict[str, np.ndarray] = {}
+    err = np.zeros(len(grid))
+    for name, e in zip(readers, errs, strict=True):
+        e = np.where(np.isnan(e), np.inf, e)
+        per[name] = e
+        each[name] = float(np.max(e)) if len(e) else 0.0
+        err = np.maximum(err, e)
+    failures = {name: list(r.failures) for name, r in readers.items()
+                if isinstance(r, Evaluator) and r.failures}
+    mask = instants_of(reference, grid) if excluded is None else np.asarray(excluded, bool)
+    return Measured(grid, err, each, failures, mask, per)
+
+
+def _angles(reference: Any, reader: Any, grid: np.ndarray) -> np.ndarray:
+    from ..quaternion import rotation_angle
+
+    def quats(ch: Any) -> np.ndarray:
+        if hasattr(ch, "evaluate"):
+            return np.asarray(ch.evaluate(grid), dtype=float).T
+        return np.asarray(ch(grid), dtype=float).reshape(len(grid), 4)
+
+    return np.asarray(rotation_angle(quats(reference), quats(reader)), float)
+
+
 def at_instants_only(reference: Any, reader: Any, tol: float) -> bool:
     """Whether ``reader`` is within ``tol`` of ``reference`` everywhere but exactly at the
-    reference's breakpoints (a value a format cannot hold for a single instant)."""
-    grid = dense_times(reference, reader.like if isinstance(reader, Evaluator) else reader)
-    own = np.asarray(breaks_of(reference), dtype=float)
-    lo, hi = float(own[0]), float(own[-1])
-    span = hi - lo if hi > lo else 1.0
-    # the instants: the breakpoints and their images in the measured repetitions
-    images = np.concatenate([own + k * span for k in range(-4, 5)] + [lo + hi - own + k * span for k in range(-4, 5)])
-    keep = ~np.isin(grid, images)
-    return bool(deviation(reference, reader, grid[keep]).value <= tol)
+    reference's breakpoints and their images (a value a format cannot hold for a single instant)."""
+    return read_back(reference, {"r": reader}).between.value <= tol
 
 
 def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitted: bool,
-                 notes: list[str]) -> dict[str, Any]:
+                 notes: list[str], **extra: Any) -> dict[str, Any]:
     """One channel's entry of a writer's report: ``keys``, ``max_error`` (absolute, the worst
     reader), ``at`` (the time of the worst error), ``readers`` (each reader's figure), ``fitted``,
     ``notes``."""
     return {"keys": keys, "max_error": float(worst.value), "at": None if np.isnan(worst.at) else float(worst.at),
-            "readers": {k: float(v) for k, v in each.items()}, "fitted": fitted, "notes": list(notes)}
+            "readers": {k: float(v) for k, v in each.items()}, "fitted": fitted, "notes": list(notes), **extra}

@@ -75,7 +75,7 @@ from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
 from ..format import require_file
 from ..keys import EASING_INTERPS, Key
-from ..loops import InnerLoop, expand_inner_loop
+from ..loops import InnerLoop, expand_inner_loop, unroll_repetitions
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 
@@ -374,30 +374,53 @@ def _fit_easing(c: Curve, keys: list[Key], tol: float, notes: list[str],
 
 
 def unroll_counted(keys: list[Key], pre: Extrapolation, post: Extrapolation, pre_slope: float,
-                   post_slope: float) -> tuple[list[Key], Extrapolation, Extrapolation]:
-    """Counted cycles written out as keys with the engine's meaning: N repetitions, then ``beyond``
-    from the ORIGINAL end key (the jump becomes a dual-valued end key)."""
-    from .fbx import unroll
-
-    t0, t1 = keys[0].t, keys[-1].t
-    period = t1 - t0
-    out = unroll(keys, pre if pre.count else Extrapolation(), post if post.count else Extrapolation())
+                   post_slope: float, pre_delta: float, post_delta: float
+                   ) -> tuple[list[Key], Extrapolation, Extrapolation]:
+    """Counted cycles written out as keys with the engine's meaning
+    (:func:`motioncurves.loops.unroll_repetitions`): N repetitions, then ``beyond`` from the
+    ORIGINAL end key (the jump becomes a dual-valued end key); the counted sides' extrapolation
+    becomes their ``beyond``."""
+    out = unroll_repetitions(keys, pre, post, pre_delta=pre_delta, post_delta=post_delta, pre_slope=pre_slope,
+                             post_slope=post_slope)
     if post.count:
-        target = keys[-1].v + (post_slope * post.count * period if post.beyond == "linear" else 0.0)
-        last = out[-1]
-        reached = last.v
-        out[-1] = last.replace(v=target, v_in=reached if reached != target else None)
         post = Extrapolation("linear", slope=post_slope) if post.beyond == "linear" else Extrapolation()
     if pre.count:
-        target = keys[0].value_in - (pre_slope * pre.count * period if pre.beyond == "linear" else 0.0)
-        first = out[0]
-        out[0] = first.replace(v_in=target if target != first.v else None)
         pre = Extrapolation("linear", slope=pre_slope) if pre.beyond == "linear" else Extrapolation()
     return out, pre, post
 
 
+def keep_cycle_offsets(keys: list[Key], pre: Extrapolation, post: Extrapolation, pre_delta: float,
+                       post_delta: float) -> list[Key]:
+    """End keys that give ``cycle_offset`` sides the channel's own offsets per repetition.
+
+    A format's offset is literal: last value - first value after the keys, and the last key's
+    ``v_in`` - the first key's before them (USD's loopRepeat; the engine's rule). When writing
+    changed an end key (an easing that leaves its first key with a jump makes that key dual
+    valued, its value the one after the jump), the offsets move with it. Values that no segment
+    uses carry the channel's offsets instead: after the keys, the last key's own value (a
+    repetition owns that instant under seam ``start``), dual valued so that the segment still
+    arrives where it did; before them, the first key's ``v_in``.
+    """
+    keys = list(keys)
+    if len(keys) < 2:
+        return keys
+    same = 1e-15 * max(1.0, max(abs(k.v) for k in keys))
+    if post.mode == "cycle_offset" and post.count is None:
+        last = keys[-1]
+        want = keys[0].v + post_delta
+        if abs((last.v - keys[0].v) - post_delta) > same:
+            arrive = last.value_in
+            keys[-1] = last.replace(v=want, v_in=arrive if arrive != want else None)
+    if pre.mode == "cycle_offset" and pre.count is None:
+        first = keys[0]
+        want = keys[-1].value_in - pre_delta
+        if abs((keys[-1].value_in - first.value_in) - pre_delta) > same:
+            keys[0] = first.replace(v_in=want if want != first.v else None)
+    return keys
+
+
 def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: str = "the target",
-            seam: str | None = None, fit_share: float = 0.5) -> Prepared:
+            seam: str | None = None, fit_share: float = 0.5, dual_offsets: bool = True) -> Prepared:
     """A channel as plain free keys (see the module docstring); FormatError where impossible.
 
     ``tolerance`` is relative to the channel's value range (:func:`readback.value_range`); fitted
@@ -405,7 +428,9 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
     smaller share where that is over the tolerance). ``seam``: the target's own seam rule
     (:mod:`motioncurves.extrapolation`), noted where it changes any value. ``max_error`` is the
     dense measure of the prepared keys as this package evaluates them, against the channel under
-    ``seam``; writers replace it by the measure of the file they wrote.
+    ``seam``; writers replace it by the measure of the file they wrote. ``dual_offsets``: the
+    target's cycle offsets follow dual values as the engine's do (USD), so end keys are adjusted
+    to keep them (:func:`keep_cycle_offsets`); a target with single-valued keys does its own.
     """
     from .readback import measure, seam_change, with_seam
 
@@ -415,6 +440,8 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
     rel = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
     notes: list[str] = []
     pw = channel.piecewise
+    post_delta = float(pw.cycle_delta)
+    pre_delta = float(pw.cycle_delta if pw.pre_cycle_delta is None else pw.pre_cycle_delta)
     vrange = _range(channel)
     tol_abs = max(rel * vrange, 1e-12)
     tol = tol_abs * fit_share
@@ -457,8 +484,11 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
                               "number of times on the other (no cycle counts: the repetitions cannot be written out "
                               "as keys without changing the other side's period); remove the count or count both "
                               "sides", channel=name)
-        keys, pre, post = unroll_counted(keys, pre, post, float(pre_slope), float(post_slope))
+        keys, pre, post = unroll_counted(keys, pre, post, float(pre_slope), float(post_slope), pre_delta,
+                                         post_delta)
         notes.append("counted cycles written out as keys")
+    elif len(keys) > 1 and dual_offsets:
+        keys = keep_cycle_offsets(keys, pre, post, pre_delta, post_delta)
     reference = channel
     if seam is not None and len(keys) > 1:
         reference = with_seam(channel, seam)
@@ -716,11 +746,11 @@ def _step_next_to_held(keys: list[Key], notes: list[str]) -> list[Key]:
     for i in range(len(out) - 1):
         if out[i].interp == "step_next":
             nxt = out[i + 1]
-            # held at the next value from just after t_i: the key itself takes the next value and the
-            # previous segment arrives at its own value (dual valued)
+            # held at the next key's value (its own, not the one it is approached with) from just
+            # after t_i: the knot itself takes that value; it is approached with its own v_in
             k = out[i]
             arrive = k.value_in
-            out[i] = k.replace(v=nxt.value_in, v_in=arrive if arrive != nxt.value_in else None, interp="constant")
+            out[i] = k.replace(v=nxt.v, v_in=arrive if arrive != nxt.v else None, interp="constant")
     notes.append("step_next segments written as held segments from a dual-valued knot (USD takes the next "
                  "value at the key instant itself)")
     return out
@@ -868,6 +898,7 @@ class _Plan:
     prepared: Prepared | None = None
     looped: bool = False
     history: list[str] = field(default_factory=list)
+    fit_error: float = math.inf  # the error between instants the last fit left
 
 
 def _author(plan: _Plan, scale: float, tolerance: float | None) -> Any:
@@ -910,7 +941,7 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     knot) as the knots it bakes to. What no knot can hold (a value at a single instant) is
     reported, with a note saying where.
     """
-    from .readback import Evaluator, at_instants_only, in_frames, measure, report_entry, with_seam
+    from .readback import Evaluator, in_frames, read_back, report_entry, with_seam
 
     file = str(path)
     Usd, Sdf, Ts = _pxr(file)
@@ -966,37 +997,50 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                 ours = back[f"{plan.prim}.{plan.attr}"]
                 spline = _ts_spline(written, plan.prim, plan.attr)
                 readers = {"motioncurves": ours, "pxr.Ts": Evaluator(spline.Eval, ours)}
-                worst, each = measure(ref, readers, times=np.array([k.t for k in p.keys]))
+                m = read_back(ref, readers, times=np.array([k.t for k in p.keys]))
+                ok = ~m.failed
+                worst = m.where(ok)
+                between = m.where(ok & ~m.excluded)
                 tol = p.tolerance
-                over = worst.value > tol
-                if over and plan.looped and rnd + 1 < MAX_ROUNDS:
+                last = rnd + 1 == MAX_ROUNDS
+                if worst.value > tol and plan.looped and not last:
                     plan.loop = False
                     plan.history.append(f"the inner loop written as the knots it bakes to: as a loop, Ts evaluates "
                                         f"the written file {worst.value:.3g} away (at t={worst.at:g})")
                     again.append(plan)
                     continue
-                if over and p.fitted and plan.fit_share > 1e-5 and rnd + 1 < MAX_ROUNDS:
+                # a tighter fit helps only where the error lies between the instants, and only
+                # while it keeps helping (what no fit can change is reported as it is)
+                if (between.value > tol and p.fitted and plan.fit_share > 1e-5 and not last
+                        and between.value < 0.5 * plan.fit_error):
+                    plan.fit_error = between.value
                     plan.fit_share /= 16.0
                     again.append(plan)
                     continue
+                each = {name: m.where(ok, name).value for name in readers}
                 notes = list(p.notes) + plan.history
+                extra: dict[str, Any] = {}
                 failed = readers["pxr.Ts"].failure
                 if failed is not None:
-                    notes.append(f"pxr.Ts fails to evaluate the written spline (first at t={failed[0]:g}: "
-                                 f"{failed[1]}); "
-                                 "max_error counts that as infinite")
-                elif each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
+                    times = sorted(set(readers["pxr.Ts"].failures))
+                    extra["unevaluable"] = {"pxr.Ts": times}
+                    notes.append(f"pxr.Ts cannot evaluate the written spline at {len(times)} instant"
+                                 f"{'s' if len(times) > 1 else ''} (first t={failed[0]:.17g}: {_ts_message(failed[1])}"
+                                 f"){_hop_note(times, p.keys)}; max_error is measured at every other time "
+                                 "(the instants are listed in 'unevaluable')")
+                if each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
                     notes.append(f"Ts's own evaluation is approximate here (its Bezier root finder, near a vertical "
                                  f"x(u)): Ts reads the written knots {each['pxr.Ts']:.3g} away from the exact curve, "
                                  f"which motioncurves' reader gives within {each['motioncurves']:.3g}")
-                elif over:
-                    if at_instants_only(ref, readers["pxr.Ts"], tol) and at_instants_only(ref, ours, tol):
+                elif worst.value > tol:
+                    if between.value <= tol:
                         notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants: USD's knots "
                                      "take the value after a jump at its own time, and a value held for an instant "
-                                     "alone has no knot")
+                                     f"alone has no knot (between those instants: {between.value:.3g})")
                     else:
                         notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
-                report[plan.name] = report_entry(worst, each, keys=len(p.keys), fitted=p.fitted, notes=notes)
+                report[plan.name] = report_entry(worst, each, keys=len(p.keys), fitted=p.fitted, notes=notes,
+                                                 **extra)
             del written
             todo = again
             if not todo:
@@ -1010,6 +1054,28 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
         if tmp is not None:
             _unlink(tmp)
     return {name: report[name] for name in clip.channels}
+
+
+def _ts_message(msg: str) -> str:
+    """Ts's error text without its build paths and internal namespaces."""
+    import re
+
+    msg = re.sub(r"pxrInternal_[A-Za-z0-9_]*::", "", msg)
+    msg = re.sub(r" at line \d+ in file \S+", "", msg)
+    return msg.strip()
+
+
+def _hop_note(times: list[float], keys: list[Key]) -> str:
+    """Where Ts fails, when those are exact repetition boundaries: its float64 loop hop."""
+    t0, tn = keys[0].t, keys[-1].t
+    period = tn - t0
+    if period <= 0:
+        return ""
+    q = (np.asarray(times) - t0) / period
+    if np.all(np.abs(q - np.round(q)) <= 1e-12 * np.maximum(1.0, np.abs(q))):
+        return (", all exact repetition boundaries: Ts's float64 hop by whole periods lands one step outside the "
+                "knots there and then fails its own check")
+    return ""
 
 
 def _unlink(path: str) -> None:
