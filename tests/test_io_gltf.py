@@ -815,7 +815,15 @@ def test_resampled_channels_within_tolerance(tmp_path: Path) -> None:
     chans = report["animations"]["animation"]["channels"]
     for name in ("Ball.translation.y", "Ball.scale.x", "Ball.scale.y", "Ball.rotation"):
         assert chans[name]["method"] == "resampled", name
+    for name in ("Ball.scale.x", "Ball.scale.y"):
         assert chans[name]["max_error"] <= 2 * tol, (name, chans[name]["max_error"])
+    # a jump inside a resampled sampler is a ramp one float32 step wide: the report gives the jump
+    # (the error there) and says that it is only there
+    assert chans["Ball.translation.y"]["max_error"] == pytest.approx(0.875, rel=1e-6)
+    assert chans["Ball.rotation"]["max_error"] == pytest.approx(np.pi / 2, rel=1e-6)
+    for name in ("Ball.translation.y", "Ball.rotation"):
+        note = next(n for n in chans[name]["notes"] if "only inside the one-float32-step jump ramps" in n)
+        assert float(note.rsplit("elsewhere ", 1)[1].rstrip(")")) <= 2 * tol, note
     assert any("mixed interpolations" in n for n in chans["Ball.rotation"]["notes"])
     assert any("jump" in n for n in chans["Ball.translation.y"]["notes"])
     assert any(
@@ -824,9 +832,9 @@ def test_resampled_channels_within_tolerance(tmp_path: Path) -> None:
     assert any("bounce, quad segments" in n for n in chans["Ball.scale.x"]["notes"])
     assert any("component(s) z not in the clip" in n for n in chans["Ball.scale.x"]["notes"])
     back = read_gltf(out)["animation"]
-    # independent check at many times (seconds), away from the 1e-5 s ramps at the jumps
+    # independent check at many times (seconds), away from the one-float32-step ramps at the jumps
     t = np.linspace(-0.5, 1.5, 4001)
-    t = t[np.min(np.abs(t[:, None] - np.array([18 / 24, 10 / 24, 20 / 24])[None, :]), axis=1) > 2e-5]
+    t = t[np.min(np.abs(t[:, None] - np.array([18 / 24, 10 / 24, 20 / 24])[None, :]), axis=1) > 2e-7]
     for name in ("Ball.translation.x", "Ball.translation.y", "Ball.scale.x", "Ball.scale.y"):
         err = np.max(np.abs(np.asarray(back[name](t)) - np.asarray(clip[name](t * 24))))
         assert err <= 2 * tol, (name, err)

@@ -195,10 +195,8 @@ def test_gltf_export_evaluates_as_the_exhibit_within_its_reported_error(tmp_path
     lo, hi = float(knots(c)[0]), float(knots(c)[-1])
     t = np.linspace(lo, hi, 2001)
     ramps = [n for n in info["notes"] if "ramps" in n]
-    if ramps:  # a jump is a ramp JUMP_RAMP seconds wide before its key: not measured inside
-        from motioncurves.io.gltf import JUMP_RAMP
-
-        near = np.min(np.abs(t[:, None] - knots(c)[None, :]), axis=1) <= 2 * JUMP_RAMP * 24
+    if ramps:  # a jump is a ramp one float32 step of the time wide before its key (reported there)
+        near = np.min(np.abs(t[:, None] - knots(c)[None, :]), axis=1) <= 4 * np.spacing(np.float32(hi / 24)) * 24
         t = t[~near]
     ref = np.asarray(c(t))
     err = float(np.max(np.abs(np.asarray(back(t / 24)) - ref)))
@@ -206,7 +204,8 @@ def test_gltf_export_evaluates_as_the_exhibit_within_its_reported_error(tmp_path
     f32 = 2 * float(np.finfo(np.float32).eps) * float(np.max(np.abs(ref)))
     assert err <= 1.5 * info["max_error"] + f32, (err, info)
     if info["max_error"] > report["tolerance"]:  # over the tolerance: the report says why
-        assert any(w in n for n in info["notes"] for w in ("stopped", "merged", "float32 seconds")), info
+        assert any(w in n for n in info["notes"]
+                   for w in ("stopped", "merged", "float32", "beyond the keys", "only inside")), info
 
 
 def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path) -> None:

@@ -2,15 +2,24 @@
 
 For every museum exhibit, every channel of every bundled example and seeded random curves of
 every interpolation, tangent mode and extrapolation, each format is written, read back (USD
-through ``pxr.Ts`` too) and measured on the dense grid (:mod:`motioncurves.measure`) against the
-channel under the format's seam rule: the measure is never above the ``max_error`` the writer
-reported. Where the format can hold the curve, the figure is within the writer's tolerance, or a
-note names what keeps it from being so (a value at a single instant, Ts's own approximate root
-finder, Maya's one-tick step, glTF's float32 times, what glTF's extrapolation cannot hold).
+through ``pxr.Ts`` too) and measured here, independently of the writer, on the dense grid
+(:mod:`motioncurves.measure`) against the channel under the format's seam rule: the measure is
+never above the ``max_error`` the writer reported. Where the figure is over the writer's
+tolerance, this test checks the reason the report gives, on the file itself:
+
+* "only at single instants": within the tolerance everywhere but at the channel's breakpoints and
+  their images in its repetitions (a value held for one instant, a jump a format's knots take from
+  the other side), and for Maya, the one-tick (1/6000 s) steps beside jumps found in the file;
+* "Ts's own evaluation": our reader of the USD file is within the tolerance and Ts within 1e-5
+  of the range (its approximate Bezier root finder near a vertical x(u));
+* "pxr.Ts cannot evaluate": the instants listed in ``unevaluable`` are exactly where Ts raises,
+  all exact repetition boundaries, and the figure holds everywhere else.
+
 The only refusals are what a format cannot hold at all, in one line "<format> cannot hold ...".
 
-``ROUNDTRIP_TABLE=path`` appends one JSON line per case (format, case, measured, reported,
-range) for the figures of the closing note.
+Twelve seeded random curves run by default; ``MOTIONCURVES_SWEEP=N`` runs N more (seeds 12 ..
+11 + N, the ``sweep`` marker). ``ROUNDTRIP_TABLE=path`` appends one JSON line per case (format,
+case, measured, reported, range, tolerance) for the figures of the closing note.
 """
 
 from __future__ import annotations
@@ -25,23 +34,13 @@ import pytest
 
 import motioncurves as mc
 from motioncurves import museum
-from motioncurves.io.readback import Evaluator, value_range, with_seam
+from motioncurves.io.readback import Evaluator, in_windows, read_back, value_range, with_seam
 from motioncurves.keys import EASING_INTERPS, EASINGS, TANGENTS
-from motioncurves.measure import dense_times, deviation
 
 EXAMPLES = Path(mc.__file__).parent / "examples"
-#: notes that explain a figure over the tolerance (what the format or its client cannot do)
-EXPLAINED = ("single instant", "Ts's own", "one tick", "float32", "cannot be written", "cannot hold",
-             "pxr.Ts fails")
-#: cases whose figure is honestly reported but over the tolerance without such a reason: open
-#: defects (issue 15 follow-up), checked for measured <= reported like every other case
-KNOWN_OVER = {
-    ("usd", "random:1"): "pre cycle_offset across a step_next key: the written offset differs by the key's jump",
-    ("usd", "random:6"): "counted cycles of fitted easing (880 keys): the refit stops over the tolerance",
-    ("usd", "random:3"): "pxr.Ts fails to evaluate (its _GetExtrapolationSlope verification) a loopRepeat pre- "
-                         "and loopReset post-extrapolation with a dual-valued last knot: reported as infinite",
-    ("usd", "random:10"): "elastic in_out fits stop at 1e-3 of the range after the refit rounds",
-}
+SWEEP = int(os.environ.get("MOTIONCURVES_SWEEP", "0") or 0)
+#: the writers' default tolerance, relative to the channel's range
+RELATIVE = 1e-6
 
 
 def _random_curve(seed: int) -> mc.Curve:
@@ -81,62 +80,96 @@ def _random_curve(seed: int) -> mc.Curve:
     return mc.Curve(keys, weighted=bool(rng.uniform() < 0.7), pre=pre, post=post)
 
 
-def _cases() -> list[tuple[str, Any]]:
-    out: list[tuple[str, Any]] = [(f"museum:{n}", f) for n, f in sorted(museum.exhibits().items())]
+def _cases() -> list[Any]:
+    out: list[Any] = [pytest.param(f"museum:{n}", f, id=f"museum:{n}") for n, f in sorted(museum.exhibits().items())]
     for path in sorted(EXAMPLES.glob("*.json")):
         clip = mc.load(path)
         for name in clip.channels:
-            out.append((f"{path.stem}:{name}", (path, name)))
-    out += [(f"random:{s}", s) for s in range(12)]
+            out.append(pytest.param(f"{path.stem}:{name}", (path, name), id=f"{path.stem}:{name}"))
+    out += [pytest.param(f"random:{s}", s, id=f"random:{s}") for s in range(12)]
+    sweep = pytest.mark.skipif(not SWEEP, reason="the random sweep runs with MOTIONCURVES_SWEEP=N")
+    out += [pytest.param(f"random:{s}", s, id=f"random:{s}", marks=[pytest.mark.sweep, sweep])
+            for s in range(12, 12 + max(SWEEP, 1))]
     return out
 
 
 CASES = _cases()
+_CHANNELS: dict[str, tuple[Any, float, str]] = {}
 
 
-def _channel(spec: Any) -> tuple[Any, float, str]:
-    """(channel, fps, time unit) of a case."""
-    if callable(spec):
-        return spec(), 24.0, "frame"
-    if isinstance(spec, int):
-        return _random_curve(spec), 24.0, "frame"
-    path, name = spec
-    clip = mc.load(path)
-    return clip[name], clip.fps, clip.time_unit
+def _channel(case: str, spec: Any) -> tuple[Any, float, str]:
+    """(channel, fps, time unit) of a case (built once per session)."""
+    if case not in _CHANNELS:
+        if callable(spec):
+            _CHANNELS[case] = (spec(), 24.0, "frame")
+        elif isinstance(spec, int):
+            _CHANNELS[case] = (_random_curve(spec), 24.0, "frame")
+        else:
+            path, name = spec
+            clip = mc.load(path)
+            _CHANNELS[case] = (clip[name], clip.fps, clip.time_unit)
+    return _CHANNELS[case]
 
 
-def _record(fmt: str, case: str, measured: float, reported: float, ref: Any) -> None:
+def _record(fmt: str, case: str, measured: float, reported: float, ref: Any, tol: float) -> None:
     out = os.environ.get("ROUNDTRIP_TABLE")
     if out:
         with open(out, "a") as f:
             f.write(json.dumps({"format": fmt, "case": case, "measured": measured, "reported": reported,
-                                "range": value_range(ref)}) + "\n")
+                                "range": value_range(ref), "tolerance": tol}) + "\n")
 
 
 def _refused(e: mc.FormatError, fmt: str) -> None:
     assert f"{fmt} cannot hold" in str(e) and "\n" not in str(e), str(e)
 
 
-def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str, Any], tol: float) -> None:
-    like = [r.like if isinstance(r, Evaluator) else r for r in readers.values()]
-    grid = dense_times(ref, *like)
-    measured = max(deviation(ref, r, grid).value for r in readers.values())
-    assert np.isfinite(rep["max_error"]) or any("pxr.Ts fails" in n for n in rep["notes"]), rep
-    assert measured <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, measured, rep)
-    if rep["max_error"] > tol and (fmt.split(".")[0], case) not in KNOWN_OVER:
-        assert any(w in n for n in rep["notes"] for w in EXPLAINED), (case, rep)
-    _record(fmt, case, measured, rep["max_error"], ref)
+def _boundaries(ref: Any, times: list[float]) -> bool:
+    """Whether every time is an exact repetition boundary of ``ref`` (to rounding)."""
+    b = np.asarray(ref.piecewise.breaks)
+    period = float(b[-1] - b[0])
+    q = (np.asarray(times) - b[0]) / period
+    return bool(np.all(np.abs(q - np.round(q)) <= 1e-12 * np.maximum(1.0, np.abs(q))))
+
+
+def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str, Any], tol: float,
+           windows: list[tuple[float, float]] | None = None) -> None:
+    """Measure the readers here and hold the report to it (see the module docstring)."""
+    m = read_back(ref, readers)
+    listed = {name: list(ts) for name, ts in (rep.get("unevaluable") or {}).items()}
+    failed = m.failed
+    for name, times in m.failures.items():  # a reader that raises: only where the report says so
+        assert name == "ts" and listed, (case, name, times[:3], rep)
+        assert _boundaries(ref, times), (case, times[:5])
+        assert set(times) <= set(next(iter(listed.values()))) | set(m.grid), (case, times[:5])
+    measured = m.where(~failed)
+    assert np.isfinite(rep["max_error"]), rep
+    assert measured.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, measured, rep)
+    if measured.value > tol:
+        excluded = m.excluded | in_windows(ref, m.grid, windows or [])
+        between = m.where(~failed & ~excluded)
+        notes = " ".join(rep["notes"])
+        if "Ts's own evaluation" in notes:
+            assert m.where(~failed, "ours").value <= tol, (case, rep)
+            assert m.where(~failed, "ts").value <= 1e-5 * max(value_range(ref), 1e-12), (case, rep)
+        else:
+            assert "only at single instants" in notes, (case, measured, rep["notes"])
+            assert between.value <= tol, (case, between, rep["notes"])
+    _record(fmt, case, measured.value, rep["max_error"], ref, tol)
+
+
+def _in_frames(ch: Any, fps: float, unit: str) -> Any:
+    return ch if unit == "frame" else mc.edit.retime(ch, scale=fps)
 
 
 @pytest.mark.parametrize("suffix", [".usda", ".usdc"])
-@pytest.mark.parametrize("case, spec", CASES, ids=[c for c, _ in CASES])
+@pytest.mark.parametrize("case, spec", CASES)
 def test_usd_reports_what_ts_and_our_reader_see(tmp_path: Path, case: str, spec: Any, suffix: str) -> None:
     pytest.importorskip("pxr")
     from pxr import Sdf, Usd
 
     from motioncurves.io.usd import read_usd, write_usd
 
-    ch, fps, unit = _channel(spec)
+    ch, fps, unit = _channel(case, spec)
     clip = mc.Clip({"/c.v": ch}, fps=fps, time_unit=unit)
     path = tmp_path / f"c{suffix}"
     try:
@@ -145,23 +178,33 @@ def test_usd_reports_what_ts_and_our_reader_see(tmp_path: Path, case: str, spec:
         _refused(e, "USD")
         assert not path.exists()
         return
-    ref = with_seam(ch if unit == "frame" else mc.edit.retime(ch, scale=fps), "start")
+    ref = with_seam(_in_frames(ch, fps, unit), "start")
     back = read_usd(path)["/c.v"]
     layer = Sdf.Layer.Find(str(path))
     if layer is not None:
         layer.Reload(True)
     stage = Usd.Stage.Open(str(path))
     spline = stage.GetPrimAtPath("/c").GetAttribute("v").GetSpline()
+    if "unevaluable" in rep:
+        rep = {**rep, "unevaluable": {"ts": rep["unevaluable"]["pxr.Ts"]}}
     _check("usd" + suffix, case, ref, {"ours": back, "ts": Evaluator(spline.Eval, back)}, rep,
-           max(1e-6 * value_range(ref), 1e-12))
+           max(RELATIVE * value_range(ref), 1e-12))
+
+
+def _tick_windows(back: mc.Curve, fps: float) -> list[tuple[float, float]]:
+    """The one-tick steps in a Maya file: consecutive keys one tick (1/6000 s) apart or closer."""
+    tick = fps / 6000.0
+    t = back.times
+    gaps = np.diff(t)
+    return [(float(t[i]), float(t[i + 1])) for i in np.flatnonzero(gaps <= tick * (1 + 1e-9))]
 
 
 @pytest.mark.parametrize("suffix", [".ma", ".anim"])
-@pytest.mark.parametrize("case, spec", CASES, ids=[c for c, _ in CASES])
+@pytest.mark.parametrize("case, spec", CASES)
 def test_maya_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any, suffix: str) -> None:
     from motioncurves.io.maya import read_maya, write_maya
 
-    ch, fps, unit = _channel(spec)
+    ch, fps, unit = _channel(case, spec)
     clip = mc.Clip({"c.v": ch}, fps=fps, time_unit=unit)
     path = tmp_path / f"c{suffix}"
     try:
@@ -170,9 +213,10 @@ def test_maya_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any,
         _refused(e, "Maya")
         assert not path.exists()
         return
-    ref = with_seam(ch if unit == "frame" else mc.edit.retime(ch, scale=fps), "far")
+    ref = with_seam(_in_frames(ch, fps, unit), "far")
     back = next(iter(read_maya(path).channels.values()))
-    _check("maya" + suffix, case, ref, {"ours": back}, rep, max(1e-6 * value_range(ref), 1e-12))
+    _check("maya" + suffix, case, ref, {"ours": back}, rep, max(RELATIVE * value_range(ref), 1e-12),
+           _tick_windows(back, fps))
 
 
 def test_the_issue_cases_are_within_tolerance(tmp_path: Path) -> None:
@@ -193,6 +237,25 @@ def test_the_issue_cases_are_within_tolerance(tmp_path: Path) -> None:
     light = mc.load(EXAMPLES / "blinking_light.json")
     rep = write_usd(light, tmp_path / "b.usda")["light.intensity"]
     assert rep["max_error"] == 2.5 and any("single instant" in n for n in rep["notes"])
+
+
+def test_random_curve_defects_fixed(tmp_path: Path) -> None:
+    """The open cases of the first round: a pre cycle_offset across a step_next key before a
+    dual-valued key (random:1: the held value is the next key's own), counted cycles before a
+    dual-valued last key (random:6: the pre repetitions' offset is v_in based) and a cycle_offset
+    whose first key an elastic easing leaves with a jump (random:10: the offset moves to the last
+    key's own value) are written within the tolerance between instants, with few keys."""
+    pytest.importorskip("pxr")
+    from motioncurves.io.usd import read_usd, write_usd
+
+    for seed in (1, 6, 10):
+        c = _random_curve(seed)
+        rep = write_usd(mc.Clip({"/c.v": c}), tmp_path / "r.usda")["/c.v"]
+        ref = with_seam(c, "start")
+        m = read_back(ref, {"ours": read_usd(tmp_path / "r.usda")["/c.v"]})
+        tol = RELATIVE * value_range(ref)
+        assert m.between.value <= tol, (seed, m.between, rep["notes"])
+        assert rep["keys"] < 400, (seed, rep["keys"])
 
 
 def test_inner_loops_usda_and_long_in_handles(tmp_path: Path) -> None:

@@ -114,6 +114,36 @@ def right_limit(keys: Sequence[Key], j: int) -> float:
     return keys[j + 1].v if keys[j].interp == "step_next" else keys[j].v
 
 
+def unstep_before(keys: Sequence[Key], j: int) -> list[Key]:
+    """``keys`` with the run of ``step_next`` segments that ends at key ``j`` written as held
+    (``constant``) segments: each key of the run takes the value its segment holds, and is
+    approached with its old left limit (dual valued where they differ). The same curve but at the
+    run's key instants, which held their own value; after it key ``j``'s value may change without
+    changing what the segment before it holds."""
+    out = list(keys)
+    i = j - 1
+    while i >= 0 and keys[i].interp == "step_next":
+        i -= 1
+    for r in range(i + 1, j):
+        held = keys[r + 1].v
+        arrive = left_limit(keys, r) if r > 0 else keys[r].value_in
+        out[r] = keys[r].replace(v=held, v_in=arrive if arrive != held else None, interp="constant")
+    return out
+
+
+def set_value(keys: Sequence[Key], j: int, v: float) -> list[Key]:
+    """``keys`` with key ``j``'s own value ``v``, the curve before it unchanged: the key is
+    approached with its old left limit (dual valued where they differ), and a ``step_next``
+    segment that held its value holds it still (:func:`unstep_before`)."""
+    if keys[j].v == v:
+        return list(keys)
+    out = unstep_before(keys, j) if j > 0 and keys[j - 1].interp == "step_next" else list(keys)
+    k = out[j]
+    arrive = left_limit(out, j) if j > 0 else k.value_in
+    out[j] = k.replace(v=v, v_in=arrive if arrive != v else None)
+    return out
+
+
 def _forward(keys: Sequence[Key], r: int, period: float, shift: float) -> list[Key]:
     return [k.replace(t=k.t + r * period, v=k.v + shift, v_in=None if k.v_in is None else k.v_in + shift)
             for k in keys]
@@ -181,15 +211,15 @@ def unroll_repetitions(keys: Sequence[Key], pre: Any, post: Any, *, pre_delta: f
     copies += [copy(r, post.mode) for r in range(1, (post.count or 0) + 1)]
     out: list[Key] = list(copies[0])
     for c in copies[1:]:
-        last, first = out[-1], c[0]
-        arrive = left_limit(out, len(out) - 1)
-        out[-1] = first.replace(t=last.t, v_in=arrive if arrive != first.v else None, in_handle=last.in_handle,
+        first = c[0]
+        out = set_value(out, len(out) - 1, first.v)
+        last = out[-1]
+        out[-1] = first.replace(t=last.t, v_in=last.v_in, in_handle=last.in_handle,
                                 tangent=(last.tangent[0], first.tangent[1]))
         out.extend(c[1:])
     if post.count:
         target = keys[-1].v + (post_slope * post.count * period if post.beyond == "linear" else 0.0)
-        arrive = left_limit(out, len(out) - 1)
-        out[-1] = out[-1].replace(v=target, v_in=arrive if arrive != target else None)
+        out = set_value(out, len(out) - 1, target)
     if pre.count:
         target = keys[0].value_in - (pre_slope * pre.count * period if pre.beyond == "linear" else 0.0)
         out[0] = out[0].replace(v_in=target if target != out[0].v else None)

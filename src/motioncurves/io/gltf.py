@@ -31,7 +31,8 @@ Export (:func:`write_gltf`) writes clips as animations into a new file, or into 
 * anything else (weighted Bezier, easing, step-next, dual values, constant mixed with other
   interpolations, B-splines above cubic) is resampled: Hermite nodes with the curve's own
   derivatives at the key times and every frame, refined until the error at check points is within
-  ``tolerance``; value jumps become ramps 1e-5 s wide; mixed rotations are resampled as slerp.
+  ``tolerance``; value jumps become ramps one float32 step of the time wide (the narrowest a
+  sampler holds; inside them the error is the jump); mixed rotations are resampled as slerp.
 
 A clip read from BVH is written as its skeleton (:func:`motioncurves.io.bvh.skeleton_clip`):
 nodes per joint and End Site with their offsets and children, joint rotations as quaternions. Any
@@ -40,9 +41,11 @@ clip may carry a node hierarchy in ``meta["gltf"]["skeleton"]`` (``nodes``: ``na
 nodes, with the channels' other nodes added at the root.
 
 The returned report gives, per channel, the interpolation written, whether it is exact or
-resampled, the key count and the maximum error measured by reading the written file back
-(float32 rounding included), plus notes (extrapolation glTF cannot hold, components filled in
-from the base node). Files are written atomically and pass the Khronos glTF validator.
+resampled, the key count and ``max_error``: the dense measure (:mod:`motioncurves.measure`) of the
+written file read back with :func:`read_gltf` against the channel (float32 times and values
+included, jump ramps and two periods of every extrapolation too; rotations as the angle in
+radians) and ``at``, where it is largest; plus notes (what glTF cannot hold and how much it
+costs: extrapolation, jumps, float32; components filled in from the base node). Files are written atomically and pass the Khronos glTF validator.
 """
 
 from __future__ import annotations
@@ -67,7 +70,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from ..keys import Key
 from ..piecewise import POLY
-from ..quaternion import QuaternionCurve, QuaternionKey, slerp
+from ..quaternion import QuaternionCurve, QuaternionKey, rotation_angle, slerp
 from .csv import keyed_curve, read_bytes
 
 __all__ = ["read_gltf", "write_gltf", "GLTF_PATHS"]
@@ -90,8 +93,6 @@ _DEFAULTS = {"translation": (0.0, 0.0, 0.0), "scale": (1.0, 1.0, 1.0), "rotation
 GLB_MAGIC = b"glTF"
 CHUNK_JSON = 0x4E4F534A
 CHUNK_BIN = 0x004E4942
-#: width of the ramp that stands for a value jump in resampled channels, in seconds
-JUMP_RAMP = 1e-5
 FPS_CANDIDATES = (24.0, 25.0, 30.0, 48.0, 50.0, 60.0, 120.0, 24000 / 1001, 30000 / 1001, 60000 / 1001)
 
 
@@ -863,10 +864,12 @@ def _grid(lo: float, hi: float, per: float) -> np.ndarray:
     return np.arange(f0, f1 + 1, dtype=float) / per
 
 
-def _ramp_width(t: np.ndarray, scale: float) -> np.ndarray:
-    """Jump ramps: JUMP_RAMP seconds, and at least a few float32 steps of the time."""
-    secs = np.abs(t / scale).astype(np.float32)
-    return np.maximum(JUMP_RAMP, 8 * np.spacing(secs).astype(np.float64)) * scale
+def _ramp_starts(t: np.ndarray, scale: float) -> np.ndarray:
+    """Where the ramp that stands for a jump at ``t`` (clip time units) starts: one float32 step of
+    the time in seconds (glTF's time type) before the jump's own float32 time, the narrowest ramp
+    a glTF sampler can hold."""
+    t32 = (np.asarray(t, dtype=float) / scale).astype(np.float32)
+    return np.nextafter(t32, np.float32(-np.inf)).astype(np.float64) * scale
 
 
 def _breaks_of(c: Any) -> np.ndarray:
@@ -916,8 +919,7 @@ def _fit_scalar(curves: list[Any], defaults: list[float], scale: float, per: flo
     vl, vr, _, _ = _limits(curves, defaults, br)
     jump = np.max(np.abs(vl - vr), axis=1) > tol
     jump[0] = False  # before the first key glTF holds the first value
-    eps = _ramp_width(br[jump], scale)
-    ramps = np.stack([br[jump] - eps, br[jump]], axis=1)
+    ramps = np.stack([_ramp_starts(br[jump], scale), br[jump]], axis=1)
     nodes = np.unique(np.concatenate([br, _grid(float(br[0]), float(br[-1]), per), ramps[:, 0]]))
 
     def tangents(nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -948,11 +950,15 @@ def _fit_scalar(curves: list[Any], defaults: list[float], scale: float, per: flo
     nodes = _refine(nodes, ramps, tol, err_of, notes, scale)
     v, a, b = tangents(nodes)
     if len(ramps):
-        notes.append(
-            f"{len(ramps)} value jump(s) written as ramps {JUMP_RAMP:g} s wide (not measured inside)"
-        )
+        notes.append(_ramp_note(len(ramps), "value", ramps, scale))
     vals3 = np.stack([a * scale, v, b * scale], axis=1)
     return _Sampler("CUBICSPLINE", nodes / scale, vals3, "resampled", notes, ramps / scale)
+
+
+def _ramp_note(n: int, what: str, ramps: np.ndarray, scale: float) -> str:
+    widest = float(np.max(ramps[:, 1] - ramps[:, 0])) / scale if len(ramps) else 0.0
+    return (f"{n} {what} jump(s) written as ramps one float32 step of the time wide (up to {widest:.3g} s): a "
+            "glTF sampler that is not STEP holds no jump, and its times are float32 seconds")
 
 
 def _quat_dist(p: np.ndarray, q: np.ndarray) -> np.ndarray:
@@ -979,8 +985,7 @@ def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) 
     # mixed interpolations: resample as slerp; constant segments jump at their end key
     held = np.array([k.interp == "constant" for k in c.keys[:-1]])
     jumps = t[1:][held & (_quat_dist(q[:-1], q[1:]) > tol)]
-    eps = _ramp_width(jumps, scale)
-    ramps = np.stack([jumps - eps, jumps], axis=1)
+    ramps = np.stack([_ramp_starts(jumps, scale), jumps], axis=1)
     nodes = np.unique(np.concatenate([t, _grid(float(t[0]), float(t[-1]), per), ramps[:, 0]]))
 
     def err_of(nodes: np.ndarray, us: np.ndarray) -> np.ndarray:
@@ -989,14 +994,12 @@ def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) 
         rep = np.repeat(np.arange(len(t0)), len(us))
         tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
         approx = slerp(v[:-1][rep], v[1:][rep], np.tile(us, len(t0)))
-        return _quat_dist(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1)
+        return rotation_angle(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1)
 
     notes = [f"mixed interpolations ({', '.join(sorted(interps))}) resampled as LINEAR"]
     nodes = _refine(nodes, ramps, tol, err_of, notes, scale)
     if len(ramps):
-        notes.append(
-            f"{len(ramps)} rotation jump(s) written as ramps {JUMP_RAMP:g} s wide (not measured inside)"
-        )
+        notes.append(_ramp_note(len(ramps), "rotation", ramps, scale))
     return _Sampler("LINEAR", nodes / scale, c.evaluate(nodes).T, "resampled", notes, ramps / scale)
 
 
@@ -1451,31 +1454,57 @@ def _write_container(doc: dict[str, Any], blob: bytes, binary: bool) -> bytes:
     return struct.pack("<4sII", GLB_MAGIC, 2, 12 + len(body)) + body
 
 
-def _max_errors(
+def _measured(
     clip: Clip,
     back: Clip,
     names_by_target: list[tuple[list[str], np.ndarray]],
-) -> dict[str, float]:
-    """Max error of every channel: the written file (read back) against the source clip."""
+) -> dict[str, dict[str, Any]]:
+    """What our reader of the written file evaluates, per channel: the dense measure
+    (:func:`motioncurves.io.readback.read_back`) against the source channel, with the largest
+    error (``value``, ``at``), the largest away from the jump ramps and the keys' instants
+    (``between``) and the largest inside the keys' range (``inside``); rotations as angles
+    (radians)."""
+    from .readback import Scaled, in_windows, read_back
+
     scale = clip.fps if clip.time_unit == "frame" else 1.0
-    out: dict[str, float] = {}
-    us = np.linspace(0, 1, 9)[1:-1]
+    out: dict[str, dict[str, Any]] = {}
     for names, ramps in names_by_target:
         for name in names:
             src = clip.channels[name]
             dst = back.channels.get(name)
             if dst is None:
-                out[name] = math.inf
+                out[name] = {"value": math.inf, "at": None, "between": math.inf, "inside": math.inf}
                 continue
-            tb = np.unique(np.concatenate([_breaks_of(src) / scale, _breaks_of(dst)]))
-            inner = (tb[:-1, None] + np.diff(tb)[:, None] * us[None, :]).ravel()
-            tt = np.unique(np.concatenate([tb, inner]))
-            tt = tt[~_in_ramps(tt, ramps)]
-            if isinstance(src, QuaternionCurve):
-                err = _quat_dist(src.evaluate(tt * scale).T, dst.evaluate(tt).T)
-            else:
-                err = np.abs(np.asarray(src(tt * scale), float) - np.asarray(dst(tt), float))
-            out[name] = float(np.max(err)) if len(err) else 0.0
+            rot = isinstance(src, QuaternionCurve)
+            m = read_back(src, {"ours": Scaled(dst, scale)}, rotation=rot)
+            # a ramp (seconds) ends at the jump's float32 time, the source's jump is at its own
+            windows = [(float(a) * scale, max(float(b), float(np.float32(b))) * scale) for a, b in ramps]
+            excluded = m.excluded | in_windows(src, m.grid, windows)
+            lo, hi = (float(x) for x in _breaks_of(src)[[0, -1]])
+            inside = (m.grid >= lo) & (m.grid <= hi)
+            w = m.worst
+            out[name] = {"value": w.value, "at": None if math.isnan(w.at) else w.at,
+                         "between": m.where(~excluded & inside).value, "inside": m.where(inside).value}
+    return out
+
+
+def _why_over(e: Mapping[str, Any], tol: float, s: _Sampler, ch: Any) -> list[str]:
+    """Notes on a channel measured over the tolerance: where, and what glTF cannot hold there."""
+    out = []
+    at = "" if e["at"] is None else f" at t={e['at']:g}"
+    if e["inside"] < e["value"]:
+        out.append(f"error {e['value']:.3g}{at}, beyond the keys: glTF holds the end values (its samplers have no "
+                   f"extrapolation); over the keys' range {e['inside']:.3g}")
+    if e["between"] < e["inside"] or not len(s.ramps):
+        where = "inside the one-float32-step jump ramps and at the keys' instants" if len(s.ramps) else \
+            "at the keys' instants"
+        if e["between"] < e["inside"]:
+            out.append(f"over the keys' range {e['inside']:.3g}, only {where} (elsewhere {e['between']:.3g})")
+    if e["between"] > tol:
+        late = float(np.max(np.abs(s.times))) if len(s.times) else 0.0
+        step = float(np.spacing(np.float32(late)))
+        out.append(f"error {e['between']:.3g} over the tolerance: glTF stores times and values as float32 (one "
+                   f"step of the time is {step:.3g} s at {late:.6g} s, which moves the keys)")
     return out
 
 
@@ -1585,25 +1614,24 @@ def write_gltf(
     back_by_index = list(back.values())[len(back) - len(built) :]
     for (aname, samplers), bclip in zip(built.items(), back_by_index, strict=True):
         src = clip_map[aname]
-        errs = _max_errors(src, bclip, [(names, s.ramps) for _, _, s, names in samplers])
+        errs = _measured(src, bclip, [(names, s.ramps) for _, _, s, names in samplers])
         chans: dict[str, Any] = {}
         for node, p, s, names in samplers:
             for nm in names:
                 cnotes = list(s.notes)
-                if errs[nm] > tolerance and not any("stopped" in n or "merged" in n for n in cnotes):
-                    late = float(np.max(np.abs(s.times)))
-                    step = float(np.spacing(np.float32(late)))
-                    cnotes.append(f"error {errs[nm]:.3g} over the tolerance: glTF stores times as float32 seconds, "
-                                  f"one step of {step:.3g} s at {late:.6g} s, which moves the keys")
+                e = errs[nm]
+                if e["value"] > tolerance:
+                    cnotes.extend(_why_over(e, float(tolerance), s, src.channels[nm]))
                 chans[nm] = {
                     "target": f"{node}/{p}",
                     "interpolation": s.interpolation,
                     "method": s.method,
                     "keys": len(s.times),
-                    "max_error": errs[nm],
+                    "max_error": e["value"],
+                    "at": e["at"],
                     "notes": cnotes,
                 }
-                worst = max(worst, errs[nm])
+                worst = max(worst, e["value"])
         report["animations"][aname] = {"channels": chans}
     report["max_error"] = worst
     try:

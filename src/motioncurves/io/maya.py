@@ -64,6 +64,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from ..extrapolation import CYCLIC_MODES, Extrapolation, seam_note
 from ..keys import Key
+from ..loops import set_value
 
 __all__ = ["read_maya", "write_maya", "TIME_UNITS", "TANGENT_CODES"]
 
@@ -773,7 +774,7 @@ def _maya_offsets(keys: list[Key], weighted: bool, pre: Extrapolation, post: Ext
         keys = keys[:-2] + [head, step, last.replace(v=target, in_handle=(0.0, 0.0))]
         windows.append((last.t - eps, last.t))
     else:
-        keys = keys[:-1] + [last.replace(v=target)]
+        keys = [k.replace(v_in=None) for k in set_value(keys, len(keys) - 1, target)]
     notes.append(f"the last key's own value written as {target:.6g} so that Maya's cycleRelative repeats with the "
                  f"channel's offset {delta:.6g}")
     return keys

@@ -27,7 +27,7 @@ import numpy as np
 from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviation
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
-           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows"]
+           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows", "Scaled"]
 
 
 def with_seam(channel: Any, seam: str) -> Any:
@@ -92,6 +92,26 @@ class Evaluator:
     def __call__(self, t: Any) -> np.ndarray:
         tt = np.atleast_1d(np.asarray(t, dtype=float)).ravel()
         return np.fromiter(map(self._one, tt.tolist()), dtype=float, count=len(tt))
+
+
+class Scaled:
+    """A reader's channel in another time unit: ``Scaled(ch, k)(t) = ch(t / k)`` (a glTF file read
+    in seconds, measured against a clip in frames with ``k = fps``); its breakpoints are ``ch``'s
+    times ``k``."""
+
+    def __init__(self, channel: Any, scale: float) -> None:
+        self.channel = channel
+        self.scale = float(scale)
+        self.pre, self.post = getattr(channel, "pre", None), getattr(channel, "post", None)
+        if hasattr(channel, "evaluate"):
+            self.evaluate = lambda t: channel.evaluate(np.asarray(t, dtype=float) / self.scale)
+
+    @property
+    def piecewise(self) -> Any:
+        return _Breaks(breaks_of(self.channel) * self.scale)
+
+    def __call__(self, t: Any) -> np.ndarray:
+        return np.asarray(self.channel(np.asarray(t, dtype=float) / self.scale), dtype=float)
 
 
 class _Breaks:

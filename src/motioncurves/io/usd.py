@@ -75,7 +75,7 @@ from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
 from ..format import require_file
 from ..keys import EASING_INTERPS, Key
-from ..loops import InnerLoop, expand_inner_loop, unroll_repetitions
+from ..loops import InnerLoop, expand_inner_loop, set_value, unroll_repetitions
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 
@@ -409,8 +409,7 @@ def keep_cycle_offsets(keys: list[Key], pre: Extrapolation, post: Extrapolation,
         last = keys[-1]
         want = keys[0].v + post_delta
         if abs((last.v - keys[0].v) - post_delta) > same:
-            arrive = last.value_in
-            keys[-1] = last.replace(v=want, v_in=arrive if arrive != want else None)
+            keys = set_value(keys, len(keys) - 1, want)
     if pre.mode == "cycle_offset" and pre.count is None:
         first = keys[0]
         want = keys[-1].value_in - pre_delta
