@@ -34,7 +34,7 @@ import pytest
 
 import motioncurves as mc
 from motioncurves import museum
-from motioncurves.io.readback import Evaluator, in_windows, read_back, value_range, with_seam
+from motioncurves.io.readback import Evaluator, in_windows, read_back, regressed, value_range, with_seam
 from motioncurves.keys import EASING_INTERPS, EASINGS, TANGENTS
 
 EXAMPLES = Path(mc.__file__).parent / "examples"
@@ -134,7 +134,7 @@ def _boundaries(ref: Any, times: list[float]) -> bool:
 def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str, Any], tol: float,
            windows: list[tuple[float, float]] | None = None) -> None:
     """Measure the readers here and hold the report to it (see the module docstring)."""
-    m = read_back(ref, readers)
+    m = read_back(ref, readers, tol=tol)
     listed = {name: list(ts) for name, ts in (rep.get("unevaluable") or {}).items()}
     failed = m.failed
     for name, times in m.failures.items():  # a reader that raises: only where the report says so
@@ -145,12 +145,15 @@ def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str
     assert np.isfinite(rep["max_error"]), rep
     assert measured.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, measured, rep)
     if measured.value > tol:
-        excluded = m.excluded | in_windows(ref, m.grid, windows or [])
+        # a handle pair at the limit of monotone time that the reader shortens (its anti-regression)
+        limit = in_windows(ref, m.grid, regressed(ref, next(iter(readers.values())))) & (m.errors > tol)
+        assert not limit.any() or "limit of monotone time" in " ".join(rep["notes"]), (case, rep["notes"])
+        excluded = m.excluded | in_windows(ref, m.grid, windows or []) | limit
         between = m.where(~failed & ~excluded)
         notes = " ".join(rep["notes"])
         if "Ts's own evaluation" in notes:
-            assert m.where(~failed, "ours").value <= tol, (case, rep)
-            assert m.where(~failed, "ts").value <= 1e-5 * max(value_range(ref), 1e-12), (case, rep)
+            assert m.where(~failed & ~excluded, "ours").value <= tol, (case, rep)
+            assert m.where(~failed & ~excluded, "ts").value <= 1e-5 * max(value_range(ref), 1e-12), (case, rep)
         else:
             assert "only at single instants" in notes, (case, measured, rep["notes"])
             assert between.value <= tol, (case, between, rep["notes"])
@@ -159,6 +162,12 @@ def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str
 
 def _in_frames(ch: Any, fps: float, unit: str) -> Any:
     return ch if unit == "frame" else mc.edit.retime(ch, scale=fps)
+
+
+def _tolerance(ch: Any, fps: float, unit: str) -> float:
+    """The writers' default tolerance: 1e-6 of the channel's own range (in frames)."""
+    c = _in_frames(ch, fps, unit)
+    return max(RELATIVE * value_range(c.expanded if isinstance(c, mc.Curve) else c), 1e-12)
 
 
 @pytest.mark.parametrize("suffix", [".usda", ".usdc"])
@@ -188,7 +197,7 @@ def test_usd_reports_what_ts_and_our_reader_see(tmp_path: Path, case: str, spec:
     if "unevaluable" in rep:
         rep = {**rep, "unevaluable": {"ts": rep["unevaluable"]["pxr.Ts"]}}
     _check("usd" + suffix, case, ref, {"ours": back, "ts": Evaluator(spline.Eval, back)}, rep,
-           max(RELATIVE * value_range(ref), 1e-12))
+           _tolerance(ch, fps, unit))
 
 
 def _tick_windows(back: mc.Curve, fps: float) -> list[tuple[float, float]]:
@@ -215,8 +224,7 @@ def test_maya_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any,
         return
     ref = with_seam(_in_frames(ch, fps, unit), "far")
     back = next(iter(read_maya(path).channels.values()))
-    _check("maya" + suffix, case, ref, {"ours": back}, rep, max(RELATIVE * value_range(ref), 1e-12),
-           _tick_windows(back, fps))
+    _check("maya" + suffix, case, ref, {"ours": back}, rep, _tolerance(ch, fps, unit), _tick_windows(back, fps))
 
 
 def test_the_issue_cases_are_within_tolerance(tmp_path: Path) -> None:

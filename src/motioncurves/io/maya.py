@@ -843,7 +843,10 @@ def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
         j = 0 if side == "pre" else n - 1
         h = hin_l[j] if side == "pre" else hout_l[j]
         have = h[1] / h[0] if h[0] != 0 else None
-        if have is None or not math.isclose(have, curve_slope, rel_tol=1e-12, abs_tol=1e-15):
+        # Maya continues a fixed tangent; its other types (linear, step, ...) at an end key give it
+        # their own slope (a linear out tangent at the last key mirrors the one coming in)
+        kind = types[j][0] if side == "pre" else types[j][1]
+        if have is None or kind != "fixed" or not math.isclose(have, curve_slope, rel_tol=1e-12, abs_tol=1e-15):
             span = (keys[1].t - keys[0].t if side == "pre" else keys[-1].t - keys[-2].t) if n > 1 else 1.0
             new = (-span / 3.0, -curve_slope * span / 3.0) if side == "pre" else (span / 3.0, curve_slope * span / 3.0)
             if side == "pre":
@@ -851,7 +854,7 @@ def _channel_rows_as(ch: Any, name: str, fps: float, tolerance: float | None,
                 types[j] = ("fixed", types[j][1])
             else:
                 hout_l[j] = new
-                types[j] = (types[j][0], "fixed" if types[j][1] not in ("step", "stepnext") else types[j][1])
+                types[j] = (types[j][0], "fixed")
     rows = {"t": [k.t for k in keys], "v": [k.v for k in keys], "types": types, "hin": hin_l, "hout": hout_l,
             "locked": [k.tangent == ("aligned", "aligned") for k in keys], "weighted": weighted,
             "pre": pre, "post": post}
@@ -980,7 +983,7 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     grid against the channel under Maya's seam rule (``far``); a fitted channel over its
     tolerance (relative to its range, default 1e-6) is fitted again more tightly."""
     from ..format import write_atomic
-    from .readback import in_frames, in_windows, read_back, report_entry, tolerance_of, with_seam
+    from .readback import in_frames, in_windows, read_back, regressed, report_entry, tolerance_of, with_seam
 
     file = str(path)
     suffix = Path(file).suffix.lower()
@@ -1014,8 +1017,10 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
             windows = rep.pop("windows", [])
             if tol is None:
                 tol = tolerance_of(ref, 1e-6 if tolerance is None else tolerance)
-            m = read_back(ref, {"motioncurves": ours}, excluded=None)
-            excluded = m.excluded | in_windows(ref, m.grid, windows)
+            m = read_back(ref, {"motioncurves": ours}, tol=tol)
+            shortened = regressed(ref, ours)  # pairs at Maya's regression limit, shortened as Maya does
+            limit = in_windows(ref, m.grid, shortened) & (m.errors > tol)
+            excluded = m.excluded | in_windows(ref, m.grid, windows) | limit
             worst, between = m.worst, m.where(~excluded)
             if (between.value > tol and rep.get("fitted") and shares[name] > 1e-5 and rnd + 1 < MAX_ROUNDS
                     and between.value < 0.5 * errors.get(name, math.inf)):
@@ -1028,6 +1033,10 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
                     where = " and the ticks beside jumps" if windows else ""
                     notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants{where} "
                                  f"(between them: {between.value:.3g}): Maya's keys hold one value")
+                    if limit.any():
+                        from .usd import _limit_note
+
+                        notes.append(_limit_note("Maya", shortened, m.where(limit).value))
                 else:
                     notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
             final[name] = report_entry(worst, m.each, keys=len(ours.keys), fitted=bool(rep.get("fitted")), notes=notes)

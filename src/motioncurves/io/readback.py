@@ -27,7 +27,7 @@ import numpy as np
 from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviation
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
-           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows", "Scaled"]
+           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows", "Scaled", "sensitive", "regressed"]
 
 
 def with_seam(channel: Any, seam: str) -> Any:
@@ -211,6 +211,33 @@ def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, floa
     return mask
 
 
+def regressed(reference: Any, reader: Any) -> list[tuple[float, float]]:
+    """The segments (t_s, t_s+1) where ``reader`` (a channel read back) has the reference's
+    Bezier segment with other handles: a pair at the limit of monotone time (a vertical tangent
+    inside the segment, x'(u) = 0) that the reader's anti-regression rule shortens. Near that
+    vertical point the value goes as the cube root of the handles' change."""
+    from ..piecewise import BEZIER
+
+    pa, pb = getattr(reference, "piecewise", None), getattr(reader, "piecewise", None)
+    if pa is None or pb is None or not hasattr(pa, "kinds") or not hasattr(pb, "kinds"):
+        return []
+    out = []
+    ba, bb = np.asarray(pa.breaks), np.asarray(pb.breaks)
+    for s in np.flatnonzero(np.asarray(pb.kinds) == BEZIER):
+        i = int(np.searchsorted(ba, bb[s]))
+        if i >= len(ba) - 1 or ba[i] != bb[s] or ba[i + 1] != bb[s + 1] or int(pa.kinds[i]) != BEZIER:
+            continue
+        ca, cb = np.asarray(pa.coef[i][:8], float), np.asarray(pb.coef[s][:8], float)
+        x = ca[:4]
+        # the pair at the monotone limit: (1 - a - b)^2 <= a b within 1e-6 (a, b the handles' shares)
+        h = x[3] - x[0]
+        a, b = (x[1] - x[0]) / h, (x[3] - x[2]) / h
+        at_limit = abs((1 - a - b) ** 2 - a * b) <= 1e-6 and a + b > 1
+        if at_limit and not np.allclose(ca, cb, rtol=1e-12, atol=1e-12 * max(1.0, float(np.max(np.abs(ca))))):
+            out.append((float(bb[s]), float(bb[s + 1])))
+    return out
+
+
 def instants_of(reference: Any, grid: np.ndarray) -> np.ndarray:
     """The ``grid`` times that are breakpoints of ``reference`` or their images in its
     repetitions: instants a format may be unable to hold (a value at a single instant). Under the
@@ -282,12 +309,30 @@ class Measured:
         return self.where(~self.failed)
 
 
+def sensitive(reference: Any, grid: np.ndarray, tol: float, steps: int = 8) -> np.ndarray:
+    """The ``grid`` times where ``reference`` itself changes by more than ``tol`` within ``steps``
+    float64 steps of the time: a jump (a value at a single instant) or a vertical tangent (a
+    Bezier x(u) with x'(u) = 0 inside a segment, where the value goes as the cube root of the time
+    and no two evaluations that differ by rounding agree). No reader can be held to the tolerance
+    there."""
+    grid = np.asarray(grid, dtype=float)
+    if not len(grid):
+        return np.zeros(0, bool)
+    dt = steps * np.spacing(np.maximum(np.abs(grid), 1.0))
+    v = np.asarray(reference(grid), dtype=float).reshape(-1)
+    lo = np.asarray(reference(grid - dt), dtype=float).reshape(-1)
+    hi = np.asarray(reference(grid + dt), dtype=float).reshape(-1)
+    with np.errstate(invalid="ignore"):
+        return (np.abs(lo - v) > tol) | (np.abs(hi - v) > tol)
+
+
 def read_back(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | None = None,
-              rotation: bool = False, excluded: np.ndarray | None = None) -> Measured:
+              rotation: bool = False, excluded: np.ndarray | None = None, tol: float | None = None) -> Measured:
     """Measure every reader (name -> channel or :class:`Evaluator`) against ``reference`` on the
     dense grid of the reference and every reader's breakpoints (plus ``times``): see
     :class:`Measured`. ``excluded``: a boolean mask over that grid, or None for
-    :func:`instants_of` the reference."""
+    :func:`instants_of` the reference and, given ``tol``, the times where the reference itself is
+    that :func:`sensitive`."""
     chans = [r.like if isinstance(r, Evaluator) else r for r in readers.values()]
     grid = dense_times(reference, *chans, times=times)
     if rotation:
@@ -305,7 +350,12 @@ def read_back(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray |
         err = np.maximum(err, e)
     failures = {name: list(r.failures) for name, r in readers.items()
                 if isinstance(r, Evaluator) and r.failures}
-    mask = instants_of(reference, grid) if excluded is None else np.asarray(excluded, bool)
+    if excluded is not None:
+        mask = np.asarray(excluded, bool)
+    else:
+        mask = instants_of(reference, grid)
+        if tol is not None and not rotation:
+            mask |= sensitive(reference, grid, tol)
     return Measured(grid, err, each, failures, mask, per)
 
 

@@ -75,7 +75,7 @@ from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
 from ..format import require_file
 from ..keys import EASING_INTERPS, Key
-from ..loops import InnerLoop, expand_inner_loop, set_value, unroll_repetitions
+from ..loops import InnerLoop, expand_inner_loop, left_limit, set_value, unroll_repetitions
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 
@@ -354,7 +354,8 @@ def _fit_easing(c: Curve, keys: list[Key], tol: float, notes: list[str],
         first = pieces[0]
         start = k
         if abs(first.v0 - k.v) > same:  # the formula leaves its key with a jump (elastic in)
-            start = k.replace(v=first.v0, v_in=k.value_in)
+            out = set_value([*out, k], len(out), first.v0)  # what arrives at the key is kept
+            start = out.pop()
             notes.append(f"key {i} (t={k.t:g}): the {k.interp} segment leaves its value {k.v:g} at once for "
                          f"{first.v0:g}; the key's own instant takes the value after it")
         for j, p in enumerate(pieces):
@@ -739,19 +740,22 @@ def _scaled(p: Prepared, scale: float) -> Prepared:
 
 
 def _step_next_to_held(keys: list[Key], notes: list[str]) -> list[Key]:
-    if not any(k.interp == "step_next" for k in keys[:-1]):
+    """``step_next`` segments as held segments from a dual-valued knot: the knot takes the value
+    the segment holds (the next key's own) and is approached with its old left limit; USD takes
+    the held value at the key instant itself (noted)."""
+    if not any(k.interp == "step_next" for k in keys):
         return keys
     out = list(keys)
-    for i in range(len(out) - 1):
-        if out[i].interp == "step_next":
-            nxt = out[i + 1]
-            # held at the next key's value (its own, not the one it is approached with) from just
-            # after t_i: the knot itself takes that value; it is approached with its own v_in
-            k = out[i]
-            arrive = k.value_in
-            out[i] = k.replace(v=nxt.v, v_in=arrive if arrive != nxt.v else None, interp="constant")
-    notes.append("step_next segments written as held segments from a dual-valued knot (USD takes the next "
-                 "value at the key instant itself)")
+    for i in range(len(keys) - 1):
+        if keys[i].interp == "step_next":
+            held = keys[i + 1].v
+            arrive = left_limit(keys, i) if i > 0 else keys[i].value_in
+            out[i] = keys[i].replace(v=held, v_in=arrive if arrive != held else None, interp="constant")
+    if out[-1].interp == "step_next":  # the last key's own interpolation starts no segment
+        out[-1] = out[-1].replace(interp="constant")
+    if any(k.interp == "step_next" for k in keys[:-1]):
+        notes.append("step_next segments written as held segments from a dual-valued knot (USD takes the next "
+                     "value at the key instant itself)")
     return out
 
 
@@ -940,7 +944,7 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     knot) as the knots it bakes to. What no knot can hold (a value at a single instant) is
     reported, with a note saying where.
     """
-    from .readback import Evaluator, in_frames, read_back, report_entry, with_seam
+    from .readback import Evaluator, in_frames, in_windows, read_back, regressed, report_entry, with_seam
 
     file = str(path)
     Usd, Sdf, Ts = _pxr(file)
@@ -996,10 +1000,13 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                 ours = back[f"{plan.prim}.{plan.attr}"]
                 spline = _ts_spline(written, plan.prim, plan.attr)
                 readers = {"motioncurves": ours, "pxr.Ts": Evaluator(spline.Eval, ours)}
-                m = read_back(ref, readers, times=np.array([k.t for k in p.keys]))
+                m = read_back(ref, readers, times=np.array([k.t for k in p.keys]), tol=p.tolerance)
                 ok = ~m.failed
+                tol = p.tolerance
                 worst = m.where(ok)
-                between = m.where(ok & ~m.excluded)
+                shortened = regressed(ref, ours)  # pairs at Ts's regression limit, shortened as Ts does
+                limit = in_windows(ref, m.grid, shortened) & (m.errors > tol)
+                between = m.where(ok & ~m.excluded & ~limit)
                 tol = p.tolerance
                 last = rnd + 1 == MAX_ROUNDS
                 if worst.value > tol and plan.looped and not last:
@@ -1027,17 +1034,22 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                                  f"{'s' if len(times) > 1 else ''} (first t={failed[0]:.17g}: {_ts_message(failed[1])}"
                                  f"){_hop_note(times, p.keys)}; max_error is measured at every other time "
                                  "(the instants are listed in 'unevaluable')")
-                if each["pxr.Ts"] > tol and each["motioncurves"] <= tol:
+                if worst.value > tol and between.value <= tol:
+                    ts_only = " (Ts's float64 loop hop gives some exact repetition boundaries to the other repetition)" \
+                        if each["motioncurves"] <= tol else ""
+                    notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants: USD's knots take "
+                                 "the value after a jump at its own time, a value held for an instant alone has no "
+                                 f"knot, and where the curve is vertical its value is defined only to rounding{ts_only} "
+                                 f"(between those instants: {between.value:.3g})")
+                    if limit.any():
+                        notes.append(_limit_note("Ts", shortened, m.where(limit).value))
+                elif worst.value > tol and m.where(ok & ~m.excluded, "motioncurves").value <= tol:
+                    ts_between = m.where(ok & ~m.excluded, "pxr.Ts").value
                     notes.append(f"Ts's own evaluation is approximate here (its Bezier root finder, near a vertical "
-                                 f"x(u)): Ts reads the written knots {each['pxr.Ts']:.3g} away from the exact curve, "
+                                 f"x(u)): Ts reads the written knots {ts_between:.3g} away from the exact curve, "
                                  f"which motioncurves' reader gives within {each['motioncurves']:.3g}")
                 elif worst.value > tol:
-                    if between.value <= tol:
-                        notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants: USD's knots "
-                                     "take the value after a jump at its own time, and a value held for an instant "
-                                     f"alone has no knot (between those instants: {between.value:.3g})")
-                    else:
-                        notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
+                    notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
                 report[plan.name] = report_entry(worst, each, keys=len(p.keys), fitted=p.fitted, notes=notes,
                                                  **extra)
             del written
@@ -1053,6 +1065,13 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
         if tmp is not None:
             _unlink(tmp)
     return {name: report[name] for name in clip.channels}
+
+
+def _limit_note(reader: str, segments: list[tuple[float, float]], err: float) -> str:
+    """The note on segments whose handle pair sits at the limit of monotone time."""
+    where = ", ".join(f"[{a:g}, {b:g}]" for a, b in segments[:4]) + (", ..." if len(segments) > 4 else "")
+    return (f"and near the vertical tangent inside segment{'s' if len(segments) > 1 else ''} {where} (handles at the "
+            f"limit of monotone time, which {reader}'s anti-regression shortens) the curve moves by up to {err:.3g}")
 
 
 def _ts_message(msg: str) -> str:
