@@ -45,7 +45,8 @@ resampled, the key count and ``max_error``: the dense measure (:mod:`motioncurve
 written file read back with :func:`read_gltf` against the channel (float32 times and values
 included, jump ramps and two periods of every extrapolation too; rotations as the angle in
 radians) and ``at``, where it is largest; plus notes (what glTF cannot hold and how much it
-costs: extrapolation, jumps, float32; components filled in from the base node). Files are written atomically and pass the Khronos glTF validator.
+costs: extrapolation, jumps, float32; components filled in from the base node). Files are
+written atomically and pass the Khronos glTF validator.
 """
 
 from __future__ import annotations

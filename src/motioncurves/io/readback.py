@@ -27,7 +27,8 @@ import numpy as np
 from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviation
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
-           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows", "Scaled", "sensitive", "regressed"]
+           "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows",
+           "Scaled", "sensitive", "regressed"]
 
 
 def with_seam(channel: Any, seam: str) -> Any:

@@ -1035,12 +1035,12 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                                  f"){_hop_note(times, p.keys)}; max_error is measured at every other time "
                                  "(the instants are listed in 'unevaluable')")
                 if worst.value > tol and between.value <= tol:
-                    ts_only = " (Ts's float64 loop hop gives some exact repetition boundaries to the other repetition)" \
-                        if each["motioncurves"] <= tol else ""
-                    notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants: USD's knots take "
-                                 "the value after a jump at its own time, a value held for an instant alone has no "
-                                 f"knot, and where the curve is vertical its value is defined only to rounding{ts_only} "
-                                 f"(between those instants: {between.value:.3g})")
+                    ts_only = (" (Ts's float64 loop hop gives some exact repetition boundaries to the other "
+                               "repetition)") if each["motioncurves"] <= tol else ""
+                    notes.append(f"error {worst.value:.3g} at t={worst.at:g}, only at single instants: USD's knots "
+                                 "take the value after a jump at its own time, a value held for an instant alone has "
+                                 "no knot, and where the curve is vertical its value is defined only to rounding"
+                                 f"{ts_only} (between those instants: {between.value:.3g})")
                     if limit.any():
                         notes.append(_limit_note("Ts", shortened, m.where(limit).value))
                 elif worst.value > tol and m.where(ok & ~m.excluded, "motioncurves").value <= tol:
