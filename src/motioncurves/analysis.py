@@ -15,6 +15,12 @@ import numpy as np
 
 from .piecewise import Piecewise
 
+__all__ = [
+    "Overshoot", "overshoots", "continuity_name", "derivative", "velocity", "acceleration", "jerk",
+    "Extremum", "extrema", "KnotContinuity", "continuity", "Discontinuity", "discontinuities",
+    "spans_where", "robust_level", "frame_grid", "key_range",
+]
+
 
 @dataclass(frozen=True)
 class Overshoot:
@@ -178,7 +184,7 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
     ``RELATIVE_MIN_KNOTS`` interior knots there is no distribution to stand out of, and this test
     is skipped: a single cusp or jump is a discontinuity), ``floor`` times the scale of that
     derivative (the channel's value range over its mean segment length to the d-th power) and
-    ``min_jump[d]`` times the largest |d-th derivative| (16 samples per segment and both sides of
+    ``min_jump[d]`` times the largest ``|d-th derivative|`` (16 samples per segment and both sides of
     every knot).
     """
     pw = channel.piecewise if hasattr(channel, "piecewise") else channel
@@ -259,7 +265,7 @@ def spans_where(times: np.ndarray, mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def robust_level(x: np.ndarray) -> tuple[float, float]:
-    """(median, robust standard deviation 1.4826 MAD) of |x|."""
+    """(median, robust standard deviation 1.4826 MAD) of ``|x|``."""
     a = np.abs(np.asarray(x, dtype=float))
     a = a[np.isfinite(a)]
     if not len(a):

@@ -23,6 +23,8 @@ from .errors import FormatError
 from .piecewise import Piecewise, SegmentTable, evaluate
 from .quaternion import COMPONENTS, QuaternionComponent, QuaternionCurve
 
+__all__ = ["ScalarChannel", "Clip"]
+
 TIME_UNITS = ("frame", "second")
 
 

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from types import ModuleType
 
+__all__ = ["FormatError", "MissingExtra", "require"]
+
 
 class FormatError(ValueError):
     """Invalid motion-curve data, with its place: file, channel, key index and field."""

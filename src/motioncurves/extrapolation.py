@@ -51,6 +51,8 @@ from typing import Any
 
 import numpy as np
 
+__all__ = ["Extrapolation", "seams_agree", "seam_note", "repetition_index"]
+
 MODES = ("constant", "linear", "cycle", "cycle_offset", "oscillate")
 CYCLIC_MODES = ("cycle", "cycle_offset", "oscillate")
 BEYOND_MODES = ("constant", "linear")

@@ -18,6 +18,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+__all__ = ["Key", "KeyColumns", "key_columns"]
+
 #: Interpolations of the segment that starts at a key.
 BASIC_INTERPS = ("constant", "step_next", "linear", "bezier")
 EASING_INTERPS = ("sine", "quad", "cubic", "quart", "quint", "expo", "circ", "back", "bounce", "elastic")

@@ -22,6 +22,8 @@ from typing import Any
 from .errors import FormatError
 from .keys import Key
 
+__all__ = ["InnerLoop", "expand_inner_loop"]
+
 FIELDS = ("proto_start", "proto_end", "num_pre_loops", "num_post_loops", "value_offset")
 
 

@@ -19,6 +19,13 @@ from .curve import Curve
 from .extrapolation import Extrapolation
 from .keys import Key
 
+__all__ = [
+    "exhibit", "exhibits", "get", "clip", "ease_in_out", "bouncing_ball", "auto_clamped_wave", "steps",
+    "walk_cycle", "natural_spline", "elastic_settle", "cusp", "near_vertical_handles", "overshoot",
+    "overreaching_handles", "tiny_spacing", "huge_times", "dual_valued_jump", "sawtooth_cycle",
+    "quintic_bspline",
+]
+
 Exhibit = Callable[[], "Curve | BSplineCurve"]
 _EXHIBITS: dict[str, Exhibit] = {}
 

@@ -950,7 +950,7 @@ def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
     """Parameters u in [0, 1] with x(u) = t for rows of Bezier x control points (x0..x3).
 
     x is assumed monotone. Safeguarded Newton: a Newton step from u = (t - x0)/(x3 - x0), with
-    bisection whenever the step leaves the bracket; converges to |x(u) - t| <= 1e-15 (x3 - x0).
+    bisection whenever the step leaves the bracket; converges to ``|x(u) - t| <= 1e-15 (x3 - x0)``.
     """
     x0, x1, x2, x3 = (xctrl[:, i] for i in range(4))
     h = x3 - x0

@@ -26,6 +26,11 @@ import numpy as np
 from .errors import FormatError
 from .extrapolation import SEAM_CODES, Extrapolation, repetition_index
 
+__all__ = [
+    "QuaternionKey", "QuaternionCurve", "QuaternionComponent", "slerp", "rotation_angle", "quaternion_keys",
+    "euler_to_quaternion", "quaternion_multiply", "continuous_signs",
+]
+
 QUAT_INTERPS = ("constant", "linear", "cubic")
 QUAT_EXTRAPOLATION = ("constant", "cycle", "oscillate")
 COMPONENTS = ("x", "y", "z", "w")
@@ -215,8 +220,9 @@ def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
 
 
 def rotation_angle(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """The angle (radians) of the rotation between rows of unit quaternions, sign invariant:
-    ``4 asin(|p - q| / 2)`` with q in p's hemisphere (``2 acos |p . q|``, exact for small angles)."""
+    """The angle (radians) of the rotation between rows of unit quaternions, sign invariant.
+
+    ``4 asin(|p - q| / 2)`` with q in p's hemisphere (``2 acos |p.q|``, exact for small angles)."""
     p = np.asarray(p, dtype=float)
     q = np.asarray(q, dtype=float)
     q = np.where((np.sum(p * q, axis=-1) < 0)[..., None], -q, q)

@@ -4,7 +4,7 @@
 
 * ``speed`` / ``acceleration`` / ``jerk``: spans of frames where the first, second or third
   derivative (per second) exceeds a threshold, absolute (``"250"``) or relative to the channel's
-  own distribution (``"10sigma"``, the default: above the median of |x| by ten robust standard deviations,
+  own distribution (``"10sigma"``, the default: above the median of ``|x|`` by ten robust standard deviations,
   1.4826 times the median absolute deviation, over the frames where the channel moves, so that
   holds do not make every motion an outlier; ``"off"`` disables);
 * ``discontinuity``: a significant jump of the value, velocity or acceleration at a knot
@@ -56,7 +56,7 @@ _DERIV = {"speed": 1, "acceleration": 2, "jerk": 3}
 @dataclass(frozen=True)
 class Threshold:
     """An absolute limit (``value`` in channel units per second^d) or a relative one (``value``
-    robust standard deviations above the median of |x|); ``None`` value: off."""
+    robust standard deviations above the median of ``|x|``); ``None`` value: off."""
 
     value: float | None
     relative: bool = False

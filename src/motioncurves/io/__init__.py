@@ -19,6 +19,8 @@ from typing import Any
 
 from ..errors import FormatError
 
+__all__ = ["format_of", "read_any", "write_any"]
+
 #: format name -> file extensions
 FORMATS: dict[str, tuple[str, ...]] = {
     "motioncurves": (".json", ".mc"),

@@ -12,21 +12,21 @@ time with that fps. Values are in the file's units (``animCurveTA`` in degrees f
 
 Tangent types (``.ma`` codes / ``.anim`` names) and their motioncurves modes:
 
-=========  ======  ==================================================================
-code       name    motioncurves
-=========  ======  ==================================================================
-1          fixed   ``free`` (``aligned`` where the tangents are locked), handles from
-                   the stored tangent
-2          linear  ``vector`` (a third of the way to the neighbour: the chord slope)
-3          flat    ``flat``
-5          step    out side: ``constant`` interpolation of the segment
-17         stepnext out side: ``step_next`` interpolation
-9          spline  ``maya_spline``
-10         clamped ``maya_clamped``
-16         plateau ``plateau``
-18         auto    ``maya_auto`` (AnimX's autoTangent)
+=========  ==========  =======================================================================
+code       name        motioncurves
+=========  ==========  =======================================================================
+1          fixed       ``free`` (``aligned`` where the tangents are locked), handles from
+                       the stored tangent
+2          linear      ``vector`` (a third of the way to the neighbour: the chord slope)
+3          flat        ``flat``
+5          step        out side: ``constant`` interpolation of the segment
+17         stepnext    out side: ``step_next`` interpolation
+9          spline      ``maya_spline``
+10         clamped     ``maya_clamped``
+16         plateau     ``plateau``
+18         auto        ``maya_auto`` (AnimX's autoTangent)
 6, 7       slow, fast  ``maya_spline`` (Maya does not document their shape; noted in meta)
-=========  ======  ==================================================================
+=========  ==========  =======================================================================
 
 Tangent units, as AnimX evaluates them: a tangent is a vector (x, y) with x in **seconds**; the
 Bezier control point is the key plus a third of it. A weighted curve (``.wgt yes`` / ``weighted

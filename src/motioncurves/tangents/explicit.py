@@ -21,6 +21,8 @@ import numpy as np
 
 from ..keys import Key, key_columns
 
+__all__ = ["resolve_explicit", "align"]
+
 
 def _modes(keys: Sequence[Key], m_in: np.ndarray | None, m_out: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
     if m_in is not None and m_out is not None:

@@ -1,0 +1,379 @@
+"""Every public function and class has a numpydoc docstring with the sections the project requires.
+
+The public API is ``motioncurves.__all__`` and the ``__all__`` of every public module
+(``docs/publicapi.py`` states which modules are public). Each function and class there is checked
+with numpydoc's own validator (:func:`numpydoc.validate.validate`), which parses the docstring
+and compares its Parameters with the signature (a class's with its constructor's), plus the
+sections numpydoc does not insist on and this project does:
+
+* a summary, every parameter documented with a description and none that does not exist
+  (GL08, SS01, PR01, PR02, PR07), Returns/Yields with a description where the function returns
+  something (RT01, RT03), and Examples (EX01);
+* Notes (the maths and the rule followed) and References;
+* Raises, where the function's own body raises (for a class: its ``__init__``/``__post_init__``).
+
+``PENDING`` names the objects still to be documented; the list may only shrink: a pending name
+that passes fails the test until it is taken off the list.
+"""
+
+from __future__ import annotations
+
+import ast
+import inspect
+import sys
+import textwrap
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+numpydoc_validate = pytest.importorskip("numpydoc.validate", reason="numpydoc is in the [docs] extra")
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "docs"))
+import publicapi  # noqa: E402
+
+#: numpydoc's error codes that make a docstring incomplete here
+REQUIRED_CODES = {
+    "GL08": "no docstring",
+    "SS01": "no summary",
+    "PR01": "parameters not documented",
+    "PR02": "unknown parameters documented",
+    "PR07": "a parameter has no description",
+    "RT01": "no Returns section",
+    "RT03": "a return value has no description",
+    "EX01": "no Examples section",
+}
+
+#: objects still to be documented (their import paths); the list may only shrink
+PENDING: frozenset[str] = frozenset({
+    "motioncurves.analysis.Overshoot",
+    "motioncurves.analysis.overshoots",
+    "motioncurves.analysis.continuity_name",
+    "motioncurves.analysis.derivative",
+    "motioncurves.analysis.velocity",
+    "motioncurves.analysis.acceleration",
+    "motioncurves.analysis.jerk",
+    "motioncurves.analysis.Extremum",
+    "motioncurves.analysis.extrema",
+    "motioncurves.analysis.KnotContinuity",
+    "motioncurves.analysis.continuity",
+    "motioncurves.analysis.Discontinuity",
+    "motioncurves.analysis.discontinuities",
+    "motioncurves.analysis.spans_where",
+    "motioncurves.analysis.robust_level",
+    "motioncurves.analysis.frame_grid",
+    "motioncurves.analysis.key_range",
+    "motioncurves.basis.apply_matrix",
+    "motioncurves.basis.bernstein_basis",
+    "motioncurves.basis.bernstein_eval",
+    "motioncurves.basis.bernstein_to_hermite",
+    "motioncurves.basis.bernstein_to_hermite_exact",
+    "motioncurves.basis.bernstein_to_power",
+    "motioncurves.basis.bernstein_to_power_exact",
+    "motioncurves.basis.cardinal_matrix",
+    "motioncurves.basis.cardinal_matrix_exact",
+    "motioncurves.basis.catmull_rom_matrix",
+    "motioncurves.basis.catmull_rom_matrix_exact",
+    "motioncurves.basis.change_of_basis",
+    "motioncurves.basis.change_of_basis_exact",
+    "motioncurves.basis.convert",
+    "motioncurves.basis.elevate",
+    "motioncurves.basis.elevation_matrix",
+    "motioncurves.basis.elevation_matrix_exact",
+    "motioncurves.basis.hermite_to_bernstein",
+    "motioncurves.basis.hermite_to_bernstein_exact",
+    "motioncurves.basis.hermite_to_power",
+    "motioncurves.basis.hermite_to_power_exact",
+    "motioncurves.basis.horner",
+    "motioncurves.basis.power_to_bernstein",
+    "motioncurves.basis.power_to_bernstein_exact",
+    "motioncurves.basis.power_to_hermite",
+    "motioncurves.basis.power_to_hermite_exact",
+    "motioncurves.basis.reduce",
+    "motioncurves.basis.reduction_matrix",
+    "motioncurves.basis.reduction_matrix_exact",
+    "motioncurves.basis.roundtrip_error",
+    "motioncurves.basis.scale_matrix",
+    "motioncurves.basis.scale_matrix_exact",
+    "motioncurves.basis.shift_matrix",
+    "motioncurves.basis.shift_matrix_exact",
+    "motioncurves.basis.shift_power",
+    "motioncurves.basis.uniform_bspline_matrix",
+    "motioncurves.basis.uniform_bspline_matrix_exact",
+    "motioncurves.blender.fcurve_to_channel",
+    "motioncurves.blender.channel_to_fcurve",
+    "motioncurves.blender.action_to_clip",
+    "motioncurves.blender.clip_to_action",
+    "motioncurves.bspline.BSplineCurve",
+    "motioncurves.bspline.bspline_to_pieces",
+    "motioncurves.bspline.insert_knot",
+    "motioncurves.bspline.from_pieces",
+    "motioncurves.bspline.from_curve",
+    "motioncurves.clip.ScalarChannel",
+    "motioncurves.clip.Clip",
+    "motioncurves.curve.Curve",
+    "motioncurves.curve.anti_regression",
+    "motioncurves.curve.anti_regression_arrays",
+    "motioncurves.curve.end_slopes",
+    "motioncurves.curve.rescale_handle",
+    "motioncurves.easing.direction_code",
+    "motioncurves.easing.evaluate",
+    "motioncurves.edit.insert_key",
+    "motioncurves.edit.insert_keys",
+    "motioncurves.edit.delete_keys",
+    "motioncurves.edit.move_keys",
+    "motioncurves.edit.retime",
+    "motioncurves.edit.snap_to_frames",
+    "motioncurves.edit.change_fps",
+    "motioncurves.edit.to_seconds",
+    "motioncurves.edit.to_frames",
+    "motioncurves.edit.bake",
+    "motioncurves.edit.set_interpolation",
+    "motioncurves.edit.set_tangents",
+    "motioncurves.edit.select_keys",
+    "motioncurves.edit.Selection",
+    "motioncurves.editor.create_app",
+    "motioncurves.editor.serve",
+    "motioncurves.editor.require_extra",
+    "motioncurves.errors.FormatError",
+    "motioncurves.errors.MissingExtra",
+    "motioncurves.errors.require",
+    "motioncurves.extrapolation.Extrapolation",
+    "motioncurves.extrapolation.seams_agree",
+    "motioncurves.extrapolation.seam_note",
+    "motioncurves.extrapolation.repetition_index",
+    "motioncurves.fit.ChannelFit",
+    "motioncurves.fit.parse_tolerance",
+    "motioncurves.fit.fit",
+    "motioncurves.fit.fit_samples",
+    "motioncurves.fit.fit_arrays",
+    "motioncurves.fit.fit_clip",
+    "motioncurves.fit.simplify",
+    "motioncurves.fit.simplify_clip",
+    "motioncurves.fit.measured_error",
+    "motioncurves.fit.smooth_values",
+    "motioncurves.fit.smooth_clip",
+    "motioncurves.fit.euler_filter",
+    "motioncurves.fit.euler_filter_curve",
+    "motioncurves.fit.euler_filter_clip",
+    "motioncurves.fit.simplify_rotation",
+    "motioncurves.fit.euler_flip_states",
+    "motioncurves.fit.is_rotation_channel",
+    "motioncurves.format.load",
+    "motioncurves.format.loads",
+    "motioncurves.format.save",
+    "motioncurves.format.dumps",
+    "motioncurves.format.clip_from_dict",
+    "motioncurves.format.clip_to_dict",
+    "motioncurves.io.format_of",
+    "motioncurves.io.read_any",
+    "motioncurves.io.write_any",
+    "motioncurves.io.bvh.read_bvh",
+    "motioncurves.io.bvh.write_bvh",
+    "motioncurves.io.bvh.skeleton_clip",
+    "motioncurves.io.csv.read_csv",
+    "motioncurves.io.csv.write_csv",
+    "motioncurves.io.csv.numeric_table",
+    "motioncurves.io.csv.keyed_curve",
+    "motioncurves.io.fbx.read_fbx",
+    "motioncurves.io.fbx.unroll",
+    "motioncurves.io.gltf.read_gltf",
+    "motioncurves.io.gltf.write_gltf",
+    "motioncurves.io.lottie.read_lottie",
+    "motioncurves.io.lottie.write_lottie",
+    "motioncurves.io.lottie.looks_like_lottie",
+    "motioncurves.io.maya.read_maya",
+    "motioncurves.io.maya.write_maya",
+    "motioncurves.io.readback.with_seam",
+    "motioncurves.io.readback.in_frames",
+    "motioncurves.io.readback.value_range",
+    "motioncurves.io.readback.measure",
+    "motioncurves.io.readback.seam_change",
+    "motioncurves.io.readback.Evaluator",
+    "motioncurves.io.readback.at_instants_only",
+    "motioncurves.io.readback.tolerance_of",
+    "motioncurves.io.readback.report_entry",
+    "motioncurves.io.usd.read_usd",
+    "motioncurves.io.usd.write_usd",
+    "motioncurves.io.usd.prepare",
+    "motioncurves.io.usd.Prepared",
+    "motioncurves.io.usd.fit_segment",
+    "motioncurves.io.usd.unroll_counted",
+    "motioncurves.keys.Key",
+    "motioncurves.keys.KeyColumns",
+    "motioncurves.keys.key_columns",
+    "motioncurves.loops.InnerLoop",
+    "motioncurves.loops.expand_inner_loop",
+    "motioncurves.measure.Deviation",
+    "motioncurves.measure.dense_times",
+    "motioncurves.measure.breaks_of",
+    "motioncurves.measure.deviation",
+    "motioncurves.measure.angle_deviation",
+    "motioncurves.museum.exhibit",
+    "motioncurves.museum.exhibits",
+    "motioncurves.museum.get",
+    "motioncurves.museum.clip",
+    "motioncurves.museum.ease_in_out",
+    "motioncurves.museum.bouncing_ball",
+    "motioncurves.museum.auto_clamped_wave",
+    "motioncurves.museum.steps",
+    "motioncurves.museum.walk_cycle",
+    "motioncurves.museum.natural_spline",
+    "motioncurves.museum.elastic_settle",
+    "motioncurves.museum.cusp",
+    "motioncurves.museum.near_vertical_handles",
+    "motioncurves.museum.overshoot",
+    "motioncurves.museum.overreaching_handles",
+    "motioncurves.museum.tiny_spacing",
+    "motioncurves.museum.huge_times",
+    "motioncurves.museum.dual_valued_jump",
+    "motioncurves.museum.sawtooth_cycle",
+    "motioncurves.museum.quintic_bspline",
+    "motioncurves.piecewise.EndRule",
+    "motioncurves.piecewise.Piecewise",
+    "motioncurves.piecewise.SegmentTable",
+    "motioncurves.piecewise.evaluate",
+    "motioncurves.piecewise.solve_bezier_x",
+    "motioncurves.plot.plot_clip",
+    "motioncurves.plot.plot_curve",
+    "motioncurves.plot.plot_gallery",
+    "motioncurves.plot.curve_png",
+    "motioncurves.plot.clip_png",
+    "motioncurves.plot.save_plot",
+    "motioncurves.quaternion.QuaternionKey",
+    "motioncurves.quaternion.QuaternionCurve",
+    "motioncurves.quaternion.QuaternionComponent",
+    "motioncurves.quaternion.slerp",
+    "motioncurves.quaternion.rotation_angle",
+    "motioncurves.quaternion.quaternion_keys",
+    "motioncurves.quaternion.euler_to_quaternion",
+    "motioncurves.quaternion.quaternion_multiply",
+    "motioncurves.quaternion.continuous_signs",
+    "motioncurves.report.Threshold",
+    "motioncurves.report.Flag",
+    "motioncurves.report.ChannelSummary",
+    "motioncurves.report.MotionReport",
+    "motioncurves.report.motion_report",
+    "motioncurves.report.format_text",
+    "motioncurves.tangents.resolve",
+    "motioncurves.tangents.blender.resolve_auto",
+    "motioncurves.tangents.blender.is_cycle_aware",
+    "motioncurves.tangents.classic.resolve_classic",
+    "motioncurves.tangents.classic.cardinal_slopes",
+    "motioncurves.tangents.classic.tcb_slopes",
+    "motioncurves.tangents.classic.monotone_slopes",
+    "motioncurves.tangents.classic.natural_slopes",
+    "motioncurves.tangents.classic.plateau_slopes",
+    "motioncurves.tangents.classic.natural_runs",
+    "motioncurves.tangents.classic.is_cyclic",
+    "motioncurves.tangents.explicit.resolve_explicit",
+    "motioncurves.tangents.explicit.align",
+    "motioncurves.tangents.maya.resolve_maya",
+    "motioncurves.tangents.maya.maya_slopes",
+})
+
+
+def _own_raises(func: Any) -> bool:
+    """Whether ``func``'s own body (not a nested function) has a ``raise`` with an exception."""
+    try:
+        source = textwrap.dedent(inspect.getsource(func))
+    except (OSError, TypeError):
+        return False
+    tree = ast.parse(source)
+    body = tree.body[0] if tree.body else None
+    if not isinstance(body, ast.FunctionDef | ast.AsyncFunctionDef):
+        return False
+    stack: list[ast.AST] = list(body.body)
+    while stack:
+        node = stack.pop()
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.Lambda | ast.ClassDef):
+            continue
+        if isinstance(node, ast.Raise) and node.exc is not None:
+            return True
+        stack.extend(ast.iter_child_nodes(node))
+    return False
+
+
+def _raises(obj: Any) -> bool:
+    if inspect.isclass(obj):
+        return any(_own_raises(vars(obj)[m]) for m in ("__init__", "__post_init__") if m in vars(obj))
+    return _own_raises(obj)
+
+
+def missing_sections(path: str, obj: Any) -> list[str]:
+    """What the docstring of the object at ``path`` lacks (empty: complete)."""
+    result = numpydoc_validate.validate(path)
+    missing = sorted({f"{code} {REQUIRED_CODES[code]}" for code, _ in result["errors"] if code in REQUIRED_CODES})
+    if any(code == "GL08" for code, _ in result["errors"]):
+        return missing
+    doc = numpydoc_validate.Validator(numpydoc_validate.get_doc_object(obj)).doc
+    for section in ("Notes", "References"):
+        if not "".join(doc[section]).strip():
+            missing.append(f"no {section} section")
+    if _raises(obj) and not doc["Raises"]:
+        missing.append("no Raises section (the body raises)")
+    return missing
+
+
+def _public_objects() -> list[tuple[str, Any]]:
+    return [(f"{module}.{name}", obj) for module, name, obj in publicapi.documented_objects()]
+
+
+def test_every_public_module_states_its_names() -> None:
+    import importlib
+
+    modules = publicapi.public_modules()
+    assert "motioncurves" in modules and "motioncurves.basis" in modules
+    for name in modules:
+        module = importlib.import_module(name)
+        names = publicapi.public_names(module)
+        assert names, name
+        absent = [n for n in names if not hasattr(module, n)]
+        assert not absent, f"{name}.__all__ names what the module lacks: {absent}"
+
+
+def test_public_names_have_complete_numpydoc_docstrings() -> None:
+    objects = _public_objects()
+    assert len(objects) > 150  # the measurement covers the whole API, not a sample
+    report = {path: missing_sections(path, obj) for path, obj in objects}
+    incomplete = {path: m for path, m in report.items() if m and path not in PENDING}
+    done = sorted(path for path in PENDING if path in report and not report[path])
+    gone = sorted(path for path in PENDING if path not in report)
+    complete = sum(not m for m in report.values())
+    print(f"\n{complete} of {len(report)} public functions and classes have complete numpydoc docstrings")
+    lines = [f"{path}: {'; '.join(m)}" for path, m in sorted(incomplete.items())]
+    assert not incomplete, "incomplete numpydoc docstrings:\n" + "\n".join(lines)
+    assert not done, f"now complete, take them off PENDING: {done}"
+    assert not gone, f"no longer public, take them off PENDING: {gone}"
+
+
+def test_the_validation_catches_an_incomplete_docstring() -> None:
+    """The checker itself: a docstring without Notes, References, Raises or Examples fails."""
+
+    def half_documented(x: float) -> float:
+        """Return twice x.
+
+        Parameters
+        ----------
+        x : float
+            A number.
+
+        Returns
+        -------
+        float
+            ``2 x``.
+        """
+        if x != x:
+            raise ValueError("x is NaN")
+        return 2 * x
+
+    module = sys.modules[__name__]
+    module.half_documented = half_documented  # type: ignore[attr-defined]
+    try:
+        missing = missing_sections(f"{__name__}.half_documented", half_documented)
+    finally:
+        del module.half_documented  # type: ignore[attr-defined]
+    assert any(m.startswith("EX01") for m in missing)
+    assert "no Notes section" in missing and "no References section" in missing
+    assert "no Raises section (the body raises)" in missing
+    assert not any(m.startswith("PR01") or m.startswith("RT01") for m in missing)
