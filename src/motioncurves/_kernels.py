@@ -477,6 +477,8 @@ def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta, seam):  #
                 k = 0.0
             if count > 0 and k > count:
                 rule = _LINEAR if beyond == _LINEAR else _CONSTANT
+            elif not dist < np.inf:  # +-inf: a cycle has no limit
+                return True, np.nan, x, 1.0, 0.0, False
             else:
                 r = dist - (k - 1) * period
                 refl = mode == _OSCILLATE and np.fmod(k, 2.0) == 1.0
@@ -497,7 +499,7 @@ def _map(x, d, t0, t1, post, mode, value, slope, count, beyond, delta, seam):  #
         return True, (value if d == 0 else 0.0), x, 1.0, 0.0, False
     if rule == _LINEAR:
         if d == 0:
-            return True, value + slope * (x - anchor), x, 1.0, 0.0, False
+            return True, (value + slope * (x - anchor) if slope != 0.0 else value), x, 1.0, 0.0, False
         return True, (slope if d == 1 else 0.0), x, 1.0, 0.0, False
     return False, 0.0, x, 1.0, 0.0, False  # EXTEND: the end segment, continued
 
@@ -679,7 +681,7 @@ def _poly_span(t, orow, i, e, left, coef, s, pw, d, fw):  # type: ignore[no-unty
 
 def _fill_rule(t, orow, i, e, d, mode, anchor, value, slope):  # type: ignore[no-untyped-def]
     """A constant or linear end rule over t[i:e] (sorted, no NaN, all on that side)."""
-    if mode == _LINEAR and d == 0:
+    if mode == _LINEAR and d == 0 and slope != 0.0:  # (a flat line holds its value, at +-inf too)
         for k in range(np.uint64(i), np.uint64(e)):
             orow[k] = value + slope * (t[k] - anchor)
     else:
@@ -1081,10 +1083,14 @@ def _load_quietly(background: bool) -> None:
 
 def _signatures(numba: Any) -> dict[str, Any]:
     f8, i8 = numba.float64, numba.int64
-    return {"_drive": numba.void(f8[::1], f8[:, ::1], i8, f8[:, ::1], f8[::1], numba.int8[::1], f8[:, ::1],
-                                 f8[::1], i8[::1], i8[::1], i8[::1], i8, i8, i8, i8, i8, i8),
+
+    def ro(dtype: Any, ndim: int = 1) -> Any:  # the tables' arrays are read-only (immutable values)
+        return numba.types.Array(dtype, ndim, "C", readonly=True)
+
+    return {"_drive": numba.void(ro(f8), f8[:, ::1], i8, f8[:, ::1], ro(f8), ro(numba.int8), ro(f8, 2),
+                                 ro(f8), ro(i8), i8[::1], i8[::1], i8, i8, i8, i8, i8, i8),
             "_scalar": f8(f8[::1], f8, i8),
-            "_build_buckets": numba.void(f8[::1], i8[::1], i8[::1], i8[::1])}
+            "_build_buckets": numba.void(ro(f8), ro(i8), i8[::1], i8[::1])}
 
 
 def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:

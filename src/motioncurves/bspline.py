@@ -354,8 +354,12 @@ class BSplineCurve:
 
     @cached_property
     def pieces(self) -> tuple[np.ndarray, np.ndarray]:
-        """``bspline_to_pieces`` of this curve: (breaks, coef lowest power first)."""
-        return bspline_to_pieces(self.knots, self.control, self.degree)
+        """``bspline_to_pieces`` of this curve: (breaks, coef lowest power first), read-only."""
+        breaks, coef = bspline_to_pieces(self.knots, self.control, self.degree)
+        breaks, coef = np.array(breaks, dtype=float), np.array(coef, dtype=float)
+        breaks.flags.writeable = False
+        coef.flags.writeable = False
+        return breaks, coef
 
     def to_scipy(self, extrapolate: bool = False) -> Any:
         """The equivalent ``scipy.interpolate.BSpline`` (no extrapolation rules)."""

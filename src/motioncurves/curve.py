@@ -318,10 +318,10 @@ class Curve:
                 hidden = lo <= k.t <= hi and not (self.inner_loop.proto_start <= k.t < self.inner_loop.proto_end)
                 if not hidden and k.t in where:
                     hin[i], hout[i] = ehin[where[k.t]], ehout[where[k.t]]
-            return hin, hout
+            return _read_only(hin), _read_only(hout)
         hin, hout = tangents.resolve(self.keys, pre=self.pre, post=self.post,
                                      auto_smoothing=self.auto_smoothing, columns=self.columns)
-        return hin, hout
+        return _read_only(hin), _read_only(hout)
 
     def resolved_keys(self) -> tuple[Key, ...]:
         """The keys with their resolved ``in``/``out`` handles filled in (tangent modes kept)."""
@@ -399,6 +399,15 @@ def end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, floa
     pre = c.pre.slope if c.pre.slope is not None else rule(0, hin[0], 1 if n > 1 else None)
     post = c.post.slope if c.post.slope is not None else rule(n - 1, hout[-1], n - 2 if n > 1 else None)
     return pre, post
+
+
+def _read_only(a: np.ndarray) -> np.ndarray:
+    """A cached array of an immutable value, read-only (a copy when the array is shared)."""
+    a = np.asarray(a)
+    if a.flags.writeable:
+        a = a.copy() if a.base is not None else a
+        a.flags.writeable = False
+    return a
 
 
 def _end_rule(side: Extrapolation, value: float, slope: float, single: bool) -> EndRule:

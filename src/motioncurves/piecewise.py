@@ -81,6 +81,33 @@ class EndRule:
     seam: int = SEAM_NEAR
 
 
+def _frozen(a: np.ndarray) -> np.ndarray:
+    """``a`` as a read-only array: itself when it is read-only already, else a read-only copy (an
+    immutable value never shares a writeable buffer with its caller)."""
+    if a.flags.writeable:
+        a = a.copy()
+        a.flags.writeable = False
+    return a
+
+
+def derivative_order(derivative: object) -> int:
+    """``derivative`` as a non-negative ``int``: an integer, or a float with an integral value
+    (``1.0``); anything else is a ``ValueError`` (``TypeError`` for a non-number) naming it."""
+    if isinstance(derivative, (bool, np.bool_)):
+        raise TypeError(f"derivative must be an integer order, got {derivative!r}")
+    if isinstance(derivative, (int, np.integer)):
+        d = int(derivative)
+    elif isinstance(derivative, (float, np.floating)):
+        if not (np.isfinite(derivative) and float(derivative).is_integer()):
+            raise ValueError(f"derivative must be a whole number (an order 0, 1, 2 ...), got {derivative!r}")
+        d = int(derivative)
+    else:
+        raise TypeError(f"derivative must be an integer order, got {type(derivative).__name__} {derivative!r}")
+    if d < 0:
+        raise ValueError(f"derivative must be a non-negative integer, got {derivative!r}")
+    return d
+
+
 def _as_breaks(breaks: object, name: str = "breaks") -> np.ndarray:
     b = np.asarray(breaks, dtype=float)
     if b.ndim != 1 or len(b) < 2:
@@ -111,6 +138,11 @@ class Piecewise:
     ``cycle_delta`` is the value offset per repetition of ``cycle_offset`` after the domain and
     ``pre_cycle_delta`` the one before it (default: the same; they differ for dual-valued end keys,
     where each side's repetitions join the values the keyed range is approached with).
+    ``bounded``: the curve is defined on its domain only and is NaN outside it, derivatives too
+    (scipy's ``extrapolate=False``); the end rules are then not used.
+
+    A Piecewise is an immutable value: its arrays are read-only (copies of writeable inputs), so
+    neither the caller's arrays nor the cached engine table can change it.
     """
 
     breaks: np.ndarray
@@ -121,6 +153,7 @@ class Piecewise:
     cycle_delta: float = 0.0
     knot_values: np.ndarray | None = None
     pre_cycle_delta: float | None = None
+    bounded: bool = False
 
     def __post_init__(self) -> None:
         b = _as_breaks(self.breaks)
@@ -155,10 +188,11 @@ class Piecewise:
             kv = np.asarray(self.knot_values, dtype=float)
             if kv.shape != (n,):
                 raise ValueError(f"knot_values must have shape ({n},), got {kv.shape}")
-        object.__setattr__(self, "breaks", b)
-        object.__setattr__(self, "coef", c)
-        object.__setattr__(self, "kinds", k)
-        object.__setattr__(self, "knot_values", kv)
+        object.__setattr__(self, "breaks", _frozen(b))
+        object.__setattr__(self, "coef", _frozen(c))
+        object.__setattr__(self, "kinds", _frozen(k))
+        object.__setattr__(self, "knot_values", None if kv is None else _frozen(kv))
+        object.__setattr__(self, "bounded", bool(self.bounded))
 
     # -- construction ------------------------------------------------------------------------
     @classmethod
@@ -171,23 +205,89 @@ class Piecewise:
 
     @classmethod
     def from_ppoly(cls, pp: Any) -> Piecewise:
-        """From scipy.interpolate.PPoly (its ``c`` is highest power first, shape (k+1, n))."""
+        """From scipy.interpolate.PPoly (its ``c`` is highest power first, shape (k+1, n)).
+
+        ``pp.extrapolate`` is kept: ``True`` continues the end polynomials (``EXTEND`` on both
+        sides), ``False`` gives a ``bounded`` curve (NaN outside ``[x_0, x_n]``), ``'periodic'``
+        repeats the domain on both sides with the seam rule ``start``: scipy maps ``x`` to
+        ``x_0 + (x - x_0) mod (x_n - x_0)``, so every period owns its start (at ``x_n`` the value
+        is the one at ``x_0``).
+
+        Zero-length intervals (repeated breakpoints, as ``PPoly.from_spline`` makes at a
+        B-spline's repeated end knots) hold no time of their own and are dropped, with one
+        exception PPoly imposes: beyond each end, and at ``x_n`` itself, it evaluates the *end
+        interval's* polynomial, even when that interval is empty. When that polynomial is not the
+        neighbouring interval's continued (``from_spline``'s always are), the curve it describes
+        has a value and an extrapolation motioncurves cannot hold, and the conversion is refused.
+
+        Raises
+        ------
+        ValueError
+            for vector-valued PPoly, no interval of non-zero length, or such an end interval.
+        """
         c = np.asarray(pp.c, dtype=float)
         if c.ndim != 2:
             raise ValueError("only scalar-valued PPoly can be converted")
-        return cls.from_poly(np.asarray(pp.x, dtype=float), c[::-1].T.copy(),
-                             pre=EndRule(EXTEND), post=EndRule(EXTEND))
+        return cls._from_scipy(np.asarray(pp.x, dtype=float), c[::-1].T, pp.extrapolate, "PPoly")
 
     @classmethod
     def from_bpoly(cls, bp: Any) -> Piecewise:
-        """From scipy.interpolate.BPoly (Bernstein coefficients per interval)."""
+        """From scipy.interpolate.BPoly (Bernstein coefficients per interval); ``bp.extrapolate``
+        is kept as for :meth:`from_ppoly`. Zero-length intervals are dropped (scipy itself
+        evaluates an empty end interval of a BPoly to NaN)."""
         c = np.asarray(bp.c, dtype=float)
+        if c.ndim != 2:
+            raise ValueError("only scalar-valued BPoly can be converted")
         x = np.asarray(bp.x, dtype=float)
         k = c.shape[0] - 1
         h = np.diff(x)
-        power_u = basis.bernstein_to_power(k) @ c  # (k+1, n) coefficients in u
-        scale = h[None, :] ** -np.arange(k + 1)[:, None]
-        return cls.from_poly(x, (power_u * scale).T.copy())
+        keep = h > 0
+        power_u = basis.bernstein_to_power(k) @ c[:, keep]  # (k+1, n) coefficients in u
+        scale = h[keep][None, :] ** -np.arange(k + 1)[:, None]
+        coef = np.zeros((len(h), k + 1))
+        coef[keep] = (power_u * scale).T
+        return cls._from_scipy(x, coef, bp.extrapolate, "BPoly", check_ends=False)
+
+    @classmethod
+    def _from_scipy(cls, x: np.ndarray, coef: np.ndarray, extrapolate: Any, what: str, *,
+                    check_ends: bool = True) -> Piecewise:
+        """Intervals ``x`` (non-decreasing, scipy's) with power coefficients ``coef`` (n, k+1)
+        lowest first, zero-length intervals dropped, and scipy's ``extrapolate``."""
+        if x.ndim != 1 or len(x) < 2 or not np.all(np.isfinite(x)):
+            raise ValueError(f"the {what} breakpoints must be a 1-D array of at least 2 finite numbers")
+        h = np.diff(x)
+        if np.any(h < 0):
+            raise ValueError(f"the {what} breakpoints must not decrease")
+        full = np.flatnonzero(h > 0)
+        if not len(full):
+            raise ValueError(f"the {what} has no interval of non-zero length")
+        first, last = int(full[0]), int(full[-1])
+        periodic = isinstance(extrapolate, str) and extrapolate == "periodic"
+        if not periodic and extrapolate not in (True, False, None):
+            raise ValueError(f"unknown {what} extrapolate {extrapolate!r}; expected True, False or 'periodic'")
+        if check_ends and not periodic:
+            ends = []
+            if last < len(h) - 1:
+                ends.append(("after", len(h) - 1, basis.shift_power(coef[last], h[last]), x[-1]))
+            if first > 0 and extrapolate:
+                ends.append(("before", 0, coef[first], x[0]))
+            for where, i, cont, at in ends:
+                own = coef[i]
+                scale = max(1.0, float(np.max(np.abs(cont))), float(np.max(np.abs(own))))
+                if not np.allclose(own, cont, rtol=0.0, atol=1e-9 * scale):
+                    raise ValueError(
+                        f"interval {i} of the {what} is empty (at x = {float(at)!r}) and holds a polynomial of its "
+                        f"own, which {what} evaluates {where} the end"
+                        + (" and at the last breakpoint" if where == "after" else "")
+                        + ": it is not the neighbouring interval's continued, and a curve cannot hold that"
+                    )
+        breaks = np.concatenate([x[full], [x[last + 1]]])
+        rows = np.ascontiguousarray(coef[full])
+        if periodic:
+            rule = EndRule(CYCLE, seam=SEAM_START)
+            return cls.from_poly(breaks, rows, pre=rule, post=rule)
+        return cls.from_poly(breaks, rows, pre=EndRule(EXTEND), post=EndRule(EXTEND),
+                             bounded=extrapolate is False)
 
     # -- properties ----------------------------------------------------------------------------
     @property
@@ -211,13 +311,18 @@ class Piecewise:
 
     @cached_property
     def table(self) -> SegmentTable:
-        return SegmentTable.pack([self])
+        """This channel packed alone (a bounded curve's table continues its end segments; calling
+        the curve applies the NaN outside the domain)."""
+        return SegmentTable._pack([self])
 
     # -- evaluation ----------------------------------------------------------------------------
     def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
         cls = times.__class__
-        if (cls is float or cls is int or isinstance(times, float)) and derivative.__class__ is int \
-                and 0 <= derivative <= 3:
+        if derivative.__class__ is not int:
+            derivative = derivative_order(derivative)
+        if self.bounded:
+            return self._bounded_call(times, derivative)
+        if (cls is float or cls is int or isinstance(times, float)) and 0 <= derivative <= 3:
             # one number: the compiled scalar kernel, no arrays (kept in the instance dict, like
             # the cached table; None: the kernels are not loaded yet, False: none for this curve)
             sc = self.__dict__.get("_scalar")
@@ -232,6 +337,18 @@ class Piecewise:
                 return sc(x, derivative)  # type: ignore[no-any-return]
         t = np.asarray(times, dtype=float)
         out = evaluate(self.table, t.ravel(), derivative)[0]
+        if t.ndim == 0:
+            return float(out[0])
+        return out.reshape(t.shape)
+
+    def _bounded_call(self, times: object, derivative: int) -> np.ndarray | float:
+        """NaN outside [t_0, t_n] (``bounded``), the end segments' own values at t_0 and t_n."""
+        t = np.asarray(times, dtype=float)
+        flat = t.ravel()
+        out = evaluate(self.table, flat, derivative)[0]
+        lo, hi = self.domain
+        with np.errstate(invalid="ignore"):
+            out[~((flat >= lo) & (flat <= hi))] = np.nan
         if t.ndim == 0:
             return float(out[0])
         return out.reshape(t.shape)
@@ -456,10 +573,19 @@ class Piecewise:
         coef = np.insert(self.coef, s + 1, right, axis=0)
         coef[s] = left
         kv = None if self.knot_values is None else np.insert(self.knot_values, s + 1, np.nan)
-        return Piecewise(breaks, kinds, coef, self.pre, self.post, self.cycle_delta, kv, self.pre_cycle_delta)
+        return Piecewise(breaks, kinds, coef, self.pre, self.post, self.cycle_delta, kv, self.pre_cycle_delta,
+                         self.bounded)
 
     def restrict(self, a: float, b: float) -> Piecewise:
-        """The curve on [a, b] only (split at a and b, keep the inside)."""
+        """The curve on [a, b] only (split at a and b, keep the inside).
+
+        A side whose end moved keeps its extrapolation mode, anchored at the new end: ``constant``
+        holds the curve's value there (its value at ``a``, its left limit at ``b``), ``linear``
+        continues with the one-sided slope there, a cycle repeats [a, b] (``cycle_offset`` by the
+        value change over [a, b]; past a count, ``beyond`` from the new end), ``EXTEND`` continues
+        the new end segment. A side whose end did not move keeps its rule as it is.
+        """
+        a, b = float(a), float(b)
         lo, hi = self.domain
         if not (lo <= a < b <= hi):
             raise ValueError(f"window [{a}, {b}] must be increasing and inside the domain [{lo}, {hi}]")
@@ -471,8 +597,46 @@ class Piecewise:
         i0 = int(np.searchsorted(p.breaks, a))
         i1 = int(np.searchsorted(p.breaks, b))
         kv = None if p.knot_values is None else p.knot_values[i0:i1]
-        return Piecewise(p.breaks[i0:i1 + 1], p.kinds[i0:i1], p.coef[i0:i1], p.pre, p.post, p.cycle_delta, kv,
-                         p.pre_cycle_delta)
+        out = Piecewise(p.breaks[i0:i1 + 1], p.kinds[i0:i1], p.coef[i0:i1], p.pre, p.post, p.cycle_delta, kv,
+                        p.pre_cycle_delta, p.bounded)
+        if a == lo and b == hi:
+            return out
+        return out._reanchored(pre=a > lo, post=b < hi)
+
+    def _end_values(self, side: str) -> tuple[float, float]:
+        """The curve's own value and slope at one end: the right value at t_0 (its knot value if
+        it has one), the left limits at t_n."""
+        if side == "pre":
+            t, seg = self.breaks[:1], np.array([0])
+        else:
+            t, seg = self.breaks[-1:], np.array([self.n_segments - 1])
+        v = float(_evaluate_segments(self, seg, t, 0)[0])
+        if side == "pre" and self.knot_values is not None and np.isfinite(self.knot_values[0]):
+            v = float(self.knot_values[0])
+        return v, float(_evaluate_segments(self, seg, t, 1)[0])
+
+    def _reanchored(self, *, pre: bool, post: bool) -> Piecewise:
+        """The end rules of the sides named, anchored at this curve's own ends (see :meth:`restrict`)."""
+        ends = {side: self._end_values(side) for side in ("pre", "post")}
+
+        def anchored(rule: EndRule, side: str) -> EndRule:
+            v, slope = ends[side]
+            if rule.mode == EXTEND:
+                return rule
+            if rule.mode == CONSTANT:
+                return EndRule(CONSTANT, v, 0.0, rule.count, rule.beyond, rule.seam)
+            if rule.mode == LINEAR:
+                return EndRule(LINEAR, v, slope, rule.count, rule.beyond, rule.seam)
+            return EndRule(rule.mode, v, slope if rule.beyond == LINEAR else 0.0, rule.count, rule.beyond, rule.seam)
+
+        new_pre = anchored(self.pre, "pre") if pre else self.pre
+        new_post = anchored(self.post, "post") if post else self.post
+        cyclic = {CYCLE, CYCLE_OFFSET, OSCILLATE}
+        delta, pre_delta = self.cycle_delta, self.pre_cycle_delta
+        if self.pre.mode in cyclic or self.post.mode in cyclic:  # the period is [a, b] now
+            delta, pre_delta = ends["post"][0] - ends["pre"][0], None
+        return Piecewise(self.breaks, self.kinds, self.coef, new_pre, new_post, delta, self.knot_values, pre_delta,
+                         self.bounded)
 
     def join(self, other: Piecewise) -> Piecewise:
         """This curve followed by ``other``, which must start where this one ends."""
@@ -489,29 +653,162 @@ class Piecewise:
                 self.knot_values if self.knot_values is not None else np.full(self.n_segments, np.nan),
                 other.knot_values if other.knot_values is not None else np.full(other.n_segments, np.nan),
             ])
+        if self.bounded != other.bounded:
+            raise ValueError("cannot join a bounded curve (NaN outside its domain) with an unbounded one")
         return Piecewise(np.concatenate([self.breaks, other.breaks[1:]]),
                          np.concatenate([self.kinds, other.kinds]), c, self.pre, other.post,
-                         self.cycle_delta, kv, self.pre_cycle_delta)
+                         self.cycle_delta, kv, self.pre_cycle_delta, self.bounded)
 
     # -- scipy ---------------------------------------------------------------------------------
-    def to_ppoly(self) -> object:
-        """scipy.interpolate.PPoly with the same polynomial pieces (highest power first)."""
+    def to_ppoly(self, extrapolate: bool | str | None = None) -> object:
+        """scipy.interpolate.PPoly with the same polynomial pieces (highest power first).
+
+        PPoly holds polynomial pieces and one extrapolation for both sides: the end polynomials
+        continued (``True``), NaN outside (``False``) or the domain repeated (``'periodic'``, each
+        period owning its start). ``extrapolate=None`` (default) takes the one that is this
+        curve: ``True`` when each end rule is the end polynomial continued (``EXTEND``, or a
+        constant/linear rule the end segment already is), ``'periodic'`` when both sides cycle
+        forever and agree with scipy's mapping at every repetition boundary, ``False`` for a
+        ``bounded`` curve. Given explicitly, it must be what the curve does, except ``False``,
+        which keeps the domain only (NaN outside), always possible.
+
+        Raises
+        ------
+        ValueError
+            with the reason, for what PPoly cannot hold: Bezier or easing segments, a knot value
+            (a step-next key's value at one instant), an end value that is not the last
+            segment's (a dual-valued last key), or end rules that are none of the above.
+        """
         from scipy.interpolate import PPoly
 
         self._require_poly("to_ppoly()")
+        ext = self._scipy_extrapolate(extrapolate, "PPoly")
         k = max(_poly_degree(self.coef), 0) + 1
-        return PPoly(self.coef[:, :k][:, ::-1].T.copy(), self.breaks, extrapolate=True)
+        return PPoly(self.coef[:, :k][:, ::-1].T.copy(), self.breaks.copy(), extrapolate=ext)
 
-    def to_bpoly(self) -> object:
-        """scipy.interpolate.BPoly (Bernstein coefficients on each interval)."""
+    def to_bpoly(self, extrapolate: bool | str | None = None) -> object:
+        """scipy.interpolate.BPoly (Bernstein coefficients on each interval); ``extrapolate`` and
+        the refusals as for :meth:`to_ppoly`."""
         from scipy.interpolate import BPoly
 
         self._require_poly("to_bpoly()")
+        ext = self._scipy_extrapolate(extrapolate, "BPoly")
         k = max(_poly_degree(self.coef), 0)
         h = np.diff(self.breaks)
         cu = self.coef[:, :k + 1] * h[:, None] ** np.arange(k + 1)[None, :]  # coefficients in u
         bern = basis.power_to_bernstein(k) @ cu.T
-        return BPoly(bern, self.breaks, extrapolate=True)
+        return BPoly(bern, self.breaks.copy(), extrapolate=ext)
+
+    def _scipy_extrapolate(self, requested: bool | str | None, what: str) -> bool | str:
+        """The ``extrapolate`` of a scipy piecewise polynomial that is this curve, or the reason
+        (a ValueError) why none is."""
+        if requested is not None and requested not in (True, False, "periodic"):
+            raise ValueError(f"extrapolate must be True, False, 'periodic' or None, got {requested!r}")
+        lo, hi = self.domain
+        if self.knot_values is not None:
+            kv = self.knot_values
+            seg = np.flatnonzero(np.isfinite(kv))
+            own = _evaluate_segments(self, seg, self.breaks[seg], 0)
+            bad = seg[~_close(kv[seg], own)]
+            if len(bad):
+                s = int(bad[0])
+                raise ValueError(
+                    f"{what} cannot hold segment {s}'s value {float(kv[s])!r} at t={float(self.breaks[s])!r} "
+                    f"alone (a step-next key; its polynomial gives {float(own[seg == s][0])!r} there)")
+        if requested is False or (requested is None and self.bounded):
+            self._check_end_value(what)
+            return False
+        if self.bounded:
+            raise ValueError(f"the curve is bounded (NaN outside [{lo!r}, {hi!r}]): extrapolate={requested!r} "
+                             "is not what it does")
+        why_extend = [r for r in (self._extends("pre"), self._extends("post")) if r]
+        if not why_extend and requested in (None, True):
+            self._check_end_value(what)
+            return True
+        why_periodic = self._periodic_mismatch()
+        if why_periodic is None and requested in (None, "periodic"):
+            return "periodic"
+        if requested == "periodic" or (requested is None and {self.pre.mode, self.post.mode} <= {CYCLE, CYCLE_OFFSET,
+                                                                                                  OSCILLATE}):
+            reason = why_periodic
+        else:
+            reason = why_extend[0]
+        raise ValueError(f"{what} cannot hold this curve's extrapolation: {reason}; "
+                         "to_ppoly(extrapolate=False) keeps the domain only (NaN outside)")
+
+    def _extends(self, side: str) -> str | None:
+        """None when the end rule of ``side`` is the end polynomial continued, else why not."""
+        rule = self.pre if side == "pre" else self.post
+        if rule.mode == EXTEND:
+            return None
+        name = {CONSTANT: "constant", LINEAR: "linear", CYCLE: "cycle", CYCLE_OFFSET: "cycle_offset",
+                OSCILLATE: "oscillate"}.get(rule.mode, str(rule.mode))
+        if rule.mode in (CONSTANT, LINEAR):
+            if side == "pre":
+                row = self.coef[0]
+            else:
+                row = basis.shift_power(self.coef[-1], self.breaks[-1] - self.breaks[-2])
+            want = np.zeros(len(row))
+            want[0] = rule.value
+            if rule.mode == LINEAR and len(want) > 1:
+                want[1] = rule.slope
+            if np.all(_close(np.asarray(row, dtype=float), want)):
+                return None
+            t = self.breaks[0] if side == "pre" else self.breaks[-1]
+            what = f"holds {rule.value:.6g}" if rule.mode == CONSTANT else \
+                f"continues linearly from {rule.value:.6g} with slope {rule.slope:.6g}"
+            return (f"the {side} rule {what} {'before' if side == 'pre' else 'after'} t={float(t)!r}, "
+                    f"where the end polynomial (which PPoly continues) does not")
+        return f"the {side} side is a {name} extrapolation, not the end polynomial continued"
+
+    def _check_end_value(self, what: str) -> None:
+        """PPoly takes the last segment's value at t_n; refuse a curve whose value there differs."""
+        if self.post.mode == EXTEND or self.bounded:
+            return
+        t = np.array([self.breaks[-1]])
+        mine = float(np.asarray(self(t))[0])
+        seg = float(_evaluate_segments(self, np.array([self.n_segments - 1]), t, 0)[0])
+        if not _close(np.array([mine]), np.array([seg]))[0]:
+            raise ValueError(f"{what} takes the last segment's value {seg!r} at t={float(t[0])!r}, where this "
+                             f"curve is {mine!r} (a dual-valued last key)")
+
+    def _periodic_mismatch(self) -> str | None:
+        """None when both sides cycle as scipy's ``'periodic'`` does, else why not: the values
+        agree everywhere, every repetition boundary included (a derivative at the boundary
+        instant itself is a one-sided limit, taken from the end segment after a seam ``near``
+        or ``far`` and from the start segment by scipy)."""
+        for side, rule in (("pre", self.pre), ("post", self.post)):
+            if rule.mode not in (CYCLE, CYCLE_OFFSET, OSCILLATE):
+                return f"the {side} side does not cycle"
+            if rule.count:
+                return f"the {side} side cycles {rule.count} times, then stops"
+        lo, hi = self.domain
+        period = hi - lo
+        t = np.concatenate([lo + period * np.arange(-3, 4), lo + period * (np.arange(-3, 3) + 0.37)])
+        mapped = lo + np.mod(t - lo, period)
+        for d in (0,):
+            mine = np.asarray(self(t, d))
+            seg = np.clip(np.searchsorted(self.breaks, mapped, side="right") - 1, 0, self.n_segments - 1)
+            theirs = _evaluate_segments(self, seg, mapped, d)
+            bad = np.flatnonzero(~_close(mine, theirs))
+            if len(bad):
+                i = int(bad[0])
+                what = "value" if d == 0 else f"derivative {d}"
+                return (f"at t={float(t[i])!r} the curve's {what} is {float(mine[i])!r}, a periodic PPoly's "
+                        f"{float(theirs[i])!r} (scipy repeats the domain, each period owning its start)")
+        return None
+
+    # -- pickling --------------------------------------------------------------------------------
+    def __reduce__(self) -> tuple[Any, ...]:
+        return (Piecewise, (self.breaks, self.kinds, self.coef, self.pre, self.post, self.cycle_delta,
+                            self.knot_values, self.pre_cycle_delta, self.bounded))
+
+
+def _close(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Elementwise equality up to rounding (relative 1e-12 of the larger magnitude, or of 1)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    scale = np.maximum(1.0, np.maximum(np.abs(a), np.abs(b)))
+    return np.asarray((np.abs(a - b) <= 1e-12 * scale) | ((a == b) & np.isfinite(a)), dtype=bool)
 
 
 def _poly_degree(coef: np.ndarray) -> int:
@@ -630,25 +927,34 @@ class SegmentTable:
     pre_seam: np.ndarray | None = None  # (C,) int8 seam codes (None: all near)
     post_seam: np.ndarray | None = None
 
+    def __post_init__(self) -> None:
+        # an immutable value: every array read-only (copies of writeable inputs)
+        for name in ("seg_offsets", "breaks", "kinds", "coef", "knot_values", "pre_mode", "post_mode",
+                     "pre_value", "post_value", "pre_slope", "post_slope", "pre_count", "post_count",
+                     "pre_beyond", "post_beyond", "cycle_delta", "pre_cycle_delta", "pre_seam", "post_seam"):
+            a = getattr(self, name)
+            if isinstance(a, np.ndarray):
+                object.__setattr__(self, name, _frozen(a))
+
     @property
     def n_channels(self) -> int:
         return len(self.seg_offsets) - 1
 
     @cached_property
     def break_offsets(self) -> np.ndarray:
-        return self.seg_offsets + np.arange(self.n_channels + 1)
+        return _frozen(self.seg_offsets + np.arange(self.n_channels + 1))
 
     @cached_property
     def t_first(self) -> np.ndarray:
-        return self.breaks[self.break_offsets[:-1]]
+        return _frozen(self.breaks[self.break_offsets[:-1]])
 
     @cached_property
     def t_last(self) -> np.ndarray:
-        return self.breaks[self.break_offsets[1:] - 1]
+        return _frozen(self.breaks[self.break_offsets[1:] - 1])
 
     @cached_property
     def break_channel(self) -> np.ndarray:
-        return np.repeat(np.arange(self.n_channels), np.diff(self.break_offsets))
+        return _frozen(np.repeat(np.arange(self.n_channels), np.diff(self.break_offsets)))
 
     @cached_property
     def all_poly(self) -> bool:
@@ -656,7 +962,19 @@ class SegmentTable:
 
     @classmethod
     def pack(cls, channels: Sequence[Piecewise]) -> SegmentTable:
-        """Pack single channels into one table (coefficient rows padded to a common width)."""
+        """Pack single channels into one table (coefficient rows padded to a common width).
+
+        A ``bounded`` channel (NaN outside its domain) is refused: the table's end rules cannot
+        say "undefined", and would continue its end segments instead.
+        """
+        for i, p in enumerate(channels):
+            if p.bounded:
+                raise ValueError(f"channel {i} is bounded (NaN outside its domain, as PPoly(extrapolate=False)), "
+                                 "which a segment table cannot hold: evaluate it on its own, or give it end rules")
+        return cls._pack(channels)
+
+    @classmethod
+    def _pack(cls, channels: Sequence[Piecewise]) -> SegmentTable:
         if not channels:
             raise ValueError("a segment table needs at least one channel")
         counts = np.array([p.n_segments for p in channels], dtype=np.int64)
@@ -675,7 +993,7 @@ class SegmentTable:
             side, name = attr.split("_", 1)
             return np.array([getattr(getattr(p, side), name) for p in channels], dtype=dtype)
 
-        return cls(
+        fields = dict(
             seg_offsets=seg_offsets,
             breaks=np.concatenate([p.breaks for p in channels]),
             kinds=np.concatenate([p.kinds for p in channels]).astype(np.int8),
@@ -691,6 +1009,9 @@ class SegmentTable:
                                       for p in channels], dtype=np.float64),
             pre_seam=arr("pre_seam", np.int8), post_seam=arr("post_seam", np.int8),
         )
+        for a in fields.values():  # fresh arrays: read-only in place, no copies
+            a.flags.writeable = False
+        return cls(**fields)  # type: ignore[arg-type]
 
     def seams(self, side: str) -> np.ndarray:
         """Per-channel seam codes of one side (``pre`` or ``post``)."""
@@ -730,8 +1051,7 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
     segments always take the numpy path).
     """
     t = np.ascontiguousarray(times, dtype=np.float64).ravel()
-    if derivative < 0 or int(derivative) != derivative:
-        raise ValueError(f"derivative must be a non-negative integer, got {derivative!r}")
+    derivative = derivative_order(derivative)
     if derivative > MAX_NONPOLY_DERIVATIVE and not table.all_poly:
         raise ValueError(f"derivatives above {MAX_NONPOLY_DERIVATIVE} are only available for "
                          "polynomial segments")
@@ -771,7 +1091,18 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
 
 
 def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
-    """Value (or derivative d) of channel ch[i] at time t[i], for every i (numpy reference)."""
+    """Value (or derivative d) of channel ch[i] at time t[i], for every i (numpy reference).
+
+    At t = +-inf a held side gives its value, a line its infinity (its value when flat) and a
+    cycle, which has no limit, NaN; these arise without floating-point warnings.
+    """
+    if np.isinf(t).any():
+        with np.errstate(invalid="ignore"):
+            return _pairs(table, ch, t, d)
+    return _pairs(table, ch, t, d)
+
+
+def _pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
     res = np.full(len(t), np.nan)
     t0 = table.t_first[ch]
     t1 = table.t_last[ch]
@@ -844,7 +1175,7 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
         lin = outside & (rule_mode == LINEAR)
         if const.any() or lin.any():
             if d == 0:
-                v = np.where(lin, value + slope * (t - anchor), value)
+                v = np.where(lin & (slope != 0), value + slope * (t - anchor), value)
             elif d == 1:
                 v = np.where(lin, slope, 0.0)
             else:
@@ -854,7 +1185,7 @@ def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) 
             direct_val = np.where(sel, v, direct_val)
         # EXTEND: evaluate the end segment beyond its interval: tm stays t
 
-    seg_mask = finite & ~direct
+    seg_mask = finite & ~direct & ~np.isnan(tm)  # (a cycle at +-inf maps to NaN: no limit)
     if seg_mask.any():
         idx = np.flatnonzero(seg_mask)
         cc = ch[idx]

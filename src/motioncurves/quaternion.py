@@ -142,9 +142,18 @@ class QuaternionCurve:
 
     def evaluate(self, times: object, derivative: int = 0) -> np.ndarray:
         """Shape (4, m): the x, y, z, w components (or their derivatives) at ``times``."""
-        if derivative < 0 or derivative > 3:
+        from .piecewise import derivative_order
+
+        derivative = derivative_order(derivative)
+        if derivative > 3:
             raise ValueError("rotation channels offer derivatives 0 to 3")
         t = np.asarray(times, dtype=float).ravel()
+        if np.isinf(t).any():  # held sides give their end key there, a cycle (no limit) NaN
+            with np.errstate(invalid="ignore", over="ignore"):
+                return self._evaluate(t, derivative)
+        return self._evaluate(t, derivative)
+
+    def _evaluate(self, t: np.ndarray, derivative: int) -> np.ndarray:
         out = np.full((4, len(t)), np.nan)
         ok = ~np.isnan(t)
         tt = t[ok]
