@@ -88,8 +88,9 @@ def test_single_input_runs_in_process_and_keeps_in_out_form(tmp_path: Path, monk
 
 
 def test_transform_needs_in_out_without_out_dir(capsys: pytest.CaptureFixture[str]) -> None:
-    code = main(["convert", "a.json", "b.json", "c.json"])
-    assert code == 1
+    with pytest.raises(SystemExit) as e:  # a usage error, as argparse's own
+        main(["convert", "a.json", "b.json", "c.json"])
+    assert e.value.code == 2
     assert "--out-dir" in capsys.readouterr().err
 
 

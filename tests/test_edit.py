@@ -257,14 +257,17 @@ def test_bake_linear_and_auto() -> None:
     clip = Clip({"a": c}, fps=24)
     b = E.bake(clip)
     fr = b["a"].times
-    assert np.all(np.diff(fr) == 1.0)
+    # the end keys where they are (between frames), whole frames between
+    assert fr[0] == c.times[0] and fr[-1] == c.times[-1]
+    np.testing.assert_array_equal(fr[1:-1], np.arange(np.ceil(c.times[0]), np.floor(c.times[-1]) + 1))
     np.testing.assert_allclose(b["a"].values, np.asarray(c(fr)))
     assert all(k.interp == "linear" for k in b["a"].keys)
     half = E.bake(clip, step=0.5, interp="auto")
-    assert np.allclose(np.diff(half["a"].times), 0.5)
+    assert np.allclose(np.diff(half["a"].times)[1:-1], 0.5) and half["a"].times[-1] == c.times[-1]
     assert all(k.interp == "bezier" and k.tangent == ("auto_clamped", "auto_clamped") for k in half["a"].keys)
     sub = E.bake(c, step=0.25, start=c.times[0], stop=c.times[0] + 2)
-    assert len(sub.keys) == 9
+    t0 = c.times[0]  # the window's ends, the multiples of 0.25 between
+    np.testing.assert_array_equal(sub.times, np.concatenate([[t0], np.arange(11.5, 13.26, 0.25), [t0 + 2]]))
 
 
 def test_set_interpolation_and_tangents() -> None:

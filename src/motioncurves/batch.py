@@ -146,12 +146,18 @@ def expand_inputs(paths: Sequence[str]) -> list[Path]:
     return unique
 
 
-def output_path(src: Path, out_dir: Path, pattern: str, ext: str) -> Path:
-    """The output for ``src``: ``pattern`` with {stem}, {name}, {ext} (with the dot) and {parent}."""
+def output_path(src: Path, out_dir: Path, pattern: str, ext: str, clip: str | None = None) -> Path:
+    """The output for ``src``: ``pattern`` with {stem}, {name}, {ext} (with the dot) and {parent};
+    {clip} too when ``clip`` is given (``convert --all`` passes ``"{clip}"``, which the verb fills
+    in for each clip it writes)."""
+    fields = {"stem": src.stem, "name": src.name, "ext": ext, "parent": src.parent.name}
+    if clip is not None:
+        fields["clip"] = clip
     try:
-        name = pattern.format(stem=src.stem, name=src.name, ext=ext, parent=src.parent.name)
+        name = pattern.format(**fields)
     except (KeyError, IndexError, ValueError) as e:
-        raise BatchError(f"bad --name pattern {pattern!r}: {e}; use {{stem}}, {{name}}, {{ext}}, {{parent}}") from None
+        raise BatchError(f"bad --name pattern {pattern!r}: {e}; use {{stem}}, {{name}}, {{ext}}, {{parent}}"
+                         + (", {clip}" if clip is not None else " ({clip} with convert --all)")) from None
     if not name or "/" in name or name in (".", ".."):
         raise BatchError(f"--name pattern {pattern!r} gives the bad file name {name!r} for {src}")
     return out_dir / name
@@ -202,6 +208,7 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
         ns.output = job.output
     out, err = io.StringIO(), io.StringIO()
     status, message = "ok", ""
+    notes: list[str] = []
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             code = int(verb(ns) or 0)
@@ -221,6 +228,8 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
             write_atomic(job.output, out.getvalue())
         except OSError as e:
             status, message = "error", f"{job.output}: cannot write: {e.strerror}"
+    if status == "ok":  # what the verb noted (a clip kept of several, a channel resampled) stays in the summary
+        notes = [ln.split(": note: ", 1)[1] for ln in err.getvalue().splitlines() if ": note: " in ln]
     res = Result(job.input, job.output, status, time.perf_counter() - start, message)
     res.keys_in = _count_keys(job.input)
     if status == "ok":
@@ -228,6 +237,8 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
         first = out.getvalue().strip().splitlines()[0][:200] if out.getvalue().strip() else ""
         if job.output is None and first and first != "ok":
             res.message = first
+        if notes:
+            res.message = "; ".join(([res.message] if res.message else []) + ["note: " + n for n in notes])
     return res
 
 
@@ -404,8 +415,9 @@ def add_io_arguments(parser: argparse.ArgumentParser, *, transform: bool, defaul
                             help="one file, or many (globs, folders, @list files)")
     g = parser.add_argument_group("batch")
     g.add_argument("--out-dir", metavar="DIR", help="write one output per input into DIR (many inputs)")
-    g.add_argument("--name", metavar="PATTERN", default="{stem}{ext}",
-                   help="output name pattern in --out-dir: {stem} {name} {ext} {parent} (default {stem}{ext})")
+    g.add_argument("--name", metavar="PATTERN",
+                   help="output name pattern in --out-dir: {stem} {name} {ext} {parent} (default {stem}{ext}; "
+                        "convert --all: {clip} too, default {stem}_{clip}{ext})")
     g.add_argument("--workers", type=int, metavar="N", help="at most N parallel workers (default: all cores)")
     g.add_argument("--scheduler", metavar="tcp://HOST:PORT", help="send the work to an existing Dask cluster")
     g.add_argument("--resume", action="store_true", help="skip inputs whose outputs are complete and newer")
@@ -421,12 +433,20 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
     (``report``), each input's standard output becomes its output file in ``--out-dir`` (with
     extension ``ext``); without it (``check``) the summary is the only output.
     """
-    from .cli import UserError
+    from .cli import UsageError, UserError
 
     transform = args._batch_transform
     paths: list[str] = list(args.paths)
     if args.workers is not None and args.workers < 1:
         raise UserError("--workers must be >= 1")
+    every_clip = bool(getattr(args, "all", False))
+    if every_clip and getattr(args, "clip", None) is not None:
+        raise UsageError("give --clip NAME (one clip) or --all (every clip), not both")
+    if every_clip and args.out_dir is None:
+        raise UsageError("--all writes one file per clip: give --out-dir DIR")
+    pattern = args.name if args.name is not None else ("{stem}_{clip}{ext}" if every_clip else "{stem}{ext}")
+    if every_clip and "{clip}" not in pattern:
+        raise UsageError(f"with --all, --name needs {{clip}} (one file per clip), got {pattern!r}")
     options = {k: v for k, v in vars(args).items() if k not in ("paths", "func")}
     options["_batch_stdout_output"] = stdout_output and not transform
     if args.out_dir is None:
@@ -439,7 +459,9 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
                 args.file = args.input = paths[0]
             return int(verb(args) or 0)
         if transform:
-            raise UserError(f"expected IN OUT, got {len(paths)} paths; for many inputs give --out-dir DIR")
+            if len(paths) == 1:
+                raise UsageError("OUT is missing: give IN OUT (or --out-dir DIR for many inputs)")
+            raise UsageError(f"expected IN OUT, got {len(paths)} paths; for many inputs give --out-dir DIR")
     inputs = expand_inputs(paths)
     if not inputs:
         raise UserError("no input files")
@@ -455,7 +477,8 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
     skipped: list[Result] = []
     seen_out: dict[str, str] = {}
     for src in inputs:
-        dst = output_path(src, out_dir, args.name, out_ext) if writes and out_dir is not None else None
+        dst = output_path(src, out_dir, pattern, out_ext, "{clip}" if every_clip else None) \
+            if writes and out_dir is not None else None
         if dst is not None:
             if str(dst) in seen_out:
                 raise UserError(f"{src} and {seen_out[str(dst)]} would both write {dst}; use --name with {{parent}}")
@@ -467,11 +490,22 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
     summary = run_batch(verb_name, verb, options, jobs, workers=args.workers, scheduler=args.scheduler)
     summary.results.extend(skipped)
     _write_summary(summary, args, out_dir)
+    if args.summary or out_dir is not None:  # (otherwise the whole summary went to stderr)
+        for r in sorted(summary.results, key=lambda r: r.input):
+            if r.status == "error":
+                print(f"motioncurves {verb_name}: failed: {_one_line(r)}", file=sys.stderr)
     if summary.interrupted:
         print(f"motioncurves {verb_name}: interrupted; complete outputs are kept, rerun with --resume",
               file=sys.stderr)
         return 130
     return 1 if summary.counts["error"] else 0
+
+
+def _one_line(r: Result) -> str:
+    """A failed input's reason in one line that names the input."""
+    lines = r.message.strip().splitlines()
+    msg = lines[0] if lines else "failed"
+    return msg if r.input in msg else f"{r.input}: {msg}"
 
 
 def _is_multi(path: str) -> bool:

@@ -30,11 +30,31 @@ class UserError(Exception):
 # -------------------------------------------------------------------------------------------------
 
 
-def read_clip(path: str, clip_name: str | None = None, fmt: str | None = None) -> Any:
-    """Read any file motioncurves understands (its own format, or what ``mc.io`` reads)."""
+class UsageError(UserError):
+    """A mistake in how the command was called (a missing OUT, options that exclude each other):
+    exit 2 with the verb's usage, as argparse's own usage errors."""
+
+
+def read_clip(path: str, clip_name: str | None = None, fmt: str | None = None, *, verb: str | None = None,
+              note: bool = True) -> Any:
+    """Read any file motioncurves understands (its own format, or what ``mc.io`` reads): the clip
+    ``clip_name``, by default the first. Taking the first of several says so on stderr, in one line
+    naming them all (``note=False``: silently, for callers that report it themselves)."""
     from . import io as mcio
 
-    return mcio.read_any(Path(path), clip=clip_name, fmt=fmt)
+    clips = mcio.read_clips(Path(path), fmt=fmt)
+    name, clip = mcio.pick_clip(clips, clip_name, path)
+    if note and clip_name is None and len(clips) > 1:
+        print(clips_note(verb, path, clips, name), file=sys.stderr)
+    return clip
+
+
+def clips_note(verb: str | None, path: str, clips: dict[str, Any], kept: str) -> str:
+    """The one line that says which of a file's clips a verb kept (the first) of how many."""
+    names = ", ".join(repr(n) for n in clips)
+    more = ", or one file each with --all --out-dir DIR" if verb == "convert" else ""
+    return (f"motioncurves {verb or 'read'}: note: {path} holds {len(clips)} clips ({names}); kept the first, "
+            f"{kept!r} (choose one with --clip NAME{more})")
 
 
 def _floats(text: str, what: str) -> list[float]:
@@ -110,7 +130,7 @@ def _json_floats(a: np.ndarray) -> list[float | None]:
 
 
 def cmd_sample(args: argparse.Namespace) -> int:
-    clip = read_clip(args.file, args.clip)
+    clip = read_clip(args.file, args.clip, verb="sample")
     names = select_channels(clip, args.channel)
     times = sample_times(args, clip)
     if args.derivative < 0:
@@ -185,13 +205,53 @@ def _extrapolation_text(e: Any) -> str:
 
 
 def cmd_info(args: argparse.Namespace) -> int:
-    clip = read_clip(args.file, args.clip)
-    facts = describe_clip(clip)
+    """Facts about a file's clip; a file holding several clips (and no ``--clip``) lists them all
+    by name, each with its facts (JSON: ``{"clips": {NAME: facts}}``)."""
+    from . import io as mcio
+
+    clips = mcio.read_clips(Path(args.file))
+    if args.clip is not None or len(clips) == 1:
+        name, clip = mcio.pick_clip(clips, args.clip, args.file)
+        facts = describe_clip(clip)
+        if args.format == "json":
+            json.dump(_json_safe(facts), sys.stdout, indent=1, allow_nan=False)
+            sys.stdout.write("\n")
+            return 0
+        _print_facts(args.file, clip, facts)
+        return 0
+    every = {name: describe_clip(clip) for name, clip in clips.items()}
     if args.format == "json":
-        json.dump(facts, sys.stdout, indent=1)
+        json.dump(_json_safe({"clips": every}), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
         return 0
-    print(f"{args.file}: {len(facts['channels'])} channels ({len(clip.names)} sampled), "
+    print(f"{args.file}: {len(clips)} clips: {', '.join(repr(n) for n in clips)}")
+    for name, clip in clips.items():
+        _print_facts(f"clip {name!r}", clip, every[name])
+    return 0
+
+
+def _json_safe(obj: Any) -> Any:
+    """``obj`` with every non-finite float as None (JSON has no NaN or infinity)."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: _json_safe(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_json_safe(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _json_safe(obj.tolist())
+    if isinstance(obj, np.generic):
+        return _json_safe(obj.item())
+    return obj
+
+
+def json_text(obj: Any, **kw: Any) -> str:
+    """``obj`` as strict JSON text (non-finite numbers as null), for ``--format json`` output."""
+    return json.dumps(_json_safe(obj), allow_nan=False, **kw)
+
+
+def _print_facts(title: str, clip: Any, facts: dict[str, Any]) -> None:
+    print(f"{title}: {len(facts['channels'])} channels ({len(clip.names)} sampled), "
           f"fps {clip.fps:g}, time unit {clip.time_unit}")
     for name, d in facts["channels"].items():
         t0, t1 = d["time_range"]
@@ -211,11 +271,10 @@ def cmd_info(args: argparse.Namespace) -> int:
         for o in d.get("overshoot", []):
             print(f"    warning: overshoot in segment {o['segment']} at t={o['t']:.6g}: {o['value']:.6g} "
                   f"outside [{o['low']:.6g}, {o['high']:.6g}] by {o['amount']:.3g}")
-    return 0
 
 
 def check_one(args: argparse.Namespace) -> int:
-    read_clip(args.file, args.clip)
+    read_clip(args.file, args.clip, note=False)  # every clip of the file is read (and so checked)
     print("ok")
     return 0
 
@@ -382,6 +441,14 @@ def _extra_verbs() -> list[Callable[[Any], None]]:
             for m in ("motioncurves.io.cli", "motioncurves.edit_cli", "motioncurves.editor.cli")]
 
 
+def _verb_parser(parser: argparse.ArgumentParser, verb: str) -> argparse.ArgumentParser:
+    """The sub-parser of ``verb`` (for its usage line), else the main parser."""
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction) and verb in action.choices:
+            return action.choices[verb]  # type: ignore[no-any-return]
+    return parser
+
+
 def _version() -> str:
     from . import __version__
 
@@ -420,6 +487,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     _announce_compiles()
     try:
         return int(args.func(args) or 0)
+    except UsageError as e:
+        _verb_parser(parser, args.verb).error(str(e))  # usage on stderr, exit 2
+        raise  # pragma: no cover - error() exits
     except FormatError as e:
         print(str(e), file=sys.stderr)
         return 1

@@ -912,8 +912,13 @@ def bake(obj: Any, *, step: float = 1.0, start: float | None = None, stop: float
 
     ``interp="linear"``: linear keys; ``interp="auto"``: bezier keys with ``tangent`` (an automatic
     mode, by default Blender's ``auto_clamped``). ``start``/``stop`` are frames (for a clip) or
-    times (for a curve, where ``step`` is in its time unit too); by default the multiples of
-    ``step`` frames within the keyed range (a curve: from its first key).
+    times (for a curve, where ``step`` is in its time unit too); by default the keyed range.
+
+    The keys are the window's ends, every end time of the original (each channel's first and
+    last key, where they fall inside the window) and the multiples of ``step`` between: an end key
+    between frames is kept where it is, so the baked curve ends where the original does. Where a
+    side cycles, a channel is baked up to its own end key only (the cycle then repeats exactly
+    what it repeated); a ``linear`` side whose end key is baked keeps the original's slope.
     Rotation channels are baked as linear (slerp) keys; the extrapolation is kept.
     """
     from .clip import Clip
@@ -922,38 +927,79 @@ def bake(obj: Any, *, step: float = 1.0, start: float | None = None, stop: float
         raise ValueError(f"interp must be linear or auto, got {interp!r}")
     if interp == "auto" and tangent not in AUTOMATIC:
         raise ValueError(f"tangent must be an automatic mode ({', '.join(AUTOMATIC)}), got {tangent!r}")
-    if not step > 0:
+    if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
         raise ValueError(f"step must be > 0, got {step!r}")
     if isinstance(obj, Clip):
-        from .analysis import frame_grid
+        from .analysis import key_range
+        from .quaternion import QuaternionCurve
 
-        whole = frame_grid(obj, step) * (obj.fps if obj.time_unit == "second" else 1.0)
-        f0 = float(whole[0]) if start is None else float(start)
-        f1 = float(whole[-1]) if stop is None else float(stop)
+        per = obj.fps if obj.time_unit == "second" else 1.0
+        lo, hi = key_range(obj)
+        f0 = lo * per if start is None else float(start)
+        f1 = hi * per if stop is None else float(stop)
+        if not (math.isfinite(f0) and math.isfinite(f1)):
+            raise ValueError(f"the bake window must be finite, got {f0!r}..{f1!r}")
         if f1 < f0:
             raise ValueError(f"stop ({f1:g}) is before start ({f0:g})")
-        times = frame_grid(obj, step, (f0, f1))
+        t0 = lo if start is None else float(np.asarray(obj.frames_to_times([f0]))[0])
+        t1 = hi if stop is None else float(np.asarray(obj.frames_to_times([f1]))[0])
+        grid = np.asarray(obj.frames_to_times(_multiples(f0, f1, step)), dtype=float)
         names = list(channels) if channels else list(obj.channels)
+        spans = {n: _bake_span(obj.channels[n], t0, t1) for n in names}
+        every = np.unique(np.concatenate([grid, [t0, t1], *(np.array(sp[2]) for sp in spans.values())]))
+        vals = obj.sample(every)
         chans = dict(obj.channels)
-        vals = obj.sample(times)
         for n in names:
             ch = obj.channels[n]
-            from .quaternion import QuaternionCurve
-
+            a, b, ends = spans[n]
+            times = _bake_times(grid, a, b, ends)
+            idx = np.searchsorted(every, times)
             if isinstance(ch, QuaternionCurve):
                 r = obj.names.index(f"{n}.x")
-                chans[n] = _bake_quat(ch, times, vals[r:r + 4])
+                chans[n] = _bake_quat(ch, times, vals[r:r + 4, idx])
             else:
-                chans[n] = _bake_values(ch, times, vals[obj.names.index(n)], interp, tangent)
+                chans[n] = _bake_values(ch, times, vals[obj.names.index(n), idx], interp, tangent)
         return obj.replace(channels=chans)
     lo, hi = (float(x) for x in obj.piecewise.domain)
     if isinstance(obj, Curve) and len(obj.keys) == 1:
         hi = lo
-    t0: float = lo if start is None else float(start)
-    t1: float = hi if stop is None else float(stop)
-    count = int(math.floor((t1 - t0) / step * (1 + 1e-12) + 1e-9)) + 1
-    grid = t0 + np.arange(max(count, 1)) * step
-    return _bake_values(obj, grid, np.asarray(obj(grid), dtype=float), interp, tangent)
+    c0 = lo if start is None else float(start)
+    c1 = hi if stop is None else float(stop)
+    if c1 < c0:
+        raise ValueError(f"stop ({c1:g}) is before start ({c0:g})")
+    a, b, ends = _bake_span(obj, c0, c1)
+    times = _bake_times(_multiples(c0, c1, step), a, b, ends)
+    return _bake_values(obj, times, np.asarray(obj(times), dtype=float), interp, tangent)
+
+
+def _multiples(a: float, b: float, step: float) -> np.ndarray:
+    """The multiples of ``step`` in [a, b] (whole frames for step 1)."""
+    k0 = math.ceil(a / step - 1e-9)
+    k1 = math.floor(b / step + 1e-9)
+    return np.arange(k0, k1 + 1, dtype=float) * step if k1 >= k0 else np.zeros(0)
+
+
+def _bake_span(ch: Any, t0: float, t1: float) -> tuple[float, float, list[float]]:
+    """The interval a channel is baked over (the window, cut at the channel's own end keys on a
+    side that cycles) and its end key times inside it."""
+    keys = getattr(ch, "keys", None)
+    if keys is not None and len(keys) and hasattr(keys[0], "t"):
+        first, last = float(keys[0].t), float(keys[-1].t)
+    else:
+        first, last = (float(x) for x in ch.piecewise.domain)
+    a = max(t0, first) if ch.pre.cyclic and first < t1 else t0
+    b = min(t1, last) if ch.post.cyclic and last > a else t1
+    return a, b, [t for t in (first, last) if a <= t <= b]
+
+
+def _bake_times(grid: np.ndarray, a: float, b: float, ends: list[float]) -> np.ndarray:
+    """``a``, ``b``, the end times and the grid strictly between them; a grid time within rounding
+    of an end time gives way to it."""
+    ends_all = np.unique(np.array([a, b, *ends]))
+    inner = grid[(grid > a) & (grid < b)]
+    scale = 1e-9 * max(1.0, abs(a), abs(b))
+    near = np.any(np.abs(inner[:, None] - ends_all[None, :]) <= scale, axis=1) if len(inner) else np.zeros(0, bool)
+    return np.unique(np.concatenate([ends_all, inner[~near]]))
 
 
 def _bake_values(ch: Any, times: np.ndarray, values: np.ndarray, interp: str, tangent: str) -> Curve:
@@ -963,7 +1009,15 @@ def _bake_values(ch: Any, times: np.ndarray, values: np.ndarray, interp: str, ta
     else:
         keys = [Key(float(t), float(v), interp="bezier", tangent=tangent)
                 for t, v in zip(times, values, strict=True)]
-    kw: dict[str, Any] = {"pre": ch.pre, "post": ch.post}
+    pre, post = ch.pre, ch.post
+    pw = getattr(ch, "piecewise", None)
+    if pw is not None:  # a line continues with the original's slope from an end that was baked
+        lo, hi = (float(x) for x in pw.domain)
+        if pre.mode == "linear" and pre.slope is None and times[0] <= lo:
+            pre = Extrapolation("linear", slope=float(pw.pre.slope))
+        if post.mode == "linear" and post.slope is None and times[-1] >= hi:
+            post = Extrapolation("linear", slope=float(pw.post.slope))
+    kw: dict[str, Any] = {"pre": pre, "post": post}
     for name in ("unit", "rotation_order", "meta", "weighted", "frames_per_unit"):
         if getattr(ch, name, None) is not None:
             kw[name] = getattr(ch, name)

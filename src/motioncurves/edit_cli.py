@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import json
 import math
 import sys
 from collections.abc import Callable, Iterator, Sequence
@@ -57,7 +56,12 @@ def _progress(desc: str) -> Iterator[Callable[[float], None]]:
 
 def _read(args: argparse.Namespace, path: str | None = None) -> Any:
     return _cli().read_clip(path or args.input, getattr(args, "clip", None),
-                            getattr(args, "from_format", None))
+                            getattr(args, "from_format", None), verb=getattr(args, "verb", None))
+
+
+def _json(obj: Any) -> str:
+    """``obj`` as the strict JSON a ``--format json`` verb prints (null where there is no number)."""
+    return _cli().json_text(obj, indent=1) + "\n"  # type: ignore[no-any-return]
 
 
 def _write(args: argparse.Namespace, clip: Any) -> None:
@@ -116,12 +120,16 @@ def _max_angle(args: argparse.Namespace) -> float:
     return float(a)
 
 
-def _summary(stats: Sequence[Any], verb: str, fmt: str) -> None:
+def _stats_json(stats: Sequence[Any]) -> str:
+    return _json({"channels": [s.to_dict() for s in stats]})
+
+
+def _summary(stats: Sequence[Any], verb: str, fmt: str, text: str | None = None) -> None:
+    """The verb's results: ``text`` (the JSON, rendered before OUT was written) on stdout, or a
+    summary on stderr."""
     fitted = [s for s in stats if s.skipped is None]
     if fmt == "json":
-        json.dump({"channels": [s.to_dict() for s in stats]}, sys.stdout, indent=1, allow_nan=False,
-                  default=lambda x: None)
-        sys.stdout.write("\n")
+        sys.stdout.write(text if text is not None else _stats_json(stats))
         return
     samples = sum(s.samples for s in fitted)
     keys = sum(s.keys for s in fitted)
@@ -185,9 +193,10 @@ def cmd_fit(args: argparse.Namespace) -> int:
         out, stats = fit.fit_clip(clip, args.max_error, channels=names, smooth=smooth, step=args.step,
                                   corners=not args.no_corners, steps=args.steps, max_angle=_max_angle(args),
                                   progress=lambda f: prog(0.1 + 0.8 * f))
+        text = _stats_json(stats) if args.format == "json" else None  # (cannot fail once OUT is written)
         _write(args, out)
         prog(1.0)
-    _summary(stats, "fit", args.format)
+    _summary(stats, "fit", args.format, text)
     return 0
 
 
@@ -204,10 +213,11 @@ def cmd_simplify(args: argparse.Namespace) -> int:
         out, stats = fit.simplify_clip(clip, args.max_error, n_keys=args.keys,
                                        channels=_names(clip, args.channel), max_angle=_max_angle(args),
                                        progress=lambda f: prog(0.1 + 0.8 * f))
+        text = _stats_json(stats) if args.format == "json" else None  # (cannot fail once OUT is written)
         _write(args, out)
         prog(1.0)
     if args.format == "json":
-        _summary(stats, "simplify", "json")
+        _summary(stats, "simplify", "json", text)
     else:
         from .quaternion import QuaternionCurve
 
@@ -308,10 +318,10 @@ def cmd_delete(args: argparse.Namespace) -> int:
             prog((j + 1) / len(names))
         if not devs:
             raise _error("no key matched: nothing to delete")
+        text = _json({"deviation": devs})
         _write(args, clip.replace(channels=chans))
     if args.format == "json":
-        json.dump({"deviation": devs}, sys.stdout)
-        sys.stdout.write("\n")
+        sys.stdout.write(text)
     else:
         worst = max(devs.items(), key=lambda kv: kv[1])
         print(f"motioncurves delete: keys deleted in {len(devs)} channel(s); "
@@ -328,9 +338,14 @@ def cmd_retime(args: argparse.Namespace) -> int:
     affine = args.offset != 0 or args.scale != 1 or args.reverse
     if args.warp and affine:
         raise _error("give either --warp or --offset/--scale/--reverse, not both")
-    if not args.scale > 0:
+    if not (math.isfinite(args.scale) and args.scale > 0):
         raise _error(f"--scale must be > 0 (use --reverse to run backwards), got {args.scale:g}")
-    if not (affine or args.warp or args.fps or args.unit or args.snap):
+    for flag, x in (("--offset", args.offset), ("--pivot", args.pivot)):
+        if not math.isfinite(x):
+            raise _error(f"{flag} must be a finite number of frames, got {x!r}")
+    if args.fps is not None and not (math.isfinite(args.fps) and args.fps > 0):
+        raise _error(f"--fps must be a positive number of frames per second, got {args.fps:g}")
+    if not (affine or args.warp or args.fps is not None or args.unit or args.snap):
         raise _error("nothing to do: give --offset, --scale, --reverse, --warp, --fps, --unit or --snap")
     with _progress("retime") as prog:
         out = clip
@@ -354,7 +369,7 @@ def cmd_retime(args: argparse.Namespace) -> int:
             out = edit.retime(out, offset=args.offset * to_unit, scale=args.scale, pivot=args.pivot * to_unit,
                               reverse=args.reverse)
         prog(0.4)
-        if args.fps:
+        if args.fps is not None:
             out = edit.change_fps(out, args.fps, keep=args.keep)
         if args.unit == "seconds":
             out = edit.to_seconds(out)
@@ -388,11 +403,47 @@ def cmd_bake(args: argparse.Namespace) -> int:
         out = edit.bake(clip, step=args.step, start=None if window is None else window[0],
                         stop=None if window is None else window[1], interp=args.interp, tangent=args.tangent,
                         channels=names)
+        prog(0.6)
+        devs = _bake_deviations(clip, out, names, window)
         prog(0.8)
         _write(args, out)
-    n = len(out.channels[names[0]].keys) if names else 0
-    print(f"motioncurves bake: {len(names)} channel(s), {n} keys each", file=sys.stderr)
+    counts = sorted({len(out.channels[n].keys) for n in names})
+    keys = f"{counts[0]} keys each" if len(counts) == 1 else f"{counts[0]} to {counts[-1]} keys"
+    line = f"motioncurves bake: {len(names)} channel(s), {keys}"
+    for kind, unit in (("scalar", ""), ("rotation", " degrees")):
+        found = [(d, n) for n, (k, d) in devs.items() if k == kind]
+        if found:
+            d, n = max(found, key=lambda x: (x[0].value, x[1]))
+            what = "largest deviation" if kind == "scalar" else "rotations within"
+            line += f"; {what} {d.value:.4g}{unit} ({n} at t={d.at:.6g})"
+    where = f" within frames {window[0]:g}..{window[1]:g}" if window is not None else ""
+    print(line + (f", measured on the continuous curves{where}" if devs else ""), file=sys.stderr)
     return 0
+
+
+def _bake_deviations(clip: Any, baked: Any, names: Sequence[str],
+                     window: tuple[float, float] | None) -> dict[str, tuple[str, Any]]:
+    """Each baked channel's largest difference from the original, measured on the dense grid of
+    :mod:`motioncurves.measure` (every key of both, 8+ points per interval, one-sided limits,
+    extrapolation), within the frame window when one is given."""
+    from . import measure
+    from .quaternion import QuaternionCurve
+
+    lo = hi = None
+    if window is not None:
+        lo, hi = (float(x) for x in clip.frames_to_times(list(window)))
+    out: dict[str, tuple[str, Any]] = {}
+    for n in names:
+        a, b = clip.channels[n], baked.channels[n]
+        t = measure.dense_times(a, b)
+        if lo is not None and hi is not None:
+            t = t[(t >= lo) & (t <= hi)]
+        if isinstance(a, QuaternionCurve):
+            d = measure.angle_deviation(a, b, t)
+            out[n] = ("rotation", measure.Deviation(math.degrees(d.value), d.at, d.points))
+        else:
+            out[n] = ("scalar", measure.deviation(a, b, t))
+    return out
 
 
 def _smooth_options(args: argparse.Namespace) -> dict[str, Any]:
@@ -435,6 +486,9 @@ def cmd_smooth(args: argparse.Namespace) -> int:
 def cmd_euler_filter(args: argparse.Namespace) -> int:
     from . import fit
 
+    if args.period is not None and not (math.isfinite(args.period) and args.period > 0):
+        raise _error(f"--period must be a positive number (a whole turn: 360 degrees, 2 pi radians), "
+                     f"got {args.period:g}")
     clip = _read(args)
     names = _names(clip, args.channel) if args.channel else None
     try:
@@ -480,8 +534,7 @@ def cmd_report(args: argparse.Namespace) -> int:
                            derivatives=(1, 2))
         prog(1.0)
     if args.format == "json":
-        json.dump(rep.to_dict(), sys.stdout, indent=1, allow_nan=False, default=lambda x: None)
-        sys.stdout.write("\n")
+        sys.stdout.write(_json(rep.to_dict()))
     else:
         sys.stdout.write(format_text(rep))
     return 0

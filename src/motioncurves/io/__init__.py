@@ -4,7 +4,8 @@ Every reader returns :class:`~motioncurves.clip.Clip` objects, every writer take
 are :class:`~motioncurves.errors.FormatError` naming the file and the place. :func:`read_any`
 and :func:`write_any` pick the format from the file extension (or an explicit ``fmt``); a source
 holding several clips (a glTF file with several animations) gives the one named by ``clip``, by
-default the first. A ``.json`` file is a motioncurves document unless its content is a Lottie one.
+default the first; :func:`read_clips` gives every clip of a file. A ``.json`` file is a
+motioncurves document unless its content is a Lottie one.
 
 Formats are registered in ``READERS`` / ``WRITERS`` as ``"module:function"`` so that importing
 ``motioncurves.io`` stays cheap; each format lives in its own module of this package.
@@ -90,21 +91,41 @@ def _is_lottie(path: str | os.PathLike[str]) -> bool:
     return looks_like_lottie(head)
 
 
-def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None) -> Any:
-    """Read one clip from any supported file."""
+#: formats whose files hold several clips (a glTF file's animations, an FBX file's stacks)
+MULTI_CLIP = frozenset({"gltf", "fbx"})
+
+
+def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None) -> dict[str, Any]:
+    """Every clip of a file, by name, in the file's order.
+
+    A format holding several clips (``MULTI_CLIP``) gives them all (refused when there are
+    none); a single-clip format gives ``{"": clip}``.
+    """
     name = format_of(path, fmt)
     result = _resolve(READERS[name])(path)
     if isinstance(result, dict):
         if not result:
             raise FormatError("the file holds no animation", file=str(path))
-        if clip is None:
-            return next(iter(result.values()))
-        if clip not in result:
-            raise FormatError(f"no clip named {clip!r}; clips: {', '.join(result)}", file=str(path))
-        return result[clip]
-    if clip is not None:
-        raise FormatError("this file holds a single clip: --clip does not apply", file=str(path))
-    return result
+        return dict(result)
+    return {"": result}
+
+
+def pick_clip(clips: dict[str, Any], clip: str | None, file: str | os.PathLike[str]) -> tuple[str, Any]:
+    """``(name, clip)``: the clip named ``clip`` of :func:`read_clips`'s result, by default the first."""
+    if clip is None:
+        name = next(iter(clips))
+        return name, clips[name]
+    if list(clips) == [""]:
+        raise FormatError("this file holds a single clip: --clip does not apply", file=str(file))
+    if clip not in clips:
+        raise FormatError(f"no clip named {clip!r}; clips: {', '.join(clips)}", file=str(file))
+    return clip, clips[clip]
+
+
+def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None) -> Any:
+    """Read one clip from any supported file: the one named ``clip`` of a file holding several, by
+    default the first (:func:`read_clips` gives them all)."""
+    return pick_clip(read_clips(path, fmt=fmt), clip, path)[1]
 
 
 def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None, **options: Any) -> Any:

@@ -1,12 +1,17 @@
 """The ``convert`` verb: ``motioncurves convert IN OUT [--from F] [--to F] [--clip NAME]``.
 
 Formats come from the extensions (``.json`` motioncurves, ``.gltf``/``.glb``, ``.bvh``, ``.csv``)
-or ``--from``/``--to``. A source holding several clips (a glTF file with several animations) takes
-``--clip NAME`` (default: the first). Format options: ``--fps``, ``--time-unit``, ``--interp`` for
-a CSV source, ``--length-unit`` for a BVH source, ``--base`` and ``--tolerance`` for a glTF target
-(``--report`` prints the glTF export report as JSON on stdout; resampled channels are noted on
-stderr). Bad input exits 1 with one line on stderr, and the output file is written atomically: a
-failed conversion leaves an existing OUT untouched.
+or ``--from``/``--to``. A source holding several clips (a glTF file with several animations, an
+FBX file's stacks) keeps them all when the target holds several too (glTF); to a one-clip format
+it takes ``--clip NAME``, by default the first, and then says on stderr, in one line, which it
+kept of how many, naming them; ``--all --out-dir DIR`` writes one file per clip instead
+(``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). Format options: ``--fps``,
+``--time-unit``, ``--interp`` for a CSV source, ``--length-unit`` for a BVH source, ``--base`` and
+``--tolerance`` for a glTF target (``--report`` prints the glTF export report as JSON on stdout;
+resampled channels are noted on stderr), ``--frames A:B``, ``--step S`` and ``--max-rows N`` for
+a CSV target (the rows sampled; more than :data:`motioncurves.io.csv.MAX_ROWS` are refused unless
+``--max-rows`` allows them). Bad input exits 1 with one line on stderr, and the output file is
+written atomically: a failed conversion leaves an existing OUT untouched.
 """
 
 from __future__ import annotations
@@ -14,10 +19,11 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from typing import Any
 
-from ..cli import UserError, read_clip
+from ..cli import UserError
 
 __all__ = ["register", "cmd_convert"]
 
@@ -35,7 +41,11 @@ def register(subparsers: Any) -> None:
         help="the format of IN (motioncurves, gltf, bvh, csv, usd, maya, fbx, lottie)"
     )
     p.add_argument("--to", dest="to_format", metavar="F", help="the format of OUT")
-    p.add_argument("--clip", help="which clip of a source holding several (default: the first)")
+    p.add_argument("--clip", help="which clip of a source holding several (default: the first; a glTF target "
+                                  "keeps them all)")
+    p.add_argument("--all", action="store_true",
+                   help="write every clip of a source holding several to its own file (needs --out-dir DIR; "
+                        "--name with {clip})")
     p.add_argument("--fps", type=float, help="CSV source: frames per second (default 24)")
     p.add_argument("--time-unit", choices=("frame", "second"), help="CSV source: the unit of the time column")
     p.add_argument("--interp", choices=("linear", "constant"), help="CSV source: the keys' interpolation")
@@ -49,6 +59,11 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--report", action="store_true", help="glTF target: print the export report (JSON) on stdout"
     )
+    p.add_argument("--frames", metavar="A:B", help="CSV target: the first and last frame sampled (default: the "
+                                                   "whole frames covering the keys)")
+    p.add_argument("--step", type=float, metavar="FRAMES", help="CSV target: sample every FRAMES (default 1)")
+    p.add_argument("--max-rows", type=int, metavar="N",
+                   help="CSV target: allow up to N rows (default 1,000,000; a longer sampling is refused)")
     from .. import batch
 
     batch.add_io_arguments(p, transform=True)
@@ -77,12 +92,50 @@ def _format_name(fmt: str | None) -> str | None:
     return {"json": "motioncurves", "mc": "motioncurves", "glb": "gltf"}.get(fmt.lower(), fmt.lower())
 
 
-def cmd_convert(args: argparse.Namespace) -> int:
+def _clip_file_name(name: str, taken: set[str]) -> str:
+    """A clip's name as a file-name part (letters, digits, ``._-``), unique among ``taken``."""
+    base = re.sub(r"[^A-Za-z0-9._-]+", "_", name).strip("._") or "clip"
+    out, i = base, 2
+    while out in taken:
+        out, i = f"{base}_{i}", i + 1
+    taken.add(out)
+    return out
+
+
+def _csv_target_options(args: argparse.Namespace, dst: str) -> dict[str, Any]:
+    given = [flag for flag, v in (("--frames", args.frames), ("--step", args.step), ("--max-rows", args.max_rows))
+             if v is not None]
+    if not given:
+        return {}
+    if dst != "csv":
+        raise UserError(f"{', '.join(given)} appl{'y' if len(given) > 1 else 'ies'} to a CSV target, not {dst}")
+    opts: dict[str, Any] = {}
+    if args.frames is not None:
+        parts = args.frames.split(":")
+        try:
+            a, b = (float(x) for x in parts) if len(parts) == 2 else (math.nan, math.nan)
+        except ValueError:
+            a = b = math.nan
+        if not (math.isfinite(a) and math.isfinite(b)):
+            raise UserError(f"--frames must be A:B (first and last frame, numbers), got {args.frames!r}")
+        if b < a:
+            raise UserError(f"--frames: the last frame ({b:g}) is before the first ({a:g})")
+        opts["frame_range"] = (a, b)
+    if args.step is not None:
+        if not (math.isfinite(args.step) and args.step > 0):
+            raise UserError(f"--step must be a positive number of frames, got {args.step!r}")
+        opts["step"] = float(args.step)
+    if args.max_rows is not None:
+        if args.max_rows < 1:
+            raise UserError(f"--max-rows must be >= 1, got {args.max_rows}")
+        opts["max_rows"] = int(args.max_rows)
+    return opts
+
+
+def _read_source(args: argparse.Namespace, src: str) -> dict[str, Any]:
+    """Every clip of IN by name (``{"": clip}`` for a one-clip format), read with the source options."""
     from .. import io as mcio
 
-    args.file = args.input  # for the main error handler
-    src = mcio.format_of(args.input, _format_name(args.from_format))
-    dst = mcio.format_of(args.output, _format_name(args.to_format), reading=False)
     csv_opts = {
         k: v
         for k, v in (("fps", args.fps), ("time_unit", args.time_unit), ("interp", args.interp))
@@ -90,8 +143,45 @@ def cmd_convert(args: argparse.Namespace) -> int:
     }
     if csv_opts and src != "csv":
         raise UserError(f"--{next(iter(csv_opts)).replace('_', '-')} applies to a CSV source, not {src}")
-    if args.length_unit is not None and src != "bvh":
-        raise UserError(f"--length-unit applies to a BVH source, not {src}")
+    if args.length_unit is not None:
+        if src != "bvh":
+            raise UserError(f"--length-unit applies to a BVH source, not {src}")
+        from .bvh import METRES
+
+        if args.length_unit.lower() not in METRES:
+            raise UserError(f"unknown --length-unit {args.length_unit!r}; known: "
+                            f"{', '.join(u for u in METRES if len(u) <= 2)} (or their names, e.g. centimetres)")
+    if src == "csv" and csv_opts:
+        if args.clip is not None:
+            raise UserError("a CSV file holds a single clip: --clip does not apply")
+        from .csv import read_csv
+
+        return {"": read_csv(args.input, **csv_opts)}
+    if src == "bvh" and args.length_unit is not None:
+        if args.clip is not None:
+            raise UserError("a BVH file holds a single clip: --clip does not apply")
+        from .bvh import read_bvh
+
+        return {"": read_bvh(args.input, length_unit=args.length_unit)}
+    clips = mcio.read_clips(args.input, fmt=src)
+    if args.clip is not None:
+        name, clip = mcio.pick_clip(clips, args.clip, args.input)
+        return {name: clip}
+    return clips
+
+
+def cmd_convert(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from .. import io as mcio
+    from ..cli import UsageError, clips_note
+
+    args.file = args.input  # for the main error handler
+    every_clip = bool(getattr(args, "all", False))
+    if every_clip and args.clip is not None:
+        raise UsageError("give --clip NAME (one clip) or --all (every clip), not both")
+    src = mcio.format_of(args.input, _format_name(args.from_format))
+    dst = mcio.format_of(args.output.replace("{clip}", "clip"), _format_name(args.to_format), reading=False)
     write_opts: dict[str, Any] = {}
     if dst == "gltf" and args.to_format is not None and args.to_format.lower() in ("glb", "gltf"):
         write_opts["binary"] = args.to_format.lower() == "glb"
@@ -105,22 +195,33 @@ def cmd_convert(args: argparse.Namespace) -> int:
         write_opts["tolerance"] = args.tolerance
     if (args.tolerance is not None or args.report) and dst != "gltf":
         raise UserError(f"--tolerance and --report apply to a glTF target, not {dst}")
-    if src == "csv" and csv_opts:
-        if args.clip is not None:
-            raise UserError("a CSV file holds a single clip: --clip does not apply")
-        from .csv import read_csv
-
-        clip = read_csv(args.input, **csv_opts)
-    elif src == "bvh" and args.length_unit is not None:
-        if args.clip is not None:
-            raise UserError("a BVH file holds a single clip: --clip does not apply")
-        from .bvh import read_bvh
-
-        clip = read_bvh(args.input, length_unit=args.length_unit)
-    else:
-        clip = read_clip(args.input, args.clip, src)
+    write_opts.update(_csv_target_options(args, dst))
+    clips = _read_source(args, src)
+    if every_clip:  # one file per clip: OUT (from --out-dir and --name) holds "{clip}"
+        taken: set[str] = set()
+        for name, clip in clips.items():
+            out = args.output.replace("{clip}", _clip_file_name(name or Path(args.input).stem, taken))
+            args.file = out
+            _print_result(args, dst, mcio.write_any(clip, out, fmt=dst, **write_opts))
+        return 0
     args.file = args.output
-    result = mcio.write_any(clip, args.output, fmt=dst, **write_opts)
+    if len(clips) > 1 and dst in MULTI_CLIP_TARGETS:  # every clip, one animation each
+        result = mcio.write_any(clips, args.output, fmt=dst, **write_opts)
+    else:
+        name, clip = next(iter(clips.items()))
+        if len(clips) > 1:
+            print(clips_note("convert", args.input, clips, name), file=sys.stderr)
+        result = mcio.write_any(clip, args.output, fmt=dst, **write_opts)
+    _print_result(args, dst, result)
+    return 0
+
+
+#: target formats whose files hold several clips (a clip per glTF animation)
+MULTI_CLIP_TARGETS = frozenset({"gltf"})
+
+
+def _print_result(args: argparse.Namespace, dst: str, result: Any) -> None:
+    """A writer's notes on stderr (and the glTF report on stdout with ``--report``)."""
     if dst == "lottie" and isinstance(result, list):
         for note in result:
             print(f"motioncurves convert: note: {note}", file=sys.stderr)
@@ -138,4 +239,3 @@ def cmd_convert(args: argparse.Namespace) -> int:
         if args.report:
             json.dump(result, sys.stdout, indent=1, allow_nan=False, default=float)
             sys.stdout.write("\n")
-    return 0

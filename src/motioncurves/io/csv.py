@@ -8,9 +8,10 @@ The file is ``time,NAME,NAME,...`` followed by one row of numbers per time::
 
 :func:`read_csv` makes one key per row and column (``linear`` or ``constant``, chosen by
 ``interp``), in ``time_unit`` with ``fps``. :func:`write_csv` samples every channel (rotations as
-``NAME.x`` ... ``NAME.w``) at given times, given frames, or by default at every whole frame of the
-keyed range, and prints each number with ``repr`` (the shortest text that reads back to the same
-float), so export -> import is exact.
+``NAME.x`` ... ``NAME.w``) at given times, given frames, every ``step`` frames of a frame range, or by
+default at every whole frame of the keyed range (at most ``max_rows`` rows unless asked), and prints
+each number with ``repr`` (the shortest text that reads back to the same float), so export ->
+import is exact.
 
 Refused, with the line number (and column): a missing or bad header, duplicate or empty names,
 ragged rows, empty or non-numeric cells, NaN and infinities, and times that do not strictly
@@ -198,11 +199,40 @@ def read_csv(
     return Clip(channels, fps=float(fps), time_unit=time_unit, meta=meta)
 
 
-def _key_range_times(clip: Clip) -> np.ndarray:
-    lo, hi = clip.time_range
-    per = clip.fps if clip.time_unit == "second" else 1.0
-    frames = np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
-    return np.asarray(clip.frames_to_times(frames), dtype=float)
+#: the most rows :func:`write_csv` writes unless its ``max_rows`` says otherwise (about 11.5 hours
+#: of frames at 24 fps; a channel's row costs ~20 bytes)
+MAX_ROWS = 1_000_000
+
+
+def _frame_grid(clip: Clip, frame_range: tuple[float, float] | None, step: float, max_rows: int | None,
+                file: str) -> np.ndarray:
+    """Frames ``A, A + step, ...`` up to ``B`` (included when on the grid); by default the
+    multiples of ``step`` covering the keyed range. The row count is checked before any array
+    is made."""
+    if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
+        raise FormatError(f"the frame step must be a positive number, got {step!r}", file=file)
+    if frame_range is None:
+        if not clip.channels:
+            raise FormatError("the clip has no channels to write", file=file)
+        lo, hi = clip.time_range
+        per = clip.fps if clip.time_unit == "second" else 1.0
+        a = math.floor(lo * per / step + 1e-9) * step
+        b = math.ceil(hi * per / step - 1e-9) * step
+        what = f"the keyed range, frames {a:g}..{b:g}"
+    else:
+        a, b = (float(x) for x in frame_range)
+        if not (math.isfinite(a) and math.isfinite(b)):
+            raise FormatError(f"the frame range must be finite, got {a!r}..{b!r}", file=file)
+        if b < a:
+            raise FormatError(f"the frame range ends ({b:g}) before it starts ({a:g})", file=file)
+        what = f"frames {a:g}..{b:g}"
+    n = int(math.floor((b - a) / step * (1 + 1e-12) + 1e-9)) + 1
+    if max_rows is not None and n > max_rows:
+        raise FormatError(
+            f"sampling {what} every {step:g} frame(s) gives {n:,} rows, more than the limit of {max_rows:,}: "
+            "sample a window or a coarser step, or raise the limit (frame_range, step, max_rows; on the "
+            "command line --frames A:B, --step S, --max-rows N)", file=file)
+    return a + np.arange(n) * step
 
 
 def format_rows(table: np.ndarray, sep: str = ",") -> str:
@@ -224,27 +254,43 @@ def write_csv(
     path: str | os.PathLike[str],
     times: Sequence[float] | np.ndarray | None = None,
     frames: Sequence[float] | np.ndarray | None = None,
+    *,
+    frame_range: tuple[float, float] | None = None,
+    step: float = 1.0,
+    max_rows: int | None = MAX_ROWS,
 ) -> None:
     """Sample every channel and write ``time,NAME,...`` (atomically).
 
-    ``times`` are in the clip's time unit; ``frames`` are converted with its fps; by default every
-    whole frame of the keyed range.
+    ``times`` are in the clip's time unit; ``frames`` are converted with its fps; or the grid of
+    every ``step`` frames over ``frame_range`` (first, last frame; the last included when on the
+    grid), by default the multiples of ``step`` covering the keyed range (every whole frame).
+    More than ``max_rows`` rows (default :data:`MAX_ROWS`; ``None``: no limit) are refused before
+    anything is sampled: a clip keyed over millions of frames would otherwise write gigabytes.
     """
     from ..format import write_atomic
 
     file = str(path)
-    if times is not None and frames is not None:
-        raise FormatError("give times or frames, not both", file=file)
+    given = [name for name, v in (("times", times), ("frames", frames), ("frame_range", frame_range))
+             if v is not None]
+    if len(given) > 1:
+        raise FormatError(f"give {' or '.join(given)}, not both" if len(given) == 2 else
+                          "give one of times, frames and frame_range", file=file)
+    if (times is not None or frames is not None) and step != 1.0:
+        raise FormatError("step applies to frame_range or the keyed range, not to given times or frames",
+                          file=file)
+    if max_rows is not None and (isinstance(max_rows, bool) or not isinstance(max_rows, int) or max_rows < 1):
+        raise FormatError(f"max_rows must be a positive integer or None, got {max_rows!r}", file=file)
     if times is not None:
         t = np.asarray(times, dtype=float).ravel()
     elif frames is not None:
         t = np.asarray(clip.frames_to_times(np.asarray(frames, dtype=float).ravel()), dtype=float)
     else:
-        if not clip.channels:
-            raise FormatError("the clip has no channels to write", file=file)
-        t = _key_range_times(clip)
+        t = np.asarray(clip.frames_to_times(_frame_grid(clip, frame_range, step, max_rows, file)), dtype=float)
     if len(t) == 0:
         raise FormatError("no times to sample", file=file)
+    if max_rows is not None and len(t) > max_rows:
+        raise FormatError(f"{len(t):,} sample times are more rows than the limit of {max_rows:,} (max_rows)",
+                          file=file)
     if not np.all(np.isfinite(t)):
         raise FormatError("sample times must be finite", file=file)
     if np.any(np.diff(t) <= 0):

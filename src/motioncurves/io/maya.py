@@ -115,8 +115,20 @@ def _unit_name(fps: float) -> str:
 _TOKEN = re.compile(r'"((?:[^"\\]|\\.)*)"|([^\s;"]+)|(;)')
 
 
+_COMMAND = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def _excerpt(text: str, width: int = 40) -> str:
+    shown = "".join(c if c.isprintable() else "?" for c in text.strip())
+    return shown[:width] + ("..." if len(shown) > width else "")
+
+
 def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
-    """(line, tokens) of every MEL statement (strings unquoted; comments skipped)."""
+    """(line, tokens) of every MEL statement (strings unquoted; comments skipped).
+
+    Refused, with the line: a string that is not closed on its line, a statement that does not
+    begin with a command name, and a file that ends inside a statement (a file cut short).
+    """
     toks: list[str] = []
     start = 1
     line = 1
@@ -127,6 +139,10 @@ def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
             continue
         pos = 0
         for m in _TOKEN.finditer(raw):
+            if '"' in raw[pos:m.start()]:
+                raise FormatError(f"line {line}: a string is not closed (the file is cut short?): "
+                                  f"{_excerpt(raw[pos:])!r}", file=file)
+            pos = m.end()
             if m.group(3):
                 if toks:
                     yield start, toks
@@ -134,12 +150,18 @@ def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
                 continue
             if not toks:
                 start = line
+                word = m.group(2)
+                if word is None or not _COMMAND.fullmatch(word):
+                    raise FormatError(f"line {line}: expected a MEL command, found {_excerpt(raw[m.start():])!r}",
+                                      file=file)
             toks.append(m.group(1) if m.group(1) is not None else m.group(2))
-            pos = m.end()
-        del pos
+        if '"' in raw[pos:]:
+            raise FormatError(f"line {line}: a string is not closed (the file is cut short?): "
+                              f"{_excerpt(raw[pos:])!r}", file=file)
         line += 1
     if toks:
-        yield start, toks
+        raise FormatError(f"line {line - 1}: the file ends inside the statement begun at line {start} "
+                          f"({' '.join(toks[:3])} ...; the file is cut short?)", file=file)
 
 
 def _indices(spec: str, n: int, ctx: dict[str, Any]) -> range:
@@ -392,6 +414,10 @@ def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]
 
 def _read_ma(text: str, file: str) -> Clip:
     fps, curves, conns = _parse_ma(text, file)
+    if not curves:
+        lines = text.count("\n") + (0 if text.endswith("\n") else 1)
+        raise FormatError(f"no animation curves (animCurveT* nodes): parsing reached the end of the file, "
+                          f"line {lines}, without one", file=file)
     channels: dict[str, Curve] = {}
     for r in curves:
         dest = conns.get(r.name) or r.fullname
@@ -416,6 +442,12 @@ def _read_ma(text: str, file: str) -> Clip:
 # -------------------------------------------------------------------------------------------------
 
 
+#: the statements of an .anim file outside its animData blocks (animImportExport's header and
+#: the ``anim`` line naming each attribute)
+ANIM_STATEMENTS = ("animVersion", "mayaVersion", "timeUnit", "linearUnit", "angularUnit", "startTime", "endTime",
+                   "startUnitless", "endUnitless", "anim", "animData")
+
+
 def _read_anim(text: str, file: str) -> Clip:
     fps = 24.0
     channels: dict[str, Curve] = {}
@@ -432,6 +464,10 @@ def _read_anim(text: str, file: str) -> Clip:
         tk = raw.rstrip(";").split()
         head = tk[0]
         ctx: dict[str, Any] = {"file": file, "field": f"line {ln}"}
+        if head not in ANIM_STATEMENTS or (head == "animData" and not raw.endswith("{")):
+            what = "an .anim statement" if channels or head in ANIM_STATEMENTS else \
+                "an .anim statement (animVersion, timeUnit, anim, animData {...})"
+            raise FormatError(f"line {ln}: expected {what}, found {_excerpt(raw)!r}", file=file)
         if head == "timeUnit" and len(tk) > 1:
             fps = _fps_of(tk[1], ctx)
         elif head == "angularUnit" and len(tk) > 1:
@@ -444,14 +480,19 @@ def _read_anim(text: str, file: str) -> Clip:
                 current = tk[1] if len(tk) > 1 else None
         elif head == "animData":
             name = current or f"curve{len(channels)}"
-            i, curve = _anim_block(lines, i, fps, ang_deg, file, name)
+            i, curve = _anim_block(lines, i, fps, ang_deg, file, name, ln)
             channels[name] = curve
             current = None
+    if not channels:
+        raise FormatError(f"no animation curves (animData blocks): parsing reached the end of the file, "
+                          f"line {len(lines)}, without one", file=file)
     return Clip(channels, fps=fps, time_unit="frame", meta={"maya": {"format": "anim"}})
 
 
-def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, name: str) -> tuple[int, Curve]:
+def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, name: str,
+                begun: int) -> tuple[int, Curve]:
     ctx: dict[str, Any] = {"file": file, "channel": name}
+    closed = False
     weighted = False
     pre = post = "constant"
     kind = "animCurveTU"
@@ -473,6 +514,7 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
             if in_keys:
                 in_keys = False
                 continue
+            closed = True
             break
         tk = raw.rstrip(";").split()
         c = {**ctx, "field": f"line {ln}"}
@@ -517,6 +559,9 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
                 post = val
         elif head == "output" and len(tk) > 1:
             kind = {"linear": "animCurveTL", "angular": "animCurveTA", "time": "animCurveTT"}.get(tk[1], "animCurveTU")
+    if not closed:
+        raise FormatError(f"line {len(lines)}: the file ends inside the animData block begun at line {begun} "
+                          "(the file is cut short?)", **ctx)
     meta = {"maya": {"type": kind, "tangent_types": [[x, y] for x, y in zip(its, ots, strict=True)]}}
     return i, _build(times, values, its, ots, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
 
@@ -535,11 +580,17 @@ def read_maya(path: str | os.PathLike[str]) -> Clip:
         raise FormatError(f"cannot read: {e.strerror}", file=file) from None
     if raw[:4] in (b"FOR4", b"FOR8"):
         raise FormatError("a binary Maya file (.mb): save it as Maya ASCII (.ma)", file=file)
+    nul = raw.find(b"\x00")
+    if nul >= 0:
+        line = raw.count(b"\n", 0, nul) + 1
+        raise FormatError(f"line {line}: binary data (a NUL byte at offset {nul}), not Maya ASCII text", file=file)
     text = raw.decode("utf-8", errors="replace")
     if p.suffix.lower() == ".anim" or text.lstrip().startswith("animVersion"):
         return _read_anim(text, file)
     if "createNode" not in text and not text.lstrip().startswith("//Maya"):
-        raise FormatError("not a Maya ASCII file (no //Maya header, no createNode)", file=file)
+        first = next((ln for ln in text.splitlines() if ln.strip()), "")
+        raise FormatError(f"not a Maya ASCII file (no //Maya header, no createNode): line 1 reads "
+                          f"{_excerpt(first)!r}", file=file)
     return _read_ma(text, file)
 
 

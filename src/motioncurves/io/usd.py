@@ -78,6 +78,8 @@ from ..keys import EASING_INTERPS, Key
 from ..loops import InnerLoop, expand_inner_loop, left_limit, set_value, unroll_repetitions
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
+from ._tf import message as tf_message
+from ._tf import quieted
 
 __all__ = ["read_usd", "write_usd", "expand_inner_loop", "prepare", "Prepared", "fit_segment",
            "unroll_counted", "DEFAULT_TOLERANCE", "USD_PIP"]
@@ -671,6 +673,7 @@ def _under(path: str, prims: Iterable[str] | None) -> bool:
     return False
 
 
+@quieted(file_arg=0)
 def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -> Clip:
     """The spline-valued (and time-sampled scalar) attributes of a USD file as one clip."""
     file = str(path)
@@ -683,8 +686,7 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -
             cached.Reload(force=True)
         stage = Usd.Stage.Open(file, Usd.Stage.LoadNone)
     except Exception as e:
-        msg = " ".join(str(e).split())[:300]
-        raise FormatError(f"not a readable USD file: {msg}", file=file) from None
+        raise FormatError(f"not a readable USD file: {tf_message(e)}", file=file) from None
     if stage is None:
         raise FormatError("not a readable USD file", file=file)
     fps = float(stage.GetTimeCodesPerSecond()) or 24.0
@@ -931,6 +933,7 @@ def _ts_spline(stage: Any, prim: str, attr: str) -> Any:
     return a.GetSpline() if a and a.HasSpline() else None
 
 
+@quieted(file_arg=1)
 def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None,
               type_name: str = "double") -> dict[str, dict[str, Any]]:
     """Write ``clip`` as spline-valued attributes (atomically); returns the conversion report.
