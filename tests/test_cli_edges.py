@@ -194,7 +194,7 @@ def test_bake_keeps_each_end_and_reports_its_measured_error(capsys: pytest.Captu
     assert f"largest deviation {devs[worst].value:.4g} ({worst} at t=" in err
     rot = measure.angle_deviation(clip.channels["prop.rotation"], baked.channels["prop.rotation"])
     assert f"rotations within {math.degrees(rot.value):.4g} degrees" in err
-    assert "measured on the continuous curves" in err
+    assert f"measured on the continuous curves (of {out} read back)" in err
     # the extrapolation continues as the original's
     t = np.linspace(1.2, 3.0, 7)
     np.testing.assert_allclose(baked["prop.spin"](t), clip["prop.spin"](t), rtol=1e-12)

@@ -404,9 +404,12 @@ def cmd_bake(args: argparse.Namespace) -> int:
                         stop=None if window is None else window[1], interp=args.interp, tangent=args.tangent,
                         channels=names)
         prog(0.6)
-        devs = _bake_deviations(clip, out, names, window)
-        prog(0.8)
         _write(args, out)
+        # measured on what a reader of OUT sees: OUT read back, where it holds the channels as
+        # they were (same names, time unit and fps); else on the baked clip before writing it
+        back = _read_back(args, out, names)
+        prog(0.8)
+        devs = _bake_deviations(clip, back if back is not None else out, names, window)
     counts = sorted({len(out.channels[n].keys) for n in names})
     keys = f"{counts[0]} keys each" if len(counts) == 1 else f"{counts[0]} to {counts[-1]} keys"
     line = f"motioncurves bake: {len(names)} channel(s), {keys}"
@@ -417,8 +420,23 @@ def cmd_bake(args: argparse.Namespace) -> int:
             what = "largest deviation" if kind == "scalar" else "rotations within"
             line += f"; {what} {d.value:.4g}{unit} ({n} at t={d.at:.6g})"
     where = f" within frames {window[0]:g}..{window[1]:g}" if window is not None else ""
-    print(line + (f", measured on the continuous curves{where}" if devs else ""), file=sys.stderr)
+    how = f"of {args.output} read back" if back is not None else \
+        "before writing: OUT names or times the channels otherwise, and its writer reports what writing costs"
+    print(line + (f", measured on the continuous curves{where} ({how})" if devs else ""), file=sys.stderr)
     return 0
+
+
+def _read_back(args: argparse.Namespace, written: Any, names: Sequence[str]) -> Any:
+    """OUT read back with the reader a user would use, when it holds ``names`` in the written
+    clip's time unit and fps; None otherwise."""
+    try:
+        back = _cli().read_clip(args.output, None, getattr(args, "to_format", None), note=False)
+    except Exception:  # a format motioncurves writes but does not read
+        return None
+    same = back.time_unit == written.time_unit and back.fps == written.fps
+    if not same or any(n not in back.channels for n in names):
+        return None
+    return back
 
 
 def _bake_deviations(clip: Any, baked: Any, names: Sequence[str],
