@@ -14,7 +14,39 @@ __all__ = ["FormatError", "MissingExtra", "require"]
 
 
 class FormatError(ValueError):
-    """Invalid motion-curve data, with its place: file, channel, key index and field."""
+    """Invalid motion-curve data, with its place: file, channel, key index and field.
+
+    Parameters
+    ----------
+    message : str
+        What was found and what was expected.
+    file : str, optional
+        The file the data came from.
+    channel : str, optional
+        The channel's name.
+    key : int, optional
+        The key's index in its channel (0-based).
+    field : str, optional
+        The field's name as the file format spells it (``"in"``, ``"interp"``, ``"t"``).
+
+    Notes
+    -----
+    ``str(error)`` reads ``FILE: channel NAME, key I, field F: message``, with the parts that are
+    known; the command line prints exactly that line and exits 1. A ``ValueError``, so code that
+    catches bad values keeps working. Lower layers raise it knowing the key and field; the layer
+    that knows the file or channel adds it with :meth:`within`.
+
+    References
+    ----------
+    .. [1] The motioncurves file format, ``docs/format.md`` (the field names used here).
+
+    Examples
+    --------
+    >>> from motioncurves.errors import FormatError
+    >>> e = FormatError("times must increase", key=3, field="t")
+    >>> str(e.within(file="shot.json", channel="cam.tx"))
+    'shot.json: channel cam.tx, key 3, field t: times must increase'
+    """
 
     def __init__(self, message: str, *, file: str | None = None, channel: str | None = None,
                  key: int | None = None, field: str | None = None) -> None:
@@ -38,7 +70,18 @@ class FormatError(ValueError):
         return f"{self.file}: {text}" if self.file else text
 
     def within(self, *, file: str | None = None, channel: str | None = None) -> FormatError:
-        """The same error with the file and/or channel filled in where still unknown."""
+        """The same error with the file and/or channel filled in where still unknown.
+
+        Parameters
+        ----------
+        file, channel : str, optional
+            The place to add; a place the error already names is kept.
+
+        Returns
+        -------
+        FormatError
+            A new error (this one is unchanged).
+        """
         return FormatError(self.message, file=self.file or file,
                            channel=self.channel if self.channel is not None else channel,
                            key=self.key, field=self.field)
@@ -59,6 +102,22 @@ class MissingExtra(ImportError):
         The module that could not be imported.
     extra : str
         The extra of ``motioncurves`` that installs it (``plot``, ``editor``, ``gltf``...).
+
+    Notes
+    -----
+    A subclass of ``ImportError`` (with ``name`` the missing module), so ``except ImportError``
+    catches it. The extras are listed in ``pyproject.toml``; ``[all]`` installs every feature.
+
+    References
+    ----------
+    .. [1] Python Packaging User Guide, "Dependency specifiers: extras",
+       https://packaging.python.org/en/latest/specifications/dependency-specifiers/
+
+    Examples
+    --------
+    >>> from motioncurves.errors import MissingExtra
+    >>> print(MissingExtra("plotting", "matplotlib", "plot"))
+    plotting needs matplotlib, which is not installed: pip install 'motioncurves[plot]'
     """
 
     def __init__(self, feature: str, module: str, extra: str) -> None:
@@ -71,10 +130,43 @@ class MissingExtra(ImportError):
 def require(module: str, extra: str, feature: str) -> ModuleType:
     """Import an optional dependency, or raise :class:`MissingExtra` naming its extra.
 
+    Parameters
+    ----------
+    module : str
+        The module to import (``"matplotlib"``, ``"pxr.Ts"``).
+    extra : str
+        The extra that installs it.
+    feature : str
+        What needs it, for the message.
+
+    Returns
+    -------
+    module
+        The imported module.
+
+    Raises
+    ------
+    MissingExtra
+        When the module (or something it needs) cannot be imported.
+
+    Notes
+    -----
+    Every optional import of the library goes through here, so a missing dependency is always
+    the same one line, never a traceback from deep inside a feature.
+
+    References
+    ----------
+    .. [1] :mod:`importlib` (``import_module``), the Python standard library.
+
     Examples
     --------
+    >>> from motioncurves.errors import require
     >>> require("numpy", "core", "arrays").__name__
     'numpy'
+    >>> require("no_such_module", "plot", "drawing")
+    Traceback (most recent call last):
+    ...
+    motioncurves.errors.MissingExtra: drawing needs no_such_module, which is not installed: pip install 'motioncurves[plot]'
     """
     import importlib
 

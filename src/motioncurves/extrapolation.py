@@ -71,7 +71,57 @@ SEAM_CODES = {"near": SEAM_NEAR, "far": SEAM_FAR, "start": SEAM_START}
 
 @dataclass(frozen=True, slots=True)
 class Extrapolation:
-    """One side's extrapolation: a mode and its parameters (see the module docstring)."""
+    """One side's extrapolation: a mode and its parameters.
+
+    Parameters
+    ----------
+    mode : {"constant", "linear", "cycle", "cycle_offset", "oscillate"}
+        What the curve does beyond its end key on this side.
+    slope : float, optional
+        ``linear`` only: this slope (per time unit) instead of the end key's own (USD's sloped
+        extrapolation).
+    count : int, optional
+        Cycling modes: repetitions on this side (``None``: forever).
+    beyond : {"constant", "linear"}
+        Cycling modes with a ``count``: the mode past the last repetition, from the original end
+        key (the value jumps back, as where Blender's Cycles modifier stops applying).
+    seam : {"near", "far", "start"}
+        Cycling modes: which repetition owns an exact repetition boundary where the cycle jumps:
+        ``near`` (Blender), ``far`` (Maya, FBX), ``start`` (USD Ts).
+
+    Raises
+    ------
+    ValueError
+        For an unknown mode, beyond or seam, a count that is not an integer >= 1, a slope on a
+        mode other than ``linear``, or a seam other than ``near`` on a side that does not cycle.
+
+    Notes
+    -----
+    With period :math:`P = t_n - t_0`, a time :math:`t > t_n` after the keys maps to
+    :math:`t - kP` in repetition :math:`k`; ``cycle_offset`` adds :math:`k (v_n - v_0)`;
+    ``oscillate`` maps odd repetitions backwards in time, :math:`t_0 + t_n - (t - kP)`. ``linear``
+    without a slope follows Blender: flat after a ``constant`` key, the chord after a ``linear``
+    one, the outward handle's slope otherwise. See the module docstring for the seam rules,
+    which are where Blender, Maya and USD differ.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curve Modifiers: Cycles" and "Extrapolation",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/
+    .. [2] OpenUSD, "Ts: Extrapolation and Looping",
+       https://openusd.org/release/api/ts_page_front.html
+    .. [3] Autodesk AnimX, ``animx.h`` (infinity types), https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> e = mc.Extrapolation("cycle", count=2, beyond="linear")
+    >>> e.cyclic, e.base, e.forever_cyclic
+    (True, 'linear', False)
+    >>> c = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle_offset")
+    >>> float(c(25.0))
+    2.5
+    """
 
     mode: str = "constant"
     slope: float | None = None
@@ -95,6 +145,7 @@ class Extrapolation:
 
     @property
     def cyclic(self) -> bool:
+        """Whether this side repeats the keyed range (``cycle``, ``cycle_offset``, ``oscillate``)."""
         return self.mode in CYCLIC_MODES
 
     @property
@@ -104,24 +155,95 @@ class Extrapolation:
 
     @property
     def forever_cyclic(self) -> bool:
+        """Whether this side cycles without a count."""
         return self.cyclic and self.count is None
 
     @classmethod
     def of(cls, spec: str | Extrapolation) -> Extrapolation:
+        """An extrapolation from a mode name, or the extrapolation itself."""
         return spec if isinstance(spec, Extrapolation) else cls(spec)
 
 
 def seams_agree(side: str, a: str, b: str) -> bool:
-    """Whether seam rules ``a`` and ``b`` give the same value at every boundary of one side
-    (``pre`` or ``post``); before the keys ``near`` and ``start`` coincide."""
+    """Whether two seam rules give the same value at every repetition boundary of one side.
+
+    Parameters
+    ----------
+    side : {"pre", "post"}
+        The side of the keys.
+    a, b : {"near", "far", "start"}
+        The seam rules.
+
+    Returns
+    -------
+    bool
+        True when the rules are the same, or both ``near``/``start`` before the keys.
+
+    Notes
+    -----
+    Before the keys USD's half-open repetitions ``[start, end)`` give a boundary to the
+    repetition nearer the keys, which is Blender's ``near`` rule; after them they give it to the
+    farther one, like ``far`` but without Maya's tick snapping.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curve Modifiers: Cycles" and "Extrapolation",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/
+    .. [2] OpenUSD, "Ts: Extrapolation and Looping",
+       https://openusd.org/release/api/ts_page_front.html
+    .. [3] Autodesk AnimX, ``animx.h`` (infinity types), https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> from motioncurves.extrapolation import seams_agree
+    >>> seams_agree("pre", "near", "start"), seams_agree("post", "near", "start")
+    (True, False)
+    """
     return a == b or (side == "pre" and {a, b} == {"near", "start"})
 
 
 def seam_note(channel: Any, seam: str, target: str) -> str | None:
-    """A writer's note when ``target`` (whose repetitions follow ``seam``) would change the value at
-    exact repetition boundaries of a cycling side of ``channel`` (a curve with ``pre``, ``post``,
-    ``piecewise``, ``replace`` and ``__call__``); ``None`` when no value changes (the rules agree, or
-    the cycle does not jump there)."""
+    """A writer's note when a target tool's seam rule changes a channel's value at its seams.
+
+    Parameters
+    ----------
+    channel : Curve or BSplineCurve
+        A channel with ``pre``, ``post``, ``piecewise``, ``replace`` and a call.
+    seam : {"near", "far", "start"}
+        The rule the target follows at exact repetition boundaries.
+    target : str
+        The target's name, for the note ("Maya", "USD").
+
+    Returns
+    -------
+    str or None
+        The note, or ``None`` when no value changes (the rules agree, or the cycle does not jump
+        at its boundaries).
+
+    Notes
+    -----
+    The values at the first four boundaries on each cycling side are compared under both rules
+    (exactly, NaN equal to NaN); a jump-free cycle gives the same values under every rule.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curve Modifiers: Cycles" and "Extrapolation",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/
+    .. [2] OpenUSD, "Ts: Extrapolation and Looping",
+       https://openusd.org/release/api/ts_page_front.html
+    .. [3] Autodesk AnimX, ``animx.h`` (infinity types), https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.extrapolation import seam_note
+    >>> saw = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> seam_note(saw, "far", "Maya") is not None
+    True
+    >>> smooth = mc.Curve([mc.Key(0, 0.0), mc.Key(5, 1.0), mc.Key(10, 0.0)], post="cycle")
+    >>> seam_note(smooth, "far", "Maya") is None
+    True
+    """
     pre, post = channel.pre, channel.post
     sides = [side for side, e in (("pre", pre), ("post", post)) if e.cyclic and not seams_agree(side, e.seam, seam)]
     if not sides:
@@ -143,9 +265,46 @@ def repetition_index(dist: np.ndarray, period: np.ndarray | float, seam: np.ndar
                      post: bool) -> np.ndarray:
     """The repetition ``k`` (0: the keyed range, 1: the nearest repetition, ...) a time falls in.
 
-    ``dist`` >= 0 is the distance past the keyed end (``t - t_last`` after the keys, ``t_first -
-    t`` before them) and ``period`` > 0 the keyed range's length; ``seam`` is an engine seam code
-    (see the module docstring for the rule each one follows at exact boundaries).
+    Parameters
+    ----------
+    dist : numpy.ndarray
+        The distance past the keyed end, >= 0 (``t - t_last`` after the keys, ``t_first - t``
+        before them).
+    period : numpy.ndarray or float
+        The keyed range's length, > 0.
+    seam : numpy.ndarray or int
+        Engine seam codes (``SEAM_NEAR``, ``SEAM_FAR``, ``SEAM_START``).
+    post : bool
+        Whether the times are after the keys.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``k`` as floats, the shape of ``dist`` broadcast with ``period`` and ``seam``.
+
+    Notes
+    -----
+    With :math:`q = d / P`: ``near`` takes :math:`k = \lceil q \rceil`; ``far`` takes
+    :math:`k = \lfloor q \rfloor + 1` (:math:`k = 0` at :math:`q = 0`), with :math:`q` within
+    ``FAR_SNAP`` of a whole number counted as whole (Maya's and FBX's integer ticks); ``start``
+    follows ``far`` after the keys (and gives the last key's own time to repetition 1) and
+    ``near`` before them.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curve Modifiers: Cycles" and "Extrapolation",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/
+    .. [2] OpenUSD, "Ts: Extrapolation and Looping",
+       https://openusd.org/release/api/ts_page_front.html
+    .. [3] Autodesk AnimX, ``animx.h`` (infinity types), https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.extrapolation import SEAM_FAR, SEAM_NEAR, repetition_index
+    >>> d = np.array([0.0, 5.0, 10.0, 15.0])
+    >>> repetition_index(d, 10.0, SEAM_NEAR, True), repetition_index(d, 10.0, SEAM_FAR, True)
+    (array([0., 1., 1., 2.]), array([0., 1., 2., 2.]))
     """
     with np.errstate(divide="ignore", invalid="ignore"):
         q = dist / period

@@ -46,8 +46,33 @@ PERIODS = 2
 
 @dataclass(frozen=True, slots=True)
 class Deviation:
-    """A measured error: the largest difference ``value`` and the time ``at`` where it occurs
-    (NaN when nothing was measured); ``points`` is the number of times measured."""
+    """A measured error: the largest difference, where it occurs, and how many times were measured.
+
+    Parameters
+    ----------
+    value : float
+        The largest difference (``inf`` where one side evaluated to NaN or infinity).
+    at : float
+        The time where it occurs (NaN when nothing was measured).
+    points : int
+        The number of times measured.
+
+    Notes
+    -----
+    ``float(d)`` is ``d.value``, so a deviation compares with a tolerance directly.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> from motioncurves.measure import Deviation
+    >>> d = Deviation(0.25, 12.0, 400)
+    >>> float(d) <= 0.5
+    True
+    """
 
     value: float
     at: float
@@ -58,8 +83,41 @@ class Deviation:
 
 
 def breaks_of(channel: Any) -> np.ndarray:
-    """The breakpoints of a channel: key times of keyed and rotation channels (inner loops
-    written out), the engine breakpoints of anything with a ``piecewise``."""
+    """The breakpoints of a channel: its key times, or its engine breakpoints.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionCurve or Piecewise
+        Anything with a ``piecewise`` (its breakpoints) or ``times`` (key times); a curve's inner
+        loop is written out first.
+
+    Returns
+    -------
+    numpy.ndarray
+        The breakpoints, increasing, shape ``(n,)``.
+
+    Raises
+    ------
+    TypeError
+        When the channel has neither.
+
+    Notes
+    -----
+    A keyed curve's engine breakpoints are its key times plus the knots that compiling adds
+    (none for keys; an inner loop's copies), so both readings agree for every channel kind.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.measure import breaks_of
+    >>> breaks_of(mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)]))
+    array([ 0., 10.])
+    """
     expanded = getattr(channel, "expanded", None)
     if expanded is not None and getattr(channel, "inner_loop", None) is not None:
         channel = expanded
@@ -98,9 +156,51 @@ def _repetitions(count: int | None) -> list[int]:
 def dense_times(*channels: Any, per: int = PER_INTERVAL, times: Iterable[float] | None = None) -> np.ndarray:
     """The sorted, unique times where ``channels`` (input first, then outputs) are compared.
 
-    See the module docstring for the rule. ``times`` adds caller-chosen times (a sampling grid,
-    frames a file format stores). The extrapolation periods are the first channel's (the input's)
-    keyed span; every channel's own extrapolation modes are visited.
+    Parameters
+    ----------
+    *channels : Curve, BSplineCurve, QuaternionCurve, Piecewise or callable
+        The input channel first, then its outputs. Plain callables (a reader's evaluator)
+        contribute no breakpoints and are skipped.
+    per : int, default 8
+        Evenly spaced points per interval of the union of breakpoints (at least 8).
+    times : iterable of float, optional
+        Times to add (a sampling grid, the frames a file stores).
+
+    Returns
+    -------
+    numpy.ndarray
+        Sorted unique finite times, shape ``(m,)``.
+
+    Raises
+    ------
+    ValueError
+        For ``per < 8`` or no channel.
+    TypeError
+        When the first channel is not a curve (it sets the periods of the extrapolation).
+
+    Notes
+    -----
+    With :math:`b_0 < \dots < b_n` the union of every channel's breakpoints, the grid holds each
+    :math:`b_i`, the points :math:`b_i + (k/p)(b_{i+1} - b_i)` for :math:`k < p`, and
+    :math:`b_i + \epsilon h_i`, :math:`b_{i+1} - \epsilon h_i` with :math:`\epsilon = 10^{-9}`
+    (the one-sided limits); then, per side and channel, the keyed part of that grid shifted into
+    the first two repetitions (reflected for ``oscillate``; the last two and two periods beyond
+    for a counted cycle), or two spans of the keyed range beyond the end for ``constant`` and
+    ``linear``. The period is the input's keyed span. See the module docstring.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.measure import dense_times
+    >>> a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)], post="cycle")
+    >>> t = dense_times(a)
+    >>> bool(t.min() <= -20 and t.max() >= 30 and 10 in t)
+    True
     """
     if per < 8:
         raise ValueError(f"per must be at least 8 points per interval, got {per}")
@@ -162,10 +262,52 @@ def _values(channel: Any, t: np.ndarray) -> np.ndarray:
 
 def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *,
               per: int = PER_INTERVAL, chunk: int = 1 << 20) -> Deviation:
-    """The largest ``|reference(t) - candidate(t)|`` over ``times`` (default: :func:`dense_times`
-    of both). Both are anything callable on an array of times (curves, Piecewise, a reader's
-    evaluator wrapped in a function). A NaN or infinite difference counts as infinite (a reader
-    that evaluates to NaN where the input has a value is infinitely wrong)."""
+    """The largest difference between two channels, measured on the dense grid.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve, Piecewise or callable
+        The input: anything callable on an array of times.
+    candidate : Curve, BSplineCurve, Piecewise or callable
+        The output to measure (a curve read back, a reader's evaluator wrapped in a function).
+    times : numpy.ndarray, optional
+        The times to compare at (default: :func:`dense_times` of both).
+    per : int, default 8
+        Points per interval of the default grid.
+    chunk : int, default 2**20
+        Times evaluated per call (bounds the memory).
+
+    Returns
+    -------
+    Deviation
+        The largest :math:`|a(t) - b(t)|`, where, and over how many times.
+
+    Notes
+    -----
+    :math:`E = \max_{t \in G} |a(t) - b(t)|`. A NaN or infinite difference counts as infinite: a
+    reader that evaluates to NaN where the input has a value is infinitely wrong.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.measure import deviation
+    >>> a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    >>> b = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)])
+    >>> d = deviation(a, b)
+    >>> round(d.value, 4), d.at, d.points
+    (0.0938, 2.5, 79)
+
+    The true maximum, 0.0962 at :math:`t = 10(1/2 - \sqrt{3}/6)`, lies between grid points; a
+    finer grid approaches it:
+
+    >>> round(deviation(a, b, per=256).value, 4)
+    0.0962
+    """
     t = dense_times(reference, candidate, per=per) if times is None else np.asarray(times, float).ravel()
     best = Deviation(0.0, float("nan"), 0)
     for s in range(0, len(t), chunk):
@@ -180,8 +322,47 @@ def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *
 
 def angle_deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *,
                     per: int = PER_INTERVAL) -> Deviation:
-    """The largest rotation angle (radians) between two rotation channels (anything that
-    evaluates to unit quaternions of shape (n, 4) or (4, n)) over ``times``."""
+    """The largest rotation angle (radians) between two rotation channels, on the dense grid.
+
+    Parameters
+    ----------
+    reference, candidate : QuaternionCurve or callable
+        Rotation channels: a :class:`~motioncurves.quaternion.QuaternionCurve` (its
+        ``evaluate`` gives shape ``(4, n)``) or a callable giving unit quaternions of shape
+        ``(n, 4)``.
+    times : numpy.ndarray, optional
+        The times to compare at (default: :func:`dense_times` of both).
+    per : int, default 8
+        Points per interval of the default grid.
+
+    Returns
+    -------
+    Deviation
+        The largest angle in radians, where, and over how many times.
+
+    Notes
+    -----
+    The angle between unit quaternions :math:`p, q` is :math:`2 \arccos |p \cdot q|`, computed
+    as :math:`4 \arcsin(|p - q'| / 2)` with :math:`q'` the sign of :math:`q` in :math:`p`'s
+    hemisphere (accurate for small angles); :math:`q` and :math:`-q` are the same rotation.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+    .. [2] K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.quaternion import QuaternionCurve, quaternion_keys
+    >>> from motioncurves.measure import angle_deviation
+    >>> half = np.sqrt(0.5)
+    >>> a = QuaternionCurve(quaternion_keys([(0, [0, 0, 0, 1]), (10, [0, 0, half, half])], "linear"))
+    >>> b = QuaternionCurve(quaternion_keys([(0, [0, 0, 0, 1]), (10, [0, 0, half, half])], "constant"))
+    >>> round(float(np.degrees(angle_deviation(a, b).value)), 6)
+    90.0
+    """
     from .quaternion import rotation_angle
 
     t = dense_times(reference, candidate, per=per) if times is None else np.asarray(times, float).ravel()
