@@ -263,7 +263,7 @@ def seam_note(channel: Any, seam: str, target: str) -> str | None:
 
 def repetition_index(dist: np.ndarray, period: np.ndarray | float, seam: np.ndarray | int,
                      post: bool) -> np.ndarray:
-    """The repetition ``k`` (0: the keyed range, 1: the nearest repetition, ...) a time falls in.
+    r"""The repetition ``k`` (0: the keyed range, 1: the nearest repetition, ...) a time falls in.
 
     Parameters
     ----------

@@ -154,7 +154,7 @@ def _repetitions(count: int | None) -> list[int]:
 
 
 def dense_times(*channels: Any, per: int = PER_INTERVAL, times: Iterable[float] | None = None) -> np.ndarray:
-    """The sorted, unique times where ``channels`` (input first, then outputs) are compared.
+    r"""The sorted, unique times where ``channels`` (input first, then outputs) are compared.
 
     Parameters
     ----------
@@ -262,7 +262,7 @@ def _values(channel: Any, t: np.ndarray) -> np.ndarray:
 
 def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *,
               per: int = PER_INTERVAL, chunk: int = 1 << 20) -> Deviation:
-    """The largest difference between two channels, measured on the dense grid.
+    r"""The largest difference between two channels, measured on the dense grid.
 
     Parameters
     ----------
@@ -322,7 +322,7 @@ def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *
 
 def angle_deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *,
                     per: int = PER_INTERVAL) -> Deviation:
-    """The largest rotation angle (radians) between two rotation channels, on the dense grid.
+    r"""The largest rotation angle (radians) between two rotation channels, on the dense grid.
 
     Parameters
     ----------
