@@ -309,34 +309,165 @@ def _b2p_float(d: int) -> FloatArray:
 
 
 def power_to_bernstein(degree: int) -> FloatArray:
-    r"""Matrix ``M`` with ``bern = M @ power`` on the unit interval ``u in [0, 1]``.
+    r"""The matrix from power to Bernstein coefficients on the unit interval.
 
-    ``M[j, i] = C(j, i) / C(d, i)`` for ``i <= j`` (lower triangular), because
-    ``u^i = sum_{j=i}^{d} C(j,i)/C(d,i) B_{j,d}(u)``.  Entries lie in ``[0, 1]``; the infinity norm
-    is ``d+1`` (the last row is all ones: ``b_d = p(1)``), so this direction is benign; the
-    inverse is the ill-conditioned one.
-    Cached, read-only.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d \ge 0`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (d+1, d+1)
+        ``M`` with ``bern = M @ power`` (powers of :math:`u \in [0, 1]`); cached, read-only.
+
+    Raises
+    ------
+    TypeError
+        When ``degree`` is not an integer (``bool`` included).
+    ValueError
+        When ``degree`` is negative.
+
+    Notes
+    -----
+    :math:`M_{ji} = \binom{j}{i} / \binom{d}{i}` for :math:`i \le j` (lower triangular), because
+    :math:`u^i = \sum_{j=i}^{d} \frac{\binom{j}{i}}{\binom{d}{i}} B_{j,d}(u)`. Entries in
+    :math:`[0, 1]` and infinity norm :math:`d+1` (the last row is all ones: :math:`b_d = p(1)`):
+    this direction is benign; its inverse :func:`bernstein_to_power` is the ill-conditioned one.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.power_to_bernstein(3) @ [3, -1, 2, 1]    # notes eq. 5 -> eq. 8
+    array([3.        , 2.66666667, 3.        , 5.        ])
     """
     return _p2b_float(_degree(degree))
 
 
 def power_to_bernstein_exact(degree: int) -> ObjectArray:
-    """Exact (``Fraction``) version of :func:`power_to_bernstein`."""
+    """Exact (``Fraction``) version of :func:`power_to_bernstein`.
+
+    Parameters
+    ----------
+    degree : int
+        The degree, >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`power_to_bernstein` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.power_to_bernstein_exact(3)[1]]
+    ['1', '1/3', '0', '0']
+    """
     return _to_object(_p2b_exact(_degree(degree)))
 
 
 def bernstein_to_power(degree: int) -> FloatArray:
-    r"""Matrix ``M`` with ``power = M @ bern`` on the unit interval ``u in [0, 1]``.
+    r"""The matrix from Bernstein to power coefficients on the unit interval.
 
-    ``M[i, j] = (-1)^(i-j) C(d, i) C(i, j)`` for ``j <= i`` (lower triangular), from
-    ``B_{j,d}(u) = C(d,j) u^j (1-u)^(d-j)`` expanded binomially.  Integer entries growing like
-    ``3^d`` (see the module docstring for the measured round-trip accuracy).  Cached, read-only.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d \ge 0`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (d+1, d+1)
+        ``M`` with ``power = M @ bern`` in powers of :math:`u \in [0, 1]`; cached and read-only.
+
+    Raises
+    ------
+    TypeError
+        When ``degree`` is not an integer (``bool`` included).
+    ValueError
+        When ``degree`` is negative.
+
+    Notes
+    -----
+    :math:`M_{ij} = (-1)^{i-j} \binom{d}{i} \binom{i}{j}` for :math:`j \le i` (lower triangular),
+    from :math:`B_{j,d}(u) = \binom{d}{j} u^j (1-u)^{d-j}` expanded binomially. Integer entries
+    growing like :math:`3^d`: this direction is the ill-conditioned one (see the module docstring
+    for the measured round-trip accuracy).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.bernstein_to_power(3)
+    array([[ 1.,  0.,  0.,  0.],
+           [-3.,  3.,  0.,  0.],
+           [ 3., -6.,  3.,  0.],
+           [-1.,  3., -3.,  1.]])
+    >>> basis.bernstein_to_power(3) @ [3, 8 / 3, 3, 5]   # back to the notes' t^3 + 2t^2 - t + 3
+    array([ 3., -1.,  2.,  1.])
     """
     return _b2p_float(_degree(degree))
 
 
 def bernstein_to_power_exact(degree: int) -> ObjectArray:
-    """Exact (``Fraction``) version of :func:`bernstein_to_power`."""
+    """Exact (``Fraction``) version of :func:`bernstein_to_power`.
+
+    Parameters
+    ----------
+    degree : int
+        The degree, >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`bernstein_to_power` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.bernstein_to_power_exact(2)[2]]
+    ['1', '-2', '1']
+    """
     return _to_object(_b2p_exact(_degree(degree)))
 
 
@@ -357,17 +488,49 @@ def _as_coeffs(coeffs: npt.ArrayLike, name: str = "coeffs") -> npt.NDArray[Any]:
 
 
 def shift_power(coeffs: npt.ArrayLike, origin: Any) -> npt.NDArray[Any]:
-    r"""Re-express a power-form polynomial in powers of ``(x - origin)``.
+    r"""Re-express a power-form polynomial in powers of :math:`(x - c)` (a Taylor shift).
 
-    If ``p(x) = sum_k a_k x^k`` then the result ``a'`` satisfies ``p(x) = sum_j a'_j (x - origin)^j``,
-    ``a'_j = p^{(j)}(origin) / j! = sum_{k>=j} C(k, j) origin^(k-j) a_k``.  Computed by repeated
-    synthetic division (Taylor shift, ``d(d+1)/2`` multiply-adds, the Horner scheme applied
-    ``d`` times), not by forming the matrix.  ``coeffs`` has shape ``(d+1, ...)``; ``origin`` is a
-    scalar or an array broadcasting against ``coeffs.shape[1:]`` (one origin per polynomial).
-    Object arrays of ``Fraction`` (with a ``Fraction``/int origin) are shifted exactly.
+    Parameters
+    ----------
+    coeffs : array_like, shape (d+1, ...)
+        Power coefficients, lowest first. Object arrays of ``Fraction`` (with a ``Fraction`` or
+        int origin) shift exactly.
+    origin : array_like or Fraction
+        The new origin :math:`c`: a scalar, or an array broadcasting against ``coeffs.shape[1:]``
+        (one origin per polynomial).
 
-    Example (notes eq. 5 and 7): ``shift_power([3, -1, 2, 1], 1) -> [5, 6, 5, 1]``, i.e.
-    ``t^3 + 2t^2 - t + 3 = (t-1)^3 + 5(t-1)^2 + 6(t-1) + 5``.
+    Returns
+    -------
+    numpy.ndarray, shape ``(d+1,) + broadcast(coeffs.shape[1:], origin.shape)``
+        :math:`a'` with :math:`p(x) = \sum_j a'_j (x - c)^j`.
+
+    Raises
+    ------
+    TypeError
+        When ``origin`` is not numeric.
+    ValueError
+        When ``origin`` is not finite.
+
+    Notes
+    -----
+    :math:`a'_j = p^{(j)}(c)/j! = \sum_{k \ge j} \binom{k}{j} c^{k-j} a_k`, computed by repeated
+    synthetic division (the Horner scheme applied :math:`d` times, :math:`d(d+1)/2` multiply-adds),
+    not by forming :func:`shift_matrix`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    The notes' eq. 5 and 7: :math:`t^3 + 2t^2 - t + 3 = (t-1)^3 + 5(t-1)^2 + 6(t-1) + 5`.
+
+    >>> from motioncurves import basis
+    >>> basis.shift_power([3.0, -1.0, 2.0, 1.0], 1.0)
+    array([5., 6., 5., 1.])
     """
     c = _as_coeffs(coeffs)
     if c.dtype == object:
@@ -392,7 +555,40 @@ def shift_power(coeffs: npt.ArrayLike, origin: Any) -> npt.NDArray[Any]:
 
 
 def shift_matrix_exact(degree: int, origin: Scalar) -> ObjectArray:
-    """Exact version of :func:`shift_matrix` (``origin`` converted exactly to ``Fraction``)."""
+    """Exact (``Fraction``) version of :func:`shift_matrix`.
+
+    Parameters
+    ----------
+    degree : int
+        The degree.
+    origin : int, float or Fraction
+        The new origin.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`shift_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.shift_matrix_exact(2, 0.5)[0]]
+    ['1', '1/2', '1/4']
+    """
     d = _degree(degree)
     c = _fraction(origin, "origin")
     return _to_object(
@@ -404,10 +600,42 @@ def shift_matrix_exact(degree: int, origin: Scalar) -> ObjectArray:
 
 
 def shift_matrix(degree: int, origin: npt.ArrayLike) -> FloatArray:
-    r"""Matrix ``S`` with ``shifted = S @ coeffs``: powers of ``x`` -> powers of ``(x - origin)``.
+    r"""The matrix from powers of :math:`x` to powers of :math:`(x - c)`.
 
-    ``S[j, k] = C(k, j) origin^(k-j)`` for ``k >= j`` (upper triangular).  ``origin`` may be an
-    array; the result then has shape ``origin.shape + (d+1, d+1)``.  Computed per call.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d`.
+    origin : array_like
+        The new origin :math:`c` (finite); an array gives one matrix per origin.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``origin.shape + (d+1, d+1)``
+        ``S`` with ``shifted = S @ coeffs``, computed per call.
+
+    Raises
+    ------
+    ValueError
+        When ``origin`` is not finite.
+
+    Notes
+    -----
+    :math:`S_{jk} = \binom{k}{j} c^{k-j}` for :math:`k \ge j` (upper triangular): the Taylor
+    coefficients :math:`a'_j = p^{(j)}(c)/j!`. :func:`shift_power` applies it without forming it.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.shift_matrix(3, 1.0) @ [3, -1, 2, 1]     # notes eq. 5 -> eq. 7
+    array([5., 6., 5., 1.])
     """
     d = _degree(degree)
     o = _float_param(origin, "origin", nonzero=False)
@@ -419,7 +647,40 @@ def shift_matrix(degree: int, origin: npt.ArrayLike) -> FloatArray:
 
 
 def scale_matrix_exact(degree: int, h: Scalar) -> ObjectArray:
-    """Exact version of :func:`scale_matrix`."""
+    """Exact (``Fraction``) version of :func:`scale_matrix`.
+
+    Parameters
+    ----------
+    degree : int
+        The degree.
+    h : int, float or Fraction
+        Segment length, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`scale_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> str(basis.scale_matrix_exact(2, 3)[2, 2])
+    '1/9'
+    """
     d = _degree(degree)
     hf = _nonzero_fraction(h, "h")
     return _to_object(
@@ -428,11 +689,45 @@ def scale_matrix_exact(degree: int, h: Scalar) -> ObjectArray:
 
 
 def scale_matrix(degree: int, h: npt.ArrayLike) -> FloatArray:
-    r"""Matrix mapping coefficients in ``u = (t - t0)/h`` to coefficients in ``s = t - t0``.
+    r"""The matrix from coefficients in :math:`u = (t - t_0)/h` to coefficients in :math:`s = t - t_0`.
 
-    ``sum_k c_k u^k = sum_k (c_k h^-k) s^k``, so the matrix is ``diag(1, 1/h, ..., 1/h^d)``.  Its
-    inverse is ``scale_matrix(d, 1/h)`` (exactly so in rational arithmetic).  ``h`` must be finite
-    and nonzero; it may be an array (result ``h.shape + (d+1, d+1)``).  Computed per call.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d`.
+    h : array_like
+        Segment length (finite, nonzero); an array gives one matrix per length.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``h.shape + (d+1, d+1)``
+        :math:`\mathrm{diag}(1, h^{-1}, \dots, h^{-d})`, computed per call.
+
+    Raises
+    ------
+    ValueError
+        When ``h`` is not finite or is zero.
+
+    Notes
+    -----
+    :math:`\sum_k c_k u^k = \sum_k (c_k h^{-k}) s^k`; the inverse is ``scale_matrix(d, 1/h)``. Values
+    recovered from time-unit coefficients are accurate relative to
+    :math:`\max(|p|, |h p'|, \dots)`; :math:`h^d` overflows once :math:`d |\log_{10} h| > 308`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.scale_matrix(2, 2.0)
+    array([[1.  , 0.  , 0.  ],
+           [0.  , 0.5 , 0.  ],
+           [0.  , 0.  , 0.25]])
     """
     d = _degree(degree)
     hh = _float_param(h, "h", nonzero=True)
@@ -451,14 +746,50 @@ def _falling(k: int, m: int) -> int:
 
 
 def horner(coeffs: npt.ArrayLike, x: Points, derivative: int = 0) -> npt.NDArray[Any]:
-    r"""Evaluate a power-form polynomial (or its ``derivative``-th derivative) by Horner's rule.
+    r"""Evaluate a power-form polynomial, or a derivative, by Horner's rule.
 
-    ``coeffs`` has shape ``(d+1,)`` or ``(d+1, ...)`` (lowest power first); the trailing shape
-    broadcasts against ``x`` (``np.polynomial.polynomial.polyval(x, c, tensor=False)`` semantics),
-    so ``coeffs`` of shape ``(d+1, S)`` with ``x`` of shape ``(S,)`` evaluates one point per
-    polynomial and ``x[:, None]`` evaluates every point for every polynomial.  The ``m``-th
-    derivative is ``sum_{k>=m} k!/(k-m)! a_k x^(k-m)`` (zero when ``m > d``).  Returns an array of
-    shape ``broadcast(x.shape, coeffs.shape[1:])``.  Object arrays (``Fraction``) evaluate exactly.
+    Parameters
+    ----------
+    coeffs : array_like, shape (d+1,) or (d+1, ...)
+        Coefficients, lowest power first; the trailing shape broadcasts against ``x``
+        (``numpy.polynomial.polynomial.polyval(x, c, tensor=False)``). Object arrays
+        (``Fraction``) evaluate exactly.
+    x : array_like or Fraction
+        Points.
+    derivative : int, default 0
+        The derivative order :math:`m \ge 0`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Values, shape ``broadcast(x.shape, coeffs.shape[1:])``.
+
+    Raises
+    ------
+    ValueError
+        For a negative ``derivative``.
+
+    Notes
+    -----
+    :math:`((a_d x + a_{d-1}) x + \dots) x + a_0` (the notes' eq. 6): :math:`d` multiplications.
+    The :math:`m`-th derivative is :math:`\sum_{k \ge m} \frac{k!}{(k-m)!} a_k x^{k-m}` (zero when
+    :math:`m > d`). ``coeffs`` of shape ``(d+1, S)`` with ``x`` of shape ``(S,)`` evaluates one
+    point per polynomial; ``x[:, None]`` evaluates every point for every polynomial.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.horner([3, -1, 2, 1], [0.0, 1.0, 2.0])           # t^3 + 2t^2 - t + 3
+    array([ 3.,  5., 17.])
+    >>> basis.horner([3, -1, 2, 1], 1.0, derivative=1)
+    array(6.)
     """
     c = _as_coeffs(coeffs)
     m = _degree(derivative, "derivative")
@@ -483,10 +814,48 @@ def horner(coeffs: npt.ArrayLike, x: Points, derivative: int = 0) -> npt.NDArray
 
 
 def bernstein_basis(degree: int, u: npt.ArrayLike) -> FloatArray:
-    r"""Values ``B_{j,d}(u) = C(d,j) u^j (1-u)^(d-j)``, shape ``u.shape + (d+1,)``.
+    r"""The Bernstein basis polynomials of a degree at given points.
 
-    For a 1-D ``u`` this is the ``(len(u), d+1)`` collocation matrix, so ``basis @ ctrl`` evaluates
-    a Bezier segment.  Valid (not only) for ``u`` in ``[0, 1]``; ``0^0 = 1``.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d \ge 0`.
+    u : array_like
+        Points (the unit interval :math:`[0, 1]` is the segment; others are valid too).
+
+    Returns
+    -------
+    numpy.ndarray, shape ``u.shape + (d+1,)``
+        :math:`B_{j,d}(u) = \binom{d}{j} u^j (1-u)^{d-j}`, with :math:`0^0 = 1`.
+
+    Raises
+    ------
+    TypeError
+        When ``degree`` is not an integer (``bool`` included).
+    ValueError
+        When ``degree`` is negative.
+
+    Notes
+    -----
+    For a 1-D ``u`` this is the collocation matrix, so ``bernstein_basis(d, u) @ ctrl`` evaluates a
+    Bézier segment with control ordinates ``ctrl``. The functions are non-negative on
+    :math:`[0, 1]` and sum to 1 (a partition of unity), which makes a Bézier curve lie in the convex
+    hull of its control points.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.bernstein_basis(3, [0.0, 0.5, 1.0])
+    array([[1.   , 0.   , 0.   , 0.   ],
+           [0.125, 0.375, 0.375, 0.125],
+           [0.   , 0.   , 0.   , 1.   ]])
     """
     d = _degree(degree)
     ua = _float_param(u, "u", nonzero=False)[..., None]
@@ -496,14 +865,53 @@ def bernstein_basis(degree: int, u: npt.ArrayLike) -> FloatArray:
 
 
 def bernstein_eval(ctrl: npt.ArrayLike, u: Points, derivative: int = 0) -> npt.NDArray[Any]:
-    r"""Evaluate a Bernstein (Bezier) polynomial by de Casteljau's algorithm, vectorised.
+    r"""Evaluate a Bernstein (Bézier) polynomial by de Casteljau's algorithm, vectorised.
 
-    ``ctrl`` has shape ``(d+1, ...)``; the trailing shape broadcasts against ``u`` (as in
-    :func:`horner`).  Each step replaces ``b_j`` by ``(1-u) b_j + u b_{j+1}``; for ``u`` in
-    ``[0, 1]`` these are convex combinations, so the evaluation is backward stable.
-    ``derivative=m`` differentiates with respect to ``u``: the ``m``-th derivative is
-    ``d!/(d-m)!`` times the degree ``d-m`` Bezier of the ``m``-th forward differences
-    (divide by ``h^m`` for time units).  Object arrays (``Fraction``) evaluate exactly.
+    Parameters
+    ----------
+    ctrl : array_like, shape (d+1, ...)
+        Bernstein coefficients (control ordinates), lowest index first; the trailing shape
+        broadcasts against ``u`` as in :func:`horner`. Object arrays (``Fraction``) evaluate
+        exactly.
+    u : array_like or Fraction
+        Points of the unit parameter.
+    derivative : int, default 0
+        Differentiate this many times with respect to ``u`` (divide by :math:`h^m` for time units).
+
+    Returns
+    -------
+    numpy.ndarray
+        Values, shape ``broadcast(u.shape, ctrl.shape[1:])``.
+
+    Raises
+    ------
+    ValueError
+        For a negative ``derivative``.
+
+    Notes
+    -----
+    Each step replaces :math:`b_j` by :math:`(1-u) b_j + u b_{j+1}`; for :math:`u \in [0, 1]`
+    these are convex combinations, so the evaluation is backward stable (prefer it to the power
+    form for high degrees, whose conversion is ill conditioned: see the module docstring). The
+    :math:`m`-th derivative is :math:`d!/(d-m)!` times the degree :math:`d-m` Bézier polynomial of
+    the :math:`m`-th forward differences of the coefficients.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    The notes' cubic (eq. 8) has Bernstein coefficients ``[3, 8/3, 3, 5]``:
+
+    >>> from motioncurves import basis
+    >>> basis.bernstein_eval([3, 8 / 3, 3, 5], [0.0, 0.5, 1.0])
+    array([3.   , 3.125, 5.   ])
+    >>> basis.bernstein_eval([3, 8 / 3, 3, 5], 0.5, derivative=1)
+    array(1.75)
     """
     c = _as_coeffs(ctrl, "ctrl")
     m = _degree(derivative, "derivative")
@@ -527,7 +935,48 @@ def bernstein_eval(ctrl: npt.ArrayLike, u: Points, derivative: int = 0) -> npt.N
 
 
 def apply_matrix(m: npt.ArrayLike, coeffs: npt.ArrayLike) -> npt.NDArray[Any]:
-    """``M @ coeffs`` along axis 0 of ``coeffs`` (shape ``(n, ...)`` -> ``(M.shape[0], ...)``)."""
+    """Apply a change-of-basis matrix along axis 0 of stacked coefficients.
+
+    Parameters
+    ----------
+    m : array_like, shape (k, n)
+        The matrix.
+    coeffs : array_like, shape (n, ...)
+        Coefficients, one polynomial per trailing index.
+
+    Returns
+    -------
+    numpy.ndarray, shape (k, ...)
+        ``m @ coeffs`` contracted over axis 0 (``np.tensordot(m, coeffs, 1)``).
+
+    Raises
+    ------
+    ValueError
+        When ``m`` is not 2-D or its columns do not match ``coeffs.shape[0]``.
+
+    Notes
+    -----
+    Every basis change here acts as ``new = M @ old`` on the coefficient axis; the trailing axes
+    (channels, segments) are independent polynomials.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves import basis
+    >>> power = np.array([[3.0, 0.0], [-1.0, 1.0], [2.0, 0.0], [1.0, 0.0]])  # two cubics
+    >>> basis.apply_matrix(basis.power_to_bernstein(3), power)
+    array([[3.        , 0.        ],
+           [2.66666667, 0.33333333],
+           [3.        , 0.66666667],
+           [5.        , 1.        ]])
+    """
     ma = np.asarray(m)
     c = np.asarray(coeffs)
     if ma.ndim != 2 or c.ndim == 0 or c.shape[0] != ma.shape[1]:
@@ -555,24 +1004,127 @@ def _elevation_float(d: int, r: int) -> FloatArray:
 
 
 def elevation_matrix(degree: int, times: int = 1) -> FloatArray:
-    r"""``(d+r+1, d+1)`` matrix raising Bernstein coefficients from degree ``d`` to ``d + r``.
+    r"""The matrix raising Bernstein coefficients from degree ``d`` to ``d + times``.
 
-    ``c'_j = sum_i C(d,i) C(r,j-i) / C(d+r,j) c_i`` (multiply ``sum c_i B_{i,d}`` by
-    ``1 = ((1-u) + u)^r``).  Entries in ``[0, 1]``, rows sum to 1.  Cached, read-only.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d`.
+    times : int, default 1
+        The degrees :math:`r` to add.
+
+    Returns
+    -------
+    numpy.ndarray, shape (d+r+1, d+1)
+        ``E`` with ``elevated = E @ ctrl``; cached and read-only.
+
+    Raises
+    ------
+    TypeError
+        When ``degree`` or ``times`` is not an integer.
+    ValueError
+        When either is negative.
+
+    Notes
+    -----
+    :math:`c'_j = \sum_i \binom{d}{i}\binom{r}{j-i} / \binom{d+r}{j} \, c_i`, from multiplying
+    :math:`\sum_i c_i B_{i,d}` by :math:`1 = ((1-u) + u)^r`. Entries in :math:`[0, 1]`, rows sum
+    to 1.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.elevation_matrix(1)
+    array([[1. , 0. ],
+           [0.5, 0.5],
+           [0. , 1. ]])
     """
     return _elevation_float(_degree(degree), _degree(times, "times"))
 
 
 def elevation_matrix_exact(degree: int, times: int = 1) -> ObjectArray:
-    """Exact version of :func:`elevation_matrix`."""
+    """Exact (``Fraction``) version of :func:`elevation_matrix`.
+
+    Parameters
+    ----------
+    degree : int
+        The degree.
+    times : int, default 1
+        The degrees to add.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`elevation_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.elevation_matrix_exact(2)[1]]
+    ['1/3', '2/3', '0']
+    """
     return _to_object(_elevation_exact(_degree(degree), _degree(times, "times")))
 
 
 def elevate(ctrl: npt.ArrayLike, times: int = 1) -> npt.NDArray[Any]:
-    r"""Degree elevation of Bernstein coefficients (shape ``(d+1, ...)`` -> ``(d+1+times, ...)``).
+    r"""Degree elevation of Bernstein coefficients: the same polynomial with more control points.
 
-    Applies ``times`` single steps ``c'_j = j/(d+1) c_{j-1} + (1 - j/(d+1)) c_j`` (``j = 0..d+1``),
-    which leave the polynomial unchanged.  Object arrays (``Fraction``) are elevated exactly.
+    Parameters
+    ----------
+    ctrl : array_like, shape (d+1, ...)
+        Bernstein coefficients. Object arrays (``Fraction``) are elevated exactly.
+    times : int, default 1
+        How many degrees to add.
+
+    Returns
+    -------
+    numpy.ndarray, shape (d+1+times, ...)
+        The coefficients of degree ``d + times``.
+
+    Raises
+    ------
+    ValueError
+        For a negative ``times``.
+
+    Notes
+    -----
+    Each step is :math:`c'_j = \frac{j}{d+1} c_{j-1} + \left(1 - \frac{j}{d+1}\right) c_j`,
+    :math:`j = 0, \dots, d+1`, which leaves the polynomial unchanged (multiply by
+    :math:`(1-u) + u = 1`).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.elevate([0.0, 1.0, 0.0])
+    array([0.        , 0.66666667, 0.66666667, 0.        ])
     """
     c = _as_coeffs(ctrl, "ctrl")
     r = _degree(times, "times")
@@ -619,31 +1171,132 @@ def _reduction_args(degree_from: int, degree_to: int) -> tuple[int, int]:
 
 
 def reduction_matrix(degree_from: int, degree_to: int) -> FloatArray:
-    r"""``(m+1, n+1)`` matrix of the L2-best degree reduction of Bernstein coefficients, ``n -> m``.
+    r"""The L2-best degree reduction matrix of Bernstein coefficients, degree ``n`` to ``m``.
 
-    The best approximation ``q`` of degree ``m`` to ``p`` of degree ``n`` in
-    ``||p - q||^2 = int_0^1 (p - q)^2 du`` satisfies the normal equations ``G_mm q = G_mn p`` with
-    ``G_pq[i, j] = int_0^1 B_{i,p} B_{j,q} du = C(p,i) C(q,j) / ((p+q+1) C(p+q, i+j))``, so
-    ``R = G_mm^-1 G_mn`` (exact inverse).  ``R @ elevation_matrix(m, n-m) = I`` exactly.  The Gram
-    matrix is ill conditioned, but ``R`` is computed exactly and rounded once, and ``R`` itself is
-    benign: max ``|R|`` is 0.96 for ``5 -> 3``, at most 2.1 over all ``n <= 12`` and 6.0 for
-    ``20 -> 10``, so applying it loses at most a digit.
-    Cached, read-only.
+    Parameters
+    ----------
+    degree_from : int
+        The degree :math:`n`.
+    degree_to : int
+        The degree :math:`m \le n`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m+1, n+1)
+        ``R`` with ``reduced = R @ ctrl``; cached and read-only.
+
+    Raises
+    ------
+    ValueError
+        When ``degree_to > degree_from`` or a degree is negative.
+
+    Notes
+    -----
+    The best :math:`q` of degree :math:`m` to :math:`p` of degree :math:`n` satisfies the normal
+    equations :math:`G_{mm} q = G_{mn} p` with Gram entries
+
+    .. math::
+
+        (G_{pq})_{ij} = \int_0^1 B_{i,p} B_{j,q} \, du
+        = \frac{\binom{p}{i}\binom{q}{j}}{(p+q+1)\binom{p+q}{i+j}},
+
+    so :math:`R = G_{mm}^{-1} G_{mn}`, computed exactly and rounded once, and
+    :math:`R \, E_{m \to n} = I` exactly. :math:`R` itself is benign (max :math:`|R|` is 0.96 for
+    5 to 3, at most 2.1 for every :math:`n \le 12`).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.reduction_matrix(2, 1)
+    array([[ 0.83333333,  0.33333333, -0.16666667],
+           [-0.16666667,  0.33333333,  0.83333333]])
     """
     return _reduction_float(*_reduction_args(degree_from, degree_to))
 
 
 def reduction_matrix_exact(degree_from: int, degree_to: int) -> ObjectArray:
-    """Exact version of :func:`reduction_matrix`."""
+    """Exact (``Fraction``) version of :func:`reduction_matrix`.
+
+    Parameters
+    ----------
+    degree_from : int
+        The degree n.
+    degree_to : int
+        The degree m <= n.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`reduction_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.reduction_matrix_exact(2, 1)[0]]
+    ['5/6', '1/3', '-1/6']
+    """
     return _to_object(_reduction_exact(*_reduction_args(degree_from, degree_to)))
 
 
 def reduce(ctrl: npt.ArrayLike, degree: int) -> npt.NDArray[Any]:
-    r"""Least-squares degree reduction of Bernstein coefficients to ``degree`` (L2 on ``[0, 1]``).
+    r"""Least-squares degree reduction of Bernstein coefficients (L2 on :math:`[0, 1]`).
 
-    ``ctrl`` has shape ``(n+1, ...)``; returns ``(degree+1, ...)`` = ``reduction_matrix(n, degree)``
-    applied along axis 0 (the exact matrix for object arrays).  Exact (up to rounding) when the
-    polynomial has degree ``<= degree``; ``degree == n`` returns a copy.
+    Parameters
+    ----------
+    ctrl : array_like, shape (n+1, ...)
+        Bernstein coefficients of degree :math:`n`.
+    degree : int
+        The target degree :math:`m \le n`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m+1, ...)
+        ``reduction_matrix(n, m) @ ctrl`` (the exact matrix for object arrays); a copy when
+        ``m == n``.
+
+    Raises
+    ------
+    ValueError
+        When ``degree`` exceeds the degree of ``ctrl``.
+
+    Notes
+    -----
+    The best approximation in :math:`\|p - q\|^2 = \int_0^1 (p - q)^2 \, du`; exact (up to
+    rounding) when the polynomial has degree at most :math:`m`. See :func:`reduction_matrix`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.reduce(basis.elevate([1.0, 2.0, 0.0], 2), 2)   # elevation undone
+    array([1., 2., 0.])
     """
     c = _as_coeffs(ctrl, "ctrl")
     n, m = _reduction_args(c.shape[0] - 1, degree)
@@ -730,7 +1383,42 @@ def _change_unit_float(src: BasisName, dst: BasisName, d: int) -> FloatArray:
 
 
 def change_of_basis_exact(src: str, dst: str, degree: int, h: Scalar = 1) -> ObjectArray:
-    """Exact version of :func:`change_of_basis` (``h`` converted exactly to ``Fraction``)."""
+    """Exact (``Fraction``) version of :func:`change_of_basis`.
+
+    Parameters
+    ----------
+    src, dst : {"power", "bernstein", "hermite"}
+        The bases.
+    degree : int
+        The degree.
+    h : int, float or Fraction, default 1
+        Segment length, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`change_of_basis` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.change_of_basis_exact("power", "bernstein", 2)[1]]
+    ['1', '1/2', '0']
+    """
     d = _degree(degree)
     s, t = _check_basis(src, d), _check_basis(dst, d)
     hf = _nonzero_fraction(h, "h")
@@ -740,14 +1428,51 @@ def change_of_basis_exact(src: str, dst: str, degree: int, h: Scalar = 1) -> Obj
 
 
 def change_of_basis(src: str, dst: str, degree: int, h: npt.ArrayLike = 1.0) -> FloatArray:
-    r"""Matrix ``M`` with ``dst_coeffs = M @ src_coeffs`` for a segment ``[t0, t0 + h]``.
+    r"""The matrix from one basis to another on a segment :math:`[t_0, t_0 + h]`.
 
-    Basis names are :data:`BASES` (see the module docstring for their exact meaning and the
-    time-unit convention): ``"power"`` = powers of ``(t - t0)``, ``"bernstein"`` = control ordinates
-    on the segment, ``"hermite"`` = ``[p0, p1, m0, m1]`` with slopes in time units (degree 3 only).
-    ``M = g_dst^-1 U g_src`` with ``U`` the cached unit-interval matrix.  For scalar ``h == 1`` the
-    cached read-only array itself is returned; otherwise ``h`` may be an array (result shape
-    ``h.shape + (d+1, d+1)``) and a new array is computed.
+    Parameters
+    ----------
+    src, dst : {"power", "bernstein", "hermite"}
+        The bases (:data:`BASES`): ``"power"`` = powers of :math:`(t - t_0)` in time units,
+        ``"bernstein"`` = control ordinates on the segment, ``"hermite"`` = ``[p0, p1, m0, m1]``
+        with slopes in time units (degree 3 only).
+    degree : int
+        The degree :math:`d`.
+    h : array_like, default 1.0
+        Segment length (finite, nonzero); an array gives one matrix per length.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``h.shape + (d+1, d+1)``
+        ``M`` with ``dst_coeffs = M @ src_coeffs``. For scalar ``h == 1`` the cached read-only
+        matrix itself; otherwise a new array.
+
+    Raises
+    ------
+    ValueError
+        For an unknown basis, ``"hermite"`` with a degree other than 3, or a bad ``h``.
+
+    Notes
+    -----
+    :math:`M = g_{dst}^{-1} \, U_{src \to dst} \, g_{src}` with :math:`U` the unit-interval matrix
+    (derived exactly and rounded once) and :math:`g` the scaling from time-unit to unit-interval
+    coefficients: :math:`g_{power} = \mathrm{diag}(h^k)`, :math:`g_{bernstein} = I`,
+    :math:`g_{hermite} = \mathrm{diag}(1, 1, h, h)`. On the unit interval the Hermite basis is the
+    classical :math:`h_{00} = 2u^3 - 3u^2 + 1`, :math:`h_{10} = u^3 - 2u^2 + u`,
+    :math:`h_{01} = -2u^3 + 3u^2`, :math:`h_{11} = u^3 - u^2`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.change_of_basis("hermite", "bernstein", 3, 3.0) @ [0.0, 1.0, 1.0, 0.0]
+    array([0., 1., 1., 1.])
     """
     d = _degree(degree)
     s, t = _check_basis(src, d), _check_basis(dst, d)
@@ -761,10 +1486,51 @@ def change_of_basis(src: str, dst: str, degree: int, h: npt.ArrayLike = 1.0) -> 
 
 
 def convert(coeffs: npt.ArrayLike, src: str, dst: str, h: Scalar = 1.0) -> npt.NDArray[Any]:
-    """Convert coefficients (shape ``(d+1, ...)``) from basis ``src`` to ``dst`` on a segment of length h.
+    """Convert coefficients from one basis to another on a segment of length ``h``.
 
-    ``h`` is a scalar shared by all stacked polynomials (use :func:`change_of_basis` with an array
-    ``h`` for one length per segment).  Object arrays (``Fraction``) are converted exactly.
+    Parameters
+    ----------
+    coeffs : array_like, shape (d+1, ...)
+        Coefficients in basis ``src``, one polynomial per trailing index. Object arrays
+        (``Fraction``) convert exactly.
+    src, dst : {"power", "bernstein", "hermite"}
+        The bases (see :func:`change_of_basis`).
+    h : float or Fraction, default 1.0
+        Segment length shared by all polynomials (use :func:`change_of_basis` with an array ``h``
+        for one length per segment).
+
+    Returns
+    -------
+    numpy.ndarray, shape (d+1, ...)
+        The coefficients in basis ``dst``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown basis or a bad ``h`` (see :func:`change_of_basis`).
+
+    Notes
+    -----
+    ``convert(c, src, dst, h) = change_of_basis(src, dst, d, h) @ c``, with the exact matrix for
+    object arrays.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    The notes' cubic :math:`t^3 + 2t^2 - t + 3` (eq. 5) in the Bernstein basis (eq. 8) and as
+    Hermite data on :math:`[0, 1]`:
+
+    >>> from motioncurves import basis
+    >>> basis.convert([3, -1, 2, 1], "power", "bernstein")
+    array([3.        , 2.66666667, 3.        , 5.        ])
+    >>> basis.convert([3, -1, 2, 1], "power", "hermite")
+    array([ 3.,  5., -1.,  6.])
     """
     c = _as_coeffs(coeffs)
     d = c.shape[0] - 1
@@ -774,51 +1540,316 @@ def convert(coeffs: npt.ArrayLike, src: str, dst: str, h: Scalar = 1.0) -> npt.N
 
 
 def hermite_to_power(h: npt.ArrayLike = 1.0) -> FloatArray:
-    r"""``(4, 4)`` matrix: Hermite data ``[p0, p1, m0, m1]`` -> power coefficients in ``(t - t0)``.
+    r"""The matrix from Hermite data to power coefficients in :math:`(t - t_0)`.
 
-    For a segment of length ``h`` with end values ``p0, p1`` and end slopes ``m0, m1`` (time units),
-    the inverse of the end-point functional matrix ``power_to_hermite(h)``; explicitly
-    ``a0 = p0``, ``a1 = m0``, ``a2 = (3(p1 - p0)/h - 2 m0 - m1)/h``,
-    ``a3 = (2(p0 - p1)/h + m0 + m1)/h^2``.  ``= change_of_basis("hermite", "power", 3, h)``.
+    Parameters
+    ----------
+    h : array_like, default 1.0
+        Segment length (finite, nonzero); an array gives one matrix per length.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``h.shape + (4, 4)``
+        ``M`` with ``[a0, a1, a2, a3] = M @ [p0, p1, m0, m1]`` (slopes in time units).
+
+    Raises
+    ------
+    ValueError
+        When ``h`` is not finite or is zero.
+
+    Notes
+    -----
+    The exact inverse of the end-point functionals :func:`power_to_hermite`:
+
+    .. math::
+
+        a_0 = p_0, \quad a_1 = m_0, \quad
+        a_2 = \frac{3(p_1 - p_0)/h - 2m_0 - m_1}{h}, \quad
+        a_3 = \frac{2(p_0 - p_1)/h + m_0 + m_1}{h^2}.
+
+    Equal to ``change_of_basis("hermite", "power", 3, h)``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.hermite_to_power(1.0) @ [0.0, 1.0, 0.0, 0.0]   # smoothstep 3u^2 - 2u^3
+    array([ 0.,  0.,  3., -2.])
     """
     return change_of_basis("hermite", "power", 3, h)
 
 
 def hermite_to_power_exact(h: Scalar = 1) -> ObjectArray:
-    """Exact version of :func:`hermite_to_power`."""
+    """Exact (``Fraction``) version of :func:`hermite_to_power`.
+
+    Parameters
+    ----------
+    h : int, float or Fraction, default 1
+        Segment length, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`hermite_to_power` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.hermite_to_power_exact(2)[3]]
+    ['1/4', '-1/4', '1/4', '1/4']
+    """
     return change_of_basis_exact("hermite", "power", 3, h)
 
 
 def power_to_hermite(h: npt.ArrayLike = 1.0) -> FloatArray:
-    r"""``(4, 4)`` matrix: power coefficients in ``(t - t0)`` -> ``[p(t0), p(t0+h), p'(t0), p'(t0+h)]``.
+    """The end-point functionals: power coefficients in :math:`(t - t_0)` to Hermite data.
 
-    Rows ``[1, 0, 0, 0]``, ``[1, h, h^2, h^3]``, ``[0, 1, 0, 0]``, ``[0, 1, 2h, 3h^2]``.
+    Parameters
+    ----------
+    h : array_like, default 1.0
+        Segment length (finite, nonzero); an array gives one matrix per length.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``h.shape + (4, 4)``
+        ``M`` with ``[p(t0), p(t0+h), p'(t0), p'(t0+h)] = M @ [a0, a1, a2, a3]``.
+
+    Raises
+    ------
+    ValueError
+        When ``h`` is not finite or is zero.
+
+    Notes
+    -----
+    Rows :math:`[1, 0, 0, 0]`, :math:`[1, h, h^2, h^3]`, :math:`[0, 1, 0, 0]`,
+    :math:`[0, 1, 2h, 3h^2]`: the four functionals applied to the monomials. Its exact inverse is
+    :func:`hermite_to_power`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.power_to_hermite(2.0)
+    array([[ 1.,  0.,  0.,  0.],
+           [ 1.,  2.,  4.,  8.],
+           [ 0.,  1.,  0.,  0.],
+           [ 0.,  1.,  4., 12.]])
     """
     return change_of_basis("power", "hermite", 3, h)
 
 
 def power_to_hermite_exact(h: Scalar = 1) -> ObjectArray:
-    """Exact version of :func:`power_to_hermite`."""
+    """Exact (``Fraction``) version of :func:`power_to_hermite`.
+
+    Parameters
+    ----------
+    h : int, float or Fraction, default 1
+        Segment length, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`power_to_hermite` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.power_to_hermite_exact(3)[3]]
+    ['0', '1', '6', '27']
+    """
     return change_of_basis_exact("power", "hermite", 3, h)
 
 
 def hermite_to_bernstein(h: npt.ArrayLike = 1.0) -> FloatArray:
-    r"""``(4, 4)`` matrix: ``[p0, p1, m0, m1]`` -> Bezier ordinates ``[p0, p0 + h m0/3, p1 - h m1/3, p1]``."""
+    r"""The matrix from Hermite data to cubic Bézier ordinates on a segment of length ``h``.
+
+    Parameters
+    ----------
+    h : array_like, default 1.0
+        Segment length (finite, nonzero); an array gives one matrix per length.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``h.shape + (4, 4)``
+        ``M`` with ``[b0, b1, b2, b3] = M @ [p0, p1, m0, m1]``.
+
+    Raises
+    ------
+    ValueError
+        When ``h`` is not finite or is zero.
+
+    Notes
+    -----
+    :math:`[p_0,\ p_0 + h m_0/3,\ p_1 - h m_1/3,\ p_1]`: a Hermite segment is the Bézier segment
+    whose inner control points sit a third of the way along the end tangents. This is why USD's
+    and Maya's non-weighted tangents, and glTF's ``CUBICSPLINE``, are Bézier handles of a third of
+    the interval.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.hermite_to_bernstein(3.0) @ [0.0, 1.0, 1.0, 0.0]
+    array([0., 1., 1., 1.])
+    """
     return change_of_basis("hermite", "bernstein", 3, h)
 
 
 def hermite_to_bernstein_exact(h: Scalar = 1) -> ObjectArray:
-    """Exact version of :func:`hermite_to_bernstein`."""
+    """Exact (``Fraction``) version of :func:`hermite_to_bernstein`.
+
+    Parameters
+    ----------
+    h : int, float or Fraction, default 1
+        Segment length, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`hermite_to_bernstein` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.hermite_to_bernstein_exact(3)[1]]
+    ['1', '0', '1', '0']
+    """
     return change_of_basis_exact("hermite", "bernstein", 3, h)
 
 
 def bernstein_to_hermite(h: npt.ArrayLike = 1.0) -> FloatArray:
-    r"""``(4, 4)`` matrix: cubic Bezier ordinates -> ``[b0, b3, 3(b1 - b0)/h, 3(b3 - b2)/h]``."""
+    """The matrix from cubic Bézier ordinates to Hermite data on a segment of length ``h``.
+
+    Parameters
+    ----------
+    h : array_like, default 1.0
+        Segment length (finite, nonzero); an array gives one matrix per length.
+
+    Returns
+    -------
+    numpy.ndarray, shape ``h.shape + (4, 4)``
+        ``M`` with ``[p0, p1, m0, m1] = M @ [b0, b1, b2, b3]``.
+
+    Raises
+    ------
+    ValueError
+        When ``h`` is not finite or is zero.
+
+    Notes
+    -----
+    The end values are the end ordinates and the end slopes are three times the end legs of the
+    control polygon over the length: :math:`m_0 = 3(b_1 - b_0)/h`, :math:`m_1 = 3(b_3 - b_2)/h`.
+    This is what a graph editor's handle at a third of the interval means.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.bernstein_to_hermite(2.0) @ [0.0, 1.0, 1.0, 0.0]
+    array([ 0. ,  0. ,  1.5, -1.5])
+    """
     return change_of_basis("bernstein", "hermite", 3, h)
 
 
 def bernstein_to_hermite_exact(h: Scalar = 1) -> ObjectArray:
-    """Exact version of :func:`bernstein_to_hermite`."""
+    """Exact (``Fraction``) version of :func:`bernstein_to_hermite`.
+
+    Parameters
+    ----------
+    h : int, float or Fraction, default 1
+        Segment length, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`bernstein_to_hermite` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.bernstein_to_hermite_exact(3)[2]]
+    ['-1', '1', '0', '0']
+    """
     return change_of_basis_exact("bernstein", "hermite", 3, h)
 
 
@@ -847,29 +1878,155 @@ def _cardinal_float(tension: Fraction) -> FloatArray:
 
 
 def cardinal_matrix(tension: float = 0.0) -> FloatArray:
-    r"""``(4, 4)`` uniform cardinal-spline matrix: geometry -> power coefficients in ``u``.
+    r"""The uniform cardinal-spline matrix: four points of geometry to power coefficients.
 
-    Geometry ``[p_{i-1}, p_i, p_{i+1}, p_{i+2}]``; the segment from ``p_i`` (``u = 0``) to
-    ``p_{i+1}`` (``u = 1``) is the cubic Hermite with tangents (per unit ``u``)
-    ``m_i = (1 - tension)(p_{i+1} - p_{i-1})/2`` and ``m_{i+1} = (1 - tension)(p_{i+2} - p_i)/2``:
-    ``M = hermite_to_power(1) @ G(tension)``.  ``tension = 0`` is Catmull-Rom, ``tension = 1``
-    gives zero tangents.  Cached (per tension), read-only.
+    Parameters
+    ----------
+    tension : float, default 0.0
+        The tension :math:`\tau`; 0 is Catmull-Rom, 1 gives zero tangents.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ``M`` with ``power = M @ [p_{i-1}, p_i, p_{i+1}, p_{i+2}]`` in powers of :math:`u`;
+        cached per tension and read-only.
+
+    Raises
+    ------
+    ValueError
+        When ``tension`` is not finite.
+
+    Notes
+    -----
+    The segment from :math:`p_i` (:math:`u = 0`) to :math:`p_{i+1}` (:math:`u = 1`) is the cubic
+    Hermite with tangents per unit :math:`u`
+
+    .. math::
+
+        m_i = (1 - \tau)\frac{p_{i+1} - p_{i-1}}{2}, \qquad
+        m_{i+1} = (1 - \tau)\frac{p_{i+2} - p_i}{2},
+
+    so :math:`M = H \, G(\tau)` with :math:`H` = ``hermite_to_power(1)``. The curve interpolates
+    its points and is :math:`C^1` (not :math:`C^2`) at them. The keyed mode ``cardinal`` uses the
+    same slopes with non-uniform keys (:mod:`motioncurves.tangents.classic`).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+    .. [3] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974.
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.cardinal_matrix(0.5) @ [0.0, 0.0, 1.0, 1.0]   # power coefficients in u
+    array([ 0.  ,  0.25,  2.25, -1.5 ])
     """
     return _cardinal_float(_fraction(tension, "tension"))
 
 
 def cardinal_matrix_exact(tension: Scalar = 0) -> ObjectArray:
-    """Exact version of :func:`cardinal_matrix`."""
+    """Exact (``Fraction``) version of :func:`cardinal_matrix`.
+
+    Parameters
+    ----------
+    tension : int, float or Fraction, default 0
+        The tension.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`cardinal_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.cardinal_matrix_exact(0)[1]]
+    ['-1/2', '0', '1/2', '0']
+    """
     return _to_object(_cardinal_exact(_fraction(tension, "tension")))
 
 
 def catmull_rom_matrix() -> FloatArray:
-    """Uniform Catmull-Rom matrix, ``cardinal_matrix(0)``: ``0.5 * [[0,2,0,0], [-1,0,1,0], ...]``."""
+    r"""The uniform Catmull-Rom matrix, ``cardinal_matrix(0)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        ``M`` with ``power = M @ [p_{i-1}, p_i, p_{i+1}, p_{i+2}]`` in powers of :math:`u`:
+        :math:`\frac{1}{2}` ``[[0, 2, 0, 0], [-1, 0, 1, 0], [2, -5, 4, -1], [-1, 3, -3, 1]]``.
+
+    Notes
+    -----
+    Tangents :math:`m_i = (p_{i+1} - p_{i-1})/2`: each point's slope is the central difference of
+    its neighbours, so the curve interpolates and is :math:`C^1`. See :func:`cardinal_matrix`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+    .. [3] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974.
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.catmull_rom_matrix() * 2
+    array([[ 0.,  2.,  0.,  0.],
+           [-1.,  0.,  1.,  0.],
+           [ 2., -5.,  4., -1.],
+           [-1.,  3., -3.,  1.]])
+    """
     return _cardinal_float(Fraction(0))
 
 
 def catmull_rom_matrix_exact() -> ObjectArray:
-    """Exact version of :func:`catmull_rom_matrix`."""
+    """Exact (``Fraction``) version of :func:`catmull_rom_matrix`.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`catmull_rom_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.catmull_rom_matrix_exact()[2]]
+    ['1', '-5/2', '2', '-1/2']
+    """
     return _to_object(_cardinal_exact(Fraction(0)))
 
 
@@ -916,20 +2073,89 @@ def _bspline_float(d: int) -> FloatArray:
 
 
 def uniform_bspline_matrix(degree: int) -> FloatArray:
-    r"""``(d+1, d+1)`` uniform B-spline matrix: ``d+1`` consecutive control points -> power in ``u``.
+    r"""The uniform B-spline matrix: :math:`d+1` consecutive control points to power coefficients.
 
-    With integer knots, the segment influenced by control points ``P_0..P_d`` is
-    ``sum_j P_j N_d(d - j + u)``, ``u in [0, 1)``, where ``N_d`` is the cardinal B-spline built by
-    the Cox-de Boor recursion (see :func:`_cardinal_bspline_pieces`).  Column ``j`` holds the
-    power coefficients of piece ``d - j``.  Degree 3 gives the classical
-    ``(1/6) [[1, 4, 1, 0], [-3, 0, 3, 0], [3, -6, 3, 0], [-1, 3, -3, 1]]`` (rows = powers of u).
-    Cached, read-only.
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`d \ge 0`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (d+1, d+1)
+        ``M`` with ``power = M @ [P_0, ..., P_d]`` in powers of :math:`u \in [0, 1)`; cached and
+        read-only.
+
+    Raises
+    ------
+    TypeError
+        When ``degree`` is not an integer (``bool`` included).
+    ValueError
+        When ``degree`` is negative.
+
+    Notes
+    -----
+    With integer knots the segment influenced by :math:`P_0, \dots, P_d` is
+    :math:`\sum_j P_j N_d(d - j + u)`, with :math:`N_d` the cardinal B-spline of the Cox-de Boor
+    recursion :math:`N_d(x) = \frac{x}{d} N_{d-1}(x) + \frac{d+1-x}{d} N_{d-1}(x-1)`,
+    :math:`N_0 = 1` on :math:`[0, 1)`. Column :math:`j` holds the power coefficients of piece
+    :math:`d - j`. Consecutive segments join with :math:`C^{d-1}` continuity whatever the control
+    points; the curve does not pass through them. Degree 3 gives
+    :math:`\frac{1}{6}` ``[[1, 4, 1, 0], [-3, 0, 3, 0], [3, -6, 3, 0], [-1, 3, -3, 1]]``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+    .. [3] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.uniform_bspline_matrix(3) * 6
+    array([[ 1.,  4.,  1.,  0.],
+           [-3.,  0.,  3.,  0.],
+           [ 3., -6.,  3.,  0.],
+           [-1.,  3., -3.,  1.]])
     """
     return _bspline_float(_degree(degree))
 
 
 def uniform_bspline_matrix_exact(degree: int) -> ObjectArray:
-    """Exact version of :func:`uniform_bspline_matrix`."""
+    """Exact (``Fraction``) version of :func:`uniform_bspline_matrix`.
+
+    Parameters
+    ----------
+    degree : int
+        The degree, >= 0.
+
+    Returns
+    -------
+    numpy.ndarray
+        An object array of :class:`fractions.Fraction`, the exact matrix (floats given as
+        parameters are converted to ``Fraction`` exactly).
+
+    Notes
+    -----
+    Derived in rational arithmetic as :func:`uniform_bspline_matrix` is; that function returns this matrix rounded
+    once to float64 (each entry the correctly rounded value). For exact tests:
+    ``M_exact @ coeffs_as_fractions``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> [str(x) for x in basis.uniform_bspline_matrix_exact(3)[0]]
+    ['1/6', '2/3', '1/6', '0']
+    """
     return _to_object(_bspline_exact(_degree(degree)))
 
 
@@ -939,9 +2165,38 @@ def uniform_bspline_matrix_exact(degree: int) -> ObjectArray:
 
 
 def roundtrip_error(src: str, dst: str, degree: int) -> float:
-    """``max |M(dst->src) M(src->dst) - I|`` over both directions, float64, unit interval.
+    r"""The round-trip error of a pair of change-of-basis matrices, measured in float64.
 
-    The measurement behind the conditioning table of the module docstring.
+    Parameters
+    ----------
+    src, dst : {"power", "bernstein", "hermite"}
+        The bases.
+    degree : int
+        The degree.
+
+    Returns
+    -------
+    float
+        :math:`\max |M_{dst \to src} M_{src \to dst} - I|` over both orders, on the unit interval.
+
+    Notes
+    -----
+    The measurement behind the conditioning table of the module docstring: the correctly rounded
+    matrices multiply to the identity within 1e-12 through degree 11, the error growing about
+    threefold per degree.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+       section 3.3 (representation and change of basis).
+    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+       2002 (Bernstein polynomials, degree elevation and reduction).
+
+    Examples
+    --------
+    >>> from motioncurves import basis
+    >>> basis.roundtrip_error("power", "bernstein", 3) < 1e-15
+    True
     """
     d = _degree(degree)
     fwd = change_of_basis(src, dst, d)
