@@ -163,10 +163,11 @@ def require(module: str, extra: str, feature: str) -> ModuleType:
     >>> from motioncurves.errors import require
     >>> require("numpy", "core", "arrays").__name__
     'numpy'
-    >>> require("no_such_module", "plot", "drawing")
-    Traceback (most recent call last):
-    ...
-    motioncurves.errors.MissingExtra: drawing needs no_such_module, which is not installed: pip install 'motioncurves[plot]'
+    >>> try:
+    ...     require("no_such_module", "plot", "drawing")
+    ... except ImportError as error:
+    ...     print(error)
+    drawing needs no_such_module, which is not installed: pip install 'motioncurves[plot]'
     """
     import importlib
 
