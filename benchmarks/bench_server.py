@@ -11,11 +11,15 @@ separate process, an attack of the kinds the server must survive on a shared mac
 Meanwhile a normal client, in this process, measures every ``--interval`` seconds: a new
 connection's ``GET`` of a static file, a commit's round trip over its WebSocket (a key of a
 1,000-key channel moved, automatic tangents recomputed, the update broadcast to every tab) and,
-once a second, the whole document (``GET /document``). Three phases: before the attack, during
-it, after it. Reported per phase: p50/p99/max latency of each request, failures, the server's CPU
-time, what the server did to the attackers (connections it closed), and the load average.
+once a second, the whole document (``GET /document``). Four phases: before the attack, during it,
+during it plus a flood of ``--flood`` more idle connections (beyond the server's connection cap:
+each new one makes the server close the connection that has waited longest for its headers, and
+the attacker reconnects at once), and after it. Reported per phase: p50/p99/max latency of each
+request, failures, the CPU time of the server and of the attack, what the server did to the
+attackers (connections it closed), and the load average.
 
-    python -m benchmarks.bench_server [--seconds 20] [--idle 200] [--slow 100] [--stalled 20] [--json]
+    python -m benchmarks.bench_server [--seconds 15] [--idle 200] [--slow 100] [--stalled 20]
+                                      [--flood 1200] [--json]
 
 Nothing leaves 127.0.0.1.
 """
@@ -245,7 +249,7 @@ def measure(port: int, token: str, seconds: float, interval: float, ws: Any, cou
     return out
 
 
-def run(seconds: float = 20.0, idle: int = 200, slow: int = 100, stalled: int = 20,
+def run(seconds: float = 15.0, idle: int = 200, slow: int = 100, stalled: int = 20, flood: int = 1200,
         interval: float = 0.1) -> dict[str, Any]:
     from websockets.sync.client import connect
 
@@ -256,8 +260,12 @@ def run(seconds: float = 20.0, idle: int = 200, slow: int = 100, stalled: int = 
     env["PYTHONPATH"] = str(ROOT / "src") + os.pathsep + env.get("PYTHONPATH", "")
     proc = subprocess.Popen([sys.executable, "-m", "motioncurves", "edit", str(clip), "--no-browser"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    from motioncurves.editor.connections import Limits, connection_cap
+
     result: dict[str, Any] = {"clip": "20 channels x 1,000 keys", "attack": {"idle": idle, "slow_headers": slow,
-                              "stalled_websockets": stalled}, "phase_seconds": seconds, "loadavg": {}}
+                              "stalled_websockets": stalled, "flood": flood},
+                              "connection_cap": connection_cap(Limits.max_connections),
+                              "phase_seconds": seconds, "loadavg": {}}
     try:
         assert proc.stdout is not None
         url = proc.stdout.readline().strip()
@@ -284,6 +292,20 @@ def run(seconds: float = 20.0, idle: int = 200, slow: int = 100, stalled: int = 
             phases["during"] = measure(port, token, seconds, interval, ws, counter)
             phases["during"]["server_cpu_s"] = _cpu_seconds(proc.pid) - cpu
             phases["during"]["attacker_cpu_s"] = _cpu_seconds(attacker.pid or 0) - acpu
+            if flood:
+                stop2, out2 = ctx.Event(), ctx.Queue()
+                flooder = ctx.Process(target=attack, args=(port, token, flood, 0, 0, stop2, out2), daemon=True)
+                flooder.start()
+                time.sleep(3.0)
+                result["loadavg"]["flood"] = _loadavg()
+                cpu, acpu = _cpu_seconds(proc.pid), _cpu_seconds(attacker.pid or 0) + _cpu_seconds(flooder.pid or 0)
+                phases["flood"] = measure(port, token, seconds, interval, ws, counter)
+                phases["flood"]["server_cpu_s"] = _cpu_seconds(proc.pid) - cpu
+                phases["flood"]["attacker_cpu_s"] = (_cpu_seconds(attacker.pid or 0) + _cpu_seconds(flooder.pid or 0)
+                                                     - acpu)
+                stop2.set()
+                result["flooders"] = out2.get(timeout=60)["idle"]
+                flooder.join(10)
             stop.set()
             result["attackers"] = out.get(timeout=60)
             attacker.join(10)
@@ -303,24 +325,26 @@ def run(seconds: float = 20.0, idle: int = 200, slow: int = 100, stalled: int = 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_server", description=__doc__.split("\n")[0])
-    ap.add_argument("--seconds", type=float, default=20.0, help="length of each phase (default 20)")
+    ap.add_argument("--seconds", type=float, default=15.0, help="length of each phase (default 15)")
     ap.add_argument("--idle", type=int, default=200)
     ap.add_argument("--slow", type=int, default=100)
     ap.add_argument("--stalled", type=int, default=20)
+    ap.add_argument("--flood", type=int, default=1200, help="idle connections added in the flood phase (0: none)")
     ap.add_argument("--interval", type=float, default=0.1, help="seconds between the normal client's rounds")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
     a = ap.parse_args(argv)
-    r = run(a.seconds, a.idle, a.slow, a.stalled, a.interval)
+    r = run(a.seconds, a.idle, a.slow, a.stalled, a.flood, a.interval)
     if a.json:
         print(json.dumps(r, indent=1))
         return 0
     att = r["attack"]
     print(f"editor server, {r['clip']}; attack: {att['idle']} idle + {att['slow_headers']} slow-header "
-          f"connections, {att['stalled_websockets']} stalled WebSocket readers; {r['phase_seconds']:g} s per phase")
-    print(f"load average: start {r['loadavg']['start']}, attack {r['loadavg']['attack']}, end {r['loadavg']['end']}")
+          f"connections, {att['stalled_websockets']} stalled WebSocket readers; flood: {att['flood']} more idle "
+          f"connections (connection cap {r['connection_cap']}); {r['phase_seconds']:g} s per phase")
+    print("load average: " + ", ".join(f"{k} {v}" for k, v in r["loadavg"].items()))
     for phase, d in r["phases"].items():
-        extra = f", attack process {d['attacker_cpu_s']:.1f} s" if "attacker_cpu_s" in d else ""
-        print(f"  {phase} the attack (server CPU {d['server_cpu_s']:.1f} s{extra}):")
+        extra = f", attack processes {d['attacker_cpu_s']:.1f} s" if "attacker_cpu_s" in d else ""
+        print(f"  {phase} (server CPU {d['server_cpu_s']:.1f} s{extra}):")
         for k, v in d.items():
             if not isinstance(v, dict):
                 continue
@@ -329,9 +353,12 @@ def main(argv: list[str] | None = None) -> int:
                       f"p99 {v['p99_ms']:7.1f} ms  max {v['max_ms']:7.1f} ms")
             else:
                 print(f"    {k:30s} n=0 failed={v['failed']}")
-    for kind, s in r["attackers"].items():
-        print(f"  attackers {kind:8s}: {s['opened']} connections opened, {s['closed_by_server']} closed by the "
-              f"server, {s['refused']} refused")
+    attackers = dict(r["attackers"])
+    if "flooders" in r:
+        attackers["flood"] = r["flooders"]
+    for kind, st in attackers.items():
+        print(f"  attackers {kind:8s}: {st['opened']} connections opened, {st['closed_by_server']} closed by the "
+              f"server, {st['refused']} refused")
     return 0
 
 

@@ -372,6 +372,16 @@ def test_the_disk_watcher_never_blocks_on_a_fifo(clip_file: Path) -> None:
         clip_file.unlink()
 
 
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs FIFOs")
+def test_the_edit_verb_refuses_a_fifo(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from motioncurves.cli import main
+
+    fifo = tmp_path / "clip.json"
+    os.mkfifo(fifo)
+    assert _in_thread(lambda: main(["edit", str(fifo), "--no-browser"]), 10) == 1
+    assert "not a regular file" in capsys.readouterr().err
+
+
 def test_the_disk_watcher_reads_no_more_than_it_expects(clip_file: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     s = EditorSession(clip_file)
     size = clip_file.stat().st_size

@@ -31,6 +31,8 @@ def cmd_edit(args: argparse.Namespace) -> int:
                         "convert other formats first")
     if path.is_dir():
         raise UserError(f"{args.file}: is a directory, not a file")
+    if path.exists() and not path.is_file():  # a FIFO or a device: reading it could block forever
+        raise UserError(f"{args.file}: not a regular file (the editor edits files)")
     from ..io import format_of
 
     if path.exists() and format_of(path) == "lottie":

@@ -8,7 +8,7 @@ a server reachable by every local process needs and uvicorn does not do by itsel
   time ("slowloris"), is closed when it passes. Idle keep-alive connections close after
   ``keep_alive`` seconds (uvicorn's own timer);
 * a cap on the connections one server holds (``max_connections``): a new connection beyond it
-  closes the connection that has waited longest for its request's headers, or, when every
+  closes the oldest connection that is waiting for a request's headers, or, when every
   connection is busy (a request in progress, an editor's WebSocket), is itself closed at once;
 * a write-stall limit (``write_timeout``): a peer that leaves unsent bytes queued for that long
   without reading any of them is cut off (the socket is aborted and its buffers freed), whatever
@@ -24,6 +24,7 @@ no per-connection timer.
 from __future__ import annotations
 
 import asyncio
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -41,12 +42,26 @@ class Limits:
     body_timeout: float = 10.0              #: to send a request's body
     keep_alive: float = 5.0                 #: an idle keep-alive connection
     write_timeout: float = 15.0             #: a peer that reads none of what is queued for it
-    max_connections: int = 256              #: sockets one server holds
+    max_connections: int = 1000             #: sockets one server holds (and never within 100 of the fd limit)
     max_clients: int = 32                   #: editor WebSockets of one session
     send_queue_frames: int = 256            #: messages queued for one WebSocket client
     send_queue_bytes: int = 64 * 1024 * 1024  #: bytes queued for one WebSocket client (besides the one in flight)
     edit_time_limit: float = 30.0           #: a preview or commit
-    tick: float = 0.25                      #: how often deadlines are checked
+    tick: float = 1.0                       #: how often deadlines are checked
+
+
+def connection_cap(wanted: int) -> int:
+    """``wanted``, but at least 100 file descriptors below the process's limit (a desktop's
+    default soft limit is 1024): the server must always be able to open its files."""
+    try:
+        import resource
+
+        soft, _ = resource.getrlimit(resource.RLIMIT_NOFILE)
+    except (ImportError, OSError, ValueError):
+        return wanted
+    if soft == resource.RLIM_INFINITY or soft <= 0:
+        return wanted
+    return max(16, min(wanted, soft - 100))
 
 
 class ConnectionPolicy:
@@ -54,6 +69,7 @@ class ConnectionPolicy:
 
     def __init__(self, limits: Limits) -> None:
         self.limits = limits
+        self.cap = connection_cap(limits.max_connections)
         self.live: dict[Any, None] = {}  # insertion-ordered: oldest first
         self.refused = 0
         self.evicted = 0
@@ -63,12 +79,13 @@ class ConnectionPolicy:
 
     def admit(self, proto: Any, *, upgrade: bool = False) -> bool:
         """Register a new connection; False when it must be closed (the server is full)."""
-        if not upgrade and len(self.live) >= self.limits.max_connections:
-            waiting = [p for p in self.live if p.waiting_for_headers()]
-            if not waiting:
+        if not upgrade and len(self.live) >= self.cap:
+            # the oldest connection that is waiting for a request's headers (the scan stops at
+            # the first: older busy connections, WebSockets and requests in progress, are few)
+            victim = next((p for p in self.live if p.waiting_for_headers()), None)
+            if victim is None:
                 self.refused += 1
                 return False
-            victim = min(waiting, key=lambda p: p.wait_start)
             self.evicted += 1
             self.leave(victim)
             victim.abort()
@@ -101,9 +118,9 @@ class _Watch:
     transport: Any
     policy: ConnectionPolicy
 
-    def _start_watch(self) -> None:
+    def _start_watch(self, waits: bool = True) -> None:
         now = time.monotonic()
-        self.wait_start = now
+        self.wait_start = now if waits else math.inf  # a WebSocket never waits for headers
         self._buffered = 0
         self._progress = now
 
@@ -115,18 +132,24 @@ class _Watch:
             self.transport.abort()
 
     def check(self, now: float) -> str | None:
-        """Enforce the deadlines; the reason when the connection was cut off."""
+        """Enforce the deadlines; the reason when the connection was cut off. Cheap when nothing
+        is due: a buffer size and a comparison."""
         t = self.transport
         if t is None:
             return None
+        limits = self.policy.limits
         size = t.get_write_buffer_size()
-        if size == 0 or size < self._buffered:
+        if size:
+            if size < self._buffered:
+                self._progress = now
+            self._buffered = size
+            if now - self._progress > limits.write_timeout:
+                t.abort()
+                return "stalled"
+        else:
+            self._buffered = 0
             self._progress = now
-        self._buffered = size
-        if size and now - self._progress > self.policy.limits.write_timeout:
-            t.abort()
-            return "stalled"
-        if self.waiting_for_headers() and now - self.wait_start > self.policy.limits.header_timeout:
+        if now - self.wait_start > limits.header_timeout and self.waiting_for_headers():
             if size:
                 t.abort()
             else:
@@ -147,7 +170,7 @@ def protocol_classes(limits: Limits) -> tuple[type, type, ConnectionPolicy]:
         def connection_made(self, transport: Any) -> None:
             super().connection_made(transport)
             self.policy = policy
-            self._start_watch()
+            self._start_watch(waits=False)
             policy.admit(self, upgrade=True)
 
         def handle_connect(self, event: Any) -> None:

@@ -462,6 +462,7 @@ class Protocol:
         self._doc_lock: asyncio.Lock | None = None
         self._report: tuple[Any, asyncio.Future[Any]] | None = None
         self.loop: asyncio.AbstractEventLoop | None = None  # the server's, once a client connected
+        self._tasks: set[asyncio.Task[None]] = set()
 
     async def _call(self, fn: Callable[..., Any], *args: Any, pool: Any = None) -> Any:
         loop = asyncio.get_running_loop()
@@ -667,7 +668,9 @@ class Protocol:
         elif op == "report":
             # analysed aside, so that previews and edits are not queued behind it; one analysis
             # at a time, shared by every request for the same clip
-            asyncio.create_task(self.send_report(client, msg_id))
+            task = asyncio.create_task(self.send_report(client, msg_id))
+            self._tasks.add(task)
+            task.add_done_callback(self._tasks.discard)
         elif op == "state":
             client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
         else:
@@ -791,7 +794,7 @@ def bind(port: int = 0) -> socket.socket:
     except OSError:
         sock.close()
         raise
-    sock.listen(Limits.max_connections)
+    sock.listen(min(Limits.max_connections, socket.SOMAXCONN))
     return sock
 
 
