@@ -162,10 +162,11 @@ from urllib.parse import unquote, urlsplit
 arg = sys.argv[1]
 path = unquote(urlsplit(arg).path) if arg.startswith("file:") else arg
 st = os.stat(path) if os.path.exists(path) else None
-with open({str(out)!r}, "w") as f:
+with open({str(out)!r} + ".part", "w") as f:
     json.dump({{"argv": sys.argv, "cmdline": open("/proc/self/cmdline", "rb").read().decode(errors="replace"),
                "path": path, "mode": st.st_mode & 0o777 if st else None, "uid": st.st_uid if st else None,
                "text": open(path).read() if st else None}}, f)
+os.replace({str(out)!r} + ".part", {str(out)!r})  # complete when it appears
 """)
     script.chmod(0o755)
     return script, out
