@@ -82,6 +82,7 @@ import os
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import Any
 
 import numpy as np
@@ -89,7 +90,9 @@ from scipy.linalg import solveh_banded
 
 from .analysis import frame_grid, spans_where
 from .curve import Curve
+from .extrapolation import Extrapolation
 from .keys import Key
+from .piecewise import Piecewise
 
 __all__ = [
     "ChannelFit", "parse_tolerance", "fit", "fit_samples", "fit_arrays", "fit_clip", "simplify", "simplify_clip",
@@ -768,14 +771,16 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray, dirty: 
     """Remove knots (every fourth candidate, by ``phase``) whose removal keeps the curve within
     tolerance on the continuous curve after refitting the two neighbouring knots' values and
     slopes on the window of the three segments they touch (the outer knots fixed: the rest of the
-    curve is unchanged). Where the smooth (C1) refit is out of tolerance and ``corners`` is true,
-    the neighbours may become corners (their slopes inside the window independent of those
-    outside); the merged segment is smooth. A step segment is never merged; a ramp that is not
-    protected (one made where a one-sample segment could not be smooth) may be.
+    curve is unchanged). A window the least-squares refit leaves out of tolerance, by less than
+    twice, is refitted by up to ``LAWSON`` reweighted solves towards the minimax refit; where it
+    is still out and ``corners`` is true, the neighbours may become corners (their slopes inside
+    the window independent of those outside) where the input turns by more than the tolerance;
+    the merged segment is smooth. A step segment is never merged; a ramp that is not protected
+    (one made where a one-sample segment could not be smooth) may be.
 
     Windows of candidates four knots apart share no segment, so all are decided at once; each is
     a 4x4 least-squares problem assembled from power moments of its three parts, whose outer
-    parts may be smooth, ramps or steps."""
+    parts may be smooth, ramps or steps; the retries are made on the windows that need them."""
     k = st.knots
     nk = len(k)
     kc_all = p.channel_of(k)
@@ -791,148 +796,32 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray, dirty: 
     c = np.flatnonzero(cand)
     if not len(c):
         return st, 0, dirty
-    nw = len(c)
-    kc = kc_all[c]
-    i1, i2 = c - 1, c + 1
-    a_has = ~first[i1]
-    b_has = ~last[i2]
-    ia = np.where(a_has, c - 2, i1)
-    ib = np.where(b_has, c + 2, i2)
-    t, y = p.t, p.y
-    # the three parts of each window: [k_a, k_1), [k_1, k_2), [k_2, k_b) (+ the channel's last sample)
-    b_left = k[ia]
-    b_mid = k[i1]
-    b_right = k[i2]
-    b_end = k[ib] + last[ib]
-    mid_end = np.where(b_has, b_right, b_right + 1)  # no right part: the last sample ends the middle one
-    lens = np.stack([b_mid - b_left, mid_end - b_mid, b_end - mid_end], axis=1).ravel()  # (3 nw,)
-    starts = np.stack([b_left, b_mid, mid_end], axis=1).ravel()
-    part = np.repeat(np.arange(3 * nw), lens)
-    pstart = np.cumsum(lens) - lens
-    gi = np.arange(int(lens.sum())) - pstart[part] + starts[part]
-    kt = t[k]
-    hp = np.stack([kt[i1] - kt[ia], kt[i2] - kt[i1], kt[ib] - kt[i2]], axis=1)
-    hp = np.where(hp > 0, hp, 1.0)
-    tl = np.stack([kt[ia], kt[i1], kt[i2]], axis=1).ravel()
-    u = (t[gi] - tl[part]) / hp.ravel()[part]
-    yy = y[gi]
-
-    def moments(weight: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
-        mom, ymom = _moments(part, u, yy, 3 * nw, weight)
-        return mom.reshape(nw, 3, 7)[:, :, _HANKEL], ymom.reshape(nw, 3, 4)  # sums of u^(r+s), y u^r
-
-    # the outer parts' kinds: smooth, straight (ramp) or held (step)
-    ramp_a = (a_has & st.ramp[ia])[:, None]
-    step_a = (a_has & st.step[ia])[:, None]
-    ramp_b = (b_has & st.ramp[i2])[:, None]
-    step_b = (b_has & st.step[i2])[:, None]
-    hl, hm, hr = hp[:, 0:1], hp[:, 1:2], hp[:, 2:3]
-    # the window's continuous error: each sample interval of a part against the input's line
-    n_all = len(t)
-    nxt = np.minimum(gi + 1, n_all - 1)
-    has_next = (gi + 1 < n_all) & (p.channel_of(nxt) == p.channel_of(gi))
-    u1 = np.where(has_next, (t[nxt] - tl[part]) / hp.ravel()[part], u)
-    w = u1 - u
-    held = np.zeros(len(gi), bool) if p.held is None else p.held[gi]
-    dy = np.where(has_next & ~held, y[nxt] - yy, 0.0)
-    wstart = pstart.reshape(nw, 3)[:, 0]
-    bend = _bending_weight(p)[kc][:, None] / np.maximum(hp, 1e-2 * _typical_dt(p)[kc][:, None]) ** 3  # per part
-    lin_u = np.array([0.0, 1.0, 0.0, 0.0])
-    lin_1mu = np.array([1.0, -1.0, 0.0, 0.0])
-    one = np.array([1.0, 0.0, 0.0, 0.0])
-
-    plain = moments(None)
-
-    def attempt(cor1: np.ndarray, cor2: np.ndarray, mo: tuple[np.ndarray, np.ndarray] = plain
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The refit (v1, m1, v2, m2) of every window, whether it is within tolerance, and the
-        error of each sample interval, with the neighbours' other-side slopes kept where
-        ``cor1``/``cor2`` (weighted least squares with the moments ``mo``)."""
-        hank, ymom = mo
-        cor1, cor2 = cor1[:, None], cor2[:, None]
-        Q = np.zeros((nw, 3, 4, 4))
-        K = np.zeros((nw, 3, 4))
-        va, vb = st.v[ia][:, None], st.v[ib][:, None]
-        Q[:, 0, 0] = np.where(step_a, 0.0, np.where(ramp_a, lin_u, _HB[2]))
-        Q[:, 0, 1] = np.where(cor1 | ramp_a | step_a, 0.0, hl * _HB[3])
-        K[:, 0] = np.where(step_a, va * one, np.where(
-            ramp_a, va * lin_1mu,
-            va * _HB[0] + (hl * st.mo[ia][:, None]) * _HB[1] + np.where(cor1, hl * st.mi[i1][:, None], 0.0) * _HB[3]))
-        Q[:, 1, 0] = _HB[0]
-        Q[:, 1, 1] = hm * _HB[1]
-        Q[:, 1, 2] = _HB[2]
-        Q[:, 1, 3] = hm * _HB[3]
-        Q[:, 2, 2] = np.where(step_b, one, np.where(ramp_b, lin_1mu, _HB[0]))
-        Q[:, 2, 3] = np.where(cor2 | ramp_b | step_b, 0.0, hr * _HB[1])
-        K[:, 2] = np.where(step_b, 0.0, np.where(
-            ramp_b, vb * lin_u,
-            vb * _HB[2] + (hr * st.mi[ib][:, None]) * _HB[3] + np.where(cor2, hr * st.mo[i2][:, None], 0.0) * _HB[1]))
-        QW = Q @ hank + bend[:, :, None, None] * (Q @ _PE)
-        M = (QW @ Q.transpose(0, 1, 3, 2)).sum(axis=1)
-        rhs = ((Q @ ymom[..., None]) - (QW @ K[..., None]))[..., 0].sum(axis=1)
-        lam = RIDGE * hm[:, 0] ** 2
-        M[:, 1, 1] += lam
-        M[:, 3, 3] += lam
-        rhs[:, 1] += lam * st.mo[i1]
-        rhs[:, 3] += lam * st.mi[i2]
-        # fixed values/slopes of the two neighbours
-        targets = np.stack([st.v[i1], st.mo[i1], st.v[i2], st.mi[i2]], axis=1)
-        fixed = np.stack([st.fix_v[i1], st.fix_m[i1], st.fix_v[i2], st.fix_m[i2]], axis=1)
-        if fixed.any():
-            diag = np.diagonal(M, axis1=1, axis2=2)
-            wt = np.where(fixed, PENALTY * np.maximum(diag, 1.0), 0.0)
-            M = M + wt[:, :, None] * np.eye(4)[None]
-            rhs = rhs + wt * targets
-        with np.errstate(all="ignore"):
-            try:
-                x = np.linalg.solve(M, rhs[..., None])[..., 0]
-            except np.linalg.LinAlgError:
-                return np.zeros((nw, 4)), np.zeros(nw, bool), np.zeros(len(gi))
-            x = np.where(fixed, targets, x)
-            coef = ((x[:, None, None, :] @ Q)[:, :, 0, :] + K).reshape(3 * nw, 4)
-            cf = coef[part]
-            a0, a1, a2, a3 = cf[:, 0], cf[:, 1], cf[:, 2], cf[:, 3]
-            P0 = ((a3 * u + a2) * u + a1) * u + a0
-            P1 = (3.0 * a3 * u + 2.0 * a2) * u + a1
-            P2 = 3.0 * a3 * u + a2
-            res = np.where(has_next, _cubic_absmax(P0 - yy, P1 * w - dy, P2 * w * w, a3 * w * w * w),
-                           np.abs(P0 - yy))
-            wmax = np.maximum.reduceat(res, wstart) if len(res) else np.zeros(nw)
-        ok = (wmax <= p.tol[kc] + slack[kc]) & np.all(np.isfinite(x), axis=1)
-        return x, ok, res
-
-    cor1, cor2 = st.corner[i1].copy(), st.corner[i2].copy()
-    x, ok, res = attempt(cor1, cor2)
-    if LAWSON and not ok.all():
-        # Lawson's iteration towards the minimax refit: weights grow where the error is large
-        wt = np.ones(len(gi))
-        win = part // 3
-        for _ in range(LAWSON):
-            wt = wt * (res + 1e-3 * p.tol[kc][win])
-            wt /= (np.bincount(win, weights=wt, minlength=nw) / np.maximum(np.bincount(win, minlength=nw), 1))[win]
-            x2, ok2, res = attempt(cor1, cor2, moments(wt))
-            use = ~ok & ok2
-            x = np.where(use[:, None], x2, x)
-            ok = ok | ok2
-            if ok.all():
-                break
+    cor1, cor2 = st.corner[c - 1].copy(), st.corner[c + 1].copy()
+    x, ok, ratio, _ = _refit_windows(p, st, c, cor1, cor2, slack, first, last)
+    if LAWSON:
+        # Lawson's iteration towards the minimax refit, where that can bring a window within
+        retry = np.flatnonzero(~ok & (ratio < 2.0))
+        if len(retry):
+            x2, ok2, _, _ = _refit_windows(p, st, c[retry], cor1[retry], cor2[retry], slack, first, last,
+                                           lawson=LAWSON)
+            x[retry] = np.where(ok2[:, None], x2, x[retry])
+            ok[retry] |= ok2
     if corners and not ok.all():
         # the neighbours as corners where they are not yet, and where the input itself turns
         # there by more than the tolerance (its sample is farther than that from the chord of
         # the samples either side): the input has a corner at the tolerance's scale
         if p.kink is None:
             p.kink = _kinks(p)
-        kink = p.kink
-        may1 = kink[k[i1]] > CORNER_KINK * p.tol[kc]
-        may2 = kink[k[i2]] > CORNER_KINK * p.tol[kc]
-        c1 = cor1 | (~ok & may1)
-        c2 = cor2 | (~ok & may2)
-        x2, ok2, _ = attempt(c1, c2)
-        use = ~ok & ok2
-        x = np.where(use[:, None], x2, x)
-        cor1 = np.where(use, c1, cor1)
-        cor2 = np.where(use, c2, cor2)
-        ok = ok | ok2
+        tol = p.tol[kc_all[c]]
+        c1 = cor1 | (~ok & (p.kink[k[c - 1]] > CORNER_KINK * tol))
+        c2 = cor2 | (~ok & (p.kink[k[c + 1]] > CORNER_KINK * tol))
+        retry = np.flatnonzero(~ok & ((c1 != cor1) | (c2 != cor2)))
+        if len(retry):
+            x2, ok2, _, _ = _refit_windows(p, st, c[retry], c1[retry], c2[retry], slack, first, last)
+            x[retry] = np.where(ok2[:, None], x2, x[retry])
+            cor1[retry] = np.where(ok2, c1[retry], cor1[retry])
+            cor2[retry] = np.where(ok2, c2[retry], cor2[retry])
+            ok[retry] |= ok2
     dirty = dirty.copy()
     dirty[c[~ok]] = False
     if not ok.any():
@@ -957,6 +846,132 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray, dirty: 
         j = acc + d
         dirty[j[(j >= 0) & (j < nk)]] = True
     return out.take(keep), len(acc), dirty[keep]
+
+
+def _refit_windows(p: _Samples, st: _State, c: np.ndarray, cor1: np.ndarray, cor2: np.ndarray, slack: np.ndarray,
+                   first: np.ndarray, last: np.ndarray,
+                   lawson: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """The windows of removing knots ``c``: the refit (v1, m1, v2, m2) of the two neighbours
+    (their other-side slopes kept where ``cor1``/``cor2``), whether each window is within
+    tolerance on the continuous curve, its largest error over the tolerance, and the error of
+    every sample interval; with ``lawson``, that many Lawson reweightings after the first solve
+    (each window keeps its first refit within tolerance)."""
+    k = st.knots
+    nw = len(c)
+    kc = p.channel_of(k[c])
+    i1, i2 = c - 1, c + 1
+    a_has = ~first[i1]
+    b_has = ~last[i2]
+    ia = np.where(a_has, c - 2, i1)
+    ib = np.where(b_has, c + 2, i2)
+    t, y = p.t, p.y
+    # the three parts of each window: [k_a, k_1), [k_1, k_2), [k_2, k_b) (+ the channel's last sample)
+    b_left = k[ia]
+    b_mid = k[i1]
+    b_right = k[i2]
+    b_end = k[ib] + last[ib]
+    mid_end = np.where(b_has, b_right, b_right + 1)  # no right part: the last sample ends the middle one
+    lens = np.stack([b_mid - b_left, mid_end - b_mid, b_end - mid_end], axis=1).ravel()  # (3 nw,)
+    starts = np.stack([b_left, b_mid, mid_end], axis=1).ravel()
+    part = np.repeat(np.arange(3 * nw), lens)
+    pstart = np.cumsum(lens) - lens
+    gi = np.arange(int(lens.sum())) - pstart[part] + starts[part]
+    kt = t[k]
+    hp = np.stack([kt[i1] - kt[ia], kt[i2] - kt[i1], kt[ib] - kt[i2]], axis=1)
+    hp = np.where(hp > 0, hp, 1.0)
+    tl = np.stack([kt[ia], kt[i1], kt[i2]], axis=1).ravel()
+    u = (t[gi] - tl[part]) / hp.ravel()[part]
+    yy = y[gi]
+    # the outer parts' kinds: smooth, straight (ramp) or held (step)
+    ramp_a = (a_has & st.ramp[ia])[:, None]
+    step_a = (a_has & st.step[ia])[:, None]
+    ramp_b = (b_has & st.ramp[i2])[:, None]
+    step_b = (b_has & st.step[i2])[:, None]
+    hl, hm, hr = hp[:, 0:1], hp[:, 1:2], hp[:, 2:3]
+    # the window's continuous error: each sample interval of a part against the input's line
+    n_all = len(t)
+    nxt = np.minimum(gi + 1, n_all - 1)
+    has_next = (gi + 1 < n_all) & (p.channel_of(nxt) == p.channel_of(gi))
+    u1 = np.where(has_next, (t[nxt] - tl[part]) / hp.ravel()[part], u)
+    w = u1 - u
+    held = np.zeros(len(gi), bool) if p.held is None else p.held[gi]
+    dy = np.where(has_next & ~held, y[nxt] - yy, 0.0)
+    wstart = pstart.reshape(nw, 3)[:, 0]
+    bend = _bending_weight(p)[kc][:, None] / np.maximum(hp, 1e-2 * _typical_dt(p)[kc][:, None]) ** 3  # per part
+    lin_u = np.array([0.0, 1.0, 0.0, 0.0])
+    lin_1mu = np.array([1.0, -1.0, 0.0, 0.0])
+    one = np.array([1.0, 0.0, 0.0, 0.0])
+    c1, c2 = cor1[:, None], cor2[:, None]
+    Q = np.zeros((nw, 3, 4, 4))
+    K = np.zeros((nw, 3, 4))
+    va, vb = st.v[ia][:, None], st.v[ib][:, None]
+    Q[:, 0, 0] = np.where(step_a, 0.0, np.where(ramp_a, lin_u, _HB[2]))
+    Q[:, 0, 1] = np.where(c1 | ramp_a | step_a, 0.0, hl * _HB[3])
+    K[:, 0] = np.where(step_a, va * one, np.where(
+        ramp_a, va * lin_1mu,
+        va * _HB[0] + (hl * st.mo[ia][:, None]) * _HB[1] + np.where(c1, hl * st.mi[i1][:, None], 0.0) * _HB[3]))
+    Q[:, 1, 0] = _HB[0]
+    Q[:, 1, 1] = hm * _HB[1]
+    Q[:, 1, 2] = _HB[2]
+    Q[:, 1, 3] = hm * _HB[3]
+    Q[:, 2, 2] = np.where(step_b, one, np.where(ramp_b, lin_1mu, _HB[0]))
+    Q[:, 2, 3] = np.where(c2 | ramp_b | step_b, 0.0, hr * _HB[1])
+    K[:, 2] = np.where(step_b, 0.0, np.where(
+        ramp_b, vb * lin_u,
+        vb * _HB[2] + (hr * st.mi[ib][:, None]) * _HB[3] + np.where(c2, hr * st.mo[i2][:, None], 0.0) * _HB[1]))
+    targets = np.stack([st.v[i1], st.mo[i1], st.v[i2], st.mi[i2]], axis=1)
+    fixed = np.stack([st.fix_v[i1], st.fix_m[i1], st.fix_v[i2], st.fix_m[i2]], axis=1)
+    lam = RIDGE * hm[:, 0] ** 2
+    win = part // 3
+    limit = p.tol[kc] + slack[kc]
+
+    def solve(weight: np.ndarray | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        mom, ymom = _moments(part, u, yy, 3 * nw, weight)
+        hank = mom.reshape(nw, 3, 7)[:, :, _HANKEL]  # sums of u^(r+s)
+        QW = Q @ hank + bend[:, :, None, None] * (Q @ _PE)
+        M = (QW @ Q.transpose(0, 1, 3, 2)).sum(axis=1)
+        rhs = ((Q @ ymom.reshape(nw, 3, 4)[..., None]) - (QW @ K[..., None]))[..., 0].sum(axis=1)
+        M[:, 1, 1] += lam
+        M[:, 3, 3] += lam
+        rhs[:, 1] += lam * st.mo[i1]
+        rhs[:, 3] += lam * st.mi[i2]
+        if fixed.any():  # fixed values/slopes of the two neighbours
+            diag = np.diagonal(M, axis1=1, axis2=2)
+            wt = np.where(fixed, PENALTY * np.maximum(diag, 1.0), 0.0)
+            M = M + wt[:, :, None] * np.eye(4)[None]
+            rhs = rhs + wt * targets
+        with np.errstate(all="ignore"):
+            try:
+                x = np.linalg.solve(M, rhs[..., None])[..., 0]
+            except np.linalg.LinAlgError:
+                return np.zeros((nw, 4)), np.full(nw, np.inf), np.full(len(gi), np.inf)
+            x = np.where(fixed, targets, x)
+            coef = ((x[:, None, None, :] @ Q)[:, :, 0, :] + K).reshape(3 * nw, 4)
+            cf = coef[part]
+            a0, a1, a2, a3 = cf[:, 0], cf[:, 1], cf[:, 2], cf[:, 3]
+            P0 = ((a3 * u + a2) * u + a1) * u + a0
+            P1 = (3.0 * a3 * u + 2.0 * a2) * u + a1
+            P2 = 3.0 * a3 * u + a2
+            res = np.where(has_next, _cubic_absmax(P0 - yy, P1 * w - dy, P2 * w * w, a3 * w * w * w),
+                           np.abs(P0 - yy))
+            wmax = np.maximum.reduceat(res, wstart) if len(res) else np.zeros(nw)
+        wmax = np.where(np.all(np.isfinite(x), axis=1), wmax, np.inf)
+        return x, wmax, res
+
+    x, wmax, res = solve(None)
+    ok = wmax <= limit
+    weight = np.ones(len(gi))
+    for _ in range(lawson):
+        if ok.all():
+            break
+        weight = weight * (res + 1e-3 * p.tol[kc][win])
+        weight /= (np.bincount(win, weights=weight, minlength=nw) / np.maximum(np.bincount(win, minlength=nw), 1))[win]
+        x2, wmax2, res = solve(weight)
+        now = (wmax2 <= limit) & ~ok
+        x = np.where(now[:, None], x2, x)
+        wmax = np.where(now, wmax2, wmax)
+        ok |= now
+    return x, ok, wmax / np.maximum(p.tol[kc], 1e-300), res
 
 
 def _kinks(p: _Samples) -> np.ndarray:
@@ -1173,6 +1188,43 @@ def _curve_from(t: np.ndarray, r: _RowFit, template: Any) -> Curve:
     return Curve(_keys_from_fit(t[kk], r.v, r.mi, r.mo, r.corner, r.step, r.ramp), **_settings(template))
 
 
+@dataclass(frozen=True, eq=False)
+class _Polyline:
+    """Samples as the curve they stand for, straight between them, with a template's
+    extrapolation (the curve of :func:`_linear_curve`, compiled from the arrays without keys)."""
+
+    times: np.ndarray
+    values: np.ndarray
+    pre: Extrapolation
+    post: Extrapolation
+
+    @cached_property
+    def piecewise(self) -> Piecewise:
+        from .curve import _end_rule
+
+        t, y = self.times, self.values
+        slope = np.diff(y) / np.diff(t)
+        coef = np.stack([y[:-1], slope], axis=1)
+        pre = _end_rule(self.pre, float(y[0]), float(slope[0]) if self.pre.slope is None else self.pre.slope, False)
+        post = _end_rule(self.post, float(y[-1]), float(slope[-1]) if self.post.slope is None else self.post.slope,
+                         False)
+        delta = float(y[-1] - y[0])
+        return Piecewise(t, np.zeros(len(t) - 1, np.int8), coef, pre, post, delta, None, delta)
+
+    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+        return self.piecewise(times, derivative)
+
+
+def _reference(t: np.ndarray, y: np.ndarray, template: Any = None) -> Any:
+    """The input curve of samples (straight between them, the template's extrapolation)."""
+    if len(t) < 2:
+        return _linear_curve(t, y, template)
+    pre, post = getattr(template, "pre", None), getattr(template, "post", None)
+    return _Polyline(np.asarray(t, float), np.asarray(y, float),
+                     pre if isinstance(pre, Extrapolation) else Extrapolation(),
+                     post if isinstance(post, Extrapolation) else Extrapolation())
+
+
 def _linear_curve(t: np.ndarray, y: np.ndarray, template: Any = None, held: np.ndarray | None = None) -> Curve:
     """The samples as the curve they stand for: linear keys (``constant`` where ``held``)."""
     hd = np.zeros(len(t), bool) if held is None else held
@@ -1224,9 +1276,11 @@ def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, 
         groups.setdefault(id(grid), []).append(i)
     from . import _kernels
 
+    work = 2 * sum(len(by_id[g]) * len(idx) for g, idx in groups.items())
+    packed = _kernels.stats()["loaded"] or (work >= _kernels.WAIT_WORK and _kernels.enabled())
     for gid, idx in groups.items():
         grid = by_id[gid]
-        if _kernels.stats()["loaded"]:  # one packed call per side in the compiled kernels
+        if packed:  # one packed call per side, in the compiled kernels (the engine loads them)
             va = evaluate(SegmentTable.pack([refs[i].piecewise for i in idx]), grid)
             vb = evaluate(SegmentTable.pack([outs[i].piecewise for i in idx]), grid)
         else:  # the numpy path, channel by channel (its search is cheapest for one channel)
@@ -1327,7 +1381,7 @@ def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str]
         raise ValueError("tolerances must be finite and >= 0")
     names = list(names) if names is not None else [f"channel {c}" for c in range(C)]
     templates = list(templates) if templates is not None else [None] * C
-    refs = [_linear_curve(t, Y[c], templates[c]) for c in range(C)]
+    refs = [_reference(t, Y[c], templates[c]) for c in range(C)]
     rows = [_Row(t, Y[c], None, c) for c in range(C)]
     return _fit_and_measure(rows, tol, names, templates, refs, corners, steps, prune, progress)
 
@@ -1650,7 +1704,7 @@ def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | Non
         Y = smooth_values(_sample_channels(clip, names, times), fps=clip.fps / step, times=times, **smooth)
         for c, (n, y) in enumerate(zip(names, Y, strict=True)):
             rows.append(_Row(times, y, None, c))
-            refs.append(_linear_curve(times, y, clip.channels[n]))
+            refs.append(_reference(times, y, clip.channels[n]))
             retry.append(False)
             tol[c] = value * float(np.ptp(y)) if rel else value
     else:
