@@ -303,3 +303,28 @@ def test_fit_and_simplify_take_curves_clips_and_arrays() -> None:
         F.simplify(lin)
     with pytest.raises(ValueError, match="percentage"):
         F.simplify(lin, "lots")
+
+
+def test_the_fit_of_noisy_capture_adds_little_jerk() -> None:
+    """Smooth motion with capture noise at the tolerance's scale (120 fps): the raw take has two
+    flags in the motion report; a fit that follows the samples with short bulging segments (the
+    fit of 86602f0: 473 acceleration, jerk and speed flags on 1219 keys) adds jerk the motion
+    never had. This one stays below one such flag per 20 keys (33 on 1046)."""
+    from motioncurves.report import motion_report
+
+    rng = np.random.default_rng(4)
+    t = np.arange(0, 600.0)
+    chans = {}
+    for i in range(6):
+        y = 20 * np.sin(t / (30 + 7 * i) + i) + 6 * np.sin(t / (11 + 3 * i)) + rng.normal(0, 0.3, len(t))
+        chans[f"j{i}.rx"] = Curve([Key(float(a), float(b), interp="linear", tangent="vector")
+                                   for a, b in zip(t, y, strict=True)])
+    clip = Clip(chans, fps=120)
+    out, stats = F.fit_clip(clip, "0.5%")
+    assert all(s.max_error <= s.tolerance * (1 + 1e-9) for s in stats)
+    raw = motion_report(clip)
+    fitted = motion_report(out)
+    motion = ("speed", "acceleration", "jerk")
+    assert sum(f.kind in motion for f in raw.flags) <= 2
+    keys = sum(s.keys for s in stats)
+    assert sum(f.kind in motion for f in fitted.flags) <= keys / 20
