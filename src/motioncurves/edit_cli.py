@@ -169,7 +169,8 @@ def _report_steps_and_misses(stats: Sequence[Any]) -> None:
     over = [s for s in stats if _ratio(s) > 1 + 1e-9 and not (getattr(s, "steps", 0) and
                                                               s.max_error <= s.step_cost * (1 + 1e-12))]
     for s in over[:10]:
-        print(f"  {s.name}: {_ratio(s):.3g} of its tolerance at t={s.at:.6g}", file=sys.stderr)
+        where = f" at t={s.at:.6g}" if s.at is not None else ""
+        print(f"  {s.name}: {_ratio(s):.3g} of its tolerance{where}", file=sys.stderr)
     if len(over) > 10:
         print(f"  ... and {len(over) - 10} more channels over their tolerance", file=sys.stderr)
 

@@ -160,8 +160,9 @@ class ChannelFit:
     at: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        at = self.at if self.at is not None and math.isfinite(self.at) else None
         return {"name": self.name, "samples": self.samples, "keys": self.keys, "tolerance": self.tolerance,
-                "max_error": self.max_error, "at": self.at, "rms_error": self.rms_error, "steps": self.steps,
+                "max_error": self.max_error, "at": at, "rms_error": self.rms_error, "steps": self.steps,
                 "step_cost": self.step_cost, "ramps": self.ramps, "corners": self.corners,
                 "constant": self.constant, "skipped": self.skipped}
 
@@ -2385,7 +2386,7 @@ def _simplify_rotations(clip: Any, names: Sequence[str], max_angle: float) -> tu
     for n in names:
         ch = clip.channels[n]
         if any(k.interp == "cubic" for k in ch.keys):
-            stats.append(ChannelFit(n, len(ch.keys), len(ch.keys), max_angle, 0.0, float("nan"),
+            stats.append(ChannelFit(n, len(ch.keys), len(ch.keys), max_angle, 0.0, 0.0,
                                     skipped="cubic rotation keys are kept as they are"))
             continue
         new, _ = simplify_rotation(ch, max_angle)
