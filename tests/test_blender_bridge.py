@@ -71,7 +71,7 @@ def test_what_blender_cannot_hold_is_refused() -> None:
     k = [mc.Key(0, 0), mc.Key(10, 1)]
     with pytest.raises(mc.FormatError, match="one extrapolation"):
         blender.channel_to_fcurve(mc.Curve(k, pre="linear", post="constant"), "c")
-    with pytest.raises(mc.FormatError, match="dual values"):
+    with pytest.raises(mc.FormatError, match="dual-valued"):
         blender.channel_to_fcurve(mc.Curve([mc.Key(0, 0), mc.Key(10, 1, v_in=2)]), "c")
     with pytest.raises(mc.FormatError, match="merges"):
         blender.channel_to_fcurve(mc.Curve([mc.Key(0, 0), mc.Key(0.005, 1)]), "c")

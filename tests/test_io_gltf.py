@@ -900,7 +900,7 @@ def test_export_errors(tmp_path: Path) -> None:
     with pytest.raises(FormatError, match=r"o.glb: channel Hips.Xposition: not a glTF target"):
         write_gltf(bad, out)
     neg = mc.Clip({"A.translation.x": Curve([Key(-3, 0, "linear", "vector"), Key(3, 1, "linear", "vector")])})
-    with pytest.raises(FormatError, match="glTF times must be >= 0"):
+    with pytest.raises(FormatError, match="glTF cannot hold key times before 0 s"):
         write_gltf(neg, out)
     scalar_rot = mc.Clip({"A.rotation.x": Curve([Key(0, 0, "linear", "vector")])})
     with pytest.raises(FormatError, match="quaternion channels named NODE.rotation"):

@@ -121,7 +121,8 @@ def test_both_easing_encodings_parse(tmp_path: Path) -> None:
 def test_export_and_reimport_keeps_values_and_tangents(tmp_path: Path, path: Path) -> None:
     clip = read_lottie(path)
     out = tmp_path / "out.json"
-    notes = write_lottie(clip, out)
+    report = write_lottie(clip, out)
+    notes = [n for r in report.values() for n in r["notes"] if "baked" in n]
     back = read_lottie(out)
     assert back.names == clip.names
     t = np.linspace(-10, 130, 561)

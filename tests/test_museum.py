@@ -222,11 +222,11 @@ def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path) -> 
 
 
 BLENDER_UNWRITABLE = {
-    "quintic_bspline": "Blender F-curves hold keyed channels",
-    "steps": "Blender has no step_next interpolation",
-    "tiny_spacing": "Blender merges keys closer than",
-    "huge_times": "one extrapolation for both sides",
-    "dual_valued_jump": "dual values",
+    "quintic_bspline": "Blender cannot hold a BSplineCurve",
+    "steps": "Blender cannot hold step_next interpolation",
+    "tiny_spacing": "Blender cannot hold keys .* merges keys closer than",
+    "huge_times": "Blender cannot hold .*one extrapolation for both sides",
+    "dual_valued_jump": "Blender cannot hold a dual-valued key",
 }
 
 

@@ -161,7 +161,9 @@ def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str
 
 
 def _in_frames(ch: Any, fps: float, unit: str) -> Any:
-    return ch if unit == "frame" else mc.edit.retime(ch, scale=fps)
+    from motioncurves.edit import retime
+
+    return ch if unit == "frame" else retime(ch, scale=fps)
 
 
 def _tolerance(ch: Any, fps: float, unit: str) -> float:
@@ -307,3 +309,118 @@ def test_oscillate_takes_the_right_hand_value_under_usd_seams(tmp_path: Path) ->
     t = np.array([-15.0, -5.0, 15.0, 35.0])
     np.testing.assert_array_equal(back(t), [spline.Eval(float(x)) for x in t])
     assert float(back(15.0)) == 3.0
+
+
+@pytest.mark.parametrize("suffix", [".gltf", ".glb"])
+@pytest.mark.parametrize("case, spec", CASES)
+def test_gltf_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any, suffix: str) -> None:
+    """glTF, read back by our reader (float32 seconds, samplers that hold beyond the keys): the
+    dense measure is within the report; over the tolerance, the report says why (beyond the keys:
+    no extrapolation in glTF; inside the one-float32-step ramps that stand for jumps; float32
+    times and values)."""
+    pytest.importorskip("pygltflib")
+    from motioncurves.io.gltf import read_gltf, write_gltf
+    from motioncurves.io.readback import Scaled
+    from motioncurves.quaternion import QuaternionCurve
+
+    ch, fps, unit = _channel(case, spec)
+    if isinstance(ch, QuaternionCurve):
+        name, clip = "n.rotation", mc.Clip({"n.rotation": ch}, fps=fps, time_unit=unit)
+    else:
+        ch = ch.expanded if isinstance(ch, mc.Curve) else ch
+        name, clip = "n.translation.x", mc.Clip({"n.translation.x": ch}, fps=fps, time_unit=unit)
+    path = tmp_path / f"c{suffix}"
+    try:
+        report = write_gltf(clip, path)
+    except mc.FormatError as e:
+        _refused(e, "glTF")
+        return
+    rep = report["animations"]["animation"]["channels"][name]
+    back = next(iter(read_gltf(path).values()))[name]
+    scale = fps if unit == "frame" else 1.0
+    rot = isinstance(ch, QuaternionCurve)
+    reader = Scaled(back, scale)
+    tol = float(report["tolerance"])
+    m = read_back(ch, {"ours": reader}, rotation=rot, tol=None if rot else tol)
+    assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, m.worst, rep)
+    if m.worst.value > tol:
+        notes = " ".join(rep["notes"])
+        assert any(w in notes for w in ("beyond the keys", "only inside", "float32", "stopped", "merged")), rep
+    _record("gltf" + suffix, case, m.worst.value, rep["max_error"], ch, tol)
+
+
+@pytest.mark.parametrize("case, spec", CASES)
+def test_csv_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any) -> None:
+    """CSV, read back by our reader (linear keys at the rows): the dense measure is within the
+    report, and the file holds the channel exactly at its rows (what CSV can hold)."""
+    from motioncurves.io.csv import read_csv, write_csv
+    from motioncurves.quaternion import QuaternionCurve
+
+    ch, fps, unit = _channel(case, spec)
+    if isinstance(ch, QuaternionCurve):
+        pytest.skip("CSV columns are scalar channels")
+    clip = mc.Clip({"c.v": ch}, fps=fps, time_unit=unit)
+    rep = write_csv(clip, tmp_path / "c.csv")["c.v"]
+    back = read_csv(tmp_path / "c.csv", fps=fps, time_unit=unit)["c.v"]
+    m = read_back(ch, {"ours": back})
+    assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, m.worst, rep)
+    np.testing.assert_array_equal(np.asarray(back(back.times)), np.asarray(ch(back.times)))
+    if rep["max_error"] > _tolerance(ch, fps, unit):
+        assert any("CSV holds samples at its rows" in n for n in rep["notes"]), rep
+    _record("csv", case, m.worst.value, rep["max_error"], ch, _tolerance(ch, fps, unit))
+
+
+@pytest.mark.parametrize("case, spec", CASES)
+def test_blender_bridge_reports_what_blender_evaluates(case: str, spec: Any) -> None:
+    """The Blender bridge's F-curve data, evaluated with Blender's rules (fcurve_to_channel, held
+    to Blender itself by the conformance fixtures): measured here within the report, within the
+    tolerance but at single instants; refusals name what Blender cannot hold."""
+    from motioncurves.blender import channel_to_fcurve, fcurve_report, fcurve_to_channel
+
+    ch, fps, unit = _channel(case, spec)
+    ch = _in_frames(ch, fps, unit)
+    try:
+        data, notes = channel_to_fcurve(ch, "c")
+    except mc.FormatError as e:
+        _refused(e, "Blender")
+        return
+    rep = fcurve_report(ch, data, notes, "c")
+    back = mc.Clip.from_dict({"motioncurves": 1, "channels": {"c": fcurve_to_channel(data)}})["c"]
+    ref = with_seam(ch, "near")
+    tol = _tolerance(ch, 24.0, "frame")
+    m = read_back(ref, {"blender": back}, tol=tol)
+    assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, m.worst, rep)
+    assert m.between.value <= tol, (case, m.between, rep["notes"])
+    _record("blender", case, m.worst.value, rep["max_error"], ref, tol)
+
+
+def test_bvh_and_lottie_report_what_their_readers_see(tmp_path: Path) -> None:
+    """BVH and Lottie round trips of the bundled test files, edited between frames: each report's
+    figure is the dense measure of the file read back, and a curve BVH cannot hold between its
+    frames is reported with the reason."""
+    from motioncurves.io.bvh import read_bvh, write_bvh
+    from motioncurves.io.lottie import read_lottie, write_lottie
+
+    data = Path(__file__).parent / "data"
+    bvh = next(iter(sorted((data / "bvh").glob("*.bvh"))))
+    clip = read_bvh(bvh)
+    name = clip.names[0]
+    c = clip[name]
+    keys = list(c.keys)
+    keys[1] = keys[1].replace(interp="bezier", tangent="free", in_handle=(-0.4, 0.0), out_handle=(0.4, 5.0))
+    keys[2] = keys[2].replace(tangent="free", in_handle=(-0.4, 5.0), out_handle=(0.4, 0.0))
+    edited = clip.replace(channels={**clip.channels, name: c.with_keys(keys)})
+    rep = write_bvh(edited, tmp_path / "e.bvh", precision="repr")
+    back = read_bvh(tmp_path / "e.bvh")
+    m = read_back(edited[name], {"ours": back[name]})
+    assert rep[name]["max_error"] == pytest.approx(m.worst.value, rel=1e-12) and m.worst.value > 0.1
+    assert any("BVH holds one sample per frame" in n for n in rep[name]["notes"])
+    other = clip.names[1]
+    assert rep[other]["max_error"] == 0.0, rep[other]
+    for path in sorted((data / "lottie").glob("*.json"))[:3]:
+        lot = read_lottie(path)
+        rep = write_lottie(lot, tmp_path / "l.json")
+        back = read_lottie(tmp_path / "l.json")
+        for n in lot.names:
+            m = read_back(lot[n], {"ours": back[n]})
+            assert m.worst.value <= rep[n]["max_error"] * (1 + 1e-9) + 1e-300, (path.name, n, rep[n])

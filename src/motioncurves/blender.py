@@ -30,14 +30,16 @@ out of ``bpy``. Mapping (Blender -> motioncurves):
   (linear keys; constant ones under a Stepped modifier), the modifiers listed in the channel's
   ``meta.blender`` (``bake_modifiers=False`` exports the keys alone instead).
 
-What Blender cannot hold (export to Blender refuses or converts, and says so in the report):
+What Blender cannot hold (export to Blender refuses, in one line "Blender cannot hold ...", or
+converts, and says so in the report; :func:`fcurves_report` measures what Blender evaluates of the
+F-curves written against the clip on the dense grid):
 
 * one extrapolation flag for both sides: pre and post must share their base mode (``constant`` or
   ``linear``; linear with an explicit slope only where it equals Blender's own end slope);
   differing sides are refused;
-* no dual values (``v_in``): refused; no ``step_next`` interpolation and no B-spline, quaternion or
-  Maya/classic tangent modes: written as FREE handles holding the resolved handles (exact for
-  Bezier segments; ``step_next`` is refused);
+* no dual values (``v_in``): refused; no ``step_next`` interpolation (refused) and no B-spline or
+  quaternion channels (refused); Maya/classic tangent modes: written as FREE handles holding the
+  resolved handles (exact); a non-weighted channel: FREE handles a third of each interval (exact);
 * keys are merged by Blender when they are less than 0.01 frames apart: refused;
 * a cycle count applies per side (Cycles modifier), so counts are kept; ``beyond`` must be the
   base mode.
@@ -59,7 +61,8 @@ from .extrapolation import seam_note
 from .format import clip_from_dict, clip_to_dict
 
 __all__ = ["HANDLE_TO_OURS", "INTERP_TO_OURS", "EASING_TO_OURS", "SMOOTHING_TO_OURS", "CYCLE_TO_OURS",
-           "fcurve_to_channel", "channel_to_fcurve", "action_to_clip", "clip_to_action", "MERGE_DISTANCE"]
+           "fcurve_to_channel", "channel_to_fcurve", "action_to_clip", "clip_to_action", "MERGE_DISTANCE",
+           "fcurve_report", "fcurves_report"]
 
 HANDLE_TO_OURS = {"FREE": "free", "ALIGNED": "aligned", "VECTOR": "vector", "AUTO": "auto",
                   "AUTO_CLAMPED": "auto_clamped"}
@@ -154,20 +157,24 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
     """Blender F-curve data for one of our channels, and notes on what was converted; FormatError
     for what Blender cannot hold (see the module docstring)."""
     if not isinstance(curve, Curve):
-        raise FormatError(f"Blender F-curves hold keyed channels, not {type(curve).__name__} (convert B-splines "
+        raise FormatError(f"Blender cannot hold a {type(curve).__name__} channel in an F-curve (convert B-splines "
                           "and rotations to keyed channels first)", channel=name)
     notes: list[str] = []
     keys = curve.keys
     for i in range(1, len(keys)):
         if keys[i].t - keys[i - 1].t < MERGE_DISTANCE:
-            raise FormatError(f"keys {i - 1} and {i} are {keys[i].t - keys[i - 1].t:.3g} frames apart: Blender merges "
-                              f"keys closer than {MERGE_DISTANCE} frames", channel=name, key=i, field="t")
+            raise FormatError(f"Blender cannot hold keys {i - 1} and {i}, {keys[i].t - keys[i - 1].t:.3g} frames apart "
+                              f"(it merges keys closer than {MERGE_DISTANCE} frames)", channel=name, key=i, field="t")
     pre_base, pre_cyc, pre_n = _base_and_cycle(curve.pre, "pre", name)
     post_base, post_cyc, post_n = _base_and_cycle(curve.post, "post", name)
     if pre_base != post_base:
-        raise FormatError(f"Blender has one extrapolation for both sides: pre is {pre_base}, post is {post_base}",
-                          channel=name, field="pre")
+        raise FormatError(f"Blender cannot hold a {pre_base} pre and a {post_base} post extrapolation (one "
+                          "extrapolation for both sides)", channel=name, field="pre")
     hin, hout = curve.handles
+    if not curve.weighted:
+        # a non-weighted segment is the cubic Hermite with its handles' slopes: Blender's 2-D
+        # handles give exactly that curve a third of the interval long
+        hin, hout = _thirds(keys, hin, hout)
     for side, e in (("pre", curve.pre), ("post", curve.post)):
         if e.slope is not None:
             probe = curve.replace(**{side: type(e)("linear")})
@@ -175,16 +182,16 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
 
             natural = end_slopes(probe, hin, hout)[0 if side == "pre" else 1]
             if not math.isclose(natural, e.slope, rel_tol=1e-9, abs_tol=1e-12):
-                raise FormatError(f"Blender's linear extrapolation follows the end key; it cannot hold the {side} "
-                                  f"slope {e.slope!r} (the end key gives {natural!r})", channel=name, field=side)
+                raise FormatError(f"Blender cannot hold the {side} slope {e.slope!r} (its linear extrapolation "
+                                  f"follows the end key, which gives {natural!r})", channel=name, field=side)
     kps = []
     freed: dict[str, list[int]] = {}  # tangent modes Blender lacks -> the keys written with FREE handles
     for i, k in enumerate(keys):
         if k.v_in is not None:
-            raise FormatError("Blender keys hold one value: dual values (v_in) cannot be written", channel=name,
+            raise FormatError("Blender cannot hold a dual-valued key (v_in): its keys hold one value", channel=name,
                               key=i, field="v_in")
         if k.interp == "step_next":
-            raise FormatError("Blender has no step_next interpolation", channel=name, key=i, field="interp")
+            raise FormatError("Blender cannot hold step_next interpolation", channel=name, key=i, field="interp")
         sides = []
         for m in k.tangent:
             if m in HANDLE_FROM_OURS:
@@ -207,8 +214,10 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
     data: dict[str, Any] = {"keyframes": kps, "extrapolation": pre_base.upper(),
                             "auto_smoothing": SMOOTHING_FROM_OURS[curve.auto_smoothing], "cycles": None}
     if not curve.weighted:
-        notes.append("non-weighted channel: Blender's handles are 2-D; written as its resolved handles (same "
-                     "values only where they are a third of the interval)")
+        notes.append("non-weighted channel: written with FREE handles a third of each interval long (the same "
+                     "curve in Blender's 2-D handles)")
+        for kp in kps:
+            kp["handle_left_type"] = kp["handle_right_type"] = "FREE"
     if curve.anti_regression != "contain":
         notes.append(f"anti_regression {curve.anti_regression}: Blender applies contain")
     seams = seam_note(curve, "near", "Blender") if len(curve.keys) > 1 else None
@@ -218,6 +227,39 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
         data["cycles"] = {"mode_before": pre_cyc, "mode_after": post_cyc, "cycles_before": pre_n,
                           "cycles_after": post_n}
     return data, notes
+
+
+def _thirds(keys: Any, hin: Any, hout: Any) -> tuple[Any, Any]:
+    """Handles a third of the adjacent interval long with the resolved handles' slopes."""
+    import numpy as np
+
+    t = np.array([k.t for k in keys], float)
+    h = np.diff(t)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        m_in = np.where(hin[:, 0] != 0, hin[:, 1] / hin[:, 0], 0.0)
+        m_out = np.where(hout[:, 0] != 0, hout[:, 1] / hout[:, 0], 0.0)
+    left = np.concatenate([[h[0] if len(h) else 1.0], h]) / 3.0
+    right = np.concatenate([h, [h[-1] if len(h) else 1.0]]) / 3.0
+    return (np.stack([-left, -left * m_in], axis=1), np.stack([right, right * m_out], axis=1))
+
+
+def fcurve_report(curve: Any, data: Mapping[str, Any], notes: list[str], name: str = "channel",
+                  relative: float = 1e-6) -> dict[str, Any]:
+    """What Blender evaluates of written F-curve ``data``: the dense measure
+    (:mod:`motioncurves.measure`) of :func:`fcurve_to_channel` of it (Blender's evaluation, as the
+    conformance fixtures made with Blender itself establish) against ``curve`` under Blender's
+    seam rule (``near``): :func:`motioncurves.io.readback.report_entry` with ``notes``."""
+    from .io.readback import read_back, report_entry, tolerance_of, with_seam
+
+    back = clip_from_fcurves({name: data})[name]
+    ref = with_seam(curve, "near")
+    tol = tolerance_of(ref, relative)
+    m = read_back(ref, {"blender": back}, tol=tol)
+    out = list(notes)
+    if m.worst.value > tol:
+        out.append(f"error {m.worst.value:.3g} at t={m.worst.at:g} is over the tolerance {tol:.3g}"
+                   + (f" (only at single instants; elsewhere {m.between.value:.3g})" if m.between.value <= tol else ""))
+    return report_entry(m.worst, m.each, keys=len(data["keyframes"]), fitted=False, notes=out)
 
 
 def clip_from_fcurves(fcurves: Mapping[str, Mapping[str, Any]], fps: float = 24.0) -> Clip:
@@ -235,6 +277,12 @@ def fcurves_from_clip(clip: Clip) -> tuple[dict[str, dict[str, Any]], dict[str, 
     for name, ch in clip.channels.items():
         out[name], notes[name] = channel_to_fcurve(ch, name)
     return out, notes
+
+
+def fcurves_report(clip: Clip) -> dict[str, dict[str, Any]]:
+    """The bridge's report for a clip: per channel :func:`fcurve_report` of its F-curve data."""
+    data, notes = fcurves_from_clip(clip)
+    return {name: fcurve_report(clip.channels[name], data[name], notes[name], name) for name in data}
 
 
 # -------------------------------------------------------------------------------------------------

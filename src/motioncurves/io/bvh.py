@@ -419,12 +419,17 @@ def _check_joints(joints: Any, file: str) -> list[Mapping[str, Any]]:
     return joints
 
 
-def write_bvh(clip: Clip, path: str | os.PathLike[str], precision: int | str | None = None) -> None:
-    """Write ``clip`` as BVH (atomically) with the hierarchy kept in ``clip.meta["bvh"]``.
+def write_bvh(clip: Clip, path: str | os.PathLike[str],
+              precision: int | str | None = None) -> dict[str, dict[str, Any]]:
+    """Write ``clip`` as BVH (atomically) with the hierarchy kept in ``clip.meta["bvh"]``; returns
+    the report.
 
     Frames are the whole frames of the keyed range, at the clip's fps. ``precision``: digits after
     the point for every value; ``"repr"`` for the shortest exact text; ``None`` (default) for the
-    source file's digits per column when the clip came from BVH, else ``"repr"``.
+    source file's digits per column when the clip came from BVH, else ``"repr"``. The report
+    (channel -> ``keys``, ``max_error``, ``at``, ``readers``, ``fitted``, ``notes``) is the dense
+    measure (:mod:`motioncurves.measure`) of the file read back with :func:`read_bvh` (a linear key
+    per frame, held beyond them) against the channel.
     """
     from ..format import write_atomic
 
@@ -504,6 +509,18 @@ def write_bvh(clip: Clip, path: str | os.PathLike[str], precision: int | str | N
         write_atomic(path, text)
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
+    from .readback import report_of_file
+
+    written = {n for n in names}
+    part = clip.replace(channels={n: ch for n, ch in clip.channels.items() if n in written})
+    report = report_of_file(part, read_bvh(path), target="BVH",
+                            holds="one sample per frame, read back as linear keys (held beyond them), with "
+                                  "the printed digits")
+    for n in clip.channels:
+        if n not in written:
+            report[n] = {"keys": 0, "max_error": math.inf, "at": None, "readers": {}, "fitted": False,
+                         "notes": ["not written: the BVH hierarchy has no such joint channel"]}
+    return report
 
 
 # -------------------------------------------------------------------------------------------------

@@ -7,10 +7,12 @@ it takes ``--clip NAME``, by default the first, and then says on stderr, in one 
 kept of how many, naming them; ``--all --out-dir DIR`` writes one file per clip instead
 (``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). Format options: ``--fps``,
 ``--time-unit``, ``--interp`` for a CSV source, ``--length-unit`` for a BVH source, ``--base`` and
-``--tolerance`` for a glTF target (``--report`` prints the glTF export report as JSON on stdout;
-resampled channels are noted on stderr), ``--frames A:B``, ``--step S`` and ``--max-rows N`` for
+``--tolerance`` for a glTF target, ``--frames A:B``, ``--step S`` and ``--max-rows N`` for
 a CSV target (the rows sampled; more than :data:`motioncurves.io.csv.MAX_ROWS` are refused unless
-``--max-rows`` allows them). Bad input exits 1 with one line on stderr, and the output file is
+``--max-rows`` allows them). ``--report`` for every target: the writer's report as JSON on stdout
+(per channel the error measured on the file written and read back, USD through pxr.Ts too, and
+notes on what the format cannot hold; infinite figures are ``null`` with a note); the notes also
+go to stderr. Bad input exits 1 with one line on stderr, and the output file is
 written atomically: a failed conversion leaves an existing OUT untouched.
 """
 
@@ -22,6 +24,8 @@ import math
 import re
 import sys
 from typing import Any
+
+import numpy as np
 
 from ..cli import UserError
 
@@ -57,7 +61,9 @@ def register(subparsers: Any) -> None:
     )
     p.add_argument("--tolerance", type=float, help="glTF target: error allowed where a channel is resampled")
     p.add_argument(
-        "--report", action="store_true", help="glTF target: print the export report (JSON) on stdout"
+        "--report", action="store_true",
+        help="print the writer's report (JSON) on stdout: per channel the error measured on the file written, "
+             "read back (USD through pxr.Ts too), and notes on what the format cannot hold"
     )
     p.add_argument("--frames", metavar="A:B", help="CSV target: the first and last frame sampled (default: the "
                                                    "whole frames covering the keys)")
@@ -193,8 +199,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
         if not (math.isfinite(args.tolerance) and args.tolerance > 0):
             raise UserError(f"--tolerance must be a positive number, got {args.tolerance!r}")
         write_opts["tolerance"] = args.tolerance
-    if (args.tolerance is not None or args.report) and dst != "gltf":
-        raise UserError(f"--tolerance and --report apply to a glTF target, not {dst}")
+    if args.tolerance is not None and dst != "gltf":
+        raise UserError(f"--tolerance applies to a glTF target, not {dst}")
     write_opts.update(_csv_target_options(args, dst))
     clips = _read_source(args, src)
     if every_clip:  # one file per clip: OUT (from --out-dir and --name) holds "{clip}"
@@ -202,7 +208,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
         for name, clip in clips.items():
             out = args.output.replace("{clip}", _clip_file_name(name or Path(args.input).stem, taken))
             args.file = out
-            _print_result(args, dst, mcio.write_any(clip, out, fmt=dst, **write_opts))
+            _print_result(args, dst, mcio.write_any(clip, out, fmt=dst, **write_opts), clip, out)
         return 0
     args.file = args.output
     if len(clips) > 1 and dst in MULTI_CLIP_TARGETS:  # every clip, one animation each
@@ -212,6 +218,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
         if len(clips) > 1:
             print(clips_note("convert", args.input, clips, name), file=sys.stderr)
         result = mcio.write_any(clip, args.output, fmt=dst, **write_opts)
+        _print_result(args, dst, result, clip, args.output)
+        return 0
     _print_result(args, dst, result)
     return 0
 
@@ -220,11 +228,16 @@ def cmd_convert(args: argparse.Namespace) -> int:
 MULTI_CLIP_TARGETS = frozenset({"gltf"})
 
 
-def _print_result(args: argparse.Namespace, dst: str, result: Any) -> None:
-    """A writer's notes on stderr (and the glTF report on stdout with ``--report``)."""
-    if dst == "lottie" and isinstance(result, list):
-        for note in result:
-            print(f"motioncurves convert: note: {note}", file=sys.stderr)
+def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = None,
+                  out: str | None = None) -> None:
+    """A writer's notes on stderr, and with ``--report`` its report (JSON) on stdout; a
+    motioncurves document is measured here (read back against the clip)."""
+    if dst == "motioncurves" and clip is not None and out is not None:
+        from .. import io as mcio
+        from .readback import report_of_file
+
+        result = report_of_file(clip, mcio.read_any(out, fmt="motioncurves"), target="a motioncurves document",
+                                holds="every key as it is")
     if dst == "gltf" and isinstance(result, dict):
         for note in result.get("notes", []):
             print(f"motioncurves convert: note: {note}", file=sys.stderr)
@@ -236,6 +249,37 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any) -> None:
                         f"{ch['interpolation']} keys, max error {ch['max_error']:.3g}",
                         file=sys.stderr,
                     )
-        if args.report:
-            json.dump(result, sys.stdout, indent=1, allow_nan=False, default=float)
-            sys.stdout.write("\n")
+    elif isinstance(result, dict):
+        for name, entry in result.items():
+            for note in entry.get("notes", []) if isinstance(entry, dict) else []:
+                print(f"motioncurves convert: note: {name}: {note}", file=sys.stderr)
+    if args.report:
+        json.dump(json_report(result), sys.stdout, indent=1, allow_nan=False)
+        sys.stdout.write("\n")
+
+
+def json_report(report: Any) -> Any:
+    """A writer's report as valid JSON: every infinite or NaN number becomes ``null``, and the
+    entry that held it says so in its ``notes`` (``max_error`` is infinite where a reader could
+    not evaluate the file, or a channel was not written)."""
+
+    def clean(x: Any, said: list[str], key: str) -> Any:
+        if isinstance(x, float) and not math.isfinite(x):
+            said.append(f"{key} is {'infinite' if math.isinf(x) else 'not a number'} (written as null)")
+            return None
+        if isinstance(x, dict):
+            inner: list[str] = []
+            out = {k: clean(v, inner, str(k)) for k, v in x.items()}
+            if inner:
+                if isinstance(out.get("notes"), list):
+                    out["notes"] = [*out["notes"], *inner]
+                else:
+                    said.extend(f"{key}.{n}" for n in inner)
+            return out
+        if isinstance(x, (list, tuple)):
+            return [clean(v, said, key) for v in x]
+        if isinstance(x, (np.floating, np.integer)):
+            return clean(x.item(), said, key)
+        return x
+
+    return clean(report, [], "report")

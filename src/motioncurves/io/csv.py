@@ -258,14 +258,18 @@ def write_csv(
     frame_range: tuple[float, float] | None = None,
     step: float = 1.0,
     max_rows: int | None = MAX_ROWS,
-) -> None:
-    """Sample every channel and write ``time,NAME,...`` (atomically).
+) -> dict[str, dict[str, Any]]:
+    """Sample every channel and write ``time,NAME,...`` (atomically); returns the report.
 
     ``times`` are in the clip's time unit; ``frames`` are converted with its fps; or the grid of
     every ``step`` frames over ``frame_range`` (first, last frame; the last included when on the
     grid), by default the multiples of ``step`` covering the keyed range (every whole frame).
     More than ``max_rows`` rows (default :data:`MAX_ROWS`; ``None``: no limit) are refused before
     anything is sampled: a clip keyed over millions of frames would otherwise write gigabytes.
+    The report (channel -> ``keys``, ``max_error``, ``at``, ``readers``, ``fitted``, ``notes``) is
+    the dense measure (:mod:`motioncurves.measure`) of the file read back with :func:`read_csv`
+    (linear keys at the rows, held beyond them) against the channel: the values are exact at the
+    rows (``repr``), the curve between them is not kept.
     """
     from ..format import write_atomic
 
@@ -311,3 +315,8 @@ def write_csv(
         write_atomic(path, text)
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
+    from .readback import report_of_file
+
+    back = read_csv(path, fps=clip.fps, time_unit=clip.time_unit)
+    return report_of_file(clip, back, target="CSV", holds="samples at its rows, read back as linear keys (held "
+                          "beyond them): sample more finely (times=, frames=) to keep more of the curve")

@@ -1589,7 +1589,7 @@ def write_gltf(
                 )
             if times[0] < 0:
                 raise FormatError(
-                    f"node {node!r} {p}: glTF times must be >= 0, the first key is at "
+                    f"glTF cannot hold key times before 0 s: node {node!r} {p} starts at "
                     f"{float(s.times[0])!r} s",
                     file=file,
                 )

@@ -482,9 +482,13 @@ def _baked_keyframes(curves: list[Curve]) -> list[dict[str, Any]]:
     return out
 
 
-def write_lottie(clip: Clip, path: str | os.PathLike[str], base: str | os.PathLike[str] | None = None) -> list[str]:
-    """Write the clip's channels into a Lottie document (atomically); returns notes on what was
-    baked (see the module docstring)."""
+def write_lottie(clip: Clip, path: str | os.PathLike[str],
+                 base: str | os.PathLike[str] | None = None) -> dict[str, dict[str, Any]]:
+    """Write the clip's channels into a Lottie document (atomically); returns the report: per
+    channel ``keys``, ``max_error`` (the dense measure, :mod:`motioncurves.measure`, of the file
+    read back with :func:`read_lottie` against the channel), ``at``, ``readers``, ``fitted`` and
+    ``notes`` (what was baked, see the module docstring). Channels that name no property of the
+    document are reported as not written."""
     from ..format import write_atomic
 
     file = str(path)
@@ -508,7 +512,7 @@ def write_lottie(clip: Clip, path: str | os.PathLike[str], base: str | os.PathLi
         groups.setdefault(tuple(m["path"]), {})[int(m["dim"])] = (name, ch)
     if not groups:
         raise FormatError("no channel of the clip names a property of the Lottie document", file=file)
-    notes: list[str] = []
+    notes: dict[str, list[str]] = {name: [] for name in clip.channels}
     per = clip.fps if clip.time_unit == "second" else 1.0
     for jpath, dims in groups.items():
         first = mapping[next(iter(dims.values()))[0]]
@@ -526,8 +530,9 @@ def write_lottie(clip: Clip, path: str | os.PathLike[str], base: str | os.PathLi
         kfs = _exact_keyframes(curves)
         if kfs is None:
             kfs = _baked_keyframes(curves)
-            notes.append(f"{dims[0][0].rsplit('.', 1)[0]}: baked into a keyframe per frame (its dimensions' keys "
-                         "or interpolations have no exact Lottie keyframes)")
+            for nm, _ in dims.values():
+                notes[nm].append(f"{dims[0][0].rsplit('.', 1)[0]}: baked into a keyframe per frame (its dimensions' "
+                                 "keys or interpolations have no exact Lottie keyframes)")
         st, sr = float(first["st"]), float(first["sr"])
         for kf in kfs:
             kf["t"] = (kf["t"] - st) / sr
@@ -540,4 +545,16 @@ def write_lottie(clip: Clip, path: str | os.PathLike[str], base: str | os.PathLi
         write_atomic(path, json.dumps(doc, separators=(",", ":"), allow_nan=False))
     except (OSError, ValueError) as e:
         raise FormatError(f"cannot write: {getattr(e, 'strerror', None) or e}", file=file) from None
-    return notes
+    from .readback import report_of_file
+
+    written = {nm for dims in groups.values() for nm, _ in dims.values()}
+    part = clip.replace(channels={n: ch for n, ch in clip.channels.items() if n in written})
+    report = report_of_file(part, read_lottie(path), target="Lottie",
+                            holds="cubic-bezier keyframes, held beyond the first and last")
+    for n in clip.channels:
+        if n in report:
+            report[n]["notes"][:0] = notes[n]
+        else:
+            report[n] = {"keys": 0, "max_error": math.inf, "at": None, "readers": {}, "fitted": False,
+                         "notes": ["not written: the channel names no property of the Lottie document"]}
+    return report

@@ -28,7 +28,7 @@ from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviat
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
            "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows",
-           "Scaled", "sensitive", "regressed"]
+           "Scaled", "sensitive", "regressed", "report_of_file"]
 
 
 def with_seam(channel: Any, seam: str) -> Any:
@@ -384,3 +384,41 @@ def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitt
     ``notes``."""
     return {"keys": keys, "max_error": float(worst.value), "at": None if np.isnan(worst.at) else float(worst.at),
             "readers": {k: float(v) for k, v in each.items()}, "fitted": fitted, "notes": list(notes), **extra}
+
+
+def report_of_file(clip: Any, back: Any, *, target: str, holds: str, relative: float = 1e-6,
+                   names: Mapping[str, str] | None = None) -> dict[str, dict[str, Any]]:
+    """The report of a writer whose file our reader reads back as ``back`` (a clip): per channel
+    of ``clip``, :func:`report_entry` of the dense measure against the read-back channel
+    (``names`` maps a channel to its name in ``back``; times are matched through the clips' time
+    units), with a note where it is over ``relative`` of the channel's range saying where and
+    what ``target`` holds (``holds``, e.g. "samples at its rows, read back as linear keys")."""
+    scale = _units_per_frame(back) / _units_per_frame(clip)
+    out: dict[str, dict[str, Any]] = {}
+    for name, ch in clip.channels.items():
+        other = back.channels.get((names or {}).get(name, name))
+        if other is None:
+            out[name] = report_entry(Deviation(float("inf"), float("nan"), 0), {"motioncurves": float("inf")},
+                                     keys=0, fitted=False, notes=[f"{target} kept no channel {name!r}"])
+            continue
+        from ..quaternion import QuaternionCurve
+
+        rot = isinstance(ch, QuaternionCurve)
+        reader = other if scale == 1.0 else Scaled(other, 1.0 / scale)
+        tol = tolerance_of(ch, relative) if not rot else relative
+        m = read_back(ch, {"motioncurves": reader}, rotation=rot, tol=None if rot else tol)
+        w = m.worst
+        notes: list[str] = []
+        if w.value > tol:
+            lo, hi = (float(x) for x in breaks_of(ch)[[0, -1]])
+            inside = (m.grid >= lo) & (m.grid <= hi)
+            notes.append(f"error {w.value:.3g} at t={w.at:g}: {target} holds {holds} (over the keys' range: "
+                         f"{m.where(inside).value:.3g})")
+        n_keys = len(getattr(other, "keys", ()) or ())
+        out[name] = report_entry(w, m.each, keys=n_keys, fitted=False, notes=notes)
+    return out
+
+
+def _units_per_frame(clip: Any) -> float:
+    """Time units per frame of a clip (1 in frame time, 1/fps in seconds)."""
+    return 1.0 if getattr(clip, "time_unit", "frame") == "frame" else 1.0 / float(clip.fps)
