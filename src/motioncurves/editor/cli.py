@@ -19,6 +19,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("file", metavar="FILE")
     p.add_argument("--port", type=int, default=0, help="port on 127.0.0.1 (default: a random free port)")
     p.add_argument("--no-browser", action="store_true", help="do not open a browser; just print the URL")
+    p.add_argument("--scene", metavar="MODEL", help="a glTF scene (.gltf, .glb) for the 3-D preview: its nodes are "
+                   "driven by the clip's NODE.translation.x, NODE.rotation, ... channels (default: the glTF file "
+                   "the clip was read from, when it is beside it)")
     p.set_defaults(func=cmd_edit)
 
 
@@ -43,10 +46,17 @@ def cmd_edit(args: argparse.Namespace) -> int:
     from . import require_extra
 
     require_extra()
+    scene = None
+    if args.scene is not None:
+        scene = Path(args.scene)
+        if scene.suffix.lower() not in (".gltf", ".glb"):
+            raise UserError(f"--scene {args.scene}: a 3-D scene must be a glTF file (.gltf or .glb)")
+        if not scene.is_file():
+            raise UserError(f"--scene {args.scene}: no such file")
     from .server import serve
 
     try:
-        return serve(path, port=args.port, open_browser=not args.no_browser)
+        return serve(path, port=args.port, open_browser=not args.no_browser, scene=scene)
     except OSError as e:
         if e.errno is not None and e.filename is None:
             raise UserError(f"cannot listen on 127.0.0.1:{args.port}: {e.strerror}") from None

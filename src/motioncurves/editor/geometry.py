@@ -15,7 +15,10 @@ sends it. Each scalar channel becomes a list of parametric cubic Bézier segment
   ``APPROX_TOL`` times the channel's value span, within a budget of ``MAX_PIECES`` pieces per
   channel (at least 32 per segment): a curve that would need more (an elastic easing with a
   period of a hundredth of a frame over a long segment) is drawn with that many pieces, coarser
-  than the tolerance, rather than costing unbounded time and memory.
+  than the tolerance, rather than costing unbounded time and memory;
+  rotation components (of unit quaternions) to ``QUATERNION_TOL`` absolute (the 3-D preview
+  turns objects by them: 1e-11 keeps rotations within 1e-10 rad), or 1e-7 of the component's span
+  when that is tighter, the four components of a channel sharing their pieces.
 
 End rules (extrapolation) are sent as the engine's :class:`~motioncurves.piecewise.EndRule`
 fields, so the browser maps times outside the keyed range exactly as
@@ -46,6 +49,8 @@ from ..quaternion import COMPONENTS, QuaternionCurve
 APPROX_TOL = 1e-9
 #: The most approximating pieces one channel's drawing may have (the work one edit can cause).
 MAX_PIECES = 100_000
+#: Absolute error allowed in approximated rotation components (unit quaternions).
+QUATERNION_TOL = 1e-11
 #: Key columns, in order, in the float64 key block of every channel.
 KEY_COLUMNS = ("t", "v", "v_in", "in_dt", "in_dv", "out_dt", "out_dv", "interp", "in_mode", "out_mode", "easing",
                "id")
@@ -99,7 +104,7 @@ def channel_models(name: str, channel: Any, ids: np.ndarray | None = None) -> li
     if isinstance(channel, Curve):
         models = [_keyed_model(name, channel)]
     elif isinstance(channel, QuaternionCurve):
-        models = [_quaternion_model(name, channel, i) for i in range(4)]
+        models = _quaternion_models(name, channel)
     elif isinstance(channel, BSplineCurve):
         models = [_bspline_model(name, channel)]
     else:
@@ -177,43 +182,104 @@ def _marker_keys(t: np.ndarray, v: np.ndarray) -> np.ndarray:
     return keys
 
 
-def _quaternion_model(name: str, q: QuaternionCurve, comp: int) -> ChannelModel:
+def _quaternion_models(name: str, q: QuaternionCurve) -> list[ChannelModel]:
+    """The four component models of a rotation channel (x, y, z, w), approximated together."""
     t = q.times
     qs = np.array([k.q for k in q.keys])
-    sname = f"{name}.{COMPONENTS[comp]}"
-
-    def f(times: np.ndarray, d: int) -> np.ndarray:
-        return np.asarray(q.evaluate(times, d)[comp], dtype=float)
-
     codes = {"constant": CONSTANT, "cycle": CYCLE, "oscillate": OSCILLATE}
-    if len(t) == 1:
-        breaks = np.array([t[0], t[0] + 1.0])
-        segs = np.zeros((1, 8))
-        segs[0, :4] = (breaks[0], breaks[0] + 1 / 3, breaks[1] - 1 / 3, breaks[1])
-        segs[0, 4:] = qs[0, comp]
-        pre = post = {"mode": CONSTANT, "value": float(qs[0, comp]), "slope": 0.0, "count": 0, "beyond": CONSTANT}
-        ends = {"t0": float(breaks[0]), "t1": float(breaks[1]), "pre": pre, "post": post, "delta": 0.0,
-                "pre_delta": 0.0}
-    else:
-        pieces = []
-        share = max(32, MAX_PIECES // max(len(t) - 1, 1))
-        for s in range(len(t) - 1):
-            a, b = float(t[s]), float(t[s + 1])
-            if q.keys[s].interp == "constant":
-                row = np.array([[a, a + (b - a) / 3, b - (b - a) / 3, b, *([qs[s, comp]] * 4)]])
-            else:
-                row = _approximate(f, a, b, _tol(qs[:, comp]), inside_left=True, max_pieces=share)
-            pieces.append(row)
-        segs = np.concatenate(pieces)
-        ends = {"t0": float(t[0]), "t1": float(t[-1]),
-                "pre": {"mode": codes[q.pre.mode], "value": float(qs[0, comp]), "slope": 0.0, "count": 0,
-                        "beyond": CONSTANT, "seam": SEAM_CODES[q.pre.seam]},
-                "post": {"mode": codes[q.post.mode], "value": float(qs[-1, comp]), "slope": 0.0, "count": 0,
-                         "beyond": CONSTANT, "seam": SEAM_CODES[q.post.seam]},
-                "delta": 0.0, "pre_delta": 0.0}
-    keys = _marker_keys(t, qs[:, comp])
-    info = {"pre": extrapolation_to_json(q.pre), "post": extrapolation_to_json(q.post), "component": COMPONENTS[comp]}
-    return ChannelModel(sname, name, "quaternion", False, keys, segs, ends, _seg_range(segs, [], ends), info, [])
+    if len(t) > 1:
+        comp_segs = _quaternion_segments(q, qs)
+    out = []
+    for comp in range(4):
+        if len(t) == 1:
+            breaks = np.array([t[0], t[0] + 1.0])
+            segs = np.zeros((1, 8))
+            segs[0, :4] = (breaks[0], breaks[0] + 1 / 3, breaks[1] - 1 / 3, breaks[1])
+            segs[0, 4:] = qs[0, comp]
+            pre = post = {"mode": CONSTANT, "value": float(qs[0, comp]), "slope": 0.0, "count": 0,
+                          "beyond": CONSTANT}
+            ends = {"t0": float(breaks[0]), "t1": float(breaks[1]), "pre": pre, "post": post, "delta": 0.0,
+                    "pre_delta": 0.0}
+        else:
+            segs = comp_segs[comp]
+            ends = {"t0": float(t[0]), "t1": float(t[-1]),
+                    "pre": {"mode": codes[q.pre.mode], "value": float(qs[0, comp]), "slope": 0.0, "count": 0,
+                            "beyond": CONSTANT, "seam": SEAM_CODES[q.pre.seam]},
+                    "post": {"mode": codes[q.post.mode], "value": float(qs[-1, comp]), "slope": 0.0, "count": 0,
+                             "beyond": CONSTANT, "seam": SEAM_CODES[q.post.seam]},
+                    "delta": 0.0, "pre_delta": 0.0}
+        keys = _marker_keys(t, qs[:, comp])
+        info = {"pre": extrapolation_to_json(q.pre), "post": extrapolation_to_json(q.post),
+                "component": COMPONENTS[comp]}
+        out.append(ChannelModel(f"{name}.{COMPONENTS[comp]}", name, "quaternion", False, keys, segs, ends,
+                                _seg_range(segs, [], ends), info, []))
+    return out
+
+
+def _quaternion_segments(q: QuaternionCurve, qs: np.ndarray, initial: int = 4,
+                         max_depth: int = 48) -> list[np.ndarray]:
+    """Bézier rows of the four components over every key interval: held intervals exactly, the
+    others by cubic Hermite pieces of the engine's values and derivatives, subdivided (all
+    intervals and components at once) until every component is within its tolerance
+    (:func:`_quaternion_tol`) at the test points of each piece. Pieces are shared by the four
+    components; each interval's right end is evaluated just inside it."""
+    t = q.times
+    a, b = t[:-1], t[1:]
+    held = np.array([k.interp == "constant" for k in q.keys[:-1]])
+    tol = np.array([_quaternion_tol(qs[:, c]) for c in range(4)])
+    frac = np.linspace(0.0, 1.0, initial + 1)
+    sa, sb = a[~held], b[~held]
+    lo = (sa[:, None] + (sb - sa)[:, None] * frac[None, :-1]).ravel()
+    hi = (sa[:, None] + (sb - sa)[:, None] * frac[None, 1:]).ravel()
+    top = np.repeat(sb, initial)
+    hi[np.arange(len(hi)) % initial == initial - 1] = top[np.arange(len(hi)) % initial == initial - 1]
+    probe = np.array([0.1, 0.25, 0.5, 0.75, 0.9])
+    u = probe[None, :]
+    h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
+    h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+    done: list[np.ndarray] = []  # rows (lo, hi, y0[4], y1[4], m0[4], m1[4])
+    depth, kept = 0, 0
+    while len(lo):
+        n = len(lo)
+        end = np.where(hi >= top, np.nextafter(top, -np.inf), hi)
+        hh = hi - lo
+        tp = (lo[:, None] + hh[:, None] * probe[None, :]).ravel()
+        pts = np.concatenate([lo, end, tp])
+        v = np.asarray(q.evaluate(pts, 0), dtype=float)
+        dv = np.asarray(q.evaluate(np.concatenate([lo, end]), 1), dtype=float)
+        y0, y1, exact = v[:, :n], v[:, n:2 * n], v[:, 2 * n:].reshape(4, n, len(probe))
+        m0, m1 = dv[:, :n], dv[:, n:]
+        approx = (h00 * y0[..., None] + h10 * (hh * m0)[..., None] + h01 * y1[..., None]
+                  + h11 * (hh * m1)[..., None])
+        err = np.max(np.abs(approx - exact) / tol[:, None, None], axis=(0, 2))
+        ok = (err <= 1.0) | ~np.isfinite(err) | (depth >= max_depth) | (hh <= 1e-12 * np.maximum(1.0, np.abs(top)))
+        if kept + len(lo) + int((~ok).sum()) > MAX_PIECES:  # the budget: keep these pieces, coarser
+            ok[:] = True
+        kept += int(ok.sum())
+        if ok.any():
+            done.append(np.column_stack([lo[ok], hi[ok], y0[:, ok].T, y1[:, ok].T, m0[:, ok].T, m1[:, ok].T]))
+        bad = ~ok
+        mid = 0.5 * (lo[bad] + hi[bad])
+        lo, hi, top = np.concatenate([lo[bad], mid]), np.concatenate([mid, hi[bad]]), np.concatenate([top[bad]] * 2)
+        depth += 1
+    pieces = np.concatenate(done) if done else np.zeros((0, 18))
+    out = []
+    for c in range(4):
+        r = np.empty((len(pieces) + int(held.sum()), 8))
+        k = len(pieces)
+        p0, p1 = pieces[:, 0], pieces[:, 1]
+        h = p1 - p0
+        r[:k, 0], r[:k, 1], r[:k, 2], r[:k, 3] = p0, p0 + h / 3, p1 - h / 3, p1
+        r[:k, 4] = pieces[:, 2 + c]
+        r[:k, 5] = pieces[:, 2 + c] + pieces[:, 10 + c] * h / 3
+        r[:k, 6] = pieces[:, 6 + c] - pieces[:, 14 + c] * h / 3
+        r[:k, 7] = pieces[:, 6 + c]
+        ha, hb = a[held], b[held]
+        hh = hb - ha
+        r[k:, 0], r[k:, 1], r[k:, 2], r[k:, 3] = ha, ha + hh / 3, hb - hh / 3, hb
+        r[k:, 4:] = qs[:-1][held, c][:, None]
+        out.append(r[np.argsort(r[:, 0], kind="stable")])
+    return out
 
 
 # -------------------------------------------------------------------------------------------------
@@ -235,6 +301,11 @@ def _tol(values: np.ndarray) -> float:
     span = float(np.ptp(v)) if len(v) else 0.0
     scale = max(span, float(np.max(np.abs(v))) * 1e-3 if len(v) else 0.0, 1e-12)
     return APPROX_TOL * scale
+
+
+def _quaternion_tol(values: np.ndarray) -> float:
+    span = float(np.ptp(values)) if len(values) else 0.0
+    return max(min(QUATERNION_TOL, 1e-7 * span), 1e-14)
 
 
 def _segments(pw: Piecewise) -> tuple[np.ndarray, list[list[float]]]:

@@ -876,6 +876,51 @@ def op_rename_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
     return res
 
 
+def op_path(clip: Clip, req: Mapping[str, Any], nodes: Mapping[str, Any] | None = None) -> Result:
+    """{"object", "t", "to": [x, y, z]}: a point of an object's motion path dragged to the world
+    position ``to`` at time ``t`` (Maya's editable motion trails). The values its translation
+    channels need there come from :func:`motioncurves.scene.translation_targets` (the scene of
+    the clip, with the glTF node tree ``nodes`` of the session's scene file); each channel whose
+    value changes gets a key at ``t`` (:func:`motioncurves.edit.insert_key`, which keeps the
+    shape, when there is none) moved to that value (:func:`motioncurves.edit.move_keys`)."""
+    from ..scene import describe, translation_targets
+
+    edit = edit_module()
+    name = _str(req.get("object"), "object")
+    t = _num(req.get("t"), "t")
+    to = req.get("to")
+    if not isinstance(to, list) or len(to) != 3:
+        raise EditError("to must be a world position [x, y, z]")
+    target = [_num(x, "to") for x in to]
+    scene = describe(clip, nodes=nodes, measure=False)
+    if name not in scene.by_name:
+        raise EditError(f"the scene has no object {name!r}")
+    try:
+        values = translation_targets(scene, clip, name, t, target)
+    except (ValueError, np.linalg.LinAlgError) as e:
+        raise EditError(str(e)) from None
+    per = clip.fps if clip.time_unit == "second" else 1.0
+    changes: dict[str, Any] = {}
+    select: dict[str, list[int]] = {}
+    for ch, v in values.items():
+        curve = keyed(clip, ch)
+        if not math.isfinite(v):
+            raise EditError(f"{ch}: no finite value puts {name} there")
+        at = [j for j, k in enumerate(curve.keys) if abs(k.t - t) * per <= 1e-9]
+        if not at and abs(float(curve(t)) - v) <= 1e-12 * max(1.0, abs(v)):
+            continue  # this axis does not move: no key
+        if not at:
+            curve = _call_edit(edit.insert_key, curve, t)
+            at = [j for j, k in enumerate(curve.keys) if abs(k.t - t) * per <= 1e-9]
+        i = at[0]
+        curve = _call_edit(edit.move_keys, curve, [i], 0.0, v - curve.keys[i].v)
+        changes[ch] = curve
+        select[ch] = [i]
+    if not changes:
+        raise EditError(f"{name} is already there")
+    return Result(_replace_channels(clip, changes), "Move motion path", select)
+
+
 OPS: dict[str, Callable[[Clip, Mapping[str, Any]], Result]] = {
     "move": op_move, "handle": op_handle, "keys": op_keys, "insert": op_insert, "delete": op_delete,
     "interp": op_interp, "tangent": op_tangent, "bake": op_bake, "paste": op_paste, "channel": op_channel,
@@ -885,10 +930,13 @@ OPS: dict[str, Callable[[Clip, Mapping[str, Any]], Result]] = {
 }
 
 
-def apply(clip: Clip, req: Any) -> Result:
-    """Apply one edit request to ``clip`` (validated; raises :class:`EditError`)."""
+def apply(clip: Clip, req: Any, *, nodes: Mapping[str, Any] | None = None) -> Result:
+    """Apply one edit request to ``clip`` (validated; raises :class:`EditError`). ``nodes``: the
+    glTF node tree of the session's scene file (motion-path edits of glTF nodes need it)."""
     r = _obj(req, "an edit")
     kind = r.get("type")
+    if kind == "path":
+        return op_path(clip, r, nodes)
     if not isinstance(kind, str) or kind not in OPS:
         raise EditError(f"unknown edit {kind!r}")
     return OPS[kind](clip, r)

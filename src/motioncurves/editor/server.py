@@ -63,7 +63,7 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from ..errors import FormatError
-from . import geometry
+from . import geometry, scenefile
 from .connections import Limits, uvicorn_config
 from .ops import EditError
 from .session import EditorSession, Outcome, Ticket
@@ -100,8 +100,9 @@ _SECURITY_HEADERS = {
 
 def _csp(port: int | None) -> str:
     ws = f"ws://{HOST}:{port}" if port else "ws:"
-    return ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data:; font-src 'self'; "
-            f"connect-src 'self' {ws}; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+    # data: and blob: for the 3-D preview's glTF loader (embedded buffers and images)
+    return ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self'; "
+            f"connect-src 'self' {ws} data: blob:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
 
 
 # -------------------------------------------------------------------------------------------------
@@ -716,16 +717,20 @@ class Protocol:
 
 
 def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port: int | None = None,
-               on_ready: Callable[[], None] | None = None, limits: Limits | None = None) -> Guard:
+               on_ready: Callable[[], None] | None = None, limits: Limits | None = None,
+               scene: str | os.PathLike[str] | None = None) -> Guard:
     """The editor's ASGI app for one file and one secret token.
 
     ``port`` (when known) pins the accepted Host and Origin to ``127.0.0.1:port``; ``on_ready``
     runs once the server has started (the CLI opens the browser there); ``limits`` are the
     server's sizes and timeouts (:class:`.connections.Limits`; :func:`uvicorn_config` reads them
-    from the app).
+    from the app); ``scene``: a glTF file for the 3-D preview (default: the one the clip was read
+    from, when it is beside it; see :mod:`.scenefile`).
     """
     limits = limits or Limits()
     session = path if isinstance(path, EditorSession) else EditorSession(path)
+    scene_file, scene_note = scenefile.find(session.clip, session.path, scene)
+    session.scene_nodes = scene_file.nodes if scene_file is not None else None
     files = static_files()
     index = files.pop("/static/index.html")[0]
     proto = Protocol(session, limits)
@@ -741,6 +746,27 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
 
     async def document(request: Request) -> Response:
         return Response(await proto.document(), media_type="application/octet-stream")
+
+    async def scene_json(request: Request) -> Response:
+        def describe() -> bytes:
+            with session.lock:
+                clip = session.clip
+            return json.dumps(scenefile.description(clip, scene_file, scene_note), allow_nan=False).encode()
+
+        return Response(await asyncio.to_thread(describe), media_type="application/json")
+
+    async def scene_asset(request: Request) -> Response:
+        hit = scene_file.file_for(request.url.path) if scene_file is not None else None
+        if hit is None:
+            return PlainTextResponse("not found\n", status_code=404)
+        ext = hit.suffix.lower()
+        ctype = {".gltf": "model/gltf+json", ".glb": "model/gltf-binary"}.get(ext) or _TYPES.get(ext) \
+            or mimetypes.guess_type(hit.name)[0] or "application/octet-stream"
+        try:
+            data = await asyncio.to_thread(hit.read_bytes)
+        except OSError:
+            return PlainTextResponse("not found\n", status_code=404)
+        return Response(data, media_type=ctype)
 
     async def ws_endpoint(ws: WebSocket) -> None:
         await proto.run(ws)
@@ -767,6 +793,8 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
         routes=[Route("/", page, methods=["GET", "HEAD"]),
                 Route("/static/{path:path}", static, methods=["GET", "HEAD"]),
                 Route("/document", document, methods=["GET"]),
+                Route("/scene.json", scene_json, methods=["GET"]),
+                Route(scenefile.PREFIX + "{path:path}", scene_asset, methods=["GET", "HEAD"]),
                 WebSocketRoute("/ws", ws_endpoint)],
         exception_handlers={404: not_found},
         lifespan=lifespan,
@@ -848,11 +876,12 @@ def redirect_file(url: str) -> Path:
     return Path(name)
 
 
-def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = True) -> int:
+def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = True,
+          scene: str | os.PathLike[str] | None = None) -> int:
     """Run the editor on ``file`` until interrupted (``motioncurves edit``). Prints the URL first.
 
     Ctrl+C and SIGTERM both stop it cleanly; either way it says where unsaved changes are kept
-    (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number.
+    (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number. ``scene``: a glTF file shown in the 3-D preview.
     """
     import uvicorn
 
@@ -872,7 +901,7 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
             opened.append(path)
             threading.Thread(target=webbrowser.open, args=(path.as_uri(),), daemon=True).start()
 
-    app = create_app(session, token, port=actual, on_ready=ready)
+    app = create_app(session, token, port=actual, on_ready=ready, scene=scene)
     sys.stdout.write(url + "\n")
     sys.stdout.flush()
     if session.recovery:

@@ -271,6 +271,8 @@ class EditorSession:
         self._recovered: Clip | None = None
         self.recovery = self._inspect_recovery()
         self.last_saved: float | None = None
+        #: the glTF node tree of the scene file shown in the 3-D preview (motion-path edits need it)
+        self.scene_nodes: Any = None
         self._published: dict[str, Any] = {}
         self._publish()
 
@@ -459,7 +461,7 @@ class EditorSession:
     def _apply(self, req: Any, base: Any) -> tuple[ops.Result, bool]:
         req, stale = self._resolve(req, base)
         try:
-            return ops.apply(self.clip, req), stale
+            return ops.apply(self.clip, req, nodes=self.scene_nodes), stale
         except EditError as e:
             if stale:
                 raise EditError(f"another tab changed the document since this edit was made, and it no longer "

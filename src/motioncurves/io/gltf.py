@@ -74,7 +74,7 @@ from ..piecewise import POLY
 from ..quaternion import QuaternionCurve, QuaternionKey, rotation_angle, slerp
 from .csv import keyed_curve, read_bytes
 
-__all__ = ["read_gltf", "write_gltf", "GLTF_PATHS"]
+__all__ = ["read_gltf", "write_gltf", "gltf_skeleton", "GLTF_PATHS"]
 
 GLTF_PATHS = ("translation", "rotation", "scale", "weights")
 INTERPOLATIONS = ("LINEAR", "STEP", "CUBICSPLINE")
@@ -665,6 +665,13 @@ def _skeleton_meta(doc: _Doc, labels: list[str]) -> dict[str, Any]:
     top = (scenes[si].nodes or []) if scenes else []
     roots = [labels[r] for r in top if isinstance(r, int) and 0 <= r < len(labels)]
     return {"nodes": nodes, "roots": roots}
+
+
+def gltf_skeleton(path: str | os.PathLike[str]) -> dict[str, Any]:
+    """The node tree of a glTF file as ``meta["gltf"]["skeleton"]`` holds it (node labels as
+    :func:`read_gltf` names channels, rest transforms, children, the scene's roots)."""
+    doc = _load(path)
+    return _skeleton_meta(doc, doc.node_labels())
 
 
 def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:

@@ -68,6 +68,10 @@ window.mcEditor = {
   resetStats: () => { app.stats.frames = 0; app.stats.previews = 0; app.stats.previewMs = []; app.stats.frameTimes = []; },
 };
 
+// The 3-D preview (js/preview.js, three.js): loaded beside the editor, out of the way of its first frame.
+import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview")))
+  .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
+
 function toPage([x, y]) {
   const r = app.canvasRect(true);
   return { x: r.left + x, y: r.top + y };
