@@ -4,12 +4,13 @@ scene graph (window.__mcPreview), for every bundled example, a glTF scene (skinn
 file) and a BVH skeleton; dragging a motion-path point keys exactly the expected keys; selecting
 in the view selects the object's channels; the toggle hides the view.
 
-Skipped when Playwright or /usr/bin/chromium is missing (see test_editor_browser.py). Set
+Skipped when Playwright or /usr/bin/chromium is missing (tests/editor_support.py). Set
 MC_EDITOR_SHOTS to a folder to save screenshots.
 """
 
 from __future__ import annotations
 
+import base64
 import json
 import shutil
 import time
@@ -18,7 +19,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from test_editor_browser import EXAMPLES, SHOTS, Editor, browser  # noqa: F401 - the module's browser fixture
+from editor_support import EXAMPLES, SHOTS, Editor
 
 from motioncurves import format as fmt
 from motioncurves import measure, scene
@@ -35,14 +36,22 @@ ROTATION_TOL = 1e-9
 WORST: dict[str, dict[str, float]] = {}
 
 
+class PreviewEditor(Editor):
+    """An editor page that is ready when the graph and the 3-D view are (it does not wait for
+    the motion report, which these tests do not use)."""
+
+    def open(self) -> None:
+        self.page.goto(self.url)
+        self.wait("() => !!(window.mcEditor?.ready && window.__mcPreview?.ready)")
+
+
 @pytest.fixture
-def opened(browser: Any) -> Any:  # noqa: F811
+def opened(browser: Any) -> Any:
     eds: list[Editor] = []
 
     def open_(path: Path) -> Editor:
-        ed = Editor(browser, path)
+        ed = PreviewEditor(browser, path)
         eds.append(ed)
-        ed.wait("() => !!(window.__mcPreview && window.__mcPreview.ready)")
         return ed
 
     yield open_
@@ -58,8 +67,10 @@ def _case(name: str, tmp: Path) -> Path:
         shutil.copy(src, tmp / src.name)
         assert main(["convert", str(tmp / src.name), str(tmp / "cesium.json")]) == 0
         return tmp / "cesium.json"
-    if name == "bvh":
-        fmt.save(read_bvh(DATA / "bvh" / "bvh-python_test_freebvh.bvh", length_unit="cm"), tmp / "mocap.json")
+    if name == "bvh":  # a MocapBank take (rotations Z X Y), its first 40 frames
+        clip = read_bvh(DATA / "bvh" / "bvh-python_test_mocapbank.bvh", length_unit="cm")
+        short = {n: c.with_keys(c.keys[:40]) for n, c in clip.channels.items()}
+        fmt.save(clip.replace(channels=short), tmp / "mocap.json")
         return tmp / "mocap.json"
     shutil.copy(EXAMPLES / name, tmp / name)
     return tmp / name
@@ -70,39 +81,66 @@ def _times(clip: Any, name: str) -> np.ndarray:
     models' approximated pieces split intervals in halves: their nodes are exact)."""
     t = measure.dense_times(*clip.channels.values())
     t = np.union1d(t, t[:-1] + 0.381966 * np.diff(t))
-    if name == "bvh":  # 69 frames x 70 joints: the first dozen frames densely, and the ends
-        lo, hi = clip.time_range
-        t = t[(t <= lo + 6) | (t > hi - 1)]
+    if name in ("bvh", "CesiumMan"):  # many joints: a few key intervals at each end, into the extrapolation
+        keys = np.unique(np.concatenate([c.times for c in clip.channels.values()]))
+        lo, hi = keys[min(3, len(keys) - 1)], keys[max(len(keys) - 3, 0)]
+        span = keys[-1] - keys[0]
+        t = t[((t <= lo) | (t >= hi)) & (t >= keys[0] - span / 10) & (t <= keys[-1] + span / 10)]
     return t
 
 
-def _compare(ed: Editor, clip: Any, desc: dict[str, Any], times: np.ndarray, drawn: list[list[dict]]) -> dict[str, float]:
-    """Worst differences between what the page drew and the scene's pose from Clip.sample."""
+def _snapshot_array(objs: list[dict]) -> np.ndarray:
+    """A snapshot as poseAt's rows (position, quaternion, scale, world, intensity, colour, focal)."""
+    rows = []
+    for o in objs:
+        light = o["light"] or {}
+        rows.append([*o["position"], *o["quaternion"], *o["scale"], *o["world"], light.get("intensity", np.nan),
+                     *light.get("color", [np.nan] * 3), np.nan if o["focal"] is None else o["focal"]])
+    return np.array(rows, dtype=float)
+
+
+def _compare(clip: Any, desc: dict[str, Any], names: list[str], times: np.ndarray, drawn: np.ndarray,
+             weights: list[list[dict]] | None = None) -> dict[str, float]:
+    """Worst differences between what the page drew (``drawn``: times x objects x 31, in the
+    order of ``names``) and the scene's pose from Clip.sample."""
     s = scene.describe(clip, nodes=desc.get("_nodes"))
     p = scene.pose(s, clip, times)
     w = scene.world(s, p)
+    idx = np.array([s.by_name[n] for n in names])
     size = desc["size"]
-    worst = {"position": 0.0, "world_position": 0.0, "rotation": 0.0, "world_matrix": 0.0, "other": 0.0}
-    for k, objs in enumerate(drawn):
+    # undriven glTF nodes keep the file's rest pose (three.js decomposes it; the world matrix is compared)
+    local = np.array([bool(s.objects[i].channels) or desc["source"] != "gltf" for i in idx])
+    pos, quat, scl = drawn[..., 0:3], drawn[..., 3:7], drawn[..., 7:10]
+    wm = drawn[..., 10:26].reshape(len(times), len(names), 4, 4).transpose(0, 1, 3, 2)
+    ref_t = p.translation[idx].transpose(1, 0, 2)
+    ref_q = p.rotation[idx].transpose(1, 0, 2)
+    ref_s = p.scale[idx].transpose(1, 0, 2)
+    ref_w = w[idx].transpose(1, 0, 2, 3)
+    ang = rotation_angle(quat.reshape(-1, 4), ref_q.reshape(-1, 4)).reshape(len(times), len(names))
+    worst = {
+        "position": float(np.abs(pos - ref_t)[:, local].max() / size),
+        "world_position": float(np.abs(wm[..., :3, 3] - ref_w[..., :3, 3]).max() / size),
+        "rotation": float(ang[:, local].max()),
+        "world_matrix": float(np.abs(wm[..., :3, :3] - ref_w[..., :3, :3]).max()),
+        "other": float(np.abs(scl - ref_s)[:, local].max()),
+    }
+    lights = ~np.isnan(drawn[0, :, 26])
+    if lights.any():
+        ref_i = p.intensity[idx].T[:, lights]
+        ref_c = p.color[idx].transpose(1, 0, 2)[:, lights]
+        worst["other"] = max(worst["other"], float(np.abs(drawn[:, lights, 26] - ref_i).max()),
+                             float(np.abs(drawn[:, lights, 27:30] - ref_c).max()))
+    cams = ~np.isnan(drawn[0, :, 30])
+    if cams.any():
+        ref_f = p.focal_length[idx].T[:, cams]
+        worst["other"] = max(worst["other"], float((np.abs(drawn[:, cams, 30] - ref_f) / ref_f).max()))
+    for k, objs in enumerate(weights or []):  # morph weights, read from the meshes
         for o in objs:
-            i = s.by_name[o["name"]]
-            ob = s.objects[i]
-            js_w = np.array(o["world"]).reshape(4, 4).T
-            if ob.channels or desc["source"] != "gltf":  # undriven glTF nodes keep the file's rest pose
-                worst["position"] = max(worst["position"], np.abs(np.array(o["position"]) - p.translation[i, k]).max() / size)
-                worst["rotation"] = max(worst["rotation"], float(rotation_angle(np.array(o["quaternion"]), p.rotation[i, k])))
-                worst["other"] = max(worst["other"], np.abs(np.array(o["scale"]) - p.scale[i, k]).max())
-            worst["world_position"] = max(worst["world_position"], np.abs(js_w[:3, 3] - w[i, k, :3, 3]).max() / size)
-            worst["world_matrix"] = max(worst["world_matrix"], np.abs(js_w[:3, :3] - w[i, k, :3, :3]).max())
-            if o["light"]:
-                worst["other"] = max(worst["other"], abs(o["light"]["intensity"] - p.intensity[i, k]),
-                                     np.abs(np.array(o["light"]["color"]) - p.color[i, k]).max())
-            if o["focal"] is not None:
-                worst["other"] = max(worst["other"], abs(o["focal"] - p.focal_length[i, k]) / p.focal_length[i, k])
-            if o["weights"]:
-                for mw in o["weights"]:
-                    if mw is not None:
-                        worst["other"] = max(worst["other"], np.abs(np.array(mw) - p.weights[ob.name][:, k]).max())
+            if o["name"] not in p.weights:
+                continue
+            for mw in o["weights"] or []:
+                if mw is not None:
+                    worst["other"] = max(worst["other"], float(np.abs(np.array(mw) - p.weights[o["name"]][:, k]).max()))
     return worst
 
 
@@ -132,14 +170,17 @@ def test_the_view_draws_clip_sample_at_the_playhead(opened: Any, tmp_path: Path,
     for f in frames:
         before = ed.js("() => window.__mcPreview.drawn().count")
         ed.js("(f) => window.mcEditor.app.setPlayhead(f)", f)
-        ed.wait("([n, t]) => { const d = window.__mcPreview.drawn(); return d.count > n && d.t === t }", [before, f / per])
+        ed.wait("([n, t]) => { const d = window.__mcPreview.drawn(); return d.count > n && d.t === t }",
+                [before, f / per])
         drawn.append(ed.js("() => window.__mcPreview.snapshot()"))
         times.append(f / per)
-    worst = _compare(ed, clip, desc, np.array(times), drawn)
+    names = [o["name"] for o in drawn[0]]
+    worst = _compare(clip, desc, names, np.array(times), np.stack([_snapshot_array(d) for d in drawn]), drawn)
     # and densely: every break, 8 points per interval, both sides of each, into the extrapolation
     t = _times(clip, name)
-    dense = ed.js("(t) => window.__mcPreview.poseAt(t)", [float(x) for x in t])
-    for k, v in _compare(ed, clip, desc, t, dense).items():
+    raw = base64.b64decode(ed.js("(t) => window.__mcPreview.poseAt(t, true)", [float(x) for x in t]))
+    dense = np.frombuffer(raw, dtype="<f8").reshape(len(t), len(names), 31)
+    for k, v in _compare(clip, desc, names, t, dense).items():
         worst[k] = max(worst[k], v)
     WORST[name] = worst
     print(f"\n{name}: {len(t) + len(times)} times, worst " + ", ".join(f"{k} {v:.2e}" for k, v in worst.items()))
@@ -160,7 +201,8 @@ def test_dragging_a_motion_path_point_keys_exactly_that_frame(opened: Any, tmp_p
     ed.wait("() => window.__mcPreview.selected() === 'ball'")
     sel = ed.js("() => window.mcEditor.selection()")
     clip = fmt.load(path)
-    assert {n: len(v) for n, v in sel.items()} == {n: len(clip.channels[n].keys) for n in ("ball.tx", "ball.ty", "ball.sy")}
+    want = {n: len(clip.channels[n].keys) for n in ("ball.tx", "ball.ty", "ball.sy")}
+    assert {n: len(v) for n, v in sel.items()} == want
     ed.js("() => window.mcEditor.app.setPlayhead(0)")
     ed.wait("() => window.__mcPreview.path().frames.length > 0")
     p = ed.js("() => window.__mcPreview.path()")
@@ -238,8 +280,9 @@ def test_selecting_in_the_view_and_the_toggle(opened: Any, tmp_path: Path) -> No
     # the toggle hides the view (remembered), and shows it again
     ed.page.click("#tg-preview")
     assert not ed.js("() => window.__mcPreview.visible")
-    ed.open()
-    ed.wait("() => !!(window.__mcPreview && window.__mcPreview.ready)")
+    ed.page.reload()
+    ed.wait("() => !!(window.mcEditor && window.mcEditor.ready && window.__mcPreview && window.__mcPreview.ready)")
+    ed.idle()
     assert not ed.js("() => window.__mcPreview.visible")
     ed.page.click("#tg-preview")
     assert ed.js("() => window.__mcPreview.visible")

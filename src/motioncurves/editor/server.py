@@ -881,7 +881,8 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
     """Run the editor on ``file`` until interrupted (``motioncurves edit``). Prints the URL first.
 
     Ctrl+C and SIGTERM both stop it cleanly; either way it says where unsaved changes are kept
-    (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number. ``scene``: a glTF file shown in the 3-D preview.
+    (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number.
+    ``scene``: a glTF file shown in the 3-D preview.
     """
     import uvicorn
 

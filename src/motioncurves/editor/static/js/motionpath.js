@@ -54,12 +54,13 @@ export class MotionPath {
     return null;
   }
 
+  // the frames playback loops over (the preview range, or the clip's keys), as Blender's "scene range"
   frameRange() {
-    const r = this.app.keyRange();
+    const r = this.app.timeline.range();
     if (!r) return null;
     let f0 = Math.floor(r[0] + 1e-9), f1 = Math.ceil(r[1] - 1e-9);
     if (f1 - f0 > MAX_FRAMES) {
-      const c = Math.round(this.app.playhead);
+      const c = Math.round(this.app.timeline.frame);
       f0 = Math.max(f0, c - MAX_FRAMES / 2); f1 = Math.min(f1, f0 + MAX_FRAMES);
     }
     return [f0, f1];
@@ -111,7 +112,7 @@ export class MotionPath {
   update() {
     const e = this.entry();
     if (!e) { if (this.group.children.length) this.clear(); this.valid = false; this.entryShown = null; return; }
-    const ph = this.app.playhead;
+    const ph = this.app.timeline.frame;
     if (this.valid && this.entryShown === e && ph === this.drawnPlayhead && !this.dragging) return;
     if (!this.valid || this.entryShown !== e) { this.compute(e); this.valid = true; this.entryShown = e; }
     this.drawnPlayhead = ph;
@@ -245,7 +246,7 @@ export class MotionPath {
     if (g.inflight) { g.pending = true; return; }
     g.inflight = true; g.pending = false;
     const edit = g.edit;
-    this.app.wire.request("preview", { edit }).then((msg) => {
+    this.app.wire.request("preview", { edit, base: this.app.version, client: this.app.tabId }).then((msg) => {
       g.inflight = false;
       if (this.dragging !== g) return;
       const h = msg.header;

@@ -62,6 +62,9 @@ export class Preview {
     this.buildDom();
     this.initThree();
     this.path = new MotionPath(this);
+    // time and channel changes from the timeline (timeline.js); the document and the selection from the app
+    this.timeline = app.timeline;
+    this.timeline.subscribe((ev) => { if (ev === "playhead" || ev === "clip" || ev === "range") this.onTime(ev); });
     app.on((what) => this.onEvent(what));
     if (app.ready) this.refresh();
   }
@@ -200,7 +203,11 @@ export class Preview {
       this.syncSelection();
       this.dirty = true;
     } else if (what === "selection") this.syncSelection();
-    else if (what === "frame" || what === "playhead") this.sync();
+  }
+
+  onTime(ev) {
+    if (ev === "range") this.path.invalidate();
+    this.sync();
   }
 
   channelSignature() {
@@ -506,7 +513,7 @@ export class Preview {
   // Called after each graph frame: redraw when the playhead or a driving channel changed.
   sync() {
     if (!this.desc || !this.visible) return;
-    const t = this.app.playhead / this.app.fpu;
+    const t = this.timeline.time;
     const models = [];
     for (const e of this.entries) for (const n of e.drivers) models.push(this.app.channel(n));
     for (const r of this.gaugeRows || []) models.push(this.app.channel(r.g.channel));
@@ -702,13 +709,32 @@ export class Preview {
     }));
   }
 
-  // The same evaluation at other times (the nodes are set, read and put back).
-  poseAt(times) {
-    const out = [];
+  // The same evaluation at other times (the nodes are set, read and put back): per time, per
+  // object (snapshot order) position 3, quaternion 4, scale 3, world matrix 16 (column-major), and
+  // light intensity, colour 3, focal length (NaN where the object has none): 31 numbers.
+  poseAt(times, base64 = false) {
+    const n = this.entries.length, out = new Float64Array(times.length * n * 31);
     const saved = this.lastT;
-    for (const t of times) { this.applyPose(t); out.push(this.snapshot()); }
+    let o = 0;
+    for (const t of times) {
+      this.applyPose(t);
+      for (const e of this.entries) {
+        const nd = e.node;
+        nd.position.toArray(out, o); nd.quaternion.toArray(out, o + 3); nd.scale.toArray(out, o + 7);
+        nd.matrixWorld.toArray(out, o + 10);
+        const lv = e.lightValues;
+        out[o + 26] = lv ? lv.intensity : NaN;
+        for (let k = 0; k < 3; k++) out[o + 27 + k] = lv ? lv.color[k] : NaN;
+        out[o + 30] = e.camera ? e.camera.getFocalLength() : NaN;
+        o += 31;
+      }
+    }
     this.applyPose(saved);
-    return out;
+    if (!base64) return Array.from(out);
+    const bytes = new Uint8Array(out.buffer);
+    let bin = "";
+    for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+    return btoa(bin);
   }
 }
 
@@ -747,7 +773,7 @@ export function mount(app, host, button) {
     get visible() { return pv.visible; },
     description: () => pv.desc,
     snapshot: () => pv.snapshot(),
-    poseAt: (times) => pv.poseAt(times),
+    poseAt: (times, base64) => pv.poseAt(times, base64),
     drawn: () => ({ count: pv.drawnCount, t: pv.drawnT }),
     show: (on) => pv.setVisible(on, true),
     select: (name) => pv.selectEntry(pv.byName.get(name)),
