@@ -49,9 +49,10 @@ def browser() -> Iterator[Any]:
 
 class Editor:
     """One served file and one page on it (``same_server``: another page, a second tab, on the
-    server of that Editor)."""
+    server of that Editor; ``preview``: with the 3-D preview, else the page opens without it)."""
 
-    def __init__(self, browser: Any, path: Path, dpr: float = 1.0, same_server: Editor | None = None) -> None:
+    def __init__(self, browser: Any, path: Path, dpr: float = 1.0, same_server: Editor | None = None,
+                 preview: bool = False) -> None:
         from motioncurves.editor.server import ServerThread, bind, create_app, url_for
 
         self.path = path
@@ -63,7 +64,8 @@ class Editor:
             self.server = ServerThread(create_app(path, self.token, port=self.port), sock).start()
         else:
             self.port, self.server = same_server.port, same_server.server
-        self.url = url_for(self.port, self.token)
+        # the graph's tests open the page without the 3-D preview (test_editor_preview.py has it)
+        self.url = url_for(self.port, self.token) + ("" if preview else "&preview=0")
         self.page = browser.new_page(viewport=VIEWPORT, device_scale_factor=dpr)
         self.errors: list[str] = []
         self.page.on("pageerror", lambda e: self.errors.append(str(e)))

@@ -117,7 +117,13 @@ def test_the_token_never_reaches_another_port(browser: Any, clip_file: Path) -> 
     try:
         page = ctx.new_page()
         sent: list[tuple[str, dict[str, str]]] = []
-        page.on("request", lambda r: sent.append((r.url, r.all_headers())))
+        def record(r: Any) -> None:
+            try:
+                sent.append((r.url, r.all_headers()))
+            except Exception:  # noqa: BLE001 - a request of a page being reloaded
+                sent.append((r.url, dict(r.headers)))
+
+        page.on("request", record)
         page.goto(srv.url)
         _wait(page, "() => !!(window.mcEditor && window.mcEditor.ready)")
         assert TOKEN not in page.url, "the token is removed from the address bar"
@@ -129,8 +135,8 @@ def test_the_token_never_reaches_another_port(browser: Any, clip_file: Path) -> 
         carrying = [(u, h) for u, h in sent if TOKEN in u or any(TOKEN in v for v in h.values())]
         assert carrying, "the page presents its token (document, WebSocket)"
         assert all(u.startswith(srv.origin + "/") for u, _ in carrying), carrying
-        assert {u.split("?")[0].split("#")[0].removeprefix(srv.origin) for u, _ in carrying} <= {"/", "/document",
-                                                                                                   "/ws"}
+        assert {u.split("?")[0].split("#")[0].removeprefix(srv.origin) for u, _ in carrying} <= {
+            "/", "/document", "/ws", "/scene.json"}  # (the 3-D preview's scene description)
         # another server on 127.0.0.1, visited in the same browser (same tab, then a new one)
         page.goto(f"http://127.0.0.1:{oport}/page?from=editor")
         found = _wait(page, "() => window.found")

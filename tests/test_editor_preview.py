@@ -50,7 +50,7 @@ def opened(browser: Any) -> Any:
     eds: list[Editor] = []
 
     def open_(path: Path) -> Editor:
-        ed = PreviewEditor(browser, path)
+        ed = PreviewEditor(browser, path, preview=True)
         eds.append(ed)
         return ed
 

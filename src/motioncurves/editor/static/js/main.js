@@ -7,6 +7,8 @@ import { UI } from "./ui.js";
 import { DopeSheet } from "./dopesheet.js";
 import { takeToken } from "./wire.js";
 
+// "#token=...&preview=0" (or 1) opens this page with the 3-D preview hidden (shown), whatever was chosen before
+const previewParam = new URLSearchParams(location.hash.slice(1)).get("preview");
 const token = takeToken();
 
 const app = new App(document.getElementById("canvas"), token);
@@ -69,7 +71,8 @@ window.mcEditor = {
 };
 
 // The 3-D preview (js/preview.js, three.js): loaded beside the editor, out of the way of its first frame.
-import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview")))
+import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview"),
+  { visible: previewParam === null ? null : previewParam !== "0" }))
   .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
 
 function toPage([x, y]) {

@@ -38,8 +38,9 @@ function niceStep(x) {
 }
 
 export class Preview {
-  constructor(app, host, toggleButton) {
+  constructor(app, host, toggleButton, options = {}) {
     this.app = app;
+    this.forced = options.visible ?? null;  // from the URL (#...&preview=0): this load only
     this.host = host;
     this.button = toggleButton;
     this.desc = null;
@@ -228,7 +229,7 @@ export class Preview {
     this.desc = desc;
     const hasObjects = desc.objects.length > 0;
     if (first) this.loadFileChoice();
-    this.setVisible(this.userChoice ?? hasObjects);
+    this.setVisible(first && this.forced !== null ? this.forced : (this.userChoice ?? hasObjects));
     await this.build(desc, first);
   }
 
@@ -487,7 +488,7 @@ export class Preview {
         const k = Math.min(Math.max(inten, 0), 1);
         e.bulb.material.color.setRGB(0.13 + (rgb[0] - 0.13) * k, 0.13 + (rgb[1] - 0.13) * k, 0.13 + (rgb[2] - 0.13) * k, THREE.SRGBColorSpace);
         e.glow.material.color.setRGB(rgb[0], rgb[1], rgb[2], THREE.SRGBColorSpace);
-        e.glow.material.opacity = 0.28 * k;
+        e.glow.material.opacity = 0.9 * k;
       }
       if (e.camera) {
         const f = this.value(d.camera.focal_length, t) ?? d.camera.rest_focal_length;
@@ -764,8 +765,8 @@ function shortUnit(u) {
 function formatFrame(f) { return Number.isInteger(f) ? String(f) : f.toFixed(2); }
 
 // Start the preview in the page; window.__mcPreview is what the browser tests read.
-export function mount(app, host, button) {
-  const pv = new Preview(app, host, button);
+export function mount(app, host, button, options = {}) {
+  const pv = new Preview(app, host, button, options);
   addHelp();
   window.__mcPreview = {
     pv,

@@ -97,10 +97,12 @@ function lamp(u) {
   bulb.userData.bulb = true;
   g.add(bulb);
   bulb.userData.noOutline = true;
-  const glow = new THREE.Mesh(new THREE.SphereGeometry(u * 0.26, 32, 20),
-    new THREE.MeshBasicMaterial({ color: 0xffffff, transparent: true, opacity: 0, depthWrite: false }));
+  const glow = new THREE.Sprite(new THREE.SpriteMaterial({ map: glowTexture(), color: 0xffffff, transparent: true,
+    opacity: 0, depthWrite: false, blending: THREE.AdditiveBlending }));
+  glow.scale.setScalar(u * 1.1);
   glow.position.y = u * 0.8;
   glow.userData.noOutline = true;
+  glow.raycast = () => {};
   g.add(glow);
   g.userData.bulb = bulb;
   g.userData.glow = glow;
@@ -225,6 +227,24 @@ export function outline(group, pad) {
     out.push(m);
   });
   return out;
+}
+
+// A soft radial glow (a light's halo).
+let GLOW = null;
+function glowTexture() {
+  if (GLOW) return GLOW;
+  const c = document.createElement("canvas");
+  c.width = c.height = 128;
+  const g = c.getContext("2d");
+  const grad = g.createRadialGradient(64, 64, 0, 64, 64, 64);
+  grad.addColorStop(0, "rgba(255,255,255,1)");
+  grad.addColorStop(0.25, "rgba(255,255,255,0.55)");
+  grad.addColorStop(1, "rgba(255,255,255,0)");
+  g.fillStyle = grad;
+  g.fillRect(0, 0, 128, 128);
+  GLOW = new THREE.CanvasTexture(c);
+  GLOW.colorSpace = THREE.SRGBColorSpace;
+  return GLOW;
 }
 
 // A round sprite for points (frame ticks, keys) drawn at a fixed size in pixels.
