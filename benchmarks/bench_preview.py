@@ -57,8 +57,10 @@ def measure(browser: Any, url: str, dpr: float, seconds: float, preview: bool) -
     page.evaluate("() => { window.__d0 = window.__mcPreview.drawn().count; window.mcEditor.timeline.play(1); }")
     t0 = time.perf_counter()
     time.sleep(seconds)
-    r = page.evaluate("""() => { const tl = window.mcEditor.timeline; const out = { shown: tl.shown, dropped: tl.dropped,
-        rate: tl.displayRate(), renders: window.__mcPreview.drawn().count - window.__d0 }; tl.stop(); return out; }""")
+    r = page.evaluate("""() => { const tl = window.mcEditor.timeline;
+        const out = { shown: tl.shown, dropped: tl.dropped, rate: tl.displayRate(),
+                      renders: window.__mcPreview.drawn().count - window.__d0 };
+        tl.stop(); return out; }""")
     elapsed = time.perf_counter() - t0
     page.close()
     return {"preview": preview, "frames_per_s": r["shown"] / elapsed, "display_rate_last_s": r["rate"],
