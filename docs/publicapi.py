@@ -25,6 +25,7 @@ APPLICATION = (
     "motioncurves.editor.connections",
     "motioncurves.editor.geometry",
     "motioncurves.editor.ops",
+    "motioncurves.editor.scenefile",
     "motioncurves.editor.server",
     "motioncurves.editor.session",
     "motioncurves.io.cli",

@@ -90,7 +90,44 @@ _BOUNCE_K = 7.5625
 
 
 def direction_code(family: str, easing: str) -> int:
-    """Direction id (0 in, 1 out, 2 in_out) of ``easing`` for ``family``; ``auto`` as Blender."""
+    """The engine's direction id of an easing for a family, ``auto`` resolved as Blender does.
+
+    Parameters
+    ----------
+    family : str
+        An easing family (:data:`FAMILIES`).
+    easing : {"auto", "in", "out", "in_out"}
+        The key's easing.
+
+    Returns
+    -------
+    int
+        0 (in), 1 (out) or 2 (in_out).
+
+    Raises
+    ------
+    ValueError
+        For an unknown family or easing.
+
+    Notes
+    -----
+    ``auto`` is Blender's default direction per family (:data:`AUTO_OUT_FAMILIES`): ``out`` for
+    ``back``, ``bounce`` and ``elastic`` (an overshoot settles, a ball lands, a spring comes to
+    rest at the end of the segment), ``in`` for every other family.
+
+    References
+    ----------
+    .. [1] R. Penner, *Robert Penner's Programming Macromedia Flash MX*, McGraw-Hill, 2002,
+       chapter 7, "Motion, Tweening, and Easing".
+    .. [2] Blender source, ``source/blender/blenlib/intern/easing.cc`` (the variants Blender
+       evaluates: expo rescaled, elastic's blended amplitude), https://projects.blender.org/blender/blender
+
+    Examples
+    --------
+    >>> from motioncurves.easing import direction_code
+    >>> direction_code("bounce", "auto"), direction_code("quad", "auto"), direction_code("back", "in_out")
+    (1, 0, 2)
+    """
     if family not in FAMILIES:
         raise ValueError(f"unknown easing family {family!r}; expected one of {', '.join(FAMILIES)}")
     if easing == "auto":
@@ -244,15 +281,70 @@ def evaluate(
     *,
     exact_ends: bool = True,
 ) -> np.ndarray:
-    """Easing values (or the ``derivative``-th time derivative, 0..3) for arrays of samples.
+    r"""Easing values, or their time derivatives, for arrays of samples.
 
-    All arguments broadcast to one shape. ``family`` holds ids in :data:`FAMILIES` order,
-    ``direction`` ids 0 in, 1 out, 2 in_out (``auto`` resolved with :func:`direction_code`);
-    ``time`` is the time since the segment start, ``begin``/``change`` the start value and value
-    change, ``back`` the overshoot of ``back``, ``amplitude``/``period`` those of ``elastic``
-    (``period`` in the unit of ``time``; 0 means Blender's default, 0.3 of the duration).
-    ``exact_ends=False`` gives the formula itself at ``time == 0`` and ``time == duration`` (the
-    one-sided limits there; they miss ``begin`` and ``begin + change`` for ``elastic``).
+    Parameters
+    ----------
+    family : array_like of int
+        Family ids in :data:`FAMILIES` order.
+    direction : array_like of int
+        Direction ids: 0 in, 1 out, 2 in_out (``auto`` resolved with :func:`direction_code`).
+    time : array_like
+        Time since the segment start.
+    duration : array_like
+        The segment's length, > 0.
+    begin, change : array_like
+        The start value and the value change over the segment.
+    back : array_like
+        The overshoot :math:`s` of ``back``.
+    amplitude, period : array_like
+        ``elastic``'s amplitude and period (``period`` in the unit of ``time``; 0 is Blender's
+        default, 0.3 of the duration).
+    derivative : int, default 0
+        0 to 3: the value or its first, second or third derivative with respect to ``time``.
+    exact_ends : bool, default True
+        Give exactly ``begin`` at ``time == 0`` and ``begin + change`` at ``time == duration``;
+        ``False`` gives the formula's one-sided limits there (``elastic`` misses both ends by
+        :math:`2^{-10}` of its amplitude).
+
+    Returns
+    -------
+    numpy.ndarray
+        One value per sample, the broadcast shape of the arguments.
+
+    Raises
+    ------
+    ValueError
+        For a ``derivative`` outside 0..3.
+
+    Notes
+    -----
+    With :math:`u = t / T`, every family but ``elastic`` is :math:`b + c\,g(u)` with :math:`k`-th
+    derivative :math:`c\,g^{(k)}(u) / T^k`; ``out`` is :math:`1 - g_{in}(1-u)` and ``in_out`` is
+    :math:`g_{in}(2u)/2` then :math:`1 - g_{in}(2 - 2u)/2`. The ``in`` curves: sine
+    :math:`1 - \cos(\pi u / 2)`, quad to quint :math:`u^2 \dots u^5`, expo
+    :math:`(2^{10(u-1)} - 2^{-10})/(1 - 2^{-10})` (Blender's variant, exact at both ends), circ
+    :math:`1 - \sqrt{1 - u^2}`, back :math:`u^2((s+1)u - s)`, bounce Penner's parabolas. See the
+    module docstring for ``elastic``. The work is one numpy pass per family and direction
+    present, never a loop per sample. The result is :math:`C^\infty` inside a segment except at
+    bounce's bounces (:math:`C^0`); circ's slope is infinite at one end.
+
+    References
+    ----------
+    .. [1] R. Penner, *Robert Penner's Programming Macromedia Flash MX*, McGraw-Hill, 2002,
+       chapter 7, "Motion, Tweening, and Easing".
+    .. [2] Blender source, ``source/blender/blenlib/intern/easing.cc`` (the variants Blender
+       evaluates: expo rescaled, elastic's blended amplitude), https://projects.blender.org/blender/blender
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves import easing
+    >>> quad = easing.FAMILIES.index("quad")
+    >>> easing.evaluate(quad, 0, np.array([0.0, 5.0, 10.0]), 10.0, 0.0, 1.0, 1.70158, 0.8, 0.0)
+    array([0.  , 0.25, 1.  ])
+    >>> easing.evaluate(quad, 0, 5.0, 10.0, 0.0, 1.0, 1.70158, 0.8, 0.0, derivative=1)
+    array(0.1)
     """
     d = int(derivative)
     if d != derivative or not 0 <= d <= 3:

@@ -29,7 +29,43 @@ FIELDS = ("proto_start", "proto_end", "num_pre_loops", "num_post_loops", "value_
 
 @dataclass(frozen=True, slots=True)
 class InnerLoop:
-    """A repeated prototype interval of a keyed channel (see the module docstring)."""
+    r"""A repeated prototype interval of a keyed channel (OpenUSD's inner loop).
+
+    Parameters
+    ----------
+    proto_start, proto_end : float
+        The prototype interval :math:`[s, e)`, :math:`s < e`; the channel must have a key at
+        :math:`s`.
+    num_pre_loops, num_post_loops : int, default 0
+        Whole copies laid before and after the prototype (>= 0).
+    value_offset : float, default 0.0
+        The value shift of each copy over the previous.
+
+    Raises
+    ------
+    FormatError
+        For a prototype that does not start before it ends, negative counts, or non-finite
+        numbers (field named as in the file format).
+
+    Notes
+    -----
+    Copy :math:`r` (:math:`-a \le r \le b`) is the prototype's keys shifted by
+    :math:`(rP, r\,o)`, :math:`P = e - s`. The looped interval is :math:`[s - aP,\ e + bP]`: keys
+    set inside it other than the prototype's are hidden; a last copy of the start key, shifted by
+    :math:`(b+1)o`, closes it. Evaluated exactly by writing the loop out as keys before handles are
+    resolved (:func:`expand_inner_loop`), so automatic handles see the copies as Ts does.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Inner Loops" and ``TsSpline::GetKnotsWithInnerLoopsBaked``,
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> from motioncurves.loops import InnerLoop
+    >>> InnerLoop(0.0, 10.0, num_post_loops=2, value_offset=1.0).num_post_loops
+    2
+    """
 
     proto_start: float
     proto_end: float
@@ -70,7 +106,46 @@ class InnerLoop:
 
 
 def expand_inner_loop(keys: Sequence[Key], loop: InnerLoop | Mapping[str, Any]) -> list[Key]:
-    """The inner loop written out as explicit keys (the exact equivalent; see the module docstring)."""
+    r"""The inner loop written out as explicit keys, the exact equivalent.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The channel's authored keys, sorted by time.
+    loop : InnerLoop or mapping
+        The loop (a mapping with the file format's field names is accepted).
+
+    Returns
+    -------
+    list of Key
+        The keys outside the looped interval, the prototype's keys copied into every repetition,
+        and the closing copy of the start key.
+
+    Raises
+    ------
+    FormatError
+        When no key sits at ``proto_start``, or a field of ``loop`` is invalid.
+
+    Notes
+    -----
+    See :class:`InnerLoop` for the layout: copy :math:`r` shifts the prototype by
+    :math:`(rP, r\,o)`. Handles and tangent modes are copied with their keys; automatic handles
+    are resolved afterwards, on the written-out keys.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Inner Loops" and ``TsSpline::GetKnotsWithInnerLoopsBaked``,
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.loops import InnerLoop, expand_inner_loop
+    >>> keys = [mc.Key(0, 0.0), mc.Key(5, 1.0)]
+    >>> out = expand_inner_loop(keys, InnerLoop(0.0, 5.0, num_post_loops=1, value_offset=1.0))
+    >>> [(k.t, k.v) for k in out]
+    [(0.0, 0.0), (5.0, 1.0), (10.0, 2.0)]
+    """
     lp = InnerLoop.of(loop)
     ps, pe, period = lp.proto_start, lp.proto_end, lp.period
     proto = [k for k in keys if ps <= k.t < pe]
