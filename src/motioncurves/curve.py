@@ -62,11 +62,35 @@ REGRESSION_PAD = 1e-5
 
 
 def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
-    """Repaired time extents (a', b') of the two handles of a weighted segment normalised to [0, 1].
+    r"""Repaired time extents of the two handles of a weighted segment, so that time never runs back.
 
-    ``a`` is the out handle's time extent and ``b`` the in handle's, as fractions of the
-    segment. x(u) is monotone iff a + b <= 1 or (1 - a - b)^2 <= a b (the "ellipse" of USD's
-    analysis; its widest point is a = 4/3 with b = 1/3).
+    Parameters
+    ----------
+    a : float
+        The out handle's time extent (of the key starting the segment), as a fraction of the
+        segment's length, >= 0.
+    b : float
+        The in handle's time extent (of the key ending the segment), as a fraction, >= 0.
+    rule : {"contain", "keep_ratio", "keep_start"}
+        The channel's ``anti_regression`` rule.
+
+    Returns
+    -------
+    a, b : float
+        The repaired extents (unchanged where the rule leaves the pair alone).
+
+    Raises
+    ------
+    ValueError
+        For an unknown rule.
+
+    Notes
+    -----
+    On the segment normalised to :math:`[0, 1]` the time of the Bézier is
+    :math:`x(u) = 3a\,u(1-u)^2 + 3(1-b)\,u^2(1-u) + u^3`, monotone iff :math:`a + b \le 1` or
+    :math:`(1 - a - b)^2 \le a b` (the "ellipse" of USD's analysis; its widest point is
+    :math:`a = 4/3` with :math:`b = 1/3`). A regressive pair would make the curve dual valued in
+    time; each rule chooses a monotone pair:
 
     * ``contain`` (Blender, and Ts's Contain): each handle whose extent exceeds the segment is
       scaled back along its direction to the segment's length, on its own (then x is always
@@ -80,13 +104,71 @@ def anti_regression(a: float, b: float, rule: str) -> tuple[float, float]:
       capped at the ellipse's widest 4/3, and the end handle is moved to the nearest monotone
       extent for it, [b-, b+] with b± = ((2 - a) ± sqrt(a (4 - 3 a))) / 2, then pulled
       ``REGRESSION_PAD`` inside, as Ts does.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Regressive Splines" (the monotonicity ellipse and the ``Contain``,
+       ``KeepRatio`` and ``KeepStart`` anti-regression modes),
+       https://openusd.org/release/api/ts_page_front.html
+    .. [2] Blender source, ``BKE_fcurve_correct_bezpart`` in
+       ``source/blender/blenkernel/intern/fcurve.cc`` (handles contained in their segment),
+       https://projects.blender.org/blender/blender
+
+    Examples
+    --------
+    >>> from motioncurves.curve import anti_regression
+    >>> anti_regression(1.2, 0.9, "contain")
+    (1.0, 0.9)
+    >>> a, b = anti_regression(1.2, 0.9, "keep_ratio")  # both scaled by one factor, then padded
+    >>> round(a / b, 3) == round(1.2 / 0.9, 3), round(b, 4)
+    (True, 0.8484)
+    >>> anti_regression(0.3, 0.3, "keep_start")  # not regressive: left alone
+    (0.3, 0.3)
     """
     a2, b2 = anti_regression_arrays(np.array([a], dtype=float), np.array([b], dtype=float), rule)
     return float(a2[0]), float(b2[0])
 
 
 def anti_regression_arrays(a: np.ndarray, b: np.ndarray, rule: str) -> tuple[np.ndarray, np.ndarray]:
-    """:func:`anti_regression` for arrays of segments at once."""
+    """:func:`anti_regression` for arrays of segments at once, vectorised.
+
+    Parameters
+    ----------
+    a, b : numpy.ndarray
+        The out and in handles' time extents, as fractions of their segments, one per segment.
+    rule : {"contain", "keep_ratio", "keep_start"}
+        The anti-regression rule.
+
+    Returns
+    -------
+    a, b : numpy.ndarray
+        The repaired extents, new arrays of the same shape (the inputs are not modified).
+
+    Raises
+    ------
+    ValueError
+        For an unknown rule.
+
+    Notes
+    -----
+    The same maths as :func:`anti_regression`, computed with numpy over every segment at once
+    (the compiler calls it once per channel, never a Python loop per segment).
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Regressive Splines" (the monotonicity ellipse and the ``Contain``,
+       ``KeepRatio`` and ``KeepStart`` anti-regression modes),
+       https://openusd.org/release/api/ts_page_front.html
+    .. [2] Blender source, ``BKE_fcurve_correct_bezpart`` in
+       ``source/blender/blenkernel/intern/fcurve.cc`` (handles contained in their segment),
+       https://projects.blender.org/blender/blender
+
+    Examples
+    --------
+    >>> from motioncurves.curve import anti_regression_arrays
+    >>> anti_regression_arrays(np.array([0.3, 1.2]), np.array([0.3, 0.9]), "contain")
+    (array([0.3, 1. ]), array([0.3, 0.9]))
+    """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)
     if rule == "contain":
@@ -135,11 +217,102 @@ def anti_regression_arrays(a: np.ndarray, b: np.ndarray, rule: str) -> tuple[np.
 
 @dataclass(frozen=True, eq=False, init=False)
 class Curve:
-    """A scalar motion curve: keys plus channel settings (see the module docstring).
+    r"""A scalar motion curve: keys plus channel settings, an immutable value.
 
-    ``pre``/``post`` take an :class:`~motioncurves.extrapolation.Extrapolation` or a mode name.
-    ``frames_per_unit`` converts easing periods (given in frames, as Blender does) into the
-    curve's time unit: 1 for frame time, the fps for second time.
+    Parameters
+    ----------
+    keys : sequence of Key
+        At least one key, strictly increasing in time.
+    weighted : bool, default True
+        Whether handles have free lengths (a parametric cubic Bézier per ``bezier`` segment) or
+        only slopes (a cubic Hermite polynomial in time).
+    auto_smoothing : {"continuous_acceleration", "none"}, default "continuous_acceleration"
+        How ``auto``/``auto_clamped`` handles are solved (:mod:`motioncurves.tangents`): Blender's
+        global solve for a continuous second derivative, or its local three-point rule.
+    anti_regression : {"contain", "keep_ratio", "keep_start"}, default "contain"
+        How weighted handles that would make time run backwards are shortened
+        (:func:`anti_regression`).
+    pre, post : Extrapolation or str, default "constant"
+        Extrapolation before the first and after the last key
+        (:class:`~motioncurves.extrapolation.Extrapolation` or a mode name: ``constant``,
+        ``linear``, ``cycle``, ``cycle_offset``, ``oscillate``).
+    unit : str, optional
+        The value's unit (``"deg"``, ``"rad"``, ``"m"`` ...), kept and written, not interpreted.
+    rotation_order : str, optional
+        The Euler order of a rotation channel (``"XYZ"`` ...).
+    frames_per_unit : float, default 1.0
+        Converts easing periods (given in frames, as Blender does) into the curve's time unit:
+        1 for frame time, the fps for time in seconds.
+    meta : mapping, optional
+        Free metadata, carried through reading and writing.
+    inner_loop : InnerLoop or mapping, optional
+        A repeated prototype interval of keys (:class:`~motioncurves.loops.InnerLoop`).
+
+    Raises
+    ------
+    FormatError
+        For no keys, keys out of order or with non-finite numbers, unknown interpolations,
+        easings or tangent modes, a ``free``/``aligned`` tangent without its handle, a handle
+        pointing the wrong way, or an unknown ``auto_smoothing``/``anti_regression`` (the
+        message names the key index and field).
+
+    Notes
+    -----
+    The curve compiles itself once into :attr:`piecewise`, the engine's segments. Between keys
+    :math:`(t_0, v_0)` and :math:`(t_1, v_1)` with out handle :math:`(\Delta t_0, \Delta v_0)`
+    and in handle :math:`(\Delta t_1, \Delta v_1)`, a ``bezier`` segment is, when weighted, the
+    parametric cubic Bézier with control points :math:`P_0 = (t_0, v_0)`,
+    :math:`P_1 = P_0 + (\Delta t_0, \Delta v_0)`, :math:`P_2 = P_3 + (\Delta t_1, \Delta v_1)`,
+    :math:`P_3 = (t_1, v_1)`,
+
+    .. math:: P(u) = \sum_{i=0}^{3} \binom{3}{i} u^i (1-u)^{3-i} P_i, \quad u \in [0, 1],
+
+    evaluated at time :math:`t` by solving :math:`x(u) = t` (x is kept monotone by the
+    anti-regression rule); where both handles are a third of the segment, :math:`x(u)` is linear
+    and the segment is compiled as the polynomial in :math:`t`, which agrees exactly. Unweighted,
+    it is the cubic Hermite polynomial with end slopes :math:`m_i = \Delta v_i / \Delta t_i`,
+
+    .. math:: v(t) = h_{00}(s) v_0 + h_{10}(s) h m_0 + h_{01}(s) v_1 + h_{11}(s) h m_1,
+              \quad s = (t - t_0)/h,\ h = t_1 - t_0,
+
+    with :math:`h_{00} = 2s^3 - 3s^2 + 1`, :math:`h_{10} = s^3 - 2s^2 + s`,
+    :math:`h_{01} = -2s^3 + 3s^2`, :math:`h_{11} = s^3 - s^2` (:mod:`motioncurves.basis`).
+    ``constant`` holds :math:`v_0`, ``step_next`` holds :math:`v_1`, ``linear`` lerps, the easing
+    families are Penner's (:mod:`motioncurves.easing`).
+
+    Continuity: ``constant``/step segments are :math:`C^{-1}` at their keys, ``linear``
+    :math:`C^0`; a ``bezier`` segment is :math:`C^\infty` inside and :math:`C^1` at a key whose
+    handles are collinear with equal slopes (``aligned``, ``auto``, ``auto_clamped``); Blender's
+    ``continuous_acceleration`` auto handles make the joins :math:`C^2` where no clamping acts.
+
+    Weighted curves follow Blender's F-curves (always a parametric Bézier, ``contain``), Maya's
+    weighted animCurves and USD's ``TsSpline`` Bézier knots (whose default anti-regression is
+    ``keep_ratio``); unweighted curves are Maya's non-weighted tangents, which use only the
+    slope (Maya fixes the tangent's length to a third of the interval, which is the same
+    curve). Blender evaluates in float32, motioncurves in float64.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Blender manual, "F-Curves" (interpolation, handle types, extrapolation),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/introduction.html
+    .. [3] OpenUSD, "Ts: Splines", https://openusd.org/release/api/ts_page_front.html
+    .. [4] Autodesk Maya help, "Tangent types" and "Weighted tangents" (animCurve).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)], post="cycle")
+    >>> c
+    Curve(3 keys, t=[0, 20], pre=constant, post=cycle)
+    >>> c(10.0), c(30.0)
+    (1.0, 1.0)
+    >>> c(np.array([0.0, 5.0, 25.0]))
+    array([0. , 0.5, 0.5])
+    >>> mc.Curve([])
+    Traceback (most recent call last):
+    ...
+    motioncurves.errors.FormatError: field keys: a curve needs at least one key
     """
 
     keys: tuple[Key, ...]
@@ -381,7 +554,43 @@ _INIT_SIGNATURE = inspect.signature(Curve.__init__)
 
 
 def end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:
-    """Slopes of linear extrapolation decided by the end keys' interpolation (Blender's rule)."""
+    r"""Slopes of linear extrapolation at both ends, decided by the end keys (Blender's rule).
+
+    Parameters
+    ----------
+    c : Curve
+        The curve.
+    hin, hout : numpy.ndarray
+        Its resolved in and out handles, each of shape (n, 2) (:attr:`Curve.handles`).
+
+    Returns
+    -------
+    pre, post : float
+        The slope (value per time unit) of the line before the first and after the last key.
+
+    Notes
+    -----
+    An extrapolation's own ``slope`` wins. Otherwise, as Blender's ``fcurve_eval_keyframes``
+    extrapolates linearly: an end key that starts a ``constant`` or ``step_next`` segment gives
+    slope 0; a ``linear`` one continues the line through the end key and its neighbour; any other
+    (``bezier``, easings) the slope of its outward handle, :math:`\Delta v / \Delta t` (0 for a
+    handle without time extent). One key alone extrapolates with slope 0 unless given one.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves, Extrapolation",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/introduction.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.curve import end_slopes
+    >>> c = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 5.0)], pre="linear", post="linear")
+    >>> end_slopes(c, *c.handles)
+    (0.5, 0.5)
+    >>> c(20.0)
+    10.0
+    """
     keys = c.keys
     n = len(keys)
 
@@ -504,8 +713,41 @@ INTERP_CODES = {name: i for i, name in enumerate(INTERPS)}
 
 
 def rescale_handle(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:
-    """One handle scaled along its direction from a time extent ``frac`` to ``new_frac`` of a segment
-    of length ``h`` (``sign`` -1 for an in handle, +1 for an out handle)."""
+    """One handle scaled along its direction to a new time extent.
+
+    Parameters
+    ----------
+    handle : numpy.ndarray
+        The handle offset ``(dt, dv)``.
+    frac, new_frac : float
+        Its time extent and the wanted one, as fractions of the segment.
+    h : float
+        The segment's length.
+    sign : {-1.0, 1.0}
+        -1 for an in handle, +1 for an out handle.
+
+    Returns
+    -------
+    numpy.ndarray
+        The new handle, ``handle * new_frac / frac`` (same direction); a handle without time
+        extent grows horizontally to ``(sign new_frac h, 0)``.
+
+    Notes
+    -----
+    Scaling along the handle keeps its slope, so the curve stays :math:`C^1` at a key whose
+    handles were aligned; this is how the anti-regression rules shorten handles, as Blender's
+    ``BKE_fcurve_correct_bezpart`` and Ts do.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Regressive Splines", https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> from motioncurves.curve import rescale_handle
+    >>> rescale_handle(np.array([6.0, 3.0]), 0.6, 0.3, 10.0, 1.0)
+    array([3. , 1.5])
+    """
     return _rescale_rows(np.asarray(handle, dtype=float)[None, :], np.array([frac]), np.array([new_frac]),
                          np.array([h]), sign)[0]
 

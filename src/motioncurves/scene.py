@@ -28,13 +28,13 @@ Three sources, tried in order:
     ==================================================  ==============================================
     property                                            drives
     ==================================================  ==============================================
-    ``tx ty tz``, ``translateX``..., ``location.x``...   translation (metres when the channel's
-    ``translation.x``..., ``position.x``...               ``unit`` is a length, else as written)
-    ``rx ry rz``, ``rotateX``..., ``rotation_euler.x``   Euler rotation; degrees unless the unit is
+    ``tx ty tz``, ``translateX``..., ``location.x``...  translation (metres when the channel's
+    ``translation.x``..., ``position.x``...             ``unit`` is a length, else as written)
+    ``rx ry rz``, ``rotateX``..., ``rotation_euler.x``  Euler rotation; degrees unless the unit is
                                                         ``radian``; composed in the channel's
                                                         ``rotation_order`` (default ``XYZ``)
     ``rotation`` (a quaternion channel)                 rotation
-    ``sx sy sz``, ``scaleX``..., ``scale.x``...          scale
+    ``sx sy sz``, ``scaleX``..., ``scale.x``...         scale
     ``intensity``, ``r g b`` (``color.r``...)           a light (colour and strength)
     ``focal_length`` (mm; ``sensor_width`` 36 mm)       a camera looking down -Z (Y up)
     anything else                                       a labelled gauge
