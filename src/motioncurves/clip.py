@@ -29,7 +29,41 @@ TIME_UNITS = ("frame", "second")
 
 
 class ScalarChannel(Protocol):
-    """What a scalar channel offers the clip: compiled engine segments and evaluation."""
+    """What a scalar channel offers the clip: compiled engine segments and evaluation.
+
+    A structural type (:class:`typing.Protocol`): any object with a ``piecewise`` property (a
+    :class:`~motioncurves.piecewise.Piecewise`) and a ``__call__(times, derivative=0)`` is a scalar
+    channel; :class:`~motioncurves.curve.Curve` and :class:`~motioncurves.bspline.BSplineCurve`
+    are.
+
+    Parameters
+    ----------
+    *args, **kwargs
+        None are accepted: a protocol is a type to check against, not a class to instantiate.
+
+    Raises
+    ------
+    TypeError
+        On any attempt to instantiate the protocol itself.
+
+    Notes
+    -----
+    The clip packs the ``piecewise`` of every scalar channel into one
+    :class:`~motioncurves.piecewise.SegmentTable`, so that sampling all channels is one engine
+    call; ``__call__`` is the channel's own evaluation, which gives the same values.
+
+    References
+    ----------
+    .. [1] PEP 544, "Protocols: Structural subtyping (static duck typing)",
+       https://peps.python.org/pep-0544/
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    >>> hasattr(c, "piecewise") and callable(c)
+    True
+    """
 
     @property
     def piecewise(self) -> Piecewise: ...
@@ -43,7 +77,57 @@ Channel = Any
 
 @dataclass(frozen=True, eq=False)
 class Clip:
-    """Named channels with a frame rate and a time unit (immutable; edits return new clips)."""
+    r"""Named channels with a frame rate and a time unit, the seed's :math:`P(t)`; immutable.
+
+    Parameters
+    ----------
+    channels : mapping of str to channel
+        Channel name to a keyed :class:`~motioncurves.curve.Curve`, a
+        :class:`~motioncurves.bspline.BSplineCurve` or a
+        :class:`~motioncurves.quaternion.QuaternionCurve` (a rotation: sampled as four rows
+        ``NAME.x``, ``NAME.y``, ``NAME.z``, ``NAME.w``).
+    fps : float, default 24.0
+        Frames per second, > 0.
+    time_unit : {"frame", "second"}, default "frame"
+        The unit of key times and sample times.
+    meta : mapping, optional
+        Free metadata (the source file, the skeleton of a BVH or glTF file, a scene), carried
+        through reading and writing.
+
+    Raises
+    ------
+    FormatError
+        For an fps that is not a positive finite number, an unknown time unit or a channel name
+        that is not a non-empty string.
+
+    Notes
+    -----
+    The clip is :math:`P(t) = [p_1(t), \dots, p_n(t)]`. Its scalar channels are packed once into
+    one engine table, so :meth:`sample` evaluates every channel in one vectorised call;
+    derivatives are per the clip's time unit (per frame or per second), as Blender's graph
+    editor shows them per frame and USD's per time code. A keyed curve's easing periods are in
+    frames, as in Blender; the clip sets each curve's ``frames_per_unit`` to match its time unit.
+    Edits (:mod:`motioncurves.edit`) return new clips.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Blender manual, "Actions",
+       https://docs.blender.org/manual/en/latest/animation/actions.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)]),
+    ...                 "ball.tx": mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(24, 2.0)])})
+    >>> clip
+    Clip(2 channels, fps=24, time_unit='frame')
+    >>> clip.time_range
+    (0.0, 24.0)
+    >>> clip.sample(np.array([0.0, 12.0, 24.0]))
+    array([[0., 1., 1.],
+           [0., 1., 2.]])
+    """
 
     channels: Mapping[str, Channel]
     fps: float = 24.0

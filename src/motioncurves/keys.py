@@ -46,13 +46,70 @@ Handle = tuple[float, float]
 
 @dataclass(frozen=True, init=False)
 class Key:
-    """One key of a scalar motion curve.
+    r"""One key of a scalar motion curve: a control point, its segment's interpolation, its tangents.
 
-    ``tangent`` is a pair ``(in_mode, out_mode)``; pass a single string for both sides.
-    ``in_handle``/``out_handle`` are required for ``free``/``aligned`` sides and ignored (then
-    recomputed) for automatic modes. Easing parameters (``easing``, ``back``, ``amplitude``,
-    ``period``) apply to easing interpolations, ``tension``/``continuity``/``bias`` to the
-    ``cardinal`` and ``tcb`` modes.
+    Parameters
+    ----------
+    t : float
+        The key's time, in the curve's time unit (frames or seconds).
+    v : float
+        The key's value (the value at ``t`` itself).
+    interp : str, default "bezier"
+        Interpolation of the segment that starts at this key: ``constant``, ``step_next``,
+        ``linear``, ``bezier`` or an easing family (``sine``, ``quad``, ``cubic``, ``quart``,
+        ``quint``, ``expo``, ``circ``, ``back``, ``bounce``, ``elastic``).
+    tangent : str or (str, str), default ("auto_clamped", "auto_clamped")
+        Tangent mode of the in and out side; a single string sets both. Explicit modes:
+        ``free``, ``aligned``, ``vector``, ``flat``; automatic: Blender's ``auto``,
+        ``auto_clamped``, the classic ``catmull_rom``, ``cardinal``, ``tcb``, ``monotone``,
+        ``natural``, ``plateau``, Maya's ``maya_spline``, ``maya_clamped``, ``maya_auto``.
+    in_handle, out_handle : (float, float), optional
+        Handle offsets ``(dt, dv)`` from the key point, ``dt <= 0`` for the in handle and
+        ``dt >= 0`` for the out handle. Required on a ``free``/``aligned`` side; recomputed (the
+        given one ignored) on automatic sides.
+    v_in : float, optional
+        The value the curve approaches from the left (USD's pre-value): a dual-valued key
+        jumps from ``v_in`` to ``v`` at ``t``.
+    easing : {"auto", "in", "out", "in_out"}, default "auto"
+        Direction of an easing segment (``auto`` as Blender:
+        :func:`~motioncurves.easing.direction_code`).
+    back : float, default 1.70158
+        Overshoot of the ``back`` easing (Penner's and Blender's default).
+    amplitude : float, default 0.8
+        Amplitude of the ``elastic`` easing.
+    period : float, default 4.1
+        Period of the ``elastic`` easing, in frames (Blender's default).
+    tension, continuity, bias : float, default 0.0
+        Parameters of the ``cardinal`` (tension) and ``tcb`` (all three) tangent modes.
+    meta : mapping, optional
+        Free metadata, carried through reading and writing.
+
+    Notes
+    -----
+    Keys are immutable values, not validated on their own: a :class:`~motioncurves.curve.Curve`
+    checks its keys and names the first bad one by index and field. The curve is
+    right-continuous: for :math:`t < t_k` near :math:`t_k` it tends to ``v_in`` (or ``v``), at
+    :math:`t_k` it is ``v``. The handle convention is Blender's (handles as points relative to the
+    key, the in handle pointing back in time); Maya stores tangents as angles and weights and USD
+    as slope and width: :mod:`motioncurves.io` converts, exactly.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves" (keyframe interpolation, handle types, easing),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/introduction.html
+    .. [2] OpenUSD, "Ts: Splines" (knots, pre-values, tangent width and slope),
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> k = mc.Key(10, 2.0, tangent="free", in_handle=(-3, 0), out_handle=(3, 1))
+    >>> k.tangent, k.out_handle
+    (('free', 'free'), (3.0, 1.0))
+    >>> mc.Key(5, 1.0, v_in=0.0).value_in
+    0.0
+    >>> k.replace(v=4.0).v
+    4.0
     """
 
     t: float
@@ -137,7 +194,40 @@ class Key:
 
 
 class KeyColumns(NamedTuple):
-    """The keys of a curve as columns, for vectorised work (read-only arrays of length n)."""
+    """The keys of a curve as columns, for vectorised work (read-only arrays of length n).
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        Key times, float64.
+    v : numpy.ndarray
+        Key values, float64.
+    vin : numpy.ndarray
+        The value each key is approached with (:attr:`Key.value_in`: ``v_in`` if dual valued,
+        else ``v``).
+    m_in, m_out : numpy.ndarray
+        Tangent mode names of the in and out sides, object arrays.
+    interp : numpy.ndarray
+        Interpolation names of the segments the keys start, an object array.
+
+    Notes
+    -----
+    The tangent solvers and the compiler read keys through these columns, so that their work
+    is numpy over all keys at once rather than a Python loop per key.
+
+    References
+    ----------
+    .. [1] NumPy, "Structured arrays and record arrays" (column-wise data),
+       https://numpy.org/doc/stable/user/basics.rec.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.keys import key_columns
+    >>> cols = key_columns([mc.Key(0, 1.0), mc.Key(4, 2.0, v_in=0.5)])
+    >>> cols.t, cols.vin
+    (array([0., 4.]), array([1. , 0.5]))
+    """
 
     t: np.ndarray
     v: np.ndarray
@@ -153,7 +243,37 @@ _T, _V, _V_IN, _TANGENT, _INTERP = (attrgetter(a) for a in ("t", "v", "v_in", "t
 
 
 def key_columns(keys: Sequence[Key]) -> KeyColumns:
-    """The columns of ``keys`` (one pass per column, no per-key Python work beyond reading)."""
+    """The columns of ``keys``, read-only arrays for vectorised work.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The keys, in order.
+
+    Returns
+    -------
+    KeyColumns
+        Times, values, arriving values, tangent modes and interpolations, each an array of
+        length ``len(keys)`` with its write flag off.
+
+    Notes
+    -----
+    One pass per column (``numpy.fromiter`` over an attribute getter), no per-key Python work
+    beyond reading the attributes; ``vin`` is ``v`` itself when no key is dual valued.
+
+    References
+    ----------
+    .. [1] NumPy, ``numpy.fromiter``,
+       https://numpy.org/doc/stable/reference/generated/numpy.fromiter.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.keys import key_columns
+    >>> cols = key_columns([mc.Key(0, 1.0, interp="linear"), mc.Key(4, 2.0)])
+    >>> cols.v, list(cols.interp), cols.v.flags.writeable
+    (array([1., 2.]), ['linear', 'bezier'], False)
+    """
     n = len(keys)
     t = np.fromiter(map(_T, keys), float, n)
     v = np.fromiter(map(_V, keys), float, n)

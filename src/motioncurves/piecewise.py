@@ -64,13 +64,50 @@ __all__ = [
 
 @dataclass(frozen=True, slots=True)
 class EndRule:
-    """The engine's extrapolation of one side of one channel.
+    r"""The engine's extrapolation of one side of one channel.
 
-    ``mode`` is an engine code from :mod:`motioncurves.extrapolation` (``EXTEND`` continues the
-    end segment). ``value`` is the anchor value (the held value for constant, the start of the
-    line for linear), ``slope`` the line's slope. Cycling modes repeat ``count`` times (0: forever)
-    and then apply ``beyond`` (``CONSTANT`` or ``LINEAR``, with ``value`` and ``slope``); ``seam``
-    (an engine seam code) says which repetition owns an exact boundary.
+    Parameters
+    ----------
+    mode : int, default EXTEND
+        An engine code of :mod:`motioncurves.extrapolation`: ``CONSTANT``, ``LINEAR``, ``CYCLE``,
+        ``CYCLE_OFFSET``, ``OSCILLATE``, or ``EXTEND`` (the end segment continued, as scipy's
+        ``PPoly(extrapolate=True)``).
+    value : float, default 0.0
+        The anchor value: the held value of ``CONSTANT``, the line's value at the end of the
+        domain for ``LINEAR``.
+    slope : float, default 0.0
+        The line's slope, per time unit.
+    count : int, default 0
+        Repetitions of a cycling mode on this side (0: forever).
+    beyond : int, default CONSTANT
+        What follows the ``count`` repetitions: ``CONSTANT`` or ``LINEAR``, with ``value`` and
+        ``slope``.
+    seam : int, default SEAM_NEAR
+        Which repetition owns an exact repetition boundary: ``SEAM_NEAR`` (Blender),
+        ``SEAM_FAR`` (Maya), ``SEAM_START`` (USD Ts).
+
+    Notes
+    -----
+    After the domain :math:`[t_0, t_n]`, with :math:`P = t_n - t_0`, ``LINEAR`` is
+    :math:`v + m (t - t_n)`; a cycle maps :math:`t` to :math:`t - kP` in the domain (``CYCLE``),
+    adds :math:`k\,\Delta` to the value (``CYCLE_OFFSET``, :math:`\Delta` the piecewise's
+    ``cycle_delta``) or reflects every odd repetition, :math:`t \mapsto t_n - (t - t_0 - kP)`
+    (``OSCILLATE``); the same before :math:`t_0`. The repetition index :math:`k` and the seams are
+    defined in :mod:`motioncurves.extrapolation`.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curve Modifiers: Cycles",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/modifiers.html
+    .. [2] OpenUSD, "Ts: Extrapolation", https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> from motioncurves.extrapolation import LINEAR
+    >>> from motioncurves.piecewise import EndRule, Piecewise
+    >>> p = Piecewise.from_poly([0, 1], [[0, 1]], post=EndRule(LINEAR, value=1.0, slope=2.0))
+    >>> p(3.0)
+    5.0
     """
 
     mode: int = EXTEND
@@ -129,20 +166,74 @@ def _as_breaks(breaks: object, name: str = "breaks") -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class Piecewise:
-    """One channel: breakpoints, a kind and a coefficient row per segment, and end rules.
+    r"""One channel of the engine: breakpoints, a kind and a coefficient row per segment, end rules.
 
-    ``coef`` has shape (n_segments, W); for POLY rows the first ``degree + 1`` entries are the
-    coefficients in (t - t_s), lowest power first. ``knot_values`` (optional, NaN = none) is the
-    value a segment takes exactly at its left breakpoint when that differs from its polynomial
-    (Maya's step-next segments hold the next key's value but pass through their own key).
-    ``cycle_delta`` is the value offset per repetition of ``cycle_offset`` after the domain and
-    ``pre_cycle_delta`` the one before it (default: the same; they differ for dual-valued end keys,
-    where each side's repetitions join the values the keyed range is approached with).
-    ``bounded``: the curve is defined on its domain only and is NaN outside it, derivatives too
-    (scipy's ``extrapolate=False``); the end rules are then not used.
+    Parameters
+    ----------
+    breaks : numpy.ndarray
+        Breakpoints :math:`t_0 < t_1 < \dots < t_n`, finite, shape (n + 1,).
+    kinds : numpy.ndarray
+        Segment kinds, shape (n,): ``POLY`` (0), ``BEZIER`` (1) or ``EASING`` (2).
+    coef : numpy.ndarray
+        One row per segment, shape (n, W). ``POLY``: the coefficients :math:`c_j` of
+        :math:`\sum_j c_j (t - t_s)^j`, lowest power first (numpy.polynomial's order; scipy's
+        ``PPoly.c`` is the transpose, highest power first). ``BEZIER``: the control points'
+        :math:`x_0..x_3` then :math:`y_0..y_3` (W >= 8). ``EASING``: family, direction, begin, end,
+        back, amplitude, period (W >= 8).
+    pre, post : EndRule, default EndRule()
+        Extrapolation before :math:`t_0` and after :math:`t_n` (default: the end segments
+        continued).
+    cycle_delta : float, default 0.0
+        The value offset per repetition of ``cycle_offset`` after the domain.
+    knot_values : numpy.ndarray, optional
+        The value a segment takes exactly at its left breakpoint where that differs from its
+        formula (NaN: none); Maya's step-next segments hold the next key's value but pass
+        through their own key.
+    pre_cycle_delta : float, optional
+        The offset per repetition before the domain (default ``cycle_delta``; they differ for
+        dual-valued end keys, where each side's repetitions join the values the keyed range is
+        approached with).
+    bounded : bool, default False
+        Defined on its domain only: NaN outside it, derivatives too (scipy's
+        ``extrapolate=False``); the end rules are then not used.
 
-    A Piecewise is an immutable value: its arrays are read-only (copies of writeable inputs), so
-    neither the caller's arrays nor the cached engine table can change it.
+    Raises
+    ------
+    ValueError
+        For breakpoints that are not finite and strictly increasing, coefficients of the wrong
+        shape or not finite, unknown kinds, rows too narrow for Bézier or easing segments, or a
+        Bézier whose :math:`x_0, x_3` are not its breakpoints.
+
+    Notes
+    -----
+    Segment :math:`s` holds for :math:`t_s \le t < t_{s+1}` (right-continuous). A ``BEZIER``
+    segment is :math:`(x(u), y(u)) = \sum_i B_{i,3}(u) (x_i, y_i)` with Bernstein polynomials
+    :math:`B_{i,3}(u) = \binom{3}{i} u^i (1-u)^{3-i}`, evaluated at :math:`t` by solving
+    :math:`x(u) = t` (:func:`solve_bezier_x`); its derivatives follow by the chain rule,
+    :math:`dy/dt = y'(u)/x'(u)`, :math:`d^2y/dt^2 = (y'' x' - y' x'') / x'^3`, up to the third.
+    The calculus (:meth:`derivative`, :meth:`antiderivative`, :meth:`integrate`, :meth:`roots`,
+    :meth:`extrema`) is exact for polynomial segments, as scipy's ``PPoly``; :meth:`continuity`
+    gives, per interior knot, the highest order :math:`k` with the one-sided limits of
+    :math:`f, f', \dots, f^{(k)}` equal (-1: the values jump). An immutable value: its arrays
+    are read-only (copies of writeable inputs).
+
+    References
+    ----------
+    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the
+       piecewise-polynomial representation).
+    .. [2] SciPy, ``scipy.interpolate.PPoly``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.PPoly.html
+
+    Examples
+    --------
+    >>> from motioncurves.piecewise import Piecewise
+    >>> p = Piecewise.from_poly([0, 1, 2], [[0, 1], [1, -1]])  # a tent: t, then 1 - (t - 1)
+    >>> p(np.array([0.5, 1.5]))
+    array([0.5, 0.5])
+    >>> p.integrate(0, 2), p.derivative()(0.5)
+    (1.0, 1.0)
+    >>> p.continuity()  # C0 at the knot t = 1: the slope jumps from 1 to -1
+    array([0])
     """
 
     breaks: np.ndarray
@@ -904,7 +995,60 @@ def _de_casteljau(p: np.ndarray, u: float) -> tuple[np.ndarray, np.ndarray]:
 
 @dataclass(frozen=True, eq=False)
 class SegmentTable:
-    """Many channels' segments in flat contiguous arrays (see docs/architecture.md)."""
+    """Many channels' segments in flat contiguous arrays, the engine's one table.
+
+    Built with :meth:`pack` from :class:`Piecewise` channels; C channels with S segments in all.
+
+    Parameters
+    ----------
+    seg_offsets : numpy.ndarray
+        (C + 1,) int64: channel c's segments are ``seg_offsets[c]:seg_offsets[c + 1]``.
+    breaks : numpy.ndarray
+        (S + C,) float64: every channel's breakpoints, one after the other.
+    kinds : numpy.ndarray
+        (S,) int8 segment kinds.
+    coef : numpy.ndarray
+        (S, W) float64 coefficient rows (:class:`Piecewise`).
+    knot_values : numpy.ndarray
+        (S,) float64 values at left breakpoints, NaN where none.
+    pre_mode, post_mode : numpy.ndarray
+        (C,) int8 extrapolation codes.
+    pre_value, post_value, pre_slope, post_slope : numpy.ndarray
+        (C,) float64 anchor values and slopes of the end rules.
+    pre_count, post_count : numpy.ndarray
+        (C,) int64 repetitions of cycling modes (0: forever).
+    pre_beyond, post_beyond : numpy.ndarray
+        (C,) int8 modes after the repetitions.
+    cycle_delta : numpy.ndarray
+        (C,) float64 offsets per ``cycle_offset`` repetition after the domain.
+    extras : dict, optional
+        Cached derived data (e.g. the compiled kernels' arrays).
+    pre_cycle_delta : numpy.ndarray, optional
+        (C,) float64 offsets before the domain (default ``cycle_delta``).
+    pre_seam, post_seam : numpy.ndarray, optional
+        (C,) int8 seam codes (default: all ``near``).
+
+    Notes
+    -----
+    Structure of arrays, so that :func:`evaluate` finds the segment of every (channel, time)
+    pair with one ``searchsorted`` over the flat breakpoints and evaluates each kind with numpy
+    (or the compiled kernels) over all pairs at once, never a Python loop per sample or segment
+    (``docs/architecture.md``). Every array is read-only.
+
+    References
+    ----------
+    .. [1] NumPy, ``numpy.searchsorted``,
+       https://numpy.org/doc/stable/reference/generated/numpy.searchsorted.html
+
+    Examples
+    --------
+    >>> from motioncurves.piecewise import Piecewise, SegmentTable
+    >>> a = Piecewise.from_poly([0, 1, 2], [[0, 1], [1, -1]])
+    >>> b = Piecewise.from_poly([0, 4], [[2, 0]])
+    >>> table = SegmentTable.pack([a, b])
+    >>> table.n_channels, table.seg_offsets
+    (2, array([0, 2, 3]))
+    """
 
     seg_offsets: np.ndarray  # (C+1,) int64
     breaks: np.ndarray  # (S+C,) float64
@@ -1041,14 +1185,60 @@ class SegmentTable:
 
 def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
              out: np.ndarray | None = None, *, fast: bool | None = None) -> np.ndarray:
-    """Evaluate every channel of ``table`` (or a derivative) at ``times``: shape (C, len(times)).
+    r"""Every channel of a table, or a derivative of it, at the same times.
 
-    NaN times give NaN. ``out`` (C, m) float64 may be given to avoid the allocation. ``fast``
-    selects the compiled kernels of :mod:`motioncurves._kernels`: ``None`` (default) uses them
-    once they are loaded, which happens when a call is large or this numpy path has cost about
-    what loading them does (numba is imported only then); ``True`` loads and uses them now;
-    ``False`` is the numpy path, the reference. Both agree to 1e-12 (channels with easing
-    segments always take the numpy path).
+    Parameters
+    ----------
+    table : SegmentTable
+        The channels.
+    times : numpy.ndarray
+        Sample times (flattened); NaN gives NaN.
+    derivative : int, default 0
+        The derivative order; above 3 only for tables of polynomial segments.
+    out : numpy.ndarray, optional
+        A float64 array of shape (C, m) to write into (no allocation).
+    fast : bool, optional
+        The compiled kernels of ``motioncurves._kernels``: ``None`` (default) uses them once
+        they are loaded, which happens when a call is large or the numpy path has cost about
+        what loading them does (numba is imported only then); ``True`` loads and uses them now;
+        ``False`` is the numpy path, the reference.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (C, m): row c is channel c at the m times (``out`` when given).
+
+    Raises
+    ------
+    ValueError
+        For a derivative above 3 with Bézier or easing segments, or an ``out`` of the wrong
+        shape or dtype.
+
+    Notes
+    -----
+    Each time is first mapped into the channel's domain by its end rules (cycles, counts,
+    seams), its segment found by ``searchsorted``, and the segment evaluated: a polynomial by
+    Horner's rule with the falling factorials of the derivative,
+    :math:`f^{(d)}(t) = \sum_{j \ge d} \frac{j!}{(j-d)!} c_j (t - t_s)^{j-d}`; a Bézier by
+    solving :math:`x(u) = t`; an easing by its closed form. The kernels and the numpy path agree
+    to 1e-12; channels with easing segments always take the numpy path.
+
+    References
+    ----------
+    .. [1] SciPy, ``scipy.interpolate.PPoly.__call__``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.PPoly.html
+
+    Examples
+    --------
+    >>> from motioncurves.piecewise import Piecewise, SegmentTable, evaluate
+    >>> table = SegmentTable.pack([Piecewise.from_poly([0, 1, 2], [[0, 1], [1, -1]]),
+    ...                            Piecewise.from_poly([0, 4], [[2, 0]])])
+    >>> evaluate(table, np.array([0.5, 1.5]))
+    array([[0.5, 0.5],
+           [2. , 2. ]])
+    >>> evaluate(table, np.array([0.5, 1.5]), derivative=1)
+    array([[ 1., -1.],
+           [ 0.,  0.]])
     """
     t = np.ascontiguousarray(times, dtype=np.float64).ravel()
     derivative = derivative_order(derivative)
@@ -1278,10 +1468,42 @@ def _horner_rows(coef: np.ndarray, seg: np.ndarray, u: np.ndarray, d: int) -> np
 
 
 def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Parameters u in [0, 1] with x(u) = t for rows of Bezier x control points (x0..x3).
+    r"""The Bézier parameter at given times: :math:`u \in [0, 1]` with :math:`x(u) = t`, row by row.
 
-    x is assumed monotone. Safeguarded Newton: a Newton step from u = (t - x0)/(x3 - x0), with
-    bisection whenever the step leaves the bracket; converges to ``|x(u) - t| <= 1e-15 (x3 - x0)``.
+    Parameters
+    ----------
+    xctrl : numpy.ndarray
+        Shape (m, 4): the time coordinates :math:`x_0..x_3` of each row's control points,
+        :math:`x(u)` monotone (the anti-regression rules guarantee it).
+    t : numpy.ndarray
+        Shape (m,): one time per row, in :math:`[x_0, x_3]` (clipped to it).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (m,): the parameters :math:`u`.
+
+    Notes
+    -----
+    With :math:`s = (t - x_0)/(x_3 - x_0)`, :math:`a = (x_1 - x_0)/(x_3 - x_0)`,
+    :math:`b = (x_2 - x_0)/(x_3 - x_0)`, solves
+    :math:`(1 + 3a - 3b) u^3 + (3b - 6a) u^2 + 3a u = s` by safeguarded Newton: Newton steps from
+    :math:`u = s` within a bracket kept by the sign of the residual, bisection whenever a step
+    leaves it, to :math:`|x(u) - t| \le 10^{-15} (x_3 - x_0)`, vectorised over all rows (at most
+    100 iterations). Blender instead solves the cubic in closed form (``findzero`` in
+    ``fcurve.cc``); both give the same :math:`u` to rounding.
+
+    References
+    ----------
+    .. [1] W. H. Press et al., *Numerical Recipes*, 3rd ed., Cambridge University Press, 2007,
+       section 9.4 (Newton-Raphson with bracketing, ``rtsafe``).
+
+    Examples
+    --------
+    >>> from motioncurves.piecewise import solve_bezier_x
+    >>> u = solve_bezier_x(np.array([[0.0, 1 / 3, 2 / 3, 1.0], [0.0, 0.2, 0.9, 1.0]]), np.array([0.5, 0.5]))
+    >>> u.round(6)
+    array([0.5     , 0.470668])
     """
     x0, x1, x2, x3 = (xctrl[:, i] for i in range(4))
     h = x3 - x0

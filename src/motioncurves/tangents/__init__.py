@@ -35,9 +35,51 @@ def resolve(
     auto_smoothing: str = "continuous_acceleration",
     columns: KeyColumns | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Resolved (in, out) handle offsets, each of shape (n, 2), for every key of a curve.
+    r"""The resolved in and out handle offsets of every key of a curve, whatever the tangent modes.
 
-    ``columns`` are the keys' columns if the caller has them (:func:`~motioncurves.keys.key_columns`).
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys, strictly increasing in time.
+    pre, post : Extrapolation, default Extrapolation()
+        The curve's extrapolation (end-key rules and cycle-aware handles depend on it).
+    auto_smoothing : {"continuous_acceleration", "none"}, default "continuous_acceleration"
+        Blender's auto handle smoothing for ``auto``/``auto_clamped`` keys.
+    columns : KeyColumns, optional
+        The keys' columns, if the caller has them (:func:`~motioncurves.keys.key_columns`).
+
+    Returns
+    -------
+    hin, hout : numpy.ndarray
+        Shape (n, 2) each: the offsets :math:`(\Delta t, \Delta v)` of the in handles
+        (:math:`\Delta t \le 0`) and out handles (:math:`\Delta t \ge 0`) from the key points.
+
+    Notes
+    -----
+    The families run in order, since automatic handles may depend on their neighbours' resolved
+    handles: explicit modes (:mod:`.explicit`), the classic spline modes (:mod:`.classic`),
+    Maya's (:mod:`.maya`), Blender's automatic handles (:mod:`.blender`), then aligned pairs are
+    made collinear (:func:`.explicit.align`). The continuity each mode guarantees at a key is
+    stated in its module: :math:`C^1` for every automatic mode, :math:`C^2` for ``natural`` and
+    for Blender's continuous acceleration where no clamp acts, :math:`C^0` for ``tcb`` with
+    :math:`C \ne 0`, ``vector`` and ``flat``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (tangents of interpolating splines).
+    .. [2] Blender manual, "F-Curves: Handle Types",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/properties.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.tangents import resolve
+    >>> hin, hout = resolve([mc.Key(0, 0.0, tangent="vector"), mc.Key(3, 3.0, tangent="vector")])
+    >>> hin, hout
+    (array([[-1., -1.],
+           [-1., -1.]]), array([[1., 1.],
+           [1., 1.]]))
     """
     n = len(keys)
     cols = key_columns(keys) if columns is None else columns

@@ -137,7 +137,49 @@ _TURNABLE = ("auto", "auto_clamped", "free", "aligned")
 
 
 def is_cycle_aware(keys: Sequence[Key], pre: Extrapolation, post: Extrapolation) -> bool:
-    """Whether the end keys' handles are computed through the cycle (see the module docstring)."""
+    """Whether the end keys' automatic handles are computed through the cycle, as Blender does.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+    pre, post : Extrapolation
+        The curve's extrapolation on each side.
+
+    Returns
+    -------
+    bool
+        True when both sides cycle forever (``cycle`` or ``cycle_offset``, no ``count``), the
+        curve has at least two keys, and both end keys are ``auto``/``auto_clamped`` on both sides.
+
+    Notes
+    -----
+    Blender's cycle-aware handles (a Cycles modifier first in the stack, unrestricted, in Repeat
+    or Repeat with Offset on both sides): the first key then takes key :math:`n-2` shifted by
+    :math:`(t_0 - t_{n-1}, v_0 - v_{n-1})` as its left neighbour, and the last key takes key 1
+    shifted by :math:`(t_{n-1} - t_0, v_{n-1} - v_0)` as its right one, so the seam is as smooth
+    as any interior key (:math:`C^1`, and :math:`C^2` under continuous acceleration). Blender
+    applies the value shift even to plain ``cycle``; so does motioncurves.
+
+    References
+    ----------
+    .. [1] Blender source, ``BKE_nurb_handle_calc`` (``calchandleNurb_intern``) and
+       ``BKE_nurb_handle_smooth_fcurve`` in ``source/blender/blenkernel/intern/curve.cc``,
+       ``BKE_fcurve_handles_recalc`` in ``fcurve.cc``, https://projects.blender.org/blender/blender
+    .. [2] Blender manual, "F-Curves: Handle Types" and "Auto Handle Smoothing",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/properties.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.extrapolation import Extrapolation
+    >>> from motioncurves.tangents.blender import is_cycle_aware
+    >>> keys = [mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)]
+    >>> is_cycle_aware(keys, Extrapolation("cycle"), Extrapolation("cycle"))
+    True
+    >>> is_cycle_aware(keys, Extrapolation("cycle"), Extrapolation("cycle", count=2))
+    False
+    """
     if len(keys) < 2:
         return False
     forever = all(e.mode in ("cycle", "cycle_offset") and e.count is None for e in (pre, post))
@@ -158,14 +200,74 @@ def resolve_auto(
     smoothing: str,
     modes: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> None:
-    """Fill ``hin``/``hout`` in place for every ``auto``/``auto_clamped`` side, as Blender does.
+    r"""Fill the handles of every ``auto``/``auto_clamped`` side in place, as Blender does.
 
-    ``modes`` are the keys' (in, out) tangent mode columns if the caller has them.
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+    t, v, vin : numpy.ndarray
+        Their times, values and arriving values (:func:`~motioncurves.keys.key_columns`).
+    hin, hout : numpy.ndarray
+        The (n, 2) in and out handle offsets, written in place.
+    pre, post : Extrapolation
+        The curve's extrapolation (flat or chord-directed end keys; cycle-aware handles).
+    smoothing : {"continuous_acceleration", "none"}
+        Blender's auto handle smoothing.
+    modes : (numpy.ndarray, numpy.ndarray), optional
+        The keys' in and out tangent mode columns, if the caller has them.
 
-    Other sides are read as already resolved. As in Blender, a few of them change too: an
+    Raises
+    ------
+    ValueError
+        For an unknown ``smoothing``.
+
+    Notes
+    -----
+    Pass 1 is Blender's local rule: the handle direction :math:`T = (2, a_v/a_t + b_v/b_t)` is
+    the mean of the two chord slopes, the handles :math:`-T a_t / L` and :math:`T b_t / L` with
+    :math:`L = 6` under continuous acceleration (a third of each interval) or
+    :math:`L = 2.5614\,T_t` without smoothing; ``auto_clamped`` flattens extrema and keeps each
+    handle's value between the key's and its neighbour's. Pass 2 (continuous acceleration) solves,
+    over each run of free automatic keys, the tridiagonal system for equal second derivatives at
+    every interior key,
+
+    .. math:: l_i^2 h_{i-1} + 2(l_i + 1) h_i + h_{i+1}/l_{i+1} = l_i^2 \Delta y_i + \Delta y_{i+1},
+              \quad l_i = \Delta x_{i+1}/\Delta x_i,
+
+    for the out-handle heights :math:`h_i` (zero acceleration at free curve ends), with Blender's
+    lock/relax iteration for clamped keys; all runs are stacked into one banded solve. The result
+    is :math:`C^1` at every automatic key and :math:`C^2` inside a run where no clamp acts. Other
+    sides are read as already resolved. As in Blender, a few of them change too: an
     ``aligned`` side of a key whose other side is automatic is turned to line up with it, a
     ``free`` side is turned to keep an auto-clamped key smooth, and under continuous acceleration
     a ``vector`` side bounding a run of automatic keys gets the run's zero-acceleration height.
+    Against Blender 4.5 the handles agree to float32 rounding (Blender computes in float32).
+
+    References
+    ----------
+    .. [1] Blender source, ``BKE_nurb_handle_calc`` (``calchandleNurb_intern``) and
+       ``BKE_nurb_handle_smooth_fcurve`` in ``source/blender/blenkernel/intern/curve.cc``,
+       ``BKE_fcurve_handles_recalc`` in ``fcurve.cc``, https://projects.blender.org/blender/blender
+    .. [2] Blender manual, "F-Curves: Handle Types" and "Auto Handle Smoothing",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/properties.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.extrapolation import Extrapolation
+    >>> from motioncurves.keys import key_columns
+    >>> from motioncurves.tangents.blender import resolve_auto
+    >>> keys = [mc.Key(0, 0.0, tangent="auto"), mc.Key(10, 1.0, tangent="auto"),
+    ...         mc.Key(20, 3.0, tangent="auto")]
+    >>> c = key_columns(keys)
+    >>> hin, hout = np.full((3, 2), np.nan), np.full((3, 2), np.nan)
+    >>> resolve_auto(keys, c.t, c.v, c.vin, hin, hout, pre=Extrapolation(), post=Extrapolation(),
+    ...              smoothing="continuous_acceleration")
+    >>> hout  # flat ends (constant extrapolation); a third of each interval
+    array([[3.33333333, 0.        ],
+           [3.33333333, 0.75      ],
+           [3.33333333, 0.        ]])
     """
     if smoothing not in SMOOTHINGS:
         raise ValueError(f"unknown auto smoothing {smoothing!r}; expected none or continuous_acceleration")

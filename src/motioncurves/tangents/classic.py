@@ -119,7 +119,46 @@ _CYCLIC_SEAM_MODES = ("cycle", "cycle_offset")
 
 
 def is_cyclic(pre: Extrapolation, post: Extrapolation) -> bool:
-    """Whether a channel has no ends: both sides repeat forever with ``cycle`` or ``cycle_offset``."""
+    r"""Whether a channel has no ends: both sides repeat forever with ``cycle`` or ``cycle_offset``.
+
+    Parameters
+    ----------
+    pre, post : Extrapolation
+        The channel's extrapolation on each side.
+
+    Returns
+    -------
+    bool
+        True when both modes are ``cycle`` or ``cycle_offset`` with no ``count``.
+
+    Notes
+    -----
+    A cyclic channel's classic tangents use their interior formula at the end keys with the
+    wrapped neighbours (:math:`\delta_{-1} = \delta_{n-2}`, :math:`\delta_{n-1} = \delta_0`; the
+    offset of ``cycle_offset`` cancels in a secant), and ``natural`` becomes the periodic spline,
+    so the seam is as smooth as any other key. ``oscillate`` is not cyclic in this sense: it
+    mirrors the curve, whose end slope reverses at the seam.
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+
+    Examples
+    --------
+    >>> from motioncurves.extrapolation import Extrapolation
+    >>> from motioncurves.tangents.classic import is_cyclic
+    >>> is_cyclic(Extrapolation("cycle"), Extrapolation("cycle_offset"))
+    True
+    >>> is_cyclic(Extrapolation("cycle"), Extrapolation("constant"))
+    False
+    """
     return (
         pre.mode in _CYCLIC_SEAM_MODES
         and post.mode in _CYCLIC_SEAM_MODES
@@ -189,10 +228,59 @@ def _end_fill(m: np.ndarray, dp: np.ndarray, dn: np.ndarray, scale: np.ndarray) 
 def cardinal_slopes(
     t: object, v: object, tension: object = 0.0, *, vin: object | None = None, periodic: bool = False
 ) -> np.ndarray:
-    """Cardinal (``tension = 0``: Catmull-Rom) slopes ``(1 - T)(v_{i+1} - v_{i-1}) / (t_{i+1} - t_{i-1})``.
+    r"""Cardinal spline slopes at every key (``tension = 0``: Catmull-Rom).
 
-    End keys: ``(1 - T) delta`` of their interval, unless ``periodic`` (interior formula with the
-    wrapped neighbours). ``tension`` is a scalar or one value per key. C1. See the module docstring.
+    Parameters
+    ----------
+    t, v : array_like
+        Key times (strictly increasing) and values, 1-D of one length.
+    tension : float or array_like, default 0.0
+        :math:`T`, a scalar or one per key; 1 gives flat keys.
+    vin : array_like, optional
+        The values arriving at the keys (dual-valued keys); default ``v``.
+    periodic : bool, default False
+        Use the interior formula at the end keys with the wrapped neighbours (a cyclic channel).
+
+    Returns
+    -------
+    numpy.ndarray
+        One slope :math:`m_i` (value per time unit) per key.
+
+    Raises
+    ------
+    ValueError
+        For arrays of different shapes, times not strictly increasing, or a ``tension`` with
+        the wrong number of values.
+
+    Notes
+    -----
+    .. math:: m_i = (1 - T_i)\,\frac{v_{i+1} - v_{i-1}}{t_{i+1} - t_{i-1}}
+              = (1 - T_i)\,\frac{h_{i-1}\delta_{i-1} + h_i\delta_i}{h_{i-1} + h_i},
+
+    with :math:`h_i = t_{i+1} - t_i` and secants :math:`\delta_i = (v^{in}_{i+1} - v_i)/h_i`;
+    an end key takes :math:`(1 - T)\,\delta` of its only interval. With handles a third of each
+    interval the curve is the cubic Hermite spline through the keys: :math:`C^1`, not
+    :math:`C^2`. This is the non-uniform form (slopes in :math:`t`); the textbook uniform
+    Catmull-Rom assumes equally spaced keys.
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+
+    Examples
+    --------
+    >>> from motioncurves.tangents.classic import cardinal_slopes
+    >>> cardinal_slopes([0, 1, 3, 4], [0, 2, 1, 3])
+    array([2.        , 0.33333333, 0.33333333, 2.        ])
+    >>> cardinal_slopes([0, 1, 3, 4], [0, 2, 1, 3], tension=0.5)
+    array([1.        , 0.16666667, 0.16666667, 1.        ])
     """
     tt, vv, vi = _prepare(t, v, vin)
     n = len(tt)
@@ -217,14 +305,61 @@ def tcb_slopes(
     vin: object | None = None,
     periodic: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Kochanek-Bartels slopes ``(m_in, m_out)``: arriving at and leaving each key.
+    r"""Kochanek-Bartels (TCB) slopes arriving at and leaving each key.
 
-    With ``A = h_{i-1} delta_{i-1}``, ``D = h_i delta_i``, ``H = h_{i-1} + h_i``:
-    ``m_out = (1-T)[(1+B)(1+C) A + (1-B)(1-C) D] / H``,
-    ``m_in = (1-T)[(1+B)(1-C) A + (1-B)(1+C) D] / H``
-    (Kochanek-Bartels' tangents with their uneven-spacing adjustment, as slopes in t). End keys:
-    ``(1 - T) delta`` on both sides unless ``periodic``. Parameters are scalars or one per key.
-    C1 where ``C = 0``, C0 otherwise.
+    Parameters
+    ----------
+    t, v : array_like
+        Key times (strictly increasing) and values, 1-D of one length.
+    tension, continuity, bias : float or array_like, default 0.0
+        :math:`T`, :math:`C`, :math:`B`, scalars or one per key.
+    vin : array_like, optional
+        The values arriving at the keys (dual-valued keys); default ``v``.
+    periodic : bool, default False
+        Use the interior formula at the end keys with the wrapped neighbours.
+
+    Returns
+    -------
+    m_in, m_out : numpy.ndarray
+        The slope arriving at and the slope leaving each key.
+
+    Raises
+    ------
+    ValueError
+        For arrays of different shapes, times not strictly increasing, or parameters with the
+        wrong number of values.
+
+    Notes
+    -----
+    With :math:`A = h_{i-1}\delta_{i-1}`, :math:`D = h_i\delta_i` (the value changes over the
+    two intervals) and :math:`H = h_{i-1} + h_i`,
+
+    .. math::
+        m^{out}_i = (1-T)\,[(1+B)(1+C)A + (1-B)(1-C)D]/H, \qquad
+        m^{in}_i = (1-T)\,[(1+B)(1-C)A + (1-B)(1+C)D]/H,
+
+    Kochanek and Bartels' tangents with their adjustment for uneven key spacing, written as
+    slopes in :math:`t`. :math:`C = B = 0` is :func:`cardinal_slopes`. End keys take
+    :math:`(1 - T)\,\delta` on both sides. :math:`C^1` where :math:`C = 0`, only :math:`C^0`
+    otherwise (:math:`m^{in} \ne m^{out}`).
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+
+    Examples
+    --------
+    >>> from motioncurves.tangents.classic import tcb_slopes
+    >>> m_in, m_out = tcb_slopes([0, 1, 3, 4], [0, 2, 1, 3], continuity=0.5)
+    >>> m_in.round(4), m_out.round(4)
+    (array([ 2.    , -0.1667,  0.8333,  2.    ]), array([ 2.    ,  0.8333, -0.1667,  2.    ]))
     """
     tt, vv, vi = _prepare(t, v, vin)
     n = len(tt)
@@ -257,9 +392,63 @@ def _pchip_edge(h0: float, h1: float, m0: float, m1: float) -> float:
 
 
 def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic: bool = False) -> np.ndarray:
-    """PCHIP slopes, as scipy's ``PchipInterpolator`` (interior and end rules). C1, no overshoot.
+    r"""Monotone (PCHIP) slopes, as scipy's ``PchipInterpolator``: :math:`C^1`, no overshoot.
 
-    ``periodic``: the interior rule at the end keys too, with the wrapped neighbours.
+    Parameters
+    ----------
+    t, v : array_like
+        Key times (strictly increasing) and values, 1-D of one length.
+    vin : array_like, optional
+        The values arriving at the keys (dual-valued keys); default ``v``.
+    periodic : bool, default False
+        The interior rule at the end keys too, with the wrapped neighbours.
+
+    Returns
+    -------
+    numpy.ndarray
+        One slope per key.
+
+    Raises
+    ------
+    ValueError
+        For arrays of different shapes or times not strictly increasing.
+
+    Notes
+    -----
+    Fritsch-Butland: :math:`m_i = 0` where the secants change sign or one is zero, else the
+    weighted harmonic mean
+
+    .. math:: \frac{w_1 + w_2}{m_i} = \frac{w_1}{\delta_{i-1}} + \frac{w_2}{\delta_i},
+              \quad w_1 = 2h_i + h_{i-1},\ w_2 = h_i + 2h_{i-1};
+
+    at an end key scipy's three-point rule
+    :math:`m = ((2h_0 + h_1)\delta_0 - h_0\delta_1)/(h_0 + h_1)`, set to 0 if its sign differs
+    from :math:`\delta_0` and to :math:`3\delta_0` if the secants change sign and
+    :math:`|m| > 3|\delta_0|`. Every slope lies in :math:`[0, 3\delta]` on both its intervals, so
+    each segment is monotone between its keys. Agrees with scipy to rounding.
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+    .. [5] SciPy, ``scipy.interpolate.PchipInterpolator``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.PchipInterpolator.html
+
+    Examples
+    --------
+    >>> from scipy.interpolate import PchipInterpolator
+    >>> from motioncurves.tangents.classic import monotone_slopes
+    >>> t, v = np.array([0.0, 1, 3, 4]), np.array([0.0, 2, 1, 3])
+    >>> monotone_slopes(t, v)
+    array([2.83333333, 0.        , 0.        , 2.83333333])
+    >>> np.allclose(monotone_slopes(t, v), PchipInterpolator(t, v).derivative()(t))
+    True
     """
     tt, vv, vi = _prepare(t, v, vin)
     n = len(tt)
@@ -282,9 +471,50 @@ def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic
 
 
 def plateau_slopes(t: object, v: object, *, vin: object | None = None) -> np.ndarray:
-    """Maya's plateau slopes: flat at the end keys and at extrema; elsewhere the spline slope
-    ``s`` unless it would overshoot (``|s| > 3 min(|delta_{i-1}|, |delta_i|)``), then flat.
-    C1, no overshoot. See the module docstring."""
+    r"""Maya's plateau slopes: flat at the ends and at extrema, else the spline slope unless it overshoots.
+
+    Parameters
+    ----------
+    t, v : array_like
+        Key times (strictly increasing) and values, 1-D of one length.
+    vin : array_like, optional
+        The values arriving at the keys (dual-valued keys); default ``v``.
+
+    Returns
+    -------
+    numpy.ndarray
+        One slope per key.
+
+    Raises
+    ------
+    ValueError
+        For arrays of different shapes or times not strictly increasing.
+
+    Notes
+    -----
+    An end key is flat; an interior key with :math:`\delta_{i-1}\delta_i \le 0` (an extremum or a
+    key level with a neighbour) is flat; otherwise the spline (Catmull-Rom) slope
+    :math:`s = (h_{i-1}\delta_{i-1} + h_i\delta_i)/(h_{i-1} + h_i)` is kept unless
+    :math:`|s| > 3\min(|\delta_{i-1}|, |\delta_i|)`, where its handle would pass a neighbour's
+    value, and then the key is flat. Every segment then has end slopes in :math:`[0, 3\delta]`:
+    monotone, never leaving the range of its two keys; :math:`C^1`. As Autodesk describes the
+    plateau tangent and OpenDCC's AnimX-based engine reconstructs it
+    (``AnimCurve::clump_spline_plateau``); Maya itself is closed source.
+
+    References
+    ----------
+    .. [1] Autodesk Maya help, "Tangent types" (spline, clamped, auto, plateau).
+    .. [2] Autodesk AnimX, ``autoTangent`` and the clamped and spline tangents,
+       https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> from motioncurves.tangents.classic import plateau_slopes
+    >>> plateau_slopes([0, 1, 2, 3], [0, 1, 3, 4])  # rising: the spline slope inside
+    array([0. , 1.5, 1.5, 0. ])
+    >>> plateau_slopes([0, 1, 3, 4], [0, 2, 1, 3])  # extrema: flat
+    array([0., 0., 0., 0.])
+    """
     tt, vv, vi = _prepare(t, v, vin)
     n = len(tt)
     m = np.zeros(n)
@@ -306,12 +536,66 @@ def _c2_rows(
 
 
 def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object | None = None) -> np.ndarray:
-    """Slopes of the C2 cubic spline through the keys.
+    r"""Slopes of the :math:`C^2` cubic spline through the keys (natural or periodic).
+
+    Parameters
+    ----------
+    t, v : array_like
+        Key times (strictly increasing) and values, 1-D of one length.
+    periodic : bool, default False
+        Periodic first and second derivatives instead of zero second derivative at the ends.
+    vin : array_like, optional
+        The values arriving at the keys (dual-valued keys); default ``v``.
+
+    Returns
+    -------
+    numpy.ndarray
+        One slope per key.
+
+    Raises
+    ------
+    ValueError
+        For arrays of different shapes or times not strictly increasing.
+
+    Notes
+    -----
+    Equal second derivatives of the two Hermite cubics meeting at each interior key give the
+    tridiagonal system
+
+    .. math:: h_i m_{i-1} + 2(h_{i-1} + h_i) m_i + h_{i-1} m_{i+1}
+              = 3(h_i\delta_{i-1} + h_{i-1}\delta_i),
+
+    closed by :math:`2m_0 + m_1 = 3\delta_0` and :math:`m_{n-2} + 2m_{n-1} = 3\delta_{n-2}`
+    (zero second derivative at the ends) or, periodic, by wrapping (a cyclic system solved by
+    Sherman-Morrison). One banded solve, :math:`O(n)`.
 
     Not periodic: zero second derivative at both ends (``CubicSpline(bc_type='natural')``).
     Periodic: first and second derivatives periodic (``CubicSpline(bc_type='periodic')`` when the
     first and last values are equal; otherwise the value jumps at the seam, see the module
     docstring). One banded solve (two for the periodic case), O(n). C2.
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+    .. [5] SciPy, ``scipy.interpolate.CubicSpline``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.CubicSpline.html
+
+    Examples
+    --------
+    >>> from scipy.interpolate import CubicSpline
+    >>> from motioncurves.tangents.classic import natural_slopes
+    >>> t, v = np.array([0.0, 1, 3, 4]), np.array([0.0, 2, 1, 3])
+    >>> natural_slopes(t, v)
+    array([2.625, 0.75 , 0.75 , 2.625])
+    >>> np.allclose(natural_slopes(t, v), CubicSpline(t, v, bc_type="natural")(t, 1))
+    True
     """
     from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
 
@@ -378,8 +662,45 @@ def _periodic_natural(h: np.ndarray, d: np.ndarray) -> np.ndarray:
 
 
 def natural_runs(keys: Sequence[Key]) -> list[tuple[int, int]]:
-    """The natural runs as (first key, last key) pairs: maximal chains of bezier segments whose
-    two end sides are ``natural``."""
+    """The natural runs: maximal chains of ``bezier`` segments whose two end sides are ``natural``.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+
+    Returns
+    -------
+    list of (int, int)
+        ``(first key, last key)`` of each run, in order.
+
+    Notes
+    -----
+    A segment belongs to a run when it is ``bezier`` and both its sides (its key's ``out`` and
+    the next key's ``in``) are ``natural``. Each run is solved on its own as the natural spline
+    through its keys (:func:`natural_slopes`), whatever the neighbouring segments do, so a run is
+    :math:`C^2` inside and never depends on the handles of other modes.
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.tangents.classic import natural_runs
+    >>> keys = [mc.Key(0, 0.0, tangent="natural"), mc.Key(1, 2.0, tangent="natural"),
+    ...         mc.Key(3, 1.0, tangent="natural"), mc.Key(4, 3.0, interp="linear")]
+    >>> natural_runs(keys)
+    [(0, 2)]
+    """
     n = len(keys)
     in_run = [
         keys[k].interp == "bezier" and keys[k].out_mode == "natural" and keys[k + 1].in_mode == "natural"
@@ -444,10 +765,52 @@ def resolve_classic(
     pre: Extrapolation,
     post: Extrapolation,
 ) -> None:
-    """Fill ``hin``/``hout`` in place for every key side whose mode is a classic one.
+    r"""Fill the handles of every side whose mode is a classic one, in place.
 
-    Handles are a third of the adjacent interval with the mode's slope (module docstring); sides
-    of other modes are left untouched.
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+    t, v, vin : numpy.ndarray
+        Their times, values and arriving values (:func:`~motioncurves.keys.key_columns`).
+    hin, hout : numpy.ndarray
+        The (n, 2) in and out handle offsets, written in place.
+    pre, post : Extrapolation
+        The curve's extrapolation (a cyclic channel wraps the neighbours, :func:`is_cyclic`).
+
+    Notes
+    -----
+    Each mode gives a slope :math:`m_i` per side; the handles are a third of the adjacent
+    interval, :math:`out_i = (h_i/3,\ m_i h_i/3)`, :math:`in_i = (-h_{i-1}/3,\ -m_i h_{i-1}/3)`,
+    so each segment between two such handles is exactly the cubic Hermite polynomial in
+    :math:`t` with end slopes :math:`m_i, m_{i+1}` (compiled as a polynomial). The outer sides
+    of the end keys take the key's slope and the other side's interval; sides of other modes are
+    left untouched.
+
+    References
+    ----------
+    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+       Geometric Design*, Academic Press, 1974, pp. 317-326.
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
+    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+       cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+       and periodic cubic spline).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.extrapolation import Extrapolation
+    >>> from motioncurves.keys import key_columns
+    >>> from motioncurves.tangents.classic import resolve_classic
+    >>> keys = [mc.Key(0, 0.0, tangent="catmull_rom"), mc.Key(1, 2.0, tangent="catmull_rom"),
+    ...         mc.Key(3, 1.0, tangent="catmull_rom")]
+    >>> c = key_columns(keys)
+    >>> hin, hout = np.full((3, 2), np.nan), np.full((3, 2), np.nan)
+    >>> resolve_classic(keys, c.t, c.v, c.vin, hin, hout, pre=Extrapolation(), post=Extrapolation())
+    >>> hout[1]  # a third of the next interval, with the slope (1 - 0) / (3 - 0)
+    array([0.66666667, 0.22222222])
     """
     n = len(keys)
     present = {m for k in keys for m in k.tangent} & _CLASSIC

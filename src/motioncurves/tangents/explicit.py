@@ -35,8 +35,45 @@ def resolve_explicit(
     keys: Sequence[Key], t: np.ndarray, v: np.ndarray, vin: np.ndarray, hin: np.ndarray, hout: np.ndarray,
     m_in: np.ndarray | None = None, m_out: np.ndarray | None = None,
 ) -> None:
-    """Fill ``hin``/``hout`` in place for every side whose mode is explicit (all keys at once;
-    ``m_in``/``m_out`` are the keys' mode columns if the caller has them)."""
+    """Fill the handles of every side whose mode is explicit, in place, all keys at once.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+    t, v, vin : numpy.ndarray
+        Their times, values and arriving values (:func:`~motioncurves.keys.key_columns`).
+    hin, hout : numpy.ndarray
+        The (n, 2) in and out handle offsets, written in place.
+    m_in, m_out : numpy.ndarray, optional
+        The keys' in and out tangent mode columns, if the caller has them.
+
+    Notes
+    -----
+    ``free`` and ``aligned`` sides take their handle as given. ``vector`` points a third of the
+    way to the neighbouring key, :math:`out_i = (P_{i+1} - P_i)/3` (Blender's vector handle,
+    Maya's linear tangent; an end key's outer handle mirrors the inner one). ``flat`` is
+    horizontal, a third of the adjacent interval. Vector and flat handles join :math:`C^0` in
+    general; flat on both sides is :math:`C^1` (zero slope).
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves: Handle Types" (Free, Aligned, Vector),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/properties.html
+    .. [2] Autodesk Maya help, "Tangent types" (linear, flat, fixed).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.keys import key_columns
+    >>> from motioncurves.tangents.explicit import resolve_explicit
+    >>> keys = [mc.Key(0, 0.0, tangent="vector"), mc.Key(3, 3.0, tangent="flat")]
+    >>> c = key_columns(keys)
+    >>> hin, hout = np.full((2, 2), np.nan), np.full((2, 2), np.nan)
+    >>> resolve_explicit(keys, c.t, c.v, c.vin, hin, hout)
+    >>> hout[0], hin[1]
+    (array([1., 1.]), array([-1.,  0.]))
+    """
     n = len(keys)
     m_in, m_out = _modes(keys, m_in, m_out)
     for modes, attr, h in ((m_in, "in_handle", hin), (m_out, "out_handle", hout)):
@@ -76,7 +113,41 @@ def resolve_explicit(
 
 def align(keys: Sequence[Key], hin: np.ndarray, hout: np.ndarray,
           m_in: np.ndarray | None = None, m_out: np.ndarray | None = None) -> None:
-    """Turn ``in`` handles of keys aligned on both sides to line up with their ``out`` handle."""
+    r"""Turn the ``in`` handle of every key aligned on both sides to line up with its ``out`` handle.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+    hin, hout : numpy.ndarray
+        The (n, 2) resolved handle offsets; ``hin`` is changed in place.
+    m_in, m_out : numpy.ndarray, optional
+        The keys' in and out tangent mode columns, if the caller has them.
+
+    Notes
+    -----
+    Where the two handles are not collinear and opposite, the in handle becomes
+    :math:`-\,out\,\lVert in\rVert / \lVert out\rVert`: the out handle's direction, the in
+    handle's length (Blender's rule when neither handle is selected). Handles collinear within
+    :math:`10^{-12}` keep their exact values. The join is then :math:`G^1` (collinear handles),
+    and :math:`C^1` in time when both handles' slopes agree, which collinearity gives.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves: Handle Types" (Free, Aligned, Vector),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/properties.html
+    .. [2] Autodesk Maya help, "Tangent types" (linear, flat, fixed).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.tangents.explicit import align
+    >>> keys = [mc.Key(0, 0.0, tangent="aligned", in_handle=(-1, 0), out_handle=(2, 2))]
+    >>> hin, hout = np.array([[-1.0, 0.0]]), np.array([[2.0, 2.0]])
+    >>> align(keys, hin, hout)
+    >>> hin.round(6)  # the out handle's direction, the in handle's length 1
+    array([[-0.707107, -0.707107]])
+    """
     m_in, m_out = _modes(keys, m_in, m_out)
     idx = np.flatnonzero((m_in == "aligned") & (m_out == "aligned"))
     if not len(idx):

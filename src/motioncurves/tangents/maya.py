@@ -44,7 +44,48 @@ def _sign(x: float) -> float:
 
 
 def maya_slopes(mode: str, t: np.ndarray, v: np.ndarray, vin: np.ndarray | None = None) -> np.ndarray:
-    """The slope of every key under Maya tangent type ``mode`` (see the module docstring)."""
+    r"""The slope of every key under one of Maya's automatic tangent types.
+
+    Parameters
+    ----------
+    mode : {"maya_spline", "maya_clamped", "maya_auto"}
+        The tangent type.
+    t, v : numpy.ndarray
+        Key times (strictly increasing) and values.
+    vin : numpy.ndarray, optional
+        The values arriving at the keys (dual-valued keys); default ``v``.
+
+    Returns
+    -------
+    numpy.ndarray
+        One slope per key (both sides of a key get it: Maya's automatic tangents are collinear).
+
+    Notes
+    -----
+    ``maya_spline``: :math:`m_i = (v_{i+1} - v_{i-1})/(t_{i+1} - t_{i-1})`, the chord slope at an
+    end key. ``maya_clamped``: the same, but flat where the key is within ``CLAMP_THRESHOLD``
+    (0.05) of a neighbour's value. ``maya_auto`` (AnimX ``autoTangent``): with
+    :math:`p_3 = 3(v_i - v_{i-1})/(t_i - t_{i-1})` and :math:`n_3 = 3(v_{i+1} - v_i)/(t_{i+1} - t_i)`,
+    flat where :math:`p_3, n_3` or :math:`s, n_3` differ in sign, else
+    :math:`\min(s, n_3, p_3)` for :math:`n_3 \ge 0` and :math:`\max(s, n_3, p_3)` otherwise, so
+    the control points stay within the neighbours' values; flat end keys. The handles reach a
+    third of the interval, so segments are Hermite cubics, :math:`C^1` at every key.
+
+    References
+    ----------
+    .. [1] Autodesk Maya help, "Tangent types" (spline, clamped, auto, plateau).
+    .. [2] Autodesk AnimX, ``autoTangent`` and the clamped and spline tangents,
+       https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> from motioncurves.tangents.maya import maya_slopes
+    >>> t, v = np.array([0.0, 1, 3, 4]), np.array([0.0, 2, 1, 3])
+    >>> maya_slopes("maya_spline", t, v)
+    array([2.        , 0.33333333, 0.33333333, 2.        ])
+    >>> maya_slopes("maya_auto", t, v)  # extrema and ends: flat
+    array([0., 0., 0., 0.])
+    """
     t = np.asarray(t, float)
     v = np.asarray(v, float)
     vin = v if vin is None else np.asarray(vin, float)
@@ -86,7 +127,43 @@ def maya_slopes(mode: str, t: np.ndarray, v: np.ndarray, vin: np.ndarray | None 
 
 def resolve_maya(keys: Sequence[Key], t: np.ndarray, v: np.ndarray, vin: np.ndarray, hin: np.ndarray,
                  hout: np.ndarray) -> None:
-    """Fill ``hin``/``hout`` in place for every key side whose mode is a Maya one."""
+    r"""Fill the handles of every side whose mode is one of Maya's, in place.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The curve's keys.
+    t, v, vin : numpy.ndarray
+        Their times, values and arriving values (:func:`~motioncurves.keys.key_columns`).
+    hin, hout : numpy.ndarray
+        The (n, 2) in and out handle offsets, written in place.
+
+    Notes
+    -----
+    The slopes of :func:`maya_slopes`, with handles a third of the adjacent interval in time
+    (AnimX: the control points are the key plus or minus a third of the tangent vector), in
+    weighted and non-weighted curves alike: :math:`out_i = (h_i/3,\ m_i h_i/3)`,
+    :math:`in_i = (-h_{i-1}/3,\ -m_i h_{i-1}/3)`.
+
+    References
+    ----------
+    .. [1] Autodesk Maya help, "Tangent types" (spline, clamped, auto, plateau).
+    .. [2] Autodesk AnimX, ``autoTangent`` and the clamped and spline tangents,
+       https://github.com/Autodesk/animx
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.keys import key_columns
+    >>> from motioncurves.tangents.maya import resolve_maya
+    >>> keys = [mc.Key(0, 0.0, tangent="maya_spline"), mc.Key(1, 2.0, tangent="maya_spline"),
+    ...         mc.Key(3, 1.0, tangent="maya_spline")]
+    >>> c = key_columns(keys)
+    >>> hin, hout = np.full((3, 2), np.nan), np.full((3, 2), np.nan)
+    >>> resolve_maya(keys, c.t, c.v, c.vin, hin, hout)
+    >>> hin[1], hout[1]
+    (array([-0.33333333, -0.11111111]), array([0.66666667, 0.22222222]))
+    """
     n = len(keys)
     cache: dict[str, np.ndarray] = {}
     for i, k in enumerate(keys):
