@@ -96,13 +96,55 @@ def _validate(knots: object, control: object, degree: object) -> tuple[np.ndarra
 
 
 def bspline_to_pieces(knots: object, control: object, degree: int) -> tuple[np.ndarray, np.ndarray]:
-    """Exact polynomial pieces of a B-spline over its base interval ``[knots[k], knots[n]]``.
+    r"""Exact polynomial pieces of a B-spline over its base interval ``[knots[k], knots[n]]``.
 
-    Returns ``(breaks, coef)``: the distinct knots inside the base interval (strictly increasing)
-    and, per interval, the coefficients lowest power first in ``(t - breaks[i])``, shape
-    ``(n_pieces, degree + 1)``. Each row is the polynomial that holds on ``[breaks[i], breaks[i+1])``
-    (the right-hand limit at a knot where the spline jumps). Vectorised through scipy's
-    ``PPoly.from_spline``.
+    Parameters
+    ----------
+    knots : array_like
+        scipy's full knot vector :math:`t_0 \le \dots \le t_{n+k}`.
+    control : array_like
+        The n control values :math:`c_i`.
+    degree : int
+        The degree :math:`k`.
+
+    Returns
+    -------
+    breaks : numpy.ndarray
+        The distinct knots inside the base interval, strictly increasing.
+    coef : numpy.ndarray
+        Shape (n_pieces, degree + 1): per interval the coefficients in
+        :math:`(t - \mathrm{breaks}_i)`, lowest power first.
+
+    Raises
+    ------
+    ValueError
+        When a knot interval is too short to convert in float64 (the message names it).
+
+    Notes
+    -----
+    The spline is :math:`s(t) = \sum_i c_i B_{i,k}(t)` (Cox-de Boor recursion). On each interval
+    the row holds the Taylor coefficients :math:`s^{(j)}(\mathrm{breaks}_i^+)/j!`, from de Boor
+    evaluations of the derivatives at the interval's left end (scipy's ``PPoly.from_spline``,
+    reordered, zero-length intervals dropped), so each row is the right-hand polynomial at a
+    knot where the spline jumps. Exact up to rounding; vectorised.
+
+    References
+    ----------
+    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+       section 5.2).
+    .. [3] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
+
+    Examples
+    --------
+    >>> from motioncurves.bspline import bspline_to_pieces
+    >>> breaks, coef = bspline_to_pieces([0, 0, 0, 0, 1, 2, 2, 2, 2], [0, 1, 3, 2, 0], 3)
+    >>> breaks
+    array([0., 1., 2.])
+    >>> coef
+    array([[ 0.  ,  3.  ,  0.  , -0.75],
+           [ 2.25,  0.75, -2.25, -0.75]])
     """
     from scipy.interpolate import BSpline, PPoly
 
@@ -176,7 +218,40 @@ def from_pieces(
     unit: str | None = None,
     meta: Mapping[str, Any] | None = None,
 ) -> BSplineCurve:
-    """The B-spline of ``degree`` equal to piecewise polynomials (rows lowest power first in t - breaks[i]).
+    r"""The B-spline of a degree equal to given piecewise polynomials (the reverse of :func:`bspline_to_pieces`).
+
+    Parameters
+    ----------
+    breaks : array_like
+        Strictly increasing breakpoints, at least 2.
+    coef : array_like
+        One row per piece, coefficients in ``t - breaks[i]`` lowest power first; columns beyond
+        ``degree`` must be zero.
+    degree : int, default 3
+        The B-spline's degree.
+    tol : float, default 1e-9
+        Relative tolerance of the continuity detection at each breakpoint.
+    pre, post : Extrapolation or str, default "constant"
+        The result's extrapolation.
+    unit : str, optional
+        The result's value unit.
+    meta : mapping, optional
+        The result's metadata.
+
+    Returns
+    -------
+    BSplineCurve
+        Clamped, with a knot at every breakpoint.
+
+    Raises
+    ------
+    ValueError
+        For a negative degree, breakpoints not finite or not increasing, a ``coef`` of the wrong
+        shape, non-zero coefficients above ``degree``, or pieces that are not a spline of that
+        degree with knots at the breakpoints.
+
+    Notes
+    -----
 
     Every breakpoint becomes a knot; its multiplicity is ``degree - r`` where the pieces join with
     C^r continuity there (detected to ``tol`` relative to the derivative's size), at least 1 (so
@@ -184,6 +259,27 @@ def from_pieces(
     have multiplicity ``degree + 1`` (clamped). The control values are the blossoms of the pieces
     at the knots (de Boor-Fix), exact for any function of that spline space. Columns of ``coef``
     beyond ``degree`` must be zero (ValueError otherwise).
+
+    A degree-:math:`k` spline with a knot of multiplicity :math:`m` is :math:`C^{k-m}` there, so
+    the multiplicity :math:`k - r` keeps exactly the :math:`C^r` join the pieces have; the
+    control value :math:`c_i` is the blossom (polar form) of the piece over
+    :math:`[t_i, t_{i+k+1}]` at :math:`(t_{i+1}, \dots, t_{i+k})`.
+
+    References
+    ----------
+    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+       section 5.2).
+    .. [3] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
+
+    Examples
+    --------
+    >>> from motioncurves.bspline import bspline_to_pieces, from_pieces
+    >>> breaks, coef = bspline_to_pieces([0, 0, 0, 0, 1, 2, 2, 2, 2], [0, 1, 3, 2, 0], 3)
+    >>> b = from_pieces(breaks, coef)
+    >>> b.knots, b.control
+    ((0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0, 2.0), (0.0, 1.0, 3.0, 2.0, 0.0))
     """
     b = np.asarray(breaks, dtype=float)
     c = np.atleast_2d(np.asarray(coef, dtype=float))
@@ -238,9 +334,57 @@ def from_pieces(
 
 
 def from_curve(curve: Any, degree: int = 3, *, tol: float = 1e-9) -> BSplineCurve:
-    """A keyed :class:`~motioncurves.curve.Curve` whose compiled segments are all polynomials
-    (natural keys, any Hermite/linear/constant keys) as a B-spline (see :func:`from_pieces`); its
-    extrapolation, unit and meta are kept."""
+    """A keyed curve whose segments are all polynomials, as the equal B-spline.
+
+    Parameters
+    ----------
+    curve : Curve
+        A keyed :class:`~motioncurves.curve.Curve` compiled to polynomial segments only (natural
+        keys, Hermite/unweighted or third-length handles, linear, constant keys).
+    degree : int, default 3
+        The B-spline's degree (at least the pieces' degree).
+    tol : float, default 1e-9
+        Relative tolerance of the continuity detection (:func:`from_pieces`).
+
+    Returns
+    -------
+    BSplineCurve
+        The same curve on the keyed range; extrapolation, unit and meta kept.
+
+    Raises
+    ------
+    ValueError
+        For Bézier or easing segments, ``step_next`` segments, or a curve that jumps at its first
+        or last key.
+
+    Notes
+    -----
+    A :math:`C^2` keyed cubic curve (``natural`` keys) becomes a cubic B-spline with simple
+    interior knots, and :func:`bspline_to_pieces` brings it back; a :math:`C^1` Hermite join
+    becomes a double knot, a :math:`C^0` one a triple knot. Blender and Maya have no B-spline
+    channels: this is how a keyed curve's smoothness shows as knot multiplicities.
+
+    References
+    ----------
+    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+       section 5.2).
+    .. [3] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.bspline import from_curve
+    >>> curve = mc.Curve([mc.Key(0, 0.0, tangent="natural"), mc.Key(1, 2.0, tangent="natural"),
+    ...                   mc.Key(3, 1.0, tangent="natural")])
+    >>> b = from_curve(curve)
+    >>> b.knots  # C2 at t = 1: a simple knot
+    (0.0, 0.0, 0.0, 0.0, 1.0, 3.0, 3.0, 3.0, 3.0)
+    >>> t = np.linspace(0, 3, 13)
+    >>> np.allclose(b(t), curve(t))
+    True
+    """
     pw = curve.piecewise
     if not pw.is_polynomial:
         raise ValueError("only curves compiled to polynomial segments convert to B-splines "
@@ -283,10 +427,58 @@ def _boehm(t: np.ndarray, c: np.ndarray, k: int, x: float) -> tuple[np.ndarray, 
 
 
 def insert_knot(curve: BSplineCurve, x: float, times: int = 1) -> BSplineCurve:
-    """The same curve with the knot ``x`` inserted ``times`` times (Boehm's algorithm).
+    r"""The same curve with the knot ``x`` inserted ``times`` times (Boehm's algorithm).
 
-    ``x`` must lie in the base interval and its multiplicity may not exceed ``degree + 1``. The
-    shape is unchanged (to rounding, about 1e-15 relative).
+    Parameters
+    ----------
+    curve : BSplineCurve
+        The spline.
+    x : float
+        The new knot, in the base interval.
+    times : int, default 1
+        How many times to insert it.
+
+    Returns
+    -------
+    BSplineCurve
+        The same curve (to rounding, about 1e-15 relative) with ``times`` more knots and control
+        values.
+
+    Raises
+    ------
+    ValueError
+        For ``times`` < 1, ``x`` outside the base interval, or a resulting multiplicity above
+        ``degree + 1``.
+
+    Notes
+    -----
+    With :math:`x \in [t_\ell, t_{\ell+1})`, the new control values are
+    :math:`Q_i = (1 - a_i) c_{i-1} + a_i c_i`, :math:`a_i = (x - t_i)/(t_{i+k} - t_i)` for
+    :math:`\ell - k + 1 \le i \le \ell`, :math:`Q_i = c_i` before and :math:`Q_i = c_{i-1}` after.
+    Each insertion lowers the continuity at :math:`x` by one order without changing the curve;
+    :math:`k` insertions make :math:`x` a point where the curve could be split.
+
+    References
+    ----------
+    .. [1] W. Boehm, "Inserting new knots into B-spline curves", *Computer-Aided Design* 12(4),
+       pp. 199-201, 1980.
+    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [5] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+       section 5.2).
+    .. [6] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
+
+    Examples
+    --------
+    >>> from motioncurves.bspline import BSplineCurve
+    >>> knots, control = [0, 0, 0, 0, 1, 2, 2, 2, 2], [0, 1, 3, 2, 0]
+    >>> b = BSplineCurve(3, knots, control)
+    >>> b2 = insert_knot(b, 0.5)
+    >>> b2.knots
+    (0.0, 0.0, 0.0, 0.0, 0.5, 1.0, 2.0, 2.0, 2.0, 2.0)
+    >>> t = np.linspace(0, 2, 9)
+    >>> np.allclose(b2(t), b(t))
+    True
     """
     t = np.asarray(curve.knots, dtype=float)
     c = np.asarray(curve.control, dtype=float)

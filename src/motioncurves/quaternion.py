@@ -40,7 +40,39 @@ Quat = tuple[float, float, float, float]
 
 @dataclass(frozen=True, slots=True)
 class QuaternionKey:
-    """A rotation key; ``in_tangent``/``out_tangent`` only for ``cubic`` segments."""
+    """A rotation key: a time, a unit quaternion, and the interpolation of the segment it starts.
+
+    Parameters
+    ----------
+    t : float
+        The key's time.
+    q : (float, float, float, float)
+        The rotation, a unit quaternion ``(x, y, z, w)`` (glTF's and scipy's order).
+    interp : {"linear", "constant", "cubic"}, default "linear"
+        The segment's interpolation: slerp, hold, or glTF's CUBICSPLINE.
+    in_tangent, out_tangent : (float, float, float, float), optional
+        The 4-vector tangents of ``cubic`` segments, per time unit.
+    meta : mapping, optional
+        Free metadata.
+
+    Notes
+    -----
+    Keys are checked by the :class:`QuaternionCurve` that holds them (unit length within
+    :math:`10^{-3}`, increasing times, a known interpolation).
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+       1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import QuaternionKey
+    >>> QuaternionKey(0, (0, 0, 0, 1)).q
+    (0.0, 0.0, 0.0, 1.0)
+    """
 
     t: float
     q: Quat
@@ -60,7 +92,58 @@ class QuaternionKey:
 
 @dataclass(frozen=True, eq=False)
 class QuaternionCurve:
-    """A rotation channel (see the module docstring)."""
+    r"""A rotation channel: unit quaternions keyed in time, interpolated as glTF 2.0 defines.
+
+    Parameters
+    ----------
+    keys : sequence of QuaternionKey
+        At least one key, strictly increasing in time.
+    pre, post : Extrapolation or str, default "constant"
+        ``constant`` (hold the end rotation), ``cycle`` or ``oscillate``, without counts.
+    meta : mapping, optional
+        Free metadata.
+
+    Raises
+    ------
+    FormatError
+        For no keys, times not finite or not increasing, a quaternion that is not four finite
+        numbers of unit length (within :math:`10^{-3}`), an unknown interpolation, tangents that
+        are not four finite numbers, or an extrapolation other than those above.
+
+    Notes
+    -----
+    ``linear`` is the shortest-path slerp (:func:`slerp`),
+
+    .. math:: q(u) = \frac{\sin((1-u)\theta)}{\sin\theta} q_0 + \frac{\sin(u\theta)}{\sin\theta} q_1,
+              \quad \cos\theta = |q_0 \cdot q_1|,
+
+    with :math:`q_1` negated when :math:`q_0 \cdot q_1 < 0`; it has constant angular velocity
+    inside a segment and is :math:`C^0` at keys. ``cubic`` is glTF's CUBICSPLINE: the
+    component-wise cubic Hermite with tangents scaled by the interval,
+    :math:`p(u) = h_{00} q_0 + h_{10} \Delta t\, b_0 + h_{01} q_1 + h_{11} \Delta t\, a_1`, then
+    normalised, :math:`q = p / \lVert p \rVert`; its derivatives are analytic up to the third.
+    The channel is sampled as four rows ``x, y, z, w`` (:meth:`evaluate`, and by a
+    :class:`~motioncurves.clip.Clip`). Blender keys Euler angles or quaternion components as
+    separate F-curves and interpolates them as scalars; USD has no quaternion splines:
+    :mod:`motioncurves.io` converts.
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+       1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import QuaternionCurve, quaternion_keys
+    >>> q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, 1, 0))]))
+    >>> q.evaluate(np.array([0.0, 5.0])).round(6)  # rows x, y, z, w: 90 degrees about z at t = 5
+    array([[0.      , 0.      ],
+           [0.      , 0.      ],
+           [0.      , 0.707107],
+           [1.      , 0.707107]])
+    """
 
     keys: tuple[QuaternionKey, ...]
     pre: Extrapolation = Extrapolation()
@@ -204,7 +287,35 @@ class QuaternionCurve:
 
 @dataclass(frozen=True, eq=False)
 class QuaternionComponent:
-    """One component of a rotation channel, callable like a :class:`~motioncurves.curve.Curve`."""
+    """One component of a rotation channel, callable like a :class:`~motioncurves.curve.Curve`.
+
+    Parameters
+    ----------
+    rotation : QuaternionCurve
+        The rotation channel.
+    index : int
+        The component: 0 (x), 1 (y), 2 (z) or 3 (w).
+
+    Notes
+    -----
+    What ``clip["NAME.w"]`` returns for a rotation channel ``NAME``: the component of the
+    interpolated (slerped or normalised) quaternion, not a scalar curve interpolated on its own,
+    so its values and derivatives are those of the rotation.
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+       1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import QuaternionComponent, QuaternionCurve, quaternion_keys
+    >>> q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, 1, 0))]))
+    >>> round(QuaternionComponent(q, 3)(5.0), 6)
+    0.707107
+    """
 
     rotation: QuaternionCurve
     index: int
@@ -220,8 +331,44 @@ class QuaternionComponent:
 
 
 def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
-    """Shortest-path spherical interpolation of rows [x, y, z, w] (q0, q1 broadcast against u):
-    what a ``linear`` rotation segment evaluates to."""
+    r"""Shortest-path spherical linear interpolation of unit quaternions: a ``linear`` rotation segment.
+
+    Parameters
+    ----------
+    q0, q1 : numpy.ndarray
+        Unit quaternions ``(x, y, z, w)``, shape (4,) or (m, 4), broadcast against ``u``.
+    u : numpy.ndarray
+        Parameters in :math:`[0, 1]`, flattened to m values.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (m, 4): the interpolated unit quaternions.
+
+    Notes
+    -----
+    .. math:: \mathrm{slerp}(q_0, q_1; u) = \frac{\sin((1-u)\theta)}{\sin\theta} q_0
+              + \frac{\sin(u\theta)}{\sin\theta} q_1, \quad \cos\theta = q_0 \cdot q_1,
+
+    after negating :math:`q_1` where :math:`q_0 \cdot q_1 < 0` (the shorter of the two arcs; glTF
+    requires it). Below :math:`\theta = 10^{-8}` the normalised lerp is used, which agrees to
+    rounding. Equal to scipy's ``Slerp`` between the two rotations.
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+       1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import slerp
+    >>> slerp(np.array([0, 0, 0, 1.0]), np.array([0, 0, 1, 0.0]), np.array([0, 0.5, 1])).round(6)
+    array([[0.      , 0.      , 0.      , 1.      ],
+           [0.      , 0.      , 0.707107, 0.707107],
+           [0.      , 0.      , 1.      , 0.      ]])
+    """
     u = np.asarray(u, dtype=float).ravel()
     q0 = np.broadcast_to(np.asarray(q0, dtype=float), (len(u), 4))
     q1 = np.broadcast_to(np.asarray(q1, dtype=float), (len(u), 4))
@@ -229,9 +376,37 @@ def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
 
 
 def rotation_angle(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """The angle (radians) of the rotation between rows of unit quaternions, sign invariant.
+    r"""The angle of the rotation between unit quaternions, in radians, the same for :math:`q` and :math:`-q`.
 
-    ``4 asin(|p - q| / 2)`` with q in p's hemisphere (``2 acos |p.q|``, exact for small angles)."""
+    Parameters
+    ----------
+    p, q : numpy.ndarray
+        Unit quaternions ``(x, y, z, w)``, shape (..., 4), broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (...): the angle of :math:`p^{-1} q`, in :math:`[0, \pi]`.
+
+    Notes
+    -----
+    With :math:`q` flipped into :math:`p`'s hemisphere, :math:`4 \arcsin(\lVert p - q \rVert / 2)`,
+    which equals :math:`2 \arccos |p \cdot q|` but keeps full precision for small angles (the
+    arccos form loses half the digits there). This is the error measure
+    :func:`motioncurves.measure.angle_deviation` reports for rotation channels.
+
+    References
+    ----------
+    .. [1] D. Q. Huynh, "Metrics for 3D rotations: comparison and analysis", *J. Math. Imaging
+       Vis.* 35, pp. 155-164, 2009.
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import rotation_angle
+    >>> s = np.sqrt(0.5)
+    >>> round(float(np.degrees(rotation_angle(np.array([0, 0, 0, 1.0]), np.array([0, 0, -s, -s])))), 9)
+    90.0
+    """
     p = np.asarray(p, dtype=float)
     q = np.asarray(q, dtype=float)
     q = np.where((np.sum(p * q, axis=-1) < 0)[..., None], -q, q)
@@ -290,7 +465,38 @@ def _hermite_normalised(p0: np.ndarray, p1: np.ndarray, m0: np.ndarray, m1: np.n
 
 
 def quaternion_keys(data: Sequence[tuple[float, Quat]], interp: str = "linear") -> tuple[QuaternionKey, ...]:
-    """Convenience: keys from (t, q) pairs with one interpolation."""
+    """Rotation keys from ``(t, q)`` pairs, all with one interpolation.
+
+    Parameters
+    ----------
+    data : sequence of (float, (float, float, float, float))
+        Times and unit quaternions ``(x, y, z, w)``.
+    interp : {"linear", "constant", "cubic"}, default "linear"
+        The interpolation of every key's segment.
+
+    Returns
+    -------
+    tuple of QuaternionKey
+        The keys, in the order given.
+
+    Notes
+    -----
+    A shorthand for ``tuple(QuaternionKey(t, q, interp) for t, q in data)``; ``cubic`` keys made
+    this way have no tangents (zero tangents, which glTF's CUBICSPLINE then eases in and out).
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+       1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import quaternion_keys
+    >>> [k.t for k in quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, 1, 0))])]
+    [0.0, 10.0]
+    """
     return tuple(QuaternionKey(t, q, interp) for t, q in data)
 
 
@@ -298,7 +504,30 @@ _AXES = {"X": 0, "Y": 1, "Z": 2}
 
 
 def euler_to_quaternion(angles: Any, order: str, degrees: bool = True) -> np.ndarray:
-    """Unit quaternions [x, y, z, w] of Euler rotations, one row per row of ``angles``.
+    """Unit quaternions ``(x, y, z, w)`` of Euler rotations, one row per row of ``angles``.
+
+    Parameters
+    ----------
+    angles : array_like
+        Shape (m, k) (or (k,) for one rotation, (m,) for one axis): the angle about each axis of
+        ``order``.
+    order : str
+        One to three axes, such as ``"ZXY"`` (repeats allowed), in the order they compose.
+    degrees : bool, default True
+        Angles in degrees (else radians).
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (m, 4), consecutive rows in one hemisphere.
+
+    Raises
+    ------
+    ValueError
+        When ``order`` does not name one axis X, Y or Z per angle column.
+
+    Notes
+    -----
 
     ``angles[:, k]`` is the rotation about axis ``order[k]`` (``order`` such as ``"ZXY"``; one to
     three axes, repeats allowed). The rotations compose in the listed order, as BVH channels and
@@ -306,6 +535,25 @@ def euler_to_quaternion(angles: Any, order: str, degrees: bool = True) -> np.nda
     vectors; the last axis acts first), the quaternion ``q = q_0 q_1 q_2`` (Hamilton product).
     Consecutive rows are kept in one hemisphere (``q`` and ``-q`` are the same rotation; glTF and
     slerp interpolate between the stored signs, so a flipped sign would turn the long way round).
+    Equal to scipy's ``Rotation.from_euler`` with upper-case (intrinsic) axes. Blender's
+    ``XYZ`` Euler order is extrinsic, the intrinsic ``ZYX`` here; Maya's ``xyz`` likewise.
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994,
+       pp. 222-229.
+    .. [2] SciPy, ``scipy.spatial.transform.Rotation.from_euler``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.spatial.transform.Rotation.from_euler.html
+
+    Examples
+    --------
+    >>> from scipy.spatial.transform import Rotation
+    >>> from motioncurves.quaternion import euler_to_quaternion
+    >>> euler_to_quaternion([[90, 0, 0]], "XYZ").round(6)
+    array([[0.707107, 0.      , 0.      , 0.707107]])
+    >>> np.allclose(euler_to_quaternion([[30, 40, 50]], "ZXY"),
+    ...             Rotation.from_euler("ZXY", [30, 40, 50], degrees=True).as_quat())
+    True
     """
     a = np.asarray(angles, dtype=float)
     if a.ndim == 1:
@@ -327,7 +575,34 @@ def euler_to_quaternion(angles: Any, order: str, degrees: bool = True) -> np.nda
 
 
 def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    """Hamilton products ``p q`` of rows [x, y, z, w] (``p q`` rotates by ``q`` first, then ``p``)."""
+    r"""Hamilton products :math:`p q` of quaternions ``(x, y, z, w)``.
+
+    Parameters
+    ----------
+    p, q : numpy.ndarray
+        Shape (..., 4), broadcast together.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (..., 4): :math:`p q`, which rotates by :math:`q` first, then :math:`p`.
+
+    Notes
+    -----
+    With :math:`p = (\mathbf{u}, a)` and :math:`q = (\mathbf{v}, b)` (vector part, scalar part),
+    :math:`p q = (a\mathbf{v} + b\mathbf{u} + \mathbf{u} \times \mathbf{v},\ ab - \mathbf{u} \cdot \mathbf{v})`.
+
+    References
+    ----------
+    .. [1] W. R. Hamilton, "On quaternions", *Proc. Royal Irish Academy* 3, pp. 1-16, 1847.
+    .. [2] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import quaternion_multiply
+    >>> quaternion_multiply(np.array([0, 0, 1, 0.0]), np.array([1, 0, 0, 0.0]))  # k i = j
+    array([0., 1., 0., 0.])
+    """
     px, py, pz, pw = p[..., 0], p[..., 1], p[..., 2], p[..., 3]
     qx, qy, qz, qw = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     return np.stack([pw * qx + px * qw + py * qz - pz * qy,
@@ -337,8 +612,40 @@ def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
 
 def continuous_signs(q: np.ndarray) -> np.ndarray:
-    """``q`` with rows negated where needed so that each row's dot product with the previous
-    one is >= 0 (the same rotations, interpolated the short way)."""
+    r"""Quaternions with rows negated where needed so that consecutive rows lie in one hemisphere.
+
+    Parameters
+    ----------
+    q : numpy.ndarray
+        Shape (m, 4).
+
+    Returns
+    -------
+    numpy.ndarray
+        A new (m, 4) array: the same rotations, with :math:`q_i \cdot q_{i-1} \ge 0` for every
+        :math:`i \ge 1` (the first row is kept).
+
+    Notes
+    -----
+    :math:`q` and :math:`-q` are the same rotation, but component-wise interpolation (glTF's
+    LINEAR between stored values, cubic splines, fitting) between :math:`q_{i-1}` and
+    :math:`-q_i` turns the long way round. Each row's sign is the parity of the number of flips
+    before it, one vectorised pass.
+
+    References
+    ----------
+    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+       1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.quaternion import continuous_signs
+    >>> continuous_signs(np.array([[0, 0, 0, 1.0], [0, 0, 0.1, -0.995]])).round(3)
+    array([[ 0.   ,  0.   ,  0.   ,  1.   ],
+           [-0.   , -0.   , -0.1  ,  0.995]])
+    """
     q = np.array(q, dtype=float)
     if len(q) > 1:
         flip = np.einsum("ij,ij->i", q[1:], q[:-1]) < 0
