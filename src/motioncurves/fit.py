@@ -117,7 +117,46 @@ Progress = Callable[[float], None]
 
 
 def parse_tolerance(text: str | float) -> tuple[float, bool]:
-    """``"0.5%"`` -> (0.005, True): relative to each channel's value range; ``"0.1"`` -> (0.1, False)."""
+    r"""A tolerance as given on the command line: a number, or a percentage of each channel's range.
+
+    Parameters
+    ----------
+    text : str or float
+        ``0.1``, ``"0.1"`` or ``"0.5%"``.
+
+    Returns
+    -------
+    value : float
+        The number (a fraction for a percentage: ``"0.5%"`` gives 0.005).
+    relative : bool
+        Whether it is relative to each channel's value range.
+
+    Raises
+    ------
+    ValueError
+        For text that is not a number or a percentage, or a negative or non-finite value.
+
+    Notes
+    -----
+    A relative tolerance :math:`r` becomes :math:`r\,(\max v - \min v)` per channel, so one
+    setting suits channels of different units (metres, degrees), as animators state fitting
+    tolerances.
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
+
+    Examples
+    --------
+    >>> from motioncurves.fit import parse_tolerance
+    >>> parse_tolerance("0.5%"), parse_tolerance(0.1)
+    ((0.005, True), (0.1, False))
+    """
     if isinstance(text, (int, float)):
         value, rel = float(text), False
     else:
@@ -137,13 +176,55 @@ def parse_tolerance(text: str | float) -> tuple[float, bool]:
 
 @dataclass(frozen=True)
 class ChannelFit:
-    """What fitting (or simplifying) did to one channel.
+    """What fitting (or simplifying) did to one channel, with the error measured on the curve.
+
+    Parameters
+    ----------
+    name : str
+        The channel's name.
+    samples : int
+        Samples fitted (keys before, for a simplification).
+    keys : int
+        Keys in the result.
+    tolerance : float
+        The absolute tolerance used, in the channel's units.
+    max_error : float
+        The largest difference between input and result on the measure's grid.
+    rms_error : float
+        The RMS difference on the same grid.
+    steps, corners, ramps : int, default 0
+        Steps (``constant`` keys), broken-tangent corners and one-sample ramps in the result.
+    constant : bool, default False
+        The channel was constant (one exact key).
+    skipped : str, optional
+        Why the channel was passed through unchanged.
+    step_cost : float, default 0.0
+        The largest error on the steps the fit was asked to make.
+    at : float, optional
+        The time of ``max_error``.
+
+    Notes
+    -----
 
     ``max_error`` is measured between the input channel and the result on the grid of
     :func:`motioncurves.measure.dense_times` (every key of both, 8+ points per interval, one-sided
     limits, two periods of each extrapolation), in the channel's units (degrees for quaternion
     channels), ``at`` the time where it is largest; ``rms_error`` is the RMS on the same grid.
-    ``step_cost`` is the largest error on the steps a fit was asked to make (``steps=True``)."""
+    ``step_cost`` is the largest error on the steps a fit was asked to make (``steps=True``).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (measuring an approximation on the continuous curve).
+
+    Examples
+    --------
+    >>> from motioncurves.fit import fit
+    >>> t = np.arange(120.0)
+    >>> curve, report = fit(np.sin(t / 10), 0.01, times=t, full_output=True)
+    >>> report.keys, report.max_error <= report.tolerance
+    (8, True)
+    """
 
     name: str
     samples: int  # samples fitted (keys before, for simplify)
@@ -1235,9 +1316,44 @@ def _linear_curve(t: np.ndarray, y: np.ndarray, template: Any = None, held: np.n
 
 
 def measured_error(reference: Any, result: Any) -> tuple[float, float, float]:
-    """(largest, where, RMS) difference of ``result`` from ``reference`` on the honest grid of
-    :func:`motioncurves.measure.dense_times` (:func:`motioncurves.measure.deviation`); for
-    quaternion channels the rotation angle in degrees (:func:`~motioncurves.measure.angle_deviation`)."""
+    """The difference of a result from a reference channel, measured on the continuous curve.
+
+    Parameters
+    ----------
+    reference, result : Curve, BSplineCurve or QuaternionCurve
+        The two channels (both scalar, or both rotations).
+
+    Returns
+    -------
+    largest : float
+        The largest absolute difference (degrees of rotation for quaternion channels).
+    at : float
+        The time where it is largest.
+    rms : float
+        The RMS difference on the same grid.
+
+    Notes
+    -----
+    On the grid of :func:`motioncurves.measure.dense_times`: every break of both channels, at
+    least 8 points per interval, the one-sided limits at every break, two periods into each
+    extrapolation (:func:`motioncurves.measure.deviation`); for rotations the angle of
+    :math:`p^{-1}q` (:func:`motioncurves.measure.angle_deviation`). The errors every fit and
+    simplification reports are this measurement.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (measuring an approximation on the continuous curve).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import measured_error
+    >>> a = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)])
+    >>> b = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.5)])
+    >>> measured_error(a, b)[:2]
+    (0.5, 10.0)
+    """
     return _measure_all([reference], [result])[0]
 
 
@@ -1359,8 +1475,44 @@ def _outward_slopes(curve: Curve, reference: Any) -> Curve:
 def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str] | None = None,
                templates: Sequence[Any] | None = None, corners: bool = True, steps: bool = False,
                prune: bool = True, progress: Progress | None = None) -> tuple[list[Curve], list[ChannelFit]]:
-    """Fit every row of ``values`` (C, N), sampled at ``times`` (N,), within ``tolerances`` (C,)
-    absolute errors; returns the curves and what was done. All channels are fitted together.
+    r"""Fit every row of sampled values with few cubic keys, within absolute tolerances; all rows at once.
+
+    Parameters
+    ----------
+    times : array_like
+        Shape (N,): sample times, finite and strictly increasing.
+    values : array_like
+        Shape (C, N): one row per channel, finite.
+    tolerances : array_like
+        Shape (C,): the largest error of each channel, absolute, >= 0.
+    names : sequence of str, optional
+        Channel names for the reports (default ``channel 0``, ...).
+    templates : sequence of Curve, optional
+        Channels whose settings (extrapolation, unit, rotation order) the results take.
+    corners : bool, default True
+        Allow broken tangents where the input turns by more than the tolerance at a sample.
+    steps : bool, default False
+        Make one-sample jumps steps (``constant`` keys) instead of ramps.
+    prune : bool, default True
+        Remove knots bottom-up after the top-down insertion (fewer keys).
+    progress : callable, optional
+        Called with the fraction done, 0 to 1 (the command line's progress bar).
+
+    Returns
+    -------
+    curves : list of Curve
+        The fitted curves, one per row.
+    reports : list of ChannelFit
+        What was done to each, with the error measured on the curve.
+
+    Raises
+    ------
+    ValueError
+        For times and values of different lengths, no samples, non-finite or negative
+        tolerances, or samples that are not finite or not increasing in time.
+
+    Notes
+    -----
 
     The input is the curve the samples stand for: linear between them (as BVH and CSV are read),
     with the ``templates``' extrapolation. The fit stays within the tolerance of it on the
@@ -1368,6 +1520,31 @@ def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str]
     the grid of :func:`motioncurves.measure.dense_times` between that curve and the fit. With
     ``steps``, a one-sample jump becomes a step (a ``constant`` key) instead of a ramp, and the
     error reports what it costs.
+
+    The model is a piecewise cubic Hermite spline (value and slope per key, handles a third of
+    each interval); on each sample interval its difference from the straight input is a cubic,
+    whose largest magnitude is found exactly (at an end or a root of its derivative), so the
+    tolerance holds on the whole interval, not only at samples. Least squares on fixed knots (a
+    banded system, with a small bending energy :math:`\int f''^2`), top-down knot insertion
+    where a segment is out, bottom-up removal where the refit window stays in (see the module
+    docstring).
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
+
+    Examples
+    --------
+    >>> from motioncurves.fit import fit_arrays
+    >>> t = np.arange(120.0)
+    >>> curves, reports = fit_arrays(t, np.vstack([np.sin(t / 10), np.cos(t / 10)]), [0.01, 0.01])
+    >>> [len(c.keys) for c in curves], all(r.max_error <= r.tolerance for r in reports)
+    ([8, 9], True)
     """
     t = np.asarray(times, dtype=float).ravel()
     Y = np.atleast_2d(np.asarray(values, dtype=float))
@@ -1529,8 +1706,45 @@ def _slack_of(y: np.ndarray) -> float:
 
 
 def fit_samples(times: Any, values: Any, max_error: float | str, **kw: Any) -> Curve:
-    """One channel's samples to a fitted curve; ``max_error`` absolute, or ``"0.5%"`` of the range
-    (:func:`fit` on arrays)."""
+    """One channel's samples to a fitted curve (:func:`fit` on arrays).
+
+    Parameters
+    ----------
+    times : array_like
+        Shape (N,): sample times, strictly increasing.
+    values : array_like
+        Shape (N,): the samples.
+    max_error : float or str
+        The largest error, absolute, or ``"0.5%"`` of the samples' range.
+    **kw
+        Keywords of :func:`fit_arrays` (``corners``, ``steps``, ``templates`` ...).
+
+    Returns
+    -------
+    Curve
+        The fitted curve, within ``max_error`` of the samples' straight-line curve everywhere.
+
+    Notes
+    -----
+    The samples stand for the curve straight between them, as BVH and CSV are read; see
+    :func:`fit_arrays` for the method.
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
+
+    Examples
+    --------
+    >>> from motioncurves.fit import fit_samples
+    >>> t = np.arange(120.0)
+    >>> len(fit_samples(t, np.sin(t / 10), 0.01).keys)
+    8
+    """
     value, rel = parse_tolerance(max_error)
     y = np.asarray(values, dtype=float).ravel()
     tol = value * float(np.ptp(y)) if rel and len(y) else value
@@ -1676,10 +1890,39 @@ def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | Non
              smooth: dict[str, Any] | None = None, step: float = 1.0, corners: bool = True,
              steps: bool = False, max_angle: float = DEFAULT_MAX_ANGLE,
              progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
-    """Fit the clip's scalar channels within ``max_error`` (absolute in each channel's units, or
-    ``"0.5%"`` of each channel's value range); returns the clip and a :class:`ChannelFit` per
-    channel, whose ``max_error`` is measured between the channel and its fit on the grid of
-    :func:`motioncurves.measure.dense_times`.
+    """Fit a clip's channels with few cubic keys within a maximum error.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    max_error : float or str
+        Absolute in each channel's units, or ``"0.5%"`` of each channel's value range.
+    channels : sequence of str, optional
+        The channels to fit (default all); the others are passed through.
+    smooth : dict, optional
+        Keywords of :func:`smooth_values` to filter the samples first.
+    step : float, default 1.0
+        Sampling step, in frames, of channels curved between their keys.
+    corners : bool, default True
+        Allow broken tangents where the input turns by more than the tolerance.
+    steps : bool, default False
+        Make one-sample jumps steps instead of ramps.
+    max_angle : float, default 0.1
+        Largest rotation error of quaternion channels, degrees.
+    progress : callable, optional
+        Called with the fraction done, 0 to 1 (the command line's progress bar).
+
+    Returns
+    -------
+    clip : Clip
+        The fitted clip.
+    reports : list of ChannelFit
+        One per channel; ``max_error`` is measured between the channel and its fit on the grid
+        of :func:`motioncurves.measure.dense_times`.
+
+    Notes
+    -----
 
     A channel straight (or held) between its keys (raw samples: BVH, CSV, bakes) is fitted to
     its keys, which are exactly the curve; any other is sampled every ``step`` frames within its
@@ -1689,6 +1932,25 @@ def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | Non
     ``max_angle`` degrees (:func:`simplify_rotation`). ``smooth`` (keywords of
     :func:`smooth_values`) filters samples every ``step`` frames first; the error is then
     measured against the smoothed samples. ``steps``: one-sample jumps become steps.
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import fit_clip
+    >>> t = np.arange(120.0)
+    >>> take = mc.Clip({"a": mc.Curve([mc.Key(x, float(np.sin(x / 10)), interp="linear") for x in t])})
+    >>> fitted, reports = fit_clip(take, "1%")
+    >>> len(fitted["a"].keys), reports[0].max_error <= reports[0].tolerance
+    (6, True)
     """
     value, rel = parse_tolerance(max_error)
     names, rotations = _fittable(clip, channels)
@@ -2086,8 +2348,57 @@ def drop_redundant_holds(curve: Curve) -> Curve:
 def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: int | None = None,
                   channels: Sequence[str] | None = None, max_angle: float = DEFAULT_MAX_ANGLE,
                   progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
-    """:func:`simplify` every keyed channel (``max_error`` may be ``"0.5%"`` of each channel's range)
-    and :func:`simplify_rotation` every quaternion channel (within ``max_angle`` degrees)."""
+    """Simplify every channel of a clip: fewer keys, within a maximum error of the original.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    max_error : float or str, optional
+        Absolute, or ``"0.5%"`` of each channel's range; give this or ``n_keys``.
+    n_keys : int, optional
+        Keys to keep per channel instead.
+    channels : sequence of str, optional
+        The channels to simplify (default all).
+    max_angle : float, default 0.1
+        Largest rotation error of quaternion channels, degrees.
+    progress : callable, optional
+        Called with the fraction done, 0 to 1 (the command line's progress bar).
+
+    Returns
+    -------
+    clip : Clip
+        The simplified clip.
+    reports : list of ChannelFit
+        One per channel, the error measured on the curve.
+
+    Raises
+    ------
+    ValueError
+        Unless exactly one of ``max_error`` and ``n_keys`` is given.
+
+    Notes
+    -----
+    :func:`simplify` on every keyed channel and :func:`simplify_rotation` on every quaternion
+    channel; the kept keys are a subset of the original keys.
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import simplify_clip
+    >>> c = mc.Curve([mc.Key(float(t), float(t % 7), interp="linear") for t in range(50)])
+    >>> out, reports = simplify_clip(mc.Clip({"saw": c}), "1%")
+    >>> reports[0].keys < reports[0].samples
+    True"""
     from .quaternion import QuaternionCurve
 
     if (max_error is None) == (n_keys is None):
@@ -2175,6 +2486,8 @@ def fit(data: Any, max_error: float | str, *, times: Any = None, channels: Seque
         Largest rotation error of quaternion channels, in degrees.
     full_output : bool
         Also return what was done: a :class:`ChannelFit` (one channel) or a list of them.
+    progress : callable, optional
+        Called with the fraction done, 0 to 1 (the command line's progress bar).
 
     Returns
     -------
@@ -2190,6 +2503,15 @@ def fit(data: Any, max_error: float | str, *, times: Any = None, channels: Seque
     against the input between samples exactly, as the largest magnitude of a cubic on every
     sample interval, and refined where it is out), and the reported ``max_error`` is measured on
     the grid of :func:`motioncurves.measure.dense_times`. See the module docstring for the method.
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
 
     Examples
     --------
@@ -2242,15 +2564,34 @@ def simplify(data: Any, max_error: float | str | None = None, *, n_keys: int | N
     n_keys : int, optional
         Instead of ``max_error``: keep this many keys per channel (the worst segments get keys
         first; the error is then what it is, and reported).
+    times : array_like, optional
+        Sample times of array input (default ``0, 1, ..., N - 1``).
+    channels : sequence of str, optional
+        The clip's channels to simplify (default all).
+    max_angle : float, default 0.1
+        Largest rotation error of quaternion channels, degrees.
+    samples_per_segment : int, default 24
+        Samples per original segment of the refit.
     full_output : bool
         Also return what was done: a :class:`ChannelFit` or a list of them.
+    progress : callable, optional
+        Called with the fraction done, 0 to 1 (the command line's progress bar).
 
     Returns
     -------
     simplified : same kind as ``data``
+        The simplified curve, clip or quaternion channel (a list of curves for 2-D values).
     report : ChannelFit or list of ChannelFit
         Only with ``full_output``; ``max_error`` is measured between the original and the result
         on the grid of :func:`motioncurves.measure.dense_times`.
+
+    Raises
+    ------
+    ValueError
+        Unless exactly one of ``max_error`` and ``n_keys`` is given, for an ``n_keys`` below 1, or a
+        percentage for a quaternion channel given alone (its tolerance is an angle).
+    TypeError
+        For a ``max_error`` that is neither a number nor a percentage string.
 
     Notes
     -----
@@ -2262,6 +2603,15 @@ def simplify(data: Any, max_error: float | str | None = None, *, n_keys: int | N
     so are dual-valued keys. The refit is made on ``samples_per_segment`` samples per original
     segment; the result is then measured on the honest grid, and where that breaks the tolerance
     it is refitted on twice and four times as many samples, then the original is kept.
+
+    References
+    ----------
+    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+       knots", Purdue University, CSD TR 21, 1968.
+    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626.
+    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (fitting motion capture, measuring the error on the curve).
 
     Examples
     --------
@@ -2325,14 +2675,55 @@ def _simplify_curve(curve: Curve, max_error: float | str | None, n_keys: int | N
 # ================================================================================================
 
 def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Any, float]:
-    """A quaternion channel with the keys slerp can do without, within ``max_angle`` degrees of
-    the original on the continuous curve: Douglas-Peucker on each run of ``linear`` keys, checked
+    """A quaternion channel with the keys slerp can do without, within an angle of the original.
+
+    Parameters
+    ----------
+    curve : QuaternionCurve
+        The rotation channel.
+    max_angle : float, default 0.1
+        The largest rotation angle from the original, degrees.
+
+    Returns
+    -------
+    curve : QuaternionCurve
+        The channel with a subset of its keys.
+    angle : float
+        Its largest rotation angle from the original, degrees, measured on the grid of
+        :func:`motioncurves.measure.dense_times`.
+
+    Raises
+    ------
+    ValueError
+        For a channel that is not a quaternion channel, or a negative or non-finite angle.
+
+    Notes
+    -----
+    Douglas-Peucker on each run of ``linear`` keys, checked
     at every original key and ``motioncurves.measure.PER_INTERVAL`` points of every original
     interval (a run keeps its end keys and, recursively, the interior key nearest to where the
     slerp between the kept ones is farthest from the original, while that is above the
     tolerance). ``constant`` segments and ``cubic`` keys are kept as they are. Returns the
     channel and its largest rotation angle (degrees) from the original, measured on the grid of
-    :func:`motioncurves.measure.dense_times`.
+    :func:`motioncurves.measure.dense_times`. The angle is that of :math:`p^{-1} q`
+    (:func:`~motioncurves.quaternion.rotation_angle`), the same for :math:`q` and :math:`-q`.
+
+    References
+    ----------
+    .. [1] D. H. Douglas and T. K. Peucker, "Algorithms for the reduction of the number of points
+       required to represent a digitized line or its caricature", *Cartographica* 10(2),
+       pp. 112-122, 1973.
+    .. [2] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
+
+    Examples
+    --------
+    >>> from motioncurves.fit import simplify_rotation
+    >>> from motioncurves.quaternion import QuaternionCurve, quaternion_keys, slerp
+    >>> q = slerp(np.array([0, 0, 0, 1.0]), np.array([0, 0, 1, 0.0]), np.linspace(0, 1, 11))
+    >>> turn = QuaternionCurve(quaternion_keys([(float(i), tuple(r)) for i, r in enumerate(q)]))
+    >>> simple, angle = simplify_rotation(turn, 0.1)  # one slerp: two keys are exact
+    >>> len(simple.keys), angle < 1e-9
+    (2, True)
     """
     from .measure import PER_INTERVAL
     from .quaternion import QuaternionCurve, rotation_angle, slerp
@@ -2417,7 +2808,42 @@ def _step_pieces(y: np.ndarray, times: np.ndarray) -> list[slice]:
 def smooth_values(values: Any, *, method: str = "butterworth", fps: float | None = None, times: Any = None,
                   cutoff: float = 6.0, order: int = 2, sigma: float = 2.0, lam: float | None = None,
                   keep_steps: bool = True) -> np.ndarray:
-    """Smooth uniformly sampled values (one channel (N,) or many (C, N)).
+    """Smooth uniformly sampled values: one channel (N,) or many (C, N).
+
+    Parameters
+    ----------
+    values : array_like
+        Shape (N,) or (C, N).
+    method : {"butterworth", "gaussian", "spline"}, default "butterworth"
+        The filter.
+    fps : float, optional
+        The sampling rate, Hz (needed by ``butterworth``).
+    times : array_like, optional
+        Sample times of ``spline`` (default ``0, 1, ...``).
+    cutoff : float, default 6.0
+        The Butterworth cut-off, Hz, below the Nyquist frequency ``fps / 2``.
+    order : int, default 2
+        The Butterworth order.
+    sigma : float, default 2.0
+        The Gaussian's standard deviation, in samples.
+    lam : float, optional
+        The smoothing spline's penalty (default: generalised cross-validation).
+    keep_steps : bool, default True
+        Filter piece by piece between detected steps, so that steps stay sharp.
+
+    Returns
+    -------
+    numpy.ndarray
+        The smoothed values, the shape of ``values``.
+
+    Raises
+    ------
+    ValueError
+        For an unknown method, ``butterworth`` without ``fps`` or with a cut-off outside
+        (0, fps/2), an order below 1, or a ``sigma`` <= 0.
+
+    Notes
+    -----
 
     * ``gaussian``: a Gaussian filter of ``sigma`` samples (:func:`scipy.ndimage.gaussian_filter1d`,
       the ends held);
@@ -2428,7 +2854,25 @@ def smooth_values(values: Any, *, method: str = "butterworth", fps: float | None
       ``lam`` chosen by generalised cross-validation when not given) at ``times``.
 
     With ``keep_steps`` each channel is filtered piece by piece between detected steps (a jump of
-    5% of its range standing far out of its noise), so steps stay sharp.
+    5% of its range standing far out of its noise), so steps stay sharp. ``sosfiltfilt`` runs the
+    filter forwards and backwards: zero phase (no lag), the magnitude response squared.
+
+    References
+    ----------
+    .. [1] D. A. Winter, *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
+       2009, chapter 3 (low-pass filtering of motion data, the 6 Hz cut-off).
+    .. [2] SciPy, ``scipy.signal.sosfiltfilt``, ``scipy.ndimage.gaussian_filter1d`` and
+       ``scipy.interpolate.make_smoothing_spline``, https://docs.scipy.org/doc/scipy/reference/
+
+    Examples
+    --------
+    >>> from motioncurves.fit import smooth_values
+    >>> t = np.arange(120.0)
+    >>> clean = np.sin(t / 10)
+    >>> noisy = clean + np.random.default_rng(0).normal(0, 0.05, t.shape)
+    >>> smooth = smooth_values(noisy, fps=24)
+    >>> bool(np.abs(smooth - clean).max() < np.abs(noisy - clean).max())
+    True
     """
     if method not in SMOOTHING_METHODS:
         raise ValueError(f"unknown smoothing method {method!r}; expected one of "
@@ -2482,8 +2926,46 @@ def _smooth_piece(y: np.ndarray, t: np.ndarray, method: str, fps: float | None, 
 
 def smooth_clip(clip: Any, *, channels: Sequence[str] | None = None, step: float = 1.0,
                 **options: Any) -> Any:
-    """The clip with its scalar channels sampled every ``step`` frames, smoothed
-    (:func:`smooth_values` options) and stored as linear keys at the samples."""
+    """A clip's scalar channels sampled, smoothed, and stored as linear keys at the samples.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    channels : sequence of str, optional
+        The channels to smooth (default every scalar channel).
+    step : float, default 1.0
+        The sampling step, in frames.
+    **options
+        Keywords of :func:`smooth_values` (``method``, ``cutoff``, ``sigma`` ...); its ``fps`` is
+        the clip's divided by ``step``.
+
+    Returns
+    -------
+    Clip
+        The clip with the smoothed channels.
+
+    Notes
+    -----
+    Each channel is sampled every ``step`` frames over the clip's frame range and filtered by
+    :func:`smooth_values`; the result is the samples' straight-line curve, ready for
+    :func:`fit_clip`.
+
+    References
+    ----------
+    .. [1] D. A. Winter, *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
+       2009, chapter 3 (low-pass filtering of motion data, the 6 Hz cut-off).
+    .. [2] SciPy, ``scipy.signal.sosfiltfilt``, ``scipy.ndimage.gaussian_filter1d`` and
+       ``scipy.interpolate.make_smoothing_spline``, https://docs.scipy.org/doc/scipy/reference/
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import smooth_clip
+    >>> t = np.arange(120.0)
+    >>> take = mc.Clip({"a": mc.Curve([mc.Key(x, float(np.sin(x / 10)), interp="linear") for x in t])})
+    >>> len(smooth_clip(take)["a"].keys)
+    120"""
     names, _ = _fittable(clip, channels)
     if not names:
         return clip
@@ -2509,8 +2991,41 @@ _RAD_UNITS = ("rad", "radian", "radians")
 
 
 def is_rotation_channel(name: str, channel: Any) -> bool:
-    """Whether a channel holds an Euler angle: a ``rotation_order``, an angle unit, or a name such as
-    ``Hips.Xrotation``, ``cube.rotation.x``, ``rotateY`` or ``rz``."""
+    """Whether a channel holds an Euler angle, by its settings or its name.
+
+    Parameters
+    ----------
+    name : str
+        The channel's name.
+    channel : object
+        The channel.
+
+    Returns
+    -------
+    bool
+        True for a keyed :class:`~motioncurves.curve.Curve` with a ``rotation_order``, an angle
+        unit (degrees or radians), or a name such as ``Hips.Xrotation`` (BVH),
+        ``cube.rotation.x``, ``rotateY`` (Maya) or ``rz``.
+
+    Notes
+    -----
+    The channels :func:`euler_filter_clip` filters by default; names follow the conventions of
+    BVH, Maya, Blender and glTF exports.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
+    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import is_rotation_channel
+    >>> c = mc.Curve([mc.Key(0, 0.0)])
+    >>> is_rotation_channel("Hips.Xrotation", c), is_rotation_channel("ball.tx", c)
+    (True, False)
+    """
     if not isinstance(channel, Curve):
         return False
     if channel.rotation_order is not None:
@@ -2528,8 +3043,43 @@ def _period(channel: Any, period: float | None) -> float:
 
 
 def euler_filter(values: Any, period: float = 360.0) -> np.ndarray:
-    """Values with whole turns removed between neighbours: each value moves by a multiple of
-    ``period`` to within half a turn of the previous one (along the last axis)."""
+    r"""Values with whole turns removed between neighbours, along the last axis.
+
+    Parameters
+    ----------
+    values : array_like
+        Angles, any shape; filtered along the last axis.
+    period : float, default 360.0
+        One turn (``2 pi`` for radians).
+
+    Returns
+    -------
+    numpy.ndarray
+        Each value moved by a multiple of ``period`` to within half a turn of the previous one
+        (the first kept).
+
+    Raises
+    ------
+    ValueError
+        For a period <= 0.
+
+    Notes
+    -----
+    :math:`y_i' = y_i - P \sum_{j \le i} \mathrm{round}((y_j - y_{j-1})/P)`: one vectorised
+    cumulative sum. Blender's discontinuity filter does the same on F-curve keys.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
+    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+
+    Examples
+    --------
+    >>> from motioncurves.fit import euler_filter
+    >>> euler_filter([10, 350, 20, 370])
+    array([ 10., -10.,  20.,  10.])
+    """
     y = np.asarray(values, dtype=float)
     if not period > 0:
         raise ValueError(f"period must be > 0, got {period!r}")
@@ -2544,8 +3094,39 @@ def euler_filter(values: Any, period: float = 360.0) -> np.ndarray:
 
 
 def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
-    """The curve with each key (and its ``v_in``) moved by whole turns so that neighbouring keys
-    are within half a turn; handles are offsets, so segments keep their shape."""
+    """A rotation curve with each key moved by whole turns so that neighbouring keys are within half a turn.
+
+    Parameters
+    ----------
+    curve : Curve
+        An Euler angle channel.
+    period : float, optional
+        One turn (default 360, or ``2 pi`` when the curve's unit is radians).
+
+    Returns
+    -------
+    Curve
+        The filtered curve (the same object when nothing moved).
+
+    Notes
+    -----
+    :func:`euler_filter` on the sequence of key values (a dual-valued key's ``v_in`` first);
+    handles are offsets, so every segment keeps its shape, moved by whole turns.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
+    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import euler_filter_curve
+    >>> c = euler_filter_curve(mc.Curve([mc.Key(0, 170.0), mc.Key(1, -170.0)]))
+    >>> [k.v for k in c.keys]
+    [170.0, 190.0]
+    """
     per = _period(curve, period)
     seq = []
     for k in curve.keys:
@@ -2577,15 +3158,49 @@ def _wrapped(d: np.ndarray, period: float) -> np.ndarray:
 
 
 def euler_flip_states(angles: Any, order: str, period: float = 360.0) -> np.ndarray:
-    """For rows of Euler triples (angles about ``order[0]``, ``order[1]``, ``order[2]``, composed in
-    that order), whether each row is best written as its other solution: for three distinct axes
-    (a, b, c) -> (a + half, half - b, c + half), for a repeated first axis (a, b, c) -> (a + half,
-    -b, c + half), half a turn being ``period / 2``; both give the same rotation matrix.
+    """Which rows of Euler triples are best written as their other solution (gimbal flips undone).
+
+    Parameters
+    ----------
+    angles : array_like
+        Shape (m, 3): angles about ``order[0]``, ``order[1]``, ``order[2]``.
+    order : str
+        Three axes, composed in that order (``XYZ``, ``ZXY``, ``ZXZ`` ...; the first two differ).
+    period : float, default 360.0
+        One turn.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (m,) bool: whether each row should take its other solution.
+
+    Raises
+    ------
+    ValueError
+        For rows that are not triples or an order that is not three axes.
+
+    Notes
+    -----
+    The other solution of a row: for three distinct axes (a, b, c) -> (a + half, half - b,
+    c + half), for a repeated first axis (a, b, c) -> (a + half, -b, c + half), half a turn being
+    ``period / 2``; both give the same rotation matrix.
 
     Greedy, as animators' Euler filters are: each row takes the solution nearer (summed
     whole-turn-folded distance) to the previous row as written; the first row stays. Vectorised: the
     choice at row i, given the previous state, is one of keep / switch / force 0 / force 1, and
     the states follow from those by a parity count since the last forced row.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
+    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+
+    Examples
+    --------
+    >>> from motioncurves.fit import euler_flip_states
+    >>> euler_flip_states([[10, 170, 20], [190, 10, 200]], "XYZ")  # the second row is a flip of the first
+    array([False,  True])
     """
     e = np.asarray(angles, dtype=float)
     order = order.upper()
@@ -2672,14 +3287,54 @@ def _flip_curves(curves: list[Curve], flips: np.ndarray, period: float, distinct
 
 def euler_filter_clip(clip: Any, channels: Sequence[str] | None = None,
                       period: float | None = None, flips: bool = False) -> tuple[Any, list[str]]:
-    """Euler-filter the rotation channels (``channels``, default those :func:`is_rotation_channel`
-    recognises); returns the clip and the names of the channels that changed.
+    """Euler-filter a clip's rotation channels: whole-turn jumps removed, optionally gimbal flips.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    channels : sequence of str, optional
+        The channels to filter (default those :func:`is_rotation_channel` recognises).
+    period : float, optional
+        One turn (default by each channel's unit: 360, or ``2 pi`` for radians).
+    flips : bool, default False
+        Also undo gimbal flips of joints whose three rotation channels share their key times.
+
+    Returns
+    -------
+    clip : Clip
+        The filtered clip.
+    changed : list of str
+        The names of the channels that changed.
+
+    Raises
+    ------
+    ValueError
+        For a named channel that is not a keyed scalar channel.
+
+    Notes
+    -----
 
     Every channel loses its whole-turn jumps (:func:`euler_filter_curve`). With ``flips``, each
     joint whose three rotation channels carry a rotation order
     and share their key times (mocap: a key per frame) first has every key written as whichever of
     its two Euler solutions is nearer the previous key (:func:`euler_flip_states`: gimbal flips
     such as (10, 170, 20) -> (190, 10, 200) undone, the rotation unchanged) before that.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
+    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import euler_filter_clip
+    >>> clip = mc.Clip({"Hips.Xrotation": mc.Curve([mc.Key(0, 170.0), mc.Key(1, -170.0)])})
+    >>> out, changed = euler_filter_clip(clip)
+    >>> changed, [k.v for k in out["Hips.Xrotation"].keys]
+    (['Hips.Xrotation'], [170.0, 190.0])
     """
     names = list(channels) if channels else [n for n, ch in clip.channels.items()
                                              if is_rotation_channel(n, ch)]
