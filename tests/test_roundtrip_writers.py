@@ -36,11 +36,15 @@ import motioncurves as mc
 from motioncurves import museum
 from motioncurves.io.readback import Evaluator, in_windows, read_back, regressed, value_range, with_seam
 from motioncurves.keys import EASING_INTERPS, EASINGS, TANGENTS
+from motioncurves.measure import breaks_of
 
 EXAMPLES = Path(mc.__file__).parent / "examples"
 SWEEP = int(os.environ.get("MOTIONCURVES_SWEEP", "0") or 0)
 #: the writers' default tolerance, relative to the channel's range
 RELATIVE = 1e-6
+#: seeds beyond the first twelve that a local sweep found wrong, kept in every run: 34 (a step
+#: whose key glTF reads at its float32 time)
+PINNED = (34,)
 
 
 def _random_curve(seed: int) -> mc.Curve:
@@ -86,10 +90,10 @@ def _cases() -> list[Any]:
         clip = mc.load(path)
         for name in clip.channels:
             out.append(pytest.param(f"{path.stem}:{name}", (path, name), id=f"{path.stem}:{name}"))
-    out += [pytest.param(f"random:{s}", s, id=f"random:{s}") for s in range(12)]
+    out += [pytest.param(f"random:{s}", s, id=f"random:{s}") for s in [*range(12), *PINNED]]
     sweep = pytest.mark.skipif(not SWEEP, reason="the random sweep runs with MOTIONCURVES_SWEEP=N")
     out += [pytest.param(f"random:{s}", s, id=f"random:{s}", marks=[pytest.mark.sweep, sweep])
-            for s in range(12, 12 + max(SWEEP, 1))]
+            for s in range(12, 12 + max(SWEEP, 1)) if s not in PINNED]
     return out
 
 
@@ -346,6 +350,15 @@ def test_gltf_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any,
     if m.worst.value > tol:
         notes = " ".join(rep["notes"])
         assert any(w in notes for w in ("beyond the keys", "only inside", "float32", "stopped", "merged")), rep
+        if "over the tolerance" not in notes and not rot:
+            # the reasons, checked on the file: within the tolerance over the keys' range but within
+            # two float32 steps of the keys' times (the ramps, the keys read at their float32 times)
+            br = np.asarray(breaks_of(ch), dtype=float)
+            lo, hi = float(br[0]), float(br[-1])
+            step = 2 * np.spacing(np.float32(np.max(np.abs(br)) / scale)) * scale
+            near = in_windows(ch, m.grid, [(float(b - step), float(b + step)) for b in br])
+            keyed = (m.grid >= lo) & (m.grid <= hi) & ~near & ~m.excluded
+            assert m.where(keyed).value <= tol, (case, m.where(keyed), rep["notes"])
     _record("gltf" + suffix, case, m.worst.value, rep["max_error"], ch, tol)
 
 
@@ -424,3 +437,36 @@ def test_bvh_and_lottie_report_what_their_readers_see(tmp_path: Path) -> None:
         for n in lot.names:
             m = read_back(lot[n], {"ours": back[n]})
             assert m.worst.value <= rep[n]["max_error"] * (1 + 1e-9) + 1e-300, (path.name, n, rep[n])
+
+
+RANDOM = [c for c in CASES if str(c.id).startswith("random:")]
+
+
+@pytest.mark.parametrize("case, spec", RANDOM)
+def test_bvh_and_lottie_random_curves(tmp_path: Path, case: str, spec: Any) -> None:
+    """A seeded random curve put in a BVH take and in a Lottie document, written and read back:
+    each report is the dense measure of the file (never below what this test measures), and over
+    the tolerance it says what the format holds (BVH: one sample per frame; Lottie: the file's
+    keyframes)."""
+    from motioncurves.io.bvh import read_bvh, write_bvh
+    from motioncurves.io.lottie import read_lottie, write_lottie
+
+    ch, _, _ = _channel(case, spec)
+    data = Path(__file__).parent / "data"
+    for path, read, write, fmt in ((data / "bvh" / "npybvh_example_cmu.bvh", read_bvh, write_bvh, "bvh"),
+                                   (data / "lottie" / "lottie-docs_easing.json", read_lottie, write_lottie, "lottie")):
+        clip = read(path)
+        name = clip.names[0]
+        edited = clip.replace(channels={**clip.channels, name: ch.replace(meta=clip[name].meta)})
+        try:
+            rep = write(edited, tmp_path / f"r{path.suffix}")[name]
+        except mc.FormatError as e:
+            _refused(e, "BVH" if fmt == "bvh" else "Lottie")
+            continue
+        back = read(tmp_path / f"r{path.suffix}")
+        m = read_back(edited[name], {"ours": back[name]})
+        assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (fmt, case, m.worst, rep)
+        tol = max(RELATIVE * value_range(ch), 1e-12)
+        if rep["max_error"] > tol:
+            assert rep["notes"] and all("\n" not in n for n in rep["notes"]), (fmt, case, rep)
+        _record(fmt, case, m.worst.value, rep["max_error"], ch, tol)

@@ -1487,12 +1487,19 @@ def _measured(
             m = read_back(src, {"ours": Scaled(dst, scale)}, rotation=rot)
             # a ramp (seconds) ends at the jump's float32 time, the source's jump is at its own
             windows = [(float(a) * scale, max(float(b), float(np.float32(b))) * scale) for a, b in ramps]
-            excluded = m.excluded | in_windows(src, m.grid, windows)
-            lo, hi = (float(x) for x in _breaks_of(src)[[0, -1]])
-            inside = (m.grid >= lo) & (m.grid <= hi)
+            # each key is read at its float32 time: between it and the key's own time the file
+            # is on the other side of whatever happens at the key (a step, a jump)
+            br = _breaks_of(src)
+            moved = _f32(br / scale) * scale
+            shifts = [(float(min(a, b)), float(max(a, b))) for a, b in zip(br, moved, strict=True) if a != b]
+            shifted = in_windows(src, m.grid, shifts)
+            excluded = m.excluded | in_windows(src, m.grid, windows) | shifted
+            lo, hi = float(br[0]), float(br[-1])
+            inside = ((m.grid >= lo) & (m.grid <= hi)) | shifted
             w = m.worst
             out[name] = {"value": w.value, "at": None if math.isnan(w.at) else w.at,
-                         "between": m.where(~excluded & inside).value, "inside": m.where(inside).value}
+                         "between": m.where(~excluded & inside).value, "inside": m.where(inside).value,
+                         "shift": float(np.max(np.abs(moved - br))) / scale if len(br) else 0.0}
     return out
 
 
@@ -1503,11 +1510,11 @@ def _why_over(e: Mapping[str, Any], tol: float, s: _Sampler, ch: Any) -> list[st
     if e["inside"] < e["value"]:
         out.append(f"error {e['value']:.3g}{at}, beyond the keys: glTF holds the end values (its samplers have no "
                    f"extrapolation); over the keys' range {e['inside']:.3g}")
-    if e["between"] < e["inside"] or not len(s.ramps):
-        where = "inside the one-float32-step jump ramps and at the keys' instants" if len(s.ramps) else \
-            "at the keys' instants"
-        if e["between"] < e["inside"]:
-            out.append(f"over the keys' range {e['inside']:.3g}, only {where} (elsewhere {e['between']:.3g})")
+    if e["between"] < e["inside"]:
+        where = "inside the one-float32-step jump ramps, " if len(s.ramps) else ""
+        out.append(f"over the keys' range {e['inside']:.3g}, only {where}at the keys' instants and within one "
+                   f"float32 step of them (glTF stores times as float32 seconds: each key is read up to "
+                   f"{e.get('shift', 0.0):.3g} s from its own time) (elsewhere {e['between']:.3g})")
     if e["between"] > tol:
         late = float(np.max(np.abs(s.times))) if len(s.times) else 0.0
         step = float(np.spacing(np.float32(late)))
