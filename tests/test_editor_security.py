@@ -741,3 +741,139 @@ def test_stopping_the_server_keeps_and_reports_the_unsaved_changes(clip_file: Pa
     data = json.loads(rec.read_text())
     assert fmt.clip_from_dict(data["document"])["ball.ty"].keys[2].v == mc.load(clip_file)["ball.ty"].keys[2].v + 0.5
     assert stat.S_IMODE(rec.stat().st_mode) == 0o600, "the recovery copy is the user's alone"
+
+
+# -------------------------------------------------------------------------------------------------
+# 4. the 3-D preview's scene files: regular files inside the scene's folder only; stopping
+#    never waits for a worker thread
+# -------------------------------------------------------------------------------------------------
+
+GLTF = Path(__file__).parent / "data" / "gltf" / "InterpolationTest" / "glTF"
+
+
+@pytest.fixture
+def scene_clip(tmp_path: Path) -> Path:
+    """A clip converted from a .gltf with an external buffer, beside the model, in ``tmp/doc/``
+    (and a file outside that folder)."""
+    from motioncurves.cli import main
+
+    doc = tmp_path / "doc"
+    doc.mkdir()
+    for f in GLTF.iterdir():
+        shutil.copy(f, doc / f.name)
+    (tmp_path / "outside.txt").write_text("not for the browser")
+    assert main(["convert", str(doc / "InterpolationTest.gltf"), str(doc / "clip.json")]) == 0
+    return doc / "clip.json"
+
+
+def _start_edit(clip: Path, script: str | None = None) -> tuple[subprocess.Popen[str], int, str]:
+    """``motioncurves edit CLIP --no-browser`` (or ``script``, which runs it) as a process: (it, port, token)."""
+    cmd = [sys.executable, "-c", script] if script else [sys.executable, "-m", "motioncurves", "edit", str(clip),
+                                                         "--no-browser"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=_src_env())
+    assert proc.stdout is not None
+    url = proc.stdout.readline().strip()
+    base, token = url.split("#token=")
+    return proc, int(base.rsplit(":", 1)[1].strip("/")), token
+
+
+def _http_get(port: int, path: str, token: str, timeout: float = 5) -> tuple[int, bytes]:
+    with socket.create_connection(("127.0.0.1", port), timeout=timeout) as sock:
+        sock.sendall(f"GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nAuthorization: Bearer {token}\r\n"
+                     "Connection: close\r\n\r\n".encode())
+        status, _, body = read_response(sock)
+    return status, body
+
+
+def test_scene_files_are_served_only_as_regular_files_inside_the_folder(scene_clip: Path) -> None:
+    doc = scene_clip.parent
+    srv = Live(scene_clip)
+    try:
+        ok = srv.get("/scene/interpolation.bin", {"Authorization": f"Bearer {TOKEN}"})
+        assert ok[0] == 200 and ok[2] == (doc / "interpolation.bin").read_bytes()
+        # a symbolic link out of the folder, swapped in after the session opened
+        (doc / "interpolation.bin").unlink()
+        (doc / "interpolation.bin").symlink_to("../outside.txt")
+        status, _, body = srv.get("/scene/interpolation.bin", {"Authorization": f"Bearer {TOKEN}"})
+        assert status == 404 and b"not for the browser" not in body and b"outside the scene's folder" in body
+        # a link that stays inside the folder is followed
+        (doc / "interpolation.bin").unlink()
+        shutil.copy(GLTF / "interpolation.bin", doc / "copy.bin")
+        (doc / "interpolation.bin").symlink_to("copy.bin")
+        assert srv.get("/scene/interpolation.bin", {"Authorization": f"Bearer {TOKEN}"})[2] == \
+            (GLTF / "interpolation.bin").read_bytes()
+        # a FIFO and a folder are refused at once, never read
+        (doc / "interpolation.bin").unlink()
+        os.mkfifo(doc / "interpolation.bin")
+        for _ in range(8):
+            status, _, body = srv.get("/scene/interpolation.bin", {"Authorization": f"Bearer {TOKEN}"})
+            assert status == 404 and b"not a regular file" in body
+        os.unlink(doc / "interpolation.bin")
+        (doc / "interpolation.bin").mkdir()
+        assert srv.get("/scene/interpolation.bin", {"Authorization": f"Bearer {TOKEN}"})[0] == 404
+        assert srv.get("/scene.json", {"Authorization": f"Bearer {TOKEN}"})[0] == 200
+    finally:
+        srv.stop()
+
+
+def test_a_fifo_in_the_scene_folder_neither_hangs_the_server_nor_its_stopping(scene_clip: Path) -> None:
+    doc = scene_clip.parent
+    proc, port, token = _start_edit(scene_clip)
+    try:
+        (doc / "interpolation.bin").unlink()
+        os.mkfifo(doc / "interpolation.bin")
+        for _ in range(8):
+            assert _http_get(port, "/scene/interpolation.bin", token)[0] == 404
+        assert _http_get(port, "/scene.json", token)[0] == 200
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=15)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 128 + signal.SIGTERM and "Traceback" not in err, err
+
+
+_SLOW_EDIT = """
+import sys, time
+from motioncurves.editor import ops
+real = ops.OPS["add_channel"]
+def slow(clip, req):  # an edit that takes a minute (a 240,000-key channel on a loaded machine)
+    time.sleep(60)
+    return real(clip, req)
+ops.OPS["add_channel"] = slow
+from motioncurves.cli import main
+sys.exit(main(["edit", sys.argv[1], "--no-browser"]))
+"""
+
+
+def test_stopping_during_a_long_edit_is_prompt_and_keeps_the_copy_from_before_it(clip_file: Path) -> None:
+    proc = subprocess.Popen([sys.executable, "-c", _SLOW_EDIT, str(clip_file)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=_src_env())
+    try:
+        assert proc.stdout is not None
+        base, token = proc.stdout.readline().strip().split("#token=")
+        port = int(base.rsplit(":", 1)[1].strip("/"))
+        with websockets_sync.connect(f"ws://127.0.0.1:{port}/ws", origin=f"http://127.0.0.1:{port}",
+                                     subprotocols=["motioncurves", f"motioncurves.token.{token}"],
+                                     compression=None, max_size=None, open_timeout=30) as conn:
+            c = Client(conn)
+            assert c.request("commit", edit={"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0,
+                                                                                      "dv": 0.5}}})["ok"]
+            conn.send(json.dumps({"id": 99, "op": "commit", "edit": {
+                "type": "add_channel", "name": "big.tx", "doc": {"keys": [{"t": 0, "v": 0}, {"t": 1, "v": 1}]}}}))
+            time.sleep(1.0)  # the edit is running
+            t0 = time.monotonic()
+            proc.send_signal(signal.SIGTERM)
+            _, err = proc.communicate(timeout=20)
+            took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert took < 15, took
+    rec = recovery_path(clip_file)
+    assert f"unsaved changes are kept in {rec}" in err and "Traceback" not in err, err
+    kept = fmt.clip_from_dict(json.loads(rec.read_text())["document"])
+    assert "big.tx" not in kept.channels
+    assert kept["ball.ty"].keys[2].v == mc.load(clip_file)["ball.ty"].keys[2].v + 0.5

@@ -47,6 +47,7 @@ class Limits:
     send_queue_frames: int = 256            #: messages queued for one WebSocket client
     send_queue_bytes: int = 64 * 1024 * 1024  #: bytes queued for one WebSocket client (besides the one in flight)
     edit_time_limit: float = 30.0           #: a preview or commit
+    shutdown_grace: float = 2.0             #: at shutdown, for requests in progress (then cancelled)
     tick: float = 1.0                       #: how often deadlines are checked
 
 
@@ -222,6 +223,9 @@ def uvicorn_config(app: Any, limits: Limits | None = None, log_level: str = "war
                             ws_per_message_deflate=False, lifespan="on", server_header=False, date_header=False,
                             access_log=False, h11_max_incomplete_event_size=limits.max_header,
                             timeout_keep_alive=limits.keep_alive,  # type: ignore[arg-type]
+                            # a request still running (an edit, a slow client) is cancelled after
+                            # this: stopping never waits for it
+                            timeout_graceful_shutdown=limits.shutdown_grace,  # type: ignore[arg-type]
                             backlog=limits.max_connections)
     config.connection_policy = policy  # type: ignore[attr-defined]
     return config

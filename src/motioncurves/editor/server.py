@@ -39,6 +39,7 @@ import json
 import logging
 import mimetypes
 import os
+import queue
 import secrets
 import signal
 import socket
@@ -83,6 +84,8 @@ SUBPROTOCOL = "motioncurves"
 TOKEN_SUBPROTOCOL = "motioncurves.token."
 #: Longest request id echoed back.
 MAX_ID = 64
+#: At shutdown, how long to wait for an edit in progress before keeping the last recovery copy.
+SHUTDOWN_WAIT = 1.0
 #: Messages larger than this are parsed in a worker thread.
 PARSE_ASIDE = 64 * 1024
 
@@ -443,6 +446,68 @@ def _flag(f: dict[str, Any]) -> dict[str, Any]:
 
 
 
+class Workers(concurrent.futures.Executor):
+    """A pool of at most ``size`` daemon threads, for :meth:`asyncio.loop.run_in_executor`.
+
+    Unlike :class:`concurrent.futures.ThreadPoolExecutor`, whose threads the interpreter joins
+    at exit, nothing ever waits for these: a server that stops while an abandoned edit is still
+    computing, or a read is stuck in the kernel, exits at once (the work is abandoned anyway;
+    Python threads cannot be stopped). ``shutdown`` never waits, whatever ``wait`` says.
+    """
+
+    def __init__(self, size: int, name: str) -> None:
+        self.size = size
+        self.name = name
+        self._queue: queue.SimpleQueue[Any] = queue.SimpleQueue()
+        self._idle = threading.Semaphore(0)
+        self._threads: list[threading.Thread] = []
+        self._lock = threading.Lock()
+        self._closed = False
+
+    def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> concurrent.futures.Future[Any]:
+        fut: concurrent.futures.Future[Any] = concurrent.futures.Future()
+        with self._lock:
+            if self._closed:
+                raise RuntimeError("cannot schedule new work after shutdown")
+            self._queue.put((fut, fn, args, kwargs))
+            if not self._idle.acquire(blocking=False) and len(self._threads) < self.size:
+                t = threading.Thread(target=self._work, daemon=True, name=f"{self.name}-{len(self._threads)}")
+                self._threads.append(t)
+                t.start()
+        return fut
+
+    def _work(self) -> None:
+        while True:
+            item = self._queue.get()
+            if item is None:
+                return
+            fut, fn, args, kwargs = item
+            del item
+            if fut.set_running_or_notify_cancel():
+                try:
+                    result = fn(*args, **kwargs)
+                except BaseException as e:  # noqa: BLE001 - handed to whoever waits
+                    fut.set_exception(e)
+                else:
+                    fut.set_result(result)
+            del fut, fn, args, kwargs
+            self._idle.release()
+
+    def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
+        with self._lock:
+            self._closed = True
+            if cancel_futures:
+                while True:
+                    try:
+                        item = self._queue.get_nowait()
+                    except queue.Empty:
+                        break
+                    if item is not None:
+                        item[0].cancel()
+            for _ in self._threads:
+                self._queue.put(None)
+
+
 class Protocol:
     """Handles the messages of one session's WebSockets.
 
@@ -457,8 +522,11 @@ class Protocol:
         self.hub = Hub()
         self.reports = ReportCache()
         self.warmed = False
-        self.pool = concurrent.futures.ThreadPoolExecutor(max_workers=4, thread_name_prefix="editor-session")
-        self.report_pool = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="editor-report")
+        self.pool = Workers(4, "editor-session")
+        self.report_pool = Workers(1, "editor-report")
+        #: file reads for the 3-D preview (never on the event loop, never behind an edit)
+        self.file_pool = Workers(2, "editor-files")
+        self._tickets: set[Ticket] = set()
         self._doc: tuple[int, bytes] | None = None
         self._doc_lock: asyncio.Lock | None = None
         self._report: tuple[Any, asyncio.Future[Any]] | None = None
@@ -475,15 +543,21 @@ class Protocol:
         ticket = Ticket()
         loop = asyncio.get_running_loop()
         fut = loop.run_in_executor(self.pool, fn, ticket)
+        fut.add_done_callback(lambda f: f.cancelled() or f.exception())  # collected even if nobody waits
         limit = self.limits.edit_time_limit
+        self._tickets.add(ticket)
         try:
             return await asyncio.wait_for(asyncio.shield(fut), limit)
         except TimeoutError:
             if ticket.abandon():
-                fut.add_done_callback(lambda f: f.cancelled() or f.exception())  # collect it quietly
                 raise EditError(f"the edit took longer than {limit:g} s and was abandoned; "
                                 "nothing was changed") from None
             return await fut  # it committed just in time: its result stands
+        except asyncio.CancelledError:  # the server is stopping: the edit must not commit after
+            ticket.abandon()
+            raise
+        finally:
+            self._tickets.discard(ticket)
 
     def hello(self, kind: str = "hello") -> bytes:
         """The whole document: every channel's draw model (the page's ``/document``, a ``reset``)."""
@@ -705,10 +779,14 @@ class Protocol:
                 self.hub.broadcast(frame({"type": "state", "state": self.session.state()}))
 
     def shutdown(self) -> None:
+        """Stop: edits still running are abandoned (they never commit; the recovery copy is the
+        document before them) and no worker thread is waited for."""
+        for t in list(self._tickets):
+            t.abandon()
         for c in list(self.hub.clients):
             c.close()
-        self.pool.shutdown(wait=False, cancel_futures=True)
-        self.report_pool.shutdown(wait=False, cancel_futures=True)
+        for pool in (self.pool, self.report_pool, self.file_pool):
+            pool.shutdown(wait=False, cancel_futures=True)
 
 
 # -------------------------------------------------------------------------------------------------
@@ -753,18 +831,25 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
                 clip = session.clip
             return json.dumps(scenefile.description(clip, scene_file, scene_note), allow_nan=False).encode()
 
-        return Response(await asyncio.to_thread(describe), media_type="application/json")
+        return Response(await proto._call(describe, pool=proto.file_pool), media_type="application/json")
 
     async def scene_asset(request: Request) -> Response:
-        hit = scene_file.file_for(request.url.path) if scene_file is not None else None
-        if hit is None:
+        # opened afresh from the scene's folder: only a regular file still inside it, never
+        # blocking (a FIFO swapped in is refused), at most scenefile.MAX_FILE bytes
+        path = request.url.path
+        hit = scene_file.file_for(path) if scene_file is not None else None
+        if hit is None or scene_file is None:
             return PlainTextResponse("not found\n", status_code=404)
         ext = hit.suffix.lower()
         ctype = {".gltf": "model/gltf+json", ".glb": "model/gltf-binary"}.get(ext) or _TYPES.get(ext) \
             or mimetypes.guess_type(hit.name)[0] or "application/octet-stream"
         try:
-            data = await asyncio.to_thread(hit.read_bytes)
+            data = await proto._call(scene_file.read, path, pool=proto.file_pool)
+        except scenefile.Refused as e:
+            return PlainTextResponse(f"not served: {e}\n", status_code=404)
         except OSError:
+            return PlainTextResponse("not found\n", status_code=404)
+        if data is None:
             return PlainTextResponse("not found\n", status_code=404)
         return Response(data, media_type=ctype)
 
@@ -925,7 +1010,9 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
         for path in opened:
             with contextlib.suppress(OSError):
                 path.unlink()
-    kept = session.keep_recovery()
+    # an edit still running holds the session's lock: it is abandoned (never commits), and the
+    # copy written after the last change stands
+    kept = session.keep_recovery(wait=SHUTDOWN_WAIT)
     if kept is not None:
         print(f"motioncurves edit: unsaved changes are kept in {kept}", file=sys.stderr)
     elif session.dirty:

@@ -621,15 +621,25 @@ class EditorSession:
         except OSError:
             pass  # a read-only folder: editing still works, there is just no recovery copy
 
-    def keep_recovery(self) -> Path | None:
+    def keep_recovery(self, wait: float = -1) -> Path | None:
         """At shutdown: make sure unsaved changes are in the recovery copy; its path (None if clean
-        or if it cannot be written)."""
-        with self.lock:
+        or if it cannot be written).
+
+        ``wait``: how long to wait for the session's lock (-1: as long as it takes). When an edit
+        the server abandoned still holds it, the copy written after the last change stands (it is
+        the document before that edit, which never commits)."""
+        if not self.lock.acquire(timeout=wait):
+            if not self._published.get("dirty"):
+                return None
+            return self.recovery_file if self.recovery_file.exists() else None
+        try:
             if not self.dirty:
                 return None
             if not self.recovery_file.exists():
                 self._write_recovery()
             return self.recovery_file if self.recovery_file.exists() else None
+        finally:
+            self.lock.release()
 
     def _remove_recovery(self) -> None:
         try:
