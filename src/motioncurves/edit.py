@@ -64,7 +64,44 @@ SMOOTH_MODES = BLENDER_TANGENTS + CLASSIC_TANGENTS + ("aligned",)
 
 
 def select_keys(curve: Curve, sel: Selection = None) -> np.ndarray:
-    """Sorted unique key indices of a selection (see the module docstring)."""
+    r"""The sorted unique key indices of a selection.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys (default all): an index, indices, a slice, a boolean mask, or ``None`` (all).
+
+    Returns
+    -------
+    numpy.ndarray
+        The indices, int64, sorted, without repeats.
+
+    Raises
+    ------
+    ValueError
+        For a mask of the wrong length, indices that are not integers, or an index out of range.
+
+    Notes
+    -----
+    Negative indices count from the end, as Python's do; every edit takes a selection this way,
+    as the editor's and the command line's selections are passed.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> edit.select_keys(c, slice(1, None)), edit.select_keys(c, np.array([True, False, True]))
+    (array([1, 2]), array([0, 2]))
+    """
     n = len(curve.keys)
     if sel is None:
         return np.arange(n)
@@ -198,11 +235,55 @@ def _check_same(old: Curve, new: Curve, lo: float, hi: float, what: str, tol: fl
 
 
 def insert_key(channel: Any, t: float) -> Any:
-    """``channel`` with a key at time ``t`` and the same shape (see the module docstring).
+    r"""A channel with a new key at a time, its shape unchanged.
 
-    A key already at ``t`` leaves the channel as it is. Raises ``ValueError`` where the shape
-    cannot be kept: easing segments, cycling extrapolation outside the keys, cubic quaternion
-    segments.
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve or QuaternionCurve
+        The channel.
+    t : float
+        The time of the new key (a key already there leaves the channel as it is).
+
+    Returns
+    -------
+    Curve, BSplineCurve or QuaternionCurve
+        The channel with the key (a B-spline: with the knot).
+
+    Raises
+    ------
+    ValueError
+        Where the shape cannot be kept: easing segments, cycling extrapolation outside the keys,
+        cubic quaternion segments, a time that is not finite.
+    TypeError
+        For a channel that has no keys to insert into.
+
+    Notes
+    -----
+    A weighted Bézier segment is split at the parameter :math:`u^*` with :math:`x(u^*) = t` by
+    de Casteljau's construction: with :math:`P_{ij} = (1-u^*) P_{i,j-1} + u^* P_{i+1,j-1}`, the
+    left half has control points :math:`P_{00}, P_{01}, P_{02}, P_{03}` and the right half
+    :math:`P_{03}, P_{12}, P_{21}, P_{30}`, exactly the same curve. An unweighted (Hermite)
+    segment is split at the polynomial's value and slope there, a third of each half. The new key
+    is smooth (``aligned``), and the neighbouring handles that change, or automatic handles the
+    new key would make the modes recompute differently, become explicit, so nothing else moves.
+    Blender's insert keyframe also subdivides the handles; Maya's insert key does too.
+
+    References
+    ----------
+    .. [1] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
+       Kaufmann, 2002 (the de Casteljau algorithm, subdivision).
+    .. [2] Blender source, ``BKE_fcurve_bezt_subdivide_handles`` in ``fcurve.cc`` (inserting a
+       key keeps the shape), https://projects.blender.org/blender/blender
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> c2 = edit.insert_key(c, 5.0)
+    >>> t = np.linspace(0, 20, 41)
+    >>> len(c2.keys), float(np.abs(c2(t) - c(t)).max()) < 1e-12
+    (4, True)
     """
     from .bspline import BSplineCurve
     from .quaternion import QuaternionCurve
@@ -222,7 +303,40 @@ def insert_key(channel: Any, t: float) -> Any:
 
 
 def insert_keys(channel: Any, times: Sequence[float]) -> Any:
-    """:func:`insert_key` at each of ``times``."""
+    r"""A channel with new keys at several times, its shape unchanged.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve or QuaternionCurve
+        The channel.
+    times : sequence of float
+        The times of the new keys.
+
+    Returns
+    -------
+    Curve, BSplineCurve or QuaternionCurve
+        The channel with the keys.
+
+    Notes
+    -----
+    :func:`insert_key` at each time in turn; each insertion keeps the shape exactly, so the
+    order does not matter to the curve.
+
+    References
+    ----------
+    .. [1] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
+       Kaufmann, 2002 (the de Casteljau algorithm, subdivision).
+    .. [2] Blender source, ``BKE_fcurve_bezt_subdivide_handles`` in ``fcurve.cc`` (inserting a
+       key keeps the shape), https://projects.blender.org/blender/blender
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> len(edit.insert_keys(c, [5.0, 15.0]).keys)
+    5
+    """
     for t in times:
         channel = insert_key(channel, t)
     return channel
@@ -385,8 +499,35 @@ def _insert_quaternion(q: Any, t: float) -> Any:
 
 def delete_keys(curve: Curve, sel: Selection, *, refit: bool = True, keep_smooth: bool = True,
                 samples_per_segment: int = 32) -> tuple[Curve, float]:
-    """``curve`` without the selected keys, and the largest deviation from the old curve over the
-    old keyed range.
+    r"""A curve without the selected keys, the gaps bridged by refitted segments.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    refit : bool, default True
+        Refit the bridging segments' handles to the old curve (else only remove the keys).
+    keep_smooth : bool, default True
+        Keep a smooth surviving key's handle direction (only its length is fitted).
+    samples_per_segment : int, default 32
+        Samples per old segment of the least-squares refit.
+
+    Returns
+    -------
+    curve : Curve
+        The new curve.
+    deviation : float
+        The largest deviation from the old curve over the old keyed range.
+
+    Raises
+    ------
+    ValueError
+        When every key would be deleted.
+
+    Notes
+    -----
 
     ``refit=False``: the keys are removed and nothing else changes: every surviving key keeps its
     tangent modes (and explicit handles); automatic handles are recomputed by their modes over the
@@ -399,6 +540,26 @@ def delete_keys(curve: Curve, sel: Selection, *, refit: bool = True, keep_smooth
     ``keep_smooth`` a surviving key that was smooth (collinear handles) keeps its handle direction
     and only the length is fitted (weighted channels), so it stays smooth; otherwise the handle is
     free. Automatic handles elsewhere that would change are pinned (as for :func:`insert_key`).
+
+    The refit minimises :math:`\sum_j (y(u_j) - f(t_j))^2 / \mathrm{span}^2` over the handle
+    lengths (and heights of free handles), :math:`y` the bridging Bézier at the sample times
+    :math:`t_j` of the gap and :math:`f` the old curve, with the time extents bounded to the gap.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> dense = edit.insert_keys(c, [5.0, 15.0])
+    >>> fewer, deviation = edit.delete_keys(dense, [1])  # the inserted key: the old shape refits exactly
+    >>> len(fewer.keys), deviation < 1e-6
+    (4, True)
     """
     idx = select_keys(curve, sel)
     n = len(curve.keys)
@@ -525,9 +686,48 @@ def _refit_gap(c: Curve, a: int, b: int, keep_smooth: bool, per: int) -> tuple[n
 
 
 def move_keys(curve: Curve, sel: Selection, dt: float = 0.0, dv: float = 0.0) -> Curve:
-    """Move the selected keys by ``dt`` in time and ``dv`` in value; their handles follow (they are
-    offsets) and automatic handles are recomputed as the modes say. Keys may not pass their
-    unselected neighbours."""
+    r"""The selected keys moved in time and value; their handles follow.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    dt, dv : float, default 0.0
+        The move in time and in value.
+
+    Returns
+    -------
+    Curve
+        The curve with the keys moved.
+
+    Raises
+    ------
+    ValueError
+        For a move that is not finite, or that would put a key at or past an unselected
+        neighbour.
+
+    Notes
+    -----
+    Handles are offsets from their key, so explicit handles move with it; automatic handles
+    are recomputed by their modes from the new neighbours, as in Blender's and Maya's graph
+    editors. A dual-valued key's ``v_in`` moves by ``dv`` too.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [(k.t, k.v) for k in edit.move_keys(c, 1, dt=2, dv=0.5).keys]
+    [(0.0, 0.0), (12.0, 1.5), (20.0, 0.0)]
+    """
     idx = select_keys(curve, sel)
     if not (math.isfinite(dt) and math.isfinite(dv)):
         raise ValueError("dt and dv must be finite numbers")
@@ -558,8 +758,33 @@ def _check_order(keys: Sequence[Key], what: str) -> None:
 
 def scale_keys(curve: Curve, sel: Selection, *, time_scale: float = 1.0, time_pivot: float = 0.0,
                value_scale: float = 1.0, value_pivot: float = 0.0) -> Curve:
-    """The selected keys scaled in time about ``time_pivot`` and in value about ``value_pivot``;
-    their handles scale with them.
+    r"""The selected keys scaled in time about one pivot and in value about another.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    time_scale : float, default 1.0
+        :math:`s > 0`.
+    time_pivot : float, default 0.0
+        :math:`p`.
+    value_scale : float, default 1.0
+        :math:`k`, any finite number (negative mirrors).
+    value_pivot : float, default 0.0
+        :math:`q`.
+
+    Returns
+    -------
+    Curve
+        The curve with the keys and their handles scaled.
+
+    Raises
+    ------
+    ValueError
+        For numbers that are not finite, a ``time_scale`` <= 0, or keys that would pass
+        unselected ones.
 
     Notes
     -----
@@ -571,6 +796,20 @@ def scale_keys(curve: Curve, sel: Selection, *, time_scale: float = 1.0, time_pi
     time part is exactly :func:`retime` (``scale=s, pivot=p``: the same arithmetic, explicit
     linear extrapolation slopes divided by s) and the value part multiplies those slopes by k.
     Keys may not pass unselected ones (``ValueError``).
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [(k.t, k.v) for k in edit.scale_keys(c, None, time_scale=2.0, value_scale=3.0).keys]
+    [(0.0, 0.0), (20.0, 3.0), (40.0, 0.0)]
     """
     for name, x in (("time_scale", time_scale), ("time_pivot", time_pivot), ("value_scale", value_scale),
                     ("value_pivot", value_pivot)):
@@ -607,9 +846,48 @@ def scale_keys(curve: Curve, sel: Selection, *, time_scale: float = 1.0, time_pi
 
 def set_keys(curve: Curve, sel: Selection, *, times: Sequence[float] | np.ndarray | None = None,
              values: Sequence[float] | np.ndarray | None = None) -> Curve:
-    """The selected keys (in index order) put at the given ``times`` and/or ``values`` (one per
-    selected key): typed numbers. Their handles follow them (they are offsets); a dual-valued
-    key's ``v_in`` moves by as much as its value. Keys must stay in order (``ValueError``)."""
+    r"""The selected keys put at typed times and/or values, one per selected key.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    times, values : array_like, optional
+        The new times and values, in the selection's index order.
+
+    Returns
+    -------
+    Curve
+        The curve with the keys set.
+
+    Raises
+    ------
+    ValueError
+        For the wrong number of times or values, numbers that are not finite, or keys out of
+        order.
+
+    Notes
+    -----
+    Handles are offsets, so they follow their keys; a dual-valued key's ``v_in`` moves by as
+    much as its value; automatic handles are recomputed. This is the editor's typed key
+    fields.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [k.v for k in edit.set_keys(c, [0, 2], values=[1.0, 1.0]).keys]
+    [1.0, 1.0, 1.0]
+    """
     idx = select_keys(curve, sel)
     keys = list(curve.keys)
     for what, arr in (("times", times), ("values", values)):
@@ -630,8 +908,47 @@ def set_keys(curve: Curve, sel: Selection, *, times: Sequence[float] | np.ndarra
 
 
 def duplicate_keys(curve: Curve, sel: Selection, dt: float) -> Curve:
-    """Copies of the selected keys, ``dt`` later (earlier when negative), added to the curve; a copy
-    that lands exactly on an existing key's time replaces that key (as pasting does)."""
+    r"""The curve with copies of the selected keys added, shifted in time.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    dt : float
+        The copies' shift in time, finite and non-zero (negative: earlier).
+
+    Returns
+    -------
+    Curve
+        The curve with the copies; a copy on an existing key's time replaces that key, as
+        pasting does.
+
+    Raises
+    ------
+    ValueError
+        For a ``dt`` that is zero or not finite.
+
+    Notes
+    -----
+    Copies keep their values, modes and explicit handles; automatic handles are recomputed
+    over the new neighbours (Blender's duplicate and Maya's copy/paste of keys).
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [(k.t, k.v) for k in edit.duplicate_keys(c, 1, 15).keys]
+    [(0.0, 0.0), (10.0, 1.0), (20.0, 0.0), (25.0, 1.0)]
+    """
     if not math.isfinite(dt) or dt == 0:
         raise ValueError(f"dt must be a finite non-zero time, got {dt!r}")
     idx = select_keys(curve, sel)
@@ -733,14 +1050,58 @@ def _affine_channel(ch: Any, s: float, offset: float, period_scale: float) -> An
 
 def retime(obj: Any, *, offset: float = 0.0, scale: float = 1.0, pivot: float = 0.0, reverse: bool = False,
            warp: Curve | None = None) -> Any:
-    """A curve, channel or clip retimed: t -> pivot + scale (t - pivot) + offset (``reverse`` runs it
-    backwards about the pivot: scale -> -scale). Handles scale with time and easing periods with
-    it; pre and post extrapolation swap when reversed.
+    r"""A curve, channel or clip retimed: offset, scaled about a pivot, reversed, or time-warped.
+
+    Parameters
+    ----------
+    obj : Curve, BSplineCurve, QuaternionCurve or Clip
+        What to retime.
+    offset : float, default 0.0
+        Added to every time.
+    scale : float, default 1.0
+        :math:`s > 0`, about ``pivot``.
+    pivot : float, default 0.0
+        The fixed time :math:`p` of the scaling.
+    reverse : bool, default False
+        Run backwards about the pivot (:math:`s \to -s`).
+    warp : Curve, optional
+        A strictly increasing curve from new time to old time (Maya's time warp), instead of the
+        other arguments.
+
+    Returns
+    -------
+    Curve, BSplineCurve, QuaternionCurve or Clip
+        The retimed value.
+
+    Raises
+    ------
+    ValueError
+        For a warp given with other arguments, numbers that are not finite, or a ``scale`` <= 0.
+
+    Notes
+    -----
+    :math:`t \mapsto p + s(t - p) + \text{offset}`. Handles scale with time (their slopes by
+    :math:`1/s`), easing periods and explicit linear extrapolation slopes too; pre and post
+    extrapolation swap when reversed.
 
     ``warp`` (a curve mapping new time to old time, strictly increasing, as Maya's time warp) moves
     every key to the new time T with warp(T) = its old time, and scales its explicit handles by
     1 / warp'(T): the result equals old(warp(T)) at every key with the same slope; between keys it
     is the keyed approximation of that composition (bake the composition for exactness).
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [k.t for k in edit.retime(c, scale=0.5, pivot=10).keys]
+    [5.0, 10.0, 15.0]
     """
     from .clip import Clip
 
@@ -824,10 +1185,49 @@ def _warp_channel(ch: Any, warp: Curve) -> Any:
 
 
 def snap_to_frames(obj: Any, *, frame: float | None = None, on_collision: str = "error") -> Any:
-    """Key times rounded to whole frames. For a clip the frame follows from its fps and time unit;
-    for a curve give ``frame`` (the length of one frame in the curve's time unit, default 1).
+    r"""Key times rounded to whole frames.
+
+    Parameters
+    ----------
+    obj : Curve or Clip
+        What to snap.
+    frame : float, optional
+        The length of one frame in a curve's time unit (default 1; a clip's follows from its fps
+        and time unit).
+    on_collision : {"error", "keep_first", "keep_last"}, default "error"
+        What to do with keys that land on the same frame.
+
+    Returns
+    -------
+    Curve or Clip
+        The snapped value.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``on_collision``, or keys that collide with ``"error"`` (naming the
+        channel).
+
+    Notes
+    -----
+    Each key time becomes :math:`\mathrm{round}(t / f) f`; handles keep their offsets, so each
+    segment keeps its shape moved with its keys (Blender's snap to nearest frame).
     Keys that land on the same frame: ``on_collision`` ``"error"`` (default), ``"keep_first"`` or
-    ``"keep_last"``."""
+    ``"keep_last"``.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> [k.t for k in edit.snap_to_frames(mc.Curve([mc.Key(0.2, 0.0), mc.Key(9.7, 1.0)])).keys]
+    [0.0, 10.0]
+    """
     from .clip import Clip
 
     if on_collision not in ("error", "keep_first", "keep_last"):
@@ -866,9 +1266,49 @@ def _snap_channel(ch: Any, fr: float, on_collision: str) -> Any:
 
 
 def change_fps(clip: Any, fps: float, *, keep: str = "time") -> Any:
-    """The clip at a new frame rate. ``keep="time"``: keys stay at the same moments in seconds (a
-    frame-unit clip's key frames scale by new/old); ``keep="frames"``: keys stay on their frame
-    numbers (the motion plays faster or slower)."""
+    r"""A clip at a new frame rate.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    fps : float
+        The new frame rate, > 0.
+    keep : {"time", "frames"}, default "time"
+        What stays: the moments in seconds, or the frame numbers.
+
+    Returns
+    -------
+    Clip
+        The clip at ``fps``.
+
+    Raises
+    ------
+    ValueError
+        For an fps that is not a positive number, or an unknown ``keep``.
+
+    Notes
+    -----
+    ``keep="time"``: keys stay at the same moments in seconds, so a frame-unit clip's key
+    frames scale by :math:`\text{new}/\text{old}` (retimed about 0, handles and slopes with
+    them); ``keep="frames"``: keys stay on their frame numbers and the motion plays faster or
+    slower. Blender's "Time Stretching" and Maya's "Change time unit (keep keys at current
+    frames)" are the two choices.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> clip = mc.Clip({"a": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 1.0)])}, fps=24)
+    >>> [k.t for k in edit.change_fps(clip, 48)["a"].keys]
+    [0.0, 48.0]
+    """
     if not (isinstance(fps, (int, float)) and math.isfinite(fps) and fps > 0):
         raise ValueError(f"fps must be a positive number, got {fps!r}")
     if keep not in ("time", "frames"):
@@ -884,7 +1324,39 @@ def change_fps(clip: Any, fps: float, *, keep: str = "time") -> Any:
 
 
 def to_seconds(clip: Any) -> Any:
-    """A frame-unit clip converted to seconds (times / fps; handles and slopes follow)."""
+    r"""A frame-unit clip converted to seconds.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip, in frames (a clip in seconds is returned as it is).
+
+    Returns
+    -------
+    Clip
+        The same motion with times in seconds.
+
+    Notes
+    -----
+    Times become :math:`t / \mathrm{fps}`; handles' time extents scale with them and slopes
+    (derivatives, linear extrapolation) by :math:`\mathrm{fps}`; the curve's values at the same
+    moments are unchanged. USD and glTF keep time in seconds (or time codes), Blender and Maya in
+    frames.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> clip = mc.Clip({"a": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 1.0)])}, fps=24)
+    >>> [k.t for k in edit.to_seconds(clip)["a"].keys]
+    [0.0, 1.0]
+    """
     if clip.time_unit == "second":
         return clip
     s = 1.0 / clip.fps
@@ -893,7 +1365,37 @@ def to_seconds(clip: Any) -> Any:
 
 
 def to_frames(clip: Any) -> Any:
-    """A second-unit clip converted to frames (times x fps)."""
+    r"""A second-unit clip converted to frames.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip, in seconds (a clip in frames is returned as it is).
+
+    Returns
+    -------
+    Clip
+        The same motion with times in frames.
+
+    Notes
+    -----
+    Times become :math:`t\,\mathrm{fps}`; handles and slopes follow (the inverse of
+    :func:`to_seconds`).
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> clip = mc.Clip({"a": mc.Curve([mc.Key(0, 0.0), mc.Key(1, 1.0)])}, fps=24, time_unit="second")
+    >>> [k.t for k in edit.to_frames(clip)["a"].keys]
+    [0.0, 24.0]
+    """
     if clip.time_unit == "frame":
         return clip
     s = clip.fps
@@ -908,7 +1410,36 @@ def to_frames(clip: Any) -> Any:
 
 def bake(obj: Any, *, step: float = 1.0, start: float | None = None, stop: float | None = None,
          interp: str = "linear", tangent: str = "auto_clamped", channels: Sequence[str] | None = None) -> Any:
-    """Sample a curve or clip at every ``step`` frames (``step`` < 1: sub-frames) into keys.
+    r"""A curve or clip sampled at every ``step`` frames into keys (the ``bake`` verb).
+
+    Parameters
+    ----------
+    obj : Curve or Clip
+        What to bake.
+    step : float, default 1.0
+        The sampling step, in frames (< 1: sub-frames; a curve's own time unit for a curve).
+    start, stop : float, optional
+        The window (default the keyed range).
+    interp : {"linear", "auto"}, default "linear"
+        Linear keys, or bezier keys with ``tangent``.
+    tangent : str, default "auto_clamped"
+        The automatic tangent mode of ``interp="auto"``.
+    channels : sequence of str, optional
+        A clip's channels to bake (default all).
+
+    Returns
+    -------
+    Curve or Clip
+        The baked value.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``interp`` or non-automatic ``tangent``, a ``step`` <= 0, or a window that
+        is not finite or ends before it starts.
+
+    Notes
+    -----
 
     ``interp="linear"``: linear keys; ``interp="auto"``: bezier keys with ``tangent`` (an automatic
     mode, by default Blender's ``auto_clamped``). ``start``/``stop`` are frames (for a clip) or
@@ -919,7 +1450,23 @@ def bake(obj: Any, *, step: float = 1.0, start: float | None = None, stop: float
     between frames is kept where it is, so the baked curve ends where the original does. Where a
     side cycles, a channel is baked up to its own end key only (the cycle then repeats exactly
     what it repeated); a ``linear`` side whose end key is baked keeps the original's slope.
-    Rotation channels are baked as linear (slerp) keys; the extrapolation is kept.
+    Rotation channels are baked as linear (slerp) keys; the extrapolation is kept. Between the
+    samples a linear bake is the chord, so its error is at most :math:`h^2 \max|f''|/8` for a
+    step :math:`h` (Blender's bake and Maya's bake simulation key every frame the same way).
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [(k.t, round(k.v, 4)) for k in edit.bake(c, step=5).keys]
+    [(0.0, 0.0), (5.0, 0.5), (10.0, 1.0), (15.0, 0.5), (20.0, 0.0)]
     """
     from .clip import Clip
 
@@ -1039,7 +1586,48 @@ def _bake_quat(ch: Any, times: np.ndarray, q: np.ndarray) -> Any:
 
 
 def set_interpolation(curve: Curve, sel: Selection, interp: str, *, easing: str | None = None) -> Curve:
-    """The selected keys' segments use ``interp`` (and ``easing`` for easing interpolations)."""
+    r"""The selected keys' segments given another interpolation.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    interp : str
+        ``constant``, ``step_next``, ``linear``, ``bezier`` or an easing family.
+    easing : {"auto", "in", "out", "in_out"}, optional
+        The easing direction for easing families (default: unchanged).
+
+    Returns
+    -------
+    Curve
+        The curve with the segments changed.
+
+    Raises
+    ------
+    ValueError
+        For an unknown interpolation.
+
+    Notes
+    -----
+    A key's interpolation is that of the segment it starts (Blender's per-keyframe
+    interpolation); the keys and handles are kept, so switching back restores the shape.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> [k.interp for k in edit.set_interpolation(c, [0], "linear").keys]
+    ['linear', 'bezier', 'bezier']
+    """
     if interp not in INTERPS:
         raise ValueError(f"unknown interp {interp!r}; expected one of {', '.join(INTERPS)}")
     idx = set(select_keys(curve, sel).tolist())
@@ -1049,9 +1637,49 @@ def set_interpolation(curve: Curve, sel: Selection, interp: str, *, easing: str 
 
 
 def set_tangents(curve: Curve, sel: Selection, mode: str, *, side: str = "both") -> Curve:
-    """The selected keys' tangent mode on ``side`` (``in``, ``out`` or ``both``). Switching to
-    ``free``/``aligned`` keeps the current (resolved) handles, so the shape does not jump; other
-    modes compute their handles (automatic modes from the neighbouring keys)."""
+    r"""The selected keys given another tangent mode.
+
+    Parameters
+    ----------
+    curve : Curve
+        The curve.
+    sel : int, sequence of int, slice, bool array or None
+        The keys: an index, indices, a slice, a boolean mask, or ``None`` (all).
+    mode : str
+        A tangent mode (:class:`~motioncurves.keys.Key`).
+    side : {"both", "in", "out"}, default "both"
+        The side(s) to change.
+
+    Returns
+    -------
+    Curve
+        The curve with the modes changed.
+
+    Raises
+    ------
+    ValueError
+        For an unknown mode or side.
+
+    Notes
+    -----
+    Switching to ``free``/``aligned`` keeps the current resolved handles, so the shape does not
+    jump (Blender's handle-type change does the same); other modes compute their handles,
+    automatic modes from the neighbouring keys.
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (insert, delete, transform, snap, bake keys),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (insert key, scale keys, retime, time warp).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> edit.set_tangents(c, 1, "flat").keys[1].tangent
+    ('flat', 'flat')
+    """
     if mode not in TANGENTS:
         raise ValueError(f"unknown tangent mode {mode!r}; expected one of {', '.join(TANGENTS)}")
     if side not in ("in", "out", "both"):
