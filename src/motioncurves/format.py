@@ -464,7 +464,53 @@ def _quaternion_channel(obj: Mapping[str, Any], ctx: _Ctx) -> QuaternionCurve:
 
 
 def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
-    """Validate a decoded document and build its :class:`Clip`."""
+    """Validate a decoded document (parsed JSON) and build its clip.
+
+    Parameters
+    ----------
+    data : object
+        The decoded document (a dict, as ``json.loads`` returns it).
+    file : str, optional
+        The file name the errors name.
+
+    Returns
+    -------
+    Clip
+        The clip the document describes.
+
+    Raises
+    ------
+    FormatError
+        For anything the format does not allow: a missing or unknown field, a wrong type, a
+        number that is not finite, keys out of order, an unknown mode; the one-line message names
+        the file, the channel, the key index and the field.
+
+    Notes
+    -----
+    The validation follows the JSON Schema and adds what a schema cannot say (strictly
+    increasing times, handles pointing the right way, a ``free`` tangent with its handle).
+    Nothing is dropped silently: free-form data belongs in ``meta``, and an unknown field is an
+    error, not ignored.
+
+    References
+    ----------
+    .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
+       ``motioncurves/schema/motioncurves-1.schema.json``.
+    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+       RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import format as fmt
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> fmt.clip_from_dict(fmt.clip_to_dict(clip))
+    Clip(1 channels, fps=24, time_unit='frame')
+    >>> fmt.clip_from_dict({"motioncurves": 1, "fps": -1, "channels": {}}, file="take.json")
+    Traceback (most recent call last):
+    ...
+    motioncurves.errors.FormatError: take.json: field fps: fps must be > 0, found -1
+    """
     ctx = _Ctx(file)
     top = _object(data, ctx, None, "the document")
     if "motioncurves" not in top:
@@ -524,7 +570,40 @@ def _gc_paused() -> Iterator[None]:
 
 
 def loads(text: str | bytes, *, file: str | None = None) -> Clip:
-    """Parse and validate a document from a string (or UTF-8 bytes)."""
+    """Parse and validate a motioncurves document from a string (or UTF-8 bytes).
+
+    Parameters
+    ----------
+    text : str or bytes
+        The JSON text.
+    file : str, optional
+        The file name the errors name.
+
+    Returns
+    -------
+    Clip
+        The clip.
+
+    Notes
+    -----
+    Invalid JSON and invalid documents raise :class:`~motioncurves.errors.FormatError` with the
+    line and column, or the channel, key and field (:func:`clip_from_dict`).
+
+    References
+    ----------
+    .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
+       ``motioncurves/schema/motioncurves-1.schema.json``.
+    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+       RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import format as fmt
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> fmt.loads(fmt.dumps(clip))
+    Clip(1 channels, fps=24, time_unit='frame')
+    """
     with _gc_paused():
         return _loads(text, file)
 
@@ -550,7 +629,41 @@ def _loads(text: str | bytes, file: str | None) -> Clip:
 
 
 def load(path: str | os.PathLike[str]) -> Clip:
-    """Read and validate a motioncurves file."""
+    """Read and validate a motioncurves file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.json`` file.
+
+    Returns
+    -------
+    Clip
+        The clip.
+
+    Notes
+    -----
+    A file that cannot be read, is not JSON or is not a valid document raises
+    :class:`~motioncurves.errors.FormatError` naming the file and the place
+    (:func:`clip_from_dict`). ``motioncurves.load`` is this function; other formats are read by
+    :func:`motioncurves.io.read_any`.
+
+    References
+    ----------
+    .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
+       ``motioncurves/schema/motioncurves-1.schema.json``.
+    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+       RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import format as fmt
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> fmt.save(clip, "ball.json")
+    >>> fmt.load("ball.json")
+    Clip(1 channels, fps=24, time_unit='frame')
+    """
     return loads(read_file_bytes(path), file=str(path))
 
 
@@ -660,7 +773,41 @@ def _channel_to_json(ch: Any) -> dict[str, Any]:
 
 
 def clip_to_dict(clip: Clip) -> dict[str, Any]:
-    """The document for ``clip`` (resolved handles of every key included)."""
+    """The document for a clip, as a dict ready for ``json.dumps``.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+
+    Returns
+    -------
+    dict
+        The document: ``motioncurves`` (the format version), ``fps``, ``time_unit``,
+        ``channels`` (and ``meta``), with every key's resolved handles written.
+
+    Notes
+    -----
+    Handles are written resolved, also for automatic modes, so that a reader that does not
+    recompute them (a script, another tool) draws the same curve; motioncurves recomputes
+    automatic handles on reading, so the document stays editable by mode.
+
+    References
+    ----------
+    .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
+       ``motioncurves/schema/motioncurves-1.schema.json``.
+    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+       RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import format as fmt
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> doc = fmt.clip_to_dict(clip)
+    >>> list(doc), doc["channels"]["ball.tz"]["keys"][0]["out"]
+    (['motioncurves', 'fps', 'time_unit', 'channels'], [4.0, 0.0])
+    """
     d: dict[str, Any] = {"motioncurves": VERSION, "fps": clip.fps, "time_unit": clip.time_unit}
     if clip.meta is not None:
         d["meta"] = dict(clip.meta)
@@ -749,7 +896,42 @@ def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
 
 
 def save(clip: Clip, path: str | os.PathLike[str]) -> None:
-    """Save ``clip`` to ``path`` atomically; the existing file is untouched on any failure."""
+    """Save a clip to a motioncurves file, atomically.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    path : str or os.PathLike
+        The file to write.
+
+    Raises
+    ------
+    FormatError
+        When the file cannot be written (the message names it).
+
+    Notes
+    -----
+    The document is serialised completely first, then written to a temporary file beside the
+    target and renamed over it (``os.replace``), so the existing file is untouched on any
+    failure and a reader never sees half a file.
+
+    References
+    ----------
+    .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
+       ``motioncurves/schema/motioncurves-1.schema.json``.
+    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+       RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import format as fmt
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> fmt.save(clip, "ball.json")
+    >>> fmt.load("ball.json").names
+    ('ball.tz',)
+    """
     text = dumps(clip)  # serialise fully before touching the disk
     try:
         write_atomic(path, text)

@@ -62,8 +62,46 @@ def _resolve(spec: str) -> Any:
 
 
 def format_of(path: str | os.PathLike[str], fmt: str | None = None, *, reading: bool = True) -> str:
-    """The format name for ``path`` (from ``fmt`` if given, else from the extension; a ``.json``
-    file to be read is a Lottie document when its content is one)."""
+    """The format name of a file, from an explicit name or its extension.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+    fmt : str, optional
+        An explicit format name (``motioncurves``, ``gltf``, ``bvh``, ``csv``, ``usd``, ``maya``,
+        ``fbx``, ``lottie``).
+    reading : bool, default True
+        Whether the file is to be read (a ``.json`` file's content then decides between
+        motioncurves and Lottie).
+
+    Returns
+    -------
+    str
+        The format name.
+
+    Raises
+    ------
+    FormatError
+        For an unknown ``fmt`` or extension (the message lists the known ones).
+
+    Notes
+    -----
+    Extensions: ``.json``/``.mc`` motioncurves, ``.gltf``/``.glb``, ``.bvh``, ``.csv``,
+    ``.usda``/``.usdc``/``.usd``, ``.ma``/``.anim``, ``.fbx``; a ``.json`` file to be read is a
+    Lottie document when its first 64 KiB look like one.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): what each format
+       keeps, converts and refuses.
+
+    Examples
+    --------
+    >>> from motioncurves.io import format_of
+    >>> format_of("walk.glb"), format_of("take.bvh"), format_of("shot.usda")
+    ('gltf', 'bvh', 'usd')
+    """
     if fmt is not None:
         if fmt not in FORMATS:
             raise FormatError(f"unknown format {fmt!r}; known: {', '.join(FORMATS)}", file=str(path))
@@ -123,14 +161,91 @@ def pick_clip(clips: dict[str, Any], clip: str | None, file: str | os.PathLike[s
 
 
 def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None) -> Any:
-    """Read one clip from any supported file: the one named ``clip`` of a file holding several, by
-    default the first (:func:`read_clips` gives them all)."""
+    """Read one clip from any supported file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+    clip : str, optional
+        The clip to read from a file holding several (a glTF file's animations, an FBX file's
+        stacks); default the first.
+    fmt : str, optional
+        The format (default from the extension, :func:`format_of`).
+
+    Returns
+    -------
+    Clip
+        The clip.
+
+    Notes
+    -----
+    Errors are :class:`~motioncurves.errors.FormatError` naming the file and the place; a format
+    whose extra is not installed raises an ``ImportError`` naming the ``pip install`` command.
+    ``read_clips`` gives every clip of a file.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): what each format
+       keeps, converts and refuses.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import read_any, write_any
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> _ = write_any(clip, "ball.csv")
+    >>> read_any("ball.csv").names
+    ('ball.tz',)
+    """
     return pick_clip(read_clips(path, fmt=fmt), clip, path)[1]
 
 
 def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None, **options: Any) -> Any:
-    """Write ``clip`` to any supported file format (atomically); ``.json`` is motioncurves unless
-    ``fmt="lottie"``."""
+    """Write a clip to any supported file format, atomically.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    path : str or os.PathLike
+        The file; ``.json`` is motioncurves unless ``fmt="lottie"``.
+    fmt : str, optional
+        The format (default from the extension).
+    **options
+        The writer's keywords (:func:`motioncurves.io.gltf.write_gltf` ...).
+
+    Returns
+    -------
+    object
+        What the writer returns: for interchange formats a dict per channel of what the file's
+        reader sees (keys written, ``max_error`` measured on the file read back, where); None
+        for motioncurves files.
+
+    Raises
+    ------
+    FormatError
+        For a format motioncurves cannot write (FBX), or what the writer refuses.
+
+    Notes
+    -----
+    Writers refuse what their format cannot hold ("<format> cannot hold ...") rather than drop it
+    silently, and report what a conversion changed; saves are atomic, so a failed save leaves
+    the user's file as it was.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): what each format
+       keeps, converts and refuses.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import write_any
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])})
+    >>> write_any(clip, "ball.json") is None
+    True
+    """
     name = format_of(path, fmt, reading=False)
     if name not in WRITERS:
         raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
