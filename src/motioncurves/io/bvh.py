@@ -244,7 +244,56 @@ def _column_decimals(tokens: np.ndarray, shape: tuple[int, int]) -> list[int] | 
 
 
 def read_bvh(path: str | os.PathLike[str], length_unit: str | None = None) -> Clip:
-    """Read a BVH file into a clip of dense per-frame channels (see the module docstring)."""
+    r"""Read a BVH motion-capture file into a clip of per-frame channels.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.bvh`` file.
+    length_unit : str, optional
+        The unit of the file's lengths (``"cm"``, ``"m"``, ``"in"`` ...), recorded on the position
+        channels (BVH does not say).
+
+    Returns
+    -------
+    Clip
+        One channel per joint channel, ``JOINT.Xposition`` ... ``JOINT.Zrotation`` (degrees), a
+        linear key per frame, at the file's frame rate; the hierarchy in ``meta["bvh"]``.
+
+    Raises
+    ------
+    FormatError
+        For a malformed hierarchy or motion section (the message names the file and line).
+
+    Notes
+    -----
+    The samples are exact at the frames and straight between them (linear keys, held beyond
+    them), which is how the error of a fit of the take is measured. Rotation channels keep the
+    file's Euler order (``Zrotation Xrotation Yrotation`` composes :math:`R = R_z R_x R_y`);
+    :func:`skeleton_clip` turns them into quaternions.
+
+    References
+    ----------
+    .. [1] M. Meredith and S. Maddock, "Motion capture file formats explained", University of
+       Sheffield, 2001 (BVH: hierarchy, channels, frames).
+    .. [2] Biovision, BVH file format (as documented by the CMU Graphics Lab Motion Capture
+       Database), http://mocap.cs.cmu.edu/
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> lines = ["HIERARCHY", "ROOT Hips", "{", "  OFFSET 0 0 0",
+    ...          "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+    ...          "  End Site", "  {", "    OFFSET 0 10 0", "  }", "}", "MOTION", "Frames: 3",
+    ...          "Frame Time: 0.0333333", "0 0 0 0 0 0", "1 2 0 10 0 0", "2 0 0 20 0 0"]
+    >>> _ = Path("hop.bvh").write_text("\n".join(lines) + "\n")
+    >>> from motioncurves.io.bvh import read_bvh
+    >>> take = read_bvh("hop.bvh")
+    >>> take, take.names[:3]
+    (Clip(6 channels, fps=30, time_unit='frame'), ('Hips.Xposition', 'Hips.Yposition', 'Hips.Zposition'))
+    >>> take["Hips.Yposition"](1.0)
+    2.0
+    """
     file = str(path)
     raw = read_bytes(path)
     if raw.startswith(b"\xef\xbb\xbf"):
@@ -421,15 +470,62 @@ def _check_joints(joints: Any, file: str) -> list[Mapping[str, Any]]:
 
 def write_bvh(clip: Clip, path: str | os.PathLike[str],
               precision: int | str | None = None) -> dict[str, dict[str, Any]]:
-    """Write ``clip`` as BVH (atomically) with the hierarchy kept in ``clip.meta["bvh"]``; returns
-    the report.
+    r"""Write a clip as BVH, atomically, with the hierarchy it was read with; report what a reader sees.
 
+    Parameters
+    ----------
+    clip : Clip
+        A clip with its hierarchy in ``meta["bvh"]`` (read from BVH).
+    path : str or os.PathLike
+        The file to write.
+    precision : int or "repr", optional
+        Digits after the point for every value; ``"repr"`` for the shortest exact text; default the
+        source file's digits per column when the clip came from BVH, else ``"repr"``.
+
+    Returns
+    -------
+    dict
+        Per channel: ``keys`` written, ``max_error`` measured on the file read back on the grid of
+        :func:`motioncurves.measure.dense_times`, ``at`` (its time), ``readers`` (the error per
+        reader), ``fitted`` (whether segments had to be fitted) and ``notes`` (what changed).
+
+    Raises
+    ------
+    FormatError
+        For what the format cannot hold (``<format> cannot hold ...``) or a file that cannot be
+        written; an existing file is then left as it was.
+
+    Notes
+    -----
     Frames are the whole frames of the keyed range, at the clip's fps. ``precision``: digits after
     the point for every value; ``"repr"`` for the shortest exact text; ``None`` (default) for the
     source file's digits per column when the clip came from BVH, else ``"repr"``. The report
     (channel -> ``keys``, ``max_error``, ``at``, ``readers``, ``fitted``, ``notes``) is the dense
     measure (:mod:`motioncurves.measure`) of the file read back with :func:`read_bvh` (a linear key
     per frame, held beyond them) against the channel.
+
+    BVH holds one sample per frame: a curve between frames is not kept, and the report measures what
+    that costs.
+
+    References
+    ----------
+    .. [1] M. Meredith and S. Maddock, "Motion capture file formats explained", University of
+       Sheffield, 2001 (BVH: hierarchy, channels, frames).
+    .. [2] Biovision, BVH file format (as documented by the CMU Graphics Lab Motion Capture
+       Database), http://mocap.cs.cmu.edu/
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> lines = ["HIERARCHY", "ROOT Hips", "{", "  OFFSET 0 0 0",
+    ...          "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+    ...          "  End Site", "  {", "    OFFSET 0 10 0", "  }", "}", "MOTION", "Frames: 3",
+    ...          "Frame Time: 0.0333333", "0 0 0 0 0 0", "1 2 0 10 0 0", "2 0 0 20 0 0"]
+    >>> _ = Path("hop.bvh").write_text("\n".join(lines) + "\n")
+    >>> from motioncurves.io.bvh import read_bvh, write_bvh
+    >>> report = write_bvh(read_bvh("hop.bvh"), "out.bvh")
+    >>> report["Hips.Yposition"]["keys"], report["Hips.Yposition"]["max_error"]
+    (3, 0.0)
     """
     from ..format import write_atomic
 
@@ -535,18 +631,55 @@ METRES = {"m": 1.0, "meter": 1.0, "metre": 1.0, "meters": 1.0, "metres": 1.0,
 
 
 def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = None) -> Clip:
-    """A BVH clip as node transforms: per joint a ``JOINT.rotation`` quaternion channel and, for
-    joints with position channels, ``JOINT.translation.x|y|z``; the hierarchy goes into
-    ``meta["gltf"]["skeleton"]`` (nodes with their rest translation and children, End Sites as
-    leaf nodes ``JOINT_end``, ``_end2`` ...), which :func:`~motioncurves.io.gltf.write_gltf` writes
-    as the document's nodes.
+    r"""A BVH clip as node transforms: a quaternion per joint, translations where the joint moves.
 
+    Parameters
+    ----------
+    clip : Clip
+        A clip read by :func:`read_bvh` (its ``meta["bvh"]``).
+    scale : float, optional
+        Multiplies lengths (default: to metres when the clip knows its length unit, else 1).
+    file : str, optional
+        The file name errors name.
+
+    Returns
+    -------
+    Clip
+        ``JOINT.rotation`` quaternion channels, ``JOINT.translation.x|y|z`` for joints with position
+        channels, and the hierarchy in ``meta["gltf"]["skeleton"]``.
+
+    Raises
+    ------
+    FormatError
+        For a clip without a BVH hierarchy, or missing channels.
+
+    Notes
+    -----
     The joint transforms are BVH's: a joint's local translation is its ``OFFSET`` plus its position
     channels, its rotation the product of its rotation channels in the order the file lists them
     (``CHANNELS 3 Zrotation Xrotation Yrotation``: ``R = Rz Rx Ry``, see
     :func:`~motioncurves.quaternion.euler_to_quaternion`). Every frame becomes a key (linear for
     translations, slerp for rotations), exact at the frames. ``scale`` multiplies lengths (default:
     to metres, glTF's unit, when the clip knows its length unit, else 1).
+
+    References
+    ----------
+    .. [1] M. Meredith and S. Maddock, "Motion capture file formats explained", University of
+       Sheffield, 2001 (BVH: hierarchy, channels, frames).
+    .. [2] Biovision, BVH file format (as documented by the CMU Graphics Lab Motion Capture
+       Database), http://mocap.cs.cmu.edu/
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> lines = ["HIERARCHY", "ROOT Hips", "{", "  OFFSET 0 0 0",
+    ...          "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation",
+    ...          "  End Site", "  {", "    OFFSET 0 10 0", "  }", "}", "MOTION", "Frames: 3",
+    ...          "Frame Time: 0.0333333", "0 0 0 0 0 0", "1 2 0 10 0 0", "2 0 0 20 0 0"]
+    >>> _ = Path("hop.bvh").write_text("\n".join(lines) + "\n")
+    >>> from motioncurves.io.bvh import read_bvh, skeleton_clip
+    >>> skeleton_clip(read_bvh("hop.bvh")).names[:4]
+    ('Hips.translation.x', 'Hips.translation.y', 'Hips.translation.z', 'Hips.rotation.x')
     """
     from ..quaternion import QuaternionCurve, QuaternionKey, euler_to_quaternion
 

@@ -55,13 +55,55 @@ def numeric_table(
     columns: int | None = None,
     what: str = "row",
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Parse rows of numbers in one vectorised pass.
+    r"""Parse rows of numbers in one vectorised pass.
 
-    ``data`` is the text of the rows (blank lines are skipped), ``sep`` ``","`` or ``None`` for
-    whitespace; ``first_line`` the file's line number of the first line of ``data``. Returns the
-    (rows, columns) float array, the file line number of every row and the cells' text (bytes).
-    Every row must have the same number of cells (``columns`` when given); every cell must be a
-    finite number.
+    Parameters
+    ----------
+    data : bytes
+        The text of the rows (blank lines skipped).
+    sep : str or None
+        ``","``, or ``None`` for whitespace.
+    first_line : int
+        The file's line number of the first line of ``data`` (for messages).
+    file : str or None
+        The file name messages name.
+    columns : int, optional
+        The number of cells every row must have.
+    what : str, default "row"
+        What a row is called in messages.
+
+    Returns
+    -------
+    values : numpy.ndarray
+        (rows, columns) float64.
+    lines : numpy.ndarray
+        The file line number of every row.
+    cells : numpy.ndarray
+        The cells' text (bytes).
+
+    Raises
+    ------
+    FormatError
+        For rows of different lengths or a cell that is not a finite number (naming the file, line
+        and column).
+
+    Notes
+    -----
+    One ``numpy`` conversion of all cells, no Python loop per cell; the exact text of every cell
+    is kept so that a writer can reproduce its digits.
+
+    References
+    ----------
+    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+       Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
+
+    Examples
+    --------
+    >>> from motioncurves.io.csv import numeric_table
+    >>> values, lines, cells = numeric_table(b"0,1\n1,2\n", sep=",", first_line=2, file="t.csv")
+    >>> values, lines
+    (array([[0., 1.],
+           [1., 2.]]), array([2, 3]))
     """
     buf = np.frombuffer(data, dtype=np.uint8)
     nl_pos = np.flatnonzero(buf == 10)
@@ -126,7 +168,38 @@ def numeric_table(
 
 
 def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any) -> Curve:
-    """A curve with one ``interp`` key per (time, value); tangents ``vector`` (Maya's linear)."""
+    r"""A curve with one key per (time, value) pair, all of one interpolation.
+
+    Parameters
+    ----------
+    times, values : list of float
+        The keys, times strictly increasing.
+    interp : str
+        The keys' interpolation (``linear``, ``constant`` ...).
+    **kw
+        Other :class:`~motioncurves.curve.Curve` settings.
+
+    Returns
+    -------
+    Curve
+        The curve; tangents ``vector`` (Maya's linear), so a ``bezier`` reading is the polyline.
+
+    Notes
+    -----
+    What CSV and other sample tables are read as: the samples exact, straight (or held) between
+    them.
+
+    References
+    ----------
+    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+       Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
+
+    Examples
+    --------
+    >>> from motioncurves.io.csv import keyed_curve
+    >>> keyed_curve([0, 1, 2], [0, 1, 0], "linear")
+    Curve(3 keys, t=[0, 2], pre=constant, post=constant)
+    """
     tg = ("vector", "vector")
     return Curve(tuple(Key(t, v, interp, tg) for t, v in zip(times, values, strict=True)), **kw)
 
@@ -134,7 +207,48 @@ def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any)
 def read_csv(
     path: str | os.PathLike[str], interp: str = "linear", time_unit: str = "frame", fps: float = 24
 ) -> Clip:
-    """Read a ``time,NAME,...`` table into a clip with one ``interp`` key per row and channel."""
+    r"""Read a ``time,NAME,...`` table into a clip, one key per row and channel.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.csv`` file: a header ``time,NAME,...``, then rows of numbers.
+    interp : str, default "linear"
+        The keys' interpolation.
+    time_unit : {"frame", "second"}, default "frame"
+        The unit of the time column.
+    fps : float, default 24
+        The clip's frame rate.
+
+    Returns
+    -------
+    Clip
+        One channel per column after the first.
+
+    Raises
+    ------
+    FormatError
+        For a missing or repeated header name, rows of different lengths, cells that are not finite
+        numbers, or times that do not increase (naming the file, line and column).
+
+    Notes
+    -----
+    The samples are exact at the rows and, with ``linear``, straight between them (held beyond
+    them), the curve a fit of the samples is measured against.
+
+    References
+    ----------
+    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+       Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.csv import read_csv, write_csv
+    >>> _ = write_csv(mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])}), "ball.csv")
+    >>> read_csv("ball.csv")
+    Clip(1 channels, fps=24, time_unit='frame')
+    """
     file = str(path)
     if interp not in CSV_INTERPS:
         raise FormatError(f"interp must be one of {', '.join(CSV_INTERPS)}, got {interp!r}", file=file)
@@ -259,8 +373,40 @@ def write_csv(
     step: float = 1.0,
     max_rows: int | None = MAX_ROWS,
 ) -> dict[str, dict[str, Any]]:
-    """Sample every channel and write ``time,NAME,...`` (atomically); returns the report.
+    r"""Sample every channel and write a ``time,NAME,...`` table, atomically; report what a reader sees.
 
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    path : str or os.PathLike
+        The file to write.
+    times : array_like, optional
+        Sample times in the clip's time unit.
+    frames : array_like, optional
+        Sample frames, converted with the clip's fps.
+    frame_range : (float, float), optional
+        First and last frame of the grid of every ``step`` frames.
+    step : float, default 1.0
+        The grid step, frames.
+    max_rows : int, optional
+        Refuse more rows than this (default 1,000,000; ``None``: no limit), before sampling.
+
+    Returns
+    -------
+    dict
+        Per channel: ``keys`` written, ``max_error`` measured on the file read back on the grid of
+        :func:`motioncurves.measure.dense_times`, ``at`` (its time), ``readers`` (the error per
+        reader), ``fitted`` (whether segments had to be fitted) and ``notes`` (what changed).
+
+    Raises
+    ------
+    FormatError
+        For more rows than ``max_rows``, times that are not finite or not increasing, or a file that
+        cannot be written.
+
+    Notes
+    -----
     ``times`` are in the clip's time unit; ``frames`` are converted with its fps; or the grid of
     every ``step`` frames over ``frame_range`` (first, last frame; the last included when on the
     grid), by default the multiples of ``step`` covering the keyed range (every whole frame).
@@ -270,6 +416,19 @@ def write_csv(
     the dense measure (:mod:`motioncurves.measure`) of the file read back with :func:`read_csv`
     (linear keys at the rows, held beyond them) against the channel: the values are exact at the
     rows (``repr``), the curve between them is not kept.
+
+    References
+    ----------
+    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+       Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.csv import write_csv
+    >>> report = write_csv(mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])}), "ball.csv")
+    >>> report["ball.tz"]["keys"], round(report["ball.tz"]["max_error"], 4)  # the curve between rows is lost
+    (13, 0.0048)
     """
     from ..format import write_atomic
 

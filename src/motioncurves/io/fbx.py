@@ -259,11 +259,51 @@ def _pick_layer(layers: list[dict[str, Any]], layer: int | str | None, file: str
 
 
 def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> dict[str, Clip]:
-    """The animation stacks of an FBX file (binary or ASCII) as clips, keyed by stack name.
+    r"""The animation stacks of an FBX file (binary or ASCII) as clips, keyed by stack name.
 
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.fbx`` file.
+    layer : int or str, optional
+        The animation layer to read, by full name (``"Take 001:AnimLayer1"``), the part after the
+        colon, or number (default the stack's first, base, layer).
+
+    Returns
+    -------
+    dict of str to Clip
+        One clip per animation stack.
+
+    Raises
+    ------
+    FormatError
+        For a file ufbx cannot read (naming the file).
+    ImportError
+        When ``ufbx`` (the ``[fbx]`` extra) is not installed.
+
+    Notes
+    -----
     ufbx runs in a child Python process that hands back plain data: the binding crashes on some
     accesses (iterating its lists) and is not memory-safe across scenes, so a bad file can never
     take the caller's process down; a failure becomes a FormatError naming the file.
+
+    Curves keep their tangent modes, weights and extrapolation; counted repetitions are written out
+    as keys (:func:`unroll`).
+
+    References
+    ----------
+    .. [1] S. Kuusela, ufbx, https://github.com/ufbx/ufbx (FBX animation curves, as Maya and
+       MotionBuilder evaluate them).
+
+    Examples
+    --------
+    >>> from pathlib import Path
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.fbx import read_fbx
+    >>> data = Path(mc.__file__).parents[2] / "tests" / "data" / "fbx"  # in a checkout
+    >>> stacks = read_fbx(data / "maya_tangent_spline_7700_ascii.fbx")
+    >>> len(stacks) >= 1
+    True
     """
     file = str(path)
     p = require_file(path)

@@ -668,14 +668,94 @@ def _skeleton_meta(doc: _Doc, labels: list[str]) -> dict[str, Any]:
 
 
 def gltf_skeleton(path: str | os.PathLike[str]) -> dict[str, Any]:
-    """The node tree of a glTF file as ``meta["gltf"]["skeleton"]`` holds it (node labels as
-    :func:`read_gltf` names channels, rest transforms, children, the scene's roots)."""
+    r"""The node tree of a glTF file, as a clip's ``meta["gltf"]["skeleton"]`` holds it.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.gltf`` or ``.glb`` file.
+
+    Returns
+    -------
+    dict
+        ``nodes`` (each with its label as :func:`read_gltf` names channels, its rest transform where
+        given and its ``children``) and ``roots`` (the scene's root nodes).
+
+    Raises
+    ------
+    FormatError
+        For a file that cannot be read or is not valid; the one-line message names the file and
+        the place.
+
+    Notes
+    -----
+    Node labels are the node's name, ``node<i>`` without one, ``NAME[i]`` where names repeat, so
+    that they match the channel names; :func:`write_gltf` writes such a tree as the document's nodes
+    and the 3-D preview draws it.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.gltf import read_gltf, write_gltf
+    >>> clip = mc.Clip({"Cube.translation.x": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])})
+    >>> report = write_gltf(clip, "cube.gltf")
+    >>> from motioncurves.io.gltf import gltf_skeleton
+    >>> gltf_skeleton("cube.gltf")
+    {'nodes': [{'name': 'Cube', 'children': []}], 'roots': ['Cube']}
+    """
     doc = _load(path)
     return _skeleton_meta(doc, doc.node_labels())
 
 
 def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:
-    """Every animation of a glTF 2.0 file (``.gltf`` or ``.glb``) as a clip, keyed by name."""
+    r"""Every animation of a glTF 2.0 file (``.gltf`` or ``.glb``) as a clip, keyed by name.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file (embedded ``data:`` buffers, external ``.bin`` files and GLB chunks are read).
+
+    Returns
+    -------
+    dict of str to Clip
+        One clip per animation (``animation<i>`` for an unnamed one), in seconds, with channels
+        ``NODE.translation.x``, ``NODE.scale.z``, ``NODE.weights.K`` and quaternion channels
+        ``NODE.rotation``.
+
+    Raises
+    ------
+    FormatError
+        For a file that cannot be read or is not valid; the one-line message names the file and
+        the place.
+
+    Notes
+    -----
+    ``STEP`` becomes ``constant`` keys, ``LINEAR`` ``linear`` (rotations slerp along the shortest
+    path) and ``CUBICSPLINE`` the cubic Hermite in :math:`t` with the sampler's tangents scaled by
+    the interval: ``free`` handles :math:`(-h_{i-1}/3, -a_i h_{i-1}/3)` and :math:`(h_i/3, b_i h_i/3)`
+    of an unweighted channel (rotations: ``cubic`` quaternion keys, normalised). Values hold outside
+    the keys, as the specification says. Accessors are decoded per the specification (strides,
+    normalized integers, sparse substitution).
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.gltf import read_gltf, write_gltf
+    >>> clip = mc.Clip({"Cube.translation.x": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])})
+    >>> report = write_gltf(clip, "cube.gltf")
+    >>> read_gltf("cube.gltf")
+    {'animation': Clip(3 channels, fps=24, time_unit='second')}
+    """
     doc = _load(path)
     return _read_doc(doc)
 
@@ -1533,15 +1613,62 @@ def write_gltf(
     binary: bool | None = None,
     skip_unknown: bool = False,
 ) -> dict[str, Any]:
-    """Write clips as glTF animations (atomically) and return the report (see the module docstring).
+    r"""Write clips as glTF 2.0 animations, atomically, and report what the file's reader sees.
 
-    ``clips``: one clip or a mapping name -> clip (one animation each; a single clip is named after
-    its ``meta["gltf"]["name"]``, else ``animation``). ``base``: a ``.gltf``/``.glb`` model whose
-    nodes the channels name; its buffers are merged into the output and relative image URIs are
-    rewritten for the new location; its animations are dropped unless ``keep_animations`` (then
-    only those named like a written clip are replaced). ``binary``: GLB; default from the
-    extension (``.glb``). ``tolerance``: the error allowed where a channel must be resampled, in
-    the channel's units. ``skip_unknown``: skip channels that name no glTF target instead of failing.
+    Parameters
+    ----------
+    clips : Clip or mapping of str to Clip
+        One clip, or one per animation by name (a single clip is named after its
+        ``meta["gltf"]["name"]``, else ``animation``).
+    path : str or os.PathLike
+        The ``.gltf`` or ``.glb`` file to write.
+    base : str or os.PathLike, optional
+        A model whose nodes the channels name; its buffers are merged into the output and relative
+        image URIs rewritten for the new location.
+    tolerance : float, default 1e-05
+        The error allowed where a channel must be resampled, in the channel's units.
+    keep_animations : bool, default False
+        Keep the base's animations (only those named like a written clip are replaced).
+    binary : bool, optional
+        Write GLB (default from the extension, ``.glb``).
+    skip_unknown : bool, default False
+        Skip channels that name no glTF target instead of failing.
+
+    Returns
+    -------
+    dict
+        ``file``, ``tolerance``, ``animations`` (per animation and channel: the ``interpolation``
+        written, ``method`` exact or resampled, ``keys``, ``max_error`` measured on the file read back
+        with :func:`read_gltf`, ``at``, ``notes``), ``notes`` and the overall ``max_error``.
+
+    Raises
+    ------
+    FormatError
+        For a channel that names no glTF target, a base that cannot be read, or a file that cannot be
+        written (an existing file is then left as it was).
+
+    Notes
+    -----
+    Keys map exactly where they can (``constant`` to ``STEP``, ``linear`` to ``LINEAR``, Hermite
+    ``bezier`` to ``CUBICSPLINE`` with the handles' slopes as tangents); anything else (weighted
+    Bézier, easing, dual values) is resampled as Hermite nodes with the curve's own derivatives,
+    refined until within ``tolerance``. glTF has no extrapolation and stores float32: the report
+    says what holding and rounding cost. The files pass the Khronos glTF validator.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
+       Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.gltf import read_gltf, write_gltf
+    >>> clip = mc.Clip({"Cube.translation.x": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])})
+    >>> report = write_gltf(clip, "cube.gltf")
+    >>> ch = report["animations"]["animation"]["channels"]["Cube.translation.x"]
+    >>> ch["interpolation"], ch["method"], ch["max_error"] < 1e-6
+    ('CUBICSPLINE', 'exact', True)
     """
     from ..format import write_atomic
 

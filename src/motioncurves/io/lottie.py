@@ -63,7 +63,36 @@ ARC_SAMPLES = 512
 
 
 def looks_like_lottie(head: bytes) -> bool:
-    """Whether the start of a JSON file looks like a Lottie document (not a motioncurves one)."""
+    r"""Whether the start of a JSON file looks like a Lottie document (not a motioncurves one).
+
+    Parameters
+    ----------
+    head : bytes
+        The file's first bytes (64 KiB are enough).
+
+    Returns
+    -------
+    bool
+        True when the text names Lottie's frame rate and in and out points (``fr``, ``ip``,
+        ``op``) and ``layers`` or ``assets``, and not motioncurves' ``motioncurves`` field.
+
+    Notes
+    -----
+    Both formats are ``.json``: :func:`motioncurves.io.format_of` tells them apart by content.
+
+    References
+    ----------
+    .. [1] Lottie Animation Community, *Lottie Specification*, https://lottie.github.io/lottie-spec/
+    .. [2] LottieFiles, "Lottie docs: keyframes and easing", https://lottiefiles.github.io/lottie-docs/
+
+    Examples
+    --------
+    >>> from motioncurves.io.lottie import looks_like_lottie
+    >>> looks_like_lottie(b'{"v": "5.7.0", "fr": 30, "ip": 0, "op": 60, "layers": []}')
+    True
+    >>> looks_like_lottie(b'{"motioncurves": 1}')
+    False
+    """
     if b'"motioncurves"' in head:
         return False
     return all(k in head for k in (b'"fr"', b'"ip"', b'"op"')) and (b'"layers"' in head or b'"assets"' in head)
@@ -327,7 +356,50 @@ def _baked_spatial(frames: list[Any], times: list[float], v: np.ndarray, ends: n
 
 
 def read_lottie(path: str | os.PathLike[str]) -> Clip:
-    """The animated properties of a Lottie JSON file as a clip (see the module docstring)."""
+    r"""The animated properties of a Lottie JSON file as a clip.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The Lottie ``.json`` file.
+
+    Returns
+    -------
+    Clip
+        One channel per animated component, ``LAYER.transform.position.x`` ..., in frames at the
+        document's frame rate; the document in ``meta`` for writing back.
+
+    Raises
+    ------
+    FormatError
+        For a document that is not valid Lottie (naming the file and place).
+
+    Notes
+    -----
+    Lottie keyframes hold a cubic Bézier easing per segment with handles normalised to the
+    segment (``o`` and ``i``, :math:`x, y \in [0, 1]`): a weighted Bézier key in motioncurves terms,
+    exact; hold keyframes become ``constant`` keys.
+
+    References
+    ----------
+    .. [1] Lottie Animation Community, *Lottie Specification*, https://lottie.github.io/lottie-spec/
+    .. [2] LottieFiles, "Lottie docs: keyframes and easing", https://lottiefiles.github.io/lottie-docs/
+
+    Examples
+    --------
+    >>> import json
+    >>> doc = {"v": "5.7.0", "fr": 30, "ip": 0, "op": 30, "w": 100, "h": 100, "layers": [
+    ...     {"ty": 4, "nm": "ball", "ip": 0, "op": 30, "st": 0, "shapes": [], "ks": {
+    ...         "o": {"a": 0, "k": 100}, "r": {"a": 0, "k": 0}, "s": {"a": 0, "k": [100, 100]},
+    ...         "a": {"a": 0, "k": [0, 0]},
+    ...         "p": {"a": 1, "k": [{"t": 0, "s": [50, 0], "o": {"x": [0.3], "y": [0]},
+    ...                              "i": {"x": [0.7], "y": [1]}}, {"t": 30, "s": [50, 100]}]}}}]}
+    >>> _ = open("ball.json", "w").write(json.dumps(doc))
+    >>> from motioncurves.io.lottie import read_lottie
+    >>> clip = read_lottie("ball.json")
+    >>> clip.names, clip["ball.transform.position.y"](15.0)
+    (('ball.transform.position.x', 'ball.transform.position.y'), 50.0)
+    """
     from ..format import read_file_bytes
 
     file = str(path)
@@ -484,11 +556,55 @@ def _baked_keyframes(curves: list[Curve]) -> list[dict[str, Any]]:
 
 def write_lottie(clip: Clip, path: str | os.PathLike[str],
                  base: str | os.PathLike[str] | None = None) -> dict[str, dict[str, Any]]:
-    """Write the clip's channels into a Lottie document (atomically); returns the report: per
-    channel ``keys``, ``max_error`` (the dense measure, :mod:`motioncurves.measure`, of the file
-    read back with :func:`read_lottie` against the channel), ``at``, ``readers``, ``fitted`` and
-    ``notes`` (what was baked, see the module docstring). Channels that name no property of the
-    document are reported as not written."""
+    r"""Write a clip's channels into a Lottie document, atomically; report what a reader sees.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip (read from a Lottie file, or naming properties of ``base``).
+    path : str or os.PathLike
+        The file to write.
+    base : str or os.PathLike, optional
+        The document the channels belong to (default the one the clip was read from).
+
+    Returns
+    -------
+    dict
+        Per channel: ``keys`` written, ``max_error`` measured on the file read back on the grid of
+        :func:`motioncurves.measure.dense_times`, ``at`` (its time), ``readers`` (the error per
+        reader), ``fitted`` (whether segments had to be fitted) and ``notes`` (what changed).
+
+    Raises
+    ------
+    FormatError
+        Without a document to write into, for channels that cannot be written, or a file that cannot
+        be written.
+
+    Notes
+    -----
+    Lottie's handles are normalised to each segment and its time is in frames; what it cannot hold
+    (extrapolation, dual values) is baked or reported.
+
+    References
+    ----------
+    .. [1] Lottie Animation Community, *Lottie Specification*, https://lottie.github.io/lottie-spec/
+    .. [2] LottieFiles, "Lottie docs: keyframes and easing", https://lottiefiles.github.io/lottie-docs/
+
+    Examples
+    --------
+    >>> import json
+    >>> doc = {"v": "5.7.0", "fr": 30, "ip": 0, "op": 30, "w": 100, "h": 100, "layers": [
+    ...     {"ty": 4, "nm": "ball", "ip": 0, "op": 30, "st": 0, "shapes": [], "ks": {
+    ...         "o": {"a": 0, "k": 100}, "r": {"a": 0, "k": 0}, "s": {"a": 0, "k": [100, 100]},
+    ...         "a": {"a": 0, "k": [0, 0]},
+    ...         "p": {"a": 1, "k": [{"t": 0, "s": [50, 0], "o": {"x": [0.3], "y": [0]},
+    ...                              "i": {"x": [0.7], "y": [1]}}, {"t": 30, "s": [50, 100]}]}}}]}
+    >>> _ = open("ball.json", "w").write(json.dumps(doc))
+    >>> from motioncurves.io.lottie import read_lottie, write_lottie
+    >>> report = write_lottie(read_lottie("ball.json"), "out.json", base="ball.json")
+    >>> report["ball.transform.position.y"]["max_error"]
+    0.0
+    """
     from ..format import write_atomic
 
     file = str(path)

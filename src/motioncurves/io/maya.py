@@ -567,7 +567,44 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
 
 
 def read_maya(path: str | os.PathLike[str]) -> Clip:
-    """The animation curves of a Maya ASCII ``.ma`` scene or ``.anim`` file as one clip."""
+    r"""The animation curves of a Maya ASCII ``.ma`` scene or ``.anim`` file as one clip.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+
+    Returns
+    -------
+    Clip
+        One channel per animCurve, named ``NODE.attribute`` as connected (``ball.translateY``).
+
+    Raises
+    ------
+    FormatError
+        For a file that cannot be parsed (naming the file and line).
+
+    Notes
+    -----
+    Tangents are read as Maya stores them (in/out angles and weights, tangent types), weighted
+    curves as Bézier handles, non-weighted ones as slopes; infinity types become extrapolation with
+    Maya's seam rule (``far``). Values are in the file's units (``animCurveTA`` in degrees in a
+    ``-a degree`` scene).
+
+    References
+    ----------
+    .. [1] Autodesk Maya help, "animCurve node" and "ASCII file format (.ma)"; the ``.anim``
+       format of the animImportExport plug-in.
+    .. [2] Autodesk AnimX, https://github.com/Autodesk/animx (animCurve evaluation).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.maya import read_maya, write_maya
+    >>> _ = write_maya(mc.Clip({"ball.translateY": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])}), "ball.ma")
+    >>> read_maya("ball.ma").names
+    ('ball.translateY',)
+    """
     file = str(path)
     p = Path(path)
     try:
@@ -1027,12 +1064,50 @@ MAX_ROUNDS = 5
 
 
 def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None) -> dict[str, Any]:
-    """Write ``clip`` as a Maya ASCII ``.ma`` (animCurve nodes) or ``.anim`` file, atomically;
-    returns the conversion report (channel -> keys, max_error, at, readers, fitted, notes).
+    r"""Write a clip as a Maya ASCII ``.ma`` (animCurve nodes) or ``.anim`` file, atomically.
 
+    Parameters
+    ----------
+    clip : Clip
+        The clip; channels named ``NODE.attribute``.
+    path : str or os.PathLike
+        The ``.ma`` or ``.anim`` file.
+    tolerance : float, optional
+        Relative to each channel's value range (default 1e-6), where segments must be fitted.
+
+    Returns
+    -------
+    dict
+        Per channel: ``keys`` written, ``max_error`` measured on the file read back on the grid of
+        :func:`motioncurves.measure.dense_times`, ``at`` (its time), ``readers`` (the error per
+        reader), ``fitted`` (whether segments had to be fitted) and ``notes`` (what changed).
+
+    Raises
+    ------
+    FormatError
+        For what the format cannot hold (``<format> cannot hold ...``) or a file that cannot be
+        written; an existing file is then left as it was.
+
+    Notes
+    -----
     ``max_error`` is measured on the text written, read back with :func:`read_maya`, on the dense
     grid against the channel under Maya's seam rule (``far``); a fitted channel over its
-    tolerance (relative to its range, default 1e-6) is fitted again more tightly."""
+    tolerance (relative to its range, default 1e-6) is fitted again more tightly.
+
+    References
+    ----------
+    .. [1] Autodesk Maya help, "animCurve node" and "ASCII file format (.ma)"; the ``.anim``
+       format of the animImportExport plug-in.
+    .. [2] Autodesk AnimX, https://github.com/Autodesk/animx (animCurve evaluation).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.maya import write_maya
+    >>> report = write_maya(mc.Clip({"ball.translateY": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])}), "ball.ma")
+    >>> report["ball.translateY"]["max_error"]
+    0.0
+    """
     from ..format import write_atomic
     from .readback import in_frames, in_windows, read_back, regressed, report_entry, tolerance_of, with_seam
 

@@ -675,7 +675,49 @@ def _under(path: str, prims: Iterable[str] | None) -> bool:
 
 @quieted(file_arg=0)
 def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -> Clip:
-    """The spline-valued (and time-sampled scalar) attributes of a USD file as one clip."""
+    r"""The spline-valued (and time-sampled scalar) attributes of a USD file as one clip.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.usda``, ``.usdc`` or ``.usd`` file.
+    prims : iterable of str, optional
+        Prim paths to read (default all).
+
+    Returns
+    -------
+    Clip
+        One channel per attribute, named ``PRIM_PATH.ATTRIBUTE``, in time codes (frames) at the
+        stage's time codes per second.
+
+    Raises
+    ------
+    FormatError
+        For a file USD cannot open, or a spline motioncurves cannot represent (naming the attribute).
+    ImportError
+        When ``usd-core`` (the ``[usd]`` extra) is not installed.
+
+    Notes
+    -----
+    Ts knots become keys with their tangents as handles (width and slope), the curve types,
+    extrapolation, loops and dual values (pre-values) kept; the seam rule is Ts's (``start``).
+    Reading uses ``pxr``; the values motioncurves evaluates agree with ``pxr.Ts``.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
+       https://openusd.org/release/api/ts_page_front.html
+    .. [2] OpenUSD, ``UsdAttribute::SetSpline`` / ``GetSpline``,
+       https://openusd.org/release/api/class_usd_attribute.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.usd import read_usd, write_usd
+    >>> _ = write_usd(mc.Clip({"/Ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])}), "ball.usda")
+    >>> read_usd("ball.usda").names
+    ('/Ball.tz',)
+    """
     file = str(path)
     require_file(path)
     Usd, Sdf, Ts = _pxr(file)
@@ -936,8 +978,37 @@ def _ts_spline(stage: Any, prim: str, attr: str) -> Any:
 @quieted(file_arg=1)
 def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None,
               type_name: str = "double") -> dict[str, dict[str, Any]]:
-    """Write ``clip`` as spline-valued attributes (atomically); returns the conversion report.
+    r"""Write a clip as spline-valued USD attributes, atomically; report what Ts evaluates.
 
+    Parameters
+    ----------
+    clip : Clip
+        The clip; channels named ``PRIM_PATH.ATTRIBUTE``.
+    path : str or os.PathLike
+        The file to write.
+    tolerance : float, optional
+        Relative to each channel's value range (default 1e-6), where segments must be fitted.
+    type_name : str, default "double"
+        The attributes' value type.
+
+    Returns
+    -------
+    dict
+        Per channel: ``keys`` written, ``max_error`` measured on the file read back on the grid of
+        :func:`motioncurves.measure.dense_times`, ``at`` (its time), ``readers`` (the error as
+        ``motioncurves`` and as ``pxr.Ts`` read it), ``fitted`` (whether segments had to be
+        fitted) and ``notes`` (what changed).
+
+    Raises
+    ------
+    FormatError
+        For what the format cannot hold (``<format> cannot hold ...``) or a file that cannot be
+        written; an existing file is then left as it was.
+    ImportError
+        When ``usd-core`` (the ``[usd]`` extra) is not installed.
+
+    Notes
+    -----
     Each channel's ``max_error`` is measured on the file written: read back both with
     :func:`read_usd` and with ``pxr.Ts`` itself, on the dense grid (:mod:`motioncurves.measure`)
     against the channel under USD's seam rule (``start``). A channel over its tolerance (relative
@@ -946,6 +1017,21 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     reuses it, a slope ``.usda`` does not keep after a held segment, a pre-loop hiding the first
     knot) as the knots it bakes to. What no knot can hold (a value at a single instant) is
     reported, with a note saying where.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
+       https://openusd.org/release/api/ts_page_front.html
+    .. [2] OpenUSD, ``UsdAttribute::SetSpline`` / ``GetSpline``,
+       https://openusd.org/release/api/class_usd_attribute.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.usd import write_usd
+    >>> report = write_usd(mc.Clip({"/Ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])}), "ball.usda")
+    >>> report["/Ball.tz"]["readers"]["pxr.Ts"] < 1e-12
+    True
     """
     from .readback import Evaluator, in_frames, in_windows, read_back, regressed, report_entry, with_seam
 
