@@ -46,23 +46,6 @@ REQUIRED_CODES = {
 
 #: objects still to be documented (their import paths); the list may only shrink
 PENDING: frozenset[str] = frozenset({
-    "motioncurves.analysis.Discontinuity",
-    "motioncurves.analysis.Extremum",
-    "motioncurves.analysis.KnotContinuity",
-    "motioncurves.analysis.Overshoot",
-    "motioncurves.analysis.acceleration",
-    "motioncurves.analysis.continuity",
-    "motioncurves.analysis.continuity_name",
-    "motioncurves.analysis.derivative",
-    "motioncurves.analysis.discontinuities",
-    "motioncurves.analysis.extrema",
-    "motioncurves.analysis.frame_grid",
-    "motioncurves.analysis.jerk",
-    "motioncurves.analysis.key_range",
-    "motioncurves.analysis.overshoots",
-    "motioncurves.analysis.robust_level",
-    "motioncurves.analysis.spans_where",
-    "motioncurves.analysis.velocity",
     "motioncurves.blender.action_to_clip",
     "motioncurves.blender.channel_to_fcurve",
     "motioncurves.blender.clip_to_action",

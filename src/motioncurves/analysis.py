@@ -24,7 +24,43 @@ __all__ = [
 
 @dataclass(frozen=True)
 class Overshoot:
-    """A segment whose curve leaves the value range of the two keys that bound it."""
+    r"""A segment whose curve leaves the value range of the two keys that bound it.
+
+    Parameters
+    ----------
+    segment : int
+        The index of the key that starts the segment.
+    t : float
+        Where the excursion is largest.
+    value : float
+        The value there.
+    low, high : float
+        The range of the segment's two end values.
+    amount : float
+        How far outside the range (> 0).
+
+    Notes
+    -----
+    Overshoot is what animators call a curve that swings past its keys: in a Bézier segment it
+    happens when a handle's height exceeds the value change (a cubic's extremum inside the
+    segment); automatic clamped tangents (``auto_clamped``, ``monotone``, ``plateau``) prevent it.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> bulge = mc.Curve([mc.Key(0, 0.0, tangent="free", in_handle=(-3, -3), out_handle=(3, 3)),
+    ...                   mc.Key(10, 1.0, tangent="free", in_handle=(-3, 3), out_handle=(3, -3))])
+    >>> analysis.overshoots(bulge.piecewise)[0].amount > 1
+    True
+    """
 
     segment: int  # index of the key that starts the segment
     t: float  # where the excursion is largest
@@ -39,8 +75,44 @@ class Overshoot:
 
 
 def overshoots(pw: Piecewise, tol: float = 1e-9) -> list[Overshoot]:
-    """Segments whose values leave [min, max] of their end values by more than ``tol`` times the
-    curve's value span (extrema found exactly for polynomial and Bezier segments)."""
+    r"""The segments whose values leave the range of their end values.
+
+    Parameters
+    ----------
+    pw : Piecewise
+        The compiled channel.
+    tol : float, default 1e-09
+        Overshoots smaller than ``tol`` times the curve's value span are ignored.
+
+    Returns
+    -------
+    list of Overshoot
+        One per overshooting segment (its largest excursion), in order.
+
+    Notes
+    -----
+    The extrema are the exact real roots of the derivative for polynomial segments and of
+    :math:`y'(u)` for Bézier segments (:meth:`Piecewise.extrema`); a segment overshoots where an
+    extremum inside it lies outside :math:`[\min(v_0, v_1), \max(v_0, v_1)]` of its end values
+    (the left limit at its right end).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> bulge = mc.Curve([mc.Key(0, 0.0, tangent="free", in_handle=(-3, -3), out_handle=(3, 3)),
+    ...                   mc.Key(10, 1.0, tangent="free", in_handle=(-3, 3), out_handle=(3, -3))])
+    >>> o = analysis.overshoots(bulge.piecewise)[0]
+    >>> o.segment, round(o.t, 3), round(o.value, 3)
+    (0, 5.851, 2.811)
+    """
     b = pw.breaks
     ends_l = np.asarray(pw(b[:-1]))
     # value arriving at the right end of each segment (left limit)
@@ -64,6 +136,36 @@ CONTINUITY_NAMES = {-1: "C-1 (jump)", 0: "C0", 1: "C1", 2: "C2"}
 
 
 def continuity_name(order: int) -> str:
+    r"""The name of a continuity class: ``C-1 (jump)``, ``C0``, ``C1``, ``C2`` ...
+
+    Parameters
+    ----------
+    order : int
+        The highest order whose one-sided limits agree (-1: the value jumps).
+
+    Returns
+    -------
+    str
+        The name.
+
+    Notes
+    -----
+    A curve is :math:`C^k` at a knot when :math:`f, f', \dots, f^{(k)}` have equal one-sided limits
+    there; :math:`C^{-1}` marks a jump in value.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> from motioncurves.analysis import continuity_name
+    >>> continuity_name(1), continuity_name(-1)
+    ('C1', 'C-1 (jump)')
+    """
     return CONTINUITY_NAMES.get(order, f"C{order}")
 
 
@@ -75,30 +177,198 @@ DERIVATIVE_NAMES = {0: "value", 1: "velocity", 2: "acceleration", 3: "jerk"}
 
 
 def derivative(channel: Any, times: Any, order: int = 1) -> np.ndarray:
-    """The ``order``-th derivative of a channel (per time unit of the channel) at ``times``."""
+    r"""A derivative of a channel at given times, per time unit of the channel.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+    times : array_like
+        The times.
+    order : int, default 1
+        The derivative order, >= 0 (0: the value).
+
+    Returns
+    -------
+    numpy.ndarray
+        The derivative at ``times``, in value units per time unit to the ``order``.
+
+    Raises
+    ------
+    ValueError
+        For an order that is not a non-negative integer.
+
+    Notes
+    -----
+    Exact (analytic) for every segment kind: polynomials differentiated term by term, Bézier
+    segments by the chain rule :math:`dy/dt = y'(u)/x'(u)`, easings in closed form; at a knot the
+    right-hand derivative (segments are right-continuous).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.derivative(tent, [5.0, 15.0])
+    array([ 0.1, -0.1])
+    """
     if int(order) != order or order < 0:
         raise ValueError(f"derivative order must be an integer >= 0, got {order!r}")
     return np.asarray(channel(np.asarray(times, dtype=float), int(order)), dtype=float)
 
 
 def velocity(channel: Any, times: Any) -> np.ndarray:
-    """First derivative (value units per time unit)."""
+    r"""The first derivative of a channel, value units per time unit.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+    times : array_like
+        The times.
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`f'(t)` at ``times``.
+
+    Notes
+    -----
+    :func:`derivative` of order 1; per frame for a clip in frames, per second in seconds.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.velocity(tent, [5.0, 15.0])
+    array([ 0.1, -0.1])
+    """
     return derivative(channel, times, 1)
 
 
 def acceleration(channel: Any, times: Any) -> np.ndarray:
-    """Second derivative (value units per time unit squared)."""
+    r"""The second derivative of a channel, value units per time unit squared.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+    times : array_like
+        The times.
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`f''(t)` at ``times``.
+
+    Notes
+    -----
+    :func:`derivative` of order 2. A jump of acceleration at a key is felt as a jolt; Blender's
+    continuous-acceleration auto handles remove it.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.acceleration(tent, [5.0])
+    array([0.])
+    """
     return derivative(channel, times, 2)
 
 
 def jerk(channel: Any, times: Any) -> np.ndarray:
-    """Third derivative (value units per time unit cubed)."""
+    r"""The third derivative of a channel, value units per time unit cubed.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+    times : array_like
+        The times.
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`f'''(t)` at ``times``.
+
+    Notes
+    -----
+    :func:`derivative` of order 3; the motion report flags spans of large jerk (a shaky camera).
+    Smooth human motion minimises the integral of squared jerk (Flash and Hogan).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.jerk(tent, [5.0])
+    array([0.])
+    """
     return derivative(channel, times, 3)
 
 
 @dataclass(frozen=True)
 class Extremum:
-    """A local maximum or minimum of a channel inside its keyed range."""
+    r"""A local maximum or minimum of a channel inside its keyed range.
+
+    Parameters
+    ----------
+    t : float
+        Where it is.
+    value : float
+        The value there.
+    kind : {"max", "min"}
+        Which.
+
+    Notes
+    -----
+    Found by :func:`extrema` as an exact root of the derivative.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.Extremum(10.0, 1.0, "max").kind
+    'max'
+    """
 
     t: float
     value: float
@@ -109,8 +379,39 @@ class Extremum:
 
 
 def extrema(channel: Any) -> list[Extremum]:
-    """Local extrema inside the keyed range (the engine's exact derivative roots), each tagged
-    ``max`` or ``min`` by the sign change of the slope."""
+    r"""The local extrema of a channel inside its keyed range.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+
+    Returns
+    -------
+    list of Extremum
+        In time order, each tagged ``max`` or ``min`` by the sign change of the slope.
+
+    Notes
+    -----
+    The roots of :math:`f'` from :meth:`Piecewise.extrema`: exact for polynomial segments (the
+    real roots of the derivative polynomial) and Bézier segments (of :math:`y'(u)`), numerical for
+    easings; the ends of the keyed range are not extrema here.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.extrema(mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)]))
+    [Extremum(t=10.0, value=1.0, kind='max')]
+    """
     pw = channel.piecewise if hasattr(channel, "piecewise") else channel
     t, v = pw.extrema()
     lo, hi = pw.domain
@@ -126,6 +427,37 @@ def extrema(channel: Any) -> list[Extremum]:
 
 @dataclass(frozen=True)
 class KnotContinuity:
+    r"""The continuity class of a channel at one interior knot.
+
+    Parameters
+    ----------
+    t : float
+        The knot.
+    order : int
+        The highest derivative order whose one-sided limits agree (-1: the value jumps).
+    name : str
+        Its name (:func:`continuity_name`).
+
+    Notes
+    -----
+    Produced by :func:`continuity`.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.continuity(tent)
+    [KnotContinuity(t=10.0, order=0, name='C0')]
+    """
+
     t: float
     order: int  # -1 value jump, 0 C0, 1 C1, 2 C2, ...
     name: str
@@ -135,7 +467,45 @@ class KnotContinuity:
 
 
 def continuity(channel: Any, max_order: int = 2, tol: float = 1e-9) -> list[KnotContinuity]:
-    """The continuity class at every interior knot (see :meth:`Piecewise.continuity`)."""
+    r"""The continuity class of a channel at every interior knot.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+    max_order : int, default 2
+        The highest order tested.
+    tol : float, default 1e-09
+        Relative tolerance of equal one-sided limits.
+
+    Returns
+    -------
+    list of KnotContinuity
+        One per interior knot, in order.
+
+    Notes
+    -----
+    At a knot :math:`t_k` the class is the largest :math:`k \le` ``max_order`` with
+    :math:`|f^{(j)}(t_k^+) - f^{(j)}(t_k^-)| \le \mathrm{tol} \cdot \mathrm{scale}_j` for every
+    :math:`j \le k`, where :math:`\mathrm{scale}_j` is the larger of the two limits and the value
+    range over the mean segment length to the :math:`j`-th power (:meth:`Piecewise.continuity`);
+    the exact one-sided limits of each segment's derivatives are compared, not samples.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.continuity(tent)  # the velocity jumps at t = 10
+    [KnotContinuity(t=10.0, order=0, name='C0')]
+    """
     pw = channel.piecewise if hasattr(channel, "piecewise") else channel
     orders = pw.continuity(tol=tol, max_order=max_order)
     return [KnotContinuity(float(t), int(o), continuity_name(int(o))) for t, o in zip(pw.breaks[1:-1], orders,
@@ -144,7 +514,37 @@ def continuity(channel: Any, max_order: int = 2, tol: float = 1e-9) -> list[Knot
 
 @dataclass(frozen=True)
 class Discontinuity:
-    """A jump of the value (order 0), velocity (1) or acceleration (2) at a knot."""
+    r"""A jump of the value (order 0), velocity (1) or acceleration (2) at a knot.
+
+    Parameters
+    ----------
+    t : float
+        The knot.
+    order : int
+        0, 1 or 2.
+    left, right : float
+        The one-sided limits of that derivative.
+
+    Notes
+    -----
+    ``jump`` is ``right - left``; ``what`` names the order (value, velocity, acceleration).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> d = analysis.discontinuities(tent)[0]
+    >>> d.what, d.jump
+    ('velocity', -0.2)
+    """
 
     t: float
     order: int
@@ -176,8 +576,28 @@ RELATIVE_MIN_KNOTS = 8
 
 def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 10.0,
                     floor: float = 1e-6, min_jump: Sequence[float] = MIN_JUMP) -> list[Discontinuity]:
-    """Significant jumps at the knots, the lowest order only at each knot.
+    r"""The significant jumps of a channel at its knots, the lowest order at each knot.
 
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve, QuaternionComponent or Piecewise
+        The channel.
+    max_order : int, default 2
+        The highest derivative order examined.
+    significance : float, default 10.0
+        How many times the median jump of its order a jump must exceed (with enough knots).
+    floor : float, default 1e-06
+        The smallest jump, relative to the derivative's scale.
+    min_jump : sequence of float, default (0.0, 0.1, 0.5)
+        Per order, the smallest jump as a fraction of the largest ``|d-th derivative|``.
+
+    Returns
+    -------
+    list of Discontinuity
+        In time order.
+
+    Notes
+    -----
     The jump of derivative d at a knot counts when it exceeds ``significance`` times the median
     jump of that order over the channel's knots (so that a densely keyed linear channel, where every
     knot has a small velocity jump, reports only the outliers; with fewer than
@@ -186,6 +606,21 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
     derivative (the channel's value range over its mean segment length to the d-th power) and
     ``min_jump[d]`` times the largest ``|d-th derivative|`` (16 samples per segment and both sides of
     every knot).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import analysis
+    >>> tent = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear"), mc.Key(20, 0.0)])
+    >>> analysis.discontinuities(tent)
+    [Discontinuity(t=10.0, order=1, left=0.1, right=-0.1)]
     """
     pw = channel.piecewise if hasattr(channel, "piecewise") else channel
     knots = pw.breaks[1:-1]
@@ -254,7 +689,38 @@ def _end_jumps(pw: Any, span: float, hmean: float, floor: float) -> list[Discont
 
 
 def spans_where(times: np.ndarray, mask: np.ndarray) -> list[tuple[int, int]]:
-    """Index ranges [i0, i1] (inclusive) of the runs of True in ``mask``."""
+    r"""The index ranges of the runs of True in a mask.
+
+    Parameters
+    ----------
+    times : numpy.ndarray
+        The sample times (the mask's positions).
+    mask : numpy.ndarray
+        Booleans, one per time.
+
+    Returns
+    -------
+    list of (int, int)
+        ``(i0, i1)``, both inclusive, per run.
+
+    Notes
+    -----
+    Vectorised with ``numpy.diff`` of the padded mask; the motion report turns the runs into
+    flagged time spans.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> from motioncurves.analysis import spans_where
+    >>> spans_where(np.arange(6.0), np.array([0, 1, 1, 0, 1, 1], bool))
+    [(1, 2), (4, 5)]
+    """
     m = np.asarray(mask, bool)
     if not m.any():
         return []
@@ -265,7 +731,37 @@ def spans_where(times: np.ndarray, mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def robust_level(x: np.ndarray) -> tuple[float, float]:
-    """(median, robust standard deviation 1.4826 MAD) of ``|x|``."""
+    r"""The median and robust standard deviation of ``|x|``.
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        Values (non-finite ones ignored).
+
+    Returns
+    -------
+    median : float
+        The median of ``|x|``.
+    sigma : float
+        :math:`1.4826\,\mathrm{MAD}`, the median absolute deviation scaled to estimate a normal
+        distribution's standard deviation.
+
+    Notes
+    -----
+    Robust to the outliers it is used to find (a jerky frame among smooth ones), unlike the mean
+    and standard deviation.
+
+    References
+    ----------
+    .. [1] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> from motioncurves.analysis import robust_level
+    >>> robust_level(np.array([1.0, 2, 3, 4, 100]))
+    (3.0, 1.4826)
+    """
     a = np.abs(np.asarray(x, dtype=float))
     a = a[np.isfinite(a)]
     if not len(a):
@@ -275,8 +771,46 @@ def robust_level(x: np.ndarray) -> tuple[float, float]:
 
 
 def frame_grid(clip: Any, step: float = 1.0, frames: tuple[float, float] | None = None) -> np.ndarray:
-    """Times (in the clip's unit) of every ``step`` frames: the multiples of ``step`` within the
-    clip's keyed range (or from ``frames[0]`` to ``frames[1]``)."""
+    r"""The times of every ``step`` frames over a clip's keyed range, in the clip's unit.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    step : float, default 1.0
+        The grid step, frames.
+    frames : (float, float), optional
+        First and last frame (default the multiples of ``step`` within the keyed range).
+
+    Returns
+    -------
+    numpy.ndarray
+        The times, in frames or seconds as the clip is.
+
+    Raises
+    ------
+    ValueError
+        For a step <= 0.
+
+    Notes
+    -----
+    The grid the motion report, the bake and the smoothing sample on: whole multiples of
+    ``step``, so that frames of different clips line up.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.analysis import frame_grid
+    >>> frame_grid(mc.Clip({"a": mc.Curve([mc.Key(0, 0.0), mc.Key(20, 1.0)])}), 5)
+    array([ 0.,  5., 10., 15., 20.])
+    """
     if not step > 0:
         raise ValueError(f"the frame step must be > 0, got {step!r}")
     if frames is None:
@@ -293,8 +827,37 @@ def frame_grid(clip: Any, step: float = 1.0, frames: tuple[float, float] | None 
 
 
 def key_range(clip: Any) -> tuple[float, float]:
-    """First and last key time over a clip's channels (as ``Clip.time_range``, without compiling
-    the channels: keyed and rotation channels answer from their keys)."""
+    r"""The first and last key time over a clip's channels, without compiling them.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+
+    Returns
+    -------
+    (float, float)
+        The range.
+
+    Notes
+    -----
+    As :attr:`Clip.time_range`, but keyed and rotation channels answer from their keys (no
+    handle resolution), so it is cheap on a clip just loaded.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+       mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.analysis import key_range
+    >>> key_range(mc.Clip({"a": mc.Curve([mc.Key(0, 0.0), mc.Key(20, 1.0)])}))
+    (0.0, 20.0)
+    """
     lo, hi = math.inf, -math.inf
     for ch in clip.channels.values():
         keys = getattr(ch, "keys", None)
