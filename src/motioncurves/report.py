@@ -55,8 +55,43 @@ _DERIV = {"speed": 1, "acceleration": 2, "jerk": 3}
 
 @dataclass(frozen=True)
 class Threshold:
-    """An absolute limit (``value`` in channel units per second^d) or a relative one (``value``
-    robust standard deviations above the median of ``|x|``); ``None`` value: off."""
+    r"""A limit on a derivative: absolute, or relative to the channel's own distribution.
+
+    Parameters
+    ----------
+    value : float or None
+        The limit, in channel units per second to the derivative's order (absolute), or in robust
+        standard deviations above the median of ``|x|`` (relative); ``None``: off.
+    relative : bool, default False
+        Whether ``value`` is relative.
+
+    Raises
+    ------
+    ValueError
+        From :meth:`parse`, for text that is neither a number, ``Nsigma`` nor ``off``, or a negative
+        or non-finite value.
+
+    Notes
+    -----
+    A relative threshold resolves to :math:`\mathrm{median}|x| + N \cdot 1.4826\,\mathrm{MAD}`
+    over the frames where the channel moves (holds excluded, so a planted foot does not make every
+    step an outlier); :meth:`parse` reads ``"250"``, ``"10sigma"`` and ``"off"``.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+       a plot of a curve's derivatives reveals: jerky motion).
+    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+       least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
+    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> from motioncurves.report import Threshold
+    >>> Threshold.parse("10sigma"), Threshold.parse(250), Threshold.parse("off").value is None
+    (Threshold(value=10.0, relative=True), Threshold(value=250.0, relative=False), True)
+    """
 
     value: float | None
     relative: bool = False
@@ -110,7 +145,52 @@ class Threshold:
 
 @dataclass(frozen=True)
 class Flag:
-    """One finding: a span (or instant) of one channel, with the frames affected."""
+    r"""One finding of a motion report: a span (or instant) of one channel, with the frames affected.
+
+    Parameters
+    ----------
+    kind : str
+        ``speed``, ``acceleration``, ``jerk``, ``discontinuity``, ``overshoot`` or ``hold``.
+    channel : str
+        The sampled channel name.
+    t0, t1 : float
+        The span, in the clip's time unit.
+    frames : (int, int)
+        First and last frame affected.
+    peak_t : float
+        Where the flagged quantity peaks.
+    peak : float
+        Its value there: a derivative (per second to its order), a jump, an overshoot amount or the
+        held value.
+    threshold : float or None
+        The limit it passed.
+    detail : str
+        A sentence for people.
+
+    Notes
+    -----
+    Flags are what :func:`format_text` lists and the plot marks; ``to_dict`` gives the JSON.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+       a plot of a curve's derivatives reveals: jerky motion).
+    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+       least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
+    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.report import format_text, motion_report
+    >>> t = np.arange(49.0)
+    >>> x = np.minimum(t / 24, 1.0) + np.where(t == 30, 0.2, 0.0)  # a dolly, then a one-frame bump
+    >>> camera = mc.Clip({"camera.tx": mc.Curve([mc.Key(a, float(b), interp="linear") for a, b in zip(t, x)])})
+    >>> report = motion_report(camera)
+    >>> [(f.kind, f.frames) for f in report.flags][:3]
+    [('speed', (23, 23)), ('discontinuity', (24, 24)), ('hold', (24, 29))]
+    """
 
     kind: str
     channel: str
@@ -130,6 +210,57 @@ class Flag:
 
 @dataclass(frozen=True)
 class ChannelSummary:
+    r"""One channel's line of a motion report: range, peaks, thresholds used, flag count.
+
+    Parameters
+    ----------
+    name : str
+        The sampled channel name.
+    unit : str or None
+        Its unit.
+    constant : bool
+        Whether it does not move (then it is not flagged).
+    value_range : (float, float)
+        Its smallest and largest value over the frames.
+    peak : dict of str to float
+        The largest ``|derivative|`` per second to its order, for ``speed``, ``acceleration``,
+        ``jerk``.
+    thresholds : dict of str to float or None
+        The absolute limits the thresholds resolved to.
+    flags : int
+        The number of flags.
+    derivatives : {"exact", "from samples"}, default "exact"
+        How the derivatives were taken: from the curve, or (densely keyed linear channels) from
+        Savitzky-Golay cubic fits to the frame samples.
+
+    Notes
+    -----
+    Raw samples have no acceleration between their keys (linear segments), so their derivatives
+    come from local cubic least-squares fits over about 1/15 s, which do not amplify sensor
+    noise as repeated differences would.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+       a plot of a curve's derivatives reveals: jerky motion).
+    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+       least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
+    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.report import format_text, motion_report
+    >>> t = np.arange(49.0)
+    >>> x = np.minimum(t / 24, 1.0) + np.where(t == 30, 0.2, 0.0)  # a dolly, then a one-frame bump
+    >>> camera = mc.Clip({"camera.tx": mc.Curve([mc.Key(a, float(b), interp="linear") for a, b in zip(t, x)])})
+    >>> report = motion_report(camera)
+    >>> s = report.channels[0]
+    >>> s.name, s.value_range, s.derivatives
+    ('camera.tx', (0.0, 1.2), 'from samples')
+    """
+
     name: str
     unit: str | None
     constant: bool
@@ -147,6 +278,53 @@ class ChannelSummary:
 
 @dataclass(frozen=True)
 class MotionReport:
+    r"""Where a clip moves too fast, too abruptly, not at all, or leaves its keys.
+
+    Parameters
+    ----------
+    source : str or None
+        The file the clip came from.
+    fps : float
+        The clip's frame rate.
+    time_unit : str
+        The clip's time unit.
+    frame_range : (float, float)
+        First and last frame examined.
+    n_frames : int
+        The number of frames.
+    settings : dict
+        The thresholds and options used.
+    channels : list of ChannelSummary
+        One per sampled channel.
+    flags : list of Flag, optional
+        The findings, in channel and time order.
+
+    Notes
+    -----
+    Built by :func:`motion_report`; renders as text (:func:`format_text`), JSON (``to_dict``) and a
+    plot (:func:`motioncurves.plot.plot_clip` with ``report=``).
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+       a plot of a curve's derivatives reveals: jerky motion).
+    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+       least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
+    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.report import format_text, motion_report
+    >>> t = np.arange(49.0)
+    >>> x = np.minimum(t / 24, 1.0) + np.where(t == 30, 0.2, 0.0)  # a dolly, then a one-frame bump
+    >>> camera = mc.Clip({"camera.tx": mc.Curve([mc.Key(a, float(b), interp="linear") for a, b in zip(t, x)])})
+    >>> report = motion_report(camera)
+    >>> report.n_frames, len(report.flags)
+    (49, 6)
+    """
+
     source: str | None
     fps: float
     time_unit: str
@@ -178,8 +356,80 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
                   overshoot_tolerance: float = 1e-3, overshoot: str = "automatic",
                   frames: tuple[float, float] | None = None, source: str | None = None,
                   progress: Callable[[float], None] | None = None) -> MotionReport:
-    """The motion report of ``clip`` (see the module docstring); ``channels`` are sampled names
-    (rotation channels as NAME.x ... NAME.w), ``frames`` a (first, last) frame window."""
+    r"""The motion report of a clip: every channel sampled at every frame and its problems flagged.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    channels : sequence of str, optional
+        Sampled channel names to examine (rotations as ``NAME.x`` ... ``NAME.w``; default all).
+    speed, acceleration, jerk : str, float or Threshold, default "10sigma"
+        Limits on the first, second and third derivative (per second): absolute (``250``),
+        relative (``"10sigma"``) or ``"off"``.
+    hold_frames : int, default 6
+        The shortest flagged hold, frames.
+    hold_tolerance : float, optional
+        The largest change per frame of a hold (default 1e-6 of the channel's range).
+    significance : float, default 10.0
+        Of discontinuities (:func:`motioncurves.analysis.discontinuities`).
+    overshoot_tolerance : float, default 0.001
+        The smallest flagged overshoot, as a fraction of the channel's range.
+    overshoot : {"automatic", "all", "off"}, default "automatic"
+        Which segments' overshoots count (``automatic``: where a handle is automatic).
+    frames : (float, float), optional
+        A (first, last) frame window (default the keyed range).
+    source : str, optional
+        The file name to record.
+    progress : callable, optional
+        Called with the fraction done, 0 to 1.
+
+    Returns
+    -------
+    MotionReport
+        The findings.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``overshoot`` mode, a ``hold_frames`` below 2, or thresholds that cannot be
+        parsed.
+    KeyError
+        For a channel name the clip does not have.
+
+    Notes
+    -----
+    Every channel is sampled at every frame. Speed, acceleration and jerk (per second) are flagged
+    over the spans of frames where they pass their threshold; a relative threshold ``Nsigma`` is
+    :math:`\mathrm{median}|x| + N \cdot 1.4826\,\mathrm{MAD}` over the frames where the channel
+    moves. Discontinuities are the significant jumps of value, velocity or acceleration at knots
+    (:func:`motioncurves.analysis.discontinuities`), overshoots the segments that leave their keys'
+    range (:func:`motioncurves.analysis.overshoots`), holds the runs of ``hold_frames`` frames that
+    change by at most ``hold_tolerance`` per frame. Densely keyed linear channels (raw samples) take
+    their derivatives from Savitzky-Golay cubic fits over about 1/15 s (at least 5 frames), so
+    sensor noise is not amplified three times over. Derivative spans that only restate a flagged
+    discontinuity are folded into it. See the module docstring for the details.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+       a plot of a curve's derivatives reveals: jerky motion).
+    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+       least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
+    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.report import format_text, motion_report
+    >>> t = np.arange(49.0)
+    >>> x = np.minimum(t / 24, 1.0) + np.where(t == 30, 0.2, 0.0)  # a dolly, then a one-frame bump
+    >>> camera = mc.Clip({"camera.tx": mc.Curve([mc.Key(a, float(b), interp="linear") for a, b in zip(t, x)])})
+    >>> report = motion_report(camera)
+    >>> print(format_text(report).splitlines()[0])
+    clip: 1 channels, 49 frames (0-48) at 24 fps; 6 flags in 1 channel
+    """
     from .analysis import frame_grid
 
     if overshoot not in ("automatic", "all", "off"):
@@ -448,8 +698,46 @@ def _consecutive(idx: np.ndarray) -> list[tuple[int, int]]:
 
 
 def format_text(rep: MotionReport, max_per_kind: int | None = 6) -> str:
-    """The report as readable text: a summary line, the thresholds, then per channel its flags
-    (at most ``max_per_kind`` of each kind: the largest, in time order; the JSON has them all)."""
+    r"""A motion report as readable text.
+
+    Parameters
+    ----------
+    rep : MotionReport
+        The report.
+    max_per_kind : int, optional
+        At most this many flags of each kind per channel (the largest, in time order; default 6;
+        ``None``: all). The JSON has them all.
+
+    Returns
+    -------
+    str
+        A summary line, the thresholds, the counts per kind, then per channel its range, peaks and
+        flags.
+
+    Notes
+    -----
+    What ``motioncurves report`` prints; frames are numbered as the clip's frames.
+
+    References
+    ----------
+    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+       a plot of a curve's derivatives reveals: jerky motion).
+    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+       least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
+    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+       *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.report import format_text, motion_report
+    >>> t = np.arange(49.0)
+    >>> x = np.minimum(t / 24, 1.0) + np.where(t == 30, 0.2, 0.0)  # a dolly, then a one-frame bump
+    >>> camera = mc.Clip({"camera.tx": mc.Curve([mc.Key(a, float(b), interp="linear") for a, b in zip(t, x)])})
+    >>> report = motion_report(camera)
+    >>> print(format_text(report).splitlines()[2])
+    found: 1 speed, 0 acceleration, 0 jerk, 3 discontinuity, 0 overshoot, 2 hold
+    """
     lines = []
     n_ch = len({f.channel for f in rep.flags})
     head = rep.source or "clip"
