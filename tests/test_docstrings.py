@@ -47,11 +47,7 @@ REQUIRED_CODES = {
 #: objects still to be documented (their import paths); the list may only shrink
 PENDING: frozenset[str] = frozenset({
     "motioncurves.blender.action_to_clip",
-    "motioncurves.blender.channel_to_fcurve",
     "motioncurves.blender.clip_to_action",
-    "motioncurves.blender.fcurve_report",
-    "motioncurves.blender.fcurve_to_channel",
-    "motioncurves.blender.fcurves_report",
     "motioncurves.bspline.BSplineCurve",
     "motioncurves.edit.Selection",
     "motioncurves.editor.create_app",
@@ -82,24 +78,6 @@ PENDING: frozenset[str] = frozenset({
     "motioncurves.io.usd.fit_segment",
     "motioncurves.io.usd.prepare",
     "motioncurves.io.usd.unroll_counted",
-    "motioncurves.plot.clip_png",
-    "motioncurves.plot.curve_png",
-    "motioncurves.plot.plot_clip",
-    "motioncurves.plot.plot_curve",
-    "motioncurves.plot.plot_gallery",
-    "motioncurves.plot.save_plot",
-    "motioncurves.scene.Driver",
-    "motioncurves.scene.Gauge",
-    "motioncurves.scene.Pose",
-    "motioncurves.scene.Rotation",
-    "motioncurves.scene.Scene",
-    "motioncurves.scene.SceneObject",
-    "motioncurves.scene.describe",
-    "motioncurves.scene.gltf_nodes",
-    "motioncurves.scene.local_matrices",
-    "motioncurves.scene.pose",
-    "motioncurves.scene.translation_targets",
-    "motioncurves.scene.world",
 })
 
 

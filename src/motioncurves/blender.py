@@ -97,12 +97,49 @@ def _side(base: str, mode: str | None, count: int) -> Any:
 
 
 def fcurve_to_channel(data: Mapping[str, Any]) -> dict[str, Any]:
-    """Our channel document for Blender F-curve data.
+    r"""A channel document (the file format's channel object) for Blender F-curve data.
 
-    ``data``: ``keyframes`` (each ``co``, ``handle_left``, ``handle_right``, ``handle_left_type``,
-    ``handle_right_type``, ``interpolation``, ``easing``, ``back``, ``amplitude``, ``period``),
-    ``extrapolation``, ``auto_smoothing``, ``cycles`` (None or ``mode_before``, ``mode_after``,
-    ``cycles_before``, ``cycles_after``), optional ``modifiers`` (other modifier types).
+    Parameters
+    ----------
+    data : mapping
+        The F-curve as plain data: ``keyframes`` (each ``co``, ``handle_left``, ``handle_right``,
+        ``handle_left_type``, ``handle_right_type``, ``interpolation``, ``easing``, ``back``,
+        ``amplitude``, ``period``), ``extrapolation``, ``auto_smoothing``, ``cycles`` (None or
+        ``mode_before``, ``mode_after``, ``cycles_before``, ``cycles_after``), optional
+        ``modifiers``.
+
+    Returns
+    -------
+    dict
+        The channel object: ``keys`` (handles as offsets from their key), ``weighted: true``,
+        ``auto_smoothing``, ``anti_regression: "contain"``, ``pre`` and ``post``.
+
+    Notes
+    -----
+    Blender's handle types FREE, ALIGNED, VECTOR, AUTO, AUTO_CLAMPED become the tangent modes of the
+    same names; handles become offsets (``in = handle_left - co``); interpolations and easings keep
+    their names; a first Cycles modifier REPEAT, REPEAT_OFFSET, MIRROR becomes ``cycle``,
+    ``cycle_offset``, ``oscillate`` with its counts and the base extrapolation beyond. Blender
+    evaluates every Bézier as a parametric (weighted) curve and contains its handles in their
+    segment, hence ``weighted`` and ``contain``. The pure part of the bridge: tested without Blender
+    on fixtures Blender made.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves" and "F-Curve Modifiers",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+    .. [2] Blender Python API, ``bpy.types.FCurve`` and ``bpy.types.Keyframe``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import blender
+    >>> curve = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    >>> data, notes = blender.channel_to_fcurve(curve, "location.0")
+    >>> channel = blender.fcurve_to_channel(data)
+    >>> channel["weighted"], channel["anti_regression"], channel["keys"][1]["v"]
+    (True, 'contain', 1.0)
     """
     baked = data.get("baked")
     if baked:
@@ -154,8 +191,53 @@ def _base_and_cycle(e: Any, side: str, name: str) -> tuple[str, str, int]:
 
 
 def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any], list[str]]:
-    """Blender F-curve data for one of our channels, and notes on what was converted; FormatError
-    for what Blender cannot hold (see the module docstring)."""
+    r"""Blender F-curve data for one channel, and notes on what was converted.
+
+    Parameters
+    ----------
+    curve : Curve
+        A keyed channel.
+    name : str, default "channel"
+        Its name, for messages.
+
+    Returns
+    -------
+    data : dict
+        The F-curve as plain data (as :func:`fcurve_to_channel` reads it), handles resolved.
+    notes : list of str
+        What was converted (unweighted channels written as weighted thirds, modes Blender lacks
+        written as FREE handles, ...).
+
+    Raises
+    ------
+    FormatError
+        For what Blender cannot hold (``Blender cannot hold ...``): a channel that is not keyed,
+        keys closer than Blender keeps apart, pre and post extrapolation of different base modes,
+        a linear slope other than Blender's own end slope, dual-valued keys, ``step_next``.
+
+    Notes
+    -----
+    Tangent modes Blender has are kept; others (the classic and Maya modes) are written as FREE
+    handles at their resolved positions, so Blender draws the same curve. Non-weighted channels are
+    written exactly as FREE handles a third of each interval (a cubic Bézier with third-length
+    handles is the Hermite cubic).
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves" and "F-Curve Modifiers",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+    .. [2] Blender Python API, ``bpy.types.FCurve`` and ``bpy.types.Keyframe``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import blender
+    >>> curve = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    >>> data, notes = blender.channel_to_fcurve(curve, "location.0")
+    >>> data["keyframes"][0]["handle_right_type"], data["extrapolation"], notes
+    ('AUTO_CLAMPED', 'CONSTANT', [])
+    """
     if not isinstance(curve, Curve):
         raise FormatError(f"Blender cannot hold a {type(curve).__name__} channel in an F-curve (convert B-splines "
                           "and rotations to keyed channels first)", channel=name)
@@ -245,10 +327,49 @@ def _thirds(keys: Any, hin: Any, hout: Any) -> tuple[Any, Any]:
 
 def fcurve_report(curve: Any, data: Mapping[str, Any], notes: list[str], name: str = "channel",
                   relative: float = 1e-6) -> dict[str, Any]:
-    """What Blender evaluates of written F-curve ``data``: the dense measure
-    (:mod:`motioncurves.measure`) of :func:`fcurve_to_channel` of it (Blender's evaluation, as the
-    conformance fixtures made with Blender itself establish) against ``curve`` under Blender's
-    seam rule (``near``): :func:`motioncurves.io.readback.report_entry` with ``notes``."""
+    r"""What Blender evaluates of written F-curve data, measured against the channel.
+
+    Parameters
+    ----------
+    curve : Curve
+        The channel that was written.
+    data : mapping
+        The F-curve data written (:func:`channel_to_fcurve`).
+    notes : list of str
+        The conversion's notes, carried into the report.
+    name : str, default "channel"
+        The channel's name.
+    relative : float, default 1e-06
+        The tolerance, relative to the channel's value range, of ``fitted``.
+
+    Returns
+    -------
+    dict
+        ``keys``, ``max_error`` (on the grid of :func:`motioncurves.measure.dense_times`), ``at``,
+        ``readers`` (``blender``), ``fitted`` and ``notes``.
+
+    Notes
+    -----
+    The data is read back with :func:`fcurve_to_channel`, which evaluates as Blender does (established
+    by the conformance fixtures made with Blender itself), and compared with the channel under
+    Blender's seam rule (``near``): :func:`motioncurves.io.readback.report_entry`.
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves" and "F-Curve Modifiers",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+    .. [2] Blender Python API, ``bpy.types.FCurve`` and ``bpy.types.Keyframe``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import blender
+    >>> curve = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    >>> data, notes = blender.channel_to_fcurve(curve, "location.0")
+    >>> blender.fcurve_report(curve, data, notes, "location.0")["max_error"]
+    0.0
+    """
     from .io.readback import read_back, report_entry, tolerance_of, with_seam
 
     back = clip_from_fcurves({name: data})[name]
@@ -280,7 +401,38 @@ def fcurves_from_clip(clip: Clip) -> tuple[dict[str, dict[str, Any]], dict[str, 
 
 
 def fcurves_report(clip: Clip) -> dict[str, dict[str, Any]]:
-    """The bridge's report for a clip: per channel :func:`fcurve_report` of its F-curve data."""
+    r"""The Blender bridge's report for a clip: per channel, what Blender evaluates of its F-curve.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+
+    Returns
+    -------
+    dict of str to dict
+        Per channel :func:`fcurve_report` of the data :func:`channel_to_fcurve` writes for it.
+
+    Notes
+    -----
+    What ``clip_to_action`` would write, measured without Blender, so the report is available on
+    any machine (and to ``convert --report``).
+
+    References
+    ----------
+    .. [1] Blender manual, "F-Curves" and "F-Curve Modifiers",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+    .. [2] Blender Python API, ``bpy.types.FCurve`` and ``bpy.types.Keyframe``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import blender
+    >>> clip = mc.Clip({"location.0": mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])})
+    >>> blender.fcurves_report(clip)["location.0"]["readers"]
+    {'blender': 0.0}
+    """
     data, notes = fcurves_from_clip(clip)
     return {name: fcurve_report(clip.channels[name], data[name], notes[name], name) for name in data}
 

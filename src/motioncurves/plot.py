@@ -90,14 +90,68 @@ def plot_clip(clip: Any, path: str | Path | None = None, *, channels: Sequence[s
               derivatives: Sequence[int] = (), frames: tuple[float, float] | None = None, report: Any = None,
               title: str | None = None, normalize: bool | None = None, handles: bool | None = None,
               max_channels: int = MAX_CHANNELS, width: float = 11.0, dpi: float = 110.0) -> Any:
-    """Plot channels of ``clip`` (a :class:`~motioncurves.clip.Clip`, or a single curve); returns
-    the matplotlib Figure and, with ``path``, saves it (format from the extension).
+    r"""Plot a clip's channels (or one curve), with derivative panels and a motion report's flags.
 
-    ``derivatives``: panels for 1 (velocity), 2 (acceleration), 3 (jerk), per second.
-    ``frames``: the (first, last) frame window. ``report``: a
-    :class:`~motioncurves.report.MotionReport` whose flags are shaded. ``normalize``: draw each
-    channel scaled to [-1, 1] (default: when value ranges differ by more than 10x). ``handles``:
-    draw bezier handles (default: when few enough keys are in view).
+    Parameters
+    ----------
+    clip : Clip or Curve
+        What to plot.
+    path : str or pathlib.Path, optional
+        Also save the figure there (PNG, SVG or PDF, from the extension).
+    channels : sequence of str, optional
+        The channels (default the first ``max_channels``).
+    derivatives : sequence of int, default ()
+        Panels for 1 (velocity), 2 (acceleration) and 3 (jerk), per second.
+    frames : (float, float), optional
+        The (first, last) frame window.
+    report : MotionReport, optional
+        A motion report whose flags are shaded.
+    title : str, optional
+        The figure's title.
+    normalize : bool, optional
+        Draw each channel scaled to [-1, 1] (default: when value ranges differ by more than 10x).
+    handles : bool, optional
+        Draw Bézier handles (default: when few enough keys are in view).
+    max_channels : int, default 6
+        Channels drawn when ``channels`` is not given.
+    width : float, default 11.0
+        The figure's width, inches.
+    dpi : float, default 110.0
+        Its resolution.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        For a derivative panel other than 1, 2 or 3, or an empty frame window.
+    KeyError
+        For a channel the clip does not have.
+
+    Notes
+    -----
+    The curve is drawn from dense samples that include every key time and repetition boundary
+    from both sides, so exact jumps (steps, dual values, cycle seams) are drawn as jumps, not ramps;
+    keys are dots and Bézier handles their lines. Figures use matplotlib's Agg canvas: no display
+    and no global ``pyplot`` state, so plotting is safe in threads and on servers. Derivatives are
+    exact (the engine's), per second, so panels of clips at different frame rates compare.
+
+    References
+    ----------
+    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+       Engineering* 9(3), pp. 90-95, 2007.
+    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+       (small multiples).
+
+    Examples
+    --------
+    >>> from motioncurves import museum, plot
+    >>> fig = plot.plot_clip(museum.clip(), channels=["museum.cusp", "museum.steps"], derivatives=[1])
+    >>> len(fig.axes)
+    2
     """
     from .clip import Clip
 
@@ -219,7 +273,43 @@ def plot_clip(clip: Any, path: str | Path | None = None, *, channels: Sequence[s
 
 
 def plot_curve(curve: Any, path: str | Path | None = None, **kw: Any) -> Any:
-    """:func:`plot_clip` of a single curve."""
+    r"""Plot one curve (:func:`plot_clip` of a single curve).
+
+    Parameters
+    ----------
+    curve : Curve, BSplineCurve or QuaternionCurve
+        The curve.
+    path : str or pathlib.Path, optional
+        Also save the figure there.
+    **kw
+        Keywords of :func:`plot_clip`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Notes
+    -----
+    The curve is drawn from dense samples that include every key time and repetition boundary
+    from both sides, so exact jumps (steps, dual values, cycle seams) are drawn as jumps, not ramps;
+    keys are dots and Bézier handles their lines. Figures use matplotlib's Agg canvas: no display
+    and no global ``pyplot`` state, so plotting is safe in threads and on servers.
+
+    References
+    ----------
+    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+       Engineering* 9(3), pp. 90-95, 2007.
+    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+       (small multiples).
+
+    Examples
+    --------
+    >>> from motioncurves import museum, plot
+    >>> fig = plot.plot_curve(museum.cusp(), "cusp.png")
+    >>> len(fig.axes)
+    1
+    """
     return plot_clip(curve, path, **kw)
 
 
@@ -390,11 +480,58 @@ def _legend(fig: Any, ax: Any, names: Sequence[str], kinds: Sequence[str]) -> No
 def plot_gallery(curves: Any, path: str | Path | None = None, *, columns: int = 3, margin: float = 0.35,
                  samples: int = 1200, panel: tuple[float, float] = (3.6, 2.2), dpi: float = 110.0,
                  title: str | None = None) -> Any:
-    """Small multiples: one panel per curve, each over its own keys (``margin`` of their span
-    either side, so extrapolation shows), with its keys and handles; ``curves`` maps names to
-    curves (a :class:`~motioncurves.clip.Clip`'s channels, or the museum's exhibits). Returns the
-    Figure and, with ``path``, saves it. Exact jumps (steps, dual values, cycle seams) are drawn
-    as jumps: the samples include each key time and repetition boundary from both sides."""
+    r"""Small multiples: one panel per curve, each over its own keys.
+
+    Parameters
+    ----------
+    curves : mapping of str to curve, or Clip
+        Names to curves (a clip's channels, the museum's exhibits built).
+    path : str or pathlib.Path, optional
+        Also save the figure there.
+    columns : int, default 3
+        Panels per row.
+    margin : float, default 0.35
+        The span drawn either side of each curve's keys, as a fraction of it (extrapolation shows).
+    samples : int, default 1200
+        Samples per panel (plus every key time and boundary, from both sides).
+    panel : (float, float), default (3.6, 2.2)
+        One panel's size, inches.
+    dpi : float, default 110.0
+        The resolution.
+    title : str, optional
+        The figure's title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure.
+
+    Raises
+    ------
+    ValueError
+        For nothing to plot.
+
+    Notes
+    -----
+    The curve is drawn from dense samples that include every key time and repetition boundary
+    from both sides, so exact jumps (steps, dual values, cycle seams) are drawn as jumps, not ramps;
+    keys are dots and Bézier handles their lines. Figures use matplotlib's Agg canvas: no display
+    and no global ``pyplot`` state, so plotting is safe in threads and on servers.
+
+    References
+    ----------
+    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+       Engineering* 9(3), pp. 90-95, 2007.
+    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+       (small multiples).
+
+    Examples
+    --------
+    >>> from motioncurves import museum, plot
+    >>> fig = plot.plot_gallery({name: make() for name, make in museum.exhibits().items()})
+    >>> len(fig.axes) >= 16
+    True
+    """
     items = list(curves.items())
     if not items:
         raise ValueError("nothing to plot")
@@ -431,7 +568,39 @@ def plot_gallery(curves: Any, path: str | Path | None = None, *, columns: int = 
 
 
 def save_plot(fig: Any, path: str | Path) -> None:
-    """Write ``fig`` to ``path`` (PNG, SVG or PDF from the extension) atomically."""
+    r"""Write a figure to a file, atomically.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure.
+    path : str or pathlib.Path
+        The file: ``.png``, ``.svg`` or ``.pdf``.
+
+    Raises
+    ------
+    ValueError
+        For another extension.
+
+    Notes
+    -----
+    Written to a temporary file beside the target and renamed over it, so a failed save leaves the
+    existing file as it was.
+
+    References
+    ----------
+    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+       Engineering* 9(3), pp. 90-95, 2007.
+    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+       (small multiples).
+
+    Examples
+    --------
+    >>> from motioncurves import museum, plot
+    >>> plot.save_plot(plot.plot_curve(museum.cusp()), "cusp.svg")
+    >>> open("cusp.svg").read(5)
+    '<?xml'
+    """
     from .format import write_atomic
 
     p = Path(path)
@@ -451,14 +620,74 @@ def _png(fig: Any) -> bytes:
 
 
 def curve_png(curve: Any, **kw: Any) -> bytes:
-    """PNG bytes of a curve's plot (for a notebook's ``_repr_png_``)."""
+    r"""The PNG bytes of a curve's plot, for a notebook's ``_repr_png_``.
+
+    Parameters
+    ----------
+    curve : Curve, BSplineCurve or QuaternionCurve
+        The curve.
+    **kw
+        Keywords of :func:`plot_clip`.
+
+    Returns
+    -------
+    bytes
+        A PNG image.
+
+    Notes
+    -----
+    Jupyter shows a :class:`~motioncurves.curve.Curve` as this picture.
+
+    References
+    ----------
+    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+       Engineering* 9(3), pp. 90-95, 2007.
+    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+       (small multiples).
+
+    Examples
+    --------
+    >>> from motioncurves import museum, plot
+    >>> plot.curve_png(museum.cusp())[:4]
+    b'\x89PNG'
+    """
     kw.setdefault("width", 8.0)
     kw.setdefault("dpi", 96.0)
     return _png(plot_clip(curve, **kw))
 
 
 def clip_png(clip: Any, **kw: Any) -> bytes:
-    """PNG bytes of a clip's plot (for a notebook's ``_repr_png_``)."""
+    r"""The PNG bytes of a clip's plot, for a notebook's ``_repr_png_``.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+    **kw
+        Keywords of :func:`plot_clip`.
+
+    Returns
+    -------
+    bytes
+        A PNG image.
+
+    Notes
+    -----
+    Jupyter shows a :class:`~motioncurves.clip.Clip` as this picture.
+
+    References
+    ----------
+    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+       Engineering* 9(3), pp. 90-95, 2007.
+    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+       (small multiples).
+
+    Examples
+    --------
+    >>> from motioncurves import museum, plot
+    >>> plot.clip_png(museum.clip())[:4]
+    b'\x89PNG'
+    """
     kw.setdefault("width", 9.0)
     kw.setdefault("dpi", 96.0)
     return _png(plot_clip(clip, **kw))

@@ -121,7 +121,40 @@ _SHAPE_HINTS = (("sphere", ("ball", "sphere")), ("propeller", ("propeller", "pro
 
 @dataclass(frozen=True)
 class Driver:
-    """A property driven by one scalar channel: ``offset + scale * channel(t)``."""
+    r"""A property driven by one scalar channel: ``offset + scale * channel(t)``.
+
+    Parameters
+    ----------
+    channel : str
+        The sampled channel name.
+    scale : float, default 1.0
+        Multiplies the channel (a unit conversion: degrees to radians, centimetres to metres).
+    offset : float, default 0.0
+        Added after scaling.
+
+    Notes
+    -----
+    Every driven property of the scene is affine in one channel, so the browser can apply it to
+    the sampled values itself.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> s.objects[0].translate[1]
+    Driver(channel='ball.ty', scale=1.0, offset=0.0)
+    """
 
     channel: str
     scale: float = 1.0
@@ -133,9 +166,42 @@ class Driver:
 
 @dataclass(frozen=True)
 class Rotation:
-    """A driven rotation: ``kind`` ``"euler"`` (one driver per letter of ``axes``, in radians,
-    composed ``R = R_axes[0] R_axes[1] ...``; a ``None`` driver is a zero angle) or
-    ``"quaternion"`` (``channels``: the x, y, z, w components, normalised)."""
+    r"""A driven rotation: Euler angles (one driver per axis) or a quaternion channel.
+
+    Parameters
+    ----------
+    kind : {"euler", "quaternion"}
+        Which.
+    axes : str, default ""
+        The Euler axes in composition order, ``R = R_axes[0] R_axes[1] ...``.
+    drivers : tuple of Driver or None, default ()
+        One per letter of ``axes``, in radians; ``None`` is a zero angle.
+    channels : tuple of str, default ()
+        A quaternion's x, y, z, w component channels (normalised when posed).
+
+    Notes
+    -----
+    Euler drivers compose with :func:`~motioncurves.quaternion.euler_to_quaternion`; a rotation
+    channel in degrees gets the scale :math:`\pi/180`.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> s.objects[0].rotate.kind, s.objects[0].rotate.axes, round(s.objects[0].rotate.drivers[2].scale, 6)
+    ('euler', 'XYZ', 0.017453)
+    """
 
     kind: str
     axes: str = ""
@@ -150,12 +216,71 @@ class Rotation:
 
 @dataclass(frozen=True)
 class SceneObject:
-    """One object of the scene: its place in the hierarchy, rest transform and drivers.
+    r"""One object of the scene: its place in the hierarchy, rest transform, shape and drivers.
 
-    ``translation``/``rotation`` (quaternion x, y, z, w)/``scale`` are the rest transform; a
-    driven component replaces its rest value (a driven rotation replaces the rest rotation).
-    ``node`` is the glTF node index (``gltf`` scenes). ``channels`` are the clip's scalar channel
-    names this object uses (selecting the object selects them).
+    Parameters
+    ----------
+    name : str
+        The object's name.
+    shape : str
+        ``sphere``, ``box``, ``propeller``, ``camera``, ``light``, ``figure``, ``empty``, ``joint`` or
+        ``node``.
+    parent : str, optional
+        The parent object's name.
+    translation, rotation, scale : tuple of float
+        The rest transform (rotation a quaternion x, y, z, w); a driven component replaces its rest
+        value.
+    matrix : tuple of float, optional
+        A glTF rest matrix (column-major), for undriven nodes.
+    translate, resize : tuple of Driver or None
+        Drivers of the three translation and scale components.
+    rotate : Rotation, optional
+        The driven rotation (replaces the rest rotation).
+    intensity : Driver, optional
+        A light's intensity.
+    color : tuple of Driver or None
+        A light's colour components.
+    rest_color : tuple of float, default (1.0, 1.0, 1.0)
+        A light's colour where undriven.
+    focal_length : Driver, optional
+        A camera's focal length, mm.
+    sensor_width : float
+        A camera's sensor width, mm (36).
+    weights : tuple of Driver or None, default ()
+        Morph target weights.
+    node : int, optional
+        The glTF node index (``gltf`` scenes).
+    size : tuple of float, optional
+        The drawn shape's size.
+    shape_offset : tuple of float, default (0.0, 0.0, 0.0)
+        The shape's offset from the origin.
+    display_color : str, optional
+        The shape's colour (CSS).
+    channels : tuple of str, default ()
+        The clip's scalar channels this object uses (selecting the object selects them).
+
+    Notes
+    -----
+    The local transform is :math:`M = T R S`, as glTF and three.js compose it.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> ball = s.objects[0]
+    >>> ball.name, ball.shape, ball.channels
+    ('ball', 'sphere', ('ball.ty', 'ball.rz'))
     """
 
     name: str
@@ -212,7 +337,39 @@ class SceneObject:
 
 @dataclass(frozen=True)
 class Gauge:
-    """A channel no object uses, shown as a labelled value."""
+    r"""A channel no object uses, shown as a labelled value.
+
+    Parameters
+    ----------
+    channel : str
+        The sampled channel name.
+    label : str
+        The label shown.
+    unit : str, optional
+        The channel's unit.
+
+    Notes
+    -----
+    Nothing is dropped silently: a channel that drives nothing in the scene is still shown.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> s.gauges
+    (Gauge(channel='speed', label='speed', unit=None),)
+    """
 
     channel: str
     label: str
@@ -224,14 +381,50 @@ class Gauge:
 
 @dataclass(frozen=True)
 class Scene:
-    """What a clip drives: objects in parent-before-child order, gauges, and notes.
+    r"""What a clip drives: objects in parent-before-child order, gauges, and notes.
 
-    ``source`` is ``"gltf"``, ``"bvh"`` or ``"channels"``; ``file`` is set when a glTF scene file
-    is to be drawn (its name, for the front end to fetch); ``unit`` names the length unit of
-    positions (``"m"``, or the BVH file's unit, ``None`` when unknown); ``size`` is the extent of
-    the motion (the diagonal of the box every object's origin stays in over the clip's frames, at
-    least the longest rest offset, and 1 when nothing moves): the scale of the view and of the
-    tolerances.
+    Parameters
+    ----------
+    source : {"gltf", "bvh", "channels"}
+        Where the description came from.
+    objects : tuple of SceneObject
+        Parents before children.
+    gauges : tuple of Gauge, default ()
+        Channels no object uses.
+    file : str, optional
+        The glTF scene file the front end draws, if any.
+    unit : str, optional
+        The length unit of positions (``"m"``, a BVH file's unit, ``None`` when unknown).
+    size : float, default 1.0
+        The extent of the motion: the diagonal of the box every object's origin stays in over the
+        clip's frames (at least the longest rest offset; 1 when nothing moves).
+    notes : tuple of str, default ()
+        Why channels became gauges, what could not be read.
+    by_name : mapping of str to int
+        Object name to its index in ``objects``.
+
+    Notes
+    -----
+    ``size`` sets the view's scale and the tolerances of the 3-D preview; see the module docstring
+    for the rules that map channel names onto objects.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> s.source, [o.name for o in s.objects], s.size
+    ('channels', ['ball'], 1.0)
     """
 
     source: str
@@ -275,7 +468,7 @@ def _dd(d: Driver | None) -> dict[str, Any] | None:
 
 def describe(clip: Clip, *, nodes: Mapping[str, Any] | None = None, file: str | None = None,
              measure: bool = True) -> Scene:
-    """The scene ``clip`` drives (see the module docstring for the rules).
+    r"""The scene ``clip`` drives (see the module docstring for the rules).
 
     Parameters
     ----------
@@ -294,6 +487,21 @@ def describe(clip: Clip, *, nodes: Mapping[str, Any] | None = None, file: str | 
     Returns
     -------
     Scene
+        The objects, gauges and notes.
+
+    Notes
+    -----
+    Three sources, tried in order: a glTF node tree (``meta["gltf"]``, or a scene file's), a BVH
+    hierarchy (``meta["bvh"]``: joint offsets, rotation channels composed in the file's order), or
+    the channel-name convention (``OBJECT.tx``, ``OBJECT.rotateX``, ``OBJECT.location.x`` ...;
+    see the module docstring). Pure: no file, screen or GUI.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
 
     Examples
     --------
@@ -675,12 +883,52 @@ def _convention_objects(clip: Clip, scene_meta: Any) -> tuple[list[SceneObject],
 
 @dataclass(frozen=True)
 class Pose:
-    """Every object's local transform and properties at ``times`` (arrays over objects, times).
+    r"""Every object's local transform and properties at a set of times (arrays over objects, times).
 
-    ``translation`` (O, T, 3), ``rotation`` (O, T, 4) unit quaternions x, y, z, w, ``scale``
-    (O, T, 3); ``intensity``, ``color`` (O, T, 3), ``focal_length`` (O, T) are NaN for objects
-    that are not lights or cameras; ``weights`` maps an object's name to (K, T) morph weights
-    (NaN where undriven); ``gauges`` maps a gauge's channel to its (T,) values.
+    Parameters
+    ----------
+    times : numpy.ndarray
+        (T,) times, in the clip's unit.
+    translation : numpy.ndarray
+        (O, T, 3).
+    rotation : numpy.ndarray
+        (O, T, 4) unit quaternions x, y, z, w.
+    scale : numpy.ndarray
+        (O, T, 3).
+    intensity : numpy.ndarray
+        (O, T), NaN for objects that are not lights.
+    color : numpy.ndarray
+        (O, T, 3), NaN for objects that are not lights.
+    focal_length : numpy.ndarray
+        (O, T), NaN for objects that are not cameras.
+    weights : dict of str to numpy.ndarray
+        Object name to (K, T) morph weights (NaN where undriven).
+    gauges : dict of str to numpy.ndarray
+        A gauge's channel to its (T,) values.
+
+    Notes
+    -----
+    Made by :func:`pose` from one :meth:`Clip.sample <motioncurves.clip.Clip.sample>` call for
+    all channels; :func:`local_matrices` and :func:`world` turn it into matrices.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> p = scene.pose(s, clip, np.array([0.0, 24.0]))
+    >>> p.translation.shape, p.translation[0, :, 1]
+    ((1, 2, 3), array([1., 2.]))
     """
 
     times: np.ndarray
@@ -701,12 +949,49 @@ def _values(d: Driver | None, vals: Mapping[str, np.ndarray], rest: float, n: in
 
 
 def pose(scene: Scene, clip: Clip, times: Any) -> Pose:
-    """Every object's local transform and properties at ``times`` (the clip's time unit),
-    from :meth:`Clip.sample` (one call for all channels).
+    r"""Every object's local transform and properties at given times.
 
-    Euler drivers compose with :func:`~motioncurves.quaternion.euler_to_quaternion`; quaternion
-    drivers are normalised. A property without a driver keeps its rest value (lights: colour
-    ``rest_color`` and intensity 1; cameras: focal length 50 mm).
+    Parameters
+    ----------
+    scene : Scene
+        The description (:func:`describe`).
+    clip : Clip
+        The clip it describes.
+    times : array_like
+        Times in the clip's unit.
+
+    Returns
+    -------
+    Pose
+        Arrays over objects and times.
+
+    Notes
+    -----
+    One :meth:`Clip.sample <motioncurves.clip.Clip.sample>` call for all channels; each driven property
+    is ``offset + scale * channel(t)``. Euler drivers compose with
+    :func:`~motioncurves.quaternion.euler_to_quaternion`; quaternion drivers are normalised. A property
+    without a driver keeps its rest value (lights: colour ``rest_color`` and intensity 1; cameras:
+    focal length 50 mm).
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> p = scene.pose(s, clip, np.array([0.0, 24.0]))
+    >>> p.rotation[0].round(4)  # 90 degrees about z at t = 24
+    array([[0.    , 0.    , 0.    , 1.    ],
+           [0.    , 0.    , 0.7071, 0.7071]])
     """
     t = np.atleast_1d(np.asarray(times, dtype=float)).ravel()
     n, o = len(t), len(scene.objects)
@@ -755,8 +1040,44 @@ def _rotation_matrices(q: np.ndarray) -> np.ndarray:
 
 
 def local_matrices(scene: Scene, p: Pose) -> np.ndarray:
-    """Local 4x4 matrices ``T R S`` (O, T, 4, 4); an undriven glTF node with a rest ``matrix``
-    uses that matrix."""
+    r"""Every object's local 4x4 matrix ``T R S`` at a pose's times.
+
+    Parameters
+    ----------
+    scene : Scene
+        The description.
+    p : Pose
+        The pose.
+
+    Returns
+    -------
+    numpy.ndarray
+        (O, T, 4, 4); an undriven glTF node with a rest ``matrix`` uses that matrix.
+
+    Notes
+    -----
+    :math:`M = T R S` with :math:`R` the rotation matrix of the unit quaternion, as glTF and three.js
+    compose a node's transform.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> p = scene.pose(s, clip, np.array([0.0]))
+    >>> scene.local_matrices(s, p)[0, 0, :3, 3]  # the translation column
+    array([0., 1., 0.])
+    """
     o, n = p.translation.shape[:2]
     m = np.zeros((o, n, 4, 4))
     m[..., :3, :3] = _rotation_matrices(p.rotation) * p.scale[..., None, :]
@@ -769,7 +1090,46 @@ def local_matrices(scene: Scene, p: Pose) -> np.ndarray:
 
 
 def world(scene: Scene, p: Pose) -> np.ndarray:
-    """World 4x4 matrices (O, T, 4, 4): ``W = W_parent M`` down the hierarchy."""
+    r"""Every object's world 4x4 matrix at a pose's times.
+
+    Parameters
+    ----------
+    scene : Scene
+        The description.
+    p : Pose
+        The pose.
+
+    Returns
+    -------
+    numpy.ndarray
+        (O, T, 4, 4): :math:`W = W_{parent} M` down the hierarchy.
+
+    Notes
+    -----
+    Objects are in parent-before-child order, so one pass composes them; vectorised over the times.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> p = scene.pose(s, clip, np.array([24.0]))
+    >>> scene.world(s, p)[0, 0].round(3)
+    array([[ 0., -1.,  0.,  0.],
+           [ 1.,  0.,  0.,  2.],
+           [ 0.,  0.,  1.,  0.],
+           [ 0.,  0.,  0.,  1.]])
+    """
     local = local_matrices(scene, p)
     out = np.empty_like(local)
     for i, ob in enumerate(scene.objects):
@@ -804,18 +1164,58 @@ def _size(scene: Scene, clip: Clip) -> float:
 
 
 def translation_targets(scene: Scene, clip: Clip, name: str, t: float, target: Sequence[float]) -> dict[str, float]:
-    """The values the translation channels of object ``name`` must have at time ``t`` for its
+    r"""The values the translation channels of object ``name`` must have at time ``t`` for its
     origin to be at the world position ``target`` (a motion-path point dragged there).
 
-    The target is taken into the parent's space (``L = W_parent(t)^-1 target``) and each driven
-    axis k gets ``(L_k - offset) / scale``; an axis without a channel keeps its value, so the
-    object moves as near the target as its channels allow (the path's drag is constrained to
-    them).
+    Parameters
+    ----------
+    scene : Scene
+        The description.
+    clip : Clip
+        The clip.
+    name : str
+        The object.
+    t : float
+        The time, in the clip's unit.
+    target : sequence of float
+        The world position (x, y, z) its origin should reach.
+
+    Returns
+    -------
+    dict of str to float
+        The translation channels' values at ``t`` that put the origin there (as near as the channels
+        allow).
 
     Raises
     ------
     ValueError
         When the object has no translation channel.
+
+    Notes
+    -----
+    The target is taken into the parent's space (``L = W_parent(t)^-1 target``) and each driven
+    axis k gets ``(L_k - offset) / scale``; an axis without a channel keeps its value, so the
+    object moves as near the target as its channels allow (the path's drag is constrained to
+    them). This is the maths of the editor's
+    editable motion paths (Maya-style): a dragged path point becomes key values.
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
+    ...                 "ball.rz": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 90.0)]),
+    ...                 "speed": mc.Curve([mc.Key(0, 3.0)])})
+    >>> s = scene.describe(clip)
+    >>> scene.translation_targets(s, clip, "ball", 12.0, [0, 5, 0])
+    {'ball.ty': 5.0}
     """
     ob = scene.object(name)
     axes = [(k, d) for k, d in enumerate(ob.translate) if d is not None]
@@ -832,8 +1232,38 @@ def translation_targets(scene: Scene, clip: Clip, name: str, t: float, target: S
 
 
 def gltf_nodes(path: Any) -> dict[str, Any]:
-    """The node tree of a glTF file (``{"nodes": [...], "roots": [...]}``, as
-    ``meta["gltf"]["skeleton"]``): what :func:`describe` needs to drive that file's scene."""
+    r"""The node tree of a glTF file, what :func:`describe` needs to drive that file's scene.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The ``.gltf`` or ``.glb`` file.
+
+    Returns
+    -------
+    dict
+        ``{"nodes": [...], "roots": [...]}``, as ``meta["gltf"]["skeleton"]`` holds it.
+
+    Notes
+    -----
+    :func:`motioncurves.io.gltf.gltf_skeleton`, imported on use (the glTF extra is optional).
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Transformations" (local ``T R S``, world
+       as the product down the node hierarchy), https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+    .. [2] three.js, ``Object3D`` (``position``, ``quaternion``, ``scale``, ``matrixWorld``),
+       https://threejs.org/docs/#api/en/core/Object3D
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import scene
+    >>> from motioncurves.io.gltf import write_gltf
+    >>> _ = write_gltf(mc.Clip({"Cube.translation.x": mc.Curve([mc.Key(0, 0.0), mc.Key(24, 2.0)])}), "cube.gltf")
+    >>> scene.gltf_nodes("cube.gltf")["roots"]
+    ['Cube']
+    """
     from .io.gltf import gltf_skeleton
 
     return gltf_skeleton(path)
