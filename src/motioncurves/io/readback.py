@@ -32,7 +32,41 @@ __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "E
 
 
 def with_seam(channel: Any, seam: str) -> Any:
-    """``channel`` with every cycling side following ``seam`` (the target format's rule)."""
+    r"""A channel with every cycling side following another seam rule (the target format's).
+
+    Parameters
+    ----------
+    channel : Curve
+        The channel.
+    seam : {"near", "far", "start"}
+        The rule: Blender's, Maya's, USD's.
+
+    Returns
+    -------
+    Curve
+        The channel with its cycling sides' ``seam`` set (itself when nothing cycles).
+
+    Notes
+    -----
+    The seam decides which repetition owns an exact repetition boundary
+    (:mod:`motioncurves.extrapolation`); a writer measures the channel under its format's rule and
+    states the change in a note (:func:`seam_change`).
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.with_seam(ref, "far").post.seam
+    'far'
+    """
     pre, post = getattr(channel, "pre", None), getattr(channel, "post", None)
     changes = {side: replace(e, seam=seam) for side, e in (("pre", pre), ("post", post))
                if e is not None and getattr(e, "cyclic", False) and e.seam != seam}
@@ -40,7 +74,39 @@ def with_seam(channel: Any, seam: str) -> Any:
 
 
 def in_frames(channel: Any, fps: float) -> Any:
-    """A second-time channel in frames (times and handles scaled by ``fps``); ``fps == 1`` as is."""
+    r"""A channel in seconds converted to frames (times and handles scaled by ``fps``).
+
+    Parameters
+    ----------
+    channel : Curve
+        The channel, in seconds.
+    fps : float
+        Frames per second (1: returned as is).
+
+    Returns
+    -------
+    Curve
+        The same motion in frames: :func:`motioncurves.edit.retime` with ``scale=fps``.
+
+    Notes
+    -----
+    Lets a file read in seconds (glTF, USD time codes) be compared with a clip in frames.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.in_frames(mc.Curve([mc.Key(0, 0.0), mc.Key(1, 1.0)]), 24.0)
+    Curve(2 keys, t=[0, 24], pre=constant, post=constant)
+    """
     if fps == 1.0:
         return channel
     from ..edit import retime
@@ -49,8 +115,38 @@ def in_frames(channel: Any, fps: float) -> Any:
 
 
 def value_range(channel: Any) -> float:
-    """The channel's value range over its dense grid (keys, segments and two periods of each
-    extrapolation): what writers' relative tolerances are fractions of."""
+    r"""A channel's value range over its dense grid: what relative tolerances are fractions of.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve or QuaternionCurve
+        The channel.
+
+    Returns
+    -------
+    float
+        :math:`\max v - \min v` over :func:`motioncurves.measure.dense_times` (keys, segments, two
+        periods of each extrapolation).
+
+    Notes
+    -----
+    Measured on the curve, not the keys: an overshooting segment or a cycle offset widens it.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.value_range(ref)
+    1.0
+    """
     t = dense_times(channel)
     v = np.asarray(channel(t), dtype=float).reshape(-1)
     v = v[np.isfinite(v)]
@@ -58,16 +154,74 @@ def value_range(channel: Any) -> float:
 
 
 def tolerance_of(channel: Any, relative: float) -> float:
-    """The absolute tolerance ``relative`` of the channel's range stands for (floor 1e-12)."""
+    r"""The absolute tolerance a relative one stands for, for one channel.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve or QuaternionCurve
+        The channel.
+    relative : float
+        The fraction of its value range.
+
+    Returns
+    -------
+    float
+        ``relative * value_range(channel)``, at least 1e-12.
+
+    Notes
+    -----
+    The floor keeps a constant channel's tolerance above float64 rounding of its value.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.tolerance_of(ref, 1e-6)
+    1e-06
+    """
     return max(relative * value_range(channel), 1e-12)
 
 
 class Evaluator:
-    """A reader's evaluation as a callable on arrays (``fn`` takes one float time), with the
-    breakpoints of the channel it evaluates (so that the dense grid visits them).
+    r"""A reader's evaluation as a callable on arrays, with the breakpoints of the channel it evaluates.
 
-    A time where ``fn`` raises evaluates to NaN (infinitely wrong, :func:`measure`); ``failures``
-    lists those times and ``failure`` is the first with its message."""
+    Parameters
+    ----------
+    fn : callable
+        The reader's evaluation at one float time (``pxr.Ts``'s ``Eval``, Blender's ``evaluate``).
+    like : Curve, BSplineCurve or QuaternionCurve
+        The channel it evaluates, whose breakpoints the dense grid must visit.
+
+    Notes
+    -----
+    A time where ``fn`` raises evaluates to NaN, infinitely wrong in :func:`measure`; ``failures``
+    lists those times and ``failure`` is the first with its message. Evaluation is one call per
+    time (a foreign reader's API evaluates one time at a time).
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> ev = readback.Evaluator(lambda t: float(ref(t)), ref)
+    >>> ev(np.array([5.0]))
+    array([0.5])
+    """
 
     def __init__(self, fn: Callable[[float], float], like: Any) -> None:
         self._fn = fn
@@ -96,9 +250,35 @@ class Evaluator:
 
 
 class Scaled:
-    """A reader's channel in another time unit: ``Scaled(ch, k)(t) = ch(t / k)`` (a glTF file read
-    in seconds, measured against a clip in frames with ``k = fps``); its breakpoints are ``ch``'s
-    times ``k``."""
+    r"""A reader's channel in another time unit: ``Scaled(ch, k)(t) = ch(t / k)``.
+
+    Parameters
+    ----------
+    channel : Curve, BSplineCurve or QuaternionCurve
+        The channel read back.
+    scale : float
+        :math:`k`: a glTF file read in seconds against a clip in frames has :math:`k` = fps.
+
+    Notes
+    -----
+    Its breakpoints are ``channel``'s times :math:`k`, so the dense grid visits them.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> s = readback.Scaled(mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(1, 1.0)]), 24.0)
+    >>> s(np.array([12.0]))
+    array([0.5])
+    """
 
     def __init__(self, channel: Any, scale: float) -> None:
         self.channel = channel
@@ -122,9 +302,50 @@ class _Breaks:
 
 def measure(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | None = None,
             rotation: bool = False) -> tuple[Deviation, dict[str, float]]:
-    """The worst deviation of ``reference`` from every reader (name -> channel or
-    :class:`Evaluator`) on the dense grid of the reference and every reader's breakpoints (plus
-    ``times``); returns the worst and each reader's figure."""
+    r"""The worst deviation of a channel from every reader, on the dense grid.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    readers : mapping of str to channel or Evaluator
+        Reader name to what it evaluates.
+    times : numpy.ndarray, optional
+        More times for the grid.
+    rotation : bool, default False
+        Compare quaternions by rotation angle.
+
+    Returns
+    -------
+    worst : Deviation
+        The largest deviation over every reader, where and on how many points.
+    each : dict of str to float
+        Each reader's largest deviation.
+
+    Notes
+    -----
+    On :func:`motioncurves.measure.dense_times` of the reference and every reader's breakpoints:
+    every break, at least 8 points per interval, one-sided limits, two periods of each
+    extrapolation;
+
+    .. math:: E = \max_{r \in R} \max_{t \in G} |c(t) - r(t)|.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> worst, each = readback.measure(ref, {"mine": back})
+    >>> round(worst.value, 6), worst.at
+    (0.001, 10.0)
+    """
     chans = [r.like if isinstance(r, Evaluator) else r for r in readers.values()]
     grid = dense_times(reference, *chans, times=times)
     worst = Deviation(0.0, float("nan"), len(grid))
@@ -138,8 +359,41 @@ def measure(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | N
 
 
 def seam_change(channel: Any, seam: str) -> float:
-    """How much the value changes anywhere (exact repetition boundaries, images of jumps in
-    backward repetitions) when ``channel``'s cycling sides follow ``seam`` instead of their own."""
+    r"""How much a channel's value changes anywhere when its cycling sides follow another seam rule.
+
+    Parameters
+    ----------
+    channel : Curve
+        The channel.
+    seam : {"near", "far", "start"}
+        The other rule.
+
+    Returns
+    -------
+    float
+        The largest change, at exact repetition boundaries and images of jumps in backward
+        repetitions (0 when the curve is continuous there).
+
+    Notes
+    -----
+    What a writer notes when its format's seam rule differs from the channel's.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> from motioncurves import museum
+    >>> readback.seam_change(museum.sawtooth_cycle(), "near")  # a sawtooth jumps by its height
+    1.0
+    """
     other = with_seam(channel, seam)
     if other is channel:
         return 0.0
@@ -147,10 +401,46 @@ def seam_change(channel: Any, seam: str) -> float:
 
 
 def images(reference: Any, marks: np.ndarray, lo: float, hi: float, unique: bool = True) -> np.ndarray:
-    """``marks`` (times inside the keyed range of ``reference``) and their images in every
+    r"""Times inside the keyed range and their images in every repetition that reaches a window.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    marks : numpy.ndarray
+        Times inside the keyed range (jumps, instants).
+    lo, hi : float
+        The window.
+    unique : bool, default True
+        Sort and drop repeats.
+
+    Returns
+    -------
+    numpy.ndarray
+        The marks and their images.
+
+    Notes
+    -----
+    ``marks`` (times inside the keyed range of ``reference``) and their images in every
     repetition of its cycling sides that reaches into [lo, hi] (counted sides: their count), in
-    reflected repetitions too: a jump at t_j repeats at t_j + k P, and at t_n + k P - (t_j - t_0)
-    in the odd repetitions of ``oscillate``."""
+    reflected repetitions too: a jump at t_j repeats at t_j + k P, and at t_n + k P - (t_j -
+    t_0) in the odd repetitions of ``oscillate``.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.images(ref, np.array([5.0]), 0, 30)
+    array([ 5., 15., 25., 35.])
+    """
     own = np.asarray(breaks_of(reference), dtype=float)
     t0, tn = float(own[0]), float(own[-1])
     marks = np.asarray(marks, dtype=float).ravel()
@@ -179,9 +469,44 @@ def images(reference: Any, marks: np.ndarray, lo: float, hi: float, unique: bool
 
 def near_marks(grid: np.ndarray, times: np.ndarray, before: float = 0.0, after: float = 0.0,
                slack: np.ndarray | float | None = None) -> np.ndarray:
-    """Which ``grid`` times lie in [m - before, m + after] of some ``m`` in ``times`` (sorted), up to
-    ``slack`` (default a few float64 steps: images are computed in another order than the grid's
-    own times)."""
+    r"""Which grid times lie within a window around some mark.
+
+    Parameters
+    ----------
+    grid : numpy.ndarray
+        The times to classify.
+    times : numpy.ndarray
+        The marks, sorted.
+    before, after : float, default 0.0
+        The window :math:`[m - \text{before}, m + \text{after}]` around each mark.
+    slack : float or numpy.ndarray, optional
+        Added either side (default a few float64 steps: images are computed in another order than the
+        grid's own times).
+
+    Returns
+    -------
+    numpy.ndarray
+        A boolean mask over ``grid``.
+
+    Notes
+    -----
+    One ``searchsorted`` of the grid in the marks, vectorised.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.near_marks(np.array([0.0, 1, 2, 3]), np.array([1.0]), after=1)
+    array([False,  True,  True, False])
+    """
     grid = np.asarray(grid, dtype=float)
     if not len(times) or not len(grid):
         return np.zeros(len(grid), bool)
@@ -195,8 +520,42 @@ def near_marks(grid: np.ndarray, times: np.ndarray, before: float = 0.0, after: 
 
 
 def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, float]]) -> np.ndarray:
-    """Which ``grid`` times lie in one of ``windows`` ((a, b) inside the keyed range of
-    ``reference``) or in one of their images in its repetitions (:func:`images`)."""
+    r"""Which grid times lie in one of some windows or in their images in the repetitions.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    grid : numpy.ndarray
+        The times to classify.
+    windows : list of (float, float)
+        Windows inside the keyed range.
+
+    Returns
+    -------
+    numpy.ndarray
+        A boolean mask over ``grid``.
+
+    Notes
+    -----
+    The windows' images are those of :func:`images`: a window at :math:`[a, b]` repeats at
+    :math:`[a + kP, b + kP]` (reflected in ``oscillate``).
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.in_windows(ref, np.array([1.0, 4.0, 11.0, 14.0]), [(0.0, 2.0)])
+    array([ True, False,  True, False])
+    """
     grid = np.asarray(grid, dtype=float)
     mask = np.zeros(len(grid), bool)
     if not windows or not len(grid):
@@ -213,10 +572,43 @@ def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, floa
 
 
 def regressed(reference: Any, reader: Any) -> list[tuple[float, float]]:
-    """The segments (t_s, t_s+1) where ``reader`` (a channel read back) has the reference's
-    Bezier segment with other handles: a pair at the limit of monotone time (a vertical tangent
-    inside the segment, x'(u) = 0) that the reader's anti-regression rule shortens. Near that
-    vertical point the value goes as the cube root of the handles' change."""
+    r"""The segments a reader's anti-regression rule reshapes: handles at the limit of monotone time.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    reader : Curve
+        The channel read back.
+
+    Returns
+    -------
+    list of (float, float)
+        ``(t_s, t_{s+1})`` of each such segment.
+
+    Notes
+    -----
+    A pair at the limit of monotone time (a vertical tangent inside the segment, :math:`x'(u) = 0`)
+    that the reader's rule shortens; near that point the value goes as the cube root of the
+    handles' change.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> from motioncurves import museum
+    >>> c = museum.overreaching_handles()
+    >>> readback.regressed(c, c.replace(anti_regression="keep_ratio"))
+    [(0.0, 10.0)]
+    """
     from ..piecewise import BEZIER
 
     pa, pb = getattr(reference, "piecewise", None), getattr(reader, "piecewise", None)
@@ -240,10 +632,40 @@ def regressed(reference: Any, reader: Any) -> list[tuple[float, float]]:
 
 
 def instants_of(reference: Any, grid: np.ndarray) -> np.ndarray:
-    """The ``grid`` times that are breakpoints of ``reference`` or their images in its
-    repetitions: instants a format may be unable to hold (a value at a single instant). Under the
-    ``far`` seam a time within :data:`~motioncurves.extrapolation.FAR_SNAP` of a repetition
-    boundary is on it (Maya's and FBX's integer ticks), so that neighbourhood is the instant."""
+    r"""The grid times that are breakpoints of a channel or their images in its repetitions.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    grid : numpy.ndarray
+        The grid.
+
+    Returns
+    -------
+    numpy.ndarray
+        A boolean mask over ``grid``: the instants a format may be unable to hold.
+
+    Notes
+    -----
+    Under the ``far`` seam a time within ``FAR_SNAP`` of a repetition boundary is on it (Maya's and
+    FBX's integer ticks).
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> readback.instants_of(ref, np.array([0.0, 5.0, 10.0, 20.0]))
+    array([ True, False,  True,  True])
+    """
     from ..extrapolation import FAR_SNAP
 
     grid = np.asarray(grid, dtype=float)
@@ -262,13 +684,46 @@ def instants_of(reference: Any, grid: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Measured:
-    """What the readers of a written file evaluate, against the reference, on ``grid``.
+    r"""What the readers of a written file evaluate, against the reference, on a grid.
 
-    ``errors`` is the largest difference over every reader at each grid time (a time a reader
-    cannot evaluate counts as infinitely wrong), ``each`` each reader's figure, ``failures`` each
-    failing reader's times where it raised, ``excluded`` the grid times that are instants (by
-    default the reference's breakpoints and their images in its repetitions: an error only there
-    is a value at a single instant)."""
+    Parameters
+    ----------
+    grid : numpy.ndarray
+        The grid times.
+    errors : numpy.ndarray
+        The largest difference over every reader at each grid time (a time a reader cannot
+        evaluate counts as infinitely wrong).
+    each : dict of str to float
+        Each reader's figure.
+    failures : dict of str to list of float
+        Each failing reader's times where it raised.
+    excluded : numpy.ndarray
+        The grid times that are instants (by default the reference's breakpoints and their images):
+        an error only there is a value at a single instant.
+    per : dict of str to numpy.ndarray
+        Each reader's difference at every grid time.
+
+    Notes
+    -----
+    Made by :func:`read_back`; a writer reports the error away from the excluded instants and
+    notes what happens at them.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> m = readback.read_back(ref, {"mine": back})
+    >>> round(m.each["mine"], 6), int(m.excluded.sum())
+    (0.001, 4)
+    """
 
     grid: np.ndarray
     errors: np.ndarray
@@ -311,11 +766,48 @@ class Measured:
 
 
 def sensitive(reference: Any, grid: np.ndarray, tol: float, steps: int = 8) -> np.ndarray:
-    """The ``grid`` times where ``reference`` itself changes by more than ``tol`` within ``steps``
+    r"""The grid times where a channel itself changes by more than a tolerance within a few float64 steps.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    grid : numpy.ndarray
+        The grid.
+    tol : float
+        The tolerance.
+    steps : int, default 8
+        How many float64 steps of the time either side.
+
+    Returns
+    -------
+    numpy.ndarray
+        A boolean mask over ``grid``.
+
+    Notes
+    -----
+    The ``grid`` times where ``reference`` itself changes by more than ``tol`` within ``steps``
     float64 steps of the time: a jump (a value at a single instant) or a vertical tangent (a
-    Bezier x(u) with x'(u) = 0 inside a segment, where the value goes as the cube root of the time
-    and no two evaluations that differ by rounding agree). No reader can be held to the tolerance
-    there."""
+    Bezier x(u) with x'(u) = 0 inside a segment, where the value goes as the cube root of the
+    time and no two evaluations that differ by rounding agree). No reader can be held to the
+    tolerance there.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> from motioncurves import museum
+    >>> readback.sensitive(museum.steps(), np.array([3.0, 6.0]), 1e-6)  # the step at frame 6
+    array([False,  True])
+    """
     grid = np.asarray(grid, dtype=float)
     if not len(grid):
         return np.zeros(0, bool)
@@ -329,11 +821,50 @@ def sensitive(reference: Any, grid: np.ndarray, tol: float, steps: int = 8) -> n
 
 def read_back(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | None = None,
               rotation: bool = False, excluded: np.ndarray | None = None, tol: float | None = None) -> Measured:
-    """Measure every reader (name -> channel or :class:`Evaluator`) against ``reference`` on the
-    dense grid of the reference and every reader's breakpoints (plus ``times``): see
-    :class:`Measured`. ``excluded``: a boolean mask over that grid, or None for
-    :func:`instants_of` the reference and, given ``tol``, the times where the reference itself is
-    that :func:`sensitive`."""
+    r"""Measure every reader of a written file against the channel, on the dense grid.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    readers : mapping of str to channel or Evaluator
+        Reader name to what it evaluates.
+    times : numpy.ndarray, optional
+        More grid times.
+    rotation : bool, default False
+        Compare quaternions by rotation angle.
+    excluded : numpy.ndarray, optional
+        A boolean mask of grid times that are instants (default :func:`instants_of`, and with ``tol``
+        the times where the reference is :func:`sensitive`).
+    tol : float, optional
+        The tolerance of the sensitivity test.
+
+    Returns
+    -------
+    Measured
+        The errors per time and reader.
+
+    Notes
+    -----
+    The grid is :func:`motioncurves.measure.dense_times` of the reference and every reader's
+    breakpoints (plus ``times``).
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> m = readback.read_back(ref, {"mine": back})
+    >>> type(m).__name__, len(m.grid) > 8
+    ('Measured', True)
+    """
     chans = [r.like if isinstance(r, Evaluator) else r for r in readers.values()]
     grid = dense_times(reference, *chans, times=times)
     if rotation:
@@ -372,27 +903,143 @@ def _angles(reference: Any, reader: Any, grid: np.ndarray) -> np.ndarray:
 
 
 def at_instants_only(reference: Any, reader: Any, tol: float) -> bool:
-    """Whether ``reader`` is within ``tol`` of ``reference`` everywhere but exactly at the
-    reference's breakpoints and their images (a value a format cannot hold for a single instant)."""
+    r"""Whether a reader is within a tolerance everywhere but at the reference's instants.
+
+    Parameters
+    ----------
+    reference : Curve, BSplineCurve or QuaternionCurve
+        The channel that was written.
+    reader : Curve
+        The channel read back.
+    tol : float
+        The tolerance.
+
+    Returns
+    -------
+    bool
+        True when the only errors above ``tol`` are at the reference's breakpoints and their images
+        (a value a format cannot hold for a single instant).
+
+    Notes
+    -----
+    Such an error is reported as a note about that instant, not as the channel's error.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> from motioncurves import museum
+    >>> saw = museum.sawtooth_cycle()  # Maya's seam: the jump's instant differs under Blender's
+    >>> readback.at_instants_only(saw, readback.with_seam(saw, "near"), 1e-9)
+    True
+    """
     return read_back(reference, {"r": reader}).between.value <= tol
 
 
 def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitted: bool,
                  notes: list[str], **extra: Any) -> dict[str, Any]:
-    """One channel's entry of a writer's report: ``keys``, ``max_error`` (absolute, the worst
-    reader), ``at`` (the time of the worst error), ``readers`` (each reader's figure), ``fitted``,
-    ``notes``."""
+    r"""One channel's entry of a writer's report.
+
+    Parameters
+    ----------
+    worst : Deviation
+        The worst deviation (:func:`measure`).
+    each : mapping of str to float
+        Each reader's figure.
+    keys : int
+        Keys written.
+    fitted : bool
+        Whether segments were fitted.
+    notes : list of str
+        What changed.
+    **extra
+        More fields.
+
+    Returns
+    -------
+    dict
+        ``keys``, ``max_error`` (absolute, the worst reader), ``at`` (its time), ``readers``,
+        ``fitted``, ``notes`` and ``extra``.
+
+    Notes
+    -----
+    The shape every writer's report shares, so the command line's ``--report`` is one format.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> worst, each = readback.measure(ref, {"mine": back})
+    >>> sorted(readback.report_entry(worst, each, keys=2, fitted=False, notes=[]))
+    ['at', 'fitted', 'keys', 'max_error', 'notes', 'readers']
+    """
     return {"keys": keys, "max_error": float(worst.value), "at": None if np.isnan(worst.at) else float(worst.at),
             "readers": {k: float(v) for k, v in each.items()}, "fitted": fitted, "notes": list(notes), **extra}
 
 
 def report_of_file(clip: Any, back: Any, *, target: str, holds: str, relative: float = 1e-6,
                    names: Mapping[str, str] | None = None) -> dict[str, dict[str, Any]]:
-    """The report of a writer whose file our reader reads back as ``back`` (a clip): per channel
-    of ``clip``, :func:`report_entry` of the dense measure against the read-back channel
-    (``names`` maps a channel to its name in ``back``; times are matched through the clips' time
-    units), with a note where it is over ``relative`` of the channel's range saying where and
-    what ``target`` holds (``holds``, e.g. "samples at its rows, read back as linear keys")."""
+    r"""The report of a writer whose file our reader reads back as a clip.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip written.
+    back : Clip
+        The file read back with our reader.
+    target : str
+        The format's name, for notes.
+    holds : str
+        What the format holds, for notes (``"samples at its rows, read back as linear keys"``).
+    relative : float, default 1e-06
+        Errors above this fraction of a channel's range get a note saying where.
+    names : mapping of str to str, optional
+        A channel's name in ``back`` where it differs.
+
+    Returns
+    -------
+    dict of str to dict
+        Per channel of ``clip``, :func:`report_entry` of the dense measure against the channel read
+        back.
+
+    Notes
+    -----
+    Times are matched through the clips' time units (a file in seconds against a clip in frames).
+    CSV, BVH and Lottie writers report this way.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import readback
+    >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
+    >>> back = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.001)], post="cycle")
+    >>> report = readback.report_of_file(mc.Clip({"a": ref}), mc.Clip({"a": back}), target="CSV",
+    ...                                   holds="samples at its rows")
+    >>> round(report["a"]["max_error"], 6), report["a"]["readers"].keys()
+    (0.001, dict_keys(['motioncurves']))
+    """
     scale = _units_per_frame(back) / _units_per_frame(clip)
     out: dict[str, dict[str, Any]] = {}
     for name, ch in clip.channels.items():
