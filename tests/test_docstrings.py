@@ -51,11 +51,6 @@ PENDING: frozenset[str] = frozenset({
     "motioncurves.bspline.BSplineCurve",
     "motioncurves.edit.Selection",
     "motioncurves.format.dumps",
-    "motioncurves.io.fbx.unroll",
-    "motioncurves.io.usd.Prepared",
-    "motioncurves.io.usd.fit_segment",
-    "motioncurves.io.usd.prepare",
-    "motioncurves.io.usd.unroll_counted",
 })
 
 

@@ -128,9 +128,40 @@ def _copy(keys: list[Key], r: int, mode: str) -> list[Key]:
 
 
 def unroll(keys: list[Key], pre: Extrapolation, post: Extrapolation) -> list[Key]:
-    """The keys with the counted repetitions of ``pre``/``post`` written out as explicit keys (the
-    exact equivalent of "repeat N times, then hold the value reached"); neighbouring copies share
-    their boundary key, dual valued where the repetitions jump there."""
+    r"""Keys with the counted repetitions of their extrapolation written out as explicit keys.
+
+    Parameters
+    ----------
+    keys : list of Key
+        The channel's keys.
+    pre, post : Extrapolation
+        Its extrapolation; a side with ``count`` N is repeated N times.
+
+    Returns
+    -------
+    list of Key
+        The exact equivalent of "repeat N times, then hold the value reached".
+
+    Notes
+    -----
+    Neighbouring copies share their boundary key, dual valued where the repetitions jump there
+    (``v_in`` the value the earlier copy arrives with, ``v`` the one the later starts from). FBX's
+    counted pre/post extrapolation (as ufbx evaluates it) holds the value reached after the count.
+
+    References
+    ----------
+    .. [1] S. Kuusela, ufbx, https://github.com/ufbx/ufbx (FBX curves, pre/post extrapolation
+       with repetition counts).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.extrapolation import Extrapolation
+    >>> from motioncurves.io.fbx import unroll
+    >>> keys = [mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear")]
+    >>> [(k.t, k.v, k.v_in) for k in unroll(keys, Extrapolation(), Extrapolation("cycle", count=2))]
+    [(0.0, 0.0, None), (10.0, 0.0, 1.0), (20.0, 0.0, 1.0), (30.0, 1.0, None)]
+    """
     copies = []
     for r in range(-(pre.count or 0), 0):
         copies.append(_copy(keys, r, pre.mode))

@@ -96,7 +96,44 @@ DEFAULT_TOLERANCE = 1e-6
 
 @dataclass
 class Prepared:
-    """A channel ready for export: free keys, extrapolation with explicit slopes, and a report."""
+    r"""A channel ready for export: plain free keys, extrapolation with explicit slopes, and a report.
+
+    Parameters
+    ----------
+    keys : list of Key
+        Free keys (handles resolved and safe for the target's anti-regression rule).
+    weighted : bool
+        Whether the handles are weighted.
+    pre, post : Extrapolation
+        The extrapolation, slopes explicit.
+    notes : list of str, optional
+        What the preparation changed.
+    max_error : float, default 0.0
+        The dense measure of the prepared keys against the channel.
+    fitted : bool, default False
+        Whether segments were fitted.
+    tolerance : float, default 0.0
+        The absolute tolerance (the relative one times the channel's range).
+
+    Notes
+    -----
+    ``curve()`` is the prepared keys as this package evaluates them (``keep_ratio``
+    anti-regression, Ts's default); ``report()`` the report entry. Writers replace ``max_error``
+    by the measure of the file they wrote.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io.usd import prepare
+    >>> p = prepare(mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)]), "ramp")
+    >>> p.report()
+    {'keys': 2, 'max_error': 0.0, 'fitted': False, 'notes': []}
+    """
 
     keys: list[Key]
     weighted: bool
@@ -215,8 +252,47 @@ def hermite_pieces(f: Any, a: float, b: float, tol: float, max_depth: int = 64,
 
 
 def fit_segment(fn: Any, a: float, b: float, tol: float, depth: int = 64) -> tuple[list[float], float]:
-    """Times splitting [a, b] into cubic Hermite pieces that match ``fn`` within ``tol`` (see
-    :func:`hermite_pieces`), and the largest error found."""
+    r"""Times splitting an interval into cubic Hermite pieces that match a function within a tolerance.
+
+    Parameters
+    ----------
+    fn : callable
+        ``fn(t, d)``: the value (``d = 0``) or the d-th derivative at times ``t`` (arrays).
+    a, b : float
+        The interval.
+    tol : float
+        The absolute tolerance at the check points.
+    depth : int, default 64
+        The deepest bisection.
+
+    Returns
+    -------
+    times : list of float
+        The breakpoints, ``a`` first and ``b`` last.
+    worst : float
+        The largest error found.
+
+    Notes
+    -----
+    Each piece is the cubic Hermite interpolant of ``fn``'s values and first derivatives at its ends
+    (:func:`hermite_pieces`), checked at interior points and bisected where it misses; towards a
+    vertical tangent the pieces shrink geometrically. How segments a Ts knot cannot hold (easings,
+    B-splines above cubic) become Bézier knots.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> from motioncurves.io.usd import fit_segment
+    >>> def sine(t, d=0):
+    ...     return [np.sin, np.cos, lambda x: -np.sin(x)][d](t)
+    >>> times, worst = fit_segment(sine, 0.0, 3.0, 1e-6)
+    >>> len(times), worst < 1e-6
+    (30, True)
+    """
     pieces, worst = hermite_pieces(lambda t, d=0: np.asarray(fn(np.asarray(t, float), d), float), a, b, tol, depth)
     return [pieces[0].lo] + [p.hi for p in pieces], worst
 
@@ -379,10 +455,48 @@ def _fit_easing(c: Curve, keys: list[Key], tol: float, notes: list[str],
 def unroll_counted(keys: list[Key], pre: Extrapolation, post: Extrapolation, pre_slope: float,
                    post_slope: float, pre_delta: float, post_delta: float
                    ) -> tuple[list[Key], Extrapolation, Extrapolation]:
-    """Counted cycles written out as keys with the engine's meaning
-    (:func:`motioncurves.loops.unroll_repetitions`): N repetitions, then ``beyond`` from the
-    ORIGINAL end key (the jump becomes a dual-valued end key); the counted sides' extrapolation
-    becomes their ``beyond``."""
+    r"""Counted cycles written out as keys, with the engine's meaning.
+
+    Parameters
+    ----------
+    keys : list of Key
+        The channel's keys.
+    pre, post : Extrapolation
+        Its extrapolation (a side with ``count`` is unrolled).
+    pre_slope, post_slope : float
+        The end slopes, for a ``linear`` ``beyond``.
+    pre_delta, post_delta : float
+        The value offsets per repetition of ``cycle_offset``.
+
+    Returns
+    -------
+    keys : list of Key
+        The keys with the repetitions written out.
+    pre, post : Extrapolation
+        The counted sides replaced by their ``beyond`` (with the slope for ``linear``).
+
+    Notes
+    -----
+    :func:`motioncurves.loops.unroll_repetitions`: N repetitions, then ``beyond`` from the ORIGINAL
+    end key (the jump becomes a dual-valued end key). Ts's extrapolation loops repeat forever
+    (they have no count), so counted repetitions are written as knots.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.extrapolation import Extrapolation
+    >>> from motioncurves.io.usd import unroll_counted
+    >>> keys = [mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0, interp="linear")]
+    >>> out, pre, post = unroll_counted(keys, Extrapolation(), Extrapolation("cycle", count=1, beyond="linear"),
+    ...                                 0.0, 0.1, 0.0, 0.0)
+    >>> [(k.t, k.v, k.v_in) for k in out], post.mode
+    ([(0.0, 0.0, None), (10.0, 0.0, 1.0), (20.0, 2.0, 1.0)], 'linear')
+    """
     out = unroll_repetitions(keys, pre, post, pre_delta=pre_delta, post_delta=post_delta, pre_slope=pre_slope,
                              post_slope=post_slope)
     if post.count:
@@ -423,8 +537,39 @@ def keep_cycle_offsets(keys: list[Key], pre: Extrapolation, post: Extrapolation,
 
 def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: str = "the target",
             seam: str | None = None, fit_share: float = 0.5, dual_offsets: bool = True) -> Prepared:
-    """A channel as plain free keys (see the module docstring); FormatError where impossible.
+    r"""A channel as plain free keys a spline format can hold, or a one-line refusal.
 
+    Parameters
+    ----------
+    channel : Curve or BSplineCurve
+        The channel.
+    name : str
+        Its name, for messages.
+    tolerance : float, optional
+        Relative to the channel's value range (:func:`motioncurves.io.readback.value_range`), where
+        segments must be fitted.
+    target : str, default "the target"
+        The format's name, for messages.
+    seam : str, optional
+        The target's own seam rule, noted where it changes any value.
+    fit_share : float, default 0.5
+        The share of the tolerance fitted segments aim at.
+    dual_offsets : bool, default True
+        The target's cycle offsets follow dual values as the engine's do (USD).
+
+    Returns
+    -------
+    Prepared
+        The keys, extrapolation and report.
+
+    Raises
+    ------
+    FormatError
+        For what the target cannot hold (``<target> cannot hold ...``): quaternion channels, channel
+        kinds it has no keys for, one side cycling forever with the other counted.
+
+    Notes
+    -----
     ``tolerance`` is relative to the channel's value range (:func:`readback.value_range`); fitted
     segments aim at ``fit_share`` of it (the writer measures the file it wrote and asks for a
     smaller share where that is over the tolerance). ``seam``: the target's own seam rule
@@ -433,6 +578,19 @@ def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: 
     ``seam``; writers replace it by the measure of the file they wrote. ``dual_offsets``: the
     target's cycle offsets follow dual values as the engine's do (USD), so end keys are adjusted
     to keep them (:func:`keep_cycle_offsets`); a target with single-valued keys does its own.
+
+    References
+    ----------
+    .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
+       https://openusd.org/release/api/ts_page_front.html
+
+    Examples
+    --------
+    >>> from motioncurves import museum
+    >>> from motioncurves.io.usd import prepare
+    >>> p = prepare(museum.elastic_settle(), "settle", tolerance=1e-4)  # an easing: fitted knots
+    >>> p.fitted, p.max_error <= p.tolerance
+    (True, True)
     """
     from .readback import measure, seam_change, with_seam
 
