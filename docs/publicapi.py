@@ -55,8 +55,9 @@ def documented_objects() -> list[tuple[str, str, object]]:
     """``(module, name, object)`` for every public function and class of every public module.
 
     Constants, type aliases and submodules listed in ``__all__`` are left out (they have no
-    docstring of their own; their modules document them). A name re-exported from another public
-    module is listed once, under the module that defines it.
+    docstring of their own; their modules document them), and so are objects defined outside the
+    package (an alias such as ``Selection = Any`` is ``typing.Any``, not ours to document). A name
+    re-exported from another public module is listed once, under the module that defines it.
     """
     seen: set[int] = set()
     out = []
@@ -69,6 +70,8 @@ def documented_objects() -> list[tuple[str, str, object]]:
                 continue
             home = getattr(obj, "__module__", modname)
             if home != modname and home in modules:
+                continue
+            if home != PACKAGE and not str(home).startswith(PACKAGE + "."):
                 continue
             if id(obj) in seen:
                 continue

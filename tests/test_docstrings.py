@@ -48,9 +48,6 @@ REQUIRED_CODES = {
 PENDING: frozenset[str] = frozenset({
     "motioncurves.blender.action_to_clip",
     "motioncurves.blender.clip_to_action",
-    "motioncurves.bspline.BSplineCurve",
-    "motioncurves.edit.Selection",
-    "motioncurves.format.dumps",
 })
 
 

@@ -503,13 +503,69 @@ def insert_knot(curve: BSplineCurve, x: float, times: int = 1) -> BSplineCurve:
 
 @dataclass(frozen=True)
 class BSplineCurve:
-    """A B-spline channel (see the module docstring): immutable, validated on construction.
+    r"""A B-spline channel (see the module docstring): immutable, validated on construction.
 
     ``knots`` is scipy's full knot vector, ``control`` the control values; both are stored as
     tuples of floats. ``pre``/``post`` extrapolate outside the base interval
     ``[knots[degree], knots[len(control)]]`` as for keyed curves, from the spline's end values and
     end slopes (``linear`` without an explicit slope continues the end tangent). ``piecewise`` is
     the compiled single-channel engine table (POLY segments) and calling the curve evaluates it.
+
+    Parameters
+    ----------
+    degree : int
+        The degree :math:`k \ge 0`.
+    knots : sequence of float
+        scipy's full knot vector :math:`t_0 \le \dots \le t_{n+k}`, finite,
+        ``len(knots) == len(control) + degree + 1``.
+    control : sequence of float
+        The :math:`n \ge k + 1` control values :math:`c_i`.
+    pre, post : Extrapolation or str, default "constant"
+        Extrapolation outside the base interval :math:`[t_k, t_n]`.
+    unit : str, optional
+        The value's unit.
+    meta : mapping, optional
+        Free metadata.
+
+    Raises
+    ------
+    ValueError
+        For knots, control values or a degree that do not make a B-spline (the message names the
+        field and index).
+
+    Notes
+    -----
+    The channel is :math:`s(t) = \sum_{i=0}^{n-1} c_i B_{i,k}(t)` with the Cox-de Boor basis
+
+    .. math::
+        B_{i,0}(t) = [t_i \le t < t_{i+1}], \qquad
+        B_{i,k}(t) = \frac{t - t_i}{t_{i+k} - t_i} B_{i,k-1}(t)
+                   + \frac{t_{i+k+1} - t}{t_{i+k+1} - t_{i+1}} B_{i+1,k-1}(t),
+
+    scipy's conventions (``scipy.interpolate.BSpline(t, c, k)``, here in the order degree, knots,
+    control). A knot of multiplicity :math:`m` makes the curve :math:`C^{k-m}` there (a jump at
+    :math:`m = k + 1`, where it takes the value from the right, as scipy does). It is evaluated
+    through its exact conversion to polynomial pieces (:func:`bspline_to_pieces`). Blender and
+    Maya have no B-spline channels; writers fit them (:func:`from_curve` goes the other way).
+
+    References
+    ----------
+    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] SciPy, ``scipy.interpolate.BSpline``,
+       https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
+
+    Examples
+    --------
+    >>> from scipy.interpolate import BSpline
+    >>> from motioncurves.bspline import BSplineCurve
+    >>> b = BSplineCurve(3, [0, 0, 0, 0, 1, 2, 2, 2, 2], [0, 1, 3, 2, 0], post="linear")
+    >>> t = np.linspace(0, 2, 5)
+    >>> b(t)
+    array([0.     , 1.40625, 2.25   , 1.96875, 0.     ])
+    >>> np.allclose(b(t), BSpline(np.array(b.knots), np.array(b.control), 3)(t))
+    True
+    >>> b(3.0)  # the end tangent continued
+    -6.0
     """
 
     degree: int

@@ -829,7 +829,39 @@ def _pretty(obj: Any, depth: int, inline_at: int) -> str:
 
 
 def dumps(clip: Clip) -> str:
-    """The document as JSON text: readable, one key per line, floats written exactly."""
+    """The document as JSON text: readable, one key per line, floats written exactly.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+
+    Returns
+    -------
+    str
+        The JSON text, ending with a newline.
+
+    Notes
+    -----
+    Floats are written as ``repr`` (the shortest text that reads back to the same float64), so a
+    save and load round trip is exact; each key is one line, so files diff well under version
+    control.
+
+    References
+    ----------
+    .. [1] motioncurves file format, ``docs/format.md``.
+    .. [2] G. L. Steele and J. L. White, "How to print floating-point numbers accurately",
+       *PLDI '90*, pp. 112-126, 1990 (shortest round-trip output).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import format as fmt
+    >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 0.1)])})
+    >>> text = fmt.dumps(clip)
+    >>> text.splitlines()[1], fmt.loads(text)["ball.tz"].keys[1].v == 0.1
+    (' "motioncurves": 1,', True)
+    """
     return _pretty(clip_to_dict(clip), 0, 4) + "\n"
 
 
