@@ -28,11 +28,17 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from math import comb, factorial
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
+
+if TYPE_CHECKING:
+    from scipy.interpolate import BSpline
+
+    from .piecewise import Piecewise
 
 __all__ = ["BSplineCurve", "bspline_to_pieces", "insert_knot", "from_pieces", "from_curve"]
 
@@ -501,7 +507,7 @@ def insert_knot(curve: BSplineCurve, x: float, times: int = 1) -> BSplineCurve:
 # -- the channel --------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class BSplineCurve:
     r"""A B-spline channel (see the module docstring): immutable, validated on construction.
 
@@ -576,6 +582,38 @@ class BSplineCurve:
     unit: str | None = None
     meta: Mapping[str, Any] | None = field(default=None)
 
+    def __init__(self, degree: int | None = None, knots: ArrayLike | None = None, control: ArrayLike | None = None,
+                 pre: Extrapolation | str = _HOLD, post: Extrapolation | str = _HOLD, unit: str | None = None,
+                 meta: Mapping[str, Any] | None = None, *, t: ArrayLike | None = None, c: ArrayLike | None = None,
+                 k: int | None = None) -> None:
+        """``BSplineCurve(degree, knots, control)``, or in scipy's order and names by keyword:
+        ``BSplineCurve(t=knots, c=control, k=degree)`` (as ``scipy.interpolate.BSpline(t, c, k)``).
+
+        Raises
+        ------
+        TypeError
+            a field given both ways (``degree`` and ``k``, ``knots`` and ``t``, ``control`` and
+            ``c``) or not at all.
+        ValueError
+            knots, control values or degree that do not make a B-spline (the message names the
+            field and index).
+        """
+        given = {}
+        for ours, scipys, a, b in (("degree", "k", degree, k), ("knots", "t", knots, t), ("control", "c", control, c)):
+            if a is not None and b is not None:
+                raise TypeError(f"BSplineCurve got both {ours} and {scipys} (scipy's name for it); give one")
+            if a is None and b is None:
+                raise TypeError(f"BSplineCurve needs {ours} (or {scipys}, as scipy's BSpline(t, c, k) names it)")
+            given[ours] = a if a is not None else b
+        object.__setattr__(self, "degree", given["degree"])
+        object.__setattr__(self, "knots", given["knots"])
+        object.__setattr__(self, "control", given["control"])
+        object.__setattr__(self, "pre", pre)
+        object.__setattr__(self, "post", post)
+        object.__setattr__(self, "unit", unit)
+        object.__setattr__(self, "meta", meta)
+        self.__post_init__()
+
     def __post_init__(self) -> None:
         t, c, k = _validate(self.knots, self.control, self.degree)
         object.__setattr__(self, "degree", k)
@@ -616,17 +654,51 @@ class BSplineCurve:
         return BSpline(np.array(self.knots), np.array(self.control), self.degree, extrapolate=extrapolate)
 
     @classmethod
-    def from_scipy(cls, spline: Any, **kw: Any) -> BSplineCurve:
-        """From ``scipy.interpolate.BSpline`` (scalar valued); keywords as the constructor's."""
+    def from_scipy(cls, spline: BSpline, *, pre: Extrapolation | str | None = None,
+                   post: Extrapolation | str | None = None, unit: str | None = None,
+                   meta: Mapping[str, Any] | None = None) -> BSplineCurve:
+        """From ``scipy.interpolate.BSpline`` (scalar valued): the same knots, coefficients and degree.
+
+        Parameters
+        ----------
+        spline : scipy.interpolate.BSpline
+            A scalar-valued spline (``c`` one-dimensional; trailing coefficients beyond
+            ``len(t) - k - 1``, which scipy ignores, are dropped).
+        pre, post : Extrapolation or str, optional
+            The channel's extrapolation on each side (default ``constant``: a channel holds its
+            end values; ``spline.extrapolate`` is not carried, the channel's rules are
+            :class:`~motioncurves.extrapolation.Extrapolation` modes).
+        unit, meta
+            As the constructor's.
+
+        Returns
+        -------
+        BSplineCurve
+
+        Raises
+        ------
+        ValueError
+            for a vector-valued spline.
+
+        Examples
+        --------
+        >>> from scipy.interpolate import make_interp_spline
+        >>> sp = make_interp_spline([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 0.0, 1.0], k=3)
+        >>> ch = BSplineCurve.from_scipy(sp)
+        >>> abs(ch(1.5) - float(sp(1.5))) < 1e-12
+        True
+        """
         t, c, k = spline.tck
         c = np.asarray(c, dtype=float)
         if c.ndim != 1:
             raise ValueError("only scalar-valued B-splines can be converted")
         n = len(t) - k - 1
-        return cls(int(k), tuple(np.asarray(t, float).tolist()), tuple(c[:n].tolist()), **kw)
+        return cls(int(k), tuple(np.asarray(t, float).tolist()), tuple(c[:n].tolist()),
+                   pre=_HOLD if pre is None else pre, post=_HOLD if post is None else post,
+                   unit=unit, meta=meta)
 
     @cached_property
-    def piecewise(self) -> Any:
+    def piecewise(self) -> Piecewise:
         """The compiled engine segments (one channel, POLY segments, the end rules of pre/post)."""
         from .piecewise import Piecewise
 
@@ -642,9 +714,12 @@ class BSplineCurve:
         post = _end_rule(self.post, v_end, self.post.slope if self.post.slope is not None else s_end)
         return Piecewise.from_poly(breaks, coef, pre=pre, post=post, cycle_delta=v_end - v_start)
 
-    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
-        """Value (or a derivative, per time unit) at ``times``; scalar in, float out."""
-        return self.piecewise(times, derivative)  # type: ignore[no-any-return]
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
+        """Value (or a derivative, per time unit) at ``times``, shaped as
+        :meth:`motioncurves.piecewise.Piecewise.__call__` shapes it (float for a scalar, an
+        array of ``times``' shape otherwise, ``out=`` as numpy's)."""
+        return self.piecewise(times, derivative, out)
 
     def insert_knot(self, x: float, times: int = 1) -> BSplineCurve:
         """See :func:`insert_knot`."""

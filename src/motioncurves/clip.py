@@ -17,10 +17,11 @@ from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .curve import Curve
 from .errors import FormatError
-from .piecewise import Piecewise, SegmentTable, evaluate
+from .piecewise import Piecewise, SegmentTable, check_out, evaluate
 from .quaternion import COMPONENTS, QuaternionComponent, QuaternionCurve
 
 __all__ = ["ScalarChannel", "Clip"]
@@ -208,22 +209,67 @@ class Clip:
         """The packed engine table of the scalar (non-rotation) channels."""
         return self._layout[1]
 
-    def sample(self, times: object, derivative: int = 0, out: np.ndarray | None = None) -> np.ndarray:
-        """Every channel at ``times`` (in the clip's time unit): shape (len(names), len(times))."""
-        t = np.asarray(times, dtype=float).ravel()
+    def sample(self, times: ArrayLike, derivative: int = 0,
+               out: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+        """Every channel at ``times`` (in the clip's time unit): shape ``(len(names), *times.shape)``.
+
+        Row ``i`` is channel ``names[i]``; a rotation channel ``NAME`` gives the four rows
+        ``NAME.x``, ``NAME.y``, ``NAME.z``, ``NAME.w``. A scalar time gives shape
+        ``(len(names),)``.
+
+        Parameters
+        ----------
+        times : array_like
+            Times of any shape.
+        derivative : int, optional
+            The derivative order (per the clip's time unit).
+        out : numpy.ndarray, optional
+            An array of the result's shape that receives it and is returned (numpy's ``out=``:
+            shape checked, dtype holding float64 by ``same_kind`` casting; a C-contiguous float64
+            array is written in place without a temporary).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(len(names), *numpy.shape(times))``.
+
+        Raises
+        ------
+        ValueError
+            ``out`` of another shape, or a derivative order that is not a non-negative integer.
+        TypeError
+            ``out`` that is not an array or cannot hold float64 values.
+
+        Examples
+        --------
+        >>> import motioncurves as mc
+        >>> clip = mc.load_example("bouncing_ball")
+        >>> clip.sample([[0, 6], [12, 18]]).shape
+        (3, 2, 2)
+        >>> clip.sample(6.0).shape
+        (3,)
+        """
+        t = np.asarray(times, dtype=float)
+        flat = t.ravel()
         n = len(self.names)
-        if out is None:
-            out = np.empty((n, len(t)))
-        elif out.shape != (n, len(t)):
-            raise ValueError(f"out must have shape {(n, len(t))}, got {out.shape}")
+        shape = (n, *t.shape)
+        direct = False
+        if out is not None:
+            check_out(out, shape)
+            direct = out.dtype == np.float64 and out.flags.c_contiguous
+        buf = out.reshape(n, len(flat)) if out is not None and direct else np.empty((n, len(flat)))
         rows, table, quats = self._layout
         if table is not None:
             if len(rows) == n:
-                evaluate(table, t, derivative, out=out)
+                evaluate(table, flat, derivative, out=buf)
             else:
-                out[rows] = evaluate(table, t, derivative)
+                buf[rows] = evaluate(table, flat, derivative)
         for r, q in quats:
-            out[r:r + 4] = q.evaluate(t, derivative)
+            buf[r:r + 4] = q.evaluate(flat, derivative)
+        if out is None:
+            return buf.reshape(shape)
+        if not direct:
+            out[...] = buf.reshape(shape)
         return out
 
     def sample_frames(self, start: float, stop: float, subframes: int = 1, shutter: float = 0.5,
@@ -252,17 +298,15 @@ class Clip:
         n = int(subframes)
         frames = float(start) + np.arange(int(np.floor(float(stop) - float(start) + 1e-9)) + 1)
         offsets = float(shutter) * ((np.arange(n) + 0.5) / n - (0.5 if centered else 0.0))
-        times = self.frames_to_times((frames[:, None] + offsets[None, :]).ravel())
+        times = self.frames_to_times(frames[:, None] + offsets[None, :])
         shape = (len(self.names), len(frames), n)
-        flat = None
         if out is not None:
             if out.shape != shape or out.dtype != np.float64 or not out.flags.c_contiguous:
                 raise ValueError(f"out must be C-contiguous float64 of shape {shape}, "
                                  f"got {out.dtype} {out.shape}")
-            flat = out.reshape(shape[0], -1)
-        return self.sample(times, derivative, out=flat).reshape(shape)
+        return self.sample(times, derivative, out=out)
 
-    def sample_dict(self, times: object, derivative: int = 0) -> dict[str, np.ndarray]:
+    def sample_dict(self, times: ArrayLike, derivative: int = 0) -> dict[str, NDArray[np.float64]]:
         vals = self.sample(times, derivative)
         return dict(zip(self.names, vals, strict=True))
 

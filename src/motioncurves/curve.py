@@ -28,6 +28,7 @@ from functools import cached_property
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import basis, tangents
 from .errors import FormatError
@@ -44,7 +45,7 @@ from .keys import (
     key_columns,
 )
 from .loops import InnerLoop, expand_inner_loop
-from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise
+from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise, derivative_order
 
 ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
 _INTERP_SET = frozenset(INTERPS)
@@ -508,14 +509,171 @@ class Curve:
         """The compiled engine segments of this curve (one channel)."""
         return _compile(self.expanded)
 
-    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
-        """Value (or a derivative, per time unit) at ``times``; scalar in, float out."""
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
+        """Value (or a derivative, per time unit) at ``times``, shaped as numpy does.
+
+        Parameters
+        ----------
+        times : array_like
+            Times in the curve's unit, of any shape.
+        derivative : int, optional
+            The derivative order (0: the value).
+        out : numpy.ndarray, optional
+            An array of ``times``' shape that receives the result and is returned (numpy's
+            ``out=``: its shape is checked, its dtype must hold float64 by ``same_kind`` casting).
+
+        Returns
+        -------
+        float or numpy.ndarray
+            A float for a Python or numpy scalar; an array of ``times``' shape otherwise (0-d for
+            a 0-d array, as scipy's splines return); ``out`` when given.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> c = Curve([Key(0, 0.0, interp="linear"), Key(10, 5.0)])
+        >>> c(4.0)
+        2.0
+        >>> c(np.array(4.0)).shape
+        ()
+        >>> c(np.zeros((2, 3))).shape
+        (2, 3)
+        """
         pw = self.piecewise
-        if times.__class__ is float and derivative.__class__ is int and 0 <= derivative <= 3:
+        if out is None and times.__class__ is float and derivative.__class__ is int and 0 <= derivative <= 3:
             sc = pw.__dict__.get("_scalar")  # the compiled scalar path (see Piecewise.__call__)
             if sc:
                 return sc(times, derivative)  # type: ignore[no-any-return]
-        return pw(times, derivative)
+        return pw(times, derivative, out)
+
+    # -- calculus (the engine's, on the compiled segments) ------------------------------------
+    def integrate(self, a: float, b: float) -> float:
+        r"""The definite integral :math:`\int_a^b p(t)\,dt`, exact, over the keys and the extrapolation.
+
+        Bounds may lie outside the keys wherever the extrapolation defines the curve (constant,
+        linear, cycle, cycle_offset, oscillate, with counts): a cycling curve integrated over two
+        periods gives twice its keyed integral. See :meth:`motioncurves.piecewise.Piecewise.integrate`
+        for the closed forms.
+
+        Parameters
+        ----------
+        a, b : float
+            Finite bounds in the curve's time unit.
+
+        Returns
+        -------
+        float
+            The integral (value x time units).
+
+        Raises
+        ------
+        ValueError
+            a bound that is not finite.
+
+        Examples
+        --------
+        >>> c = Curve([Key(0, 0.0, interp="linear"), Key(1, 1.0)], post="cycle")
+        >>> c.integrate(0, 2)
+        1.0
+        """
+        return self.piecewise.integrate(a, b)
+
+    def roots(self, y: float = 0.0, derivative: int = 0) -> NDArray[np.float64]:
+        """Sorted times between the first and last key where the curve (or a derivative) equals ``y``.
+
+        Parameters
+        ----------
+        y : float, optional
+            The level.
+        derivative : int, optional
+            0 for the curve, 1 for its velocity, ...
+
+        Returns
+        -------
+        numpy.ndarray
+            The times, sorted (see :meth:`motioncurves.piecewise.Piecewise.roots` for the methods
+            per segment kind).
+
+        Examples
+        --------
+        >>> c = Curve([Key(0, -1.0, interp="linear"), Key(4, 1.0)])
+        >>> c.roots().tolist()
+        [2.0]
+        """
+        return self.piecewise.roots(y, derivative)
+
+    def derivative(self, n: int = 1) -> Piecewise:
+        """The n-th derivative as engine segments (exact; polynomial segments only).
+
+        Parameters
+        ----------
+        n : int, optional
+            The order.
+
+        Returns
+        -------
+        Piecewise
+            Over the keys' breakpoints (extended past them, as scipy's ``PPoly.derivative``).
+
+        Raises
+        ------
+        ValueError
+            the curve has Bezier (weighted handles not a third of the interval) or easing
+            segments, whose derivatives are not polynomials; evaluate ``curve(t, derivative=n)``
+            instead.
+
+        Examples
+        --------
+        >>> c = Curve([Key(0, 0.0, interp="linear"), Key(2, 4.0)])
+        >>> c.derivative()(1.0)
+        2.0
+        """
+        return self.piecewise.derivative(derivative_order(n))
+
+    def antiderivative(self, n: int = 1) -> Piecewise:
+        """An n-th antiderivative as engine segments, zero at the first key (exact; polynomial segments only).
+
+        Parameters
+        ----------
+        n : int, optional
+            The order.
+
+        Returns
+        -------
+        Piecewise
+            Continuous across the keys; its differences are the curve's integrals over the keys
+            (:meth:`integrate` also covers the extrapolation).
+
+        Raises
+        ------
+        ValueError
+            the curve has Bezier or easing segments (use :meth:`integrate`).
+
+        Examples
+        --------
+        >>> c = Curve([Key(0, 1.0, interp="linear"), Key(2, 1.0)])
+        >>> c.antiderivative()(2.0)
+        2.0
+        """
+        return self.piecewise.antiderivative(derivative_order(n))
+
+    def extrema(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Times and values of the local extrema between the first and last key, with the end points.
+
+        Returns
+        -------
+        times, values : numpy.ndarray
+            Where the velocity changes sign, and the first and last key's times (the last just
+            before it, the left limit).
+
+        Examples
+        --------
+        >>> c = Curve([Key(0, 0.0), Key(5, 1.0), Key(10, 0.0)])
+        >>> [round(float(t), 6) for t in c.extrema()[0]]
+        [0.0, 5.0, 10.0]
+        """
+        return self.piecewise.extrema()
 
     def replace(self, **changes: Any) -> Curve:
         """A copy with some fields changed (curves are immutable values)."""

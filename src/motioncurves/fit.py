@@ -86,6 +86,7 @@ from functools import cached_property
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.linalg import solveh_banded
 
 from .analysis import frame_grid, spans_where
@@ -1293,7 +1294,7 @@ class _Polyline:
         delta = float(y[-1] - y[0])
         return Piecewise(t, np.zeros(len(t) - 1, np.int8), coef, pre, post, delta, None, delta)
 
-    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+    def __call__(self, times: ArrayLike, derivative: int = 0) -> np.ndarray | float:
         return self.piecewise(times, derivative)
 
 

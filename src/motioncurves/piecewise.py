@@ -35,6 +35,7 @@ from math import factorial
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import basis
 from .extrapolation import (
@@ -143,6 +144,40 @@ def derivative_order(derivative: object) -> int:
     if d < 0:
         raise ValueError(f"derivative must be a non-negative integer, got {derivative!r}")
     return d
+
+
+def check_out(out: object, shape: tuple[int, ...]) -> np.ndarray:
+    """``out`` checked as numpy checks a ufunc's ``out=``: an array of ``shape`` whose dtype can
+    hold float64 values under ``same_kind`` casting.
+
+    Raises
+    ------
+    TypeError
+        ``out`` is not a numpy array, or its dtype cannot hold float64 values.
+    ValueError
+        ``out`` has another shape.
+    """
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
+    if out.shape != shape:
+        raise ValueError(f"out has shape {out.shape}; the result has shape {shape}")
+    if not np.can_cast(np.float64, out.dtype, casting="same_kind"):
+        raise TypeError(f"out has dtype {out.dtype}, which cannot hold the float64 result (same_kind casting)")
+    return out
+
+
+def shaped_result(times: object, shape: tuple[int, ...], flat: np.ndarray,
+                  out: np.ndarray | None) -> NDArray[np.float64] | float:
+    """A flat result of an evaluation at ``times`` shaped as numpy returns it: a float for a
+    Python or numpy scalar, an array of ``shape`` (0-d for a 0-d array) otherwise, or written
+    into ``out`` (checked by :func:`check_out`) and ``out`` returned."""
+    if out is not None:
+        check_out(out, shape)
+        out[...] = flat.reshape(shape)
+        return out
+    if not shape and not isinstance(times, np.ndarray):
+        return float(flat[0])
+    return flat.reshape(shape)
 
 
 def _as_breaks(breaks: object, name: str = "breaks") -> np.ndarray:
@@ -407,13 +442,38 @@ class Piecewise:
         return SegmentTable._pack([self])
 
     # -- evaluation ----------------------------------------------------------------------------
-    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
+        """Value (or a derivative, per time unit) at ``times``, shaped as numpy does.
+
+        Parameters
+        ----------
+        times : array_like
+            Times in the curve's unit, of any shape.
+        derivative : int, optional
+            The derivative order (0: the value).
+        out : numpy.ndarray, optional
+            An array of ``times``' shape that receives the result (and is returned), as numpy's
+            ``out=``; its dtype must hold float64 under ``same_kind`` casting.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            A float for a Python or numpy scalar, else an array of ``times``' shape (a 0-d array
+            for a 0-d array, as scipy's splines do); ``out`` when it is given.
+
+        Raises
+        ------
+        ValueError
+            ``out`` of another shape, or a derivative order that is not a non-negative integer.
+        TypeError
+            ``out`` that is not an array or cannot hold float64 values.
+        """
         cls = times.__class__
         if derivative.__class__ is not int:
             derivative = derivative_order(derivative)
-        if self.bounded:
-            return self._bounded_call(times, derivative)
-        if (cls is float or cls is int or isinstance(times, float)) and 0 <= derivative <= 3:
+        if out is None and not self.bounded and (cls is float or cls is int or isinstance(times, float)) \
+                and 0 <= derivative <= 3:
             # one number: the compiled scalar kernel, no arrays (kept in the instance dict, like
             # the cached table; None: the kernels are not loaded yet, False: none for this curve)
             sc = self.__dict__.get("_scalar")
@@ -427,22 +487,13 @@ class Piecewise:
                 x = times if cls is float else float(times)  # type: ignore[arg-type]
                 return sc(x, derivative)  # type: ignore[no-any-return]
         t = np.asarray(times, dtype=float)
-        out = evaluate(self.table, t.ravel(), derivative)[0]
-        if t.ndim == 0:
-            return float(out[0])
-        return out.reshape(t.shape)
-
-    def _bounded_call(self, times: object, derivative: int) -> np.ndarray | float:
-        """NaN outside [t_0, t_n] (``bounded``), the end segments' own values at t_0 and t_n."""
-        t = np.asarray(times, dtype=float)
         flat = t.ravel()
-        out = evaluate(self.table, flat, derivative)[0]
-        lo, hi = self.domain
-        with np.errstate(invalid="ignore"):
-            out[~((flat >= lo) & (flat <= hi))] = np.nan
-        if t.ndim == 0:
-            return float(out[0])
-        return out.reshape(t.shape)
+        res = evaluate(self.table, flat, derivative)[0]
+        if self.bounded:  # NaN outside [t_0, t_n], the end segments' own values at t_0 and t_n
+            lo, hi = self.domain
+            with np.errstate(invalid="ignore"):
+                res[~((flat >= lo) & (flat <= hi))] = np.nan
+        return shaped_result(times, t.shape, res, out)
 
     # -- calculus (polynomial) -----------------------------------------------------------------
     def _require_poly(self, what: str) -> None:
@@ -478,30 +529,176 @@ class Piecewise:
         return Piecewise.from_poly(self.breaks, c)
 
     def integrate(self, a: float, b: float) -> float:
-        """The definite integral over [a, b] inside the domain.
+        r"""The definite integral :math:`\int_a^b p(t)\,dt`, over the keys and over the extrapolation.
 
-        Exact for polynomial segments; Bezier segments are integrated exactly too (y(u) x'(u) is
-        a quintic in u: 3-point Gauss-Legendre); easing segments by 64-point Gauss-Legendre per
-        segment (error below 1e-10 of the value range for every family but elastic/bounce with
-        many oscillations).
+        Parameters
+        ----------
+        a, b : float
+            Finite bounds, anywhere on the time line (``b < a`` gives the negated integral).
+
+        Returns
+        -------
+        float
+            The integral, exact up to rounding (see Notes).
+
+        Raises
+        ------
+        ValueError
+            a bound that is not finite; a ``bounded`` curve (NaN outside its domain) integrated
+            beyond its domain; an ``EXTEND`` side whose end segment is not a polynomial.
+
+        Notes
+        -----
+        With :math:`F(x) = \int_{t_0}^{x} p` the result is :math:`F(b) - F(a)`. Inside the domain
+        :math:`[t_0, t_n]`, polynomial segments integrate exactly (the antiderivative), Bezier
+        segments exactly too (:math:`y(u)\,x'(u)` is a quintic in :math:`u`: Gauss-Legendre of
+        enough points), easing segments by 64-point Gauss-Legendre per segment (error below
+        1e-10 of the value range for every family but elastic/bounce with many oscillations).
+
+        Outside, each side's end rule is integrated in closed form, with :math:`P = t_n - t_0`,
+        :math:`I = F(t_n)`, :math:`d` the distance past the end, :math:`d = kP + r` with
+        :math:`0 \le r < P`:
+
+        * constant :math:`v`: :math:`v d`; linear :math:`v + s (t - t_{end})`: :math:`v d \pm s d^2/2`;
+        * ``cycle``: :math:`k I` plus the first (after the keys) or last (before them)
+          :math:`r` of the keyed range;
+        * ``cycle_offset`` with offset :math:`\Delta` per repetition: repetition :math:`j` adds
+          :math:`\pm j \Delta` to the values, so :math:`k I \pm \Delta P k (k + 1)/2` plus the
+          partial repetition with :math:`\pm (k + 1) \Delta r`;
+        * ``oscillate``: :math:`k I` plus the partial repetition, mirrored in odd repetitions;
+        * a repetition count :math:`c` stops the repetitions at :math:`d = cP`; beyond, the
+          ``beyond`` rule's constant or line (anchored at the end key, as the evaluation is);
+        * ``EXTEND`` (scipy's ``extrapolate=True``): the end polynomial's antiderivative.
+
+        So a cycling curve over two periods integrates to twice its keyed integral, exactly; the
+        seam rules change values at single times only and not the integral.
+
+        References
+        ----------
+        .. [1] scipy.interpolate.PPoly.integrate (the polynomial part; ``extrapolate``).
+
+        Examples
+        --------
+        >>> p = Piecewise.from_poly([0.0, 1.0], [[0.0, 1.0]], pre=EndRule(CYCLE), post=EndRule(CYCLE))
+        >>> p.integrate(0.0, 2.0)        # two periods of the ramp t: 2 * 1/2
+        1.0
         """
+        a, b = float(a), float(b)
+        if not (np.isfinite(a) and np.isfinite(b)):
+            raise ValueError(f"integration bounds must be finite numbers, got [{a!r}, {b!r}]")
+        if b == a:
+            return 0.0
         lo, hi = self.domain
-        sign = 1.0
-        if b < a:
-            a, b, sign = b, a, -1.0
-        if a < lo - 1e-12 * max(1.0, abs(lo)) or b > hi + 1e-12 * max(1.0, abs(hi)):
-            raise ValueError(f"integration bounds [{a}, {b}] leave the domain [{lo}, {hi}]")
-        a, b = max(a, lo), min(b, hi)
+        if self.bounded and (a < lo - 1e-12 * max(1.0, abs(lo)) or b < lo - 1e-12 * max(1.0, abs(lo))
+                             or a > hi + 1e-12 * max(1.0, abs(hi)) or b > hi + 1e-12 * max(1.0, abs(hi))):
+            raise ValueError(f"integration bounds [{a!r}, {b!r}] leave the domain [{lo!r}, {hi!r}] of a "
+                             "bounded curve (NaN outside it)")
+        return self._primitive(b) - self._primitive(a)
+
+    def _primitive(self, x: float) -> float:
+        """:math:`F(x) = \\int_{t_0}^{x} p`, over the extrapolation too (see :meth:`integrate`)."""
+        lo, hi = self.domain
+        if lo <= x <= hi or self.bounded:
+            return self._inner(lo, min(max(x, lo), hi))
+        if x > hi:
+            return self._inner(lo, hi) + self._beyond("post", x - hi)
+        return -self._beyond("pre", lo - x)
+
+    def _inner(self, a: float, b: float) -> float:
+        """:math:`\\int_a^b p` for ``t_0 <= a <= b <= t_n`` (the keyed range)."""
+        if b <= a:
+            return 0.0
         if self.is_polynomial:
-            anti = self.antiderivative()
-            return sign * float(anti(b) - anti(a))  # type: ignore[operator]
-        nodes, weights = np.polynomial.legendre.leggauss(64)
-        edges = np.unique(np.clip(np.concatenate([[a, b], self.breaks]), a, b))
+            anti = self.__dict__.get("_anti")
+            if anti is None:
+                anti = self.__dict__["_anti"] = self.antiderivative()
+            return float(np.asarray(anti(np.array([a, b]))) @ np.array([-1.0, 1.0]))
+        cuts: list[np.ndarray] = [np.array([a, b]), self.breaks]
+        for s in np.flatnonzero(self.kinds == EASING):
+            t_s, h = self.breaks[s], self.breaks[s + 1] - self.breaks[s]
+            if t_s < b and t_s + h > a:
+                cuts.append(t_s + h * _easing_cuts(self.coef[s], h))
+        edges = np.unique(np.clip(np.concatenate(cuts), a, b))
         lo_e, hi_e = edges[:-1], edges[1:]
         mid, half = (lo_e + hi_e) / 2, (hi_e - lo_e) / 2
-        ts = (mid[:, None] + half[:, None] * nodes[None, :]).ravel()
-        vals = np.asarray(self(ts)).reshape(len(mid), len(nodes))
-        return sign * float(np.sum(half * (vals @ weights)))
+        seg = np.clip(np.searchsorted(self.breaks, mid, side="right") - 1, 0, self.n_segments - 1)
+        bez = self.kinds[seg] == BEZIER
+        total = 0.0
+        if (~bez).any():  # polynomial pieces (exact) and easing pieces between their cuts: 64-point Gauss-Legendre
+            nodes, weights = np.polynomial.legendre.leggauss(64)
+            m, hw = mid[~bez], half[~bez]
+            ts = (m[:, None] + hw[:, None] * nodes[None, :]).ravel()
+            vals = np.asarray(self(ts)).reshape(len(m), len(nodes))
+            total += float(np.sum(hw * (vals @ weights)))
+        if bez.any():  # Bezier pieces: y(u) x'(u) du is a quintic in u, 3-point Gauss-Legendre is exact
+            rows = self.coef[seg[bez]]
+            x = rows[:, 0:4]
+            u0 = solve_bezier_x(x, lo_e[bez])
+            u1 = solve_bezier_x(x, hi_e[bez])
+            nodes, weights = np.polynomial.legendre.leggauss(3)
+            um, uh = (u0 + u1) / 2, (u1 - u0) / 2
+            u = um[:, None] + uh[:, None] * nodes[None, :]
+            py = _bezier_power(rows[:, 4:8])
+            dx = _poly_derivative_rows(_bezier_power(x), 1)
+            y = _poly_rows_eval(py, u)
+            xp = _poly_rows_eval(dx, u)
+            total += float(np.sum(uh * ((y * xp) @ weights)))
+        return total
+
+    def _beyond(self, side: str, d: float) -> float:
+        """The integral over the ``d`` (> 0) time units past one end, towards it: from the last key
+        to ``t_n + d`` after the keys, from ``t_0 - d`` to the first key before them."""
+        rule = self.post if side == "post" else self.pre
+        lo, hi = self.domain
+        period = hi - lo
+        post = side == "post"
+        sgn = 1.0 if post else -1.0
+        mode = rule.mode
+        if mode == EXTEND:
+            s = self.n_segments - 1 if post else 0
+            if self.kinds[s] != POLY:
+                raise ValueError(f"cannot integrate past the {'end' if post else 'start'}: the end segment "
+                                 f"continued there is {KIND_NAMES[self.kinds[s]]}, not a polynomial")
+            row = self.coef[s]
+            width = len(row)
+            anti = np.zeros(width + 1)
+            anti[1:] = row / np.arange(1, width + 1)
+            u0 = self.breaks[s]
+            ends = np.array([hi - u0, hi + d - u0]) if post else np.array([lo - d - u0, lo - u0])
+            f = np.polynomial.polynomial.polyval(ends, anti)
+            return float(f[1] - f[0])
+
+        def line(dist0: float, dist1: float, linear: bool) -> float:
+            # the end rule's constant or line, value + slope (t - end), from dist0 to dist1 past the end
+            total = rule.value * (dist1 - dist0)
+            if linear and rule.slope != 0:
+                total += sgn * rule.slope * (dist1 ** 2 - dist0 ** 2) / 2
+            return total
+
+        if mode == CONSTANT or (mode in (CYCLE, CYCLE_OFFSET, OSCILLATE) and period <= 0):
+            return line(0.0, d, False)
+        if mode == LINEAR:
+            return line(0.0, d, True)
+        reach = d if rule.count <= 0 else min(d, float(rule.count) * period)
+        k = float(np.floor(reach / period))
+        r = reach - k * period
+        if r >= period:  # rounding
+            k, r = k + 1.0, 0.0
+        whole = self._inner(lo, hi)
+        head = self._inner(lo, lo + r)  # the first r of the keyed range
+        tail = self._inner(hi - r, hi)  # the last r
+        if mode == OSCILLATE:
+            mirrored = (k + 1) % 2 == 1
+            part = (tail if mirrored else head) if post else (head if mirrored else tail)
+            total = k * whole + part
+        else:
+            total = k * whole + (head if post else tail)
+            if mode == CYCLE_OFFSET:
+                delta = self.cycle_delta if post or self.pre_cycle_delta is None else self.pre_cycle_delta
+                total += sgn * delta * (period * k * (k + 1) / 2 + (k + 1) * r)
+        if d > reach:
+            total += line(reach, d, rule.beyond == LINEAR)
+        return total
 
     def roots(self, y: float = 0.0, derivative: int = 0) -> np.ndarray:
         """Sorted real times in the domain where the curve (or a derivative) equals ``y``.
@@ -963,6 +1160,24 @@ def _real_roots_rows(c: np.ndarray, lo: float | np.ndarray, hi: float | np.ndarr
         r = np.where(inside, np.clip(r, lo[rows, None], hi[rows, None]), np.nan)
         out[rows, :d] = r
     return out
+
+
+#: fractions of an easing segment graded towards its ends and its middle, where a family's
+#: derivatives blow up (circ's infinite slope, a square-root singularity) or its pieces meet
+_GRADED = np.concatenate([2.0 ** -np.arange(1, 41), 1 - 2.0 ** -np.arange(1, 41),
+                          0.5 - 2.0 ** -np.arange(2, 42), 0.5 + 2.0 ** -np.arange(2, 42), np.linspace(0, 1, 33)])
+_BOUNCE = np.array([1 / 2.75, 2 / 2.75, 2.5 / 2.75])
+
+
+def _easing_cuts(row: np.ndarray, h: float) -> np.ndarray:
+    """Fractions u of an easing segment (coefficient row, length ``h``) between which its value is
+    smooth: the graded ends and middle, bounce's parabola joins and elastic's blend boundaries
+    (every direction's, a superset), so that Gauss-Legendre on each piece converges to rounding."""
+    c = _BOUNCE
+    p = float(row[6]) if row[6] != 0 else 0.45 * h
+    e = np.abs(np.array([p, 0.3 * h if row[6] == 0 else p]) / 4 / h)
+    e = e[e < 1]
+    return np.concatenate([_GRADED, c, 1 - c, (1 - c) / 2, (1 + c) / 2, e, 1 - e, 0.5 - e / 2, 0.5 + e / 2])
 
 
 def _bezier_power(ctrl: np.ndarray) -> np.ndarray:

@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .errors import FormatError
 from .extrapolation import SEAM_CODES, Extrapolation, repetition_index
@@ -223,8 +224,58 @@ class QuaternionCurve:
             sign = np.where(mask & use_refl, -1.0, sign)
         return tm, sign
 
-    def evaluate(self, times: object, derivative: int = 0) -> np.ndarray:
-        """Shape (4, m): the x, y, z, w components (or their derivatives) at ``times``."""
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+        """The rotation (or a derivative, per time unit) at ``times``: shape ``(*times.shape, 4)``.
+
+        The last axis is x, y, z, w, the order of scipy's ``Rotation.as_quat`` (so
+        ``Rotation.from_quat(q(times))`` works for any shape of ``times``); a scalar time gives
+        shape ``(4,)``.
+
+        Parameters
+        ----------
+        times : array_like
+            Times in the channel's unit, of any shape.
+        derivative : int, optional
+            0 to 3.
+        out : numpy.ndarray, optional
+            An array of the result's shape that receives it and is returned (numpy's ``out=``).
+
+        Returns
+        -------
+        numpy.ndarray
+            Shape ``(*numpy.shape(times), 4)``.
+
+        Raises
+        ------
+        ValueError
+            a derivative above 3, or ``out`` of another shape.
+        TypeError
+            ``out`` that is not an array or cannot hold float64 values.
+
+        Examples
+        --------
+        >>> q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, 1, 0))]))
+        >>> q([[0.0, 5.0], [10.0, 2.0]]).shape
+        (2, 2, 4)
+        >>> q(5.0).round(6).tolist()
+        [0.0, 0.0, 0.707107, 0.707107]
+        """
+        from .piecewise import check_out
+
+        t = np.asarray(times, dtype=float)
+        shape = (*t.shape, 4)
+        res = self.evaluate(t.ravel(), derivative).T.reshape(shape)
+        if out is not None:
+            check_out(out, shape)
+            out[...] = res
+            return out
+        return np.ascontiguousarray(res)
+
+    def evaluate(self, times: ArrayLike, derivative: int = 0) -> NDArray[np.float64]:
+        """Shape (4, m): the x, y, z, w components (or their derivatives) at ``times``, flattened
+        (the component-major layout :meth:`motioncurves.clip.Clip.sample` uses; calling the
+        channel gives the ``(*times.shape, 4)`` layout of scipy's rotations)."""
         from .piecewise import derivative_order
 
         derivative = derivative_order(derivative)
@@ -320,10 +371,15 @@ class QuaternionComponent:
     rotation: QuaternionCurve
     index: int
 
-    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float:
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
+        """This component at ``times``, shaped as a :class:`~motioncurves.curve.Curve` call is
+        (float for a scalar, ``times``' shape otherwise, ``out=`` as numpy's)."""
+        from .piecewise import shaped_result
+
         t = np.asarray(times, dtype=float)
         r = self.rotation.evaluate(t.ravel(), derivative)[self.index]
-        return float(r[0]) if t.ndim == 0 else r.reshape(t.shape)
+        return shaped_result(times, t.shape, r, out)
 
     @property
     def keys(self) -> tuple[QuaternionKey, ...]:
