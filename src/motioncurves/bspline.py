@@ -532,12 +532,18 @@ class BSplineCurve:
         The value's unit.
     meta : mapping, optional
         Free metadata.
+    t, c, k : optional, keyword only
+        scipy's names for ``knots``, ``control`` and ``degree``:
+        ``BSplineCurve(t=knots, c=control, k=degree)`` reads as ``scipy.interpolate.BSpline(t, c, k)``.
+        Each field is given one way or the other.
 
     Raises
     ------
     ValueError
         For knots, control values or a degree that do not make a B-spline (the message names the
         field and index).
+    TypeError
+        For a field given both ways (``degree`` and ``k``, ...) or not at all.
 
     Notes
     -----
@@ -572,6 +578,8 @@ class BSplineCurve:
     True
     >>> b(3.0)  # the end tangent continued
     -6.0
+    >>> BSplineCurve(t=b.knots, c=b.control, k=3, post="linear") == b   # scipy's order, by keyword
+    True
     """
 
     degree: int
@@ -586,18 +594,6 @@ class BSplineCurve:
                  pre: Extrapolation | str = _HOLD, post: Extrapolation | str = _HOLD, unit: str | None = None,
                  meta: Mapping[str, Any] | None = None, *, t: ArrayLike | None = None, c: ArrayLike | None = None,
                  k: int | None = None) -> None:
-        """``BSplineCurve(degree, knots, control)``, or in scipy's order and names by keyword:
-        ``BSplineCurve(t=knots, c=control, k=degree)`` (as ``scipy.interpolate.BSpline(t, c, k)``).
-
-        Raises
-        ------
-        TypeError
-            a field given both ways (``degree`` and ``k``, ``knots`` and ``t``, ``control`` and
-            ``c``) or not at all.
-        ValueError
-            knots, control values or degree that do not make a B-spline (the message names the
-            field and index).
-        """
         given = {}
         for ours, scipys, a, b in (("degree", "k", degree, k), ("knots", "t", knots, t), ("control", "c", control, c)):
             if a is not None and b is not None:
