@@ -69,10 +69,18 @@ def _wait(page: Any, expr: str, timeout: float = 90.0) -> None:
         time.sleep(0.005)
 
 
+def cpu_seconds(cdp: Any) -> float:
+    """CPU time so far of the browser's renderer and GPU processes (the page's drawing, whatever
+    the machine's load), from the browser's own process list."""
+    info = cdp.send("SystemInfo.getProcessInfo")["processInfo"]
+    return float(sum(p["cpuTime"] for p in info if p["type"] in ("renderer", "GPU")))
+
+
 class Session:
     """One ``motioncurves edit`` process of a version (its ``src``) and one page on it."""
 
     def __init__(self, browser: Any, src: Path, clip: Path, dpr: float) -> None:
+        self.cdp = browser.new_browser_cdp_session()
         env = dict(os.environ)
         env["PYTHONPATH"] = str(src) + os.pathsep + env.get("PYTHONPATH", "")
         self.page = browser.new_page(viewport=VIEWPORT, device_scale_factor=dpr)
@@ -137,11 +145,15 @@ _PUMP = """async ([kind, seconds]) => {
 }"""
 
 
-def _rate(draws: list[list[float]]) -> dict[str, Any]:
+def _rate(draws: list[list[float]], cpu: float | None = None) -> dict[str, Any]:
     ts = [d[0] for d in draws]
     ms = sorted(d[1] for d in draws)
     span = (ts[-1] - ts[0]) / 1000 if len(ts) > 1 else float("nan")
+    per = cpu * 1000 / len(ts) if cpu is not None and ts else None
     return {"fps": (len(ts) - 1) / span if len(ts) > 1 else 0.0, "frames": len(ts),
+            # CPU milliseconds of the page's processes per frame, and the frame rate that makes on
+            # one free core: the load-independent figure
+            "cpu_ms_per_frame": per, "cpu_fps": 1000 / per if per else None,
             "draw_ms_median": statistics.median(ms) if ms else None,
             "draw_ms_p95": ms[int(0.95 * (len(ms) - 1))] if ms else None}
 
@@ -163,7 +175,9 @@ def navigate(s: Session, seconds: float) -> dict[str, Any]:
         for kind in ("pan", "zoom"):
             s.js("(v) => window.mcEditor.setView(v)", view)
             s.js("() => window.mcEditor.idle()")
-            out[f"{kind}, {label}"] = _rate(s.js(_PUMP, [kind, seconds]))
+            c0 = cpu_seconds(s.cdp)
+            draws = s.js(_PUMP, [kind, seconds])
+            out[f"{kind}, {label}"] = _rate(draws, cpu_seconds(s.cdp) - c0)
     s.js("(v) => window.mcEditor.setView(v)", _views(s)["all"])
     return out
 
@@ -247,10 +261,15 @@ def playback(s: Session, seconds: float) -> dict[str, Any]:
     s.js("() => window.mcEditor.app.frameAll()")
     s.js("() => window.mcEditor.idle()")
     out = {"play": s.js(_PLAY, [seconds])}
-    has3d = s.js("() => !!(window.mcEditor.preview && window.mcEditor.preview.setShown)")
+    # the 3-D view (preview.js: window.__mcPreview), once it has loaded its scene
+    has3d = s.js("() => !!window.__mcPreview")
     if has3d:
+        try:
+            _wait(s.page, "() => window.__mcPreview.ready", 30.0)
+        except RuntimeError:
+            return out  # nothing to show for this clip
         for shown in (True, False):
-            s.js("(b) => window.mcEditor.preview.setShown(b)", shown)
+            s.js("(b) => window.__mcPreview.show(b)", shown)
             s.js("() => window.mcEditor.idle()")
             out["play, 3-D view " + ("on" if shown else "off")] = s.js(_PLAY, [seconds])
     return out
@@ -308,13 +327,20 @@ def report(r: dict[str, Any]) -> str:
              f"({r['file_bytes'] / 1e6:.1f} MB), headless Chromium, software rendering; load average "
              f"{r['loadavg_before'][0]:.1f} before, {r['loadavg_after'][0]:.1f} after"]
     head = f"  {'':34} {'this':>10}" + (f" {'other':>10} {'ratio':>7}" if other else "")
-    lines.append(head)
+    head += f"   {'this, CPU':>10}" + (f" {'other, CPU':>10} {'ratio':>7}" if other else "")
+    lines.append(head + "   (frames/s; CPU: on one free core, from the CPU time per frame)")
 
-    def row(label: str, a: Any, b: Any, unit: str, better_low: bool = False) -> None:
-        s = f"  {label:34} {_fmt(a, unit):>10}"
+    def cells(a: Any, b: Any, unit: str, better_low: bool) -> str:
+        s = f" {_fmt(a, unit):>10}"
         if other:
             ratio = (b / a if better_low else a / b) if a and b else None
             s += f" {_fmt(b, unit):>10} {('—' if ratio is None else f'{ratio:.2f}x'):>7}"
+        return s
+
+    def row(label: str, a: Any, b: Any, unit: str, better_low: bool = False, ca: Any = None, cb: Any = None) -> None:
+        s = f"  {label:34}" + cells(a, b, unit, better_low)
+        if ca is not None or cb is not None:
+            s += "  " + cells(ca, cb, "", False)
         lines.append(s)
 
     o = other or {}
@@ -323,7 +349,8 @@ def report(r: dict[str, Any]) -> str:
     row("  page", this["open"]["page_s"], o.get("open", {}).get("page_s"), " s", True)
     keys = [k for k in this if isinstance(this[k], dict) and "fps" in this[k]]
     for k in keys:
-        row(f"{k} (frames/s)", this[k]["fps"], o.get(k, {}).get("fps") if k in o else None, "")
+        ok = o.get(k, {}) if k in o else {}
+        row(k, this[k]["fps"], ok.get("fps"), "", False, this[k].get("cpu_fps"), ok.get("cpu_fps"))
     return "\n".join(lines)
 
 

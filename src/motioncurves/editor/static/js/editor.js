@@ -713,7 +713,11 @@ export class App {
       this.canvas.style.cursor = this.spaceDown ? "grab" : (y < RULER_H ? "ew-resize" : (hov ? "pointer" : "default"));
       return;
     }
-    if (g.type === "pan") { this.view.pan(x - g.x, y - g.y); g.x = x; g.y = y; this.render(); }
+    if (g.type === "pan") {
+      // by whole device pixels (the layer is then moved, not redrawn); the rest is kept for later
+      const d = this.renderer.dpr, qx = Math.round((x - g.x) * d) / d, qy = Math.round((y - g.y) * d) / d;
+      this.view.pan(qx, qy); g.x += qx; g.y += qy; this.render();
+    }
     else if (g.type === "zoom" && g.maya) {
       // Alt+right drag: right or up zooms in, both axes together (Shift: the axis dragged along)
       this.view.restore(g.view);

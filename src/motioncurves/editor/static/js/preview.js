@@ -65,7 +65,10 @@ export class Preview {
     this.path = new MotionPath(this);
     // time and channel changes from the timeline (timeline.js); the document and the selection from the app
     this.timeline = app.timeline;
-    this.timeline.subscribe((ev) => { if (ev === "playhead" || ev === "clip" || ev === "range") this.onTime(ev); });
+    this.timeline.subscribe((ev) => {
+      if (ev === "playhead" || ev === "clip" || ev === "range") this.onTime(ev);
+      else if (ev === "play") this.requestRender();  // stopped: drawn again at full resolution
+    });
     app.on((what) => this.onEvent(what));
     if (app.ready) this.refresh();
   }
@@ -166,8 +169,11 @@ export class Preview {
 
   // -- three.js --------------------------------------------------------------------------------
   initThree() {
-    const r = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: true, powerPreference: "high-performance" });
-    r.setPixelRatio(window.devicePixelRatio || 1);
+    // Software WebGL (SwiftShader, llvmpipe: machines without a GPU) pays dearly for multisampling:
+    // there the view is drawn without it, and supersampled once the picture is still.
+    this.software = softwareWebGL();
+    const r = new THREE.WebGLRenderer({ canvas: this.canvas, antialias: !this.software, powerPreference: "high-performance" });
+    r.setPixelRatio(this.software ? Math.min(2 * (window.devicePixelRatio || 1), 3) : window.devicePixelRatio || 1);
     r.setClearColor(0x1b1c20, 1);
     this.renderer = r;
     this.scene = new THREE.Scene();
@@ -176,6 +182,8 @@ export class Preview {
     this.controls = new THREE.OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
     this.controls.addEventListener("change", () => this.requestRender());
+    this.controls.addEventListener("start", () => { this.interacting = true; });
+    this.controls.addEventListener("end", () => { this.interacting = false; this.requestRender(); });
     this.scene.add(new THREE.HemisphereLight(0xdfe6ff, 0x2a2b30, 1.6));
     this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
     this.scene.add(this.sun, this.sun.target);
@@ -183,9 +191,18 @@ export class Preview {
     this.bindPointer();
   }
 
+  // With software WebGL the view is drawn at the screen's resolution while playing or orbiting,
+  // and at twice that (supersampled: smooth edges) when it stops.
+  pixelRatio() {
+    const dpr = window.devicePixelRatio || 1;
+    if (!this.software) return dpr;
+    return (this.timeline.playing || this.interacting) ? dpr : Math.min(2 * dpr, 3);
+  }
+
   resize() {
     const w = this.body.clientWidth, h = this.body.clientHeight;
     if (!(w > 0 && h > 0)) return;
+    this.renderer.setPixelRatio(this.pixelRatio());
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
@@ -391,7 +408,9 @@ export class Preview {
     floor.rotation.x = -Math.PI / 2;
     floor.position.y = -size * 1e-4;
     floor.name = "ground";
-    this.root.add(grid, floor);
+    this.root.add(grid);
+    // a floor to catch the clip's lights (drawn only then: it is most of the pixels to shade)
+    if (this.entries.some((e) => e.light)) this.root.add(floor);
     this.sun.position.set(size * 0.8, size * 1.6, size * 1.1);
     this.camera.near = size * 1e-3;
     this.camera.far = size * 200;
@@ -544,6 +563,7 @@ export class Preview {
 
   draw() {
     if (!this.desc) return;
+    if (this.renderer.getPixelRatio() !== this.pixelRatio()) this.resize();
     if (this.showPath) this.path.update();
     let cam = this.camera;
     const ce = this.lookThrough ? this.cameraEntry() : null;
@@ -737,6 +757,17 @@ export class Preview {
     for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
     return btoa(bin);
   }
+}
+
+function softwareWebGL() {
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2");
+    if (!gl) return true;
+    const ext = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(ext ? ext.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    gl.getExtension("WEBGL_lose_context")?.loseContext();
+    return /swiftshader|llvmpipe|software|softpipe/i.test(name);
+  } catch { return true; }
 }
 
 function driverChannels(d) {

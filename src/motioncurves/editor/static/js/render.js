@@ -4,6 +4,7 @@
 
 import { LINEAR, CYCLE, CYCLE_OFFSET, OSCILLATE, EXTEND, KEY_COLS } from "./model.js";
 import { RULER_H, GUTTER_W, MARKER_BAND, niceStep, formatNumber, formatValue } from "./view.js";
+import { Raster, ColumnPen, KeptColumns, Sprite, Row, rgbOf, pixel } from "./raster.js";
 
 const C = {
   bg: "#1c1d20", plot: "#1e1f23", gridMinor: "#25262b", grid: "#2d2f35", zero: "#41444c",
@@ -15,6 +16,7 @@ const C = {
   marker: "rgba(255,255,255,0.16)", markerFlag: "#c9ccd3", markerText: "#c9ccd3",
   preview: "rgba(255,160,50,0.16)", previewEdge: "#d98a35",
 };
+const PLOT_RGB = 0x1e1f23;  // C.plot: the colour the layer's strokes are pre-mixed over
 export const HANDLE_COLORS = {
   free: "#cfcfcf", aligned: "#e07fe0", vector: "#74c96b", flat: "#58c1de", auto: "#e3ce5b",
   auto_clamped: "#ee7d66", catmull_rom: "#58c1de", cardinal: "#58c1de", tcb: "#58c1de",
@@ -35,6 +37,10 @@ export class Renderer {
     this.frames = 0;
     this.dense = new Dense();
     this.liveDense = new Dense();
+    this.raster = new Raster();
+    this.pen = new ColumnPen();
+    this.sprites = null;
+    this.kept = new Map();   // channel -> its curve's column intervals (keyed, pre, post) from the last full drawing
   }
 
   resize() {
@@ -53,6 +59,7 @@ export class Renderer {
     this.canvas.style.width = `${w}px`;
     this.canvas.style.height = `${h}px`;
     this.layerKey = "";
+    this.scaleKey = "";
     return true;
   }
 
@@ -64,13 +71,25 @@ export class Renderer {
     const key = [v.fx0, v.sx, v.vy0, v.sy, v.w, v.h, dpr, app.layerVersion].join(",");
     if (key !== this.layerKey) {
       const t0 = performance.now();
-      this.drawLayer();
+      // a pan by whole device pixels moves the picture and draws only what came into view
+      const scaleKey = [v.sx, v.sy, v.w, v.h, dpr, app.layerVersion, app.fpu, app.settings.normalize].join(",");
+      const dx = (this.at ? this.at[0] - v.fx0 : 0) * v.sx * dpr, dy = (this.at ? v.vy0 - this.at[1] : 0) * v.sy * dpr;
+      const rdx = Math.round(dx), rdy = Math.round(dy);
+      if (this.at && scaleKey === this.scaleKey && Math.abs(dx - rdx) < 1e-3 && Math.abs(dy - rdy) < 1e-3
+          && Math.abs(rdx) < this.layer.width / 2 && Math.abs(rdy) < this.layer.height / 2) this.shiftLayer(rdx, rdy);
+      else this.drawLayer();
+      this.scaleKey = scaleKey;
+      this.at = [v.fx0, v.vy0];
       this.layerKey = key;
       this.layerMs = performance.now() - t0;
     }
+    // the raster straight onto the frame (one copy), the few marks on top; with many selected
+    // keys the marks are drawn once into the layer canvas, which is then copied
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.drawImage(this.layer, 0, 0);
+    if (this.marksInLayer) ctx.drawImage(this.layer, 0, 0);
+    else ctx.putImageData(this.raster.img, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    if (!this.marksInLayer) this.drawMarks(ctx, this.layerOrder());
     // channels being dragged: moved rigidly (every key of each: one pre-drawn image, shifted),
     // or drawn each frame (native paths for a few, pixel columns for many)
     const rigid = app.gesture && app.gesture.rigid ? this.rigid : null;
@@ -103,7 +122,65 @@ export class Renderer {
     this.frames++;
   }
 
+  // The cached layer (everything but what moves: dragged channels, playhead, ruler, overlays),
+  // rasterised into device pixels by the page (raster.js): background, tints, grid, the curves
+  // of every channel not being dragged, their unselected keys; then, natively on top, the few
+  // things that need it (selected keys, handles, the active key).
   drawLayer() {
+    const ctx = this.lctx, dpr = this.dpr;
+    const R = this.raster, T = [performance.now()];
+    R.begin(this.layer.width, this.layer.height);
+    this.rasterBackground(R);
+    T.push(performance.now());
+    // unselected channels first, channels with a selection on top
+    const order = this.layerOrder();
+    this.pen.reset(this.layer.width, dpr);
+    for (const ch of order) this.rasterChannel(R, ch);
+    T.push(performance.now());
+    const sp = this.keySprites();
+    this.keyStyleKey = this.keyStyle(order);
+    for (const ch of order) this.rasterKeys(R, ch, sp);
+    T.push(performance.now());
+    // selected keys and handles: on the frame (few of them), or in the layer canvas (many)
+    this.marksInLayer = this.markCount(order) > 400;
+    if (this.marksInLayer) { R.put(ctx); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); this.drawMarks(ctx, order); }
+    T.push(performance.now());
+    this.layerPhases = { background: T[1] - T[0], curves: T[2] - T[1], keys: T[3] - T[2], marks: T[4] - T[3] };
+    const drawn = new Set(order.map((c) => c.name));
+    for (const n of [...this.kept.keys()]) if (!drawn.has(n)) this.kept.delete(n);
+  }
+
+  // How the keys of the view are drawn: smaller marks when many keys are in view (thousands over
+  // many channels: the graph stays readable), and per channel whether its keys are too dense to
+  // draw (rasterKeys). Sets this.smallKeys; returns a key that changes when any of it does.
+  keyStyle(order) {
+    const v = this.app.view;
+    let inView = 0, dense = "";
+    for (const ch of order) {
+      const [ax, bx] = this.affine(ch);
+      const n = ch.keyIndexNear((v.w - bx) / ax) - ch.keyIndexNear(-bx / ax);
+      inView += n;
+      const i0 = Math.max(ch.keyIndexNear((-8 - bx) / ax) - 1, 0), i1 = Math.min(ch.keyIndexNear((v.w + 8 - bx) / ax) + 1, ch.nkeys);
+      dense += (i1 - i0) > v.w / 5 ? "1" : "0";
+    }
+    this.smallKeys = inView > 2500;
+    return (this.smallKeys ? "s" : "n") + dense;
+  }
+
+  // the selected (and active) keys drawn natively, with the handles of selected keys
+  markCount(order) {
+    let n = 0;
+    for (const ch of order) { const s = this.app.selectionOf(ch.name); if (s) n += s.size; }
+    return n;
+  }
+  drawMarks(ctx, order) {
+    const app = this.app;
+    for (const ch of order) if (app.hasSelection(ch.name) || (app.activeKey && app.activeKey.name === ch.name)) this.drawKeys(ctx, ch, null, true);
+  }
+
+  // the layer drawn with the canvas's own strokes (the way it was drawn before raster.js; kept to
+  // compare the two in the same page: window.mcEditor.app.renderer.drawLayerNative())
+  drawLayerNative() {
     const app = this.app, ctx = this.lctx, v = app.view, dpr = this.dpr;
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.fillStyle = C.plot;
@@ -111,9 +188,7 @@ export class Renderer {
     this.drawKeyRange(ctx);
     this.drawGrid(ctx);
     this.drawReport(ctx);
-    const vis = app.visibleChannels();
-    // unselected channels first, channels with a selection on top
-    const order = vis.filter((c) => !app.live.has(c.name));
+    const order = app.visibleChannels().filter((c) => !app.live.has(c.name));
     order.sort((a, b) => (app.hasSelection(a.name) ? 1 : 0) - (app.hasSelection(b.name) ? 1 : 0));
     this.dense.begin(this.layer.width, this.layer.height);
     for (const ch of order) this.drawChannel(ctx, ch, false);
@@ -121,6 +196,208 @@ export class Renderer {
     this.dense.begin(this.layer.width, this.layer.height);
     for (const ch of order) this.drawKeys(ctx, ch, this.dense);
     this.dense.finish(ctx, v.w, v.h);
+  }
+
+  // The layer after a pan of (dx, dy) device pixels: the raster moved, the strips that came into
+  // view drawn (within a clip: the tracing reaches a few pixels beyond them, so the strokes meet
+  // exactly), the native marks on top again.
+  shiftLayer(dx, dy) {
+    const app = this.app, ctx = this.lctx, dpr = this.dpr, R = this.raster, W = this.layer.width, H = this.layer.height;
+    const order = this.layerOrder();
+    // a channel not traced in the last full drawing, or keys drawn otherwise now (marks smaller
+    // or left out where dense): drawn afresh
+    if (order.some((c) => !this.kept.has(c.name)) || this.keyStyle(order) !== this.keyStyleKey) { this.drawLayer(); return; }
+    R.shift(dx, dy);
+    // the curves' kept intervals move too; the columns that come into view are traced again
+    // the new columns, and the old edge's (their strokes lacked the neighbours beyond the edge)
+    const E = 3;
+    const strip = dx > 0 ? [0, Math.min(W, dx + E)] : dx < 0 ? [Math.max(0, W + dx - E), W] : null;
+    const pen = this.pen;
+    pen.reset(W, dpr);
+    for (const ch of order) {
+      const k = this.kept.get(ch.name);
+      for (const part of [k.keyed, k.pre, k.post]) part.shift(dx, dy);
+      if (!strip) continue;
+      const m = 8 * dpr, a = strip[0] - m, b = strip[1] + m;
+      this.traceWindow(ch, [a / dpr, b / dpr], k, a, b);
+    }
+    // what came into view, and after a vertical move the band under the ruler (its grid rows are
+    // not drawn and the report's strip stays at the top: neither moves with the picture)
+    const rects = [];
+    if (strip) rects.push([strip[0], 0, strip[1], H]);
+    const band = (RULER_H + 3) * dpr;
+    if (dy > 0) rects.push([0, 0, W, band + dy]);
+    else if (dy < 0) rects.push([0, 0, W, band], [0, H + dy, W, H]);
+    const sp = this.keySprites();
+    for (const [x0, y0, x1, y1] of rects) {
+      R.setClip(x0, y0, x1, y1);
+      this.rasterBackground(R);
+      for (const ch of order) this.strokeKept(R, ch);
+      for (const ch of order) this.rasterKeys(R, ch, sp);
+    }
+    R.setClip(0, 0, W, H);
+    if (this.marksInLayer) {
+      R.put(ctx);
+      ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+      this.drawMarks(ctx, order);
+    }
+  }
+
+  // a channel traced over [x0, x1] CSS px into the pen; columns [a, b] (device) taken into its kept intervals
+  traceWindow(ch, win, k, a, b) {
+    const pen = this.pen;
+    const [ax, bx, ay, by] = this.affine(ch);
+    const tL = (win[0] - bx) / ax, tR = (win[1] - bx) / ax, e = ch.ends;
+    if (e.t1 > tL && e.t0 < tR) {
+      this.trace(pen, ch.segs, ch.segAt(Math.max(tL, e.t0)), ch.segAt(Math.min(tR, e.t1)), ax, bx, ay, by, false, true, pen);
+    }
+    k.keyed.merge(pen, Math.floor(a), Math.ceil(b));
+    for (const side of ["post", "pre"]) {
+      if (side === "post" ? (tR > e.t1) : (tL < e.t0)) this.extrap(pen, ch, side, ax, bx, ay, by, tL, tR, pen);
+      k[side].merge(pen, Math.floor(a), Math.ceil(b));
+    }
+  }
+
+  layerOrder() {
+    const app = this.app;
+    const order = app.visibleChannels().filter((c) => !app.live.has(c.name));
+    order.sort((a, b) => (app.hasSelection(a.name) ? 1 : 0) - (app.hasSelection(b.name) ? 1 : 0));
+    return order;
+  }
+
+  // key range and preview-range tints, the grid, the report's spans, into the raster (within its
+  // clip): every row is one of a few templates (plain, or one of the horizontal lines), copied
+  rasterBackground(R) {
+    const app = this.app, v = app.view, d = this.dpr, H = this.layer.height, W = this.layer.width, top = RULER_H * d;
+    const col = (x) => pixel(x * d);
+    const pre = new Row(W, rgbOf(C.plot));
+    const r = app.keyRange();
+    if (r) pre.range(v.fx(r[0]) * d, v.fx(r[1]) * d, 0x5a8cff, 0.035);
+    const pr = app.timeline.preview;
+    if (pr) {
+      const a = v.fx(pr[0]) * d, b = v.fx(pr[1]) * d;
+      if (a > 0) pre.range(0, a, 0x08090b, 0.34);
+      if (b < W) pre.range(b, W, 0x08090b, 0.34);
+    }
+    const [f0, f1] = v.frameRange();
+    const fs = niceStep(v.sx, 64);
+    const fMinor = fs / (String(fs).startsWith("2") ? 4 : 5);
+    if (fMinor * v.sx >= 10) for (let f = Math.ceil(f0 / fMinor) * fMinor; f <= f1; f += fMinor) pre.col(col(v.fx(f)), rgbOf(C.gridMinor));
+    for (let f = Math.ceil(f0 / fs) * fs; f <= f1; f += fs) pre.col(col(v.fx(f)), rgbOf(C.grid));
+    // rows: 0 plain, 1 minor line, 2 line, 3 zero line, 4 dashed (normalised view's +-1)
+    const kind = this._rowKind && this._rowKind.length === H ? this._rowKind.fill(0) : (this._rowKind = new Uint8Array(H));
+    const mark = (y, k) => { const row = col(v.vy(y)); if (row >= top && row < H) kind[row] = k; };
+    const vs = niceStep(v.sy, 42);
+    const [a, b] = v.valueRange();
+    if ((vs / 5) * v.sy >= 10) for (let y = Math.ceil(a / (vs / 5)) * (vs / 5); y <= b; y += vs / 5) mark(y, 1);
+    for (let y = Math.ceil(a / vs) * vs; y <= b; y += vs) mark(y, 2);
+    mark(0, 3);
+    if (app.settings.normalize) { mark(-1, 4); mark(1, 4); }
+    const dash = pre.copy();
+    for (let x = 0; x < W; x += 8 * d) dash.range(x, x + 4 * d, rgbOf(C.zero), 1);
+    const templates = [pre.copy(), new Row(W, rgbOf(C.gridMinor)), new Row(W, rgbOf(C.grid)), new Row(W, rgbOf(C.zero)), dash];
+    // the report's spans (as drawReport): shading over every kind of row, a strip along the top
+    const strips = [];
+    if (app.settings.report && app.report && app.report.length) {
+      const focus = app.focusChannels(1000).map((c) => c.channel);
+      const visn = new Set(focus.length ? focus : app.visibleChannels().map((c) => c.channel));
+      const strong = focus.length > 0 && (focus.length < app.visibleChannels().length || focus.length === 1);
+      for (const sp of app.report) {
+        if (sp.channel && !visn.has(sp.channel)) continue;
+        const x0 = v.fx(sp.f0) * d, w = Math.max((v.fx(sp.f1) - v.fx(sp.f0)) * d, 2 * d);
+        const err = sp.severity === "error";
+        if (strong) for (const t of templates) t.range(x0, x0 + w, err ? 0xff5a5a : 0xffb046, err ? 0.09 : 0.055);
+        strips.push([x0, w, err]);
+      }
+    }
+    R.rows(templates.map((t) => t.u), kind);
+    for (const [x0, w, err] of strips) R.rect(x0, top, x0 + w, top + 3 * d, err ? 0xff6e6e : 0xffb95a, err ? 0.85 : 0.7);
+  }
+
+  // one channel's curve (keyed range, then its fainter extrapolation), traced into the column pen
+  // window: [x0, x1] CSS px to trace (default: the whole view)
+  rasterChannel(R, ch, window = null) {
+    const app = this.app, v = app.view, pen = this.pen;
+    const [ax, bx, ay, by] = this.affine(ch);
+    const rgb = rgbOf(app.colorOf(ch.name));
+    const selected = app.hasSelection(ch.name);
+    const locked = app.isLocked(ch.name);
+    const tL = ((window ? window[0] : 0) - bx) / ax, tR = ((window ? window[1] : v.w) - bx) / ax;
+    const e = ch.ends;
+    if (e.t1 > tL && e.t0 < tR) {
+      const i0 = ch.segAt(Math.max(tL, e.t0)), i1 = ch.segAt(Math.min(tR, e.t1));
+      this.trace(pen, ch.segs, i0, i1, ax, bx, ay, by, false, true, pen);
+      pen.stroke(R, selected ? 2 : 1.5, rgb, locked ? 0.45 : selected ? 1 : 0.85, PLOT_RGB, this.keptOf(ch.name).keyed);
+    }
+    for (const side of ["post", "pre"]) {
+      if (side === "post" ? !(tR > e.t1) : !(tL < e.t0)) continue;
+      this.extrap(pen, ch, side, ax, bx, ay, by, tL, tR, pen);
+      pen.stroke(R, 1.25, rgb, locked ? 0.3 : 0.5, PLOT_RGB, this.keptOf(ch.name)[side]);
+    }
+  }
+
+  keptOf(name) {
+    let k = this.kept.get(name);
+    const W = this.layer.width;
+    if (!k || k.keyed.w !== W) { k = { keyed: new KeptColumns(W), pre: new KeptColumns(W), post: new KeptColumns(W) }; this.kept.set(name, k); }
+    return k;
+  }
+
+  // a channel's strokes from its kept intervals (after a pan), within the raster's clip
+  strokeKept(R, ch) {
+    const app = this.app, k = this.kept.get(ch.name);
+    if (!k) return;
+    const rgb = rgbOf(app.colorOf(ch.name)), selected = app.hasSelection(ch.name), locked = app.isLocked(ch.name);
+    k.keyed.stroke(R, this.dpr, selected ? 2 : 1.5, rgb, locked ? 0.45 : selected ? 1 : 0.85, PLOT_RGB);
+    for (const side of ["post", "pre"]) k[side].stroke(R, this.dpr, 1.25, rgb, locked ? 0.3 : 0.5, PLOT_RGB);
+  }
+
+  keySprites() {
+    const d = this.dpr;
+    if (this.sprites && this.sprites.dpr === d) return this.sprites;
+    const circle = (alpha) => new Sprite(10, d, (c, m) => {
+      c.globalAlpha = alpha; c.lineWidth = 1; c.fillStyle = C.keyFill; c.strokeStyle = C.keyStroke;
+      c.beginPath(); c.arc(m, m, 3.4, 0, 2 * Math.PI); c.fill(); c.stroke();
+    });
+    const small = (alpha) => new Sprite(7, d, (c, m) => {
+      c.globalAlpha = alpha; c.lineWidth = 1; c.fillStyle = C.keyFill; c.strokeStyle = C.keyStroke;
+      c.beginPath(); c.arc(m, m, 2.2, 0, 2 * Math.PI); c.fill(); c.stroke();
+    });
+    const square = (alpha) => new Sprite(8, d, (c, m) => {
+      c.globalAlpha = alpha; c.lineWidth = 1; c.fillStyle = C.plot; c.strokeStyle = C.readonly;
+      c.beginPath(); c.rect(m - 2.5, m - 2.5, 5, 5); c.fill(); c.stroke();
+    });
+    this.sprites = { dpr: d, key: circle(1), keyLocked: circle(0.5), dual: small(1), dualLocked: small(0.5), ro: square(1), roLocked: square(0.5) };
+    return this.sprites;
+  }
+
+  // the unselected keys of a channel (none where denser than one per 5 px), dense selected keys as dots
+  rasterKeys(R, ch, sp) {
+    const app = this.app, v = app.view, d = this.dpr;
+    const [ax, bx, ay, by] = this.affine(ch);
+    const tL = (-8 - bx) / ax, tR = (v.w + 8 - bx) / ax;
+    const i0 = Math.max(ch.keyIndexNear(tL) - 1, 0), i1 = Math.min(ch.keyIndexNear(tR) + 1, ch.nkeys);
+    const sel = app.selectionOf(ch.name);
+    const dense = (i1 - i0) > v.w / 5;
+    const K = ch.keys, locked = app.isLocked(ch.name);
+    if (dense) {
+      if (!sel || !sel.size) return;
+      const r = Math.max(1, Math.round(1.5 * d));
+      for (let i = i0; i < i1; i++) {
+        if (!sel.has(i)) continue;
+        const x = pixel((ax * K[i * KEY_COLS] + bx) * d), y = pixel((ay * K[i * KEY_COLS + 1] + by) * d);
+        R.rect(x - r, y - r, x + r + 1, y + r + 1, 0xffae3d, 1);
+      }
+      return;
+    }
+    const mark = !ch.editable ? (locked ? sp.roLocked : sp.ro)
+      : this.smallKeys ? (locked ? sp.dualLocked : sp.dual) : (locked ? sp.keyLocked : sp.key);
+    for (let i = i0; i < i1; i++) {
+      if (sel && sel.has(i)) continue;  // drawn natively on top (an unselected active key: both)
+      const x = ax * K[i * KEY_COLS] + bx, y = ay * K[i * KEY_COLS + 1] + by;
+      R.sprite(mark, x * d, y * d);
+      if (ch.editable && ch.dual(i)) R.sprite(locked ? sp.dualLocked : sp.dual, x * d, (ay * ch.vin(i) + by) * d);
+    }
   }
 
   // Pre-draw the channels of a rigid drag (every key of each moves by the same screen offset)
@@ -358,23 +635,43 @@ export class Renderer {
     if (!pen && n > 0) ctx.moveTo(lx, ly);
   }
 
+  // The extrapolation of one side over [tL, tR], traced from left to right: the post side starts
+  // at the last key, the pre side where it enters the view (a pen that started at the first key
+  // would draw a line back across the repetitions). Sampled parts (dense cycles, extend) take
+  // their samples on a grid of whole multiples of a step in time, so a view panned by whole
+  // pixels traces the same polyline (the layer then moves its picture and traces only the new
+  // columns; see raster.js).
   extrap(ctx, ch, side, ax, bx, ay, by, tL, tR, cols = null) {
     const e = ch.ends, r = e[side], t0 = e.t0, t1 = e.t1, P = t1 - t0;
     const post = side === "post";
     const anchor = post ? t1 : t0;
     const edge = post ? tR : tL;
     const endY = post ? ch.segs[(ch.nseg - 1) * 8 + 7] : ch.segs[4];
-    const line = (value, slope, from, to) => {
-      ctx.lineTo(ax * from + bx, ay * (value + slope * (from - anchor)) + by);
-      ctx.lineTo(ax * to + bx, ay * (value + slope * (to - anchor)) + by);
+    const X = (t) => ax * t + bx;
+    let started = false;
+    const to = (x, y) => { if (started) ctx.lineTo(x, y); else { ctx.moveTo(x, y); started = true; } };
+    const line = (value, slope, from, until) => {
+      to(X(from), ay * (value + slope * (from - anchor)) + by);
+      to(X(until), ay * (value + slope * (until - anchor)) + by);
     };
-    ctx.moveTo(ax * anchor + bx, ay * endY + by);
+    // samples of the evaluator over [a, b] (a < b), at a and b and at the multiples of step between
+    const sampled = (a, b, step) => {
+      to(X(a), ay * ch.evaluate(a) + by);
+      for (let k = Math.floor(a / step) + 1, t = k * step; t < b; k++, t = k * step) to(X(t), ay * ch.evaluate(t) + by);
+      to(X(b), ay * ch.evaluate(b) + by);
+    };
+    if (post) to(X(anchor), ay * endY + by);
     const cyclic = r.mode === CYCLE || r.mode === CYCLE_OFFSET || r.mode === OSCILLATE;
     if (cyclic && P > 0) {
       const K = r.count > 0 ? r.count : Infinity;
       const dist = Math.abs(edge - anchor);
       const kMax = Math.min(K, Math.ceil(dist / P));
       const tooDense = P * ax < 1.5;
+      const beyond = Number.isFinite(K) && dist > K * P;
+      const from = post ? t1 + K * P : t0 - K * P;
+      const slope = r.beyond === LINEAR ? r.slope : 0;
+      // before the counted repetitions (pre side): the line from the view's edge to where they begin
+      if (!post && beyond) line(r.value, slope, edge, from);
       const kFirst = Math.max(1, Math.floor(((post ? tL - t1 : t0 - tR)) / P));
       const reps = [];
       for (let k = kFirst; k <= kMax && reps.length < 400; k++) reps.push(k);
@@ -382,8 +679,8 @@ export class Renderer {
       if (tooDense) {
         // too many repetitions to trace: sample the evaluator every 2 px
         const a = post ? t1 : Math.max(tL, t0 - kMax * P), b = post ? Math.min(tR, t1 + kMax * P) : t0;
-        const n = Math.ceil(Math.abs(b - a) * ax / 2) + 1;
-        for (let i = 0; i <= n; i++) { const t = a + (b - a) * i / n; ctx.lineTo(ax * t + bx, ay * ch.evaluate(t) + by); }
+        const lo = Math.max(a, tL - 4 / ax), hi = Math.min(b, tR + 4 / ax);
+        if (hi > lo) sampled(lo, hi, 2 / ax);
       } else {
         for (const k of reps) {
           const refl = r.mode === OSCILLATE && k % 2 === 1;
@@ -398,26 +695,29 @@ export class Renderer {
           m0 = Math.max(m0, t0); m1 = Math.min(m1, t1);
           if (m1 < m0) continue;
           const i0 = ch.segAt(m0), i1 = ch.segAt(m1);
-          this.trace(ctx, ch.segs, i0, i1, AX, BX, ay, BY, st < 0, false, cols);
+          this.trace(ctx, ch.segs, i0, i1, AX, BX, ay, BY, st < 0, !started, cols);
+          started = true;
         }
       }
-      if (Number.isFinite(K) && dist > K * P) {
-        const from = post ? t1 + K * P : t0 - K * P;
-        const slope = r.beyond === LINEAR ? r.slope : 0;
-        line(r.value, slope, from, edge);
-      }
+      if (post && beyond) line(r.value, slope, from, edge);
       return;
     }
-    if (r.mode === LINEAR) { line(r.value, r.slope, anchor, edge); return; }
     if (r.mode === EXTEND) {
-      const n = Math.max(2, Math.ceil(Math.abs(edge - anchor) * ax / 3));
-      for (let i = 0; i <= n; i++) { const t = anchor + (edge - anchor) * i / n; ctx.lineTo(ax * t + bx, ay * ch.evaluate(t) + by); }
+      const step = 3 / ax, a = Math.min(anchor, edge), b = Math.max(anchor, edge);
+      const lo = Math.max(a, tL - 2 * step), hi = Math.min(b, tR + 2 * step);
+      if (hi > lo) sampled(lo, hi, step);
+      if (!post) to(X(anchor), ay * endY + by);
       return;
     }
-    line(r.value, 0, anchor, edge); // constant (and cycles of a zero-length range)
+    // linear, or constant (and cycles of a zero-length range)
+    const slope = r.mode === LINEAR ? r.slope : 0;
+    if (post) line(r.value, slope, anchor, edge);
+    else { line(r.value, slope, edge, anchor); to(X(anchor), ay * endY + by); }
   }
 
-  drawKeys(ctx, ch, raster = null) {
+  // keys (and the handles of selected keys) drawn natively; selectedOnly: just the selected and the
+  // active keys and the handles (the raster drew the others)
+  drawKeys(ctx, ch, raster = null, selectedOnly = false) {
     const app = this.app, v = app.view;
     const [ax, bx, ay, by] = this.affine(ch);
     const tL = (-8 - bx) / ax, tR = (v.w + 8 - bx) / ax;
@@ -447,6 +747,7 @@ export class Renderer {
     for (let i = i0; i < i1; i++) {
       const isSel = sel && sel.has(i);
       if (dense && (!isSel || raster)) continue;
+      if (selectedOnly && ((!isSel && !(app.activeKey && app.activeKey.name === ch.name && app.activeKey.i === i)) || dense)) continue;
       const x = ax * K[i * KEY_COLS] + bx, y = ay * K[i * KEY_COLS + 1] + by;
       const p = isSel ? selp : unsel;
       if (!ch.editable) { p.rect(x - 2.5, y - 2.5, 5, 5); continue; }

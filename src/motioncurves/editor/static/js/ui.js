@@ -35,6 +35,13 @@ export const SHORTCUTS = [
     ["Velocity overlay", "Shift+V"], ["Acceleration overlay", "Shift+A"], ["Report shading", "Shift+R"],
     ["Hide selected / unselected channels", "H / Shift+H"], ["Reveal all channels", "Alt+H"],
   ]],
+  ["Views and the dope sheet", [
+    ["Graph editor / dope sheet", "Ctrl+Tab"], ["Graph, dope sheet or both (split)", "Toolbar: the three view buttons"],
+    ["Resize the split", "Drag the bar between the views"], ["Show / hide the 3-D view", "Toolbar: 3-D"],
+    ["Dope sheet: select keys (a group's or summary row's: all of them)", "Click / Shift+Click a diamond"],
+    ["Dope sheet: box select", "Drag on empty space"], ["Dope sheet: move keys in time (snaps to frames)", "Drag / G"],
+    ["Dope sheet: scale times about the playhead", "S"], ["Dope sheet: duplicate, delete, copy / paste", "Shift+D, X, Ctrl+C / Ctrl+V"],
+  ]],
   ["Select", [
     ["Select a key or handle", "Click"], ["Add / remove from the selection", "Shift+Click"],
     ["Select a curve's keys", "Click the curve"], ["Box select (add, remove)", "Drag (Shift, Alt)"],
@@ -166,6 +173,8 @@ export class UI {
         this.openMenu(kind, r.left, r.bottom + 4);
       };
     }
+    $("channel-list").addEventListener("scroll", () => this.updateValues(), { passive: true });
+    window.addEventListener("resize", () => { this.listDirty = true; });
     $("filter").addEventListener("input", (e) => {
       app.prefs.filter = e.target.value;
       app.touch();
@@ -396,6 +405,7 @@ export class UI {
         this.rows.set(ch.name, row);
       }
     }
+    this.listDirty = true;
     this.updateRows();
     this.updateValues();
   }
@@ -463,13 +473,19 @@ export class UI {
     }
   }
 
-  // each channel's value at the playhead (every shown frame while playing)
+  // each channel's value at the playhead (every shown frame while playing): the rows in view
+  // (the others when they are scrolled into view)
   updateValues() {
     if (!this.rows) return;
     const app = this.app, t = app.playhead / app.fpu;
+    const list = $("channel-list");
+    if (this.listH === undefined || this.listDirty) { this.listH = list.clientHeight; this.listDirty = false; for (const r of this.rows.values()) r.top = r.offsetTop; }
+    const top = list.scrollTop - 48, bottom = list.scrollTop + this.listH + 48;
     for (const [name, row] of this.rows) {
       const ch = app.channel(name);
       if (!ch) continue;
+      if (row.top === undefined) row.top = row.offsetTop;  // read once (rows do not move until the list is redrawn)
+      if (row.top < top || row.top > bottom) continue;
       const text = formatValue(ch.evaluate(t));
       const cell = row.valueCell || (row.valueCell = row.querySelector(".value"));
       if (cell.textContent !== text) cell.textContent = text;

@@ -1,0 +1,153 @@
+"""The graph's rasterised layer (static/js/raster.js) in real Chromium: a view panned by whole
+device pixels moves the picture and draws only what came into view, and the result is the picture
+a fresh drawing makes; the layer draws the curves where the canvas's own strokes put them.
+
+The clip has every kind of extrapolation (cycles counted and not, with a line beyond, oscillate,
+offset cycles, linear, constant), dual-valued and held keys, and a dense channel (more keys
+than pixels).
+"""
+
+from __future__ import annotations
+
+import base64
+import json
+import os
+import random
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from editor_support import Editor
+
+# the layer (raster), then the same view drawn afresh: the two pictures as device-pixel arrays
+_PAN_THEN_FRESH = """([dx, dy, edge]) => {
+  const app = window.mcEditor.app, r = app.renderer, d = r.dpr;
+  const phases = r.layerPhases;
+  app.view.pan(dx / d, dy / d);
+  r.draw();
+  const moved = r.layerPhases === phases;  // a full drawing records its phases
+  const kept = r.raster.u32.slice();
+  r.layerKey = ""; r.at = null; r.draw();
+  const fresh = r.raster.u32, W = r.raster.w, bad = [];
+  for (let i = 0; i < kept.length; i++) {
+    if (kept[i] === fresh[i]) continue;
+    const x = i % W;
+    if (x < edge || x >= W - edge) continue;
+    const a = kept[i], b = fresh[i];
+    const m = Math.max(Math.abs((a & 255) - (b & 255)), Math.abs(((a >> 8) & 255) - ((b >> 8) & 255)),
+      Math.abs(((a >> 16) & 255) - ((b >> 16) & 255)));
+    if (m > 2) bad.push([x, (i / W) | 0, m]);
+  }
+  return [moved, bad.length, bad.slice(0, 5)];
+}"""
+
+# each picture's contrast to the plot's colour (the largest difference of a channel), per pixel
+_RASTER_AND_NATIVE = """() => {
+  const r = window.mcEditor.app.renderer;
+  r.layerKey = ""; r.at = null; r.draw();
+  const ras = r.raster.u32.slice();
+  r.drawLayerNative();
+  const nat = new Uint32Array(r.lctx.getImageData(0, 0, r.layer.width, r.layer.height).data.buffer);
+  r.layerKey = ""; r.draw();
+  const contrast = (u) => {
+    const out = new Uint8Array(u.length);
+    for (let i = 0; i < u.length; i++) {
+      const p = u[i];
+      out[i] = Math.max(Math.abs((p & 255) - 0x1e), Math.abs(((p >> 8) & 255) - 0x1f),
+        Math.abs(((p >> 16) & 255) - 0x23));
+    }
+    let s = "";
+    for (let i = 0; i < out.length; i += 8192) s += String.fromCharCode.apply(null, out.subarray(i, i + 8192));
+    return btoa(s);
+  };
+  return [r.raster.w, r.raster.h, contrast(ras), contrast(nat)];
+}"""
+
+
+def _plane(w: int, h: int, b64: str) -> np.ndarray:
+    return np.frombuffer(base64.b64decode(b64), np.uint8).reshape(h, w).astype(int)
+
+
+def _clip(path: Path) -> None:
+    rng = random.Random(5)
+    wave = [{"t": t, "v": v} for t, v in [(0, 0.0), (6, 2.0), (11, -1.0), (18, 1.5)]]
+    chans: dict[str, Any] = {
+        "cyc.ty": {"keys": wave, "pre": {"mode": "cycle"}, "post": {"mode": "cycle"}},
+        "osc.ty": {"keys": [{"t": 0, "v": 1.0, "v_in": -1.0}, {"t": 9, "v": 3.0, "interp": "constant"},
+                            {"t": 14, "v": 0.5}],
+                   "pre": {"mode": "oscillate", "count": 2, "beyond": "linear"},
+                   "post": {"mode": "oscillate", "count": 3, "beyond": "linear"}},
+        "off.ty": {"keys": wave, "pre": {"mode": "cycle_offset", "count": 2}, "post": {"mode": "cycle_offset"}},
+        "lin.ty": {"keys": [{"t": 2, "v": -2.0}, {"t": 12, "v": 0.0}, {"t": 16, "v": -0.5}],
+                   "pre": {"mode": "linear"}, "post": {"mode": "linear"}},
+        "const.ty": {"keys": [{"t": 3, "v": 1.0, "interp": "constant"}, {"t": 10, "v": 2.5}]},
+        "dense.ty": {"keys": [{"t": i * 0.05, "v": round(rng.uniform(-2.5, 2.5), 4)} for i in range(800)]},
+    }
+    path.write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": chans}))
+
+
+@pytest.fixture
+def raster_editor(browser: Any, tmp_path: Path) -> Any:
+    _clip(tmp_path / "raster.json")
+    opened: list[Editor] = []
+
+    def open_(dpr: float) -> Editor:
+        ed = Editor(browser, tmp_path / "raster.json", dpr)
+        opened.append(ed)
+        return ed
+
+    yield open_
+    errors = [e for ed in opened for e in ed.errors]
+    for ed in opened:
+        ed.close()
+    assert not errors, errors
+
+
+@pytest.mark.parametrize("dpr", [1.0, 2.0])
+def test_a_panned_layer_is_the_fresh_drawing(raster_editor: Any, dpr: float) -> None:
+    ed = raster_editor(dpr)
+    # the extrapolations in view on both sides, and the view's top band (report strip, grid rows)
+    ed.set_view(-40.0, 4.0, 4.0, 60.0)
+    ed.idle()
+    rng = random.Random(11)
+    steps = [(rng.randint(-60, 60), 0) for _ in range(3)] + [(0, rng.randint(-40, 40)) for _ in range(3)]
+    steps += [(rng.randint(-90, 90), rng.randint(-50, 50)) for _ in range(4)] + [(1, 1), (-1, 0), (0, -1)]
+    moved = 0
+    # the outermost columns differ by design: a fresh drawing's last columns lack the stroke of the
+    # curve beyond the edge, which the moved picture has
+    edge = int(np.ceil(3 * dpr))
+    for dx, dy in steps:
+        was_moved, n_bad, first = ed.js(_PAN_THEN_FRESH, [dx, dy, edge])
+        moved += was_moved
+        assert n_bad == 0, (dx, dy, n_bad, first)
+    assert moved == len(steps), "every pan by whole pixels moved the picture"
+
+
+@pytest.mark.parametrize("dpr", [1.0, 2.0])
+def test_the_layer_draws_the_curves_where_the_canvas_strokes_them(raster_editor: Any, dpr: float) -> None:
+    ed = raster_editor(dpr)
+    ed.set_view(-40.0, 4.0, 4.0, 60.0)
+    ed.idle()
+    w, h, ras, nat = ed.js(_RASTER_AND_NATIVE)
+    contrast_a, contrast_b = _plane(w, h, ras), _plane(w, h, nat)
+    # ink: clearly off the plot's colour; faint: a little (the grid is 15-35 off, a curve 40-150)
+    ink_a, ink_b = contrast_a > 60, contrast_b > 60
+    faint_a, faint_b = contrast_a > 30, contrast_b > 30
+    assert ink_b.sum() > 2000 * dpr, "the view shows the curves"
+
+    def grown(m: np.ndarray, r: int) -> np.ndarray:
+        out = m.copy()
+        for dy in range(-r, r + 1):
+            for dx in range(-r, r + 1):
+                out |= np.roll(np.roll(m, dy, 0), dx, 1)
+        return out
+
+    r = int(np.ceil(2 * dpr))
+    # every inked pixel of each lies within two pixels of (fainter) ink of the other (a curve drawn
+    # elsewhere, a missing one or a stray line would not)
+    if os.environ.get("MC_RASTER_DUMP"):
+        np.save(os.environ["MC_RASTER_DUMP"] + f"-{dpr}.npy", np.stack([contrast_a, contrast_b]))
+    lost, stray = (ink_b & ~grown(faint_a, r)).sum(), (ink_a & ~grown(faint_b, r)).sum()
+    assert lost <= 0.002 * ink_b.sum(), (lost, ink_b.sum())
+    assert stray <= 0.002 * ink_a.sum(), (stray, ink_a.sum())
