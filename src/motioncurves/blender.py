@@ -490,7 +490,42 @@ def _channelbags(action: Any, slot: Any = None) -> list[tuple[str | None, Any]]:
 
 
 def action_to_clip(action: Any, fps: float | None = None, slot: Any = None, bake_modifiers: bool = True) -> Clip:
-    """Export an Action's F-curves to a clip (see the module docstring)."""
+    r"""Export an Action's F-curves to a clip (inside Blender, or with ``bpy`` installed).
+
+    Parameters
+    ----------
+    action : bpy.types.Action
+        The action: legacy ``action.fcurves``, or a layered (Blender 4.4+) action, every layer's
+        keyframe strips.
+    fps : float, optional
+        The clip's frame rate (default the scene's ``fps / fps_base``, else 24).
+    slot : bpy.types.ActionSlot, optional
+        The slot whose channelbag to export (default every slot).
+    bake_modifiers : bool, default True
+        Export an F-curve with modifiers the format cannot hold as what Blender evaluates, a key
+        at every frame of the action's range (else its keys alone).
+
+    Returns
+    -------
+    Clip
+        In frame time; channels ``DATA_PATH.INDEX`` (``location.0``,
+        ``pose.bones["Hips"].rotation_quaternion.3``), prefixed with the slot's identifier
+        (``OBCube/location.0``) when the action has several slots.
+
+    Notes
+    -----
+    Only moves data out of ``bpy``: the mapping is :func:`fcurve_to_channel` (handle types, handles
+    as offsets, interpolations, easings, the first Cycles modifier as cycling extrapolation), tested
+    without Blender on fixtures Blender made. No runnable example here: it needs Blender's ``bpy``,
+    which CI does not install.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.Action``, ``bpy.types.FCurve``, ``bpy.types.Keyframe``,
+       https://docs.blender.org/api/current/bpy.types.Action.html
+    .. [2] Blender manual, "F-Curves" and "F-Curve Modifiers",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+    """
     if fps is None:
         try:
             import bpy
@@ -526,7 +561,38 @@ def _split(name: str) -> tuple[str | None, str, int]:
 
 
 def clip_to_action(clip: Clip, action: Any = None, name: str = "motioncurves") -> tuple[Any, dict[str, list[str]]]:
-    """Import a clip into an Action's F-curves; returns the action and the notes per channel."""
+    r"""Import a clip into an Action's F-curves (inside Blender, or with ``bpy`` installed).
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip; channel names as :func:`action_to_clip` gives them.
+    action : bpy.types.Action, optional
+        The action to write into (default a new one; on a layered action a layer, a keyframe strip
+        and a slot are created as needed).
+    name : str, default "motioncurves"
+        The new action's name.
+
+    Returns
+    -------
+    action : bpy.types.Action
+        The action.
+    notes : dict of str to list of str
+        What was converted, per channel (:func:`channel_to_fcurve`).
+
+    Notes
+    -----
+    Refuses, in one line, what Blender cannot hold (``Blender cannot hold ...``), before touching the
+    action; :func:`fcurves_report` measures what Blender evaluates of the F-curves written. No runnable
+    example here: it needs Blender's ``bpy``, which CI does not install.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.Action``, ``bpy.types.FCurve``, ``bpy.types.Keyframe``,
+       https://docs.blender.org/api/current/bpy.types.Action.html
+    .. [2] Blender manual, "F-Curves" and "F-Curve Modifiers",
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+    """
     import bpy
 
     data, notes = fcurves_from_clip(clip)
