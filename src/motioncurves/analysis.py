@@ -47,9 +47,9 @@ class Overshoot:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -98,9 +98,9 @@ def overshoots(pw: Piecewise, tol: float = 1e-9) -> list[Overshoot]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -155,9 +155,9 @@ def continuity_name(order: int) -> str:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -206,9 +206,9 @@ def derivative(channel: Any, times: Any, order: int = 1) -> np.ndarray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -245,9 +245,9 @@ def velocity(channel: Any, times: Any) -> np.ndarray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -283,9 +283,9 @@ def acceleration(channel: Any, times: Any) -> np.ndarray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -321,9 +321,9 @@ def jerk(channel: Any, times: Any) -> np.ndarray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -356,9 +356,9 @@ class Extremum:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -399,9 +399,9 @@ def extrema(channel: Any) -> list[Extremum]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -444,9 +444,9 @@ class KnotContinuity:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -493,9 +493,9 @@ def continuity(channel: Any, max_order: int = 2, tol: float = 1e-9) -> list[Knot
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -531,9 +531,9 @@ class Discontinuity:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -609,9 +609,9 @@ def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 1
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -710,9 +710,9 @@ def spans_where(times: np.ndarray, mask: np.ndarray) -> list[tuple[int, int]]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -753,7 +753,7 @@ def robust_level(x: np.ndarray) -> tuple[float, float]:
 
     References
     ----------
-    .. [1] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [1] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples
@@ -799,9 +799,9 @@ def frame_grid(clip: Any, step: float = 1.0, frames: tuple[float, float] | None 
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples
@@ -846,9 +846,9 @@ def key_range(clip: Any) -> tuple[float, float]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (continuity at knots, overshoot, velocity, acceleration and jerk).
-    .. [2] T. Flash and N. Hogan, "The coordination of arm movements: an experimentally confirmed
+    .. [2] Flash, T. and N. Hogan, "The coordination of arm movements: an experimentally confirmed
        mathematical model", *J. Neuroscience* 5(7), pp. 1688-1703, 1985 (minimum jerk).
 
     Examples

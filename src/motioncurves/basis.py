@@ -337,9 +337,9 @@ def power_to_bernstein(degree: int) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -373,9 +373,9 @@ def power_to_bernstein_exact(degree: int) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -416,9 +416,9 @@ def bernstein_to_power(degree: int) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -457,9 +457,9 @@ def bernstein_to_power_exact(degree: int) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -519,9 +519,9 @@ def shift_power(coeffs: npt.ArrayLike, origin: Any) -> npt.NDArray[Any]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -578,9 +578,9 @@ def shift_matrix_exact(degree: int, origin: Scalar) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -626,9 +626,9 @@ def shift_matrix(degree: int, origin: npt.ArrayLike) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -670,9 +670,9 @@ def scale_matrix_exact(degree: int, h: Scalar) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -716,9 +716,9 @@ def scale_matrix(degree: int, h: npt.ArrayLike) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -778,9 +778,9 @@ def horner(coeffs: npt.ArrayLike, x: Points, derivative: int = 0) -> npt.NDArray
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -844,9 +844,9 @@ def bernstein_basis(degree: int, u: npt.ArrayLike) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -898,9 +898,9 @@ def bernstein_eval(ctrl: npt.ArrayLike, u: Points, derivative: int = 0) -> npt.N
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -961,9 +961,9 @@ def apply_matrix(m: npt.ArrayLike, coeffs: npt.ArrayLike) -> npt.NDArray[Any]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1033,9 +1033,9 @@ def elevation_matrix(degree: int, times: int = 1) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1073,9 +1073,9 @@ def elevation_matrix_exact(degree: int, times: int = 1) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1115,9 +1115,9 @@ def elevate(ctrl: npt.ArrayLike, times: int = 1) -> npt.NDArray[Any]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1206,9 +1206,9 @@ def reduction_matrix(degree_from: int, degree_to: int) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1245,9 +1245,9 @@ def reduction_matrix_exact(degree_from: int, degree_to: int) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1287,9 +1287,9 @@ def reduce(ctrl: npt.ArrayLike, degree: int) -> npt.NDArray[Any]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1408,9 +1408,9 @@ def change_of_basis_exact(src: str, dst: str, degree: int, h: Scalar = 1) -> Obj
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1463,9 +1463,9 @@ def change_of_basis(src: str, dst: str, degree: int, h: npt.ArrayLike = 1.0) -> 
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1516,9 +1516,9 @@ def convert(coeffs: npt.ArrayLike, src: str, dst: str, h: Scalar = 1.0) -> npt.N
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1571,9 +1571,9 @@ def hermite_to_power(h: npt.ArrayLike = 1.0) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1607,9 +1607,9 @@ def hermite_to_power_exact(h: Scalar = 1) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1647,9 +1647,9 @@ def power_to_hermite(h: npt.ArrayLike = 1.0) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1686,9 +1686,9 @@ def power_to_hermite_exact(h: Scalar = 1) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1727,9 +1727,9 @@ def hermite_to_bernstein(h: npt.ArrayLike = 1.0) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1763,9 +1763,9 @@ def hermite_to_bernstein_exact(h: Scalar = 1) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1803,9 +1803,9 @@ def bernstein_to_hermite(h: npt.ArrayLike = 1.0) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1839,9 +1839,9 @@ def bernstein_to_hermite_exact(h: Scalar = 1) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1912,11 +1912,11 @@ def cardinal_matrix(tension: float = 0.0) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
-    .. [3] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [3] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974.
 
     Examples
@@ -1950,9 +1950,9 @@ def cardinal_matrix_exact(tension: Scalar = 0) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -1980,11 +1980,11 @@ def catmull_rom_matrix() -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
-    .. [3] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [3] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974.
 
     Examples
@@ -2016,9 +2016,9 @@ def catmull_rom_matrix_exact() -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -2105,11 +2105,11 @@ def uniform_bspline_matrix(degree: int) -> FloatArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
-    .. [3] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [3] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001.
 
     Examples
     --------
@@ -2145,9 +2145,9 @@ def uniform_bspline_matrix_exact(degree: int) -> ObjectArray:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples
@@ -2187,9 +2187,9 @@ def roundtrip_error(src: str, dst: str, degree: int) -> float:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011,
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011,
        section 3.3 (representation and change of basis).
-    .. [2] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
+    .. [2] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan Kaufmann,
        2002 (Bernstein polynomials, degree elevation and reduction).
 
     Examples

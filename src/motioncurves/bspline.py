@@ -136,8 +136,8 @@ def bspline_to_pieces(knots: object, control: object, degree: int) -> tuple[np.n
 
     References
     ----------
-    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
-    .. [2] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+    .. [1] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] Piegl, L. and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
        section 5.2).
     .. [3] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
@@ -273,8 +273,8 @@ def from_pieces(
 
     References
     ----------
-    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
-    .. [2] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+    .. [1] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] Piegl, L. and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
        section 5.2).
     .. [3] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
@@ -372,8 +372,8 @@ def from_curve(curve: Any, degree: int = 3, *, tol: float = 1e-9) -> BSplineCurv
 
     References
     ----------
-    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
-    .. [2] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+    .. [1] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [2] Piegl, L. and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
        section 5.2).
     .. [3] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
@@ -466,10 +466,10 @@ def insert_knot(curve: BSplineCurve, x: float, times: int = 1) -> BSplineCurve:
 
     References
     ----------
-    .. [1] W. Boehm, "Inserting new knots into B-spline curves", *Computer-Aided Design* 12(4),
+    .. [1] Boehm, W., "Inserting new knots into B-spline curves", *Computer-Aided Design* 12(4),
        pp. 199-201, 1980.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
-    .. [5] L. Piegl and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [5] Piegl, L. and W. Tiller, *The NURBS Book*, 2nd ed., Springer, 1997 (knot insertion,
        section 5.2).
     .. [6] SciPy, ``scipy.interpolate.BSpline`` and ``PPoly.from_spline``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
@@ -562,7 +562,7 @@ class BSplineCurve:
 
     References
     ----------
-    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001.
+    .. [1] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001.
     .. [2] SciPy, ``scipy.interpolate.BSpline``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.BSpline.html
 

@@ -112,7 +112,7 @@ class Clip:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] Blender manual, "Actions",
        https://docs.blender.org/manual/en/latest/animation/actions.html
 

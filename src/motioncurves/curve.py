@@ -294,7 +294,7 @@ class Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] Blender manual, "F-Curves" (interpolation, handle types, extrapolation),
        https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/introduction.html
     .. [3] OpenUSD, "Ts: Splines", https://openusd.org/release/api/ts_page_front.html

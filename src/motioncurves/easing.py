@@ -117,7 +117,7 @@ def direction_code(family: str, easing: str) -> int:
 
     References
     ----------
-    .. [1] R. Penner, *Robert Penner's Programming Macromedia Flash MX*, McGraw-Hill, 2002,
+    .. [1] Penner, R., *Robert Penner's Programming Macromedia Flash MX*, McGraw-Hill, 2002,
        chapter 7, "Motion, Tweening, and Easing".
     .. [2] Blender source, ``source/blender/blenlib/intern/easing.cc`` (the variants Blender
        evaluates: expo rescaled, elastic's blended amplitude), https://projects.blender.org/blender/blender
@@ -331,7 +331,7 @@ def evaluate(
 
     References
     ----------
-    .. [1] R. Penner, *Robert Penner's Programming Macromedia Flash MX*, McGraw-Hill, 2002,
+    .. [1] Penner, R., *Robert Penner's Programming Macromedia Flash MX*, McGraw-Hill, 2002,
        chapter 7, "Motion, Tweening, and Easing".
     .. [2] Blender source, ``source/blender/blenlib/intern/easing.cc`` (the variants Blender
        evaluates: expo rescaled, elastic's blended amplitude), https://projects.blender.org/blender/blender

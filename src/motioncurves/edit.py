@@ -270,7 +270,7 @@ def insert_key(channel: Any, t: float) -> Any:
 
     References
     ----------
-    .. [1] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
+    .. [1] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
        Kaufmann, 2002 (the de Casteljau algorithm, subdivision).
     .. [2] Blender source, ``BKE_fcurve_bezt_subdivide_handles`` in ``fcurve.cc`` (inserting a
        key keeps the shape), https://projects.blender.org/blender/blender
@@ -324,7 +324,7 @@ def insert_keys(channel: Any, times: Sequence[float]) -> Any:
 
     References
     ----------
-    .. [1] G. Farin, *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
+    .. [1] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
        Kaufmann, 2002 (the de Casteljau algorithm, subdivision).
     .. [2] Blender source, ``BKE_fcurve_bezt_subdivide_handles`` in ``fcurve.cc`` (inserting a
        key keeps the shape), https://projects.blender.org/blender/blender

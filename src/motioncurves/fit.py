@@ -145,11 +145,11 @@ def parse_tolerance(text: str | float) -> tuple[float, bool]:
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -215,7 +215,7 @@ class ChannelFit:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (measuring an approximation on the continuous curve).
 
     Examples
@@ -1343,7 +1343,7 @@ def measured_error(reference: Any, result: Any) -> tuple[float, float, float]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (measuring an approximation on the continuous curve).
 
     Examples
@@ -1532,11 +1532,11 @@ def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str]
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -1732,11 +1732,11 @@ def fit_samples(times: Any, values: Any, max_error: float | str, **kw: Any) -> C
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -1936,11 +1936,11 @@ def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | Non
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -2385,11 +2385,11 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -2507,11 +2507,11 @@ def fit(data: Any, max_error: float | str, *, times: Any = None, channels: Seque
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -2607,11 +2607,11 @@ def simplify(data: Any, max_error: float | str | None = None, *, n_keys: int | N
 
     References
     ----------
-    .. [1] C. de Boor and J. R. Rice, "Least squares cubic spline approximation II: variable
+    .. [1] de Boor, C. and J. R. Rice, "Least squares cubic spline approximation II: variable
        knots", Purdue University, CSD TR 21, 1968.
-    .. [2] P. J. Schneider, "An algorithm for automatically fitting digitized curves", in
+    .. [2] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
        *Graphics Gems*, Academic Press, 1990, pp. 612-626.
-    .. [3] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [3] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (fitting motion capture, measuring the error on the curve).
 
     Examples
@@ -2711,10 +2711,10 @@ def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple
 
     References
     ----------
-    .. [1] D. H. Douglas and T. K. Peucker, "Algorithms for the reduction of the number of points
+    .. [1] Douglas, D. H. and T. K. Peucker, "Algorithms for the reduction of the number of points
        required to represent a digitized line or its caricature", *Cartographica* 10(2),
        pp. 112-122, 1973.
-    .. [2] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
+    .. [2] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
 
     Examples
     --------
@@ -2860,7 +2860,7 @@ def smooth_values(values: Any, *, method: str = "butterworth", fps: float | None
 
     References
     ----------
-    .. [1] D. A. Winter, *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
+    .. [1] Winter, D. A., *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
        2009, chapter 3 (low-pass filtering of motion data, the 6 Hz cut-off).
     .. [2] SciPy, ``scipy.signal.sosfiltfilt``, ``scipy.ndimage.gaussian_filter1d`` and
        ``scipy.interpolate.make_smoothing_spline``, https://docs.scipy.org/doc/scipy/reference/
@@ -2954,7 +2954,7 @@ def smooth_clip(clip: Any, *, channels: Sequence[str] | None = None, step: float
 
     References
     ----------
-    .. [1] D. A. Winter, *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
+    .. [1] Winter, D. A., *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
        2009, chapter 3 (low-pass filtering of motion data, the 6 Hz cut-off).
     .. [2] SciPy, ``scipy.signal.sosfiltfilt``, ``scipy.ndimage.gaussian_filter1d`` and
        ``scipy.interpolate.make_smoothing_spline``, https://docs.scipy.org/doc/scipy/reference/
@@ -3017,7 +3017,7 @@ def is_rotation_channel(name: str, channel: Any) -> bool:
     ----------
     .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
-    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+    .. [2] Shoemake, K., "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
 
     Examples
     --------
@@ -3073,7 +3073,7 @@ def euler_filter(values: Any, period: float = 360.0) -> np.ndarray:
     ----------
     .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
-    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+    .. [2] Shoemake, K., "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
 
     Examples
     --------
@@ -3118,7 +3118,7 @@ def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
     ----------
     .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
-    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+    .. [2] Shoemake, K., "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
 
     Examples
     --------
@@ -3195,7 +3195,7 @@ def euler_flip_states(angles: Any, order: str, period: float = 360.0) -> np.ndar
     ----------
     .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
-    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+    .. [2] Shoemake, K., "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
 
     Examples
     --------
@@ -3326,7 +3326,7 @@ def euler_filter_clip(clip: Any, channels: Sequence[str] | None = None,
     ----------
     .. [1] Blender manual, "Graph Editor: Discontinuity (Euler) Filter",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/channels/editing.html
-    .. [2] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
+    .. [2] Shoemake, K., "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994.
 
     Examples
     --------

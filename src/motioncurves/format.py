@@ -496,7 +496,7 @@ def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
     ----------
     .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
        ``motioncurves/schema/motioncurves-1.schema.json``.
-    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+    .. [2] Bray, T. (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
        RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
 
     Examples
@@ -593,7 +593,7 @@ def loads(text: str | bytes, *, file: str | None = None) -> Clip:
     ----------
     .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
        ``motioncurves/schema/motioncurves-1.schema.json``.
-    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+    .. [2] Bray, T. (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
        RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
 
     Examples
@@ -652,7 +652,7 @@ def load(path: str | os.PathLike[str]) -> Clip:
     ----------
     .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
        ``motioncurves/schema/motioncurves-1.schema.json``.
-    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+    .. [2] Bray, T. (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
        RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
 
     Examples
@@ -796,7 +796,7 @@ def clip_to_dict(clip: Clip) -> dict[str, Any]:
     ----------
     .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
        ``motioncurves/schema/motioncurves-1.schema.json``.
-    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+    .. [2] Bray, T. (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
        RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
 
     Examples
@@ -850,7 +850,7 @@ def dumps(clip: Clip) -> str:
     References
     ----------
     .. [1] motioncurves file format, ``docs/format.md``.
-    .. [2] G. L. Steele and J. L. White, "How to print floating-point numbers accurately",
+    .. [2] Steele, G. L. and J. L. White, "How to print floating-point numbers accurately",
        *PLDI '90*, pp. 112-126, 1990 (shortest round-trip output).
 
     Examples
@@ -952,7 +952,7 @@ def save(clip: Clip, path: str | os.PathLike[str]) -> None:
     ----------
     .. [1] motioncurves file format, ``docs/format.md`` and the JSON Schema
        ``motioncurves/schema/motioncurves-1.schema.json``.
-    .. [2] T. Bray (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
+    .. [2] Bray, T. (ed.), "The JavaScript Object Notation (JSON) Data Interchange Format",
        RFC 8259, 2017, https://www.rfc-editor.org/rfc/rfc8259
 
     Examples

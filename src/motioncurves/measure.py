@@ -350,7 +350,7 @@ def angle_deviation(reference: Any, candidate: Any, times: np.ndarray | None = N
     ----------
     .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
        errors are measured on the continuous curve a reader evaluates, never predicted.
-    .. [2] K. Shoemake, "Animating rotation with quaternion curves", SIGGRAPH 1985.
+    .. [2] Shoemake, K., "Animating rotation with quaternion curves", SIGGRAPH 1985.
 
     Examples
     --------

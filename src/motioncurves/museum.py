@@ -50,7 +50,7 @@ def exhibit(func: Exhibit) -> Exhibit:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -77,7 +77,7 @@ def exhibits() -> dict[str, Exhibit]:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -113,7 +113,7 @@ def get(name: str) -> Curve | BSplineCurve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -147,7 +147,7 @@ def clip(fps: float = 24.0) -> Clip:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -182,7 +182,7 @@ def ease_in_out() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -212,7 +212,7 @@ def bouncing_ball() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -247,7 +247,7 @@ def auto_clamped_wave() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -276,7 +276,7 @@ def steps() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -306,7 +306,7 @@ def walk_cycle() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -335,7 +335,7 @@ def natural_spline() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -365,7 +365,7 @@ def elastic_settle() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -395,7 +395,7 @@ def cusp() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -425,7 +425,7 @@ def near_vertical_handles() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -452,7 +452,7 @@ def overshoot() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -482,7 +482,7 @@ def overreaching_handles() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -509,7 +509,7 @@ def tiny_spacing() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -539,7 +539,7 @@ def huge_times() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -568,7 +568,7 @@ def dual_valued_jump() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -597,7 +597,7 @@ def sawtooth_cycle() -> Curve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples
@@ -626,7 +626,7 @@ def quintic_bspline() -> BSplineCurve:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
     .. [2] motioncurves documentation, "The museum" (``docs/museum.md``).
 
     Examples

@@ -254,7 +254,7 @@ class Piecewise:
 
     References
     ----------
-    .. [1] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the
+    .. [1] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the
        piecewise-polynomial representation).
     .. [2] SciPy, ``scipy.interpolate.PPoly``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.PPoly.html
@@ -1710,7 +1710,7 @@ def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
 
     References
     ----------
-    .. [1] W. H. Press et al., *Numerical Recipes*, 3rd ed., Cambridge University Press, 2007,
+    .. [1] Press, W. H. et al., *Numerical Recipes*, 3rd ed., Cambridge University Press, 2007,
        section 9.4 (Newton-Raphson with bracketing, ``rtsafe``).
 
     Examples

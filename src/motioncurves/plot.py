@@ -141,9 +141,9 @@ def plot_clip(clip: Any, path: str | Path | None = None, *, channels: Sequence[s
 
     References
     ----------
-    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+    .. [1] Hunter, J. D., "Matplotlib: a 2D graphics environment", *Computing in Science &
        Engineering* 9(3), pp. 90-95, 2007.
-    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+    .. [2] Tufte, E. R., *The Visual Display of Quantitative Information*, Graphics Press, 1983
        (small multiples).
 
     Examples
@@ -298,9 +298,9 @@ def plot_curve(curve: Any, path: str | Path | None = None, **kw: Any) -> Any:
 
     References
     ----------
-    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+    .. [1] Hunter, J. D., "Matplotlib: a 2D graphics environment", *Computing in Science &
        Engineering* 9(3), pp. 90-95, 2007.
-    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+    .. [2] Tufte, E. R., *The Visual Display of Quantitative Information*, Graphics Press, 1983
        (small multiples).
 
     Examples
@@ -520,9 +520,9 @@ def plot_gallery(curves: Any, path: str | Path | None = None, *, columns: int = 
 
     References
     ----------
-    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+    .. [1] Hunter, J. D., "Matplotlib: a 2D graphics environment", *Computing in Science &
        Engineering* 9(3), pp. 90-95, 2007.
-    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+    .. [2] Tufte, E. R., *The Visual Display of Quantitative Information*, Graphics Press, 1983
        (small multiples).
 
     Examples
@@ -589,9 +589,9 @@ def save_plot(fig: Any, path: str | Path) -> None:
 
     References
     ----------
-    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+    .. [1] Hunter, J. D., "Matplotlib: a 2D graphics environment", *Computing in Science &
        Engineering* 9(3), pp. 90-95, 2007.
-    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+    .. [2] Tufte, E. R., *The Visual Display of Quantitative Information*, Graphics Press, 1983
        (small multiples).
 
     Examples
@@ -640,9 +640,9 @@ def curve_png(curve: Any, **kw: Any) -> bytes:
 
     References
     ----------
-    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+    .. [1] Hunter, J. D., "Matplotlib: a 2D graphics environment", *Computing in Science &
        Engineering* 9(3), pp. 90-95, 2007.
-    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+    .. [2] Tufte, E. R., *The Visual Display of Quantitative Information*, Graphics Press, 1983
        (small multiples).
 
     Examples
@@ -677,9 +677,9 @@ def clip_png(clip: Any, **kw: Any) -> bytes:
 
     References
     ----------
-    .. [1] J. D. Hunter, "Matplotlib: a 2D graphics environment", *Computing in Science &
+    .. [1] Hunter, J. D., "Matplotlib: a 2D graphics environment", *Computing in Science &
        Engineering* 9(3), pp. 90-95, 2007.
-    .. [2] E. R. Tufte, *The Visual Display of Quantitative Information*, Graphics Press, 1983
+    .. [2] Tufte, E. R., *The Visual Display of Quantitative Information*, Graphics Press, 1983
        (small multiples).
 
     Examples

@@ -63,7 +63,7 @@ class QuaternionKey:
 
     References
     ----------
-    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
        1985.
     .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
        Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
@@ -130,7 +130,7 @@ class QuaternionCurve:
 
     References
     ----------
-    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
        1985.
     .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
        Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
@@ -355,7 +355,7 @@ class QuaternionComponent:
 
     References
     ----------
-    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
        1985.
     .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
        Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
@@ -412,7 +412,7 @@ def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
 
     References
     ----------
-    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
        1985.
     .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
        Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
@@ -453,7 +453,7 @@ def rotation_angle(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
     References
     ----------
-    .. [1] D. Q. Huynh, "Metrics for 3D rotations: comparison and analysis", *J. Math. Imaging
+    .. [1] Huynh, D. Q., "Metrics for 3D rotations: comparison and analysis", *J. Math. Imaging
        Vis.* 35, pp. 155-164, 2009.
 
     Examples
@@ -542,7 +542,7 @@ def quaternion_keys(data: Sequence[tuple[float, Quat]], interp: str = "linear") 
 
     References
     ----------
-    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
        1985.
     .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
        Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
@@ -596,7 +596,7 @@ def euler_to_quaternion(angles: Any, order: str, degrees: bool = True) -> np.nda
 
     References
     ----------
-    .. [1] K. Shoemake, "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994,
+    .. [1] Shoemake, K., "Euler angle conversion", in *Graphics Gems IV*, Academic Press, 1994,
        pp. 222-229.
     .. [2] SciPy, ``scipy.spatial.transform.Rotation.from_euler``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.spatial.transform.Rotation.from_euler.html
@@ -650,8 +650,8 @@ def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
     References
     ----------
-    .. [1] W. R. Hamilton, "On quaternions", *Proc. Royal Irish Academy* 3, pp. 1-16, 1847.
-    .. [2] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
+    .. [1] Hamilton, W. R., "On quaternions", *Proc. Royal Irish Academy* 3, pp. 1-16, 1847.
+    .. [2] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
 
     Examples
     --------
@@ -690,7 +690,7 @@ def continuous_signs(q: np.ndarray) -> np.ndarray:
 
     References
     ----------
-    .. [1] K. Shoemake, "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, pp. 245-254,
        1985.
     .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations" and "Appendix C:
        Interpolation", https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html

@@ -79,11 +79,11 @@ class Threshold:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011 (what
        a plot of a curve's derivatives reveals: jerky motion).
-    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+    .. [2] Savitzky, A. and M. J. E. Golay, "Smoothing and differentiation of data by simplified
        least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
-    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [3] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples
@@ -173,11 +173,11 @@ class Flag:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011 (what
        a plot of a curve's derivatives reveals: jerky motion).
-    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+    .. [2] Savitzky, A. and M. J. E. Golay, "Smoothing and differentiation of data by simplified
        least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
-    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [3] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples
@@ -241,11 +241,11 @@ class ChannelSummary:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011 (what
        a plot of a curve's derivatives reveals: jerky motion).
-    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+    .. [2] Savitzky, A. and M. J. E. Golay, "Smoothing and differentiation of data by simplified
        least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
-    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [3] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples
@@ -306,11 +306,11 @@ class MotionReport:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011 (what
        a plot of a curve's derivatives reveals: jerky motion).
-    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+    .. [2] Savitzky, A. and M. J. E. Golay, "Smoothing and differentiation of data by simplified
        least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
-    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [3] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples
@@ -412,11 +412,11 @@ def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: An
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011 (what
        a plot of a curve's derivatives reveals: jerky motion).
-    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+    .. [2] Savitzky, A. and M. J. E. Golay, "Smoothing and differentiation of data by simplified
        least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
-    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [3] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples
@@ -720,11 +720,11 @@ def format_text(rep: MotionReport, max_per_kind: int | None = 6) -> str:
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011 (what
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011 (what
        a plot of a curve's derivatives reveals: jerky motion).
-    .. [2] A. Savitzky and M. J. E. Golay, "Smoothing and differentiation of data by simplified
+    .. [2] Savitzky, A. and M. J. E. Golay, "Smoothing and differentiation of data by simplified
        least squares procedures", *Analytical Chemistry* 36(8), pp. 1627-1639, 1964.
-    .. [3] P. J. Rousseeuw and C. Croux, "Alternatives to the median absolute deviation",
+    .. [3] Rousseeuw, P. J. and C. Croux, "Alternatives to the median absolute deviation",
        *J. American Statistical Association* 88(424), pp. 1273-1283, 1993.
 
     Examples

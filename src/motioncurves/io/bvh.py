@@ -274,7 +274,7 @@ def read_bvh(path: str | os.PathLike[str], length_unit: str | None = None) -> Cl
 
     References
     ----------
-    .. [1] M. Meredith and S. Maddock, "Motion capture file formats explained", University of
+    .. [1] Meredith, M. and S. Maddock, "Motion capture file formats explained", University of
        Sheffield, 2001 (BVH: hierarchy, channels, frames).
     .. [2] Biovision, BVH file format (as documented by the CMU Graphics Lab Motion Capture
        Database), http://mocap.cs.cmu.edu/
@@ -509,7 +509,7 @@ def write_bvh(clip: Clip, path: str | os.PathLike[str],
 
     References
     ----------
-    .. [1] M. Meredith and S. Maddock, "Motion capture file formats explained", University of
+    .. [1] Meredith, M. and S. Maddock, "Motion capture file formats explained", University of
        Sheffield, 2001 (BVH: hierarchy, channels, frames).
     .. [2] Biovision, BVH file format (as documented by the CMU Graphics Lab Motion Capture
        Database), http://mocap.cs.cmu.edu/
@@ -664,7 +664,7 @@ def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = Non
 
     References
     ----------
-    .. [1] M. Meredith and S. Maddock, "Motion capture file formats explained", University of
+    .. [1] Meredith, M. and S. Maddock, "Motion capture file formats explained", University of
        Sheffield, 2001 (BVH: hierarchy, channels, frames).
     .. [2] Biovision, BVH file format (as documented by the CMU Graphics Lab Motion Capture
        Database), http://mocap.cs.cmu.edu/

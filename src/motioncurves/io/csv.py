@@ -94,7 +94,7 @@ def numeric_table(
 
     References
     ----------
-    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+    .. [1] Shafranovich, Y., "Common Format and MIME Type for Comma-Separated Values (CSV)
        Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
 
     Examples
@@ -191,7 +191,7 @@ def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any)
 
     References
     ----------
-    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+    .. [1] Shafranovich, Y., "Common Format and MIME Type for Comma-Separated Values (CSV)
        Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
 
     Examples
@@ -238,7 +238,7 @@ def read_csv(
 
     References
     ----------
-    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+    .. [1] Shafranovich, Y., "Common Format and MIME Type for Comma-Separated Values (CSV)
        Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
 
     Examples
@@ -419,7 +419,7 @@ def write_csv(
 
     References
     ----------
-    .. [1] Y. Shafranovich, "Common Format and MIME Type for Comma-Separated Values (CSV)
+    .. [1] Shafranovich, Y., "Common Format and MIME Type for Comma-Separated Values (CSV)
        Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
 
     Examples

@@ -150,7 +150,7 @@ def unroll(keys: list[Key], pre: Extrapolation, post: Extrapolation) -> list[Key
 
     References
     ----------
-    .. [1] S. Kuusela, ufbx, https://github.com/ufbx/ufbx (FBX curves, pre/post extrapolation
+    .. [1] Kuusela, S., ufbx, https://github.com/ufbx/ufbx (FBX curves, pre/post extrapolation
        with repetition counts).
 
     Examples
@@ -323,7 +323,7 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> di
 
     References
     ----------
-    .. [1] S. Kuusela, ufbx, https://github.com/ufbx/ufbx (FBX animation curves, as Maya and
+    .. [1] Kuusela, S., ufbx, https://github.com/ufbx/ufbx (FBX animation curves, as Maya and
        MotionBuilder evaluate them).
 
     Examples

@@ -56,7 +56,7 @@ def with_seam(channel: Any, seam: str) -> Any:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -96,7 +96,7 @@ def in_frames(channel: Any, fps: float) -> Any:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -136,7 +136,7 @@ def value_range(channel: Any) -> float:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -176,7 +176,7 @@ def tolerance_of(channel: Any, relative: float) -> float:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -210,7 +210,7 @@ class Evaluator:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -267,7 +267,7 @@ class Scaled:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -334,7 +334,7 @@ def measure(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | N
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -382,7 +382,7 @@ def seam_change(channel: Any, seam: str) -> float:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -430,7 +430,7 @@ def images(reference: Any, marks: np.ndarray, lo: float, hi: float, unique: bool
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -496,7 +496,7 @@ def near_marks(grid: np.ndarray, times: np.ndarray, before: float = 0.0, after: 
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -545,7 +545,7 @@ def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, floa
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -596,7 +596,7 @@ def regressed(reference: Any, reader: Any) -> list[tuple[float, float]]:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -655,7 +655,7 @@ def instants_of(reference: Any, grid: np.ndarray) -> np.ndarray:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -712,7 +712,7 @@ class Measured:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -796,7 +796,7 @@ def sensitive(reference: Any, grid: np.ndarray, tol: float, steps: int = 8) -> n
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -853,7 +853,7 @@ def read_back(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray |
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -928,7 +928,7 @@ def at_instants_only(reference: Any, reader: Any, tol: float) -> bool:
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -977,7 +977,7 @@ def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitt
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------
@@ -1027,7 +1027,7 @@ def report_of_file(clip: Any, back: Any, *, target: str, holds: str, relative: f
     ----------
     .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
        is measured on the file read back, on the dense grid.
-    .. [2] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011.
+    .. [2] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011.
 
     Examples
     --------

@@ -66,7 +66,7 @@ def resolve(
 
     References
     ----------
-    .. [1] R. Bridson, "Motion Curves", course notes, University of British Columbia, 2011
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
        (tangents of interpolating splines).
     .. [2] Blender manual, "F-Curves: Handle Types",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/properties.html

@@ -141,13 +141,13 @@ def is_cyclic(pre: Extrapolation, post: Extrapolation) -> bool:
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
 
     Examples
@@ -265,13 +265,13 @@ def cardinal_slopes(
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
 
     Examples
@@ -345,13 +345,13 @@ def tcb_slopes(
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
 
     Examples
@@ -429,13 +429,13 @@ def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
     .. [5] SciPy, ``scipy.interpolate.PchipInterpolator``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.PchipInterpolator.html
@@ -576,13 +576,13 @@ def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object 
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
     .. [5] SciPy, ``scipy.interpolate.CubicSpline``,
        https://docs.scipy.org/doc/scipy/reference/generated/scipy.interpolate.CubicSpline.html
@@ -683,13 +683,13 @@ def natural_runs(keys: Sequence[Key]) -> list[tuple[int, int]]:
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
 
     Examples
@@ -789,13 +789,13 @@ def resolve_classic(
 
     References
     ----------
-    .. [1] E. Catmull and R. Rom, "A class of local interpolating splines", in *Computer Aided
+    .. [1] Catmull, E. and R. Rom, "A class of local interpolating splines", in *Computer Aided
        Geometric Design*, Academic Press, 1974, pp. 317-326.
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", *SIGGRAPH '84*, pp. 33-41, 1984.
-    .. [3] F. N. Fritsch and J. Butland, "A method for constructing local monotone piecewise
+    .. [3] Fritsch, F. N. and J. Butland, "A method for constructing local monotone piecewise
        cubic interpolants", *SIAM J. Sci. Stat. Comput.* 5(2), pp. 300-304, 1984.
-    .. [4] C. de Boor, *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
+    .. [4] de Boor, C., *A Practical Guide to Splines*, revised ed., Springer, 2001 (the natural
        and periodic cubic spline).
 
     Examples
