@@ -550,7 +550,8 @@ class BSplineCurve:
     The channel is :math:`s(t) = \sum_{i=0}^{n-1} c_i B_{i,k}(t)` with the Cox-de Boor basis
 
     .. math::
-        B_{i,0}(t) = [t_i \le t < t_{i+1}], \qquad
+        B_{i,0}(t) = [t_i \le t < t_{i+1}],
+
         B_{i,k}(t) = \frac{t - t_i}{t_{i+k} - t_i} B_{i,k-1}(t)
                    + \frac{t_{i+k+1} - t}{t_{i+k+1} - t_{i+1}} B_{i+1,k-1}(t),
 

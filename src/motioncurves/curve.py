@@ -273,8 +273,10 @@ class Curve:
     and the segment is compiled as the polynomial in :math:`t`, which agrees exactly. Unweighted,
     it is the cubic Hermite polynomial with end slopes :math:`m_i = \Delta v_i / \Delta t_i`,
 
-    .. math:: v(t) = h_{00}(s) v_0 + h_{10}(s) h m_0 + h_{01}(s) v_1 + h_{11}(s) h m_1,
-              \quad s = (t - t_0)/h,\ h = t_1 - t_0,
+    .. math::
+        v(t) = h_{00}(s) v_0 + h_{10}(s) h m_0 + h_{01}(s) v_1 + h_{11}(s) h m_1,
+
+        s = (t - t_0)/h, \quad h = t_1 - t_0,
 
     with :math:`h_{00} = 2s^3 - 3s^2 + 1`, :math:`h_{10} = s^3 - 2s^2 + s`,
     :math:`h_{01} = -2s^3 + 3s^2`, :math:`h_{11} = s^3 - s^2` (:mod:`motioncurves.basis`).

@@ -115,8 +115,10 @@ class QuaternionCurve:
     -----
     ``linear`` is the shortest-path slerp (:func:`slerp`),
 
-    .. math:: q(u) = \frac{\sin((1-u)\theta)}{\sin\theta} q_0 + \frac{\sin(u\theta)}{\sin\theta} q_1,
-              \quad \cos\theta = |q_0 \cdot q_1|,
+    .. math::
+        q(u) = \frac{\sin((1-u)\theta)}{\sin\theta} q_0 + \frac{\sin(u\theta)}{\sin\theta} q_1,
+
+        \cos\theta = |q_0 \cdot q_1|,
 
     with :math:`q_1` negated when :math:`q_0 \cdot q_1 < 0`; it has constant angular velocity
     inside a segment and is :math:`C^0` at keys. ``cubic`` is glTF's CUBICSPLINE: the
@@ -403,8 +405,11 @@ def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
 
     Notes
     -----
-    .. math:: \mathrm{slerp}(q_0, q_1; u) = \frac{\sin((1-u)\theta)}{\sin\theta} q_0
-              + \frac{\sin(u\theta)}{\sin\theta} q_1, \quad \cos\theta = q_0 \cdot q_1,
+    .. math::
+        \mathrm{slerp}(q_0, q_1; u) = \frac{\sin((1-u)\theta)}{\sin\theta} q_0
+        + \frac{\sin(u\theta)}{\sin\theta} q_1,
+
+        \cos\theta = q_0 \cdot q_1,
 
     after negating :math:`q_1` where :math:`q_0 \cdot q_1 < 0` (the shorter of the two arcs; glTF
     requires it). Below :math:`\theta = 10^{-8}` the normalised lerp is used, which agrees to

@@ -232,8 +232,10 @@ def resolve_auto(
     over each run of free automatic keys, the tridiagonal system for equal second derivatives at
     every interior key,
 
-    .. math:: l_i^2 h_{i-1} + 2(l_i + 1) h_i + h_{i+1}/l_{i+1} = l_i^2 \Delta y_i + \Delta y_{i+1},
-              \quad l_i = \Delta x_{i+1}/\Delta x_i,
+    .. math::
+        l_i^2 h_{i-1} + 2(l_i + 1) h_i + h_{i+1}/l_{i+1} = l_i^2 \Delta y_i + \Delta y_{i+1},
+
+        l_i = \Delta x_{i+1}/\Delta x_i,
 
     for the out-handle heights :math:`h_i` (zero acceleration at free curve ends), with Blender's
     lock/relax iteration for clamped keys; all runs are stacked into one banded solve. The result

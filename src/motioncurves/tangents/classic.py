@@ -335,7 +335,8 @@ def tcb_slopes(
     two intervals) and :math:`H = h_{i-1} + h_i`,
 
     .. math::
-        m^{out}_i = (1-T)\,[(1+B)(1+C)A + (1-B)(1-C)D]/H, \qquad
+        m^{out}_i = (1-T)\,[(1+B)(1+C)A + (1-B)(1-C)D]/H,
+
         m^{in}_i = (1-T)\,[(1+B)(1-C)A + (1-B)(1+C)D]/H,
 
     Kochanek and Bartels' tangents with their adjustment for uneven key spacing, written as
@@ -418,8 +419,10 @@ def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic
     Fritsch-Butland: :math:`m_i = 0` where the secants change sign or one is zero, else the
     weighted harmonic mean
 
-    .. math:: \frac{w_1 + w_2}{m_i} = \frac{w_1}{\delta_{i-1}} + \frac{w_2}{\delta_i},
-              \quad w_1 = 2h_i + h_{i-1},\ w_2 = h_i + 2h_{i-1};
+    .. math::
+        \frac{w_1 + w_2}{m_i} = \frac{w_1}{\delta_{i-1}} + \frac{w_2}{\delta_i},
+
+        w_1 = 2h_i + h_{i-1}, \quad w_2 = h_i + 2h_{i-1};
 
     at an end key scipy's three-point rule
     :math:`m = ((2h_0 + h_1)\delta_0 - h_0\delta_1)/(h_0 + h_1)`, set to 0 if its sign differs
