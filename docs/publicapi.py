@@ -19,6 +19,8 @@ PACKAGE = "motioncurves"
 #: Modules that implement the command line or the editor's server; they are not a library API.
 APPLICATION = (
     "motioncurves.batch",  # the CLI's many-inputs machinery (argparse, summaries)
+    "motioncurves.blender_addon.cli",
+    "motioncurves.blender_addon.operators",  # runs inside Blender only (imports bpy)
     "motioncurves.cli",
     "motioncurves.edit_cli",
     "motioncurves.editor.cli",

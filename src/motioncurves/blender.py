@@ -244,7 +244,8 @@ def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any]
     notes: list[str] = []
     keys = curve.keys
     for i in range(1, len(keys)):
-        if keys[i].t - keys[i - 1].t < MERGE_DISTANCE:
+        # Blender compares in float32: keys written 0.01 frames apart in decimal are kept
+        if keys[i].t - keys[i - 1].t < MERGE_DISTANCE * (1 - 1e-6):
             raise FormatError(f"Blender cannot hold keys {i - 1} and {i}, {keys[i].t - keys[i - 1].t:.3g} frames apart "
                               f"(it merges keys closer than {MERGE_DISTANCE} frames)", channel=name, key=i, field="t")
     pre_base, pre_cyc, pre_n = _base_and_cycle(curve.pre, "pre", name)
@@ -560,6 +561,60 @@ def _split(name: str) -> tuple[str | None, str, int]:
     return ident, path, int(idx)
 
 
+def _fcurve_collection(action: Any, ident: str | None = None, id_type: str = "OBJECT", slot_name: str | None = None,
+                      ) -> tuple[Any, Any]:
+    """The F-curve collection of ``action`` to write into, and its slot (None on a legacy action).
+
+    On a layered action (Blender 4.4+): the slot whose identifier is ``ident`` (else the one named
+    ``slot_name``, else the first, else a new ``id_type`` slot named ``slot_name`` or
+    "motioncurves"), the first layer's first keyframe strip (created as needed) and its
+    channelbag for that slot."""
+    if not (hasattr(action, "layers") and hasattr(action, "slots")):
+        return action.fcurves, None
+    slot = next((s for s in action.slots if s.identifier == ident), None) if ident else None
+    if slot is None and slot_name is not None:
+        slot = next((s for s in action.slots if s.name_display == slot_name and s.target_id_type == id_type), None)
+    if slot is None:
+        slot = action.slots[0] if len(action.slots) and slot_name is None else \
+            action.slots.new(id_type=id_type, name=slot_name or ident or "motioncurves")
+    layer = action.layers[0] if len(action.layers) else action.layers.new("Layer")
+    strip = layer.strips[0] if len(layer.strips) else layer.strips.new(type="KEYFRAME")
+    return strip.channelbag(slot, ensure=True).fcurves, slot
+
+
+def _write_fcurve(fcurves: Any, path: str, index: int, d: Mapping[str, Any]) -> Any:
+    """Write F-curve data ``d`` (as :func:`channel_to_fcurve` gives it) into the F-curve
+    ``path[index]`` of the collection ``fcurves`` (created, or emptied first)."""
+    fc = fcurves.find(path, index=index)
+    if fc is None:
+        fc = fcurves.new(path, index=index)
+    fc.keyframe_points.clear()
+    fc.extrapolation = d["extrapolation"]
+    fc.auto_smoothing = d["auto_smoothing"]
+    kp = fc.keyframe_points
+    kp.add(len(d["keyframes"]))
+    for i, k in enumerate(d["keyframes"]):
+        p = kp[i]
+        p.co = k["co"]
+        p.interpolation = k["interpolation"]
+        p.easing = k["easing"]
+        p.back, p.amplitude, p.period = k["back"], k["amplitude"], k["period"]
+        p.handle_left_type = k["handle_left_type"]
+        p.handle_right_type = k["handle_right_type"]
+        p.handle_left = k["handle_left"]
+        p.handle_right = k["handle_right"]
+    for m in list(fc.modifiers):
+        if m.type == "CYCLES":
+            fc.modifiers.remove(m)
+    if d["cycles"]:
+        m = fc.modifiers.new("CYCLES")
+        c = d["cycles"]
+        m.mode_before, m.mode_after = c["mode_before"], c["mode_after"]
+        m.cycles_before, m.cycles_after = c["cycles_before"], c["cycles_after"]
+    fc.update()
+    return fc
+
+
 def clip_to_action(clip: Clip, action: Any = None, name: str = "motioncurves") -> tuple[Any, dict[str, list[str]]]:
     r"""Import a clip into an Action's F-curves (inside Blender, or with ``bpy`` installed).
 
@@ -598,44 +653,10 @@ def clip_to_action(clip: Clip, action: Any = None, name: str = "motioncurves") -
     data, notes = fcurves_from_clip(clip)
     if action is None:
         action = bpy.data.actions.new(name)
-    layered = hasattr(action, "layers") and hasattr(action, "slots")
     for cname, d in data.items():
         ident, path, index = _split(cname)
-        if layered:
-            slot = next((s for s in action.slots if s.identifier == ident), None) if ident else None
-            if slot is None:
-                slot = action.slots[0] if len(action.slots) else action.slots.new("OBJECT", ident or "motioncurves")
-            layer = action.layers[0] if len(action.layers) else action.layers.new("Layer")
-            strip = layer.strips[0] if len(layer.strips) else layer.strips.new(type="KEYFRAME")
-            bag = strip.channelbag(slot, ensure=True)
-            fcurves = bag.fcurves
-        else:
-            fcurves = action.fcurves
-        fc = fcurves.find(path, index=index) or fcurves.new(path, index=index)
-        fc.keyframe_points.clear()
-        fc.extrapolation = d["extrapolation"]
-        fc.auto_smoothing = d["auto_smoothing"]
-        kp = fc.keyframe_points
-        kp.add(len(d["keyframes"]))
-        for i, k in enumerate(d["keyframes"]):
-            p = kp[i]
-            p.co = k["co"]
-            p.interpolation = k["interpolation"]
-            p.easing = k["easing"]
-            p.back, p.amplitude, p.period = k["back"], k["amplitude"], k["period"]
-            p.handle_left_type = k["handle_left_type"]
-            p.handle_right_type = k["handle_right_type"]
-            p.handle_left = k["handle_left"]
-            p.handle_right = k["handle_right"]
-        for m in list(fc.modifiers):
-            if m.type == "CYCLES":
-                fc.modifiers.remove(m)
-        if d["cycles"]:
-            m = fc.modifiers.new("CYCLES")
-            c = d["cycles"]
-            m.mode_before, m.mode_after = c["mode_before"], c["mode_after"]
-            m.cycles_before, m.cycles_after = c["cycles_before"], c["cycles_after"]
-        fc.update()
+        fcurves, _ = _fcurve_collection(action, ident)
+        _write_fcurve(fcurves, path, index, d)
     return action, notes
 
 

@@ -646,8 +646,9 @@ class BSplineCurve:
 
     def to_scipy(self, extrapolate: bool = False) -> Any:
         """The equivalent ``scipy.interpolate.BSpline`` (no extrapolation rules)."""
-        from scipy.interpolate import BSpline
+        from .errors import require
 
+        BSpline = require("scipy.interpolate", None, "conversion to scipy's BSpline").BSpline
         return BSpline(np.array(self.knots), np.array(self.control), self.degree, extrapolate=extrapolate)
 
     @classmethod

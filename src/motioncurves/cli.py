@@ -438,7 +438,8 @@ def _extra_verbs() -> list[Callable[[Any], None]]:
     import importlib
 
     return [importlib.import_module(m).register
-            for m in ("motioncurves.io.cli", "motioncurves.edit_cli", "motioncurves.editor.cli")]
+            for m in ("motioncurves.io.cli", "motioncurves.edit_cli", "motioncurves.editor.cli",
+                      "motioncurves.blender_addon.cli")]
 
 
 def _verb_parser(parser: argparse.ArgumentParser, verb: str) -> argparse.ArgumentParser:

@@ -644,7 +644,9 @@ def _refit_gap(c: Curve, a: int, b: int, keep_smooth: bool, per: int) -> tuple[n
             sol = np.linalg.lstsq(np.stack(cols, axis=1), target - base, rcond=None)[0]
             m.update(zip(names, (float(x) for x in sol), strict=True))
         return np.array([third, m["a"] * third]), np.array([-third, -m["b"] * third])
-    from scipy.optimize import least_squares
+    from .errors import require
+
+    least_squares = require("scipy.optimize", None, "refitting the keys around a deleted key").least_squares
 
     span = max(float(np.ptp(np.concatenate([target, [v0, v1]]))), 1e-12)
     da = ho0 / ho0[0] if smooth_a else None  # (1, slope): the handle for a unit time extent

@@ -120,22 +120,28 @@ class MissingExtra(ImportError):
     plotting needs matplotlib, which is not installed: pip install 'motioncurves[plot]'
     """
 
-    def __init__(self, feature: str, module: str, extra: str) -> None:
+    def __init__(self, feature: str, module: str, extra: str | None) -> None:
         self.feature = feature
         self.extra = extra
-        super().__init__(f"{feature} needs {module}, which is not installed: pip install 'motioncurves[{extra}]'",
-                         name=module)
+        if extra is None:  # a dependency of the core that an embedded Python (Blender's) may lack
+            top = module.split(".")[0]
+            text = (f"{feature} needs {top}, which is not installed: pip install {top} (Blender's Python has no "
+                    f"{top}: run it outside Blender)")
+        else:
+            text = f"{feature} needs {module}, which is not installed: pip install 'motioncurves[{extra}]'"
+        super().__init__(text, name=module)
 
 
-def require(module: str, extra: str, feature: str) -> ModuleType:
+def require(module: str, extra: str | None, feature: str) -> ModuleType:
     """Import an optional dependency, or raise :class:`MissingExtra` naming its extra.
 
     Parameters
     ----------
     module : str
         The module to import (``"matplotlib"``, ``"pxr.Ts"``).
-    extra : str
-        The extra that installs it.
+    extra : str or None
+        The extra that installs it; None for a dependency of the core (scipy) that an embedded
+        Python such as Blender's lacks.
     feature : str
         What needs it, for the message.
 

@@ -87,10 +87,10 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
-from scipy.linalg import solveh_banded
 
 from .analysis import frame_grid, spans_where
 from .curve import Curve
+from .errors import require
 from .extrapolation import Extrapolation
 from .keys import Key
 from .piecewise import Piecewise
@@ -588,7 +588,7 @@ def _solve(p: _Samples, st: _State) -> _State:
             w = PENALTY * np.maximum(diag[cc], 1.0)
             diag[cc] += w
             rhs[cc] += w * vv
-    x = solveh_banded(ab, rhs, check_finite=False)
+    x = require("scipy.linalg", None, "fitting").solveh_banded(ab, rhs, check_finite=False)
     v, mi, mo = x[col0], x[c_mi], x[c_mo]
     v = np.where(fv, st.v, v)
     mi = np.where(fm, st.mi, mi)
@@ -2906,18 +2906,19 @@ def _smooth_piece(y: np.ndarray, t: np.ndarray, method: str, fps: float | None, 
     if n < 3 or np.ptp(y) == 0:
         return y
     if method == "gaussian":
-        from scipy.ndimage import gaussian_filter1d
+        gaussian_filter1d = require("scipy.ndimage", None, "Gaussian smoothing").gaussian_filter1d
 
         return np.asarray(gaussian_filter1d(y, sigma, mode="nearest"))
     if method == "butterworth":
-        from scipy.signal import butter, sosfiltfilt
+        signal = require("scipy.signal", None, "Butterworth smoothing")
+        butter, sosfiltfilt = signal.butter, signal.sosfiltfilt
 
         sos = butter(order, cutoff, fs=fps, output="sos")
         padlen = min(3 * (2 * len(sos) + 1), n - 1)
         if n <= 2 * len(sos) + 1:
             return y
         return np.asarray(sosfiltfilt(sos, y, padlen=padlen))
-    from scipy.interpolate import make_smoothing_spline
+    make_smoothing_spline = require("scipy.interpolate", None, "spline smoothing").make_smoothing_spline
 
     if n < 5:
         return y

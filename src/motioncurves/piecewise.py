@@ -967,7 +967,9 @@ class Piecewise:
             (a step-next key's value at one instant), an end value that is not the last
             segment's (a dual-valued last key), or end rules that are none of the above.
         """
-        from scipy.interpolate import PPoly
+        from .errors import require
+
+        PPoly = require("scipy.interpolate", None, "conversion to scipy's PPoly").PPoly
 
         self._require_poly("to_ppoly()")
         ext = self._scipy_extrapolate(extrapolate, "PPoly")
@@ -977,7 +979,9 @@ class Piecewise:
     def to_bpoly(self, extrapolate: bool | str | None = None) -> object:
         """scipy.interpolate.BPoly (Bernstein coefficients on each interval); ``extrapolate`` and
         the refusals as for :meth:`to_ppoly`."""
-        from scipy.interpolate import BPoly
+        from .errors import require
+
+        BPoly = require("scipy.interpolate", None, "conversion to scipy's BPoly").BPoly
 
         self._require_poly("to_bpoly()")
         ext = self._scipy_extrapolate(extrapolate, "BPoly")

@@ -609,7 +609,9 @@ def _derivative_rows(clip: Any, names: Sequence[str], sampled: Sequence[bool], t
     rows = [clip.names.index(n) for n in names]
     data = {d: clip.sample(times, d)[rows] * (per ** d) for d in range(4)}
     if any(sampled) and len(times) >= win:
-        from scipy.signal import savgol_filter
+        from .errors import require
+
+        savgol_filter = require("scipy.signal", None, "the motion report of sampled channels").savgol_filter
 
         js = np.flatnonzero(sampled)
         for d in (1, 2, 3):

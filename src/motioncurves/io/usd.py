@@ -722,6 +722,17 @@ def _algo(Ts: Any, a: Any) -> str | None:
     return "custom" if a == Ts.TangentAlgorithmCustom else None
 
 
+def _widths(kn: Any, knots: list[Any], i: int, weighted: bool) -> tuple[float, float]:
+    """A knot's tangent widths. Hermite widths are a third of the adjacent interval (0 outside
+    the knots), as Ts reports them; the Ts of USD 25.02 (Blender 4.5's) refuses to report them."""
+    if weighted:
+        return float(kn.GetPreTanWidth()), float(kn.GetPostTanWidth())
+    t = float(kn.GetTime())
+    ws = (t - float(knots[i - 1].GetTime())) / 3.0 if i > 0 else 0.0
+    wo = (float(knots[i + 1].GetTime()) - t) / 3.0 if i + 1 < len(knots) else 0.0
+    return ws, wo
+
+
 def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None = None) -> Curve:
     """One Ts spline as a motioncurves curve (see the module docstring for the mapping)."""
     from pxr import Ts
@@ -737,11 +748,14 @@ def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None
         t, v = float(kn.GetTime()), float(kn.GetValue())
         interp = _interp_name(Ts, kn.GetNextInterpolation(), c) if i < len(knots) - 1 else \
             _last_interp(Ts, kn)
-        ws, ss = float(kn.GetPreTanWidth()), float(kn.GetPreTanSlope())
-        wo, so = float(kn.GetPostTanWidth()), float(kn.GetPostTanSlope())
+        ss, so = float(kn.GetPreTanSlope()), float(kn.GetPostTanSlope())
+        ws, wo = _widths(kn, knots, i, weighted)
         meta: dict[str, Any] = {}
-        for side, a in (("pre_algorithm", kn.GetPreTanAlgorithm()), ("post_algorithm", kn.GetPostTanAlgorithm())):
-            name = _algo(Ts, a)
+        # (tangent algorithms came with USD 25.05; Blender 4.5's Ts has none)
+        algorithms = (("pre_algorithm", getattr(kn, "GetPreTanAlgorithm", None)),
+                      ("post_algorithm", getattr(kn, "GetPostTanAlgorithm", None)))
+        for side, get in algorithms:
+            name = None if get is None else _algo(Ts, get())
             if name is not None:
                 meta[side] = name
         if ws == 0 and ss != 0:

@@ -1,0 +1,15 @@
+"""motioncurves inside Blender: the extension (built by ``motioncurves blender-addon``).
+
+* :mod:`.build` writes the extension zip (``blender_manifest.toml``, the add-on module and the
+  wheels of motioncurves and of the editor's pure-Python dependencies) from the installed packages;
+* :mod:`.mapping` (pure, no ``bpy``) says which Blender property each channel animates and back;
+* :mod:`.operators` (inside Blender only) holds the Import/Export operators and the editor's.
+
+See docs/blender.md.
+"""
+
+from __future__ import annotations
+
+from . import build, mapping
+
+__all__ = ["build", "mapping"]

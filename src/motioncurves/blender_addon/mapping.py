@@ -1,0 +1,835 @@
+"""Which Blender property each channel of a clip animates, and back (pure: no ``bpy``).
+
+The add-on imports a clip as one action per object. A channel's object and property come from
+its name by the convention of :mod:`motioncurves.scene` (``OBJECT.PROPERTY``):
+
+* ``tx ty tz``, ``translateX``..., ``location.x``...: ``location[0..2]``, in metres when the
+  channel's ``unit`` is a length, else as written;
+* ``rx ry rz``, ``rotateX``..., ``rotation_euler.x``...: ``rotation_euler[0..2]``, in radians
+  (the channel in degrees unless its ``unit`` is ``radian``);
+* ``sx sy sz``, ``scaleX``..., ``scale.x``...: ``scale[0..2]``, as written;
+* ``rotation`` (a quaternion channel): ``rotation_quaternion[0..3]`` (w, x, y, z);
+* anything else (``intensity``, ``r``, ...): the custom property ``["NAME"]``, as written.
+
+A channel whose name has no dot animates a custom property of the object named after the clip
+(the file's stem). Axes are as the channels name them (no Y-up to Z-up change: a clip's ``ty`` is
+Blender's ``location[1]``). An Euler channel's ``rotation_order`` sets the object's
+``rotation_mode`` (the same letters: X applied first for ``XYZ`` in Maya and Blender alike).
+
+Every value is Blender's ``scale * channel`` (a constant per channel), which is exact on the keys
+and handles. What :func:`motioncurves.blender.channel_to_fcurve` refuses is converted
+(:func:`plan_import`: inner loops written out, ``step_next`` as constant keys, differing
+extrapolation sides through the end keys; B-spline and quaternion channels and dual values baked
+at every frame) and the error measured: each channel's entry in ``Planned.reports`` is
+:func:`motioncurves.blender.fcurve_report` of the F-curve data against the channel (the dense
+measure of what Blender evaluates).
+
+So that an export gives the clip back, the action keeps the plan as a custom property
+(``action["motioncurves"]``, JSON: for each F-curve its channel's name, scale and settings that
+F-curves lack, and the clip's fps, time unit and meta); F-curves the user added are named by
+:func:`default_name`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from .. import blender as bridge
+from ..clip import Clip
+from ..curve import Curve
+from ..errors import FormatError
+from ..quaternion import QuaternionCurve, QuaternionKey
+
+__all__ = ["Target", "Planned", "target_of", "plan_import", "default_name", "clip_from_objects",
+           "PLAN_PROPERTY", "MAX_NAME", "report_lines"]
+
+#: The action's custom property holding the plan (JSON).
+PLAN_PROPERTY = "motioncurves"
+#: Blender's longest ID name in bytes (MAX_ID_NAME - 2).
+MAX_NAME = 63
+_AXES = "xyz"
+#: Blender's quaternion index of our components x, y, z, w.
+_QUAT_INDEX = {"w": 0, "x": 1, "y": 2, "z": 3}
+
+
+@dataclass(frozen=True)
+class Target:
+    r"""One F-curve of the import: ``object``'s ``data_path[index]`` holds ``scale * channel``.
+
+    Parameters
+    ----------
+    channel : str
+        The clip's channel (for a quaternion channel ``NAME``: ``NAME.x`` ... ``NAME.w``).
+    object : str
+        The Blender object (its name cut to Blender's 63 bytes).
+    data_path, index : str, int
+        The F-curve's RNA path and array index (``location``, 1; ``["intensity"]``, 0).
+    scale : float, default 1.0
+        Blender's value per channel unit (pi/180 for an Euler angle in degrees, 0.01 for cm).
+    component : str or None
+        The quaternion component (``x``, ``y``, ``z``, ``w``), None for a scalar channel.
+
+    Notes
+    -----
+    Blender's value is :math:`b(t) = s\,c(t)`, a constant factor: the keys' values and the
+    handles' value offsets scale by ``s``, times are untouched, so the curve is exact.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.FCurve`` (``data_path``, ``array_index``),
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import target_of
+    >>> t = target_of("arm.rx", mc.Curve([mc.Key(0, 0)]), "clip")
+    >>> (t.object, t.data_path, t.index, round(t.scale, 6))
+    ('arm', 'rotation_euler', 0, 0.017453)
+    """
+
+    channel: str
+    object: str
+    data_path: str
+    index: int
+    scale: float = 1.0
+    component: str | None = None
+
+
+@dataclass(frozen=True)
+class Planned:
+    """What an import writes (:func:`plan_import`).
+
+    Parameters
+    ----------
+    fcurves : mapping of str to list of (Target, dict)
+        Per object its F-curves: the target and the Blender F-curve data (scale applied).
+    rotation_modes : mapping of str to str
+        The ``rotation_mode`` of objects whose rotation channels set one.
+    properties : mapping of str to dict
+        Per object the custom properties to create, with their value at the first key.
+    plans : mapping of str to dict
+        Per object the plan stored on its action (``action["motioncurves"]``, JSON).
+    reports : mapping of str to dict
+        Per channel the measured report (``max_error``, ``at``, ``notes``).
+    notes : tuple of str
+        Notes on the mapping itself (a property driven twice, an order that differs).
+
+    Notes
+    -----
+    Pure data: :mod:`motioncurves.blender_addon.operators` writes it into Blender.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.Action`` (slots, layers, channelbags),
+       https://docs.blender.org/api/current/bpy.types.Action.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import plan_import
+    >>> p = plan_import(mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1), mc.Key(10, 0)])}), "clip")
+    >>> [(t.data_path, t.index) for t, _ in p.fcurves["ball"]]
+    [('location', 1)]
+    """
+
+    fcurves: Mapping[str, list[tuple[Target, dict[str, Any]]]]
+    rotation_modes: Mapping[str, str]
+    properties: Mapping[str, dict[str, float]]
+    plans: Mapping[str, dict[str, Any]]
+    reports: Mapping[str, dict[str, Any]]
+    notes: tuple[str, ...] = field(default=())
+
+
+def report_lines(reports: Mapping[str, Mapping[str, Any]], notes: Iterable[str] = ()) -> list[tuple[str, str]]:
+    """The lines an import shows in Blender's info area.
+
+    Parameters
+    ----------
+    reports : mapping of str to dict
+        Per channel the report of :func:`plan_import` (``max_error``, ``at``, ``notes``).
+    notes : iterable of str
+        The plan's own notes.
+
+    Returns
+    -------
+    list of (str, str)
+        ``("WARNING", line)`` per channel whose F-curve is not exact (a note says it is over the
+        tolerance: the measured error, where, and why), ``("INFO", line)`` per channel converted
+        exactly and per plan note.
+
+    Notes
+    -----
+    The operator passes each line to ``Operator.report`` with its level.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.Operator.report``,
+       https://docs.blender.org/api/current/bpy.types.Operator.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import report_lines
+    >>> over = "error 0.5 at t=3 is over the tolerance 1e-06"
+    >>> [(level, line[:44]) for level, line in report_lines({"a.tx": {"max_error": 0.5, "at": 3.0,
+    ...                                                                "notes": ["baked", over]}})]
+    [('WARNING', 'a.tx: not exact in Blender, max error 0.5 at')]
+    """
+    out: list[tuple[str, str]] = [("INFO", n) for n in notes]
+    for name, r in reports.items():
+        err = r.get("max_error")
+        over = [n for n in r.get("notes", []) if "over the tolerance" in n]
+        rest = [n for n in r.get("notes", []) if "over the tolerance" not in n]
+        if over:
+            at = r.get("at")
+            where = f" at frame {at:g}" if isinstance(at, (int, float)) else ""
+            out.append(("WARNING", f"{name}: not exact in Blender, max error {err:.3g}{where}: "
+                                   + "; ".join(rest + over)))
+        elif rest:
+            out.append(("INFO", f"{name}: " + "; ".join(rest)))
+    return out
+
+
+def _escape_identifier(name: str) -> str:
+    """A custom property's name inside a data path's quotes (as ``bpy.utils.escape_identifier``)."""
+    return name.replace("\\", "\\\\").replace('"', '\\"')
+
+
+def _unescape(name: str) -> str:
+    return re.sub(r"\\(.)", r"\1", name)
+
+
+def _prop_target(name: str, default_object: str) -> tuple[str, str]:
+    obj, dot, prop = name.rpartition(".")
+    if not dot or not obj or not prop:
+        return default_object, name
+    return obj, prop
+
+
+def target_of(name: str, channel: Any, default_object: str) -> Target:
+    """The F-curve a scalar channel drives (see the module docstring's table).
+
+    Parameters
+    ----------
+    name : str
+        The channel's name, ``OBJECT.PROPERTY``.
+    channel : Curve or None
+        The channel (its ``unit`` sets the scale of translations and angles).
+    default_object : str
+        The object of a name without a dot.
+
+    Returns
+    -------
+    Target
+        The object, data path, index and scale.
+
+    Notes
+    -----
+    The property names are those of :mod:`motioncurves.scene`; translations in a length unit
+    become metres, Euler angles radians (degrees unless the unit is ``radian``), anything else
+    a custom property ``["PROPERTY"]`` (quotes and backslashes escaped).
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.Object`` (``location``, ``rotation_euler``, ``scale``)
+       and ID properties, https://docs.blender.org/api/current/bpy.types.ID.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import target_of
+    >>> target_of("light.intensity", None, "clip").data_path
+    '["intensity"]'
+    >>> target_of("CURVE1", None, "anim").object
+    'anim'
+    """
+    from ..scene import _PROPS, METRES, RADIANS, _split
+
+    split = _split(name)
+    if split is not None:
+        obj, prop = split
+        what, axis = _PROPS[prop]
+        unit = getattr(channel, "unit", None)
+        if what == "translate":
+            return Target(name, obj, "location", axis, METRES.get(str(unit).lower(), 1.0) if unit else 1.0)
+        if what == "rotate":
+            scale = RADIANS.get(str(unit).lower(), math.pi / 180) if unit else math.pi / 180
+            return Target(name, obj, "rotation_euler", axis, scale)
+        if what == "scale":
+            return Target(name, obj, "scale", axis)
+    obj, prop = _prop_target(name, default_object)
+    return Target(name, obj, f'["{_escape_identifier(prop)}"]', 0)
+
+
+def default_name(object_name: str, data_path: str, index: int) -> tuple[str, dict[str, Any]]:
+    """The channel name (and settings) of an F-curve that no import planned.
+
+    Parameters
+    ----------
+    object_name : str
+        The object the action animates.
+    data_path, index : str, int
+        The F-curve's RNA path and array index.
+
+    Returns
+    -------
+    (str, dict)
+        ``OBJ.location.x``, ``OBJ.rotation_euler.x`` (with ``{"unit": "radian"}``),
+        ``OBJ.scale.x``, ``OBJ.rotation_quaternion.w``, ``OBJ.NAME`` for a custom property
+        ``["NAME"]``, else ``OBJ.DATA_PATH.INDEX``; and the channel settings.
+
+    Notes
+    -----
+    :func:`target_of` maps these names back to the same F-curves with scale 1.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.FCurve``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import default_name
+    >>> default_name("Cube", "rotation_euler", 2)
+    ('Cube.rotation_euler.z', {'unit': 'radian'})
+    """
+    if data_path in ("location", "rotation_euler", "scale") and 0 <= index < 3:
+        settings = {"unit": "radian"} if data_path == "rotation_euler" else {}
+        return f"{object_name}.{data_path}.{_AXES[index]}", settings
+    if data_path == "rotation_quaternion" and 0 <= index < 4:
+        return f"{object_name}.rotation_quaternion.{'wxyz'[index]}", {}
+    m = re.fullmatch(r'\["((?:[^"\\]|\\.)*)"\]', data_path)
+    if m and index == 0:
+        return f"{object_name}.{_unescape(m.group(1))}", {}
+    return f"{object_name}.{data_path}.{index}", {}
+
+
+def _scaled(data: dict[str, Any], s: float) -> dict[str, Any]:
+    if s == 1.0:
+        return data
+    out = dict(data)
+    out["keyframes"] = [{**k, "co": [k["co"][0], k["co"][1] * s],
+                         "handle_left": [k["handle_left"][0], k["handle_left"][1] * s],
+                         "handle_right": [k["handle_right"][0], k["handle_right"][1] * s]} for k in data["keyframes"]]
+    return out
+
+
+def _bake_times(ch: Any) -> np.ndarray:
+    """Every frame of the keyed range and every key time."""
+    keys = [k.t for k in getattr(ch, "keys", ())]
+    lo, hi = (keys[0], keys[-1]) if keys else (float(x) for x in ch.piecewise.domain)
+    frames = np.arange(math.floor(lo), math.ceil(hi) + 1, dtype=float)
+    t = np.unique(np.concatenate([frames[(frames >= lo) & (frames <= hi)], [lo, hi], np.asarray(keys, float)]))
+    # Blender merges keys closer than MERGE_DISTANCE: keep the key times, drop frames too near them
+    if len(t) > 1:
+        keep = np.ones(len(t), bool)
+        kt = np.asarray([lo, hi, *keys], float)
+        near = np.min(np.abs(t[:, None] - kt[None, :]), axis=1)
+        keep &= (near == 0) | (near >= bridge.MERGE_DISTANCE)
+        t = t[keep]
+    return t
+
+
+def _baked(ch: Any, values: np.ndarray, times: np.ndarray) -> Curve:
+    """Linear keys at ``times`` with the channel's extrapolation (the keyed range is the same, so
+    cycles repeat the same span); one Blender flag for both sides (:func:`_one_extrapolation`)."""
+    from ..keys import Key
+
+    pre, post = getattr(ch, "pre", "constant"), getattr(ch, "post", "constant")
+    keys = [Key(float(t), float(v), interp="linear", tangent="vector") for t, v in zip(times, values, strict=True)]
+    try:
+        out = Curve(keys, pre=pre, post=post)
+    except (FormatError, ValueError):
+        out = Curve(keys)
+    return _one_extrapolation(out)[0]
+
+
+def _frame_channels(clip: Clip) -> Clip:
+    if clip.time_unit == "frame":
+        return clip
+    from ..edit import to_frames
+
+    return to_frames(clip)
+
+
+def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Planned:
+    """The F-curves an import of ``clip`` writes (see the module docstring).
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip (converted to frames first if it is in seconds).
+    default_object : str
+        The object of channels whose name has no dot (the add-on passes the file's stem).
+    measure : bool, default True
+        Measure what Blender evaluates of each F-curve against its channel.
+
+    Returns
+    -------
+    Planned
+        The F-curves per object, rotation modes, custom properties, the plans to store on the
+        actions and the reports.
+
+    Raises
+    ------
+    FormatError
+        Where two objects' names are the same once cut to Blender's 63 bytes, or two channels
+        drive one property.
+
+    Notes
+    -----
+    Each channel goes through :func:`motioncurves.blender.channel_to_fcurve`; what it cannot
+    hold is converted first (inner loops written out, ``step_next`` as constant keys 0.01
+    frames later, Blender's one extrapolation flag through the end keys, quaternions and what
+    else is left baked at every frame), and the report is the dense measure
+    (:mod:`motioncurves.measure`) of the F-curve data as Blender evaluates it against the
+    original channel: a conversion is never a prediction.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.FCurve.evaluate`` and ``FCurve.extrapolation``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import plan_import
+    >>> c = mc.Curve([mc.Key(0, 0), mc.Key(10, 1)], pre="constant", post="linear")
+    >>> p = plan_import(mc.Clip({"ob.tx": c}), "clip")
+    >>> p.reports["ob.tx"]["max_error"] < 1e-12
+    True
+    """
+    frames = _frame_channels(clip)
+    fcurves: dict[str, list[tuple[Target, dict[str, Any]]]] = {}
+    modes: dict[str, str] = {}
+    props: dict[str, dict[str, float]] = {}
+    reports: dict[str, dict[str, Any]] = {}
+    plan_channels: dict[str, list[dict[str, Any]]] = {}
+    notes: list[str] = []
+    taken: dict[tuple[str, str, int], str] = {}
+    short: dict[str, str] = {}
+
+    def place(t: Target) -> Target:
+        obj = t.object
+        if len(obj.encode()) > MAX_NAME:
+            cut = obj.encode()[:MAX_NAME].decode("utf-8", "ignore")
+            other = short.setdefault(cut, obj)
+            if other != obj:
+                raise FormatError(f"objects {other!r} and {obj!r} have the same name in Blender ({cut!r}: Blender "
+                                  f"keeps {MAX_NAME} bytes of a name)", channel=t.channel)
+            obj = cut
+        key = (obj, t.data_path, t.index)
+        if key in taken:
+            prop = t.channel.rpartition(".")[2] or t.channel
+            notes.append(f"{t.channel}: {obj}.{t.data_path}[{t.index}] is already driven by {taken[key]!r}; "
+                         f"imported as the custom property {prop!r}")
+            t = Target(t.channel, obj, f'["{_escape_identifier(prop)}"]', 0)
+            key = (obj, t.data_path, 0)
+            if key in taken:
+                raise FormatError(f"{obj}.{t.data_path} is driven by {taken[key]!r} and {t.channel!r}",
+                                  channel=t.channel)
+        taken[key] = t.channel
+        return Target(t.channel, obj, t.data_path, t.index, t.scale, t.component)
+
+    def add(t: Target, curve: Any, reference: Any, extra_notes: list[str], settings: dict[str, Any]) -> None:
+        data, cnotes = bridge.channel_to_fcurve(curve, t.channel)
+        cnotes = extra_notes + cnotes
+        if measure and t.component is not None:
+            reports[t.channel] = _component_report(reference, data, cnotes, t.channel)
+        elif measure:
+            reports[t.channel] = bridge.fcurve_report(reference, data, cnotes, t.channel)
+        else:
+            reports[t.channel] = {"notes": cnotes}
+        fcurves.setdefault(t.object, []).append((t, _scaled(data, t.scale)))
+        if t.data_path.startswith('["') and t.component is None:
+            props.setdefault(t.object, {})[_unescape(t.data_path[2:-2])] = float(t.scale * np.asarray(
+                reference(np.array([_first_time(reference)])), float).reshape(-1)[0])
+        plan_channels.setdefault(t.object, []).append(
+            {"channel": t.channel, "data_path": t.data_path, "index": t.index, "scale": t.scale,
+             "component": t.component, "settings": settings})
+
+    for name, ch in frames.channels.items():
+        if isinstance(ch, QuaternionCurve):
+            obj = name[:-len(".rotation")] if name.endswith(".rotation") and len(name) > 9 else name
+            times = _bake_times(ch)
+            comps = _quaternion_components(frames, name, times)
+            modes[place_object(obj, short)] = "QUATERNION"
+            for c in "wxyz":
+                t = place(Target(f"{name}.{c}", obj, "rotation_quaternion", _QUAT_INDEX[c], 1.0, c))
+                baked = _baked(ch, comps[c], times)
+                ref = (ch, "xyzw".index(c))
+                add(t, baked, ref, [f"quaternion channel {name}: Blender interpolates each component (then "
+                                    "normalises); baked at every frame as linear keys"],
+                    {"quaternion": name, "settings": _quat_settings(ch)})
+            continue
+        t = place(target_of(name, ch, default_object))
+        settings = _settings(ch)
+        written, wnotes = ch, []
+        if isinstance(ch, Curve) and ch.inner_loop is not None:
+            from ..loops import expand_inner_loop
+
+            written = ch.replace(keys=tuple(expand_inner_loop(ch.keys, ch.inner_loop)), inner_loop=None)
+            wnotes.append("inner loop written out as keys")
+            settings["inner_loop"] = _loop_doc(ch)
+        if isinstance(written, Curve) and any(k.interp == "step_next" for k in written.keys):
+            held = _step_next_as_constant(written)
+            if held is not None:
+                written = held
+                wnotes.append(f"step_next interpolation: written as constant keys with the next value "
+                              f"{bridge.MERGE_DISTANCE} frames after their key (Blender has no step_next)")
+        if isinstance(written, Curve):
+            written, hold = _one_extrapolation(written)
+            if hold:
+                settings["hold"] = hold
+                wnotes.append(hold["note"])
+        try:
+            add(t, written, ch, wnotes, settings)
+        except FormatError as e:
+            if not _bakeable(ch):
+                raise
+            times = _bake_times(ch)
+            baked = _baked(ch, np.asarray(ch(times), float), times)
+            add(t, baked, ch, [f"{e.message if hasattr(e, 'message') else e}; baked at every frame as linear keys"],
+                settings)
+        if t.data_path == "rotation_euler" and getattr(ch, "rotation_order", None):
+            order = str(ch.rotation_order).upper()
+            if sorted(order) == ["X", "Y", "Z"]:
+                if modes.setdefault(t.object, order) != order:
+                    notes.append(f"{name}: rotation_order {order} differs from {modes[t.object]} of {t.object}'s "
+                                 "other angles (Blender has one rotation_mode per object)")
+    plans = {obj: {"version": 1, "object": obj, "fps": clip.fps, "time_unit": clip.time_unit,
+                   "clip_meta": clip.meta or None, "channels": chans}
+             for obj, chans in plan_channels.items()}
+    return Planned(fcurves, modes, props, plans, reports, tuple(notes))
+
+
+def place_object(obj: str, short: dict[str, str]) -> str:
+    """``obj`` cut to Blender's name length (as :func:`plan_import` places it)."""
+    if len(obj.encode()) > MAX_NAME:
+        return obj.encode()[:MAX_NAME].decode("utf-8", "ignore")
+    return obj
+
+
+def _loop_doc(ch: Curve) -> dict[str, Any]:
+    return ch.inner_loop.to_dict() if ch.inner_loop is not None else {}
+
+
+def _one_extrapolation(c: Curve) -> tuple[Curve, dict[str, Any] | None]:
+    """A curve Blender's one extrapolation flag holds exactly where ``c``'s two sides differ
+    (``constant`` and ``linear``, or a linear slope that is not Blender's own).
+
+    Blender's linear extrapolation follows the end key: flat after a ``constant`` key, along the
+    line to the neighbour after a ``linear`` one, along the outer handle otherwise (that handle
+    shapes no segment). So with the flag linear, a side of slope s (0 for ``constant``) is
+
+    * post: the last key ``constant`` (s = 0), else ``bezier`` with the outer handle of slope s
+      (the last key starts no segment: nothing else changes);
+    * pre: a first key that is not ``constant``/``linear`` gets an outer handle of slope s
+      (``free``); else (and where the post side cycles) a ``linear`` key one frame before the
+      first, at ``v0 - s``, the first key's handles kept as they were resolved (``free``).
+
+    The pre key is not added where the post side cycles (it would change the cycled range).
+    Returns the curve and what an export undoes (None when nothing was changed)."""
+    from ..curve import end_slopes
+    from ..extrapolation import Extrapolation
+    from ..format import _key_to_json, extrapolation_to_json
+    from ..keys import Key
+
+    pre, post = c.pre, c.post
+    if not c.keys:
+        return c, None
+
+    def need(e: Extrapolation) -> tuple[str, float | None] | None:
+        """The base mode (and explicit slope) a side needs of Blender's flag; None: none."""
+        if e.cyclic:
+            return None if not e.count else (e.beyond, None)
+        return e.mode, e.slope
+
+    needs = [need(pre), need(post)]
+    target = "linear" if any(n is not None and n[0] == "linear" for n in needs) else "constant"
+    hin, hout = c.handles
+    # Blender's automatic handles of the end keys follow the flag (flat under constant): the end
+    # keys keep the handles they had, as free handles
+    frozen = list(c.keys)
+    for i in {0, len(frozen) - 1}:
+        frozen[i] = frozen[i].replace(tangent=("free", "free"), in_handle=(float(hin[i, 0]), float(hin[i, 1])),
+                                      out_handle=(float(hout[i, 0]), float(hout[i, 1])))
+
+    def rebased(e: Extrapolation) -> Extrapolation:
+        if e.cyclic:
+            return e if e.beyond == target else replace(e, beyond=target)
+        return Extrapolation(target)
+
+    natural = end_slopes(c.replace(keys=tuple(frozen), pre=rebased(pre), post=rebased(post)), hin, hout)
+    wants: list[float | None] = []
+    for nd, nat in zip(needs, natural, strict=True):
+        if nd is None:
+            wants.append(None)
+        elif nd[0] == "constant":
+            wants.append(0.0 if target == "linear" else None)
+        else:
+            wants.append(nat if nd[1] is None else float(nd[1]))
+    s_pre, s_post = wants
+    as_is = all(nd is None or (nd[0] == target and (nd[1] is None or nd[1] == nat))
+                for nd, nat in zip(needs, natural, strict=True))
+    if as_is and all(not e.cyclic or e.beyond == target for e in (pre, post)):
+        return c, None  # Blender's flag holds it as it is
+    keys = frozen
+    n = len(keys)
+    undo: dict[str, Any] = {"pre": extrapolation_to_json(pre), "post": extrapolation_to_json(post),
+                            "first": _key_to_json(keys[0], hin[0], hout[0]),
+                            "last": _key_to_json(keys[-1], hin[-1], hout[-1]), "prepended": None}
+    did: list[str] = []
+    h_end = (keys[-1].t - keys[-2].t) / 3.0 if n > 1 else 1.0
+    if s_post is not None and s_post != natural[1]:
+        last = keys[-1]
+        if s_post == 0.0:
+            keys[-1] = last.replace(interp="constant")
+            did.append("the last key constant")
+        else:
+            keys[-1] = last.replace(interp="bezier", out_handle=(h_end, h_end * s_post))
+            did.append("the last key's outer handle along the post slope")
+    first = keys[0]
+    if s_pre is not None and s_pre != natural[0] and pre.cyclic:
+        return c, None
+    if s_pre is not None and s_pre != natural[0]:
+        h0 = (keys[1].t - keys[0].t) / 3.0 if n > 1 else 1.0
+        fixed = first
+        if first.interp not in ("constant", "linear", "step_next"):
+            keys[0] = fixed.replace(in_handle=(-h0, -h0 * s_pre))
+            did.append("the first key's outer handle along the pre slope")
+        elif post.cyclic:
+            return c, None  # (a key before the first would change the cycled range)
+        else:
+            t_new = first.t - 1.0
+            keys = [Key(t_new, first.v - s_pre, interp="linear", tangent="vector"), fixed, *keys[1:]]
+            undo["prepended"] = t_new
+            did.append(f"a linear key at frame {t_new:g} before the first")
+    out = c.replace(keys=tuple(keys), pre=rebased(pre), post=rebased(post))
+    sides = f"{undo['pre'] if isinstance(undo['pre'], str) else pre.mode} pre and " \
+            f"{undo['post'] if isinstance(undo['post'], str) else post.mode} post extrapolation"
+    how = f" with {' and '.join(did)}" if did else ""
+    how += " (the end keys' handles kept, free)"
+    undo["note"] = f"{sides}: written as Blender's linear extrapolation{how}"
+    return out, undo
+
+
+def _step_next_as_constant(ch: Any) -> Curve | None:
+    """A curve whose ``step_next`` segments (the next key's value from just after the key) are
+    constant segments with a key :data:`~motioncurves.blender.MERGE_DISTANCE` frames after the
+    key holding the next value; None where a segment is too short for that."""
+    if not isinstance(ch, Curve):
+        return None
+    d = bridge.MERGE_DISTANCE
+    keys = list(ch.keys)
+    out = []
+    for i, k in enumerate(keys):
+        if k.interp != "step_next":
+            out.append(k)
+            continue
+        if i + 1 >= len(keys):
+            out.append(k.replace(interp="constant"))
+            continue
+        nxt = keys[i + 1]
+        if nxt.t - k.t < 2 * d + d:
+            return None
+        out.append(k.replace(interp="constant"))
+        out.append(k.replace(t=k.t + d, v=nxt.v if nxt.v_in is None else nxt.v_in, v_in=None, interp="constant",
+                             in_handle=None, out_handle=None))
+    return ch.replace(keys=tuple(out))
+
+
+def _component_report(ref: tuple[QuaternionCurve, int], data: Mapping[str, Any], notes: list[str],
+                      name: str, relative: float = 1e-6) -> dict[str, Any]:
+    """:func:`~motioncurves.blender.fcurve_report` for one component of a quaternion channel: the
+    dense measure (on the rotation's and the F-curve's breakpoints) of what Blender evaluates."""
+    from ..io.readback import report_entry
+    from ..measure import dense_times, deviation
+
+    q, i = ref
+    comp = q.component(i)
+    back = bridge.clip_from_fcurves({name: data})[name]
+    grid = dense_times(q, back)
+    m = deviation(comp, back, grid)
+    values = np.asarray(comp(grid), float)
+    tol = max(relative * float(np.ptp(values)) if len(values) else 0.0, 1e-12)
+    out = list(notes)
+    if m.value > tol:
+        out.append(f"error {m.value:.3g} at t={m.at:g} is over the tolerance {tol:.3g}")
+    return report_entry(m, {"blender": m.value}, keys=len(data["keyframes"]), fitted=False, notes=out)
+
+
+def _first_time(ch: Any) -> float:
+    keys = getattr(ch, "keys", None)
+    return float(keys[0].t) if keys else float(ch.piecewise.domain[0])
+
+
+def _bakeable(ch: Any) -> bool:
+    return hasattr(ch, "piecewise")
+
+
+def _quaternion_components(clip: Clip, name: str, times: np.ndarray) -> dict[str, np.ndarray]:
+    s = clip.sample_dict(times)
+    return {c: np.asarray(s[f"{name}.{c}"], float) for c in "xyzw"}
+
+
+def _settings(ch: Any) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k in ("unit", "rotation_order"):
+        v = getattr(ch, k, None)
+        if v is not None:
+            out[k] = v
+    meta = getattr(ch, "meta", None)
+    if meta:
+        out["meta"] = json.loads(json.dumps(meta))
+    return out
+
+
+def _quat_settings(ch: QuaternionCurve) -> dict[str, Any]:
+    meta = getattr(ch, "meta", None)
+    return {"meta": json.loads(json.dumps(meta))} if meta else {}
+
+
+# -------------------------------------------------------------------------------------------------
+# export: F-curves of objects -> a clip
+# -------------------------------------------------------------------------------------------------
+
+
+def _same_key(a: Mapping[str, Any], b: Mapping[str, Any]) -> bool:
+    return abs(float(a["t"]) - float(b["t"])) <= 1e-4 and abs(float(a["v"]) - float(b["v"])) <= 1e-5 * max(
+        1.0, abs(float(b["v"])))
+
+
+def _undo_hold(doc: dict[str, Any], hold: Mapping[str, Any]) -> None:
+    """Undo :func:`_one_extrapolation` on an exported channel document, where its end keys are
+    still where the import put them (else the F-curve's own extrapolation is kept)."""
+    keys = doc["keys"]
+    if hold.get("prepended") is not None and len(keys) > 1 and abs(keys[0]["t"] - hold["prepended"]) <= 1e-4:
+        keys.pop(0)
+    if not keys or not _same_key(keys[0], hold["first"]) or not _same_key(keys[-1], hold["last"]):
+        return
+    # the outer handles and the last key's interpolation shape no segment: with the original
+    # extrapolation (explicit slopes or constant) they change no value
+    keys[0]["in"] = list(hold["first"]["in"])
+    keys[-1]["interp"] = hold["last"]["interp"]
+    keys[-1]["out"] = list(hold["last"]["out"])
+    doc["pre"], doc["post"] = hold["pre"], hold["post"]
+
+
+def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list[tuple[str, int, dict[str, Any]]]]],
+                      fps: float) -> tuple[Clip, dict[str, list[str]]]:
+    """The clip of objects' F-curves (what the export writes).
+
+    Parameters
+    ----------
+    objects : mapping
+        ``objects[name] = (plan or None, [(data_path, index, F-curve data), ...])``: the plan
+        stored on the object's action by the import, and what the bridge reads of each F-curve.
+    fps : float
+        The scene's frame rate.
+
+    Returns
+    -------
+    (Clip, dict)
+        The clip, and notes per channel.
+
+    Raises
+    ------
+    FormatError
+        Where two F-curves export to one channel, or a quaternion's components are keyed at
+        different frames.
+
+    Notes
+    -----
+    Channels are named and scaled back by the plan (the baked quaternion components of one
+    channel become that quaternion channel again: slerp keys at the baked frames; what the
+    import changed for Blender's one extrapolation flag is undone where the end keys are still
+    where it put them); other F-curves are named by :func:`default_name`. Frame time, unless
+    every plan says the clip was in seconds (then converted back).
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.FCurve``,
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.mapping import clip_from_objects, plan_import
+    >>> clip = mc.Clip({"ob.tx": mc.Curve([mc.Key(0, 0), mc.Key(10, 1)])})
+    >>> p = plan_import(clip, "clip")
+    >>> rows = [(t.data_path, t.index, d) for t, d in p.fcurves["ob"]]
+    >>> back, _ = clip_from_objects({"ob": (p.plans["ob"], rows)}, 24.0)
+    >>> back.names, back["ob.tx"](5.0) == clip["ob.tx"](5.0)
+    (('ob.tx',), True)
+    """
+    channels: dict[str, Any] = {}
+    notes: dict[str, list[str]] = {}
+    units = set()
+    metas: list[Any] = []
+    quats: dict[str, dict[str, Any]] = {}
+    for obj, (plan, fcs) in objects.items():
+        known = {(c["data_path"], int(c["index"])): c for c in (plan or {}).get("channels", [])}
+        if plan:
+            units.add(plan.get("time_unit", "frame"))
+            if plan.get("clip_meta"):
+                metas.append(plan["clip_meta"])
+        else:
+            units.add("frame")
+        for path, index, data in fcs:
+            entry = known.get((path, index))
+            if entry is None:
+                name, settings = default_name(obj, path, index)
+                scale = 1.0
+            else:
+                name, settings, scale = entry["channel"], dict(entry.get("settings") or {}), float(entry["scale"])
+            doc = bridge.fcurve_to_channel(_scaled(data, 1.0 / scale) if scale != 1.0 else data)
+            if entry is not None and entry.get("component"):
+                qname = settings.get("quaternion", name.rpartition(".")[0])
+                quats.setdefault(qname, {"settings": settings.get("settings", {})})[entry["component"]] = doc
+                continue
+            if settings.get("hold"):
+                _undo_hold(doc, settings["hold"])
+            for k in ("unit", "rotation_order"):
+                if k in settings:
+                    doc[k] = settings[k]
+            if settings.get("meta"):
+                doc["meta"] = {**settings["meta"], **(doc.get("meta") or {})}
+            if name in channels:
+                raise FormatError(f"two F-curves export to the channel {name!r}", channel=name)
+            channels[name] = doc
+            notes[name] = []
+    doc_clip: dict[str, Any] = {"motioncurves": 1, "fps": fps, "time_unit": "frame", "channels": channels}
+    if len(metas) == 1 or (metas and all(m == metas[0] for m in metas)):
+        doc_clip["meta"] = metas[0]
+    from ..format import clip_from_dict
+
+    clip = clip_from_dict(doc_clip)
+    for qname, parts in quats.items():
+        if not all(c in parts for c in "xyzw"):
+            for c in "xyzw":
+                if c in parts:
+                    clip = clip.with_channel(f"{qname}.{c}", clip_from_dict(
+                        {"motioncurves": 1, "channels": {"c": parts[c]}})["c"])
+                    notes[f"{qname}.{c}"] = [f"quaternion channel {qname}: not every component has an F-curve; "
+                                             "exported as scalar channels"]
+            continue
+        comp = {c: clip_from_dict({"motioncurves": 1, "channels": {"c": parts[c]}})["c"] for c in "xyzw"}
+        times = np.asarray([k.t for k in comp["w"].keys], float)
+        if any(len(comp[c].keys) != len(times) or not np.array_equal([k.t for k in comp[c].keys], times)
+               for c in "xyz"):
+            raise FormatError(f"quaternion channel {qname}: its components are keyed at different frames",
+                              channel=qname)
+        q = np.stack([np.asarray(comp[c](times), float) for c in "xyzw"], axis=1)
+        q /= np.linalg.norm(q, axis=1, keepdims=True)
+        meta = parts["settings"].get("meta")
+        clip = clip.with_channel(qname, QuaternionCurve(tuple([QuaternionKey(float(t), tuple(r), "linear")
+                                                               for t, r in zip(times, q, strict=True)]), meta=meta))
+        notes[qname] = ["rotation_quaternion F-curves: exported as slerp keys at their keys"]
+    if units == {"second"}:
+        from ..edit import to_seconds
+
+        clip = to_seconds(clip)
+    return clip, notes

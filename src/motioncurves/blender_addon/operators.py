@@ -1,0 +1,480 @@
+"""The add-on's operators (run inside Blender; imported by the extension's ``register()``).
+
+* ``bpy.ops.import_anim.motioncurves(filepath=...)`` (File > Import > motioncurves): any file
+  motioncurves reads (its own .json, USD .usda/.usdc/.usd with ``pxr``, Maya .anim/.ma, Lottie
+  .json, glTF, BVH, CSV, FBX), the format told by the extension (and a .json file's content). One
+  action per object of the clip, named after it (a slot of it on Blender 4.4+), assigned to the
+  object of that name, created as an empty where none exists; no active object or selection is
+  needed (background mode works). The scene's fps follows the clip's unless
+  ``use_clip_fps=False``. What an F-curve cannot hold exactly is reported (WARNING, with the
+  measured error) in Blender's info area.
+* ``bpy.ops.export_anim.motioncurves(filepath=...)`` (File > Export > motioncurves): the actions
+  of the animated objects (or of the selected ones) as one clip, written in the format of the
+  extension; channels named and scaled back by the plan the import stored on each action.
+* ``bpy.ops.anim.motioncurves_edit()``: the motioncurves editor (a server on 127.0.0.1 with a
+  secret token, as ``motioncurves edit``) on the active object's action, in a thread of Blender;
+  ``bpy.ops.anim.motioncurves_reload()`` applies what the editor saved back to the action.
+
+The functions :func:`import_file`, :func:`export_file`, :func:`open_editor` and
+:func:`reload_from_editor` do the work and return what they did (scripts and tests call them).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import tempfile
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import bpy  # type: ignore[import-not-found]
+from bpy.props import BoolProperty, StringProperty  # type: ignore[import-not-found]
+from bpy_extras.io_utils import ExportHelper, ImportHelper  # type: ignore[import-not-found]
+
+from .. import blender as bridge
+from ..errors import FormatError, MissingExtra
+from . import mapping
+from .mapping import report_lines
+
+__all__ = ["Imported", "import_file", "export_file", "open_editor", "reload_from_editor", "register", "unregister",
+           "report_lines", "ensure_pxr", "EDITOR_SESSIONS", "NotInBlender"]
+
+class NotInBlender(ImportError):
+    """A feature that needs what this Blender's Python lacks (one line, shown in the info area)."""
+
+
+#: Relative tolerance (of a channel's range) above which an import says an F-curve is not exact.
+REPORT_RELATIVE = 1e-6
+
+
+def ensure_pxr() -> bool:
+    """Make Blender's own USD Python bindings (``pxr``, shipped in Blender's Python) importable;
+    whether ``pxr`` imports. The ``bpy`` module from PyPI ships them without putting them on
+    ``sys.path``."""
+    try:
+        import pxr  # type: ignore[import-not-found]  # noqa: F401
+
+        return True
+    except ImportError:
+        pass
+    v = f"python{sys.version_info.major}.{sys.version_info.minor}"
+    for base in (bpy.utils.resource_path("LOCAL"), bpy.utils.resource_path("SYSTEM")):
+        if not base:
+            continue
+        for sub in (("python", "lib", v, "site-packages"), ("python", "lib", "site-packages")):
+            p = os.path.join(base, *sub)
+            if os.path.isdir(os.path.join(p, "pxr")) and p not in sys.path:
+                sys.path.append(p)
+    try:
+        import pxr  # noqa: F401
+
+        return True
+    except ImportError:
+        return False
+
+
+@dataclass
+class Imported:
+    """What :func:`import_file` did: actions by object name, objects created, the plan's reports."""
+
+    actions: dict[str, Any] = field(default_factory=dict)
+    created: list[str] = field(default_factory=list)
+    reports: dict[str, dict[str, Any]] = field(default_factory=dict)
+    lines: list[tuple[str, str]] = field(default_factory=list)
+    clip: Any = None
+
+
+def _set_fps(scene: Any, fps: float) -> None:
+    n = max(1, int(round(fps)))
+    scene.render.fps = n
+    scene.render.fps_base = n / fps
+
+
+def _object(name: str, scene: Any, created: list[str]) -> Any:
+    ob = bpy.data.objects.get(name)
+    if ob is None:
+        ob = bpy.data.objects.new(name, None)
+        scene.collection.objects.link(ob)
+        created.append(ob.name)
+    return ob
+
+
+def import_clip(clip: Any, name: str, *, scene: Any = None, use_clip_fps: bool = True,
+                measure: bool = True) -> Imported:
+    """Import a clip into the scene (see the module docstring); ``name``: the object of channels
+    named without an object."""
+    scene = scene or bpy.context.scene
+    planned = mapping.plan_import(clip, name, measure=measure)
+    result = Imported(reports=dict(planned.reports), clip=clip)
+    for obj_name, fcs in planned.fcurves.items():
+        ob = _object(obj_name, scene, result.created)
+        if obj_name in planned.rotation_modes:
+            ob.rotation_mode = planned.rotation_modes[obj_name]
+        for prop, value in planned.properties.get(obj_name, {}).items():
+            if prop not in ob.keys():
+                ob[prop] = value
+        action = bpy.data.actions.new(obj_name)
+        action[mapping.PLAN_PROPERTY] = json.dumps(planned.plans[obj_name])
+        ad = ob.animation_data or ob.animation_data_create()
+        ad.action = action
+        fcurves, slot = bridge._fcurve_collection(action, id_type="OBJECT", slot_name=ob.name)
+        if slot is not None:
+            ad.action_slot = slot
+        for target, data in fcs:
+            bridge._write_fcurve(fcurves, target.data_path, target.index, data)
+        result.actions[obj_name] = action
+    if use_clip_fps:
+        _set_fps(scene, clip.fps)
+    lo, hi = _frame_range(clip)
+    if lo is not None and hi is not None:
+        scene.frame_start, scene.frame_end = int(lo), max(int(hi), int(lo) + 1)
+    result.lines = report_lines(planned.reports, planned.notes)
+    return result
+
+
+def _frame_range(clip: Any) -> tuple[float | None, float | None]:
+    import math
+
+    try:
+        from ..analysis import key_range
+
+        lo, hi = key_range(clip)
+    except Exception:
+        return None, None
+    per = clip.fps if clip.time_unit == "second" else 1.0
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return None, None
+    return math.floor(lo * per), math.ceil(hi * per)
+
+
+def read_clip(filepath: str, clip_name: str = "") -> tuple[Any, list[tuple[str, str]]]:
+    """The clip of a file (the first of several, with an INFO line naming the others)."""
+    from .. import io as mcio
+
+    suffix = Path(filepath).suffix.lower()
+    if suffix in (".usd", ".usda", ".usdc") and not ensure_pxr():
+        raise NotInBlender("reading USD in Blender needs pxr (Blender's own USD Python bindings), which cannot "
+                           "be imported in this Blender")
+    clips = mcio.read_clips(filepath)
+    name, clip = mcio.pick_clip(clips, clip_name or None, filepath)
+    lines: list[tuple[str, str]] = []
+    if not clip_name and len(clips) > 1:
+        lines.append(("INFO", f"{filepath} holds {len(clips)} clips ({', '.join(clips)}); imported {name!r}"))
+    return clip, lines
+
+
+def import_file(filepath: str, *, use_clip_fps: bool = True, clip_name: str = "", scene: Any = None) -> Imported:
+    """Read ``filepath`` and import its clip (:func:`import_clip`)."""
+    clip, lines = read_clip(filepath, clip_name)
+    result = import_clip(clip, Path(filepath).stem, scene=scene, use_clip_fps=use_clip_fps)
+    result.lines = lines + result.lines
+    return result
+
+
+FcurveRows = list[tuple[str, int, dict[str, Any]]]
+
+
+def _objects_data(objects: Iterable[Any], bake: bool = True) -> dict[str, tuple[Any, FcurveRows]]:
+    out: dict[str, tuple[Any, FcurveRows]] = {}
+    for ob in objects:
+        ad = ob.animation_data
+        action = ad.action if ad else None
+        if action is None:
+            continue
+        plan_text = action.get(mapping.PLAN_PROPERTY)
+        plan = json.loads(plan_text) if isinstance(plan_text, str) else None
+        slot = getattr(ad, "action_slot", None)
+        fr = getattr(action, "frame_range", None)
+        rng = (float(fr[0]), float(fr[1])) if (bake and fr is not None) else None
+        fcs = []
+        for _ident, fcurves in bridge._channelbags(action, slot):
+            for fc in fcurves:
+                fcs.append((fc.data_path, int(fc.array_index), bridge._fcurve_data(fc, rng)))
+        out[ob.name] = (plan, fcs)
+    return out
+
+
+def clip_of_objects(objects: Iterable[Any], scene: Any = None) -> tuple[Any, dict[str, list[str]]]:
+    """The clip of the objects' actions (:func:`motioncurves.blender_addon.mapping.clip_from_objects`)."""
+    scene = scene or bpy.context.scene
+    fps = scene.render.fps / scene.render.fps_base
+    data = _objects_data(objects)
+    if not data:
+        raise FormatError("no animated object to export (no object has an action)")
+    return mapping.clip_from_objects(data, fps)
+
+
+def export_file(filepath: str, *, selected_only: bool = False, scene: Any = None) -> tuple[Any, Any]:
+    """Write the animated objects' actions (or the selected objects') to ``filepath`` in the format
+    of its extension; returns the clip and the writer's report (None for our JSON)."""
+    from .. import io as mcio
+
+    scene = scene or bpy.context.scene
+    objects = [o for o in (bpy.context.selected_objects if selected_only else scene.objects)]
+    clip, _notes = clip_of_objects(objects, scene)
+    if Path(filepath).suffix.lower() in (".usd", ".usda", ".usdc") and not ensure_pxr():
+        raise NotInBlender("writing USD in Blender needs pxr (Blender's own USD Python bindings), which cannot "
+                           "be imported in this Blender")
+    report = mcio.write_any(clip, filepath)
+    return clip, report
+
+
+# -------------------------------------------------------------------------------------------------
+# the editor
+# -------------------------------------------------------------------------------------------------
+
+
+@dataclass
+class EditorSession:
+    """A running editor on one object's action: the file it edits, its URL, the server thread."""
+
+    object_name: str
+    path: Path
+    url: str
+    server: Any
+    token: str
+
+    def stop(self) -> None:
+        self.server.stop()
+
+
+#: The running editors, by object name.
+EDITOR_SESSIONS: dict[str, EditorSession] = {}
+
+
+def open_editor(ob: Any, *, open_browser: bool = True, folder: str | None = None) -> EditorSession:
+    """Start the editor on ``ob``'s action (written to a motioncurves file first) in a thread.
+
+    Raises
+    ------
+    NotInBlender
+        When the editor's dependencies (starlette, uvicorn, websockets) cannot be imported.
+    """
+    from ..editor import require_extra
+
+    try:
+        require_extra()
+    except MissingExtra as e:
+        raise NotInBlender(f"the motioncurves editor needs {e.name} in Blender's Python: build the extension "
+                           "where motioncurves[editor] is installed, or export the action and run `motioncurves "
+                           "edit FILE` outside Blender") from e
+    import secrets
+
+    from ..editor.server import ServerThread, bind, create_app, url_for
+    from ..editor.session import EditorSession as Session
+    from ..format import save
+
+    old = EDITOR_SESSIONS.pop(ob.name, None)
+    if old is not None:
+        old.stop()
+    clip, _ = clip_of_objects([ob])
+    where = Path(folder or tempfile.mkdtemp(prefix="motioncurves-blender-"))
+    path = where / f"{bpy.path.clean_name(ob.name)}.json"
+    save(clip, path)
+    session = Session(path)
+    sock = bind(0)
+    token = secrets.token_urlsafe(32)
+    port = sock.getsockname()[1]
+    app = create_app(session, token, port=port)
+    server = ServerThread(app, sock).start()
+    url = url_for(port, token)
+    running = EditorSession(ob.name, path, url, server, token)
+    EDITOR_SESSIONS[ob.name] = running
+    if open_browser and not bpy.app.background:
+        import webbrowser
+
+        from ..editor.server import redirect_file
+
+        webbrowser.open(redirect_file(url).as_uri())
+    return running
+
+
+def reload_from_editor(ob: Any) -> Imported:
+    """Apply what the editor saved (its file) back to ``ob``'s action: the F-curves are rewritten
+    from the saved clip through the same plan as an import."""
+    from ..format import load
+
+    running = EDITOR_SESSIONS.get(ob.name)
+    if running is None:
+        raise FormatError(f"no motioncurves editor is running on {ob.name!r} (Open in motioncurves editor first)")
+    clip = load(running.path)
+    ad = ob.animation_data
+    action = ad.action if ad else None
+    if action is None:
+        raise FormatError(f"{ob.name!r} has no action any more")
+    planned = mapping.plan_import(clip, ob.name)
+    result = Imported(reports=dict(planned.reports), clip=clip)
+    fcurves, _slot = bridge._fcurve_collection(action, id_type="OBJECT", slot_name=ob.name)
+    wanted = {(t.data_path, t.index) for fcs in planned.fcurves.values() for t, _ in fcs}
+    for fc in list(fcurves):
+        if (fc.data_path, fc.array_index) not in wanted:
+            fcurves.remove(fc)
+    for obj_name, fcs in planned.fcurves.items():
+        if obj_name != ob.name:
+            result.lines.append(("WARNING", f"channels of {obj_name!r} in the editor's file are not applied to "
+                                            f"{ob.name!r}"))
+            continue
+        for target, data in fcs:
+            bridge._write_fcurve(fcurves, target.data_path, target.index, data)
+        action[mapping.PLAN_PROPERTY] = json.dumps(planned.plans[obj_name])
+        if obj_name in planned.rotation_modes:
+            ob.rotation_mode = planned.rotation_modes[obj_name]
+    result.actions[ob.name] = action
+    result.lines += report_lines(planned.reports, planned.notes)
+    return result
+
+
+# -------------------------------------------------------------------------------------------------
+# operators
+# -------------------------------------------------------------------------------------------------
+
+_FILTER = "*.json;*.mc;*.usda;*.usdc;*.usd;*.anim;*.ma;*.gltf;*.glb;*.bvh;*.csv;*.fbx"
+
+
+def _run(op: Any, work: Callable[[], Any]) -> Any:
+    """Run ``work``; a user error is reported in one line (no traceback) and cancels."""
+    try:
+        return work()
+    except (FormatError, ImportError, OSError, ValueError) as e:
+        op.report({"ERROR"}, str(e).splitlines()[0] if str(e) else type(e).__name__)
+        return None
+    except Exception as e:  # a bug of ours: one line here, the traceback on the console
+        import traceback
+
+        traceback.print_exc()
+        op.report({"ERROR"}, f"motioncurves: internal error ({type(e).__name__}: {e}); the traceback is on the "
+                             "console")
+        return None
+
+
+class IMPORT_ANIM_OT_motioncurves(bpy.types.Operator, ImportHelper):  # type: ignore[misc]
+    """Import animation curves with motioncurves (its .json, USD, Maya .anim/.ma, Lottie, glTF, BVH, CSV, FBX)"""
+
+    bl_idname = "import_anim.motioncurves"
+    bl_label = "Import motioncurves"
+    bl_options = {"REGISTER", "UNDO", "PRESET"}
+
+    filter_glob: StringProperty(default=_FILTER, options={"HIDDEN"})  # type: ignore[valid-type]
+    use_clip_fps: BoolProperty(name="Scene fps from the clip", default=True,  # type: ignore[valid-type]
+                               description="Set the scene's frame rate to the clip's")
+    clip_name: StringProperty(name="Clip", default="",  # type: ignore[valid-type]
+                              description="The clip to import from a file holding several (default: the first)")
+
+    def execute(self, context: Any) -> set[str]:
+        result = _run(self, lambda: import_file(self.filepath, use_clip_fps=self.use_clip_fps,
+                                                clip_name=self.clip_name, scene=context.scene))
+        if result is None:
+            return {"CANCELLED"}
+        for level, line in result.lines:
+            self.report({level}, line)
+        self.report({"INFO"}, f"motioncurves: imported {len(result.actions)} action(s) from {Path(self.filepath).name}")
+        return {"FINISHED"}
+
+
+class EXPORT_ANIM_OT_motioncurves(bpy.types.Operator, ExportHelper):  # type: ignore[misc]
+    """Export the animated objects' actions with motioncurves (format from the extension)"""
+
+    bl_idname = "export_anim.motioncurves"
+    bl_label = "Export motioncurves"
+    filename_ext = ".json"
+    check_extension = False
+    filter_glob: StringProperty(default=_FILTER, options={"HIDDEN"})  # type: ignore[valid-type]
+    selected_only: BoolProperty(name="Selected objects only", default=False)  # type: ignore[valid-type]
+
+    def execute(self, context: Any) -> set[str]:
+        out = _run(self, lambda: export_file(self.filepath, selected_only=self.selected_only, scene=context.scene))
+        if out is None:
+            return {"CANCELLED"}
+        clip, report = out
+        if isinstance(report, dict):
+            for name, r in report.items():
+                if isinstance(r, dict) and r.get("notes"):
+                    self.report({"WARNING" if any("over" in n for n in r["notes"]) else "INFO"},
+                                f"{name}: " + "; ".join(r["notes"]))
+        self.report({"INFO"}, f"motioncurves: wrote {len(clip.names)} channel(s) to {Path(self.filepath).name}")
+        return {"FINISHED"}
+
+
+class ANIM_OT_motioncurves_edit(bpy.types.Operator):  # type: ignore[misc]
+    """Open the active object's action in the motioncurves editor (a local server on 127.0.0.1)"""
+
+    bl_idname = "anim.motioncurves_edit"
+    bl_label = "Open in motioncurves editor"
+
+    @classmethod
+    def poll(cls, context: Any) -> bool:
+        ob = context.active_object
+        return ob is not None and ob.animation_data is not None and ob.animation_data.action is not None
+
+    def execute(self, context: Any) -> set[str]:
+        running = _run(self, lambda: open_editor(context.active_object))
+        if running is None:
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"motioncurves editor on {running.object_name}: {running.url.split('#')[0]} "
+                              f"(editing {running.path}; Reload from editor applies what you save)")
+        return {"FINISHED"}
+
+
+class ANIM_OT_motioncurves_reload(bpy.types.Operator):  # type: ignore[misc]
+    """Apply the edits saved in the motioncurves editor to the active object's action"""
+
+    bl_idname = "anim.motioncurves_reload"
+    bl_label = "Reload from motioncurves editor"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def poll(cls, context: Any) -> bool:
+        ob = context.active_object
+        return ob is not None and ob.name in EDITOR_SESSIONS
+
+    def execute(self, context: Any) -> set[str]:
+        result = _run(self, lambda: reload_from_editor(context.active_object))
+        if result is None:
+            return {"CANCELLED"}
+        for level, line in result.lines:
+            self.report({level}, line)
+        return {"FINISHED"}
+
+
+def _menu_import(self: Any, context: Any) -> None:
+    self.layout.operator(IMPORT_ANIM_OT_motioncurves.bl_idname, text="motioncurves")
+
+
+def _menu_export(self: Any, context: Any) -> None:
+    self.layout.operator(EXPORT_ANIM_OT_motioncurves.bl_idname, text="motioncurves")
+
+
+def _menu_edit(self: Any, context: Any) -> None:
+    self.layout.separator()
+    self.layout.operator(ANIM_OT_motioncurves_edit.bl_idname)
+    self.layout.operator(ANIM_OT_motioncurves_reload.bl_idname)
+
+
+CLASSES = (IMPORT_ANIM_OT_motioncurves, EXPORT_ANIM_OT_motioncurves, ANIM_OT_motioncurves_edit,
+           ANIM_OT_motioncurves_reload)
+_MENUS = (("TOPBAR_MT_file_import", _menu_import), ("TOPBAR_MT_file_export", _menu_export),
+          ("GRAPH_MT_channel", _menu_edit), ("DOPESHEET_MT_channel", _menu_edit))
+
+
+def register() -> None:
+    for cls in CLASSES:
+        bpy.utils.register_class(cls)
+    for menu, fn in _MENUS:
+        m = getattr(bpy.types, menu, None)
+        if m is not None:
+            m.append(fn)
+
+
+def unregister() -> None:
+    for running in list(EDITOR_SESSIONS.values()):
+        running.stop()
+    EDITOR_SESSIONS.clear()
+    for menu, fn in _MENUS:
+        m = getattr(bpy.types, menu, None)
+        if m is not None:
+            m.remove(fn)
+    for cls in reversed(CLASSES):
+        bpy.utils.unregister_class(cls)
