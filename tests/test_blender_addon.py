@@ -318,3 +318,29 @@ def test_the_editor_round_trip_in_blender(record: dict[str, Any]) -> None:
     assert (saved_key["t"], saved_key["v"]) == pytest.approx((after[1][0], after[1][1]), abs=1e-5)
     assert [k for i, k in enumerate(after) if i != 1] == [k for i, k in enumerate(before) if i != 1]
 
+
+
+def test_animation_made_in_blender_exports_as_blender_evaluates_it(record: dict[str, Any], tmp_path: Path) -> None:
+    """keyframe_insert'ed F-curves (vector and free handles, a linear key, a bounce easing,
+    linear extrapolation, a Cycles modifier, continuous acceleration, a constant custom
+    property) at 30 fps: the exported file sampled by ``motioncurves sample`` is what Blender
+    evaluated, and importing that file gives the same F-curves."""
+    n = record["native"]
+    assert n["export"] == ["FINISHED"] and n["import"] == ["FINISHED"] and n["fps"] == 30.0
+    doc = n["document"]
+    assert doc["fps"] == 30 and doc["time_unit"] == "frame"
+    names = {'location[0]': "Crate.location.x", 'location[1]': "Crate.location.y", 'location[2]': "Crate.location.z",
+             'rotation_euler[2]': "Crate.rotation_euler.z", '["glow"][0]': "Crate.glow"}
+    assert sorted(doc["channels"]) == sorted(names.values())
+    assert doc["channels"]["Crate.rotation_euler.z"]["unit"] == "radian"
+    assert doc["channels"]["Crate.rotation_euler.z"]["post"] == "cycle_offset"
+    assert doc["channels"]["Crate.location.x"]["pre"] == doc["channels"]["Crate.location.x"]["post"] == "linear"
+    path = tmp_path / "native.json"
+    path.write_text(json.dumps(doc))
+    frames = np.asarray(n["frames"])
+    sampled = _sampled(path, frames, mc.load(path))
+    for key, name in names.items():
+        blender_values = np.asarray(n["before"][key])
+        span = max(float(np.ptp(blender_values)), 1e-3)
+        assert np.max(np.abs(sampled[name] - blender_values)) <= FLOAT32 * span, name
+        assert np.max(np.abs(np.asarray(n["after"][key]) - blender_values)) <= 1e-6 * span, name

@@ -12,8 +12,9 @@ For each FILE (in a fresh empty scene) it runs ``bpy.ops.import_anim.motioncurve
 every F-curve the plan's channel, the times (frames: the dense grid of the channel,
 ``motioncurves.measure.dense_times``) and ``fcurve.evaluate`` there, the objects, actions and
 slots, the scene fps and the operator's report; then ``bpy.ops.export_anim.motioncurves`` to a
-.json and records that document. Last, the editor round trip on bouncing_ball.json (else the
-first FILE), its first object:
+.json and records that document. Then animation made in Blender (``keyframe_insert``): exported,
+and imported back into an empty scene (:func:`native_round_trip`). Last, the editor round trip on
+bouncing_ball.json (else the first FILE), its first object:
 ``bpy.ops.anim.motioncurves_edit``, a key moved and saved over the editor's WebSocket, and
 ``bpy.ops.anim.motioncurves_reload``, recording the F-curve after it. tests/test_blender_addon.py
 compares the record with ``motioncurves sample`` (live where bpy installs, else on the committed
@@ -199,6 +200,61 @@ def editor_round_trip(path: str) -> dict:
             "before": before, "after": after, "saved": saved}
 
 
+NATIVE_FRAMES = [f / 4 for f in range(-40, 200)]
+
+
+def _evaluate_all(ob):
+    return {f"{fc.data_path}[{fc.array_index}]": [float(fc.evaluate(f)) for f in NATIVE_FRAMES] for fc in _fcurves(ob)}
+
+
+def native_round_trip(out_dir: Path) -> dict:
+    """Animation made in Blender itself (keyframe_insert, no motioncurves plan): handle types,
+    interpolations, an easing, linear extrapolation, a Cycles modifier, a custom property, at 30
+    fps. Export it, record what Blender evaluates and the document; then import the export into
+    an empty scene and record what Blender evaluates again."""
+    fresh()
+    scene = bpy.context.scene
+    scene.render.fps = 30
+    ob = bpy.data.objects.new("Crate", None)
+    scene.collection.objects.link(ob)
+    ob["glow"] = 0.0
+    for f, (x, z, rz, glow) in {1: (0, 0, 0, 0), 9: (2, 1.5, 0.5, 1), 17: (3, 0.2, 1.5, 0.25),
+                                30: (6, 0.0, 3.0, 0.8)}.items():
+        ob.location = (x, 0.0, z)
+        ob.rotation_euler = (0.0, 0.0, rz)
+        ob["glow"] = glow
+        ob.keyframe_insert("location", frame=f)
+        ob.keyframe_insert("rotation_euler", index=2, frame=f)
+        ob.keyframe_insert('["glow"]', frame=f)
+    fcs = {(fc.data_path, fc.array_index): fc for fc in _fcurves(ob)}
+    lx = fcs[("location", 0)]
+    lx.extrapolation = "LINEAR"
+    lx.keyframe_points[1].handle_left_type = lx.keyframe_points[1].handle_right_type = "VECTOR"
+    lx.keyframe_points[2].interpolation = "LINEAR"
+    lz = fcs[("location", 2)]
+    lz.keyframe_points[0].interpolation = "BOUNCE"
+    lz.keyframe_points[0].easing = "EASE_OUT"
+    lz.keyframe_points[2].handle_left_type = lz.keyframe_points[2].handle_right_type = "FREE"
+    lz.keyframe_points[2].handle_right = (20.0, 1.0)
+    rz = fcs[("rotation_euler", 2)]
+    rz.auto_smoothing = "CONT_ACCEL"
+    m = rz.modifiers.new("CYCLES")
+    m.mode_before, m.mode_after = "NONE", "REPEAT_OFFSET"
+    fcs[('["glow"]', 0)].keyframe_points[1].interpolation = "CONSTANT"
+    for fc in fcs.values():
+        fc.update()
+    before = _evaluate_all(ob)
+    exported = out_dir / "native.json"
+    r = bpy.ops.export_anim.motioncurves(filepath=str(exported))
+    doc = json.loads(exported.read_text())
+    fresh()
+    r2 = bpy.ops.import_anim.motioncurves(filepath=str(exported))
+    again = bpy.data.objects.get("Crate")
+    after = _evaluate_all(again) if again is not None else {}
+    return {"export": sorted(r), "import": sorted(r2), "frames": NATIVE_FRAMES, "before": before, "document": doc,
+            "after": after, "fps": scene.render.fps / scene.render.fps_base}
+
+
 def main(argv: list[str]) -> int:
     zip_path, out_path, *files = argv
     rec = {"blender": bpy.app.version_string, "python": sys.version.split()[0],
@@ -213,6 +269,7 @@ def main(argv: list[str]) -> int:
         rec["files"][os.path.basename(f)] = record_file(f, out_dir)
     rec["scipy_imported"] = "scipy" in sys.modules
     rec["numba_imported"] = "numba" in sys.modules
+    rec["native"] = native_round_trip(out_dir)
     if files:
         rec["editor"] = editor_round_trip(next((f for f in files if f.endswith("bouncing_ball.json")), files[0]))
     Path(out_path).write_text(json.dumps(rec, separators=(",", ":")))
