@@ -322,3 +322,78 @@ def test_examples_open_from_any_directory(tmp_path: Any) -> None:
             mc.load_example("nope")
     finally:
         os.chdir(here)
+
+
+# -------------------------------------------------------------------------------------------------
+# errors from Python calls
+# -------------------------------------------------------------------------------------------------
+
+
+def test_a_free_end_key_needs_no_unused_outer_handle() -> None:
+    last = Key(10, 1.0, tangent="free", in_handle=(-2.0, 0.5))
+    first = Key(0, 0.0, tangent="free", out_handle=(3.0, 1.0))
+    c = Curve([first, last], post="cycle")
+    hin, hout = c.handles
+    np.testing.assert_array_equal(hin[0], [-3.0, -1.0])  # mirrors the inner handle
+    np.testing.assert_array_equal(hout[1], [2.0, -0.5])
+    assert np.isfinite(c(np.linspace(-20, 30, 11))).all()
+    back = mc.loads(mc.format.dumps(Clip({"x": c})))["x"]
+    np.testing.assert_array_equal(back(np.linspace(-20, 30, 11)), c(np.linspace(-20, 30, 11)))
+    # a linear extrapolation takes its slope from that handle: then it is needed, and said so
+    with pytest.raises(mc.FormatError) as e:
+        Curve([first, last], post="linear")
+    assert str(e.value) == ("key 1, field out_handle: a free tangent needs its handle: give out_handle=(dt, dv) "
+                            "(the linear extrapolation after the keys takes its slope)")
+    assert Curve([first, last], post=Extrapolation("linear", slope=0.5))(12.0) == pytest.approx(2.0)
+    # a linear last key: the chord's slope (Blender's rule), no handle needed
+    assert Curve([first, last.replace(interp="linear")], post="linear")(12.0) == pytest.approx(1.2)
+
+
+def test_python_errors_name_python_parameters_and_plain_numbers() -> None:
+    with pytest.raises(mc.FormatError) as e:
+        Curve([Key(0, 0.0, tangent="free", out_handle=(1, 0)), Key(5, 1.0, tangent=("free", "auto")),
+               Key(9, 0.0)])
+    assert str(e.value) == "key 1, field in_handle: a free tangent needs its handle: give in_handle=(dt, dv)"
+    with pytest.raises(mc.FormatError, match="field out_handle: handle"):
+        Curve([Key(0, 0.0, tangent="free", out_handle=(-1, 0)), Key(5, 1.0)])
+    bad: list[Any] = [
+        lambda: Curve([Key(np.float64(0), 0.0), Key(np.float64(0), 1.0)]),
+        lambda: Piecewise.from_poly(np.array([0.0, 2.0, 1.0]), [[0.0], [1.0]]),
+        lambda: Piecewise.from_poly(np.array([0.0, np.nan]), [[0.0]]),
+        lambda: Piecewise.from_poly([0.0, 1.0], np.array([[np.inf]])),
+        lambda: Clip({"a": museum.get("steps")}).sample_frames(np.float64(0), np.float64(np.nan)),
+        lambda: Clip({"a": museum.get("steps")}, fps=np.float64(-24.0)),
+        lambda: BSplineCurve(np.int64(2), np.array([0.0, 0, 0, 2, 1, 1]), np.array([0.0, 1, 2])),
+        lambda: museum.get("steps").integrate(np.float64(0), np.float64(np.inf)),
+    ]
+    for f in bad:
+        with pytest.raises((ValueError, TypeError)) as e:
+            f()
+        assert "np." not in str(e.value) and "float64(" not in str(e.value), str(e.value)
+
+
+def test_the_readme_python_example_runs_and_says_what_it_shows(tmp_path: Any, monkeypatch: pytest.MonkeyPatch) -> None:
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[1] / "README.md").read_text(encoding="utf-8")
+    block = re.search(r"```python\n(.*?)\n```", text, flags=re.S)
+    assert block is not None
+    monkeypatch.chdir(tmp_path)  # from anywhere, not the repository root
+    shown = 0
+    scope: dict[str, Any] = {}
+    for line in block.group(1).splitlines():
+        code, _, comment = line.partition("  #")
+        code = code.strip()
+        if not code:
+            continue
+        if "=" in code.split("(")[0] or code.startswith("import"):
+            exec(code, scope)
+            continue
+        value = eval(code, scope)
+        claim = comment.strip()
+        if claim.startswith("(") or claim.startswith("array(") or re.match(r"^-?\d", claim):
+            expected = claim.split(":")[0].strip()
+            assert repr(value) == expected or str(value) == expected, (code, value, expected)
+            shown += 1
+    assert shown >= 4

@@ -33,6 +33,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .errors import shown
 from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
 
 if TYPE_CHECKING:
@@ -51,7 +52,7 @@ _HOLD = Extrapolation()
 def _validate(knots: object, control: object, degree: object) -> tuple[np.ndarray, np.ndarray, int]:
     """Checked (knots, control, degree) as float arrays; ValueError naming the field and index."""
     if isinstance(degree, bool) or not isinstance(degree, int | np.integer):
-        raise ValueError(f"degree must be an integer >= 0, got {degree!r}")
+        raise ValueError(f"degree must be an integer >= 0, got {shown(degree)}")
     k = int(degree)
     if k < 0:
         raise ValueError(f"degree must be an integer >= 0, got {k}")
@@ -290,7 +291,7 @@ def from_pieces(
     b = np.asarray(breaks, dtype=float)
     c = np.atleast_2d(np.asarray(coef, dtype=float))
     if isinstance(degree, bool) or not isinstance(degree, int | np.integer) or degree < 0:
-        raise ValueError(f"degree must be an integer >= 0, got {degree!r}")
+        raise ValueError(f"degree must be an integer >= 0, got {shown(degree)}")
     k = int(degree)
     if b.ndim != 1 or len(b) < 2:
         raise ValueError(f"breaks must be a 1-D array of at least 2 breakpoints, got shape {b.shape}")
@@ -494,10 +495,10 @@ def insert_knot(curve: BSplineCurve, x: float, times: int = 1) -> BSplineCurve:
         raise ValueError(f"times must be an integer >= 1, got {times!r}")
     lo, hi = curve.domain
     if not (np.isfinite(x) and lo <= x <= hi):
-        raise ValueError(f"x = {x!r} must lie in the base interval [{lo!r}, {hi!r}]")
+        raise ValueError(f"x = {shown(x)} must lie in the base interval [{lo!r}, {hi!r}]")
     have = int(np.sum(t == x))
     if have + times > k + 1:
-        raise ValueError(f"x = {x!r} already has multiplicity {have}: inserting it {times} more time(s) "
+        raise ValueError(f"x = {shown(x)} already has multiplicity {have}: inserting it {times} more time(s) "
                          f"exceeds degree + 1 = {k + 1}")
     for _ in range(int(times)):
         t, c = _boehm(t, c, k, x)

@@ -20,7 +20,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .curve import Curve
-from .errors import FormatError
+from .errors import FormatError, shown
 from .piecewise import Piecewise, SegmentTable, check_out, evaluate
 from .quaternion import COMPONENTS, QuaternionComponent, QuaternionCurve
 
@@ -138,7 +138,7 @@ class Clip:
     def __post_init__(self) -> None:
         if not (isinstance(self.fps, (int, float)) and not isinstance(self.fps, bool)) or not self.fps > 0 \
                 or not np.isfinite(self.fps):
-            raise FormatError(f"fps must be a positive number, found {self.fps!r}", field="fps")
+            raise FormatError(f"fps must be a positive number, found {shown(self.fps)}", field="fps")
         if self.time_unit not in TIME_UNITS:
             raise FormatError(f"unknown time_unit {self.time_unit!r}; expected frame or second", field="time_unit")
         object.__setattr__(self, "fps", float(self.fps))
@@ -288,7 +288,7 @@ class Clip:
         for name, x in (("start", start), ("stop", stop), ("shutter", shutter)):
             if isinstance(x, bool) or not isinstance(x, (int, float, np.integer, np.floating)) \
                     or not np.isfinite(x):
-                raise ValueError(f"{name} must be a finite number, got {x!r}")
+                raise ValueError(f"{name} must be a finite number, got {shown(x)}")
         if stop < start:
             raise ValueError(f"stop ({stop}) is before start ({start})")
         if isinstance(subframes, bool) or int(subframes) != subframes or subframes < 1:

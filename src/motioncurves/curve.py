@@ -436,20 +436,35 @@ class Curve:
                 raise FormatError(f"unknown easing {k.easing!r}; expected one of {', '.join(EASINGS)}",
                                   key=i, field="easing")
             for side, mode in zip(("in", "out"), k.tangent, strict=True):
+                attr = f"{side}_handle"
                 if mode not in TANGENTS:
                     raise FormatError(f"unknown tangent mode {mode!r}; expected one of {', '.join(TANGENTS)}",
                                       key=i, field="tangent")
                 h = k.in_handle if side == "in" else k.out_handle
-                if mode in GIVEN_TANGENTS and h is None:
-                    raise FormatError(f"a {mode} tangent needs its handle: give \"{side}\": [dt, dv]",
-                                      key=i, field=side)
+                outer = i == (0 if side == "in" else len(self.keys) - 1)
+                if mode in GIVEN_TANGENTS and h is None and (not outer or self._outer_handle_used(side)):
+                    why = (f" (the linear extrapolation {'before' if side == 'in' else 'after'} the keys takes "
+                           "its slope)" if outer else "")
+                    raise FormatError(f"a {mode} tangent needs its handle: give {attr}=(dt, dv){why}",
+                                      key=i, field=attr)
                 if h is not None:
                     if not (math.isfinite(h[0]) and math.isfinite(h[1])):
-                        raise FormatError(f"handle {list(h)!r} is not finite", key=i, field=side)
+                        raise FormatError(f"handle {list(h)!r} is not finite", key=i, field=attr)
                     if (side == "in" and h[0] > 0) or (side == "out" and h[0] < 0):
                         need = "<= 0" if side == "in" else ">= 0"
                         raise FormatError(f"handle {list(h)!r} points the wrong way: its dt must be {need}",
-                                          key=i, field=side)
+                                          key=i, field=attr)
+
+    def _outer_handle_used(self, side: str) -> bool:
+        """Whether the first key's in handle (``side`` "in") or the last key's out handle ("out")
+        shapes the curve: only as the slope of a linear extrapolation on that side (Blender's
+        rule, :func:`end_slopes`), when no slope is given and the key's segment is not constant,
+        step or linear. Elsewhere that handle lies outside every segment."""
+        ext = self.pre if side == "in" else self.post
+        key = self.keys[0] if side == "in" else self.keys[-1]
+        single = len(self.keys) == 1
+        linear = ext.mode == "linear" or (ext.cyclic and ext.beyond == "linear" and (ext.count is not None or single))
+        return linear and ext.slope is None and key.interp not in ("constant", "step_next", "linear")
 
     # -- derived data --------------------------------------------------------------------------
     @cached_property
@@ -497,6 +512,12 @@ class Curve:
             return _read_only(hin), _read_only(hout)
         hin, hout = tangents.resolve(self.keys, pre=self.pre, post=self.post,
                                      auto_smoothing=self.auto_smoothing, columns=self.columns)
+        # a free/aligned end key may leave out its outer handle (no segment uses it): it mirrors
+        # the inner one, as Blender's end handles do (zero when the key has neither)
+        if np.isnan(hin[0]).any():
+            hin[0] = -hout[0] if np.isfinite(hout[0]).all() else 0.0
+        if np.isnan(hout[-1]).any():
+            hout[-1] = -hin[-1] if np.isfinite(hin[-1]).all() else 0.0
         return _read_only(hin), _read_only(hout)
 
     def resolved_keys(self) -> tuple[Key, ...]:
@@ -931,6 +952,6 @@ def _unweighted_slopes(handles: np.ndarray, key_index: np.ndarray, side: str) ->
     if vertical.any():
         j = int(np.flatnonzero(vertical)[0])
         raise FormatError(f"handle {list(map(float, handles[j]))!r} is vertical: an unweighted channel needs a "
-                          "finite slope dv/dt", key=int(key_index[j]), field=side)
+                          "finite slope dv/dt", key=int(key_index[j]), field=f"{side}_handle")
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(handles[:, 0] != 0, handles[:, 1] / handles[:, 0], 0.0)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from types import ModuleType
 
-__all__ = ["FormatError", "MissingExtra", "require"]
+__all__ = ["FormatError", "MissingExtra", "require", "shown"]
 
 
 class FormatError(ValueError):
@@ -181,3 +181,37 @@ def require(module: str, extra: str | None, feature: str) -> ModuleType:
         return importlib.import_module(module)
     except ImportError as e:  # (also: installed, but something it needs is not: the extra mends it)
         raise MissingExtra(feature, module, extra) from e
+
+
+def shown(x: object) -> str:
+    """``repr(x)`` as a Python user reads it: numpy scalars as the Python numbers they hold.
+
+    Parameters
+    ----------
+    x : object
+        A value to name in a message.
+
+    Returns
+    -------
+    str
+        ``repr(x.item())`` for a numpy scalar (``1.5``, not ``np.float64(1.5)``, numpy 2's repr),
+        ``repr(x)`` otherwise.
+
+    Notes
+    -----
+    Error messages name the value the caller gave; numpy 2 spells its scalars with their type
+    (``np.float64(nan)``), which reads as noise in a one-line message.
+
+    References
+    ----------
+    .. [1] NEP 51, "Changing the representation of NumPy scalars", https://numpy.org/neps/nep-0051-scalar-representation.html
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> shown(np.float64(2.5)), shown(np.int64(3)), shown("a")
+    ('2.5', '3', "'a'")
+    """
+    import numpy as np
+
+    return repr(x.item()) if isinstance(x, np.generic) else repr(x)

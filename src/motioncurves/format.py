@@ -378,12 +378,25 @@ def _keyed_channel(obj: Mapping[str, Any], ctx: _Ctx, fpu: float) -> Curve:
             curve = Curve(tuple(keys), frames_per_unit=fpu, **kw)
         curve.piecewise  # noqa: B018 - compile now so that every error surfaces at load time
     except FormatError as e:
-        raise e.within(file=ctx.file, channel=ctx.channel) from None
+        raise _file_spelling(e).within(file=ctx.file, channel=ctx.channel) from None
     except OverflowError:
         raise ctx.error("a number is too large for a float64") from None
     except ValueError as e:
         raise ctx.error(str(e)) from None
     return curve
+
+
+#: the Python parameters a curve's errors name, and the file's fields they are
+_FILE_FIELDS = {"in_handle": "in", "out_handle": "out"}
+
+
+def _file_spelling(e: FormatError) -> FormatError:
+    """A curve's error (naming Python parameters: ``in_handle``) as the file spells it (``"in"``)."""
+    name = _FILE_FIELDS.get(e.field or "")
+    if name is None:
+        return e
+    message = e.message.replace(f"give {e.field}=(dt, dv)", f'give "{name}": [dt, dv]')
+    return FormatError(message, file=e.file, channel=e.channel, key=e.key, field=name)
 
 
 def _bspline_channel(obj: Mapping[str, Any], ctx: _Ctx) -> Any:

@@ -38,6 +38,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import basis
+from .errors import shown
 from .extrapolation import (
     CONSTANT,
     CYCLE,
@@ -132,17 +133,17 @@ def derivative_order(derivative: object) -> int:
     """``derivative`` as a non-negative ``int``: an integer, or a float with an integral value
     (``1.0``); anything else is a ``ValueError`` (``TypeError`` for a non-number) naming it."""
     if isinstance(derivative, (bool, np.bool_)):
-        raise TypeError(f"derivative must be an integer order, got {derivative!r}")
+        raise TypeError(f"derivative must be an integer order, got {shown(derivative)}")
     if isinstance(derivative, (int, np.integer)):
         d = int(derivative)
     elif isinstance(derivative, (float, np.floating)):
         if not (np.isfinite(derivative) and float(derivative).is_integer()):
-            raise ValueError(f"derivative must be a whole number (an order 0, 1, 2 ...), got {derivative!r}")
+            raise ValueError(f"derivative must be a whole number (an order 0, 1, 2 ...), got {shown(derivative)}")
         d = int(derivative)
     else:
-        raise TypeError(f"derivative must be an integer order, got {type(derivative).__name__} {derivative!r}")
+        raise TypeError(f"derivative must be an integer order, got {type(derivative).__name__} {shown(derivative)}")
     if d < 0:
-        raise ValueError(f"derivative must be a non-negative integer, got {derivative!r}")
+        raise ValueError(f"derivative must be a non-negative integer, got {shown(derivative)}")
     return d
 
 
@@ -186,15 +187,15 @@ def _as_breaks(breaks: object, name: str = "breaks") -> np.ndarray:
         raise ValueError(f"{name} must be a 1-D array of at least 2 breakpoints, got shape {b.shape}")
     bad = np.flatnonzero(~np.isfinite(b))
     if len(bad):
-        raise ValueError(f"{name}[{bad[0]}] is {b[bad[0]]!r}: breakpoints must be finite")
+        raise ValueError(f"{name}[{bad[0]}] is {float(b[bad[0]])!r}: breakpoints must be finite")
     d = np.diff(b)
     bad = np.flatnonzero(d <= 0)
     if len(bad):
         i = bad[0]
         what = "duplicate" if d[i] == 0 else "unsorted"
         raise ValueError(
-            f"{name}[{i + 1}] = {b[i + 1]!r} is {what}: breakpoints must be strictly increasing "
-            f"(previous {b[i]!r})"
+            f"{name}[{i + 1}] = {float(b[i + 1])!r} is {what}: breakpoints must be strictly increasing "
+            f"(previous {float(b[i])!r})"
         )
     return b
 
@@ -292,7 +293,7 @@ class Piecewise:
         bad = np.argwhere(~np.isfinite(c))
         if len(bad):
             s, j = bad[0]
-            raise ValueError(f"coef[{s}, {j}] is {c[s, j]!r}: coefficients must be finite")
+            raise ValueError(f"coef[{s}, {j}] is {float(c[s, j])!r}: coefficients must be finite")
         k = np.asarray(self.kinds, dtype=np.int8)
         if k.shape != (n,):
             raise ValueError(f"kinds must have shape ({n},), got {k.shape}")
@@ -306,8 +307,8 @@ class Piecewise:
             x = c[s, :4]
             if not (np.isclose(x[0], b[s], rtol=1e-12, atol=0) and np.isclose(x[3], b[s + 1], rtol=1e-12, atol=0)):
                 raise ValueError(
-                    f"bezier segment {s}: x0, x3 = {x[0]!r}, {x[3]!r} must equal its breakpoints "
-                    f"{b[s]!r}, {b[s + 1]!r}"
+                    f"bezier segment {s}: x0, x3 = {float(x[0])!r}, {float(x[3])!r} must equal its breakpoints "
+                    f"{float(b[s])!r}, {float(b[s + 1])!r}"
                 )
         kv = None
         if self.knot_values is not None:
