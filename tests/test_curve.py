@@ -167,7 +167,7 @@ def test_weighted_third_handles_compile_to_polynomials() -> None:
 
 def test_unweighted_vertical_handle_is_an_error() -> None:
     k0 = Key(0, 0.0, tangent="free", in_handle=(-1, 0), out_handle=(0.0, 1.0))
-    with pytest.raises(mc.FormatError, match="key 0, field out: handle .* is vertical"):
+    with pytest.raises(mc.FormatError, match="key 0, field out_handle: handle .* is vertical"):
         mc.Curve([k0, Key(1, 1.0, tangent="flat")], weighted=False)(0.5)
 
 
