@@ -877,3 +877,144 @@ def test_stopping_during_a_long_edit_is_prompt_and_keeps_the_copy_from_before_it
     kept = fmt.clip_from_dict(json.loads(rec.read_text())["document"])
     assert "big.tx" not in kept.channels
     assert kept["ball.ty"].keys[2].v == mc.load(clip_file)["ball.ty"].keys[2].v + 0.5
+
+
+# -------------------------------------------------------------------------------------------------
+# 5. two sessions of one file; a recovery copy someone else could have written or read
+# -------------------------------------------------------------------------------------------------
+
+
+def _ws_client(port: int, token: str) -> Any:
+    return websockets_sync.connect(f"ws://127.0.0.1:{port}/ws", origin=f"http://127.0.0.1:{port}",
+                                   subprotocols=["motioncurves", f"motioncurves.token.{token}"],
+                                   compression=None, max_size=None, open_timeout=30)
+
+
+def _stop(proc: subprocess.Popen[str]) -> str:
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=20)
+    return err
+
+
+def test_two_sessions_of_one_file_keep_their_own_recovery_copies(clip_file: Path) -> None:
+    from motioncurves.editor.sessionlock import lock_path, session_recovery_path
+
+    before = mc.load(clip_file)["ball.ty"].keys
+    a, port_a, token_a = _start_edit(clip_file)
+    b = None
+    try:
+        assert json.loads(lock_path(clip_file).read_text())["pid"] == a.pid
+        b, port_b, token_b = _start_edit(clip_file)
+        rec_a, rec_b = recovery_path(clip_file), session_recovery_path(clip_file, b.pid)
+        with _ws_client(port_a, token_a) as conn_a, _ws_client(port_b, token_b) as conn_b:
+            ca, cb = Client(conn_a), Client(conn_b)
+            move = {"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0, "dv": 0.5}}}
+            assert ca.request("commit", edit=move)["ok"]
+            move_b = {"type": "move", "channels": {"ball.ty": {"idx": [3], "dt": 0, "dv": 0.25}}}
+            assert cb.request("commit", edit=move_b)["ok"]
+            assert rec_a.exists() and rec_b.exists()
+            assert ca.request("save")["ok"]  # A's save leaves B's copy alone
+        assert not rec_a.exists() and rec_b.exists()
+        err_b = _stop(b)
+        assert f"another editor session (pid {a.pid}" in err_b, err_b
+        assert f"unsaved changes are kept in {rec_b}" in err_b, err_b
+        kept = fmt.clip_from_dict(json.loads(rec_b.read_text())["document"])["ball.ty"].keys
+        assert kept[3].v == before[3].v + 0.25 and kept[2].v == before[2].v  # B's edit, not A's
+        err_a = _stop(a)
+        assert "unsaved" not in err_a and "another editor session" not in err_a, err_a
+        assert not lock_path(clip_file).exists(), "the lock is removed when its session ends"
+    finally:
+        for p in (a, b):
+            if p is not None and p.poll() is None:
+                p.kill()
+                p.wait()
+
+
+def test_a_stale_lock_is_replaced_and_an_ended_second_session_s_copy_adopted(clip_file: Path) -> None:
+    from motioncurves.editor import sessionlock
+
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True,
+                          text=True, check=True)
+    pid = int(dead.stdout)
+    lock = sessionlock.lock_path(clip_file)
+    lock.write_text(json.dumps({"pid": pid, "host": socket.gethostname(), "started": 0}))
+    orphan = sessionlock.session_recovery_path(clip_file, pid)
+    orphan.write_text("{}")
+    orphan.chmod(0o600)
+    got = sessionlock.acquire(clip_file, recovery_path(clip_file))
+    try:
+        assert got.held and got.stale is not None and got.stale.pid == pid and got.other is None
+        assert got.adopted == orphan and recovery_path(clip_file).read_text() == "{}" and not orphan.exists()
+        assert json.loads(lock.read_text())["pid"] == os.getpid()
+        # a second taker sees this live session
+        again = sessionlock.acquire(clip_file, recovery_path(clip_file))
+        assert not again.held and again.other is not None and again.other.pid == os.getpid()
+    finally:
+        got.release()
+    assert not lock.exists()
+
+
+def test_a_recovery_copy_others_could_read_is_not_offered(clip_file: Path) -> None:
+    s = EditorSession(clip_file)
+    s.commit({"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0, "dv": 0.5}}})
+    rec = recovery_path(clip_file)
+    assert EditorSession(clip_file).recovery is not None  # the user's own, private copy is offered
+    rec.chmod(0o644)
+    other = EditorSession(clip_file)
+    assert other.recovery is None and "others can read" in (other.recovery_refused or "")
+    rec.chmod(0o600)
+    target = clip_file.with_name("elsewhere.json")
+    rec.rename(target)
+    rec.symlink_to(target)
+    linked = EditorSession(clip_file)
+    assert linked.recovery is None and "symbolic link" in (linked.recovery_refused or "")
+
+
+@pytest.mark.parametrize("port", ["abc", "70000", "-1", "1e3", "٣"])
+def test_a_bad_port_is_a_usage_error(clip_file: Path, port: str, capsys: pytest.CaptureFixture[str]) -> None:
+    from motioncurves.cli import main
+
+    with pytest.raises(SystemExit) as e:
+        main(["edit", str(clip_file), "--no-browser", "--port", port])
+    assert e.value.code == 2
+    assert "--port" in capsys.readouterr().err
+
+
+def test_edit_errors_name_the_path_first(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from motioncurves.cli import main
+
+    (tmp_path / "dir.json").mkdir()
+    cases = {str(tmp_path / "dir.json"): "is a directory", str(tmp_path / "no" / "x.json"): "the folder does not exist",
+             str(tmp_path / "clip.txt"): "the editor edits motioncurves files"}
+    (tmp_path / "bad.json").write_text("{not json")
+    cases[str(tmp_path / "bad.json")] = ""
+    for path, reason in cases.items():
+        assert main(["edit", path, "--no-browser"]) == 1
+        err = capsys.readouterr().err
+        assert err.startswith(f"motioncurves edit: {path}: {reason}") and err.count("\n") == 1, err
+
+
+_NO_BROWSER = """
+import sys, webbrowser
+webbrowser.open = lambda *a, **k: False  # no browser can be started
+from motioncurves.cli import main
+sys.exit(main(["edit", sys.argv[1]]))
+"""
+
+
+def test_a_browser_that_cannot_be_started_is_said_with_the_url(clip_file: Path) -> None:
+    proc = subprocess.Popen([sys.executable, "-c", _NO_BROWSER, str(clip_file)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=_src_env())
+    try:
+        assert proc.stdout is not None and proc.stderr is not None
+        url = proc.stdout.readline().strip()
+        import select
+
+        ready, _, _ = select.select([proc.stderr], [], [], 20)  # said at once, or never
+        line = proc.stderr.readline() if ready else ""
+        err = _stop(proc)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert line == f"motioncurves edit: could not start a web browser; open {url} in one\n", line + err

@@ -969,9 +969,31 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
     (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number.
     ``scene``: a glTF file shown in the 3-D preview.
     """
+
+    from . import sessionlock
+    from .session import recovery_path
+
+    where = Path(file).absolute()
+    lock = sessionlock.acquire(where, recovery_path(where))
+    try:
+        if lock.other is not None:
+            own = sessionlock.session_recovery_path(where, os.getpid())
+            since = time.strftime("%H:%M", time.localtime(lock.other.started))
+            print(f"motioncurves edit: {file}: another editor session (pid {lock.other.pid}, since {since}) has "
+                  f"this file open; this one keeps its unsaved changes in {own.name} (a save over the other "
+                  "session's save asks to be confirmed)", file=sys.stderr)
+            session = EditorSession(file, recovery_file=own)
+        else:
+            session = EditorSession(file)
+        return _serve(session, lock, port=port, open_browser=open_browser, scene=scene)
+    finally:
+        lock.release()
+
+
+def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
+           scene: str | os.PathLike[str] | None) -> int:
     import uvicorn
 
-    session = EditorSession(file)
     # The clip's keys live as long as the session: keep the cyclic collector from rescanning them
     # (a full pass over 100,000 keys is a visible pause during a drag).
     gc.freeze()
@@ -981,18 +1003,36 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
     url = url_for(actual, token)
     opened: list[Path] = []
 
+    def launch(uri: str) -> None:
+        try:
+            ok = webbrowser.open(uri)
+        except Exception:  # noqa: BLE001 - whatever the browser's launcher does, say it in one line
+            ok = False
+        if not ok:
+            print(f"motioncurves edit: could not start a web browser; open {url} in one", file=sys.stderr)
+
     def ready() -> None:
         if open_browser:
             path = redirect_file(url)
             opened.append(path)
-            threading.Thread(target=webbrowser.open, args=(path.as_uri(),), daemon=True).start()
+            threading.Thread(target=launch, args=(path.as_uri(),), daemon=True).start()
 
     app = create_app(session, token, port=actual, on_ready=ready, scene=scene)
     sys.stdout.write(url + "\n")
     sys.stdout.flush()
+    name = session.path.name
+    if lock.stale is not None:
+        print(f"motioncurves edit: {name}: the editor session {lock.stale.pid} that had this file open has "
+              "ended; its lock was replaced", file=sys.stderr)
+    if lock.adopted is not None:
+        print(f"motioncurves edit: {name}: unsaved edits of an ended second session ({lock.adopted.name}) are "
+              f"now this session's recovery copy", file=sys.stderr)
     if session.recovery:
-        print(f"motioncurves edit: unsaved edits from an earlier session were found "
+        print(f"motioncurves edit: {name}: unsaved edits from an earlier session were found "
               f"({session.recovery_file.name}); the editor offers to restore them", file=sys.stderr)
+    elif session.recovery_refused:
+        print(f"motioncurves edit: {name}: the recovery copy {session.recovery_file.name} is not offered: "
+              f"{session.recovery_refused}", file=sys.stderr)
     server = uvicorn.Server(uvicorn_config(app))
     stopped_by: list[int] = []
     previous = signal.getsignal(signal.SIGTERM)

@@ -244,7 +244,10 @@ class EditorSession:
     reason) when another tab has edited those channels or markers since.
     """
 
-    def __init__(self, path: str | os.PathLike[str]) -> None:
+    def __init__(self, path: str | os.PathLike[str], recovery_file: str | os.PathLike[str] | None = None) -> None:
+        """``recovery_file``: where this session keeps its recovery copy (default
+        :func:`recovery_path`; a second session of the same file has its own, see
+        :mod:`.sessionlock`)."""
         self.path = Path(path).absolute()
         self.lock = threading.RLock()
         self.revision = 0  # counts every change of the clip (undo too): the documents' version
@@ -265,7 +268,9 @@ class EditorSession:
         self.saved_clip = self.clip
         self._key_ids: dict[int, tuple[Any, np.ndarray]] = {}
         self._next_key = 1
-        self.recovery_file = recovery_path(self.path)
+        self.recovery_file = recovery_path(self.path) if recovery_file is None else Path(recovery_file).absolute()
+        #: why a recovery copy found at start is not offered (another user's, readable by others)
+        self.recovery_refused: str | None = None
         self._fragments: dict[str, tuple[Any, str]] = {}
         self._models: dict[int, tuple[Any, list[geometry.ChannelModel]]] = {}
         self._recovered: Clip | None = None
@@ -650,6 +655,15 @@ class EditorSession:
             pass
 
     def _read_recovery(self) -> tuple[dict[str, Any], Clip] | None:
+        from .sessionlock import private_file_problem
+
+        try:
+            problem = private_file_problem(os.lstat(self.recovery_file))
+        except OSError:
+            return None
+        if problem is not None:  # planted by someone else, or shown to them: not offered
+            self.recovery_refused = problem
+            return None
         try:
             _, raw = read_regular(self.recovery_file)
         except OSError:
