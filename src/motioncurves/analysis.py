@@ -674,7 +674,7 @@ def _end_jumps(pw: Any, span: float, hmean: float, floor: float) -> list[Discont
         if rule.mode == CYCLE:
             return end if pre else start
         if rule.mode == CYCLE_OFFSET:
-            return end - pre_delta if pre else start + pw.cycle_delta
+            return float(end - pre_delta if pre else start + pw.cycle_delta)
         if rule.mode == OSCILLATE:
             return start if pre else end
         return None

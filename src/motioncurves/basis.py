@@ -861,7 +861,7 @@ def bernstein_basis(degree: int, u: npt.ArrayLike) -> FloatArray:
     ua = _float_param(u, "u", nonzero=False)[..., None]
     j = np.arange(d + 1, dtype=np.float64)
     binom = np.array([float(_binom(d, i)) for i in range(d + 1)])
-    return binom * ua**j * (1.0 - ua) ** (d - j)
+    return np.asarray(binom * ua**j * (1.0 - ua) ** (d - j), dtype=float)
 
 
 def bernstein_eval(ctrl: npt.ArrayLike, u: Points, derivative: int = 0) -> npt.NDArray[Any]:

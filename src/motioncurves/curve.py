@@ -929,8 +929,8 @@ def rescale_handle(handle: np.ndarray, frac: float, new_frac: float, h: float, s
     >>> rescale_handle(np.array([6.0, 3.0]), 0.6, 0.3, 10.0, 1.0)
     array([3. , 1.5])
     """
-    return _rescale_rows(np.asarray(handle, dtype=float)[None, :], np.array([frac]), np.array([new_frac]),
-                         np.array([h]), sign)[0]
+    return np.asarray(_rescale_rows(np.asarray(handle, dtype=float)[None, :], np.array([frac]), np.array([new_frac]),
+                                    np.array([h]), sign)[0])
 
 
 def _rescale_rows(handles: np.ndarray, frac: np.ndarray, new_frac: np.ndarray, h: np.ndarray,

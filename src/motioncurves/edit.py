@@ -191,7 +191,7 @@ def _wrong(h: np.ndarray, target: np.ndarray, use: np.ndarray, weighted: bool, s
             sh = np.where(h[:, 0] != 0, h[:, 1] / h[:, 0], 0.0)
             st = np.where(t[:, 0] != 0, t[:, 1] / t[:, 0], 0.0)
         bad = np.abs(sh - st) > 1e-12 * np.maximum(np.abs(st), scale)
-    return use & known & bad
+    return np.asarray(use & known & bad)
 
 
 def _settle(curve: Curve, keys: list[Key], hin_t: np.ndarray, hout_t: np.ndarray) -> Curve:
@@ -668,7 +668,7 @@ def _refit_gap(c: Curve, a: int, b: int, keep_smooth: bool, per: int) -> tuple[n
         u = solve_bezier_x(np.repeat(np.array([[t0, t0 + ho[0], t1 + hi[0], t1]]), len(ts), axis=0), ts)
         y = (1 - u) ** 3 * v0 + 3 * u * (1 - u) ** 2 * (v0 + ho[1]) + 3 * u * u * (1 - u) * (v1 + hi[1]) \
             + u ** 3 * v1
-        return (y - target) / span
+        return np.asarray((y - target) / span)
 
     x0: list[float] = [third] if da is not None else [third, sa * third]
     lo: list[float] = [1e-6 * h] if da is not None else [1e-6 * h, -np.inf]

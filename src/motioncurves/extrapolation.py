@@ -318,4 +318,4 @@ def repetition_index(dist: np.ndarray, period: np.ndarray | float, seam: np.ndar
     k = np.where(use_far, far, near)
     if post:  # the last key's own time: the keys' (near, far), repetition 1's (start)
         k = np.where((q == 0) & (seam != SEAM_START), 0.0, k)
-    return np.maximum(k, 0.0)
+    return np.asarray(np.maximum(k, 0.0))

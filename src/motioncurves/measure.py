@@ -242,7 +242,7 @@ def dense_times(*channels: Any, per: int = PER_INTERVAL, times: Iterable[float] 
     if times is not None:
         extra.append(np.asarray(list(times), dtype=float).ravel())
     out = np.unique(np.concatenate(extra))
-    return out[np.isfinite(out)]
+    return np.asarray(out[np.isfinite(out)])
 
 
 def _argmax(err: np.ndarray, t: np.ndarray) -> Deviation:

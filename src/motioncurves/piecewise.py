@@ -760,7 +760,7 @@ class Piecewise:
             lo = np.where(left, mid, lo)
             flo = np.where(left, fm, flo)
             hi = np.where(left, hi, mid)
-        return np.where(f[lo_i, hi_i] == 0, ts[lo_i, hi_i], 0.5 * (lo + hi))
+        return np.asarray(np.where(f[lo_i, hi_i] == 0, ts[lo_i, hi_i], 0.5 * (lo + hi)))
 
     def extrema(self) -> tuple[np.ndarray, np.ndarray]:
         """Times and values of the local extrema inside the domain (zeros of the first derivative
@@ -1187,7 +1187,7 @@ def _easing_cuts(row: np.ndarray, h: float) -> np.ndarray:
 
 def _bezier_power(ctrl: np.ndarray) -> np.ndarray:
     """Rows of 4 Bernstein control values -> rows of power coefficients in u (lowest first)."""
-    return ctrl @ basis.bernstein_to_power(3).T
+    return np.asarray(ctrl @ basis.bernstein_to_power(3).T)
 
 
 def _poly_rows_eval(c: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -1638,7 +1638,7 @@ def _locate(table: SegmentTable, ch: np.ndarray, t: np.ndarray) -> np.ndarray:
     lo = table.break_offsets[ch]
     hi = table.break_offsets[ch + 1] - 2
     pos = np.clip(pos, lo, hi)
-    return pos - ch
+    return np.asarray(pos - ch)
 
 
 def _evaluate_segments(p: Piecewise, seg: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
@@ -1753,7 +1753,7 @@ def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
         active[idx[done]] = False
         if not active.any():
             break
-    return u
+    return np.asarray(u)
 
 
 def _bezier_eval(rows: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
@@ -1772,11 +1772,11 @@ def _bezier_eval(rows: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
     x1, y1 = ev(px, 1), ev(py, 1)
     with np.errstate(divide="ignore", invalid="ignore"):
         if d == 1:
-            return y1 / x1
+            return np.asarray(y1 / x1)
         x2, y2 = ev(px, 2), ev(py, 2)
         n = y2 * x1 - y1 * x2
         if d == 2:
-            return n / x1**3
+            return np.asarray(n / x1**3)
         x3, y3 = ev(px, 3), ev(py, 3)
         n_u = y3 * x1 - y1 * x3
-        return (n_u * x1 - 3 * n * x2) / x1**5
+        return np.asarray((n_u * x1 - 3 * n * x2) / x1**5)

@@ -471,7 +471,7 @@ def rotation_angle(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     p = np.asarray(p, dtype=float)
     q = np.asarray(q, dtype=float)
     q = np.where((np.sum(p * q, axis=-1) < 0)[..., None], -q, q)
-    return 4 * np.arcsin(np.minimum(np.linalg.norm(p - q, axis=-1) / 2, 1.0))
+    return np.asarray(4 * np.arcsin(np.minimum(np.linalg.norm(p - q, axis=-1) / 2, 1.0)))
 
 
 def _slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray, d: int) -> np.ndarray:
@@ -522,7 +522,7 @@ def _hermite_normalised(p0: np.ndarray, p1: np.ndarray, m0: np.ndarray, m1: np.n
     g.append(0.75 * s[0] ** -2.5 * s[1] ** 2 - 0.5 * s[0] ** -1.5 * s[2])
     g.append(-15 / 8 * s[0] ** -3.5 * s[1] ** 3 + 9 / 4 * s[0] ** -2.5 * s[1] * s[2] - 0.5 * s[0] ** -1.5 * s[3])
     res = sum(math.comb(d, j) * p[j] * g[d - j] for j in range(d + 1))
-    return np.asarray(res) / h[:, None] ** d
+    return np.asarray(np.asarray(res) / h[:, None] ** d)
 
 
 def quaternion_keys(data: Sequence[tuple[float, Quat]], interp: str = "linear") -> tuple[QuaternionKey, ...]:
