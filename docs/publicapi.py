@@ -29,6 +29,7 @@ APPLICATION = (
     "motioncurves.editor.ops",
     "motioncurves.editor.scenefile",
     "motioncurves.editor.server",
+    "motioncurves.editor.service",
     "motioncurves.editor.session",
     "motioncurves.io.cli",
 )

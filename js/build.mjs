@@ -3,14 +3,47 @@
 // what a bundle contains are copied beside it. tests/test_js_bundle.py rebuilds into a scratch
 // folder and checks that the committed files are byte-for-byte what this script makes.
 //
-// To add a bundle (e.g. the notebook widget's single module, issue 19), add an entry below.
+// To add a bundle, add an entry below.
+//
+// The notebook widget's module (js/widget.js, anywidget loads one ES module) carries the editor's
+// page as text: "widget:frame" is the page's modules bundled from js/widget-frame.js (three.js
+// from node_modules, as js/three.js bundles it for the server's page), "widget:page" the body of
+// static/index.html and the style sheets it links.
 
 import { build } from "esbuild";
 import { copyFile, mkdir, readFile, writeFile } from "node:fs/promises";
-import { dirname, join } from "node:path";
+import { dirname, join, resolve } from "node:path";
 
 const STATIC = "src/motioncurves/editor/static";
 const three = JSON.parse(await readFile("node_modules/three/package.json", "utf8"));
+
+const COMMON = { bundle: true, format: "esm", target: "es2020", minify: true, legalComments: "none", write: false,
+  logLevel: "warning" };
+
+// the page's import of the vendored three.js bundle, bundled from its source entry instead
+const threeFromSource = {
+  name: "three-from-source",
+  setup(b) { b.onResolve({ filter: /vendor\/three\.bundle\.js$/ }, () => ({ path: resolve("js/three.js") })); },
+};
+
+const widgetPage = {
+  name: "widget-page",
+  setup(b) {
+    b.onResolve({ filter: /^widget:/ }, (a) => ({ path: a.path, namespace: "widget" }));
+    b.onLoad({ filter: /.*/, namespace: "widget" }, async (a) => {
+      if (a.path === "widget:frame") {
+        const r = await build({ ...COMMON, entryPoints: ["js/widget-frame.js"], plugins: [threeFromSource] });
+        return { contents: r.outputFiles[0].text, loader: "text" };
+      }
+      const html = await readFile(`${STATIC}/index.html`, "utf8");
+      const body = html.slice(html.indexOf("<body>") + 6, html.indexOf("</body>")).trim();
+      const sheets = [...html.matchAll(/<link rel="stylesheet" href="\/static\/([^"]+)">/g)].map((m) => m[1]);
+      const css = (await Promise.all(sheets.map((f) => readFile(`${STATIC}/${f}`, "utf8")))).join("\n");
+      return { contents: `export const BODY = ${JSON.stringify(body)};\nexport const CSS = ${JSON.stringify(css)};\n`,
+        loader: "js" };
+    });
+  },
+};
 
 export const ENTRIES = [
   {
@@ -20,6 +53,15 @@ export const ENTRIES = [
       + "// OrbitControls, bundled by js/build.mjs (npm run build): do not edit.",
     licenses: [["node_modules/three/LICENSE", `${STATIC}/vendor/three.LICENSE`]],
   },
+  {
+    entry: "js/widget.js",
+    out: `${STATIC}/vendor/widget.bundle.js`,
+    banner: "// The motioncurves editor as a notebook widget (anywidget): the editor's page (static/js, index.html,\n"
+      + `// the style sheets) with three.js ${three.version} (MIT License, see three.LICENSE beside this file), bundled\n`
+      + "// by js/build.mjs (npm run build): do not edit.",
+    plugins: [widgetPage],
+    licenses: [["node_modules/three/LICENSE", `${STATIC}/vendor/three.LICENSE`]],
+  },
 ];
 
 const outRoot = process.argv.includes("--out") ? process.argv[process.argv.indexOf("--out") + 1] : ".";
@@ -27,17 +69,7 @@ const outRoot = process.argv.includes("--out") ? process.argv[process.argv.index
 for (const e of ENTRIES) {
   const out = join(outRoot, e.out);
   await mkdir(dirname(out), { recursive: true });
-  const result = await build({
-    entryPoints: [e.entry],
-    bundle: true,
-    format: "esm",
-    target: "es2020",
-    minify: true,
-    legalComments: "none",
-    banner: { js: e.banner },
-    write: false,
-    logLevel: "warning",
-  });
+  const result = await build({ ...COMMON, entryPoints: [e.entry], banner: { js: e.banner }, plugins: e.plugins || [] });
   await writeFile(out, result.outputFiles[0].contents);
   for (const [src, dst] of e.licenses) {
     await mkdir(dirname(join(outRoot, dst)), { recursive: true });

@@ -1,4 +1,5 @@
-"""The JavaScript shipped as package data (three.js for the editor's 3-D preview) is what the
+"""The JavaScript shipped as package data (three.js for the editor's 3-D preview, the notebook
+widget's module: the editor's page bundled with three.js) is what the
 project's build makes: `npm ci && npm run build` (pinned esbuild and three.js in
 package-lock.json, js/build.mjs) in a scratch copy of the build's inputs, compared byte for byte
 with the committed files. Skipped without npm (or when the npm registry cannot be reached)."""
@@ -27,9 +28,11 @@ def test_the_committed_bundles_are_what_npm_run_build_makes(tmp_path: Path) -> N
     for name in ("package.json", "package-lock.json"):
         shutil.copy(ROOT / name, tmp_path / name)
     shutil.copytree(ROOT / "js", tmp_path / "js")
-    # the front end's own modules, for bundles that include them (the notebook widget's)
-    shutil.copytree(ROOT / "src" / "motioncurves" / "editor" / "static" / "js",
-                    tmp_path / "src" / "motioncurves" / "editor" / "static" / "js")
+    # the front end's own modules, page and style sheets, for the notebook widget's bundle
+    static = Path("src") / "motioncurves" / "editor" / "static"
+    shutil.copytree(ROOT / static / "js", tmp_path / static / "js")
+    for f in (ROOT / static).glob("*.*"):
+        shutil.copy(f, tmp_path / static / f.name)
     ci = _npm(["ci", "--no-audit", "--no-fund"], tmp_path)
     if ci.returncode != 0:
         if any(code in ci.stderr for code in OFFLINE):
@@ -41,5 +44,6 @@ def test_the_committed_bundles_are_what_npm_run_build_makes(tmp_path: Path) -> N
     built = sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
     assert Path("src/motioncurves/editor/static/vendor/three.bundle.js") in built
     assert Path("src/motioncurves/editor/static/vendor/three.LICENSE") in built
+    assert Path("src/motioncurves/editor/static/vendor/widget.bundle.js") in built
     stale = [str(p) for p in built if (ROOT / p).read_bytes() != (out / p).read_bytes()]
     assert not stale, f"out of date (run `npm ci && npm run build` and commit): {stale}"

@@ -21,7 +21,59 @@ from .quaternion import QuaternionCurve, QuaternionKey
 
 __version__ = "0.2.0"
 
+
+def widget(clip: Clip | str, **kw: object) -> object:
+    """The curve editor in a notebook: a widget showing ``clip`` in the cell's output.
+
+    The same graph editor, dope sheet and 3-D preview as ``motioncurves edit``, with the kernel
+    as the server (:class:`motioncurves.editor.notebook.CurveEditorWidget`). Needs the
+    ``[widget]`` extra (anywidget).
+
+    Parameters
+    ----------
+    clip : Clip or str or os.PathLike
+        The clip to edit, or a motioncurves JSON file to open (saved as the editor saves).
+    **kw
+        ``name`` (the title shown for a clip without a file) and ``height`` (CSS pixels).
+
+    Returns
+    -------
+    CurveEditorWidget
+        The widget: ``w.clip`` (the clip given, then each clip its edits make), ``w.time`` (the
+        playhead, in the clip's time unit), ``w.selection``, ``w.save(path)``, ``w.undo()``.
+
+    Raises
+    ------
+    motioncurves.errors.MissingExtra
+        When anywidget is not installed.
+
+    Notes
+    -----
+    Every edit in the widget is answered in the kernel by the editor server's own operations
+    (:mod:`motioncurves.editor.service`, :mod:`motioncurves.edit`): the front end only draws.
+    Clips are immutable, so ``w.clip`` is never a copy: it is the object given or assigned, or
+    the new clip an edit made; observers of ``"clip"`` (``w.observe(fn, "clip")``) hear of each.
+
+    References
+    ----------
+    .. [1] anywidget, https://anywidget.dev
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> w = mc.widget(mc.load("examples/bouncing_ball.json"))   # doctest: +SKIP
+    >>> w.time = 12.5                                           # doctest: +SKIP
+    """
+    from .errors import require
+
+    require("anywidget", "widget", "the notebook editor")
+    from .editor.notebook import widget as make
+
+    return make(clip, **kw)  # type: ignore[arg-type]
+
+
 __all__ = [
     "Clip", "Curve", "Extrapolation", "FormatError", "Key", "Piecewise", "QuaternionCurve", "QuaternionKey",
-    "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "__version__",
+    "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "widget",
+    "__version__",
 ]

@@ -360,6 +360,20 @@ class Clip:
 
         fmt.save(self, path)
 
+    def edit(self, **kw: Any) -> Any:
+        """The curve editor on this clip, as a notebook widget (see :func:`motioncurves.widget`).
+
+        Shown as a cell's last expression, it is the graph editor, dope sheet and 3-D preview of
+        ``motioncurves edit``; its ``clip`` is this clip until an edit in it makes a new one.
+        Needs the ``[widget]`` extra (anywidget).
+        """
+        from .errors import require
+
+        require("anywidget", "widget", "the notebook editor")
+        from .editor.notebook import widget
+
+        return widget(self, **kw)
+
     def __repr__(self) -> str:
         return f"Clip({len(self.names)} channels, fps={self.fps:g}, time_unit={self.time_unit!r})"
 

@@ -198,13 +198,15 @@ def load(path: str | os.PathLike[str]) -> SceneFile:
     return SceneFile(p, nodes, files, real.parent)
 
 
-def find(clip: Clip, clip_path: Path,
+def find(clip: Clip, clip_path: Path | None,
          explicit: str | os.PathLike[str] | None = None) -> tuple[SceneFile | None, str | None]:
     """The session's scene file: ``explicit``, else the glTF file the clip was read from when it
     lies beside the clip. Returns (scene file or None, a note when the clip names a file that
-    cannot be shown)."""
+    cannot be shown). Without ``clip_path`` (a clip that has no file) only ``explicit`` is shown."""
     if explicit is not None:
         return load(explicit), None
+    if clip_path is None:
+        return None, None
     meta = clip.meta if isinstance(clip.meta, Mapping) else {}
     src = meta.get("source")
     if not isinstance(meta.get("gltf"), Mapping) or not isinstance(src, Mapping) or src.get("format") != "gltf":

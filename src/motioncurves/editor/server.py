@@ -43,7 +43,6 @@ import queue
 import secrets
 import signal
 import socket
-import struct
 import sys
 import tempfile
 import threading
@@ -64,12 +63,14 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from starlette.websockets import WebSocket, WebSocketDisconnect
 
 from ..errors import FormatError
-from . import geometry, scenefile
+from . import scenefile
 from .connections import Limits, uvicorn_config
 from .ops import EditError
-from .session import EditorSession, Outcome, Ticket
+from .service import MAX_ID, TIME_LIMITED, Answer, EditorService, ReportCache, _flag, frame, request_id
+from .session import EditorSession, Ticket
 
 __all__ = ["Limits", "ServerThread", "bind", "create_app", "serve", "url_for", "uvicorn_config"]
+_ = (ReportCache, _flag, MAX_ID)  # importable from here as before (they live in .service)
 
 #: Largest request body accepted (the editor's HTTP routes take none).
 MAX_BODY = Limits.max_body
@@ -82,8 +83,6 @@ HOST = "127.0.0.1"
 #: The WebSocket subprotocol the server selects; the page offers the token beside it.
 SUBPROTOCOL = "motioncurves"
 TOKEN_SUBPROTOCOL = "motioncurves.token."
-#: Longest request id echoed back.
-MAX_ID = 64
 #: At shutdown, how long to wait for an edit in progress before keeping the last recovery copy.
 SHUTDOWN_WAIT = 1.0
 #: Messages larger than this are parsed in a worker thread.
@@ -303,17 +302,6 @@ def static_files() -> dict[str, tuple[bytes, str]]:
 # -------------------------------------------------------------------------------------------------
 
 
-def frame(header: dict[str, Any], data: bytes = b"") -> bytes:
-    """One server message: uint32 header length, JSON header, zero padding to 8 bytes, data."""
-    h = json.dumps(header, allow_nan=False, separators=(",", ":")).encode()
-    pad = (-(4 + len(h))) % 8
-    return struct.pack("<I", len(h)) + h + b" " * pad + data
-
-
-def _channels_header(models: list[geometry.ChannelModel]) -> tuple[list[dict[str, Any]], bytes]:
-    return geometry.pack(models)
-
-
 class Client:
     """One connected browser: its WebSocket and a bounded queue of messages for it, sent by its
     own task, so that a client that does not read holds up nobody else. A client whose queue
@@ -398,54 +386,6 @@ class Hub:
                     self.clients.discard(c)
 
 
-class ReportCache:
-    """The motion report's flags (:func:`motioncurves.report.motion_report`) per channel, kept
-    for unchanged channels: after an edit only the edited channels are analysed again. Each
-    channel is analysed on its own over the clip's frame range (the report's thresholds are per
-    channel), so the flags equal those of the whole clip's report."""
-
-    def __init__(self) -> None:
-        self.lock = threading.Lock()
-        self.flags: dict[str, tuple[Any, Any, list[dict[str, Any]]]] = {}
-
-    def compute(self, clip: Any) -> list[dict[str, Any]] | None:
-        try:
-            from ..report import motion_report
-        except ImportError:
-            return None
-        from ..clip import Clip
-
-        if not clip.channels:
-            return []
-        lo, hi = clip.time_range
-        per = clip.fps if clip.time_unit == "second" else 1.0
-        window = (lo * per, hi * per, clip.fps, clip.time_unit)
-        out: list[dict[str, Any]] = []
-        with self.lock:
-            for name, ch in clip.channels.items():
-                hit = self.flags.get(name)
-                if hit is None or hit[0] is not ch or hit[1] != window:
-                    sub = Clip({name: ch}, fps=clip.fps, time_unit=clip.time_unit)
-                    try:
-                        flags = motion_report(sub, frames=(window[0], window[1])).to_dict().get("flags", [])
-                    except (ValueError, KeyError, FormatError):
-                        flags = []
-                    hit = (ch, window, [_flag(f) for f in flags])
-                    self.flags[name] = hit
-                out.extend(hit[2])
-            for stale in [n for n in self.flags if n not in clip.channels]:
-                del self.flags[stale]
-        return out
-
-
-def _flag(f: dict[str, Any]) -> dict[str, Any]:
-    kind = str(f.get("kind", "flag"))
-    return {"channel": f.get("channel"), "t0": f.get("t0"), "t1": f.get("t1"), "kind": kind,
-            "message": str(f.get("detail", "")), "severity": "error" if kind == "discontinuity" else "warning"}
-
-
-
-
 class Workers(concurrent.futures.Executor):
     """A pool of at most ``size`` daemon threads, for :meth:`asyncio.loop.run_in_executor`.
 
@@ -520,14 +460,14 @@ class Protocol:
         self.session = session
         self.limits = limits or Limits()
         self.hub = Hub()
-        self.reports = ReportCache()
+        self.service = EditorService(session)
+        self.reports = self.service.reports
         self.warmed = False
         self.pool = Workers(4, "editor-session")
         self.report_pool = Workers(1, "editor-report")
         #: file reads for the 3-D preview (never on the event loop, never behind an edit)
         self.file_pool = Workers(2, "editor-files")
         self._tickets: set[Ticket] = set()
-        self._doc: tuple[int, bytes] | None = None
         self._doc_lock: asyncio.Lock | None = None
         self._report: tuple[Any, asyncio.Future[Any]] | None = None
         self.loop: asyncio.AbstractEventLoop | None = None  # the server's, once a client connected
@@ -560,68 +500,26 @@ class Protocol:
             self._tickets.discard(ticket)
 
     def hello(self, kind: str = "hello") -> bytes:
-        """The whole document: every channel's draw model (the page's ``/document``, a ``reset``)."""
-        s = self.session
-        with s.lock:
-            descs, data = _channels_header(s.models())
-            header = {"type": kind, "tables": geometry.tables(), "order": s.order(), "channels": descs,
-                      "state": s.state(), "version": s.revision}
-        return frame(header, data)
+        """The whole document (see :meth:`.service.EditorService.hello`)."""
+        return self.service.hello(kind)
 
     async def document(self) -> bytes:
         """The ``/document`` frame, built once per revision however many ask for it."""
         if self._doc_lock is None:
             self._doc_lock = asyncio.Lock()
         async with self._doc_lock:
-            hit = self._doc
-            if hit is not None and hit[0] == self.session.revision:
-                return hit[1]
-            rev = self.session.revision
-            payload = await self._call(self.hello, "document")
-            self._doc = (rev, payload)
-            return payload
+            return await self._call(self.service.document)
 
     def greeting(self) -> bytes:
         """What a new WebSocket gets first: the state, and where to fetch the document. The
         document travels over HTTP (``GET /document``): the page starts fetching it while the
         socket connects, and megabytes of channel data stay off the message channel. Never
         waits for the session's lock."""
-        s = self.session
-        return frame({"type": "hello", "document": "/document", "version": s.revision, "state": s.state()})
-
-    def outcome_frame(self, kind: str, out: Outcome, msg_id: Any = None, preview_clip: Any = None,
-                      extra: dict[str, Any] | None = None) -> bytes:
-        s = self.session
-        with s.lock:
-            clip = preview_clip if preview_clip is not None else s.clip
-            models: list[geometry.ChannelModel] = []
-            for name in out.changed:
-                if name in clip.channels:
-                    if preview_clip is None:
-                        models.extend(s.models([name]))
-                    else:
-                        ch = clip.channels[name]
-                        models.extend(geometry.channel_models(name, ch, s.key_ids(ch)))
-            descs, data = _channels_header(models)
-            # rev: the revision these channel models are of (a page keeps the newest per channel)
-            header: dict[str, Any] = {"type": kind, "ok": True, "channels": descs, "removed": out.removed,
-                                      "state": s.state(), "rev": s.revision}
-            if out.order_changed or out.removed:
-                header["order"] = list(clip.names)
-            if msg_id is not None:
-                header["id"] = msg_id
-            if out.select is not None:
-                header["select"] = out.select
-            if out.info:
-                header["info"] = out.info
-            if extra:
-                header.update(extra)
-        return frame(header, data)
+        return self.service.greeting()
 
     def error_frame(self, msg_id: Any, message: str, code: str = "error") -> bytes:
         """An error reply (never waits for the session's lock)."""
-        return frame({"type": "reply", "id": msg_id, "ok": False, "error": message, "code": code,
-                      "state": self.session.state()})
+        return self.service.error_frame(msg_id, message, code)
 
     async def run(self, ws: WebSocket) -> None:
         self.loop = asyncio.get_running_loop()
@@ -665,11 +563,7 @@ class Protocol:
         if not isinstance(msg, dict):
             client.send(self.error_frame(None, "a message must be an object"))
             return
-        msg_id = msg.get("id")
-        if isinstance(msg_id, bool) or not isinstance(msg_id, (int, str, type(None))) or (
-                isinstance(msg_id, str) and len(msg_id) > MAX_ID) or (
-                isinstance(msg_id, int) and abs(msg_id) > 2**53):
-            msg_id = None
+        msg_id = request_id(msg)
         op = msg.get("op")
         try:
             await self._dispatch(client, op, msg, msg_id)
@@ -681,87 +575,32 @@ class Protocol:
                                          "internal"))
 
     async def _dispatch(self, client: Client, op: Any, msg: dict[str, Any], msg_id: Any) -> None:
-        s = self.session
-        if op == "hello":
-            client.send(await self._call(self.hello))
-        elif op == "preview":
-            edit = msg.get("edit")
-
-            def preview(ticket: Ticket) -> bytes:
-                out, clip = s.preview(edit, base=msg.get("base"))
-                return self.outcome_frame("reply", out, msg_id, clip, {"preview": True})
-
-            client.send(await self._limited(preview))
-        elif op == "commit":
-            edit, sel = msg.get("edit"), msg.get("sel")
-
-            def commit(ticket: Ticket) -> tuple[bytes, bytes]:
-                with s.lock:  # the replies show the revision this edit made
-                    out = s.commit(edit, sel, ticket=ticket, base=msg.get("base"), client=msg.get("client"))
-                    return self._replies(out, msg_id)
-
-            reply, update = await self._limited(commit)
-            client.send(reply)
-            self.hub.broadcast(update, skip=client)
-        elif op in ("undo", "redo", "restore_recovery"):
-            def change() -> tuple[bytes, bytes]:
-                with s.lock:
-                    if op == "undo":
-                        out = s.undo(msg.get("client"))
-                    elif op == "redo":
-                        out = s.redo(msg.get("client"))
-                    else:
-                        out = s.restore_recovery(msg.get("sel"), msg.get("client"))
-                    return self._replies(out, msg_id)
-
-            reply, update = await self._call(change)
-            client.send(reply)
-            self.hub.broadcast(update, skip=client)
-        elif op == "revert":
-            names = msg.get("channels")
-            if not isinstance(names, list) or not all(isinstance(n, str) for n in names):
-                raise EditError("channels must be a list of names")
-            chans = s.clip.channels
-            out = Outcome([n for n in dict.fromkeys(names) if n in chans])
-            client.send(await self._call(self.outcome_frame, "reply", out, msg_id))
-        elif op == "save":
-            force = bool(msg.get("force", False))
-
-            def save() -> bytes:
-                return self.outcome_frame("reply", s.save(force), msg_id)
-
-            client.send(await self._call(save))
-            self.hub.broadcast(frame({"type": "state", "state": s.state()}), skip=client)
-        elif op == "reload":
-            await self._call(s.reload)
-            payload = await self._call(self.hello, "reset")
-            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
-            self.hub.broadcast(payload)
-        elif op == "discard_recovery":
-            await self._call(s.discard_recovery)
-            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
-        elif op == "report":
+        if op == "report":
             # analysed aside, so that previews and edits are not queued behind it; one analysis
             # at a time, shared by every request for the same clip
             task = asyncio.create_task(self.send_report(client, msg_id))
             self._tasks.add(task)
             task.add_done_callback(self._tasks.discard)
-        elif op == "state":
-            client.send(frame({"type": "reply", "id": msg_id, "ok": True, "state": s.state()}))
+            return
+        svc = self.service
+        answer: Answer
+        if op in TIME_LIMITED:
+            answer = await self._limited(lambda ticket: svc.answer(op, msg, msg_id, ticket))
+        elif op == "state":  # never waits for the session's lock: answered on the loop
+            answer = svc.answer(op, msg, msg_id)
         else:
-            raise EditError(f"unknown request {str(op)[:MAX_ID]!r}")
-
-    def _replies(self, out: Outcome, msg_id: Any) -> tuple[bytes, bytes]:
-        """The reply to the editing client and the update for the others (in a worker thread)."""
-        reply = self.outcome_frame("reply", out, msg_id)
-        update = self.outcome_frame("update", Outcome(out.changed, out.removed, out.order_changed))
-        return reply, update
+            answer = await self._call(svc.answer, op, msg, msg_id)
+        client.send(answer.reply)
+        if answer.update is not None:
+            self.hub.broadcast(answer.update, skip=client)
+        if answer.everyone is not None:
+            self.hub.broadcast(answer.everyone)
 
     async def send_report(self, client: Client, msg_id: Any) -> None:
         clip = self.session.clip
         if self._report is None or self._report[0] is not clip:
             loop = asyncio.get_running_loop()
-            self._report = (clip, loop.run_in_executor(self.report_pool, self.reports.compute, clip))
+            self._report = (clip, loop.run_in_executor(self.report_pool, self.service.reports.compute, clip))
         fut = self._report[1]
         with contextlib.suppress(Exception):
             spans = await asyncio.shield(fut)
@@ -1020,6 +859,7 @@ def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
     app = create_app(session, token, port=actual, on_ready=ready, scene=scene)
     sys.stdout.write(url + "\n")
     sys.stdout.flush()
+    assert session.path is not None and session.recovery_file is not None  # a file's session
     name = session.path.name
     if lock.stale is not None:
         print(f"motioncurves edit: {name}: the editor session {lock.stale.pid} that had this file open has "

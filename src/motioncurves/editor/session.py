@@ -26,6 +26,7 @@ import os
 import stat
 import threading
 import time
+import weakref
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -145,6 +146,9 @@ class UndoStep:
     sel_after: Any = None
     weight: int = 0  # keys in the channels this step changed (before and after)
     seq: int = 0  # commit order over every tab (the history bound forgets the oldest first)
+    #: the documents before and after, while anyone else holds them: an undo that puts back
+    #: exactly the document before gives back that very Clip object (a notebook's ``w.clip``)
+    clips: tuple[Any, Any] = (None, None)
 
 
 @dataclass
@@ -181,7 +185,7 @@ def _step(label: str, a: Clip, b: Clip, sel_before: Any, sel_after: Any, seq: in
     changes.update({n: (ch, _ABSENT) for n, ch in a.channels.items() if n not in b.channels})
     meta = (a.meta, b.meta) if a.meta is not b.meta else None
     return UndoStep(label, changes, meta, (tuple(a.channels), tuple(b.channels)), sel_before, sel_after,
-                    _weight(a, b), seq)
+                    _weight(a, b), seq, (weakref.ref(a), weakref.ref(b)))
 
 
 def _apply_step(clip: Clip, step: UndoStep, backwards: bool) -> Clip:
@@ -196,7 +200,10 @@ def _apply_step(clip: Clip, step: UndoStep, backwards: bool) -> Clip:
     order = step.order[k]
     names = [n for n in order if n in chans] + [n for n in chans if n not in order]
     meta = clip.meta if step.meta is None else step.meta[k]
-    return clip.replace(channels={n: chans[n] for n in names}, meta=meta)
+    out = clip.replace(channels={n: chans[n] for n in names}, meta=meta)
+    ref = step.clips[k]
+    same = ref() if ref is not None else None
+    return same if same is not None and _same_document(out, same) else out
 
 
 def _conflicts(clip: Clip, step: UndoStep, backwards: bool) -> list[str]:
@@ -242,17 +249,25 @@ class EditorSession:
     Undo is per tab: each tab (``client``, the id the page sends) undoes and redoes its own edits,
     most recent first; an undo puts back exactly what the edit changed, and is refused (with the
     reason) when another tab has edited those channels or markers since.
+
+    Without a file (``path`` None: the notebook widget's clip, ``clip`` its first document) there
+    is no recovery copy and no disk to watch; :meth:`save_as` gives the document a file.
     """
 
-    def __init__(self, path: str | os.PathLike[str], recovery_file: str | os.PathLike[str] | None = None) -> None:
+    def __init__(self, path: str | os.PathLike[str] | None, recovery_file: str | os.PathLike[str] | None = None, *,
+                 clip: Clip | None = None, name: str = "clip") -> None:
         """``recovery_file``: where this session keeps its recovery copy (default
         :func:`recovery_path`; a second session of the same file has its own, see
-        :mod:`.sessionlock`)."""
-        self.path = Path(path).absolute()
+        :mod:`.sessionlock`). ``path`` None: a document without a file, ``clip``, shown as ``name``."""
+        self.path: Path | None = Path(path).absolute() if path is not None else None
+        self.name = name
         self.lock = threading.RLock()
         self.revision = 0  # counts every change of the clip (undo too): the documents' version
         self.disk: DiskSignature | None = None
-        if self.path.exists():
+        if self.path is None:
+            self.clip = clip if clip is not None else Clip({})
+            self.new = False  # not a file to create: a document without one
+        elif self.path.exists():
             self.clip, self.disk = self._read()
             self.new = False
         else:
@@ -268,7 +283,9 @@ class EditorSession:
         self.saved_clip = self.clip
         self._key_ids: dict[int, tuple[Any, np.ndarray]] = {}
         self._next_key = 1
-        self.recovery_file = recovery_path(self.path) if recovery_file is None else Path(recovery_file).absolute()
+        self.recovery_file: Path | None = None
+        if self.path is not None:
+            self.recovery_file = recovery_path(self.path) if recovery_file is None else Path(recovery_file).absolute()
         #: why a recovery copy found at start is not offered (another user's, readable by others)
         self.recovery_refused: str | None = None
         self._fragments: dict[str, tuple[Any, str]] = {}
@@ -281,19 +298,26 @@ class EditorSession:
         self._published: dict[str, Any] = {}
         self._publish()
 
+    def _file(self, what: str) -> Path:
+        """The document's file, or an :class:`EditError` saying it has none (a notebook's clip)."""
+        if self.path is None:
+            raise EditError(f"this clip has no file to {what}: save it to one first (in a notebook, w.save(path))")
+        return self.path
+
     def _read(self) -> tuple[Clip, DiskSignature]:
         """The file's clip and signature (a regular file only: never blocks on a FIFO)."""
+        path = self._file("read")
         try:
-            st, data = read_regular(self.path)
+            st, data = read_regular(path)
         except FileNotFoundError:
-            raise FormatError("no such file", file=str(self.path)) from None
+            raise FormatError("no such file", file=str(path)) from None
         except NotARegularFile:
             raise FormatError("not a regular file (the editor edits files, not FIFOs or devices)",
-                              file=str(self.path)) from None
+                              file=str(path)) from None
         except OSError as e:
-            raise FormatError(f"cannot read: {e.strerror or e}", file=str(self.path)) from None
+            raise FormatError(f"cannot read: {e.strerror or e}", file=str(path)) from None
         assert data is not None
-        clip = fmt.loads(data, file=str(self.path))
+        clip = fmt.loads(data, file=str(path))
         return clip, DiskSignature(st.st_mtime_ns, st.st_size, hashlib.sha256(data).hexdigest())
 
     @property
@@ -308,7 +332,7 @@ class EditorSession:
     @property
     def target(self) -> Path:
         """The file saves write: the path with symbolic links resolved (the link is kept)."""
-        return Path(os.path.realpath(self.path))
+        return Path(os.path.realpath(self._file("save")))
 
     # -- identity -------------------------------------------------------------------------------
     @property
@@ -410,7 +434,8 @@ class EditorSession:
 
     def _publish(self) -> dict[str, Any]:
         st = {
-            "file": self.path.name, "path": str(self.path), "new": self.new, "dirty": self.dirty,
+            "file": self.path.name if self.path is not None else self.name,
+            "path": str(self.path) if self.path is not None else None, "new": self.new, "dirty": self.dirty,
             "can_undo": bool(self.undo_stack), "can_redo": bool(self.redo_stack),
             "undo_label": self.undo_stack[-1].label if self.undo_stack else None,
             "redo_label": self.redo_stack[-1].label if self.redo_stack else None,
@@ -616,6 +641,8 @@ class EditorSession:
                 f'"base_sha256": {json.dumps(base)}, "written": {json.dumps(time.time())}, "document": {doc}}}\n')
 
     def _write_recovery(self, text: str | None = None) -> None:
+        if self.recovery_file is None:
+            return
         if text is None:
             try:
                 text = self._recovery_text(self.clip)
@@ -633,6 +660,8 @@ class EditorSession:
         ``wait``: how long to wait for the session's lock (-1: as long as it takes). When an edit
         the server abandoned still holds it, the copy written after the last change stands (it is
         the document before that edit, which never commits)."""
+        if self.recovery_file is None:
+            return None
         if not self.lock.acquire(timeout=wait):
             if not self._published.get("dirty"):
                 return None
@@ -647,6 +676,8 @@ class EditorSession:
             self.lock.release()
 
     def _remove_recovery(self) -> None:
+        if self.recovery_file is None:
+            return
         try:
             self.recovery_file.unlink()
         except FileNotFoundError:
@@ -655,6 +686,8 @@ class EditorSession:
             pass
 
     def _read_recovery(self) -> tuple[dict[str, Any], Clip] | None:
+        if self.recovery_file is None:
+            return None
         from .sessionlock import private_file_problem
 
         try:
@@ -720,6 +753,8 @@ class EditorSession:
         saved last and with another modification time (and then no more than that size plus one
         byte), and only once per new status."""
         with self.lock:
+            if self.path is None:
+                return False
             before = self.disk_state
             try:
                 st = os.stat(self.path)
@@ -757,6 +792,7 @@ class EditorSession:
         """Write the document atomically: through a symbolic link to its target (a temporary file
         beside the target, renamed over it), so the link stays a link."""
         with self.lock:
+            path = self._file("save")
             self.check_disk()
             if self.disk_state == "changed" and not force:
                 raise EditError("the file changed on disk since it was opened; save again to overwrite it, "
@@ -768,11 +804,11 @@ class EditorSession:
             target = self.target
             try:
                 if target.exists() and not target.is_file():
-                    raise EditError(f"cannot write {self.path.name}: not a regular file")
+                    raise EditError(f"cannot write {path.name}: not a regular file")
                 fmt.write_atomic(target, text)
-                st = os.stat(self.path)
+                st = os.stat(path)
             except OSError as e:
-                raise EditError(f"cannot write {self.path.name}: {e.strerror or e}") from None
+                raise EditError(f"cannot write {path.name}: {e.strerror or e}") from None
             self.disk = DiskSignature(st.st_mtime_ns, st.st_size, hashlib.sha256(text.encode("utf-8")).hexdigest())
             self.disk_state = "ok"
             self._seen = None
@@ -782,11 +818,44 @@ class EditorSession:
             self._remove_recovery()
             self.recovery = None
             self._publish()
-            return Outcome(info={"saved": str(self.path), "bytes": len(text)})
+            return Outcome(info={"saved": str(path), "bytes": len(text)})
+
+    def save_as(self, path: str | os.PathLike[str]) -> Outcome:
+        """Write the document atomically to ``path`` (overwriting it) and edit that file from now
+        on: later saves go there, and its recovery copy sits beside it. A failed save leaves both
+        the file and the session as they were."""
+        with self.lock:
+            new = Path(path).absolute()
+            if not new.parent.is_dir():
+                raise EditError(f"cannot write {new}: the folder does not exist")
+            old = (self.path, self.recovery_file, self.disk, self.disk_state, self._seen, self.new)
+            self.path, self.recovery_file, self.disk, self._seen = new, recovery_path(new), None, None
+            try:
+                out = self.save(force=True)
+            except BaseException:
+                self.path, self.recovery_file, self.disk, self.disk_state, self._seen, self.new = old
+                self._publish()
+                raise
+            if old[1] is not None and old[1] != self.recovery_file:
+                try:
+                    old[1].unlink()
+                except OSError:
+                    pass
+            return out
+
+    def assign(self, clip: Clip, label: str = "Set the clip", client: Any = None) -> Outcome:
+        """Make ``clip`` (that very object) the document, as one undoable step."""
+        if not isinstance(clip, Clip):
+            raise TypeError(f"expected a motioncurves Clip, got {type(clip).__name__}")
+        with self.lock:
+            if clip is self.clip:
+                return Outcome()
+            return self._push(label, clip, None, {}, client=self._tab(client))
 
     def reload(self) -> Outcome:
         """Discard everything and read the file again from disk (undo history cleared)."""
         with self.lock:
+            self._file("reload")
             clip, disk = self._read()
             out = self._diff(self.clip, clip, {})
             self.clip = clip

@@ -28,7 +28,9 @@ function tabId() {
 const SMOOTH_MODES = new Set(["auto", "auto_clamped", "catmull_rom", "cardinal", "tcb", "monotone", "natural", "plateau", "flat"]);
 
 export class App {
-  constructor(canvas, token) {
+  // transport: the session token (the editor server's Wire), or a function making a transport
+  // from the handlers below (the notebook widget's HostWire; the interface is wire.js's)
+  constructor(canvas, transport) {
     this.canvas = canvas;
     this.view = new View();
     this.renderer = new Renderer(canvas, this);
@@ -79,12 +81,13 @@ export class App {
     this.tabId = tabId();
     this.history = { can_undo: false, can_redo: false, undo_label: null, redo_label: null };
     this.inbox = Promise.resolve();  // server messages, handled in order (a hello waits for its document)
-    this.wire = new Wire(token, {
+    const handlers = {
       message: (m) => { this.inbox = this.inbox.then(() => this.onMessage(m)).catch((e) => this.emit("error", e.message || String(e))); },
       open: () => { this.emit("connection", true); this.probing = false; },
       close: () => { this.emit("connection", false); this.probeServer(); },
       settled: () => {},
-    });
+    };
+    this.wire = typeof transport === "function" ? transport(handlers) : new Wire(transport, handlers);
     this._raf = 0;
     this._vis = null;
     this._visKey = "";

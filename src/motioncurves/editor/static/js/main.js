@@ -1,81 +1,12 @@
-// Bootstrap: take the session token from the URL (then drop it from the address bar; the tab's
-// session storage keeps it for reloads, see wire.js), connect, and expose a small API for tests
-// and benchmarks.
+// Bootstrap of the editor server's page: take the session token from the URL (then drop it from
+// the address bar; the tab's session storage keeps it for reloads, see wire.js), connect, and
+// expose a small API for tests and benchmarks (window.mcEditor, see boot.js).
 
-import { App } from "./editor.js";
-import { UI } from "./ui.js";
-import { DopeSheet } from "./dopesheet.js";
+import { boot } from "./boot.js";
 import { takeToken } from "./wire.js";
 
 // "#token=...&preview=0" (or 1) opens this page with the 3-D preview hidden (shown), whatever was chosen before
 const previewParam = new URLSearchParams(location.hash.slice(1)).get("preview");
 const token = takeToken();
 
-const app = new App(document.getElementById("canvas"), token);
-const dope = new DopeSheet(app, document.getElementById("dope-canvas"));
-const ui = new UI(app);
-app.start();
-
-// The test and benchmark surface: evaluation of the drawn model, screen positions, state.
-window.mcEditor = {
-  app,
-  ui,
-  timeline: app.timeline,
-  dope,
-  dopeKeyPos: (name, i) => dope.keyPos(name, i),
-  dopeRowPos: (label, frame) => dope.rowPos(label, frame),
-  setLayout: (mode) => app.setLayout(mode),
-  get ready() { return app.ready; },
-  get openTime() { return app.openTime; },
-  channels: () => app.order.slice(),
-  evaluate: (name, times) => {
-    const ch = app.channel(name);
-    if (!ch) throw new Error(`no channel ${name}`);
-    return times.map((t) => ch.evaluate(t));
-  },
-  derivative: (name, times, d = 1) => times.map((t) => app.channel(name).derivative(t, d)),
-  keys: (name) => {
-    const ch = app.channel(name);
-    const out = [];
-    for (let i = 0; i < ch.nkeys; i++) {
-      out.push({ t: ch.t(i), v: ch.v(i), interp: ch.interp(i), tangent: [ch.inMode(i), ch.outMode(i)], in: ch.hin(i), out: ch.hout(i) });
-    }
-    return out;
-  },
-  // client (page) coordinates of a key, a handle end, or a curve point
-  keyPos: (name, i) => toPage(app.keyXY(app.channel(name), i)),
-  handlePos: (name, i, side) => toPage(app.handleXY(app.channel(name), i, side)),
-  curvePos: (name, t) => {
-    const ch = app.channel(name);
-    const [ax, bx, ay, by] = app.affine(ch);
-    return toPage([ax * t + bx, ay * ch.evaluate(t) + by]);
-  },
-  framePos: (frame) => toPage([app.view.fx(frame), 12]),
-  toPage: (frame, value) => toPage([app.view.fx(frame), app.view.vy(value)]),
-  log: () => JSON.parse(JSON.stringify(app.log)),
-  gesture: () => {
-    const g = app.gesture;
-    if (!g) return null;
-    return { type: g.type, targets: g.targets ? JSON.parse(JSON.stringify(g.targets)) : null, dt: g.dt, dv: g.dv,
-      inflight: !!g.inflight, dirty: !!g.dirty };
-  },
-  busy: () => app.wire.busy,
-  state: () => ({ ...app.state, ...app.history }),
-  selection: () => app.selectedItems(false),
-  view: () => app.view.snapshot(),
-  setView: (v) => { app.view.restore(v); app.touch(); },
-  idle: () => app.idle(),
-  stats: () => ({ frames: app.stats.frames, previews: app.stats.previews, previewMs: app.stats.previewMs.slice(),
-    frameTimes: app.stats.frameTimes.slice() }),
-  resetStats: () => { app.stats.frames = 0; app.stats.previews = 0; app.stats.previewMs = []; app.stats.frameTimes = []; },
-};
-
-// The 3-D preview (js/preview.js, three.js): loaded beside the editor, out of the way of its first frame.
-import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview"),
-  { visible: previewParam === null ? null : previewParam !== "0" }))
-  .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
-
-function toPage([x, y]) {
-  const r = app.canvasRect(true);
-  return { x: r.left + x, y: r.top + y };
-}
+window.mcEditor = boot(token, { preview: previewParam === null ? null : previewParam !== "0" });

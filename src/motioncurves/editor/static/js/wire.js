@@ -1,10 +1,20 @@
-// The WebSocket to the editor's server: JSON requests out, binary frames (JSON header + float64
-// arrays) back. Requests carry an id; replies resolve the request's promise.
+// The transport between the page and whoever answers its requests: JSON requests out, binary
+// frames (JSON header + float64 arrays, model.js decodeFrame) back. Requests carry an id; replies
+// resolve the request's promise. The editor (editor.js) uses this interface only:
+//
+//   new Transport(handlers)   handlers: open(), close(), message(msg), settled()
+//   connect()                 start; open() once connected; server messages go to message(msg)
+//   request(op, payload)      a Promise of {header, data, received} (header.ok false: refused)
+//   get(path)                 a Promise of a fetch Response for "/document" or "/scene.json"
+//   connected, busy, closedByUs, token
+//
+// Two transports: Wire (the editor server: a WebSocket and HTTP, below) and HostWire (a host
+// object that carries messages for the page, e.g. the notebook widget's comm, js/widget.js).
 //
 // The session's token never goes into a cookie (browsers send cookies to every port of a host):
 // the page holds it and presents it itself, as "Authorization: Bearer <token>" on HTTP requests
 // (wire.get) and as the WebSocket subprotocol "motioncurves.token.<token>" beside "motioncurves",
-// the one the server selects. Another transport (a notebook widget) replaces this module.
+// the one the server selects.
 
 import { decodeFrame } from "./model.js";
 
@@ -25,16 +35,57 @@ export function takeToken() {
   try { return sessionStorage.getItem(TOKEN_KEY); } catch { return null; }
 }
 
-export class Wire {
-  constructor(token, handlers) {
-    this.token = token;
+// What both transports share: request ids, the promises waiting for replies, delivery.
+class Requests {
+  constructor(handlers) {
     this.handlers = handlers;
-    this.ws = null;
     this.nextId = 1;
     this.pending = new Map();
     this.connected = false;
-    this.retry = 0;
     this.closedByUs = false;
+    this.token = null;
+  }
+
+  // A decoded frame arrived: a reply resolves its request, anything else is a server message.
+  deliver(msg) {
+    const h = msg.header;
+    if (h.type === "reply" && h.id != null && this.pending.has(h.id)) {
+      const p = this.pending.get(h.id);
+      this.pending.delete(h.id);
+      p.resolve(msg);
+      this.handlers.settled?.();
+      return;
+    }
+    this.handlers.message?.(msg);
+  }
+
+  // The connection is gone: every request waiting for a reply fails.
+  lost() {
+    this.connected = false;
+    for (const p of this.pending.values()) p.reject(new Error("connection lost"));
+    this.pending.clear();
+    this.handlers.settled?.();
+  }
+
+  // Send a request; resolves with {header, data} (header.ok false: the server refused it).
+  request(op, payload = {}) {
+    if (!this.connected) return Promise.reject(new Error("not connected to the editor server"));
+    const id = this.nextId++;
+    return new Promise((resolve, reject) => {
+      this.pending.set(id, { resolve, reject });
+      this.send({ id, op, ...payload });
+    });
+  }
+
+  get busy() { return this.pending.size > 0; }
+}
+
+export class Wire extends Requests {
+  constructor(token, handlers) {
+    super(handlers);
+    this.token = token;
+    this.ws = null;
+    this.retry = 0;
   }
 
   url() { return `ws://${location.host}/ws`; }
@@ -47,6 +98,8 @@ export class Wire {
     return fetch(path, { headers, credentials: "omit", cache: "no-store", referrerPolicy: "no-referrer" });
   }
 
+  send(msg) { this.ws.send(JSON.stringify(msg)); }
+
   connect() {
     const ws = new WebSocket(this.url(), this.protocols());
     ws.binaryType = "arraybuffer";
@@ -57,37 +110,72 @@ export class Wire {
       const received = performance.now();
       const msg = decodeFrame(ev.data);
       msg.received = received;
-      const h = msg.header;
-      if (h.type === "reply" && h.id != null && this.pending.has(h.id)) {
-        const p = this.pending.get(h.id);
-        this.pending.delete(h.id);
-        p.resolve(msg);
-        this.handlers.settled?.();
-        return;
-      }
-      this.handlers.message?.(msg);
+      this.deliver(msg);
     };
     ws.onclose = () => {
-      this.connected = false;
-      for (const p of this.pending.values()) p.reject(new Error("connection lost"));
-      this.pending.clear();
-      this.handlers.settled?.();
+      this.lost();
       if (this.closedByUs) return;
       this.handlers.close?.();
       this.retry = Math.min(this.retry + 1, 10);
       setTimeout(() => this.connect(), 400 * this.retry);
     };
   }
+}
 
-  // Send a request; resolves with {header, data} (header.ok false: the server refused it).
-  request(op, payload = {}) {
-    if (!this.connected) return Promise.reject(new Error("not connected to the editor server"));
+// The page's messages carried by a host: host.post(content) sends a JSON-able object, and
+// host.listen((content, buffer) => ...) receives {view, id?, status?, type?} with one
+// ArrayBuffer (a frame, or a get's body). Every page a host serves has its own view id; a
+// message names the view it is for ({view}), the one it skips ({skip}: an update the asking
+// page already has) or neither (every page).
+export class HostWire extends Requests {
+  constructor(host, handlers) {
+    super(handlers);
+    this.host = host;
+    this.view = host.view;
+    this.gets = new Map();
+    this.unlisten = null;
+  }
+
+  send(msg) { this.host.post({ ...msg, view: this.view }); }
+
+  connect() {
+    this.unlisten = this.host.listen((content, buffer) => this.receive(content, buffer));
+    this.connected = true;
+    this.openedAt = performance.now();
+    this.handlers.open?.();
+    this.host.post({ op: "connect", view: this.view });
+  }
+
+  receive(content, buffer) {
+    if (!content || !buffer) return;
+    if (content.view != null && content.view !== this.view) return;
+    if (content.skip != null && content.skip === this.view) return;
+    if (content.status != null) {  // the body of a get
+      const p = this.gets.get(content.id);
+      if (!p) return;
+      this.gets.delete(content.id);
+      p.resolve(new Response(buffer, { status: content.status, headers: { "content-type": content.type || "application/octet-stream" } }));
+      return;
+    }
+    const received = performance.now();
+    const msg = decodeFrame(buffer);
+    msg.received = received;
+    this.deliver(msg);
+  }
+
+  get(path) {
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
-      this.pending.set(id, { resolve, reject });
-      this.ws.send(JSON.stringify({ id, op, ...payload }));
+      this.gets.set(id, { resolve, reject });
+      this.host.post({ op: "get", id, path, view: this.view });
     });
   }
 
-  get busy() { return this.pending.size > 0; }
+  close() {
+    this.closedByUs = true;
+    this.unlisten?.();
+    for (const p of this.gets.values()) p.reject(new Error("the widget was closed"));
+    this.gets.clear();
+    this.lost();
+  }
 }

@@ -1,0 +1,198 @@
+"""Notebook widget benchmark: opening and dragging a big clip in JupyterLab, beside the server editor.
+
+    python -m benchmarks.bench_widget [--channels 100] [--keys 1000] [--json]
+
+One clip of ``channels`` x ``keys`` automatic-tangent keys (benchmarks.bench_preview's channels)
+is opened twice in one run, in headless Chromium: by ``motioncurves edit``'s server (uvicorn in
+this process, the page on 127.0.0.1) and by ``mc.widget(clip)`` in a real JupyterLab notebook
+(its own server and kernel on 127.0.0.1). For each it reports
+
+* open: from the request (the page's navigation; the cell's Shift+Enter, ``mc.widget(clip)`` and
+  its display included) to the editor's first drawn frame with every channel;
+* a drag of one key over 40 mouse steps: the preview requests sent and answered, the bytes the
+  page received per preview (frame header and float64 data, as the page decodes them), against
+  the document's bytes, and the preview round trip (median, ms).
+
+Needs JupyterLab, anywidget, Playwright and /usr/bin/chromium. Report the load average with it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.request
+from pathlib import Path
+from typing import Any
+
+from benchmarks.bench_preview import ARGS, CHROMIUM, make_clip
+
+TOKEN = "bench-widget-token"
+# counts what reaches the page through its transport (either one): bytes of every decoded frame
+COUNT = """() => { const w = window.mcEditor.app.wire; if (w.__counted) return; w.__counted = true;
+  window.__rx = { n: 0, bytes: 0 }; const deliver = w.deliver.bind(w);
+  w.deliver = (msg) => { window.__rx.n += 1;
+    window.__rx.bytes += msg.data.byteLength + JSON.stringify(msg.header).length; deliver(msg); }; }"""
+
+
+def drag(page: Any, frame: Any, offset: tuple[float, float], name: str) -> dict[str, Any]:
+    frame.evaluate("() => window.mcEditor.idle()")
+    frame.evaluate(COUNT)
+    frame.evaluate("() => { window.mcEditor.resetStats(); window.__rx.n = 0; window.__rx.bytes = 0; }")
+    p = frame.evaluate("(n) => window.mcEditor.keyPos(n, 6)", name)
+    x, y = offset[0] + p["x"], offset[1] + p["y"]
+    page.mouse.move(x, y)
+    page.mouse.down()
+    for k in range(1, 41):
+        page.mouse.move(x, y - 2 * k)
+        page.wait_for_timeout(16)
+    frame.evaluate("() => new Promise((r) => { const t = () => { const g = window.mcEditor.gesture(); "
+                   "if (!g || (!g.inflight && !g.dirty)) r(); else setTimeout(t, 10); }; t(); })")
+    rx = frame.evaluate("() => ({ ...window.__rx })")
+    stats = frame.evaluate("() => window.mcEditor.stats()")
+    page.mouse.up()
+    frame.evaluate("() => window.mcEditor.idle()")
+    ms = sorted(stats["previewMs"])
+    return {"previews": stats["previews"], "bytes_per_preview": rx["bytes"] / max(rx["n"], 1),
+            "messages": rx["n"], "preview_ms_median": ms[len(ms) // 2] if ms else None,
+            "committed": len(frame.evaluate("() => window.mcEditor.log()"))}
+
+
+def server_run(browser: Any, path: Path, name: str) -> dict[str, Any]:
+    from motioncurves.editor.server import ServerThread, bind, create_app, url_for
+
+    sock = bind(0)
+    port = sock.getsockname()[1]
+    srv = ServerThread(create_app(path, TOKEN, port=port), sock).start()
+    try:
+        page = browser.new_page(viewport={"width": 1400, "height": 800})
+        t0 = time.perf_counter()
+        page.goto(url_for(port, TOKEN) + "&preview=0")
+        page.wait_for_function("() => window.mcEditor && window.mcEditor.ready", timeout=300_000)
+        opened = time.perf_counter() - t0
+        doc = len(urllib.request.urlopen(urllib.request.Request(
+            f"http://127.0.0.1:{port}/document", headers={"Authorization": f"Bearer {TOKEN}"})).read())
+        out = {"open_s": opened, "document_bytes": doc, **drag(page, page.main_frame, (0.0, 0.0), name)}
+        page.close()
+        return out
+    finally:
+        srv.stop()
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any]:
+    import nbformat
+
+    import motioncurves as mc
+
+    src = str(Path(mc.__file__).resolve().parents[1])
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(f"import motioncurves as mc\nclip = mc.load({str(path)!r})\nprint('LOADED')"),
+                nbformat.v4.new_code_cell("w = mc.widget(clip, height=600, preview=False)\nw"),
+                nbformat.v4.new_code_cell("print('TRAFFIC', w.traffic)")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(nb, root / "bench.ipynb")
+    port = _free_port()
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([src, os.environ.get("PYTHONPATH", "")]),
+           "JUPYTER_CONFIG_DIR": str(root / ".config"), "JUPYTER_RUNTIME_DIR": str(root / ".runtime"),
+           "JUPYTERLAB_WORKSPACES_DIR": str(root / ".workspaces"), "JUPYTERLAB_SETTINGS_DIR": str(root / ".settings")}
+    proc = subprocess.Popen([sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1",
+                             f"--ServerApp.port={port}", f"--IdentityProvider.token={TOKEN}",
+                             f"--ServerApp.root_dir={root}", "--ServerApp.allow_root=True",
+                             "--ServerApp.terminals_enabled=False"],
+                            cwd=root, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline = time.monotonic() + 120
+        while True:
+            try:
+                urllib.request.urlopen(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", timeout=2)
+                break
+            except OSError:
+                if time.monotonic() > deadline:
+                    raise RuntimeError("JupyterLab did not start") from None
+                time.sleep(0.2)
+        page = browser.new_page(viewport={"width": 1400, "height": 900})
+        page.goto(f"http://127.0.0.1:{port}/lab/tree/bench.ipynb?token={TOKEN}")
+        cells = page.locator(".jp-Notebook .jp-Cell")
+        page.wait_for_function("() => document.querySelectorAll('.jp-Notebook .jp-Cell').length >= 3",
+                               timeout=120_000)
+
+        def run(i: int) -> None:
+            cells.nth(i).locator(".jp-InputArea-editor").click()
+            page.keyboard.press("Shift+Enter")
+
+        run(0)
+        cells.nth(0).locator(".jp-OutputArea-output", has_text="LOADED").wait_for(timeout=120_000)
+        t0 = time.perf_counter()
+        run(1)
+        el = page.wait_for_selector("iframe.motioncurves-editor", timeout=120_000)
+        frame = el.content_frame()
+        frame.wait_for_function("() => window.mcEditor && window.mcEditor.ready", timeout=300_000)
+        opened = time.perf_counter() - t0
+        el.scroll_into_view_if_needed()
+        box = el.bounding_box()
+        out = {"open_s": opened, **drag(page, frame, (box["x"], box["y"]), name)}
+        run(2)
+        text = cells.nth(2).locator(".jp-OutputArea-output", has_text="TRAFFIC").inner_text()
+        out["kernel_traffic_after"] = text.split("TRAFFIC", 1)[1].strip()
+        page.close()
+        return out
+    finally:
+        proc.terminate()
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--channels", type=int, default=100)
+    ap.add_argument("--keys", type=int, default=1000)
+    ap.add_argument("--json", action="store_true")
+    a = ap.parse_args(argv)
+    from playwright.sync_api import sync_playwright
+
+    root = Path(tempfile.mkdtemp(prefix="bench-widget-"))
+    try:
+        path = root / "big.json"
+        make_clip(path, max(1, a.channels // 10), a.keys)
+        name = "obj00.ty"
+        with sync_playwright() as p:
+            browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
+            server = server_run(browser, path, name)
+            widget = widget_run(browser, path, name, root)
+            browser.close()
+        result = {"channels": a.channels, "keys": a.keys, "loadavg": Path("/proc/loadavg").read_text().split()[:3],
+                  "server": server, "widget": widget,
+                  "open_ratio_widget_over_server": widget["open_s"] / server["open_s"],
+                  "preview_bytes_over_document": widget["bytes_per_preview"] / server["document_bytes"]}
+        if a.json:
+            print(json.dumps(result, indent=1))
+        else:
+            print(f"{a.channels} channels x {a.keys} keys; load average {' '.join(result['loadavg'])}")
+            for k in ("server", "widget"):
+                r = result[k]
+                print(f"  {k:7s} open {r['open_s']:.2f} s; drag: {r['previews']} previews, "
+                      f"{r['bytes_per_preview'] / 1024:.1f} KiB per preview, round trip "
+                      f"{r['preview_ms_median']:.0f} ms (median), committed {r['committed']}")
+            print(f"  document {server['document_bytes'] / 1024:.0f} KiB; widget open / server open "
+                  f"{result['open_ratio_widget_over_server']:.2f}; kernel sent {widget['kernel_traffic_after']}")
+        return 0
+    finally:
+        shutil.rmtree(root, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,284 @@
+"""The curve editor as a notebook widget (anywidget): ``mc.widget(clip)`` or ``clip.edit()``.
+
+The widget shows the same front end as ``motioncurves edit`` (graph editor, dope sheet, 3-D
+preview; the page's ES modules bundled into one module, ``static/vendor/widget.bundle.js``, by
+``js/build.mjs``) in the cell's output, inside a frame of its own so that its styles and keys
+stay out of the notebook's. The kernel is the server: the page's requests travel over the
+widget's comm (anywidget's ``model.send`` and ``msg:custom``) instead of HTTP and a WebSocket,
+and are answered by the server's own :class:`.service.EditorService` on an
+:class:`.session.EditorSession` without a file, so every edit is :mod:`.ops`' and
+:mod:`motioncurves.edit`'s, as in the server. There is no server of ours and no token: the
+notebook's own connection (authenticated by Jupyter) carries everything.
+
+The comm protocol, page to kernel: JSON ``{"view": V, "id": N, "op": ..., ...}`` where ``V``
+names the page (one widget may be shown in several outputs) and ``op`` is one of the service's
+requests or ``connect`` (answered with the greeting) and ``get`` (``path``: ``/document`` or
+``/scene.json``, answered with the resource's bytes). Kernel to page: ``{"view": V}`` (a reply
+for page ``V`` only), ``{"skip": V}`` (an update for every page but ``V``) or ``{}`` (for every
+page), with the service's binary frame as the message's one buffer; ``get`` replies add
+``"status"`` and ``"type"``.
+
+Two-way: :attr:`CurveEditorWidget.clip` is the very :class:`~motioncurves.clip.Clip` given or
+last assigned; an edit in the page replaces it with the new clip and notifies the observers of
+``"clip"``; assigning it, or :attr:`~CurveEditorWidget.time`, redraws every page.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import json
+import os
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import anywidget
+import traitlets
+
+from ..clip import Clip
+from . import scenefile
+from .ops import EditError
+from .service import Answer, EditorService, request_id
+from .session import EditorSession
+
+__all__ = ["CurveEditorWidget", "widget", "BUNDLE"]
+
+#: The undo history every page of a widget and Python share (the page's tab id in a notebook).
+TAB = "notebook"
+
+#: The page's modules as one ES module (built by js/build.mjs from static/js; package data).
+BUNDLE = Path(__file__).parent / "static" / "vendor" / "widget.bundle.js"
+
+
+class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
+    """The curve editor on one clip, shown in a notebook cell.
+
+    Parameters
+    ----------
+    clip : Clip or path-like
+        The clip to edit (kept as given: :attr:`clip` is that very object until an edit replaces
+        it), or a motioncurves JSON file, which is then read, edited and saved as
+        ``motioncurves edit`` does (recovery copy beside it).
+    name : str, optional
+        The name the editor shows for a clip without a file.
+    height : int, optional
+        The height of the editor in the output, in CSS pixels.
+    preview : bool or None, optional
+        Open with the 3-D preview shown (True) or hidden (False); None: as the user chose last,
+        else shown when the channels drive something it can draw.
+    **kw
+        Passed to :class:`anywidget.AnyWidget`.
+
+    Raises
+    ------
+    TypeError
+        When ``clip`` is neither a Clip nor a path.
+    motioncurves.errors.FormatError
+        When the file cannot be read (as ``motioncurves edit`` reports it).
+
+    Notes
+    -----
+    Every edit in the page is a request the kernel answers with the server's operations; a drag
+    sends previews (the dragged channels' draw models come back, never the whole document) and
+    one commit. Undo and redo (the toolbar, Ctrl+Z, :meth:`undo`) are the widget's own history,
+    Python's assignments to :attr:`clip` included.
+
+    References
+    ----------
+    .. [1] anywidget: custom Jupyter widgets from one ES module, https://anywidget.dev
+
+    Examples
+    --------
+    >>> import motioncurves as mc                                   # doctest: +SKIP
+    >>> w = mc.widget(mc.load("bouncing_ball.json"))                # doctest: +SKIP
+    >>> w.observe(lambda change: print(change["new"]), "clip")      # doctest: +SKIP
+    >>> w.time = 12.5                                               # doctest: +SKIP
+    """
+
+    _esm = BUNDLE
+    #: The playhead, in the clip's time unit (frames or seconds): set it to move the page's playhead.
+    time = traitlets.Float(0.0).tag(sync=True)
+    #: The editor's height in the output (CSS pixels).
+    height = traitlets.Int(560).tag(sync=True)
+    #: The page's selection: [[channel, [key index, ...]], ...] (read :attr:`selection`).
+    _selection: Any = traitlets.List([]).tag(sync=True)
+    #: The 3-D preview shown (True), hidden (False) or as chosen before (None) when a page opens.
+    _preview: Any = traitlets.Bool(None, allow_none=True).tag(sync=True)
+    #: Frames per clip time unit (the page's playhead is in frames).
+    _fpu = traitlets.Float(1.0).tag(sync=True)
+
+    def __init__(self, clip: Clip | str | os.PathLike[str], *, name: str = "notebook clip", height: int = 560,
+                 preview: bool | None = None, **kw: Any) -> None:
+        if isinstance(clip, Clip):
+            session = EditorSession(None, clip=clip, name=name)
+        elif isinstance(clip, (str, os.PathLike)):
+            session = EditorSession(clip)
+        else:
+            raise TypeError(f"widget() edits a motioncurves Clip or a file, not {type(clip).__name__}")
+        super().__init__(height=height, _preview=preview, **kw)
+        self._session = session
+        self._service = EditorService(session)
+        self._clip = session.clip
+        self._fpu = _fpu(session.clip)
+        # the 3-D preview draws what the channels drive from their names (no glTF scene file: the
+        # page in the notebook has no URL to load one from)
+        self._aside = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="widget-report")
+        #: Messages and bytes sent to the pages (what the traffic measurements read).
+        self.traffic = {"messages": 0, "bytes": 0}
+        self.on_msg(self._on_msg)
+
+    # -- the Python side ------------------------------------------------------------------------
+    @property
+    def clip(self) -> Clip:
+        """The clip being edited: the very object given or last assigned, or the one the last
+        edit in the page made. Assigning it makes it the document (one undoable step) and
+        redraws the pages; observers of ``"clip"`` are told of every change."""
+        return self._clip
+
+    @clip.setter
+    def clip(self, clip: Clip) -> None:
+        out = self._session.assign(clip, "Set the clip from Python", client=TAB)
+        if clip is self._clip:
+            return
+        self._deliver(Answer(b"", everyone=self._service.outcome_frame("update", out)), None)
+        self._sync_clip()
+
+    @property
+    def selection(self) -> dict[str, tuple[int, ...]]:
+        """The keys selected in the page: channel name -> key indices into ``clip`` (in order).
+        Components of a rotation channel are named ``channel.qw`` etc. as in the page."""
+        out: dict[str, tuple[int, ...]] = {}
+        for item in self._selection:
+            if isinstance(item, (list, tuple)) and len(item) == 2 and isinstance(item[0], str):
+                out[item[0]] = tuple(int(i) for i in item[1])
+        return out
+
+    @property
+    def session(self) -> EditorSession:
+        """The editing session (undo history, revision, state)."""
+        return self._session
+
+    def save(self, path: str | os.PathLike[str]) -> Path:
+        """Write the clip to ``path`` (motioncurves JSON) atomically, as the editor saves: a
+        temporary file beside it renamed over it, so a failed save leaves the file as it was.
+        The page's Save button saves there from then on. Returns the path written."""
+        try:
+            self._session.save_as(path)
+        except EditError as e:
+            raise OSError(str(e)) from None
+        self._deliver(Answer(b"", everyone=self._service.state_frame(None)), None)
+        assert self._session.path is not None
+        return self._session.path
+
+    def undo(self) -> None:
+        """Undo the most recent edit (of the page, or an assignment to :attr:`clip`)."""
+        self._from_python({"op": "undo", "client": TAB})
+
+    def redo(self) -> None:
+        """Redo the most recently undone edit."""
+        self._from_python({"op": "redo", "client": TAB})
+
+    def _from_python(self, msg: dict[str, Any]) -> None:
+        answer = self._service.answer(msg["op"], msg, None)
+        self._deliver(Answer(b"", everyone=answer.update or answer.everyone), None)
+        self._sync_clip()
+
+    def _sync_clip(self) -> None:
+        new = self._session.clip
+        old = self._clip
+        if new is old:
+            return
+        self._clip = new
+        self._fpu = _fpu(new)
+        self.notify_change(traitlets.Bunch(name="clip", old=old, new=new, owner=self, type="change"))
+
+    # -- the page's requests ---------------------------------------------------------------------
+    def _post(self, content: dict[str, Any], payload: bytes) -> None:
+        self.traffic["messages"] += 1
+        self.traffic["bytes"] += len(payload) + len(json.dumps(content))
+        self.send(content, buffers=[payload])
+
+    def _deliver(self, answer: Answer, view: Any) -> None:
+        if answer.reply:
+            self._post({"view": view}, answer.reply)
+        if answer.update is not None:
+            self._post({"skip": view}, answer.update)
+        if answer.everyone is not None:
+            self._post({}, answer.everyone)
+
+    def _on_msg(self, _widget: Any, content: Any, buffers: Any) -> None:
+        if not isinstance(content, Mapping):
+            return
+        content = {**content, "client": TAB}  # one history per widget, whichever page edits
+        view = content.get("view")
+        op = content.get("op")
+        if op == "connect":
+            self._post({"view": view}, self._service.greeting())
+        elif op == "get":
+            self._get(view, content)
+        elif op == "report":
+            msg_id = request_id(content)
+            self._aside.submit(self._report, view, msg_id)
+        else:
+            self._deliver(self._service.respond(content), view)
+            self._sync_clip()
+
+    def _report(self, view: Any, msg_id: Any) -> None:
+        try:
+            payload = self._service.report(msg_id)
+        except Exception as e:  # noqa: BLE001 - reported in the page, never lost in a thread
+            payload = self._service.error_frame(msg_id, f"the motion report failed ({e})")
+        self._post({"view": view}, payload)
+
+    def _get(self, view: Any, content: Mapping[str, Any]) -> None:
+        path, msg_id = content.get("path"), request_id(dict(content))
+        head: dict[str, Any] = {"view": view, "id": msg_id, "status": 200}
+        if path == "/document":
+            payload, head["type"] = self._service.document(), "application/octet-stream"
+        elif path == "/scene.json":
+            with self._session.lock:
+                clip = self._session.clip
+            desc = scenefile.description(clip, None)
+            payload, head["type"] = json.dumps(desc, allow_nan=False).encode(), "application/json"
+        else:
+            payload, head["status"] = b"not found\n", 404
+        self._post(head, payload)
+
+    def close(self) -> None:
+        self._aside.shutdown(wait=False, cancel_futures=True)
+        super().close()
+
+
+def _fpu(clip: Clip) -> float:
+    return float(clip.fps) if clip.time_unit == "second" else 1.0
+
+
+def widget(clip: Clip | str | os.PathLike[str], **kw: Any) -> CurveEditorWidget:
+    """The curve editor on ``clip`` as a notebook widget.
+
+    Parameters
+    ----------
+    clip : Clip or path-like
+        The clip to edit, or a motioncurves JSON file.
+    **kw
+        ``name``, ``height`` (see :class:`CurveEditorWidget`).
+
+    Returns
+    -------
+    CurveEditorWidget
+        The widget (show it as a cell's last expression, or with ``IPython.display.display``).
+
+    Notes
+    -----
+    ``motioncurves.widget(clip)`` and ``clip.edit()`` call this.
+
+    References
+    ----------
+    .. [1] anywidget, https://anywidget.dev
+
+    Examples
+    --------
+    >>> from motioncurves.editor.notebook import widget   # doctest: +SKIP
+    >>> w = widget(clip)                                  # doctest: +SKIP
+    """
+    return CurveEditorWidget(clip, **kw)

@@ -1,0 +1,85 @@
+// The page's start, whatever its transport: the editor, the dope sheet, the panels, the 3-D
+// preview, and the small API that tests and benchmarks use (returned; main.js and the notebook
+// widget put it on window.mcEditor).
+
+import { App } from "./editor.js";
+import { UI } from "./ui.js";
+import { DopeSheet } from "./dopesheet.js";
+
+// transport: the session token (the editor server's WebSocket) or a function making a transport
+// (see wire.js); options.preview: true/false opens the page with the 3-D preview shown/hidden
+// (null: as chosen before); options.setup(app): runs before the editor starts.
+export function boot(transport, options = {}) {
+  const previewParam = options.preview ?? null;
+  const app = new App(document.getElementById("canvas"), transport);
+  const dope = new DopeSheet(app, document.getElementById("dope-canvas"));
+  const ui = new UI(app);
+  options.setup?.(app);
+  app.start();
+
+  // The test and benchmark surface: evaluation of the drawn model, screen positions, state.
+  const api = {
+    app,
+    ui,
+    timeline: app.timeline,
+    dope,
+    dopeKeyPos: (name, i) => dope.keyPos(name, i),
+    dopeRowPos: (label, frame) => dope.rowPos(label, frame),
+    setLayout: (mode) => app.setLayout(mode),
+    get ready() { return app.ready; },
+    get openTime() { return app.openTime; },
+    channels: () => app.order.slice(),
+    evaluate: (name, times) => {
+      const ch = app.channel(name);
+      if (!ch) throw new Error(`no channel ${name}`);
+      return times.map((t) => ch.evaluate(t));
+    },
+    derivative: (name, times, d = 1) => times.map((t) => app.channel(name).derivative(t, d)),
+    keys: (name) => {
+      const ch = app.channel(name);
+      const out = [];
+      for (let i = 0; i < ch.nkeys; i++) {
+        out.push({ t: ch.t(i), v: ch.v(i), interp: ch.interp(i), tangent: [ch.inMode(i), ch.outMode(i)], in: ch.hin(i), out: ch.hout(i) });
+      }
+      return out;
+    },
+    // client (page) coordinates of a key, a handle end, or a curve point
+    keyPos: (name, i) => toPage(app.keyXY(app.channel(name), i)),
+    handlePos: (name, i, side) => toPage(app.handleXY(app.channel(name), i, side)),
+    curvePos: (name, t) => {
+      const ch = app.channel(name);
+      const [ax, bx, ay, by] = app.affine(ch);
+      return toPage([ax * t + bx, ay * ch.evaluate(t) + by]);
+    },
+    framePos: (frame) => toPage([app.view.fx(frame), 12]),
+    toPage: (frame, value) => toPage([app.view.fx(frame), app.view.vy(value)]),
+    log: () => JSON.parse(JSON.stringify(app.log)),
+    gesture: () => {
+      const g = app.gesture;
+      if (!g) return null;
+      return { type: g.type, targets: g.targets ? JSON.parse(JSON.stringify(g.targets)) : null, dt: g.dt, dv: g.dv,
+        inflight: !!g.inflight, dirty: !!g.dirty };
+    },
+    busy: () => app.wire.busy,
+    state: () => ({ ...app.state, ...app.history }),
+    selection: () => app.selectedItems(false),
+    view: () => app.view.snapshot(),
+    setView: (v) => { app.view.restore(v); app.touch(); },
+    idle: () => app.idle(),
+    stats: () => ({ frames: app.stats.frames, previews: app.stats.previews, previewMs: app.stats.previewMs.slice(),
+      frameTimes: app.stats.frameTimes.slice() }),
+    resetStats: () => { app.stats.frames = 0; app.stats.previews = 0; app.stats.previewMs = []; app.stats.frameTimes = []; },
+  };
+
+  // The 3-D preview (js/preview.js, three.js): loaded beside the editor, out of the way of its first frame.
+  import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview"),
+    { visible: previewParam }))
+    .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
+
+  return api;
+
+  function toPage([x, y]) {
+    const r = app.canvasRect(true);
+    return { x: r.left + x, y: r.top + y };
+  }
+}
