@@ -31,6 +31,7 @@ APPLICATION = (
     "motioncurves.editor.server",
     "motioncurves.editor.service",
     "motioncurves.editor.session",
+    "motioncurves.editor.sessionlock",
     "motioncurves.io.cli",
 )
 
