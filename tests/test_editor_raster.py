@@ -117,11 +117,26 @@ def test_a_panned_layer_is_the_fresh_drawing(raster_editor: Any, dpr: float) -> 
     # the outermost columns differ by design: a fresh drawing's last columns lack the stroke of the
     # curve beyond the edge, which the moved picture has
     edge = int(np.ceil(3 * dpr))
-    for dx, dy in steps:
+
+    def pan(dx: float, dy: float) -> None:
+        nonlocal moved
         was_moved, n_bad, first = ed.js(_PAN_THEN_FRESH, [dx, dy, edge])
+        assert was_moved == (dx == int(dx)), (dx, dy, "a pan by whole pixels moves the picture")
         moved += was_moved
         assert n_bad == 0, (dx, dy, n_bad, first)
-    assert moved == len(steps), "every pan by whole pixels moved the picture"
+
+    for dx, dy in steps:
+        pan(dx, dy)
+    # most channels' keyed range out of view by a pan of a fraction of a pixel (drawn afresh), and
+    # back by whole pixels (moved), then up: what was kept of a curve before it left the view must
+    # not show
+    ed.set_view(-40.0, 4.0, 4.0, 60.0)
+    ed.idle()
+    far = int(250 * dpr)
+    pan(-far - 0.5, 0)
+    pan(far, 0)
+    pan(0, -int(130 * dpr))  # the curves up into the band under the ruler (drawn again)
+    assert moved == len(steps) + 2
 
 
 @pytest.mark.parametrize("dpr", [1.0, 2.0])

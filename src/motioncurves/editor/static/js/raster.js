@@ -172,7 +172,7 @@ export class ColumnPen {
     this.w = 0; this.dpr = 1;
     this.lo = null; this.hi = null;
     this.c0 = 0; this.c1 = -1;
-    this.x = 0; this.y = 0;
+    this.p = new Float64Array(2);  // the pen's position (device px)
   }
   reset(w, dpr) {
     if (this.w !== w) { this.w = w; this.lo = new Float32Array(w).fill(Infinity); this.hi = new Float32Array(w).fill(-Infinity); }
@@ -180,12 +180,12 @@ export class ColumnPen {
     this.c0 = w; this.c1 = -1;
   }
   beginPath() {}
-  moveTo(x, y) { this.x = snap(x * this.dpr); this.y = snap(y * this.dpr); }
-  lineTo(x, y) { const X = snap(x * this.dpr), Y = snap(y * this.dpr); this.line(this.x, this.y, X, Y); this.x = X; this.y = Y; }
+  moveTo(x, y) { this.p[0] = snap(x * this.dpr); this.p[1] = snap(y * this.dpr); }
+  lineTo(x, y) { const X = snap(x * this.dpr), Y = snap(y * this.dpr), p = this.p; this.line(p[0], p[1], X, Y); p[0] = X; p[1] = Y; }
   bezierCurveTo(x1, y1, x2, y2, x3, y3) {
-    const d = this.dpr, X0 = this.x, Y0 = this.y;
+    const d = this.dpr, p = this.p, X0 = p[0], Y0 = p[1];
     const X1 = snap(x1 * d), Y1 = snap(y1 * d), X2 = snap(x2 * d), Y2 = snap(y2 * d), X3 = snap(x3 * d), Y3 = snap(y3 * d);
-    if ((X3 < 0 && X0 < 0) || (X0 >= this.w && X3 >= this.w)) { this.x = X3; this.y = Y3; this.line(X3, Y3, X3, Y3); return; }
+    if ((X3 < 0 && X0 < 0) || (X0 >= this.w && X3 >= this.w)) { p[0] = X3; p[1] = Y3; this.line(X3, Y3, X3, Y3); return; }
     const span = Math.abs(X3 - X0) + 0.25 * (Math.abs(Y1 - Y0) + Math.abs(Y2 - Y1) + Math.abs(Y3 - Y2));
     const n = Math.min(256, Math.max(1, Math.ceil(span / 2)));
     let px = X0, py = Y0;
@@ -196,7 +196,7 @@ export class ColumnPen {
       this.line(px, py, X, Y);
       px = X; py = Y;
     }
-    this.x = X3; this.y = Y3;
+    p[0] = X3; p[1] = Y3;
   }
   // a piece narrower than two pixels (CSS px): its columns take [lo, hi] (the graph's dense path)
   add(xa, xb, lo, hi) {
@@ -247,21 +247,35 @@ export class ColumnPen {
 // The per-column intervals of one curve kept from the last full drawing (for a pan: moved with
 // the picture, only the columns that come into view traced again).
 export class KeptColumns {
-  constructor(w) { this.w = w; this.lo = new Float32Array(w).fill(Infinity); this.hi = new Float32Array(w).fill(-Infinity); this.c0 = w; this.c1 = -1; this.dy = 0; }
-  clear() { this.lo.fill(Infinity); this.hi.fill(-Infinity); this.c0 = this.w; this.c1 = -1; this.dy = 0; }
+  constructor(w) { this.w = w; this.lo = new Float32Array(w).fill(Infinity); this.hi = new Float32Array(w).fill(-Infinity); this.c0 = w; this.c1 = -1; this.dy = 0; this.y0 = Infinity; this.y1 = -Infinity; }
+  clear() { this.lo.fill(Infinity); this.hi.fill(-Infinity); this.c0 = this.w; this.c1 = -1; this.dy = 0; this.y0 = Infinity; this.y1 = -Infinity; }
   take(pen) {
     this.lo.fill(Infinity); this.hi.fill(-Infinity);
     this.lo.set(pen.lo.subarray(pen.c0, pen.c1 + 1), pen.c0);
     this.hi.set(pen.hi.subarray(pen.c0, pen.c1 + 1), pen.c0);
     this.c0 = pen.c0; this.c1 = pen.c1; this.dy = 0;
+    this.y0 = Infinity; this.y1 = -Infinity;
+    this.extent(pen.c0, pen.c1);
   }
-  // the picture moved by (dx, dy) device px
+  // the values' range (for a band of rows: which curves may reach it), over columns a..b
+  extent(a, b) {
+    const lo = this.lo, hi = this.hi;  // as stored: the picture's rows less dy
+    let y0 = this.y0, y1 = this.y1;
+    for (let c = a; c <= b; c++) { if (hi[c] >= lo[c]) { if (lo[c] < y0) y0 = lo[c]; if (hi[c] > y1) y1 = hi[c]; } }
+    this.y0 = y0; this.y1 = y1;
+  }
+  // may the stroke (radius r device px) touch rows [ya, yb)?
+  reaches(ya, yb, r) { return this.c1 >= this.c0 && this.y1 + this.dy + r >= ya && this.y0 + this.dy - r < yb; }
+  // the picture moved by (dx, dy) device px: the occupied columns move, the vacated ones empty
   shift(dx, dy) {
-    const w = this.w;
-    if (dx > 0) { this.lo.copyWithin(dx, 0, w - dx); this.hi.copyWithin(dx, 0, w - dx); this.lo.fill(Infinity, 0, dx); this.hi.fill(-Infinity, 0, dx); }
-    else if (dx < 0) { this.lo.copyWithin(0, -dx, w); this.hi.copyWithin(0, -dx, w); this.lo.fill(Infinity, w + dx, w); this.hi.fill(-Infinity, w + dx, w); }
-    this.c0 = Math.max(0, this.c0 + dx); this.c1 = Math.min(w - 1, this.c1 + dx);
     this.dy += dy;
+    if (!dx || this.c1 < this.c0) return;
+    const w = this.w, lo = this.lo, hi = this.hi, a = this.c0, b = this.c1 + 1;
+    const na = Math.max(0, a + dx), nb = Math.min(w, b + dx);
+    if (nb > na) { lo.copyWithin(na, na - dx, nb - dx); hi.copyWithin(na, na - dx, nb - dx); }
+    const clear = (x0, x1) => { if (x1 > x0) { lo.fill(Infinity, x0, x1); hi.fill(-Infinity, x0, x1); } };
+    if (nb > na) { clear(a, Math.min(b, na)); clear(Math.max(a, nb), b); } else clear(a, b);
+    this.c0 = nb > na ? na : w; this.c1 = nb > na ? nb - 1 : -1;
   }
   // columns [a, b] replaced by what the pen traced there (values brought to this frame's offset)
   merge(pen, a, b) {
@@ -274,6 +288,7 @@ export class KeptColumns {
     pen.c0 = pen.w; pen.c1 = -1;
     // a conservative range (empty columns are skipped when stroking)
     if (this.c1 < this.c0) { this.c0 = a; this.c1 = b; } else { this.c0 = Math.min(this.c0, a); this.c1 = Math.max(this.c1, b); }
+    this.extent(a, b);
   }
   stroke(raster, dpr, lw, rgb, a, over) {
     if (this.c1 >= this.c0) strokeColumns(raster, this.lo, this.hi, this.c0, this.c1, this.dy, dpr, lw, rgb, a, over);

@@ -266,8 +266,22 @@ export class Renderer {
   }
 
   // key range and preview-range tints, the grid, the report's spans, into the raster (within its
-  // clip): every row is one of a few templates (plain, or one of the horizontal lines), copied
+  // clip): every row is one of a few templates (plain, or one of the horizontal lines), copied.
+  // The templates are made once per view (a pan's strips and bands share them).
   rasterBackground(R) {
+    const app = this.app, v = app.view, d = this.dpr, W = this.layer.width, H = this.layer.height;
+    const key = [v.fx0, v.sx, v.vy0, v.sy, W, H, d, app.layerVersion].join(",");
+    if (!this._bg || this._bg.key !== key) this._bg = this.backgroundPlan(key);
+    const bg = this._bg, cl = R.clip;
+    R.rows(bg.templates, bg.kind);
+    for (let i = 0; i < bg.strips.length; i += 3) {
+      const x0 = bg.strips[i], w = bg.strips[i + 1], err = bg.strips[i + 2];
+      if (x0 + w < cl[0] || x0 >= cl[2]) continue;
+      R.rect(x0, bg.top, x0 + w, bg.top + 3 * d, err ? 0xff6e6e : 0xffb95a, err ? 0.85 : 0.7);
+    }
+  }
+
+  backgroundPlan(key) {
     const app = this.app, v = app.view, d = this.dpr, H = this.layer.height, W = this.layer.width, top = RULER_H * d;
     const col = (x) => pixel(x * d);
     const pre = new Row(W, rgbOf(C.plot));
@@ -285,7 +299,7 @@ export class Renderer {
     if (fMinor * v.sx >= 10) for (let f = Math.ceil(f0 / fMinor) * fMinor; f <= f1; f += fMinor) pre.col(col(v.fx(f)), rgbOf(C.gridMinor));
     for (let f = Math.ceil(f0 / fs) * fs; f <= f1; f += fs) pre.col(col(v.fx(f)), rgbOf(C.grid));
     // rows: 0 plain, 1 minor line, 2 line, 3 zero line, 4 dashed (normalised view's +-1)
-    const kind = this._rowKind && this._rowKind.length === H ? this._rowKind.fill(0) : (this._rowKind = new Uint8Array(H));
+    const kind = new Uint8Array(H);
     const mark = (y, k) => { const row = col(v.vy(y)); if (row >= top && row < H) kind[row] = k; };
     const vs = niceStep(v.sy, 42);
     const [a, b] = v.valueRange();
@@ -297,6 +311,7 @@ export class Renderer {
     for (let x = 0; x < W; x += 8 * d) dash.range(x, x + 4 * d, rgbOf(C.zero), 1);
     const templates = [pre.copy(), new Row(W, rgbOf(C.gridMinor)), new Row(W, rgbOf(C.grid)), new Row(W, rgbOf(C.zero)), dash];
     // the report's spans (as drawReport): shading over every kind of row, a strip along the top
+    // (x, width, is an error) for the spans in view
     const strips = [];
     if (app.settings.report && app.report && app.report.length) {
       const focus = app.focusChannels(1000).map((c) => c.channel);
@@ -305,34 +320,34 @@ export class Renderer {
       for (const sp of app.report) {
         if (sp.channel && !visn.has(sp.channel)) continue;
         const x0 = v.fx(sp.f0) * d, w = Math.max((v.fx(sp.f1) - v.fx(sp.f0)) * d, 2 * d);
+        if (x0 + w < 0 || x0 >= W) continue;
         const err = sp.severity === "error";
         if (strong) for (const t of templates) t.range(x0, x0 + w, err ? 0xff5a5a : 0xffb046, err ? 0.09 : 0.055);
-        strips.push([x0, w, err]);
+        strips.push(x0, w, err ? 1 : 0);
       }
     }
-    R.rows(templates.map((t) => t.u), kind);
-    for (const [x0, w, err] of strips) R.rect(x0, top, x0 + w, top + 3 * d, err ? 0xff6e6e : 0xffb95a, err ? 0.85 : 0.7);
+    return { key, top, kind, templates: templates.map((t) => t.u), strips };
   }
 
-  // one channel's curve (keyed range, then its fainter extrapolation), traced into the column pen
-  // window: [x0, x1] CSS px to trace (default: the whole view)
-  rasterChannel(R, ch, window = null) {
+  // one channel's curve over the whole view (keyed range, then its fainter extrapolation), traced
+  // into the column pen, stroked, and kept (a part out of view is kept empty)
+  rasterChannel(R, ch) {
     const app = this.app, v = app.view, pen = this.pen;
     const [ax, bx, ay, by] = this.affine(ch);
     const rgb = rgbOf(app.colorOf(ch.name));
     const selected = app.hasSelection(ch.name);
     const locked = app.isLocked(ch.name);
-    const tL = ((window ? window[0] : 0) - bx) / ax, tR = ((window ? window[1] : v.w) - bx) / ax;
-    const e = ch.ends;
+    const tL = -bx / ax, tR = (v.w - bx) / ax;
+    const e = ch.ends, k = this.keptOf(ch.name);
     if (e.t1 > tL && e.t0 < tR) {
       const i0 = ch.segAt(Math.max(tL, e.t0)), i1 = ch.segAt(Math.min(tR, e.t1));
       this.trace(pen, ch.segs, i0, i1, ax, bx, ay, by, false, true, pen);
-      pen.stroke(R, selected ? 2 : 1.5, rgb, locked ? 0.45 : selected ? 1 : 0.85, PLOT_RGB, this.keptOf(ch.name).keyed);
-    }
+      pen.stroke(R, selected ? 2 : 1.5, rgb, locked ? 0.45 : selected ? 1 : 0.85, PLOT_RGB, k.keyed);
+    } else k.keyed.clear();
     for (const side of ["post", "pre"]) {
-      if (side === "post" ? !(tR > e.t1) : !(tL < e.t0)) continue;
+      if (side === "post" ? !(tR > e.t1) : !(tL < e.t0)) { k[side].clear(); continue; }
       this.extrap(pen, ch, side, ax, bx, ay, by, tL, tR, pen);
-      pen.stroke(R, 1.25, rgb, locked ? 0.3 : 0.5, PLOT_RGB, this.keptOf(ch.name)[side]);
+      pen.stroke(R, 1.25, rgb, locked ? 0.3 : 0.5, PLOT_RGB, k[side]);
     }
   }
 
@@ -347,6 +362,9 @@ export class Renderer {
   strokeKept(R, ch) {
     const app = this.app, k = this.kept.get(ch.name);
     if (!k) return;
+    // (a band of rows: only the curves that reach it)
+    const ya = R.clip[1], yb = R.clip[3], r = 1.5 * this.dpr;
+    if (!k.keyed.reaches(ya, yb, r) && !k.pre.reaches(ya, yb, r) && !k.post.reaches(ya, yb, r)) return;
     const rgb = rgbOf(app.colorOf(ch.name)), selected = app.hasSelection(ch.name), locked = app.isLocked(ch.name);
     k.keyed.stroke(R, this.dpr, selected ? 2 : 1.5, rgb, locked ? 0.45 : selected ? 1 : 0.85, PLOT_RGB);
     for (const side of ["post", "pre"]) k[side].stroke(R, this.dpr, 1.25, rgb, locked ? 0.3 : 0.5, PLOT_RGB);
@@ -371,14 +389,33 @@ export class Renderer {
     return this.sprites;
   }
 
-  // the unselected keys of a channel (none where denser than one per 5 px), dense selected keys as dots
+  // the unselected keys of a channel (none where denser than one per 5 px), dense selected keys as
+  // dots; only those whose marks reach the raster's clip
   rasterKeys(R, ch, sp) {
     const app = this.app, v = app.view, d = this.dpr;
     const [ax, bx, ay, by] = this.affine(ch);
     const tL = (-8 - bx) / ax, tR = (v.w + 8 - bx) / ax;
-    const i0 = Math.max(ch.keyIndexNear(tL) - 1, 0), i1 = Math.min(ch.keyIndexNear(tR) + 1, ch.nkeys);
+    let i0 = Math.max(ch.keyIndexNear(tL) - 1, 0), i1 = Math.min(ch.keyIndexNear(tR) + 1, ch.nkeys);
     const sel = app.selectionOf(ch.name);
     const dense = (i1 - i0) > v.w / 5;
+    const cl = R.clip;
+    if (cl[0] > 0 || cl[2] < this.layer.width) {
+      i0 = Math.max(i0, ch.keyIndexNear((cl[0] / d - 8 - bx) / ax) - 1);
+      i1 = Math.min(i1, ch.keyIndexNear((cl[2] / d + 8 - bx) / ax) + 1);
+    }
+    const k = this.kept.get(ch.name);
+    if (k && (cl[1] > 0 || cl[3] < this.layer.height) && !k.keyed.reaches(cl[1], cl[3], 6 * d)) {
+      // a band of rows the curve does not reach: only the keys beyond the view's sides (not on
+      // its columns, whose curve values are kept) may still put a mark there
+      let near = false;
+      const hits = (i) => {
+        const ys = [ay * ch.v(i) + by, ch.editable && ch.dual(i) ? ay * ch.vin(i) + by : NaN];
+        for (const y of ys) if (y * d + 6 * d >= cl[1] && y * d - 6 * d < cl[3]) near = true;
+      };
+      for (let i = i0; i < i1 && ax * ch.t(i) + bx < 0; i++) hits(i);
+      for (let i = i1 - 1; i >= i0 && ax * ch.t(i) + bx >= v.w; i--) hits(i);
+      if (!near) return;
+    }
     const K = ch.keys, locked = app.isLocked(ch.name);
     if (dense) {
       if (!sel || !sel.size) return;
