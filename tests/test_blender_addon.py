@@ -115,6 +115,46 @@ def test_the_verb_refuses_what_is_not_a_zip(tmp_path: Path) -> None:
 
 
 # -------------------------------------------------------------------------------------------------
+# the core on numpy alone (Blender's Python has neither scipy nor numba)
+# -------------------------------------------------------------------------------------------------
+
+_NUMPY_ONLY = r"""
+import importlib.abc, json, sys
+class Block(importlib.abc.MetaPathFinder):
+    def find_spec(self, name, path, target=None):
+        if name.split(".")[0] in ("scipy", "numba"):
+            raise ImportError(f"No module named {name!r} (blocked: Blender's Python has no scipy or numba)")
+sys.meta_path.insert(0, Block())
+import numpy as np
+from motioncurves import io
+from motioncurves.blender_addon import mapping
+out = {}
+for path in sys.argv[1:]:
+    clip = io.read_any(path)
+    t = np.linspace(-30, 150, 2001)
+    planned = mapping.plan_import(clip, "clip")
+    out[path] = {"values": clip.sample(t).tolist(), "fcurves": sum(len(v) for v in planned.fcurves.values())}
+print(json.dumps({"out": out, "loaded": sorted(m for m in sys.modules if m.split(".")[0] in ("scipy", "numba"))}))
+"""
+
+
+def test_load_sample_and_plan_run_without_scipy_or_numba() -> None:
+    files = [str(p) for p in FILES if p.suffix != ".usda"]
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "MOTIONCURVES_KERNELS": "1"}
+    p = subprocess.run([sys.executable, "-c", _NUMPY_ONLY, *files], capture_output=True, text=True, env=env,
+                       timeout=300)
+    assert p.returncode == 0, p.stderr[-2000:]
+    res = json.loads(p.stdout)
+    assert res["loaded"] == []
+    t = np.linspace(-30, 150, 2001)
+    for f in files:
+        ref = mcio.read_any(f).sample(t)
+        got = np.asarray(res["out"][f]["values"])
+        assert np.allclose(got, ref, rtol=0, atol=1e-12 * max(1.0, float(np.nanmax(np.abs(ref))))), f
+        assert res["out"][f]["fcurves"] == len(mcio.read_any(f).sample(t))
+
+
+# -------------------------------------------------------------------------------------------------
 # the mapping (pure)
 # -------------------------------------------------------------------------------------------------
 
@@ -318,6 +358,30 @@ def test_the_editor_round_trip_in_blender(record: dict[str, Any]) -> None:
     assert (saved_key["t"], saved_key["v"]) == pytest.approx((after[1][0], after[1][1]), abs=1e-5)
     assert [k for i, k in enumerate(after) if i != 1] == [k for i, k in enumerate(before) if i != 1]
 
+
+def test_what_needs_scipy_says_so_in_one_line_without_it() -> None:
+    code = _NUMPY_ONLY.split("import numpy as np")[0] + r"""
+import motioncurves as mc
+from motioncurves import fit
+from motioncurves.errors import MissingExtra
+clip = mc.load(sys.argv[1])
+for name, call in (("fit", lambda: fit.fit(clip, 0.01)),
+                   ("to_ppoly", lambda: clip["ball.tx"].piecewise.to_ppoly())):
+    try:
+        call()
+        print(name, "ran")
+    except MissingExtra as e:
+        print(name, str(e))
+"""
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    p = subprocess.run([sys.executable, "-c", code, str(EXAMPLES / "bouncing_ball.json")], capture_output=True,
+                       text=True, env=env, timeout=120)
+    assert p.returncode == 0, p.stderr[-2000:]
+    lines = p.stdout.splitlines()
+    assert lines == ["fit fitting needs scipy, which is not installed: pip install scipy (Blender's Python has no "
+                     "scipy: run it outside Blender)",
+                     "to_ppoly conversion to scipy's PPoly needs scipy, which is not installed: pip install scipy "
+                     "(Blender's Python has no scipy: run it outside Blender)"]
 
 
 def test_animation_made_in_blender_exports_as_blender_evaluates_it(record: dict[str, Any], tmp_path: Path) -> None:
