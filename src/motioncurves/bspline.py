@@ -10,10 +10,10 @@ base interval ``[knots[k], knots[n]]`` (``n = len(control)``); outside it the ch
 ``k + 1``) it takes the value from the right, as scipy does (and as the engine's segments do).
 
 * :func:`bspline_to_pieces` converts exactly to polynomial pieces over the distinct knot intervals
-  inside the base interval (rows lowest power first in ``t - breaks[i]``): scipy's
-  ``PPoly.from_spline`` (the Taylor coefficients from de Boor evaluations of the derivatives at each
-  interval's left end, i.e. the right-hand polynomial), reordered and with zero-length intervals
-  dropped. The engine evaluates those pieces, so "de Boor evaluation" is this exact conversion.
+  inside the base interval (rows lowest power first in ``t - breaks[i]``): the Taylor coefficients
+  from de Boor evaluations of the derivatives at each interval's left end (the right-hand
+  polynomial), as scipy's ``PPoly.from_spline`` gives them, computed in numpy alone. The engine
+  evaluates those pieces, so "de Boor evaluation" is this exact conversion.
 * :func:`insert_knot` is Boehm's knot insertion: the same curve with one more knot.
 * :func:`from_pieces` is the reverse conversion: piecewise polynomials (for example a natural
   cubic spline compiled from keys) to the B-spline with a knot at every breakpoint, its
@@ -131,9 +131,13 @@ def bspline_to_pieces(knots: object, control: object, degree: int) -> tuple[np.n
     -----
     The spline is :math:`s(t) = \sum_i c_i B_{i,k}(t)` (Cox-de Boor recursion). On each interval
     the row holds the Taylor coefficients :math:`s^{(j)}(\mathrm{breaks}_i^+)/j!`, from de Boor
-    evaluations of the derivatives at the interval's left end (scipy's ``PPoly.from_spline``,
-    reordered, zero-length intervals dropped), so each row is the right-hand polynomial at a
-    knot where the spline jumps. Exact up to rounding; vectorised.
+    evaluations of the derivatives at the interval's left end (what scipy's
+    ``PPoly.from_spline`` gives, reordered, zero-length intervals dropped), so each row is the
+    right-hand polynomial at a knot where the spline jumps. Exact up to rounding; computed in
+    numpy alone, all intervals at once: the m-th derivative is the degree :math:`k - m` spline
+    with control values
+    :math:`c^{(m)}_i = (k - m + 1) (c^{(m-1)}_i - c^{(m-1)}_{i-1}) / (t_{i+k-m+1} - t_i)`
+    (0 over an empty span), evaluated at the interval's left knot by de Boor's triangle.
 
     References
     ----------
@@ -153,16 +157,32 @@ def bspline_to_pieces(knots: object, control: object, degree: int) -> tuple[np.n
     array([[ 0.  ,  3.  ,  0.  , -0.75],
            [ 2.25,  0.75, -2.25, -0.75]])
     """
-    from scipy.interpolate import BSpline, PPoly
-
     t, c, k = _validate(knots, control, degree)
     n = len(c)
-    pp = PPoly.from_spline(BSpline(t, c, k, extrapolate=False))
-    x = np.asarray(pp.x, dtype=float)
     j = np.arange(k, n)
-    j = j[x[j + 1] > x[j]]
-    breaks = np.concatenate([x[j], [t[n]]])
-    coef = np.ascontiguousarray(np.asarray(pp.c, dtype=float)[::-1, j].T)
+    j = j[t[j + 1] > t[j]]
+    breaks = np.concatenate([t[j], [t[n]]])
+    x = t[j]
+    coef = np.empty((len(j), k + 1))
+    deriv = c  # control values of the m-th derivative, indexed as c (entries below m unused)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        for m in range(k + 1):
+            p = k - m  # degree of the m-th derivative
+            if m:
+                ii = np.arange(m, n)
+                span = t[ii + p + 1] - t[ii]
+                nxt = np.zeros(n)
+                nxt[m:] = np.where(span > 0, (p + 1) * (deriv[ii] - deriv[ii - 1]) / span, 0.0)
+                deriv = nxt
+            # de Boor at x in [t_j, t_{j+1}): d_r = deriv[j - p + r], r = 0..p
+            dd = deriv[j[:, None] - p + np.arange(p + 1)[None, :]]
+            for level in range(1, p + 1):
+                for r in range(p, level - 1, -1):
+                    left = t[j - p + r]
+                    right = t[j + 1 + r - level]
+                    alpha = (x - left) / (right - left)
+                    dd[:, r] = (1.0 - alpha) * dd[:, r - 1] + alpha * dd[:, r]
+            coef[:, m] = dd[:, p] / factorial(m)
     bad = np.flatnonzero(~np.all(np.isfinite(coef), axis=1))
     if len(bad):
         i = int(bad[0])

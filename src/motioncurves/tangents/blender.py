@@ -82,7 +82,8 @@ lock/relax scheme: unknowns that leave their range are locked at the bound and t
 re-solved; locked unknowns that want to move back inside are released (at most twice each).
 
 The runs are independent linear systems: they are stacked into one block-tridiagonal system
-(``scipy.linalg.solve_banded``, the periodic case by Sherman-Morrison as Blender splits it) and
+(:func:`motioncurves.tridiagonal.solve`, the Thomas algorithm as Blender's; the periodic case by
+Sherman-Morrison as Blender splits it) and
 the lock/relax iteration runs on all of them at once, which ends where Blender's run-by-run
 solve ends. Where a run reads a boundary handle the run before it wrote (an aligned twin or an
 end mirror), the stack is cut there and the rest is set up again from the updated handles.
@@ -121,6 +122,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import tridiagonal
 from ..extrapolation import Extrapolation
 from ..keys import Key, key_columns
 from . import explicit
@@ -725,37 +727,18 @@ def _output(ctx: _Ctx, key: int, right: bool, dy: float, endpoint: bool) -> None
 
 
 def _solve_cyclic(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, cyclic: bool) -> np.ndarray:
-    """Solve the (cyclic) tridiagonal system a x[i-1] + b x[i] + c x[i+1] = d."""
-    from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
+    """Solve the (cyclic) tridiagonal system a x[i-1] + b x[i] + c x[i+1] = d.
 
+    The Thomas algorithm of :mod:`motioncurves.tridiagonal` (numpy alone, as Blender solves it);
+    the periodic case by Sherman-Morrison as Blender splits it: A = T2 + u w^T with
+    u = a0 e_0 + cn e_{m-1}, w = e_0 + e_{m-1}, T2 the tridiagonal part with b_0 - a0 and
+    b_{m-1} - cn on the diagonal.
+    """
     m = len(b)
-    if cyclic and m <= 3:
-        mat = np.zeros((m, m))
-        for i in range(m):
-            mat[i, (i - 1) % m] += a[i]
-            mat[i, i] += b[i]
-            mat[i, (i + 1) % m] += c[i]
-        return np.asarray(np.linalg.solve(mat, d))
-    if m == 1:
-        return d / b
-    ab = np.zeros((3, m))
-    ab[0, 1:] = c[:-1]
-    ab[1] = b
-    ab[2, :-1] = a[1:]
-    a0, cn = a[0], c[-1]
-    if not cyclic or (a0 == 0.0 and cn == 0.0):
-        return np.asarray(solve_banded((1, 1), ab, d))
-    # Sherman-Morrison as Blender splits it: A = T2 + u w^T with u = a0 e_0 + cn e_{m-1},
-    # w = e_0 + e_{m-1}, T2 the tridiagonal part with b_0 - a0 and b_{m-1} - cn on the diagonal.
-    ab[1, 0] -= a0
-    ab[1, -1] -= cn
-    u = np.zeros(m)
-    u[0], u[-1] = a0, cn
-    y = solve_banded((1, 1), ab, d)
-    z = solve_banded((1, 1), ab, u)
-    vy = y[0] + y[-1]
-    vz = z[0] + z[-1]
-    return np.asarray(y - z * (vy / (1.0 + vz)))
+    off = np.array([0, m])
+    if not cyclic or (a[0] == 0.0 and c[-1] == 0.0):
+        return tridiagonal.solve(a, b, c, d, off)
+    return tridiagonal.periodic_solve(a, b, c, d, off, split=(a[:1], np.ones(1)))
 
 
 def _solve_with_limits(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, hmin: np.ndarray,

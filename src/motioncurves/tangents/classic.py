@@ -63,12 +63,12 @@ The modes (``T``, ``C``, ``B`` are the key's ``tension``, ``continuity``, ``bias
   and second derivatives at its interior keys and zero second derivative at the run's two end
   keys (scipy's ``bc_type='natural'`` on the run's keys), whatever the neighbouring segments do:
   a run never depends on the handles of other modes. One tridiagonal solve per run
-  (``scipy.linalg.solve_banded``, O(n)). A natural side that is in no run takes the slope of the
-  key's other side if that one is in a run (C1 at the key, e.g. the first key's ``in``), else the
-  secant of its interval (a single segment with zero second derivative at both ends is the
+  (:func:`motioncurves.tridiagonal.solve`, the Thomas algorithm, O(n)). A natural side that is in
+  no run takes the slope of the key's other side if that one is in a run (C1 at the key, e.g. the
+  first key's ``in``), else the secant of its interval (a single segment with zero second derivative at both ends is the
   straight line). Periodic case: when the channel is cyclic (above) and every segment is in one
   run, the periodic spline: C2 everywhere including the seam (``CubicSpline(bc_type='periodic')``,
-  a cyclic tridiagonal system solved by Sherman-Morrison with two banded solves). scipy requires
+  a cyclic tridiagonal system solved by Sherman-Morrison around the Thomas algorithm). scipy requires
   the first and last values to be equal; here they may differ, and the seam is then treated as a
   dual-valued key: first and second derivatives are periodic while the value jumps from the last
   key's value to the first's, as the cycle extrapolation itself does. A dual-valued key inside a
@@ -97,6 +97,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from .. import tridiagonal
 from ..extrapolation import Extrapolation
 from ..keys import CLASSIC_TANGENTS, Key
 
@@ -600,8 +601,6 @@ def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object 
     >>> np.allclose(natural_slopes(t, v), CubicSpline(t, v, bc_type="natural")(t, 1))
     True
     """
-    from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
-
     tt, vv, vi = _prepare(t, v, vin)
     n = len(tt)
     if n < 2:
@@ -620,44 +619,17 @@ def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object 
     # Natural ends (rows scaled by the interval): 2 h m_0 + h m_1 = 3 h delta_0, and alike at the end.
     diag[0], sup[0], rhs[0] = 2.0 * h[0], h[0], 3.0 * h[0] * d[0]
     sub[-1], diag[-1], rhs[-1] = h[-1], 2.0 * h[-1], 3.0 * h[-1] * d[-1]
-    ab = np.zeros((3, n))
-    ab[0, 1:] = sup[:-1]
-    ab[1] = diag
-    ab[2, :-1] = sub[1:]
-    return np.asarray(solve_banded((1, 1), ab, rhs, check_finite=False), dtype=float)
+    return tridiagonal.solve(sub, diag, sup, rhs, np.array([0, n]))
 
 
 def _periodic_natural(h: np.ndarray, d: np.ndarray) -> np.ndarray:
-    """The periodic C2 spline's slopes; unknowns m_0..m_{N-1}, m_N = m_0 (N = number of intervals)."""
-    from scipy.linalg import solve_banded  # lazily: keeps `import motioncurves` fast
+    """The periodic C2 spline's slopes; unknowns m_0..m_{N-1}, m_N = m_0 (N = number of intervals).
 
+    One cyclic tridiagonal system (:func:`motioncurves.tridiagonal.periodic_solve`: Sherman-Morrison
+    around the Thomas algorithm)."""
     big_n = len(h)
     a, b, c, r = _c2_rows(np.roll(h, 1), np.roll(d, 1), h, d)  # a_i m_{i-1} + b_i m_i + c_i m_{i+1} = r_i
-    if big_n <= 2:
-        mat = np.zeros((big_n, big_n))
-        for i in range(big_n):
-            mat[i, i] += b[i]
-            mat[i, (i - 1) % big_n] += a[i]
-            mat[i, (i + 1) % big_n] += c[i]
-        m = np.linalg.solve(mat, r)
-    else:
-        # Sherman-Morrison: A = T + u w^T, T tridiagonal, u = (g, 0, ..., c_{N-1}), w = (1, 0, ..., a_0 / g).
-        g = -b[0]
-        diag = b.copy()
-        diag[0] -= g
-        diag[-1] -= a[0] * c[-1] / g
-        ab = np.zeros((3, big_n))
-        ab[0, 1:] = c[:-1]
-        ab[1] = diag
-        ab[2, :-1] = a[1:]
-        u = np.zeros(big_n)
-        u[0] = g
-        u[-1] = c[-1]
-        sol = solve_banded((1, 1), ab, np.column_stack([r, u]), check_finite=False)
-        y, z = sol[:, 0], sol[:, 1]
-        wy = y[0] + a[0] / g * y[-1]
-        wz = z[0] + a[0] / g * z[-1]
-        m = y - (wy / (1.0 + wz)) * z
+    m = tridiagonal.periodic_solve(a, b, c, r, np.array([0, big_n]))
     return np.concatenate([m, m[:1]])
 
 
