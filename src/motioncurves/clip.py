@@ -189,20 +189,51 @@ class Clip:
     # -- evaluation -----------------------------------------------------------------------------
     @cached_property
     def _layout(self) -> tuple[list[int], SegmentTable | None, list[tuple[int, QuaternionCurve]]]:
+        """Rows of the scalar channels, their packed engine table, the rotation channels.
+
+        Keyed curves are compiled in bulk (:func:`motioncurves.columns.compile_curves`), all
+        together; a curve that already carries its channel of a bulk-compiled table (a loaded
+        clip's, or an earlier clip's) is taken from there; other channels (B-splines, inner loops)
+        are packed from their own compiled segments."""
+        from . import columns
+
         rows: list[int] = []
-        pieces: list[Piecewise] = []
         quats: list[tuple[int, QuaternionCurve]] = []
+        scalar: list[tuple[str, Any]] = []
         r = 0
-        for ch in self.channels.values():
+        for name, ch in self.channels.items():
             if isinstance(ch, QuaternionCurve):
                 quats.append((r, ch))
                 r += 4
             else:
                 rows.append(r)
-                pieces.append(ch.piecewise)
+                scalar.append((name, ch))
                 r += 1
-        table = SegmentTable.pack(pieces) if pieces else None
-        return rows, table, quats
+        if not scalar:
+            return rows, None, quats
+        todo = [i for i, (_, ch) in enumerate(scalar) if isinstance(ch, Curve) and ch.inner_loop is None
+                and "_bulk" not in ch.__dict__]
+        if todo:
+            columns.compile_curves([scalar[i][1] for i in todo], [scalar[i][0] for i in todo])
+        tables: list[SegmentTable] = []
+        index: dict[int, int] = {}
+        which = np.empty(len(scalar), np.int64)
+        row_of = np.empty(len(scalar), np.int64)
+        own: list[int] = []
+        for i, (_, ch) in enumerate(scalar):
+            bulk = ch.__dict__.get("_bulk") if isinstance(ch, Curve) else None
+            if bulk is None:
+                own.append(i)
+                continue
+            j = index.setdefault(id(bulk[2]), len(tables))
+            if j == len(tables):
+                tables.append(bulk[2])
+            which[i], row_of[i] = j, ch.__dict__["_src"][1]
+        if own:
+            which[own] = len(tables)
+            row_of[own] = np.arange(len(own))
+            tables.append(SegmentTable.pack([scalar[i][1].piecewise for i in own]))
+        return rows, columns.stack_tables(tables, which, row_of), quats
 
     @property
     def table(self) -> SegmentTable | None:
@@ -315,9 +346,10 @@ class Clip:
         """First and last key time over all channels."""
         lo, hi = np.inf, -np.inf
         for ch in self.channels.values():
-            if isinstance(ch, (QuaternionCurve, Curve)):
-                keys = ch.expanded.keys if isinstance(ch, Curve) else ch.keys
-                a, b = keys[0].t, keys[-1].t  # no need to compile the curve
+            if isinstance(ch, Curve):
+                a, b = ch.key_span  # no need to compile the curve
+            elif isinstance(ch, QuaternionCurve):
+                a, b = ch.keys[0].t, ch.keys[-1].t
             else:
                 a, b = ch.piecewise.domain
             lo, hi = min(lo, a), max(hi, b)

@@ -25,7 +25,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -45,13 +45,21 @@ from .keys import (
     key_columns,
 )
 from .loops import InnerLoop, expand_inner_loop
-from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise, derivative_order
+from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise, SegmentTable, derivative_order
+
+if TYPE_CHECKING:
+    from .columns import KeyTable
+
+#: what a table-backed curve may carry from its clip's bulk compile: every key's resolved (in,
+#: out) handles and the packed engine table of every channel
+Bulk = tuple[np.ndarray, np.ndarray, SegmentTable]
 
 ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
 _INTERP_SET = frozenset(INTERPS)
 _EASING_SET = frozenset(EASINGS)
 _TANGENT_SET = frozenset(TANGENTS)
 AUTO_SMOOTHING = ("none", "continuous_acceleration")
+_SMOOTHING_NAMES = AUTO_SMOOTHING
 
 __all__ = ["Curve", "anti_regression", "anti_regression_arrays", "end_slopes", "rescale_handle", "ANTI_REGRESSION",
            "AUTO_SMOOTHING"]
@@ -361,6 +369,65 @@ class Curve:
         for name, value in fields.items():
             object.__setattr__(self, name, value)
 
+    # -- curves backed by a key table ---------------------------------------------------------
+    @classmethod
+    def of_table(cls, table: KeyTable, row: int, *, unit: str | None = None, rotation_order: str | None = None,
+                 meta: Mapping[str, Any] | None = None, bulk: Bulk | None = None) -> Curve:
+        """Channel ``row`` of a checked :class:`~motioncurves.columns.KeyTable` as a curve, its
+        settings those of the table. No Key objects are made until ``keys`` is read; ``bulk``
+        gives the handles and engine table already resolved and compiled for the whole table
+        (``(hin, hout, segment_table)``, channel ``row`` of each), so that nothing is recomputed."""
+        self = cls.__new__(cls)
+        d = self.__dict__
+        d["weighted"] = bool(table.weighted[row])
+        d["auto_smoothing"] = _SMOOTHING_NAMES[int(table.smoothing[row])]
+        d["anti_regression"] = ANTI_REGRESSION[int(table.anti_regression[row])]
+        d["pre"] = table.pre[row]
+        d["post"] = table.post[row]
+        d["unit"] = unit
+        d["rotation_order"] = rotation_order
+        d["frames_per_unit"] = float(table.frames_per_unit[row])
+        d["meta"] = meta
+        d["inner_loop"] = None
+        d["_src"] = (table, row)
+        if bulk is not None:
+            d["_bulk"] = bulk
+        return self
+
+    def __getattr__(self, name: str) -> Any:
+        # only reached for attributes not set: the keys of a table-backed curve, made on first use
+        if name == "keys":
+            src = self.__dict__.get("_src")
+            if src is not None:
+                keys = src[0].keys(src[1])
+                self.__dict__["keys"] = keys
+                return keys
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    @property
+    def n_keys(self) -> int:
+        """The number of keys (without making Key objects)."""
+        src = self.__dict__.get("_src")
+        if src is not None:
+            return int(src[0].key_offsets[src[1] + 1] - src[0].key_offsets[src[1]])
+        return len(self.keys)
+
+    @property
+    def key_span(self) -> tuple[float, float]:
+        """First and last key time (of the expanded keys with an inner loop), without compiling."""
+        src = self.__dict__.get("_src")
+        if src is not None:
+            table, row = src
+            return float(table.t[table.key_offsets[row]]), float(table.t[table.key_offsets[row + 1] - 1])
+        keys = self.expanded.keys
+        return keys[0].t, keys[-1].t
+
+    def _table_row(self) -> tuple[KeyTable, int]:
+        """This curve as a one-channel key table with its own settings (and the row in it)."""
+        from . import columns
+
+        return columns.table_of([self]), 0
+
     @classmethod
     def of_checked_keys(cls, keys: tuple[Key, ...], **fields: Any) -> Curve:
         """A curve of keys that already passed the checks ``Curve`` makes on keys (the loader
@@ -375,7 +442,7 @@ class Curve:
 
     # -- validation ----------------------------------------------------------------------------
     def _validate(self, check_keys: bool = True) -> None:
-        if not self.keys:
+        if not self.n_keys:
             raise FormatError("a curve needs at least one key", field="keys")
         if not isinstance(self.weighted, bool):
             raise FormatError(f"expected true or false, found {self.weighted!r}", field="weighted")
@@ -470,6 +537,9 @@ class Curve:
     @cached_property
     def columns(self) -> KeyColumns:
         """The keys as read-only columns (times, values, arriving values, modes)."""
+        src = self.__dict__.get("_src")
+        if src is not None:
+            return src[0].key_columns(src[1])
         return key_columns(self.keys)
 
     @property
@@ -498,6 +568,21 @@ class Curve:
         With an inner loop, a key's handles are those of its place in the expanded curve; a key
         the loop hides keeps the handles it would have without the loop.
         """
+        bulk = self.__dict__.get("_bulk")
+        src = self.__dict__.get("_src")
+        if bulk is not None or src is not None:
+            if bulk is None:
+                from . import columns
+
+                table, row = self._table_row()
+                hin_all, hout_all = columns.resolve_handles(table)
+            else:
+                table, row = src
+                hin_all, hout_all = bulk[0], bulk[1]
+            a, b = int(table.key_offsets[row]), int(table.key_offsets[row + 1])
+            hin, hout = hin_all[a:b], hout_all[a:b]
+            hin.flags.writeable = hout.flags.writeable = False
+            return hin, hout
         if self.inner_loop is not None:
             exp = self.expanded
             ehin, ehout = exp.handles
@@ -530,6 +615,15 @@ class Curve:
     @cached_property
     def piecewise(self) -> Piecewise:
         """The compiled engine segments of this curve (one channel)."""
+        bulk = self.__dict__.get("_bulk")
+        if bulk is not None:
+            return bulk[2].channel(self.__dict__["_src"][1])
+        if "_src" in self.__dict__:
+            from . import columns
+
+            table, row = self._table_row()
+            hin, hout = self.handles
+            return columns.compile_table(table, np.asarray(hin), np.asarray(hout)).channel(0)
         return _compile(self.expanded)
 
     def __call__(self, times: ArrayLike, derivative: int = 0,
@@ -700,6 +794,20 @@ class Curve:
 
     def replace(self, **changes: Any) -> Curve:
         """A copy with some fields changed (curves are immutable values)."""
+        src = self.__dict__.get("_src")
+        if src is not None and "keys" not in changes and changes.get("inner_loop") is None:
+            # the same key columns with other settings: still no Key objects
+            current = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "keys"}
+            current.update(changes)
+            new = Curve.__new__(Curve)
+            new.__dict__["_src"] = src
+            bound = _INIT_SIGNATURE.bind(None, (), **current)
+            bound.apply_defaults()
+            args = list(bound.args[1:])
+            new._assign(*args)
+            del new.__dict__["keys"]
+            new._validate(check_keys=False)
+            return new
         current = {f.name: getattr(self, f.name) for f in fields(self)}
         current.update(changes)
         return Curve(**current)
@@ -714,8 +822,8 @@ class Curve:
         return plot.curve_png(self)
 
     def __repr__(self) -> str:
-        return (f"Curve({len(self.keys)} keys, t=[{self.keys[0].t:g}, {self.keys[-1].t:g}], "
-                f"pre={self.pre.mode}, post={self.post.mode})")
+        t0, t1 = self.key_span
+        return f"Curve({self.n_keys} keys, t=[{t0:g}, {t1:g}], pre={self.pre.mode}, post={self.post.mode})"
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, Curve):

@@ -1,0 +1,755 @@
+"""Many keyed channels at once: their keys as columns, checked, resolved and compiled in bulk.
+
+A clip of 10^4 channels built key object by key object, and compiled channel by channel, spends
+almost all its time in Python. A :class:`KeyTable` holds the keys of every keyed channel of a clip
+in one set of flat arrays instead, channel c owning the keys ``key_offsets[c]:key_offsets[c+1]``:
+
+==================  ==========  ===========================================================
+array               shape       meaning
+==================  ==========  ===========================================================
+``key_offsets``     (C+1,)      int64 channel offsets into the key arrays
+``t``, ``v``        (K,)        key times (strictly increasing per channel) and values
+``vin``             (K,)        the value each key is approached with (``v_in``, else ``v``)
+``interp``          (K,)        int8 index into :data:`~motioncurves.keys.INTERPS`
+``m_in``, ``m_out`` (K,)        int8 index into :data:`~motioncurves.keys.TANGENTS`
+``hin``, ``hout``   (K, 2)      handles as given (dt, dv); NaN where a key gives none
+``dual``            (K,)        bool, the key has ``v_in`` (None: no key has)
+``easing``          (K,)        int8 index into :data:`~motioncurves.keys.EASINGS` (None: all auto)
+``params``          (K, 6)      back, amplitude, period, tension, continuity, bias (None: defaults)
+``key_meta``        K           per-key ``meta`` (None: no key has any)
+==================  ==========  ===========================================================
+
+and one entry per channel of its settings (``weighted``, ``auto_smoothing``, ``anti_regression``,
+``pre``, ``post``, ``frames_per_unit``). :func:`check` validates every key of every channel with
+array operations (the first problem is then named by the key-by-key check of
+:class:`~motioncurves.curve.Curve`, with its message); :func:`resolve_handles`
+(:func:`motioncurves.tangents.bulk.resolve`) finds every handle of every channel at once, and
+:func:`compile_table` packs the engine's :class:`~motioncurves.piecewise.SegmentTable` straight
+from the arrays, without a step per channel in Python. Both follow the per-channel path
+(:class:`~motioncurves.curve.Curve` compiled alone, which stays the reference) operation for
+operation, so the two agree bit for bit (tests/test_columns.py).
+
+Inner loops are not handled here: a channel with one is compiled on its own.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from . import basis
+from .errors import FormatError
+from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
+from .keys import (
+    BASIC_INTERPS,
+    DEFAULT_AMPLITUDE,
+    DEFAULT_BACK,
+    DEFAULT_PERIOD,
+    EASING_INTERPS,
+    EASINGS,
+    GIVEN_TANGENTS,
+    INTERPS,
+    TANGENTS,
+    Key,
+    KeyColumns,
+)
+from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, SegmentTable
+
+__all__ = ["KeyTable", "check", "resolve_handles", "compile_table", "INTERP_CODE", "TANGENT_CODE", "EASING_CODE",
+           "PARAMS", "PARAM_DEFAULTS"]
+
+INTERP_CODE = {name: i for i, name in enumerate(INTERPS)}
+TANGENT_CODE = {name: i for i, name in enumerate(TANGENTS)}
+EASING_CODE = {name: i for i, name in enumerate(EASINGS)}
+#: the per-key parameters of ``params``, in column order, and their defaults
+PARAMS = ("back", "amplitude", "period", "tension", "continuity", "bias")
+PARAM_DEFAULTS = (DEFAULT_BACK, DEFAULT_AMPLITUDE, DEFAULT_PERIOD, 0.0, 0.0, 0.0)
+SMOOTHINGS = ("none", "continuous_acceleration")
+ANTI_REGRESSIONS = ("contain", "keep_ratio", "keep_start")
+_GIVEN = np.array([TANGENT_CODE[m] for m in GIVEN_TANGENTS], np.int8)
+_N_BASIC = len(BASIC_INTERPS)
+_HOLD = Extrapolation()
+
+
+class Ends:
+    """One side's extrapolation of every channel as arrays (engine codes; ``slope`` NaN where the
+    end key decides it). Built through a cache of the distinct :class:`Extrapolation` values, so
+    that 10^5 channels sharing a few cost 10^5 dictionary look-ups."""
+
+    __slots__ = ("mode", "base", "count", "beyond", "seam", "slope", "forever", "cyclic")
+
+    def __init__(self, sides: Sequence[Extrapolation]) -> None:
+        cache: dict[Extrapolation, int] = {}
+        rows: list[tuple[int, int, int, int, int, float, bool, bool]] = []
+        which = np.fromiter((cache.setdefault(e, len(cache)) for e in sides), np.int64, len(sides))
+        for e in cache:
+            rows.append((MODE_CODES[e.mode], MODE_CODES[e.base], int(e.count or 0), MODE_CODES[e.beyond],
+                         SEAM_CODES[e.seam], math.nan if e.slope is None else float(e.slope),
+                         e.mode in ("cycle", "cycle_offset") and e.count is None, e.cyclic))
+        cols = list(zip(*rows, strict=True)) if rows else [()] * 8
+        for name, col, dt in zip(self.__slots__, cols, (np.int8, np.int8, np.int64, np.int8, np.int8, float, bool,
+                                                         bool), strict=True):
+            setattr(self, name, np.asarray(col, dtype=dt)[which] if len(which) else np.zeros(0, dt))
+
+
+@dataclass(frozen=True, eq=False)
+class KeyTable:
+    """The keys and settings of C keyed channels as flat columns (see the module docstring).
+
+    Immutable by convention: the arrays are made read-only. Build one with :meth:`of_arrays`
+    (the readers), :meth:`of_curves`, or the loader's own parse (:mod:`motioncurves.format`).
+    """
+
+    key_offsets: np.ndarray
+    t: np.ndarray
+    v: np.ndarray
+    vin: np.ndarray
+    interp: np.ndarray
+    m_in: np.ndarray
+    m_out: np.ndarray
+    hin: np.ndarray
+    hout: np.ndarray
+    weighted: np.ndarray
+    smoothing: np.ndarray
+    anti_regression: np.ndarray
+    pre: tuple[Extrapolation, ...]
+    post: tuple[Extrapolation, ...]
+    frames_per_unit: np.ndarray
+    dual: np.ndarray | None = None
+    easing: np.ndarray | None = None
+    params: np.ndarray | None = None
+    key_meta: tuple[Mapping[str, Any] | None, ...] | None = None
+
+    @property
+    def pre_ends(self) -> Ends:
+        """The ``pre`` sides as arrays (cached)."""
+        e = self.__dict__.get("_pre_ends")
+        if e is None:
+            e = self.__dict__["_pre_ends"] = Ends(self.pre)
+        return e
+
+    @property
+    def post_ends(self) -> Ends:
+        """The ``post`` sides as arrays (cached)."""
+        e = self.__dict__.get("_post_ends")
+        if e is None:
+            e = self.__dict__["_post_ends"] = Ends(self.post)
+        return e
+
+    def __post_init__(self) -> None:
+        for name in ("key_offsets", "t", "v", "vin", "interp", "m_in", "m_out", "hin", "hout", "weighted",
+                     "smoothing", "anti_regression", "frames_per_unit", "dual", "easing", "params"):
+            a = getattr(self, name)
+            if a is not None:
+                a.setflags(write=False)
+
+    @property
+    def n_channels(self) -> int:
+        return len(self.key_offsets) - 1
+
+    @property
+    def n_keys(self) -> int:
+        return len(self.t)
+
+    def counts(self) -> np.ndarray:
+        """Keys per channel."""
+        return np.diff(self.key_offsets)
+
+    # -- building ------------------------------------------------------------------------------
+    @classmethod
+    def of_arrays(cls, channels: Sequence[Mapping[str, Any]]) -> KeyTable:
+        """A table from per-channel arrays, one mapping per channel (the readers' constructor).
+
+        Each mapping gives ``t`` and ``v`` (length n) and optionally ``interp`` and ``tangent``
+        (a name for every key, or one per key), ``in``/``out`` handles ((n, 2), NaN rows for none),
+        ``v_in`` (length n, NaN where a key is not dual valued) and the channel settings
+        ``weighted``, ``auto_smoothing``, ``anti_regression``, ``pre``, ``post``,
+        ``frames_per_unit``. Nothing is checked here (see :func:`check`).
+        """
+        counts = [len(ch["t"]) for ch in channels]
+        ko = np.zeros(len(channels) + 1, np.int64)
+        np.cumsum(counts, out=ko[1:])
+        k = int(ko[-1])
+
+        def cat(name: str, default: float) -> np.ndarray:
+            parts = [np.asarray(ch[name], dtype=float) if name in ch else np.full(n, default)
+                     for ch, n in zip(channels, counts, strict=True)]
+            return np.concatenate(parts) if parts else np.zeros(0)
+
+        def codes(name: str, table: Mapping[str, int], default: str) -> np.ndarray:
+            out = np.empty(k, np.int8)
+            for ch, a, b in zip(channels, ko[:-1].tolist(), ko[1:].tolist(), strict=True):
+                x = ch.get(name, default)
+                if isinstance(x, str):
+                    out[a:b] = table[x]
+                else:
+                    out[a:b] = [table[m] for m in x]
+            return out
+
+        t, v = cat("t", 0.0), cat("v", 0.0)
+        vin_raw = cat("v_in", math.nan)
+        dual = ~np.isnan(vin_raw)
+        vin = np.where(dual, vin_raw, v) if dual.any() else v
+        m_in = np.empty(k, np.int8)
+        m_out = np.empty(k, np.int8)
+        for ch, a, b in zip(channels, ko[:-1].tolist(), ko[1:].tolist(), strict=True):
+            tg = ch.get("tangent", "auto_clamped")
+            if isinstance(tg, str):
+                m_in[a:b] = m_out[a:b] = TANGENT_CODE[tg]
+            elif len(tg) == 2 and all(isinstance(x, str) for x in tg) and b - a != 2:
+                m_in[a:b], m_out[a:b] = TANGENT_CODE[tg[0]], TANGENT_CODE[tg[1]]
+            else:
+                pairs = [(x, x) if isinstance(x, str) else x for x in tg]
+                m_in[a:b] = [TANGENT_CODE[p[0]] for p in pairs]
+                m_out[a:b] = [TANGENT_CODE[p[1]] for p in pairs]
+
+        def handles(name: str) -> np.ndarray:
+            parts = [np.asarray(ch[name], dtype=float).reshape(n, 2) if ch.get(name) is not None
+                     else np.full((n, 2), np.nan) for ch, n in zip(channels, counts, strict=True)]
+            return np.concatenate(parts) if parts else np.zeros((0, 2))
+
+        return cls(
+            key_offsets=ko, t=t, v=v, vin=vin, interp=codes("interp", INTERP_CODE, "bezier"), m_in=m_in,
+            m_out=m_out, hin=handles("in"), hout=handles("out"),
+            weighted=np.array([bool(ch.get("weighted", True)) for ch in channels], bool),
+            smoothing=np.array([SMOOTHINGS.index(ch.get("auto_smoothing", "continuous_acceleration"))
+                                for ch in channels], np.int8),
+            anti_regression=np.array([ANTI_REGRESSIONS.index(ch.get("anti_regression", "contain"))
+                                      for ch in channels], np.int8),
+            pre=tuple(Extrapolation.of(ch.get("pre", _HOLD)) for ch in channels),
+            post=tuple(Extrapolation.of(ch.get("post", _HOLD)) for ch in channels),
+            frames_per_unit=np.array([float(ch.get("frames_per_unit", 1.0)) for ch in channels]),
+            dual=dual if dual.any() else None,
+        )
+
+    @classmethod
+    def of_curves(cls, curves: Sequence[Any]) -> KeyTable:
+        """The table of keyed curves (:class:`~motioncurves.curve.Curve`, without inner loops)."""
+        keys = [k for c in curves for k in c.keys]
+        counts = [len(c.keys) for c in curves]
+        ko = np.zeros(len(curves) + 1, np.int64)
+        np.cumsum(counts, out=ko[1:])
+        t = np.array([k.t for k in keys], dtype=float)
+        v = np.array([k.v for k in keys], dtype=float)
+        dual = np.array([k.v_in is not None for k in keys], bool)
+        vin = np.array([k.value_in for k in keys], dtype=float) if dual.any() else v
+        hin = np.array([k.in_handle if k.in_handle is not None else (math.nan, math.nan) for k in keys],
+                       dtype=float).reshape(-1, 2)
+        hout = np.array([k.out_handle if k.out_handle is not None else (math.nan, math.nan) for k in keys],
+                        dtype=float).reshape(-1, 2)
+        easing = np.array([EASING_CODE[k.easing] for k in keys], np.int8)
+        params = np.array([[getattr(k, p) for p in PARAMS] for k in keys], dtype=float).reshape(-1, len(PARAMS))
+        meta = tuple(k.meta for k in keys)
+        return cls(
+            key_offsets=ko, t=t, v=v, vin=vin, interp=np.array([INTERP_CODE[k.interp] for k in keys], np.int8),
+            m_in=np.array([TANGENT_CODE[k.tangent[0]] for k in keys], np.int8),
+            m_out=np.array([TANGENT_CODE[k.tangent[1]] for k in keys], np.int8), hin=hin, hout=hout,
+            weighted=np.array([c.weighted for c in curves], bool),
+            smoothing=np.array([SMOOTHINGS.index(c.auto_smoothing) for c in curves], np.int8),
+            anti_regression=np.array([ANTI_REGRESSIONS.index(c.anti_regression) for c in curves], np.int8),
+            pre=tuple(c.pre for c in curves), post=tuple(c.post for c in curves),
+            frames_per_unit=np.array([c.frames_per_unit for c in curves], dtype=float),
+            dual=dual if dual.any() else None,
+            easing=easing if easing.any() else None,
+            params=params if not np.array_equal(params, np.broadcast_to(PARAM_DEFAULTS, params.shape)) else None,
+            key_meta=meta if any(m is not None for m in meta) else None,
+        )
+
+    def select(self, rows: np.ndarray) -> KeyTable:
+        """The table of channels ``rows`` (in that order)."""
+        rows = np.asarray(rows, dtype=np.int64)
+        counts = self.counts()[rows]
+        ko = np.zeros(len(rows) + 1, np.int64)
+        np.cumsum(counts, out=ko[1:])
+        idx = _ranges(self.key_offsets[rows], counts)
+        pick = [int(r) for r in rows]
+        return KeyTable(
+            key_offsets=ko, t=self.t[idx], v=self.v[idx], vin=self.vin[idx], interp=self.interp[idx],
+            m_in=self.m_in[idx], m_out=self.m_out[idx], hin=self.hin[idx], hout=self.hout[idx],
+            weighted=self.weighted[rows], smoothing=self.smoothing[rows],
+            anti_regression=self.anti_regression[rows], pre=tuple(self.pre[r] for r in pick),
+            post=tuple(self.post[r] for r in pick), frames_per_unit=self.frames_per_unit[rows],
+            dual=None if self.dual is None else self.dual[idx],
+            easing=None if self.easing is None else self.easing[idx],
+            params=None if self.params is None else self.params[idx],
+            key_meta=None if self.key_meta is None else tuple(self.key_meta[int(i)] for i in idx),
+        )
+
+    # -- per channel ---------------------------------------------------------------------------
+    def key_columns(self, c: int) -> KeyColumns:
+        """Channel c's :class:`~motioncurves.keys.KeyColumns` (read-only arrays)."""
+        a, b = int(self.key_offsets[c]), int(self.key_offsets[c + 1])
+        names_t = np.array(TANGENTS, dtype=object)
+        names_i = np.array(INTERPS, dtype=object)
+        cols = KeyColumns(self.t[a:b].copy(), self.v[a:b].copy(), self.vin[a:b].copy(), names_t[self.m_in[a:b]],
+                          names_t[self.m_out[a:b]], names_i[self.interp[a:b]])
+        for x in cols:
+            x.setflags(write=False)
+        return cols
+
+    def keys(self, c: int) -> tuple[Key, ...]:
+        """Channel c's keys as :class:`~motioncurves.keys.Key` objects (what the file said: handles
+        only where given)."""
+        a, b = int(self.key_offsets[c]), int(self.key_offsets[c + 1])
+        t = self.t[a:b].tolist()
+        v = self.v[a:b].tolist()
+        interp = [INTERPS[i] for i in self.interp[a:b].tolist()]
+        tg = [(TANGENTS[i], TANGENTS[o]) for i, o in zip(self.m_in[a:b].tolist(), self.m_out[a:b].tolist(),
+                                                          strict=True)]
+        hin = [None if x != x else (x, y) for x, y in self.hin[a:b].tolist()]
+        hout = [None if x != x else (x, y) for x, y in self.hout[a:b].tolist()]
+        if self.dual is None and self.easing is None and self.params is None and self.key_meta is None:
+            return tuple(map(Key.plain, t, v, interp, tg, hin, hout))
+        out = []
+        for j in range(b - a):
+            kw: dict[str, Any] = {}
+            if self.dual is not None and self.dual[a + j]:
+                kw["v_in"] = float(self.vin[a + j])
+            if self.easing is not None:
+                kw["easing"] = EASINGS[int(self.easing[a + j])]
+            if self.params is not None:
+                kw.update(zip(PARAMS, self.params[a + j].tolist(), strict=True))
+            if self.key_meta is not None:
+                kw["meta"] = self.key_meta[a + j]
+            out.append(Key(t[j], v[j], interp[j], tg[j], hin[j], hout[j], **kw))
+        return tuple(out)
+
+
+def table_of(curves: Sequence[Any]) -> KeyTable:
+    """The key table of keyed curves (:class:`~motioncurves.curve.Curve` without inner loops), with
+    each curve's own settings: the key columns of table-backed curves are taken from their tables
+    (no Key objects are made), the others' from their keys."""
+    from .curve import ANTI_REGRESSION, AUTO_SMOOTHING
+
+    srcs: list[KeyTable] = []
+    where: dict[int, int] = {}
+    tab = np.empty(len(curves), np.int64)
+    row = np.empty(len(curves), np.int64)
+    fresh = []
+    for i, c in enumerate(curves):
+        src = c.__dict__.get("_src")
+        if src is None:
+            fresh.append(i)
+            continue
+        j = where.setdefault(id(src[0]), len(srcs))
+        if j == len(srcs):
+            srcs.append(src[0])
+        tab[i], row[i] = j, src[1]
+    if fresh:
+        tab[fresh] = len(srcs)
+        row[fresh] = np.arange(len(fresh))
+        srcs.append(KeyTable.of_curves([curves[i] for i in fresh]))
+    counts = np.empty(len(curves), np.int64)
+    for j, s in enumerate(srcs):
+        m = tab == j
+        counts[m] = s.counts()[row[m]]
+    ko = np.zeros(len(curves) + 1, np.int64)
+    np.cumsum(counts, out=ko[1:])
+    K = int(ko[-1])
+    single = len(srcs) == 1 and np.array_equal(row, np.arange(srcs[0].n_channels)) if srcs else False
+    if single:
+        s0 = srcs[0]
+        cols: dict[str, Any] = {name: getattr(s0, name) for name in ("t", "v", "vin", "interp", "m_in", "m_out", "hin",
+                                                                  "hout", "dual", "easing", "params")}
+        key_meta = s0.key_meta
+    else:
+        cols = {"t": np.empty(K), "v": np.empty(K), "vin": np.empty(K), "interp": np.empty(K, np.int8),
+                "m_in": np.empty(K, np.int8), "m_out": np.empty(K, np.int8), "hin": np.empty((K, 2)),
+                "hout": np.empty((K, 2)), "dual": None, "easing": None, "params": None}
+        if any(s.dual is not None for s in srcs):
+            cols["dual"] = np.zeros(K, bool)
+        if any(s.easing is not None for s in srcs):
+            cols["easing"] = np.zeros(K, np.int8)
+        if any(s.params is not None for s in srcs):
+            cols["params"] = np.tile(np.array(PARAM_DEFAULTS), (K, 1))
+        meta_list: list[Any] | None = [None] * K if any(s.key_meta is not None for s in srcs) else None
+        for j, s in enumerate(srcs):
+            m = np.flatnonzero(tab == j)
+            dst = _ranges(ko[:-1][m], counts[m])
+            src_idx = _ranges(s.key_offsets[row[m]], counts[m])
+            for name in ("t", "v", "vin", "interp", "m_in", "m_out", "hin", "hout"):
+                cols[name][dst] = getattr(s, name)[src_idx]
+            for name in ("dual", "easing", "params"):
+                if getattr(s, name) is not None:
+                    cols[name][dst] = getattr(s, name)[src_idx]
+            if meta_list is not None and s.key_meta is not None:
+                for a, b in zip(dst.tolist(), src_idx.tolist(), strict=True):
+                    meta_list[a] = s.key_meta[b]
+        key_meta = None if meta_list is None else tuple(meta_list)
+    return KeyTable(
+        key_offsets=ko, **cols, key_meta=key_meta,
+        weighted=np.array([c.weighted for c in curves], bool),
+        smoothing=np.array([AUTO_SMOOTHING.index(c.auto_smoothing) for c in curves], np.int8),
+        anti_regression=np.array([ANTI_REGRESSION.index(c.anti_regression) for c in curves], np.int8),
+        pre=tuple(c.pre for c in curves), post=tuple(c.post for c in curves),
+        frames_per_unit=np.array([c.frames_per_unit for c in curves], dtype=float),
+    )
+
+
+def _ranges(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+    """The concatenation of ``arange(s, s + m)`` for every (s, m), vectorised."""
+    lengths = np.asarray(lengths, dtype=np.int64)
+    total = int(lengths.sum())
+    off = np.cumsum(lengths) - lengths
+    return np.repeat(np.asarray(starts, dtype=np.int64) - off, lengths) + np.arange(total)
+
+
+class Layout:
+    """Where each key sits in its channel (arrays of K): channel, position, first/last flags."""
+
+    __slots__ = ("ko", "n", "ch", "pos", "first", "last", "base", "nk")
+
+    def __init__(self, key_offsets: np.ndarray) -> None:
+        self.ko = key_offsets
+        self.n = np.diff(key_offsets)
+        self.ch = np.repeat(np.arange(len(self.n)), self.n)
+        self.base = key_offsets[:-1][self.ch]
+        self.pos = np.arange(int(key_offsets[-1])) - self.base
+        self.nk = self.n[self.ch]
+        self.first = self.pos == 0
+        self.last = self.pos == self.nk - 1
+
+
+# ------------------------------------------------------------------------------------------------
+# checking
+# ------------------------------------------------------------------------------------------------
+
+
+def bad_channels(table: KeyTable) -> np.ndarray:
+    """Per channel, whether any key breaks a rule :class:`~motioncurves.curve.Curve` checks
+    (numbers finite, times strictly increasing, handles present and pointing the right way;
+    codes are valid by construction). Array operations only."""
+    C = table.n_channels
+    lay = Layout(table.key_offsets)
+    bad_key = ~np.isfinite(table.t) | ~np.isfinite(table.v)
+    if table.dual is not None:
+        bad_key |= table.dual & ~np.isfinite(table.vin)
+    if table.params is not None:
+        bad_key |= ~np.isfinite(table.params).all(axis=1)
+    inc = np.ones(len(table.t), bool)
+    inc[1:] = table.t[1:] > table.t[:-1]
+    bad_key |= ~(inc | lay.first)
+    for modes, h, sign in ((table.m_in, table.hin, -1.0), (table.m_out, table.hout, 1.0)):
+        absent = np.isnan(h[:, 0])
+        bad_key |= np.isin(modes, _GIVEN) & absent
+        given = ~absent
+        bad_key |= given & ~(np.isfinite(h).all(axis=1) & (h[:, 0] * sign >= 0))
+    bad = np.zeros(C, bool)
+    if len(bad_key):
+        bad[lay.ch[bad_key]] = True
+    bad |= lay.n == 0
+    return bad
+
+
+def check(table: KeyTable, names: Sequence[str] | None = None, file: str | None = None) -> None:
+    """Raise the :class:`~motioncurves.errors.FormatError` the per-channel path would raise for
+    the first channel whose keys break a rule (named by ``names``), or return."""
+    bad = np.flatnonzero(bad_channels(table))
+    if not len(bad):
+        return
+    from .curve import Curve
+
+    c = int(bad[0])
+    try:
+        Curve(table.keys(c))
+    except FormatError as e:
+        raise e.within(file=file, channel=None if names is None else names[c]) from None
+    raise AssertionError("a channel failed the bulk check and passed the key-by-key one")  # pragma: no cover
+
+
+# ------------------------------------------------------------------------------------------------
+# handles and compiling
+# ------------------------------------------------------------------------------------------------
+
+
+def resolve_handles(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
+    """Every channel's resolved (in, out) handle offsets, (K, 2) each
+    (:func:`motioncurves.tangents.bulk.resolve`)."""
+    from .tangents import bulk
+
+    return bulk.resolve(table)
+
+
+def _end_slopes(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per channel, the slopes of linear extrapolation (:func:`motioncurves.curve.end_slopes`)."""
+    ko = table.key_offsets
+    f, l = ko[:-1], ko[1:] - 1
+    n = lay.n
+    t, v, vin = table.t, table.v, table.vin
+    code = table.interp
+    out = []
+    for side, key, other, h in (("pre", f, np.minimum(f + 1, l), hin), ("post", l, np.maximum(l - 1, f), hout)):
+        lo, hi = np.minimum(key, other), np.maximum(key, other)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            chord = (vin[hi] - v[lo]) / (t[hi] - t[lo])
+            hx, hy = h[key, 0], h[key, 1]
+            handle = np.where(hx != 0, hy / np.where(hx != 0, hx, 1.0), 0.0)
+        k = code[key]
+        slope = np.where((k == INTERP_CODE["constant"]) | (k == INTERP_CODE["step_next"]), 0.0,
+                         np.where(k == INTERP_CODE["linear"], np.where(n > 1, chord, 0.0), handle))
+        given = (table.pre_ends if side == "pre" else table.post_ends).slope
+        out.append(np.where(np.isnan(given), slope, given))
+    return out[0], out[1]
+
+
+def _rule_arrays(ends: Ends, single: np.ndarray) -> dict[str, np.ndarray]:
+    """Engine end-rule codes per channel (a single key that cycles uses its base mode)."""
+    return {
+        "mode": np.where(single & ends.cyclic, ends.base, ends.mode).astype(np.int8),
+        "count": ends.count.copy(),
+        "beyond": ends.beyond.copy(),
+        "seam": ends.seam.copy(),
+        "linear_base": ends.base == MODE_CODES["linear"],
+    }
+
+
+def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Sequence[str] | None = None,
+                  file: str | None = None) -> SegmentTable:
+    """The engine table of every channel, packed straight from the columns.
+
+    Segment by segment what :func:`motioncurves.curve._compile` does for one channel (the
+    interpolation of the key that starts a segment decides its kind; weighted Bezier segments
+    repaired by the channel's anti-regression rule and kept as Bezier unless both handles are a
+    third of the interval; unweighted ones as Hermite polynomials; easing segments), the end rules
+    from the extrapolation, and a single key as one unit segment carrying its post line.
+
+    Raises the per-channel path's :class:`~motioncurves.errors.FormatError` (vertical handle in an
+    unweighted channel) or, for a channel whose segments cannot be represented (non-finite
+    coefficients), the error the per-channel compile gives, naming the channel by ``names``.
+    """
+    from .curve import anti_regression_arrays, _rescale_rows
+
+    C = table.n_channels
+    lay = Layout(table.key_offsets)
+    n = lay.n
+    t, v, vin = table.t, table.v, table.vin
+    K = len(t)
+    single = n == 1
+    # segments: one per key but the last of each channel; a single key has its unit segment
+    seg_key = np.flatnonzero(~lay.last | single[lay.ch])
+    S = len(seg_key)
+    seg_counts = np.where(single, 1, n - 1)
+    seg_offsets = np.zeros(C + 1, np.int64)
+    np.cumsum(seg_counts, out=seg_offsets[1:])
+    seg_ch = lay.ch[seg_key]
+    multi = ~single[seg_ch]
+    i0 = seg_key
+    i1 = np.minimum(seg_key + 1, K - 1)
+    code = table.interp[i0].astype(np.int64)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        h = t[i1] - t[i0]
+    v0, v1 = v[i0], vin[i1]
+    kinds = np.zeros(S, np.int8)
+    coef = np.zeros((S, MIN_WIDTH))
+    knot_values = np.full(S, np.nan)
+    is_const = multi & (code == INTERP_CODE["constant"])
+    is_next = multi & (code == INTERP_CODE["step_next"])
+    is_lin = multi & (code == INTERP_CODE["linear"])
+    is_bez = multi & (code == INTERP_CODE["bezier"])
+    is_ease = multi & (code >= _N_BASIC)
+    coef[is_const, 0] = v0[is_const]
+    coef[is_next, 0] = v[i1][is_next]
+    knot_values[is_next] = v0[is_next]
+    coef[is_lin, 0] = v0[is_lin]
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        coef[is_lin, 1] = ((v1 - v0) / h)[is_lin]
+    if is_bez.any():
+        idx = np.flatnonzero(is_bez)
+        ho = hout[i0[idx]].copy()
+        hi = hin[i1[idx]].copy()
+        hh = h[idx]
+        w = table.weighted[seg_ch[idx]]
+        poly = np.ones(len(idx), bool)
+        m0 = np.empty(len(idx))
+        m1 = np.empty(len(idx))
+        if w.any():
+            wi = np.flatnonzero(w)
+            hw = hh[wi]
+            a, b = ho[wi, 0] / hw, -hi[wi, 0] / hw
+            a2, b2 = a.copy(), b.copy()
+            rule = table.anti_regression[seg_ch[idx[wi]]]
+            for r, name in enumerate(ANTI_REGRESSIONS):
+                sel = rule == r
+                if sel.any():
+                    a2[sel], b2[sel] = anti_regression_arrays(a[sel], b[sel], name)
+            ho[wi] = _rescale_rows(ho[wi], a, a2, hw, 1.0)
+            hi[wi] = _rescale_rows(hi[wi], b, b2, hw, -1.0)
+            third = 1.0 / 3.0
+            poly[wi] = (np.abs(a2 - third) <= 1e-12) & (np.abs(b2 - third) <= 1e-12)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                m0[wi] = ho[wi, 1] / ho[wi, 0]
+                m1[wi] = hi[wi, 1] / hi[wi, 0]
+        if (~w).any():
+            ui = np.flatnonzero(~w)
+            hs_out, hs_in = ho[ui], hi[ui]
+            vertical = ((hs_out[:, 0] == 0) & (hs_out[:, 1] != 0)) | ((hs_in[:, 0] == 0) & (hs_in[:, 1] != 0))
+            if vertical.any():  # the per-channel compile names it (first channel, first key)
+                _raise_like_alone(table, int(seg_ch[idx[ui[vertical]]].min()), names, file)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                m0[ui] = np.where(hs_out[:, 0] != 0, hs_out[:, 1] / hs_out[:, 0], 0.0)
+                m1[ui] = np.where(hs_in[:, 0] != 0, hs_in[:, 1] / hs_in[:, 0], 0.0)
+        if poly.any():
+            p = idx[poly]
+            data = np.stack([v0[p], v1[p], m0[poly], m1[poly]], axis=1)
+            coef[p, :4] = np.einsum("sij,sj->si", basis.hermite_to_power(h[p]), data)
+        if (~poly).any():
+            q = idx[~poly]
+            kinds[q] = BEZIER
+            hq, iq = ho[~poly], hi[~poly]
+            tq, tq1 = t[i0[q]], t[i1[q]]
+            coef[q, :8] = np.stack([tq, tq + hq[:, 0], tq1 + iq[:, 0], tq1,
+                                    v0[q], v0[q] + hq[:, 1], v1[q] + iq[:, 1], v1[q]], axis=1)
+    if is_ease.any():
+        from . import easing as _easing
+
+        e = np.flatnonzero(is_ease)
+        fam = code[e] - _N_BASIC
+        ez = np.zeros(len(e), np.int64) if table.easing is None else table.easing[i0[e]].astype(np.int64)
+        dcode = np.empty(len(e))
+        for f in np.unique(fam).tolist():
+            for z in np.unique(ez[fam == f]).tolist():
+                sel = (fam == f) & (ez == z)
+                dcode[sel] = _easing.direction_code(EASING_INTERPS[f], EASINGS[z])
+        par = np.broadcast_to(np.array(PARAM_DEFAULTS), (K, len(PARAMS))) if table.params is None else table.params
+        kinds[e] = EASING
+        coef[e, 0] = fam
+        coef[e, 1] = dcode
+        coef[e, 2] = v0[e]
+        coef[e, 3] = v1[e]
+        coef[e, 4] = par[i0[e], 0]
+        coef[e, 5] = par[i0[e], 1]
+        coef[e, 6] = par[i0[e], 2] / table.frames_per_unit[seg_ch[e]]
+    pre_slope, post_slope = _end_slopes(table, lay, hin, hout)
+    pre = _rule_arrays(table.pre_ends, single)
+    post = _rule_arrays(table.post_ends, single)
+    f, l = table.key_offsets[:-1], table.key_offsets[1:] - 1
+    pre_value = vin[f].copy()
+    post_value = v[l].copy()
+    delta = v[l] - v[f]
+    pre_delta = vin[l] - vin[f]
+    # breaks: the key times; a single key's unit segment ends one time unit after it
+    extra = np.flatnonzero(single)
+    bpos = seg_offsets[:-1] + np.arange(C)  # where each channel's breaks start
+    breaks = np.empty(S + C)
+    breaks[bpos[lay.ch] + lay.pos] = t
+    breaks[bpos[extra] + 1] = t[f[extra]] + 1.0
+    if len(extra):
+        s_single = seg_offsets[:-1][extra]
+        line = np.where(post["linear_base"][extra], post_slope[extra], 0.0)
+        coef[s_single, 0] = v[f[extra]]
+        coef[s_single, 1] = line
+        post_value[extra] = v[f[extra]] + line
+        kinds[s_single] = POLY
+    bad = ~np.isfinite(coef).all(axis=1)
+    if bad.any():
+        c = int(seg_ch[int(np.flatnonzero(bad)[0])])
+        _raise_like_alone(table, c, names, file)
+    if not (kinds != POLY).any() and not np.any(coef[:, 4:]):
+        coef = coef[:, :4]
+    return SegmentTable(
+        seg_offsets=seg_offsets, breaks=breaks, kinds=kinds, coef=np.ascontiguousarray(coef),
+        knot_values=knot_values,
+        pre_mode=pre["mode"], post_mode=post["mode"], pre_value=pre_value, post_value=post_value,
+        pre_slope=np.asarray(pre_slope, dtype=float), post_slope=np.asarray(post_slope, dtype=float),
+        pre_count=pre["count"], post_count=post["count"], pre_beyond=pre["beyond"], post_beyond=post["beyond"],
+        cycle_delta=delta, pre_cycle_delta=pre_delta, pre_seam=pre["seam"], post_seam=post["seam"],
+    )
+
+
+def _raise_like_alone(table: KeyTable, c: int, names: Sequence[str] | None, file: str | None) -> None:
+    """Compile channel c on its own, for the exact error the per-channel path gives."""
+    curve = curve_of(table, c)
+    chan = None if names is None else names[c]
+    try:
+        curve.piecewise  # noqa: B018
+    except FormatError as e:
+        raise e.within(file=file, channel=chan) from None
+    except ValueError as e:
+        raise FormatError(str(e), file=file, channel=chan) from None
+    raise FormatError("the channel's segments cannot be represented in floating point", file=file,
+                      channel=chan)  # pragma: no cover - the alone compile raises first
+
+
+def curve_of(table: KeyTable, c: int, **fields: Any) -> Any:
+    """Channel c as a :class:`~motioncurves.curve.Curve` of Key objects (the per-channel path)."""
+    from .curve import Curve
+
+    kw = {"weighted": bool(table.weighted[c]), "auto_smoothing": SMOOTHINGS[int(table.smoothing[c])],
+          "anti_regression": ANTI_REGRESSIONS[int(table.anti_regression[c])], "pre": table.pre[c],
+          "post": table.post[c], "frames_per_unit": float(table.frames_per_unit[c])}
+    kw.update(fields)
+    return Curve(table.keys(c), **kw)
+
+
+# ------------------------------------------------------------------------------------------------
+# engine tables
+# ------------------------------------------------------------------------------------------------
+
+_CHANNEL_ARRAYS = ("pre_mode", "post_mode", "pre_value", "post_value", "pre_slope", "post_slope", "pre_count",
+                   "post_count", "pre_beyond", "post_beyond", "cycle_delta")
+
+
+def stack_tables(tables: Sequence[SegmentTable], which: np.ndarray, rows: np.ndarray) -> SegmentTable:
+    """One engine table whose channel c is channel ``rows[c]`` of ``tables[which[c]]`` (array
+    operations only; coefficient rows padded to the widest)."""
+    which = np.asarray(which, dtype=np.int64)
+    rows = np.asarray(rows, dtype=np.int64)
+    C = len(rows)
+    if len(tables) == 1 and np.array_equal(rows, np.arange(tables[0].n_channels)):
+        return tables[0]
+    nseg = np.empty(C, np.int64)
+    for j, tb in enumerate(tables):
+        m = which == j
+        nseg[m] = np.diff(tb.seg_offsets)[rows[m]]
+    seg_offsets = np.zeros(C + 1, np.int64)
+    np.cumsum(nseg, out=seg_offsets[1:])
+    S = int(seg_offsets[-1])
+    width = max(tb.coef.shape[1] for tb in tables)
+    coef = np.zeros((S, width))
+    kinds = np.empty(S, np.int8)
+    kv = np.empty(S)
+    breaks = np.empty(S + C)
+    bo = seg_offsets + np.arange(C + 1)
+    per: dict[str, np.ndarray] = {}
+    for name in _CHANNEL_ARRAYS + ("pre_cycle_delta", "pre_seam", "post_seam"):
+        ref = getattr(tables[0], name)
+        per[name] = np.empty(C, dtype=np.float64 if ref is None else ref.dtype)
+    for j, tb in enumerate(tables):
+        m = np.flatnonzero(which == j)
+        if not len(m):
+            continue
+        r = rows[m]
+        dst = _ranges(seg_offsets[:-1][m], nseg[m])
+        src = _ranges(tb.seg_offsets[r], nseg[m])
+        coef[dst, :tb.coef.shape[1]] = tb.coef[src]
+        kinds[dst] = tb.kinds[src]
+        kv[dst] = tb.knot_values[src]
+        breaks[_ranges(bo[:-1][m], nseg[m] + 1)] = tb.breaks[_ranges(tb.break_offsets[r], nseg[m] + 1)]
+        for name in _CHANNEL_ARRAYS:
+            per[name][m] = getattr(tb, name)[r]
+        per["pre_cycle_delta"][m] = (tb.cycle_delta if tb.pre_cycle_delta is None else tb.pre_cycle_delta)[r]
+        per["pre_seam"][m] = tb.seams("pre")[r]
+        per["post_seam"][m] = tb.seams("post")[r]
+    return SegmentTable(seg_offsets=seg_offsets, breaks=breaks, kinds=kinds, coef=coef, knot_values=kv, **per)
+
+
+def compile_curves(curves: Sequence[Any], names: Sequence[str] | None = None) -> SegmentTable:
+    """The engine table of keyed curves (no inner loops), compiled in bulk; each curve keeps the
+    result (its handles and its channel of the table), so that a clip built from it later reuses
+    them."""
+    table = table_of(curves)
+    hin, hout = resolve_handles(table)
+    st = compile_table(table, hin, hout, names)
+    hin.setflags(write=False)
+    hout.setflags(write=False)
+    for i, c in enumerate(curves):
+        d = c.__dict__
+        d["_src"] = (table, i)
+        d["_bulk"] = (hin, hout, st)
+        d.pop("handles", None)
+        d.pop("columns", None)
+    return st
