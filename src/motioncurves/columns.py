@@ -41,7 +41,6 @@ from typing import Any
 
 import numpy as np
 
-from . import basis
 from .errors import FormatError
 from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
 from .keys import (
@@ -81,11 +80,24 @@ class Ends:
     that 10^5 channels sharing a few cost 10^5 dictionary look-ups."""
 
     __slots__ = ("mode", "base", "count", "beyond", "seam", "slope", "forever", "cyclic")
+    mode: np.ndarray
+    base: np.ndarray
+    count: np.ndarray
+    beyond: np.ndarray
+    seam: np.ndarray
+    slope: np.ndarray
+    forever: np.ndarray
+    cyclic: np.ndarray
 
     def __init__(self, sides: Sequence[Extrapolation]) -> None:
+        by_id: dict[int, int] = {}
         cache: dict[Extrapolation, int] = {}
         rows: list[tuple[int, int, int, int, int, float, bool, bool]] = []
-        which = np.fromiter((cache.setdefault(e, len(cache)) for e in sides), np.int64, len(sides))
+        ids = list(map(id, sides))
+        for i, e in zip(ids, sides, strict=True):
+            if i not in by_id:
+                by_id[i] = cache.setdefault(e, len(cache))
+        which = np.fromiter(map(by_id.__getitem__, ids), np.int64, len(ids))
         for e in cache:
             rows.append((MODE_CODES[e.mode], MODE_CODES[e.base], int(e.count or 0), MODE_CODES[e.beyond],
                          SEAM_CODES[e.seam], math.nan if e.slope is None else float(e.slope),
@@ -474,11 +486,10 @@ def resolve_handles(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
     return bulk.resolve(table)
 
 
-def _end_slopes(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _end_slopes(table: KeyTable, n: np.ndarray, hin: np.ndarray, hout: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per channel, the slopes of linear extrapolation (:func:`motioncurves.curve.end_slopes`)."""
     ko = table.key_offsets
     f, l = ko[:-1], ko[1:] - 1
-    n = lay.n
     t, v, vin = table.t, table.v, table.vin
     code = table.interp
     out = []
@@ -521,93 +532,145 @@ def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Seq
     unweighted channel) or, for a channel whose segments cannot be represented (non-finite
     coefficients), the error the per-channel compile gives, naming the channel by ``names``.
     """
-    from .curve import anti_regression_arrays, _rescale_rows
+    from .curve import _rescale_rows, anti_regression_arrays, hermite_power_rows
 
     C = table.n_channels
-    lay = Layout(table.key_offsets)
-    n = lay.n
+    ko = table.key_offsets
+    n = np.diff(ko)
     t, v, vin = table.t, table.v, table.vin
     K = len(t)
     single = n == 1
-    # segments: one per key but the last of each channel; a single key has its unit segment
-    seg_key = np.flatnonzero(~lay.last | single[lay.ch])
-    S = len(seg_key)
+    any_single = bool(single.any())
     seg_counts = np.where(single, 1, n - 1)
     seg_offsets = np.zeros(C + 1, np.int64)
     np.cumsum(seg_counts, out=seg_offsets[1:])
-    seg_ch = lay.ch[seg_key]
-    multi = ~single[seg_ch]
-    i0 = seg_key
-    i1 = np.minimum(seg_key + 1, K - 1)
-    code = table.interp[i0].astype(np.int64)
+    S = int(seg_offsets[-1])
+    # segment s starts at key i0[s] (every key but a channel's last; a single key has its unit
+    # segment) and ends at key i1[s]
+    if any_single:
+        last = np.zeros(K, bool)
+        last[ko[1:] - 1] = True
+        last[ko[:-1][single]] = False
+        i0 = np.flatnonzero(~last)
+        i1 = np.minimum(i0 + 1, K - 1)
+        seg_ch = np.repeat(np.arange(C), seg_counts)
+        multi = ~single[seg_ch]
+    else:
+        keep = np.ones(K, bool)
+        keep[ko[1:] - 1] = False
+        i0 = np.flatnonzero(keep)
+        i1 = i0 + 1
+        seg_ch = None
+        multi = None
+    def chan_of(segs: np.ndarray) -> np.ndarray:
+        if seg_ch is not None:
+            return np.asarray(seg_ch[segs])
+        return np.asarray(np.searchsorted(seg_offsets, segs, "right") - 1)
+
+    code = table.interp[i0]
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         h = t[i1] - t[i0]
-    v0, v1 = v[i0], vin[i1]
+    v0 = v[i0]
+    v1 = vin[i1]
     kinds = np.zeros(S, np.int8)
-    coef = np.zeros((S, MIN_WIDTH))
     knot_values = np.full(S, np.nan)
-    is_const = multi & (code == INTERP_CODE["constant"])
-    is_next = multi & (code == INTERP_CODE["step_next"])
-    is_lin = multi & (code == INTERP_CODE["linear"])
-    is_bez = multi & (code == INTERP_CODE["bezier"])
-    is_ease = multi & (code >= _N_BASIC)
-    coef[is_const, 0] = v0[is_const]
-    coef[is_next, 0] = v[i1][is_next]
-    knot_values[is_next] = v0[is_next]
-    coef[is_lin, 0] = v0[is_lin]
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        coef[is_lin, 1] = ((v1 - v0) / h)[is_lin]
+    bez_code = INTERP_CODE["bezier"]
+    is_bez = code == bez_code
+    if multi is not None:
+        is_bez &= multi
+    all_bez = bool(is_bez.all())
+    other = None if all_bez else ~is_bez if multi is None else ~is_bez & multi
+    # per segment: power rows (S, 4) and, for Bezier and easing segments, the wide rows
+    coef4 = np.zeros((S, 4))
+    wide: list[tuple[np.ndarray, np.ndarray]] = []
+    if other is not None and other.any():
+        for name in ("constant", "step_next", "linear"):
+            sel = other & (code == INTERP_CODE[name])
+            if not sel.any():
+                continue
+            if name == "constant":
+                coef4[sel, 0] = v0[sel]
+            elif name == "step_next":
+                coef4[sel, 0] = v[i1[sel]]
+                knot_values[sel] = v0[sel]
+            else:
+                coef4[sel, 0] = v0[sel]
+                with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                    coef4[sel, 1] = ((v1 - v0) / h)[sel]
     if is_bez.any():
-        idx = np.flatnonzero(is_bez)
-        ho = hout[i0[idx]].copy()
-        hi = hin[i1[idx]].copy()
-        hh = h[idx]
-        w = table.weighted[seg_ch[idx]]
-        poly = np.ones(len(idx), bool)
-        m0 = np.empty(len(idx))
-        m1 = np.empty(len(idx))
+        idx = None if all_bez else np.flatnonzero(is_bez)
+        ho = hout[i0] if idx is None else hout[i0[idx]]
+        hi = hin[i1] if idx is None else hin[i1[idx]]
+        hh = h if idx is None else h[idx]
+        nb = len(hh)
+        bch = chan_of(np.arange(S) if idx is None else idx)
+        w = table.weighted[bch]
+        poly = np.ones(nb, bool)
+        m0 = np.empty(nb)
+        m1 = np.empty(nb)
         if w.any():
-            wi = np.flatnonzero(w)
+            all_w = bool(w.all())
+            wi = slice(None) if all_w else np.flatnonzero(w)
             hw = hh[wi]
-            a, b = ho[wi, 0] / hw, -hi[wi, 0] / hw
-            a2, b2 = a.copy(), b.copy()
-            rule = table.anti_regression[seg_ch[idx[wi]]]
-            for r, name in enumerate(ANTI_REGRESSIONS):
-                sel = rule == r
-                if sel.any():
-                    a2[sel], b2[sel] = anti_regression_arrays(a[sel], b[sel], name)
-            ho[wi] = _rescale_rows(ho[wi], a, a2, hw, 1.0)
-            hi[wi] = _rescale_rows(hi[wi], b, b2, hw, -1.0)
+            how, hiw = ho[wi], hi[wi]
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+                a = how[:, 0] / hw
+                b = -hiw[:, 0] / hw
+            rule = table.anti_regression[bch[wi]]
+            rules = np.unique(table.anti_regression[np.unique(bch)]) if C > 1 else table.anti_regression
+            if len(rules) == 1:
+                a2, b2 = anti_regression_arrays(a, b, ANTI_REGRESSIONS[int(rules[0])])
+            else:
+                a2, b2 = a.copy(), b.copy()
+                for r, name in enumerate(ANTI_REGRESSIONS):
+                    sel = rule == r
+                    if sel.any():
+                        a2[sel], b2[sel] = anti_regression_arrays(a[sel], b[sel], name)
+            how = _rescale_rows(how, a, a2, hw, 1.0)
+            hiw = _rescale_rows(hiw, b, b2, hw, -1.0)
             third = 1.0 / 3.0
-            poly[wi] = (np.abs(a2 - third) <= 1e-12) & (np.abs(b2 - third) <= 1e-12)
+            pw = (np.abs(a2 - third) <= 1e-12) & (np.abs(b2 - third) <= 1e-12)
             with np.errstate(divide="ignore", invalid="ignore"):
-                m0[wi] = ho[wi, 1] / ho[wi, 0]
-                m1[wi] = hi[wi, 1] / hi[wi, 0]
-        if (~w).any():
+                mw0 = how[:, 1] / how[:, 0]
+                mw1 = hiw[:, 1] / hiw[:, 0]
+            if all_w:
+                ho, hi, poly, m0, m1 = how, hiw, pw, mw0, mw1
+            else:
+                ho, hi = ho.copy(), hi.copy()
+                ho[wi], hi[wi], poly[wi], m0[wi], m1[wi] = how, hiw, pw, mw0, mw1
+        if not w.all():
             ui = np.flatnonzero(~w)
             hs_out, hs_in = ho[ui], hi[ui]
             vertical = ((hs_out[:, 0] == 0) & (hs_out[:, 1] != 0)) | ((hs_in[:, 0] == 0) & (hs_in[:, 1] != 0))
             if vertical.any():  # the per-channel compile names it (first channel, first key)
-                _raise_like_alone(table, int(seg_ch[idx[ui[vertical]]].min()), names, file)
+                _raise_like_alone(table, int(bch[ui[vertical]].min()), names, file)
             with np.errstate(divide="ignore", invalid="ignore"):
                 m0[ui] = np.where(hs_out[:, 0] != 0, hs_out[:, 1] / hs_out[:, 0], 0.0)
                 m1[ui] = np.where(hs_in[:, 0] != 0, hs_in[:, 1] / hs_in[:, 0], 0.0)
-        if poly.any():
-            p = idx[poly]
-            data = np.stack([v0[p], v1[p], m0[poly], m1[poly]], axis=1)
-            coef[p, :4] = np.einsum("sij,sj->si", basis.hermite_to_power(h[p]), data)
-        if (~poly).any():
-            q = idx[~poly]
-            kinds[q] = BEZIER
-            hq, iq = ho[~poly], hi[~poly]
-            tq, tq1 = t[i0[q]], t[i1[q]]
-            coef[q, :8] = np.stack([tq, tq + hq[:, 0], tq1 + iq[:, 0], tq1,
-                                    v0[q], v0[q] + hq[:, 1], v1[q] + iq[:, 1], v1[q]], axis=1)
-    if is_ease.any():
+        all_poly = bool(poly.all())
+        if all_poly:
+            rows = hermite_power_rows(v0 if idx is None else v0[idx], v1 if idx is None else v1[idx], m0, m1, hh)
+            if idx is None:
+                coef4 = rows
+            else:
+                coef4[idx] = rows
+        else:
+            p = np.flatnonzero(poly)
+            sp = p if idx is None else idx[p]
+            coef4[sp] = hermite_power_rows(v0[sp], v1[sp], m0[p], m1[p], hh[p])
+            q = np.flatnonzero(~poly)
+            sq = q if idx is None else idx[q]
+            kinds[sq] = BEZIER
+            hq, iq = ho[q], hi[q]
+            tq, tq1 = t[i0[sq]], t[i1[sq]]
+            wide.append((sq, np.stack([tq, tq + hq[:, 0], tq1 + iq[:, 0], tq1,
+                                       v0[sq], v0[sq] + hq[:, 1], v1[sq] + iq[:, 1], v1[sq]], axis=1)))
+    is_ease = None if other is None else other & (code >= _N_BASIC)
+    if is_ease is not None and is_ease.any():
         from . import easing as _easing
 
         e = np.flatnonzero(is_ease)
-        fam = code[e] - _N_BASIC
+        fam = code[e].astype(np.int64) - _N_BASIC
         ez = np.zeros(len(e), np.int64) if table.easing is None else table.easing[i0[e]].astype(np.int64)
         dcode = np.empty(len(e))
         for f in np.unique(fam).tolist():
@@ -616,43 +679,54 @@ def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Seq
                 dcode[sel] = _easing.direction_code(EASING_INTERPS[f], EASINGS[z])
         par = np.broadcast_to(np.array(PARAM_DEFAULTS), (K, len(PARAMS))) if table.params is None else table.params
         kinds[e] = EASING
-        coef[e, 0] = fam
-        coef[e, 1] = dcode
-        coef[e, 2] = v0[e]
-        coef[e, 3] = v1[e]
-        coef[e, 4] = par[i0[e], 0]
-        coef[e, 5] = par[i0[e], 1]
-        coef[e, 6] = par[i0[e], 2] / table.frames_per_unit[seg_ch[e]]
-    pre_slope, post_slope = _end_slopes(table, lay, hin, hout)
+        rows8 = np.zeros((len(e), MIN_WIDTH))
+        rows8[:, 0] = fam
+        rows8[:, 1] = dcode
+        rows8[:, 2] = v0[e]
+        rows8[:, 3] = v1[e]
+        rows8[:, 4] = par[i0[e], 0]
+        rows8[:, 5] = par[i0[e], 1]
+        rows8[:, 6] = par[i0[e], 2] / table.frames_per_unit[chan_of(e)]
+        wide.append((e, rows8))
+    # end rules
+    lay_first, lay_last = ko[:-1], ko[1:] - 1
+    pre_slope, post_slope = _end_slopes(table, n, hin, hout)
     pre = _rule_arrays(table.pre_ends, single)
     post = _rule_arrays(table.post_ends, single)
-    f, l = table.key_offsets[:-1], table.key_offsets[1:] - 1
-    pre_value = vin[f].copy()
-    post_value = v[l].copy()
-    delta = v[l] - v[f]
-    pre_delta = vin[l] - vin[f]
+    pre_value = vin[lay_first].copy()
+    post_value = v[lay_last].copy()
+    delta = v[lay_last] - v[lay_first]
+    pre_delta = vin[lay_last] - vin[lay_first]
     # breaks: the key times; a single key's unit segment ends one time unit after it
-    extra = np.flatnonzero(single)
-    bpos = seg_offsets[:-1] + np.arange(C)  # where each channel's breaks start
-    breaks = np.empty(S + C)
-    breaks[bpos[lay.ch] + lay.pos] = t
-    breaks[bpos[extra] + 1] = t[f[extra]] + 1.0
-    if len(extra):
+    if any_single:
+        extra = np.flatnonzero(single)
+        bpos = seg_offsets[:-1] + np.arange(C)  # where each channel's breaks start
+        breaks = np.empty(S + C)
+        ch = np.repeat(np.arange(C), n)
+        breaks[bpos[ch] + np.arange(K) - ko[:-1][ch]] = t
+        breaks[bpos[extra] + 1] = t[lay_first[extra]] + 1.0
         s_single = seg_offsets[:-1][extra]
         line = np.where(post["linear_base"][extra], post_slope[extra], 0.0)
-        coef[s_single, 0] = v[f[extra]]
-        coef[s_single, 1] = line
-        post_value[extra] = v[f[extra]] + line
+        coef4[s_single] = 0.0
+        coef4[s_single, 0] = v[lay_first[extra]]
+        coef4[s_single, 1] = line
+        post_value[extra] = v[lay_first[extra]] + line
         kinds[s_single] = POLY
-    bad = ~np.isfinite(coef).all(axis=1)
-    if bad.any():
-        c = int(seg_ch[int(np.flatnonzero(bad)[0])])
-        _raise_like_alone(table, c, names, file)
-    if not (kinds != POLY).any() and not np.any(coef[:, 4:]):
-        coef = coef[:, :4]
+        knot_values[s_single] = np.nan
+    else:
+        breaks = t.copy()
+    if wide:
+        coef = np.zeros((S, MIN_WIDTH))
+        coef[:, :4] = coef4
+        for rows_at, vals in wide:
+            coef[rows_at] = vals
+    else:
+        coef = coef4
+    if not np.isfinite(coef).all():
+        bad = ~np.isfinite(coef).all(axis=1)
+        _raise_like_alone(table, int(chan_of(np.flatnonzero(bad)[:1])[0]), names, file)
     return SegmentTable(
-        seg_offsets=seg_offsets, breaks=breaks, kinds=kinds, coef=np.ascontiguousarray(coef),
-        knot_values=knot_values,
+        seg_offsets=seg_offsets, breaks=breaks, kinds=kinds, coef=coef, knot_values=knot_values,
         pre_mode=pre["mode"], post_mode=post["mode"], pre_value=pre_value, post_value=post_value,
         pre_slope=np.asarray(pre_slope, dtype=float), post_slope=np.asarray(post_slope, dtype=float),
         pre_count=pre["count"], post_count=post["count"], pre_beyond=pre["beyond"], post_beyond=post["beyond"],
@@ -678,7 +752,7 @@ def curve_of(table: KeyTable, c: int, **fields: Any) -> Any:
     """Channel c as a :class:`~motioncurves.curve.Curve` of Key objects (the per-channel path)."""
     from .curve import Curve
 
-    kw = {"weighted": bool(table.weighted[c]), "auto_smoothing": SMOOTHINGS[int(table.smoothing[c])],
+    kw: dict[str, Any] = {"weighted": bool(table.weighted[c]), "auto_smoothing": SMOOTHINGS[int(table.smoothing[c])],
           "anti_regression": ANTI_REGRESSIONS[int(table.anti_regression[c])], "pre": table.pre[c],
           "post": table.post[c], "frames_per_unit": float(table.frames_per_unit[c])}
     kw.update(fields)
@@ -714,7 +788,7 @@ def stack_tables(tables: Sequence[SegmentTable], which: np.ndarray, rows: np.nda
     kv = np.empty(S)
     breaks = np.empty(S + C)
     bo = seg_offsets + np.arange(C + 1)
-    per: dict[str, np.ndarray] = {}
+    per: dict[str, Any] = {}
     for name in _CHANNEL_ARRAYS + ("pre_cycle_delta", "pre_seam", "post_seam"):
         ref = getattr(tables[0], name)
         per[name] = np.empty(C, dtype=np.float64 if ref is None else ref.dtype)

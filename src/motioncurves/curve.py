@@ -30,7 +30,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import basis, tangents
+from . import tangents
 from .errors import FormatError
 from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
 from .keys import (
@@ -394,6 +394,35 @@ class Curve:
             d["_bulk"] = bulk
         return self
 
+    @classmethod
+    def all_of_table(cls, table: KeyTable, extras: Sequence[Mapping[str, Any]] | None = None,
+                     bulk: Bulk | None = None) -> list[Curve]:
+        """Every channel of a checked key table as a curve (:meth:`of_table` for each, in one pass;
+        ``extras[c]`` gives channel c's ``unit``, ``rotation_order`` and ``meta``)."""
+        new = cls.__new__
+        out = []
+        empty: Mapping[str, Any] = {}
+        cols = zip(table.weighted.tolist(), table.smoothing.tolist(), table.anti_regression.tolist(), table.pre,
+                   table.post, table.frames_per_unit.tolist(), extras or [empty] * table.n_channels, strict=True)
+        for row, (w, sm, ar, pre, post, fpu, ex) in enumerate(cols):
+            self = new(cls)
+            d = self.__dict__
+            d["weighted"] = w
+            d["auto_smoothing"] = _SMOOTHING_NAMES[sm]
+            d["anti_regression"] = ANTI_REGRESSION[ar]
+            d["pre"] = pre
+            d["post"] = post
+            d["unit"] = ex.get("unit")
+            d["rotation_order"] = ex.get("rotation_order")
+            d["frames_per_unit"] = fpu
+            d["meta"] = ex.get("meta")
+            d["inner_loop"] = None
+            d["_src"] = (table, row)
+            if bulk is not None:
+                d["_bulk"] = bulk
+            out.append(self)
+        return out
+
     def __getattr__(self, name: str) -> Any:
         # only reached for attributes not set: the keys of a table-backed curve, made on first use
         if name == "keys":
@@ -577,6 +606,7 @@ class Curve:
                 table, row = self._table_row()
                 hin_all, hout_all = columns.resolve_handles(table)
             else:
+                assert src is not None
                 table, row = src
                 hin_all, hout_all = bulk[0], bulk[1]
             a, b = int(table.key_offsets[row]), int(table.key_offsets[row + 1])
@@ -973,8 +1003,7 @@ def _compile(c: Curve) -> Piecewise:
             m1 = _unweighted_slopes(hi, idx + 1, "in")
         if poly.any():
             p = idx[poly]
-            data = np.stack([v0[p], v1[p], m0[poly], m1[poly]], axis=1)
-            coef[p, :4] = np.einsum("sij,sj->si", basis.hermite_to_power(h[p]), data)
+            coef[p, :4] = hermite_power_rows(v0[p], v1[p], m0[poly], m1[poly], h[p])
         if (~poly).any():
             q = idx[~poly]
             kinds[q] = BEZIER
@@ -999,6 +1028,24 @@ def _compile(c: Curve) -> Piecewise:
 
 
 INTERP_CODES = {name: i for i, name in enumerate(INTERPS)}
+
+
+def hermite_power_rows(p0: np.ndarray, p1: np.ndarray, m0: np.ndarray, m1: np.ndarray, h: np.ndarray) -> np.ndarray:
+    """Power coefficients (lowest first, in t - t0) of cubic Hermite segments, (S, 4).
+
+    With values p0, p1 and slopes m0, m1 at the ends of a segment of length h:
+    ``a0 = p0``, ``a1 = m0``, ``a2 = (3 (p1 - p0) / h - 2 m0 - m1) / h``,
+    ``a3 = (2 (p0 - p1) / h + m0 + m1) / h^2`` (:func:`motioncurves.basis.hermite_to_power`
+    written out; the bulk compile uses the same expression, so the two agree bit for bit).
+    """
+    out = np.empty((len(h), 4))
+    out[:, 0] = p0
+    out[:, 1] = m0
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        dp = (p1 - p0) / h
+        out[:, 2] = (3.0 * dp - 2.0 * m0 - m1) / h
+        out[:, 3] = (m0 + m1 - 2.0 * dp) / (h * h)
+    return out
 
 
 def rescale_handle(handle: np.ndarray, frac: float, new_frac: float, h: float, sign: float) -> np.ndarray:

@@ -18,6 +18,8 @@ import math
 import os
 import tempfile
 from collections.abc import Iterator, Mapping
+from itertools import chain, compress, repeat
+from operator import is_, itemgetter
 from pathlib import Path
 from typing import Any
 
@@ -545,27 +547,255 @@ def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
     if "channels" not in top:
         raise ctx.error("the document has no \"channels\"", "channels")
     chans_raw = _object(top["channels"], ctx, "channels", "channels")
-    channels: dict[str, Any] = {}
-    for name, ch in chans_raw.items():
-        cctx = _Ctx(file, channel=name)
-        if not name:
-            raise cctx.error("channel names must not be empty")
-        obj = _object(ch, cctx, None, "a channel")
-        kinds = [k for k in ("keys", "bspline", "quaternion") if k in obj]
-        if not kinds:
-            raise cctx.error("a channel needs \"keys\", \"bspline\" or \"quaternion\"")
-        if len(kinds) > 1:
-            raise cctx.error(f"a channel has one of \"keys\", \"bspline\", \"quaternion\", found {kinds}")
-        if kinds[0] == "keys":
-            channels[name] = _keyed_channel(obj, cctx, fpu)
-        elif kinds[0] == "bspline":
-            channels[name] = _bspline_channel(obj, cctx)
-        else:
-            channels[name] = _quaternion_channel(obj, cctx)
+    bulk = _bulk_channels(chans_raw, fpu, file)
+    if bulk is None:  # something to report (or unusual): channel by channel, naming the first problem
+        channels = _channels_one_by_one(chans_raw, fpu, file)
+        layout = None
+    else:
+        channels, layout = bulk
     try:
-        return Clip(channels, fps=fps, time_unit=time_unit, meta=meta)
+        clip = Clip(channels, fps=fps, time_unit=time_unit, meta=meta)
     except FormatError as e:
         raise e.within(file=file) from None
+    if layout is not None:
+        clip.__dict__["_layout"] = layout  # the engine table is compiled already
+    return clip
+
+
+def _channels_one_by_one(chans_raw: Mapping[str, Any], fpu: float, file: str | None) -> dict[str, Any]:
+    """Every channel parsed, checked and compiled on its own, in document order: the reference
+    path, and the one that names the first problem of a document."""
+    channels: dict[str, Any] = {}
+    for name, ch in chans_raw.items():
+        channels[name] = _channel(name, ch, fpu, file)
+    return channels
+
+
+def _channel(name: str, ch: Any, fpu: float, file: str | None) -> Any:
+    cctx = _Ctx(file, channel=name)
+    if not name:
+        raise cctx.error("channel names must not be empty")
+    obj = _object(ch, cctx, None, "a channel")
+    kinds = [k for k in ("keys", "bspline", "quaternion") if k in obj]
+    if not kinds:
+        raise cctx.error("a channel needs \"keys\", \"bspline\" or \"quaternion\"")
+    if len(kinds) > 1:
+        raise cctx.error(f"a channel has one of \"keys\", \"bspline\", \"quaternion\", found {kinds}")
+    if kinds[0] == "keys":
+        return _keyed_channel(obj, cctx, fpu)
+    if kinds[0] == "bspline":
+        return _bspline_channel(obj, cctx)
+    return _quaternion_channel(obj, cctx)
+
+
+# -------------------------------------------------------------------------------------------------
+# the bulk path: every keyed channel of the document at once
+# -------------------------------------------------------------------------------------------------
+
+#: channel fields the bulk path reads (an inner loop takes the channel-by-channel path)
+_BULK_CHANNEL_FIELDS = frozenset(KEYED_FIELDS) - {"inner_loop"}
+_NUMBER_TYPES = frozenset((int, float))
+_T, _V = itemgetter("t"), itemgetter("v")
+_Layout = tuple[list[int], Any, list[Any]]
+
+
+class _NotPlain(Exception):
+    """The bulk path does not apply (a problem to name, or an unusual document)."""
+
+
+def _bulk_channels(chans_raw: Mapping[str, Any], fpu: float, file: str | None
+                   ) -> tuple[dict[str, Any], _Layout | None] | None:
+    """Every channel of a valid document, its keyed channels parsed, checked, resolved and
+    compiled all at once (:mod:`motioncurves.columns`); None when anything is to be reported or
+    unusual, for the channel-by-channel path to name the first problem.
+
+    Keys whose fields are all of ``t, v, interp, tangent, in, out`` are read column by column
+    (one pass over all keys of all channels per field, types checked per column); a channel with
+    other key fields (``v_in``, easing parameters, key meta) or an inner loop, and B-spline and
+    rotation channels, are read on their own.
+    """
+    names = list(chans_raw)
+    objs = list(chans_raw.values())
+    plain: list[int] = []
+    for i, (name, obj) in enumerate(zip(names, objs, strict=True)):
+        if name and obj.__class__ is dict and obj.keys() <= _BULK_CHANNEL_FIELDS:
+            raw = obj.get("keys")
+            if raw.__class__ is list and raw:
+                plain.append(i)
+    try:
+        if plain:
+            keyed = _bulk_keys_of([objs[i]["keys"] for i in plain])
+            if keyed is None:
+                return None
+            extra, cols = keyed
+            if extra:  # channels with uncommon key fields are read on their own
+                keep = [j for j in range(len(plain)) if j not in extra]
+                plain = [plain[j] for j in keep]
+                if plain:
+                    keyed = _bulk_keys_of([objs[i]["keys"] for i in plain])
+                    if keyed is None or keyed[0]:
+                        return None
+                    cols = keyed[1]
+        table, extras = _bulk_table([objs[i] for i in plain], cols, fpu, file, [names[i] for i in plain]) \
+            if plain else (None, [])
+    except (_NotPlain, FormatError, TypeError, ValueError, OverflowError, KeyError):
+        return None
+    channels: dict[str, Any] = {}
+    st = None
+    if table is not None:
+        from . import columns
+
+        if columns.bad_channels(table).any():
+            return None
+        hin, hout = columns.resolve_handles(table)
+        try:
+            st = columns.compile_table(table, hin, hout)
+        except FormatError:
+            return None
+        hin.setflags(write=False)
+        hout.setflags(write=False)
+        made = dict(zip(plain, Curve.all_of_table(table, extras, (hin, hout, st)), strict=True))
+    else:
+        made = {}
+    try:
+        for i, (name, obj) in enumerate(zip(names, objs, strict=True)):
+            channels[name] = made[i] if i in made else _channel(name, obj, fpu, file)
+    except FormatError:
+        return None
+    if st is not None and len(made) == len(names):
+        return channels, (list(range(len(names))), st, [])
+    return channels, None
+
+
+_MISSING = object()
+
+
+def _bulk_keys_of(raws: list[list[Any]]) -> tuple[set[int], dict[str, Any]] | None:
+    """The key columns of channels ``raws`` (lists of key objects), or the channels (indices)
+    whose keys have fields the columns do not hold.
+
+    One pass over all keys per field present: ``t`` and ``v`` (their types checked per column),
+    then ``interp``, ``tangent``, ``in``, ``out`` while the keys hold more fields than counted so
+    far (a document of ``{"t": .., "v": ..}`` keys is read in two passes). Raises on a key that is
+    not a plain valid one (:class:`_NotPlain`, or the TypeError/KeyError of reading it)."""
+    counts = list(map(len, raws))
+    flat = list(chain.from_iterable(raws))
+    K = len(flat)
+    cols: dict[str, Any] = {"counts": counts}
+    for name, get in (("t", _T), ("v", _V)):
+        x = list(map(get, flat))
+        if not set(map(type, x)) <= _NUMBER_TYPES:
+            raise _NotPlain
+        cols[name] = np.fromiter(x, float, K)
+    total = sum(map(len, flat))
+    found = 2 * K
+    for name in ("interp", "tangent", "in", "out"):
+        if found == total:
+            break
+        x = list(map(dict.get, flat, repeat(name), repeat(_MISSING)))
+        missing = np.fromiter(map(is_, x, repeat(_MISSING)), bool, K)
+        found += K - int(np.count_nonzero(missing))
+        if name == "interp":
+            code = np.fromiter(map(_INTERP_OR_DEFAULT.get, x, repeat(-1)), np.int8, K)
+            if code.min() < 0:
+                raise _NotPlain
+            cols["interp"] = code
+        elif name == "tangent":
+            try:
+                code = np.fromiter(map(_TANGENT_OR_DEFAULT.get, x, repeat(-1)), np.int8, K)
+                cols["m_in"] = cols["m_out"] = code
+            except TypeError:  # pairs [in, out]
+                pairs = [(m, m) if m.__class__ is str or m is _MISSING else tuple(m)
+                         if m.__class__ is list and len(m) == 2 else (None, None) for m in x]
+                cols["m_in"] = np.fromiter((_TANGENT_OR_DEFAULT.get(a, -1) for a, _ in pairs), np.int8, K)
+                cols["m_out"] = np.fromiter((_TANGENT_OR_DEFAULT.get(b, -1) for _, b in pairs), np.int8, K)
+            if cols["m_in"].min() < 0 or cols["m_out"].min() < 0:
+                raise _NotPlain
+        else:
+            given = list(compress(x, ~missing))
+            if set(map(type, given)) != {list} or set(map(len, given)) != {2}:
+                raise _NotPlain
+            nums = list(chain.from_iterable(given))
+            if not set(map(type, nums)) <= _NUMBER_TYPES:
+                raise _NotPlain
+            h = np.full((K, 2), np.nan)
+            h[~missing] = np.fromiter(nums, float, len(nums)).reshape(-1, 2)
+            cols[name] = h
+    if found != total:  # other key fields somewhere: those channels are read key by key
+        odd = np.fromiter((not (k.keys() <= _FAST_FIELDS) for k in flat), bool, K)
+        ch = np.repeat(np.arange(len(raws)), counts)
+        return set(np.unique(ch[odd]).tolist()), {}
+    return set(), cols
+
+
+def _codes_with_default(names: tuple[str, ...], default: str) -> dict[Any, int]:
+    codes: dict[Any, int] = {name: i for i, name in enumerate(names)}
+    codes[_MISSING] = codes[default]
+    return codes
+
+
+_INTERP_OR_DEFAULT = _codes_with_default(INTERPS, "bezier")
+_TANGENT_OR_DEFAULT = _codes_with_default(TANGENTS, "auto_clamped")
+
+
+def _bulk_table(objs: list[Mapping[str, Any]], cols: dict[str, Any], fpu: float, file: str | None,
+                names: list[str]) -> tuple[Any, list[dict[str, Any]]]:
+    """The key table of the plain keyed channels ``objs`` (columns ``cols``), their settings read
+    channel by channel where given (FormatError as the one-by-one path raises it)."""
+    from . import columns
+    from .columns import ANTI_REGRESSIONS, SMOOTHINGS, KeyTable
+
+    C = len(objs)
+    counts = cols["counts"]
+    K = int(sum(counts))
+    ko = np.zeros(C + 1, np.int64)
+    np.cumsum(counts, out=ko[1:])
+    weighted = np.ones(C, bool)
+    smoothing = np.ones(C, np.int8)
+    anti = np.zeros(C, np.int8)
+    hold = Extrapolation()
+    pre = [hold] * C
+    post = [hold] * C
+    extras: list[dict[str, Any]] = [_NO_EXTRAS] * C
+    for c, obj in enumerate(objs):
+        if len(obj) == 1:
+            continue
+        ctx = _Ctx(file, channel=names[c])
+        if "weighted" in obj:
+            if not isinstance(obj["weighted"], bool):
+                raise ctx.error("weighted must be true or false", "weighted")
+            weighted[c] = obj["weighted"]
+        if "auto_smoothing" in obj:
+            smoothing[c] = SMOOTHINGS.index(_string(obj["auto_smoothing"], ctx, "auto_smoothing", AUTO_SMOOTHING))
+        if "anti_regression" in obj:
+            anti[c] = ANTI_REGRESSIONS.index(_string(obj["anti_regression"], ctx, "anti_regression",
+                                                     ANTI_REGRESSION))
+        if "pre" in obj:
+            pre[c] = _extrapolation(obj["pre"], ctx, "pre")
+        if "post" in obj:
+            post[c] = _extrapolation(obj["post"], ctx, "post")
+        ex: dict[str, Any] = {}
+        for name in ("unit", "rotation_order"):
+            if name in obj:
+                ex[name] = _string(obj[name], ctx, name)
+        if "meta" in obj:
+            ex["meta"] = _meta(obj["meta"], ctx)
+        if ex:
+            extras[c] = ex
+    t, v = cols["t"], cols["v"]
+    bez = columns.INTERP_CODE["bezier"]
+    ac = columns.TANGENT_CODE["auto_clamped"]
+    table = KeyTable(
+        key_offsets=ko, t=t, v=v, vin=v,
+        interp=cols.get("interp", np.full(K, bez, np.int8)),
+        m_in=cols.get("m_in", np.full(K, ac, np.int8)), m_out=cols.get("m_out", np.full(K, ac, np.int8)),
+        hin=cols.get("in", np.full((K, 2), np.nan)), hout=cols.get("out", np.full((K, 2), np.nan)),
+        weighted=weighted, smoothing=smoothing, anti_regression=anti, pre=tuple(pre), post=tuple(post),
+        frames_per_unit=np.full(C, float(fpu)))
+    return table, extras
+
+
+_NO_EXTRAS: dict[str, Any] = {}
 
 
 @contextlib.contextmanager

@@ -25,9 +25,10 @@ position by position, all systems at once (systems sorted by length, so the syst
 at position j are a prefix, laid out position-major so that each step works on contiguous
 slices); the last systems that are much longer than the rest finish in a scalar loop. A solve
 whose numpy estimate is large goes to the same loop compiled by numba, when numba can be
-imported (see :data:`NUMBA_WHEN`); without numba everything runs in numpy. Every system goes through the same floating-point operations in the same order
-whatever else is in its batch and whichever loop serves it, so its solution is bit for bit the
-one it gets alone: batching never changes a result.
+imported (see :data:`NUMBA_WHEN`); without numba everything runs in numpy. Every system goes
+through the same floating-point operations in the same order whatever else is in its batch and
+whichever loop serves it, so its solution is bit for bit the one it gets alone: batching never
+changes a result.
 
 A zero pivot gives non-finite values in that system only (callers test ``np.isfinite``), where
 scipy's pivoting ``solve_banded`` would go on; Blender gives up there too.

@@ -130,22 +130,35 @@ def _local_pass(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray,
     # (a channel of two keys: its last key's "at" is the first key's "bt", unchanged above)
     has_prev = ~(f & ~cycle)
     has_next = ~(e & ~cycle)
+    all_smooth, no_smooth = bool(smooth.all()), not smooth.any()
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         la = np.where(at == 0.0, 1.0, at)
         lb = np.where(bt == 0.0, 1.0, bt)
-        tx = bt / lb + at / la
-        ty = bv / lb + av / la
-        length = np.where(smooth, 6.0, _FACTOR * tx)
-        ok = length != 0.0
-        la = np.where(smooth, la, np.minimum(la, _CAP * lb))
-        lb = np.where(smooth, lb, np.minimum(lb, _CAP * la))
-        safe = np.where(ok, length, 1.0)
+        tx = bt / lb
+        tx += at / la
+        ty = bv / lb
+        ty += av / la
+        if all_smooth:
+            length = np.full(K, 6.0)
+            ok = np.ones(K, bool)
+            safe = length
+        else:
+            length = np.where(smooth, 6.0, _FACTOR * tx)
+            ok = length != 0.0
+            if no_smooth:
+                la = np.minimum(la, _CAP * lb)
+                lb = np.minimum(lb, _CAP * la)
+            else:
+                la = np.where(smooth, la, np.minimum(la, _CAP * lb))
+                lb = np.where(smooth, lb, np.minimum(lb, _CAP * la))
+            safe = np.where(ok, length, 1.0)
         set_in = auto_in & ok
         set_out = auto_out & ok
-        hin[set_in, 0] = (-tx * la / safe)[set_in]
-        hin[set_in, 1] = (-ty * la / safe)[set_in]
-        hout[set_out, 0] = (tx * lb / safe)[set_out]
-        hout[set_out, 1] = (ty * lb / safe)[set_out]
+        # the same expressions as the per-channel pass: -tx * la / safe is (-tx * la) / safe
+        np.copyto(hin[:, 0], -tx * la / safe, where=set_in)
+        np.copyto(hin[:, 1], -ty * la / safe, where=set_in)
+        np.copyto(hout[:, 0], tx * lb / safe, where=set_out)
+        np.copyto(hout[:, 1], ty * lb / safe, where=set_out)
     locked = np.zeros(K, bool)
     inner = has_prev & has_next & ok & go
     clamp_in = inner & (m_in == AUTO_CLAMPED)
@@ -245,35 +258,76 @@ def _find_runs(ctx: _Ctx, chans: np.ndarray, sb: np.ndarray) -> _Runs:
     """:func:`.blender._find_runs` for every channel of ``chans``: the walk visits keys
     search_base+1, ... (in a cycle wrapping, skipping key n-1, which is key 0); a run starts at
     the search base or at a non-free key and counts the keys up to and including the next
-    non-free one."""
+    non-free one. Runs come grouped by channel, in channel order, Blender's order within each."""
+    cyc = ctx.cyclic_c[chans]
+    if not cyc.any():
+        return _runs_of_walks(ctx, chans, _open_walks(ctx, chans))
+    parts = [_runs_of_walks(ctx, cs, walk(ctx, cs, sb)) for cs, walk in
+             ((chans[~cyc], lambda c, cs, _: _open_walks(c, cs)), (chans[cyc], _cyclic_walks)) if len(cs)]
+    ch = np.concatenate([p.ch for p in parts])
+    order = np.argsort(ch, kind="stable")
+    return _Runs(ch[order], np.concatenate([p.start for p in parts])[order],
+                 np.concatenate([p.count for p in parts])[order])
+
+
+_Walks = tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+def _open_walks(ctx: _Ctx, chans: np.ndarray) -> _Walks:
+    """The walks of channels without a cycle (``chans`` ascending): keys 1..n-1 of each, from
+    search base 0. Returns per channel the search base and the walk length, and for every
+    non-free key met its channel (index into ``chans``), walk index and key position."""
+    lay = ctx.lay
+    on = np.zeros(len(lay.n), bool)
+    on[chans] = True
+    brk = np.flatnonzero(on[lay.ch] & ~lay.first & ~ctx.free)
+    pos = lay.pos[brk]
+    return np.zeros(len(chans), np.int64), lay.n[chans] - 1, np.searchsorted(chans, lay.ch[brk]), pos - 1, pos
+
+
+def _cyclic_walks(ctx: _Ctx, chans: np.ndarray, sb: np.ndarray) -> _Walks:
+    """:func:`_open_walks` for cyclic channels: from the search base, wrapping, key n-1 skipped."""
     from ..columns import _ranges
 
     lay = ctx.lay
     n = lay.n[chans]
-    cyc = ctx.cyclic_c[chans]
     base = lay.ko[:-1][chans]
     s = sb[chans]
-    L = n - 1  # walk length after the search base
-    wrap = np.where(cyc, n - 1, n + 1)  # modulus of the walk (no wrap without a cycle)
+    L = n - 1
     run_of = np.repeat(np.arange(len(chans)), L)
     i = _ranges(np.zeros(len(chans), np.int64), L)
-    seq = (s[run_of] + 1 + i) % wrap[run_of]
+    seq = (s[run_of] + 1 + i) % (n - 1)[run_of]
     brk = ~ctx.free[base[run_of] + seq]
-    # boundary entries per channel: -1 (the search base), then every break, in walk order
-    b_ch = np.concatenate([np.arange(len(chans)), run_of[brk]])
-    b_at = np.concatenate([np.full(len(chans), -1, np.int64), i[brk]])
-    order = np.lexsort((b_at, b_ch))
-    b_ch, b_at = b_ch[order], b_at[order]
-    nxt = np.empty_like(b_at)
+    return s, L, run_of[brk], i[brk], seq[brk]
+
+
+def _runs_of_walks(ctx: _Ctx, chans: np.ndarray, walks: _Walks) -> _Runs:
+    """Runs from walks: per channel one run from the search base, then one from each non-free
+    key met (grouped by channel in the order of ``chans``, walk indices increasing)."""
+    s, L, owner, at, key = walks
+    C = len(chans)
+    nb = np.bincount(owner, minlength=C)
+    # entries: per channel its start (walk index -1) then its breaks
+    first_entry = np.zeros(C + 1, np.int64)
+    np.cumsum(nb + 1, out=first_entry[1:])
+    E = int(first_entry[-1])
+    b_at = np.empty(E, np.int64)
+    start = np.empty(E, np.int64)
+    b_ch = np.repeat(np.arange(C), nb + 1)
+    starters = first_entry[:-1]
+    b_at[starters] = -1
+    start[starters] = s
+    is_brk = np.ones(E, bool)
+    is_brk[starters] = False
+    b_at[is_brk] = at
+    start[is_brk] = key
+    nxt = np.empty(E, np.int64)
     nxt[:-1] = b_at[1:]
-    same = np.zeros(len(b_at), bool)
-    same[:-1] = b_ch[1:] == b_ch[:-1]
-    nxt = np.where(same, nxt, L[b_ch] - 1)
+    last_entry = first_entry[1:] - 1
+    nxt[last_entry] = L - 1
     count = nxt - b_at + 1
-    wo = np.zeros(len(chans) + 1, np.int64)
-    np.cumsum(L, out=wo[1:])
-    start = np.where(b_at < 0, s[b_ch], seq[np.maximum(wo[b_ch] + b_at, 0)])
-    keep = same | (count > 1)  # a final run of one key is no run
+    keep = np.ones(E, bool)
+    keep[last_entry] = count[last_entry] > 1  # a final run of one key is no run
     return _Runs(chans[b_ch[keep]], start[keep], count[keep])
 
 
@@ -348,7 +402,6 @@ def _solve_runs(ctx: _Ctx, runs: _Runs, sel: np.ndarray, solve_first: np.ndarray
                 first: np.ndarray, last: np.ndarray, gf: np.ndarray, gl: np.ndarray, n_run: np.ndarray,
                 base_run: np.ndarray, cyc_run: np.ndarray) -> None:
     """Set up the equations of the runs ``sel`` (all at once), solve and write them."""
-    from ..columns import _ranges
 
     table = ctx.table
     t, v, vin = table.t, table.v, table.vin
@@ -361,38 +414,49 @@ def _solve_runs(ctx: _Ctx, runs: _Runs, sel: np.ndarray, solve_first: np.ndarray
     offsets = np.zeros(R + 1, np.int64)
     np.cumsum(counts, out=offsets[1:])
     total = int(offsets[-1])
+    fe = offsets[:-1]
+    le = offsets[1:] - 1
     run_of = np.repeat(np.arange(R), counts)
-    pos = np.arange(total) - offsets[:-1][run_of]
-    idx = starts[run_of] + pos
-    nn = n_r[run_of]
-    idx = np.where(cyc_r[run_of] & (idx > nn - 1), idx - (nn - 1), idx)
-    bb = base_r[run_of]
-    g = bb + idx
-    cnt = counts[run_of]
-    has_left = pos >= 1
-    has_right = pos <= cnt - 2
-    gj = bb + np.where(has_left, idx, 1)
+    pos = np.arange(total) - fe[run_of]
+    any_cyc = bool(cyc_r.any())
+    if any_cyc:
+        idx = starts[run_of] + pos
+        nn = n_r[run_of]
+        idx = np.where(cyc_r[run_of] & (idx > nn - 1), idx - (nn - 1), idx)
+        bb = base_r[run_of]
+        g = bb + idx
+    else:
+        g = (base_r + starts)[run_of] + pos
+    has_left = np.ones(total, bool)
+    has_left[fe] = False
+    has_right = np.ones(total, bool)
+    has_right[le] = False
+    interior = has_left & has_right
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        dx = np.where(has_left, t[gj] - t[gj - 1], np.nan)
-        dy = np.where(has_left, vin[gj] - v[gj - 1], np.nan)
-        interior = has_left & has_right
-        lr = np.ones(total)
-        nxt = np.minimum(np.arange(total) + 1, total - 1)
-        lr[interior] = dx[nxt[interior]] / dx[interior]
-        clamped = ctx.clamped[g].copy()
-        clamped |= cyc_r[run_of] & has_left & (idx == nn - 1) & ctx.clamped[bb]
+        # (a run's first element has no interval before it: NaN, as the per-channel setup)
+        dx = t[g] - t[g - 1]
+        dy = vin[g] - v[g - 1]
+        dx[fe] = np.nan
+        dy[fe] = np.nan
+        ratio = np.empty(total)
+        np.divide(dx[1:], dx[:-1], out=ratio[:-1])
+        ratio[-1] = 1.0
+        lr = np.where(interior, ratio, 1.0)
+        clamped = ctx.clamped[g]
+        if any_cyc:
+            clamped = clamped | (cyc_r[run_of] & has_left & (idx == nn - 1) & ctx.clamped[bb])
         hmin, hmax = _clamp_ranges(clamped, dy, lr, has_right, has_left)
-        a = np.zeros(total)
-        b = np.zeros(total)
-        c = np.zeros(total)
-        d = np.zeros(total)
-        e = np.flatnonzero(interior)
-        a[e] = lr[e] ** 2
-        b[e] = 2.0 * (lr[e] + 1.0)
-        c[e] = 1.0 / lr[e + 1]
-        d[e] = dy[e] * lr[e] ** 2 + dy[e + 1]
-        fe = offsets[:-1]
-        le = offsets[1:] - 1
+        lr2 = lr ** 2
+        inv_next = np.empty(total)
+        np.divide(1.0, lr[1:], out=inv_next[:-1])
+        inv_next[-1] = 0.0
+        dy_next = np.empty(total)
+        dy_next[:-1] = dy[1:]
+        dy_next[-1] = 0.0
+        a = np.where(interior, lr2, 0.0)
+        b = np.where(interior, 2.0 * (lr + 1.0), 0.0)
+        c = np.where(interior, inv_next, 0.0)
+        d = np.where(interior, dy * lr2 + dy_next, 0.0)
         first_adj = np.zeros(R)
         last_adj = np.zeros(R)
         sf, lk = fe[sf_r], fe[~sf_r]
@@ -418,15 +482,10 @@ def _solve_runs(ctx: _Ctx, runs: _Runs, sel: np.ndarray, solve_first: np.ndarray
         b[le[use_l] - 1] += last_adj[use_l]
     h, ok = _solve_with_limits(a, b, c, d, hmin, hmax, offsets, np.zeros(R, bool))
     # interior keys (free on both sides): both handles
-    inner = np.ones(total, bool)
-    inner[fe] = False
-    inner[le] = False
-    inner &= ok[run_of]
-    ei = np.flatnonzero(inner)
+    ei = np.flatnonzero(interior & ok[run_of]) if not ok.all() else np.flatnonzero(interior)
     if len(ei):
-        keys_local = idx[ei]
-        wrapkey = cyc_r[run_of[ei]] & (keys_local == nn[ei] - 1)
-        right = np.where(wrapkey, bb[ei], g[ei])
+        wrapkey = cyc_r[run_of[ei]] & (idx[ei] == nn[ei] - 1) if any_cyc else np.zeros(len(ei), bool)
+        right = np.where(wrapkey, bb[ei], g[ei]) if any_cyc else g[ei]
         hin[g[ei], 1] = -h[ei] / lr[ei]
         hout[right, 1] = h[ei]
         if wrapkey.any():
@@ -569,7 +628,12 @@ def _solve_with_limits(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarra
     """Blender's bounded solve (:func:`.blender._solve_with_limits`) of every system of a batch:
     each locks its unknowns outside their range and relaxes them back on its own, until it
     settles. Returns the solutions and, per system, whether it was solved (a failed solve keeps
-    Blender's first-pass handles)."""
+    Blender's first-pass handles).
+
+    The systems still going are solved together each round; the tests and updates touch only
+    the unknowns out of range and the locked ones. (A locked row, a = c = 0 and b = 1, comes out
+    of the Thomas algorithm as exactly its d: the per-channel code's explicit assignment is a
+    no-op here.)"""
     S = len(offsets) - 1
     lengths = np.diff(offsets)
     sys_of = np.repeat(np.arange(S), lengths)
@@ -583,59 +647,62 @@ def _solve_with_limits(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarra
     ok = np.ones(S, bool)
     first = offsets[:-1]
     last = offsets[1:] - 1
-    # neighbours within each system (wrapping), for the relax test
-    prv = np.arange(N) - 1
-    nxt = np.arange(N) + 1
-    has = lengths > 0
-    prv[first[has]] = last[has]
-    nxt[last[has]] = first[has]
+    rows = np.arange(N)
+    sub_off = offsets
+    gs = np.arange(S)
     with np.errstate(all="ignore"):
-        while going.any():
-            gs = np.flatnonzero(going)
-            rows = _rows_of(offsets, gs)
-            sub_off = np.zeros(len(gs) + 1, np.int64)
-            np.cumsum(lengths[gs], out=sub_off[1:])
-            h[rows] = _solve_systems(a[rows], b[rows], c[rows], d[rows], sub_off, periodic[gs])
-            fin = np.ones(S, bool)
-            bad_rows = rows[~np.isfinite(h[rows])]
-            fin[sys_of[bad_rows]] = False
-            failed = going & ~fin
-            ok[failed] = False
-            going &= fin
-            rows = rows[going[sys_of[rows]]]
-            if not len(rows):
-                break
-            fixed = (a[rows] == 0.0) & (c[rows] == 0.0) & (b[rows] == 1.0)
-            h[rows[fixed]] = d[rows[fixed]]
+        while True:
+            x = _solve_systems(a[rows], b[rows], c[rows], d[rows], sub_off, periodic[gs])
+            h[rows] = x
+            bad = ~np.isfinite(x)
+            if bad.any():
+                failed = np.unique(sys_of[rows[bad]])
+                ok[failed] = False
+                going[failed] = False
+            # unknowns out of their range (in systems still going)
             hr = h[rows]
-            out = ~((hr >= hmin[rows]) & (hr <= hmax[rows]))
-            target = np.where(hr > hmax[rows], hmax[rows], hmin[rows])
-            sr = sys_of[rows]
+            out_at = np.flatnonzero(~((hr >= hmin[rows]) & (hr <= hmax[rows])))
+            oi = rows[out_at]
+            oi = oi[going[sys_of[oi]]]
             overshoot = np.zeros(S, bool)
-            overshoot[sr[out]] = True
-            pref = out & (target != 0.0)
-            has_pref = np.zeros(S, bool)
-            has_pref[sr[pref]] = True
-            lock = np.where(has_pref[sr], pref, out)
-            lr_ = rows[lock]
-            is_locked[lr_] = True
-            a[lr_] = 0.0
-            c[lr_] = 0.0
-            b[lr_] = 1.0
-            d[lr_] = target[lock]
+            overshoot[sys_of[oi]] = True
+            if len(oi):
+                target = np.where(h[oi] > hmax[oi], hmax[oi], hmin[oi])
+                pref = target != 0.0
+                has_pref = np.zeros(S, bool)
+                has_pref[sys_of[oi[pref]]] = True
+                lock = np.where(has_pref[sys_of[oi]], pref, True)
+                li = oi[lock]
+                is_locked[li] = True
+                a[li] = 0.0
+                c[li] = 0.0
+                b[li] = 1.0
+                d[li] = target[lock]
             unlocked = np.zeros(S, bool)
-            cand = is_locked[rows] & (unlocks[rows] < 2) & ~overshoot[sr]
-            if cand.any():
-                state = a0[rows] * h[prv[rows]] + b0[rows] * hr + c0[rows] * h[nxt[rows]] - d0[rows]
-                relax = -state * b0[rows]
-                rel = cand & (((relax > 0) & (hr < hmax[rows])) | ((relax < 0) & (hr > hmin[rows])))
+            ci = np.flatnonzero(is_locked)
+            if len(ci):
+                ci = ci[(unlocks[ci] < 2) & going[sys_of[ci]] & ~overshoot[sys_of[ci]]]
+            if len(ci):
+                s_of = sys_of[ci]
+                prv = np.where(ci == first[s_of], last[s_of], ci - 1)
+                nxt = np.where(ci == last[s_of], first[s_of], ci + 1)
+                hc = h[ci]
+                state = a0[ci] * h[prv] + b0[ci] * hc + c0[ci] * h[nxt] - d0[ci]
+                relax = -state * b0[ci]
+                rel = ((relax > 0) & (hc < hmax[ci])) | ((relax < 0) & (hc > hmin[ci]))
                 if rel.any():
-                    rr = rows[rel]
+                    rr = ci[rel]
                     a[rr], b[rr], c[rr], d[rr] = a0[rr], b0[rr], c0[rr], d0[rr]
                     is_locked[rr] = False
                     unlocks[rr] += 1
                     unlocked[sys_of[rr]] = True
             going &= overshoot | unlocked
+            if not going.any():
+                break
+            gs = np.flatnonzero(going)
+            rows = _rows_of(offsets, gs)
+            sub_off = np.zeros(len(gs) + 1, np.int64)
+            np.cumsum(lengths[gs], out=sub_off[1:])
     return h, ok
 
 

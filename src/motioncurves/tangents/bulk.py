@@ -267,8 +267,6 @@ def _pchip_edge(h0: np.ndarray, h1: np.ndarray, m0: np.ndarray, m1: np.ndarray) 
 
 def resolve_classic(table: KeyTable, lay: Layout, seg: _Segments, hin: np.ndarray, hout: np.ndarray) -> None:
     """Fill every classic side (:func:`.classic.resolve_classic`)."""
-    from ..columns import PARAMS
-
     m_in, m_out = table.m_in, table.m_out
     K = len(table.t)
     periodic = _periodic_channels(table)[lay.ch]
@@ -281,16 +279,14 @@ def resolve_classic(table: KeyTable, lay: Layout, seg: _Segments, hin: np.ndarra
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         for mode in sorted(present):
             if mode in (CATMULL, CARDINAL):
-                tension = 0.0 if mode == CATMULL or params is None else params[:, PARAMS.index("tension")]
-                scale = 1.0 - (np.full(K, tension) if np.ndim(tension) == 0 else tension)
+                scale = 1.0 - (np.zeros(K) if mode == CATMULL else _param(params, "tension", K))
                 m = scale * (nb.hp * nb.dp + nb.hn * nb.dn) / (nb.hp + nb.hn)
                 _end_fill(m, nb, scale)
                 slopes[mode] = (m, m)
             elif mode == TCB:
-                col = (lambda name: np.zeros(K) if params is None else params[:, PARAMS.index(name)])
-                s = 1.0 - col("tension")
-                c = col("continuity")
-                b = col("bias")
+                s = 1.0 - _param(params, "tension", K)
+                c = _param(params, "continuity", K)
+                b = _param(params, "bias", K)
                 a_prev = nb.hp * nb.dp
                 a_next = nb.hn * nb.dn
                 big_h = nb.hp + nb.hn
@@ -320,6 +316,12 @@ def resolve_classic(table: KeyTable, lay: Layout, seg: _Segments, hin: np.ndarra
         hout[sel, 1] = s_out[sel] * hh / 3.0
     hin[np.isin(m_in, _CLASSIC) & one] = 0.0
     hout[np.isin(m_out, _CLASSIC) & one] = 0.0
+
+
+def _param(params: np.ndarray | None, name: str, K: int) -> np.ndarray:
+    from ..columns import PARAMS
+
+    return np.zeros(K) if params is None else params[:, PARAMS.index(name)]
 
 
 def _monotone(lay: Layout, seg: _Segments, nb: _Neighbours, periodic: np.ndarray) -> np.ndarray:
