@@ -973,10 +973,13 @@ def _key_to_json(k: Key, hin: Any, hout: Any) -> dict[str, Any]:
     return d
 
 
-def _channel_to_json(ch: Any) -> dict[str, Any]:
+def _channel_to_json(ch: Any, keys: Any = None) -> dict[str, Any]:
+    """A channel's object in the document (``keys``: its keys' JSON already made, if given)."""
     if isinstance(ch, Curve):
-        hin, hout = ch.handles
-        d: dict[str, Any] = {"keys": [_key_to_json(k, hin[i], hout[i]) for i, k in enumerate(ch.keys)]}
+        if keys is None:
+            hin, hout = ch.handles
+            keys = [_key_to_json(k, hin[i], hout[i]) for i, k in enumerate(ch.keys)]
+        d: dict[str, Any] = {"keys": keys}
         if not ch.weighted:
             d["weighted"] = False
         if ch.auto_smoothing != "continuous_acceleration":
@@ -990,7 +993,7 @@ def _channel_to_json(ch: Any) -> dict[str, Any]:
         if ch.inner_loop is not None:
             d["inner_loop"] = ch.inner_loop.to_dict()
     elif isinstance(ch, QuaternionCurve):
-        keys = []
+        qkeys = []
         for k in ch.keys:
             kd: dict[str, Any] = {"t": k.t, "q": list(k.q), "interp": k.interp}
             if k.in_tangent is not None:
@@ -999,8 +1002,8 @@ def _channel_to_json(ch: Any) -> dict[str, Any]:
                 kd["out"] = list(k.out_tangent)
             if k.meta is not None:
                 kd["meta"] = dict(k.meta)
-            keys.append(kd)
-        d = {"quaternion": {"keys": keys}}
+            qkeys.append(kd)
+        d = {"quaternion": {"keys": qkeys}}
     else:  # B-spline
         d = {"bspline": {"degree": int(ch.degree), "knots": [float(x) for x in ch.knots],
                          "control": [float(x) for x in ch.control]}}
@@ -1008,11 +1011,14 @@ def _channel_to_json(ch: Any) -> dict[str, Any]:
             d["unit"] = ch.unit
     for side in ("pre", "post"):
         e = getattr(ch, side)
-        if e != Extrapolation():
+        if e is not _HOLD and e != _HOLD:
             d[side] = extrapolation_to_json(e)
     if getattr(ch, "meta", None) is not None:
         d["meta"] = dict(ch.meta)
     return d
+
+
+_HOLD = Extrapolation()
 
 
 def clip_to_dict(clip: Clip) -> dict[str, Any]:
@@ -1051,15 +1057,31 @@ def clip_to_dict(clip: Clip) -> dict[str, Any]:
     >>> list(doc), doc["channels"]["ball.tz"]["keys"][0]["out"]
     (['motioncurves', 'fps', 'time_unit', 'channels'], [4.0, 0.0])
     """
-    d: dict[str, Any] = {"motioncurves": VERSION, "fps": clip.fps, "time_unit": clip.time_unit}
-    if clip.meta is not None:
-        d["meta"] = dict(clip.meta)
+    d = _top(clip)
     d["channels"] = {name: _channel_to_json(ch) for name, ch in clip.channels.items()}
     return d
 
 
+def _top(clip: Clip) -> dict[str, Any]:
+    d: dict[str, Any] = {"motioncurves": VERSION, "fps": clip.fps, "time_unit": clip.time_unit}
+    if clip.meta is not None:
+        d["meta"] = dict(clip.meta)
+    return d
+
+
+class _RawJSON:
+    """JSON text already written (the keys of a channel, the channels), put in place by _pretty."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+
 def _pretty(obj: Any, depth: int, inline_at: int) -> str:
     """JSON with one line per key (objects and lists deeper than ``inline_at`` stay inline)."""
+    if obj.__class__ is _RawJSON:
+        return obj.text  # type: ignore[no-any-return]
     pad = " " * (depth + 1)
     end = " " * depth
     if isinstance(obj, dict) and obj and depth < inline_at:
@@ -1088,7 +1110,9 @@ def dumps(clip: Clip) -> str:
     -----
     Floats are written as ``repr`` (the shortest text that reads back to the same float64), so a
     save and load round trip is exact; each key is one line, so files diff well under version
-    control.
+    control. The keys of curves backed by a key table (a loaded clip's, a reader's) are written
+    from the columns, one formatted line per key for the whole table: the same text as the
+    key-by-key writer (floats as ``repr``, which is what ``json.dumps`` writes).
 
     References
     ----------
@@ -1105,7 +1129,57 @@ def dumps(clip: Clip) -> str:
     >>> text.splitlines()[1], fmt.loads(text)["ball.tz"].keys[1].v == 0.1
     (' "motioncurves": 1,', True)
     """
-    return _pretty(clip_to_dict(clip), 0, 4) + "\n"
+    lines_of: dict[int, list[str] | None] = {}
+    items = []
+    for name, ch in clip.channels.items():
+        raw = _keys_text(ch, lines_of) if isinstance(ch, Curve) else None
+        if raw is not None:
+            d = _channel_to_json(ch, _RawJSON(raw))
+            text = "{\n   \"keys\": " + raw + "\n  }" if len(d) == 1 else _pretty(d, 2, 4)
+        else:
+            text = _pretty(_channel_to_json(ch), 2, 4)
+        items.append("  " + _quote(name) + ": " + text)
+    doc = _top(clip)
+    doc["channels"] = _RawJSON("{\n" + ",\n".join(items) + "\n }" if items else "{}")
+    return _pretty(doc, 0, 4) + "\n"
+
+
+_quote = json.encoder.encode_basestring_ascii  # what json.dumps writes for a string
+_KEY_LINE = '{"t": %r, "v": %r, "interp": %s, "tangent": %s, "in": [%r, %r], "out": [%r, %r]}'
+
+
+def _keys_text(ch: Curve, lines_of: dict[int, list[str] | None]) -> str | None:
+    """The "keys" list of a table-backed curve as text, or None (the key-by-key writer serves)."""
+    bulk = ch.__dict__.get("_bulk")
+    if bulk is None or ch.inner_loop is not None:
+        return None
+    table, row = ch.__dict__["_src"]
+    key = id(bulk[0])
+    if key not in lines_of:
+        lines_of[key] = _key_lines(table, bulk[0], bulk[1])
+    lines = lines_of[key]
+    if lines is None:
+        return None
+    a, b = int(table.key_offsets[row]), int(table.key_offsets[row + 1])
+    return "[\n    " + ",\n    ".join(lines[a:b]) + "\n   ]"
+
+
+def _key_lines(table: Any, hin: np.ndarray, hout: np.ndarray) -> list[str] | None:
+    """One JSON line per key of a key table (None if some key needs the key-by-key writer: a
+    dual value, easing parameters, key meta, a handle that is not finite)."""
+    if table.dual is not None or table.easing is not None or table.params is not None or table.key_meta is not None:
+        return None
+    if (table.interp >= len(INTERPS) - len(EASING_INTERPS)).any():
+        return None  # easing keys write their easing
+    if not (np.isfinite(hin).all() and np.isfinite(hout).all()):
+        return None
+    interp = np.array([json.dumps(x) for x in INTERPS], dtype=object)[table.interp].tolist()
+    nt = len(TANGENTS)
+    pair = np.array([json.dumps(a if a == b else [a, b]) for a in TANGENTS for b in TANGENTS], dtype=object)
+    tangent = pair[table.m_in.astype(np.int64) * nt + table.m_out].tolist()
+    return list(map(_KEY_LINE.__mod__, zip(table.t.tolist(), table.v.tolist(), interp, tangent,
+                                            hin[:, 0].tolist(), hin[:, 1].tolist(), hout[:, 0].tolist(),
+                                            hout[:, 1].tolist(), strict=True)))
 
 
 #: suffixes of the temporary files atomic writes use (``.tmp``; USD's binary export needs ``.usdc``)
