@@ -827,3 +827,32 @@ def compile_curves(curves: Sequence[Any], names: Sequence[str] | None = None) ->
         d.pop("handles", None)
         d.pop("columns", None)
     return st
+
+
+def curves(channels: Sequence[Mapping[str, Any]], names: Sequence[str] | None = None,
+           file: str | None = None) -> list[Any]:
+    """Keyed curves from per-channel arrays, all backed by one key table: the readers' bulk
+    constructor.
+
+    ``channels`` are :meth:`KeyTable.of_arrays` mappings (``t``, ``v`` and optionally ``interp``,
+    ``tangent``, ``in``, ``out``, ``v_in`` and the channel settings), each also giving the
+    curve's ``unit``, ``rotation_order`` and ``meta`` if any. Every key of every channel is
+    checked at once (:func:`check`: a FormatError names the channel by ``names``, the key and
+    the field, as :class:`~motioncurves.curve.Curve` does); no Key objects are made, and the
+    clip these curves go into resolves and compiles them all together on first use.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves import Clip
+    >>> t = np.arange(4.0)
+    >>> cs = curves([{"t": t, "v": t ** 2, "interp": "linear"}, {"t": t, "v": -t, "interp": "linear"}])
+    >>> Clip(dict(zip(["a", "b"], cs))).sample([1.5]).ravel().tolist()
+    [2.5, -1.5]
+    """
+    from .curve import Curve
+
+    table = KeyTable.of_arrays(channels)
+    check(table, names, file)
+    extras = [{k: ch[k] for k in ("unit", "rotation_order", "meta") if ch.get(k) is not None} for ch in channels]
+    return Curve.all_of_table(table, extras)

@@ -35,7 +35,7 @@ import numpy as np
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
-from .csv import keyed_curve, numeric_table, read_bytes
+from .csv import keyed_curve, keyed_curves, numeric_table, read_bytes
 
 __all__ = ["read_bvh", "write_bvh", "skeleton_clip", "CHANNEL_NAMES"]
 
@@ -372,21 +372,15 @@ def read_bvh(path: str | os.PathLike[str], length_unit: str | None = None) -> Cl
         )
     decimals = _column_decimals(tokens, table.shape)
     fps = snap_fps(frame_time, ft_text)
-    times = np.arange(n_frames, dtype=float).tolist()
-    channels: dict[str, Curve] = {}
-    col = 0
+    names, settings = [], []
     for j in joints:  # one loop per joint, then per channel
         order = j["rotation_order"]
         for ch in j["channels"]:
             rot = ch.endswith("rotation")
-            channels[f"{j['name']}.{ch}"] = keyed_curve(
-                times,
-                table[:, col].tolist(),
-                "linear",
-                unit="degree" if rot else length_unit,
-                rotation_order=order if rot else None,
-            )
-            col += 1
+            names.append(f"{j['name']}.{ch}")
+            settings.append({"unit": "degree" if rot else length_unit, "rotation_order": order if rot else None})
+    curves = keyed_curves(np.arange(n_frames, dtype=float), table, "linear", settings, names, file)
+    channels: dict[str, Curve] = dict(zip(names, curves, strict=True))
     meta: dict[str, Any] = {
         "source": {"format": "bvh", "file": Path(path).name},
         "bvh": {

@@ -34,9 +34,8 @@ from ..clip import TIME_UNITS, Clip
 from ..curve import Curve
 from ..errors import FormatError
 from ..format import read_file_bytes
-from ..keys import Key
 
-__all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve"]
+__all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve", "keyed_curves"]
 
 #: key interpolations a CSV import can make
 CSV_INTERPS = ("linear", "constant")
@@ -167,17 +166,18 @@ def numeric_table(
     return table, rows + first_line, tokens
 
 
-def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any) -> Curve:
+def keyed_curve(times: Any, values: Any, interp: str, **kw: Any) -> Curve:
     r"""A curve with one key per (time, value) pair, all of one interpolation.
 
     Parameters
     ----------
-    times, values : list of float
+    times, values : array_like
         The keys, times strictly increasing.
     interp : str
         The keys' interpolation (``linear``, ``constant`` ...).
     **kw
-        Other :class:`~motioncurves.curve.Curve` settings.
+        Other channel settings (``unit``, ``rotation_order``, ``meta``, ``pre``, ``post``,
+        ``frames_per_unit``, ...: :func:`keyed_curves`).
 
     Returns
     -------
@@ -187,7 +187,7 @@ def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any)
     Notes
     -----
     What CSV and other sample tables are read as: the samples exact, straight (or held) between
-    them.
+    them. Built in bulk as :func:`keyed_curves` builds many (no Key objects).
 
     References
     ----------
@@ -200,8 +200,20 @@ def keyed_curve(times: list[float], values: list[float], interp: str, **kw: Any)
     >>> keyed_curve([0, 1, 2], [0, 1, 0], "linear")
     Curve(3 keys, t=[0, 2], pre=constant, post=constant)
     """
-    tg = ("vector", "vector")
-    return Curve(tuple(Key(t, v, interp, tg) for t, v in zip(times, values, strict=True)), **kw)
+    return keyed_curves(times, np.asarray(values, dtype=float)[:, None], interp, [kw])[0]
+
+
+def keyed_curves(times: Any, values: np.ndarray, interp: str, settings: list[dict[str, Any]],
+                 names: list[str] | None = None, file: str | None = None) -> list[Curve]:
+    """One curve per column of ``values`` (n keys x C), all keyed at ``times`` with ``interp`` keys
+    and ``vector`` tangents, ``settings[c]`` the channel's (unit, rotation order, ...): built in
+    bulk (:func:`motioncurves.columns.curves`), without a Key object."""
+    from .. import columns
+
+    t = np.asarray(times, dtype=float)
+    vals = np.asarray(values, dtype=float)
+    return columns.curves([{"t": t, "v": vals[:, c], "interp": interp, "tangent": "vector", **settings[c]}
+                           for c in range(vals.shape[1])], names, file)
 
 
 def read_csv(
@@ -304,11 +316,9 @@ def read_csv(
             f"has {float(t[i - 1])!r}); times must strictly increase",
             file=file,
         )
-    tl = t.tolist()
     fpu = 1.0 if time_unit == "frame" else float(fps)
-    channels: dict[str, Curve] = {}
-    for j, name in enumerate(names[1:], start=1):  # one loop per channel
-        channels[name] = keyed_curve(tl, table[:, j].tolist(), interp, frames_per_unit=fpu)
+    curves = keyed_curves(t, table[:, 1:], interp, [{"frames_per_unit": fpu}] * (len(names) - 1), names[1:], file)
+    channels: dict[str, Curve] = dict(zip(names[1:], curves, strict=True))
     meta = {"source": {"format": "csv", "file": Path(path).name, "rows": len(table)}}
     return Clip(channels, fps=float(fps), time_unit=time_unit, meta=meta)
 

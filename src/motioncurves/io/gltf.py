@@ -69,10 +69,9 @@ import numpy as np
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
-from ..keys import Key
 from ..piecewise import POLY
 from ..quaternion import QuaternionCurve, QuaternionKey, rotation_angle, slerp
-from .csv import keyed_curve, read_bytes
+from .csv import keyed_curves, read_bytes
 
 __all__ = ["read_gltf", "write_gltf", "gltf_skeleton", "GLTF_PATHS"]
 
@@ -460,27 +459,22 @@ def _guess_fps(times: list[np.ndarray]) -> float | None:
 
 
 def _scalar_curves(t: np.ndarray, vals: np.ndarray, interp: str, unit: str | None) -> list[Curve]:
-    """One curve per column of ``vals`` (n keys, W columns; for CUBICSPLINE (n, 3, W))."""
-    tl = t.tolist()
+    """One curve per column of ``vals`` (n keys, W columns; for CUBICSPLINE (n, 3, W)), built in
+    bulk (:func:`motioncurves.columns.curves`)."""
+    from .. import columns
+
     if interp in ("STEP", "LINEAR"):
         kind = "constant" if interp == "STEP" else "linear"
-        return [keyed_curve(tl, vals[:, c].tolist(), kind, unit=unit) for c in range(vals.shape[1])]
+        return keyed_curves(t, vals, kind, [{"unit": unit}] * vals.shape[1])
     n = len(t)
     h = np.diff(t)
     h_prev = np.concatenate([h[:1], h]) if n > 1 else np.ones(1)
     h_next = np.concatenate([h, h[-1:]]) if n > 1 else np.ones(1)
     din, dout = -h_prev / 3.0, h_next / 3.0
-    out = []
-    for c in range(vals.shape[2]):  # one loop per component
-        a, v, b = vals[:, 0, c], vals[:, 1, c], vals[:, 2, c]
-        rows = zip(
-            tl, v.tolist(), din.tolist(), (a * din).tolist(), dout.tolist(), (b * dout).tolist(), strict=True
-        )
-        keys = tuple(
-            Key(tk, vk, "bezier", ("free", "free"), (i0, i1), (o0, o1)) for tk, vk, i0, i1, o0, o1 in rows
-        )
-        out.append(Curve(keys, weighted=False, unit=unit))
-    return out
+    return columns.curves([{"t": t, "v": vals[:, 1, c], "interp": "bezier", "tangent": "free",
+                            "in": np.stack([din, vals[:, 0, c] * din], axis=1),
+                            "out": np.stack([dout, vals[:, 2, c] * dout], axis=1), "weighted": False, "unit": unit}
+                           for c in range(vals.shape[2])])
 
 
 def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str) -> QuaternionCurve:
