@@ -177,56 +177,56 @@ class KeyTable:
         """A table from per-channel arrays, one mapping per channel (the readers' constructor).
 
         Each mapping gives ``t`` and ``v`` (length n) and optionally ``interp`` and ``tangent``
-        (a name for every key, or one per key), ``in``/``out`` handles ((n, 2), NaN rows for none),
-        ``v_in`` (length n, NaN where a key is not dual valued) and the channel settings
-        ``weighted``, ``auto_smoothing``, ``anti_regression``, ``pre``, ``post``,
-        ``frames_per_unit``. Nothing is checked here (see :func:`check`).
+        (a name for every key, or one per key; a tangent as a name or an (in, out) pair),
+        ``in``/``out`` handles ((n, 2), NaN rows for none), ``v_in`` (length n, NaN where a key is
+        not dual valued) and the channel settings ``weighted``, ``auto_smoothing``,
+        ``anti_regression``, ``pre``, ``post``, ``frames_per_unit``. Nothing is checked here
+        (see :func:`check`).
         """
-        counts = [len(ch["t"]) for ch in channels]
-        ko = np.zeros(len(channels) + 1, np.int64)
+        counts = np.array([len(ch["t"]) for ch in channels], np.int64)
+        C = len(channels)
+        ko = np.zeros(C + 1, np.int64)
         np.cumsum(counts, out=ko[1:])
         k = int(ko[-1])
 
-        def cat(name: str, default: float) -> np.ndarray:
-            parts = [np.asarray(ch[name], dtype=float) if name in ch else np.full(n, default)
-                     for ch, n in zip(channels, counts, strict=True)]
-            return np.concatenate(parts) if parts else np.zeros(0)
+        def cat(name: str) -> np.ndarray | None:
+            if not any(name in ch and ch[name] is not None for ch in channels):
+                return None
+            return np.concatenate([np.asarray(ch[name], dtype=float).reshape(n, *((2,) if name in ("in", "out")
+                                                                                     else ()))
+                                   if ch.get(name) is not None else
+                                   np.full((n, 2) if name in ("in", "out") else n, np.nan)
+                                   for ch, n in zip(channels, counts.tolist(), strict=True)])
 
-        def codes(name: str, table: Mapping[str, int], default: str) -> np.ndarray:
+        def codes(values: list[Any], table: Mapping[str, int], side: int) -> np.ndarray:
+            if all(isinstance(x, str) for x in values):
+                return np.repeat(np.array([table[x] for x in values], np.int8), counts)
             out = np.empty(k, np.int8)
-            for ch, a, b in zip(channels, ko[:-1].tolist(), ko[1:].tolist(), strict=True):
-                x = ch.get(name, default)
+            for x, a, b in zip(values, ko[:-1].tolist(), ko[1:].tolist(), strict=True):
                 if isinstance(x, str):
                     out[a:b] = table[x]
+                elif len(x) == 2 and all(isinstance(y, str) for y in x) and b - a != 2 and side >= 0:
+                    out[a:b] = table[x[side]]
                 else:
-                    out[a:b] = [table[m] for m in x]
+                    out[a:b] = [table[y if isinstance(y, str) else y[max(side, 0)]] for y in x]
             return out
 
-        t, v = cat("t", 0.0), cat("v", 0.0)
-        vin_raw = cat("v_in", math.nan)
-        dual = ~np.isnan(vin_raw)
-        vin = np.where(dual, vin_raw, v) if dual.any() else v
-        m_in = np.empty(k, np.int8)
-        m_out = np.empty(k, np.int8)
-        for ch, a, b in zip(channels, ko[:-1].tolist(), ko[1:].tolist(), strict=True):
-            tg = ch.get("tangent", "auto_clamped")
-            if isinstance(tg, str):
-                m_in[a:b] = m_out[a:b] = TANGENT_CODE[tg]
-            elif len(tg) == 2 and all(isinstance(x, str) for x in tg) and b - a != 2:
-                m_in[a:b], m_out[a:b] = TANGENT_CODE[tg[0]], TANGENT_CODE[tg[1]]
-            else:
-                pairs = [(x, x) if isinstance(x, str) else x for x in tg]
-                m_in[a:b] = [TANGENT_CODE[p[0]] for p in pairs]
-                m_out[a:b] = [TANGENT_CODE[p[1]] for p in pairs]
-
-        def handles(name: str) -> np.ndarray:
-            parts = [np.asarray(ch[name], dtype=float).reshape(n, 2) if ch.get(name) is not None
-                     else np.full((n, 2), np.nan) for ch, n in zip(channels, counts, strict=True)]
-            return np.concatenate(parts) if parts else np.zeros((0, 2))
-
+        t = cat("t")
+        v = cat("v")
+        t = np.zeros(0) if t is None else t
+        v = np.zeros(0) if v is None else v
+        vin_raw = cat("v_in")
+        dual = None if vin_raw is None else ~np.isnan(vin_raw)
+        if dual is not None and not dual.any():
+            dual = None
+        vin = v if dual is None or vin_raw is None else np.where(dual, vin_raw, v)
+        tangents = [ch.get("tangent", "auto_clamped") for ch in channels]
+        hin, hout = cat("in"), cat("out")
         return cls(
-            key_offsets=ko, t=t, v=v, vin=vin, interp=codes("interp", INTERP_CODE, "bezier"), m_in=m_in,
-            m_out=m_out, hin=handles("in"), hout=handles("out"),
+            key_offsets=ko, t=t, v=v, vin=vin,
+            interp=codes([ch.get("interp", "bezier") for ch in channels], INTERP_CODE, -1),
+            m_in=codes(tangents, TANGENT_CODE, 0), m_out=codes(tangents, TANGENT_CODE, 1),
+            hin=np.full((k, 2), np.nan) if hin is None else hin, hout=np.full((k, 2), np.nan) if hout is None else hout,
             weighted=np.array([bool(ch.get("weighted", True)) for ch in channels], bool),
             smoothing=np.array([SMOOTHINGS.index(ch.get("auto_smoothing", "continuous_acceleration"))
                                 for ch in channels], np.int8),
@@ -235,7 +235,7 @@ class KeyTable:
             pre=tuple(Extrapolation.of(ch.get("pre", _HOLD)) for ch in channels),
             post=tuple(Extrapolation.of(ch.get("post", _HOLD)) for ch in channels),
             frames_per_unit=np.array([float(ch.get("frames_per_unit", 1.0)) for ch in channels]),
-            dual=dual if dual.any() else None,
+            dual=dual,
         )
 
     @classmethod
@@ -435,25 +435,31 @@ def bad_channels(table: KeyTable) -> np.ndarray:
     """Per channel, whether any key breaks a rule :class:`~motioncurves.curve.Curve` checks
     (numbers finite, times strictly increasing, handles present and pointing the right way;
     codes are valid by construction). Array operations only."""
+    ko = table.key_offsets
     C = table.n_channels
-    lay = Layout(table.key_offsets)
-    bad_key = ~np.isfinite(table.t) | ~np.isfinite(table.v)
+    t = table.t
+    bad_key = ~np.isfinite(t)
+    bad_key |= ~np.isfinite(table.v)
     if table.dual is not None:
         bad_key |= table.dual & ~np.isfinite(table.vin)
     if table.params is not None:
         bad_key |= ~np.isfinite(table.params).all(axis=1)
-    inc = np.ones(len(table.t), bool)
-    inc[1:] = table.t[1:] > table.t[:-1]
-    bad_key |= ~(inc | lay.first)
+    if len(t) > 1:
+        dec = np.zeros(len(t), bool)
+        dec[1:] = ~(t[1:] > t[:-1])
+        dec[ko[:-1][ko[:-1] < len(t)]] = False  # a channel's first key follows no key of its own
+        bad_key |= dec
     for modes, h, sign in ((table.m_in, table.hin, -1.0), (table.m_out, table.hout, 1.0)):
         absent = np.isnan(h[:, 0])
-        bad_key |= np.isin(modes, _GIVEN) & absent
-        given = ~absent
-        bad_key |= given & ~(np.isfinite(h).all(axis=1) & (h[:, 0] * sign >= 0))
+        bad_key |= absent & ((modes == _GIVEN[0]) | (modes == _GIVEN[1]))
+        if not absent.all():
+            given = ~absent
+            bad_key |= given & ~(np.isfinite(h).all(axis=1) & (h[:, 0] * sign >= 0))
     bad = np.zeros(C, bool)
-    if len(bad_key):
-        bad[lay.ch[bad_key]] = True
-    bad |= lay.n == 0
+    hit = np.flatnonzero(bad_key)
+    if len(hit):
+        bad[np.searchsorted(ko, hit, side="right") - 1] = True
+    bad |= np.diff(ko) == 0
     return bad
 
 

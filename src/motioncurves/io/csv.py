@@ -41,6 +41,8 @@ __all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve"
 CSV_INTERPS = ("linear", "constant")
 
 _SPACE = np.array([ord(c) for c in " \t\r\n\v\f"], dtype=np.uint8)
+_IS_SPACE = np.zeros(256, bool)  # a look-up table: faster than np.isin on a file's bytes
+_IS_SPACE[_SPACE] = True
 
 
 read_bytes = read_file_bytes  # the readers' shared way to read a file
@@ -107,7 +109,7 @@ def numeric_table(
     buf = np.frombuffer(data, dtype=np.uint8)
     nl_pos = np.flatnonzero(buf == 10)
     n_lines = len(nl_pos) + 1
-    is_space = np.isin(buf, _SPACE)
+    is_space = _IS_SPACE[buf]
     starts = ~is_space
     starts[1:] &= is_space[:-1]
     start_line = np.searchsorted(nl_pos, np.flatnonzero(starts))  # newlines before each token start

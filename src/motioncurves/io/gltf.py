@@ -53,6 +53,7 @@ from __future__ import annotations
 
 import base64
 import binascii
+import functools
 import json
 import math
 import os
@@ -71,7 +72,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from ..piecewise import POLY
 from ..quaternion import QuaternionCurve, QuaternionKey, rotation_angle, slerp
-from .csv import keyed_curves, read_bytes
+from .csv import read_bytes
 
 __all__ = ["read_gltf", "write_gltf", "gltf_skeleton", "GLTF_PATHS"]
 
@@ -107,8 +108,82 @@ def _int(x: Any, where: str, file: str, lo: int = 0) -> int:
     return x
 
 
+class _Json:
+    """A glTF JSON object read as pygltflib's dataclass ``kind`` reads it (``GLTF2.from_json`` with
+    ``infer_missing``): its fields as attributes, a missing one at pygltflib's default, nested
+    objects and lists of objects read alike, on first use. (pygltflib's own decoder costs about
+    a millisecond per accessor or sampler: most of the time of reading an animation.)"""
+
+    __slots__ = ("_data", "_kind", "_where", "_file", "_cache")
+
+    def __init__(self, data: Any, kind: type, where: str, file: str) -> None:
+        if not isinstance(data, dict):
+            raise FormatError(f"not a valid glTF document: {where or 'the document'} must be an object, "
+                              f"found {type(data).__name__}", file=file, field=where or None)
+        self._data, self._kind, self._where, self._file = data, kind, where, file
+        self._cache: dict[str, Any] = {}
+
+    def __getattr__(self, name: str) -> Any:
+        cache = self._cache
+        if name in cache:
+            return cache[name]
+        fields = _schema(self._kind)
+        if name not in fields:
+            raise AttributeError(name)
+        default, nested, many = fields[name]
+        if name not in self._data:
+            value = default()
+        else:
+            value = self._data[name]
+            where = f"{self._where}.{name}" if self._where else name
+            if nested is not None and value is not None:
+                if many:
+                    if not isinstance(value, list):
+                        raise FormatError(f"not a valid glTF document: {where} must be a list", file=self._file,
+                                          field=where)
+                    value = [_Json(x, nested, f"{where}[{i}]", self._file) for i, x in enumerate(value)]
+                else:
+                    value = _Json(value, nested, where, self._file)
+        cache[name] = value
+        return value
+
+
+_SCHEMAS: dict[type, dict[str, tuple[Any, type | None, bool]]] = {}
+
+
+def _same(x: Any) -> Any:
+    return x
+
+
+def _schema(kind: type) -> dict[str, tuple[Any, type | None, bool]]:
+    """pygltflib's fields of a dataclass: name -> (default factory, nested dataclass, list of it)."""
+    if kind not in _SCHEMAS:
+        import dataclasses
+        import typing
+
+        hints = typing.get_type_hints(kind)
+        out: dict[str, tuple[Any, type | None, bool]] = {}
+        for f in dataclasses.fields(kind):
+            if f.default is not dataclasses.MISSING:
+                default: Any = functools.partial(_same, f.default)
+            elif f.default_factory is not dataclasses.MISSING:
+                default = f.default_factory
+            else:
+                default = functools.partial(_same, None)
+            hint = hints.get(f.name)
+            many = typing.get_origin(hint) in (list, typing.List)  # noqa: UP006
+            args = [a for a in typing.get_args(hint) if a is not type(None)] if hint is not None else []
+            inner = args[0] if args else hint
+            if many and args:
+                inner = args[0]
+            nested = inner if dataclasses.is_dataclass(inner) and isinstance(inner, type) else None
+            out[f.name] = (default, nested, many)
+        _SCHEMAS[kind] = out
+    return _SCHEMAS[kind]
+
+
 class _Doc:
-    """A loaded glTF: the pygltflib document, the raw JSON and the buffers' bytes."""
+    """A loaded glTF: the document (read as pygltflib's dataclasses), the raw JSON and the buffers' bytes."""
 
     def __init__(self, raw: bytes, file: str, base_dir: Path) -> None:
         from ..errors import require
@@ -150,10 +225,7 @@ class _Doc:
             raise FormatError(
                 f"glTF version {version!r} is not supported (2.x is)", file=file, field="asset.version"
             )
-        try:
-            self.gltf = GLTF2.from_json(decoded, infer_missing=True)
-        except Exception as e:  # pygltflib raises whatever its decoder meets
-            raise FormatError(f"not a valid glTF document: {type(e).__name__}: {e}", file=file) from None
+        self.gltf: Any = _Json(self.json, GLTF2, "", file)
         self._buffers: dict[int, bytes] = {}
         self._accessors: dict[int, np.ndarray] = {}
 
@@ -458,23 +530,22 @@ def _guess_fps(times: list[np.ndarray]) -> float | None:
     return None
 
 
-def _scalar_curves(t: np.ndarray, vals: np.ndarray, interp: str, unit: str | None) -> list[Curve]:
-    """One curve per column of ``vals`` (n keys, W columns; for CUBICSPLINE (n, 3, W)), built in
-    bulk (:func:`motioncurves.columns.curves`)."""
-    from .. import columns
-
+def _scalar_specs(t: np.ndarray, vals: np.ndarray, interp: str, unit: str | None) -> list[dict[str, Any]]:
+    """The key columns of one curve per column of ``vals`` (n keys, W columns; for CUBICSPLINE
+    (n, 3, W)), for :func:`motioncurves.columns.curves`."""
     if interp in ("STEP", "LINEAR"):
         kind = "constant" if interp == "STEP" else "linear"
-        return keyed_curves(t, vals, kind, [{"unit": unit}] * vals.shape[1])
+        return [{"t": t, "v": vals[:, c], "interp": kind, "tangent": "vector", "unit": unit}
+                for c in range(vals.shape[1])]
     n = len(t)
     h = np.diff(t)
     h_prev = np.concatenate([h[:1], h]) if n > 1 else np.ones(1)
     h_next = np.concatenate([h, h[-1:]]) if n > 1 else np.ones(1)
     din, dout = -h_prev / 3.0, h_next / 3.0
-    return columns.curves([{"t": t, "v": vals[:, 1, c], "interp": "bezier", "tangent": "free",
-                            "in": np.stack([din, vals[:, 0, c] * din], axis=1),
-                            "out": np.stack([dout, vals[:, 2, c] * dout], axis=1), "weighted": False, "unit": unit}
-                           for c in range(vals.shape[2])])
+    return [{"t": t, "v": vals[:, 1, c], "interp": "bezier", "tangent": "free",
+             "in": np.stack([din, vals[:, 0, c] * din], axis=1),
+             "out": np.stack([dout, vals[:, 2, c] * dout], axis=1), "weighted": False, "unit": unit}
+            for c in range(vals.shape[2])]
 
 
 def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str) -> QuaternionCurve:
@@ -497,6 +568,9 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
     all_times: list[np.ndarray] = []
     skipped: list[str] = []
     nodes_meta: dict[str, int] = {}
+    specs: list[dict[str, Any]] = []  # the scalar channels, built together after the loop
+    spec_names: list[str] = []
+    spec_where: list[tuple[Any, int, str]] = []
     for ci, ch in enumerate(anim.channels or []):
         where = f"animations[{ai}].channels[{ci}]"
         tgt = ch.target
@@ -622,8 +696,12 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
             else:
                 comps = _XYZ if path != "weights" else tuple(str(j) for j in range(width))
                 unit = "meter" if path == "translation" else None
-                for comp, curve in zip(comps, _scalar_curves(t, vals, interp, unit), strict=True):
-                    channels[f"{label}.{path}.{comp}"] = curve
+                for comp, spec in zip(comps, _scalar_specs(t, vals, interp, unit), strict=True):
+                    key = f"{label}.{path}.{comp}"
+                    channels[key] = None  # (its place in the clip)
+                    specs.append(spec)
+                    spec_names.append(key)
+                    spec_where.append((s.output, si, sw))
         except FormatError as e:
             raise FormatError(
                 f"accessor {s.output} (output of animation {name!r} sampler {si}): {e.message}",
@@ -632,6 +710,20 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
                 field=f"{sw}.output",
             ) from None
     fps = _guess_fps(all_times)
+    for spec in specs:
+        spec["frames_per_unit"] = fps or 24.0  # a second-time clip's easing periods are in frames
+    try:
+        from .. import columns
+
+        channels.update(zip(spec_names, columns.curves(specs, spec_names), strict=True))
+    except FormatError as e:
+        out_acc, si, sw = spec_where[spec_names.index(e.channel)] if e.channel in spec_names else (None, -1, "")
+        raise FormatError(
+            f"accessor {out_acc} (output of animation {name!r} sampler {si}): {e.message}",
+            file=f,
+            key=e.key,
+            field=f"{sw}.output",
+        ) from None
     meta: dict[str, Any] = {
         "source": {"format": "gltf", "file": Path(f).name},
         "gltf": {"animation": ai, "name": name, "nodes": nodes_meta, "skeleton": _skeleton_meta(doc, labels)},

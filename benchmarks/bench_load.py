@@ -1,0 +1,261 @@
+"""Loading and compiling whole clips (issue 17 section 1), side by side with the parse of the same bytes.
+
+    python -m benchmarks.bench_load [--quick] [--repeat N] [--json FILE]
+
+Every figure is a ratio to its peer measured in the same process on the same bytes, by the median
+of interleaved repeats, in wall-clock time and in this process's CPU time (the machine is shared:
+CPU time is what a load costs this process, wall time what it waited):
+
+* ``mc.loads`` of a 10,000 channels x 20 keys document, per key kind (auto_clamped keys given as
+  ``{"t", "v"}``, linear keys, free keys with both handles), against ``json.loads`` of the text
+  (target: at most 3x);
+* the first 240-frame ``clip.sample`` after it, in a fresh process (target: at most 0.5 s), with
+  the kernels' compile cache warm as after a first run (``MOTIONCURVES_KERNELS`` as set);
+* reading a glTF (``.glb``, ``.gltf``) and a BVH of about 100,000 keys against ``json.loads`` of
+  its JSON and a numpy parse of its numbers (``np.array(text.split(), float)`` of the motion
+  block), the least a reader must do with the bytes (target: at most 2x);
+* a 100,000 channels x 20 keys file (``--quick`` skips it) loaded in a fresh process: its peak
+  resident memory (target under 2 GB, beside ``json.load`` alone), and ``format.dumps`` and
+  ``mc.save`` of it against ``json.dumps`` of the same document (target: at least half its speed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+SRC = ROOT / "src"
+if str(SRC) not in sys.path:
+    sys.path.insert(0, str(SRC))
+
+import motioncurves as mc  # noqa: E402
+from motioncurves import format as fmt  # noqa: E402
+
+KINDS = ("auto_clamped", "linear", "free")
+
+
+def document(kind: str, n_channels: int, n_keys: int = 20, seed: int = 0) -> str:
+    """A document of ``n_channels`` channels of ``n_keys`` keys of one kind, as a user writes it."""
+    rng = np.random.default_rng(seed)
+    chans = {}
+    for c in range(n_channels):
+        t = np.cumsum(rng.uniform(1, 5, n_keys)).round(3).tolist()
+        v = rng.normal(size=n_keys).round(4).tolist()
+        if kind == "free":
+            keys = [{"t": a, "v": b, "tangent": "free", "in": [-0.5, 0.1], "out": [0.5, -0.1]}
+                    for a, b in zip(t, v, strict=True)]
+        elif kind == "linear":
+            keys = [{"t": a, "v": b, "interp": "linear"} for a, b in zip(t, v, strict=True)]
+        else:
+            keys = [{"t": a, "v": b} for a, b in zip(t, v, strict=True)]
+        chans[f"node{c // 10}.ch{c % 10}"] = {"keys": keys}
+    return json.dumps({"motioncurves": 1, "fps": 24, "channels": chans})
+
+
+def side_by_side(fns: list[Callable[[], object]], repeat: int) -> list[tuple[float, float]]:
+    """(median wall seconds, median CPU seconds) of each function, timed in turn."""
+    for f in fns:
+        f()
+    walls: list[list[float]] = [[] for _ in fns]
+    cpus: list[list[float]] = [[] for _ in fns]
+    for _ in range(repeat):
+        for i, f in enumerate(fns):
+            w0, c0 = time.perf_counter(), time.process_time()
+            f()
+            cpus[i].append(time.process_time() - c0)
+            walls[i].append(time.perf_counter() - w0)
+    return [(statistics.median(w), statistics.median(c)) for w, c in zip(walls, cpus, strict=True)]
+
+
+def _row(name: str, ours: tuple[float, float], peer: tuple[float, float], peer_name: str, target: str,
+         invert: bool = False) -> dict[str, Any]:
+    rw, rc = ours[0] / peer[0], ours[1] / peer[1]
+    if invert:  # a speed ratio: the peer's time over ours
+        rw, rc = 1 / rw, 1 / rc
+    print(f"  {name:<48} {ours[0] * 1e3:9.1f} ms  {peer_name:<26} {peer[0] * 1e3:9.1f} ms  "
+          f"ratio {rw:5.2f} wall, {rc:5.2f} CPU   (target {target})", flush=True)
+    return {"case": name, "ms": ours[0] * 1e3, "cpu_ms": ours[1] * 1e3, "peer": peer_name, "peer_ms": peer[0] * 1e3,
+            "peer_cpu_ms": peer[1] * 1e3, "ratio_wall": rw, "ratio_cpu": rc, "target": target}
+
+
+def _py(code: str, env: dict[str, str] | None = None, timeout: float = 1800) -> str:
+    e = dict(os.environ)
+    e["PYTHONPATH"] = str(SRC) + os.pathsep + e.get("PYTHONPATH", "")
+    e.update(env or {})
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=e, timeout=timeout)
+    if res.returncode != 0:
+        raise RuntimeError(res.stderr[-4000:])
+    return res.stdout.strip().splitlines()[-1]
+
+
+def loads_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
+    for kind in KINDS:
+        text = document(kind, 10_000)
+        (ours, peer) = side_by_side([lambda t=text: mc.loads(t), lambda t=text: json.loads(t)], repeat)
+        rows.append(_row(f"mc.loads 10,000 x 20 {kind} ({len(text) / 1e6:.1f} MB)", ours, peer, "json.loads",
+                         "<= 3x"))
+        path = tmp / f"{kind}.json"
+        path.write_text(text)
+        code = ("import time, numpy as np, motioncurves as mc\n"
+                f"text = open({str(path)!r}).read()\n"
+                "w0 = time.perf_counter(); clip = mc.loads(text); w1 = time.perf_counter()\n"
+                "clip.sample(np.arange(240.0)); w2 = time.perf_counter()\n"
+                "print(w1 - w0, w2 - w1)")
+        first = [float(x) for x in _py(code).split()]
+        print(f"  {'  first clip.sample(240 frames) after it, fresh process':<48} {first[1] * 1e3:9.1f} ms  "
+              f"(loads there {first[0] * 1e3:.0f} ms; target <= 500 ms)", flush=True)
+        rows.append({"case": f"first clip.sample 10,000 x 240 after loads ({kind})", "ms": first[1] * 1e3,
+                     "loads_ms": first[0] * 1e3, "target": "<= 500 ms"})
+        clip = mc.loads(text)
+        data = json.loads(fmt.dumps(clip))
+        (ours, peer) = side_by_side([lambda c=clip: fmt.dumps(c), lambda d=data: json.dumps(d)], max(3, repeat // 2))
+        rows.append(_row(f"format.dumps of it ({kind})", ours, peer, "json.dumps", ">= 0.5x its speed", invert=True))
+
+
+def _bvh_text(n_joints: int, frames: int, seed: int = 0) -> str:
+    rng = np.random.default_rng(seed)
+    lines = ["HIERARCHY", "ROOT j0", "{", "\tOFFSET 0 0 0",
+             "\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"]
+    for j in range(1, n_joints):
+        lines += [f"\tJOINT j{j}", "\t{", "\t\tOFFSET 0 1 0", "\t\tCHANNELS 3 Zrotation Xrotation Yrotation",
+                  "\t\tEnd Site", "\t\t{", "\t\t\tOFFSET 0 1 0", "\t\t}", "\t}"]
+    lines += ["}", "MOTION", f"Frames: {frames}", "Frame Time: 0.0333333"]
+    cols = 6 + 3 * (n_joints - 1)
+    motion = np.cumsum(rng.normal(0, 1, (frames, cols)), axis=0).round(4)
+    lines += [" ".join(f"{x:.4f}" for x in row) for row in motion]
+    return "\n".join(lines) + "\n"
+
+
+def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
+    from motioncurves.io import read_any, write_any
+
+    # BVH: 33 joints (102 channels) x 1,000 frames = 102,000 keys
+    bvh = tmp / "big.bvh"
+    text = _bvh_text(33, 1000)
+    bvh.write_text(text)
+    raw = bvh.read_bytes()
+    body = raw[raw.index(b"Frame Time"):].split(b"\n", 1)[1]
+    n_keys = sum(len(c.columns.t) for c in read_any(bvh).channels.values())
+    (ours, peer) = side_by_side([lambda: read_any(bvh), lambda: np.array(body.split(), dtype=float)], repeat)
+    rows.append(_row(f"read BVH, {n_keys:,} keys ({len(raw) / 1e6:.1f} MB)", ours, peer, "numpy parse of its numbers",
+                     "<= 2x"))
+    # glTF: 100 nodes x translation xyz x 334 keys
+    rng = np.random.default_rng(1)
+    t = np.arange(334) / 24.0
+    chans = {f"node{i}.translation.{ax}": mc.Curve([mc.Key(float(a), float(b), "linear", "vector")
+                                                    for a, b in zip(t, rng.normal(size=334), strict=True)])
+             for i in range(100) for ax in "xyz"}
+    clip = mc.Clip(chans, fps=24.0, time_unit="second")
+    for ext in (".glb", ".gltf"):
+        path = tmp / f"big{ext}"
+        write_any(clip, path)
+        raw = path.read_bytes()
+        if ext == ".glb":
+            length = int.from_bytes(raw[12:16], "little")
+            blob = raw[20:20 + length]
+        else:
+            blob = raw
+        (ours, peer) = side_by_side([lambda p=path: read_any(p), lambda b=blob: json.loads(b)], repeat)
+        rows.append(_row(f"read glTF ({ext}), 100,200 keys ({len(raw) / 1e6:.1f} MB)", ours, peer,
+                         "json.loads of its JSON", "<= 2x"))
+
+
+_BIG = """
+import json, resource, sys, time
+import numpy as np
+which = sys.argv[1]
+path = sys.argv[2]
+t0 = time.perf_counter(); c0 = time.process_time()
+if which == "json":
+    data = json.load(open(path))
+else:
+    import motioncurves as mc
+    clip = mc.load(path)
+wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+out = {"load_s": wall, "load_cpu_s": cpu, "peak_bytes": peak}
+if which != "json":
+    from motioncurves import format as fmt
+    t0 = time.perf_counter(); c0 = time.process_time(); text = fmt.dumps(clip)
+    out["dumps_s"], out["dumps_cpu_s"] = time.perf_counter() - t0, time.process_time() - c0
+    del text
+    t0 = time.perf_counter(); c0 = time.process_time(); clip.save(path + ".saved.json")
+    out["save_s"], out["save_cpu_s"] = time.perf_counter() - t0, time.process_time() - c0
+    data = json.load(open(path + ".saved.json"))
+    t0 = time.perf_counter(); c0 = time.process_time(); json.dumps(data)
+    out["json_dumps_s"], out["json_dumps_cpu_s"] = time.perf_counter() - t0, time.process_time() - c0
+    out["peak_after_bytes"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+print(json.dumps(out))
+"""
+
+
+def big_case(rows: list[dict[str, Any]], tmp: Path) -> None:
+    path = tmp / "big100k.json"
+    with open(path, "w") as f:
+        f.write(document("auto_clamped", 100_000))
+    size = path.stat().st_size
+    e = dict(os.environ)
+    e["PYTHONPATH"] = str(SRC) + os.pathsep + e.get("PYTHONPATH", "")
+    res = {}
+    for which in ("json", "mc"):
+        r = subprocess.run([sys.executable, "-c", _BIG, which, str(path)], capture_output=True, text=True, env=e,
+                           timeout=3600)
+        if r.returncode != 0:
+            raise RuntimeError(r.stderr[-4000:])
+        res[which] = json.loads(r.stdout.strip().splitlines()[-1])
+    m, j = res["mc"], res["json"]
+    print(f"  mc.load 100,000 x 20 ({size / 1e6:.0f} MB): {m['load_s']:.1f} s, peak memory "
+          f"{m['peak_bytes'] / 1e9:.2f} GB (json.load alone {j['load_s']:.1f} s, "
+          f"{j['peak_bytes'] / 1e9:.2f} GB; target < 2 GB)", flush=True)
+    rows.append({"case": "mc.load 100,000 x 20 peak memory", "peak_gb": m["peak_bytes"] / 1e9,
+                 "json_peak_gb": j["peak_bytes"] / 1e9, "load_s": m["load_s"], "json_load_s": j["load_s"],
+                 "target": "< 2 GB"})
+    for name, key in (("format.dumps", "dumps"), ("mc.save", "save")):
+        ours = (m[f"{key}_s"], m[f"{key}_cpu_s"])
+        peer = (m["json_dumps_s"], m["json_dumps_cpu_s"])
+        rows.append(_row(f"{name} of the 100,000-channel clip", ours, peer, "json.dumps", ">= 0.5x its speed",
+                         invert=True))
+
+
+def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
+    """Every case; returns the rows (also printed)."""
+    repeat = repeat or (3 if quick else 7)
+    rows: list[dict[str, Any]] = []
+    print(f"load and compile (benchmarks/bench_load.py); load average {os.getloadavg()[0]:.2f}", flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        loads_cases(repeat, rows, Path(tmp))
+        reader_cases(repeat, rows, Path(tmp))
+        if not quick:
+            big_case(rows, Path(tmp))
+    print(f"  load average at the end {os.getloadavg()[0]:.2f}", flush=True)
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_load", description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="fewer repeats, no 100,000-channel file")
+    ap.add_argument("--repeat", type=int, default=None)
+    ap.add_argument("--json", metavar="FILE", help="write the rows as JSON")
+    args = ap.parse_args(argv)
+    load0 = os.getloadavg()
+    rows = run(args.quick, args.repeat)
+    if args.json:
+        Path(args.json).write_text(json.dumps({"rows": rows, "loadavg_start": load0, "loadavg_end": os.getloadavg()},
+                                              indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
