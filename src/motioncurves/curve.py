@@ -827,15 +827,22 @@ class Curve:
         src = self.__dict__.get("_src")
         if src is not None and "keys" not in changes and changes.get("inner_loop") is None:
             # the same key columns with other settings: still no Key objects
-            current = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "keys"}
-            current.update(changes)
             new = Curve.__new__(Curve)
-            new.__dict__["_src"] = src
-            bound = _INIT_SIGNATURE.bind(None, (), **current)
-            bound.apply_defaults()
-            args = list(bound.args[1:])
-            new._assign(*args)
-            del new.__dict__["keys"]
+            d = new.__dict__
+            own = self.__dict__
+            for name in _SETTINGS:
+                d[name] = own[name]
+            d["_src"] = src
+            if "keys" in own:
+                d["keys"] = own["keys"]
+            for name, value in changes.items():
+                if name not in _SETTINGS:
+                    raise TypeError(f"Curve has no field {name!r}")
+                if name in ("pre", "post"):
+                    value = Extrapolation.of(value)
+                elif name == "frames_per_unit":
+                    value = float(value)
+                d[name] = value
             new._validate(check_keys=False)
             return new
         current = {f.name: getattr(self, f.name) for f in fields(self)}
@@ -870,6 +877,8 @@ def _slope(h: np.ndarray) -> float:
 
 
 _INIT_SIGNATURE = inspect.signature(Curve.__init__)
+#: the fields of a curve other than its keys
+_SETTINGS = tuple(f.name for f in fields(Curve) if f.name != "keys")
 
 
 def end_slopes(c: Curve, hin: np.ndarray, hout: np.ndarray) -> tuple[float, float]:
