@@ -748,6 +748,8 @@ def _raise_like_alone(table: KeyTable, c: int, names: Sequence[str] | None, file
         curve.piecewise  # noqa: B018
     except FormatError as e:
         raise e.within(file=file, channel=chan) from None
+    except OverflowError:
+        raise FormatError("a number is too large for a float64", file=file, channel=chan) from None
     except ValueError as e:
         raise FormatError(str(e), file=file, channel=chan) from None
     raise FormatError("the channel's segments cannot be represented in floating point", file=file,

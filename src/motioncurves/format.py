@@ -650,7 +650,7 @@ def _bulk_channels(chans_raw: Mapping[str, Any], fpu: float, file: str | None
         hin, hout = columns.resolve_handles(table)
         try:
             st = columns.compile_table(table, hin, hout)
-        except FormatError:
+        except (FormatError, ValueError, OverflowError):
             return None
         hin.setflags(write=False)
         hout.setflags(write=False)
