@@ -465,6 +465,10 @@ def main(argv: list[str] | None = None) -> int:
     load_end = os.getloadavg()[0]
     print(f"load average at the end {load_end:.2f}")
     goals = targets(tab.rows, comp, (load_start, load_end))
+    from . import bench_load  # loading and compiling whole clips, against json and text parses
+
+    loading = bench_load.run(quick=args.quick)
+    print(f"load average after the loading benchmark {os.getloadavg()[0]:.2f}")
     if args.markdown:
         print()
         print(markdown(tab.rows))
@@ -472,7 +476,7 @@ def main(argv: list[str] | None = None) -> int:
         Path(args.json).write_text(json.dumps({
             "ceiling_Ms": {"one_thread": one, "threads": many, "n_threads": threads}, "rows": tab.rows,
             "extra": extra, "compile": comp, "startup": start, "memory": mem, "load_seconds": load_s,
-            "targets": goals,
+            "targets": goals, "loading": loading,
             "loadavg": os.getloadavg()}, indent=2))
     return 0
 

@@ -225,10 +225,10 @@ class Clip:
             if bulk is None:
                 own.append(i)
                 continue
-            j = index.setdefault(id(bulk[2]), len(tables))
+            j = index.setdefault(id(bulk.segments), len(tables))
             if j == len(tables):
-                tables.append(bulk[2])
-            which[i], row_of[i] = j, ch.__dict__["_src"][1]
+                tables.append(bulk.segments)
+            which[i], row_of[i] = j, bulk.row
         if own:
             which[own] = len(tables)
             row_of[own] = np.arange(len(own))

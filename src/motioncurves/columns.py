@@ -823,17 +823,15 @@ def compile_curves(curves: Sequence[Any], names: Sequence[str] | None = None) ->
     """The engine table of keyed curves (no inner loops), compiled in bulk; each curve keeps the
     result (its handles and its channel of the table), so that a clip built from it later reuses
     them."""
+    from .curve import Bulk
+
     table = table_of(curves)
     hin, hout = resolve_handles(table)
     st = compile_table(table, hin, hout, names)
     hin.setflags(write=False)
     hout.setflags(write=False)
     for i, c in enumerate(curves):
-        d = c.__dict__
-        d["_src"] = (table, i)
-        d["_bulk"] = (hin, hout, st)
-        d.pop("handles", None)
-        d.pop("columns", None)
+        c.__dict__["_bulk"] = Bulk(hin, hout, st, table, i)
     return st
 
 

@@ -25,7 +25,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -50,9 +50,18 @@ from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise, Segm
 if TYPE_CHECKING:
     from .columns import KeyTable
 
-#: what a table-backed curve may carry from its clip's bulk compile: every key's resolved (in,
-#: out) handles and the packed engine table of every channel
-Bulk = tuple[np.ndarray, np.ndarray, SegmentTable]
+
+
+class Bulk(NamedTuple):
+    """What a curve carries from a bulk compile (set as one value, so that threads compiling
+    clips that share the curve never mix two compiles): every key's resolved handles and the
+    packed engine table of the key table the curve is row ``row`` of."""
+
+    hin: np.ndarray
+    hout: np.ndarray
+    segments: SegmentTable
+    table: KeyTable
+    row: int
 
 ANTI_REGRESSION = ("contain", "keep_ratio", "keep_start")
 _INTERP_SET = frozenset(INTERPS)
@@ -372,7 +381,8 @@ class Curve:
     # -- curves backed by a key table ---------------------------------------------------------
     @classmethod
     def of_table(cls, table: KeyTable, row: int, *, unit: str | None = None, rotation_order: str | None = None,
-                 meta: Mapping[str, Any] | None = None, bulk: Bulk | None = None) -> Curve:
+                 meta: Mapping[str, Any] | None = None,
+                 bulk: tuple[np.ndarray, np.ndarray, SegmentTable] | None = None) -> Curve:
         """Channel ``row`` of a checked :class:`~motioncurves.columns.KeyTable` as a curve, its
         settings those of the table. No Key objects are made until ``keys`` is read; ``bulk``
         gives the handles and engine table already resolved and compiled for the whole table
@@ -391,12 +401,12 @@ class Curve:
         d["inner_loop"] = None
         d["_src"] = (table, row)
         if bulk is not None:
-            d["_bulk"] = bulk
+            d["_bulk"] = Bulk(bulk[0], bulk[1], bulk[2], table, row)
         return self
 
     @classmethod
     def all_of_table(cls, table: KeyTable, extras: Sequence[Mapping[str, Any]] | None = None,
-                     bulk: Bulk | None = None) -> list[Curve]:
+                     bulk: tuple[np.ndarray, np.ndarray, SegmentTable] | None = None) -> list[Curve]:
         """Every channel of a checked key table as a curve (:meth:`of_table` for each, in one pass;
         ``extras[c]`` gives channel c's ``unit``, ``rotation_order`` and ``meta``)."""
         new = cls.__new__
@@ -419,7 +429,7 @@ class Curve:
             d["inner_loop"] = None
             d["_src"] = (table, row)
             if bulk is not None:
-                d["_bulk"] = bulk
+                d["_bulk"] = Bulk(bulk[0], bulk[1], bulk[2], table, row)
             out.append(self)
         return out
 
@@ -606,9 +616,8 @@ class Curve:
                 table, row = self._table_row()
                 hin_all, hout_all = columns.resolve_handles(table)
             else:
-                assert src is not None
-                table, row = src
-                hin_all, hout_all = bulk[0], bulk[1]
+                table, row = bulk.table, bulk.row
+                hin_all, hout_all = bulk.hin, bulk.hout
             a, b = int(table.key_offsets[row]), int(table.key_offsets[row + 1])
             hin, hout = hin_all[a:b], hout_all[a:b]
             hin.flags.writeable = hout.flags.writeable = False
@@ -647,7 +656,7 @@ class Curve:
         """The compiled engine segments of this curve (one channel)."""
         bulk = self.__dict__.get("_bulk")
         if bulk is not None:
-            return bulk[2].channel(self.__dict__["_src"][1])
+            return bulk.segments.channel(bulk.row)
         if "_src" in self.__dict__:
             from . import columns
 

@@ -1153,10 +1153,10 @@ def _keys_text(ch: Curve, lines_of: dict[int, list[str] | None]) -> str | None:
     bulk = ch.__dict__.get("_bulk")
     if bulk is None or ch.inner_loop is not None:
         return None
-    table, row = ch.__dict__["_src"]
-    key = id(bulk[0])
+    table, row = bulk.table, bulk.row
+    key = id(bulk.hin)
     if key not in lines_of:
-        lines_of[key] = _key_lines(table, bulk[0], bulk[1])
+        lines_of[key] = _key_lines(table, bulk.hin, bulk.hout)
     lines = lines_of[key]
     if lines is None:
         return None
