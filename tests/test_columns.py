@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 import motioncurves as mc
@@ -32,6 +32,10 @@ SIDES = ("constant", "linear", "cycle", "cycle_offset", "oscillate")
 def _examples(n: int) -> int:
     """Examples per property (MC_EXAMPLES=N for a longer run)."""
     return int(os.environ.get("MC_EXAMPLES", n))
+
+
+#: MC_NO_SHRINK=1 reports the first failing example as drawn (shrinking is slow on a busy machine)
+PHASES = [Phase.explicit, Phase.reuse, Phase.generate] + ([] if os.environ.get("MC_NO_SHRINK") else [Phase.shrink])
 
 
 # -- random clips of every mode ------------------------------------------------------------------
@@ -108,13 +112,23 @@ def assert_same_tables(ref: SegmentTable, got: SegmentTable) -> None:
     np.testing.assert_array_equal(_padded(got.coef, w), _padded(ref.coef, w))
 
 
+def assert_close(got: np.ndarray, ref: np.ndarray) -> None:
+    """Equal, or within 1e-12 of each channel's magnitude (NaN where the reference is NaN)."""
+    finite = np.where(np.isfinite(ref), np.abs(ref), 0.0)
+    scale = np.maximum(1.0, finite.max(axis=1, keepdims=True))
+    with np.errstate(invalid="ignore"):
+        ok = (got == ref) | (np.abs(got - ref) <= 1e-12 * scale) | (np.isnan(ref) & np.isnan(got))
+    assert ok.all(), np.argwhere(~ok)[:5]
+
+
 def _sample_times(table: SegmentTable) -> np.ndarray:
     lo, hi = float(table.t_first.min()), float(table.t_last.max())
     span = max(hi - lo, 1.0)
     return np.concatenate([np.linspace(lo - 2 * span, hi + 2 * span, 801), table.breaks])
 
 
-@settings(max_examples=_examples(40), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=_examples(40), deadline=None, phases=PHASES,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(curves(), min_size=1, max_size=12))
 def test_bulk_agrees_with_the_per_channel_path(chans: list[Curve]) -> None:
     """Handles and the packed engine table of a random clip, resolved and compiled in bulk, are
@@ -132,13 +146,11 @@ def test_bulk_agrees_with_the_per_channel_path(chans: list[Curve]) -> None:
     ref = SegmentTable.pack([c.piecewise for c in chans])
     assert_same_tables(ref, got)
     times = _sample_times(ref)
-    y_ref = evaluate(ref, times, fast=False)
-    y_got = evaluate(got, times, fast=False)
-    scale = np.maximum(1.0, np.nanmax(np.abs(y_ref), axis=1, keepdims=True))
-    assert np.all((np.abs(y_got - y_ref) <= 1e-12 * scale) | (np.isnan(y_ref) & np.isnan(y_got)))
+    assert_close(evaluate(got, times, fast=False), evaluate(ref, times, fast=False))
 
 
-@settings(max_examples=_examples(20), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=_examples(20), deadline=None, phases=PHASES,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(curves(), min_size=1, max_size=8))
 def test_a_saved_clip_loads_in_bulk_as_it_was(chans: list[Curve]) -> None:
     """save -> load through the bulk loader gives the per-channel curves' samples; the bulk writer
@@ -153,10 +165,7 @@ def test_a_saved_clip_loads_in_bulk_as_it_was(chans: list[Curve]) -> None:
     assert fmt.dumps(back) == fmt._pretty(fmt.clip_to_dict(back), 0, 4) + "\n"
     assert fmt.dumps(clip) == text
     times = _sample_times(back.table)  # type: ignore[arg-type]
-    ref = np.array([c(times) for c in chans])
-    got = back.sample(times)
-    scale = np.maximum(1.0, np.nanmax(np.abs(ref), axis=1, keepdims=True))
-    assert np.all((np.abs(got - ref) <= 1e-12 * scale) | (np.isnan(ref) & np.isnan(got)))
+    assert_close(back.sample(times), np.array([c(times) for c in chans]))
 
 
 def test_the_museum_compiles_in_bulk_as_alone() -> None:
@@ -217,7 +226,8 @@ def _scipy_solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, off
     return x
 
 
-@settings(max_examples=_examples(20), deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=_examples(20), deadline=None, phases=PHASES,
+          suppress_health_check=[HealthCheck.too_slow])
 @given(st.lists(curves(), min_size=1, max_size=10))
 def test_handles_agree_with_scipys_banded_solves(chans: list[Curve]) -> None:
     """The numpy Thomas solves give the handles scipy's LAPACK solves gave (today's path) to
