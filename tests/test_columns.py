@@ -248,6 +248,38 @@ def test_handles_agree_with_scipys_banded_solves(chans: list[Curve]) -> None:
         assert np.all(np.abs(x - y) <= 1e-12 * scale * 64), np.max(np.abs(x - y) / scale)
 
 
+def test_locked_unknowns_hold_their_bound_whatever_the_solver(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Blender's bounded solve locks an unknown at its bound; a solver that returns a locked row a
+    rounding error off (here: every solution one ulp up) must not keep the rounds going (it did,
+    forever, in the bulk path), and both paths give the same handles."""
+    real = tridiagonal.solve
+    calls = [0]
+
+    def nudged(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, off: np.ndarray) -> np.ndarray:
+        calls[0] += 1
+        if calls[0] > 2000:
+            raise RuntimeError("the bounded solve does not settle")
+        return np.nextafter(real(a, b, c, d, off), np.inf)
+
+    rng = np.random.default_rng(3)
+    chans = []
+    for i in range(40):
+        t = np.cumsum(rng.uniform(0.5, 4, 12))
+        v = np.where(np.arange(12) % 2, 1.0, -1.0) * rng.uniform(0.5, 3, 12)
+        side = Extrapolation("cycle") if i % 2 else Extrapolation()
+        chans.append(Curve([Key(float(a), float(b), "bezier", "auto_clamped") for a, b in zip(t, v, strict=True)],
+                           auto_smoothing="continuous_acceleration", pre=side, post=side))
+    table = columns.KeyTable.of_curves(chans)
+    monkeypatch.setattr(tridiagonal, "solve", nudged)
+    hin, hout = columns.resolve_handles(table)
+    refs = [c.handles for c in chans]
+    assert calls[0] > 2  # the per-channel path solved (and re-solved) each channel
+    for i, (ri, ro) in enumerate(refs):
+        a, b = table.key_offsets[i], table.key_offsets[i + 1]
+        np.testing.assert_array_equal(hin[a:b], ri)
+        np.testing.assert_array_equal(hout[a:b], ro)
+
+
 def test_batched_solves_are_the_solves_alone_bit_for_bit() -> None:
     rng = np.random.default_rng(0)
     lengths = np.concatenate([rng.integers(0, 30, 500), [1, 2, 3, 4000]])

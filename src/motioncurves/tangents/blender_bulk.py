@@ -632,8 +632,8 @@ def _solve_with_limits(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarra
 
     The systems still going are solved together each round; the tests and updates touch only
     the unknowns out of range and the locked ones. (A locked row, a = c = 0 and b = 1, comes out
-    of the Thomas algorithm as exactly its d: the per-channel code's explicit assignment is a
-    no-op here.)"""
+    of the Thomas algorithm as exactly its d; it is assigned all the same, as the per-channel code
+    does, so that no solver's rounding can keep a system from settling.)"""
     S = len(offsets) - 1
     lengths = np.diff(offsets)
     sys_of = np.repeat(np.arange(S), lengths)
@@ -652,7 +652,13 @@ def _solve_with_limits(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarra
     gs = np.arange(S)
     with np.errstate(all="ignore"):
         while True:
-            x = _solve_systems(a[rows], b[rows], c[rows], d[rows], sub_off, periodic[gs])
+            ar, br, cr, dr = a[rows], b[rows], c[rows], d[rows]
+            x = _solve_systems(ar, br, cr, dr, sub_off, periodic[gs])
+            # Locked rows (a = c = 0, b = 1) hold their value exactly, as in the per-channel code:
+            # a solver that perturbs them (a periodic split, another library) would otherwise
+            # leave a locked unknown a rounding error past its bound, and the round never settle.
+            fixed = (ar == 0.0) & (cr == 0.0) & (br == 1.0)
+            x[fixed] = dr[fixed]
             h[rows] = x
             bad = ~np.isfinite(x)
             if bad.any():
