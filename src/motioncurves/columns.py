@@ -114,6 +114,55 @@ class KeyTable:
 
     Immutable by convention: the arrays are made read-only. Build one with :meth:`of_arrays`
     (the readers), :meth:`of_curves`, or the loader's own parse (:mod:`motioncurves.format`).
+
+    Parameters
+    ----------
+    key_offsets : (C+1,) int64 array
+        Channel c owns the keys ``key_offsets[c]:key_offsets[c+1]``.
+    t, v, vin : (K,) float arrays
+        Key times, values, and the values keys are approached with (``v_in``, else ``v``).
+    interp, m_in, m_out : (K,) int8 arrays
+        Codes of the interpolation (:data:`INTERP_CODE`) and of the in and out tangent modes
+        (:data:`TANGENT_CODE`).
+    hin, hout : (K, 2) float arrays
+        Handles (dt, dv) as given; NaN rows where a key gives none.
+    weighted : (C,) bool array
+        Whether each channel's Bezier handles are weighted.
+    smoothing, anti_regression : (C,) int8 arrays
+        Indices into ``SMOOTHINGS`` (``none``, ``continuous_acceleration``) and
+        ``ANTI_REGRESSIONS`` (``contain``, ``keep_ratio``, ``keep_start``).
+    pre, post : tuple of Extrapolation
+        Each channel's extrapolation before its first and after its last key.
+    frames_per_unit : (C,) float array
+        Frames per unit of the channel's time (easing periods are in frames).
+    dual : (K,) bool array or None
+        Whether each key has ``v_in`` (None: no key has).
+    easing : (K,) int8 array or None
+        :data:`EASING_CODE` of each key (None: all ``auto``).
+    params : (K, 6) float array or None
+        The :data:`PARAMS` of each key (None: all at :data:`PARAM_DEFAULTS`).
+    key_meta : tuple or None
+        Each key's ``meta`` mapping or None (None: no key has any).
+
+    Notes
+    -----
+    Channel c's keys are rows ``key_offsets[c] <= k < key_offsets[c+1]`` of every per-key
+    array, so a key's neighbours within its channel are k - 1 and k + 1 except at the channel's
+    ends; every bulk pass (:func:`check`, :func:`resolve_handles`, :func:`compile_table`) works
+    on whole columns and finds the ends from the offsets. The optional columns are None when
+    every key has the default, so plain documents carry no per-key parameters at all.
+
+    References
+    ----------
+    .. [1] The motioncurves file format, ``docs/format.md`` (the fields the columns hold).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.zeros(3)},
+    ...                             {"t": np.arange(2.0), "v": np.ones(2), "interp": "linear"}])
+    >>> table.n_channels, table.n_keys, table.counts().tolist()
+    (2, 5, [3, 2])
     """
 
     key_offsets: np.ndarray
@@ -465,7 +514,46 @@ def bad_channels(table: KeyTable) -> np.ndarray:
 
 def check(table: KeyTable, names: Sequence[str] | None = None, file: str | None = None) -> None:
     """Raise the :class:`~motioncurves.errors.FormatError` the per-channel path would raise for
-    the first channel whose keys break a rule (named by ``names``), or return."""
+    the first channel whose keys break a rule (named by ``names``), or return.
+
+    Parameters
+    ----------
+    table : KeyTable
+        The channels to check.
+    names : sequence of str, optional
+        The channels' names, for the error message.
+    file : str, optional
+        The file they were read from, for the error message.
+
+    Raises
+    ------
+    FormatError
+        For the first channel with a non-finite number, times not strictly increasing, a
+        ``free``/``aligned`` side without its handle or a handle pointing the wrong way in
+        time, or no keys: the message :class:`~motioncurves.curve.Curve` gives, naming the
+        file, channel, key index and field.
+
+    Notes
+    -----
+    The test is array operations over every key (:func:`bad_channels`): finiteness of t, v,
+    ``v_in`` and the key parameters, :math:`t_k > t_{k-1}` within each channel, and for given
+    handles dt <= 0 on the in side and dt >= 0 on the out side. Only a channel that fails is
+    rebuilt key by key, so that its message is exactly the per-channel path's.
+
+    References
+    ----------
+    .. [1] The motioncurves file format, ``docs/format.md`` (the rules a key obeys).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> table = KeyTable.of_arrays([{"t": np.array([0.0, 2.0, 1.0]), "v": np.zeros(3)}])
+    >>> try:
+    ...     check(table, ["x"], "a.json")
+    ... except FormatError as e:
+    ...     print(e.channel, e.key, e.field)
+    x 2 t
+    """
     bad = np.flatnonzero(bad_channels(table))
     if not len(bad):
         return
@@ -486,7 +574,38 @@ def check(table: KeyTable, names: Sequence[str] | None = None, file: str | None 
 
 def resolve_handles(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
     """Every channel's resolved (in, out) handle offsets, (K, 2) each
-    (:func:`motioncurves.tangents.bulk.resolve`)."""
+    (:func:`motioncurves.tangents.bulk.resolve`).
+
+    Parameters
+    ----------
+    table : KeyTable
+        Checked channels (:func:`check`).
+
+    Returns
+    -------
+    hin, hout : (K, 2) float arrays
+        The in and out handle of every key, (dt, dv) relative to the key.
+
+    Notes
+    -----
+    The tangent families resolve in the per-channel order (explicit, classic, Maya, Blender's
+    automatic handles, then alignment), each over every key of every channel at once; the
+    handles equal those of each :class:`~motioncurves.curve.Curve` resolved alone bit for bit.
+
+    References
+    ----------
+    .. [1] Blender, ``BKE_nurb_handle_calc`` and ``BKE_fcurve_handles_recalc``
+       (``blenkernel/intern/curve.cc``, ``fcurve.cc``), the automatic handles.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 1.0, 0.0]),
+    ...                              "tangent": "vector"}])
+    >>> hin, hout = resolve_handles(table)
+    >>> hout[0].round(6).tolist()
+    [0.333333, 0.333333]
+    """
     from .tangents import bulk
 
     return bulk.resolve(table)
@@ -534,9 +653,52 @@ def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Seq
     third of the interval; unweighted ones as Hermite polynomials; easing segments), the end rules
     from the extrapolation, and a single key as one unit segment carrying its post line.
 
-    Raises the per-channel path's :class:`~motioncurves.errors.FormatError` (vertical handle in an
-    unweighted channel) or, for a channel whose segments cannot be represented (non-finite
-    coefficients), the error the per-channel compile gives, naming the channel by ``names``.
+    Parameters
+    ----------
+    table : KeyTable
+        Checked channels (:func:`check`).
+    hin, hout : (K, 2) float arrays
+        Their resolved handles (:func:`resolve_handles`).
+    names : sequence of str, optional
+        The channels' names, for error messages.
+    file : str, optional
+        The file they were read from, for error messages.
+
+    Returns
+    -------
+    SegmentTable
+        One row per channel, in the table's order.
+
+    Raises
+    ------
+    FormatError
+        The per-channel path's error (a vertical handle in an unweighted channel) or, for a
+        channel whose segments cannot be represented (non-finite coefficients), the error the
+        per-channel compile gives, naming the channel by ``names``.
+
+    Notes
+    -----
+    An unweighted Bezier segment from (t_0, v_0) with out handle (a, p) to (t_1, v_1) with
+    in handle (-b, q) is the cubic Hermite polynomial with end slopes p / a and q / b; a
+    weighted one keeps its four control points, after the anti-regression rule makes its time
+    monotone, unless both handles are a third of the interval (then it is a polynomial too).
+    Linear extrapolation continues with the end segment's slope (the chord of a linear end
+    key, the handle's slope of a Bezier one) unless the side gives its own.
+
+    References
+    ----------
+    .. [1] G. Farin, *Curves and Surfaces for CAGD*, 5th ed., Morgan Kaufmann, 2002, ch. 4
+       (Bezier curves) and 7 (Hermite interpolation).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.piecewise import evaluate
+    >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 2.0, 0.0]),
+    ...                              "interp": "linear"}])
+    >>> st = compile_table(table, *resolve_handles(table))
+    >>> evaluate(st, np.array([0.5, 1.5])).ravel().tolist()
+    [1.0, 1.0]
     """
     from .curve import _rescale_rows, anti_regression_arrays, hermite_power_rows
 

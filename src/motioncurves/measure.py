@@ -299,8 +299,8 @@ def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *
     >>> a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
     >>> b = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)])
     >>> d = deviation(a, b)
-    >>> round(d.value, 4), d.at, d.points
-    (0.0938, 2.5, 79)
+    >>> round(d.value, 4), d.at in (2.5, 7.5), d.points  # symmetric: rounding picks one of the two
+    (0.0938, True, 79)
 
     The true maximum, 0.0962 at :math:`t = 10(1/2 - \sqrt{3}/6)`, lies between grid points; a
     finer grid approaches it:

@@ -70,12 +70,23 @@ def solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, offsets: n
     x : array of the shape of ``d``
         The solutions; non-finite in a system whose elimination meets a zero pivot.
 
+    Notes
+    -----
+    The Thomas algorithm (the module docstring gives its recurrences), swept over all systems
+    at once; a system's solution is bit for bit the one it gets alone.
+
+    References
+    ----------
+    .. [1] L. H. Thomas, "Elliptic problems in linear difference equations over a network",
+       Watson Sci. Comput. Lab. Rept., Columbia University, 1949.
+    .. [2] G. H. Golub and C. F. Van Loan, *Matrix Computations*, 4th ed., 2013, sec. 4.3.
+
     Examples
     --------
     >>> import numpy as np
     >>> x = solve(np.array([0., 1, 1]), np.array([2., 2, 2]), np.array([1., 1, 0]), np.array([3., 4, 3]),
     ...           np.array([0, 3]))
-    >>> x.tolist()
+    >>> x.round(12).tolist()
     [1.0, 1.0, 1.0]
     """
     a = np.asarray(a, dtype=float)
@@ -295,8 +306,22 @@ def periodic_solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, o
                    split: tuple[np.ndarray, np.ndarray] | None = None) -> np.ndarray:
     """Solve periodic tridiagonal systems: row 0 also reads ``a_0 x_{m-1}``, row m-1 ``c_{m-1} x_0``.
 
-    Parameters and result as :func:`solve` (``d`` one-dimensional); ``a`` of each first row and
-    ``c`` of each last row are the corner couplings.
+    Parameters
+    ----------
+    a, b, c : (N,) float arrays
+        Sub-diagonal, diagonal and super-diagonal coefficients of every row; ``a`` of each
+        system's first row and ``c`` of its last row are the corner couplings.
+    d : (N,) float array
+        Right-hand sides.
+    offsets : (K+1,) int array
+        System k is rows ``offsets[k]:offsets[k+1]``.
+    split : (p, q) pair of (K,) float arrays, optional
+        The Sherman-Morrison split of each system's corner (below).
+
+    Returns
+    -------
+    x : (N,) float array
+        The solutions; non-finite in a system whose elimination meets a zero pivot.
 
     Notes
     -----
@@ -306,6 +331,20 @@ def periodic_solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, o
     sides). ``split = (p, q)`` per system; by default p = -b_0, q = a_0 / p (the usual choice;
     Blender's continuous acceleration uses p = a_0, q = 1). Systems of one or two rows are solved
     directly (the corner terms fold into the diagonal and the off-diagonal element).
+
+    References
+    ----------
+    .. [1] J. Sherman and W. J. Morrison, "Adjustment of an inverse matrix corresponding to a
+       change in one element of a given matrix", Ann. Math. Statist. 21 (1950).
+    .. [2] W. H. Press et al., *Numerical Recipes*, 3rd ed., 2007, sec. 2.7.2 (cyclic
+       tridiagonal systems).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> a, b, c = np.full(4, 1.0), np.full(4, 4.0), np.full(4, 1.0)
+    >>> periodic_solve(a, b, c, np.full(4, 6.0), np.array([0, 4])).round(12).tolist()
+    [1.0, 1.0, 1.0, 1.0]
     """
     a = np.asarray(a, dtype=float)
     b = np.asarray(b, dtype=float)

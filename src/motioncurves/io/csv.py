@@ -209,7 +209,50 @@ def keyed_curves(times: Any, values: np.ndarray, interp: str, settings: list[dic
                  names: list[str] | None = None, file: str | None = None) -> list[Curve]:
     """One curve per column of ``values`` (n keys x C), all keyed at ``times`` with ``interp`` keys
     and ``vector`` tangents, ``settings[c]`` the channel's (unit, rotation order, ...): built in
-    bulk (:func:`motioncurves.columns.curves`), without a Key object."""
+    bulk (:func:`motioncurves.columns.curves`), without a Key object.
+
+    Parameters
+    ----------
+    times : (n,) array_like
+        The key times, strictly increasing.
+    values : (n, C) array
+        One column of key values per channel.
+    interp : str
+        The interpolation of every key (``linear``, ``constant``, ...).
+    settings : list of dict
+        Per channel, :meth:`motioncurves.columns.KeyTable.of_arrays` settings and ``unit``,
+        ``rotation_order``, ``meta``.
+    names : list of str, optional
+        The channels' names, for error messages.
+    file : str, optional
+        The file read, for error messages.
+
+    Returns
+    -------
+    list of Curve
+        One curve per column, all backed by one key table.
+
+    Raises
+    ------
+    FormatError
+        A non-finite value or times not strictly increasing, naming the channel and key.
+
+    Notes
+    -----
+    Every key of every column is checked with array operations at once; the clip the curves
+    go into resolves and compiles them together on first use.
+
+    References
+    ----------
+    .. [1] The motioncurves file format, ``docs/format.md``.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> a, b = keyed_curves([0.0, 1.0], np.array([[0.0, 1.0], [2.0, 3.0]]), "linear", [{}, {}])
+    >>> float(a(0.5)), float(b(0.5))
+    (1.0, 2.0)
+    """
     from .. import columns
 
     t = np.asarray(times, dtype=float)

@@ -44,7 +44,43 @@ def _any_per_channel(mask: np.ndarray, lay: Layout) -> np.ndarray:
 
 def resolve_auto(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray) -> None:
     """Fill every ``auto``/``auto_clamped`` side of every channel as Blender does (and the
-    ``aligned``, ``free`` and ``vector`` sides Blender changes too), in place."""
+    ``aligned``, ``free`` and ``vector`` sides Blender changes too), in place.
+
+    Parameters
+    ----------
+    table : KeyTable
+        Checked channels.
+    lay : Layout
+        The table's per-key layout (channel of each key, first/last flags, neighbours).
+    hin, hout : (K, 2) float arrays
+        The handles resolved so far; the sides Blender computes are written in place.
+
+    Notes
+    -----
+    :func:`.blender.resolve_auto` over every channel at once: the local pass (Blender's
+    ``BKE_nurb_handle_calc``: handles along the neighbours' chord, a third of each interval,
+    clamped for ``auto_clamped``), the ends held flat where the extrapolation is constant, and
+    continuous acceleration: every run of free automatic keys of every channel becomes one
+    tridiagonal system (periodic where the channel cycles), all solved in one batch
+    (:mod:`motioncurves.tridiagonal`) and, for clamped keys, re-solved with the unknowns locked
+    at their bounds until they settle. Results are the per-channel path's bit for bit.
+
+    References
+    ----------
+    .. [1] Blender, ``BKE_nurb_handle_calc``, ``BKE_nurb_handle_smooth_fcurve``
+       (``blenkernel/intern/curve.cc``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.columns import KeyTable, Layout
+    >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 1.0, 0.0]),
+    ...                              "tangent": "auto_clamped"}])
+    >>> hin, hout = np.full((3, 2), np.nan), np.full((3, 2), np.nan)
+    >>> resolve_auto(table, Layout(table.key_offsets), hin, hout)
+    >>> hout[1].tolist()
+    [0.3333333333333333, 0.0]
+    """
     m_in, m_out = table.m_in, table.m_out
     auto_in = (m_in == AUTO) | (m_in == AUTO_CLAMPED)
     auto_out = (m_out == AUTO) | (m_out == AUTO_CLAMPED)

@@ -24,7 +24,7 @@ from .maya import CLAMP_THRESHOLD
 if TYPE_CHECKING:
     from ..columns import KeyTable, Layout
 
-__all__ = ["resolve", "code"]
+__all__ = ["resolve"]
 
 
 def code(name: str) -> int:
@@ -42,7 +42,45 @@ _BLENDERISH = np.array([AUTO, AUTO_CLAMPED, VECTOR], np.int8)
 
 
 def resolve(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
-    """Resolved (in, out) handle offsets of every key of every channel, (K, 2) each."""
+    """Resolved (in, out) handle offsets of every key of every channel, (K, 2) each.
+
+    Parameters
+    ----------
+    table : KeyTable
+        Checked channels (:func:`motioncurves.columns.check`).
+
+    Returns
+    -------
+    hin, hout : (K, 2) float arrays
+        The in and out handle of every key, (dt, dv) relative to the key.
+
+    Notes
+    -----
+    :func:`motioncurves.tangents.resolve` for every channel at once, family by family in its
+    order: explicit (free/aligned as given, vector a third of the chord to the neighbour, flat),
+    classic (Catmull-Rom, cardinal, TCB, monotone, natural, plateau), Maya's, Blender's automatic
+    handles with continuous acceleration, then the alignment of ``aligned`` sides. A key's
+    neighbours come from the channel offsets; the natural spline's runs of all channels are one
+    batch of tridiagonal solves. The arithmetic is the per-channel modules', so the handles are
+    theirs bit for bit.
+
+    References
+    ----------
+    .. [1] Blender, ``BKE_nurb_handle_calc`` and ``BKE_fcurve_handles_recalc``
+       (``blenkernel/intern/curve.cc``, ``fcurve.cc``).
+    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+       and bias control", SIGGRAPH 1984.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.columns import KeyTable
+    >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 1.0, 0.0]),
+    ...                              "tangent": "catmull_rom"}])
+    >>> hin, hout = resolve(table)
+    >>> hout[1].tolist()
+    [0.3333333333333333, 0.0]
+    """
     from ..columns import Layout
 
     K = table.n_keys
