@@ -687,7 +687,7 @@ def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Seq
 
     References
     ----------
-    .. [1] G. Farin, *Curves and Surfaces for CAGD*, 5th ed., Morgan Kaufmann, 2002, ch. 4
+    .. [1] Farin, G., *Curves and Surfaces for CAGD*, 5th ed., Morgan Kaufmann, 2002, ch. 4
        (Bezier curves) and 7 (Hermite interpolation).
 
     Examples

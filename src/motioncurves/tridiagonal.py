@@ -77,9 +77,9 @@ def solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, offsets: n
 
     References
     ----------
-    .. [1] L. H. Thomas, "Elliptic problems in linear difference equations over a network",
+    .. [1] Thomas, L. H., "Elliptic problems in linear difference equations over a network",
        Watson Sci. Comput. Lab. Rept., Columbia University, 1949.
-    .. [2] G. H. Golub and C. F. Van Loan, *Matrix Computations*, 4th ed., 2013, sec. 4.3.
+    .. [2] Golub, G. H. and C. F. Van Loan, *Matrix Computations*, 4th ed., 2013, sec. 4.3.
 
     Examples
     --------
@@ -334,9 +334,9 @@ def periodic_solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, o
 
     References
     ----------
-    .. [1] J. Sherman and W. J. Morrison, "Adjustment of an inverse matrix corresponding to a
+    .. [1] Sherman, J. and W. J. Morrison, "Adjustment of an inverse matrix corresponding to a
        change in one element of a given matrix", Ann. Math. Statist. 21 (1950).
-    .. [2] W. H. Press et al., *Numerical Recipes*, 3rd ed., 2007, sec. 2.7.2 (cyclic
+    .. [2] Press, W. H. et al., *Numerical Recipes*, 3rd ed., 2007, sec. 2.7.2 (cyclic
        tridiagonal systems).
 
     Examples

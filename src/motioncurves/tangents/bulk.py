@@ -68,7 +68,7 @@ def resolve(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
     ----------
     .. [1] Blender, ``BKE_nurb_handle_calc`` and ``BKE_fcurve_handles_recalc``
        (``blenkernel/intern/curve.cc``, ``fcurve.cc``).
-    .. [2] D. Kochanek and R. Bartels, "Interpolating splines with local tension, continuity,
+    .. [2] Kochanek, D. and R. Bartels, "Interpolating splines with local tension, continuity,
        and bias control", SIGGRAPH 1984.
 
     Examples
