@@ -60,12 +60,12 @@ def clip_file(tmp_path: Path) -> Path:
 
 
 class Served:
-    def __init__(self, path: Path) -> None:
+    def __init__(self, path: Path, **kw: Any) -> None:
         from motioncurves.editor.server import ServerThread, bind, create_app, url_for
 
         sock = bind(0)
         self.port = sock.getsockname()[1]
-        self.app = create_app(path, TOKEN, port=self.port)
+        self.app = create_app(path, TOKEN, port=self.port, **kw)
         self.server = ServerThread(self.app, sock).start()
         self.url = url_for(self.port, TOKEN)
         self.origin = f"http://127.0.0.1:{self.port}"
@@ -242,6 +242,29 @@ def test_a_dropped_page_reconnects_and_loads_the_document_again(browser: Any, cl
         # the page reconnects and shows the document as it now is
         _wait(page, f"() => window.mcEditor.app.wire.connected && window.mcEditor.keys('ball.tx')[1].v === {v0 + 2.5}")
         assert page.evaluate("() => window.mcEditor.state().dirty") is True
+    finally:
+        page.close()
+        srv.stop()
+
+
+def test_a_tab_beyond_the_cap_is_told_so_and_cannot_save(browser: Any, clip_file: Path) -> None:
+    from websockets.sync.client import connect
+
+    from motioncurves.editor.connections import Limits
+
+    srv = Served(clip_file, limits=Limits(max_clients=1))
+    page = browser.new_page()
+    try:
+        with connect(f"ws://127.0.0.1:{srv.port}/ws", origin=srv.origin, compression=None, max_size=None,
+                     subprotocols=["motioncurves", f"motioncurves.token.{TOKEN}"]) as ws:
+            ws.recv(timeout=10)  # the one tab allowed
+            page.goto(srv.url)
+            text = _wait(page, "() => document.querySelector('[data-banner=conn]')?.textContent", 20)
+            assert "too many editor tabs are open on this document (1); close one" in text, text
+            assert page.evaluate("() => document.getElementById('btn-save').disabled") is True
+        # once the other tab closes, this one gets in (and may save again)
+        _wait(page, "() => window.mcEditor && window.mcEditor.app.wire.connected", 20)
+        assert page.evaluate("() => document.getElementById('btn-save').disabled") is False
     finally:
         page.close()
         srv.stop()

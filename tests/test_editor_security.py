@@ -1018,3 +1018,19 @@ def test_a_browser_that_cannot_be_started_is_said_with_the_url(clip_file: Path) 
             proc.kill()
             proc.wait()
     assert line == f"motioncurves edit: could not start a web browser; open {url} in one\n", line + err
+
+
+def test_a_websocket_beyond_the_tab_cap_is_told_why(clip_file: Path) -> None:
+    from websockets.exceptions import ConnectionClosed
+
+    srv = Live(clip_file, limits=Limits(max_clients=2))
+    try:
+        with srv.ws() as a, srv.ws() as b:
+            Client(a), Client(b)
+            with srv.ws() as c:  # the handshake succeeds (not a 403, as for a wrong token) ...
+                with pytest.raises(ConnectionClosed) as e:
+                    c.recv(timeout=10)
+            assert e.value.rcvd is not None and e.value.rcvd.code == 1013  # ... then the reason
+            assert e.value.rcvd.reason == "too many editor tabs are open on this document (2); close one"
+    finally:
+        srv.stop()

@@ -83,6 +83,8 @@ HOST = "127.0.0.1"
 #: The WebSocket subprotocol the server selects; the page offers the token beside it.
 SUBPROTOCOL = "motioncurves"
 TOKEN_SUBPROTOCOL = "motioncurves.token."
+#: The close code of a WebSocket beyond the session's tab cap (1013: try again later).
+TOO_MANY_TABS = 1013
 #: At shutdown, how long to wait for an edit in progress before keeping the last recovery copy.
 SHUTDOWN_WAIT = 1.0
 #: Messages larger than this are parsed in a worker thread.
@@ -523,10 +525,14 @@ class Protocol:
 
     async def run(self, ws: WebSocket) -> None:
         self.loop = asyncio.get_running_loop()
-        if len(self.hub.clients) >= self.limits.max_clients:
-            await ws.close(code=1013)  # before accepting: the handshake is refused
-            return
         offered = ws.scope.get("subprotocols") or []
+        if len(self.hub.clients) >= self.limits.max_clients:
+            # accepted, then closed with its own code and the reason (a refused handshake would
+            # look like a wrong token, 403): the page says so and stops offering Save
+            await ws.accept(subprotocol=SUBPROTOCOL if SUBPROTOCOL in offered else None)
+            await ws.close(code=TOO_MANY_TABS, reason=f"too many editor tabs are open on this document "
+                                                      f"({self.limits.max_clients}); close one")
+            return
         await ws.accept(subprotocol=SUBPROTOCOL if SUBPROTOCOL in offered else None)
         client = Client(ws, self.limits)
         client.reader = asyncio.current_task()

@@ -315,7 +315,9 @@ export class UI {
     if (this.app.restarted) return;
     $("status-conn").classList.toggle("off", !up);
     $("status-conn").textContent = up ? "connected" : "offline";
-    this.banner("conn", up ? null : { kind: "error", text: "Lost the connection to the editor server. Edits made so far are kept in the recovery copy beside the file. Reconnecting…", buttons: [] });
+    const refused = !up && this.app.wire && this.app.wire.refused;
+    $("btn-save").disabled = !up;
+    this.banner("conn", up ? null : { kind: "error", text: refused ? `The editor server refused this tab: ${refused}.` : "Lost the connection to the editor server. Edits made so far are kept in the recovery copy beside the file. Reconnecting…", buttons: [] });
   }
 
   banner(key, spec) {

@@ -112,12 +112,14 @@ export class Wire extends Requests {
       msg.received = received;
       this.deliver(msg);
     };
-    ws.onclose = () => {
+    ws.onclose = (ev) => {
+      // 1013: the server has as many tabs of this document as it allows (ev.reason says so)
+      this.refused = ev.code === 1013 ? (ev.reason || "too many editor tabs are open on this document; close one") : null;
       this.lost();
       if (this.closedByUs) return;
       this.handlers.close?.();
       this.retry = Math.min(this.retry + 1, 10);
-      setTimeout(() => this.connect(), 400 * this.retry);
+      setTimeout(() => this.connect(), this.refused ? 5000 : 400 * this.retry);
     };
   }
 }
