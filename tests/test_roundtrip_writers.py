@@ -43,8 +43,10 @@ SWEEP = int(os.environ.get("MOTIONCURVES_SWEEP", "0") or 0)
 #: the writers' default tolerance, relative to the channel's range
 RELATIVE = 1e-6
 #: seeds beyond the first twelve that a local sweep found wrong, kept in every run: 34 (a step
-#: whose key glTF reads at its float32 time)
-PINNED = (34,)
+#: whose key glTF reads at its float32 time), 244 (a cycle_offset whose first key is step_next:
+#: USD's offset follows the held value), 369 (circ's vertical end in a weighted channel, whose
+#: pieces USD can evaluate no narrower than 1e-9: a near-vertical Bezier handle)
+PINNED = (34, 244, 369)
 
 
 def _random_curve(seed: int) -> mc.Curve:
@@ -115,12 +117,14 @@ def _channel(case: str, spec: Any) -> tuple[Any, float, str]:
     return _CHANNELS[case]
 
 
-def _record(fmt: str, case: str, measured: float, reported: float, ref: Any, tol: float) -> None:
+def _record(fmt: str, case: str, measured: float, reported: float, ref: Any, tol: float,
+            why: str | None = None) -> None:
     out = os.environ.get("ROUNDTRIP_TABLE")
     if out:
         with open(out, "a") as f:
             f.write(json.dumps({"format": fmt, "case": case, "measured": measured, "reported": reported,
-                                "range": value_range(ref), "tolerance": tol}) + "\n")
+                                "range": value_range(ref), "tolerance": tol,
+                                "why": why if measured > tol else None}) + "\n")
 
 
 def _refused(e: mc.FormatError, fmt: str) -> None:
@@ -161,7 +165,9 @@ def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str
         else:
             assert "only at single instants" in notes, (case, measured, rep["notes"])
             assert between.value <= tol, (case, between, rep["notes"])
-    _record(fmt, case, measured.value, rep["max_error"], ref, tol)
+    notes = " ".join(rep["notes"])
+    _record(fmt, case, measured.value, rep["max_error"], ref, tol,
+            "Ts's own evaluation" if "Ts's own evaluation" in notes else "single instants")
 
 
 def _in_frames(ch: Any, fps: float, unit: str) -> Any:
@@ -359,7 +365,10 @@ def test_gltf_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any,
             near = in_windows(ch, m.grid, [(float(b - step), float(b + step)) for b in br])
             keyed = (m.grid >= lo) & (m.grid <= hi) & ~near & ~m.excluded
             assert m.where(keyed).value <= tol, (case, m.where(keyed), rep["notes"])
-    _record("gltf" + suffix, case, m.worst.value, rep["max_error"], ch, tol)
+    notes = " ".join(rep["notes"])
+    _record("gltf" + suffix, case, m.worst.value, rep["max_error"], ch, tol,
+            "beyond the keys (no extrapolation)" if "beyond the keys" in notes
+            else "float32 values" if "over the tolerance" in notes else "float32 times (within a step of a key)")
 
 
 @pytest.mark.parametrize("case, spec", CASES)
@@ -380,7 +389,7 @@ def test_csv_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any) 
     np.testing.assert_array_equal(np.asarray(back(back.times)), np.asarray(ch(back.times)))
     if rep["max_error"] > _tolerance(ch, fps, unit):
         assert any("CSV holds samples at its rows" in n for n in rep["notes"]), rep
-    _record("csv", case, m.worst.value, rep["max_error"], ch, _tolerance(ch, fps, unit))
+    _record("csv", case, m.worst.value, rep["max_error"], ch, _tolerance(ch, fps, unit), "samples at its rows")
 
 
 @pytest.mark.parametrize("case, spec", CASES)
@@ -404,7 +413,7 @@ def test_blender_bridge_reports_what_blender_evaluates(case: str, spec: Any) -> 
     m = read_back(ref, {"blender": back}, tol=tol)
     assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (case, m.worst, rep)
     assert m.between.value <= tol, (case, m.between, rep["notes"])
-    _record("blender", case, m.worst.value, rep["max_error"], ref, tol)
+    _record("blender", case, m.worst.value, rep["max_error"], ref, tol, "single instants")
 
 
 def test_bvh_and_lottie_report_what_their_readers_see(tmp_path: Path) -> None:
@@ -446,8 +455,10 @@ RANDOM = [c for c in CASES if str(c.id).startswith("random:")]
 def test_bvh_and_lottie_random_curves(tmp_path: Path, case: str, spec: Any) -> None:
     """A seeded random curve put in a BVH take and in a Lottie document, written and read back:
     each report is the dense measure of the file (never below what this test measures), and over
-    the tolerance it says what the format holds (BVH: one sample per frame; Lottie: the file's
-    keyframes)."""
+    the tolerance it says what the format holds (BVH: one sample per frame; Lottie: cubic
+    keyframes, held beyond the first and last). Lottie's keyframes can hold any of these curves
+    between single instants over the keyframes' span (every dimension of the property keyed
+    there), and do, within the tolerance."""
     from motioncurves.io.bvh import read_bvh, write_bvh
     from motioncurves.io.lottie import read_lottie, write_lottie
 
@@ -467,6 +478,12 @@ def test_bvh_and_lottie_random_curves(tmp_path: Path, case: str, spec: Any) -> N
         m = read_back(edited[name], {"ours": back[name]})
         assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + 1e-300, (fmt, case, m.worst, rep)
         tol = max(RELATIVE * value_range(ch), 1e-12)
+        why = "one sample per frame"
         if rep["max_error"] > tol:
             assert rep["notes"] and all("\n" not in n for n in rep["notes"]), (fmt, case, rep)
-        _record(fmt, case, m.worst.value, rep["max_error"], ch, tol)
+        if fmt == "lottie":
+            span = (m.grid >= back[name].times[0]) & (m.grid <= back[name].times[-1])
+            held = m.where(span & ~m.excluded)
+            assert held.value <= tol, (case, held, rep["notes"])
+            why = "beyond the keyframes (held)" if m.where(span).value < m.worst.value else "single instants"
+        _record(fmt, case, m.worst.value, rep["max_error"], ch, tol, why)

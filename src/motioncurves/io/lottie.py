@@ -26,7 +26,8 @@ into keys at every frame with their exact velocities (cubic Hermite between fram
 from (kept in ``meta["lottie"]``) or a ``base`` file, with the other layers, shapes and assets as
 they were. Bezier, linear and constant keys map exactly onto keyframes (a property's dimensions
 must share their key times and holds); anything else (easing presets, step-next, dimensions keyed
-at different times) is baked into a keyframe per frame, and said so in the returned notes.
+at different times) is fitted with cubic keyframes within 1e-6 of each dimension's range over its
+keys, and said so in the returned notes.
 Files are written atomically; malformed documents raise :class:`~motioncurves.errors.FormatError`
 naming the layer and the property.
 """
@@ -539,18 +540,90 @@ def _exact_keyframes(curves: list[Curve]) -> list[dict[str, Any]] | None:
     return out
 
 
-def _baked_keyframes(curves: list[Curve]) -> list[dict[str, Any]]:
-    lo = min(float(c.times[0]) for c in curves)
-    hi = max(float(c.times[-1]) for c in curves)
-    grid = np.unique(np.concatenate([np.arange(math.ceil(lo), math.floor(hi) + 1, dtype=float), [lo, hi]]))
-    vals = np.stack([np.asarray(c(grid), dtype=float) for c in curves], axis=1)
+#: the share of a dimension's tolerance (1e-6 of its range) its fitted keyframes aim at
+FIT_SHARE = 0.5
+#: the deepest bisection of one interval between the dimensions' breakpoints
+FIT_DEPTH = 40
+
+
+def _dim_function(c: Curve, lo: float, hi: float) -> Any:
+    """``f(t, d)`` of ``c`` on [lo, hi] (inside one of its segments or beyond its keys) whose values
+    at lo and hi are the one-sided limits from inside the interval."""
+    from .usd import _raw_segment
+
+    pw = c.piecewise
+    b = np.asarray(pw.breaks, dtype=float)
+    mid = 0.5 * (lo + hi)
+    if b[0] <= mid <= b[-1] and len(b) > 1:
+        s = int(np.searchsorted(b, mid, side="right")) - 1
+        return _raw_segment(pw, min(max(s, 0), len(b) - 2))
+    # beyond the keys, [lo, hi] lies inside one piece of a repetition (the breaks' images are
+    # breakpoints): its ends are the limits from inside
+    edge = 8 * np.spacing(max(abs(lo), abs(hi), 1.0))
+    a, e = (lo + edge, hi - edge) if hi - lo > 4 * edge else (mid, mid)
+    return lambda t, d=0: np.asarray(pw(np.clip(np.asarray(t, dtype=float), a, e), d), dtype=float)
+
+
+def _fitted_keyframes(curves: list[Curve], tol: list[float]) -> list[dict[str, Any]]:
+    r"""Keyframes for dimensions Lottie has no exact keyframes for (easing presets, step-next,
+    dimensions keyed at different times): on every interval between the dimensions' breakpoints,
+    cubic Hermite pieces in time (a keyframe's Bezier with time handles at a third and two
+    thirds, value handles :math:`m h / 3` normalised by the piece's change :math:`\Delta v`),
+    bisected until each dimension is within ``tol`` at the piece's check points
+    (:func:`motioncurves.io.usd.hermite_pieces`' rule), and where a piece's :math:`\Delta v` is 0 in
+    a dimension that moves. A jump at a breakpoint (a dual value, a held segment's end) is two
+    keyframes at its time, the first arriving and the second leaving (a value held for a single
+    instant has no keyframe); a held dimension is flat."""
+    from .readback import images
+    from .usd import _piece
+
+    own = [np.asarray(c.piecewise.breaks, dtype=float) for c in curves]
+    span = float(min(b[0] for b in own)), float(max(b[-1] for b in own))
+    # each dimension's breakpoints, and their images in its repetitions inside the others' keys
+    breaks = np.unique(np.concatenate([images(c, b, *span) for c, b in zip(curves, own, strict=True)]))
+    breaks = breaks[(breaks >= span[0]) & (breaks <= span[1])]
+    nd = len(curves)
+    pieces: list[tuple[float, float, list[Any]]] = []
+    for a, e in zip(breaks[:-1].tolist(), breaks[1:].tolist(), strict=True):
+        fns = [_dim_function(c, a, e) for c in curves]
+        todo = [(a, e, FIT_DEPTH)]
+        while todo:
+            lo, hi, depth = todo.pop()
+            found = [_piece(f, lo, hi) for f in fns]
+            bad = any(err > tol[d] for d, (_, err) in enumerate(found))
+            # a piece that moves but returns to its start value has no normalised easing
+            flat = any(p.v0 == p.v1 and (abs(p.m0) + abs(p.m1)) * (hi - lo) > tol[d]
+                       for d, (p, _) in enumerate(found))
+            if (bad or flat) and depth > 0 and hi - lo > 64 * np.spacing(max(abs(lo), abs(hi), 1.0)):
+                mid = 0.5 * (lo + hi)
+                todo += [(mid, hi, depth - 1), (lo, mid, depth - 1)]
+                continue
+            pieces.append((lo, hi, [p for p, _ in found]))
     out: list[dict[str, Any]] = []
-    for k, t in enumerate(grid.tolist()):
-        kf: dict[str, Any] = {"t": t, "s": vals[k].tolist()}
-        if k < len(grid) - 1:
-            kf["o"] = {"x": [0.0] * len(curves), "y": [0.0] * len(curves)}
-            kf["i"] = {"x": [1.0] * len(curves), "y": [1.0] * len(curves)}
-        out.append(kf)
+    for j, (lo, hi, ps) in enumerate(pieces):
+        start = [p.v0 for p in ps]
+        if j and any(x != y for x, y in zip(out[-1]["s"], start, strict=True)):
+            out[-1].pop("o", None)  # the keyframe that arrives: a zero-length segment to the one leaving
+            out[-1].pop("i", None)
+            out[-1]["o"] = {"x": [0.0] * nd, "y": [0.0] * nd}
+            out[-1]["i"] = {"x": [1.0] * nd, "y": [1.0] * nd}
+            out.append({"t": lo, "s": start})
+        h = hi - lo
+        eases = []
+        for p in ps:
+            dv = p.v1 - p.v0
+            if dv == 0:
+                eases.append((1 / 3, math.nan, 2 / 3, math.nan))
+            else:
+                eases.append((1 / 3, p.m0 * h / 3 / dv, 2 / 3, 1 - p.m1 * h / 3 / dv))
+        eases = _fill_still(eases)
+        kf = out[-1] if out and out[-1]["t"] == lo and "o" not in out[-1] else None
+        if kf is None:
+            kf = {"t": lo, "s": start}
+            out.append(kf)
+        kf["o"] = {"x": [e[0] for e in eases], "y": [e[1] for e in eases]}
+        kf["i"] = {"x": [e[2] for e in eases], "y": [e[3] for e in eases]}
+        out.append({"t": hi, "s": [p.v1 for p in ps]})
     return out
 
 
@@ -645,10 +718,12 @@ def write_lottie(clip: Clip, path: str | os.PathLike[str],
             curves = [c.with_keys([k.replace(t=k.t * per) for k in c.keys]) for c in curves]
         kfs = _exact_keyframes(curves)
         if kfs is None:
-            kfs = _baked_keyframes(curves)
+            from .readback import tolerance_of
+
+            kfs = _fitted_keyframes(curves, [FIT_SHARE * tolerance_of(c, 1e-6) for c in curves])
             for nm, _ in dims.values():
-                notes[nm].append(f"{dims[0][0].rsplit('.', 1)[0]}: baked into a keyframe per frame (its dimensions' "
-                                 "keys or interpolations have no exact Lottie keyframes)")
+                notes[nm].append(f"{dims[0][0].rsplit('.', 1)[0]}: fitted with {len(kfs)} cubic keyframes (its "
+                                 "dimensions' keys or interpolations have no exact Lottie keyframes)")
         st, sr = float(first["st"]), float(first["sr"])
         for kf in kfs:
             kf["t"] = (kf["t"] - st) / sr

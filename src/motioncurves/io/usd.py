@@ -429,6 +429,7 @@ def _fit_easing(c: Curve, keys: list[Key], tol: float, notes: list[str],
         fn = _raw_segment(pw, i)
         pieces, err = hermite_pieces(fn, k.t, keys[i + 1].t, tol, min_width=min_width)
         worst = max(worst, err)
+        vertical = _vertical_ends(fn, pieces, tol) if min_width > 0 else {}
         first = pieces[0]
         start = k
         if abs(first.v0 - k.v) > same:  # the formula leaves its key with a jump (elastic in)
@@ -436,20 +437,85 @@ def _fit_easing(c: Curve, keys: list[Key], tol: float, notes: list[str],
             start = out.pop()
             notes.append(f"key {i} (t={k.t:g}): the {k.interp} segment leaves its value {k.v:g} at once for "
                          f"{first.v0:g}; the key's own instant takes the value after it")
+        handles = [vertical.get(j) or (_third(q.hi - q.lo, q.m0, "out"), _third(q.hi - q.lo, q.m1, "in"))
+                   for j, q in enumerate(pieces)]
         for j, p in enumerate(pieces):
-            hout = _third(p.hi - p.lo, p.m0, "out")
+            hout = handles[j][0]
             if j == 0:
                 out.append(start.replace(interp="bezier", out_handle=hout))
             else:
-                prev = pieces[j - 1]
-                out.append(Key(p.lo, p.v0, interp="bezier", tangent="free",
-                               in_handle=_third(prev.hi - prev.lo, prev.m1, "in"), out_handle=hout))
+                out.append(Key(p.lo, p.v0, interp="bezier", tangent="free", in_handle=handles[j - 1][1],
+                               out_handle=hout))
+        nxt = keys[i + 1].replace(in_handle=handles[-1][1])
         last = pieces[-1]
-        nxt = keys[i + 1].replace(in_handle=_third(last.hi - last.lo, last.m1, "in"))
         if abs(last.v1 - nxt.value_in) > same:  # the formula arrives beside its end key (elastic out)
             nxt = nxt.replace(v_in=last.v1)
         keys[i + 1] = nxt
     return out, worst
+
+
+def _vertical_ends(f: Any, pieces: list[HermitePiece], tol: float
+                   ) -> dict[int, tuple[tuple[float, float], tuple[float, float]]]:
+    r"""Weighted Bezier handles (out, in) for the end pieces of ``pieces`` that meet a vertical
+    tangent of ``f`` (an infinite end slope, circ's) and that no Hermite piece fits within ``tol``.
+
+    Pieces shrink toward a vertical end only down to a width a format's reader evaluates
+    (:data:`BEZIER_MIN_WIDTH`); there ``f`` still moves as :math:`A\sqrt{t_e - t}` by
+    :math:`A\sqrt{w}` over the last piece's width :math:`w`, which a cubic in :math:`t` cannot
+    follow. A Bezier whose handle at that end is short in time, :math:`\epsilon w`, but long in
+    value, :math:`d`, has :math:`x(u) \approx t_e - 3 \epsilon w (1 - u) - c (1 - u)^2`: a square
+    root down to :math:`\epsilon^2 w` of the end. :math:`d` (and the other handle's length along
+    the known slope) are chosen to minimise the largest error at the piece's check points; the
+    result is used only where it is within ``tol``.
+    """
+    from scipy.optimize import minimize_scalar
+
+    out: dict[int, tuple[tuple[float, float], tuple[float, float]]] = {}
+    for j, side in ((0, "lo"), (len(pieces) - 1, "hi")):
+        p = pieces[j]
+        w, dv = p.hi - p.lo, p.v1 - p.v0
+        slopes = f(np.array([p.lo, p.hi]), 1)
+        if np.isfinite(slopes[0 if side == "lo" else 1]) or dv == 0 or j in out:
+            continue
+        if _piece(f, p.lo, p.hi)[1] <= tol:
+            continue
+        tc = p.lo + w * _CHECK
+        y = f(tc)
+        sign = math.copysign(1.0, dv)
+        best: tuple[float, tuple[tuple[float, float], tuple[float, float]]] | None = None
+        for eps in (1e-3, 1e-4):
+            for a in (1 / 3, 0.5, 0.2):
+                args = (p, side, a, eps, sign, tc, y)
+                r = minimize_scalar(_vertical_error, bounds=(0.0, 1.5 * abs(dv)), args=args, method="bounded",
+                                    options={"xatol": 1e-12 * abs(dv)})
+                e = _vertical_error(float(r.x), *args)
+                if best is None or e < best[0]:
+                    best = (e, _vertical_handles(float(r.x), p, side, a, eps, sign))
+        if best is not None and best[0] <= tol:
+            out[j] = best[1]
+    return out
+
+
+def _vertical_handles(d: float, p: HermitePiece, side: str, a: float, eps: float, sign: float
+                      ) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(out, in) handles of piece ``p`` with the end ``side`` near-vertical: ``eps`` of the width in
+    time, ``sign * d`` in value; the other handle ``a`` of the width along the piece's slope."""
+    w = p.hi - p.lo
+    if side == "hi":
+        return (a * w, p.m0 * a * w), (-eps * w, -sign * d)
+    return (eps * w, sign * d), (-a * w, -p.m1 * a * w)
+
+
+def _vertical_error(d: float, p: HermitePiece, side: str, a: float, eps: float, sign: float, tc: np.ndarray,
+                    y: np.ndarray) -> float:
+    """The largest error at ``tc`` (values ``y``) of the weighted Bezier of :func:`_vertical_handles`."""
+    w = p.hi - p.lo
+    hout, hin = _vertical_handles(d, p, side, a, eps, sign)
+    c = Curve([Key(p.lo, p.v0, interp="bezier", tangent="free", in_handle=(-w / 3, 0.0), out_handle=hout),
+               Key(p.hi, p.v1, tangent="free", in_handle=hin, out_handle=(w / 3, 0.0))],
+              weighted=True, anti_regression="keep_ratio")
+    e = float(np.max(np.abs(np.asarray(c(tc), dtype=float) - y)))
+    return e if np.isfinite(e) else math.inf
 
 
 def unroll_counted(keys: list[Key], pre: Extrapolation, post: Extrapolation, pre_slope: float,
@@ -1125,7 +1191,15 @@ def _author(plan: _Plan, scale: float, tolerance: float | None) -> Any:
     try:
         prepared = _scaled(prepare(ch, plan.name, tolerance=tolerance, target="USD", seam="start",
                                    fit_share=plan.fit_share), scale)
-        prepared.keys = _step_next_to_held(prepared.keys, prepared.notes)
+        held = _step_next_to_held(prepared.keys, prepared.notes)
+        if held is not prepared.keys and len(held) > 1:
+            # a step_next first key now holds the next key's value: Ts's cycle offset (last - first
+            # value) moves with it, so the end keys are set again to carry the channel's offsets
+            pw = ch.piecewise
+            held = keep_cycle_offsets(held, prepared.pre, prepared.post,
+                                      float(pw.cycle_delta if pw.pre_cycle_delta is None else pw.pre_cycle_delta),
+                                      float(pw.cycle_delta))
+        prepared.keys = held
         meta = getattr(ch, "meta", None)
         if isinstance(ch, Curve) and ch.inner_loop is not None and plan.loop:
             usd_meta = dict((meta or {}).get("usd", {}))
