@@ -54,6 +54,21 @@ def test_sample_csv(capsys: pytest.CaptureFixture[str]) -> None:
     assert row == [6.5, clip["ball.tx"](6.5), clip["ball.ty"](6.5)]
 
 
+def test_sample_a_quaternion_channel_by_name_gives_its_four_rows(capsys: pytest.CaptureFixture[str]) -> None:
+    prop = str(EXAMPLES / "rotating_prop.json")
+    clip = mc.load(prop)
+    times = np.array([0.0, 0.3, 0.7])
+    want = np.asarray(clip["prop.rotation"](times))  # (3 times, 4): x, y, z, w
+    code, out, _ = run(capsys, "sample", prop, "--channel", "prop.rotation", "--times", "0,0.3,0.7")
+    doc = json.loads(out)
+    assert code == 0 and list(doc["channels"]) == [f"prop.rotation.{c}" for c in "xyzw"]
+    np.testing.assert_array_equal(np.array(list(doc["channels"].values())), want.T)
+    code, out, _ = run(capsys, "sample", prop, "--channel", "prop.rotation", "--times", "0,0.3,0.7", "--format", "csv")
+    lines = out.strip().splitlines()
+    assert lines[0] == "time,prop.rotation.x,prop.rotation.y,prop.rotation.z,prop.rotation.w"
+    np.testing.assert_array_equal(np.array([[float(x) for x in r.split(",")[1:]] for r in lines[1:]]), want)
+
+
 def test_sample_seconds_clip_frames(capsys: pytest.CaptureFixture[str]) -> None:
     prop = str(EXAMPLES / "rotating_prop.json")
     code, out, _ = run(capsys, "sample", prop, "--frames", "0:24:12", "--channel", "prop.rotation.w")

@@ -117,7 +117,16 @@ def select_channels(clip: Any, names: Sequence[str] | None) -> list[str]:
         if n not in clip:
             raise UserError(f"no channel {n!r}; channels are: {', '.join(clip.names[:20])}"
                             + (" ..." if len(clip.names) > 20 else ""))
-    return list(names)
+    from .quaternion import QuaternionCurve
+
+    # a quaternion channel named whole is sampled as its four rows NAME.x .. NAME.w (as clip.names)
+    out: list[str] = []
+    for n in names:
+        if isinstance(clip.channels.get(n), QuaternionCurve):
+            out.extend(f"{n}.{c}" for c in "xyzw")
+        else:
+            out.append(n)
+    return out
 
 
 def _json_floats(a: np.ndarray) -> list[float | None]:
