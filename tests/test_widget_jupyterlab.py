@@ -109,7 +109,7 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
 
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-            page = browser.new_page(viewport={"width": 1400, "height": 900})
+            page = browser.new_page(viewport={"width": 1600, "height": 1000})
             errors: list[str] = []
             page.on("pageerror", lambda e: errors.append(str(e)))
             page.goto(f"http://127.0.0.1:{port}/lab/tree/widget.ipynb?token={TOKEN}")
@@ -185,11 +185,14 @@ def test_dragging_a_key_in_the_widget_replaces_w_clip_in_the_kernel(shown: dict[
     commit = frame.evaluate("() => window.mcEditor.log()[0]")
     after = frame.evaluate("() => window.mcEditor.keys('ball.ty')[3]")
     assert after["v"] > before["v"] and after["t"] == before["t"], (before, after)
-    if SHOTS:
-        Path(SHOTS).mkdir(parents=True, exist_ok=True)
-        page.screenshot(path=str(Path(SHOTS) / "widget-jupyterlab.png"))
     _run_cell(page, 1)
     text = _wait(lambda: _output(page, 1, "CHECK "), "the check cell's output")
+    if SHOTS:  # the picture in docs/widget.md: the edited key, the 3-D preview shown, the check's output
+        Path(SHOTS).mkdir(parents=True, exist_ok=True)
+        frame.evaluate("() => window.__mcPreview && window.__mcPreview.show(true)")
+        page.wait_for_timeout(1500)
+        page.screenshot(path=str(Path(SHOTS) / "widget-jupyterlab.png"))
+        frame.evaluate("() => window.__mcPreview && window.__mcPreview.show(false)")
     got = json.loads(text)
     # the kernel's clip is the page's, and what the server's maths makes of the committed move
     from motioncurves import edit
