@@ -4,20 +4,20 @@ A clip of 10^4 channels built key object by key object, and compiled channel by 
 almost all its time in Python. A :class:`KeyTable` holds the keys of every keyed channel of a clip
 in one set of flat arrays instead, channel c owning the keys ``key_offsets[c]:key_offsets[c+1]``:
 
-==================  ==========  ===========================================================
-array               shape       meaning
-==================  ==========  ===========================================================
-``key_offsets``     (C+1,)      int64 channel offsets into the key arrays
-``t``, ``v``        (K,)        key times (strictly increasing per channel) and values
-``vin``             (K,)        the value each key is approached with (``v_in``, else ``v``)
-``interp``          (K,)        int8 index into :data:`~motioncurves.keys.INTERPS`
-``m_in``, ``m_out`` (K,)        int8 index into :data:`~motioncurves.keys.TANGENTS`
-``hin``, ``hout``   (K, 2)      handles as given (dt, dv); NaN where a key gives none
-``dual``            (K,)        bool, the key has ``v_in`` (None: no key has)
-``easing``          (K,)        int8 index into :data:`~motioncurves.keys.EASINGS` (None: all auto)
-``params``          (K, 6)      back, amplitude, period, tension, continuity, bias (None: defaults)
-``key_meta``        K           per-key ``meta`` (None: no key has any)
-==================  ==========  ===========================================================
+====================  ==========  ===========================================================
+array                 shape       meaning
+====================  ==========  ===========================================================
+``key_offsets``       (C+1,)      int64 channel offsets into the key arrays
+``t``, ``v``          (K,)        key times (strictly increasing per channel) and values
+``vin``               (K,)        the value each key is approached with (``v_in``, else ``v``)
+``interp``            (K,)        int8 index into :data:`~motioncurves.keys.INTERPS`
+``m_in``, ``m_out``   (K,)        int8 index into :data:`~motioncurves.keys.TANGENTS`
+``hin``, ``hout``     (K, 2)      handles as given (dt, dv); NaN where a key gives none
+``dual``              (K,)        bool, the key has ``v_in`` (None: no key has)
+``easing``            (K,)        int8 index into :data:`~motioncurves.keys.EASINGS` (None: all auto)
+``params``            (K, 6)      back, amplitude, period, tension, continuity, bias (None: defaults)
+``key_meta``          K           per-key ``meta`` (None: no key has any)
+====================  ==========  ===========================================================
 
 and one entry per channel of its settings (``weighted``, ``auto_smoothing``, ``anti_regression``,
 ``pre``, ``post``, ``frames_per_unit``). :func:`check` validates every key of every channel with

@@ -4,8 +4,10 @@
 the same order (explicit, classic, Maya, Blender's automatic handles, then the final alignment),
 each written on flat arrays of every key of every channel, where a key's neighbours are found
 from the channel offsets (an end key has none on one side; a cyclic channel wraps). The
-formulas are those of the per-channel modules (:mod:`.explicit`, :mod:`.classic`, :mod:`.maya`,
-:mod:`.blender`, whose docstrings state them), operation for operation, so that the handles agree
+formulas are those of the per-channel modules (:mod:`motioncurves.tangents.explicit`,
+:mod:`motioncurves.tangents.classic`, :mod:`motioncurves.tangents.maya`,
+:mod:`motioncurves.tangents.blender`, whose docstrings state them), operation for operation, so
+that the handles agree
 bit for bit with the per-channel path; the runs of the natural spline and of Blender's continuous
 acceleration are solved together, one batch of tridiagonal systems
 (:mod:`motioncurves.tridiagonal`) for all runs of all channels.
