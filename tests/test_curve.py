@@ -319,3 +319,22 @@ def test_inner_loop_needs_a_key_at_its_start() -> None:
     doc["channels"]["c"]["inner_loop"] = {"proto_start": 1, "proto_end": 0}
     with pytest.raises(mc.FormatError, match="inner_loop.proto_end"):
         mc.Clip.from_dict(doc)
+
+
+def test_extrema_include_corners_bounces_and_flat_keys_between_pieces() -> None:
+    """Extrema at knots where the derivative does not vanish smoothly: a linear peak, the ball's
+    ground contacts (C0 bounces) and its squash minima (a flat auto-clamped key before an eased
+    piece); the extreme values equal a dense grid's."""
+    peak = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(1, 1.0, interp="linear"), mc.Key(2, 0.0)])
+    assert 1.0 in peak.extrema()[0].tolist()
+    clip = mc.load_example("bouncing_ball")
+    ty_t, ty_v = clip["ball.ty"].extrema()
+    assert {12.0, 32.0, 46.0} <= set(ty_t.tolist()) and np.all(ty_v[np.isin(ty_t, [12, 32, 46])] == 0.0)
+    sy_t, sy_v = clip["ball.sy"].extrema()
+    assert dict(zip(sy_t.tolist(), sy_v.tolist(), strict=True))[12.0] == pytest.approx(0.7)
+    for name in clip.names:
+        c = clip[name]
+        lo, hi = c.key_span
+        dense = np.asarray(c(np.linspace(lo, hi, 64 * int(hi - lo) + 1)))
+        _, v = c.extrema()
+        assert v.min() <= dense.min() + 1e-9 and v.max() >= dense.max() - 1e-9, name

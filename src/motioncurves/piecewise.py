@@ -763,8 +763,12 @@ class Piecewise:
         return np.asarray(np.where(f[lo_i, hi_i] == 0, ts[lo_i, hi_i], 0.5 * (lo + hi)))
 
     def extrema(self) -> tuple[np.ndarray, np.ndarray]:
-        """Times and values of the local extrema inside the domain (zeros of the first derivative
-        where it changes sign), plus the domain's end points."""
+        """Times and values of the local extrema inside the domain, plus the domain's end points.
+
+        An extremum is a zero of the first derivative where it changes sign, or an interior knot
+        where the curve is continuous and lies strictly above (or below) the curve just before
+        and just after it (a linear peak, a bounce, a broken tangent, a flat key between pieces).
+        """
         r = self.roots(0.0, derivative=1)
         lo, hi = self.domain
         eps = 1e-9 * max(1.0, hi - lo)
@@ -772,6 +776,25 @@ class Piecewise:
             d_left = np.asarray(self(np.maximum(r - eps, lo), 1))
             d_right = np.asarray(self(np.minimum(r + eps, np.nextafter(hi, -np.inf)), 1))
             r = r[np.sign(d_left) * np.sign(d_right) < 0]
+        knots = self.breaks[1:-1]
+        if len(knots):
+            # a knot is an extremum when the curve is continuous there and lies on the same side
+            # of both its neighbourhoods (a corner, a bounce, a flat-tangent key between pieces)
+            widths = np.diff(self.breaks)
+            h = 1e-4
+            with np.errstate(invalid="ignore"):
+                at_left, at_right = self.knot_limits(0)
+                before = np.asarray(self(knots - h * widths[:-1]), dtype=float)
+                after = np.asarray(self(knots + h * widths[1:]), dtype=float)
+                scale = np.maximum(np.abs(at_left), np.abs(at_right)) + 1.0
+                continuous = np.abs(at_left - at_right) <= 1e-12 * scale
+                peak = (at_left > before) & (at_right > after)
+                trough = (at_left < before) & (at_right < after)
+                corners = knots[continuous & (peak | trough)]
+            if len(r) and len(corners):  # a knot the root finder found already (within eps)
+                near = np.abs(corners[:, None] - r[None, :]).min(axis=1) <= eps
+                r = r[np.abs(r[:, None] - corners[near][None, :]).min(axis=1, initial=np.inf) > eps]
+            r = np.concatenate([r, corners])
         t = np.unique(np.concatenate([[lo], r, [np.nextafter(hi, -np.inf)]]))
         return t, np.asarray(self(t))
 
