@@ -60,7 +60,7 @@ myst_heading_anchors = 4
 # -- autodoc / numpydoc ---------------------------------------------------------------------------
 autodoc_member_order = "bysource"
 autodoc_typehints = "none"  # numpydoc's Parameters give the types; signatures stay readable
-autodoc_default_options = {"members": False}
+autodoc_default_options: dict[str, object] = {}  # each class page lists its own :members:
 autosummary_generate = False
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
@@ -149,7 +149,7 @@ def _api_pages() -> None:
             lines.append(_title("Functions and classes", "-"))
         for name, obj in own:
             if inspect.isclass(obj):
-                lines.append(f".. autoclass:: {modname}.{name}\n   :members:\n   :show-inheritance:\n")
+                lines.append(f".. autoclass:: {modname}.{name}\n   :members:\n   :special-members: __call__\n   :show-inheritance:\n")
             else:
                 lines.append(f".. autofunction:: {modname}.{name}\n")
         if data:
