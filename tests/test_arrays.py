@@ -397,3 +397,10 @@ def test_the_readme_python_example_runs_and_says_what_it_shows(tmp_path: Any, mo
             assert repr(value) == expected or str(value) == expected, (code, value, expected)
             shown += 1
     assert shown >= 4
+
+
+def test_a_clip_indexed_by_a_non_string_says_channels_are_named() -> None:
+    clip = mc.load_example("bouncing_ball")
+    with pytest.raises(KeyError, match="named by strings"):
+        clip[0]  # type: ignore[index]
+    assert 0 not in clip

@@ -164,6 +164,9 @@ class Clip:
         return tuple(out)
 
     def __getitem__(self, name: str) -> Any:
+        if not isinstance(name, str):
+            raise KeyError(f"channels are named by strings, got {name!r} ({type(name).__name__}); "
+                           f"clip.names[i] gives the i-th row's name")
         if name in self.channels:
             return self.channels[name]
         base, _, comp = name.rpartition(".")
