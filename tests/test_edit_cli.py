@@ -231,3 +231,16 @@ def test_euler_flips_and_rotation_tolerance_on_the_command_line(tmp_path: Path,
     untouched = small.read_bytes()
     code, _, err = run(capsys, "simplify", glb, small, "--max-error", "0.1%", "--max-angle", "-1")
     assert code == 1 and "--max-angle" in err and small.read_bytes() == untouched
+
+
+def test_fit_refuses_a_zero_tolerance_as_a_usage_error(tmp_path: Path) -> None:
+    """--max-error 0 on a curved input would refine without end (it once took 20 GB): exit 2."""
+    import subprocess
+    import sys
+
+    ball = str(Path(mc.__file__).parent / "examples" / "bouncing_ball.json")
+    for e in ("0", "0%"):
+        r = subprocess.run([sys.executable, "-m", "motioncurves", "fit", ball, str(tmp_path / "o.json"),
+                            "--max-error", e], capture_output=True, text=True, timeout=120)
+        assert r.returncode == 2 and "--max-error must be > 0" in r.stderr and "Traceback" not in r.stderr
+        assert not (tmp_path / "o.json").exists()

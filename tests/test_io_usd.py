@@ -186,3 +186,24 @@ def test_errors_name_the_file(tmp_path: Path) -> None:
     with pytest.raises(mc.FormatError, match="no prim"):
         read_usd(DATA / "io_cases.usda", prims=["/Nope"])
     assert read_usd(DATA / "io_cases.usda", prims=["/World"]).names
+
+
+def test_usd_files_get_the_usual_permissions_not_mkstemps_private_ones(tmp_path: Path) -> None:
+    """A new .usda/.usdc is 0666 less the umask (readable by the farm), as every other writer's;
+    an existing file keeps its own mode."""
+    import os
+
+    from motioncurves.io import write_any
+
+    clip = mc.load_example("bouncing_ball")
+    umask = os.umask(0o022)
+    try:
+        for suffix in (".usda", ".usdc"):
+            out = tmp_path / f"ball{suffix}"
+            write_any(clip, out)
+            assert out.stat().st_mode & 0o777 == 0o644, suffix
+            out.chmod(0o640)
+            write_any(clip, out)
+            assert out.stat().st_mode & 0o777 == 0o640, suffix
+    finally:
+        os.umask(umask)

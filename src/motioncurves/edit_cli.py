@@ -183,7 +183,9 @@ def _report_steps_and_misses(stats: Sequence[Any]) -> None:
 def cmd_fit(args: argparse.Namespace) -> int:
     from . import fit
 
-    _tolerance(args.max_error)
+    if _tolerance(args.max_error)[0] == 0:
+        raise _cli().UsageError(f"--max-error must be > 0 for fit, got {args.max_error!r} (an exact fit "
+                                "of a curve between its samples would need ever more keys)")
     if not args.step > 0:
         raise _error(f"--step must be > 0, got {args.step:g}")
     smooth = _smooth_options(args) if args.smooth else None

@@ -1070,8 +1070,9 @@ def _kinks(p: _Samples) -> np.ndarray:
     if p.held is not None:
         ok[1:-1] &= ~p.held[:-2] & ~p.held[1:-1]
     t, y = p.t, p.y
-    u = (t[1:-1] - t[:-2]) / (t[2:] - t[:-2])
-    out[1:-1] = np.where(ok[1:-1], np.abs(y[1:-1] - (y[:-2] + u * (y[2:] - y[:-2]))), 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):  # rows of other channels meet at equal times
+        u = (t[1:-1] - t[:-2]) / (t[2:] - t[:-2])
+        out[1:-1] = np.where(ok[1:-1], np.abs(y[1:-1] - (y[:-2] + u * (y[2:] - y[:-2]))), 0.0)
     return out
 
 
