@@ -161,3 +161,11 @@ def test_module_entry_point_real_process() -> None:
     p = subprocess.run([sys.executable, "-m", "motioncurves", "sample", BALL, "--times", "1"], capture_output=True,
                        text=True, env=env)
     assert p.returncode == 0 and json.loads(p.stdout)["times"] == [1.0]
+
+
+def test_time_options_take_values_before_zero(capsys: pytest.CaptureFixture[str]) -> None:
+    """``--range -10:2:0.5`` samples before the first key (argparse alone took it for an option)."""
+    code, out, _ = run(capsys, "sample", BALL, "--channel", "ball.ty", "--range", "-10:2:0.5")
+    assert code == 0 and json.loads(out)["times"][:2] == [-10.0, -9.5]
+    code, out, _ = run(capsys, "sample", BALL, "--channel", "ball.ty", "--times", "-1.5,3")
+    assert code == 0 and json.loads(out)["times"] == [-1.5, 3.0]

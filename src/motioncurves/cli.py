@@ -491,9 +491,30 @@ def _announce_compiles() -> None:
         log.setLevel(logging.INFO)
 
 
+#: options whose value may start with a minus sign (a time before the first key: --range -10:2:0.5)
+_TIME_OPTIONS = ("--range", "--frames", "--times")
+
+
+def _negative_ranges(argv: list[str]) -> list[str]:
+    """``--range -10:2:0.5`` as ``--range=-10:2:0.5`` (argparse takes a value starting with '-' that
+    is not a plain number for an option)."""
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        if a in _TIME_OPTIONS and i + 1 < len(argv) and argv[i + 1].startswith("-") and len(argv[i + 1]) > 1 \
+                and (argv[i + 1][1].isdigit() or argv[i + 1][1] == "."):
+            out.append(f"{a}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_negative_ranges(sys.argv[1:] if argv is None else list(argv)))
     _announce_compiles()
     try:
         return int(args.func(args) or 0)
