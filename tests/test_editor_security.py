@@ -333,6 +333,52 @@ def test_saving_writes_through_a_symbolic_link(tmp_path: Path) -> None:
     assert s.check_disk() is False and s.state()["disk"] == "ok"
 
 
+@pytest.mark.parametrize("to", ["ball\x00height", "ball\nheight", "ball\theight", "ball\x7fheight", "ball\x85h"])
+def test_a_new_channel_name_with_a_control_character_is_refused(clip_file: Path, to: str) -> None:
+    s = EditorSession(clip_file)
+    before = s.clip
+    pos = next(i for i, c in enumerate(to) if ord(c) < 32 or 127 <= ord(c) < 160)
+    said = rf"^new name has a control character \(U\+{ord(to[pos]):04X} at position {pos}\)$"
+    with pytest.raises(EditError, match=said):
+        s.commit({"type": "rename_channel", "name": "ball.ty", "to": to})
+    with pytest.raises(EditError, match="^name has a control character"):
+        s.commit({"type": "add_channel", "name": to, "doc": {"keys": [{"t": 4, "v": 0}]}})
+    assert s.clip is before and not s.state()["dirty"]
+    with pytest.raises(EditError, match="^new name must be a non-empty string$"):
+        s.commit({"type": "rename_channel", "name": "ball.ty", "to": ""})
+    s.commit({"type": "rename_channel", "name": "ball.ty", "to": "ball.höhe"})  # not a control character
+    assert "ball.höhe" in s.clip.channels
+
+
+def test_saving_keeps_the_group_and_reports_hard_links(tmp_path: Path) -> None:
+    if not hasattr(os, "chown"):
+        pytest.skip("no owners and groups on this system")
+    gid = 1 if os.geteuid() == 0 else next((g for g in os.getgroups() if g != os.getegid()), None)
+    if gid is None:
+        pytest.skip("the user belongs to no second group")
+    target = tmp_path / "ball.json"
+    shutil.copy(EXAMPLES / "bouncing_ball.json", target)
+    os.chown(target, -1, gid)
+    os.chmod(target, 0o640)
+    s = EditorSession(target)
+    s.commit({"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0, "dv": 0.5}}})
+    out = s.save()
+    st = target.stat()
+    assert (st.st_gid, stat.S_IMODE(st.st_mode)) == (gid, 0o640), "the file keeps its group and mode"
+    assert "message" not in out.info, "one link: nothing to say"
+    # a second hard link: the rename makes a new file, and the save says so in one line
+    other = tmp_path / "ball_link.json"
+    os.link(target, other)
+    s.commit({"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0, "dv": 0.25}}})
+    out = s.save()
+    assert out.info["message"] == ("ball.json had 2 hard links; the saved file is a new file, "
+                                   "the other links keep the old content")
+    assert "\n" not in out.info["message"]
+    assert mc.load(target)["ball.ty"].keys[2].v == s.clip["ball.ty"].keys[2].v
+    assert mc.load(other)["ball.ty"].keys[2].v != s.clip["ball.ty"].keys[2].v
+    assert target.stat().st_gid == gid and target.stat().st_nlink == 1
+
+
 def _in_thread(fn: Any, timeout: float) -> Any:
     out: dict[str, Any] = {}
 

@@ -183,6 +183,45 @@ def test_save_is_atomic_and_failure_keeps_the_file(tmp_path: Path, monkeypatch: 
     assert mc.load(target).to_dict() == clip.to_dict()
 
 
+def _another_group() -> int:
+    """A group the file can be given other than the user's own: any for root (daemon, 1),
+    otherwise a supplementary group of the user; skip when there is none."""
+    if not hasattr(os, "chown"):
+        pytest.skip("no owners and groups on this system")
+    if os.geteuid() == 0:
+        return 1
+    others = [g for g in os.getgroups() if g != os.getegid()]
+    if not others:
+        pytest.skip("the user belongs to no second group")
+    return others[0]
+
+
+def test_write_atomic_keeps_owner_group_and_mode(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    gid = _another_group()
+    uid = 1 if os.geteuid() == 0 else os.geteuid()  # root can keep another owner too
+    target = tmp_path / "clip.json"
+    target.write_text("old")
+    os.chown(target, uid, gid)
+    os.chmod(target, 0o640)
+    fmt.write_atomic(target, "new")
+    st = target.stat()
+    assert (target.read_text(), st.st_uid, st.st_gid, oct(st.st_mode & 0o7777)) == ("new", uid, gid, "0o640")
+    # a user who may not give the file away still keeps its group (and the mode)
+    real_chown = os.chown
+
+    def chown(path: Any, u: int, g: int) -> None:
+        if u != -1:
+            raise PermissionError(1, "Operation not permitted")
+        real_chown(path, u, g)
+
+    os.chown(target, os.geteuid(), gid)
+    monkeypatch.setattr(os, "chown", chown)
+    fmt.write_atomic(target, "newer")
+    st = target.stat()
+    assert (target.read_text(), st.st_gid, oct(st.st_mode & 0o7777)) == ("newer", gid, "0o640")
+    assert [p.name for p in tmp_path.iterdir()] == ["clip.json"]
+
+
 def test_save_into_missing_folder_is_a_clear_error(tmp_path: Path) -> None:
     clip = mc.loads(json.dumps(doc()))
     with pytest.raises(mc.FormatError, match="cannot write"):

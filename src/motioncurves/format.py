@@ -1215,7 +1215,17 @@ def stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
 
 
 def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
-    """Write ``data`` to ``path`` via a temporary file in the same folder and a rename."""
+    """Write ``data`` to ``path`` via a temporary file in the same folder and a rename.
+
+    An existing file keeps its mode and, where the user may set them, its owner and group (the
+    owner is kept only by a user allowed to give files away, root; the group whenever the user
+    belongs to it). A new file gets the usual mode, 0666 less the umask.
+
+    Notes
+    -----
+    The rename makes the result a new file: other hard links to the old one keep the old content
+    (``st_nlink > 1`` before the write tells a caller so).
+    """
     p = Path(path)
     raw = data.encode("utf-8") if isinstance(data, str) else data
     fd, tmp = temporary_for(p)
@@ -1224,11 +1234,25 @@ def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
             f.write(raw)
             f.flush()
             os.fsync(f.fileno())
+        try:
+            old = p.stat()
+        except OSError:
+            old = None
+        if old is not None and hasattr(os, "chown"):
+            # owner and group first: a chown by a non-root user clears the set-id bits, which the
+            # chmod below puts back
+            try:
+                os.chown(tmp, old.st_uid, old.st_gid)
+            except OSError:
+                try:
+                    os.chown(tmp, -1, old.st_gid)  # not the owner, but the group where allowed
+                except OSError:
+                    pass
         # keep an existing file's permissions; a new file gets the usual ones (0666 less the umask)
         # rather than mkstemp's private 0600
         try:
-            if p.exists():
-                os.chmod(tmp, p.stat().st_mode & 0o7777)
+            if old is not None:
+                os.chmod(tmp, old.st_mode & 0o7777)
             else:
                 umask = os.umask(0)
                 os.umask(umask)

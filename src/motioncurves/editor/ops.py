@@ -24,6 +24,7 @@ inner loop's repetitions). Beyond that the request is refused with a message say
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Callable, Mapping
 from typing import Any
 
@@ -187,6 +188,19 @@ def _str(x: Any, what: str, choices: tuple[str, ...] | None = None) -> str:
     if choices is not None and x not in choices:
         raise EditError(f"unknown {what} {x!r}; expected one of {', '.join(choices)}")
     return x
+
+
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+
+
+def _new_name(x: Any, what: str) -> str:
+    """A name a channel is given: a non-empty string without control characters (NUL, newline,
+    tab, DEL, the C1 range), which would corrupt a one-line message or another tool's file."""
+    name = _str(x, what)
+    bad = _CONTROL.search(name)
+    if bad is not None:
+        raise EditError(f"{what} has a control character (U+{ord(bad.group()):04X} at position {bad.start()})")
+    return name
 
 
 def _index(x: Any, n: int, what: str) -> int:
@@ -847,7 +861,7 @@ def op_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
 
 def op_add_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
     """{"name", "doc": channel document}: a new channel, validated by the loader."""
-    name = _str(req.get("name"), "name")
+    name = _new_name(req.get("name"), "name")
     if name in clip.channels:
         raise EditError(f"there is already a channel {name!r}")
     ch = load_channel(clip, name, req.get("doc"))
@@ -864,7 +878,7 @@ def op_remove_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
 
 def op_rename_channel(clip: Clip, req: Mapping[str, Any]) -> Result:
     name = _str(req.get("name"), "name")
-    to = _str(req.get("to"), "new name")
+    to = _new_name(req.get("to"), "new name")
     if name not in clip.channels:
         raise EditError(f"no channel {name!r}")
     if to in clip.channels:

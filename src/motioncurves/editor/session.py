@@ -805,6 +805,10 @@ class EditorSession:
             try:
                 if target.exists() and not target.is_file():
                     raise EditError(f"cannot write {path.name}: not a regular file")
+                try:
+                    links = os.stat(target).st_nlink
+                except FileNotFoundError:
+                    links = 1
                 fmt.write_atomic(target, text)
                 st = os.stat(path)
             except OSError as e:
@@ -818,7 +822,11 @@ class EditorSession:
             self._remove_recovery()
             self.recovery = None
             self._publish()
-            return Outcome(info={"saved": str(path), "bytes": len(text)})
+            info: dict[str, Any] = {"saved": str(path), "bytes": len(text)}
+            if links > 1:  # the rename made a new file: the other names still show the old one
+                info["message"] = (f"{path.name} had {links} hard links; the saved file is a new file, "
+                                   "the other links keep the old content")
+            return Outcome(info=info)
 
     def save_as(self, path: str | os.PathLike[str]) -> Outcome:
         """Write the document atomically to ``path`` (overwriting it) and edit that file from now

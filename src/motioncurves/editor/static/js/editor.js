@@ -1084,7 +1084,8 @@ export class App {
         return h;
       }
       this.setState(h.state);
-      this.emit("status", `Saved ${this.state.file}`);
+      // the save's one-line note, when it has one (a hard-linked file became a new file)
+      this.emit("status", h.info && h.info.message ? `Saved ${this.state.file}: ${h.info.message}` : `Saved ${this.state.file}`);
       return h;
     }).catch((err) => this.emit("error", err.message)).finally(() => { this.queued--; });
     this.commitQueue = p;
