@@ -505,7 +505,12 @@ export class DopeSheet {
           if (was) { this.g = { type: "toggle", hit, x0: x, y0: y }; return; }
           app.selectKey(hit.name, hit.i, "add");
         } else if (!was) app.selectKey(hit.name, hit.i, "set");
-        else { app.activeKey = { name: hit.name, i: hit.i }; app.selectionChanged(); }
+        else {
+          // a selected key: a drag moves the whole selection, a plain click selects only it
+          app.activeKey = { name: hit.name, i: hit.i }; app.selectionChanged();
+          this.g = { type: "toggle", hit, x0: x, y0: y, mode: "set" };
+          return;
+        }
         anchor = { kind: "key", name: hit.name, i: hit.i };
       } else {
         const was = this.groupSelected(r, hit.t);
@@ -572,8 +577,8 @@ export class DopeSheet {
       if (!pr || pr[1] - pr[0] <= 1 && g.f0 === Math.round(this.xf(this.pos(e)[0]))) app.timeline.setPreview(g.old ? g.old[0] : null, g.old ? g.old[1] : null);
     } else if (g.type === "toggle") {
       const h = g.hit;
-      if (h.name !== undefined) app.selectKey(h.name, h.i, "toggle");
-      else this.selectAt(this.rows[h.row], h.t, "toggle");
+      if (h.name !== undefined) app.selectKey(h.name, h.i, g.mode || "toggle");
+      else this.selectAt(this.rows[h.row], h.t, g.mode || "toggle");
     }
   }
 

@@ -427,11 +427,15 @@ export class App {
   }
   readOnlyReason(ch) { return readOnlyReason(ch); }
   resizeViews() {
+    const w0 = this.view.w, h0 = this.view.h;
     this.renderer.resize();
     if (this.dope) this.dope.resize();
     // with the graph hidden its width follows the dope sheet's (they share the time axis)
     if (!this.graphShown && this.dope) this.view.w = this.dope.w;
     this.rect = null;
+    // the graph gained or lost room (the 3-D view opened beside it, the window changed): while
+    // the user has not moved the view, it shows the whole clip again
+    if ((this.view.w !== w0 || this.view.h !== h0) && !this.view.moved && this.byName.size) this.frameAll();
   }
 
   // -- rendering ---------------------------------------------------------------------------------
@@ -449,11 +453,19 @@ export class App {
     });
   }
 
-  frameAll() { this.frameKeys(this.visibleChannels(), null); }
+  // Home: the whole clip at the views' current size (measured now, not at the last observed resize)
+  frameAll() {
+    this.renderer.resize();
+    if (this.dope) this.dope.resize();
+    if (!this.graphShown && this.dope) this.view.w = this.dope.w;
+    this.frameKeys(this.visibleChannels(), null);
+    this.view.moved = false;
+  }
   frameSelected() {
     const items = this.selectedItems(false);
     if (!Object.keys(items).length) { this.frameAll(); return; }
     this.frameKeys(Object.keys(items).map((n) => this.byName.get(n)).filter(Boolean), items);
+    this.view.moved = true;
   }
   frameKeys(chs, items) {
     let f0 = Infinity, f1 = -Infinity, v0 = Infinity, v1 = -Infinity;
@@ -679,7 +691,12 @@ export class App {
         if (was) { this.gesture = { type: "click-toggle", hit, x0: x, y0: y }; return; }
         this.selectKey(hit.name, hit.i, "add");
       } else if (!was) this.selectKey(hit.name, hit.i, "set");
-      else { this.activeKey = { name: hit.name, i: hit.i }; this.hsel.clear(); this.selectionChanged(); }
+      else {
+        // a selected key: a drag moves the whole selection, a plain click selects only it
+        this.activeKey = { name: hit.name, i: hit.i }; this.hsel.clear(); this.selectionChanged();
+        this.gesture = { type: "click-toggle", hit, x0: x, y0: y, mode: "set" };
+        return;
+      }
       this.startKeyDrag(hit, x, y);
       return;
     }
@@ -767,7 +784,7 @@ export class App {
       else if (!g.moved) this.setPlayhead(g.marker.frame);
       this.render();
     }
-    if (g.type === "click-toggle") this.selectKey(g.hit.name, g.hit.i, "toggle");
+    if (g.type === "click-toggle") this.selectKey(g.hit.name, g.hit.i, g.mode || "toggle");
     this.updateCursor();
   }
 

@@ -155,7 +155,7 @@ export class Preview {
       this.resize();
       this.requestRender();
       // the graph lost or gained room: frame it again while the user has not moved it yet
-      if (!byUser) requestAnimationFrame(() => this.app.frameAll());
+      if (!byUser && !this.app.view.moved) requestAnimationFrame(() => { if (!this.app.view.moved) this.app.frameAll(); });
     }
   }
 

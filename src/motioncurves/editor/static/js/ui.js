@@ -763,6 +763,7 @@ export class UI {
         const v = app.view, pad = Math.max((r.f1 - r.f0) * 0.5, 5);
         const [v0, v1] = v.valueRange();
         v.fit(r.f0 - pad, r.f1 + pad, v0, v1);
+        v.moved = true;
         app.setPlayhead(Math.round(r.f0));
         app.touch();
       };

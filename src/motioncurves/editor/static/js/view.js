@@ -12,6 +12,7 @@ export class View {
     this.sy = 100;     // pixels per value unit
     this.w = 800;      // canvas size, CSS px
     this.h = 600;
+    this.moved = false;  // the user panned, zoomed or framed a part: a resize keeps the view
   }
   fx(f) { return (f - this.fx0) * this.sx; }
   xf(x) { return this.fx0 + x / this.sx; }
@@ -22,6 +23,7 @@ export class View {
   valueRange() { return [this.yv(this.h), this.yv(RULER_H)]; }
 
   zoomAt(x, y, kx, ky) {
+    this.moved = true;
     const f = this.xf(x), v = this.yv(y);
     this.sx = clamp(this.sx * kx, 1e-4, 1e5);
     this.sy = clamp(this.sy * ky, 1e-9, 1e12);
@@ -29,6 +31,7 @@ export class View {
     this.vy0 = v + (y - RULER_H) / this.sy;
   }
   pan(dx, dy) {
+    this.moved = true;
     this.fx0 -= dx / this.sx;
     this.vy0 += dy / this.sy;
   }
@@ -46,7 +49,7 @@ export class View {
     this.vy0 = v1 + top / this.sy;
   }
   snapshot() { return { fx0: this.fx0, sx: this.sx, vy0: this.vy0, sy: this.sy }; }
-  restore(s) { Object.assign(this, s); }
+  restore(s) { Object.assign(this, s); this.moved = true; }
 }
 
 function clamp(x, a, b) { return Math.min(Math.max(x, a), b); }
