@@ -578,7 +578,8 @@ class Curve:
         """The keys as read-only columns (times, values, arriving values, modes)."""
         src = self.__dict__.get("_src")
         if src is not None:
-            return src[0].key_columns(src[1])
+            cols: KeyColumns = src[0].key_columns(src[1])
+            return cols
         return key_columns(self.keys)
 
     @property
@@ -656,7 +657,8 @@ class Curve:
         """The compiled engine segments of this curve (one channel)."""
         bulk = self.__dict__.get("_bulk")
         if bulk is not None:
-            return bulk.segments.channel(bulk.row)
+            segments: Piecewise = bulk.segments.channel(bulk.row)
+            return segments
         if "_src" in self.__dict__:
             from . import columns
 
