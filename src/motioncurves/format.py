@@ -1214,6 +1214,35 @@ def stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
                   if q.is_file())
 
 
+def settle_temporary(tmp: str | os.PathLike[str], target: str | os.PathLike[str]) -> None:
+    """Give a temporary about to replace ``target`` the file's owner, group and mode (where
+    permitted), or for a new file the usual mode, 0666 less the umask, rather than mkstemp's
+    private 0600. Every atomic writer calls this before its rename."""
+    try:
+        old: os.stat_result | None = os.stat(target)
+    except OSError:
+        old = None
+    if old is not None and hasattr(os, "chown"):
+        # owner and group first: a chown by a non-root user clears the set-id bits, which the
+        # chmod below puts back
+        try:
+            os.chown(tmp, old.st_uid, old.st_gid)
+        except OSError:
+            try:
+                os.chown(tmp, -1, old.st_gid)  # not the owner, but the group where allowed
+            except OSError:
+                pass
+    try:
+        if old is not None:
+            os.chmod(tmp, old.st_mode & 0o7777)
+        else:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+    except OSError:
+        pass
+
+
 def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
     """Write ``data`` to ``path`` via a temporary file in the same folder and a rename.
 
@@ -1234,31 +1263,7 @@ def write_atomic(path: str | os.PathLike[str], data: str | bytes) -> None:
             f.write(raw)
             f.flush()
             os.fsync(f.fileno())
-        try:
-            old = p.stat()
-        except OSError:
-            old = None
-        if old is not None and hasattr(os, "chown"):
-            # owner and group first: a chown by a non-root user clears the set-id bits, which the
-            # chmod below puts back
-            try:
-                os.chown(tmp, old.st_uid, old.st_gid)
-            except OSError:
-                try:
-                    os.chown(tmp, -1, old.st_gid)  # not the owner, but the group where allowed
-                except OSError:
-                    pass
-        # keep an existing file's permissions; a new file gets the usual ones (0666 less the umask)
-        # rather than mkstemp's private 0600
-        try:
-            if old is not None:
-                os.chmod(tmp, old.st_mode & 0o7777)
-            else:
-                umask = os.umask(0)
-                os.umask(umask)
-                os.chmod(tmp, 0o666 & ~umask)
-        except OSError:
-            pass
+        settle_temporary(tmp, p)
         os.replace(tmp, p)
     except BaseException:
         try:

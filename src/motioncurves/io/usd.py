@@ -1392,7 +1392,9 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
             if not todo:
                 break
         assert tmp is not None
-        _usual_mode(tmp, Path(file))
+        from ..format import settle_temporary
+
+        settle_temporary(tmp, file)
         os.replace(tmp, file)
         tmp = None
     except OSError as e:
@@ -1436,20 +1438,6 @@ def _unlink(path: str) -> None:
     try:
         os.unlink(path)
     except FileNotFoundError:
-        pass
-
-
-def _usual_mode(tmp: str, target: Path) -> None:
-    """Give the temporary the permissions the written file should have: an existing file's own,
-    else 0666 less the umask (as any other writer's), never mkstemp's private 0600."""
-    try:
-        if target.exists():
-            os.chmod(tmp, target.stat().st_mode & 0o7777)
-        else:
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-    except OSError:
         pass
 
 
