@@ -41,6 +41,15 @@ COUNT = """() => { const w = window.mcEditor.app.wire; if (w.__counted) return; 
     window.__rx.bytes += msg.data.byteLength + JSON.stringify(msg.header).length; deliver(msg); }; }"""
 
 
+# the page's wall-clock marks of its opening (ms since the epoch)
+STEPS = """() => { const a = window.mcEditor.app, o = performance.timeOrigin, t = a.timings || {};
+  const out = { "page: frame started": o, "page: editor ready": o + a.openTime };
+  if (t.hello) out["page: document received"] = o + t.hello;
+  if (t.decoded) out["page: document decoded"] = o + t.decoded;
+  if (t.drawStart) out["page: first draw started"] = o + t.drawStart;
+  return out; }"""
+
+
 def drag(page: Any, frame: Any, offset: tuple[float, float], name: str) -> dict[str, Any]:
     frame.evaluate("() => window.mcEditor.idle()")
     frame.evaluate(COUNT)
@@ -62,6 +71,22 @@ def drag(page: Any, frame: Any, offset: tuple[float, float], name: str) -> dict[
     return {"previews": stats["previews"], "bytes_per_preview": rx["bytes"] / max(rx["n"], 1),
             "messages": rx["n"], "preview_ms_median": ms[len(ms) // 2] if ms else None,
             "committed": len(frame.evaluate("() => window.mcEditor.log()"))}
+
+
+def _summarise(profile: dict[str, Any], out: str) -> None:
+    """Self time per function of a DevTools CPU profile, the top 40 printed and the profile saved."""
+    Path(out).write_text(json.dumps(profile))
+    nodes = {n["id"]: n for n in profile["nodes"]}
+    dt = dict.fromkeys(nodes, 0.0)
+    for sid, d in zip(profile["samples"], profile["timeDeltas"], strict=False):
+        dt[sid] += d / 1e6
+    agg: dict[str, float] = {}
+    for nid, t in dt.items():
+        cf = nodes[nid]["callFrame"]
+        key = f"{cf['functionName'] or '(anon)'} {cf['url'].rsplit('/', 1)[-1][:40]}:{cf['lineNumber']}"
+        agg[key] = agg.get(key, 0.0) + t
+    for k, v in sorted(agg.items(), key=lambda kv: -kv[1])[:40]:
+        print(f"  profile {v:7.3f} s  {k}")
 
 
 def server_run(browser: Any, path: Path, name: str) -> dict[str, Any]:
@@ -99,8 +124,11 @@ def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any
     src = str(Path(mc.__file__).resolve().parents[1])
     nb = nbformat.v4.new_notebook()
     nb.cells = [nbformat.v4.new_code_cell(f"import motioncurves as mc\nclip = mc.load({str(path)!r})\nprint('LOADED')"),
-                nbformat.v4.new_code_cell("w = mc.widget(clip, height=600, preview=False)\nw"),
-                nbformat.v4.new_code_cell("print('TRAFFIC', w.traffic)")]
+                nbformat.v4.new_code_cell("import time\n_t = time.time()\n"
+                                          "w = mc.widget(clip, height=600, preview=False)\n"
+                                          "w.timings['kernel: cell started'] = _t\nw"),
+                nbformat.v4.new_code_cell("import json\nprint('TRAFFIC', w.traffic, 'STEPS', json.dumps(w.timings), "
+                                          "'DOC', len(w._service.document()))")]
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(nb, root / "bench.ipynb")
     port = _free_port()
@@ -134,18 +162,33 @@ def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any
 
         run(0)
         cells.nth(0).locator(".jp-OutputArea-output", has_text="LOADED").wait_for(timeout=120_000)
+        cdp = None
+        if os.environ.get("MC_BENCH_PROFILE"):  # a CPU profile of the page's opening (Chrome DevTools)
+            cdp = page.context.new_cdp_session(page)
+            cdp.send("Profiler.enable")
+            cdp.send("Profiler.setSamplingInterval", {"interval": 500})
+            cdp.send("Profiler.start")
         t0 = time.perf_counter()
         run(1)
         el = page.wait_for_selector("iframe.motioncurves-editor", timeout=120_000)
         frame = el.content_frame()
         frame.wait_for_function("() => window.mcEditor && window.mcEditor.ready", timeout=300_000)
         opened = time.perf_counter() - t0
+        t0_wall = time.time() - opened
+        steps = frame.evaluate(STEPS)
+        if cdp is not None:
+            _summarise(cdp.send("Profiler.stop")["profile"], os.environ["MC_BENCH_PROFILE"])
         el.scroll_into_view_if_needed()
         box = el.bounding_box()
         out = {"open_s": opened, **drag(page, frame, (box["x"], box["y"]), name)}
         run(2)
         text = cells.nth(2).locator(".jp-OutputArea-output", has_text="TRAFFIC").inner_text()
-        out["kernel_traffic_after"] = text.split("TRAFFIC", 1)[1].strip()
+        out["kernel_traffic_after"] = text.split("TRAFFIC", 1)[1].split("STEPS", 1)[0].strip()
+        kernel = json.loads(text.split("STEPS", 1)[1].split("DOC", 1)[0].strip())
+        out["document_bytes"] = int(text.split("DOC", 1)[1].strip())
+        # wall-clock steps of the opening, from the cell's Shift+Enter (page and kernel share the clock)
+        marks = {**{k: v / 1000 for k, v in steps.items()}, **kernel}
+        out["open_steps_s"] = {k: round(v - t0_wall, 3) for k, v in sorted(marks.items(), key=lambda kv: kv[1])}
         page.close()
         return out
     finally:
@@ -161,6 +204,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--channels", type=int, default=100)
     ap.add_argument("--keys", type=int, default=1000)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--widget-only", action="store_true", help="skip the server editor (no ratios)")
     a = ap.parse_args(argv)
     from playwright.sync_api import sync_playwright
 
@@ -171,24 +215,30 @@ def main(argv: list[str] | None = None) -> int:
         name = "obj00.ty"
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
-            server = server_run(browser, path, name)
+            server = None if a.widget_only else server_run(browser, path, name)
             widget = widget_run(browser, path, name, root)
             browser.close()
         result = {"channels": a.channels, "keys": a.keys, "loadavg": Path("/proc/loadavg").read_text().split()[:3],
                   "server": server, "widget": widget,
-                  "open_ratio_widget_over_server": widget["open_s"] / server["open_s"],
-                  "preview_bytes_over_document": widget["bytes_per_preview"] / server["document_bytes"]}
+                  "open_ratio_widget_over_server": widget["open_s"] / server["open_s"] if server else None,
+                  "preview_bytes_over_document": widget["bytes_per_preview"] / widget["document_bytes"]}
         if a.json:
             print(json.dumps(result, indent=1))
         else:
             print(f"{a.channels} channels x {a.keys} keys; load average {' '.join(result['loadavg'])}")
             for k in ("server", "widget"):
                 r = result[k]
+                if r is None:
+                    continue
                 print(f"  {k:7s} open {r['open_s']:.2f} s; drag: {r['previews']} previews, "
                       f"{r['bytes_per_preview'] / 1024:.1f} KiB per preview, round trip "
                       f"{r['preview_ms_median']:.0f} ms (median), committed {r['committed']}")
-            print(f"  document {server['document_bytes'] / 1024:.0f} KiB; widget open / server open "
-                  f"{result['open_ratio_widget_over_server']:.2f}; kernel sent {widget['kernel_traffic_after']}")
+            ratio = result["open_ratio_widget_over_server"]
+            print(f"  document {widget['document_bytes'] / 1024:.0f} KiB; widget open / server open "
+                  f"{'-' if ratio is None else f'{ratio:.2f}'}; kernel sent {widget['kernel_traffic_after']}")
+            print("  widget open, seconds from the cell's Shift+Enter:")
+            for k, v in widget["open_steps_s"].items():
+                print(f"    {v:7.3f}  {k}")
         return 0
     finally:
         shutil.rmtree(root, ignore_errors=True)

@@ -52,6 +52,14 @@ print("CHECK " + json.dumps({
 
 TIME = "w.time = 12.5"
 
+#: JupyterLab's front-end plugins the test disables (none of them is needed to run a notebook).
+UNUSED_LAB_PLUGINS = ("@jupyterlab/debugger-extension", "@jupyterlab/extensionmanager-extension",
+                      "@jupyterlab/celltags-extension",
+                      "@jupyterlab/pluginmanager-extension", "@jupyterlab/inspector-extension",
+                      "@jupyterlab/logconsole-extension", "@jupyterlab/running-extension",
+                      "@jupyterlab/mermaid-extension", "@jupyterlab/mathjax-extension",
+                      "@jupyterlab/workspaces-extension")
+
 
 def _free_port() -> int:
     with socket.socket() as s:
@@ -61,12 +69,6 @@ def _free_port() -> int:
 
 @pytest.fixture(scope="module")
 def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
-    if not os.environ.get("MOTIONCURVES_JUPYTERLAB_TEST"):
-        # At the end of the session that added it, this test timed out waiting for the widget's
-        # frame in this environment, also at the commit where it had passed: until that is
-        # understood it runs on request (MOTIONCURVES_JUPYTERLAB_TEST=1 python -m pytest
-        # tests/test_widget_jupyterlab.py); tests/test_widget.py covers the comm protocol always.
-        pytest.skip("the JupyterLab browser test runs with MOTIONCURVES_JUPYTERLAB_TEST=1")
     pytest.importorskip("jupyterlab", reason="JupyterLab is not installed (pip install jupyterlab)")
     pytest.importorskip("anywidget", reason="anywidget is not installed (pip install 'motioncurves[widget]')")
     try:
@@ -93,6 +95,14 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
     settings.mkdir(parents=True)
     (settings / "notification.jupyterlab-settings").write_text(
         json.dumps({"fetchNews": "false", "checkForUpdates": False}))
+    # what the test does not use is not loaded: the build check (the server hashes the app's
+    # files, ~25 s of CPU on a loaded machine), the language servers, and the front end's plugins
+    # that took 9-10 s each to activate in headless Chromium on 2 busy cores
+    (root / ".config" / "labconfig").mkdir(parents=True)
+    (root / ".config" / "labconfig" / "page_config.json").write_text(json.dumps(
+        {"buildCheck": False, "buildAvailable": False, "disabledExtensions": dict.fromkeys(UNUSED_LAB_PLUGINS, True)}))
+    (root / ".config" / "jupyter_server_config.json").write_text(
+        json.dumps({"ServerApp": {"jpserver_extensions": {"jupyter_lsp": False}}}))
     cmd = [sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1", f"--ServerApp.port={port}",
            f"--IdentityProvider.token={TOKEN}", f"--ServerApp.root_dir={root}", "--ServerApp.port_retries=0",
            "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--ServerApp.allow_root=True",
@@ -100,26 +110,32 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
     log = open(root / "lab.log", "w")  # noqa: SIM115 - closed below
     proc = subprocess.Popen(cmd, cwd=root, env=env, stdout=log, stderr=subprocess.STDOUT)
     try:
-        deadline = time.monotonic() + 60
-        while True:
-            try:
-                with urllib.request.urlopen(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", timeout=2) as r:
-                    if r.status == 200:
-                        break
-            except OSError:
-                pass
-            if proc.poll() is not None or time.monotonic() > deadline:
-                raise AssertionError("JupyterLab did not start:\n" + (root / "lab.log").read_text()[-3000:])
-            time.sleep(0.2)
         from playwright.sync_api import sync_playwright
 
         with sync_playwright() as p:
+            # the browser starts while the server does (its imports take ~20 s on a busy machine)
             browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
             page = browser.new_page(viewport={"width": 1600, "height": 1000})
             errors: list[str] = []
+            console: list[str] = []
             page.on("pageerror", lambda e: errors.append(str(e)))
-            page.goto(f"http://127.0.0.1:{port}/lab/tree/widget.ipynb?token={TOKEN}")
-            yield {"page": page, "errors": errors, "root": root}
+            page.on("console", lambda m: console.append(f"{m.type}: {m.text[:300]}") if m.type in ("error", "warning")
+                    else None)
+            deadline = time.monotonic() + 90
+            while True:
+                try:
+                    with urllib.request.urlopen(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", timeout=2) as r:
+                        if r.status == 200:
+                            break
+                except OSError:
+                    pass
+                if proc.poll() is not None or time.monotonic() > deadline:
+                    raise AssertionError("JupyterLab did not start:\n" + (root / "lab.log").read_text()[-3000:])
+                time.sleep(0.2)
+            # (the notebook's cells are waited for below, not the page's load event)
+            page.goto(f"http://127.0.0.1:{port}/lab/tree/widget.ipynb?token={TOKEN}", wait_until="commit",
+                      timeout=90_000)
+            yield {"page": page, "errors": errors, "console": console, "root": root}
             browser.close()
     finally:
         proc.terminate()
@@ -130,22 +146,47 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[dict[str, Any]]:
         log.close()
 
 
-def _wait(fn: Any, what: str, timeout: float = 30.0) -> Any:
+def _wait(fn: Any, what: str, timeout: float = 30.0, lab: dict[str, Any] | None = None) -> Any:
     deadline = time.monotonic() + timeout
     while True:
         got = fn()
         if got:
             return got
         if time.monotonic() > deadline:
-            raise AssertionError(f"timed out waiting for {what}")
+            raise AssertionError(f"timed out waiting for {what}" + (_diagnosis(lab) if lab else ""))
         time.sleep(0.05)
 
 
+def _diagnosis(lab: dict[str, Any]) -> str:
+    """What a timeout leaves to look at: a screenshot, the page's errors and warnings, the server's log."""
+    shot = lab["root"] / "timeout.png"
+    with contextlib.suppress(Exception):
+        lab["page"].screenshot(path=str(shot))
+    log = (lab["root"] / "lab.log").read_text(errors="replace")[-2500:]
+    return (f"\nscreenshot: {shot}\npage errors: {lab['errors'][-10:]}\nconsole: {lab['console'][-15:]}"
+            f"\njupyter server log (end):\n{log}")
+
+
+def _prompt(page: Any, index: int) -> str:
+    return str(page.locator(".jp-Notebook .jp-Cell").nth(index).locator(".jp-InputPrompt").inner_text()).strip()
+
+
 def _run_cell(page: Any, index: int) -> None:
-    """Run the notebook's cell ``index`` as a user does: click into it, Shift+Enter."""
+    """Run the notebook's cell ``index`` as a user does: click into it, Shift+Enter; again if the
+    keys went nowhere (the cell's prompt shows neither ``[*]`` nor a count: JupyterLab was still
+    setting the editor up when the first ones came)."""
     cell = page.locator(".jp-Notebook .jp-Cell").nth(index)
-    cell.locator(".jp-InputArea-editor").click()
-    page.keyboard.press("Shift+Enter")
+    before = _prompt(page, index)
+    for _ in range(3):
+        cell.locator(".jp-InputArea-editor").click()
+        page.keyboard.press("Shift+Enter")
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            now = _prompt(page, index)
+            if now != before and ("*" in now or any(c.isdigit() for c in now)):
+                return
+            time.sleep(0.1)
+    raise AssertionError(f"cell {index} did not start running (its prompt stays {before!r})")
 
 
 def _output(page: Any, index: int, prefix: str) -> str:
@@ -162,12 +203,13 @@ def _output(page: Any, index: int, prefix: str) -> str:
 def shown(lab: dict[str, Any]) -> dict[str, Any]:
     """The first cell run: the widget in its output, its page ready."""
     page = lab["page"]
-    _wait(lambda: page.locator(".jp-Notebook .jp-Cell").count() >= 3, "the notebook", 60)
-    # (run while the kernel starts, the cell waits for it)
+    _wait(lambda: page.locator(".jp-Notebook .jp-Cell").count() >= 3, "the notebook", 90, lab)
+    # the kernel started and idle (the notebook's execution indicator), so the cell runs at once
+    _wait(lambda: page.query_selector(".jp-Notebook-ExecutionIndicator[data-status='idle']"), "an idle kernel", 90, lab)
     _run_cell(page, 0)
-    frame_el = _wait(lambda: page.query_selector("iframe.motioncurves-editor"), "the widget's frame", 60)
-    frame = _wait(lambda: frame_el.content_frame(), "the frame's document")
-    _wait(lambda: frame.evaluate("() => !!(window.mcEditor && window.mcEditor.ready)"), "the editor", 60)
+    frame_el = _wait(lambda: page.query_selector("iframe.motioncurves-editor"), "the widget's frame", 60, lab)
+    frame = _wait(lambda: frame_el.content_frame(), "the frame's document", 30, lab)
+    _wait(lambda: frame.evaluate("() => !!(window.mcEditor && window.mcEditor.ready)"), "the editor", 60, lab)
     frame.evaluate("() => window.mcEditor.idle()")
     return {**lab, "frame": frame, "frame_el": frame_el}
 
@@ -186,13 +228,13 @@ def test_dragging_a_key_in_the_widget_replaces_w_clip_in_the_kernel(shown: dict[
     page.mouse.down()
     page.mouse.move(x, y - 60, steps=6)
     page.mouse.up()
-    _wait(lambda: frame.evaluate("() => window.mcEditor.log().length") == 1, "the commit")
+    _wait(lambda: frame.evaluate("() => window.mcEditor.log().length") == 1, "the commit", 30, shown)
     frame.evaluate("() => window.mcEditor.idle()")
     commit = frame.evaluate("() => window.mcEditor.log()[0]")
     after = frame.evaluate("() => window.mcEditor.keys('ball.ty')[3]")
     assert after["v"] > before["v"] and after["t"] == before["t"], (before, after)
     _run_cell(page, 1)
-    text = _wait(lambda: _output(page, 1, "CHECK "), "the check cell's output")
+    text = _wait(lambda: _output(page, 1, "CHECK "), "the check cell's output", 30, shown)
     if SHOTS:  # the picture in docs/widget.md: the edited key, the 3-D preview shown, the check's output
         Path(SHOTS).mkdir(parents=True, exist_ok=True)
         frame.evaluate("() => window.__mcPreview && window.__mcPreview.show(true)")
@@ -216,6 +258,6 @@ def test_dragging_a_key_in_the_widget_replaces_w_clip_in_the_kernel(shown: dict[
 def test_setting_w_time_in_python_moves_the_playhead_in_the_page(shown: dict[str, Any]) -> None:
     page, frame = shown["page"], shown["frame"]
     _run_cell(page, 2)
-    _wait(lambda: frame.evaluate("() => window.mcEditor.timeline.frame") == 12.5, "the playhead at 12.5")
+    _wait(lambda: frame.evaluate("() => window.mcEditor.timeline.frame") == 12.5, "the playhead at 12.5", 30, shown)
     assert frame.evaluate("() => document.getElementById('fc-frame').textContent").startswith("12.5")
     assert not shown["errors"], shown["errors"]

@@ -28,6 +28,7 @@ from __future__ import annotations
 import concurrent.futures
 import json
 import os
+import time
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -125,7 +126,13 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
         self._aside = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="widget-report")
         #: Messages and bytes sent to the pages (what the traffic measurements read).
         self.traffic = {"messages": 0, "bytes": 0}
+        #: Wall-clock times (time.time()) of the first opening's steps in the kernel (benchmarks).
+        self.timings: dict[str, float] = {}
         self.on_msg(self._on_msg)
+        # the document (every channel's draw model) is built aside while the output shows the
+        # widget and its page starts, so that it is ready, or nearly, when the page asks for it
+        # (EditorService.document builds it once per revision: the page's request waits for this)
+        self._aside.submit(self._service.document)
 
     # -- the Python side ------------------------------------------------------------------------
     @property
@@ -234,7 +241,9 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
         path, msg_id = content.get("path"), request_id(dict(content))
         head: dict[str, Any] = {"view": view, "id": msg_id, "status": 200}
         if path == "/document":
+            self.timings.setdefault("kernel: document asked", time.time())
             payload, head["type"] = self._service.document(), "application/octet-stream"
+            self.timings.setdefault("kernel: document built", time.time())
         elif path == "/scene.json":
             with self._session.lock:
                 clip = self._session.clip
@@ -243,9 +252,13 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
         else:
             payload, head["status"] = b"not found\n", 404
         self._post(head, payload)
+        if path == "/document":
+            self.timings.setdefault("kernel: document sent", time.time())
 
     def close(self) -> None:
-        self._aside.shutdown(wait=False, cancel_futures=True)
+        aside = getattr(self, "_aside", None)  # (absent when __init__ failed)
+        if aside is not None:
+            aside.shutdown(wait=False, cancel_futures=True)
         super().close()
 
 
