@@ -8,7 +8,9 @@ file); expected clips are computed with :mod:`motioncurves.edit` from the same p
 from __future__ import annotations
 
 import json
+import os
 import struct
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -239,3 +241,73 @@ def test_big_clip_drag_traffic_is_one_channel_per_frame() -> None:
         assert len(wire.sent) == before + 1
         sizes.append(len(wire.sent[-1][1]))
     assert max(sizes) * 50 < doc_bytes, (sizes, doc_bytes)
+
+
+def test_a_widget_on_a_file_holds_its_editing_lock_as_the_server_editor_does(tmp_path: Path) -> None:
+    from motioncurves.editor import sessionlock
+
+    path = tmp_path / "ball.json"
+    path.write_bytes((EXAMPLES / "bouncing_ball.json").read_bytes())
+    lock = sessionlock.lock_path(path)
+    first = CurveEditorWidget(path)
+    assert lock.is_file() and json.loads(lock.read_text())["pid"] == os.getpid()
+    assert first.session.recovery_file == tmp_path / ".ball.json.recovery.json"
+    # a second editor of the file (here another widget; `motioncurves edit` alike) is told, and
+    # keeps its unsaved changes apart
+    with pytest.warns(UserWarning, match=r"ball\.json: another editor session \(a widget of this kernel"):
+        second = CurveEditorWidget(path)
+    assert second.session.recovery_file == sessionlock.session_recovery_path(path, os.getpid())
+    second.close()
+    assert lock.is_file()  # the second never held it
+    first.close()
+    assert not lock.exists()
+    # once released, the next widget holds it again (no warning)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        third = CurveEditorWidget(path)
+    assert lock.is_file()
+    third.close()
+    assert not lock.exists()
+
+
+def test_a_clip_read_from_gltf_shows_its_scene_file_and_its_files_travel_over_the_comm(tmp_path: Path) -> None:
+    from motioncurves.cli import main
+
+    src = Path(__file__).parent / "data" / "gltf" / "InterpolationTest" / "glTF"
+    for f in src.iterdir():
+        (tmp_path / f.name).write_bytes(f.read_bytes())
+    (tmp_path / "secret.txt").write_text("not the scene's")
+    clip_path = tmp_path / "interp.json"
+    assert main(["convert", str(tmp_path / "InterpolationTest.gltf"), str(clip_path)]) == 0
+    w = CurveEditorWidget(clip_path)
+    try:
+        wire, page = Wire(w), Page(w, "a")
+        page.send("get", path="/scene.json")
+        d = json.loads(wire.sent[-1][1])
+        assert d["source"] == "gltf" and d["file"] == "/scene/InterpolationTest.gltf"
+        assert "/scene/InterpolationTest.gltf" in d["files"] and "/scene/interpolation.bin" in d["files"]
+        assert w.session.scene_nodes is not None  # path edits use the scene's node tree, as the server's
+        for url in d["files"]:
+            msg_id = page.send("get", path=url)
+            w._aside.submit(lambda: None).result()  # the files are read aside
+            content, payload = wire.sent[-1]
+            assert content["id"] == msg_id and content["status"] == 200 and content["view"] == "a"
+            name = url.rsplit("/", 1)[1]
+            assert payload == (tmp_path / name).read_bytes()
+        assert wire.sent[-len(d["files"])][0]["type"] in ("model/gltf+json", "application/octet-stream", "image/png")
+        for url in ("/scene/secret.txt", "/scene/../interp.json", "/scene/"):
+            page.send("get", path=url)
+            w._aside.submit(lambda: None).result()
+            assert wire.sent[-1][0]["status"] == 404, url
+    finally:
+        w.close()
+    # a clip without its glTF file beside it: said, and drawn as nodes
+    (tmp_path / "InterpolationTest.gltf").unlink()
+    w = CurveEditorWidget(clip_path)
+    try:
+        wire, page = Wire(w), Page(w, "a")
+        page.send("get", path="/scene.json")
+        d = json.loads(wire.sent[-1][1])
+        assert d["file"] is None and "files" not in d and "not beside it" in d["notes"][0]
+    finally:
+        w.close()

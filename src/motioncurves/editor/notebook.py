@@ -29,6 +29,8 @@ import concurrent.futures
 import json
 import os
 import time
+import warnings
+import weakref
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -37,10 +39,10 @@ import anywidget
 import traitlets
 
 from ..clip import Clip
-from . import scenefile
+from . import scenefile, sessionlock
 from .ops import EditError
 from .service import Answer, EditorService, request_id
-from .session import EditorSession
+from .session import EditorSession, recovery_path
 
 __all__ = ["CurveEditorWidget", "widget", "BUNDLE"]
 
@@ -67,6 +69,9 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
     preview : bool or None, optional
         Open with the 3-D preview shown (True) or hidden (False); None: as the user chose last,
         else shown when the channels drive something it can draw.
+    scene : path-like, optional
+        A glTF file (``.gltf``/``.glb``) the 3-D preview shows, as ``motioncurves edit --scene``;
+        default: the glTF file a clip file was read from, when it lies beside it.
     **kw
         Passed to :class:`anywidget.AnyWidget`.
 
@@ -75,7 +80,14 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
     TypeError
         When ``clip`` is neither a Clip nor a path.
     motioncurves.errors.FormatError
-        When the file cannot be read (as ``motioncurves edit`` reports it).
+        When the file (or the scene file) cannot be read (as ``motioncurves edit`` reports it).
+
+    Warns
+    -----
+    UserWarning
+        When another editor session (``motioncurves edit`` or another widget) has the file
+        open: this widget then keeps its unsaved changes in a recovery copy of its own, and a
+        save over the other session's save asks to be confirmed, as in ``motioncurves edit``.
 
     Notes
     -----
@@ -109,20 +121,29 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
     _fpu = traitlets.Float(1.0).tag(sync=True)
 
     def __init__(self, clip: Clip | str | os.PathLike[str], *, name: str = "notebook clip", height: int = 560,
-                 preview: bool | None = None, **kw: Any) -> None:
+                 preview: bool | None = None, scene: str | os.PathLike[str] | None = None, **kw: Any) -> None:
+        lock: sessionlock.EditLock | None = None
         if isinstance(clip, Clip):
             session = EditorSession(None, clip=clip, name=name)
         elif isinstance(clip, (str, os.PathLike)):
-            session = EditorSession(clip)
+            session, lock = _open_file(Path(clip))
         else:
             raise TypeError(f"widget() edits a motioncurves Clip or a file, not {type(clip).__name__}")
+        try:
+            self._scene, note = scenefile.find(session.clip, session.path, scene)
+        except BaseException:
+            if lock is not None:
+                lock.release()
+            raise
+        self._scene_note = note
+        session.scene_nodes = self._scene.nodes if self._scene is not None else None
         super().__init__(height=height, _preview=preview, **kw)
+        #: the file's editing lock (sessionlock), released when the widget closes or the kernel ends
+        self._unlock = weakref.finalize(self, lock.release) if lock is not None else None
         self._session = session
         self._service = EditorService(session)
         self._clip = session.clip
         self._fpu = _fpu(session.clip)
-        # the 3-D preview draws what the channels drive from their names (no glTF scene file: the
-        # page in the notebook has no URL to load one from)
         self._aside = concurrent.futures.ThreadPoolExecutor(max_workers=1, thread_name_prefix="widget-report")
         #: Messages and bytes sent to the pages (what the traffic measurements read).
         self.traffic = {"messages": 0, "bytes": 0}
@@ -247,19 +268,66 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
         elif path == "/scene.json":
             with self._session.lock:
                 clip = self._session.clip
-            desc = scenefile.description(clip, None)
+            desc = scenefile.description(clip, self._scene, self._scene_note)
+            if self._scene is not None:  # what the page fetches over the comm (wire.js HostWire.urlModifier)
+                desc["files"] = sorted(self._scene.files)
             payload, head["type"] = json.dumps(desc, allow_nan=False).encode(), "application/json"
+        elif isinstance(path, str) and self._scene is not None and self._scene.file_for(path) is not None:
+            self._aside.submit(self._scene_asset, head, path)  # (a big file is read off the kernel's thread)
+            return
         else:
             payload, head["status"] = b"not found\n", 404
         self._post(head, payload)
         if path == "/document":
             self.timings.setdefault("kernel: document sent", time.time())
 
+    def _scene_asset(self, head: dict[str, Any], path: str) -> None:
+        """One file of the glTF scene (read as the editor server serves it: only a regular file
+        still inside the scene's folder, at most scenefile.MAX_FILE bytes)."""
+        assert self._scene is not None
+        note = "not found"
+        try:
+            data = self._scene.read(path)
+        except OSError as e:  # scenefile.Refused included
+            data, note = None, f"not served: {e}"
+        if data is None:
+            head["status"] = 404
+            self._post(head, f"{note}\n".encode())
+            return
+        ext = Path(path).suffix.lower()
+        head["type"] = {".gltf": "model/gltf+json", ".glb": "model/gltf-binary", ".bin": "application/octet-stream",
+                        ".png": "image/png", ".jpg": "image/jpeg", ".jpeg": "image/jpeg",
+                        ".webp": "image/webp"}.get(ext, "application/octet-stream")
+        self._post(head, data)
+
     def close(self) -> None:
         aside = getattr(self, "_aside", None)  # (absent when __init__ failed)
         if aside is not None:
             aside.shutdown(wait=False, cancel_futures=True)
+        unlock = getattr(self, "_unlock", None)
+        if unlock is not None:
+            unlock()
         super().close()
+
+
+def _open_file(path: Path) -> tuple[EditorSession, sessionlock.EditLock]:
+    """The editing session of a file, with its lock taken as ``motioncurves edit`` takes it: when
+    another live session holds it, this one warns and keeps its recovery copy apart."""
+    where = path.absolute()
+    lock = sessionlock.acquire(where, recovery_path(where))
+    try:
+        if lock.other is None:
+            return EditorSession(where), lock
+        own = sessionlock.session_recovery_path(where, os.getpid())
+        since = time.strftime("%H:%M", time.localtime(lock.other.started))
+        who = "a widget of this kernel" if lock.other.pid == os.getpid() else f"pid {lock.other.pid}"
+        warnings.warn(f"{path}: another editor session ({who}, since {since}) has this file open; this widget "
+                      f"keeps its unsaved changes in {own.name} (a save over the other session's save asks to be "
+                      "confirmed)", UserWarning, stacklevel=4)
+        return EditorSession(where, recovery_file=own), lock
+    except BaseException:
+        lock.release()
+        raise
 
 
 def _fpu(clip: Clip) -> float:
@@ -274,7 +342,7 @@ def widget(clip: Clip | str | os.PathLike[str], **kw: Any) -> CurveEditorWidget:
     clip : Clip or path-like
         The clip to edit, or a motioncurves JSON file.
     **kw
-        ``name``, ``height`` (see :class:`CurveEditorWidget`).
+        ``name``, ``height``, ``preview``, ``scene``, ``layout`` (see :class:`CurveEditorWidget`).
 
     Returns
     -------

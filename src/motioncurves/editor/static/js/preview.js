@@ -329,10 +329,13 @@ export class Preview {
   }
 
   async buildGltf(desc) {
-    const loader = new THREE.GLTFLoader();
+    const manager = new THREE.LoadingManager();
+    const loader = new THREE.GLTFLoader(manager);
     if (this.app.wire.token) loader.setRequestHeader({ Authorization: `Bearer ${this.app.wire.token}` });
     let gltf;
     try {
+      // a transport without HTTP (the notebook widget) hands the scene's files over as blobs
+      if (this.app.wire.urlModifier && desc.files) manager.setURLModifier(await this.app.wire.urlModifier(desc.files));
       gltf = await loader.loadAsync(desc.file);
     } catch (e) {
       this.notes.hidden = false;

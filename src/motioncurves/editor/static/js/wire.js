@@ -173,8 +173,26 @@ export class HostWire extends Requests {
     });
   }
 
+  // The scene's files (URL paths, /scene.json's "files") fetched over the host, as blob URLs: a
+  // function for three.js' LoadingManager.setURLModifier that maps each path to its blob (the page
+  // in a notebook has no server of ours to load them from). Throws if one cannot be fetched.
+  async urlModifier(paths) {
+    const blobs = new Map();
+    await Promise.all(paths.map(async (p) => {
+      const r = await this.get(p);
+      if (!r.ok) throw new Error(`${decodeURIComponent(p.split("/").pop())}: ${(await r.text()).trim()}`);
+      blobs.set(p, URL.createObjectURL(await r.blob()));
+    }));
+    this.sceneBlobs = [...(this.sceneBlobs || []), ...blobs.values()];
+    return (url) => {
+      const path = url.startsWith(location.origin) ? url.slice(location.origin.length) : url;
+      return blobs.get(path) ?? url;
+    };
+  }
+
   close() {
     this.closedByUs = true;
+    for (const u of this.sceneBlobs || []) URL.revokeObjectURL(u);
     this.unlisten?.();
     for (const p of this.gets.values()) p.reject(new Error("the widget was closed"));
     this.gets.clear();
