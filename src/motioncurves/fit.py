@@ -1395,8 +1395,10 @@ def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, 
         groups.setdefault(id(grid), []).append(i)
     from . import _kernels
 
-    work = 2 * sum(len(by_id[g]) * len(idx) for g, idx in groups.items())
-    packed = _kernels.stats()["loaded"] or (work >= _kernels.WAIT_WORK and _kernels.enabled())
+    # the compiled kernels only where they are loaded already: loading them (numba's import and
+    # the cached code, ~1.5-2 s of CPU) costs more than the numpy path takes for one measurement
+    # of a take (the walk: 4.6 million evaluations, ~0.7 s)
+    packed = bool(_kernels.stats()["loaded"])
     for gid, idx in groups.items():
         grid = by_id[gid]
         if packed:  # one packed call per side, in the compiled kernels (the engine loads them)
@@ -1659,7 +1661,7 @@ def _assemble(rows: Sequence[_Row], fits: Sequence[_RowFit | None], template: An
     piece's start; broken tangents). A constant piece is held; a channel of one constant piece
     is one key."""
     ends_differ = False
-    if isinstance(template, Curve) and len(template.keys) > 1:
+    if isinstance(template, Curve) and template.n_keys > 1:
         cols = template.columns
         ends_differ = bool(np.ptp(np.concatenate([cols.v, cols.vin])) > 0)
     if len(rows) == 1 and fits[0] is None and rows[0].start is None and not ends_differ:
@@ -1685,21 +1687,21 @@ def _assemble(rows: Sequence[_Row], fits: Sequence[_RowFit | None], template: An
                                      in_handle=left.in_handle)
             part = part[1:]
         keys.extend(part)
-    ref_keys = getattr(template, "keys", None)
-    if isinstance(template, Curve) and ref_keys:
+    cols = template.columns if isinstance(template, Curve) else None  # (no Key objects of the input)
+    if cols is not None and len(cols.t):
         # the input's own end values where they are not its one-sided limits: a dual-valued first
         # key (the pre side holds its v_in), a jump into the last key (its v, after a hold)
-        k0, k1 = ref_keys[0], ref_keys[-1]
-        if k0.v_in is not None and len(keys) > 1:
-            keys[0] = keys[0].replace(v_in=float(k0.v_in))
-        left_end = float(template.piecewise.one_sided(np.array([k1.t]), 0, "left")[0])
-        scale = 1e-12 * max(1.0, abs(left_end), abs(float(k1.v)))
-        if len(keys) > 1 and keys[-1].t == k1.t and (abs(float(k1.v) - left_end) > scale or k1.v_in is not None):
+        if cols.vin[0] != cols.v[0] and len(keys) > 1:
+            keys[0] = keys[0].replace(v_in=float(cols.vin[0]))
+        t1, v1, vin1 = float(cols.t[-1]), float(cols.v[-1]), float(cols.vin[-1])
+        left_end = float(template.piecewise.one_sided(np.array([t1]), 0, "left")[0])
+        scale = 1e-12 * max(1.0, abs(left_end), abs(v1))
+        if len(keys) > 1 and keys[-1].t == t1 and (abs(v1 - left_end) > scale or vin1 != v1):
             # a held segment runs into the jump by itself, unless the input's key is dual valued
             # (its v_in is what the repetitions before the keys join: USD's and Blender's offsets)
             held = keys[-2].interp in ("constant", "step_next")
-            v_in = (None if k1.v_in is None else float(k1.v_in)) if held else float(keys[-1].v)
-            keys[-1] = keys[-1].replace(v=float(k1.v), v_in=v_in)
+            v_in = (None if vin1 == v1 else vin1) if held else float(keys[-1].v)
+            keys[-1] = keys[-1].replace(v=v1, v_in=v_in)
     return _outward_slopes(Curve(keys, **_settings(template)), template)
 
 
