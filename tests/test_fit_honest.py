@@ -25,9 +25,10 @@ BVH = Path(__file__).parent / "data" / "bvh"
 #: take -> largest share of its samples kept as keys at 0.5% of each channel's range
 TAKES = {
     "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh": 0.10,
-    # the target is 25%; this take is noise at the tolerance's scale (two samples in three turn by
-    # more than 0.5% of the range between frames) and the fit keeps 34% (see the module docstring)
-    "npybvh_example_cmu.bvh": 0.35,
+    # the target is 25%; this take's samples turn by 8-60 tolerances a frame (capture noise far
+    # above 0.5% of the range) and the fit keeps 28.6% (34.2% before the bending weight followed
+    # the noise and the corner refits went towards the minimax; see fit's module docstring)
+    "npybvh_example_cmu.bvh": 0.29,
     "bvh-python_test_mocapbank.bvh": 0.25,
     "bvh-python_test_freebvh.bvh": 0.25,
 }

@@ -52,7 +52,9 @@ input *exactly* on the whole interval, not at points (:func:`_interval_errors`).
    and slopes of its two neighbours on the three segments they touch (a 4x4 least-squares problem
    per window, the outer knots fixed, so the rest of the curve is unchanged; up to ``LAWSON``
    reweighted solves towards the minimax refit, then, where the input turns there by more than
-   the tolerance, with the neighbours as corners) and kept only when that window stays within
+   the tolerance, with the neighbours as corners, again towards the minimax refit: the corner
+   of a sample-scale zig-zag is a ``|t|`` whose best cubic is 1/8 of the turn off, the least
+   squares' about 3/16) and kept only when that window stays within
    tolerance on the continuous curve. The curve is within tolerance after every step, so the result
    is guaranteed within tolerance; the measure on the honest grid confirms it.
 
@@ -485,17 +487,45 @@ _HG = np.array([[12.0, 6.0, -12.0, 6.0], [6.0, 4.0, -6.0, 2.0], [-12.0, -6.0, 12
 _PE = np.array([[0.0, 0, 0, 0], [0, 0, 0, 0], [0, 0, 4.0, 6.0], [0, 0, 6.0, 12.0]])
 #: weight of the bending energy (integral of f''^2) against the squared residuals, in cubed
 #: sample intervals: the fit is the smoothest least-squares fit of its knots at this weight
+#: (less where the input turns by more than ``TURNS`` tolerances a sample: see _bending_weight)
 BENDING = 0.3
+#: the typical turn of the input at a sample (twice its median distance from the chord of its
+#: neighbours), in tolerances, above which the bending weight falls as its inverse square
+TURNS = 2.0
 #: Lawson iterations (weighted least squares towards the minimax refit) of a pruning window that
-#: the least-squares refit leaves out of tolerance
-LAWSON = 3
+#: the least-squares refit leaves out of tolerance, smooth and then with its neighbours as corners
+LAWSON = 10
 
 
 def _bending_weight(p: _Samples) -> np.ndarray:
-    """Per channel: the weight of the bending energy against the squared residuals,
-    ``BENDING`` times the cube of the channel's typical sample interval."""
+    r"""Per channel: the weight of the bending energy against the squared residuals,
+    ``BENDING`` times the cube of the channel's typical sample interval, times
+    :math:`\min(1, (\tau\,\varepsilon / \kappa)^2)` with :math:`\varepsilon` the tolerance,
+    :math:`\kappa` the input's typical turn at a sample (twice the median distance of a sample
+    from the chord of its neighbours) and :math:`\tau` = ``TURNS``.
+
+    The bending energy :math:`\lambda \int f''^2` trades smoothness against residuals of the
+    tolerance's scale, :math:`\varepsilon^2` a sample. Where the input itself turns by
+    :math:`\kappa \gg \varepsilon` at every sample (capture noise far above the tolerance: the
+    CMU take turns by 8-60 tolerances a sample), every fit within the tolerance bends like the
+    input between its keys, and a fixed :math:`\lambda` pulls the least squares out of the
+    tolerance and costs keys (the CMU take kept 34% of its samples at the fixed weight, 28%
+    with this scaling); where the input is smooth or its noise is at the tolerance's scale the full
+    weight keeps the fit from following the noise with bulging segments (jerk the motion
+    never had)."""
     if p.bend is None:
-        p.bend = BENDING * _typical_dt(p) ** 3
+        if p.kink is None:
+            p.kink = _kinks(p)
+        n = len(p.t)
+        ch = p.channel_of(np.arange(n))
+        inner = np.zeros(n, bool)
+        inner[1:-1] = (ch[:-2] == ch[1:-1]) & (ch[2:] == ch[1:-1])
+        turn = 2.0 * _channel_median(p.kink, ch, inner, p.n_channels)
+        kc = np.searchsorted(ch, np.arange(p.n_channels))  # a sample of each channel
+        turn_c = np.where(kc < n, turn[np.minimum(kc, n - 1)], 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            scale = np.where(turn_c > TURNS * p.tol, (TURNS * p.tol / turn_c) ** 2, 1.0)
+        p.bend = BENDING * _typical_dt(p) ** 3 * scale
     return p.bend
 
 
@@ -900,7 +930,8 @@ def _prune_phase(p: _Samples, st: _State, phase: int, slack: np.ndarray, dirty: 
         c2 = cor2 | (~ok & (p.kink[k[c + 1]] > CORNER_KINK * tol))
         retry = np.flatnonzero(~ok & ((c1 != cor1) | (c2 != cor2)))
         if len(retry):
-            x2, ok2, _, _ = _refit_windows(p, st, c[retry], c1[retry], c2[retry], slack, first, last)
+            x2, ok2, _, _ = _refit_windows(p, st, c[retry], c1[retry], c2[retry], slack, first, last,
+                                           lawson=LAWSON)
             x[retry] = np.where(ok2[:, None], x2, x[retry])
             cor1[retry] = np.where(ok2, c1[retry], cor1[retry])
             cor2[retry] = np.where(ok2, c2[retry], cor2[retry])
