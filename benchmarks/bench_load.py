@@ -162,14 +162,72 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
         path = tmp / f"big{ext}"
         write_any(clip, path)
         raw = path.read_bytes()
-        if ext == ".glb":
-            length = int.from_bytes(raw[12:16], "little")
-            blob = raw[20:20 + length]
-        else:
-            blob = raw
-        (ours, peer) = side_by_side([lambda p=path: read_any(p), lambda b=blob: json.loads(b)], repeat)
+        got = [c.columns.v for c in read_any(path).channels.values()]
+        arrays = gltf_arrays_pygltflib(path)
+        assert sum(a.size for a in arrays[1::2]) == sum(len(v) for v in got), "the peer reads other accessors"
+        (ours, peer, least) = side_by_side([lambda p=path: read_any(p), lambda p=path: gltf_arrays_pygltflib(p),
+                                            lambda b=raw: gltf_arrays_json(b)], repeat)
         rows.append(_row(f"read glTF ({ext}), 100,200 keys ({len(raw) / 1e6:.1f} MB)", ours, peer,
-                         "json.loads of its JSON", "<= 2x"))
+                         "pygltflib.load + np.frombuffer", "<= 2x"))
+        rows.append(_row(f"  the same against the least a reader does ({ext})", ours, least,
+                         "json.loads + np.frombuffer", "(no target)"))
+
+
+_GLTF_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}
+_GLTF_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+
+
+def _accessor_arrays(doc: Any, buffer_of: Callable[[int], bytes]) -> list[np.ndarray]:
+    """The input and output accessors of every animation sampler of a glTF document (pygltflib's
+    dataclasses or the plain JSON, read alike) as float64 arrays, as a script reads them with
+    ``np.frombuffer`` (tightly packed accessors, no sparse or normalized data: what the writer makes)."""
+    def get(x: Any, name: str) -> Any:
+        return x.get(name) if isinstance(x, dict) else getattr(x, name)
+
+    out = []
+    accessors, views = get(doc, "accessors"), get(doc, "bufferViews")
+    for anim in get(doc, "animations") or []:
+        for s in get(anim, "samplers"):
+            for ai in (get(s, "input"), get(s, "output")):
+                acc = accessors[ai]
+                view = views[get(acc, "bufferView")]
+                offset = (get(view, "byteOffset") or 0) + (get(acc, "byteOffset") or 0)
+                width = _GLTF_WIDTH[get(acc, "type")]
+                a = np.frombuffer(buffer_of(get(view, "buffer")), _GLTF_DTYPES[get(acc, "componentType")],
+                                  get(acc, "count") * width, offset)
+                out.append(a.reshape(-1, width).astype(np.float64))
+    return out
+
+
+def _data_uri(uri: str) -> bytes:
+    import base64
+
+    return base64.b64decode(uri.split(",", 1)[1])
+
+
+def gltf_arrays_pygltflib(path: Path) -> list[np.ndarray]:
+    """The peer of reading a glTF: ``pygltflib.GLTF2.load`` and ``np.frombuffer`` of the sampler
+    accessors (the GLB binary chunk, or the buffer's data URI decoded)."""
+    import pygltflib
+
+    g = pygltflib.GLTF2.load(str(path))
+    blob = g.binary_blob()
+    buffers = [blob if b.uri is None else _data_uri(b.uri) for b in g.buffers]
+    return _accessor_arrays(g, buffers.__getitem__)
+
+
+def gltf_arrays_json(raw: bytes) -> list[np.ndarray]:
+    """The least a glTF reader does: ``json.loads`` of the JSON and ``np.frombuffer`` of the
+    sampler accessors."""
+    if raw[:4] == b"glTF":
+        length = int.from_bytes(raw[12:16], "little")
+        doc = json.loads(raw[20:20 + length])
+        blob = raw[28 + length:28 + length + int.from_bytes(raw[20 + length:24 + length], "little")]
+    else:
+        doc = json.loads(raw)
+        blob = b""
+    buffers = [blob if "uri" not in b else _data_uri(b["uri"]) for b in doc["buffers"]]
+    return _accessor_arrays(doc, buffers.__getitem__)
 
 
 _BIG = """
@@ -201,6 +259,45 @@ print(json.dumps(out))
 """
 
 
+def built_save_case(repeat: int, rows: list[dict[str, Any]], tmp: Path, n_channels: int = 10_000) -> None:
+    """Writing a clip built from Curve objects (not loaded): ``format.dumps`` and ``mc.save`` of a
+    fresh 10,000 x 20 clip (its keys resolved and written in bulk on the way) against
+    ``json.dumps`` of its document, beside ``format.dumps`` of the same clip loaded. Every repeat
+    builds new Curve objects (a curve keeps its bulk results once written), outside the timing."""
+    text = document("auto_clamped", n_channels, seed=3)
+    data = json.loads(text)
+    keys = {name: [mc.Key(k["t"], k["v"]) for k in ch["keys"]] for name, ch in data["channels"].items()}
+
+    def fresh() -> mc.Clip:
+        return mc.Clip({name: mc.Curve(ks) for name, ks in keys.items()}, fps=24.0)
+
+    loaded = mc.loads(fmt.dumps(fresh()))
+    doc = json.loads(fmt.dumps(loaded))
+    out = tmp / "built.json"
+    times: dict[str, list[tuple[float, float]]] = {"dumps": [], "save": [], "loaded": [], "json": []}
+    for _ in range(repeat):
+        for name in times:
+            clip = fresh() if name in ("dumps", "save") else None
+            w0, c0 = time.perf_counter(), time.process_time()
+            if name == "dumps":
+                fmt.dumps(clip)  # type: ignore[arg-type]
+            elif name == "save":
+                clip.save(out)  # type: ignore[union-attr]
+            elif name == "loaded":
+                fmt.dumps(loaded)
+            else:
+                json.dumps(doc)
+            times[name].append((time.perf_counter() - w0, time.process_time() - c0))
+    best = {k: (min(w for w, _ in v), min(c for _, c in v)) for k, v in times.items()}
+    label = f"{n_channels:,} x 20 clip built from Curve objects"
+    rows.append(_row(f"format.dumps of a {label}", best["dumps"], best["json"], "json.dumps", ">= 0.5x its speed",
+                     invert=True))
+    rows.append(_row(f"mc.save of a {label}", best["save"], best["json"], "json.dumps", ">= 0.5x its speed",
+                     invert=True))
+    rows.append(_row("  format.dumps of it built vs loaded", best["dumps"], best["loaded"], "format.dumps (loaded)",
+                     "comparable"))
+
+
 def big_case(rows: list[dict[str, Any]], tmp: Path) -> None:
     path = tmp / "big100k.json"
     with open(path, "w") as f:
@@ -219,7 +316,10 @@ def big_case(rows: list[dict[str, Any]], tmp: Path) -> None:
     print(f"  mc.load 100,000 x 20 ({size / 1e6:.0f} MB): {m['load_s']:.1f} s, peak memory "
           f"{m['peak_bytes'] / 1e9:.2f} GB (json.load alone {j['load_s']:.1f} s, "
           f"{j['peak_bytes'] / 1e9:.2f} GB; target < 2 GB)", flush=True)
+    print(f"  peak memory after format.dumps and mc.save of it: {m['peak_after_bytes'] / 1e9:.2f} GB "
+          "(target < 2 GB)", flush=True)
     rows.append({"case": "mc.load 100,000 x 20 peak memory", "peak_gb": m["peak_bytes"] / 1e9,
+                 "peak_after_save_gb": m["peak_after_bytes"] / 1e9,
                  "json_peak_gb": j["peak_bytes"] / 1e9, "load_s": m["load_s"], "json_load_s": j["load_s"],
                  "target": "< 2 GB"})
     for name, key in (("format.dumps", "dumps"), ("mc.save", "save")):
@@ -237,6 +337,7 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
     with tempfile.TemporaryDirectory() as tmp:
         loads_cases(repeat, rows, Path(tmp))
         reader_cases(repeat, rows, Path(tmp))
+        built_save_case(max(2, repeat // 2), rows, Path(tmp), 2_000 if quick else 10_000)
         if not quick:
             big_case(rows, Path(tmp))
     print(f"  load average at the end {os.getloadavg()[0]:.2f}", flush=True)

@@ -358,6 +358,32 @@ def test_bspline_pieces_agree_with_scipy() -> None:
 # -- the loader, the writer, laziness ---------------------------------------------------------------
 
 
+def _alone(c: Curve) -> Curve:
+    """The same curve as a new object with no bulk results (the per-channel path)."""
+    return Curve(c.keys, weighted=c.weighted, auto_smoothing=c.auto_smoothing, anti_regression=c.anti_regression,
+                 pre=c.pre, post=c.post, unit=c.unit, rotation_order=c.rotation_order,
+                 frames_per_unit=c.frames_per_unit, meta=c.meta)
+
+
+@settings(max_examples=_examples(20), deadline=None, phases=PHASES,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(curves(), min_size=1, max_size=8), st.integers(0, 3))
+def test_a_clip_built_from_curves_is_written_in_bulk(chans: list[Curve], n_loaded: int) -> None:
+    """A clip of Curve objects (not loaded) is resolved and written from one key table, beside
+    loaded channels too: the text is the key-by-key writer's, character for character."""
+    chans = [c for c in chans if compilable(c)]
+    if not chans:
+        return
+    loaded = mc.loads(fmt.dumps(mc.Clip({f"c{i}": _alone(c) for i, c in enumerate(chans)})))
+    mixed = {f"c{i}": loaded.channels[f"c{i}"] if i < n_loaded else c for i, c in enumerate(chans)}
+    clip = mc.Clip(mixed)
+    text = fmt.dumps(clip)
+    assert all("_bulk" in c.__dict__ for c in clip.channels.values())
+    ref = mc.Clip({name: _alone(c) for name, c in mixed.items()})
+    assert text == fmt._pretty(fmt.clip_to_dict(ref), 0, 4) + "\n"
+    assert not any("_bulk" in c.__dict__ for c in ref.channels.values())
+
+
 def _doc(n_channels: int, n: int = 20, kind: str = "auto_clamped") -> str:
     rng = np.random.default_rng(n_channels)
     chans = {}

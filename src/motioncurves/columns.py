@@ -37,6 +37,8 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from itertools import repeat
+from operator import attrgetter, is_not
 from typing import Any
 
 import numpy as np
@@ -72,6 +74,11 @@ ANTI_REGRESSIONS = ("contain", "keep_ratio", "keep_start")
 _GIVEN = np.array([TANGENT_CODE[m] for m in GIVEN_TANGENTS], np.int8)
 _N_BASIC = len(BASIC_INTERPS)
 _HOLD = Extrapolation()
+#: the Key fields :meth:`KeyTable.of_curves` reads (the rare ones in one fetch, compared with their defaults)
+(_GET_T, _GET_V, _GET_V_IN, _GET_INTERP, _GET_TANGENT, _GET_IN, _GET_OUT) = map(
+    attrgetter, ("t", "v", "v_in", "interp", "tangent", "in_handle", "out_handle"))
+_GET_RARE = attrgetter("easing", *PARAMS, "meta")
+_RARE_DEFAULTS = ("auto", *PARAM_DEFAULTS, None)
 
 
 class Ends:
@@ -294,30 +301,47 @@ class KeyTable:
         counts = [len(c.keys) for c in curves]
         ko = np.zeros(len(curves) + 1, np.int64)
         np.cumsum(counts, out=ko[1:])
-        t = np.array([k.t for k in keys], dtype=float)
-        v = np.array([k.v for k in keys], dtype=float)
-        dual = np.array([k.v_in is not None for k in keys], bool)
-        vin = np.array([k.value_in for k in keys], dtype=float) if dual.any() else v
-        hin = np.array([k.in_handle if k.in_handle is not None else (math.nan, math.nan) for k in keys],
-                       dtype=float).reshape(-1, 2)
-        hout = np.array([k.out_handle if k.out_handle is not None else (math.nan, math.nan) for k in keys],
-                        dtype=float).reshape(-1, 2)
-        easing = np.array([EASING_CODE[k.easing] for k in keys], np.int8)
-        params = np.array([[getattr(k, p) for p in PARAMS] for k in keys], dtype=float).reshape(-1, len(PARAMS))
-        meta = tuple(k.meta for k in keys)
+        K = len(keys)
+        # a pass per common field, and one over the rare ones (all at their defaults in most clips)
+        t = np.fromiter(map(_GET_T, keys), float, K)
+        v = np.fromiter(map(_GET_V, keys), float, K)
+        v_in = list(map(_GET_V_IN, keys))
+        dual = np.fromiter(map(is_not, v_in, repeat(None)), bool, K)
+        vin = np.where(dual, np.array([math.nan if x is None else x for x in v_in], dtype=float), v) \
+            if dual.any() else v
+        nan2 = (math.nan, math.nan)
+        hin = np.array([nan2 if h is None else h for h in map(_GET_IN, keys)], dtype=float).reshape(-1, 2)
+        hout = np.array([nan2 if h is None else h for h in map(_GET_OUT, keys)], dtype=float).reshape(-1, 2)
+        pair_code: dict[tuple[str, str], int] = {}
+        pairs = np.fromiter((pair_code.setdefault(p, len(pair_code)) for p in map(_GET_TANGENT, keys)), np.int64, K)
+        pair_in = np.array([TANGENT_CODE[p[0]] for p in pair_code], np.int8)
+        pair_out = np.array([TANGENT_CODE[p[1]] for p in pair_code], np.int8)
+        rare = list(map(_GET_RARE, keys))
+        easing: np.ndarray | None = None
+        params: np.ndarray | None = None
+        meta: tuple[Any, ...] | None = None
+        if rare.count(_RARE_DEFAULTS) != K:
+            cols = list(zip(*rare, strict=True))
+            easing = np.fromiter(map(EASING_CODE.__getitem__, cols[0]), np.int8, K)
+            params = np.array(cols[1:1 + len(PARAMS)], dtype=float).T.reshape(-1, len(PARAMS))
+            meta = cols[-1]
+        if easing is not None and not easing.any():
+            easing = None
+        if params is not None and np.array_equal(params, np.broadcast_to(PARAM_DEFAULTS, params.shape)):
+            params = None
+        if meta is not None and all(m is None for m in meta):
+            meta = None
         return cls(
-            key_offsets=ko, t=t, v=v, vin=vin, interp=np.array([INTERP_CODE[k.interp] for k in keys], np.int8),
-            m_in=np.array([TANGENT_CODE[k.tangent[0]] for k in keys], np.int8),
-            m_out=np.array([TANGENT_CODE[k.tangent[1]] for k in keys], np.int8), hin=hin, hout=hout,
+            key_offsets=ko, t=t, v=v, vin=vin,
+            interp=np.fromiter(map(INTERP_CODE.__getitem__, map(_GET_INTERP, keys)), np.int8, K),
+            m_in=pair_in[pairs] if K else np.zeros(0, np.int8), m_out=pair_out[pairs] if K else np.zeros(0, np.int8),
+            hin=hin, hout=hout,
             weighted=np.array([c.weighted for c in curves], bool),
             smoothing=np.array([SMOOTHINGS.index(c.auto_smoothing) for c in curves], np.int8),
             anti_regression=np.array([ANTI_REGRESSIONS.index(c.anti_regression) for c in curves], np.int8),
             pre=tuple(c.pre for c in curves), post=tuple(c.post for c in curves),
             frames_per_unit=np.array([c.frames_per_unit for c in curves], dtype=float),
-            dual=dual if dual.any() else None,
-            easing=easing if easing.any() else None,
-            params=params if not np.array_equal(params, np.broadcast_to(PARAM_DEFAULTS, params.shape)) else None,
-            key_meta=meta if any(m is not None for m in meta) else None,
+            dual=dual if dual.any() else None, easing=easing, params=params, key_meta=meta,
         )
 
     def select(self, rows: np.ndarray) -> KeyTable:
@@ -798,7 +822,7 @@ def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Seq
             hiw = _rescale_rows(hiw, b, b2, hw, -1.0)
             third = 1.0 / 3.0
             pw = (np.abs(a2 - third) <= 1e-12) & (np.abs(b2 - third) <= 1e-12)
-            with np.errstate(divide="ignore", invalid="ignore"):
+            with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
                 mw0 = how[:, 1] / how[:, 0]
                 mw1 = hiw[:, 1] / hiw[:, 0]
             if all_w:

@@ -1129,19 +1129,35 @@ def dumps(clip: Clip) -> str:
     >>> text.splitlines()[1], fmt.loads(text)["ball.tz"].keys[1].v == 0.1
     (' "motioncurves": 1,', True)
     """
-    lines_of: dict[int, list[str] | None] = {}
-    items = []
-    for name, ch in clip.channels.items():
-        raw = _keys_text(ch, lines_of) if isinstance(ch, Curve) else None
-        if raw is not None:
-            d = _channel_to_json(ch, _RawJSON(raw))
-            text = "{\n   \"keys\": " + raw + "\n  }" if len(d) == 1 else _pretty(d, 2, 4)
-        else:
-            text = _pretty(_channel_to_json(ch), 2, 4)
-        items.append("  " + _quote(name) + ": " + text)
+    with _gc_paused():  # hundreds of thousands of strings and tuples, no cycles
+        _compile_in_bulk(clip)
+        lines_of: dict[int, list[str] | None] = {}
+        items = []
+        for name, ch in clip.channels.items():
+            raw = _keys_text(ch, lines_of) if isinstance(ch, Curve) else None
+            if raw is not None:
+                d = _channel_to_json(ch, _RawJSON(raw))
+                text = "{\n   \"keys\": " + raw + "\n  }" if len(d) == 1 else _pretty(d, 2, 4)
+            else:
+                text = _pretty(_channel_to_json(ch), 2, 4)
+            items.append("  " + _quote(name) + ": " + text)
     doc = _top(clip)
     doc["channels"] = _RawJSON("{\n" + ",\n".join(items) + "\n }" if items else "{}")
     return _pretty(doc, 0, 4) + "\n"
+
+
+def _compile_in_bulk(clip: Clip) -> None:
+    """Resolve and compile the keyed curves that have no bulk result yet (a clip built from
+    :class:`~motioncurves.curve.Curve` objects) all together, as the clip's first sample does,
+    so that their keys are written from one key table rather than channel by channel. A clip
+    whose curves cannot be compiled together is written key by key (the per-channel writer
+    reports nothing the bulk one would not)."""
+    if any(isinstance(ch, Curve) and ch.inner_loop is None and "_bulk" not in ch.__dict__
+           for ch in clip.channels.values()):
+        try:
+            clip.table  # noqa: B018 - compiles every keyed curve in bulk and keeps the result on it
+        except (FormatError, ValueError, OverflowError):
+            pass
 
 
 _quote = json.encoder.encode_basestring_ascii  # what json.dumps writes for a string
