@@ -171,6 +171,26 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
                          "pygltflib.load + np.frombuffer", "<= 2x"))
         rows.append(_row(f"  the same against the least a reader does ({ext})", ours, least,
                          "json.loads + np.frombuffer", "(no target)"))
+    fbx_case(repeat, rows)
+
+
+def fbx_case(repeat: int, rows: list[dict[str, Any]]) -> None:
+    """``read_fbx`` of the largest FBX test file against ufbx reading the same curves in this
+    process (``ufbx.load_file`` and every key's time, value, interpolation and handles: what
+    ``read_fbx``'s child process does before the curves are built)."""
+    try:
+        import ufbx  # noqa: F401
+    except ImportError:
+        print("  read FBX: ufbx is not installed (skipped)", flush=True)
+        return
+    from motioncurves.io._ufbx_extract import extract
+    from motioncurves.io.fbx import read_fbx
+
+    path = max((ROOT / "tests" / "data" / "fbx").glob("*.fbx"), key=lambda p: p.stat().st_size)
+    n_keys = sum(c.n_keys for clip in read_fbx(path).values() for c in clip.channels.values())
+    (ours, peer) = side_by_side([lambda: read_fbx(path), lambda: extract(str(path))], repeat)
+    rows.append(_row(f"read FBX {path.name[:24]}, {n_keys} keys", ours, peer, "ufbx.load_file + its keys",
+                     "<= 2x"))
 
 
 _GLTF_DTYPES = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32, 5126: np.float32}

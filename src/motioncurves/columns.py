@@ -233,7 +233,8 @@ class KeyTable:
         """A table from per-channel arrays, one mapping per channel (the readers' constructor).
 
         Each mapping gives ``t`` and ``v`` (length n) and optionally ``interp`` and ``tangent``
-        (a name for every key, or one per key; a tangent as a name or an (in, out) pair),
+        (a name for every key, or one per key; a tangent as a name or an (in, out) pair; an
+        integer array gives the codes, :data:`INTERP_CODE` or :data:`TANGENT_CODE`, of each key),
         ``in``/``out`` handles ((n, 2), NaN rows for none), ``v_in`` (length n, NaN where a key is
         not dual valued) and the channel settings ``weighted``, ``auto_smoothing``,
         ``anti_regression``, ``pre``, ``post``, ``frames_per_unit``. Nothing is checked here
@@ -261,6 +262,8 @@ class KeyTable:
             for x, a, b in zip(values, ko[:-1].tolist(), ko[1:].tolist(), strict=True):
                 if isinstance(x, str):
                     out[a:b] = table[x]
+                elif isinstance(x, np.ndarray) and x.dtype.kind in "iu":
+                    out[a:b] = x  # the codes themselves
                 elif len(x) == 2 and all(isinstance(y, str) for y in x) and b - a != 2 and side >= 0:
                     out[a:b] = table[x[side]]
                 else:

@@ -42,15 +42,18 @@ import os
 import subprocess
 import sys
 from collections.abc import Mapping, Sequence
-from pathlib import Path
 from typing import Any
 
+import numpy as np
+
+from .. import columns
 from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
 from ..extrapolation import Extrapolation
 from ..format import require_file
 from ..keys import Key
+from . import _ufbx_extract
 
 __all__ = ["read_fbx", "unroll", "UFBX_PIP"]
 
@@ -71,16 +74,19 @@ def _ufbx(file: str) -> Any:
     return ufbx
 
 
-def _items(seq: Any) -> list[Any]:
-    """The elements of a ufbx list (indexed access: iterating the binding's lists is unsafe)."""
-    return [seq[i] for i in range(len(seq))]
-
-
 def _slope(h: tuple[float, float]) -> float:
     return h[1] / h[0] if h[0] > 0 or h[0] < 0 else 0.0
 
 
 def _extrapolation(e: Sequence[int], keys: list[Key], file: str, channel: str, side: str) -> Extrapolation:
+    h = keys[0].out_handle if side == "pre" else keys[-1].in_handle
+    return _extrapolation_of(e, h, len(keys), file, channel, side)
+
+
+def _extrapolation_of(e: Sequence[int], h: tuple[float, float] | None, n: int, file: str, channel: str,
+                      side: str) -> Extrapolation:
+    """One side's extrapolation; ``h`` is the end key's inward handle (the first key's out handle
+    for ``pre``, the last key's in handle for ``post``), ``n`` the number of keys."""
     mode = int(e[0])
     if mode not in _EXTRAP:
         raise FormatError(f"unknown FBX extrapolation mode {mode}", file=file, channel=channel, field=side)
@@ -88,8 +94,7 @@ def _extrapolation(e: Sequence[int], keys: list[Key], file: str, channel: str, s
     count = int(e[1])
     if name == "linear":
         # ufbx's keep-slope continues the end key's inward handle (its outward one has no extent)
-        h = keys[0].out_handle if side == "pre" else keys[-1].in_handle
-        return Extrapolation("linear", slope=_slope(h) if h is not None and len(keys) > 1 else 0.0)
+        return Extrapolation("linear", slope=_slope(h) if h is not None and n > 1 else 0.0)
     if name in ("cycle", "cycle_offset", "oscillate") and count >= 0:
         # Repetition 0 means no repetition at all: the end value is held.
         return Extrapolation(name, count=count, seam="far") if count >= 1 else Extrapolation("constant")
@@ -208,13 +213,46 @@ def _curve(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]) 
             post = post if post.count is None else Extrapolation("constant")
             meta["fbx"]["unrolled_repetitions"] = True
         else:
-            meta["fbx"]["note"] = ("past the counted repetitions motioncurves holds the end key's value, ufbx "
-                                   "the value reached after the last repetition (the other side cycles forever, "
-                                   "so the repetitions cannot be written out as keys)")
+            meta["fbx"]["note"] = _HOLD_NOTE
     try:
         return Curve(keys, weighted=True, anti_regression="contain", pre=pre, post=post, meta=meta)
     except FormatError as e:
         raise e.within(file=file, channel=channel) from None
+
+
+#: FBX interpolation code -> motioncurves interpolation code
+_INTERP_CODES = np.array([columns.INTERP_CODE[_INTERP[i]] for i in range(len(_INTERP))], np.int8)
+
+
+def _columns(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]) -> dict[str, Any] | Curve:
+    """A curve's keys as columns for :func:`motioncurves.columns.curves`: the keys, handles and
+    settings :func:`_curve` makes key by key. :func:`_curve` stays the reference; it also serves a
+    curve whose counted repetitions are written out as keys, and one whose keys fail a check (it
+    names the first bad key)."""
+    kf = c["keys"]
+    n = len(kf)
+    if n == 0:
+        return _curve(c, file, channel, meta)  # raises: no keys
+    a = np.array(kf, dtype=float).reshape(n, 7)
+    t, v, code, ldx, ldy, rdx, rdy = a.T
+    bad = ~np.isin(code, np.arange(len(_INTERP))) | ~np.isfinite(a[:, [0, 1, 3, 4, 5, 6]]).all(axis=1)
+    bad[1:] |= ~(t[1:] > t[:-1])
+    if bad.any():
+        return _curve(c, file, channel, meta)  # raises, naming the first bad key
+    hin = np.stack([-np.where(ldx < 0, 0.0, ldx), -ldy], axis=1)  # -max(dx, 0), -dy as _curve
+    hout = np.stack([np.where(rdx < 0, 0.0, rdx), rdy], axis=1)
+    pre = _extrapolation_of(c["pre"], (float(hout[0, 0]), float(hout[0, 1])), n, file, channel, "pre")
+    post = _extrapolation_of(c["post"], (float(hin[-1, 0]), float(hin[-1, 1])), n, file, channel, "post")
+    if n > 1 and (_holds_differently(pre) or _holds_differently(post)):
+        if not (pre.forever_cyclic or post.forever_cyclic):
+            return _curve(c, file, channel, meta)  # the repetitions written out as keys
+        meta["fbx"]["note"] = _HOLD_NOTE
+    return {"t": t, "v": v, "interp": _INTERP_CODES[code.astype(np.int64)], "tangent": "free", "in": hin,
+            "out": hout, "weighted": True, "anti_regression": "contain", "pre": pre, "post": post, "meta": meta}
+
+
+_HOLD_NOTE = ("past the counted repetitions motioncurves holds the end key's value, ufbx the value reached after "
+              "the last repetition (the other side cycles forever, so the repetitions cannot be written out as keys)")
 
 
 def _components(labels: list[str]) -> list[str | None]:
@@ -226,51 +264,6 @@ def _components(labels: list[str]) -> list[str | None]:
     for i, cn in enumerate(comps[:3]):
         names[i] = cn.lower() if cn.upper() in ("X", "Y", "Z") else None
     return names
-
-
-def _extract(file: str) -> dict[str, Any]:
-    """Everything read_fbx needs from ufbx, as plain data (runs in a child process, see read_fbx)."""
-    import ufbx
-
-    scene = ufbx.load_file(file)
-    out: dict[str, Any] = {"fps": float(scene.settings.frames_per_second), "stacks": []}
-    for st in _items(scene.anim_stacks):
-        layers = []
-        for ly in _items(st.layers):
-            props = []
-            for ap in _items(ly.anim_props):
-                av = ap.anim_value
-                if av is None:
-                    continue
-                try:
-                    pl = av.props.props
-                    labels = [str(pl[i].name) for i in range(len(pl))]
-                except Exception:
-                    labels = []
-                curves: list[dict[str, object] | None] = []
-                cs = av.curves
-                for ci in range(3):
-                    c = cs[ci]
-                    if c is None:
-                        curves.append(None)
-                        continue
-                    kf = c.keyframes
-                    keys = []
-                    for i in range(len(kf)):
-                        k = kf[i]
-                        keys.append([float(k.time), float(k.value), int(k.interpolation), float(k.left.dx),
-                                     float(k.left.dy), float(k.right.dx), float(k.right.dy)])
-                    curves.append({"keys": keys,
-                                   "pre": [int(c.pre_extrapolation.mode), int(c.pre_extrapolation.repeat_count)],
-                                   "post": [int(c.post_extrapolation.mode),
-                                            int(c.post_extrapolation.repeat_count)]})
-                element = ap.element
-                props.append({"node": str(element.name) if element is not None else "", "prop": str(ap.prop_name),
-                              "labels": labels, "curves": curves})
-            layers.append({"name": str(ly.name), "props": props})
-        out["stacks"].append({"name": str(st.name), "time_begin": float(st.time_begin),
-                              "time_end": float(st.time_end), "layers": layers})
-    return out
 
 
 def _pick_layer(layers: list[dict[str, Any]], layer: int | str | None, file: str, stack: str) -> Any:
@@ -289,7 +282,8 @@ def _pick_layer(layers: list[dict[str, Any]], layer: int | str | None, file: str
                       f"{', '.join(ly['name'] for ly in layers)}", file=file)
 
 
-def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> dict[str, Clip]:
+def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None, *,
+             per_key: bool = False) -> dict[str, Clip]:
     r"""The animation stacks of an FBX file (binary or ASCII) as clips, keyed by stack name.
 
     Parameters
@@ -299,6 +293,10 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> di
     layer : int or str, optional
         The animation layer to read, by full name (``"Take 001:AnimLayer1"``), the part after the
         colon, or number (default the stack's first, base, layer).
+    per_key : bool, optional
+        Build every curve key object by key object (the reference path, for tests); by default
+        the keys of a stack's curves are read into one key table
+        (:func:`motioncurves.columns.curves`): the same curves without a Key object per key.
 
     Returns
     -------
@@ -339,22 +337,27 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> di
     file = str(path)
     p = require_file(path)
     _ufbx(file)
-    root = str(Path(__file__).resolve().parents[2])  # the folder holding the motioncurves package
-    env = dict(os.environ)
-    env["PYTHONPATH"] = root + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
-    proc = subprocess.run([sys.executable, "-c", _CHILD, os.fspath(p)], capture_output=True, text=True,
-                          timeout=600, check=False, env=env)
+    # the child runs the extraction module as a script (-P: not from its folder), importing ufbx
+    # alone, not motioncurves and numpy: its start-up is most of the time a small file takes
+    proc = subprocess.run([sys.executable, "-P", _ufbx_extract.__file__, os.fspath(p)], capture_output=True,
+                          text=True, timeout=600, check=False)
     if proc.returncode != 0:
         lines = [ln for ln in proc.stderr.strip().splitlines() if ln.strip()]
         msg = lines[-1] if lines else f"the ufbx loader stopped (exit code {proc.returncode})"
         raise FormatError(f"not a readable FBX file: {msg}", file=file)
-    data = json.loads(proc.stdout)
+    return _clips(json.loads(proc.stdout), file, layer, per_key)
+
+
+def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key: bool) -> dict[str, Clip]:
+    """The clips of a file's extracted data (:func:`motioncurves.io._ufbx_extract.extract`)."""
     fps = data["fps"] if data["fps"] and math.isfinite(data["fps"]) and data["fps"] > 0 else 24.0
     clips: dict[str, Clip] = {}
     for st in data["stacks"]:
         sname = st["name"]
         ly = _pick_layer(st["layers"], layer, file, sname)
-        channels: dict[str, Curve] = {}
+        channels: dict[str, Curve | None] = {}
+        specs: list[dict[str, Any]] = []
+        spec_names: list[str] = []
         if ly is not None:
             for ap in ly["props"]:
                 comps = _components(ap["labels"])
@@ -367,21 +370,16 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None) -> di
                     if name in channels:
                         name = f"{name}#{len(channels)}"
                     meta = {"fbx": {"node": node, "property": prop, "component": comp, "layer": ly["name"]}}
-                    channels[name] = _curve(c, file, name, meta)
+                    got = (_curve if per_key else _columns)(c, file, name, meta)
+                    channels[name] = got if isinstance(got, Curve) else None  # (its place in the clip)
+                    if not isinstance(got, Curve):
+                        specs.append(got)
+                        spec_names.append(name)
+        if specs:  # every channel of the stack in one key table
+            channels.update(zip(spec_names, columns.curves(specs, spec_names, file), strict=True))
         cmeta = {"fbx": {"stack": sname, "layer": None if ly is None else ly["name"],
                          "time_begin": st["time_begin"], "time_end": st["time_end"]}}
         key = sname if sname not in clips else f"{sname}#{len(clips)}"
-        clips[key] = Clip(channels, fps=fps, time_unit="second", meta=cmeta)
+        clips[key] = Clip(channels, fps=fps, time_unit="second", meta=cmeta)  # type: ignore[arg-type]
     return clips
 
-
-_CHILD = (
-    "import json, sys\n"
-    "from motioncurves.io.fbx import _extract\n"
-    "try:\n"
-    "    data = _extract(sys.argv[1])\n"
-    "except Exception as e:\n"
-    "    msg = ' '.join(str(e).split()) or type(e).__name__\n"
-    "    sys.exit(msg[:400])\n"
-    "sys.stdout.write(json.dumps(data))\n"
-)

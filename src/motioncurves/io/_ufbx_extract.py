@@ -1,0 +1,75 @@
+"""What :func:`motioncurves.io.fbx.read_fbx` needs from ufbx, as plain data: run as a script in a
+child process (``python -P _ufbx_extract.py FILE`` writes the JSON to stdout). It imports ufbx
+alone, so the child starts in the time Python and ufbx take, without motioncurves or numpy."""
+
+from __future__ import annotations
+
+import json
+import sys
+from typing import Any
+
+
+def items(seq: Any) -> list[Any]:
+    """The elements of a ufbx list (indexed access: iterating the binding's lists is unsafe)."""
+    return [seq[i] for i in range(len(seq))]
+
+
+def extract(file: str) -> dict[str, Any]:
+    """Everything read_fbx needs from ufbx, as plain data (stacks, layers, properties, curves, keys)."""
+    import ufbx
+
+    scene = ufbx.load_file(file)
+    out: dict[str, Any] = {"fps": float(scene.settings.frames_per_second), "stacks": []}
+    for st in items(scene.anim_stacks):
+        layers = []
+        for ly in items(st.layers):
+            props = []
+            for ap in items(ly.anim_props):
+                av = ap.anim_value
+                if av is None:
+                    continue
+                try:
+                    pl = av.props.props
+                    labels = [str(pl[i].name) for i in range(len(pl))]
+                except Exception:
+                    labels = []
+                curves: list[dict[str, object] | None] = []
+                cs = av.curves
+                for ci in range(3):
+                    c = cs[ci]
+                    if c is None:
+                        curves.append(None)
+                        continue
+                    kf = c.keyframes
+                    keys = []
+                    for i in range(len(kf)):
+                        k = kf[i]
+                        keys.append([float(k.time), float(k.value), int(k.interpolation), float(k.left.dx),
+                                     float(k.left.dy), float(k.right.dx), float(k.right.dy)])
+                    curves.append({"keys": keys,
+                                   "pre": [int(c.pre_extrapolation.mode), int(c.pre_extrapolation.repeat_count)],
+                                   "post": [int(c.post_extrapolation.mode),
+                                            int(c.post_extrapolation.repeat_count)]})
+                element = ap.element
+                props.append({"node": str(element.name) if element is not None else "", "prop": str(ap.prop_name),
+                              "labels": labels, "curves": curves})
+            layers.append({"name": str(ly.name), "props": props})
+        out["stacks"].append({"name": str(st.name), "time_begin": float(st.time_begin),
+                              "time_end": float(st.time_end), "layers": layers})
+    return out
+
+
+
+def main(argv: list[str]) -> int:
+    try:
+        data = extract(argv[1])
+    except Exception as e:  # noqa: BLE001 - any failure of the binding is the file's: one line to the parent
+        msg = " ".join(str(e).split()) or type(e).__name__
+        sys.stderr.write(msg[:400] + "\n")
+        return 1
+    sys.stdout.write(json.dumps(data))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))
