@@ -37,6 +37,7 @@ import numpy as np
 
 from .. import basis
 from ..bspline import BSplineCurve
+from ..columns import KeyTable
 from ..curve import Curve
 from ..extrapolation import CONSTANT, CYCLE, OSCILLATE, SEAM_CODES
 from ..format import extrapolation_to_json
@@ -129,28 +130,56 @@ def _ends(pw: Piecewise) -> dict[str, Any]:
 def _keyed_model(name: str, c: Curve) -> ChannelModel:
     pw = c.piecewise
     hin, hout = c.handles
-    n = len(c.keys)
-    keys = np.empty((n, len(KEY_COLUMNS)))
-    keys[:, 0] = c.times
-    keys[:, 1] = c.values
-    keys[:, 2] = [np.nan if k.v_in is None else k.v_in for k in c.keys]
+    src = c.__dict__.get("_src")
+    if src is not None and "keys" not in c.__dict__:
+        # a loaded curve backed by its file's key table: the columns as they are (no Key objects)
+        keys, params = _table_key_block(*src)
+    else:
+        n = len(c.keys)
+        keys = np.empty((n, len(KEY_COLUMNS)))
+        keys[:, 0] = c.times
+        keys[:, 1] = c.values
+        keys[:, 2] = [np.nan if k.v_in is None else k.v_in for k in c.keys]
+        tan_index = {m: i for i, m in enumerate(TANGENTS)}
+        interp_index = {m: i for i, m in enumerate(INTERPS)}
+        easing_index = {m: i for i, m in enumerate(EASINGS)}
+        keys[:, 7] = [interp_index[k.interp] for k in c.keys]
+        keys[:, 8] = [tan_index[k.tangent[0]] for k in c.keys]
+        keys[:, 9] = [tan_index[k.tangent[1]] for k in c.keys]
+        keys[:, 10] = [easing_index[k.easing] for k in c.keys]
+        params = _key_params(c.keys)
     keys[:, 3:5] = hin
     keys[:, 5:7] = hout
-    tan_index = {m: i for i, m in enumerate(TANGENTS)}
-    interp_index = {m: i for i, m in enumerate(INTERPS)}
-    easing_index = {m: i for i, m in enumerate(EASINGS)}
-    keys[:, 7] = [interp_index[k.interp] for k in c.keys]
-    keys[:, 8] = [tan_index[k.tangent[0]] for k in c.keys]
-    keys[:, 9] = [tan_index[k.tangent[1]] for k in c.keys]
-    keys[:, 10] = [easing_index[k.easing] for k in c.keys]
     segs, kv = _segments(pw)
     info = {
         "weighted": c.weighted, "auto_smoothing": c.auto_smoothing, "anti_regression": c.anti_regression,
         "pre": extrapolation_to_json(c.pre), "post": extrapolation_to_json(c.post), "unit": c.unit,
-        "rotation_order": c.rotation_order, "params": _key_params(c.keys),
+        "rotation_order": c.rotation_order, "params": params,
     }
     ends = _ends(pw)
     return ChannelModel(name, name, "keys", True, keys, segs, ends, _seg_range(segs, kv, ends), info, kv)
+
+
+def _table_key_block(table: KeyTable, row: int) -> tuple[np.ndarray, dict[str, dict[str, float]]]:
+    """The key block (all columns but the handles and ids) and the non-default key parameters of
+    channel ``row`` of a key table, from its columns (the same as :func:`_key_params` and the
+    per-key columns give for its Key objects)."""
+    a, b = int(table.key_offsets[row]), int(table.key_offsets[row + 1])
+    keys = np.empty((b - a, len(KEY_COLUMNS)))
+    keys[:, 0] = table.t[a:b]
+    keys[:, 1] = table.v[a:b]
+    keys[:, 2] = np.nan if table.dual is None else np.where(table.dual[a:b], table.vin[a:b], np.nan)
+    keys[:, 7] = table.interp[a:b]
+    keys[:, 8] = table.m_in[a:b]
+    keys[:, 9] = table.m_out[a:b]
+    keys[:, 10] = 0 if table.easing is None else table.easing[a:b]
+    params: dict[str, dict[str, float]] = {}
+    if table.params is not None:
+        par = table.params[a:b]
+        for i in np.flatnonzero(np.any(par != np.asarray(_PARAM_DEFAULTS), axis=1)).tolist():
+            params[str(i)] = {p: x for p, x, d in zip(_PARAM_NAMES, par[i].tolist(), _PARAM_DEFAULTS, strict=True)
+                              if x != d}
+    return keys, params
 
 
 def _key_params(keys: tuple[Key, ...]) -> dict[str, dict[str, float]]:

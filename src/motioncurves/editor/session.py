@@ -225,7 +225,9 @@ def _key_count(ch: Any) -> int | None:
     from ..curve import Curve
     from ..quaternion import QuaternionCurve
 
-    return len(ch.keys) if isinstance(ch, (Curve, QuaternionCurve)) else None
+    if isinstance(ch, Curve):
+        return ch.n_keys  # (a loaded curve's Key objects are not made)
+    return len(ch.keys) if isinstance(ch, QuaternionCurve) else None
 
 
 #: Undo histories kept (one per tab; the least recently used is forgotten first).
