@@ -166,3 +166,68 @@ def test_the_layer_draws_the_curves_where_the_canvas_strokes_them(raster_editor:
     lost, stray = (ink_b & ~grown(faint_a, r)).sum(), (ink_a & ~grown(faint_b, r)).sum()
     assert lost <= 0.002 * ink_b.sum(), (lost, ink_b.sum())
     assert stray <= 0.002 * ink_a.sum(), (stray, ink_a.sum())
+
+
+# wheel steps at every animation frame (the page draws each), the picture shown at the end of the
+# gesture, then the picture once the gesture has settled (the layer traced afresh): which full
+# drawings happened, and how well the two pictures' ink (curves, keys) coincide
+_ZOOM_GESTURE = """async ([steps, delta, radius]) => {
+  const app = window.mcEditor.app, r = app.renderer, c = document.getElementById("canvas");
+  const frame = () => new Promise((res) => requestAnimationFrame(() => res()));
+  const box = c.getBoundingClientRect();
+  const phases = r.layerPhases;
+  app.zoomSettleMs = 1500;  // (a loaded machine's slow frame must not settle the gesture here)
+  for (let k = 0; k < steps; k++) {
+    c.dispatchEvent(new WheelEvent("wheel", { clientX: box.left + box.width * 0.55,
+      clientY: box.top + box.height * 0.45, deltaY: delta, bubbles: true, cancelable: true }));
+    await frame();
+  }
+  const traced = r.layerPhases !== phases, transient = r.transient;
+  const W = r.canvas.width, H = r.canvas.height;
+  const during = r.ctx.getImageData(0, 0, W, H).data;
+  await new Promise((res) => setTimeout(res, 1700));
+  await frame(); await frame();
+  const settled = !r.transient && r.layerPhases !== phases;
+  const after = r.ctx.getImageData(0, 0, W, H).data;
+  // ink: pixels far from the plot's colour
+  const ink = (d) => { const o = new Uint8Array(W * H);
+    for (let i = 0; i < W * H; i++) {
+      o[i] = Math.max(Math.abs(d[4 * i] - 0x1e), Math.abs(d[4 * i + 1] - 0x1f), Math.abs(d[4 * i + 2] - 0x23)) > 60;
+    }
+    return o; };
+  const a = ink(during), b = ink(after);
+  // the share of one picture's ink within `radius` device px of the other's
+  const near = (p, q) => { let n = 0, hit = 0;
+    for (let y = 0; y < H; y++) for (let x = 0; x < W; x++) {
+      if (!p[y * W + x]) continue;
+      n++;
+      search: for (let yy = Math.max(0, y - radius); yy <= Math.min(H - 1, y + radius); yy++)
+        for (let xx = Math.max(0, x - radius); xx <= Math.min(W - 1, x + radius); xx++) {
+          if (q[yy * W + xx]) { hit++; break search; }
+        }
+    }
+    return [n, n ? hit / n : 0]; };
+  return { traced, transient, settled, during: near(a, b), after: near(b, a) };
+}"""
+
+
+@pytest.mark.parametrize("dpr", [1.0, 2.0])
+def test_a_zoom_gesture_scales_the_picture_then_traces_it_afresh(raster_editor: Any, dpr: float) -> None:
+    """While the wheel turns, the graph shows its last full picture scaled to the new view (no
+    curve is traced): its curves and keys lie where a fresh drawing puts them, within the blur of
+    the scaling; once the gesture settles the layer is traced afresh. A gesture that scales the
+    picture too far traces the layer afresh while it goes on."""
+    ed = raster_editor(dpr)
+    ed.set_view(-40.0, 4.0, 4.0, 60.0)
+    ed.idle()
+    radius = int(np.ceil(2 * dpr)) + 2
+    got = ed.js(_ZOOM_GESTURE, [8, -60, radius])  # 8 steps of 1.094: 2.05 times
+    assert got["transient"] and not got["traced"], got
+    assert got["settled"], got
+    assert got["during"][0] > 2000 * dpr and got["during"][1] > 0.97, got
+    assert got["after"][1] > 0.9, got  # (the scaled picture's thicker lines cover the fresh ones)
+    got = ed.js(_ZOOM_GESTURE, [12, -60, radius])  # 2.94 times: beyond what is shown scaled
+    assert got["traced"] and got["settled"], got
+    got = ed.js(_ZOOM_GESTURE, [6, 60, radius])  # out: 0.58 times
+    assert got["traced"] and got["settled"], got
+    assert not ed.errors, ed.errors

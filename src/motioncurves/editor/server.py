@@ -706,8 +706,8 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
 
     @contextlib.asynccontextmanager
     async def lifespan(app: Starlette) -> AsyncIterator[None]:
-        # compute the draw models while the browser loads the page (the first hello needs them)
-        threading.Thread(target=session.models, daemon=True, name="editor-warm-up").start()
+        # build the document (every draw model, in its frame) while the browser loads the page
+        threading.Thread(target=proto.service.document, daemon=True, name="editor-warm-up").start()
         task = asyncio.create_task(proto.watch_disk())
         if on_ready is not None:
             on_ready()

@@ -15,7 +15,7 @@ export function boot(transport, options = {}) {
   const dope = new DopeSheet(app, document.getElementById("dope-canvas"));
   const ui = new UI(app);
   options.setup?.(app);
-  app.start();
+  app.start(options.document || null);
 
   // The test and benchmark surface: evaluation of the drawn model, screen positions, state.
   const api = {
@@ -71,10 +71,18 @@ export function boot(transport, options = {}) {
     resetStats: () => { app.stats.frames = 0; app.stats.previews = 0; app.stats.previewMs = []; app.stats.frameTimes = []; },
   };
 
-  // The 3-D preview (js/preview.js, three.js): loaded beside the editor, out of the way of its first frame.
-  import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview"),
-    { visible: previewParam }))
-    .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
+  // The 3-D preview (js/preview.js, three.js): loaded once the editor has drawn its first frame
+  // (compiling three.js would delay it), or after a few seconds whatever happens.
+  let mounted = false;
+  const mountPreview = () => {
+    if (mounted) return;
+    mounted = true;
+    import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview"),
+      { visible: previewParam }))
+      .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
+  };
+  app.on((what) => { if (what === "ready") setTimeout(mountPreview, 0); });
+  setTimeout(mountPreview, 5000);
 
   return api;
 

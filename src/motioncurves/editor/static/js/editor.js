@@ -12,6 +12,9 @@ import { Modal } from "./modal.js";
 import { NAMES_W as DOPE_NAMES_W } from "./dopesheet.js";
 
 const HIT_KEY = 8, HIT_CURVE = 6;
+// a zoom gesture has settled when no step came for this long (ms): the curves are traced afresh
+// (app.zoomSettleMs)
+const ZOOM_SETTLE_MS = 140;
 // How each edit names keys (as the server's ops.KEY_REFS): the page always sends stable key ids
 const KEY_REFS = { move: "move", handle: "handle", keys: "keys", delete: "lists", interp: "lists", tangent: "lists",
   scale: "lists", set_keys: "lists", rotate: "lists", duplicate: "lists" };
@@ -45,6 +48,7 @@ export class App {
     this.activeChannel = null;
     this.live = new Set();       // channels being dragged (drawn outside the cached layer)
     this.layerVersion = 1;
+    this.zoomSettleMs = ZOOM_SETTLE_MS;
     this.timeline = new Timeline(this);
     this.layout = "graph";
     this.dope = null;
@@ -96,8 +100,9 @@ export class App {
   on(fn) { this.listeners.push(fn); }
   emit(what, arg) { for (const fn of this.listeners) fn(what, arg); }
 
-  start() {
-    this.doc = this.fetchDocument();  // while the socket connects
+  // response: a fetch of /document already under way (the server's page starts it early), or null
+  start(response = null) {
+    this.doc = response ? this.documentOf(response) : this.fetchDocument();  // while the socket connects
     this.wire.connect();
     this.bindInput();
     new ResizeObserver(() => { this.resizeViews(); this.render(); }).observe(document.getElementById("views"));
@@ -108,8 +113,9 @@ export class App {
 
   // -- messages ------------------------------------------------------------------------------
   // The document (every channel's draw model) comes over HTTP, in the same binary frame format.
-  async fetchDocument() {
-    const r = await this.wire.get("/document");
+  fetchDocument() { return this.documentOf(this.wire.get("/document")); }
+  async documentOf(response) {
+    const r = await response;
     if (!r.ok) throw new Error(`the editor server refused the document (${r.status})`);
     const msg = decodeFrame(await r.arrayBuffer());
     msg.received = performance.now();
@@ -745,10 +751,12 @@ export class App {
       let kx = Math.exp(d * 0.006), ky = kx;
       if (g.axis) { if (Math.abs(x - g.x0) >= Math.abs(y - g.y0)) ky = 1; else kx = 1; }
       this.view.zoomAt(g.x0, g.y0, kx, ky);
+      this.zooming();
       this.render();
     } else if (g.type === "zoom") {
       this.view.restore(g.view);
       this.view.zoomAt(g.x0, g.y0, Math.exp((x - g.x0) * 0.01), Math.exp(-(y - g.y0) * 0.01));
+      this.zooming();
       this.render();
     } else if (g.type === "scrub") this.setPlayhead(this.snapFrame(this.view.xf(x)));
     else if (g.type === "range") { g.f1 = Math.round(this.view.xf(x)); this.timeline.setPreview(g.f0, g.f1); }
@@ -800,8 +808,18 @@ export class App {
     const k = Math.exp(-delta * (e.deltaMode === 1 ? 0.05 : 0.0015));
     const kx = e.ctrlKey || e.metaKey ? 1 : k, ky = e.shiftKey ? 1 : k;
     this.view.zoomAt(x, y, kx, ky);
+    this.zooming();
     this.render();
   }
+
+  // A zoom gesture is under way (the wheel turning, a zoom drag): the graph shows its last full
+  // picture scaled to the new view until the gesture settles (ZOOM_SETTLE_MS without a step, or
+  // the picture scaled too far: render.js), then traces the curves afresh.
+  zooming() {
+    clearTimeout(this._zoomTimer);
+    this._zoomTimer = setTimeout(() => { this._zoomTimer = 0; this.render(); }, this.zoomSettleMs);
+  }
+  get zoomingNow() { return !!this._zoomTimer; }
 
   finishBox(g) {
     const b = this.box;
@@ -1418,7 +1436,7 @@ export class App {
   idle() {
     return new Promise((resolve) => {
       const check = () => {
-        if (!this.wire.busy && !this.gesture && this.queued === 0 && !this._raf) resolve(true);
+        if (!this.wire.busy && !this.gesture && this.queued === 0 && !this._raf && !this._zoomTimer) resolve(true);
         else setTimeout(check, 10);
       };
       check();

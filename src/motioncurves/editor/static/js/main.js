@@ -5,8 +5,11 @@
 import { boot } from "./boot.js";
 import { takeToken } from "./wire.js";
 
+// early.js has usually taken the token and started fetching the document already
+const early = window.__mcEarly || null;
 // "#token=...&preview=0" (or 1) opens this page with the 3-D preview hidden (shown), whatever was chosen before
-const previewParam = new URLSearchParams(location.hash.slice(1)).get("preview");
-const token = takeToken();
+const previewParam = new URLSearchParams((early ? early.hash : location.hash).slice(1)).get("preview");
+const token = early ? early.token : takeToken();
 
-window.mcEditor = boot(token, { preview: previewParam === null ? null : previewParam !== "0" });
+window.mcEditor = boot(token, { preview: previewParam === null ? null : previewParam !== "0",
+  document: early && early.token === token ? early.document : null });

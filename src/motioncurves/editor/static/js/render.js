@@ -16,7 +16,9 @@ const C = {
   marker: "rgba(255,255,255,0.16)", markerFlag: "#c9ccd3", markerText: "#c9ccd3",
   preview: "rgba(255,160,50,0.16)", previewEdge: "#d98a35",
 };
-const PLOT_RGB = 0x1e1f23;  // C.plot: the colour the layer's strokes are pre-mixed over
+const PLOT_RGB = 0x1e1f23;
+// how far a zoom gesture scales the last full picture before the layer is traced afresh
+const ZOOM_IN = 2.5, ZOOM_OUT = 0.7;  // C.plot: the colour the layer's strokes are pre-mixed over
 export const HANDLE_COLORS = {
   free: "#cfcfcf", aligned: "#e07fe0", vector: "#74c96b", flat: "#58c1de", auto: "#e3ce5b",
   auto_clamped: "#ee7d66", catmull_rom: "#58c1de", cardinal: "#58c1de", tcb: "#58c1de",
@@ -69,7 +71,10 @@ export class Renderer {
   draw() {
     const app = this.app, v = app.view, ctx = this.ctx, dpr = this.dpr;
     const key = [v.fx0, v.sx, v.vy0, v.sy, v.w, v.h, dpr, app.layerVersion].join(",");
-    if (key !== this.layerKey) {
+    const scaled = key !== this.layerKey && app.zoomingNow && this.drawScaled(ctx);
+    if (scaled) this.transient = true;
+    else if (key !== this.layerKey) {
+      this.transient = false;
       const t0 = performance.now();
       // a pan by whole device pixels moves the picture and draws only what came into view
       const scaleKey = [v.sx, v.sy, v.w, v.h, dpr, app.layerVersion, app.fpu, app.settings.normalize].join(",");
@@ -86,7 +91,7 @@ export class Renderer {
     // the raster straight onto the frame (one copy), the few marks on top; with many selected
     // keys the marks are drawn once into the layer canvas, which is then copied
     ctx.setTransform(1, 0, 0, 1, 0, 0);
-    if (this.marksInLayer) ctx.drawImage(this.layer, 0, 0);
+    if (scaled) { /* drawn */ } else if (this.marksInLayer) ctx.drawImage(this.layer, 0, 0);
     else ctx.putImageData(this.raster.img, 0, 0);
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     if (!this.marksInLayer) this.drawMarks(ctx, this.layerOrder());
@@ -122,6 +127,32 @@ export class Renderer {
     this.frames++;
   }
 
+  // During a zoom gesture: the last full picture of the layer scaled to the view (the transform
+  // that takes the frames and values it was drawn for to where they are now), what it does not
+  // cover in the plot's colour. False (the layer is traced afresh) when there is no such picture,
+  // it shows another document or size, or it would be scaled beyond ZOOM_IN / ZOOM_OUT times in
+  // either axis (blurred, or mostly blank): a long gesture is traced afresh now and then.
+  drawScaled(ctx) {
+    const v = this.app.view, s = this.full, d = this.dpr;
+    if (!s || s.w !== v.w || s.h !== v.h || s.dpr !== d || s.version !== this.app.layerVersion) return false;
+    const kx = v.sx / s.sx, ky = v.sy / s.sy;
+    if (!(kx <= ZOOM_IN && ky <= ZOOM_IN && kx >= ZOOM_OUT && ky >= ZOOM_OUT)) return false;
+    if (!this.transient) {
+      // the picture: the layer canvas holds it already when the marks were drawn into it
+      if (!this.marksInLayer) this.raster.put(this.lctx);
+    }
+    // x' = (fx0 - fx0') sx' + x kx;  y' = R + (vy0' - vy0) sy' + (y - R) ky  (CSS px; R the ruler)
+    const ox = (s.fx0 - v.fx0) * v.sx, oy = RULER_H + (v.vy0 - s.vy0) * v.sy - RULER_H * ky;
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.fillStyle = C.plot;
+    ctx.fillRect(0, 0, this.canvas.width, this.canvas.height);
+    ctx.imageSmoothingEnabled = false;  // (a transient picture: the cheapest scaling)
+    ctx.setTransform(kx, 0, 0, ky, ox * d, oy * d);
+    ctx.drawImage(this.layer, 0, 0);
+    ctx.imageSmoothingEnabled = true;
+    return true;
+  }
+
   // The cached layer (everything but what moves: dragged channels, playhead, ruler, overlays),
   // rasterised into device pixels by the page (raster.js): background, tints, grid, the curves
   // of every channel not being dragged, their unselected keys; then, natively on top, the few
@@ -146,6 +177,7 @@ export class Renderer {
     if (this.marksInLayer) { R.put(ctx); ctx.setTransform(dpr, 0, 0, dpr, 0, 0); this.drawMarks(ctx, order); }
     T.push(performance.now());
     this.layerPhases = { background: T[1] - T[0], curves: T[2] - T[1], keys: T[3] - T[2], marks: T[4] - T[3] };
+    this.pictured();
     const drawn = new Set(order.map((c) => c.name));
     for (const n of [...this.kept.keys()]) if (!drawn.has(n)) this.kept.delete(n);
   }
@@ -241,6 +273,13 @@ export class Renderer {
       ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
       this.drawMarks(ctx, order);
     }
+    this.pictured();
+  }
+
+  // the layer is a full picture of the view as it is now (what a zoom gesture scales)
+  pictured() {
+    const v = this.app.view;
+    this.full = { fx0: v.fx0, sx: v.sx, vy0: v.vy0, sy: v.sy, w: v.w, h: v.h, dpr: this.dpr, version: this.app.layerVersion };
   }
 
   // a channel traced over [x0, x1] CSS px into the pen; columns [a, b] (device) taken into its kept intervals
