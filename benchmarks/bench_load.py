@@ -172,6 +172,49 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
         rows.append(_row(f"  the same against the least a reader does ({ext})", ours, least,
                          "json.loads + np.frombuffer", "(no target)"))
     fbx_case(repeat, rows)
+    maya_cases(repeat, rows, tmp)
+
+
+def maya_numbers(text: str, anim: bool) -> list[np.ndarray]:
+    """The peer of reading a Maya file: every curve's key times and values parsed by numpy (a
+    regular expression finds the ``.ktv`` lists of a ``.ma``, the ``keys { ... }`` blocks of an
+    ``.anim``), the least a reader does with the text."""
+    import re
+
+    if anim:
+        blocks = re.findall(r"keys \{\n(.*?)\}", text, re.S)
+        return [np.array([ln.split()[:2] for ln in b.splitlines() if ln.strip()], dtype=float) for b in blocks]
+    return [np.array(m.split(), dtype=float).reshape(-1, 2) for m in re.findall(r'"\.ktv\[[^\]]*\]"\s+([^;]*);', text)]
+
+
+def maya_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
+    """``read_maya`` of a 1,000-channel ``.ma`` and ``.anim`` (about 15 keys each, Maya spline
+    tangents) against :func:`maya_numbers`, beside the per-key path (a Key object per key)."""
+    from motioncurves.io import maya, write_any
+
+    rng = np.random.default_rng(2)
+    chans = {}
+    for c in range(1000):
+        t = np.unique(np.cumsum(rng.uniform(1, 5, 20)).round(0))
+        chans[f"n{c}.translateX"] = mc.Curve([mc.Key(float(a), float(b), tangent="maya_spline")
+                                              for a, b in zip(t, rng.normal(size=len(t)).round(4), strict=True)])
+    clip = mc.Clip(chans, fps=24.0)
+    for ext in (".ma", ".anim"):
+        path = tmp / f"big{ext}"
+        write_any(clip, path)
+        text = path.read_text()
+        anim = ext == ".anim"
+        read = maya._read_anim if anim else maya._read_ma
+        got = read(text, str(path))
+        assert sum(len(a) for a in maya_numbers(text, anim)) == sum(c.n_keys for c in got.channels.values())
+        (ours, per_key, peer) = side_by_side([lambda p=path: maya.read_maya(p),
+                                              lambda t=text, r=read, p=path: r(t, str(p), per_key=True),
+                                              lambda t=text, a=anim: maya_numbers(t, a)], repeat)
+        n_keys = sum(c.n_keys for c in got.channels.values())
+        rows.append(_row(f"read Maya {ext}, 1,000 channels, {n_keys:,} keys", ours, peer, "regex + numpy of its keys",
+                         "<= 2x"))
+        rows.append(_row(f"  the same against its per-key path ({ext})", ours, per_key, "Key objects per key",
+                         "(no target)"))
 
 
 def fbx_case(repeat: int, rows: list[dict[str, Any]]) -> None:

@@ -109,3 +109,82 @@ def test_fbx_bulk_reads_a_curve_as_columns_and_names_bad_keys() -> None:
         with pytest.raises(mc.FormatError) as ref_error:
             fbx._curve(bad, "a.fbx", "n.p.x", {"fbx": {}})
         assert str(bulk_error.value) == str(ref_error.value) and bulk_error.value.key == i
+
+
+# -- Maya (.ma, .anim) --------------------------------------------------------------------------------
+
+
+def _maya_files() -> list[Path]:
+    return _files("*.ma", "*.anim")
+
+
+def _maya_written(tmp: Path) -> list[Path]:
+    """Files our writer makes of the museum's curves and of random curves of every Maya mode,
+    weighted and not, with every infinity (the modes the test data lack)."""
+    from motioncurves import museum
+
+    rng = np.random.default_rng(7)
+    chans: dict[str, Curve] = {}
+    for i, name in enumerate(museum.exhibits()):
+        c = museum.get(name)
+        if isinstance(c, Curve) and c.inner_loop is None and c.pre.count is None and c.post.count is None:
+            chans[f"m{i}.translateX"] = c  # (Maya has no counted repetitions)
+    modes = ["maya_spline", "maya_clamped", "maya_auto", "flat", "vector", "free", "plateau"]
+    sides = ["constant", "linear", "cycle", "cycle_offset", "oscillate"]
+    for i in range(24):
+        n = int(rng.integers(1, 9))
+        t = np.cumsum(rng.integers(1, 6, n)).astype(float)
+        keys = [mc.Key(float(a), float(b), interp=str(rng.choice(["bezier"] * 4 + ["linear", "constant"])),
+                       tangent=str(rng.choice(modes)), in_handle=(-1.0, float(rng.normal())),
+                       out_handle=(1.0, float(rng.normal()))) for a, b in zip(t, rng.normal(size=n), strict=True)]
+        chans[f"r{i}.rotateY"] = Curve(keys, weighted=bool(i % 2), pre=str(rng.choice(sides)),
+                                       post=str(rng.choice(sides)))
+    out = []
+    for ext in (".ma", ".anim"):
+        path = tmp / f"written{ext}"
+        mc.io.write_any(mc.Clip(chans, fps=24.0), path)
+        out.append(path)
+    return out
+
+
+def _check_maya(path: Path) -> None:
+    from motioncurves.io import maya
+
+    text = path.read_text(errors="replace")
+    anim = path.suffix == ".anim" or text.lstrip().startswith("animVersion")
+    read = maya._read_anim if anim else maya._read_ma
+    assert_same_clip(read(text, str(path)), read(text, str(path), per_key=True))
+
+
+@pytest.mark.parametrize("path", _maya_files(), ids=lambda p: p.name)
+def test_maya_bulk_agrees_with_per_key(path: Path) -> None:
+    _check_maya(path)
+
+
+def test_maya_bulk_agrees_with_per_key_on_every_mode(tmp_path: Path) -> None:
+    for path in _maya_written(tmp_path):
+        _check_maya(path)
+
+
+def test_maya_bulk_names_bad_keys_as_per_key() -> None:
+    from motioncurves.io import maya
+
+    good = ("animVersion 1.1;\ntimeUnit film;\nanim translate.translateX translateX ball 0 1 0;\n"
+            "animData {\n  input time;\n  output linear;\n  weighted 0;\n  preInfinity constant;\n"
+            "  postInfinity linear;\n  keys {\n    0 0 spline spline 1 1 0;\n    10 2 fixed fixed 1 1 0 30 1 45 1;\n"
+            "    20 1 linear linear 1 1 0;\n  }\n}\n")
+    clip = maya._read_anim(good, "a.anim")
+    assert "_src" in clip.channels["ball.translateX"].__dict__
+    assert_same_clip(clip, maya._read_anim(good, "a.anim", per_key=True))
+    vertical = good.replace("10 2 fixed fixed 1 1 0 30 1 45 1", "10 2 fixed fixed 1 1 0 90 1 45 1")
+    for bad in (good.replace("    20 1", "    5 1"), vertical):
+        for weighted in ("0", "1"):
+            text = bad.replace("weighted 0", f"weighted {weighted}")
+            try:
+                ref = maya._read_anim(text, "a.anim", per_key=True)
+            except mc.FormatError as e:
+                with pytest.raises(mc.FormatError) as got:
+                    maya._read_anim(text, "a.anim")
+                assert str(got.value) == str(e)
+            else:
+                assert_same_clip(maya._read_anim(text, "a.anim"), ref)

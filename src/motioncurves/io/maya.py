@@ -378,7 +378,111 @@ def _build(times: list[float], values: list[float], in_types: list[str], out_typ
         raise e.within(file=ctx.get("file"), channel=ctx.get("channel")) from None
 
 
-def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]) -> Curve:
+_STEP_INTERP = {"step": "constant", "stepnext": "step_next"}
+
+
+def _build_columns(times: list[float], values: list[float], in_types: list[str], out_types: list[str],
+                   tin: list[tuple[float, float] | None], tout: list[tuple[float, float] | None], locked: list[bool],
+                   weighted: bool, fps: float, pre: str, post: str, ctx: dict[str, Any],
+                   meta: dict[str, Any]) -> dict[str, Any] | Curve:
+    """The key columns of what :func:`_build` makes key by key (its reference), for
+    :func:`_curves`: every key's interpolation, tangent modes and fixed handles as arrays. A curve
+    whose keys :func:`_build` would refuse is handed to it (it names the first bad key)."""
+    n = len(times)
+    if n == 0:
+        return _build(times, values, in_types, out_types, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
+    t = np.array(times, dtype=float)
+    v = np.array(values, dtype=float)
+    it = np.array(in_types, dtype=object)
+    ot = np.array(out_types, dtype=object)
+    interp = np.full(n, "bezier", dtype=object)
+    for name, code in _STEP_INTERP.items():
+        interp[ot == name] = code
+    lin = np.zeros(n, bool)
+    lin[:-1] = (ot[:-1] == "linear") & (it[1:] == "linear")
+    interp[lin] = "linear"
+    nan2 = (math.nan, math.nan)
+    bad = np.zeros(n, bool)
+    bad[1:] = ~(t[1:] > t[:-1])
+    sides: list[np.ndarray] = []
+    handles: list[np.ndarray] = []
+    for side, typ, tan in (("in", it, tin), ("out", ot, tout)):
+        fixed = typ == "fixed"
+        xy = np.array([nan2 if x is None else x for x in tan], dtype=float).reshape(n, 2)
+        bad |= fixed & np.isnan(xy[:, 0])
+        x, y = xy[:, 0], xy[:, 1]
+        if weighted:
+            h = np.stack([x * fps / 3.0, y / 3.0], axis=1)
+        else:
+            bad |= fixed & (x == 0) & (y != 0)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                slope = np.where(x != 0, y / (x * fps), 0.0)
+            if n > 1:
+                d = np.diff(t)
+                span = np.concatenate([d[:1], d]) if side == "in" else np.concatenate([d, d[-1:]])
+            else:
+                span = np.ones(1)
+            h = np.stack([span / 3.0, slope * span / 3.0], axis=1)
+        if side == "in":
+            h = -h
+        h[~fixed] = math.nan
+        mode = np.array([_MODE.get(x, "maya_auto") for x in typ.tolist()], dtype=object)
+        mode[fixed] = "free"
+        sides.append(mode)
+        handles.append(h)
+    if bad.any():
+        return _build(times, values, in_types, out_types, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
+    m_in, m_out = sides
+    lone_in = (m_in == "aligned") & (m_out != "aligned")
+    lone_out = (m_out == "aligned") & (m_in != "aligned")
+    m_in[lone_in] = "free"
+    m_out[lone_out] = "free"
+    return {"t": t, "v": v, "interp": interp.tolist(), "tangent": list(zip(m_in.tolist(), m_out.tolist(), strict=True)),
+            "in": handles[0], "out": handles[1], "weighted": weighted, "auto_smoothing": "none",
+            "anti_regression": "keep_start", "meta": meta, "maya_infinity": (pre, post)}
+
+
+def _curves(channels: dict[str, Any], file: str) -> dict[str, Curve]:
+    """The channels, the key columns among them (:func:`_build_columns`) made into curves of one
+    key table (:func:`motioncurves.columns.curves`); a side of linear infinity takes the slope of
+    the end key's handle resolved as :func:`_build` resolves it (held extrapolation), the handles
+    of every such channel resolved in one pass."""
+    from .. import columns
+
+    names = [name for name, ch in channels.items() if isinstance(ch, dict)]
+    if not names:
+        return channels
+    specs = [channels[name] for name in names]
+    held = columns.KeyTable.of_arrays(specs)
+    columns.check(held, names, file)
+    rows = [i for i, sp in enumerate(specs) if "linear" in sp["maya_infinity"]]
+    hin = hout = None
+    if rows:
+        sub = held.select(np.array(rows))
+        hin, hout = columns.resolve_handles(sub)
+    first = {r: j for j, r in enumerate(rows)}
+    out = []
+    for i, sp in enumerate(specs):
+        n = len(sp["t"])
+        ends = []
+        for mode, which in zip(sp["maya_infinity"], ("pre", "post"), strict=True):
+            if mode == "linear":
+                assert hin is not None and hout is not None
+                j = first[i]
+                a, b = int(sub.key_offsets[j]), int(sub.key_offsets[j + 1])
+                h = hin[a] if which == "pre" else hout[b - 1]
+                ends.append(Extrapolation("linear", slope=float(h[1] / h[0]) if h[0] != 0 else 0.0))
+            elif n < 2 and mode != "constant":
+                ends.append(Extrapolation())
+            else:
+                ends.append(Extrapolation(mode, seam="far") if mode in CYCLIC_MODES else Extrapolation(mode))
+        out.append({**sp, "pre": ends[0], "post": ends[1]})
+    made = dict(zip(names, columns.curves(out, names, file), strict=True))
+    return {name: made.get(name, ch) for name, ch in channels.items()}
+
+
+def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any],
+              per_key: bool = True) -> Curve | dict[str, Any]:
     ctx = {"file": file, "channel": channel}
     idx = sorted(r.times)
     if not idx:
@@ -408,17 +512,17 @@ def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]
             raise FormatError(f"unknown Maya infinity type {name}", **_where(ctx), field=code)
     meta = {"maya": {**meta, "type": r.kind, "tangent_types": [[x, y] for x, y in zip(in_types, out_types,
                                                                                         strict=True)]}}
-    return _build(times, values, in_types, out_types, tin, tout, locked, r.weighted, fps, INFINITY[r.pre],
-                  INFINITY[r.post], ctx, meta)
+    return (_build if per_key else _build_columns)(times, values, in_types, out_types, tin, tout, locked, r.weighted,
+                                                   fps, INFINITY[r.pre], INFINITY[r.post], ctx, meta)
 
 
-def _read_ma(text: str, file: str) -> Clip:
+def _read_ma(text: str, file: str, per_key: bool = False) -> Clip:
     fps, curves, conns = _parse_ma(text, file)
     if not curves:
         lines = text.count("\n") + (0 if text.endswith("\n") else 1)
         raise FormatError(f"no animation curves (animCurveT* nodes): parsing reached the end of the file, "
                           f"line {lines}, without one", file=file)
-    channels: dict[str, Curve] = {}
+    channels: dict[str, Any] = {}
     for r in curves:
         dest = conns.get(r.name) or r.fullname
         hint = r.name.rpartition("_")[2] if "_" in r.name else None
@@ -433,8 +537,8 @@ def _read_ma(text: str, file: str) -> Clip:
             node, attr, name = r.name, "", r.name
         if name in channels:
             name = f"{name}#{r.name}"
-        channels[name] = _ma_curve(r, fps, file, name, {"node": r.name, "destination": dest})
-    return Clip(channels, fps=fps, time_unit="frame", meta={"maya": {"format": "ma"}})
+        channels[name] = _ma_curve(r, fps, file, name, {"node": r.name, "destination": dest}, per_key)
+    return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": {"format": "ma"}})
 
 
 # -------------------------------------------------------------------------------------------------
@@ -448,9 +552,9 @@ ANIM_STATEMENTS = ("animVersion", "mayaVersion", "timeUnit", "linearUnit", "angu
                    "startUnitless", "endUnitless", "anim", "animData")
 
 
-def _read_anim(text: str, file: str) -> Clip:
+def _read_anim(text: str, file: str, per_key: bool = False) -> Clip:
     fps = 24.0
-    channels: dict[str, Curve] = {}
+    channels: dict[str, Any] = {}
     lines = text.splitlines()
     i = 0
     current: str | None = None
@@ -480,17 +584,17 @@ def _read_anim(text: str, file: str) -> Clip:
                 current = tk[1] if len(tk) > 1 else None
         elif head == "animData":
             name = current or f"curve{len(channels)}"
-            i, curve = _anim_block(lines, i, fps, ang_deg, file, name, ln)
+            i, curve = _anim_block(lines, i, fps, ang_deg, file, name, ln, per_key)
             channels[name] = curve
             current = None
     if not channels:
         raise FormatError(f"no animation curves (animData blocks): parsing reached the end of the file, "
                           f"line {len(lines)}, without one", file=file)
-    return Clip(channels, fps=fps, time_unit="frame", meta={"maya": {"format": "anim"}})
+    return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": {"format": "anim"}})
 
 
 def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, name: str,
-                begun: int) -> tuple[int, Curve]:
+                begun: int, per_key: bool = True) -> tuple[int, Curve | dict[str, Any]]:
     ctx: dict[str, Any] = {"file": file, "channel": name}
     closed = False
     weighted = False
@@ -563,7 +667,8 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
         raise FormatError(f"line {len(lines)}: the file ends inside the animData block begun at line {begun} "
                           "(the file is cut short?)", **ctx)
     meta = {"maya": {"type": kind, "tangent_types": [[x, y] for x, y in zip(its, ots, strict=True)]}}
-    return i, _build(times, values, its, ots, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
+    return i, (_build if per_key else _build_columns)(times, values, its, ots, tin, tout, locked, weighted, fps, pre,
+                                                      post, ctx, meta)
 
 
 def read_maya(path: str | os.PathLike[str]) -> Clip:
