@@ -240,7 +240,26 @@ def test_simplify_to_a_key_count_reports_the_error_it_reached(tmp_path: Path,
     (row,) = json.loads(stdout)["channels"]
     assert row["max_error"] == pytest.approx(deviation(c, mc.load(out)["c"]).value, rel=1e-9)
     code, _, err = run(capsys, "simplify", src, out, "--keys", "12")
-    assert f"largest deviation {row['max_error']:.4g}" in err
+    share = 100.0 * row["max_error"] / float(np.ptp(c.values))
+    assert f"largest deviation {row['max_error']:.4g} (c at t=" in err and f"{share:.3g}% of its range" in err
+    # with a tolerance, the headline is relative to it, as fit's
+    code, _, err = run(capsys, "simplify", src, out, "--max-error", "1%")
+    s1 = mc.load(out)["c"]
+    ratio = deviation(c, s1).value / (0.01 * float(np.ptp(c.values)))
+    assert code == 0 and f"largest error {ratio:.3f} of the tolerance (c at t=" in err
+
+
+def test_simplify_keeps_a_held_run_exactly_constant() -> None:
+    """A channel that holds one value (raw samples of a still joint) stays exactly that value:
+    its kept keys are flat, not least-squares slopes of 1e-14 (which the command line showed as
+    "inf of its tolerance", the tolerance of a constant channel being 0)."""
+    held = Curve([Key(float(t), 2.5, interp="linear") for t in range(20)])
+    moving = Curve([Key(float(t), float(np.sin(t)), interp="bezier") for t in range(20)])
+    out, stats = F.simplify_clip(Clip({"held": held, "moving": moving}), "1%")
+    by = {s.name: s for s in stats}
+    assert by["held"].tolerance == 0.0 and by["held"].max_error == 0.0
+    assert deviation(held, out["held"]).value == 0.0
+    assert by["moving"].max_error <= by["moving"].tolerance
 
 
 def tilted(angle: float, tilt: float) -> tuple[float, float, float, float]:

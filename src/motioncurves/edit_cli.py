@@ -229,11 +229,18 @@ def cmd_simplify(args: argparse.Namespace) -> int:
         before = sum(s.samples for s in done)
         after = sum(s.keys for s in done)
         scalar = [s for s in done if s.name not in rot]
-        worst = max(scalar, key=lambda s: s.max_error, default=None)
         worst_angle = max((s.max_error for s in done if s.name in rot), default=None)
-        where = f" ({worst.name} at t={worst.at:.6g})" if worst is not None and worst.at is not None else ""
-        print(f"motioncurves simplify: {len(done)} channels, {before} -> {after} keys; largest deviation "
-              f"{worst.max_error if worst is not None else 0.0:.4g}{where}"
+        if args.max_error is not None:  # relative to each channel's tolerance, as fit says it
+            head = _largest(scalar).replace(", measured on the continuous curve", "")
+        else:  # --keys N: the error that many keys reach, and what share of its channel's range
+            worst = max(scalar, key=lambda s: s.max_error, default=None)
+            where = ""
+            if worst is not None and worst.at is not None:
+                lo, hi = fit._value_range(clip.channels[worst.name])
+                share = f", {100.0 * worst.max_error / (hi - lo):.3g}% of its range" if hi > lo else ""
+                where = f" ({worst.name} at t={worst.at:.6g}{share})"
+            head = f"largest deviation {worst.max_error if worst is not None else 0.0:.4g}{where}"
+        print(f"motioncurves simplify: {len(done)} channels, {before} -> {after} keys; {head}"
               + (f", rotations within {worst_angle:.3g} degrees" if worst_angle is not None else "")
               + ", measured on the continuous curve", file=sys.stderr)
         if args.max_error is not None:

@@ -1718,8 +1718,9 @@ def _assemble(rows: Sequence[_Row], fits: Sequence[_RowFit | None], template: An
                                      in_handle=left.in_handle)
             part = part[1:]
         keys.extend(part)
-    cols = template.columns if isinstance(template, Curve) else None  # (no Key objects of the input)
-    if cols is not None and len(cols.t):
+    ends = template.columns if isinstance(template, Curve) else None  # (no Key objects of the input)
+    if ends is not None and len(ends.t):
+        cols = ends
         # the input's own end values where they are not its one-sided limits: a dual-valued first
         # key (the pre side holds its v_in), a jump into the last key (its v, after a hold)
         if cols.vin[0] != cols.v[0] and len(keys) > 1:
@@ -2050,26 +2051,23 @@ class _Plan:
 
 
 def _plan(curve: Curve, prominence: float = 0.0) -> _Plan:
-    keys = curve.keys
-    n = len(keys)
-    v = np.array([k.v for k in keys])
-    fit_seg = np.array([k.interp in _FITTABLE for k in keys[:-1]], bool)
-    dual = np.array([k.v_in is not None for k in keys], bool)
-    runs: list[tuple[int, int]] = []
-    i = 0
-    while i < n - 1:
-        if not fit_seg[i]:
-            i += 1
-            continue
-        j = i
-        while j < n - 1 and fit_seg[j] and (j == i or not dual[j]):
-            j += 1
-        runs.append((i, j))
-        i = j
+    """The runs of a curve's fittable segments (``bezier``, ``linear``; a run ends at a key
+    where the curve jumps) and its keys kept exactly, from its key columns (no Key objects)."""
+    cols = curve.columns
+    n = len(cols.t)
+    v = np.asarray(cols.v, float)
+    fit_seg = np.isin(cols.interp[:-1], _FITTABLE)
+    dual = np.asarray(cols.vin != cols.v, bool)
+    # segment i continues the run of segment i - 1 unless key i jumps
+    cont = np.zeros(max(n - 1, 0), bool)
+    cont[1:] = fit_seg[1:] & fit_seg[:-1] & ~dual[1:-1]
+    first = np.flatnonzero(fit_seg & ~cont)
+    last = np.flatnonzero(fit_seg & ~np.concatenate([cont[1:], [False]])) if n > 1 else first
+    runs = [(int(a), int(b) + 1) for a, b in zip(first, last, strict=True)]
     fixed = np.zeros(n, bool)
     flat = np.zeros(n, bool)
-    for a, b in runs:
-        fixed[a] = fixed[b] = True
+    fixed[first] = True
+    fixed[last + 1] = True
     if n > 2:
         pw = curve.piecewise
         tk = curve.times[1:-1]
@@ -2092,19 +2090,27 @@ def _plan(curve: Curve, prominence: float = 0.0) -> _Plan:
 
 def _run_samples(plan: _Plan,
                  per_segment: int) -> tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]:
-    """Per run: sample times, values of the original curve, and the key sample positions."""
+    """Per run: sample times, values of the original curve, and the key sample positions.
+
+    A ``bezier`` segment gets ``per_segment`` samples (the fit takes the curve straight between
+    them); a ``linear`` one only its key: the samples stand for the curve straight between them, so
+    a linear segment is one sample interval, exactly (raw samples, mocap: a key per frame, were
+    sampled 24 times per frame, 1.8 million samples for the walk, and cost 7 times the fit)."""
     c = plan.curve
-    t = c.times
+    cols = c.columns
+    t = np.asarray(cols.t, float)
     out_t, out_y, out_k = [], [], []
     for a, b in plan.runs:
-        s = np.arange(per_segment) / per_segment
-        tt = (t[a:b, None] + np.diff(t[a:b + 1])[:, None] * s[None, :]).ravel()
-        tt = np.concatenate([tt, [t[b]]])
+        counts = np.where(cols.interp[a:b] == "linear", 4, per_segment).astype(np.int64)
+        starts = np.concatenate([[0], np.cumsum(counts)])
+        seg = np.repeat(np.arange(a, b), counts)
+        frac = (np.arange(int(starts[-1])) - np.repeat(starts[:-1], counts)) / np.repeat(counts, counts)
+        tt = np.concatenate([t[seg] + (t[seg + 1] - t[seg]) * frac, [t[b]]])
         yy = np.asarray(c(tt), dtype=float)
-        yy[-1] = c.keys[b].value_in
+        yy[-1] = float(cols.vin[b])
         out_t.append(tt)
         out_y.append(yy)
-        out_k.append(np.arange(b - a + 1) * per_segment)
+        out_k.append(starts)
     return out_t, out_y, out_k
 
 
@@ -2161,7 +2167,9 @@ def _simplify_group(plans: list[_Plan], tols: list[float | None], n_keys: list[i
             allowed_all.append(kk + off)
             idx = a + np.arange(len(kk))
             fixed_all.append(kk[pl.fixed[idx]] + off)
-            flat_all.append(kk[pl.flat[idx]] + off)
+            # a run that holds one value stays flat at its kept keys: exactly constant, not
+            # least-squares slopes of 1e-14 (an error of "inf of the tolerance" 0)
+            flat_all.append(kk[pl.flat[idx] | (pl.fixed[idx] & (np.ptp(yy) == 0))] + off)
             off += len(tt)
     lens = [len(x) for x in ts]
     p = _Samples(np.concatenate(ts), np.concatenate(ys), np.concatenate([[0], np.cumsum(lens)]),
@@ -2203,7 +2211,9 @@ def _simplify_group(plans: list[_Plan], tols: list[float | None], n_keys: list[i
             tk = tt[st.knots[sel] - p.off[c]]
             fits.append((tk, st.v[sel], st.mi[sel], st.mo[sel]))
             fz = frozen[(frozen >= p.off[c]) & (frozen < p.off[c + 1])] - p.off[c]
-            frozen_times.extend((tt[i], tt[i + sps]) for i in fz)
+            kpos = allowed_all[c] - p.off[c]  # the run's key sample positions
+            nxt = kpos[np.minimum(np.searchsorted(kpos, fz, side="right"), len(kpos) - 1)]
+            frozen_times.extend(zip(tt[fz].tolist(), tt[nxt].tolist(), strict=True))
         built.append(drop_redundant_holds(_rebuild(pl, fits, frozen_times)))
     measured = _measure_all([pl.curve for pl in plans], built)
     out: list[tuple[Curve, tuple[float, float | None, float], bool]] = []
@@ -2445,7 +2455,7 @@ def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: in
     if max_error is not None:
         value, rel = parse_tolerance(max_error)
         for n in names:
-            lo, hi = clip.channels[n].piecewise.value_range() if rel else (0.0, 0.0)
+            lo, hi = _value_range(clip.channels[n]) if rel else (0.0, 0.0)
             tols.append(value * (hi - lo) if rel else value)
     else:
         tols = [None] * len(names)
@@ -2684,6 +2694,16 @@ def simplify(data: Any, max_error: float | str | None = None, *, n_keys: int | N
     return (curves, stats) if full_output else curves
 
 
+def _value_range(curve: Curve) -> tuple[float, float]:
+    """A curve's value range over its keys' span: its key values where it is straight or held
+    between them (raw samples: the extremes of a polyline are at its corners), else
+    :meth:`~motioncurves.piecewise.Piecewise.value_range` (extrema between keys)."""
+    lin = _piecewise_linear(curve)
+    if lin is not None:
+        return float(np.min(lin[1])), float(np.max(lin[1]))
+    return curve.piecewise.value_range()
+
+
 def _simplify_curve(curve: Curve, max_error: float | str | None, n_keys: int | None,
                     samples_per_segment: int) -> tuple[Curve, ChannelFit]:
     if (max_error is None) == (n_keys is None):
@@ -2694,7 +2714,7 @@ def _simplify_curve(curve: Curve, max_error: float | str | None, n_keys: int | N
             raise TypeError(f"max_error must be a number or a percentage such as '1%', got {max_error!r}")
         value, rel = parse_tolerance(max_error if isinstance(max_error, str) else float(max_error))
         if rel:
-            lo, hi = curve.piecewise.value_range()
+            lo, hi = _value_range(curve)
             tol = value * (hi - lo)
         else:
             tol = value
