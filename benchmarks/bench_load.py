@@ -173,6 +173,7 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
                          "json.loads + np.frombuffer", "(no target)"))
     fbx_case(repeat, rows)
     maya_cases(repeat, rows, tmp)
+    usd_case(repeat, rows, tmp)
 
 
 def maya_numbers(text: str, anim: bool) -> list[np.ndarray]:
@@ -215,6 +216,61 @@ def maya_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
                          "<= 2x"))
         rows.append(_row(f"  the same against its per-key path ({ext})", ours, per_key, "Key objects per key",
                          "(no target)"))
+
+
+def usd_knots(path: Path) -> list[np.ndarray]:
+    """The peer of reading a USD file: ``pxr.Usd`` opens the stage and every spline's knots are
+    read through ``pxr.Ts`` into numpy, as a script reads the same attributes: what the reader needs
+    of a knot (time, value, both tangent slopes and widths, the next interpolation, whether it is
+    dual valued, both tangent algorithms where Ts has them)."""
+    from pxr import Sdf, Usd
+
+    layer = Sdf.Layer.Find(str(path))
+    if layer is not None:
+        layer.Reload(force=True)
+    stage = Usd.Stage.Open(str(path), Usd.Stage.LoadNone)
+    out = []
+    for prim in stage.TraverseAll():
+        for attr in prim.GetAttributes():
+            if attr.HasSpline():
+                knots = list(attr.GetSpline().GetKnots().values())
+                rows = [(k.GetTime(), k.GetValue(), k.GetPreTanSlope(), k.GetPostTanSlope(), k.GetPreTanWidth(),
+                         k.GetPostTanWidth(), k.IsDualValued()) for k in knots]
+                modes = [k.GetNextInterpolation() for k in knots]  # enums, kept as objects
+                if knots and hasattr(knots[0], "GetPreTanAlgorithm"):
+                    modes += [(k.GetPreTanAlgorithm(), k.GetPostTanAlgorithm()) for k in knots]
+                out.append(np.array(rows, dtype=float))
+    return out
+
+
+def usd_case(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
+    """``read_usd`` of 1,000 spline attributes of 20 free Bezier knots against :func:`usd_knots`,
+    beside the per-key path (a Key object per knot)."""
+    try:
+        from pxr import Ts  # noqa: F401
+    except ImportError:
+        print("  read USD: usd-core is not installed (skipped)", flush=True)
+        return
+    from motioncurves.io import write_any
+    from motioncurves.io.usd import read_usd
+
+    rng = np.random.default_rng(4)
+    chans = {}
+    for c in range(1000):
+        t = np.cumsum(rng.integers(1, 5, 20)).astype(float)
+        chans[f"/N{c}.tx"] = mc.Curve([mc.Key(float(a), float(b), tangent="free", in_handle=(-0.5, 0.1),
+                                              out_handle=(0.5, -0.1))
+                                       for a, b in zip(t, rng.normal(size=20).round(4), strict=True)])
+    path = tmp / "big.usda"
+    write_any(mc.Clip(chans, fps=24.0), path)
+    n_keys = sum(c.n_keys for c in read_usd(path).channels.values())
+    assert sum(len(a) for a in usd_knots(path)) == n_keys
+    (ours, per_key, peer) = side_by_side([lambda: read_usd(path), lambda: read_usd(path, per_key=True),
+                                          lambda: usd_knots(path)], repeat)
+    rows.append(_row(f"read USD, 1,000 splines, {n_keys:,} knots", ours, peer, "pxr.Usd + Ts knots to numpy",
+                     "<= 2x"))
+    rows.append(_row("  the same against its per-key path (USD)", ours, per_key, "Key objects per knot",
+                     "(no target)"))
 
 
 def fbx_case(repeat: int, rows: list[dict[str, Any]]) -> None:

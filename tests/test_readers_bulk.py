@@ -188,3 +188,46 @@ def test_maya_bulk_names_bad_keys_as_per_key() -> None:
                 assert str(got.value) == str(e)
             else:
                 assert_same_clip(maya._read_anim(text, "a.anim"), ref)
+
+
+# -- USD ------------------------------------------------------------------------------------------------
+
+
+def _usd_written(tmp: Path) -> Path:
+    """A USD file our writer makes of the museum's curves (loops, dual values, every
+    extrapolation it has) and of random curves, weighted and not."""
+    from motioncurves import museum
+
+    rng = np.random.default_rng(11)
+    chans: dict[str, object] = {}
+    for i, name in enumerate(museum.exhibits()):
+        c = museum.get(name)
+        if isinstance(c, Curve) and (c.pre.count is None) == (c.post.count is None):
+            chans[f"/M{i}.tz"] = c  # (USD cannot hold a count on one side only)
+    sides = ["constant", "linear", "cycle", "cycle_offset", "oscillate"]
+    for i in range(16):
+        n = int(rng.integers(1, 9))
+        t = np.cumsum(rng.integers(1, 6, n)).astype(float)
+        keys = [mc.Key(float(a), float(b), interp=str(rng.choice(["bezier"] * 4 + ["linear", "constant"])),
+                       tangent="free", in_handle=(-float(rng.uniform(0, 1)), float(rng.normal())),
+                       out_handle=(float(rng.uniform(0, 1)), float(rng.normal())),
+                       v_in=float(rng.normal()) if i % 5 == 0 and a > t[0] else None)
+                for a, b in zip(t, rng.normal(size=n), strict=True)]
+        chans[f"/R{i}.ty"] = Curve(keys, weighted=bool(i % 2), pre=str(rng.choice(sides)),
+                                   post=str(rng.choice(sides)))
+    path = tmp / "written.usda"
+    mc.io.write_any(mc.Clip(chans, fps=24.0), path)  # type: ignore[arg-type]
+    return path
+
+
+@pytest.mark.parametrize("which", ["data", "written"])
+def test_usd_bulk_agrees_with_per_key(which: str, tmp_path: Path) -> None:
+    pytest.importorskip("pxr")
+    from motioncurves.io.usd import read_usd
+
+    paths = _files("*.usda", "*.usdc", "*.usd") if which == "data" else [_usd_written(tmp_path)]
+    assert paths
+    for path in paths:
+        bulk = read_usd(path)
+        assert any("_src" in c.__dict__ for c in bulk.channels.values())
+        assert_same_clip(bulk, read_usd(path, per_key=True))

@@ -236,7 +236,8 @@ class KeyTable:
         (a name for every key, or one per key; a tangent as a name or an (in, out) pair; an
         integer array gives the codes, :data:`INTERP_CODE` or :data:`TANGENT_CODE`, of each key),
         ``in``/``out`` handles ((n, 2), NaN rows for none), ``v_in`` (length n, NaN where a key is
-        not dual valued) and the channel settings ``weighted``, ``auto_smoothing``,
+        not dual valued), ``key_meta`` (length n, each key's ``meta`` or None) and the channel
+        settings ``weighted``, ``auto_smoothing``,
         ``anti_regression``, ``pre``, ``post``, ``frames_per_unit``. Nothing is checked here
         (see :func:`check`).
         """
@@ -281,6 +282,12 @@ class KeyTable:
         vin = v if dual is None or vin_raw is None else np.where(dual, vin_raw, v)
         tangents = [ch.get("tangent", "auto_clamped") for ch in channels]
         hin, hout = cat("in"), cat("out")
+        key_meta: tuple[Any, ...] | None = None
+        if any(ch.get("key_meta") is not None for ch in channels):
+            key_meta = tuple(m for ch, n in zip(channels, counts.tolist(), strict=True)
+                             for m in (ch.get("key_meta") or (None,) * n))
+            if all(m is None for m in key_meta):
+                key_meta = None
         return cls(
             key_offsets=ko, t=t, v=v, vin=vin,
             interp=codes([ch.get("interp", "bezier") for ch in channels], INTERP_CODE, -1),
@@ -294,7 +301,7 @@ class KeyTable:
             pre=tuple(Extrapolation.of(ch.get("pre", _HOLD)) for ch in channels),
             post=tuple(Extrapolation.of(ch.get("post", _HOLD)) for ch in channels),
             frames_per_unit=np.array([float(ch.get("frames_per_unit", 1.0)) for ch in channels]),
-            dual=dual,
+            dual=dual, key_meta=key_meta,
         )
 
     @classmethod

@@ -851,6 +851,71 @@ def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None
         raise e.within(file=file, channel=channel) from None
 
 
+def spline_columns(spline: Any, *, file: str | None = None, channel: str | None = None,
+                   meta: dict[str, Any] | None = None) -> dict[str, Any] | Curve:
+    """One Ts spline as key columns for :func:`motioncurves.columns.curves`: what
+    :func:`spline_to_curve` makes knot by knot (the reference), without a Key object per knot. A
+    spline with inner loops is made by :func:`spline_to_curve` (loops compile channel by channel).
+    ``meta`` is merged into the curve's ``meta["usd"]``."""
+    from pxr import Ts
+
+    if _quiet(spline.HasInnerLoops):
+        c = spline_to_curve(spline, file=file, channel=channel)
+        if not meta:
+            return c
+        m = dict(c.meta or {})
+        m["usd"] = {**m.get("usd", {}), **meta}
+        return c.replace(meta=m)
+    ctx: dict[str, Any] = {"file": file, "channel": channel}
+    weighted = spline.GetCurveType() != Ts.CurveTypeHermite
+    knots = list(spline.GetKnots().values())
+    if not knots:
+        raise FormatError("the spline has no knots", **ctx)
+    n = len(knots)
+    interp_of = {Ts.InterpHeld: "constant", Ts.InterpLinear: "linear", Ts.InterpCurve: "bezier"}
+    algo_of = {Ts.TangentAlgorithmAutoEase: "autoEase", Ts.TangentAlgorithmCustom: "custom"} \
+        if hasattr(Ts, "TangentAlgorithmAutoEase") else {}  # (as _algo, _interp_name: one look-up a knot)
+    has_algorithms = hasattr(knots[0], "GetPreTanAlgorithm")
+    rows = np.empty((n, 7))  # t, v, pre slope, post slope, pre width, post width, pre-value (NaN: none)
+    interps: list[str] = []
+    key_meta: list[Mapping[str, Any] | None] = []
+    nan = math.nan
+    for i, kn in enumerate(knots):
+        t, v = float(kn.GetTime()), float(kn.GetValue())
+        mode = kn.GetNextInterpolation()
+        if i == n - 1:
+            interps.append(_last_interp(Ts, kn))
+        elif mode in interp_of:
+            interps.append(interp_of[mode])
+        else:
+            interps.append(_interp_name(Ts, mode, {**ctx, "key": i}))  # raises
+        ss, so = float(kn.GetPreTanSlope()), float(kn.GetPostTanSlope())
+        ws, wo = _widths(kn, knots, i, weighted)
+        km: dict[str, Any] = {}
+        if has_algorithms:
+            for side, a in (("pre_algorithm", kn.GetPreTanAlgorithm()), ("post_algorithm", kn.GetPostTanAlgorithm())):
+                name = algo_of.get(a)
+                if name is not None:
+                    km[side] = name
+        if ws == 0 and ss != 0:
+            km["pre_slope"] = ss
+        if wo == 0 and so != 0:
+            km["post_slope"] = so
+        key_meta.append({"usd": km} if km else None)
+        rows[i] = (t, v, ss, so, ws, wo, float(kn.GetPreValue()) if kn.IsDualValued() else nan)
+    t, v, ss, so, ws, wo, vin = rows.T
+    cmeta: dict[str, Any] = {}
+    sides = {}
+    for side, ex in (("pre", spline.GetPreExtrapolation()), ("post", spline.GetPostExtrapolation())):
+        sides[side] = _extrap_of(Ts, spline, ex, side, float(t[0]), float(t[-1]), n, cmeta, ctx)
+    cmeta.update(meta or {})
+    return {"t": t, "v": v, "interp": interps, "tangent": "free", "in": np.stack([-ws, -ss * ws], axis=1),
+            "out": np.stack([wo, so * wo], axis=1), "v_in": vin if not np.isnan(vin).all() else None,
+            "key_meta": key_meta if any(m is not None for m in key_meta) else None, "weighted": weighted,
+            "auto_smoothing": "none", "anti_regression": "keep_ratio", "pre": sides["pre"], "post": sides["post"],
+            "meta": {"usd": cmeta} if cmeta else None}
+
+
 def _last_interp(Ts: Any, kn: Any) -> str:
     m = kn.GetNextInterpolation()
     return {Ts.InterpHeld: "constant", Ts.InterpLinear: "linear"}.get(m, "bezier")
@@ -858,6 +923,12 @@ def _last_interp(Ts: Any, kn: Any) -> str:
 
 def _extrap(Ts: Any, spline: Any, ex: Any, side: str, keys: list[Key], cmeta: dict[str, Any],
             ctx: dict[str, Any]) -> Extrapolation:
+    return _extrap_of(Ts, spline, ex, side, keys[0].t, keys[-1].t, len(keys), cmeta, ctx)
+
+
+def _extrap_of(Ts: Any, spline: Any, ex: Any, side: str, t_first: float, t_last: float, n: int,
+               cmeta: dict[str, Any], ctx: dict[str, Any]) -> Extrapolation:
+    """One side's extrapolation of a spline whose (baked) keys span [t_first, t_last], n of them."""
     mode = ex.mode
     if mode == Ts.ExtrapValueBlock:
         raise FormatError(f"{side}-extrapolation is a USD value block (no value): no motioncurves equivalent",
@@ -867,14 +938,14 @@ def _extrap(Ts: Any, spline: Any, ex: Any, side: str, keys: list[Key], cmeta: di
     if mode == Ts.ExtrapSloped:
         return Extrapolation("linear", slope=float(ex.slope))
     if mode == Ts.ExtrapLinear:
-        t = keys[0].t - 1.0 if side == "pre" else keys[-1].t + 1.0
+        t = t_first - 1.0 if side == "pre" else t_last + 1.0
         cmeta[f"{side}_extrapolation"] = "linear"
         return Extrapolation("linear", slope=float(spline.EvalDerivative(t)))
     name = {Ts.ExtrapLoopRepeat: "cycle_offset", Ts.ExtrapLoopReset: "cycle",
             Ts.ExtrapLoopOscillate: "oscillate"}.get(mode)
     if name is None:
         raise FormatError(f"unknown USD extrapolation mode {mode}", **ctx, field=side)
-    if len(keys) < 2:
+    if n < 2:
         return Extrapolation()
     return Extrapolation(name, seam="start")  # Ts's repetitions are half-open, [start, end)
 
@@ -912,7 +983,7 @@ def _under(path: str, prims: Iterable[str] | None) -> bool:
 
 
 @quieted(file_arg=0)
-def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -> Clip:
+def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *, per_key: bool = False) -> Clip:
     r"""The spline-valued (and time-sampled scalar) attributes of a USD file as one clip.
 
     Parameters
@@ -921,6 +992,10 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -
         The ``.usda``, ``.usdc`` or ``.usd`` file.
     prims : iterable of str, optional
         Prim paths to read (default all).
+    per_key : bool, optional
+        Make every curve Key object by Key object (:func:`spline_to_curve`, the reference path,
+        for tests); by default the splines' knots are read into one key table
+        (:func:`spline_columns`, :func:`motioncurves.columns.curves`).
 
     Returns
     -------
@@ -972,7 +1047,7 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -
     fps = float(stage.GetTimeCodesPerSecond()) or 24.0
     held = stage.GetInterpolationType() == Usd.InterpolationTypeHeld
     has_splines = hasattr(Usd.Attribute, "HasSpline")
-    channels: dict[str, Curve] = {}
+    channels: dict[str, Any] = {}
     found = set()
     for prim in stage.TraverseAll():
         ppath = str(prim.GetPath())
@@ -982,7 +1057,10 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -
         for attr in prim.GetAttributes():
             name = f"{ppath}.{attr.GetName()}"
             ctx = {"file": file, "channel": name}
-            if has_splines and attr.HasSpline():
+            if has_splines and attr.HasSpline() and not per_key:
+                channels[name] = spline_columns(attr.GetSpline(), file=file, channel=name,
+                                                meta={"type": str(attr.GetTypeName())})
+            elif has_splines and attr.HasSpline():
                 spline = attr.GetSpline()
                 curve = spline_to_curve(spline, file=file, channel=name)
                 m = dict(curve.meta or {})
@@ -998,6 +1076,11 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None) -
         missing = [q for q in prim_list if not any(_under(f, [q]) for f in found)]
         if missing:
             raise FormatError(f"no prim {missing[0]!r} in the stage", file=file)
+    names = [name for name, ch in channels.items() if isinstance(ch, dict)]
+    if names:  # every spline's knots in one key table
+        from .. import columns
+
+        channels.update(zip(names, columns.curves([channels[n] for n in names], names, file), strict=True))
     meta = {"usd": {"timeCodesPerSecond": fps, "framesPerSecond": float(stage.GetFramesPerSecond())}}
     return Clip(channels, fps=fps, time_unit="frame", meta=meta)
 
