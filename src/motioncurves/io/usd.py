@@ -903,14 +903,14 @@ def spline_columns(spline: Any, *, file: str | None = None, channel: str | None 
             km["post_slope"] = so
         key_meta.append({"usd": km} if km else None)
         rows[i] = (t, v, ss, so, ws, wo, float(kn.GetPreValue()) if kn.IsDualValued() else nan)
-    t, v, ss, so, ws, wo, vin = rows.T
+    kt, kv, ks, ko, kw, kwo, vin = rows.T
     cmeta: dict[str, Any] = {}
     sides = {}
     for side, ex in (("pre", spline.GetPreExtrapolation()), ("post", spline.GetPostExtrapolation())):
-        sides[side] = _extrap_of(Ts, spline, ex, side, float(t[0]), float(t[-1]), n, cmeta, ctx)
+        sides[side] = _extrap_of(Ts, spline, ex, side, float(kt[0]), float(kt[-1]), n, cmeta, ctx)
     cmeta.update(meta or {})
-    return {"t": t, "v": v, "interp": interps, "tangent": "free", "in": np.stack([-ws, -ss * ws], axis=1),
-            "out": np.stack([wo, so * wo], axis=1), "v_in": vin if not np.isnan(vin).all() else None,
+    return {"t": kt, "v": kv, "interp": interps, "tangent": "free", "in": np.stack([-kw, -ks * kw], axis=1),
+            "out": np.stack([kwo, ko * kwo], axis=1), "v_in": vin if not np.isnan(vin).all() else None,
             "key_meta": key_meta if any(m is not None for m in key_meta) else None, "weighted": weighted,
             "auto_smoothing": "none", "anti_regression": "keep_ratio", "pre": sides["pre"], "post": sides["post"],
             "meta": {"usd": cmeta} if cmeta else None}
