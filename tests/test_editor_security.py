@@ -25,6 +25,7 @@ from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 
 pytest.importorskip("starlette")
@@ -783,7 +784,7 @@ def test_stopping_the_server_keeps_and_reports_the_unsaved_changes(clip_file: Pa
     rec = recovery_path(clip_file)
     assert f"unsaved changes are kept in {rec}" in err, err
     assert "Traceback" not in err
-    assert proc.returncode == 128 + sig
+    assert proc.returncode == (0 if sig == signal.SIGTERM else 128 + sig)  # SIGTERM: a clean stop
     data = json.loads(rec.read_text())
     assert fmt.clip_from_dict(data["document"])["ball.ty"].keys[2].v == mc.load(clip_file)["ball.ty"].keys[2].v + 0.5
     assert stat.S_IMODE(rec.stat().st_mode) == 0o600, "the recovery copy is the user's alone"
@@ -877,7 +878,34 @@ def test_a_fifo_in_the_scene_folder_neither_hangs_the_server_nor_its_stopping(sc
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-    assert proc.returncode == 128 + signal.SIGTERM and "Traceback" not in err, err
+    assert proc.returncode == 0 and "Traceback" not in err, err
+
+
+def test_sigterm_with_a_tab_still_loading_the_document_stops_quietly(tmp_path: Path) -> None:
+    """A tab whose document is still on its way (a reader slower than the server: the response
+    waits on the socket) when SIGTERM comes: the request is cancelled after the grace, and the
+    server stops with status 0, saying nothing of uvicorn's cancelled requests (no traceback)."""
+    rng = np.random.default_rng(2)
+    chans = {f"o{c}.ch": {"keys": [{"t": float(i), "v": float(x)} for i, x in enumerate(rng.normal(size=1500).round(4))]}
+             for c in range(50)}
+    clip = tmp_path / "big.json"
+    clip.write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": chans}))
+    proc, port, token = _start_edit(clip)
+    try:
+        with socket.create_connection(("127.0.0.1", port), timeout=10) as sock:
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4096)
+            sock.sendall(f"GET /document HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\n"
+                         f"Authorization: Bearer {token}\r\n\r\n".encode())
+            assert sock.recv(12).startswith(b"HTTP/1.1 200")  # (then never read again)
+            time.sleep(0.5)
+            proc.send_signal(signal.SIGTERM)
+            _, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0, err
+    assert "Traceback" not in err and "ERROR" not in err and "Cancel" not in err, err
 
 
 _SLOW_EDIT = """

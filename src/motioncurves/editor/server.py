@@ -811,7 +811,8 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
     """Run the editor on ``file`` until interrupted (``motioncurves edit``). Prints the URL first.
 
     Ctrl+C and SIGTERM both stop it cleanly; either way it says where unsaved changes are kept
-    (the recovery copy, written after every edit). Returns 0, or 128 + the signal's number.
+    (the recovery copy, written after every edit). Returns 0 (also when stopped by SIGTERM), or
+    128 + SIGINT after Ctrl+C.
     ``scene``: a glTF file shown in the 3-D preview.
     """
 
@@ -880,6 +881,13 @@ def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
         print(f"motioncurves edit: {name}: the recovery copy {session.recovery_file.name} is not offered: "
               f"{session.recovery_refused}", file=sys.stderr)
     server = uvicorn.Server(uvicorn_config(app))
+    # Once a stop is asked for, uvicorn's own reports (waiting for connections, the requests still
+    # running after the grace cancelled, their CancelledError tracebacks) are not for the user: the
+    # editor says itself what became of the unsaved changes.
+    quiet = _QuietOnceStopping(server)
+    uv_logs = [logging.getLogger(n) for n in ("uvicorn", "uvicorn.error", "uvicorn.asgi")]
+    for lg in uv_logs:
+        lg.addFilter(quiet)
     stopped_by: list[int] = []
     previous = signal.getsignal(signal.SIGTERM)
     # uvicorn stops on SIGTERM, then raises it again with the handler it found: let that be this
@@ -892,6 +900,8 @@ def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
         stopped_by.append(signal.SIGINT)
     finally:
         signal.signal(signal.SIGTERM, previous)
+        for lg in uv_logs:
+            lg.removeFilter(quiet)
         sock.close()
         for path in opened:
             with contextlib.suppress(OSError):
@@ -904,6 +914,18 @@ def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
     elif session.dirty:
         print("motioncurves edit: unsaved changes could not be kept (the recovery copy cannot be written)",
               file=sys.stderr)
-    if stopped_by:
+    # SIGTERM is the asked-for way to stop a server: a clean stop (0); Ctrl+C says it was interrupted
+    if stopped_by and stopped_by[0] != signal.SIGTERM:
         return 128 + stopped_by[0]
     return 0
+
+
+class _QuietOnceStopping(logging.Filter):
+    """Drops log records once the server has been asked to stop."""
+
+    def __init__(self, server: Any) -> None:
+        super().__init__()
+        self.server = server
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not self.server.should_exit
