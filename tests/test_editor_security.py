@@ -886,8 +886,8 @@ def test_sigterm_with_a_tab_still_loading_the_document_stops_quietly(tmp_path: P
     waits on the socket) when SIGTERM comes: the request is cancelled after the grace, and the
     server stops with status 0, saying nothing of uvicorn's cancelled requests (no traceback)."""
     rng = np.random.default_rng(2)
-    chans = {f"o{c}.ch": {"keys": [{"t": float(i), "v": float(x)} for i, x in enumerate(rng.normal(size=1500).round(4))]}
-             for c in range(50)}
+    chans = {f"o{c}.ch": {"keys": [{"t": float(i), "v": float(x)}
+                                   for i, x in enumerate(rng.normal(size=1500).round(4))]} for c in range(50)}
     clip = tmp_path / "big.json"
     clip.write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": chans}))
     proc, port, token = _start_edit(clip)
