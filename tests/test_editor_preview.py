@@ -292,3 +292,45 @@ def test_selecting_in_the_view_and_the_toggle(opened: Any, tmp_path: Path) -> No
     ed2 = opened(other)
     assert not ed2.js("() => window.__mcPreview.visible")
     assert ed2.js("() => window.__mcPreview.description().gauges[0].channel") == "weight"
+
+
+_PATH_ON_SCREEN = """() => {
+  const pv = window.__mcPreview, r = pv.pv.canvas.getBoundingClientRect();
+  const pts = pv.path().frames.map((f) => pv.pathPoint(f));
+  const xs = pts.map((q) => q.x), ys = pts.map((q) => q.y);
+  return { box: [r.left, r.top, r.right, r.bottom], x: [Math.min(...xs), Math.max(...xs)],
+           y: [Math.min(...ys), Math.max(...ys)] };
+}"""
+
+
+def test_the_view_frames_its_objects_when_it_opens_and_on_home(browser: Any, tmp_path: Path) -> None:
+    """Opened hidden and shown later (framed while it had no size), the view frames the ball's
+    whole motion for its shape, until the user moves the camera; Home frames the objects over
+    the clip, not the ground grid around them."""
+    shutil.copy(EXAMPLES / "bouncing_ball.json", tmp_path / "ball.json")
+    ed = Editor(browser, tmp_path / "ball.json", preview=False)
+    try:
+        ed.wait("() => window.__mcPreview && window.__mcPreview.ready")
+        ed.page.click("#tg-preview")
+        ed.wait("() => window.__mcPreview.visible")
+        ed.js("() => window.__mcPreview.select('ball')")
+        ed.wait("() => window.__mcPreview.path().frames.length > 60")
+
+        def framed(how: str) -> None:
+            got = ed.js(_PATH_ON_SCREEN)
+            (x0, y0, x1, y1), (a, b), (c, d) = got["box"], got["x"], got["y"]
+            assert x0 <= a and b <= x1 and y0 <= c and d <= y1, (how, got)  # every frame of the path in view
+            assert b - a > 0.5 * (x1 - x0), (how, got)  # and not lost in the middle of the view
+
+        framed("shown")
+        ed.js("() => window.__mcPreview.pv.setWidth(520)")  # a wider view: framed again
+        ed.wait("() => Math.abs(window.__mcPreview.pv.camera.aspect - window.__mcPreview.pv.framedAspect) < 1e-6")
+        framed("resized")
+        box = ed.page.locator(".pv-canvas").bounding_box()
+        assert box is not None
+        ed.page.mouse.click(box["x"] + 8, box["y"] + box["height"] - 8)
+        ed.page.keyboard.press("Home")
+        framed("Home")
+        assert not ed.errors, ed.errors
+    finally:
+        ed.close()

@@ -182,7 +182,7 @@ export class Preview {
     this.controls = new THREE.OrbitControls(this.camera, this.canvas);
     this.controls.enableDamping = false;
     this.controls.addEventListener("change", () => this.requestRender());
-    this.controls.addEventListener("start", () => { this.interacting = true; });
+    this.controls.addEventListener("start", () => { this.interacting = true; this.cameraMoved = true; });
     this.controls.addEventListener("end", () => { this.interacting = false; this.requestRender(); });
     this.scene.add(new THREE.HemisphereLight(0xdfe6ff, 0x2a2b30, 1.6));
     this.sun = new THREE.DirectionalLight(0xffffff, 2.2);
@@ -206,6 +206,10 @@ export class Preview {
     this.renderer.setSize(w, h, false);
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
+    // the objects were framed for the shape the view had then (none while it was hidden): until
+    // the user moves the camera, they are framed again for its new shape
+    if (this.root && this.framedAspect !== undefined && Math.abs(this.framedAspect - w / h) > 1e-3 * (w / h)
+        && !this.cameraMoved && !this.lookThrough) this.frameAll();
   }
 
   requestRender() {
@@ -412,13 +416,14 @@ export class Preview {
     floor.position.y = -size * 1e-4;
     floor.name = "ground";
     this.root.add(grid);
+    this.grid = grid; this.floor = floor;
     // a floor to catch the clip's lights (drawn only then: it is most of the pixels to shade)
     if (this.entries.some((e) => e.light)) this.root.add(floor);
     this.sun.position.set(size * 0.8, size * 1.6, size * 1.1);
     this.camera.near = size * 1e-3;
     this.camera.far = size * 200;
     this.camera.updateProjectionMatrix();
-    if (first) this.frame(box.isEmpty() ? new THREE.Box3(new THREE.Vector3(-1, 0, -1), new THREE.Vector3(1, 1, 1)) : this.motionBox(box));
+    if (first) this.frameAll();
   }
 
   // the box the objects' origins sweep over the clip, with the drawn content at the playhead
@@ -445,12 +450,15 @@ export class Preview {
     this.camera.position.copy(c).addScaledVector(dir, dist);
     this.controls.target.copy(c);
     this.controls.update();
+    this.framedAspect = this.camera.aspect;
     this.requestRender();
   }
 
+  // every object over the whole clip (not the ground: its grid reaches far beyond them)
   frameAll() {
-    const box = new THREE.Box3().setFromObject(this.root, true);
-    this.frame(this.motionBox(box));
+    const box = new THREE.Box3();
+    for (const c of this.root.children) if (c !== this.grid && c !== this.floor) box.expandByObject(c, true);
+    this.frame(box.isEmpty() ? new THREE.Box3(new THREE.Vector3(-1, 0, -1), new THREE.Vector3(1, 1, 1)) : this.motionBox(box));
   }
 
   frameSelected() {
@@ -687,8 +695,8 @@ export class Preview {
     c.addEventListener("contextmenu", (ev) => { ev.preventDefault(); if (this.path.dragging) { this.path.cancelDrag(); this.controls.enabled = !this.lookThrough; } });
     c.addEventListener("keydown", (ev) => {
       const k = ev.key;
-      if (k === "f" || k === "F" || ev.code === "NumpadDecimal") { ev.preventDefault(); ev.stopPropagation(); this.frameSelected(); }
-      else if (k === "Home") { ev.preventDefault(); ev.stopPropagation(); this.frameAll(); }
+      if (k === "f" || k === "F" || ev.code === "NumpadDecimal") { ev.preventDefault(); ev.stopPropagation(); this.cameraMoved = true; this.frameSelected(); }
+      else if (k === "Home") { ev.preventDefault(); ev.stopPropagation(); this.cameraMoved = false; this.frameAll(); }
       else if (k === "Escape" && this.path.dragging) { ev.stopPropagation(); this.path.cancelDrag(); this.controls.enabled = !this.lookThrough; }
     });
   }
