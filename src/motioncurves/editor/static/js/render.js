@@ -528,9 +528,15 @@ export class Renderer {
     ctx.font = FONT;
     ctx.textBaseline = "middle";
     ctx.textAlign = "left";
-    for (const m of tl.markers) {
-      const f = g && g.marker === m ? g.frame : m.frame;
+    // left to right: a label may reach the next marker's flag, shortened with an ellipsis to fit
+    // (left out where not even a few letters fit); the labels drawn are kept for the tests
+    const shown = tl.markers.map((m) => ({ m, f: g && g.marker === m ? g.frame : m.frame }));
+    shown.sort((a, b) => a.f - b.f);
+    this.markerLabels = [];
+    for (let j = 0; j < shown.length; j++) {
+      const { m, f } = shown[j];
       const x = this.px(v.fx(f));
+      const next = j + 1 < shown.length ? this.px(v.fx(shown[j + 1].f)) - 7 : Infinity;
       if (x < -200 || x > v.w + 4) continue;
       const current = Math.round(tl.frame) === f;
       ctx.strokeStyle = current ? "rgba(255,255,255,0.45)" : C.marker;
@@ -543,12 +549,14 @@ export class Renderer {
       ctx.moveTo(x - 5, y1 + 2); ctx.lineTo(x + 5, y1 + 2); ctx.lineTo(x + 5, y1 + 9); ctx.lineTo(x, y1 + 14); ctx.lineTo(x - 5, y1 + 9);
       ctx.closePath();
       ctx.fill();
-      if (m.name) {
-        const w = ctx.measureText(m.name).width;
+      const text = m.name ? fitText(ctx, m.name, next - (x + 8) - 8) : "";
+      if (text) {
+        const w = ctx.measureText(text).width;
         ctx.fillStyle = "rgba(20,21,24,0.78)";
         ctx.fillRect(x + 8, y1 + 2, w + 8, 13);
         ctx.fillStyle = current ? "#ffffff" : C.markerText;
-        ctx.fillText(m.name, x + 12, y1 + 9);
+        ctx.fillText(text, x + 12, y1 + 9);
+        this.markerLabels.push({ name: m.name, text, x0: x + 8, x1: x + 16 + w });
       }
     }
   }
@@ -1208,6 +1216,18 @@ class Dense {
     this.ctx.putImageData(this.img, 0, 0);
     ctx.drawImage(this.canvas, 0, 0, cssW, cssH);
   }
+}
+
+// the longest start of text (with an ellipsis when shortened) that is at most w px wide in the
+// context's font; "" when not even two letters fit
+function fitText(ctx, text, w) {
+  if (ctx.measureText(text).width <= w) return text;
+  let lo = 0, hi = text.length;  // the most letters that fit before the ellipsis
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (ctx.measureText(text.slice(0, mid) + "…").width <= w) lo = mid; else hi = mid - 1;
+  }
+  return lo >= 2 ? text.slice(0, lo) + "…" : "";
 }
 
 function roundRect(ctx, x, y, w, h, r) {

@@ -1,7 +1,7 @@
 // The DOM around the graph: toolbar, channel list, properties panel, menus, help, banners, status.
 // Channel names come from the file: they are only ever set as text, never as markup.
 
-import { formatValue } from "./view.js";
+import { formatValue, formatDigits } from "./view.js";
 import { HANDLE_COLORS } from "./render.js";
 import { parseTyped, applyTyped } from "./expr.js";
 
@@ -911,7 +911,6 @@ export class UI {
 function toggleSet(s, k) { if (s.has(k)) s.delete(k); else s.add(k); }
 
 function formatField(x) {
-  if (!Number.isFinite(x)) return "";
-  return String(Number(x.toPrecision(9)));
+  return formatDigits(x, 9);
 }
 

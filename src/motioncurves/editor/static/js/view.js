@@ -77,5 +77,20 @@ export function formatValue(x) {
   if (x === 0) return "0";
   const a = Math.abs(x);
   if (a >= 1e6 || a < 1e-4) return x.toExponential(4);
-  return String(Number(x.toPrecision(7)));
+  return formatDigits(x, 7);
+}
+
+// x with at most `digits` significant digits, trailing zeros dropped. A value that is a float32
+// (glTF's and other binary files' numbers, read into float64: 0.3 arrives as 0.30000001192092896)
+// is shown with the precision it holds: the shortest text that reads back as that float32, when
+// that is no longer than `digits`.
+export function formatDigits(x, digits) {
+  if (!Number.isFinite(x)) return "";
+  if (x !== 0 && Math.fround(x) === x) {
+    for (let p = 1; p <= Math.min(digits, 9); p++) {
+      const s = x.toPrecision(p);
+      if (Math.fround(Number(s)) === x) return String(Number(s));
+    }
+  }
+  return String(Number(x.toPrecision(digits)));
 }
