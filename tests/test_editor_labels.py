@@ -39,7 +39,8 @@ def test_values_and_marker_labels(browser: Any, tmp_path: Path) -> None:
         for a, b in zip(labels, labels[1:], strict=False):
             assert a["x1"] <= b["x0"] - 4, (a, b)  # no two labels overlap (nor touch the next flag)
         for lab in labels:
-            assert lab["text"] == lab["name"] or (lab["text"].endswith("…") and lab["name"].startswith(lab["text"][:-1]))
+            short = lab["text"].endswith("…") and lab["name"].startswith(lab["text"][:-1])
+            assert lab["text"] == lab["name"] or short, lab
         # the first shortened, the second left out (no room for two letters), the others whole
         assert [(lab["name"], lab["text"] == lab["name"]) for lab in labels] == [
             ("contact left foot down", False), ("x", True), ("apex", True)], labels
