@@ -210,9 +210,9 @@ def test_clip_sample_out_follows_numpy() -> None:
     strided = np.empty((6, 3, 8))[:, :, ::2]
     assert clip.sample(t, out=strided) is strided
     np.testing.assert_array_equal(strided, want)
-    f32 = np.empty((6, 3, 4), np.float32)
-    clip.sample(t, out=f32)
-    np.testing.assert_allclose(f32, want, rtol=1e-6, atol=1e-6)
+    f32 = np.empty((6, 3, 4), np.float32)  # would round every value to 7 digits: refused, as numpy.dot does
+    with pytest.raises(TypeError, match=r"out has dtype float32; it must be float64"):
+        clip.sample(t, out=f32)
     with pytest.raises(ValueError, match=r"shape \(6, 12\); the result has shape \(6, 3, 4\)"):
         clip.sample(t, out=np.empty((6, 12)))
     with pytest.raises(TypeError, match="int64"):

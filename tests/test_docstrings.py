@@ -44,13 +44,9 @@ REQUIRED_CODES = {
     "EX01": "no Examples section",
 }
 
-#: objects still to be documented (their import paths); the list may only shrink. The Blender
-#: bridge's two bpy functions have every section but Examples: an example needs Blender's ``bpy``,
-#: which CI does not install (their pure halves, fcurve_to_channel/channel_to_fcurve, have one).
-PENDING: frozenset[str] = frozenset({
-    "motioncurves.blender.action_to_clip",
-    "motioncurves.blender.clip_to_action",
-})
+#: objects still to be documented (their import paths); the list may only shrink. (The Blender
+#: bridge's two bpy functions have their Examples: tests/test_doctests.py skips them without bpy.)
+PENDING: frozenset[str] = frozenset()
 
 
 def _own_raises(func: Any) -> bool:

@@ -9,6 +9,9 @@ from __future__ import annotations
 
 import doctest
 import importlib
+import importlib.util
+import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -23,6 +26,41 @@ import publicapi  # noqa: E402
 FLAGS = doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE
 
 
+def _has_bpy() -> bool:
+    return importlib.util.find_spec("bpy") is not None
+
+
+def test_bpy_examples_are_found_and_skipped_without_bpy() -> None:
+    """The Blender bridge's two bpy functions have examples, skipped (not failed) without bpy."""
+    import motioncurves.blender as bridge
+
+    finder = doctest.DocTestFinder(exclude_empty=True)
+    found = {t.name.rsplit(".", 1)[-1]: t for t in finder.find(bridge, "motioncurves.blender")}
+    for fn in ("action_to_clip", "clip_to_action"):
+        assert found[fn].examples[0].source.startswith("import bpy")
+
+
+def test_bpy_examples_run_in_blender() -> None:
+    """Where a Python with bpy is given (``MOTIONCURVES_BPY_PYTHON``, as ``.ci/run`` sets up), the
+    bridge's bpy examples run there and pass."""
+    py = os.environ.get("MOTIONCURVES_BPY_PYTHON")
+    if not py:
+        pytest.skip("no Python with bpy (set MOTIONCURVES_BPY_PYTHON; .ci/run does)")
+    code = (
+        "import doctest, numpy as np, motioncurves as mc, motioncurves.blender as b\n"
+        "runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)\n"
+        "for f in (b.action_to_clip, b.clip_to_action):\n"
+        "    for t in doctest.DocTestFinder().find(f, f.__name__, globs={'np': np, 'mc': mc}):\n"
+        "        runner.run(t)\n"
+        "s = runner.summarize(verbose=False)\n"
+        "raise SystemExit(1 if s.failed or s.attempted < 10 else 0)\n"
+    )
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    run = subprocess.run([py, "-c", code], env={**os.environ, "PYTHONPATH": src}, capture_output=True, text=True,
+                         timeout=600)
+    assert run.returncode == 0, run.stdout + run.stderr
+
+
 @pytest.mark.parametrize("name", publicapi.public_modules())
 def test_docstring_examples_run(name: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     module = importlib.import_module(name)
@@ -30,6 +68,10 @@ def test_docstring_examples_run(name: str, tmp_path: Path, monkeypatch: pytest.M
     finder = doctest.DocTestFinder(exclude_empty=True)
     runner = doctest.DocTestRunner(optionflags=FLAGS)
     tests = [t for t in finder.find(module, name, extraglobs={"np": np, "mc": mc}) if t.examples]
+    for test in tests:  # Blender's bpy is not installed here: its examples are skipped, not failed
+        if any(e.source.startswith("import bpy") for e in test.examples) and not _has_bpy():
+            for e in test.examples:
+                e.options[doctest.SKIP] = True
     out: list[str] = []
     for test in tests:
         runner.run(test, out=out.append)

@@ -9,6 +9,7 @@
 from __future__ import annotations
 
 from . import examples, io
+from .bspline import BSplineCurve
 from .clip import Clip
 from .curve import Curve
 from .errors import FormatError
@@ -73,7 +74,7 @@ def widget(clip: Clip | str, **kw: object) -> object:
 
 
 __all__ = [
-    "Clip", "Curve", "Extrapolation", "FormatError", "Key", "Piecewise", "QuaternionCurve", "QuaternionKey",
-    "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "widget",
+    "BSplineCurve", "Clip", "Curve", "Extrapolation", "FormatError", "Key", "Piecewise", "QuaternionCurve",
+    "QuaternionKey", "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "widget",
     "__version__",
 ]

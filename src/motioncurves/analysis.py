@@ -9,11 +9,19 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .piecewise import Piecewise
+
+if TYPE_CHECKING:
+    from .clip import Clip, ScalarChannel
+
+#: What the analyses take: a scalar channel (a Curve, a BSplineCurve, a quaternion's component) or
+#: its engine segments.
+Channel: TypeAlias = "ScalarChannel | Piecewise"
 
 __all__ = [
     "Overshoot", "overshoots", "continuity_name", "derivative", "velocity", "acceleration", "jerk",
@@ -176,7 +184,7 @@ def continuity_name(order: int) -> str:
 DERIVATIVE_NAMES = {0: "value", 1: "velocity", 2: "acceleration", 3: "jerk"}
 
 
-def derivative(channel: Any, times: Any, order: int = 1) -> np.ndarray:
+def derivative(channel: Channel, times: ArrayLike, order: int = 1) -> np.ndarray:
     r"""A derivative of a channel at given times, per time unit of the channel.
 
     Parameters
@@ -224,7 +232,7 @@ def derivative(channel: Any, times: Any, order: int = 1) -> np.ndarray:
     return np.asarray(channel(np.asarray(times, dtype=float), int(order)), dtype=float)
 
 
-def velocity(channel: Any, times: Any) -> np.ndarray:
+def velocity(channel: Channel, times: ArrayLike) -> np.ndarray:
     r"""The first derivative of a channel, value units per time unit.
 
     Parameters
@@ -261,7 +269,7 @@ def velocity(channel: Any, times: Any) -> np.ndarray:
     return derivative(channel, times, 1)
 
 
-def acceleration(channel: Any, times: Any) -> np.ndarray:
+def acceleration(channel: Channel, times: ArrayLike) -> np.ndarray:
     r"""The second derivative of a channel, value units per time unit squared.
 
     Parameters
@@ -299,7 +307,7 @@ def acceleration(channel: Any, times: Any) -> np.ndarray:
     return derivative(channel, times, 2)
 
 
-def jerk(channel: Any, times: Any) -> np.ndarray:
+def jerk(channel: Channel, times: ArrayLike) -> np.ndarray:
     r"""The third derivative of a channel, value units per time unit cubed.
 
     Parameters
@@ -378,7 +386,7 @@ class Extremum:
         return {"t": self.t, "value": self.value, "kind": self.kind}
 
 
-def extrema(channel: Any) -> list[Extremum]:
+def extrema(channel: Channel) -> list[Extremum]:
     r"""The local extrema of a channel inside its keyed range.
 
     Parameters
@@ -466,7 +474,7 @@ class KnotContinuity:
         return {"t": self.t, "order": self.order, "class": self.name}
 
 
-def continuity(channel: Any, max_order: int = 2, tol: float = 1e-9) -> list[KnotContinuity]:
+def continuity(channel: Channel, max_order: int = 2, tol: float = 1e-9) -> list[KnotContinuity]:
     r"""The continuity class of a channel at every interior knot.
 
     Parameters
@@ -574,7 +582,7 @@ MIN_JUMP = (0.0, 0.1, 0.5)
 RELATIVE_MIN_KNOTS = 8
 
 
-def discontinuities(channel: Any, *, max_order: int = 2, significance: float = 10.0,
+def discontinuities(channel: Channel, *, max_order: int = 2, significance: float = 10.0,
                     floor: float = 1e-6, min_jump: Sequence[float] = MIN_JUMP) -> list[Discontinuity]:
     r"""The significant jumps of a channel at its knots, the lowest order at each knot.
 
@@ -770,7 +778,7 @@ def robust_level(x: np.ndarray) -> tuple[float, float]:
     return med, 1.4826 * float(np.median(np.abs(a - med)))
 
 
-def frame_grid(clip: Any, step: float = 1.0, frames: tuple[float, float] | None = None) -> np.ndarray:
+def frame_grid(clip: Clip, step: float = 1.0, frames: tuple[float, float] | None = None) -> np.ndarray:
     r"""The times of every ``step`` frames over a clip's keyed range, in the clip's unit.
 
     Parameters
@@ -826,7 +834,7 @@ def frame_grid(clip: Any, step: float = 1.0, frames: tuple[float, float] | None 
     return np.asarray(clip.frames_to_times(f0 + np.arange(max(n, 1)) * step), dtype=float)
 
 
-def key_range(clip: Any) -> tuple[float, float]:
+def key_range(clip: Clip) -> tuple[float, float]:
     r"""The first and last key time over a clip's channels, without compiling them.
 
     Parameters

@@ -487,7 +487,7 @@ def _as_coeffs(coeffs: npt.ArrayLike, name: str = "coeffs") -> npt.NDArray[Any]:
     return c
 
 
-def shift_power(coeffs: npt.ArrayLike, origin: Any) -> npt.NDArray[Any]:
+def shift_power(coeffs: npt.ArrayLike, origin: Points) -> npt.NDArray[Any]:
     r"""Re-express a power-form polynomial in powers of :math:`(x - c)` (a Taylor shift).
 
     Parameters

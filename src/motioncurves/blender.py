@@ -190,7 +190,7 @@ def _base_and_cycle(e: Any, side: str, name: str) -> tuple[str, str, int]:
     return e.mode, "NONE", 0
 
 
-def channel_to_fcurve(curve: Any, name: str = "channel") -> tuple[dict[str, Any], list[str]]:
+def channel_to_fcurve(curve: Curve, name: str = "channel") -> tuple[dict[str, Any], list[str]]:
     r"""Blender F-curve data for one channel, and notes on what was converted.
 
     Parameters
@@ -326,7 +326,7 @@ def _thirds(keys: Any, hin: Any, hout: Any) -> tuple[Any, Any]:
     return (np.stack([-left, -left * m_in], axis=1), np.stack([right, right * m_out], axis=1))
 
 
-def fcurve_report(curve: Any, data: Mapping[str, Any], notes: list[str], name: str = "channel",
+def fcurve_report(curve: Curve, data: Mapping[str, Any], notes: list[str], name: str = "channel",
                   relative: float = 1e-6) -> dict[str, Any]:
     r"""What Blender evaluates of written F-curve data, measured against the channel.
 
@@ -517,8 +517,8 @@ def action_to_clip(action: Any, fps: float | None = None, slot: Any = None, bake
     -----
     Only moves data out of ``bpy``: the mapping is :func:`fcurve_to_channel` (handle types, handles
     as offsets, interpolations, easings, the first Cycles modifier as cycling extrapolation), tested
-    without Blender on fixtures Blender made. No runnable example here: it needs Blender's ``bpy``,
-    which CI does not install.
+    without Blender on fixtures Blender made. The example needs Blender's ``bpy`` (inside Blender,
+    or ``pip install bpy``); the doctests skip it where ``bpy`` cannot be imported.
 
     References
     ----------
@@ -526,6 +526,20 @@ def action_to_clip(action: Any, fps: float | None = None, slot: Any = None, bake
        https://docs.blender.org/api/current/bpy.types.Action.html
     .. [2] Blender manual, "F-Curves" and "F-Curve Modifiers",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+
+    Examples
+    --------
+    >>> import bpy
+    >>> from motioncurves.blender import action_to_clip
+    >>> action = bpy.data.actions.new("hop")
+    >>> fc = action.fcurves.new("location", index=2)
+    >>> for frame, z in [(1, 0.0), (12, 2.0), (24, 0.0)]:
+    ...     key = fc.keyframe_points.insert(frame, z)
+    >>> clip = action_to_clip(action, fps=24)
+    >>> clip.names, clip["location.2"].times.tolist()
+    (('location.2',), [1.0, 12.0, 24.0])
+    >>> round(float(clip["location.2"](12.0)), 6) == round(fc.evaluate(12.0), 6)
+    True
     """
     if fps is None:
         try:
@@ -638,8 +652,9 @@ def clip_to_action(clip: Clip, action: Any = None, name: str = "motioncurves") -
     Notes
     -----
     Refuses, in one line, what Blender cannot hold (``Blender cannot hold ...``), before touching the
-    action; :func:`fcurves_report` measures what Blender evaluates of the F-curves written. No runnable
-    example here: it needs Blender's ``bpy``, which CI does not install.
+    action; :func:`fcurves_report` measures what Blender evaluates of the F-curves written. The
+    example needs Blender's ``bpy`` (inside Blender, or ``pip install bpy``); the doctests skip it
+    where ``bpy`` cannot be imported.
 
     References
     ----------
@@ -647,6 +662,20 @@ def clip_to_action(clip: Clip, action: Any = None, name: str = "motioncurves") -
        https://docs.blender.org/api/current/bpy.types.Action.html
     .. [2] Blender manual, "F-Curves" and "F-Curve Modifiers",
        https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/index.html
+
+    Examples
+    --------
+    >>> import bpy
+    >>> import motioncurves as mc
+    >>> from motioncurves.blender import clip_to_action
+    >>> clip = mc.Clip({"location.2": mc.Curve([mc.Key(1, 0.0), mc.Key(12, 2.0), mc.Key(24, 0.0)],
+    ...                                         post="cycle")})
+    >>> action, notes = clip_to_action(clip, name="hop")
+    >>> fc = action.fcurves.find("location", index=2)
+    >>> [tuple(k.co) for k in fc.keyframe_points]
+    [(1.0, 0.0), (12.0, 2.0), (24.0, 0.0)]
+    >>> [m.type for m in fc.modifiers], abs(fc.evaluate(30.0) - float(clip["location.2"](30.0))) < 1e-5
+    (['CYCLES'], True)
     """
     import bpy
 

@@ -39,6 +39,7 @@ from .extrapolation import MODE_CODES, SEAM_CODES, Extrapolation
 if TYPE_CHECKING:
     from scipy.interpolate import BSpline
 
+    from .curve import Curve
     from .piecewise import Piecewise
 
 __all__ = ["BSplineCurve", "bspline_to_pieces", "insert_knot", "from_pieces", "from_curve"]
@@ -49,42 +50,45 @@ _HOLD = Extrapolation()
 # -- validation ---------------------------------------------------------------------------------
 
 
-def _validate(knots: object, control: object, degree: object) -> tuple[np.ndarray, np.ndarray, int]:
-    """Checked (knots, control, degree) as float arrays; ValueError naming the field and index."""
+def _validate(knots: object, control: object, degree: object,
+              names: tuple[str, str, str] = ("knots", "control", "degree")) -> tuple[np.ndarray, np.ndarray, int]:
+    """Checked (knots, control, degree) as float arrays; ValueError naming the field and index (by the
+    names the caller used: scipy's ``t``, ``c``, ``k`` where given so)."""
+    nt, nc, nd = names
     if isinstance(degree, bool) or not isinstance(degree, int | np.integer):
-        raise ValueError(f"degree must be an integer >= 0, got {shown(degree)}")
+        raise ValueError(f"{nd} must be an integer >= 0, got {shown(degree)}")
     k = int(degree)
     if k < 0:
-        raise ValueError(f"degree must be an integer >= 0, got {k}")
+        raise ValueError(f"{nd} must be an integer >= 0, got {k}")
     t = np.asarray(knots, dtype=float)
     c = np.asarray(control, dtype=float)
     if t.ndim != 1:
-        raise ValueError(f"knots must be a flat list of numbers, got shape {t.shape}")
+        raise ValueError(f"{nt} must be a flat list of numbers, got shape {t.shape}")
     if c.ndim != 1:
-        raise ValueError(f"control must be a flat list of numbers, got shape {c.shape}")
+        raise ValueError(f"{nc} must be a flat list of numbers, got shape {c.shape}")
     if len(c) < k + 1:
-        raise ValueError(f"control: a degree {k} B-spline needs at least {k + 1} control values, "
+        raise ValueError(f"{nc}: a degree {k} B-spline needs at least {k + 1} control values, "
                          f"got {len(c)}")
     if len(t) != len(c) + k + 1:
         raise ValueError(
-            f"knots: a degree {k} B-spline with {len(c)} control values needs len(control) + degree + 1 = "
+            f"{nt}: a degree {k} B-spline with {len(c)} control values needs len(control) + degree + 1 = "
             f"{len(c) + k + 1} knots, got {len(t)}"
         )
     bad = np.flatnonzero(~np.isfinite(t))
     if len(bad):
-        raise ValueError(f"knots[{bad[0]}] is {float(t[bad[0]])!r}: knots must be finite")
+        raise ValueError(f"{nt}[{bad[0]}] is {float(t[bad[0]])!r}: knots must be finite")
     bad = np.flatnonzero(~np.isfinite(c))
     if len(bad):
-        raise ValueError(f"control[{bad[0]}] is {float(c[bad[0]])!r}: control values must be finite")
+        raise ValueError(f"{nc}[{bad[0]}] is {float(c[bad[0]])!r}: control values must be finite")
     bad = np.flatnonzero(np.diff(t) < 0)
     if len(bad):
         i = int(bad[0]) + 1
-        raise ValueError(f"knots[{i}] = {float(t[i])!r} is unsorted: knots must be non-decreasing "
+        raise ValueError(f"{nt}[{i}] = {float(t[i])!r} is unsorted: knots must be non-decreasing "
                          f"(previous {float(t[i - 1])!r})")
     n = len(c)
     if not t[k] < t[n]:
         raise ValueError(
-            f"knots: the base interval [knots[{k}], knots[{n}]] = [{float(t[k])!r}, {float(t[n])!r}] is empty"
+            f"{nt}: the base interval [{nt}[{k}], {nt}[{n}]] = [{float(t[k])!r}, {float(t[n])!r}] is empty"
         )
     # multiplicity above k + 1 would make some basis functions vanish identically
     start = np.flatnonzero(np.concatenate([[True], np.diff(t) > 0]))
@@ -93,7 +97,7 @@ def _validate(knots: object, control: object, degree: object) -> tuple[np.ndarra
     if len(bad):
         i = int(start[bad[0]])
         raise ValueError(
-            f"knots[{i}] = {float(t[i])!r} has multiplicity {int(mult[bad[0]])}: "
+            f"{nt}[{i}] = {float(t[i])!r} has multiplicity {int(mult[bad[0]])}: "
             f"at most degree + 1 = {k + 1} allowed"
         )
     return t, c, k
@@ -102,7 +106,7 @@ def _validate(knots: object, control: object, degree: object) -> tuple[np.ndarra
 # -- exact conversion ---------------------------------------------------------------------------
 
 
-def bspline_to_pieces(knots: object, control: object, degree: int) -> tuple[np.ndarray, np.ndarray]:
+def bspline_to_pieces(knots: ArrayLike, control: ArrayLike, degree: int) -> tuple[np.ndarray, np.ndarray]:
     r"""Exact polynomial pieces of a B-spline over its base interval ``[knots[k], knots[n]]``.
 
     Parameters
@@ -235,8 +239,8 @@ def _continuity_orders(breaks: np.ndarray, coef: np.ndarray, k: int, tol: float)
 
 
 def from_pieces(
-    breaks: object,
-    coef: object,
+    breaks: ArrayLike,
+    coef: ArrayLike,
     degree: int = 3,
     *,
     tol: float = 1e-9,
@@ -360,7 +364,7 @@ def from_pieces(
                         post=Extrapolation.of(post), unit=unit, meta=meta)
 
 
-def from_curve(curve: Any, degree: int = 3, *, tol: float = 1e-9) -> BSplineCurve:
+def from_curve(curve: Curve, degree: int = 3, *, tol: float = 1e-9) -> BSplineCurve:
     """A keyed curve whose segments are all polynomials, as the equal B-spline.
 
     Parameters
@@ -617,12 +621,14 @@ class BSplineCurve:
                  meta: Mapping[str, Any] | None = None, *, t: ArrayLike | None = None, c: ArrayLike | None = None,
                  k: int | None = None) -> None:
         given = {}
+        used = []
         for ours, scipys, a, b in (("degree", "k", degree, k), ("knots", "t", knots, t), ("control", "c", control, c)):
             if a is not None and b is not None:
                 raise TypeError(f"BSplineCurve got both {ours} and {scipys} (scipy's name for it); give one")
             if a is None and b is None:
                 raise TypeError(f"BSplineCurve needs {ours} (or {scipys}, as scipy's BSpline(t, c, k) names it)")
             given[ours] = a if a is not None else b
+            used.append(ours if a is not None else scipys)
         object.__setattr__(self, "degree", given["degree"])
         object.__setattr__(self, "knots", given["knots"])
         object.__setattr__(self, "control", given["control"])
@@ -630,10 +636,10 @@ class BSplineCurve:
         object.__setattr__(self, "post", post)
         object.__setattr__(self, "unit", unit)
         object.__setattr__(self, "meta", meta)
-        self.__post_init__()
+        self.__post_init__((used[1], used[2], used[0]))
 
-    def __post_init__(self) -> None:
-        t, c, k = _validate(self.knots, self.control, self.degree)
+    def __post_init__(self, names: tuple[str, str, str] = ("knots", "control", "degree")) -> None:
+        t, c, k = _validate(self.knots, self.control, self.degree, names)
         object.__setattr__(self, "degree", k)
         object.__setattr__(self, "knots", tuple(t.tolist()))
         object.__setattr__(self, "control", tuple(c.tolist()))

@@ -14,14 +14,15 @@ from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any, Protocol, TypeAlias
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .bspline import BSplineCurve
 from .curve import Curve
 from .errors import FormatError, shown
-from .piecewise import Piecewise, SegmentTable, check_out, evaluate
+from .piecewise import Piecewise, SegmentTable, as_times, check_out, evaluate
 from .quaternion import COMPONENTS, QuaternionComponent, QuaternionCurve
 
 __all__ = ["ScalarChannel", "Clip"]
@@ -69,11 +70,13 @@ class ScalarChannel(Protocol):
     @property
     def piecewise(self) -> Piecewise: ...
 
-    def __call__(self, times: object, derivative: int = 0) -> np.ndarray | float: ...
+    def __call__(self, times: ArrayLike, derivative: int = 0) -> np.ndarray | float: ...
 
 
-#: A channel of a clip: a keyed Curve, a BSplineCurve or a QuaternionCurve.
-Channel = Any
+#: A channel of a clip: a keyed Curve, a BSplineCurve or a QuaternionCurve (what edits, fits and
+#: writers take). ``Clip.channels`` stays ``Mapping[str, Any]`` for readers of the mapping: a
+#: value read from it is narrowed with ``isinstance`` where the kind matters.
+Channel: TypeAlias = Curve | BSplineCurve | QuaternionCurve
 
 
 @dataclass(frozen=True, eq=False)
@@ -130,7 +133,7 @@ class Clip:
            [0., 1., 2.]])
     """
 
-    channels: Mapping[str, Channel]
+    channels: Mapping[str, Any]
     fps: float = 24.0
     time_unit: str = "frame"
     meta: Mapping[str, Any] | None = field(default=None)
@@ -259,8 +262,8 @@ class Clip:
             The derivative order (per the clip's time unit).
         out : numpy.ndarray, optional
             An array of the result's shape that receives it and is returned (numpy's ``out=``:
-            shape checked, dtype holding float64 by ``same_kind`` casting; a C-contiguous float64
-            array is written in place without a temporary).
+            shape checked, dtype float64, no cast, as for ``numpy.dot``; a C-contiguous one is
+            written in place without a temporary).
 
         Returns
         -------
@@ -283,7 +286,7 @@ class Clip:
         >>> clip.sample(6.0).shape
         (3,)
         """
-        t = np.asarray(times, dtype=float)
+        t = as_times(times)
         flat = t.ravel()
         n = len(self.names)
         shape = (n, *t.shape)
@@ -358,7 +361,7 @@ class Clip:
             lo, hi = min(lo, a), max(hi, b)
         return float(lo), float(hi)
 
-    def frames_to_times(self, frames: object) -> np.ndarray:
+    def frames_to_times(self, frames: ArrayLike) -> NDArray[np.float64]:
         """Convert frame numbers into this clip's time unit."""
         f = np.asarray(frames, dtype=float)
         return f if self.time_unit == "frame" else f / self.fps
@@ -384,7 +387,7 @@ class Clip:
         return fmt.clip_to_dict(self)
 
     @classmethod
-    def from_dict(cls, data: Any, *, file: str | None = None) -> Clip:
+    def from_dict(cls, data: Mapping[str, Any], *, file: str | None = None) -> Clip:
         from . import format as fmt
 
         return fmt.clip_from_dict(data, file=file)

@@ -490,7 +490,8 @@ def _ranges(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     lengths = np.asarray(lengths, dtype=np.int64)
     total = int(lengths.sum())
     off = np.cumsum(lengths) - lengths
-    return np.repeat(np.asarray(starts, dtype=np.int64) - off, lengths) + np.arange(total)
+    out: np.ndarray = np.repeat(np.asarray(starts, dtype=np.int64) - off, lengths) + np.arange(total)
+    return out
 
 
 class Layout:

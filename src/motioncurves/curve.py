@@ -679,7 +679,7 @@ class Curve:
             The derivative order (0: the value).
         out : numpy.ndarray, optional
             An array of ``times``' shape that receives the result and is returned (numpy's
-            ``out=``: its shape is checked, its dtype must hold float64 by ``same_kind`` casting).
+            ``out=``: its shape is checked, and it must be float64: no cast, as for ``numpy.dot``).
 
         Returns
         -------

@@ -68,6 +68,7 @@ the values agree to float32 rounding (about 1e-7 relative).
 from __future__ import annotations
 
 import math
+from typing import cast
 
 import numpy as np
 import numpy.typing as npt
@@ -145,9 +146,9 @@ def _bounce_out(u: np.ndarray, k: int) -> np.ndarray:
     h = np.where(u < 1 / 2.75, 0.0, np.where(u < 2 / 2.75, 0.75, np.where(u < 2.5 / 2.75, 0.9375, 0.984375)))
     w = u - c
     if k == 0:
-        return _BOUNCE_K * w * w + h
+        return cast(np.ndarray, _BOUNCE_K * w * w + h)
     if k == 1:
-        return 2.0 * _BOUNCE_K * w
+        return cast(np.ndarray, 2.0 * _BOUNCE_K * w)
     if k == 2:
         return np.full_like(u, 2.0 * _BOUNCE_K)
     return np.zeros_like(u)
@@ -158,39 +159,39 @@ def _g_in(fam: int, u: np.ndarray, k: int, s: np.ndarray) -> np.ndarray:
     if fam == _SINE:
         a = 0.5 * math.pi
         if k == 0:
-            return 1.0 - np.cos(a * u)
-        return a**k * (np.sin, np.cos, lambda z: -np.sin(z))[k - 1](a * u)
+            return cast(np.ndarray, 1.0 - np.cos(a * u))
+        return cast(np.ndarray, a**k * (np.sin, np.cos, lambda z: -np.sin(z))[k - 1](a * u))
     if fam in _POWERS:
         n = _POWERS[fam]
         if k > n:
             return np.zeros_like(u)
-        return float(math.factorial(n) // math.factorial(n - k)) * u ** (n - k)
+        return cast(np.ndarray, float(math.factorial(n) // math.factorial(n - k)) * u ** (n - k))
     if fam == _EXPO:
         e = np.exp2(10.0 * (u - 1.0))
         if k == 0:
-            return (e - _POW_MIN) * _POW_SCALE
-        return _POW_SCALE * _LN2_10**k * e
+            return cast(np.ndarray, (e - _POW_MIN) * _POW_SCALE)
+        return cast(np.ndarray, _POW_SCALE * _LN2_10**k * e)
     if fam == _CIRC:
         q = 1.0 - u * u
         with np.errstate(divide="ignore", invalid="ignore"):
             if k == 0:
-                return 1.0 - np.sqrt(q)
+                return cast(np.ndarray, 1.0 - np.sqrt(q))
             if k == 1:
-                return u / np.sqrt(q)
+                return cast(np.ndarray, u / np.sqrt(q))
             if k == 2:
-                return q**-1.5
-            return 3.0 * u * q**-2.5
+                return cast(np.ndarray, q**-1.5)
+            return cast(np.ndarray, 3.0 * u * q**-2.5)
     if fam == _BACK:
         if k == 0:
-            return u * u * ((s + 1.0) * u - s)
+            return cast(np.ndarray, u * u * ((s + 1.0) * u - s))
         if k == 1:
-            return 3.0 * (s + 1.0) * u * u - 2.0 * s * u
+            return cast(np.ndarray, 3.0 * (s + 1.0) * u * u - 2.0 * s * u)
         if k == 2:
-            return 6.0 * (s + 1.0) * u - 2.0 * s
-        return 6.0 * (s + 1.0) * np.ones_like(u)
+            return cast(np.ndarray, 6.0 * (s + 1.0) * u - 2.0 * s)
+        return cast(np.ndarray, 6.0 * (s + 1.0) * np.ones_like(u))
     if fam == _BOUNCE:
         b = _bounce_out(1.0 - u, k)
-        return 1.0 - b if k == 0 else -((-1.0) ** k) * b
+        return cast(np.ndarray, 1.0 - b if k == 0 else -((-1.0) ** k) * b)
     raise ValueError(f"family id {fam} has no in-curve")  # pragma: no cover
 
 
@@ -200,7 +201,7 @@ def _g(fam: int, direction: int, u: np.ndarray, k: int, back: np.ndarray) -> np.
         return _g_in(fam, u, k, back)
     if direction == _OUT:
         r = _g_in(fam, 1.0 - u, k, back)
-        return 1.0 - r if k == 0 else -((-1.0) ** k) * r
+        return cast(np.ndarray, 1.0 - r if k == 0 else -((-1.0) ** k) * r)
     if direction != _IN_OUT:
         raise ValueError(f"direction id {direction} is not 0 (in), 1 (out) or 2 (in_out)")
     s = back * _BACK_IN_OUT if fam == _BACK else back

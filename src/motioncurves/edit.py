@@ -1,5 +1,7 @@
 """Editing keyed curves and clips: every operation returns a new value (undo is keeping the old one).
 
+* :func:`insert` and :func:`delete`: the ``motioncurves insert`` / ``delete`` verbs, on a curve,
+  a B-spline or rotation channel, or a clip (keys at times in every channel, or a selection).
 * :func:`insert_key`: a key at any time without changing the curve's shape. A bezier segment is
   split by de Casteljau (weighted) or at the Hermite polynomial's value and slope (unweighted);
   ``linear``, ``constant`` and ``step_next`` segments insert trivially (a weighted segment with
@@ -28,9 +30,10 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import replace
-from typing import Any
+from typing import TYPE_CHECKING, Any, Literal, TypeAlias, TypeVar, cast, overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from . import basis
 from .curve import Curve
@@ -46,13 +49,25 @@ from .keys import (
 )
 from .piecewise import BEZIER, POLY, solve_bezier_x
 
+if TYPE_CHECKING:
+    from .bspline import BSplineCurve
+    from .clip import Clip
+    from .measure import Deviation
+    from .quaternion import QuaternionCurve
+
 __all__ = [
-    "insert_key", "insert_keys", "delete_keys", "move_keys", "scale_keys", "set_keys", "duplicate_keys",
+    "insert", "delete", "insert_key", "insert_keys", "delete_keys", "move_keys", "scale_keys", "set_keys",
+    "duplicate_keys",
     "retime", "snap_to_frames", "change_fps", "to_seconds", "to_frames", "bake", "set_interpolation",
     "set_tangents", "select_keys", "Selection",
 ]
 
-Selection = Any  # int | Sequence[int] | slice | np.ndarray (bool mask) | None
+#: A selection of keys: an index, indices, a slice, a boolean mask, or ``None`` (every key).
+Selection: TypeAlias = "int | Sequence[int] | slice | NDArray[np.bool_] | NDArray[np.integer[Any]] | None"
+#: A channel that keys can be inserted into or retimed (the result is of the same kind).
+ChannelT = TypeVar("ChannelT", Curve, "BSplineCurve", "QuaternionCurve")
+#: A channel or a clip (the result is of the same kind).
+EditableT = TypeVar("EditableT", Curve, "BSplineCurve", "QuaternionCurve", "Clip")
 
 AUTOMATIC = BLENDER_TANGENTS + CLASSIC_TANGENTS + ("vector", "flat")
 SMOOTH_MODES = BLENDER_TANGENTS + CLASSIC_TANGENTS + ("aligned",)
@@ -234,7 +249,7 @@ def _check_same(old: Curve, new: Curve, lo: float, hi: float, what: str, tol: fl
 # -------------------------------------------------------------------------------------------------
 
 
-def insert_key(channel: Any, t: float) -> Any:
+def insert_key(channel: ChannelT, t: float) -> ChannelT:
     r"""A channel with a new key at a time, its shape unchanged.
 
     Parameters
@@ -252,8 +267,10 @@ def insert_key(channel: Any, t: float) -> Any:
     Raises
     ------
     ValueError
-        Where the shape cannot be kept: easing segments, cycling extrapolation outside the keys,
-        cubic quaternion segments, a time that is not finite.
+        Where the shape cannot be kept: easing segments, a time outside the keys when either
+        side cycles (the cycle repeats the keyed range), cubic quaternion segments, a weighted
+        segment at the edge of regression (a vertical tangent inside: its halves need handles
+        the anti-regression rule would repair), a time that is not finite.
     TypeError
         For a channel that has no keys to insert into.
 
@@ -294,7 +311,7 @@ def insert_key(channel: Any, t: float) -> Any:
     if isinstance(channel, BSplineCurve):
         if any(k == t for k in channel.knots[channel.degree:len(channel.control) + 1]):
             return channel
-        return channel.insert_knot(t)
+        return channel.insert_knot(t)  # type: ignore[return-value]  # (a subclass of both, says mypy)
     if isinstance(channel, QuaternionCurve):
         return _insert_quaternion(channel, t)
     if not isinstance(channel, Curve):
@@ -302,7 +319,7 @@ def insert_key(channel: Any, t: float) -> Any:
     return _insert_curve(channel, t)
 
 
-def insert_keys(channel: Any, times: Sequence[float]) -> Any:
+def insert_keys(channel: ChannelT, times: Sequence[float] | NDArray[np.float64]) -> ChannelT:
     r"""A channel with new keys at several times, its shape unchanged.
 
     Parameters
@@ -416,7 +433,14 @@ def _insert_curve(c: Curve, t: float) -> Curve:
     hout_t = np.insert(hout_t, i + 1, new_out, axis=0)
     out = _settle(c, keys, hin_t, hout_t)
     lo, hi = original.times[0], original.times[-1]
-    _check_same(original, out, lo, hi, f"inserting a key at t={t:g}")
+    try:
+        _check_same(original, out, lo, hi, f"inserting a key at t={t:g}")
+    except ValueError as e:
+        if interp == "bezier" and pw.kinds[i] == BEZIER:
+            raise ValueError(f"{e}: segment {i}'s time x(u) is at the edge of regression (a vertical tangent "
+                             f"inside), so a half needs handles the channel's anti_regression rule "
+                             f"({c.anti_regression}) would repair") from None
+        raise
     return out
 
 
@@ -441,6 +465,11 @@ def _insert_outside(c: Curve, t: float) -> Curve:
     if side.cyclic:
         raise ValueError(f"cannot insert a key at t={t:g} outside the keys of a curve whose "
                          f"{'pre' if before else 'post'} extrapolation cycles: the cycle would change")
+    other = c.post if before else c.pre
+    if other.cyclic:  # the cycle repeats the keyed range: a key outside it changes the period
+        raise ValueError(f"cannot insert a key at t={t:g} outside the keys of a curve whose "
+                         f"{'post' if before else 'pre'} extrapolation cycles: the cycle repeats the keyed "
+                         "range, which the key would lengthen")
     pw = c.piecewise
     v = float(pw(t))
     nan2 = np.array([[np.nan, np.nan]])
@@ -469,7 +498,7 @@ def _insert_outside(c: Curve, t: float) -> Curve:
     return out
 
 
-def _insert_quaternion(q: Any, t: float) -> Any:
+def _insert_quaternion(q: QuaternionCurve, t: float) -> QuaternionCurve:
     from .quaternion import QuaternionKey
 
     keys = list(q.keys)
@@ -477,7 +506,8 @@ def _insert_quaternion(q: Any, t: float) -> Any:
     if np.any(times == t):
         return q
     if t < times[0] or t > times[-1]:
-        if (t < times[0] and q.pre.mode != "constant") or (t > times[-1] and q.post.mode != "constant"):
+        if q.pre.mode != "constant" or q.post.mode != "constant":
+            # this side would change, or the other side's cycle, which repeats the keyed range
             raise ValueError("cannot insert a rotation key outside the keys of a cycling channel")
     i = int(np.clip(np.searchsorted(times, t) - 1, -1, len(keys) - 1))
     seg = keys[i] if 0 <= i < len(keys) - 1 else None
@@ -1050,8 +1080,8 @@ def _affine_channel(ch: Any, s: float, offset: float, period_scale: float) -> An
     raise TypeError(f"cannot retime a {type(ch).__name__}")
 
 
-def retime(obj: Any, *, offset: float = 0.0, scale: float = 1.0, pivot: float = 0.0, reverse: bool = False,
-           warp: Curve | None = None) -> Any:
+def retime(obj: EditableT, *, offset: float = 0.0, scale: float = 1.0, pivot: float = 0.0, reverse: bool = False,
+           warp: Curve | None = None) -> EditableT:
     r"""A curve, channel or clip retimed: offset, scaled about a pivot, reversed, or time-warped.
 
     Parameters
@@ -1111,8 +1141,9 @@ def retime(obj: Any, *, offset: float = 0.0, scale: float = 1.0, pivot: float = 
         if offset != 0 or scale != 1 or reverse:
             raise ValueError("give either a time warp or offset/scale/reverse, not both")
         if isinstance(obj, Clip):
-            return obj.replace(channels={n: _warp_channel(ch, warp) for n, ch in obj.channels.items()})
-        return _warp_channel(obj, warp)
+            return obj.replace(  # type: ignore[return-value]
+                channels={n: _warp_channel(ch, warp) for n, ch in obj.channels.items()})
+        return cast(EditableT, _warp_channel(obj, warp))
     if not (math.isfinite(offset) and math.isfinite(scale) and math.isfinite(pivot)):
         raise ValueError("offset, scale and pivot must be finite numbers")
     if scale <= 0:
@@ -1120,8 +1151,9 @@ def retime(obj: Any, *, offset: float = 0.0, scale: float = 1.0, pivot: float = 
     s = -scale if reverse else scale
     off = pivot - s * pivot + offset
     if isinstance(obj, Clip):
-        return obj.replace(channels={n: _affine_channel(ch, s, off, scale) for n, ch in obj.channels.items()})
-    return _affine_channel(obj, s, off, scale)
+        return obj.replace(  # type: ignore[return-value]
+            channels={n: _affine_channel(ch, s, off, scale) for n, ch in obj.channels.items()})
+    return cast(EditableT, _affine_channel(obj, s, off, scale))
 
 
 def _invert_warp(warp: Curve, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -1186,7 +1218,8 @@ def _warp_channel(ch: Any, warp: Curve) -> Any:
 # -------------------------------------------------------------------------------------------------
 
 
-def snap_to_frames(obj: Any, *, frame: float | None = None, on_collision: str = "error") -> Any:
+def snap_to_frames(obj: EditableT, *, frame: float | None = None,
+                   on_collision: Literal["error", "keep_first", "keep_last"] = "error") -> EditableT:
     r"""Key times rounded to whole frames.
 
     Parameters
@@ -1242,8 +1275,8 @@ def snap_to_frames(obj: Any, *, frame: float | None = None, on_collision: str = 
                 chans[n] = _snap_channel(ch, fr, on_collision)
             except ValueError as e:
                 raise ValueError(f"channel {n}: {e}") from None
-        return obj.replace(channels=chans)
-    return _snap_channel(obj, 1.0 if frame is None else float(frame), on_collision)
+        return obj.replace(channels=chans)  # type: ignore[return-value]
+    return cast(EditableT, _snap_channel(obj, 1.0 if frame is None else float(frame), on_collision))
 
 
 def _snap_channel(ch: Any, fr: float, on_collision: str) -> Any:
@@ -1267,7 +1300,7 @@ def _snap_channel(ch: Any, fr: float, on_collision: str) -> Any:
     return ch.with_keys(out) if isinstance(ch, Curve) else replace(ch, keys=tuple(out))
 
 
-def change_fps(clip: Any, fps: float, *, keep: str = "time") -> Any:
+def change_fps(clip: Clip, fps: float, *, keep: Literal["time", "frames"] = "time") -> Clip:
     r"""A clip at a new frame rate.
 
     Parameters
@@ -1325,7 +1358,7 @@ def change_fps(clip: Any, fps: float, *, keep: str = "time") -> Any:
     return clip.replace(fps=float(fps))
 
 
-def to_seconds(clip: Any) -> Any:
+def to_seconds(clip: Clip) -> Clip:
     r"""A frame-unit clip converted to seconds.
 
     Parameters
@@ -1366,7 +1399,7 @@ def to_seconds(clip: Any) -> Any:
                         channels={n: _affine_channel(ch, s, 0.0, 1.0) for n, ch in clip.channels.items()})
 
 
-def to_frames(clip: Any) -> Any:
+def to_frames(clip: Clip) -> Clip:
     r"""A second-unit clip converted to frames.
 
     Parameters
@@ -1410,8 +1443,17 @@ def to_frames(clip: Any) -> Any:
 # -------------------------------------------------------------------------------------------------
 
 
-def bake(obj: Any, *, step: float = 1.0, start: float | None = None, stop: float | None = None,
-         interp: str = "linear", tangent: str = "auto_clamped", channels: Sequence[str] | None = None) -> Any:
+@overload
+def bake(obj: Clip, *, step: float = ..., start: float | None = ..., stop: float | None = ...,
+         interp: Literal["linear", "auto"] = ..., tangent: str = ...,
+         channels: Sequence[str] | None = ...) -> Clip: ...
+@overload
+def bake(obj: Curve | BSplineCurve, *, step: float = ..., start: float | None = ..., stop: float | None = ...,
+         interp: Literal["linear", "auto"] = ..., tangent: str = ...,
+         channels: Sequence[str] | None = ...) -> Curve: ...
+def bake(obj: Curve | BSplineCurve | Clip, *, step: float = 1.0, start: float | None = None,
+         stop: float | None = None, interp: Literal["linear", "auto"] = "linear", tangent: str = "auto_clamped",
+         channels: Sequence[str] | None = None) -> Curve | Clip:
     r"""A curve or clip sampled at every ``step`` frames into keys (the ``bake`` verb).
 
     Parameters
@@ -1704,3 +1746,278 @@ def set_tangents(curve: Curve, sel: Selection, mode: str, *, side: str = "both")
             keys.append(k)
     return curve.with_keys(keys)
 
+
+
+# -------------------------------------------------------------------------------------------------
+# the insert and delete verbs (``motioncurves insert``, ``motioncurves delete``)
+# -------------------------------------------------------------------------------------------------
+
+#: What :func:`delete` takes: a keyed curve or a clip (the result is of the same kind).
+DeleteT = TypeVar("DeleteT", Curve, "Clip")
+
+
+def _verb_times(times: float | ArrayLike, name: str = "times") -> NDArray[np.float64]:
+    from .piecewise import as_times
+
+    ts = as_times(times, name).ravel()
+    bad = np.flatnonzero(~np.isfinite(ts))
+    if len(bad):
+        raise ValueError(f"{name}[{int(bad[0])}] is {float(ts[bad[0]])!r}: key times must be finite")
+    return ts
+
+
+def _channel_names(clip: Clip, channels: Sequence[str] | None) -> list[str]:
+    if channels is None:
+        return list(clip.channels)
+    if isinstance(channels, str):
+        raise TypeError(f"channels must be a sequence of channel names, got the string {channels!r} "
+                        f"(write channels=[{channels!r}])")
+    names = list(channels)
+    unknown = [n for n in names if n not in clip.channels]
+    if unknown:
+        raise ValueError(f"the clip has no channel {unknown[0]!r} (channels: {', '.join(list(clip.channels)[:8])}"
+                         f"{', ...' if len(clip.channels) > 8 else ''})")
+    return names
+
+
+def insert(data: EditableT, times: float | ArrayLike, *, channels: Sequence[str] | None = None) -> EditableT:
+    r"""Keys at ``times`` without changing the shape: the ``motioncurves insert`` verb.
+
+    Parameters
+    ----------
+    data : Curve, BSplineCurve, QuaternionCurve or Clip
+        One channel, or a clip (every channel, or those of ``channels``, gets the keys).
+    times : float or array_like
+        The times of the new keys, in the channel's (the clip's) time unit; for frames of a clip
+        in seconds, ``clip.frames_to_times(frames)``. A time where a key is already leaves it.
+    channels : sequence of str, optional
+        A clip's channels to insert into (default all).
+
+    Returns
+    -------
+    Curve, BSplineCurve, QuaternionCurve or Clip
+        The same kind as ``data``, with the keys (a B-spline: with the knots).
+
+    Raises
+    ------
+    ValueError
+        Where a key cannot be inserted without changing the shape (:func:`insert_key`: an easing
+        segment, outside the keys of a cycling side, a cubic rotation segment), a time that is
+        not finite, or a channel the clip does not have; a clip's message names the channel.
+    TypeError
+        For times that are not real numbers, ``channels`` given for a single channel, or a
+        string for ``channels``.
+
+    Notes
+    -----
+    Each key is :func:`insert_key`: a Bézier segment :math:`P_0 P_1 P_2 P_3` (weighted) is
+    split at the parameter :math:`u^*` where :math:`x(u^*) = t` by de Casteljau's construction,
+
+    .. math::
+
+        P_{i}^{(r)} = (1 - u^*)\,P_i^{(r-1)} + u^* P_{i+1}^{(r-1)}, \qquad
+        \text{left} = P_0, P_0^{(1)}, P_0^{(2)}, P_0^{(3)}, \quad
+        \text{right} = P_0^{(3)}, P_1^{(2)}, P_2^{(1)}, P_3,
+
+    the same point set as the segment; an unweighted (Hermite) segment at the polynomial's value
+    :math:`p(t)` and slope :math:`p'(t)` with handles a third of each half, the same cubic on
+    each half. The handles that change, and automatic handles the new key would make their
+    modes recompute differently, become explicit, so the curve is the same function of time
+    everywhere, extrapolation included (the first and last keys, hence every cycle, stay):
+    the tests measure it on :func:`motioncurves.measure.dense_times` to 1e-12. Outside the keys a
+    constant or linear side gets a key on its line. Blender's *Insert Keyframe* on an F-curve
+    and Maya's *Insert Key* subdivide the same way.
+
+    References
+    ----------
+    .. [1] Farin, G., *Curves and Surfaces for CAGD: A Practical Guide*, 5th ed., Morgan
+       Kaufmann, 2002 (the de Casteljau algorithm, subdivision).
+    .. [2] Blender manual, "Graph Editor: Editing" (insert, delete keyframes),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [3] Autodesk Maya help, "Insert Keys tool" (keys added without changing the curve).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit, measure
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)], post="cycle")
+    >>> c2 = edit.insert(c, [2.5, 13.0])
+    >>> len(c2.keys), measure.deviation(c, c2).value < 1e-12
+    (5, True)
+    >>> clip = edit.insert(mc.load_example("bouncing_ball"), 5.0)
+    >>> [5.0 in clip[name].times for name in clip.channels]
+    [True, True, True]
+    """
+    from .clip import Clip
+
+    ts = _verb_times(times)
+    if isinstance(data, Clip):
+        chans = dict(data.channels)
+        for n in _channel_names(data, channels):
+            try:
+                chans[n] = insert_keys(chans[n], ts)
+            except (ValueError, TypeError) as e:
+                raise ValueError(f"channel {n}: {e}") from None
+        return data.replace(channels=chans)  # type: ignore[return-value]
+    if channels is not None:
+        raise TypeError("channels= names a clip's channels; this is a single channel")
+    return insert_keys(data, ts)
+
+
+def _time_selection(curve: Curve, ts: np.ndarray, what: str, strict: bool) -> np.ndarray:
+    """A mask of the keys at ``ts`` (within 1e-9 of the key times' scale); a ValueError for a time
+    with no key when ``strict``."""
+    kt = curve.times
+    if not len(ts):
+        return np.zeros(len(kt), bool)
+    hit = np.isclose(kt[:, None], ts[None, :], rtol=0, atol=1e-9 * max(1.0, float(np.max(np.abs(kt)))))
+    missing = ts[~hit.any(axis=0)]
+    if strict and len(missing):
+        raise ValueError(f"{what}has no key at t={float(missing[0]):g} (keys at "
+                         f"{', '.join(f'{x:g}' for x in kt[:8])}{', ...' if len(kt) > 8 else ''})")
+    return np.asarray(hit.any(axis=1))
+
+
+def _delete_curve(curve: Curve, sel: np.ndarray, refit: bool, keep_smooth: bool, what: str) -> tuple[Curve, Deviation]:
+    from .measure import Deviation, deviation
+
+    if not sel.any():
+        return curve, Deviation(0.0, float(curve.times[0]), 0)
+    if sel.all():
+        raise ValueError(f"{what}cannot delete every key: a curve needs at least one key")
+    new, _ = delete_keys(curve, sel, refit=refit, keep_smooth=keep_smooth)
+    return new, deviation(curve, new)
+
+
+@overload
+def delete(data: DeleteT, keys: Selection = ..., *, times: float | ArrayLike | None = ...,
+           channels: Sequence[str] | None = ..., refit: bool = ..., keep_smooth: bool = ...,
+           full_output: Literal[False] = ...) -> DeleteT: ...
+@overload
+def delete(data: Curve, keys: Selection = ..., *, times: float | ArrayLike | None = ...,
+           channels: Sequence[str] | None = ..., refit: bool = ..., keep_smooth: bool = ...,
+           full_output: Literal[True]) -> tuple[Curve, Deviation]: ...
+@overload
+def delete(data: Clip, keys: Selection = ..., *, times: float | ArrayLike | None = ...,
+           channels: Sequence[str] | None = ..., refit: bool = ..., keep_smooth: bool = ...,
+           full_output: Literal[True]) -> tuple[Clip, dict[str, Deviation]]: ...
+def delete(data: Curve | Clip, keys: Selection = None, *, times: float | ArrayLike | None = None,
+           channels: Sequence[str] | None = None, refit: bool = True, keep_smooth: bool = True,
+           full_output: bool = False) -> Any:
+    r"""Delete keys, refitting the neighbouring handles to keep the shape: the ``motioncurves delete`` verb.
+
+    Parameters
+    ----------
+    data : Curve or Clip
+        A keyed curve, or a clip (its keyed channels, or those of ``channels``).
+    keys : int, sequence of int, slice, bool array or None
+        The keys by index (each channel's own indices for a clip; negative from the end).
+    times : float or array_like, optional
+        The keys by time (the channel's, the clip's time unit), instead of or beside ``keys``.
+        A clip's channel without a key at a time is left alone unless ``channels`` names it.
+    channels : sequence of str, optional
+        A clip's channels (default its keyed ``Curve`` channels).
+    refit : bool, default True
+        Refit the handles that face each gap to the old curve (least squares); ``False`` only
+        removes the keys (automatic handles recompute over the new neighbours, as Blender's and
+        Maya's *Delete* do).
+    keep_smooth : bool, default True
+        A surviving smooth key keeps its handle direction (only lengths are refitted).
+    full_output : bool, default False
+        Also return the deviation from the old curve, measured.
+
+    Returns
+    -------
+    deleted : Curve or Clip
+        The same kind as ``data``.
+    deviation : Deviation or dict of str to Deviation
+        Only with ``full_output``: :func:`motioncurves.measure.deviation` of the new curve from
+        the old (per changed channel of a clip), on the dense grid, extrapolation included.
+
+    Raises
+    ------
+    ValueError
+        Neither ``keys`` nor ``times`` given, a time with no key (a curve, or a named channel),
+        an index out of range, every key of a channel selected, a named channel that is not a
+        keyed curve, or (a clip) no key matched at all; a clip's message names the channel.
+    TypeError
+        ``channels`` given for a single curve, or keys/times that are not numbers.
+
+    Notes
+    -----
+    Each run of deleted keys between surviving keys :math:`a < b` becomes one segment. With
+    ``refit`` its two facing handles :math:`h_a^{out}, h_b^{in}` minimise
+
+    .. math::
+
+        \sum_j \bigl(y(t_j) - f(t_j)\bigr)^2
+
+    over samples :math:`t_j` of the gap, :math:`f` the old curve and :math:`y` the bridging
+    segment: a linear least-squares problem in the two slopes for an unweighted (Hermite)
+    segment, a bounded nonlinear one in the handle lengths (and heights of free handles) for a
+    weighted Bézier segment (``scipy.optimize.least_squares``, time extents kept inside the gap
+    so time never runs backwards); see :func:`delete_keys`. What cannot be kept is reported,
+    not hidden: ``full_output`` gives the measured deviation. Deleting a key that
+    :func:`insert` added gives the old curve back (to rounding).
+
+    References
+    ----------
+    .. [1] Blender manual, "Graph Editor: Editing" (delete keyframes; *Decimate* refits),
+       https://docs.blender.org/manual/en/latest/editors/graph_editor/fcurves/editing.html
+    .. [2] Autodesk Maya help, "Graph Editor" (delete keys).
+    .. [3] Schneider, P. J., "An algorithm for automatically fitting digitized curves", in
+       *Graphics Gems*, Academic Press, 1990, pp. 612-626 (least-squares handle lengths).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves import edit
+    >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
+    >>> busy = edit.insert(c, [4.0, 15.0])
+    >>> back, dev = edit.delete(busy, times=[4.0, 15.0], full_output=True)
+    >>> len(back.keys), dev.value < 1e-9
+    (3, True)
+    >>> len(edit.delete(c, 1, refit=False).keys)
+    2
+    """
+    from .clip import Clip
+
+    if keys is None and times is None:
+        raise ValueError("say which keys to delete: keys= (indices, a slice or a boolean mask) or times=")
+    ts = None if times is None else _verb_times(times)
+    if not isinstance(data, Clip):
+        if channels is not None:
+            raise TypeError("channels= names a clip's channels; this is a single curve")
+        if not isinstance(data, Curve):
+            raise TypeError(f"delete works on a keyed Curve or a Clip, got a {type(data).__name__}")
+        sel = np.zeros(len(data.keys), bool)
+        if keys is not None:
+            sel[select_keys(data, keys)] = True
+        if ts is not None:
+            sel |= _time_selection(data, ts, "the curve ", True)
+        new, dev = _delete_curve(data, sel, refit, keep_smooth, "")
+        return (new, dev) if full_output else new
+    named = channels is not None
+    names = _channel_names(data, channels)
+    chans = dict(data.channels)
+    devs: dict[str, Deviation] = {}
+    for n in names:
+        ch = chans[n]
+        if not isinstance(ch, Curve):
+            if named:
+                raise ValueError(f"channel {n} has no keys to delete (it is a {type(ch).__name__})")
+            continue
+        sel = np.zeros(len(ch.keys), bool)
+        try:
+            if keys is not None:
+                sel[select_keys(ch, keys)] = True
+            if ts is not None:
+                sel |= _time_selection(ch, ts, "", named)
+            if sel.any():
+                chans[n], devs[n] = _delete_curve(ch, sel, refit, keep_smooth, "")
+        except ValueError as e:
+            raise ValueError(f"channel {n}: {e}") from None
+    if not devs:
+        raise ValueError("no key matched: nothing to delete")
+    out = data.replace(channels=chans)
+    return (out, devs) if full_output else out

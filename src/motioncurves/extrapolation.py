@@ -47,9 +47,13 @@ to every channel of a packed table at once.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .bspline import BSplineCurve
+    from .curve import Curve
 
 __all__ = ["Extrapolation", "seams_agree", "seam_note", "repetition_index"]
 
@@ -202,7 +206,7 @@ def seams_agree(side: str, a: str, b: str) -> bool:
     return a == b or (side == "pre" and {a, b} == {"near", "start"})
 
 
-def seam_note(channel: Any, seam: str, target: str) -> str | None:
+def seam_note(channel: Curve | BSplineCurve, seam: str, target: str) -> str | None:
     """A writer's note when a target tool's seam rule changes a channel's value at its seams.
 
     Parameters

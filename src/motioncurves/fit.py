@@ -85,7 +85,7 @@ import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from functools import cached_property
-from typing import Any
+from typing import TYPE_CHECKING, Any, Literal, cast, overload
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -97,10 +97,14 @@ from .extrapolation import Extrapolation
 from .keys import Key
 from .piecewise import Piecewise
 
+if TYPE_CHECKING:
+    from .clip import Channel, Clip
+    from .quaternion import QuaternionCurve
+
 __all__ = [
     "ChannelFit", "parse_tolerance", "fit", "fit_samples", "fit_arrays", "fit_clip", "simplify", "simplify_clip",
     "measured_error",
-    "smooth_values", "smooth_clip", "euler_filter", "euler_filter_curve", "euler_filter_clip",
+    "smooth", "smooth_values", "smooth_clip", "euler_filter", "euler_filter_curve", "euler_filter_clip",
     "simplify_rotation", "euler_flip_states", "DEFAULT_MAX_ANGLE",
     "is_rotation_channel", "SMOOTHING_METHODS",
 ]
@@ -137,13 +141,16 @@ def parse_tolerance(text: str | float) -> tuple[float, bool]:
     Raises
     ------
     ValueError
-        For text that is not a number or a percentage, or a negative or non-finite value.
+        For text that is not a number or a percentage, a negative or non-finite value, or a
+        percentage above 100%.
 
     Notes
     -----
     A relative tolerance :math:`r` becomes :math:`r\,(\max v - \min v)` per channel, so one
     setting suits channels of different units (metres, degrees), as animators state fitting
-    tolerances.
+    tolerances. A percentage is a fraction of the range, so it lies in [0%, 100%]: ``"150%"``
+    would let a flat line through the middle stand for any curve and is refused as a slip
+    (``"1.5%"`` was likely meant); an absolute tolerance of any size is a plain number.
 
     References
     ----------
@@ -174,6 +181,9 @@ def parse_tolerance(text: str | float) -> tuple[float, bool]:
             value /= 100.0
     if not math.isfinite(value) or value < 0:
         raise ValueError(f"a tolerance must be a finite number >= 0, got {text!r}")
+    if rel and value > 1.0:
+        raise ValueError(f"a percentage tolerance is a fraction of each channel's value range, at most 100%, "
+                         f"got {text!r} (did you mean {value:g}%? an absolute tolerance is a plain number)")
     return value, rel
 
 
@@ -386,7 +396,7 @@ def _evaluate(p: _Samples, st: _State, seg: np.ndarray | None = None) -> np.ndar
     seg = seg_ if seg is None else seg
     a0, a1, a2, a3, tl, h = _segment_poly(p, st, seg, last)
     u = (p.t - tl) / h
-    return ((a3 * u + a2) * u + a1) * u + a0
+    return cast(np.ndarray, ((a3 * u + a2) * u + a1) * u + a0)
 
 
 def _cubic_absmax(b0: np.ndarray, b1: np.ndarray, b2: np.ndarray, b3: np.ndarray) -> np.ndarray:
@@ -405,7 +415,7 @@ def _cubic_absmax(b0: np.ndarray, b1: np.ndarray, b2: np.ndarray, b3: np.ndarray
             ok = real & (x > 0) & (x < 1)
             val = ((b3 * x + b2) * x + b1) * x + b0
             out = np.where(ok & np.isfinite(val), np.maximum(out, np.abs(val)), out)
-    return out
+    return cast(np.ndarray, out)
 
 
 def _interval_errors(p: _Samples, st: _State) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -754,7 +764,7 @@ def _channel_median(r: np.ndarray, ch: np.ndarray, ok: np.ndarray, C: int) -> np
         sel = r[bounds[c]:bounds[c + 1]][ok[bounds[c]:bounds[c + 1]]]
         if len(sel):
             out[c] = float(np.median(sel))
-    return out[ch]
+    return cast(np.ndarray, out[ch])
 
 
 def _split_points(k: np.ndarray, b: np.ndarray, pieces: np.ndarray, allowed: np.ndarray | None) -> np.ndarray:
@@ -768,7 +778,7 @@ def _split_points(k: np.ndarray, b: np.ndarray, pieces: np.ndarray, allowed: np.
     R = k[b + 1][rep]
     q = L + (j * (R - L)) // pc[rep]
     if allowed is None or not len(allowed):
-        return q
+        return cast(np.ndarray, q)
     pos = np.searchsorted(allowed, q)
     lo = allowed[np.clip(pos - 1, 0, len(allowed) - 1)]
     hi = allowed[np.clip(pos, 0, len(allowed) - 1)]
@@ -1348,7 +1358,7 @@ def _linear_curve(t: np.ndarray, y: np.ndarray, template: Any = None, held: np.n
     return Curve.of_checked_keys(keys, **_settings(template))
 
 
-def measured_error(reference: Any, result: Any) -> tuple[float, float, float]:
+def measured_error(reference: Channel, result: Channel) -> tuple[float, float, float]:
     """The difference of a result from a reference channel, measured on the continuous curve.
 
     Parameters
@@ -1507,7 +1517,7 @@ def _outward_slopes(curve: Curve, reference: Any) -> Curve:
     return curve.replace(keys=tuple(keys), **sides)
 
 
-def fit_arrays(times: Any, values: Any, tolerances: Any, *, names: Sequence[str] | None = None,
+def fit_arrays(times: ArrayLike, values: ArrayLike, tolerances: ArrayLike, *, names: Sequence[str] | None = None,
                templates: Sequence[Any] | None = None, corners: bool = True, steps: bool = False,
                prune: bool = True, progress: Progress | None = None) -> tuple[list[Curve], list[ChannelFit]]:
     r"""Fit every row of sampled values with few cubic keys, within absolute tolerances; all rows at once.
@@ -1741,7 +1751,7 @@ def _slack_of(y: np.ndarray) -> float:
     return 1e-12 * max(1.0, float(np.max(np.abs(y)))) if len(y) else 0.0
 
 
-def fit_samples(times: Any, values: Any, max_error: float | str, **kw: Any) -> Curve:
+def fit_samples(times: ArrayLike, values: ArrayLike, max_error: float | str, **kw: Any) -> Curve:
     """One channel's samples to a fitted curve (:func:`fit` on arrays).
 
     Parameters
@@ -1922,7 +1932,7 @@ def _curved_pieces(ch: Any, grid: np.ndarray, rel: float | None, tol_abs: float)
     return pieces, rng
 
 
-def fit_clip(clip: Any, max_error: float | str, *, channels: Sequence[str] | None = None,
+def fit_clip(clip: Clip, max_error: float | str, *, channels: Sequence[str] | None = None,
              smooth: dict[str, Any] | None = None, step: float = 1.0, corners: bool = True,
              steps: bool = False, max_angle: float = DEFAULT_MAX_ANGLE,
              progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
@@ -2390,7 +2400,7 @@ def drop_redundant_holds(curve: Curve) -> Curve:
     return slim
 
 
-def simplify_clip(clip: Any, max_error: float | str | None = None, *, n_keys: int | None = None,
+def simplify_clip(clip: Clip, max_error: float | str | None = None, *, n_keys: int | None = None,
                   channels: Sequence[str] | None = None, max_angle: float = DEFAULT_MAX_ANGLE,
                   progress: Progress | None = None) -> tuple[Any, list[ChannelFit]]:
     """Simplify every channel of a clip: fewer keys, within a maximum error of the original.
@@ -2500,7 +2510,8 @@ def _tolerances(max_error: float | str, rows: np.ndarray) -> np.ndarray:
     return value * np.ptp(rows, axis=1) if rel and rows.shape[1] else np.full(len(rows), value)
 
 
-def fit(data: Any, max_error: float | str, *, times: Any = None, channels: Sequence[str] | None = None,
+def fit(data: Clip | Channel | ArrayLike, max_error: float | str, *, times: ArrayLike | None = None,
+        channels: Sequence[str] | None = None,
         step: float = 1.0, smooth: dict[str, Any] | None = None, corners: bool = True, steps: bool = False,
         max_angle: float = DEFAULT_MAX_ANGLE, full_output: bool = False,
         progress: Progress | None = None) -> Any:
@@ -2591,8 +2602,9 @@ def fit(data: Any, max_error: float | str, *, times: Any = None, channels: Seque
     return (curves, stats) if full_output else curves
 
 
-def simplify(data: Any, max_error: float | str | None = None, *, n_keys: int | None = None,
-             times: Any = None, channels: Sequence[str] | None = None, max_angle: float = DEFAULT_MAX_ANGLE,
+def simplify(data: Clip | Channel | ArrayLike, max_error: float | str | None = None, *, n_keys: int | None = None,
+             times: ArrayLike | None = None, channels: Sequence[str] | None = None,
+             max_angle: float = DEFAULT_MAX_ANGLE,
              samples_per_segment: int = 24, full_output: bool = False, progress: Progress | None = None) -> Any:
     """Remove keys while the curve stays within ``max_error`` of the original, or down to
     ``n_keys`` keys: the ``motioncurves simplify`` verb.
@@ -2729,7 +2741,7 @@ def _simplify_curve(curve: Curve, max_error: float | str | None, n_keys: int | N
 # Rotation channels: keep the keys slerp needs
 # ================================================================================================
 
-def simplify_rotation(curve: Any, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Any, float]:
+def simplify_rotation(curve: QuaternionCurve, max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[QuaternionCurve, float]:
     """A quaternion channel with the keys slerp can do without, within an angle of the original.
 
     Parameters
@@ -2860,7 +2872,8 @@ def _step_pieces(y: np.ndarray, times: np.ndarray) -> list[slice]:
     return [slice(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:], strict=True) if b > a]
 
 
-def smooth_values(values: Any, *, method: str = "butterworth", fps: float | None = None, times: Any = None,
+def smooth_values(values: ArrayLike, *, method: str = "butterworth", fps: float | None = None,
+                  times: ArrayLike | None = None,
                   cutoff: float = 6.0, order: int = 2, sigma: float = 2.0, lam: float | None = None,
                   keep_steps: bool = True) -> np.ndarray:
     """Smooth uniformly sampled values: one channel (N,) or many (C, N).
@@ -2980,8 +2993,8 @@ def _smooth_piece(y: np.ndarray, t: np.ndarray, method: str, fps: float | None, 
     return np.asarray(spl(t))
 
 
-def smooth_clip(clip: Any, *, channels: Sequence[str] | None = None, step: float = 1.0,
-                **options: Any) -> Any:
+def smooth_clip(clip: Clip, *, channels: Sequence[str] | None = None, step: float = 1.0,
+                **options: Any) -> Clip:
     """A clip's scalar channels sampled, smoothed, and stored as linear keys at the samples.
 
     Parameters
@@ -3046,7 +3059,7 @@ _DEG_UNITS = ("deg", "degree", "degrees", "°")
 _RAD_UNITS = ("rad", "radian", "radians")
 
 
-def is_rotation_channel(name: str, channel: Any) -> bool:
+def is_rotation_channel(name: str, channel: Channel) -> bool:
     """Whether a channel holds an Euler angle, by its settings or its name.
 
     Parameters
@@ -3098,31 +3111,60 @@ def _period(channel: Any, period: float | None) -> float:
     return 2 * math.pi if unit in _RAD_UNITS else 360.0
 
 
-def euler_filter(values: Any, period: float = 360.0) -> np.ndarray:
-    r"""Values with whole turns removed between neighbours, along the last axis.
+@overload
+def euler_filter(data: Clip, period: float | None = ..., *, channels: Sequence[str] | None = ...,
+                 flips: bool = ..., full_output: Literal[False] = ...) -> Clip: ...
+@overload
+def euler_filter(data: Clip, period: float | None = ..., *, channels: Sequence[str] | None = ...,
+                 flips: bool = ..., full_output: Literal[True]) -> tuple[Clip, list[str]]: ...
+@overload
+def euler_filter(data: Curve, period: float | None = ..., *, channels: None = ..., flips: bool = ...,
+                 full_output: Literal[False] = ...) -> Curve: ...
+@overload
+def euler_filter(data: ArrayLike, period: float | None = ..., *, channels: None = ..., flips: bool = ...,
+                 full_output: Literal[False] = ...) -> np.ndarray: ...
+def euler_filter(data: Clip | Curve | ArrayLike, period: float | None = None, *,
+                 channels: Sequence[str] | None = None, flips: bool = False, full_output: bool = False) -> Any:
+    r"""Remove whole-turn jumps from Euler angles: the ``motioncurves euler-filter`` verb.
 
     Parameters
     ----------
-    values : array_like
-        Angles, any shape; filtered along the last axis.
-    period : float, default 360.0
-        One turn (``2 pi`` for radians).
+    data : Clip, Curve or array_like
+        A clip (its rotation channels, or those of ``channels``), one Euler angle channel (its
+        key values), or angles of any shape (filtered along the last axis).
+    period : float, optional
+        One turn: 360 (degrees) by default, ``2 pi`` for radians; a channel whose unit is
+        radians defaults to ``2 pi``.
+    channels : sequence of str, optional
+        A clip's channels to filter (default those :func:`is_rotation_channel` recognises).
+    flips : bool, default False
+        A clip's joints whose three rotation channels share their key times also lose their
+        gimbal flips (:func:`euler_filter_clip`).
+    full_output : bool, default False
+        A clip: also return the names of the channels that changed.
 
     Returns
     -------
-    numpy.ndarray
-        Each value moved by a multiple of ``period`` to within half a turn of the previous one
-        (the first kept).
+    filtered : Clip, Curve or numpy.ndarray
+        The same kind as ``data``: every value moved by a multiple of ``period`` to within half
+        a turn of the previous one (the first kept).
+    changed : list of str
+        Only for a clip with ``full_output``.
 
     Raises
     ------
     ValueError
-        For a period <= 0.
+        For a period <= 0, or a named channel that is not a keyed scalar channel.
+    TypeError
+        For ``channels``, ``flips`` or ``full_output`` given with a single channel or an array.
 
     Notes
     -----
     :math:`y_i' = y_i - P \sum_{j \le i} \mathrm{round}((y_j - y_{j-1})/P)`: one vectorised
-    cumulative sum. Blender's discontinuity filter does the same on F-curve keys.
+    cumulative sum. On a curve it moves each key (a dual-valued key's ``v_in`` first) and its
+    handles, which are offsets, with it: every segment keeps its shape, moved by whole turns
+    (:func:`euler_filter_curve`). Blender's discontinuity (Euler) filter does the same on
+    F-curve keys; Maya's Euler filter on its rotation curves.
 
     References
     ----------
@@ -3135,7 +3177,24 @@ def euler_filter(values: Any, period: float = 360.0) -> np.ndarray:
     >>> from motioncurves.fit import euler_filter
     >>> euler_filter([10, 350, 20, 370])
     array([ 10., -10.,  20.,  10.])
+    >>> import motioncurves as mc
+    >>> clip = mc.Clip({"Hips.Xrotation": mc.Curve([mc.Key(0, 170.0), mc.Key(1, -170.0)])})
+    >>> [k.v for k in euler_filter(clip)["Hips.Xrotation"].keys]
+    [170.0, 190.0]
     """
+    from .clip import Clip
+
+    if isinstance(data, Clip):
+        out, changed = euler_filter_clip(data, channels, period=period, flips=flips)
+        return (out, changed) if full_output else out
+    if channels is not None or flips or full_output:
+        raise TypeError("channels, flips and full_output are for a clip")
+    if isinstance(data, Curve):
+        return euler_filter_curve(data, period)
+    return _euler_filter_values(data, 360.0 if period is None else period)
+
+
+def _euler_filter_values(values: ArrayLike, period: float) -> np.ndarray:
     y = np.asarray(values, dtype=float)
     if not period > 0:
         raise ValueError(f"period must be > 0, got {period!r}")
@@ -3189,7 +3248,7 @@ def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
         if k.v_in is not None:
             seq.append(k.v_in)
         seq.append(k.v)
-    new = euler_filter(np.array(seq), per)
+    new = _euler_filter_values(np.array(seq), per)
     shift = new - np.array(seq)
     out = []
     i = 0
@@ -3210,10 +3269,10 @@ def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
 
 def _wrapped(d: np.ndarray, period: float) -> np.ndarray:
     """Differences folded into [-period/2, period/2)."""
-    return (d + period / 2) % period - period / 2
+    return cast(np.ndarray, (d + period / 2) % period - period / 2)
 
 
-def euler_flip_states(angles: Any, order: str, period: float = 360.0) -> np.ndarray:
+def euler_flip_states(angles: ArrayLike, order: str, period: float = 360.0) -> np.ndarray:
     """Which rows of Euler triples are best written as their other solution (gimbal flips undone).
 
     Parameters
@@ -3341,8 +3400,8 @@ def _flip_curves(curves: list[Curve], flips: np.ndarray, period: float, distinct
     return out
 
 
-def euler_filter_clip(clip: Any, channels: Sequence[str] | None = None,
-                      period: float | None = None, flips: bool = False) -> tuple[Any, list[str]]:
+def euler_filter_clip(clip: Clip, channels: Sequence[str] | None = None,
+                      period: float | None = None, flips: bool = False) -> tuple[Clip, list[str]]:
     """Euler-filter a clip's rotation channels: whole-turn jumps removed, optionally gimbal flips.
 
     Parameters
@@ -3416,3 +3475,181 @@ def euler_filter_clip(clip: Any, channels: Sequence[str] | None = None,
             if n not in changed:
                 changed.append(n)
     return (clip.replace(channels=chans) if changed else clip), changed
+
+
+# ================================================================================================
+# The smooth verb (``motioncurves smooth``): a curve, a clip or samples
+# ================================================================================================
+
+
+@overload
+def smooth(data: Clip, *, method: Literal["butterworth", "gaussian", "spline"] = ..., cutoff: float = ...,
+           order: int = ..., sigma: float = ..., lam: float | None = ..., fps: None = ..., step: float = ...,
+           keys: Literal["resample", "keep"] = ..., blend: float = ..., channels: Sequence[str] | None = ...,
+           times: None = ..., keep_steps: bool = ...) -> Clip: ...
+@overload
+def smooth(data: Curve, *, method: Literal["butterworth", "gaussian", "spline"] = ..., cutoff: float = ...,
+           order: int = ..., sigma: float = ..., lam: float | None = ..., fps: float | None = ..., step: float = ...,
+           keys: Literal["resample", "keep"] = ..., blend: float = ..., channels: None = ...,
+           times: None = ..., keep_steps: bool = ...) -> Curve: ...
+@overload
+def smooth(data: ArrayLike, *, method: Literal["butterworth", "gaussian", "spline"] = ..., cutoff: float = ...,
+           order: int = ..., sigma: float = ..., lam: float | None = ..., fps: float | None = ..., step: float = ...,
+           keys: Literal["resample"] = ..., blend: float = ..., channels: None = ...,
+           times: ArrayLike | None = ..., keep_steps: bool = ...) -> np.ndarray: ...
+def smooth(data: Clip | Curve | ArrayLike, *, method: Literal["butterworth", "gaussian", "spline"] = "butterworth",
+           cutoff: float = 6.0, order: int = 2, sigma: float = 2.0, lam: float | None = None,
+           fps: float | None = None, step: float = 1.0, keys: Literal["resample", "keep"] = "resample",
+           blend: float = 1.0, channels: Sequence[str] | None = None, times: ArrayLike | None = None,
+           keep_steps: bool = True) -> Any:
+    r"""A low-pass filter on a curve, a clip or samples: the ``motioncurves smooth`` verb.
+
+    Parameters
+    ----------
+    data : Clip, Curve or array_like
+        A clip (its keyed scalar channels, or those of ``channels``), one keyed curve, or
+        uniformly sampled values of shape (N,) or (C, N).
+    method : {"butterworth", "gaussian", "spline"}, default "butterworth"
+        The filter (:func:`smooth_values`).
+    cutoff : float, default 6.0
+        The Butterworth cut-off, Hz, below the Nyquist frequency of the sampling.
+    order : int, default 2
+        The Butterworth order.
+    sigma : float, default 2.0
+        The Gaussian's standard deviation, in samples.
+    lam : float, optional
+        The smoothing spline's penalty (default: generalised cross-validation).
+    fps : float, optional
+        The sampling rate of samples, or the frame rate of a single curve (default 24, a clip's
+        own); a clip uses its ``fps``.
+    step : float, default 1.0
+        A curve's or clip's sampling step, in frames (the filter runs at ``fps / step`` Hz).
+    keys : {"resample", "keep"}, default "resample"
+        ``"resample"`` (Maya's *Smooth Filter (Butterworth)*): the result has a linear key per
+        sample; ``"keep"`` (Blender's *Butterworth Smooth* and *Smooth (Gaussian)*): the keys stay
+        where they are and only their values move to the filtered curve.
+    blend : float, default 1.0
+        With ``keys="keep"``: how far each key moves, 0 (not at all) to 1 (onto the filtered
+        curve), Blender's *Blend*.
+    channels : sequence of str, optional
+        A clip's channels to smooth (default every keyed scalar channel).
+    times : array_like, optional
+        Sample times of array input, for the ``spline`` method (default ``0, 1, ...``).
+    keep_steps : bool, default True
+        Filter piece by piece between detected steps, so that steps stay sharp.
+
+    Returns
+    -------
+    Clip, Curve or numpy.ndarray
+        The same kind as ``data`` (an array of the shape of ``values``).
+
+    Raises
+    ------
+    ValueError
+        For an unknown method or ``keys``, a Butterworth cut-off outside (0, Nyquist), an order
+        below 1, a ``sigma`` <= 0, a ``step`` <= 0, a ``blend`` outside [0, 1], or a named
+        channel that is not a keyed scalar channel.
+    TypeError
+        For ``fps`` given with a clip (its own rate is used), ``channels`` without a clip,
+        ``keys="keep"`` or ``blend`` with samples, or a curve that is not a keyed ``Curve``.
+
+    Notes
+    -----
+    The curve is sampled every ``step`` frames over its keys, :math:`y_j = c(t_j)`, and the
+    samples are filtered (:func:`smooth_values`): the zero-phase Butterworth filter of order
+    :math:`n` run forwards and backwards (``scipy.signal.sosfiltfilt``), whose magnitude
+    response is
+
+    .. math::
+
+        |H(f)|^2 = \frac{1}{1 + (f / f_c)^{4n}},
+
+    a Gaussian of :math:`\sigma` samples (``scipy.ndimage.gaussian_filter1d``), or a cubic
+    smoothing spline. With ``keys="resample"`` the result is the filtered samples' polyline
+    (:func:`smooth_clip`; fit it to few keys with :func:`fit`). With ``keys="keep"`` each key
+    :math:`i` moves by :math:`\delta_i = b\,(\tilde y(t_i) - y(t_i))`, :math:`\tilde y` and
+    :math:`y` the filtered and the unfiltered samples joined by straight lines (at a key on a
+    sample, :math:`y(t_i) = c(t_i)`) and :math:`b` the blend; a dual-valued key's two
+    values move together, explicit handles are offsets and move with their key, automatic ones
+    are recomputed by their modes. This is how Blender's Butterworth and Gaussian smooth
+    operators treat an F-curve's keys (they sample the curve, filter, and write the filtered
+    value back to each key); Maya's Butterworth filter instead writes a key per sample.
+
+    References
+    ----------
+    .. [1] Winter, D. A., *Biomechanics and Motor Control of Human Movement*, 4th ed., Wiley,
+       2009, chapter 3 (low-pass filtering of motion data, the 6 Hz cut-off).
+    .. [2] Blender Python API, ``bpy.ops.graph.butterworth_smooth`` and
+       ``bpy.ops.graph.gaussian_smooth``, https://docs.blender.org/api/current/bpy.ops.graph.html
+    .. [3] Autodesk Maya help, "Smooth Filter (Butterworth) options" and the ``filterCurve``
+       command (cut-off frequency, sampling rate, a key per sample).
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.fit import smooth
+    >>> rng = np.random.default_rng(0)
+    >>> noisy = mc.Curve([mc.Key(float(t), float(np.sin(t / 8) + rng.normal(0, 0.05)), interp="linear")
+    ...                   for t in range(96)])
+    >>> clean = np.sin(np.arange(96) / 8)
+    >>> kept = smooth(noisy, keys="keep")
+    >>> len(kept.keys), bool(np.abs(kept.values - clean).max() < np.abs(noisy.values - clean).max())
+    (96, True)
+    >>> smooth(np.array([0.0, 1, 0, 1, 0, 1, 0, 1]), method="gaussian", sigma=1.0).round(2)
+    array([0.25, 0.45, 0.49, 0.51, 0.49, 0.51, 0.55, 0.75])
+    """
+    from .clip import Clip
+
+    if keys not in ("resample", "keep"):
+        raise ValueError(f"keys must be 'resample' or 'keep', got {keys!r}")
+    if not (math.isfinite(blend) and 0.0 <= blend <= 1.0):
+        raise ValueError(f"blend must be between 0 and 1, got {blend!r}")
+    if not (isinstance(step, (int, float)) and math.isfinite(step) and step > 0):
+        raise ValueError(f"step must be > 0 frames, got {step!r}")
+    options: dict[str, Any] = {"method": method, "cutoff": cutoff, "order": order, "sigma": sigma, "lam": lam,
+                               "keep_steps": keep_steps}
+    if isinstance(data, Clip):
+        if fps is not None:
+            raise TypeError("a clip is sampled at its own fps; fps= is for samples and single curves")
+        return _smooth_clip_verb(data, channels, step, keys, blend, options)
+    if channels is not None:
+        raise TypeError("channels= names a clip's channels")
+    if isinstance(data, Curve):
+        clip = Clip({"curve": data}, fps=24.0 if fps is None else fps)
+        return _smooth_clip_verb(clip, None, step, keys, blend, options).channels["curve"]
+    if hasattr(data, "piecewise"):
+        raise TypeError(f"smooth works on a keyed Curve, a Clip or samples, got a {type(data).__name__} "
+                        "(bake it to keys first: motioncurves.edit.bake)")
+    if keys != "resample" or blend != 1.0:
+        raise TypeError("keys= and blend= are for curves and clips; samples are filtered as they are")
+    return smooth_values(data, fps=fps, times=times, **options)
+
+
+def _smooth_clip_verb(clip: Clip, channels: Sequence[str] | None, step: float, keys: str, blend: float,
+                      options: dict[str, Any]) -> Clip:
+    names = list(clip.channels) if channels is None else list(channels)
+    for n in names:
+        if n not in clip.channels:
+            raise ValueError(f"the clip has no channel {n!r}")
+        if channels is not None and not isinstance(clip.channels[n], Curve):
+            raise ValueError(f"channel {n} is not a keyed scalar channel (it is a "
+                             f"{type(clip.channels[n]).__name__}); smooth needs keys")
+    names = [n for n in names if isinstance(clip.channels[n], Curve)]
+    if not names:
+        return clip
+    if keys == "resample":
+        return smooth_clip(clip, channels=names, step=step, **options)
+    grid = frame_grid(clip, step)
+    rows = [clip.names.index(n) for n in names]
+    sampled = clip.sample(grid)[rows]
+    filtered = smooth_values(sampled, fps=clip.fps / step, times=grid, **options)
+    chans = dict(clip.channels)
+    for n, y, yf in zip(names, sampled, filtered, strict=True):
+        c = clip.channels[n]
+        kt = c.times
+        delta = blend * (np.interp(kt, grid, yf) - np.interp(kt, grid, y))
+        if not np.any(delta):
+            continue
+        chans[n] = c.with_keys([k.replace(v=k.v + float(d), v_in=None if k.v_in is None else k.v_in + float(d))
+                                for k, d in zip(c.keys, delta, strict=True)])
+    return clip.replace(channels=chans)

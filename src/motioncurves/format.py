@@ -478,13 +478,14 @@ def _quaternion_channel(obj: Mapping[str, Any], ctx: _Ctx) -> QuaternionCurve:
         raise e.within(file=ctx.file, channel=ctx.channel) from None
 
 
-def clip_from_dict(data: Any, *, file: str | None = None) -> Clip:
+def clip_from_dict(data: object, *, file: str | None = None) -> Clip:
     """Validate a decoded document (parsed JSON) and build its clip.
 
     Parameters
     ----------
     data : object
-        The decoded document (a dict, as ``json.loads`` returns it).
+        The decoded document (a dict, as ``json.loads`` returns it; anything else is refused
+        with a FormatError).
     file : str, optional
         The file name the errors name.
 

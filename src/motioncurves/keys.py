@@ -18,6 +18,8 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from .errors import shown
+
 __all__ = ["Key", "KeyColumns", "key_columns"]
 
 #: Interpolations of the segment that starts at a key.
@@ -43,6 +45,17 @@ DEFAULT_PERIOD = 4.1
 
 Handle = tuple[float, float]
 
+
+
+def _real(x: object, name: str, what: str) -> float:
+    """``x`` as a float, or an error naming the field: a string (even ``"3"``) is a ``ValueError``,
+    ``None`` or another non-number a ``TypeError``, as ``float()`` raises them."""
+    if isinstance(x, (str, bytes)):
+        raise ValueError(f"Key: {name} ({what}) must be a real number, got {x!r}")
+    try:
+        return float(x)  # type: ignore[arg-type]
+    except (TypeError, ValueError):
+        raise TypeError(f"Key: {name} ({what}) must be a real number, got {shown(x)}") from None
 
 @dataclass(frozen=True, init=False)
 class Key:
@@ -149,9 +162,11 @@ class Key:
         meta: Mapping[str, Any] | None = None,
     ) -> None:
         pair = (tangent, tangent) if tangent.__class__ is str else (str(tangent[0]), str(tangent[1]))  # type: ignore[index]
+        if t.__class__ is not float or v.__class__ is not float:
+            t, v = _real(t, "t", "the key's time"), _real(v, "v", "the key's value")
         # frozen: fill the instance dict directly (one call, the fast way to build many keys)
         self.__dict__.update({
-            "t": float(t), "v": float(v), "interp": interp, "tangent": pair,
+            "t": t, "v": v, "interp": interp, "tangent": pair,
             "in_handle": None if in_handle is None else (float(in_handle[0]), float(in_handle[1])),
             "out_handle": None if out_handle is None else (float(out_handle[0]), float(out_handle[1])),
             "v_in": None if v_in is None else float(v_in), "easing": easing, "back": float(back),

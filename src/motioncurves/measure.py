@@ -26,13 +26,23 @@ breakpoints together, so a writer cannot hide an error between points it chose i
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias
 
 import numpy as np
 
 from .extrapolation import CYCLIC_MODES, Extrapolation
+
+if TYPE_CHECKING:
+    from .clip import ScalarChannel
+    from .piecewise import Piecewise
+    from .quaternion import QuaternionComponent, QuaternionCurve
+
+#: What is measured: a scalar channel (Curve, BSplineCurve), a QuaternionCurve, engine segments,
+#: or a reader's evaluator (a callable of an array of times; it contributes no breakpoints).
+Measurable: TypeAlias = ("ScalarChannel | QuaternionCurve | QuaternionComponent | Piecewise"
+                         " | Callable[[np.ndarray], np.ndarray]")
 
 __all__ = ["Deviation", "dense_times", "breaks_of", "deviation", "angle_deviation", "PER_INTERVAL"]
 
@@ -82,7 +92,7 @@ class Deviation:
         return self.value
 
 
-def breaks_of(channel: Any) -> np.ndarray:
+def breaks_of(channel: Measurable) -> np.ndarray:
     """The breakpoints of a channel: its key times, or its engine breakpoints.
 
     Parameters
@@ -153,7 +163,7 @@ def _repetitions(count: int | None) -> list[int]:
     return sorted(reps)
 
 
-def dense_times(*channels: Any, per: int = PER_INTERVAL, times: Iterable[float] | None = None) -> np.ndarray:
+def dense_times(*channels: Measurable, per: int = PER_INTERVAL, times: Iterable[float] | None = None) -> np.ndarray:
     r"""The sorted, unique times where ``channels`` (input first, then outputs) are compared.
 
     Parameters
@@ -260,7 +270,7 @@ def _values(channel: Any, t: np.ndarray) -> np.ndarray:
     return np.asarray(channel(t), dtype=float).reshape(-1)
 
 
-def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *,
+def deviation(reference: Measurable, candidate: Measurable, times: np.ndarray | None = None, *,
               per: int = PER_INTERVAL, chunk: int = 1 << 20) -> Deviation:
     r"""The largest difference between two channels, measured on the dense grid.
 
@@ -320,7 +330,7 @@ def deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *
     return best
 
 
-def angle_deviation(reference: Any, candidate: Any, times: np.ndarray | None = None, *,
+def angle_deviation(reference: Measurable, candidate: Measurable, times: np.ndarray | None = None, *,
                     per: int = PER_INTERVAL) -> Deviation:
     r"""The largest rotation angle (radians) between two rotation channels, on the dense grid.
 

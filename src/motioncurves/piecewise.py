@@ -32,7 +32,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from math import factorial
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -50,6 +50,9 @@ from .extrapolation import (
     SEAM_START,
     repetition_index,
 )
+
+if TYPE_CHECKING:
+    from scipy.interpolate import BPoly, PPoly
 
 POLY, BEZIER, EASING = 0, 1, 2
 KIND_NAMES = ("poly", "bezier", "easing")
@@ -148,13 +151,16 @@ def derivative_order(derivative: object) -> int:
 
 
 def check_out(out: object, shape: tuple[int, ...]) -> np.ndarray:
-    """``out`` checked as numpy checks a ufunc's ``out=``: an array of ``shape`` whose dtype can
-    hold float64 values under ``same_kind`` casting.
+    """``out`` checked as numpy checks ``out=`` where no cast is allowed (``numpy.dot``,
+    ``casting="no"``): a float64 array of ``shape`` (any strides).
+
+    A ufunc's default ``same_kind`` casting would let a float32 ``out`` round every value to
+    7 digits without a word; the result here is float64, so ``out`` must be too.
 
     Raises
     ------
     TypeError
-        ``out`` is not a numpy array, or its dtype cannot hold float64 values.
+        ``out`` is not a numpy array, or its dtype is not float64.
     ValueError
         ``out`` has another shape.
     """
@@ -162,9 +168,45 @@ def check_out(out: object, shape: tuple[int, ...]) -> np.ndarray:
         raise TypeError(f"out must be a numpy array, got {type(out).__name__}")
     if out.shape != shape:
         raise ValueError(f"out has shape {out.shape}; the result has shape {shape}")
-    if not np.can_cast(np.float64, out.dtype, casting="same_kind"):
-        raise TypeError(f"out has dtype {out.dtype}, which cannot hold the float64 result (same_kind casting)")
+    if out.dtype != np.float64:
+        raise TypeError(f"out has dtype {out.dtype}; it must be float64, the result's dtype (no cast is made: "
+                        f"np.empty({shape}) makes one)")
     return out
+
+
+def as_times(times: object, name: str = "times") -> NDArray[np.float64]:
+    """``times`` as a float64 array, refusing what is not real numbers (``None``, strings, complex,
+    datetimes), as numpy's ufuncs do, where ``np.asarray(x, dtype=float)`` would turn ``None``
+    into NaN and ``"3"`` into 3.0.
+
+    Raises
+    ------
+    TypeError
+        ``times`` (or an element of it) is not a real number.
+    """
+    t = np.asarray(times)
+    kind = t.dtype.kind
+    if kind in "fiub":
+        return t.astype(np.float64, copy=False)
+    if kind == "O" and not any(x is None or isinstance(x, (str, bytes, complex)) for x in t.flat):
+        try:
+            return t.astype(np.float64)
+        except (TypeError, ValueError):
+            pass
+    what = "None" if times is None else (repr(times) if isinstance(times, (str, bytes)) else
+                                         f"{type(times).__name__} of dtype {t.dtype}")
+    raise TypeError(f"{name} must be real numbers, got {what}")
+
+
+def as_bound(x: object, name: str) -> float:
+    """One real number (an integration bound, a level): ``TypeError`` naming ``name`` otherwise
+    (a string such as ``"0"`` too, as numpy refuses ``np.add("0", 1)``)."""
+    if isinstance(x, (str, bytes, bool, np.bool_)) or x is None:
+        raise TypeError(f"{name} must be a real number, got {x!r}")
+    a = np.asarray(x)
+    if a.ndim != 0 or a.dtype.kind not in "fiu":
+        raise TypeError(f"{name} must be a real number, got {shown(x)}")
+    return float(a)
 
 
 def shaped_result(times: object, shape: tuple[int, ...], flat: np.ndarray,
@@ -331,7 +373,7 @@ class Piecewise:
         return cls(b, np.zeros(len(b) - 1, np.int8), c, **kw)  # type: ignore[arg-type]
 
     @classmethod
-    def from_ppoly(cls, pp: Any) -> Piecewise:
+    def from_ppoly(cls, pp: PPoly) -> Piecewise:
         """From scipy.interpolate.PPoly (its ``c`` is highest power first, shape (k+1, n)).
 
         ``pp.extrapolate`` is kept: ``True`` continues the end polynomials (``EXTEND`` on both
@@ -358,7 +400,7 @@ class Piecewise:
         return cls._from_scipy(np.asarray(pp.x, dtype=float), c[::-1].T, pp.extrapolate, "PPoly")
 
     @classmethod
-    def from_bpoly(cls, bp: Any) -> Piecewise:
+    def from_bpoly(cls, bp: BPoly) -> Piecewise:
         """From scipy.interpolate.BPoly (Bernstein coefficients per interval); ``bp.extrapolate``
         is kept as for :meth:`from_ppoly`. Zero-length intervals are dropped (scipy itself
         evaluates an empty end interval of a BPoly to NaN)."""
@@ -455,7 +497,7 @@ class Piecewise:
             The derivative order (0: the value).
         out : numpy.ndarray, optional
             An array of ``times``' shape that receives the result (and is returned), as numpy's
-            ``out=``; its dtype must hold float64 under ``same_kind`` casting.
+            ``out=``; it must be float64 (no cast is made, as for ``numpy.dot``).
 
         Returns
         -------
@@ -468,7 +510,8 @@ class Piecewise:
         ValueError
             ``out`` of another shape, or a derivative order that is not a non-negative integer.
         TypeError
-            ``out`` that is not an array or cannot hold float64 values.
+            ``out`` that is not a float64 array, or ``times`` that are not real numbers (``None``,
+            strings).
         """
         cls = times.__class__
         if derivative.__class__ is not int:
@@ -487,7 +530,7 @@ class Piecewise:
             if sc:
                 x = times if cls is float else float(times)  # type: ignore[arg-type]
                 return sc(x, derivative)  # type: ignore[no-any-return]
-        t = np.asarray(times, dtype=float)
+        t = as_times(times)
         flat = t.ravel()
         res = evaluate(self.table, flat, derivative)[0]
         if self.bounded:  # NaN outside [t_0, t_n], the end segments' own values at t_0 and t_n
@@ -584,7 +627,7 @@ class Piecewise:
         >>> p.integrate(0.0, 2.0)        # two periods of the ramp t: 2 * 1/2
         1.0
         """
-        a, b = float(a), float(b)
+        a, b = as_bound(a, "a"), as_bound(b, "b")
         if not (np.isfinite(a) and np.isfinite(b)):
             raise ValueError(f"integration bounds must be finite numbers, got [{a!r}, {b!r}]")
         if b == a:
@@ -708,11 +751,24 @@ class Piecewise:
         rounding), Bezier roots mapped through x(u). Easing segments: sign changes on 512 samples
         per segment refined by bisection. Segments identically equal to ``y`` contribute their
         left breakpoint only.
+
+        A ``derivative`` above the degree of every segment (all polynomial, the highest degree
+        :math:`k`) is identically zero: every time would be a root, so it is refused with a
+        ``ValueError``, as scipy's ``BSpline.derivative(nu)`` and ``splder`` refuse ``nu > k``.
+        Bézier and easing segments have derivatives of every order.
         """
+        derivative = derivative_order(derivative)
+        y = as_bound(y, "y")
         out: list[np.ndarray] = []
         kinds = self.kinds
         b = self.breaks
         poly = np.flatnonzero(kinds == POLY)
+        if derivative and len(poly) == len(kinds):
+            nz = self.coef[poly] != 0
+            degree = int(np.max(np.where(nz.any(axis=1), nz.shape[1] - 1 - np.argmax(nz[:, ::-1], axis=1), 0)))
+            if derivative > degree:
+                raise ValueError(f"derivative={derivative} is above the curve's degree {degree}: that derivative "
+                                 "is zero everywhere, so every time would be a root")
         if len(poly):
             c = _poly_derivative_rows(self.coef[poly], derivative)
             c[:, 0] -= y

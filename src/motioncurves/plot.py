@@ -16,11 +16,15 @@ with the Agg canvas (no display, no global pyplot state).
 from __future__ import annotations
 
 import io
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .clip import Channel, Clip
+    from .report import MotionReport
 
 __all__ = ["plot_clip", "plot_curve", "plot_gallery", "curve_png", "clip_png", "save_plot", "FORMATS"]
 
@@ -86,8 +90,9 @@ def _channel_list(clip: Any, channels: Sequence[str] | None, report: Any,
     return order[:limit], len(names)
 
 
-def plot_clip(clip: Any, path: str | Path | None = None, *, channels: Sequence[str] | None = None,
-              derivatives: Sequence[int] = (), frames: tuple[float, float] | None = None, report: Any = None,
+def plot_clip(clip: Clip | Channel, path: str | Path | None = None, *, channels: Sequence[str] | None = None,
+              derivatives: Sequence[int] = (), frames: tuple[float, float] | None = None,
+              report: MotionReport | None = None,
               title: str | None = None, normalize: bool | None = None, handles: bool | None = None,
               max_channels: int = MAX_CHANNELS, width: float = 11.0, dpi: float = 110.0) -> Any:
     r"""Plot a clip's channels (or one curve), with derivative panels and a motion report's flags.
@@ -156,7 +161,7 @@ def plot_clip(clip: Any, path: str | Path | None = None, *, channels: Sequence[s
     from .clip import Clip
 
     bare = not isinstance(clip, Clip)
-    if bare:
+    if not isinstance(clip, Clip):
         clip = Clip({"curve": clip}, fps=1.0, time_unit="frame")
     ders = sorted({int(d) for d in derivatives})
     for d in ders:
@@ -272,7 +277,7 @@ def plot_clip(clip: Any, path: str | Path | None = None, *, channels: Sequence[s
     return fig
 
 
-def plot_curve(curve: Any, path: str | Path | None = None, **kw: Any) -> Any:
+def plot_curve(curve: Channel, path: str | Path | None = None, **kw: Any) -> Any:
     r"""Plot one curve (:func:`plot_clip` of a single curve).
 
     Parameters
@@ -477,15 +482,16 @@ def _legend(fig: Any, ax: Any, names: Sequence[str], kinds: Sequence[str]) -> No
               ncol=ncol, borderaxespad=0.0, handlelength=1.8)
 
 
-def plot_gallery(curves: Any, path: str | Path | None = None, *, columns: int = 3, margin: float = 0.35,
+def plot_gallery(curves: Mapping[str, Channel], path: str | Path | None = None, *, columns: int = 3,
+                 margin: float = 0.35,
                  samples: int = 1200, panel: tuple[float, float] = (3.6, 2.2), dpi: float = 110.0,
                  title: str | None = None) -> Any:
     r"""Small multiples: one panel per curve, each over its own keys.
 
     Parameters
     ----------
-    curves : mapping of str to curve, or Clip
-        Names to curves (a clip's channels, the museum's exhibits built).
+    curves : mapping of str to channel
+        Names to curves (a clip's ``channels``, the museum's exhibits built).
     path : str or pathlib.Path, optional
         Also save the figure there.
     columns : int, default 3
@@ -619,7 +625,7 @@ def _png(fig: Any) -> bytes:
     return buf.getvalue()
 
 
-def curve_png(curve: Any, **kw: Any) -> bytes:
+def curve_png(curve: Channel, **kw: Any) -> bytes:
     r"""The PNG bytes of a curve's plot, for a notebook's ``_repr_png_``.
 
     Parameters
@@ -656,7 +662,7 @@ def curve_png(curve: Any, **kw: Any) -> bytes:
     return _png(plot_clip(curve, **kw))
 
 
-def clip_png(clip: Any, **kw: Any) -> bytes:
+def clip_png(clip: Clip, **kw: Any) -> bytes:
     r"""The PNG bytes of a clip's plot, for a notebook's ``_repr_png_``.
 
     Parameters

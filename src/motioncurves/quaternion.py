@@ -263,9 +263,9 @@ class QuaternionCurve:
         >>> q(5.0).round(6).tolist()
         [0.0, 0.0, 0.707107, 0.707107]
         """
-        from .piecewise import check_out
+        from .piecewise import as_times, check_out
 
-        t = np.asarray(times, dtype=float)
+        t = as_times(times)
         shape = (*t.shape, 4)
         res = self.evaluate(t.ravel(), derivative).T.reshape(shape)
         if out is not None:
@@ -377,9 +377,9 @@ class QuaternionComponent:
                  out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
         """This component at ``times``, shaped as a :class:`~motioncurves.curve.Curve` call is
         (float for a scalar, ``times``' shape otherwise, ``out=`` as numpy's)."""
-        from .piecewise import shaped_result
+        from .piecewise import as_times, shaped_result
 
-        t = np.asarray(times, dtype=float)
+        t = as_times(times)
         r = self.rotation.evaluate(t.ravel(), derivative)[self.index]
         return shaped_result(times, t.shape, r, out)
 
@@ -564,7 +564,7 @@ def quaternion_keys(data: Sequence[tuple[float, Quat]], interp: str = "linear") 
 _AXES = {"X": 0, "Y": 1, "Z": 2}
 
 
-def euler_to_quaternion(angles: Any, order: str, degrees: bool = True) -> np.ndarray:
+def euler_to_quaternion(angles: ArrayLike, order: str, degrees: bool = True) -> np.ndarray:
     """Unit quaternions ``(x, y, z, w)`` of Euler rotations, one row per row of ``angles``.
 
     Parameters

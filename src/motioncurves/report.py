@@ -39,11 +39,14 @@ import math
 import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .analysis import discontinuities, overshoots, robust_level, spans_where
+
+if TYPE_CHECKING:
+    from .clip import Clip
 
 __all__ = ["Threshold", "Flag", "ChannelSummary", "MotionReport", "motion_report", "format_text",
            "FLAG_KINDS", "DEFAULT_THRESHOLD"]
@@ -350,8 +353,10 @@ def _unit_label(unit: str | None, d: int) -> str:
     return u if d == 0 else f"{u}/s" if d == 1 else f"{u}/s^{d}"
 
 
-def motion_report(clip: Any, *, channels: Sequence[str] | None = None, speed: Any = DEFAULT_THRESHOLD,
-                  acceleration: Any = DEFAULT_THRESHOLD, jerk: Any = DEFAULT_THRESHOLD, hold_frames: int = 6,
+def motion_report(clip: Clip, *, channels: Sequence[str] | None = None,
+                  speed: str | float | Threshold = DEFAULT_THRESHOLD,
+                  acceleration: str | float | Threshold = DEFAULT_THRESHOLD,
+                  jerk: str | float | Threshold = DEFAULT_THRESHOLD, hold_frames: int = 6,
                   hold_tolerance: float | None = None, significance: float = 10.0,
                   overshoot_tolerance: float = 1e-3, overshoot: str = "automatic",
                   frames: tuple[float, float] | None = None, source: str | None = None,

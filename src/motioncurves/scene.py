@@ -62,12 +62,14 @@ world ``W = W_parent M``. Nothing is dropped silently: channels no object uses b
 from __future__ import annotations
 
 import math
+import os
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .clip import Clip
 from .curve import Curve
@@ -676,7 +678,7 @@ def _matrix_to_quaternion(r: np.ndarray) -> np.ndarray:
         s = math.sqrt(1.0 + r[2, 2] - r[0, 0] - r[1, 1]) * 2
         q = [(r[0, 2] + r[2, 0]) / s, (r[1, 2] + r[2, 1]) / s, 0.25 * s, (r[1, 0] - r[0, 1]) / s]
     v = np.array(q)
-    return v / np.linalg.norm(v)
+    return cast(np.ndarray, v / np.linalg.norm(v))
 
 
 # -- BVH ---------------------------------------------------------------------------------------
@@ -945,10 +947,10 @@ class Pose:
 def _values(d: Driver | None, vals: Mapping[str, np.ndarray], rest: float, n: int) -> np.ndarray:
     if d is None or d.channel not in vals:
         return np.full(n, rest)
-    return d.offset + d.scale * vals[d.channel]
+    return cast(np.ndarray, d.offset + d.scale * vals[d.channel])
 
 
-def pose(scene: Scene, clip: Clip, times: Any) -> Pose:
+def pose(scene: Scene, clip: Clip, times: ArrayLike) -> Pose:
     r"""Every object's local transform and properties at given times.
 
     Parameters
@@ -1231,7 +1233,7 @@ def translation_targets(scene: Scene, clip: Clip, name: str, t: float, target: S
     return {d.channel: float((local[k] - d.offset) / d.scale) for k, d in axes}
 
 
-def gltf_nodes(path: Any) -> dict[str, Any]:
+def gltf_nodes(path: str | os.PathLike[str]) -> dict[str, Any]:
     r"""The node tree of a glTF file, what :func:`describe` needs to drive that file's scene.
 
     Parameters

@@ -395,4 +395,5 @@ def _ranges(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:
     """The concatenation of ``arange(s, s + m)`` for every (s, m), vectorised."""
     total = int(lengths.sum())
     off = np.cumsum(lengths) - lengths
-    return np.repeat(starts - off, lengths) + np.arange(total)
+    out: np.ndarray = np.repeat(starts - off, lengths) + np.arange(total)
+    return out

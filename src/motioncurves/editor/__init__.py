@@ -8,6 +8,7 @@ build step) draws the Bézier segments the server computed (:mod:`.geometry`) an
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 __all__ = ["create_app", "serve", "require_extra"]
@@ -43,7 +44,7 @@ def require_extra() -> None:
         require(module, "editor", "the graph editor")
 
 
-def create_app(path: Any, token: str, **kw: Any) -> Any:
+def create_app(path: str | os.PathLike[str], token: str, **kw: Any) -> Any:
     r"""The editor's ASGI app for one file and one secret token.
 
     Parameters
@@ -92,7 +93,7 @@ def create_app(path: Any, token: str, **kw: Any) -> Any:
     return _create(path, token, **kw)
 
 
-def serve(file: Any, **kw: Any) -> int:
+def serve(file: str | os.PathLike[str], **kw: Any) -> int:
     r"""Run the editor on a file until interrupted (``motioncurves edit FILE``); print the URL first.
 
     Parameters

@@ -52,7 +52,7 @@ from collections.abc import AsyncIterator, Callable
 from html import escape
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 from urllib.parse import parse_qs, urlsplit
 
 from starlette.applications import Starlette
@@ -510,7 +510,7 @@ class Protocol:
         if self._doc_lock is None:
             self._doc_lock = asyncio.Lock()
         async with self._doc_lock:
-            return await self._call(self.service.document)
+            return cast(bytes, await self._call(self.service.document))
 
     def greeting(self) -> bytes:
         """What a new WebSocket gets first: the state, and where to fetch the document. The

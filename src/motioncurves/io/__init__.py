@@ -16,9 +16,14 @@ from __future__ import annotations
 import importlib
 import os
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from ..errors import FormatError
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
+    from ..clip import Clip
 
 __all__ = ["format_of", "read_any", "write_any"]
 
@@ -201,13 +206,14 @@ def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str 
     return pick_clip(read_clips(path, fmt=fmt), clip, path)[1]
 
 
-def write_any(clip: Any, path: str | os.PathLike[str], *, fmt: str | None = None, **options: Any) -> Any:
+def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, fmt: str | None = None,
+              **options: Any) -> Any:
     """Write a clip to any supported file format, atomically.
 
     Parameters
     ----------
-    clip : Clip
-        The clip.
+    clip : Clip or mapping of str to Clip
+        The clip (or, for a format that holds several, ``MULTI_CLIP``, clips by name).
     path : str or os.PathLike
         The file; ``.json`` is motioncurves unless ``fmt="lottie"``.
     fmt : str, optional

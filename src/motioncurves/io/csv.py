@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..clip import TIME_UNITS, Clip
 from ..curve import Curve
@@ -168,7 +169,7 @@ def numeric_table(
     return table, rows + first_line, tokens
 
 
-def keyed_curve(times: Any, values: Any, interp: str, **kw: Any) -> Curve:
+def keyed_curve(times: ArrayLike, values: ArrayLike, interp: str, **kw: Any) -> Curve:
     r"""A curve with one key per (time, value) pair, all of one interpolation.
 
     Parameters
@@ -205,7 +206,7 @@ def keyed_curve(times: Any, values: Any, interp: str, **kw: Any) -> Curve:
     return keyed_curves(times, np.asarray(values, dtype=float)[:, None], interp, [kw])[0]
 
 
-def keyed_curves(times: Any, values: np.ndarray, interp: str, settings: list[dict[str, Any]],
+def keyed_curves(times: ArrayLike, values: np.ndarray, interp: str, settings: list[dict[str, Any]],
                  names: list[str] | None = None, file: str | None = None) -> list[Curve]:
     """One curve per column of ``values`` (n keys x C), all keyed at ``times`` with ``interp`` keys
     and ``vector`` tangents, ``settings[c]`` the channel's (unit, rotation order, ...): built in

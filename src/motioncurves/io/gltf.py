@@ -63,7 +63,7 @@ import urllib.parse
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -1025,9 +1025,9 @@ def _hermite(
     h = (t1 - t0)[:, None]
     u = ((t - t0) / (t1 - t0))[:, None]
     u2, u3 = u * u, u * u * u
-    return (
+    return cast(np.ndarray, (
         (2 * u3 - 3 * u2 + 1) * v0 + (u3 - 2 * u2 + u) * h * m0 + (-2 * u3 + 3 * u2) * v1 + (u3 - u2) * h * m1
-    )
+    ))
 
 
 def _grid(lo: float, hi: float, per: float) -> np.ndarray:
@@ -1043,7 +1043,7 @@ def _ramp_starts(t: np.ndarray, scale: float) -> np.ndarray:
     the time in seconds (glTF's time type) before the jump's own float32 time, the narrowest ramp
     a glTF sampler can hold."""
     t32 = (np.asarray(t, dtype=float) / scale).astype(np.float32)
-    return np.nextafter(t32, np.float32(-np.inf)).astype(np.float64) * scale
+    return cast(np.ndarray, np.nextafter(t32, np.float32(-np.inf)).astype(np.float64) * scale)
 
 
 def _breaks_of(c: Any) -> np.ndarray:
@@ -1060,7 +1060,7 @@ def _in_ramps(t: np.ndarray, ramps: np.ndarray) -> np.ndarray:
     i = np.searchsorted(r[:, 0], t, side="right") - 1
     ok = i >= 0
     ic = np.clip(i, 0, None)
-    return ok & (t > r[ic, 0]) & (t < r[ic, 1])
+    return cast(np.ndarray, ok & (t > r[ic, 0]) & (t < r[ic, 1]))
 
 
 def _refine(nodes: np.ndarray, ramps: np.ndarray, tol: float, err_of: Any, notes: list[str],
@@ -1118,7 +1118,7 @@ def _fit_scalar(curves: list[Any], defaults: list[float], scale: float, per: flo
         tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
         approx = _hermite(t0[rep], t1[rep], v[:-1][rep], v[1:][rep], b[:-1][rep], a[1:][rep], tc)
         true = _eval_components(curves, defaults, tc, 0)
-        return np.max(np.abs(approx - true), axis=1).reshape(len(t0), len(us)).max(axis=1)
+        return cast(np.ndarray, np.max(np.abs(approx - true), axis=1).reshape(len(t0), len(us)).max(axis=1))
 
     notes: list[str] = []
     nodes = _refine(nodes, ramps, tol, err_of, notes, scale)
@@ -1137,7 +1137,7 @@ def _ramp_note(n: int, what: str, ramps: np.ndarray, scale: float) -> str:
 
 def _quat_dist(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Component distance between rotations, sign invariant (q and -q are the same rotation)."""
-    return np.minimum(np.max(np.abs(p - q), axis=-1), np.max(np.abs(p + q), axis=-1))
+    return cast(np.ndarray, np.minimum(np.max(np.abs(p - q), axis=-1), np.max(np.abs(p + q), axis=-1)))
 
 
 def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) -> _Sampler:
@@ -1168,7 +1168,7 @@ def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) 
         rep = np.repeat(np.arange(len(t0)), len(us))
         tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
         approx = slerp(v[:-1][rep], v[1:][rep], np.tile(us, len(t0)))
-        return rotation_angle(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1)
+        return cast(np.ndarray, rotation_angle(approx, c.evaluate(tc).T).reshape(len(t0), len(us)).max(axis=1))
 
     notes = [f"mixed interpolations ({', '.join(sorted(interps))}) resampled as LINEAR"]
     nodes = _refine(nodes, ramps, tol, err_of, notes, scale)
@@ -1485,7 +1485,7 @@ def _base_document(
     doc["animations"] = [a for a in anims if keep is not None and a.get("name") not in keep]
     blob.view_base = len(doc.get("bufferViews", []))
     blob.accessor_base = len(doc.get("accessors", []))
-    return doc
+    return cast("dict[str, Any]", doc)
 
 
 def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob,
@@ -1604,7 +1604,7 @@ def _skeleton_of(clips: Mapping[str, Clip], file: str) -> Mapping[str, Any] | No
                     todo.append(ch)
         if len(seen) != len(names):
             raise FormatError("the skeleton's children form a cycle", file=file, field=where)
-        return sk
+        return cast("Mapping[str, Any] | None", sk)
     return None
 
 

@@ -40,7 +40,7 @@ import math
 import os
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -186,7 +186,8 @@ def _dim_names(code: str, dims: int) -> list[str]:
 
 def _bezier(p0: np.ndarray, p1: np.ndarray, p2: np.ndarray, p3: np.ndarray, u: np.ndarray) -> np.ndarray:
     m = 1 - u
-    return (m**3)[:, None] * p0 + (3 * m * m * u)[:, None] * p1 + (3 * m * u * u)[:, None] * p2 + (u**3)[:, None] * p3
+    return cast(np.ndarray, (m**3)[:, None] * p0 + (3 * m * m * u)[:, None] * p1
+                + (3 * m * u * u)[:, None] * p2 + (u**3)[:, None] * p3)
 
 
 def _ease_progress(x1: float, y1: float, x2: float, y2: float, tau: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -201,7 +202,7 @@ def _ease_progress(x1: float, y1: float, x2: float, y2: float, tau: np.ndarray) 
     m = 1 - u
 
     def d(c: np.ndarray) -> np.ndarray:
-        return 3 * (m * m * (c[1] - c[0]) + 2 * m * u * (c[2] - c[1]) + u * u * (c[3] - c[2]))
+        return cast(np.ndarray, 3 * (m * m * (c[1] - c[0]) + 2 * m * u * (c[2] - c[1]) + u * u * (c[3] - c[2])))
 
     y = m**3 * ys[0] + 3 * m * m * u * ys[1] + 3 * m * u * u * ys[2] + u**3 * ys[3]
     with np.errstate(divide="ignore", invalid="ignore"):

@@ -20,23 +20,32 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
-from typing import Any
+from typing import TYPE_CHECKING, Any, TypeAlias, cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviation
+
+if TYPE_CHECKING:
+    from ..bspline import BSplineCurve
+    from ..clip import Channel, Clip
+    from ..curve import Curve
+
+#: What a reader evaluates: a channel read back, or an :class:`Evaluator` of a reader's own.
+Reader: TypeAlias = "Channel | Evaluator | Scaled"
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
            "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows",
            "Scaled", "sensitive", "regressed", "report_of_file"]
 
 
-def with_seam(channel: Any, seam: str) -> Any:
+def with_seam(channel: Curve | BSplineCurve, seam: str) -> Curve | BSplineCurve:
     r"""A channel with every cycling side following another seam rule (the target format's).
 
     Parameters
     ----------
-    channel : Curve
+    channel : Curve or BSplineCurve
         The channel.
     seam : {"near", "far", "start"}
         The rule: Blender's, Maya's, USD's.
@@ -73,7 +82,7 @@ def with_seam(channel: Any, seam: str) -> Any:
     return channel.replace(**changes) if changes else channel
 
 
-def in_frames(channel: Any, fps: float) -> Any:
+def in_frames(channel: Curve, fps: float) -> Curve:
     r"""A channel in seconds converted to frames (times and handles scaled by ``fps``).
 
     Parameters
@@ -114,7 +123,7 @@ def in_frames(channel: Any, fps: float) -> Any:
     return retime(channel, scale=fps, pivot=0.0)
 
 
-def value_range(channel: Any) -> float:
+def value_range(channel: Channel) -> float:
     r"""A channel's value range over its dense grid: what relative tolerances are fractions of.
 
     Parameters
@@ -153,7 +162,7 @@ def value_range(channel: Any) -> float:
     return float(np.ptp(v)) if len(v) else 0.0
 
 
-def tolerance_of(channel: Any, relative: float) -> float:
+def tolerance_of(channel: Channel, relative: float) -> float:
     r"""The absolute tolerance a relative one stands for, for one channel.
 
     Parameters
@@ -223,7 +232,7 @@ class Evaluator:
     array([0.5])
     """
 
-    def __init__(self, fn: Callable[[float], float], like: Any) -> None:
+    def __init__(self, fn: Callable[[float], float], like: Channel) -> None:
         self._fn = fn
         self.like = like
         self.pre, self.post = getattr(like, "pre", None), getattr(like, "post", None)
@@ -244,7 +253,7 @@ class Evaluator:
             self.failures.append(x)
             return float("nan")
 
-    def __call__(self, t: Any) -> np.ndarray:
+    def __call__(self, t: ArrayLike) -> np.ndarray:
         tt = np.atleast_1d(np.asarray(t, dtype=float)).ravel()
         return np.fromiter(map(self._one, tt.tolist()), dtype=float, count=len(tt))
 
@@ -280,7 +289,7 @@ class Scaled:
     array([0.5])
     """
 
-    def __init__(self, channel: Any, scale: float) -> None:
+    def __init__(self, channel: Channel, scale: float) -> None:
         self.channel = channel
         self.scale = float(scale)
         self.pre, self.post = getattr(channel, "pre", None), getattr(channel, "post", None)
@@ -291,7 +300,7 @@ class Scaled:
     def piecewise(self) -> Any:
         return _Breaks(breaks_of(self.channel) * self.scale)
 
-    def __call__(self, t: Any) -> np.ndarray:
+    def __call__(self, t: ArrayLike) -> np.ndarray:
         return np.asarray(self.channel(np.asarray(t, dtype=float) / self.scale), dtype=float)
 
 
@@ -300,7 +309,7 @@ class _Breaks:
         self.breaks = b
 
 
-def measure(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | None = None,
+def measure(reference: Channel, readers: Mapping[str, Reader], *, times: np.ndarray | None = None,
             rotation: bool = False) -> tuple[Deviation, dict[str, float]]:
     r"""The worst deviation of a channel from every reader, on the dense grid.
 
@@ -358,12 +367,12 @@ def measure(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | N
     return worst, each
 
 
-def seam_change(channel: Any, seam: str) -> float:
+def seam_change(channel: Curve | BSplineCurve, seam: str) -> float:
     r"""How much a channel's value changes anywhere when its cycling sides follow another seam rule.
 
     Parameters
     ----------
-    channel : Curve
+    channel : Curve or BSplineCurve
         The channel.
     seam : {"near", "far", "start"}
         The other rule.
@@ -400,7 +409,7 @@ def seam_change(channel: Any, seam: str) -> float:
     return deviation(channel, other).value
 
 
-def images(reference: Any, marks: np.ndarray, lo: float, hi: float, unique: bool = True) -> np.ndarray:
+def images(reference: Channel, marks: np.ndarray, lo: float, hi: float, unique: bool = True) -> np.ndarray:
     r"""Times inside the keyed range and their images in every repetition that reaches a window.
 
     Parameters
@@ -516,10 +525,10 @@ def near_marks(grid: np.ndarray, times: np.ndarray, before: float = 0.0, after: 
     j = np.searchsorted(times, grid - after - slack, side="left")
     j = np.minimum(j, len(times) - 1)
     m = times[j]
-    return (m <= grid + before + slack) & (m >= grid - after - slack)
+    return cast(np.ndarray, (m <= grid + before + slack) & (m >= grid - after - slack))
 
 
-def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, float]]) -> np.ndarray:
+def in_windows(reference: Channel, grid: np.ndarray, windows: list[tuple[float, float]]) -> np.ndarray:
     r"""Which grid times lie in one of some windows or in their images in the repetitions.
 
     Parameters
@@ -571,7 +580,7 @@ def in_windows(reference: Any, grid: np.ndarray, windows: list[tuple[float, floa
     return mask
 
 
-def regressed(reference: Any, reader: Any) -> list[tuple[float, float]]:
+def regressed(reference: Channel, reader: Reader) -> list[tuple[float, float]]:
     r"""The segments a reader's anti-regression rule reshapes: handles at the limit of monotone time.
 
     Parameters
@@ -631,7 +640,7 @@ def regressed(reference: Any, reader: Any) -> list[tuple[float, float]]:
     return out
 
 
-def instants_of(reference: Any, grid: np.ndarray) -> np.ndarray:
+def instants_of(reference: Channel, grid: np.ndarray) -> np.ndarray:
     r"""The grid times that are breakpoints of a channel or their images in its repetitions.
 
     Parameters
@@ -765,7 +774,7 @@ class Measured:
         return self.where(~self.failed)
 
 
-def sensitive(reference: Any, grid: np.ndarray, tol: float, steps: int = 8) -> np.ndarray:
+def sensitive(reference: Channel, grid: np.ndarray, tol: float, steps: int = 8) -> np.ndarray:
     r"""The grid times where a channel itself changes by more than a tolerance within a few float64 steps.
 
     Parameters
@@ -816,10 +825,10 @@ def sensitive(reference: Any, grid: np.ndarray, tol: float, steps: int = 8) -> n
     lo = np.asarray(reference(grid - dt), dtype=float).reshape(-1)
     hi = np.asarray(reference(grid + dt), dtype=float).reshape(-1)
     with np.errstate(invalid="ignore"):
-        return (np.abs(lo - v) > tol) | (np.abs(hi - v) > tol)
+        return cast(np.ndarray, (np.abs(lo - v) > tol) | (np.abs(hi - v) > tol))
 
 
-def read_back(reference: Any, readers: Mapping[str, Any], *, times: np.ndarray | None = None,
+def read_back(reference: Channel, readers: Mapping[str, Reader], *, times: np.ndarray | None = None,
               rotation: bool = False, excluded: np.ndarray | None = None, tol: float | None = None) -> Measured:
     r"""Measure every reader of a written file against the channel, on the dense grid.
 
@@ -902,7 +911,7 @@ def _angles(reference: Any, reader: Any, grid: np.ndarray) -> np.ndarray:
     return np.asarray(rotation_angle(quats(reference), quats(reader)), float)
 
 
-def at_instants_only(reference: Any, reader: Any, tol: float) -> bool:
+def at_instants_only(reference: Channel, reader: Reader, tol: float) -> bool:
     r"""Whether a reader is within a tolerance everywhere but at the reference's instants.
 
     Parameters
@@ -993,7 +1002,7 @@ def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitt
             "readers": {k: float(v) for k, v in each.items()}, "fitted": fitted, "notes": list(notes), **extra}
 
 
-def report_of_file(clip: Any, back: Any, *, target: str, holds: str, relative: float = 1e-6,
+def report_of_file(clip: Clip, back: Clip, *, target: str, holds: str, relative: float = 1e-6,
                    names: Mapping[str, str] | None = None) -> dict[str, dict[str, Any]]:
     r"""The report of a writer whose file our reader reads back as a clip.
 

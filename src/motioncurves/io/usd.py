@@ -61,10 +61,10 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 
@@ -197,7 +197,7 @@ def _hermite(t: np.ndarray, a: float, b: float, va: float, vb: float, ma: float,
     h10 = u**3 - 2 * u**2 + u
     h01 = -2 * u**3 + 3 * u**2
     h11 = u**3 - u**2
-    return h00 * va + h10 * h * ma + h01 * vb + h11 * h * mb
+    return cast(np.ndarray, h00 * va + h10 * h * ma + h01 * vb + h11 * h * mb)
 
 
 #: where a piece is checked, as fractions of it: 32 interior points and the one-sided approaches
@@ -251,7 +251,8 @@ def hermite_pieces(f: Any, a: float, b: float, tol: float, max_depth: int = 64,
     return out, worst
 
 
-def fit_segment(fn: Any, a: float, b: float, tol: float, depth: int = 64) -> tuple[list[float], float]:
+def fit_segment(fn: Callable[[np.ndarray, int], np.ndarray], a: float, b: float, tol: float,
+                depth: int = 64) -> tuple[list[float], float]:
     r"""Times splitting an interval into cubic Hermite pieces that match a function within a tolerance.
 
     Parameters
@@ -601,7 +602,7 @@ def keep_cycle_offsets(keys: list[Key], pre: Extrapolation, post: Extrapolation,
     return keys
 
 
-def prepare(channel: Any, name: str, *, tolerance: float | None = None, target: str = "the target",
+def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None = None, target: str = "the target",
             seam: str | None = None, fit_share: float = 0.5, dual_offsets: bool = True) -> Prepared:
     r"""A channel as plain free keys a spline format can hold, or a one-line refusal.
 

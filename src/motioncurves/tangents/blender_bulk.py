@@ -18,7 +18,7 @@ code; handles written at the same key by two runs are written in Blender's order
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
@@ -132,7 +132,7 @@ def _cycle_aware(table: KeyTable, lay: Layout, auto_in: np.ndarray, auto_out: np
     ko = table.key_offsets
     f_idx, l_idx = ko[:-1], np.maximum(ko[1:] - 1, 0)
     both = auto_in & auto_out
-    return forever & (lay.n >= 2) & both[np.minimum(f_idx, len(both) - 1)] & both[l_idx]
+    return cast(np.ndarray, forever & (lay.n >= 2) & both[np.minimum(f_idx, len(both) - 1)] & both[l_idx])
 
 
 def _local_pass(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray, auto_in: np.ndarray,
@@ -554,7 +554,7 @@ def _solve_runs(ctx: _Ctx, runs: _Runs, sel: np.ndarray, solve_first: np.ndarray
 def _last_of(ctx: _Ctx, first_keys: np.ndarray) -> np.ndarray:
     """The last key of the channels whose first keys are ``first_keys``."""
     lay = ctx.lay
-    return first_keys + lay.n[lay.ch[first_keys]] - 1
+    return cast(np.ndarray, first_keys + lay.n[lay.ch[first_keys]] - 1)
 
 
 def _outputs(ctx: _Ctx, keys: np.ndarray, right: np.ndarray, dy: np.ndarray, endpoint: np.ndarray,

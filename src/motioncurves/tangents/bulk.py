@@ -15,7 +15,7 @@ acceleration are solved together, one batch of tridiagonal systems
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
@@ -265,7 +265,7 @@ def resolve_maya(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray
 
 def _periodic_channels(table: KeyTable) -> np.ndarray:
     """Per channel :func:`.classic.is_cyclic`: both sides cycle (or cycle with offset) forever."""
-    return table.pre_ends.forever & table.post_ends.forever
+    return cast(np.ndarray, table.pre_ends.forever & table.post_ends.forever)
 
 
 class _Neighbours:

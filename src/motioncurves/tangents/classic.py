@@ -94,8 +94,10 @@ derivatives.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import cast
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import tridiagonal
 from ..extrapolation import Extrapolation
@@ -227,7 +229,7 @@ def _end_fill(m: np.ndarray, dp: np.ndarray, dn: np.ndarray, scale: np.ndarray) 
 
 
 def cardinal_slopes(
-    t: object, v: object, tension: object = 0.0, *, vin: object | None = None, periodic: bool = False
+    t: ArrayLike, v: ArrayLike, tension: ArrayLike = 0.0, *, vin: ArrayLike | None = None, periodic: bool = False
 ) -> np.ndarray:
     r"""Cardinal spline slopes at every key (``tension = 0``: Catmull-Rom).
 
@@ -293,17 +295,17 @@ def cardinal_slopes(
     with np.errstate(invalid="ignore"):
         m = scale * (hp * dp + hn * dn) / (hp + hn)
     _end_fill(m, dp, dn, scale)
-    return m
+    return cast(np.ndarray, m)
 
 
 def tcb_slopes(
-    t: object,
-    v: object,
-    tension: object = 0.0,
-    continuity: object = 0.0,
-    bias: object = 0.0,
+    t: ArrayLike,
+    v: ArrayLike,
+    tension: ArrayLike = 0.0,
+    continuity: ArrayLike = 0.0,
+    bias: ArrayLike = 0.0,
     *,
-    vin: object | None = None,
+    vin: ArrayLike | None = None,
     periodic: bool = False,
 ) -> tuple[np.ndarray, np.ndarray]:
     r"""Kochanek-Bartels (TCB) slopes arriving at and leaving each key.
@@ -393,7 +395,7 @@ def _pchip_edge(h0: float, h1: float, m0: float, m1: float) -> float:
     return float(d)
 
 
-def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic: bool = False) -> np.ndarray:
+def monotone_slopes(t: ArrayLike, v: ArrayLike, *, vin: ArrayLike | None = None, periodic: bool = False) -> np.ndarray:
     r"""Monotone (PCHIP) slopes, as scipy's ``PchipInterpolator``: :math:`C^1`, no overshoot.
 
     Parameters
@@ -474,7 +476,7 @@ def monotone_slopes(t: object, v: object, *, vin: object | None = None, periodic
     return m
 
 
-def plateau_slopes(t: object, v: object, *, vin: object | None = None) -> np.ndarray:
+def plateau_slopes(t: ArrayLike, v: ArrayLike, *, vin: ArrayLike | None = None) -> np.ndarray:
     r"""Maya's plateau slopes: flat at the ends and at extrema, else the spline slope unless it overshoots.
 
     Parameters
@@ -539,7 +541,7 @@ def _c2_rows(
     return hn, 2.0 * (hp + hn), hp, 3.0 * (hn * dp + hp * dn)
 
 
-def natural_slopes(t: object, v: object, periodic: bool = False, *, vin: object | None = None) -> np.ndarray:
+def natural_slopes(t: ArrayLike, v: ArrayLike, periodic: bool = False, *, vin: ArrayLike | None = None) -> np.ndarray:
     r"""Slopes of the :math:`C^2` cubic spline through the keys (natural or periodic).
 
     Parameters
