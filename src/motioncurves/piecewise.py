@@ -759,16 +759,21 @@ class Piecewise:
         """
         derivative = derivative_order(derivative)
         y = as_bound(y, "y")
-        out: list[np.ndarray] = []
-        kinds = self.kinds
-        b = self.breaks
-        poly = np.flatnonzero(kinds == POLY)
-        if derivative and len(poly) == len(kinds):
-            nz = self.coef[poly] != 0
+        if derivative and np.all(self.kinds == POLY):
+            nz = self.coef[self.kinds == POLY] != 0
             degree = int(np.max(np.where(nz.any(axis=1), nz.shape[1] - 1 - np.argmax(nz[:, ::-1], axis=1), 0)))
             if derivative > degree:
                 raise ValueError(f"derivative={derivative} is above the curve's degree {degree}: that derivative "
                                  "is zero everywhere, so every time would be a root")
+        return self._roots(y, derivative)
+
+    def _roots(self, y: float, derivative: int) -> np.ndarray:
+        """:meth:`roots` without the checks (the extrema's slope roots of a held curve are its
+        segments' starts)."""
+        out: list[np.ndarray] = []
+        kinds = self.kinds
+        b = self.breaks
+        poly = np.flatnonzero(kinds == POLY)
         if len(poly):
             c = _poly_derivative_rows(self.coef[poly], derivative)
             c[:, 0] -= y
@@ -825,7 +830,7 @@ class Piecewise:
         where the curve is continuous and lies strictly above (or below) the curve just before
         and just after it (a linear peak, a bounce, a broken tangent, a flat key between pieces).
         """
-        r = self.roots(0.0, derivative=1)
+        r = self._roots(0.0, 1)
         lo, hi = self.domain
         eps = 1e-9 * max(1.0, hi - lo)
         if len(r):
