@@ -1270,8 +1270,19 @@ def _easing_cuts(row: np.ndarray, h: float) -> np.ndarray:
 
 
 def _bezier_power(ctrl: np.ndarray) -> np.ndarray:
-    """Rows of 4 Bernstein control values -> rows of power coefficients in u (lowest first)."""
-    return np.asarray(ctrl @ basis.bernstein_to_power(3).T)
+    """Rows of 4 Bernstein control values -> rows of power coefficients in u (lowest first).
+
+    The products with :func:`basis.bernstein_to_power` written out element by element, in a
+    fixed order: a matrix product would let BLAS round differently for different numbers of
+    rows, and a row's digits would then depend on the rows evaluated beside it.
+    """
+    m = basis.bernstein_to_power(3)
+    ctrl = np.asarray(ctrl, dtype=np.float64)
+    out = np.zeros(ctrl.shape)
+    for k in range(4):
+        for j in range(k + 1):  # (lower triangular)
+            out[..., k] += m[k, j] * ctrl[..., j]
+    return out
 
 
 def _poly_rows_eval(c: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -1407,6 +1418,17 @@ class SegmentTable:
     @cached_property
     def all_poly(self) -> bool:
         return bool(np.all(self.kinds == POLY))
+
+    @cached_property
+    def break_ranks(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(values, keys)`` for the exact search of many channels at once (:func:`_locate`):
+        the distinct breakpoint values of every channel sorted, and per breakpoint the integer
+        key ``c * (len(values) + 1) + r``, c its channel and r the number of distinct values up
+        to it (strictly increasing over the whole table)."""
+        values = np.unique(self.breaks)
+        rank = np.searchsorted(values, self.breaks, side="right")
+        keys = self.break_channel.astype(np.int64) * np.int64(len(values) + 1) + rank
+        return _frozen(values), _frozen(keys)
 
     @classmethod
     def pack(cls, channels: Sequence[Piecewise]) -> SegmentTable:
@@ -1566,11 +1588,23 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
             from time import perf_counter
 
             start = perf_counter()
+    if fast is False:
+        _evaluate_reference(table, t, derivative, out)
+    else:
+        _evaluate_grid(table, t, derivative, out)
+    if start is not None:
+        _kernels.note_numpy_seconds(perf_counter() - start)
+    return out
+
+
+def _evaluate_reference(table: SegmentTable, t: np.ndarray, d: int, out: np.ndarray) -> None:
+    """``out[c, i]`` = channel c at t[i] by :func:`_evaluate_pairs`, in chunks of pairs."""
+    C, m = out.shape
     if C == 1 or m >= CHUNK // 8:
         for c in range(C):
             for i0 in range(0, m, CHUNK):
                 tt = t[i0:i0 + CHUNK]
-                out[c, i0:i0 + CHUNK] = _evaluate_pairs(table, np.full(len(tt), c, np.int64), tt, derivative)
+                out[c, i0:i0 + CHUNK] = _evaluate_pairs(table, np.full(len(tt), c, np.int64), tt, d)
     else:
         # many channels, few times: flatten the (channel, time) pairs in chunks
         per = max(1, CHUNK // m)
@@ -1578,10 +1612,106 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
             c1 = min(C, c0 + per)
             ch = np.repeat(np.arange(c0, c1, dtype=np.int64), m)
             tt = np.tile(t, c1 - c0)
-            out[c0:c1] = _evaluate_pairs(table, ch, tt, derivative).reshape(c1 - c0, m)
-    if start is not None:
-        _kernels.note_numpy_seconds(perf_counter() - start)
-    return out
+            out[c0:c1] = _evaluate_pairs(table, ch, tt, d).reshape(c1 - c0, m)
+
+
+def _evaluate_grid(table: SegmentTable, t: np.ndarray, d: int, out: np.ndarray) -> None:
+    """The numpy path of ``evaluate(fast=None)`` while the kernels are not loaded: the values of
+    :func:`_evaluate_reference`, bit for bit, with less work.
+
+    Blocks of channels x times (about :data:`CHUNK` pairs). Every channel of a block shares the
+    block's times, so for sorted times the segments come from counting instead of searching: with
+    p_k the number of times below breakpoint k, channel c's segment at t_i is the number of its
+    breakpoints with p_k <= i, less one (a histogram of the p_k and a cumulative sum per row).
+    Channels without cycles have no time mapping: their constant and linear end rules are filled
+    directly and every other pair evaluates its segment at t itself, by the reference's segment
+    code (Horner, the Bezier solve, easing), knot values and all. Channels with cycles go through
+    :func:`_evaluate_pairs`.
+    """
+    C, m = out.shape
+    cyclic = np.zeros(C, bool)
+    for side in ("pre", "post"):
+        mode = getattr(table, f"{side}_mode")
+        cyclic |= (mode != CONSTANT) & (mode != LINEAR) & (mode != EXTEND)
+    tb = max(1, min(m, CHUNK))
+    per = max(1, CHUNK // tb)
+    for i0 in range(0, m, tb):
+        tt = t[i0:i0 + tb]
+        srt = len(tt) < 2 or bool(np.all(tt[1:] >= tt[:-1]))  # (False with NaN)
+        for c0 in range(0, C, per):
+            c1 = min(C, c0 + per)
+            out[c0:c1, i0:i0 + len(tt)] = _grid_block(table, c0, c1, tt, srt, d, cyclic[c0:c1])
+
+
+def _grid_block(table: SegmentTable, c0: int, c1: int, ts: np.ndarray, srt: bool, d: int,
+                cyclic: np.ndarray) -> np.ndarray:
+    """Channels c0..c1 at times ts (``srt``: sorted, no NaN): shape (c1 - c0, len(ts))."""
+    B, mt = c1 - c0, len(ts)
+    res = np.empty((B, mt))
+    if cyclic.all():
+        rows = np.arange(B)
+    else:
+        so = table.seg_offsets
+        if srt:
+            bo = table.break_offsets
+            b0, b1 = int(bo[c0]), int(bo[c1])
+            row = table.break_channel[b0:b1] - c0
+            pos = np.searchsorted(ts, table.breaks[b0:b1], side="left")  # times below each breakpoint
+            hist = np.bincount(row * (mt + 1) + pos, minlength=B * (mt + 1)).reshape(B, mt + 1)
+            cnt = np.cumsum(hist[:, :mt], axis=1)  # breakpoints of the channel at or before each time
+            nseg = np.diff(so[c0:c1 + 1])[:, None]
+            seg = np.clip(cnt - 1, 0, nseg - 1) + so[c0:c1, None]
+        else:
+            chs = np.repeat(np.arange(c0, c1, dtype=np.int64), mt)
+            seg = _locate(table, chs, np.where(np.isnan(ts), 0.0, ts)[None, :].repeat(B, 0).ravel()).reshape(B, mt)
+        t0 = table.t_first[c0:c1, None]
+        t1 = table.t_last[c0:c1, None]
+        tg = np.broadcast_to(ts, (B, mt))
+        direct = np.zeros((B, mt), bool)
+        dval = np.zeros((B, mt))
+        for side in ("pre", "post"):
+            mode = getattr(table, f"{side}_mode")[c0:c1, None]
+            if side == "pre":
+                outside = tg < t0
+                anchor = t0
+            else:
+                outside = (tg > t1) | ((tg == t1) & (d == 0))
+                anchor = t1
+            sel = outside & ((mode == CONSTANT) | (mode == LINEAR))
+            if not sel.any():
+                continue
+            value = getattr(table, f"{side}_value")[c0:c1, None]
+            slope = getattr(table, f"{side}_slope")[c0:c1, None]
+            lin = sel & (mode == LINEAR)
+            if d == 0:
+                with np.errstate(invalid="ignore"):
+                    v = np.where(lin & (slope != 0), value + slope * (tg - anchor), value)
+            elif d == 1:
+                v = np.where(lin, slope, 0.0)
+            else:
+                v = np.zeros((B, mt))
+            direct |= sel
+            dval = np.where(sel, v, dval)
+        segmask = ~direct & ~np.isnan(tg)
+        flat = np.flatnonzero(segmask)
+        if len(flat):
+            sg = seg.ravel()[flat]
+            tf = tg.ravel()[flat]
+            cc = flat // mt + c0
+            with np.errstate(invalid="ignore", over="ignore"):
+                val = _evaluate_table_segments(table, sg, tf, d, cc)
+            if d == 0:
+                kv = table.knot_values[sg]
+                hit = (tf == table.breaks[sg + cc]) & np.isfinite(kv)
+                val = np.where(hit, kv, val)
+            res.ravel()[flat] = val * 1.0 + 0.0  # (as the reference: val * sign + offset)
+        res[direct] = dval[direct]
+        res[np.isnan(tg)] = np.nan
+        rows = np.flatnonzero(cyclic)
+    if len(rows):
+        ch = np.repeat(rows + c0, mt)
+        res[rows] = _evaluate_pairs(table, ch, np.tile(ts, len(rows)), d).reshape(len(rows), mt)
+    return res
 
 
 def _evaluate_pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
@@ -1707,17 +1837,20 @@ def _pairs(table: SegmentTable, ch: np.ndarray, t: np.ndarray, d: int) -> np.nda
 
 
 def _locate(table: SegmentTable, ch: np.ndarray, t: np.ndarray) -> np.ndarray:
-    """Global segment index holding t[i] in channel ch[i] (clipped to the channel's segments)."""
+    """Global segment index holding t[i] in channel ch[i] (clipped to the channel's segments).
+
+    Many channels: with r(x) the number of distinct breakpoint values (of all channels) <= x,
+    b <= t exactly when r(b) <= r(t) for a breakpoint b, so the last breakpoint of channel c at
+    or before t is found among the table's integer keys ``c * B + r(b)``
+    (:attr:`SegmentTable.break_ranks`, computed once per table) by one search of ``c * B + r(t)``:
+    two ``searchsorted`` per call, no sort of the breakpoints.
+    """
     if table.n_channels == 1:
         b = table.breaks
         j = np.searchsorted(b, t, side="right") - 1
         return np.clip(j, 0, len(b) - 2)
-    # Exact vectorised search over all channels: rank times and breakpoints in one sorted set,
-    # then search integer keys (channel, rank), which are globally sorted.
-    uniq = np.unique(np.concatenate([table.breaks, t]))
-    big = np.int64(len(uniq) + 1)
-    kb = table.break_channel.astype(np.int64) * big + np.searchsorted(uniq, table.breaks)
-    kt = ch * big + np.searchsorted(uniq, t)
+    values, kb = table.break_ranks
+    kt = ch * np.int64(len(values) + 1) + np.searchsorted(values, t, side="right")
     pos = np.searchsorted(kb, kt, side="right") - 1  # index into breaks
     lo = table.break_offsets[ch]
     hi = table.break_offsets[ch + 1] - 2
@@ -1729,11 +1862,13 @@ def _evaluate_segments(p: Piecewise, seg: np.ndarray, t: np.ndarray, d: int) -> 
     return _evaluate_table_segments(p.table, seg, t, d)
 
 
-def _evaluate_table_segments(table: SegmentTable, seg: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
-    """Evaluate segment seg[i] (global index) at t[i] (any time: polynomials extend)."""
+def _evaluate_table_segments(table: SegmentTable, seg: np.ndarray, t: np.ndarray, d: int,
+                              ch: np.ndarray | None = None) -> np.ndarray:
+    """Evaluate segment seg[i] (global index) at t[i] (any time: polynomials extend); ``ch``:
+    the channels of the segments when the caller knows them."""
     kinds = table.kinds[seg]
     out = np.empty(len(t))
-    left = table.breaks[seg + _channel_of_segment(table, seg)]
+    left = table.breaks[seg + (_channel_of_segment(table, seg) if ch is None else ch)]
     poly = kinds == POLY
     if poly.all():
         return _horner_rows(table.coef, seg, t - left, d)
@@ -1817,26 +1952,34 @@ def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
         b = (x2 - x0) / h
     c1, c2, c3 = 3 * a, 3 * b - 6 * a, 1 + 3 * a - 3 * b
     u = s.copy()
-    lo = np.zeros_like(u)
-    hi = np.ones_like(u)
-    active = np.ones(len(u), bool)
+    # the unsettled rows only, compacted as rows settle (their index into u is idx)
+    idx = np.arange(len(u))
+    ua, sa, lo, hi = s, s, np.zeros_like(u), np.ones_like(u)
+    k1, k2, k3, k2x2, k3x3 = c1, c2, c3, 2 * c2, 3 * c3
     for _ in range(100):
-        ua = u[active]
-        f = ((c3[active] * ua + c2[active]) * ua + c1[active]) * ua - s[active]
-        fp = (3 * c3[active] * ua + 2 * c2[active]) * ua + c1[active]
+        f = ((k3 * ua + k2) * ua + k1) * ua - sa
+        fp = (k3x3 * ua + k2x2) * ua + k1
         pos = f > 0
-        hi[active] = np.where(pos, ua, hi[active])
-        lo[active] = np.where(pos, lo[active], ua)
+        hi = np.where(pos, ua, hi)
+        lo = np.where(pos, lo, ua)
         with np.errstate(divide="ignore", invalid="ignore"):
             un = ua - f / fp
-        bad = ~((un > lo[active]) & (un < hi[active]))
-        un = np.where(bad, 0.5 * (lo[active] + hi[active]), un)
-        done = (np.abs(f) <= 1e-15) | (np.abs(un - ua) <= 1e-16) | (hi[active] - lo[active] <= 1e-16)
-        u[active] = np.where(np.abs(f) <= 1e-15, ua, un)
-        idx = np.flatnonzero(active)
-        active[idx[done]] = False
-        if not active.any():
+        bad = ~((un > lo) & (un < hi))
+        un = np.where(bad, 0.5 * (lo + hi), un)
+        small = np.abs(f) <= 1e-15
+        done = small | (np.abs(un - ua) <= 1e-16) | (hi - lo <= 1e-16)
+        un = np.where(small, ua, un)
+        if done.all():
+            u[idx] = un
             break
+        if done.any():
+            u[idx[done]] = un[done]
+            keep = ~done
+            idx, un, sa, lo, hi = idx[keep], un[keep], sa[keep], lo[keep], hi[keep]
+            k1, k2, k3, k2x2, k3x3 = k1[keep], k2[keep], k3[keep], k2x2[keep], k3x3[keep]
+        ua = un
+    else:
+        u[idx] = ua
     return np.asarray(u)
 
 
