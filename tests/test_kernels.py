@@ -311,3 +311,50 @@ def test_random_times_inside_the_keys_at_breakpoints_and_bucket_edges(kinds: str
                                         np.nextafter(pts, -np.inf), np.nextafter(pts, np.inf)]))
     for d in (0, 1, 2):
         check(table, t, d)
+
+
+def test_random_times_in_weighted_bezier_segments_use_the_node_rows() -> None:
+    # unsorted times in channels of (mostly well-conditioned) Bezier segments take _bez_random:
+    # exact breakpoints, their neighbouring floats, bucket edges and out-of-range times, shuffled;
+    # near-vertical segments among them go to the reference's solver
+    rng = np.random.default_rng(31)
+    chans = [channel(rng, int(rng.integers(2, 60)), "bezier", uniform=i % 3 == 0, steep=i % 4 == 1,
+                     start=float(rng.uniform(-5, 5))) for i in range(10)]
+    table = SegmentTable.pack(chans)
+    b = table.breaks
+    n = np.diff(table.seg_offsets)
+    t0, t1 = table.t_first, table.t_last
+    edges = np.concatenate([t0[c] + np.arange(2 * n[c] + 1) * (t1[c] - t0[c]) / (2 * n[c]) for c in range(len(n))])
+    pts = np.concatenate([b, edges])
+    t = rng.permutation(np.concatenate([rng.uniform(float(t0.min()) - 5, float(t1.max()) + 5, 20_000), pts,
+                                        np.nextafter(pts, -np.inf), np.nextafter(pts, np.inf)]))
+    for d in (0, 1, 2):
+        check(table, t, d)
+    ext, bnodes, brow = _kernels._prep(table).tb[0], _kernels._prep(table).tb[9], _kernels._prep(table).tb[10]
+    assert bnodes.shape[0] == int((brow >= 0).sum()) > 0
+    assert (ext[:, _kernels._BFLAGS] >= 0.5).any()
+    assert (brow < 0).any() and np.isfinite(bnodes[:, 1]).all()  # (the near-vertical ones: no node row)
+
+
+def test_one_compiled_signature_per_entry_point() -> None:
+    # whatever the caller passes (writeable or read-only times, every segment kind, sorted or not,
+    # any derivative, a strided out=, a scalar of another type), nothing is compiled after load()
+    rng = np.random.default_rng(12)
+    tables = [SegmentTable.pack([channel(rng, 30, kinds) for _ in range(3)])
+              for kinds in ("poly", "bezier", "mixed", "easing")]
+    for table in tables:
+        for t in (np.linspace(-5, 40, 5000), rng.uniform(-5, 40, 5000)):
+            ro = t.copy()
+            ro.flags.writeable = False
+            for d in (0, 1, 3):
+                evaluate(table, t, d, fast=True)
+                evaluate(table, ro, d, fast=True)
+            view = np.zeros((3, 2 * len(t)))[:, ::2]
+            evaluate(table, t, 0, out=view, fast=True)
+    p = channel(rng, 5, "mixed")
+    for x in (1.5, np.float64(2.5), 3, np.int64(2)):
+        p(x)  # type: ignore[arg-type]
+    for name in _kernels._ENTRIES:
+        disp = {"_drive": _kernels._State.drive, "_scalar": _kernels._State.scalar,
+                "_build_buckets": _kernels._State.buckets, "_build_nodes": _kernels._State.nodes}[name]
+        assert len(disp.signatures) == 1, (name, disp.signatures)

@@ -250,7 +250,10 @@ def test_packed_table_matches_single_channels() -> None:
     t = rng.uniform(-300, 50, 777)
     both = evaluate(table, t, fast=False)
     for c, p in enumerate(chans):
-        np.testing.assert_array_equal(both[c], np.asarray(p(t)))
+        # packing changes nothing (the same path: bit for bit); p(t) may take the compiled
+        # kernels, which agree with the reference to 1e-12 (a weighted Bezier's own solver)
+        np.testing.assert_array_equal(both[c], evaluate(p.table, t, fast=False)[0])
+        np.testing.assert_allclose(both[c], np.asarray(p(t)), rtol=1e-12, atol=1e-12)
     out = np.empty_like(both)
     evaluate(table, t, out=out, fast=False)
     np.testing.assert_array_equal(out, both)

@@ -22,6 +22,8 @@ How the work is done (docs/performance.md has the measurements):
   the same way; cycles and ``EXTEND`` go sample by sample, with the previous segment as a hint;
 * unsorted times go sample by sample: a per-channel bucket table (2n equal buckets over the
   keyed range, each knowing the segments it meets) finds the segment in O(1) for any spacing;
+  a weighted Bezier segment's parameter then starts from a table of 17 nodes of u(s) made once
+  per table by the first call with unsorted times (:func:`_build_nodes`, :func:`_bez_random`);
 * a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches: a
   few nodes u(k/K) per segment (K = 1..16 by run length), a cubic Hermite guess between them,
   a Newton step and chord steps (one division per sample), vectorised; a sample whose last step
@@ -40,6 +42,9 @@ loading in the background (:func:`start`: from numba's cache, or compiled into i
 process, or compiled in memory where no cache location is usable) and calls take the numpy
 path until they are ready; ``fast=True`` and :func:`load` load them now and wait
 (``motioncurves warmup`` does so ahead of time). The policy is in docs/performance.md.
+Each entry point is compiled for one signature only and then closed to compiling
+(``disable_compile``): an argument of another type (a writeable array where the signature says
+read-only) is converted to it, never compiled anew inside a user's call.
 ``MOTIONCURVES_KERNELS=0`` disables the kernels; ``MOTIONCURVES_THREADS=N`` sets the number of
 threads (default: the CPUs this process may use).
 """
@@ -67,8 +72,8 @@ _FAR_SNAP = 1e-12  # motioncurves.extrapolation.FAR_SNAP
 _T0, _T1 = 0, 1
 _PRE_MODE, _POST_MODE, _PRE_VALUE, _POST_VALUE, _PRE_SLOPE, _POST_SLOPE = 2, 3, 4, 5, 6, 7
 _PRE_COUNT, _POST_COUNT, _PRE_BEYOND, _POST_BEYOND, _DELTA, _INV_W, _FLAGS = 8, 9, 10, 11, 12, 13, 14
-_PRE_DELTA, _PRE_SEAM, _POST_SEAM = 15, 16, 17
-_NEXT = 18
+_PRE_DELTA, _PRE_SEAM, _POST_SEAM, _BFLAGS = 15, 16, 17, 18
+_NEXT = 19
 
 #: With ``fast=None`` the kernels start loading in the background (numba imported, the compiled
 #: code loaded from its cache: ~0.3-0.8 s, or compiled) once the process has spent this long in
@@ -90,6 +95,12 @@ _NEWTON_ACCEPT = 1e-11
 #: Bezier segments whose x'(u) / (x3 - x0) falls below this somewhere use the reference's solver.
 _WELL_CONDITIONED = 0.05
 _NAN = math.nan
+#: Bezier node rows (random times, see _bez_random): x0, h, c1, c2, c3, then u at s = q / _KB and
+#: the Hermite slopes (1 / _KB) / x'(u) there, q = 0.._KB.
+_KB = 16
+_BU = 5
+_BM = _BU + _KB + 1
+_BW = _BM + _KB + 1
 
 
 # ------------------------------------------------------------------------------------------------
@@ -597,11 +608,11 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
             hint = j
 
 
-def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
-                fw):  # type: ignore[no-untyped-def]
+def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
+                brow):  # type: ignore[no-untyped-def]
     """Channel c at unsorted times t[i0:i1]: the samples inside the keys without a search.
 
-    The second half of ``bstart`` holds, per bucket k of the channel's 2n equal buckets, the
+    The second third of ``bstart`` holds, per bucket k of the channel's 2n equal buckets, the
     segment lo where the bucket starts when the bucket holds at most one breakpoint and lo and
     lo + 1 are polynomial segments without knot values, else -1 - lo. The segment of x is then lo
     or lo + 1, decided by one comparison, and a polynomial segment's value is computed without a
@@ -614,12 +625,15 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
     t1 = ext[c, _T1]
     inv_w = ext[c, _INV_W]
     nb1 = float(2 * n - 1)
-    half = bstart.shape[0] >> 1
-    fo = half + bo
+    fo = bstart.shape[0] // 3 + bo
     last = n - 1
     todo = 0
     if ext[c, _FLAGS] < 0.5:  # most buckets not of that kind (Bezier, easing): the general loop
-        _samples(c, i0, i1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        if d <= 1 and bnodes.shape[0] > 0 and ext[c, _BFLAGS] >= 0.5:
+            _bez_random(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw,
+                        bnodes, brow)
+        else:
+            _samples(c, i0, i1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
         return
     if pw <= 4:
         a0c = d
@@ -658,6 +672,122 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
             if orow[i] != orow[i]:
                 _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
                          fw)
+
+
+def _bez_random(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
+                brow):  # type: ignore[no-untyped-def]
+    """Channel c at unsorted times t[i0:i1], its weighted Bezier segments without a search or a
+    branch (values and first derivatives).
+
+    As :func:`_random_run` finds a sample's segment; a Bezier segment's node row (``brow``,
+    ``bnodes``, made by :func:`_build_nodes`) then gives the guess of u(s): the cubic Hermite
+    interpolant between the nodes about s, good to ~1e-6; then the steps of :func:`_bez_run`
+    (one division for the slope, chord steps with it) and the acceptance test. A sample that is
+    not certainly in a well-conditioned Bezier segment, or whose last step is not accepted, is
+    evaluated by :func:`_samples`, as before.
+    """
+    t0 = ext[c, _T0]
+    t1 = ext[c, _T1]
+    inv_w = ext[c, _INV_W]
+    nb1 = float(2 * n - 1)
+    fo = 2 * (bstart.shape[0] // 3) + bo  # (the Bezier codes: the last third)
+    last = n - 1
+    todo = 0
+    kb = float(_KB)
+    for i in range(np.uint64(i0), np.uint64(i1)):
+        x = t[i]
+        qb = (x - t0) * inv_w
+        qb = qb if qb > 0.0 else 0.0
+        qb = qb if qb < nb1 else nb1
+        code = bstart[fo + int(qb)]
+        lo = code if code >= 0 else -1 - code
+        j = lo + 1 if x >= breaks[b0 + lo + 1] else lo
+        j = j if j < last else last
+        sg = s0 + j
+        r = brow[sg]
+        ok = (code >= 0) & (x >= breaks[b0 + j]) & (x < breaks[b0 + j + 1]) & (x >= t0) & (x < t1) & (r >= 0)
+        r = r if r >= 0 else 0
+        h = bnodes[r, 1]
+        c1 = bnodes[r, 2]
+        c2 = bnodes[r, 3]
+        c3 = bnodes[r, 4]
+        v = (x - bnodes[r, 0]) / h  # (as the reference: the same s, bit for bit)
+        v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+        g = v * kb
+        q = int(g)
+        q = q if q < _KB - 1 else _KB - 1
+        rq = g - q
+        u0 = bnodes[r, _BU + q]
+        u1 = bnodes[r, _BU + q + 1]
+        m0 = bnodes[r, _BM + q]
+        m1 = bnodes[r, _BM + q + 1]
+        u = (((2 * (u0 - u1) + m0 + m1) * rq + (3 * (u1 - u0) - 2 * m0 - m1)) * rq + m0) * rq + u0
+        c3x3 = 3 * c3
+        c2x2 = 2 * c2
+        rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+        for _ in range(3):
+            u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+            u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+        un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+        un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+        ok = ok & (abs(un - u) <= _NEWTON_ACCEPT)
+        py1 = coef[sg, 9]
+        py2 = coef[sg, 10]
+        py3 = coef[sg, 11]
+        if d == 0:
+            val = ((py3 * un + py2) * un + py1) * un + coef[sg, 8]
+        else:
+            val = ((py3 * 3 * un + py2 * 2) * un + py1) / ((coef[sg, 15] * 3 * un + coef[sg, 14] * 2) * un
+                                                           + coef[sg, 13])
+        orow[i] = val if ok else _NAN
+        todo += 0 if ok else 1
+    if todo:
+        for i in range(i0, i1):
+            if orow[i] != orow[i]:
+                _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
+                         fw)
+
+
+def _build_nodes(coef, brow, bnodes):  # type: ignore[no-untyped-def]
+    """The node rows of :func:`_bez_random`: row brow[s] for each Bezier segment s (brow[s] >= 0).
+
+    u(q / _KB) by fixed Newton steps from u = s, the few that have not settled by the reference's
+    safeguarded iteration (as :func:`_bez_run`'s nodes: they only seed guesses). A segment whose
+    x'(u) / h comes below :data:`_WELL_CONDITIONED` gets h = NaN: its samples are never accepted
+    and go to the reference's solver.
+    """
+    w = 1.0 / _KB
+    for s in range(brow.shape[0]):
+        r = brow[s]
+        if r < 0:
+            continue
+        x0 = coef[s, 0]
+        h, c1, c2, c3 = _bez_consts(x0, coef[s, 1], coef[s, 2], coef[s, 3])
+        qmin = min(c1, c1 + 2 * c2 + 3 * c3)
+        if c3 > 0:
+            uv = -c2 / (3 * c3)
+            if 0 < uv < 1:
+                qmin = min(qmin, c1 - c2 * c2 / (3 * c3))
+        bnodes[r, 0] = x0
+        bnodes[r, 1] = h if qmin >= _WELL_CONDITIONED else _NAN
+        bnodes[r, 2] = c1
+        bnodes[r, 3] = c2
+        bnodes[r, 4] = c3
+        c3x3 = 3 * c3
+        c2x2 = 2 * c2
+        for q in range(_KB + 1):
+            v = q * w
+            u = v
+            step = 0.0
+            for _ in range(6):
+                un = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
+                un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+                step = abs(un - u)
+                u = un
+            if not step <= 1e-9:
+                u = _newton_ref(v, c1, c2, c3, v)
+            bnodes[r, _BU + q] = u
+            bnodes[r, _BM + q] = w / (c1 + (c2x2 + c3x3 * u) * u)
 
 
 def _poly_span(t, orow, i, e, left, coef, s, pw, d, fw):  # type: ignore[no-untyped-def]
@@ -812,7 +942,7 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
 
 
 def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, fw,
-          nodes):  # type: ignore[no-untyped-def]
+          nodes, bnodes, brow):  # type: ignore[no-untyped-def]
     """Channel c at times t[i0:i1] into out[c, i0:i1]; sorted times segment by segment (run ends
     guessed as if the times were uniform with 1 / step = ``inv_dt`` > 0, else by galloping)."""
     orow = out[c]
@@ -821,7 +951,8 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
     b0 = s0 + c
     bo = boffs[c]
     if not srt:
-        _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
+                    brow)
         return
     t0 = ext[c, _T0]
     t1 = ext[c, _T1]
@@ -927,7 +1058,7 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
             _samples(c, q, i1, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
 
 
-def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, c0, c1, i0, i1,
+def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, bnodes, brow, c0, c1, i0, i1,
            chunk):  # type: ignore[no-untyped-def]
     """Channels c0..c1 at times t[i0:i1] into out: blocks of ``chunk`` times, each checked for
     order once, then evaluated for every channel."""
@@ -941,7 +1072,7 @@ def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, 
             inv_dt = (j1 - j0 - 1) / (t[j1 - 1] - t[j0])
         for c in range(c0, c1):
             _item(c, j0, j1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs,
-                  pw, fw, nodes)
+                  pw, fw, nodes, bnodes, brow)
 
 
 def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
@@ -974,7 +1105,8 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 
 _HELPERS = ("_find", "_first_ge", "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref",
             "_bez_consts", "_bez_y", "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval",
-            "_map", "_samples", "_random_run", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
+            "_map", "_samples", "_random_run", "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run",
+            "_item")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -994,6 +1126,7 @@ class _State:
     backoff = 0.05
     scalar: Any = None
     buckets: Any = None
+    nodes: Any = None
     threads = 1
     # loading (see "When the kernels load" in docs/performance.md)
     phase = "idle"  # idle -> probing -> loading (from the cache) | compiling -> ready | failed
@@ -1010,7 +1143,7 @@ _LOAD_LOCK = threading.Lock()
 _log = logging.getLogger("motioncurves.kernels")
 
 #: The entry points numba compiles (and caches); the helpers are compiled into them.
-_ENTRIES = ("_drive", "_scalar", "_build_buckets")
+_ENTRIES = ("_drive", "_scalar", "_build_buckets", "_build_nodes")
 
 
 def enabled() -> bool:
@@ -1088,8 +1221,9 @@ def _signatures(numba: Any) -> dict[str, Any]:
         return numba.types.Array(dtype, ndim, "C", readonly=True)
 
     return {"_drive": numba.void(ro(f8), f8[:, ::1], i8, f8[:, ::1], ro(f8), ro(numba.int8), ro(f8, 2),
-                                 ro(f8), ro(i8), i8[::1], i8[::1], i8, i8, i8, i8, i8, i8),
+                                 ro(f8), ro(i8), i8[::1], i8[::1], i8, f8[:, ::1], i8[::1], i8, i8, i8, i8, i8),
             "_scalar": f8(f8[::1], f8, i8),
+            "_build_nodes": numba.void(ro(f8, 2), i8[::1], f8[:, ::1]),
             "_build_buckets": numba.void(ro(f8), ro(i8), i8[::1], i8[::1])}
 
 
@@ -1113,7 +1247,7 @@ def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
         if not isinstance(g[name], numba.core.registry.CPUDispatcher):
             g[name] = numba.njit(**opts)(g[name])
     disps = {"_drive": numba.njit(**opts)(_drive), "_scalar": numba.njit(error_model="numpy")(_scalar),
-             "_build_buckets": numba.njit(**opts)(_build_buckets)}
+             "_build_buckets": numba.njit(**opts)(_build_buckets), "_build_nodes": numba.njit(**opts)(_build_nodes)}
     where: str | None = None
     try:
         from ._kernel_cache import function_cache
@@ -1166,9 +1300,14 @@ def _compile(background: bool) -> None:
     with _compile_lock(where if (writable and not warm) else None):
         for name, d in disps.items():
             d.compile(sigs[name])
+            # these signatures only: a call whose argument types differ (a writeable array for a
+            # read-only one) is converted to them, never compiled anew in the foreground (each
+            # such compile took 10-20 s, minutes on a busy machine, inside some user's call)
+            d.disable_compile()
     _State.drive = disps["_drive"]
     _State.scalar = disps["_scalar"]
     _State.buckets = disps["_build_buckets"]
+    _State.nodes = disps["_build_nodes"]
     _State.threads = _threads()
 
 
@@ -1295,7 +1434,7 @@ def _want(work: int, required: bool) -> bool:
 class _Prep:
     """A table's arrays as the kernels take them (``tb``), and what the dispatch needs."""
 
-    __slots__ = ("tb", "skip", "any_run", "n_channels")
+    __slots__ = ("tb", "skip", "any_run", "n_channels", "want_nodes")
 
     def __init__(self, table: Any) -> None:
         seg_offsets = np.ascontiguousarray(table.seg_offsets, dtype=np.int64)
@@ -1329,10 +1468,18 @@ class _Prep:
         boffs = np.concatenate([[0], np.cumsum(2 * counts + 1)]).astype(np.int64)
         bstart = np.zeros(int(boffs[-1]), dtype=np.int64)
         _State.buckets(breaks, seg_offsets, boffs, bstart)
-        fast = _fast_buckets(bstart, boffs, seg_offsets, kinds, table.knot_values)
-        bstart = np.concatenate([bstart, fast])
+        kvt = np.asarray(table.knot_values, dtype=np.float64)
+        no_kv = ~np.isfinite(kvt) if len(kvt) == len(kinds) else np.ones(len(kinds), bool)
+        bez_fast = (kinds == _BEZIER) & no_kv & _well_conditioned(coef, kinds)
+        fast = _fast_buckets(bstart, boffs, seg_offsets, (kinds == _POLY) & no_kv)
+        bfast = _fast_buckets(bstart, boffs, seg_offsets, bez_fast)
+        bstart = np.concatenate([bstart, fast, bfast])
         # per channel: the fraction of its buckets that take _random_run's one-comparison path
-        ext[:, _FLAGS] = np.add.reduceat((fast >= 0).astype(np.float64), boffs[:-1]) / (2 * counts + 1)
+        # (polynomial segments) or _bez_random's (Bezier segments)
+        nbk = (2 * counts + 1).astype(np.float64)
+        ext[:, _FLAGS] = np.add.reduceat((fast >= 0).astype(np.float64), boffs[:-1]) / nbk
+        ext[:, _BFLAGS] = np.add.reduceat((bfast >= 0).astype(np.float64), boffs[:-1]) / nbk
+        brow = np.where(bez_fast, np.cumsum(bez_fast) - 1, -1).astype(np.int64)
         poly = kinds == _POLY
         pw = 1
         if poly.any():
@@ -1347,19 +1494,44 @@ class _Prep:
             bez = np.flatnonzero(kinds == _BEZIER)
             wide[bez, 8:12] = _bezier_power(coef[bez, 4:8])
             wide[bez, 12:16] = _bezier_power(coef[bez, 0:4])
+            wide.flags.writeable = False  # (the kernels' signatures take the tables read-only)
             coef = wide
         kv = np.ascontiguousarray(table.knot_values, dtype=np.float64)
-        self.tb = (ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw)  # the kernels' arguments
+        # the kernels' arguments; the Bezier node rows are made by the first call with unsorted times
+        self.tb = (ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, np.zeros((0, _BW)), brow)
+        self.want_nodes = bool((ext[:, _BFLAGS] >= 0.5).any())
         self.skip = np.zeros(0, np.int64)  # (every channel runs in the kernels, easing ones too)
         self.any_run = C > 0
         self.n_channels = C
 
 
-def _fast_buckets(bstart: np.ndarray, boffs: np.ndarray, seg_offsets: np.ndarray, kinds: np.ndarray,
-                  knot_values: Any) -> np.ndarray:
-    """The second half of ``bstart`` (see :func:`_random_run`): per bucket its first segment lo,
-    or -1 - lo unless the bucket holds at most one breakpoint and lo and lo + 1 (within the
-    channel) are polynomial segments without knot values. Vectorised over every bucket."""
+def _well_conditioned(coef: np.ndarray, kinds: np.ndarray) -> np.ndarray:
+    """Per segment: a Bezier row whose min over [0, 1] of x'(u) / (x3 - x0) is at least
+    :data:`_WELL_CONDITIONED` (as :func:`_bez_run` decides, vectorised; False for other kinds)."""
+    ok = np.zeros(len(kinds), bool)
+    bez = np.flatnonzero(kinds == _BEZIER)
+    if len(bez) == 0:
+        return ok
+    x = coef[bez, 0:4]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = x[:, 3] - x[:, 0]
+        a = (x[:, 1] - x[:, 0]) / h
+        b = (x[:, 2] - x[:, 0]) / h
+        c1, c2, c3 = 3 * a, 3 * b - 6 * a, 1 + 3 * a - 3 * b
+        qmin = np.minimum(c1, c1 + 2 * c2 + 3 * c3)
+        uv = -c2 / (3 * c3)
+        inner = (c3 > 0) & (uv > 0) & (uv < 1)
+        qmin = np.where(inner, np.minimum(qmin, c1 - c2 * c2 / (3 * c3)), qmin)
+    ok[bez] = qmin >= _WELL_CONDITIONED
+    return ok
+
+
+def _fast_buckets(bstart: np.ndarray, boffs: np.ndarray, seg_offsets: np.ndarray, plain: np.ndarray) -> np.ndarray:
+    """The second (or third) part of ``bstart`` (see :func:`_random_run`, :func:`_bez_random`):
+    per bucket its first segment lo, or -1 - lo unless the bucket holds at most one breakpoint
+    and lo and lo + 1 (within the channel) are ``plain`` (polynomial segments without knot
+    values; for the third part well-conditioned Bezier segments without knot values).
+    Vectorised over every bucket."""
     L = len(bstart)
     nbk = np.diff(boffs)  # 2 n + 1 per channel
     chan = np.repeat(np.arange(len(nbk)), nbk)
@@ -1370,10 +1542,20 @@ def _fast_buckets(bstart: np.ndarray, boffs: np.ndarray, seg_offsets: np.ndarray
     n = np.diff(seg_offsets)[chan]
     s_lo = seg_offsets[:-1][chan] + lo
     s_hi = seg_offsets[:-1][chan] + np.minimum(lo + 1, n - 1)
-    kv = np.asarray(knot_values, dtype=np.float64)
-    plain = (kinds == _POLY) & ~np.isfinite(kv) if len(kv) == len(kinds) else kinds == _POLY
     ok = (nxt <= lo + 1) & plain[s_lo] & plain[s_hi] & ~is_last
     return np.where(ok, lo, -1 - lo).astype(np.int64)
+
+
+def _nodes(p: _Prep, t: np.ndarray) -> None:
+    """Give ``p`` its Bezier node rows once a call has unsorted times (see :func:`_bez_random`)."""
+    if not p.want_nodes or len(t) < 64 or not bool(np.any(t[1:] < t[:-1])):
+        return
+    tb = p.tb
+    brow = tb[10]
+    bnodes = np.zeros((int(brow.max()) + 1, _BW))
+    _State.nodes(tb[3], brow, bnodes)
+    p.tb = (*tb[:9], bnodes, brow)
+    p.want_nodes = False
 
 
 def _prep(table: Any) -> _Prep:
@@ -1494,9 +1676,13 @@ def evaluate_into(table: Any, t: np.ndarray, derivative: int, out: np.ndarray,
         return False
     p = _prep(table)
     d = int(derivative)
+    if p.want_nodes:
+        _nodes(p, t)
     if p.any_run:
         target = out if out.flags.c_contiguous else np.empty((C, m))
-        args = (t, target, d, *p.tb)
+        tr = t.view()
+        tr.flags.writeable = False  # (the type of the compiled signature: no other is ever compiled)
+        args = (tr, target, d, *p.tb)
         nth = _State.threads
         if C * m < PARALLEL_WORK or nth == 1 or time.perf_counter() < _State.serial_until:
             _State.drive(*args, 0, C, 0, m, TIME_BLOCK)
@@ -1534,10 +1720,10 @@ def _rebuild_scalar(pk: np.ndarray) -> None:
 def _pack_scalar(p: _Prep) -> np.ndarray:
     """One channel's arrays in one float64 array (the layout ``_scalar`` unpacks), plus two
     slots for the sample's time and value."""
-    ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw = p.tb
+    ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw = p.tb[:9]
     n, w = coef.shape
     return np.concatenate([np.array([n, w, pw], dtype=np.float64), np.ones(max(pw, 1)), ext[0], breaks,
-                           kinds.astype(np.float64), kv, bstart[:len(bstart) // 2].astype(np.float64), coef.ravel(),
+                           kinds.astype(np.float64), kv, bstart[:len(bstart) // 3].astype(np.float64), coef.ravel(),
                            np.zeros(2)])
 
 
