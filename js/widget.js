@@ -67,7 +67,10 @@ function render({ model, el }) {
         if (what === "playhead" && !applying) sendTime(app.playhead / fpu());
       }));
       app.on((what) => {
-        if (what === "ready") applyTime();
+        if (what === "ready") {
+          applyTime();
+          if (model.get("_layout")) app.setLayout(model.get("_layout"));
+        }
         else if (what === "selection") sendSelection();
       });
       model.on("change:time", applyTime);

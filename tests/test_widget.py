@@ -311,3 +311,13 @@ def test_a_clip_read_from_gltf_shows_its_scene_file_and_its_files_travel_over_th
         assert d["file"] is None and "files" not in d and "not beside it" in d["notes"][0]
     finally:
         w.close()
+
+
+def test_the_layout_option_reaches_the_page_and_is_checked() -> None:
+    clip = mc.load(EXAMPLES / "bouncing_ball.json")
+    w = CurveEditorWidget(clip, layout="split", height=700)
+    state = w.get_state()
+    assert state["_layout"] == "split" and state["height"] == 700
+    assert CurveEditorWidget(clip).get_state()["_layout"] is None
+    with pytest.raises(ValueError, match="layout must be 'graph', 'dope' or 'split', not 'wide'"):
+        CurveEditorWidget(clip, layout="wide")

@@ -36,7 +36,7 @@ SETUP = """\
 import json
 import motioncurves as mc
 clip0 = mc.load({path!r})
-w = mc.widget(clip0, height=520, preview=False)
+w = mc.widget(clip0, height=520, preview=False, layout="split")
 heard = []
 w.observe(lambda change: heard.append(change["new"]), "clip")
 w"""
@@ -260,4 +260,6 @@ def test_setting_w_time_in_python_moves_the_playhead_in_the_page(shown: dict[str
     _run_cell(page, 2)
     _wait(lambda: frame.evaluate("() => window.mcEditor.timeline.frame") == 12.5, "the playhead at 12.5", 30, shown)
     assert frame.evaluate("() => document.getElementById('fc-frame').textContent").startswith("12.5")
+    # mc.widget(..., layout="split"): the page opened with the graph above the dope sheet
+    assert frame.evaluate("() => document.getElementById('views').dataset.layout") == "split"
     assert not shown["errors"], shown["errors"]

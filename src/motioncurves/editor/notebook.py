@@ -69,6 +69,10 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
     preview : bool or None, optional
         Open with the 3-D preview shown (True) or hidden (False); None: as the user chose last,
         else shown when the channels drive something it can draw.
+    layout : {"graph", "dope", "split"} or None, optional
+        The views it opens with: the graph editor, the dope sheet, or the graph above the dope
+        sheet; None: as the user chose last. (In a narrow output, under 1100 px, the toolbar
+        wraps and the key panel and the 3-D preview go under the graph whatever the layout.)
     scene : path-like, optional
         A glTF file (``.gltf``/``.glb``) the 3-D preview shows, as ``motioncurves edit --scene``;
         default: the glTF file a clip file was read from, when it lies beside it.
@@ -117,11 +121,16 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
     _selection: Any = traitlets.List([]).tag(sync=True)
     #: The 3-D preview shown (True), hidden (False) or as chosen before (None) when a page opens.
     _preview: Any = traitlets.Bool(None, allow_none=True).tag(sync=True)
+    #: The views a page opens with ("graph", "dope", "split"; None: as chosen before).
+    _layout: Any = traitlets.Unicode(None, allow_none=True).tag(sync=True)
     #: Frames per clip time unit (the page's playhead is in frames).
     _fpu = traitlets.Float(1.0).tag(sync=True)
 
     def __init__(self, clip: Clip | str | os.PathLike[str], *, name: str = "notebook clip", height: int = 560,
-                 preview: bool | None = None, scene: str | os.PathLike[str] | None = None, **kw: Any) -> None:
+                 preview: bool | None = None, layout: str | None = None, scene: str | os.PathLike[str] | None = None,
+                 **kw: Any) -> None:
+        if layout not in (None, "graph", "dope", "split"):
+            raise ValueError(f"layout must be 'graph', 'dope' or 'split', not {layout!r}")
         lock: sessionlock.EditLock | None = None
         if isinstance(clip, Clip):
             session = EditorSession(None, clip=clip, name=name)
@@ -137,7 +146,7 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
             raise
         self._scene_note = note
         session.scene_nodes = self._scene.nodes if self._scene is not None else None
-        super().__init__(height=height, _preview=preview, **kw)
+        super().__init__(height=height, _preview=preview, _layout=layout, **kw)
         #: the file's editing lock (sessionlock), released when the widget closes or the kernel ends
         self._unlock = weakref.finalize(self, lock.release) if lock is not None else None
         self._session = session
