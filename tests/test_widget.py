@@ -234,6 +234,7 @@ def test_big_clip_drag_traffic_is_one_channel_per_frame() -> None:
     doc_bytes = len(wire.sent[-1][1])
     name = clip.names[42]
     kid = ids_of(w, name)[500]
+    rev = decode(wire.sent[-1][1])[0]["version"]
     sizes = []
     for k in range(5):
         before = len(wire.sent)
@@ -241,6 +242,18 @@ def test_big_clip_drag_traffic_is_one_channel_per_frame() -> None:
         assert len(wire.sent) == before + 1
         sizes.append(len(wire.sent[-1][1]))
     assert max(sizes) * 50 < doc_bytes, (sizes, doc_bytes)
+    # as the page asks during a drag (delta): the rows of the moved key and its neighbours only
+    # (automatic clamped tangents: the key's and its two neighbours' handles, four segments)
+    deltas = []
+    for k in range(3):
+        page.send("preview", edit={"type": "move", "by": "id", "channels": {name: {"ids": [kid], "dv": 0.1 * k}}},
+                  base=rev, delta=True)
+        h, _ = decode(wire.sent[-1][1])
+        (d,) = h["channels"]
+        if k:
+            assert d["patch"]["k1"] - d["patch"]["k0"] <= 3 and d["patch"]["s1"] - d["patch"]["s0"] <= 4, d["patch"]
+        deltas.append(len(wire.sent[-1][1]))
+    assert max(deltas) < 4096 and max(deltas) * 30 < min(sizes), (deltas, sizes)
 
 
 def test_a_widget_on_a_file_holds_its_editing_lock_as_the_server_editor_does(tmp_path: Path) -> None:
@@ -321,3 +334,67 @@ def test_the_layout_option_reaches_the_page_and_is_checked() -> None:
     assert CurveEditorWidget(clip).get_state()["_layout"] is None
     with pytest.raises(ValueError, match="layout must be 'graph', 'dope' or 'split', not 'wide'"):
         CurveEditorWidget(clip, layout="wide")
+
+
+def _patched(base: dict[str, Any], desc: dict[str, Any], data: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """What model.js patchedChannel makes of a delta: the base's first k0 rows, the patch's, the
+    base's rows from k1 on (and alike the segments)."""
+    p = desc["patch"]
+    nk = p["nkeys"] - p["k0"] - (len(base["keys"]) - p["k1"])
+    ns = p["nseg"] - p["s0"] - (len(base["segs"]) - p["s1"])
+    mid_k = data[desc["keyOff"]:desc["keyOff"] + nk * 12].reshape(-1, 12)
+    mid_s = data[desc["segOff"]:desc["segOff"] + ns * 8].reshape(-1, 8)
+    return (np.concatenate([base["keys"][:p["k0"]], mid_k, base["keys"][p["k1"]:]]),
+            np.concatenate([base["segs"][:p["s0"]], mid_s, base["segs"][p["s1"]:]]))
+
+
+def _models(header: dict[str, Any], data: np.ndarray) -> dict[str, dict[str, Any]]:
+    return {d["name"]: {"keys": data[d["keyOff"]:d["keyOff"] + d["nkeys"] * 12].reshape(-1, 12),
+                        "segs": data[d["segOff"]:d["segOff"] + d["nseg"] * 8].reshape(-1, 8)}
+            for d in header["channels"]}
+
+
+@pytest.mark.parametrize("seed", [3, 29])
+def test_a_drag_preview_sends_only_the_changed_rows_and_they_rebuild_the_model_bit_for_bit(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    interps = ["bezier", "bezier", "linear", "constant", "sine", "back"]  # (eased: drawn approximated)
+    tangents = ["auto", "auto_clamped", "flat", "vector", "catmull_rom", "natural", "monotone", "plateau"]
+    chans = {}
+    for c in range(3):
+        t = np.cumsum(rng.uniform(0.5, 2.0, 80))
+        v = rng.normal(size=80)
+        keys = [mc.Key(float(a), float(b), interp=str(rng.choice(interps)), tangent=str(rng.choice(tangents)))
+                for a, b in zip(t, v, strict=True)]
+        chans[f"obj.ch{c}"] = mc.Curve(keys, post=mc.Extrapolation(str(rng.choice(["constant", "linear", "cycle"]))))
+    clip = mc.Clip(chans)
+    w, wire, page = opened(clip)
+    doc, doc_data = decode(wire.to("a")[1][2])
+    base = _models(doc, doc_data)
+    rev = doc["version"]
+    name = str(rng.choice(clip.names))
+    ids = ids_of(w, name)
+    picks = sorted(int(i) for i in rng.choice(np.arange(1, 79), 2, replace=False))
+    key = int(rng.integers(1, 79))
+    edits = [{"type": "move", "by": "id", "channels": {name: {"ids": [ids[i] for i in picks], "dt": 0.0,
+                                                              "dv": float(rng.normal())}}},
+             {"type": "handle", "by": "id", "channel": name, "key": key, "key_id": ids[key], "side": "out",
+              "dt": 0.2, "dv": float(rng.normal())}]
+    for change in edits:
+        full_id = page.send("preview", edit=change, base=rev)
+        full_h = wire.reply("a", full_id)
+        full = _models(full_h, decode(wire.sent[-1][1])[1])
+        delta_id = page.send("preview", edit=change, base=rev, delta=True)
+        h, data = decode(wire.sent[-1][1])
+        assert h["id"] == delta_id and h["ok"] and h["preview"]
+        assert {d["name"] for d in h["channels"]} == set(full)
+        for d in h["channels"]:
+            keys, segs = _patched(base[d["name"]], d, data)
+            assert keys.tobytes() == full[d["name"]]["keys"].tobytes()  # bit for bit, NaNs included
+            assert segs.tobytes() == full[d["name"]]["segs"].tobytes()
+        assert len(wire.sent[-1][1]) < len(wire.sent[-2][1])  # (the full reply is the one before)
+    # a page on an older revision (another page committed meanwhile) gets whole models
+    page.send("commit", edit=edits[0], base=rev)
+    page.send("preview", edit=edits[1], base=rev, delta=True)
+    h, _ = decode(wire.sent[-1][1])
+    assert h["ok"] and all("patch" not in d for d in h["channels"])
+    assert w.clip is not clip

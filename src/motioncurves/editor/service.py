@@ -9,7 +9,8 @@ synchronously, on the calling thread; the transports decide where that thread ru
 it may take and who receives what (:class:`Answer`).
 
 Operations (``op``): ``hello`` (the whole document), ``preview`` (an edit, not committed: a drag
-in progress), ``commit``, ``undo``, ``redo``, ``restore_recovery``, ``discard_recovery``,
+in progress; with ``"delta": true`` the reply carries only the rows of each channel model that
+the edit changed, see :func:`model_delta`), ``commit``, ``undo``, ``redo``, ``restore_recovery``, ``discard_recovery``,
 ``revert`` (the current models of some channels), ``save``, ``reload``, ``state`` and
 ``report`` (the motion report's flags; the server runs it aside, see :meth:`EditorService.report`).
 The edits themselves are :mod:`.ops`' (which calls :mod:`motioncurves.edit`), applied by
@@ -18,6 +19,7 @@ The edits themselves are :mod:`.ops`' (which calls :mod:`motioncurves.edit`), ap
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import logging
 import struct
@@ -25,12 +27,14 @@ import threading
 from dataclasses import dataclass
 from typing import Any
 
+import numpy as np
+
 from ..errors import FormatError
 from . import geometry
 from .ops import EditError
 from .session import EditorSession, Outcome, Ticket
 
-__all__ = ["Answer", "EditorService", "ReportCache", "frame", "request_id", "MAX_ID", "TIME_LIMITED"]
+__all__ = ["Answer", "EditorService", "ReportCache", "frame", "model_delta", "request_id", "MAX_ID", "TIME_LIMITED"]
 
 log = logging.getLogger("motioncurves.editor")
 
@@ -113,6 +117,39 @@ def _flag(f: dict[str, Any]) -> dict[str, Any]:
             "message": str(f.get("detail", "")), "severity": "error" if kind == "discontinuity" else "warning"}
 
 
+def model_delta(old: geometry.ChannelModel, new: geometry.ChannelModel
+                ) -> tuple[geometry.ChannelModel, dict[str, int]] | None:
+    """``new`` as the rows that differ from ``old`` (bit for bit: NaN and -0.0 included), or None
+    when it is not a change of the same kind of model.
+
+    For the keys (and alike the segments, whose count may change where an eased or approximated
+    segment is split anew) the rows both share at the start (``k0`` of them) and at the end
+    (``nkeys_old - k1``) are kept: ``new.keys`` is ``old.keys[:k0]``, the model's key rows as cut
+    here, then ``old.keys[k1:]``. Returns the cut model and the patch ``{k0, k1, s0, s1, nkeys,
+    nseg}`` (``nkeys``, ``nseg``: the counts of ``new``)."""
+    if old.kind != new.kind or old.name != new.name:
+        return None
+
+    def shared(a: Any, b: Any) -> tuple[int, int]:
+        a, b = np.ascontiguousarray(a, "<f8"), np.ascontiguousarray(b, "<f8")
+        m = min(len(a), len(b))
+        if m == 0 or a.shape[1:] != b.shape[1:]:
+            return 0, 0
+        ai, bi = a.view("<i8"), b.view("<i8")
+        same = (ai[:m] == bi[:m]).all(axis=1)
+        head = int(m if same.all() else same.argmin())
+        tail_same = (ai[len(a) - m:] == bi[len(b) - m:]).all(axis=1)[::-1]
+        tail = int(m if tail_same.all() else tail_same.argmin())
+        return head, min(tail, m - head)
+
+    kh, kt = shared(old.keys, new.keys)
+    sh, st = shared(old.segs, new.segs)
+    nk, ns = int(new.keys.shape[0]), int(new.segs.shape[0])
+    cut = dataclasses.replace(new, keys=new.keys[kh:nk - kt], segs=new.segs[sh:ns - st])
+    return cut, {"k0": kh, "k1": int(old.keys.shape[0]) - kt, "s0": sh, "s1": int(old.segs.shape[0]) - st,
+                 "nkeys": nk, "nseg": ns}
+
+
 class EditorService:
     """Answers the front end's requests on one :class:`.session.EditorSession` (thread-safe: the
     session's lock orders the edits; :meth:`error_frame` and the ``state`` request never wait for it)."""
@@ -151,21 +188,36 @@ class EditorService:
         return frame({"type": "hello", "document": "/document", "version": s.revision, "state": s.state()})
 
     def outcome_frame(self, kind: str, out: Outcome, msg_id: Any = None, preview_clip: Any = None,
-                      extra: dict[str, Any] | None = None) -> bytes:
+                      extra: dict[str, Any] | None = None, delta: bool = False) -> bytes:
         """A ``reply`` or ``update``: the draw models of the channels ``out`` changed (of
-        ``preview_clip`` when given, a drag's uncommitted result), removals, order, selection."""
+        ``preview_clip`` when given, a drag's uncommitted result), removals, order, selection.
+
+        ``delta`` (a preview whose page holds the current revision): a channel whose model keeps
+        its key and segment counts is sent as the rows that differ from the current model's
+        (:func:`model_delta`), its descriptor's ``patch`` naming them."""
         s = self.session
         with s.lock:
             clip = preview_clip if preview_clip is not None else s.clip
             models: list[geometry.ChannelModel] = []
+            patches: list[dict[str, int] | None] = []
             for name in out.changed:
                 if name in clip.channels:
                     if preview_clip is None:
-                        models.extend(s.models([name]))
+                        got = s.models([name])
+                        models.extend(got)
+                        patches.extend([None] * len(got))
                     else:
                         ch = clip.channels[name]
-                        models.extend(geometry.channel_models(name, ch, s.key_ids(ch)))
+                        new = geometry.channel_models(name, ch, s.key_ids(ch))
+                        olds = {m.name: m for m in s.models([name])} if delta and name in s.clip.channels else {}
+                        for m in new:
+                            cut = model_delta(olds[m.name], m) if m.name in olds else None
+                            models.append(m if cut is None else cut[0])
+                            patches.append(None if cut is None else cut[1])
             descs, data = geometry.pack(models)
+            for d, patch in zip(descs, patches, strict=True):
+                if patch is not None:
+                    d.update(nkeys=patch["nkeys"], nseg=patch["nseg"], patch=patch)
             # rev: the revision these channel models are of (a page keeps the newest per channel)
             header: dict[str, Any] = {"type": kind, "ok": True, "channels": descs, "removed": out.removed,
                                       "state": s.state(), "rev": s.revision}
@@ -210,8 +262,10 @@ class EditorService:
         if op == "hello":
             return Answer(self.hello())
         if op == "preview":
-            out, clip = s.preview(msg.get("edit"), base=msg.get("base"))
-            return Answer(self.outcome_frame("reply", out, msg_id, clip, {"preview": True}))
+            with s.lock:  # (the delta is against the revision the page holds: the current one)
+                out, clip = s.preview(msg.get("edit"), base=msg.get("base"))
+                delta = msg.get("delta") is True and msg.get("base") == s.revision
+                return Answer(self.outcome_frame("reply", out, msg_id, clip, {"preview": True}, delta=delta))
         if op == "commit":
             with s.lock:  # the replies show the revision this edit made
                 out = s.commit(msg.get("edit"), msg.get("sel"), ticket=ticket, base=msg.get("base"),

@@ -3,7 +3,7 @@
 // locally (moved keys and the segments they bound), sends previews, and shows the server's
 // answer (recomputed automatic tangents included) as soon as it arrives.
 
-import { Channel, defaultColor, constrainHandle, decodeFrame, KEY_COLS } from "./model.js";
+import { Channel, defaultColor, constrainHandle, decodeFrame, KEY_COLS, patchedChannel } from "./model.js";
 import { View, RULER_H, MARKER_BAND } from "./view.js";
 import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
@@ -943,7 +943,10 @@ export class App {
     const t0 = performance.now();
     let sentEdit;
     try { sentEdit = this.withIds(edit); } catch { g.inflight = false; return; }
-    this.wire.request("preview", { edit: sentEdit, base: g.rev, client: this.tabId }).then((msg) => {
+    // a key or handle drag's reply may carry only the changed rows of each model (delta): they
+    // patch the model the drag started from, which is of revision g.rev
+    const delta = g.type === "keys" || g.type === "handle";
+    this.wire.request("preview", { edit: sentEdit, base: g.rev, client: this.tabId, delta }).then((msg) => {
       g.inflight = false;
       this.stats.previews++;
       this.stats.previewMs.push(performance.now() - t0);
@@ -953,7 +956,9 @@ export class App {
       else if (g.type === "modal") this.modal.previewed(msg);
       else {
         for (const d of h.channels || []) {
-          const model = new Channel(d, msg.data, this.tables);
+          const base = !d.patch ? null : g.type === "keys" ? g.chans[d.name]?.base : d.name === g.name ? g.base : null;
+          if (d.patch && !base) continue;  // (the server patches only the channels the drag edits)
+          const model = d.patch ? patchedChannel(base, d, msg.data, this.tables) : new Channel(d, msg.data, this.tables);
           if (g.type === "keys") g.server[d.name] = { model, targets: sent[d.name] || null };
           else g.server[d.name] = { model };
         }

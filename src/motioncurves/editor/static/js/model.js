@@ -55,6 +55,24 @@ function bezD2(p0, p1, p2, p3, u) {
   return 6 * ((1 - u) * (p2 - 2 * p1 + p0) + u * (p3 - 2 * p2 + p1));
 }
 
+// A channel model sent as a patch of `base` (a drag preview's reply, motioncurves.editor.service
+// model_delta): the model's key rows are base's rows 0..k0, the rows data holds, then base's rows
+// from k1 on (nkeys in all); its segments likewise (s0, s1, nseg). Returns the whole model.
+export function patchedChannel(base, desc, data, tables) {
+  const p = desc.patch;
+  const block = new Float64Array((p.nkeys * KEY_COLS) + p.nseg * 8);
+  const splice = (rows, at, width, k0, k1, n, off) => {
+    const mid = (n - k0 - (rows.length / width - k1)) * width;
+    block.set(rows.subarray(0, k0 * width), at);
+    block.set(data.subarray(off, off + mid), at + k0 * width);
+    block.set(rows.subarray(k1 * width), at + k0 * width + mid);
+  };
+  splice(base.keys, 0, KEY_COLS, p.k0, p.k1, p.nkeys, desc.keyOff);
+  splice(base.segs, p.nkeys * KEY_COLS, 8, p.s0, p.s1, p.nseg, desc.segOff);
+  const { patch, ...whole } = desc;
+  return new Channel({ ...whole, nkeys: p.nkeys, nseg: p.nseg, keyOff: 0, segOff: p.nkeys * KEY_COLS }, block, tables);
+}
+
 export class Channel {
   constructor(desc, data, tables) {
     this.desc = desc;
