@@ -11,10 +11,12 @@ the fit). Per take it reports
   (every key of both curves, 8 points per interval, one-sided limits, two periods of each
   extrapolation), as a share of the channel's value range (target: <= 0.5 % on both);
 * the command line's wall and CPU time (targets: < 5 s for the walk, < 10 s for the others), with the
-  load average beside them (the machine is shared: CPU time is the steadier figure);
+  load average beside them (the machine is shared: CPU time is the steadier figure), and beside it
+  ``motioncurves simplify`` of the same take at the same tolerance (its CPU time over fit's);
 
 then, for the walk, the motion report's flags (``motioncurves report``) on the raw take and on the fit,
-by kind, and, without ``--quick``, the walk repeated to a 60-second take (7200 frames, the loop seams
+by kind, also with the fit sampled at the frames and read as the raw take is (:func:`flags_by_method`),
+and, without ``--quick``, the walk repeated to a 60-second take (7200 frames, the loop seams
 included) fitted in process, beside least-squares C2 cubic B-splines
 (:func:`scipy.interpolate.make_lsq_spline`): with as many uniformly placed breakpoints as the fit has
 keys (their worst error on the 1/8-frame grid at the same budget), and with breakpoints inserted
@@ -122,6 +124,9 @@ def bench_take(name: str, reps: int, tmp: Path) -> dict[str, Any]:
             best = (wall, cpu)
         summary = r.stderr.strip().splitlines()[-1] if r.stderr.strip() else ""
     assert best is not None
+    # simplify of the same take at the same tolerance, beside it (its CPU over fit's)
+    s_wall, s_cpu, _ = cli(["simplify", str(path), str(tmp / "simplified.json"), "--max-error", f"{REL * 100:g}%"])
+    simplified = mc.load(tmp / "simplified.json")
     src, fitted = mc.io.read_any(path), mc.load(out)
     samples = sum(len(src.channels[n].keys) for n in src.names)
     keys = sum(len(fitted.channels[n].keys) for n in fitted.names)
@@ -131,6 +136,8 @@ def bench_take(name: str, reps: int, tmp: Path) -> dict[str, Any]:
             "fps": src.fps, "samples": samples, "keys": keys, "keys_fraction": keys / samples,
             "worst_eighth": err["eighth"], "worst_measure": err["measure"],
             "cli_wall_seconds": best[0], "cli_cpu_seconds": best[1], "cli_summary": summary,
+            "simplify_cpu_seconds": s_cpu, "simplify_wall_seconds": s_wall,
+            "simplify_keys": sum(len(simplified.channels[n].keys) for n in simplified.names),
             "targets": {"keys_fraction": share, "error": REL, "cli_seconds": seconds},
             "fit_path": str(out)}
 
@@ -138,6 +145,46 @@ def bench_take(name: str, reps: int, tmp: Path) -> dict[str, Any]:
 def report_flags(path: Path) -> dict[str, int]:
     _, _, r = cli(["report", str(path), "--format", "json"])
     return dict(json.loads(r.stdout)["summary"])
+
+
+def flags_by_method(raw_path: Path, fit_path: Path) -> dict[str, Any]:
+    """The motion report of the fit read the way the raw take is read: sampled at the take's
+    frames (a linear key a frame), so its derivatives and kinks come from the frame samples as the
+    raw take's do (Savitzky-Golay, kinks ten robust sigma above the channel's typical change of
+    step) instead of from the exact segments (third derivative of each cubic, every broken tangent
+    against the median jump of a mostly smooth curve). Per kind (discontinuities by what jumps),
+    for the raw take, the fit and the fit sampled; and for each velocity kink flagged on the
+    sampled fit, the raw take's own change of step at that frame over the fit's (whether the
+    performer's samples kink there too)."""
+    import collections
+
+    import motioncurves as mc
+    from motioncurves.report import motion_report
+
+    raw, fit = mc.io.read_any(raw_path), mc.load(fit_path)
+    t = raw.channels[raw.names[0]].times
+    Y = fit.sample(t)
+    sampled = mc.Clip({n: mc.Curve([mc.Key(float(a), float(b), interp="linear") for a, b in zip(t, Y[i], strict=True)])
+                       for i, n in enumerate(fit.names)}, fps=fit.fps, time_unit=fit.time_unit)
+
+    def kinds(rep: Any) -> dict[str, int]:
+        c: collections.Counter[str] = collections.Counter()
+        for f in rep.flags:
+            c[f.kind + (" (" + f.detail.split(" jumps")[0] + ")" if f.kind == "discontinuity" else "")] += 1
+        return dict(sorted(c.items()))
+
+    rep_s = motion_report(sampled)
+    ratios = []
+    for f in rep_s.flags:
+        if f.kind == "discontinuity" and f.detail.startswith("velocity"):
+            y = raw.channels[f.channel].values
+            m = int(np.searchsorted(t, f.peak_t))
+            if 0 < m < len(y) - 1 and f.peak != 0:
+                ratios.append((y[m + 1] - 2 * y[m] + y[m - 1]) / (t[m] - t[m - 1]) * raw.fps / f.peak)
+    r = np.array(ratios) if ratios else np.zeros(1)
+    return {"raw": kinds(motion_report(raw)), "fit": kinds(motion_report(fit)), "fit_sampled": kinds(rep_s),
+            "sampled_kinks_raw_over_fit_median": float(np.median(r)),
+            "sampled_kinks_raw_at_least_half": float(np.mean(r >= 0.5))}
 
 
 # -------------------------------------------------------------------------------------------------
@@ -222,6 +269,48 @@ def bench_long_take() -> dict[str, Any]:
             "lsq_adaptive_breakpoints": lsq_keys, "lsq_adaptive_fraction": lsq_keys / take.size}
 
 
+def segment_bound(name: str) -> dict[str, Any]:
+    """A lower bound of the keys any fit of cubic segments needs at the tolerance: every channel
+    cut greedily into the longest segments on which *some* cubic stays within the tolerance of the
+    input's polyline at 8 points per sample interval (a linear program in its 4 coefficients,
+    :func:`scipy.optimize.linprog`), with no continuity between segments. Greedy is optimal for
+    this relaxation (a sub-interval of a feasible segment is feasible), and a fit's keys, which
+    join its segments continuously, cannot be fewer."""
+    from scipy.optimize import linprog
+
+    import motioncurves as mc
+
+    clip = mc.io.read_any(take_path(name))
+    s = np.arange(8) / 8.0
+
+    def feasible(t: np.ndarray, y: np.ndarray, i: int, j: int, tol: float) -> bool:
+        tt = np.concatenate([(t[i:j, None] + np.diff(t[i:j + 1])[:, None] * s).ravel(), [t[j]]])
+        line = np.interp(tt, t, y)
+        u = (tt - t[i]) / (t[j] - t[i])
+        A = np.stack([np.ones_like(u), u, u * u, u ** 3], axis=1)
+        r = linprog(np.zeros(4), A_ub=np.vstack([A, -A]), b_ub=np.concatenate([line + tol, tol - line]),
+                    bounds=[(None, None)] * 4, method="highs")
+        return bool(r.status == 0)
+
+    keys = samples = 0
+    for n in clip.names:
+        ch = clip.channels[n]
+        t, y = ch.times, ch.values
+        samples += len(t)
+        if np.ptp(y) == 0:
+            keys += 1
+            continue
+        tol = REL * float(np.ptp(y))
+        i, k = 0, 1
+        while i < len(t) - 1:
+            j = i + 1
+            while j + 1 < len(t) and feasible(t, y, i, j + 1, tol):
+                j += 1
+            i, k = j, k + 1
+        keys += k
+    return {"take": name, "keys": keys, "samples": samples, "fraction": keys / samples}
+
+
 def bench(quick: bool = False) -> dict[str, Any]:
     _src_path()
     with open("/proc/loadavg") as f:
@@ -234,6 +323,7 @@ def bench(quick: bool = False) -> dict[str, Any]:
         walk_fit = Path(result["takes"][0]["fit_path"])
         result["flags_raw"] = report_flags(take_path(WALK))
         result["flags_fit"] = report_flags(walk_fit)
+        result["flags_by_method"] = flags_by_method(take_path(WALK), walk_fit)
     if not quick:
         result["long_take"] = bench_long_take()
     with open("/proc/loadavg") as f:
@@ -255,10 +345,23 @@ def report(r: dict[str, Any]) -> str:
                      f"{e8[0]:>11.3%}{em[0]:>9.3%}{tk['cli_wall_seconds']:>9.2f}s{tk['cli_cpu_seconds']:>6.2f}s"
                      f"  {em[1]} t={em[2]:g}{flag}")
         lines.append(f"    {tk['cli_summary']}")
+        lines.append(f"    simplify --max-error {REL * 100:g}%: {tk['simplify_keys']} keys, "
+                     f"{tk['simplify_cpu_seconds']:.2f} s "
+                     f"CPU ({tk['simplify_cpu_seconds'] / max(tk['cli_cpu_seconds'], 1e-9):.2f} x fit's), "
+                     f"{tk['simplify_wall_seconds']:.2f} s wall")
     kinds = list(r["flags_raw"])
     lines.append("motion report flags on the walk: " + ", ".join(
         f"{k} {r['flags_raw'][k]} -> {r['flags_fit'][k]}" for k in kinds)
         + f"; total {sum(r['flags_raw'].values())} -> {sum(r['flags_fit'].values())} (raw -> fit)")
+    fm = r.get("flags_by_method")
+    if fm:
+        for label, key in (("raw take", "raw"), ("fit (exact segments)", "fit"),
+                           ("fit sampled at the frames (read as the raw take is)", "fit_sampled")):
+            lines.append(f"  {label}: {sum(fm[key].values())}: "
+                         + ", ".join(f"{k} {v}" for k, v in fm[key].items()))
+        lines.append(f"  velocity kinks of the sampled fit: the raw take's own kink at that frame is "
+                     f"{fm['sampled_kinks_raw_over_fit_median']:.2f} of the fit's (median); at least half of it at "
+                     f"{fm['sampled_kinks_raw_at_least_half']:.0%} of them")
     if "long_take" in r:
         lt = r["long_take"]
         lines.append(f"60 s take ({lt['frames']} frames x {lt['channels']} channels, in process): "
@@ -274,7 +377,15 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     p.add_argument("--json", help="also write the results as JSON to this file")
     p.add_argument("--quick", action="store_true", help="one run per take, no 60 s take or B-spline baselines")
+    p.add_argument("--bound", metavar="TAKE", help="only the lower bound of keys (segments without continuity) "
+                   "for this take, e.g. npybvh_example_cmu.bvh")
     args = p.parse_args(argv)
+    if args.bound:
+        _src_path()
+        b = segment_bound(args.bound)
+        print(f"{b['take']}: at least {b['keys']} keys of {b['samples']} samples ({b['fraction']:.1%}) for cubic "
+              f"segments within {REL:.1%} of each channel's range, with no continuity between them")
+        return 0
     missing = [n for n in TAKES if not take_path(n).exists()]
     if missing:
         print(f"takes missing: {', '.join(missing)}", file=sys.stderr)

@@ -66,15 +66,17 @@ finds it out. A ``linear`` side of the extrapolation continues with the input's 
 ``cycle_offset`` side from the input's end values.
 
 Figures (``benchmarks/bench_fit.py``, 0.5% of each channel's value range, on the 1/8-frame grid and
-the measure's grid): see docs/editing.md. The 120 fps walk keeps 7.9% of its samples as keys, the
-30 fps MocapBank take 8.5%, the Mixamo take 21.7%; the CMU example keeps 34.2%: two samples in
-three of its channels turn by more than the tolerance between frames (capture noise), and a
-greedy search for the longest segments under a linear program (minimax, with the joint values
-free within the tolerance) finds 22% possible with broken tangents at nearly every key, which
-these least-squares refits do not reach. Least-squares C2 cubic B-splines
-(:func:`scipy.interpolate.make_lsq_spline`) need more breakpoints than the fit has keys (a C2
-spline has one degree of freedom per knot where a C1 Hermite key has two), and with as many
-uniform breakpoints their largest error is many times the tolerance.
+the measure's grid): see docs/editing.md. The 120 fps walk keeps 7.4% of its samples as keys, the
+30 fps MocapBank take 8.2%, the Mixamo take 20.6%; the CMU example keeps 28.6% (34.2% before the
+bending weight followed the input's turns and the corner refits went towards the minimax): its
+samples turn by 8-60 tolerances a frame (capture noise), a turn of more than 16 tolerances at a
+sample needs a key at that very sample (the best cubic across it is 1/16 of the turn off: 11.3% of
+the take's samples), and the greedy longest segments under a linear program without continuity
+between them (a lower bound for any keys of cubic segments; ``bench_fit --bound``) need 21.8%.
+Least-squares C2 cubic B-splines (:func:`scipy.interpolate.make_lsq_spline`) need more
+breakpoints than the fit has keys (a C2 spline has one degree of freedom per knot where a C1
+Hermite key has two), and with as many uniform breakpoints their largest error is many times the
+tolerance.
 """
 
 from __future__ import annotations
