@@ -47,6 +47,9 @@ Handle = tuple[float, float]
 
 
 
+#: number types taken as they are by :class:`Key` (anything else is checked by ``_real``)
+_REAL = frozenset({float, int, np.float64, np.float32, np.int64, np.int32})
+
 def _real(x: object, name: str, what: str) -> float:
     """``x`` as a float, or an error naming the field: a string (even ``"3"``) is a ``ValueError``,
     ``None`` or another non-number a ``TypeError``, as ``float()`` raises them."""
@@ -162,7 +165,9 @@ class Key:
         meta: Mapping[str, Any] | None = None,
     ) -> None:
         pair = (tangent, tangent) if tangent.__class__ is str else (str(tangent[0]), str(tangent[1]))  # type: ignore[index]
-        if t.__class__ is not float or v.__class__ is not float:
+        if t.__class__ in _REAL and v.__class__ in _REAL:  # the common case: one set lookup each
+            t, v = float(t), float(v)
+        else:
             t, v = _real(t, "t", "the key's time"), _real(v, "v", "the key's value")
         # frozen: fill the instance dict directly (one call, the fast way to build many keys)
         self.__dict__.update({
