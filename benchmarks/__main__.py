@@ -110,6 +110,21 @@ def ceiling(n: int, repeat: int, threads: int) -> tuple[float, float]:
     return n / one / 1e6, n / many / 1e6
 
 
+def numpy_ceiling(n: int, repeat: int) -> float:
+    """numpy's own write ceiling in M samples/s: ``out[:] = a * b + c`` for n float64 (two passes
+    over the output, three inputs: what a numpy evaluation of one multiply-add per sample costs)."""
+    rng = np.random.default_rng(0)
+    a, b, c = rng.normal(size=(3, n))
+    out = np.empty(n)
+
+    def fma() -> None:
+        np.multiply(a, b, out=out)
+        np.add(out, c, out=out)
+
+    (x,) = interleaved([fma], repeat)
+    return n / x / 1e6
+
+
 # ------------------------------------------------------------------------------------------------
 # the cases
 # ------------------------------------------------------------------------------------------------
@@ -445,8 +460,10 @@ def main(argv: list[str] | None = None) -> int:
           f"in {load_s:.2f} s, {threads} threads; load average {os.getloadavg()[0]:.2f}"
           + ("; timed by CPU time of one thread" if args.cpu_time else "; wall-clock times"))
     one, many = ceiling(10**6, repeat, threads)
+    fma = numpy_ceiling(10**6, repeat)
     print(f"write-bandwidth ceiling (compiled fill of 10^6 float64): {one:.0f} M samples/s on 1 thread, "
-          f"{many:.0f} M on {threads}")
+          f"{many:.0f} M on {threads}; numpy out[:] = a * b + c of the same size: {fma:.0f} M samples/s "
+          f"(each case's fraction of it: its M/s / {fma:.0f})")
     tab = Table(max(one, many))
     print(f"  {'case':<58} {'mc M/s':>9} {'scipy M/s':>9} {'ratio':>7}  {'ceil':>6}  {'mc time':>9}")
     extra = run_cases(tab, repeat, args.quick)
@@ -474,7 +491,8 @@ def main(argv: list[str] | None = None) -> int:
         print(markdown(tab.rows))
     if args.json:
         Path(args.json).write_text(json.dumps({
-            "ceiling_Ms": {"one_thread": one, "threads": many, "n_threads": threads}, "rows": tab.rows,
+            "ceiling_Ms": {"one_thread": one, "threads": many, "n_threads": threads, "numpy_fma": fma},
+            "rows": tab.rows,
             "extra": extra, "compile": comp, "startup": start, "memory": mem, "load_seconds": load_s,
             "targets": goals, "loading": loading,
             "loadavg": os.getloadavg()}, indent=2))
