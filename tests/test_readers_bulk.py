@@ -231,3 +231,16 @@ def test_usd_bulk_agrees_with_per_key(which: str, tmp_path: Path) -> None:
         bulk = read_usd(path)
         assert any("_src" in c.__dict__ for c in bulk.channels.values())
         assert_same_clip(bulk, read_usd(path, per_key=True))
+
+
+# -- Lottie ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("path", _files("lottie*/*.json", "lottie-*.json"), ids=lambda p: p.name)
+def test_lottie_bulk_agrees_with_per_key(path: Path) -> None:
+    from motioncurves.io import lottie
+
+    doc = json.loads(path.read_text())
+    bulk = lottie._read_doc(doc, str(path))
+    assert any("_src" in c.__dict__ for c in bulk.channels.values())
+    assert_same_clip(bulk, lottie._read_doc(json.loads(path.read_text()), str(path), per_key=True))

@@ -234,8 +234,23 @@ def _spatial_segment(s0: np.ndarray, s1: np.ndarray, to: np.ndarray, ti: np.ndar
     return pos, dpdu * dudt[:, None]
 
 
+def _keyed(keys: list[tuple[Any, ...]], per_key: bool, weighted: bool = True) -> Curve | dict[str, Any]:
+    """One dimension's keys, each ``(t, v, interp, in_handle, out_handle, v_in)`` with free
+    tangents: a Curve of Key objects (the per-key reference) or the same keys as columns for
+    :func:`motioncurves.columns.curves`."""
+    if per_key:
+        return Curve([Key(t, v, interp, ("free", "free"), hin, hout, v_in=vin)
+                      for t, v, interp, hin, hout, vin in keys], weighted=weighted)
+    t, v, interp, hin, hout, vin = zip(*keys, strict=True)
+    dual = any(x is not None for x in vin)
+    return {"t": np.array(t, dtype=float), "v": np.array(v, dtype=float), "interp": list(interp), "tangent": "free",
+            "in": np.array(hin, dtype=float).reshape(-1, 2), "out": np.array(hout, dtype=float).reshape(-1, 2),
+            "v_in": np.array([math.nan if x is None else x for x in vin], dtype=float) if dual else None,
+            "weighted": weighted}
+
+
 def _property_curves(prop: Mapping[str, Any], where: str, st: float, sr: float, fps: float,
-                     ctx: _Ctx) -> list[Curve]:
+                     ctx: _Ctx, per_key: bool = True) -> list[Curve | dict[str, Any]]:
     frames = prop["k"]
     n = len(frames)
     times = []
@@ -281,8 +296,8 @@ def _property_curves(prop: Mapping[str, Any], where: str, st: float, sr: float, 
     spatial = any(isinstance(kf.get("to"), list) and any(x != 0 for x in kf["to"]) or
                   isinstance(kf.get("ti"), list) and any(x != 0 for x in kf["ti"]) for kf in frames[:-1])
     if spatial and dims >= 2:
-        return _baked_spatial(frames, times, v, ends, dims, where, fps, ctx)
-    keys: list[list[Key]] = [[] for _ in range(dims)]
+        return _baked_spatial(frames, times, v, ends, dims, where, fps, ctx, per_key)
+    keys: list[list[tuple[Any, ...]]] = [[] for _ in range(dims)]
     for k in range(n):
         kf = frames[k]
         hold = bool(kf.get("h")) and k < n - 1
@@ -301,14 +316,14 @@ def _property_curves(prop: Mapping[str, Any], where: str, st: float, sr: float, 
                 ix, iy = prev_i
                 in_h = (float((min(max(ix[j], 0.0), 1.0) - 1.0) * dt_in), float((iy[j] - 1.0) * dv))
             vin = float(ends[k, j]) if k and ends[k, j] != v[k, j] else None
-            keys[j].append(Key(times[k], float(v[k, j]), "constant" if hold else "bezier", ("free", "free"),
-                               in_h or (-dt_in / 3 if k else -1.0, 0.0), out_h or (dt_out / 3 if dt_out else 1.0, 0.0),
-                               v_in=vin))
-    return [Curve(ks) for ks in keys]
+            keys[j].append((times[k], float(v[k, j]), "constant" if hold else "bezier",
+                            in_h or (-dt_in / 3 if k else -1.0, 0.0), out_h or (dt_out / 3 if dt_out else 1.0, 0.0),
+                            vin))
+    return [_keyed(ks, per_key) for ks in keys]
 
 
 def _baked_spatial(frames: list[Any], times: list[float], v: np.ndarray, ends: np.ndarray, dims: int,
-                   where: str, fps: float, ctx: _Ctx) -> list[Curve]:
+                   where: str, fps: float, ctx: _Ctx, per_key: bool = True) -> list[Curve | dict[str, Any]]:
     n = len(frames)
     ts: list[float] = []
     pos: list[np.ndarray] = []
@@ -351,9 +366,9 @@ def _baked_spatial(frames: list[Any], times: list[float], v: np.ndarray, ends: n
             h_in = tt[i] - tt[i - 1] if i else 1.0
             h_out = tt[i + 1] - tt[i] if i < len(ts) - 1 else 1.0
             s = float(vel[i][j])
-            keys.append(Key(t, float(pos[i][j]), "constant" if holds[i] else "bezier", ("free", "free"),
-                            (-h_in / 3, -s * h_in / 3), (h_out / 3, s * h_out / 3)))
-        out.append(Curve(keys, weighted=False))
+            keys.append((t, float(pos[i][j]), "constant" if holds[i] else "bezier", (-h_in / 3, -s * h_in / 3),
+                         (h_out / 3, s * h_out / 3), None))
+        out.append(_keyed(keys, per_key, weighted=False))
     return out
 
 
@@ -413,7 +428,7 @@ def read_lottie(path: str | os.PathLike[str]) -> Clip:
     return _read_doc(doc, file)
 
 
-def _read_doc(doc: Any, file: str) -> Clip:
+def _read_doc(doc: Any, file: str, per_key: bool = False) -> Clip:
     ctx = _Ctx(file)
     if not isinstance(doc, Mapping) or not isinstance(doc.get("layers"), list):
         raise FormatError("not a Lottie document: no layers", file=file)
@@ -447,7 +462,7 @@ def _read_doc(doc: Any, file: str) -> Clip:
             if isinstance(first, list) and first and not all(isinstance(x, (int, float)) for x in first):
                 ctx.notes.append(f"{where}: not numbers (an animated shape path), not read")
                 continue
-            curves = _property_curves(node, where, float(st), float(sr), float(fps), ctx)
+            curves = _property_curves(node, where, float(st), float(sr), float(fps), ctx, per_key)
             base = ".".join(parts)
             for j, (cv, suffix) in enumerate(zip(curves, _dim_names(str(jpath[-1]), len(curves)), strict=True)):
                 name = base + suffix
@@ -457,6 +472,11 @@ def _read_doc(doc: Any, file: str) -> Clip:
                 mapping[name] = {"path": jpath, "dim": j, "dims": len(curves), "st": float(st), "sr": float(sr)}
     if any(isinstance(a, Mapping) and a.get("layers") for a in doc.get("assets") or []):
         ctx.notes.append("layers inside precompositions (assets) are not read")
+    names = [name for name, ch in channels.items() if isinstance(ch, dict)]
+    if names:  # every property's keys in one key table
+        from .. import columns
+
+        channels.update(zip(names, columns.curves([channels[n] for n in names], names, file), strict=True))
     meta = {"source": {"format": "lottie", "file": Path(file).name},
             "lottie": {"document": doc, "channels": mapping, "notes": ctx.notes}}
     return Clip(channels, fps=float(fps), time_unit="frame", meta=meta)
