@@ -1,5 +1,5 @@
 """The editor's page in narrow windows (the widget's frame beside JupyterLab's file browser, at
-953 px, and a 600 px output): every toolbar button lies inside the window and is the element the
+1200 px and 953 px, and a 600 px output): every toolbar button lies inside the window and is the element the
 mouse reaches at its centre, Help opens with a click, and the graph keeps most of the width, with
 and without the 3-D preview. The widget's frame is this very page (static/index.html's body and
 style sheets, tests/test_js_bundle.py), so the server's page in a window of that size is tested.
@@ -32,7 +32,7 @@ def test_narrow_windows_keep_every_toolbar_button_reachable_and_the_graph_wide(
     path.write_bytes((EXAMPLES / "bouncing_ball.json").read_bytes())
     ed = Editor(browser, path)
     try:
-        for width in (953, 600):
+        for width in (1200, 953, 600):
             _check(ed, width)
         assert not ed.errors, ed.errors
     finally:
@@ -55,7 +55,8 @@ def _check(ed: Editor, width: int) -> None:
             assert b["left"] >= 0 and b["right"] <= width and b["top"] >= 0 and b["bottom"] <= 560, b
             assert b["reached"], b  # nothing covers it
         s = ed.js(SIZES)
-        assert s["graph"] >= 0.6 * width, s  # was 173 px of 953 before the narrow layout
+        # (953 px: 173 px before the narrow layout; 1200 px with the 3-D view: 180 px)
+        assert s["graph"] >= (0.6 if width <= 1100 or preview else 0.5) * width, s
         assert s["graphH"] >= 200, s
         if preview:
             assert s["previewH"] >= 150 and s["preview"] >= 0.3 * width, s  # beside the key panel
