@@ -29,6 +29,7 @@ from motioncurves import blender as bridge
 from motioncurves import io as mcio
 from motioncurves.blender_addon import mapping
 from motioncurves.measure import angle_deviation, dense_times, deviation
+from motioncurves.quaternion import rotation_angle
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = Path(mc.__file__).parent / "examples"
@@ -321,8 +322,25 @@ def test_blender_evaluates_the_imported_fcurves_as_motioncurves_samples(record: 
         if not exact:
             # the report is a measurement: Blender shows an error that large
             assert np.max(err) >= 0.5 * report["max_error"] - FLOAT32 * span, (fc["channel"], report)
-            assert any(f"{fc['channel']}: not exact in Blender" in line for line in rec["report"]), \
+            said = fc["channel"].rpartition(".")[0] if report.get("rotation_error") is not None else fc["channel"]
+            assert any(f"{said}: not exact in Blender" in line for line in rec["report"]), \
                 "the loss is reported in Blender's info area"
+    # a quaternion: the rotation Blender applies is its four F-curves normalised; the report gives
+    # that rotation's angle (not a component's raw difference), and Blender's own values bear it out
+    for qname, q in clip.channels.items():
+        if not isinstance(q, mc.QuaternionCurve):
+            continue
+        comp = {fc["channel"].rpartition(".")[2]: fc for fc in fcs if fc["channel"].rpartition(".")[0] == qname}
+        t = np.asarray(comp["w"]["times"])
+        assert all(np.array_equal(np.asarray(comp[c]["times"]), t) for c in "xyz"), qname
+        b = np.stack([np.asarray(comp[c]["values"], float) for c in "xyzw"], axis=1)
+        b /= np.linalg.norm(b, axis=1, keepdims=True)
+        per = clip.fps if clip.time_unit == "second" else 1.0
+        ang = np.degrees(rotation_angle(np.asarray(q.evaluate(t.astype(np.float32).astype(float) / per)).T, b))
+        rep = rec["reports"][f"{qname}.w"]
+        assert all(rec["reports"][f"{qname}.{c}"]["rotation_error"] == rep["rotation_error"] for c in "xyz")
+        assert float(np.max(ang)) <= rep["rotation_error"] + 1e-3, (qname, float(np.max(ang)), rep)
+        assert float(np.max(ang)) >= 0.5 * rep["rotation_error"], (qname, float(np.max(ang)), rep)
 
 
 @pytest.mark.parametrize("name", sorted(BY_NAME))
@@ -339,6 +357,10 @@ def test_the_export_gives_the_clip_back(record: dict[str, Any], name: str) -> No
         report = rec["reports"].get(ch) or rec["reports"].get(f"{ch}.w")
         components = [rec["reports"][f"{ch}.{c}"]["max_error"] for c in "xyzw"] if isinstance(a, mc.QuaternionCurve) \
             else [report["max_error"] if any("over the tolerance" in n for n in report["notes"]) else 0.0]
+        if isinstance(a, mc.Curve) and any(k.interp == "step_next" for k in a.keys):
+            # Blender holds step_next as two constant keys; the export gives the step_next keys back
+            assert [k.interp for k in b.keys] == [k.interp for k in a.keys], ch
+            components = [0.0]
         if isinstance(a, mc.QuaternionCurve):
             # baked at the frames (and keys): slerp keys there, as the import wrote them
             frames = [k.t for k in b.keys]

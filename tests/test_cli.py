@@ -120,16 +120,27 @@ def test_check_ok_and_error_line(capsys: pytest.CaptureFixture[str], tmp_path: P
 @pytest.mark.parametrize("argv, message", [
     (["sample", "nope.json", "--times", "0"], "nope.json: no such file"),
     (["sample", BALL, "--channel", "ball.tz", "--times", "0"], "no channel 'ball.tz'"),
-    (["sample", BALL, "--range", "5:1"], "STOP (1) is before START (5)"),
-    (["sample", BALL, "--range", "0:1:0"], "STEP must be > 0"),
-    (["sample", BALL, "--times", "a,b"], "--times must be comma-separated numbers"),
-    (["sample", BALL, "--times", "nan"], "finite"),
     (["sample", "x.xyz", "--times", "0"], "cannot tell the format"),
 ])
 def test_user_errors_exit_1_with_one_line(capsys: pytest.CaptureFixture[str], argv: list[str], message: str) -> None:
     code, out, err = run(capsys, *argv)
     assert code == 1 and out == ""
     assert message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["sample", BALL, "--range", "5:1"], "STOP (1) is before START (5)"),
+    (["sample", BALL, "--range", "0:1:0"], "STEP must be > 0"),
+    (["sample", BALL, "--times", "a,b"], "--times must be comma-separated numbers"),
+    (["sample", BALL, "--times", "nan"], "finite"),
+])
+def test_bad_option_values_exit_2_with_the_usage(capsys: pytest.CaptureFixture[str], argv: list[str],
+                                                 message: str) -> None:
+    with pytest.raises(SystemExit) as e:
+        main(argv)
+    out, err = capsys.readouterr()
+    assert e.value.code == 2 and out == ""
+    assert err.startswith("usage: motioncurves sample") and message in err.splitlines()[-1]
 
 
 def test_usage_errors_exit_2(capsys: pytest.CaptureFixture[str]) -> None:

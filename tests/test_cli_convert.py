@@ -18,6 +18,7 @@ from motioncurves.io.csv import read_csv
 from motioncurves.io.gltf import read_gltf
 
 DATA = Path(__file__).parent / "data"
+EXAMPLES = Path(mc.__file__).parent / "examples"
 INTERP = DATA / "gltf" / "InterpolationTest" / "glTF" / "InterpolationTest.gltf"
 INTERP_GLB = DATA / "gltf" / "InterpolationTest" / "glTF-Binary" / "InterpolationTest.glb"
 BOX = DATA / "gltf" / "BoxAnimated" / "glTF-Embedded" / "BoxAnimated.gltf"
@@ -134,15 +135,13 @@ def _bad_inputs(tmp: Path) -> list[tuple[str, list[str], str]]:
         ("truncated bvh", [str(short)], "short.bvh: line"),
         ("ragged csv", [str(csv)], "ragged.csv: line 3: row has 2 values, expected 3"),
         ("unknown extension", [str(noext)], "cannot tell the format from the extension '.xyz'"),
-        ("unknown --from", [str(CMU), "--from", "fbx2"], "unknown format 'fbx2'"),
         ("clip on a single clip", [str(CMU), "--clip", "x"], "--clip does not apply"),
         ("no such clip", [str(INTERP), "--clip", "x"], "no clip named 'x'"),
-        ("csv option on bvh", [str(CMU), "--fps", "30"], "--fps applies to a CSV source, not bvh"),
         ("missing input", [str(tmp / "nope.bvh")], "nope.bvh: no such file"),
     ]
 
 
-@pytest.mark.parametrize("index", range(11))
+@pytest.mark.parametrize("index", range(9))
 def test_bad_input_exits_1_and_keeps_out(
     capsys: pytest.CaptureFixture[str], tmp_path: Path, index: int
 ) -> None:
@@ -169,10 +168,12 @@ def test_unwritable_targets_keep_out(capsys: pytest.CaptureFixture[str], tmp_pat
     code, _, err = run(capsys, "convert", BALL, bvh)
     assert code == 1 and "no BVH hierarchy" in err
     assert bvh.read_bytes() == b"precious"
-    code, _, err = run(capsys, "convert", BALL, tmp_path / "x.csv", "--base", BOX)
-    assert code == 1 and "applies to a glTF or Lottie target" in err
-    code, _, err = run(capsys, "convert", BALL, tmp_path / "x.gltf", "--tolerance", "-1")
-    assert code == 1 and "--tolerance must be a positive number" in err
+    with pytest.raises(SystemExit) as e:  # an option for another format: a usage error
+        main(["convert", str(BALL), str(tmp_path / "x.csv"), "--base", str(BOX)])
+    assert e.value.code == 2 and "applies to a glTF or Lottie target" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["convert", str(BALL), str(tmp_path / "x.gltf"), "--tolerance", "-1"])
+    assert e.value.code == 2 and "--tolerance must be a positive number" in capsys.readouterr().err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["existing.bvh", "existing.glb"]
 
 
@@ -205,3 +206,40 @@ def test_csv_read_options_are_applied(capsys: pytest.CaptureFixture[str], tmp_pa
     direct = read_csv(src, time_unit="second", fps=50).channels["a"]
     assert direct.times.tolist() == clip.channels["a"].times.tolist() == [0, 0.5]
     assert direct.values.tolist() == clip.channels["a"].values.tolist() == [0, 1]
+
+
+def test_a_renaming_the_target_forces_is_reported_and_matches_the_file(tmp_path: Path,
+                                                                      capsys: pytest.CaptureFixture[str]) -> None:
+    """USD reads `ball.tx` back as `/ball.tx`, a Maya scene as `ball.translateX`: the report names
+    each channel's name in the file (``name_in_file``) with a note, the name is the one our reader
+    gives, and `convert` says so on stderr in one line."""
+    c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    clips = [mc.load(p) for p in sorted(EXAMPLES.glob("*.json"))]
+    clips.append(mc.Clip({"grp|ob.fl": c, "ob.rotation.x": c, "cam.focal_length": c}))
+    for ext in ("usda", "usdc", "ma", "anim", "csv"):
+        written = 0
+        for k, clip in enumerate(clips):
+            out = tmp_path / f"c{k}.{ext}"
+            try:
+                report = mc.io.write_any(clip, out)
+            except mc.FormatError as e:  # what the format cannot hold (USD: quaternion channels)
+                assert "cannot hold" in str(e) or "not a valid USD prim path" in str(e)
+                continue
+            written += 1
+            back = mc.io.read_any(out).names
+            for name, entry in report.items():
+                there = entry.get("name_in_file", name)
+                assert set([there] if isinstance(there, str) else there) <= set(back), (ext, name, there, back)
+                assert (there != name) == any(n.startswith("read back as ") for n in entry["notes"]), (ext, entry)
+                if ext in ("usda", "usdc"):
+                    assert there == "/" + name
+        assert written >= len(clips) - 2, ext
+    src = EXAMPLES / "bouncing_ball.json"
+    assert main(["convert", str(src), str(tmp_path / "b.ma"), "--report"]) == 0
+    out, err = capsys.readouterr()
+    doc = json.loads(out)
+    assert doc["ball.tx"]["name_in_file"] == "ball.translateX"
+    assert "maya renames 3 channels when read back (ball.tx -> ball.translateX" in err, err
+    assert main(["convert", str(src), str(tmp_path / "b.anim"), "--report"]) == 0
+    out, err = capsys.readouterr()
+    assert "renames" not in err and all("name_in_file" not in e for e in json.loads(out).values())

@@ -280,10 +280,10 @@ def test_csv_refuses_too_many_rows_unless_asked(capsys: pytest.CaptureFixture[st
         write_csv(long, out, frame_range=(0, 100), max_rows=10)
     for argv, message in ((["--frames", "5:1"], "before the first"), (["--step", "0"], "--step must be"),
                           (["--frames", "a:b"], "--frames must be A:B"), (["--max-rows", "0"], "--max-rows")):
-        code, _, err = run(capsys, "convert", src, out, *argv)
-        assert code == 1 and message in err and err.count("\n") == 1
-    code, _, err = run(capsys, "convert", src, tmp_path / "x.json", "--frames", "0:10")
-    assert code == 1 and "--frames applies to a CSV target, not motioncurves" in err
+        err = usage_error(capsys, "convert", src, out, *argv)
+        assert message in err.splitlines()[-1]
+    err = usage_error(capsys, "convert", src, tmp_path / "x.json", "--frames", "0:10")
+    assert "--frames applies to a CSV target, not motioncurves" in err
 
 
 # -------------------------------------------------------------------------------------------------
@@ -357,17 +357,77 @@ def test_a_missing_out_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> N
     (["retime", "WALK", "OUT", "--fps", "0"], "--fps must be a positive number"),
     (["retime", "WALK", "OUT", "--fps", "nan"], "--fps must be a positive number"),
     (["retime", "WALK", "OUT", "--offset", "inf"], "--offset must be a finite number"),
+    (["retime", "WALK", "OUT", "--scale", "-1"], "--scale must be > 0"),
+    (["retime", "WALK", "OUT"], "nothing to do"),
     (["euler-filter", "WALK", "OUT", "--period", "0"], "--period must be a positive number"),
     (["euler-filter", "WALK", "OUT", "--period", "-360"], "--period must be a positive number"),
     (["convert", "CMU", "OUT", "--length-unit", "furlong"], "unknown --length-unit 'furlong'"),
+    (["convert", "WALK", "OUT", "--to", "nosuch"], "unknown --to format 'nosuch'"),
+    (["convert", "WALK", "OUT", "--from", "fbx2"], "unknown --from format 'fbx2'"),
+    (["convert", "WALK", "OUT", "--fps", "30"], "--fps applies to a CSV source"),
+    (["convert", "WALK", "OUT", "--frames", "x"], "--frames"),
+    (["convert", "WALK", "OUT", "--tolerance", "1e-3"], "--tolerance applies to a glTF target"),
+    (["sample", "WALK", "--range", "0:x"], "--range must be START:STOP[:STEP] with numbers"),
+    (["sample", "WALK", "--times", "a,b"], "--times must be comma-separated numbers"),
+    (["sample", "WALK", "--derivative", "-1"], "--derivative must be >= 0"),
+    (["museum", "--fps", "0"], "--fps must be a positive number"),
+    (["fit", "WALK", "OUT", "--max-error", "lots"], "a tolerance must be a number or a percentage"),
+    (["fit", "WALK", "OUT", "--max-error", "1", "--step", "0"], "--step must be > 0"),
+    (["simplify", "WALK", "OUT", "--keys", "0"], "--keys must be >= 1"),
+    (["simplify", "WALK", "OUT", "--max-error", "1", "--max-angle", "-1"], "--max-angle must be"),
+    (["bake", "WALK", "OUT", "--step", "0"], "--step must be > 0"),
+    (["bake", "WALK", "OUT", "--frames", "9:1"], "the last frame must not be before the first"),
+    (["insert", "WALK", "OUT"], "one of the arguments --times --frames is required"),
+    (["delete", "WALK", "OUT"], "say which keys"),
+    (["smooth", "WALK", "OUT", "--step", "0"], "--step must be > 0"),
+    (["smooth", "WALK", "OUT", "--cutoff", "-2"], "--cutoff must be a positive number"),
+    (["plot", "WALK", "-o", "OUT.gif"], "the plot is written as .png, .svg or .pdf"),
+    (["plot", "WALK", "-o", "OUT.png", "--derivatives", "7"], "--derivatives are 1"),
 ])
-def test_bad_option_values_are_refused(capsys: pytest.CaptureFixture[str], tmp_path: Path, argv: list[str],
-                                       message: str) -> None:
+def test_bad_option_values_are_usage_errors(capsys: pytest.CaptureFixture[str], tmp_path: Path, argv: list[str],
+                                            message: str) -> None:
+    """A mistake in how a verb was called exits 2 with argparse's usage and one error line, as
+    argparse's own mistakes do; the output is not written."""
     out = tmp_path / "out.json"
-    subst = {"WALK": str(EXAMPLES / "walk_cycle.json"), "CMU": str(CMU), "OUT": str(out)}
-    code, stdout, err = run(capsys, *[subst.get(a, a) for a in argv])
-    assert code == 1 and stdout == "" and message in err and err.count("\n") == 1
-    assert not out.exists()
+    subst = {"WALK": str(EXAMPLES / "walk_cycle.json"), "CMU": str(CMU), "OUT": str(out),
+             "OUT.gif": str(tmp_path / "p.gif"), "OUT.png": str(tmp_path / "p.png")}
+    err = usage_error(capsys, *[subst.get(a, a) for a in argv])
+    assert err.startswith(f"usage: motioncurves {argv[0]}"), err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith(f"motioncurves {argv[0]}: error: ") and message in last, err
+    assert "Traceback" not in err
+    assert not out.exists() and not (tmp_path / "p.png").exists()
+
+
+def test_a_length_unit_is_kept(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    out = tmp_path / "out.json"
     code, _, err = run(capsys, "convert", CMU, out, "--length-unit", "cm")
     assert code == 0, err
     assert mc.load(out).channels["Hips.Xposition"].unit == "cm"
+
+
+def test_simplify_headline_is_in_tolerances_and_constant_channels_say_so(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    """simplify's summary gives the largest error in units of the tolerance with the absolute figure
+    beside it; channels that are constant (tolerance 0, differences at float rounding) are named as
+    constant, never as 'inf of its tolerance'."""
+    t = np.arange(0.0, 48.0)
+    clip = Clip({
+        "a.flat": Curve([Key(float(x), 12.5, interp="bezier", tangent="auto_clamped") for x in t]),
+        "a.noisy": Curve([Key(float(x), 3.7 + 1e-15 * (i % 3), tangent="auto") for i, x in enumerate(t)]),
+        "a.wave": Curve([Key(float(x), float(np.sin(x / 5)), tangent="auto") for x in t]),
+    })
+    src, out = tmp_path / "in.json", tmp_path / "out.json"
+    mc.save(clip, src)
+    code, _, err = run(capsys, "simplify", src, out, "--max-error", "1%")
+    assert code == 0, err
+    head, *rest = err.strip().splitlines()
+    assert "inf" not in err and "of its tolerance" not in err, err
+    _, stats = __import__("motioncurves.fit", fromlist=["simplify_clip"]).simplify_clip(clip, "1%")
+    wave = next(s for s in stats if s.name == "a.wave")
+    assert f"largest error {wave.max_error / wave.tolerance:.3f} of the tolerance (a.wave at t=" in head, head
+    assert f"{wave.max_error:.4g} absolute" in head, head
+    assert any("2 constant channels stayed constant (a.flat, a.noisy" in r for r in rest), rest
+    # --keys N has no tolerance: the absolute deviation it reached
+    code, _, err = run(capsys, "simplify", src, out, "--keys", "4")
+    assert code == 0 and "largest deviation" in err and "of the tolerance" not in err, err

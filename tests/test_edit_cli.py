@@ -44,7 +44,11 @@ def files(tmp_path: Path) -> dict[str, Path]:
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: object) -> tuple[int, str, str]:
-    code = main([str(a) for a in argv])
+    """The exit code (a usage error's 2 too: argparse exits), stdout and stderr of one command."""
+    try:
+        code = main([str(a) for a in argv])
+    except SystemExit as e:
+        code = int(e.code) if isinstance(e.code, int) else 2
     out, err = capsys.readouterr()
     return code, out, err
 
@@ -91,7 +95,7 @@ def test_simplify_contract(files: dict[str, Path], capsys: pytest.CaptureFixture
     assert code == 0, err
     assert len(mc.load(out)["root.tx"].keys) <= 10
     code, _, err = run(capsys, "simplify", files["dense"], out, "--max-error", "lots")
-    assert code == 1 and "tolerance" in err
+    assert code == 2 and "tolerance" in err
 
 
 def test_insert_delete(files: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
@@ -137,7 +141,7 @@ def test_retime_verbs(files: dict[str, Path], capsys: pytest.CaptureFixture[str]
     assert code == 0, err
     assert mc.load(out)["a"].times.tolist() == [0.0, 24.0, 48.0, 72.0, 96.0]
     code, _, err = run(capsys, "retime", files["keyed"], out)
-    assert code == 1 and "nothing to do" in err
+    assert code == 2 and "nothing to do" in err
 
 
 def test_bake_smooth_euler(files: dict[str, Path], capsys: pytest.CaptureFixture[str]) -> None:
@@ -172,9 +176,9 @@ def test_report_and_plot(files: dict[str, Path], capsys: pytest.CaptureFixture[s
     assert code == 0, err
     assert svg.read_text().lstrip().startswith("<?xml")
     code, _, err = run(capsys, "plot", files["keyed"], "-o", files["dir"] / "p.gif")
-    assert code == 1 and ".png" in err
+    assert code == 2 and ".png" in err
     code, _, err = run(capsys, "plot", files["keyed"], "-o", svg, "--derivatives", "5")
-    assert code == 1
+    assert code == 2 and "--derivatives" in err
     code, _, err = run(capsys, "plot", files["keyed"], "-o", svg, "--channel", "zz")
     assert code == 1 and "no channel" in err
 
@@ -230,7 +234,7 @@ def test_euler_flips_and_rotation_tolerance_on_the_command_line(tmp_path: Path,
     assert after < before
     untouched = small.read_bytes()
     code, _, err = run(capsys, "simplify", glb, small, "--max-error", "0.1%", "--max-angle", "-1")
-    assert code == 1 and "--max-angle" in err and small.read_bytes() == untouched
+    assert code == 2 and "--max-angle" in err and small.read_bytes() == untouched
 
 
 def test_fit_refuses_a_zero_tolerance_as_a_usage_error(tmp_path: Path) -> None:

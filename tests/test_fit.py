@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 
 from motioncurves import Clip, Curve, Key
 from motioncurves import fit as F
-from motioncurves.measure import dense_times
+from motioncurves.measure import dense_times, deviation
 
 
 def known_curve() -> Curve:
@@ -45,7 +45,10 @@ def test_fit_recovers_known_keys_within_a_frame() -> None:
     grid = dense_times(lin, cv)
     err = np.abs(np.asarray(cv(grid)) - np.asarray(lin(grid)))
     assert err.max() <= tol * (1 + 1e-9)
-    assert stat.max_error == pytest.approx(err.max(), rel=1e-9, abs=1e-12)
+    # the report is the supremum (the grid's peaks refined, measure.deviation), never below the grid
+    assert stat.max_error >= err.max() * (1 - 1e-12)
+    assert stat.max_error == pytest.approx(deviation(lin, cv).value, rel=1e-9, abs=1e-12)
+    assert stat.max_error <= tol * (1 + 1e-9)
     for t in c.times:
         assert np.min(np.abs(cv.times - t)) <= 1.0, f"no fitted key within a frame of {t}"
     assert len(cv.keys) <= 4 * len(c.keys)

@@ -818,8 +818,9 @@ def test_resampled_channels_within_tolerance(tmp_path: Path) -> None:
     for name in ("Ball.scale.x", "Ball.scale.y"):
         assert chans[name]["max_error"] <= 2 * tol, (name, chans[name]["max_error"])
     # a jump inside a resampled sampler is a ramp one float32 step wide: the report gives the jump
-    # (the error there) and says that it is only there
-    assert chans["Ball.translation.y"]["max_error"] == pytest.approx(0.875, rel=1e-6)
+    # (the error there: the supremum inside the ramp is the jump's height, 1 at t=18; the grid's
+    # points alone saw 0.875 of it) and says that it is only there
+    assert chans["Ball.translation.y"]["max_error"] == pytest.approx(1.0, rel=1e-6)
     assert chans["Ball.rotation"]["max_error"] == pytest.approx(np.pi / 2, rel=1e-6)
     for name in ("Ball.translation.y", "Ball.rotation"):
         note = next(n for n in chans[name]["notes"] if "only inside the one-float32-step jump ramps" in n)

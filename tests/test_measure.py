@@ -75,3 +75,51 @@ def test_rotation_angle_on_the_dense_grid() -> None:
     d = angle_deviation(q, r)
     assert abs(d.value - np.pi / 2) < 1e-6
     assert angle_deviation(q, q).value < 1e-12
+
+
+def test_a_peak_between_grid_points_is_refined_to_the_supremum() -> None:
+    """An error whose peak lies between two grid points: the grid alone reports 0.0938 of the true
+    0.0962 (sqrt(3)/18 at t = 10 (1/2 -+ sqrt(3)/6)); the reported figure is the supremum."""
+    a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    b = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)])
+    d = deviation(a, b)
+    assert abs(d.value - np.sqrt(3) / 18) <= 1e-9 * d.value
+    assert min(abs(d.at - 10 * (0.5 - np.sqrt(3) / 6)), abs(d.at - 10 * (0.5 + np.sqrt(3) / 6))) < 1e-5
+    # never below what a very fine grid finds, on seeded random curves of several kinds
+    rng = np.random.default_rng(15)
+    for _ in range(12):
+        n = int(rng.integers(3, 7))
+        t = np.cumsum(rng.uniform(0.5, 3.0, n))
+        v = rng.normal(size=n)
+        interp = str(rng.choice(["bezier", "linear", "cubic"]))
+        tang = str(rng.choice(["auto", "auto_clamped", "flat", "catmull_rom"]))
+        a = mc.Curve([mc.Key(float(x), float(y), interp=interp, tangent=tang) for x, y in zip(t, v, strict=True)])
+        b = mc.Curve([mc.Key(float(x), float(y) + 1e-3 * rng.normal(), interp="bezier", tangent="auto")
+                      for x, y in zip(t, v, strict=True)])
+        fine = np.linspace(t[0], t[-1], 200_001)
+        sup = float(np.max(np.abs(a(fine) - b(fine))))
+        assert deviation(a, b).value >= sup * (1 - 1e-9)
+
+
+def test_an_angle_peak_between_grid_points_is_refined() -> None:
+    s = np.sqrt(0.5)
+    q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, s, s))], interp="linear"))
+    r = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, s, s))], interp="cubic"))
+    fine = np.linspace(0, 10, 400_001)
+    from motioncurves.quaternion import rotation_angle
+    sup = float(np.max(rotation_angle(q.evaluate(fine).T, r.evaluate(fine).T)))
+    d = angle_deviation(q, r)
+    assert d.value >= sup * (1 - 1e-9)
+    assert d.value <= sup * (1 + 1e-6)
+
+
+def test_refinement_without_scipy_finds_the_same_supremum(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Blender's Python has numpy alone: the golden-section fallback refines the peaks too."""
+    import sys
+
+    a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
+    b = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)])
+    with_scipy = deviation(a, b).value
+    monkeypatch.setitem(sys.modules, "scipy.optimize", None)
+    alone = deviation(a, b).value
+    assert abs(alone - np.sqrt(3) / 18) <= 1e-9 * alone and abs(alone - with_scipy) <= 1e-9 * alone

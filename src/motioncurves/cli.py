@@ -61,12 +61,12 @@ def _floats(text: str, what: str) -> list[float]:
     try:
         vals = [float(x) for x in text.split(",") if x.strip() != ""]
     except ValueError:
-        raise UserError(f"{what} must be comma-separated numbers, got {text!r}") from None
+        raise UsageError(f"{what} must be comma-separated numbers, got {text!r}") from None
     if not vals:
-        raise UserError(f"{what} is empty")
+        raise UsageError(f"{what} is empty")
     bad = [v for v in vals if not math.isfinite(v)]
     if bad:
-        raise UserError(f"{what} must be finite numbers, got {bad[0]!r}")
+        raise UsageError(f"{what} must be finite numbers, got {bad[0]!r}")
     return vals
 
 
@@ -74,22 +74,22 @@ def parse_range(text: str, what: str = "--range", integer: bool = False) -> np.n
     """START:STOP[:STEP], STOP included when it falls on the grid."""
     parts = text.split(":")
     if len(parts) not in (2, 3):
-        raise UserError(f"{what} must be START:STOP or START:STOP:STEP, got {text!r}")
+        raise UsageError(f"{what} must be START:STOP or START:STOP:STEP, got {text!r}")
     try:
         nums = [float(p) for p in parts]
     except ValueError:
-        raise UserError(f"{what} must be START:STOP[:STEP] with numbers, got {text!r}") from None
+        raise UsageError(f"{what} must be START:STOP[:STEP] with numbers, got {text!r}") from None
     if not all(math.isfinite(x) for x in nums):
-        raise UserError(f"{what} must contain finite numbers, got {text!r}")
+        raise UsageError(f"{what} must contain finite numbers, got {text!r}")
     start, stop = nums[0], nums[1]
     step = nums[2] if len(nums) == 3 else 1.0
     if step <= 0:
-        raise UserError(f"{what}: STEP must be > 0, got {step:g}")
+        raise UsageError(f"{what}: STEP must be > 0, got {step:g}")
     if stop < start:
-        raise UserError(f"{what}: STOP ({stop:g}) is before START ({start:g})")
+        raise UsageError(f"{what}: STOP ({stop:g}) is before START ({start:g})")
     n = int(math.floor((stop - start) / step * (1 + 1e-12) + 1e-9)) + 1
     if n > 50_000_000:
-        raise UserError(f"{what} asks for {n} samples; at most 50,000,000")
+        raise UsageError(f"{what} asks for {n} samples; at most 50,000,000")
     return start + np.arange(n) * step
 
 
@@ -143,7 +143,7 @@ def cmd_sample(args: argparse.Namespace) -> int:
     names = select_channels(clip, args.channel)
     times = sample_times(args, clip)
     if args.derivative < 0:
-        raise UserError("--derivative must be >= 0")
+        raise UsageError("--derivative must be >= 0")
     if len(names) == len(clip.names) and list(names) == list(clip.names):
         values = clip.sample(times, args.derivative)
     else:
@@ -328,7 +328,7 @@ def cmd_museum(args: argparse.Namespace) -> int:
     from . import museum
 
     if not (math.isfinite(args.fps) and args.fps > 0):
-        raise UserError(f"--fps must be a positive number, got {args.fps!r}")
+        raise UsageError(f"--fps must be a positive number, got {args.fps!r}")
     if args.plot:
         from .plot import require_matplotlib
 

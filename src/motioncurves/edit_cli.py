@@ -14,7 +14,7 @@ import argparse
 import contextlib
 import math
 import sys
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -30,6 +30,11 @@ def _cli() -> Any:
 
 def _error(msg: str) -> Exception:
     return _cli().UserError(msg)  # type: ignore[no-any-return]
+
+
+def _usage(msg: str) -> Exception:
+    """A mistake in how the verb was called (an option's value or a missing option): exit 2."""
+    return _cli().UsageError(msg)  # type: ignore[no-any-return]
 
 
 @contextlib.contextmanager
@@ -92,13 +97,13 @@ def _frame_pair(text: str | None, what: str = "--frames") -> tuple[float, float]
         return None
     parts = text.split(":")
     if len(parts) != 2:
-        raise _error(f"{what} must be A:B (first and last frame), got {text!r}")
+        raise _usage(f"{what} must be A:B (first and last frame), got {text!r}")
     try:
         a, b = float(parts[0]), float(parts[1])
     except ValueError:
-        raise _error(f"{what} must be A:B with numbers, got {text!r}") from None
+        raise _usage(f"{what} must be A:B with numbers, got {text!r}") from None
     if not (np.isfinite(a) and np.isfinite(b)) or b < a:
-        raise _error(f"{what}: the last frame must not be before the first, got {text!r}")
+        raise _usage(f"{what}: the last frame must not be before the first, got {text!r}")
     return a, b
 
 
@@ -108,7 +113,7 @@ def _tolerance(text: str) -> tuple[float, bool]:
     try:
         return parse_tolerance(text)
     except ValueError as e:
-        raise _error(str(e)) from None
+        raise _usage(str(e)) from None
 
 
 def _max_angle(args: argparse.Namespace) -> float:
@@ -116,7 +121,7 @@ def _max_angle(args: argparse.Namespace) -> float:
 
     a = DEFAULT_MAX_ANGLE if args.max_angle is None else args.max_angle
     if not (math.isfinite(a) and a >= 0):
-        raise _error(f"--max-angle must be a number of degrees >= 0, got {a:g}")
+        raise _usage(f"--max-angle must be a number of degrees >= 0, got {a:g}")
     return float(a)
 
 
@@ -143,8 +148,46 @@ def _summary(stats: Sequence[Any], verb: str, fmt: str, text: str | None = None)
             print(f"  {s.name}: passed through ({s.skipped})", file=sys.stderr)
 
 
-def _ratio(s: Any) -> float:
-    return s.max_error / s.tolerance if s.tolerance > 0 else (0.0 if s.max_error == 0 else math.inf)
+def _ratio(s: Any, noise: Mapping[str, float] | None = None) -> float:
+    """A channel's error in units of its tolerance; an error at or below the channel's float-noise
+    floor (``noise[name]``, :func:`motioncurves.measure.noise_floor`) is exact (0)."""
+    floor = (noise or {}).get(s.name, 0.0)
+    if s.max_error <= floor:
+        return 0.0
+    return s.max_error / s.tolerance if s.tolerance > 0 else math.inf
+
+
+def _noise_floors(clip: Any, names: Sequence[str]) -> dict[str, float]:
+    """Each channel's float-noise floor: :data:`motioncurves.measure.NOISE` of its largest value at its
+    breakpoints (in degrees for rotations), below which a difference is rounding (handle noise)."""
+    from .measure import NOISE, breaks_of, noise_floor
+    from .quaternion import QuaternionCurve
+
+    out: dict[str, float] = {}
+    for n in names:
+        ch = clip.channels.get(n)
+        if ch is None:
+            continue
+        if isinstance(ch, QuaternionCurve):
+            out[n] = math.degrees(NOISE)
+            continue
+        try:
+            out[n] = noise_floor(ch(breaks_of(ch)))
+        except (TypeError, ValueError):
+            out[n] = 0.0
+    return out
+
+
+def _constant_line(stats: Sequence[Any], noise: Mapping[str, float]) -> str | None:
+    """The channels whose tolerance is at their float-noise floor (a constant input) and that stayed
+    constant: named in one line, with their largest (rounding) difference."""
+    const = [s for s in stats if s.tolerance <= noise.get(s.name, 0.0) and s.max_error <= noise.get(s.name, 0.0)]
+    if not const:
+        return None
+    names = ", ".join(s.name for s in const[:6]) + (", ..." if len(const) > 6 else "")
+    worst = max(s.max_error for s in const)
+    return (f"  {len(const)} constant channel{'s' if len(const) != 1 else ''} stayed constant ({names}; "
+            f"differences {worst:.2g} at most, float rounding)")
 
 
 def _largest(stats: Sequence[Any]) -> str:
@@ -156,7 +199,7 @@ def _largest(stats: Sequence[Any]) -> str:
     return (f"largest error {_ratio(worst):.3f} of the tolerance{where}, measured on the continuous curve")
 
 
-def _report_steps_and_misses(stats: Sequence[Any]) -> None:
+def _report_steps_and_misses(stats: Sequence[Any], noise: Mapping[str, float] | None = None) -> None:
     """What asked-for steps cost, and every channel the fit could not bring within its tolerance."""
     stepped = [s for s in stats if getattr(s, "steps", 0) and getattr(s, "step_cost", 0.0) > 0]
     if stepped:
@@ -166,11 +209,12 @@ def _report_steps_and_misses(stats: Sequence[Any]) -> None:
         print(f"  {n} step{'s' if n != 1 else ''} (--steps) in {len(stepped)} channel"
               f"{'s' if len(stepped) != 1 else ''}: a step holds its value through the input's one-frame ramp, "
               f"costing up to {rel:.3g} of the tolerance ({worst.name})", file=sys.stderr)
-    over = [s for s in stats if _ratio(s) > 1 + 1e-9 and not (getattr(s, "steps", 0) and
-                                                              s.max_error <= s.step_cost * (1 + 1e-12))]
+    over = [s for s in stats if _ratio(s, noise) > 1 + 1e-9 and not (getattr(s, "steps", 0) and
+                                                                     s.max_error <= s.step_cost * (1 + 1e-12))]
     for s in over[:10]:
         where = f" at t={s.at:.6g}" if s.at is not None else ""
-        print(f"  {s.name}: {_ratio(s):.3g} of its tolerance{where}", file=sys.stderr)
+        print(f"  {s.name}: {_ratio(s, noise):.3g} of its tolerance{where} ({s.max_error:.4g} absolute)",
+              file=sys.stderr)
     if len(over) > 10:
         print(f"  ... and {len(over) - 10} more channels over their tolerance", file=sys.stderr)
 
@@ -187,7 +231,7 @@ def cmd_fit(args: argparse.Namespace) -> int:
         raise _cli().UsageError(f"--max-error must be > 0 for fit, got {args.max_error!r} (an exact fit "
                                 "of a curve between its samples would need ever more keys)")
     if not args.step > 0:
-        raise _error(f"--step must be > 0, got {args.step:g}")
+        raise _usage(f"--step must be > 0, got {args.step:g}")
     smooth = _smooth_options(args) if args.smooth else None
     with _progress("fit") as prog:
         clip = _read(args)
@@ -209,7 +253,7 @@ def cmd_simplify(args: argparse.Namespace) -> int:
     if args.max_error is not None:
         _tolerance(args.max_error)
     if args.keys is not None and args.keys < 1:
-        raise _error(f"--keys must be >= 1, got {args.keys}")
+        raise _usage(f"--keys must be >= 1, got {args.keys}")
     with _progress("simplify") as prog:
         clip = _read(args)
         prog(0.1)
@@ -229,9 +273,17 @@ def cmd_simplify(args: argparse.Namespace) -> int:
         before = sum(s.samples for s in done)
         after = sum(s.keys for s in done)
         scalar = [s for s in done if s.name not in rot]
+        noise = _noise_floors(clip, [s.name for s in done])
         worst_angle = max((s.max_error for s in done if s.name in rot), default=None)
-        if args.max_error is not None:  # relative to each channel's tolerance, as fit says it
-            head = _largest(scalar).replace(", measured on the continuous curve", "")
+        angles = f", rotations within {worst_angle:.3g} degrees" if worst_angle is not None else ""
+        if args.max_error is not None:  # the headline in units of each channel's tolerance
+            worst = max(scalar, key=lambda s: (_ratio(s, noise), s.max_error), default=None)
+            if worst is None or _ratio(worst, noise) == 0:
+                head = "largest error 0 of the tolerance (exact within float rounding)"
+            else:
+                where = f"{worst.name} at t={worst.at:.6g}; " if worst.at is not None else f"{worst.name}; "
+                head = (f"largest error {_ratio(worst, noise):.3f} of the tolerance ({where}"
+                        f"{worst.max_error:.4g} absolute)")
         else:  # --keys N: the error that many keys reach, and what share of its channel's range
             worst = max(scalar, key=lambda s: s.max_error, default=None)
             where = ""
@@ -240,11 +292,13 @@ def cmd_simplify(args: argparse.Namespace) -> int:
                 share = f", {100.0 * worst.max_error / (hi - lo):.3g}% of its range" if hi > lo else ""
                 where = f" ({worst.name} at t={worst.at:.6g}{share})"
             head = f"largest deviation {worst.max_error if worst is not None else 0.0:.4g}{where}"
-        print(f"motioncurves simplify: {len(done)} channels, {before} -> {after} keys; {head}"
-              + (f", rotations within {worst_angle:.3g} degrees" if worst_angle is not None else "")
-              + ", measured on the continuous curve", file=sys.stderr)
+        print(f"motioncurves simplify: {len(done)} channels, {before} -> {after} keys; {head}{angles}"
+              ", measured on the continuous curve", file=sys.stderr)
         if args.max_error is not None:
-            _report_steps_and_misses(done)
+            line = _constant_line(scalar, noise)
+            if line:
+                print(line, file=sys.stderr)
+            _report_steps_and_misses(done, noise)
         for s in stats:
             if s.skipped:
                 print(f"  {s.name}: passed through ({s.skipped})", file=sys.stderr)
@@ -265,7 +319,7 @@ def cmd_insert(args: argparse.Namespace) -> int:
     clip = _read(args)
     times = _times_from(args, clip)
     if times is None:
-        raise _error("give the key times with --times (clip time unit) or --frames")
+        raise _usage("give the key times with --times (clip time unit) or --frames")
     chans = dict(clip.channels)
     names = _names(clip, args.channel)
     with _progress("insert") as prog:
@@ -291,7 +345,7 @@ def cmd_delete(args: argparse.Namespace) -> int:
     window = _frame_pair(args.range, "--range") if args.range else None
     times = _times_from(args, clip)
     if args.keys is None and times is None and window is None:
-        raise _error("say which keys: --keys I,J (indices), --times, --frames or --range A:B (frames)")
+        raise _usage("say which keys: --keys I,J (indices), --times, --frames or --range A:B (frames)")
     with _progress("delete") as prog:
         for j, n in enumerate(names):
             ch = chans[n]
@@ -347,16 +401,16 @@ def cmd_retime(args: argparse.Namespace) -> int:
     to_unit = 1.0 if clip.time_unit == "frame" else 1.0 / clip.fps
     affine = args.offset != 0 or args.scale != 1 or args.reverse
     if args.warp and affine:
-        raise _error("give either --warp or --offset/--scale/--reverse, not both")
+        raise _usage("give either --warp or --offset/--scale/--reverse, not both")
     if not (math.isfinite(args.scale) and args.scale > 0):
-        raise _error(f"--scale must be > 0 (use --reverse to run backwards), got {args.scale:g}")
+        raise _usage(f"--scale must be > 0 (use --reverse to run backwards), got {args.scale:g}")
     for flag, x in (("--offset", args.offset), ("--pivot", args.pivot)):
         if not math.isfinite(x):
-            raise _error(f"{flag} must be a finite number of frames, got {x!r}")
+            raise _usage(f"{flag} must be a finite number of frames, got {x!r}")
     if args.fps is not None and not (math.isfinite(args.fps) and args.fps > 0):
-        raise _error(f"--fps must be a positive number of frames per second, got {args.fps:g}")
+        raise _usage(f"--fps must be a positive number of frames per second, got {args.fps:g}")
     if not (affine or args.warp or args.fps is not None or args.unit or args.snap):
-        raise _error("nothing to do: give --offset, --scale, --reverse, --warp, --fps, --unit or --snap")
+        raise _usage("nothing to do: give --offset, --scale, --reverse, --warp, --fps, --unit or --snap")
     with _progress("retime") as prog:
         out = clip
         if args.warp:
@@ -405,7 +459,7 @@ def cmd_bake(args: argparse.Namespace) -> int:
     from . import edit
 
     if not args.step > 0:
-        raise _error(f"--step must be > 0, got {args.step:g}")
+        raise _usage(f"--step must be > 0, got {args.step:g}")
     with _progress("bake") as prog:
         clip = _read(args)
         window = _frame_pair(args.frames)
@@ -482,11 +536,11 @@ def _smooth_options(args: argparse.Namespace) -> dict[str, Any]:
     try:
         value = float(param) if param is not None else None
     except ValueError:
-        raise _error(f"--smooth METHOD[:PARAMETER] needs a number after the colon, got {spec!r}") from None
+        raise _usage(f"--smooth METHOD[:PARAMETER] needs a number after the colon, got {spec!r}") from None
     from .fit import SMOOTHING_METHODS
 
     if method not in SMOOTHING_METHODS:
-        raise _error(f"unknown smoothing method {method!r}; expected one of {', '.join(SMOOTHING_METHODS)}")
+        raise _usage(f"unknown smoothing method {method!r}; expected one of {', '.join(SMOOTHING_METHODS)}")
     if method == "butterworth":
         opts["cutoff"] = value if value is not None else getattr(args, "cutoff", 6.0)
         opts["order"] = getattr(args, "order", 2)
@@ -494,6 +548,12 @@ def _smooth_options(args: argparse.Namespace) -> dict[str, Any]:
         opts["sigma"] = value if value is not None else getattr(args, "sigma", 2.0)
     else:
         opts["lam"] = value if value is not None else getattr(args, "lam", None)
+    for flag, key in (("--cutoff", "cutoff"), ("--sigma", "sigma"), ("--lam", "lam")):
+        x = opts.get(key)
+        if x is not None and not (math.isfinite(x) and x > 0):
+            raise _usage(f"{flag} must be a positive number, got {x:g}")
+    if opts.get("order") is not None and opts["order"] < 1:
+        raise _usage(f"--order must be >= 1, got {opts['order']}")
     return opts
 
 
@@ -501,6 +561,8 @@ def cmd_smooth(args: argparse.Namespace) -> int:
     from . import fit
 
     opts = _smooth_options(args)
+    if not (math.isfinite(args.step) and args.step > 0):
+        raise _usage(f"--step must be > 0, got {args.step:g}")
     with _progress("smooth") as prog:
         clip = _read(args)
         out = fit.smooth_clip(clip, channels=_names(clip, args.channel), step=args.step, **opts)
@@ -515,7 +577,7 @@ def cmd_euler_filter(args: argparse.Namespace) -> int:
     from . import fit
 
     if args.period is not None and not (math.isfinite(args.period) and args.period > 0):
-        raise _error(f"--period must be a positive number (a whole turn: 360 degrees, 2 pi radians), "
+        raise _usage(f"--period must be a positive number (a whole turn: 360 degrees, 2 pi radians), "
                      f"got {args.period:g}")
     clip = _read(args)
     names = _names(clip, args.channel) if args.channel else None
@@ -578,14 +640,14 @@ def cmd_plot(args: argparse.Namespace) -> int:
         try:
             ders = sorted({int(x) for x in args.derivatives.split(",") if x.strip()})
         except ValueError:
-            raise _error(f"--derivatives is a list of 1, 2, 3, got {args.derivatives!r}") from None
+            raise _usage(f"--derivatives is a list of 1, 2, 3, got {args.derivatives!r}") from None
         if any(d not in (1, 2, 3) for d in ders):
-            raise _error("--derivatives are 1 (velocity), 2 (acceleration), 3 (jerk), "
+            raise _usage("--derivatives are 1 (velocity), 2 (acceleration), 3 (jerk), "
                          f"got {args.derivatives!r}")
     from pathlib import Path
 
     if Path(args.output).suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise _error(f"-o {args.output}: the plot is written as .png, .svg or .pdf")
+        raise _usage(f"-o {args.output}: the plot is written as .png, .svg or .pdf")
     with _progress("plot") as prog:
         clip = _read(args, args.file)
         if args.channel:

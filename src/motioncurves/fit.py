@@ -1408,8 +1408,8 @@ def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, 
     grid of :func:`~motioncurves.measure.dense_times` of its input: the union of breakpoints and
     the sides visited are the same) are evaluated together, in one packed engine call per side;
     a NaN or infinite difference counts as infinite, as in :func:`~motioncurves.measure.deviation`."""
-    from .measure import angle_deviation, breaks_of, dense_times
-    from .piecewise import SegmentTable, evaluate
+    from .measure import NOISE, angle_deviation, breaks_of, dense_times, refine_rows
+    from .piecewise import SegmentTable, _evaluate_pairs, evaluate
     from .quaternion import QuaternionCurve, rotation_angle
 
     out: list[tuple[float, float, float] | None] = [None] * len(refs)
@@ -1457,11 +1457,35 @@ def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, 
                 out[i] = (0.0, float("nan"), 0.0)
             continue
         j = np.argmax(e, axis=1)
-        worst = e[np.arange(len(idx)), j]
+        rr = np.arange(len(idx))
+        worst = e[rr, j]
+        at = grid[j]
         with np.errstate(over="ignore", invalid="ignore"):
             rms = np.sqrt(np.mean(e * e, axis=1))
+        # the grid's peaks refined to the supremum between their neighbours (measure.refine), every
+        # channel of the group in one search; channel-time pairs through the engine
+        ta = SegmentTable.pack([refs[i].piecewise for i in idx])
+        tb = SegmentTable.pack([outs[i].piecewise for i in idx])
+
+        def difference(x: np.ndarray, rows: np.ndarray, ta: Any = ta, tb: Any = tb) -> np.ndarray:
+            rows = rows.astype(np.int64)
+            return np.abs(_evaluate_pairs(ta, rows, x, 0) - _evaluate_pairs(tb, rows, x, 0))
+
+        finite = np.isfinite(worst)
+        with np.errstate(invalid="ignore"):
+            noise = NOISE * np.nanmax(np.where(np.isfinite(va), np.abs(va), np.nan), axis=1, initial=0.0)
+        rows, x, v = (refine_rows(difference, grid, e[finite], noise=noise[finite]) if finite.any()
+                      else (rr[:0], grid[:0], grid[:0]))
+        if len(v):
+            rows = rr[finite][rows]
+            order = np.lexsort((-v, rows))  # each row's largest first
+            rows, x, v = rows[order], x[order], v[order]
+            first = np.r_[True, rows[1:] != rows[:-1]]
+            rows, x, v = rows[first], x[first], v[first]
+            up = v > worst[rows]
+            worst[rows[up]], at[rows[up]] = v[up], x[up]
         for r, i in enumerate(idx):
-            out[i] = (float(worst[r]), float(grid[j[r]]), float(rms[r]))
+            out[i] = (float(worst[r]), float(at[r]), float(rms[r]))
     return out  # type: ignore[return-value]
 
 

@@ -22,6 +22,13 @@ reader of its output really sees. That error is a *measurement* of
 
 The grid never depends on the output alone: it is built from the input's and the output's
 breakpoints together, so a writer cannot hide an error between points it chose itself.
+
+A grid alone reports a little less than the supremum when a peak of :math:`|a - b|` lies between
+two of its points (a smooth peak of width :math:`h` seen at spacing :math:`h/8` loses up to about
+1 %). So every local maximum of the grid's difference that matters (:func:`peaks`) is refined by a
+bounded search inside its two neighbours (:func:`refine`, Chandrupatla's bracketing minimiser,
+``scipy.optimize.elementwise.find_minimum``, vectorised over all the candidates at once): the
+reported figure is the supremum to about ``1e-10`` of its value.
 """
 
 from __future__ import annotations
@@ -44,7 +51,8 @@ if TYPE_CHECKING:
 Measurable: TypeAlias = ("ScalarChannel | QuaternionCurve | QuaternionComponent | Piecewise"
                          " | Callable[[np.ndarray], np.ndarray]")
 
-__all__ = ["Deviation", "dense_times", "breaks_of", "deviation", "angle_deviation", "PER_INTERVAL"]
+__all__ = ["Deviation", "dense_times", "breaks_of", "deviation", "angle_deviation", "PER_INTERVAL", "peaks",
+           "refine", "peaks_rows", "refine_rows", "noise_floor", "NOISE"]
 
 #: points per interval of the union of breakpoints (the rule asks for at least 8)
 PER_INTERVAL = 8
@@ -52,6 +60,57 @@ PER_INTERVAL = 8
 _LIMIT = 1e-9
 #: periods of each extrapolation side that are measured
 PERIODS = 2
+#: a grid peak is refined when it is at least this share of the largest difference (or of the floor)
+PEAK_SHARE = 0.5
+#: at most this many peaks are refined per measurement (the largest first)
+PEAKS = 512
+#: relative tolerance of a refined peak's value
+PEAK_RTOL = 1e-10
+#: float noise: a difference below this share of the channels' magnitude (the largest |value|) is
+#: rounding (two evaluation paths of one curve differ by a few units in the last place) and is not
+#: refined; :func:`noise_floor`
+NOISE = 2.0 ** -36
+
+
+def noise_floor(*values: Any) -> float:
+    r"""The float-noise floor of a difference between channels with these values.
+
+    Parameters
+    ----------
+    *values : array_like
+        The channels' values (on the measure's grid).
+
+    Returns
+    -------
+    float
+        :data:`NOISE` times the largest finite magnitude among them (0 for channels that are
+        identically zero).
+
+    Notes
+    -----
+    Two evaluations of one curve by different paths (a file's reader, re-solved handles) differ by
+    a few units in the last place of the values, :math:`\approx 2^{-52} |v|` per operation;
+    :math:`2^{-36} \max |v|` leaves room for the few hundred operations of a Bezier solve. A
+    difference below it is rounding: not refined, and reported as exact by ``simplify``.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> from motioncurves.measure import noise_floor
+    >>> noise_floor([0.0, 360.0], [-1.0]) == 360 * 2.0 ** -36
+    True
+    """
+    m = 0.0
+    for v in values:
+        a = np.abs(np.asarray(v, dtype=float))
+        a = a[np.isfinite(a)]
+        if a.size:
+            m = max(m, float(a.max()))
+    return NOISE * m
 
 
 @dataclass(frozen=True, slots=True)
@@ -255,6 +314,283 @@ def dense_times(*channels: Measurable, per: int = PER_INTERVAL, times: Iterable[
     return np.asarray(out[np.isfinite(out)])
 
 
+def peaks(t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None, floor: float | None = None,
+          share: float = PEAK_SHARE, top: int = PEAKS, noise: float = 0.0) -> np.ndarray:
+    r"""The grid indices of the local maxima of a difference worth refining.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The grid, sorted, shape ``(n,)``.
+    err : numpy.ndarray
+        The difference at each grid time, shape ``(n,)``.
+    keep : numpy.ndarray, optional
+        A boolean mask: only these times are candidates, and the largest difference among them sets
+        the threshold (a writer's measure away from single instants).
+    floor : float, optional
+        A tolerance: peaks of at least ``share * floor`` are refined too (they might cross it).
+    share : float, default 0.5
+        The share of the largest difference (or of ``floor``) a peak must reach.
+    top : int, default 512
+        At most this many, the largest first.
+    noise : float, default 0
+        Peaks at or below this (float noise, :func:`noise_floor`) are not refined.
+
+    Returns
+    -------
+    numpy.ndarray
+        Indices ``i`` with ``0 < i < n - 1``, finite ``err[i-1:i+2]``, ``err[i] >= err[i-1]``,
+        ``err[i] >= err[i+1]`` (one strictly) and ``err[i] >= share * min(E, floor)``, where
+        :math:`E` is the largest kept difference.
+
+    Notes
+    -----
+    The three times :math:`t_{i-1} < t_i < t_{i+1}` bracket a local maximum of the continuous
+    difference when it is continuous there: the bracket a bounded search needs. A peak lower than
+    half the largest cannot overtake it unless the difference more than doubles within an eighth of
+    an interval, which only happens at breakpoints, and those are grid times.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.measure import peaks
+    >>> peaks(np.arange(6.0), np.array([0.0, 1.0, 0.5, 0.2, 0.9, 0.0]))
+    array([1, 4])
+    """
+    rows, idx = peaks_rows(t, np.asarray(err, dtype=float)[None, :], keep=None if keep is None else
+                           np.asarray(keep, bool)[None, :], floor=None if floor is None else np.array([floor]),
+                           share=share, top=top, noise=np.array([noise]))
+    return idx
+
+
+def peaks_rows(t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None, floor: np.ndarray | None = None,
+               share: float = PEAK_SHARE, top: int = PEAKS,
+               noise: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`peaks` of every row of ``err`` (one channel per row) at once.
+
+    Parameters
+    ----------
+    t : numpy.ndarray
+        The grid, sorted, shape ``(n,)``.
+    err : numpy.ndarray
+        The differences, shape ``(C, n)``.
+    keep : numpy.ndarray, optional
+        Boolean, the shape of ``err``: the candidate times of each row.
+    floor : numpy.ndarray, optional
+        One tolerance per row (NaN for none).
+    share : float, default 0.5
+        As in :func:`peaks`.
+    top : int, default 512
+        At most this many per row, the largest first.
+    noise : numpy.ndarray, optional
+        One float-noise floor per row (:func:`noise_floor`).
+
+    Returns
+    -------
+    rows, idx : numpy.ndarray
+        The row and grid index of each peak, sorted by row then time.
+
+    Notes
+    -----
+    The rule of :func:`peaks`, row by row, in array operations over all rows.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.measure import peaks_rows
+    >>> peaks_rows(np.arange(5.0), np.array([[0, 1, 0, 2, 0], [0, 0, 3, 0, 0]], float))
+    (array([0, 0, 1]), array([1, 3, 2]))
+    """
+    t = np.asarray(t, dtype=float)
+    err = np.asarray(err, dtype=float)
+    C, n = err.shape
+    none = np.zeros(0, np.int64)
+    if n < 3 or C == 0:
+        return none, none
+    ok = np.isfinite(err)
+    kept = ok if keep is None else ok & np.asarray(keep, bool)
+    largest = np.max(np.where(kept, err, -np.inf), axis=1)
+    level = largest if floor is None else np.fmin(largest, np.asarray(floor, dtype=float))
+    left, mid, right = err[:, :-2], err[:, 1:-1], err[:, 2:]
+    with np.errstate(invalid="ignore"):
+        peak = ((mid >= left) & (mid >= right) & ((mid > left) | (mid > right))
+                & ok[:, :-2] & ok[:, 2:] & kept[:, 1:-1] & (mid > 0) & (mid >= share * level[:, None]))
+        if noise is not None:
+            peak &= mid > np.asarray(noise, dtype=float).reshape(-1)[:, None]
+    rows, idx = np.nonzero(peak)
+    idx = idx + 1
+    counts = np.bincount(rows, minlength=C)
+    if counts.max(initial=0) > top:  # keep each row's largest
+        order = np.lexsort((-err[rows, idx], rows))
+        rows, idx = rows[order], idx[order]
+        rank = np.arange(len(rows)) - np.repeat(np.cumsum(counts) - counts, counts)
+        sel = rank < top
+        rows, idx = rows[sel], idx[sel]
+        order = np.lexsort((idx, rows))
+        rows, idx = rows[order], idx[order]
+    return rows.astype(np.int64), idx.astype(np.int64)
+
+
+def refine(difference: Any, t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None,
+           floor: float | None = None, rtol: float = PEAK_RTOL, noise: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    r"""Refine the grid's peaks of a difference by a bounded search between their neighbours.
+
+    Parameters
+    ----------
+    difference : callable
+        ``difference(times) -> |a - b|`` on a 1-D array of times (vectorised).
+    t : numpy.ndarray
+        The grid, sorted.
+    err : numpy.ndarray
+        ``difference(t)``.
+    keep, floor, noise
+        As in :func:`peaks`.
+    rtol : float, default 1e-10
+        Relative tolerance of the value at a refined peak.
+
+    Returns
+    -------
+    times : numpy.ndarray
+        The refined times that exceed their grid peak (strictly inside its bracket).
+    values : numpy.ndarray
+        The difference there.
+
+    Notes
+    -----
+    For each peak :math:`i` of :func:`peaks`, :math:`-|a - b|` is minimised on
+    :math:`[t_{i-1}, t_{i+1}]` from the bracket :math:`(t_{i-1}, t_i, t_{i+1})` with Chandrupatla's
+    method (``scipy.optimize.elementwise.find_minimum``): all brackets advance together, each step one
+    vectorised call of ``difference``. It stops when the bracket's curvature term is below ``rtol``
+    of the value, so a smooth peak's value is found to about ``rtol`` relative. The search never
+    reports less than the grid: only improvements are returned.
+
+    References
+    ----------
+    .. [1] Chandrupatla, T. R., "An efficient quadratic fit-sectioning algorithm for minimization
+       without derivatives", Computer Methods in Applied Mechanics and Engineering 152, 1998.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.measure import refine
+    >>> f = lambda x: np.sin(x) ** 2
+    >>> t = np.linspace(0.0, 3.0, 4)
+    >>> x, v = refine(f, t, f(t))
+    >>> round(float(x[0]), 6), round(float(v[0]), 9)
+    (1.570796, 1.0)
+    """
+    t = np.asarray(t, dtype=float)
+    err = np.asarray(err, dtype=float)
+    _, x, v = refine_rows(lambda x, rows: difference(x), t, err[None, :],
+                          keep=None if keep is None else np.asarray(keep, bool)[None, :],
+                          floor=None if floor is None else np.array([floor]), rtol=rtol,
+                          noise=np.array([noise]))
+    return x, v
+
+
+def refine_rows(difference: Any, t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None,
+                floor: np.ndarray | None = None, rtol: float = PEAK_RTOL,
+                noise: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`refine` for many channels sharing one grid, in one vectorised search.
+
+    Parameters
+    ----------
+    difference : callable
+        ``difference(times, rows)``: channel ``rows[i]``'s difference at ``times[i]``.
+    t : numpy.ndarray
+        The grid, sorted, shape ``(n,)``.
+    err : numpy.ndarray
+        The differences on the grid, shape ``(C, n)``.
+    keep, floor, noise
+        As in :func:`peaks_rows`.
+    rtol : float, default 1e-10
+        Relative tolerance of a refined peak's value.
+
+    Returns
+    -------
+    rows, times, values : numpy.ndarray
+        The refined peaks that exceed their grid value: their row, time and difference.
+
+    Notes
+    -----
+    One ``scipy.optimize.elementwise.find_minimum`` over every row's peaks (Chandrupatla's method,
+    the bracket of each peak its two grid neighbours); where scipy is not installed (Blender's
+    Python) a golden-section search of 64 steps, also vectorised over all peaks.
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.measure import refine_rows
+    >>> t = np.linspace(0.0, 3.0, 4)
+    >>> f = lambda x, rows: np.sin(x + rows) ** 2
+    >>> rows, x, v = refine_rows(f, t, np.stack([f(t, 0), f(t, 1)]))
+    >>> rows.tolist(), np.round(x, 6).tolist(), np.round(v, 9).tolist()
+    ([0, 1], [1.570796, 0.570796], [1.0, 1.0])
+    """
+    rows, idx = peaks_rows(t, err, keep=keep, floor=floor, noise=noise)
+    if not len(idx):
+        return rows, np.zeros(0), np.zeros(0)
+
+    def negative(x: np.ndarray, r: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        r = np.broadcast_to(np.asarray(r), x.shape)
+        v = np.asarray(difference(x.ravel(), r.ravel()), dtype=float).reshape(x.shape)
+        return -v
+
+    try:
+        from scipy.optimize import elementwise
+    except ImportError:  # Blender's Python has numpy alone: the same search by golden sections
+        x, fx = _golden(negative, t[idx - 1], t[idx + 1], rows)
+    else:
+        with np.errstate(all="ignore"):
+            res = elementwise.find_minimum(negative, (t[idx - 1], t[idx], t[idx + 1]), args=(rows,), maxiter=60,
+                                           tolerances={"xatol": 0.0, "xrtol": 4 * np.finfo(float).eps,
+                                                       "fatol": 1e-300, "frtol": rtol})
+        x, fx = np.asarray(res.x, dtype=float), np.asarray(res.f_x, dtype=float)
+    v = -fx
+    g = err[rows, idx]
+    # an improvement must exceed the float noise: a rounding-level gain is not a higher peak
+    gain = 0.0 if noise is None else np.asarray(noise, dtype=float).reshape(-1)[rows]
+    better = np.isfinite(v) & np.isfinite(x) & (v > g + gain) & (x > t[idx - 1]) & (x < t[idx + 1])
+    return rows[better], x[better], v[better]
+
+
+def _golden(f: Any, a: np.ndarray, b: np.ndarray, rows: np.ndarray, steps: int = 64) -> tuple[np.ndarray, np.ndarray]:
+    """Golden-section minimisation of ``f(x, rows)`` on every ``[a, b]`` at once (numpy alone): each
+    step shrinks every bracket by 0.618 with one vectorised call, 64 steps to ~1e-13 of the bracket.
+    The fallback of :func:`refine_rows` where scipy is not installed (Blender's Python)."""
+    g = (np.sqrt(5.0) - 1.0) / 2.0
+    a, b = a.astype(float).copy(), b.astype(float).copy()
+    c, d = b - g * (b - a), a + g * (b - a)
+    with np.errstate(all="ignore"):
+        fc, fd = f(c, rows), f(d, rows)
+        for _ in range(steps):
+            left = ~(fc > fd)  # the minimum is in [a, d]: keep c as the new d
+            b = np.where(left, d, b)
+            a = np.where(left, a, c)
+            new = np.where(left, b - g * (b - a), a + g * (b - a))
+            fn = f(new, rows)
+            d, fd, c, fc = (np.where(left, c, new), np.where(left, fc, fn),
+                            np.where(left, new, d), np.where(left, fn, fd))
+    better = fc <= fd
+    return np.where(better, c, d), np.where(better, fc, fd)
+
+
 def _argmax(err: np.ndarray, t: np.ndarray) -> Deviation:
     if not len(err):
         return Deviation(0.0, float("nan"), 0)
@@ -264,6 +600,19 @@ def _argmax(err: np.ndarray, t: np.ndarray) -> Deviation:
         return Deviation(float("inf"), float(t[i]), len(t))
     i = int(np.argmax(err))
     return Deviation(float(err[i]), float(t[i]), len(t))
+
+
+def _refined(difference: Any, t: np.ndarray, err: np.ndarray, noise: float) -> Deviation:
+    """The grid's worst, raised to the supremum where a refined peak exceeds it."""
+    best = _argmax(err, t)
+    if not np.isfinite(best.value):
+        return best
+    x, v = refine(difference, t, err, noise=noise)
+    if len(v):
+        j = int(np.argmax(v))
+        if v[j] > best.value:
+            return Deviation(float(v[j]), float(x[j]), len(t) + len(x))
+    return Deviation(best.value, best.at, len(t) + len(x))
 
 
 def _values(channel: Any, t: np.ndarray) -> np.ndarray:
@@ -294,8 +643,11 @@ def deviation(reference: Measurable, candidate: Measurable, times: np.ndarray | 
 
     Notes
     -----
-    :math:`E = \max_{t \in G} |a(t) - b(t)|`. A NaN or infinite difference counts as infinite: a
-    reader that evaluates to NaN where the input has a value is infinitely wrong.
+    :math:`E = \max_{t \in G} |a(t) - b(t)|`, then each local maximum of the grid's difference that
+    reaches half of :math:`E` is refined by a bounded search between its neighbours
+    (:func:`refine`), so :math:`E` is the supremum on the continuous curve to about ``1e-10``
+    relative. A NaN or infinite difference counts as infinite: a reader that evaluates to NaN where
+    the input has a value is infinitely wrong.
 
     References
     ----------
@@ -309,25 +661,27 @@ def deviation(reference: Measurable, candidate: Measurable, times: np.ndarray | 
     >>> a = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
     >>> b = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)])
     >>> d = deviation(a, b)
-    >>> round(d.value, 4), d.at in (2.5, 7.5), d.points  # symmetric: rounding picks one of the two
-    (0.0938, True, 79)
+    >>> round(d.value, 10), min(abs(d.at - 2.113248654), abs(d.at - 7.886751346)) < 1e-6
+    (0.0962250449, True)
 
-    The true maximum, 0.0962 at :math:`t = 10(1/2 - \sqrt{3}/6)`, lies between grid points; a
-    finer grid approaches it:
-
-    >>> round(deviation(a, b, per=256).value, 4)
-    0.0962
+    The grid alone sees 0.0938 (at :math:`t = 2.5` and 7.5); the true maximum,
+    :math:`\sqrt{3}/18 = 0.0962250449` at :math:`t = 10(1/2 \pm \sqrt{3}/6)`, lies between grid
+    points and is found by refining the grid's peaks (:func:`refine`).
     """
     t = dense_times(reference, candidate, per=per) if times is None else np.asarray(times, float).ravel()
-    best = Deviation(0.0, float("nan"), 0)
+    if times is not None and len(t) > 1 and np.any(np.diff(t) <= 0):
+        t = np.unique(t)
+
+    def difference(tt: np.ndarray) -> np.ndarray:
+        return np.abs(_values(reference, tt) - _values(candidate, tt))
+
+    err = np.zeros(0)
+    noise = 0.0
     for s in range(0, len(t), chunk):
-        tt = t[s:s + chunk]
-        d = _argmax(np.abs(_values(reference, tt) - _values(candidate, tt)), tt)
-        if d.value > best.value or best.points == 0:
-            best = Deviation(d.value, d.at, best.points + d.points)
-        else:
-            best = Deviation(best.value, best.at, best.points + d.points)
-    return best
+        va, vb = _values(reference, t[s:s + chunk]), _values(candidate, t[s:s + chunk])
+        err = np.concatenate([err, np.abs(va - vb)])
+        noise = max(noise, noise_floor(va, vb))
+    return _refined(difference, t, err, noise)
 
 
 def angle_deviation(reference: Measurable, candidate: Measurable, times: np.ndarray | None = None, *,
@@ -354,7 +708,8 @@ def angle_deviation(reference: Measurable, candidate: Measurable, times: np.ndar
     -----
     The angle between unit quaternions :math:`p, q` is :math:`2 \arccos |p \cdot q|`, computed
     as :math:`4 \arcsin(|p - q'| / 2)` with :math:`q'` the sign of :math:`q` in :math:`p`'s
-    hemisphere (accurate for small angles); :math:`q` and :math:`-q` are the same rotation.
+    hemisphere (accurate for small angles); :math:`q` and :math:`-q` are the same rotation. The
+    grid's peaks of the angle are refined as in :func:`deviation`.
 
     References
     ----------
@@ -376,10 +731,15 @@ def angle_deviation(reference: Measurable, candidate: Measurable, times: np.ndar
     from .quaternion import rotation_angle
 
     t = dense_times(reference, candidate, per=per) if times is None else np.asarray(times, float).ravel()
+    if times is not None and len(t) > 1 and np.any(np.diff(t) <= 0):
+        t = np.unique(t)
 
-    def quats(ch: Any) -> np.ndarray:
+    def quats(ch: Any, tt: np.ndarray) -> np.ndarray:
         if hasattr(ch, "evaluate"):  # a QuaternionCurve: shape (4, n)
-            return np.asarray(ch.evaluate(t), dtype=float).T
-        return np.asarray(ch(t), dtype=float).reshape(len(t), 4)
+            return np.asarray(ch.evaluate(tt), dtype=float).T
+        return np.asarray(ch(tt), dtype=float).reshape(len(tt), 4)
 
-    return _argmax(np.asarray(rotation_angle(quats(reference), quats(candidate)), float), t)
+    def angle(tt: np.ndarray) -> np.ndarray:
+        return np.asarray(rotation_angle(quats(reference, tt), quats(candidate, tt)), float)
+
+    return _refined(angle, t, angle(t), NOISE)

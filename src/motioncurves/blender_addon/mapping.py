@@ -181,11 +181,21 @@ def report_lines(reports: Mapping[str, Mapping[str, Any]], notes: Iterable[str] 
     [('WARNING', 'a.tx: not exact in Blender, max error 0.5 at')]
     """
     out: list[tuple[str, str]] = [("INFO", n) for n in notes]
+    rotations: set[str] = set()
     for name, r in reports.items():
         err = r.get("max_error")
         over = [n for n in r.get("notes", []) if "over the tolerance" in n]
         rest = [n for n in r.get("notes", []) if "over the tolerance" not in n]
-        if over:
+        if r.get("rotation_error") is not None:  # a quaternion's component: one line per rotation, its angle
+            qname = name.rpartition(".")[0]
+            if qname in rotations:
+                continue
+            rotations.add(qname)
+            level = "WARNING" if over else "INFO"
+            what = "not exact in Blender, rotation" if over else "rotation"
+            out.append((level, f"{qname}: {what} off by {r['rotation_error']:.3g} degrees at most, at frame "
+                               f"{r['rotation_at']:g}: " + "; ".join(rest[:1])))
+        elif over:
             at = r.get("at")
             where = f" at frame {at:g}" if isinstance(at, (int, float)) else ""
             out.append(("WARNING", f"{name}: not exact in Blender, max error {err:.3g}{where}: "
@@ -457,6 +467,7 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
             times = _bake_times(ch)
             comps = _quaternion_components(frames, name, times)
             modes[place_object(obj, short)] = "QUATERNION"
+            written_q: dict[str, dict[str, Any]] = {}
             for c in "wxyz":
                 t = place(Target(f"{name}.{c}", obj, "rotation_quaternion", _QUAT_INDEX[c], 1.0, c))
                 baked = _baked(ch, comps[c], times)
@@ -464,6 +475,9 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
                 add(t, baked, ref, [f"quaternion channel {name}: Blender interpolates each component (then "
                                     "normalises); baked at every frame as linear keys"],
                     {"quaternion": name, "settings": _quat_settings(ch)})
+                written_q[c] = bridge.channel_to_fcurve(baked, t.channel)[0]
+            if measure:
+                _rotation_report(ch, written_q, {c: reports[f"{name}.{c}"] for c in "wxyz"})
             continue
         t = place(target_of(name, ch, default_object))
         settings = _settings(ch)
@@ -477,9 +491,12 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
         if isinstance(written, Curve) and any(k.interp == "step_next" for k in written.keys):
             held = _step_next_as_constant(written)
             if held is not None:
+                settings["step_next"] = _step_next_record(written)
                 written = held
                 wnotes.append(f"step_next interpolation: written as constant keys with the next value "
-                              f"{bridge.MERGE_DISTANCE} frames after their key (Blender has no step_next)")
+                              f"{bridge.MERGE_DISTANCE} frames after their key (Blender has no step_next), so "
+                              f"for those {bridge.MERGE_DISTANCE} frames Blender holds the key's own value; "
+                              "the export gives back the step_next keys")
         if isinstance(written, Curve):
             written, hold = _one_extrapolation(written)
             if hold:
@@ -642,6 +659,75 @@ def _step_next_as_constant(ch: Any) -> Curve | None:
     return ch.replace(keys=tuple(out))
 
 
+def _step_next_record(ch: Curve) -> list[dict[str, float]]:
+    """Where :func:`_step_next_as_constant` put its keys: per ``step_next`` key with a next key, its
+    time and value and the inserted key's time and value (what the export undoes)."""
+    d = bridge.MERGE_DISTANCE
+    keys = ch.keys
+    out = []
+    for k, nxt in zip(keys[:-1], keys[1:], strict=True):
+        if k.interp == "step_next":
+            v_in = nxt.v_in
+            out.append({"t": float(k.t), "v": float(k.v), "next_t": float(k.t + d),
+                        "next_v": float(nxt.v if v_in is None else v_in)})
+    return out
+
+
+def _undo_step_next(doc: dict[str, Any], record: list[Mapping[str, float]]) -> None:
+    """Undo :func:`_step_next_as_constant` on an exported channel document: a constant key at a
+    recorded time followed by the inserted key (the next value, :data:`~motioncurves.blender.MERGE_DISTANCE`
+    frames later) becomes the ``step_next`` key again, where both are still as the import put them
+    (a key the user moved or changed keeps what Blender has)."""
+    keys = doc["keys"]
+    for rec in record:
+        for i in range(len(keys) - 1):
+            k, n = keys[i], keys[i + 1]
+            if (k.get("interp") == "constant" and _same_key(k, {"t": rec["t"], "v": rec["v"]})
+                    and _same_key(n, {"t": rec["next_t"], "v": rec["next_v"]})):
+                k["interp"] = "step_next"
+                del keys[i + 1]
+                break
+
+
+def _rotation_report(q: QuaternionCurve, data: Mapping[str, Mapping[str, Any]],
+                     reports: Mapping[str, dict[str, Any]], tolerance: float = 1e-6) -> None:
+    r"""Measure the rotation Blender evaluates from a quaternion's four component F-curves and put it
+    in the components' reports.
+
+    Blender evaluates each component's F-curve and normalises the quaternion before rotating, so the
+    error that matters is the angle between the channel's rotation and the normalised components,
+    :math:`\max_t 2 \arccos |\langle q(t), \hat b(t) \rangle|` on the dense grid
+    (:func:`motioncurves.measure.angle_deviation`), not a component's raw difference. Each component's
+    report gains ``rotation_error`` (degrees) and ``rotation_at``; its "over the tolerance" note (of
+    the raw component) is replaced by the rotation's, over or within ``tolerance`` radians.
+    """
+    from ..measure import angle_deviation, dense_times
+
+    comps = {c: bridge.clip_from_fcurves({c: data[c]})[c] for c in "wxyz"}
+
+    def rotation(t: np.ndarray) -> np.ndarray:
+        b = np.stack([np.asarray(comps[c](t), float).reshape(-1) for c in "xyzw"], axis=-1)
+        return np.asarray(b / np.linalg.norm(b, axis=-1, keepdims=True))
+
+    grid = dense_times(q, *comps.values())
+    d = angle_deviation(q, rotation, grid)
+    deg = float(np.degrees(d.value))
+    for r in reports.values():
+        raw = r.get("max_error")
+        notes = [n for n in r.get("notes", []) if "over the tolerance" not in n]
+        said = (f"the rotation Blender evaluates (the components normalised) differs by {deg:.3g} degrees at "
+                f"most, at t={d.at:g}" + (f" (this component alone, before normalising: {raw:.3g})"
+                                          if isinstance(raw, float) and raw > 0 else ""))
+        if d.value > tolerance:
+            notes.append(f"{said}; over the tolerance {np.degrees(tolerance):.3g} degrees")
+        else:
+            notes.append(said)
+        r["notes"] = notes
+        r["rotation_error"], r["rotation_at"] = deg, float(d.at)
+        if d.value > tolerance:
+            r["max_error"], r["at"] = raw, float(d.at)
+
+
 def _component_report(ref: tuple[QuaternionCurve, int], data: Mapping[str, Any], notes: list[str],
                       name: str, relative: float = 1e-6) -> dict[str, Any]:
     """:func:`~motioncurves.blender.fcurve_report` for one component of a quaternion channel: the
@@ -792,6 +878,8 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
                 continue
             if settings.get("hold"):
                 _undo_hold(doc, settings["hold"])
+            if settings.get("step_next"):
+                _undo_step_next(doc, settings["step_next"])
             for k in ("unit", "rotation_order"):
                 if k in settings:
                     doc[k] = settings[k]

@@ -225,8 +225,9 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
     -------
     object
         What the writer returns: for interchange formats a dict per channel of what the file's
-        reader sees (keys written, ``max_error`` measured on the file read back, where); None
-        for motioncurves files.
+        reader sees (keys written, ``max_error`` measured on the file read back, where, and
+        ``name_in_file`` with a note where the format renames the channel,
+        :func:`motioncurves.io.readback.note_renames`); None for motioncurves files.
 
     Raises
     ------
@@ -255,7 +256,9 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
     name = format_of(path, fmt, reading=False)
     if name not in WRITERS:
         raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
-    return _resolve(WRITERS[name])(clip, path, **options)
+    from .readback import note_renames
+
+    return note_renames(_resolve(WRITERS[name])(clip, path, **options), name, path, clip)
 
 
 #: public readers and writers, imported on first use: ``mc.io.read_gltf`` etc.

@@ -27,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from ..cli import UserError
+from ..cli import UsageError
 
 __all__ = ["register", "cmd_convert"]
 
@@ -88,14 +88,20 @@ def cmd_convert_many(args: argparse.Namespace) -> int:
 
     ext = TARGET_EXTENSIONS.get((args.to_format or "json").lower())
     if ext is None:
-        raise UserError(f"unknown --to format {args.to_format!r}; known: {', '.join(sorted(TARGET_EXTENSIONS))}")
+        raise UsageError(f"unknown --to format {args.to_format!r}; known: {', '.join(sorted(TARGET_EXTENSIONS))}")
     return batch.dispatch(args, "convert", cmd_convert, ext=ext)
 
 
-def _format_name(fmt: str | None) -> str | None:
+def _format_name(fmt: str | None, option: str = "--from") -> str | None:
+    """A ``--from``/``--to`` value as a format name; an unknown one is a usage error (exit 2)."""
     if fmt is None:
         return None
-    return {"json": "motioncurves", "mc": "motioncurves", "glb": "gltf"}.get(fmt.lower(), fmt.lower())
+    from .. import io as mcio
+
+    name = {"json": "motioncurves", "mc": "motioncurves", "glb": "gltf"}.get(fmt.lower(), fmt.lower())
+    if name not in mcio.FORMATS:
+        raise UsageError(f"unknown {option} format {fmt!r}; known: {', '.join(mcio.FORMATS)}")
+    return name
 
 
 def _clip_file_name(name: str, taken: set[str]) -> str:
@@ -114,7 +120,7 @@ def _csv_target_options(args: argparse.Namespace, dst: str) -> dict[str, Any]:
     if not given:
         return {}
     if dst != "csv":
-        raise UserError(f"{', '.join(given)} appl{'y' if len(given) > 1 else 'ies'} to a CSV target, not {dst}")
+        raise UsageError(f"{', '.join(given)} appl{'y' if len(given) > 1 else 'ies'} to a CSV target, not {dst}")
     opts: dict[str, Any] = {}
     if args.frames is not None:
         parts = args.frames.split(":")
@@ -123,17 +129,17 @@ def _csv_target_options(args: argparse.Namespace, dst: str) -> dict[str, Any]:
         except ValueError:
             a = b = math.nan
         if not (math.isfinite(a) and math.isfinite(b)):
-            raise UserError(f"--frames must be A:B (first and last frame, numbers), got {args.frames!r}")
+            raise UsageError(f"--frames must be A:B (first and last frame, numbers), got {args.frames!r}")
         if b < a:
-            raise UserError(f"--frames: the last frame ({b:g}) is before the first ({a:g})")
+            raise UsageError(f"--frames: the last frame ({b:g}) is before the first ({a:g})")
         opts["frame_range"] = (a, b)
     if args.step is not None:
         if not (math.isfinite(args.step) and args.step > 0):
-            raise UserError(f"--step must be a positive number of frames, got {args.step!r}")
+            raise UsageError(f"--step must be a positive number of frames, got {args.step!r}")
         opts["step"] = float(args.step)
     if args.max_rows is not None:
         if args.max_rows < 1:
-            raise UserError(f"--max-rows must be >= 1, got {args.max_rows}")
+            raise UsageError(f"--max-rows must be >= 1, got {args.max_rows}")
         opts["max_rows"] = int(args.max_rows)
     return opts
 
@@ -148,24 +154,24 @@ def _read_source(args: argparse.Namespace, src: str) -> dict[str, Any]:
         if v is not None
     }
     if csv_opts and src != "csv":
-        raise UserError(f"--{next(iter(csv_opts)).replace('_', '-')} applies to a CSV source, not {src}")
+        raise UsageError(f"--{next(iter(csv_opts)).replace('_', '-')} applies to a CSV source, not {src}")
     if args.length_unit is not None:
         if src != "bvh":
-            raise UserError(f"--length-unit applies to a BVH source, not {src}")
+            raise UsageError(f"--length-unit applies to a BVH source, not {src}")
         from .bvh import METRES
 
         if args.length_unit.lower() not in METRES:
-            raise UserError(f"unknown --length-unit {args.length_unit!r}; known: "
+            raise UsageError(f"unknown --length-unit {args.length_unit!r}; known: "
                             f"{', '.join(u for u in METRES if len(u) <= 2)} (or their names, e.g. centimetres)")
     if src == "csv" and csv_opts:
         if args.clip is not None:
-            raise UserError("a CSV file holds a single clip: --clip does not apply")
+            raise UsageError("a CSV file holds a single clip: --clip does not apply")
         from .csv import read_csv
 
         return {"": read_csv(args.input, **csv_opts)}
     if src == "bvh" and args.length_unit is not None:
         if args.clip is not None:
-            raise UserError("a BVH file holds a single clip: --clip does not apply")
+            raise UsageError("a BVH file holds a single clip: --clip does not apply")
         from .bvh import read_bvh
 
         return {"": read_bvh(args.input, length_unit=args.length_unit)}
@@ -180,27 +186,27 @@ def cmd_convert(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from .. import io as mcio
-    from ..cli import UsageError, clips_note
+    from ..cli import clips_note
 
     args.file = args.input  # for the main error handler
     every_clip = bool(getattr(args, "all", False))
     if every_clip and args.clip is not None:
         raise UsageError("give --clip NAME (one clip) or --all (every clip), not both")
     src = mcio.format_of(args.input, _format_name(args.from_format))
-    dst = mcio.format_of(args.output.replace("{clip}", "clip"), _format_name(args.to_format), reading=False)
+    dst = mcio.format_of(args.output.replace("{clip}", "clip"), _format_name(args.to_format, "--to"), reading=False)
     write_opts: dict[str, Any] = {}
     if dst == "gltf" and args.to_format is not None and args.to_format.lower() in ("glb", "gltf"):
         write_opts["binary"] = args.to_format.lower() == "glb"
     if args.base is not None:
         if dst not in ("gltf", "lottie"):
-            raise UserError(f"--base applies to a glTF or Lottie target, not {dst}")
+            raise UsageError(f"--base applies to a glTF or Lottie target, not {dst}")
         write_opts["base"] = args.base
     if args.tolerance is not None:
         if not (math.isfinite(args.tolerance) and args.tolerance > 0):
-            raise UserError(f"--tolerance must be a positive number, got {args.tolerance!r}")
+            raise UsageError(f"--tolerance must be a positive number, got {args.tolerance!r}")
         write_opts["tolerance"] = args.tolerance
     if args.tolerance is not None and dst != "gltf":
-        raise UserError(f"--tolerance applies to a glTF target, not {dst}")
+        raise UsageError(f"--tolerance applies to a glTF target, not {dst}")
     write_opts.update(_csv_target_options(args, dst))
     clips = _read_source(args, src)
     if every_clip:  # one file per clip: OUT (from --out-dir and --name) holds "{clip}"
@@ -250,9 +256,19 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
                         file=sys.stderr,
                     )
     elif isinstance(result, dict):
+        renamed = {name: entry["name_in_file"] for name, entry in result.items()
+                   if isinstance(entry, dict) and entry.get("name_in_file") is not None}
         for name, entry in result.items():
             for note in entry.get("notes", []) if isinstance(entry, dict) else []:
+                if name in renamed and note.startswith("read back as "):
+                    continue  # said once below
                 print(f"motioncurves convert: note: {name}: {note}", file=sys.stderr)
+        if renamed:  # the renaming the target format forces, in one line (each entry's notes say why)
+            pairs = ", ".join(f"{a} -> {b if isinstance(b, str) else ' '.join(b)}"
+                              for a, b in list(renamed.items())[:4])
+            more = f", and {len(renamed) - 4} more" if len(renamed) > 4 else ""
+            print(f"motioncurves convert: note: {dst} renames {len(renamed)} channel{'s' if len(renamed) != 1 else ''}"
+                  f" when read back ({pairs}{more}; --report lists each as name_in_file)", file=sys.stderr)
     if args.report:
         json.dump(json_report(result), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")

@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any, TypeAlias, cast
 import numpy as np
 from numpy.typing import ArrayLike
 
-from ..measure import Deviation, angle_deviation, breaks_of, dense_times, deviation
+from ..measure import NOISE, Deviation, angle_deviation, breaks_of, dense_times, deviation, noise_floor, refine
 
 if TYPE_CHECKING:
     from ..bspline import BSplineCurve
@@ -37,7 +37,8 @@ Reader: TypeAlias = "Channel | Evaluator | Scaled"
 
 __all__ = ["with_seam", "in_frames", "value_range", "measure", "seam_change", "Evaluator", "at_instants_only",
            "tolerance_of", "report_entry", "read_back", "Measured", "images", "near_marks", "instants_of", "in_windows",
-           "Scaled", "sensitive", "regressed", "report_of_file"]
+           "Scaled", "sensitive", "regressed", "report_of_file",
+           "name_in_file", "note_renames"]
 
 
 def with_seam(channel: Curve | BSplineCurve, seam: str) -> Curve | BSplineCurve:
@@ -856,7 +857,9 @@ def read_back(reference: Channel, readers: Mapping[str, Reader], *, times: np.nd
     Notes
     -----
     The grid is :func:`motioncurves.measure.dense_times` of the reference and every reader's
-    breakpoints (plus ``times``).
+    breakpoints (plus ``times``), and the supremum of each reader's difference near each of the
+    grid's peaks away from the instants (:func:`motioncurves.measure.refine`, peaks of at least half
+    the largest or of ``tol``): a peak between grid points is measured where it is.
 
     References
     ----------
@@ -876,11 +879,40 @@ def read_back(reference: Channel, readers: Mapping[str, Reader], *, times: np.nd
     """
     chans = [r.like if isinstance(r, Evaluator) else r for r in readers.values()]
     grid = dense_times(reference, *chans, times=times)
-    if rotation:
-        errs = [np.asarray(_angles(reference, r, grid), float) for r in readers.values()]
-    else:
-        rv = np.asarray(reference(grid), dtype=float).reshape(-1)
-        errs = [np.abs(rv - np.asarray(r(grid), dtype=float).reshape(-1)) for r in readers.values()]
+
+    def errors_at(g: np.ndarray) -> list[np.ndarray]:
+        if rotation:
+            return [np.asarray(_angles(reference, r, g), float) for r in readers.values()]
+        rv = np.asarray(reference(g), dtype=float).reshape(-1)
+        return [np.abs(rv - np.asarray(r(g), dtype=float).reshape(-1)) for r in readers.values()]
+
+    def instants(g: np.ndarray) -> np.ndarray:
+        mask = instants_of(reference, g)
+        if tol is not None and not rotation:
+            mask |= sensitive(reference, g, tol)
+        return mask
+
+    errs = errors_at(grid)
+    mask = np.asarray(excluded, bool) if excluded is not None else instants(grid)
+    noise = NOISE if rotation else noise_floor(reference(grid))
+    # the grid's peaks away from the instants, refined to the supremum between their neighbours
+    found = []
+    for r, e in zip(readers.values(), errs, strict=True):
+        if rotation:
+            def diff(g: np.ndarray, r: Any = r) -> np.ndarray:
+                return np.asarray(_angles(reference, r, g), float)
+        else:
+            def diff(g: np.ndarray, r: Any = r) -> np.ndarray:
+                return np.abs(np.asarray(reference(g), dtype=float).reshape(-1)
+                              - np.asarray(r(g), dtype=float).reshape(-1))
+        found.append(refine(diff, grid, e, keep=~mask, floor=tol, noise=noise)[0])
+    extra = np.setdiff1d(np.concatenate(found), grid) if found else np.zeros(0)
+    if len(extra):
+        order = np.argsort(np.concatenate([grid, extra]), kind="stable")
+        grid = np.concatenate([grid, extra])[order]
+        errs = [np.concatenate([e, x])[order] for e, x in zip(errs, errors_at(extra), strict=True)]
+        mask = (np.concatenate([mask, np.zeros(len(extra), bool)])[order] if excluded is not None
+                else instants(grid))
     each: dict[str, float] = {}
     per: dict[str, np.ndarray] = {}
     err = np.zeros(len(grid))
@@ -891,12 +923,6 @@ def read_back(reference: Channel, readers: Mapping[str, Reader], *, times: np.nd
         err = np.maximum(err, e)
     failures = {name: list(r.failures) for name, r in readers.items()
                 if isinstance(r, Evaluator) and r.failures}
-    if excluded is not None:
-        mask = np.asarray(excluded, bool)
-    else:
-        mask = instants_of(reference, grid)
-        if tol is not None and not rotation:
-            mask |= sensitive(reference, grid, tol)
     return Measured(grid, err, each, failures, mask, per)
 
 
@@ -1078,3 +1104,124 @@ def report_of_file(clip: Clip, back: Clip, *, target: str, holds: str, relative:
 def _units_per_frame(clip: Any) -> float:
     """Time units per frame of a clip (1 in frame time, 1/fps in seconds)."""
     return 1.0 if getattr(clip, "time_unit", "frame") == "frame" else 1.0 / float(clip.fps)
+
+
+def name_in_file(fmt: str, path: Any, name: str, channel: Any = None) -> str | list[str]:
+    r"""The name this package's reader gives a channel written as ``name`` to a ``fmt`` file.
+
+    Parameters
+    ----------
+    fmt : str
+        The target format (:func:`motioncurves.io.format_of`).
+    path : str or os.PathLike
+        The file (its extension tells a Maya ``.ma`` scene from an ``.anim`` file).
+    name : str
+        The channel's name in the clip.
+    channel : Curve or QuaternionCurve, optional
+        The channel (a quaternion channel is four columns of a CSV file).
+
+    Returns
+    -------
+    str or list of str
+        Its name read back: the same, except where the format's naming forces a change (a list
+        where one channel is read back as several).
+
+    Notes
+    -----
+    The writers' naming rules, which the readers invert only partly:
+
+    * USD: ``PRIM.ATTR`` is the attribute ``ATTR`` of the prim at the absolute path ``/PRIM``, read
+      back as ``/PRIM.ATTR``;
+    * Maya ``.ma``: ``NODE.ATTR`` is connected to ``NODE``'s attribute (short names such as ``tx``),
+      read back with the node's own name (the last of a DAG path) and the long attribute name
+      (``translateX``);
+    * CSV: a quaternion channel ``NAME`` is the four columns ``NAME.x`` .. ``NAME.w``;
+    * every other format keeps the name.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+
+    Examples
+    --------
+    >>> from motioncurves.io.readback import name_in_file
+    >>> name_in_file("usd", "ball.usda", "ball.tx"), name_in_file("maya", "ball.ma", "ball.tx")
+    ('/ball.tx', 'ball.translateX')
+    >>> name_in_file("maya", "ball.anim", "ball.tx"), name_in_file("csv", "ball.csv", "ball.tx")
+    ('ball.tx', 'ball.tx')
+    """
+    from pathlib import Path
+
+    from ..quaternion import QuaternionCurve
+
+    if fmt == "csv" and isinstance(channel, QuaternionCurve):
+        return [f"{name}.{c}" for c in "xyzw"]
+    if fmt == "usd":
+        prim, dot, attr = name.rpartition(".")
+        if dot and prim and attr and not prim.startswith("/"):
+            return f"/{prim}.{attr}"
+        return name
+    if fmt == "maya" and Path(str(path)).suffix.lower() == ".ma" and "." in name:
+        from .maya import _SHORT, _long
+
+        node, _, attr = name.rpartition(".")
+        return f"{node.rpartition('|')[2]}.{_long(_SHORT.get(attr, attr))}"
+    return name
+
+
+#: why a format renames a channel, for the report's note
+_RENAMED_BECAUSE = {"usd": "USD names a channel by its prim's absolute path and the attribute",
+                    "maya": "a Maya scene connects the curve to the node's attribute, read back by its long name",
+                    "csv": "a CSV file holds a quaternion as one column per component"}
+
+
+def note_renames(report: Any, fmt: str, path: Any, clip: Any = None) -> Any:
+    r"""Say in a writer's report which channels the file renames (nothing silently).
+
+    Parameters
+    ----------
+    report : dict of str to dict
+        The writer's report, per channel of the clip (:func:`report_entry`).
+    fmt : str
+        The target format.
+    path : str or os.PathLike
+        The file written.
+    clip : Clip, optional
+        The clip written (its channels' kinds).
+
+    Returns
+    -------
+    dict
+        The report: each renamed channel's entry gains ``name_in_file`` (its name read back) and a
+        note saying so and why. Other shapes (glTF's per-animation report) are returned as they are.
+
+    Notes
+    -----
+    The names are those of :func:`name_in_file`: a user who reads the file back with this package's
+    reader finds each channel under that name; the report says so rather than rename silently.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): every writer's error
+       is measured on the file read back, on the dense grid.
+
+    Examples
+    --------
+    >>> from motioncurves.io.readback import note_renames
+    >>> r = note_renames({"ball.tx": {"max_error": 0.0, "notes": []}}, "usd", "b.usda")
+    >>> r["ball.tx"]["name_in_file"], r["ball.tx"]["notes"][0][:31]
+    ('/ball.tx', "read back as '/ball.tx' (USD na")
+    """
+    if not isinstance(report, dict) or fmt not in _RENAMED_BECAUSE:
+        return report
+    for name, entry in report.items():
+        if not isinstance(entry, dict) or not isinstance(name, str):
+            continue
+        channels = getattr(clip, "channels", None) or {}
+        other = name_in_file(fmt, path, name, channels.get(name))
+        if other != name:
+            entry["name_in_file"] = other
+            said = other if isinstance(other, str) else " ".join(other)
+            entry["notes"] = [*entry.get("notes", []), f"read back as {said!r} ({_RENAMED_BECAUSE[fmt]})"]
+    return report
