@@ -33,7 +33,7 @@ reported figure is the supremum to about ``1e-10`` of its value.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, TypeAlias
 
@@ -72,7 +72,7 @@ PEAK_RTOL = 1e-10
 NOISE = 2.0 ** -36
 
 
-def noise_floor(*values: Any) -> float:
+def noise_floor(*values: np.ndarray | Sequence[float] | float) -> float:
     r"""The float-noise floor of a difference between channels with these values.
 
     Parameters
@@ -441,7 +441,8 @@ def peaks_rows(t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None
     return rows.astype(np.int64), idx.astype(np.int64)
 
 
-def refine(difference: Any, t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None,
+def refine(difference: Callable[[np.ndarray], np.ndarray], t: np.ndarray, err: np.ndarray, *,
+           keep: np.ndarray | None = None,
            floor: float | None = None, rtol: float = PEAK_RTOL, noise: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     r"""Refine the grid's peaks of a difference by a bounded search between their neighbours.
 
@@ -498,7 +499,8 @@ def refine(difference: Any, t: np.ndarray, err: np.ndarray, *, keep: np.ndarray 
     return x, v
 
 
-def refine_rows(difference: Any, t: np.ndarray, err: np.ndarray, *, keep: np.ndarray | None = None,
+def refine_rows(difference: Callable[[np.ndarray, np.ndarray], np.ndarray], t: np.ndarray, err: np.ndarray, *,
+                keep: np.ndarray | None = None,
                 floor: np.ndarray | None = None, rtol: float = PEAK_RTOL,
                 noise: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`refine` for many channels sharing one grid, in one vectorised search.

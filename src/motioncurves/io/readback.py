@@ -18,6 +18,7 @@ is over its tolerance.
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING, Any, TypeAlias, cast
@@ -26,6 +27,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from ..measure import NOISE, Deviation, angle_deviation, breaks_of, dense_times, deviation, noise_floor, refine
+
+if TYPE_CHECKING:
+    from ..bspline import BSplineCurve
+    from ..clip import Clip
+    from ..curve import Curve
+    from ..quaternion import QuaternionCurve
 
 if TYPE_CHECKING:
     from ..bspline import BSplineCurve
@@ -1106,7 +1113,8 @@ def _units_per_frame(clip: Any) -> float:
     return 1.0 if getattr(clip, "time_unit", "frame") == "frame" else 1.0 / float(clip.fps)
 
 
-def name_in_file(fmt: str, path: Any, name: str, channel: Any = None) -> str | list[str]:
+def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
+                 channel: Curve | BSplineCurve | QuaternionCurve | None = None) -> str | list[str]:
     r"""The name this package's reader gives a channel written as ``name`` to a ``fmt`` file.
 
     Parameters
@@ -1176,7 +1184,8 @@ _RENAMED_BECAUSE = {"usd": "USD names a channel by its prim's absolute path and 
                     "csv": "a CSV file holds a quaternion as one column per component"}
 
 
-def note_renames(report: Any, fmt: str, path: Any, clip: Any = None) -> Any:
+def note_renames(report: dict[str, dict[str, Any]] | None, fmt: str, path: str | os.PathLike[str],
+                 clip: Clip | Mapping[str, Clip] | None = None) -> dict[str, dict[str, Any]] | None:
     r"""Say in a writer's report which channels the file renames (nothing silently).
 
     Parameters
