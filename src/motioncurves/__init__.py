@@ -23,6 +23,54 @@ from .quaternion import QuaternionCurve, QuaternionKey
 __version__ = "0.2.0"
 
 
+def warmup(wait: bool = True) -> bool:
+    """Load the compiled evaluation kernels now, so that the first large evaluation is fast.
+
+    Without this, the first call of at least ~2^18 samples (or once the numpy path has taken a
+    while) starts loading the kernels in the background, and calls take the numpy path until
+    they are ready. ``warmup()`` at the start of a program makes every later call use them.
+    It is the in-program form of the ``motioncurves warmup`` command.
+
+    Parameters
+    ----------
+    wait : bool, default True
+        Wait until the kernels are loaded (compiling them into the cache first if this
+        installation has never compiled them: 10-20 s once; loading from the cache takes
+        0.3-0.8 s). With False, start loading them in a background thread and return at once.
+
+    Returns
+    -------
+    bool
+        True when the kernels are available now (with ``wait=False``: already loaded), False
+        when they are disabled (``MOTIONCURVES_NO_NUMBA``), numba is missing, loading failed or
+        (``wait=False``) the load is still under way.
+
+    Notes
+    -----
+    Idempotent and thread safe: a load already under way is joined, not repeated. Results do
+    not depend on it: the kernels and the numpy path agree to 1e-12. Whether they are loaded,
+    and what loading cost, is ``motioncurves._kernels.stats()``.
+
+    References
+    ----------
+    .. [1] Numba, caching compiled functions,
+       https://numba.readthedocs.io/en/stable/developer/caching.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> ok = mc.warmup()          # True where numba is installed and the kernels are enabled
+    >>> mc.warmup(wait=False) == ok
+    True
+    """
+    from . import _kernels
+
+    if wait:
+        return _kernels.load()
+    _kernels.start()
+    return bool(_kernels.stats()["loaded"])
+
+
 def widget(clip: Clip | str, **kw: object) -> object:
     """The curve editor in a notebook: a widget showing ``clip`` in the cell's output.
 
@@ -75,6 +123,7 @@ def widget(clip: Clip | str, **kw: object) -> object:
 
 __all__ = [
     "BSplineCurve", "Clip", "Curve", "Extrapolation", "FormatError", "Key", "Piecewise", "QuaternionCurve",
-    "QuaternionKey", "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "widget",
+    "QuaternionKey", "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "warmup",
+    "widget",
     "__version__",
 ]
