@@ -130,7 +130,7 @@ def _bad_inputs(tmp: Path) -> list[tuple[str, list[str], str]]:
     noext.write_text("{}")
     return [
         ("truncated gltf", [str(cut)], "cut.gltf: not valid JSON"),
-        ("truncated glb", [str(glb)], "cut.glb: field header: truncated GLB"),
+        ("truncated glb", [str(glb)], "cut.glb: truncated GLB: its header declares"),
         ("bad bvh hierarchy", [str(bvh)], "bad.bvh: line"),
         ("truncated bvh", [str(short)], "short.bvh: line"),
         ("ragged csv", [str(csv)], "ragged.csv: line 3: row has 2 values, expected 3"),

@@ -72,7 +72,7 @@ def test_write_times_frames_and_rotations(tmp_path: Path) -> None:
     out = tmp_path / "r.csv"
     write_csv(clip, out, times=[0, 0.5, 1])
     rows = out.read_text().splitlines()
-    assert rows[0] == "time,r.x,r.y,r.z,r.w,v"
+    assert rows[0] == "time (seconds @ 10 fps),r.x,r.y,r.z,r.w,v"
     assert rows[2].split(",")[0] == "0.5" and float(rows[2].split(",")[-1]) == 2.0
     write_csv(clip, out, frames=[0, 5, 10])
     np.testing.assert_array_equal(read_csv(out, time_unit="second").channels["v"].times, [0, 0.5, 1])
@@ -147,3 +147,43 @@ def test_many_rows_fast(tmp_path: Path) -> None:
     )
     clip = read_csv(p)
     np.testing.assert_array_equal(clip.channels["s"].values, vals)
+
+
+@pytest.mark.parametrize(("unit", "fps", "head"), [("frame", 24.0, "time"), ("second", 30.0, "time (seconds @ 30 fps)"),
+                                                   ("frame", 29.97, "time (frames @ 29.97 fps)")])
+def test_time_unit_and_fps_come_back(tmp_path, unit, fps, head):
+    """A CSV written from a clip in seconds or at another rate reads back as that clip, with no option."""
+    ch = mc.Curve([mc.Key(0, 0.0), mc.Key(1.0 if unit == "second" else 24.0, 2.0)])
+    clip = mc.Clip({"a": ch}, fps=fps, time_unit=unit)
+    p = tmp_path / "u.csv"
+    report = write_csv(clip, p)
+    assert p.read_text().splitlines()[0] == f"{head},a"
+    back = read_csv(p)
+    assert (back.time_unit, back.fps) == (unit, fps)
+    t = np.linspace(-1, 2 if unit == "second" else 30, 97)
+    assert np.max(np.abs(back.sample(t)[0] - clip.sample(t)[0])) <= report["a"]["max_error"] + 1e-12
+    assert read_csv(p, fps=12).fps == 12  # an option still wins over the header
+
+
+def test_time_header_refused_when_malformed(tmp_path):
+    p = tmp_path / "bad.csv"
+    p.write_text("time (minutes @ 3 fps),a\n0,1\n")
+    with pytest.raises(mc.FormatError, match='header must start with "time"'):
+        read_csv(p)
+
+
+def test_rotation_columns_are_measured_as_a_rotation(tmp_path):
+    """A quaternion channel written as NAME.x..w is reported as the angle a reader of the columns sees."""
+    from motioncurves.quaternion import QuaternionCurve, quaternion_keys, rotation_angle
+
+    q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (4, (0, 0, 1, 0)), (8, (1, 0, 0, 0))]))
+    clip = mc.Clip({"r": q})
+    p = tmp_path / "r.csv"
+    rep = write_csv(clip, p)["r"]
+    assert np.isfinite(rep["max_error"]) and rep["max_error"] > 1e-4  # 45 degrees a frame: the blend is off
+    back = read_csv(p)
+    t = np.linspace(-2, 10, 12 * 64 + 1)
+    comp = np.stack([back.channels[f"r.{a}"](t) for a in "xyzw"])
+    comp /= np.linalg.norm(comp, axis=0)
+    seen = np.max(rotation_angle(np.asarray(q.evaluate(t)).T, comp.T))
+    assert seen <= rep["max_error"] * (1 + 1e-6) and seen >= rep["max_error"] * 0.99

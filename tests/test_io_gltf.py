@@ -639,8 +639,8 @@ def test_truncated_files(tmp_path: Path) -> None:
     glb = MODELS["InterpolationTest.glb"].read_bytes()
     for cut, what in (
         (10, "not even a header"),
-        (400, "the header declares"),
-        (len(glb) - 100, "the header declares"),
+        (400, "its header declares"),
+        (len(glb) - 100, "its header declares"),
     ):
         g = tmp_path / f"cut{cut}.glb"
         g.write_bytes(glb[:cut])

@@ -7,7 +7,10 @@ The file is ``time,NAME,NAME,...`` followed by one row of numbers per time::
     1,0.25,0.9375
 
 :func:`read_csv` makes one key per row and column (``linear`` or ``constant``, chosen by
-``interp``), in ``time_unit`` with ``fps``. :func:`write_csv` samples every channel (rotations as
+``interp``), in ``time_unit`` with ``fps``: those the header's first cell names when it is
+``time (seconds @ 30 fps)`` or ``time (frames @ 25 fps)``, else frames at 24 fps. :func:`write_csv`
+writes that cell (plain ``time`` for frames at 24 fps), so a clip's time unit and rate come back.
+:func:`write_csv` samples every channel (rotations as
 ``NAME.x`` ... ``NAME.w``) at given times, given frames, every ``step`` frames of a frame range, or by
 default at every whole frame of the keyed range (at most ``max_rows`` rows unless asked), and prints
 each number with ``repr`` (the shortest text that reads back to the same float), so export ->
@@ -36,7 +39,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from ..format import read_file_bytes
 
-__all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve", "keyed_curves"]
+__all__ = ["read_csv", "write_csv", "numeric_table", "read_bytes", "keyed_curve", "keyed_curves", "time_header"]
 
 #: key interpolations a CSV import can make
 CSV_INTERPS = ("linear", "constant")
@@ -262,8 +265,33 @@ def keyed_curves(times: ArrayLike, values: np.ndarray, interp: str, settings: li
                            for c in range(vals.shape[1])], names, file)
 
 
+#: the first header cell: ``time``, or ``time (UNIT[, FPS fps])`` as :func:`write_csv` writes it
+_TIME_HEAD = re.compile(
+    r"^time(?:\s*\(\s*(?P<unit>frames?|seconds?)\s*(?:@\s*(?P<fps>[0-9]+(?:\.[0-9]*)?(?:[eE][+-]?[0-9]+)?)\s*fps)?\s*\))?$",
+    re.IGNORECASE,
+)
+
+
+def time_header(time_unit: str, fps: float) -> str:
+    """The first header cell :func:`write_csv` writes: ``time`` for frames at 24 fps (the defaults of
+    :func:`read_csv`), else ``time (seconds @ 30 fps)`` / ``time (frames @ 25 fps)``, so the file says
+    how to read its time column.
+
+    Examples
+    --------
+    >>> time_header("frame", 24), time_header("second", 30)
+    ('time', 'time (seconds @ 30 fps)')
+    """
+    if time_unit == "frame" and fps == 24:
+        return "time"
+    rate = repr(float(fps))
+    rate = rate[:-2] if rate.endswith(".0") else rate
+    return f"time ({time_unit}s @ {rate} fps)"
+
+
 def read_csv(
-    path: str | os.PathLike[str], interp: str = "linear", time_unit: str = "frame", fps: float = 24
+    path: str | os.PathLike[str], interp: str = "linear", time_unit: str | None = None,
+    fps: float | None = None,
 ) -> Clip:
     r"""Read a ``time,NAME,...`` table into a clip, one key per row and channel.
 
@@ -273,10 +301,11 @@ def read_csv(
         The ``.csv`` file: a header ``time,NAME,...``, then rows of numbers.
     interp : str, default "linear"
         The keys' interpolation.
-    time_unit : {"frame", "second"}, default "frame"
-        The unit of the time column.
-    fps : float, default 24
-        The clip's frame rate.
+    time_unit : {"frame", "second"}, optional
+        The unit of the time column: by default the one the header names (``time (seconds @ 30 fps)``,
+        as :func:`write_csv` writes it), else ``"frame"``.
+    fps : float, optional
+        The clip's frame rate: by default the header's, else 24.
 
     Returns
     -------
@@ -310,9 +339,10 @@ def read_csv(
     file = str(path)
     if interp not in CSV_INTERPS:
         raise FormatError(f"interp must be one of {', '.join(CSV_INTERPS)}, got {interp!r}", file=file)
-    if time_unit not in TIME_UNITS:
+    if time_unit is not None and time_unit not in TIME_UNITS:
         raise FormatError(f"time_unit must be frame or second, got {time_unit!r}", file=file)
-    if isinstance(fps, bool) or not isinstance(fps, (int, float)) or not math.isfinite(fps) or fps <= 0:
+    if fps is not None and (isinstance(fps, bool) or not isinstance(fps, (int, float))
+                            or not math.isfinite(fps) or fps <= 0):
         raise FormatError(f"fps must be a positive number, got {fps!r}", file=file)
     raw = read_bytes(path)
     if raw.startswith(b"\xef\xbb\xbf"):
@@ -337,8 +367,17 @@ def read_csv(
     header = next(_csv.reader([head.decode("utf-8").rstrip("\r")]))
     hl = lines_before
     names = [h.strip() for h in header]
-    if not names or names[0].lower() != "time":
-        raise FormatError(f'line {hl}: the header must start with "time", found {names[0]!r}', file=file)
+    head_time = _TIME_HEAD.match(names[0]) if names else None
+    if head_time is None:
+        raise FormatError(f'line {hl}: the header must start with "time" (or "time (seconds @ 30 fps)"), '
+                          f"found {names[0]!r}", file=file)
+    if time_unit is None:
+        time_unit = "second" if (head_time["unit"] or "frame").lower().startswith("s") else "frame"
+    if fps is None:
+        fps = float(head_time["fps"]) if head_time["fps"] else 24.0
+        if not math.isfinite(fps) or fps <= 0:
+            raise FormatError(f"line {hl}: the header's fps must be a positive number, got {head_time['fps']!r}",
+                              file=file)
     if len(names) < 2:
         raise FormatError(f"line {hl}: the header names no channel (expected time,NAME,...)", file=file)
     seen: set[str] = set()
@@ -525,13 +564,58 @@ def write_csv(
         r, c = np.argwhere(~np.isfinite(values))[0]
         raise FormatError(f"the value at time {t[c]!r} is not finite", file=file, channel=names[r])
     table = np.concatenate([t[None, :], values], axis=0).T
-    text = ",".join(["time", *names]) + "\n" + format_rows(table)
+    text = ",".join([time_header(clip.time_unit, clip.fps), *names]) + "\n" + format_rows(table)
     try:
         write_atomic(path, text)
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
     from .readback import report_of_file
 
-    back = read_csv(path, fps=clip.fps, time_unit=clip.time_unit)
-    return report_of_file(clip, back, target="CSV", holds="samples at its rows, read back as linear keys (held "
-                          "beyond them): sample more finely (times=, frames=) to keep more of the curve")
+    back = read_csv(path)  # as a user reads it: the header says the time unit and fps
+    report = report_of_file(clip, back, target="CSV", holds="samples at its rows, read back as linear keys "
+                            "(held beyond them): sample more finely (times=, frames=) to keep more of the curve")
+    report.update(_rotation_reports(clip, back))
+    return report
+
+
+class _Nlerp:
+    """Four component channels read back, evaluated as the unit quaternion a reader makes of them
+    (each component straight between the rows, the four normalised: nlerp)."""
+
+    def __init__(self, components: Sequence[Curve]) -> None:
+        self.components = tuple(components)
+
+    def evaluate(self, t: np.ndarray) -> np.ndarray:
+        q = np.stack([np.asarray(c(t), dtype=float) for c in self.components])
+        return q / np.linalg.norm(q, axis=0)
+
+
+def _rotation_reports(clip: Clip, back: Clip) -> dict[str, dict[str, Any]]:
+    r"""The reports of the rotation channels, written as the columns ``NAME.x`` ... ``NAME.w``.
+
+    A CSV file has no rotation channel: a reader gets four number channels, straight between the
+    rows. The error is the angle between the channel and their normalised blend,
+    :math:`q(t) = p(t) / \lVert p(t) \rVert` with :math:`p` the four components read back,
+    measured on the dense grid of the channel and the rows (:mod:`motioncurves.measure`).
+    """
+    from ..measure import angle_deviation, dense_times
+    from ..quaternion import QuaternionCurve
+    from .readback import report_entry
+
+    out: dict[str, dict[str, Any]] = {}
+    for name, ch in clip.channels.items():
+        if not isinstance(ch, QuaternionCurve):
+            continue
+        cols = [back.channels.get(f"{name}.{a}") for a in "xyzw"]
+        if any(c is None for c in cols):
+            continue
+        comps = [c for c in cols if isinstance(c, Curve)]
+        nlerp = _Nlerp(comps)
+        worst = angle_deviation(ch, lambda t, f=nlerp: f.evaluate(np.asarray(t, dtype=float)).T,
+                                dense_times(ch, *comps))
+        out[name] = report_entry(worst, {"motioncurves": worst.value}, keys=len(comps[0].keys), fitted=False,
+                                 notes=[f"CSV holds the rotation as four columns {name}.x ... {name}.w, read back "
+                                        f"as four number channels straight between the rows: as a unit "
+                                        f"quaternion (normalised) they are {worst.value:.3g} rad from it at "
+                                        f"t={worst.at:g}"])
+    return out

@@ -209,7 +209,7 @@ class _Doc:
             self.json = json.loads(decoded)
         except json.JSONDecodeError as e:
             raise FormatError(
-                f"not valid JSON: {e.msg} at line {e.lineno}, column {e.colno} (truncated?)", file=file
+                f"not valid JSON: {e.msg.removesuffix(' at')} at line {e.lineno}, column {e.colno} (truncated?)", file=file
             ) from None
         except RecursionError:
             raise FormatError("not valid JSON: nested too deeply", file=file) from None
@@ -237,14 +237,10 @@ class _Doc:
         _, version, length = struct.unpack_from("<4sII", raw, 0)
         if version != 2:
             raise FormatError(
-                f"GLB container version {version} is not supported (2 is)", file=f, field="header"
-            )
+                f"GLB header: container version {version} is not supported (2 is)", file=f)
         if length > len(raw):
             raise FormatError(
-                f"truncated GLB: the header declares {length} bytes, the file has {len(raw)}",
-                file=f,
-                field="header",
-            )
+                f"truncated GLB: its header declares {length} bytes, the file has {len(raw)}", file=f)
         pos = 12
         json_chunk: bytes | None = None
         index = 0

@@ -694,7 +694,9 @@ def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None
             n0 = len(keys)
             keys, worst = _fit_easing(channel, keys, tol, notes, BEZIER_MIN_WIDTH if weighted else 0.0)
             fitted = True
-            notes.insert(0, f"easing segments fitted with {len(keys) - n0} extra keys")
+            extra = len(keys) - n0
+            notes.insert(0, f"easing segments fitted with {extra} extra keys" if extra else
+                         "easing segments written as Bezier segments within the tolerance (no extra keys)")
         if keys[-1].interp in EASING_INTERPS:
             keys[-1] = keys[-1].replace(interp="bezier")
         pre, post = channel.pre, channel.post
