@@ -864,7 +864,8 @@ def _loads(text: str | bytes, file: str | None) -> Clip:
     try:
         data = json.loads(text)
     except json.JSONDecodeError as e:
-        raise FormatError(f"not valid JSON: {e.msg.removesuffix(' at')} at line {e.lineno}, column {e.colno}", file=file) from None
+        raise FormatError(f"not valid JSON: {e.msg.removesuffix(' at')} at line {e.lineno}, column {e.colno}",
+                          file=file) from None
     except RecursionError:
         raise FormatError("not valid JSON: nested too deeply", file=file) from None
     except ValueError as e:  # an integer of more digits than Python converts (sys.get_int_max_str_digits)

@@ -209,7 +209,8 @@ class _Doc:
             self.json = json.loads(decoded)
         except json.JSONDecodeError as e:
             raise FormatError(
-                f"not valid JSON: {e.msg.removesuffix(' at')} at line {e.lineno}, column {e.colno} (truncated?)", file=file
+                f"not valid JSON: {e.msg.removesuffix(' at')} at line {e.lineno}, column {e.colno} (truncated?)",
+                file=file,
             ) from None
         except RecursionError:
             raise FormatError("not valid JSON: nested too deeply", file=file) from None
