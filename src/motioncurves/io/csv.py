@@ -589,6 +589,10 @@ class _Nlerp:
         q = np.stack([np.asarray(c(t), dtype=float) for c in self.components])
         return q / np.linalg.norm(q, axis=0)
 
+    def rows(self, t: np.ndarray) -> np.ndarray:
+        """The quaternions at ``t`` as rows, shape ``(n, 4)``."""
+        return self.evaluate(np.asarray(t, dtype=float)).T
+
 
 def _rotation_reports(clip: Clip, back: Clip) -> dict[str, dict[str, Any]]:
     r"""The reports of the rotation channels, written as the columns ``NAME.x`` ... ``NAME.w``.
@@ -611,8 +615,7 @@ def _rotation_reports(clip: Clip, back: Clip) -> dict[str, dict[str, Any]]:
             continue
         comps = [c for c in cols if isinstance(c, Curve)]
         nlerp = _Nlerp(comps)
-        worst = angle_deviation(ch, lambda t, f=nlerp: f.evaluate(np.asarray(t, dtype=float)).T,
-                                dense_times(ch, *comps))
+        worst = angle_deviation(ch, nlerp.rows, dense_times(ch, *comps))
         out[name] = report_entry(worst, {"motioncurves": worst.value}, keys=len(comps[0].keys), fitted=False,
                                  notes=[f"CSV holds the rotation as four columns {name}.x ... {name}.w, read back "
                                         f"as four number channels straight between the rows: as a unit "
