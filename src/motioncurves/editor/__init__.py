@@ -147,8 +147,8 @@ def serve(file: str | os.PathLike[str], **kw: Any) -> int:
     ...         break
     ...     time.sleep(0.1)
     >>> p.send_signal(signal.SIGTERM)
-    >>> p.wait()  # 128 + SIGTERM
-    143
+    >>> p.wait()  # SIGTERM is a clean stop
+    0
     """
     require_extra()
     from .server import serve as _serve
