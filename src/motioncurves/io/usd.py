@@ -1240,14 +1240,52 @@ def _restore_algorithms(Ts: Any, s: Any, keys: list[Key]) -> None:
                 s.SetKnot(kn)
 
 
-def _prim_and_attr(name: str) -> tuple[str, str]:
-    prim, dot, attr = name.rpartition(".")
-    if not dot or not prim or not attr:
-        raise FormatError("a USD channel is named PRIM_PATH.ATTRIBUTE (e.g. /World/Cube.xformOp:translateX)",
-                          channel=name)
-    if not prim.startswith("/"):
-        prim = "/" + prim
-    return prim, attr
+def usd_name(name: str) -> tuple[str, str]:
+    """The USD prim path and attribute a channel named ``name`` is written to.
+
+    Parameters
+    ----------
+    name : str
+        The channel's name: ``PRIM_PATH.ATTRIBUTE`` for USD's own channels, or any other name
+        (``node2.translation.x`` from glTF, ``pCube1.Lcl Translation.x`` from FBX, ``CURVE1``).
+
+    Returns
+    -------
+    (str, str)
+        The prim path (absolute) and the attribute name.
+
+    Notes
+    -----
+    The prim path is everything before the first ``.`` after the last ``/``; the attribute is the
+    rest, its ``.`` separators becoming USD's namespace separator ``:``. Every prim name and
+    every namespace component is made an identifier with ``Tf.MakeValidIdentifier`` (invalid
+    characters become ``_``; a leading digit gets a ``_`` before it, so ``weights.0`` and
+    ``weights.1`` stay apart). A name without ``.``
+    is a prim of that name with the attribute ``value``. A valid ``PRIM_PATH.ATTRIBUTE`` maps to
+    itself, so USD's own channels round-trip unchanged; collisions between channels are
+    resolved by :func:`write_usd` with a numbered suffix.
+
+    Examples
+    --------
+    >>> usd_name("/World/Cube.xformOp:translateX")
+    ('/World/Cube', 'xformOp:translateX')
+    >>> usd_name("node2.translation.x")
+    ('/node2', 'translation:x')
+    >>> usd_name("pCube1.Lcl Translation.x")
+    ('/pCube1', 'Lcl_Translation:x')
+    """
+    from pxr import Tf  # type: ignore[import-untyped]
+
+    def ident(x: str) -> str:
+        return str(Tf.MakeValidIdentifier("_" + x if x[0].isdigit() else x))
+
+    head, slash, tail = name.rpartition("/")
+    prim_tail, dot, attr = tail.partition(".")
+    parts = [x for x in (head + slash + prim_tail).split("/") if x]
+    prim = "/" + "/".join(ident(x) for x in parts) if parts else "/channels"
+    comps = [x for x in attr.split(":") for x in x.split(".") if x] if dot else []
+    attr_name = ":".join(ident(x) for x in comps) if comps else "value"
+    return prim, attr_name
 
 
 #: rounds of writing, measuring and refining before a channel's figure is reported as it is
@@ -1377,14 +1415,21 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     stage.SetTimeCodesPerSecond(clip.fps)
     stage.SetFramesPerSecond(clip.fps)
     plans: list[_Plan] = []
+    taken: set[str] = set()
+    renamed: dict[str, str] = {}
     for name, ch in clip.channels.items():
-        try:
-            prim_path, attr_name = _prim_and_attr(name)
-            if not Sdf.Path.IsValidPathString(prim_path) or not Sdf.Path.IsValidNamespacedIdentifier(attr_name):
-                raise FormatError(f"{prim_path!r}.{attr_name!r} is not a valid USD prim path and attribute name",
-                                  channel=name)
-        except FormatError as e:
-            raise e.within(file=file, channel=name) from None
+        prim_path, attr_name = usd_name(name)
+        base, n = attr_name, 1
+        while f"{prim_path}.{attr_name}" in taken:  # collision: a numbered suffix, in channel order
+            n += 1
+            attr_name = f"{base}_{n}"
+        written_name = f"{prim_path}.{attr_name}"
+        if not Sdf.Path.IsValidPathString(prim_path) or not Sdf.Path.IsValidNamespacedIdentifier(attr_name):
+            raise FormatError(f"{prim_path!r}.{attr_name!r} is not a valid USD prim path and attribute name",
+                              file=file, channel=name)
+        taken.add(written_name)
+        if written_name != name:
+            renamed[name] = written_name
         meta_type = ((getattr(ch, "meta", None) or {}).get("usd", {}) or {}).get("type")
         plans.append(_Plan(name, ch, prim_path, attr_name, meta_type if meta_type in _SCALAR_TYPES else type_name))
     attrs: dict[str, Any] = {}
@@ -1446,6 +1491,9 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                     continue
                 each = {name: m.where(ok, name).value for name in readers}
                 notes = list(p.notes) + plan.history
+                if plan.name in renamed:
+                    notes.insert(0, f"written as {renamed[plan.name]} (a USD prim path and attribute); "
+                                    "read back under that name")
                 extra: dict[str, Any] = {}
                 failed = readers["pxr.Ts"].failure
                 if failed is not None:
