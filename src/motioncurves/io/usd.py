@@ -1492,8 +1492,8 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                 each = {name: m.where(ok, name).value for name in readers}
                 notes = list(p.notes) + plan.history
                 if plan.name in renamed:
-                    notes.insert(0, f"written as {renamed[plan.name]} (a USD prim path and attribute); "
-                                    "read back under that name")
+                    notes.append(f"written as {renamed[plan.name]} (a USD prim path and attribute); "
+                                 "read back under that name")
                 extra: dict[str, Any] = {}
                 failed = readers["pxr.Ts"].failure
                 if failed is not None:
