@@ -232,7 +232,7 @@ def test_a_renaming_the_target_forces_is_reported_and_matches_the_file(tmp_path:
                 assert set([there] if isinstance(there, str) else there) <= set(back), (ext, name, there, back)
                 assert (there != name) == any(n.startswith("read back as ") for n in entry["notes"]), (ext, entry)
                 if ext in ("usda", "usdc"):
-                    assert there == "/" + name
+                    assert there == "{}.{}".format(*mc.io.usd.usd_name(name))  # the writer's naming rule
         assert written >= len(clips) - 2, ext
     src = EXAMPLES / "bouncing_ball.json"
     assert main(["convert", str(src), str(tmp_path / "b.ma"), "--report"]) == 0

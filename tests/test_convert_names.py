@@ -52,9 +52,7 @@ def test_collisions_are_suffixed_and_reported(tmp_path: Path) -> None:
     written = {"p.a b": "/p.a_b", "p.a_b": "/p.a_b_2", "p.a.b": "/p.a:b", "/World/Cube.tx": "/World/Cube.tx"}
     assert sorted(back.channels) == sorted(written.values())
     for src, dst in written.items():
-        renamed = [n for n in report[src]["notes"] if n.startswith("written as")]
-        assert renamed == ([f"written as {dst} (a USD prim path and attribute); read back under that name"]
-                           if src != dst else [])
+        assert report[src].get("name_in_file", src) == dst
         assert deviation(clip[src], back[dst]).value <= report[src]["max_error"] + 1e-15
 
 
@@ -78,8 +76,8 @@ def test_external_converts_to_usd(rel: str, tmp_path: Path) -> None:
         prim, attr = usd_name(name)
         dst = f"{prim}.{attr}"
         if dst != name:
-            assert f"written as {dst} (a USD prim path and attribute); read back under that name" in entry["notes"]
-            assert f"note: {name}: written as {dst}" in r.stderr
+            assert entry["name_in_file"] == dst
+            assert any(n.startswith(f"read back as {dst!r}") for n in entry["notes"]), entry["notes"]
         own = deviation(in_frames(ch, scale), back[dst]).value
         assert own <= entry["max_error"] * (1 + 1e-9) + 1e-15, (name, own, entry["max_error"])
 
@@ -99,7 +97,6 @@ def test_gltf_scalar_channels_to_usd(rel: str, tmp_path: Path) -> None:
     scale = 1.0 if clip.time_unit == "frame" else clip.fps
     for name, ch in scalar.channels.items():
         prim, attr = usd_name(name)
-        assert f"written as {prim}.{attr} (a USD prim path and attribute); read back under that name" \
-            in report[name]["notes"]
+        assert report[name].get("name_in_file", name) == f"{prim}.{attr}"
         own = deviation(in_frames(ch, scale), back[f"{prim}.{attr}"]).value
         assert own <= report[name]["max_error"] * (1 + 1e-9) + 1e-15, (name, own)

@@ -1166,10 +1166,10 @@ def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
     if fmt == "csv" and isinstance(channel, QuaternionCurve):
         return [f"{name}.{c}" for c in "xyzw"]
     if fmt == "usd":
-        prim, dot, attr = name.rpartition(".")
-        if dot and prim and attr and not prim.startswith("/"):
-            return f"/{prim}.{attr}"
-        return name
+        from .usd import usd_name
+
+        prim, attr = usd_name(name)  # collisions are suffixed by write_usd, which reports its own names
+        return f"{prim}.{attr}"
     if fmt == "maya" and Path(str(path)).suffix.lower() == ".ma" and "." in name:
         from .maya import _SHORT, _long
 
@@ -1228,7 +1228,7 @@ def note_renames(report: dict[str, dict[str, Any]] | None, fmt: str, path: str |
         if not isinstance(entry, dict) or not isinstance(name, str):
             continue
         channels = getattr(clip, "channels", None) or {}
-        other = name_in_file(fmt, path, name, channels.get(name))
+        other = entry.get("name_in_file") or name_in_file(fmt, path, name, channels.get(name))
         if other != name:
             entry["name_in_file"] = other
             said = other if isinstance(other, str) else " ".join(other)

@@ -1491,9 +1491,6 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                     continue
                 each = {name: m.where(ok, name).value for name in readers}
                 notes = list(p.notes) + plan.history
-                if plan.name in renamed:
-                    notes.append(f"written as {renamed[plan.name]} (a USD prim path and attribute); "
-                                 "read back under that name")
                 extra: dict[str, Any] = {}
                 failed = readers["pxr.Ts"].failure
                 if failed is not None:
@@ -1521,6 +1518,8 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                     notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
                 report[plan.name] = report_entry(worst, each, keys=len(p.keys), fitted=p.fitted, notes=notes,
                                                  **extra)
+                if plan.name in renamed:  # write_any's note_renames says so in the notes
+                    report[plan.name]["name_in_file"] = renamed[plan.name]
             del written
             todo = again
             if not todo:
