@@ -361,3 +361,49 @@ def test_euler_filter_dispatches_and_keeps_the_array_behaviour() -> None:
         fit.euler_filter(rad, flips=True)  # type: ignore[call-overload]
     with pytest.raises(ValueError, match=r"period must be > 0"):
         fit.euler_filter([1.0, 2.0], 0.0)
+
+
+def random_rotation_curve(seed: int) -> mc.Curve:
+    """A wrapped random rotation: keys of every interpolation and tangent mode, some dual-valued,
+    random extrapolation, values folded into [-180, 180) so that the filter has jumps to undo."""
+    c = random_curve(seed)
+    rng = np.random.default_rng(seed + 1000)
+    walk = np.cumsum(rng.normal(0.0, 70.0, len(c.keys)))
+    keys = []
+    for k, w in zip(c.keys, walk, strict=True):
+        v = float((w + 180.0) % 360.0 - 180.0)
+        vin = float(v + rng.normal(0, 3.0)) if rng.random() < 0.15 else None
+        keys.append(k.replace(v=v, v_in=vin))
+    return c.with_keys(keys).replace(rotation_order="XYZ")
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_euler_filter_keeps_every_segment_whose_ends_move_alike(seed: int) -> None:
+    c = random_rotation_curve(seed)
+    out = fit.euler_filter(c)
+    assert isinstance(out, mc.Curve)
+    sin = np.array([(o.v_in if o.v_in is not None else o.v) - (k.v_in if k.v_in is not None else k.v)
+                    for k, o in zip(c.keys, out.keys, strict=True)])
+    sout = np.array([o.v - k.v for k, o in zip(c.keys, out.keys, strict=True)])
+    assert np.all(np.abs(sin / 360 - np.round(sin / 360)) < 1e-12)
+    grid = measure.dense_times(c, out)
+    t = c.times
+    tol = 1e-9 * max(1.0, float(np.abs(out.values).max()))
+    for i in range(len(t) - 1):
+        if sout[i] != sin[i + 1]:
+            continue
+        g = grid[(grid > t[i]) & (grid < t[i + 1])]
+        d = measure.deviation(lambda x, s=sout[i]: np.asarray(c(x)) + s, out, g)
+        assert d.value <= tol, (i, d)
+    for end, s, mode in ((grid < t[0], sin[0], c.pre.mode), (grid > t[-1], sout[-1], c.post.mode)):
+        if mode in ("constant", "linear"):
+            d = measure.deviation(lambda x, s=s: np.asarray(c(x)) + s, out, grid[end])
+            assert d.value <= tol, (mode, d)
+
+
+def test_euler_filter_keeps_the_auto_tangent_segment_after_a_jump() -> None:
+    c = mc.Curve([mc.Key(0, 170.0), mc.Key(5, -175.0), mc.Key(10, -160.0)])
+    out = fit.euler_filter(c)
+    g = measure.dense_times(c, out)
+    g = g[(g >= 5) & (g <= 10)]
+    assert measure.deviation(lambda x: np.asarray(c(x)) + 360.0, out, g).value <= 1e-12

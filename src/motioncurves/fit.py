@@ -3251,8 +3251,15 @@ def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
 
     Notes
     -----
-    :func:`euler_filter` on the sequence of key values (a dual-valued key's ``v_in`` first);
-    handles are offsets, so every segment keeps its shape, moved by whole turns.
+    :func:`euler_filter` on the sequence of key values (a dual-valued key's ``v_in`` first).
+    Handles are offsets, so a segment whose two ends move by the same number of turns keeps its
+    shape exactly, moved by those turns, and so do the extrapolations. Automatic tangents
+    (``auto``, ``auto_clamped``, the classic and Maya modes) resolve from the neighbouring keys, so
+    a key next to a segment whose ends moved by *different* turns would change the handle it
+    gives the unchanged side: such a key becomes ``free``, its handle on the unchanged side
+    frozen as the original curve resolved it, its handle on the other side as its mode resolves
+    it on the moved keys (repeated until no kept segment changes, for the global splines). The
+    segments between keys moved by different turns are the ones the filter is meant to change.
 
     References
     ----------
@@ -3290,7 +3297,54 @@ def euler_filter_curve(curve: Curve, period: float | None = None) -> Curve:
         if shift[i - 1] != 0 or (vin is not None and vin != k.v_in):
             changed = True
         out.append(k.replace(v=float(v), v_in=None if vin is None else float(vin)))
-    return curve.with_keys(out) if changed else curve
+    if not changed:
+        return curve
+    return _keep_segment_shapes(curve, out, shift)
+
+
+def _keep_segment_shapes(curve: Curve, out: list[Key], shift: np.ndarray) -> Curve:
+    """Freeze the handles that moving keys by different turns would change (see :func:`euler_filter_curve`).
+
+    ``shift`` holds the turns added to each value of the key sequence (a dual-valued key's
+    ``v_in`` first). A key side facing a segment whose two ends moved by the same amount (or the
+    extrapolation) takes its handle from ``curve``; the other side takes the handle its mode
+    resolves to on the moved keys. Keys whose resolved handles are unchanged keep their modes.
+    """
+    n = len(out)
+    s_in = np.empty(n)
+    s_out = np.empty(n)
+    i = 0
+    for j, k in enumerate(curve.keys):
+        if k.v_in is not None:
+            s_in[j] = shift[i]
+            i += 1
+        s_out[j] = shift[i]
+        if k.v_in is None:
+            s_in[j] = shift[i]
+        i += 1
+    same_in = np.ones(n, bool)
+    same_out = np.ones(n, bool)
+    same_in[1:] = s_out[:-1] == s_in[1:]
+    same_out[:-1] = same_in[1:]
+    hin0, hout0 = curve.handles
+    keys = list(out)
+    frozen = np.zeros(n, bool)
+    # freezing a key can change the handles other modes resolve to (global splines): repeat
+    for _ in range(n + 1):
+        new = curve.with_keys(keys)
+        hin1, hout1 = new.handles
+        tol = 1e-12 * (1.0 + np.abs(hin0).max(initial=0.0) + np.abs(hout0).max(initial=0.0))
+        bad = ((same_in & (np.abs(hin1 - hin0) > tol).any(axis=1))
+               | (same_out & (np.abs(hout1 - hout0) > tol).any(axis=1))) & ~frozen
+        if not bad.any():
+            return new
+        for j in np.flatnonzero(bad):
+            hi = hin0[j] if same_in[j] else hin1[j]
+            ho = hout0[j] if same_out[j] else hout1[j]
+            keys[j] = keys[j].replace(tangent="free", in_handle=(float(hi[0]), float(hi[1])),
+                                      out_handle=(float(ho[0]), float(ho[1])))
+        frozen |= bad
+    return curve.with_keys(keys)
 
 
 def _wrapped(d: np.ndarray, period: float) -> np.ndarray:
