@@ -3338,10 +3338,10 @@ def _keep_segment_shapes(curve: Curve, out: list[Key], shift: np.ndarray) -> Cur
                | (same_out & (np.abs(hout1 - hout0) > tol).any(axis=1))) & ~frozen
         if not bad.any():
             return new
-        for j in np.flatnonzero(bad):
-            hi = hin0[j] if same_in[j] else hin1[j]
-            ho = hout0[j] if same_out[j] else hout1[j]
-            keys[j] = keys[j].replace(tangent="free", in_handle=(float(hi[0]), float(hi[1])),
+        for m in np.flatnonzero(bad).tolist():
+            hi = hin0[m] if same_in[m] else hin1[m]
+            ho = hout0[m] if same_out[m] else hout1[m]
+            keys[m] = keys[m].replace(tangent="free", in_handle=(float(hi[0]), float(hi[1])),
                                       out_handle=(float(ho[0]), float(ho[1])))
         frozen |= bad
     return curve.with_keys(keys)
