@@ -2,7 +2,9 @@
 
 This is ``pytest --doctest-modules`` restricted to the public modules, inside the README's test
 command. Each module's examples run in a fresh temporary working directory (examples that write
-files write there), with ``np`` and ``mc`` already imported as the docs assume.
+files write there), with empty globals: each docstring imports what it uses (``import numpy as
+np``, ``import motioncurves as mc``, ``from motioncurves import Curve``), so that an example runs as
+a user copies it into a fresh interpreter.
 """
 
 from __future__ import annotations
@@ -15,10 +17,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
-
-import motioncurves as mc
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "docs"))
 import publicapi  # noqa: E402
@@ -47,10 +46,10 @@ def test_bpy_examples_run_in_blender() -> None:
     if not py:
         pytest.skip("no Python with bpy (set MOTIONCURVES_BPY_PYTHON; .ci/run does)")
     code = (
-        "import doctest, numpy as np, motioncurves as mc, motioncurves.blender as b\n"
+        "import doctest, motioncurves.blender as b\n"
         "runner = doctest.DocTestRunner(optionflags=doctest.ELLIPSIS | doctest.NORMALIZE_WHITESPACE)\n"
         "for f in (b.action_to_clip, b.clip_to_action):\n"
-        "    for t in doctest.DocTestFinder().find(f, f.__name__, globs={'np': np, 'mc': mc}):\n"
+        "    for t in doctest.DocTestFinder().find(f, f.__name__, globs={}):\n"
         "        runner.run(t)\n"
         "s = runner.summarize(verbose=False)\n"
         "raise SystemExit(1 if s.failed or s.attempted < 10 else 0)\n"
@@ -67,7 +66,7 @@ def test_docstring_examples_run(name: str, tmp_path: Path, monkeypatch: pytest.M
     monkeypatch.chdir(tmp_path)
     finder = doctest.DocTestFinder(exclude_empty=True)
     runner = doctest.DocTestRunner(optionflags=FLAGS)
-    tests = [t for t in finder.find(module, name, extraglobs={"np": np, "mc": mc}) if t.examples]
+    tests = [t for t in finder.find(module, name, globs={}) if t.examples]
     for test in tests:  # Blender's bpy is not installed here: its examples are skipped, not failed
         if any(e.source.startswith("import bpy") for e in test.examples) and not _has_bpy():
             for e in test.examples:

@@ -725,6 +725,7 @@ def spans_where(times: np.ndarray, mask: np.ndarray) -> list[tuple[int, int]]:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.analysis import spans_where
     >>> spans_where(np.arange(6.0), np.array([0, 1, 1, 0, 1, 1], bool))
     [(1, 2), (4, 5)]
@@ -766,6 +767,7 @@ def robust_level(x: np.ndarray) -> tuple[float, float]:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.analysis import robust_level
     >>> robust_level(np.array([1.0, 2, 3, 4, 100]))
     (3.0, 1.4826)

@@ -405,6 +405,7 @@ def from_curve(curve: Curve, degree: int = 3, *, tol: float = 1e-9) -> BSplineCu
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.bspline import from_curve
     >>> curve = mc.Curve([mc.Key(0, 0.0, tangent="natural"), mc.Key(1, 2.0, tangent="natural"),
@@ -501,6 +502,8 @@ def insert_knot(curve: BSplineCurve, x: float, times: int = 1) -> BSplineCurve:
 
     Examples
     --------
+    >>> import numpy as np
+    >>> from motioncurves.bspline import insert_knot
     >>> from motioncurves.bspline import BSplineCurve
     >>> knots, control = [0, 0, 0, 0, 1, 2, 2, 2, 2], [0, 1, 3, 2, 0]
     >>> b = BSplineCurve(3, knots, control)
@@ -594,6 +597,7 @@ class BSplineCurve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from scipy.interpolate import BSpline
     >>> from motioncurves.bspline import BSplineCurve
     >>> b = BSplineCurve(3, [0, 0, 0, 0, 1, 2, 2, 2, 2], [0, 1, 3, 2, 0], post="linear")
@@ -707,6 +711,7 @@ class BSplineCurve:
 
         Examples
         --------
+        >>> from motioncurves import BSplineCurve
         >>> from scipy.interpolate import make_interp_spline
         >>> sp = make_interp_spline([0.0, 1.0, 2.0, 3.0], [0.0, 1.0, 0.0, 1.0], k=3)
         >>> ch = BSplineCurve.from_scipy(sp)

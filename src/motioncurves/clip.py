@@ -121,6 +121,7 @@ class Clip:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)]),
     ...                 "ball.tx": mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(24, 2.0)])})

@@ -165,6 +165,7 @@ class KeyTable:
 
     Examples
     --------
+    >>> from motioncurves.columns import KeyTable
     >>> import numpy as np
     >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.zeros(3)},
     ...                             {"t": np.arange(2.0), "v": np.ones(2), "interp": "linear"}])
@@ -581,6 +582,8 @@ def check(table: KeyTable, names: Sequence[str] | None = None, file: str | None 
 
     Examples
     --------
+    >>> from motioncurves import FormatError
+    >>> from motioncurves.columns import KeyTable, check
     >>> import numpy as np
     >>> table = KeyTable.of_arrays([{"t": np.array([0.0, 2.0, 1.0]), "v": np.zeros(3)}])
     >>> try:
@@ -634,6 +637,7 @@ def resolve_handles(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
 
     Examples
     --------
+    >>> from motioncurves.columns import KeyTable, resolve_handles
     >>> import numpy as np
     >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 1.0, 0.0]),
     ...                              "tangent": "vector"}])
@@ -727,6 +731,7 @@ def compile_table(table: KeyTable, hin: np.ndarray, hout: np.ndarray, names: Seq
 
     Examples
     --------
+    >>> from motioncurves.columns import KeyTable, compile_table, resolve_handles
     >>> import numpy as np
     >>> from motioncurves.piecewise import evaluate
     >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 2.0, 0.0]),
@@ -1046,6 +1051,7 @@ def curves(channels: Sequence[Mapping[str, Any]], names: Sequence[str] | None = 
 
     Examples
     --------
+    >>> from motioncurves.columns import curves
     >>> import numpy as np
     >>> from motioncurves import Clip
     >>> t = np.arange(4.0)

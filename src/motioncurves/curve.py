@@ -183,6 +183,7 @@ def anti_regression_arrays(a: np.ndarray, b: np.ndarray, rule: str) -> tuple[np.
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.curve import anti_regression_arrays
     >>> anti_regression_arrays(np.array([0.3, 1.2]), np.array([0.3, 0.9]), "contain")
     (array([0.3, 1. ]), array([0.3, 0.9]))
@@ -321,6 +322,7 @@ class Curve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)], post="cycle")
     >>> c
@@ -689,6 +691,7 @@ class Curve:
 
         Examples
         --------
+        >>> from motioncurves import Curve, Key
         >>> import numpy as np
         >>> c = Curve([Key(0, 0.0, interp="linear"), Key(10, 5.0)])
         >>> c(4.0)
@@ -731,6 +734,7 @@ class Curve:
 
         Examples
         --------
+        >>> from motioncurves import Curve, Key
         >>> c = Curve([Key(0, 0.0, interp="linear"), Key(1, 1.0)], post="cycle")
         >>> c.integrate(0, 2)
         1.0
@@ -755,6 +759,7 @@ class Curve:
 
         Examples
         --------
+        >>> from motioncurves import Curve, Key
         >>> c = Curve([Key(0, -1.0, interp="linear"), Key(4, 1.0)])
         >>> c.roots().tolist()
         [2.0]
@@ -783,6 +788,7 @@ class Curve:
 
         Examples
         --------
+        >>> from motioncurves import Curve, Key
         >>> c = Curve([Key(0, 0.0, interp="linear"), Key(2, 4.0)])
         >>> c.derivative()(1.0)
         2.0
@@ -810,6 +816,7 @@ class Curve:
 
         Examples
         --------
+        >>> from motioncurves import Curve, Key
         >>> c = Curve([Key(0, 1.0, interp="linear"), Key(2, 1.0)])
         >>> c.antiderivative()(2.0)
         2.0
@@ -827,6 +834,7 @@ class Curve:
 
         Examples
         --------
+        >>> from motioncurves import Curve, Key
         >>> c = Curve([Key(0, 0.0), Key(5, 1.0), Key(10, 0.0)])
         >>> [round(float(t), 6) for t in c.extrema()[0]]
         [0.0, 5.0, 10.0]
@@ -1100,6 +1108,7 @@ def rescale_handle(handle: np.ndarray, frac: float, new_frac: float, h: float, s
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.curve import rescale_handle
     >>> rescale_handle(np.array([6.0, 3.0]), 0.6, 0.3, 10.0, 1.0)
     array([3. , 1.5])

@@ -111,6 +111,7 @@ def select_keys(curve: Curve, sel: Selection = None) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves import edit
     >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])
@@ -294,6 +295,7 @@ def insert_key(channel: ChannelT, t: float) -> ChannelT:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves import edit
     >>> c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.0)])

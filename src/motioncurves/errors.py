@@ -208,6 +208,7 @@ def shown(x: object) -> str:
 
     Examples
     --------
+    >>> from motioncurves.errors import shown
     >>> import numpy as np
     >>> shown(np.float64(2.5)), shown(np.int64(3)), shown("a")
     ('2.5', '3', "'a'")

@@ -234,6 +234,7 @@ class ChannelFit:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.fit import fit
     >>> t = np.arange(120.0)
     >>> curve, report = fit(np.sin(t / 10), 0.01, times=t, full_output=True)
@@ -1611,6 +1612,7 @@ def fit_arrays(times: ArrayLike, values: ArrayLike, tolerances: ArrayLike, *, na
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.fit import fit_arrays
     >>> t = np.arange(120.0)
     >>> curves, reports = fit_arrays(t, np.vstack([np.sin(t / 10), np.cos(t / 10)]), [0.01, 0.01])
@@ -1812,6 +1814,7 @@ def fit_samples(times: ArrayLike, values: ArrayLike, max_error: float | str, **k
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.fit import fit_samples
     >>> t = np.arange(120.0)
     >>> len(fit_samples(t, np.sin(t / 10), 0.01).keys)
@@ -2016,6 +2019,7 @@ def fit_clip(clip: Clip, max_error: float | str, *, channels: Sequence[str] | No
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.fit import fit_clip
     >>> t = np.arange(120.0)
@@ -2597,6 +2601,7 @@ def fit(data: Clip | Channel | ArrayLike, max_error: float | str, *, times: Arra
 
     Examples
     --------
+    >>> from motioncurves.fit import fit
     >>> import numpy as np
     >>> t = np.arange(240.0)
     >>> curve, report = fit(np.sin(t / 20), "0.5%", times=t, full_output=True)
@@ -2698,6 +2703,7 @@ def simplify(data: Clip | Channel | ArrayLike, max_error: float | str | None = N
 
     Examples
     --------
+    >>> from motioncurves.fit import simplify
     >>> from motioncurves import Curve, Key
     >>> c = Curve([Key(float(t), float(t % 7), interp="linear") for t in range(50)])
     >>> s, report = simplify(c, "1%", full_output=True)
@@ -2810,6 +2816,7 @@ def simplify_rotation(curve: QuaternionCurve, max_angle: float = DEFAULT_MAX_ANG
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.fit import simplify_rotation
     >>> from motioncurves.quaternion import QuaternionCurve, quaternion_keys, slerp
     >>> q = slerp(np.array([0, 0, 0, 1.0]), np.array([0, 0, 1, 0.0]), np.linspace(0, 1, 11))
@@ -2960,6 +2967,7 @@ def smooth_values(values: ArrayLike, *, method: str = "butterworth", fps: float 
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.fit import smooth_values
     >>> t = np.arange(120.0)
     >>> clean = np.sin(t / 10)
@@ -3055,6 +3063,7 @@ def smooth_clip(clip: Clip, *, channels: Sequence[str] | None = None, step: floa
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.fit import smooth_clip
     >>> t = np.arange(120.0)
@@ -3666,6 +3675,7 @@ def smooth(data: Clip | Curve | ArrayLike, *, method: Literal["butterworth", "ga
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.fit import smooth
     >>> rng = np.random.default_rng(0)

@@ -311,6 +311,7 @@ def walk_cycle() -> Curve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves import analysis, museum
     >>> c = museum.walk_cycle()
     >>> c(np.array([8.0, 40.0]))  # one period later, the same
@@ -370,6 +371,7 @@ def elastic_settle() -> Curve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves import analysis, museum
     >>> museum.elastic_settle()(np.array([5.0, 30.0]))
     array([0.95202445, 1.        ])
@@ -573,6 +575,7 @@ def dual_valued_jump() -> Curve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves import analysis, museum
     >>> museum.dual_valued_jump()(np.array([9.999999, 10.0]))
     array([2., 1.])
@@ -602,6 +605,7 @@ def sawtooth_cycle() -> Curve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves import analysis, museum
     >>> museum.sawtooth_cycle()(np.array([24.0, 48.0]))
     array([1., 0.])

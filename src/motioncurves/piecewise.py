@@ -304,6 +304,7 @@ class Piecewise:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.piecewise import Piecewise
     >>> p = Piecewise.from_poly([0, 1, 2], [[0, 1], [1, -1]])  # a tent: t, then 1 - (t - 1)
     >>> p(np.array([0.5, 1.5]))
@@ -623,6 +624,8 @@ class Piecewise:
 
         Examples
         --------
+        >>> from motioncurves import Piecewise
+        >>> from motioncurves.piecewise import CYCLE, EndRule
         >>> p = Piecewise.from_poly([0.0, 1.0], [[0.0, 1.0]], pre=EndRule(CYCLE), post=EndRule(CYCLE))
         >>> p.integrate(0.0, 2.0)        # two periods of the ramp t: 2 * 1/2
         1.0
@@ -1556,6 +1559,7 @@ def evaluate(table: SegmentTable, times: np.ndarray, derivative: int = 0,
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.piecewise import Piecewise, SegmentTable, evaluate
     >>> table = SegmentTable.pack([Piecewise.from_poly([0, 1, 2], [[0, 1], [1, -1]]),
     ...                            Piecewise.from_poly([0, 4], [[2, 0]])])
@@ -1939,6 +1943,7 @@ def solve_bezier_x(xctrl: np.ndarray, t: np.ndarray) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.piecewise import solve_bezier_x
     >>> u = solve_bezier_x(np.array([[0.0, 1 / 3, 2 / 3, 1.0], [0.0, 0.2, 0.9, 1.0]]), np.array([0.5, 0.5]))
     >>> u.round(6)

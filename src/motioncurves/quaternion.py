@@ -139,6 +139,7 @@ class QuaternionCurve:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.quaternion import QuaternionCurve, quaternion_keys
     >>> q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, 1, 0))]))
     >>> q.evaluate(np.array([0.0, 5.0])).round(6)  # rows x, y, z, w: 90 degrees about z at t = 5
@@ -257,6 +258,8 @@ class QuaternionCurve:
 
         Examples
         --------
+        >>> from motioncurves import QuaternionCurve
+        >>> from motioncurves.quaternion import quaternion_keys
         >>> q = QuaternionCurve(quaternion_keys([(0, (0, 0, 0, 1)), (10, (0, 0, 1, 0))]))
         >>> q([[0.0, 5.0], [10.0, 2.0]]).shape
         (2, 2, 4)
@@ -424,6 +427,7 @@ def slerp(q0: np.ndarray, q1: np.ndarray, u: np.ndarray) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.quaternion import slerp
     >>> slerp(np.array([0, 0, 0, 1.0]), np.array([0, 0, 1, 0.0]), np.array([0, 0.5, 1])).round(6)
     array([[0.      , 0.      , 0.      , 1.      ],
@@ -463,6 +467,7 @@ def rotation_angle(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.quaternion import rotation_angle
     >>> s = np.sqrt(0.5)
     >>> round(float(np.degrees(rotation_angle(np.array([0, 0, 0, 1.0]), np.array([0, 0, -s, -s])))), 9)
@@ -608,6 +613,7 @@ def euler_to_quaternion(angles: ArrayLike, order: str, degrees: bool = True) -> 
 
     Examples
     --------
+    >>> import numpy as np
     >>> from scipy.spatial.transform import Rotation
     >>> from motioncurves.quaternion import euler_to_quaternion
     >>> euler_to_quaternion([[90, 0, 0]], "XYZ").round(6)
@@ -660,6 +666,7 @@ def quaternion_multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.quaternion import quaternion_multiply
     >>> quaternion_multiply(np.array([0, 0, 1, 0.0]), np.array([1, 0, 0, 0.0]))  # k i = j
     array([0., 1., 0., 0.])
@@ -702,6 +709,7 @@ def continuous_signs(q: np.ndarray) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.quaternion import continuous_signs
     >>> continuous_signs(np.array([[0, 0, 0, 1.0], [0, 0, 0.1, -0.995]])).round(3)
     array([[ 0.   ,  0.   ,  0.   ,  1.   ],

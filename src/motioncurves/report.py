@@ -185,6 +185,7 @@ class Flag:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.report import format_text, motion_report
     >>> t = np.arange(49.0)
@@ -253,6 +254,7 @@ class ChannelSummary:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.report import format_text, motion_report
     >>> t = np.arange(49.0)
@@ -318,6 +320,7 @@ class MotionReport:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.report import format_text, motion_report
     >>> t = np.arange(49.0)
@@ -426,6 +429,7 @@ def motion_report(clip: Clip, *, channels: Sequence[str] | None = None,
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.report import format_text, motion_report
     >>> t = np.arange(49.0)
@@ -736,6 +740,7 @@ def format_text(rep: MotionReport, max_per_kind: int | None = 6) -> str:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.report import format_text, motion_report
     >>> t = np.arange(49.0)

@@ -507,6 +507,7 @@ def describe(clip: Clip, *, nodes: Mapping[str, Any] | None = None, file: str | 
 
     Examples
     --------
+    >>> from motioncurves.scene import describe
     >>> import motioncurves as mc
     >>> clip = mc.format.loads('{"motioncurves": 1, "channels": {"ball.ty": {"keys": [{"t": 0, "v": 1}]}}}')
     >>> s = describe(clip)
@@ -922,6 +923,7 @@ class Pose:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves import scene
     >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
@@ -984,6 +986,7 @@ def pose(scene: Scene, clip: Clip, times: ArrayLike) -> Pose:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves import scene
     >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
@@ -1070,6 +1073,7 @@ def local_matrices(scene: Scene, p: Pose) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves import scene
     >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),
@@ -1119,6 +1123,7 @@ def world(scene: Scene, p: Pose) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves import scene
     >>> clip = mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)]),

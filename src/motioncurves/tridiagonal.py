@@ -83,6 +83,7 @@ def solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, offsets: n
 
     Examples
     --------
+    >>> from motioncurves.tridiagonal import solve
     >>> import numpy as np
     >>> x = solve(np.array([0., 1, 1]), np.array([2., 2, 2]), np.array([1., 1, 0]), np.array([3., 4, 3]),
     ...           np.array([0, 3]))
@@ -341,6 +342,7 @@ def periodic_solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, o
 
     Examples
     --------
+    >>> from motioncurves.tridiagonal import periodic_solve
     >>> import numpy as np
     >>> a, b, c = np.full(4, 1.0), np.full(4, 4.0), np.full(4, 1.0)
     >>> periodic_solve(a, b, c, np.full(4, 6.0), np.array([0, 4])).round(12).tolist()

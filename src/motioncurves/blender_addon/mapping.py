@@ -88,6 +88,7 @@ class Target:
 
     Examples
     --------
+    >>> import motioncurves as mc
     >>> from motioncurves.blender_addon.mapping import target_of
     >>> t = target_of("arm.rx", mc.Curve([mc.Key(0, 0)]), "clip")
     >>> (t.object, t.data_path, t.index, round(t.scale, 6))
@@ -132,6 +133,7 @@ class Planned:
 
     Examples
     --------
+    >>> import motioncurves as mc
     >>> from motioncurves.blender_addon.mapping import plan_import
     >>> p = plan_import(mc.Clip({"ball.ty": mc.Curve([mc.Key(0, 1), mc.Key(10, 0)])}), "clip")
     >>> [(t.data_path, t.index) for t, _ in p.fcurves["ball"]]
@@ -406,6 +408,7 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
 
     Examples
     --------
+    >>> import motioncurves as mc
     >>> from motioncurves.blender_addon.mapping import plan_import
     >>> c = mc.Curve([mc.Key(0, 0), mc.Key(10, 1)], pre="constant", post="linear")
     >>> p = plan_import(mc.Clip({"ob.tx": c}), "clip")
@@ -843,6 +846,7 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
 
     Examples
     --------
+    >>> import motioncurves as mc
     >>> from motioncurves.blender_addon.mapping import clip_from_objects, plan_import
     >>> clip = mc.Clip({"ob.tx": mc.Curve([mc.Key(0, 0), mc.Key(10, 1)])})
     >>> p = plan_import(clip, "clip")

@@ -46,6 +46,7 @@ def names() -> tuple[str, ...]:
 
     Examples
     --------
+    >>> from motioncurves.examples import names
     >>> "walk_cycle" in names()
     True
     """
@@ -82,6 +83,7 @@ def path(name: str) -> Path:
 
     Examples
     --------
+    >>> from motioncurves.examples import path
     >>> path("bouncing_ball").name
     'bouncing_ball.json'
     """
@@ -125,6 +127,7 @@ def load(name: str) -> Clip:
 
     Examples
     --------
+    >>> from motioncurves.examples import load
     >>> clip = load("bouncing_ball")
     >>> clip.sample([0, 6, 12]).shape
     (3, 3)

@@ -252,6 +252,7 @@ def keyed_curves(times: ArrayLike, values: np.ndarray, interp: str, settings: li
 
     Examples
     --------
+    >>> from motioncurves.io.csv import keyed_curves
     >>> import numpy as np
     >>> a, b = keyed_curves([0.0, 1.0], np.array([[0.0, 1.0], [2.0, 3.0]]), "linear", [{}, {}])
     >>> float(a(0.5)), float(b(0.5))
@@ -279,6 +280,7 @@ def time_header(time_unit: str, fps: float) -> str:
 
     Examples
     --------
+    >>> from motioncurves.io.csv import time_header
     >>> time_header("frame", 24), time_header("second", 30)
     ('time', 'time (seconds @ 30 fps)')
     """

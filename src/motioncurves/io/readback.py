@@ -231,6 +231,7 @@ class Evaluator:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
@@ -288,6 +289,7 @@ class Scaled:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
@@ -451,6 +453,7 @@ def images(reference: Channel, marks: np.ndarray, lo: float, hi: float, unique: 
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
@@ -517,6 +520,7 @@ def near_marks(grid: np.ndarray, times: np.ndarray, before: float = 0.0, after: 
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
@@ -566,6 +570,7 @@ def in_windows(reference: Channel, grid: np.ndarray, windows: list[tuple[float, 
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
@@ -676,6 +681,7 @@ def instants_of(reference: Channel, grid: np.ndarray) -> np.ndarray:
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")
@@ -817,6 +823,7 @@ def sensitive(reference: Channel, grid: np.ndarray, tol: float, steps: int = 8) 
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.io import readback
     >>> ref = mc.Curve([mc.Key(0, 0.0, interp="linear"), mc.Key(10, 1.0)], post="cycle")

@@ -287,6 +287,7 @@ def fit_segment(fn: Callable[[np.ndarray, int], np.ndarray], a: float, b: float,
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.io.usd import fit_segment
     >>> def sine(t, d=0):
     ...     return [np.sin, np.cos, lambda x: -np.sin(x)][d](t)

@@ -258,6 +258,7 @@ def resolve_auto(
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.extrapolation import Extrapolation
     >>> from motioncurves.keys import key_columns

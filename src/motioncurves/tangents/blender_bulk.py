@@ -72,6 +72,7 @@ def resolve_auto(table: KeyTable, lay: Layout, hin: np.ndarray, hout: np.ndarray
 
     Examples
     --------
+    >>> from motioncurves.tangents.blender_bulk import resolve_auto
     >>> import numpy as np
     >>> from motioncurves.columns import KeyTable, Layout
     >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 1.0, 0.0]),

@@ -75,6 +75,7 @@ def resolve(table: KeyTable) -> tuple[np.ndarray, np.ndarray]:
 
     Examples
     --------
+    >>> from motioncurves.tangents.bulk import resolve
     >>> import numpy as np
     >>> from motioncurves.columns import KeyTable
     >>> table = KeyTable.of_arrays([{"t": np.arange(3.0), "v": np.array([0.0, 1.0, 0.0]),

@@ -448,6 +448,7 @@ def monotone_slopes(t: ArrayLike, v: ArrayLike, *, vin: ArrayLike | None = None,
 
     Examples
     --------
+    >>> import numpy as np
     >>> from scipy.interpolate import PchipInterpolator
     >>> from motioncurves.tangents.classic import monotone_slopes
     >>> t, v = np.array([0.0, 1, 3, 4]), np.array([0.0, 2, 1, 3])
@@ -595,6 +596,7 @@ def natural_slopes(t: ArrayLike, v: ArrayLike, periodic: bool = False, *, vin: A
 
     Examples
     --------
+    >>> import numpy as np
     >>> from scipy.interpolate import CubicSpline
     >>> from motioncurves.tangents.classic import natural_slopes
     >>> t, v = np.array([0.0, 1, 3, 4]), np.array([0.0, 2, 1, 3])
@@ -777,6 +779,7 @@ def resolve_classic(
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.extrapolation import Extrapolation
     >>> from motioncurves.keys import key_columns

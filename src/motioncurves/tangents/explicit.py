@@ -64,6 +64,7 @@ def resolve_explicit(
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.keys import key_columns
     >>> from motioncurves.tangents.explicit import resolve_explicit
@@ -140,6 +141,7 @@ def align(keys: Sequence[Key], hin: np.ndarray, hout: np.ndarray,
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.tangents.explicit import align
     >>> keys = [mc.Key(0, 0.0, tangent="aligned", in_handle=(-1, 0), out_handle=(2, 2))]

@@ -79,6 +79,7 @@ def maya_slopes(mode: str, t: np.ndarray, v: np.ndarray, vin: np.ndarray | None 
 
     Examples
     --------
+    >>> import numpy as np
     >>> from motioncurves.tangents.maya import maya_slopes
     >>> t, v = np.array([0.0, 1, 3, 4]), np.array([0.0, 2, 1, 3])
     >>> maya_slopes("maya_spline", t, v)
@@ -153,6 +154,7 @@ def resolve_maya(keys: Sequence[Key], t: np.ndarray, v: np.ndarray, vin: np.ndar
 
     Examples
     --------
+    >>> import numpy as np
     >>> import motioncurves as mc
     >>> from motioncurves.keys import key_columns
     >>> from motioncurves.tangents.maya import resolve_maya
