@@ -1268,6 +1268,7 @@ def usd_name(name: str) -> tuple[str, str]:
 
     Examples
     --------
+    >>> from motioncurves.io.usd import usd_name
     >>> usd_name("/World/Cube.xformOp:translateX")
     ('/World/Cube', 'xformOp:translateX')
     >>> usd_name("node2.translation.x")
