@@ -407,3 +407,34 @@ def test_euler_filter_keeps_the_auto_tangent_segment_after_a_jump() -> None:
     g = measure.dense_times(c, out)
     g = g[(g >= 5) & (g <= 10)]
     assert measure.deviation(lambda x: np.asarray(c(x)) + 360.0, out, g).value <= 1e-12
+
+
+def test_smooth_resample_keeps_a_step_sharp() -> None:
+    K = mc.Key
+    c = mc.Curve([K(0, 0.0), K(10, 5.0, interp="constant"), K(20, 10.0), K(30, 0.0)])
+    out = fit.smooth(c)
+    g = measure.dense_times(c, out)
+    held = g[(g >= 10) & (g < 20)]
+    assert measure.deviation(c, out, held).value == 0.0  # the held value up to the step
+    assert abs(float(out(20.0)) - 10.0) < 0.05  # and the jump at 20 is a jump, not a ramp
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_smooth_resample_keeps_step_segments_and_jumps(seed: int) -> None:
+    c = random_curve(seed)
+    rng = np.random.default_rng(seed)
+    c = c.with_keys([k.replace(v_in=k.v + 5.0) if 0 < i < len(c.keys) - 1 and rng.random() < 0.2 else k
+                     for i, k in enumerate(c.keys)])
+    out = fit.smooth(c, method=str(rng.choice(["butterworth", "gaussian", "spline"])), cutoff=3.0)  # type: ignore[arg-type]
+    assert isinstance(out, mc.Curve)
+    g = measure.dense_times(c, out)
+    t = c.times
+    for i in range(len(t) - 1):
+        if c.keys[i].interp in ("constant", "step_next"):
+            inside = g[(g > t[i]) & (g < t[i + 1])]
+            assert measure.deviation(c, out, inside).value <= 1e-12, i
+    for i, k in enumerate(c.keys):
+        if k.v_in is not None and 0 < i < len(t) - 1 and c.keys[i - 1].interp not in ("constant", "step_next"):
+            # the jump at a dual-valued key after a moving segment stays a jump at that key
+            j = int(np.flatnonzero(out.times == t[i])[0])
+            assert out.keys[j].v_in is not None and out.keys[j].v_in != out.keys[j].v

@@ -2930,7 +2930,10 @@ def smooth_values(values: ArrayLike, *, method: str = "butterworth", fps: float 
     lam : float, optional
         The smoothing spline's penalty (default: generalised cross-validation).
     keep_steps : bool, default True
-        Filter piece by piece between detected steps, so that steps stay sharp.
+        Keep steps sharp: samples are filtered piece by piece between detected steps, and a
+        curve's constant (and ``step_next``) segments are kept as they are, each run of the curve
+        between them (or a dual-valued key) resampled and filtered on its own, the jump kept as a
+        dual-valued key.
 
     Returns
     -------
@@ -3078,10 +3081,75 @@ def smooth_clip(clip: Clip, *, channels: Sequence[str] | None = None, step: floa
     Y = smooth_values(clip.sample(times)[rows], fps=clip.fps / step, times=times, **options)
     chans = dict(clip.channels)
     for n, y in zip(names, Y, strict=True):
-        keys = [Key(float(a), float(b), interp="linear", tangent="vector")
-                for a, b in zip(times, y, strict=True)]
-        chans[n] = Curve(keys, **_settings(clip.channels[n]))
+        c = clip.channels[n]
+        stepped = _smooth_stepped(c, times, clip.fps / step, options) if options.get("keep_steps", True) else None
+        keys = stepped if stepped is not None else [Key(float(a), float(b), interp="linear", tangent="vector")
+                                                     for a, b in zip(times, y, strict=True)]
+        chans[n] = Curve(keys, **_settings(c))
     return clip.replace(channels=chans)
+
+
+_STEP_INTERPS = ("constant", "step_next")
+
+
+def _smooth_stepped(c: Any, times: np.ndarray, fps: float, options: dict[str, Any]) -> list[Key] | None:
+    """The keys of :func:`smooth_clip` for a curve with steps, or None when it has none.
+
+    A step is a constant (or ``step_next``) segment or a dual-valued key. Each run of the curve
+    between steps is sampled on ``times`` plus its two ends (one-sided values there) and filtered
+    on its own; each step segment is kept as a constant key of its value, and a run's filtered
+    end becomes the ``v_in`` of the key that starts the next piece, so the steps stay sharp.
+    """
+    if not isinstance(c, Curve) or c.inner_loop is not None:
+        return None
+    ks = c.keys
+    n = len(ks)
+    step_seg = [i for i in range(n - 1) if ks[i].interp in _STEP_INTERPS]
+    dual = [i for i, k in enumerate(ks) if k.v_in is not None and k.v_in != k.v]
+    if not step_seg and not dual:
+        return None
+    kt = c.times
+    breaks = sorted({float(kt[i]) for i in step_seg} | {float(kt[i + 1]) for i in step_seg}
+                    | {float(kt[i]) for i in dual})
+    index = {float(t): i for i, t in enumerate(kt)}
+    edges = [-math.inf, *breaks, math.inf]
+    out: list[Key] = []
+    pending: float | None = None
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        i = index.get(lo)
+        if i is not None and i < n - 1 and ks[i].interp in _STEP_INTERPS and float(kt[i + 1]) == hi:
+            held = float(c(0.5 * (lo + hi)))
+            out.append(Key(lo, held, interp="constant", v_in=None if pending in (None, held) else pending))
+            pending = None
+            continue
+        inner = times[(times > lo) & (times < hi)]
+        if not math.isfinite(lo) and not len(inner):
+            continue
+        if not math.isfinite(hi) and not len(inner) and math.isfinite(lo):
+            out.append(Key(lo, float(ks[i].v) if i is not None else float(c(lo)), interp="linear",
+                           tangent="vector", v_in=pending))
+            pending = None
+            continue
+        ts = np.concatenate([[lo] if math.isfinite(lo) else [], inner, [hi] if math.isfinite(hi) else []])
+        ys = np.asarray(c(ts), dtype=float)
+        if math.isfinite(lo) and i is not None:
+            ys[0] = ks[i].v
+        j = index.get(hi)
+        if math.isfinite(hi) and j is not None and j > 0:
+            kj = ks[j]
+            ys[-1] = kj.v if kj.v_in is None else kj.v_in
+        yf = smooth_values(ys, fps=fps, times=ts, **options)
+        last = len(ts) - 1 if math.isfinite(hi) else len(ts)
+        for m in range(last):
+            vin = pending if m == 0 else None
+            out.append(Key(float(ts[m]), float(yf[m]), interp="linear", tangent="vector",
+                           v_in=None if vin is None or vin == float(yf[m]) else vin))
+            pending = None
+        if math.isfinite(hi):
+            pending = float(yf[-1])
+    if pending is not None:  # the curve ends on a break: its last key closes the last run
+        out.append(Key(breaks[-1], float(c(breaks[-1])), interp="linear", tangent="vector", v_in=pending))
+    return out
 
 
 # ================================================================================================
@@ -3625,7 +3693,10 @@ def smooth(data: Clip | Curve | ArrayLike, *, method: Literal["butterworth", "ga
     times : array_like, optional
         Sample times of array input, for the ``spline`` method (default ``0, 1, ...``).
     keep_steps : bool, default True
-        Filter piece by piece between detected steps, so that steps stay sharp.
+        Keep steps sharp: samples are filtered piece by piece between detected steps, and a
+        curve's constant (and ``step_next``) segments are kept as they are, each run of the curve
+        between them (or a dual-valued key) resampled and filtered on its own, the jump kept as a
+        dual-valued key.
 
     Returns
     -------
