@@ -168,14 +168,20 @@ export class Modal {
 
   describe(a) {
     const g = this.g;
-    const axis = g.axis === "x" ? (g.timeOnly ? "" : " [time]") : g.axis === "y" ? " [value]" : "";
     const typed = g.typed ? `  typed: ${g.typed}` : "";
+    const keys = g.timeOnly ? "type a number" : "X / Y constrain, type a number";
+    return `${this.summary(g, a)}${typed} — ${keys}, Enter or click to confirm, Esc or right-click to cancel`;
+  }
+
+  // what the transform does, without the hints (the status once it is confirmed)
+  summary(g, a) {
+    const axis = g.axis === "x" ? (g.timeOnly ? "" : " [time]") : g.axis === "y" ? " [value]" : "";
     let what;
-    if (g.kind === "grab" || g.kind === "dup") what = `Δ ${fmt(a.df)} frames${g.kind === "grab" && !g.timeOnly ? `, Δ value ${fmt(a.dv)}` : ""}`;
+    if (!a) what = "";
+    else if (g.kind === "grab" || g.kind === "dup") what = `Δ ${fmt(a.df)} frames${g.kind === "grab" && !g.timeOnly ? `, Δ value ${fmt(a.dv)}` : ""}`;
     else if (g.kind === "scale") what = g.timeOnly ? `time × ${fmt(a.ts)} about frame ${fmt(g.pivotFrame)}` : `time × ${fmt(a.ts)}, value × ${fmt(a.vs)} about (${fmt(g.pivotFrame)}, ${fmt(this.app.cursorValue)})`;
     else what = `${fmt(a.deg)}°`;
-    const keys = g.timeOnly ? "type a number" : "X / Y constrain, type a number";
-    return `${LABEL[g.kind]}: ${what}${axis}${typed} — ${keys}, Enter or click to confirm, Esc or right-click to cancel`;
+    return `${LABEL[g.kind]}${what ? `: ${what}` : ""}${axis}`;
   }
 
   // the edit this transform makes (keys named by id); null: nothing to do
@@ -241,12 +247,14 @@ export class Modal {
       const drag = g.drag;
       drag.modal = false;
       if (!drag.targets) { app.finishGesture(drag, false); app.emit("status", "Nothing moved"); return; }
+      app.emit("status", `${this.summary(g, g.amounts)} — done`);
       app.endKeyDrag(drag);
       return;
     }
     const edit = this.edit(g);
     app.gesture = null;
     if (!edit) { this.restore(g); app.emit("status", `${LABEL[g.kind]}: nothing changed`); return; }
+    app.emit("status", `${this.summary(g, g.amounts)} — done`);
     app.commit(edit, "commit", g.rev).then((h) => { if (!(h && h.ok)) this.restore(g); else this.done(); });
   }
 
