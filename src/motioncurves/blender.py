@@ -373,7 +373,7 @@ def fcurve_report(curve: Curve, data: Mapping[str, Any], notes: list[str], name:
     """
     from .io.readback import read_back, report_entry, tolerance_of, with_seam
 
-    back = clip_from_fcurves({name: data})[name]
+    back = clip_from_fcurves({name: data}).channels[name]
     ref = with_seam(curve, "near")
     tol = tolerance_of(ref, relative)
     m = read_back(ref, {"blender": back}, tol=tol)

@@ -28,7 +28,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from functools import cached_property
 from math import comb, factorial
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -40,7 +40,7 @@ if TYPE_CHECKING:
     from scipy.interpolate import BSpline
 
     from .curve import Curve
-    from .piecewise import Piecewise
+    from .piecewise import ArrayTimes, Piecewise, ScalarTime
 
 __all__ = ["BSplineCurve", "bspline_to_pieces", "insert_knot", "from_pieces", "from_curve"]
 
@@ -675,7 +675,7 @@ class BSplineCurve:
         coef.flags.writeable = False
         return breaks, coef
 
-    def to_scipy(self, extrapolate: bool = False) -> Any:
+    def to_scipy(self, extrapolate: bool = False) -> BSpline:
         """The equivalent ``scipy.interpolate.BSpline`` (no extrapolation rules)."""
         from .errors import require
 
@@ -744,6 +744,14 @@ class BSplineCurve:
         post = _end_rule(self.post, v_end, self.post.slope if self.post.slope is not None else s_end)
         return Piecewise.from_poly(breaks, coef, pre=pre, post=post, cycle_delta=v_end - v_start)
 
+    @overload
+    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None) -> float: ...
+    @overload
+    def __call__(self, times: ArrayTimes, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]: ...
+    @overload
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float: ...
     def __call__(self, times: ArrayLike, derivative: int = 0,
                  out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
         """Value (or a derivative, per time unit) at ``times``, shaped as

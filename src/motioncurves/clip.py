@@ -167,12 +167,13 @@ class Clip:
                 out.append(name)
         return tuple(out)
 
-    def __getitem__(self, name: str) -> Any:
+    def __getitem__(self, name: str) -> Channel | QuaternionComponent:
         if not isinstance(name, str):
             raise KeyError(f"channels are named by strings, got {name!r} ({type(name).__name__}); "
                            f"clip.names[i] gives the i-th row's name")
         if name in self.channels:
-            return self.channels[name]
+            channel: Channel = self.channels[name]
+            return channel
         base, _, comp = name.rpartition(".")
         ch = self.channels.get(base)
         if isinstance(ch, QuaternionCurve) and comp in COMPONENTS:

@@ -25,7 +25,7 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, fields, replace
 from functools import cached_property
-from typing import TYPE_CHECKING, Any, NamedTuple
+from typing import TYPE_CHECKING, Any, NamedTuple, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -46,6 +46,9 @@ from .keys import (
 )
 from .loops import InnerLoop, expand_inner_loop
 from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise, SegmentTable, derivative_order
+
+if TYPE_CHECKING:
+    from .piecewise import ArrayTimes, ScalarTime
 
 if TYPE_CHECKING:
     from .columns import KeyTable
@@ -669,6 +672,14 @@ class Curve:
             return columns.compile_table(table, np.asarray(hin), np.asarray(hout)).channel(0)
         return _compile(self.expanded)
 
+    @overload
+    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None) -> float: ...
+    @overload
+    def __call__(self, times: ArrayTimes, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]: ...
+    @overload
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float: ...
     def __call__(self, times: ArrayLike, derivative: int = 0,
                  out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
         """Value (or a derivative, per time unit) at ``times``, shaped as numpy does.

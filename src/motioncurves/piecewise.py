@@ -32,7 +32,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from math import factorial
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, TypeAlias, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -53,6 +53,12 @@ from .extrapolation import (
 
 if TYPE_CHECKING:
     from scipy.interpolate import BPoly, PPoly
+
+#: What an evaluation takes as one time and returns a float for (a Python or numpy scalar), and
+#: what it takes as many times and returns an array of their shape for (an array, 0-d included,
+#: or nested sequences): the ``@overload`` s of the ``__call__`` of curves.
+ScalarTime: TypeAlias = float | np.integer[Any] | np.floating[Any]
+ArrayTimes: TypeAlias = NDArray[Any] | Sequence[float] | Sequence[Sequence[float]]
 
 POLY, BEZIER, EASING = 0, 1, 2
 KIND_NAMES = ("poly", "bezier", "easing")
@@ -486,6 +492,14 @@ class Piecewise:
         return SegmentTable._pack([self])
 
     # -- evaluation ----------------------------------------------------------------------------
+    @overload
+    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None) -> float: ...
+    @overload
+    def __call__(self, times: ArrayTimes, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]: ...
+    @overload
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float: ...
     def __call__(self, times: ArrayLike, derivative: int = 0,
                  out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
         """Value (or a derivative, per time unit) at ``times``, shaped as numpy does.
@@ -1036,7 +1050,7 @@ class Piecewise:
                          self.cycle_delta, kv, self.pre_cycle_delta, self.bounded)
 
     # -- scipy ---------------------------------------------------------------------------------
-    def to_ppoly(self, extrapolate: bool | str | None = None) -> object:
+    def to_ppoly(self, extrapolate: bool | str | None = None) -> PPoly:
         """scipy.interpolate.PPoly with the same polynomial pieces (highest power first).
 
         PPoly holds polynomial pieces and one extrapolation for both sides: the end polynomials
@@ -1064,7 +1078,7 @@ class Piecewise:
         k = max(_poly_degree(self.coef), 0) + 1
         return PPoly(self.coef[:, :k][:, ::-1].T.copy(), self.breaks.copy(), extrapolate=ext)
 
-    def to_bpoly(self, extrapolate: bool | str | None = None) -> object:
+    def to_bpoly(self, extrapolate: bool | str | None = None) -> BPoly:
         """scipy.interpolate.BPoly (Bernstein coefficients on each interval); ``extrapolate`` and
         the refusals as for :meth:`to_ppoly`."""
         from .errors import require

@@ -19,13 +19,16 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import FormatError
 from .extrapolation import SEAM_CODES, Extrapolation, repetition_index
+
+if TYPE_CHECKING:
+    from .piecewise import ArrayTimes, ScalarTime
 
 __all__ = [
     "QuaternionKey", "QuaternionCurve", "QuaternionComponent", "slerp", "rotation_angle", "quaternion_keys",
@@ -376,6 +379,14 @@ class QuaternionComponent:
     rotation: QuaternionCurve
     index: int
 
+    @overload
+    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None) -> float: ...
+    @overload
+    def __call__(self, times: ArrayTimes, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]: ...
+    @overload
+    def __call__(self, times: ArrayLike, derivative: int = 0,
+                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float: ...
     def __call__(self, times: ArrayLike, derivative: int = 0,
                  out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
         """This component at ``times``, shaped as a :class:`~motioncurves.curve.Curve` call is

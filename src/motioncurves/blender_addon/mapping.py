@@ -904,11 +904,11 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
             for c in "xyzw":
                 if c in parts:
                     clip = clip.with_channel(f"{qname}.{c}", clip_from_dict(
-                        {"motioncurves": 1, "channels": {"c": parts[c]}})["c"])
+                        {"motioncurves": 1, "channels": {"c": parts[c]}}).channels["c"])
                     notes[f"{qname}.{c}"] = [f"quaternion channel {qname}: not every component has an F-curve; "
                                              "exported as scalar channels"]
             continue
-        comp = {c: clip_from_dict({"motioncurves": 1, "channels": {"c": parts[c]}})["c"] for c in "xyzw"}
+        comp = {c: clip_from_dict({"motioncurves": 1, "channels": {"c": parts[c]}}).channels["c"] for c in "xyzw"}
         times = np.asarray([k.t for k in comp["w"].keys], float)
         if any(len(comp[c].keys) != len(times) or not np.array_equal([k.t for k in comp[c].keys], times)
                for c in "xyz"):

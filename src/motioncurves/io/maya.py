@@ -1128,7 +1128,8 @@ def _maya_error(ch: Any, name: str, rows: dict[str, Any], fps: float) -> float:
     text = "\n".join(_ma_header(fps) + lines + ([conn] if conn else [])) + "\n"
     back = _read_ma(text, "<verify>")
     ref = with_seam(ch, "far")
-    worst, _ = measure(ref, {"maya": back[back.names[0]]})
+    ours: Any = back[back.names[0]]
+    worst, _ = measure(ref, {"maya": ours})
     return worst.value / max(value_range(ref), 1e-12)
 
 

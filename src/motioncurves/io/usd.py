@@ -1465,7 +1465,7 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
                 p = plan.prepared
                 assert p is not None
                 ref = with_seam(in_frames(plan.channel, scale), "start")
-                ours = back[f"{plan.prim}.{plan.attr}"]
+                ours = back.channels[f"{plan.prim}.{plan.attr}"]
                 spline = _ts_spline(written, plan.prim, plan.attr)
                 readers = {"motioncurves": ours, "pxr.Ts": Evaluator(spline.Eval, ours)}
                 m = read_back(ref, readers, times=np.array([k.t for k in p.keys]), tol=p.tolerance)
