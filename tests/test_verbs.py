@@ -438,3 +438,41 @@ def test_smooth_resample_keeps_step_segments_and_jumps(seed: int) -> None:
             # the jump at a dual-valued key after a moving segment stays a jump at that key
             j = int(np.flatnonzero(out.times == t[i])[0])
             assert out.keys[j].v_in is not None and out.keys[j].v_in != out.keys[j].v
+
+
+@pytest.mark.parametrize("seed", range(60))
+def test_delete_of_inserted_keys_restores_random_curves_to_rounding(seed: int) -> None:
+    """Insert inside the keys (off easing segments) and past the ends where extrapolation allows,
+    then delete those keys: the curve is the old one to rounding, measured densely (two periods
+    of each extrapolation)."""
+    c = random_curve(seed)
+    rng = np.random.default_rng(seed + 77)
+    ts = list(insertable_times(c, rng, 3))
+    span = float(c.times[-1] - c.times[0])
+    if not (c.pre.cyclic or c.post.cyclic):
+        ts += [float(c.times[-1] + rng.uniform(1, 20)), float(c.times[0] - rng.uniform(1, 20))]
+    ts = sorted(set(ts) - set(c.times.tolist()))
+    try:
+        busy = edit.insert(c, ts)
+    except ValueError:
+        pytest.skip("insert refuses here (edge of regression)")
+    back, dev = edit.delete(busy, times=ts, full_output=True)
+    np.testing.assert_array_equal(back.times, c.times)
+    far = np.linspace(c.times[0] - 2 * span - 25, c.times[-1] + 2 * span + 25, 401)
+    grid = measure.dense_times(c, back, busy, times=far)
+    assert_identical(c, back)
+    slope = np.nan_to_num(np.abs(np.asarray(c(grid, 1))), nan=0.0, posinf=0.0)
+    tol = 1e-12 * scale_of(c) + 8 * np.finfo(float).eps * max(1.0, float(np.abs(grid).max())) * slope
+    assert np.all(np.abs(np.asarray(c(grid)) - np.asarray(back(grid))) <= tol)
+    assert dev.value <= 1e-9 * scale_of(c)
+
+
+def test_delete_of_a_key_inserted_past_a_linear_end_keeps_the_extrapolation() -> None:
+    K = mc.Key
+    c = mc.Curve([K(0, 0.0, tangent="free", in_handle=(-2, 0), out_handle=(6, 3)),
+                  K(10, 1.0, tangent="free", in_handle=(-1, -2), out_handle=(8, 0)),
+                  K(20, 0.0, tangent="free", in_handle=(-9, 1), out_handle=(1, 1))], pre="linear", post="linear")
+    back, dev = edit.delete(edit.insert(c, [40.0]), times=[40.0], full_output=True)
+    grid = measure.dense_times(c, back, times=np.linspace(-60, 90, 3001))
+    assert measure.deviation(c, back, grid).value <= 1e-12
+    assert dev.value <= 1e-12

@@ -443,7 +443,30 @@ def _insert_curve(c: Curve, t: float) -> Curve:
                              f"inside), so a half needs handles the channel's anti_regression rule "
                              f"({c.anti_regression}) would repair") from None
         raise
-    return out
+    return _keep_end_slope(original, out)
+
+
+def _keep_end_slope(old: Curve, new: Curve) -> Curve:
+    """Keep the slope of linear post extrapolation after a key inserted in the last segment.
+
+    After a ``linear`` last key, linear extrapolation follows the chord of the last segment
+    (:func:`motioncurves.curve.end_slopes`), which a key inserted there changes; the last key's
+    own interpolation shapes no segment, so it becomes ``bezier`` with a free out-handle of the
+    old slope, which extrapolation follows instead.
+    """
+    from .curve import end_slopes
+
+    if old.post.mode != "linear" or old.post.slope is not None or new.keys[-1].interp != "linear":
+        return new
+    s_old = end_slopes(old, *old.handles)[1]
+    hin, _ = new.handles
+    if end_slopes(new, *new.handles)[1] == s_old:
+        return new
+    dt = max(float(new.times[-1] - new.times[-2]) / 3.0, 1e-12)
+    keys = list(new.keys)
+    keys[-1] = keys[-1].replace(interp="bezier", tangent="free", in_handle=(float(hin[-1][0]), float(hin[-1][1])),
+                                out_handle=(dt, s_old * dt))
+    return new.with_keys(keys)
 
 
 def _as_keep_ratio(c: Curve, hin_t: np.ndarray, hout_t: np.ndarray) -> tuple[Curve, np.ndarray, np.ndarray]:
@@ -616,7 +639,8 @@ def delete_keys(curve: Curve, sel: Selection, *, refit: bool = True, keep_smooth
         a, b = survivors[j], survivors[j + 1]
         if b == a + 1 or old_keys[a].interp != "bezier":
             continue
-        ho, hi = _refit_gap(curve, a, b, keep_smooth, samples_per_segment)
+        merged = _merge_gap(curve, a, b, samples_per_segment)
+        ho, hi = merged if merged is not None else _refit_gap(curve, a, b, keep_smooth, samples_per_segment)
         hout_t[j], hin_t[j + 1] = ho, hi
         fitted.append((j, ho, hi))
     base = curve
@@ -625,10 +649,91 @@ def delete_keys(curve: Curve, sel: Selection, *, refit: bool = True, keep_smooth
         _pin(keys, j, hin_t[j], hout_t[j])
         _pin(keys, j + 1, hin_t[j + 1], hout_t[j + 1])
     new = _settle(base, keys, hin_t, hout_t)
+    if not keep[-1] and curve.post.mode == "linear":
+        new = _restore_end(curve, new)
     lo, hi_t = curve.times[0], curve.times[-1]
     ts = _dense(curve.times, samples_per_segment)
     dev = float(np.max(np.abs(np.asarray(curve(ts)) - np.asarray(new(ts))))) if hi_t > lo else 0.0
     return new, dev
+
+
+def _bezier_gap_values(c: Curve, a: int, b: int, ho: np.ndarray, hi: np.ndarray, ts: np.ndarray) -> np.ndarray:
+    """The one segment from key a to key b with handles ho, hi, at times ts (weighted or not)."""
+    t0, t1 = c.keys[a].t, c.keys[b].t
+    v0, v1 = c.keys[a].v, c.keys[b].value_in
+    if not c.weighted:
+        h = t1 - t0
+        u = (ts - t0) / h
+        sa, sb = _slope(ho), _slope(hi)
+        return np.asarray(v0 * (1 - 3 * u * u + 2 * u ** 3) + h * sa * (u ** 3 - 2 * u * u + u)
+                          + v1 * (3 * u * u - 2 * u ** 3) + h * sb * (u ** 3 - u * u))
+    u = solve_bezier_x(np.repeat(np.array([[t0, t0 + ho[0], t1 + hi[0], t1]]), len(ts), axis=0), ts)
+    return np.asarray((1 - u) ** 3 * v0 + 3 * u * (1 - u) ** 2 * (v0 + ho[1])
+                      + 3 * u * u * (1 - u) * (v1 + hi[1]) + u ** 3 * v1)
+
+
+def _merge_gap(c: Curve, a: int, b: int, per: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """The exact handles of one Bezier that keys a+1..b-1 split (de Casteljau reversed), or None.
+
+    A split at parameter :math:`u` leaves the left half's outer handle :math:`u (P_1 - P_0)`,
+    the right half's :math:`(1 - u)(P_2 - P_3)`, and the middle handles in the ratio
+    :math:`u : (1 - u)`; so :math:`u = |h^{in}_m| / (|h^{in}_m| + |h^{out}_m|)` (time extents)
+    and the merged handles are the halves' outer ones divided by :math:`u` and :math:`1 - u`
+    (an unweighted segment keeps its end slopes). Accepted only when the merged segment is the
+    old curve over the gap to 1e-12 of its scale, so a refit is used wherever it is not exact.
+    """
+    keys = c.keys
+    if any(keys[i].interp != "bezier" for i in range(a, b)):
+        return None
+    hin, hout = (np.asarray(x, float) for x in c.handles)
+    ho = hout[a].copy()
+    hi = hin[a + 1].copy()
+    for m in range(a + 1, b):
+        if c.weighted:
+            left, right = -hi[0], hout[m][0]
+            if not (left > 0 and right > 0):
+                return None
+            u = left / (left + right)
+            ho, hi = ho / u, hin[m + 1] / (1 - u)
+        else:
+            hi = hin[m + 1].copy()
+    if not c.weighted:
+        third = (keys[b].t - keys[a].t) / 3.0
+        ho = np.array([third, _slope(hout[a]) * third])
+        hi = np.array([-third, -_slope(hin[b]) * third])
+    if not (0 < ho[0] <= keys[b].t - keys[a].t and 0 < -hi[0] <= keys[b].t - keys[a].t):
+        return None
+    ts = _dense(c.times[a:b + 1], per)[1:]
+    target = np.asarray(c(ts), float)
+    scale = max(1.0, float(np.abs(target).max()), _scale(c))
+    if not np.all(np.abs(_bezier_gap_values(c, a, b, ho, hi, ts) - target) <= 1e-12 * scale):
+        return None
+    return ho, hi
+
+
+def _restore_end(old: Curve, new: Curve) -> Curve:
+    """Give the new last key the linear extrapolation the old curve had after it, if that helps.
+
+    Deleting end keys leaves the new last key with the interpolation and handles it had inside
+    the curve (an inserted end key made it ``linear``); where the old curve from that key on is
+    one line (an end key :func:`insert` added on the extrapolation), a Bezier last key whose
+    out-handle follows that line gives the old curve back exactly.
+    """
+    from .measure import deviation
+
+    t_end = float(new.times[-1])
+    span = max(float(old.times[-1]) - float(new.times[0]), 1.0)
+    grid = np.linspace(t_end, float(old.times[-1]) + 2 * span, 257)
+    slope = float(np.asarray(old(np.array([float(old.times[-1]) + 1.0]), 1))[0])
+    hin, hout = (np.asarray(x, float) for x in new.handles)
+    dt = float(hout[-1][0]) if hout[-1][0] > 0 else 1.0
+    keys = list(new.keys)
+    keys[-1] = keys[-1].replace(interp="bezier", tangent="free",
+                                in_handle=(float(hin[-1][0]), float(hin[-1][1])), out_handle=(dt, slope * dt))
+    if keys[-1].interp != new.keys[-1].interp and new.keys[-1].interp in EASING_INTERPS:
+        return new
+    cand = new.with_keys(keys)
+    return cand if deviation(old, cand, grid).value < deviation(old, new, grid).value else new
 
 
 def _dense(times: np.ndarray, per: int) -> np.ndarray:
@@ -1959,8 +2064,19 @@ def delete(data: Curve | Clip, keys: Selection = None, *, times: float | ArrayLi
     segment, a bounded nonlinear one in the handle lengths (and heights of free handles) for a
     weighted Bézier segment (``scipy.optimize.least_squares``, time extents kept inside the gap
     so time never runs backwards); see :func:`delete_keys`. What cannot be kept is reported,
-    not hidden: ``full_output`` gives the measured deviation. Deleting a key that
-    :func:`insert` added gives the old curve back (to rounding).
+    not hidden: ``full_output`` gives the measured deviation.
+
+    Before refitting, a gap of Bézier segments is merged exactly where the deleted keys split
+    one Bézier (de Casteljau reversed: a split at :math:`u` leaves the halves' outer handles
+    :math:`u (P_1 - P_0)` and :math:`(1 - u)(P_2 - P_3)` and the middle handles in the ratio
+    :math:`u : (1 - u)`); the merge is kept only when it is the old curve over the gap to
+    :math:`10^{-12}` of its scale. Deleting the last keys of a ``linear`` post extrapolation
+    gives the new last key a Bézier out-handle along the old curve's line when that keeps the
+    extrapolation better. So deleting keys that :func:`insert` added gives the old curve back
+    to rounding, extrapolation included, wherever insert kept the shape (on Bézier, linear and
+    step segments, and keys past the ends); anywhere else (deleting keys the curve was keyed
+    with, or a gap of easing segments) the gap is a least-squares refit, and the deviation
+    ``full_output`` returns is what it changed.
 
     References
     ----------
