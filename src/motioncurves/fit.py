@@ -1470,7 +1470,7 @@ def _measure_all(refs: Sequence[Any], outs: Sequence[Any]) -> list[tuple[float, 
 
         def difference(x: np.ndarray, rows: np.ndarray, ta: Any = ta, tb: Any = tb) -> np.ndarray:
             rows = rows.astype(np.int64)
-            return np.abs(_evaluate_pairs(ta, rows, x, 0) - _evaluate_pairs(tb, rows, x, 0))
+            return np.asarray(np.abs(_evaluate_pairs(ta, rows, x, 0) - _evaluate_pairs(tb, rows, x, 0)), dtype=float)
 
         finite = np.isfinite(worst)
         with np.errstate(invalid="ignore"):

@@ -675,7 +675,7 @@ def deviation(reference: Measurable, candidate: Measurable, times: np.ndarray | 
         t = np.unique(t)
 
     def difference(tt: np.ndarray) -> np.ndarray:
-        return np.abs(_values(reference, tt) - _values(candidate, tt))
+        return np.asarray(np.abs(_values(reference, tt) - _values(candidate, tt)), dtype=float)
 
     err = np.zeros(0)
     noise = 0.0

@@ -274,12 +274,36 @@ _TIME_HEAD = re.compile(
 
 
 def time_header(time_unit: str, fps: float) -> str:
-    """The first header cell :func:`write_csv` writes: ``time`` for frames at 24 fps (the defaults of
-    :func:`read_csv`), else ``time (seconds @ 30 fps)`` / ``time (frames @ 25 fps)``, so the file says
-    how to read its time column.
+    r"""The first header cell :func:`write_csv` writes, which says how to read the time column.
+
+    Parameters
+    ----------
+    time_unit : {"frame", "second"}
+        The clip's time unit.
+    fps : float
+        The clip's frame rate.
+
+    Returns
+    -------
+    str
+        ``time`` for frames at 24 fps (what :func:`read_csv` assumes of a plain ``time`` column),
+        else ``time (seconds @ 30 fps)`` / ``time (frames @ 25 fps)``.
+
+    Notes
+    -----
+    A CSV file has no place for a clip's settings but its header; without them a reader takes a
+    time column in seconds for frames (a clip at 24 fps plays 24 times too fast) and every rate for
+    24 fps. The rate is written with ``repr`` (the shortest text that reads back to the same float),
+    so ``30000/1001`` survives. No comma is used, so the cell needs no quoting.
+
+    References
+    ----------
+    .. [1] Shafranovich, Y., "Common Format and MIME Type for Comma-Separated Values (CSV)
+       Files", RFC 4180, 2005, https://www.rfc-editor.org/rfc/rfc4180
 
     Examples
     --------
+    >>> from motioncurves.io.csv import time_header
     >>> from motioncurves.io.csv import time_header
     >>> time_header("frame", 24), time_header("second", 30)
     ('time', 'time (seconds @ 30 fps)')
@@ -589,7 +613,7 @@ class _Nlerp:
 
     def evaluate(self, t: np.ndarray) -> np.ndarray:
         q = np.stack([np.asarray(c(t), dtype=float) for c in self.components])
-        return q / np.linalg.norm(q, axis=0)
+        return np.asarray(q / np.linalg.norm(q, axis=0), dtype=float)
 
     def rows(self, t: np.ndarray) -> np.ndarray:
         """The quaternions at ``t`` as rows, shape ``(n, 4)``."""

@@ -917,8 +917,8 @@ def read_back(reference: Channel, readers: Mapping[str, Reader], *, times: np.nd
                 return np.asarray(_angles(reference, r, g), float)
         else:
             def diff(g: np.ndarray, r: Any = r) -> np.ndarray:
-                return np.abs(np.asarray(reference(g), dtype=float).reshape(-1)
-                              - np.asarray(r(g), dtype=float).reshape(-1))
+                d = np.asarray(reference(g), dtype=float).reshape(-1) - np.asarray(r(g), dtype=float).reshape(-1)
+                return np.asarray(np.abs(d), dtype=float)
         found.append(refine(diff, grid, e, keep=~mask, floor=tol, noise=noise)[0])
     extra = np.setdiff1d(np.concatenate(found), grid) if found else np.zeros(0)
     if len(extra):
