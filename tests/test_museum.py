@@ -326,7 +326,14 @@ def test_museum_command_mistakes_are_one_line_errors(tmp_path: Path, capsys: pyt
                                                     argv: list[str], message: str) -> None:
     from motioncurves.cli import main
 
-    code = main([a.replace("OUT", str(tmp_path)) for a in argv])
+    usage = message.startswith("--")  # an option's value: a usage error, exit 2 with the usage line
+    if usage:
+        with pytest.raises(SystemExit) as stop:
+            main([a.replace("OUT", str(tmp_path)) for a in argv])
+        code = stop.value.code
+    else:
+        code = main([a.replace("OUT", str(tmp_path)) for a in argv])
     err = capsys.readouterr().err
-    assert code == 1 and message in err and err.count("\n") == 1 and "Traceback" not in err
+    assert code == (2 if usage else 1) and message in err and "Traceback" not in err
+    assert err.count("\n") == (2 if usage else 1)  # the usage line, then the one-line error
     assert not list(tmp_path.iterdir())  # nothing written

@@ -171,6 +171,23 @@ def _prompt(page: Any, index: int) -> str:
     return str(page.locator(".jp-Notebook .jp-Cell").nth(index).locator(".jp-InputPrompt").inner_text()).strip()
 
 
+def _dismiss_dialogs(page: Any) -> None:
+    """Answer a JupyterLab dialog that would take the click (seen under load: a modal
+    ``.jp-Dialog`` over the notebook, e.g. the kernel's or the notebook's trust question) with its
+    default button, as a user does, or Escape when it has none; its text is printed for the log."""
+    for _ in range(3):
+        dialog = page.locator(".jp-Dialog")
+        if dialog.count() == 0:
+            return
+        print("JupyterLab dialog:", " ".join(str(dialog.first.inner_text()).split())[:300])
+        accept = dialog.first.locator(".jp-Dialog-button.jp-mod-accept")
+        if accept.count():
+            accept.first.click()
+        else:
+            page.keyboard.press("Escape")
+        time.sleep(0.5)
+
+
 def _run_cell(page: Any, index: int) -> None:
     """Run the notebook's cell ``index`` as a user does: click into it, Shift+Enter; again if the
     keys went nowhere (the cell's prompt shows neither ``[*]`` nor a count: JupyterLab was still
@@ -178,6 +195,7 @@ def _run_cell(page: Any, index: int) -> None:
     cell = page.locator(".jp-Notebook .jp-Cell").nth(index)
     before = _prompt(page, index)
     for _ in range(3):
+        _dismiss_dialogs(page)
         cell.locator(".jp-InputArea-editor").click()
         page.keyboard.press("Shift+Enter")
         deadline = time.monotonic() + 10

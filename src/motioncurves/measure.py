@@ -66,7 +66,7 @@ PEAK_SHARE = 0.5
 PEAKS = 512
 #: relative tolerance of a refined peak's value
 PEAK_RTOL = 1e-10
-#: float noise: a difference below this share of the channels' magnitude (the largest |value|) is
+#: float noise: a difference below this share of the channels' magnitude (the largest absolute value) is
 #: rounding (two evaluation paths of one curve differ by a few units in the last place) and is not
 #: refined; :func:`noise_floor`
 NOISE = 2.0 ** -36
