@@ -17,13 +17,6 @@ const MAX_GAUGES = 12;
 const PREF_KEY = "motioncurves-editor-preview";
 const _q = new THREE.Quaternion();
 
-export const HELP = [
-  ["Orbit / pan / zoom", "Left drag / Right drag / Wheel"],
-  ["Select an object (its channels)", "Click"], ["Frame the selected object", "F (in the view)"],
-  ["Frame everything", "Home (in the view)"], ["Look through the camera", "Camera button"],
-  ["Move a motion-path point (keys its translation)", "Drag a path point"], ["Cancel the drag", "Esc / right click"],
-];
-
 function el(tag, cls, text) {
   const e = document.createElement(tag);
   if (cls) e.className = cls;
@@ -809,7 +802,6 @@ function formatFrame(f) { return Number.isInteger(f) ? String(f) : f.toFixed(2);
 // Start the preview in the page; window.__mcPreview is what the browser tests read.
 export function mount(app, host, button, options = {}) {
   const pv = new Preview(app, host, button, options);
-  addHelp();
   window.__mcPreview = {
     pv,
     get ready() { return !!pv.ready; },
@@ -832,16 +824,3 @@ export function mount(app, host, button, options = {}) {
   return pv;
 }
 
-function addHelp() {
-  const body = document.getElementById("help-body");
-  if (!body) return;
-  body.appendChild(el("h4", "", "3-D preview"));
-  for (const [what, keys] of HELP) {
-    const r = el("div", "help-row");
-    r.appendChild(el("span", "what", what));
-    const k = el("span", "keys");
-    keys.split(" / ").forEach((part, j) => { if (j) k.appendChild(document.createTextNode(" / ")); k.appendChild(el("kbd", "", part)); });
-    r.appendChild(k);
-    body.appendChild(r);
-  }
-}

@@ -75,6 +75,13 @@ export const SHORTCUTS = [
     ["Add a marker at the playhead / delete it", "M / Alt+M"], ["Rename / move a marker", "Double-click / drag it"],
     ["This help", "? / F1"], ["Close menus and dialogs", "Esc"],
   ]],
+  // listed from the start (not when three.js arrives) so the help panel is whole at once
+  ["3-D preview", [
+    ["Orbit / pan / zoom", "Left drag / Right drag / Wheel"],
+    ["Select an object (its channels)", "Click"], ["Frame the selected object", "F (in the view)"],
+    ["Frame everything", "Home (in the view)"], ["Look through the camera", "Camera button"],
+    ["Move a motion-path point (keys its translation)", "Drag a path point"], ["Cancel the drag", "Esc / right click"],
+  ]],
 ];
 
 function el(tag, cls, text) {
