@@ -231,3 +231,20 @@ def test_a_zoom_gesture_scales_the_picture_then_traces_it_afresh(raster_editor: 
     got = ed.js(_ZOOM_GESTURE, [6, 60, radius])  # out: 0.58 times
     assert got["traced"] and got["settled"], got
     assert not ed.errors, ed.errors
+
+
+def test_idle_waits_for_the_report_that_redraws_the_layer(raster_editor: Any) -> None:
+    """The motion report arrives after the first frame (and after each edit, debounced) and redraws
+    the layer when it comes: the page is idle only once it has come, else a test of the picture
+    taken before it arrives sees the picture change under it (a pan by whole pixels drawn afresh:
+    this module's flake under load)."""
+    ed = raster_editor(1.0)
+    assert ed.js("() => window.mcEditor.app.report !== undefined"), "opened and idle: the report is in"
+    got = ed.js("""async () => {
+      const app = window.mcEditor.app, v = app.layerVersion;
+      app.report = undefined;
+      app.refreshReportSoon();  // as after an edit
+      await app.idle();
+      return [app.report !== undefined, app.layerVersion > v, !app._raf];
+    }""")
+    assert got == [True, True, True], got

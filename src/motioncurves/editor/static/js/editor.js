@@ -174,7 +174,7 @@ export class App {
         this.timings = { hello: msg.received, decoded: tLoad, ui: tEmit1 - tEmit0, built: tBuilt, drawStart: t0, drawn: this.openTime };
         this.emit("ready");
         // the motion report is computed after the first frame (it is not needed to start)
-        setTimeout(() => this.refreshReport(), 50);
+        this.refreshReportSoon(50);
       });
     } else this.render();
   }
@@ -1258,9 +1258,10 @@ export class App {
       this.emit("report");
     } catch { /* not connected */ }
   }
-  refreshReportSoon() {
+  // (debounced; idle() runs a pending refresh at once: the report's arrival redraws the layer)
+  refreshReportSoon(ms = 400) {
     clearTimeout(this._reportTimer);
-    this._reportTimer = setTimeout(() => this.refreshReport(), 400);
+    this._reportTimer = setTimeout(() => { this._reportTimer = 0; this.refreshReport(); }, ms);
   }
 
   toggle(setting) {
@@ -1438,7 +1439,15 @@ export class App {
   }
 
   // -- for tests and benchmarks --------------------------------------------------------------
+  // Settled: nothing in flight, queued or scheduled that would change the picture. A pending
+  // report refresh is run now (its answer redraws the layer: a test of the picture taken
+  // before it arrives would see the picture change under it).
   idle() {
+    if (this._reportTimer) {
+      clearTimeout(this._reportTimer);
+      this._reportTimer = 0;
+      this.refreshReport();
+    }
     return new Promise((resolve) => {
       const check = () => {
         if (!this.wire.busy && !this.gesture && this.queued === 0 && !this._raf && !this._zoomTimer) resolve(true);
