@@ -80,13 +80,30 @@ def test_the_first_view_is_refitted_when_the_3d_view_takes_room(ball: Any) -> No
     assert got["right"] == pytest.approx(got["w"] - RIGHT_MARGIN, abs=1.5)
 
 
+def test_the_graph_keeps_its_size_and_view_when_the_3d_view_arrives(ball: Any) -> None:
+    # the page lays out the 3-D view's space from the first frame: three.js arriving later
+    # changes neither the graph's size nor what it shows (a first click lands where it aimed)
+    ed = ball(True)
+    at_ready = ed.js("""() => ({ w: document.getElementById("canvas").getBoundingClientRect().width,
+      view: window.mcEditor.view(), preview: !!window.__mcPreview })""")
+    ed.wait("() => window.__mcPreview?.ready && !document.getElementById('preview').hidden")
+    ed.idle()
+    ed.js("() => new Promise((ok) => requestAnimationFrame(() => requestAnimationFrame(ok)))")
+    ed.idle()
+    after = ed.js("""() => ({ w: document.getElementById("canvas").getBoundingClientRect().width,
+      view: window.mcEditor.view() })""")
+    assert after["w"] < 1000  # the 3-D view took its room
+    assert at_ready["w"] == after["w"]
+    assert at_ready["view"] == after["view"]
+
+
 def test_home_right_after_open_frames_the_clip_at_the_current_size(ball: Any) -> None:
     ed = ball(True)
     f1 = mc.load(ed.path).time_range[1]
     # the width changes in the same task as the key press: Home measures the graph itself
     got = ed.js("""(f1) => {
       window.mcEditor.setView({ fx0: -40, sx: 3, vy0: 2, sy: 100 });
-      document.getElementById("app").style.width = "900px";
+      document.getElementById("app").style.width = "1200px";  // the 3-D view keeps its width
       const c = document.getElementById("canvas");
       c.focus();
       c.dispatchEvent(new KeyboardEvent("keydown", { key: "Home", code: "Home", bubbles: true }));

@@ -5,6 +5,9 @@
 import { App } from "./editor.js";
 import { UI } from "./ui.js";
 import { DopeSheet } from "./dopesheet.js";
+import { layOutPreview, previewShown, previewWidth, PREF_KEY } from "./pvlayout.js";
+
+const SCENE_WAIT = 1500;  // ms
 
 // transport: the session token (the editor server's WebSocket) or a function making a transport
 // (see wire.js); options.preview: true/false opens the page with the 3-D preview shown/hidden
@@ -15,6 +18,21 @@ export function boot(transport, options = {}) {
   const dope = new DopeSheet(app, document.getElementById("dope-canvas"));
   const ui = new UI(app);
   options.setup?.(app);
+  // The 3-D preview's space is laid out before the first frame when the page will show it, so
+  // that the graph keeps its size when three.js arrives: the scene's description is fetched
+  // beside the document (waited for at most SCENE_WAIT ms; after that the preview decides alone).
+  const host = document.getElementById("preview");
+  const scene = app.wire.get("/scene.json");
+  scene.catch(() => null);
+  const sceneDesc = scene.then((r) => (r.ok ? r.clone().json() : null)).catch(() => null);
+  app.beforeFirstFrame = async (state) => {
+    const desc = await Promise.race([sceneDesc, new Promise((ok) => setTimeout(() => ok(undefined), SCENE_WAIT))]);
+    if (desc === undefined && previewParam === null) return;
+    if (!previewShown(previewParam, state.path, desc)) return;
+    let width;
+    try { width = JSON.parse(localStorage.getItem(PREF_KEY) || "{}").width; } catch { /* private mode */ }
+    layOutPreview(host, true, previewWidth(width));
+  };
   app.start(options.document || null);
 
   // The test and benchmark surface: evaluation of the drawn model, screen positions, state.
@@ -77,8 +95,8 @@ export function boot(transport, options = {}) {
   const mountPreview = () => {
     if (mounted) return;
     mounted = true;
-    import("./preview.js").then((m) => m.mount(app, document.getElementById("preview"), document.getElementById("tg-preview"),
-      { visible: previewParam }))
+    import("./preview.js").then((m) => m.mount(app, host, document.getElementById("tg-preview"),
+      { visible: previewParam, scene }))
       .catch((e) => app.emit("error", `The 3-D preview could not start: ${e.message || e}`));
   };
   app.on((what) => { if (what === "ready") setTimeout(mountPreview, 0); });

@@ -134,6 +134,12 @@ export class App {
         if (doc && doc.header.version >= h.version && doc.header.version >= this.version) break;
         doc = await this.fetchDocument();
       }
+      // the page's layout is settled before the first frame (boot.js: the 3-D preview's space)
+      if (!this.ready && this.beforeFirstFrame) {
+        const settle = this.beforeFirstFrame;
+        this.beforeFirstFrame = null;
+        await settle(doc.header.state || h.state || {});
+      }
       this.loadAll(doc, !this.ready);
     } else if (h.type === "reset") this.loadAll(msg, false);
     else if (h.type === "update") this.applyChanges(msg);

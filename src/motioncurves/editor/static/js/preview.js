@@ -11,10 +11,10 @@
 import * as THREE from "../vendor/three.bundle.js";
 import { makeShape, makeBone, boneMaterial, setFrustum, outline, COLORS } from "./shapes.js";
 import { MotionPath } from "./motionpath.js";
+import { PREF_KEY, layOutPreview, previewWidth } from "./pvlayout.js";
 
 const AXIS = { X: new THREE.Vector3(1, 0, 0), Y: new THREE.Vector3(0, 1, 0), Z: new THREE.Vector3(0, 0, 1) };
 const MAX_GAUGES = 12;
-const PREF_KEY = "motioncurves-editor-preview";
 const _q = new THREE.Quaternion();
 
 function el(tag, cls, text) {
@@ -52,6 +52,7 @@ export class Preview {
     this.loading = null;
     this.signature = "";
     this.userChoice = null;
+    this.firstScene = options.scene || null;  // a Promise of /scene.json's Response
     try { const p = JSON.parse(localStorage.getItem(PREF_KEY) || "{}"); this.width = p.width; this.showPath = p.path ?? true; } catch { /* private mode */ }
     this.buildDom();
     this.initThree();
@@ -119,8 +120,7 @@ export class Preview {
   }
 
   setWidth(w) {
-    const max = Math.max(280, window.innerWidth - 256 - 284 - 260);
-    this.width = Math.round(Math.min(Math.max(w, 240), max));
+    this.width = previewWidth(w);
     document.getElementById("app").style.setProperty("--preview-w", `${this.width}px`);
   }
 
@@ -140,9 +140,8 @@ export class Preview {
   setVisible(on, byUser = false) {
     if (byUser) { this.userChoice = on; this.savePrefs(); }
     const was = !this.host.hidden;
-    this.host.hidden = !on;
-    document.getElementById("app").classList.toggle("with-preview", on);
-    if (on) this.setWidth(this.width || Math.round((window.innerWidth - 256 - 284) * 0.46));
+    layOutPreview(this.host, on, previewWidth(this.width));
+    if (on) this.setWidth(this.width);
     if (this.button) this.button.classList.toggle("on", on);
     if (on !== was) {
       this.resize();
@@ -231,7 +230,10 @@ export class Preview {
   }
 
   async refresh() {
-    const mine = (this.loading = this.app.wire.get("/scene.json")
+    // the first description is the one boot.js fetched to lay the page out (options.scene)
+    const fetched = this.firstScene || this.app.wire.get("/scene.json");
+    this.firstScene = null;
+    const mine = (this.loading = fetched
       .then((r) => (r.ok ? r.json() : Promise.reject(new Error(`the editor server refused the scene (${r.status})`)))));
     let desc;
     try { desc = await mine; } catch (e) { this.app.emit("error", e.message); return; }
