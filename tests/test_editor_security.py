@@ -41,6 +41,7 @@ from motioncurves.editor.connections import Limits  # noqa: E402
 from motioncurves.editor.ops import EditError  # noqa: E402
 from motioncurves.editor.server import MAX_BODY, ServerThread, bind, create_app  # noqa: E402
 from motioncurves.editor.session import EditorSession, Ticket, recovery_path  # noqa: E402
+from motioncurves.editor.sessionlock import lock_path  # noqa: E402
 
 EXAMPLES = Path(mc.__file__).parent / "examples"
 TOKEN = "security-test-token-0123456789abcdef"
@@ -788,6 +789,48 @@ def test_stopping_the_server_keeps_and_reports_the_unsaved_changes(clip_file: Pa
     data = json.loads(rec.read_text())
     assert fmt.clip_from_dict(data["document"])["ball.ty"].keys[2].v == mc.load(clip_file)["ball.ty"].keys[2].v + 0.5
     assert stat.S_IMODE(rec.stat().st_mode) == 0o600, "the recovery copy is the user's alone"
+
+
+_SLOW_TEARDOWN = """
+import atexit, sys, time
+atexit.register(time.sleep, 30)  # a slow interpreter teardown (a library's exit handler, a big heap)
+from motioncurves.cli import main
+sys.argv = ["motioncurves", "edit", sys.argv[1], "--no-browser"]
+sys.exit(main())  # the command line's own arguments: the process is the command
+"""
+
+
+def test_sigterm_stops_the_command_without_waiting_for_the_interpreters_teardown(clip_file: Path) -> None:
+    """``motioncurves edit`` ends its process once the server has stopped and the recovery copy is
+    kept: the interpreter's teardown (0.4-0.5 s at load 14, seconds at load 25) is not part of the
+    stop, which docs/editor.md bounds. Here a 30 s exit handler stands for a slow teardown."""
+    proc = subprocess.Popen([sys.executable, "-c", _SLOW_TEARDOWN, str(clip_file)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=_src_env())
+    try:
+        assert proc.stdout is not None
+        base, token = proc.stdout.readline().strip().split("#token=")
+        port = int(base.rsplit(":", 1)[1].strip("/"))
+        with websockets_sync.connect(f"ws://127.0.0.1:{port}/ws", origin=f"http://127.0.0.1:{port}",
+                                     subprotocols=["motioncurves", f"motioncurves.token.{token}"],
+                                     compression=None, max_size=None, open_timeout=30) as conn:
+            c = Client(conn)
+            assert c.request("commit", edit={"type": "move", "channels": {"ball.ty": {"idx": [2], "dt": 0,
+                                                                                      "dv": 0.5}}})["ok"]
+            t0 = time.monotonic()
+            proc.send_signal(signal.SIGTERM)
+            _, err = proc.communicate(timeout=60)
+            took = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 0 and "Traceback" not in err, err
+    rec = recovery_path(clip_file)
+    assert f"unsaved changes are kept in {rec}" in err, err
+    assert fmt.clip_from_dict(json.loads(rec.read_text())["document"])["ball.ty"].keys[2].v == \
+        mc.load(clip_file)["ball.ty"].keys[2].v + 0.5
+    assert not lock_path(clip_file).exists(), "the lock is released"
+    assert took < 20, took  # (the exit handler would take 30 s)
 
 
 # -------------------------------------------------------------------------------------------------

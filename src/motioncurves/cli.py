@@ -516,6 +516,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(_negative_ranges(sys.argv[1:] if argv is None else list(argv)))
     _announce_compiles()
+    args.as_command = argv is None  # the process's own command line (a verb may end the process)
     try:
         return int(args.func(args) or 0)
     except UsageError as e:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import os
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -64,7 +66,7 @@ def cmd_edit(args: argparse.Namespace) -> int:
     from .server import serve
 
     try:
-        return serve(path, port=args.port, open_browser=not args.no_browser, scene=scene)
+        code = serve(path, port=args.port, open_browser=not args.no_browser, scene=scene)
     except FormatError as e:
         named = e.file or args.file
         if Path(named).absolute() == path.absolute():
@@ -75,3 +77,14 @@ def cmd_edit(args: argparse.Namespace) -> int:
         if e.errno is not None and e.filename is None:
             raise UserError(f"cannot listen on 127.0.0.1:{args.port}: {e.strerror}") from None
         raise
+    if getattr(args, "as_command", False):
+        # The server has stopped, the unsaved changes are in the recovery copy (said on stderr),
+        # the lock and the temporary files are gone: nothing is left that the user needs. The
+        # interpreter's own teardown (freeing the clip and its draw models, finalising numpy, scipy,
+        # numba and LLVM, the libraries' exit handlers) took 0.4-0.5 s at load 14 and seconds at
+        # load 25, after the stop the user asked for: the command ends here instead, so that a
+        # stop takes at most what docs/editor.md says. (Called as a function, it returns.)
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    return code

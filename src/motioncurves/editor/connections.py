@@ -47,7 +47,7 @@ class Limits:
     send_queue_frames: int = 256            #: messages queued for one WebSocket client
     send_queue_bytes: int = 64 * 1024 * 1024  #: bytes queued for one WebSocket client (besides the one in flight)
     edit_time_limit: float = 30.0           #: a preview or commit
-    shutdown_grace: float = 2.0             #: at shutdown, for requests in progress (then cancelled)
+    shutdown_grace: float = 1.0             #: at shutdown, for requests in progress (then cancelled)
     tick: float = 1.0                       #: how often deadlines are checked
 
 

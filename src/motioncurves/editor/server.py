@@ -86,7 +86,7 @@ TOKEN_SUBPROTOCOL = "motioncurves.token."
 #: The close code of a WebSocket beyond the session's tab cap (1013: try again later).
 TOO_MANY_TABS = 1013
 #: At shutdown, how long to wait for an edit in progress before keeping the last recovery copy.
-SHUTDOWN_WAIT = 1.0
+SHUTDOWN_WAIT = 0.5
 #: Messages larger than this are parsed in a worker thread.
 PARSE_ASIDE = 64 * 1024
 
