@@ -303,8 +303,11 @@ def test_blender_evaluates_the_imported_fcurves_as_motioncurves_samples(record: 
     objects = {o: e for o, e in rec["objects"].items() if e["fcurves"]}
     planned = mapping.plan_import(clip, path.stem)
     assert set(objects) == set(planned.fcurves), "one action per object of the clip"
+    prefix = {"OBJECT": "OB", "LIGHT": "LA", "CAMERA": "CA"}
     for ob, e in objects.items():
-        assert e["action"] == ob and e["slot"] == f"OB{ob}" and e["type"] == "EMPTY"
+        # one action per object (a light's or camera's data in a slot of it), created as what it animates
+        assert e["action"] == ob and e["type"] == planned.object_types[ob]
+        assert e["slots"] == {k: prefix[k] + ob for k in {t.id_type for t, _ in planned.fcurves[ob]}}
     fcs = [fc for e in objects.values() for fc in e["fcurves"]]
     assert sorted(fc["channel"] for fc in fcs) == sorted(t.channel for v in planned.fcurves.values() for t, _ in v)
     frames = np.unique(np.concatenate([fc["times"] for fc in fcs]))

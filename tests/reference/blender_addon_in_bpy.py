@@ -118,27 +118,30 @@ def record_file(path: str, out_dir: Path) -> dict:
            "objects": {}, "pxr": importlib.util.find_spec("pxr") is not None}
     reports = mapping.plan_import(clip, Path(path).stem).reports
     for ob in scene.objects:
-        entry = {"type": ob.type, "rotation_mode": ob.rotation_mode, "fcurves": []}
-        ad = ob.animation_data
-        if ad is None or ad.action is None:
-            rec["objects"][ob.name] = entry
-            continue
-        slot = getattr(ad, "action_slot", None)
-        entry.update(action=ad.action.name, slot=None if slot is None else slot.identifier,
-                     layered=bool(getattr(ad.action, "is_action_layered", False)))
-        plan = json.loads(ad.action[mapping.PLAN_PROPERTY])
-        known = {(c["data_path"], c["index"]): c for c in plan["channels"]}
-        for fc in _fcurves(ob):
-            c = known[(fc.data_path, fc.array_index)]
-            ch = clip.channels.get(c["channel"])
-            if ch is None and c.get("component"):
-                ch = clip.channels[c["channel"].rpartition(".")[0]]
-            rep = reports[c["channel"]]
-            over = any("over the tolerance" in n for n in rep["notes"])
-            times = _times(ch, per, rep["at"] if over else None)
-            entry["fcurves"].append({"data_path": fc.data_path, "index": fc.array_index, "channel": c["channel"],
-                                     "scale": c["scale"], "keys": len(fc.keyframe_points), "times": times,
-                                     "values": [float(fc.evaluate(f)) for f in times]})
+        entry = {"type": ob.type, "rotation_mode": ob.rotation_mode, "fcurves": [], "slots": {}}
+        owners = [(ob, "OBJECT")]
+        if ob.data is not None and getattr(ob.data, "id_type", None) in ("LIGHT", "CAMERA"):
+            owners.append((ob.data, ob.data.id_type))  # a light's or camera's data: a slot of the same action
+        for owner, id_type in owners:
+            ad = owner.animation_data
+            if ad is None or ad.action is None:
+                continue
+            slot = getattr(ad, "action_slot", None)
+            entry["slots"][id_type] = None if slot is None else slot.identifier
+            entry.update(action=ad.action.name, layered=bool(getattr(ad.action, "is_action_layered", False)))
+            plan = json.loads(ad.action[mapping.PLAN_PROPERTY])
+            known = {(c.get("id_type", "OBJECT"), c["data_path"], c["index"]): c for c in plan["channels"]}
+            for fc in _fcurves(owner):
+                c = known[(id_type, fc.data_path, fc.array_index)]
+                ch = clip.channels.get(c["channel"])
+                if ch is None and c.get("component"):
+                    ch = clip.channels[c["channel"].rpartition(".")[0]]
+                rep = reports[c["channel"]]
+                over = any("over the tolerance" in n for n in rep["notes"])
+                times = _times(ch, per, rep["at"] if over else None)
+                entry["fcurves"].append({"data_path": fc.data_path, "index": fc.array_index, "channel": c["channel"],
+                                         "id_type": id_type, "scale": c["scale"], "keys": len(fc.keyframe_points),
+                                         "times": times, "values": [float(fc.evaluate(f)) for f in times]})
         rec["objects"][ob.name] = entry
     exported = out_dir / (Path(path).stem + ".exported.json")
     r, printed = Reports.lines(lambda: bpy.ops.export_anim.motioncurves(filepath=str(exported)))

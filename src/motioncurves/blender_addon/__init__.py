@@ -3,6 +3,7 @@
 * :mod:`.build` writes the extension zip (``blender_manifest.toml``, the add-on module and the
   wheels of motioncurves and of the editor's pure-Python dependencies) from the installed packages;
 * :mod:`.mapping` (pure, no ``bpy``) says which Blender property each channel animates and back;
+* :mod:`.rig` (pure) builds the armature a skeleton clip (BVH, a glTF skin) poses;
 * :mod:`.operators` (inside Blender only) holds the Import/Export operators and the editor's.
 
 See docs/blender.md.
@@ -10,6 +11,6 @@ See docs/blender.md.
 
 from __future__ import annotations
 
-from . import build, mapping
+from . import build, mapping, rig
 
-__all__ = ["build", "mapping"]
+__all__ = ["build", "mapping", "rig"]

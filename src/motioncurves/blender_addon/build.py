@@ -7,6 +7,7 @@ Disk, or ``blender --command extension install-file``)::
     __init__.py                 the add-on module: register()/unregister() of
                                 motioncurves.blender_addon.operators
     wheels/motioncurves-V-py3-none-any.whl
+    wheels/pygltflib-...whl ... the glTF reader's pure-Python dependencies, where installed
     wheels/starlette-...whl ... the editor's pure-Python dependencies, where installed
 
 Everything is taken from the installed packages, without network: the ``motioncurves`` wheel is
@@ -36,11 +37,15 @@ from pathlib import Path
 
 from ..errors import FormatError
 
-__all__ = ["EDITOR_DEPENDENCIES", "Built", "build_extension"]
+__all__ = ["EDITOR_DEPENDENCIES", "GLTF_DEPENDENCIES", "Built", "build_extension"]
 
 #: The editor's dependencies and theirs (pure Python, or with optional compiled speed-ups only).
 EDITOR_DEPENDENCIES = ("starlette", "anyio", "sniffio", "idna", "typing_extensions", "uvicorn", "h11", "click",
                        "websockets")
+#: The glTF reader's dependencies and theirs (pure Python; wrapt's compiled speed-up is left out and
+#: it runs on its pure-Python fallback).
+GLTF_DEPENDENCIES = ("pygltflib", "dataclasses_json", "marshmallow", "packaging", "typing_inspect", "mypy_extensions",
+                     "typing_extensions", "deprecated", "wrapt")
 #: The extension's id (the add-on's module name inside Blender: ``bl_ext.REPO.motioncurves``).
 EXTENSION_ID = "motioncurves"
 #: The oldest Blender whose extension platform the add-on uses.
@@ -247,8 +252,16 @@ def build_extension(path: str | os.PathLike[str], *, editor: bool = True) -> Bui
     with tempfile.TemporaryDirectory(prefix="motioncurves-addon-") as tmp:
         out = Path(tmp)
         wheels = [_package_wheel(out)]
+        for dep in GLTF_DEPENDENCIES:
+            try:
+                wheels.append(_repack_wheel(dep, out))
+            except md.PackageNotFoundError:
+                notes.append(f"{dep} is not installed: glTF files will not import inside Blender "
+                             "(pip install 'motioncurves[gltf]' before building)")
         if editor:
             for dep in EDITOR_DEPENDENCIES:
+                if any(_normal(w.name.split("-")[0]) == _normal(dep) for w in wheels):
+                    continue
                 try:
                     wheels.append(_repack_wheel(dep, out))
                 except md.PackageNotFoundError:

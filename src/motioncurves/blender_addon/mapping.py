@@ -46,6 +46,7 @@ from ..clip import Clip
 from ..curve import Curve
 from ..errors import FormatError
 from ..quaternion import QuaternionCurve, QuaternionKey
+from .rig import Rig, blender_euler_mode, bone_of_path, bone_path, bone_property
 
 __all__ = ["Target", "Planned", "target_of", "plan_import", "default_name", "clip_from_objects",
            "PLAN_PROPERTY", "MAX_NAME", "report_lines"]
@@ -75,6 +76,9 @@ class Target:
         Blender's value per channel unit (pi/180 for an Euler angle in degrees, 0.01 for cm).
     component : str or None
         The quaternion component (``x``, ``y``, ``z``, ``w``), None for a scalar channel.
+    id_type : str, default "OBJECT"
+        The data block the F-curve animates: the object, or its ``LIGHT`` or ``CAMERA`` data
+        (one action, a slot per data block on Blender 4.4+).
 
     Notes
     -----
@@ -101,6 +105,7 @@ class Target:
     index: int
     scale: float = 1.0
     component: str | None = None
+    id_type: str = "OBJECT"
 
 
 @dataclass(frozen=True)
@@ -121,10 +126,19 @@ class Planned:
         Per channel the measured report (``max_error``, ``at``, ``notes``).
     notes : tuple of str
         Notes on the mapping itself (a property driven twice, an order that differs).
+    object_types : mapping of str to str
+        Per object the type it is created as where none exists (``EMPTY``, ``LIGHT``,
+        ``CAMERA``, ``ARMATURE``).
+    rig : Rig or None
+        The armature of a skeleton clip (its bones to create and their static pose).
+    bone_modes : mapping of str to str
+        Per bone of the rig the ``rotation_mode`` its channels need.
 
     Notes
     -----
-    Pure data: :mod:`motioncurves.blender_addon.operators` writes it into Blender.
+    Custom properties are keyed by their data path (``["NAME"]`` of the object,
+    ``pose.bones["B"]["NAME"]`` of a pose bone). Pure data:
+    :mod:`motioncurves.blender_addon.operators` writes it into Blender.
 
     References
     ----------
@@ -146,6 +160,9 @@ class Planned:
     plans: Mapping[str, dict[str, Any]]
     reports: Mapping[str, dict[str, Any]]
     notes: tuple[str, ...] = field(default=())
+    object_types: Mapping[str, str] = field(default_factory=dict)
+    rig: Rig | None = None
+    bone_modes: Mapping[str, str] = field(default_factory=dict)
 
 
 def report_lines(reports: Mapping[str, Mapping[str, Any]], notes: Iterable[str] = ()) -> list[tuple[str, str]]:
@@ -223,7 +240,8 @@ def _prop_target(name: str, default_object: str) -> tuple[str, str]:
     return obj, prop
 
 
-def target_of(name: str, channel: Any, default_object: str) -> Target:
+def target_of(name: str, channel: Any, default_object: str, *, rig: Rig | None = None,
+              kinds: Mapping[str, str] | None = None) -> Target:
     """The F-curve a scalar channel drives (see the module docstring's table).
 
     Parameters
@@ -234,11 +252,17 @@ def target_of(name: str, channel: Any, default_object: str) -> Target:
         The channel (its ``unit`` sets the scale of translations and angles).
     default_object : str
         The object of a name without a dot.
+    rig : Rig, optional
+        The armature of a skeleton clip (:func:`motioncurves.blender_addon.rig.rig_of`): a joint's
+        channels drive its pose bone (``pose.bones["JOINT"].location`` ...).
+    kinds : mapping of str to str, optional
+        Objects that are lights (``LIGHT``: ``intensity`` is the light's ``energy``, ``r g b``
+        its ``color``) or cameras (``CAMERA``: ``focal_length`` is the camera's ``lens``).
 
     Returns
     -------
     Target
-        The object, data path, index and scale.
+        The object, data path, index, scale and data block.
 
     Notes
     -----
@@ -261,11 +285,33 @@ def target_of(name: str, channel: Any, default_object: str) -> Target:
     """
     from ..scene import _PROPS, METRES, RADIANS, _split
 
+    unit = getattr(channel, "unit", None)
+    if rig is not None:
+        bp = bone_property(rig, name, channel)
+        if bp is not None:
+            bone, prop, axis = bp
+            scale = 1.0
+            if prop == "location" and unit:
+                scale = METRES.get(str(unit).lower(), 1.0)
+            elif prop == "rotation_euler":
+                scale = RADIANS.get(str(unit).lower(), math.pi / 180) if unit else math.pi / 180
+            return Target(name, rig.name, bone_path(bone, prop), axis, scale)
+        split = _split(name)
+        joint, prop = split if split is not None else _prop_target(name, "")
+        if joint in rig.names:
+            return Target(name, rig.name, bone_path(joint, "").rstrip(".") + f'["{_escape_identifier(prop)}"]', 0)
     split = _split(name)
     if split is not None:
         obj, prop = split
         what, axis = _PROPS[prop]
-        unit = getattr(channel, "unit", None)
+        kind = (kinds or {}).get(obj)
+        if kind == "LIGHT" and what == "intensity":
+            return Target(name, obj, "energy", 0, 1.0, id_type="LIGHT")
+        if kind == "LIGHT" and what == "color":
+            return Target(name, obj, "color", axis, 1.0, id_type="LIGHT")
+        if kind == "CAMERA" and what == "focal_length":
+            mm = 1000.0 * METRES[str(unit).lower()] if unit and str(unit).lower() in METRES else 1.0
+            return Target(name, obj, "lens", 0, mm, id_type="CAMERA")
         if what == "translate":
             return Target(name, obj, "location", axis, METRES.get(str(unit).lower(), 1.0) if unit else 1.0)
         if what == "rotate":
@@ -277,7 +323,7 @@ def target_of(name: str, channel: Any, default_object: str) -> Target:
     return Target(name, obj, f'["{_escape_identifier(prop)}"]', 0)
 
 
-def default_name(object_name: str, data_path: str, index: int) -> tuple[str, dict[str, Any]]:
+def default_name(object_name: str, data_path: str, index: int, id_type: str = "OBJECT") -> tuple[str, dict[str, Any]]:
     """The channel name (and settings) of an F-curve that no import planned.
 
     Parameters
@@ -286,10 +332,15 @@ def default_name(object_name: str, data_path: str, index: int) -> tuple[str, dic
         The object the action animates.
     data_path, index : str, int
         The F-curve's RNA path and array index.
+    id_type : str, default "OBJECT"
+        The data block it animates (``LIGHT``: ``energy`` is ``OBJ.intensity``, ``color`` is
+        ``OBJ.color.r``...; ``CAMERA``: ``lens`` is ``OBJ.focal_length`` in millimetres; other
+        data paths ``OBJ.data.PATH.INDEX``).
 
     Returns
     -------
     (str, dict)
+        A pose bone's ``pose.bones["B"].PROP`` is named as the object ``B`` (``B.location.x``);
         ``OBJ.location.x``, ``OBJ.rotation_euler.x`` (with ``{"unit": "radian"}``),
         ``OBJ.scale.x``, ``OBJ.rotation_quaternion.w``, ``OBJ.NAME`` for a custom property
         ``["NAME"]``, else ``OBJ.DATA_PATH.INDEX``; and the channel settings.
@@ -309,6 +360,17 @@ def default_name(object_name: str, data_path: str, index: int) -> tuple[str, dic
     >>> default_name("Cube", "rotation_euler", 2)
     ('Cube.rotation_euler.z', {'unit': 'radian'})
     """
+    if id_type == "LIGHT" and data_path == "energy":
+        return f"{object_name}.intensity", {}
+    if id_type == "LIGHT" and data_path == "color" and 0 <= index < 3:
+        return f"{object_name}.color.{'rgb'[index]}", {}
+    if id_type == "CAMERA" and data_path == "lens":
+        return f"{object_name}.focal_length", {"unit": "millimeter"}
+    if id_type != "OBJECT":
+        return f"{object_name}.data.{data_path}.{index}", {}
+    bone = bone_of_path(data_path)
+    if bone is not None:
+        return default_name(bone[0], bone[1], index)
     if data_path in ("location", "rotation_euler", "scale") and 0 <= index < 3:
         settings = {"unit": "radian"} if data_path == "rotation_euler" else {}
         return f"{object_name}.{data_path}.{_AXES[index]}", settings
@@ -368,7 +430,39 @@ def _frame_channels(clip: Clip) -> Clip:
     return to_frames(clip)
 
 
-def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Planned:
+def _kinds(clip: Clip, existing: Mapping[str, str], rig: Rig | None) -> tuple[dict[str, str], list[str]]:
+    """Which objects are lights (``intensity``/``r g b`` channels) or cameras (``focal_length``);
+    an existing object of another type keeps those channels as custom properties (noted)."""
+    from ..scene import _PROPS, _split
+
+    wants: dict[str, set[str]] = {}
+    for name in clip.names:
+        split = _split(name)
+        if split is None or (rig is not None and split[0] in rig.names):
+            continue
+        what = _PROPS[split[1]][0]
+        if what in ("intensity", "color"):
+            wants.setdefault(split[0], set()).add("LIGHT")
+        elif what == "focal_length":
+            wants.setdefault(split[0], set()).add("CAMERA")
+    kinds: dict[str, str] = {}
+    notes: list[str] = []
+    for obj, w in wants.items():
+        kind = "CAMERA" if "CAMERA" in w else "LIGHT"
+        if len(w) > 1:
+            notes.append(f"{obj}: has a camera's focal_length and a light's intensity/colour; made a camera, the "
+                         "light's channels kept as custom properties")
+        have = existing.get(place_object(obj, {}))
+        if have is not None and have != kind:
+            notes.append(f"{obj}: the {have.lower()} {obj!r} is not a {kind.lower()}: its "
+                         f"{'focal_length' if kind == 'CAMERA' else 'intensity and colour'} kept as custom properties")
+            continue
+        kinds[obj] = kind
+    return kinds, notes
+
+
+def plan_import(clip: Clip, default_object: str, *, measure: bool = True, rig: Rig | None = None,
+                existing: Mapping[str, str] | None = None) -> Planned:
     """The F-curves an import of ``clip`` writes (see the module docstring).
 
     Parameters
@@ -379,6 +473,12 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
         The object of channels whose name has no dot (the add-on passes the file's stem).
     measure : bool, default True
         Measure what Blender evaluates of each F-curve against its channel.
+    rig : Rig, optional
+        The armature of a skeleton clip (:func:`motioncurves.blender_addon.rig.rig_of`): its
+        joints' channels drive pose bones of the armature ``rig.name``.
+    existing : mapping of str to str, optional
+        The type (``EMPTY``, ``MESH``, ``LIGHT``...) of objects already in the scene: a light's
+        or camera's channels drive its data only where the object is one (or is created).
 
     Returns
     -------
@@ -418,11 +518,14 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
     frames = _frame_channels(clip)
     fcurves: dict[str, list[tuple[Target, dict[str, Any]]]] = {}
     modes: dict[str, str] = {}
+    bone_modes: dict[str, str] = {}
     props: dict[str, dict[str, float]] = {}
     reports: dict[str, dict[str, Any]] = {}
     plan_channels: dict[str, list[dict[str, Any]]] = {}
-    notes: list[str] = []
-    taken: dict[tuple[str, str, int], str] = {}
+    kinds, notes = _kinds(clip, existing or {}, rig)
+    if rig is not None:
+        notes = list(rig.notes) + notes
+    taken: dict[tuple[str, str, str, int], str] = {}
     short: dict[str, str] = {}
 
     def place(t: Target) -> Target:
@@ -434,18 +537,18 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
                 raise FormatError(f"objects {other!r} and {obj!r} have the same name in Blender ({cut!r}: Blender "
                                   f"keeps {MAX_NAME} bytes of a name)", channel=t.channel)
             obj = cut
-        key = (obj, t.data_path, t.index)
+        key = (t.id_type, obj, t.data_path, t.index)
         if key in taken:
             prop = t.channel.rpartition(".")[2] or t.channel
             notes.append(f"{t.channel}: {obj}.{t.data_path}[{t.index}] is already driven by {taken[key]!r}; "
                          f"imported as the custom property {prop!r}")
             t = Target(t.channel, obj, f'["{_escape_identifier(prop)}"]', 0)
-            key = (obj, t.data_path, 0)
+            key = ("OBJECT", obj, t.data_path, 0)
             if key in taken:
                 raise FormatError(f"{obj}.{t.data_path} is driven by {taken[key]!r} and {t.channel!r}",
                                   channel=t.channel)
         taken[key] = t.channel
-        return Target(t.channel, obj, t.data_path, t.index, t.scale, t.component)
+        return Target(t.channel, obj, t.data_path, t.index, t.scale, t.component, t.id_type)
 
     def add(t: Target, curve: Any, reference: Any, extra_notes: list[str], settings: dict[str, Any]) -> None:
         data, cnotes = bridge.channel_to_fcurve(curve, t.channel)
@@ -457,22 +560,30 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
         else:
             reports[t.channel] = {"notes": cnotes}
         fcurves.setdefault(t.object, []).append((t, _scaled(data, t.scale)))
-        if t.data_path.startswith('["') and t.component is None:
-            props.setdefault(t.object, {})[_unescape(t.data_path[2:-2])] = float(t.scale * np.asarray(
+        if t.data_path.endswith('"]') and t.component is None:
+            props.setdefault(t.object, {})[t.data_path] = float(t.scale * np.asarray(
                 reference(np.array([_first_time(reference)])), float).reshape(-1)[0])
-        plan_channels.setdefault(t.object, []).append(
-            {"channel": t.channel, "data_path": t.data_path, "index": t.index, "scale": t.scale,
-             "component": t.component, "settings": settings})
+        entry = {"channel": t.channel, "data_path": t.data_path, "index": t.index, "scale": t.scale,
+                 "component": t.component, "settings": settings}
+        if t.id_type != "OBJECT":
+            entry["id_type"] = t.id_type
+        plan_channels.setdefault(t.object, []).append(entry)
 
     for name, ch in frames.channels.items():
         if isinstance(ch, QuaternionCurve):
             obj = name[:-len(".rotation")] if name.endswith(".rotation") and len(name) > 9 else name
             times = _bake_times(ch)
             comps = _quaternion_components(frames, name, times)
-            modes[place_object(obj, short)] = "QUATERNION"
+            bp = bone_property(rig, name, ch) if rig is not None else None
+            if bp is not None:
+                obj, qpath = rig.name, bone_path(bp[0], "rotation_quaternion")  # type: ignore[union-attr]
+                bone_modes[bp[0]] = "QUATERNION"
+            else:
+                qpath = "rotation_quaternion"
+                modes[place_object(obj, short)] = "QUATERNION"
             written_q: dict[str, dict[str, Any]] = {}
             for c in "wxyz":
-                t = place(Target(f"{name}.{c}", obj, "rotation_quaternion", _QUAT_INDEX[c], 1.0, c))
+                t = place(Target(f"{name}.{c}", obj, qpath, _QUAT_INDEX[c], 1.0, c))
                 baked = _baked(ch, comps[c], times)
                 ref = (ch, "xyzw".index(c))
                 add(t, baked, ref, [f"quaternion channel {name}: Blender interpolates each component (then "
@@ -482,7 +593,7 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
             if measure:
                 _rotation_report(ch, written_q, {c: reports[f"{name}.{c}"] for c in "wxyz"})
             continue
-        t = place(target_of(name, ch, default_object))
+        t = place(target_of(name, ch, default_object, rig=rig, kinds=kinds))
         settings = _settings(ch)
         written, wnotes = ch, []
         if isinstance(ch, Curve) and ch.inner_loop is not None:
@@ -514,16 +625,23 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True) -> Pla
             baked = _baked(ch, np.asarray(ch(times), float), times)
             add(t, baked, ch, [f"{e.message if hasattr(e, 'message') else e}; baked at every frame as linear keys"],
                 settings)
+        bone = bone_of_path(t.data_path)
+        if bone is not None and bone[1] == "rotation_euler" and rig is not None:
+            bone_modes[bone[0]] = rig.bone(bone[0]).rotation_mode  # (a BVH joint: no quaternion)
         if t.data_path == "rotation_euler" and getattr(ch, "rotation_order", None):
             order = str(ch.rotation_order).upper()
-            if sorted(order) == ["X", "Y", "Z"]:
-                if modes.setdefault(t.object, order) != order:
-                    notes.append(f"{name}: rotation_order {order} differs from {modes[t.object]} of {t.object}'s "
-                                 "other angles (Blender has one rotation_mode per object)")
+            euler = blender_euler_mode(order) if sorted(order) == ["X", "Y", "Z"] else None
+            if euler is not None:
+                if modes.setdefault(t.object, euler) != euler:
+                    notes.append(f"{name}: rotation_order {order} differs from that of {t.object}'s other angles "
+                                 f"(Blender mode {modes[t.object]}; Blender has one rotation_mode per object)")
     plans = {obj: {"version": 1, "object": obj, "fps": clip.fps, "time_unit": clip.time_unit,
                    "clip_meta": clip.meta or None, "channels": chans}
              for obj, chans in plan_channels.items()}
-    return Planned(fcurves, modes, props, plans, reports, tuple(notes))
+    types = {obj: kinds.get(obj, "EMPTY") for obj in fcurves}
+    if rig is not None:
+        types[rig.name] = "ARMATURE"
+    return Planned(fcurves, modes, props, plans, reports, tuple(notes), types, rig, bone_modes)
 
 
 def place_object(obj: str, short: dict[str, str]) -> str:
@@ -808,15 +926,16 @@ def _undo_hold(doc: dict[str, Any], hold: Mapping[str, Any]) -> None:
     doc["pre"], doc["post"] = hold["pre"], hold["post"]
 
 
-def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list[tuple[str, int, dict[str, Any]]]]],
+def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list[tuple[Any, ...]]]],
                       fps: float) -> tuple[Clip, dict[str, list[str]]]:
     """The clip of objects' F-curves (what the export writes).
 
     Parameters
     ----------
     objects : mapping
-        ``objects[name] = (plan or None, [(data_path, index, F-curve data), ...])``: the plan
-        stored on the object's action by the import, and what the bridge reads of each F-curve.
+        ``objects[name] = (plan or None, [(data_path, index, F-curve data[, id_type]), ...])``:
+        the plan stored on the object's action by the import, and what the bridge reads of each
+        F-curve (``id_type`` ``LIGHT`` or ``CAMERA`` for the F-curves of the object's data).
     fps : float
         The scene's frame rate.
 
@@ -861,17 +980,20 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
     metas: list[Any] = []
     quats: dict[str, dict[str, Any]] = {}
     for obj, (plan, fcs) in objects.items():
-        known = {(c["data_path"], int(c["index"])): c for c in (plan or {}).get("channels", [])}
+        known = {(c.get("id_type", "OBJECT"), c["data_path"], int(c["index"])): c
+                 for c in (plan or {}).get("channels", [])}
         if plan:
             units.add(plan.get("time_unit", "frame"))
             if plan.get("clip_meta"):
                 metas.append(plan["clip_meta"])
         else:
             units.add("frame")
-        for path, index, data in fcs:
-            entry = known.get((path, index))
+        for row in fcs:
+            path, index, data = row[0], row[1], row[2]
+            id_type = str(row[3]) if len(row) > 3 else "OBJECT"
+            entry = known.get((id_type, path, index))
             if entry is None:
-                name, settings = default_name(obj, path, index)
+                name, settings = default_name(obj, path, index, id_type)
                 scale = 1.0
             else:
                 name, settings, scale = entry["channel"], dict(entry.get("settings") or {}), float(entry["scale"])

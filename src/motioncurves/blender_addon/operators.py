@@ -93,45 +93,154 @@ def _set_fps(scene: Any, fps: float) -> None:
     scene.render.fps_base = n / fps
 
 
-def _object(name: str, scene: Any, created: list[str]) -> Any:
+_DATA = {"LIGHT": lambda name: bpy.data.lights.new(name, "POINT"),
+         "CAMERA": lambda name: bpy.data.cameras.new(name),
+         "ARMATURE": lambda name: bpy.data.armatures.new(name)}
+
+
+def _object(name: str, scene: Any, created: list[str], kind: str = "EMPTY") -> Any:
     ob = bpy.data.objects.get(name)
-    if ob is None:
-        ob = bpy.data.objects.new(name, None)
+    if ob is None or (kind == "ARMATURE" and ob.type != "ARMATURE"):
+        data = _DATA[kind](name) if kind in _DATA else None
+        ob = bpy.data.objects.new(name, data)
         scene.collection.objects.link(ob)
         created.append(ob.name)
     return ob
 
 
+def _build_rig(ob: Any, rig: Any, lines: list[tuple[str, str]]) -> None:
+    """Give the armature ``ob`` the rig's bones that it lacks (edit mode), and say where an existing
+    bone's rest orientation is not the identity (the channels then act in that bone's frame)."""
+    from mathutils import Vector  # type: ignore[import-not-found]
+
+    have = {b.name for b in ob.data.bones}
+    for b in ob.data.bones:
+        if b.name in rig.names and b.matrix_local.to_quaternion().angle > 1e-6:
+            lines.append(("WARNING", f"bone {b.name!r} of {ob.name!r} has a rest orientation of its own: the clip's "
+                                     "channels act in that bone's frame, so the pose is not the file's skeleton"))
+    missing = [b for b in rig.bones if b.name not in have]
+    if not missing:
+        return
+    view_layer = bpy.context.view_layer
+    if ob.name not in bpy.context.scene.collection.all_objects:
+        bpy.context.scene.collection.objects.link(ob)
+    view_layer.update()
+    previous = view_layer.objects.active
+    view_layer.objects.active = ob
+    bpy.ops.object.mode_set(mode="EDIT")
+    try:
+        edit = ob.data.edit_bones
+        for b in missing:
+            eb = edit.new(b.name)
+            eb.head, eb.tail, eb.roll = Vector(b.head), Vector(b.tail), 0.0
+            eb.use_connect = False
+        for b in missing:
+            if b.parent is not None and b.parent in edit:
+                edit[b.name].parent = edit[b.parent]
+    finally:
+        bpy.ops.object.mode_set(mode="OBJECT")
+        view_layer.objects.active = previous
+    for b in missing:
+        pb = ob.pose.bones[b.name]
+        pb.rotation_mode = b.rotation_mode or "XYZ"
+        pb.location, pb.rotation_quaternion, pb.scale = b.location, b.rotation, b.scale
+
+
+def _set_property(ob: Any, path: str, value: float) -> None:
+    """Create the custom property of a data path (``["NAME"]`` or ``pose.bones["B"]["NAME"]``)."""
+    from .rig import bone_of_path
+
+    owner = ob
+    if path.startswith("pose.bones["):
+        head, _, rest = path.partition("][")
+        found = bone_of_path(head + "].x")
+        if found is None or found[0] not in ob.pose.bones:
+            return
+        owner, path = ob.pose.bones[found[0]], "[" + rest
+    name = mapping._unescape(path[2:-2])
+    if name not in owner.keys():
+        owner[name] = value
+
+
+def _write_planned(ob: Any, obj_name: str, planned: Any, action: Any, lines: list[tuple[str, str]]) -> None:
+    """Write the plan's F-curves of one object into ``action``: the object's in its slot, its light's
+    or camera's in a slot of that data block (Blender 4.4+; a second action before), and the
+    rotation modes of the object and its bones."""
+    if obj_name in planned.rotation_modes:
+        ob.rotation_mode = planned.rotation_modes[obj_name]
+    for prop, value in planned.properties.get(obj_name, {}).items():
+        _set_property(ob, prop, value)
+    if ob.type == "ARMATURE":
+        for bone, mode in planned.bone_modes.items():
+            pb = ob.pose.bones.get(bone)
+            if pb is None:
+                continue
+            if mode and pb.rotation_mode != mode:
+                was = pb.rotation_mode
+                pb.rotation_mode = mode
+                lines.append(("INFO", f"bone {bone!r}: rotation_mode {was} set to {mode} (the clip's "
+                                          f"{'quaternion' if mode == 'QUATERNION' else 'Euler order'})"))
+    by_id: dict[str, list[Any]] = {}
+    for target, data in planned.fcurves[obj_name]:
+        by_id.setdefault(target.id_type, []).append((target, data))
+    for id_type, rows in by_id.items():
+        owner = ob if id_type == "OBJECT" else ob.data
+        if id_type != "OBJECT" and (owner is None or owner.id_type != id_type):
+            lines.append(("WARNING", f"{obj_name}: is not a {id_type.lower()}: {len(rows)} F-curve(s) not written"))
+            continue
+        oad = owner.animation_data or owner.animation_data_create()
+        act = action
+        if id_type != "OBJECT" and not hasattr(action, "slots"):  # Blender before 4.4: an action per data block
+            act = bpy.data.actions.new(f"{action.name}.data")
+            act[mapping.PLAN_PROPERTY] = action[mapping.PLAN_PROPERTY]
+        if oad.action is not act:
+            oad.action = act
+        fcurves, slot = bridge._fcurve_collection(act, id_type=id_type, slot_name=owner.name)
+        if slot is not None and oad.action_slot != slot:
+            oad.action_slot = slot
+        for target, data in rows:
+            bridge._write_fcurve(fcurves, target.data_path, target.index, data)
+
+
 def import_clip(clip: Any, name: str, *, scene: Any = None, use_clip_fps: bool = True,
-                measure: bool = True) -> Imported:
+                measure: bool = True, joints: Iterable[str] = ()) -> Imported:
     """Import a clip into the scene (see the module docstring); ``name``: the object of channels
-    named without an object."""
+    named without an object, and the armature of a skeleton clip (BVH, or glTF with the skin's
+    ``joints``)."""
+    from .rig import rig_of
+
     scene = scene or bpy.context.scene
-    planned = mapping.plan_import(clip, name, measure=measure)
+    rig = rig_of(clip, name, list(joints))
+    lines: list[tuple[str, str]] = []
+    existing = {o.name: o.type for o in bpy.data.objects}
+    if rig is not None:
+        arm = _object(name, scene, [], "ARMATURE")
+        if arm.name != name:
+            rig = type(rig)(arm.name, rig.source, rig.bones, rig.notes)
+        existing[arm.name] = "ARMATURE"
+    planned = mapping.plan_import(clip, name, measure=measure, rig=rig, existing=existing)
     result = Imported(reports=dict(planned.reports), clip=clip)
-    for obj_name, fcs in planned.fcurves.items():
-        ob = _object(obj_name, scene, result.created)
-        if obj_name in planned.rotation_modes:
-            ob.rotation_mode = planned.rotation_modes[obj_name]
-        for prop, value in planned.properties.get(obj_name, {}).items():
-            if prop not in ob.keys():
-                ob[prop] = value
+    for obj_name in planned.fcurves:
+        kind = planned.object_types.get(obj_name, "EMPTY")
+        ob = _object(obj_name, scene, result.created, kind)
+        if kind == "ARMATURE" and rig is not None:
+            if obj_name not in result.created and not ob.data.bones:
+                result.created.append(ob.name)
+            if ob.name in result.created:
+                ob.rotation_euler = (1.5707963267948966, 0.0, 0.0)  # the file's Y up as Blender's Z up
+            _build_rig(ob, rig, lines)
+            planned.plans[obj_name]["rig"] = {"source": rig.source,  # type: ignore[index]
+                                              "modes": {b.name: b.rotation_mode for b in rig.bones}}
         action = bpy.data.actions.new(obj_name)
         action[mapping.PLAN_PROPERTY] = json.dumps(planned.plans[obj_name])
-        ad = ob.animation_data or ob.animation_data_create()
-        ad.action = action
-        fcurves, slot = bridge._fcurve_collection(action, id_type="OBJECT", slot_name=ob.name)
-        if slot is not None:
-            ad.action_slot = slot
-        for target, data in fcs:
-            bridge._write_fcurve(fcurves, target.data_path, target.index, data)
+        _write_planned(ob, obj_name, planned, action, lines)
         result.actions[obj_name] = action
     if use_clip_fps:
         _set_fps(scene, clip.fps)
     lo, hi = _frame_range(clip)
     if lo is not None and hi is not None:
         scene.frame_start, scene.frame_end = int(lo), max(int(hi), int(lo) + 1)
-    result.lines = report_lines(planned.reports, planned.notes)
+    result.lines = lines + report_lines(planned.reports, planned.notes)
     return result
 
 
@@ -168,31 +277,44 @@ def read_clip(filepath: str, clip_name: str = "") -> tuple[Any, list[tuple[str, 
 
 def import_file(filepath: str, *, use_clip_fps: bool = True, clip_name: str = "", scene: Any = None) -> Imported:
     """Read ``filepath`` and import its clip (:func:`import_clip`)."""
+    from .rig import skin_joints
+
     clip, lines = read_clip(filepath, clip_name)
-    result = import_clip(clip, Path(filepath).stem, scene=scene, use_clip_fps=use_clip_fps)
+    result = import_clip(clip, Path(filepath).stem, scene=scene, use_clip_fps=use_clip_fps,
+                         joints=skin_joints(filepath))
     result.lines = lines + result.lines
     return result
 
 
-FcurveRows = list[tuple[str, int, dict[str, Any]]]
+FcurveRows = list[tuple[str, int, dict[str, Any], str]]
 
 
 def _objects_data(objects: Iterable[Any], bake: bool = True) -> dict[str, tuple[Any, FcurveRows]]:
     out: dict[str, tuple[Any, FcurveRows]] = {}
     for ob in objects:
-        ad = ob.animation_data
-        action = ad.action if ad else None
-        if action is None:
+        owners = [(ob, "OBJECT")]
+        data = getattr(ob, "data", None)
+        if data is not None and getattr(data, "id_type", None) in ("LIGHT", "CAMERA"):
+            owners.append((data, data.id_type))
+        actions = [o.animation_data.action for o, _ in owners if o.animation_data and o.animation_data.action]
+        if not actions:
             continue
-        plan_text = action.get(mapping.PLAN_PROPERTY)
+        plan_text = actions[0].get(mapping.PLAN_PROPERTY)
         plan = json.loads(plan_text) if isinstance(plan_text, str) else None
-        slot = getattr(ad, "action_slot", None)
-        fr = getattr(action, "frame_range", None)
-        rng = (float(fr[0]), float(fr[1])) if (bake and fr is not None) else None
-        fcs = []
-        for _ident, fcurves in bridge._channelbags(action, slot):
-            for fc in fcurves:
-                fcs.append((fc.data_path, int(fc.array_index), bridge._fcurve_data(fc, rng)))
+        fcs: FcurveRows = []
+        for owner, id_type in owners:
+            oad = owner.animation_data
+            act = oad.action if oad else None
+            if act is None:
+                continue
+            slot = getattr(oad, "action_slot", None)
+            if slot is None and len(getattr(act, "slots", ())):
+                continue  # the action animates other data blocks, none of this one's
+            fr = getattr(act, "frame_range", None)
+            rng = (float(fr[0]), float(fr[1])) if (bake and fr is not None) else None
+            for _ident, fcurves in bridge._channelbags(act, slot):
+                for fc in fcurves:
+                    fcs.append((fc.data_path, int(fc.array_index), bridge._fcurve_data(fc, rng), id_type))
         out[ob.name] = (plan, fcs)
     return out
 
@@ -236,8 +358,17 @@ class EditorSession:
     url: str
     server: Any
     token: str
+    #: the file's modification time (ns) when last saved or applied
+    mtime: int = 0
+    #: the live-reload timer function (None: Reload from editor only)
+    poll: Any = None
+    #: how many times the saved file was applied to the action
+    reloads: int = 0
 
     def stop(self) -> None:
+        if self.poll is not None and bpy.app.timers.is_registered(self.poll):
+            bpy.app.timers.unregister(self.poll)
+        self.poll = None
         self.server.stop()
 
 
@@ -245,8 +376,10 @@ class EditorSession:
 EDITOR_SESSIONS: dict[str, EditorSession] = {}
 
 
-def open_editor(ob: Any, *, open_browser: bool = True, folder: str | None = None) -> EditorSession:
-    """Start the editor on ``ob``'s action (written to a motioncurves file first) in a thread.
+def open_editor(ob: Any, *, open_browser: bool = True, folder: str | None = None, live: bool = True) -> EditorSession:
+    """Start the editor on ``ob``'s action (written to a motioncurves file first) in a thread;
+    with ``live``, what the editor saves is applied to the action as it is saved
+    (:func:`editor_poll`, a ``bpy.app.timers`` function), else by Reload from editor.
 
     Raises
     ------
@@ -281,8 +414,11 @@ def open_editor(ob: Any, *, open_browser: bool = True, folder: str | None = None
     app = create_app(session, token, port=port)
     server = ServerThread(app, sock).start()
     url = url_for(port, token)
-    running = EditorSession(ob.name, path, url, server, token)
+    running = EditorSession(ob.name, path, url, server, token, mtime=path.stat().st_mtime_ns)
     EDITOR_SESSIONS[ob.name] = running
+    if live:
+        running.poll = editor_poll(ob.name)
+        bpy.app.timers.register(running.poll, first_interval=POLL_SECONDS, persistent=True)
     if open_browser and not bpy.app.background:
         import webbrowser
 
@@ -292,39 +428,98 @@ def open_editor(ob: Any, *, open_browser: bool = True, folder: str | None = None
     return running
 
 
+def _rig_of_plan(ob: Any, plan: Any) -> Any:
+    """The rig an armature's action was imported with (its plan's ``rig``: source and bone modes)."""
+    from .rig import Bone, Rig
+
+    rec = plan.get("rig") if isinstance(plan, dict) else None
+    if ob.type != "ARMATURE" or not isinstance(rec, dict):
+        return None
+    modes = rec.get("modes") or {}
+    return Rig(ob.name, str(rec.get("source", "bvh")),
+               tuple(Bone(n, None, (0.0, 0.0, 0.0), (0.0, 1.0, 0.0), str(m)) for n, m in modes.items()))
+
+
 def reload_from_editor(ob: Any) -> Imported:
     """Apply what the editor saved (its file) back to ``ob``'s action: the F-curves are rewritten
-    from the saved clip through the same plan as an import."""
+    from the saved clip through the same plan as an import (the object's, its light's or camera's,
+    its pose bones'); F-curves the saved clip no longer has are removed."""
     from ..format import load
 
     running = EDITOR_SESSIONS.get(ob.name)
     if running is None:
         raise FormatError(f"no motioncurves editor is running on {ob.name!r} (Open in motioncurves editor first)")
+    try:
+        running.mtime = running.path.stat().st_mtime_ns
+    except OSError:
+        pass
     clip = load(running.path)
-    ad = ob.animation_data
-    action = ad.action if ad else None
-    if action is None:
+    actions = [o.animation_data.action for o in (ob, ob.data) if o is not None
+               and getattr(o, "animation_data", None) is not None and o.animation_data.action is not None]
+    if not actions:
         raise FormatError(f"{ob.name!r} has no action any more")
-    planned = mapping.plan_import(clip, ob.name)
+    action = actions[0]
+    old = action.get(mapping.PLAN_PROPERTY)
+    old_plan = json.loads(old) if isinstance(old, str) else {}
+    rig = _rig_of_plan(ob, old_plan)
+    existing = {o.name: o.type for o in bpy.data.objects}
+    planned = mapping.plan_import(clip, ob.name, rig=rig, existing=existing)
     result = Imported(reports=dict(planned.reports), clip=clip)
-    fcurves, _slot = bridge._fcurve_collection(action, id_type="OBJECT", slot_name=ob.name)
-    wanted = {(t.data_path, t.index) for fcs in planned.fcurves.values() for t, _ in fcs}
-    for fc in list(fcurves):
-        if (fc.data_path, fc.array_index) not in wanted:
-            fcurves.remove(fc)
-    for obj_name, fcs in planned.fcurves.items():
+    wanted = {(t.id_type, t.data_path, t.index) for fcs in planned.fcurves.values() for t, _ in fcs}
+    owners = [(ob, "OBJECT")]
+    if getattr(ob, "data", None) is not None and getattr(ob.data, "id_type", None) in ("LIGHT", "CAMERA"):
+        owners.append((ob.data, ob.data.id_type))
+    for owner, id_type in owners:
+        oad = owner.animation_data
+        if oad is None or oad.action is None:
+            continue
+        for _ident, fcurves in bridge._channelbags(oad.action, getattr(oad, "action_slot", None)):
+            for fc in list(fcurves):
+                if (id_type, fc.data_path, fc.array_index) not in wanted:
+                    fcurves.remove(fc)
+    for obj_name in planned.fcurves:
         if obj_name != ob.name:
             result.lines.append(("WARNING", f"channels of {obj_name!r} in the editor's file are not applied to "
                                             f"{ob.name!r}"))
             continue
-        for target, data in fcs:
-            bridge._write_fcurve(fcurves, target.data_path, target.index, data)
-        action[mapping.PLAN_PROPERTY] = json.dumps(planned.plans[obj_name])
-        if obj_name in planned.rotation_modes:
-            ob.rotation_mode = planned.rotation_modes[obj_name]
+        plan = dict(planned.plans[obj_name])
+        if "rig" in old_plan:
+            plan["rig"] = old_plan["rig"]
+        action[mapping.PLAN_PROPERTY] = json.dumps(plan)
+        _write_planned(ob, obj_name, planned, action, result.lines)
     result.actions[ob.name] = action
     result.lines += report_lines(planned.reports, planned.notes)
+    running.reloads += 1
     return result
+
+
+#: Seconds between two looks at an editor's file (live reload).
+POLL_SECONDS = 0.5
+
+
+def editor_poll(object_name: str) -> Callable[[], float | None]:
+    """The ``bpy.app.timers`` function of an editor's live reload: it looks at the editor's file
+    every :data:`POLL_SECONDS` and, when its modification time changed (the editor saved), runs
+    ``bpy.ops.anim.motioncurves_reload(object=NAME)`` (its lines in the info area). It stops
+    (returns None) once the editor is closed or the object is gone."""
+
+    def poll() -> float | None:
+        running = EDITOR_SESSIONS.get(object_name)
+        if running is None or running.poll is not poll or bpy.data.objects.get(object_name) is None:
+            return None
+        try:
+            mtime = running.path.stat().st_mtime_ns
+        except OSError:
+            return POLL_SECONDS
+        if mtime != running.mtime:
+            running.mtime = mtime
+            try:
+                bpy.ops.anim.motioncurves_reload(object=object_name)
+            except RuntimeError as e:  # the operator reported an error (in the info area)
+                print(f"motioncurves: reload of {object_name!r} failed: {str(e).splitlines()[0]}")
+        return POLL_SECONDS
+
+    return poll
 
 
 # -------------------------------------------------------------------------------------------------
@@ -407,14 +602,15 @@ class ANIM_OT_motioncurves_edit(bpy.types.Operator):  # type: ignore[misc]
     @classmethod
     def poll(cls, context: Any) -> bool:
         ob = context.active_object
-        return ob is not None and ob.animation_data is not None and ob.animation_data.action is not None
+        return ob is not None and any(o is not None and getattr(o, "animation_data", None) is not None
+                                      and o.animation_data.action is not None for o in (ob, ob.data))
 
     def execute(self, context: Any) -> set[str]:
         running = _run(self, lambda: open_editor(context.active_object))
         if running is None:
             return {"CANCELLED"}
         self.report({"INFO"}, f"motioncurves editor on {running.object_name}: {running.url.split('#')[0]} "
-                              f"(editing {running.path}; Reload from editor applies what you save)")
+                              f"(editing {running.path}; what you save there is applied here as you save)")
         return {"FINISHED"}
 
 
@@ -425,17 +621,25 @@ class ANIM_OT_motioncurves_reload(bpy.types.Operator):  # type: ignore[misc]
     bl_label = "Reload from motioncurves editor"
     bl_options = {"REGISTER", "UNDO"}
 
+    object: StringProperty(name="Object", default="",  # type: ignore[valid-type]
+                           description="The object whose editor to apply (default: the active object)")
+
     @classmethod
     def poll(cls, context: Any) -> bool:
         ob = context.active_object
-        return ob is not None and ob.name in EDITOR_SESSIONS
+        return bool(EDITOR_SESSIONS) if ob is None else (ob.name in EDITOR_SESSIONS or bool(EDITOR_SESSIONS))
 
     def execute(self, context: Any) -> set[str]:
-        result = _run(self, lambda: reload_from_editor(context.active_object))
+        ob = bpy.data.objects.get(self.object) if self.object else context.active_object
+        if ob is None:
+            self.report({"ERROR"}, f"no object {self.object!r}" if self.object else "no active object")
+            return {"CANCELLED"}
+        result = _run(self, lambda: reload_from_editor(ob))
         if result is None:
             return {"CANCELLED"}
         for level, line in result.lines:
             self.report({level}, line)
+        self.report({"INFO"}, f"motioncurves: applied the editor's save to {ob.name}")
         return {"FINISHED"}
 
 
