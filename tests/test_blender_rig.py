@@ -202,11 +202,13 @@ def test_blender_evaluates_the_fcurves_as_motioncurves_samples(record: dict[str,
         exact = not any("over the tolerance" in n for n in rep["notes"])
         if rep.get("rotation_error") is not None:  # a baked quaternion's component: its measured raw error
             exact = False
-        allowed = FLOAT32 * span + (0.0 if exact else rep["max_error"])
+        # float32: 1e-4 of the range, and the rounding of the value itself (a flat channel at 2.6)
+        rounding = float(np.max(np.abs(ref))) * 2.0 ** -23
+        allowed = FLOAT32 * span + rounding + (0.0 if exact else rep["max_error"])
         err = np.abs(got - ref)
         assert np.max(err) <= allowed, (ch, float(np.max(err)), float(t[np.argmax(err)]), rep["notes"])
         if exact:
-            worst = max(worst, float(np.max(err)) / span)
+            worst = max(worst, (float(np.max(err)) - rounding) / span)
     assert worst <= FLOAT32
 
 

@@ -9,12 +9,19 @@ its name by the convention of :mod:`motioncurves.scene` (``OBJECT.PROPERTY``):
   (the channel in degrees unless its ``unit`` is ``radian``);
 * ``sx sy sz``, ``scaleX``..., ``scale.x``...: ``scale[0..2]``, as written;
 * ``rotation`` (a quaternion channel): ``rotation_quaternion[0..3]`` (w, x, y, z);
-* anything else (``intensity``, ``r``, ...): the custom property ``["NAME"]``, as written.
+* ``intensity``, ``r g b`` of a light: the light data's ``energy`` and ``color[0..2]``;
+  ``focal_length`` of a camera: the camera data's ``lens`` (mm); objects with those channels are
+  lights and cameras (:class:`Planned`'s ``object_types``) unless an object of another type exists;
+* a skeleton clip's joints (:mod:`.rig`): ``pose.bones["J"].location``/``rotation_euler``/
+  ``rotation_quaternion``/``scale`` of one armature;
+* anything else: the custom property ``["NAME"]``, as written.
 
 A channel whose name has no dot animates a custom property of the object named after the clip
 (the file's stem). Axes are as the channels name them (no Y-up to Z-up change: a clip's ``ty`` is
-Blender's ``location[1]``). An Euler channel's ``rotation_order`` sets the object's
-``rotation_mode`` (the same letters: X applied first for ``XYZ`` in Maya and Blender alike).
+Blender's ``location[1]``). An Euler channel's ``rotation_order`` is the composition order
+(:math:`R = R_{o_0} R_{o_1} R_{o_2}`, as :mod:`motioncurves.scene` composes it) and sets the object's
+``rotation_mode`` to that order reversed (Blender's mode names the axis acting first,
+:func:`motioncurves.blender_addon.rig.blender_euler_mode`).
 
 Every value is Blender's ``scale * channel`` (a constant per channel), which is exact on the keys
 and handles. What :func:`motioncurves.blender.channel_to_fcurve` refuses is converted

@@ -3,9 +3,10 @@
 * ``bpy.ops.import_anim.motioncurves(filepath=...)`` (File > Import > motioncurves): any file
   motioncurves reads (its own .json, USD .usda/.usdc/.usd with ``pxr``, Maya .anim/.ma, Lottie
   .json, glTF, BVH, CSV, FBX), the format told by the extension (and a .json file's content). One
-  action per object of the clip, named after it (a slot of it on Blender 4.4+), assigned to the
-  object of that name, created as an empty where none exists; no active object or selection is
-  needed (background mode works). The scene's fps follows the clip's unless
+  action per object of the clip, named after it (a slot of it on Blender 4.4+; a light's or
+  camera's data in a second slot), assigned to the object of that name, created where none exists
+  (a light, a camera, an armature for a skeleton clip: BVH or a glTF skin, else an empty); no
+  active object or selection is needed (background mode works). The scene's fps follows the clip's unless
   ``use_clip_fps=False``. What an F-curve cannot hold exactly is reported (WARNING, with the
   measured error) in Blender's info area.
 * ``bpy.ops.export_anim.motioncurves(filepath=...)`` (File > Export > motioncurves): the actions
@@ -13,7 +14,8 @@
   extension; channels named and scaled back by the plan the import stored on each action.
 * ``bpy.ops.anim.motioncurves_edit()``: the motioncurves editor (a server on 127.0.0.1 with a
   secret token, as ``motioncurves edit``) on the active object's action, in a thread of Blender;
-  ``bpy.ops.anim.motioncurves_reload()`` applies what the editor saved back to the action.
+  what the editor saves is applied to the action live (a ``bpy.app.timers`` poll of the file,
+  :func:`editor_poll`), or by ``bpy.ops.anim.motioncurves_reload(object=NAME)``.
 
 The functions :func:`import_file`, :func:`export_file`, :func:`open_editor` and
 :func:`reload_from_editor` do the work and return what they did (scripts and tests call them).

@@ -60,6 +60,16 @@ class Bone:
     location, rotation, scale : tuple of float
         The pose bone's static values where no channel drives them (``rotation`` as ``w, x, y, z``).
 
+    Notes
+    -----
+    Head to tail along +Y with roll 0 makes Blender's bone matrix the identity rotation: the rest
+    matrix is :math:`T(H)` and the pose bone's basis is the joint's local transform.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.PoseBone``,
+       https://docs.blender.org/api/current/bpy.types.PoseBone.html
+
     Examples
     --------
     >>> from motioncurves.blender_addon.rig import Bone
@@ -93,6 +103,16 @@ class Rig:
         What the rig could not keep (a rotation order that is not one of Blender's, a joint
         without a parent in the tree).
 
+    Notes
+    -----
+    See the module docstring: the posed armature equals :func:`motioncurves.scene.world` of the
+    clip, channel for F-curve.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.Armature`` and ``bpy.types.EditBone``,
+       https://docs.blender.org/api/current/bpy.types.Armature.html
+
     Examples
     --------
     >>> import motioncurves as mc
@@ -119,14 +139,68 @@ class Rig:
 
 
 def bone_path(bone: str, prop: str) -> str:
-    """The F-curve data path of a pose bone's property: ``pose.bones["NAME"].PROP`` (the name
-    escaped as ``bpy.utils.escape_identifier`` does)."""
+    """The F-curve data path of a pose bone's property.
+
+    Parameters
+    ----------
+    bone : str
+        The bone's name.
+    prop : str
+        The property (``location``, ``rotation_euler``, ...).
+
+    Returns
+    -------
+    str
+        ``pose.bones["NAME"].PROP``.
+
+    Notes
+    -----
+    Backslashes and double quotes of the name are escaped, as ``bpy.utils.escape_identifier``
+    does; :func:`bone_of_path` reads the path back.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.FCurve`` (``data_path``),
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.rig import bone_path
+    >>> bone_path("Hips", "location")
+    'pose.bones["Hips"].location'
+    """
     escaped = bone.replace("\\", "\\\\").replace('"', '\\"')
     return f'pose.bones["{escaped}"].{prop}'
 
 
 def bone_of_path(data_path: str) -> tuple[str, str] | None:
-    """(bone, property) of a ``pose.bones["NAME"].PROP`` data path, else None."""
+    """The bone and property of a pose bone's F-curve data path.
+
+    Parameters
+    ----------
+    data_path : str
+        An F-curve's data path.
+
+    Returns
+    -------
+    (str, str) or None
+        ``(NAME, PROP)`` of ``pose.bones["NAME"].PROP``, else None.
+
+    Notes
+    -----
+    The inverse of :func:`bone_path` (escapes undone).
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.FCurve`` (``data_path``),
+       https://docs.blender.org/api/current/bpy.types.FCurve.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.rig import bone_of_path
+    >>> bone_of_path('pose.bones["Hips"].rotation_euler'), bone_of_path("location")
+    (('Hips', 'rotation_euler'), None)
+    """
     import re
 
     m = re.fullmatch(r'pose\.bones\["((?:[^"\\]|\\.)*)"\]\.(\w+)', data_path)
@@ -150,6 +224,16 @@ def blender_euler_mode(order: str) -> str | None:
         The mode (the order reversed; a missing axis, held at 0, placed where it changes nothing),
         None where ``order`` repeats an axis (Blender has no such mode).
 
+    Notes
+    -----
+    Blender's ``XYZ`` rotates about X first, then Y, then Z: :math:`R = R_Z R_Y R_X`, which is the
+    composition order ``ZYX``.
+
+    References
+    ----------
+    .. [1] Blender manual, "Rotation Modes" (Euler orders),
+       https://docs.blender.org/manual/en/latest/advanced/appendices/rotations.html
+
     Examples
     --------
     >>> from motioncurves.blender_addon.rig import blender_euler_mode
@@ -167,8 +251,34 @@ def blender_euler_mode(order: str) -> str | None:
 
 
 def skin_joints(path: str | os.PathLike[str]) -> list[str]:
-    """The labels (as the glTF reader names nodes) of every skin's joints in a glTF file; empty
-    when the file has no skin or is not glTF."""
+    """The joints of a glTF file's skins.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A file (anything but ``.gltf``/``.glb`` has none).
+
+    Returns
+    -------
+    list of str
+        The joints' labels as the glTF reader names nodes (``nodeN`` for an unnamed one), every
+        skin's in order; empty when the file has no skin.
+
+    Notes
+    -----
+    Reads the document with :mod:`motioncurves.io.gltf` (pygltflib).
+
+    References
+    ----------
+    .. [1] The Khronos Group, *glTF 2.0 Specification*, "Skins",
+       https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.rig import skin_joints
+    >>> skin_joints("walk.bvh")
+    []
+    """
     from pathlib import Path
 
     if Path(path).suffix.lower() not in (".gltf", ".glb"):
