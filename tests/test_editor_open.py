@@ -15,10 +15,12 @@ from test_columns import PHASES, _examples, compilable, curves
 
 import motioncurves as mc
 from motioncurves import format as fmt
+from motioncurves import museum
 from motioncurves.curve import Curve
 from motioncurves.editor import geometry
 from motioncurves.editor.service import EditorService
 from motioncurves.editor.session import EditorSession
+from motioncurves.quaternion import QuaternionCurve, QuaternionKey
 
 
 def _same_models(a: list[geometry.ChannelModel], b: list[geometry.ChannelModel]) -> None:
@@ -62,7 +64,54 @@ def test_opening_a_big_file_makes_no_key_objects(tmp_path: Path) -> None:
     path.write_text(json.dumps(doc))
     session = EditorSession(path)
     frame = EditorService(session).document()
-    assert len(frame) > 20 * 300 * len(geometry.KEY_COLUMNS) * 8
+    assert len(frame) > 20 * 300 * 6 * 8  # (the compact layout's six float64 key columns at least)
     assert all("keys" not in c.__dict__ for c in session.clip.channels.values())
     ids = session.key_ids(session.clip.channels["obj1.ch2"])
     assert ids is not None and len(ids) == 300
+
+
+def _compact_round_trip(models: list[geometry.ChannelModel]) -> None:
+    """The compact document (geometry.pack(compact=True), what /document sends) read back as the
+    page reads it (geometry.unpack, model.js unpackModel) is every model's rows bit for bit."""
+    descs, data = geometry.pack(models, compact=True)
+    whole = len(geometry.pack(models)[1])
+    assert len(data) <= whole
+    rows = geometry.unpack(descs, np.frombuffer(data, "<f8"))
+    assert list(rows) == [m.name for m in models]
+    for m in models:
+        keys, segs = rows[m.name]
+        assert keys.shape == m.keys.shape and segs.shape == m.segs.shape
+        assert keys.tobytes() == np.ascontiguousarray(m.keys, "<f8").tobytes()  # (NaN bits and -0.0 included)
+        assert segs.tobytes() == np.ascontiguousarray(m.segs, "<f8").tobytes()
+
+
+@settings(max_examples=_examples(25), deadline=None, phases=PHASES, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(curves(), min_size=1, max_size=6))
+def test_the_compact_document_rebuilds_every_model_bit_for_bit(chans: list[Curve]) -> None:
+    """Every interpolation, tangent mode, dual value, easing and extrapolation, loaded (table
+    backed) and with stable ids or none: the compact layout loses no bit."""
+    chans = [c.replace(frames_per_unit=1.0) for c in chans if compilable(c)]
+    if not chans:
+        return
+    back = mc.loads(fmt.dumps(mc.Clip({f"c{i}": c for i, c in enumerate(chans)})))
+    models = [m for i, (name, c) in enumerate(back.channels.items())
+              for m in geometry.channel_models(name, c, None if i % 2 else np.arange(100, 100 + len(c.keys)))]
+    _compact_round_trip(models)
+
+
+def test_the_compact_document_of_the_museum_and_of_rotations() -> None:
+    """The museum's curves (B-splines, eased and approximated segments, dual values, huge
+    times) and a rotation channel's four components, in one block."""
+    clip = museum.clip()
+    models = [m for name, c in clip.channels.items() for m in geometry.channel_models(name, c)]
+    s = np.sqrt(0.5)
+    q = QuaternionCurve([QuaternionKey(0.0, (0, 0, 0, 1)), QuaternionKey(10.0, (s, 0, 0, s), interp="constant"),
+                         QuaternionKey(25.0, (0, s, 0, s))], post="cycle")
+    models += geometry.channel_models("rig.rot", q, np.arange(3))
+    assert {m.kind for m in models} == {"keys", "bspline", "quaternion"}
+    _compact_round_trip(models)
+    # a clip of automatic tangents goes in about half the bytes (thirds, ids and codes derived)
+    t = np.arange(200.0)
+    auto = mc.Curve([mc.Key(float(a), float(np.sin(a / 7))) for a in t])
+    ms = geometry.channel_models("a.tx", auto, np.arange(200))
+    assert len(geometry.pack(ms, compact=True)[1]) < 0.6 * len(geometry.pack(ms)[1])

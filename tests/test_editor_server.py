@@ -207,7 +207,10 @@ def test_websocket_needs_token_and_origin(client: TestClient) -> None:
     h, data = decode(r.content)
     assert h["type"] == "document" and h["version"] == version
     assert [c["name"] for c in h["channels"]] == ["ball.tx", "ball.ty", "ball.sy"]
-    assert len(data) == sum(c["nkeys"] * len(geometry.KEY_COLUMNS) + c["nseg"] * 8 for c in h["channels"])
+    # (in the compact layout: geometry.unpack reads it as the page does)
+    rows = geometry.unpack(h["channels"], data)
+    assert all(rows[c["name"]][0].shape == (c["nkeys"], len(geometry.KEY_COLUMNS))
+               and rows[c["name"]][1].shape == (c["nseg"], 8) for c in h["channels"])
 
 
 def test_websocket_rejects_non_json_and_binary(client: TestClient) -> None:

@@ -19,6 +19,7 @@ import pytest
 
 import motioncurves as mc
 from motioncurves import edit
+from motioncurves.editor import geometry
 
 pytest.importorskip("anywidget", reason="anywidget is not installed (pip install 'motioncurves[widget]')")
 
@@ -349,9 +350,7 @@ def _patched(base: dict[str, Any], desc: dict[str, Any], data: np.ndarray) -> tu
 
 
 def _models(header: dict[str, Any], data: np.ndarray) -> dict[str, dict[str, Any]]:
-    return {d["name"]: {"keys": data[d["keyOff"]:d["keyOff"] + d["nkeys"] * 12].reshape(-1, 12),
-                        "segs": data[d["segOff"]:d["segOff"] + d["nseg"] * 8].reshape(-1, 8)}
-            for d in header["channels"]}
+    return {name: {"keys": k, "segs": s} for name, (k, s) in geometry.unpack(header["channels"], data).items()}
 
 
 @pytest.mark.parametrize("seed", [3, 29])

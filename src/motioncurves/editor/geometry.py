@@ -23,12 +23,14 @@ sends it. Each scalar channel becomes a list of parametric cubic Bézier segment
 End rules (extrapolation) are sent as the engine's :class:`~motioncurves.piecewise.EndRule`
 fields, so the browser maps times outside the keyed range exactly as
 :func:`motioncurves.piecewise.evaluate` does. Key data (times, values, resolved handles, modes)
-travel as float64 columns.
+travel as float64 columns; the document sends them in a compact layout the page rebuilds bit
+for bit (:func:`compact_parts`: times at thirds, ids and one-byte codes derived).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from operator import attrgetter
 from typing import Any
@@ -496,22 +498,192 @@ def _seg_range(segs: np.ndarray, kv: list[list[float]], ends: dict[str, Any] | N
 # -------------------------------------------------------------------------------------------------
 
 
-def pack(models: list[ChannelModel]) -> tuple[list[dict[str, Any]], bytes]:
-    """Descriptors (with offsets into the block, in float64 units) and the float64 block."""
+def pack(models: list[ChannelModel], compact: bool | Sequence[bool] = False) -> tuple[list[dict[str, Any]], bytes]:
+    """Descriptors (with offsets into the block, in float64 units) and the float64 block.
+
+    Parameters
+    ----------
+    models : list of ChannelModel
+        The channels' draw models.
+    compact : bool or sequence of bool, optional
+        Send each model (or those flagged, one flag per model) in its compact layout
+        (:func:`compact_parts`, the descriptor's ``pack``) instead of its whole key and segment
+        rows (``keyOff``, ``segOff``): what the page rebuilds from it is the same rows, bit for
+        bit (model.js ``unpackModel``).
+
+    Returns
+    -------
+    descs : list of dict
+        One descriptor per model (:meth:`ChannelModel.descriptor` and the offsets).
+    data : bytes
+        The block, little-endian float64 (and, compact, the key codes as bytes, 8-byte aligned).
+
+    Notes
+    -----
+    The whole layout is ``(n, 12)`` key rows (:data:`KEY_COLUMNS`) and ``(m, 8)`` segment rows
+    (:data:`SEG_COLUMNS`): 96 n + 64 m bytes. The compact layout of a channel of automatic
+    tangents is 52 n + 16 to 32 m bytes (see :func:`compact_parts`).
+    """
     descs = []
-    blocks = []
+    blocks: list[np.ndarray] = []
     off = 0
-    for m in models:
+    flags = [compact] * len(models) if isinstance(compact, bool) else list(compact)
+    for m, small in zip(models, flags, strict=True):
         d = m.descriptor()
-        k = np.ascontiguousarray(m.keys, dtype="<f8")
-        s = np.ascontiguousarray(m.segs, dtype="<f8")
-        d["keyOff"] = off
-        off += k.size
-        d["segOff"] = off
-        off += s.size
-        blocks.append(k.ravel())
-        blocks.append(s.ravel())
+        if small:
+            parts, layout = compact_parts(m)
+            offsets: dict[str, Any] = dict(layout)
+            for name, a in parts:
+                offsets[name] = off
+                off += a.size
+                blocks.append(a)
+            d["pack"] = offsets
+        else:
+            k = np.ascontiguousarray(m.keys, dtype="<f8")
+            s = np.ascontiguousarray(m.segs, dtype="<f8")
+            d["keyOff"] = off
+            off += k.size
+            d["segOff"] = off
+            off += s.size
+            blocks.append(k.ravel())
+            blocks.append(s.ravel())
         descs.append(d)
     data = np.concatenate(blocks).astype("<f8").tobytes() if blocks else b""
     return descs, data
 
+
+#: Key columns a compact model sends as float64 columns, and those it sends as one byte each.
+_FLOAT_KEYS = (0, 1, 3, 4, 5, 6)
+_CODE_KEYS = (7, 8, 9, 10)
+
+
+def _same_bits(a: np.ndarray, b: np.ndarray) -> bool:
+    """Whether two float64 arrays are equal bit for bit (NaN payloads and -0.0 included)."""
+    a, b = np.ascontiguousarray(a, "<f8"), np.ascontiguousarray(b, "<f8")
+    return a.shape == b.shape and bool(np.array_equal(a.view("<i8"), b.view("<i8")))
+
+
+def compact_parts(m: ChannelModel) -> tuple[list[tuple[str, np.ndarray]], dict[str, Any]]:
+    """A model's compact layout: the float64 arrays to send (by name) and the values that
+    replace the rest, each part kept only where the page rebuilds the same bits from less.
+
+    Parameters
+    ----------
+    m : ChannelModel
+        The model.
+
+    Returns
+    -------
+    parts : list of (str, ndarray)
+        1-D little-endian float64 arrays, in order: ``kf`` (the key columns t, v, in_dt, in_dv,
+        out_dt, out_dv, one after the other, ``6 n``); ``vin`` (the ``v_in`` column) unless every
+        key has NaN there; ``codes`` (interp, in_mode, out_mode, easing as ``4 n`` bytes, one
+        column after the other, padded to 8 bytes) when every code is an integer 0..255, else
+        ``kc`` (the same as float64); ``ids`` unless ``id`` holds; and the segments: ``segs``
+        (the whole ``(m, 8)`` rows), or (``seg`` ``"thirds"``) ``ys``: the columns y0, y1, y2,
+        y3 but those ``yk`` derives, one after the other.
+    layout : dict
+        ``id``: ``[id0, step]`` when the key ids are ``id0 + step * i`` (step 0 or 1);
+        ``seg``: ``"rows"`` or ``"thirds"``; ``yk``: ``[y0 is v_i, y3 is v_{i+1}]`` (thirds).
+
+    Notes
+    -----
+    Segments are sent without their times when there is one per key interval and
+    ``x0 = t_i``, ``x3 = t_{i+1}``, ``x1 = x0 + h / 3``, ``x2 = x3 - h / 3`` with
+    ``h = x3 - x0`` (the exact polynomial segments, :func:`_segments`), bit for bit as the page
+    computes them (IEEE double arithmetic, round to nearest, in numpy and JavaScript alike);
+    also without ``y0`` (``y3``) when it is the key's value ``v_i`` (``v_{i+1}``) in every segment. Every
+    such rule is checked here on the arrays themselves: a model that does not keep it is sent
+    as it is.
+    """
+    k = np.ascontiguousarray(m.keys, "<f8")
+    s = np.ascontiguousarray(m.segs, "<f8")
+    n, ns = k.shape[0], s.shape[0]
+    parts: list[tuple[str, np.ndarray]] = [("kf", k[:, _FLOAT_KEYS].T.ravel())]
+    layout: dict[str, Any] = {}
+    if not np.isnan(k[:, 2]).all() or not _same_bits(k[:, 2], np.full(n, np.nan)):
+        parts.append(("vin", k[:, 2].copy()))
+    codes = k[:, _CODE_KEYS]
+    if np.all((codes >= 0) & (codes <= 255) & (codes == np.floor(codes))):
+        raw = codes.astype(np.uint8).T.ravel()
+        raw = np.concatenate([raw, np.zeros(-len(raw) % 8, np.uint8)])
+        parts.append(("codes", raw.view("<f8")))
+    else:
+        parts.append(("kc", codes.T.ravel()))
+    ids = k[:, 11]
+    for step in (1.0, 0.0):
+        if n and _same_bits(ids, ids[0] + step * np.arange(n)):
+            layout["id"] = [float(ids[0]), step]
+            break
+    else:
+        if n:
+            parts.append(("ids", ids.copy()))
+    layout["seg"] = "rows"
+    if ns and ns == n - 1:
+        x0, x3 = s[:, 0], s[:, 3]
+        h = x3 - x0
+        if (_same_bits(x0, k[:-1, 0]) and _same_bits(x3, k[1:, 0]) and _same_bits(s[:, 1], x0 + h / 3)
+                and _same_bits(s[:, 2], x3 - h / 3)):
+            yk = [_same_bits(s[:, 4], k[:-1, 1]), _same_bits(s[:, 7], k[1:, 1])]
+            cols = [c for c, derived in zip((4, 5, 6, 7), (yk[0], False, False, yk[1]), strict=True) if not derived]
+            layout.update(seg="thirds", yk=yk)
+            parts.append(("ys", s[:, cols].T.ravel()))
+    if layout["seg"] == "rows":
+        parts.append(("segs", s.ravel()))
+    return parts, layout
+
+
+def unpack(descs: list[dict[str, Any]], data: np.ndarray) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The key and segment rows of every model of a packed block (whole or compact, as
+    :func:`pack` made it): ``{name: (keys (n, 12), segs (m, 8))}``, the page's reading of it
+    (model.js ``unpackModel``) in numpy.
+
+    Parameters
+    ----------
+    descs : list of dict
+        The descriptors :func:`pack` returned.
+    data : ndarray
+        The block as float64.
+
+    Returns
+    -------
+    dict
+        Each model's rows, by scalar name.
+    """
+    out: dict[str, tuple[np.ndarray, np.ndarray]] = {}
+    nk = len(KEY_COLUMNS)
+    for d in descs:
+        n, ns = int(d["nkeys"]), int(d["nseg"])
+        p = d.get("pack")
+        if p is None:
+            out[d["name"]] = (data[d["keyOff"]:d["keyOff"] + n * nk].reshape(n, nk),
+                              data[d["segOff"]:d["segOff"] + ns * 8].reshape(ns, 8))
+            continue
+        keys = np.empty((n, nk))
+        keys[:, _FLOAT_KEYS] = data[p["kf"]:p["kf"] + 6 * n].reshape(6, n).T
+        keys[:, 2] = data[p["vin"]:p["vin"] + n] if "vin" in p else np.nan
+        if "codes" in p:
+            raw = data[p["codes"]:p["codes"] + (4 * n + 7) // 8].view(np.uint8)[:4 * n]
+            keys[:, _CODE_KEYS] = raw.reshape(4, n).T
+        else:
+            keys[:, _CODE_KEYS] = data[p["kc"]:p["kc"] + 4 * n].reshape(4, n).T
+        if "id" in p:
+            keys[:, 11] = p["id"][0] + p["id"][1] * np.arange(n)
+        elif n:
+            keys[:, 11] = data[p["ids"]:p["ids"] + n]
+        if p["seg"] == "rows":
+            segs = data[p["segs"]:p["segs"] + 8 * ns].reshape(ns, 8).copy()
+        else:
+            segs = np.empty((ns, 8))
+            x0, x3 = keys[:-1, 0], keys[1:, 0]
+            h = x3 - x0
+            segs[:, 0], segs[:, 1], segs[:, 2], segs[:, 3] = x0, x0 + h / 3, x3 - h / 3, x3
+            y0k, y3k = p["yk"]
+            cols = [c for c, derived in zip((4, 5, 6, 7), (y0k, False, False, y3k), strict=True) if not derived]
+            segs[:, cols] = data[p["ys"]:p["ys"] + len(cols) * ns].reshape(len(cols), ns).T
+            if y0k:
+                segs[:, 4] = keys[:-1, 1]
+            if y3k:
+                segs[:, 7] = keys[1:, 1]
+        out[d["name"]] = (keys, segs)
+    return out

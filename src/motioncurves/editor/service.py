@@ -165,7 +165,7 @@ class EditorService:
         """The whole document: every channel's draw model (the page's ``/document``, a ``reset``)."""
         s = self.session
         with s.lock:
-            descs, data = geometry.pack(s.models())
+            descs, data = geometry.pack(s.models(), compact=True)
             header = {"type": kind, "tables": geometry.tables(), "order": s.order(), "channels": descs,
                       "state": s.state(), "version": s.revision}
         return frame(header, data)
@@ -214,7 +214,8 @@ class EditorService:
                             cut = model_delta(olds[m.name], m) if m.name in olds else None
                             models.append(m if cut is None else cut[0])
                             patches.append(None if cut is None else cut[1])
-            descs, data = geometry.pack(models)
+            # whole models in the compact layout, the rows of a patch as they are (model.js patchedChannel)
+            descs, data = geometry.pack(models, compact=[p is None for p in patches])
             for d, patch in zip(descs, patches, strict=True):
                 if patch is not None:
                     d.update(nkeys=patch["nkeys"], nseg=patch["nseg"], patch=patch)

@@ -73,6 +73,36 @@ export function patchedChannel(base, desc, data, tables) {
   return new Channel({ ...whole, nkeys: p.nkeys, nseg: p.nseg, keyOff: 0, segOff: p.nkeys * KEY_COLS }, block, tables);
 }
 
+// A model's key rows (nkeys x KEY_COLS) and segment rows (nseg x 8) from a compact document
+// (motioncurves.editor.geometry.compact_parts: desc.pack names the parts' offsets in `data`,
+// float64 units): the same bits as the whole rows; segment times at thirds are computed as the
+// server checked they would be (x0 + h / 3, x3 - h / 3: IEEE arithmetic, as numpy's).
+const FLOAT_KEYS = [0, 1, 3, 4, 5, 6], CODE_KEYS = [7, 8, 9, 10];
+export function unpackModel(desc, data) {
+  const p = desc.pack, n = desc.nkeys, m = desc.nseg, W = KEY_COLS;
+  const keys = new Float64Array(n * W), segs = new Float64Array(m * 8);
+  FLOAT_KEYS.forEach((col, c) => { const o = p.kf + c * n; for (let i = 0; i < n; i++) keys[i * W + col] = data[o + i]; });
+  for (let i = 0; i < n; i++) keys[i * W + 2] = p.vin != null ? data[p.vin + i] : NaN;
+  const codes = p.codes != null ? new Uint8Array(data.buffer, data.byteOffset + p.codes * 8, 4 * n) : null;
+  CODE_KEYS.forEach((col, c) => {
+    for (let i = 0; i < n; i++) keys[i * W + col] = codes ? codes[c * n + i] : data[p.kc + c * n + i];
+  });
+  for (let i = 0; i < n; i++) keys[i * W + 11] = p.id ? p.id[0] + p.id[1] * i : data[p.ids + i];
+  if (p.seg === "rows") segs.set(data.subarray(p.segs, p.segs + 8 * m));
+  else {
+    const [y0k, y3k] = p.yk;
+    const cols = [4, 5, 6, 7].filter((c) => !(c === 4 && y0k) && !(c === 7 && y3k));
+    for (let j = 0; j < m; j++) {
+      const x0 = keys[j * W], x3 = keys[(j + 1) * W], h = x3 - x0, o = j * 8;
+      segs[o] = x0; segs[o + 1] = x0 + h / 3; segs[o + 2] = x3 - h / 3; segs[o + 3] = x3;
+      if (y0k) segs[o + 4] = keys[j * W + 1];
+      if (y3k) segs[o + 7] = keys[(j + 1) * W + 1];
+    }
+    cols.forEach((col, c) => { const o = p.ys + c * m; for (let j = 0; j < m; j++) segs[j * 8 + col] = data[o + j]; });
+  }
+  return { keys, segs };
+}
+
 export class Channel {
   constructor(desc, data, tables) {
     this.desc = desc;
@@ -83,8 +113,11 @@ export class Channel {
     this.tables = tables;
     this.nkeys = desc.nkeys;
     this.nseg = desc.nseg;
-    this.keys = data.slice(desc.keyOff, desc.keyOff + desc.nkeys * KEY_COLS);
-    this.segs = data.slice(desc.segOff, desc.segOff + desc.nseg * 8);
+    if (desc.pack) ({ keys: this.keys, segs: this.segs } = unpackModel(desc, data));
+    else {
+      this.keys = data.slice(desc.keyOff, desc.keyOff + desc.nkeys * KEY_COLS);
+      this.segs = data.slice(desc.segOff, desc.segOff + desc.nseg * 8);
+    }
     this.ends = desc.ends;
     this.range = desc.range;
     this.kv = new Map((desc.kv || []).map(([s, v]) => [s, v]));

@@ -6,6 +6,7 @@
 //   connect()                 start; open() once connected; server messages go to message(msg)
 //   request(op, payload)      a Promise of {header, data, received} (header.ok false: refused)
 //   get(path)                 a Promise of a fetch Response for "/document" or "/scene.json"
+//                             (HostWire: of a HostBody, the part of a Response the page reads)
 //   connected, busy, closedByUs, token
 //
 // Two transports: Wire (the editor server: a WebSocket and HTTP, below) and HostWire (a host
@@ -124,6 +125,23 @@ export class Wire extends Requests {
   }
 }
 
+// The body of a host's reply to a get: what the page reads of a fetch Response (ok, status,
+// arrayBuffer, json, text, blob), on the buffer as it came (a Response would copy a big
+// document through a stream: ~1 s for 15 MB in a loaded notebook page).
+export class HostBody {
+  constructor(buffer, status, type) {
+    this.buffer = buffer;
+    this.status = status;
+    this.ok = status >= 200 && status < 300;
+    this.type = type || "application/octet-stream";
+  }
+
+  async arrayBuffer() { return this.buffer; }
+  async text() { return new TextDecoder().decode(this.buffer); }
+  async json() { return JSON.parse(await this.text()); }
+  async blob() { return new Blob([this.buffer], { type: this.type }); }
+}
+
 // The page's messages carried by a host: host.post(content) sends a JSON-able object, and
 // host.listen((content, buffer) => ...) receives {view, id?, status?, type?} with one
 // ArrayBuffer (a frame, or a get's body). Every page a host serves has its own view id; a
@@ -156,7 +174,7 @@ export class HostWire extends Requests {
       const p = this.gets.get(content.id);
       if (!p) return;
       this.gets.delete(content.id);
-      p.resolve(new Response(buffer, { status: content.status, headers: { "content-type": content.type || "application/octet-stream" } }));
+      p.resolve(new HostBody(buffer, content.status, content.type));
       return;
     }
     const received = performance.now();
