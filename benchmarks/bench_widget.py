@@ -11,7 +11,11 @@ this process, the page on 127.0.0.1) and by ``mc.widget(clip)`` in a real Jupyte
   its display included) to the editor's first drawn frame with every channel;
 * a drag of one key over 40 mouse steps: the preview requests sent and answered, the bytes the
   page received per preview (frame header and float64 data, as the page decodes them), against
-  the document's bytes, and the preview round trip (median, ms).
+  the document's bytes, and the preview round trip (median, ms), beside (widget) the kernel's
+  own time answering a preview (``w.handling``): the rest is the transport;
+* (widget) the wall-clock steps of the opening, kernel's and page's, from the cell's Shift+Enter.
+
+JupyterLab is driven by tests/lab_support.py, as the widget's browser test drives it.
 
 Needs JupyterLab, anywidget, Playwright and /usr/bin/chromium. Report the load average with it.
 """
@@ -22,8 +26,6 @@ import argparse
 import json
 import os
 import shutil
-import socket
-import subprocess
 import sys
 import tempfile
 import time
@@ -32,6 +34,10 @@ from pathlib import Path
 from typing import Any
 
 from benchmarks.bench_preview import ARGS, CHROMIUM, make_clip
+
+# the JupyterLab driver the widget's browser test uses (its waits on conditions, dialogs, retries)
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from lab_support import Lab, write_notebook  # noqa: E402
 
 TOKEN = "bench-widget-token"
 # counts what reaches the page through its transport (either one): bytes of every decoded frame
@@ -67,9 +73,8 @@ def drag(page: Any, frame: Any, offset: tuple[float, float], name: str) -> dict[
     stats = frame.evaluate("() => window.mcEditor.stats()")
     page.mouse.up()
     frame.evaluate("() => window.mcEditor.idle()")
-    ms = sorted(stats["previewMs"])
     return {"previews": stats["previews"], "bytes_per_preview": rx["bytes"] / max(rx["n"], 1),
-            "messages": rx["n"], "preview_ms_median": ms[len(ms) // 2] if ms else None,
+            "messages": rx["n"], "preview_ms_median": _median(stats["previewMs"]),
             "committed": len(frame.evaluate("() => window.mcEditor.log()"))}
 
 
@@ -110,58 +115,24 @@ def server_run(browser: Any, path: Path, name: str) -> dict[str, Any]:
         srv.stop()
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any]:
-    import nbformat
-
     import motioncurves as mc
 
     src = str(Path(mc.__file__).resolve().parents[1])
-    nb = nbformat.v4.new_notebook()
-    nb.cells = [nbformat.v4.new_code_cell(f"import motioncurves as mc\nclip = mc.load({str(path)!r})\nprint('LOADED')"),
-                nbformat.v4.new_code_cell("import time\n_t = time.time()\n"
-                                          "w = mc.widget(clip, height=600, preview=False)\n"
-                                          "w.timings['kernel: cell started'] = _t\nw"),
-                nbformat.v4.new_code_cell("import json\nprint('TRAFFIC', w.traffic, 'STEPS', json.dumps(w.timings), "
-                                          "'DOC', len(w._service.document()))")]
-    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-    nbformat.write(nb, root / "bench.ipynb")
-    port = _free_port()
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join([src, os.environ.get("PYTHONPATH", "")]),
-           "JUPYTER_CONFIG_DIR": str(root / ".config"), "JUPYTER_RUNTIME_DIR": str(root / ".runtime"),
-           "JUPYTERLAB_WORKSPACES_DIR": str(root / ".workspaces"), "JUPYTERLAB_SETTINGS_DIR": str(root / ".settings")}
-    proc = subprocess.Popen([sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1",
-                             f"--ServerApp.port={port}", f"--IdentityProvider.token={TOKEN}",
-                             f"--ServerApp.root_dir={root}", "--ServerApp.allow_root=True",
-                             "--ServerApp.terminals_enabled=False"],
-                            cwd=root, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    write_notebook(root / "bench.ipynb", [
+        f"import motioncurves as mc\nclip = mc.load({str(path)!r})\nprint('LOADED')",
+        "import time\n_t = time.time()\nw = mc.widget(clip, height=600, preview=False)\n"
+        "w.timings['kernel: cell started'] = _t\nw",
+        "import json\nprint('TRAFFIC', w.traffic, 'STEPS', json.dumps(w.timings), 'DOC', len(w._service.document()), "
+        "'HANDLING', json.dumps(w.handling))"])
+    lab = Lab(root, TOKEN, src).start()
     try:
-        deadline = time.monotonic() + 120
-        while True:
-            try:
-                urllib.request.urlopen(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", timeout=2)
-                break
-            except OSError:
-                if time.monotonic() > deadline:
-                    raise RuntimeError("JupyterLab did not start") from None
-                time.sleep(0.2)
-        page = browser.new_page(viewport={"width": 1400, "height": 900})
-        page.goto(f"http://127.0.0.1:{port}/lab/tree/bench.ipynb?token={TOKEN}")
-        cells = page.locator(".jp-Notebook .jp-Cell")
-        page.wait_for_function("() => document.querySelectorAll('.jp-Notebook .jp-Cell').length >= 3",
-                               timeout=120_000)
-
-        def run(i: int) -> None:
-            cells.nth(i).locator(".jp-InputArea-editor").click()
-            page.keyboard.press("Shift+Enter")
-
-        run(0)
-        cells.nth(0).locator(".jp-OutputArea-output", has_text="LOADED").wait_for(timeout=120_000)
+        page = lab.open(browser, "bench.ipynb", {"width": 1400, "height": 900})
+        lab.wait_notebook(3, 180)
+        lab.run_cell(0, 120)
+        lab.wait_output(0, "LOADED", 180)
+        lab.wait_for("() => !!document.querySelector(\".jp-Notebook-ExecutionIndicator[data-status='idle']\")",
+                     "an idle kernel", 120)
         cdp = None
         if os.environ.get("MC_BENCH_PROFILE"):  # a CPU profile of the page's opening (Chrome DevTools)
             cdp = page.context.new_cdp_session(page)
@@ -169,10 +140,8 @@ def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any
             cdp.send("Profiler.setSamplingInterval", {"interval": 500})
             cdp.send("Profiler.start")
         t0 = time.perf_counter()
-        run(1)
-        el = page.wait_for_selector("iframe.motioncurves-editor", timeout=120_000)
-        frame = el.content_frame()
-        frame.wait_for_function("() => window.mcEditor && window.mcEditor.ready", timeout=300_000)
+        lab.run_cell(1, 120)
+        el, frame = lab.widget_frame(300)
         opened = time.perf_counter() - t0
         t0_wall = time.time() - opened
         steps = frame.evaluate(STEPS)
@@ -181,22 +150,25 @@ def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any
         el.scroll_into_view_if_needed()
         box = el.bounding_box()
         out = {"open_s": opened, **drag(page, frame, (box["x"], box["y"]), name)}
-        run(2)
-        text = cells.nth(2).locator(".jp-OutputArea-output", has_text="TRAFFIC").inner_text()
-        out["kernel_traffic_after"] = text.split("TRAFFIC", 1)[1].split("STEPS", 1)[0].strip()
+        lab.run_cell(2, 120)
+        text = lab.wait_output(2, "TRAFFIC", 120)
+        out["kernel_traffic_after"] = text.split("STEPS", 1)[0].strip()
         kernel = json.loads(text.split("STEPS", 1)[1].split("DOC", 1)[0].strip())
-        out["document_bytes"] = int(text.split("DOC", 1)[1].strip())
+        out["document_bytes"] = int(text.split("DOC", 1)[1].split("HANDLING", 1)[0].strip())
+        handling = json.loads(text.split("HANDLING", 1)[1].strip())
+        out["kernel_preview_ms_median"] = _median([1000 * x for x in handling.get("preview", [])])
         # wall-clock steps of the opening, from the cell's Shift+Enter (page and kernel share the clock)
         marks = {**{k: v / 1000 for k, v in steps.items()}, **kernel}
         out["open_steps_s"] = {k: round(v - t0_wall, 3) for k, v in sorted(marks.items(), key=lambda kv: kv[1])}
         page.close()
         return out
     finally:
-        proc.terminate()
-        try:
-            proc.wait(10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
+        lab.stop()
+
+
+def _median(xs: list[float]) -> float | None:
+    xs = sorted(xs)
+    return xs[len(xs) // 2] if xs else None
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -230,9 +202,12 @@ def main(argv: list[str] | None = None) -> int:
                 r = result[k]
                 if r is None:
                     continue
+                kernel = r.get("kernel_preview_ms_median")
                 print(f"  {k:7s} open {r['open_s']:.2f} s; drag: {r['previews']} previews, "
                       f"{r['bytes_per_preview'] / 1024:.1f} KiB per preview, round trip "
-                      f"{r['preview_ms_median']:.0f} ms (median), committed {r['committed']}")
+                      f"{r['preview_ms_median']:.0f} ms (median"
+                      + ("" if kernel is None else f"; in the kernel {kernel:.1f} ms")
+                      + f"), committed {r['committed']}")
             ratio = result["open_ratio_widget_over_server"]
             print(f"  document {widget['document_bytes'] / 1024:.0f} KiB; widget open / server open "
                   f"{'-' if ratio is None else f'{ratio:.2f}'}; kernel sent {widget['kernel_traffic_after']}")

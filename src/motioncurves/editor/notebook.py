@@ -158,6 +158,9 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
         self.traffic = {"messages": 0, "bytes": 0}
         #: Wall-clock times (time.time()) of the first opening's steps in the kernel (benchmarks).
         self.timings: dict[str, float] = {}
+        #: Seconds the kernel took to answer the page's requests, by op (the last 200 of each;
+        #: what the round-trip measurements set against the page's figures).
+        self.handling: dict[str, list[float]] = {}
         self.on_msg(self._on_msg)
         # the document (every channel's draw model) is built aside while the output shows the
         # widget and its page starts, so that it is ready, or nearly, when the page asks for it
@@ -257,8 +260,12 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
             msg_id = request_id(content)
             self._aside.submit(self._report, view, msg_id)
         else:
+            t0 = time.perf_counter()
             self._deliver(self._service.respond(content), view)
             self._sync_clip()
+            took = self.handling.setdefault(str(op), [])
+            took.append(time.perf_counter() - t0)
+            del took[:-200]
 
     def _report(self, view: Any, msg_id: Any) -> None:
         try:
