@@ -8,7 +8,9 @@ this process, the page on 127.0.0.1) and by ``mc.widget(clip)`` in a real Jupyte
 (its own server and kernel on 127.0.0.1). For each it reports
 
 * open: from the request (the page's navigation; the cell's Shift+Enter, ``mc.widget(clip)`` and
-  its display included) to the editor's first drawn frame with every channel;
+  its display included) to the editor's first drawn frame with every channel, by the page's own
+  clock (``drawn``), and as Playwright sees it (later when the page's thread is busy after it:
+  the motion report, the 3-D module);
 * a drag of one key over 40 mouse steps: the preview requests sent and answered, the bytes the
   page received per preview (frame header and float64 data, as the page decodes them), against
   the document's bytes, and the preview round trip (median, ms), beside (widget) the kernel's
@@ -102,13 +104,15 @@ def server_run(browser: Any, path: Path, name: str) -> dict[str, Any]:
     srv = ServerThread(create_app(path, TOKEN, port=port), sock).start()
     try:
         page = browser.new_page(viewport={"width": 1400, "height": 800})
-        t0 = time.perf_counter()
+        t0, t0_wall = time.perf_counter(), time.time()
         page.goto(url_for(port, TOKEN) + "&preview=0")
         page.wait_for_function("() => window.mcEditor && window.mcEditor.ready", timeout=300_000)
         opened = time.perf_counter() - t0
+        drawn = page.evaluate(STEPS)["page: editor ready"] / 1000 - t0_wall
         doc = len(urllib.request.urlopen(urllib.request.Request(
             f"http://127.0.0.1:{port}/document", headers={"Authorization": f"Bearer {TOKEN}"})).read())
-        out = {"open_s": opened, "document_bytes": doc, **drag(page, page.main_frame, (0.0, 0.0), name)}
+        out = {"open_s": opened, "drawn_s": drawn, "document_bytes": doc,
+               **drag(page, page.main_frame, (0.0, 0.0), name)}
         page.close()
         return out
     finally:
@@ -149,7 +153,8 @@ def widget_run(browser: Any, path: Path, name: str, root: Path) -> dict[str, Any
             _summarise(cdp.send("Profiler.stop")["profile"], os.environ["MC_BENCH_PROFILE"])
         el.scroll_into_view_if_needed()
         box = el.bounding_box()
-        out = {"open_s": opened, **drag(page, frame, (box["x"], box["y"]), name)}
+        out = {"open_s": opened, "drawn_s": steps["page: editor ready"] / 1000 - t0_wall,
+               **drag(page, frame, (box["x"], box["y"]), name)}
         lab.run_cell(2, 120)
         text = lab.wait_output(2, "TRAFFIC", 120)
         out["kernel_traffic_after"] = text.split("STEPS", 1)[0].strip()
@@ -192,7 +197,7 @@ def main(argv: list[str] | None = None) -> int:
             browser.close()
         result = {"channels": a.channels, "keys": a.keys, "loadavg": Path("/proc/loadavg").read_text().split()[:3],
                   "server": server, "widget": widget,
-                  "open_ratio_widget_over_server": widget["open_s"] / server["open_s"] if server else None,
+                  "open_ratio_widget_over_server": widget["drawn_s"] / server["drawn_s"] if server else None,
                   "preview_bytes_over_document": widget["bytes_per_preview"] / widget["document_bytes"]}
         if a.json:
             print(json.dumps(result, indent=1))
@@ -203,7 +208,8 @@ def main(argv: list[str] | None = None) -> int:
                 if r is None:
                     continue
                 kernel = r.get("kernel_preview_ms_median")
-                print(f"  {k:7s} open {r['open_s']:.2f} s; drag: {r['previews']} previews, "
+                print(f"  {k:7s} drawn {r['drawn_s']:.2f} s (seen by Playwright {r['open_s']:.2f} s); drag: "
+                      f"{r['previews']} previews, "
                       f"{r['bytes_per_preview'] / 1024:.1f} KiB per preview, round trip "
                       f"{r['preview_ms_median']:.0f} ms (median"
                       + ("" if kernel is None else f"; in the kernel {kernel:.1f} ms")
