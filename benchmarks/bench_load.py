@@ -177,15 +177,24 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
 
 
 def maya_numbers(text: str, anim: bool) -> list[np.ndarray]:
-    """The peer of reading a Maya file: every curve's key times and values parsed by numpy (a
-    regular expression finds the ``.ktv`` lists of a ``.ma``, the ``keys { ... }`` blocks of an
-    ``.anim``), the least a reader does with the text."""
+    """The peer of reading a Maya file: the numbers of every curve's keys found by a regular
+    expression and parsed by numpy, the least a reader does with the text. In a ``.ma``, every
+    key array statement (``setAttr -s N ".ktv[a:b]" ...;`` and ``.kit``, ``.kot``, ``.kix``,
+    ``.kiy``, ``.kox``, ``.koy``, ``.kl``: times, values, tangent types and tangents, the lock
+    flags' yes/no as booleans) is one array; in an ``.anim``, every number of every key line of a
+    ``keys { ... }`` block (time, value, the lock and breakdown flags, the fixed tangents' angles
+    and weights) is one array per block. Not included: the curve names, connections and
+    settings, the tangent type words of an ``.anim``."""
     import re
 
     if anim:
-        blocks = re.findall(r"keys \{\n(.*?)\}", text, re.S)
-        return [np.array([ln.split()[:2] for ln in b.splitlines() if ln.strip()], dtype=float) for b in blocks]
-    return [np.array(m.split(), dtype=float).reshape(-1, 2) for m in re.findall(r'"\.ktv\[[^\]]*\]"\s+([^;]*);', text)]
+        number = re.compile(r"(?<![A-Za-z])-?[0-9][0-9.e+-]*")
+        return [np.array(number.findall(b), dtype=float) for b in re.findall(r"keys \{\n(.*?)\}", text, re.S)]
+    out = []
+    for attr, body in re.findall(r'"\.(k[a-z]+)\[[^\]]*\]"\s+([^;]*);', text):
+        toks = body.split()
+        out.append(np.array(toks) == "yes" if attr == "kl" else np.array(toks, dtype=float))
+    return out
 
 
 def maya_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
@@ -207,7 +216,9 @@ def maya_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
         anim = ext == ".anim"
         read = maya._read_anim if anim else maya._read_ma
         got = read(text, str(path))
-        assert sum(len(a) for a in maya_numbers(text, anim)) == sum(c.n_keys for c in got.channels.values())
+        numbers_per_key = 5 if anim else 9  # (.anim: t, v, three flags; .ma: ktv pair, two types, four tangents, lock)
+        n_numbers = sum(len(a) for a in maya_numbers(text, anim))
+        assert n_numbers == numbers_per_key * sum(c.n_keys for c in got.channels.values())
         (ours, per_key, peer) = side_by_side([lambda p=path: maya.read_maya(p),
                                               lambda t=text, r=read, p=path: r(t, str(p), per_key=True),
                                               lambda t=text, a=anim: maya_numbers(t, a)], repeat)

@@ -53,7 +53,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Iterator
+from collections.abc import Container, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -203,40 +203,45 @@ class _Raw:
         self.fullname: str | None = None
 
 
-def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
-    fps = 24.0
-    curves: list[_Raw] = []
-    cur: _Raw | None = None
-    conns: dict[str, str] = {}
-    for line, tk in _statements(text, file):
-        ctx: dict[str, Any] = {"file": file}
+class _MaState:
+    """What the statements of a ``.ma`` have said so far: the time unit, the animCurve nodes (their
+    settings and key arrays by index, the last statement winning), the connections of their
+    outputs. :meth:`statement` applies one statement, as :func:`_parse_ma` reads them in turn."""
+
+    def __init__(self, file: str) -> None:
+        self.file = file
+        self.fps = 24.0
+        self.curves: list[_Raw] = []
+        self.cur: _Raw | None = None
+        self.conns: dict[str, str] = {}
+
+    def statement(self, line: int, tk: list[str]) -> None:
+        """Apply one statement (its tokens, strings unquoted) begun at ``line``."""
+        file = self.file
         cmd = tk[0]
         if cmd == "currentUnit":
             for i, t in enumerate(tk):
                 if t == "-t" and i + 1 < len(tk):
-                    fps = _fps_of(tk[i + 1], {"file": file, "field": f"line {line}"})
-            continue
+                    self.fps = _fps_of(tk[i + 1], {"file": file, "field": f"line {line}"})
+            return
         if cmd == "createNode":
             typ = tk[1] if len(tk) > 1 else ""
             name = tk[tk.index("-n") + 1] if "-n" in tk and tk.index("-n") + 1 < len(tk) else typ
-            if re.fullmatch(r"animCurveT[LAUT]", typ):
-                cur = _Raw(name, typ, line)
-                curves.append(cur)
-            else:
-                cur = None
-            continue
+            self.create_node(typ, name, line)
+            return
         if cmd in ("select", "requires", "fileInfo", "file", "relationship"):
             if cmd == "select":
-                cur = None
-            continue
+                self.cur = None
+            return
         if cmd == "connectAttr" and len(tk) >= 3:
             src = [t for t in tk[1:] if not t.startswith("-")]
             if len(src) >= 2 and src[0].endswith(".o"):
-                conns.setdefault(src[0][:-2], src[1])
-            continue
+                self.conns.setdefault(src[0][:-2], src[1])
+            return
+        cur = self.cur
         if cmd != "setAttr" or cur is None:
-            continue
-        ctx = {"file": file, "channel": cur.name, "field": f"line {line}"}
+            return
+        ctx: dict[str, Any] = {"file": file, "channel": cur.name, "field": f"line {line}"}
         args = [t for t in tk[1:]]
         # drop flags: -s N, -k on, -type T, -l on, -cb on, -av
         vals: list[str] = []
@@ -256,10 +261,10 @@ def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
                 vals.append(a)
             i += 1
         if attr is None:
-            continue
+            return
         m = re.fullmatch(r"\.(\w+)(\[[\d:]+\])?", attr)
         if not m:
-            continue
+            return
         name, idx = m.group(1), m.group(2)
         if name == "fullname" and vals:
             cur.fullname = vals[0]
@@ -283,7 +288,7 @@ def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
                 cur.values[k] = _num(vals[2 * j + 1], ctx)
         elif name in cur.arrays:
             if idx is None:
-                continue
+                return
             rng = _indices(idx, 0, ctx)
             if len(vals) != len(rng):
                 raise FormatError(f"{name}{idx} needs {len(rng)} values, found {len(vals)}", **ctx)
@@ -291,7 +296,21 @@ def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
                 v = vals[j]
                 cur.arrays[name][k] = float(_bool(v)) if v in ("yes", "no", "true", "false", "on", "off") \
                     else _num(v, ctx)
-    return fps, curves, conns
+
+    def create_node(self, typ: str, name: str, line: int) -> None:
+        """A ``createNode``: an animCurve node becomes the current curve, any other node ends it."""
+        if re.fullmatch(r"animCurveT[LAUT]", typ):
+            self.cur = _Raw(name, typ, line)
+            self.curves.append(self.cur)
+        else:
+            self.cur = None
+
+
+def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
+    state = _MaState(file)
+    for line, tk in _statements(text, file):
+        state.statement(line, tk)
+    return state.fps, state.curves, state.conns
 
 
 # -------------------------------------------------------------------------------------------------
@@ -516,7 +535,40 @@ def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]
                                                    fps, INFINITY[r.pre], INFINITY[r.post], ctx, meta)
 
 
+def _ma_channel_name(r: _Raw, conns: dict[str, str], taken: Container[str]) -> tuple[str, str | None]:
+    """The channel name of an animCurve node (and the destination it is connected to): the
+    connected ``node.longAttribute``, else the node named ``NODE_ATTR``, else the node's name;
+    ``name#node`` where ``taken`` has the name already."""
+    dest = conns.get(r.name) or r.fullname
+    hint = r.name.rpartition("_")[2] if "_" in r.name else None
+    if dest and "." in dest:
+        node, _, attr = dest.rpartition(".")
+        node = node.rpartition("|")[2]
+        name = f"{node}.{_long(attr, hint)}"
+    elif "_" in r.name and (r.name.rpartition("_")[2] in LONG_NAMES or r.name.rpartition("_")[2] in _SHORT):
+        node, _, attr = r.name.rpartition("_")
+        name = f"{node}.{_long(attr)}"
+    else:
+        name = r.name
+    if name in taken:
+        name = f"{name}#{r.name}"
+    return name, dest
+
+
 def _read_ma(text: str, file: str, per_key: bool = False) -> Clip:
+    """The clip of a ``.ma`` text: read in bulk (:func:`motioncurves.io._maya_bulk.read_ma`) where
+    it covers the file, else statement by statement and curve by curve (``per_key``: a Key object
+    per key, the reference), which names the first bad key."""
+    if not per_key:
+        from ._maya_bulk import read_ma
+
+        clip = read_ma(text, file)
+        if clip is not None:
+            return clip
+    return _read_ma_statements(text, file, per_key)
+
+
+def _read_ma_statements(text: str, file: str, per_key: bool = False) -> Clip:
     fps, curves, conns = _parse_ma(text, file)
     if not curves:
         lines = text.count("\n") + (0 if text.endswith("\n") else 1)
@@ -524,19 +576,7 @@ def _read_ma(text: str, file: str, per_key: bool = False) -> Clip:
                           f"line {lines}, without one", file=file)
     channels: dict[str, Any] = {}
     for r in curves:
-        dest = conns.get(r.name) or r.fullname
-        hint = r.name.rpartition("_")[2] if "_" in r.name else None
-        if dest and "." in dest:
-            node, _, attr = dest.rpartition(".")
-            node = node.rpartition("|")[2]
-            name = f"{node}.{_long(attr, hint)}"
-        elif "_" in r.name and (r.name.rpartition("_")[2] in LONG_NAMES or r.name.rpartition("_")[2] in _SHORT):
-            node, _, attr = r.name.rpartition("_")
-            name = f"{node}.{_long(attr)}"
-        else:
-            node, attr, name = r.name, "", r.name
-        if name in channels:
-            name = f"{name}#{r.name}"
+        name, dest = _ma_channel_name(r, conns, channels)
         channels[name] = _ma_curve(r, fps, file, name, {"node": r.name, "destination": dest}, per_key)
     return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": {"format": "ma"}})
 
@@ -553,6 +593,18 @@ ANIM_STATEMENTS = ("animVersion", "mayaVersion", "timeUnit", "linearUnit", "angu
 
 
 def _read_anim(text: str, file: str, per_key: bool = False) -> Clip:
+    """The clip of an ``.anim`` text: read in bulk (:func:`motioncurves.io._maya_bulk.read_anim`)
+    where it covers the file, else line by line and curve by curve (``per_key``: the reference)."""
+    if not per_key:
+        from ._maya_bulk import read_anim
+
+        clip = read_anim(text, file)
+        if clip is not None:
+            return clip
+    return _read_anim_lines(text, file, per_key)
+
+
+def _read_anim_lines(text: str, file: str, per_key: bool = False) -> Clip:
     fps = 24.0
     channels: dict[str, Any] = {}
     lines = text.splitlines()

@@ -1,0 +1,609 @@
+"""Maya ``.ma`` and ``.anim`` files read in bulk: every key of every animCurve in one set of arrays.
+
+:func:`read_ma` and :func:`read_anim` give what :func:`motioncurves.io.maya._read_ma` and
+:func:`~motioncurves.io.maya._read_anim` give key by key (their reference), bit for bit, with
+Python work per curve and per header statement only:
+
+* a ``.ma`` is cut into statements by one regular expression that covers the whole text
+  (blank and ``//`` comment lines between statements, strings closed on their line, a statement
+  beginning with a command name: what the MEL tokeniser accepts). The statements that carry the
+  keys, ``setAttr [-s N] ".ktv[a:b]" numbers;`` and the other key arrays, are matched whole and
+  their numbers parsed together per array (``float`` of every token, as the tokeniser's reader
+  parses each); ``createNode T -n "name"`` and ``connectAttr "a.o" "b.attr"`` are matched too;
+  any other statement is tokenised and applied as the reference applies it
+  (:class:`~motioncurves.io.maya._MaState`). The per-index key arrays (the last statement for an
+  index winning) are then gathered with ``np.unique`` on (curve, index);
+* an ``.anim`` has its ``keys { ... }`` bodies cut out by one regular expression; the header
+  lines around them are read line by line as the reference reads them, and every key line of
+  every body is matched by one regular expression (time, value, tangent types, lock, and the
+  fixed tangents' angles and weights), its numbers parsed together;
+* :func:`_curves` turns the columns of every curve into curves of one key table
+  (:func:`motioncurves.columns.KeyTable`) in array operations, as
+  :func:`~motioncurves.io.maya._build_columns` does per curve (handles from the stored tangents,
+  weighted or by slope, the interpolation from the out tangent, linear infinity's slope from the
+  end handle resolved in bulk).
+
+Anything these patterns do not cover, and any file the reference would refuse, returns None:
+the caller then reads the file with the per-curve path, which names the first bad key (file,
+channel, key index, field) exactly as the reference does. The functions never raise.
+
+Notes
+-----
+The arithmetic is the reference's, operation for operation: a weighted handle is
+:math:`(x f / 3, y / 3)`, a non-weighted one :math:`(s/3, m s / 3)` with slope
+:math:`m = y / (x f)` and :math:`s` the interval beside the key (the neighbouring one at an end,
+1 for a single key); an ``.anim`` tangent is :math:`(w \\cos a, w \\sin a)` with ``math.cos`` and
+``math.sin`` (numpy's may differ by an ulp) and ``math.radians``.
+"""
+
+from __future__ import annotations
+
+import gc
+import math
+import re
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from itertools import chain, repeat
+from typing import Any
+
+import numpy as np
+
+from ..clip import Clip
+from ..errors import FormatError
+from ..extrapolation import CYCLIC_MODES, Extrapolation
+
+__all__ = ["read_ma", "read_anim"]
+
+
+class _Fallback(Exception):
+    """The bulk path does not cover this file: read it with the per-curve path."""
+
+
+# whitespace other than space, tab and newline changes what strip/split/splitlines do
+_ODD_SPACE = re.compile(r"[^\S \t\n]|\x00")
+_ODD_ASCII = ("\r", "\x0b", "\x0c", "\x1c", "\x1d", "\x1e", "\x1f", "\x00")
+
+
+def _odd(text: str) -> bool:
+    if text.isascii():
+        return any(c in text for c in _ODD_ASCII)
+    return _ODD_SPACE.search(text) is not None
+
+
+def _plain(text: str) -> str:
+    """The text with CRLF line ends made LF (the same lines for ``splitlines``); other line
+    separators and odd whitespace are left to the per-curve path."""
+    if _odd(text):
+        text = text.replace("\r\n", "\n")
+        if _odd(text):
+            raise _Fallback
+    return text
+
+
+@contextmanager
+def _no_collection() -> Iterator[None]:
+    """The cyclic garbage collector paused while a file is parsed: the parse makes 10^5 strings
+    and tuples and no cycles, and each collection would walk them all (a third of the time of a
+    1,000-curve ``.ma``); restored after, whatever happens."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _bulk(parse: Callable[[str, str], Clip], text: str, file: str) -> Clip | None:
+    try:
+        with _no_collection():
+            return parse(text, file)
+    except (_Fallback, FormatError):
+        return None
+
+
+def _floats(tokens: Any, n: int) -> np.ndarray:
+    """``float`` of every token (Python's parser, as the reference's), all finite."""
+    try:
+        out = np.fromiter(map(float, tokens), float, n)
+    except (ValueError, TypeError, OverflowError):
+        raise _Fallback from None
+    if not np.isfinite(out).all():
+        raise _Fallback
+    return out
+
+
+# -------------------------------------------------------------------------------------------------
+# columns -> curves
+# -------------------------------------------------------------------------------------------------
+
+
+def _type_tables() -> tuple[tuple[str, ...], np.ndarray, int, int, int, int, int]:
+    from ..columns import TANGENT_CODE
+    from .maya import _MODE, TANGENT_CODES
+
+    names = tuple(TANGENT_CODES.values())
+    modes = np.array([TANGENT_CODE[_MODE.get(n, "maya_auto")] for n in names], np.int8)
+    return (names, modes, names.index("fixed"), names.index("step"), names.index("stepnext"),
+            names.index("linear"), TANGENT_CODE["free"])
+
+
+def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np.ndarray, tin: np.ndarray,
+            tout: np.ndarray, weighted: np.ndarray, fps: np.ndarray, pre: list[str], post: list[str],
+            metas: list[dict[str, Any]], file: str) -> list[Any]:
+    """Curves of one key table from every curve's columns: ``ko`` (C+1) key offsets, ``t``,
+    ``v`` (K), ``it``/``ot`` (K) indices into ``TANGENT_CODES``' names, ``tin``/``tout`` (K, 2)
+    the stored tangents (x in seconds, y in value), ``weighted``/``fps`` (C), the infinity
+    names and each curve's meta; as :func:`~motioncurves.io.maya._build_columns` and
+    :func:`~motioncurves.io.maya._curves` make them curve by curve."""
+    from .. import columns
+    from ..columns import INTERP_CODE, KeyTable
+    from ..curve import Curve
+
+    names, modes, FIXED, STEP, STEPNEXT, LINEAR, FREE = _type_tables()
+    C = len(ko) - 1
+    K = len(t)
+    counts = np.diff(ko)
+    if C == 0 or (counts == 0).any():
+        raise _Fallback
+    chan = np.repeat(np.arange(C), counts)
+    first = np.zeros(K, bool)
+    first[ko[:-1]] = True
+    last = np.zeros(K, bool)
+    last[ko[1:] - 1] = True
+    if K > 1 and (~(t[1:] > t[:-1]) & ~first[1:]).any():
+        raise _Fallback  # times that do not increase: the reference names the key
+    interp = np.full(K, INTERP_CODE["bezier"], np.int8)
+    interp[ot == STEP] = INTERP_CODE["constant"]
+    interp[ot == STEPNEXT] = INTERP_CODE["step_next"]
+    lin = np.zeros(K, bool)
+    lin[:-1] = (ot[:-1] == LINEAR) & (it[1:] == LINEAR) & ~last[:-1]
+    interp[lin] = INTERP_CODE["linear"]
+    # the interval beside each key: before it (in side), after it (out side); a curve's end takes
+    # its only neighbour's, a single key 1
+    d = np.empty(K)
+    d[0] = math.nan
+    d[1:] = t[1:] - t[:-1]
+    single = first & last
+    span_in = d.copy()
+    fk = np.flatnonzero(first & ~single)
+    span_in[fk] = d[fk + 1]
+    span_out = np.empty(K)
+    span_out[:-1] = d[1:]
+    lk = np.flatnonzero(last & ~single)
+    span_out[lk] = d[lk]
+    span_in[single] = 1.0
+    span_out[single] = 1.0
+    w = weighted[chan]
+    f = fps[chan]
+    hs = []
+    mm = []
+    for side, typ, tan, span in (("in", it, tin, span_in), ("out", ot, tout, span_out)):
+        fixed = typ == FIXED
+        x, y = tan[:, 0], tan[:, 1]
+        if (fixed & np.isnan(x)).any() or (fixed & ~w & (x == 0) & (y != 0)).any():
+            raise _Fallback
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope = np.where(x != 0, y / (x * f), 0.0)
+        h = np.where(w[:, None], np.stack([x * f / 3.0, y / 3.0], axis=1),
+                     np.stack([span / 3.0, slope * span / 3.0], axis=1))
+        if side == "in":
+            h = -h
+        h[~fixed] = math.nan
+        m = modes[typ]
+        m[fixed] = FREE
+        hs.append(h)
+        mm.append(m)
+    table = KeyTable(
+        key_offsets=ko, t=t, v=v, vin=v, interp=interp, m_in=mm[0], m_out=mm[1], hin=hs[0], hout=hs[1],
+        weighted=weighted.astype(bool), smoothing=np.zeros(C, np.int8),
+        anti_regression=np.full(C, columns.ANTI_REGRESSIONS.index("keep_start"), np.int8),
+        pre=(Extrapolation(),) * C, post=(Extrapolation(),) * C, frames_per_unit=np.ones(C))
+    if columns.bad_channels(table).any():
+        raise _Fallback
+    # extrapolation: linear takes the slope of the end key's handle as resolved (held ends)
+    rows = [c for c in range(C) if pre[c] == "linear" or post[c] == "linear"]
+    slopes: dict[tuple[int, str], float] = {}
+    if rows:
+        sub = table.select(np.array(rows))
+        hin, hout = columns.resolve_handles(sub)
+        for j, c in enumerate(rows):
+            a, b = int(sub.key_offsets[j]), int(sub.key_offsets[j + 1])
+            for which, h in (("pre", hin[a]), ("post", hout[b - 1])):
+                slopes[(c, which)] = float(h[1] / h[0]) if h[0] != 0 else 0.0
+    cache: dict[tuple[str, bool], Extrapolation] = {}
+
+    def end(mode: str, c: int, which: str) -> Extrapolation:
+        if mode == "linear":
+            return Extrapolation("linear", slope=slopes[(c, which)])
+        key = (mode, bool(counts[c] < 2))
+        e = cache.get(key)
+        if e is None:
+            if key[1] and mode != "constant":
+                e = Extrapolation()
+            else:
+                e = Extrapolation(mode, seam="far") if mode in CYCLIC_MODES else Extrapolation(mode)
+            cache[key] = e
+        return e
+
+    try:
+        pres = tuple(end(m, c, "pre") for c, m in enumerate(pre))
+        posts = tuple(end(m, c, "post") for c, m in enumerate(post))
+    except FormatError:
+        raise _Fallback from None
+    table = KeyTable(**{**{k: getattr(table, k) for k in table.__dataclass_fields__}, "pre": pres, "post": posts})
+    pairs = np.stack([np.array(names, dtype=object)[it], np.array(names, dtype=object)[ot]], axis=1).tolist()
+    kol = ko.tolist()
+    for c, meta in enumerate(metas):
+        meta["maya"]["tangent_types"] = pairs[kol[c]:kol[c + 1]]
+    return Curve.all_of_table(table, [{"meta": m} for m in metas])
+
+
+def _clip(names: list[str], curves: list[Any], fps: float, fmt: str) -> Clip:
+    if len(set(names)) != len(names):
+        raise _Fallback  # a later curve of the same name replaces an earlier one: left to the reference
+    return Clip(dict(zip(names, curves, strict=True)), fps=fps, time_unit="frame", meta={"maya": {"format": fmt}})
+
+
+# -------------------------------------------------------------------------------------------------
+# .ma
+# -------------------------------------------------------------------------------------------------
+
+#: one statement of a .ma, with the gap before it (spaces, newlines, blank and comment lines):
+#: a key array ``setAttr`` (attr, index, numbers), a plain ``createNode``, a plain
+#: ``connectAttr``, or any other statement (command, rest); else one character the statements
+#: do not cover (the last group), so that the matches tile the text
+_MA_STATEMENT = re.compile(r'''
+    ([ \t]*(?:\n(?:[ \t]*(?://[^\n]*)?\n)*[ \t]*)?
+    (?:
+        setAttr[ \t]+(?:-s[ \t]+[0-9]+[ \t]+)?"\.([A-Za-z0-9_]+)(?:\[([0-9]+)(?::([0-9]+))?\])?"
+            ([-+.0-9A-Za-z_ \t\n]*+)
+      | createNode[ \t]+([A-Za-z0-9_]+)[ \t]+-n[ \t]+"([^"\\\n]*)"[ \t]*
+      | connectAttr[ \t]+"([^"\\\n]*)"[ \t]+"([^"\\\n]*)"[ \t]*
+      | ([A-Za-z_][A-Za-z0-9_]*)(?=[\s";])((?:[^;"]++|"(?:[^"\\\n]|\\.)*+")*+)
+    );
+    )|([\s\S])''', re.X)
+_MA_END = re.compile(r"[ \t]*(?:\n(?:[ \t]*(?://[^\n]*)?\n)*[ \t]*)?\Z")
+_MEL_TOKEN = re.compile(r'"((?:[^"\\]|\\.)*)"|([^\s;"]+)')
+_ARRAYS = ("ktv", "kit", "kot", "kix", "kiy", "kox", "koy", "kl", "kwl", "kbd")
+_SCALARS = {"tan": "default_tan", "wgt": "weighted", "pre": "pre", "pst": "post"}
+_BOOLS = {"yes": 1.0, "true": 1.0, "on": 1.0, "no": 0.0, "false": 0.0, "off": 0.0}
+#: the words of the key arrays read as the reference reads them (yes/no as 1/0), and the small
+#: integers of tangent codes and flags, whose float is known (any other token goes to ``float``)
+_KNOWN = {**_BOOLS, **{str(i): float(i) for i in range(32)}}
+
+
+def _gather(recs: list[tuple[int, str, str, str]], width: int, bools: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The (curve, index) keys and values (``width`` numbers each) of one key array's
+    statements, the last statement for an index winning, sorted by (curve, index)."""
+    if not recs:
+        return np.zeros(0, np.int64), np.zeros((0, width))
+    cur, los, his, vals = zip(*recs, strict=True)
+    if max(map(len, los)) > 9 or max(map(len, his)) > 9:
+        raise _Fallback  # an index beyond 32 bits
+    lo = np.array(los).astype(np.int64)
+    hi = np.array(his).astype(np.int64)
+    if (hi < lo).any():
+        raise _Fallback  # an index range backwards: the reference names it
+    toks = list(map(str.split, vals))
+    need = (hi - lo + 1) * width
+    if not np.array_equal(np.fromiter(map(len, toks), np.int64, len(toks)), need):
+        raise _Fallback  # the reference names the count
+    flat: Any = list(chain.from_iterable(toks))
+    if bools:
+        flat = map(_KNOWN.get, flat, flat)  # yes/no and the like as 1/0, as the reference reads them
+    values = _floats(flat, int(need.sum())).reshape(-1, width)
+    n = need // width
+    curve = np.repeat(np.array(cur, np.int64), n)
+    index = np.repeat(np.array(lo, np.int64), n) + (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n))
+    key = curve * (1 << 32) + index
+    if len(key) < 2 or bool((key[1:] > key[:-1]).all()):
+        return key, values  # every index once, in order (the usual file)
+    # the last statement for an index wins: the first in reverse
+    ukey, where = np.unique(key[::-1], return_index=True)
+    return ukey, values[::-1][where]
+
+
+def _lookup(keys: np.ndarray, ukey: np.ndarray, values: np.ndarray, default: np.ndarray) -> tuple[np.ndarray,
+                                                                                                  np.ndarray]:
+    pos = np.searchsorted(ukey, keys)
+    pos = np.minimum(pos, max(len(ukey) - 1, 0))
+    have = (ukey[pos] == keys) if len(ukey) else np.zeros(len(keys), bool)
+    out = default.copy()
+    if len(ukey):
+        out[have] = values[pos[have], 0]
+    return out, have
+
+
+def _parse_ma(text: str, file: str) -> Clip:
+    from .maya import INFINITY, TANGENT_CODES, _bool, _ma_channel_name, _MaState, _num
+
+    text = _plain(text)
+    s = "\n" + text + "\n"
+    found = _MA_STATEMENT.findall(s)
+    # the statements tile the text up to the first character they do not cover; the rest must be
+    # blank and comment lines
+    stray = [m[-1] for m in found]
+    n_st = next((i for i, c in enumerate(stray) if c), len(found))
+    if any(m[0] for m in found[n_st:]):
+        raise _Fallback
+    found = found[:n_st]
+    covered = sum(map(len, (m[0] for m in found)))
+    if not _MA_END.fullmatch(s, covered):
+        raise _Fallback
+    state = _MaState(file)
+    recs: dict[str, list[tuple[int, str, str, str]]] = {a: [] for a in _ARRAYS}
+    row = -1  # the current curve's row
+    for _, attr, lo, hi, vals, ctype, cname, csrc, cdst, cmd, rest, _ in found:
+        if attr:
+            # a setAttr of numbers and words; a token the reference takes for a flag (-k, -inf,
+            # ...) is not a finite number here, so such a file goes to the per-curve path
+            cur = state.cur
+            if cur is None:
+                continue
+            rec = recs.get(attr)
+            if rec is not None:
+                if not lo:
+                    if attr == "ktv":
+                        raise _Fallback
+                    continue
+                rec.append((row, lo, hi or lo, vals))
+            elif attr in _SCALARS:
+                v0 = vals.split()[:1]
+                if v0:  # as _MaState.statement reads them
+                    if attr == "wgt":
+                        cur.weighted = _bool(v0[0])
+                    else:
+                        setattr(cur, _SCALARS[attr], int(_num(v0[0], {})))
+            elif attr == "fullname":
+                state.statement(0, ["setAttr", f".{attr}" + (f"[{lo}:{hi}]" if hi else f"[{lo}]" if lo else ""),
+                                    *vals.split()])
+        elif ctype:
+            state.create_node(ctype, cname, 0)
+            row = len(state.curves) - 1
+        elif not cmd:  # connectAttr "a.o" "b.attr", as _MaState.statement reads it
+            src = [x for x in (csrc, cdst) if not x.startswith("-")]
+            if len(src) >= 2 and src[0].endswith(".o"):
+                state.conns.setdefault(src[0][:-2], src[1])
+        else:
+            tk = [m.group(1) if m.group(1) is not None else m.group(2) for m in _MEL_TOKEN.finditer(cmd + rest)]
+            n_before = len(state.curves)
+            state.statement(0, tk)
+            if len(state.curves) != n_before:
+                row = len(state.curves) - 1
+    del found, stray
+    curves = state.curves
+    if not curves:
+        raise _Fallback
+    C = len(curves)
+    ktv_key, tv = _gather(recs["ktv"], 2, False)
+    arrays = {a: _gather(recs[a], 1, True) for a in _ARRAYS[1:]}
+    chan = (ktv_key >> 32).astype(np.int64)
+    counts = np.bincount(chan, minlength=C)
+    ko = np.zeros(C + 1, np.int64)
+    np.cumsum(counts, out=ko[1:])
+    default_tan = np.array([float(r.default_tan) for r in curves])[chan]
+    type_index = np.full(max(TANGENT_CODES) + 1, -1, np.int64)
+    type_index[list(TANGENT_CODES)] = np.arange(len(TANGENT_CODES))
+
+    def types(arr: str) -> np.ndarray:
+        code, _ = _lookup(ktv_key, *arrays[arr], default_tan)
+        c = np.trunc(code)
+        ok = (c >= 0) & (c < len(type_index))
+        if not ok.all():
+            raise _Fallback
+        ti = type_index[c.astype(np.int64)]
+        if (ti < 0).any():
+            raise _Fallback
+        return ti
+
+    it, ot = types("kit"), types("kot")
+    nan = np.full(len(ktv_key), math.nan)
+
+    def tangents(ax: str, ay: str) -> np.ndarray:
+        x, hx = _lookup(ktv_key, *arrays[ax], nan)
+        y, hy = _lookup(ktv_key, *arrays[ay], nan)
+        both = hx & hy
+        return np.stack([np.where(both, x, 1.0), np.where(both, y, 0.0)], axis=1)
+
+    tin, tout = tangents("kix", "kiy"), tangents("kox", "koy")
+    for r in curves:
+        if r.pre not in INFINITY or r.post not in INFINITY:
+            raise _Fallback
+    names: list[str] = []
+    metas: list[dict[str, Any]] = []
+    taken: set[str] = set()
+    for r in curves:
+        name, dest = _ma_channel_name(r, state.conns, taken)
+        taken.add(name)
+        names.append(name)
+        metas.append({"maya": {"node": r.name, "destination": dest, "type": r.kind}})
+    made = _curves(ko, tv[:, 0].copy(), tv[:, 1].copy(), it, ot, tin, tout, np.array([r.weighted for r in curves]),
+                   np.full(C, state.fps), [INFINITY[r.pre] for r in curves], [INFINITY[r.post] for r in curves],
+                   metas, file)
+    return _clip(names, made, state.fps, "ma")
+
+
+def read_ma(text: str, file: str) -> Clip | None:
+    """The clip of a ``.ma`` text read in bulk, or None where the per-curve path must read it
+    (a form the patterns do not cover, or a file it refuses)."""
+    return _bulk(_parse_ma, text, file)
+
+
+# -------------------------------------------------------------------------------------------------
+# .anim
+# -------------------------------------------------------------------------------------------------
+
+_KEYS_BLOCK = re.compile(r"^[ \t]*keys[ \t]+\{[ \t]*\n((?:[ \t]*(?:[^\s}][^\n]*)?\n)*)(?=[ \t]*\})", re.M)
+_KEY_LINE = re.compile(r"^[ \t]*([^ \t\n;]++)[ \t]++([^ \t\n;]++)[ \t]++([^ \t\n;]++)[ \t]++([^ \t\n;]++)"
+                       r"[ \t]++([^ \t\n;]++)[ \t]++[^ \t\n;]++[ \t]++[^ \t\n;]++((?:[ \t]++[^ \t\n;]++)*+)"
+                       r"[ \t]*+;*+[ \t]*+$", re.M)
+_BLANK_LINE = re.compile(r"^[ \t]*$", re.M)
+_MARK = "keys {\x01"
+
+
+def _parse_anim(text: str, file: str) -> Clip:
+    from .maya import _INF_NAMES, _NAME_CODES, ANIM_STATEMENTS, INFINITY, TANGENT_CODES, _fps_of
+
+    text = _plain(text)
+    if "\x01" in text:
+        raise _Fallback
+    bodies: list[str] = []
+
+    def cut(m: re.Match[str]) -> str:
+        bodies.append(m.group(1))
+        return _MARK + "\n"
+
+    lines = _KEYS_BLOCK.sub(cut, text).splitlines()
+    fps = 24.0
+    ang_deg = True
+    current: str | None = None
+    names: list[str] = []
+    chans: list[tuple[float, bool, bool, str, str, str, list[int]]] = []
+    i = 0
+    nb = 0
+    n = len(lines)
+    while i < n:
+        raw = lines[i].strip()
+        i += 1
+        if not raw or raw.startswith("//"):
+            continue
+        tk = raw.rstrip(";").split()
+        head = tk[0]
+        if head not in ANIM_STATEMENTS or (head == "animData" and not raw.endswith("{")):
+            raise _Fallback
+        if head == "timeUnit" and len(tk) > 1:
+            fps = _fps_of(tk[1], {"file": file})
+        elif head == "angularUnit" and len(tk) > 1:
+            ang_deg = tk[1].startswith("deg")
+        elif head == "anim":
+            if len(tk) >= 7:
+                current = f"{tk[3]}.{tk[1].rpartition('.')[2]}"
+            else:
+                current = tk[1] if len(tk) > 1 else None
+        elif head == "animData":
+            name = current or f"curve{len(names)}"
+            weighted = False
+            pre = post = "constant"
+            kind = "animCurveTU"
+            mine: list[int] = []
+            in_keys = closed = False
+            while i < n:
+                raw = lines[i].strip()
+                i += 1
+                if not raw:
+                    continue
+                if raw.startswith("}"):
+                    if in_keys:
+                        in_keys = False
+                        continue
+                    closed = True
+                    break
+                if in_keys:
+                    raise _Fallback
+                if raw == _MARK:
+                    mine.append(nb)
+                    nb += 1
+                    in_keys = True
+                    continue
+                tk = raw.rstrip(";").split()
+                h = tk[0]
+                if h == "keys" and raw.endswith("{"):
+                    raise _Fallback  # a keys line the pattern did not take
+                if h == "weighted" and len(tk) > 1:
+                    weighted = tk[1] in ("1", "true")
+                elif h in ("preInfinity", "postInfinity") and len(tk) > 1:
+                    if tk[1] not in _INF_NAMES:
+                        raise _Fallback
+                    val = INFINITY[_INF_NAMES[tk[1]]]
+                    if h == "preInfinity":
+                        pre = val
+                    else:
+                        post = val
+                elif h == "output" and len(tk) > 1:
+                    kind = {"linear": "animCurveTL", "angular": "animCurveTA", "time": "animCurveTT"}.get(
+                        tk[1], "animCurveTU")
+            if not closed:
+                raise _Fallback
+            names.append(name)
+            chans.append((fps, ang_deg, weighted, pre, post, kind, mine))
+            current = None
+    if not chans or nb != len(bodies):
+        raise _Fallback
+    # every key line of every body, in one pattern
+    per_body = list(map(str.count, bodies, repeat("\n")))
+    order = [b for ch in chans for b in ch[6]]
+    if order != list(range(len(bodies))):
+        raise _Fallback
+    K = sum(per_body)
+    # the key lines' tokens as the reference splits them (a line's trailing ';' dropped), where
+    # no other ';' and no blank line is among them; else one pattern for every line
+    joined = "".join(bodies).replace(";\n", "\n")
+    toks = list(map(str.split, joined.split("\n")[:-1])) if ";" not in joined else []
+    lens = np.fromiter(map(len, toks), np.int64, len(toks))
+    if len(toks) == K and (lens >= 7).all():
+        flat = np.array(list(chain.from_iterable(toks)), dtype=object)
+        lo = np.zeros(K + 1, np.int64)
+        np.cumsum(lens, out=lo[1:])
+        cols: list[Any] = [flat[lo[:-1] + j] for j in range(5)]
+        extra = np.ones(len(flat), bool)
+        for j in range(7):
+            extra[lo[:-1] + j] = False
+        rest_flat: Any = flat[extra]
+        rc = lens - 7
+    else:
+        found = []
+        per_body = []
+        for body in bodies:
+            got = _KEY_LINE.findall(body)
+            # every line a key line or blank (the pattern's last blank match is the empty end)
+            if len(got) != body.count("\n") and len(got) + len(_BLANK_LINE.findall(body)) - 1 != body.count("\n"):
+                raise _Fallback
+            per_body.append(len(got))
+            found.extend(got)
+        K = len(found)
+        cols = list(zip(*found, strict=True)) if found else [()] * 6
+        rest = list(map(str.split, cols[5]))
+        rc = np.fromiter(map(len, rest), np.int64, K)
+        rest_flat = list(chain.from_iterable(rest))
+    counts = np.array([sum(per_body[b] for b in ch[6]) for ch in chans], np.int64)
+    C = len(chans)
+    ko = np.zeros(C + 1, np.int64)
+    np.cumsum(counts, out=ko[1:])
+    t = _floats(cols[0], K)
+    v = _floats(cols[1], K)
+    names_t = tuple(TANGENT_CODES.values())
+    to_index = {nm: names_t.index(nm) for nm in _NAME_CODES}
+    try:
+        it = np.fromiter(map(to_index.__getitem__, cols[2]), np.int64, K)
+        ot = np.fromiter(map(to_index.__getitem__, cols[3]), np.int64, K)
+    except KeyError:
+        raise _Fallback from None
+    _floats(cols[4], K)  # the tangent lock: a number (not used: the stored tangents are evaluated)
+    flat = _floats(rest_flat, int(rc.sum()))
+    ro = np.zeros(K + 1, np.int64)
+    np.cumsum(rc, out=ro[1:])
+    fixed = names_t.index("fixed")
+    fin, fout = it == fixed, ot == fixed
+    if (rc < 2 * fin + 2 * fout).any():
+        raise _Fallback
+    chan = np.repeat(np.arange(C), counts)
+    deg = np.array([ch[1] for ch in chans], bool)[chan]
+    tin = np.full((K, 2), math.nan)
+    tout = np.full((K, 2), math.nan)
+    for side, sel, at in ((tin, fin, ro[:-1]), (tout, fout, ro[:-1] + 2 * fin)):
+        k = np.flatnonzero(sel)
+        a = flat[at[k]].tolist()
+        wt = flat[at[k] + 1]
+        ar = np.array([math.radians(x) if d else x for x, d in zip(a, deg[k].tolist(), strict=True)])
+        side[k, 0] = wt * np.fromiter(map(math.cos, ar.tolist()), float, len(k))
+        side[k, 1] = wt * np.fromiter(map(math.sin, ar.tolist()), float, len(k))
+    metas = [{"maya": {"type": ch[5]}} for ch in chans]
+    made = _curves(ko, t, v, it, ot, tin, tout, np.array([ch[2] for ch in chans], bool),
+                   np.array([ch[0] for ch in chans]), [ch[3] for ch in chans], [ch[4] for ch in chans], metas, file)
+    return _clip(names, made, fps, "anim")
+
+
+def read_anim(text: str, file: str) -> Clip | None:
+    """The clip of an ``.anim`` text read in bulk, or None where the per-curve path must read it."""
+    return _bulk(_parse_anim, text, file)
