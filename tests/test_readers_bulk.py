@@ -134,7 +134,7 @@ def _maya_written(tmp: Path) -> list[Path]:
     for i in range(24):
         n = int(rng.integers(1, 9))
         t = np.cumsum(rng.integers(1, 6, n)).astype(float)
-        keys = [mc.Key(float(a), float(b), interp=str(rng.choice(["bezier"] * 4 + ["linear", "constant"])),
+        keys = [mc.Key(float(a), float(b), interp=str(rng.choice(["bezier"] * 4 + ["linear", "constant", "step_next"])),
                        tangent=str(rng.choice(modes)), in_handle=(-1.0, float(rng.normal())),
                        out_handle=(1.0, float(rng.normal()))) for a, b in zip(t, rng.normal(size=n), strict=True)]
         chans[f"r{i}.rotateY"] = Curve(keys, weighted=bool(i % 2), pre=str(rng.choice(sides)),
@@ -148,12 +148,21 @@ def _maya_written(tmp: Path) -> list[Path]:
 
 
 def _check_maya(path: Path) -> None:
-    from motioncurves.io import maya
+    """The bulk parse (io._maya_bulk) covers the file and gives the reference's clip."""
+    from motioncurves.io import _maya_bulk, maya
 
     text = path.read_text(errors="replace")
     anim = path.suffix == ".anim" or text.lstrip().startswith("animVersion")
     read = maya._read_anim if anim else maya._read_ma
-    assert_same_clip(read(text, str(path)), read(text, str(path), per_key=True))
+    bulk = (_maya_bulk.read_anim if anim else _maya_bulk.read_ma)(text, str(path))
+    assert bulk is not None, "the bulk parse left the file to the per-curve path"
+    ref = read(text, str(path), per_key=True)
+    assert_same_clip(bulk, ref)
+    assert_same_clip(read(text, str(path)), ref)
+    if not anim:  # the per-curve path (what a file the patterns do not cover gets) agrees too
+        assert_same_clip(maya._read_ma_statements(text, str(path)), ref)
+    else:
+        assert_same_clip(maya._read_anim_lines(text, str(path)), ref)
 
 
 @pytest.mark.parametrize("path", _maya_files(), ids=lambda p: p.name)
@@ -188,6 +197,151 @@ def test_maya_bulk_names_bad_keys_as_per_key() -> None:
                 assert str(got.value) == str(e)
             else:
                 assert_same_clip(maya._read_anim(text, "a.anim"), ref)
+
+
+_MA = ('//Maya ASCII 2020 scene\nrequires maya "2020";\ncurrentUnit -l centimeter -a degree -t ntsc;\n'
+       'createNode transform -n "ball";\n\tsetAttr ".t" -type "double3" 0 1 0 ;\n'
+       'createNode animCurveTL -n "ball_translateY";\n\tsetAttr ".tan" 18;\n\tsetAttr ".wgt" no;\n'
+       '\tsetAttr -s 4 ".ktv[0:3]"  1 0 10 2.5\n\t\t 20 -1 30 0.25;\n\tsetAttr -s 4 ".kit[0:3]" 1 2 9 18;\n'
+       '\tsetAttr -s 4 ".kot[0:3]" 1 5 17 10;\n\tsetAttr -s 4 ".kl[0:3]" yes no yes no;\n'
+       '\tsetAttr -s 4 ".kix[0:3]" 0.1 0.2 0.3 0.4;\n\tsetAttr -s 4 ".kiy[0:3]" 0.5 -0.25 1e-3 0;\n'
+       '\tsetAttr -s 4 ".kox[0:3]" 0.1 0.2 0.3 0.4;\n\tsetAttr -s 4 ".koy[0:3]" -0.5 0.25 0 2;\n'
+       '\tsetAttr ".pre" 1;\n\tsetAttr ".pst" 4;\n'
+       'createNode animCurveTA -n "ball_rotateZ";\n\tsetAttr ".wgt" yes;\n\tsetAttr -s 3 ".ktv[0:2]" 0 0 5 90 9 45;\n'
+       '\tsetAttr ".kit[1]" 1;\n\tsetAttr ".kix[1]" 0.2;\n\tsetAttr ".kiy[1]" 3;\n\tsetAttr ".pst" 5;\n'
+       'connectAttr "ball_translateY.o" "|grp|ball.ty";\nconnectAttr "ball_rotateZ.o" "ball.rz";\n'
+       '// End of file\n')
+
+#: forms of the .ma above: those the bulk parse covers, and those it leaves to the per-curve path
+_MA_FORMS = {
+    "plain": (lambda t: t, True),
+    "crlf": (lambda t: t.replace("\n", "\r\n"), True),
+    "comments between statements": (
+        lambda t: t.replace("\tsetAttr \".wgt\" no;", "// a note; \"q\n\n\tsetAttr \".wgt\" no;"), True),
+    "two statements on a line": (lambda t: t.replace(";\n\tsetAttr \".pre\"", "; setAttr \".pre\""), True),
+    "ktv in two statements, the later winning": (
+        lambda t: t.replace('\tsetAttr ".tan" 18;', '\tsetAttr ".tan" 18;\n\tsetAttr ".ktv[2:3]" 20 7 30 8;\n'
+                            '\tsetAttr ".ktv[1]" 10 9;'), True),
+    "flags the patterns do not take": (
+        lambda t: t.replace('\tsetAttr -s 4 ".kl[0:3]"', '\tsetAttr -k on -s 4 ".kl[0:3]"'), True),
+    "createNode with a parent": (lambda t: t.replace('-n "ball_rotateZ";', '-n "ball_rotateZ" -p "ball";'), True),
+    "a tab in a string": (lambda t: t.replace('"2020";', '"20\t20";'), True),
+    "a form feed": (lambda t: t.replace("\n// End", "\n\x0c// End"), False),
+    "a comment after a statement": (lambda t: t.replace('"2020";', '"2020"; // x'), False),
+    "a flag among the numbers": (lambda t: t.replace(" 0.1 0.2 0.3 0.4;", " 0.1 -k 0.2 0.3 0.4;", 1), False),
+}
+
+
+@pytest.mark.parametrize("form", list(_MA_FORMS))
+def test_maya_ma_bulk_forms_agree_with_per_key(form: str) -> None:
+    """Every form of a .ma gives the reference's clip or error; the bulk parse covers the common
+    ones (multi-line key arrays, CRLF, comments, later statements for an index winning, yes/no
+    locks, the default tangent type, unconnected and DAG-path connections)."""
+    from motioncurves.io import _maya_bulk, maya
+
+    change, covered = _MA_FORMS[form]
+    text = change(_MA)
+    try:
+        ref = maya._read_ma(text, "a.ma", per_key=True)
+    except mc.FormatError as e:
+        assert not covered
+        assert _maya_bulk.read_ma(text, "a.ma") is None
+        with pytest.raises(mc.FormatError) as got:
+            maya._read_ma(text, "a.ma")
+        assert str(got.value) == str(e)
+        return
+    bulk = _maya_bulk.read_ma(text, "a.ma")
+    assert (bulk is not None) == covered
+    assert_same_clip(maya._read_ma(text, "a.ma"), ref)
+    if bulk is not None:
+        assert_same_clip(bulk, ref)
+        assert list(bulk.channels) == ["ball.translateY", "ball.rotateZ"]
+
+
+_ANIM = ("animVersion 1.1;\nmayaVersion 2020;\ntimeUnit ntsc;\nlinearUnit cm;\nangularUnit deg;\n"
+         "anim translate.translateX translateX ball 0 1 0;\nanimData {\n  input time;\n  output linear;\n"
+         "  weighted 0;\n  preInfinity cycle;\n  postInfinity linear;\n  keys {\n    0 0 spline spline 1 1 0;\n"
+         "    10 2 fixed fixed 1 1 0 30 1 45 1;\n    15 2 linear linear 1 1 0;\n    20 1 linear step 1 1 0;\n"
+         "    25 3 clamped stepnext 0 0 0;\n  }\n}\nangularUnit rad;\n"
+         "anim rotate.rotateZ rotateZ ball 0 1 2;\nanimData {\n  input time;\n  output angular;\n  weighted 1;\n"
+         "  preInfinity oscillate;\n  postInfinity cycleRelative;\n  keys {\n    0 0 auto fixed 1 1 0 0.5 2;\n"
+         "    12 90 fixed plateau 0 0 0 -0.25 0.75;\n    30 45 flat fixed 1 1 0 1.5 0.125;\n  }\n}\n")
+
+_ANIM_FORMS = {
+    "plain": (lambda t: t, True),
+    "crlf": (lambda t: t.replace("\n", "\r\n"), True),
+    "blank lines among the keys": (lambda t: t.replace("    10 2", "\n    10 2"), True),
+    "semicolons apart": (lambda t: t.replace("1 1 0;\n    15", "1 1 0 ;\n    15").replace("45 1;", "45 1;;"), True),
+    "no semicolons": (lambda t: t.replace("1 1 0;\n", "1 1 0\n"), True),
+    "comment lines": (lambda t: t.replace("animVersion 1.1;", "// exported\nanimVersion 1.1;"), True),
+    "keys{": (lambda t: t.replace("  keys {\n    0 0 spline", "  keys{\n    0 0 spline"), False),
+    "a form feed": (lambda t: t.replace("  input time;", "  input\x0ctime;", 1), False),
+}
+
+
+@pytest.mark.parametrize("form", list(_ANIM_FORMS))
+def test_maya_anim_bulk_forms_agree_with_per_key(form: str) -> None:
+    from motioncurves.io import _maya_bulk, maya
+
+    change, covered = _ANIM_FORMS[form]
+    text = change(_ANIM)
+    try:
+        ref = maya._read_anim(text, "a.anim", per_key=True)
+    except mc.FormatError as e:
+        assert not covered
+        assert _maya_bulk.read_anim(text, "a.anim") is None
+        with pytest.raises(mc.FormatError) as got:
+            maya._read_anim(text, "a.anim")
+        assert str(got.value) == str(e)
+        return
+    bulk = _maya_bulk.read_anim(text, "a.anim")
+    assert (bulk is not None) == covered
+    assert_same_clip(maya._read_anim(text, "a.anim"), ref)
+    if bulk is not None:
+        assert_same_clip(bulk, ref)
+
+
+#: malformed key blocks: (format, change, what the error names)
+_BAD_MAYA = [
+    (".ma", lambda t: t.replace("10 2.5", "10 2.x5"), "number"),
+    (".ma", lambda t: t.replace("10 2.5", "0 2.5"), "t"),
+    (".ma", lambda t: t.replace('".kix[0:3]" 0.1 0.2', '".kix[0:3]" 0.1 nan'), "number"),
+    (".ma", lambda t: t.replace('".kit[0:3]" 1 2 9 18', '".kit[0:3]" 1 2 9 4'), "kit"),
+    (".ma", lambda t: t.replace('".kot[0:3]" 1 5 17 10', '".kot[0:3]" 1 5 17'), "count"),
+    (".ma", lambda t: t.replace('"ball_rotateZ";\n\tsetAttr ".wgt" yes;', '"ball_rotateZ";\n\tsetAttr ".wgt" no;')
+     .replace('".kix[1]" 0.2', '".kix[1]" 0'), "in"),
+    (".ma", lambda t: t.replace('setAttr ".pst" 5', 'setAttr ".pst" 2'), "pst"),
+    (".ma", lambda t: t.replace(" 30 0.25;", " 30 0.25"), "cut"),
+    (".anim", lambda t: t.replace("10 2 fixed", "10 2..0 fixed"), "number"),
+    (".anim", lambda t: t.replace("15 2 linear", "5 2 linear"), "t"),
+    (".anim", lambda t: t.replace("15 2 linear linear", "15 2 linear bent"), "type"),
+    (".anim", lambda t: t.replace("30 1 45 1;", "30 1 45;"), "fixed"),
+    (".anim", lambda t: t.replace("    25 3 clamped stepnext 0 0 0;", "    25 3 clamped;"), "short"),
+    (".anim", lambda t: t.replace("preInfinity oscillate", "preInfinity bounce"), "infinity"),
+    (".anim", lambda t: t[:t.rindex("  }")], "cut"),
+]
+
+
+@pytest.mark.parametrize("case", range(len(_BAD_MAYA)), ids=lambda i: f"{_BAD_MAYA[i][0]}-{_BAD_MAYA[i][2]}")
+def test_maya_bulk_malformed_keys_give_the_reference_error(case: int) -> None:
+    """A malformed keys block is refused with the reference's one-line error, naming the file,
+    the channel and (for a bad key) the key index and field."""
+    from motioncurves.io import _maya_bulk, maya
+
+    ext, change, what = _BAD_MAYA[case]
+    text = change(_MA if ext == ".ma" else _ANIM)
+    read = maya._read_ma if ext == ".ma" else maya._read_anim
+    with pytest.raises(mc.FormatError) as ref:
+        read(text, "a" + ext, per_key=True)
+    assert (_maya_bulk.read_ma if ext == ".ma" else _maya_bulk.read_anim)(text, "a" + ext) is None
+    with pytest.raises(mc.FormatError) as got:
+        read(text, "a" + ext)
+    msg = str(got.value)
+    assert msg == str(ref.value) and "\n" not in msg and msg.startswith("a" + ext)
+    assert (got.value.channel, got.value.key, got.value.field) == (ref.value.channel, ref.value.key, ref.value.field)
+    assert got.value.channel
+    if what in ("number", "t", "type", "fixed", "short", "kit", "in"):  # a bad key: its index and field
+        assert got.value.key is not None and got.value.field
 
 
 # -- USD ------------------------------------------------------------------------------------------------

@@ -284,8 +284,8 @@ class _MaState:
                 raise FormatError(f"ktv{idx} needs {2 * len(rng)} numbers (time, value pairs), found {len(vals)}",
                                   **ctx)
             for j, k in enumerate(rng):
-                cur.times[k] = _num(vals[2 * j], ctx)
-                cur.values[k] = _num(vals[2 * j + 1], ctx)
+                cur.times[k] = _num(vals[2 * j], {**ctx, "key": k, "field": f"ktv[{k}] time (line {line})"})
+                cur.values[k] = _num(vals[2 * j + 1], {**ctx, "key": k, "field": f"ktv[{k}] value (line {line})"})
         elif name in cur.arrays:
             if idx is None:
                 return
@@ -295,7 +295,7 @@ class _MaState:
             for j, k in enumerate(rng):
                 v = vals[j]
                 cur.arrays[name][k] = float(_bool(v)) if v in ("yes", "no", "true", "false", "on", "off") \
-                    else _num(v, ctx)
+                    else _num(v, {**ctx, "key": k, "field": f"{name}[{k}] (line {line})"})
 
     def create_node(self, typ: str, name: str, line: int) -> None:
         """A ``createNode``: an animCurve node becomes the current curve, any other node ends it."""
@@ -675,30 +675,36 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
         tk = raw.rstrip(";").split()
         c = {**ctx, "field": f"line {ln}"}
         if in_keys:
+            def at(what: str, k: int = len(times), ln: int = ln) -> dict[str, Any]:
+                return {**ctx, "key": k, "field": f"{what} (line {ln})"}
+
             if len(tk) < 7:
-                raise FormatError("a key line needs time value inType outType tanLock weightLock breakdown", **c)
-            t, v = _num(tk[0], c), _num(tk[1], c)
+                raise FormatError("a key line needs time value inType outType tanLock weightLock breakdown",
+                                  **at("key line"))
+            t, v = _num(tk[0], at("time")), _num(tk[1], at("value"))
             it, ot = tk[2], tk[3]
-            for typ in (it, ot):
+            for typ, what in ((it, "inType"), (ot, "outType")):
                 if typ not in _NAME_CODES:
-                    raise FormatError(f"unknown Maya tangent type {typ!r}", **c, key=len(times))
-            rest = [_num(x, c) for x in tk[7:]]
+                    raise FormatError(f"unknown Maya tangent type {typ!r}", **at(what))
+            rest = [_num(x, at("tangent")) for x in tk[7:]]
             tn: list[tuple[float, float] | None] = [None, None]
             for s, typ in ((0, it), (1, ot)):
                 if typ == "fixed":
                     if len(rest) < 2:
-                        raise FormatError("a fixed tangent needs its angle and weight", **c, key=len(times))
+                        raise FormatError("a fixed tangent needs its angle and weight",
+                                          **at(("in", "out")[s] + " tangent"))
                     a, w = rest[0], rest[1]
                     rest = rest[2:]
                     ar = math.radians(a) if ang_deg else a
                     tn[s] = (w * math.cos(ar), w * math.sin(ar))
+            lock = _num(tk[4], at("tanLock"))
             times.append(t)
             values.append(v)
             its.append(it)
             ots.append(ot)
             tin.append(tn[0])
             tout.append(tn[1])
-            locked.append(bool(int(_num(tk[4], c))))
+            locked.append(bool(int(lock)))
             continue
         head = tk[0]
         if head == "keys" and raw.endswith("{"):
