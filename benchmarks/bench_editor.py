@@ -20,8 +20,11 @@ animation frame that has a change):
 * pan / zoom at device scale factor 1 and 2, with the whole clip in view ("all") and zoomed to
   100 frames ("100 frames"): a middle-button drag, and the wheel zooming in and out;
 * drag: redraws per second while a key of a 1,000-key channel is dragged;
-* playback: frames shown per second while playing (Space) at the clip's 24 fps... and with the
-  3-D view when the page has one (a version without playback reports nothing).
+* playback: frames drawn per second of the page's clock while playing (Space), by the graph and
+  (with the 3-D view on) by the 3-D view, and the frames the playhead showed, on the same keys at
+  60 fps (``PLAY_FPS``): playback shows one frame per clip frame at most, so the 24 fps clip could
+  never show whether the page draws 30 or more a second. A version without playback reports
+  nothing.
 
 Needs Playwright and /usr/bin/chromium (``apt-get install chromium``); nothing leaves 127.0.0.1.
 """
@@ -46,9 +49,12 @@ ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run", "--
         "--disable-component-update", "--disable-sync"]
 VIEWPORT = {"width": 1600, "height": 900}
 HERE = Path(__file__).resolve().parents[1] / "src"
+#: The playback clip's frame rate: above the 30 frames/s to be shown (a clip's playback never
+#: shows more frames a second than the clip has), as high as a screen refreshes.
+PLAY_FPS = 60
 
 
-def make_clip(path: Path, channels: int, keys: int, seed: int = 7) -> None:
+def make_clip(path: Path, channels: int, keys: int, seed: int = 7, fps: float = 24) -> None:
     """A clip of ``channels`` x ``keys`` keys (Blender's default auto-clamped Bézier keys on a
     smooth motion with some noise), grouped ten channels per object."""
     rng = random.Random(seed)
@@ -58,7 +64,7 @@ def make_clip(path: Path, channels: int, keys: int, seed: int = 7) -> None:
         ks = [{"t": i * 2, "v": round(amp * math.sin(ph + fr * i * 2) + 0.2 * rng.uniform(-1, 1), 5)}
               for i in range(keys)]
         chans[f"object{c // 10:02d}.channel{c % 10}"] = {"keys": ks}
-    path.write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": chans}))
+    path.write_text(json.dumps({"motioncurves": 1, "fps": fps, "channels": chans}))
 
 
 def _wait(page: Any, expr: str, timeout: float = 90.0) -> None:
@@ -222,7 +228,9 @@ def drag(s: Session, channels: int, keys: int, seconds: float) -> dict[str, Any]
         page.mouse.down()
         s.js("() => window.mcEditor.resetStats()")
         t0 = time.perf_counter()
+        c0 = cpu_seconds(s.cdp)
         s.js(_DRAG, [x, y, seconds])
+        cpu = cpu_seconds(s.cdp) - c0
         elapsed = time.perf_counter() - t0
         stats = s.js("() => window.mcEditor.stats()")
         page.mouse.up()
@@ -234,33 +242,43 @@ def drag(s: Session, channels: int, keys: int, seconds: float) -> dict[str, Any]
         span = (ts[-1] - ts[0]) / 1000 if len(ts) > 1 else elapsed
         prev = stats["previewMs"]
         out[label] = {"fps": (len(ts) - 1) / span if len(ts) > 1 else 0.0,
+                      "cpu_fps": len(ts) / cpu if cpu > 0 and ts else None,
                       "draw_ms_median": statistics.median(f["ms"] for f in frames) if frames else None,
                       "preview_ms_median": statistics.median(prev) if prev else None,
                       "previews_per_s": stats["previews"] / elapsed}
     return out
 
 
+# Playing for `seconds` of the page's clock: the graph's draws (its renderer's draw wrapped), the
+# 3-D view's draws (its counter) and the frames the playhead showed, each per second of that clock.
 _PLAY = """async ([seconds]) => {
-  const tl = window.mcEditor.timeline;
-  const shown = [];
+  const app = window.mcEditor.app, r = app.renderer, tl = window.mcEditor.timeline, pv = window.__mcPreview;
+  const draws = [], shown = [];
+  const draw = r.draw.bind(r);
+  r.draw = () => { draw(); draws.push(performance.now()); };
   const off = tl.subscribe((ev) => { if (ev === "playhead" && tl.playing) shown.push(performance.now()); });
+  const pv0 = pv && pv.visible ? pv.drawn().count : null;
+  const t0 = performance.now();
   tl.play(1);
-  await new Promise((r) => setTimeout(r, seconds * 1000));
+  await new Promise((res) => setTimeout(res, seconds * 1000));
+  const t1 = performance.now(), pv1 = pv0 === null ? null : pv.drawn().count;
   tl.stop();
+  r.draw = draw;
   off();
-  const span = (shown[shown.length - 1] - shown[0]) / 1000;
-  return { fps: (shown.length - 1) / span, dropped: tl.dropped, shown: shown.length };
+  const rate = (ts) => (ts.length > 1 ? (ts.length - 1) / ((ts[ts.length - 1] - ts[0]) / 1000) : 0);
+  return { fps: rate(draws.filter((t) => t >= t0 && t <= t1)), shown_fps: rate(shown), dropped: tl.dropped,
+           preview_fps: pv1 === null ? null : (pv1 - pv0) / ((t1 - t0) / 1000), clip_fps: app.fps };
 }"""
 
 
 def playback(s: Session, seconds: float) -> dict[str, Any]:
-    """Frames shown per second while playing 100 channels at the clip's fps, with the channel
-    list's values, the graph and (when the page has one) the 3-D view."""
+    """Frames drawn per second while playing 100 channels at the clip's fps (``PLAY_FPS``), with
+    the channel list's values, the graph and (when the page has one) the 3-D view."""
     if not s.js("() => !!window.mcEditor.timeline"):
         return {}
     s.js("() => window.mcEditor.app.frameAll()")
     s.js("() => window.mcEditor.idle()")
-    out = {"play": s.js(_PLAY, [seconds])}
+    out = {"play": _play(s, seconds)}
     # the 3-D view (preview.js: window.__mcPreview), once it has loaded its scene
     has3d = s.js("() => !!window.__mcPreview")
     if has3d:
@@ -271,8 +289,19 @@ def playback(s: Session, seconds: float) -> dict[str, Any]:
         for shown in (True, False):
             s.js("(b) => window.__mcPreview.show(b)", shown)
             s.js("() => window.mcEditor.idle()")
-            out["play, 3-D view " + ("on" if shown else "off")] = s.js(_PLAY, [seconds])
+            out["play, 3-D view " + ("on" if shown else "off")] = _play(s, seconds)
     return out
+
+
+def _play(s: Session, seconds: float) -> dict[str, Any]:
+    """One playback measurement (_PLAY), with the frame rate one free core would give: the CPU
+    time of the page's processes per frame the graph drew."""
+    c0 = cpu_seconds(s.cdp)
+    got = s.js(_PLAY, [seconds])
+    cpu = cpu_seconds(s.cdp) - c0
+    frames = got["fps"] * seconds
+    got["cpu_fps"] = frames / cpu if cpu > 0 and frames > 0 else None
+    return dict(got)
 
 
 def run_version(browser: Any, src: Path, clip: Path, channels: int, keys: int, seconds: float) -> dict[str, Any]:
@@ -286,10 +315,13 @@ def run_version(browser: Any, src: Path, clip: Path, channels: int, keys: int, s
                 out[f"{k}, DSF {dpr}"] = v
             if dpr == 1:
                 out.update(drag(s, channels, keys, seconds))
-                s.js("() => window.mcEditor.app.frameAll()")
-                out.update(playback(s, seconds))
         finally:
             s.close()
+    s = Session(browser, src, clip.with_name(f"{clip.stem}-{PLAY_FPS}fps.json"), 1)
+    try:
+        out.update(playback(s, seconds))
+    finally:
+        s.close()
     out["open"] = min(opens, key=lambda o: o["open_s"])
     out["opens_s"] = [o["open_s"] for o in opens]
     return out
@@ -303,6 +335,7 @@ def run(channels: int = 100, keys: int = 1000, seconds: float = 2.0, against: Pa
     tmp = Path(tempfile.mkdtemp(prefix="mc-bench-editor-"))
     clip = tmp / "big.json"
     make_clip(clip, channels, keys)
+    make_clip(clip.with_name(f"{clip.stem}-{PLAY_FPS}fps.json"), channels, keys, fps=PLAY_FPS)
     out: dict[str, Any] = {"channels": channels, "keys_per_channel": keys, "file_bytes": clip.stat().st_size,
                            "loadavg_before": os.getloadavg()}
     with sync_playwright() as p:
@@ -351,6 +384,10 @@ def report(r: dict[str, Any]) -> str:
     for k in keys:
         ok = o.get(k, {}) if k in o else {}
         row(k, this[k]["fps"], ok.get("fps"), "", False, this[k].get("cpu_fps"), ok.get("cpu_fps"))
+        if this[k].get("preview_fps") is not None:
+            row("  3-D view's draws", this[k]["preview_fps"], ok.get("preview_fps"), "")
+        if "shown_fps" in this[k]:
+            row(f"  frames shown (clip: {this[k]['clip_fps']:g} fps)", this[k]["shown_fps"], ok.get("shown_fps"), "")
     return "\n".join(lines)
 
 
