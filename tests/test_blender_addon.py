@@ -435,6 +435,8 @@ def test_animation_made_in_blender_exports_as_blender_evaluates_it(record: dict[
              'rotation_euler[2]': "Crate.rotation_euler.z", '["glow"][0]': "Crate.glow"}
     assert sorted(doc["channels"]) == sorted(names.values())
     assert doc["channels"]["Crate.rotation_euler.z"]["unit"] == "radian"
+    # Blender's XYZ mode (X acts first) is the composition order ZYX
+    assert doc["channels"]["Crate.rotation_euler.z"]["rotation_order"] == "ZYX"
     assert doc["channels"]["Crate.rotation_euler.z"]["post"] == "cycle_offset"
     assert doc["channels"]["Crate.location.x"]["pre"] == doc["channels"]["Crate.location.x"]["post"] == "linear"
     path = tmp_path / "native.json"

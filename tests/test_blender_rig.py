@@ -152,6 +152,27 @@ def test_light_and_camera_channels_drive_their_data() -> None:
     assert mapping.default_name("A", 'pose.bones["Hips"].location', 1) == ("Hips.location.y", {})
 
 
+def test_euler_fcurves_made_in_blender_export_with_their_rotation_order() -> None:
+    """An animator's own F-curves (no import plan): an object's and a pose bone's Euler angles are
+    exported with the rotation_order of their rotation_mode, so motioncurves composes them as
+    Blender does; a bone's F-curves are named after the bone."""
+    key = {"co": [1.0, 0.5], "handle_left": [0.0, 0.5], "handle_right": [2.0, 0.5], "handle_left_type": "AUTO_CLAMPED",
+           "handle_right_type": "AUTO_CLAMPED", "interpolation": "BEZIER", "easing": "AUTO", "back": 1.70158,
+           "amplitude": 0.8, "period": 4.1}
+    data = {"keyframes": [key, {**key, "co": [9.0, 1.5], "handle_left": [8.0, 1.5], "handle_right": [10.0, 1.5]}],
+            "extrapolation": "CONSTANT", "auto_smoothing": "NONE", "cycles": None, "modifiers": []}
+    clip, _ = mapping.clip_from_objects({
+        "Rig": (None, [('pose.bones["Arm"].rotation_euler', 0, data, "OBJECT", "YXZ"),
+                       ('pose.bones["Arm"].location', 1, data, "OBJECT", "YXZ")]),
+        "Cube": (None, [("rotation_euler", 2, data, "OBJECT", "XYZ"),
+                        ("rotation_euler", 1, data, "OBJECT", "QUATERNION")]),
+    }, 24.0)
+    assert clip["Arm.rotation_euler.x"].rotation_order == "ZXY" and clip["Arm.rotation_euler.x"].unit == "radian"
+    assert clip["Arm.location.y"].rotation_order is None
+    assert clip["Cube.rotation_euler.z"].rotation_order == "ZYX"
+    assert clip["Cube.rotation_euler.y"].rotation_order is None, "no Euler mode: no order claimed"
+
+
 # -------------------------------------------------------------------------------------------------
 # what real Blender does
 # -------------------------------------------------------------------------------------------------

@@ -940,9 +940,10 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
     Parameters
     ----------
     objects : mapping
-        ``objects[name] = (plan or None, [(data_path, index, F-curve data[, id_type]), ...])``:
+        ``objects[name] = (plan or None, [(data_path, index, F-curve data[, id_type[, mode]]), ...])``:
         the plan stored on the object's action by the import, and what the bridge reads of each
-        F-curve (``id_type`` ``LIGHT`` or ``CAMERA`` for the F-curves of the object's data).
+        F-curve (``id_type`` ``LIGHT`` or ``CAMERA`` for the F-curves of the object's data;
+        ``mode`` the ``rotation_mode`` of the object or pose bone the F-curve animates).
     fps : float
         The scene's frame rate.
 
@@ -962,7 +963,9 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
     Channels are named and scaled back by the plan (the baked quaternion components of one
     channel become that quaternion channel again: slerp keys at the baked frames; what the
     import changed for Blender's one extrapolation flag is undone where the end keys are still
-    where it put them); other F-curves are named by :func:`default_name`. Frame time, unless
+    where it put them); other F-curves are named by :func:`default_name`, an Euler angle's with
+    the ``rotation_order`` of its object's or bone's ``rotation_mode`` (reversed: the composition
+    order, :func:`motioncurves.blender_addon.rig.blender_euler_mode`). Frame time, unless
     every plan says the clip was in seconds (then converted back).
 
     References
@@ -1001,6 +1004,9 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
             entry = known.get((id_type, path, index))
             if entry is None:
                 name, settings = default_name(obj, path, index, id_type)
+                mode = str(row[4]) if len(row) > 4 and row[4] else ""
+                if path.endswith("rotation_euler") and sorted(mode) == ["X", "Y", "Z"]:
+                    settings["rotation_order"] = mode[::-1]  # Blender's mode names the axis acting first
                 scale = 1.0
             else:
                 name, settings, scale = entry["channel"], dict(entry.get("settings") or {}), float(entry["scale"])

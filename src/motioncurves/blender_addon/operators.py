@@ -288,7 +288,19 @@ def import_file(filepath: str, *, use_clip_fps: bool = True, clip_name: str = ""
     return result
 
 
-FcurveRows = list[tuple[str, int, dict[str, Any], str]]
+FcurveRows = list[tuple[str, int, dict[str, Any], str, str]]
+
+
+def _rotation_mode(owner: Any, data_path: str) -> str:
+    """The ``rotation_mode`` of the object or pose bone an F-curve animates ("" for other data)."""
+    from .rig import bone_of_path
+
+    bone = bone_of_path(data_path)
+    if bone is not None:
+        pose = getattr(owner, "pose", None)
+        pb = pose.bones.get(bone[0]) if pose is not None else None
+        return str(pb.rotation_mode) if pb is not None else ""
+    return str(getattr(owner, "rotation_mode", "") or "")
 
 
 def _objects_data(objects: Iterable[Any], bake: bool = True) -> dict[str, tuple[Any, FcurveRows]]:
@@ -316,7 +328,8 @@ def _objects_data(objects: Iterable[Any], bake: bool = True) -> dict[str, tuple[
             rng = (float(fr[0]), float(fr[1])) if (bake and fr is not None) else None
             for _ident, fcurves in bridge._channelbags(act, slot):
                 for fc in fcurves:
-                    fcs.append((fc.data_path, int(fc.array_index), bridge._fcurve_data(fc, rng), id_type))
+                    fcs.append((fc.data_path, int(fc.array_index), bridge._fcurve_data(fc, rng), id_type,
+                                _rotation_mode(owner, fc.data_path)))
         out[ob.name] = (plan, fcs)
     return out
 
