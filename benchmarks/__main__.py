@@ -6,7 +6,8 @@ ceiling, measured in the same run (a compiled fill of an output of the same size
 threads). Then compile and load costs, start-up and CLI wall times, and memory. See
 docs/performance.md for how to read it.
 
-Options: ``--quick`` (fewer repeats, no cold compile, no 10^8 run), ``--markdown`` (the table as
+Options: ``--quick`` (fewer repeats, no cold compile, no 10^8 run), ``--kernels`` (only the rows
+of issue 17's section 3, random and sorted times, and their targets), ``--markdown`` (the table as
 markdown, as pasted into docs/performance.md), ``--json FILE``, ``--repeat N``, ``--cpu-time``
 (one thread, timed by the thread's CPU time: a comparison per core that a machine shared with
 other processes does not distort).
@@ -153,6 +154,25 @@ def _fmt_time(s: float) -> str:
     if s < 1:
         return f"{s * 1e3:.2f} ms"
     return f"{s:.2f} s"
+
+
+def section3(tab: Table, repeat: int) -> None:
+    """Only the rows of issue 17's section 3 (``--kernels``): the 1,000-segment cubic and weighted
+    Bezier channel at 10^6 sorted and random times, each beside scipy's cubic on the same times."""
+    m = 10**6
+    rng = np.random.default_rng(42)
+    cs, pw = cases.cubic(1000)
+    sorted_t = np.linspace(0.0, 1000.0, m)
+    random_t = rng.uniform(0.0, 1000.0, m)
+    table = pw.table
+    bz = cases.bezier(1000).table
+    for name, t in (("sorted", sorted_t), ("random", random_t)):
+        a, b = interleaved([partial(evaluate, table, t), partial(cs, t)], repeat)
+        tab.add(f"issue-2 cubic, 1,000 segments, 10^6 {name} times", m, a, b)
+    a, b = interleaved([partial(evaluate, bz, sorted_t), partial(cs, sorted_t)], repeat)
+    tab.add("weighted Bezier, 1,000 segments, 10^6 sorted, values", m, a, b, "scipy: cubic values")
+    a, b = interleaved([partial(evaluate, bz, random_t), partial(cs, random_t)], repeat)
+    tab.add("weighted Bezier, 10^6 random times", m, a, b, "scipy: cubic, random")
 
 
 def run_cases(tab: Table, repeat: int, quick: bool) -> dict[str, Any]:
@@ -440,6 +460,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeat", type=int, default=None, help="repeats per case (default 15, quick 5)")
     ap.add_argument("--markdown", action="store_true", help="also print the table as markdown")
     ap.add_argument("--json", metavar="FILE", help="write all results as JSON")
+    ap.add_argument("--kernels", action="store_true",
+                    help="only the evaluation rows of issue 17's section 3 and their targets (about a minute)")
     ap.add_argument("--cpu-time", action="store_true",
                     help="one thread, timed by the thread's CPU time (per-core efficiency, robust to load)")
     args = ap.parse_args(argv)
@@ -466,6 +488,16 @@ def main(argv: list[str] | None = None) -> int:
           f"(each case's fraction of it: its M/s / {fma:.0f})")
     tab = Table(max(one, many))
     print(f"  {'case':<58} {'mc M/s':>9} {'scipy M/s':>9} {'ratio':>7}  {'ceil':>6}  {'mc time':>9}")
+    if args.kernels:
+        section3(tab, repeat)
+        goals = targets(tab.rows, {}, (load_start, os.getloadavg()[0]))
+        if args.markdown:
+            print(markdown(tab.rows))
+        if args.json:
+            Path(args.json).write_text(json.dumps({
+                "ceiling_Ms": {"one_thread": one, "threads": many, "n_threads": threads, "numpy_fma": fma},
+                "rows": tab.rows, "targets": goals, "loadavg": os.getloadavg()}, indent=2))
+        return 0
     extra = run_cases(tab, repeat, args.quick)
     print("compile and load (fresh processes):", flush=True)
     comp = compile_costs(args.quick)

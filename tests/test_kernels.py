@@ -358,3 +358,63 @@ def test_one_compiled_signature_per_entry_point() -> None:
         disp = {"_drive": _kernels._State.drive, "_scalar": _kernels._State.scalar,
                 "_build_buckets": _kernels._State.buckets, "_build_nodes": _kernels._State.nodes}[name]
         assert len(disp.signatures) == 1, (name, disp.signatures)
+
+
+@pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed", "easing"])
+def test_grouped_random_times_against_the_sorted_path_and_the_reference(kinds: str) -> None:
+    # large unsorted blocks are grouped by segment (_grouped: a counting sort, a loop per
+    # segment, a scatter back); every extrapolation mode on each side, knot values, near-vertical
+    # handles, degrees 0..5, a channel too long for grouping at this size (m < 2 n), times exactly
+    # on every breakpoint and every repetition boundary, their neighbouring floats, two periods
+    # beyond each end, +-inf and NaN; block sizes on both sides of the crossover
+    rng = np.random.default_rng({"poly": 171, "bezier": 172, "mixed": 173, "easing": 174}[kinds])
+    chans = [channel(rng, int(rng.integers(1, 50)), kinds, knots=i % 3 == 1, steep=i % 5 == 2,
+                     degree=int(rng.integers(0, 6)) if kinds == "poly" else 3, uniform=i % 4 == 0,
+                     pre=rule(rng, MODES[i % 6]), post=rule(rng, MODES[(i + 3) % 6]),
+                     start=float(rng.uniform(-3, 3))) for i in range(12)]
+    chans.append(channel(rng, 40_000, kinds))
+    table = SegmentTable.pack(chans)
+    lo, hi = float(table.t_first.min()), float(table.t_last[:-1].max())
+    span = hi - lo
+    period = (table.t_last - table.t_first)[:, None]
+    exact = np.concatenate([table.breaks[table.breaks <= hi],
+                            (table.t_first[:, None] + period * np.arange(-2, 4)).ravel()])
+    exact = exact[(exact >= lo - 2.5 * span) & (exact <= hi + 2.5 * span)]
+    pts = np.concatenate([exact, np.nextafter(exact, -np.inf), np.nextafter(exact, np.inf)])
+    for m in (_kernels._GROUP_MIN - 1, _kernels._GROUP_MIN, _kernels._GROUP_BLOCK + 3000):
+        t = rng.uniform(lo - 2.5 * span, hi + 2.5 * span, m)
+        k = min(len(pts), m // 3)
+        t[rng.choice(m, k, replace=False)] = rng.choice(pts, k, replace=False)
+        t[rng.choice(m, 40, replace=False)] = np.nan
+        t[rng.choice(m, 4, replace=False)] = [np.inf, -np.inf, np.inf, -np.inf]
+        order = np.argsort(t, kind="stable")
+        fin = np.isfinite(t[order])
+        for d in range(4):
+            check(table, t, d)
+            got = evaluate(table, t, d, fast=True)
+            srt = evaluate(table, np.ascontiguousarray(t[order][fin]), d, fast=True)  # (sorted: no NaN)
+            want = got[:, order][:, fin]
+            np.testing.assert_array_equal(np.isnan(want), np.isnan(srt))
+            ok = np.isfinite(srt)
+            np.testing.assert_array_equal(want[~ok & ~np.isnan(srt)], srt[~ok & ~np.isnan(srt)])
+            rtol = BEZIER_RTOL[d] if kinds != "poly" else 1e-12
+            scale = np.max(np.abs(srt[ok]), initial=1.0)
+            np.testing.assert_allclose(want[ok], srt[ok], rtol=rtol, atol=rtol * scale)
+            if kinds == "poly":  # the same arithmetic as the sorted path, except the sign of zero
+                np.testing.assert_array_equal(want[ok], srt[ok])
+
+
+def test_node_rows_come_from_the_one_node_solver() -> None:
+    # _build_nodes (random times) and _bez_run (sorted times) take their nodes of u(s) from one
+    # helper, _node_u: the rows hold exactly its values (its Python source, run uncompiled)
+    rng = np.random.default_rng(17)
+    p = channel(rng, 40, "bezier", steep=True)
+    evaluate(p.table, rng.uniform(-1, 60, 5000), fast=True)  # (unsorted times: the node rows are made)
+    tb = _kernels._prep(p.table).tb
+    coef, bnodes, brow = tb[3], tb[9], tb[10]
+    node_u = getattr(_kernels._node_u, "py_func", _kernels._node_u)
+    consts = getattr(_kernels._bez_consts, "py_func", _kernels._bez_consts)
+    for s in np.flatnonzero(brow >= 0):
+        _, c1, c2, c3 = consts(coef[s, 0], coef[s, 1], coef[s, 2], coef[s, 3])
+        want = [node_u(q / _kernels._KB, c1, c2, c3) for q in range(_kernels._KB + 1)]
+        np.testing.assert_array_equal(bnodes[brow[s], _kernels._BU:_kernels._BM], want)

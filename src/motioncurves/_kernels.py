@@ -95,6 +95,12 @@ _NEWTON_ACCEPT = 1e-11
 #: Bezier segments whose x'(u) / (x3 - x0) falls below this somewhere use the reference's solver.
 _WELL_CONDITIONED = 0.05
 _NAN = math.nan
+#: Unsorted blocks of at least this many times, and of at least _GROUP_PER_SEGMENT times per
+#: segment of the channel, are grouped by segment (:func:`_grouped`), in pieces of _GROUP_BLOCK
+#: (their scratch, 24 bytes a time, stays in a core's L2); smaller ones go sample by sample.
+_GROUP_MIN = 2048
+_GROUP_PER_SEGMENT = 2
+_GROUP_BLOCK = 1 << 15
 #: Bezier node rows (random times, see _bez_random): x0, h, c1, c2, c3, then u at s = q / _KB and
 #: the Hermite slopes (1 / _KB) / x'(u) there, q = 0.._KB.
 _KB = 16
@@ -247,6 +253,23 @@ def _newton_ref(s, c1, c2, c3, u):  # type: ignore[no-untyped-def]
             return un
         u = un
     return u
+
+
+def _node_u(v, c1, c2, c3):  # type: ignore[no-untyped-def]
+    """A node of u(s): the u in [0, 1] with c1 u + c2 u^2 + c3 u^3 = v, by six fixed Newton steps
+    from u = v (independent from node to node, so they pipeline), or where those have not settled
+    to 1e-9 by the reference's safeguarded iteration (:func:`_newton_ref`). Nodes only seed the
+    guesses of :func:`_bez_run` and :func:`_bez_node_solve`. Inlined (numba ``inline="always"``)."""
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    u = v
+    step = 0.0
+    for _ in range(6):
+        un = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
+        un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+        step = abs(un - u)
+        u = un
+    return u if step <= 1e-9 else _newton_ref(v, c1, c2, c3, v)
 
 
 def _bez_consts(x0, x1, x2, x3):  # type: ignore[no-untyped-def]
@@ -608,8 +631,153 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
             hint = j
 
 
+def _grouped(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes, brow,
+             key, perm, st, sv):  # type: ignore[no-untyped-def]
+    """Channel c at unsorted times t[i0:i1], grouped by segment: a counting sort, a branch-free
+    loop per segment over its samples, a scatter back to the callers' order.
+
+    1. each sample's segment from the bucket table (one comparison where the bucket holds at most
+       one breakpoint, else a bisection), confirmed against the breakpoints; its key is that
+       segment where the segment is *plain* (a polynomial of at most 4 coefficients, without a
+       knot value unless d > 0; for d <= 1 a weighted Bezier segment with a node row), else n
+       (outside the keys, NaN, any other segment): counted per key;
+    2. the counting sort: the times in key order (``st``) and where each came from (``perm``),
+       O(m + n);
+    3. per plain segment, its samples in one loop with the segment's constants in registers: the
+       polynomial's Horner (the arithmetic of :func:`_random_run`'s loop) or the Bezier node
+       guess and chord steps of :func:`_bez_node_solve` (those of :func:`_bez_random`), so that
+       every sample gets the value the sample-by-sample paths give it, bit for bit;
+    4. the values scattered back; a Bezier sample whose last step was not accepted, and every
+       sample of key n, goes to :func:`_samples`, as before.
+
+    ``key``, ``perm`` (int32), ``st``, ``sv`` (float64): scratch of at least i1 - i0 entries.
+    """
+    t0 = ext[c, _T0]
+    t1 = ext[c, _T1]
+    inv_w = ext[c, _INV_W]
+    nb1 = float(2 * n - 1)
+    m = i1 - i0
+    last = n - 1
+    # per segment: plain (1 polynomial, 2 Bezier) or not (0), then the counts
+    plain = np.zeros(n, np.int8)
+    with_nodes = d <= 1 and bnodes.shape[0] > 0
+    nplain = 0
+    for j in range(n):
+        sg = s0 + j
+        if kinds[sg] == _POLY and pw <= 4 and (d > 0 or not math.isfinite(kv[sg])):
+            plain[j] = 1
+        elif kinds[sg] == _BEZIER and with_nodes and brow[sg] >= 0 and not math.isfinite(kv[sg]):
+            if bnodes[brow[sg], 1] == bnodes[brow[sg], 1]:  # (h NaN: ill-conditioned)
+                plain[j] = 2
+        nplain += 1 if plain[j] else 0
+    if nplain == 0:
+        _samples(c, i0, i1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        return
+    cnt = np.zeros(n + 1, np.int64)
+    for i in range(np.uint64(m)):
+        x = t[i0 + i]
+        qb = (x - t0) * inv_w
+        qb = qb if qb > 0.0 else 0.0
+        qb = qb if qb < nb1 else nb1
+        kb = int(qb)
+        lo = bstart[bo + kb]
+        hi = bstart[bo + kb + 1]
+        if hi > lo + 1:  # (a bucket holding several breakpoints: rare)
+            while lo < hi:
+                mid = (lo + hi + 1) >> 1
+                if breaks[b0 + mid] <= x:
+                    lo = mid
+                else:
+                    hi = mid - 1
+            j = lo
+        else:  # (integer arithmetic, not selects: LLVM makes those branches, mispredicted half the time)
+            j = lo + np.int64(x >= breaks[b0 + lo + 1])
+            j -= np.int64(j > last)
+        ok = (np.int64(x >= breaks[b0 + j]) & np.int64(x < breaks[b0 + j + 1]) & np.int64(x >= t0)
+              & np.int64(x < t1) & np.int64(plain[j] > 0))
+        k = j + (n - j) * (1 - ok)
+        key[i] = k
+        cnt[k] += 1
+    acc = 0
+    for k in range(n + 1):
+        w = cnt[k]
+        cnt[k] = acc
+        acc += w
+    for i in range(np.uint64(m)):
+        k = key[i]
+        q = cnt[k]
+        cnt[k] = q + 1
+        perm[q] = i
+        st[q] = t[i0 + i]
+    # now cnt[k] is the end of key k's samples in st
+    a = 0
+    if pw <= 4:
+        f0 = fw[d] if d < pw else 0.0
+        f1 = fw[d + 1] if d + 1 < pw else 0.0
+        f2 = fw[d + 2] if d + 2 < pw else 0.0
+        f3 = fw[d + 3] if d + 3 < pw else 0.0
+    else:
+        f0 = f1 = f2 = f3 = 0.0
+    wc = coef.shape[1]
+    k0 = d if d < wc else wc - 1
+    k1 = d + 1 if d + 1 < wc else wc - 1
+    k2 = d + 2 if d + 2 < wc else wc - 1
+    k3 = d + 3 if d + 3 < wc else wc - 1
+    for j in range(n):
+        b = cnt[j]
+        if b > a:
+            sg = s0 + j
+            if plain[j] == 1:
+                left = breaks[b0 + j]
+                a0 = coef[sg, k0] * f0
+                a1 = coef[sg, k1] * f1
+                a2 = coef[sg, k2] * f2
+                a3 = coef[sg, k3] * f3
+                for q in range(np.uint64(a), np.uint64(b)):
+                    u = st[q] - left
+                    sv[q] = ((a3 * u + a2) * u + a1) * u + a0 + 0.0
+            else:
+                # the coarse guess of 4 node intervals, picked per sample without a branch or a
+                # gather (so that the loop vectorises), then _bez_run's steps and its y pass
+                r = brow[sg]
+                x0 = bnodes[r, 0]
+                h = bnodes[r, 1]
+                c1 = bnodes[r, 2]
+                c2 = bnodes[r, 3]
+                c3 = bnodes[r, 4]
+                ua, ma, ga2, ga3, sa = _quarter(bnodes, r, 0)
+                ub, mb, gb2, gb3, sb = _quarter(bnodes, r, 1)
+                uc, mc, gc2, gc3, sc = _quarter(bnodes, r, 2)
+                ud, md, gd2, gd3, sd = _quarter(bnodes, r, 3)
+                for q in range(np.uint64(a), np.uint64(b)):
+                    v = (st[q] - x0) / h  # (as the reference: the same s, bit for bit)
+                    v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+                    q1 = v >= 0.25
+                    q2 = v >= 0.5
+                    q3 = v >= 0.75
+                    u0 = ud if q3 else (uc if q2 else (ub if q1 else ua))
+                    m0 = md if q3 else (mc if q2 else (mb if q1 else ma))
+                    g2 = gd2 if q3 else (gc2 if q2 else (gb2 if q1 else ga2))
+                    g3 = gd3 if q3 else (gc3 if q2 else (gb3 if q1 else ga3))
+                    sq = sd if q3 else (sc if q2 else (sb if q1 else sa))
+                    un, good = _bez_coarse(v, (v - sq) * 4.0, u0, m0, g2, g3, c1, c2, c3)
+                    sv[q] = un if good else _NAN
+                _bez_y_run(sv, a, b, d, coef[sg, 8], coef[sg, 9], coef[sg, 10], coef[sg, 11], coef[sg, 13],
+                           coef[sg, 14], coef[sg, 15])
+        a = b
+    for q in range(np.uint64(a)):
+        orow[i0 + perm[q]] = sv[q]
+    for q in range(a):
+        if sv[q] != sv[q]:
+            i = i0 + perm[q]
+            _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+    for q in range(a, m):
+        i = i0 + perm[q]
+        _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+
+
 def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
-                brow):  # type: ignore[no-untyped-def]
+                brow, gbuf):  # type: ignore[no-untyped-def]
     """Channel c at unsorted times t[i0:i1]: the samples inside the keys without a search.
 
     The second third of ``bstart`` holds, per bucket k of the channel's 2n equal buckets, the
@@ -621,6 +789,13 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
     edge) or whose bucket is not of that kind is marked NaN and then evaluated by
     :func:`_samples`, exactly as before.
     """
+    key, perm, st, sv = gbuf
+    if i1 - i0 >= _GROUP_MIN and i1 - i0 >= _GROUP_PER_SEGMENT * n and st.shape[0] > 0:
+        for g0 in range(i0, i1, st.shape[0]):
+            g1 = min(i1, g0 + st.shape[0])
+            _grouped(c, g0, g1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
+                     brow, key, perm, st, sv)
+        return
     t0 = ext[c, _T0]
     t1 = ext[c, _T1]
     inv_w = ext[c, _INV_W]
@@ -674,6 +849,72 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
                          fw)
 
 
+def _bez_node_solve(x, bnodes, r, x0, h, c1, c2, c3):  # type: ignore[no-untyped-def]
+    """u(s) at s = (x - x0) / h on the segment of node row r (x0, h, c1, c2, c3: that row's first
+    columns, passed so that a loop over one segment loads them once): the cubic Hermite
+    interpolant between the nodes about s (good to ~1e-6), a slope, then three chord steps and a
+    fourth whose size decides acceptance. Returns (u, accepted: last step <= _NEWTON_ACCEPT).
+    Shared by the random-time paths (:func:`_bez_random`, :func:`_grouped`); inlined."""
+    v = (x - x0) / h  # (as the reference: the same s, bit for bit)
+    v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+    g = v * float(_KB)
+    q = int(g)
+    q = q if q < _KB - 1 else _KB - 1
+    rq = g - q
+    u0 = bnodes[r, _BU + q]
+    u1 = bnodes[r, _BU + q + 1]
+    m0 = bnodes[r, _BM + q]
+    m1 = bnodes[r, _BM + q + 1]
+    u = (((2 * (u0 - u1) + m0 + m1) * rq + (3 * (u1 - u0) - 2 * m0 - m1)) * rq + m0) * rq + u0
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+    for _ in range(3):
+        u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+    un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+    return un, abs(un - u) <= _NEWTON_ACCEPT
+
+
+def _bez_y01(u, d, py0, py1, py2, py3, px1, px2, px3):  # type: ignore[no-untyped-def]
+    """y(u) (d = 0) or dy/dt = y'(u) / x'(u) (d = 1), the formulas of :func:`_bez_y`; inlined."""
+    if d == 0:
+        return ((py3 * u + py2) * u + py1) * u + py0
+    return ((py3 * 3 * u + py2 * 2) * u + py1) / ((px3 * 3 * u + px2 * 2) * u + px1)
+
+
+def _bez_coarse(v, r, u0, m0, g2, g3, c1, c2, c3):  # type: ignore[no-untyped-def]
+    """u with s(u) = v from a coarse guess: the cubic Hermite u0 + m0 r + g2 r^2 + g3 r^3 over a
+    node interval (r in [0, 1] across it), a Newton step, the slope again, two chord steps with it
+    and a third whose size decides acceptance. Returns (u, accepted). The sorted path's runs of
+    fewer than 512 samples (:func:`_bez_run`) and the grouped random path (:func:`_grouped`)
+    share it; inlined, so that both loops vectorise."""
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    u = ((g3 * r + g2) * r + m0) * r + u0
+    u = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
+    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+    for _ in range(2):
+        u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+    un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+    un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+    return un, abs(un - u) <= _NEWTON_ACCEPT
+
+
+def _quarter(bnodes, r, q):  # type: ignore[no-untyped-def]
+    """The Hermite guess of node interval q of 4 (s in [q / 4, (q + 1) / 4]) of node row r:
+    (u0, m0, g2, g3, q / 4), from every fourth of its 17 nodes (the values :func:`_bez_run` computes
+    for a run of 32..127 samples, bit for bit: its nodes are the same, its slopes 4x ours). Inlined."""
+    u0 = bnodes[r, _BU + 4 * q]
+    u1 = bnodes[r, _BU + 4 * q + 4]
+    m0 = 4.0 * bnodes[r, _BM + 4 * q]
+    m1 = 4.0 * bnodes[r, _BM + 4 * q + 4]
+    return u0, m0, 3 * (u1 - u0) - 2 * m0 - m1, 2 * (u0 - u1) + m0 + m1, q * 0.25
+
+
 def _bez_random(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
                 brow):  # type: ignore[no-untyped-def]
     """Channel c at unsorted times t[i0:i1], its weighted Bezier segments without a search or a
@@ -693,7 +934,6 @@ def _bez_random(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
     fo = 2 * (bstart.shape[0] // 3) + bo  # (the Bezier codes: the last third)
     last = n - 1
     todo = 0
-    kb = float(_KB)
     for i in range(np.uint64(i0), np.uint64(i1)):
         x = t[i]
         qb = (x - t0) * inv_w
@@ -707,38 +947,11 @@ def _bez_random(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
         r = brow[sg]
         ok = (code >= 0) & (x >= breaks[b0 + j]) & (x < breaks[b0 + j + 1]) & (x >= t0) & (x < t1) & (r >= 0)
         r = r if r >= 0 else 0
-        h = bnodes[r, 1]
-        c1 = bnodes[r, 2]
-        c2 = bnodes[r, 3]
-        c3 = bnodes[r, 4]
-        v = (x - bnodes[r, 0]) / h  # (as the reference: the same s, bit for bit)
-        v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
-        g = v * kb
-        q = int(g)
-        q = q if q < _KB - 1 else _KB - 1
-        rq = g - q
-        u0 = bnodes[r, _BU + q]
-        u1 = bnodes[r, _BU + q + 1]
-        m0 = bnodes[r, _BM + q]
-        m1 = bnodes[r, _BM + q + 1]
-        u = (((2 * (u0 - u1) + m0 + m1) * rq + (3 * (u1 - u0) - 2 * m0 - m1)) * rq + m0) * rq + u0
-        c3x3 = 3 * c3
-        c2x2 = 2 * c2
-        rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
-        for _ in range(3):
-            u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-            u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-        un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-        un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
-        ok = ok & (abs(un - u) <= _NEWTON_ACCEPT)
-        py1 = coef[sg, 9]
-        py2 = coef[sg, 10]
-        py3 = coef[sg, 11]
-        if d == 0:
-            val = ((py3 * un + py2) * un + py1) * un + coef[sg, 8]
-        else:
-            val = ((py3 * 3 * un + py2 * 2) * un + py1) / ((coef[sg, 15] * 3 * un + coef[sg, 14] * 2) * un
-                                                           + coef[sg, 13])
+        un, good = _bez_node_solve(x, bnodes, r, bnodes[r, 0], bnodes[r, 1], bnodes[r, 2], bnodes[r, 3],
+                                   bnodes[r, 4])
+        val = _bez_y01(un, d, coef[sg, 8], coef[sg, 9], coef[sg, 10], coef[sg, 11], coef[sg, 13], coef[sg, 14],
+                       coef[sg, 15])
+        ok = ok & good
         orow[i] = val if ok else _NAN
         todo += 0 if ok else 1
     if todo:
@@ -776,16 +989,7 @@ def _build_nodes(coef, brow, bnodes):  # type: ignore[no-untyped-def]
         c3x3 = 3 * c3
         c2x2 = 2 * c2
         for q in range(_KB + 1):
-            v = q * w
-            u = v
-            step = 0.0
-            for _ in range(6):
-                un = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
-                un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
-                step = abs(un - u)
-                u = un
-            if not step <= 1e-9:
-                u = _newton_ref(v, c1, c2, c3, v)
+            u = _node_u(q * w, c1, c2, c3)
             bnodes[r, _BU + q] = u
             bnodes[r, _BM + q] = w / (c1 + (c2x2 + c3x3 * u) * u)
 
@@ -874,15 +1078,7 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
     c3x3 = 3 * c3
     c2x2 = 2 * c2
     for q in range(kn + 1):
-        v = q * w
-        u = v
-        step = 0.0
-        for _ in range(6):
-            un = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
-            un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
-            step = abs(un - u)
-            u = un
-        nodes[q] = u if step <= 1e-9 else _newton_ref(v, c1, c2, c3, v)
+        nodes[q] = _node_u(q * w, c1, c2, c3)
     lo = i
     for q in range(kn):
         # the sub-run of samples with s about in [q w, (q + 1) w) (only the guess depends on it)
@@ -919,17 +1115,7 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
             for k in range(np.uint64(lo), np.uint64(hi)):
                 v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
                 v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
-                r = (v - sq) * kn
-                u = ((g3 * r + g2) * r + m0) * r + u0
-                u = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
-                u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-                rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
-                for _ in range(2):
-                    u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-                    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-                un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-                un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
-                ok = abs(un - u) <= _NEWTON_ACCEPT
+                un, ok = _bez_coarse(v, (v - sq) * kn, u0, m0, g2, g3, c1, c2, c3)
                 orow[k] = un if ok else _NAN
                 nbad += 0 if ok else 1
         # orow[lo:hi] holds u (NaN: not accepted): y or its derivative, then the rejected samples
@@ -942,7 +1128,7 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
 
 
 def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, fw,
-          nodes, bnodes, brow):  # type: ignore[no-untyped-def]
+          nodes, bnodes, brow, gbuf):  # type: ignore[no-untyped-def]
     """Channel c at times t[i0:i1] into out[c, i0:i1]; sorted times segment by segment (run ends
     guessed as if the times were uniform with 1 / step = ``inv_dt`` > 0, else by galloping)."""
     orow = out[c]
@@ -952,7 +1138,7 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
     bo = boffs[c]
     if not srt:
         _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
-                    brow)
+                    brow, gbuf)
         return
     t0 = ext[c, _T0]
     t1 = ext[c, _T1]
@@ -1064,15 +1250,21 @@ def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, 
     order once, then evaluated for every channel."""
     fw = _fall_weights(pw, d)
     nodes = np.empty(17)
+    # scratch of the grouped random-time path (_grouped), made by the first unsorted block that
+    # can use it
+    gbuf = (np.empty(0, np.int32), np.empty(0, np.int32), np.empty(0), np.empty(0))
     for j0 in range(i0, i1, chunk):
         j1 = min(i1, j0 + chunk)
         srt = _is_sorted(t, j0, j1)
         inv_dt = 0.0
         if srt and j1 - j0 > 1 and t[j1 - 1] > t[j0]:
             inv_dt = (j1 - j0 - 1) / (t[j1 - 1] - t[j0])
+        elif not srt and j1 - j0 >= _GROUP_MIN and gbuf[2].shape[0] == 0:
+            g = min(j1 - j0, _GROUP_BLOCK)
+            gbuf = (np.empty(g, np.int32), np.empty(g, np.int32), np.empty(g), np.empty(g))
         for c in range(c0, c1):
             _item(c, j0, j1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs,
-                  pw, fw, nodes, bnodes, brow)
+                  pw, fw, nodes, bnodes, brow, gbuf)
 
 
 def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
@@ -1103,10 +1295,13 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
     return io[1]
 
 
-_HELPERS = ("_find", "_first_ge", "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref",
-            "_bez_consts", "_bez_y", "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval",
-            "_map", "_samples", "_random_run", "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run",
-            "_item")
+_HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_quarter", "_find", "_first_ge", "_first_ge_u",
+            "_is_sorted", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y", "_bez_eval", "_bounce_out",
+            "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped", "_random_run",
+            "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
+#: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
+#: of the hot loops, which LLVM then sees whole.
+_INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_quarter")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -1245,7 +1440,7 @@ def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
     opts: dict[str, Any] = {"error_model": "numpy", "nogil": True}
     for name in _HELPERS:
         if not isinstance(g[name], numba.core.registry.CPUDispatcher):
-            g[name] = numba.njit(**opts)(g[name])
+            g[name] = numba.njit(**opts, **({"inline": "always"} if name in _INLINE else {}))(g[name])
     disps = {"_drive": numba.njit(**opts)(_drive), "_scalar": numba.njit(error_model="numpy")(_scalar),
              "_build_buckets": numba.njit(**opts)(_build_buckets), "_build_nodes": numba.njit(**opts)(_build_nodes)}
     where: str | None = None
@@ -1499,7 +1694,7 @@ class _Prep:
         kv = np.ascontiguousarray(table.knot_values, dtype=np.float64)
         # the kernels' arguments; the Bezier node rows are made by the first call with unsorted times
         self.tb = (ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, np.zeros((0, _BW)), brow)
-        self.want_nodes = bool((ext[:, _BFLAGS] >= 0.5).any())
+        self.want_nodes = bool(bez_fast.any())  # (_grouped uses them in any channel)
         self.skip = np.zeros(0, np.int64)  # (every channel runs in the kernels, easing ones too)
         self.any_run = C > 0
         self.n_channels = C
