@@ -159,12 +159,7 @@ def _fmt_time(s: float) -> str:
 def section3(tab: Table, repeat: int) -> None:
     """Only the rows of issue 17's section 3 (``--kernels``): the 1,000-segment cubic and weighted
     Bezier channel at 10^6 sorted and random times, each beside scipy's cubic on the same times."""
-    m = 10**6
-    rng = np.random.default_rng(42)
-    cs, pw = cases.cubic(1000)
-    sorted_t = np.linspace(0.0, 1000.0, m)
-    random_t = rng.uniform(0.0, 1000.0, m)
-    table = pw.table
+    m, cs, table, sorted_t, random_t = _issue2()
     bz = cases.bezier(1000).table
     for name, t in (("sorted", sorted_t), ("random", random_t)):
         a, b = interleaved([partial(evaluate, table, t), partial(cs, t)], repeat)
@@ -175,14 +170,17 @@ def section3(tab: Table, repeat: int) -> None:
     tab.add("weighted Bezier, 10^6 random times", m, a, b, "scipy: cubic, random")
 
 
-def run_cases(tab: Table, repeat: int, quick: bool) -> dict[str, Any]:
-    extra: dict[str, Any] = {}
+def _issue2() -> tuple[int, Any, Any, np.ndarray, np.ndarray]:
+    """The 1,000-segment cubic (scipy's and ours) and its 10^6 sorted and random times."""
     m = 10**6
     rng = np.random.default_rng(42)
     cs, pw = cases.cubic(1000)
-    sorted_t = np.linspace(0.0, 1000.0, m)
-    random_t = rng.uniform(0.0, 1000.0, m)
-    table = pw.table
+    return m, cs, pw.table, np.linspace(0.0, 1000.0, m), rng.uniform(0.0, 1000.0, m)
+
+
+def run_cases(tab: Table, repeat: int, quick: bool) -> dict[str, Any]:
+    extra: dict[str, Any] = {}
+    m, cs, table, sorted_t, random_t = _issue2()
     out = np.empty((1, m))
 
     # issue 2: 1,000-segment cubic vs PPoly (CubicSpline is a PPoly)

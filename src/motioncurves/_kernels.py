@@ -20,10 +20,17 @@ How the work is done (docs/performance.md has the measurements):
   and the run goes through a branch-free loop that LLVM vectorises (Horner with the segment's
   coefficients, already scaled for the derivative). Constant and linear end rules are filled
   the same way; cycles and ``EXTEND`` go sample by sample, with the previous segment as a hint;
-* unsorted times go sample by sample: a per-channel bucket table (2n equal buckets over the
-  keyed range, each knowing the segments it meets) finds the segment in O(1) for any spacing;
-  a weighted Bezier segment's parameter then starts from a table of 17 nodes of u(s) made once
-  per table by the first call with unsorted times (:func:`_build_nodes`, :func:`_bez_random`);
+* unsorted times: a per-channel bucket table (2n equal buckets over the keyed range, each
+  knowing the segments it meets) finds a sample's segment in O(1) for any spacing. A block of at
+  least :data:`_GROUP_MIN` unsorted times (and two per segment) is grouped by segment
+  (:func:`_grouped`): a counting sort by segment, O(m + n), then per segment one branch-free loop
+  over its samples with the segment's constants in registers, which LLVM vectorises (random
+  times otherwise leave it only gathers, which it does not vectorise here), then a scatter back.
+  Smaller blocks go sample by sample (:func:`_random_run`, :func:`_bez_random`). A weighted
+  Bezier segment's parameter starts from its node row, 17 nodes of u(s) made once per table by
+  the first call with unsorted times (:func:`_build_nodes`): sample by sample the Hermite guess
+  between the two nodes about s; grouped, that of the quarter of the segment holding s, picked
+  without a branch, then the steps of the sorted path's short runs (:func:`_bez_coarse`);
 * a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches: a
   few nodes u(k/K) per segment (K = 1..16 by run length), a cubic Hermite guess between them,
   a Newton step and chord steps (one division per sample), vectorised; a sample whose last step
@@ -550,7 +557,6 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
     # the last key's time belongs to the first repetition (for every derivative) with seam start
     start_owns_t1 = post_seam == _SEAM_START and (post_mode == _CYCLE or post_mode == _CYCLE_OFFSET
                                                   or post_mode == _OSCILLATE)
-    nb = 2 * n
     hint = -1
     for i in range(i0, i1):
         x = t[i]
@@ -576,35 +582,9 @@ def _samples(c, i0, i1, use_hint, t, orow, d, ext, breaks, kinds, coef, kv, s0, 
             if direct:
                 orow[i] = v
                 continue
-        # the segment holding tm: the previous one or its successor, else the bucket table
-        # (the search of _find, written out here on purpose: numba does not inline the call, and
-        # the call costs 60 % on 10^6 random times: 19.5 ms instead of 11.9 ms on this machine)
-        j = -1
-        if hint >= 0 and breaks[b0 + hint] <= tm:
-            if tm < breaks[b0 + hint + 1]:
-                j = hint
-            elif hint + 2 <= n and tm < breaks[b0 + hint + 2]:
-                j = hint + 1
-        if j < 0:
-            qb = (tm - t0) * inv_w
-            if not qb >= 0.0:
-                qb = 0.0
-            if qb > nb - 1:
-                qb = nb - 1.0
-            kb = int(qb)
-            lo = int(bstart[bo + kb])
-            hi = int(bstart[bo + kb + 1])
-            while lo < hi:
-                mid = (lo + hi + 1) >> 1
-                if breaks[b0 + mid] <= tm:
-                    lo = mid
-                else:
-                    hi = mid - 1
-            while lo > 0 and tm < breaks[b0 + lo]:
-                lo -= 1
-            while lo < n - 1 and tm >= breaks[b0 + lo + 1]:
-                lo += 1
-            j = lo
+        # the segment holding tm: the previous one or its successor, else the bucket table (_find
+        # is inlined: as a call it cost 60 % more on 10^6 random times)
+        j = _find(breaks, b0, n, tm, hint, bstart, bo, t0, inv_w)
         if left_end and j > 0 and tm == breaks[b0 + j]:
             j -= 1  # reflected, seam start: the left limit at the image of a breakpoint
         s = s0 + j
@@ -683,13 +663,7 @@ def _grouped(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bst
         lo = bstart[bo + kb]
         hi = bstart[bo + kb + 1]
         if hi > lo + 1:  # (a bucket holding several breakpoints: rare)
-            while lo < hi:
-                mid = (lo + hi + 1) >> 1
-                if breaks[b0 + mid] <= x:
-                    lo = mid
-                else:
-                    hi = mid - 1
-            j = lo
+            j = _find(breaks, b0, n, x, -1, bstart, bo, t0, inv_w)
         else:  # (integer arithmetic, not selects: LLVM makes those branches, mispredicted half the time)
             j = lo + np.int64(x >= breaks[b0 + lo + 1])
             j -= np.int64(j > last)
@@ -866,15 +840,7 @@ def _bez_node_solve(x, bnodes, r, x0, h, c1, c2, c3):  # type: ignore[no-untyped
     m0 = bnodes[r, _BM + q]
     m1 = bnodes[r, _BM + q + 1]
     u = (((2 * (u0 - u1) + m0 + m1) * rq + (3 * (u1 - u0) - 2 * m0 - m1)) * rq + m0) * rq + u0
-    c3x3 = 3 * c3
-    c2x2 = 2 * c2
-    rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
-    for _ in range(3):
-        u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-    un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-    un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
-    return un, abs(un - u) <= _NEWTON_ACCEPT
+    return _chords(u, v, c1, c2, c3, 3)
 
 
 def _bez_y01(u, d, py0, py1, py2, py3, px1, px2, px3):  # type: ignore[no-untyped-def]
@@ -890,13 +856,18 @@ def _bez_coarse(v, r, u0, m0, g2, g3, c1, c2, c3):  # type: ignore[no-untyped-de
     and a third whose size decides acceptance. Returns (u, accepted). The sorted path's runs of
     fewer than 512 samples (:func:`_bez_run`) and the grouped random path (:func:`_grouped`)
     share it; inlined, so that both loops vectorise."""
-    c3x3 = 3 * c3
-    c2x2 = 2 * c2
     u = ((g3 * r + g2) * r + m0) * r + u0
-    u = u - (((c3 * u + c2) * u + c1) * u - v) / ((c3x3 * u + c2x2) * u + c1)
+    u = u - (((c3 * u + c2) * u + c1) * u - v) / ((3 * c3 * u + 2 * c2) * u + c1)
     u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-    rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
-    for _ in range(2):
+    return _chords(u, v, c1, c2, c3, 2)
+
+
+def _chords(u, v, c1, c2, c3, steps):  # type: ignore[no-untyped-def]
+    """``steps`` chord steps for c1 u + c2 u^2 + c3 u^3 = v with the slope at u (one division),
+    each clipped to [0, 1], then one more whose size decides acceptance: (u, step <=
+    :data:`_NEWTON_ACCEPT`). After a guess good to e0 the error goes as e_{n+1} ~ e_n C e0. Inlined."""
+    rp = 1.0 / ((3 * c3 * u + 2 * c2) * u + c1)
+    for _ in range(steps):
         u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
         u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
     un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
@@ -1295,13 +1266,13 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
     return io[1]
 
 
-_HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_quarter", "_find", "_first_ge", "_first_ge_u",
-            "_is_sorted", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y", "_bez_eval", "_bounce_out",
-            "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped", "_random_run",
-            "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
+_HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find", "_first_ge",
+            "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y", "_bez_eval",
+            "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
+            "_random_run", "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
 #: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
 #: of the hot loops, which LLVM then sees whole.
-_INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_quarter")
+_INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find")
 
 
 # ------------------------------------------------------------------------------------------------
