@@ -39,18 +39,43 @@ function throttle(fn, ms) {
 function render({ model, el }) {
   const view = `v${Math.random().toString(36).slice(2, 10)}${Date.now().toString(36)}`;
   const listeners = new Set();
+  // The page's first requests are made as soon as the output shows the widget, before its frame
+  // starts, so that their answers travel while it starts: the greeting ("connect"; what comes
+  // for this page before it listens is kept and handed to its first listener, in order) and the
+  // document (the page's HostWire.get("/document") takes it).
+  const EARLY = "early-document";
+  let earlyResolve = null;
+  let early = new Promise((resolve) => { earlyResolve = resolve; });
+  let queue = [];
   const onMessage = (content, buffers) => {
     const buffer = ownBuffer(buffers && buffers[0]);
+    if (earlyResolve && content && content.view === view && content.id === EARLY && content.status != null) {
+      earlyResolve({ buffer, status: content.status, type: content.type });
+      earlyResolve = null;
+      return;
+    }
+    if (queue) queue.push([content, buffer]);
     for (const fn of listeners) fn(content, buffer);
   };
   model.on("msg:custom", onMessage);
+  model.send({ op: "get", id: EARLY, path: "/document", view });
+  model.send({ op: "connect", view });
 
   const offs = [];
   const host = {
     view,
     preview: model.get("_preview"),
     post: (content) => model.send(content),
-    listen: (fn) => { listeners.add(fn); return () => listeners.delete(fn); },
+    // the document asked for early (once): a promise of {buffer, status, type}, or null
+    early: (path) => { if (path !== "/document" || !early) return null; const e = early; early = null; return e; },
+    connected: true,  // (the greeting is asked for: the page does not ask again)
+    listen: (fn) => {
+      const kept = queue || [];
+      queue = null;
+      for (const [content, buffer] of kept) fn(content, buffer);
+      listeners.add(fn);
+      return () => listeners.delete(fn);
+    },
     setup: (app) => {
       const fpu = () => model.get("_fpu") || 1;
       let applying = false;
@@ -99,6 +124,7 @@ function render({ model, el }) {
     model.off("change:height", size);
     for (const off of offs) off();
     listeners.clear();
+    early = null; earlyResolve = null; queue = null;
     try { frame.contentWindow?.mcEditor?.app?.wire?.close?.(); } catch { /* the frame is gone */ }
     frame.remove();
   };

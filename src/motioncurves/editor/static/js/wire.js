@@ -144,9 +144,11 @@ export class HostBody {
 
 // The page's messages carried by a host: host.post(content) sends a JSON-able object, and
 // host.listen((content, buffer) => ...) receives {view, id?, status?, type?} with one
-// ArrayBuffer (a frame, or a get's body). Every page a host serves has its own view id; a
-// message names the view it is for ({view}), the one it skips ({skip}: an update the asking
-// page already has) or neither (every page).
+// ArrayBuffer (a frame, or a get's body); host.early(path), when there, gives a promise of
+// {buffer, status, type} for a get it made already, and host.connected says it asked for the
+// greeting already (js/widget.js makes both requests before the page starts).
+// Every page a host serves has its own view id; a message names the view it is for ({view}),
+// the one it skips ({skip}: an update the asking page already has) or neither (every page).
 export class HostWire extends Requests {
   constructor(host, handlers) {
     super(handlers);
@@ -163,7 +165,7 @@ export class HostWire extends Requests {
     this.connected = true;
     this.openedAt = performance.now();
     this.handlers.open?.();
-    this.host.post({ op: "connect", view: this.view });
+    if (!this.host.connected) this.host.post({ op: "connect", view: this.view });
   }
 
   receive(content, buffer) {
@@ -184,6 +186,8 @@ export class HostWire extends Requests {
   }
 
   get(path) {
+    const early = this.host.early?.(path);  // (a get the host made before this page started)
+    if (early) return early.then((r) => new HostBody(r.buffer, r.status, r.type));
     const id = this.nextId++;
     return new Promise((resolve, reject) => {
       this.gets.set(id, { resolve, reject });
