@@ -363,7 +363,8 @@ def test_one_compiled_signature_per_entry_point() -> None:
 @pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed", "easing"])
 def test_grouped_random_times_against_the_sorted_path_and_the_reference(kinds: str) -> None:
     # large unsorted blocks are grouped by segment (_grouped: a counting sort, a loop per
-    # segment, a scatter back); every extrapolation mode on each side, knot values, near-vertical
+    # segment, a scatter back) unless the channel is mostly plain polynomial buckets (then sample
+    # by sample, as smaller blocks); every extrapolation mode on each side, knot values, near-vertical
     # handles, degrees 0..5, a channel too long for grouping at this size (m < 2 n), times exactly
     # on every breakpoint and every repetition boundary, their neighbouring floats, two periods
     # beyond each end, +-inf and NaN; block sizes on both sides of the crossover

@@ -22,7 +22,8 @@ How the work is done (docs/performance.md has the measurements):
   the same way; cycles and ``EXTEND`` go sample by sample, with the previous segment as a hint;
 * unsorted times: a per-channel bucket table (2n equal buckets over the keyed range, each
   knowing the segments it meets) finds a sample's segment in O(1) for any spacing. A block of at
-  least :data:`_GROUP_MIN` unsorted times (and two per segment) is grouped by segment
+  least :data:`_GROUP_MIN` unsorted times (and two per segment) of a channel that is not mostly
+  plain polynomial segments (those take one comparison and a Horner each) is grouped by segment
   (:func:`_grouped`): a counting sort by segment, O(m + n), then per segment one branch-free loop
   over its samples with the segment's constants in registers, which LLVM vectorises (random
   times otherwise leave it only gathers, which it does not vectorise here), then a scatter back.
@@ -104,7 +105,8 @@ _WELL_CONDITIONED = 0.05
 _NAN = math.nan
 #: Unsorted blocks of at least this many times, and of at least _GROUP_PER_SEGMENT times per
 #: segment of the channel, are grouped by segment (:func:`_grouped`), in pieces of _GROUP_BLOCK
-#: (their scratch, 24 bytes a time, stays in a core's L2); smaller ones go sample by sample.
+#: (their scratch, 24 bytes a time, stays in a core's L2), unless most of the channel's buckets
+#: take the one-comparison polynomial path; smaller ones go sample by sample.
 _GROUP_MIN = 2048
 _GROUP_PER_SEGMENT = 2
 _GROUP_BLOCK = 1 << 15
@@ -764,7 +766,10 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
     :func:`_samples`, exactly as before.
     """
     key, perm, st, sv = gbuf
-    if i1 - i0 >= _GROUP_MIN and i1 - i0 >= _GROUP_PER_SEGMENT * n and st.shape[0] > 0:
+    # grouped: large blocks of channels that are not mostly polynomial buckets (those are as fast
+    # sample by sample below: one comparison and a Horner, no solve to vectorise)
+    if (i1 - i0 >= _GROUP_MIN and i1 - i0 >= _GROUP_PER_SEGMENT * n and st.shape[0] > 0
+            and ext[c, _FLAGS] < 0.5):
         for g0 in range(i0, i1, st.shape[0]):
             g1 = min(i1, g0 + st.shape[0])
             _grouped(c, g0, g1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
