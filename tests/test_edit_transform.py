@@ -94,7 +94,7 @@ def test_scaling_a_selection_moves_only_it_and_keeps_order() -> None:
     assert [k.v for k in new.keys] == [0.0, 3.0, 1.0, 3.0, 1.5]
     assert new.keys[2].in_handle == (-1.5, 1.0) and new.keys[2].out_handle == (1.0, -0.5)
     assert new.keys[3] == c.keys[3] and new.keys[0] == c.keys[0]
-    with pytest.raises(ValueError, match="keys must stay in order"):
+    with pytest.raises(ValueError, match="keys cannot pass their unselected neighbours"):
         E.scale_keys(c, [1, 2], time_scale=3.0, time_pivot=0.0)
     with pytest.raises(ValueError, match="time_scale must be > 0"):
         E.scale_keys(c, [1], time_scale=-1.0)
@@ -119,10 +119,31 @@ def test_set_keys_moves_keys_with_their_handles() -> None:
     assert E.set_keys(c, [1, 3], values=[5.0, 6.0]).values.tolist() == [0.0, 5.0, 1.0, 6.0, 1.5]
     dual = mc.Curve([mc.Key(0, 0.0), mc.Key(5, 2.0, v_in=1.0), mc.Key(9, 0.0)])
     assert E.set_keys(dual, [1], values=[3.0]).keys[1].v_in == 2.0
-    with pytest.raises(ValueError, match="keys must stay in order"):
+    with pytest.raises(ValueError, match="keys cannot pass their unselected neighbours"):
         E.set_keys(c, [1], times=[25.0])
     with pytest.raises(ValueError, match="one per selected key"):
         E.set_keys(c, [1, 2], values=[1.0])
+
+
+def test_order_refusals_name_the_moved_key_and_the_neighbour_it_would_pass() -> None:
+    c = mc.Curve([mc.Key(t, 0.0) for t in (0, 10, 20, 30, 40, 45, 50, 54, 70)])
+    cases = [
+        (lambda: E.move_keys(c, 6, dt=10),
+         "moving by dt=10: key 6 (t=50 \u2192 60) would pass key 7 (t=54), which is not selected; "
+         "keys cannot pass their unselected neighbours"),
+        (lambda: E.move_keys(c, [6, 7], dt=-5),
+         "moving by dt=-5: key 6 (t=50 \u2192 45) would reach or pass key 5 (t=45), which is not selected; "
+         "keys cannot pass their unselected neighbours"),
+        (lambda: E.scale_keys(c, [6], time_scale=2.0),
+         "scaling by 2 about t=0: key 6 (t=50 \u2192 100) would pass key 7 (t=54), which is not selected; "
+         "keys cannot pass their unselected neighbours"),
+        (lambda: E.set_keys(c, [6, 7], times=[56.0, 55.0]),
+         "these times: key 6 (t=50 \u2192 56) would pass key 7 (t=54 \u2192 55); keys must keep their order"),
+    ]
+    for make, message in cases:
+        with pytest.raises(ValueError) as err:
+            make()
+        assert str(err.value) == message
 
 
 def test_duplicate_keys_adds_copies_later_and_replaces_on_collision() -> None:

@@ -877,22 +877,33 @@ def move_keys(curve: Curve, sel: Selection, dt: float = 0.0, dv: float = 0.0) ->
         if mask[i]:
             k = k.replace(t=k.t + dt, v=k.v + dv, v_in=None if k.v_in is None else k.v_in + dv)
         keys.append(k)
-    t = np.array([k.t for k in keys])
-    bad = np.flatnonzero(np.diff(t) <= 0)
-    if len(bad):
-        j = int(bad[0])
-        raise ValueError(f"moving by dt={dt:g} would put key {j + 1} (t={t[j + 1]:g}) at or before key {j} "
-                         f"(t={t[j]:g}); keys must stay in order")
+    _check_order(curve.keys, keys, f"moving by dt={dt:g}")
     return curve.with_keys(keys)
 
 
-def _check_order(keys: Sequence[Key], what: str) -> None:
+def _check_order(old: Sequence[Key], keys: Sequence[Key], what: str) -> None:
+    """Raise if ``keys`` (``old`` with some keys retimed) are no longer in strictly increasing time.
+
+    The message speaks from the moved key's side: which key, from what time to what time, and
+    which neighbour it would reach or pass (named as unselected when it did not move).
+    """
+    t0 = np.array([k.t for k in old])
     t = np.array([k.t for k in keys])
     bad = np.flatnonzero(np.diff(t) <= 0)
-    if len(bad):
-        j = int(bad[0])
-        raise ValueError(f"{what} would put key {j + 1} (t={t[j + 1]:g}) at or before key {j} (t={t[j]:g}); "
-                         "keys must stay in order")
+    if not len(bad):
+        return
+    j = int(bad[0])
+    moved = t != t0
+    # the key that travelled: the earlier one if it moved, else the later one (moving back)
+    m, o = (j, j + 1) if moved[j] else (j + 1, j)
+    verb = "reach or pass" if t[m] == t[o] else "pass"
+    if moved[o]:
+        other = f"key {o} (t={t0[o]:g} \u2192 {t[o]:g})"
+        rule = "keys must keep their order"
+    else:
+        other = f"key {o} (t={t[o]:g}), which is not selected"
+        rule = "keys cannot pass their unselected neighbours"
+    raise ValueError(f"{what}: key {m} (t={t0[m]:g} \u2192 {t[m]:g}) would {verb} {other}; {rule}")
 
 
 def scale_keys(curve: Curve, sel: Selection, *, time_scale: float = 1.0, time_pivot: float = 0.0,
@@ -974,7 +985,7 @@ def scale_keys(curve: Curve, sel: Selection, *, time_scale: float = 1.0, time_pi
                               v_in=None if key.v_in is None else key.v_in * k + voff,
                               in_handle=h(key.in_handle), out_handle=h(key.out_handle),
                               period=key.period * s if uniform else key.period)
-    _check_order(keys, f"scaling by {s:g} about t={time_pivot:g}")
+    _check_order(curve.keys, keys, f"scaling by {s:g} about t={time_pivot:g}")
     pre, post = curve.pre, curve.post
     if mask.all():
         def slope(e: Extrapolation) -> Extrapolation:
@@ -1042,7 +1053,7 @@ def set_keys(curve: Curve, sel: Selection, *, times: Sequence[float] | np.ndarra
         t = key.t if times is None else float(times[j])
         v = key.v if values is None else float(values[j])
         keys[i] = key.replace(t=t, v=v, v_in=None if key.v_in is None else key.v_in + (v - key.v))
-    _check_order(keys, "these times")
+    _check_order(curve.keys, keys, "these times")
     return curve.with_keys(keys)
 
 
