@@ -171,9 +171,39 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
                          "pygltflib.load + np.frombuffer", "<= 2x"))
         rows.append(_row(f"  the same against the least a reader does ({ext})", ours, least,
                          "json.loads + np.frombuffer", "(no target)"))
+    gltf_rotation_case(repeat, rows, tmp)
     fbx_case(repeat, rows)
     maya_cases(repeat, rows, tmp)
     usd_case(repeat, rows, tmp)
+
+
+def gltf_rotation_case(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
+    """``read_any`` of a ``.glb`` of 300 rotation channels x 334 slerp keys (100,200 keys)
+    against pygltflib reading its accessors, beside the per-key path (a QuaternionKey per key)."""
+    from motioncurves.io import gltf, read_any, write_any
+    from motioncurves.quaternion import QuaternionCurve
+
+    rng = np.random.default_rng(6)
+    t = np.arange(334) / 24.0
+    chans = {}
+    for i in range(300):
+        q = rng.normal(size=(334, 4))
+        q /= np.linalg.norm(q, axis=1, keepdims=True)
+        chans[f"node{i}.rotation"] = QuaternionCurve.of_arrays(t, q)
+    path = tmp / "rotations.glb"
+    write_any(mc.Clip(chans, fps=24.0, time_unit="second"), path)
+    raw = path.read_bytes()
+    n_keys = sum(len(c.times) for c in read_any(path).channels.values())
+    (ours, per_key, peer, least) = side_by_side([lambda: read_any(path),
+                                                 lambda: gltf._read_doc(gltf._load(path), per_key=True),
+                                                 lambda: gltf_arrays_pygltflib(path),
+                                                 lambda: gltf_arrays_json(raw)], repeat)
+    rows.append(_row(f"read glTF rotations (.glb), {n_keys:,} keys ({len(raw) / 1e6:.1f} MB)", ours, peer,
+                     "pygltflib.load + np.frombuffer", "<= 2x"))
+    rows.append(_row("  the same against the least a reader does (rotations)", ours, least,
+                     "json.loads + np.frombuffer", "(no target)"))
+    rows.append(_row("  the same against its per-key path (rotations)", ours, per_key, "QuaternionKey per key",
+                     "(no target)"))
 
 
 def maya_numbers(text: str, anim: bool) -> list[np.ndarray]:

@@ -387,6 +387,96 @@ def test_usd_bulk_agrees_with_per_key(which: str, tmp_path: Path) -> None:
         assert_same_clip(bulk, read_usd(path, per_key=True))
 
 
+# -- glTF rotations --------------------------------------------------------------------------------
+
+
+def _gltf_written(tmp: Path) -> Path:
+    """A .glb our writer makes of random rotation channels of every interpolation (slerp, step,
+    CUBICSPLINE with tangents), beside translations."""
+    from motioncurves.quaternion import QuaternionCurve, QuaternionKey
+
+    rng = np.random.default_rng(5)
+    chans: dict[str, object] = {}
+    for i, kind in enumerate(["linear", "constant", "cubic"] * 3):
+        n = int(rng.integers(1, 9))
+        t = np.cumsum(rng.integers(1, 6, n)) / 24.0
+        q = rng.normal(size=(n, 4))
+        q /= np.linalg.norm(q, axis=1, keepdims=True)
+        keys = [QuaternionKey(float(a), tuple(b), kind, *((tuple(rng.normal(size=4)), tuple(rng.normal(size=4)))
+                                                            if kind == "cubic" else ()))
+                for a, b in zip(t, q, strict=True)]
+        chans[f"n{i}.rotation"] = QuaternionCurve(tuple(keys))
+        chans[f"n{i}.translation.x"] = mc.Curve([mc.Key(float(a), float(b), "linear", "vector")
+                                                 for a, b in zip(t, rng.normal(size=n), strict=True)])
+    path = tmp / "rotations.glb"
+    mc.io.write_any(mc.Clip(chans, fps=24.0, time_unit="second"), path)  # type: ignore[arg-type]
+    return path
+
+
+def _check_gltf(path: Path) -> int:
+    """The bulk reader's rotation channels are column-backed and equal the per-key reference's;
+    returns how many rotation channels the file has."""
+    from motioncurves.io import gltf
+    from motioncurves.quaternion import QuaternionCurve
+
+    bulk = gltf._read_doc(gltf._load(path))
+    ref = gltf._read_doc(gltf._load(path), per_key=True)
+    assert list(bulk) == list(ref)
+    n_rot = 0
+    for name in ref:
+        b, r = bulk[name], ref[name]
+        assert list(b.channels) == list(r.channels)
+        for ch, got in b.channels.items():
+            want = r.channels[ch]
+            if not isinstance(want, QuaternionCurve):
+                continue
+            n_rot += 1
+            assert isinstance(got, QuaternionCurve) and "keys" not in got.__dict__  # no key objects made
+            for x, y in zip(got._arrays(), want._arrays(), strict=True):
+                np.testing.assert_array_equal(x, y, err_msg=ch)
+            assert (got.pre, got.post, got.meta) == (want.pre, want.post, want.meta)
+            t = want.times
+            span = max(float(t[-1] - t[0]), 1.0)
+            times = np.concatenate([np.linspace(t[0] - 2 * span, t[-1] + 2 * span, 801), t,
+                                    np.nextafter(t, -np.inf), np.nextafter(t, np.inf)])
+            for d in range(3):
+                np.testing.assert_array_equal(got.evaluate(times, d), want.evaluate(times, d), err_msg=ch)
+            assert got.keys == want.keys  # made on first use, the reference's
+        lo, hi = r.time_range
+        times = np.linspace(lo - 1.0, hi + 1.0, 1201)
+        np.testing.assert_array_equal(b.sample(times), r.sample(times))
+    return n_rot
+
+
+@pytest.mark.parametrize("path", _files("*.gltf", "*.glb"), ids=lambda p: p.name)
+def test_gltf_rotations_bulk_agree_with_per_key(path: Path) -> None:
+    _check_gltf(path)
+
+
+def test_gltf_rotations_bulk_agree_with_per_key_on_every_interpolation(tmp_path: Path) -> None:
+    assert _check_gltf(_gltf_written(tmp_path)) == 9
+
+
+def test_quaternion_columns_refuse_bad_keys_as_the_constructor() -> None:
+    """QuaternionCurve.of_arrays gives the constructor's error, naming the key and field."""
+    from motioncurves.quaternion import QuaternionCurve, QuaternionKey
+
+    t = np.array([0.0, 1.0, 2.0])
+    q = np.array([[0, 0, 0, 1], [0, 1, 0, 0], [1, 0, 0, 0]], dtype=float)
+    tan = np.zeros((3, 4))
+    cases = [(t[[0, 2, 1]], q, tan, "cubic"), (t, q * 1.01, tan, "cubic"), (t, q, tan, "spline"),
+             (np.array([0.0, np.nan, 2.0]), q, tan, "linear"), (t, q, np.full((3, 4), np.inf), "cubic")]
+    for tt, qq, tn, kind in cases:
+        with pytest.raises(mc.FormatError) as ref:
+            QuaternionCurve(tuple(QuaternionKey(float(a), tuple(b), kind, tuple(c), tuple(c))
+                                  for a, b, c in zip(tt, qq, tn, strict=True)))
+        with pytest.raises(mc.FormatError) as got:
+            QuaternionCurve.of_arrays(tt, qq, kind, in_tangent=tn, out_tangent=tn)
+        assert str(got.value) == str(ref.value) and got.value.key == ref.value.key is not None
+    with pytest.raises(mc.FormatError, match="cycle_offset"):
+        QuaternionCurve.of_arrays(t, q, post="cycle_offset")
+
+
 # -- Lottie ---------------------------------------------------------------------------------------------
 
 

@@ -189,22 +189,127 @@ class QuaternionCurve:
                 raise FormatError(f"rotation channels extrapolate with {', '.join(QUAT_EXTRAPOLATION)} "
                                   f"(no count), found {e.mode!r}", field=side)
 
+    @classmethod
+    def of_arrays(cls, t: ArrayLike, q: ArrayLike, interp: str | Sequence[str] = "linear",
+                  in_tangent: ArrayLike | None = None, out_tangent: ArrayLike | None = None,
+                  pre: Extrapolation | str = "constant", post: Extrapolation | str = "constant",
+                  meta: Mapping[str, Any] | None = None) -> QuaternionCurve:
+        r"""A rotation channel from key columns, checked in array operations, without a
+        :class:`QuaternionKey` per key (made on first use of ``keys``).
+
+        Parameters
+        ----------
+        t : (n,) array_like
+            Key times.
+        q : (n, 4) array_like
+            Unit quaternions ``(x, y, z, w)``.
+        interp : str or sequence of str, default "linear"
+            The interpolation of every key, or one per key.
+        in_tangent, out_tangent : (n, 4) array_like, optional
+            The tangents of ``cubic`` keys (None: no key has any).
+        pre, post : Extrapolation or str, default "constant"
+            As for the constructor.
+        meta : mapping, optional
+            Free metadata.
+
+        Returns
+        -------
+        QuaternionCurve
+            The curve the keys make, exactly as ``QuaternionCurve(keys)`` makes it.
+
+        Raises
+        ------
+        FormatError
+            As the constructor (the same message, naming the first bad key).
+
+        Notes
+        -----
+        The checks are the constructor's: finite, strictly increasing times, four finite numbers
+        per quaternion with :math:`|\,\lVert q \rVert - 1| \le 10^{-3}` (the norm summed in the same
+        order), known interpolations, finite tangents. Where one fails, the curve is built key by
+        key, so that the error is the constructor's.
+
+        Examples
+        --------
+        >>> from motioncurves.quaternion import QuaternionCurve
+        >>> q = QuaternionCurve.of_arrays([0.0, 10.0], [[0, 0, 0, 1], [0, 0, 1, 0]])
+        >>> q.evaluate([5.0]).round(6).ravel().tolist()
+        [0.0, 0.0, 0.707107, 0.707107]
+        >>> q.keys[1].q
+        (0.0, 0.0, 1.0, 0.0)
+        """
+        tt = np.array(t, dtype=float).reshape(-1)
+        n = len(tt)
+        qq = np.array(q, dtype=float)
+        names = [interp] * n if isinstance(interp, str) else list(interp)
+        tangents = [None if x is None else np.array(x, dtype=float) for x in (in_tangent, out_tangent)]
+        ok = (n > 0 and qq.shape == (n, 4) and len(names) == n
+              and all(x is None or x.shape == (n, 4) for x in tangents))
+        if ok:
+            norm = np.sqrt(((qq[:, 0] * qq[:, 0] + qq[:, 1] * qq[:, 1]) + qq[:, 2] * qq[:, 2]) + qq[:, 3] * qq[:, 3])
+            ok = (bool(np.isfinite(tt).all()) and bool((tt[1:] > tt[:-1]).all()) and bool(np.isfinite(qq).all())
+                  and bool((np.abs(norm - 1.0) <= 1e-3).all()) and set(names) <= set(QUAT_INTERPS)
+                  and all(x is None or bool(np.isfinite(x).all()) for x in tangents))
+        pre_e, post_e = Extrapolation.of(pre), Extrapolation.of(post)
+        ok = ok and all(e.mode in QUAT_EXTRAPOLATION and e.count is None for e in (pre_e, post_e))
+        if not ok:  # the constructor names the problem
+            rows: list[Any] = [np.asarray(x).tolist() if x is not None else [None] * max(n, 0) for x in (q, *tangents)]
+            keys = [QuaternionKey(a, b, c, d, e) for a, b, c, d, e in zip(tt.tolist(), rows[0], names, rows[1],
+                                                                            rows[2], strict=False)]
+            return cls(tuple(keys), pre=pre_e, post=post_e, meta=meta)
+        self = cls.__new__(cls)
+        object.__setattr__(self, "pre", pre_e)
+        object.__setattr__(self, "post", post_e)
+        object.__setattr__(self, "meta", meta)
+        code = {name: i for i, name in enumerate(QUAT_INTERPS)}
+        cols = (tt, qq, np.array([code[x] for x in names]),
+                *(np.zeros((n, 4)) if x is None else x for x in tangents))
+        for a in cols:
+            a.setflags(write=False)
+        self.__dict__["_columns"] = cols
+        self.__dict__["_given"] = tuple(x is not None for x in tangents)
+        return self
+
+    def __getattr__(self, name: str) -> Any:
+        # only reached for attributes not set: the keys of a curve made by of_arrays, on first use
+        cols = self.__dict__.get("_columns")
+        if name == "keys" and cols is not None and "_given" in self.__dict__:
+            t, q, interp, tin, tout = cols
+            gin, gout = self.__dict__["_given"]
+            n = len(t)
+            ins = tin.tolist() if gin else [None] * n
+            outs = tout.tolist() if gout else [None] * n
+            keys = tuple(QuaternionKey(a, b, QUAT_INTERPS[c], d, e)
+                         for a, b, c, d, e in zip(t.tolist(), q.tolist(), interp.tolist(), ins, outs, strict=True))
+            self.__dict__["keys"] = keys
+            return keys
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
     @property
     def times(self) -> np.ndarray:
-        return np.array([k.t for k in self.keys])
+        return self._arrays()[0].copy()
 
     def _arrays(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        t = self.times
+        """The key columns (times, quaternions, interpolation codes, in and out tangents, zero
+        where a key has none), made once (read-only)."""
+        cols = self.__dict__.get("_columns")
+        if cols is not None:
+            return cols  # type: ignore[no-any-return]
+        t = np.array([k.t for k in self.keys])
         q = np.array([k.q for k in self.keys])
-        # shortest path: flip each key into the hemisphere of the previous one (for slerp only)
         interp = np.array([QUAT_INTERPS.index(k.interp) for k in self.keys])
         tin = np.array([k.in_tangent or (0.0, 0.0, 0.0, 0.0) for k in self.keys])
         tout = np.array([k.out_tangent or (0.0, 0.0, 0.0, 0.0) for k in self.keys])
-        return t, q, interp, tin, tout
+        cols = (t, q, interp, tin, tout)
+        for a in cols:
+            a.setflags(write=False)
+        self.__dict__["_columns"] = cols
+        return cols
 
     def _map(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Map times into the keyed range; returns (mapped times, derivative sign)."""
-        t0, t1 = self.keys[0].t, self.keys[-1].t
+        kt = self._arrays()[0]
+        t0, t1 = float(kt[0]), float(kt[-1])
         period = t1 - t0
         tm = t.copy()
         sign = np.ones_like(t)

@@ -545,7 +545,13 @@ def _scalar_specs(t: np.ndarray, vals: np.ndarray, interp: str, unit: str | None
             for c in range(vals.shape[2])]
 
 
-def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str) -> QuaternionCurve:
+def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str, per_key: bool = False) -> QuaternionCurve:
+    """One rotation channel: its key columns (:meth:`QuaternionCurve.of_arrays`, no key
+    objects), or (``per_key``, the reference) a :class:`QuaternionKey` per key."""
+    if not per_key:
+        if interp == "CUBICSPLINE":
+            return QuaternionCurve.of_arrays(t, vals[:, 1], "cubic", in_tangent=vals[:, 0], out_tangent=vals[:, 2])
+        return QuaternionCurve.of_arrays(t, vals, "constant" if interp == "STEP" else "linear")
     tl = t.tolist()
     if interp == "CUBICSPLINE":
         rows = zip(tl, vals[:, 1].tolist(), vals[:, 0].tolist(), vals[:, 2].tolist(), strict=True)
@@ -556,7 +562,7 @@ def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str) -> QuaternionC
     return QuaternionCurve(keys)
 
 
-def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
+def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: bool = False) -> Clip:
     f = doc.file
     anim = doc.gltf.animations[ai]
     samplers = anim.samplers or []
@@ -689,7 +695,7 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str) -> Clip:
         all_times.append(t)
         try:
             if path == "rotation":
-                channels[f"{label}.rotation"] = _rotation_curve(t, vals, interp)
+                channels[f"{label}.rotation"] = _rotation_curve(t, vals, interp, per_key)
             else:
                 comps = _XYZ if path != "weights" else tuple(str(j) for j in range(width))
                 unit = "meter" if path == "translation" else None
@@ -843,7 +849,7 @@ def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:
     return _read_doc(doc)
 
 
-def _read_doc(doc: _Doc) -> dict[str, Clip]:
+def _read_doc(doc: _Doc, per_key: bool = False) -> dict[str, Clip]:
     labels = doc.node_labels()
     clips: dict[str, Clip] = {}
     try:
@@ -851,7 +857,7 @@ def _read_doc(doc: _Doc) -> dict[str, Clip]:
             name = anim.name if isinstance(anim.name, str) and anim.name else f"animation{ai}"
             if name in clips:
                 name = f"{name}[{ai}]"
-            clips[name] = _read_animation(doc, ai, labels, name)
+            clips[name] = _read_animation(doc, ai, labels, name, per_key)
     except FormatError:
         raise
     except (ValueError, TypeError, KeyError, IndexError, AttributeError) as e:
