@@ -231,7 +231,11 @@ def test_a_renaming_the_target_forces_is_reported_and_matches_the_file(tmp_path:
                 there = entry.get("name_in_file", name)
                 assert set([there] if isinstance(there, str) else there) <= set(back), (ext, name, there, back)
                 assert (there != name) == any(n.startswith("read back as ") for n in entry["notes"]), (ext, entry)
-                if ext in ("usda", "usdc"):
+                if ext in ("usda", "usdc") and isinstance(clip.channels[name], mc.QuaternionCurve):
+                    from motioncurves.io.rotations import euler_names
+
+                    assert there == list(euler_names("usd", name))  # as Euler angles, xformOp:rotateX/Y/Z
+                elif ext in ("usda", "usdc"):
                     assert there == "{}.{}".format(*mc.io.usd.usd_name(name))  # the writer's naming rule
         assert written >= len(clips) - 2, ext
     src = EXAMPLES / "bouncing_ball.json"

@@ -155,9 +155,8 @@ def test_export_of_what_usd_lacks(tmp_path: Path) -> None:
     t = np.linspace(-5, 50, 221) + 0.01
     assert np.max(np.abs(back(t) - counted["a.x"](t))) <= 1e-12
     rot = mc.load(Path(mc.__file__).parent / "examples" / "rotating_prop.json")
-    with pytest.raises(mc.FormatError, match="quaternion"):
-        write_usd(rot, tmp_path / "r.usda")
-    assert not (tmp_path / "r.usda").exists()
+    entry = write_usd(rot, tmp_path / "r.usda")["prop.rotation"]  # as Euler angles (tests/test_convert_euler.py)
+    assert entry["name_in_file"] == [f"/prop.xformOp:rotate{c}" for c in "XYZ"] and entry["max_error"] < 2e-6
 
 
 def test_errors_name_the_file(tmp_path: Path) -> None:

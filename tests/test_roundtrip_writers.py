@@ -36,7 +36,7 @@ import motioncurves as mc
 from motioncurves import museum
 from motioncurves.io.readback import Evaluator, in_windows, read_back, regressed, value_range, with_seam
 from motioncurves.keys import EASING_INTERPS, EASINGS, TANGENTS
-from motioncurves.measure import breaks_of
+from motioncurves.measure import NOISE, breaks_of
 
 EXAMPLES = Path(mc.__file__).parent / "examples"
 SWEEP = int(os.environ.get("MOTIONCURVES_SWEEP", "0") or 0)
@@ -170,6 +170,33 @@ def _check(fmt: str, case: str, ref: Any, readers: dict[str, Any], rep: dict[str
             "Ts's own evaluation" if "Ts's own evaluation" in notes else "single instants")
 
 
+def _check_rotation(fmt: str, case: str, ch: Any, fps: float, unit: str, rep: dict[str, Any], back: Any,
+                    stage: Any = None) -> None:
+    """A rotation written as Euler angles (``motioncurves.io.rotations``): the rotation of the three
+    channels read back (our reader; pxr.Ts for USD), measured here on the dense grid of the rotation
+    and the channels read back, is within the reported angle, and that within the default 1e-4 degrees."""
+    from motioncurves.euler import euler_quaternions, unit_rotation
+
+    names = rep["name_in_file"]
+    scale = fps if unit == "second" else 1.0
+    knots = np.concatenate([back[n].times for n in names]) / scale
+
+    def reader(values: Any) -> Any:
+        return lambda t: euler_quaternions(np.stack([values(n, np.asarray(t, float) * scale) for n in names], axis=1))
+
+    readers = {"ours": reader(lambda n, t: back[n](t))}
+    if stage is not None:
+        splines = {n: stage.GetPrimAtPath(n.partition(".")[0]).GetAttribute(n.partition(".")[2]).GetSpline()
+                   for n in names}
+        readers["ts"] = reader(lambda n, t: np.array([splines[n].Eval(float(x)) for x in t]))
+    b = np.unique(np.concatenate([knots, ch.times]))
+    grid = np.concatenate([(b[:-1, None] + np.linspace(0, 1, 9)[:-1] * np.diff(b)[:, None]).ravel(), b[-1:]])
+    m = read_back(unit_rotation(ch), readers, times=grid, rotation=True)
+    assert m.worst.value <= rep["max_error"] * (1 + 1e-9) + NOISE, (case, m.worst, rep)
+    assert rep["max_error"] <= np.radians(1e-4), (case, rep)
+    _record(fmt, case, m.worst.value, rep["max_error"], ch, np.radians(1e-4), "rotation as Euler angles")
+
+
 def _in_frames(ch: Any, fps: float, unit: str) -> Any:
     from motioncurves.edit import retime
 
@@ -199,12 +226,15 @@ def test_usd_reports_what_ts_and_our_reader_see(tmp_path: Path, case: str, spec:
         _refused(e, "USD")
         assert not path.exists()
         return
-    ref = with_seam(_in_frames(ch, fps, unit), "start")
-    back = read_usd(path)["/c.v"]
     layer = Sdf.Layer.Find(str(path))
     if layer is not None:
         layer.Reload(True)
     stage = Usd.Stage.Open(str(path))
+    if isinstance(ch, mc.QuaternionCurve):
+        _check_rotation("usd" + suffix, case, ch, fps, unit, rep, read_usd(path), stage)
+        return
+    ref = with_seam(_in_frames(ch, fps, unit), "start")
+    back = read_usd(path)["/c.v"]
     spline = stage.GetPrimAtPath("/c").GetAttribute("v").GetSpline()
     if "unevaluable" in rep:
         rep = {**rep, "unevaluable": {"ts": rep["unevaluable"]["pxr.Ts"]}}
@@ -233,6 +263,9 @@ def test_maya_reports_what_its_reader_sees(tmp_path: Path, case: str, spec: Any,
     except mc.FormatError as e:
         _refused(e, "Maya")
         assert not path.exists()
+        return
+    if isinstance(ch, mc.QuaternionCurve):
+        _check_rotation("maya" + suffix, case, ch, fps, unit, rep, read_maya(path))
         return
     ref = with_seam(_in_frames(ch, fps, unit), "far")
     back = next(iter(read_maya(path).channels.values()))

@@ -7,7 +7,9 @@ it takes ``--clip NAME``, by default the first, and then says on stderr, in one 
 kept of how many, naming them; ``--all --out-dir DIR`` writes one file per clip instead
 (``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). Format options: ``--fps``,
 ``--time-unit``, ``--interp`` for a CSV source, ``--length-unit`` for a BVH source, ``--base`` and
-``--tolerance`` for a glTF target, ``--frames A:B``, ``--step S`` and ``--max-rows N`` for
+``--tolerance`` for a glTF target, ``--max-error DEGREES`` for a USD or Maya target (a rotation
+(quaternion) channel is written as Euler angles ``rotateX/Y/Z`` in degrees, within that angle,
+measured on the file read back), ``--frames A:B``, ``--step S`` and ``--max-rows N`` for
 a CSV target (the rows sampled; more than :data:`motioncurves.io.csv.MAX_ROWS` are refused unless
 ``--max-rows`` allows them). ``--report`` for every target: the writer's report as JSON on stdout
 (per channel the error measured on the file written and read back, USD through pxr.Ts too, and
@@ -29,7 +31,7 @@ import numpy as np
 
 from ..cli import UsageError
 
-__all__ = ["register", "cmd_convert"]
+__all__ = ["register", "cmd_convert", "cmd_to_euler"]
 
 
 def register(subparsers: Any) -> None:
@@ -60,6 +62,9 @@ def register(subparsers: Any) -> None:
              "document whose properties they name"
     )
     p.add_argument("--tolerance", type=float, help="glTF target: error allowed where a channel is resampled")
+    p.add_argument("--max-error", type=float, metavar="DEGREES",
+                   help="USD or Maya target: the largest rotation error, in degrees, where a rotation (quaternion) "
+                        "channel is written as Euler angles (default 1e-4; a rotation measured over it is refused)")
     p.add_argument(
         "--report", action="store_true",
         help="print the writer's report (JSON) on stdout: per channel the error measured on the file written, "
@@ -74,6 +79,80 @@ def register(subparsers: Any) -> None:
 
     batch.add_io_arguments(p, transform=True)
     p.set_defaults(func=cmd_convert_many, file=None)
+
+    p = subparsers.add_parser(
+        "to-euler",
+        help="Split rotation (quaternion) channels into Euler-angle channels NODE.rx/ry/rz in degrees.",
+        description="Write IN's rotation (quaternion) channels as three Euler-angle channels each (NODE.rx, "
+        "NODE.ry, NODE.rz in degrees; continuous, keyed at the rotation's keys plus what --max-error needs), "
+        "and say the rotation error measured on the curves written.",
+    )
+    p.add_argument("--order", default="xyz", choices=("xyz", "yzx", "zxy", "xzy", "yxz", "zyx"),
+                   help="rotation order, Maya's rotateOrder names: the first axis acts first (default xyz)")
+    p.add_argument("--max-error", type=float, metavar="DEGREES",
+                   help="the largest rotation error, in degrees (default 1e-4)")
+    p.add_argument("--channel", action="append", metavar="NAME",
+                   help="a rotation channel to split (repeatable; default every rotation channel)")
+    p.add_argument("--clip", help="which clip of a file holding several (default: the first)")
+    p.add_argument("--from", dest="from_format", metavar="F", help="the format of IN")
+    p.add_argument("--to", dest="to_format", metavar="F", help="the format of OUT")
+    batch.add_io_arguments(p, transform=True)
+    p.set_defaults(func=cmd_to_euler_many, file=None)
+
+
+def cmd_to_euler_many(args: argparse.Namespace) -> int:
+    """``to-euler IN OUT``, or many inputs with ``--out-dir``."""
+    from .. import batch
+
+    ext = TARGET_EXTENSIONS.get((args.to_format or "json").lower())
+    if ext is None:
+        raise UsageError(f"unknown --to format {args.to_format!r}; known: {', '.join(sorted(TARGET_EXTENSIONS))}")
+    return batch.dispatch(args, "to-euler", cmd_to_euler, ext=ext)
+
+
+def cmd_to_euler(args: argparse.Namespace) -> int:
+    """Split rotation channels into Euler-angle channels; report the measured rotation error."""
+    from .. import io as mcio
+    from ..errors import FormatError
+    from ..euler import DEFAULT_MAX_ANGLE, split_rotations
+    from ..quaternion import QuaternionCurve
+
+    args.file = args.input
+    if args.max_error is not None and not (math.isfinite(args.max_error) and args.max_error > 0):
+        raise UsageError(f"--max-error must be a positive number of degrees, got {args.max_error!r}")
+    limit = DEFAULT_MAX_ANGLE if args.max_error is None else float(args.max_error)
+    src = mcio.format_of(args.input, _format_name(args.from_format))
+    clip = mcio.read_any(args.input, clip=args.clip, fmt=src)
+    rot = [n for n, ch in clip.channels.items() if isinstance(ch, QuaternionCurve)]
+    names = rot if not args.channel else args.channel
+    for n in names:
+        if n not in rot:
+            raise FormatError(f"{n!r} is not a rotation (quaternion) channel"
+                              + (f"; rotation channels: {', '.join(rot[:8])}" if rot else "; the clip has none"),
+                              file=args.input, channel=n)
+    out, splits = split_rotations(clip, names, order=args.order, max_angle=limit)
+    over = [(n, e) for n, e in splits.items() if math.degrees(e.max_error) > limit]
+    if over and args.max_error is not None:
+        n, e = over[0]
+        raise FormatError(f"cannot write rotation {n!r} as Euler angles within {limit:g} degrees: measured "
+                          f"{math.degrees(e.max_error):.3g} degrees at t={e.at:g}"
+                          + (" (near gimbal lock the angles turn without bound)" if e.notes else "")
+                          + "; allow a larger --max-error", file=args.input, channel=n)
+    args.file = args.output
+    dst = mcio.format_of(args.output, _format_name(args.to_format, "--to"), reading=False)
+    mcio.write_any(out, args.output, fmt=dst)
+    worst = max(splits.items(), key=lambda kv: kv[1].max_error, default=None)
+    added = sum(e.extra_keys for e in splits.values())
+    head = (f"motioncurves to-euler: {len(splits)} rotation channel{'s' if len(splits) != 1 else ''} as Euler "
+            f"angles (order {args.order}), {added} keys added for the tolerance")
+    if worst is not None:
+        head += (f"; largest rotation error {math.degrees(worst[1].max_error):.3g} degrees ({worst[0]} at "
+                 f"t={worst[1].at:g}; tolerance {limit:g})")
+    print(head, file=sys.stderr)
+    for n, e in over:
+        print(f"motioncurves to-euler: note: {n}: rotation error {math.degrees(e.max_error):.3g} degrees is over "
+              f"the tolerance {limit:g}", file=sys.stderr)
+    return 0
 
 
 #: the extension batch outputs get for a --to format
@@ -207,6 +286,13 @@ def cmd_convert(args: argparse.Namespace) -> int:
         write_opts["tolerance"] = args.tolerance
     if args.tolerance is not None and dst != "gltf":
         raise UsageError(f"--tolerance applies to a glTF target, not {dst}")
+    if args.max_error is not None:
+        if dst not in ("usd", "maya"):
+            raise UsageError(f"--max-error applies to a USD or Maya target (rotations written as Euler angles), "
+                             f"not {dst}")
+        if not (math.isfinite(args.max_error) and args.max_error > 0):
+            raise UsageError(f"--max-error must be a positive number of degrees, got {args.max_error!r}")
+        write_opts["max_angle"] = float(args.max_error)
     write_opts.update(_csv_target_options(args, dst))
     clips = _read_source(args, src)
     if every_clip:  # one file per clip: OUT (from --out-dir and --name) holds "{clip}"

@@ -65,6 +65,7 @@ from ..errors import FormatError
 from ..extrapolation import CYCLIC_MODES, Extrapolation, seam_note
 from ..keys import Key
 from ..loops import set_value
+from ..quaternion import QuaternionCurve
 
 __all__ = ["read_maya", "write_maya", "TIME_UNITS", "TANGENT_CODES"]
 
@@ -1227,7 +1228,8 @@ def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str
 MAX_ROUNDS = 5
 
 
-def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None) -> dict[str, Any]:
+def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None,
+               max_angle: float | None = None) -> dict[str, Any]:
     r"""Write a clip as a Maya ASCII ``.ma`` (animCurve nodes) or ``.anim`` file, atomically.
 
     Parameters
@@ -1238,6 +1240,10 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
         The ``.ma`` or ``.anim`` file.
     tolerance : float, optional
         Relative to each channel's value range (default 1e-6), where segments must be fitted.
+    max_angle : float, optional
+        Rotation (quaternion) channels: the largest rotation error of their Euler angles, in
+        degrees (default :data:`motioncurves.euler.DEFAULT_MAX_ANGLE`; when given, a rotation
+        measured over it is refused).
 
     Returns
     -------
@@ -1257,6 +1263,12 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     ``max_error`` is measured on the text written, read back with :func:`read_maya`, on the dense
     grid against the channel under Maya's seam rule (``far``); a fitted channel over its
     tolerance (relative to its range, default 1e-6) is fitted again more tightly.
+
+    A rotation (quaternion) channel ``NODE.rotation`` is written as the animCurveTA curves of
+    ``NODE.rotateX``, ``rotateY``, ``rotateZ`` (degrees, rotate order xyz, Maya's default),
+    continuous Euler angles keyed at its keys plus what the tolerance needs
+    (:func:`motioncurves.io.rotations.write_as_euler`); its ``max_error`` is the rotation angle
+    (radians) read back with :func:`read_maya`.
 
     References
     ----------
@@ -1279,6 +1291,10 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     suffix = Path(file).suffix.lower()
     if suffix not in (".ma", ".anim"):
         raise FormatError(f"a Maya file ends in .ma or .anim, not {suffix!r}", file=file)
+    if any(isinstance(ch, QuaternionCurve) for ch in clip.channels.values()):
+        from .rotations import write_as_euler
+
+        return write_as_euler(clip, file, fmt="maya", write=write_maya, max_angle=max_angle, tolerance=tolerance)
     source = clip
     if clip.time_unit == "second":
         clip = clip.replace(channels={n: in_frames(ch, clip.fps) if isinstance(ch, Curve) else ch

@@ -1151,6 +1151,8 @@ def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
       read back with the node's own name (the last of a DAG path) and the long attribute name
       (``translateX``);
     * CSV: a quaternion channel ``NAME`` is the four columns ``NAME.x`` .. ``NAME.w``;
+    * USD and Maya: a quaternion channel is three Euler-angle channels
+      (:func:`motioncurves.io.rotations.euler_names`);
     * every other format keeps the name.
 
     References
@@ -1172,6 +1174,10 @@ def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
 
     if fmt == "csv" and isinstance(channel, QuaternionCurve):
         return [f"{name}.{c}" for c in "xyzw"]
+    if fmt in ("usd", "maya") and isinstance(channel, QuaternionCurve):  # as Euler angles
+        from .rotations import euler_names
+
+        return list(euler_names(fmt, name))
     if fmt == "usd":
         from .usd import usd_name
 

@@ -1349,7 +1349,7 @@ def _ts_spline(stage: Any, prim: str, attr: str) -> Any:
 
 @quieted(file_arg=1)
 def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | None = None,
-              type_name: str = "double") -> dict[str, dict[str, Any]]:
+              type_name: str = "double", max_angle: float | None = None) -> dict[str, dict[str, Any]]:
     r"""Write a clip as spline-valued USD attributes, atomically; report what Ts evaluates.
 
     Parameters
@@ -1362,6 +1362,10 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
         Relative to each channel's value range (default 1e-6), where segments must be fitted.
     type_name : str, default "double"
         The attributes' value type.
+    max_angle : float, optional
+        Rotation (quaternion) channels: the largest rotation error of their Euler angles, in
+        degrees (default :data:`motioncurves.euler.DEFAULT_MAX_ANGLE`; when given, a rotation
+        measured over it is refused).
 
     Returns
     -------
@@ -1390,6 +1394,12 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     knot) as the knots it bakes to. What no knot can hold (a value at a single instant) is
     reported, with a note saying where.
 
+    A rotation (quaternion) channel ``NODE.rotation`` is written as the three spline attributes
+    ``xformOp:rotateX``, ``xformOp:rotateY``, ``xformOp:rotateZ`` of the prim (degrees, composed as
+    ``rotateXYZ``: X acts first), continuous Euler angles keyed at its keys plus what the tolerance
+    needs (:func:`motioncurves.io.rotations.write_as_euler`); its ``max_error`` is the rotation
+    angle (radians) read back with :func:`read_usd` and with ``pxr.Ts``.
+
     References
     ----------
     .. [1] OpenUSD, "Ts: Splines" (knots, tangents, extrapolation, loops),
@@ -1409,6 +1419,11 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
 
     file = str(path)
     Usd, Sdf, Ts = _pxr(file)
+    if any(isinstance(ch, QuaternionCurve) for ch in clip.channels.values()):
+        from .rotations import write_as_euler
+
+        return write_as_euler(clip, file, fmt="usd", write=write_usd, max_angle=max_angle, tolerance=tolerance,
+                              type_name=type_name)
     suffix = Path(file).suffix.lower()
     if suffix not in (".usda", ".usdc", ".usd"):
         raise FormatError(f"a USD file ends in .usda, .usdc or .usd, not {suffix!r}", file=file)
