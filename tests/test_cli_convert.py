@@ -160,8 +160,8 @@ def test_bad_input_exits_1_and_keeps_out(
 def test_unwritable_targets_keep_out(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     out = tmp_path / "existing.glb"
     out.write_bytes(b"precious")
-    code, _, err = run(capsys, "convert", BALL, out)
-    assert code == 1 and "channel ball.tx: not a glTF target" in err and err.count("\n") == 1
+    code, _, err = run(capsys, "convert", EXAMPLES / "blinking_light.json", out)  # nothing glTF animates
+    assert code == 1 and "has no channel that targets a glTF node" in err and err.count("\n") == 1, err
     assert out.read_bytes() == b"precious"
     bvh = tmp_path / "existing.bvh"
     bvh.write_bytes(b"precious")

@@ -897,8 +897,8 @@ def test_exact_cases_need_no_resampling(tmp_path: Path) -> None:
 def test_export_errors(tmp_path: Path) -> None:
     out = tmp_path / "o.glb"
     out.write_bytes(b"keep me")
-    bad = mc.Clip({"Hips.Xposition": Curve([Key(0, 0, "linear", "vector")])})
-    with pytest.raises(FormatError, match=r"o.glb: channel Hips.Xposition: not a glTF target"):
+    bad = mc.Clip({"Hips.custom": Curve([Key(0, 0, "linear", "vector")])})  # no glTF meaning, nothing else
+    with pytest.raises(FormatError, match=r"o.glb: animation 'animation' has no channel that targets a glTF node"):
         write_gltf(bad, out)
     neg = mc.Clip({"A.translation.x": Curve([Key(-3, 0, "linear", "vector"), Key(3, 1, "linear", "vector")])})
     with pytest.raises(FormatError, match="glTF cannot hold key times before 0 s"):
@@ -917,7 +917,8 @@ def test_export_errors(tmp_path: Path) -> None:
     skipped = write_gltf(
         mc.Clip({**bad.channels, "A.scale.x": Curve([Key(0, 2, "linear", "vector")])}), out, skip_unknown=True
     )
-    assert any("Hips.Xposition" in n for n in skipped["notes"])
+    assert any("Hips.custom" in n and "not written" in n for n in skipped["notes"])
+    assert skipped["animations"]["animation"]["channels"]["Hips.custom"]["method"] == "not written"
 
 
 def test_extrapolation_note(tmp_path: Path) -> None:

@@ -26,7 +26,8 @@ from numpy.typing import ArrayLike, NDArray
 from .quaternion import QuaternionCurve, rotation_angle
 
 __all__ = ["ORDERS", "DEFAULT_MAX_ANGLE", "EulerChannels", "quaternion_to_euler", "euler_quaternions",
-           "euler_branch", "split_rotations", "euler_channel_names", "UnitRotation", "unit_rotation"]
+           "euler_branch", "split_rotations", "euler_channel_names", "UnitRotation", "unit_rotation",
+           "euler_to_rotation"]
 
 #: rotation orders, named as Maya's ``rotateOrder`` (the first axis acts first)
 ORDERS = ("xyz", "yzx", "zxy", "xzy", "yxz", "zyx")
@@ -647,3 +648,128 @@ def split_rotations(clip: Any, names: Any = None, *, order: str = "xyz",
             channels[en] = c
         splits[n] = e
     return clip.replace(channels=channels), splits
+
+
+def euler_to_rotation(curves: Any, order: str = "XYZ", *, degrees: bool = True,
+                      max_angle: float = 1e-3) -> tuple[QuaternionCurve, float, float]:
+    r"""A rotation channel (glTF's CUBICSPLINE) that follows three Euler-angle curves within an angle.
+
+    Parameters
+    ----------
+    curves : sequence of three Curve or None
+        The angles about ``order[0]``, ``order[1]``, ``order[2]`` (None: 0 there).
+    order : str, default "XYZ"
+        The order in :func:`motioncurves.quaternion.euler_to_quaternion`'s convention (the 3-D
+        scene's and BVH's: ``R = R_order[0] R_order[1] R_order[2]``, the last axis acts first).
+    degrees : bool, default True
+        The angles are in degrees (else radians).
+    max_angle : float, default 1e-3
+        The largest rotation error allowed, in degrees.
+
+    Returns
+    -------
+    (QuaternionCurve, float, float)
+        The rotation (``cubic`` keys: glTF's CUBICSPLINE, or ``linear`` with held pieces), the largest
+        rotation angle (radians) between
+        it and the Euler curves' rotation measured on the dense grid of the curves and its keys,
+        and where.
+
+    Raises
+    ------
+    ValueError
+        For no curve, or an order that is not three axes.
+
+    Notes
+    -----
+    Keys at every key of the three curves, their tangents the rotation's one-sided derivatives
+    (second-order differences); a piece whose normalised cubic is more than half the tolerance from
+    the curves' rotation at 15 inner points is split at its middle (up to 48 rounds). Held
+    (``constant``) segments of all three curves stay held. The measure is
+    :func:`motioncurves.measure.angle_deviation` on :func:`motioncurves.measure.dense_times` of
+    the three curves and the keys.
+
+    References
+    ----------
+    .. [1] Shoemake, K., "Animating rotation with quaternion curves", *SIGGRAPH '85*, 1985.
+    .. [2] The Khronos Group, *glTF 2.0 Specification*, "Animations",
+       https://registry.khronos.org/glTF/specs/2.0/glTF-2.0.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.euler import euler_to_rotation
+    >>> z = mc.Curve([mc.Key(0, 0.0), mc.Key(24, 270.0)])
+    >>> rot, err, at = euler_to_rotation([None, None, z], "XYZ")
+    >>> bool(err <= 1e-3 * 3.141592653589793 / 180), len(rot.keys) > 2
+    (True, True)
+    """
+    from .measure import angle_deviation, dense_times
+    from .quaternion import QuaternionKey, _hermite_normalised, continuous_signs, euler_to_quaternion
+
+    order = str(order).upper()
+    given = [c for c in curves if c is not None]
+    if not given:
+        raise ValueError("no Euler angle curve")
+    if len(order) != 3 or set(order) - set("XYZ"):
+        raise ValueError(f"rotation order {order!r} is not three axes X, Y, Z")
+    tol = math.radians(float(max_angle))
+
+    def quat(t: np.ndarray) -> np.ndarray:
+        t = np.asarray(t, dtype=float).ravel()
+        a = np.stack([np.zeros_like(t) if c is None else np.asarray(c(t), float).ravel() for c in curves], axis=1)
+        return euler_to_quaternion(a, order, degrees=degrees)
+
+    t = np.unique(np.concatenate([np.asarray(c.piecewise.breaks, float) for c in given]))
+    held_at = list(given)
+
+    def held(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Pieces on which every curve holds (its value at the start throughout)."""
+        mid = 0.5 * (a + b)
+        ok = np.ones(len(a), bool)
+        for c in held_at:
+            ok &= np.asarray(c(a), float) == np.asarray(c(np.nextafter(b, a)), float)
+            ok &= np.asarray(c(a), float) == np.asarray(c(mid), float)
+        return ok
+
+    def tangents(t: np.ndarray, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """One-sided second-order differences of the (sign-continuous) rotation, per time unit."""
+        h = np.diff(t)
+        step = _FD * np.minimum(np.concatenate([h[:1], h]), np.concatenate([h, h[-1:]]))[:, None]
+        out = []
+        for side in (1.0, -1.0):
+            q1, q2 = quat(t + side * step[:, 0]), quat(t + 2 * side * step[:, 0])
+            q1 = np.where((np.sum(q1 * q, axis=1) < 0)[:, None], -q1, q1)
+            q2 = np.where((np.sum(q2 * q, axis=1) < 0)[:, None], -q2, q2)
+            out.append(side * (-3 * q + 4 * q1 - q2) / (2 * step))
+        return out[1], out[0]  # in (left), out (right)
+
+    u = np.linspace(0.0, 1.0, 17)[1:-1]
+    span = float(t[-1] - t[0]) if len(t) > 1 else 1.0
+    for _ in range(MAX_ROUNDS if len(t) > 1 else 0):
+        a, b = t[:-1], t[1:]
+        q = continuous_signs(quat(t))
+        m_in, m_out = tangents(t, q)
+        h = b - a
+        rep = np.repeat(np.arange(len(a)), len(u))
+        tt = a[:, None] + u[None, :] * h[:, None]
+        approx = _hermite_normalised(q[:-1][rep], q[1:][rep], m_out[:-1][rep] * h[rep, None],
+                                     m_in[1:][rep] * h[rep, None], np.tile(u, len(a)), 0, h[rep])
+        err = rotation_angle(approx, quat(tt.ravel())).reshape(tt.shape).max(axis=1)
+        err = np.where(held(a, b), 0.0, err)
+        split = (err > 0.5 * tol) & ((b - a) > MIN_WIDTH * span)
+        if not split.any():
+            break
+        t = np.sort(np.concatenate([t, 0.5 * (a[split] + b[split])]))
+    q = continuous_signs(quat(t))
+    m_in, m_out = tangents(t, q) if len(t) > 1 else (np.zeros_like(q), np.zeros_like(q))
+    hold = held(t[:-1], t[1:]) if len(t) > 1 else np.zeros(0, bool)
+    kind = "cubic" if not hold.any() else "linear"  # glTF: one interpolation per sampler
+    keys = [QuaternionKey(float(x), tuple(float(c) for c in q[i]),
+                          "constant" if i < len(hold) and hold[i] else kind,
+                          tuple(float(c) for c in m_in[i]) if kind == "cubic" else None,
+                          tuple(float(c) for c in m_out[i]) if kind == "cubic" else None)
+            for i, x in enumerate(t)]
+    rot = QuaternionCurve(keys)
+    grid = dense_times(rot, *given)  # every key of the rotation and of the curves, 8 points between
+    worst = angle_deviation(rot, quat, times=grid)
+    return rot, float(worst.value), float(worst.at)

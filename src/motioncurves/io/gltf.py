@@ -1200,6 +1200,154 @@ def _parse_target(name: str, ch: Any) -> tuple[str, str, int | None] | str:
     )
 
 
+#: the rotation error allowed where Euler angles become a glTF rotation, in degrees
+EULER_MAX_ANGLE = 1e-4
+
+
+@dataclass
+class _Mapped:
+    """A clip's channels in other conventions mapped to glTF targets (see :func:`_map_conventions`)."""
+
+    clip: Clip
+    renamed: dict[str, str]  # channel -> the glTF channel it is written as
+    rotations: dict[str, tuple[list[str | None], str, bool, QuaternionCurve]]  # node -> (names, order, deg, q)
+    dropped: dict[str, str]  # channel -> why it has no glTF meaning
+
+
+def _map_conventions(clip: Clip, max_angle: float) -> _Mapped | None:
+    """Channels named by the 3-D scene's convention (``OBJ.tx``, ``translateX``, ``location.x``,
+    ``Xposition``; ``OBJ.rx``, ``rotateX``, ``rotation_euler.x``, ``Xrotation`` in degrees unless
+    their unit is radians, composed in their ``rotation_order``; ``OBJ.sx``, ``scaleX``) as the
+    node's translation, rotation (a quaternion channel following the Euler angles within
+    ``max_angle`` degrees: :func:`motioncurves.euler.euler_to_rotation`) and scale; a channel with no
+    glTF meaning is listed in ``dropped`` with the reason. None when every channel is a glTF target."""
+    from ..euler import euler_to_rotation
+    from ..scene import _PROPS, RADIANS, _split
+
+    todo = [n for n, ch in clip.channels.items() if isinstance(_parse_target(n, ch), str)]
+    if not todo:
+        return None
+    channels: dict[str, Any] = {n: ch for n, ch in clip.channels.items() if n not in todo}
+    renamed: dict[str, str] = {}
+    dropped: dict[str, str] = {}
+    euler: dict[str, dict[str, Any]] = {}
+    for n in todo:
+        ch = clip.channels[n]
+        split = _split(n) if isinstance(ch, Curve) else None
+        what = _PROPS[split[1]] if split else None
+        if split is None or what is None or what[0] not in ("translate", "rotate", "scale"):
+            dropped[n] = ("it has no glTF meaning (glTF animates a node's translation, rotation, scale and morph "
+                          "weights; the names this writer maps are those of the 3-D scene: docs/editor.md)")
+            continue
+        obj, (kind, axis) = split[0], what
+        if kind == "rotate":
+            d = euler.setdefault(obj, {"names": [None, None, None], "order": None, "deg": True})
+            order = str(getattr(ch, "rotation_order", None) or "XYZ").upper()
+            if d["order"] is not None and d["order"] != order:
+                dropped[n] = f"its rotation_order {order!r} differs from {d['order']!r} of {obj!r}'s other angles"
+                continue
+            d["order"] = order
+            unit = getattr(ch, "unit", None)
+            d["deg"] = d["deg"] and not (unit and RADIANS.get(str(unit).lower()) == 1.0)
+            d["names"]["xyz".index("xyz"[axis])] = n
+            continue
+        target = f"{obj}.{'translation' if kind == 'translate' else 'scale'}.{'xyz'[axis]}"
+        if target in clip.channels or target in channels:
+            dropped[n] = f"{obj!r} already has the glTF channel {target!r}"
+            continue
+        channels[target] = ch
+        renamed[n] = target
+    rotations: dict[str, tuple[list[str | None], str, bool, QuaternionCurve]] = {}
+    for obj, d in euler.items():
+        target = f"{obj}.rotation"
+        names_xyz = d["names"]
+        if target in clip.channels:
+            for n in names_xyz:
+                if n is not None:
+                    dropped[n] = f"{obj!r} already has the glTF rotation {target!r}"
+            continue
+        order = d["order"] if len(d["order"]) == 3 and set(d["order"]) == set("XYZ") else "XYZ"
+        names = [names_xyz["XYZ".index(a)] for a in order]  # in the order's listing
+        rot, _, _ = euler_to_rotation([clip.channels[n] if n else None for n in names], order, degrees=d["deg"],
+                                      max_angle=max_angle)
+        channels[target] = rot
+        rotations[obj] = (names, order, d["deg"], rot)
+    return _Mapped(clip.replace(channels=channels), renamed, rotations, dropped)
+
+
+def _mapped_report(m: _Mapped, chans: dict[str, Any], bclip: Clip, src: Clip, notes: list[str]) -> dict[str, Any]:
+    """The report per channel of the clip as given: renamed channels under their own names, Euler
+    angles with the rotation angle (radians) between the file read back and their rotation, measured
+    on the dense grid, and what was not written."""
+    from ..measure import angle_deviation, dense_times
+    from ..quaternion import euler_to_quaternion
+
+    scale = src.fps if src.time_unit == "frame" else 1.0  # time units per second
+    out: dict[str, Any] = {}
+    back_of = {v: k for k, v in m.renamed.items()}
+    rot_of = {f"{obj}.rotation": obj for obj in m.rotations}
+    for name, entry in chans.items():
+        if name in back_of:
+            e = dict(entry)
+            node = name.rpartition(".")[0].rpartition(".")[0]
+            e["notes"] = [*e["notes"], f"written as the glTF channel {name!r} (node {node!r})"]
+            out[back_of[name]] = e
+        elif name in rot_of:
+            obj = rot_of[name]
+            names, order, deg, rot = m.rotations[obj]
+            curves = [src.channels[n] if n else None for n in names]
+            back = bclip.channels[name]
+
+            def ref(t: np.ndarray, curves: list[Any] = curves, order: str = order, deg: bool = deg) -> np.ndarray:
+                t = np.asarray(t, float).ravel()
+                a = np.stack([np.zeros_like(t) if c is None else np.asarray(c(t), float).ravel() for c in curves], 1)
+                return euler_to_quaternion(a, order, degrees=deg)
+
+            def reader(t: np.ndarray, back: Any = back) -> np.ndarray:
+                return np.asarray(back(np.asarray(t, float).ravel() / scale), float).reshape(-1, 4)
+
+            grid = dense_times(rot, *[c for c in curves if c is not None], times=np.asarray(back.times) * scale)
+            w = angle_deviation(ref, reader, times=grid)
+            lo = min(float(c.piecewise.breaks[0]) for c in curves if c is not None)
+            hi = max(float(c.piecewise.breaks[-1]) for c in curves if c is not None)
+            inner = grid[(grid >= lo) & (grid <= hi)]
+            w_in = angle_deviation(ref, reader, times=inner) if len(inner) else w
+            beyond = ([f"beyond the keys glTF holds the end rotation (its samplers have no extrapolation); over the "
+                       f"keys' range {math.degrees(w_in.value):.3g} degrees"] if w_in.value < w.value else [])
+            tol = math.radians(EULER_MAX_ANGLE)
+            if w_in.value > tol:  # float32 times: a time is read up to half a float32 step from its own
+                dt = 0.5 * float(np.spacing(np.float32(max(abs(lo), abs(hi)) / scale)))  # seconds
+                kt = np.unique(np.concatenate([np.asarray(c.piecewise.breaks, float) for c in curves if c is not None]))
+                j = np.clip(np.searchsorted(kt, inner), 1, len(kt) - 1)
+                gap = np.minimum(np.abs(inner - kt[j - 1]), np.abs(inner - kt[j]))
+                away = inner[gap > 4 * dt * scale]
+                w_away = angle_deviation(ref, reader, times=away) if len(away) else w_in
+                q_in = ref(away)
+                speed = float(np.max(rotation_angle(q_in[1:], q_in[:-1]) / np.maximum(np.diff(away) / scale, 1e-300),
+                                     initial=0.0))  # radians per second
+                beyond.append(f"over the keys' range {math.degrees(w_in.value):.3g} degrees, over the tolerance "
+                              f"{EULER_MAX_ANGLE:g}: glTF stores times and values as float32 (a time is read up to "
+                              f"{dt:.3g} s from its own): at the keys' instants, which move, and within 4 such steps "
+                              f"of them; elsewhere {math.degrees(w_away.value):.3g} degrees, where the rotation turns "
+                              f"at up to {speed:.3g} rad/s ({math.degrees(speed * dt):.3g} degrees per half step)")
+            given = [n for n in names if n]
+            for n in given:
+                out[n] = {**entry, "max_error": float(w.value), "at": None if math.isnan(w.at) else float(w.at),
+                          "notes": [*entry["notes"],
+                                    f"Euler angles {', '.join(given)} ({'degrees' if deg else 'radians'}, order "
+                                    f"{order}) "
+                                    f"written as the node's rotation quaternion {name!r}; max_error is the rotation "
+                                    f"angle (radians) between the file read back and the angles' rotation, measured "
+                                    f"on the dense grid: {math.degrees(w.value):.3g} degrees", *beyond]}
+        else:
+            out[name] = entry
+    for n, why in m.dropped.items():
+        out[n] = {"target": None, "interpolation": None, "method": "not written", "keys": 0, "max_error": None,
+                  "at": None, "notes": [f"not written: {why}"]}
+        notes.append(f"channel {n!r} not written: {why}")
+    return out
+
+
 def _channel_meta_error(e: FormatError, file: str, channel: str) -> FormatError:
     return FormatError(e.message, file=file, channel=e.channel or channel, key=e.key, field=e.field)
 
@@ -1721,7 +1869,9 @@ def write_gltf(
     binary : bool, optional
         Write GLB (default from the extension, ``.glb``).
     skip_unknown : bool, default False
-        Skip channels that name no glTF target instead of failing.
+        Kept for compatibility: a channel with no glTF meaning is never a failure now; it is not
+        written, and the report says so (its entry's ``method`` is ``"not written"``, with a note,
+        and a line in ``notes``).
 
     Returns
     -------
@@ -1733,12 +1883,19 @@ def write_gltf(
     Raises
     ------
     FormatError
-        For a channel that names no glTF target, a base that cannot be read, or a file that cannot be
+        For a clip none of whose channels has a glTF meaning, a base that cannot be read, or a file that cannot be
         written (an existing file is then left as it was).
 
     Notes
     -----
-    Keys map exactly where they can (``constant`` to ``STEP``, ``linear`` to ``LINEAR``, Hermite
+    Channels named by the 3-D scene's convention (``OBJ.tx/ty/tz``, ``translateX``, ``location.x``,
+    ``Xposition``; Euler angles ``OBJ.rx/ry/rz``, ``rotateX``, ``Xrotation`` in degrees unless their
+    unit is radians, composed in their ``rotation_order``; ``OBJ.sx/sy/sz``, ``scaleX``) are
+    written as the node's translation, rotation and scale: the Euler angles become a CUBICSPLINE
+    quaternion within ``EULER_MAX_ANGLE`` degrees (:func:`motioncurves.euler.euler_to_rotation`),
+    and each angle's ``max_error`` is the rotation angle (radians) between the file read back and
+    the angles' rotation on the dense grid. Keys map exactly where they can (``constant`` to
+    ``STEP``, ``linear`` to ``LINEAR``, Hermite
     ``bezier`` to ``CUBICSPLINE`` with the handles' slopes as tangents); anything else (weighted
     Bézier, easing, dual values) is resampled as Hermite nodes with the curve's own derivatives,
     refined until within ``tolerance``. glTF has no extrapolation and stores float32: the report
@@ -1784,12 +1941,24 @@ def write_gltf(
     labels = {lab: i for i, lab in enumerate(base_doc.node_labels())} if base_doc is not None else None
     notes: list[str] = []
     built: dict[str, list[tuple[str, str, _Sampler, list[str]]]] = {}
-    for aname, clip in clip_map.items():
+    mapped: dict[str, _Mapped] = {}
+    given = dict(clip_map)
+    for aname, clip in list(clip_map.items()):
         if not isinstance(clip, Clip):
             raise FormatError(f"animation {aname!r}: expected a Clip, got {type(clip).__name__}", file=file)
+        try:
+            mp = _map_conventions(clip, EULER_MAX_ANGLE)
+        except ValueError as e:
+            raise FormatError(str(e), file=file) from None
+        if mp is not None:
+            mapped[aname] = mp
+            clip_map[aname] = clip = mp.clip
         built[aname] = _build_samplers(clip, file, base_doc, labels, float(tolerance), skip_unknown, notes)
         if not built[aname]:
-            raise FormatError(f"animation {aname!r} has no channel that targets a glTF node", file=file)
+            gone = list(mapped[aname].dropped) if aname in mapped else []
+            why = (f" ({', '.join(gone[:4])}{', ...' if len(gone) > 4 else ''}: no glTF meaning; glTF animates a "
+                   "node's translation, rotation, scale and morph weights)") if gone else ""
+            raise FormatError(f"animation {aname!r} has no channel that targets a glTF node{why}", file=file)
     skeleton = None
     notes.extend(_skeleton_notes(clip_map))
     if base_doc is None:
@@ -1863,6 +2032,9 @@ def write_gltf(
                     "notes": cnotes,
                 }
                 worst = max(worst, e["value"])
+        if aname in mapped:
+            chans = _mapped_report(mapped[aname], chans, bclip, given[aname], notes)
+            worst = max([worst, *(c["max_error"] for c in chans.values() if c["max_error"] is not None)])
         report["animations"][aname] = {"channels": chans}
     report["max_error"] = worst
     try:
