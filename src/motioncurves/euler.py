@@ -764,11 +764,12 @@ def euler_to_rotation(curves: Any, order: str = "XYZ", *, degrees: bool = True,
     m_in, m_out = tangents(t, q) if len(t) > 1 else (np.zeros_like(q), np.zeros_like(q))
     hold = held(t[:-1], t[1:]) if len(t) > 1 else np.zeros(0, bool)
     kind = "cubic" if not hold.any() else "linear"  # glTF: one interpolation per sampler
-    keys = [QuaternionKey(float(x), tuple(float(c) for c in q[i]),
-                          "constant" if i < len(hold) and hold[i] else kind,
-                          tuple(float(c) for c in m_in[i]) if kind == "cubic" else None,
-                          tuple(float(c) for c in m_out[i]) if kind == "cubic" else None)
-            for i, x in enumerate(t)]
+    def four(v: np.ndarray) -> tuple[float, float, float, float]:
+        return (float(v[0]), float(v[1]), float(v[2]), float(v[3]))
+
+    keys = tuple(QuaternionKey(float(x), four(q[i]), "constant" if i < len(hold) and hold[i] else kind,
+                               four(m_in[i]) if kind == "cubic" else None,
+                               four(m_out[i]) if kind == "cubic" else None) for i, x in enumerate(t))
     rot = QuaternionCurve(keys)
     grid = dense_times(rot, *given)  # every key of the rotation and of the curves, 8 points between
     worst = angle_deviation(rot, quat, times=grid)

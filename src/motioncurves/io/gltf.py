@@ -1233,6 +1233,9 @@ def _map_conventions(clip: Clip, max_angle: float) -> _Mapped | None:
     euler: dict[str, dict[str, Any]] = {}
     for n in todo:
         ch = clip.channels[n]
+        why = _parse_target(n, ch)
+        if isinstance(why, str) and why.startswith(("rotations are written", "a rotation channel must")):
+            raise FormatError(why, channel=n)  # a glTF rotation named wrongly: the user's to fix
         split = _split(n) if isinstance(ch, Curve) else None
         what = _PROPS[split[1]] if split else None
         if split is None or what is None or what[0] not in ("translate", "rotate", "scale"):
@@ -1948,8 +1951,10 @@ def write_gltf(
             raise FormatError(f"animation {aname!r}: expected a Clip, got {type(clip).__name__}", file=file)
         try:
             mp = _map_conventions(clip, EULER_MAX_ANGLE)
-        except ValueError as e:
-            raise FormatError(str(e), file=file) from None
+        except ValueError as bad:
+            raise FormatError(str(bad), file=file) from None
+        except FormatError as bad:
+            raise bad.within(file=file) from None
         if mp is not None:
             mapped[aname] = mp
             clip_map[aname] = clip = mp.clip
