@@ -234,7 +234,7 @@ export class UI {
     const dropping = tl.dropped > 0 && shown !== null && shown < app.fps * Math.abs(tl.playing) * 0.97;
     rate.classList.toggle("dropping", dropping);
     rate.textContent = `▶${speed} ${shown === null ? app.timeLabel() : `${shown.toFixed(1)} fps`}${tl.dropped ? ` · ${tl.dropped} dropped` : ""}`;
-    rate.title = dropping ? `Drawing cannot keep up with ${app.timeLabel()}: frames are skipped to stay in real time` : "Playing in real time";
+    rate.title = `${rate.textContent.trim()}: ${dropping ? `drawing cannot keep up with ${app.timeLabel()}, frames are skipped to stay in real time` : "playing in real time"}`;
   }
 
   updateLayout() {
