@@ -4,7 +4,7 @@
 // answer (recomputed automatic tangents included) as soon as it arrives.
 
 import { Channel, defaultColor, constrainHandle, decodeFrame, KEY_COLS, patchedChannel } from "./model.js";
-import { View, RULER_H, MARKER_BAND } from "./view.js";
+import { View, RULER_H, MARKER_BAND, GUTTER_W } from "./view.js";
 import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
 import { Timeline } from "./timeline.js";
@@ -419,16 +419,30 @@ export class App {
   // -- views: the graph, the dope sheet, or both (split) -------------------------------------------
   setLayout(mode) {
     if (!["graph", "dope", "split"].includes(mode)) return;
+    // the frames in view, between the graph's value labels (or the dope sheet's names) and the right
+    const before = this.view.w > 0 ? [this.view.xf(this.timeLeft()), this.view.xf(this.view.w)] : null;
+    const snap = this.view.snapshot();
     this.layout = mode;
     document.getElementById("views").dataset.layout = mode;
     if (mode === "graph") this.activeView = "graph";
     if (mode === "dope") this.activeView = "dope";
     this.resizeViews();
+    // the new layout shows the same frames in its own drawing area (unless the resize framed the
+    // whole clip anew): no key the graph showed hides under the dope sheet's names, and back
+    const same = ["fx0", "sx"].every((k) => this.view[k] === snap[k]);
+    if (before && same && this.view.w > this.timeLeft() && before[1] > before[0]) {
+      const L = this.timeLeft();
+      this.view.sx = (this.view.w - L) / (before[1] - before[0]);
+      this.view.fx0 = before[0] - L / this.view.sx;
+    }
     this.savePrefs();
     this.touch();
     this.emit("layout", mode);
   }
   get graphShown() { return this.layout !== "dope"; }
+  // where the time axis's drawing area starts: right of the dope sheet's names when it is shown
+  // (the split's graph shares its time axis), else right of the graph's value labels
+  timeLeft() { return this.layout === "graph" ? GUTTER_W : DOPE_NAMES_W; }
   // the graph's share of the height in the split layout (percent)
   setSplit(pct, save = true) {
     this.split = Math.min(85, Math.max(15, pct));
