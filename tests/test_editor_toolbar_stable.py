@@ -57,9 +57,12 @@ def test_toolbar_buttons_stay_put_through_ready_playback_and_edits(browser: Any,
         playing = page.evaluate(_BOXES)
         assert playing == ready, ("starting playback moved toolbar buttons", _moved(ready, playing))
         # a frame counter as full as it gets: a fast rate, many dropped frames, a fractional frame
-        page.evaluate("""() => { const tl = window.mcEditor.timeline; tl.dropped = 99999; }""")
-        page.wait_for_function("() => document.getElementById('fc-rate').textContent.includes('99999 dropped')")
-        assert page.evaluate(_BOXES) == ready, "a long dropped count moved toolbar buttons"
+        # (written and measured in one task, before the counter's next update rewrites it)
+        full = page.evaluate("""() => { const t = (id, s) => { document.getElementById(id).textContent = s; };
+          t('fc-frame', '12345.25'); t('fc-range', '-1000\u201310000 preview');
+          t('fc-rate', '\u25b6 \u22124\u00d7 59.9 fps \u00b7 99999 dropped'); return (BOXES)(); }""".replace(
+            "BOXES", _BOXES))
+        assert full == ready, ("a full frame counter moved toolbar buttons", _moved(ready, full))
         page.mouse.click(play[0] + play[2] / 2, play[1] + play[3] / 2)  # the second click stops it
         page.wait_for_function("() => !window.mcEditor.timeline.playing")
         stopped = page.evaluate(_BOXES)
