@@ -266,3 +266,40 @@ def test_non_weighted_fixed_tangents_evaluate_as_animx(tmp_path: Path) -> None:
             ref.append(h00 * v0 + h10 * h * m0 + h01 * v1 + h11 * h * m1)
     got = np.asarray(ch(np.array(times)))
     np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12 * float(np.ptp(ref)))
+
+
+def test_anim_names_with_whitespace_and_zero_handles_read_back(tmp_path: Path) -> None:
+    """A Lottie layer's channels (``Layer.Ellipse Group.transform.scale.x``, Bézier keys with
+    zero-length handles): the .anim ``anim`` line is split at whitespace, so such names are
+    written with ``_`` (noted), every channel reads back as itself and measures 0 on the grid."""
+    def bounce(v0: float, v1: float) -> mc.Curve:
+        return mc.Curve([mc.Key(55, v0, "bezier", in_handle=(-1.0, 0.0), out_handle=(0.0, 0.0)),
+                         mc.Key(60, v1, "bezier", in_handle=(0.0, 0.0), out_handle=(0.0, -0.0)),
+                         mc.Key(65, v0, "bezier", in_handle=(0.0, -0.0), out_handle=(1.0, 0.0))])
+    names = ["Layer.Ellipse Group.transform.position.x", "Layer.Ellipse Group.transform.scale.x",
+             "Layer.Ellipse_Group.transform.scale.x", "Layer.Ellipse Group.transform.scale.y"]
+    clip = mc.Clip({n: bounce(100.0 + i, 136.0 - 3 * i) for i, n in enumerate(names)}, fps=60)
+    report = write_maya(clip, tmp_path / "ball.anim")
+    back = read_maya(tmp_path / "ball.anim")
+    assert list(back.channels) == ["Layer.Ellipse_Group.transform.position.x",
+                                   "Layer.Ellipse_Group.transform.scale.x",
+                                   "Layer.Ellipse_Group.transform.scale.x_",
+                                   "Layer.Ellipse_Group.transform.scale.y"]
+    for i, (name, got) in enumerate(zip(names, back.channels.values(), strict=True)):
+        grid = mc.measure.dense_times(clip[name], got)
+        assert mc.measure.deviation(clip[name], got, grid).value == 0.0
+        assert report[name]["max_error"] == 0.0 and report[name]["keys"] == 3
+        assert got.keys[1].v == 136.0 - 3 * i
+        assert any("written as" in n for n in report[name]["notes"]) == (" " in name or i == 2)
+
+
+def test_anim_read_back_mismatch_names_key_and_field() -> None:
+    from motioncurves.errors import FormatError
+    from motioncurves.io.maya import _same_keys
+
+    back = mc.Curve([mc.Key(0, 1.0), mc.Key(5, 2.0), mc.Key(9, 3.0)])
+    _same_keys(([0, 5, 9], [1.0, 2.0, 3.0]), back, "a.anim", "n.x")
+    with pytest.raises(FormatError, match=r"channel n\.x, key 1, field value: .*value 2\.5 written, 2\.0 read"):
+        _same_keys(([0, 5, 9], [1.0, 2.5, 3.0]), back, "a.anim", "n.x")
+    with pytest.raises(FormatError, match=r"key 3, field time: .*4 keys written, 3 read"):
+        _same_keys(([0, 5, 9, 12], [1.0, 2.0, 3.0, 4.0]), back, "a.anim", "n.x")

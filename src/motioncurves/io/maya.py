@@ -1192,18 +1192,54 @@ def _maya_error(ch: Any, name: str, rows: dict[str, Any], fps: float) -> float:
     return worst.value / max(value_range(ref), 1e-12)
 
 
+def _anim_name(name: str, used: set[str]) -> str:
+    """The channel name as an ``.anim`` file can hold it: the ``anim`` line is split at
+    whitespace and ends at ``;``, so each run of those becomes ``_`` (``_`` appended until the
+    name is not in ``used``, which it is added to)."""
+    written = re.sub(r"[\s;]+", "_", name) or "_"
+    while written in used:
+        written += "_"
+    used.add(written)
+    return written
+
+
+def _same_keys(written: tuple[Any, Any], back: Curve, file: str, name: str) -> None:
+    """Raise where the keys read back differ from the times and values written (the first key
+    and field that differ), which the text written (``repr`` of each number) keeps exactly."""
+    t, v = (np.asarray(x, dtype=float) for x in written)
+    bt = np.array([k.t for k in back.keys], dtype=float)
+    bv = np.array([k.v for k in back.keys], dtype=float)
+    n = min(len(t), len(bt))
+    bad = np.flatnonzero((t[:n] != bt[:n]) | (v[:n] != bv[:n]))
+    if bad.size:
+        k = int(bad[0])
+        field, a, b = ("time", t[k], bt[k]) if t[k] != bt[k] else ("value", v[k], bv[k])
+        a, b = float(a), float(b)
+        raise FormatError(f"the written channel does not read back: {field} {a!r} written, {b!r} read",
+                          file=file, channel=name, key=k, field=field)
+    if len(t) != len(bt):
+        raise FormatError(f"the written channel does not read back: {len(t)} keys written, {len(bt)} read",
+                          file=file, channel=name, key=n, field="time")
+
+
 def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any],
                shares: dict[str, float] | None = None) -> str:
     lo, hi = clip.time_range
     out = ["animVersion 1.1;", "mayaVersion 2020;", f"timeUnit {_unit_name(fps)};", "linearUnit cm;",
            "angularUnit deg;", f"startTime {_fmt(lo)};", f"endTime {_fmt(hi)};"]
+    used: set[str] = set()
     for name, ch in clip.channels.items():
         rows, rep = _channel_rows(ch, name, fps, tolerance, (shares or {}).get(name, 0.5))
         report[name] = rep
-        node, attr = _node_attr(name)
+        written = _anim_name(name, used)
+        if written != name:
+            rep["notes"] = [*rep["notes"], f"written as {written!r}: an .anim name holds no whitespace or ';'"]
+        rep["written_as"] = written
+        rep["written_keys"] = (rows["t"], rows["v"])
+        node, attr = _node_attr(written)
         kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
         output = {"animCurveTL": "linear", "animCurveTA": "angular", "animCurveTT": "time"}.get(kind, "unitless")
-        out.append(f"anim {attr} {attr} {node} 0 0 0;" if "." in name else f"anim {name};")
+        out.append(f"anim {attr} {attr} {node} 0 0 0;" if "." in written else f"anim {written};")
         out.append("animData {")
         out.append("  input time;")
         out.append(f"  output {output};")
@@ -1264,6 +1300,12 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     grid against the channel under Maya's seam rule (``far``); a fitted channel over its
     tolerance (relative to its range, default 1e-6) is fitted again more tightly.
 
+    An ``.anim`` ``anim`` line is split at whitespace, so a channel name holding whitespace or
+    ``;`` (a Lottie layer's ``Layer.Ellipse Group.transform.scale.x``) is written with ``_`` in
+    their place (``_`` appended where that name is taken) and the change noted; the keys read
+    back must be the times and values written, else the error names the first key and field
+    that differ.
+
     A rotation (quaternion) channel ``NODE.rotation`` is written as the animCurveTA curves of
     ``NODE.rotateX``, ``rotateY``, ``rotateZ`` (degrees, rotate order xyz, Maya's default),
     continuous Euler angles keyed at its keys plus what the tolerance needs
@@ -1315,9 +1357,17 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
         again = False
         for i, (name, ch) in enumerate(clip.channels.items()):
             rep = report[name]
-            ours = back.channels.get(name, got[i] if i < len(got) else None)
+            written = rep.pop("written_as", None)
+            if written is not None:  # .anim: the name written, which reads back as it is
+                ours = back.channels.get(written)
+            else:
+                ours = back.channels.get(name, got[i] if i < len(got) else None)
             if ours is None:
-                raise FormatError("the written channel does not read back", file=file, channel=name)
+                raise FormatError(f"the written channel does not read back (written as {written or name!r}; "
+                                  f"read back: {', '.join(map(repr, back.channels)) or 'no channels'})",
+                                  file=file, channel=name, field="name")
+            if written is not None:
+                _same_keys(rep.pop("written_keys"), ours, file, name)
             ref = with_seam(ch, "far")
             tol = rep.pop("tolerance", None)
             windows = rep.pop("windows", [])
