@@ -185,7 +185,8 @@ def test_move_keys_handles_follow_and_order_kept() -> None:
     m = E.move_keys(c, [2], dt=0.5, dv=3.0)
     assert m.keys[2].t == c.keys[2].t + 0.5 and m.keys[2].v == c.keys[2].v + 3.0
     assert m.keys[2].out_handle == c.keys[2].out_handle
-    with pytest.raises(ValueError, match=r"key 1 \(t=\S+ \u2192 \S+\) would pass key 2 \(t=\S+\), which is not selected"):
+    passes = r"key 1 \(t=\S+ \u2192 \S+\) would pass key 2 \(t=\S+\), which is not selected"
+    with pytest.raises(ValueError, match=passes):
         E.move_keys(c, [1], dt=1000.0)
 
 
