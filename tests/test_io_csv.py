@@ -187,3 +187,34 @@ def test_rotation_columns_are_measured_as_a_rotation(tmp_path):
     comp /= np.linalg.norm(comp, axis=0)
     seen = np.max(rotation_angle(np.asarray(q.evaluate(t)).T, comp.T))
     assert seen <= rep["max_error"] * (1 + 1e-6) and seen >= rep["max_error"] * 0.99
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_rotation_columns_are_hemisphere_continuous(tmp_path, seed):
+    """Keys stored with w >= 0 (as exporters canonicalise them) while the rotation turns on through
+    180 degrees: the samples of q(t) change sign between rows. The columns are written with each
+    sample's sign chosen so its dot product with the previous row is >= 0 (q and -q are one
+    rotation), so a reader blending the columns gets the rotation: the report measures the small
+    error of the blend, not the pi of a blend through the opposite hemisphere."""
+    from motioncurves.quaternion import QuaternionCurve, quaternion_keys, rotation_angle
+
+    rng = np.random.default_rng(seed)
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    angles = np.cumsum(np.r_[0.0, rng.uniform(0.4, 1.6, 7)])  # radians, turning past pi (and 2 pi)
+    keys = []
+    for i, a in enumerate(angles):
+        q = np.r_[axis * math.sin(a / 2), math.cos(a / 2)]
+        keys.append((4.0 * i, tuple(q if q[3] >= 0 else -q)))
+    rot = QuaternionCurve(quaternion_keys(keys))
+    clip = mc.Clip({"r": rot})
+    raw = np.asarray(clip.sample(np.arange(0.0, 29.0)))
+    assert np.any(np.einsum("ij,ij->j", raw[:, 1:], raw[:, :-1]) < 0)  # the samples do flip
+    p = tmp_path / "r.csv"
+    rep = write_csv(clip, p)["r"]
+    back = read_csv(p)
+    t = np.asarray([k.t for k in back.channels["r.x"].keys])
+    cols = np.stack([np.asarray([k.v for k in back.channels[f"r.{a}"].keys]) for a in "xyzw"])
+    assert np.all(np.einsum("ij,ij->j", cols[:, 1:], cols[:, :-1]) >= 0)
+    assert np.all(rotation_angle(np.asarray(rot.evaluate(t)).T, cols.T) < 1e-7)  # each row is the rotation
+    assert rep["max_error"] < 0.01  # about 0.4 rad a row at most: the blend (nlerp) is off by little

@@ -536,7 +536,11 @@ def write_csv(
     The report (channel -> ``keys``, ``max_error``, ``at``, ``readers``, ``fitted``, ``notes``) is
     the dense measure (:mod:`motioncurves.measure`) of the file read back with :func:`read_csv`
     (linear keys at the rows, held beyond them) against the channel: the values are exact at the
-    rows (``repr``), the curve between them is not kept.
+    rows (``repr``), the curve between them is not kept. A rotation's columns ``NAME.x`` ...
+    ``NAME.w`` are written hemisphere-continuous: a row's quaternion is negated where its dot
+    product with the row written before it is negative (:math:`q` and :math:`-q` are one rotation),
+    so that a reader blending the columns between rows gets the rotation, and its report is the
+    angle of that blend from the channel.
 
     References
     ----------
@@ -585,7 +589,7 @@ def write_csv(
             raise FormatError(
                 f"channel name {n!r} cannot be a CSV column (comma, quote or newline)", file=file, channel=n
             )
-    values = clip.sample(t)
+    values = _hemisphere_continuous(clip, clip.sample(t))
     if not np.all(np.isfinite(values)):
         r, c = np.argwhere(~np.isfinite(values))[0]
         raise FormatError(f"the value at time {t[c]!r} is not finite", file=file, channel=names[r])
@@ -602,6 +606,36 @@ def write_csv(
                             "(held beyond them): sample more finely (times=, frames=) to keep more of the curve")
     report.update(_rotation_reports(clip, back))
     return report
+
+
+def _hemisphere_continuous(clip: Clip, values: np.ndarray) -> np.ndarray:
+    r"""The sampled rows of ``clip`` (``clip.names`` order, one column per time) with each rotation's
+    four component rows made hemisphere-continuous.
+
+    :math:`q` and :math:`-q` are the same rotation, but a reader blending the columns straight
+    between rows passes near :math:`0` between :math:`q_{i-1}` and :math:`-q_i`. Sample :math:`i`
+    is written as :math:`s_i q_i`, with :math:`s_0 = 1` and :math:`s_i = -s_{i-1}` where
+    :math:`q_i \cdot q_{i-1} < 0`, so that every written sample's dot product with the one
+    written before it is :math:`\ge 0`: :math:`s = \prod_{j \le i} \operatorname{sgn}(q_j \cdot q_{j-1})`,
+    a cumulative product.
+    """
+    from ..quaternion import QuaternionCurve
+
+    row = 0
+    out = values
+    for ch in clip.channels.values():
+        if isinstance(ch, QuaternionCurve):
+            q = values[row:row + 4]
+            dots = np.einsum("ij,ij->j", q[:, 1:], q[:, :-1])
+            if np.any(dots < 0):
+                if out is values:
+                    out = values.copy()
+                sign = np.concatenate([[1.0], np.cumprod(np.where(dots < 0, -1.0, 1.0))])
+                out[row:row + 4] = q * sign
+            row += 4
+        else:
+            row += 1
+    return out
 
 
 class _Nlerp:
