@@ -361,3 +361,27 @@ def test_a_hold_key_an_automatic_neighbour_leans_on_is_kept() -> None:
     assert not np.allclose(naive(t), c(t))  # the key matters to its neighbour's handle
     slim = drop_redundant_holds(c)
     assert [k.t for k in slim.keys] == [0, 4, 6, 9]
+
+
+def test_simplify_report_at_is_null_where_the_error_is_zero() -> None:
+    """A channel simplified exactly (a BVH joint's constant rotation) has no time of
+    its largest error: ``at`` is None (JSON null), not the first time of the grid, which lies two
+    periods out in the extrapolation. A channel with an error names a time inside the data where
+    the measured error is that maximum."""
+    import json
+
+    from motioncurves.fit import simplify_clip
+
+    t = np.arange(75.0)
+    clip = Clip({"flat": Curve([Key(float(x), 0.0, "linear") for x in t]),
+                    "ramp": Curve([Key(float(x), 2.0 * x, "linear") for x in t]),
+                    "wave": Curve([Key(float(x), np.sin(x / 7.0), "linear") for x in t])})
+    new, stats = simplify_clip(clip, "0.5%")
+    by = {s.name: s for s in stats}
+    assert by["flat"].max_error == 0.0 and by["flat"].at is None
+    assert json.loads(json.dumps(by["flat"].to_dict()))["at"] is None
+    assert 0.0 <= by["ramp"].at <= 74.0  # a rounding error: a time inside the data
+    wave = by["wave"]
+    assert wave.max_error > 0 and 0.0 <= wave.at <= 74.0
+    err = abs(float(clip["wave"](wave.at)) - float(new["wave"](wave.at)))
+    assert err == pytest.approx(wave.max_error, rel=1e-9, abs=1e-15)

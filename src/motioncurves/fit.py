@@ -216,7 +216,8 @@ class ChannelFit:
     step_cost : float, default 0.0
         The largest error on the steps the fit was asked to make.
     at : float, optional
-        The time of ``max_error``.
+        The time of ``max_error``; None (JSON ``null`` in :meth:`to_dict`) where the error is 0
+        (every time attains it: no time to name) or nothing was measured.
 
     Notes
     -----
@@ -256,8 +257,12 @@ class ChannelFit:
     step_cost: float = 0.0
     at: float | None = None
 
+    def __post_init__(self) -> None:
+        if self.at is not None and (not math.isfinite(self.at) or self.max_error == 0):
+            object.__setattr__(self, "at", None)  # no maximum to place (see ``at``)
+
     def to_dict(self) -> dict[str, Any]:
-        at = self.at if self.at is not None and math.isfinite(self.at) else None
+        at = self.at
         return {"name": self.name, "samples": self.samples, "keys": self.keys, "tolerance": self.tolerance,
                 "max_error": self.max_error, "at": at, "rms_error": self.rms_error, "steps": self.steps,
                 "step_cost": self.step_cost, "ramps": self.ramps, "corners": self.corners,
