@@ -303,3 +303,16 @@ def test_anim_read_back_mismatch_names_key_and_field() -> None:
         _same_keys(([0, 5, 9], [1.0, 2.5, 3.0]), back, "a.anim", "n.x")
     with pytest.raises(FormatError, match=r"key 3, field time: .*4 keys written, 3 read"):
         _same_keys(([0, 5, 9, 12], [1.0, 2.0, 3.0, 4.0]), back, "a.anim", "n.x")
+
+
+def test_report_at_is_null_where_the_error_is_zero(tmp_path) -> None:
+    """A writer's report names no time for an error of 0 (every time attains it): ``at`` is None,
+    as the fit report's is, not the first time of the grid (two periods out in the extrapolation);
+    a channel with an error names a time inside the data."""
+    from motioncurves.io.maya import write_maya
+
+    clip = mc.Clip({"a.tx": mc.Curve([mc.Key(0, 0.0, "linear"), mc.Key(24, 2.0, "linear")]),
+                    "a.ty": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0), mc.Key(24, 0.0)])})
+    for suffix in (".ma", ".anim"):
+        rep = write_maya(clip, tmp_path / f"a{suffix}")
+        assert rep["a.tx"]["max_error"] == 0.0 and rep["a.tx"]["at"] is None

@@ -1015,8 +1015,9 @@ def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitt
     Returns
     -------
     dict
-        ``keys``, ``max_error`` (absolute, the worst reader), ``at`` (its time), ``readers``,
-        ``fitted``, ``notes`` and ``extra``.
+        ``keys``, ``max_error`` (absolute, the worst reader), ``at`` (its time; None where the
+        error is 0, which every time attains, or nothing was measured, as in
+        :meth:`motioncurves.fit.ChannelFit.to_dict`), ``readers``, ``fitted``, ``notes`` and ``extra``.
 
     Notes
     -----
@@ -1038,7 +1039,8 @@ def report_entry(worst: Deviation, each: Mapping[str, float], *, keys: int, fitt
     >>> sorted(readback.report_entry(worst, each, keys=2, fitted=False, notes=[]))
     ['at', 'fitted', 'keys', 'max_error', 'notes', 'readers']
     """
-    return {"keys": keys, "max_error": float(worst.value), "at": None if np.isnan(worst.at) else float(worst.at),
+    at = None if np.isnan(worst.at) or worst.value == 0 else float(worst.at)  # no maximum to place at 0
+    return {"keys": keys, "max_error": float(worst.value), "at": at,
             "readers": {k: float(v) for k, v in each.items()}, "fitted": fitted, "notes": list(notes), **extra}
 
 
