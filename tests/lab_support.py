@@ -190,19 +190,16 @@ class Lab:
 
     def run_cell(self, index: int, timeout: float = 60.0) -> None:
         """Run cell ``index`` as a user does: click into it until it is the active cell with its
-        editor focused, then Shift+Enter, which runs it and makes the next cell active (both on
-        the page at once, whatever the load); again only if the keys went nowhere (neither
-        happened: JupyterLab was still setting the editor up)."""
+        editor focused, then Shift+Enter; again only if the keys went nowhere. Only the cell's
+        prompt tells that it runs (``[*]`` as soon as the run is asked for, then ``[n]``): the next
+        cell becoming active does not, since JupyterLab moves on even when the run is never sent
+        (seen in CI: the keys moved to the next cell while the first stayed ``[ ]``)."""
         page = self.page
         cell = page.locator(CELLS).nth(index)
         before = self.prompt(index)
-        # (Shift+Enter in the last cell adds one below and makes it active)
-        ran = (f"(before) => {{ const cells = document.querySelectorAll({CELLS!r}); const c = cells[{index}];"
+        ran = (f"(before) => {{ const c = document.querySelectorAll({CELLS!r})[{index}];"
                " const p = c.querySelector('.jp-InputPrompt').innerText.trim();"
-               " if (p !== before && /[*0-9]/.test(p)) return true;"
-               f" const next = cells[{index + 1}];"
-               " return !c.classList.contains('jp-mod-active') && !!next"
-               " && next.classList.contains('jp-mod-active'); }")
+               " return p !== before && /[*0-9]/.test(p); }")
         focused = (f"() => {{ const c = document.querySelectorAll({CELLS!r})[{index}];"
                    " return c.classList.contains('jp-mod-active') && !!c.querySelector('.cm-editor.cm-focused'); }")
         deadline = time.monotonic() + timeout

@@ -42,6 +42,7 @@ ALLOWED: dict[str, str] = {
     "motioncurves.keys.Key.replace(**changes)": "dataclasses.replace's fields, of several types",
     "motioncurves.bspline.BSplineCurve.replace(**changes)": "dataclasses.replace's fields, of several types",
     "motioncurves.io.write_any(**options)": "the chosen writer's options, passed on",
+    "motioncurves.io.rotations.write_as_euler(**options)": "the writer's options, passed on to write",
     "motioncurves.io.readback.report_entry(**extra)": "extra JSON fields of a report entry",
     "motioncurves.fit.smooth_clip(**options)": "fit.smooth_values' keywords, passed on",
     "motioncurves.fit.fit_samples(**kw)": "fit.fit_arrays' keywords, passed on",

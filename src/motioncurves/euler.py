@@ -18,12 +18,19 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .quaternion import QuaternionCurve, rotation_angle
+from .quaternion import QuaternionCurve, QuaternionKey, rotation_angle
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping, Sequence  # noqa: F401 (Mapping: UnitRotation's inherited fields)
+
+    from .clip import Clip
+    from .curve import Curve
+    from .extrapolation import Extrapolation  # noqa: F401 (as Mapping)
 
 __all__ = ["ORDERS", "DEFAULT_MAX_ANGLE", "EulerChannels", "quaternion_to_euler", "euler_quaternions",
            "euler_branch", "split_rotations", "euler_channel_names", "UnitRotation", "unit_rotation",
@@ -284,9 +291,9 @@ class EulerChannels:
     [90.0, 0.0, 0.0]
     """
 
-    x: Any
-    y: Any
-    z: Any
+    x: Curve
+    y: Curve
+    z: Curve
     order: str
     max_error: float
     at: float
@@ -583,8 +590,8 @@ def euler_channel_names(name: str) -> tuple[str, str, str]:
     return (f"{node}.rx", f"{node}.ry", f"{node}.rz")
 
 
-def split_rotations(clip: Any, names: Any = None, *, order: str = "xyz",
-                    max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Any, dict[str, EulerChannels]]:
+def split_rotations(clip: Clip, names: Sequence[str] | None = None, *, order: str = "xyz",
+                    max_angle: float = DEFAULT_MAX_ANGLE) -> tuple[Clip, dict[str, EulerChannels]]:
     r"""A clip whose rotation (quaternion) channels are replaced by Euler-angle channels.
 
     Parameters
@@ -650,7 +657,7 @@ def split_rotations(clip: Any, names: Any = None, *, order: str = "xyz",
     return clip.replace(channels=channels), splits
 
 
-def euler_to_rotation(curves: Any, order: str = "XYZ", *, degrees: bool = True,
+def euler_to_rotation(curves: Sequence[Curve | None], order: str = "XYZ", *, degrees: bool = True,
                       max_angle: float = 1e-3) -> tuple[QuaternionCurve, float, float]:
     r"""A rotation channel (glTF's CUBICSPLINE) that follows three Euler-angle curves within an angle.
 
@@ -704,7 +711,7 @@ def euler_to_rotation(curves: Any, order: str = "XYZ", *, degrees: bool = True,
     (True, True)
     """
     from .measure import angle_deviation, dense_times
-    from .quaternion import QuaternionKey, _hermite_normalised, continuous_signs, euler_to_quaternion
+    from .quaternion import _hermite_normalised, continuous_signs, euler_to_quaternion
 
     order = str(order).upper()
     given = [c for c in curves if c is not None]

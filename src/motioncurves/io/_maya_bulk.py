@@ -392,7 +392,7 @@ def _parse_ma(text: str, file: str) -> Clip:
         ok = (c >= 0) & (c < len(type_index))
         if not ok.all():
             raise _Fallback
-        ti = type_index[c.astype(np.int64)]
+        ti: np.ndarray = type_index[c.astype(np.int64)]
         if (ti < 0).any():
             raise _Fallback
         return ti
