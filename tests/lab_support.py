@@ -1,13 +1,17 @@
-"""A real JupyterLab on 127.0.0.1 driven in headless Chromium (Playwright): the notebook widget's
-test (tests/test_widget_jupyterlab.py) and benchmark (benchmarks/bench_widget.py) share it.
+"""A real JupyterLab (or Notebook 7) on 127.0.0.1 driven in headless Chromium (Playwright): the
+notebook widget's test (tests/test_widget_jupyterlab.py, in both) and benchmark
+(benchmarks/bench_widget.py) share it.
 
 :class:`Lab` starts the server (a token; its own config, data, runtime, settings and workspace
 folders under ``root``; no build check, no language servers, no update check or news, the
 front-end plugins a notebook does not need disabled), opens a notebook in a page and runs its
-cells as a user does: click into the cell, Shift+Enter. Every wait is on a condition of the page
-or the server (the kernel idle, the cell active, its prompt changed), never a fixed sleep; a
-JupyterLab dialog that would take the click is answered first and its text printed. A timeout
-says what it waited for and leaves a screenshot, the page's errors and the server's log.
+cells as a user does: click into the cell, Shift+Enter. Notebook 7 (``app="notebook"``) is
+built from JupyterLab's components: the same cells, prompts, execution indicator, dialogs and
+page configuration; only the server's module and the notebook's address differ. Every wait is on
+a condition of the page or the server (the kernel idle, the cell active, its prompt changed),
+never a fixed sleep; a JupyterLab dialog that would take the click is answered first and its
+text printed. A timeout says what it waited for and leaves a screenshot, the page's errors and
+the server's log.
 """
 
 from __future__ import annotations
@@ -55,18 +59,43 @@ def write_notebook(path: Path, sources: list[str]) -> None:
     nbformat.write(nb, path)
 
 
+#: What differs between the two front ends: the server's module and the notebook's address (the
+#: kernel's execution indicator, ``.jp-Notebook-ExecutionIndicator``, is in JupyterLab's status
+#: bar and in Notebook 7's notebook toolbar).
+APPS = {"lab": {"module": "jupyterlab", "path": "lab/tree"},
+        "notebook": {"module": "notebook", "path": "notebooks"}}
+
+#: Page errors of the front end's own code, seen on a notebook without any widget, so not ours:
+#: (app, message, the folder every frame of its stack is in). Notebook 7.7.0 (JupyterLab 4.7.0's
+#: shortcuts plugin, as bundled in ``notebook_core.*.js``) reads the shortcuts plugin's schema in
+#: its ``pluginChanged`` handler before that plugin's settings are loaded.
+UPSTREAM_ERRORS = (("notebook", "Cannot read properties of undefined (reading 'schema')", "/static/notebook/"),)
+
+
+def upstream(app: str, message: str, stack: str) -> bool:
+    """Whether a page error is one of :data:`UPSTREAM_ERRORS`: its message, and every frame of its
+    stack that has a source (not ``at async Promise.all``) in the front end's own bundles."""
+    frames = [line for line in stack.splitlines() if line.strip().startswith("at ") and "://" in line]
+    return any(app == a and message == m and bool(frames) and all(where in f for f in frames)
+               for a, m, where in UPSTREAM_ERRORS)
+
+
 class Lab:
     """A JupyterLab server on ``root`` (started by :meth:`start`, stopped by :meth:`stop`) and
     one page on a notebook of it (:meth:`open`).
 
-    ``src``: a folder put first on the kernel's PYTHONPATH (the motioncurves under test)."""
+    ``src``: a folder put first on the kernel's PYTHONPATH (the motioncurves under test);
+    ``app``: ``"lab"`` (JupyterLab) or ``"notebook"`` (Notebook 7)."""
 
-    def __init__(self, root: Path, token: str, src: str) -> None:
-        self.root, self.token, self.src = root, token, src
+    def __init__(self, root: Path, token: str, src: str, app: str = "lab") -> None:
+        if app not in APPS:
+            raise ValueError(f"app must be one of {sorted(APPS)}, not {app!r}")
+        self.root, self.token, self.src, self.app = root, token, src, app
         self.port = free_port()
         self.proc: subprocess.Popen[bytes] | None = None
         self.page: Any = None
         self.errors: list[str] = []
+        self.upstream_errors: list[str] = []  # (UPSTREAM_ERRORS: not failures of ours)
         self.console: list[str] = []
         self.dialogs: list[str] = []
 
@@ -90,11 +119,12 @@ class Lab:
              "disabledExtensions": dict.fromkeys(UNUSED_LAB_PLUGINS, True)}))
         (root / ".config" / "jupyter_server_config.json").write_text(
             json.dumps({"ServerApp": {"jpserver_extensions": {"jupyter_lsp": False}}}))
-        cmd = [sys.executable, "-m", "jupyterlab", "--no-browser", "--ServerApp.ip=127.0.0.1",
+        cmd = [sys.executable, "-m", APPS[self.app]["module"], "--no-browser", "--ServerApp.ip=127.0.0.1",
                f"--ServerApp.port={self.port}", f"--IdentityProvider.token={self.token}",
-               f"--ServerApp.root_dir={root}", "--ServerApp.port_retries=0",
-               "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--ServerApp.allow_root=True",
+               f"--ServerApp.root_dir={root}", "--ServerApp.port_retries=0", "--ServerApp.allow_root=True",
                "--ServerApp.terminals_enabled=False"]
+        if self.app == "lab":
+            cmd.append("--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate")
         self.log = open(root / "lab.log", "w")  # noqa: SIM115 - closed by stop()
         self.proc = subprocess.Popen(cmd, cwd=root, env=env, stdout=self.log, stderr=subprocess.STDOUT)
         return self
@@ -112,7 +142,7 @@ class Lab:
             except OSError:
                 pass
             if self.proc.poll() is not None or time.monotonic() > deadline:
-                raise LabError("JupyterLab did not start:\n" + (self.root / "lab.log").read_text()[-3000:])
+                raise LabError(f"{self.app} did not start:\n" + (self.root / "lab.log").read_text()[-3000:])
             time.sleep(0.2)  # (the server is polled: it has no event to wait on)
 
     def stop(self) -> None:
@@ -129,13 +159,14 @@ class Lab:
     def open(self, browser: Any, notebook: str, viewport: dict[str, int] | None = None) -> Any:
         """A page on ``notebook`` (a path under root), its errors and warnings kept."""
         page = browser.new_page(viewport=viewport or {"width": 1600, "height": 1000})
-        page.on("pageerror", lambda e: self.errors.append(str(e)))
+        page.on("pageerror", lambda e: (self.upstream_errors if upstream(self.app, e.message, e.stack or "")
+                                        else self.errors).append(str(e)))
         page.on("console", lambda m: self.console.append(f"{m.type}: {m.text[:300]}")
                 if m.type in ("error", "warning") else None)
         self.wait_started()
         # (the notebook's cells are waited for, not the page's load event)
-        page.goto(f"http://127.0.0.1:{self.port}/lab/tree/{notebook}?token={self.token}", wait_until="commit",
-                  timeout=90_000)
+        page.goto(f"http://127.0.0.1:{self.port}/{APPS[self.app]['path']}/{notebook}?token={self.token}",
+                  wait_until="commit", timeout=90_000)
         self.page = page
         return page
 

@@ -1,13 +1,16 @@
-"""The notebook widget in a real JupyterLab, driven in headless Chromium by Playwright.
+"""The notebook widget in a real JupyterLab and in a real Notebook 7, driven in headless
+Chromium by Playwright.
 
-One JupyterLab server (tests/lab_support.py: 127.0.0.1, a token, its own config, data and
-runtime folders under tmp_path; every wait on a condition of the page) and one notebook page
-serve both tests: the first cell shows ``mc.widget(clip)`` on the
-bouncing ball; the tests drag a key in the widget and check ``w.clip`` in the kernel by running
-another cell, and set ``w.time`` from Python and read the playhead back from the page.
+For each front end, one server (tests/lab_support.py: ``jupyter lab`` or ``jupyter notebook`` on
+127.0.0.1, a token, its own config, data and runtime folders under tmp_path; every wait on a
+condition of the page) and one notebook page serve both tests: the first cell shows
+``mc.widget(clip)`` on the bouncing ball; the tests drag a key in the widget and check ``w.clip``
+in the kernel by running another cell, and set ``w.time`` from Python and read the playhead back
+from the page.
 
-Skipped when JupyterLab, anywidget, Playwright or /usr/bin/chromium is missing. Set
-MC_EDITOR_SHOTS to a folder to save screenshots.
+Skipped when JupyterLab (or, for Notebook 7, ``notebook``), anywidget, Playwright or
+/usr/bin/chromium is missing. Set MC_EDITOR_SHOTS to a folder to save screenshots
+(widget-jupyterlab.png, widget-notebook7.png).
 """
 
 from __future__ import annotations
@@ -49,9 +52,16 @@ print("CHECK " + json.dumps({
 TIME = "w.time = 12.5"
 
 
-@pytest.fixture(scope="module")
-def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Lab]:
+#: the front ends: Lab's app, and the name of the screenshot's file
+APPS = {"lab": "jupyterlab", "notebook": "notebook7"}
+
+
+@pytest.fixture(scope="module", params=list(APPS), ids=list(APPS.values()))
+def lab(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory) -> Iterator[Lab]:
+    app = request.param
     pytest.importorskip("jupyterlab", reason="JupyterLab is not installed (pip install jupyterlab)")
+    if app == "notebook":
+        pytest.importorskip("notebook", reason="Notebook 7 is not installed (pip install notebook)")
     pytest.importorskip("anywidget", reason="anywidget is not installed (pip install 'motioncurves[widget]')")
     try:
         import playwright.sync_api  # noqa: F401
@@ -59,10 +69,10 @@ def lab(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Lab]:
         pytest.skip("playwright is not installed (pip install playwright)")
     if not os.path.exists(CHROMIUM):
         pytest.skip(f"no Chromium at {CHROMIUM} (apt-get install chromium)")
-    root = tmp_path_factory.mktemp("lab")
+    root = tmp_path_factory.mktemp(APPS[app])
     shutil.copy(EXAMPLES / "bouncing_ball.json", root / "ball.json")
     write_notebook(root / "widget.ipynb", [SETUP.format(path=str(root / "ball.json")), CHECK, TIME])
-    lab = Lab(root, TOKEN, SRC).start()
+    lab = Lab(root, TOKEN, SRC, app=app).start()
     try:
         from playwright.sync_api import sync_playwright
 
@@ -109,11 +119,11 @@ def test_dragging_a_key_in_the_widget_replaces_w_clip_in_the_kernel(shown: dict[
     assert after["v"] > before["v"] and after["t"] == before["t"], (before, after)
     lab.run_cell(1)
     text = lab.wait_output(1, "CHECK ", 60)
-    if SHOTS:  # the picture in docs/widget.md: the edited key, the 3-D preview shown, the check's output
+    if SHOTS:  # the pictures in docs/widget.md: the edited key, the 3-D preview shown, the check's output
         Path(SHOTS).mkdir(parents=True, exist_ok=True)
         frame.evaluate("() => window.__mcPreview && window.__mcPreview.show(true)")
         frame.wait_for_function("() => !window.__mcPreview || window.__mcPreview.ready", timeout=60_000)
-        page.screenshot(path=str(Path(SHOTS) / "widget-jupyterlab.png"))
+        page.screenshot(path=str(Path(SHOTS) / f"widget-{APPS[shown['lab'].app]}.png"))
         frame.evaluate("() => window.__mcPreview && window.__mcPreview.show(false)")
     got = json.loads(text)
     # the kernel's clip is the page's, and what the server's maths makes of the committed move
