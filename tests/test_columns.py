@@ -318,10 +318,14 @@ def test_a_zero_pivot_spoils_only_its_own_system() -> None:
 
 
 def test_the_compiled_solver_is_the_numpy_one_bit_for_bit() -> None:
+    from motioncurves import _kernels
+
     pytest.importorskip("numba")
-    kernel = tridiagonal._compiled_kernel()
-    if kernel is None:
-        pytest.skip("numba could not compile the solver here")
+    if not _kernels.load():
+        pytest.skip(f"compiled kernels unavailable: {_kernels.stats()}")
+    kernel = _kernels._State.tridiagonal
+    # loaded with the evaluation kernels: large solves take it, small ones stay in numpy
+    assert tridiagonal._use_numba(1.0) is kernel and tridiagonal._use_numba(1e-4) is None
     rng = np.random.default_rng(1)
     lengths = np.concatenate([rng.integers(1, 20, 200), [3000]])
     off = np.concatenate([[0], np.cumsum(lengths)])
@@ -331,6 +335,12 @@ def test_the_compiled_solver_is_the_numpy_one_bit_for_bit() -> None:
     x = np.empty((N, 2))
     kernel(a, b, c, d, x, off[:-1].copy(), lengths.astype(np.int64))  # type: ignore[operator]
     np.testing.assert_array_equal(x, tridiagonal.solve(a, b, c, d, off))
+    # a read-only, strided right-hand side converts to the one compiled signature (no new compile)
+    d.flags.writeable = False
+    x1 = np.empty(N)
+    kernel(a, b, c, d[:, :1], x1[:, None], off[:-1], lengths)  # type: ignore[operator]
+    np.testing.assert_array_equal(x1, x[:, 0])
+    assert len(kernel.signatures) == 1  # type: ignore[attr-defined]
 
 
 def test_bspline_pieces_agree_with_scipy() -> None:

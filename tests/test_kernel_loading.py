@@ -215,3 +215,79 @@ def test_cli_says_once_on_a_terminal_that_it_compiles(monkeypatch: pytest.Monkey
     log.info("compiling the evaluation kernels")
     log.info("compiling the evaluation kernels")
     assert term.getvalue() == "motioncurves: compiling the evaluation kernels\n"
+
+
+# a large batch of tridiagonal solves (64 systems x 20,000 rows; numpy estimate 1.2 s) as the
+# first call of a fresh install: which path served each solve is recorded by wrapping
+# tridiagonal._use_numba (the one place the solve decides); then the script waits until the
+# background load has started the compile child
+SOLVE_SCRIPT = r"""
+import json, time
+import numpy as np
+import motioncurves as mc
+from motioncurves import _kernels, tridiagonal
+served = []
+decide = tridiagonal._use_numba
+def recording(seconds):
+    kernel = decide(seconds)
+    served.append(kernel is not None)
+    return kernel
+tridiagonal._use_numba = recording
+rng = np.random.default_rng(0)
+K, m = 64, 20000
+N = K * m
+off = np.arange(K + 1) * m
+a, c = rng.uniform(-1, 1, N), rng.uniform(-1, 1, N)
+b, d = rng.uniform(2.1, 4, N), rng.normal(size=N)
+t0 = time.perf_counter()
+x = tridiagonal.solve(a, b, c, d, off)
+first = time.perf_counter() - t0
+phase = _kernels.stats()["phase"]
+t0 = time.perf_counter()
+x2 = tridiagonal.solve(a, b, c, d, off)
+second = time.perf_counter() - t0
+t0 = time.perf_counter()
+while _kernels.stats()["compile_pid"] is None and _kernels.stats()["phase"] in ("probing", "compiling"):
+    if time.perf_counter() - t0 > 300:
+        break
+    time.sleep(0.05)
+st = _kernels.stats()
+print(json.dumps({"first": first, "second": second, "phase_after_first": phase, "served": served,
+                  "same": bool(np.array_equal(x, x2)), "phase": st["phase"], "loaded": st["loaded"],
+                  "compiled": st["compiled"], "compile_pid": st["compile_pid"], "cache": st["cache"],
+                  "file": mc.__file__}))
+"""
+
+
+def test_a_large_tridiagonal_solve_on_a_cold_cache_is_not_blocked_by_the_compile(tmp_path: Path) -> None:
+    """A fresh install (empty cache): the first large solve is served by the numpy path and then
+    starts loading the kernels in the background, which finds them uncompiled and compiles them in
+    a child process; the next solve is served by numpy too. (It used to compile numba in the
+    foreground whenever its estimate was 1 s or more; one first ``simplify`` took 338 s.)"""
+    site = _copy_package(tmp_path)
+    home = tmp_path / "home"
+    home.mkdir()
+    res = _run([sys.executable, "-c", SOLVE_SCRIPT], _env(site, home))
+    assert res.returncode == 0, res.stderr[-3000:]
+    facts = json.loads(res.stdout.strip().splitlines()[-1])
+    try:
+        assert facts["file"].startswith(str(site)), facts
+        # both solves took the numpy path; the first started the load once it was done
+        assert facts["served"] == [False, False], facts
+        assert facts["phase_after_first"] in ("probing", "compiling"), facts
+        # ... which compiles in a child process, into the empty cache
+        assert facts["phase"] == "compiling" and facts["compiled"] and facts["compile_pid"], facts
+        assert facts["cache"] == str(site / "motioncurves" / "__pycache__"), facts
+        assert not facts["loaded"] and facts["same"], facts
+        # the first solve cost its numpy path only (the second ran beside numba's import)
+        assert facts["first"] <= 2.0 * facts["second"] + 1.0, facts
+    finally:
+        pid = facts.get("compile_pid")
+        if pid:  # the compile child (its own session, started by this test) is not needed further
+            import signal
+
+            try:
+                os.killpg(pid, signal.SIGTERM)
+            except ProcessLookupError:
+                pass
+            _wait_for_pid(pid)

@@ -41,7 +41,9 @@ How the work is done (docs/performance.md has the measurements):
 * easing segments are evaluated sample by sample with the formulas of :mod:`motioncurves.easing`
   written out for one sample (Penner's families as Blender defines them, derivatives to the third);
 * a one-channel table also gets a scalar kernel (``scalar_evaluator``) on one packed array, so
-  that ``curve(3.5)`` costs one compiled call.
+  that ``curve(3.5)`` costs one compiled call;
+* :mod:`motioncurves.tridiagonal`'s batch of Thomas solves is compiled, cached and loaded with
+  these kernels, under the same policy (:func:`serves`): a large solve never waits for a compile.
 
 numba is imported lazily: ``import motioncurves`` and the CLI on small files never import it.
 With ``evaluate(..., fast=None)`` a call never waits for a compile: once a call has
@@ -91,6 +93,11 @@ LOAD_SECONDS = 0.1
 LOAD_WORK = 1 << 18
 #: A call of this many samples (numpy: ~0.4 s or more) waits for kernels that load from the cache.
 WAIT_WORK = 1 << 22
+#: The same two thresholds for the other modules' compiled loops (:func:`serves`), as the numpy
+#: path's estimated time in seconds: about what LOAD_WORK samples take in numpy, and a call long
+#: enough that waiting for the load from the cache (importing numba and probing the cache: 0.5-1 s,
+#: 2-3 s on a busy machine) is worth it.
+LOAD_CALL_SECONDS, WAIT_SECONDS = 0.025, 2.0
 #: Below this many samples a call runs on the calling thread only (handing work to another
 #: thread costs ~20-50 us).
 PARALLEL_WORK = 1 << 16
@@ -1298,6 +1305,7 @@ class _State:
     scalar: Any = None
     buckets: Any = None
     nodes: Any = None
+    tridiagonal: Any = None  # motioncurves.tridiagonal's batch of Thomas solves, compiled
     threads = 1
     # loading (see "When the kernels load" in docs/performance.md)
     phase = "idle"  # idle -> probing -> loading (from the cache) | compiling -> ready | failed
@@ -1313,8 +1321,9 @@ class _State:
 _LOAD_LOCK = threading.Lock()
 _log = logging.getLogger("motioncurves.kernels")
 
-#: The entry points numba compiles (and caches); the helpers are compiled into them.
-_ENTRIES = ("_drive", "_scalar", "_build_buckets", "_build_nodes")
+#: The entry points numba compiles (and caches); the helpers are compiled into them. The last
+#: is :mod:`motioncurves.tridiagonal`'s loop (its source stays beside the numpy sweep it mirrors).
+_ENTRIES = ("_drive", "_scalar", "_build_buckets", "_build_nodes", "_tridiagonal")
 
 
 def enabled() -> bool:
@@ -1388,14 +1397,20 @@ def _load_quietly(background: bool) -> None:
 def _signatures(numba: Any) -> dict[str, Any]:
     f8, i8 = numba.float64, numba.int64
 
-    def ro(dtype: Any, ndim: int = 1) -> Any:  # the tables' arrays are read-only (immutable values)
-        return numba.types.Array(dtype, ndim, "C", readonly=True)
+    def ro(dtype: Any, ndim: int = 1, layout: str = "C") -> Any:  # the tables' arrays are read-only
+        return numba.types.Array(dtype, ndim, layout, readonly=True)
+
+    # tridiagonal's arguments are any float64/int64 arrays (a writeable or contiguous one
+    # converts to these types: no second compile)
+    tri = numba.void(ro(f8, 1, "A"), ro(f8, 1, "A"), ro(f8, 1, "A"), ro(f8, 2, "A"), f8[:, :], ro(i8, 1, "A"),
+                     ro(i8, 1, "A"))
 
     return {"_drive": numba.void(ro(f8), f8[:, ::1], i8, f8[:, ::1], ro(f8), ro(numba.int8), ro(f8, 2),
                                  ro(f8), ro(i8), i8[::1], i8[::1], i8, f8[:, ::1], i8[::1], i8, i8, i8, i8, i8),
             "_scalar": f8(f8[::1], f8, i8),
             "_build_nodes": numba.void(ro(f8, 2), i8[::1], f8[:, ::1]),
-            "_build_buckets": numba.void(ro(f8), ro(i8), i8[::1], i8[::1])}
+            "_build_buckets": numba.void(ro(f8), ro(i8), i8[::1], i8[::1]),
+            "_tridiagonal": tri}
 
 
 def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
@@ -1404,6 +1419,7 @@ def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
     cache directory or None when there is no usable location: compile in memory)."""
     from . import extrapolation as ex
     from . import piecewise as pw
+    from . import tridiagonal
 
     if getattr(numba.config, "DISABLE_JIT", False):
         raise RuntimeError("numba's JIT is disabled (NUMBA_DISABLE_JIT)")
@@ -1418,7 +1434,8 @@ def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
         if not isinstance(g[name], numba.core.registry.CPUDispatcher):
             g[name] = numba.njit(**opts, **({"inline": "always"} if name in _INLINE else {}))(g[name])
     disps = {"_drive": numba.njit(**opts)(_drive), "_scalar": numba.njit(error_model="numpy")(_scalar),
-             "_build_buckets": numba.njit(**opts)(_build_buckets), "_build_nodes": numba.njit(**opts)(_build_nodes)}
+             "_build_buckets": numba.njit(**opts)(_build_buckets), "_build_nodes": numba.njit(**opts)(_build_nodes),
+             "_tridiagonal": numba.njit(**opts)(tridiagonal._systems_kernel)}
     where: str | None = None
     try:
         from ._kernel_cache import function_cache
@@ -1479,6 +1496,7 @@ def _compile(background: bool) -> None:
     _State.scalar = disps["_scalar"]
     _State.buckets = disps["_build_buckets"]
     _State.nodes = disps["_build_nodes"]
+    _State.tridiagonal = disps["_tridiagonal"]
     _State.threads = _threads()
 
 
@@ -1573,6 +1591,21 @@ def _want(work: int, required: bool) -> bool:
     :data:`WAIT_WORK` samples or more waits for them when they come from the cache (about what
     the numpy path would take), never for a compile.
     """
+    return _decide(work >= LOAD_WORK, work >= WAIT_WORK, required)
+
+
+def serves(seconds: float) -> bool:
+    """The same decision for another module's compiled loop (:data:`_State` holds it), for a
+    call whose numpy path is estimated to take ``seconds``: True when the kernels are loaded;
+    else the load starts in the background (at :data:`LOAD_CALL_SECONDS`, once the caller has
+    reported its numpy time to :func:`note_numpy_seconds`) and the numpy path serves; from
+    :data:`WAIT_SECONDS` on the call waits for kernels that load from the cache, never for a
+    compile. ``motioncurves.tridiagonal`` decides its large solves here.
+    """
+    return _decide(seconds >= LOAD_CALL_SECONDS, seconds >= WAIT_SECONDS, False)
+
+
+def _decide(large: bool, huge: bool, required: bool) -> bool:
     if not enabled():
         if required:
             raise RuntimeError("compiled kernels are disabled (MOTIONCURVES_KERNELS=0)")
@@ -1585,15 +1618,14 @@ def _want(work: int, required: bool) -> bool:
         return True
     if _State.failed is not None:
         return False
-    if work >= LOAD_WORK or _State.numpy_seconds >= LOAD_SECONDS:
-        if work < WAIT_WORK:
+    if large or _State.numpy_seconds >= LOAD_SECONDS:
+        if not huge:
             _State.start_pending = True  # started when this call's numpy path is done
             return _State.loaded
         start()
-        if work >= WAIT_WORK:
-            _State.probed.wait(5.0)
-            if _State.phase == "loading":
-                return load(timeout=5.0)
+        _State.probed.wait(5.0)
+        if _State.phase == "loading":
+            return load(timeout=5.0)
     return _State.loaded
 
 

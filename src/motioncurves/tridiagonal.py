@@ -24,8 +24,9 @@ spline's rows are; Blender's are near enough for the spacings animation has). Th
 position by position, all systems at once (systems sorted by length, so the systems still going
 at position j are a prefix, laid out position-major so that each step works on contiguous
 slices); the last systems that are much longer than the rest finish in a scalar loop. A solve
-whose numpy estimate is large goes to the same loop compiled by numba, when numba can be
-imported (see :data:`NUMBA_WHEN`); without numba everything runs in numpy. Every system goes
+whose numpy estimate is large goes to the same loop compiled by numba once the compiled kernels
+are loaded (see :data:`NUMBA_WHEN`; they load in the background under the evaluation kernels'
+policy, never inside a solve's time beyond it); without numba everything runs in numpy. Every system goes
 through the same floating-point operations in the same order whatever else is in its batch and
 whichever loop serves it, so its solution is bit for bit the one it gets alone: batching never
 changes a result.
@@ -40,7 +41,7 @@ matrix (:func:`solve` with two right-hand sides).
 
 from __future__ import annotations
 
-import os
+import time
 
 import numpy as np
 
@@ -112,11 +113,13 @@ def solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, offsets: n
     nvec = max(1, int(np.count_nonzero(width >= SCALAR_TAIL)))
     multi = d.ndim == 2
     tail_rows = int(lengths[:int(width[nvec])].sum()) - int(width[nvec]) * nvec if nvec < lmax else 0
-    kernel = _use_numba(nvec * NUMPY_STEP + tail_rows * PYTHON_ROW)
+    estimate = nvec * NUMPY_STEP + tail_rows * PYTHON_ROW
+    kernel = _use_numba(estimate)
     if kernel is not None:
         x2 = x if multi else x[:, None]
         kernel(a, b, c, d if multi else d[:, None], x2, starts, lengths)  # type: ignore[operator]
         return x
+    t_start = time.perf_counter()
     # Position-major layout of those positions: row j holds position j of systems 0..width[j]-1,
     # so that every step works on contiguous slices.
     w = width[:nvec]
@@ -170,6 +173,7 @@ def solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, offsets: n
                 X[r0:r0 + go] = DP[r0:r0 + go] - (cg[:, None] if multi else cg) * nxt
             X[r0 + go:r0 + k] = DP[r0 + go:r0 + k]  # their last rows
     x[pm] = X
+    _numpy_done(estimate, t_start)
     return x
 
 
@@ -232,8 +236,9 @@ def _tail_python(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, x: 
 
 
 def _systems_kernel(a, b, c, d, x, starts, lengths):  # type: ignore[no-untyped-def]
-    """Every system, one after the other, for numba (compiled by :func:`_compiled_kernel`): the
-    operations of the numpy sweep, in the same order. ``d`` and ``x`` are (N, r)."""
+    """Every system, one after the other, for numba (compiled, cached and loaded with the
+    evaluation kernels, :mod:`motioncurves._kernels`): the operations of the numpy sweep, in the
+    same order. ``d`` and ``x`` are (N, r)."""
     nr = d.shape[1]
     lmax = 0
     for q in range(len(lengths)):
@@ -263,44 +268,34 @@ def _systems_kernel(a, b, c, d, x, starts, lengths):  # type: ignore[no-untyped-
 
 #: The numpy sweep costs about this per position swept and the scalar loop per row (seconds) ...
 NUMPY_STEP, PYTHON_ROW = 6e-5, 1e-6
-#: ... and a solve estimated to cost more than this goes to the numba loop once it is compiled;
-#: one estimated above the second figure compiles it first (importing numba and compiling cost
-#: ~0.5 s from numba's disk cache, 1-3 s without), so that small and medium solves never wait
-#: for numba.
-NUMBA_WHEN, NUMBA_COMPILE_WHEN = 0.003, 1.0
-_COMPILED: list[object] = []
+#: ... and a solve estimated to cost more than this goes to the compiled loop when it is loaded.
+NUMBA_WHEN = 0.003
 
 
 def _use_numba(seconds: float) -> object | None:
-    """The compiled solver if the numpy estimate ``seconds`` justifies it, else None."""
-    if seconds < NUMBA_WHEN or (seconds < NUMBA_COMPILE_WHEN and not (_COMPILED and _COMPILED[0])):
+    """The compiled solver if the numpy estimate ``seconds`` justifies it and it is loaded, else
+    None (the numpy path serves).
+
+    The loop is compiled, cached and loaded with the evaluation kernels and under their policy
+    (:func:`motioncurves._kernels.serves`, docs/performance.md "When the kernels load"): a solve
+    of :data:`motioncurves._kernels.LOAD_CALL_SECONDS` or more starts loading them in the
+    background once its numpy path is done; one of ``WAIT_SECONDS`` or more waits for them only
+    when they load from the cache; no solve ever waits for a compile (a fresh install compiles
+    in a child process while numpy serves).
+    """
+    if seconds < NUMBA_WHEN:
         return None
-    return _compiled_kernel()
+    from . import _kernels
+
+    return _kernels._State.tridiagonal if _kernels.serves(seconds) else None
 
 
-def _compiled_kernel() -> object | None:
-    """The numba-compiled solver, or None (numba missing or disabled by
-    ``MOTIONCURVES_KERNELS=0``, or it failed to compile). Compiled once per process, cached on
-    disk where numba can; ``error_model="numpy"``: a zero pivot gives inf/nan, as in numpy."""
-    if not _COMPILED:
-        fn = None
-        if os.environ.get("MOTIONCURVES_KERNELS", "1") != "0":
-            try:
-                import numba
-            except ImportError:
-                pass
-            else:
-                for cache in (True, False):
-                    try:
-                        fn = numba.njit(cache=cache, nogil=True, error_model="numpy")(_systems_kernel)
-                        z = np.zeros(2)
-                        fn(z, np.ones(2), z, np.zeros((2, 1)), np.zeros((2, 1)), np.zeros(1, np.int64),
-                           np.full(1, 2, np.int64))
-                        break
-                    except Exception:  # noqa: BLE001 - any failure: the Python loop serves
-                        fn = None
-        _COMPILED.append(fn)
-    return _COMPILED[0]
+def _numpy_done(seconds: float, start: float) -> None:
+    """Report a numpy solve whose estimate asked for the kernels (starts their background load)."""
+    if seconds >= NUMBA_WHEN:
+        from . import _kernels
+
+        _kernels.note_numpy_seconds(time.perf_counter() - start)
 
 
 def periodic_solve(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: np.ndarray, offsets: np.ndarray,
