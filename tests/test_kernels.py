@@ -354,9 +354,19 @@ def test_one_compiled_signature_per_entry_point() -> None:
     p = channel(rng, 5, "mixed")
     for x in (1.5, np.float64(2.5), 3, np.int64(2)):
         p(x)  # type: ignore[arg-type]
+    # the tridiagonal solves (large enough for the compiled loop): one and two right-hand sides
+    from motioncurves import tridiagonal
+
+    N, m = 16 * 400, 400
+    off = np.arange(17) * m
+    a, b, c = rng.uniform(-1, 1, N), rng.uniform(2.1, 4, N), rng.uniform(-1, 1, N)
+    assert tridiagonal._use_numba(tridiagonal.NUMBA_WHEN) is _kernels._State.tridiagonal
+    tridiagonal.solve(a, b, c, rng.normal(size=N), off)
+    tridiagonal.solve(a[::1], b, c, rng.normal(size=(N, 2)), off)
     for name in _kernels._ENTRIES:
         disp = {"_drive": _kernels._State.drive, "_scalar": _kernels._State.scalar,
-                "_build_buckets": _kernels._State.buckets, "_build_nodes": _kernels._State.nodes}[name]
+                "_build_buckets": _kernels._State.buckets, "_build_nodes": _kernels._State.nodes,
+                "_tridiagonal": _kernels._State.tridiagonal}[name]
         assert len(disp.signatures) == 1, (name, disp.signatures)
 
 
