@@ -11,6 +11,15 @@ See docs/blender.md.
 
 from __future__ import annotations
 
-from . import build, mapping, rig
+import importlib
+from types import ModuleType
 
 __all__ = ["build", "mapping", "rig"]
+
+
+def __getattr__(name: str) -> ModuleType:
+    # the submodules load when first used: ``motioncurves``'s command line registers the
+    # ``blender-addon`` verb (its .cli) without paying for them (importlib.metadata, numpy code)
+    if name in __all__:
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -87,6 +87,9 @@ TOKEN_SUBPROTOCOL = "motioncurves.token."
 TOO_MANY_TABS = 1013
 #: At shutdown, how long to wait for an edit in progress before keeping the last recovery copy.
 SHUTDOWN_WAIT = 0.5
+#: Seconds after the first page connected when the recovery copy's pieces are prepared, if the
+#: page has not sent a request before (it does once it has drawn: the motion report).
+WARM_DELAY = 3.0
 #: Messages larger than this are parsed in a worker thread.
 PARSE_ASIDE = 64 * 1024
 
@@ -465,6 +468,7 @@ class Protocol:
         self.service = EditorService(session)
         self.reports = self.service.reports
         self.warmed = False
+        self._warm_started = False
         self.pool = Workers(4, "editor-session")
         self.report_pool = Workers(1, "editor-report")
         #: file reads for the 3-D preview (never on the event loop, never behind an edit)
@@ -540,8 +544,11 @@ class Protocol:
         try:
             client.send(self.greeting())
             if not self.warmed:
+                # the recovery copy's pieces, serialised ahead of the first edit: once the page has
+                # drawn (its first request) or WARM_DELAY s after it connected, never while it
+                # opens (a second of the GIL on a big clip, while the document is being sent)
                 self.warmed = True
-                threading.Thread(target=self.session.warm_fragments, daemon=True, name="editor-warm-up").start()
+                self.loop.call_later(WARM_DELAY, self.warm_up)
             while not client.dropped:
                 message = await ws.receive()
                 if message["type"] == "websocket.disconnect":
@@ -560,7 +567,15 @@ class Protocol:
             self.hub.clients.discard(client)
             client.close()
 
+    def warm_up(self) -> None:
+        """Start serialising every channel for the recovery copy (once, in the background)."""
+        if self._warm_started:
+            return
+        self._warm_started = True
+        threading.Thread(target=self.session.warm_fragments, daemon=True, name="editor-warm-up").start()
+
     async def handle(self, client: Client, text: str) -> None:
+        self.warm_up()
         try:
             msg = json.loads(text) if len(text) <= PARSE_ASIDE else await self._call(json.loads, text)
         except (ValueError, RecursionError):
@@ -639,7 +654,48 @@ class Protocol:
 # -------------------------------------------------------------------------------------------------
 
 
-def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port: int | None = None,
+class Opening:
+    """A session being opened in the background: ``motioncurves edit`` serves the page (and the
+    browser loads it) while the file is read; the page's document, scene and WebSocket wait for
+    the session (:func:`create_app` given an ``Opening``; :meth:`run` does the reading).
+
+    ``make`` reads the file (an :class:`EditorSession`); ``on_failure(exc)`` runs in the reading
+    thread when it raises (the server then stops and the command reports the error).
+    """
+
+    def __init__(self, make: Callable[[], EditorSession], on_failure: Callable[[BaseException], None] | None = None,
+                 on_opened: Callable[[EditorSession], None] | None = None) -> None:
+        self.make = make
+        self.on_failure = on_failure
+        self.on_opened = on_opened
+        self.future: concurrent.futures.Future[Any] = concurrent.futures.Future()
+        self.attach: Callable[[EditorSession], Any] | None = None  # set by create_app
+
+    def run(self) -> None:
+        """Read the file and attach the session to the app (in the calling thread)."""
+        try:
+            session = self.make()
+            assert self.attach is not None, "create_app(opening) first"
+            opened = self.attach(session)
+        except BaseException as e:  # noqa: BLE001 - reported by the command (serve re-raises it)
+            self.future.set_exception(e)
+            if self.on_failure is not None:
+                self.on_failure(e)
+            return
+        if self.on_opened is not None:
+            self.on_opened(session)
+        self.future.set_result(opened)
+        # the page is waiting: build its document (every draw model) now, in this thread
+        opened[0].service.document()
+
+    @property
+    def session(self) -> EditorSession | None:
+        """The session, once the file is read (None before, or when reading failed)."""
+        f = self.future
+        return f.result()[0].session if f.done() and f.exception() is None else None
+
+
+def create_app(path: str | os.PathLike[str] | EditorSession | Opening, token: str, *, port: int | None = None,
                on_ready: Callable[[], None] | None = None, limits: Limits | None = None,
                scene: str | os.PathLike[str] | None = None) -> Guard:
     """The editor's ASGI app for one file and one secret token.
@@ -648,15 +704,41 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
     runs once the server has started (the CLI opens the browser there); ``limits`` are the
     server's sizes and timeouts (:class:`.connections.Limits`; :func:`uvicorn_config` reads them
     from the app); ``scene``: a glTF file for the 3-D preview (default: the one the clip was read
-    from, when it is beside it; see :mod:`.scenefile`).
+    from, when it is beside it; see :mod:`.scenefile`). ``path`` an :class:`Opening`: the page
+    and its static files are served at once, everything else once ``Opening.run`` has read the
+    file (a request waits for it; when reading fails, it is answered 503 and the server stops).
     """
     limits = limits or Limits()
-    session = path if isinstance(path, EditorSession) else EditorSession(path)
-    scene_file, scene_note = scenefile.find(session.clip, session.path, scene)
-    session.scene_nodes = scene_file.nodes if scene_file is not None else None
     files = static_files()
     index = files.pop("/static/index.html")[0]
-    proto = Protocol(session, limits)
+    app_state: dict[str, Any] = {}
+
+    def attach(session: EditorSession) -> tuple[Protocol, Any, Any]:
+        scene_file, scene_note = scenefile.find(session.clip, session.path, scene)
+        session.scene_nodes = scene_file.nodes if scene_file is not None else None
+        proto = Protocol(session, limits)
+        app_state["app"].state.session = session
+        app_state["app"].state.protocol = proto
+        app_state["guard"].session = session
+        app_state["guard"].protocol = proto
+        return proto, scene_file, scene_note
+
+    if isinstance(path, Opening):
+        opening = path
+        opening.attach = attach
+        deferred = True
+    else:
+        session0 = path if isinstance(path, EditorSession) else EditorSession(path)
+        opening = Opening(lambda: session0)
+        opening.attach = attach
+        deferred = False
+
+    async def opened() -> tuple[Protocol, Any, Any]:
+        return cast(tuple[Protocol, Any, Any], await asyncio.wrap_future(opening.future))
+
+    def not_open() -> Response:
+        exc = opening.future.exception()
+        return PlainTextResponse(f"the file could not be opened: {exc}\n", status_code=503)
 
     async def page(request: Request) -> Response:
         return Response(index, media_type="text/html; charset=utf-8")
@@ -668,9 +750,19 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
         return Response(hit[0], media_type=hit[1])
 
     async def document(request: Request) -> Response:
+        try:
+            proto = (await opened())[0]
+        except Exception:  # noqa: BLE001 - the command reports it; the page is told it failed
+            return not_open()
         return Response(await proto.document(), media_type="application/octet-stream")
 
     async def scene_json(request: Request) -> Response:
+        try:
+            proto, scene_file, scene_note = await opened()
+        except Exception:  # noqa: BLE001
+            return not_open()
+        session = proto.session
+
         def describe() -> bytes:
             with session.lock:
                 clip = session.clip
@@ -681,6 +773,10 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
     async def scene_asset(request: Request) -> Response:
         # opened afresh from the scene's folder: only a regular file still inside it, never
         # blocking (a FIFO swapped in is refused), at most scenefile.MAX_FILE bytes
+        try:
+            proto, scene_file, _ = await opened()
+        except Exception:  # noqa: BLE001
+            return not_open()
         path = request.url.path
         hit = scene_file.file_for(path) if scene_file is not None else None
         if hit is None or scene_file is None:
@@ -699,16 +795,28 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
         return Response(data, media_type=ctype)
 
     async def ws_endpoint(ws: WebSocket) -> None:
+        try:
+            proto = (await opened())[0]
+        except Exception:  # noqa: BLE001
+            await ws.close(code=1011)
+            return
         await proto.run(ws)
 
     async def not_found(request: Request, exc: Exception) -> Response:
         return PlainTextResponse("not found\n", status_code=404)
 
+    async def watch() -> None:
+        with contextlib.suppress(Exception):
+            proto = (await opened())[0]
+            await proto.watch_disk()
+
     @contextlib.asynccontextmanager
     async def lifespan(app: Starlette) -> AsyncIterator[None]:
-        # build the document (every draw model, in its frame) while the browser loads the page
-        threading.Thread(target=proto.service.document, daemon=True, name="editor-warm-up").start()
-        task = asyncio.create_task(proto.watch_disk())
+        if not deferred:
+            # build the document (every draw model, in its frame) while the browser loads the page
+            threading.Thread(target=opening.future.result()[0].service.document, daemon=True,
+                             name="editor-warm-up").start()
+        task = asyncio.create_task(watch())
         if on_ready is not None:
             on_ready()
         try:
@@ -717,7 +825,8 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
             task.cancel()
             with contextlib.suppress(asyncio.CancelledError, Exception):
                 await task
-            proto.shutdown()
+            if opening.future.done() and opening.future.exception() is None:
+                opening.future.result()[0].shutdown()
 
     app = Starlette(
         routes=[Route("/", page, methods=["GET", "HEAD"]),
@@ -730,11 +839,11 @@ def create_app(path: str | os.PathLike[str] | EditorSession, token: str, *, port
         lifespan=lifespan,
     )
     app.router.redirect_slashes = False  # "/document/" is 404, never a redirect repeating the URL
-    app.state.session = session
-    app.state.protocol = proto
     guard = Guard(app, token, port, limits, frozenset(files))
-    guard.session = session  # type: ignore[attr-defined]
-    guard.protocol = proto  # type: ignore[attr-defined]
+    app_state.update(app=app, guard=guard)
+    if not deferred:
+        # the session, its scene and protocol at once (tests and the notebook read guard.protocol)
+        opening.future.set_result(attach(session0))
     return guard
 
 
@@ -810,6 +919,10 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
           scene: str | os.PathLike[str] | None = None) -> int:
     """Run the editor on ``file`` until interrupted (``motioncurves edit``). Prints the URL first.
 
+    The URL is printed (and the browser started) as soon as the server listens: the file is read
+    meanwhile (:class:`Opening`), so that the browser loads the page while it is. A file that
+    cannot be read stops the server: its error is raised here, as before any page was served.
+
     Ctrl+C and SIGTERM both stop it cleanly; either way it says where unsaved changes are kept
     (the recovery copy, written after every edit). Returns 0 (also when stopped by SIGTERM), or
     128 + SIGINT after Ctrl+C.
@@ -828,26 +941,41 @@ def serve(file: str | os.PathLike[str], *, port: int = 0, open_browser: bool = T
             print(f"motioncurves edit: {file}: another editor session (pid {lock.other.pid}, since {since}) has "
                   f"this file open; this one keeps its unsaved changes in {own.name} (a save over the other "
                   "session's save asks to be confirmed)", file=sys.stderr)
-            session = EditorSession(file, recovery_file=own)
-        else:
-            session = EditorSession(file)
-        return _serve(session, lock, port=port, open_browser=open_browser, scene=scene)
+            return _serve(lambda: EditorSession(file, recovery_file=own), lock, port=port,
+                          open_browser=open_browser, scene=scene)
+        return _serve(lambda: EditorSession(file), lock, port=port, open_browser=open_browser, scene=scene)
     finally:
         lock.release()
 
 
-def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
+def _opened_notes(session: EditorSession, lock: Any) -> None:
+    """What the command says on stderr about the session it opened (locks, recovery copies)."""
+    assert session.path is not None and session.recovery_file is not None  # a file's session
+    name = session.path.name
+    if lock.stale is not None:
+        print(f"motioncurves edit: {name}: the editor session {lock.stale.pid} that had this file open has "
+              "ended; its lock was replaced", file=sys.stderr)
+    if lock.adopted is not None:
+        print(f"motioncurves edit: {name}: unsaved edits of an ended second session ({lock.adopted.name}) are "
+              f"now this session's recovery copy", file=sys.stderr)
+    if session.recovery:
+        print(f"motioncurves edit: {name}: unsaved edits from an earlier session were found "
+              f"({session.recovery_file.name}); the editor offers to restore them", file=sys.stderr)
+    elif session.recovery_refused:
+        print(f"motioncurves edit: {name}: the recovery copy {session.recovery_file.name} is not offered: "
+              f"{session.recovery_refused}", file=sys.stderr)
+
+
+def _serve(make: Callable[[], EditorSession], lock: Any, *, port: int, open_browser: bool,
            scene: str | os.PathLike[str] | None) -> int:
     import uvicorn
 
-    # The clip's keys live as long as the session: keep the cyclic collector from rescanning them
-    # (a full pass over 100,000 keys is a visible pause during a drag).
-    gc.freeze()
     sock = bind(port)
     token = secrets.token_urlsafe(32)
     actual = sock.getsockname()[1]
     url = url_for(actual, token)
     opened: list[Path] = []
+    server: Any = None
 
     def launch(uri: str) -> None:
         try:
@@ -863,24 +991,22 @@ def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
             opened.append(path)
             threading.Thread(target=launch, args=(path.as_uri(),), daemon=True).start()
 
-    app = create_app(session, token, port=actual, on_ready=ready, scene=scene)
+    def on_opened(session: EditorSession) -> None:
+        # The clip's keys live as long as the session: keep the cyclic collector from rescanning
+        # them (a full pass over 100,000 keys is a visible pause during a drag).
+        gc.freeze()
+        _opened_notes(session, lock)
+
+    def on_failure(exc: BaseException) -> None:
+        if server is not None:
+            server.should_exit = True
+
+    opening = Opening(make, on_failure=on_failure, on_opened=on_opened)
+    app = create_app(opening, token, port=actual, on_ready=ready, scene=scene)
+    server = uvicorn.Server(uvicorn_config(app))
     sys.stdout.write(url + "\n")
     sys.stdout.flush()
-    assert session.path is not None and session.recovery_file is not None  # a file's session
-    name = session.path.name
-    if lock.stale is not None:
-        print(f"motioncurves edit: {name}: the editor session {lock.stale.pid} that had this file open has "
-              "ended; its lock was replaced", file=sys.stderr)
-    if lock.adopted is not None:
-        print(f"motioncurves edit: {name}: unsaved edits of an ended second session ({lock.adopted.name}) are "
-              f"now this session's recovery copy", file=sys.stderr)
-    if session.recovery:
-        print(f"motioncurves edit: {name}: unsaved edits from an earlier session were found "
-              f"({session.recovery_file.name}); the editor offers to restore them", file=sys.stderr)
-    elif session.recovery_refused:
-        print(f"motioncurves edit: {name}: the recovery copy {session.recovery_file.name} is not offered: "
-              f"{session.recovery_refused}", file=sys.stderr)
-    server = uvicorn.Server(uvicorn_config(app))
+    threading.Thread(target=opening.run, daemon=True, name="editor-open").start()
     # Once a stop is asked for, uvicorn's own reports (waiting for connections, the requests still
     # running after the grace cancelled, their CancelledError tracebacks) are not for the user: the
     # editor says itself what became of the unsaved changes.
@@ -906,14 +1032,19 @@ def _serve(session: EditorSession, lock: Any, *, port: int, open_browser: bool,
         for path in opened:
             with contextlib.suppress(OSError):
                 path.unlink()
-    # an edit still running holds the session's lock: it is abandoned (never commits), and the
-    # copy written after the last change stands
-    kept = session.keep_recovery(wait=SHUTDOWN_WAIT)
-    if kept is not None:
-        print(f"motioncurves edit: unsaved changes are kept in {kept}", file=sys.stderr)
-    elif session.dirty:
-        print("motioncurves edit: unsaved changes could not be kept (the recovery copy cannot be written)",
-              file=sys.stderr)
+    failed = opening.future.exception() if opening.future.done() else None
+    if failed is not None:
+        raise failed  # the file could not be read: said by the command, as before the page was served
+    session = opening.session
+    if session is not None:
+        # an edit still running holds the session's lock: it is abandoned (never commits), and the
+        # copy written after the last change stands
+        kept = session.keep_recovery(wait=SHUTDOWN_WAIT)
+        if kept is not None:
+            print(f"motioncurves edit: unsaved changes are kept in {kept}", file=sys.stderr)
+        elif session.dirty:
+            print("motioncurves edit: unsaved changes could not be kept (the recovery copy cannot be written)",
+                  file=sys.stderr)
     # SIGTERM is the asked-for way to stop a server: a clean stop (0); Ctrl+C says it was interrupted
     if stopped_by and stopped_by[0] != signal.SIGTERM:
         return 128 + stopped_by[0]
