@@ -16,7 +16,11 @@ other's (the machine is shared and noisy: only same-run comparisons mean anythin
 Figures (frames per second are draws of the page per second of real time; a draw happens on an
 animation frame that has a change):
 
-* open: from starting the command to the first complete frame (server start-up + page);
+* open: from starting the command to the first complete frame (server start-up + page), with
+  the CPU time of each step (the ``motioncurves edit`` process's, from /proc, up to the printed
+  URL and then up to the first frame; the page's processes' over the page's part) and the page's
+  own marks (``mc: ...``: document requested, received, models built, panels built, first
+  frame, in ms from the navigation's start);
 * pan / zoom at device scale factor 1 and 2, with the whole clip in view ("all") and zoomed to
   100 frames ("100 frames"): a middle-button drag, and the wheel zooming in and out;
 * drag: redraws per second while a key of a 1,000-key channel is dragged;
@@ -26,12 +30,17 @@ animation frame that has a change):
   never show whether the page draws 30 or more a second. A version without playback reports
   nothing.
 
+Each version's sources are compiled to bytecode first (``compileall``, as ``pip install`` does):
+with PYTHONDONTWRITEBYTECODE set (as on these machines) a source tree would otherwise be
+compiled again at every start, which no installed copy does.
+
 Needs Playwright and /usr/bin/chromium (``apt-get install chromium``); nothing leaves 127.0.0.1.
 """
 
 from __future__ import annotations
 
 import argparse
+import compileall
 import json
 import math
 import os
@@ -75,6 +84,25 @@ def _wait(page: Any, expr: str, timeout: float = 90.0) -> None:
         time.sleep(0.005)
 
 
+def process_cpu(pid: int) -> float:
+    """CPU time so far (user + system) of a process of this machine, from /proc."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+#: The page's marks of its opening (editor.js ``mark``), in ms from the navigation's start.
+_MARKS = """() => {
+  const out = {};
+  const nav = performance.getEntriesByType("navigation")[0];
+  if (nav) out["page received"] = nav.responseEnd;
+  for (const m of performance.getEntriesByType("mark")) {
+    if (m.name.startsWith("mc: ") && !(m.name.slice(4) in out)) out[m.name.slice(4)] = m.startTime;
+  }
+  return out;
+}"""
+
+
 def cpu_seconds(cdp: Any) -> float:
     """CPU time so far of the browser's renderer and GPU processes (the page's drawing, whatever
     the machine's load), from the browser's own process list."""
@@ -90,6 +118,7 @@ class Session:
         env = dict(os.environ)
         env["PYTHONPATH"] = str(src) + os.pathsep + env.get("PYTHONPATH", "")
         self.page = browser.new_page(viewport=VIEWPORT, device_scale_factor=dpr)
+        c0 = cpu_seconds(self.cdp)
         t0 = time.perf_counter()
         self.proc = subprocess.Popen([sys.executable, "-m", "motioncurves", "edit", str(clip), "--no-browser"],
                                      stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
@@ -99,10 +128,14 @@ class Session:
             self.close()
             raise SystemExit(f"the editor did not start: {url!r}")
         t_url = time.perf_counter()
+        cpu_url = process_cpu(self.proc.pid)
         self.page.goto(url)
         _wait(self.page, "() => !!(window.mcEditor && window.mcEditor.ready)")
         t_ready = time.perf_counter()
-        self.open = {"open_s": t_ready - t0, "server_start_s": t_url - t0, "page_s": t_ready - t_url}
+        cpu_ready = process_cpu(self.proc.pid)
+        self.open = {"open_s": t_ready - t0, "server_start_s": t_url - t0, "page_s": t_ready - t_url,
+                     "server_cpu_to_url_s": cpu_url, "server_cpu_page_s": cpu_ready - cpu_url,
+                     "browser_cpu_s": cpu_seconds(self.cdp) - c0, "marks_ms": self.js(_MARKS)}
         self.js("() => window.mcEditor.idle()")
 
     def js(self, expr: str, arg: Any = None) -> Any:
@@ -304,8 +337,20 @@ def _play(s: Session, seconds: float) -> dict[str, Any]:
     return dict(got)
 
 
+def run_opens(browser: Any, src: Path, clip: Path, times: int) -> dict[str, Any]:
+    """Only the open figure, ``times`` times (``--open-only``)."""
+    compileall.compile_dir(str(src), quiet=1)
+    opens = []
+    for _ in range(times):
+        s = Session(browser, src, clip, 1)
+        s.close()
+        opens.append(s.open)
+    return {"src": str(src), "open": min(opens, key=lambda o: o["open_s"]), "opens_s": [o["open_s"] for o in opens]}
+
+
 def run_version(browser: Any, src: Path, clip: Path, channels: int, keys: int, seconds: float) -> dict[str, Any]:
     out: dict[str, Any] = {"src": str(src)}
+    compileall.compile_dir(str(src), quiet=1)  # as an installed copy is (see the module's notes)
     opens = []
     for dpr in (1, 2):
         s = Session(browser, src, clip, dpr)
@@ -327,7 +372,8 @@ def run_version(browser: Any, src: Path, clip: Path, channels: int, keys: int, s
     return out
 
 
-def run(channels: int = 100, keys: int = 1000, seconds: float = 2.0, against: Path | None = None) -> dict[str, Any]:
+def run(channels: int = 100, keys: int = 1000, seconds: float = 2.0, against: Path | None = None,
+        open_only: int = 0) -> dict[str, Any]:
     from playwright.sync_api import sync_playwright
 
     if not os.path.exists(CHROMIUM):
@@ -341,9 +387,21 @@ def run(channels: int = 100, keys: int = 1000, seconds: float = 2.0, against: Pa
     with sync_playwright() as p:
         browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=ARGS)
         try:
-            out["this"] = run_version(browser, HERE, clip, channels, keys, seconds)
-            if against is not None:
-                out["other"] = run_version(browser, against, clip, channels, keys, seconds)
+            if open_only:
+                # in turn, so that both versions see the same load
+                mine, theirs = [], []
+                for _ in range(open_only):
+                    mine.append(run_opens(browser, HERE, clip, 1))
+                    if against is not None:
+                        theirs.append(run_opens(browser, against, clip, 1))
+                for key, got in (("this", mine), ("other", theirs)):
+                    if got:
+                        best = min(got, key=lambda r: r["open"]["open_s"])
+                        out[key] = {**best, "opens_s": [r["open"]["open_s"] for r in got]}
+            else:
+                out["this"] = run_version(browser, HERE, clip, channels, keys, seconds)
+                if against is not None:
+                    out["other"] = run_version(browser, against, clip, channels, keys, seconds)
         finally:
             browser.close()
     out["loadavg_after"] = os.getloadavg()
@@ -378,8 +436,18 @@ def report(r: dict[str, Any]) -> str:
 
     o = other or {}
     row("open, command to first frame", this["open"]["open_s"], o.get("open", {}).get("open_s"), " s", True)
+    lines.append(f"  {'  (all opens, s)':34} " + " ".join(f"{x:.2f}" for x in this.get("opens_s", []))
+                 + ("   other: " + " ".join(f"{x:.2f}" for x in o.get("opens_s", [])) if other else ""))
     row("  server start-up", this["open"]["server_start_s"], o.get("open", {}).get("server_start_s"), " s", True)
     row("  page", this["open"]["page_s"], o.get("open", {}).get("page_s"), " s", True)
+    oo = o.get("open", {})
+    row("  CPU: server to the URL", this["open"].get("server_cpu_to_url_s"), oo.get("server_cpu_to_url_s"), " s", True)
+    row("  CPU: server, URL to first frame", this["open"].get("server_cpu_page_s"), oo.get("server_cpu_page_s"),
+        " s", True)
+    row("  CPU: browser, whole open", this["open"].get("browser_cpu_s"), oo.get("browser_cpu_s"), " s", True)
+    marks = dict(this["open"].get("marks_ms") or {})
+    for k, v in sorted(marks.items(), key=lambda kv: kv[1]):
+        row(f"  page mark: {k} (ms)", v, (oo.get("marks_ms") or {}).get(k), "", True)
     keys = [k for k in this if isinstance(this[k], dict) and "fps" in this[k]]
     for k in keys:
         ok = o.get(k, {}) if k in o else {}
@@ -398,8 +466,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seconds", type=float, default=2.0, help="how long each gesture is measured")
     ap.add_argument("--against", type=Path, help="the src folder of another version, run side by side")
     ap.add_argument("--json", action="store_true", help="print the figures as JSON")
+    ap.add_argument("--open-only", type=int, default=0, metavar="N",
+                    help="measure only the open, N times per version (in turn), and report the fastest")
     a = ap.parse_args(argv)
-    r = run(a.channels, a.keys, a.seconds, a.against)
+    r = run(a.channels, a.keys, a.seconds, a.against, a.open_only)
     print(json.dumps(r, indent=1) if a.json else report(r))
     return 0
 

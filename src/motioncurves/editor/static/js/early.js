@@ -8,4 +8,5 @@ if (!window.mcEditor && !window.__mcEarly) {
   const hash = location.hash;  // (before takeToken clears it: it may carry other options)
   const token = takeToken();
   window.__mcEarly = { hash, token, document: token ? new Wire(token, {}).get("/document") : null };
+  performance.mark("mc: document requested");
 }

@@ -30,6 +30,10 @@ function tabId() {
 }
 const SMOOTH_MODES = new Set(["auto", "auto_clamped", "catmull_rom", "cardinal", "tcb", "monotone", "natural", "plateau", "flat"]);
 
+// The page's own marks of its opening (performance.getEntriesByType("mark"), named "mc: ..."):
+// benchmarks/bench_editor.py reports them.
+export function mark(what) { try { performance.mark(`mc: ${what}`); } catch { /* no User Timing */ } }
+
 export class App {
   // transport: the session token (the editor server's Wire), or a function making a transport
   // from the handlers below (the notebook widget's HostWire; the interface is wire.js's)
@@ -113,11 +117,13 @@ export class App {
 
   // -- messages ------------------------------------------------------------------------------
   // The document (every channel's draw model) comes over HTTP, in the same binary frame format.
-  fetchDocument() { return this.documentOf(this.wire.get("/document")); }
+  fetchDocument() { mark("document requested"); return this.documentOf(this.wire.get("/document")); }
   async documentOf(response) {
     const r = await response;
     if (!r.ok) throw new Error(`the editor server refused the document (${r.status})`);
-    const msg = decodeFrame(await r.arrayBuffer());
+    const buf = await r.arrayBuffer();
+    mark("document received");
+    const msg = decodeFrame(buf);
     msg.received = performance.now();
     return msg;
   }
@@ -165,9 +171,11 @@ export class App {
       this.frameAll();
       this.timeline.frame = this.keyRange() ? Math.round(this.keyRange()[0]) : 0;
     }
+    if (first) mark("models built");
     const tEmit0 = performance.now();
     this.emit("channels");
     const tEmit1 = performance.now();
+    if (first) mark("panels built");
     if (!first) this.refreshReport();
     if (first) {
       // the first full frame marks the editor as open
@@ -177,6 +185,7 @@ export class App {
         this.renderer.draw();
         this.ready = true;
         this.openTime = performance.now();
+        mark("first frame");
         this.timings = { hello: msg.received, decoded: tLoad, ui: tEmit1 - tEmit0, built: tBuilt, drawStart: t0, drawn: this.openTime };
         this.emit("ready");
         // the motion report is computed after the first frame (it is not needed to start)
