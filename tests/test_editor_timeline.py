@@ -192,3 +192,31 @@ def test_markers_are_saved_in_meta_and_values_follow_the_playhead(open_editor: A
     for f, text in values:
         v = float(c(f))
         assert abs(float(text) - v) <= 1e-6 * max(1.0, abs(v)), (f, text, v)
+
+
+def test_the_frame_counter_and_the_ruler_show_the_same_frame_while_playing(open_editor: Any) -> None:
+    """Each frame playback shows is drawn (the ruler's playhead, the graph) in the same animation
+    frame as the counter's text is set: at every step the frame drawn, the counter's text and the
+    timeline's frame agree (the ruler was drawn one animation frame later, so that under load the
+    counter and the ruler's playhead showed different frames)."""
+    ed = open_editor("bouncing_ball.json")
+    page = ed.page
+    ed.js("""() => {
+      const app = window.mcEditor.app, r = app.renderer, tl = window.mcEditor.timeline;
+      window.__drawn = null; window.__steps = [];
+      const draw = r.draw.bind(r);
+      r.draw = () => { draw(); window.__drawn = app.playhead; };
+      tl.subscribe((ev) => {
+        if (ev === "playhead" && tl.playing) {
+          window.__steps.push([tl.frame, window.__drawn, document.getElementById("fc-frame").textContent]);
+        }
+      });
+    }""")
+    page.mouse.move(600, 400)
+    page.keyboard.press("Space")
+    page.wait_for_function("() => window.__steps.length >= 12", timeout=60_000)
+    page.keyboard.press("Space")
+    steps = ed.js("() => window.__steps")
+    assert len({f for f, _, _ in steps}) >= 6  # it played
+    for frame, drawn, text in steps:
+        assert drawn == frame and text == str(frame), (frame, drawn, text)

@@ -61,7 +61,9 @@ export class App {
     this.cursorValue = 0;        // the 2-D cursor's value (its frame is the playhead): S's value pivot
     this.activeView = "graph";   // the view under the pointer: its hotkeys apply
     this.timeline.subscribe((what) => {
-      if (what === "playhead") { this.emit("playhead"); this.render(); }
+      // while playing, the views are drawn in the animation frame that chose the frame (the
+      // timeline's tick), beside the frame counter's text: both show the same frame each time
+      if (what === "playhead") { this.emit("playhead"); if (this.timeline.playing) this.drawNow(); else this.render(); }
       else if (what === "play") { this.emit("play"); this.render(); }
       else if (what === "range" || what === "markers") { this.savePrefs(); this.touch(); this.emit(what); }
     });
@@ -477,15 +479,22 @@ export class App {
   touch() { this.layerVersion++; this.render(); }
   render() {
     if (this._raf) return;
-    this._raf = requestAnimationFrame((ts) => {
-      this._raf = 0;
-      const t0 = performance.now();
-      if (this.graphShown) this.renderer.draw();
-      if (this.dope && this.layout !== "graph") this.dope.draw();
-      if (this.gesture && this.gesture.measure) this.stats.frameTimes.push({ ts, ms: performance.now() - t0 });
-      this.stats.frames++;
-      this.emit("frame");
-    });
+    this._raf = requestAnimationFrame((ts) => { this._raf = 0; this.drawViews(ts); });
+  }
+
+  // draw now (within an animation frame's callback: playback's tick), instead of at the next one
+  drawNow() {
+    if (this._raf) { cancelAnimationFrame(this._raf); this._raf = 0; }
+    this.drawViews(performance.now());
+  }
+
+  drawViews(ts) {
+    const t0 = performance.now();
+    if (this.graphShown) this.renderer.draw();
+    if (this.dope && this.layout !== "graph") this.dope.draw();
+    if (this.gesture && this.gesture.measure) this.stats.frameTimes.push({ ts, ms: performance.now() - t0 });
+    this.stats.frames++;
+    this.emit("frame");
   }
 
   // Home: the whole clip at the views' current size (measured now, not at the last observed resize)
