@@ -84,7 +84,8 @@ def test_modal_move_scale_rotate_duplicate_with_typed_numbers_and_constraints(op
         ed.idle()
         assert len(ed.log()) == commits and ed.js("() => window.mcEditor.keys('ball.ty')") == before
 
-    # S about the playhead (time) and the 2-D cursor (value): Shift+right click places the cursor
+    # S about the playhead (time) and the 2-D cursor (value), the pivot "." chooses (the default
+    # is the selection's bounding-box centre): Shift+right click places the cursor
     x, y = ed.pos("toPage", 33.0, 0.4)
     page.keyboard.down("Shift")
     page.mouse.click(x, y, button="right")
@@ -92,6 +93,10 @@ def test_modal_move_scale_rotate_duplicate_with_typed_numbers_and_constraints(op
     cursor = ed.js("() => window.mcEditor.app.cursorValue")
     assert ed.js("() => window.mcEditor.app.playhead") == 33 and abs(cursor - 0.4) < 0.02
     page.mouse.move(500, 400)
+    assert ed.js("() => window.mcEditor.app.settings.pivot") == "bbox"
+    page.keyboard.press(".")
+    assert ed.js("() => window.mcEditor.app.settings.pivot") == "cursor"
+    assert "2-D cursor" in page.inner_text("#status-msg")
     page.keyboard.press("s")
     page.keyboard.press("x")
     page.keyboard.type("0.5")
@@ -157,6 +162,56 @@ def test_modal_move_scale_rotate_duplicate_with_typed_numbers_and_constraints(op
         ed.idle()
     assert not ed.js("() => window.mcEditor.state().can_undo")
     assert_model_matches(ed, original, np.linspace(-10, 70, 321))
+
+
+def test_scale_is_about_the_bounding_box_centre_by_default(open_editor: Any) -> None:
+    """S in the graph scales about the centre of the selected keys' bounding box (Blender's
+    default pivot), over every selected channel, whatever the playhead and the 2-D cursor; the Key
+    menu and "." switch to the 2-D cursor and back; the dope sheet's S stays about the playhead."""
+    ed = open_editor("bouncing_ball.json")
+    page = ed.page
+    original = mc.load(ed.path)
+    ed.set_view(-5.0, 40.0, -1.0, 6.0)
+    ed.idle()
+    ed.js("() => { const a = window.mcEditor.app; a.clearSelection(); "
+          "a.selectKey('ball.ty', 1, 'add'); a.selectKey('ball.ty', 2, 'add'); a.selectKey('ball.sy', 3, 'add'); }")
+    ed.js("() => window.mcEditor.app.setPlayhead(3)")
+    sel = ed.js("() => window.mcEditor.selection()")
+    keys = [(n, i) for n, idx in sel.items() for i in idx]
+    ts = [original[n].keys[i].t for n, i in keys]
+    vs = [original[n].keys[i].v for n, i in keys]
+    tc, vc = (min(ts) + max(ts)) / 2, (min(vs) + max(vs)) / 2
+    assert tc != 3 and vc != 0  # (neither the playhead nor the 2-D cursor)
+    page.mouse.move(500, 400)
+    page.keyboard.press("s")
+    page.keyboard.type("0.5")
+    page.keyboard.press("Enter")
+    ed.idle()
+    e = _last(ed)
+    assert (e["time_scale"], e["value_scale"], e["time_pivot"]) == (0.5, 0.5, tc)
+    assert e["value_pivot"] == {"ball.ty": vc, "ball.sy": vc}
+    expected = original
+    for name in sel:
+        expected = expected.with_channel(name, mc_edit.scale_keys(expected[name], sel[name], time_scale=0.5,
+                                                                  time_pivot=tc, value_scale=0.5, value_pivot=vc))
+    page.keyboard.press("Control+s")
+    ed.idle()
+    assert fmt.clip_to_dict(mc.load(ed.path)) == fmt.clip_to_dict(expected)
+    # the Key menu names the pivot in use and switches it
+    page.click("#btn-key")
+    menu = page.inner_text("#menu")
+    assert "✓ Bounding box centre" in menu and "2-D cursor" in menu and "✓ 2-D cursor" not in menu
+    page.click("#menu button:has-text('2-D cursor')")
+    assert ed.js("() => window.mcEditor.app.settings.pivot") == "cursor"
+    page.mouse.move(500, 400)
+    page.keyboard.press("s")
+    page.keyboard.press("x")
+    page.keyboard.type("2")
+    page.keyboard.press("Enter")
+    ed.idle()
+    assert _last(ed)["time_pivot"] == 3  # the playhead
+    page.keyboard.press(".")
+    assert ed.js("() => window.mcEditor.app.settings.pivot") == "bbox"
 
 
 def test_cancel_delete_numpad_wheel_typed_values_tab_and_maya_navigation(open_editor: Any) -> None:

@@ -4,7 +4,7 @@
 // answer (recomputed automatic tangents included) as soon as it arrives.
 
 import { Channel, defaultColor, constrainHandle, decodeFrame, KEY_COLS, patchedChannel } from "./model.js";
-import { View, RULER_H, MARKER_BAND, GUTTER_W } from "./view.js";
+import { View, RULER_H, MARKER_BAND, GUTTER_W, PIVOT_NAMES } from "./view.js";
 import { Renderer } from "./render.js";
 import { Wire } from "./wire.js";
 import { Timeline } from "./timeline.js";
@@ -67,7 +67,10 @@ export class App {
       else if (what === "play") { this.emit("play"); this.render(); }
       else if (what === "range" || what === "markers") { this.savePrefs(); this.touch(); this.emit(what); }
     });
-    this.settings = { snap: true, normalize: false, velocity: false, acceleration: false, report: true, mayaNav: false };
+    // pivot: what S scales about in the graph ("bbox": the selected keys' bounding-box centre, as
+    // Blender's default; "cursor": the 2-D cursor, the playhead in time); "." switches
+    this.settings = { snap: true, normalize: false, velocity: false, acceleration: false, report: true, mayaNav: false,
+      pivot: "bbox" };
     this.prefs = { hidden: new Set(), solo: new Set(), locked: new Set(), colors: {}, collapsed: new Set(), filter: "" };
     this.report = null;
     this.box = null;
@@ -1310,6 +1313,14 @@ export class App {
     this.emit("settings");
   }
 
+  // the graph's scale pivot: "bbox" (the selection's bounding-box centre) or "cursor" (the 2-D cursor)
+  setPivot(pivot) {
+    this.settings.pivot = pivot === "cursor" ? "cursor" : "bbox";
+    this.savePrefs();
+    this.emit("settings");
+    this.emit("status", `Scale pivot: ${PIVOT_NAMES[this.settings.pivot]}`);
+  }
+
   focusGraph() {
     if (document.activeElement && document.activeElement.blur) document.activeElement.blur();
     this.canvas.focus({ preventScroll: true });
@@ -1388,6 +1399,8 @@ export class App {
     const handled = () => e.preventDefault();
     // numpad period frames the selection (with NumLock off it arrives as "Delete": by its code)
     if (e.code === "NumpadDecimal") { handled(); this.frameSelected(); return; }
+    // period (Blender's pivot menu): the graph's scale pivot, bounding-box centre or 2-D cursor
+    if (k === "." && !this.gesture) { handled(); this.setPivot(this.settings.pivot === "cursor" ? "bbox" : "cursor"); return; }
     if (this.gesture && !this.gesture.modal && (k === "g" || k === "s" || k === "r" || k === "D")) return;
     if (k === "Home") { handled(); this.frameAll(); }
     else if ((k === "r" || k === "R") && !e.shiftKey && this.activeView === "dope") { handled(); this.emit("status", "R turns handles: it works in the graph"); }

@@ -62,9 +62,25 @@ export class Modal {
       app.frozenDisp = new Map();
       for (const ch of app.visibleChannels()) app.frozenDisp.set(ch.name, app.disp(ch));
       if (kind === "scale") {
-        // the pivot: the playhead in time, the 2-D cursor in value (per channel, in the normalised view)
-        g.pivotFrame = app.playhead;
-        g.pivotY = app.view.vy(app.cursorValue);
+        // the pivot (in frames, and in the view's values: per channel through its normalisation).
+        // The dope sheet and the "2-D cursor" pivot: the playhead in time, the 2-D cursor in
+        // value; the graph's default, as Blender's: the centre of the selected keys' bounding box
+        if (timeOnly || app.settings.pivot === "cursor") {
+          g.pivotFrame = app.playhead;
+          g.pivotValue = app.cursorValue;
+        } else {
+          let t0 = Infinity, t1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+          for (const [name, c] of Object.entries(chans)) {
+            const d = app.frozenDisp.get(name) || app.disp(c.base);
+            for (const i of c.idx) {
+              const t = c.base.t(i), y = (c.base.v(i) - d.offset) * d.scale;
+              t0 = Math.min(t0, t); t1 = Math.max(t1, t); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+            }
+          }
+          g.pivotFrame = ((t0 + t1) / 2) * app.fpu;
+          g.pivotValue = (y0 + y1) / 2;
+        }
+        g.pivotY = app.view.vy(g.pivotValue);
       } else if (kind === "rotate") {
         let sx = 0, sy = 0, n = 0;
         for (const [name, c] of Object.entries(chans)) {
@@ -179,7 +195,7 @@ export class Modal {
     let what;
     if (!a) what = "";
     else if (g.kind === "grab" || g.kind === "dup") what = `Δ ${fmt(a.df)} frames${g.kind === "grab" && !g.timeOnly ? `, Δ value ${fmt(a.dv)}` : ""}`;
-    else if (g.kind === "scale") what = g.timeOnly ? `time × ${fmt(a.ts)} about frame ${fmt(g.pivotFrame)}` : `time × ${fmt(a.ts)}, value × ${fmt(a.vs)} about (${fmt(g.pivotFrame)}, ${fmt(this.app.cursorValue)})`;
+    else if (g.kind === "scale") what = g.timeOnly ? `time × ${fmt(a.ts)} about frame ${fmt(g.pivotFrame)}` : `time × ${fmt(a.ts)}, value × ${fmt(a.vs)} about (${fmt(g.pivotFrame)}, ${fmt(g.pivotValue)})`;
     else what = `${fmt(a.deg)}°`;
     return `${LABEL[g.kind]}${what ? `: ${what}` : ""}${axis}`;
   }
@@ -195,7 +211,7 @@ export class Modal {
       const pivots = {};
       for (const name of Object.keys(g.chans)) {
         const d = app.frozenDisp.get(name) || app.disp(app.byName.get(name));
-        pivots[name] = app.cursorValue / d.scale + d.offset;
+        pivots[name] = g.pivotValue / d.scale + d.offset;
       }
       return { type: "scale", by: "id", channels, time_scale: a.ts, time_pivot: g.pivotFrame / app.fpu,
         value_scale: a.vs, value_pivot: pivots };
@@ -221,7 +237,7 @@ export class Modal {
       const srv = g.server[name];
       if (srv && srv.key === JSON.stringify(a)) { app.byName.set(name, srv.model); continue; }
       const d = app.frozenDisp.get(name) || { scale: 1, offset: 0 };
-      const vp = app.cursorValue / d.scale + d.offset, tp = g.pivotFrame / app.fpu;
+      const vp = g.pivotValue / d.scale + d.offset, tp = g.pivotFrame / app.fpu;
       app.byName.set(name, predictScale(c.base, c.idx, a.ts, tp, a.vs, vp));
     }
     app.timeline.clipChanged(Object.keys(g.chans));

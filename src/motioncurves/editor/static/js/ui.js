@@ -1,7 +1,7 @@
 // The DOM around the graph: toolbar, channel list, properties panel, menus, help, banners, status.
 // Channel names come from the file: they are only ever set as text, never as markup.
 
-import { formatValue, formatDigits } from "./view.js";
+import { formatValue, formatDigits, PIVOT_NAMES } from "./view.js";
 import { HANDLE_COLORS } from "./render.js";
 import { parseTyped, applyTyped } from "./expr.js";
 
@@ -48,11 +48,12 @@ export const SHORTCUTS = [
     ["Select all", "A / Ctrl+A"], ["Deselect all", "Alt+A / click empty"], ["Invert selection", "Ctrl+I"],
   ]],
   ["Transform (as Blender)", [
-    ["Move the selected keys", "G"], ["Scale: values about the 2-D cursor, times about the playhead", "S"],
+    ["Move the selected keys", "G"], ["Scale: about the selection's bounding-box centre (or the 2-D cursor); dope sheet: times about the playhead", "S"],
     ["Rotate the selected keys' handles", "R"], ["Duplicate and move the copies in time", "Shift+D"],
     ["…time only / value only", "X / Y"], ["…by a typed amount (frames, factor, degrees)", "a number, Backspace"],
     ["…confirm / cancel", "Enter or click / Esc or right click"],
     ["Place the 2-D cursor (playhead and value)", "Shift+right click"],
+    ["Scale pivot: bounding-box centre / 2-D cursor", "."],
   ]],
   ["Edit", [
     ["Move keys (snaps to frames)", "Drag"], ["Constrain to one axis", "Shift while dragging"],
@@ -870,6 +871,12 @@ export class UI {
       add("Deselect all", () => app.clearSelection(), "Alt+A");
       add("Invert selection", () => app.invertSelection(), "Ctrl+I");
       add("Frame selected", () => app.frameSelected(), "F");
+      sep();
+      title("Scale pivot (S)");
+      for (const pv of ["bbox", "cursor"]) {
+        add(`${app.settings.pivot === pv ? "✓ " : ""}${PIVOT_NAMES[pv][0].toUpperCase()}${PIVOT_NAMES[pv].slice(1)}`,
+          () => app.setPivot(pv), ".");
+      }
       if (kind === "key") {
         sep();
         add("Bake selected channels", () => {

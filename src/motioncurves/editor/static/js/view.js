@@ -4,6 +4,9 @@ export const RULER_H = 26;   // time ruler band at the top of the canvas (CSS px
 export const GUTTER_W = 58;  // value labels band at the left
 export const MARKER_BAND = 18;  // markers: a band along the bottom of the graph
 
+// The graph's scale pivots (App.settings.pivot), as the page names them.
+export const PIVOT_NAMES = { bbox: "bounding box centre", cursor: "2-D cursor" };
+
 export class View {
   constructor() {
     this.fx0 = -5;     // frame at the plot's left edge (x = 0)
