@@ -87,6 +87,8 @@ TOKEN_SUBPROTOCOL = "motioncurves.token."
 TOO_MANY_TABS = 1013
 #: At shutdown, how long to wait for an edit in progress before keeping the last recovery copy.
 SHUTDOWN_WAIT = 0.5
+#: The interpreter's thread switch interval (s) while the file is read (see Opening.run).
+OPEN_SWITCH = 0.0005
 #: Seconds after the first page connected when the recovery copy's pieces are prepared, if the
 #: page has not sent a request before (it does once it has drawn: the motion report).
 WARM_DELAY = 3.0
@@ -673,20 +675,28 @@ class Opening:
 
     def run(self) -> None:
         """Read the file and attach the session to the app (in the calling thread)."""
+        # While the file is read, the server's thread answers the page's requests (the page, its
+        # modules): it gets the interpreter back within OPEN_SWITCH s instead of the default 5 ms
+        # each time it has something to do.
+        switch = sys.getswitchinterval()
+        sys.setswitchinterval(min(switch, OPEN_SWITCH))
         try:
-            session = self.make()
-            assert self.attach is not None, "create_app(opening) first"
-            opened = self.attach(session)
-        except BaseException as e:  # noqa: BLE001 - reported by the command (serve re-raises it)
-            self.future.set_exception(e)
-            if self.on_failure is not None:
-                self.on_failure(e)
-            return
-        if self.on_opened is not None:
-            self.on_opened(session)
-        self.future.set_result(opened)
-        # the page is waiting: build its document (every draw model) now, in this thread
-        opened[0].service.document()
+            try:
+                session = self.make()
+                assert self.attach is not None, "create_app(opening) first"
+                opened = self.attach(session)
+            except BaseException as e:  # noqa: BLE001 - reported by the command (serve re-raises it)
+                self.future.set_exception(e)
+                if self.on_failure is not None:
+                    self.on_failure(e)
+                return
+            if self.on_opened is not None:
+                self.on_opened(session)
+            self.future.set_result(opened)
+            # the page is waiting: build its document (every draw model) now, in this thread
+            opened[0].service.document()
+        finally:
+            sys.setswitchinterval(switch)
 
     @property
     def session(self) -> EditorSession | None:
