@@ -387,6 +387,80 @@ def test_usd_bulk_agrees_with_per_key(which: str, tmp_path: Path) -> None:
         assert_same_clip(bulk, read_usd(path, per_key=True))
 
 
+def _usd_stage(tmp: Path, bad: str | None) -> Path:
+    """Splines of every kind the bulk read takes apart (weighted and Hermite, held/linear/curve
+    segments, dual values, tangent algorithms, a sloped zero-width end), time samples between
+    them, and, with ``bad``, one refusal: a value-block segment at knot 2 of the third spline
+    (``"interp"``), a value-block extrapolation on the second (``"extrap"``), or a blocked time
+    sample after the first spline (``"sample"``)."""
+    from pxr import Sdf, Ts, Usd
+
+    rng = np.random.default_rng(3)
+    stage = Usd.Stage.CreateInMemory()
+    modes = [Ts.InterpCurve, Ts.InterpLinear, Ts.InterpHeld]
+    for s in range(6):
+        spline = Ts.Spline()
+        spline.SetCurveType(Ts.CurveTypeHermite if s % 2 else Ts.CurveTypeBezier)
+        t = 0.0
+        for k in range(5):
+            kn = Ts.Knot()
+            kn.SetTime(t)
+            kn.SetValue(float(rng.normal()))
+            kn.SetNextInterpolation(modes[(s + k) % 3])
+            if s != 1 or k:  # spline 1's first knot: a slope on a zero-width side
+                kn.SetPreTanSlope(float(rng.normal()))
+            kn.SetPostTanSlope(float(rng.normal()))
+            if s % 2 == 0:
+                kn.SetPreTanWidth(float(rng.uniform(0.1, 1)))
+                kn.SetPostTanWidth(float(rng.uniform(0.1, 1)))
+            if k == 3 and s % 3 == 0:
+                kn.SetPreValue(float(rng.normal()))
+            if k in (2, 3) and s == 4:  # (the knot around spline 4's curve segment)
+                kn.SetPreTanAlgorithm(Ts.TangentAlgorithmAutoEase)
+                kn.SetPostTanAlgorithm(Ts.TangentAlgorithmCustom)
+            if bad == "interp" and s == 2 and k == 2:
+                kn.SetNextInterpolation(Ts.InterpValueBlock)
+            spline.SetKnot(kn)
+            t += float(rng.integers(1, 5))
+        if bad == "extrap" and s == 1:
+            spline.SetPostExtrapolation(Ts.Extrapolation(Ts.ExtrapValueBlock))
+        prim = stage.DefinePrim(f"/P{s}")
+        prim.CreateAttribute("x", Sdf.ValueTypeNames.Double).SetSpline(spline)
+        if s == 0:
+            attr = stage.DefinePrim("/P0b").CreateAttribute("y", Sdf.ValueTypeNames.Double)
+            attr.Set(1.0, 0.0)
+            attr.Set(Sdf.ValueBlock() if bad == "sample" else 2.0, 5.0)
+    path = tmp / f"stage_{bad}.usda"
+    path.write_text(stage.GetRootLayer().ExportToString())
+    return path
+
+
+@pytest.mark.parametrize("bad", [None, "interp", "extrap", "sample"])
+def test_usd_bulk_agrees_with_per_key_on_every_knot_field_and_refusal(bad: str | None, tmp_path: Path) -> None:
+    """The bulk read (every field of every knot in one pass) gives the per-knot reference's
+    clip, and refuses what it refuses with its message, for the first bad spline in file order."""
+    pytest.importorskip("pxr")
+    from motioncurves.io.usd import read_usd
+
+    path = _usd_stage(tmp_path, bad)
+    if bad is None:
+        clip = read_usd(path)
+        assert len(clip.channels) == 7
+        assert_same_clip(clip, read_usd(path, per_key=True))
+        metas = [k.meta for c in clip.channels.values() for k in c.keys if k.meta]
+        assert {m["usd"].get("pre_algorithm") for m in metas} >= {"autoEase"}
+        assert {m["usd"].get("post_algorithm") for m in metas} >= {"custom"}
+        assert any("pre_slope" in m["usd"] for m in metas)
+        assert any(k.v_in is not None for c in clip.channels.values() for k in c.keys)
+        return
+    with pytest.raises(mc.FormatError) as ref:
+        read_usd(path, per_key=True)
+    with pytest.raises(mc.FormatError) as got:
+        read_usd(path)
+    assert str(got.value) == str(ref.value)
+    assert got.value.channel == {"interp": "/P2.x", "extrap": "/P1.x", "sample": "/P0b.y"}[bad]
+
+
 # -- glTF rotations --------------------------------------------------------------------------------
 
 

@@ -857,67 +857,171 @@ def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None
 
 def spline_columns(spline: Any, *, file: str | None = None, channel: str | None = None,
                    meta: dict[str, Any] | None = None) -> dict[str, Any] | Curve:
-    """One Ts spline as key columns for :func:`motioncurves.columns.curves`: what
-    :func:`spline_to_curve` makes knot by knot (the reference), without a Key object per knot. A
-    spline with inner loops is made by :func:`spline_to_curve` (loops compile channel by channel).
-    ``meta`` is merged into the curve's ``meta["usd"]``."""
+    """One Ts spline as key columns for :func:`motioncurves.columns.curves` (see
+    :func:`splines_columns`, which reads many at once)."""
+    return splines_columns([spline], [channel], file=file, metas=[meta])[0]
+
+
+def splines_columns(splines: list[Any], names: list[str | None], *, file: str | None = None,
+                    metas: list[dict[str, Any] | None] | None = None) -> list[dict[str, Any] | Curve]:
+    """Ts splines as key columns for :func:`motioncurves.columns.curves`: what
+    :func:`spline_to_curve` makes knot by knot (the reference), with no Python step per knot.
+
+    Parameters
+    ----------
+    splines : list of pxr.Ts.Spline
+        The splines, one per channel.
+    names : list of str or None
+        Each spline's channel name (for errors).
+    file : str, optional
+        The file they come from (for errors).
+    metas : list of dict or None, optional
+        Merged into each curve's ``meta["usd"]``.
+
+    Returns
+    -------
+    list of dict or Curve
+        Per spline, the :meth:`~motioncurves.columns.KeyTable.of_arrays` mapping of its keys; a
+        spline with inner loops is made by :func:`spline_to_curve` (loops compile channel by
+        channel) and returned as its Curve.
+
+    Raises
+    ------
+    FormatError
+        As :func:`spline_to_curve` would, for the first spline (in order) it refuses: no knots, a
+        value-block segment (naming the knot), a value-block extrapolation.
+
+    Notes
+    -----
+    Ts has no bulk accessor for knots, so every knot of every spline goes into one list and each
+    field (time, value, the slopes and widths, dual value, next interpolation, tangent algorithms)
+    is read over the whole list by one ``map`` of the unbound ``Ts.Knot`` getter into a numpy
+    array: about ten pxr calls a knot, no Python bytecode a knot. Hermite widths are a third of
+    the adjacent interval, ``(t[i] - t[i-1]) / 3`` (0 outside the knots), the same float64
+    operations as :func:`spline_to_curve`, so the two agree bit for bit. Keys with per-key
+    metadata (a named tangent algorithm, a slope on a zero-width side) are found by array masks;
+    only those get a dict.
+    """
+    import warnings
+    from operator import attrgetter
+
     from pxr import Ts
 
-    if _quiet(spline.HasInnerLoops):
-        c = spline_to_curve(spline, file=file, channel=channel)
-        if not meta:
-            return c
-        m = dict(c.meta or {})
-        m["usd"] = {**m.get("usd", {}), **meta}
-        return c.replace(meta=m)
-    ctx: dict[str, Any] = {"file": file, "channel": channel}
-    weighted = spline.GetCurveType() != Ts.CurveTypeHermite
-    knots = list(spline.GetKnots().values())
-    if not knots:
-        raise FormatError("the spline has no knots", **ctx)
-    n = len(knots)
-    interp_of = {Ts.InterpHeld: "constant", Ts.InterpLinear: "linear", Ts.InterpCurve: "bezier"}
-    algo_of = {Ts.TangentAlgorithmAutoEase: "autoEase", Ts.TangentAlgorithmCustom: "custom"} \
-        if hasattr(Ts, "TangentAlgorithmAutoEase") else {}  # (as _algo, _interp_name: one look-up a knot)
-    has_algorithms = hasattr(knots[0], "GetPreTanAlgorithm")
-    rows = np.empty((n, 7))  # t, v, pre slope, post slope, pre width, post width, pre-value (NaN: none)
-    interps: list[str] = []
-    key_meta: list[Mapping[str, Any] | None] = []
-    nan = math.nan
-    for i, kn in enumerate(knots):
-        t, v = float(kn.GetTime()), float(kn.GetValue())
-        mode = kn.GetNextInterpolation()
-        if i == n - 1:
-            interps.append(_last_interp(Ts, kn))
-        elif mode in interp_of:
-            interps.append(interp_of[mode])
-        else:
-            interps.append(_interp_name(Ts, mode, {**ctx, "key": i}))  # raises
-        ss, so = float(kn.GetPreTanSlope()), float(kn.GetPostTanSlope())
-        ws, wo = _widths(kn, knots, i, weighted)
+    from ..columns import INTERP_CODE
+
+    metas = metas if metas is not None else [None] * len(splines)
+    K = Ts.Knot
+    value = attrgetter("value")
+    with warnings.catch_warnings():  # (inner loops are deprecated in 26.11: Ts warns on asking)
+        warnings.simplefilter("ignore")
+        looped = [bool(sp.HasInnerLoops()) for sp in splines]
+    knot_lists = [[] if lp else list(sp.GetKnots().values()) for sp, lp in zip(splines, looped, strict=True)]
+    counts = np.array([len(k) for k in knot_lists], np.int64)
+    offsets = np.zeros(len(splines) + 1, np.int64)
+    np.cumsum(counts, out=offsets[1:])
+    knots = [kn for ks in knot_lists for kn in ks]
+    n_all = len(knots)
+    weighted = [sp.GetCurveType() != Ts.CurveTypeHermite for sp in splines]
+
+    def floats(get: Any, ks: list[Any]) -> np.ndarray:
+        return np.fromiter(map(get, ks), float, len(ks))
+
+    t = floats(K.GetTime, knots)
+    v = floats(K.GetValue, knots)
+    ss = floats(K.GetPreTanSlope, knots)
+    so = floats(K.GetPostTanSlope, knots)
+    dual = np.fromiter(map(K.IsDualValued, knots), bool, n_all)
+    vin = np.full(n_all, math.nan)
+    if dual.any():
+        idx = np.flatnonzero(dual)
+        vin[idx] = floats(K.GetPreValue, [knots[i] for i in idx.tolist()])
+    # widths: stored on weighted (Bezier) splines; a third of the adjacent interval on Hermite ones
+    ws = np.zeros(n_all)
+    wo = np.zeros(n_all)
+    first = offsets[:-1][counts > 0]
+    last = offsets[1:][counts > 0] - 1
+    is_first = np.zeros(n_all, bool)
+    is_first[first] = True
+    is_last = np.zeros(n_all, bool)
+    is_last[last] = True
+    w_key = np.repeat(np.array(weighted, bool), counts)
+    if w_key.any():
+        wi = np.flatnonzero(w_key)
+        wk = [knots[i] for i in wi.tolist()]
+        ws[wi] = floats(K.GetPreTanWidth, wk)
+        wo[wi] = floats(K.GetPostTanWidth, wk)
+    if not w_key.all():
+        h = ~w_key
+        dt = np.diff(t) / 3.0
+        hs = h & ~is_first
+        ws[hs] = dt[np.flatnonzero(hs) - 1]
+        ho = h & ~is_last
+        wo[ho] = dt[np.flatnonzero(ho)]
+    # next interpolation: held/linear/curve; the last knot's starts no segment (anything else: bezier)
+    mode = np.fromiter(map(value, map(K.GetNextInterpolation, knots)), np.int64, n_all)
+    interp = np.full(n_all, INTERP_CODE["bezier"], np.int8)
+    interp[mode == Ts.InterpHeld.value] = INTERP_CODE["constant"]
+    interp[mode == Ts.InterpLinear.value] = INTERP_CODE["linear"]
+    known = (mode == Ts.InterpHeld.value) | (mode == Ts.InterpLinear.value) | (mode == Ts.InterpCurve.value)
+    bad_knot = np.flatnonzero(~known & ~is_last)
+    bad_channel = np.searchsorted(offsets, bad_knot, side="right") - 1
+    # per-key metadata: a named tangent algorithm, a slope on a zero-width side
+    named: list[tuple[str, np.ndarray, dict[int, str]]] = []
+    if n_all and hasattr(K, "GetPreTanAlgorithm"):
+        algo_name = {Ts.TangentAlgorithmAutoEase.value: "autoEase", Ts.TangentAlgorithmCustom.value: "custom"}
+        for side, get in (("pre_algorithm", K.GetPreTanAlgorithm), ("post_algorithm", K.GetPostTanAlgorithm)):
+            codes = np.fromiter(map(value, map(get, knots)), np.int64, n_all)
+            named.append((side, codes, algo_name))
+    pre_slope = (ws == 0) & (ss != 0)
+    post_slope = (wo == 0) & (so != 0)
+    has_meta = pre_slope | post_slope
+    for _, codes, names_of in named:
+        has_meta |= np.isin(codes, list(names_of))
+    key_meta: list[Mapping[str, Any] | None] = [None] * n_all
+    for i in np.flatnonzero(has_meta).tolist():
         km: dict[str, Any] = {}
-        if has_algorithms:
-            for side, a in (("pre_algorithm", kn.GetPreTanAlgorithm()), ("post_algorithm", kn.GetPostTanAlgorithm())):
-                name = algo_of.get(a)
-                if name is not None:
-                    km[side] = name
-        if ws == 0 and ss != 0:
-            km["pre_slope"] = ss
-        if wo == 0 and so != 0:
-            km["post_slope"] = so
-        key_meta.append({"usd": km} if km else None)
-        rows[i] = (t, v, ss, so, ws, wo, float(kn.GetPreValue()) if kn.IsDualValued() else nan)
-    kt, kv, ks, ko, kw, kwo, vin = rows.T
-    cmeta: dict[str, Any] = {}
-    sides = {}
-    for side, ex in (("pre", spline.GetPreExtrapolation()), ("post", spline.GetPostExtrapolation())):
-        sides[side] = _extrap_of(Ts, spline, ex, side, float(kt[0]), float(kt[-1]), n, cmeta, ctx)
-    cmeta.update(meta or {})
-    return {"t": kt, "v": kv, "interp": interps, "tangent": "free", "in": np.stack([-kw, -ks * kw], axis=1),
-            "out": np.stack([kwo, ko * kwo], axis=1), "v_in": vin if not np.isnan(vin).all() else None,
-            "key_meta": key_meta if any(m is not None for m in key_meta) else None, "weighted": weighted,
-            "auto_smoothing": "none", "anti_regression": "keep_ratio", "pre": sides["pre"], "post": sides["post"],
-            "meta": {"usd": cmeta} if cmeta else None}
+        for side, codes, names_of in named:
+            name = names_of.get(int(codes[i]))
+            if name is not None:
+                km[side] = name
+        if pre_slope[i]:
+            km["pre_slope"] = float(ss[i])
+        if post_slope[i]:
+            km["post_slope"] = float(so[i])
+        key_meta[i] = {"usd": km}
+    meta_channels = set(np.searchsorted(offsets, np.flatnonzero(has_meta), side="right").tolist())
+    hin = np.stack([-ws, -ss * ws], axis=1)
+    hout = np.stack([wo, so * wo], axis=1)
+    bad = dict(zip(bad_channel.tolist()[::-1], bad_knot.tolist()[::-1], strict=True))  # each channel's first
+    out: list[dict[str, Any] | Curve] = []
+    for c, (spline, name, meta) in enumerate(zip(splines, names, metas, strict=True)):
+        ctx: dict[str, Any] = {"file": file, "channel": name}
+        if looped[c]:
+            cv = spline_to_curve(spline, file=file, channel=name)
+            if meta:
+                m = dict(cv.meta or {})
+                m["usd"] = {**m.get("usd", {}), **meta}
+                cv = cv.replace(meta=m)
+            out.append(cv)
+            continue
+        a, b = int(offsets[c]), int(offsets[c + 1])
+        if a == b:
+            raise FormatError("the spline has no knots", **ctx)
+        if c in bad:
+            k = bad[c]
+            _interp_name(Ts, knots[k].GetNextInterpolation(), {**ctx, "key": k - a})  # raises
+        cmeta: dict[str, Any] = {}
+        sides = {}
+        for side, ex in (("pre", spline.GetPreExtrapolation()), ("post", spline.GetPostExtrapolation())):
+            sides[side] = _extrap_of(Ts, spline, ex, side, float(t[a]), float(t[b - 1]), b - a, cmeta, ctx)
+        cmeta.update(meta or {})
+        d = dual[a:b]
+        out.append({"t": t[a:b], "v": v[a:b], "interp": interp[a:b], "tangent": "free", "in": hin[a:b],
+                    "out": hout[a:b], "v_in": vin[a:b] if d.any() else None,
+                    "key_meta": key_meta[a:b] if c + 1 in meta_channels else None, "weighted": weighted[c],
+                    "auto_smoothing": "none", "anti_regression": "keep_ratio", "pre": sides["pre"],
+                    "post": sides["post"], "meta": {"usd": cmeta} if cmeta else None})
+    return out
 
 
 def _last_interp(Ts: Any, kn: Any) -> str:
@@ -1053,6 +1157,14 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
     has_splines = hasattr(Usd.Attribute, "HasSpline")
     channels: dict[str, Any] = {}
     found = set()
+    splines: list[tuple[str, Any, str]] = []  # (channel, spline, type name) read in bulk, in order
+
+    def flush() -> None:
+        names = [n for n, _, _ in splines]
+        channels.update(zip(names, splines_columns([sp for _, sp, _ in splines], list(names), file=file,
+                                                   metas=[{"type": ty} for _, _, ty in splines]), strict=True))
+        splines.clear()
+
     for prim in stage.TraverseAll():
         ppath = str(prim.GetPath())
         if not _under(ppath, prim_list):
@@ -1062,8 +1174,8 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
             name = f"{ppath}.{attr.GetName()}"
             ctx = {"file": file, "channel": name}
             if has_splines and attr.HasSpline() and not per_key:
-                channels[name] = spline_columns(attr.GetSpline(), file=file, channel=name,
-                                                meta={"type": str(attr.GetTypeName())})
+                splines.append((name, attr.GetSpline(), str(attr.GetTypeName())))
+                channels[name] = None  # (its place in the channel order)
             elif has_splines and attr.HasSpline():
                 spline = attr.GetSpline()
                 curve = spline_to_curve(spline, file=file, channel=name)
@@ -1073,9 +1185,11 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
                 m["usd"] = usd
                 channels[name] = curve.replace(meta=m)
             elif str(attr.GetTypeName()) in _SCALAR_TYPES and attr.GetNumTimeSamples() > 0:
+                flush()  # (a spline before it refuses first, as read knot by knot)
                 c = _time_samples_curve(attr, held, ctx)
                 if c is not None:
                     channels[name] = c
+    flush()
     if prim_list is not None:
         missing = [q for q in prim_list if not any(_under(f, [q]) for f in found)]
         if missing:
