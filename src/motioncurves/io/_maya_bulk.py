@@ -104,8 +104,8 @@ def _bulk(parse: Callable[[str, str], Clip], text: str, file: str) -> Clip | Non
 
 def _floats(tokens: Any, n: int) -> np.ndarray:
     """``float`` of every token (Python's parser, as the reference's), all finite."""
-    try:
-        out = np.fromiter(map(float, tokens), float, n)
+    try:  # (numpy converts a str item by Python's float itself)
+        out = np.fromiter(tokens, float, n)
     except (ValueError, TypeError, OverflowError):
         raise _Fallback from None
     if not np.isfinite(out).all():
@@ -281,8 +281,8 @@ def _gather(recs: list[tuple[int, str, str, str]], width: int, bools: bool) -> t
     cur, los, his, vals = zip(*recs, strict=True)
     if max(map(len, los)) > 9 or max(map(len, his)) > 9:
         raise _Fallback  # an index beyond 32 bits
-    lo = np.array(los).astype(np.int64)
-    hi = np.array(his).astype(np.int64)
+    lo = np.fromiter(map(int, los), np.int64, len(los))  # (digits only, at most 9 of them)
+    hi = np.fromiter(map(int, his), np.int64, len(his))
     if (hi < lo).any():
         raise _Fallback  # an index range backwards: the reference names it
     toks = list(map(str.split, vals))
