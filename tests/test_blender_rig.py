@@ -133,6 +133,116 @@ def test_a_bvh_rig_keeps_each_channel_as_the_pose_bones_property() -> None:
     assert not [n for n, rep in planned.reports.items() if any("over the tolerance" in x for x in rep["notes"])]
 
 
+def _blender_pose(r: rig.Rig, clip: mc.Clip, times: np.ndarray) -> dict[str, np.ndarray]:
+    r"""Blender's posed bone matrices (armature space) of ``r`` driven by ``clip`` (the channels as
+    the F-curves hold them): :math:`P_c = P_p R_p^{-1} R_c B_c`, the rest matrix :math:`R = T(H) A`,
+    the basis :math:`B = T(\mathrm{location}) R(\mathrm{rotation}) S(\mathrm{scale})`."""
+    from motioncurves.blender_addon import bonespace
+    from motioncurves.quaternion import euler_to_quaternion
+
+    n = len(times)
+    out: dict[str, np.ndarray] = {}
+    rests: dict[str, np.ndarray] = {}
+    for b in r.bones:
+        rest = np.eye(4)
+        w, x, y, z = b.rest
+        rest[:3, :3], rest[:3, 3] = _quat_matrix(np.array([x, y, z, w])), b.head
+        rests[b.name] = rest
+        pos = [clip.channels.get(c) for c in bonespace._position_names(r.source, b.name)]
+        loc = np.stack([np.asarray(c(times), float) if c is not None else np.full(n, b.location[i])
+                        for i, c in enumerate(pos)], axis=1)
+        if r.source == "bvh":
+            rot = [clip.channels.get(c) for c in bonespace._rotation_names(b.name)]
+            order = b.rotation_mode[::-1]
+            if any(c is not None for c in rot):
+                by = {a: (np.asarray(c(times), float) if c is not None else np.zeros(n))
+                      for a, c in zip("XYZ", rot, strict=True)}
+                q = euler_to_quaternion(np.stack([by[a] for a in order], axis=1), order)
+            else:
+                q = np.tile([0.0, 0.0, 0.0, 1.0], (n, 1))
+            sc = np.ones((n, 3))
+        else:
+            qc = clip.channels.get(f"{b.name}.rotation")
+            w, x, y, z = b.rotation
+            q = np.asarray(qc(times), float) if qc is not None else np.tile([x, y, z, w], (n, 1))
+            scs = [clip.channels.get(f"{b.name}.scale.{a}") for a in "xyz"]
+            sc = np.stack([np.asarray(c(times), float) if c is not None else np.full(n, b.scale[i])
+                           for i, c in enumerate(scs)], axis=1)
+        q = q / np.linalg.norm(q, axis=1, keepdims=True)
+        basis = np.tile(np.eye(4), (n, 1, 1))
+        basis[:, :3, :3] = np.stack([_quat_matrix(v) for v in q]) * sc[:, None, :]
+        basis[:, :3, 3] = loc
+        local = rest @ basis
+        out[b.name] = local if b.parent is None else out[b.parent] @ np.linalg.inv(rests[b.parent]) @ local
+    return out
+
+
+@pytest.mark.parametrize("path", [BVH, CESIUM], ids=["bvh", "gltf"])
+def test_bones_point_at_their_children_and_the_pose_is_the_files_skeleton(path: Path) -> None:
+    """The rest pose: every bone's tail at its one child's head (several: their mean; none: along
+    its parent). The pose: Blender's posing of those bones by the re-expressed channels
+    (bonespace.to_bone_frames, what the F-curves hold) against motioncurves.scene.world of the
+    file's own channels, on the dense grid of every channel: each bone is its joint's world
+    transform turned by its rest orientation, positions within 1e-6 of the skeleton's extent and
+    rotations within the Euler conversions' measured error."""
+    from motioncurves.blender_addon import bonespace
+
+    clip = mcio.read_any(path)
+    r = _rig(path, clip)
+    assert r is not None and not r.notes, r.notes
+    kids: dict[str, list[str]] = {}
+    for b in r.bones:
+        if b.parent:
+            kids.setdefault(b.parent, []).append(b.name)
+    heads = {b.name: np.asarray(b.head) for b in r.bones}
+    least = max(0.02 * float(np.max(np.ptp(np.array(list(heads.values())), axis=0))), 1e-3)  # (nearer: not counted)
+    pointed = 0
+    for b in r.bones:
+        w, x, y, z = b.rest
+        axis = _quat_matrix(np.array([x, y, z, w]))[:, 1]
+        tail = np.asarray(b.tail)
+        assert np.allclose(np.linalg.norm(tail - heads[b.name]) * axis, tail - heads[b.name], atol=1e-9), b.name
+        away = [c for c in kids.get(b.name, []) if np.linalg.norm(heads[c] - heads[b.name]) > least]
+        if len(away) == 1:
+            assert np.allclose(tail, heads[away[0]], atol=1e-9), (b.name, tail, heads[away[0]])
+            pointed += 1
+    assert pointed >= len(r.bones) // 2
+    turned, bones, err = bonespace.to_bone_frames(clip, r)
+    assert len(bones) >= len(r.bones) // 2
+    times = dense_times(*clip.channels.values(), *turned.channels.values())
+    got = _blender_pose(r, turned, times)
+    s = scene.describe(clip)
+    index = {o.name: i for i, o in enumerate(s.objects)}
+    world = scene.world(s, scene.pose(s, clip, times))
+    extent = max(float(np.ptp(world[:, :, :3, 3])), 1e-3)
+    worst_pos = worst_rot = 0.0
+    for b in r.bones:
+        w, x, y, z = b.rest
+        ref = world[index[b.name]]
+        worst_pos = max(worst_pos, float(np.max(np.abs(got[b.name][:, :3, 3] - ref[:, :3, 3]))) / extent)
+        want = ref[:, :3, :3] @ _quat_matrix(np.array([x, y, z, w]))
+        worst_rot = max(worst_rot, float(np.max(np.abs(got[b.name][:, :3, :3] - want))))
+    # a rotation error eps (radians) moves a joint by at most eps times its distance from the root;
+    # a scale that is uniform only to within `spread` (glTF's float32 1s) is off by that in a turned frame
+    spread = max([float(np.max(np.ptp(np.stack([np.asarray(clip[f"{b.name}.scale.{a}"](times)) for a in "xyz"]),
+                                      axis=0))) for b in r.bones if f"{b.name}.scale.x" in clip.channels] + [0.0])
+    assert worst_rot <= 1e-9 + 2 * (err + spread) * len(r.bones), (worst_rot, err, spread)
+    assert worst_pos <= 1e-9 + 2 * (err + spread) * len(r.bones), (worst_pos, err, spread)
+    print(f"{path.name}: {len(bones)} bones turned, rotation {worst_rot:.2g}, position {worst_pos:.2g} of the extent "
+          f"(Euler conversions {np.degrees(err):.2g} deg, scale spread {spread:.2g})")
+    # and the way back gives the file's channels (the export)
+    back, back_err = bonespace.from_bone_frames(turned, bones)
+    for name, ch in clip.channels.items():
+        if isinstance(ch, mc.QuaternionCurve):
+            from motioncurves.measure import angle_deviation
+
+            assert angle_deviation(ch, back[name], dense_times(ch, back[name])).value <= 1e-9, name
+        else:
+            t = dense_times(ch, back[name])
+            span = max(float(np.ptp(np.asarray(ch(t)))), 1e-3)
+            assert deviation(ch, back[name], t).value <= 1e-9 * span + np.degrees(err + back_err) * 2, name
+
+
 def test_light_and_camera_channels_drive_their_data() -> None:
     light = mapping.plan_import(mc.load(EXAMPLES / "blinking_light.json"), "f")
     assert light.object_types == {"light": "LIGHT"}
@@ -194,12 +304,19 @@ def _sampled(path: Path, times: np.ndarray, clip: mc.Clip) -> dict[str, np.ndarr
 
 
 @pytest.mark.parametrize("name", sorted(BY_NAME))
-def test_blender_evaluates_the_fcurves_as_motioncurves_samples(record: dict[str, Any], name: str) -> None:
+def test_blender_evaluates_the_fcurves_as_motioncurves_samples(record: dict[str, Any], name: str,
+                                                              tmp_path: Path) -> None:
     """fcurve.evaluate on each channel's whole dense grid (every key, >= 8 points per interval,
-    one-sided limits, two periods of extrapolation) against ``motioncurves sample``."""
+    one-sided limits, two periods of extrapolation) against ``motioncurves sample`` of what the
+    F-curve holds (a skeleton's channels in its bones' frames: ``mapping.written_channels``,
+    saved and sampled)."""
     rec, path = record["files"][name], BY_NAME[name]
     clip = mcio.read_any(path)
     r = _rig(path, clip)
+    if r is not None:
+        written = tmp_path / "written.json"
+        mc.save(mapping.written_channels(clip, r)[0], written)
+        path, clip = written, mc.load(written)
     planned = mapping.plan_import(clip, path.stem, rig=r)
     kinds = {o: e["type"] for o, e in rec["objects"].items() if e["fcurves"]}
     assert kinds == {o: t for o, t in planned.object_types.items()}, "objects created as lights, cameras, armatures"
@@ -253,8 +370,14 @@ def test_the_posed_armatures_are_the_files_skeletons(record: dict[str, Any]) -> 
         # the rotation Blender blends from baked quaternion components is off by what the import reports
         rot_err = max([np.radians(r["rotation_error"]) for r in planned.reports.values()
                        if r.get("rotation_error") is not None] + [0.0])
+        r = _rig(path, clip)
+        assert r is not None
+        rot_err += mapping.written_channels(clip, r)[2]  # (and the Euler re-expression's measured error)
         for b, bone in enumerate(pose["bones"]):
-            ref = world[index[bone]][:, :3, :]
+            w, x, y, z = r.bone(bone).rest
+            turn = _quat_matrix(np.array([x, y, z, w]))  # (the bone is its joint turned by its rest orientation)
+            ref = world[index[bone]][:, :3, :].copy()
+            ref[:, :, :3] = ref[:, :, :3] @ turn
             d = np.abs(got[:, b] - ref)
             rot = float(np.max(d[:, :, :3]))
             pos = float(np.max(d[:, :, 3])) / extent
@@ -263,7 +386,10 @@ def test_the_posed_armatures_are_the_files_skeletons(record: dict[str, Any]) -> 
             assert pos <= 1e-4 + 2 * rot_err * len(pose["bones"]), (path.name, bone, pos)
         for bone, e in arm["bones"].items():
             rest = np.asarray(e["rest"])
-            assert np.allclose(rest[:3, :3], np.eye(3), atol=1e-6), (bone, "every bone's rest is a translation")
+            w, x, y, z = r.bone(bone).rest
+            assert np.allclose(rest[:3, :3], _quat_matrix(np.array([x, y, z, w])), atol=1e-6), (
+                bone, "Blender's rest orientation is the rig's (the bone points at its child)")
+            assert np.allclose(rest[:3, 3], r.bone(bone).head, atol=1e-5 * extent), bone
         if path == BVH:
             for j in clip.meta["bvh"]["joints"]:
                 order = "".join(c[0] for c in j["channels"] if c.endswith("rotation"))

@@ -224,3 +224,31 @@ def test_to_euler_verb_and_split_rotations(tmp_path: Path, capsys: pytest.Captur
     with pytest.raises(ValueError, match="not a rotation"):
         split_rotations(src, ["prop.spin"])
     assert os.path.exists(out)
+
+
+def test_the_numpy_euler_path_is_scipys(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Blender's Python has numpy but no scipy: euler.py's numpy path (the angles of a rotation
+    and the rotation of angles) agrees with scipy's on random rotations of every order and at
+    gimbal lock (the angles compose back to the rotation there)."""
+    import sys
+
+    from scipy.spatial.transform import Rotation
+
+    from motioncurves import euler
+
+    rng = np.random.default_rng(23)
+    q = rng.normal(size=(500, 4))
+    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    for order in euler.ORDERS:
+        got = euler._primary_numpy(q, order)
+        assert np.max(np.abs(got - Rotation.from_quat(q).as_euler(order, degrees=True))) < 1e-9, order
+        locked = Rotation.from_euler(order, [[30.0, 90.0, 0.0], [10.0, -90.0, 40.0]], degrees=True)
+        back = Rotation.from_euler(order, euler._primary_numpy(locked.as_quat(), order), degrees=True)
+        assert np.max((back * locked.inv()).magnitude()) < 1e-12, order
+    angles = rng.uniform(-180, 180, (50, 3))
+    with_scipy = {o: euler.euler_quaternions(angles, o) for o in euler.ORDERS}
+    monkeypatch.setitem(sys.modules, "scipy.spatial.transform", None)  # (import fails: the numpy path)
+    for order in euler.ORDERS:
+        numpy_only = euler.euler_quaternions(angles, order)
+        assert np.allclose(np.abs(np.sum(numpy_only * with_scipy[order], axis=1)), 1.0, atol=1e-12), order
+        assert np.max(np.abs(euler._primary(q, order) - euler._primary_numpy(q, order))) == 0.0

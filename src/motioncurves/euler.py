@@ -104,8 +104,6 @@ def euler_quaternions(angles: ArrayLike, order: str = "xyz") -> NDArray[np.float
     >>> euler_quaternions([[0, 0, 90]]).round(6)
     array([[0.      , 0.      , 0.707107, 0.707107]])
     """
-    from scipy.spatial.transform import Rotation
-
     o = _check_order(order)
     a = np.asarray(angles, dtype=float)
     if a.ndim != 2 or a.shape[1] != 3:
@@ -113,16 +111,47 @@ def euler_quaternions(angles: ArrayLike, order: str = "xyz") -> NDArray[np.float
     cols = ["xyz".index(c) for c in o]
     if not len(a):
         return np.zeros((0, 4))
+    try:
+        from scipy.spatial.transform import Rotation
+    except ImportError:  # (Blender's Python: numpy only) R = R_o2 R_o1 R_o0, the composition order reversed
+        from .quaternion import euler_to_quaternion
+
+        return euler_to_quaternion(a[:, cols][:, ::-1], o[::-1].upper())
     return np.asarray(Rotation.from_euler(o, a[:, cols], degrees=True).as_quat(), float)
 
 
 def _primary(q: np.ndarray, order: str) -> np.ndarray:
     """scipy's Euler angles (listed in ``order``), degrees; the middle one in [-90, 90]."""
-    from scipy.spatial.transform import Rotation
-
+    try:
+        from scipy.spatial.transform import Rotation
+    except ImportError:  # (Blender's Python: numpy only)
+        return _primary_numpy(np.asarray(q, float), order)
     with warnings.catch_warnings():  # gimbal lock: scipy picks one solution and says so
         warnings.simplefilter("ignore", UserWarning)
         return np.asarray(Rotation.from_quat(q).as_euler(order, degrees=True), float)
+
+
+def _primary_numpy(q: np.ndarray, order: str) -> np.ndarray:
+    r""":func:`_primary` in numpy: the angles :math:`(\alpha, \beta, \gamma)` about the axes
+    :math:`i, j, k` of ``order`` with :math:`M = R_k(\gamma) R_j(\beta) R_i(\alpha)` (the first axis
+    acts first). With the sign :math:`s` of the permutation :math:`(i, j, k)`:
+    :math:`\beta = \arcsin(-s M_{ki})`, :math:`\alpha = \operatorname{atan2}(s M_{kj}, M_{kk})`,
+    :math:`\gamma = \operatorname{atan2}(s M_{ji}, M_{ii})`; at gimbal lock (:math:`\cos\beta < 10^{-7}`)
+    :math:`\gamma = 0` and :math:`\alpha = \operatorname{atan2}(-s M_{jk}, M_{jj})`. Agrees with scipy's
+    ``as_euler`` to 1e-12 degrees (checked in tests/test_convert_euler.py)."""
+    x, y, z, w = q.T
+    m = np.empty((len(q), 3, 3))
+    m[:, 0, 0], m[:, 0, 1], m[:, 0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)
+    m[:, 1, 0], m[:, 1, 1], m[:, 1, 2] = 2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)
+    m[:, 2, 0], m[:, 2, 1], m[:, 2, 2] = 2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)
+    m /= np.sum(q * q, axis=1)[:, None, None]  # (a quaternion a little off unit length: its rotation)
+    i, j, k = ("xyz".index(c) for c in order)
+    s = 1.0 if (i, j, k) in ((0, 1, 2), (1, 2, 0), (2, 0, 1)) else -1.0
+    beta = np.arcsin(np.clip(-s * m[:, k, i], -1.0, 1.0))
+    lock = np.abs(np.cos(beta)) < 1e-7
+    alpha = np.where(lock, np.arctan2(-s * m[:, j, k], m[:, j, j]), np.arctan2(s * m[:, k, j], m[:, k, k]))
+    gamma = np.where(lock, 0.0, np.arctan2(s * m[:, j, i], m[:, i, i]))
+    return np.degrees(np.stack([alpha, beta, gamma], axis=1))
 
 
 def _other(e: np.ndarray) -> np.ndarray:

@@ -13,7 +13,8 @@ else, WITHOUT motioncurves on its path: the extension brings its own)::
 For each FILE (in an empty scene) ``bpy.ops.import_anim.motioncurves``; for every F-curve of every
 imported data block (object, light, camera; an armature's pose bones) ``fcurve.evaluate`` on the
 channel's whole dense grid (``motioncurves.measure.dense_times``: every key, >= 8 points per
-interval, two periods into each extrapolation), stored as float32 (Blender's own precision); for an
+interval, two periods into each extrapolation; the channel as the F-curve holds it,
+``mapping.written_channels``: a skeleton's in its bones' frames), stored as float32 (Blender's own precision); for an
 armature (F-curves of its first :data:`RIG_BONES` animated bones) the evaluated pose of every bone
 (``pose_bone.matrix``, armature space, after ``scene.frame_set``) at key frames and fractional
 frames; then the export (``bpy.ops.export_anim.motioncurves``: every channel name, and the
@@ -92,13 +93,15 @@ def record_file(path: str, out_dir: Path) -> dict:
     import numpy as np
 
     from motioncurves import io as mcio
-    from motioncurves.blender_addon import mapping
+    from motioncurves.blender_addon import mapping, rig
     from motioncurves.measure import dense_times
 
     fresh()
     r, printed = Reports.lines(lambda: bpy.ops.import_anim.motioncurves(filepath=path))
     clip = mcio.read_any(path)
     per = clip.fps if clip.time_unit == "second" else 1.0
+    # what the F-curves hold: the clip in frames, a skeleton's channels in its bones' frames
+    written = mapping.written_channels(clip, rig.rig_of(clip, Path(path).stem, rig.skin_joints(path)))[0]
     scene = bpy.context.scene
     rec = {"result": sorted(r), "report": printed.splitlines(), "fps": scene.render.fps / scene.render.fps_base,
            "objects": {}}
@@ -124,10 +127,10 @@ def record_file(path: str, out_dir: Path) -> dict:
                 fcs = [fc for fc in fcs if fc.data_path.partition("]")[0] in first]
             for fc in fcs:
                 c = known[(id_type, fc.data_path, fc.array_index)]
-                ch = clip.channels.get(c["channel"])
+                ch = written.channels.get(c["channel"])
                 if ch is None and c.get("component"):
-                    ch = clip.channels[c["channel"].rpartition(".")[0]]
-                times = dense_times(ch) * per
+                    ch = written.channels[c["channel"].rpartition(".")[0]]
+                times = dense_times(ch)  # (frames)
                 entry["fcurves"].append({"id_type": id_type, "data_path": fc.data_path, "index": fc.array_index,
                                          "channel": c["channel"], "scale": c["scale"],
                                          "keys": len(fc.keyframe_points), "times": f32(times),

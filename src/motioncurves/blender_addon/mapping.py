@@ -437,6 +437,19 @@ def _frame_channels(clip: Clip) -> Clip:
     return to_frames(clip)
 
 
+def written_channels(clip: Clip, rig: Rig | None = None) -> tuple[Clip, dict[str, dict[str, Any]], float]:
+    """The channels :func:`plan_import` writes as F-curves: the clip in frames, and a skeleton's
+    joints' channels in the frames of the rig's bones
+    (:func:`motioncurves.blender_addon.bonespace.to_bone_frames`: the clip, the turned bones, the
+    Euler conversions' largest rotation error in radians)."""
+    frames = _frame_channels(clip)
+    if rig is None:
+        return frames, {}, 0.0
+    from .bonespace import to_bone_frames
+
+    return to_bone_frames(frames, rig)
+
+
 def _kinds(clip: Clip, existing: Mapping[str, str], rig: Rig | None) -> tuple[dict[str, str], list[str]]:
     """Which objects are lights (``intensity``/``r g b`` channels) or cameras (``focal_length``);
     an existing object of another type keeps those channels as custom properties (noted)."""
@@ -522,7 +535,7 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True, rig: R
     >>> p.reports["ob.tx"]["max_error"] < 1e-12
     True
     """
-    frames = _frame_channels(clip)
+    frames, turned, rest_error = written_channels(clip, rig)
     fcurves: dict[str, list[tuple[Target, dict[str, Any]]]] = {}
     modes: dict[str, str] = {}
     bone_modes: dict[str, str] = {}
@@ -532,6 +545,10 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True, rig: R
     kinds, notes = _kinds(clip, existing or {}, rig)
     if rig is not None:
         notes = list(rig.notes) + notes
+        if turned:
+            notes.append(f"{rig.name}: {sum(1 for b in turned.values() if any(abs(x) > 0 for x in b['rest'][1:]))} "
+                         "bones point at their children: their channels are re-expressed in the bones' frames "
+                         f"(Euler angles within {math.degrees(rest_error):.2g}°, the rest exactly)")
     taken: dict[tuple[str, str, str, int], str] = {}
     short: dict[str, str] = {}
 
@@ -645,6 +662,8 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True, rig: R
     plans = {obj: {"version": 1, "object": obj, "fps": clip.fps, "time_unit": clip.time_unit,
                    "clip_meta": clip.meta or None, "channels": chans}
              for obj, chans in plan_channels.items()}
+    if rig is not None and turned and rig.name in plans:
+        plans[rig.name]["bones"] = turned  # (the export turns the channels back: bonespace.from_bone_frames)
     types = {obj: kinds.get(obj, "EMPTY") for obj in fcurves}
     if rig is not None:
         types[rig.name] = "ARMATURE"
@@ -989,7 +1008,10 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
     units = set()
     metas: list[Any] = []
     quats: dict[str, dict[str, Any]] = {}
+    turned: dict[str, Any] = {}
     for obj, (plan, fcs) in objects.items():
+        if plan and isinstance(plan.get("bones"), Mapping):
+            turned.update(plan["bones"])
         known = {(c.get("id_type", "OBJECT"), c["data_path"], int(c["index"])): c
                  for c in (plan or {}).get("channels", [])}
         if plan:
@@ -1055,6 +1077,10 @@ def clip_from_objects(objects: Mapping[str, tuple[Mapping[str, Any] | None, list
         clip = clip.with_channel(qname, QuaternionCurve(tuple([QuaternionKey(float(t), tuple(r), "linear")
                                                                for t, r in zip(times, q, strict=True)]), meta=meta))
         notes[qname] = ["rotation_quaternion F-curves: exported as slerp keys at their keys"]
+    if turned:  # the bones' frames back to the joints' (the import's bonespace.to_bone_frames)
+        from .bonespace import from_bone_frames
+
+        clip, _err = from_bone_frames(clip, turned)
     if units == {"second"}:
         from ..edit import to_seconds
 

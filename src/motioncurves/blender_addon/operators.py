@@ -111,15 +111,20 @@ def _object(name: str, scene: Any, created: list[str], kind: str = "EMPTY") -> A
 
 
 def _build_rig(ob: Any, rig: Any, lines: list[tuple[str, str]]) -> None:
-    """Give the armature ``ob`` the rig's bones that it lacks (edit mode), and say where an existing
-    bone's rest orientation is not the identity (the channels then act in that bone's frame)."""
-    from mathutils import Vector  # type: ignore[import-not-found]
+    """Give the armature ``ob`` the rig's bones that it lacks (edit mode: head, the rest orientation
+    :math:`A` of :mod:`.bonespace`, which points the bone at its child, and the length), and say
+    where an existing bone's rest orientation is not the rig's (the channels then act in another
+    frame)."""
+    from mathutils import Matrix, Quaternion, Vector  # type: ignore[import-not-found]
 
     have = {b.name for b in ob.data.bones}
     for b in ob.data.bones:
-        if b.name in rig.names and b.matrix_local.to_quaternion().angle > 1e-6:
-            lines.append(("WARNING", f"bone {b.name!r} of {ob.name!r} has a rest orientation of its own: the clip's "
-                                     "channels act in that bone's frame, so the pose is not the file's skeleton"))
+        if b.name in rig.names:
+            want = Quaternion(rig.bone(b.name).rest)
+            if b.matrix_local.to_quaternion().rotation_difference(want).angle > 1e-4:
+                lines.append(("WARNING", f"bone {b.name!r} of {ob.name!r} has a rest orientation other than the "
+                                         "clip's skeleton's: the channels act in that bone's frame, so the pose is "
+                                         "not the file's skeleton"))
     missing = [b for b in rig.bones if b.name not in have]
     if not missing:
         return
@@ -134,7 +139,10 @@ def _build_rig(ob: Any, rig: Any, lines: list[tuple[str, str]]) -> None:
         edit = ob.data.edit_bones
         for b in missing:
             eb = edit.new(b.name)
-            eb.head, eb.tail, eb.roll = Vector(b.head), Vector(b.tail), 0.0
+            eb.head, eb.tail = Vector(b.head), Vector(b.tail)
+            length = eb.length
+            eb.matrix = Matrix.Translation(Vector(b.head)) @ Quaternion(b.rest).to_matrix().to_4x4()
+            eb.length = length
             eb.use_connect = False
         for b in missing:
             if b.parent is not None and b.parent in edit:

@@ -39,12 +39,13 @@ import numpy as np
 from ..clip import Clip
 from ..quaternion import QuaternionCurve
 
-__all__ = ["Bone", "Rig", "rig_of", "skin_joints", "blender_euler_mode", "bone_path", "bone_of_path"]
+__all__ = ["Bone", "Rig", "rig_of", "skin_joints", "blender_euler_mode", "bone_path", "bone_of_path",
+           "rest_orientation"]
 
 
 @dataclass(frozen=True)
 class Bone:
-    """One bone of a :class:`Rig`.
+    r"""One bone of a :class:`Rig`.
 
     Parameters
     ----------
@@ -58,12 +59,19 @@ class Bone:
         The pose bone's ``rotation_mode`` (``QUATERNION`` or an Euler order such as ``XYZ``; empty
         where the file's order has no Blender mode, its angles then custom properties).
     location, rotation, scale : tuple of float
-        The pose bone's static values where no channel drives them (``rotation`` as ``w, x, y, z``).
+        The pose bone's static values where no channel drives them (``rotation`` as ``w, x, y, z``),
+        in the bone's rest frame.
+    rest : tuple of float
+        The bone's rest orientation in armature space (a unit quaternion ``w, x, y, z``, :math:`A`):
+        the rotation taking +Y to the direction from head to tail (:func:`rest_orientation`).
+    offset : tuple of float
+        glTF: the node's rest translation where its translation is animated (the head carries
+        it, so :math:`\Delta` of :mod:`motioncurves.blender_addon.bonespace`).
 
     Notes
     -----
-    Head to tail along +Y with roll 0 makes Blender's bone matrix the identity rotation: the rest
-    matrix is :math:`T(H)` and the pose bone's basis is the joint's local transform.
+    Blender's rest matrix of the bone is :math:`T(H)\,A`; the pose bone's basis is the joint's
+    local transform re-expressed in that frame (:mod:`motioncurves.blender_addon.bonespace`).
 
     References
     ----------
@@ -85,6 +93,8 @@ class Bone:
     location: tuple[float, float, float] = (0.0, 0.0, 0.0)
     rotation: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
     scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    rest: tuple[float, float, float, float] = (1.0, 0.0, 0.0, 0.0)
+    offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 @dataclass(frozen=True)
@@ -301,17 +311,73 @@ def _vec(v: Any, n: int, default: Sequence[float]) -> tuple[float, ...]:
     return tuple(float(x) for x in default)
 
 
-def _lengths(heads: Mapping[str, np.ndarray], children: Mapping[str, list[str]]) -> dict[str, float]:
-    """Each bone's length: the distance to its first child's head (else half its parent's), at
-    least 2% of the skeleton's extent."""
+def rest_orientation(direction: Sequence[float] | np.ndarray) -> tuple[float, float, float, float]:
+    r"""The rest orientation of a bone pointing along ``direction``: the shortest rotation taking
+    +Y (a Blender bone's axis) to it.
+
+    Parameters
+    ----------
+    direction : sequence of three float
+        From the bone's head towards its tail (any length > 0).
+
+    Returns
+    -------
+    (float, float, float, float)
+        The unit quaternion ``w, x, y, z``.
+
+    Notes
+    -----
+    With :math:`y = (0, 1, 0)` and :math:`d` the unit direction, the rotation is about
+    :math:`y \times d` by the angle between them: :math:`q \propto (1 + y \cdot d,\; y \times d)`.
+    Opposite to +Y (:math:`1 + y \cdot d < 10^{-9}`) the half turn about Z. Blender's rest matrix
+    of the bone (``Bone.matrix_local``) is then :math:`T(H)` times this rotation: the add-on sets
+    the edit bone's ``matrix`` to it, so the bone's roll is whatever that rotation implies.
+
+    References
+    ----------
+    .. [1] Blender Python API, ``bpy.types.EditBone`` (``matrix``, ``roll``),
+       https://docs.blender.org/api/current/bpy.types.EditBone.html
+
+    Examples
+    --------
+    >>> from motioncurves.blender_addon.rig import rest_orientation
+    >>> [round(x, 6) for x in rest_orientation((0, 0, 2))]  # +Y to +Z: a quarter turn about X
+    [0.707107, 0.707107, 0.0, 0.0]
+    """
+    d = np.asarray(direction, float)
+    d = d / np.linalg.norm(d)
+    w = 1.0 + d[1]
+    if w < 1e-9:
+        return (0.0, 0.0, 0.0, 1.0)
+    q = np.array([w, d[2], 0.0, -d[0]])  # (1 + y.d, y x d) with y x d = (d_z, 0, -d_x)
+    q /= np.linalg.norm(q)
+    return (float(q[0]), float(q[1]), float(q[2]), float(q[3]) + 0.0)  # (+ 0.0: no -0.0)
+
+
+def _rest_frames(heads: Mapping[str, np.ndarray], children: Mapping[str, list[str]],
+                 parents: Mapping[str, str | None],
+                 ends: Mapping[str, list[np.ndarray]] | None = None) -> dict[str, tuple[np.ndarray, float]]:
+    """Each bone's direction (unit) and length: towards its one child's head; with several, towards
+    the mean of their heads; with none away from its head, towards its BVH end site(s) likewise;
+    else its parent's direction (+Y for a root), half its parent's length. Children nearer than 2%
+    of the skeleton's extent do not count."""
     pts = np.array(list(heads.values())) if heads else np.zeros((1, 3))
     extent = float(np.max(np.ptp(pts, axis=0))) if len(pts) > 1 else 1.0
     least = max(0.02 * extent, 1e-3)
-    out: dict[str, float] = {}
-    for name, h in heads.items():
-        d = [float(np.linalg.norm(heads[c] - h)) for c in children.get(name, []) if c in heads]
-        d = [x for x in d if x > least]
-        out[name] = d[0] if d else max(least, 0.1 * extent)
+    out: dict[str, tuple[np.ndarray, float]] = {}
+    for name, h in heads.items():  # (parents first)
+        kids = [v for v in (heads[c] - h for c in children.get(name, []) if c in heads) if np.linalg.norm(v) > least]
+        if not kids:  # (a BVH end site where no child joint is away from the head)
+            kids = [v for v in (ends or {}).get(name, []) if np.linalg.norm(v) > least]
+        target = np.mean(kids, axis=0) if kids else None
+        if target is not None and np.linalg.norm(target) > least:
+            out[name] = (target / np.linalg.norm(target), float(np.linalg.norm(target)))
+            continue
+        up = parents.get(name)
+        if up is not None and up in out:
+            out[name] = (out[up][0], max(least, 0.5 * out[up][1]))
+        else:
+            out[name] = (np.array([0.0, 1.0, 0.0]), max(least, 0.1 * extent))
     return out
 
 
@@ -345,11 +411,38 @@ def _bvh_rig(clip: Clip, name: str, bvh: Mapping[str, Any]) -> Rig:
                          "holds; its rotation channels are kept as custom properties of the pose bone")
             mode = ""
         modes[jn] = mode
-    lengths = _lengths(heads, children)
-    bones = tuple(Bone(jn, parents[jn], tuple(heads[jn].tolist()),  # type: ignore[arg-type]
-                       tuple((heads[jn] + [0.0, lengths[jn], 0.0]).tolist()), modes[jn])  # type: ignore[arg-type]
-                  for jn in heads)
-    return Rig(name, "bvh", bones, tuple(notes))
+    from .bonespace import can_turn
+
+    ends = {j["name"]: [np.array(_vec(e, 3, (0, 0, 0))) * s for e in j.get("end_sites") or []] for j in joints}
+    frames = _rest_frames(heads, children, parents, ends)
+    bones = []
+    for jn in heads:
+        direction, length = frames[jn]
+        why = can_turn(clip, "bvh", jn, modes[jn])
+        if why is not None and not np.allclose(direction, (0.0, 1.0, 0.0)):
+            notes.append(f"joint {jn!r}: {why}, so its bone points +Y (its channels as they are)")
+            direction = np.array([0.0, 1.0, 0.0])
+        bones.append(Bone(jn, parents[jn], tuple(heads[jn].tolist()),  # type: ignore[arg-type]
+                          tuple((heads[jn] + direction * length).tolist()), modes[jn],  # type: ignore[arg-type]
+                          rest=rest_orientation(direction)))
+    return Rig(name, "bvh", tuple(bones), tuple(notes))
+
+
+#: a scale is uniform when its axes differ by at most this share of it (glTF files store 1 as
+#: 0.99999988 and 1.00000012)
+UNIFORM = 1e-5
+
+
+def _uniform_scale(clip: Clip, node: str, static: Sequence[float]) -> bool:
+    """Whether a joint's scale (its channels' keys, else the static rest scale) is uniform."""
+    curves = [clip.channels.get(f"{node}.scale.{a}") for a in "xyz"]
+    if all(c is None for c in curves):
+        v = np.asarray(static, float)[None, :]
+    else:
+        times = np.unique(np.concatenate([[k.t for k in c.keys] for c in curves if c is not None]))
+        v = np.stack([np.asarray(c(times), float) if c is not None else np.full(len(times), static[i])
+                      for i, c in enumerate(curves)], axis=1)
+    return bool(np.all(np.ptp(v, axis=1) <= UNIFORM * np.maximum(np.max(np.abs(v), axis=1), 1e-12)))
 
 
 def _gltf_rig(clip: Clip, name: str, tree: Mapping[str, Any], joints: Sequence[str]) -> Rig | None:
@@ -393,6 +486,7 @@ def _gltf_rig(clip: Clip, name: str, tree: Mapping[str, Any], joints: Sequence[s
                 animated.setdefault(node3, set()).add(path3)
     heads: dict[str, np.ndarray] = {}
     statics: dict[str, tuple[Any, Any]] = {}
+    offsets: dict[str, tuple[float, float, float]] = {}
     children: dict[str, list[str]] = {}
     notes: list[str] = []
     for n in order:
@@ -407,23 +501,38 @@ def _gltf_rig(clip: Clip, name: str, tree: Mapping[str, Any], joints: Sequence[s
         moves = animated.get(n, set())
         p = parent_of[n]
         base = heads[p] if p else np.zeros(3)
-        heads[n] = base + (0.0 if "translation" in moves else np.array(t))
+        heads[n] = base + np.array(t)  # (an animated translation's rest value too: the location is the rest)
+        offsets[n] = (float(t[0]), float(t[1]), float(t[2])) if "translation" in moves else (0.0, 0.0, 0.0)
         statics[n] = ((1.0, 0.0, 0.0, 0.0) if "rotation" in moves else (r[3], r[0], r[1], r[2]),
                       (1.0, 1.0, 1.0) if "scale" in moves else tuple(s))
         if p:
             children.setdefault(p, []).append(n)
-    lengths = _lengths(heads, children)
-    bones = tuple(Bone(n, parent_of[n], tuple(heads[n].tolist()),  # type: ignore[arg-type]
-                       tuple((heads[n] + [0.0, lengths[n], 0.0]).tolist()), "QUATERNION",  # type: ignore[arg-type]
-                       rotation=tuple(float(x) for x in statics[n][0]),  # type: ignore[arg-type]
-                       scale=tuple(float(x) for x in statics[n][1]))  # type: ignore[arg-type]
-                  for n in order)
+    from .bonespace import _conjugator, can_turn
+
+    frames = _rest_frames(heads, children, parent_of)
+    bones = []
+    for n in order:
+        direction, length = frames[n]
+        why = can_turn(clip, "gltf", n)
+        if why is None and not _uniform_scale(clip, n, statics[n][1]):  # (a bone frame turns a scale's axes)
+            why = "its scale is not uniform"
+        if why is not None and not np.allclose(direction, (0.0, 1.0, 0.0)):
+            notes.append(f"joint {n!r}: {why}, so its bone points +Y (its channels as they are)")
+            direction = np.array([0.0, 1.0, 0.0])
+        turn = rest_orientation(direction)
+        w, x, y, z = statics[n][0]  # a static rotation in the bone's frame: a^-1 r a
+        rx, ry, rz, rw = _conjugator(turn) @ np.array([x, y, z, w], float)
+        bones.append(Bone(n, parent_of[n], tuple(heads[n].tolist()),  # type: ignore[arg-type]
+                          tuple((heads[n] + direction * length).tolist()), "QUATERNION",  # type: ignore[arg-type]
+                          rotation=(float(rw), float(rx), float(ry), float(rz)),
+                          scale=tuple(float(x) for x in statics[n][1]), rest=turn,  # type: ignore[arg-type]
+                          offset=offsets[n]))
     others = sorted({c.rpartition(".")[0].rpartition(".")[0] if not isinstance(ch, QuaternionCurve)
                      else c.rpartition(".")[0] for c, ch in clip.channels.items()} - set(order) - {""})
     if others:
         notes.append(f"nodes {', '.join(others[:5])}{'...' if len(others) > 5 else ''} are not joints of the skin: "
                      "imported as objects")
-    return Rig(name, "gltf", bones, tuple(notes))
+    return Rig(name, "gltf", tuple(bones), tuple(notes))
 
 
 def rig_of(clip: Clip, name: str, joints: Sequence[str] = ()) -> Rig | None:
