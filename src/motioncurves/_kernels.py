@@ -109,6 +109,11 @@ TIME_BLOCK = 1 << 16
 _NEWTON_ACCEPT = 1e-11
 #: Bezier segments whose x'(u) / (x3 - x0) falls below this somewhere use the reference's solver.
 _WELL_CONDITIONED = 0.05
+#: Sorted runs in Bezier segments whose x'(u) / (x3 - x0) stays at least this take
+#: :func:`_bez_direct` (a guess over the whole segment, _DIRECT_NEWTON Newton steps); the others
+#: (steeper handles: the whole-segment guess is poorer there) keep the node table of :func:`_bez_run`.
+_DIRECT_MIN = 0.25
+_DIRECT_NEWTON = 4
 _NAN = math.nan
 #: Unsorted blocks of at least this many times, and of at least _GROUP_PER_SEGMENT times per
 #: segment of the channel, are grouped by segment (:func:`_grouped`), in pieces of _GROUP_BLOCK
@@ -1026,6 +1031,49 @@ def _bez_y_run(orow, lo, hi, d, py0, py1, py2, py3, px1, px2, px3):  # type: ign
             orow[k] = _bez_y(orow[k], 3, py0, py1, py2, py3, px1, px2, px3)
 
 
+def _bez_direct(t, orow, i, e, coef, s, d, h, c1, c2, c3):  # type: ignore[no-untyped-def]
+    """Samples t[i:e], all inside BEZIER segment s, whose normalised x'(u) stays at least
+    :data:`_DIRECT_MIN` (h, c1, c2, c3: :func:`_bez_consts`): one branch-free loop over the run.
+
+    The guess is the cubic Hermite interpolant of u(s) over the whole segment, from what is known
+    without solving: u(0) = 0, u(1) = 1, u'(0) = 1 / s'(0) = 1 / c1, u'(1) = 1 / s'(1); then
+    :data:`_DIRECT_NEWTON` Newton steps (one division each, clipped to [0, 1]) and a chord step with
+    the last slope whose size decides acceptance, as elsewhere (:data:`_NEWTON_ACCEPT`). No nodes,
+    no sub-runs: a run costs no solve and one loop (sub-runs of a few dozen samples cost more in
+    their setup and scalar remainders than the steps they save). Rejected samples (NaN) are
+    re-solved by the reference's iteration.
+    """
+    x0 = coef[s, 0]
+    m0 = 1.0 / c1
+    m1 = 1.0 / (c1 + 2 * c2 + 3 * c3)
+    g2 = 3.0 - 2 * m0 - m1
+    g3 = m0 + m1 - 2.0
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    nbad = 0
+    for k in range(np.uint64(i), np.uint64(e)):
+        v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
+        v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+        u = ((g3 * v + g2) * v + m0) * v
+        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+        rp = 1.0
+        for _ in range(_DIRECT_NEWTON):
+            rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+            u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+            u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+        un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+        un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+        ok = abs(un - u) <= _NEWTON_ACCEPT
+        orow[k] = un if ok else _NAN
+        nbad += 0 if ok else 1
+    _bez_y_run(orow, i, e, d, coef[s, 8], coef[s, 9], coef[s, 10], coef[s, 11], coef[s, 13], coef[s, 14],
+               coef[s, 15])
+    if nbad:
+        for k in range(i, e):
+            if orow[k] != orow[k]:
+                orow[k] = _bez_eval(coef, s, t[k], d)
+
+
 def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
     """Samples t[i:e], all inside BEZIER segment s: node table + fixed Newton steps (see top).
 
@@ -1053,6 +1101,9 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
     if n < 8 or not qmin >= _WELL_CONDITIONED:
         for k in range(i, e):
             orow[k] = _bez_eval(coef, s, t[k], d)
+        return
+    if qmin >= _DIRECT_MIN:
+        _bez_direct(t, orow, i, e, coef, s, d, h, c1, c2, c3)
         return
     # nodes: u at s = q / kn, by fixed Newton steps from u = s (independent: they pipeline);
     # the few that have not settled by then by the safeguarded iteration (they only seed guesses)
@@ -1281,7 +1332,7 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 _HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find", "_first_ge",
             "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y", "_bez_eval",
             "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
-            "_random_run", "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_run", "_item")
+            "_random_run", "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_direct", "_bez_run", "_item")
 #: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
 #: of the hot loops, which LLVM then sees whole.
 _INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find")
