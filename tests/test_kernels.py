@@ -429,3 +429,138 @@ def test_node_rows_come_from_the_one_node_solver() -> None:
         _, c1, c2, c3 = consts(coef[s, 0], coef[s, 1], coef[s, 2], coef[s, 3])
         want = [node_u(q / _kernels._KB, c1, c2, c3) for q in range(_kernels._KB + 1)]
         np.testing.assert_array_equal(bnodes[brow[s], _kernels._BU:_kernels._BM], want)
+
+
+@pytest.mark.parametrize("knots", [False, True])
+def test_random_times_through_the_row_lookup(knots: bool) -> None:
+    # large unsorted blocks of channels of polynomial segments (at most 4 coefficients) go through
+    # _rows_lookup: per call rows of breakpoints and coefficients and a table of a power of two >=
+    # 4 n buckets. Every extrapolation mode, degrees 0..3, knot values, uniform and clustered keys
+    # (buckets holding several breakpoints), exact breakpoints, the table's own bucket edges, their
+    # neighbouring floats, times far outside, +-inf and NaN: the reference to 1e-12, and the sorted
+    # path bit for bit (the same arithmetic)
+    rng = np.random.default_rng(1717 + knots)
+    chans = []
+    for i in range(12):
+        n_c = int(rng.integers(1, 60))
+        b = float(rng.uniform(-3, 3)) + np.concatenate([[0.0], np.cumsum(np.full(n_c, 0.75) if i % 3 == 0
+                                                                         else rng.uniform(0.05, 2.0, n_c))])
+        coef = np.zeros((n_c, 8))
+        coef[:, :int(rng.integers(1, 5))] = rng.normal(size=(n_c, 1))
+        kv = np.where(rng.random(n_c) < 0.15, rng.normal(size=n_c), np.nan) if knots else None
+        chans.append(Piecewise(b, np.zeros(n_c, np.int8), coef, rule(rng, MODES[i % 6]), rule(rng, MODES[(i + 2) % 6]),
+                               float(rng.normal()), kv))
+    b = np.concatenate([[0.0], np.cumsum(np.where(rng.random(80) < 0.2, 1e-3, 1.0))])  # clustered keys
+    chans.append(Piecewise(b, np.zeros(80, np.int8), rng.normal(size=(80, 4))))
+    table = SegmentTable.pack(chans)
+    tb = _kernels._prep(table).tb
+    assert tb[8] <= 4 and (tb[0][:, _kernels._FLAGS] >= 0.5).all()  # (the channels this path serves)
+    n = np.diff(table.seg_offsets)
+    t0, t1 = table.t_first, table.t_last
+    edges = np.concatenate([t0[c] + np.arange(nb + 1) * ((t1[c] - t0[c]) / nb)
+                            for c in range(len(n)) for nb in [_kernels._rows_buckets.py_func(int(n[c]))]])
+    pts = np.concatenate([table.breaks, edges])
+    lo, hi = float(t0.min()), float(t1.max())
+    span = hi - lo
+    t = rng.permutation(np.concatenate([rng.uniform(lo - 0.5 * span, hi + 0.5 * span, 8000), pts,
+                                        np.nextafter(pts, -np.inf), np.nextafter(pts, np.inf),
+                                        [np.inf, -np.inf, np.nan, np.nan]]))
+    assert len(t) >= _kernels._ROWS_MIN and len(t) >= _kernels._ROWS_PER_SEGMENT * n.max()
+    order = np.argsort(t, kind="stable")
+    fin = np.isfinite(t[order])
+    for d in range(4):
+        check(table, t, d)
+        got = evaluate(table, t, d, fast=True)
+        srt = evaluate(table, np.ascontiguousarray(t[order][fin]), d, fast=True)
+        want = got[:, order][:, fin]
+        np.testing.assert_array_equal(np.isnan(want), np.isnan(srt))
+        np.testing.assert_array_equal(want, srt)
+
+
+def test_row_lookup_finds_every_segment_and_rejects_what_it_did_not_find() -> None:
+    # the lookup itself (its Python source, run uncompiled): with gaps of at least a bucket every
+    # time inside the keys is found without leaving the loop, bit for bit the reference's value;
+    # a table one segment ahead (an off-by-one) or two behind (the walk takes one step) returns
+    # NaN for the samples it misses (the caller's sample-by-sample path), never another segment's
+    # value
+    rng = np.random.default_rng(99)
+    n = 37
+    p = Piecewise(np.concatenate([[2.0], 2.0 + np.cumsum(rng.uniform(0.5, 1.5, n))]), np.zeros(n, np.int8),
+                  rng.normal(size=(n, 4)))
+    table = p.table
+    breaks, kinds, coef, kv = table.breaks, table.kinds, np.ascontiguousarray(table.coef), table.knot_values
+    kv = np.full(n, np.nan) if kv is None or len(kv) != n else np.asarray(kv, dtype=np.float64)
+    build = _kernels._rows_build.py_func
+    lookup = _kernels._rows_lookup.py_func
+    nb = _kernels._rows_buckets.py_func(n)
+    assert nb >= 4 * n and nb & (nb - 1) == 0
+    rows = np.empty((n, 8))
+    tab = np.empty(nb, np.int64)
+    build(rows, tab, 0, breaks, kinds, coef, kv, 0, n, 0, 0, 1, 2, 3, 1.0, 1.0, 1.0, 1.0)
+    t0, t1 = float(breaks[0]), float(breaks[-1])
+    edges = t0 + np.arange(nb) * ((t1 - t0) / nb)
+    np.testing.assert_array_equal(tab, np.clip(np.searchsorted(breaks, edges, side="right") - 1, 0, n - 1))
+    x = np.concatenate([rng.uniform(t0, t1, 3000), breaks[:-1], np.nextafter(breaks[1:], -np.inf)])
+    ref = evaluate(table, x, fast=False)[0]
+    out = np.empty(len(x))
+    args = (t0, nb / (t1 - t0), float(nb - 1), n - 1)
+    assert lookup(x, 0, len(x), out, rows, tab, *args) == 0
+    np.testing.assert_array_equal(out, ref)
+    for bad_tab in (np.maximum(tab - 2, 0), np.minimum(tab + 1, n - 1)):
+        out[:] = 0.0
+        todo = lookup(x, 0, len(x), out, rows, bad_tab, *args)
+        assert todo > 0 and np.isnan(out).sum() == todo
+        ok = ~np.isnan(out)
+        np.testing.assert_array_equal(out[ok], ref[ok])
+    # (the rows themselves are what the comparison with the reference checks: a wrong right end
+    # sends samples to the wrong segment, and the values show it)
+    bad_rows = rows.copy()
+    bad_rows[:, 1] += 0.25
+    lookup(x, 0, len(x), out, bad_rows, tab, *args)
+    assert not np.array_equal(out, ref)
+    # outside the keys, NaN and +-inf: never accepted
+    far = np.array([t0 - 1.0, np.nextafter(t0, -np.inf), t1, t1 + 5.0, np.inf, -np.inf, np.nan])
+    out = np.zeros(len(far))
+    assert lookup(far, 0, len(far), out, rows, tab, *args) == len(far) and np.isnan(out).all()
+
+
+def test_sorted_bezier_runs_solve_without_nodes() -> None:
+    # sorted runs of 8 or more samples in a Bezier segment whose whole-segment guess is good
+    # (_direct_guess <= _DIRECT_GUESS[1] x the least normalised x'(u)) take _bez_direct: every sample
+    # of such a segment is accepted there (none needs the reference's solver), its values are the
+    # reference's to 1e-12; the others (steep, uneven handles) keep the node table; every
+    # derivative, exact breakpoints and their neighbours
+    rng = np.random.default_rng(2024)
+    chans = [channel(rng, int(rng.integers(2, 30)), "bezier", steep=i % 4 == 3, uniform=i % 2 == 0,
+                     start=float(rng.uniform(-2, 2))) for i in range(8)]
+    table = SegmentTable.pack(chans)
+    coef = _kernels._prep(table).tb[3]
+    consts = getattr(_kernels._bez_consts, "py_func", _kernels._bez_consts)
+    guess = getattr(_kernels._direct_guess, "py_func", _kernels._direct_guess)
+    solvers = [getattr(f, "py_func", f) for f in (_kernels._bez_direct, _kernels._bez_direct5)]
+    good, other = [], 0
+    for s in np.flatnonzero(table.kinds == BEZIER):
+        h, c1, c2, c3 = consts(coef[s, 0], coef[s, 1], coef[s, 2], coef[s, 3])
+        qmin = min(c1, c1 + 2 * c2 + 3 * c3)
+        if c3 > 0 and 0 < -c2 / (3 * c3) < 1:
+            qmin = min(qmin, c1 - c2 * c2 / (3 * c3))
+        if qmin >= _kernels._WELL_CONDITIONED and guess(c1, c2, c3) <= _kernels._DIRECT_GUESS[1] * qmin:
+            good.append((int(s), h, c1, c2, c3, guess(c1, c2, c3) > _kernels._DIRECT_GUESS[0] * qmin))
+        else:
+            other += 1
+    assert len(good) > 20 and other > 5
+    lo, hi = float(table.t_first.min()), float(table.t_last.max())
+    b = table.breaks
+    t = np.unique(np.concatenate([np.linspace(lo - 1, hi + 1, 40_000), b, np.nextafter(b, -np.inf),
+                                  np.nextafter(b, np.inf)]))
+    for d in range(4):
+        check(table, t, d)
+    chan = np.searchsorted(table.seg_offsets, [g[0] for g in good], side="right") - 1
+    for (s, h, c1, c2, c3, extra), c in zip(good[::3], chan[::3], strict=True):
+        ts = np.linspace(coef[s, 0], coef[s, 3], 301)[:-1]
+        ref = evaluate(table, ts, fast=False)[c]
+        for d in (0, 1):
+            out = np.empty(len(ts))
+            assert solvers[int(extra)](ts, out, 0, len(ts), coef, s, d, h, c1, c2, c3) == 0
+            if d == 0:
+                np.testing.assert_allclose(out, ref, rtol=1e-12, atol=1e-12 * np.abs(ref).max())

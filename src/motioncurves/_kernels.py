@@ -27,12 +27,21 @@ How the work is done (docs/performance.md has the measurements):
   (:func:`_grouped`): a counting sort by segment, O(m + n), then per segment one branch-free loop
   over its samples with the segment's constants in registers, which LLVM vectorises (random
   times otherwise leave it only gathers, which it does not vectorise here), then a scatter back.
-  Smaller blocks go sample by sample (:func:`_random_run`, :func:`_bez_random`). A weighted
+  Large blocks of a channel of (mostly) plain polynomial segments instead go through
+  :func:`_rows_lookup`: the channel's segments as rows (breakpoints and coefficients side by
+  side) and a table of a power of two >= 4n buckets, each naming the segment at its left edge,
+  built per call (:func:`_rows_build`); a sample costs one multiply, a table read, one compare
+  for the step forward and a Horner, without a branch, and is accepted only inside the segment
+  found (else the sample-by-sample path). Smaller blocks go sample by sample
+  (:func:`_random_run`, :func:`_bez_random`). A weighted
   Bezier segment's parameter starts from its node row, 17 nodes of u(s) made once per table by
   the first call with unsorted times (:func:`_build_nodes`): sample by sample the Hermite guess
   between the two nodes about s; grouped, that of the quarter of the segment holding s, picked
   without a branch, then the steps of the sorted path's short runs (:func:`_bez_coarse`);
-* a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches: a
+* a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches.
+  Where the cubic Hermite guess of u(s) over the whole segment (from u' = 1 / x' at its ends, no
+  solve) is good (:func:`_direct_guess`), one loop over the run: that guess, 4 or 5 Newton steps
+  and the acceptance test below (:func:`_bez_direct`). Elsewhere (uneven handles): a
   few nodes u(k/K) per segment (K = 1..16 by run length), a cubic Hermite guess between them,
   a Newton step and chord steps (one division per sample), vectorised; a sample whose last step
   is above :data:`_NEWTON_ACCEPT` is re-solved by the reference's own safeguarded iteration, as
@@ -109,10 +118,14 @@ TIME_BLOCK = 1 << 16
 _NEWTON_ACCEPT = 1e-11
 #: Bezier segments whose x'(u) / (x3 - x0) falls below this somewhere use the reference's solver.
 _WELL_CONDITIONED = 0.05
-#: Sorted runs in Bezier segments whose x'(u) / (x3 - x0) stays at least this take
-#: :func:`_bez_direct` (a guess over the whole segment, _DIRECT_NEWTON Newton steps); the others
-#: (steeper handles: the whole-segment guess is poorer there) keep the node table of :func:`_bez_run`.
-_DIRECT_MIN = 0.25
+#: Sorted runs in a Bezier segment take :func:`_bez_direct` (a guess over the whole segment, then
+#: _DIRECT_NEWTON Newton steps, one more where the guess is poorer) where that guess is good: its
+#: largest residual |s(u(v)) - v| at 16 points (:func:`_direct_guess`) at most _DIRECT_GUESS[1]
+#: times the least normalised x'(u) q (about that error in u), the extra step above
+#: _DIRECT_GUESS[0] q. Measured over 20,000 random handle pairs (a, b uniform in [0, 1]) at 1,001
+#: times each: no sample then needs the reference's solver (with 4 steps up to 0.2 q, 5 up to
+#: 0.4 q). The others (steeper or more uneven handles) keep the node table of :func:`_bez_run`.
+_DIRECT_GUESS = (0.2, 0.4)
 _DIRECT_NEWTON = 4
 _NAN = math.nan
 #: Unsorted blocks of at least this many times, and of at least _GROUP_PER_SEGMENT times per
@@ -122,6 +135,14 @@ _NAN = math.nan
 _GROUP_MIN = 2048
 _GROUP_PER_SEGMENT = 2
 _GROUP_BLOCK = 1 << 15
+#: Unsorted blocks of at least _ROWS_MIN times, and _ROWS_PER_SEGMENT per segment, of a channel of
+#: (mostly) polynomial segments go through :func:`_rows_lookup`: per call the channel's segments as
+#: rows (breakpoints and coefficients side by side) and a table of a power of two >=
+#: _ROWS_BUCKETS x n buckets, finer than the 2 n of the bucket table, so that a bucket rarely holds
+#: two breakpoints (those samples leave the loop).
+_ROWS_MIN = 2048
+_ROWS_PER_SEGMENT = 2
+_ROWS_BUCKETS = 4
 #: Bezier node rows (random times, see _bez_random): x0, h, c1, c2, c3, then u at s = q / _KB and
 #: the Hermite slopes (1 / _KB) / x'(u) there, q = 0.._KB.
 _KB = 16
@@ -812,6 +833,19 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
         k2 = a0c + 2 if a0c + 2 < w else w - 1
         k3 = a0c + 3 if a0c + 3 < w else w - 1
         k0 = a0c if a0c < w else w - 1
+        if i1 - i0 >= _ROWS_MIN and i1 - i0 >= _ROWS_PER_SEGMENT * n:
+            # a large block: the channel's rows and a finer bucket table, then one lookup loop
+            nbk = _rows_buckets(n)
+            rows = np.empty((n, 8))
+            tab = np.empty(nbk, np.int64)
+            _rows_build(rows, tab, d, breaks, kinds, coef, kv, s0, n, b0, k0, k1, k2, k3, f0, f1, f2, f3)
+            todo = _rows_lookup(t, i0, i1, orow, rows, tab, t0, nbk / (t1 - t0), float(nbk - 1), n - 1)
+            if todo:
+                for i in range(i0, i1):
+                    if orow[i] != orow[i]:
+                        _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart,
+                                 bo, pw, fw)
+            return
         for i in range(np.uint64(i0), np.uint64(i1)):
             x = t[i]
             qb = (x - t0) * inv_w
@@ -838,6 +872,72 @@ def _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, 
             if orow[i] != orow[i]:
                 _samples(c, i, i + 1, False, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw,
                          fw)
+
+
+def _rows_buckets(n):  # type: ignore[no-untyped-def]
+    """The bucket count of :func:`_rows_build`'s table: the power of two >= _ROWS_BUCKETS n."""
+    nb = 1
+    while nb < _ROWS_BUCKETS * n:
+        nb *= 2
+    return nb
+
+
+def _rows_build(rows, tab, d, breaks, kinds, coef, kv, s0, n, b0, k0, k1, k2, k3, f0, f1, f2,  # type: ignore[no-untyped-def]
+               f3):
+    """A channel's lookup rows and bucket table for :func:`_rows_lookup` (polynomial segments of
+    at most 4 coefficients, derivative d), built in one pass each.
+
+    ``rows[j]`` = left breakpoint, right breakpoint, then the coefficients of the d-th derivative
+    (``coef[s, k] * f``: the products :func:`_random_run`'s loop forms, so the values are the
+    same bit for bit); a segment the loop must not evaluate (not polynomial, or with a knot value
+    when d = 0) gets left = NaN, so that no sample is accepted in it. ``tab[k]`` is the segment
+    holding the left edge t0 + k (t1 - t0) / B of bucket k of the B = len(tab) equal buckets (a
+    merge walk over the breakpoints).
+    """
+    for j in range(n):
+        sg = s0 + j
+        plain = kinds[sg] == _POLY and (d > 0 or not math.isfinite(kv[sg]))
+        rows[j, 0] = breaks[b0 + j] if plain else _NAN
+        rows[j, 1] = breaks[b0 + j + 1]
+        rows[j, 2] = coef[sg, k0] * f0
+        rows[j, 3] = coef[sg, k1] * f1
+        rows[j, 4] = coef[sg, k2] * f2
+        rows[j, 5] = coef[sg, k3] * f3
+        rows[j, 6] = 0.0
+        rows[j, 7] = 0.0
+    nbk = tab.shape[0]
+    t0 = breaks[b0]
+    w = (breaks[b0 + n] - t0) / nbk
+    j = 0
+    for k in range(nbk):
+        edge = t0 + k * w
+        while j < n - 1 and breaks[b0 + j + 1] <= edge:
+            j += 1
+        tab[k] = j
+
+
+def _rows_lookup(t, i0, i1, orow, rows, tab, t0, inv, fb, last):  # type: ignore[no-untyped-def]
+    """orow[i] for t[i0:i1] from :func:`_rows_build`'s rows and table, without a branch: the
+    bucket (one multiply, clipped), its first segment, one step forward if x is past that
+    segment's right end, then the Horner of :func:`_random_run`. A sample is accepted only if
+    left <= x < right of the segment found, so a bucket holding two breakpoints, rounding at a
+    bucket edge, a time outside the keys, NaN, or a segment marked NaN all leave NaN for the
+    caller's sample-by-sample path. Returns the number of such samples."""
+    todo = 0
+    for i in range(np.uint64(i0), np.uint64(i1)):
+        x = t[i]
+        qb = (x - t0) * inv
+        qb = qb if qb > 0.0 else 0.0  # (NaN -> 0: the test below rejects it)
+        qb = qb if qb < fb else fb
+        lo = tab[np.int64(qb)]
+        j = min(lo + np.int64(x >= rows[lo, 1]), last)
+        left = rows[j, 0]
+        u = x - left
+        val = ((rows[j, 5] * u + rows[j, 4]) * u + rows[j, 3]) * u + rows[j, 2]
+        ok = (x >= left) and (x < rows[j, 1])
+        orow[i] = val + 0.0 if ok else _NAN
+        todo += 0 if ok else 1
+    return todo
 
 
 def _bez_node_solve(x, bnodes, r, x0, h, c1, c2, c3):  # type: ignore[no-untyped-def]
@@ -1031,47 +1131,74 @@ def _bez_y_run(orow, lo, hi, d, py0, py1, py2, py3, px1, px2, px3):  # type: ign
             orow[k] = _bez_y(orow[k], 3, py0, py1, py2, py3, px1, px2, px3)
 
 
-def _bez_direct(t, orow, i, e, coef, s, d, h, c1, c2, c3):  # type: ignore[no-untyped-def]
-    """Samples t[i:e], all inside BEZIER segment s, whose normalised x'(u) stays at least
-    :data:`_DIRECT_MIN` (h, c1, c2, c3: :func:`_bez_consts`): one branch-free loop over the run.
-
-    The guess is the cubic Hermite interpolant of u(s) over the whole segment, from what is known
-    without solving: u(0) = 0, u(1) = 1, u'(0) = 1 / s'(0) = 1 / c1, u'(1) = 1 / s'(1); then
-    :data:`_DIRECT_NEWTON` Newton steps (one division each, clipped to [0, 1]) and a chord step with
-    the last slope whose size decides acceptance, as elsewhere (:data:`_NEWTON_ACCEPT`). No nodes,
-    no sub-runs: a run costs no solve and one loop (sub-runs of a few dozen samples cost more in
-    their setup and scalar remainders than the steps they save). Rejected samples (NaN) are
-    re-solved by the reference's iteration.
-    """
-    x0 = coef[s, 0]
+def _direct_guess(c1, c2, c3):  # type: ignore[no-untyped-def]
+    """The largest residual |s(u(v)) - v| of :func:`_bez_direct`'s guess u(v) at v = (k + 1/2) / 16."""
     m0 = 1.0 / c1
     m1 = 1.0 / (c1 + 2 * c2 + 3 * c3)
     g2 = 3.0 - 2 * m0 - m1
     g3 = m0 + m1 - 2.0
-    c3x3 = 3 * c3
-    c2x2 = 2 * c2
-    nbad = 0
-    for k in range(np.uint64(i), np.uint64(e)):
-        v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
-        v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+    worst = 0.0
+    for k in range(16):
+        v = (k + 0.5) / 16
         u = ((g3 * v + g2) * v + m0) * v
         u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-        rp = 1.0
-        for _ in range(_DIRECT_NEWTON):
-            rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
-            u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+        r = abs(((c3 * u + c2) * u + c1) * u - v)
+        worst = r if r > worst else worst
+    return worst if worst == worst else np.inf
+
+
+def _direct_solver(steps):  # type: ignore[no-untyped-def]
+    """:func:`_bez_direct` with ``steps`` Newton steps (a constant of the compiled loop, unrolled)."""
+
+    def direct(t, orow, i, e, coef, s, d, h, c1, c2, c3):  # type: ignore[no-untyped-def]
+        """Samples t[i:e], all inside BEZIER segment s (h, c1, c2, c3: :func:`_bez_consts`), where
+        the guess below is good (:data:`_DIRECT_GUESS`): one branch-free loop over the run.
+
+        The guess is the cubic Hermite interpolant of u(s) over the whole segment, from what is known
+        without solving: u(0) = 0, u(1) = 1, u'(0) = 1 / s'(0) = 1 / c1, u'(1) = 1 / s'(1); then
+        ``steps`` Newton steps (one division each, clipped to [0, 1]) and a chord step with
+        the last slope whose size decides acceptance, as elsewhere (:data:`_NEWTON_ACCEPT`). No nodes,
+        no sub-runs: a run costs no solve and one loop (sub-runs of a few dozen samples cost more in
+        their setup and scalar remainders than the steps they save). Rejected samples (NaN) are
+        re-solved by the reference's iteration. Returns how many were.
+        """
+        x0 = coef[s, 0]
+        m0 = 1.0 / c1
+        m1 = 1.0 / (c1 + 2 * c2 + 3 * c3)
+        g2 = 3.0 - 2 * m0 - m1
+        g3 = m0 + m1 - 2.0
+        c3x3 = 3 * c3
+        c2x2 = 2 * c2
+        nbad = 0
+        for k in range(np.uint64(i), np.uint64(e)):
+            v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
+            v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
+            u = ((g3 * v + g2) * v + m0) * v
             u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-        un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-        un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
-        ok = abs(un - u) <= _NEWTON_ACCEPT
-        orow[k] = un if ok else _NAN
-        nbad += 0 if ok else 1
-    _bez_y_run(orow, i, e, d, coef[s, 8], coef[s, 9], coef[s, 10], coef[s, 11], coef[s, 13], coef[s, 14],
-               coef[s, 15])
-    if nbad:
-        for k in range(i, e):
-            if orow[k] != orow[k]:
-                orow[k] = _bez_eval(coef, s, t[k], d)
+            rp = 1.0
+            for _ in range(steps):
+                rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+                u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+                u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+            un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+            un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
+            ok = abs(un - u) <= _NEWTON_ACCEPT
+            orow[k] = un if ok else _NAN
+            nbad += 0 if ok else 1
+        _bez_y_run(orow, i, e, d, coef[s, 8], coef[s, 9], coef[s, 10], coef[s, 11], coef[s, 13], coef[s, 14],
+                   coef[s, 15])
+        if nbad:
+            for k in range(i, e):
+                if orow[k] != orow[k]:
+                    orow[k] = _bez_eval(coef, s, t[k], d)
+        return nbad
+
+    direct.__name__ = direct.__qualname__ = f"_bez_direct{steps}"  # (distinct names for numba)
+    return direct
+
+
+_bez_direct = _direct_solver(_DIRECT_NEWTON)
+_bez_direct5 = _direct_solver(_DIRECT_NEWTON + 1)
 
 
 def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
@@ -1102,8 +1229,12 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
         for k in range(i, e):
             orow[k] = _bez_eval(coef, s, t[k], d)
         return
-    if qmin >= _DIRECT_MIN:
-        _bez_direct(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+    res = _direct_guess(c1, c2, c3)
+    if res <= _DIRECT_GUESS[1] * qmin:
+        if res <= _DIRECT_GUESS[0] * qmin:
+            _bez_direct(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+        else:
+            _bez_direct5(t, orow, i, e, coef, s, d, h, c1, c2, c3)
         return
     # nodes: u at s = q / kn, by fixed Newton steps from u = s (independent: they pipeline);
     # the few that have not settled by then by the safeguarded iteration (they only seed guesses)
@@ -1332,7 +1463,9 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 _HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find", "_first_ge",
             "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y", "_bez_eval",
             "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
-            "_random_run", "_bez_random", "_poly_span", "_fill_rule", "_bez_y_run", "_bez_direct", "_bez_run", "_item")
+            "_rows_buckets", "_rows_build", "_rows_lookup", "_random_run", "_bez_random", "_poly_span", "_fill_rule",
+            "_bez_y_run", "_direct_guess", "_bez_direct", "_bez_direct5", "_bez_run",
+            "_item")
 #: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
 #: of the hot loops, which LLVM then sees whole.
 _INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find")
