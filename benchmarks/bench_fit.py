@@ -14,8 +14,9 @@ the fit). Per take it reports
   load average beside them (the machine is shared: CPU time is the steadier figure), and beside it
   ``motioncurves simplify`` of the same take at the same tolerance (its CPU time over fit's);
 
-then, for the walk, the motion report's flags (``motioncurves report``) on the raw take and on the fit,
-by kind, also with the fit sampled at the frames and read as the raw take is (:func:`flags_by_method`),
+and the keys with broken (``free``) tangents; then, for the walk, the motion report's flags
+(``motioncurves report``) on the raw take and on the fit, and for the walk and the CMU take by kind,
+also with the fit sampled at the frames and read as the raw take is (:func:`flags_by_method`),
 and, without ``--quick``, the walk repeated to a 60-second take (7200 frames, the loop seams
 included) fitted in process, beside least-squares C2 cubic B-splines
 (:func:`scipy.interpolate.make_lsq_spline`): with as many uniformly placed breakpoints as the fit has
@@ -49,6 +50,7 @@ TAKES = {  # take -> (largest share of samples as keys, CLI seconds)
     "bvh-python_test_freebvh.bvh": (0.25, 10.0),
 }
 WALK = "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
+CMU = "npybvh_example_cmu.bvh"
 REL = 0.005
 SECONDS = 60.0
 
@@ -130,10 +132,13 @@ def bench_take(name: str, reps: int, tmp: Path) -> dict[str, Any]:
     src, fitted = mc.io.read_any(path), mc.load(out)
     samples = sum(len(src.channels[n].keys) for n in src.names)
     keys = sum(len(fitted.channels[n].keys) for n in fitted.names)
+    broken = sum(sum(1 for k in fitted.channels[n].keys if k.interp == "bezier" and k.tangent[0] == "free")
+                 for n in fitted.names)
     err = worst_errors(src, fitted)
     share, seconds = TAKES[name]
     return {"take": name, "channels": len(src.names), "frames": len(src.channels[src.names[0]].keys),
             "fps": src.fps, "samples": samples, "keys": keys, "keys_fraction": keys / samples,
+            "broken_tangents": broken,
             "worst_eighth": err["eighth"], "worst_measure": err["measure"],
             "cli_wall_seconds": best[0], "cli_cpu_seconds": best[1], "cli_summary": summary,
             "simplify_cpu_seconds": s_cpu, "simplify_wall_seconds": s_wall,
@@ -324,6 +329,8 @@ def bench(quick: bool = False) -> dict[str, Any]:
         result["flags_raw"] = report_flags(take_path(WALK))
         result["flags_fit"] = report_flags(walk_fit)
         result["flags_by_method"] = flags_by_method(take_path(WALK), walk_fit)
+        cmu_fit = Path(result["takes"][1]["fit_path"])
+        result["flags_by_method_cmu"] = flags_by_method(take_path(CMU), cmu_fit)
     if not quick:
         result["long_take"] = bench_long_take()
     with open("/proc/loadavg") as f:
@@ -344,7 +351,7 @@ def report(r: dict[str, Any]) -> str:
         lines.append(f"{tk['take']:<38}{tk['keys']:>7}{tk['samples']:>8}{tk['keys_fraction']:>8.1%}"
                      f"{e8[0]:>11.3%}{em[0]:>9.3%}{tk['cli_wall_seconds']:>9.2f}s{tk['cli_cpu_seconds']:>6.2f}s"
                      f"  {em[1]} t={em[2]:g}{flag}")
-        lines.append(f"    {tk['cli_summary']}")
+        lines.append(f"    {tk['cli_summary']}; {tk['broken_tangents']} keys with broken tangents")
         lines.append(f"    simplify --max-error {REL * 100:g}%: {tk['simplify_keys']} keys, "
                      f"{tk['simplify_cpu_seconds']:.2f} s "
                      f"CPU ({tk['simplify_cpu_seconds'] / max(tk['cli_cpu_seconds'], 1e-9):.2f} x fit's), "
@@ -353,8 +360,10 @@ def report(r: dict[str, Any]) -> str:
     lines.append("motion report flags on the walk: " + ", ".join(
         f"{k} {r['flags_raw'][k]} -> {r['flags_fit'][k]}" for k in kinds)
         + f"; total {sum(r['flags_raw'].values())} -> {sum(r['flags_fit'].values())} (raw -> fit)")
-    fm = r.get("flags_by_method")
-    if fm:
+    for take, fm in ((WALK, r.get("flags_by_method")), (CMU, r.get("flags_by_method_cmu"))):
+        if not fm:
+            continue
+        lines.append(f"motion report flags by kind on {take}:")
         for label, key in (("raw take", "raw"), ("fit (exact segments)", "fit"),
                            ("fit sampled at the frames (read as the raw take is)", "fit_sampled")):
             lines.append(f"  {label}: {sum(fm[key].values())}: "

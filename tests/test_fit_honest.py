@@ -25,10 +25,10 @@ BVH = Path(__file__).parent / "data" / "bvh"
 #: take -> largest share of its samples kept as keys at 0.5% of each channel's range
 TAKES = {
     "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh": 0.10,
-    # the target is 25%; this take's samples turn by 8-60 tolerances a frame (capture noise far
-    # above 0.5% of the range) and the fit keeps 28.6% (34.2% before the bending weight followed
-    # the noise and the corner refits went towards the minimax; see fit's module docstring)
-    "npybvh_example_cmu.bvh": 0.29,
+    # this take's samples turn by 8-60 tolerances a frame (capture noise far above 0.5% of the
+    # range): the least-squares fit keeps 28.6%, with the segmentation of its noisy channels 24.8%
+    # (see fit's module docstring)
+    "npybvh_example_cmu.bvh": 0.25,
     "bvh-python_test_mocapbank.bvh": 0.25,
     "bvh-python_test_freebvh.bvh": 0.25,
 }
@@ -348,3 +348,37 @@ def test_the_fit_of_noisy_capture_adds_little_jerk() -> None:
     assert sum(f.kind in motion for f in raw.flags) <= 2
     keys = sum(s.keys for s in stats)
     assert sum(f.kind in motion for f in fitted.flags) <= keys / 20
+
+
+def test_noisy_capture_is_segmented_into_fewer_keys_within_the_tolerance() -> None:
+    """Capture noise far above the tolerance (a sample's noise ~10 tolerances, 120 fps): the
+    least-squares fit keeps 51.5% of the samples; the segmentation of such channels (the fewest
+    cubic segments through sample values, a shortest path, fit's module docstring) 41.4%, within
+    the tolerance on the continuous curve, with the one-frame jump still a one-frame ramp (a step
+    with ``steps``, whose cost is reported)."""
+    rng = np.random.default_rng(7)
+    t = np.arange(0, 300.0)
+    chans = {}
+    for i in range(8):
+        y = 20 * np.sin(t / (25 + 5 * i) + i) + rng.normal(0, 1.0, len(t))
+        if i == 3:
+            y[150:] += 30.0  # a one-frame jump between frames 149 and 150
+        chans[f"j{i}.rx"] = Curve([Key(float(a), float(b), interp="linear") for a, b in zip(t, y, strict=True)])
+    clip = Clip(chans, fps=120)
+    out, stats = F.fit_clip(clip, "0.5%")
+    for s in stats:
+        d = deviation(clip.channels[s.name], out.channels[s.name])
+        assert s.max_error == pytest.approx(d.value, rel=1e-9, abs=1e-12)
+        assert d.value <= s.tolerance * (1 + 1e-9), s.name
+    eighth = eighth_frame_errors(clip, out)
+    assert all(e <= s.tolerance * (1 + 1e-9) for e, s in zip(eighth, stats, strict=True))
+    keys = sum(s.keys for s in stats)
+    assert keys <= 0.45 * sum(s.samples for s in stats)
+    jump = {k.t: k.interp for k in out.channels["j3.rx"].keys}
+    assert jump[149.0] == "linear" and 150.0 in jump and not any(149 < k < 150 for k in jump)
+    # with steps: a constant key over the jump, and what it costs is reported
+    out_s, stats_s = F.fit_clip(clip, "0.5%", steps=True)
+    steps = {k.t: k.interp for k in out_s.channels["j3.rx"].keys}
+    assert steps[149.0] == "constant" and 150.0 in steps
+    s3 = {s.name: s for s in stats_s}["j3.rx"]
+    assert s3.steps == 1 and s3.step_cost > 10.0

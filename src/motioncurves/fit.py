@@ -57,6 +57,20 @@ input *exactly* on the whole interval, not at points (:func:`_interval_errors`).
    squares' about 3/16) and kept only when that window stays within
    tolerance on the continuous curve. The curve is within tolerance after every step, so the result
    is guaranteed within tolerance; the measure on the honest grid confirms it.
+5. Channels of which that fit still keeps more than ``SEGMENT_DENSE`` (20%) of the samples,
+   and whose samples turn by more than ``SEGMENT_TURNS`` (2) tolerances (capture noise far above
+   the tolerance, where pruning converges on knots that each bought their place; where the noise
+   is at the tolerance's scale, segments through the samples would follow it and add jerk) are
+   also segmented globally (:func:`_segmentation`): every sample may be a key,
+   a candidate segment [i, j] is one cubic Hermite through the values of samples i and j with
+   free end slopes, accepted only when it is within the tolerance on every sample interval,
+   exactly; the keys are a shortest path over the accepted segments (a breadth-first search),
+   the fewest segments of this kind, globally rather than greedily. Jumps stay one-interval
+   ramps (steps with ``steps``) that no segment crosses. The slopes are then the least-squares
+   C1 spline's with the bending energy where it keeps each segment within the tolerance, each
+   remaining segment's own accepted slopes (its keys broken, C0: the input kinks there by more
+   than a C1 key can absorb) and, where one slope keeps both segments of a broken key within
+   the tolerance, that slope. The channel keeps whichever of the two results has fewer keys.
 
 A channel that is curved between its keys (bezier, easing, B-spline) is sampled every frame, at
 its keys, and more densely where the straight line between two samples would leave it by more than
@@ -67,12 +81,12 @@ finds it out. A ``linear`` side of the extrapolation continues with the input's 
 
 Figures (``benchmarks/bench_fit.py``, 0.5% of each channel's value range, on the 1/8-frame grid and
 the measure's grid): see docs/editing.md. The 120 fps walk keeps 7.4% of its samples as keys, the
-30 fps MocapBank take 8.2%, the Mixamo take 20.6%; the CMU example keeps 28.6% (34.2% before the
-bending weight followed the input's turns and the corner refits went towards the minimax): its
-samples turn by 8-60 tolerances a frame (capture noise), a turn of more than 16 tolerances at a
-sample needs a key at that very sample (the best cubic across it is 1/16 of the turn off: 11.3% of
-the take's samples), and the greedy longest segments under a linear program without continuity
-between them (a lower bound for any keys of cubic segments; ``bench_fit --bound``) need 21.8%.
+30 fps MocapBank take 8.2%, the Mixamo take 19.0%, the CMU example 24.8% (28.6% with step 4
+alone, 34.2% before the bending weight followed the input's turns): its samples turn by 8-60 tolerances a
+frame (capture noise), a turn of more than 16 tolerances at a sample needs a key at that very
+sample (the best cubic across it is 1/16 of the turn off: 11.3% of the take's samples), and the
+greedy longest segments under a linear program without continuity between them (a lower bound
+for any keys of cubic segments; ``bench_fit --bound``) need 21.8%.
 Least-squares C2 cubic B-splines (:func:`scipy.interpolate.make_lsq_spline`) need more
 breakpoints than the fit has keys (a C2 spline has one degree of freedom per knot where a C1
 Hermite key has two), and with as many uniform breakpoints their largest error is many times the
@@ -1212,6 +1226,382 @@ def _settings(template: Any) -> dict[str, Any]:
 
 
 # ------------------------------------------------------------------------------------------------
+# Segmentation: the fewest cubic segments over the samples (a shortest path)
+# ------------------------------------------------------------------------------------------------
+
+#: Channels whose fit keeps more than this share of their samples are also segmented
+#: (:func:`_segment_dense`), and take the segmentation where it needs fewer keys.
+SEGMENT_DENSE = 0.2
+#: ... and whose samples turn by more than this many tolerances (the typical turn, as
+#: :func:`_bending_weight` reads it: capture noise far above the tolerance; where the noise is at
+#: the tolerance's scale, the segments' slopes would follow it and add jerk the motion never had).
+SEGMENT_TURNS = 2.0
+#: The longest segment the segmentation tries, in sample intervals: at most this many times the
+#: channel's mean segment in the fit, and at most ``SEGMENT_SPAN``, ...
+SEGMENT_REACH = 3.0
+SEGMENT_SPAN = 64
+#: ... and a start is not extended further once the best cubic from it is this many tolerances
+#: off at the points (a heuristic: it can only cost keys, never the bound).
+SEGMENT_GIVE_UP = 1.5
+#: Points per sample interval for the minimax iteration (the acceptance itself is exact).
+SEGMENT_POINTS = 8
+#: Lawson iterations towards each candidate segment's minimax slopes.
+SEGMENT_LAWSON = 12
+#: Sweeps over the keys that join broken tangents where both segments allow one slope.
+SEGMENT_JOIN = 6
+_SEGMENT_BLOCK = 1 << 20  # candidate points per block
+
+
+def _interval_absmax(y0: np.ndarray, y1: np.ndarray, m0h: np.ndarray, m1h: np.ndarray, u0: np.ndarray,
+                     u1: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Exact max over u in [u0, u1] of |H(u) - line(u)|, H the cubic Hermite with values y0, y1 and
+    scaled slopes m0h, m1h at u = 0, 1, the line from ``a`` at u0 to ``b`` at u1 (as
+    :func:`_interval_errors`: the Taylor coefficients at u0, :func:`_cubic_absmax`)."""
+    a2 = -3.0 * y0 - 2.0 * m0h + 3.0 * y1 - m1h
+    a3 = 2.0 * y0 + m0h - 2.0 * y1 + m1h
+    w = u1 - u0
+    P0 = ((a3 * u0 + a2) * u0 + m0h) * u0 + y0
+    P1 = (3.0 * a3 * u0 + 2.0 * a2) * u0 + m0h
+    P2 = 3.0 * a3 * u0 + a2
+    return _cubic_absmax(P0 - a, P1 * w - (b - a), P2 * w * w, a3 * w * w * w)
+
+
+def _segment_candidates(p: _Samples, i: np.ndarray, w: int, tol: np.ndarray, slack: np.ndarray
+                        ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    r"""For segments [i, i + w] (global sample indices of one channel each, w >= 2): whether some
+    cubic Hermite through the samples' values at both ends stays within the tolerance of the
+    input (linear between samples) on the whole segment, with its end slopes, and the best error
+    found at the points (for giving up on a start).
+
+    The error :math:`e(u) = r(u) + m_0 A(u) + m_1 B(u)` (:math:`r` the Hermite of the end values
+    less the input, :math:`A = h\,h_{10}`, :math:`B = h\,h_{11}`) is linear in the two slopes. The
+    unweighted least squares on ``SEGMENT_POINTS`` points per interval decides most candidates:
+    its root-mean-square error is a lower bound of any slopes' largest error (out if above the
+    tolerance), and it is often within it at every point already. The rest take ``SEGMENT_LAWSON``
+    reweighted solves towards the minimax slopes (Lawson). A candidate is accepted only when
+    its exact largest error over every sample interval (:func:`_interval_absmax`) is within the
+    tolerance.
+    """
+    t, y = p.t, p.y
+    G = SEGMENT_POINTS
+    N = len(i)
+    ok = np.zeros(N, bool)
+    M0 = np.zeros(N)
+    M1 = np.zeros(N)
+    best = np.full(N, np.inf)
+    q = np.arange(w)
+    s = np.arange(G) / G
+    step = max(1, _SEGMENT_BLOCK // (w * G))
+    for b0 in range(0, N, step):
+        ib = i[b0:b0 + step]
+        n = len(ib)
+        iq = ib[:, None] + q[None, :]  # (n, w): the intervals' first samples
+        tq, yq = t[iq], y[iq]
+        dtq, dyq = t[iq + 1] - tq, y[iq + 1] - yq
+        tt = (tq[:, :, None] + dtq[:, :, None] * s).reshape(n, -1)[:, 1:]
+        line = (yq[:, :, None] + dyq[:, :, None] * s).reshape(n, -1)[:, 1:]
+        t0, y0, y1 = t[ib][:, None], y[ib][:, None], y[ib + w][:, None]
+        h = t[ib + w][:, None] - t0
+        u = (tt - t0) / h
+        h00, h10, h01, h11 = _hermite(u)
+        r = y0 * h00 + y1 * h01 - line
+        A, B = h * h10, h * h11
+        tl = (tol + slack)[b0:b0 + step]
+        m0 = np.zeros(n)
+        m1 = np.zeros(n)
+        e_best = np.full(n, np.inf)
+        live = np.arange(n)  # rows of A, B, r, wt: the candidates still iterating
+        wt = np.ones_like(u)
+        for it in range(SEGMENT_LAWSON + 1):
+            saa, sab, sbb = (wt * A * A).sum(1), (wt * A * B).sum(1), (wt * B * B).sum(1)
+            sar, sbr = (wt * A * r).sum(1), (wt * B * r).sum(1)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                det = saa * sbb - sab * sab
+                x0 = (sab * sbr - sbb * sar) / det
+                x1 = (sab * sar - saa * sbr) / det
+            e = r + x0[:, None] * A + x1[:, None] * B
+            ae = np.abs(e)
+            emax = ae.max(1)
+            better = emax < e_best[live]
+            bl = live[better]
+            e_best[bl], m0[bl], m1[bl] = emax[better], x0[better], x1[better]
+            tol_l = tl[live]
+            if it == 0:
+                # the least squares' rms error bounds every slopes' largest error from below
+                go = (np.sqrt((e * e).mean(1)) <= tol_l) & (emax > tol_l)
+            else:
+                # within the tolerance, or (a heuristic) still far out after a few solves
+                go = (e_best[live] > tol_l) & ((it < 4) | (e_best[live] < 2.0 * tol_l))
+            if it == SEGMENT_LAWSON or not go.any():
+                break
+            nw = (wt * ae)[go] + 1e-300
+            wt = nw / nw.sum(1, keepdims=True)
+            A, B, r = A[go], B[go], r[go]
+            live = live[go]
+        # the exact check of the best slopes found, on every sample interval
+        hb = h[:, 0]
+        uq0 = (tq - t0) / h
+        uq1 = (tq + dtq - t0) / h
+        err = _interval_absmax(y0, y1, (m0 * hb)[:, None], (m1 * hb)[:, None], uq0, uq1, yq, yq + dyq).max(1)
+        ok[b0:b0 + n] = err <= tl
+        M0[b0:b0 + n], M1[b0:b0 + n] = m0, m1
+        best[b0:b0 + n] = e_best
+    return ok, M0, M1, best
+
+
+def _segmentation(p: _Samples, slack: np.ndarray, steps: bool, span: np.ndarray) -> _State:
+    r"""The fewest cubic segments within the tolerance, per channel: a shortest path over the
+    samples.
+
+    Every sample may be a key. A candidate segment [i, j] is one cubic Hermite through the values
+    of samples i and j with free end slopes (:func:`_segment_candidates`: accepted only when
+    within the tolerance on the continuous curve, exactly); the one-interval segments are always
+    in (the chord: the input itself). The keys are the shortest path from a channel's first
+    sample to its last in the graph of accepted segments (a breadth-first search,
+    :func:`scipy.sparse.csgraph.breadth_first_order`, all channels in one graph behind one
+    source): the fewest segments of this kind, globally, not greedily. Jumps (:func:`_detect`)
+    are both ends of a one-interval ramp (a step with ``steps``) that no segment crosses. The
+    keys' slopes are then joined (C1) wherever both segments allow one slope
+    (:func:`_join_tangents`); the others stay broken (C0), where the input turns at the key by
+    more than the two segments can absorb.
+
+    Candidates are tried for every start and every length up to ``span`` sample intervals (per
+    channel), all starts of one length at once; a start is given up once its best cubic is
+    ``SEGMENT_GIVE_UP`` tolerances off.
+    """
+    csgraph = require("scipy.sparse.csgraph", None, "fitting")
+    sparse = require("scipy.sparse", None, "fitting")
+    t, y = p.t, p.y
+    n = len(t)
+    C = p.n_channels
+    jump, _, ch = _detect(p)
+    forced = np.zeros(n, bool)
+    forced[p.off[:-1]] = True
+    forced[p.off[1:] - 1] = True
+    js = np.flatnonzero(jump)
+    forced[js] = True
+    forced[js + 1] = True
+    F = np.cumsum(forced)
+    end = p.off[1:][ch] - 1  # each sample's channel's last sample
+    tol = p.tol[ch] + slack[ch]
+    # one-interval segments: the chord
+    i1 = np.flatnonzero(np.arange(n) < end)
+    chord = (y[i1 + 1] - y[i1]) / np.where(t[i1 + 1] > t[i1], t[i1 + 1] - t[i1], 1.0)
+    src, dst, em0, em1 = [i1], [i1 + 1], [chord], [chord]
+    alive = i1[~forced[i1 + 1]]  # starts that can grow past one interval
+    reach = np.asarray(span, np.int64)[ch]
+    for w in range(2, int(np.max(span, initial=1)) + 1):
+        alive = alive[(alive + w <= end[alive]) & (w <= reach[alive])]
+        alive = alive[F[alive + w - 1] - F[alive] == 0]  # no forced key strictly inside
+        if not len(alive):
+            break
+        ok, m0, m1, best = _segment_candidates(p, alive, w, tol[alive], np.zeros(len(alive)))
+        src.append(alive[ok])
+        dst.append(alive[ok] + w)
+        em0.append(m0[ok])
+        em1.append(m1[ok])
+        alive = alive[best <= SEGMENT_GIVE_UP * (p.tol[ch[alive]] + slack[ch[alive]])]
+    S = np.concatenate(src)
+    D = np.concatenate(dst)
+    E0 = np.concatenate(em0)
+    E1 = np.concatenate(em1)
+    # one graph for all channels: node n is the source, joined to every channel's first sample
+    rows = np.concatenate([S, np.full(C, n)])
+    cols = np.concatenate([D, p.off[:-1]])
+    g = sparse.csr_matrix((np.ones(len(rows)), (rows, cols)), shape=(n + 1, n + 1))
+    _, pred = csgraph.breadth_first_order(g, n, directed=True, return_predecessors=True)
+    key = np.zeros(n, bool)
+    cur = p.off[1:] - 1
+    while len(cur):
+        key[cur] = True
+        cur = pred[cur]
+        cur = cur[(cur >= 0) & (cur < n)]
+    knots = np.flatnonzero(key).astype(np.int64)
+    # each segment's slopes: look the edge (knot, next knot) up
+    kc = ch[knots]
+    last = np.ones(len(knots), bool)
+    last[:-1] = kc[1:] != kc[:-1]
+    code = S * (SEGMENT_SPAN + 1) + (D - S)
+    order = np.argsort(code, kind="stable")
+    inner = np.flatnonzero(~last)
+    want = knots[inner] * (SEGMENT_SPAN + 1) + (knots[inner + 1] - knots[inner])
+    at = order[np.searchsorted(code, want, sorter=order)]
+    mo = np.zeros(len(knots))
+    mi = np.zeros(len(knots))
+    mo[inner] = E0[at]
+    mi[inner + 1] = E1[at]
+    first = np.ones(len(knots), bool)
+    first[1:] = last[:-1]
+    mi[first] = mo[first]
+    mo[last] = mi[last]
+    jk = jump[knots] & ~last
+    st = _new_state(knots, corner=mi != mo, step=jk if steps else None, ramp=None if steps else jk)
+    st.v = y[knots].astype(float)
+    st.mi, st.mo = mi, mo
+    return _join_tangents(p, _smooth_slopes(p, st, slack), slack)
+
+
+def _smooth_slopes(p: _Samples, dp: _State, slack: np.ndarray, rounds: int = 4) -> _State:
+    """C1 slopes on the segmentation's keys wherever they keep its segments within the tolerance.
+
+    The values stay the samples'; the slopes are the least-squares C1 Hermite's with the bending
+    energy (:func:`_solve`); the keys of a segment that is then out of tolerance (exactly, on
+    every sample interval) become corners and the channel is solved again, up to ``rounds``
+    times; a segment still out then takes the segmentation's own slopes (accepted within the
+    tolerance), which it alone uses, its two keys being corners."""
+    st = dp.take(np.arange(len(dp.knots)))
+    st.corner = np.zeros(len(st.knots), bool)
+    st.fix_v = np.ones(len(st.knots), bool)
+    kc = p.channel_of(st.knots)
+    lim = p.tol[kc] + slack[kc]
+    for _ in range(rounds):
+        st = _solve(p, st)
+        _, seg_err, _ = _interval_errors(p, st)
+        bad = np.flatnonzero(seg_err > lim)
+        if not len(bad):
+            return st
+        st.corner[bad] = True
+        st.corner[bad + 1] = True
+    st = _solve(p, st)
+    _, seg_err, _ = _interval_errors(p, st)
+    bad = np.flatnonzero(seg_err > lim)
+    st.corner[bad] = True
+    st.corner[bad + 1] = True
+    st.mo[bad] = dp.mo[bad]
+    st.mi[bad + 1] = dp.mi[bad + 1]
+    return st
+
+
+def _join_tangents(p: _Samples, st: _State, slack: np.ndarray) -> _State:
+    """Join the broken tangents of ``st`` where one slope keeps both neighbouring segments within
+    the tolerance (on every sample interval, exactly).
+
+    For a key k between segments L and R (their other slopes held), the error of L at each of
+    ``SEGMENT_POINTS`` points per interval is affine in L's right slope, of R in R's left slope:
+    each point allows an interval of slopes, and the key joins where the intersection over both
+    segments is not empty, at its middle. Keys of one parity are done at once (no two share a
+    segment), ``SEGMENT_JOIN`` sweeps in turn; a key that cannot join has each slope moved to the
+    middle of what its own segment allows (leaving its neighbours room to join). A change that
+    the exact check of its two segments refuses is undone.
+    """
+    t, y = p.t, p.y
+    G = SEGMENT_POINTS
+    for sweep in range(SEGMENT_JOIN):
+        k = st.knots
+        nk = len(k)
+        kc = p.channel_of(k)
+        inner = np.zeros(nk, bool)
+        inner[1:-1] = (kc[:-2] == kc[1:-1]) & (kc[2:] == kc[1:-1])
+        flat = st.step | st.ramp
+        cand = inner & (st.mi != st.mo)
+        cand[1:-1] &= ~flat[:-2] & ~flat[1:-1]
+        cand &= (np.arange(nk) % 2) == (sweep % 2)
+        K = np.flatnonzero(cand)
+        if not len(K):
+            continue
+        lo_s = np.full((2, len(K)), -np.inf)
+        hi_s = np.full((2, len(K)), np.inf)
+        for side in (0, 1):  # 0: L = (K-1, K), the slope at its right end; 1: R = (K, K+1), at its left end
+            a, b = (K - 1, K) if side == 0 else (K, K + 1)
+            ka, kb = k[a], k[b]
+            nint = kb - ka
+            sid = np.repeat(np.arange(len(K)), nint * G)
+            iv = np.repeat(ka - np.cumsum(nint) + nint, nint) + np.arange(int(nint.sum()))
+            iv = np.repeat(iv, G)
+            s = np.tile(np.arange(G) / G, int(nint.sum()))
+            keep = ~((iv == ka[sid]) & (s == 0.0))
+            sid, iv, s = sid[keep], iv[keep], s[keep]
+            tt = t[iv] + (t[iv + 1] - t[iv]) * s
+            line = y[iv] + (y[iv + 1] - y[iv]) * s
+            h = (t[kb] - t[ka])[sid]
+            u = (tt - t[ka][sid]) / h
+            h00, h10, h01, h11 = _hermite(u)
+            base = st.v[a][sid] * h00 + st.v[b][sid] * h01 - line
+            if side == 0:
+                base = base + h * st.mo[a][sid] * h10
+                c = h * h11
+            else:
+                base = base + h * st.mi[b][sid] * h11
+                c = h * h10
+            tl = (p.tol[kc[K]] + slack[kc[K]])[sid]
+            with np.errstate(divide="ignore", invalid="ignore"):
+                e1, e2 = (tl - base) / c, (-tl - base) / c
+            lo_p, hi_p = np.minimum(e1, e2), np.maximum(e1, e2)
+            np.maximum.at(lo_s[side], sid, lo_p)
+            np.minimum.at(hi_s[side], sid, hi_p)
+        lo, hi = lo_s.max(0), hi_s.min(0)
+        can = np.isfinite(lo) & np.isfinite(hi) & (lo <= hi)
+        # a key that cannot join: each of its slopes to the middle of what its own segment
+        # allows, which leaves the neighbouring keys the most room to join
+        own = ~can & np.isfinite(lo_s).all(0) & np.isfinite(hi_s).all(0) & (lo_s <= hi_s).all(0)
+        J = K[can | own]
+        if not len(J):
+            continue
+        new = st.take(np.arange(nk))
+        m = 0.5 * (lo[can] + hi[can])
+        new.mi[K[can]] = m
+        new.mo[K[can]] = m
+        new.mi[K[own]] = 0.5 * (lo_s[0, own] + hi_s[0, own])
+        new.mo[K[own]] = 0.5 * (lo_s[1, own] + hi_s[1, own])
+        _, seg_err, _ = _interval_errors(p, new)
+        lim = p.tol[kc] + slack[kc]
+        bad = (seg_err[J - 1] > lim[J - 1]) | (seg_err[J] > lim[J])
+        back = J[bad]
+        new.mi[back] = st.mi[back]
+        new.mo[back] = st.mo[back]
+        new.corner = new.mi != new.mo
+        st = new
+    return st
+
+
+def _segment_dense(p: _Samples, st: _State, slack: np.ndarray, steps: bool) -> _State:
+    """Where the fit keeps more than ``SEGMENT_DENSE`` of a channel's samples and they turn by more
+    than ``SEGMENT_TURNS`` tolerances (capture noise far above the tolerance), also segment it
+    (:func:`_segmentation`) and keep whichever needs fewer keys. Channels with held input
+    intervals or fixed end values or slopes keep the fit."""
+    C = p.n_channels
+    kc = p.channel_of(st.knots)
+    count = np.bincount(kc, minlength=C)
+    lens = np.diff(p.off)
+    pinned = np.bincount(kc, weights=(st.fix_v | st.fix_m).astype(float), minlength=C) > 0
+    held = np.zeros(C, bool)
+    if p.held is not None:
+        held = np.bincount(p.channel_of(np.arange(len(p.t))), weights=p.held.astype(float), minlength=C) > 0
+    if p.kink is None:
+        p.kink = _kinks(p)
+    ch = p.channel_of(np.arange(len(p.t)))
+    inner = np.zeros(len(p.t), bool)
+    inner[1:-1] = (ch[:-2] == ch[1:-1]) & (ch[2:] == ch[1:-1])
+    turn = 2.0 * _channel_median(p.kink, ch, inner, C)[p.off[:-1]]  # per channel
+    chans = np.flatnonzero((count > SEGMENT_DENSE * lens) & (turn > SEGMENT_TURNS * p.tol) & (lens >= 3)
+                           & ~pinned & ~held)
+    if not len(chans):
+        return st
+    sub, idx = p.subset(chans)
+    span = np.clip(np.ceil(SEGMENT_REACH * (lens[chans] - 1) / np.maximum(count[chans] - 1, 1)), 2,
+                   SEGMENT_SPAN).astype(np.int64)
+    seg = _segmentation(sub, slack[chans], steps, span)
+    _, seg_err, _ = _interval_errors(sub, seg)
+    skc = sub.channel_of(seg.knots)
+    out_of = np.bincount(skc, weights=(seg_err > sub.tol[skc] + slack[chans][skc]).astype(float),
+                         minlength=len(chans)) > 0
+    count2 = np.bincount(skc, minlength=len(chans))
+    take = (count2 < count[chans]) & ~out_of
+    if not take.any():
+        return st
+    replaced = np.zeros(C, bool)
+    replaced[chans[take]] = True
+    keep_old = ~replaced[kc]
+    keep_new = take[skc]
+    new = seg.take(keep_new)
+    new.knots = idx[new.knots]
+    old = st.take(keep_old)
+    knots = np.concatenate([old.knots, new.knots])
+    order = np.argsort(knots, kind="stable")
+    return _State(*(np.concatenate([getattr(old, f), getattr(new, f)])[order] for f in _STATE_FIELDS))
+
+
+# ------------------------------------------------------------------------------------------------
 # The fit of many channels' rows (each with its own sample times)
 # ------------------------------------------------------------------------------------------------
 
@@ -1286,6 +1676,8 @@ def _fit_group(ts: Sequence[np.ndarray], ys: Sequence[np.ndarray], helds: Sequen
     st = _fit_insert(p, st, slack, progress=part(0.0, 0.6), ramps=corners)
     if prune:
         st = _prune(p, st, slack, progress=part(0.6, 0.9), corners=corners)
+        if corners:
+            st = _segment_dense(p, st, slack, steps)
     err, seg_err, _ = _interval_errors(p, st)
     kc = p.channel_of(st.knots)
     bounds = np.searchsorted(kc, np.arange(C + 1))
