@@ -111,6 +111,30 @@ def ceiling(n: int, repeat: int, threads: int) -> tuple[float, float]:
     return n / one / 1e6, n / many / 1e6
 
 
+def _stream_kernel() -> Any:
+    """The compiled streaming loop ``out[i] = t[i] * a + b`` (the upper bound of an evaluation)."""
+    import numba
+
+    @numba.njit(nogil=True, cache=False)
+    def stream(t: np.ndarray, out: np.ndarray, a: float, b: float) -> None:  # pragma: no cover - compiled
+        for i in range(np.uint64(t.shape[0])):
+            out[i] = t[i] * a + b
+
+    return stream
+
+
+class _Stream:
+    fn: Any = None
+
+    def __call__(self, t: np.ndarray, out: np.ndarray, a: float, b: float) -> None:
+        if self.fn is None:
+            self.fn = _stream_kernel()
+        self.fn(t, out, a, b)
+
+
+_STREAM = _Stream()
+
+
 def numpy_ceiling(n: int, repeat: int) -> float:
     """numpy's own write ceiling in M samples/s: ``out[:] = a * b + c`` for n float64 (two passes
     over the output, three inputs: what a numpy evaluation of one multiply-add per sample costs)."""
@@ -164,6 +188,14 @@ def section3(tab: Table, repeat: int) -> None:
     for name, t in (("sorted", sorted_t), ("random", random_t)):
         a, b = interleaved([partial(evaluate, table, t), partial(cs, t)], repeat)
         tab.add(f"issue-2 cubic, 1,000 segments, 10^6 {name} times", m, a, b)
+    # what any evaluation of sorted times can reach here: it reads the times (8 B) and writes the
+    # values (8 B), where the ceiling's fill only writes; a compiled out[i] = t[i] * a + b into a
+    # warm buffer is the upper bound, beside the evaluation into an out= buffer
+    out = np.empty((1, m))
+    a, c = interleaved([lambda: evaluate(table, sorted_t, out=out), lambda: _STREAM(sorted_t, out[0], 2.0, 1.0)],
+                       repeat)
+    tab.add("  the same, sorted, into an out= buffer", m, a, None)
+    tab.add("  upper bound: compiled out[i] = t[i] * a + b, warm buffer", m, c, None, "reads t, writes out")
     a, b = interleaved([partial(evaluate, bz, sorted_t), partial(cs, sorted_t)], repeat)
     tab.add("weighted Bezier, 1,000 segments, 10^6 sorted, values", m, a, b, "scipy: cubic values")
     a, b = interleaved([partial(evaluate, bz, random_t), partial(cs, random_t)], repeat)
