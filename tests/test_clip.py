@@ -101,3 +101,23 @@ def test_notebook_display_is_a_png() -> None:
     for obj in (clip, clip["ball.ty"]):
         png = obj._repr_png_()
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
+
+
+def test_sample_fast_parameter_is_the_engines() -> None:
+    # every museum exhibit (all interpolations, tangent modes and extrapolations) plus a rotation
+    # channel: fast=False (the numpy reference), fast=True (the kernels) and the default agree, and
+    # Curve.__call__ and Piecewise.__call__ take the same keyword
+    from motioncurves import museum
+
+    clip = museum.clip()
+    clip = mc.Clip({**{n: clip.channels[n] for n in clip.channels}, "bone.rotation": rotation_channel("cubic")})
+    t = np.random.default_rng(7).uniform(-60.0, 160.0, 500)
+    ref = clip.sample(t, fast=False)
+    np.testing.assert_allclose(clip.sample(t, fast=True), ref, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(clip.sample(t), ref, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(clip.sample(t, 1, fast=False), clip.sample(t, 1, fast=True), rtol=1e-9, atol=1e-9)
+    curve = museum.get("bouncing_ball")
+    assert isinstance(curve, mc.Curve)
+    np.testing.assert_allclose(curve(t, fast=False), curve(t, fast=True), rtol=0, atol=1e-9)
+    assert curve(3.25, fast=False) == pytest.approx(curve(3.25))
+    assert curve.piecewise(3.25, fast=False) == pytest.approx(curve.piecewise(3.25, fast=True))

@@ -70,6 +70,11 @@ BAD: list[tuple[str, Any, str]] = [
     ("extrap field", doc(post={"mode": "cycle", "cont": 2}), "did you mean 'count'"),
     ("mode param text", with_key(0, back="big"), "key 0, field back: expected a number"),
     ("unknown key field", with_key(0, velocity=1), "key 0, field velocity: unknown field 'velocity'"),
+    # the hint comes from the key's own fields: "time" spells out "t" (difflib alone finds "meta")
+    ("key time", {"motioncurves": 1, "channels": {"a": {"keys": [{"time": 0, "v": 0}]}}},
+     "key 0, field time: unknown field 'time' in a key; did you mean 't'?"),
+    ("key value", {"motioncurves": 1, "channels": {"a": {"keys": [{"t": 0, "value": 0}]}}},
+     "key 0, field value: unknown field 'value' in a key; did you mean 'v'?"),
     ("unknown channel field", doc(extrapolation="cycle"), "field extrapolation: unknown field"),
     ("unknown top field", {"motioncurves": 1, "channels": {}, "frames": 3}, "field frames: unknown field"),
     ("bspline knots", {"motioncurves": 1, "channels": {"b": {"bspline": {"degree": 3, "knots": [0, 1, 2],

@@ -249,7 +249,8 @@ class Clip:
         return self._layout[1]
 
     def sample(self, times: ArrayLike, derivative: int = 0,
-               out: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+               out: NDArray[np.float64] | None = None, *,
+               fast: bool | None = None) -> NDArray[np.float64]:
         """Every channel at ``times`` (in the clip's time unit): shape ``(len(names), *times.shape)``.
 
         Row ``i`` is channel ``names[i]``; a rotation channel ``NAME`` gives the four rows
@@ -266,6 +267,10 @@ class Clip:
             An array of the result's shape that receives it and is returned (numpy's ``out=``:
             shape checked, dtype float64, no cast, as for ``numpy.dot``; a C-contiguous one is
             written in place without a temporary).
+        fast : bool, optional
+            The compiled kernels for the scalar channels, as for
+            :func:`motioncurves.piecewise.evaluate`: ``None`` (default) uses them once they are
+            loaded, ``True`` loads and uses them now, ``False`` is the numpy path (the reference).
 
         Returns
         -------
@@ -300,9 +305,9 @@ class Clip:
         rows, table, quats = self._layout
         if table is not None:
             if len(rows) == n:
-                evaluate(table, flat, derivative, out=buf)
+                evaluate(table, flat, derivative, out=buf, fast=fast)
             else:
-                buf[rows] = evaluate(table, flat, derivative)
+                buf[rows] = evaluate(table, flat, derivative, fast=fast)
         for r, q in quats:
             buf[r:r + 4] = q.evaluate(flat, derivative)
         if out is None:

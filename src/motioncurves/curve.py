@@ -673,15 +673,19 @@ class Curve:
         return _compile(self.expanded)
 
     @overload
-    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None) -> float: ...
+    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None, *,
+                 fast: bool | None = None) -> float: ...
     @overload
     def __call__(self, times: ArrayTimes, derivative: int = 0,
-                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]: ...
+                 out: NDArray[np.float64] | None = None, *,
+                 fast: bool | None = None) -> NDArray[np.float64]: ...
     @overload
     def __call__(self, times: ArrayLike, derivative: int = 0,
-                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float: ...
+                 out: NDArray[np.float64] | None = None, *,
+                 fast: bool | None = None) -> NDArray[np.float64] | float: ...
     def __call__(self, times: ArrayLike, derivative: int = 0,
-                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
+                 out: NDArray[np.float64] | None = None, *,
+                 fast: bool | None = None) -> NDArray[np.float64] | float:
         """Value (or a derivative, per time unit) at ``times``, shaped as numpy does.
 
         Parameters
@@ -693,6 +697,10 @@ class Curve:
         out : numpy.ndarray, optional
             An array of ``times``' shape that receives the result and is returned (numpy's
             ``out=``: its shape is checked, and it must be float64: no cast, as for ``numpy.dot``).
+        fast : bool, optional
+            The compiled kernels, as for :func:`motioncurves.piecewise.evaluate`: ``None``
+            (default) uses them once they are loaded, ``True`` loads and uses them now, ``False``
+            is the numpy path (the reference).
 
         Returns
         -------
@@ -713,11 +721,12 @@ class Curve:
         (2, 3)
         """
         pw = self.piecewise
-        if out is None and times.__class__ is float and derivative.__class__ is int and 0 <= derivative <= 3:
+        if out is None and fast is not False and times.__class__ is float and derivative.__class__ is int \
+                and 0 <= derivative <= 3:
             sc = pw.__dict__.get("_scalar")  # the compiled scalar path (see Piecewise.__call__)
             if sc:
                 return sc(times, derivative)  # type: ignore[no-any-return]
-        return pw(times, derivative, out)
+        return pw(times, derivative, out, fast=fast)
 
     # -- calculus (the engine's, on the compiled segments) ------------------------------------
     def integrate(self, a: float, b: float) -> float:

@@ -90,11 +90,21 @@ def _describe(x: Any) -> str:
     return type(x).__name__
 
 
+# spelled-out names of the short fields (a key's "time" is its "t"): the hint for an unknown
+# field names the field it spells out before any near spelling (difflib finds "meta" for "time")
+_SPELLED_OUT = {"time": "t", "frame": "t", "value": "v", "val": "v", "value_in": "v_in",
+                "quat": "q", "quaternion": "q", "rotation": "q", "interpolation": "interp",
+                "tangents": "tangent", "in_tangent": "in", "out_tangent": "out", "tangent_in": "in",
+                "tangent_out": "out", "inTangent": "in", "outTangent": "out"}
+
+
 def _check_fields(obj: Mapping[str, Any], allowed: tuple[str, ...], ctx: _Ctx, what: str,
                   prefix: str = "") -> None:
     for name in obj:
         if name not in allowed:
-            near = difflib.get_close_matches(str(name), allowed, n=1, cutoff=0.5)
+            spelled = _SPELLED_OUT.get(str(name))
+            near = ([spelled] if spelled in allowed else
+                    difflib.get_close_matches(str(name), allowed, n=1, cutoff=0.5))
             hint = f"; did you mean {near[0]!r}?" if near else f"; valid fields: {', '.join(allowed)}"
             raise ctx.error(f"unknown field {name!r} in {what}{hint} (free-form data belongs in \"meta\")",
                             field=prefix + str(name))

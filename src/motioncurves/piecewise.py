@@ -493,15 +493,19 @@ class Piecewise:
 
     # -- evaluation ----------------------------------------------------------------------------
     @overload
-    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None) -> float: ...
+    def __call__(self, times: ScalarTime, derivative: int = 0, out: None = None, *,
+                 fast: bool | None = None) -> float: ...
     @overload
     def __call__(self, times: ArrayTimes, derivative: int = 0,
-                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64]: ...
+                 out: NDArray[np.float64] | None = None, *,
+                 fast: bool | None = None) -> NDArray[np.float64]: ...
     @overload
     def __call__(self, times: ArrayLike, derivative: int = 0,
-                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float: ...
+                 out: NDArray[np.float64] | None = None, *,
+                 fast: bool | None = None) -> NDArray[np.float64] | float: ...
     def __call__(self, times: ArrayLike, derivative: int = 0,
-                 out: NDArray[np.float64] | None = None) -> NDArray[np.float64] | float:
+                 out: NDArray[np.float64] | None = None, *,
+                 fast: bool | None = None) -> NDArray[np.float64] | float:
         """Value (or a derivative, per time unit) at ``times``, shaped as numpy does.
 
         Parameters
@@ -513,6 +517,10 @@ class Piecewise:
         out : numpy.ndarray, optional
             An array of ``times``' shape that receives the result (and is returned), as numpy's
             ``out=``; it must be float64 (no cast is made, as for ``numpy.dot``).
+        fast : bool, optional
+            The compiled kernels, as for :func:`evaluate`: ``None`` (default) uses them once they
+            are loaded, ``True`` loads and uses them now, ``False`` is the numpy path (the
+            reference; one number then also takes it, not the compiled scalar kernel).
 
         Returns
         -------
@@ -531,8 +539,8 @@ class Piecewise:
         cls = times.__class__
         if derivative.__class__ is not int:
             derivative = derivative_order(derivative)
-        if out is None and not self.bounded and (cls is float or cls is int or isinstance(times, float)) \
-                and 0 <= derivative <= 3:
+        if out is None and fast is not False and not self.bounded \
+                and (cls is float or cls is int or isinstance(times, float)) and 0 <= derivative <= 3:
             # one number: the compiled scalar kernel, no arrays (kept in the instance dict, like
             # the cached table; None: the kernels are not loaded yet, False: none for this curve)
             sc = self.__dict__.get("_scalar")
@@ -547,7 +555,7 @@ class Piecewise:
                 return sc(x, derivative)  # type: ignore[no-any-return]
         t = as_times(times)
         flat = t.ravel()
-        res = evaluate(self.table, flat, derivative)[0]
+        res = evaluate(self.table, flat, derivative, fast=fast)[0]
         if self.bounded:  # NaN outside [t_0, t_n], the end segments' own values at t_0 and t_n
             lo, hi = self.domain
             with np.errstate(invalid="ignore"):
