@@ -569,3 +569,59 @@ def test_gltf_round_trip_keeps_the_skeleton_and_simplify_keeps_the_pose(tmp_path
     mc.io.write_gltf(small, simple)
     c = _gltf_world_positions(simple, times)
     assert max(float(np.abs(a[k] - c[k]).max()) for k in a) < 0.01
+
+
+# -- BVH -> glTF -> BVH: the hierarchy from the glTF node tree ------------------------------------------
+
+@pytest.mark.parametrize("name", sorted(p.name for p in (Path(__file__).parent / "data" / "bvh").glob("*.bvh")))
+def test_bvh_gltf_bvh_round_trip_keeps_hierarchy_offsets_and_motion(name: str, tmp_path: Path) -> None:
+    """take.bvh -> take.glb -> back.bvh: the same joints, parents, channels (in order), end sites
+    and offsets (to glTF's float32), and the same motion on the dense grid within the two reported
+    errors (glTF's and the BVH writer's, which measures the BVH read back against the glTF clip)."""
+    from motioncurves.io import read_any, write_any
+    from motioncurves.measure import angle_deviation
+    from motioncurves.quaternion import euler_to_quaternion
+
+    src = Path(__file__).parent / "data" / "bvh" / name
+    orig = read_any(src)
+    glb_report = write_any(orig, tmp_path / "take.glb")
+    gltf_err = next(iter(glb_report["animations"].values()))["channels"]
+    mid = read_any(tmp_path / "take.glb")
+    assert "bvh" not in (mid.meta or {})
+    report = write_any(mid, tmp_path / "back.bvh")
+    back = read_any(tmp_path / "back.bvh")
+    j0, j1 = orig.meta["bvh"]["joints"], back.meta["bvh"]["joints"]
+    assert [(j["name"], j["parent"], j["channels"], len(j.get("end_sites", []))) for j in j0] == \
+        [(j["name"], j["parent"], j["channels"], len(j.get("end_sites", []))) for j in j1]
+    for a, b in zip(j0, j1, strict=True):
+        np.testing.assert_allclose(b["offset"], a["offset"], rtol=1e-6, atol=1e-6)
+        for ea, eb in zip(a.get("end_sites", []), b.get("end_sites", []), strict=True):
+            np.testing.assert_allclose(eb, ea, rtol=1e-6, atol=1e-6)
+    assert set(back.channels) == set(orig.channels)
+    frames = orig.channels[next(iter(orig.channels))].times  # (BVH: a key per frame, in frames)
+    fine = np.linspace(frames[0], frames[-1], 16 * (len(frames) - 1) + 1) + 1e-3 * (frames[1] - frames[0])
+    sec = 1.0 / orig.fps
+    for j in j0:
+        n = j["name"]
+        for c in "XYZ":
+            ch = f"{n}.{c}position"
+            if ch in orig.channels:
+                key = f"{n}.translation.{c.lower()}"
+                at_frames = np.abs(back.channels[ch](frames) - orig.channels[ch](frames)).max()
+                assert at_frames <= gltf_err[key]["max_error"] + report[key]["max_error"] + 1e-12, (ch, at_frames)
+                between = np.abs(back.channels[ch](fine) + j["offset"]["XYZ".index(c)]
+                                 - mid.channels[key](fine * sec)).max()  # a finer grid than the report's
+                assert between <= report[key]["max_error"] * (1 + 1e-6) + 1e-12, (ch, between, report[key])
+        rot = [c for c in j["channels"] if c.endswith("rotation")]
+        if rot:
+            order = "".join(c[0] for c in rot)
+
+            def quats(clip: mc.Clip, t: np.ndarray, n: str = n, rot: list[str] = rot, order: str = order) -> np.ndarray:
+                return euler_to_quaternion(np.stack([clip.channels[f"{n}.{c}"](t) for c in rot], axis=1), order)
+
+            key = f"{n}.rotation"
+            dots = np.abs(np.sum(quats(orig, frames) * quats(back, frames), axis=1))
+            at_frames = 2 * np.arccos(np.minimum(dots, 1.0)).max()  # (the frames themselves)
+            assert at_frames <= gltf_err[key]["max_error"] + report[key]["max_error"] + 1e-6, (n, at_frames)
+            d = angle_deviation(lambda x, m=mid, k=key: m.channels[k](x * sec), lambda x, b=back: quats(b, x), fine)
+            assert d.value <= report[key]["max_error"] * (1 + 1e-6) + 1e-12, (n, d, report[key])

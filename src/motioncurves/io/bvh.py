@@ -525,6 +525,9 @@ def write_bvh(clip: Clip, path: str | os.PathLike[str],
 
     file = str(path)
     bvh = (clip.meta or {}).get("bvh") if isinstance(clip.meta, Mapping) else None
+    gltf = (clip.meta or {}).get("gltf") if isinstance(clip.meta, Mapping) else None
+    if not isinstance(bvh, Mapping) and isinstance(gltf, Mapping) and isinstance(gltf.get("skeleton"), Mapping):
+        return _write_node_tree(clip, path, precision)
     if not isinstance(bvh, Mapping):
         raise FormatError(
             "the clip's meta holds no BVH hierarchy (meta.bvh): read it from a BVH file to keep the skeleton",
@@ -712,7 +715,8 @@ def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = Non
     for j in joints:  # one loop per joint
         name = j["name"]
         offset = [float(x) * scale for x in j["offset"]]
-        node: dict[str, Any] = {"name": name, "translation": offset, "children": list(j.get("children", []))}
+        node: dict[str, Any] = {"name": name, "translation": offset, "children": list(j.get("children", [])),
+                                "extras": {"bvh": {"channels": list(j["channels"])}}}
         for k, end in enumerate(j.get("end_sites", [])):
             end_name = f"{name}_end" if k == 0 else f"{name}_end{k + 1}"
             node["children"].append(end_name)
@@ -737,3 +741,180 @@ def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = Non
              "skeleton": {"nodes": nodes, "roots": roots}, "notes": notes}
     return Clip(channels, fps=clip.fps, time_unit=clip.time_unit,
                 meta={"source": meta.get("source"), "gltf": gmeta})
+
+
+# -------------------------------------------------------------------------------------------------
+# a node tree (glTF's skeleton) as a BVH hierarchy
+# -------------------------------------------------------------------------------------------------
+
+#: the rotation channels a joint gets when its node does not say (``extras.bvh.channels``)
+DEFAULT_ROTATION = ["Zrotation", "Xrotation", "Yrotation"]
+
+
+def joints_of_node_tree(clip: Clip, file: str | None = None) -> tuple[list[dict[str, Any]], list[str]]:
+    r"""The BVH hierarchy of a clip's node tree (``meta["gltf"]["skeleton"]``, as read from glTF).
+
+    Parameters
+    ----------
+    clip : Clip
+        A clip with ``meta["gltf"]["skeleton"]`` (``nodes``: ``name``, ``children``, rest
+        ``translation``/``rotation``/``scale``/``matrix``, ``extras``; ``roots``).
+    file : str, optional
+        The file errors name.
+
+    Returns
+    -------
+    joints : list of dict
+        ``meta["bvh"]["joints"]`` entries (``name``, ``parent``, ``offset``, ``channels``,
+        ``children``, ``end_sites``) in depth-first order from the roots.
+    notes : list of str
+        What BVH cannot keep of the tree.
+
+    Notes
+    -----
+    A joint's ``OFFSET`` is its node's rest translation; a node whose translation is animated
+    (``NODE.translation.x|y|z``) gets ``X/Y/Zposition`` channels (the animated translation less
+    the offset); every joint gets three rotation channels, in the order its node's
+    ``extras.bvh.channels`` records (what :func:`skeleton_clip` writes), else Z, X, Y. A leaf node
+    with no animation becomes its parent's ``End Site``. Node scale (rest or animated), rest
+    matrices and animated weights have no BVH equivalent: they are named in ``notes``.
+    """
+    sk = clip.meta["gltf"]["skeleton"]  # type: ignore[index]
+    nodes = {n["name"]: n for n in sk.get("nodes", []) if isinstance(n, Mapping) and isinstance(n.get("name"), str)}
+    notes: list[str] = []
+    moved = {n.split(".")[0] for n in clip.channels if ".translation" in n}
+    turned = {n.split(".")[0] for n in clip.channels if n.endswith(".rotation") or ".rotation." in n}
+    animated = moved | turned | {n.split(".")[0] for n in clip.channels}
+    joints: list[dict[str, Any]] = []
+    dropped_scale: list[str] = []
+
+    def visit(name: str, parent: str | None) -> None:
+        node = nodes[name]
+        if node.get("scale") is not None and [float(x) for x in node["scale"]] != [1.0, 1.0, 1.0]:
+            dropped_scale.append(name)
+        if node.get("matrix") is not None:
+            notes.append(f"node {name!r}: a rest matrix has no BVH equivalent (its offset is taken as 0)")
+        extras = node.get("extras")
+        given = extras.get("bvh", {}).get("channels") if isinstance(extras, Mapping) and \
+            isinstance(extras.get("bvh"), Mapping) else None
+        pos = [c for c in (given or []) if c.endswith("position")]
+        rot = [c for c in (given or []) if c.endswith("rotation")] or list(DEFAULT_ROTATION)
+        if name in moved and not pos:
+            pos = ["Xposition", "Yposition", "Zposition"]
+        j: dict[str, Any] = {"name": name, "parent": parent, "offset": [float(x) for x in node.get("translation")
+                                                                       or (0.0, 0.0, 0.0)],
+                             "channels": (pos + rot) if given is None else [c for c in given if c in pos + rot],
+                             "children": [], "end_sites": []}
+        joints.append(j)
+        for c in node.get("children", []):
+            if c not in nodes:
+                continue
+            kid = nodes[c]
+            if not kid.get("children") and c not in animated:
+                j["end_sites"].append([float(x) for x in kid.get("translation") or (0.0, 0.0, 0.0)])
+                if kid.get("rotation") is not None or kid.get("scale") is not None:
+                    notes.append(f"node {c!r} written as an End Site: its rest rotation/scale is not kept")
+            else:
+                j["children"].append(c)
+                visit(c, name)
+
+    for r in sk.get("roots", []):
+        if r in nodes:
+            visit(r, None)
+    if dropped_scale:
+        notes.append(f"BVH has no scale: the rest scale of {len(dropped_scale)} node(s) is not kept "
+                     f"({', '.join(dropped_scale[:3])}{', ...' if len(dropped_scale) > 3 else ''})")
+    return joints, notes
+
+
+def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | str | None) -> dict[str, Any]:
+    """:func:`write_bvh` of a clip with a node tree (read from glTF): the hierarchy of
+    :func:`joints_of_node_tree`, every whole frame of the clip's range, Euler angles continuous
+    from frame to frame (:func:`motioncurves.euler.euler_branch`); the report measures, per node
+    channel, what a reader of the BVH evaluates (linear keys per frame, the angles composed in
+    the channel order) against the clip on the dense grid: translations in the clip's units, rotations
+    as the angle between the two (radians, as glTF's report)."""
+    from ..euler import euler_branch
+    from ..measure import angle_deviation, deviation
+    from ..quaternion import QuaternionCurve, euler_to_quaternion
+    from .csv import keyed_curve
+
+    file = str(path)
+    joints, notes = joints_of_node_tree(clip, file)
+    if not joints:
+        raise FormatError("the clip's node tree (meta.gltf.skeleton) has no root node", file=file,
+                          field="meta.gltf.skeleton")
+    lo, hi = clip.time_range
+    per = 1.0 if clip.time_unit == "frame" else clip.fps
+    frames = np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
+    times = frames if clip.time_unit == "frame" else frames / clip.fps
+    tl = times.tolist()
+    nodes = {n["name"]: n for n in clip.meta["gltf"]["skeleton"]["nodes"]}  # type: ignore[index]
+    channels: dict[str, Curve] = {}
+    used: set[str] = set()
+    for j in joints:  # one loop per joint
+        name = j["name"]
+        for axis, c in enumerate("XYZ"):
+            if f"{c}position" in j["channels"]:
+                ch = clip.channels.get(f"{name}.translation.{c.lower()}")
+                vals = (np.asarray(ch(times), float) - j["offset"][axis]) if ch is not None else np.zeros(len(tl))
+                used.add(f"{name}.translation.{c.lower()}")
+                channels[f"{name}.{c}position"] = keyed_curve(tl, vals.tolist(), "linear")
+        rot = [c for c in j["channels"] if c.endswith("rotation")]
+        if rot:
+            q = clip.channels.get(f"{name}.rotation")
+            if not isinstance(q, QuaternionCurve):
+                from ..quaternion import QuaternionKey
+
+                x, y, z, w = (float(v) for v in nodes[name].get("rotation") or (0.0, 0.0, 0.0, 1.0))
+                q = QuaternionCurve((QuaternionKey(tl[0], (x, y, z, w)),))  # the rest rotation (glTF: x, y, z, w)
+            else:
+                used.add(f"{name}.rotation")
+            order = "".join(c[0] for c in reversed(rot)).lower()
+            e = euler_branch(q, times, order)  # degrees about X, Y, Z
+            for c in rot:
+                channels[f"{name}.{c}"] = keyed_curve(tl, e[:, "XYZ".index(c[0])].tolist(), "linear")
+    bvh_meta = {"joints": joints, "frame_time": 1.0 / clip.fps}
+    flat = Clip(channels, fps=clip.fps, time_unit=clip.time_unit, meta={"bvh": bvh_meta})
+    write_bvh(flat, path, "repr" if precision is None else precision)
+    back = read_bvh(path)
+    scale = 1.0 if clip.time_unit == "frame" else clip.fps  # (the BVH reads back in frames)
+    report: dict[str, Any] = {}
+    for j in joints:
+        name = j["name"]
+        for axis, c in enumerate("XYZ"):
+            key = f"{name}.translation.{c.lower()}"
+            if key in used:
+                src = clip.channels[key]
+                got = back.channels[f"{name}.{c}position"]
+
+                def moved(t: np.ndarray, g: Any = got, o: float = j["offset"][axis]) -> np.ndarray:
+                    return np.asarray(g(np.asarray(t) * scale), float) + o
+
+                d = deviation(src, moved)
+                report[key] = {"keys": len(tl), "max_error": d.value, "at": d.at if d.value > 0 else None,
+                               "readers": {"motioncurves": d.value}, "fitted": False,
+                               "notes": ["as X/Y/Zposition less the joint's OFFSET, one sample per frame"]}
+        key = f"{name}.rotation"
+        if key in used:
+            rot = [c for c in j["channels"] if c.endswith("rotation")]
+            cols = [back.channels[f"{name}.{c}"] for c in rot]
+            order = "".join(c[0] for c in rot)
+
+            def quats(t: np.ndarray, cols: list[Any] = cols, order: str = order) -> np.ndarray:
+                tt = np.asarray(t, float) * scale
+                return euler_to_quaternion(np.stack([np.asarray(c(tt), float) for c in cols], axis=1), order)
+
+            d = angle_deviation(clip.channels[key], quats)
+            report[key] = {"keys": len(tl), "max_error": d.value, "at": d.at if d.value > 0 else None,
+                           "readers": {"motioncurves": d.value}, "fitted": False,
+                           "notes": [f"as Euler angles {' '.join(rot)} (degrees, continuous), one sample per frame; "
+                                     "max_error is the rotation angle in radians"]}
+    for n in clip.channels:
+        if n not in used and n.split(".")[0] not in report:
+            report[n] = {"keys": 0, "max_error": math.inf, "at": None, "readers": {}, "fitted": False,
+                         "notes": ["not written: BVH holds joint translations and rotations only"]}
+    if notes:
+        first = next(iter(report))
+        report[first]["notes"] = list(report[first]["notes"]) + notes
+    return report

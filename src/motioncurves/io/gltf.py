@@ -748,6 +748,8 @@ def _skeleton_meta(doc: _Doc, labels: list[str]) -> dict[str, Any]:
             v = getattr(n, attr, None)
             if isinstance(v, list) and all(isinstance(x, (int, float)) and math.isfinite(x) for x in v):
                 node[attr] = [float(x) for x in v]
+        if isinstance(n.extras, dict) and n.extras:
+            node["extras"] = n.extras
         nodes.append(node)
     scenes = doc.gltf.scenes or []
     si = doc.gltf.scene if isinstance(doc.gltf.scene, int) and 0 <= doc.gltf.scene < len(scenes) else 0
@@ -1662,6 +1664,8 @@ def _new_document(labels: list[str], weights: dict[str, int], blob: _Blob,
             kids = [index[c] for c in n.get("children", [])]
             if kids:
                 node["children"] = kids
+            if isinstance(n.get("extras"), Mapping) and n["extras"]:
+                node["extras"] = dict(n["extras"])
             nodes.append(node)
         roots = [index[r] for r in skeleton["roots"]]
     known = {n["name"] for n in nodes}
