@@ -247,3 +247,22 @@ def test_a_renaming_the_target_forces_is_reported_and_matches_the_file(tmp_path:
     assert main(["convert", str(src), str(tmp_path / "b.anim"), "--report"]) == 0
     out, err = capsys.readouterr()
     assert "renames" not in err and all("name_in_file" not in e for e in json.loads(out).values())
+
+
+def test_unknown_output_extension_is_a_usage_error(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    from motioncurves import io as mcio
+
+    for name, message in (("x.xyz", "cannot tell the output format from the extension '.xyz'"),
+                          ("x.fbx", "motioncurves cannot write fbx files")):
+        with pytest.raises(SystemExit) as e:
+            main(["convert", str(BALL), str(tmp_path / name)])
+        err = capsys.readouterr().err
+        assert e.value.code == 2 and message in err, err
+        assert all(ext in err for ext in mcio.extensions(writable=True))
+        assert not (tmp_path / name).exists()
+    with pytest.raises(SystemExit) as e:
+        main(["convert", "--help"])
+    helptext = " ".join(capsys.readouterr().out.split())
+    for ext in mcio.extensions():  # every registered extension, and Lottie, in the help
+        assert ext in helptext, ext
+    assert "Lottie" in helptext and "lottie" in helptext

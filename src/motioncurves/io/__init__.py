@@ -25,7 +25,7 @@ if TYPE_CHECKING:
 
     from ..clip import Clip
 
-__all__ = ["format_of", "read_any", "write_any"]
+__all__ = ["format_of", "extensions", "read_any", "write_any"]
 
 #: format name -> file extensions
 FORMATS: dict[str, tuple[str, ...]] = {
@@ -59,6 +59,29 @@ WRITERS: dict[str, str] = {
     "maya": "motioncurves.io.maya:write_maya",
     "lottie": "motioncurves.io.lottie:write_lottie",
 }
+
+
+def extensions(*, writable: bool = False) -> tuple[str, ...]:
+    """Every file extension :func:`format_of` knows, from :data:`FORMATS` (the one registry).
+
+    Parameters
+    ----------
+    writable : bool, default False
+        Only the extensions of formats with a writer in :data:`WRITERS`.
+
+    Returns
+    -------
+    tuple of str
+        The extensions, lower case with their dot, in the registry's order (a Lottie document is
+        a ``.json`` file, told from a motioncurves document by its content when read).
+
+    Examples
+    --------
+    >>> from motioncurves.io import extensions
+    >>> ".anim" in extensions(writable=True), ".fbx" in extensions(writable=True)
+    (True, False)
+    """
+    return tuple(e for name, exts in FORMATS.items() if not writable or name in WRITERS for e in exts)
 
 
 def _resolve(spec: str) -> Any:
@@ -117,7 +140,7 @@ def format_of(path: str | os.PathLike[str], fmt: str | None = None, *, reading: 
     for name, exts in FORMATS.items():
         if suffix in exts:
             return name
-    known = ", ".join(e for exts in FORMATS.values() for e in exts)
+    known = ", ".join(extensions())
     raise FormatError(f"cannot tell the format from the extension {suffix!r} (known: {known}); "
                       "name it with --from/--to", file=str(path))
 

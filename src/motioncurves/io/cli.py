@@ -1,7 +1,10 @@
 """The ``convert`` verb: ``motioncurves convert IN OUT [--from F] [--to F] [--clip NAME]``.
 
-Formats come from the extensions (``.json`` motioncurves, ``.gltf``/``.glb``, ``.bvh``, ``.csv``)
-or ``--from``/``--to``. A source holding several clips (a glTF file with several animations, an
+Formats come from the extensions (those of :data:`motioncurves.io.FORMATS`:
+``.json``/``.mc`` motioncurves, ``.gltf``/``.glb``, ``.bvh``, ``.csv``, ``.usda``/``.usdc``/``.usd``,
+``.ma``/``.anim``, ``.fbx`` read only; Lottie is a ``.json`` told by its content, or ``--to lottie``)
+or ``--from``/``--to``; an output extension nothing writes is a usage error (exit 2) listing the
+writable ones. A source holding several clips (a glTF file with several animations, an
 FBX file's stacks) keeps them all when the target holds several too (glTF); to a one-clip format
 it takes ``--clip NAME``, by default the first, and then says on stderr, in one line, which it
 kept of how many, naming them; ``--all --out-dir DIR`` writes one file per clip instead
@@ -36,17 +39,22 @@ __all__ = ["register", "cmd_convert", "cmd_to_euler"]
 
 def register(subparsers: Any) -> None:
     """Add the ``convert`` verb to the main parser's subparsers."""
+    from .. import io as mcio
+
+    read_only = [e for e in mcio.extensions() if e not in mcio.extensions(writable=True)]
     p = subparsers.add_parser(
         "convert",
         help="Convert between motioncurves JSON, glTF 2.0, BVH, CSV, USD, Maya, FBX (read) and Lottie.",
-        description="Convert IN to OUT; formats from the extensions (.json .gltf .glb .bvh .csv) "
+        description="Convert IN to OUT; formats from the extensions (" + " ".join(mcio.extensions(writable=True))
+        + (f"; read only: {' '.join(read_only)}" if read_only else "")
+        + "; a Lottie document is a .json file, told by its content when read, --to lottie when written) "
         "or --from/--to.",
     )
     p.add_argument(
         "--from", dest="from_format", metavar="F",
-        help="the format of IN (motioncurves, gltf, bvh, csv, usd, maya, fbx, lottie)"
+        help=f"the format of IN ({', '.join(mcio.READERS)})"
     )
-    p.add_argument("--to", dest="to_format", metavar="F", help="the format of OUT")
+    p.add_argument("--to", dest="to_format", metavar="F", help=f"the format of OUT ({', '.join(mcio.WRITERS)})")
     p.add_argument("--clip", help="which clip of a source holding several (default: the first; a glTF target "
                                   "keeps them all)")
     p.add_argument("--all", action="store_true",
@@ -139,7 +147,7 @@ def cmd_to_euler(args: argparse.Namespace) -> int:
                           + (" (near gimbal lock the angles turn without bound)" if e.notes else "")
                           + "; allow a larger --max-error", file=args.input, channel=n)
     args.file = args.output
-    dst = mcio.format_of(args.output, _format_name(args.to_format, "--to"), reading=False)
+    dst = _target_format(args.output, _format_name(args.to_format, "--to"))
     mcio.write_any(out, args.output, fmt=dst)
     worst = max(splits.items(), key=lambda kv: kv[1].max_error, default=None)
     added = sum(e.extra_keys for e in splits.values())
@@ -169,6 +177,25 @@ def cmd_convert_many(args: argparse.Namespace) -> int:
     if ext is None:
         raise UsageError(f"unknown --to format {args.to_format!r}; known: {', '.join(sorted(TARGET_EXTENSIONS))}")
     return batch.dispatch(args, "convert", cmd_convert, ext=ext)
+
+
+def _target_format(path: str, fmt: str | None) -> str:
+    """The format of an output file; an extension (or format) nothing writes is a usage error (exit 2)
+    naming the writable extensions, from the registry (:func:`motioncurves.io.extensions`)."""
+    from pathlib import Path
+
+    from .. import io as mcio
+
+    known = ", ".join(mcio.extensions(writable=True))
+    if fmt is None:
+        suffix = Path(path).suffix.lower()
+        if suffix not in mcio.extensions():
+            raise UsageError(f"{path}: cannot tell the output format from the extension {suffix!r} "
+                             f"(known: {known}); name it with --to")
+    name = mcio.format_of(path, fmt, reading=False)
+    if name not in mcio.WRITERS:
+        raise UsageError(f"{path}: motioncurves cannot write {name} files (writable: {known})")
+    return name
 
 
 def _format_name(fmt: str | None, option: str = "--from") -> str | None:
@@ -272,7 +299,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
     if every_clip and args.clip is not None:
         raise UsageError("give --clip NAME (one clip) or --all (every clip), not both")
     src = mcio.format_of(args.input, _format_name(args.from_format))
-    dst = mcio.format_of(args.output.replace("{clip}", "clip"), _format_name(args.to_format, "--to"), reading=False)
+    dst = _target_format(args.output.replace("{clip}", "clip"), _format_name(args.to_format, "--to"))
     write_opts: dict[str, Any] = {}
     if dst == "gltf" and args.to_format is not None and args.to_format.lower() in ("glb", "gltf"):
         write_opts["binary"] = args.to_format.lower() == "glb"
