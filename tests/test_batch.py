@@ -178,3 +178,22 @@ def test_batch_mistakes_are_one_line_errors(tmp_path: Path, capsys: pytest.Captu
         os.chdir(cwd)
     err = capsys.readouterr().err
     assert code == 1 and message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_summary_counts_the_keys_of_every_format(tmp_path: Path) -> None:
+    # keys_in was null for every input but motioncurves JSON; now each readable file is counted
+    # through its reader (a BVH frame is a key of each channel), output too
+    ins = make_inputs(tmp_path / "in", 1)
+    ball = tmp_path / "in" / "ball.json"
+    shutil.copyfile(EXAMPLES / "bouncing_ball.json", ball)
+    out = tmp_path / "out"
+    code = main(["convert", str(tmp_path / "in"), "--out-dir", str(out), "--to", "bvh", "--workers", "1"])
+    summary = json.loads((out / batch.SUMMARY_NAME).read_text())
+    files = {Path(f["input"]).name: f for f in summary["files"]}
+    clip = mc.io.read_any(ins[0])
+    want = sum(len(ch.keys) for ch in clip.channels.values())
+    assert want > 0 and files["take_000.bvh"]["keys_in"] == want
+    assert files["take_000.bvh"]["status"] == "ok" and files["take_000.bvh"]["keys_out"] == want
+    ball_keys = sum(len(ch.keys) for ch in mc.load(str(ball)).channels.values())
+    assert files["ball.json"]["keys_in"] == ball_keys  # counted whether its conversion worked or not
+    assert code in (0, 1)

@@ -20,7 +20,10 @@ partial ones, and ``--resume`` skips inputs whose outputs exist and are newer. A
 outright cannot remove its hidden temporary file; the run removes such leftovers beside its
 outputs when its tasks have ended, and again before the next run starts. A bad file is
 reported, counted and skipped; the run exits 1 at the end if any input failed. A summary (JSON
-and text: per file status, time, key counts, errors) is written beside the outputs.
+and text: per file status, time, key counts, errors) is written beside the outputs: ``keys_in``
+and ``keys_out`` count the keys of every clip in the input and the output (a BVH frame is a key
+of each channel; B-spline control points and rotation keys count as keys), ``null`` only for a
+file that cannot be read (a failed job's output is not counted).
 """
 
 from __future__ import annotations
@@ -176,12 +179,22 @@ def up_to_date(src: Path, dst: Path) -> bool:
 
 
 def _count_keys(path: str | None) -> int | None:
-    """Keys (or B-spline control points) in a motioncurves file, read without building curves."""
-    if path is None or not path.lower().endswith(".json") or not os.path.exists(path):
+    """Keys (B-spline control points, rotation keys) of every clip in a file, or None when it
+    cannot be read.
+
+    A motioncurves file is counted from its JSON without building curves; any other format (BVH,
+    glTF, USD, Maya, CSV, Lottie, FBX) through its reader (:func:`motioncurves.io.read_clips`),
+    counting each channel's keys as that reader gives them (a BVH frame is a key of each channel).
+    """
+    if path is None or not os.path.exists(path):
         return None
+    if not path.lower().endswith(".json"):
+        return _count_clip_keys(path)
     try:
         with open(path, encoding="utf-8") as f:
             doc = json.load(f)
+        if "channels" not in doc:  # a .json that is not a motioncurves document (Lottie)
+            return _count_clip_keys(path)
         total = 0
         for ch in doc["channels"].values():
             if "keys" in ch:
@@ -193,6 +206,22 @@ def _count_keys(path: str | None) -> int | None:
         return total
     except (OSError, ValueError, KeyError, TypeError, AttributeError):
         return None
+
+
+def _count_clip_keys(path: str) -> int | None:
+    """Keys of every clip of any readable file (see :func:`_count_keys`)."""
+    from .bspline import BSplineCurve
+    from .io import read_clips
+
+    try:
+        clips = read_clips(path)
+    except Exception:  # noqa: BLE001 - an unreadable file has no count (its error is the verb's to report)
+        return None
+    total = 0
+    for clip in clips.values():
+        for ch in clip.channels.values():
+            total += len(ch.control) if isinstance(ch, BSplineCurve) else len(ch.keys)
+    return total
 
 
 def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
