@@ -252,3 +252,21 @@ def test_the_numpy_euler_path_is_scipys(monkeypatch: pytest.MonkeyPatch) -> None
         numpy_only = euler.euler_quaternions(angles, order)
         assert np.allclose(np.abs(np.sum(numpy_only * with_scipy[order], axis=1)), 1.0, atol=1e-12), order
         assert np.max(np.abs(euler._primary(q, order) - euler._primary_numpy(q, order))) == 0.0
+
+
+def test_cli_says_the_rotations_as_euler_in_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    # CesiumMan has 19 rotation channels: one stderr line for them all (count, first names, the
+    # largest error), not one per channel; the report keeps every channel's note
+    out = tmp_path / "cesium.anim"
+    assert main(["convert", str(CESIUM), str(out), "--report"]) == 0
+    captured = capsys.readouterr()
+    report = json.loads(captured.out)
+    rotations = [n for n, e in report.items() if isinstance(e, dict) and "euler" in e]
+    assert len(rotations) == 19
+    lines = [ln for ln in captured.err.splitlines() if "Euler angles" in ln]
+    assert len(lines) == 1, captured.err
+    worst = max(rotations, key=lambda n: report[n]["euler"]["max_error_deg"])
+    assert "19 rotation (quaternion) channels" in lines[0] and ", and 16 more" in lines[0]
+    assert all(n in lines[0] for n in rotations[:3]) and f"({worst};" in lines[0]
+    assert f"{report[worst]['euler']['max_error_deg']:.3g} degrees" in lines[0]
+    assert all(any("written as Euler angles" in n for n in report[r]["notes"]) for r in rotations)

@@ -371,11 +371,17 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
     elif isinstance(result, dict):
         renamed = {name: entry["name_in_file"] for name, entry in result.items()
                    if isinstance(entry, dict) and entry.get("name_in_file") is not None}
+        eulers = {name: entry["euler"] for name, entry in result.items()
+                  if isinstance(entry, dict) and isinstance(entry.get("euler"), dict)}
         for name, entry in result.items():
             for note in entry.get("notes", []) if isinstance(entry, dict) else []:
                 if name in renamed and note.startswith("read back as "):
                     continue  # said once below
+                if name in eulers and note.startswith("rotation (quaternion) written as Euler angles"):
+                    continue  # said once for all of them below
                 print(f"motioncurves convert: note: {name}: {note}", file=sys.stderr)
+        if eulers:  # one line for every rotation written as Euler angles (--report has each channel's)
+            print(f"motioncurves convert: note: {_euler_summary(eulers)}", file=sys.stderr)
         if renamed:  # the renaming the target format forces, in one line (each entry's notes say why)
             pairs = ", ".join(f"{a} -> {b if isinstance(b, str) else ' '.join(b)}"
                               for a, b in list(renamed.items())[:4])
@@ -385,6 +391,24 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
     if args.report:
         json.dump(json_report(result), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
+
+
+def _euler_summary(eulers: dict[str, dict[str, Any]], shown: int = 3) -> str:
+    """One line for the rotation (quaternion) channels a writer stored as Euler angles: how many,
+    the first ``shown`` by name, their orders, the keys added and the largest rotation error read
+    back (from each report entry's ``euler`` record)."""
+    names = list(eulers)
+    listed = ", ".join(names[:shown]) + (f", and {len(names) - shown} more" if len(names) > shown else "")
+    orders = sorted({str(e.get("order")) for e in eulers.values()})
+    added = sum(int(e.get("extra_keys", 0)) for e in eulers.values())
+    worst = max(names, key=lambda n: float(eulers[n].get("max_error_deg", 0.0)))
+    w = eulers[worst]
+    n = len(names)
+    return (f"{n} rotation (quaternion) channel{'s' if n != 1 else ''} written as Euler angles in degrees "
+            f"({listed}), rotation order{'s' if len(orders) != 1 else ''} {', '.join(orders)}, {added} "
+            f"key{'s' if added != 1 else ''} added for the tolerance; largest rotation error read back "
+            f"{float(w.get('max_error_deg', 0.0)):.3g} degrees ({worst}; tolerance "
+            f"{float(w.get('tolerance_deg', 0.0)):.3g}); --report lists each channel")
 
 
 def json_report(report: Any) -> Any:
