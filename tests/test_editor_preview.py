@@ -334,3 +334,33 @@ def test_the_view_frames_its_objects_when_it_opens_and_on_home(browser: Any, tmp
         assert not ed.errors, ed.errors
     finally:
         ed.close()
+
+
+def test_the_3d_view_shows_the_counters_frame_at_every_step_of_playback(opened: Any, tmp_path: Path) -> None:
+    """While playing, the 3-D view poses and draws the frame the timeline chose in the same
+    animation frame as the frame counter's text is set (App.drawNow's frame): at every step its
+    "frame N" label, the time it posed and the frame it drew equal the counter's (it was drawn at
+    the next animation frame, so under load it showed frame 43 beside the counter's 48)."""
+    ed = opened(_case("bouncing_ball.json", tmp_path))
+    page = ed.page
+    ed.js("""() => {
+      const tl = window.mcEditor.timeline, pv = window.__mcPreview;
+      window.__steps = [];
+      tl.subscribe((ev) => {
+        if (ev === "playhead" && tl.playing) {
+          const d = pv.drawn();
+          window.__steps.push([tl.frame, tl.time, d.t, d.hud || pv.pv.hud.textContent,
+                               document.getElementById("fc-frame").textContent]);
+        }
+      });
+    }""")
+    page.mouse.move(600, 400)
+    page.keyboard.press("Space")
+    page.wait_for_function("() => window.__steps.length >= 12", timeout=60_000)
+    page.keyboard.press("Space")
+    steps = ed.js("() => window.__steps")
+    assert len({s[0] for s in steps}) >= 6  # it played
+    for frame, time_, drawn_t, hud, counter in steps:
+        assert counter == str(frame), (frame, counter)
+        assert hud.split("·")[0].strip() == f"frame {frame}", (frame, hud)
+        assert drawn_t == time_, (frame, drawn_t, time_)

@@ -60,7 +60,11 @@ export class Preview {
     // time and channel changes from the timeline (timeline.js); the document and the selection from the app
     this.timeline = app.timeline;
     this.timeline.subscribe((ev) => {
-      if (ev === "playhead" || ev === "clip" || ev === "range") this.onTime(ev);
+      // while playing, the pose is drawn in the animation frame that chose the frame (the
+      // timeline's tick, like the graph: App.drawNow), so the view and its "frame N" never
+      // trail the frame counter (drawn at the next animation frame, they showed the frame before)
+      if (ev === "playhead" && this.timeline.playing) this.drawNow();
+      else if (ev === "playhead" || ev === "clip" || ev === "range") this.onTime(ev);
       else if (ev === "play") this.requestRender();  // stopped: drawn again at full resolution
     });
     app.on((what) => this.onEvent(what));
@@ -202,6 +206,12 @@ export class Preview {
     // the user moves the camera, they are framed again for its new shape
     if (this.root && this.framedAspect !== undefined && Math.abs(this.framedAspect - w / h) > 1e-3 * (w / h)
         && !this.cameraMoved && !this.lookThrough) this.frameAll();
+  }
+
+  // pose and draw now (within an animation frame's callback) when a draw is due, not at the next one
+  drawNow() {
+    this.sync();
+    if (this._raf) { cancelAnimationFrame(this._raf); this._raf = 0; this.draw(); }
   }
 
   requestRender() {
@@ -587,6 +597,7 @@ export class Preview {
     if (ce && ce.gizmo) ce.gizmo.visible = true;
     this.drawnCount++;
     this.drawnT = this.lastT;
+    this.drawnFrame = this.app.playhead;
   }
 
   cameraEntry() { return this.entries.find((e) => e.camera) || null; }
@@ -811,7 +822,7 @@ export function mount(app, host, button, options = {}) {
     description: () => pv.desc,
     snapshot: () => pv.snapshot(),
     poseAt: (times, base64) => pv.poseAt(times, base64),
-    drawn: () => ({ count: pv.drawnCount, t: pv.drawnT }),
+    drawn: () => ({ count: pv.drawnCount, t: pv.drawnT, frame: pv.drawnFrame, hud: pv.hud.textContent }),
     show: (on) => pv.setVisible(on, true),
     select: (name) => pv.selectEntry(pv.byName.get(name)),
     selected: () => (pv.selected ? pv.selected.desc.name : null),
