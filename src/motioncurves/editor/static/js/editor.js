@@ -607,6 +607,9 @@ export class App {
     c.addEventListener("pointermove", (e) => this.onMove(e));
     c.addEventListener("pointerup", (e) => this.onUp(e));
     c.addEventListener("pointercancel", () => this.cancelGesture());
+    // the status bar's cursor readout (frame, value under the pointer) is the graph's: cleared
+    // when the pointer leaves it (it kept the last position's numbers, read as current)
+    c.addEventListener("pointerleave", () => this.emit("cursor", null));
     c.addEventListener("wheel", (e) => this.onWheel(e), { passive: false });
     c.addEventListener("contextmenu", (e) => {
       e.preventDefault();

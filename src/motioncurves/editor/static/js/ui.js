@@ -142,9 +142,10 @@ export class UI {
       case "renamemarker": this.promptRenameMarker(arg); break;
       case "layout": this.updateLayout(); break;
       case "drag": this.queueLiveValues(); break;
-      case "cursor": this.cursor = arg; this.throttled("cursor", () => {
-        $("status-cursor").textContent = `frame ${this.cursor[0].toFixed(1)}  value ${formatValue(this.cursor[1])}`;
-      }); break;
+      case "cursor": this.cursor = arg; if (!arg) { $("status-cursor").textContent = ""; break; }
+        this.throttled("cursor", () => {
+          if (this.cursor) $("status-cursor").textContent = `frame ${this.cursor[0].toFixed(1)}  value ${formatValue(this.cursor[1])}`;
+        }); break;
       case "error": this.status(arg, true); break;
       case "status": this.status(arg); break;
       case "menu": this.openMenu(arg, this.mouse[0], this.mouse[1]); break;
