@@ -51,3 +51,35 @@ def test_values_and_marker_labels(browser: Any, tmp_path: Path) -> None:
         assert not ed.errors, ed.errors
     finally:
         ed.close()
+
+
+def test_playhead_value_labels_of_channels_with_close_values_do_not_overlap(browser: Any, tmp_path: Path) -> None:
+    """Where the playhead crosses several curves at nearly the same height, their value labels are
+    pushed apart (none overlaps another: "1.287359" was drawn over "1.221848"), each stays inside
+    the graph, reads its channel's value at the playhead, and they keep the curves' order."""
+    values = [1.0, 1.004, 1.011, 1.02, 1.3]
+    channels = {f"obj{i}.translation.y": {"keys": [{"t": 0, "v": 0.0}, {"t": 10, "v": v}, {"t": 20, "v": 2.0}]}
+                for i, v in enumerate(values)}
+    path = tmp_path / "close.json"
+    path.write_text(json.dumps({"motioncurves": 1, "fps": 24, "channels": channels}))
+    ed = Editor(browser, path)
+    try:
+        ed.js("() => window.mcEditor.timeline.setFrame(10)")
+        ed.set_view(0.0, 20.0, 1.6, 100.0)  # 0.01 a pixel: the first four labels' points lie within 16 px
+        ed.idle()
+        ed.wait("() => (window.mcEditor.app.renderer.playheadLabels || []).length === 5")
+        labels = ed.js("() => window.mcEditor.app.renderer.playheadLabels")
+        h = ed.js("() => window.mcEditor.app.view.h")
+        dots = sorted(lab["dot"] for lab in labels)
+        assert dots[-1] - dots[1] < 16, dots  # they would collide where they were drawn before
+        by_name = {lab["name"]: lab for lab in labels}
+        for i, v in enumerate(values):
+            lab = by_name[f"obj{i}.translation.y"]
+            assert abs(float(lab["text"]) - v) <= 1e-9, lab
+            assert 0 <= lab["y0"] and lab["y1"] <= h, (lab, h)
+        ordered = sorted(labels, key=lambda lab: lab["dot"])
+        for a, b in zip(ordered, ordered[1:], strict=False):
+            assert a["y1"] <= b["y0"], (a, b)  # no two overlap, in the curves' order
+        assert not ed.errors, ed.errors
+    finally:
+        ed.close()

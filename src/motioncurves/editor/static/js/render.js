@@ -26,6 +26,7 @@ export const HANDLE_COLORS = {
 };
 const FONT = "11px Inter, 'Segoe UI', system-ui, 'DejaVu Sans', sans-serif";
 const FONT_B = "600 11px Inter, 'Segoe UI', system-ui, 'DejaVu Sans', sans-serif";
+const PLAYHEAD_LABEL_H = 16;  // the playhead value labels' boxes (px)
 
 export class Renderer {
   constructor(canvas, app) {
@@ -902,6 +903,7 @@ export class Renderer {
     ctx.font = FONT;
     ctx.textBaseline = "middle";
     const t = app.playhead / app.fpu;
+    const labels = [];
     for (const ch of focus) {
       const val = ch.evaluate(t);
       if (!Number.isFinite(val)) continue;
@@ -911,12 +913,30 @@ export class Renderer {
       ctx.fillStyle = app.colorOf(ch.name);
       ctx.beginPath(); ctx.arc(x, y, 3, 0, 2 * Math.PI); ctx.fill();
       const text = formatValue(val);
-      const w = ctx.measureText(text).width + 8;
-      ctx.fillStyle = "rgba(20,21,24,0.85)";
-      ctx.fillRect(x + 6, y - 8, w, 16);
-      ctx.fillStyle = app.colorOf(ch.name);
-      ctx.fillText(text, x + 10, y);
+      labels.push({ name: ch.name, text, dot: y, y, w: ctx.measureText(text).width + 8 });
     }
+    // labels whose boxes would overlap are pushed apart: a sweep down the sorted centres keeps
+    // each box below the one above it, a sweep up keeps the last ones inside the graph
+    const H = PLAYHEAD_LABEL_H, gap = 1;
+    labels.sort((a, b) => a.dot - b.dot);
+    for (let i = 1; i < labels.length; i++) labels[i].y = Math.max(labels[i].y, labels[i - 1].y + H + gap);
+    for (let i = labels.length - 1; i >= 0; i--) {
+      const bottom = i === labels.length - 1 ? v.h - H / 2 : labels[i + 1].y - H - gap;
+      labels[i].y = Math.max(Math.min(labels[i].y, bottom), RULER_H + H / 2);
+    }
+    for (const l of labels) {
+      const color = app.colorOf(l.name);
+      if (Math.abs(l.y - l.dot) > 0.5) {  // a leader from the curve's point to its moved label
+        ctx.strokeStyle = color;
+        ctx.beginPath(); ctx.moveTo(x + 3, l.dot); ctx.lineTo(x + 6, l.y); ctx.stroke();
+      }
+      ctx.fillStyle = "rgba(20,21,24,0.85)";
+      ctx.fillRect(x + 6, l.y - H / 2, l.w, H);
+      ctx.fillStyle = color;
+      ctx.fillText(l.text, x + 10, l.y);
+      l.x0 = x + 6; l.x1 = x + 6 + l.w; l.y0 = l.y - H / 2; l.y1 = l.y + H / 2;
+    }
+    this.playheadLabels = labels;  // what was drawn (the browser tests read it)
   }
 
   // the 2-D cursor: the playhead's frame and the cursor value (S scales values about it)
