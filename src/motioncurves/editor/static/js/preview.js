@@ -271,7 +271,9 @@ export class Preview {
     const size = desc.size > 0 ? desc.size : 1;
     this.size = size;
     const src = desc.source === "gltf" ? (desc.file ? "glTF scene" : "glTF nodes") : desc.source === "bvh" ? "BVH skeleton" : "channels";
-    this.sub.textContent = `${src}${desc.unit ? ` · ${desc.unit}` : ""}`;
+    // what the view shows and its length unit, in words ("channels · m" read as a cut-off text)
+    this.sub.textContent = `${src}${desc.unit ? ` · lengths in ${desc.unit}` : ""}`;
+    this.sub.title = `The 3-D preview shows the ${src}${desc.unit ? `; lengths are in ${desc.unit}` : ""}`;
     this.notes.textContent = (desc.notes || []).join("\n");
     this.notes.hidden = !(desc.notes || []).length;
     if (desc.source === "gltf" && desc.file) await this.buildGltf(desc);

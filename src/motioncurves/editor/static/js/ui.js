@@ -729,7 +729,10 @@ export class UI {
       w.appendChild(cb);
       s.appendChild(w);
       s.appendChild(this.selectField("Regression", ["contain", "keep_ratio", "keep_start"], d.anti_regression, ro || !ch.weighted, (m) => settings({ anti_regression: m }), "ch-ar"));
-      s.appendChild(this.selectField("Smoothing", ["none", "continuous_acceleration"], d.auto_smoothing, ro, (m) => settings({ auto_smoothing: m }), "ch-smooth"));
+      // its value is long ("continuous acceleration"): the field takes the panel's width under its label
+      const smooth = this.selectField("Smoothing", ["none", "continuous_acceleration"], d.auto_smoothing, ro, (m) => settings({ auto_smoothing: m }), "ch-smooth");
+      smooth.classList.add("wide");
+      s.appendChild(smooth);
     }
     const u = el("div", "field");
     u.appendChild(el("label", "", "Unit"));
@@ -821,6 +824,7 @@ export class UI {
     const sel = el("select");
     for (const o of options) { const opt = el("option", "", o.replace(/_/g, " ")); opt.value = o; sel.appendChild(opt); }
     sel.value = value;
+    sel.title = `${label}: ${String(value ?? "").replace(/_/g, " ")}`;
     sel.disabled = ro;
     if (id) sel.id = id;
     sel.onchange = () => fn(sel.value);
