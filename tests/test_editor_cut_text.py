@@ -45,7 +45,8 @@ def test_field_values_titles_and_flags_are_not_cut(browser: Any, tmp_path: Path,
         ed.wait("(w) => innerWidth === w && !document.getElementById('preview').hidden", width)
         ed.js("() => window.mcEditor.app.clearSelection()")
         ed.page.click('#channel-list .row.channel[data-name="ball.ty"] .name')
-        ed.wait("() => { const s = document.getElementById('ch-smooth'); return !!s && s.getClientRects().length > 0; }")
+        ed.wait("() => { const s = document.getElementById('ch-smooth');"
+                " return !!s && s.getClientRects().length > 0; }")
         ed.js("() => { const s = document.getElementById('ch-smooth'); s.value = 'continuous_acceleration'; }")
         ed.js("() => document.getElementById('ch-smooth').scrollIntoView()")
         s = ed.js(_TEXTS)
