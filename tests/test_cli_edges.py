@@ -338,7 +338,7 @@ def test_usd_core_diagnostics_do_not_reach_the_user(tmp_path: Path) -> None:
     r = _cli("info", bad)
     assert r.returncode == 1 and r.stderr.count("\n") == 1
     assert "pxrInternal" not in r.stderr and "Error in" not in r.stderr
-    assert r.stderr.startswith(f"{bad}: not a readable USD file: ") and "Expected }" in r.stderr
+    assert r.stderr.startswith(f"{bad}: not a readable USD file: ") and "expected }" in r.stderr
 
 
 # -------------------------------------------------------------------------------------------------

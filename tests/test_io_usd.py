@@ -206,3 +206,31 @@ def test_usd_files_get_the_usual_permissions_not_mkstemps_private_ones(tmp_path:
             assert out.stat().st_mode & 0o777 == 0o640, suffix
     finally:
         os.umask(umask)
+
+
+def test_truncated_usda_says_where_in_one_readable_line(tmp_path: Path) -> None:
+    # usd-core's parse errors name pegtl's template types ("parse error matching
+    # pxrInternal_..._pegtl::seq<...>"): reduced to the line, column and a reason in words
+    clip = mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0), mc.Key(20, 0.5)]),
+                    "ball.ty": mc.Curve([mc.Key(0, 1.0), mc.Key(24, 2.0)])}, fps=24)
+    full = tmp_path / "full.usda"
+    write_usd(clip, full)
+    text = full.read_text()
+    cut = tmp_path / "cut.usda"
+    seen_grammar = False
+    for n in range(40, len(text) - 2, 11):
+        cut.write_text(text[:n])
+        with pytest.raises(mc.FormatError) as e:
+            read_usd(cut)
+        msg = str(e.value)
+        assert "pegtl" not in msg and "pxrInternal" not in msg and "\n" not in msg, msg
+        assert len(msg) < 200 + len(str(cut)), msg
+        assert msg.startswith(f"{cut}: not a readable USD file: line "), msg
+        assert "truncated: the file ends inside <" in msg or "parse error in <" in msg, msg
+        seen_grammar |= "expected a spline" in msg or "expected a time" in msg
+    assert seen_grammar  # some cut met a rule of the grammar, told in words
+    bad = tmp_path / "bad.usda"
+    bad.write_text(text.replace("0: 0", "0: 0x", 1) if "0: 0" in text else text.replace("}", "} junk", 1))
+    with pytest.raises(mc.FormatError, match=r"line \d+, column \d+: parse error in <") as e:
+        read_usd(bad)
+    assert "truncated:" not in str(e.value).partition("not a readable USD file:")[2]

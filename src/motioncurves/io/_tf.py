@@ -37,8 +37,62 @@ def message(error: BaseException) -> str:
         parts = [_LOCATION.sub("", str(error)).strip()]
     # the first is the cause; later ones ("Failed to open layer @x@") repeat what the caller says
     text = " ".join(parts[0].split()).strip("'")
+    text = _readable_parse_error(text)
     text = re.sub(r"pxrInternal_v\d+_\d+(_\d+)?__pxrReserved__::", "", text)
     return text[:300]
+
+
+#: a text-format parse error: ``FILE:LINE:COL: parse error matching GRAMMAR at 'TOKEN' in <PATH>``
+_PARSE = re.compile(r"^(?P<file>.*?):(?P<line>\d+):(?P<col>\d+): (?:parse error matching (?P<grammar>.*?)|"
+                    r"(?P<reason>Expected .*?)) at '(?P<token>.*?)' in <(?P<path>[^<>]*)>$", re.S)
+#: parser rules that only glue others together (the rule the user's text breaks is inside them)
+_GLUE = re.compile(r"Sequence|Padding|Separator|Assignment|Space|Newline|Comment|Seq$|List|^Utf8|Eol")
+
+
+def _rule_words(grammar: str) -> str:
+    """A pegtl grammar type (``seq<pad<StatementSequenceOf<SplineKnotParam>, ...>>``) as the words
+    of the first rule of usd's text-format parser that is not glue: "a spline knot param"."""
+    rules = [r for r in re.findall(r"Sdf_TextFileFormatParser::(\w+)", grammar) if not _GLUE.search(r)]
+    if rules:
+        name = re.sub(r"^Keyword", "", rules[0])
+        words = " ".join(w.lower() for w in re.findall(r"[A-Z]+(?![a-z])|[A-Z]?[a-z]+|\d+", name))
+        return words if words.endswith("s") else "a " + words
+    if "eof" in grammar:
+        return "the end of the file"
+    if "one<'\"'>" in grammar or "one<'\\\"'>" in grammar:
+        return "a closing quote"
+    if "Digit" in grammar or "digit" in grammar:
+        return "a digit"
+    return "valid .usda text"
+
+
+def _ends_open(file: str, line: int) -> bool:
+    """Whether a text file's error on ``line`` is where it ends, inside an open ``{``/``(``/``[``
+    (a truncated file: the parser met the end before the closing bracket)."""
+    try:
+        with open(file, encoding="utf-8", errors="replace") as f:
+            text = f.read()
+    except OSError:
+        return False
+    last = len(text.rstrip().splitlines())
+    opened = sum(text.count(c) for c in "{([") - sum(text.count(c) for c in "})]")
+    return line >= last and opened > 0
+
+
+def _readable_parse_error(text: str) -> str:
+    """usd-core's text-format parse error as one readable line: the line and column, whether the
+    file ends there (truncated), what the parser expected in plain words (not pegtl's template
+    names) and the prim path it was in; other messages are returned as they are."""
+    m = _PARSE.match(text)
+    if m is None:
+        return text
+    path = m["path"]
+    line, col = int(m["line"]), int(m["col"])
+    expected = _rule_words(m["grammar"]) if m["grammar"] is not None else m["reason"][len("Expected "):]
+    where = f"line {line}, column {col}"
+    if not m["token"] or _ends_open(m["file"], line):  # the file stops inside a statement
+        return f"{where}: truncated: the file ends inside <{path}> (expected {expected})"
+    return f"{where}: parse error in <{path}>: expected {expected} at {m['token'][:20]!r}"
 
 
 @contextlib.contextmanager
