@@ -625,3 +625,75 @@ def test_bvh_gltf_bvh_round_trip_keeps_hierarchy_offsets_and_motion(name: str, t
             assert at_frames <= gltf_err[key]["max_error"] + report[key]["max_error"] + 1e-6, (n, at_frames)
             d = angle_deviation(lambda x, m=mid, k=key: m.channels[k](x * sec), lambda x, b=back: quats(b, x), fine)
             assert d.value <= report[key]["max_error"] * (1 + 1e-6) + 1e-12, (n, d, report[key])
+
+
+# -- BVH -> glTF: the rotation error measured against the Euler angles as read -----------------------
+
+def _euler_bvh(path: Path, seed: int) -> None:
+    """A BVH with a joint per rotation order, seeded random angles, and one angle that wraps from
+    179 to -179 degrees between two frames (read as a 358 degree sweep, the long way round)."""
+    from itertools import permutations
+
+    rng = np.random.default_rng(seed)
+    orders = ["".join(p) for p in permutations("XYZ")]
+    lines = ["HIERARCHY", "ROOT Hips", "{", "  OFFSET 0 0 0",
+             "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation"]
+    for k, order in enumerate(orders):
+        lines += [f"  JOINT J{order}", "  {", f"    OFFSET {k + 1} 2 0",
+                  "    CHANNELS 3 " + " ".join(f"{a}rotation" for a in order),
+                  "    End Site", "    {", "      OFFSET 0 3 0", "    }", "  }"]
+    lines += ["}"]
+    n = 24
+    cols = rng.uniform(-170, 170, size=(n, 6 + 3 * len(orders)))
+    cols[:, :3] = rng.normal(0, 5, size=(n, 3))
+    cols[:, 3] = np.linspace(150, 179, n)  # Hips Zrotation: ..., 179, then -179
+    cols[n // 2:, 3] = np.linspace(-179, -150, n - n // 2)
+    cols[:n // 2, 3] = np.linspace(150, 179, n // 2)
+    lines += ["MOTION", f"Frames: {n}", "Frame Time: 0.0333333"]
+    lines += [" ".join(f"{v:.4f}" for v in row) for row in cols]
+    path.write_text("\n".join(lines) + "\n")
+
+
+@pytest.mark.parametrize("source", ["synthetic", "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"])
+def test_bvh_to_gltf_rotation_error_is_measured_against_the_angles_as_read(source: str, tmp_path: Path) -> None:
+    """take.bvh -> take.glb read back with our glTF reader, against the BVH as read (its Euler
+    channels, linear in the angle between frames, composed in each joint's order) on a grid of 16
+    points per frame: never more than the reported error, and within the tolerance where the report
+    says so. An angle that wraps between frames (179 -> -179 degrees) is swept the long way round,
+    as read; the walk has such wraps (e.g. near frame 1043)."""
+    from motioncurves.io.gltf import read_gltf, write_gltf
+    from motioncurves.quaternion import euler_to_quaternion, rotation_angle
+
+    if source == "synthetic":
+        src = tmp_path / "take.bvh"
+        _euler_bvh(src, seed=18)
+    else:
+        src = Path(__file__).parent / "data" / "bvh" / source
+    orig = read_bvh(src)
+    tol = 1e-5
+    report = write_gltf(orig, tmp_path / "take.glb", tolerance=tol)
+    chans = next(iter(report["animations"].values()))["channels"]
+    back = next(iter(read_gltf(tmp_path / "take.glb").values()))
+    lo, hi = orig.time_range
+    t = np.linspace(lo, hi, 16 * int(round(hi - lo)) + 1)  # (BVH clips are in frames)
+    sec = 1.0 / orig.fps
+    worst = 0.0
+    for j in orig.meta["bvh"]["joints"]:
+        rot = [c for c in j["channels"] if c.endswith("rotation")]
+        if not rot:
+            continue
+        key = f"{j['name']}.rotation"
+        angles = np.stack([orig.channels[f"{j['name']}.{c}"](t) for c in rot], axis=1)
+        ref = euler_to_quaternion(angles, "".join(c[0] for c in rot))
+        got = np.asarray(back.channels[key](t * sec), float).reshape(-1, 4)
+        measured = float(rotation_angle(ref, got).max())
+        worst = max(worst, measured)
+        e = chans[key]
+        assert measured <= e["max_error"] + 1e-12, (key, measured, e["max_error"], e["notes"])
+        if e["max_error"] <= tol:
+            assert measured <= tol, (key, measured)
+        else:  # over the tolerance: the report says why
+            assert any("float32" in n for n in e["notes"]), (key, e)
+    assert worst <= report["max_error"] + 1e-12
+    if source == "synthetic":  # the wrap: the file follows the 358 degree sweep within the tolerance
+        assert chans["Hips.rotation"]["max_error"] <= tol, chans["Hips.rotation"]

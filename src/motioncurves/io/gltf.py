@@ -1182,6 +1182,110 @@ def _rotation_sampler(c: QuaternionCurve, scale: float, per: float, tol: float) 
     return _Sampler("LINEAR", nodes / scale, c.evaluate(nodes).T, "resampled", notes, ramps / scale)
 
 
+def _euler_reference(curves: list[Any], order: str, degrees: bool = True) -> Any:
+    """The rotation of three Euler channels as read (each evaluated as it is, then composed in
+    ``order``: :func:`motioncurves.quaternion.euler_to_quaternion`), a callable ``t -> (n, 4)``."""
+    from ..quaternion import euler_to_quaternion
+
+    def ref(t: np.ndarray) -> np.ndarray:
+        t = np.asarray(t, float).ravel()
+        a = np.stack([np.zeros_like(t) if c is None else np.asarray(c(t), float).ravel() for c in curves], 1)
+        return euler_to_quaternion(a, order, degrees=degrees)
+
+    return ref
+
+
+def _bvh_euler(clip: Clip) -> dict[str, tuple[list[Any], str]]:
+    """Per glTF rotation channel (``JOINT.rotation``) of a clip read from BVH: the joint's rotation
+    channels as read, in the order the file lists them, and that order (``R = R_0 R_1 R_2``)."""
+    joints = clip.meta["bvh"]["joints"]
+    out: dict[str, tuple[list[Any], str]] = {}
+    for j in joints:
+        rot = [c for c in j["channels"] if str(c).endswith("rotation")]
+        names = [f"{j['name']}.{c}" for c in rot]
+        if rot and all(n in clip.channels for n in names):
+            out[f"{j['name']}.rotation"] = ([clip.channels[n] for n in names], "".join(c[0] for c in rot))
+    return out
+
+
+def _euler_sampler(curves: list[Any], order: str, scale: float, per: float, tol: float) -> _Sampler:
+    r"""A LINEAR (slerp) rotation sampler that follows Euler channels *as read* within ``tol``.
+
+    Each channel is evaluated as it is (BVH's: linear in the angle between frames), the three
+    composed into the rotation :math:`R(t) = R_{o_0}(a_0(t))\,R_{o_1}(a_1(t))\,R_{o_2}(a_2(t))`.
+    Keys at the channels' breaks and frames, placed at their float32 times in seconds (glTF's time
+    type: the key's rotation is that of the instant the reader puts it at), signs made continuous;
+    an interval whose slerp is more than half ``tol`` (radians) from :math:`R` at 7 check points is split
+    (:func:`_refine`). Where an angle wraps between two frames (179 to -179 degrees read as a
+    sweep of 358 degrees) this adds the keys that sweep needs instead of taking the short way.
+    """
+    from ..quaternion import continuous_signs
+
+    ref = _euler_reference(curves, order)
+    br = np.unique(np.concatenate([_breaks_of(c) for c in curves if c is not None]))
+    nodes = np.unique(np.concatenate([br, _grid(float(br[0]), float(br[-1]), per)]))
+
+    def placed(nodes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        tn = _f32(nodes / scale).astype(np.float64) * scale
+        return tn, continuous_signs(ref(tn))
+
+    def err_of(nodes: np.ndarray, us: np.ndarray) -> np.ndarray:
+        tn, v = placed(nodes)
+        t0, t1 = tn[:-1], tn[1:]
+        rep = np.repeat(np.arange(len(t0)), len(us))
+        tc = (t0[:, None] + (t1 - t0)[:, None] * us[None, :]).ravel()
+        approx = slerp(v[:-1][rep], v[1:][rep], np.tile(us, len(t0)))
+        return cast(np.ndarray, rotation_angle(approx, ref(tc)).reshape(len(t0), len(us)).max(axis=1))
+
+    notes: list[str] = []
+    first = len(nodes)
+    # half the tolerance at the check points, so that the dense measure between them stays within it
+    nodes = _refine(nodes, np.zeros((0, 2)), 0.5 * tol, err_of, notes, scale)
+    tn, v = placed(nodes)
+    keep = np.concatenate([[True], np.diff(tn) > 0])  # nodes one float32 step apart: one key
+    notes.insert(0, f"Euler rotation channels ({order}) as read composed into the rotation, written as slerp keys "
+                    f"at the frames and breaks, {len(nodes) - first} key(s) added where slerp strays more than the "
+                    "tolerance from the angles' rotation (e.g. an angle that wraps between two frames, which the "
+                    "angles as read sweep the long way round)")
+    return _Sampler("LINEAR", tn[keep] / scale, v[keep], "resampled", notes)
+
+
+def _euler_measured(curves: list[Any], order: str, back: Any, scale: float, per: float) -> dict[str, Any]:
+    """The rotation angle (radians) between the Euler channels as read, composed, and what our
+    reader of the file evaluates (``back``, in seconds), on :func:`motioncurves.measure.dense_times`
+    of the channels, the written keys and 16 points per frame (``per`` frames per time unit): ``value``/``at`` over the whole grid, ``inside`` the
+    keys' range, ``between`` inside it away from the keys' instants (4 float32 steps of the time),
+    ``shift`` the largest distance (s) a key's own time moves to in float32."""
+    from ..measure import angle_deviation, dense_times
+
+    ref = _euler_reference(curves, order)
+
+    def reader(t: np.ndarray) -> np.ndarray:
+        return np.asarray(back(np.asarray(t, float).ravel() / scale), float).reshape(-1, 4)
+
+    given = [c for c in curves if c is not None]
+    kt = np.asarray(back.times, float) * scale
+    br = np.unique(np.concatenate([_breaks_of(c) for c in given]))
+    lo, hi = float(br[0]), float(br[-1])
+    frames = (hi - lo) * per
+    fine = np.linspace(lo, hi, 16 * int(round(frames)) + 1) if 0 < frames < 1e6 else np.zeros(0)
+    grid = dense_times(*given, times=np.concatenate([kt, fine]))  # and 16 points per frame
+    w = angle_deviation(ref, reader, times=grid)
+    inner = grid[(grid >= lo) & (grid <= hi)]
+    w_in = angle_deviation(ref, reader, times=inner) if len(inner) else w
+    dt = 0.5 * float(np.spacing(np.float32(max(abs(lo), abs(hi)) / scale)))  # seconds
+    at_keys = np.unique(np.concatenate([br, kt]))
+    j = np.clip(np.searchsorted(at_keys, inner), 1, len(at_keys) - 1) if len(at_keys) > 1 else np.zeros(len(inner), int)
+    gap = np.minimum(np.abs(inner - at_keys[j - 1]), np.abs(inner - at_keys[j])) if len(at_keys) > 1 else \
+        np.abs(inner - at_keys[0])
+    away = inner[gap > 4 * dt * scale]
+    w_away = angle_deviation(ref, reader, times=away) if len(away) else w_in
+    moved = _f32(br / scale) * scale
+    return {"value": float(w.value), "at": None if math.isnan(w.at) else float(w.at), "inside": float(w_in.value),
+            "between": float(min(w_away.value, w_in.value)),
+            "shift": float(np.max(np.abs(moved - br))) / scale if len(br) else 0.0}
+
+
 def _parse_target(name: str, ch: Any) -> tuple[str, str, int | None] | str:
     """(node label, path, component index) for a channel name, or the reason it is not a target."""
     if isinstance(ch, QuaternionCurve):
@@ -1365,8 +1469,10 @@ def _build_samplers(
     tol: float,
     skip_unknown: bool,
     notes: list[str],
+    euler: Mapping[str, tuple[list[Any], str]] | None = None,
 ) -> list[tuple[str, str, _Sampler, list[str]]]:
-    """(node label, path, sampler, source channel names) per target of ``clip``."""
+    """(node label, path, sampler, source channel names) per target of ``clip``; a rotation named in
+    ``euler`` follows those Euler channels as read (:func:`_euler_sampler`)."""
     scale = clip.fps if clip.time_unit == "frame" else 1.0  # time units per second
     per = 1.0 if clip.time_unit == "frame" else clip.fps  # frames per time unit
     targets: dict[tuple[str, str], dict[int | None, tuple[str, Any]]] = {}
@@ -1397,7 +1503,10 @@ def _build_samplers(
                     tnotes.append(
                         f"{side} extrapolation {getattr(ch, side).mode!r} cannot be written (glTF holds)"
                     )
-            s = _rotation_sampler(ch, scale, per, tol)
+            if euler and name in euler:
+                s = _euler_sampler(*euler[name], scale, per, tol)
+            else:
+                s = _rotation_sampler(ch, scale, per, tol)
             out.append((node, path, s, names))
             s.notes[:0] = tnotes
             continue
@@ -1927,9 +2036,11 @@ def write_gltf(
 
     file = str(path)
     out_path = Path(path)
+    bvh_euler: dict[str, tuple[list[Any], str]] = {}
     if isinstance(clips, Clip) and _is_bvh(clips):
         from .bvh import skeleton_clip
 
+        bvh_euler = _bvh_euler(clips)  # the reference: the angles as read, not the skeleton's slerp
         clips = skeleton_clip(clips, file=file)
     if isinstance(clips, Clip):
         meta: Mapping[str, Any] = clips.meta if isinstance(clips.meta, Mapping) else {}
@@ -1962,7 +2073,8 @@ def write_gltf(
         if mp is not None:
             mapped[aname] = mp
             clip_map[aname] = clip = mp.clip
-        built[aname] = _build_samplers(clip, file, base_doc, labels, float(tolerance), skip_unknown, notes)
+        built[aname] = _build_samplers(clip, file, base_doc, labels, float(tolerance), skip_unknown, notes,
+                                       bvh_euler)
         if not built[aname]:
             gone = list(mapped[aname].dropped) if aname in mapped else []
             why = (f" ({', '.join(gone[:4])}{', ...' if len(gone) > 4 else ''}: no glTF meaning; glTF animates a "
@@ -2024,6 +2136,11 @@ def write_gltf(
     for (aname, samplers), bclip in zip(built.items(), back_by_index, strict=True):
         src = clip_map[aname]
         errs = _measured(src, bclip, [(names, s.ramps) for _, _, s, names in samplers])
+        scale = src.fps if src.time_unit == "frame" else 1.0
+        per = 1.0 if src.time_unit == "frame" else src.fps
+        for nm, (curves, order) in bvh_euler.items():  # against the Euler angles as read
+            if nm in errs and nm in bclip.channels:
+                errs[nm] = _euler_measured(curves, order, bclip.channels[nm], scale, per)
         chans: dict[str, Any] = {}
         for node, p, s, names in samplers:
             for nm in names:
