@@ -35,7 +35,9 @@ Export (:func:`write_gltf`) writes clips as animations into a new file, or into 
   sampler holds; inside them the error is the jump); mixed rotations are resampled as slerp.
 
 A clip read from BVH is written as its skeleton (:func:`motioncurves.io.bvh.skeleton_clip`):
-nodes per joint and End Site with their offsets and children, joint rotations as quaternions. Any
+nodes per joint and End Site with their offsets and children, joint rotations as quaternions
+(slerp keys at the frames, more where slerp strays over the tolerance from the Euler angles as
+read, which also measure the report's rotation error: :func:`_euler_sampler`). Any
 clip may carry a node hierarchy in ``meta["gltf"]["skeleton"]`` (``nodes``: ``name``,
 ``translation``, ``children``; ``roots``); without a ``base`` model it becomes the new document's
 nodes, with the channels' other nodes added at the root.
@@ -1198,7 +1200,8 @@ def _euler_reference(curves: list[Any], order: str, degrees: bool = True) -> Any
 def _bvh_euler(clip: Clip) -> dict[str, tuple[list[Any], str]]:
     """Per glTF rotation channel (``JOINT.rotation``) of a clip read from BVH: the joint's rotation
     channels as read, in the order the file lists them, and that order (``R = R_0 R_1 R_2``)."""
-    joints = clip.meta["bvh"]["joints"]
+    meta = clip.meta if isinstance(clip.meta, Mapping) else {}
+    joints = meta["bvh"]["joints"]
     out: dict[str, tuple[list[Any], str]] = {}
     for j in joints:
         rot = [c for c in j["channels"] if str(c).endswith("rotation")]
@@ -1253,9 +1256,10 @@ def _euler_sampler(curves: list[Any], order: str, scale: float, per: float, tol:
 def _euler_measured(curves: list[Any], order: str, back: Any, scale: float, per: float) -> dict[str, Any]:
     """The rotation angle (radians) between the Euler channels as read, composed, and what our
     reader of the file evaluates (``back``, in seconds), on :func:`motioncurves.measure.dense_times`
-    of the channels, the written keys and 16 points per frame (``per`` frames per time unit): ``value``/``at`` over the whole grid, ``inside`` the
-    keys' range, ``between`` inside it away from the keys' instants (4 float32 steps of the time),
-    ``shift`` the largest distance (s) a key's own time moves to in float32."""
+    of the channels, the written keys and 16 points per frame (``per`` frames per time unit):
+    ``value``/``at`` over the whole grid, ``inside`` the keys' range, ``between`` inside it away
+    from the keys' instants (4 float32 steps of the time), ``shift`` the largest distance (s) a
+    key's own time moves to in float32."""
     from ..measure import angle_deviation, dense_times
 
     ref = _euler_reference(curves, order)
@@ -2138,9 +2142,9 @@ def write_gltf(
         errs = _measured(src, bclip, [(names, s.ramps) for _, _, s, names in samplers])
         scale = src.fps if src.time_unit == "frame" else 1.0
         per = 1.0 if src.time_unit == "frame" else src.fps
-        for nm, (curves, order) in bvh_euler.items():  # against the Euler angles as read
+        for nm, (curves, axes) in bvh_euler.items():  # against the Euler angles as read
             if nm in errs and nm in bclip.channels:
-                errs[nm] = _euler_measured(curves, order, bclip.channels[nm], scale, per)
+                errs[nm] = _euler_measured(curves, axes, bclip.channels[nm], scale, per)
         chans: dict[str, Any] = {}
         for node, p, s, names in samplers:
             for nm in names:
