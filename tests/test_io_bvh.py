@@ -517,8 +517,14 @@ def _gltf_world_positions(path: Path, times: np.ndarray) -> dict[str, np.ndarray
 @pytest.mark.parametrize("name", list(FILES))
 def test_bvh_to_gltf_keeps_every_joint_where_the_take_puts_it(tmp_path: Path, name: str) -> None:
     out = tmp_path / f"{name}.glb"
-    report = mc.io.write_gltf(read_bvh(FILES[name], length_unit="cm"), out)
-    assert report["max_error"] < 1e-5, "exact keys, float32 in the file"
+    take = read_bvh(FILES[name], length_unit="cm")
+    report = mc.io.write_gltf(take, out)
+    chans = next(iter(report["animations"].values()))["channels"]
+    # measured against the angles as read: over 1e-5 only where glTF's float32 times move the keys
+    # off the frames, where the angles' rate changes (an angle wrapping between frames turns fast)
+    over = {k: c["notes"] for k, c in chans.items() if not c["max_error"] < 1e-5}
+    assert all(any("float32" in n for n in notes) for notes in over.values()), over
+    assert report["max_error"] < 1e-3
     want = _bvh_world_positions(FILES[name], 0.01)
     fps = TABLE[name][4]
     frames = np.arange(TABLE[name][3])
@@ -526,7 +532,17 @@ def test_bvh_to_gltf_keeps_every_joint_where_the_take_puts_it(tmp_path: Path, na
     assert set(got) == set(want), "one node per joint and End Site"
     extent = max(float(np.ptp(np.concatenate(list(want.values())), axis=0).max()), 1e-3)
     worst = max(float(np.abs(got[k] - want[k]).max()) for k in want)
-    assert worst < 2e-6 * max(extent, 1.0), f"joint positions off by {worst} m (extent {extent} m)"
+    # a joint moves by at most the reach times the rotation errors of the joints above it (each
+    # measured against the angles as read, which at a wrap between frames turn fast, where glTF's
+    # float32 times move the keys); else float32 in the file
+    parents = {j["name"]: j["parent"] for j in take.meta["bvh"]["joints"]}
+    rot_err = {k.rpartition(".")[0]: c["max_error"] for k, c in chans.items() if k.endswith(".rotation")}
+
+    def above(n: str | None) -> float:
+        return 0.0 if n is None else rot_err.get(n, 0.0) + above(parents.get(n))
+
+    bound = extent * max(above(n) for n in parents)
+    assert worst < 2e-6 * max(extent, 1.0) + bound, f"joint positions off by {worst} m (extent {extent} m)"
 
 
 def test_bvh_to_gltf_through_the_cli_validates(tmp_path: Path) -> None:
@@ -623,8 +639,12 @@ def test_bvh_gltf_bvh_round_trip_keeps_hierarchy_offsets_and_motion(name: str, t
             dots = np.abs(np.sum(quats(orig, frames) * quats(back, frames), axis=1))
             at_frames = 2 * np.arccos(np.minimum(dots, 1.0)).max()  # (the frames themselves)
             assert at_frames <= gltf_err[key]["max_error"] + report[key]["max_error"] + 1e-6, (n, at_frames)
+            # and between them: glTF's error is measured against the angles as read (linear between frames)
+            whole = angle_deviation(lambda x: quats(orig, x), lambda x: quats(back, x), fine)
+            assert whole.value <= gltf_err[key]["max_error"] + report[key]["max_error"] + 1e-6, (n, whole)
             d = angle_deviation(lambda x, m=mid, k=key: m.channels[k](x * sec), lambda x, b=back: quats(b, x), fine)
-            assert d.value <= report[key]["max_error"] * (1 + 1e-6) + 1e-12, (n, d, report[key])
+            # (a grid other than the report's: between its points the measure may rise a little)
+            assert d.value <= report[key]["max_error"] * (1 + 1e-5) + 1e-12, (n, d, report[key])
 
 
 # -- BVH -> glTF: the rotation error measured against the Euler angles as read -----------------------

@@ -714,7 +714,10 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
                 key=e.key,
                 field=f"{sw}.output",
             ) from None
-    fps = _guess_fps(all_times)
+    extras = getattr(anim, "extras", None)
+    given = extras.get("fps") if isinstance(extras, dict) else None  # written where keys fall between frames
+    ok = isinstance(given, (int, float)) and not isinstance(given, bool) and math.isfinite(given) and given > 0
+    fps = float(given) if ok else _guess_fps(all_times)
     for spec in specs:
         spec["frames_per_unit"] = fps or 24.0  # a second-time clip's easing periods are in frames
     try:
@@ -2127,6 +2130,9 @@ def write_gltf(
             anim["channels"].append(
                 {"sampler": len(anim["samplers"]) - 1, "target": {"node": node_index[node], "path": p}}
             )
+        rate = clip_map[aname].fps
+        if _guess_fps([_f32(s.times) for _, _, s, _ in samplers]) != rate:  # keys between the frames
+            anim["extras"] = {"fps": float(rate)}
         doc.setdefault("animations", []).append(anim)
     doc.setdefault("bufferViews", []).extend(blob.views)
     doc.setdefault("accessors", []).extend(blob.accessors)
