@@ -717,7 +717,7 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
     extras = getattr(anim, "extras", None)
     given = extras.get("fps") if isinstance(extras, dict) else None  # written where keys fall between frames
     ok = isinstance(given, (int, float)) and not isinstance(given, bool) and math.isfinite(given) and given > 0
-    fps = float(given) if ok else _guess_fps(all_times)
+    fps = float(cast(float, given)) if ok else _guess_fps(all_times)
     for spec in specs:
         spec["frames_per_unit"] = fps or 24.0  # a second-time clip's easing periods are in frames
     try:
