@@ -291,3 +291,34 @@ def test_a_large_tridiagonal_solve_on_a_cold_cache_is_not_blocked_by_the_compile
             except ProcessLookupError:
                 pass
             _wait_for_pid(pid)
+
+
+USD_AFTER_LOAD_SCRIPT = r"""
+import sys, time
+from motioncurves import _kernels
+from motioncurves.io import read_any
+_kernels.start()                 # what a first large sample call does
+time.sleep(float(sys.argv[1]))
+clip = read_any(sys.argv[2])     # a first USD read: usd-core's first import
+print(len(clip.channels), _kernels._State.phase)
+"""
+
+
+@pytest.mark.parametrize("delay", [0.0, 0.05, 0.1, 0.15, 0.25])
+def test_a_first_usd_read_beside_the_background_load_does_not_deadlock(delay: float) -> None:
+    """usd-core's first import and the background load's import of numba, in two threads at once,
+    deadlocked (8 of 10 fresh processes hung for good: one thread in pxr's C++ initialisers under
+    the dynamic loader's lock, the other holding the GIL and opening a library). The two imports
+    now take one lock (``_kernels.NATIVE_IMPORT_LOCK``). A fresh process per case, the read
+    started at several points of the load's import."""
+    pytest.importorskip("pxr")
+    usda = ROOT / "tests" / "data" / "usd" / "io_cases.usda"
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    try:
+        res = subprocess.run([sys.executable, "-c", USD_AFTER_LOAD_SCRIPT, str(delay), str(usda)],
+                             capture_output=True, text=True, env=env, timeout=120, cwd=ROOT)
+    except subprocess.TimeoutExpired:
+        pytest.fail("the USD read never returned beside the kernels' background load (deadlock)")
+    assert res.returncode == 0, res.stderr[-2000:]
+    n, phase = res.stdout.split()
+    assert int(n) > 0 and phase in ("probing", "loading", "compiling", "ready"), res.stdout

@@ -1503,6 +1503,14 @@ class _State:
 
 
 _LOAD_LOCK = threading.Lock()
+
+#: Held by the background load while it imports numba (which imports llvmlite, scipy and
+#: subprocess: native libraries opened by the dynamic loader), and by motioncurves' first import
+#: of usd-core (:func:`motioncurves.io._tf.import_pxr`), whose C++ initialisers call back into
+#: Python while the loader's lock is held. Both at once in two threads deadlock (one holds the
+#: loader's lock and waits for the GIL, the other the reverse): a ``sample`` call (which starts
+#: the load) followed by a first USD read hung in 8 of 10 fresh processes.
+NATIVE_IMPORT_LOCK = threading.RLock()
 _log = logging.getLogger("motioncurves.kernels")
 
 #: The entry points numba compiles (and caches); the helpers are compiled into them. The last
@@ -1651,10 +1659,13 @@ def _cached(disps: dict[str, Any], sigs: dict[str, Any]) -> bool:
 
 
 def _compile(background: bool) -> None:
-    import numba
+    with NATIVE_IMPORT_LOCK:  # every native library the load opens, opened before it is let go
+        import subprocess  # noqa: F401  (for _compile_in_child)
 
-    disps, where = _dispatchers(numba)
-    sigs = _signatures(numba)
+        import numba
+
+        disps, where = _dispatchers(numba)
+        sigs = _signatures(numba)
     _State.cache = where
     warm = where is not None and _cached(disps, sigs)
     writable = where is not None and os.access(where, os.W_OK)

@@ -21,7 +21,7 @@ import warnings
 from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
-__all__ = ["quiet", "quieted", "message"]
+__all__ = ["quiet", "quieted", "message", "import_pxr"]
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -95,10 +95,31 @@ def _readable_parse_error(text: str) -> str:
     return f"{where}: parse error in <{path}>: expected {expected} at {m['token'][:20]!r}"
 
 
+_IMPORTED = False
+
+
+def import_pxr() -> None:
+    """Import the usd-core modules motioncurves uses (``Tf``, ``Sdf``, ``Usd``, ``Ts``), once.
+
+    The first import waits while the evaluation kernels' background load imports numba
+    (:data:`motioncurves._kernels.NATIVE_IMPORT_LOCK`): the two native imports at once, in two
+    threads, deadlock. Raises ImportError where usd-core is not installed.
+    """
+    global _IMPORTED
+    if _IMPORTED:
+        return
+    from .._kernels import NATIVE_IMPORT_LOCK
+
+    with NATIVE_IMPORT_LOCK:
+        from pxr import Sdf, Tf, Ts, Usd  # type: ignore[import-untyped]  # noqa: F401
+    _IMPORTED = True
+
+
 @contextlib.contextmanager
 def quiet() -> Iterator[None]:
     """Capture and drop usd-core's warnings, statuses and unraised errors for the block."""
     try:
+        import_pxr()
         from pxr import Tf
     except ImportError:  # pragma: no cover - no usd-core: nothing to quieten
         yield

@@ -177,6 +177,9 @@ def write_as_euler(clip: Clip, path: str | os.PathLike[str], *, fmt: str, write:
             scale = scale / float(back.fps) if clip.time_unit == "frame" else 1.0
         stage = None
         if fmt == "usd":
+            from . import _tf
+
+            _tf.import_pxr()
             from pxr import Usd  # type: ignore[import-untyped]
 
             stage = Usd.Stage.Open(tmp)

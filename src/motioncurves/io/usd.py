@@ -78,6 +78,7 @@ from ..keys import EASING_INTERPS, Key
 from ..loops import InnerLoop, expand_inner_loop, left_limit, set_value, unroll_repetitions
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
+from . import _tf
 from ._tf import message as tf_message
 from ._tf import quieted
 
@@ -760,6 +761,7 @@ def _pxr(file: str) -> Any:
     from ..errors import require
 
     require("pxr", "usd", "reading and writing USD")
+    _tf.import_pxr()
     from pxr import Sdf, Ts, Usd
 
     return Usd, Sdf, Ts
@@ -805,6 +807,7 @@ def _widths(kn: Any, knots: list[Any], i: int, weighted: bool) -> tuple[float, f
 
 def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None = None) -> Curve:
     """One Ts spline as a motioncurves curve (see the module docstring for the mapping)."""
+    _tf.import_pxr()
     from pxr import Ts
 
     ctx: dict[str, Any] = {"file": file, "channel": channel}
@@ -905,6 +908,7 @@ def splines_columns(splines: list[Any], names: list[str | None], *, file: str | 
     import warnings
     from operator import attrgetter
 
+    _tf.import_pxr()
     from pxr import Ts
 
     from ..columns import INTERP_CODE
@@ -1244,6 +1248,7 @@ def _step_next_to_held(keys: list[Key], notes: list[str]) -> list[Key]:
 
 def curve_to_spline(p: Prepared, *, meta: Mapping[str, Any] | None = None, type_name: str = "double") -> Any:
     """A Ts spline holding prepared keys (Ts anti-regression off: the handles are already safe)."""
+    _tf.import_pxr()
     from pxr import Ts
 
     usd = dict((meta or {}).get("usd", {})) if meta else {}
@@ -1390,6 +1395,7 @@ def usd_name(name: str) -> tuple[str, str]:
     >>> usd_name("pCube1.Lcl Translation.x")
     ('/pCube1', 'Lcl_Translation:x')
     """
+    _tf.import_pxr()
     from pxr import Tf  # type: ignore[import-untyped]
 
     def ident(x: str) -> str:
