@@ -75,6 +75,16 @@ def extensions(*, writable: bool = False) -> tuple[str, ...]:
         The extensions, lower case with their dot, in the registry's order (a Lottie document is
         a ``.json`` file, told from a motioncurves document by its content when read).
 
+    Notes
+    -----
+    ``convert --help`` and the usage error for an output extension nothing writes list these,
+    so that the lists cannot drift from what :func:`format_of` accepts. ``.fbx`` is read only.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): what each format
+       keeps, converts and refuses.
+
     Examples
     --------
     >>> from motioncurves.io import extensions
