@@ -889,7 +889,8 @@ def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | 
                 got = back.channels[f"{name}.{c}position"]
 
                 def moved(t: np.ndarray, g: Any = got, o: float = j["offset"][axis]) -> np.ndarray:
-                    return np.asarray(g(np.asarray(t) * scale), float) + o
+                    out: np.ndarray = np.asarray(g(np.asarray(t) * scale), float) + o
+                    return out
 
                 d = deviation(src, moved)
                 report[key] = {"keys": len(tl), "max_error": d.value, "at": d.at if d.value > 0 else None,
