@@ -130,7 +130,7 @@ def _type_tables() -> tuple[tuple[str, ...], np.ndarray, int, int, int, int, int
 
 def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np.ndarray, tin: np.ndarray,
             tout: np.ndarray, weighted: np.ndarray, fps: np.ndarray, pre: list[str], post: list[str],
-            metas: list[dict[str, Any]], file: str) -> list[Any]:
+            metas: list[dict[str, Any]], file: str, extras: list[dict[str, Any]] | None = None) -> list[Any]:
     """Curves of one key table from every curve's columns: ``ko`` (C+1) key offsets, ``t``,
     ``v`` (K), ``it``/``ot`` (K) indices into ``TANGENT_CODES``' names, ``tin``/``tout`` (K, 2)
     the stored tangents (x in seconds, y in value), ``weighted``/``fps`` (C), the infinity
@@ -236,13 +236,18 @@ def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np
     kol = ko.tolist()
     for c, meta in enumerate(metas):
         meta["maya"]["tangent_types"] = pairs[kol[c]:kol[c + 1]]
-    return Curve.all_of_table(table, [{"meta": m} for m in metas])
+    if extras is None:
+        return Curve.all_of_table(table, [{"meta": m} for m in metas])
+    return Curve.all_of_table(table, [{"meta": m, **x} for m, x in zip(metas, extras, strict=True)])
 
 
-def _clip(names: list[str], curves: list[Any], fps: float, fmt: str) -> Clip:
+def _clip(names: list[str], curves: list[Any], fps: float, fmt: str, notes: list[str] | None = None) -> Clip:
     if len(set(names)) != len(names):
         raise _Fallback  # a later curve of the same name replaces an earlier one: left to the reference
-    return Clip(dict(zip(names, curves, strict=True)), fps=fps, time_unit="frame", meta={"maya": {"format": fmt}})
+    meta: dict[str, Any] = {"format": fmt}
+    if notes:
+        meta["notes"] = notes
+    return Clip(dict(zip(names, curves, strict=True)), fps=fps, time_unit="frame", meta={"maya": meta})
 
 
 # -------------------------------------------------------------------------------------------------
@@ -256,7 +261,7 @@ def _clip(names: list[str], curves: list[Any], fps: float, fmt: str) -> Clip:
 _MA_STATEMENT = re.compile(r'''
     ([ \t]*(?:\n(?:[ \t]*(?://[^\n]*)?\n)*[ \t]*)?
     (?:
-        setAttr[ \t]+(?:-s[ \t]+[0-9]+[ \t]+)?"\.([A-Za-z0-9_]+)(?:\[([0-9]+)(?::([0-9]+))?\])?"
+        setAttr[ \t]+(?:-s[ \t]+([0-9]+)[ \t]+)?"\.([A-Za-z0-9_]+)(?:\[([0-9]+)(?::([0-9]+))?\])?"
             ([-+.0-9A-Za-z_ \t\n]*+)
       | createNode[ \t]+([A-Za-z0-9_]+)[ \t]+-n[ \t]+"([^"\\\n]*)"[ \t]*
       | connectAttr[ \t]+"([^"\\\n]*)"[ \t]+"([^"\\\n]*)"[ \t]*
@@ -315,8 +320,8 @@ def _lookup(keys: np.ndarray, ukey: np.ndarray, values: np.ndarray, default: np.
     return out, have
 
 
-def _parse_ma(text: str, file: str) -> Clip:
-    from .maya import INFINITY, TANGENT_CODES, _bool, _ma_channel_name, _MaState, _num
+def _parse_ma(text: str, file: str, strict: bool = False) -> Clip:
+    from .maya import INFINITY, TANGENT_CODES, _bool, _ma_channel_name, _MaState, _num, end_note, ma_units, settings
 
     text = _plain(text)
     s = "\n" + text + "\n"
@@ -334,7 +339,8 @@ def _parse_ma(text: str, file: str) -> Clip:
     state = _MaState(file)
     recs: dict[str, list[tuple[int, str, str, str]]] = {a: [] for a in _ARRAYS}
     row = -1  # the current curve's row
-    for _, attr, lo, hi, vals, ctype, cname, csrc, cdst, cmd, rest, _ in found:
+    declared: dict[int, int] = {}  # the key count a curve's ktv statements declare (-s N)
+    for _, size, attr, lo, hi, vals, ctype, cname, csrc, cdst, cmd, rest, _ in found:
         if attr:
             # a setAttr of numbers and words; a token the reference takes for a flag (-k, -inf,
             # ...) is not a finite number here, so such a file goes to the per-curve path
@@ -348,6 +354,8 @@ def _parse_ma(text: str, file: str) -> Clip:
                         raise _Fallback
                     continue
                 rec.append((row, lo, hi or lo, vals))
+                if size and attr == "ktv":
+                    declared[row] = max(declared.get(row, 0), int(size))
             elif attr in _SCALARS:
                 v0 = vals.split()[:1]
                 if v0:  # as _MaState.statement reads them
@@ -355,9 +363,11 @@ def _parse_ma(text: str, file: str) -> Clip:
                         cur.weighted = _bool(v0[0])
                     else:
                         setattr(cur, _SCALARS[attr], int(_num(v0[0], {})))
-            elif attr == "fullname":
+            elif attr == "fullname" or attr in cur.dynamic:
                 state.statement(0, ["setAttr", f".{attr}" + (f"[{lo}:{hi}]" if hi else f"[{lo}]" if lo else ""),
                                     *vals.split()])
+            else:
+                raise _Fallback  # an attribute the reader reports (with its line): the reference does
         elif ctype:
             state.create_node(ctype, cname, 0)
             row = len(state.curves) - 1
@@ -373,13 +383,20 @@ def _parse_ma(text: str, file: str) -> Clip:
                 row = len(state.curves) - 1
     del found, stray
     curves = state.curves
-    if not curves:
-        raise _Fallback
+    if not curves or state.notes:
+        raise _Fallback  # (notes name their line: the reference's)
+    note = end_note(text)
+    if note:
+        if strict:
+            raise _Fallback
+        state.notes.append(f"{file}: {note}")
     C = len(curves)
     ktv_key, tv = _gather(recs["ktv"], 2, False)
     arrays = {a: _gather(recs[a], 1, True) for a in _ARRAYS[1:]}
     chan = (ktv_key >> 32).astype(np.int64)
     counts = np.bincount(chan, minlength=C)
+    if declared and any(counts[r] < n for r, n in declared.items()):
+        raise _Fallback  # fewer keys than declared: the reference names the first missing
     ko = np.zeros(C + 1, np.int64)
     np.cumsum(counts, out=ko[1:])
     default_tan = np.array([float(r.default_tan) for r in curves])[chan]
@@ -412,22 +429,26 @@ def _parse_ma(text: str, file: str) -> Clip:
             raise _Fallback
     names: list[str] = []
     metas: list[dict[str, Any]] = []
+    extras: list[dict[str, Any]] = []
     taken: set[str] = set()
+    units = ma_units(text)
+    orders = state.rotate_orders
     for r in curves:
         name, dest = _ma_channel_name(r, state.conns, taken)
         taken.add(name)
         names.append(name)
         metas.append({"maya": {"node": r.name, "destination": dest, "type": r.kind}})
+        extras.append(settings(r.kind, dest, units, orders))
     made = _curves(ko, tv[:, 0].copy(), tv[:, 1].copy(), it, ot, tin, tout, np.array([r.weighted for r in curves]),
                    np.full(C, state.fps), [INFINITY[r.pre] for r in curves], [INFINITY[r.post] for r in curves],
-                   metas, file)
-    return _clip(names, made, state.fps, "ma")
+                   metas, file, extras)
+    return _clip(names, made, state.fps, "ma", state.notes)
 
 
-def read_ma(text: str, file: str) -> Clip | None:
+def read_ma(text: str, file: str, strict: bool = False) -> Clip | None:
     """The clip of a ``.ma`` text read in bulk, or None where the per-curve path must read it
-    (a form the patterns do not cover, or a file it refuses)."""
-    return _bulk(_parse_ma, text, file)
+    (a form the patterns do not cover, a file it refuses, an attribute it reports)."""
+    return _bulk(lambda t, f: _parse_ma(t, f, strict), text, file)
 
 
 # -------------------------------------------------------------------------------------------------
@@ -443,9 +464,21 @@ _MARK = "keys {\x01"
 
 
 def _parse_anim(text: str, file: str) -> Clip:
-    from .maya import _INF_NAMES, _NAME_CODES, ANIM_STATEMENTS, INFINITY, TANGENT_CODES, _fps_of
+    from .maya import (
+        _INF_NAMES,
+        _NAME_CODES,
+        ANIM_STATEMENTS,
+        INFINITY,
+        LINEAR_UNITS,
+        TANGENT_CODES,
+        _fps_of,
+        anim_comment,
+        anim_tail,
+        settings,
+    )
 
     text = _plain(text)
+    anim_tail(text, file)
     if "\x01" in text:
         raise _Fallback
     bodies: list[str] = []
@@ -457,7 +490,12 @@ def _parse_anim(text: str, file: str) -> Clip:
     lines = _KEYS_BLOCK.sub(cut, text).splitlines()
     fps = 24.0
     ang_deg = True
+    linear = "centimeter"
     current: str | None = None
+    given: str | None = None  # the name a motioncurvesChannel comment gives the next anim line
+    mine: str | None = None
+    orders: dict[str, int] = {}
+    extras: list[dict[str, Any]] = []
     names: list[str] = []
     chans: list[tuple[float, bool, bool, str, str, str, list[int]]] = []
     i = 0
@@ -466,7 +504,12 @@ def _parse_anim(text: str, file: str) -> Clip:
     while i < n:
         raw = lines[i].strip()
         i += 1
-        if not raw or raw.startswith("//"):
+        if not raw:
+            continue
+        if raw.startswith("//"):
+            named = anim_comment(raw, orders)
+            if named is not None:
+                given = named
             continue
         tk = raw.rstrip(";").split()
         head = tk[0]
@@ -476,17 +519,20 @@ def _parse_anim(text: str, file: str) -> Clip:
             fps = _fps_of(tk[1], {"file": file})
         elif head == "angularUnit" and len(tk) > 1:
             ang_deg = tk[1].startswith("deg")
+        elif head == "linearUnit" and len(tk) > 1:
+            linear = LINEAR_UNITS.get(tk[1], tk[1])
         elif head == "anim":
             if len(tk) >= 7:
                 current = f"{tk[3]}.{tk[1].rpartition('.')[2]}"
             else:
                 current = tk[1] if len(tk) > 1 else None
+            mine, given = given, None
         elif head == "animData":
-            name = current or f"curve{len(names)}"
+            name = mine if mine is not None and mine not in set(names) else current or f"curve{len(names)}"
             weighted = False
             pre = post = "constant"
             kind = "animCurveTU"
-            mine: list[int] = []
+            mine_blocks: list[int] = []
             in_keys = closed = False
             while i < n:
                 raw = lines[i].strip()
@@ -502,7 +548,7 @@ def _parse_anim(text: str, file: str) -> Clip:
                 if in_keys:
                     raise _Fallback
                 if raw == _MARK:
-                    mine.append(nb)
+                    mine_blocks.append(nb)
                     nb += 1
                     in_keys = True
                     continue
@@ -526,8 +572,9 @@ def _parse_anim(text: str, file: str) -> Clip:
             if not closed:
                 raise _Fallback
             names.append(name)
-            chans.append((fps, ang_deg, weighted, pre, post, kind, mine))
-            current = None
+            chans.append((fps, ang_deg, weighted, pre, post, kind, mine_blocks))
+            extras.append(settings(kind, current, (linear, "degree" if ang_deg else "radian"), orders))
+            current = mine = None
     if not chans or nb != len(bodies):
         raise _Fallback
     # every key line of every body, in one pattern
@@ -600,7 +647,8 @@ def _parse_anim(text: str, file: str) -> Clip:
         side[k, 1] = wt * np.fromiter(map(math.sin, ar.tolist()), float, len(k))
     metas = [{"maya": {"type": ch[5]}} for ch in chans]
     made = _curves(ko, t, v, it, ot, tin, tout, np.array([ch[2] for ch in chans], bool),
-                   np.array([ch[0] for ch in chans]), [ch[3] for ch in chans], [ch[4] for ch in chans], metas, file)
+                   np.array([ch[0] for ch in chans]), [ch[3] for ch in chans], [ch[4] for ch in chans], metas, file,
+                   extras)
     return _clip(names, made, fps, "anim")
 
 

@@ -8,7 +8,8 @@ writable ones. A source holding several clips (a glTF file with several animatio
 FBX file's stacks) keeps them all when the target holds several too (glTF); to a one-clip format
 it takes ``--clip NAME``, by default the first, and then says on stderr, in one line, which it
 kept of how many, naming them; ``--all --out-dir DIR`` writes one file per clip instead
-(``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). Format options: ``--fps``,
+(``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). Format options: ``--strict`` for a Maya
+source (what its reader does not read, said as a warning on stderr, is an error), ``--fps``,
 ``--time-unit``, ``--interp`` for a CSV source, ``--length-unit`` for a BVH source, ``--base`` and
 ``--tolerance`` for a glTF target, ``--max-error DEGREES`` for a USD or Maya target (a rotation
 (quaternion) channel is written as Euler angles ``rotateX/Y/Z`` in degrees, within that angle,
@@ -78,6 +79,9 @@ def register(subparsers: Any) -> None:
         help="print the writer's report (JSON) on stdout: per channel the error measured on the file written, "
              "read back (USD through pxr.Ts too), and notes on what the format cannot hold"
     )
+    p.add_argument("--strict", action="store_true",
+                   help="Maya source: what the reader does not read (an unknown or unsupported animCurve attribute, "
+                        "a .ma cut short) is an error, not a warning")
     p.add_argument("--frames", metavar="A:B", help="CSV target: the first and last frame sampled (default: the "
                                                    "whole frames covering the keys)")
     p.add_argument("--step", type=float, metavar="FRAMES", help="CSV target: sample every FRAMES (default 1)")
@@ -281,6 +285,16 @@ def _read_source(args: argparse.Namespace, src: str) -> dict[str, Any]:
         from .bvh import read_bvh
 
         return {"": read_bvh(args.input, length_unit=args.length_unit)}
+    if getattr(args, "strict", False) and src != "maya":
+        raise UsageError(f"--strict applies to a Maya source, not {src}")
+    if src == "maya":
+        from .maya import read_maya
+
+        clip = read_maya(args.input, strict=bool(getattr(args, "strict", False)))
+        mcio.pick_clip({"": clip}, args.clip, args.input)  # (--clip does not apply)
+        for note in ((clip.meta or {}).get("maya") or {}).get("notes", []):  # what the reader did not read
+            print(f"motioncurves convert: warning: {note}", file=sys.stderr)
+        return {"": clip}
     clips = mcio.read_clips(args.input, fmt=src)
     if args.clip is not None:
         name, clip = mcio.pick_clip(clips, args.clip, args.input)

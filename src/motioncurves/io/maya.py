@@ -133,7 +133,8 @@ def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
     toks: list[str] = []
     start = 1
     line = 1
-    for raw in text.splitlines():
+    rows = text.splitlines()
+    for raw in rows:
         s = raw.strip()
         if s.startswith("//") and not toks:
             line += 1
@@ -141,8 +142,10 @@ def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
         pos = 0
         for m in _TOKEN.finditer(raw):
             if '"' in raw[pos:m.start()]:
-                raise FormatError(f"line {line}: a string is not closed (the file is cut short?): "
-                                  f"{_excerpt(raw[pos:])!r}", file=file)
+                message = f"line {line}: a string is not closed (the file is cut short?): {_excerpt(raw[pos:])!r}"
+                if line == len(rows) and toks:  # the file ends inside the string: a statement cut short
+                    raise _Cut(message, file=file, start=start, line=line, tokens=toks, clean=False)
+                raise FormatError(message, file=file)
             pos = m.end()
             if m.group(3):
                 if toks:
@@ -157,12 +160,24 @@ def _statements(text: str, file: str) -> Iterator[tuple[int, list[str]]]:
                                       file=file)
             toks.append(m.group(1) if m.group(1) is not None else m.group(2))
         if '"' in raw[pos:]:
-            raise FormatError(f"line {line}: a string is not closed (the file is cut short?): "
-                              f"{_excerpt(raw[pos:])!r}", file=file)
+            message = f"line {line}: a string is not closed (the file is cut short?): {_excerpt(raw[pos:])!r}"
+            if line == len(rows) and toks:  # the file ends inside the string: a statement cut short
+                raise _Cut(message, file=file, start=start, line=line, tokens=toks, clean=False)
+            raise FormatError(message, file=file)
         line += 1
     if toks:
-        raise FormatError(f"line {line - 1}: the file ends inside the statement begun at line {start} "
-                          f"({' '.join(toks[:3])} ...; the file is cut short?)", file=file)
+        raise _Cut(f"line {line - 1}: the file ends inside the statement begun at line {start} "
+                   f"({' '.join(toks[:3])} ...; the file is cut short?)", file=file, start=start, line=line - 1,
+                   tokens=toks, clean=text[-1:].isspace())
+
+
+class _Cut(FormatError):
+    """A ``.ma`` that ends inside a statement: the statement's tokens so far, the line it begun at
+    and its last line, and whether the text ends in whitespace (its last token then whole)."""
+
+    def __init__(self, message: str, *, file: str, start: int, line: int, tokens: list[str], clean: bool) -> None:
+        super().__init__(message, file=file)
+        self.start, self.line, self.tokens, self.clean = start, line, tokens, clean
 
 
 def _indices(spec: str, n: int, ctx: dict[str, Any]) -> range:
@@ -202,19 +217,86 @@ class _Raw:
         self.pre = 0
         self.post = 0
         self.fullname: str | None = None
+        #: attributes added to the node (``addAttr -sn/-ln``): user data, known
+        self.dynamic: set[str] = set()
+        #: the channel name motioncurves wrote the curve from (``.motioncurvesChannel``)
+        self.channel: str | None = None
+        #: the key count ``setAttr -s N ".ktv[...]"`` declares, and its line
+        self.declared: tuple[int, int] | None = None
+
+
+#: attributes of an animCurve node the reader applies (short names, as Maya writes a .ma)
+CURVE_ATTRIBUTES = frozenset({"tan", "wgt", "pre", "pst", "ktv", "kit", "kot", "kix", "kiy", "kox", "koy", "kl",
+                              "kwl", "kbd"})
+#: their long names (``setAttr ".keyTimeValue[0:1]" ...`` is read as ``.ktv``)
+CURVE_LONG_NAMES = {"tangentType": "tan", "weightedTangents": "wgt", "preInfinity": "pre", "postInfinity": "pst",
+                    "keyTimeValue": "ktv", "keyTanInType": "kit", "keyTanOutType": "kot", "keyTanInX": "kix",
+                    "keyTanInY": "kiy", "keyTanOutX": "kox", "keyTanOutY": "koy", "keyTanLocked": "kl",
+                    "keyWeightLocked": "kwl", "keyBreakdown": "kbd"}
+#: attributes Maya's animCurve nodes have that the reader does not apply: each one set is reported
+#: (read report, ``strict``: an error), with what it does
+CURVE_NOT_READ = {
+    "ri": "rotationInterpolation: how Maya interpolates the node's rotate curves together",
+    "nds": "nodeState: a blocked node does not evaluate", "fzn": "frozen", "i": "input",
+    "o": "output", "ktds": "keyTickDrawSpecial (display)", "ucc": "useCurveColor (display)",
+    "cc": "curveColor (display)", "isr": "inStippleRange (display)", "osr": "outStippleRange (display)",
+    "sp": "stipplePattern (display)", "spr": "stippleReverse (display)", "ihi": "isHistoricallyInteresting",
+    "cch": "caching", "bnm": "binMembership", "msg": "message",
+}
+#: the dynamic attribute :func:`write_maya` adds to a curve it renamed: the channel's own name
+CHANNEL_ATTRIBUTE = "motioncurvesChannel"
+#: Maya's rotateOrder values
+ROTATE_ORDERS = ("xyz", "yzx", "zxy", "xzy", "yxz", "zyx")
+
+
+def _setattr_parts(tk: list[str]) -> tuple[str | None, list[str], int | None]:
+    """A ``setAttr`` statement's attribute, its values (flags dropped: ``-s N``, ``-k on``,
+    ``-type T`` ...) and the size ``-s N`` declares."""
+    args = tk[1:]
+    vals: list[str] = []
+    attr = None
+    size = None
+    i = 0
+    while i < len(args):
+        a = args[i]
+        if a in ("-s", "-k", "-type", "-l", "-cb", "-ch", "-c"):
+            if a == "-s" and i + 1 < len(args) and args[i + 1].isdigit():
+                size = int(args[i + 1])
+            i += 2
+            continue
+        if a.startswith("-") and not re.fullmatch(r"-?\d.*|-?\.\d.*|-?inf|-?nan", a):
+            i += 1
+            continue
+        if attr is None:
+            attr = a
+        else:
+            vals.append(a)
+        i += 1
+    return attr, vals, size
 
 
 class _MaState:
     """What the statements of a ``.ma`` have said so far: the time unit, the animCurve nodes (their
     settings and key arrays by index, the last statement winning), the connections of their
-    outputs. :meth:`statement` applies one statement, as :func:`_parse_ma` reads them in turn."""
+    outputs, the nodes' rotate orders, and what was not read (``notes``; ``strict``: an error).
+    :meth:`statement` applies one statement, as :func:`_parse_ma` reads them in turn."""
 
-    def __init__(self, file: str) -> None:
+    def __init__(self, file: str, strict: bool = False) -> None:
         self.file = file
+        self.strict = strict
         self.fps = 24.0
         self.curves: list[_Raw] = []
         self.cur: _Raw | None = None
         self.conns: dict[str, str] = {}
+        self.rotate_orders: dict[str, int] = {}
+        self.notes: list[str] = []
+
+    def note(self, message: str, node: str, line: int, attr: str) -> None:
+        """Report an attribute not read: a note naming file, line, node and attribute, or with
+        ``strict`` the error."""
+        if self.strict:
+            raise FormatError(f"line {line}: {message}", file=self.file, channel=node, field=attr)
+        self.notes.append(f"{self.file}: line {line}: node {node!r}: {message}")
 
     def statement(self, line: int, tk: list[str]) -> None:
         """Apply one statement (its tokens, strings unquoted) begun at ``line``."""
@@ -240,35 +322,48 @@ class _MaState:
                 self.conns.setdefault(src[0][:-2], src[1])
             return
         cur = self.cur
-        if cmd != "setAttr" or cur is None:
+        if cmd == "addAttr":
+            if cur is not None:
+                for i, t in enumerate(tk[:-1]):
+                    if t in ("-sn", "-ln", "-shortName", "-longName"):
+                        cur.dynamic.add(tk[i + 1])
             return
-        ctx: dict[str, Any] = {"file": file, "channel": cur.name, "field": f"line {line}"}
-        args = [t for t in tk[1:]]
-        # drop flags: -s N, -k on, -type T, -l on, -cb on, -av
-        vals: list[str] = []
-        attr = None
-        i = 0
-        while i < len(args):
-            a = args[i]
-            if a in ("-s", "-k", "-type", "-l", "-cb", "-ch", "-c"):
-                i += 2
-                continue
-            if a.startswith("-") and not re.fullmatch(r"-?\d.*|-?\.\d.*|-?inf|-?nan", a):
-                i += 1
-                continue
-            if attr is None:
-                attr = a
-            else:
-                vals.append(a)
-            i += 1
+        if cmd != "setAttr":
+            return
+        attr, vals, size = _setattr_parts(tk)
         if attr is None:
             return
+        if not attr.startswith("."):  # setAttr "NODE.ATTR" ...: a node's rotate order is read
+            node, _, a = attr.rpartition(".")
+            if a in ("ro", "rotateOrder") and vals:
+                code = _num(vals[0], {"file": file, "channel": node, "field": f"rotateOrder (line {line})"})
+                if code not in range(len(ROTATE_ORDERS)):
+                    raise FormatError(f"line {line}: rotateOrder {vals[0]} is not one of 0-5", file=file,
+                                      channel=node, field="rotateOrder")
+                self.rotate_orders[node.rpartition("|")[2]] = int(code)
+            return
+        if cur is None:
+            return
+        ctx: dict[str, Any] = {"file": file, "channel": cur.name, "field": f"line {line}"}
         m = re.fullmatch(r"\.(\w+)(\[[\d:]+\])?", attr)
         if not m:
+            self.note(f"attribute {attr!r} of an {cur.kind} node not read (a form the reader does not take)",
+                      cur.name, line, attr)
             return
         name, idx = m.group(1), m.group(2)
+        name = CURVE_LONG_NAMES.get(name, name)
         if name == "fullname" and vals:
             cur.fullname = vals[0]
+        elif name in cur.dynamic:
+            if name == CHANNEL_ATTRIBUTE and vals:
+                cur.channel = vals[0]
+        elif name not in CURVE_ATTRIBUTES:
+            if name in CURVE_NOT_READ:
+                self.note(f"attribute '.{name}' ({CURVE_NOT_READ[name]}) of an {cur.kind} node is not read",
+                          cur.name, line, f".{name}")
+            else:
+                self.note(f"unknown attribute '.{name}' on an {cur.kind} node (Maya's animCurve has no such "
+                          "attribute; misspelt?), not read", cur.name, line, f".{name}")
         elif name == "tan" and vals:
             cur.default_tan = int(_num(vals[0], ctx))
         elif name == "wgt" and vals:
@@ -281,6 +376,8 @@ class _MaState:
             if idx is None:
                 raise FormatError("ktv without an index", **ctx)
             rng = _indices(idx, 0, ctx)
+            if size is not None and (cur.declared is None or size > cur.declared[0]):
+                cur.declared = (size, line)
             if len(vals) != 2 * len(rng):
                 raise FormatError(f"ktv{idx} needs {2 * len(rng)} numbers (time, value pairs), found {len(vals)}",
                                   **ctx)
@@ -306,12 +403,68 @@ class _MaState:
         else:
             self.cur = None
 
+    def cut_short(self, cut: _Cut) -> FormatError:
+        """The error for a file that ends inside a statement: inside a key array of the current
+        curve it names the node, the key index and the field cut (or missing)."""
+        tk, cur = cut.tokens, self.cur
+        if tk[0] != "setAttr" or cur is None:
+            return FormatError(cut.message, file=cut.file, channel=cur.name if cur is not None else None)
+        attr, vals, _ = _setattr_parts(tk)
+        m = re.fullmatch(r"\.(\w+)(\[\d+(?::\d+)?\])", attr or "")
+        name = CURVE_LONG_NAMES.get(m.group(1), m.group(1)) if m else ""
+        if not m or (name != "ktv" and name not in cur.arrays):
+            return FormatError(cut.message, file=cut.file, channel=cur.name)
+        rng = _indices(m.group(2), 0, {"file": cut.file, "channel": cur.name})
+        width = 2 if name == "ktv" else 1
+        whole = len(vals) if cut.clean or not vals else len(vals) - 1  # the last value may be cut in the middle
+        p = min(whole, width * len(rng) - 1)
+        key = rng[p // width]
+        field = ("time", "value")[p % width] if name == "ktv" else name
+        state = f"cut short at {vals[p]!r}" if p < len(vals) else "missing"
+        return FormatError(f"line {cut.line}: the file ends inside the {name}{m.group(2)} list begun at line "
+                           f"{cut.start} (animCurve node {cur.name!r}): key {key}'s {field} is {state} "
+                           "(the file is cut short?)", file=cut.file, channel=cur.name, key=key, field=field)
 
-def _parse_ma(text: str, file: str) -> tuple[float, list[_Raw], dict[str, str]]:
-    state = _MaState(file)
-    for line, tk in _statements(text, file):
-        state.statement(line, tk)
-    return state.fps, state.curves, state.conns
+    def finish(self, text: str) -> None:
+        """After the last statement: a curve with fewer keys than its ``setAttr -s N ".ktv"``
+        declares is refused (a file cut between its statements), and a Maya-written file (its
+        ``//Maya ASCII`` first line) without Maya's closing ``// End of`` line is reported."""
+        for r in self.curves:
+            if r.declared is not None and len(r.times) < r.declared[0]:
+                missing = next(k for k in range(r.declared[0]) if k not in r.times)
+                raise FormatError(f"animCurve node {r.name!r} declares {r.declared[0]} keys (setAttr -s "
+                                  f"{r.declared[0]} \".ktv\", line {r.declared[1]}) but {len(r.times)} are set: "
+                                  f"key {missing}'s time and value are missing (the file is cut short?)",
+                                  file=self.file, channel=r.name, key=missing, field="time")
+        note = end_note(text)
+        if note:
+            if self.strict:
+                raise FormatError(note, file=self.file)
+            self.notes.append(f"{self.file}: {note}")
+
+
+def end_note(text: str) -> str | None:
+    """What a ``.ma`` that begins as Maya writes one (``//Maya ASCII``) but lacks the ``// End of``
+    comment Maya ends every file with says: it may be cut short (between statements)."""
+    if not text.startswith("//Maya ASCII"):
+        return None
+    tail = text[-4096:].rstrip().rpartition("\n")[2].strip()
+    if tail.startswith("//") and tail[2:].strip().startswith("End"):
+        return None
+    lines = text.count("\n") + (0 if text.endswith("\n") else 1)
+    return (f"line {lines}: the file does not end with Maya's '// End of' line: it may be cut short (the curves "
+            "read are those of the statements up to there)")
+
+
+def _parse_ma(text: str, file: str, strict: bool = False) -> _MaState:
+    state = _MaState(file, strict)
+    try:
+        for line, tk in _statements(text, file):
+            state.statement(line, tk)
+    except _Cut as cut:
+        raise state.cut_short(cut) from None
+    state.finish(text)
+    return state
 
 
 # -------------------------------------------------------------------------------------------------
@@ -334,7 +487,8 @@ def _where(ctx: dict[str, Any]) -> dict[str, Any]:
 
 def _build(times: list[float], values: list[float], in_types: list[str], out_types: list[str],
            tin: list[tuple[float, float] | None], tout: list[tuple[float, float] | None], locked: list[bool],
-           weighted: bool, fps: float, pre: str, post: str, ctx: dict[str, Any], meta: dict[str, Any]) -> Curve:
+           weighted: bool, fps: float, pre: str, post: str, ctx: dict[str, Any], meta: dict[str, Any],
+           extra: dict[str, Any] | None = None) -> Curve:
     n = len(times)
     keys: list[Key] = []
     for i in range(n):
@@ -380,7 +534,8 @@ def _build(times: list[float], values: list[float], in_types: list[str], out_typ
     if not keys:
         raise FormatError("the curve has no keys", **_where(ctx))
     # Maya has no auto-smoothing pass: its linear tangents stay vectors to the neighbours
-    base = Curve(keys, weighted=weighted, auto_smoothing="none", anti_regression="keep_start", meta=meta)
+    base = Curve(keys, weighted=weighted, auto_smoothing="none", anti_regression="keep_start", meta=meta,
+                 **(extra or {}))
     hin, hout = base.handles
 
     def extrapolation(mode: str, which: str) -> Extrapolation:
@@ -404,13 +559,14 @@ _STEP_INTERP = {"step": "constant", "stepnext": "step_next"}
 def _build_columns(times: list[float], values: list[float], in_types: list[str], out_types: list[str],
                    tin: list[tuple[float, float] | None], tout: list[tuple[float, float] | None], locked: list[bool],
                    weighted: bool, fps: float, pre: str, post: str, ctx: dict[str, Any],
-                   meta: dict[str, Any]) -> dict[str, Any] | Curve:
+                   meta: dict[str, Any], extra: dict[str, Any] | None = None) -> dict[str, Any] | Curve:
     """The key columns of what :func:`_build` makes key by key (its reference), for
     :func:`_curves`: every key's interpolation, tangent modes and fixed handles as arrays. A curve
     whose keys :func:`_build` would refuse is handed to it (it names the first bad key)."""
     n = len(times)
     if n == 0:
-        return _build(times, values, in_types, out_types, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
+        return _build(times, values, in_types, out_types, tin, tout, locked, weighted, fps, pre, post, ctx, meta,
+                      extra)
     t = np.array(times, dtype=float)
     v = np.array(values, dtype=float)
     it = np.array(in_types, dtype=object)
@@ -451,7 +607,8 @@ def _build_columns(times: list[float], values: list[float], in_types: list[str],
         sides.append(mode)
         handles.append(h)
     if bad.any():
-        return _build(times, values, in_types, out_types, tin, tout, locked, weighted, fps, pre, post, ctx, meta)
+        return _build(times, values, in_types, out_types, tin, tout, locked, weighted, fps, pre, post, ctx, meta,
+                      extra)
     m_in, m_out = sides
     lone_in = (m_in == "aligned") & (m_out != "aligned")
     lone_out = (m_out == "aligned") & (m_in != "aligned")
@@ -459,7 +616,7 @@ def _build_columns(times: list[float], values: list[float], in_types: list[str],
     m_out[lone_out] = "free"
     return {"t": t, "v": v, "interp": interp.tolist(), "tangent": list(zip(m_in.tolist(), m_out.tolist(), strict=True)),
             "in": handles[0], "out": handles[1], "weighted": weighted, "auto_smoothing": "none",
-            "anti_regression": "keep_start", "meta": meta, "maya_infinity": (pre, post)}
+            "anti_regression": "keep_start", "meta": meta, "maya_infinity": (pre, post), **(extra or {})}
 
 
 def _curves(channels: dict[str, Any], file: str) -> dict[str, Curve]:
@@ -502,7 +659,7 @@ def _curves(channels: dict[str, Any], file: str) -> dict[str, Curve]:
 
 
 def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any],
-              per_key: bool = True) -> Curve | dict[str, Any]:
+              per_key: bool = True, extra: dict[str, Any] | None = None) -> Curve | dict[str, Any]:
     ctx = {"file": file, "channel": channel}
     idx = sorted(r.times)
     if not idx:
@@ -533,7 +690,7 @@ def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]
     meta = {"maya": {**meta, "type": r.kind, "tangent_types": [[x, y] for x, y in zip(in_types, out_types,
                                                                                         strict=True)]}}
     return (_build if per_key else _build_columns)(times, values, in_types, out_types, tin, tout, locked, r.weighted,
-                                                   fps, INFINITY[r.pre], INFINITY[r.post], ctx, meta)
+                                                   fps, INFINITY[r.pre], INFINITY[r.post], ctx, meta, extra)
 
 
 def _ma_channel_name(r: _Raw, conns: dict[str, str], taken: Container[str]) -> tuple[str, str | None]:
@@ -542,6 +699,8 @@ def _ma_channel_name(r: _Raw, conns: dict[str, str], taken: Container[str]) -> t
     ``name#node`` where ``taken`` has the name already."""
     dest = conns.get(r.name) or r.fullname
     hint = r.name.rpartition("_")[2] if "_" in r.name else None
+    if r.channel is not None and r.channel not in taken:  # the name motioncurves wrote it from
+        return r.channel, dest
     if dest and "." in dest:
         node, _, attr = dest.rpartition(".")
         node = node.rpartition("|")[2]
@@ -556,30 +715,80 @@ def _ma_channel_name(r: _Raw, conns: dict[str, str], taken: Container[str]) -> t
     return name, dest
 
 
-def _read_ma(text: str, file: str, per_key: bool = False) -> Clip:
+def _read_ma(text: str, file: str, per_key: bool = False, strict: bool = False) -> Clip:
     """The clip of a ``.ma`` text: read in bulk (:func:`motioncurves.io._maya_bulk.read_ma`) where
     it covers the file, else statement by statement and curve by curve (``per_key``: a Key object
-    per key, the reference), which names the first bad key."""
+    per key, the reference), which names the first bad key; ``strict``: what is not read is an
+    error, not a note."""
     if not per_key:
         from ._maya_bulk import read_ma
 
-        clip = read_ma(text, file)
+        clip = read_ma(text, file, strict)
         if clip is not None:
             return clip
-    return _read_ma_statements(text, file, per_key)
+    return _read_ma_statements(text, file, per_key, strict)
 
 
-def _read_ma_statements(text: str, file: str, per_key: bool = False) -> Clip:
-    fps, curves, conns = _parse_ma(text, file)
+def _read_ma_statements(text: str, file: str, per_key: bool = False, strict: bool = False) -> Clip:
+    state = _parse_ma(text, file, strict)
+    fps, curves, conns = state.fps, state.curves, state.conns
     if not curves:
         lines = text.count("\n") + (0 if text.endswith("\n") else 1)
         raise FormatError(f"no animation curves (animCurveT* nodes): parsing reached the end of the file, "
                           f"line {lines}, without one", file=file)
+    units = ma_units(text)
     channels: dict[str, Any] = {}
     for r in curves:
         name, dest = _ma_channel_name(r, conns, channels)
-        channels[name] = _ma_curve(r, fps, file, name, {"node": r.name, "destination": dest}, per_key)
-    return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": {"format": "ma"}})
+        channels[name] = _ma_curve(r, fps, file, name, {"node": r.name, "destination": dest}, per_key,
+                                   settings(r.kind, dest, units, state.rotate_orders))
+    meta: dict[str, Any] = {"format": "ma"}
+    if state.notes:
+        meta["notes"] = state.notes
+    return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": meta})
+
+
+#: Maya's linear units (``currentUnit -l`` / ``linearUnit``, long and short) as the reader names them
+LINEAR_UNITS = {"mm": "millimeter", "millimeter": "millimeter", "cm": "centimeter", "centimeter": "centimeter",
+                "m": "meter", "meter": "meter", "km": "kilometer", "kilometer": "kilometer", "in": "inch",
+                "inch": "inch", "ft": "foot", "foot": "foot", "yd": "yard", "yard": "yard", "mi": "mile",
+                "mile": "mile"}
+#: the short names an ``.anim`` file spells them with
+_LINEAR_SHORT = {"millimeter": "mm", "centimeter": "cm", "meter": "m", "kilometer": "km", "inch": "in",
+                 "foot": "ft", "yard": "yd", "mile": "mi"}
+_CURRENT_UNIT = re.compile(r"^currentUnit\b([^;\n]*)", re.M)
+
+
+def ma_units(text: str) -> tuple[str, str]:
+    """The linear and angular unit of a ``.ma`` (``currentUnit -l centimeter -a degree``; Maya's
+    defaults where it says none): the reader's names (``centimeter``, ``degree``/``radian``)."""
+    m = _CURRENT_UNIT.search(text, 0, 1 << 16) or _CURRENT_UNIT.search(text)
+    lin, ang = "centimeter", "degree"
+    if m:
+        tk = m.group(1).replace('"', " ").split()
+        for flag, val in zip(tk, tk[1:], strict=False):
+            if flag in ("-l", "-linear"):
+                lin = LINEAR_UNITS.get(val, val)
+            elif flag in ("-a", "-angle"):
+                ang = "radian" if val.startswith("rad") else "degree"
+    return lin, ang
+
+
+def settings(kind: str, dest: str | None, units: tuple[str, str], orders: dict[str, int]) -> dict[str, Any]:
+    """A curve's ``unit`` (animCurveTL: the scene's linear unit, animCurveTA: its angular unit) and,
+    on a node's rotateX/Y/Z with a rotate order, its ``rotation_order`` (the composition order,
+    ``xyz`` -> ``ZYX``: :class:`~motioncurves.curve.Curve`'s convention, BVH's channel order)."""
+    out: dict[str, Any] = {}
+    if kind == "animCurveTL":
+        out["unit"] = units[0]
+    elif kind == "animCurveTA":
+        out["unit"] = units[1]
+        if dest and orders:
+            node, _, attr = dest.rpartition(".")
+            code = orders.get(node.rpartition("|")[2])
+            if code is not None and attr in ("rx", "ry", "rz", "rotateX", "rotateY", "rotateZ"):
+                out["rotation_order"] = ROTATE_ORDERS[code][::-1].upper()
+    return out
 
 
 # -------------------------------------------------------------------------------------------------
@@ -605,18 +814,66 @@ def _read_anim(text: str, file: str, per_key: bool = False) -> Clip:
     return _read_anim_lines(text, file, per_key)
 
 
+#: the fields of an .anim key line, in order (the fixed tangents' angle and weight follow)
+KEY_FIELDS = ("time", "value", "inType", "outType", "tanLock", "weightLock", "breakdown")
+#: the comment lines :func:`write_maya` adds to an .anim file for its own reader: the channel name
+#: an ``anim`` line was written from, and a node's rotate order (which an .anim file cannot hold)
+_ANIM_CHANNEL = re.compile(r"//\s*motioncurvesChannel\s+(\".*\")\s*$")
+_ANIM_ORDER = re.compile(r"//\s*motioncurvesRotateOrder\s+(\S+)\s+(xyz|yzx|zxy|xzy|yxz|zyx)\s*$")
+
+
+def anim_comment(raw: str, orders: dict[str, int]) -> str | None:
+    """An .anim comment line: the channel name it records (``// motioncurvesChannel "NAME"``), a
+    node's rotate order recorded into ``orders``, or nothing."""
+    if "motioncurves" not in raw:
+        return None
+    m = _ANIM_CHANNEL.match(raw)
+    if m:
+        import json
+
+        try:
+            name = json.loads(m.group(1))
+        except ValueError:
+            return None
+        return name if isinstance(name, str) else None
+    m = _ANIM_ORDER.match(raw)
+    if m:
+        orders[m.group(1)] = ROTATE_ORDERS.index(m.group(2))
+    return None
+
+
+def anim_tail(text: str, file: str) -> None:
+    """Refuse an .anim whose last statement is cut (its last line, outside a comment, ends in
+    neither ``;`` nor a brace)."""
+    last = text.rstrip()
+    line = last.rpartition("\n")[2].strip()
+    if line and not line.startswith("//") and not line.endswith((";", "}", "{")):
+        n = last.count("\n") + 1
+        raise FormatError(f"line {n}: the file ends inside the statement {_excerpt(line)!r} (no ';': the file "
+                          "is cut short?)", file=file)
+
+
 def _read_anim_lines(text: str, file: str, per_key: bool = False) -> Clip:
     fps = 24.0
     channels: dict[str, Any] = {}
     lines = text.splitlines()
     i = 0
     current: str | None = None
+    given: str | None = None  # the name a motioncurvesChannel comment gives the next anim line
+    mine: str | None = None  # ... and the current one
+    orders: dict[str, int] = {}
     ang_deg = True
+    linear = "centimeter"
     while i < len(lines):
         raw = lines[i].strip()
         ln = i + 1
         i += 1
-        if not raw or raw.startswith("//"):
+        if not raw:
+            continue
+        if raw.startswith("//"):
+            named = anim_comment(raw, orders)
+            if named is not None:
+                given = named
             continue
         tk = raw.rstrip(";").split()
         head = tk[0]
@@ -629,25 +886,52 @@ def _read_anim_lines(text: str, file: str, per_key: bool = False) -> Clip:
             fps = _fps_of(tk[1], ctx)
         elif head == "angularUnit" and len(tk) > 1:
             ang_deg = tk[1].startswith("deg")
+        elif head == "linearUnit" and len(tk) > 1:
+            linear = LINEAR_UNITS.get(tk[1], tk[1])
         elif head == "anim":
             # anim [attrPath attrName] node row child attrIndex;
             if len(tk) >= 7:
                 current = f"{tk[3]}.{tk[1].rpartition('.')[2]}"
             else:
                 current = tk[1] if len(tk) > 1 else None
+            mine, given = given, None
         elif head == "animData":
-            name = current or f"curve{len(channels)}"
-            i, curve = _anim_block(lines, i, fps, ang_deg, file, name, ln, per_key)
+            name = mine if mine is not None and mine not in channels else current or f"curve{len(channels)}"
+            i, curve = _anim_block(lines, i, fps, ang_deg, file, name, ln, per_key,
+                                   units=(linear, "degree" if ang_deg else "radian"), orders=orders,
+                                   maya_name=current)
             channels[name] = curve
-            current = None
+            current = mine = None
+    anim_tail(text, file)
     if not channels:
         raise FormatError(f"no animation curves (animData blocks): parsing reached the end of the file, "
                           f"line {len(lines)}, without one", file=file)
     return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": {"format": "anim"}})
 
 
+def _key_cut(raw: str, ln: int, k: int, begun: int, clean: bool, ctx: dict[str, Any]) -> FormatError:
+    """The error for an .anim whose text ends in the key line ``raw`` (key ``k``) of a keys block:
+    the field cut in the middle (the last token, unless the text ends in whitespace) or missing."""
+    tk = raw.rstrip(";").split()
+    fields = list(KEY_FIELDS)
+    if len(tk) > 2 and tk[2] == "fixed":
+        fields += ["inAngle", "inWeight"]
+    if len(tk) > 3 and tk[3] == "fixed":
+        fields += ["outAngle", "outWeight"]
+    p = len(tk) if clean or raw.endswith(";") else len(tk) - 1
+    if p >= len(fields):
+        field, state = fields[-1], "not followed by the keys block's '}'"
+    else:
+        field = fields[p]
+        state = f"cut short at {tk[p]!r}" if p < len(tk) else "missing"
+    return FormatError(f"line {ln}: the file ends inside key {k} of the keys block begun at line {begun}: its "
+                       f"{field} is {state} (the file is cut short?)", **ctx, key=k, field=field)
+
+
 def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, name: str,
-                begun: int, per_key: bool = True) -> tuple[int, Curve | dict[str, Any]]:
+                begun: int, per_key: bool = True, units: tuple[str, str] = ("centimeter", "degree"),
+                orders: dict[str, int] | None = None,
+                maya_name: str | None = None) -> tuple[int, Curve | dict[str, Any]]:
     ctx: dict[str, Any] = {"file": file, "channel": name}
     closed = False
     weighted = False
@@ -661,6 +945,10 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
     tout: list[tuple[float, float] | None] = []
     locked: list[bool] = []
     in_keys = False
+    keys_at = 0
+    last = len(lines)
+    while last > 0 and not lines[last - 1].strip():
+        last -= 1
     while i < len(lines):
         raw = lines[i].strip()
         ln = i + 1
@@ -679,6 +967,8 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
             def at(what: str, k: int = len(times), ln: int = ln) -> dict[str, Any]:
                 return {**ctx, "key": k, "field": f"{what} (line {ln})"}
 
+            if ln == last and not raw.endswith(";"):  # the text ends in this key line: cut short
+                raise _key_cut(lines[i - 1], ln, len(times), keys_at, lines[i - 1][-1:].isspace(), ctx)
             if len(tk) < 7:
                 raise FormatError("a key line needs time value inType outType tanLock weightLock breakdown",
                                   **at("key line"))
@@ -710,6 +1000,7 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
         head = tk[0]
         if head == "keys" and raw.endswith("{"):
             in_keys = True
+            keys_at = ln
         elif head == "weighted" and len(tk) > 1:
             weighted = tk[1] in ("1", "true")
         elif head in ("preInfinity", "postInfinity") and len(tk) > 1:
@@ -723,20 +1014,30 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
         elif head == "output" and len(tk) > 1:
             kind = {"linear": "animCurveTL", "angular": "animCurveTA", "time": "animCurveTT"}.get(tk[1], "animCurveTU")
     if not closed:
+        if in_keys:
+            k = len(times)
+            raise FormatError(f"line {len(lines)}: the file ends inside the keys block begun at line {keys_at}, "
+                              f"after {'key ' + str(k - 1) if k else 'no key'}: key {k}'s time or the block's '}}' "
+                              "expected (the file is cut short?)", **ctx, key=k, field="time")
         raise FormatError(f"line {len(lines)}: the file ends inside the animData block begun at line {begun} "
                           "(the file is cut short?)", **ctx)
     meta = {"maya": {"type": kind, "tangent_types": [[x, y] for x, y in zip(its, ots, strict=True)]}}
+    extra = settings(kind, maya_name, units, orders or {})
     return i, (_build if per_key else _build_columns)(times, values, its, ots, tin, tout, locked, weighted, fps, pre,
-                                                      post, ctx, meta)
+                                                      post, ctx, meta, extra)
 
 
-def read_maya(path: str | os.PathLike[str]) -> Clip:
+def read_maya(path: str | os.PathLike[str], *, strict: bool = False) -> Clip:
     r"""The animation curves of a Maya ASCII ``.ma`` scene or ``.anim`` file as one clip.
 
     Parameters
     ----------
     path : str or os.PathLike
         The file.
+    strict : bool, default False
+        Refuse what the reader does not read (an unknown or unsupported attribute set on an
+        animCurve node, a Maya-written ``.ma`` without its closing ``// End of`` line) instead of
+        reporting it in ``clip.meta["maya"]["notes"]``.
 
     Returns
     -------
@@ -746,10 +1047,21 @@ def read_maya(path: str | os.PathLike[str]) -> Clip:
     Raises
     ------
     FormatError
-        For a file that cannot be parsed (naming the file and line).
+        For a file that cannot be parsed (naming the file and line); a file cut short inside a key
+        array or keys block names the channel (the animCurve node), the key index and the field
+        cut; a ``.ma`` curve with fewer keys than its ``setAttr -s N ".ktv"`` declares is refused.
 
     Notes
     -----
+    Every attribute set on an animCurve node is read or reported: an unknown one (``.tnn``,
+    misspelt) or one Maya has but the reader does not apply (``.ri`` rotationInterpolation, display
+    attributes; :data:`CURVE_NOT_READ`) is a note naming the file, line, node and attribute in
+    ``clip.meta["maya"]["notes"]`` (``strict``: the error). Attributes added with ``addAttr`` are
+    the user's data, not read. Channels :func:`write_maya` renamed to Maya's attributes read back
+    under their own names (the file records them); ``animCurveTL`` curves carry the scene's
+    linear unit, ``animCurveTA`` its angular unit, and a node's rotateOrder becomes its rotate
+    curves' ``rotation_order`` (the composition order: Maya's ``xyz`` is ``ZYX``).
+
     Tangents are read as Maya stores them (in/out angles and weights, tangent types), weighted
     curves as Bézier handles, non-weighted ones as slopes; infinity types become extrapolation with
     Maya's seam rule (``far``). Values are in the file's units (``animCurveTA`` in degrees in a
@@ -792,7 +1104,7 @@ def read_maya(path: str | os.PathLike[str]) -> Clip:
         first = next((ln for ln in text.splitlines() if ln.strip()), "")
         raise FormatError(f"not a Maya ASCII file (no //Maya header, no createNode): line 1 reads "
                           f"{_excerpt(first)!r}", file=file)
-    return _read_ma(text, file)
+    return _read_ma(text, file, strict=strict)
 
 
 # -------------------------------------------------------------------------------------------------
