@@ -421,8 +421,8 @@ class _MaState:
         key = rng[p // width]
         field = ("time", "value")[p % width] if name == "ktv" else name
         state = f"cut short at {vals[p]!r}" if p < len(vals) else "missing"
-        return FormatError(f"line {cut.line}: the file ends inside the {name}{m.group(2)} list begun at line "
-                           f"{cut.start} (animCurve node {cur.name!r}): key {key}'s {field} is {state} "
+        return FormatError(f"line {cut.line}: the file ends inside the statement begun at line {cut.start} (the "
+                           f"{name}{m.group(2)} list of animCurve node {cur.name!r}): key {key}'s {field} is {state} "
                            "(the file is cut short?)", file=cut.file, channel=cur.name, key=key, field=field)
 
     def finish(self, text: str) -> None:
@@ -1016,9 +1016,10 @@ def _anim_block(lines: list[str], i: int, fps: float, ang_deg: bool, file: str, 
     if not closed:
         if in_keys:
             k = len(times)
-            raise FormatError(f"line {len(lines)}: the file ends inside the keys block begun at line {keys_at}, "
-                              f"after {'key ' + str(k - 1) if k else 'no key'}: key {k}'s time or the block's '}}' "
-                              "expected (the file is cut short?)", **ctx, key=k, field="time")
+            raise FormatError(f"line {len(lines)}: the file ends inside the animData block begun at line {begun}, "
+                              f"in its keys block (line {keys_at}) after {'key ' + str(k - 1) if k else 'no key'}: "
+                              f"key {k}'s time or the block's '}}' expected (the file is cut short?)", **ctx, key=k,
+                              field="time")
         raise FormatError(f"line {len(lines)}: the file ends inside the animData block begun at line {begun} "
                           "(the file is cut short?)", **ctx)
     meta = {"maya": {"type": kind, "tangent_types": [[x, y] for x, y in zip(its, ots, strict=True)]}}
