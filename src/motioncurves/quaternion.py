@@ -270,6 +270,111 @@ class QuaternionCurve:
         self.__dict__["_given"] = tuple(x is not None for x in tangents)
         return self
 
+    @classmethod
+    def all_of_arrays(cls, key_offsets: np.ndarray, t: np.ndarray, q: np.ndarray, interp: np.ndarray,
+                      tangents: np.ndarray | None = None, given: np.ndarray | None = None) -> list[QuaternionCurve]:
+        r"""Many rotation channels from one set of key columns, checked together: what
+        :meth:`of_arrays` makes of each channel's rows, without a pass per channel.
+
+        Parameters
+        ----------
+        key_offsets : (C+1,) int array
+            Channel c owns the key rows ``key_offsets[c]:key_offsets[c+1]``.
+        t : (K,) float array
+            Key times.
+        q : (K, 4) float array
+            Unit quaternions ``(x, y, z, w)``.
+        interp : (K,) int array
+            Each key's index into ``QUAT_INTERPS``.
+        tangents : (K, 2, 4) float array, optional
+            The in and out tangents of every key (zero rows where its channel gives none).
+        given : (C,) bool array, optional
+            Whether channel c gives tangents (None: no channel does).
+
+        Returns
+        -------
+        list of QuaternionCurve
+            One curve per channel, each equal to ``of_arrays`` of its rows (constant
+            extrapolation, no meta), its key columns read-only views of the arrays given (which
+            are kept, not copied, and made read-only).
+
+        Raises
+        ------
+        FormatError
+            As :meth:`of_arrays` for the first channel that fails a check (its message, naming
+            the key).
+
+        Notes
+        -----
+        The checks of :meth:`of_arrays` over every key at once (finite, strictly increasing times
+        within each channel, :math:`|\,\lVert q \rVert - 1| \le 10^{-3}` summed in the same order,
+        known interpolation codes, finite tangents); a channel that fails one is made by
+        :meth:`of_arrays`, which raises the constructor's error.
+
+        Examples
+        --------
+        >>> import numpy as np
+        >>> from motioncurves.quaternion import QuaternionCurve
+        >>> q = np.array([[0, 0, 0, 1], [0, 0, 1, 0], [0, 0, 0, 1]], dtype=float)
+        >>> a, b = QuaternionCurve.all_of_arrays(np.array([0, 2, 3]), np.array([0.0, 10.0, 0.0]), q,
+        ...                                      np.array([1, 1, 0]))
+        >>> a.evaluate([5.0]).round(6).ravel().tolist(), b.keys[0].interp
+        ([0.0, 0.0, 0.707107, 0.707107], 'constant')
+        """
+        ko = np.asarray(key_offsets, dtype=np.int64)
+        C = len(ko) - 1
+        tt = np.asarray(t, dtype=float).reshape(-1)
+        K = len(tt)
+        qq = np.asarray(q, dtype=float).reshape(K, 4)
+        codes = np.asarray(interp, dtype=np.int64).reshape(K)
+        has = np.zeros(C, bool) if given is None else np.asarray(given, dtype=bool)
+        # |q| summed in the order of_arrays sums it, in two buffers (no temporary per term)
+        norm = np.multiply(qq[:, 0], qq[:, 0])
+        term = np.empty(K)
+        for j in (1, 2, 3):
+            norm += np.multiply(qq[:, j], qq[:, j], out=term)
+        np.sqrt(norm, out=norm)
+        norm -= 1.0
+        np.abs(norm, out=norm)
+        bad_key = ~(norm <= 1e-3)  # also every quaternion with a NaN or an infinity
+        bad_key |= ~np.isfinite(tt)
+        bad_key |= (codes < 0) | (codes >= len(QUAT_INTERPS))
+        if tangents is None or not has.any():
+            tin = tout = np.zeros((K, 4))  # (read-only, one array where no channel gives tangents)
+        else:
+            tan = np.array(tangents, dtype=float).reshape(K, 2, 4)
+            tan[np.repeat(~has, np.diff(ko))] = 0.0  # a channel without tangents has none
+            bad_key |= ~np.isfinite(tan).reshape(K, 8).all(axis=1)
+            tin, tout = tan[:, 0], tan[:, 1]
+        if K > 1:
+            dec = np.zeros(K, bool)
+            dec[1:] = ~(tt[1:] > tt[:-1])
+            dec[ko[:-1][ko[:-1] < K]] = False  # a channel's first key follows no key of its own
+            bad_key |= dec
+        bad = np.diff(ko) == 0
+        hit = np.flatnonzero(bad_key)
+        if len(hit):
+            bad[np.searchsorted(ko, hit, side="right") - 1] = True
+        for arr in (tt, qq, codes, tin, tout):
+            arr.setflags(write=False)
+        hold = Extrapolation()
+        new = cls.__new__
+        out = []
+        for a, b, g, no in zip(ko[:-1].tolist(), ko[1:].tolist(), has.tolist(), bad.tolist(), strict=True):
+            if no:  # the key-by-key check names the problem
+                names = [QUAT_INTERPS[i] if 0 <= i < len(QUAT_INTERPS) else str(i) for i in codes[a:b].tolist()]
+                out.append(cls.of_arrays(tt[a:b], qq[a:b], names, tin[a:b] if g else None, tout[a:b] if g else None))
+                continue
+            self = new(cls)
+            object.__setattr__(self, "pre", hold)
+            object.__setattr__(self, "post", hold)
+            object.__setattr__(self, "meta", None)
+            d = self.__dict__
+            d["_columns"] = (tt[a:b], qq[a:b], codes[a:b], tin[a:b], tout[a:b])
+            d["_given"] = (g, g)
+            out.append(self)
+        return out
+
     def __getattr__(self, name: str) -> Any:
         # only reached for attributes not set: the keys of a curve made by of_arrays, on first use
         cols = self.__dict__.get("_columns")

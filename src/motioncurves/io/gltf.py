@@ -483,15 +483,7 @@ class _Doc:
 
     # -- names ----------------------------------------------------------------------------------
     def node_labels(self) -> list[str]:
-        nodes = self.gltf.nodes or []
-        names = [n.name if isinstance(n.name, str) and n.name else None for n in nodes]
-        counts: dict[str, int] = {}
-        for n in names:
-            if n is not None:
-                counts[n] = counts.get(n, 0) + 1
-        return [
-            f"node{i}" if n is None else (f"{n}[{i}]" if counts[n] > 1 else n) for i, n in enumerate(names)
-        ]
+        return _labels([n.name for n in self.gltf.nodes or []])
 
     def morph_targets(self, node: int) -> int | None:
         nodes = self.gltf.nodes or []
@@ -504,6 +496,18 @@ class _Doc:
             return len(prims[0].targets)
         weights = meshes[mesh_i].weights
         return len(weights) if weights else None
+
+
+def _labels(names: list[Any]) -> list[str]:
+    """Node labels as channels name them: the name, ``node<i>`` without one, ``NAME[i]`` where names repeat."""
+    named = [n if isinstance(n, str) and n else None for n in names]
+    counts: dict[str, int] = {}
+    for n in named:
+        if n is not None:
+            counts[n] = counts.get(n, 0) + 1
+    return [
+        f"node{i}" if n is None else (f"{n}[{i}]" if counts[n] > 1 else n) for i, n in enumerate(named)
+    ]
 
 
 def _load(path: str | os.PathLike[str]) -> _Doc:
@@ -545,6 +549,20 @@ def _scalar_specs(t: np.ndarray, vals: np.ndarray, interp: str, unit: str | None
              "in": np.stack([din, vals[:, 0, c] * din], axis=1),
              "out": np.stack([dout, vals[:, 2, c] * dout], axis=1), "weighted": False, "unit": unit}
             for c in range(vals.shape[2])]
+
+
+def _curve_per_key(spec: Mapping[str, Any]) -> Curve:
+    """The curve of one :func:`_scalar_specs` channel made key by key (the reference path)."""
+    from ..keys import Key
+
+    t, v = spec["t"].tolist(), spec["v"].tolist()
+    if spec["interp"] == "bezier":
+        ins, outs = spec["in"].tolist(), spec["out"].tolist()
+        keys = [Key(a, b, "bezier", "free", tuple(c), tuple(d)) for a, b, c, d in zip(t, v, ins, outs, strict=True)]
+    else:
+        keys = [Key(a, b, spec["interp"], "vector") for a, b in zip(t, v, strict=True)]
+    return Curve(keys, weighted=spec.get("weighted", True), unit=spec["unit"],
+                 frames_per_unit=spec["frames_per_unit"])
 
 
 def _rotation_curve(t: np.ndarray, vals: np.ndarray, interp: str, per_key: bool = False) -> QuaternionCurve:
@@ -723,7 +741,14 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
     try:
         from .. import columns
 
-        channels.update(zip(spec_names, columns.curves(specs, spec_names), strict=True))
+        if per_key:  # the reference: a Key object per key, each curve checked alone
+            for key, spec in zip(spec_names, specs, strict=True):
+                try:
+                    channels[key] = _curve_per_key(spec)
+                except FormatError as e:
+                    raise e.within(channel=key) from None
+        else:
+            channels.update(zip(spec_names, columns.curves(specs, spec_names), strict=True))
     except FormatError as e:
         out_acc, si, sw = spec_where[spec_names.index(e.channel)] if e.channel in spec_names else (None, -1, "")
         raise FormatError(
@@ -856,7 +881,14 @@ def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:
     return _read_doc(doc)
 
 
-def _read_doc(doc: _Doc, per_key: bool = False) -> dict[str, Clip]:
+def _read_doc(doc: _Doc, per_key: bool = False, fast: bool = True) -> dict[str, Clip]:
+    """Every animation of a loaded document: by :func:`_read_fast` where it reads the document
+    (``fast``), else channel by channel (the scalar channels of an animation checked together in
+    one key table; ``per_key``, the reference: a Key or QuaternionKey object per key)."""
+    if fast and not per_key:
+        got = _read_fast(doc)
+        if got is not None:
+            return got
     labels = doc.node_labels()
     clips: dict[str, Clip] = {}
     try:
@@ -870,6 +902,341 @@ def _read_doc(doc: _Doc, per_key: bool = False) -> dict[str, Clip]:
     except (ValueError, TypeError, KeyError, IndexError, AttributeError) as e:
         raise FormatError(f"malformed glTF: {type(e).__name__}: {e}", file=doc.file) from None
     return clips
+
+
+# -- the fast path: every channel of a document read in array operations --------------------------
+
+_TYPE_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+_PATH_WIDTH = np.array([3, 4, 3, 1])  # GLTF_PATHS order; weights: the morph targets
+_CUBIC = INTERPOLATIONS.index("CUBICSPLINE")
+
+
+class _NotFast(Exception):
+    """Part of the document is outside what :func:`_read_fast` reads: the reference path reads it."""
+
+
+def _objects(x: Mapping[str, Any], name: str) -> list[dict[str, Any]]:
+    """``x[name]`` read as a list of glTF objects as :class:`_Json` reads it (missing or null:
+    empty); anything else is left to the reference path."""
+    v = x.get(name)
+    if v is None:
+        return []
+    if type(v) is not list or not all(type(e) is dict for e in v):
+        raise _NotFast
+    return v
+
+
+def _uint(x: Any, lo: int = 0) -> int:
+    """``x`` where :func:`_int` accepts it, else left to the reference path."""
+    if type(x) is not int or x < lo:
+        raise _NotFast
+    return x
+
+
+def _read_fast(doc: _Doc) -> dict[str, Clip] | None:
+    """:func:`_read_doc` in array operations: every sampler accessor of the document decoded by
+    one gather per buffer and component type, every scalar channel of an animation in one key
+    table (checked by :func:`motioncurves.columns.check`, no Key objects), every rotation channel
+    from the same columns (:meth:`QuaternionCurve.all_of_arrays`). The result equals the
+    reference's bit for bit. None where the document holds anything the reference would refuse
+    or that this path does not read (then the reference reads it and names the problem)."""
+    try:
+        return _fast_doc(doc)
+    except (_NotFast, FormatError, ValueError, TypeError, KeyError, IndexError, AttributeError, OverflowError):
+        return None
+
+
+def _accessors_bulk(doc: _Doc, idx: list[int]) -> list[np.ndarray]:
+    """Accessors ``idx`` as (count, components) arrays whose float64 values are those
+    :meth:`_Doc.accessor` decodes: views of the buffer's bytes in their component type (no copy;
+    the key columns are made from them by one concatenation to float64 each, and checked finite
+    there), normalized integers scaled as the reference scales them, sparse accessors and ones
+    without a bufferView decoded by :meth:`_Doc.accessor`."""
+    accs = _objects(doc.json, "accessors")
+    views = _objects(doc.json, "bufferViews")
+    parts: list[np.ndarray] = []
+    shapes: list[tuple[int, int]] = []
+    cts: list[int | None] = []  # the component type of each normalized integer accessor
+    for i in idx:
+        a = accs[i]
+        ct, bv, typ = a.get("componentType"), a.get("bufferView"), a.get("type")
+        count = _uint(a.get("count"), 1)
+        nc = _TYPE_WIDTH.get(typ, 0) if type(typ) is str else 0
+        norm = bool(a.get("normalized", False))
+        if (not nc or type(ct) is not int or ct not in COMPONENT_TYPES or a.get("sparse") is not None
+                or type(bv) is not int or not 0 <= bv < len(views) or (norm and ct not in _NORM_DIV)):
+            got = doc.accessor(i, f"accessors[{i}]")  # the reference decode, or its error
+            if got.shape != (count, nc):
+                raise _NotFast
+            parts.append(got)
+            shapes.append((count, nc))
+            cts.append(None)
+            continue
+        v = views[bv]
+        buf = doc.buffer(_uint(v.get("buffer")), f"bufferViews[{bv}]")
+        voff, vlen = _uint(v.get("byteOffset") or 0), _uint(v.get("byteLength"), 1)
+        stride = v.get("byteStride")
+        dt = COMPONENT_TYPES[ct]
+        isz = dt.itemsize
+        elem = isz * nc
+        step = elem if stride is None else _uint(stride, 4)
+        aoff = _uint(a.get("byteOffset") or 0)
+        if voff + vlen > len(buf) or aoff + step * (count - 1) + elem > vlen or (voff + aoff) % isz or aoff % isz:
+            raise _NotFast
+        if step == elem:
+            parts.append(np.frombuffer(buf, dt, count * nc, voff + aoff))
+        else:
+            parts.append(np.ndarray((count, nc), dt, buffer=buf, offset=voff + aoff, strides=(step, isz)))
+        shapes.append((count, nc))
+        cts.append(ct if norm else None)
+    out = []
+    for part, (count, nc), ct in zip(parts, shapes, cts, strict=True):
+        arr = part.reshape(count, nc)
+        if ct is not None:  # normalized integers, as the reference scales them
+            arr = arr.astype(np.float64) / _NORM_DIV[ct]
+            if ct in (5120, 5122):
+                arr = np.maximum(arr, -1.0)
+        out.append(arr)
+    return out
+
+
+def _skeleton_fast(js: Mapping[str, Any], nodes: list[dict[str, Any]], labels: list[str]) -> dict[str, Any]:
+    """:func:`_skeleton_meta` read from the JSON itself."""
+    out = []
+    n_labels = len(labels)
+    for i, n in enumerate(nodes):
+        node: dict[str, Any] = {"name": labels[i], "children": [labels[c] for c in (n.get("children") or [])
+                                                                 if isinstance(c, int) and 0 <= c < n_labels]}
+        for attr in ("translation", "rotation", "scale", "matrix"):
+            v = n.get(attr)
+            if isinstance(v, list) and all(isinstance(x, (int, float)) and math.isfinite(x) for x in v):
+                node[attr] = [float(x) for x in v]
+        extras = n.get("extras")
+        if isinstance(extras, dict) and extras:
+            node["extras"] = extras
+        out.append(node)
+    scenes = _objects(js, "scenes")
+    scene = js.get("scene")
+    si = scene if isinstance(scene, int) and 0 <= scene < len(scenes) else 0
+    top = (scenes[si].get("nodes") or []) if scenes else []
+    return {"nodes": out, "roots": [labels[r] for r in top if isinstance(r, int) and 0 <= r < n_labels]}
+
+
+def _fast_doc(doc: _Doc) -> dict[str, Clip]:
+    js = doc.json
+    nodes = _objects(js, "nodes")
+    labels = _labels([n.get("name") for n in nodes])
+    n_acc = None
+    plan = []  # per animation: (name, ai, anim, skipped, channel records)
+    used: dict[int, None] = {}
+    names_seen: set[str] = set()
+    for ai, anim in enumerate(_objects(js, "animations")):
+        name = anim.get("name")
+        name = name if isinstance(name, str) and name else f"animation{ai}"
+        if name in names_seen:
+            name = f"{name}[{ai}]"
+        names_seen.add(name)
+        samplers = _objects(anim, "samplers")
+        skipped: list[str] = []
+        recs: list[tuple[int, int, int, int, int]] = []  # node, path, interpolation, input, output
+        seen: set[tuple[int, int]] = set()
+        for ci, ch in enumerate(_objects(anim, "channels")):
+            tgt = ch.get("target")
+            if type(tgt) is not dict:
+                raise _NotFast
+            node, path = tgt.get("node"), tgt.get("path")
+            if node is None or path == "pointer":
+                skipped.append(f"channel {ci} ({'no node' if node is None else 'KHR_animation_pointer'})")
+                continue
+            if type(node) is not int or not 0 <= node < len(nodes) or path not in GLTF_PATHS:
+                raise _NotFast
+            p = GLTF_PATHS.index(path)
+            si = ch.get("sampler")
+            if (node, p) in seen or type(si) is not int or not 0 <= si < len(samplers):
+                raise _NotFast
+            seen.add((node, p))
+            s = samplers[si]
+            interp = s.get("interpolation") or "LINEAR"
+            if interp not in INTERPOLATIONS:
+                raise _NotFast
+            if n_acc is None:
+                n_acc = len(_objects(js, "accessors"))
+            inp, outp = s.get("input"), s.get("output")
+            if type(inp) is not int or type(outp) is not int or not (0 <= inp < n_acc and 0 <= outp < n_acc):
+                raise _NotFast
+            used[inp] = used[outp] = None
+            recs.append((node, p, INTERPOLATIONS.index(interp), inp, outp))
+        plan.append((name, ai, anim, skipped, recs))
+    idx = list(used)
+    acc: dict[int, np.ndarray] = {}
+    is_time: dict[int, bool] = {}
+    float_or_norm: dict[int, bool] = {}
+    if idx:
+        acc = dict(zip(idx, _accessors_bulk(doc, idx), strict=True))
+        accs = _objects(js, "accessors")
+        is_time = {i: accs[i].get("type") == "SCALAR" and accs[i].get("componentType") == 5126 for i in idx}
+        float_or_norm = {i: accs[i].get("componentType") == 5126 or bool(accs[i].get("normalized")) for i in idx}
+    return {name: _fast_animation(doc, ai, name, anim, skipped, recs, labels, nodes, acc, is_time, float_or_norm)
+            for name, ai, anim, skipped, recs in plan}
+
+
+def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skipped: list[str],
+                    recs: list[tuple[int, int, int, int, int]], labels: list[str], nodes: list[dict[str, Any]],
+                    acc: Mapping[int, np.ndarray], is_time: Mapping[int, bool],
+                    float_or_norm: Mapping[int, bool]) -> Clip:
+    """One animation's clip from its channel records and the decoded accessors."""
+    from .. import columns
+    from ..columns import INTERP_CODE, TANGENT_CODE, KeyTable
+
+    channels: dict[str, Any] = {}
+    nodes_meta: dict[str, int] = {}
+    fps = _fps_of(anim.get("extras"), None) if not recs else None
+    if recs:
+        rot_p, w_p = GLTF_PATHS.index("rotation"), GLTF_PATHS.index("weights")
+        outs: list[np.ndarray] = []  # each channel's output, (keys, 1 or 3 slots, components)
+        inputs: list[np.ndarray] = []
+        widths: list[int] = []
+        for node, path, interp, inp, outp in recs:
+            t_acc, o_acc = acc[inp], acc[outp]
+            n = len(t_acc)
+            mult = 3 if interp == _CUBIC else 1
+            if path == w_p:
+                targets = doc.morph_targets(node)
+                if targets is None:
+                    if len(o_acc) % (n * mult):
+                        raise _NotFast
+                    targets = len(o_acc) // (n * mult)
+                width, expected, nc = targets, n * mult * targets, 1
+            else:
+                width = nc = int(_PATH_WIDTH[path])
+                expected = n * mult
+            if (not is_time[inp] or o_acc.shape != (expected, nc)
+                    or (path in (rot_p, w_p) and not float_or_norm[outp])):
+                raise _NotFast
+            inputs.append(t_acc[:, 0])
+            outs.append(o_acc.reshape(n, mult, width))
+            widths.append(width)
+            nodes_meta[labels[node]] = node
+        # times strictly increasing within every input accessor used
+        distinct = [acc[i][:, 0] for i in dict.fromkeys(r[3] for r in recs)]
+        tv = _f64(distinct)
+        if not np.isfinite(tv).all():
+            raise _NotFast
+        if len(tv) > 1:
+            ok = tv[1:] > tv[:-1]
+            ok[np.cumsum([len(t) for t in distinct[:-1]], dtype=np.int64) - 1] = True  # an accessor's first time
+            if not ok.all():
+                raise _NotFast
+        fps = _fps_of(anim.get("extras"), tv)
+        rec = np.array(recs, np.int64).reshape(-1, 5)
+        path_a, interp_a = rec[:, 1], rec[:, 2]
+        rot = path_a == rot_p
+        rot_curves: list[Any] = []
+        if rot.any():
+            rc = np.flatnonzero(rot).tolist()
+            cub = interp_a[rc] == _CUBIC
+            rn = np.array([len(inputs[j]) for j in rc], np.int64)
+            rko = np.zeros(len(rc) + 1, np.int64)
+            np.cumsum(rn, out=rko[1:])
+            rt = _f64([inputs[j] for j in rc])
+            q = _f64([outs[j][:, 1 if c else 0] for j, c in zip(rc, cub.tolist(), strict=True)])
+            tangents = None
+            if cub.any():
+                tangents = np.zeros((len(rt), 2, 4))
+                for j, a, b in zip(rc, rko[:-1].tolist(), rko[1:].tolist(), strict=True):
+                    if interp_a[j] == _CUBIC:
+                        tangents[a:b] = outs[j][:, ::2]
+                if not np.isfinite(tangents).all():
+                    raise _NotFast
+            if not np.isfinite(q).all():
+                raise _NotFast
+            codes = np.repeat(np.array([1, 0, 2])[interp_a[rc]], rn)  # LINEAR, STEP, CUBICSPLINE: QUAT_INTERPS
+            rot_curves = QuaternionCurve.all_of_arrays(rko, rt, q, codes, tangents, cub)
+        # scalar channels: one per component of every other channel
+        sc = [(j, c) for j in np.flatnonzero(~rot).tolist() for c in range(widths[j])]
+        scalar_curves: list[Any] = []
+        scalar_names: list[str] = []
+        if sc:
+            c_ch = np.array([j for j, _ in sc], np.int64)
+            cn = np.array([len(inputs[j]) for j, _ in sc], np.int64)
+            C = len(sc)
+            ko = np.zeros(C + 1, np.int64)
+            np.cumsum(cn, out=ko[1:])
+            K = int(ko[-1])
+            cubic_c = interp_a[c_ch] == _CUBIC
+            t = _f64([inputs[j] for j, _ in sc])
+            v = _f64([outs[j][:, 1 if cc else 0, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True)])
+            if not np.isfinite(v).all():
+                raise _NotFast
+            # no key gives handles: one read-only row of NaN for every key, in no memory
+            hin = hout = np.broadcast_to(np.array([np.nan, np.nan]), (K, 2))
+            if cubic_c.any():
+                hin, hout = np.full((K, 2), np.nan), np.full((K, 2), np.nan)
+                ck = np.repeat(cubic_c, cn)
+                a = _f64([outs[j][:, 0, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
+                b = _f64([outs[j][:, 2, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
+                if not (np.isfinite(a).all() and np.isfinite(b).all()):
+                    raise _NotFast
+                d = t[1:] - t[:-1]
+                h_prev = np.concatenate([[np.nan], d])
+                h_next = np.concatenate([d, [np.nan]])
+                first_k = np.zeros(K, bool)
+                first_k[ko[:-1]] = True
+                last_k = np.zeros(K, bool)
+                last_k[ko[1:] - 1] = True
+                h_prev, h_next = np.where(first_k, h_next, h_prev), np.where(last_k, h_prev, h_next)
+                single = first_k & last_k
+                h_prev[single] = h_next[single] = 1.0
+                din, dout = -h_prev[ck] / 3.0, h_next[ck] / 3.0
+                hin[ck, 0], hin[ck, 1] = din, a * din
+                hout[ck, 0], hout[ck, 1] = dout, b * dout
+            icode = np.array([INTERP_CODE["linear"], INTERP_CODE["constant"], INTERP_CODE["bezier"]], np.int8)
+            tcode = np.where(cubic_c, TANGENT_CODE["free"], TANGENT_CODE["vector"]).astype(np.int8)
+            tk = np.repeat(tcode, cn)
+            table = KeyTable(
+                key_offsets=ko, t=t, v=v, vin=v, interp=np.repeat(icode[interp_a[c_ch]], cn), m_in=tk, m_out=tk,
+                hin=hin, hout=hout, weighted=~cubic_c, smoothing=np.ones(C, np.int8),
+                anti_regression=np.zeros(C, np.int8), pre=(columns._HOLD,) * C, post=(columns._HOLD,) * C,
+                frames_per_unit=np.full(C, fps or 24.0))
+            meter: dict[str, Any] = {"unit": "meter"}
+            plain: dict[str, Any] = {}
+            extras_c = []
+            for j, c in sc:
+                node, path = recs[j][0], recs[j][1]
+                scalar_names.append(f"{labels[node]}.{GLTF_PATHS[path]}.{_XYZ[c] if path != w_p else c}")
+                extras_c.append(meter if path == 0 else plain)
+            columns.check(table, scalar_names, doc.file)
+            scalar_curves = Curve.all_of_table(table, extras_c)
+        # the clip's channels in the file's order
+        it_s = iter(zip(scalar_names, scalar_curves, strict=True))
+        it_r = iter(rot_curves)
+        for (node, path, *_), w in zip(recs, widths, strict=True):
+            if path == rot_p:
+                channels[f"{labels[node]}.rotation"] = next(it_r)
+            else:
+                for _ in range(w):
+                    key, curve = next(it_s)
+                    channels[key] = curve
+    meta: dict[str, Any] = {
+        "source": {"format": "gltf", "file": Path(doc.file).name},
+        "gltf": {"animation": ai, "name": name, "nodes": nodes_meta,
+                 "skeleton": _skeleton_fast(doc.json, nodes, labels)},
+    }
+    if skipped:
+        meta["gltf"]["skipped"] = skipped
+    return Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+
+
+def _f64(parts: list[np.ndarray]) -> np.ndarray:
+    """The arrays' values as float64, one after the other (one pass)."""
+    return np.concatenate(parts, dtype=np.float64)
+
+
+def _fps_of(extras: Any, times: np.ndarray | None) -> float | None:
+    """The animation's ``extras.fps`` where valid, else the rate its key times fall on."""
+    given = extras.get("fps") if isinstance(extras, dict) else None
+    ok = isinstance(given, (int, float)) and not isinstance(given, bool) and math.isfinite(given) and given > 0
+    return float(cast(float, given)) if ok else _guess_fps([] if times is None else [times])
 
 
 # =================================================================================================
