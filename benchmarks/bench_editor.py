@@ -20,7 +20,9 @@ animation frame that has a change):
   the CPU time of each step (the ``motioncurves edit`` process's, from /proc, up to the printed
   URL and then up to the first frame; the page's processes' over the page's part) and the page's
   own marks (``mc: ...``: document requested, received, models built, panels built, first
-  frame, in ms from the navigation's start);
+  frame, in ms from the navigation's start; and from the document's resource timing, when the
+  server began answering it and when its last byte arrived); with ``--open-only N`` the fastest
+  open and the median of the N;
 * pan / zoom at device scale factor 1 and 2, with the whole clip in view ("all") and zoomed to
   100 frames ("100 frames"): a middle-button drag, and the wheel zooming in and out;
 * drag: redraws per second while a key of a 1,000-key channel is dragged;
@@ -99,6 +101,10 @@ _MARKS = """() => {
   for (const m of performance.getEntriesByType("mark")) {
     if (m.name.startsWith("mc: ") && !(m.name.slice(4) in out)) out[m.name.slice(4)] = m.startTime;
   }
+  // the document's first fetch: when the server began answering (it had the document built), and
+  // when its last byte arrived
+  const doc = performance.getEntriesByType("resource").find((e) => new URL(e.name).pathname === "/document");
+  if (doc) { out["document answered"] = doc.responseStart; out["document's last byte"] = doc.responseEnd; }
   return out;
 }"""
 
@@ -436,6 +442,8 @@ def report(r: dict[str, Any]) -> str:
 
     o = other or {}
     row("open, command to first frame", this["open"]["open_s"], o.get("open", {}).get("open_s"), " s", True)
+    row("open, median of the opens", statistics.median(this["opens_s"]) if this.get("opens_s") else None,
+        statistics.median(o["opens_s"]) if o.get("opens_s") else None, " s", True)
     lines.append(f"  {'  (all opens, s)':34} " + " ".join(f"{x:.2f}" for x in this.get("opens_s", []))
                  + ("   other: " + " ".join(f"{x:.2f}" for x in o.get("opens_s", [])) if other else ""))
     row("  server start-up", this["open"]["server_start_s"], o.get("open", {}).get("server_start_s"), " s", True)

@@ -9,6 +9,10 @@
 // page as text: "widget:frame" is the page's modules bundled from js/widget-frame.js (three.js
 // from node_modules, as js/three.js bundles it for the server's page), "widget:page" the body of
 // static/index.html and the style sheets it links.
+//
+// The server's page (static/index.html) loads static/js/early.js (a classic script: its first
+// requests) and one module, vendor/page.bundle.js (static/js/main.js and what it imports): one file
+// to fetch and compile instead of some fifteen.
 
 import { build } from "esbuild";
 import { copyFile, mkdir, readFile, writeFile } from "node:fs/promises";
@@ -45,7 +49,25 @@ const widgetPage = {
   },
 };
 
+// The server's page in one module: its 3-D preview (preview.js and three.js) stays out of it, loaded
+// from static/js once the page has drawn, as before (the import's path is the bundle's way there).
+const previewApart = {
+  name: "preview-apart",
+  setup(b) {
+    b.onResolve({ filter: /^\.\/preview\.js$/ }, (a) => (a.kind === "dynamic-import"
+      ? { path: "../js/preview.js", external: true } : undefined));
+  },
+};
+
 export const ENTRIES = [
+  {
+    entry: `${STATIC}/js/main.js`,
+    out: `${STATIC}/vendor/page.bundle.js`,
+    banner: "// The motioncurves editor server's page: static/js/main.js and the modules it imports (the 3-D\n"
+      + "// preview, static/js/preview.js, is loaded apart), bundled by js/build.mjs (npm run build): do not edit.",
+    plugins: [previewApart],
+    licenses: [],
+  },
   {
     entry: "js/three.js",
     out: `${STATIC}/vendor/three.bundle.js`,

@@ -25,7 +25,8 @@ def test_toolbar_buttons_stay_put_through_ready_playback_and_edits(browser: Any,
                                                                    height: int) -> None:
     path = tmp_path / "bouncing_ball.json"
     shutil.copy(EXAMPLES / "bouncing_ball.json", path)
-    # the page as it is before its script runs: main.js held back until the boxes are measured
+    # the page as it is before its script runs: its module (the bundle of main.js) held back until
+    # the boxes are measured
     held: list[Any] = []
     from motioncurves.editor.server import ServerThread, bind, create_app, url_for
     sock = bind(0)
@@ -35,13 +36,13 @@ def test_toolbar_buttons_stay_put_through_ready_playback_and_edits(browser: Any,
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
     try:
-        page.route("**/static/js/main.js", lambda route: held.append(route))
+        page.route("**/static/vendor/page.bundle.js", lambda route: held.append(route))
         page.goto(url_for(port, "browser-test-token") + "&preview=0", wait_until="commit")
-        # parsed, styled, and main.js asked for (and held)
+        # parsed, styled, and the page's module asked for (and held)
         page.wait_for_function("""() => document.readyState !== 'loading' && document.styleSheets.length >= 3
           && document.fonts.status === 'loaded'""")
         while not held:
-            page.wait_for_timeout(20)  # polls for the request of main.js, a condition, not a time
+            page.wait_for_timeout(20)  # polls for the request of the module, a condition, not a time
         before = page.evaluate(_BOXES)
         held[0].continue_()
         page.wait_for_function("() => !!(window.mcEditor && window.mcEditor.ready)")

@@ -1,5 +1,5 @@
 """The JavaScript shipped as package data (three.js for the editor's 3-D preview, the notebook
-widget's module: the editor's page bundled with three.js) is what the
+widget's module: the editor's page bundled with three.js, the server's page's module) is what the
 project's build makes: `npm ci && npm run build` (pinned esbuild and three.js in
 package-lock.json, js/build.mjs) in a scratch copy of the build's inputs, compared byte for byte
 with the committed files. Skipped without npm (or when the npm registry cannot be reached)."""
@@ -45,5 +45,6 @@ def test_the_committed_bundles_are_what_npm_run_build_makes(tmp_path: Path) -> N
     assert Path("src/motioncurves/editor/static/vendor/three.bundle.js") in built
     assert Path("src/motioncurves/editor/static/vendor/three.LICENSE") in built
     assert Path("src/motioncurves/editor/static/vendor/widget.bundle.js") in built
+    assert Path("src/motioncurves/editor/static/vendor/page.bundle.js") in built
     stale = [str(p) for p in built if (ROOT / p).read_bytes() != (out / p).read_bytes()]
     assert not stale, f"out of date (run `npm ci && npm run build` and commit): {stale}"

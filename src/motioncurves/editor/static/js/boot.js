@@ -11,7 +11,8 @@ const SCENE_WAIT = 1500;  // ms
 
 // transport: the session token (the editor server's WebSocket) or a function making a transport
 // (see wire.js); options.preview: true/false opens the page with the 3-D preview shown/hidden
-// (null: as chosen before); options.setup(app): runs before the editor starts.
+// (null: as chosen before); options.setup(app): runs before the editor starts; options.document and
+// options.scene: fetches of /document and /scene.json already under way (early.js), or null.
 export function boot(transport, options = {}) {
   const previewParam = options.preview ?? null;
   const app = new App(document.getElementById("canvas"), transport);
@@ -22,7 +23,7 @@ export function boot(transport, options = {}) {
   // that the graph keeps its size when three.js arrives: the scene's description is fetched
   // beside the document (waited for at most SCENE_WAIT ms; after that the preview decides alone).
   const host = document.getElementById("preview");
-  const scene = app.wire.get("/scene.json");
+  const scene = options.scene || app.wire.get("/scene.json");
   scene.catch(() => null);
   const sceneDesc = scene.then((r) => (r.ok ? r.clone().json() : null)).catch(() => null);
   app.beforeFirstFrame = async (state) => {

@@ -3,13 +3,16 @@
 // expose a small API for tests and benchmarks (window.mcEditor, see boot.js).
 
 import { boot } from "./boot.js";
-import { takeToken } from "./wire.js";
+import { takeToken, Wire } from "./wire.js";
 
-// early.js has usually taken the token and started fetching the document already
+// early.js (a classic script at the top of the page) has usually taken the token, started fetching
+// the document and the scene's description and opened the WebSocket already
 const early = window.__mcEarly || null;
 // "#token=...&preview=0" (or 1) opens this page with the 3-D preview hidden (shown), whatever was chosen before
 const previewParam = new URLSearchParams((early ? early.hash : location.hash).slice(1)).get("preview");
 const token = early ? early.token : takeToken();
+const mine = early && early.token === token ? early : null;
 
-window.mcEditor = boot(token, { preview: previewParam === null ? null : previewParam !== "0",
-  document: early && early.token === token ? early.document : null });
+window.mcEditor = boot((handlers) => new Wire(token, handlers, mine ? mine.socket : null), {
+  preview: previewParam === null ? null : previewParam !== "0",
+  document: mine ? mine.document : null, scene: mine ? mine.scene : null });

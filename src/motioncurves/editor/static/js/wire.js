@@ -82,11 +82,13 @@ class Requests {
 }
 
 export class Wire extends Requests {
-  constructor(token, handlers) {
+  // early: the socket early.js opened with this token ({ws, take()}), adopted by the first connect
+  constructor(token, handlers, early = null) {
     super(handlers);
     this.token = token;
     this.ws = null;
     this.retry = 0;
+    this.early = early;
   }
 
   url() { return `ws://${location.host}/ws`; }
@@ -102,7 +104,13 @@ export class Wire extends Requests {
   send(msg) { this.ws.send(JSON.stringify(msg)); }
 
   connect() {
-    const ws = new WebSocket(this.url(), this.protocols());
+    // the socket early.js opened (still connecting, or open with the messages it kept), else a new one
+    const early = this.early;
+    this.early = null;
+    const kept = early ? early.take() : [];
+    const adopted = early && early.ws.readyState <= WebSocket.OPEN;
+    if (early && !adopted) early.ws.close();
+    const ws = adopted ? early.ws : new WebSocket(this.url(), this.protocols());
     ws.binaryType = "arraybuffer";
     this.ws = ws;
     ws.onopen = () => { this.openedAt = performance.now(); this.connected = true; this.retry = 0; this.handlers.open?.(); };
@@ -122,6 +130,14 @@ export class Wire extends Requests {
       this.retry = Math.min(this.retry + 1, 10);
       setTimeout(() => this.connect(), this.refused ? 5000 : 400 * this.retry);
     };
+    // what the adopted socket saw before these handlers, in order (before any later event's task)
+    if (adopted) {
+      queueMicrotask(() => {
+        if (this.ws !== ws) return;
+        if (ws.readyState === WebSocket.OPEN) ws.onopen();
+        for (const ev of kept) ws.onmessage(ev);
+      });
+    }
   }
 }
 
