@@ -1,7 +1,7 @@
 """The toolbar's buttons stay where they are: starting playback (the frame counter then shows the
 frames shown per second and those dropped), an unsaved edit (the dirty dot) and the page getting
 ready (the file name, the range and the rate filled in) move no button, at a laptop's 1280 px and
-at a notebook output's 953 px, where the toolbar wraps onto two rows. A second click where Play was
+at a notebook output's 953 px, where part of the toolbar is in its More row. A second click where Play was
 must stop the playback it started."""
 
 from __future__ import annotations

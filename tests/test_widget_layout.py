@@ -1,8 +1,9 @@
 """The editor's page in narrow windows (the widget's frame beside JupyterLab's file browser, at
-1200 px and 953 px, and a 600 px output): every toolbar button lies inside the window and is the element the
-mouse reaches at its centre, Help opens with a click, and the graph keeps most of the width, with
-and without the 3-D preview. The widget's frame is this very page (static/index.html's body and
-style sheets, tests/test_js_bundle.py), so the server's page in a window of that size is tested.
+1200 px and 953 px, and a 600 px output): every toolbar button lies inside the window and is the
+element the mouse reaches at its centre (on the toolbar's line, or in its More row), Help opens
+with a click, and the graph keeps most of the width, with and without the 3-D preview. The
+widget's frame is this very page (static/index.html's body and style sheets,
+tests/test_js_bundle.py), so the server's page in a window of that size is tested.
 """
 
 from __future__ import annotations
@@ -50,10 +51,23 @@ def _check(ed: Editor, width: int) -> None:
             ed.shot(f"narrow-{width}{'-preview' if preview else ''}")
         buttons = ed.js(REACHABLE)
         ids = {b["id"] for b in buttons}
-        assert {"btn-save", "btn-help", "btn-undo", "tg-preview", "btn-play", "btn-interp"} <= ids, ids
+        assert {"btn-save", "btn-help", "btn-undo"} <= ids, ids
         for b in buttons:
             assert b["left"] >= 0 and b["right"] <= width and b["top"] >= 0 and b["bottom"] <= 560, b
             assert b["reached"], b  # nothing covers it
+        # what the toolbar's one line has no room for is in its More row (narrow.css)
+        missing = {"tg-preview", "btn-play", "btn-interp"} - ids
+        if missing:
+            assert "btn-more" in ids, ids
+            ed.page.click("#btn-more")
+            ed.wait("() => document.getElementById('toolbar').classList.contains('open')")
+            more = ed.js(REACHABLE)
+            assert missing <= {b["id"] for b in more}, more
+            for b in more:
+                assert b["left"] >= 0 and b["right"] <= width and b["top"] >= 0 and b["bottom"] <= 560, b
+                assert b["reached"], b
+            ed.page.keyboard.press("Escape")
+            ed.wait("() => !document.getElementById('toolbar').classList.contains('open')")
         s = ed.js(SIZES)
         # (953 px: 173 px before the narrow layout; 1200 px with the 3-D view: 180 px)
         assert s["graph"] >= (0.6 if width <= 1100 or preview else 0.5) * width, s

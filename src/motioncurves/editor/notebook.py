@@ -71,8 +71,10 @@ class CurveEditorWidget(anywidget.AnyWidget):  # type: ignore[misc]
         else shown when the channels drive something it can draw.
     layout : {"graph", "dope", "split"} or None, optional
         The views it opens with: the graph editor, the dope sheet, or the graph above the dope
-        sheet; None: as the user chose last. (In a narrow output, under 1100 px, the toolbar
-        wraps and the key panel and the 3-D preview go under the graph whatever the layout.)
+        sheet; None: as the user chose last. (The page's layout follows the output's width: under
+        1100 px the key panel and the 3-D preview go under the graph whatever the layout, at 480
+        px and under one of them, or the channel list, chosen by tabs; the toolbar stays on one
+        line, what it has no room for in its More row.)
     scene : path-like, optional
         A glTF file (``.gltf``/``.glb``) the 3-D preview shows, as ``motioncurves edit --scene``;
         default: the glTF file a clip file was read from, when it lies beside it.

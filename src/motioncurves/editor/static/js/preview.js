@@ -117,15 +117,25 @@ export class Preview {
   startResize(e) {
     e.preventDefault();
     const x0 = e.clientX, w0 = this.host.getBoundingClientRect().width;
-    const move = (ev) => this.setWidth(w0 - (ev.clientX - x0));
+    const move = (ev) => this.setWidth(previewWidth(w0 - (ev.clientX - x0)));
     const up = () => { window.removeEventListener("pointermove", move); window.removeEventListener("pointerup", up); this.savePrefs(); };
     window.addEventListener("pointermove", move);
     window.addEventListener("pointerup", up);
   }
 
+  // w: the user's width (dragged; undefined: never), laid out within what the editor's width allows
+  // now (pvlayout.js), and again whenever the editor's width changes (a notebook's output widened)
   setWidth(w) {
-    this.width = previewWidth(w);
-    document.getElementById("app").style.setProperty("--preview-w", `${this.width}px`);
+    this.width = w;
+    document.getElementById("app").style.setProperty("--preview-w", `${previewWidth(w)}px`);
+    if (!this.widthObserver) {
+      let last = document.body.clientWidth;
+      this.widthObserver = new ResizeObserver(() => {
+        if (document.body.clientWidth !== last && this.visible) this.setWidth(this.width);
+        last = document.body.clientWidth;
+      });
+      this.widthObserver.observe(document.body);
+    }
   }
 
   // the width and the path toggle are the user's; shown or hidden is remembered per file

@@ -4,11 +4,14 @@
 
 export const PREF_KEY = "motioncurves-editor-preview";
 
-// The preview's width (CSS px): the user's width, else 46 % of what the side panels leave,
-// within [240, the window's width less the panels and 260 px for the graph].
+// The preview's width (CSS px) in the wide layout: the user's width, else 46 % of what the side
+// panels leave, within [240, the editor's width less the panels and 260 px for the graph]. The
+// editor's width, not the window's: in a notebook it is the output's (narrow.css lays out the
+// narrower editors without it).
 export function previewWidth(w) {
-  const max = Math.max(280, window.innerWidth - 256 - 284 - 260);
-  return Math.round(Math.min(Math.max(w || Math.round((window.innerWidth - 256 - 284) * 0.46), 240), max));
+  const width = document.body.clientWidth || window.innerWidth;
+  const max = Math.max(280, width - 256 - 284 - 260);
+  return Math.round(Math.min(Math.max(w || Math.round((width - 256 - 284) * 0.46), 240), max));
 }
 
 // Whether the page shows the preview: the URL's choice for this load, else the user's choice for

@@ -4,6 +4,7 @@
 import { formatValue, formatDigits, PIVOT_NAMES } from "./view.js";
 import { HANDLE_COLORS } from "./render.js";
 import { parseTyped, applyTyped } from "./expr.js";
+import { Layout } from "./layout.js";
 
 const $ = (id) => document.getElementById(id);
 const ICON = {
@@ -100,6 +101,7 @@ export class UI {
     this.propsQueued = false;
     this.banners = new Map();
     this.bindToolbar();
+    this.layout = new Layout(this);
     this.buildHelp();
     app.on((what, arg) => this.onEvent(what, arg));
     window.addEventListener("mousemove", (e) => { this.mouse = [e.clientX, e.clientY]; });
@@ -258,7 +260,7 @@ export class UI {
   updateState() {
     const s = this.app.state;
     $("file-name").textContent = s.file || "";
-    $("file-name").title = s.path || "";
+    $("file-name").title = s.path || s.file || "";  // (a narrow toolbar cuts the name: the title has it)
     $("dirty").hidden = !s.dirty;
     $("btn-save").classList.toggle("attention", !!s.dirty);
     $("file-note").textContent = s.new ? "new file" : "";
@@ -350,10 +352,10 @@ export class UI {
 
   status(text, error = false) {
     const m = $("status-msg");
-    m.textContent = text;
+    m.textContent = m.title = text;  // (whole in the title where a narrow status bar cuts it)
     m.classList.toggle("error", error);
     clearTimeout(this.statusTimer);
-    this.statusTimer = setTimeout(() => { m.textContent = "Ready"; m.classList.remove("error"); }, error ? 9000 : 4000);
+    this.statusTimer = setTimeout(() => { m.textContent = m.title = "Ready"; m.classList.remove("error"); }, error ? 9000 : 4000);
   }
 
   updateSelStatus() {
