@@ -210,9 +210,10 @@ def test_csv_read_options_are_applied(capsys: pytest.CaptureFixture[str], tmp_pa
 
 def test_a_renaming_the_target_forces_is_reported_and_matches_the_file(tmp_path: Path,
                                                                       capsys: pytest.CaptureFixture[str]) -> None:
-    """USD reads `ball.tx` back as `/ball.tx`, a Maya scene as `ball.translateX`: the report names
-    each channel's name in the file (``name_in_file``) with a note, the name is the one our reader
-    gives, and `convert` says so on stderr in one line."""
+    """USD reads `ball.tx` back as `/ball.tx`: the report names each channel's name in the file
+    (``name_in_file``) with a note, the name is the one our reader gives, and `convert` says so on
+    stderr in one line; Maya writes `ball.tx` as `ball.translateX` (``maya_name``), read back by
+    our reader as `ball.tx` (the file records it)."""
     c = mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])
     clips = [mc.load(p) for p in sorted(EXAMPLES.glob("*.json"))]
     clips.append(mc.Clip({"grp|ob.fl": c, "ob.rotation.x": c, "cam.focal_length": c}))
@@ -241,9 +242,10 @@ def test_a_renaming_the_target_forces_is_reported_and_matches_the_file(tmp_path:
     src = EXAMPLES / "bouncing_ball.json"
     assert main(["convert", str(src), str(tmp_path / "b.ma"), "--report"]) == 0
     out, err = capsys.readouterr()
-    doc = json.loads(out)
-    assert doc["ball.tx"]["name_in_file"] == "ball.translateX"
-    assert "maya renames 3 channels when read back (ball.tx -> ball.translateX" in err, err
+    doc = json.loads(out)  # Maya's attribute is translateX; our reader gives the channel's own name back
+    assert "name_in_file" not in doc["ball.tx"] and doc["ball.tx"]["maya_name"] == "ball.translateX"
+    assert "3 channels written as Maya attributes (ball.tx -> ball.translateX" in err, err
+    assert mc.io.read_any(tmp_path / "b.ma").names == mc.load(src).names
     assert main(["convert", str(src), str(tmp_path / "b.anim"), "--report"]) == 0
     out, err = capsys.readouterr()
     assert "renames" not in err and all("name_in_file" not in e for e in json.loads(out).values())

@@ -281,16 +281,17 @@ def test_anim_names_with_whitespace_and_zero_handles_read_back(tmp_path: Path) -
     clip = mc.Clip({n: bounce(100.0 + i, 136.0 - 3 * i) for i, n in enumerate(names)}, fps=60)
     report = write_maya(clip, tmp_path / "ball.anim")
     back = read_maya(tmp_path / "ball.anim")
-    assert list(back.channels) == ["Layer.Ellipse_Group.transform.position.x",
-                                   "Layer.Ellipse_Group.transform.scale.x",
-                                   "Layer.Ellipse_Group.transform.scale.x_",
-                                   "Layer.Ellipse_Group.transform.scale.y"]
+    assert list(back.channels) == names  # the file records each name Maya's naming changes
+    assert [report[n]["maya_name"] for n in names] == ["Layer_Ellipse_Group_transform.translateX",
+                                                       "Layer_Ellipse_Group_transform.scaleX",
+                                                       "Layer_Ellipse_Group_transform_2.scaleX",
+                                                       "Layer_Ellipse_Group_transform.scaleY"]
     for i, (name, got) in enumerate(zip(names, back.channels.values(), strict=True)):
         grid = mc.measure.dense_times(clip[name], got)
         assert mc.measure.deviation(clip[name], got, grid).value == 0.0
         assert report[name]["max_error"] == 0.0 and report[name]["keys"] == 3
         assert got.keys[1].v == 136.0 - 3 * i
-        assert any("written as" in n for n in report[name]["notes"]) == (" " in name or i == 2)
+        assert any(n.startswith("written as Maya's") for n in report[name]["notes"])
 
 
 def test_anim_read_back_mismatch_names_key_and_field() -> None:

@@ -74,7 +74,7 @@ def test_anim_cut_at_any_offset_reads_whole_blocks_or_names_the_key(which: int, 
         assert not inside, (off, text[off - 40:off])
         whole = sum(1 for end in data_ends if end <= off)
         assert whole > 0 and len(clip.channels) == whole
-        assert text[:off].rstrip().endswith((";", "}")), text[off - 40:off]
+        assert re.sub(r"(\n//[^\n]*)+$", "", text[:off].rstrip()).endswith((";", "}")), text[off - 40:off]
         for name in clip.names:
             _same(full[name], clip[name])
         reads += 1

@@ -387,15 +387,26 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
                    if isinstance(entry, dict) and entry.get("name_in_file") is not None}
         eulers = {name: entry["euler"] for name, entry in result.items()
                   if isinstance(entry, dict) and isinstance(entry.get("euler"), dict)}
+        maya_names = {name: entry["maya_name"] for name, entry in result.items()
+                      if isinstance(entry, dict) and isinstance(entry.get("maya_name"), str)}
         for name, entry in result.items():
             for note in entry.get("notes", []) if isinstance(entry, dict) else []:
                 if name in renamed and note.startswith("read back as "):
+                    continue  # said once below
+                if name in maya_names and note.startswith("written as Maya's "):
                     continue  # said once below
                 if name in eulers and note.startswith("rotation (quaternion) written as Euler angles"):
                     continue  # said once for all of them below
                 print(f"motioncurves convert: note: {name}: {note}", file=sys.stderr)
         if eulers:  # one line for every rotation written as Euler angles (--report has each channel's)
             print(f"motioncurves convert: note: {_euler_summary(eulers)}", file=sys.stderr)
+        if maya_names:  # the channels written to Maya's own attributes, in one line
+            pairs = ", ".join(f"{a} -> {b}" for a, b in list(maya_names.items())[:4])
+            more = f", and {len(maya_names) - 4} more" if len(maya_names) > 4 else ""
+            n = len(maya_names)
+            print(f"motioncurves convert: note: {n} channel{'s' if n != 1 else ''} written as Maya attributes "
+                  f"({pairs}{more}; motioncurves reads them back by their own names, recorded in the file; "
+                  "--report lists each as maya_name)", file=sys.stderr)
         if renamed:  # the renaming the target format forces, in one line (each entry's notes say why)
             pairs = ", ".join(f"{a} -> {b if isinstance(b, str) else ' '.join(b)}"
                               for a, b in list(renamed.items())[:4])

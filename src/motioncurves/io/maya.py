@@ -249,6 +249,19 @@ CHANNEL_ATTRIBUTE = "motioncurvesChannel"
 ROTATE_ORDERS = ("xyz", "yzx", "zxy", "xzy", "yxz", "zyx")
 
 
+def _unescape(text: str) -> str:
+    """A MEL string's text (as the tokeniser gives it, escapes kept) with its escapes read."""
+    if "\\" not in text:
+        return text
+    import json
+
+    try:
+        out = json.loads(f'"{text}"')
+    except ValueError:
+        return text
+    return out if isinstance(out, str) else text
+
+
 def _setattr_parts(tk: list[str]) -> tuple[str | None, list[str], int | None]:
     """A ``setAttr`` statement's attribute, its values (flags dropped: ``-s N``, ``-k on``,
     ``-type T`` ...) and the size ``-s N`` declares."""
@@ -356,7 +369,7 @@ class _MaState:
             cur.fullname = vals[0]
         elif name in cur.dynamic:
             if name == CHANNEL_ATTRIBUTE and vals:
-                cur.channel = vals[0]
+                cur.channel = _unescape(vals[0])
         elif name not in CURVE_ATTRIBUTES:
             if name in CURVE_NOT_READ:
                 self.note(f"attribute '.{name}' ({CURVE_NOT_READ[name]}) of an {cur.kind} node is not read",
@@ -475,6 +488,8 @@ def _parse_ma(text: str, file: str, strict: bool = False) -> _MaState:
 def _long(attr: str, hint: str | None = None) -> str:
     if attr in LONG_NAMES:
         return LONG_NAMES[attr]
+    if attr.startswith("w[") and attr.endswith("]"):  # a blendShape's weight[i]
+        return "weight" + attr[1:]
     if hint and hint.lower().startswith(attr[:1].lower()) and len(hint) > len(attr):
         return hint
     return attr
@@ -1439,17 +1454,174 @@ def _node_attr(name: str) -> tuple[str, str]:
     return node, attr
 
 
-def _ma_node(name: str, ch: Any, rows: dict[str, Any], fps: float, used: set[str]) -> tuple[list[str], str | None]:
-    """One channel's animCurve node (its lines) and the connection to its attribute."""
+def legal_name(name: str) -> str:
+    """``name`` as a legal Maya node or attribute name: letters, digits and ``_``, not beginning
+    with a digit (``mixamorig:Hips`` -> ``mixamorig_Hips``, ``Cube.001`` -> ``Cube_001``,
+    ``2nd`` -> ``_2nd``)."""
+    out = re.sub(r"[^A-Za-z0-9_]", "_", name) or "_"
+    return "_" + out if out[0].isdigit() else out
+
+
+_GLTF_WEIGHT = re.compile(r"^(?P<node>.+)\.weights\.(?P<k>\d+)$")
+#: the Maya attribute (long, short) and curve type of each transform property and axis
+_TRANSFORM = {("translate", k): (f"translate{a}", f"t{a.lower()}", "animCurveTL") for k, a in enumerate("XYZ")}
+_TRANSFORM.update({("rotate", k): (f"rotate{a}", f"r{a.lower()}", "animCurveTA") for k, a in enumerate("XYZ")})
+_TRANSFORM.update({("scale", k): (f"scale{a}", f"s{a.lower()}", "animCurveTU") for k, a in enumerate("XYZ")})
+_MAYA_LINEAR = {0.001: "millimeter", 0.01: "centimeter", 1.0: "meter", 1000.0: "kilometer", 0.0254: "inch",
+                0.3048: "foot", 0.9144: "yard", 1609.344: "mile"}
+
+
+class _Target:
+    """Where a channel goes in a Maya file: the node (a legal Maya name), the attribute (long,
+    and as connected), the animCurve type and node name, and what was renamed (``notes``)."""
+
+    def __init__(self, name: str, node: str | None, attr: str, short: str, kind: str, curve: str) -> None:
+        self.name, self.node, self.attr, self.short, self.kind, self.curve = name, node, attr, short, kind, curve
+        self.notes: list[str] = []
+
+    @property
+    def maya_name(self) -> str:
+        """The channel's name as Maya (and a reader not knowing motioncurves' record) sees it."""
+        return f"{self.node}.{self.attr}" if self.node is not None else self.curve
+
+
+def _source_target(name: str, ch: Any) -> tuple[str | None, str, str, str, str | None]:
+    """(node, long attribute, attribute as connected, curve type, what the name was) of a
+    channel: BVH's ``Xposition``/``Xrotation``, glTF's ``translation.x``/``scale.x`` and morph
+    ``weights.K``, the 3-D scene's ``tx``/``rx``/``sx`` and Maya's own names as the transform's
+    attributes; any other ``NODE.ATTR`` as it is (legal names)."""
+    from ..scene import _PROPS, _split
+
+    meta_kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type")
+    if "." not in name:
+        return None, "value", "value", meta_kind or "animCurveTU", None
+    m = _GLTF_WEIGHT.match(name)
+    if m:
+        k = int(m.group("k"))
+        return f"{m.group('node')}_blendShape", f"weight[{k}]", f"w[{k}]", "animCurveTU", "glTF morph weight"
+    split = _split(name) if isinstance(ch, Curve) or ch is None else None
+    if split is not None:
+        what = _PROPS.get(split[1])
+        if what is not None and (what[0], what[1]) in _TRANSFORM:
+            attr, short, kind = _TRANSFORM[(what[0], what[1])]
+            source = None if split[1] in (attr, short) else split[1]
+            return split[0], attr, short, meta_kind or kind, source
     node, attr = _node_attr(name)
-    kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
-    cname = re.sub(r"[^A-Za-z0-9_]", "_", f"{node}_{attr}" if "." in name else name)
-    while cname in used:
-        cname += "_"
-    used.add(cname)
+    long = _long(attr)
+    return node, long, _SHORT.get(long, attr), meta_kind or "animCurveTU", None
+
+
+def maya_targets(clip: Clip) -> dict[str, _Target]:
+    """Every channel's :class:`_Target`: node names made legal and unique per source node, curve
+    node names unique, and a note for each renaming (node, attribute)."""
+    nodes: dict[str, str] = {}
+    used_nodes: set[str] = set()
+    used_curves: set[str] = set()
+    out: dict[str, _Target] = {}
+    for name, ch in clip.channels.items():
+        node, attr, short, kind, source = _source_target(name, ch)
+        if node is not None:
+            mnode = nodes.get(node)
+            if mnode is None:
+                mnode = base = legal_name(node)
+                i = 2
+                while mnode in used_nodes:
+                    mnode, i = f"{base}_{i}", i + 1
+                used_nodes.add(mnode)
+                nodes[node] = mnode
+            legal_attr = attr if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*(\[\d+\])?", attr) else legal_name(attr)
+            short = short if legal_attr == attr else legal_attr
+            cname = legal_name(f"{mnode}_{legal_attr}".replace("[", "_").replace("]", ""))
+        else:
+            mnode, legal_attr = None, attr
+            cname = legal_name(name)
+        base, i = cname, 2
+        while cname in used_curves:
+            cname, i = f"{base}_{i}", i + 1
+        used_curves.add(cname)
+        t = _Target(name, mnode, legal_attr, short, kind, cname)
+        if t.maya_name != name:
+            why = []
+            if node is not None and mnode is not None and mnode != node:
+                why.append(f"{node!r} is not a legal Maya node name" if mnode.startswith(legal_name(node)) and
+                           legal_name(node) != node else f"node {node!r} written as {mnode!r}")
+            if source == "glTF morph weight":
+                why.append(f"a glTF morph target weight is the weight[{attr[7:-1]}] of a blendShape node "
+                           f"{mnode!r}: the deformer of {name.rpartition('.weights.')[0]!r}'s mesh, which the file "
+                           "does not hold, nor the targets' shapes")
+            elif source is not None:
+                why.append(f"{source!r} is Maya's {attr} ({kind})")
+            elif legal_attr != attr:
+                why.append(f"{attr!r} is not a legal Maya attribute name")
+            t.notes.append(f"written as Maya's {t.maya_name}" + (f" ({'; '.join(why)})" if why else "")
+                           + f"; read back by motioncurves as {name!r} (the file records it)")
+        out[name] = t
+    return out
+
+
+def _units(clip: Clip, targets: dict[str, _Target]) -> tuple[str, str, dict[str, str]]:
+    """The scene's linear unit (that of its animCurveTL channels, Maya's centimetre where none
+    says), its angular unit (radian where every animCurveTA channel is in radians, else degree)
+    and a note per channel written in a unit it does not say it is in."""
+    from ..scene import METRES, RADIANS
+
+    lengths = [n for n, t in targets.items() if t.kind == "animCurveTL"]
+    angles = [n for n, t in targets.items() if t.kind == "animCurveTA"]
+
+    def unit(n: str) -> str | None:
+        u = getattr(clip.channels[n], "unit", None)
+        return str(u).lower() if u else None
+
+    known = [m for n in lengths if (u := unit(n)) in METRES and (m := _MAYA_LINEAR.get(METRES[u])) is not None]
+    linear = max(set(known), key=known.count) if known else "centimeter"
+    notes: dict[str, str] = {}
+    for n in lengths:
+        u = unit(n)
+        if u is None:
+            notes[n] = f"its length unit is not known (BVH records none): written as it is, in the scene's {linear}s"
+        elif u not in METRES or _MAYA_LINEAR.get(METRES[u]) != linear:
+            notes[n] = f"its unit {u!r} is not the scene's {linear}: written as it is (not converted)"
+    rad = [RADIANS.get(u or "degree") == 1.0 for n in angles if (u := unit(n)) is not None or True]
+    angular = "radian" if angles and all(rad) else "degree"
+    for n, r in zip(angles, rad, strict=True):
+        if r and angular == "degree":
+            notes[n] = "its unit is radians, the scene's degrees: written as it is (not converted)"
+    return linear, angular, notes
+
+
+def _rotate_orders(clip: Clip, targets: dict[str, _Target]) -> tuple[dict[str, str], dict[str, str]]:
+    """Each Maya node's rotate order (Maya's name: ``xyz`` = X acts first) from its rotate curves'
+    ``rotation_order`` (the composition order, BVH's channel order: ``ZYX`` is ``xyz``), and a note
+    per channel whose order is not its node's or not an order."""
+    orders: dict[str, str] = {}
+    notes: dict[str, str] = {}
+    for n, t in targets.items():
+        if t.kind != "animCurveTA" or t.node is None or t.attr not in ("rotateX", "rotateY", "rotateZ"):
+            continue
+        o = getattr(clip.channels[n], "rotation_order", None)
+        if not o:
+            continue
+        maya = str(o)[::-1].lower()
+        if maya not in ROTATE_ORDERS:
+            notes[n] = f"its rotation_order {o!r} is not an order of x, y, z: the node's rotateOrder is not set"
+            continue
+        if orders.setdefault(t.node, maya) != maya:
+            notes[n] = (f"its rotation_order {o!r} differs from that of {t.node!r}'s other rotate curves "
+                        f"(rotateOrder {orders[t.node]})")
+    return orders, notes
+
+
+def _ma_node(name: str, tgt: _Target, rows: dict[str, Any], fps: float) -> tuple[list[str], str | None]:
+    """One channel's animCurve node (its lines) and the connection to its attribute."""
+    cname = tgt.curve
     n = len(rows["t"])
-    out = [f'createNode {kind} -n "{cname}";', '\tsetAttr ".tan" 1;',
-           f'\tsetAttr ".wgt" {"yes" if rows["weighted"] else "no"};']
+    out = [f'createNode {tgt.kind} -n "{cname}";']
+    if tgt.maya_name != name:  # the channel's own name, for our reader (Maya keeps it as user data)
+        import json
+
+        out.append(f'\taddAttr -ci true -sn "mcch" -ln "{CHANNEL_ATTRIBUTE}" -dt "string";')
+        out.append(f'\tsetAttr ".{CHANNEL_ATTRIBUTE}" -type "string" {json.dumps(name, ensure_ascii=False)};')
+    out += ['\tsetAttr ".tan" 1;', f'\tsetAttr ".wgt" {"yes" if rows["weighted"] else "no"};']
     ktv = " ".join(f"{_fmt(t)} {_fmt(v)}" for t, v in zip(rows["t"], rows["v"], strict=True))
     out.append(f'\tsetAttr -s {n} ".ktv[0:{n - 1}]" {ktv};')
     codes_in = " ".join(str(_NAME_CODES[a]) for a, _ in rows["types"])
@@ -1464,28 +1636,51 @@ def _ma_node(name: str, ch: Any, rows: dict[str, Any], fps: float, used: set[str
         out.append(f'\tsetAttr -s {n} ".{key}[0:{n - 1}]" ' + " ".join(repr(float(x)) for x in vals) + ";")
     out.append(f'\tsetAttr ".pre" {_INF_NAMES[_infinity_code(rows["pre"], name)]};')
     out.append(f'\tsetAttr ".pst" {_INF_NAMES[_infinity_code(rows["post"], name)]};')
-    conn = f'connectAttr "{cname}.o" "{node}.{_SHORT.get(attr, attr)}";' if "." in name else None
+    conn = f'connectAttr "{cname}.o" "{tgt.node}.{tgt.short}";' if tgt.node is not None else None
     return out, conn
 
 
-def _ma_header(fps: float) -> list[str]:
+def _ma_header(fps: float, linear: str = "centimeter", angular: str = "degree") -> list[str]:
     return ["//Maya ASCII 2020 scene", "//Name: motioncurves export", "//Codeset: UTF-8", 'requires maya "2020";',
-            f"currentUnit -l centimeter -a degree -t {_unit_name(fps)};"]
+            f"currentUnit -l {linear} -a {angular} -t {_unit_name(fps)};"]
+
+
+class _Plan:
+    """How a clip is written to Maya: each channel's target, the scene's units, the nodes' rotate
+    orders, and the notes per channel (renamings, units, orders)."""
+
+    def __init__(self, clip: Clip, anim: bool) -> None:
+        self.targets = maya_targets(clip)
+        self.linear, self.angular, unit_notes = _units(clip, self.targets)
+        self.orders, order_notes = _rotate_orders(clip, self.targets)
+        self.notes: dict[str, list[str]] = {n: list(t.notes) for n, t in self.targets.items()}
+        for n, note in [*unit_notes.items(), *order_notes.items()]:
+            self.notes[n].append(note)
+        said: set[str] = set()
+        for n, t in self.targets.items():
+            if t.node in self.orders and t.node not in said and t.attr.startswith("rotate"):
+                said.add(t.node)
+                o = self.orders[t.node]
+                self.notes[n].append(f"{t.node}.rotateOrder {o} (from the channels' rotation_order "
+                                     f"{o[::-1].upper()})" + (": an .anim file holds no rotateOrder (recorded in a "
+                                                              "comment for motioncurves; set it in Maya)" if anim
+                                                              else ""))
 
 
 def _ma_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any],
-             shares: dict[str, float] | None = None) -> str:
-    out = _ma_header(fps)
+             shares: dict[str, float] | None = None, plan: _Plan | None = None) -> str:
+    plan = plan or _Plan(clip, anim=False)
+    out = _ma_header(fps, plan.linear, plan.angular)
     conns = []
-    used: set[str] = set()
     for name, ch in clip.channels.items():
         rows, rep = _channel_rows(ch, name, fps, tolerance, (shares or {}).get(name, 0.5))
         report[name] = rep
-        lines, conn = _ma_node(name, ch, rows, fps, used)
+        lines, conn = _ma_node(name, plan.targets[name], rows, fps)
         out.extend(lines)
         if conn:
             conns.append(conn)
     out.extend(conns)
+    out.extend(f'setAttr "{node}.ro" {ROTATE_ORDERS.index(o)};' for node, o in plan.orders.items())
     out.append("// End of motioncurves export")
     return "\n".join(out) + "\n"
 
@@ -1496,24 +1691,14 @@ def _maya_error(ch: Any, name: str, rows: dict[str, Any], fps: float) -> float:
     channel's value range."""
     from .readback import measure, value_range, with_seam
 
-    lines, conn = _ma_node(name, ch, rows, fps, set())
-    text = "\n".join(_ma_header(fps) + lines + ([conn] if conn else [])) + "\n"
+    tgt = maya_targets(Clip({name: ch}))[name]
+    lines, conn = _ma_node(name, tgt, rows, fps)
+    text = "\n".join(_ma_header(fps) + lines + ([conn] if conn else []) + ["// End of motioncurves export"]) + "\n"
     back = _read_ma(text, "<verify>")
     ref = with_seam(ch, "far")
     ours: Any = back[back.names[0]]
     worst, _ = measure(ref, {"maya": ours})
     return worst.value / max(value_range(ref), 1e-12)
-
-
-def _anim_name(name: str, used: set[str]) -> str:
-    """The channel name as an ``.anim`` file can hold it: the ``anim`` line is split at
-    whitespace and ends at ``;``, so each run of those becomes ``_`` (``_`` appended until the
-    name is not in ``used``, which it is added to)."""
-    written = re.sub(r"[\s;]+", "_", name) or "_"
-    while written in used:
-        written += "_"
-    used.add(written)
-    return written
 
 
 def _same_keys(written: tuple[Any, Any], back: Curve, file: str, name: str) -> None:
@@ -1536,23 +1721,29 @@ def _same_keys(written: tuple[Any, Any], back: Curve, file: str, name: str) -> N
 
 
 def _anim_text(clip: Clip, fps: float, tolerance: float | None, report: dict[str, Any],
-               shares: dict[str, float] | None = None) -> str:
+               shares: dict[str, float] | None = None, plan: _Plan | None = None) -> str:
+    import json
+
+    plan = plan or _Plan(clip, anim=True)
     lo, hi = clip.time_range
-    out = ["animVersion 1.1;", "mayaVersion 2020;", f"timeUnit {_unit_name(fps)};", "linearUnit cm;",
-           "angularUnit deg;", f"startTime {_fmt(lo)};", f"endTime {_fmt(hi)};"]
-    used: set[str] = set()
+    out = ["animVersion 1.1;", "mayaVersion 2020;", f"timeUnit {_unit_name(fps)};",
+           f"linearUnit {_LINEAR_SHORT.get(plan.linear, 'cm')};",
+           f"angularUnit {'rad' if plan.angular == 'radian' else 'deg'};", f"startTime {_fmt(lo)};",
+           f"endTime {_fmt(hi)};"]
+    out.extend(f"// motioncurvesRotateOrder {node} {o}" for node, o in plan.orders.items())
     for name, ch in clip.channels.items():
         rows, rep = _channel_rows(ch, name, fps, tolerance, (shares or {}).get(name, 0.5))
         report[name] = rep
-        written = _anim_name(name, used)
-        if written != name:
-            rep["notes"] = [*rep["notes"], f"written as {written!r}: an .anim name holds no whitespace or ';'"]
-        rep["written_as"] = written
         rep["written_keys"] = (rows["t"], rows["v"])
-        node, attr = _node_attr(written)
-        kind = ((getattr(ch, "meta", None) or {}).get("maya", {}) or {}).get("type", "animCurveTU")
-        output = {"animCurveTL": "linear", "animCurveTA": "angular", "animCurveTT": "time"}.get(kind, "unitless")
-        out.append(f"anim {attr} {attr} {node} 0 0 0;" if "." in written else f"anim {written};")
+        tgt = plan.targets[name]
+        output = {"animCurveTL": "linear", "animCurveTA": "angular", "animCurveTT": "time"}.get(tgt.kind, "unitless")
+        if tgt.maya_name != name:  # the channel's own name, for our reader
+            out.append(f"// motioncurvesChannel {json.dumps(name, ensure_ascii=False)}")
+        if tgt.node is not None:
+            path = tgt.attr.partition("[")[0] + "." + tgt.attr if "[" in tgt.attr else tgt.attr
+            out.append(f"anim {path} {tgt.attr} {tgt.node} 0 0 0;")
+        else:
+            out.append(f"anim {tgt.curve};")
         out.append("animData {")
         out.append("  input time;")
         out.append(f"  output {output};")
@@ -1613,14 +1804,23 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     grid against the channel under Maya's seam rule (``far``); a fitted channel over its
     tolerance (relative to its range, default 1e-6) is fitted again more tightly.
 
-    An ``.anim`` ``anim`` line is split at whitespace, so a channel name holding whitespace or
-    ``;`` (a Lottie layer's ``Layer.Ellipse Group.transform.scale.x``) is written with ``_`` in
-    their place (``_`` appended where that name is taken) and the change noted; the keys read
-    back must be the times and values written, else the error names the first key and field
-    that differ.
+    Each channel goes to the Maya attribute it stands for (:func:`maya_targets`): BVH
+    ``J.Xposition``/``Xrotation``, glTF ``N.translation.x``/``scale.x`` and the 3-D scene's
+    ``N.tx``/``rx``/``sx`` to ``translateX`` (animCurveTL, in the scene's linear unit: that of the
+    channels, ``currentUnit -l meter`` for glTF), ``rotateX`` (animCurveTA, degrees or radians) and
+    ``scaleX`` (animCurveTU); glTF morph ``N.weights.K`` to ``weight[K]`` of the blendShape node
+    ``N_blendShape``; any other ``NODE.ATTR`` as it is. Node and attribute names are made legal
+    Maya names (``mixamorig:Hips`` -> ``mixamorig_Hips``), a node's ``rotateOrder`` is set from its
+    rotate curves' ``rotation_order`` (``setAttr "N.ro"``; an ``.anim`` holds none: a comment and
+    a note), and the file records each renamed channel's own name (a ``motioncurvesChannel``
+    string attribute, an ``.anim`` comment), which :func:`read_maya` gives back. A renamed
+    channel's entry has ``maya_name`` (Maya's ``NODE.attr``), every entry ``maya`` (node,
+    attribute, curve type and curve node) and a note saying what changed; the keys of an
+    ``.anim`` read back must be the times and values written, else the error names the first key
+    and field that differ.
 
     A rotation (quaternion) channel ``NODE.rotation`` is written as the animCurveTA curves of
-    ``NODE.rotateX``, ``rotateY``, ``rotateZ`` (degrees, rotate order xyz, Maya's default),
+    ``NODE.rotateX``, ``rotateY``, ``rotateZ`` (degrees, the node's rotateOrder xyz),
     continuous Euler angles keyed at its keys plus what the tolerance needs
     (:func:`motioncurves.io.rotations.write_as_euler`); its ``max_error`` is the rotation angle
     (radians) read back with :func:`read_maya`.
@@ -1658,28 +1858,25 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
     shares = {name: 0.5 for name in clip.channels}
     errors: dict[str, float] = {}
     final: dict[str, Any] = {}
+    plan = _Plan(clip, anim=suffix == ".anim")
     for rnd in range(MAX_ROUNDS):
         report: dict[str, Any] = {}
         try:
-            text = (_ma_text(clip, fps, tolerance, report, shares) if suffix == ".ma"
-                    else _anim_text(clip, fps, tolerance, report, shares))
+            text = (_ma_text(clip, fps, tolerance, report, shares, plan) if suffix == ".ma"
+                    else _anim_text(clip, fps, tolerance, report, shares, plan))
             back = _read_ma(text, file) if suffix == ".ma" else _read_anim(text, file)
         except FormatError as e:
             raise e.within(file=file) from None
-        got = list(back.channels.values())
         again = False
-        for i, (name, ch) in enumerate(clip.channels.items()):
+        for name, ch in clip.channels.items():
             rep = report[name]
-            written = rep.pop("written_as", None)
-            if written is not None:  # .anim: the name written, which reads back as it is
-                ours = back.channels.get(written)
-            else:
-                ours = back.channels.get(name, got[i] if i < len(got) else None)
+            ours = back.channels.get(name)  # (the file records the channel's name where Maya's differs)
             if ours is None:
-                raise FormatError(f"the written channel does not read back (written as {written or name!r}; "
-                                  f"read back: {', '.join(map(repr, back.channels)) or 'no channels'})",
+                raise FormatError(f"the written channel does not read back (written as "
+                                  f"{plan.targets[name].maya_name!r}; read back: "
+                                  f"{', '.join(map(repr, back.channels)) or 'no channels'})",
                                   file=file, channel=name, field="name")
-            if written is not None:
+            if "written_keys" in rep:
                 _same_keys(rep.pop("written_keys"), ours, file, name)
             ref = with_seam(ch, "far")
             tol = rep.pop("tolerance", None)
@@ -1696,7 +1893,7 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
                 errors[name] = between.value
                 shares[name] /= 16.0
                 again = True
-            notes = list(rep["notes"])
+            notes = [*plan.notes[name], *rep["notes"]]
             if worst.value > tol:
                 if between.value <= tol:
                     where = " and the ticks beside jumps" if windows else ""
@@ -1709,6 +1906,10 @@ def write_maya(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | N
                 else:
                     notes.append(f"error {worst.value:.3g} at t={worst.at:g} is over the tolerance {tol:.3g}")
             final[name] = report_entry(worst, m.each, keys=len(ours.keys), fitted=bool(rep.get("fitted")), notes=notes)
+            tgt = plan.targets[name]
+            final[name]["maya"] = {"node": tgt.node, "attribute": tgt.attr, "type": tgt.kind, "curve": tgt.curve}
+            if tgt.maya_name != name:
+                final[name]["maya_name"] = tgt.maya_name
         if not again:
             break
     try:

@@ -1149,9 +1149,9 @@ def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
 
     * USD: ``PRIM.ATTR`` is the attribute ``ATTR`` of the prim at the absolute path ``/PRIM``, read
       back as ``/PRIM.ATTR``;
-    * Maya ``.ma``: ``NODE.ATTR`` is connected to ``NODE``'s attribute (short names such as ``tx``),
-      read back with the node's own name (the last of a DAG path) and the long attribute name
-      (``translateX``);
+    * Maya: a channel is written to Maya's attribute (``Hips.Xposition`` as ``Hips.translateX``,
+      :func:`motioncurves.io.maya.write_maya`) with its own name recorded in the file, which our
+      reader gives back: the name is kept (the report's ``maya_name`` is Maya's);
     * CSV: a quaternion channel ``NAME`` is the four columns ``NAME.x`` .. ``NAME.w``;
     * USD and Maya: a quaternion channel is three Euler-angle channels
       (:func:`motioncurves.io.rotations.euler_names`);
@@ -1166,11 +1166,10 @@ def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
     --------
     >>> from motioncurves.io.readback import name_in_file
     >>> name_in_file("usd", "ball.usda", "ball.tx"), name_in_file("maya", "ball.ma", "ball.tx")
-    ('/ball.tx', 'ball.translateX')
+    ('/ball.tx', 'ball.tx')
     >>> name_in_file("maya", "ball.anim", "ball.tx"), name_in_file("csv", "ball.csv", "ball.tx")
     ('ball.tx', 'ball.tx')
     """
-    from pathlib import Path
 
     from ..quaternion import QuaternionCurve
 
@@ -1185,17 +1184,12 @@ def name_in_file(fmt: str, path: str | os.PathLike[str], name: str,
 
         prim, attr = usd_name(name)  # collisions are suffixed by write_usd, which reports its own names
         return f"{prim}.{attr}"
-    if fmt == "maya" and Path(str(path)).suffix.lower() == ".ma" and "." in name:
-        from .maya import _SHORT, _long
-
-        node, _, attr = name.rpartition(".")
-        return f"{node.rpartition('|')[2]}.{_long(_SHORT.get(attr, attr))}"
     return name
 
 
 #: why a format renames a channel, for the report's note
 _RENAMED_BECAUSE = {"usd": "USD names a channel by its prim's absolute path and the attribute",
-                    "maya": "a Maya scene connects the curve to the node's attribute, read back by its long name",
+                    "maya": "Maya's animCurves are scalar: a rotation is its three Euler-angle curves",
                     "csv": "a CSV file holds a quaternion as one column per component"}
 
 
