@@ -60,9 +60,9 @@ MEASURE = """() => {
     .map((id) => document.getElementById(id)).filter(shown).map((e) => ({ id: e.id, ...box(e) }));
   const texts = [...document.querySelectorAll(
       '#props label, #props input:not([type=checkbox]), #props select, #props h3, #props h3 .sub,'
-      + '#props .report-item .where, #channel-list .row .name, #channel-list .row .value, #fc-frame, #fc-range, #fc-rate,'
-      + '#file-name, #status-msg, #status-sel, #status-cursor, #panes button, .pv-title, #toolbar button.menu-btn,'
-      + '#toolbar button.toggle, #tg-preview, #btn-save')]
+      + '#props .report-item .where, #channel-list .row .name, #channel-list .row .value, #fc-frame, #fc-range,'
+      + '#fc-rate, #file-name, #status-msg, #status-sel, #status-cursor, #panes button, .pv-title,'
+      + '#toolbar button.menu-btn, #toolbar button.toggle, #tg-preview, #btn-save')]
     .filter(shown).filter((e) => e.scrollWidth > e.clientWidth + 0.5)
     // a file's name, or a status notice, longer than the room: cut with an ellipsis, whole in its title, and
     // still a readable start (60 px)
