@@ -51,6 +51,8 @@ const widgetPage = {
 
 // The server's page in one module: its 3-D preview (preview.js and three.js) stays out of it, loaded
 // from static/js once the page has drawn, as before (the import's path is the bundle's way there).
+// The modules preview.js imports are then instances of their own, beside the bundle's copies
+// (model.js, pvlayout.js): they must keep no state the page's modules would need to share.
 const previewApart = {
   name: "preview-apart",
   setup(b) {

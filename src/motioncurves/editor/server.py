@@ -31,10 +31,12 @@ Security (see docs/editor.md, "Security"):
 from __future__ import annotations
 
 import asyncio
+import base64
 import collections
 import concurrent.futures
 import contextlib
 import gc
+import hashlib
 import json
 import logging
 import mimetypes
@@ -107,11 +109,34 @@ _SECURITY_HEADERS = {
 }
 
 
-def _csp(port: int | None) -> str:
+def _csp(port: int | None, script_hashes: tuple[str, ...] = ()) -> str:
     ws = f"ws://{HOST}:{port}" if port else "ws:"
-    # data: and blob: for the 3-D preview's glTF loader (embedded buffers and images)
-    return ("default-src 'none'; script-src 'self'; style-src 'self'; img-src 'self' data: blob:; font-src 'self'; "
+    # data: and blob: for the 3-D preview's glTF loader (embedded buffers and images); an inline
+    # script runs only if it is one the server put in the page itself (its hash, never 'unsafe-inline')
+    scripts = " ".join(["'self'", *(f"'sha256-{h}'" for h in script_hashes)])
+    return (f"default-src 'none'; script-src {scripts}; style-src 'self'; img-src 'self' data: blob:; font-src 'self'; "
             f"connect-src 'self' {ws} data: blob:; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+
+
+#: The page's first script: inlined into the page it is served with (see :func:`_inline_early`).
+EARLY_SCRIPT = "/static/js/early.js"
+
+
+def _inline_early(index: bytes, files: dict[str, tuple[bytes, str]]) -> tuple[bytes, tuple[str, ...]]:
+    """The page with its first script (``static/js/early.js``: the token, the document's fetch,
+    the WebSocket) inlined, and the script's CSP hash (base64 SHA-256).
+
+    Inline, it runs as soon as the page has arrived: no request for it to a server whose thread is
+    held by the file's reading (a JSON parse holds the interpreter for 0.1 s and more). The page
+    as stored names the file (``<script src=...>``), which it still loads where nothing inlines it.
+    """
+    tag = f'<script src="{EARLY_SCRIPT}"></script>'.encode()
+    hit = files.get(EARLY_SCRIPT)
+    if tag not in index or hit is None or b"</script" in hit[0].lower():
+        return index, ()
+    code = hit[0]
+    digest = base64.b64encode(hashlib.sha256(code).digest()).decode()
+    return index.replace(tag, b"<script>" + code + b"</script>", 1), (digest,)
 
 
 # -------------------------------------------------------------------------------------------------
@@ -132,12 +157,13 @@ class Guard:
     (on everything but the public files), 413/408 for request bodies too large or too slow."""
 
     def __init__(self, app: ASGIApp, token: str, port: int | None, limits: Limits,
-                 public: frozenset[str] = frozenset()) -> None:
+                 public: frozenset[str] = frozenset(), script_hashes: tuple[str, ...] = ()) -> None:
         self.app = app
         self.token = token.encode()
         self.port = port
         self.limits = limits
         self.public = public
+        self.script_hashes = script_hashes
 
     def host_ok(self, host: str | None) -> bool:
         if not host:
@@ -246,7 +272,7 @@ class Guard:
         return replay
 
     def _with_headers(self, send: Send) -> Send:
-        csp = _csp(self.port)
+        csp = _csp(self.port, self.script_hashes)
 
         async def wrapped(message: Message) -> None:
             if message["type"] == "http.response.start":
@@ -720,7 +746,7 @@ def create_app(path: str | os.PathLike[str] | EditorSession | Opening, token: st
     """
     limits = limits or Limits()
     files = static_files()
-    index = files.pop("/static/index.html")[0]
+    index, script_hashes = _inline_early(files.pop("/static/index.html")[0], files)
     app_state: dict[str, Any] = {}
 
     def attach(session: EditorSession) -> tuple[Protocol, Any, Any]:
@@ -849,7 +875,7 @@ def create_app(path: str | os.PathLike[str] | EditorSession | Opening, token: st
         lifespan=lifespan,
     )
     app.router.redirect_slashes = False  # "/document/" is 404, never a redirect repeating the URL
-    guard = Guard(app, token, port, limits, frozenset(files))
+    guard = Guard(app, token, port, limits, frozenset(files), script_hashes)
     app_state.update(app=app, guard=guard)
     if not deferred:
         # the session, its scene and protocol at once (tests and the notebook read guard.protocol)

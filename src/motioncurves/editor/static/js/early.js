@@ -1,10 +1,11 @@
-// The editor server's page makes its first requests from here, a classic script (no imports,
-// parser-blocking at the top of <head>, so that it runs as soon as it has arrived, long before
-// the editor's module has been fetched and compiled): it takes the session token, starts fetching
-// /document (its body read as it arrives: a fetch whose body nobody reads stalls the server's
-// sending) and /scene.json, and opens the WebSocket, whose first messages it keeps. main.js hands
-// all of it to the editor (boot.js; wire.js Wire adopts the socket). Without it (another page, a
-// failed load) the editor makes the same requests itself.
+// The editor server's page makes its first requests from here: a classic script (no imports) at
+// the top of <head>, put inline in the page by the server (server._inline_early; the page's
+// Content-Security-Policy allows it by its hash), so that it runs as soon as the page has
+// arrived, long before the editor's module has been fetched and compiled. It takes the session
+// token, starts fetching /document (its body read as it arrives) and /scene.json, and opens the
+// WebSocket, whose first messages it keeps. main.js hands all of it to the editor (boot.js;
+// wire.js Wire adopts the socket). Without it (another page, a failed load) the editor makes
+// the same requests itself.
 //
 // The token is taken as wire.js takeToken takes it (the same session storage key): from the
 // address's fragment "#token=..." (or "?token="), then removed from the address bar; after a
