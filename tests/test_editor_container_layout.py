@@ -338,3 +338,49 @@ def test_the_widget_is_usable_in_an_output_of_this_width(widget_page: Any, width
         doc.evaluate("(v) => window.__mcPreview.show(v)", preview)
         doc.wait_for_function("(v) => document.getElementById('app').classList.contains('with-preview') === v", preview)
         check_usable(doc, width, preview, _shots(page, "widget-"))
+
+
+HELP = """() => { const d = document.querySelector('#help .dialog'), b = d.getBoundingClientRect();
+  const rows = [...d.querySelectorAll('.help-row')];
+  const out = rows.filter((r) => { const q = r.getBoundingClientRect();
+    return q.left < b.left - 0.5 || q.right > b.right + 0.5; });
+  const over = (a, q) => q.left < a.right - 0.5 && a.left < q.right - 0.5
+    && q.top < a.bottom - 0.5 && a.top < q.bottom - 0.5;
+  const overlapping = rows.filter((r) => { const w = r.querySelector('.what').getBoundingClientRect();
+    return [...r.querySelectorAll('kbd')].some((k) => over(w, k.getBoundingClientRect())); });
+  return { l: b.left, r: b.right, t: b.top, bottom: b.bottom, scroll: d.scrollWidth, client: d.clientWidth,
+           out: out.length, overlapping: overlapping.map((r) => r.textContent.slice(0, 40)) }; }"""
+
+
+@pytest.mark.parametrize("width", [265, 441])
+def test_the_shortcuts_help_reads_whole_in_a_narrow_editor(server_page: Any, width: int) -> None:
+    """The help (?, or Help in the More row) in a narrow editor: inside it, nothing to scroll
+    sideways, no key drawn over what it does (two columns at 265 px pushed the keys out of it)."""
+    ed = server_page
+    ed.js("() => window.__mcPreview.show(false)")
+    ed.page.set_viewport_size({"width": width, "height": HEIGHT})
+    ed.wait("(w) => document.body.clientWidth === w", width)
+    ed.page.locator("#canvas").focus()
+    ed.page.keyboard.press("?")
+    ed.wait("() => !document.getElementById('help').hidden")
+    h = ed.js(HELP)
+    try:
+        assert h["l"] >= 0 and h["r"] <= width and h["t"] >= 0 and h["bottom"] <= HEIGHT, h
+        assert h["scroll"] <= h["client"] and h["out"] == 0 and not h["overlapping"], h
+    finally:
+        ed.page.keyboard.press("Escape")
+        ed.wait("() => document.getElementById('help').hidden")
+
+
+def test_the_more_row_closes_when_the_editor_changes_width(server_page: Any) -> None:
+    """What the More row holds depends on the width: a new width closes it (it stayed open, over the
+    graph, with a row for nothing, once the editor was wide enough for the whole toolbar)."""
+    ed = server_page
+    ed.page.set_viewport_size({"width": 600, "height": HEIGHT})
+    ed.wait("() => document.body.clientWidth === 600")
+    ed.page.click("#btn-more")
+    ed.wait("() => document.getElementById('toolbar').classList.contains('open')")
+    ed.page.set_viewport_size({"width": 1600, "height": HEIGHT})
+    ed.wait("() => document.body.clientWidth === 1600"
+            " && !document.getElementById('toolbar').classList.contains('open')")
+    assert ed.js("() => document.getElementById('toolbar').getBoundingClientRect().height") <= 38.5

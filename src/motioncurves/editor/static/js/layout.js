@@ -19,6 +19,12 @@ export class Layout {
       if (this.open && !(e.target.closest && e.target.closest("#toolbar, #menu"))) this.setOpen(false);
     });
     window.addEventListener("keydown", (e) => { if (e.key === "Escape" && this.open) this.setOpen(false); });
+    // a new width lays the toolbar out anew: the More row closes (what it holds changes with the width)
+    let width = document.body.clientWidth;
+    new ResizeObserver(() => {
+      if (document.body.clientWidth !== width && this.open) this.setOpen(false);
+      width = document.body.clientWidth;
+    }).observe(document.body);
     for (const b of document.querySelectorAll("#panes [data-pane]")) b.onclick = () => this.setPane(b.dataset.pane);
     // the 3-D preview turned on with its toolbar button: its tab is chosen (the preview toggles on
     // the same click, in its own listener); hidden while chosen: back to the channel list
