@@ -293,7 +293,7 @@ class KeyTable:
             key_offsets=ko, t=t, v=v, vin=vin,
             interp=codes([ch.get("interp", "bezier") for ch in channels], INTERP_CODE, -1),
             m_in=codes(tangents, TANGENT_CODE, 0), m_out=codes(tangents, TANGENT_CODE, 1),
-            hin=np.full((k, 2), np.nan) if hin is None else hin, hout=np.full((k, 2), np.nan) if hout is None else hout,
+            hin=_no_handles(k) if hin is None else hin, hout=_no_handles(k) if hout is None else hout,
             weighted=np.array([bool(ch.get("weighted", True)) for ch in channels], bool),
             smoothing=np.array([SMOOTHINGS.index(ch.get("auto_smoothing", "continuous_acceleration"))
                                 for ch in channels], np.int8),
@@ -484,6 +484,12 @@ def table_of(curves: Sequence[Any]) -> KeyTable:
         pre=tuple(c.pre for c in curves), post=tuple(c.post for c in curves),
         frames_per_unit=np.array([c.frames_per_unit for c in curves], dtype=float),
     )
+
+
+def _no_handles(k: int) -> np.ndarray:
+    """``hin`` or ``hout`` of k keys none of which gives a handle: a read-only (k, 2) array of NaN
+    that takes no memory (one row, broadcast)."""
+    return np.broadcast_to(np.array([math.nan, math.nan]), (k, 2))
 
 
 def _ranges(starts: np.ndarray, lengths: np.ndarray) -> np.ndarray:

@@ -243,6 +243,78 @@ def _column_decimals(tokens: np.ndarray, shape: tuple[int, int]) -> list[int] | 
     return [int(x) for x in dec.max(axis=0)]
 
 
+#: byte classes of a motion block: 0 whitespace, 1 what numbers are made of (digits, signs, points,
+#: exponents), 2 anything else (left to the reference parse)
+_BYTE_CLASS = np.full(256, 2, np.uint8)
+_BYTE_CLASS[np.frombuffer(b"0123456789.+-eE", np.uint8)] = 1
+_BYTE_CLASS[np.frombuffer(b" \t\r\n\v\f", np.uint8)] = 0
+
+
+def _motion_numbers(data: bytes, width: int, rows: int) -> tuple[np.ndarray, list[int] | None] | None:
+    """The frame rows of a motion block and their decimals (:func:`_column_decimals`), as
+    :func:`~motioncurves.io.csv.numeric_table` reads them, in fewer passes: the numbers parsed from
+    the list of tokens straight to float64 (no array of strings), the rows and the digits after
+    each number's point found from the token positions in the bytes. None where the block is not
+    exactly ``rows`` lines of ``width`` finite numbers made of digits, signs, points and exponents
+    (the reference parse then reads it and names the problem)."""
+    buf = np.frombuffer(data, np.uint8)
+    cls = _BYTE_CLASS[buf]
+    if not rows or (cls == 2).any():
+        return None
+    try:
+        values = np.array(data.split(), dtype=np.float64)
+    except ValueError:
+        return None
+    if values.size != width * rows or not np.isfinite(values).all():
+        return None
+    space = cls == 0
+    edge = np.flatnonzero(space[1:] != space[:-1]) + 1  # where a number starts or ends
+    if not space[0]:
+        edge = np.concatenate([[0], edge])
+    if not space[-1]:
+        edge = np.concatenate([edge, [len(buf)]])
+    starts, ends = edge[0::2], edge[1::2]
+    # every row is one line: no newline inside a row, one between rows
+    nl = np.flatnonzero(buf == 10)
+    first = np.searchsorted(nl, starts[::width])
+    last = np.searchsorted(nl, ends[width - 1::width])
+    if not ((first == last).all() and (first[1:] > last[:-1]).all()):
+        return None
+    decimals: list[int] | None = None
+    if not ((buf == ord("e")).any() or (buf == ord("E")).any()):
+        dots = np.flatnonzero(buf == ord("."))
+        if len(dots) == len(starts) and (dots >= starts).all() and (dots < ends).all():
+            dec = ends - dots - 1  # the usual block: a point in every number
+        else:
+            token = np.searchsorted(starts, dots, side="right") - 1
+            dec = np.zeros(len(starts), np.int64)
+            dec[token] = ends[token] - dots - 1
+        decimals = [int(x) for x in dec.reshape(rows, width).max(axis=0)]
+    return values.reshape(rows, width), decimals
+
+
+def _motion_table(data: bytes, line_no: int, file: str, n_channels: int, n_frames: int, fno: int,
+                  raw: bytes) -> tuple[np.ndarray, list[int] | None]:
+    """The frame rows and their decimals by the reference parse
+    (:func:`~motioncurves.io.csv.numeric_table`), which names the line and column of a bad number."""
+    table, lines, tokens = numeric_table(
+        data, sep=None, first_line=line_no + 1, file=file, columns=n_channels, what="frame"
+    )
+    if len(table) != n_frames:
+        if len(table) < n_frames:
+            end = raw.count(b"\n") + 1
+            raise FormatError(
+                f'line {end}: the file ends after {len(table)} frame rows; "Frames: {n_frames}" '
+                f"(line {fno}) declares {n_frames} (truncated?)",
+                file=file,
+            )
+        raise FormatError(
+            f"line {lines[n_frames]}: more frame rows than the {n_frames} declared on line {fno}",
+            file=file,
+        )
+    return table, _column_decimals(tokens, table.shape)
+
+
 def read_bvh(path: str | os.PathLike[str], length_unit: str | None = None) -> Clip:
     r"""Read a BVH motion-capture file into a clip of per-frame channels.
 
@@ -355,22 +427,11 @@ def read_bvh(path: str | os.PathLike[str], length_unit: str | None = None) -> Cl
     if n_frames == 0:
         raise FormatError(f"line {fno}: the file holds no frames (Frames: 0)", file=file)
     data = raw[pos:] if pos < len(raw) else b""
-    table, lines, tokens = numeric_table(
-        data, sep=None, first_line=line_no + 1, file=file, columns=n_channels, what="frame"
-    )
-    if len(table) != n_frames:
-        if len(table) < n_frames:
-            end = raw.count(b"\n") + 1
-            raise FormatError(
-                f'line {end}: the file ends after {len(table)} frame rows; "Frames: {n_frames}" '
-                f"(line {fno}) declares {n_frames} (truncated?)",
-                file=file,
-            )
-        raise FormatError(
-            f"line {lines[n_frames]}: more frame rows than the {n_frames} declared on line {fno}",
-            file=file,
-        )
-    decimals = _column_decimals(tokens, table.shape)
+    fast = None if b"_" in data else _motion_numbers(data, n_channels, n_frames)
+    if fast is not None:
+        table, decimals = fast
+    else:
+        table, decimals = _motion_table(data, line_no, file, n_channels, n_frames, fno, raw)
     fps = snap_fps(frame_time, ft_text)
     names, settings = [], []
     for j in joints:  # one loop per joint, then per channel

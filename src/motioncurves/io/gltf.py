@@ -1169,7 +1169,7 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             if not np.isfinite(v).all():
                 raise _NotFast
             # no key gives handles: one read-only row of NaN for every key, in no memory
-            hin = hout = np.broadcast_to(np.array([np.nan, np.nan]), (K, 2))
+            hin = hout = columns._no_handles(K)
             if cubic_c.any():
                 hin, hout = np.full((K, 2), np.nan), np.full((K, 2), np.nan)
                 ck = np.repeat(cubic_c, cn)
