@@ -5,6 +5,8 @@
 import { boot } from "./boot.js";
 import { takeToken, Wire } from "./wire.js";
 
+performance.mark("mc: editor module running");  // (compiled, its imports evaluated)
+
 // early.js (a classic script at the top of the page) has usually taken the token, started fetching
 // the document and the scene's description and opened the WebSocket already
 const early = window.__mcEarly || null;
@@ -16,3 +18,4 @@ const mine = early && early.token === token ? early : null;
 window.mcEditor = boot((handlers) => new Wire(token, handlers, mine ? mine.socket : null), {
   preview: previewParam === null ? null : previewParam !== "0",
   document: mine ? mine.document : null, scene: mine ? mine.scene : null });
+performance.mark("mc: editor started");
