@@ -1,6 +1,6 @@
 """Loading and compiling whole clips (issue 17 section 1), side by side with the parse of the same bytes.
 
-    python -m benchmarks.bench_load [--quick] [--repeat N] [--json FILE]
+    python -m benchmarks.bench_load [--quick] [--readers] [--repeat N] [--json FILE]
 
 Every figure is a ratio to its peer measured in the same process on the same bytes, by the median
 of interleaved repeats, in wall-clock time and in this process's CPU time (the machine is shared:
@@ -12,8 +12,10 @@ CPU time is what a load costs this process, wall time what it waited):
 * the first 240-frame ``clip.sample`` after it, in a fresh process (target: at most 0.5 s), with
   the kernels' compile cache warm as after a first run (``MOTIONCURVES_KERNELS`` as set);
 * reading a glTF (``.glb``, ``.gltf``) and a BVH of about 100,000 keys against ``json.loads`` of
-  its JSON and a numpy parse of its numbers (``np.array(text.split(), float)`` of the motion
-  block), the least a reader must do with the bytes (target: at most 2x);
+  its JSON with ``np.frombuffer`` of every sampler accessor (as float64), and a numpy parse of its
+  numbers (``np.array(text.split(), float)`` of the motion block): the least a reader must do with
+  the bytes (target: at most 2x; pygltflib reading the same accessors is printed beside, as
+  context); ``--readers`` runs these rows (and the other readers') alone;
 * a 100,000 channels x 20 keys file (``--quick`` skips it) loaded in a fresh process: its peak
   resident memory (target under 2 GB, beside ``json.load`` alone), and ``format.dumps`` and
   ``mc.save`` of it against ``json.dumps`` of the same document (target: at least half its speed).
@@ -167,10 +169,10 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
         assert sum(a.size for a in arrays[1::2]) == sum(len(v) for v in got), "the peer reads other accessors"
         (ours, peer, least) = side_by_side([lambda p=path: read_any(p), lambda p=path: gltf_arrays_pygltflib(p),
                                             lambda b=raw: gltf_arrays_json(b)], repeat)
-        rows.append(_row(f"read glTF ({ext}), 100,200 keys ({len(raw) / 1e6:.1f} MB)", ours, peer,
-                         "pygltflib.load + np.frombuffer", "<= 2x"))
-        rows.append(_row(f"  the same against the least a reader does ({ext})", ours, least,
-                         "json.loads + np.frombuffer", "(no target)"))
+        rows.append(_row(f"read glTF ({ext}), 100,200 keys ({len(raw) / 1e6:.1f} MB)", ours, least,
+                         "json.loads + np.frombuffer", "<= 2x"))
+        rows.append(_row(f"  the same against pygltflib ({ext}; context)", ours, peer,
+                         "pygltflib.load + np.frombuffer", "(no target)"))
     gltf_rotation_case(repeat, rows, tmp)
     fbx_case(repeat, rows)
     maya_cases(repeat, rows, tmp)
@@ -198,10 +200,10 @@ def gltf_rotation_case(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> No
                                                  lambda: gltf._read_doc(gltf._load(path), per_key=True),
                                                  lambda: gltf_arrays_pygltflib(path),
                                                  lambda: gltf_arrays_json(raw)], repeat)
-    rows.append(_row(f"read glTF rotations (.glb), {n_keys:,} keys ({len(raw) / 1e6:.1f} MB)", ours, peer,
-                     "pygltflib.load + np.frombuffer", "<= 2x"))
-    rows.append(_row("  the same against the least a reader does (rotations)", ours, least,
-                     "json.loads + np.frombuffer", "(no target)"))
+    rows.append(_row(f"read glTF rotations (.glb), {n_keys:,} keys ({len(raw) / 1e6:.1f} MB)", ours, least,
+                     "json.loads + np.frombuffer", "<= 2x"))
+    rows.append(_row("  the same against pygltflib (rotations; context)", ours, peer,
+                     "pygltflib.load + np.frombuffer", "(no target)"))
     rows.append(_row("  the same against its per-key path (rotations)", ours, per_key, "QuaternionKey per key",
                      "(no target)"))
 
@@ -489,12 +491,16 @@ def big_case(rows: list[dict[str, Any]], tmp: Path) -> None:
                          invert=True))
 
 
-def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
-    """Every case; returns the rows (also printed)."""
+def run(quick: bool = False, repeat: int | None = None, readers_only: bool = False) -> list[dict[str, Any]]:
+    """Every case (``readers_only``: the readers' rows alone); returns the rows (also printed)."""
     repeat = repeat or (3 if quick else 7)
     rows: list[dict[str, Any]] = []
     print(f"load and compile (benchmarks/bench_load.py); load average {os.getloadavg()[0]:.2f}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
+        if readers_only:
+            reader_cases(repeat, rows, Path(tmp))
+            print(f"  load average at the end {os.getloadavg()[0]:.2f}", flush=True)
+            return rows
         loads_cases(repeat, rows, Path(tmp))
         reader_cases(repeat, rows, Path(tmp))
         built_save_case(max(2, repeat // 2), rows, Path(tmp), 2_000 if quick else 10_000)
@@ -507,11 +513,12 @@ def run(quick: bool = False, repeat: int | None = None) -> list[dict[str, Any]]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m benchmarks.bench_load", description=__doc__.split("\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer repeats, no 100,000-channel file")
+    ap.add_argument("--readers", action="store_true", help="only the file readers' rows (glTF, BVH, FBX, Maya, USD)")
     ap.add_argument("--repeat", type=int, default=None)
     ap.add_argument("--json", metavar="FILE", help="write the rows as JSON")
     args = ap.parse_args(argv)
     load0 = os.getloadavg()
-    rows = run(args.quick, args.repeat)
+    rows = run(args.quick, args.repeat, args.readers)
     if args.json:
         Path(args.json).write_text(json.dumps({"rows": rows, "loadavg_start": load0, "loadavg_end": os.getloadavg()},
                                               indent=2))
