@@ -1118,7 +1118,8 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             widths.append(width)
             nodes_meta[labels[node]] = node
         # times strictly increasing within every input accessor used
-        distinct = [acc[i][:, 0] for i in dict.fromkeys(r[3] for r in recs)]
+        in_order = list(dict.fromkeys(r[3] for r in recs))
+        distinct = [acc[i][:, 0] for i in in_order]
         tv = _f64(distinct)
         if not np.isfinite(tv).all():
             raise _NotFast
@@ -1128,6 +1129,10 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             if not ok.all():
                 raise _NotFast
         fps = _fps_of(anim.get("extras"), tv)
+        # each channel's times as float64, slices of the one conversion above
+        bounds = np.cumsum([0] + [len(t) for t in distinct]).tolist()
+        t64 = {i: tv[bounds[k]:bounds[k + 1]] for k, i in enumerate(in_order)}
+        inputs = [t64[r[3]] for r in recs]
         rec = np.array(recs, np.int64).reshape(-1, 5)
         path_a, interp_a = rec[:, 1], rec[:, 2]
         rot = path_a == rot_p
