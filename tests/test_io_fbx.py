@@ -110,3 +110,33 @@ def test_malformed_files_name_the_file(tmp_path: Path) -> None:
     assert str(bad) in str(e.value)
     with pytest.raises(mc.FormatError, match="no such file"):
         read_fbx(tmp_path / "missing.fbx")
+
+
+def test_the_ufbx_child_runs_without_site_and_falls_back_with_it(monkeypatch: pytest.MonkeyPatch) -> None:
+    """read_fbx's child imports ufbx from the folder this process found it in, without the site
+    module (no .pth files at its start-up); where it cannot import it from there, it runs again with
+    site, and the clips are the same."""
+    import subprocess
+
+    from motioncurves.io import _ufbx_extract, fbx
+
+    pytest.importorskip("ufbx")
+    path = max(DATA.glob("*.fbx"), key=lambda p: p.stat().st_size)
+    runs: list[list[str]] = []
+    real = subprocess.run
+
+    def spy(cmd: list[str], **kw: object) -> subprocess.CompletedProcess[str]:
+        runs.append(list(cmd))
+        return real(cmd, **kw)  # type: ignore[call-overload,no-any-return]
+
+    monkeypatch.setattr(fbx.subprocess, "run", spy)
+    want = fbx.read_fbx(path)
+    assert len(runs) == 1 and runs[0][1] == "-S"
+    monkeypatch.setattr(fbx, "_ufbx_folder", lambda ufbx: "/nonexistent")
+    runs.clear()
+    got = fbx.read_fbx(path)
+    assert [r[1] for r in runs] == ["-S", "-P"]
+    assert real([runs[0][0], *runs[0][1:]], capture_output=True).returncode == _ufbx_extract.NO_UFBX
+    assert list(got) == list(want)
+    for name in want:
+        assert got[name].channels == want[name].channels

@@ -1,6 +1,8 @@
 """What :func:`motioncurves.io.fbx.read_fbx` needs from ufbx, as plain data: run as a script in a
-child process (``python -P _ufbx_extract.py FILE`` writes the JSON to stdout). It imports ufbx
-alone, so the child starts in the time Python and ufbx take, without motioncurves or numpy."""
+child process (``python -S -P _ufbx_extract.py FILE FOLDER`` writes the JSON to stdout). It imports
+ufbx alone, from FOLDER (the site-packages folder the parent imported it from) without the ``site``
+module, so the child starts in the time Python and ufbx take: no motioncurves or numpy, and none of
+the ``.pth`` files of the environment (which can cost more than all the rest)."""
 
 from __future__ import annotations
 
@@ -60,7 +62,18 @@ def extract(file: str) -> dict[str, Any]:
 
 
 
+#: the exit status of a child that cannot import ufbx from the folder it was given (the parent then
+#: runs it again with the site packages)
+NO_UFBX = 75
+
+
 def main(argv: list[str]) -> int:
+    if len(argv) > 2:  # run without site (python -S): ufbx from the folder the parent found it in
+        sys.path.insert(0, argv[2])
+        try:
+            import ufbx  # noqa: F401
+        except ImportError:
+            return NO_UFBX
     try:
         data = extract(argv[1])
     except Exception as e:  # noqa: BLE001 - any failure of the binding is the file's: one line to the parent

@@ -74,6 +74,15 @@ def _ufbx(file: str) -> Any:
     return ufbx
 
 
+def _ufbx_folder(ufbx: Any) -> str | None:
+    """The folder ufbx is imported from (its package's parent), for a child without site."""
+    origin = getattr(ufbx, "__file__", None)
+    if not isinstance(origin, str):
+        return None
+    here = os.path.dirname(os.path.abspath(origin))
+    return os.path.dirname(here) if os.path.basename(origin).startswith("__init__.") else here
+
+
 def _slope(h: tuple[float, float]) -> float:
     return h[1] / h[0] if h[0] > 0 or h[0] < 0 else 0.0
 
@@ -336,11 +345,19 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None, *,
     """
     file = str(path)
     p = require_file(path)
-    _ufbx(file)
+    ufbx = _ufbx(file)
     # the child runs the extraction module as a script (-P: not from its folder), importing ufbx
-    # alone, not motioncurves and numpy: its start-up is most of the time a small file takes
-    proc = subprocess.run([sys.executable, "-P", _ufbx_extract.__file__, os.fspath(p)], capture_output=True,
-                          text=True, timeout=600, check=False)
+    # alone, not motioncurves and numpy: its start-up is most of the time a small file takes. It
+    # runs without site (-S: no .pth files, 20-60 ms of a start-up), ufbx from the folder this
+    # process found it in; where it cannot import it from there, again with site.
+    cmd = [sys.executable, "-P", _ufbx_extract.__file__, os.fspath(p)]
+    folder = _ufbx_folder(ufbx)
+    proc = None
+    if folder is not None:
+        proc = subprocess.run([sys.executable, "-S", *cmd[1:], folder], capture_output=True, text=True, timeout=600,
+                              check=False)
+    if proc is None or proc.returncode == _ufbx_extract.NO_UFBX:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600, check=False)
     if proc.returncode != 0:
         lines = [ln for ln in proc.stderr.strip().splitlines() if ln.strip()]
         msg = lines[-1] if lines else f"the ufbx loader stopped (exit code {proc.returncode})"
