@@ -271,6 +271,8 @@ _MA_STATEMENT = re.compile(r'''
 _MA_END = re.compile(r"[ \t]*(?:\n(?:[ \t]*(?://[^\n]*)?\n)*[ \t]*)?\Z")
 _MEL_TOKEN = re.compile(r'"((?:[^"\\]|\\.)*)"|([^\s;"]+)')
 _ARRAYS = ("ktv", "kit", "kot", "kix", "kiy", "kox", "koy", "kl", "kwl", "kbd")
+#: the key arrays of tangent types and flags (their tokens looked up in _KNOWN before ``float``)
+_WORDS = frozenset({"kit", "kot", "kl", "kwl", "kbd"})
 _SCALARS = {"tan": "default_tan", "wgt": "weighted", "pre": "pre", "pst": "post"}
 _BOOLS = {"yes": 1.0, "true": 1.0, "on": 1.0, "no": 0.0, "false": 0.0, "off": 0.0}
 #: the words of the key arrays read as the reference reads them (yes/no as 1/0), and the small
@@ -392,7 +394,9 @@ def _parse_ma(text: str, file: str, strict: bool = False) -> Clip:
         state.notes.append(f"{file}: {note}")
     C = len(curves)
     ktv_key, tv = _gather(recs["ktv"], 2, False)
-    arrays = {a: _gather(recs[a], 1, True) for a in _ARRAYS[1:]}
+    # words (yes/no) and small integers are looked up in the tangent types and flags; the tangents'
+    # numbers are parsed as they are (a word among them sends the file to the reference, which reads it)
+    arrays = {a: _gather(recs[a], 1, a in _WORDS) for a in _ARRAYS[1:]}
     chan = (ktv_key >> 32).astype(np.int64)
     counts = np.bincount(chan, minlength=C)
     if declared and any(counts[r] < n for r, n in declared.items()):
