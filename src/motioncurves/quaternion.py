@@ -328,15 +328,23 @@ class QuaternionCurve:
         qq = np.asarray(q, dtype=float).reshape(K, 4)
         codes = np.asarray(interp, dtype=np.int64).reshape(K)
         has = np.zeros(C, bool) if given is None else np.asarray(given, dtype=bool)
-        # |q| summed in the order of_arrays sums it, in two buffers (no temporary per term)
-        norm = np.multiply(qq[:, 0], qq[:, 0])
-        term = np.empty(K)
-        for j in (1, 2, 3):
-            norm += np.multiply(qq[:, j], qq[:, j], out=term)
-        np.sqrt(norm, out=norm)
-        norm -= 1.0
-        np.abs(norm, out=norm)
-        bad_key = ~(norm <= 1e-3)  # also every quaternion with a NaN or an infinity
+        # |q| summed in the order of_arrays sums it, in blocks small enough for the heap (a
+        # temporary the size of the column would be paged in afresh on every read)
+        bad_key = np.empty(K, bool)
+        block = 8192
+        norm, term = np.empty(block), np.empty(block)
+        for a in range(0, K, block):
+            qb = qq[a:a + block]
+            m = len(qb)
+            nb, tb = norm[:m], term[:m]
+            np.multiply(qb[:, 0], qb[:, 0], out=nb)
+            for j in (1, 2, 3):
+                nb += np.multiply(qb[:, j], qb[:, j], out=tb)
+            np.sqrt(nb, out=nb)
+            nb -= 1.0
+            np.abs(nb, out=nb)
+            np.greater(nb, 1e-3, out=bad_key[a:a + m])
+            bad_key[a:a + m] |= np.isnan(nb)  # also every quaternion with a NaN or an infinity
         bad_key |= ~np.isfinite(tt)
         bad_key |= (codes < 0) | (codes >= len(QUAT_INTERPS))
         if tangents is None or not has.any():
