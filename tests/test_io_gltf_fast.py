@@ -296,7 +296,8 @@ def test_fast_path_leaves_broken_documents_to_the_reference(how: str, tmp_path: 
     assert str(got.value) == str(ref.value) and str(path) in str(got.value)
 
 
-@pytest.mark.parametrize("what", ["time order", "nan value", "nan time", "quaternion norm", "infinite tangent"])
+@pytest.mark.parametrize("what", ["time order", "time order, translation only", "nan value", "nan time",
+                                  "quaternion norm", "infinite tangent"])
 def test_fast_path_leaves_bad_keys_to_the_reference(what: str, tmp_path: Path) -> None:
     """Bad key data (times not increasing, NaN, a rotation that is not unit length, an infinite
     CUBICSPLINE tangent) gives the reference's error, naming the accessor and key."""
@@ -304,7 +305,7 @@ def test_fast_path_leaves_bad_keys_to_the_reference(what: str, tmp_path: Path) -
     t = np.array([[0.0], [1.0], [2.0]])
     q = _unit(np.random.default_rng(1), 3, F32)
     v = np.zeros((9, 3))
-    if what == "time order":
+    if what.startswith("time order"):
         t[2, 0] = 0.5
     elif what == "nan time":
         t[1, 0] = np.nan
@@ -327,6 +328,9 @@ def test_fast_path_leaves_bad_keys_to_the_reference(what: str, tmp_path: Path) -
                                         {"input": inp, "output": out_q}],
                            "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}},
                                         {"sampler": 1, "target": {"node": 1, "path": "rotation"}}]}]}
+    if what.endswith("translation only"):
+        for key in ("samplers", "channels"):
+            del doc["animations"][0][key][1]  # type: ignore[index]
     path = write(doc, bytes(b.blobs[0]), tmp_path / "a.glb")
     assert gltf._read_fast(gltf._load(path)) is None
     with pytest.raises(mc.FormatError) as ref:

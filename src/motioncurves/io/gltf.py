@@ -1210,7 +1210,9 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
                 node, path = recs[j][0], recs[j][1]
                 scalar_names.append(f"{labels[node]}.{GLTF_PATHS[path]}.{_XYZ[c] if path != w_p else c}")
                 extras_c.append(meter if path == 0 else plain)
-            columns.check(table, scalar_names, doc.file)
+            # (no columns.check: every rule it tests holds already, checked above: times finite and
+            # strictly increasing per input, values and tangents finite, at least one key; handles
+            # only on CUBICSPLINE keys, in (-h/3, ...) and out (h/3, ...) with h > 0, finite)
             scalar_curves = Curve.all_of_table(table, extras_c)
         # the clip's channels in the file's order
         it_s = iter(zip(scalar_names, scalar_curves, strict=True))
