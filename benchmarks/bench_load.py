@@ -16,6 +16,10 @@ CPU time is what a load costs this process, wall time what it waited):
   numbers (``np.array(text.split(), float)`` of the motion block): the least a reader must do with
   the bytes (target: at most 2x; pygltflib reading the same accessors is printed beside, as
   context); ``--readers`` runs these rows (and the other readers') alone;
+* ``analysis.describe_clip`` (the facts ``motioncurves info`` prints), every channel at once, against
+  the per-channel function it replaced (tests/describe_reference.py), on the PyMO walk (BVH, 72
+  channels x 1,064 frames) and on a 10,000 channels x 20 keys clip, each on a clip read afresh
+  (its compile included), the peer once only on the big clip (``--describe`` runs only these);
 * a 100,000 channels x 20 keys file (``--quick`` skips it) loaded in a fresh process: its peak
   resident memory (target under 2 GB, beside ``json.load`` alone), and ``format.dumps`` and
   ``mc.save`` of it against ``json.dumps`` of the same document (target: at least half its speed).
@@ -491,16 +495,58 @@ def big_case(rows: list[dict[str, Any]], tmp: Path) -> None:
                          invert=True))
 
 
-def run(quick: bool = False, repeat: int | None = None, readers_only: bool = False) -> list[dict[str, Any]]:
-    """Every case (``readers_only``: the readers' rows alone); returns the rows (also printed)."""
+def fresh_side_by_side(make: Callable[[], Any], fns: list[Callable[[Any], object]],
+                       repeats: list[int]) -> list[tuple[float, float]]:
+    """(median wall, median CPU seconds) of each ``fn(make())``, ``make()`` untimed, in turn;
+    ``repeats[i]`` times for fn i."""
+    walls: list[list[float]] = [[] for _ in fns]
+    cpus: list[list[float]] = [[] for _ in fns]
+    for r in range(max(repeats)):
+        for i, f in enumerate(fns):
+            if r >= repeats[i]:
+                continue
+            arg = make()
+            w0, c0 = time.perf_counter(), time.process_time()
+            f(arg)
+            cpus[i].append(time.process_time() - c0)
+            walls[i].append(time.perf_counter() - w0)
+    return [(statistics.median(w), statistics.median(c)) for w, c in zip(walls, cpus, strict=True)]
+
+
+def describe_cases(repeat: int, rows: list[dict[str, Any]]) -> None:
+    from motioncurves.analysis import describe_clip
+    from motioncurves.io import read_any
+
+    sys.path.insert(0, str(ROOT / "tests"))
+    from describe_reference import describe_clip as per_channel
+
+    walk = ROOT / "tests" / "data" / "bvh" / "PyMO_AV_8Walk_Meredith_HVHA_Rep1.bvh"
+    ours, peer = fresh_side_by_side(lambda: read_any(walk), [describe_clip, per_channel], [repeat, repeat])
+    rows.append(_row("describe_clip, PyMO walk (72 x 1,064 keys)", ours, peer, "per-channel (before)",
+                     "faster", invert=True))
+    text = document("auto_clamped", 10_000)
+    ours, peer = fresh_side_by_side(lambda: mc.loads(text), [describe_clip, per_channel], [max(3, repeat // 2), 1])
+    rows.append(_row("describe_clip, 10,000 channels x 20 keys", ours, peer, "per-channel (before), once",
+                     "faster", invert=True))
+
+
+def run(quick: bool = False, repeat: int | None = None, readers_only: bool = False,
+        only_describe: bool = False) -> list[dict[str, Any]]:
+    """Every case (``readers_only``: the readers' rows alone, ``only_describe``: the describe_clip
+    rows alone); returns the rows (also printed)."""
     repeat = repeat or (3 if quick else 7)
     rows: list[dict[str, Any]] = []
     print(f"load and compile (benchmarks/bench_load.py); load average {os.getloadavg()[0]:.2f}", flush=True)
+    if only_describe:
+        describe_cases(repeat, rows)
+        print(f"  load average at the end {os.getloadavg()[0]:.2f}", flush=True)
+        return rows
     with tempfile.TemporaryDirectory() as tmp:
         if readers_only:
             reader_cases(repeat, rows, Path(tmp))
             print(f"  load average at the end {os.getloadavg()[0]:.2f}", flush=True)
             return rows
+        describe_cases(repeat, rows)
         loads_cases(repeat, rows, Path(tmp))
         reader_cases(repeat, rows, Path(tmp))
         built_save_case(max(2, repeat // 2), rows, Path(tmp), 2_000 if quick else 10_000)
@@ -515,10 +561,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="fewer repeats, no 100,000-channel file")
     ap.add_argument("--readers", action="store_true", help="only the file readers' rows (glTF, BVH, FBX, Maya, USD)")
     ap.add_argument("--repeat", type=int, default=None)
+    ap.add_argument("--describe", action="store_true", help="only the describe_clip cases")
     ap.add_argument("--json", metavar="FILE", help="write the rows as JSON")
     args = ap.parse_args(argv)
     load0 = os.getloadavg()
-    rows = run(args.quick, args.repeat, args.readers)
+    rows = run(args.quick, args.repeat, args.readers, args.describe)
     if args.json:
         Path(args.json).write_text(json.dumps({"rows": rows, "loadavg_start": load0, "loadavg_end": os.getloadavg()},
                                               indent=2))

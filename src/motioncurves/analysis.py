@@ -18,6 +18,7 @@ from .piecewise import Piecewise
 
 if TYPE_CHECKING:
     from .clip import Clip, ScalarChannel
+    from .piecewise import SegmentTable
 
 #: What the analyses take: a scalar channel (a Curve, a BSplineCurve, a quaternion's component) or
 #: its engine segments.
@@ -26,7 +27,7 @@ Channel: TypeAlias = "ScalarChannel | Piecewise"
 __all__ = [
     "Overshoot", "overshoots", "continuity_name", "derivative", "velocity", "acceleration", "jerk",
     "Extremum", "extrema", "KnotContinuity", "continuity", "Discontinuity", "discontinuities",
-    "spans_where", "robust_level", "frame_grid", "key_range",
+    "spans_where", "robust_level", "frame_grid", "key_range", "describe_clip",
 ]
 
 
@@ -877,3 +878,349 @@ def key_range(clip: Clip) -> tuple[float, float]:
             a, b = (float(x) for x in ch.piecewise.domain)
         lo, hi = min(lo, a), max(hi, b)
     return lo, hi
+
+
+# -------------------------------------------------------------------------------------------------
+# a clip's facts, every channel at once (motioncurves info)
+# -------------------------------------------------------------------------------------------------
+
+#: Bézier and easing segments whose slope roots are searched in one batch (513 samples each)
+_NUMERIC_CHUNK = 256
+
+
+def describe_clip(clip: Clip) -> dict[str, Any]:
+    r"""The facts ``motioncurves info`` prints about a clip: per channel its keys, ranges,
+    extrapolation, continuity at every knot and overshoots.
+
+    Parameters
+    ----------
+    clip : Clip
+        The clip.
+
+    Returns
+    -------
+    dict
+        ``{"fps", "time_unit", "channels": {NAME: facts}}``. A keyed channel's facts are ``kind``
+        (``keys``), ``keys`` (the count), ``time_range`` (first and last key), ``interps`` (the
+        interpolations of its segments, sorted), ``value_range`` (minimum and maximum over the
+        keyed range), ``pre`` and ``post`` (extrapolation modes), ``extrapolation`` (as the file
+        format writes them), ``unit`` (where set), ``continuity`` (``{"t", "class"}`` at every
+        interior knot, :func:`continuity_name`) and ``overshoot`` (:meth:`Overshoot.to_dict`
+        of each overshooting segment); a B-spline channel has ``control_points`` and its domain
+        instead of keys and interpolations; a rotation channel only ``kind`` (``quaternion``),
+        ``keys`` and ``time_range``.
+
+    Notes
+    -----
+    The facts are those of :meth:`Piecewise.value_range`, :meth:`Piecewise.continuity` (up to
+    C2) and :func:`overshoots` on each channel's engine segments, number for number, but
+    computed for every channel of the clip's engine table (:attr:`Clip.table`) at once: the
+    slope roots of all polynomial segments in one batch of companion matrices, those of Bézier
+    and easing segments on one sample grid, the one-sided limits at every knot and the
+    evaluations by the engine's reference path, and the per-channel reductions (ranges, means,
+    spans, de-duplication) as array operations; key counts and interpolations come from the
+    key columns (:func:`motioncurves.columns.table_of`), without making key objects. The
+    continuity test at a knot compares the jump of the k-th derivative with ``1e-9`` times the
+    larger of its one-sided limits and the channel's value span over the mean segment length to
+    the k-th power.
+
+    References
+    ----------
+    .. [1] Bridson, R., "Motion Curves", course notes, University of British Columbia, 2011
+       (continuity at knots, overshoot, velocity, acceleration and jerk).
+    .. [2] NumPy, ``numpy.ufunc.reduceat``,
+       https://numpy.org/doc/stable/reference/generated/numpy.ufunc.reduceat.html
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.analysis import describe_clip
+    >>> facts = describe_clip(mc.load_example("bouncing_ball"))
+    >>> ty = facts["channels"]["ball.ty"]
+    >>> ty["keys"], ty["value_range"], ty["continuity"][0]
+    (9, [0.0, 2.0], {'t': 12.0, 'class': 'C0'})
+    """
+    from .curve import Curve
+    from .format import extrapolation_to_json
+    from .quaternion import QuaternionCurve
+
+    table = clip.table
+    seg = _table_facts(table) if table is not None else None
+    curves = [ch for ch in clip.channels.values() if isinstance(ch, Curve)]
+    counts, first, last, interps = _key_facts(curves)
+    chans: dict[str, Any] = {}
+    i = j = 0  # the row of the engine table, the index among the keyed curves
+    for name, ch in clip.channels.items():
+        if isinstance(ch, QuaternionCurve):
+            chans[name] = {"kind": "quaternion", "keys": len(ch.keys),
+                           "time_range": [ch.keys[0].t, ch.keys[-1].t]}
+            continue
+        assert seg is not None  # (a scalar channel: the clip has a table)
+        d: dict[str, Any] = {"kind": "keys" if isinstance(ch, Curve) else "bspline"}
+        if isinstance(ch, Curve):
+            d["keys"] = counts[j]
+            d["time_range"] = [first[j], last[j]]
+            d["interps"] = list(interps[j])
+            j += 1
+        else:
+            d["control_points"] = len(ch.control)
+            d["time_range"] = [seg.domain_lo[i], seg.domain_hi[i]]
+        d["value_range"] = [seg.value_lo[i], seg.value_hi[i]]
+        d["pre"], d["post"] = ch.pre.mode, ch.post.mode
+        d["extrapolation"] = {"pre": extrapolation_to_json(ch.pre), "post": extrapolation_to_json(ch.post)}
+        if getattr(ch, "unit", None):
+            d["unit"] = ch.unit
+        a, b = seg.knot_offsets[i], seg.knot_offsets[i + 1]
+        d["continuity"] = [{"t": t, "class": c} for t, c in zip(seg.knot_t[a:b], seg.knot_class[a:b], strict=True)]
+        d["overshoot"] = seg.overshoots.get(i, [])
+        chans[name] = d
+        i += 1
+    return {"fps": clip.fps, "time_unit": clip.time_unit, "channels": chans}
+
+
+@dataclass
+class _Facts:
+    """Per channel of an engine table, as Python numbers: what :func:`describe_clip` reports."""
+
+    domain_lo: list[float]
+    domain_hi: list[float]
+    value_lo: list[float]
+    value_hi: list[float]
+    knot_offsets: list[int]  # channel c's interior knots are knot_t[knot_offsets[c]:knot_offsets[c + 1]]
+    knot_t: list[float]
+    knot_class: list[str]
+    overshoots: dict[int, list[dict[str, Any]]]  # by channel, in segment order
+
+
+def _table_facts(table: SegmentTable, tol: float = 1e-9) -> _Facts:
+    """Value ranges, continuity (to C2) and overshoots of every channel of ``table`` at once.
+
+    Each step is the per-channel one of :meth:`Piecewise.value_range`,
+    :meth:`Piecewise.continuity` and :func:`overshoots` (operation for operation, so that the
+    numbers agree bit for bit), on flat arrays with a channel index instead of one channel."""
+    from .piecewise import _evaluate_pairs, _evaluate_table_segments, _locate
+
+    C = table.n_channels
+    so = np.asarray(table.seg_offsets, dtype=np.int64)
+    nseg = np.diff(so)
+    S = int(so[-1])
+    bo = np.asarray(table.break_offsets, dtype=np.int64)
+    breaks = table.breaks
+    seg_ch = np.repeat(np.arange(C, dtype=np.int64), nseg)
+    seg_idx = np.arange(S, dtype=np.int64)
+    left = breaks[seg_idx + seg_ch]  # each segment's breakpoints
+    right = breaks[seg_idx + seg_ch + 1]
+    widths = right - left
+    lo, hi = np.asarray(table.t_first), np.asarray(table.t_last)
+
+    def value(ch: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
+        """Channel ch[i] at t[i], as the channel's own call gives it (the reference path)."""
+        return _evaluate_pairs(table, ch, t, d) if len(t) else np.zeros(0)
+
+    def segment(s: np.ndarray, t: np.ndarray, d: int) -> np.ndarray:
+        """Segment s[i] at t[i] (a one-sided limit at a breakpoint)."""
+        return _evaluate_table_segments(table, s, t, d, seg_ch[s]) if len(t) else np.zeros(0)
+
+    # interior knots: between segment kl (ending there) and kl + 1 of the same channel
+    last = np.zeros(S, bool)
+    last[so[1:] - 1] = True
+    kl = np.flatnonzero(~last)
+    kr = kl + 1
+    kch = seg_ch[kl]
+    kt = right[kl]
+
+    # -- continuity (Piecewise.continuity, max_order=2) -----------------------------------------
+    bch = np.asarray(table.break_channel, dtype=np.int64)
+    at_breaks = value(bch, breaks, 0)
+    span = np.maximum.reduceat(at_breaks, bo[:-1]) - np.minimum.reduceat(at_breaks, bo[:-1])
+    span = np.where(span == 0, 1.0, span)  # (float(np.ptp(values)) or 1.0)
+    hmean = np.ones(C)
+    for n in np.unique(nseg[nseg >= 2]).tolist():  # np.mean of equal-length rows: the 1-D mean's digits
+        rows = np.flatnonzero(nseg == n)
+        hmean[rows] = widths[so[rows][:, None] + np.arange(n)].mean(axis=1)
+    # span / hmean**d; the square as Python's float power (C pow) computes it, not numpy's x*x
+    floor = [span, span / hmean, span / np.array([h ** 2 for h in hmean.tolist()])]
+    order = np.full(len(kt), 2, dtype=np.int64)
+    decided = np.zeros(len(kt), bool)
+    limits = []
+    for d in range(3):
+        lft, rgt = segment(kl, kt, d), segment(kr, kt, d)
+        if d == 0:  # the right value at a knot with a knot value (a step-next key) is that value
+            kv = table.knot_values[kr]
+            rgt = np.where(np.isfinite(kv), kv, rgt)
+        limits.append((lft, rgt))
+        scale = np.maximum(np.maximum(np.abs(lft), np.abs(rgt)), floor[d][kch])
+        jump = ~(np.abs(lft - rgt) <= tol * scale)
+        order[jump & ~decided] = d - 1
+        decided |= jump
+
+    # -- extrema (Piecewise.extrema) ------------------------------------------------------------
+    r, rch = _slope_roots(table, seg_ch, left, right, value)
+    eps = 1e-9 * np.maximum(1.0, hi - lo)
+    top = np.nextafter(hi, -np.inf)
+    if len(r):
+        d_left = value(rch, np.maximum(r - eps[rch], lo[rch]), 1)
+        d_right = value(rch, np.minimum(r + eps[rch], top[rch]), 1)
+        keep = np.sign(d_left) * np.sign(d_right) < 0
+        r, rch = r[keep], rch[keep]
+    h = 1e-4
+    with np.errstate(invalid="ignore"):
+        at_left, at_right = limits[0]
+        before = value(kch, kt - h * widths[kl], 0)
+        after = value(kch, kt + h * widths[kr], 0)
+        scale = np.maximum(np.abs(at_left), np.abs(at_right)) + 1.0
+        continuous = np.abs(at_left - at_right) <= 1e-12 * scale
+        corner = continuous & (((at_left > before) & (at_right > after)) | ((at_left < before) & (at_right < after)))
+    ct, cch = kt[corner], kch[corner]
+    if len(r) and len(ct):  # a knot the root finder found already (within eps)
+        near = _nearest(cch, ct, rch, r) <= eps[cch]
+        keep = _nearest(rch, r, cch[near], ct[near]) > eps[rch]
+        r, rch = r[keep], rch[keep]
+    every = np.arange(C, dtype=np.int64)
+    t_ext, t_ch = _unique_per_channel(np.concatenate([lo, r, ct, top]), np.concatenate([every, rch, cch, every]))
+    v_ext = value(t_ch, t_ext, 0)
+
+    # -- value range (Piecewise.value_range) ----------------------------------------------------
+    kvals = table.knot_values
+    fin = np.isfinite(kvals)
+    allv = np.concatenate([v_ext, at_breaks, kvals[fin]])
+    allc = np.concatenate([t_ch, bch, seg_ch[fin]])
+    o = np.argsort(allc, kind="stable")
+    starts = np.searchsorted(allc[o], every)
+    vmin = np.minimum.reduceat(allv[o], starts)
+    vmax = np.maximum.reduceat(allv[o], starts)
+
+    # -- overshoots (analysis.overshoots) -------------------------------------------------------
+    ends_l = value(seg_ch, left, 0)
+    ends_r = segment(seg_idx, right, 0)  # the value arriving at each segment's right end
+    seg_lo, seg_hi = np.minimum(ends_l, ends_r), np.maximum(ends_l, ends_r)
+    first_seg = so[:-1]
+    ospan = np.maximum(np.maximum.reduceat(ends_l, first_seg), np.maximum.reduceat(ends_r, first_seg)) \
+        - np.minimum(np.minimum.reduceat(ends_l, first_seg), np.minimum.reduceat(ends_r, first_seg))
+    ospan = np.where(ospan == 0, 1.0, ospan)
+    s_ext = _locate(table, t_ch, t_ext) if len(t_ext) else np.zeros(0, np.int64)
+    amount = np.maximum(v_ext - seg_hi[s_ext], seg_lo[s_ext] - v_ext)
+    cand = np.flatnonzero((t_ext > left[s_ext]) & (t_ext < right[s_ext]) & (amount > tol * ospan[t_ch]))
+    # per segment its largest excursion (the earliest of equal ones), in segment order
+    cand = cand[np.lexsort((cand, -amount[cand], s_ext[cand]))]
+    cand = cand[np.concatenate([[True], s_ext[cand][1:] != s_ext[cand][:-1]])] if len(cand) else cand
+    overs: dict[int, list[dict[str, Any]]] = {}
+    for c, s, t, v, a, b, x in zip(t_ch[cand].tolist(), (s_ext[cand] - so[t_ch[cand]]).tolist(),
+                                   t_ext[cand].tolist(), v_ext[cand].tolist(), seg_lo[s_ext[cand]].tolist(),
+                                   seg_hi[s_ext[cand]].tolist(), amount[cand].tolist(), strict=True):
+        overs.setdefault(c, []).append(Overshoot(s, t, v, a, b, x).to_dict())
+
+    names = np.array([continuity_name(k) for k in range(-1, 3)], dtype=object)
+    koff = np.zeros(C + 1, np.int64)
+    np.cumsum(np.maximum(nseg - 1, 0), out=koff[1:])
+    return _Facts(lo.tolist(), hi.tolist(), vmin.tolist(), vmax.tolist(), koff.tolist(), kt.tolist(),
+                  names[order + 1].tolist(), overs)
+
+
+def _slope_roots(table: SegmentTable, seg_ch: np.ndarray, left: np.ndarray, right: np.ndarray,
+                 value: Any) -> tuple[np.ndarray, np.ndarray]:
+    """Every channel's sorted distinct zeros of the slope in its domain (``Piecewise._roots(0, 1)``):
+    times and channels, sorted by channel and time."""
+    from .piecewise import POLY, _poly_derivative_rows, _real_roots_rows
+
+    times: list[np.ndarray] = []
+    chans: list[np.ndarray] = []
+    kinds = table.kinds
+    poly = np.flatnonzero(kinds == POLY)
+    if len(poly):  # companion-matrix eigenvalues of the derivative rows
+        c = _poly_derivative_rows(table.coef[poly], 1)
+        u = _real_roots_rows(c, 0.0, right[poly] - left[poly])
+        times.append((left[poly][:, None] + u).ravel())
+        chans.append(np.repeat(seg_ch[poly], u.shape[1]))
+    other = np.flatnonzero(kinds != POLY)  # Bézier and easing: sign changes on 513 samples, bisection
+    m = 512
+    s = np.linspace(0.0, 1.0, m + 1)
+    for i0 in range(0, len(other), _NUMERIC_CHUNK):
+        segs = other[i0:i0 + _NUMERIC_CHUNK]
+        ts = left[segs][:, None] + (right[segs] - left[segs])[:, None] * s[None, :]
+        ts[:, -1] = np.nextafter(right[segs], -np.inf)
+        f = value(np.repeat(seg_ch[segs], m + 1), ts.ravel(), 1).reshape(ts.shape) - 0.0
+        lo_i, hi_i = np.nonzero((f[:, :-1] == 0) | (np.sign(f[:, :-1]) * np.sign(f[:, 1:]) < 0))
+        ch = seg_ch[segs][lo_i]
+        lo, hi, flo = ts[lo_i, hi_i], ts[lo_i, hi_i + 1], f[lo_i, hi_i]
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            fm = value(ch, mid, 1) - 0.0
+            on_left = np.sign(fm) == np.sign(flo)
+            lo = np.where(on_left, mid, lo)
+            flo = np.where(on_left, fm, flo)
+            hi = np.where(on_left, hi, mid)
+        times.append(np.where(f[lo_i, hi_i] == 0, ts[lo_i, hi_i], 0.5 * (lo + hi)))
+        chans.append(ch)
+    r = np.concatenate(times) if times else np.zeros(0)
+    rc = np.concatenate(chans) if chans else np.zeros(0, np.int64)
+    fin = np.isfinite(r)
+    r, rc = r[fin], rc[fin]
+    o = np.lexsort((r, rc))
+    r, rc = r[o], rc[o]
+    if len(r) > 1:  # roots closer than 1e-12 of the channel's time scale are one
+        bo = np.asarray(table.break_offsets, dtype=np.int64)
+        scale = np.maximum(1.0, np.maximum.reduceat(np.abs(table.breaks), bo[:-1]))
+        keep = np.concatenate([[True], (rc[1:] != rc[:-1]) | (np.diff(r) > 1e-12 * scale[rc[1:]])])
+        r, rc = r[keep], rc[keep]
+    return r, rc
+
+
+def _nearest(q_ch: np.ndarray, q: np.ndarray, p_ch: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """For each query q[i], the distance ``abs(q[i] - p[j])`` to the nearest p[j] of the same
+    channel (inf if there is none); ``p`` sorted by channel, then value."""
+    out = np.full(len(q), np.inf)
+    if not len(p) or not len(q):
+        return out
+    values = np.unique(np.concatenate([q, p]))  # exact ranks: (channel, rank) keys sort as (channel, value)
+    width = np.int64(len(values) + 1)
+    pk = p_ch * width + np.searchsorted(values, p)
+    qk = q_ch * width + np.searchsorted(values, q)
+    pos = np.searchsorted(pk, qk)
+    for cand in (pos - 1, pos):
+        ok = (cand >= 0) & (cand < len(p))
+        cand = np.clip(cand, 0, len(p) - 1)
+        ok &= p_ch[cand] == q_ch
+        out = np.where(ok, np.minimum(out, np.abs(q - p[cand])), out)
+    return out
+
+
+def _unique_per_channel(t: np.ndarray, ch: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each channel's distinct times, sorted (``np.unique`` per channel), channels in order."""
+    o = np.lexsort((t, ch))
+    t, ch = t[o], ch[o]
+    keep = np.concatenate([[True], (ch[1:] != ch[:-1]) | (t[1:] != t[:-1])])
+    return t[keep], ch[keep]
+
+
+def _key_facts(curves: Sequence[Any]) -> tuple[list[int], list[float], list[float], list[tuple[str, ...]]]:
+    """Key counts, first and last key times, and the sorted interpolations of the segments (every
+    key's but the last) of keyed curves, from their key columns."""
+    from .columns import table_of
+    from .keys import INTERPS
+
+    n = len(curves)
+    counts = np.zeros(n, np.int64)
+    first, last = np.zeros(n), np.zeros(n)
+    present = np.zeros((n, len(INTERPS)), bool)
+    plain = [i for i, c in enumerate(curves) if c.inner_loop is None]
+    if plain:
+        kt = table_of([curves[i] for i in plain])
+        ko = np.asarray(kt.key_offsets, dtype=np.int64)
+        rows = np.asarray(plain, dtype=np.int64)
+        counts[rows] = np.diff(ko)
+        first[rows], last[rows] = kt.t[ko[:-1]], kt.t[ko[1:] - 1]
+        inner = np.ones(int(ko[-1]), bool)
+        inner[ko[1:] - 1] = False  # the last key starts no segment
+        key_row = np.repeat(rows, np.diff(ko))
+        present[key_row[inner], kt.interp[inner]] = True
+    code = {name: k for k, name in enumerate(INTERPS)}
+    for i, c in enumerate(curves):
+        if c.inner_loop is not None:  # (its keys as given, the loop not written out)
+            cols = c.columns
+            counts[i], first[i], last[i] = len(cols.t), cols.t[0], cols.t[-1]
+            present[i, [code[x] for x in cols.interp[:-1]]] = True
+    alpha = sorted(range(len(INTERPS)), key=INTERPS.__getitem__)
+    kinds, which = np.unique(present[:, alpha], axis=0, return_inverse=True)
+    sets = [tuple(INTERPS[alpha[k]] for k in np.flatnonzero(row)) for row in kinds]
+    return counts.tolist(), first.tolist(), last.tolist(), [sets[w] for w in np.ravel(which).tolist()]

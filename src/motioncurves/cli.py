@@ -11,6 +11,7 @@ import argparse
 import json
 import math
 import sys
+from collections import Counter
 from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
@@ -163,42 +164,6 @@ def cmd_sample(args: argparse.Namespace) -> int:
     return 0
 
 
-def describe_clip(clip: Any) -> dict[str, Any]:
-    """The facts ``info`` prints: per channel keys, ranges, continuity, overshoot."""
-    from .analysis import continuity_name, overshoots
-    from .curve import Curve
-    from .format import extrapolation_to_json
-    from .quaternion import QuaternionCurve
-
-    chans: dict[str, Any] = {}
-    for name, ch in clip.channels.items():
-        if isinstance(ch, QuaternionCurve):
-            chans[name] = {"kind": "quaternion", "keys": len(ch.keys),
-                           "time_range": [ch.keys[0].t, ch.keys[-1].t]}
-            continue
-        pw = ch.piecewise
-        d: dict[str, Any] = {"kind": "keys" if isinstance(ch, Curve) else "bspline"}
-        if isinstance(ch, Curve):
-            d["keys"] = len(ch.keys)
-            d["time_range"] = [ch.keys[0].t, ch.keys[-1].t]
-            d["interps"] = sorted({k.interp for k in ch.keys[:-1]}) if len(ch.keys) > 1 else []
-        else:
-            d["control_points"] = len(ch.control)
-            d["time_range"] = list(pw.domain)
-        lo, hi = pw.value_range()
-        d["value_range"] = [lo, hi]
-        d["pre"], d["post"] = ch.pre.mode, ch.post.mode
-        d["extrapolation"] = {"pre": extrapolation_to_json(ch.pre), "post": extrapolation_to_json(ch.post)}
-        if getattr(ch, "unit", None):
-            d["unit"] = ch.unit
-        cont = pw.continuity(max_order=2)
-        d["continuity"] = [{"t": float(t), "class": continuity_name(int(o))}
-                           for t, o in zip(pw.breaks[1:-1], cont, strict=True)]
-        d["overshoot"] = [o.to_dict() for o in overshoots(pw)]
-        chans[name] = d
-    return {"fps": clip.fps, "time_unit": clip.time_unit, "channels": chans}
-
-
 def _extrapolation_text(e: Any) -> str:
     """``cycle``, ``cycle x2 then linear``, ``cycle (seam far)``, ``linear slope 0.5``."""
     if isinstance(e, str):
@@ -217,6 +182,7 @@ def cmd_info(args: argparse.Namespace) -> int:
     """Facts about a file's clip; a file holding several clips (and no ``--clip``) lists them all
     by name, each with its facts (JSON: ``{"clips": {NAME: facts}}``)."""
     from . import io as mcio
+    from .analysis import describe_clip
 
     clips = mcio.read_clips(Path(args.file))
     if args.clip is not None or len(clips) == 1:
@@ -273,9 +239,7 @@ def _print_facts(title: str, clip: Any, facts: dict[str, Any]) -> None:
             line += f", pre {_extrapolation_text(ex['pre'])}, post {_extrapolation_text(ex['post'])}"
         print(line)
         if d.get("continuity"):
-            counts: dict[str, int] = {}
-            for c in d["continuity"]:
-                counts[c["class"]] = counts.get(c["class"], 0) + 1
+            counts = Counter(c["class"] for c in d["continuity"])
             print("    continuity at knots: " + ", ".join(f"{v} x {k}" for k, v in sorted(counts.items())))
         for o in d.get("overshoot", []):
             print(f"    warning: overshoot in segment {o['segment']} at t={o['t']:.6g}: {o['value']:.6g} "
