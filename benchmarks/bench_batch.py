@@ -1,18 +1,25 @@
 """Batch throughput: files/s for a plain sequential loop and the Dask batch at 1 and 2 workers.
 
-    python -m benchmarks.bench_batch [--clips 1000] [--bvh 24]
+    python -m benchmarks.bench_batch [--clips 1000] [--bvh 24] [--counts]
 
 Generates small clips (10 channels x 24 keys of default tangents) and copies of a real BVH take
 into a temporary folder, then converts them all (motioncurves JSON -> CSV, BVH -> motioncurves
 JSON) three ways in one process: a plain Python loop over the verb, ``run_batch`` on a
 LocalCluster with one worker, and with two. Cluster start-up is included in the Dask times (it
 is what a user waits for), and reported separately.
+
+``--counts`` instead times the summary's key counts: the sequential loop as it runs (each job counts
+``keys_in``/``keys_out`` from the clips its verb read and wrote) beside the same loop reading every
+input and output once more to count them (what a job did before), interleaved, in wall-clock and
+CPU time, with the load average.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import shutil
+import statistics
 import tempfile
 import time
 from pathlib import Path
@@ -23,8 +30,16 @@ import motioncurves as mc
 from motioncurves import batch
 from motioncurves.io.cli import cmd_convert
 
-OPTIONS = {"from_format": None, "to_format": None, "clip": None, "fps": None, "time_unit": None, "interp": None,
-           "length_unit": None, "base": None, "tolerance": None, "report": False}
+
+def _convert_options() -> dict[str, object]:
+    """``convert``'s options as its command line gives them by default (as ``batch.dispatch`` passes them)."""
+    from motioncurves.cli import build_parser
+
+    args = build_parser().parse_args(["convert", "IN", "OUT"])
+    return {k: v for k, v in vars(args).items() if k not in ("paths", "func")}
+
+
+OPTIONS = _convert_options()
 BVH = Path(__file__).resolve().parents[1] / "tests" / "data" / "bvh" / "bvh-python_test_freebvh.bvh"
 
 
@@ -55,10 +70,42 @@ def run(label: str, jobs: list[batch.Job], workers: int | None) -> tuple[float, 
     return len(jobs) / dt, dt
 
 
+def rereading(job: batch.Job) -> batch.Result:
+    """A job as it ran before: its result, then every input and output read once more to count keys."""
+    res = batch.run_job(cmd_convert, OPTIONS, job)
+    res.keys_in = batch._count_keys(job.input)
+    res.keys_out = batch._count_keys(job.output)
+    return res
+
+
+def counts_case(tmp: Path, cases: list[tuple[str, list[Path], str]], repeat: int) -> None:
+    print(f"summary key counts, sequential loop; load average {os.getloadavg()[0]:.2f}")
+    print(f"{'case':<26} {'files':>6} {'counted from the job':>22} {'re-reading (before)':>22}  ratio (wall, CPU)")
+    for label, inputs, ext in cases:
+        times: dict[str, list[tuple[float, float]]] = {"now": [], "before": []}
+        for r in range(repeat):
+            for mode in ("now", "before"):
+                out = tmp / f"counts-{mode}-{r}-{ext[1:]}"
+                out.mkdir()
+                jobs = batch.jobs_for(inputs, out, ext=ext)
+                w0, c0 = time.perf_counter(), time.process_time()
+                results = [batch.run_job(cmd_convert, OPTIONS, j) if mode == "now" else rereading(j) for j in jobs]
+                times[mode].append((time.perf_counter() - w0, time.process_time() - c0))
+                assert all(r.status == "ok" for r in results), [r for r in results if r.status != "ok"][:3]
+                shutil.rmtree(out)
+        now = [statistics.median(x) for x in zip(*times["now"], strict=True)]
+        before = [statistics.median(x) for x in zip(*times["before"], strict=True)]
+        print(f"{label:<26} {len(inputs):>6} {now[0]:>9.2f} s ({now[1]:6.2f} CPU) "
+              f"{before[0]:>9.2f} s ({before[1]:6.2f} CPU)  {before[0] / now[0]:.2f}x, {before[1] / now[1]:.2f}x")
+    print(f"load average at the end {os.getloadavg()[0]:.2f}")
+
+
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--clips", type=int, default=1000)
     ap.add_argument("--bvh", type=int, default=24)
+    ap.add_argument("--counts", action="store_true", help="only the summary's key counts, before and now")
+    ap.add_argument("--repeat", type=int, default=3, help="--counts: repeats (medians)")
     args = ap.parse_args(argv)
     tmp = Path(tempfile.mkdtemp(prefix="mc-bench-batch-"))
     try:
@@ -70,6 +117,9 @@ def main(argv: list[str] | None = None) -> None:
             shutil.copyfile(BVH, p)
             takes.append(p)
         cases = [("generated clips -> csv", clips, ".csv"), ("BVH takes -> json", takes, ".json")]
+        if args.counts:
+            counts_case(tmp, cases, args.repeat)
+            return
         from dask.distributed import LocalCluster
 
         t0 = time.perf_counter()

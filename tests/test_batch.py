@@ -197,3 +197,67 @@ def test_summary_counts_the_keys_of_every_format(tmp_path: Path) -> None:
     ball_keys = sum(len(ch.keys) for ch in mc.load(str(ball)).channels.values())
     assert files["ball.json"]["keys_in"] == ball_keys  # counted whether its conversion worked or not
     assert code in (0, 1)
+
+
+DATA = Path(__file__).parent / "data"
+
+
+@pytest.mark.parametrize(("argv", "source", "reread"), [
+    (["convert"], "bvh/npybvh_example_cmu.bvh", set()),  # BVH -> motioncurves JSON
+    (["convert", "--to", "csv"], "examples/walk_cycle.json", {"out"}),  # a CSV output is not read back
+    (["convert", "--to", "bvh"], "bvh/bvh-python_test_freebvh.bvh", {"out"}),
+    (["convert"], "gltf/InterpolationTest/glTF-Binary/InterpolationTest.glb", set()),  # several clips
+    (["convert"], "fbx/maya_interpolation_modes_7500_ascii.fbx", set()),
+    (["convert"], "lottie/lottie-docs_bouncy_ball.json", set()),
+    (["fit", "--max-error", "0.5%"], "bvh/npybvh_example_cmu.bvh", set()),
+    (["simplify", "--max-error", "0.01"], "examples/camera_move.json", set()),
+    (["bake"], "examples/bouncing_ball.json", set()),
+    (["report", "--format", "json"], "examples/walk_cycle.json", {"out"}),  # a report, not a clip: null
+    (["check"], "examples/rotating_prop.json", set()),
+    (["convert"], "bad", set()),  # the verb fails reading it: counted from its JSON, as before
+], ids=lambda x: " ".join(x) if isinstance(x, list) else str(x))
+def test_job_counts_keys_from_what_its_verb_read_and_wrote(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+                                                             argv: list[str], source: str, reread: set[str]) -> None:
+    # summary.json's keys_in / keys_out read every input and output once more to count their keys;
+    # the job now counts the clips its verb read and wrote: the same numbers, the files read once
+    if source == "bad":
+        src = tmp_path / "in" / "bad.json"
+        src.parent.mkdir()
+        doc = json.loads((EXAMPLES / "bouncing_ball.json").read_text())
+        doc["channels"]["ball.ty"]["keys"][2]["interp"] = "wobbly"
+        src.write_text(json.dumps(doc))
+    else:
+        origin = EXAMPLES.parent / source if source.startswith("examples/") else DATA / source
+        src = tmp_path / "in" / origin.name
+        src.parent.mkdir()
+        shutil.copyfile(origin, src)
+    out = tmp_path / "out"
+    counted: list[str] = []
+    count_keys = batch._count_keys
+
+    def spy(path: str | None) -> int | None:
+        counted.append("in" if path == str(src) else "out")
+        return count_keys(path)
+
+    monkeypatch.setattr(batch, "_count_keys", spy)
+    main([argv[0], str(src), *argv[1:], "--out-dir", str(out)])  # one input: the job runs in this process
+    (entry,) = json.loads((out / batch.SUMMARY_NAME).read_text())["files"]
+    assert entry["status"] == ("error" if source == "bad" else "ok"), entry
+    assert entry["keys_in"] == count_keys(str(src)) and entry["keys_in"] is not None
+    assert entry["keys_out"] == (count_keys(entry["output"]) if entry["status"] == "ok" else None)
+    if argv[0] not in ("report", "check") and source != "bad":
+        assert entry["keys_out"] is not None
+    assert set(counted) == reread | ({"in"} if source == "bad" else set())
+
+
+def test_keys_are_counted_as_the_verb_read_them(tmp_path: Path) -> None:
+    """An input read with --from (an extension no reader claims) is counted (it was null)."""
+    src = tmp_path / "in" / "take.txt"
+    src.parent.mkdir()
+    shutil.copyfile(BVH, src)
+    out = tmp_path / "out"
+    assert main(["convert", str(src), "--from", "bvh", "--out-dir", str(out)]) == 0
+    (entry,) = json.loads((out / batch.SUMMARY_NAME).read_text())["files"]
+    want = sum(ch.n_keys for ch in mc.io.read_any(BVH).channels.values())
+    assert batch._count_keys(str(src)) is None  # (what the re-read gave)
+    assert entry["keys_in"] == want and entry["keys_out"] == want

@@ -23,7 +23,11 @@ reported, counted and skipped; the run exits 1 at the end if any input failed. A
 and text: per file status, time, key counts, errors) is written beside the outputs: ``keys_in``
 and ``keys_out`` count the keys of every clip in the input and the output (a BVH frame is a key
 of each channel; B-spline control points and rotation keys count as keys), ``null`` only for a
-file that cannot be read (a failed job's output is not counted).
+file that cannot be read (a failed job's output is not counted). A job counts them from the clips
+its verb read and wrote (:data:`motioncurves.io._observer`), not by reading its files again: the
+input as the verb read it, the output as the verb read it back or, for a motioncurves document,
+as it wrote it; only a file the verb did not read that way (a CSV read with ``--fps``, a BVH or
+glTF output not read back) is read once more.
 """
 
 from __future__ import annotations
@@ -210,18 +214,55 @@ def _count_keys(path: str | None) -> int | None:
 
 def _count_clip_keys(path: str) -> int | None:
     """Keys of every clip of any readable file (see :func:`_count_keys`)."""
-    from .bspline import BSplineCurve
     from .io import read_clips
 
     try:
         clips = read_clips(path)
     except Exception:  # noqa: BLE001 - an unreadable file has no count (its error is the verb's to report)
         return None
+    return _clips_keys(clips.values())
+
+
+def _clips_keys(clips: Iterable[Any]) -> int:
+    """Keys (B-spline control points, rotation keys) of clips, without making key objects."""
+    from .bspline import BSplineCurve
+    from .curve import Curve
+
     total = 0
-    for clip in clips.values():
+    for clip in clips:
         for ch in clip.channels.values():
-            total += len(ch.control) if isinstance(ch, BSplineCurve) else len(ch.keys)
+            total += len(ch.control) if isinstance(ch, BSplineCurve) else ch.n_keys if isinstance(ch, Curve) \
+                else len(ch.keys)
     return total
+
+
+class _Tally:
+    """The keys of a job's input and output, from what its verb read and wrote
+    (:data:`motioncurves.io._observer`): ``None`` where the verb did not read or write that file."""
+
+    def __init__(self, job: Job) -> None:
+        self.input = _same_file(job.input)
+        self.output = None if job.output is None else _same_file(job.output)
+        self.keys_in: int | None = None
+        self.keys_out: int | None = None
+
+    def __call__(self, event: str, path: str, clips: Any, fmt: str) -> None:
+        where = _same_file(path)
+        if event == "read":
+            if where == self.input and self.keys_in is None:
+                self.keys_in = _clips_keys(clips.values())
+            elif where == self.output:  # read back after it was written: the file as it is
+                self.keys_out = _clips_keys(clips.values())
+        elif where == self.output:
+            from .clip import Clip
+
+            # a motioncurves document holds every key of the clip as it is; other formats are what
+            # their reader makes of them (counted when read back, else by reading the file)
+            self.keys_out = _clips_keys([clips]) if fmt == "motioncurves" and isinstance(clips, Clip) else None
+
+
+def _same_file(path: str) -> str:
+    return os.path.normcase(os.path.abspath(path))
 
 
 def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
@@ -238,6 +279,10 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
     out, err = io.StringIO(), io.StringIO()
     status, message = "ok", ""
     notes: list[str] = []
+    from .io import _observer
+
+    tally = _Tally(job)
+    token = _observer.set(tally)
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
             code = int(verb(ns) or 0)
@@ -250,6 +295,8 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
         status, message = "error", f"{job.input}: {e}"
     except Exception as e:  # a bug must not stop the batch; report it with its type
         status, message = "error", f"{job.input}: internal error {type(e).__name__}: {e}"
+    finally:
+        _observer.reset(token)
     if status == "ok" and stdout_output and job.output is not None:
         from .format import write_atomic
 
@@ -260,9 +307,9 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
     if status == "ok":  # what the verb noted (a clip kept of several, a channel resampled) stays in the summary
         notes = [ln.split(": note: ", 1)[1] for ln in err.getvalue().splitlines() if ": note: " in ln]
     res = Result(job.input, job.output, status, time.perf_counter() - start, message)
-    res.keys_in = _count_keys(job.input)
+    res.keys_in = tally.keys_in if tally.keys_in is not None else _count_keys(job.input)
     if status == "ok":
-        res.keys_out = _count_keys(job.output)
+        res.keys_out = tally.keys_out if tally.keys_out is not None or job.output is None else _count_keys(job.output)
         first = out.getvalue().strip().splitlines()[0][:200] if out.getvalue().strip() else ""
         if job.output is None and first and first != "ok":
             res.message = first

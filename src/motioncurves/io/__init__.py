@@ -13,8 +13,10 @@ Formats are registered in ``READERS`` / ``WRITERS`` as ``"module:function"`` so 
 
 from __future__ import annotations
 
+import contextvars
 import importlib
 import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -26,6 +28,13 @@ if TYPE_CHECKING:
     from ..clip import Clip
 
 __all__ = ["format_of", "extensions", "read_any", "write_any"]
+
+#: Told, in this context, of every file :func:`read_clips` reads, ``f("read", path, clips, format)``
+#: (the clips by name), and every file :func:`write_any` writes, ``f("written", path, clip, format)``
+#: (the clip or clips by name); None: nobody is. ``motioncurves.batch`` counts a job's keys this way
+#: instead of reading its input and output again.
+_observer: contextvars.ContextVar[Callable[[str, str, Any, str], None] | None] = \
+    contextvars.ContextVar("motioncurves_io_observer", default=None)
 
 #: format name -> file extensions
 FORMATS: dict[str, tuple[str, ...]] = {
@@ -182,8 +191,13 @@ def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None) -> dict[
     if isinstance(result, dict):
         if not result:
             raise FormatError("the file holds no animation", file=str(path))
-        return dict(result)
-    return {"": result}
+        clips = dict(result)
+    else:
+        clips = {"": result}
+    observer = _observer.get()
+    if observer is not None:
+        observer("read", os.fspath(path), clips, name)
+    return clips
 
 
 def pick_clip(clips: dict[str, Any], clip: str | None, file: str | os.PathLike[str]) -> tuple[str, Any]:
@@ -291,7 +305,11 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
         raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
     from .readback import note_renames
 
-    return note_renames(_resolve(WRITERS[name])(clip, path, **options), name, path, clip)
+    result = note_renames(_resolve(WRITERS[name])(clip, path, **options), name, path, clip)
+    observer = _observer.get()
+    if observer is not None:
+        observer("written", os.fspath(path), clip, name)
+    return result
 
 
 #: public readers and writers, imported on first use: ``mc.io.read_gltf`` etc.
