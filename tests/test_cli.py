@@ -54,6 +54,30 @@ def test_sample_csv(capsys: pytest.CaptureFixture[str]) -> None:
     assert row == [6.5, clip["ball.tx"](6.5), clip["ball.ty"](6.5)]
 
 
+def test_sample_csv_is_what_csv_writer_writes(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """The CSV rows (now written a line per time from one array, not a value at a time) are
+    csv.writer's rows of the values' reprs: tiny and huge numbers, a comma in a channel's name."""
+    import csv
+    import io
+
+    keys = [mc.Key(0, -0.0, "linear"), mc.Key(1, 1e-300, "linear"), mc.Key(2, 1.5e300, "constant"), mc.Key(3, -2.5)]
+    clip = mc.Clip({"a,b": mc.Curve(keys), "c": mc.Curve([mc.Key(0, 1 / 3), mc.Key(3, 7.0, tangent="vector")])})
+    path = tmp_path / "odd.json"
+    clip.save(path)
+    assert main(["sample", str(path), "--format", "csv", "--range", "-1:4:0.25", "--derivative", "1"]) == 0
+    times = -1 + np.arange(21) * 0.25
+    values = clip.sample(times, 1)
+    want = io.StringIO()
+    w = csv.writer(want, lineterminator="\n")
+    w.writerow(["time", *clip.names])
+    for i, t in enumerate(times):
+        w.writerow([repr(float(t)), *(repr(float(values[j, i])) for j in range(len(clip.names)))])
+    assert capsys.readouterr().out == want.getvalue()
+    assert main(["sample", str(path), "--format", "csv", "--times", "0,1,2"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == 'time,"a,b",c' and lines[2].startswith("1.0,1e-300,") and lines[3].startswith("2.0,1.5e+300,")
+
+
 def test_sample_a_quaternion_channel_by_name_gives_its_four_rows(capsys: pytest.CaptureFixture[str]) -> None:
     prop = str(EXAMPLES / "rotating_prop.json")
     clip = mc.load(prop)

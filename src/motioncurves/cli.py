@@ -155,8 +155,9 @@ def cmd_sample(args: argparse.Namespace) -> int:
 
         w = csv.writer(out, lineterminator="\n")
         w.writerow(["time", *names])
-        for i, t in enumerate(times):
-            w.writerow([repr(float(t)), *(repr(float(values[j, i])) for j in range(len(names)))])
+        # the rows as csv.writer writes them (a float's repr never needs quoting), a line per time
+        rows = np.column_stack([np.asarray(times, dtype=float).reshape(-1), values.reshape(len(names), -1).T])
+        out.writelines(",".join(map(repr, row)) + "\n" for row in rows.tolist())
     else:
         doc = {"times": _json_floats(times), "channels": {n: _json_floats(values[j]) for j, n in enumerate(names)}}
         json.dump(doc, out)
