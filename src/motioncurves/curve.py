@@ -71,6 +71,10 @@ _INTERP_SET = frozenset(INTERPS)
 _EASING_SET = frozenset(EASINGS)
 _TANGENT_SET = frozenset(TANGENTS)
 AUTO_SMOOTHING = ("none", "continuous_acceleration")
+#: The composition order of Euler rotation channels that give no ``rotation_order``:
+#: :math:`R = R_X R_Y R_Z` (Z acts first; three.js's ``"XYZ"``), as the 3-D scene, the glTF writer,
+#: the Maya writer (rotateOrder ``zyx``) and the Blender import (``rotation_mode`` ``ZYX``) compose them.
+DEFAULT_ROTATION_ORDER = "XYZ"
 _SMOOTHING_NAMES = AUTO_SMOOTHING
 
 __all__ = ["Curve", "anti_regression", "anti_regression_arrays", "end_slopes", "rescale_handle", "ANTI_REGRESSION",
@@ -261,7 +265,9 @@ class Curve:
     unit : str, optional
         The value's unit (``"deg"``, ``"rad"``, ``"m"`` ...), kept and written, not interpreted.
     rotation_order : str, optional
-        The Euler order of a rotation channel (``"XYZ"`` ...).
+        The Euler order of a rotation channel (``"XYZ"`` ...), the order the rotations compose in
+        (:math:`R = R_{o_0} R_{o_1} R_{o_2}`, the last axis acting first, as BVH lists its channels);
+        a rotation channel without one composes as :data:`DEFAULT_ROTATION_ORDER`.
     frames_per_unit : float, default 1.0
         Converts easing periods (given in frames, as Blender does) into the curve's time unit:
         1 for frame time, the fps for time in seconds.

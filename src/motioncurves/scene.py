@@ -72,7 +72,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .clip import Clip
-from .curve import Curve
+from .curve import DEFAULT_ROTATION_ORDER, Curve
 from .quaternion import COMPONENTS, QuaternionCurve, euler_to_quaternion
 
 __all__ = ["Driver", "Rotation", "SceneObject", "Gauge", "Scene", "Pose", "SHAPES", "describe", "pose",
@@ -840,11 +840,12 @@ def _convention_objects(clip: Clip, scene_meta: Any) -> tuple[list[SceneObject],
         if "rotate_q" in d:
             rot = Rotation("quaternion", channels=d["rotate_q"])
         elif d.get("rotate"):
-            order = str(d.get("order") or "XYZ").upper()
+            order = str(d.get("order") or DEFAULT_ROTATION_ORDER).upper()
             drv = d["rotate"]
             if sorted(order) != ["X", "Y", "Z"]:
-                notes.append(f"{obj}: rotation_order {order!r} is not a permutation of XYZ; XYZ is used")
-                order = "XYZ"
+                notes.append(f"{obj}: rotation_order {order!r} is not a permutation of XYZ; "
+                             f"{DEFAULT_ROTATION_ORDER} is used")
+                order = DEFAULT_ROTATION_ORDER
             rot = Rotation("euler", order, tuple(drv["XYZ".index(a)] for a in order))
         parent = m.get("parent")
         if parent is not None and not isinstance(parent, str):

@@ -50,7 +50,7 @@ import numpy as np
 
 from .. import blender as bridge
 from ..clip import Clip
-from ..curve import Curve
+from ..curve import DEFAULT_ROTATION_ORDER, Curve
 from ..errors import FormatError
 from ..quaternion import QuaternionCurve, QuaternionKey
 from .rig import Rig, blender_euler_mode, bone_of_path, bone_path, bone_property
@@ -652,8 +652,11 @@ def plan_import(clip: Clip, default_object: str, *, measure: bool = True, rig: R
         bone = bone_of_path(t.data_path)
         if bone is not None and bone[1] == "rotation_euler" and rig is not None:
             bone_modes[bone[0]] = rig.bone(bone[0]).rotation_mode  # (a BVH joint: no quaternion)
-        if t.data_path == "rotation_euler" and getattr(ch, "rotation_order", None):
-            order = str(ch.rotation_order).upper()
+        if t.data_path == "rotation_euler":
+            # without a rotation_order the channels compose as the 3-D preview and the writers
+            # compose them (XYZ: R = Rx Ry Rz, Z acting first), which is Blender's mode ZYX, not
+            # the default XYZ of a new object
+            order = str(getattr(ch, "rotation_order", None) or DEFAULT_ROTATION_ORDER).upper()
             euler = blender_euler_mode(order) if sorted(order) == ["X", "Y", "Z"] else None
             if euler is not None:
                 if modes.setdefault(t.object, euler) != euler:

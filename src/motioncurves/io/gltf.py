@@ -70,7 +70,7 @@ from typing import Any, cast
 import numpy as np
 
 from ..clip import Clip
-from ..curve import Curve
+from ..curve import DEFAULT_ROTATION_ORDER, Curve
 from ..errors import FormatError
 from ..piecewise import POLY
 from ..quaternion import QuaternionCurve, QuaternionKey, rotation_angle, slerp
@@ -1732,7 +1732,7 @@ def _map_conventions(clip: Clip, max_angle: float) -> _Mapped | None:
         obj, (kind, axis) = split[0], what
         if kind == "rotate":
             d = euler.setdefault(obj, {"names": [None, None, None], "order": None, "deg": True})
-            order = str(getattr(ch, "rotation_order", None) or "XYZ").upper()
+            order = str(getattr(ch, "rotation_order", None) or DEFAULT_ROTATION_ORDER).upper()
             if d["order"] is not None and d["order"] != order:
                 dropped[n] = f"its rotation_order {order!r} differs from {d['order']!r} of {obj!r}'s other angles"
                 continue

@@ -60,7 +60,7 @@ from typing import Any
 import numpy as np
 
 from ..clip import Clip
-from ..curve import Curve
+from ..curve import DEFAULT_ROTATION_ORDER, Curve
 from ..errors import FormatError
 from ..extrapolation import CYCLIC_MODES, Extrapolation, seam_note
 from ..keys import Key
@@ -791,17 +791,19 @@ def ma_units(text: str) -> tuple[str, str]:
 
 def settings(kind: str, dest: str | None, units: tuple[str, str], orders: dict[str, int]) -> dict[str, Any]:
     """A curve's ``unit`` (animCurveTL: the scene's linear unit, animCurveTA: its angular unit) and,
-    on a node's rotateX/Y/Z with a rotate order, its ``rotation_order`` (the composition order,
-    ``xyz`` -> ``ZYX``: :class:`~motioncurves.curve.Curve`'s convention, BVH's channel order)."""
+    on a node's rotateX/Y/Z, its ``rotation_order`` (the composition order, ``xyz`` -> ``ZYX``:
+    :class:`~motioncurves.curve.Curve`'s convention, BVH's channel order), from the node's
+    ``rotateOrder`` where the file sets it, else Maya's default ``xyz`` (``ZYX``)."""
     out: dict[str, Any] = {}
     if kind == "animCurveTL":
         out["unit"] = units[0]
     elif kind == "animCurveTA":
         out["unit"] = units[1]
-        if dest and orders:
+        if dest:
             node, _, attr = dest.rpartition(".")
-            code = orders.get(node.rpartition("|")[2])
-            if code is not None and attr in ("rx", "ry", "rz", "rotateX", "rotateY", "rotateZ"):
+            # a node without a rotateOrder of its own has Maya's default, xyz (0)
+            code = orders.get(node.rpartition("|")[2], 0)
+            if node and attr in ("rx", "ry", "rz", "rotateX", "rotateY", "rotateZ"):
                 out["rotation_order"] = ROTATE_ORDERS[code][::-1].upper()
     return out
 
@@ -1600,7 +1602,12 @@ def _rotate_orders(clip: Clip, targets: dict[str, _Target]) -> tuple[dict[str, s
             continue
         o = getattr(clip.channels[n], "rotation_order", None)
         if not o:
-            continue
+            # the documented default (R = Rx Ry Rz, Z acting first: the 3-D preview's, the glTF
+            # writer's) is Maya's zyx, not Maya's own default xyz: set it, and say so
+            o = DEFAULT_ROTATION_ORDER
+            notes[n] = (f"it has no rotation_order: the default {DEFAULT_ROTATION_ORDER} (Z acts first, as the "
+                        f"3-D preview and the glTF writer compose it) is Maya's rotateOrder zyx, not Maya's "
+                        f"default xyz")
         maya = str(o)[::-1].lower()
         if maya not in ROTATE_ORDERS:
             notes[n] = f"its rotation_order {o!r} is not an order of x, y, z: the node's rotateOrder is not set"
