@@ -35,6 +35,8 @@ Three sources, tried in order:
                                                         ``rotation_order`` (default ``XYZ``)
     ``rotation`` (a quaternion channel)                 rotation
     ``sx sy sz``, ``scaleX``..., ``scale.x``...         scale
+    FBX's ``Lcl Translation.x``, ``Lcl Rotation.x``...  as ``translateX``, ``rotateX``...
+    and ``Lcl Scaling.x``...
     ``intensity``, ``r g b`` (``color.r``...)           a light (colour and strength)
     ``focal_length`` (mm; ``sensor_width`` 36 mm)       a camera looking down -Z (Y up)
     anything else                                       a labelled gauge
@@ -100,11 +102,11 @@ _PROPS: dict[str, tuple[str, int]] = {}
 for _k, _ax in enumerate(_AXES):
     _A = _ax.upper()
     for _p in (f"t{_ax}", f"translate{_A}", f"location.{_ax}", f"translation.{_ax}", f"position.{_ax}",
-               f"{_A}position"):
+               f"{_A}position", f"Lcl Translation.{_ax}"):
         _PROPS[_p] = ("translate", _k)
-    for _p in (f"r{_ax}", f"rotate{_A}", f"rotation_euler.{_ax}", f"{_A}rotation"):
+    for _p in (f"r{_ax}", f"rotate{_A}", f"rotation_euler.{_ax}", f"{_A}rotation", f"Lcl Rotation.{_ax}"):
         _PROPS[_p] = ("rotate", _k)
-    for _p in (f"s{_ax}", f"scale{_A}", f"scale.{_ax}"):
+    for _p in (f"s{_ax}", f"scale{_A}", f"scale.{_ax}", f"Lcl Scaling.{_ax}"):
         _PROPS[_p] = ("scale", _k)
 for _k, _c in enumerate("rgb"):
     _PROPS[_c] = ("color", _k)

@@ -22,6 +22,10 @@ def extract(file: str) -> dict[str, Any]:
 
     scene = ufbx.load_file(file)
     out: dict[str, Any] = {"fps": float(scene.settings.frames_per_second), "stacks": []}
+    try:  # the scene's length unit (FBX's UnitScaleFactor: centimetres by default)
+        out["unit_meters"] = float(scene.settings.unit_meters)
+    except Exception:  # noqa: BLE001 - an older binding: the unit stays unknown
+        pass
     for st in items(scene.anim_stacks):
         layers = []
         for ly in items(st.layers):
@@ -53,8 +57,14 @@ def extract(file: str) -> dict[str, Any]:
                                    "post": [int(c.post_extrapolation.mode),
                                             int(c.post_extrapolation.repeat_count)]})
                 element = ap.element
-                props.append({"node": str(element.name) if element is not None else "", "prop": str(ap.prop_name),
-                              "labels": labels, "curves": curves})
+                prop: dict[str, Any] = {"node": str(element.name) if element is not None else "",
+                                        "prop": str(ap.prop_name),
+                                        "labels": labels, "curves": curves}
+                try:  # a node's Euler order (ufbx's UFBX_ROTATION_ORDER_*: 0 XYZ ... 5 ZYX, 6 spheric)
+                    prop["rotation_order"] = int(element.rotation_order)
+                except Exception:  # noqa: BLE001 - not a node (a material, a camera attribute, ...)
+                    pass
+                props.append(prop)
             layers.append({"name": str(ly.name), "props": props})
         out["stacks"].append({"name": str(st.name), "time_begin": float(st.time_begin),
                               "time_end": float(st.time_end), "layers": layers})

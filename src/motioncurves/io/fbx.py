@@ -10,7 +10,10 @@ the file's global settings) and holds the curves of the stack's first (base) lay
 Channels are named ``NODE.PROPERTY.COMPONENT``: the node name, the FBX property name as written
 (``Lcl Translation``, ``Lcl Rotation``, ``Lcl Scaling``, ``Visibility``, ``FocalLength``, ...) and
 the lower-case component of the curve node (``x``, ``y``, ``z``); a property animated through a
-single component that is not X/Y/Z (``d|Visibility``) gives ``NODE.PROPERTY``.
+single component that is not X/Y/Z (``d|Visibility``) gives ``NODE.PROPERTY``. A node's
+``Lcl Translation`` channels have the file's length unit (``UnitScaleFactor``: ``"cm"`` from Maya),
+its ``Lcl Rotation`` channels ``"deg"`` and the node's ``RotationOrder`` as ``rotation_order``
+(the composition order: eEulerXYZ, X acting first, is ``"ZYX"``).
 
 What ufbx resolves, and so motioncurves imports exactly as ufbx evaluates it
 --------------------------------------------------------------------------------
@@ -365,6 +368,28 @@ def read_fbx(path: str | os.PathLike[str], layer: int | str | None = None, *,
     return _clips(json.loads(proc.stdout), file, layer, per_key)
 
 
+#: FBX's length unit (``UnitScaleFactor`` as metres) as a channel ``unit``
+_LENGTH_UNITS = {0.01: "cm", 1.0: "m", 0.001: "mm", 1000.0: "km", 0.0254: "in", 0.3048: "ft"}
+#: ufbx's ``UFBX_ROTATION_ORDER_*`` (FBX's ``RotationOrder``: eEulerXYZ = X acts first) as a
+#: ``rotation_order`` (the composition order R = R_o0 R_o1 R_o2: the reversed name)
+_ROTATION_ORDERS = {0: "ZYX", 1: "YZX", 2: "XZY", 3: "ZXY", 4: "YXZ", 5: "XYZ"}
+
+
+def _units(prop: str, order: int | None, unit_meters: float | None) -> dict[str, str]:
+    """The ``unit`` and ``rotation_order`` of a channel of FBX property ``prop``: a node's
+    ``Lcl Translation`` in the file's length unit, its ``Lcl Rotation`` in degrees, composed in the
+    node's ``RotationOrder``."""
+    if prop == "Lcl Translation" and unit_meters:
+        u = next((n for m, n in _LENGTH_UNITS.items() if math.isclose(unit_meters, m, rel_tol=1e-9)), None)
+        return {"unit": u} if u else {}
+    if prop == "Lcl Rotation":
+        out = {"unit": "deg"}
+        if order in _ROTATION_ORDERS:
+            out["rotation_order"] = _ROTATION_ORDERS[order]
+        return out
+    return {}
+
+
 def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key: bool) -> dict[str, Clip]:
     """The clips of a file's extracted data (:func:`motioncurves.io._ufbx_extract.extract`)."""
     fps = data["fps"] if data["fps"] and math.isfinite(data["fps"]) and data["fps"] > 0 else 24.0
@@ -388,6 +413,12 @@ def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key:
                         name = f"{name}#{len(channels)}"
                     meta = {"fbx": {"node": node, "property": prop, "component": comp, "layer": ly["name"]}}
                     got = (_curve if per_key else _columns)(c, file, name, meta)
+                    extra = _units(prop, ap.get("rotation_order"), data.get("unit_meters"))
+                    if isinstance(got, Curve):
+                        if extra:
+                            got = got.replace(**extra)
+                    else:
+                        got.update(extra)
                     channels[name] = got if isinstance(got, Curve) else None  # (its place in the clip)
                     if not isinstance(got, Curve):
                         specs.append(got)
