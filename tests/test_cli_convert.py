@@ -268,3 +268,11 @@ def test_unknown_output_extension_is_a_usage_error(capsys: pytest.CaptureFixture
     for ext in mcio.extensions():  # every registered extension, and Lottie, in the help
         assert ext in helptext, ext
     assert "Lottie" in helptext and "lottie" in helptext
+
+
+def test_convert_bvh_to_maya_says_the_skeleton_is_not_written(tmp_path: Path) -> None:
+    src = Path(__file__).parent / "data" / "bvh" / "npybvh_example_cmu.bvh"
+    proc = subprocess.run([sys.executable, "-m", "motioncurves", "convert", str(src), str(tmp_path / "t.ma")],
+                          capture_output=True, text=True, check=False)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stderr.count("the BVH skeleton (joints, OFFSETs, hierarchy) is not written") == 1

@@ -159,3 +159,17 @@ def test_names_that_collide_once_legal_stay_apart(tmp_path: Path) -> None:
         assert [report[n]["maya_name"] for n in clip.names] == ["a_b.translateX", "a_b_2.translateX",
                                                                 "_1st.translateX"]
         assert read_maya(tmp_path / f"c{ext}").names == clip.names
+
+
+@pytest.mark.parametrize("ext", [".ma", ".anim"])
+def test_bvh_skeleton_not_written_is_said_once(ext: str, tmp_path: Path) -> None:
+    clip = read_any(DATA / BVHS[1])
+    report = write_maya(clip, tmp_path / f"take{ext}")
+    said = [(n, note) for n, e in report.items() for note in e["notes"] if "BVH skeleton" in note]
+    assert len(said) == 1  # once per file
+    joints = [j["name"] for j in clip.meta["bvh"]["joints"] if any(n.startswith(j["name"] + ".") for n in clip.names)]
+    assert f"the {len(joints)} joints the Maya scene must already have, named {joints[0]}, " in said[0][1]
+    assert "not written" in said[0][1]
+    plain = clip.replace(meta={})  # not from a BVH: nothing said
+    assert not any("BVH skeleton" in note for e in write_maya(plain, tmp_path / f"p{ext}").values()
+                   for note in e["notes"])

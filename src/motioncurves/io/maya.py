@@ -1663,6 +1663,15 @@ class _Plan:
         self.notes: dict[str, list[str]] = {n: list(t.notes) for n, t in self.targets.items()}
         for n, note in [*unit_notes.items(), *order_notes.items()]:
             self.notes[n].append(note)
+        bvh = clip.meta.get("bvh") if isinstance(clip.meta, dict) else None
+        if isinstance(bvh, dict) and self.targets:  # once per file, on its first channel
+            nodes = list(dict.fromkeys(t.node for t in self.targets.values() if t.node is not None))
+            shown = ", ".join(nodes[:8]) + (f", and {len(nodes) - 8} more" if len(nodes) > 8 else "")
+            first = next(iter(self.targets))
+            self.notes[first].append(
+                f"the BVH skeleton (joints, OFFSETs, hierarchy) is not written: the curves connect to the "
+                f"{len(nodes)} joint{'s' if len(nodes) != 1 else ''} the Maya scene must already have, named "
+                f"{shown}")
         said: set[str] = set()
         for n, t in self.targets.items():
             if t.node in self.orders and t.node not in said and t.attr.startswith("rotate"):
