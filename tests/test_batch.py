@@ -261,3 +261,48 @@ def test_keys_are_counted_as_the_verb_read_them(tmp_path: Path) -> None:
     want = sum(ch.n_keys for ch in mc.io.read_any(BVH).channels.values())
     assert batch._count_keys(str(src)) is None  # (what the re-read gave)
     assert entry["keys_in"] == want and entry["keys_out"] == want
+
+
+GLTF = Path(__file__).parent / "data" / "gltf" / "InterpolationTest" / "glTF" / "InterpolationTest.gltf"
+
+# every verb that runs through motioncurves.batch, with options it needs and an input it has something to say of
+BATCH_VERBS = [
+    ("fit", ["--max-error", "1"], BVH),
+    ("simplify", ["--max-error", "0.5"], BVH),
+    ("insert", ["--frames", "10"], BVH),
+    ("delete", ["--frames", "10"], BVH),
+    ("retime", ["--offset", "1"], BVH),
+    ("bake", [], BVH),
+    ("smooth", [], BVH),
+    ("euler-filter", [], BVH),
+    ("convert", [], GLTF),
+    ("to-euler", [], GLTF),
+    ("report", [], BVH),
+    ("check", [], BVH),
+]
+
+
+@pytest.mark.parametrize(("verb", "opts", "src"), BATCH_VERBS, ids=[v[0] for v in BATCH_VERBS])
+def test_summary_keeps_what_the_single_file_command_says(verb: str, opts: list[str], src: Path, tmp_path: Path,
+                                                         capsys: pytest.CaptureFixture[str]) -> None:
+    inp = tmp_path / "in" / f"take{src.suffix}"
+    inp.parent.mkdir()
+    shutil.copyfile(src, inp)
+    if src.suffix == ".gltf":
+        for f in src.parent.iterdir():  # the buffers and images beside it
+            if f != src:
+                shutil.copyfile(f, inp.parent / f.name)
+    out = tmp_path / "out"
+    assert main([verb, str(inp), "--out-dir", str(out), *opts]) == 0
+    capsys.readouterr()
+    summary = json.loads((out / "summary.json").read_text())
+    (row,) = summary["files"]
+    # the same input run alone, writing the same output path (so a message naming it reads the same)
+    alone = [verb, str(inp), *([row["output"]] if row["output"] and verb not in ("report", "check") else []), *opts]
+    assert main(alone) == 0
+    said = [ln.rstrip() for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+    assert row["notes"] == said
+    if verb not in ("report", "check"):  # (these two say nothing on stderr: their verdict is their output)
+        assert said and said[0].startswith(f"motioncurves {verb}")
+    text = (out / "summary.txt").read_text()
+    assert all(f"    {n}\n" in text for n in said)

@@ -311,8 +311,9 @@ def test_batch_summary_keeps_the_notes(capsys: pytest.CaptureFixture[str], tmp_p
     code = main(["convert", str(INTERP), "--out-dir", str(tmp_path / "out")])
     assert code == 0
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert "note: " in summary["files"][0]["message"] and "kept the first, 'Step Scale'" in \
-        summary["files"][0]["message"]
+    (note,) = summary["files"][0]["notes"]
+    assert note.startswith("motioncurves convert: note: ") and "kept the first, 'Step Scale'" in note
+    assert f"    {note}\n" in (tmp_path / "out" / "summary.txt").read_text()
 
 
 # -------------------------------------------------------------------------------------------------

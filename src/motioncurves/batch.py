@@ -74,6 +74,7 @@ class Result:
     message: str = ""
     keys_in: int | None = None
     keys_out: int | None = None
+    notes: list[str] = field(default_factory=list)  # the lines the verb printed on stderr, as run alone
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -111,6 +112,7 @@ class Summary:
                 keys = f"  keys {r.keys_in}" + (f" -> {r.keys_out}" if r.keys_out is not None else "")
             msg = f"  {r.message}" if r.message else ""
             lines.append(f"{r.status:<8} {r.seconds:7.3f} s  {r.input}{keys}{msg}")
+            lines.extend(f"    {n}" for n in r.notes)
         return "\n".join(lines) + "\n"
 
 
@@ -304,17 +306,16 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
             write_atomic(job.output, out.getvalue())
         except OSError as e:
             status, message = "error", f"{job.output}: cannot write: {e.strerror}"
-    if status == "ok":  # what the verb noted (a clip kept of several, a channel resampled) stays in the summary
-        notes = [ln.split(": note: ", 1)[1] for ln in err.getvalue().splitlines() if ": note: " in ln]
-    res = Result(job.input, job.output, status, time.perf_counter() - start, message)
+    if status == "ok":  # what the verb said of this input (its verdict, a clip kept of several, a channel
+        # resampled): every line it printed on stderr, as the single-file command prints it
+        notes = [ln.rstrip() for ln in err.getvalue().splitlines() if ln.strip()]
+    res = Result(job.input, job.output, status, time.perf_counter() - start, message, notes=notes)
     res.keys_in = tally.keys_in if tally.keys_in is not None else _count_keys(job.input)
     if status == "ok":
         res.keys_out = tally.keys_out if tally.keys_out is not None or job.output is None else _count_keys(job.output)
         first = out.getvalue().strip().splitlines()[0][:200] if out.getvalue().strip() else ""
         if job.output is None and first and first != "ok":
             res.message = first
-        if notes:
-            res.message = "; ".join(([res.message] if res.message else []) + ["note: " + n for n in notes])
     return res
 
 
