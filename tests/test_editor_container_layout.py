@@ -1,5 +1,6 @@
 """The editor's layout follows its own width (narrow.css's @container rules), measured at editor
-widths of 265, 320, 441, 600, 841, 1000 and 1400 px by 560 px (the widget's default height), with and
+widths of 204 (JupyterLab's output in a 320 px window), 265, 320, 441, 600, 841, 1000 and 1400 px
+by 560 px (the widget's default height), with and
 without the 3-D preview, a key selected. Twice: in the server's page, whose window is the editor
 (``motioncurves edit`` in a narrow window), and in the notebook widget's module (js/widget.js, the
 built bundle) rendered into a div of that width in a wider page, as a notebook's output is, its
@@ -40,7 +41,7 @@ from typing import Any
 import pytest
 from editor_support import EXAMPLES, SHOTS, Editor, browser  # noqa: F401 - the browser fixture
 
-WIDTHS = [265, 320, 441, 600, 841, 1000, 1400]
+WIDTHS = [204, 265, 320, 441, 600, 841, 1000, 1400]
 HEIGHT = 560
 DOC_SHOTS = {265, 441, 841}
 
@@ -70,6 +71,18 @@ MEASURE = """() => {
                      && getComputedStyle(e).textOverflow === 'ellipsis'))
     .map((e) => ({ el: e.id || e.className, text: (e.value ?? e.textContent).slice(0, 40), scroll: e.scrollWidth,
                    client: e.clientWidth }));
+  // the channel rows' lock buttons: whole inside their row and the list's visible width
+  const list = document.getElementById('channels');
+  if (shown(list)) {
+    const lr = r(list), right = lr.left + list.clientLeft + list.clientWidth;
+    for (const b of list.querySelectorAll('.row .flag.lock')) {
+      if (!shown(b)) continue;
+      const q = r(b), row = r(b.closest('.row'));
+      if (q.left < Math.max(lr.left, row.left) - 0.5 || q.right > Math.min(right, row.right) + 0.5)
+        texts.push({ el: 'lock', text: b.closest('.row').querySelector('.name').textContent.slice(0, 40),
+                     scroll: q.right, client: Math.min(right, row.right) });
+    }
+  }
   const graph = r(document.getElementById('canvas'));
   return { W, H, toolbar: { h: r(tb).height, scroll: tb.scrollWidth, client: tb.clientWidth }, buttons, regions,
     cut: texts, graph: { w: graph.width, h: graph.height }, all: tb.querySelectorAll('button').length,
@@ -96,7 +109,8 @@ def check_usable(doc: Any, width: int, preview: bool, shot: Any = None) -> dict[
         assert b["l"] >= -0.5 and b["r"] <= width + 0.5 and b["t"] >= -0.5 and b["b"] <= 38.5, (where, b)
         assert b["reached"], (where, b)
     ids = {b["id"] for b in m["buttons"]}
-    assert {"btn-save", "btn-undo", "btn-redo"} <= ids, (where, ids)
+    # under 260 px Save is in the More row (and Ctrl+S)
+    assert ({"btn-save"} if width >= 260 else {"btn-more"}) | {"btn-undo", "btn-redo"} <= ids, (where, ids)
     # the regions: inside the editor, none over another
     for g in m["regions"]:
         assert g["l"] >= -0.5 and g["r"] <= width + 0.5 and g["t"] >= -0.5 and g["b"] <= m["H"] + 0.5, (where, g)
@@ -228,14 +242,14 @@ def test_the_server_page_is_usable_at_this_width(server_page: Any, width: int) -
 
 
 def test_the_toolbar_is_one_line_at_every_width(server_page: Any) -> None:
-    """From 260 to 1960 px by 10 px, and on both sides of every width where narrow.css changes the
+    """From 180 to 1960 px by 10 px, and on both sides of every width where narrow.css changes the
     toolbar: one line, nothing cut off at its end."""
     ed = server_page
     ed.js("() => window.__mcPreview.show(false)")
     edges = [w + d for w in (399, 479, 480, 699, 700, 714, 829, 899, 1100, 1139, 1209, 1250, 1349, 1449, 1599, 1860)
              for d in (0, 1)]
     bad = []
-    for width in sorted(set(range(260, 1961, 10)) | set(edges)):
+    for width in sorted(set(range(180, 1961, 10)) | set(edges)):
         ed.page.set_viewport_size({"width": width, "height": HEIGHT})
         ed.wait("(w) => document.body.clientWidth === w", width)
         tb = ed.js("""() => { const t = document.getElementById('toolbar');
@@ -246,6 +260,49 @@ def test_the_toolbar_is_one_line_at_every_width(server_page: Any) -> None:
         if tb["h"] > 38.5 or tb["over"] > 0 or tb["save"] > width or tb["file"] > 0:
             bad.append((width, tb))
     assert not bad, bad
+
+
+@pytest.mark.parametrize("width", [1101, 1220, 1250])
+def test_channel_rows_lock_is_whole_beside_the_preview(server_page: Any, width: int) -> None:
+    """1101-1250 px with the 3-D preview (a 220 px channel list; JupyterLab's 1,220 px output): the
+    channel rows' lock buttons lie whole in the list (they were cut 8 px)."""
+    ed = server_page
+    ed.page.set_viewport_size({"width": width, "height": HEIGHT})
+    ed.wait("(w) => document.body.clientWidth === w", width)
+    ed.js("() => window.__mcPreview.show(true)")
+    ed.wait("() => document.getElementById('app').classList.contains('with-preview')")
+    ed.js(FRAMES)
+    m = ed.js(MEASURE)
+    assert ed.js("() => document.querySelectorAll('#channels .row.channel .flag.lock').length") > 0
+    assert not m["cut"], (width, m["cut"])
+    ed.js("() => window.__mcPreview.show(false)")
+
+
+def test_a_new_key_selection_chooses_the_properties_tab(server_page: Any) -> None:
+    """400 px (one panel, by tabs): a click on a key in the graph, with the Channels tab showing,
+    shows that key's properties; a click on the same key again leaves the tab the user chose."""
+    ed = server_page
+    ed.js("() => window.__mcPreview.show(false)")
+    ed.page.set_viewport_size({"width": 400, "height": HEIGHT})
+    ed.wait("(w) => document.body.clientWidth === w", 400)
+    doc = Doc(ed.page)
+    doc.click('#panes [data-pane="channels"]')
+    ed.wait("() => document.getElementById('app').dataset.pane === 'channels'")
+    for i in (2, 3):
+        p = ed.js(f"() => window.mcEditor.keyPos('ball.ty', {i})")
+        ed.page.mouse.click(p["x"], p["y"])
+        ed.wait(f"() => (window.mcEditor.selection()['ball.ty'] || []).includes({i})")
+        ed.wait("() => document.getElementById('app').dataset.pane === 'props'"
+                " && document.querySelector('#panes [data-pane=props]').getAttribute('aria-selected') === 'true'")
+        ed.wait("() => !!document.getElementById('key-out-value')"
+                " && getComputedStyle(document.getElementById('props')).display !== 'none'")
+        doc.click('#panes [data-pane="channels"]')
+        ed.wait("() => document.getElementById('app').dataset.pane === 'channels'")
+    # the same key clicked again: the user's tab stays
+    p = ed.js("() => window.mcEditor.keyPos('ball.ty', 3)")
+    ed.page.mouse.click(p["x"], p["y"])
+    ed.js(FRAMES)
+    assert ed.js("() => document.getElementById('app').dataset.pane") == "channels"
 
 
 # -- the widget's module in a notebook-like output: a div narrower than the page ------------------------

@@ -37,6 +37,14 @@ export class Layout {
     this.setPane("channels");
   }
 
+  // a key newly selected (a click in the graph or the dope sheet) while the tabs show: its properties'
+  // tab is chosen, as turning the 3-D preview on chooses its own
+  keySelected(key) {
+    const id = key ? `${key.name}\u0000${key.i}` : null, fresh = id !== null && id !== this.lastKey;
+    this.lastKey = id;
+    if (fresh && getComputedStyle($("panes")).display !== "none") this.setPane("props");
+  }
+
   get open() { return this.toolbar.classList.contains("open"); }
 
   setOpen(on) {

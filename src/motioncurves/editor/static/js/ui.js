@@ -137,7 +137,7 @@ export class UI {
     switch (what) {
       case "state": this.updateState(); break;
       case "channels": this.renderChannels(); this.queueProps(); this.updateSelStatus(); break;
-      case "selection": this.updateRows(); this.queueProps(); this.updateSelStatus(); break;
+      case "selection": this.updateRows(); this.queueProps(); this.updateSelStatus(); if (this.layout) this.layout.keySelected(app.activeKey); break;
       case "playhead": this.updateValues(); this.updateCounter(); break;
       case "play": this.updateCounter(); break;
       case "range": this.updateCounter(); break;
