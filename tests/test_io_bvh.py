@@ -615,6 +615,10 @@ def test_bvh_gltf_bvh_round_trip_keeps_hierarchy_offsets_and_motion(name: str, t
             np.testing.assert_allclose(eb, ea, rtol=1e-6, atol=1e-6)
     assert set(back.channels) == set(orig.channels)
     frames = orig.channels[next(iter(orig.channels))].times  # (BVH: a key per frame, in frames)
+    # the frame grid does not grow (glTF's float32 last key time, a hair past the last frame, is that frame)
+    assert back.meta["bvh"]["frames"] == orig.meta["bvh"]["frames"] == len(frames)
+    for ch in back.channels.values():
+        np.testing.assert_array_equal(ch.times, frames)
     fine = np.linspace(frames[0], frames[-1], 16 * (len(frames) - 1) + 1) + 1e-3 * (frames[1] - frames[0])
     sec = 1.0 / orig.fps
     for j in j0:
@@ -717,3 +721,91 @@ def test_bvh_to_gltf_rotation_error_is_measured_against_the_angles_as_read(sourc
     assert worst <= report["max_error"] + 1e-12
     if source == "synthetic":  # the wrap: the file follows the 358 degree sweep within the tolerance
         assert chans["Hips.rotation"]["max_error"] <= tol, chans["Hips.rotation"]
+
+
+# -- glTF -> BVH: the frame grid, the length unit and the printed error --------------------------------
+
+def _node_tree_clip(tmp_path: Path, length_unit: str | None = None) -> tuple[mc.Clip, mc.Clip]:
+    """The 75-frame CMU take and the clip read from the glTF it makes."""
+    from motioncurves.io import read_any, write_any
+
+    orig = read_bvh(FILES["cmu"], length_unit=length_unit)
+    write_any(orig, tmp_path / "cmu.glb")
+    return orig, read_any(tmp_path / "cmu.glb")
+
+
+def test_gltf_to_bvh_last_time_between_frames_gets_its_frame(tmp_path: Path) -> None:
+    """A last key time within float32 rounding of frame 74 is frame 74 (75 frames); one truly
+    between frames 74 and 75 takes frame 75 (76 frames, the channel held there)."""
+    from motioncurves.io import read_any, write_any
+    from motioncurves.io.bvh import _frame_span
+    from motioncurves.io.csv import keyed_curve
+
+    assert _frame_span(0.0, float(np.float32(74 / 120)), 120.0) == (0, 74)
+    assert float(np.float32(74 / 120)) * 120.0 > 74  # (the case: float32 rounds up past the frame)
+    assert _frame_span(0.0, float(np.float32(74.001 / 120)), 120.0) == (0, 75)
+    assert _frame_span(float(np.float32(3 / 120)), float(np.float32(10 / 120)), 120.0) == (3, 10)
+    _, mid = _node_tree_clip(tmp_path)
+    t = mid.channels["Hips.translation.x"]
+    write_any(mid, tmp_path / "same.bvh")
+    assert read_bvh(tmp_path / "same.bvh").meta["bvh"]["frames"] == 75
+    times = [*t.times.tolist(), 74.5 / 120]
+    values = [*t.values.tolist(), float(t.values[-1]) + 1.0]
+    longer = mid.replace(channels={**mid.channels, "Hips.translation.x": keyed_curve(times, values, "linear")})
+    write_any(longer, tmp_path / "longer.glb")
+    write_any(read_any(tmp_path / "longer.glb"), tmp_path / "longer.bvh")
+    back = read_bvh(tmp_path / "longer.bvh")
+    assert back.meta["bvh"]["frames"] == 76
+    x = back.channels["Hips.Xposition"].values
+    np.testing.assert_allclose(x[-1] - x[-2], 1.0, rtol=1e-5)  # frame 75 is past the last key: held there
+
+
+@pytest.mark.parametrize("unit", ["cm", "in", None])
+def test_gltf_to_bvh_restores_the_source_length_unit(tmp_path: Path, unit: str | None) -> None:
+    """BVH in centimetres (or inches) -> glTF (metres) -> BVH: offsets and positions in the
+    source unit again, at every frame (to float32), with no note about metres."""
+    from motioncurves.io import write_any
+
+    orig, mid = _node_tree_clip(tmp_path, unit)
+    report = write_any(mid, tmp_path / "back.bvh")
+    back = read_bvh(tmp_path / "back.bvh")
+    for a, b in zip(orig.meta["bvh"]["joints"], back.meta["bvh"]["joints"], strict=True):
+        np.testing.assert_allclose(b["offset"], a["offset"], rtol=1e-6, atol=1e-5)
+    frames = orig.channels["Hips.Xposition"].times
+    for c in "XYZ":
+        got, want = back.channels[f"Hips.{c}position"](frames), orig.channels[f"Hips.{c}position"](frames)
+        np.testing.assert_allclose(got, want, rtol=1e-5, atol=1e-4)
+    notes = [n for e in report.values() for n in e["notes"]]
+    assert not any("written in metres" in n for n in notes)
+
+
+def test_gltf_without_source_unit_to_bvh_says_metres(tmp_path: Path) -> None:
+    from motioncurves.io import read_any, write_any
+
+    src = Path(__file__).parent / "data" / "gltf" / "CesiumMan" / "glTF-Embedded" / "CesiumMan.gltf"
+    report = write_any(read_any(src), tmp_path / "cm.bvh")
+    notes = [n for e in report.values() for n in e["notes"]]
+    assert sum("BVH offsets and positions are written in metres" in n for n in notes) == 1
+
+
+def test_gltf_to_bvh_cli_prints_the_largest_error_and_counts_repeated_notes(tmp_path: Path,
+                                                                            capsys: pytest.CaptureFixture[str]) -> None:
+    """CesiumMan -> BVH: one line with the largest error measured (value, channel, time) as the
+    report has it, and the notes every channel shares said once with a count."""
+    from motioncurves.cli import main
+
+    src = Path(__file__).parent / "data" / "gltf" / "CesiumMan" / "glTF-Embedded" / "CesiumMan.gltf"
+    assert main(["convert", str(src), str(tmp_path / "cm.bvh"), "--report"]) == 0
+    out, err = capsys.readouterr()
+    report = json.loads(out)
+    errs = {n: e for n, e in report.items() if e["keys"] and e["max_error"] is not None}
+    worst = max(errs, key=lambda n: errs[n]["max_error"])
+    assert errs[worst]["max_error"] > 0.05  # (CesiumMan: about 0.089 rad between frames)
+    lines = err.splitlines()
+    top = [ln for ln in lines if "largest error read back" in ln]
+    assert len(top) == 1
+    assert f"{errs[worst]['max_error']:.3g} rad ({worst}, t={errs[worst]['at']:g}" in top[0]
+    assert "tolerance" in top[0]
+    assert len(lines) < 15, lines  # (was 136)
+    assert any(ln.startswith("motioncurves convert: note: 19 channels (") and "as Euler angles" in ln for ln in lines)
+    assert all(len(e["notes"]) >= 1 for e in report.values())  # the report keeps each channel's notes

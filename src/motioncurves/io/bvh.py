@@ -523,6 +523,23 @@ def _check_joints(joints: Any, file: str) -> list[Mapping[str, Any]]:
     return joints
 
 
+def _frame_span(lo: float, hi: float, per: float) -> tuple[int, int]:
+    """The first and last whole frame of the time range ``lo..hi`` (``per`` frames a time unit): a
+    bound within float32 rounding of a frame instant (4 float32 ulp of the bound, as glTF stores key
+    times) counts as that frame, so a float32 key time a hair past frame 74 gives no 76th frame; a
+    bound truly between frames takes the frame beyond it (floor of ``lo``, ceil of ``hi``)."""
+
+    def snap(t: float, up: bool) -> int:
+        x = t * per
+        r = round(x)
+        slack = 4.0 * float(np.spacing(np.float32(abs(t)))) * per + 1e-9
+        if abs(x - r) <= slack:
+            return int(r)
+        return math.ceil(x) if up else math.floor(x)
+
+    return snap(lo, False), snap(hi, True)
+
+
 def write_bvh(clip: Clip, path: str | os.PathLike[str],
               precision: int | str | None = None) -> dict[str, dict[str, Any]]:
     r"""Write a clip as BVH, atomically, with the hierarchy it was read with; report what a reader sees.
@@ -607,7 +624,7 @@ def write_bvh(clip: Clip, path: str | os.PathLike[str],
         )
     lo, hi = clip.time_range
     per = 1.0 if clip.time_unit == "frame" else clip.fps
-    f0, f1 = math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9)
+    f0, f1 = _frame_span(lo, hi, per)
     frames = np.arange(f0, f1 + 1, dtype=float)
     times = frames if clip.time_unit == "frame" else frames / clip.fps
     values = np.empty((len(names), len(times)))
@@ -763,7 +780,8 @@ def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = Non
                           channel=missing[0])
     lo, hi = clip.time_range
     per = 1.0 if clip.time_unit == "frame" else clip.fps
-    frames = np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
+    f0, f1 = _frame_span(lo, hi, per)
+    frames = np.arange(f0, f1 + 1, dtype=float)
     times = frames if clip.time_unit == "frame" else frames / clip.fps
     tl = times.tolist()
 
@@ -778,6 +796,8 @@ def skeleton_clip(clip: Clip, scale: float | None = None, file: str | None = Non
         offset = [float(x) * scale for x in j["offset"]]
         node: dict[str, Any] = {"name": name, "translation": offset, "children": list(j.get("children", [])),
                                 "extras": {"bvh": {"channels": list(j["channels"])}}}
+        if j.get("parent") is None:  # the root records the metres per BVH length unit, for the way back
+            node["extras"]["bvh"]["metres_per_unit"] = float(scale)
         for k, end in enumerate(j.get("end_sites", [])):
             end_name = f"{name}_end" if k == 0 else f"{name}_end{k + 1}"
             node["children"].append(end_name)
@@ -888,6 +908,22 @@ def joints_of_node_tree(clip: Clip, file: str | None = None) -> tuple[list[dict[
     return joints, notes
 
 
+def _metres_per_unit(clip: Clip, joints: list[dict[str, Any]]) -> float | None:
+    """The metres per length unit a root node's ``extras.bvh.metres_per_unit`` records (what
+    :func:`skeleton_clip` writes), or None where no root records a positive finite one."""
+    nodes = {n.get("name"): n for n in clip.meta["gltf"]["skeleton"].get("nodes", [])  # type: ignore[index]
+             if isinstance(n, Mapping)}
+    for j in joints:
+        if j.get("parent") is not None:
+            continue
+        extras = nodes.get(j["name"], {}).get("extras")
+        bvh = extras.get("bvh") if isinstance(extras, Mapping) else None
+        got = bvh.get("metres_per_unit") if isinstance(bvh, Mapping) else None
+        if isinstance(got, (int, float)) and not isinstance(got, bool) and math.isfinite(got) and got > 0:
+            return float(got)
+    return None
+
+
 def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | str | None) -> dict[str, Any]:
     """:func:`write_bvh` of a clip with a node tree (read from glTF): the hierarchy of
     :func:`joints_of_node_tree`, every whole frame of the clip's range, Euler angles continuous
@@ -905,9 +941,18 @@ def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | 
     if not joints:
         raise FormatError("the clip's node tree (meta.gltf.skeleton) has no root node", file=file,
                           field="meta.gltf.skeleton")
+    unit = _metres_per_unit(clip, joints)  # lengths back in the source BVH's unit where the glTF records it
+    if unit is None:
+        unit = 1.0
+        notes.append("BVH offsets and positions are written in metres (glTF's unit): the glTF records no "
+                     "source BVH length unit (extras.bvh.metres_per_unit on a root node)")
+    for j in joints:
+        j["offset"] = [x / unit for x in j["offset"]]
+        j["end_sites"] = [[x / unit for x in e] for e in j["end_sites"]]
     lo, hi = clip.time_range
     per = 1.0 if clip.time_unit == "frame" else clip.fps
-    frames = np.arange(math.floor(lo * per + 1e-9), math.ceil(hi * per - 1e-9) + 1, dtype=float)
+    f0, f1 = _frame_span(lo, hi, per)
+    frames = np.arange(f0, f1 + 1, dtype=float)
     times = frames if clip.time_unit == "frame" else frames / clip.fps
     tl = times.tolist()
     nodes = {n["name"]: n for n in clip.meta["gltf"]["skeleton"]["nodes"]}  # type: ignore[index]
@@ -918,7 +963,8 @@ def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | 
         for axis, c in enumerate("XYZ"):
             if f"{c}position" in j["channels"]:
                 ch = clip.channels.get(f"{name}.translation.{c.lower()}")
-                vals = (np.asarray(ch(times), float) - j["offset"][axis]) if ch is not None else np.zeros(len(tl))
+                vals = (np.asarray(ch(times), float) / unit - j["offset"][axis]) if ch is not None \
+                    else np.zeros(len(tl))
                 used.add(f"{name}.translation.{c.lower()}")
                 channels[f"{name}.{c}position"] = keyed_curve(tl, vals.tolist(), "linear")
         rot = [c for c in j["channels"] if c.endswith("rotation")]
@@ -950,7 +996,7 @@ def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | 
                 got = back.channels[f"{name}.{c}position"]
 
                 def moved(t: np.ndarray, g: Any = got, o: float = j["offset"][axis]) -> np.ndarray:
-                    out: np.ndarray = np.asarray(g(np.asarray(t) * scale), float) + o
+                    out: np.ndarray = (np.asarray(g(np.asarray(t) * scale), float) + o) * unit  # in metres
                     return out
 
                 d = deviation(src, moved)

@@ -389,6 +389,12 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
                   if isinstance(entry, dict) and isinstance(entry.get("euler"), dict)}
         maya_names = {name: entry["maya_name"] for name, entry in result.items()
                       if isinstance(entry, dict) and isinstance(entry.get("maya_name"), str)}
+        shared: dict[str, list[str]] = {}  # a BVH note repeated on many channels: said once, with a count
+        if dst == "bvh":
+            for name, entry in result.items():
+                for note in entry.get("notes", []) if isinstance(entry, dict) else []:
+                    shared.setdefault(note, []).append(name)
+            shared = {note: names for note, names in shared.items() if len(names) > 3}
         for name, entry in result.items():
             for note in entry.get("notes", []) if isinstance(entry, dict) else []:
                 if name in renamed and note.startswith("read back as "):
@@ -397,7 +403,14 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
                     continue  # said once below
                 if name in eulers and note.startswith("rotation (quaternion) written as Euler angles"):
                     continue  # said once for all of them below
+                if note in shared:
+                    continue  # said once below
                 print(f"motioncurves convert: note: {name}: {note}", file=sys.stderr)
+        for note, names in shared.items():
+            print(f"motioncurves convert: note: {len(names)} channels ({', '.join(names[:3])}, and "
+                  f"{len(names) - 3} more): {note} (--report lists each)", file=sys.stderr)
+        if dst == "bvh":
+            print(f"motioncurves convert: note: {_worst_line(result)}", file=sys.stderr)
         if eulers:  # one line for every rotation written as Euler angles (--report has each channel's)
             print(f"motioncurves convert: note: {_euler_summary(eulers)}", file=sys.stderr)
         if maya_names:  # the channels written to Maya's own attributes, in one line
@@ -416,6 +429,23 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
     if args.report:
         json.dump(json_report(result), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
+
+
+def _worst_line(report: dict[str, Any]) -> str:
+    """One line for a BVH writer's report: the largest error measured on the file read back
+    (value, channel, time) over the channels written; BVH has no tolerance (one sample a frame)."""
+    errs = {n: e for n, e in report.items() if isinstance(e, dict) and isinstance(e.get("max_error"), (int, float))
+            and math.isfinite(e["max_error"]) and e.get("keys", 0)}
+    if not errs:
+        return "no channel written to measure"
+    worst = max(errs, key=lambda n: float(errs[n]["max_error"]))
+    e = errs[worst]
+    at = e.get("at")
+    unit = " rad" if worst.endswith(".rotation") else ""
+    return (f"largest error read back {float(e['max_error']):.3g}{unit} ({worst}"
+            + (f", t={float(at):g}" if isinstance(at, (int, float)) else "")
+            + f"; over {len(errs)} channels measured between frames; tolerance: none, BVH holds one sample "
+              "per frame; --report lists each channel)")
 
 
 def _euler_summary(eulers: dict[str, dict[str, Any]], shown: int = 3) -> str:
