@@ -757,6 +757,9 @@ def _loop_meta(lp: Any) -> dict[str, Any]:
 # -------------------------------------------------------------------------------------------------
 
 
+_HELD = Extrapolation()
+
+
 def _pxr(file: str) -> Any:
     from ..errors import require
 
@@ -858,174 +861,251 @@ def spline_to_curve(spline: Any, *, file: str | None = None, channel: str | None
         raise e.within(file=file, channel=channel) from None
 
 
-def spline_columns(spline: Any, *, file: str | None = None, channel: str | None = None,
-                   meta: dict[str, Any] | None = None) -> dict[str, Any] | Curve:
-    """One Ts spline as key columns for :func:`motioncurves.columns.curves` (see
-    :func:`splines_columns`, which reads many at once)."""
-    return splines_columns([spline], [channel], file=file, metas=[meta])[0]
+class _Knots:
+    """Every knot of many Ts splines read at once (``read_usd``'s bulk path): each knot field over
+    all of them into one numpy column, and the channels that need more than the columns found by
+    array masks.
 
-
-def splines_columns(splines: list[Any], names: list[str | None], *, file: str | None = None,
-                    metas: list[dict[str, Any] | None] | None = None) -> list[dict[str, Any] | Curve]:
-    """Ts splines as key columns for :func:`motioncurves.columns.curves`: what
-    :func:`spline_to_curve` makes knot by knot (the reference), with no Python step per knot.
-
-    Parameters
-    ----------
-    splines : list of pxr.Ts.Spline
-        The splines, one per channel.
-    names : list of str or None
-        Each spline's channel name (for errors).
-    file : str, optional
-        The file they come from (for errors).
-    metas : list of dict or None, optional
-        Merged into each curve's ``meta["usd"]``.
-
-    Returns
-    -------
-    list of dict or Curve
-        Per spline, the :meth:`~motioncurves.columns.KeyTable.of_arrays` mapping of its keys; a
-        spline with inner loops is made by :func:`spline_to_curve` (loops compile channel by
-        channel) and returned as its Curve.
-
-    Raises
-    ------
-    FormatError
-        As :func:`spline_to_curve` would, for the first spline (in order) it refuses: no knots, a
-        value-block segment (naming the knot), a value-block extrapolation.
-
-    Notes
-    -----
     Ts has no bulk accessor for knots, so every knot of every spline goes into one list and each
     field (time, value, the slopes and widths, dual value, next interpolation, tangent algorithms)
-    is read over the whole list by one ``map`` of the unbound ``Ts.Knot`` getter into a numpy
-    array: about ten pxr calls a knot, no Python bytecode a knot. Hermite widths are a third of
-    the adjacent interval, ``(t[i] - t[i-1]) / 3`` (0 outside the knots), the same float64
-    operations as :func:`spline_to_curve`, so the two agree bit for bit. Keys with per-key
-    metadata (a named tangent algorithm, a slope on a zero-width side) are found by array masks;
-    only those get a dict.
+    is read over the whole list by one ``map`` of the unbound ``Ts.Knot`` getter: about ten pxr
+    calls a knot, no Python bytecode a knot. Enum-valued fields are told apart by identity (Ts
+    returns its registered enum objects; anything else is read by its ``value``). Hermite widths are
+    a third of the adjacent interval, ``(t[i] - t[i-1]) / 3`` (0 outside the knots), the float64
+    operations of :func:`spline_to_curve`, so the two agree bit for bit. Keys with per-key metadata
+    (a named tangent algorithm, a slope on a zero-width side) are found by masks; only those get a
+    dict. A channel is visited in Python only where it is not plain (inner loops, no knots, a
+    value-block segment, an extrapolation other than held): :meth:`channel` does that, in file
+    order, and raises what :func:`spline_to_curve` raises; :meth:`curves` makes the rest one key
+    table (checked at once by :func:`motioncurves.columns.check`) and a curve per row.
     """
-    import warnings
-    from operator import attrgetter
 
-    _tf.import_pxr()
-    from pxr import Ts
+    def __init__(self, splines: list[Any]) -> None:
+        import warnings
+        from itertools import chain
+        from operator import attrgetter, methodcaller
 
-    from ..columns import INTERP_CODE
+        _tf.import_pxr()
+        from pxr import Ts
 
-    metas = metas if metas is not None else [None] * len(splines)
-    K = Ts.Knot
-    value = attrgetter("value")
-    with warnings.catch_warnings():  # (inner loops are deprecated in 26.11: Ts warns on asking)
-        warnings.simplefilter("ignore")
-        looped = [bool(sp.HasInnerLoops()) for sp in splines]
-    knot_lists = [[] if lp else list(sp.GetKnots().values()) for sp, lp in zip(splines, looped, strict=True)]
-    counts = np.array([len(k) for k in knot_lists], np.int64)
-    offsets = np.zeros(len(splines) + 1, np.int64)
-    np.cumsum(counts, out=offsets[1:])
-    knots = [kn for ks in knot_lists for kn in ks]
-    n_all = len(knots)
-    weighted = [sp.GetCurveType() != Ts.CurveTypeHermite for sp in splines]
+        from ..columns import INTERP_CODE
 
-    def floats(get: Any, ks: list[Any]) -> np.ndarray:
-        return np.fromiter(map(get, ks), float, len(ks))
+        S, K = Ts.Spline, Ts.Knot
+        n = len(splines)
+        self.splines = splines
+        with warnings.catch_warnings():  # (inner loops are deprecated in 26.11: Ts warns on asking)
+            warnings.simplefilter("ignore")
+            self.looped = np.fromiter(map(S.HasInnerLoops, splines), bool, n)
+        lists = list(map(methodcaller("values"), map(S.GetKnots, splines)))
+        if self.looped.any():  # (their knots are read by spline_to_curve)
+            lists = [[] if lp else ks for ks, lp in zip(lists, self.looped.tolist(), strict=True)]
+        counts = np.fromiter(map(len, lists), np.int64, n)
+        offsets = np.zeros(n + 1, np.int64)
+        np.cumsum(counts, out=offsets[1:])
+        self.knots = knots = list(chain.from_iterable(lists))
+        self.counts, self.offsets = counts, offsets
+        N = len(knots)
+        hermite = Ts.CurveTypeHermite
+        self.weighted = [ct != hermite for ct in map(S.GetCurveType, splines)]
 
-    t = floats(K.GetTime, knots)
-    v = floats(K.GetValue, knots)
-    ss = floats(K.GetPreTanSlope, knots)
-    so = floats(K.GetPostTanSlope, knots)
-    dual = np.fromiter(map(K.IsDualValued, knots), bool, n_all)
-    vin = np.full(n_all, math.nan)
-    if dual.any():
-        idx = np.flatnonzero(dual)
-        vin[idx] = floats(K.GetPreValue, [knots[i] for i in idx.tolist()])
-    # widths: stored on weighted (Bezier) splines; a third of the adjacent interval on Hermite ones
-    ws = np.zeros(n_all)
-    wo = np.zeros(n_all)
-    first = offsets[:-1][counts > 0]
-    last = offsets[1:][counts > 0] - 1
-    is_first = np.zeros(n_all, bool)
-    is_first[first] = True
-    is_last = np.zeros(n_all, bool)
-    is_last[last] = True
-    w_key = np.repeat(np.array(weighted, bool), counts)
-    if w_key.any():
-        wi = np.flatnonzero(w_key)
-        wk = [knots[i] for i in wi.tolist()]
-        ws[wi] = floats(K.GetPreTanWidth, wk)
-        wo[wi] = floats(K.GetPostTanWidth, wk)
-    if not w_key.all():
-        h = ~w_key
-        dt = np.diff(t) / 3.0
-        hs = h & ~is_first
-        ws[hs] = dt[np.flatnonzero(hs) - 1]
-        ho = h & ~is_last
-        wo[ho] = dt[np.flatnonzero(ho)]
-    # next interpolation: held/linear/curve; the last knot's starts no segment (anything else: bezier)
-    mode = np.fromiter(map(value, map(K.GetNextInterpolation, knots)), np.int64, n_all)
-    interp = np.full(n_all, INTERP_CODE["bezier"], np.int8)
-    interp[mode == Ts.InterpHeld.value] = INTERP_CODE["constant"]
-    interp[mode == Ts.InterpLinear.value] = INTERP_CODE["linear"]
-    known = (mode == Ts.InterpHeld.value) | (mode == Ts.InterpLinear.value) | (mode == Ts.InterpCurve.value)
-    bad_knot = np.flatnonzero(~known & ~is_last)
-    bad_channel = np.searchsorted(offsets, bad_knot, side="right") - 1
-    # per-key metadata: a named tangent algorithm, a slope on a zero-width side
-    named: list[tuple[str, np.ndarray, dict[int, str]]] = []
-    if n_all and hasattr(K, "GetPreTanAlgorithm"):
-        algo_name = {Ts.TangentAlgorithmAutoEase.value: "autoEase", Ts.TangentAlgorithmCustom.value: "custom"}
-        for side, get in (("pre_algorithm", K.GetPreTanAlgorithm), ("post_algorithm", K.GetPostTanAlgorithm)):
-            codes = np.fromiter(map(value, map(get, knots)), np.int64, n_all)
-            named.append((side, codes, algo_name))
-    pre_slope = (ws == 0) & (ss != 0)
-    post_slope = (wo == 0) & (so != 0)
-    has_meta = pre_slope | post_slope
-    for _, codes, names_of in named:
-        has_meta |= np.isin(codes, list(names_of))
-    key_meta: list[Mapping[str, Any] | None] = [None] * n_all
-    for i in np.flatnonzero(has_meta).tolist():
-        km: dict[str, Any] = {}
-        for side, codes, names_of in named:
-            name = names_of.get(int(codes[i]))
-            if name is not None:
-                km[side] = name
-        if pre_slope[i]:
-            km["pre_slope"] = float(ss[i])
-        if post_slope[i]:
-            km["post_slope"] = float(so[i])
-        key_meta[i] = {"usd": km}
-    meta_channels = set(np.searchsorted(offsets, np.flatnonzero(has_meta), side="right").tolist())
-    hin = np.stack([-ws, -ss * ws], axis=1)
-    hout = np.stack([wo, so * wo], axis=1)
-    bad = dict(zip(bad_channel.tolist()[::-1], bad_knot.tolist()[::-1], strict=True))  # each channel's first
-    out: list[dict[str, Any] | Curve] = []
-    for c, (spline, name, meta) in enumerate(zip(splines, names, metas, strict=True)):
+        def floats(get: Any, ks: list[Any]) -> np.ndarray:
+            return np.fromiter(map(get, ks), float, len(ks))
+
+        def codes(get: Any, known: tuple[Any, ...]) -> np.ndarray:
+            """Each knot's enum ``value``, by the identity of the enum object Ts returns."""
+            ids = np.fromiter(map(id, map(get, knots)), np.int64, N)
+            out = np.full(N, -1, np.int64)
+            for e in known:
+                out[ids == id(e)] = e.value
+            for i in np.flatnonzero(out == -1).tolist():  # (an object Ts made afresh)
+                out[i] = get(knots[i]).value
+            return out
+
+        self.t = t = floats(K.GetTime, knots)
+        self.v = floats(K.GetValue, knots)
+        ss = floats(K.GetPreTanSlope, knots)
+        so = floats(K.GetPostTanSlope, knots)
+        self.dual = dual = np.fromiter(map(K.IsDualValued, knots), bool, N)
+        self.vin = self.v
+        if dual.any():
+            idx = np.flatnonzero(dual)
+            self.vin = self.v.copy()
+            self.vin[idx] = floats(K.GetPreValue, [knots[i] for i in idx.tolist()])
+        # widths: stored on weighted (Bezier) splines; a third of the adjacent interval on Hermite ones
+        ws = np.zeros(N)
+        wo = np.zeros(N)
+        nonempty = counts > 0
+        is_first = np.zeros(N, bool)
+        is_first[offsets[:-1][nonempty]] = True
+        is_last = np.zeros(N, bool)
+        is_last[offsets[1:][nonempty] - 1] = True
+        w_key = np.repeat(np.array(self.weighted, bool), counts)
+        if w_key.any():
+            wi = np.flatnonzero(w_key)
+            wk = knots if len(wi) == N else [knots[i] for i in wi.tolist()]
+            ws[wi] = floats(K.GetPreTanWidth, wk)
+            wo[wi] = floats(K.GetPostTanWidth, wk)
+        if not w_key.all():
+            h = ~w_key
+            dt = np.diff(t) / 3.0
+            hs = h & ~is_first
+            ws[hs] = dt[np.flatnonzero(hs) - 1]
+            ho = h & ~is_last
+            wo[ho] = dt[np.flatnonzero(ho)]
+        # next interpolation: held/linear/curve; the last knot's starts no segment (anything else: bezier)
+        mode = codes(K.GetNextInterpolation, (Ts.InterpCurve, Ts.InterpHeld, Ts.InterpLinear, Ts.InterpValueBlock))
+        interp = np.full(N, INTERP_CODE["bezier"], np.int8)
+        interp[mode == Ts.InterpHeld.value] = INTERP_CODE["constant"]
+        interp[mode == Ts.InterpLinear.value] = INTERP_CODE["linear"]
+        self.interp = interp
+        known = (mode == Ts.InterpHeld.value) | (mode == Ts.InterpLinear.value) | (mode == Ts.InterpCurve.value)
+        bad_knot = np.flatnonzero(~known & ~is_last)
+        bad_channel = np.searchsorted(offsets, bad_knot, side="right") - 1
+        self.bad = dict(zip(bad_channel.tolist()[::-1], bad_knot.tolist()[::-1], strict=True))  # each channel's first
+        # per-key metadata: a named tangent algorithm, a slope on a zero-width side
+        named: list[tuple[str, np.ndarray, dict[int, str]]] = []
+        if N and hasattr(K, "GetPreTanAlgorithm"):
+            algo_name = {Ts.TangentAlgorithmAutoEase.value: "autoEase", Ts.TangentAlgorithmCustom.value: "custom"}
+            algos = (Ts.TangentAlgorithmNone, Ts.TangentAlgorithmCustom, Ts.TangentAlgorithmAutoEase)
+            for side, get in (("pre_algorithm", K.GetPreTanAlgorithm), ("post_algorithm", K.GetPostTanAlgorithm)):
+                named.append((side, codes(get, algos), algo_name))
+        pre_slope = (ws == 0) & (ss != 0)
+        post_slope = (wo == 0) & (so != 0)
+        has_meta = pre_slope | post_slope
+        for _, cs, names_of in named:
+            has_meta |= np.isin(cs, list(names_of))
+        self.key_meta: list[Mapping[str, Any] | None] | None = None
+        if has_meta.any():
+            key_meta: list[Mapping[str, Any] | None] = [None] * N
+            for i in np.flatnonzero(has_meta).tolist():
+                km: dict[str, Any] = {}
+                for side, cs, names_of in named:
+                    name = names_of.get(int(cs[i]))
+                    if name is not None:
+                        km[side] = name
+                if pre_slope[i]:
+                    km["pre_slope"] = float(ss[i])
+                if post_slope[i]:
+                    km["post_slope"] = float(so[i])
+                key_meta[i] = {"usd": km}
+            self.key_meta = key_meta
+        self.hin = np.stack([-ws, -ss * ws], axis=1)
+        self.hout = np.stack([wo, so * wo], axis=1)
+        # extrapolation: held on both sides needs no Python step; the rest is visited by channel()
+        self.pre_ex = list(map(S.GetPreExtrapolation, splines))
+        self.post_ex = list(map(S.GetPostExtrapolation, splines))
+        mode_of = attrgetter("mode")
+        held = id(Ts.ExtrapHeld)
+        plain = (np.fromiter(map(id, map(mode_of, self.pre_ex)), np.int64, n) == held)
+        plain &= np.fromiter(map(id, map(mode_of, self.post_ex)), np.int64, n) == held
+        plain &= ~self.looped & nonempty
+        if self.bad:
+            plain[list(self.bad)] = False
+        self.plain = plain
+        self.pre: list[Extrapolation] = [_HELD] * n
+        self.post: list[Extrapolation] = [_HELD] * n
+        self.cmeta: list[dict[str, Any] | None] = [None] * n
+
+    def channel(self, c: int, name: str, type_name: str, file: str) -> Curve | None:
+        """Spline ``c``'s curve if it has inner loops (made by :func:`spline_to_curve`), else None
+        (its keys are row ``c`` of the table :meth:`curves` makes); raises what
+        :func:`spline_to_curve` raises for it."""
+        if self.plain[c]:
+            return None
+        from pxr import Ts
+
         ctx: dict[str, Any] = {"file": file, "channel": name}
-        if looped[c]:
+        spline = self.splines[c]
+        if self.looped[c]:
             cv = spline_to_curve(spline, file=file, channel=name)
-            if meta:
-                m = dict(cv.meta or {})
-                m["usd"] = {**m.get("usd", {}), **meta}
-                cv = cv.replace(meta=m)
-            out.append(cv)
-            continue
-        a, b = int(offsets[c]), int(offsets[c + 1])
+            m = dict(cv.meta or {})
+            m["usd"] = {**m.get("usd", {}), "type": type_name}
+            return cv.replace(meta=m)
+        a, b = int(self.offsets[c]), int(self.offsets[c + 1])
         if a == b:
             raise FormatError("the spline has no knots", **ctx)
-        if c in bad:
-            k = bad[c]
-            _interp_name(Ts, knots[k].GetNextInterpolation(), {**ctx, "key": k - a})  # raises
+        if c in self.bad:
+            k = self.bad[c]
+            _interp_name(Ts, self.knots[k].GetNextInterpolation(), {**ctx, "key": k - a})  # raises
         cmeta: dict[str, Any] = {}
-        sides = {}
-        for side, ex in (("pre", spline.GetPreExtrapolation()), ("post", spline.GetPostExtrapolation())):
-            sides[side] = _extrap_of(Ts, spline, ex, side, float(t[a]), float(t[b - 1]), b - a, cmeta, ctx)
-        cmeta.update(meta or {})
-        d = dual[a:b]
-        out.append({"t": t[a:b], "v": v[a:b], "interp": interp[a:b], "tangent": "free", "in": hin[a:b],
-                    "out": hout[a:b], "v_in": vin[a:b] if d.any() else None,
-                    "key_meta": key_meta[a:b] if c + 1 in meta_channels else None, "weighted": weighted[c],
-                    "auto_smoothing": "none", "anti_regression": "keep_ratio", "pre": sides["pre"],
-                    "post": sides["post"], "meta": {"usd": cmeta} if cmeta else None})
-    return out
+        t0, tn = float(self.t[a]), float(self.t[b - 1])
+        self.pre[c] = _extrap_of(Ts, spline, self.pre_ex[c], "pre", t0, tn, b - a, cmeta, ctx)
+        self.post[c] = _extrap_of(Ts, spline, self.post_ex[c], "post", t0, tn, b - a, cmeta, ctx)
+        self.cmeta[c] = cmeta
+        return None
+
+    def curves(self, types: list[str], names: list[str], file: str, samples: list[dict[str, Any]]) -> list[Curve]:
+        """The curves of the splines without inner loops (in order; ``types`` and ``names`` are
+        theirs), then of the time-sampled ``samples`` (:func:`_samples_columns`), all rows of one
+        key table, checked at once."""
+        from .. import columns
+        from ..columns import ANTI_REGRESSIONS, TANGENT_CODE, KeyTable
+
+        rows = np.flatnonzero(~self.looped)
+        n = len(rows)
+        counts = self.counts[rows]
+        metas: list[dict[str, Any]] = []
+        for c, ty in zip(rows.tolist(), types, strict=True):
+            cm = self.cmeta[c]
+            metas.append({"usd": {**cm, "type": ty} if cm else {"type": ty}})
+        pre = [self.pre[c] for c in rows.tolist()] if len(rows) < len(self.pre) else self.pre
+        post = [self.post[c] for c in rows.tolist()] if len(rows) < len(self.post) else self.post
+        t, v, vin, interp, hin, hout = self.t, self.v, self.vin, self.interp, self.hin, self.hout
+        dual: np.ndarray | None = self.dual
+        key_meta = self.key_meta
+        weighted = [self.weighted[c] for c in rows.tolist()]
+        smoothing = [0] * n
+        anti = [ANTI_REGRESSIONS.index("keep_ratio")] * n
+        if samples:  # (a curve of time samples: default settings, held or linear keys, flat handles)
+            st = np.concatenate([s["t"] for s in samples])
+            sv = np.concatenate([s["v"] for s in samples])
+            m = len(st)
+            counts = np.concatenate([counts, [len(s["t"]) for s in samples]]).astype(np.int64)
+            t, v, vin = np.concatenate([t, st]), np.concatenate([v, sv]), np.concatenate([vin, sv])
+            interp = np.concatenate([interp, np.concatenate([s["interp"] for s in samples])])
+            hin = np.concatenate([hin, np.zeros((m, 2))])
+            hout = np.concatenate([hout, np.zeros((m, 2))])
+            dual = np.concatenate([dual, np.zeros(m, bool)])
+            if key_meta is not None:
+                key_meta = key_meta + [None] * m
+            weighted += [True] * len(samples)
+            smoothing += [1] * len(samples)
+            anti += [ANTI_REGRESSIONS.index("contain")] * len(samples)
+            pre, post = list(pre) + [_HELD] * len(samples), list(post) + [_HELD] * len(samples)
+            metas += [{"usd": {"source": "timeSamples"}} for _ in samples]
+        C = len(counts)
+        ko = np.zeros(C + 1, np.int64)
+        np.cumsum(counts, out=ko[1:])
+        K = len(t)
+        free = np.full(K, TANGENT_CODE["free"], np.int8)
+        table = KeyTable(
+            key_offsets=ko, t=t, v=v, vin=vin, interp=interp, m_in=free, m_out=free.copy(), hin=hin, hout=hout,
+            weighted=np.array(weighted, bool), smoothing=np.array(smoothing, np.int8),
+            anti_regression=np.array(anti, np.int8), pre=tuple(pre), post=tuple(post), frames_per_unit=np.ones(C),
+            dual=dual if dual is not None and dual.any() else None,
+            key_meta=None if key_meta is None else tuple(key_meta))
+        columns.check(table, names, file)
+        return Curve.all_of_table(table, [{"meta": m} for m in metas])
+
+
+def _samples_columns(attr: Any, held: bool, ctx: dict[str, Any]) -> dict[str, Any] | Curve | None:
+    """A scalar attribute's time samples as key columns (``t``, ``v``, ``interp``) for
+    :meth:`_Knots.curves`; where a sample is blocked, not a number or not finite, what
+    :func:`_time_samples_curve` (the per-key reference) returns or raises for it."""
+    from ..columns import INTERP_CODE
+
+    times = attr.GetTimeSamples()
+    if not times:
+        return None
+    values = list(map(attr.Get, times))
+    try:
+        v = None if None in values else np.array(values, dtype=float)
+    except (TypeError, ValueError):
+        v = None
+    t = np.array(times, dtype=float)
+    if v is None or v.shape != t.shape or not np.isfinite(v).all() or not np.isfinite(t).all():
+        return _time_samples_curve(attr, held, ctx)
+    return {"t": t, "v": v, "interp": np.full(len(t), INTERP_CODE["constant" if held else "linear"], np.int8)}
 
 
 def _last_interp(Ts: Any, kn: Any) -> str:
@@ -1078,7 +1158,10 @@ def _time_samples_curve(attr: Any, held: bool, ctx: dict[str, Any]) -> Curve | N
             return None
         keys.append(Key(float(t), v, interp="constant" if held else "linear", tangent="free",
                         in_handle=(0.0, 0.0), out_handle=(0.0, 0.0)))
-    return Curve(keys, meta={"usd": {"source": "timeSamples"}})
+    try:
+        return Curve(keys, meta={"usd": {"source": "timeSamples"}})
+    except FormatError as e:  # (a sample that is not a finite number: the file and attribute named)
+        raise e.within(file=ctx.get("file"), channel=ctx.get("channel")) from None
 
 
 _SCALAR_TYPES = ("double", "float", "half")
@@ -1106,8 +1189,9 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
         Prim paths to read (default all).
     per_key : bool, optional
         Make every curve Key object by Key object (:func:`spline_to_curve`, the reference path,
-        for tests); by default the splines' knots are read into one key table
-        (:func:`spline_columns`, :func:`motioncurves.columns.curves`).
+        for tests); by default every spline's knots (and every time-sampled attribute's samples)
+        are read field by field into the columns of one key table, checked at once, with no
+        Key objects (:class:`motioncurves.columns.KeyTable`).
 
     Returns
     -------
@@ -1159,50 +1243,57 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
     fps = float(stage.GetTimeCodesPerSecond()) or 24.0
     held = stage.GetInterpolationType() == Usd.InterpolationTypeHeld
     has_splines = hasattr(Usd.Attribute, "HasSpline")
-    channels: dict[str, Any] = {}
     found = set()
-    splines: list[tuple[str, Any, str]] = []  # (channel, spline, type name) read in bulk, in order
-
-    def flush() -> None:
-        names = [n for n, _, _ in splines]
-        channels.update(zip(names, splines_columns([sp for _, sp, _ in splines], list(names), file=file,
-                                                   metas=[{"type": ty} for _, _, ty in splines]), strict=True))
-        splines.clear()
-
+    # the attributes read, in file order: (channel, spline, type name) or (channel, None, attribute)
+    entries: list[tuple[str, Any, Any]] = []
     for prim in stage.TraverseAll():
         ppath = str(prim.GetPath())
-        if not _under(ppath, prim_list):
+        if prim_list is not None and not _under(ppath, prim_list):
             continue
         found.add(ppath)
         for attr in prim.GetAttributes():
-            name = f"{ppath}.{attr.GetName()}"
-            ctx = {"file": file, "channel": name}
-            if has_splines and attr.HasSpline() and not per_key:
-                splines.append((name, attr.GetSpline(), str(attr.GetTypeName())))
-                channels[name] = None  # (its place in the channel order)
-            elif has_splines and attr.HasSpline():
-                spline = attr.GetSpline()
-                curve = spline_to_curve(spline, file=file, channel=name)
-                m = dict(curve.meta or {})
-                usd = dict(m.get("usd", {}))
-                usd["type"] = str(attr.GetTypeName())
-                m["usd"] = usd
-                channels[name] = curve.replace(meta=m)
+            if has_splines and attr.HasSpline():
+                entries.append((f"{ppath}.{attr.GetName()}", attr.GetSpline(), str(attr.GetTypeName())))
             elif str(attr.GetTypeName()) in _SCALAR_TYPES and attr.GetNumTimeSamples() > 0:
-                flush()  # (a spline before it refuses first, as read knot by knot)
-                c = _time_samples_curve(attr, held, ctx)
-                if c is not None:
-                    channels[name] = c
-    flush()
+                entries.append((f"{ppath}.{attr.GetName()}", None, attr))
+    # every spline's knots read at once; then each attribute in file order (the first refusal in
+    # the file is the one raised, as knot by knot), and one key table of every plain channel
+    bulk = None if per_key else _Knots([sp for _, sp, _ in entries if sp is not None])
+    channels: dict[str, Any] = {}
+    table_names: list[str] = []
+    table_types: list[str] = []
+    sample_names: list[str] = []
+    samples: list[dict[str, Any]] = []
+    c = 0
+    for name, spline, x in entries:
+        ctx = {"file": file, "channel": name}
+        if spline is None:
+            got = _time_samples_curve(x, held, ctx) if per_key else _samples_columns(x, held, ctx)
+            if isinstance(got, dict):
+                sample_names.append(name)
+                samples.append(got)
+                channels[name] = None  # (its place in the channel order)
+            elif got is not None:
+                channels[name] = got
+        elif bulk is None:
+            curve = spline_to_curve(spline, file=file, channel=name)
+            m = dict(curve.meta or {})
+            m["usd"] = {**m.get("usd", {}), "type": x}
+            channels[name] = curve.replace(meta=m)
+        else:
+            channels[name] = bulk.channel(c, name, x, file)
+            if channels[name] is None:
+                table_names.append(name)
+                table_types.append(x)
+            c += 1
     if prim_list is not None:
         missing = [q for q in prim_list if not any(_under(f, [q]) for f in found)]
         if missing:
             raise FormatError(f"no prim {missing[0]!r} in the stage", file=file)
-    names = [name for name, ch in channels.items() if isinstance(ch, dict)]
-    if names:  # every spline's knots in one key table
-        from .. import columns
-
-        channels.update(zip(names, columns.curves([channels[n] for n in names], names, file), strict=True))
+    if table_names or samples:
+        assert bulk is not None
+        names = table_names + sample_names
+        channels.update(zip(names, bulk.curves(table_types, names, file, samples), strict=True))
     meta = {"usd": {"timeCodesPerSecond": fps, "framesPerSecond": float(stage.GetFramesPerSecond())}}
     return Clip(channels, fps=fps, time_unit="frame", meta=meta)
 
