@@ -269,7 +269,7 @@ def _same_file(path: str) -> str:
 
 def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
     """Run ``verb`` on one input; every failure becomes an ``error`` result, never an exception."""
-    from .cli import UserError
+    from .errors import UserError
 
     start = time.perf_counter()
     stdout_output = bool(options.get("_batch_stdout_output"))
@@ -510,7 +510,7 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
     (``report``), each input's standard output becomes its output file in ``--out-dir`` (with
     extension ``ext``); without it (``check``) the summary is the only output.
     """
-    from .cli import UsageError, UserError
+    from .errors import UsageError, UserError
 
     transform = args._batch_transform
     paths: list[str] = list(args.paths)

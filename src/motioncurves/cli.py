@@ -19,21 +19,11 @@ from typing import Any
 import numpy as np
 
 from .batch import BatchError
-from .errors import FormatError, MissingExtra
-
-
-class UserError(Exception):
-    """A mistake of the user's (bad option value, missing channel...): exit 1, one line."""
-
+from .errors import FormatError, MissingExtra, UsageError, UserError
 
 # -------------------------------------------------------------------------------------------------
 # helpers
 # -------------------------------------------------------------------------------------------------
-
-
-class UsageError(UserError):
-    """A mistake in how the command was called (a missing OUT, options that exclude each other):
-    exit 2 with the verb's usage, as argparse's own usage errors."""
 
 
 def read_clip(path: str, clip_name: str | None = None, fmt: str | None = None, *, verb: str | None = None,

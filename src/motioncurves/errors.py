@@ -3,14 +3,16 @@ and :class:`MissingExtra`, the ImportError of a feature whose optional dependenc
 
 Its message reads ``FILE: channel NAME, key I, field F: what was found and what was expected``,
 with the parts that are known. Lower layers (keys, curves) raise it with the key index and field;
-the loader adds the file and channel with :meth:`FormatError.within`.
+the loader adds the file and channel with :meth:`FormatError.within`. :class:`UserError` and
+:class:`UsageError` are the command-line verbs' own mistakes (exit 1 and exit 2); they live here, not
+in the command line, so that library modules (``batch``, ``io``) can raise them without importing it.
 """
 
 from __future__ import annotations
 
 from types import ModuleType
 
-__all__ = ["FormatError", "MissingExtra", "require", "shown"]
+__all__ = ["FormatError", "MissingExtra", "UsageError", "UserError", "require", "shown"]
 
 
 class FormatError(ValueError):
@@ -130,6 +132,49 @@ class MissingExtra(ImportError):
         else:
             text = f"{feature} needs {module}, which is not installed: pip install 'motioncurves[{extra}]'"
         super().__init__(text, name=module)
+
+
+class UserError(Exception):
+    """A mistake of the user's that is not in a file's data (a bad option value, a missing channel).
+
+    Notes
+    -----
+    The command line prints ``str(error)`` as one line on stderr and exits 1. Raised by the verbs'
+    library code (:mod:`motioncurves.batch`, the io verbs) as well as by the command line itself,
+    which is why it is defined here and not in :mod:`motioncurves.cli` (which re-exports it).
+
+    References
+    ----------
+    .. [1] The GNU C Library manual, "Exit Status",
+       https://www.gnu.org/software/libc/manual/html_node/Exit-Status.html
+
+    Examples
+    --------
+    >>> from motioncurves.errors import UserError
+    >>> str(UserError("--workers must be >= 1"))
+    '--workers must be >= 1'
+    """
+
+
+class UsageError(UserError):
+    """A mistake in how a verb was called (a missing OUT, options that exclude each other).
+
+    Notes
+    -----
+    The command line prints the verb's usage and this one line and exits 2, as argparse does for
+    its own usage errors. A :class:`UserError`, so code that catches user errors catches it too.
+
+    References
+    ----------
+    .. [1] Python documentation, ``argparse.ArgumentParser.error``,
+       https://docs.python.org/3/library/argparse.html#argparse.ArgumentParser.error
+
+    Examples
+    --------
+    >>> from motioncurves.errors import UsageError, UserError
+    >>> issubclass(UsageError, UserError)
+    True
+    """
 
 
 def require(module: str, extra: str | None, feature: str) -> ModuleType:

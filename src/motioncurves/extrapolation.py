@@ -47,13 +47,9 @@ to every channel of a packed table at once.
 from __future__ import annotations
 
 from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from typing import Any, Protocol
 
 import numpy as np
-
-if TYPE_CHECKING:
-    from .bspline import BSplineCurve
-    from .curve import Curve
 
 __all__ = ["Extrapolation", "seams_agree", "seam_note", "repetition_index"]
 
@@ -206,7 +202,25 @@ def seams_agree(side: str, a: str, b: str) -> bool:
     return a == b or (side == "pre" and {a, b} == {"near", "start"})
 
 
-def seam_note(channel: Curve | BSplineCurve, seam: str, target: str) -> str | None:
+class _Cycling(Protocol):
+    """What :func:`seam_note` needs of a channel (a Curve or a BSplineCurve: this module sits under
+    both and knows neither)."""
+
+    @property
+    def pre(self) -> Extrapolation: ...
+
+    @property
+    def post(self) -> Extrapolation: ...
+
+    @property
+    def piecewise(self) -> Any: ...
+
+    def replace(self, **changes: Any) -> Any: ...
+
+    def __call__(self, times: Any) -> Any: ...
+
+
+def seam_note(channel: _Cycling, seam: str, target: str) -> str | None:
     """A writer's note when a target tool's seam rule changes a channel's value at its seams.
 
     Parameters

@@ -23,7 +23,7 @@ def register(subparsers: Any) -> None:
 
 
 def cmd_blender_addon(args: argparse.Namespace) -> int:
-    from ..cli import UserError
+    from ..errors import UserError
     from .build import build_extension
 
     if not str(args.output).lower().endswith(".zip"):

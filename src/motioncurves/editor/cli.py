@@ -37,8 +37,7 @@ def _port(text: str) -> int:
 
 def cmd_edit(args: argparse.Namespace) -> int:
     """Every error reads ``motioncurves edit: PATH: reason`` (the CLI adds the verb)."""
-    from ..cli import UserError
-    from ..errors import FormatError
+    from ..errors import FormatError, UserError
 
     path = Path(args.file)
     if path.is_dir():
