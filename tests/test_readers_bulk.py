@@ -61,7 +61,9 @@ def assert_same_clip(bulk: mc.Clip, ref: mc.Clip) -> None:
         lo, hi = float(ref.table.t_first.min()), float(ref.table.t_last.max())
         span = max(hi - lo, 1.0)
         times = np.concatenate([np.linspace(lo - 2 * span, hi + 2 * span, 1601), ref.table.breaks])
-        np.testing.assert_array_equal(bulk.sample(times), ref.sample(times))
+        # one evaluation path for both (the kernels may finish loading between two calls, and
+        # they agree with the numpy path to ~1e-15, not bit for bit)
+        np.testing.assert_array_equal(bulk.sample(times, fast=False), ref.sample(times, fast=False))
 
 
 # -- FBX ------------------------------------------------------------------------------------------
