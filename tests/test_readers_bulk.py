@@ -520,7 +520,7 @@ def _check_gltf(path: Path) -> int:
             assert got.keys == want.keys  # made on first use, the reference's
         lo, hi = r.time_range
         times = np.linspace(lo - 1.0, hi + 1.0, 1201)
-        np.testing.assert_array_equal(b.sample(times), r.sample(times))
+        np.testing.assert_array_equal(b.sample(times, fast=False), r.sample(times, fast=False))
     return n_rot
 
 
