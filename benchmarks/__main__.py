@@ -191,11 +191,19 @@ def section3(tab: Table, repeat: int) -> None:
     # what any evaluation of sorted times can reach here: it reads the times (8 B) and writes the
     # values (8 B), where the ceiling's fill only writes; a compiled out[i] = t[i] * a + b into a
     # warm buffer is the upper bound, beside the evaluation into an out= buffer
+    # The rows above are timed after scipy's call (which leaves the times and the output buffer
+    # out of the cache); the four below one after the other (times and buffers warm): the
+    # allocating call again beside the out= call shows what allocating costs in the same cache
+    # state, and a fresh np.empty + compiled fill what a fresh output costs the fill
     out = np.empty((1, m))
-    a, c = interleaved([lambda: evaluate(table, sorted_t, out=out), lambda: _STREAM(sorted_t, out[0], 2.0, 1.0)],
-                       repeat)
-    tab.add("  the same, sorted, into an out= buffer", m, a, None)
+    _FILL(np.empty(m), 1.0)  # (compiled by ceiling())
+    a, c, al, ff = interleaved([lambda: evaluate(table, sorted_t, out=out),
+                                lambda: _STREAM(sorted_t, out[0], 2.0, 1.0),
+                                partial(evaluate, table, sorted_t), lambda: _FILL(np.empty(m), 1.0)], repeat)
+    tab.add("  the same, sorted, into an out= buffer", m, a, None, "after the row below")
     tab.add("  upper bound: compiled out[i] = t[i] * a + b, warm buffer", m, c, None, "reads t, writes out")
+    tab.add("  the same, sorted, allocating, after the upper bound", m, al, None, "the out= row's cache state")
+    tab.add("  fresh-output fill: np.empty + compiled fill", m, ff, None, "writes only, as the ceiling")
     a, b = interleaved([partial(evaluate, bz, sorted_t), partial(cs, sorted_t)], repeat)
     tab.add("weighted Bezier, 1,000 segments, 10^6 sorted, values", m, a, b, "scipy: cubic values")
     a, b = interleaved([partial(evaluate, bz, random_t), partial(cs, random_t)], repeat)

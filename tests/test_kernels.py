@@ -564,3 +564,83 @@ def test_sorted_bezier_runs_solve_without_nodes() -> None:
             assert solvers[int(extra)](ts, out, 0, len(ts), coef, s, d, h, c1, c2, c3) == 0
             if d == 0:
                 np.testing.assert_allclose(out, ref, rtol=1e-12, atol=1e-12 * np.abs(ref).max())
+
+
+def _unprobed(m: int, lo: int) -> int:
+    """An index k >= lo of a block of m times such that neither of the pairs (k - 1, k) and
+    (k, k + 1) is one of _probe_unsorted's spread checks: a disorder there is found only by the
+    sorted path's own checks."""
+    probed = {1 + (q * (m - 2)) // 32 for q in range(33)}
+    k = lo
+    while k in probed or k + 1 in probed:
+        k += 1
+    return k
+
+
+@pytest.mark.parametrize("kinds", ["poly", "bezier", "mixed", "easing"])
+def test_sorted_blocks_found_unsorted_late_are_evaluated_again(kinds: str, monkeypatch: pytest.MonkeyPatch) -> None:
+    # a block that the spread checks take for sorted is evaluated by the sorted path, which checks
+    # every pair as it reads the times (the polynomial runs in their own loop) and, on a pair out
+    # of order or a NaN found late in the block, evaluates the block's first channel again as
+    # unsorted and the others as unsorted: a swapped pair, a NaN, -inf and +inf in the middle,
+    # each late in the first block (times before, inside and after the keys, exact breakpoints and
+    # repeated times, every end rule, knot values), several channels, derivatives 0-3; and the
+    # same times without the disorder (sorted through, +-inf at the ends) on the sorted path
+    monkeypatch.setattr(_kernels._State, "threads", 1)  # (one task: the blocks of TIME_BLOCK from t[0])
+    rng = np.random.default_rng({"poly": 181, "bezier": 182, "mixed": 183, "easing": 184}[kinds])
+    # (every end rule but EXTEND: continued to +-inf a polynomial is +-inf in the kernels and NaN in
+    # the reference, a difference of its own)
+    chans = [channel(rng, int(rng.integers(3, 40)), kinds, knots=i % 2 == 0, steep=i == 2,
+                     pre=rule(rng, MODES[i % 5]), post=rule(rng, MODES[(i + 2) % 5])) for i in range(5)]
+    table = SegmentTable.pack(chans)
+    lo, hi = float(table.t_first.min()), float(table.t_last.max())
+    span = hi - lo
+    block = _kernels.TIME_BLOCK
+    m = block + 3000
+    # 10 % of the times before the keys, 70 % inside (each breakpoint twice, repeated times), the
+    # rest after them, then -inf and +inf at the ends
+    inside = int(0.7 * m) - 2 * len(table.breaks) - 400
+    t = np.sort(np.concatenate([rng.uniform(lo - 0.5 * span, lo, m // 10), rng.uniform(lo, hi, inside),
+                                table.breaks, table.breaks, np.repeat(rng.uniform(lo, hi, 40), 10),
+                                rng.uniform(hi, hi + 0.5 * span, m - m // 10 - inside - 2 * len(table.breaks) - 402)]))
+    t = np.concatenate([[-np.inf], t, [np.inf]])
+    assert len(t) == m and lo < t[int(0.75 * m)] < hi < t[block - 900]
+    probe = getattr(_kernels._probe_unsorted, "py_func", _kernels._probe_unsorted)
+    order_bad = getattr(_kernels._order_bad, "py_func", _kernels._order_bad)
+    assert not probe(t, 0, block) and order_bad(t, 0, block, 0) == 0
+    for d in range(4):
+        check(table, t, d)
+    # late in the first block, inside the keys (a segment run) and after them (the post rule)
+    for k in (_unprobed(block, int(0.75 * m)), _unprobed(block, block - 900)):
+        for what in ("earlier", "nan", "-inf", "+inf"):
+            u = t.copy()
+            u[k] = {"earlier": lo + 0.3 * span, "nan": np.nan, "-inf": -np.inf, "+inf": np.inf}[what]
+            assert not probe(u, 0, block) and order_bad(u, 0, block, 0) > 0, what
+            for d in range(4):
+                check(table, u, d)
+                # the second block, sorted, evaluated as such whatever the first was
+                np.testing.assert_array_equal(evaluate(table, u, d, fast=True)[:, block:],
+                                              evaluate(table, np.ascontiguousarray(u[block:]), d, fast=True))
+
+
+def test_order_checks_find_every_disorder() -> None:
+    # _order_bad over the pieces of a block adds up to the block's pairs out of order (and a NaN at
+    # its first time); _probe_unsorted never reports a sorted block unsorted
+    probe = getattr(_kernels._probe_unsorted, "py_func", _kernels._probe_unsorted)
+    order_bad = getattr(_kernels._order_bad, "py_func", _kernels._order_bad)
+    rng = np.random.default_rng(5)
+    for m in (1, 2, 3, 40, 1000):
+        t = np.sort(rng.normal(size=m))
+        t[rng.random(m) < 0.3] = t[0]  # (repeated times are in order)
+        t = np.sort(t)
+        assert not probe(t, 0, m) and order_bad(t, 0, m, 0) == 0
+        cuts = np.unique(np.concatenate([[0, m], rng.integers(0, m + 1, 4)]))
+        for _ in range(20):
+            u = t.copy()
+            i = int(rng.integers(0, m))
+            u[i] = rng.choice([np.nan, -np.inf, np.inf, u[i] - 1.0, u[i] + 1.0])
+            want = int(np.sum(~(u[1:] >= u[:-1]))) + int(np.isnan(u[0]))
+            assert sum(order_bad(u, int(a), int(b), 0) for a, b in zip(cuts[:-1], cuts[1:], strict=True)) == want
+            if probe(u, 0, m):
+                assert want > 0
+    assert probe(np.array([np.nan]), 0, 1) and not probe(np.array([1.0]), 0, 1)

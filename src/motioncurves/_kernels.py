@@ -14,7 +14,10 @@ How the work is done (docs/performance.md has the measurements):
   thread and pool threads take in turn, each running the same nogil kernel; the caller waits
   only for tasks that were started, and if a started one kept it waiting (the machine busy
   elsewhere) the next calls run on the calling thread alone for a while;
-* times are taken in blocks of :data:`TIME_BLOCK`, each checked once for being sorted. Sorted
+* times are taken in blocks of :data:`TIME_BLOCK`. A block that 33 spread order checks do not
+  find unsorted is presumed sorted: its first channel is evaluated segment by segment checking
+  every pair of times in the same loops (one read of the times), and evaluated again as unsorted
+  if a pair is out of order (or a time NaN); the other channels then take the order found. Sorted
   times are evaluated segment by segment: the end of the run of samples in the current segment
   is found by arithmetic as if the times were uniform (frames), corrected against the times,
   and the run goes through a branch-free loop that LLVM vectorises (Horner with the segment's
@@ -110,7 +113,7 @@ LOAD_CALL_SECONDS, WAIT_SECONDS = 0.025, 2.0
 #: Below this many samples a call runs on the calling thread only (handing work to another
 #: thread costs ~20-50 us).
 PARALLEL_WORK = 1 << 16
-#: Times are taken in blocks of this many; each block is checked for order once.
+#: Times are taken in blocks of this many; each block's order is found once, for all channels.
 TIME_BLOCK = 1 << 16
 #: A vectorised Bezier sample whose last (chord) step is larger than this is re-solved by the
 #: reference iteration (after it the error is ~ step * C * e0, below 1e-15 for the segments that
@@ -250,16 +253,39 @@ def _first_ge_u(t, lo, hi, v, ta, ia, inv_dt):  # type: ignore[no-untyped-def]
     return k
 
 
-def _is_sorted(t, i0, i1):  # type: ignore[no-untyped-def]
-    """t[i0:i1] non-decreasing (and so free of NaN)?"""
-    if i1 - i0 < 2:
-        return i1 - i0 < 1 or t[i0] == t[i0]
-    a = t[i0:i1 - 1]
-    b = t[i0 + 1:i1]
+def _probe_unsorted(t, i0, i1):  # type: ignore[no-untyped-def]
+    """True when one of 33 order checks spread over t[i0:i1] (the first pair, the last, and 31
+    evenly between) fails, or t[i0:i1] is one NaN: the block is then certainly not sorted (random
+    times fail here almost surely). False says nothing for sure: the sorted path checks every pair
+    as it goes (:func:`_order_bad` and the polynomial loop of :func:`_item`)."""
+    m = i1 - i0
+    if m < 2:
+        return m == 1 and not t[i0] == t[i0]
+    for q in range(33):
+        k = i0 + 1 + (q * (m - 2)) // 32
+        if not t[k] >= t[k - 1]:
+            return True
+    return False
+
+
+def _order_bad(t, a, b, i0):  # type: ignore[no-untyped-def]
+    """The order violations of t[a:b] in its block t[i0:...]: pairs (t[k - 1], t[k]) with
+    max(a, i0 + 1) <= k < b where t[k] >= t[k - 1] fails, plus one if a = i0 and t[i0] is NaN.
+    0 for each piece of a block (pieces meeting end to end) means the block is non-decreasing and
+    free of NaN. A branch-free loop (vectorised) after the first pair."""
+    if b <= a:
+        return 0
     bad = 0
-    for k in range(np.uint64(a.shape[0])):
-        bad += 0 if b[k] >= a[k] else 1
-    return bad == 0
+    if a > i0:
+        bad += 0 if t[a] >= t[a - 1] else 1
+    else:
+        bad += 0 if t[a] == t[a] else 1
+    if b - a > 1:
+        x = t[a + 1:b]
+        y = t[a:b - 1]
+        for k in range(np.uint64(x.shape[0])):
+            bad += 0 if x[k] >= y[k] else 1
+    return bad
 
 
 def _fall_weights(pw, d):  # type: ignore[no-untyped-def]
@@ -1292,10 +1318,17 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
         lo = hi
 
 
-def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, fw,
-          nodes, bnodes, brow, gbuf):  # type: ignore[no-untyped-def]
+def _item(c, i0, i1, srt, chk, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw,
+          fw, nodes, bnodes, brow, gbuf):  # type: ignore[no-untyped-def]
     """Channel c at times t[i0:i1] into out[c, i0:i1]; sorted times segment by segment (run ends
-    guessed as if the times were uniform with 1 / step = ``inv_dt`` > 0, else by galloping)."""
+    guessed as if the times were uniform with 1 / step = ``inv_dt`` > 0, else by galloping).
+
+    ``chk``: the times are only presumed sorted: check every pair on the way (the polynomial
+    runs in their own loop, which then reads each time once; every other piece by
+    :func:`_order_bad`) and return the number of violations (the caller then evaluates the
+    block again as unsorted: whatever was written here is overwritten). Unsorted input cannot
+    make this path read or write outside t[i0:i1] and out[c, i0:i1], nor loop without end: every
+    search is bounded by its range. Returns 0 when not checking."""
     orow = out[c]
     s0 = seg_offsets[c]
     n = seg_offsets[c + 1] - s0
@@ -1304,7 +1337,8 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
     if not srt:
         _random_run(c, i0, i1, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw, bnodes,
                     brow, gbuf)
-        return
+        return 0
+    bad = 0
     t0 = ext[c, _T0]
     t1 = ext[c, _T1]
     ta = t[i0]
@@ -1322,6 +1356,8 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
             _poly_span(t, orow, i0, p, t0, coef, s0, pw, d, fw)  # the first polynomial, continued
         else:
             _samples(c, i0, p, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        if chk:
+            bad += _order_bad(t, i0, p, i0)
     if p < q:
         j = _find(breaks, b0, n, t[p], -1, bstart, bo, t0, ext[c, _INV_W])
         i = p
@@ -1359,28 +1395,50 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
             if e > i:
                 s = s0 + j
                 left = breaks[b0 + j]
-                if kinds[s] == _BEZIER:
-                    _bez_run(t, orow, i, e, coef, s, d, nodes)
-                elif kinds[s] == _EASING:
-                    right = breaks[b0 + j + 1]
-                    for k in range(np.uint64(i), np.uint64(e)):
-                        orow[k] = _ease_eval(coef, s, left, right, t[k], d)
-                elif pw <= 4:
+                if kinds[s] == _POLY and pw <= 4:
                     # the derivative's coefficients, then a loop that vectorises
                     a0 = coef[s, d] * fw[d] if d < pw else 0.0
                     a1 = coef[s, d + 1] * fw[d + 1] if d + 1 < pw else 0.0
                     a2 = coef[s, d + 2] * fw[d + 2] if d + 2 < pw else 0.0
                     a3 = coef[s, d + 3] * fw[d + 3] if d + 3 < pw else 0.0
-                    for k in range(np.uint64(i), np.uint64(e)):
-                        u = t[k] - left
-                        orow[k] = ((a3 * u + a2) * u + a1) * u + a0
+                    if chk:
+                        # the order check in the same loop (one read of the times): each time
+                        # against its predecessor, the block's first against itself (NaN)
+                        k1 = i
+                        if i == i0:
+                            bad += 0 if t[i] == t[i] else 1
+                            u = t[i] - left
+                            orow[i] = ((a3 * u + a2) * u + a1) * u + a0
+                            k1 = i + 1
+                        if e > k1:
+                            tx = t[k1:e]
+                            tp = t[k1 - 1:e - 1]
+                            ox = orow[k1:e]
+                            for k in range(np.uint64(e - k1)):
+                                x = tx[k]
+                                u = x - left
+                                ox[k] = ((a3 * u + a2) * u + a1) * u + a0
+                                bad += 0 if x >= tp[k] else 1
+                    else:
+                        for k in range(np.uint64(i), np.uint64(e)):
+                            u = t[k] - left
+                            orow[k] = ((a3 * u + a2) * u + a1) * u + a0
                 else:
-                    for k in range(np.uint64(i), np.uint64(e)):
-                        u = t[k] - left
-                        acc = 0.0
-                        for jj in range(pw - 1, d - 1, -1):
-                            acc = acc * u + coef[s, jj] * fw[jj]
-                        orow[k] = acc
+                    if chk:
+                        bad += _order_bad(t, i, e, i0)
+                    if kinds[s] == _BEZIER:
+                        _bez_run(t, orow, i, e, coef, s, d, nodes)
+                    elif kinds[s] == _EASING:
+                        right = breaks[b0 + j + 1]
+                        for k in range(np.uint64(i), np.uint64(e)):
+                            orow[k] = _ease_eval(coef, s, left, right, t[k], d)
+                    else:
+                        for k in range(np.uint64(i), np.uint64(e)):
+                            u = t[k] - left
+                            acc = 0.0
+                            for jj in range(pw - 1, d - 1, -1):
+                                acc = acc * u + coef[s, jj] * fw[jj]
+                            orow[k] = acc
                 if d == 0:
                     kvs = kv[s]
                     if math.isfinite(kvs):
@@ -1407,12 +1465,21 @@ def _item(c, i0, i1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_o
             _poly_span(t, orow, q, i1, breaks[b0 + n - 1], coef, s0 + n - 1, pw, d, fw)
         else:
             _samples(c, q, i1, True, t, orow, d, ext, breaks, kinds, coef, kv, s0, n, b0, bstart, bo, pw, fw)
+        if chk:
+            bad += _order_bad(t, q, i1, i0)
+    return bad
 
 
 def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw, bnodes, brow, c0, c1, i0, i1,
            chunk):  # type: ignore[no-untyped-def]
-    """Channels c0..c1 at times t[i0:i1] into out: blocks of ``chunk`` times, each checked for
-    order once, then evaluated for every channel."""
+    """Channels c0..c1 at times t[i0:i1] into out: blocks of ``chunk`` times, each evaluated for
+    every channel, sorted or not.
+
+    A block that a few spread checks do not find unsorted (:func:`_probe_unsorted`) is presumed
+    sorted: its first channel takes the sorted path checking every pair as it reads the times
+    (so that sorted times are read once, not once for a check and again for the values); if it
+    finds the block unsorted after all, that channel is evaluated again as unsorted, and so are
+    the others. The other channels take the order found."""
     fw = _fall_weights(pw, d)
     nodes = np.empty(17)
     # scratch of the grouped random-time path (_grouped), made by the first unsorted block that
@@ -1420,16 +1487,23 @@ def _drive(t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, 
     gbuf = (np.empty(0, np.int32), np.empty(0, np.int32), np.empty(0), np.empty(0))
     for j0 in range(i0, i1, chunk):
         j1 = min(i1, j0 + chunk)
-        srt = _is_sorted(t, j0, j1)
+        srt = not _probe_unsorted(t, j0, j1)
         inv_dt = 0.0
         if srt and j1 - j0 > 1 and t[j1 - 1] > t[j0]:
             inv_dt = (j1 - j0 - 1) / (t[j1 - 1] - t[j0])
-        elif not srt and j1 - j0 >= _GROUP_MIN and gbuf[2].shape[0] == 0:
+        ca = c0
+        if srt and c0 < c1:
+            if _item(c0, j0, j1, True, True, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart,
+                     boffs, pw, fw, nodes, bnodes, brow, gbuf) == 0:
+                ca = c0 + 1
+            else:
+                srt = False  # (and channel c0 again, below)
+        if not srt and j1 - j0 >= _GROUP_MIN and gbuf[2].shape[0] == 0:
             g = min(j1 - j0, _GROUP_BLOCK)
             gbuf = (np.empty(g, np.int32), np.empty(g, np.int32), np.empty(g), np.empty(g))
-        for c in range(c0, c1):
-            _item(c, j0, j1, srt, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs,
-                  pw, fw, nodes, bnodes, brow, gbuf)
+        for c in range(ca, c1):
+            _item(c, j0, j1, srt, False, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart,
+                  boffs, pw, fw, nodes, bnodes, brow, gbuf)
 
 
 def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
@@ -1461,11 +1535,10 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 
 
 _HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find", "_first_ge",
-            "_first_ge_u", "_is_sorted", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y", "_bez_eval",
-            "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
+            "_first_ge_u", "_probe_unsorted", "_order_bad", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y",
+            "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
             "_rows_buckets", "_rows_build", "_rows_lookup", "_random_run", "_bez_random", "_poly_span", "_fill_rule",
-            "_bez_y_run", "_direct_guess", "_bez_direct", "_bez_direct5", "_bez_run",
-            "_item")
+            "_bez_y_run", "_direct_guess", "_bez_direct", "_bez_direct5", "_bez_run", "_item")
 #: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
 #: of the hot loops, which LLVM then sees whole.
 _INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find")
