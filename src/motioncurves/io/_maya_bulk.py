@@ -102,13 +102,14 @@ def _bulk(parse: Callable[[str, str], Clip], text: str, file: str) -> Clip | Non
         return None
 
 
-def _floats(tokens: Any, n: int) -> np.ndarray:
-    """``float`` of every token (Python's parser, as the reference's), all finite."""
+def _floats(tokens: Any, n: int, sep: bool = False) -> np.ndarray:
+    """``float`` of every token (Python's parser, as the reference's), all finite (``sep``: the
+    caller checks them, NaNs separating statements)."""
     try:  # (numpy converts a str item by Python's float itself)
         out = np.fromiter(tokens, float, n)
     except (ValueError, TypeError, OverflowError):
         raise _Fallback from None
-    if not np.isfinite(out).all():
+    if not sep and not np.isfinite(out).all():
         raise _Fallback
     return out
 
@@ -130,12 +131,14 @@ def _type_tables() -> tuple[tuple[str, ...], np.ndarray, int, int, int, int, int
 
 def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np.ndarray, tin: np.ndarray,
             tout: np.ndarray, weighted: np.ndarray, fps: np.ndarray, pre: list[str], post: list[str],
-            metas: list[dict[str, Any]], file: str, extras: list[dict[str, Any]] | None = None) -> list[Any]:
+            metas: list[dict[str, Any]], file: str, extras: list[dict[str, Any]] | None = None
+            ) -> tuple[list[Any], tuple[list[str], list[str], list[int]]]:
     """Curves of one key table from every curve's columns: ``ko`` (C+1) key offsets, ``t``,
     ``v`` (K), ``it``/``ot`` (K) indices into ``TANGENT_CODES``' names, ``tin``/``tout`` (K, 2)
     the stored tangents (x in seconds, y in value), ``weighted``/``fps`` (C), the infinity
     names and each curve's meta; as :func:`~motioncurves.io.maya._build_columns` and
-    :func:`~motioncurves.io.maya._curves` make them curve by curve."""
+    :func:`~motioncurves.io.maya._curves` make them curve by curve. Also every key's tangent
+    type names and the key offsets, for :func:`_tangent_types` once the clip is made."""
     from .. import columns
     from ..columns import INTERP_CODE, KeyTable
     from ..curve import Curve
@@ -232,13 +235,22 @@ def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np
     except FormatError:
         raise _Fallback from None
     table = KeyTable(**{**{k: getattr(table, k) for k in table.__dataclass_fields__}, "pre": pres, "post": posts})
-    pairs = np.stack([np.array(names, dtype=object)[it], np.array(names, dtype=object)[ot]], axis=1).tolist()
-    kol = ko.tolist()
-    for c, meta in enumerate(metas):
-        meta["maya"]["tangent_types"] = pairs[kol[c]:kol[c + 1]]
     if extras is None:
-        return Curve.all_of_table(table, [{"meta": m} for m in metas])
-    return Curve.all_of_table(table, [{"meta": m, **x} for m, x in zip(metas, extras, strict=True)])
+        made = Curve.all_of_table(table, [{"meta": m} for m in metas])
+    else:
+        made = Curve.all_of_table(table, [{"meta": m, **x} for m, x in zip(metas, extras, strict=True)])
+    return made, (np.array(names, dtype=object)[it].tolist(), np.array(names, dtype=object)[ot].tolist(), ko.tolist())
+
+
+def _tangent_types(metas: list[dict[str, Any]], types: tuple[list[str], list[str], list[int]]) -> None:
+    """Every curve's ``tangent_types`` (its keys' [in, out] names) into its meta. Made once the
+    clip is made: the cyclic garbage collector's next pass, which meets the clip's objects in the
+    order they were made, then finds these (a list per key, most of what a read leaves behind)
+    already reachable from it instead of setting them aside and taking them back."""
+    ins, outs, kol = types
+    for c, meta in enumerate(metas):
+        a, b = kol[c], kol[c + 1]
+        meta["maya"]["tangent_types"] = list(map(list, zip(ins[a:b], outs[a:b], strict=True)))
 
 
 def _clip(names: list[str], curves: list[Any], fps: float, fmt: str, notes: list[str] | None = None) -> Clip:
@@ -254,12 +266,12 @@ def _clip(names: list[str], curves: list[Any], fps: float, fmt: str, notes: list
 # .ma
 # -------------------------------------------------------------------------------------------------
 
-#: one statement of a .ma, with the gap before it (spaces, newlines, blank and comment lines):
-#: a key array ``setAttr`` (attr, index, numbers), a plain ``createNode``, a plain
-#: ``connectAttr``, or any other statement (command, rest); else one character the statements
-#: do not cover (the last group), so that the matches tile the text
-_MA_STATEMENT = re.compile(r'''
-    ([ \t]*(?:\n(?:[ \t]*(?://[^\n]*)?\n)*[ \t]*)?
+#: one statement of a .ma after the gap before it (spaces, newlines, blank and comment lines): a
+#: ``setAttr ".attr[a:b]" numbers and words;`` (size, attr, index, values), a plain ``createNode``,
+#: a plain ``connectAttr``, or any other statement (command, rest); else one character the
+#: statements do not cover (the last group), so that the matches tile the text
+_MA_STATEMENT = re.compile(r"""
+    [ \t]*+(?:\n(?:[ \t]*+(?://[^\n]*+)?\n)*+[ \t]*+)?+
     (?:
         setAttr[ \t]+(?:-s[ \t]+([0-9]+)[ \t]+)?"\.([A-Za-z0-9_]+)(?:\[([0-9]+)(?::([0-9]+))?\])?"
             ([-+.0-9A-Za-z_ \t\n]*+)
@@ -267,42 +279,62 @@ _MA_STATEMENT = re.compile(r'''
       | connectAttr[ \t]+"([^"\\\n]*)"[ \t]+"([^"\\\n]*)"[ \t]*
       | ([A-Za-z_][A-Za-z0-9_]*)(?=[\s";])((?:[^;"]++|"(?:[^"\\\n]|\\.)*+")*+)
     );
-    )|([\s\S])''', re.X)
+    |([\s\S])""", re.X)
 _MA_END = re.compile(r"[ \t]*(?:\n(?:[ \t]*(?://[^\n]*)?\n)*[ \t]*)?\Z")
 _MEL_TOKEN = re.compile(r'"((?:[^"\\]|\\.)*)"|([^\s;"]+)')
-_ARRAYS = ("ktv", "kit", "kot", "kix", "kiy", "kox", "koy", "kl", "kwl", "kbd")
-#: the key arrays of tangent types and flags (their tokens looked up in _KNOWN before ``float``)
-_WORDS = frozenset({"kit", "kot", "kl", "kwl", "kbd"})
+#: the key arrays: of numbers (``float`` of every token, as the reference's ``_num``), and of
+#: tangent types and flags (their tokens looked up in _KNOWN first)
+_NUMBERS = ("ktv", "kix", "kiy", "kox", "koy")
+_WORDS = ("kit", "kot", "kl", "kwl", "kbd")
+_ARRAYS = _NUMBERS + _WORDS
+#: the key arrays the curves are made of besides ktv (the lock and breakdown flags are checked only)
+_APPLIED = ("kit", "kot", "kix", "kiy", "kox", "koy")
+#: a statement's code: 1 + its key array's place in _ARRAYS, 0 for any other statement
+_ARRAY_CODE = {a: i + 1 for i, a in enumerate(_ARRAYS)}
 _SCALARS = {"tan": "default_tan", "wgt": "weighted", "pre": "pre", "pst": "post"}
+#: the attributes read in bulk, which an ``addAttr`` of the same name makes the user's data
+_RESERVED = frozenset(_ARRAYS) | frozenset(_SCALARS)
 _BOOLS = {"yes": 1.0, "true": 1.0, "on": 1.0, "no": 0.0, "false": 0.0, "off": 0.0}
 #: the words of the key arrays read as the reference reads them (yes/no as 1/0), and the small
 #: integers of tangent codes and flags, whose float is known (any other token goes to ``float``)
 _KNOWN = {**_BOOLS, **{str(i): float(i) for i in range(32)}}
+#: the token put between two statements' values: ``float`` makes it NaN, which no value the
+#: reference reads can be (it refuses a non-finite number), so the NaNs count the statements
+_SEP = " nan "
 
 
-def _gather(recs: list[tuple[int, str, str, str]], width: int, bools: bool) -> tuple[np.ndarray, np.ndarray]:
-    """The (curve, index) keys and values (``width`` numbers each) of one key array's
-    statements, the last statement for an index winning, sorted by (curve, index)."""
-    if not recs:
+def _numbers(vals: list[str], words: bool) -> tuple[np.ndarray, np.ndarray]:
+    """The values of key array statements (``vals``, each its text of numbers or words) parsed in
+    one pass: one split and one ``float`` per token of them all, as the reference parses each
+    (``words``: yes/no and the like as 1/0 first); and how many each statement has."""
+    if not vals:
+        return np.zeros(0), np.zeros(0, np.int64)
+    toks: Any = (_SEP.join(vals) + _SEP).split()
+    n = len(toks)
+    if words:
+        toks = map(_KNOWN.get, toks, toks)
+    out = _floats(toks, n, sep=True)
+    at = np.flatnonzero(np.isnan(out))
+    if len(at) != len(vals):
+        raise _Fallback  # a NaN among the values: the reference refuses it, naming the key
+    values = np.delete(out, at)
+    if not np.isfinite(values).all():
+        raise _Fallback  # (an infinity)
+    counts = np.diff(at, prepend=-1) - 1
+    return values, counts
+
+
+def _gather(cur: np.ndarray, lo: np.ndarray, hi: np.ndarray, values: np.ndarray,
+            width: int) -> tuple[np.ndarray, np.ndarray]:
+    """The (curve, index) keys and values (``width`` numbers each) of one key array's statements
+    (their curve rows, index ranges and values in file order), the last statement for an index
+    winning, sorted by (curve, index)."""
+    if not len(cur):
         return np.zeros(0, np.int64), np.zeros((0, width))
-    cur, los, his, vals = zip(*recs, strict=True)
-    if max(map(len, los)) > 9 or max(map(len, his)) > 9:
-        raise _Fallback  # an index beyond 32 bits
-    lo = np.fromiter(map(int, los), np.int64, len(los))  # (digits only, at most 9 of them)
-    hi = np.fromiter(map(int, his), np.int64, len(his))
-    if (hi < lo).any():
-        raise _Fallback  # an index range backwards: the reference names it
-    toks = list(map(str.split, vals))
-    need = (hi - lo + 1) * width
-    if not np.array_equal(np.fromiter(map(len, toks), np.int64, len(toks)), need):
-        raise _Fallback  # the reference names the count
-    flat: Any = list(chain.from_iterable(toks))
-    if bools:
-        flat = map(_KNOWN.get, flat, flat)  # yes/no and the like as 1/0, as the reference reads them
-    values = _floats(flat, int(need.sum())).reshape(-1, width)
-    n = need // width
-    curve = np.repeat(np.array(cur, np.int64), n)
-    index = np.repeat(np.array(lo, np.int64), n) + (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n))
+    values = values.reshape(-1, width)
+    n = hi - lo + 1
+    curve = np.repeat(cur, n)
+    index = np.repeat(lo, n) + (np.arange(int(n.sum())) - np.repeat(np.cumsum(n) - n, n))
     key = curve * (1 << 32) + index
     if len(key) < 2 or bool((key[1:] > key[:-1]).all()):
         return key, values  # every index once, in order (the usual file)
@@ -312,7 +344,7 @@ def _gather(recs: list[tuple[int, str, str, str]], width: int, bools: bool) -> t
 
 
 def _lookup(keys: np.ndarray, ukey: np.ndarray, values: np.ndarray, default: np.ndarray) -> tuple[np.ndarray,
-                                                                                                  np.ndarray]:
+                                                                                                 np.ndarray]:
     pos = np.searchsorted(ukey, keys)
     pos = np.minimum(pos, max(len(ukey) - 1, 0))
     have = (ukey[pos] == keys) if len(ukey) else np.zeros(len(keys), bool)
@@ -322,81 +354,136 @@ def _lookup(keys: np.ndarray, ukey: np.ndarray, values: np.ndarray, default: np.
     return out, have
 
 
+def _indices(strs: list[str]) -> np.ndarray:
+    if strs and max(map(len, strs)) > 9:
+        raise _Fallback  # an index beyond 32 bits
+    return np.fromiter(map(int, strs), np.int64, len(strs))  # (digits only, at most 9 of them)
+
+
+def _key_arrays(cols: list[tuple[str, ...]], rows: np.ndarray) -> tuple[dict[str, tuple[np.ndarray, np.ndarray]],
+                                                                           dict[int, int]]:
+    """Every key array of every curve from its statements (``cols``: the statements' fields,
+    ``rows``: the curve each statement sets, -1 for none), their numbers parsed in one pass per
+    kind: for each array the sorted (curve, index) keys and values (:func:`_gather`), and the key
+    count each curve's ``ktv`` statements declare (``-s N``, the largest)."""
+    size_c, attr_c, lo_c, hi_c, vals_c = cols[:5]
+    code = np.fromiter(map(_ARRAY_CODE.get, attr_c, repeat(0)), np.int8, len(attr_c))
+    take = np.flatnonzero((code > 0) & (rows >= 0))
+    code, rows = code[take], rows[take]
+    lo_a = np.array(lo_c, dtype=object)[take]
+    no_index = lo_a == ""
+    if no_index.any():
+        if (code[no_index] == _ARRAY_CODE["ktv"]).any():
+            raise _Fallback  # a ktv without an index: the reference refuses it
+        take, code, rows, lo_a = take[~no_index], code[~no_index], rows[~no_index], lo_a[~no_index]
+    hi_a = np.array(hi_c, dtype=object)[take]
+    hi_a = np.where(hi_a == "", lo_a, hi_a)
+    vals_a = np.array(vals_c, dtype=object)[take]
+    parts: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = {}
+    for group, words in ((_NUMBERS, False), (_WORDS, True)):
+        sels = [np.flatnonzero(code == _ARRAY_CODE[a]) for a in group]
+        order = np.concatenate(sels)
+        values, counts = _numbers(vals_a[order].tolist(), words)
+        lo = _indices(lo_a[order].tolist())
+        hi = _indices(hi_a[order].tolist())
+        if (hi < lo).any():
+            raise _Fallback  # an index range backwards: the reference names it
+        width = np.concatenate([np.full(len(sel), 2 if a == "ktv" else 1, np.int64) for a, sel in zip(group, sels,
+                                                                                                       strict=True)])
+        if not np.array_equal(counts, (hi - lo + 1) * width):
+            raise _Fallback  # the reference names the count
+        ends = np.cumsum([len(sel) for sel in sels])
+        vends = np.concatenate([[0], np.cumsum(counts)])[np.concatenate([[0], ends])]
+        for j, a in enumerate(group):
+            s0, s1 = (ends[j - 1] if j else 0), ends[j]
+            parts[a] = (rows[order[s0:s1]], lo[s0:s1], hi[s0:s1], values[vends[j]:vends[j + 1]])
+    arrays = {a: _gather(*parts[a], 2 if a == "ktv" else 1) for a in _ARRAYS}
+    declared: dict[int, int] = {}
+    ktv = np.flatnonzero(code == _ARRAY_CODE["ktv"])
+    sizes = np.array(size_c, dtype=object)[take[ktv]]
+    given = sizes != ""
+    for r, n in zip(rows[ktv][given].tolist(), sizes[given].tolist(), strict=True):
+        declared[r] = max(declared.get(r, 0), int(n))
+    return arrays, declared
+
+
 def _parse_ma(text: str, file: str, strict: bool = False) -> Clip:
     from .maya import INFINITY, TANGENT_CODES, _bool, _ma_channel_name, _MaState, _num, end_note, ma_units, settings
 
     text = _plain(text)
     s = "\n" + text + "\n"
     found = _MA_STATEMENT.findall(s)
-    # the statements tile the text up to the first character they do not cover; the rest must be
-    # blank and comment lines
-    stray = [m[-1] for m in found]
-    n_st = next((i for i, c in enumerate(stray) if c), len(found))
-    if any(m[0] for m in found[n_st:]):
+    # the statements tile the text up to the first character they do not cover (a match of one
+    # character, the last group); from there to the end, blank and comment lines only
+    n_st = len(found)
+    while n_st and found[n_st - 1][-1]:
+        n_st -= 1
+    tail = len(found) - n_st
+    del found[n_st:]
+    cols: list[tuple[str, ...]] = list(zip(*found, strict=True)) if found else [()] * 12
+    del found
+    if any(cols[-1]) or not _MA_END.fullmatch(s, len(s) - tail):
         raise _Fallback
-    found = found[:n_st]
-    covered = sum(map(len, (m[0] for m in found)))
-    if not _MA_END.fullmatch(s, covered):
-        raise _Fallback
+    size_c, attr_c, lo_c, hi_c, vals_c, ctype_c, cname_c, csrc_c, cdst_c, cmd_c, rest_c, _ = cols
+    # statement by statement: all but the key arrays' (their curve: the current one where each is)
     state = _MaState(file)
-    recs: dict[str, list[tuple[int, str, str, str]]] = {a: [] for a in _ARRAYS}
-    row = -1  # the current curve's row
-    declared: dict[int, int] = {}  # the key count a curve's ktv statements declare (-s N)
-    for _, size, attr, lo, hi, vals, ctype, cname, csrc, cdst, cmd, rest, _ in found:
+    curves = state.curves
+    seq = [i for i, a in enumerate(attr_c) if a not in _ARRAY_CODE]
+    row_after: list[int] = []  # the current curve's row after each of them (-1: none)
+    for i in seq:
+        attr = attr_c[i]
         if attr:
             # a setAttr of numbers and words; a token the reference takes for a flag (-k, -inf,
             # ...) is not a finite number here, so such a file goes to the per-curve path
             cur = state.cur
             if cur is None:
-                continue
-            rec = recs.get(attr)
-            if rec is not None:
-                if not lo:
-                    if attr == "ktv":
-                        raise _Fallback
-                    continue
-                rec.append((row, lo, hi or lo, vals))
-                if size and attr == "ktv":
-                    declared[row] = max(declared.get(row, 0), int(size))
+                pass
             elif attr in _SCALARS:
-                v0 = vals.split()[:1]
+                v0 = vals_c[i].split()[:1]
                 if v0:  # as _MaState.statement reads them
                     if attr == "wgt":
                         cur.weighted = _bool(v0[0])
                     else:
                         setattr(cur, _SCALARS[attr], int(_num(v0[0], {})))
             elif attr == "fullname" or attr in cur.dynamic:
+                lo, hi = lo_c[i], hi_c[i]
                 state.statement(0, ["setAttr", f".{attr}" + (f"[{lo}:{hi}]" if hi else f"[{lo}]" if lo else ""),
-                                    *vals.split()])
+                                    *vals_c[i].split()])
             else:
                 raise _Fallback  # an attribute the reader reports (with its line): the reference does
-        elif ctype:
-            state.create_node(ctype, cname, 0)
-            row = len(state.curves) - 1
-        elif not cmd:  # connectAttr "a.o" "b.attr", as _MaState.statement reads it
-            src = [x for x in (csrc, cdst) if not x.startswith("-")]
+        elif ctype_c[i]:
+            state.create_node(ctype_c[i], cname_c[i], 0)
+        elif not cmd_c[i]:  # connectAttr "a.o" "b.attr", as _MaState.statement reads it
+            src = [x for x in (csrc_c[i], cdst_c[i]) if not x.startswith("-")]
             if len(src) >= 2 and src[0].endswith(".o"):
                 state.conns.setdefault(src[0][:-2], src[1])
         else:
-            tk = [m.group(1) if m.group(1) is not None else m.group(2) for m in _MEL_TOKEN.finditer(cmd + rest)]
-            n_before = len(state.curves)
+            tk = [m.group(1) if m.group(1) is not None else m.group(2)
+                  for m in _MEL_TOKEN.finditer(cmd_c[i] + rest_c[i])]
             state.statement(0, tk)
-            if len(state.curves) != n_before:
-                row = len(state.curves) - 1
-    del found, stray
-    curves = state.curves
+            cur = state.cur
+            if cur is not None and tk[0] == "setAttr" and (cur.times or any(map(cur.arrays.get, _APPLIED))):
+                # a key array set in a form the pattern does not take (a flag before the attribute,
+                # a quoted number): the reference has read it into its own tables (the lock and
+                # breakdown flags, which the curves do not use, are checked there as here)
+                raise _Fallback
+        row_after.append(len(curves) - 1 if state.cur is not None else -1)
     if not curves or state.notes:
         raise _Fallback  # (notes name their line: the reference's)
+    if any(r.dynamic & _RESERVED for r in curves):
+        raise _Fallback  # an added attribute named as a key array or setting: user data to the reference
+    # the key array statements' curves: the current one after the last statement before each
+    before = np.searchsorted(np.array(seq, np.int64), np.arange(len(attr_c)), side="right") - 1
+    rows = np.append(np.array(row_after, np.int64), -1)[before]  # (before -1: the -1 appended)
+    arrays, declared = _key_arrays(cols, rows)
+    del cols, size_c, attr_c, lo_c, hi_c, vals_c, ctype_c, cname_c, csrc_c, cdst_c, cmd_c, rest_c
     note = end_note(text)
     if note:
         if strict:
             raise _Fallback
         state.notes.append(f"{file}: {note}")
     C = len(curves)
-    ktv_key, tv = _gather(recs["ktv"], 2, False)
-    # words (yes/no) and small integers are looked up in the tangent types and flags; the tangents'
-    # numbers are parsed as they are (a word among them sends the file to the reference, which reads it)
-    arrays = {a: _gather(recs[a], 1, a in _WORDS) for a in _ARRAYS[1:]}
+    ktv_key, tv = arrays["ktv"]
     chan = (ktv_key >> 32).astype(np.int64)
     counts = np.bincount(chan, minlength=C)
     if declared and any(counts[r] < n for r, n in declared.items()):
@@ -446,7 +533,9 @@ def _parse_ma(text: str, file: str, strict: bool = False) -> Clip:
     made = _curves(ko, tv[:, 0].copy(), tv[:, 1].copy(), it, ot, tin, tout, np.array([r.weighted for r in curves]),
                    np.full(C, state.fps), [INFINITY[r.pre] for r in curves], [INFINITY[r.post] for r in curves],
                    metas, file, extras)
-    return _clip(names, made, state.fps, "ma", state.notes)
+    clip = _clip(names, made[0], state.fps, "ma", state.notes)
+    _tangent_types(metas, made[1])
+    return clip
 
 
 def read_ma(text: str, file: str, strict: bool = False) -> Clip | None:
@@ -653,7 +742,9 @@ def _parse_anim(text: str, file: str) -> Clip:
     made = _curves(ko, t, v, it, ot, tin, tout, np.array([ch[2] for ch in chans], bool),
                    np.array([ch[0] for ch in chans]), [ch[3] for ch in chans], [ch[4] for ch in chans], metas, file,
                    extras)
-    return _clip(names, made, fps, "anim")
+    clip = _clip(names, made[0], fps, "anim")
+    _tangent_types(metas, made[1])
+    return clip
 
 
 def read_anim(text: str, file: str) -> Clip | None:
