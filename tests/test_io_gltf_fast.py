@@ -416,3 +416,47 @@ def test_all_of_arrays_equals_of_arrays_and_names_bad_keys_as_it() -> None:
             QuaternionCurve.all_of_arrays(ko, tt, qq, cc, tn, given)
         assert err.value.key == ref.value.key == 1 and err.value.field == ref.value.field, what
         assert err.value.message.split(",")[0].split(" ")[:2] == ref.value.message.split(",")[0].split(" ")[:2]
+
+
+def test_all_of_arrays_makes_each_curves_columns_on_first_use() -> None:
+    """A curve of all_of_arrays keeps the shared columns and its rows: its keys, columns and values
+    are of_arrays' whether keys or columns are asked for first; tangents no channel gives are
+    read-only zeros in no memory (no array the size of the keys is made, and paged in, on
+    every read)."""
+    rng = np.random.default_rng(11)
+    n = np.array([3, 1, 4])
+    ko = np.concatenate([[0], np.cumsum(n)])
+    t = np.concatenate([np.cumsum(rng.integers(1, 4, k)) / 24.0 for k in n])
+    q = _unit(rng, len(t), F32)
+    codes = np.repeat([1, 0, 1], n)
+    for first in ("keys", "columns", "values"):
+        got = QuaternionCurve.all_of_arrays(ko, t, q, codes)
+        for c, curve in enumerate(got):
+            a, b = ko[c], ko[c + 1]
+            want = QuaternionCurve.of_arrays(t[a:b], q[a:b], ("linear", "constant", "linear")[c])
+            assert "_columns" not in curve.__dict__ and "keys" not in curve.__dict__
+            if first == "keys":
+                assert curve.keys == want.keys
+            elif first == "values":
+                times = np.linspace(t[a] - 1, t[b - 1] + 1, 41)
+                np.testing.assert_array_equal(curve.evaluate(times), want.evaluate(times))
+            cols = curve._arrays()
+            for x, y in zip(cols, want._arrays(), strict=True):
+                np.testing.assert_array_equal(x, y)
+                assert not x.flags.writeable
+            assert curve.keys == want.keys
+            assert cols[3].strides[0] == cols[4].strides[0] == 0  # the zero tangents: one row, broadcast
+            np.testing.assert_array_equal(curve.times, t[a:b])
+
+
+def test_glb_binary_chunk_is_read_in_place(tmp_path: Path) -> None:
+    """The GLB binary chunk is a view of the file's bytes (not a copy of them), and the clips read
+    from it equal the reference's."""
+    doc, blob = random_document(4, binary=True)
+    path = write(doc, blob, tmp_path / "a.glb")
+    loaded = gltf._load(path)
+    assert isinstance(loaded.glb_bin, memoryview) and bytes(loaded.glb_bin[:len(blob)]) == blob
+    assert isinstance(loaded.buffer(0, "buffers[0]"), memoryview)
+    fast = gltf._read_fast(loaded)
+    assert fast is not None
+    assert_same_clips(fast, gltf._read_doc(gltf._load(path), per_key=True))

@@ -348,7 +348,7 @@ class QuaternionCurve:
         bad_key |= ~np.isfinite(tt)
         bad_key |= (codes < 0) | (codes >= len(QUAT_INTERPS))
         if tangents is None or not has.any():
-            tin = tout = np.zeros((K, 4))  # (read-only, one array where no channel gives tangents)
+            tin = tout = np.broadcast_to(np.zeros(4), (K, 4))  # read-only zeros in no memory
         else:
             tan = np.array(tangents, dtype=float).reshape(K, 2, 4)
             tan[np.repeat(~has, np.diff(ko))] = 0.0  # a channel without tangents has none
@@ -368,26 +368,30 @@ class QuaternionCurve:
         hold = Extrapolation()
         new = cls.__new__
         out = []
+        # each curve keeps the shared columns and its rows (its views of them are made on first
+        # use, by _arrays); the fields as object.__setattr__ sets them on this frozen dataclass,
+        # in the instance's __dict__, written directly
+        shared = (tt, qq, codes, tin, tout)
+        given_of = {False: (False, False), True: (True, True)}
         for a, b, g, no in zip(ko[:-1].tolist(), ko[1:].tolist(), has.tolist(), bad.tolist(), strict=True):
             if no:  # the key-by-key check names the problem
                 names = [QUAT_INTERPS[i] if 0 <= i < len(QUAT_INTERPS) else str(i) for i in codes[a:b].tolist()]
                 out.append(cls.of_arrays(tt[a:b], qq[a:b], names, tin[a:b] if g else None, tout[a:b] if g else None))
                 continue
             self = new(cls)
-            object.__setattr__(self, "pre", hold)
-            object.__setattr__(self, "post", hold)
-            object.__setattr__(self, "meta", None)
             d = self.__dict__
-            d["_columns"] = (tt[a:b], qq[a:b], codes[a:b], tin[a:b], tout[a:b])
-            d["_given"] = (g, g)
+            d["pre"] = d["post"] = hold
+            d["meta"] = None
+            d["_rows"] = (shared, a, b)
+            d["_given"] = given_of[g]
             out.append(self)
         return out
 
     def __getattr__(self, name: str) -> Any:
         # only reached for attributes not set: the keys of a curve made by of_arrays, on first use
-        cols = self.__dict__.get("_columns")
-        if name == "keys" and cols is not None and "_given" in self.__dict__:
-            t, q, interp, tin, tout = cols
+        own = self.__dict__
+        if name == "keys" and "_given" in own and ("_columns" in own or "_rows" in own):
+            t, q, interp, tin, tout = self._arrays()
             gin, gout = self.__dict__["_given"]
             n = len(t)
             ins = tin.tolist() if gin else [None] * n
@@ -407,6 +411,12 @@ class QuaternionCurve:
         where a key has none), made once (read-only)."""
         cols = self.__dict__.get("_columns")
         if cols is not None:
+            return cols  # type: ignore[no-any-return]
+        rows = self.__dict__.get("_rows")
+        if rows is not None:  # rows a:b of columns shared with other curves (all_of_arrays)
+            shared, a, b = rows
+            cols = tuple(x[a:b] for x in shared)
+            self.__dict__["_columns"] = cols
             return cols  # type: ignore[no-any-return]
         t = np.array([k.t for k in self.keys])
         q = np.array([k.q for k in self.keys])

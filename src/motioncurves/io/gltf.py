@@ -194,7 +194,7 @@ class _Doc:
 
         self.file = file
         self.base_dir = base_dir
-        self.glb_bin: bytes | None = None
+        self.glb_bin: bytes | memoryview | None = None
         self.binary = raw[:4] == GLB_MAGIC
         text = self._split_glb(raw) if self.binary else raw
         if text.startswith(b"\xef\xbb\xbf"):
@@ -229,7 +229,7 @@ class _Doc:
                 f"glTF version {version!r} is not supported (2.x is)", file=file, field="asset.version"
             )
         self.gltf: Any = _Json(self.json, GLTF2, "", file)
-        self._buffers: dict[int, bytes] = {}
+        self._buffers: dict[int, bytes | memoryview] = {}
         self._accessors: dict[int, np.ndarray] = {}
 
     # -- container ------------------------------------------------------------------------------
@@ -246,6 +246,7 @@ class _Doc:
                 f"truncated GLB: its header declares {length} bytes, the file has {len(raw)}", file=f)
         pos = 12
         json_chunk: bytes | None = None
+        view = memoryview(raw)  # the binary chunk is read in place (no copy of its bytes)
         index = 0
         while pos < length:
             if pos + 8 > length:
@@ -267,7 +268,7 @@ class _Doc:
             if ctype == CHUNK_JSON and index == 0:
                 json_chunk = raw[start:end]
             elif ctype == CHUNK_BIN and index == 1:
-                self.glb_bin = raw[start:end]
+                self.glb_bin = view[start:end]
             pos = end + (-clen % 4 if ctype not in (CHUNK_JSON, CHUNK_BIN) else 0)
             index += 1
         if json_chunk is None:
@@ -275,7 +276,7 @@ class _Doc:
         return json_chunk.rstrip(b" \x00")
 
     # -- buffers --------------------------------------------------------------------------------
-    def buffer(self, i: int, where: str) -> bytes:
+    def buffer(self, i: int, where: str) -> bytes | memoryview:
         if i in self._buffers:
             return self._buffers[i]
         bufs = self.gltf.buffers or []
@@ -340,7 +341,7 @@ class _Doc:
         self._buffers[i] = data
         return data
 
-    def view(self, i: int, where: str) -> tuple[bytes, int, int, int | None]:
+    def view(self, i: int, where: str) -> tuple[bytes | memoryview, int, int, int | None]:
         """(buffer bytes, byteOffset, byteLength, byteStride) of bufferView ``i``."""
         views = self.gltf.bufferViews or []
         if not 0 <= i < len(views):
@@ -907,8 +908,11 @@ def _read_doc(doc: _Doc, per_key: bool = False, fast: bool = True) -> dict[str, 
 # -- the fast path: every channel of a document read in array operations --------------------------
 
 _TYPE_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
-_PATH_WIDTH = np.array([3, 4, 3, 1])  # GLTF_PATHS order; weights: the morph targets
+_PATH_WIDTH = (3, 4, 3, 1)  # GLTF_PATHS order; weights: the morph targets
 _CUBIC = INTERPOLATIONS.index("CUBICSPLINE")
+
+
+_DICT_ONLY = {dict}
 
 
 class _NotFast(Exception):
@@ -921,7 +925,7 @@ def _objects(x: Mapping[str, Any], name: str) -> list[dict[str, Any]]:
     v = x.get(name)
     if v is None:
         return []
-    if type(v) is not list or not all(type(e) is dict for e in v):
+    if type(v) is not list or (v and set(map(type, v)) != _DICT_ONLY):
         raise _NotFast
     return v
 
@@ -946,53 +950,53 @@ def _read_fast(doc: _Doc) -> dict[str, Clip] | None:
         return None
 
 
-def _accessors_bulk(doc: _Doc, idx: list[int]) -> list[np.ndarray]:
+def _accessors_bulk(doc: _Doc, idx: list[int], accs: list[dict[str, Any]]) -> list[np.ndarray]:
     """Accessors ``idx`` as (count, components) arrays whose float64 values are those
     :meth:`_Doc.accessor` decodes: views of the buffer's bytes in their component type (no copy;
     the key columns are made from them by one concatenation to float64 each, and checked finite
     there), normalized integers scaled as the reference scales them, sparse accessors and ones
-    without a bufferView decoded by :meth:`_Doc.accessor`."""
-    accs = _objects(doc.json, "accessors")
+    without a bufferView decoded by :meth:`_Doc.accessor`. (One pass, a few dictionary look-ups
+    and one array view per accessor: it runs once per accessor of a document; ``accs``: the
+    document's accessors, as :func:`_objects` reads them.)"""
     views = _objects(doc.json, "bufferViews")
-    parts: list[np.ndarray] = []
-    shapes: list[tuple[int, int]] = []
-    cts: list[int | None] = []  # the component type of each normalized integer accessor
+    n_views = len(views)
+    placed: dict[int, tuple[bytes | memoryview, int, int, Any]] = {}  # bufferView: buffer, offset, length, stride
+    out: list[np.ndarray] = []
     for i in idx:
         a = accs[i]
-        ct, bv, typ = a.get("componentType"), a.get("bufferView"), a.get("type")
-        count = _uint(a.get("count"), 1)
+        ct, bv, typ, count = a.get("componentType"), a.get("bufferView"), a.get("type"), a.get("count")
+        if type(count) is not int or count < 1:
+            raise _NotFast
         nc = _TYPE_WIDTH.get(typ, 0) if type(typ) is str else 0
         norm = bool(a.get("normalized", False))
         if (not nc or type(ct) is not int or ct not in COMPONENT_TYPES or a.get("sparse") is not None
-                or type(bv) is not int or not 0 <= bv < len(views) or (norm and ct not in _NORM_DIV)):
+                or type(bv) is not int or not 0 <= bv < n_views or (norm and ct not in _NORM_DIV)):
             got = doc.accessor(i, f"accessors[{i}]")  # the reference decode, or its error
             if got.shape != (count, nc):
                 raise _NotFast
-            parts.append(got)
-            shapes.append((count, nc))
-            cts.append(None)
+            out.append(got)
             continue
-        v = views[bv]
-        buf = doc.buffer(_uint(v.get("buffer")), f"bufferViews[{bv}]")
-        voff, vlen = _uint(v.get("byteOffset") or 0), _uint(v.get("byteLength"), 1)
-        stride = v.get("byteStride")
+        where = placed.get(bv)
+        if where is None:
+            v = views[bv]
+            buf = doc.buffer(_uint(v.get("buffer")), f"bufferViews[{bv}]")
+            voff, vlen = _uint(v.get("byteOffset") or 0), _uint(v.get("byteLength"), 1)
+            if voff + vlen > len(buf):
+                raise _NotFast
+            where = placed[bv] = (buf, voff, vlen, v.get("byteStride"))
+        buf, voff, vlen, stride = where
         dt = COMPONENT_TYPES[ct]
         isz = dt.itemsize
         elem = isz * nc
         step = elem if stride is None else _uint(stride, 4)
         aoff = _uint(a.get("byteOffset") or 0)
-        if voff + vlen > len(buf) or aoff + step * (count - 1) + elem > vlen or (voff + aoff) % isz or aoff % isz:
+        if aoff + step * (count - 1) + elem > vlen or (voff + aoff) % isz or aoff % isz:
             raise _NotFast
         if step == elem:
-            parts.append(np.frombuffer(buf, dt, count * nc, voff + aoff))
+            arr = np.ndarray((count, nc), dt, buf, voff + aoff)
         else:
-            parts.append(np.ndarray((count, nc), dt, buffer=buf, offset=voff + aoff, strides=(step, isz)))
-        shapes.append((count, nc))
-        cts.append(ct if norm else None)
-    out = []
-    for part, (count, nc), ct in zip(parts, shapes, cts, strict=True):
-        arr = part.reshape(count, nc)
-        if ct is not None:  # normalized integers, as the reference scales them
+            arr = np.ndarray((count, nc), dt, buffer=buf, offset=voff + aoff, strides=(step, isz))
+        if norm:  # normalized integers, as the reference scales them
             arr = arr.astype(np.float64) / _NORM_DIV[ct]
             if ct in (5120, 5122):
                 arr = np.maximum(arr, -1.0)
@@ -1027,6 +1031,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
     nodes = _objects(js, "nodes")
     labels = _labels([n.get("name") for n in nodes])
     n_acc = None
+    accs: list[dict[str, Any]] = []
     plan = []  # per animation: (name, ai, anim, skipped, channel records)
     used: dict[int, None] = {}
     names_seen: set[str] = set()
@@ -1060,7 +1065,8 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
             if interp not in INTERPOLATIONS:
                 raise _NotFast
             if n_acc is None:
-                n_acc = len(_objects(js, "accessors"))
+                accs = _objects(js, "accessors")
+                n_acc = len(accs)
             inp, outp = s.get("input"), s.get("output")
             if type(inp) is not int or type(outp) is not int or not (0 <= inp < n_acc and 0 <= outp < n_acc):
                 raise _NotFast
@@ -1072,8 +1078,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
     is_time: dict[int, bool] = {}
     float_or_norm: dict[int, bool] = {}
     if idx:
-        acc = dict(zip(idx, _accessors_bulk(doc, idx), strict=True))
-        accs = _objects(js, "accessors")
+        acc = dict(zip(idx, _accessors_bulk(doc, idx, accs), strict=True))
         is_time = {i: accs[i].get("type") == "SCALAR" and accs[i].get("componentType") == 5126 for i in idx}
         float_or_norm = {i: accs[i].get("componentType") == 5126 or bool(accs[i].get("normalized")) for i in idx}
     return {name: _fast_animation(doc, ai, name, anim, skipped, recs, labels, nodes, acc, is_time, float_or_norm)
@@ -1093,12 +1098,14 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
     fps = _fps_of(anim.get("extras"), None) if not recs else None
     if recs:
         rot_p, w_p = GLTF_PATHS.index("rotation"), GLTF_PATHS.index("weights")
-        outs: list[np.ndarray] = []  # each channel's output, (keys, 1 or 3 slots, components)
-        inputs: list[np.ndarray] = []
+        # each channel's values (keys, components), a view of its output accessor (the middle of
+        # the 3 slots of a CUBICSPLINE key); the 3 slots (keys, 3, components) of a CUBICSPLINE one
+        vals: list[np.ndarray] = []
+        slots: dict[int, np.ndarray] = {}
         widths: list[int] = []
-        for node, path, interp, inp, outp in recs:
-            t_acc, o_acc = acc[inp], acc[outp]
-            n = len(t_acc)
+        for j, (node, path, interp, inp, outp) in enumerate(recs):
+            o_acc = acc[outp]
+            n = len(acc[inp])
             mult = 3 if interp == _CUBIC else 1
             if path == w_p:
                 targets = doc.morph_targets(node)
@@ -1108,13 +1115,16 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
                     targets = len(o_acc) // (n * mult)
                 width, expected, nc = targets, n * mult * targets, 1
             else:
-                width = nc = int(_PATH_WIDTH[path])
+                width = nc = _PATH_WIDTH[path]
                 expected = n * mult
             if (not is_time[inp] or o_acc.shape != (expected, nc)
                     or (path in (rot_p, w_p) and not float_or_norm[outp])):
                 raise _NotFast
-            inputs.append(t_acc[:, 0])
-            outs.append(o_acc.reshape(n, mult, width))
+            if mult == 3:
+                slots[j] = o_acc.reshape(n, 3, width)
+                vals.append(slots[j][:, 1])
+            else:
+                vals.append(o_acc if nc == width else o_acc.reshape(n, width))
             widths.append(width)
             nodes_meta[labels[node]] = node
         # times strictly increasing within every input accessor used
@@ -1144,13 +1154,13 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             rko = np.zeros(len(rc) + 1, np.int64)
             np.cumsum(rn, out=rko[1:])
             rt = _f64([inputs[j] for j in rc])
-            q = _f64([outs[j][:, 1 if c else 0] for j, c in zip(rc, cub.tolist(), strict=True)])
+            q = _f64([vals[j] for j in rc])
             tangents = None
             if cub.any():
                 tangents = np.zeros((len(rt), 2, 4))
                 for j, a, b in zip(rc, rko[:-1].tolist(), rko[1:].tolist(), strict=True):
                     if interp_a[j] == _CUBIC:
-                        tangents[a:b] = outs[j][:, ::2]
+                        tangents[a:b] = slots[j][:, ::2]
                 if not np.isfinite(tangents).all():
                     raise _NotFast
             if not np.isfinite(q).all():
@@ -1170,7 +1180,7 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             K = int(ko[-1])
             cubic_c = interp_a[c_ch] == _CUBIC
             t = _f64([inputs[j] for j, _ in sc])
-            v = _f64([outs[j][:, 1 if cc else 0, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True)])
+            v = _f64([vals[j][:, c] for j, c in sc])
             if not np.isfinite(v).all():
                 raise _NotFast
             # no key gives handles: one read-only row of NaN for every key, in no memory
@@ -1178,8 +1188,8 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             if cubic_c.any():
                 hin, hout = np.full((K, 2), np.nan), np.full((K, 2), np.nan)
                 ck = np.repeat(cubic_c, cn)
-                a = _f64([outs[j][:, 0, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
-                b = _f64([outs[j][:, 2, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
+                a = _f64([slots[j][:, 0, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
+                b = _f64([slots[j][:, 2, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
                 if not (np.isfinite(a).all() and np.isfinite(b).all()):
                     raise _NotFast
                 d = t[1:] - t[:-1]
@@ -1225,7 +1235,7 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
                     key, curve = next(it_s)
                     channels[key] = curve
     meta: dict[str, Any] = {
-        "source": {"format": "gltf", "file": Path(doc.file).name},
+        "source": {"format": "gltf", "file": os.path.basename(doc.file)},
         "gltf": {"animation": ai, "name": name, "nodes": nodes_meta,
                  "skeleton": _skeleton_fast(doc.json, nodes, labels)},
     }
