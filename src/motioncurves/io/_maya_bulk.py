@@ -132,7 +132,7 @@ def _type_tables() -> tuple[tuple[str, ...], np.ndarray, int, int, int, int, int
 def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np.ndarray, tin: np.ndarray,
             tout: np.ndarray, weighted: np.ndarray, fps: np.ndarray, pre: list[str], post: list[str],
             metas: list[dict[str, Any]], file: str, extras: list[dict[str, Any]] | None = None
-            ) -> tuple[list[Any], tuple[list[str], list[str], list[int]]]:
+            ) -> tuple[list[Any], tuple[list[list[str]], list[int]]]:
     """Curves of one key table from every curve's columns: ``ko`` (C+1) key offsets, ``t``,
     ``v`` (K), ``it``/``ot`` (K) indices into ``TANGENT_CODES``' names, ``tin``/``tout`` (K, 2)
     the stored tangents (x in seconds, y in value), ``weighted``/``fps`` (C), the infinity
@@ -239,18 +239,16 @@ def _curves(ko: np.ndarray, t: np.ndarray, v: np.ndarray, it: np.ndarray, ot: np
         made = Curve.all_of_table(table, [{"meta": m} for m in metas])
     else:
         made = Curve.all_of_table(table, [{"meta": m, **x} for m, x in zip(metas, extras, strict=True)])
-    return made, (np.array(names, dtype=object)[it].tolist(), np.array(names, dtype=object)[ot].tolist(), ko.tolist())
+    names_o = np.array(names, dtype=object)
+    return made, (np.stack([names_o[it], names_o[ot]], axis=1).tolist(), ko.tolist())
 
 
-def _tangent_types(metas: list[dict[str, Any]], types: tuple[list[str], list[str], list[int]]) -> None:
-    """Every curve's ``tangent_types`` (its keys' [in, out] names) into its meta. Made once the
-    clip is made: the cyclic garbage collector's next pass, which meets the clip's objects in the
-    order they were made, then finds these (a list per key, most of what a read leaves behind)
-    already reachable from it instead of setting them aside and taking them back."""
-    ins, outs, kol = types
+def _tangent_types(metas: list[dict[str, Any]], types: tuple[list[list[str]], list[int]]) -> None:
+    """Every curve's ``tangent_types`` (its keys' [in, out] names) into its meta, once the clip
+    is made."""
+    pairs, kol = types
     for c, meta in enumerate(metas):
-        a, b = kol[c], kol[c + 1]
-        meta["maya"]["tangent_types"] = list(map(list, zip(ins[a:b], outs[a:b], strict=True)))
+        meta["maya"]["tangent_types"] = pairs[kol[c]:kol[c + 1]]
 
 
 def _clip(names: list[str], curves: list[Any], fps: float, fmt: str, notes: list[str] | None = None) -> Clip:
