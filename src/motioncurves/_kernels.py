@@ -1569,6 +1569,7 @@ class _State:
     cache: str | None = None  # the directory holding the compiled code; None: compiled in memory
     compiled = False  # True when this process (or its compile child) compiled them
     compile_child: Any = None  # the Popen of the background compile, if one was started
+    waited = False  # True when another process held the compile lock and this one waited for it
     thread: threading.Thread | None = None
     probed = threading.Event()  # set once the phase after "probing" is known
     done = threading.Event()  # set when loading ended (ready or failed)
@@ -1753,7 +1754,15 @@ def _compile(background: bool) -> None:
         elif background:
             _log.info("compiling the evaluation kernels in the background, in memory (no writable "
                       "cache location; set NUMBA_CACHE_DIR to keep them)")
-    with _compile_lock(where if (writable and not warm) else None):
+    with _compile_lock(where if (writable and not warm) else None) as waited:
+        if waited and _cached(disps, sigs):  # the process we waited for compiled them: load them
+            _State.compiled = False
+            _State.phase = "loading"
+        elif not warm and not background:
+            _log.info("compiling the evaluation kernels now, once per installation (about 10-20 s of CPU, "
+                      "minutes on a busy machine; `motioncurves warmup` does it ahead of time)" if writable else
+                      "compiling the evaluation kernels now, in memory (no writable cache location: once per "
+                      "process; set NUMBA_CACHE_DIR to keep them)")
         for name, d in disps.items():
             d.compile(sigs[name])
             # these signatures only: a call whose argument types differ (a writeable array for a
@@ -1776,16 +1785,26 @@ class _compile_lock:
         self.where = where
         self.fd: int | None = None
 
-    def __enter__(self) -> None:
+    def __enter__(self) -> bool:
+        """Take the lock; True when another process held it (this one waited for it)."""
         if self.where is None:
-            return
+            return False
         try:
             import fcntl
 
             self.fd = os.open(os.path.join(self.where, "motioncurves-kernels.lock"), os.O_RDWR | os.O_CREAT, 0o600)
-            fcntl.flock(self.fd, fcntl.LOCK_EX)
+            try:
+                fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                return False
+            except BlockingIOError:
+                _log.info("waiting for another process that is compiling the evaluation kernels into %s",
+                          self.where)
+                _State.waited = True
+                fcntl.flock(self.fd, fcntl.LOCK_EX)
+                return True
         except (ImportError, OSError):  # pragma: no cover - not POSIX, or the lock file refused
             self.fd = None
+            return False
 
     def __exit__(self, *exc: object) -> None:
         if self.fd is not None:
@@ -1831,11 +1850,12 @@ def _child() -> None:
 
 def stats() -> dict[str, Any]:
     """Whether the kernels are loaded, why not, where their compiled code lives and what loading
-    them cost. ``phase``: idle, probing, loading (from the cache), compiling, ready or failed."""
+    them cost. ``phase``: idle, probing, loading (from the cache), compiling, ready or failed;
+    ``waited``: another process was compiling them into the same cache and this one waited for it."""
     child = _State.compile_child
     return {"enabled": enabled(), "loaded": _State.loaded, "failed": _State.failed, "phase": _State.phase,
             "cache": _State.cache, "compiled": _State.compiled,
-            "compile_pid": None if child is None else child.pid,
+            "compile_pid": None if child is None else child.pid, "waited": _State.waited,
             "load_seconds": _State.load_seconds, "numpy_seconds": _State.numpy_seconds,
             "threads": _State.threads}
 

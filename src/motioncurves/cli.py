@@ -325,7 +325,12 @@ def cmd_warmup(args: argparse.Namespace) -> int:
         raise UserError(f"compiled in {took:.1f} s, but there is no writable cache location (the package's "
                         "__pycache__, ~/.cache/numba, the temporary directory): every process will compile "
                         "them again; set NUMBA_CACHE_DIR to a writable directory")
-    how = "compiled" if st["compiled"] else "already compiled, loaded"
+    if st["compiled"]:
+        how = "compiled"
+    elif st.get("waited"):
+        how = "compiled by another process (this one waited for it), loaded"
+    else:
+        how = "already compiled, loaded"
     print(f"kernels {how} in {took:.1f} s; cache: {st['cache']}")
     return 0
 
