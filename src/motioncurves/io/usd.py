@@ -29,8 +29,11 @@ The mapping (knot <-> key), exactly as the USD conformance tests establish it:
   handles still are what Ts computes;
 * inner loops (``Ts.LoopParams``: proto start/end, loops before/after, value offset; deprecated
   in 26.11 but still read) become the channel's ``inner_loop`` (:mod:`motioncurves.loops`), with
-  the authored knots as keys; motioncurves evaluates it exactly by writing it out as keys (what
-  Ts's ``GetKnotsWithInnerLoopsBaked`` gives), and writing restores the loop;
+  the authored knots as keys; motioncurves evaluates it by writing it out as keys (what Ts's
+  ``GetKnotsWithInnerLoopsBaked`` gives), and writing restores the loop. Within the keys the
+  values are Ts's; past the last unrolled knot (before the first) Ts extrapolates from the authored
+  end knot that the loop hides, motioncurves from the unrolled one, so the two differ there
+  (docs/interchange.md, "USD Ts at its edges");
 * value blocks (``InterpValueBlock``, ``ExtrapValueBlock``, blocked time samples) have no
   equivalent (a motion curve has a value everywhere): refused with a FormatError naming the file,
   channel and key.
