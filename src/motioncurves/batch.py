@@ -482,11 +482,25 @@ def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers:
 # -------------------------------------------------------------------------------------------------
 
 
+def _paths_usage(base: Any, usage: str) -> Any:
+    """``base`` writing the ``paths`` positional as ``usage`` in the usage line."""
+
+    class PathsFormatter(base):  # type: ignore[valid-type,misc]
+        def _format_args(self, action: argparse.Action, default_metavar: str) -> str:
+            if action.dest == "paths":
+                return usage
+            return super()._format_args(action, default_metavar)  # type: ignore[no-any-return]
+
+    return PathsFormatter
+
+
 def add_io_arguments(parser: argparse.ArgumentParser, *, transform: bool, default_ext: str = ".json") -> None:
     """Positionals and batch options for a verb: ``IN OUT`` (transform) or ``FILE`` (inspect)."""
     if transform:
-        parser.add_argument("paths", nargs="+", metavar="IN [OUT]",
+        parser.add_argument("paths", nargs="+", metavar="IN OUT",
                             help="IN OUT; with --out-dir, every path is an input (globs, folders, @list files)")
+        # the usage line says both forms (argparse's own, "IN [OUT] [IN [OUT] ...]", read as pairs)
+        parser.formatter_class = _paths_usage(parser.formatter_class, "IN OUT | --out-dir DIR IN [IN ...]")
     else:
         parser.add_argument("paths", nargs="+", metavar="FILE",
                             help="one file, or many (globs, folders, @list files)")

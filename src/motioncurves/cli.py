@@ -27,14 +27,18 @@ from .errors import FormatError, MissingExtra, UsageError, UserError
 
 
 def read_clip(path: str, clip_name: str | None = None, fmt: str | None = None, *, verb: str | None = None,
-              note: bool = True) -> Any:
+              note: bool = True, warn: bool | None = None, strict: bool = False) -> Any:
     """Read any file motioncurves understands (its own format, or what ``mc.io`` reads): the clip
     ``clip_name``, by default the first. Taking the first of several says so on stderr, in one line
-    naming them all (``note=False``: silently, for callers that report it themselves)."""
+    naming them all, and what the reader did not keep is said on stderr as warnings, one line each
+    (:func:`say_notes`); ``note=False``: neither (for callers that report it themselves, or read
+    back a file they wrote), ``warn`` the warnings alone; ``strict``: a reader's note is the error."""
     from . import io as mcio
 
-    clips = mcio.read_clips(Path(path), fmt=fmt)
+    clips = mcio.read_clips(Path(path), fmt=fmt, strict=strict)
     name, clip = mcio.pick_clip(clips, clip_name, path)
+    if note if warn is None else warn:
+        say_notes(verb, clips.notes)
     if note and clip_name is None and len(clips) > 1:
         print(clips_note(verb, path, clips, name), file=sys.stderr)
     return clip
@@ -46,6 +50,94 @@ def clips_note(verb: str | None, path: str, clips: dict[str, Any], kept: str) ->
     more = ", or one file each with --all --out-dir DIR" if verb == "convert" else ""
     return (f"motioncurves {verb or 'read'}: note: {path} holds {len(clips)} clips ({names}); kept the first, "
             f"{kept!r} (choose one with --clip NAME{more})")
+
+
+#: a note shared by more than this many channels is said once, with the count and the first names
+SHARED_OVER = 3
+
+
+_NUMBER = r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w])"
+
+
+def _template(channel: str | None, text: str, figures: bool = False) -> str:
+    """``text`` with ``channel`` and its node (the name before its last dot) as ``<channel>`` and
+    ``<node>`` (the same note of many channels: ``Hips.rotateOrder xyz`` on ``Hips.Zrotation``);
+    ``figures``: every number as ``#`` too (a measurement each channel has its own of)."""
+    import re
+
+    out = text
+    if channel:
+        out = out.replace(channel, "<channel>")
+        node = channel.rpartition(".")[0]
+        if node:
+            out = re.sub(rf"(?<![\w.]){re.escape(node)}(?![\w])", "<node>", out)
+    return re.sub(_NUMBER, "#", out) if figures else out
+
+
+def note_groups(items: Sequence[tuple[str | None, str]], *,
+                over: int = SHARED_OVER) -> list[tuple[list[int], str, str]]:
+    """Notes as ``(channel, text)`` pairs grouped, in their order: a note more than ``over``
+    channels share is one group ``(indices, text, how)`` where the first of them appears, ``how``
+    saying what differs between them: ``"same"`` nothing (the text), ``"names"`` their own names
+    (the text with ``<channel>`` and ``<node>``, :func:`_template`), ``"figures"`` numbers too (a
+    measurement each has its own of: the first's text). Every other note is a group of its own,
+    ``([i], text, "same")``."""
+    keyed: dict[str, list[int]] = {}
+    for i, (ch, text) in enumerate(items):
+        keyed.setdefault(_template(ch, text, figures=True) if ch else f"\0{i}", []).append(i)
+    out: list[tuple[list[int], str, str]] = []
+    for idx in keyed.values():
+        if len(idx) > over and len({items[i][0] for i in idx}) == len(idx):
+            texts = {items[i][1] for i in idx}
+            named = {_template(items[i][0], items[i][1]) for i in idx}
+            if len(texts) == 1:
+                out.append((idx, texts.pop(), "same"))
+            elif len(named) == 1:
+                out.append((idx, named.pop(), "names"))
+            else:
+                out.append((idx, items[idx[0]][1], "figures"))
+        else:
+            out.extend(([i], items[i][1], "same") for i in idx)
+    return sorted(out, key=lambda g: g[0][0])
+
+
+#: what a group's line adds where the channels' notes differ (:func:`note_groups`' ``how``)
+DIFFERS = {"same": "", "names": "", "figures": "; the figures are the first's, each channel has its own"}
+
+
+def channels_text(names: Sequence[Any], shown: int = SHARED_OVER) -> str:
+    """``60 channels (a, b, c, and 57 more)``: a group's count and its first names."""
+    listed = ", ".join(str(n) for n in names[:shown])
+    return f"{len(names)} channels ({listed}{f', and {len(names) - shown} more' if len(names) > shown else ''})"
+
+
+def say_notes(verb: str | None, notes: Sequence[Any]) -> None:
+    """Print a reader's notes (:attr:`motioncurves.io.Clips.notes`) on stderr as warnings, one line
+    each, ``motioncurves VERB: warning: FILE: channel C: ...``; a note more than three channels
+    share once, ``FILE: 60 channels (a, b, c, and 57 more): ...``, with the lines where the note
+    names one (Maya's)."""
+    import re
+
+    head = f"motioncurves {verb or 'read'}: warning: "
+    items: list[tuple[str | None, str]] = []
+    lines: list[str | None] = []
+    for n in notes:
+        msg = str(getattr(n, "message", n))
+        m = re.match(r"line (\d+): ", msg)
+        lines.append(m.group(1) if m else None)
+        rest = msg[m.end():] if m else msg
+        place = "".join(f", {k} {getattr(n, k, None)}" for k in ("key", "field") if getattr(n, k, None) is not None)
+        items.append((getattr(n, "channel", None), f"{getattr(n, 'file', None) or ''}\0{place}\0{rest}"))
+    for idx, text, how in note_groups(items):
+        if len(idx) == 1:
+            print(head + str(notes[idx[0]]), file=sys.stderr)
+            continue
+        file, place, rest = text.split("\0")
+        at = [ln for ln in (lines[i] for i in idx) if ln is not None]
+        where = f"lines {', '.join(at[:3])}{', ...' if len(at) > 3 else ''}" if at else ""
+        tail = "; ".join(x for x in (where, DIFFERS[how].lstrip("; ")) if x)
+        print(f"{head}{file + ': ' if file else ''}{channels_text([items[i][0] for i in idx])}{place}: {rest}"
+              + (f" ({tail})" if tail else ""), file=sys.stderr)
 
 
 def _floats(text: str, what: str) -> list[float]:
@@ -175,7 +267,13 @@ def cmd_info(args: argparse.Namespace) -> int:
     from . import io as mcio
     from .analysis import describe_clip
 
-    clips = mcio.read_clips(Path(args.file))
+    if Path(args.file).is_dir():
+        raise UserError(f"{args.file} is a directory: info describes one file; give a file in it (check "
+                        f"{args.file} checks every file in it, report {args.file} --out-dir DIR reports on each)")
+    from .io.cli import _format_name
+
+    clips = mcio.read_clips(Path(args.file), fmt=_format_name(args.from_format), strict=args.strict)
+    say_notes("info", clips.notes)
     if args.clip is not None or len(clips) == 1:
         name, clip = mcio.pick_clip(clips, args.clip, args.file)
         facts = describe_clip(clip)
@@ -238,7 +336,8 @@ def _print_facts(title: str, clip: Any, facts: dict[str, Any]) -> None:
 
 
 def check_one(args: argparse.Namespace) -> int:
-    read_clip(args.file, args.clip, note=False)  # every clip of the file is read (and so checked)
+    # every clip of the file is read (and so checked); what the reader did not keep is said
+    read_clip(args.file, args.clip, note=False, warn=True, strict=bool(getattr(args, "strict", False)), verb="check")
     print("ok")
     return 0
 
@@ -354,6 +453,10 @@ def _sparkline(v: np.ndarray, width: int = 32) -> str:
 
 VERBS: dict[str, Callable[[argparse.Namespace], int]] = {}
 
+#: the help of ``--strict`` (convert, check, info)
+_STRICT_HELP = ("what the reader does not keep (a warning on stderr: an attribute or channel not read, a layer "
+                "not read ...) is an error (exit 1)")
+
 
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="motioncurves", description="Animation motion curves: sample, inspect, check.")
@@ -381,9 +484,13 @@ def build_parser() -> argparse.ArgumentParser:
     i.add_argument("file")
     i.add_argument("--format", choices=("text", "json"), default="text")
     i.add_argument("--clip")
+    i.add_argument("--from", dest="from_format", metavar="F", help="the format of FILE (default from its extension)")
+    i.add_argument("--strict", action="store_true", help=_STRICT_HELP)
 
-    c = verb("check", cmd_check, "Validate files: prints ok, or one line naming the problem (exit 1).")
+    c = verb("check", cmd_check, "Validate files: prints ok, or one line naming the problem (exit 1); what the "
+                                 "reader does not keep is a warning on stderr (--strict: an error).")
     c.add_argument("--clip")
+    c.add_argument("--strict", action="store_true", help=_STRICT_HELP)
     from . import batch
 
     batch.add_io_arguments(c, transform=False)

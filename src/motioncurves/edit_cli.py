@@ -435,9 +435,9 @@ def cmd_retime(args: argparse.Namespace) -> int:
         prog(0.4)
         if args.fps is not None:
             out = edit.change_fps(out, args.fps, keep=args.keep)
-        if args.unit == "seconds":
+        if args.unit in ("seconds", "second"):
             out = edit.to_seconds(out)
-        elif args.unit == "frames":
+        elif args.unit in ("frames", "frame"):
             out = edit.to_frames(out)
         if args.snap:
             out = edit.snap_to_frames(out, on_collision=args.on_collision)
@@ -795,7 +795,8 @@ def register(sub: Any) -> None:
     p.add_argument("--fps", type=float, help="change the frame rate")
     p.add_argument("--keep", choices=("time", "frames"), default="time",
                    help="with --fps: keep keys at the same seconds (default) or on the same frame numbers")
-    p.add_argument("--unit", choices=("seconds", "frames"), help="convert the time unit")
+    p.add_argument("--unit", choices=("seconds", "frames", "second", "frame"), metavar="{seconds,frames}",
+                   help="convert the time unit (second or frame also, as convert --time-unit)")
     p.add_argument("--snap", action="store_true", help="round key times to whole frames")
     p.add_argument("--on-collision", choices=("error", "keep_first", "keep_last"), default="error",
                    help="with --snap: keys landing on the same frame")

@@ -4,7 +4,8 @@ Every reader returns :class:`~motioncurves.clip.Clip` objects, every writer take
 are :class:`~motioncurves.errors.FormatError` naming the file and the place. :func:`read_any`
 and :func:`write_any` pick the format from the file extension (or an explicit ``fmt``); a source
 holding several clips (a glTF file with several animations) gives the one named by ``clip``, by
-default the first; :func:`read_clips` gives every clip of a file. A ``.json`` file is a
+default the first; :func:`read_clips` gives every clip of a file, and in ``notes`` what the
+reader noticed and did not keep (``strict``: the first is the error). A ``.json`` file is a
 motioncurves document unless its content is a Lottie one.
 
 Formats are registered in ``READERS`` / ``WRITERS`` as ``"module:function"`` so that importing
@@ -27,7 +28,7 @@ if TYPE_CHECKING:
 
     from ..clip import Clip
 
-__all__ = ["format_of", "extensions", "read_any", "write_any"]
+__all__ = ["format_of", "extensions", "read_any", "read_clips", "Clips", "write_any"]
 
 #: Told, in this context, of every file :func:`read_clips` reads, ``f("read", path, clips, format)``
 #: (the clips by name), and every file :func:`write_any` writes, ``f("written", path, clip, format)``
@@ -180,20 +181,118 @@ def _is_lottie(path: str | os.PathLike[str]) -> bool:
 MULTI_CLIP = frozenset({"gltf", "fbx"})
 
 
-def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None) -> dict[str, Any]:
-    """Every clip of a file, by name, in the file's order.
+class Clips(dict):  # type: ignore[type-arg]
+    """Every clip of a file, by name (a ``dict``), and the reader's ``notes``.
 
-    A format holding several clips (``MULTI_CLIP``) gives them all (refused when there are
-    none); a single-clip format gives ``{"": clip}``.
+    Parameters
+    ----------
+    clips : mapping of str to Clip
+        The clips, in the file's order.
+    notes : list of FormatError, optional
+        What the reader noticed and did not keep.
+
+    Attributes
+    ----------
+    notes : list of FormatError
+        One per thing the file holds that the clips do not keep (an attribute not read, a channel
+        of a kind motioncurves does not read, a layer not read ...), each naming the file and,
+        where there is one, the channel, key and field: ``str(note)`` is its one line. Not raised
+        (``read_clips(..., strict=True)`` raises the first instead).
+
+    Notes
+    -----
+    A ``dict`` of clips as :func:`read_clips` always returned, with ``notes`` beside them: the
+    notes of this read, not stored in the clips' ``meta`` (a document saved from them and read
+    again has no notes of its own).
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): what each reader
+       notes.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import Clips
+    >>> clips = Clips({"": mc.Clip({"a": mc.Curve([mc.Key(0, 1.0)])})})
+    >>> list(clips), clips.notes
+    ([''], [])
     """
+
+    def __init__(self, clips: Mapping[str, Clip] | None = None, notes: list[FormatError] | None = None) -> None:
+        super().__init__(clips or {})
+        self.notes: list[FormatError] = list(notes or [])
+
+
+def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None, strict: bool = False,
+               **options: Any) -> Clips:
+    """Every clip of a file, by name, in the file's order, with what the reader did not keep.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file.
+    fmt : str, optional
+        The format (default from the extension, :func:`format_of`).
+    strict : bool, default False
+        A note is an error: raise the first (:class:`~motioncurves.errors.FormatError`, saying how
+        many more there are) instead of returning it in ``notes``.
+    **options
+        The reader's keywords: ``interp``, ``time_unit``, ``fps`` (CSV, :func:`~motioncurves.io.csv.read_csv`),
+        ``length_unit`` (BVH), ``prims`` (USD), ``layer`` (FBX).
+
+    Returns
+    -------
+    Clips
+        A ``dict`` of the clips by name (``{"": clip}`` for a one-clip format; a format holding
+        several, ``MULTI_CLIP``, gives them all, and is refused when it holds none), and ``notes``,
+        the reader's notes (:class:`Clips`).
+
+    Raises
+    ------
+    FormatError
+        For a file the reader refuses, naming the file and the place; with ``strict`` for the
+        first note.
+
+    Notes
+    -----
+    The notes by format: Maya the attributes not read and a file cut short; glTF the channels not
+    read (``KHR_animation_pointer`` targets); FBX the layers not read and counted repetitions that
+    read differently; USD the time-sampled attributes of a type not read (``xformOp:translate``
+    ...); Lottie what was baked or not read. BVH, CSV and motioncurves documents refuse what they
+    cannot read, so they have none. The command line prints them, one line each (a note shared by
+    many channels once, with a count), and ``--strict`` makes them errors.
+
+    References
+    ----------
+    .. [1] motioncurves documentation, "Interchange" (``docs/interchange.md``): what each format
+       keeps, converts and refuses.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.io import read_clips, write_any
+    >>> _ = write_any(mc.Clip({"ball.tz": mc.Curve([mc.Key(0, 0.0), mc.Key(12, 1.0)])}), "ball.csv")
+    >>> clips = read_clips("ball.csv", fps=30)
+    >>> clips[""].fps, clips.notes
+    (30.0, [])
+    """
+    from ._notes import notes_of
+
     name = format_of(path, fmt)
-    result = _resolve(READERS[name])(path)
+    reader = _resolve(READERS[name])
+    result = reader(path, strict=strict, **options) if name == "maya" else reader(path, **options)
     if isinstance(result, dict):
         if not result:
             raise FormatError("the file holds no animation", file=str(path))
-        clips = dict(result)
+        clips = Clips(result)
     else:
-        clips = {"": result}
+        clips = Clips({"": result})
+    clips.notes = notes_of(name, path, clips, options)
+    if strict and clips.notes:
+        first, more = clips.notes[0], len(clips.notes) - 1
+        raise FormatError(first.message + (f" (and {more} more note{'s' if more > 1 else ''})" if more else ""),
+                          file=first.file or str(path), channel=first.channel, key=first.key, field=first.field)
     observer = _observer.get()
     if observer is not None:
         observer("read", os.fspath(path), clips, name)
@@ -212,7 +311,8 @@ def pick_clip(clips: dict[str, Any], clip: str | None, file: str | os.PathLike[s
     return clip, clips[clip]
 
 
-def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None) -> Any:
+def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None,
+             strict: bool = False, **options: Any) -> Any:
     """Read one clip from any supported file.
 
     Parameters
@@ -224,6 +324,10 @@ def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str 
         stacks); default the first.
     fmt : str, optional
         The format (default from the extension, :func:`format_of`).
+    strict : bool, default False
+        What the reader notes (what it does not keep) is an error (:func:`read_clips`).
+    **options
+        The reader's keywords (:func:`read_clips`).
 
     Returns
     -------
@@ -234,7 +338,7 @@ def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str 
     -----
     Errors are :class:`~motioncurves.errors.FormatError` naming the file and the place; a format
     whose extra is not installed raises an ``ImportError`` naming the ``pip install`` command.
-    ``read_clips`` gives every clip of a file.
+    ``read_clips`` gives every clip of a file, and the reader's notes.
 
     References
     ----------
@@ -250,7 +354,7 @@ def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str 
     >>> read_any("ball.csv").names
     ('ball.tz',)
     """
-    return pick_clip(read_clips(path, fmt=fmt), clip, path)[1]
+    return pick_clip(read_clips(path, fmt=fmt, strict=strict, **options), clip, path)[1]
 
 
 def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, fmt: str | None = None,

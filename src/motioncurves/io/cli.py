@@ -8,9 +8,11 @@ writable ones. A source holding several clips (a glTF file with several animatio
 FBX file's stacks) keeps them all when the target holds several too (glTF); to a one-clip format
 it takes ``--clip NAME``, by default the first, and then says on stderr, in one line, which it
 kept of how many, naming them; ``--all --out-dir DIR`` writes one file per clip instead
-(``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). Format options: ``--strict`` for a Maya
-source (what its reader does not read, said as a warning on stderr, is an error), ``--fps``,
-``--time-unit``, ``--interp`` for a CSV source, ``--length-unit`` for a BVH source, ``--base`` and
+(``--name`` with ``{clip}``, default ``{stem}_{clip}{ext}``). What the reader did not keep
+(:attr:`motioncurves.io.Clips.notes`) is said on stderr as warnings, one line each (a note more
+than three channels share once, with the count); ``--strict``, for every source, makes the first
+the error. Format options: ``--fps``, ``--time-unit`` (``frame``/``frames`` or
+``second``/``seconds``), ``--interp`` for a CSV source, ``--length-unit`` for a BVH source, ``--base`` and
 ``--tolerance`` for a glTF target, ``--max-error DEGREES`` for a USD or Maya target (a rotation
 (quaternion) channel is written as Euler angles ``rotateX/Y/Z`` in degrees, within that angle,
 measured on the file read back), ``--frames A:B``, ``--step S`` and ``--max-rows N`` for
@@ -18,7 +20,8 @@ a CSV target (the rows sampled; more than :data:`motioncurves.io.csv.MAX_ROWS` a
 ``--max-rows`` allows them). ``--report`` for every target: the writer's report as JSON on stdout
 (per channel the error measured on the file written and read back, USD through pxr.Ts too, and
 notes on what the format cannot hold; infinite figures are ``null`` with a note); the notes also
-go to stderr. Bad input exits 1 with one line on stderr, and the output file is
+go to stderr (a note more than three channels share, their names aside, once with the count, for
+every target). Bad input exits 1 with one line on stderr, and the output file is
 written atomically: a failed conversion leaves an existing OUT untouched.
 """
 
@@ -62,7 +65,8 @@ def register(subparsers: Any) -> None:
                    help="write every clip of a source holding several to its own file (needs --out-dir DIR; "
                         "--name with {clip})")
     p.add_argument("--fps", type=float, help="CSV source: frames per second (default 24)")
-    p.add_argument("--time-unit", choices=("frame", "second"), help="CSV source: the unit of the time column")
+    p.add_argument("--time-unit", choices=tuple(TIME_UNIT_NAMES), metavar="{frame,second}",
+                   help="CSV source: the unit of the time column (frames or seconds also)")
     p.add_argument("--interp", choices=("linear", "constant"), help="CSV source: the keys' interpolation")
     p.add_argument("--length-unit", help="BVH source: the unit of the position channels (e.g. cm)")
     p.add_argument(
@@ -80,8 +84,8 @@ def register(subparsers: Any) -> None:
              "read back (USD through pxr.Ts too), and notes on what the format cannot hold"
     )
     p.add_argument("--strict", action="store_true",
-                   help="Maya source: what the reader does not read (an unknown or unsupported animCurve attribute, "
-                        "a .ma cut short) is an error, not a warning")
+                   help="what the reader does not keep, said as a warning on stderr (an unknown or unsupported Maya "
+                        "attribute, a glTF channel, USD attribute or FBX layer not read ...), is an error (exit 1)")
     p.add_argument("--frames", metavar="A:B", help="CSV target: the first and last frame sampled (default: the "
                                                    "whole frames covering the keys)")
     p.add_argument("--step", type=float, metavar="FRAMES", help="CSV target: sample every FRAMES (default 1)")
@@ -254,9 +258,15 @@ def _csv_target_options(args: argparse.Namespace, dst: str) -> dict[str, Any]:
     return opts
 
 
+#: ``--time-unit`` (CSV source) and ``retime --unit``: either spelling, singular or plural
+TIME_UNIT_NAMES = {"frame": "frame", "frames": "frame", "second": "second", "seconds": "second"}
+
+
 def _read_source(args: argparse.Namespace, src: str) -> dict[str, Any]:
-    """Every clip of IN by name (``{"": clip}`` for a one-clip format), read with the source options."""
+    """Every clip of IN by name (``{"": clip}`` for a one-clip format), read with the source options;
+    what the reader did not keep is said on stderr, one line each (``--strict``: the error)."""
     from .. import io as mcio
+    from ..cli import say_notes
 
     csv_opts = {
         k: v
@@ -265,6 +275,8 @@ def _read_source(args: argparse.Namespace, src: str) -> dict[str, Any]:
     }
     if csv_opts and src != "csv":
         raise UsageError(f"--{next(iter(csv_opts)).replace('_', '-')} applies to a CSV source, not {src}")
+    if "time_unit" in csv_opts:
+        csv_opts["time_unit"] = TIME_UNIT_NAMES[csv_opts["time_unit"]]
     if args.length_unit is not None:
         if src != "bvh":
             raise UsageError(f"--length-unit applies to a BVH source, not {src}")
@@ -273,33 +285,15 @@ def _read_source(args: argparse.Namespace, src: str) -> dict[str, Any]:
         if args.length_unit.lower() not in METRES:
             raise UsageError(f"unknown --length-unit {args.length_unit!r}; known: "
                             f"{', '.join(u for u in METRES if len(u) <= 2)} (or their names, e.g. centimetres)")
-    if src == "csv" and csv_opts:
-        if args.clip is not None:
-            raise UsageError("a CSV file holds a single clip: --clip does not apply")
-        from .csv import read_csv
-
-        return {"": read_csv(args.input, **csv_opts)}
-    if src == "bvh" and args.length_unit is not None:
-        if args.clip is not None:
-            raise UsageError("a BVH file holds a single clip: --clip does not apply")
-        from .bvh import read_bvh
-
-        return {"": read_bvh(args.input, length_unit=args.length_unit)}
-    if getattr(args, "strict", False) and src != "maya":
-        raise UsageError(f"--strict applies to a Maya source, not {src}")
-    if src == "maya":
-        from .maya import read_maya
-
-        clip = read_maya(args.input, strict=bool(getattr(args, "strict", False)))
-        mcio.pick_clip({"": clip}, args.clip, args.input)  # (--clip does not apply)
-        for note in ((clip.meta or {}).get("maya") or {}).get("notes", []):  # what the reader did not read
-            print(f"motioncurves convert: warning: {note}", file=sys.stderr)
-        return {"": clip}
-    clips = mcio.read_clips(args.input, fmt=src)
+        csv_opts["length_unit"] = args.length_unit
+    if csv_opts and args.clip is not None:
+        raise UsageError(f"a {src.upper()} file holds a single clip: --clip does not apply")
+    clips = mcio.read_clips(args.input, fmt=src, strict=bool(getattr(args, "strict", False)), **csv_opts)
+    say_notes("convert", clips.notes)
     if args.clip is not None:
         name, clip = mcio.pick_clip(clips, args.clip, args.input)
         return {name: clip}
-    return clips
+    return dict(clips)
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
@@ -364,7 +358,11 @@ MULTI_CLIP_TARGETS = frozenset({"gltf"})
 def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = None,
                   out: str | None = None) -> None:
     """A writer's notes on stderr, and with ``--report`` its report (JSON) on stdout; a
-    motioncurves document is measured here (read back against the clip)."""
+    motioncurves document is measured here (read back against the clip). A note more than three
+    channels share (the same text, their own names aside) is said once, with the count and the
+    first names (:func:`motioncurves.cli.note_groups`), for every target."""
+    from ..cli import DIFFERS, SHARED_OVER, channels_text, note_groups
+
     if dst == "motioncurves" and clip is not None and out is not None:
         from .. import io as mcio
         from .readback import report_of_file
@@ -374,14 +372,24 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
     if dst == "gltf" and isinstance(result, dict):
         for note in result.get("notes", []):
             print(f"motioncurves convert: note: {note}", file=sys.stderr)
+        resampled: dict[str, list[tuple[str, dict[str, Any]]]] = {}  # by interpolation
         for aname, anim in result.get("animations", {}).items():
             for name, ch in anim.get("channels", {}).items():
                 if ch.get("method") == "resampled":
-                    print(
-                        f"motioncurves convert: note: {aname}/{name} resampled to {ch['keys']} "
-                        f"{ch['interpolation']} keys, max error {ch['max_error']:.3g}",
-                        file=sys.stderr,
-                    )
+                    resampled.setdefault(str(ch.get("interpolation")), []).append((f"{aname}/{name}", ch))
+        for interp, chans in resampled.items():
+            if len(chans) <= SHARED_OVER:
+                for name, ch in chans:
+                    print(f"motioncurves convert: note: {name} resampled to {ch['keys']} {interp} keys, "
+                          f"max error {ch['max_error']:.3g}", file=sys.stderr)
+                continue
+            keys = [int(ch["keys"]) for _, ch in chans]
+            errs = [(float(ch["max_error"]), name) for name, ch in chans
+                    if isinstance(ch.get("max_error"), (int, float)) and math.isfinite(ch["max_error"])]
+            worst = f", largest error {max(errs)[0]:.3g} ({max(errs)[1]})" if errs else ""
+            print(f"motioncurves convert: note: {channels_text([n for n, _ in chans])} resampled to "
+                  f"{min(keys)}{'' if min(keys) == max(keys) else f'-{max(keys)}'} {interp} keys{worst} "
+                  "(--report lists each)", file=sys.stderr)
     elif isinstance(result, dict):
         renamed = {name: entry["name_in_file"] for name, entry in result.items()
                    if isinstance(entry, dict) and entry.get("name_in_file") is not None}
@@ -389,12 +397,7 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
                   if isinstance(entry, dict) and isinstance(entry.get("euler"), dict)}
         maya_names = {name: entry["maya_name"] for name, entry in result.items()
                       if isinstance(entry, dict) and isinstance(entry.get("maya_name"), str)}
-        shared: dict[str, list[str]] = {}  # a BVH note repeated on many channels: said once, with a count
-        if dst == "bvh":
-            for name, entry in result.items():
-                for note in entry.get("notes", []) if isinstance(entry, dict) else []:
-                    shared.setdefault(note, []).append(name)
-            shared = {note: names for note, names in shared.items() if len(names) > 3}
+        said: list[tuple[str | None, str]] = []  # (channel, note): a note many channels share is said once
         for name, entry in result.items():
             for note in entry.get("notes", []) if isinstance(entry, dict) else []:
                 if name in renamed and note.startswith("read back as "):
@@ -403,12 +406,13 @@ def _print_result(args: argparse.Namespace, dst: str, result: Any, clip: Any = N
                     continue  # said once below
                 if name in eulers and note.startswith("rotation (quaternion) written as Euler angles"):
                     continue  # said once for all of them below
-                if note in shared:
-                    continue  # said once below
-                print(f"motioncurves convert: note: {name}: {note}", file=sys.stderr)
-        for note, names in shared.items():
-            print(f"motioncurves convert: note: {len(names)} channels ({', '.join(names[:3])}, and "
-                  f"{len(names) - 3} more): {note} (--report lists each)", file=sys.stderr)
+                said.append((name, note))
+        for idx, note, how in note_groups(said):
+            if len(idx) == 1:
+                print(f"motioncurves convert: note: {said[idx[0]][0]}: {note}", file=sys.stderr)
+            else:
+                print(f"motioncurves convert: note: {channels_text([said[i][0] for i in idx])}: {note} "
+                      f"(--report lists each{DIFFERS[how]})", file=sys.stderr)
         if dst == "bvh":
             print(f"motioncurves convert: note: {_worst_line(result)}", file=sys.stderr)
         if eulers:  # one line for every rotation written as Euler angles (--report has each channel's)

@@ -426,6 +426,7 @@ def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key:
         if specs:  # every channel of the stack in one key table
             channels.update(zip(spec_names, columns.curves(specs, spec_names, file), strict=True))
         cmeta = {"fbx": {"stack": sname, "layer": None if ly is None else ly["name"],
+                         "layers": [x["name"] for x in st["layers"] if any(any(ap["curves"]) for ap in x["props"])],
                          "time_begin": st["time_begin"], "time_end": st["time_end"]}}
         key = sname if sname not in clips else f"{sname}#{len(clips)}"
         clips[key] = Clip(channels, fps=fps, time_unit="second", meta=cmeta)  # type: ignore[arg-type]

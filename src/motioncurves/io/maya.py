@@ -223,6 +223,8 @@ class _Raw:
         self.channel: str | None = None
         #: the key count ``setAttr -s N ".ktv[...]"`` declares, and its line
         self.declared: tuple[int, int] | None = None
+        #: the unknown attributes set on the node and their lines (named when it has no keys)
+        self.unknown: list[str] = []
 
 
 #: attributes of an animCurve node the reader applies (short names, as Maya writes a .ma)
@@ -375,6 +377,7 @@ class _MaState:
                 self.note(f"attribute '.{name}' ({CURVE_NOT_READ[name]}) of an {cur.kind} node is not read",
                           cur.name, line, f".{name}")
             else:
+                cur.unknown.append(f"'.{name}' (line {line})")
                 self.note(f"unknown attribute '.{name}' on an {cur.kind} node (Maya's animCurve has no such "
                           "attribute; misspelt?), not read", cur.name, line, f".{name}")
         elif name == "tan" and vals:
@@ -678,7 +681,8 @@ def _ma_curve(r: _Raw, fps: float, file: str, channel: str, meta: dict[str, Any]
     ctx = {"file": file, "channel": channel}
     idx = sorted(r.times)
     if not idx:
-        raise FormatError("the curve has no keys (.ktv)", **_where(ctx))
+        raise FormatError("the curve has no keys (.ktv)" + (f"; its node sets {', '.join(r.unknown)}, which the "
+                          "reader does not know (.ktv misspelt?)" if r.unknown else ""), **_where(ctx))
     times = [r.times[i] for i in idx]
     values = [r.values[i] for i in idx]
     a = r.arrays
