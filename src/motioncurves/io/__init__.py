@@ -17,7 +17,7 @@ from __future__ import annotations
 import contextvars
 import importlib
 import os
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -181,6 +181,11 @@ def _is_lottie(path: str | os.PathLike[str]) -> bool:
 MULTI_CLIP = frozenset({"gltf", "fbx"})
 
 
+#: a reader's keyword value: ``interp``, ``time_unit``, ``length_unit`` (str), ``fps`` (float),
+#: ``layer`` (int or str), ``prims`` (str or a sequence of them)
+ReaderOption = str | float | Sequence[str] | None
+
+
 class Clips(dict):  # type: ignore[type-arg]
     """Every clip of a file, by name (a ``dict``), and the reader's ``notes``.
 
@@ -225,7 +230,7 @@ class Clips(dict):  # type: ignore[type-arg]
 
 
 def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None, strict: bool = False,
-               **options: Any) -> Clips:
+               **options: ReaderOption) -> Clips:
     """Every clip of a file, by name, in the file's order, with what the reader did not keep.
 
     Parameters
@@ -312,7 +317,7 @@ def pick_clip(clips: dict[str, Any], clip: str | None, file: str | os.PathLike[s
 
 
 def read_any(path: str | os.PathLike[str], *, clip: str | None = None, fmt: str | None = None,
-             strict: bool = False, **options: Any) -> Any:
+             strict: bool = False, **options: ReaderOption) -> Any:
     """Read one clip from any supported file.
 
     Parameters

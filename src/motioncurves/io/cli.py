@@ -36,7 +36,7 @@ from typing import Any
 
 import numpy as np
 
-from ..cli import UsageError
+from ..errors import UsageError
 
 __all__ = ["register", "cmd_convert", "cmd_to_euler"]
 
