@@ -8,6 +8,7 @@ import shutil
 import signal
 import threading
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -306,3 +307,42 @@ def test_summary_keeps_what_the_single_file_command_says(verb: str, opts: list[s
         assert said and said[0].startswith(f"motioncurves {verb}")
     text = (out / "summary.txt").read_text()
     assert all(f"    {n}\n" in text for n in said)
+
+
+def _dies_once(args: Any) -> int:
+    """A verb whose worker process dies outright the first time it runs (in any worker)."""
+    marker = Path(args.input).parent / "died"
+    if not marker.exists():
+        marker.write_text("x")
+        os._exit(3)
+    Path(args.output).write_text("done")
+    return 0
+
+
+def test_a_killed_pool_worker_is_replaced_and_its_jobs_run_again(tmp_path: Path) -> None:
+    """Without --scheduler many inputs run on the local process pool; a worker killed outright
+    breaks that pool, and the chunks it had not finished run on a new one (as Dask retries)."""
+    ins = []
+    for i in range(4):
+        p = tmp_path / f"in{i}.txt"
+        p.write_text("x")
+        ins.append(str(p))
+    jobs = [batch.Job(p, p + ".out") for p in ins]
+    summary = batch.run_batch("convert", _dies_once, {}, jobs, workers=2)
+    assert summary.scheduler == "local process pool"
+    assert sorted(r.input for r in summary.results) == sorted(ins)  # each job once
+    assert [r.status for r in summary.results] == ["ok"] * 4, [r.message for r in summary.results]
+    assert all(Path(p + ".out").read_text() == "done" for p in ins)
+
+
+def test_a_worker_that_always_dies_fails_its_jobs_after_two_retries(tmp_path: Path) -> None:
+    p = tmp_path / "in.txt"
+    p.write_text("x")
+    jobs = [batch.Job(str(p), str(p) + ".out"), batch.Job(str(p), str(p) + ".out2")]
+    summary = batch.run_batch("convert", _always_dies, {}, jobs, workers=2)
+    assert [r.status for r in summary.results] == ["error", "error"]
+    assert all("task failed" in r.message for r in summary.results)
+
+
+def _always_dies(args: Any) -> int:
+    os._exit(3)

@@ -6,11 +6,13 @@ path per line). With ``--out-dir DIR`` every positional argument is an input and
 output is written to DIR under a name pattern; without it the transforming verbs keep their
 ``IN OUT`` form.
 
-Work runs through Dask (dask.distributed, the ``[batch]`` extra) when it is installed: a
-``LocalCluster`` of worker processes on the local cores for many inputs, or an existing cluster
-given by ``--scheduler tcp://HOST:PORT`` (which needs Dask); without Dask, many inputs run on a
-local pool of worker processes (:mod:`concurrent.futures`). ``--workers N`` bounds either. A
-single input never starts a cluster. Workers read and write files by path (shared storage),
+Many inputs run on a local pool of worker processes (:mod:`concurrent.futures`), or on an
+existing Dask cluster given by ``--scheduler tcp://HOST:PORT`` (dask.distributed, the ``[batch]``
+extra). ``--workers N`` bounds the pool. A local Dask ``LocalCluster`` is not started: for the same
+work it cost twice the CPU of the pool (4 BVH takes converted: 13-17 s against 6-10 s of CPU,
+20-27 s against 8-16 s wall on 2 cores). A worker killed outright breaks the pool; the chunks it
+had not finished run again on a new pool (twice at most), as Dask retries a lost worker's tasks.
+A single input runs in the calling process. Workers read and write files by path (shared storage),
 never through the scheduler's memory: a task is (verb, options, input path, output path) and
 returns a small result record.
 
@@ -339,8 +341,8 @@ def _progress(total: int, verb: str) -> Any:
 def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequence[Job], *,
               workers: int | None = None, scheduler: str | None = None,
               on_result: Callable[[Result], None] | None = None) -> Summary:
-    """Run ``jobs`` through ``verb``: in-process for one job, else on a Dask cluster (a local
-    process pool when Dask is not installed and no ``scheduler`` is given)."""
+    """Run ``jobs`` through ``verb``: in-process for one job, else on a local process pool, or on
+    the Dask cluster at ``scheduler``."""
     summary = Summary(verb_name)
     start = time.perf_counter()
     if not jobs:
@@ -357,7 +359,7 @@ def run_batch(verb_name: str, verb: Verb, options: dict[str, Any], jobs: Sequenc
     try:
         if len(jobs) == 1 and scheduler is None:
             record(run_job(verb, options, jobs[0]))
-        elif scheduler is None and not have_dask():
+        elif scheduler is None:  # (a Dask LocalCluster took twice the CPU of this pool for the same work)
             _run_pool(verb, options, jobs, workers, summary, record)
         else:
             _run_dask(verb, options, jobs, workers, scheduler, summary, record)
@@ -409,27 +411,39 @@ def _run_pool(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers:
     """Many jobs on a local pool of worker processes (no Dask): the same tasks and results."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
 
     n = max(1, min(workers or os.cpu_count() or 1, len(jobs)))
     summary.scheduler = "local process pool"
     summary.workers = n
-    chunks = _chunks(jobs, n)
-    pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"))
-    try:
-        by_future = {pool.submit(run_jobs, verb, options, c): c for c in chunks}
-        for fut in as_completed(by_future):
-            try:
-                results = fut.result()
-            except Exception as e:  # the task itself could not run (its worker died, ...)
-                results = [Result(j.input, j.output, "error", 0.0, f"{j.input}: task failed: {e}")
-                           for j in by_future[fut]]
-            for res in results:
-                record(res)
-    except KeyboardInterrupt:
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+    pending = _chunks(jobs, n)
+    for attempt in range(3):  # a killed worker breaks the pool: its unfinished chunks go to a new one (twice)
+        pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"))
+        lost: list[list[Job]] = []
+        try:
+            by_future = {pool.submit(run_jobs, verb, options, c): c for c in pending}
+            for fut in as_completed(by_future):
+                try:
+                    results = fut.result()
+                except BrokenProcessPool as e:
+                    if attempt < 2:
+                        lost.append(by_future[fut])
+                        continue
+                    results = [Result(j.input, j.output, "error", 0.0, f"{j.input}: task failed: {e}")
+                               for j in by_future[fut]]
+                except Exception as e:  # the task itself could not run
+                    results = [Result(j.input, j.output, "error", 0.0, f"{j.input}: task failed: {e}")
+                               for j in by_future[fut]]
+                for res in results:
+                    record(res)
+        except KeyboardInterrupt:
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+        if not lost:
+            return
+        pending = lost
 
 
 def _run_dask(verb: Verb, options: dict[str, Any], jobs: Sequence[Job], workers: int | None,
