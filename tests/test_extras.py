@@ -65,6 +65,7 @@ def test_require_raises_missing_extra(monkeypatch: pytest.MonkeyPatch) -> None:
     (("matplotlib",), "plot", ["report", str(EXAMPLE), "--plot", "{tmp}/report.png"]),
     (("starlette", "uvicorn", "websockets"), "editor", ["edit", "{tmp}/new.json", "--no-browser"]),
     (("pygltflib",), "gltf", ["convert", "{tmp}/in.gltf", "{tmp}/out.json"]),
+    (("pygltflib",), "gltf", ["convert", str(EXAMPLE), "{tmp}/out.glb"]),  # writing reads the file back
     (("pxr",), "usd", ["convert", str(EXAMPLE), "{tmp}/out.usda"]),
     (("ufbx",), "fbx", ["convert", "{tmp}/in.fbx", "{tmp}/out.json"]),
     (("dask", "distributed"), "batch", ["check", str(EXAMPLE), str(EXAMPLE), "--scheduler", "tcp://127.0.0.1:1"]),
@@ -80,6 +81,8 @@ def test_cli_names_the_missing_extra(tmp_path: Path, monkeypatch: pytest.MonkeyP
     assert code == 1, err
     one_line_naming(err, extra)
     assert not any(p.name.startswith(("out", "ball", "report", "new")) for p in tmp_path.iterdir())
+    if argv[-1].endswith(".glb"):
+        assert "writing glTF" in err  # not "reading": the user asked to write
 
 
 def test_many_inputs_run_on_a_local_pool_without_dask(tmp_path: Path, monkeypatch: pytest.MonkeyPatch,

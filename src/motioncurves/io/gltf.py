@@ -2423,6 +2423,10 @@ def write_gltf(
     >>> ch["interpolation"], ch["method"], ch["max_error"] < 1e-6
     ('CUBICSPLINE', 'exact', True)
     """
+    from ..errors import require
+
+    # before any work: the report reads the written file back with read_gltf, which needs it
+    require("pygltflib", "gltf", "writing glTF (its report reads the written file back)")
     from ..format import write_atomic
 
     file = str(path)
