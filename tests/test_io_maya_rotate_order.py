@@ -103,3 +103,16 @@ def test_the_blender_import_turns_channels_without_an_order_as_the_preview_does(
                                 @ Rotation.from_euler("z", angles[:, 2], degrees=True).as_matrix())
     got = Rotation.from_euler(mode.lower(), angles[:, ["XYZ".index(c) for c in mode]], degrees=True)
     assert (want.inv() * got).magnitude().max() < 1e-12
+
+
+def test_the_unknown_length_unit_note_blames_bvh_only_for_a_bvh_source(tmp_path) -> None:
+    import motioncurves as mc
+    from motioncurves.io import write_any
+
+    clip = mc.Clip({"ball.translateY": mc.Curve([mc.Key(0, 0.0), mc.Key(10, 1.0)])})
+    notes = write_any(clip, tmp_path / "ball.ma")["ball.translateY"]["notes"]
+    assert any("length unit is not known (the channel records none)" in n for n in notes), notes
+    assert not any("BVH" in n for n in notes), notes
+    bvh = mc.Clip(clip.channels, meta={"bvh": {}})
+    notes = write_any(bvh, tmp_path / "take.ma")["ball.translateY"]["notes"]
+    assert any("(BVH records none)" in n for n in notes), notes

@@ -1581,10 +1581,11 @@ def _units(clip: Clip, targets: dict[str, _Target]) -> tuple[str, str, dict[str,
     known = [m for n in lengths if (u := unit(n)) in METRES and (m := _MAYA_LINEAR.get(METRES[u])) is not None]
     linear = max(set(known), key=known.count) if known else "centimeter"
     notes: dict[str, str] = {}
+    why = "BVH records none" if "bvh" in (clip.meta or {}) else "the channel records none"
     for n in lengths:
         u = unit(n)
         if u is None:
-            notes[n] = f"its length unit is not known (BVH records none): written as it is, in the scene's {linear}s"
+            notes[n] = f"its length unit is not known ({why}): written as it is, in the scene's {linear}s"
         elif u not in METRES or _MAYA_LINEAR.get(METRES[u]) != linear:
             notes[n] = f"its unit {u!r} is not the scene's {linear}: written as it is (not converted)"
     rad = [RADIANS.get(u or "degree") == 1.0 for n in angles if (u := unit(n)) is not None or True]
