@@ -194,14 +194,38 @@ class Doc:
         self.page.keyboard.press("Escape")
 
 
+_SELECTED = ("() => (window.mcEditor.selection()['ball.ty'] || []).length === 1"
+             " && !!document.getElementById('key-out-value')")
+#: the key's place once the layout has settled (hiding the preview resizes the graph a frame or
+#: more later): the same over two animation frames
+_SETTLED_KEY = """async () => {
+  const frame = () => new Promise(r => requestAnimationFrame(r));
+  let a = window.mcEditor.keyPos('ball.ty', 3);
+  for (let i = 0; i < 120; i++) {
+    await frame(); await frame();
+    const b = window.mcEditor.keyPos('ball.ty', 3);
+    if (Math.abs(a.x - b.x) < 0.5 && Math.abs(a.y - b.y) < 0.5) return b;
+    a = b;
+  }
+  return a;
+}"""
+
+
 def _select_a_key(doc: Any) -> None:
     """Key 3 of ball.ty selected (clicked), so that the key panel shows its numbers."""
-    p = doc.evaluate("() => window.mcEditor.keyPos('ball.ty', 3)")
-    box = doc.evaluate("() => { const f = window.frameElement; if (!f) return [0, 0];"
-                       " const r = f.getBoundingClientRect(); return [r.left, r.top]; }")
-    doc.page.mouse.click(p["x"] + box[0], p["y"] + box[1])
-    doc.wait_for_function("() => (window.mcEditor.selection()['ball.ty'] || []).length === 1"
-                          " && !!document.getElementById('key-out-value')")
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
+
+    for _ in range(4):  # a click that raced a late relayout missed the key: click where it is now
+        p = doc.evaluate(_SETTLED_KEY)
+        box = doc.evaluate("() => { const f = window.frameElement; if (!f) return [0, 0];"
+                           " const r = f.getBoundingClientRect(); return [r.left, r.top]; }")
+        doc.page.mouse.click(p["x"] + box[0], p["y"] + box[1])
+        try:
+            doc.frame.wait_for_function(_SELECTED, timeout=4000)
+            return
+        except PlaywrightTimeout:
+            continue
+    doc.wait_for_function(_SELECTED)
 
 
 def _shots(page: Any, prefix: str) -> Any:
