@@ -93,7 +93,7 @@ def test_many_inputs_run_on_a_local_pool_without_dask(tmp_path: Path, monkeypatc
         ins[-1].parent.mkdir(exist_ok=True)
         shutil.copyfile(EXAMPLE, ins[-1])
     (tmp_path / "in" / "bad.json").write_text('{"motioncurves": 1, "channels": 3}')
-    monkeypatch.setattr(batch, "have_dask", lambda: False)
+    hide(monkeypatch, "dask", "distributed")  # the local pool needs neither
     monkeypatch.setattr(batch, "_run_dask", lambda *a, **k: pytest.fail("Dask used"))
     code = main(["convert", str(tmp_path / "in"), "--out-dir", str(tmp_path / "out"), "--workers", "2",
                  "--summary", str(tmp_path / "summary.json")])

@@ -389,16 +389,6 @@ def _remove_stale_temporaries(jobs: Sequence[Job]) -> None:
                 tmp.unlink()
 
 
-def have_dask() -> bool:
-    """Is dask.distributed installed (the ``[batch]`` extra)?"""
-    import importlib.util
-
-    try:
-        return importlib.util.find_spec("distributed") is not None
-    except (ImportError, ValueError):
-        return False
-
-
 def _chunks(jobs: Sequence[Job], workers: int) -> list[list[Job]]:
     # small files: several jobs per task, so the per-task cost is amortised; a chunk still
     # records one result per job
