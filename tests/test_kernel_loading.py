@@ -322,3 +322,37 @@ def test_a_first_usd_read_beside_the_background_load_does_not_deadlock(delay: fl
     assert res.returncode == 0, res.stderr[-2000:]
     n, phase = res.stdout.split()
     assert int(n) > 0 and phase in ("probing", "loading", "compiling", "ready"), res.stdout
+
+
+NATIVE_OPENS_SCRIPT = r"""
+import sys, threading
+from motioncurves import _kernels
+opened = []
+def hook(event, args):
+    if event in ("import", "ctypes.dlopen") and threading.current_thread().name != "MainThread":
+        opened.append((event, str(args[0]), _kernels.NATIVE_IMPORT_LOCK._is_owned()))
+sys.addaudithook(hook)
+_kernels.start()
+assert _kernels._State.done.wait(600), "the load never ended"
+bad = set()
+for event, name, held in opened:
+    f = getattr(sys.modules.get(name), "__file__", None) or ""
+    if (event == "ctypes.dlopen" or f.endswith((".so", ".pyd"))) and not held:
+        bad.add(name)
+print(_kernels._State.phase, len(opened), sorted(bad))
+"""
+
+
+def test_every_native_library_the_background_load_opens_is_opened_under_the_import_lock() -> None:
+    """The deterministic form of the deadlock test above: every extension module (and ctypes
+    library) the load's thread opens is opened holding ``NATIVE_IMPORT_LOCK``, so a first USD
+    import in another thread can never run beside one. CI of a59712c hung at a read 0.25 s after
+    ``start()``: numba's typing, refreshed while checking the cache and loading it, imported 20
+    native modules (scipy.linalg's, cffi's, cmath) after the lock had been let go."""
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    res = subprocess.run([sys.executable, "-c", NATIVE_OPENS_SCRIPT], capture_output=True, text=True,
+                         env=env, timeout=900, cwd=ROOT)
+    assert res.returncode == 0, res.stderr[-2000:]
+    phase, n, bad = res.stdout.split(maxsplit=2)
+    assert phase == "ready" and int(n) > 0, res.stdout
+    assert bad.strip() == "[]", f"opened outside the lock: {bad}"

@@ -44,8 +44,13 @@ def _check(ed: Editor, width: int) -> None:
     """The page at ``width`` px by 560 (the widget's default height), with and without the 3-D view."""
     ed.page.set_viewport_size({"width": width, "height": 560})  # the widget's default height
     ed.js("() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))")
+    # the preview module mounts after the page's first paint: a show() before it was a no-op
+    # (CI of a59712c: the 1200 px page measured with no 3-D view, preview 0 px wide)
+    ed.wait("() => !!window.__mcPreview")
     for preview in (False, True):
-        ed.js("(v) => window.__mcPreview && window.__mcPreview.show(v)", preview)
+        ed.js("(v) => window.__mcPreview.show(v)", preview)
+        ed.wait("(v) => window.__mcPreview.visible === v && "
+                "(document.getElementById('preview').getBoundingClientRect().width > 0) === v", preview)
         ed.js("() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))")
         if SHOTS:
             ed.shot(f"narrow-{width}{'-preview' if preview else ''}")

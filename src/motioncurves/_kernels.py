@@ -1732,6 +1732,11 @@ def _cached(disps: dict[str, Any], sigs: dict[str, Any]) -> bool:
         return False
 
 
+def _guarded_cached(disps: dict[str, Any], sigs: dict[str, Any]) -> bool:
+    with NATIVE_IMPORT_LOCK:
+        return _cached(disps, sigs)
+
+
 def _compile(background: bool) -> None:
     with NATIVE_IMPORT_LOCK:  # every native library the load opens, opened before it is let go
         import subprocess  # noqa: F401  (for _compile_in_child)
@@ -1740,8 +1745,8 @@ def _compile(background: bool) -> None:
 
         disps, where = _dispatchers(numba)
         sigs = _signatures(numba)
-    _State.cache = where
-    warm = where is not None and _cached(disps, sigs)
+        _State.cache = where
+        warm = where is not None and _cached(disps, sigs)  # refreshes numba's typing: native imports
     writable = where is not None and os.access(where, os.W_OK)
     _State.phase = "loading" if warm else "compiling"
     _State.probed.set()
@@ -1755,7 +1760,7 @@ def _compile(background: bool) -> None:
             _log.info("compiling the evaluation kernels in the background, in memory (no writable "
                       "cache location; set NUMBA_CACHE_DIR to keep them)")
     with _compile_lock(where if (writable and not warm) else None) as waited:
-        if waited and _cached(disps, sigs):  # the process we waited for compiled them: load them
+        if waited and _guarded_cached(disps, sigs):  # the process we waited for compiled them: load them
             _State.compiled = False
             _State.phase = "loading"
         elif not warm and not background:
@@ -1763,12 +1768,18 @@ def _compile(background: bool) -> None:
                       "minutes on a busy machine; `motioncurves warmup` does it ahead of time)" if writable else
                       "compiling the evaluation kernels now, in memory (no writable cache location: once per "
                       "process; set NUMBA_CACHE_DIR to keep them)")
-        for name, d in disps.items():
-            d.compile(sigs[name])
-            # these signatures only: a call whose argument types differ (a writeable array for a
-            # read-only one) is converted to them, never compiled anew in the foreground (each
-            # such compile took 10-20 s, minutes on a busy machine, inside some user's call)
-            d.disable_compile()
+        # loading (or compiling) opens native libraries too (scipy.linalg's, cffi's, cmath: 20
+        # extension modules numba's typing imports lazily), so it holds the import lock as well: a
+        # first USD import beside it deadlocked (CI of a59712c, a read 0.25 s after start()). A
+        # USD import waits for it: 0.6 s from a warm cache, the compile itself when compiling in
+        # memory (no writable cache); never for another process's compile (the lock above).
+        with NATIVE_IMPORT_LOCK:
+            for name, d in disps.items():
+                d.compile(sigs[name])
+                # these signatures only: a call whose argument types differ (a writeable array for a
+                # read-only one) is converted to them, never compiled anew in the foreground (each
+                # such compile took 10-20 s, minutes on a busy machine, inside some user's call)
+                d.disable_compile()
     _State.drive = disps["_drive"]
     _State.scalar = disps["_scalar"]
     _State.buckets = disps["_build_buckets"]
