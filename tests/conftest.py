@@ -6,6 +6,7 @@ import json
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 from editor_support import browser, open_editor  # noqa: F401 - the editor's browser-test fixtures
 
@@ -27,3 +28,20 @@ def channel_doc(channel: dict[str, Any], fps: float = 24, time_unit: str = "fram
     ch = {k: v for k, v in channel.items() if k not in ("time_unit", "fps")}
     return {"motioncurves": 1, "fps": channel.get("fps", fps), "time_unit": channel.get("time_unit", time_unit),
             "channels": {"c": ch}}
+
+
+#: Two evaluation paths of one curve (the compiled kernels and numpy) agree to ~1e-15 relative.
+PATHS_RTOL = 1e-12
+
+
+def assert_same_values(got: Any, want: Any, rtol: float = PATHS_RTOL) -> None:
+    """Two evaluations of the same curves, either of which may have run in the compiled kernels
+    and the other in numpy: ``evaluate(fast=None)`` takes the kernels once their background load
+    is done, which may happen between two calls, and the paths agree to ~1e-15 relative, not bit
+    for bit. Equal to ``rtol`` of each value, or of the largest magnitude (a value near a zero
+    crossing); NaN where NaN, the same infinities, the same shape."""
+    got, want = np.asarray(got, dtype=float), np.asarray(want, dtype=float)
+    assert got.shape == want.shape, (got.shape, want.shape)
+    finite = np.abs(want[np.isfinite(want)])
+    scale = float(finite.max()) if finite.size else 0.0
+    np.testing.assert_allclose(got, want, rtol=rtol, atol=rtol * scale, equal_nan=True)

@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 import pytest
+from conftest import assert_same_values
 from scipy.interpolate import BSpline, make_interp_spline
 from scipy.spatial.transform import Rotation
 
@@ -163,9 +164,10 @@ def test_curve_calculus_delegates_to_the_engine() -> None:
     assert isinstance(c, Curve)
     pw = c.piecewise
     t = np.linspace(*pw.domain, 97)
-    np.testing.assert_array_equal(c.derivative(2)(t), pw.derivative(2)(t))
+    # the same engine segments, on one evaluation path (the kernels may load between two calls)
+    np.testing.assert_array_equal(c.derivative(2)(t, fast=False), pw.derivative(2)(t, fast=False))
     np.testing.assert_allclose(c.derivative()(t), c(t, 1), rtol=0, atol=1e-12)
-    np.testing.assert_array_equal(c.antiderivative(2)(t), pw.antiderivative(2)(t))
+    np.testing.assert_array_equal(c.antiderivative(2)(t, fast=False), pw.antiderivative(2)(t, fast=False))
     np.testing.assert_array_equal(c.roots(0.5), pw.roots(0.5))
     np.testing.assert_array_equal(c.extrema()[0], pw.extrema()[0])
     bez = museum.get("overshoot")
@@ -191,9 +193,11 @@ def test_clip_sample_keeps_the_shape_of_times() -> None:
     t = np.linspace(-5, 30, 24).reshape(2, 3, 4)
     got = clip.sample(t)
     assert got.shape == (6, 2, 3, 4)
-    np.testing.assert_array_equal(got.reshape(6, -1), clip.sample(t.ravel()))
+    # shapes, and the same values: two calls, either of which may run in the kernels (their
+    # background load may finish between them), so to the paths' agreement, not bit for bit
+    assert_same_values(got.reshape(6, -1), clip.sample(t.ravel()))
     assert clip.sample(7.5).shape == (6,)
-    np.testing.assert_array_equal(clip.sample(7.5), clip.sample([7.5])[:, 0])
+    assert_same_values(clip.sample(7.5), clip.sample([7.5])[:, 0])
     assert clip.sample(np.array(7.5)).shape == (6,)
     assert clip.sample([]).shape == (6, 0)
     d = clip.sample_dict(t, 1)
@@ -206,10 +210,10 @@ def test_clip_sample_out_follows_numpy() -> None:
     want = clip.sample(t)
     out = np.empty((6, 3, 4))
     assert clip.sample(t, out=out) is out
-    np.testing.assert_array_equal(out, want)
+    assert_same_values(out, want)  # (another call: either path, see assert_same_values)
     strided = np.empty((6, 3, 8))[:, :, ::2]
     assert clip.sample(t, out=strided) is strided
-    np.testing.assert_array_equal(strided, want)
+    assert_same_values(strided, want)
     f32 = np.empty((6, 3, 4), np.float32)  # would round every value to 7 digits: refused, as numpy.dot does
     with pytest.raises(TypeError, match=r"out has dtype float32; it must be float64"):
         clip.sample(t, out=f32)
@@ -229,15 +233,15 @@ def test_quaternion_curve_is_callable_as_scipy_rotations() -> None:
     t = np.linspace(-3, 45, 30).reshape(5, 6)
     got = q(t)
     assert got.shape == (5, 6, 4)
-    np.testing.assert_array_equal(got.reshape(-1, 4), q.evaluate(t.ravel()).T)
-    np.testing.assert_array_equal(np.moveaxis(got, -1, 0), clip.sample(t)[1:5])
+    assert_same_values(got.reshape(-1, 4), q.evaluate(t.ravel()).T)  # (either path, see assert_same_values)
+    assert_same_values(np.moveaxis(got, -1, 0), clip.sample(t)[1:5])
     r = Rotation.from_quat(got.reshape(-1, 4))
     np.testing.assert_allclose(r.as_quat(canonical=False), got.reshape(-1, 4), atol=1e-12)
     assert q(5.0).shape == (4,) and q(np.array(5.0)).shape == (4,)
     assert q(t, 1).shape == (5, 6, 4)
     out = np.zeros((5, 6, 4))
     assert q(t, out=out) is out
-    np.testing.assert_array_equal(out, got)
+    assert_same_values(out, got)
     with pytest.raises(ValueError, match="shape"):
         q(t, out=np.zeros((30, 4)))
     comp = clip["spin.y"]
@@ -269,12 +273,12 @@ def test_scalars_zero_d_arrays_and_out(kind: str) -> None:
     assert isinstance(full, np.ndarray) and full.shape == (4, 3)
     out = np.full((4, 3), -7.0)
     assert ch(t, out=out) is out
-    np.testing.assert_array_equal(out, full)
+    assert_same_values(out, full)  # another call: either path (see assert_same_values)
     o0 = np.empty(())
     assert ch(x, out=o0) is o0 and float(o0) == pytest.approx(v, abs=1e-12)
     d1 = np.empty((4, 3))
     ch(t, 1, out=d1)
-    np.testing.assert_array_equal(d1, ch(t, 1))
+    assert_same_values(d1, ch(t, 1))
     with pytest.raises(ValueError, match="shape"):
         ch(t, out=np.empty(12))
     with pytest.raises(TypeError, match="dtype"):

@@ -362,7 +362,9 @@ def test_a_late_drag_update_never_overwrites_a_typed_value(open_editor: Any) -> 
     ed.idle()
     page.fill("#key-value", "0.0625")
     ed.js("() => window.mcEditor.ui.queueLiveValues()")  # the update still pending from the drag
-    page.wait_for_timeout(200)
+    # until that update has run (its 100 ms timer fired: a condition, not a fixed 200 ms, which a
+    # loaded machine can overrun, so that the update came after the check below)
+    page.wait_for_function("() => !window.mcEditor.ui.timers.live", timeout=30_000)
     assert page.input_value("#key-value") == "0.0625"
     page.press("#key-value", "Enter")
     ed.idle()

@@ -21,6 +21,19 @@ _RECORD = """() => {
 }"""
 
 
+# Conditions to wait on while playing (never a fixed time: under load the page shows fewer frames in
+# it, or none): the last frame recorded was chosen at least ``ms`` after the clock's start ...
+_PLAYED = """(ms) => { const f = window.__frames, s = window.mcEditor.timeline.lastStart;
+  return f.length > 0 && f[f.length - 1][0] - s.now >= ms; }"""
+# ... playback has wrapped round the range ``n`` times ...
+_WRAPPED = """(n) => { const f = window.__frames; let k = 0;
+  for (let i = 1; i < f.length; i++) if (f[i][1] < f[i - 1][1]) k++;
+  return k >= n; }"""
+# ... ``n`` frames were recorded since the clock last started (a change of speed restarts it).
+_SINCE_START = """(n) => { const s = window.mcEditor.timeline.lastStart;
+  return window.__frames.filter((r) => r[0] >= s.now).length >= n; }"""
+
+
 def _frames(ed: Any) -> np.ndarray:
     return np.array(ed.js("() => window.__frames"), dtype=float).reshape(-1, 3)
 
@@ -35,7 +48,8 @@ def test_playback_runs_at_the_clip_fps_against_the_page_clock_and_loops(open_edi
     ed.js(_RECORD)
     page.mouse.move(600, 400)
     page.keyboard.press("Space")  # a tap plays
-    page.wait_for_timeout(1300)
+    # until the page clock has run 1.3 s (a condition, not a sleep: a starved page shows fewer frames)
+    page.wait_for_function(_PLAYED, arg=1300, timeout=60_000)
     page.keyboard.press("Space")  # and pauses
     rec = _frames(ed)
     assert not ed.js("() => window.mcEditor.timeline.playing")
@@ -64,7 +78,7 @@ def test_playback_runs_at_the_clip_fps_against_the_page_clock_and_loops(open_edi
     assert ed.js("() => window.mcEditor.timeline.preview") == [20, 29]
     ed.js(_RECORD)
     page.keyboard.press("l")  # L plays forwards
-    page.wait_for_timeout(1200)
+    page.wait_for_function(_WRAPPED, arg=2, timeout=60_000)  # until it has wrapped twice
     page.keyboard.press("k")  # K stops
     rec = _frames(ed)
     start = ed.js("() => window.mcEditor.timeline.lastStart")
@@ -78,7 +92,7 @@ def test_playback_runs_at_the_clip_fps_against_the_page_clock_and_loops(open_edi
     page.keyboard.press("j")
     page.keyboard.press("j")
     assert ed.js("() => window.mcEditor.timeline.playing") == -2
-    page.wait_for_timeout(500)
+    page.wait_for_function(_SINCE_START, arg=5, timeout=60_000)  # 5 frames shown at the new speed
     page.keyboard.press("k")
     rec = _frames(ed)
     start = ed.js("() => window.mcEditor.timeline.lastStart")
@@ -119,7 +133,10 @@ def test_frames_are_dropped_never_slowed_and_the_counter_says_so(open_editor: An
       r.draw = () => { const t = performance.now(); while (performance.now() - t < 90) {} draw(); }; }""")
     ed.js(_RECORD)
     page.keyboard.press("Space")
-    page.wait_for_timeout(1600)
+    # until the page clock has run 1.6 s and the counter says frames are dropped
+    page.wait_for_function(_PLAYED, arg=1600, timeout=60_000)
+    page.wait_for_function("() => document.getElementById('fc-rate').classList.contains('dropping')",
+                           timeout=60_000)
     counter = page.inner_text("#frame-counter")
     dropping = ed.js("() => document.getElementById('fc-rate').classList.contains('dropping')")
     page.keyboard.press("Space")
@@ -184,7 +201,7 @@ def test_markers_are_saved_in_meta_and_values_follow_the_playhead(open_editor: A
         document.querySelector("#channel-list .row.channel[data-name='ball.ty'] .value").textContent]);
     }); }""")
     page.keyboard.press("Space")
-    page.wait_for_timeout(700)
+    page.wait_for_function("() => window.__values.length >= 4", timeout=60_000)
     page.keyboard.press("Space")
     values = ed.js("() => window.__values")
     assert len(values) >= 4
