@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pytest
@@ -101,3 +102,65 @@ def test_cli_converts_the_examples_to_glb(tmp_path: Path, capsys: pytest.Capture
     err = capsys.readouterr().err
     assert "channel 'prop.spin' not written" in err and "channel 'prop.blur' not written" in err
     assert "prop.rotation" in read_gltf(out)["animation"].channels
+
+
+def _random_bvh(path: Path, seed: int, joints: int = 5, frames: int = 40) -> None:
+    """A seeded random BVH take: a chain of joints (ZXY rotations), random-walk angles that wrap
+    past +-180 now and then, the root's position too."""
+    rng = np.random.default_rng(seed)
+    lines, cols = ["HIERARCHY"], 6 + 3 * (joints - 1)
+    for j in range(joints):
+        pad = "  " * j
+        lines += [f"{pad}{'ROOT' if j == 0 else 'JOINT'} J{j}", f"{pad}{{", f"{pad}  OFFSET 0 {2.0 * (j > 0)} 0"]
+        pos = "Xposition Yposition Zposition " if j == 0 else ""
+        lines.append(f"{pad}  CHANNELS {6 if j == 0 else 3} {pos}Zrotation Xrotation Yrotation")
+    lines += ["  " * joints + "End Site", "  " * joints + "{", "  " * joints + "  OFFSET 0 1 0", "  " * joints + "}"]
+    lines += ["  " * j + "}" for j in reversed(range(joints))]
+    data = np.cumsum(rng.normal(scale=25.0, size=(frames, cols)), axis=0)
+    data[:, 3:] = (data[:, 3:] + 180.0) % 360.0 - 180.0  # angles as a BVH file keeps them: wrapped
+    lines += ["MOTION", f"Frames: {frames}", "Frame Time: 0.0333333"]
+    lines += [" ".join(f"{x:.4f}" for x in row) for row in data]
+    path.write_text("\n".join(lines) + "\n")
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_a_bvh_takes_rotations_are_measured_in_one_search_with_the_same_figures(
+        seed: int, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """BVH -> glTF measures every joint's rotation against its Euler angles as read on three grids:
+    all their peaks are refined in one search, and the report is the one a search per grid gives."""
+    from scipy.optimize import elementwise
+
+    from motioncurves import measure
+    from motioncurves.io.bvh import read_bvh
+
+    src = tmp_path / "take.bvh"
+    _random_bvh(src, seed)
+    clip = read_bvh(src)
+    calls: list[int] = []
+    real = elementwise.find_minimum
+    monkeypatch.setattr(elementwise, "find_minimum", lambda *a, **k: calls.append(len(a[1][0])) or real(*a, **k))
+    together = write_gltf(clip, tmp_path / "a.glb")
+    n_one = len(calls)
+    scalar = [n for n in clip.names if "position" in n]
+    assert n_one <= 1 + len(scalar), calls  # the rotations' one search (the positions: one each at most)
+    calls.clear()
+
+    def one_search_each(problems: Any, **kw: Any) -> list[tuple[np.ndarray, np.ndarray]]:
+        return [measure.refine(f, t, e, keep=keep, floor=floor, noise=noise)
+                for f, t, e, keep, floor, noise in problems]
+
+    monkeypatch.setattr(measure, "refine_many", one_search_each)
+    alone = write_gltf(clip, tmp_path / "b.glb")
+    assert len(calls) >= 5 and len(calls) > n_one, calls  # (a search per joint and grid with peaks)
+    assert (tmp_path / "a.glb").read_bytes() == (tmp_path / "b.glb").read_bytes()
+    a, b = together["animations"], alone["animations"]
+    assert a.keys() == b.keys()
+    for anim in a:
+        assert a[anim]["channels"].keys() == b[anim]["channels"].keys()
+        for name, ca in a[anim]["channels"].items():
+            cb = b[anim]["channels"][name]
+            assert ca["max_error"] == pytest.approx(cb["max_error"], rel=1e-12, abs=1e-15), name
+            assert (ca["at"] is None and cb["at"] is None) or ca["at"] == pytest.approx(cb["at"], rel=1e-12), name
+            assert ca["notes"] == cb["notes"], name
+    assert together["max_error"] == pytest.approx(alone["max_error"], rel=1e-12)
+    assert together["max_error"] > 0

@@ -123,3 +123,86 @@ def test_refinement_without_scipy_finds_the_same_supremum(monkeypatch: pytest.Mo
     monkeypatch.setitem(sys.modules, "scipy.optimize", None)
     alone = deviation(a, b).value
     assert abs(alone - np.sqrt(3) / 18) <= 1e-9 * alone and abs(alone - with_scipy) <= 1e-9 * alone
+
+
+def _random_pairs(seed: int) -> list[tuple[QuaternionCurve, QuaternionCurve]]:
+    """Seeded random rotation channels and a copy of each with its keys nudged (cubic and linear)."""
+    rng = np.random.default_rng(seed)
+    pairs = []
+    for k in range(12):
+        n = int(rng.integers(3, 9))
+        t = np.cumsum(rng.uniform(1.0, 6.0, n))
+        q = rng.normal(size=(n, 4))
+        q /= np.linalg.norm(q, axis=1)[:, None]
+        nudged = q + rng.normal(scale=1e-2, size=q.shape)
+        nudged /= np.linalg.norm(nudged, axis=1)[:, None]
+        interp = ("cubic", "linear")[k % 2]
+        pairs.append((QuaternionCurve(quaternion_keys(list(zip(t, q, strict=True)), interp=interp)),
+                      QuaternionCurve(quaternion_keys(list(zip(t, nudged, strict=True)), interp="linear"))))
+    return pairs
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_many_measurements_refined_in_one_search_report_what_each_alone_does(seed: int,
+                                                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    """angle_deviations (one find_minimum over every pair's peaks, a pair measured on several grids
+    sharing its evaluations) reports, to 1e-12, what a search per measurement reports."""
+    from scipy.optimize import elementwise
+
+    from motioncurves import measure
+
+    pairs = _random_pairs(seed)
+    items = []
+    for a, b in pairs:
+        grid = dense_times(a, b)
+        inner = grid[(grid >= a.times[0]) & (grid <= a.times[-1])]
+        items += [(a, b, None), (a, b, inner), (a, b, inner[::3])]  # one pair, three grids
+    calls = []
+    real = elementwise.find_minimum
+    monkeypatch.setattr(elementwise, "find_minimum", lambda *a, **k: calls.append(1) or real(*a, **k))
+    together = measure.angle_deviations(items)
+    assert len(calls) == 1  # one search for all 36 measurements
+    alone = []
+    for a, b, times in items:  # each measured alone: its own search (refine, as angle_deviation did)
+        from motioncurves.quaternion import rotation_angle
+
+        t = dense_times(a, b) if times is None else times
+
+        def angle(tt: np.ndarray, a: QuaternionCurve = a, b: QuaternionCurve = b) -> np.ndarray:
+            return np.asarray(rotation_angle(a.evaluate(tt).T, b.evaluate(tt).T), float)
+
+        err = angle(t)
+        i = int(np.argmax(err))
+        x, v = measure.refine(angle, t, err, noise=measure.NOISE)
+        j = int(np.argmax(v)) if len(v) else -1
+        alone.append((float(v[j]), float(x[j])) if j >= 0 and v[j] > err[i] else (float(err[i]), float(t[i])))
+    refined = 0
+    for d, (value, at) in zip(together, alone, strict=True):
+        assert d.value == pytest.approx(value, rel=1e-12, abs=1e-15) and d.at == pytest.approx(at, rel=1e-12)
+        refined += d.value > 0
+    assert refined >= 30  # (the nudged copies differ: a peak to refine in nearly every measurement)
+
+
+def test_refine_many_keeps_each_problems_own_peaks_and_limits() -> None:
+    """Problems with their own keep masks, floors and noise: each gets what refine gives it alone."""
+    from motioncurves.measure import refine, refine_many
+
+    rng = np.random.default_rng(7)
+    problems = []
+    for k in range(6):
+        w = rng.uniform(0.5, 3.0)
+        t = np.sort(rng.uniform(0.0, 10.0, 40))
+        def f(x: np.ndarray, w: float = w, k: int = k) -> np.ndarray:
+            return np.abs(np.sin(w * x + k)) * (1 + 0.1 * x)
+        keep = rng.uniform(size=len(t)) > 0.3 if k % 2 else None
+        floor = 0.9 if k % 3 == 0 else None
+        problems.append((f, t, f(t), keep, floor, 1e-3 * k))
+    problems.append((problems[0][0], problems[0][1][::2], problems[0][2][::2], None, None, 0.0))  # shared f
+    problems.append((problems[1][0], np.array([0.0, 1.0]), np.array([0.0, 0.0]), None, None, 0.0))  # no peak
+    got = refine_many(problems)
+    assert len(got) == len(problems)
+    for (f, t, e, keep, floor, noise), (x, v) in zip(problems, got, strict=True):
+        x0, v0 = refine(f, t, e, keep=keep, floor=floor, noise=noise)
+        np.testing.assert_allclose(x, x0, rtol=1e-12, atol=0)
+        np.testing.assert_allclose(v, v0, rtol=1e-12, atol=0)
+    assert sum(len(x) for x, _ in got) >= 20 and len(got[-1][0]) == 0

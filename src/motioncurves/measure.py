@@ -51,8 +51,8 @@ if TYPE_CHECKING:
 Measurable: TypeAlias = ("ScalarChannel | QuaternionCurve | QuaternionComponent | Piecewise"
                          " | Callable[[np.ndarray], np.ndarray]")
 
-__all__ = ["Deviation", "dense_times", "breaks_of", "deviation", "angle_deviation", "PER_INTERVAL", "peaks",
-           "refine", "peaks_rows", "refine_rows", "noise_floor", "NOISE"]
+__all__ = ["Deviation", "dense_times", "breaks_of", "deviation", "angle_deviation", "angle_deviations",
+           "PER_INTERVAL", "peaks", "refine", "refine_many", "peaks_rows", "refine_rows", "noise_floor", "NOISE"]
 
 #: points per interval of the union of breakpoints (the rule asks for at least 8)
 PER_INTERVAL = 8
@@ -572,6 +572,116 @@ def refine_rows(difference: Callable[[np.ndarray, np.ndarray], np.ndarray], t: n
     return rows[better], x[better], v[better]
 
 
+#: What :func:`refine_many` refines: ``(difference, t, err, keep, floor, noise)``, as :func:`refine` takes them.
+Problem: TypeAlias = ("tuple[Callable[[np.ndarray], np.ndarray], np.ndarray, np.ndarray, np.ndarray | None, "
+                      "float | None, float]")
+
+
+def refine_many(problems: Sequence[Problem], *, rtol: float = PEAK_RTOL) -> list[tuple[np.ndarray, np.ndarray]]:
+    r""":func:`refine` of many differences (channels, each on its own grid) in one vectorised search.
+
+    Parameters
+    ----------
+    problems : sequence of tuple
+        ``(difference, t, err, keep, floor, noise)`` per problem, the arguments of :func:`refine`
+        (``keep`` and ``floor`` may be None). Problems that share a ``difference`` (the same
+        object: one channel measured on several grids) share its calls.
+    rtol : float, default 1e-10
+        Relative tolerance of a refined peak's value.
+
+    Returns
+    -------
+    list of tuple of numpy.ndarray
+        Per problem, what :func:`refine` returns for it: the refined times that exceed their
+        grid peak, and the difference there.
+
+    Notes
+    -----
+    Every problem's peaks (:func:`peaks`) are bracketed by their grid neighbours, and all the
+    brackets of all the problems go to **one** ``scipy.optimize.elementwise.find_minimum``
+    (Chandrupatla's method, elementwise: a bracket's iterates do not depend on the others). Each
+    step calls each distinct ``difference`` once, on its own brackets' points in increasing
+    time. A take of 31 rotation channels measured on three grids each was 93 searches of a few
+    peaks each, where scipy's per-call work outweighed the evaluations.
+
+    References
+    ----------
+    .. [1] Chandrupatla, T. R., "An efficient quadratic fit-sectioning algorithm for minimization
+       without derivatives", Computer Methods in Applied Mechanics and Engineering 152, 1998.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.measure import refine_many
+    >>> f = lambda x: np.sin(x) ** 2
+    >>> g = lambda x: np.cos(x - 0.3) ** 2
+    >>> t, u = np.linspace(0.0, 3.0, 4), np.linspace(-1.0, 2.0, 4)
+    >>> [(np.round(x, 6).tolist(), np.round(v, 9).tolist())
+    ...  for x, v in refine_many([(f, t, f(t), None, None, 0.0), (g, u, g(u), None, None, 0.0)])]
+    [([1.570796], [1.0]), ([0.3], [1.0])]
+    """
+    out: list[tuple[np.ndarray, np.ndarray]] = [(np.zeros(0), np.zeros(0))] * len(problems)
+    funs: list[Callable[[np.ndarray], np.ndarray]] = []
+    fun_of: dict[int, int] = {}
+    lo, mid, hi, grid_v, gain, owner, fun = [], [], [], [], [], [], []
+    for k, (difference, t, err, keep, floor, noise) in enumerate(problems):
+        t = np.asarray(t, dtype=float)
+        err = np.asarray(err, dtype=float)
+        _, idx = peaks_rows(t, err[None, :], keep=None if keep is None else np.asarray(keep, bool)[None, :],
+                            floor=None if floor is None else np.array([floor]), noise=np.array([noise]))
+        if not len(idx):
+            continue
+        f = fun_of.setdefault(id(difference), len(funs))
+        if f == len(funs):
+            funs.append(difference)
+        lo.append(t[idx - 1])
+        mid.append(t[idx])
+        hi.append(t[idx + 1])
+        grid_v.append(err[idx])
+        gain.append(np.full(len(idx), float(noise)))
+        owner.append(np.full(len(idx), k))
+        fun.append(np.full(len(idx), f))
+    if not owner:
+        return out
+    a, m, b = np.concatenate(lo), np.concatenate(mid), np.concatenate(hi)
+    who, which = np.concatenate(owner), np.concatenate(fun)
+    nfun = len(funs)
+
+    def negative(x: np.ndarray, w: np.ndarray) -> np.ndarray:
+        x = np.asarray(x, dtype=float)
+        xf = x.ravel()
+        wf = np.broadcast_to(np.asarray(w), x.shape).ravel()
+        v = np.empty(len(xf))
+        order = np.lexsort((xf, wf))  # by difference, then time
+        cut = np.searchsorted(wf[order], np.arange(nfun + 1))
+        for f in range(nfun):
+            sel = order[cut[f]:cut[f + 1]]
+            if len(sel):
+                v[sel] = np.asarray(funs[f](xf[sel]), dtype=float).reshape(-1)
+        return -v.reshape(x.shape)
+
+    try:
+        from scipy.optimize import elementwise
+    except ImportError:  # Blender's Python has numpy alone: the same search by golden sections
+        x, fx = _golden(negative, a, b, which)
+    else:
+        with np.errstate(all="ignore"):
+            res = elementwise.find_minimum(negative, (a, m, b), args=(which,), maxiter=60,
+                                           tolerances={"xatol": 0.0, "xrtol": 4 * np.finfo(float).eps,
+                                                       "fatol": 1e-300, "frtol": rtol})
+        x, fx = np.asarray(res.x, dtype=float), np.asarray(res.f_x, dtype=float)
+    v = -fx
+    g, noise_of = np.concatenate(grid_v), np.concatenate(gain)
+    better = np.isfinite(v) & np.isfinite(x) & (v > g + noise_of) & (x > a) & (x < b)
+    cut = np.searchsorted(who, np.arange(len(problems) + 1))  # (problems in order: who is sorted)
+    for k in range(len(problems)):
+        sl = slice(cut[k], cut[k + 1])
+        keep_k = better[sl]
+        if cut[k + 1] > cut[k]:
+            out[k] = (x[sl][keep_k], v[sl][keep_k])
+    return out
+
+
 def _golden(f: Any, a: np.ndarray, b: np.ndarray, rows: np.ndarray, steps: int = 64) -> tuple[np.ndarray, np.ndarray]:
     """Golden-section minimisation of ``f(x, rows)`` on every ``[a, b]`` at once (numpy alone): each
     step shrinks every bracket by 0.618 with one vectorised call, 64 steps to ~1e-13 of the bracket.
@@ -606,15 +716,21 @@ def _argmax(err: np.ndarray, t: np.ndarray) -> Deviation:
 
 def _refined(difference: Any, t: np.ndarray, err: np.ndarray, noise: float) -> Deviation:
     """The grid's worst, raised to the supremum where a refined peak exceeds it."""
-    best = _argmax(err, t)
-    if not np.isfinite(best.value):
-        return best
-    x, v = refine(difference, t, err, noise=noise)
-    if len(v):
-        j = int(np.argmax(v))
-        if v[j] > best.value:
-            return Deviation(float(v[j]), float(x[j]), len(t) + len(x))
-    return Deviation(best.value, best.at, len(t) + len(x))
+    return _refined_many([(difference, t, err, noise)])[0]
+
+
+def _refined_many(items: Sequence[tuple[Any, np.ndarray, np.ndarray, float]]) -> list[Deviation]:
+    """:func:`_refined` of every ``(difference, t, err, noise)``, their peaks in one search (:func:`refine_many`)."""
+    bests = [_argmax(err, t) for _, t, err, _ in items]
+    todo = [k for k, b in enumerate(bests) if np.isfinite(b.value)]
+    found = refine_many([(items[k][0], items[k][1], items[k][2], None, None, items[k][3]) for k in todo])
+    out = list(bests)
+    for k, (x, v) in zip(todo, found, strict=True):
+        best, n = bests[k], len(items[k][1]) + len(x)
+        j = int(np.argmax(v)) if len(v) else -1
+        out[k] = (Deviation(float(v[j]), float(x[j]), n) if j >= 0 and v[j] > best.value
+                  else Deviation(best.value, best.at, n))
+    return out
 
 
 def _values(channel: Any, t: np.ndarray) -> np.ndarray:
@@ -730,18 +846,69 @@ def angle_deviation(reference: Measurable, candidate: Measurable, times: np.ndar
     >>> round(float(np.degrees(angle_deviation(a, b).value)), 6)
     90.0
     """
-    from .quaternion import rotation_angle
+    return angle_deviations([(reference, candidate, times)], per=per)[0]
 
-    t = dense_times(reference, candidate, per=per) if times is None else np.asarray(times, float).ravel()
-    if times is not None and len(t) > 1 and np.any(np.diff(t) <= 0):
-        t = np.unique(t)
+
+def angle_deviations(pairs: Sequence[tuple[Measurable, Measurable, np.ndarray | None]], *,
+                     per: int = PER_INTERVAL) -> list[Deviation]:
+    r""":func:`angle_deviation` of many pairs of rotation channels, their peaks refined in one search.
+
+    Parameters
+    ----------
+    pairs : sequence of tuple
+        ``(reference, candidate, times)`` per measurement, the arguments of
+        :func:`angle_deviation` (``times`` None for the default grid). A pair may come back with
+        other times (the same objects): its evaluations are shared in the search.
+    per : int, default 8
+        Points per interval of the default grids.
+
+    Returns
+    -------
+    list of Deviation
+        Per pair, what :func:`angle_deviation` returns for it.
+
+    Notes
+    -----
+    Each pair's grid is measured as :func:`angle_deviation` does, then the peaks of every grid
+    are refined together (:func:`refine_many`: one ``scipy.optimize.elementwise.find_minimum``),
+    instead of one search per pair (whose fixed cost outweighed the evaluations in a take of a
+    few dozen joints, each measured on three grids).
+
+    References
+    ----------
+    .. [1] The project's measurement rule, ``docs/architecture.md`` and this module's docstring:
+       errors are measured on the continuous curve a reader evaluates, never predicted.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from motioncurves.quaternion import QuaternionCurve, quaternion_keys
+    >>> from motioncurves.measure import angle_deviations
+    >>> half = np.sqrt(0.5)
+    >>> keys = [(0, [0, 0, 0, 1]), (10, [0, 0, half, half])]
+    >>> a = QuaternionCurve(quaternion_keys(keys, "linear"))
+    >>> b = QuaternionCurve(quaternion_keys(keys, "constant"))
+    >>> [round(float(np.degrees(d.value)), 6) for d in angle_deviations([(a, b, None), (a, a, None)])]
+    [90.0, 0.0]
+    """
+    from .quaternion import rotation_angle
 
     def quats(ch: Any, tt: np.ndarray) -> np.ndarray:
         if hasattr(ch, "evaluate"):  # a QuaternionCurve: shape (4, n)
             return np.asarray(ch.evaluate(tt), dtype=float).T
         return np.asarray(ch(tt), dtype=float).reshape(len(tt), 4)
 
-    def angle(tt: np.ndarray) -> np.ndarray:
-        return np.asarray(rotation_angle(quats(reference, tt), quats(candidate, tt)), float)
+    def angle_of(reference: Any, candidate: Any) -> Callable[[np.ndarray], np.ndarray]:
+        def angle(tt: np.ndarray) -> np.ndarray:
+            return np.asarray(rotation_angle(quats(reference, tt), quats(candidate, tt)), float)
+        return angle
 
-    return _refined(angle, t, angle(t), NOISE)
+    angles: dict[tuple[int, int], Callable[[np.ndarray], np.ndarray]] = {}
+    items = []
+    for reference, candidate, times in pairs:
+        t = dense_times(reference, candidate, per=per) if times is None else np.asarray(times, float).ravel()
+        if times is not None and len(t) > 1 and np.any(np.diff(t) <= 0):
+            t = np.unique(t)
+        angle = angles.setdefault((id(reference), id(candidate)), angle_of(reference, candidate))
+        items.append((angle, t, angle(t), NOISE))
+    return _refined_many(items)

@@ -1640,41 +1640,60 @@ def _euler_sampler(curves: list[Any], order: str, scale: float, per: float, tol:
     return _Sampler("LINEAR", tn[keep] / scale, v[keep], "resampled", notes)
 
 
-def _euler_measured(curves: list[Any], order: str, back: Any, scale: float, per: float) -> dict[str, Any]:
-    """The rotation angle (radians) between the Euler channels as read, composed, and what our
-    reader of the file evaluates (``back``, in seconds), on :func:`motioncurves.measure.dense_times`
-    of the channels, the written keys and 16 points per frame (``per`` frames per time unit):
-    ``value``/``at`` over the whole grid, ``inside`` the keys' range, ``between`` inside it away
-    from the keys' instants (4 float32 steps of the time), ``shift`` the largest distance (s) a
-    key's own time moves to in float32."""
-    from ..measure import angle_deviation, dense_times
+def _euler_measured(items: Mapping[str, tuple[list[Any], str, Any]], scale: float,
+                    per: float) -> dict[str, dict[str, Any]]:
+    """Per rotation channel ``name -> (curves, order, back)``: the rotation angle (radians) between
+    the Euler channels as read, composed, and what our reader of the file evaluates (``back``, in
+    seconds), on :func:`motioncurves.measure.dense_times` of the channels, the written keys and 16
+    points per frame (``per`` frames per time unit): ``value``/``at`` over the whole grid,
+    ``inside`` the keys' range, ``between`` inside it away from the keys' instants (4 float32 steps
+    of the time), ``shift`` the largest distance (s) a key's own time moves to in float32. Every
+    channel's three grids are measured together (:func:`motioncurves.measure.angle_deviations`:
+    one search refines the peaks of them all)."""
+    from ..measure import angle_deviations, dense_times
 
-    ref = _euler_reference(curves, order)
+    pairs: list[tuple[Any, Any, np.ndarray]] = []
+    slots: dict[str, tuple[int, int, int, float]] = {}
+    for name, (curves, order, back) in items.items():
+        ref = _euler_reference(curves, order)
 
-    def reader(t: np.ndarray) -> np.ndarray:
-        return np.asarray(back(np.asarray(t, float).ravel() / scale), float).reshape(-1, 4)
+        def reader(t: np.ndarray, back: Any = back) -> np.ndarray:
+            return np.asarray(back(np.asarray(t, float).ravel() / scale), float).reshape(-1, 4)
 
-    given = [c for c in curves if c is not None]
-    kt = np.asarray(back.times, float) * scale
-    br = np.unique(np.concatenate([_breaks_of(c) for c in given]))
-    lo, hi = float(br[0]), float(br[-1])
-    frames = (hi - lo) * per
-    fine = np.linspace(lo, hi, 16 * int(round(frames)) + 1) if 0 < frames < 1e6 else np.zeros(0)
-    grid = dense_times(*given, times=np.concatenate([kt, fine]))  # and 16 points per frame
-    w = angle_deviation(ref, reader, times=grid)
-    inner = grid[(grid >= lo) & (grid <= hi)]
-    w_in = angle_deviation(ref, reader, times=inner) if len(inner) else w
-    dt = 0.5 * float(np.spacing(np.float32(max(abs(lo), abs(hi)) / scale)))  # seconds
-    at_keys = np.unique(np.concatenate([br, kt]))
-    j = np.clip(np.searchsorted(at_keys, inner), 1, len(at_keys) - 1) if len(at_keys) > 1 else np.zeros(len(inner), int)
-    gap = np.minimum(np.abs(inner - at_keys[j - 1]), np.abs(inner - at_keys[j])) if len(at_keys) > 1 else \
-        np.abs(inner - at_keys[0])
-    away = inner[gap > 4 * dt * scale]
-    w_away = angle_deviation(ref, reader, times=away) if len(away) else w_in
-    moved = _f32(br / scale) * scale
-    return {"value": float(w.value), "at": None if math.isnan(w.at) else float(w.at), "inside": float(w_in.value),
-            "between": float(min(w_away.value, w_in.value)),
-            "shift": float(np.max(np.abs(moved - br))) / scale if len(br) else 0.0}
+        given = [c for c in curves if c is not None]
+        kt = np.asarray(back.times, float) * scale
+        br = np.unique(np.concatenate([_breaks_of(c) for c in given]))
+        lo, hi = float(br[0]), float(br[-1])
+        frames = (hi - lo) * per
+        fine = np.linspace(lo, hi, 16 * int(round(frames)) + 1) if 0 < frames < 1e6 else np.zeros(0)
+        grid = dense_times(*given, times=np.concatenate([kt, fine]))  # and 16 points per frame
+        inner = grid[(grid >= lo) & (grid <= hi)]
+        dt = 0.5 * float(np.spacing(np.float32(max(abs(lo), abs(hi)) / scale)))  # seconds
+        at_keys = np.unique(np.concatenate([br, kt]))
+        j = (np.clip(np.searchsorted(at_keys, inner), 1, len(at_keys) - 1) if len(at_keys) > 1
+             else np.zeros(len(inner), int))
+        gap = (np.minimum(np.abs(inner - at_keys[j - 1]), np.abs(inner - at_keys[j])) if len(at_keys) > 1
+               else np.abs(inner - at_keys[0]))
+        away = inner[gap > 4 * dt * scale]
+        w = len(pairs)
+        pairs.append((ref, reader, grid))
+        w_in = w
+        if len(inner):
+            w_in = len(pairs)
+            pairs.append((ref, reader, inner))
+        w_away = w_in
+        if len(away):
+            w_away = len(pairs)
+            pairs.append((ref, reader, away))
+        moved = _f32(br / scale) * scale
+        slots[name] = (w, w_in, w_away, float(np.max(np.abs(moved - br))) / scale if len(br) else 0.0)
+    devs = angle_deviations(pairs)
+    out: dict[str, dict[str, Any]] = {}
+    for name, (w, w_in, w_away, shift) in slots.items():
+        dw, di, da = devs[w], devs[w_in], devs[w_away]
+        out[name] = {"value": float(dw.value), "at": None if math.isnan(dw.at) else float(dw.at),
+                     "inside": float(di.value), "between": float(min(da.value, di.value)), "shift": shift}
+    return out
 
 
 def _parse_target(name: str, ch: Any) -> tuple[str, str, int | None] | str:
@@ -2533,12 +2552,14 @@ def write_gltf(
     back_by_index = list(back.values())[len(back) - len(built) :]
     for (aname, samplers), bclip in zip(built.items(), back_by_index, strict=True):
         src = clip_map[aname]
-        errs = _measured(src, bclip, [(names, s.ramps) for _, _, s, names in samplers])
         scale = src.fps if src.time_unit == "frame" else 1.0
         per = 1.0 if src.time_unit == "frame" else src.fps
-        for nm, (curves, axes) in bvh_euler.items():  # against the Euler angles as read
-            if nm in errs and nm in bclip.channels:
-                errs[nm] = _euler_measured(curves, axes, bclip.channels[nm], scale, per)
+        # rotations from BVH Euler channels are measured against the angles as read (all of them at
+        # once), not against the quaternion channel made of them
+        euler = {nm: (curves, axes, bclip.channels[nm]) for nm, (curves, axes) in bvh_euler.items()
+                 if nm in bclip.channels and any(nm in names for _, _, _, names in samplers)}
+        errs = _measured(src, bclip, [([n for n in names if n not in euler], s.ramps) for _, _, s, names in samplers])
+        errs.update(_euler_measured(euler, scale, per))
         chans: dict[str, Any] = {}
         for node, p, s, names in samplers:
             for nm in names:
