@@ -306,6 +306,8 @@ def run_job(verb: Verb, options: dict[str, Any], job: Job) -> Result:
 
         try:
             write_atomic(job.output, out.getvalue())
+        except FormatError as e:  # a device or pipe where the output goes (it names the file)
+            status, message = "error", str(e)
         except OSError as e:
             status, message = "error", f"{job.output}: cannot write: {e.strerror}"
     if status == "ok":  # what the verb said of this input (its verdict, a clip kept of several, a channel
@@ -550,6 +552,7 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
             if transform:
                 args.input, args.output = paths
                 args.file = paths[0]
+                _check_output(args.output)
             else:
                 args.file = args.input = paths[0]
             return int(verb(args) or 0)
@@ -594,6 +597,19 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
               file=sys.stderr)
         return 130
     return 1 if summary.counts["error"] else 0
+
+
+def _check_output(path: str) -> None:
+    """A transforming verb's OUT, before any work: ``-`` is a usage error (outputs are files, written
+    atomically), an existing device, pipe or folder is refused (exit 1; the atomic save would turn
+    it into a plain file)."""
+    from .errors import UsageError
+    from .format import refuse_special_target
+
+    if path == "-":
+        raise UsageError("OUT '-': the output goes to a file (written atomically), not to standard output; "
+                         "give a file name")
+    refuse_special_target(path)
 
 
 def _one_line(r: Result) -> str:

@@ -1214,12 +1214,46 @@ def _key_lines(table: Any, hin: np.ndarray, hout: np.ndarray) -> list[str] | Non
 TEMPORARY_SUFFIXES = (".tmp", ".usdc")
 
 
+def refuse_special_target(path: str | os.PathLike[str]) -> None:
+    """Refuse to write ``path`` by rename when it exists and is not a regular file.
+
+    An atomic write replaces the target with a new file: a device (``/dev/full``, a terminal), a
+    named pipe or a socket would become a plain file, and a folder cannot be replaced. Links are
+    followed (``/dev/stdout`` is a link to a device). A path that does not exist is fine.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        The file an atomic write is about to replace.
+
+    Raises
+    ------
+    FormatError
+        ``PATH: is not a regular file (a device or pipe): ...`` or ``PATH: is a folder, ...``.
+    """
+    import stat
+
+    try:
+        mode = os.stat(path).st_mode
+    except (OSError, ValueError):
+        return  # absent (or unreadable: the write itself says why)
+    if stat.S_ISREG(mode):
+        return
+    if stat.S_ISDIR(mode):
+        raise FormatError("is a folder, not a file: give the output a file name", file=str(path))
+    raise FormatError("is not a regular file (a device or pipe): motioncurves writes its output by replacing "
+                      "the file, which would turn it into a plain file; give a file name", file=str(path))
+
+
 def temporary_for(path: str | os.PathLike[str], suffix: str = ".tmp") -> tuple[int, str]:
     """A new temporary file beside ``path`` for an atomic write: ``(fd, name)``.
 
     Its name is ``.NAME.XXXXXXXX<suffix>`` in the same folder (so the final rename stays on one
-    file system); :func:`stale_temporaries` finds the ones a killed process left behind.
+    file system); :func:`stale_temporaries` finds the ones a killed process left behind. A
+    ``path`` that exists and is not a regular file (a device, a pipe, a folder) is refused
+    (:func:`refuse_special_target`, a :class:`~motioncurves.errors.FormatError`).
     """
+    refuse_special_target(path)
     p = Path(path)
     folder = p.parent if str(p.parent) else Path(".")
     return tempfile.mkstemp(prefix=f".{p.name}.", suffix=suffix, dir=folder)
@@ -1245,7 +1279,9 @@ def stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
 def settle_temporary(tmp: str | os.PathLike[str], target: str | os.PathLike[str]) -> None:
     """Give a temporary about to replace ``target`` the file's owner, group and mode (where
     permitted), or for a new file the usual mode, 0666 less the umask, rather than mkstemp's
-    private 0600. Every atomic writer calls this before its rename."""
+    private 0600. Every atomic writer calls this before its rename; a target that has become a
+    device, pipe or folder meanwhile is refused (:func:`refuse_special_target`)."""
+    refuse_special_target(target)
     try:
         old: os.stat_result | None = os.stat(target)
     except OSError:

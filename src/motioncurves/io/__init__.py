@@ -388,7 +388,8 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
     Raises
     ------
     FormatError
-        For a format motioncurves cannot write (FBX), or what the writer refuses.
+        For a format motioncurves cannot write (FBX), a ``path`` that exists and is not a regular
+        file (a device, a pipe, a folder: refused before any work), or what the writer refuses.
 
     Notes
     -----
@@ -412,7 +413,10 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
     name = format_of(path, fmt, reading=False)
     if name not in WRITERS:
         raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
+    from ..format import refuse_special_target
     from .readback import note_renames
+
+    refuse_special_target(path)  # a device or pipe would become a plain file: refused before any work
 
     result = note_renames(_resolve(WRITERS[name])(clip, path, **options), name, path, clip)
     observer = _observer.get()

@@ -167,6 +167,9 @@ def write_as_euler(clip: Clip, path: str | os.PathLike[str], *, fmt: str, write:
         splits[name] = (e, names)
     euler_clip = clip.replace(channels=channels)
     suffix = Path(file).suffix
+    from ..format import refuse_special_target
+
+    refuse_special_target(file)
     fd, tmp = tempfile.mkstemp(prefix=f".{Path(file).name}.", suffix=suffix, dir=str(Path(file).parent) or ".")
     os.close(fd)
     try:
