@@ -45,3 +45,20 @@ def assert_same_values(got: Any, want: Any, rtol: float = PATHS_RTOL) -> None:
     finite = np.abs(want[np.isfinite(want)])
     scale = float(finite.max()) if finite.size else 0.0
     np.testing.assert_allclose(got, want, rtol=rtol, atol=rtol * scale, equal_nan=True)
+
+
+@pytest.fixture
+def numpy_path(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Every array evaluation of the test on the numpy path, the reference (what ``fast=False``
+    gives), for tests that compare two evaluations bit for bit through calls without a ``fast=``
+    argument (a BSplineCurve, a clip's channel by name): with ``fast=None`` the kernels take over
+    once their background load is done, which may happen between the two calls."""
+    from motioncurves import _kernels
+
+    real = _kernels.evaluate_into
+
+    def numpy_only(table: Any, t: Any, derivative: int, out: Any, required: bool = False) -> bool:
+        return bool(required) and real(table, t, derivative, out, required=True)
+
+    monkeypatch.setattr(_kernels, "evaluate_into", numpy_only)
+    monkeypatch.setattr(_kernels, "scalar_evaluator", lambda table: None)

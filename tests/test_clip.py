@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from conftest import assert_same_values
 from scipy.spatial.transform import Rotation, Slerp
 
 import motioncurves as mc
@@ -29,9 +30,9 @@ def test_names_split_at_the_last_dot_and_getitem() -> None:
     assert clip.names == ("Cube.001.rotation.x", "Cube.001.rotation.y", "Cube.001.rotation.z",
                           "Cube.001.rotation.w", "Cube.001.translation.x")
     t = np.linspace(0, 12, 50)
-    all_ = clip.sample(t)
+    all_ = clip.sample(t, fast=False)  # (the channel below on the same path: bit for bit)
     np.testing.assert_array_equal(all_[2], clip["Cube.001.rotation.z"](t))
-    np.testing.assert_array_equal(all_[4], clip["Cube.001.translation.x"](t))
+    np.testing.assert_array_equal(all_[4], clip["Cube.001.translation.x"](t, fast=False))
     assert "Cube.001.rotation.w" in clip and "Cube.001.rotation.q" not in clip
     with pytest.raises(KeyError, match="no channel"):
         clip["nope"]
@@ -82,7 +83,7 @@ def test_sample_out_buffer_and_shapes() -> None:
     out = np.empty((len(clip.names), len(t)))
     res = clip.sample(t, out=out)
     assert res is out
-    np.testing.assert_array_equal(out, clip.sample(t))
+    assert_same_values(out, clip.sample(t))  # another call: either path (see assert_same_values)
     with pytest.raises(ValueError, match="shape"):
         clip.sample(t, out=np.empty((1, 1)))
     d = clip.sample_dict([0.0, 16.0])

@@ -432,7 +432,12 @@ def test_a_table_backed_curve_is_a_curve() -> None:
     edited = c.with_keys(c.keys[:5])
     assert edited.n_keys == 5
     assert isinstance(c.piecewise, mc.Piecewise)
-    np.testing.assert_array_equal(c.piecewise(np.linspace(0, 50, 9)), Curve(c.keys)(np.linspace(0, 50, 9)))
+    # the table-backed curve and the one compiled alone: the same segments bit for bit, then the same
+    # values on one evaluation path (the kernels may load between two calls: ~1e-15, not bit for bit)
+    alone = Curve(c.keys)
+    assert_same_tables(alone.piecewise.table, c.piecewise.table)
+    np.testing.assert_array_equal(c.piecewise(np.linspace(0, 50, 9), fast=False),
+                                  alone(np.linspace(0, 50, 9), fast=False))
     with pytest.raises(ValueError):
         c.handles[0][0, 0] = 1.0  # the handles are shared with the clip: read-only
 
@@ -481,7 +486,10 @@ def test_readers_build_table_backed_curves(tmp_path: Path) -> None:
     clip.sample(np.arange(10.0))
     ref = [Curve(c.keys, **{f: getattr(c, f) for f in ("unit", "rotation_order")}) for c in keyed]
     t = np.linspace(-3, 40, 200)
-    np.testing.assert_array_equal(np.array([c(t) for c in keyed]), np.array([c(t) for c in ref]))
+    for c, r in zip(keyed, ref, strict=True):  # the same segments, then the values on one path
+        assert_same_tables(r.piecewise.table, c.piecewise.table)
+    np.testing.assert_array_equal(np.array([c(t, fast=False) for c in keyed]),
+                                  np.array([c(t, fast=False) for c in ref]))
     csv = tmp_path / "a.csv"
     csv.write_text("time,a,b\n0,1,2\n1,3,5\n2,0,0\n")
     got = mc.io.read_any(csv)

@@ -260,7 +260,8 @@ def test_move_undo_redo_save(client: TestClient, clip_file: Path) -> None:
     expected = original.with_channel("ball.ty", mc_edit.move_keys(original["ball.ty"], [2], 2.0, 0.25))
     assert fmt.clip_to_dict(saved) == fmt.clip_to_dict(expected)
     t = np.linspace(-5, 70, 301)
-    assert np.array_equal(saved.sample(t), expected.sample(t))
+    # bit for bit on one evaluation path (fast=None twice could straddle the kernels' background load)
+    assert np.array_equal(saved.sample(t, fast=False), expected.sample(t, fast=False))
 
 
 def test_invalid_documents_are_refused(client: TestClient, clip_file: Path) -> None:

@@ -140,7 +140,9 @@ def test_examples_load_save_load_lossless(path: Path, tmp_path: Path) -> None:
     assert again.names == clip.names
     lo, hi = clip.time_range
     t = np.linspace(lo - 30, hi + 30, 701)
-    np.testing.assert_array_equal(again.sample(t), clip.sample(t))
+    # the file's curves are the clip's: bit for bit on one evaluation path (the kernels may load between
+    # two calls, and agree with numpy to ~1e-15, not bit for bit)
+    np.testing.assert_array_equal(again.sample(t, fast=False), clip.sample(t, fast=False))
     # saving writes resolved handles for every key of keyed channels
     for ch in saved["channels"].values():
         for k in ch.get("keys", []):

@@ -44,7 +44,8 @@ def test_crlf_blank_lines_bom_quotes_in_header(tmp_path: Path) -> None:
     assert clip.channels["a, b"].values.tolist() == [1.0, 2.0]
 
 
-def test_round_trip_exact(tmp_path: Path) -> None:
+def test_round_trip_exact(tmp_path: Path, numpy_path: None) -> None:
+    # (numpy_path: write_csv evaluates the rows and the check below evaluates again; bit for bit on one path)
     clip = mc.load(BALL)
     out = tmp_path / "ball.csv"
     write_csv(clip, out)

@@ -349,7 +349,9 @@ def test_gltf_and_glb_give_identical_curves() -> None:
         for ch in a[name].channels:
             assert a[name].channels[ch].keys == b[name].channels[ch].keys
         t = np.linspace(-1, 3, 101)
-        np.testing.assert_array_equal(a[name].sample(t), b[name].sample(t))
+        # .gltf and .glb hold the same curves: bit for bit on one evaluation path (not fast=None twice:
+        # the kernels may load between the calls, ~1e-15 from numpy)
+        np.testing.assert_array_equal(a[name].sample(t, fast=False), b[name].sample(t, fast=False))
 
 
 def test_public_api_names() -> None:

@@ -114,7 +114,8 @@ def test_both_easing_encodings_parse(tmp_path: Path) -> None:
     scalar.write_text(json.dumps(doc))
     t = np.linspace(0, 180, 97)
     a, b = read_lottie(EASING), read_lottie(scalar)
-    assert np.array_equal(a.sample(t), b.sample(t))
+    # the same curves: bit for bit on one evaluation path (fast=None twice could straddle the kernels' load)
+    assert np.array_equal(a.sample(t, fast=False), b.sample(t, fast=False))
 
 
 @pytest.mark.parametrize("path", [EASING, BALL, ORIENT])

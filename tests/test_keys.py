@@ -43,7 +43,7 @@ def test_checked_keys_make_the_same_curve() -> None:
     b = mc.Curve.of_checked_keys(keys, post="cycle")
     assert a == b
     t = np.linspace(-5, 25, 301)
-    assert np.array_equal(a(t), b(t))
+    assert np.array_equal(a(t, fast=False), b(t, fast=False))  # one evaluation path (the kernels may load between)
     with pytest.raises(mc.FormatError, match="auto_smoothing"):
         mc.Curve.of_checked_keys(keys, auto_smoothing="wobbly")  # the curve's own fields are still checked
 
