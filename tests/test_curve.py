@@ -83,6 +83,9 @@ def test_cycle_periodicity(c: mc.Curve, frac: float, k: int) -> None:
     t = t0 + (frac % 1.0) * period
     if not (t0 < t < t1):
         return
+    shifted_t = t + k * period
+    if not (t0 + k * period < shifted_t < t1 + k * period):
+        return  # the shift rounds onto a repetition boundary (t = t1 - 7e-15, k = -1: exactly t0 - 0 P)
     for mode in ("cycle", "cycle_offset", "oscillate"):
         cc = c.replace(pre=mode, post=mode)
         base = float(cc(t))  # type: ignore[arg-type]

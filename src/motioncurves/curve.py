@@ -44,7 +44,7 @@ from .keys import (
     KeyColumns,
     key_columns,
 )
-from .loops import InnerLoop, expand_inner_loop
+from .loops import InnerLoop, expand_inner_loop, hidden_end_keys
 from .piecewise import BEZIER, EASING, MIN_WIDTH, POLY, EndRule, Piecewise, SegmentTable, derivative_order
 
 if TYPE_CHECKING:
@@ -676,6 +676,8 @@ class Curve:
             table, row = self._table_row()
             hin, hout = self.handles
             return columns.compile_table(table, np.asarray(hin), np.asarray(hout)).channel(0)
+        if self.inner_loop is not None:
+            return _loop_ends(self, _compile(self.expanded))
         return _compile(self.expanded)
 
     @overload
@@ -999,6 +1001,44 @@ def _end_rule(side: Extrapolation, value: float, slope: float, single: bool) -> 
     code = MODE_CODES[mode]
     return EndRule(mode=code, value=value, slope=slope, count=int(side.count or 0),
                    beyond=MODE_CODES[side.beyond], seam=SEAM_CODES[side.seam])
+
+
+def _loop_ends(c: Curve, pw: Piecewise) -> Piecewise:
+    """An inner-loop curve's end rules from the authored end keys the loop hides, where there are
+    (:func:`motioncurves.loops.hidden_end_keys`, Ts's rule): their values anchor a held or linear
+    side (the written-out copy keeps the value at the end key's own time), their slopes (the
+    curve's own end slopes without the loop, or the side's given slope) a linear one, and the
+    repetitions' offset is taken between the two end keys' values."""
+    assert c.inner_loop is not None
+    first, last = hidden_end_keys(c.keys, c.inner_loop)
+    if first is None and last is None:
+        return pw
+    plain = c.replace(inner_loop=None)
+    pre_slope, post_slope = end_slopes(plain, *plain.handles)
+    exp = c.expanded.keys
+    pre, post = pw.pre, pw.post
+    if first is not None:
+        pre = replace(pre, value=first.value_in, slope=pre_slope)
+    if last is not None:
+        post = replace(post, value=last.v, slope=post_slope)
+    f, l_ = first or exp[0], last or exp[-1]
+    out = replace(pw, pre=pre, post=post, cycle_delta=float(l_.v - f.v),
+                  pre_cycle_delta=float(l_.value_in - f.value_in))
+    if last is not None and not c.post.cyclic and not c.pre.cyclic:
+        # Ts gives the loop's closing copy its own time (the echo's value there) and the hidden key
+        # the times after it; segments are right-continuous and a side's rule starts at the last
+        # break, so the closing value holds on [hi, next float) and the side starts just after
+        # (a cycling other side keeps the domain as it is: its period would change by an ulp)
+        hi = float(out.breaks[-1])
+        nxt = float(np.nextafter(hi, np.inf))
+        row = np.zeros((1, out.coef.shape[1]))
+        row[0, 0] = float(exp[-1].v)  # the closing copy's value
+        kv = None if out.knot_values is None else np.append(out.knot_values, np.nan)
+        line = c.post.base == "linear"
+        out = replace(out, breaks=np.append(out.breaks, nxt), kinds=np.append(out.kinds, POLY).astype(out.kinds.dtype),
+                      coef=np.vstack([out.coef, row]), knot_values=kv,
+                      post=replace(post, value=post.value + post.slope * (nxt - hi) if line else post.value))
+    return out
 
 
 def _compile(c: Curve) -> Piecewise:

@@ -9,7 +9,9 @@ closes the interval (its value shifted by (post + 1) value_offset). Keys outside
 
 The loop is evaluated exactly by writing it out as explicit keys (:func:`expand_inner_loop`)
 before handles are resolved and segments compiled, as Ts's ``GetKnotsWithInnerLoopsBaked``
-does; the file keeps the authored keys and the loop.
+does; the file keeps the authored keys and the loop. An authored end key exactly on an end of
+the looped interval is hidden like the others, but the extrapolation on that side starts from it
+(:func:`hidden_end_keys`), as Ts's ``Eval`` does.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from typing import Any
 from .errors import FormatError
 from .keys import Key
 
-__all__ = ["InnerLoop", "expand_inner_loop"]
+__all__ = ["InnerLoop", "expand_inner_loop", "hidden_end_keys"]
 
 FIELDS = ("proto_start", "proto_end", "num_pre_loops", "num_post_loops", "value_offset")
 
@@ -301,3 +303,47 @@ def unroll_repetitions(keys: Sequence[Key], pre: Any, post: Any, *, pre_delta: f
         target = keys[0].value_in - (pre_slope * pre.count * period if pre.beyond == "linear" else 0.0)
         out[0] = out[0].replace(v_in=target if target != out[0].v else None)
     return out
+
+
+def hidden_end_keys(keys: Sequence[Key], loop: InnerLoop | Mapping[str, Any]) -> tuple[Key | None, Key | None]:
+    r"""The authored end keys that sit exactly on the looped interval's ends, hidden by the loop.
+
+    Parameters
+    ----------
+    keys : sequence of Key
+        The channel's authored keys, sorted by time.
+    loop : InnerLoop or mapping
+        The loop.
+
+    Returns
+    -------
+    (Key or None, Key or None)
+        The first authored key when it lies at :math:`s - aP` with :math:`a > 0` (a pre-loop
+        copy takes its place), and the last authored key when it lies at :math:`e + bP` (the
+        closing copy of the start key takes its place); ``None`` for a side without one.
+
+    Notes
+    -----
+    Ts's ``Eval`` extrapolates from such a key, not from the written-out copy in its place: past
+    :math:`e + bP` a held side holds the hidden key's value and a sloped or linear side starts
+    from it (the copy's value at :math:`e + bP` itself), and a repeating side
+    (``loopRepeat``) offsets each repetition by the two end keys' values, the hidden ones where
+    there are (measured on usd-core 26.11; ``tests/test_usd_inner_loop_ends.py``). A key
+    strictly inside the looped interval is hidden for extrapolation too.
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> from motioncurves.loops import InnerLoop, hidden_end_keys
+    >>> keys = [mc.Key(0, 0.0), mc.Key(2, 5.0), mc.Key(4, 1.0), mc.Key(8, 9.0)]
+    >>> first, last = hidden_end_keys(keys, InnerLoop(2.0, 4.0, 1, 2))
+    >>> (first.t, first.v), (last.t, last.v)
+    ((0.0, 0.0), (8.0, 9.0))
+    """
+    lp = InnerLoop.of(loop)
+    lo, hi = lp.looped_interval
+    if not keys:
+        return None, None
+    first = keys[0] if lp.num_pre_loops > 0 and keys[0].t == lo else None
+    last = keys[-1] if keys[-1].t == hi else None
+    return first, last

@@ -30,16 +30,13 @@ The mapping (knot <-> key), exactly as the USD conformance tests establish it:
 * inner loops (``Ts.LoopParams``: proto start/end, loops before/after, value offset; deprecated
   in 26.11 but still read) become the channel's ``inner_loop`` (:mod:`motioncurves.loops`), with
   the authored knots as keys; motioncurves evaluates it by writing it out as keys (what Ts's
-  ``GetKnotsWithInnerLoopsBaked`` gives), and writing restores the loop. Within the keys the
-  values are Ts's; past the last unrolled knot (before the first) Ts extrapolates from the authored
-  end knot that the loop hides, motioncurves from the unrolled one, so the two differ there
-  (docs/interchange.md, "USD Ts at its edges");
+  ``GetKnotsWithInnerLoopsBaked`` gives), and writing restores the loop. An authored end knot
+  exactly on the looped interval's end is hidden but extrapolated from, as Ts does
+  (:func:`motioncurves.loops.hidden_end_keys`; written back with the loop; docs/interchange.md,
+  "USD Ts at its edges");
 * value blocks (``InterpValueBlock``, ``ExtrapValueBlock``, blocked time samples) have no
   equivalent (a motion curve has a value everywhere): refused with a FormatError naming the file,
   channel and key.
-
-Ts's ``Eval`` before a first knot hidden by an inner pre-loop holds the hidden knot's value; the baked
-knots (and motioncurves) hold the first baked knot's.
 
 Writing: each channel ``PRIM.ATTR`` becomes a double-valued spline attribute on prim ``PRIM``
 (typeless ``def``; a name without a leading ``/`` gets one). Keys are written with their resolved
@@ -65,7 +62,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, cast
 
@@ -78,7 +75,7 @@ from ..errors import FormatError
 from ..extrapolation import EXTEND, Extrapolation
 from ..format import require_file
 from ..keys import EASING_INTERPS, Key
-from ..loops import InnerLoop, expand_inner_loop, left_limit, set_value, unroll_repetitions
+from ..loops import InnerLoop, expand_inner_loop, hidden_end_keys, left_limit, set_value, unroll_repetitions
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 from . import _tf
@@ -671,6 +668,7 @@ def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None
                           "first", channel=name)
     rel = DEFAULT_TOLERANCE if tolerance is None else float(tolerance)
     notes: list[str] = []
+    source = channel
     pw = channel.piecewise
     post_delta = float(pw.cycle_delta)
     pre_delta = float(pw.cycle_delta if pw.pre_cycle_delta is None else pw.pre_cycle_delta)
@@ -687,6 +685,7 @@ def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None
                      + (" (fitted)" if fitted else " (exact)"))
         pre, post = channel.pre, channel.post
     elif isinstance(channel, Curve):
+        looped = channel if channel.inner_loop is not None else None
         channel = channel.expanded  # an inner loop as explicit keys (the USD writer restores it)
         keys = _resolved_keys(channel)
         weighted = channel.weighted
@@ -705,6 +704,8 @@ def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None
         if keys[-1].interp in EASING_INTERPS:
             keys[-1] = keys[-1].replace(interp="bezier")
         pre, post = channel.pre, channel.post
+        if looped is not None and target == "USD":
+            keys, pre_slope, post_slope = _hidden_end_knots(looped, keys, pre_slope, post_slope, notes)
     else:
         raise FormatError(f"{target} cannot hold a {type(channel).__name__} channel", channel=name)
     pre = Extrapolation("linear", slope=float(pre_slope)) if pre.mode == "linear" else pre
@@ -723,10 +724,10 @@ def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None
         notes.append("counted cycles written out as keys")
     elif len(keys) > 1 and dual_offsets:
         keys = keep_cycle_offsets(keys, pre, post, pre_delta, post_delta)
-    reference = channel
+    reference = source  # (an inner loop's ends are the loop's, not its written-out keys')
     if seam is not None and len(keys) > 1:
-        reference = with_seam(channel, seam)
-        change = seam_change(channel, seam)
+        reference = with_seam(source, seam)
+        change = seam_change(source, seam)
         if change > 0:
             notes.append(f"{target} gives an exact repetition boundary to a different repetition (seam {seam!r}, "
                          f"not the channel's): where the cycle jumps, the value at those instants (and at the "
@@ -736,6 +737,36 @@ def prepare(channel: Curve | BSplineCurve, name: str, *, tolerance: float | None
     prepared.max_error = measure(reference, {"keys": prepared.curve()})[0].value
     prepared.tolerance = tol_abs
     return prepared
+
+
+HIDDEN_ENDS_NOTE = ("the authored end keys the inner loop hides (Ts extrapolates from them) written as held "
+                    "knots one float step beyond the loop's ends")
+
+
+def _hidden_end_knots(looped: Curve, keys: list[Key], pre_slope: float, post_slope: float,
+                      notes: list[str]) -> tuple[list[Key], float, float]:
+    """Baked inner-loop keys with the authored end keys the loop hides (Ts extrapolates from them,
+    :func:`motioncurves.loops.hidden_end_keys`) as held knots one float step beyond the loop's
+    ends, so the written knots evaluate as the loop does on both sides of each end; the sides'
+    slopes are the loop's. Only where neither side cycles (a cycle's period would change)."""
+    assert looped.inner_loop is not None
+    first, last = hidden_end_keys(looped.keys, looped.inner_loop)
+    if (first is None and last is None) or looped.pre.cyclic or looped.post.cyclic:
+        return keys, pre_slope, post_slope
+    pw = looped.piecewise
+    def held(t: float, v: float) -> Key:
+        return Key(t, v, interp="constant", tangent="free", in_handle=(0.0, 0.0), out_handle=(0.0, 0.0))
+
+    keys = list(keys)
+    if first is not None:
+        keys.insert(0, held(float(np.nextafter(keys[0].t, -np.inf)), first.value_in))
+        pre_slope = float(pw.pre.slope)
+    if last is not None:
+        keys[-1] = keys[-1].replace(interp="constant")
+        keys.append(held(float(np.nextafter(keys[-1].t, np.inf)), last.v))
+        post_slope = float(pw.post.slope)
+    notes.append(HIDDEN_ENDS_NOTE)
+    return keys, pre_slope, post_slope
 
 
 def _range(channel: Any) -> float:
@@ -1351,7 +1382,16 @@ def curve_to_spline(p: Prepared, *, meta: Mapping[str, Any] | None = None, type_
     keys = p.keys
     loop = usd.get("inner_loop")
     if loop is not None:
-        proto_keys = _inner_loop_source(keys, loop)
+        hidden = usd.get("_hidden_ends") or (None, None)
+        if any(k is not None for k in hidden) and not p.pre.cyclic and not p.post.cyclic:
+            # the baked keys carry them as held knots a float step beyond the ends
+            # (_hidden_end_knots, under the same condition): not the loop's
+            keys = keys[int(hidden[0] is not None):len(keys) - int(hidden[1] is not None)]
+        proto_keys = _inner_loop_source(keys, loop, ends_free=any(k is not None for k in hidden))
+        if proto_keys is not None:
+            first, last = hidden
+            p.notes[:] = [n for n in p.notes if n != HIDDEN_ENDS_NOTE]  # (written as the loop after all)
+            proto_keys = ([first] if first is not None else []) + proto_keys + ([last] if last is not None else [])
         if proto_keys is None:
             loop = None
             p.notes.append("the keys are no longer the expansion of the USD inner loop: written as explicit knots")
@@ -1390,9 +1430,11 @@ def curve_to_spline(p: Prepared, *, meta: Mapping[str, Any] | None = None, type_
     return s
 
 
-def _inner_loop_source(keys: list[Key], loop: Mapping[str, Any]) -> list[Key] | None:
+def _inner_loop_source(keys: list[Key], loop: Mapping[str, Any], ends_free: bool = False) -> list[Key] | None:
     """The keys to author with the inner loop ``loop`` (prototype plus keys outside the looped
-    interval), or None when ``keys`` are not its expansion."""
+    interval), or None when ``keys`` are not its expansion. ``ends_free``: the first and last
+    keys' values may differ (set to carry cycle offsets the hidden end knots give: Ts takes those
+    from the knots themselves once they are written)."""
     ps, pe = float(loop["proto_start"]), float(loop["proto_end"])
     period = pe - ps
     lo, hi = ps - loop["num_pre_loops"] * period, pe + loop["num_post_loops"] * period
@@ -1403,8 +1445,10 @@ def _inner_loop_source(keys: list[Key], loop: Mapping[str, Any]) -> list[Key] | 
         return None
     if len(again) != len(keys):
         return None
-    for a, b in zip(again, keys, strict=True):
-        if not (math.isclose(a.t, b.t, abs_tol=1e-9) and math.isclose(a.v, b.v, rel_tol=1e-12, abs_tol=1e-12)):
+    for i, (a, b) in enumerate(zip(again, keys, strict=True)):
+        free = ends_free and i in (0, len(keys) - 1)
+        same_v = free or math.isclose(a.v, b.v, rel_tol=1e-12, abs_tol=1e-12)
+        if not (math.isclose(a.t, b.t, abs_tol=1e-9) and same_v):
             return None
     return src
 
@@ -1544,6 +1588,18 @@ def _author(plan: _Plan, scale: float, tolerance: float | None) -> Any:
         if isinstance(ch, Curve) and ch.inner_loop is not None and plan.loop:
             usd_meta = dict((meta or {}).get("usd", {}))
             usd_meta["inner_loop"] = ch.inner_loop.to_dict()
+            first, last = hidden_end_keys(ch.keys, ch.inner_loop)
+            if first is not None or last is not None:
+                # the authored end keys the loop hides: Ts extrapolates from them, so they are
+                # written too (with their own handles); the sides' slopes are the channel's
+                rk = ch.resolved_keys()
+                usd_meta["_hidden_ends"] = (rk[0] if first is not None else None,
+                                            rk[-1] if last is not None else None)
+                pw = ch.piecewise
+                for side, rule in (("pre", pw.pre), ("post", pw.post)):
+                    e = getattr(prepared, side)
+                    if e.mode == "linear":
+                        setattr(prepared, side, replace(e, slope=float(rule.slope)))
             meta = {**(meta or {}), "usd": usd_meta}
         elif meta and "inner_loop" in (meta.get("usd") or {}):
             meta = {**meta, "usd": {k: v for k, v in meta["usd"].items() if k != "inner_loop"}}
