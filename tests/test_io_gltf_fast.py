@@ -460,3 +460,95 @@ def test_glb_binary_chunk_is_read_in_place(tmp_path: Path) -> None:
     fast = gltf._read_fast(loaded)
     assert fast is not None
     assert_same_clips(fast, gltf._read_doc(gltf._load(path), per_key=True))
+
+
+def one_input_document(seed: int, binary: bool) -> tuple[dict[str, Any], bytes]:
+    """A document whose channels all share one input accessor, their outputs back to back in one
+    buffer as our writer lays them (the layout of a baked skeleton): every path, each
+    interpolation, float outputs, a few normalized rotations and weights."""
+    rng = np.random.default_rng(seed)
+    b = _Builder(rng)
+    b.add = _packed.__get__(b)  # type: ignore[method-assign]
+    n_nodes = int(rng.integers(3, 12))
+    n = int(rng.integers(1, 9))
+    t = (float(rng.integers(0, 30)) + np.cumsum(rng.integers(1, 5, n))) / 24.0
+    inp = b.add(t.reshape(-1, 1), F32, "SCALAR")
+    nodes: list[dict[str, Any]] = [{"name": f"j{i}"} if rng.random() < 0.8 else {} for i in range(n_nodes)]
+    meshes: list[dict[str, Any]] = []
+    samplers: list[dict[str, Any]] = []
+    channels: list[dict[str, Any]] = []
+    for node in range(n_nodes):
+        for path in gltf.GLTF_PATHS:
+            if rng.random() < 0.35:
+                continue
+            interp = str(rng.choice(["LINEAR", "LINEAR", "STEP", "CUBICSPLINE"]))
+            mult = 3 if interp == "CUBICSPLINE" else 1
+            if path == "rotation":
+                q = _unit(rng, n, F32)
+                vals = np.stack([rng.normal(size=(n, 4)), q, rng.normal(size=(n, 4))], axis=1).reshape(-1, 4) \
+                    if mult == 3 else q
+                out = b.add(vals, F32, "VEC4")
+            elif path == "weights":
+                k = int(rng.integers(1, 4))
+                meshes.append({"primitives": [{"attributes": {}}], "weights": [0.0] * k})
+                nodes[node]["mesh"] = len(meshes) - 1
+                out = b.add(rng.random((n * mult * k, 1)), F32, "SCALAR")
+            else:
+                out = b.add(rng.normal(size=(n * mult, 3)), F32, "VEC3")
+            samplers.append({"input": inp, "output": out, "interpolation": interp})
+            channels.append({"sampler": len(samplers) - 1, "target": {"node": node, "path": path}})
+    doc = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": list(range(n_nodes))}], "nodes": nodes,
+           "meshes": meshes, "accessors": b.accessors, "bufferViews": b.views,
+           "buffers": [{"byteLength": max(len(b.blobs[0]), 1)}],
+           "animations": [{"name": "take", "samplers": samplers, "channels": channels}]}
+    blob = bytes(b.blobs[0]) or b"\0"
+    if not binary:
+        doc["buffers"][0]["uri"] = "data:application/octet-stream;base64," + base64.b64encode(blob).decode()
+    return doc, blob
+
+
+@pytest.mark.parametrize("seed", range(24))
+def test_fast_path_equals_per_key_with_one_input_for_every_channel(seed: int, tmp_path: Path) -> None:
+    """The bulk columns (times of one input repeated for every component, values and CUBICSPLINE
+    tangents read component by component from each output's transposed view) equal the per-key
+    reference's, in the file's channel order, for documents whose channels share one input."""
+    doc, blob = one_input_document(seed, binary=seed % 2 == 1)
+    path = write(doc, blob, tmp_path / ("a.glb" if seed % 2 else "a.gltf"))
+    fast = gltf._read_fast(gltf._load(path))
+    assert fast is not None
+    want = gltf._read_doc(gltf._load(path), per_key=True)
+    assert_same_clips(fast, want)
+    clip = fast["take"]
+    assert clip.channels and len(clip.channels) == len(want["take"].channels)
+    curves = [c for c in clip.channels.values() if isinstance(c, mc.Curve)]
+    if curves:
+        table = curves[0].__dict__["_src"][0]
+        assert all(c.__dict__["_src"] == (table, row) for row, c in enumerate(curves))  # one table, file order
+
+
+def test_all_of_table_equals_of_table_for_every_row() -> None:
+    """Curve.all_of_table (one prepared set of fields per distinct extras where every channel has
+    the same settings, else per row) makes what of_table makes of each row."""
+    from motioncurves.columns import KeyTable
+    from motioncurves.extrapolation import Extrapolation
+
+    rng = np.random.default_rng(5)
+    n = rng.integers(1, 5, 9)
+    arrays = [{"t": np.cumsum(rng.integers(1, 4, k)).astype(float), "v": rng.normal(size=k)} for k in n]
+    meter, plain, deg = {"unit": "meter"}, {}, {"unit": "degree", "rotation_order": "XYZ", "meta": {"a": 1}}
+    extras = [[meter, plain, deg][i % 3] for i in range(len(n))]
+    for uniform in (True, False):
+        chans = [dict(a, frames_per_unit=30.0) for a in arrays]
+        if not uniform:
+            chans[3]["weighted"] = False
+            chans[5]["post"] = Extrapolation("cycle")
+        table = KeyTable.of_arrays(chans)
+        got = mc.Curve.all_of_table(table, extras)
+        for row, (curve, ex) in enumerate(zip(got, extras, strict=True)):
+            want = mc.Curve.of_table(table, row, unit=ex.get("unit"), rotation_order=ex.get("rotation_order"),
+                                     meta=ex.get("meta"))
+            assert curve.__dict__ == want.__dict__ and list(curve.__dict__) == list(want.__dict__)
+            assert curve == want and curve.keys == want.keys
+        assert [c.weighted for c in got].count(False) == (0 if uniform else 1)
+    with pytest.raises(ValueError):
+        mc.Curve.all_of_table(table, extras[:-1])

@@ -140,12 +140,7 @@ class Clip:
     meta: Mapping[str, Any] | None = field(default=None)
 
     def __post_init__(self) -> None:
-        if not (isinstance(self.fps, (int, float)) and not isinstance(self.fps, bool)) or not self.fps > 0 \
-                or not np.isfinite(self.fps):
-            raise FormatError(f"fps must be a positive number, found {shown(self.fps)}", field="fps")
-        if self.time_unit not in TIME_UNITS:
-            raise FormatError(f"unknown time_unit {self.time_unit!r}; expected frame or second", field="time_unit")
-        object.__setattr__(self, "fps", float(self.fps))
+        self._check_settings()
         chans = dict(self.channels)
         scale = 1.0 if self.time_unit == "frame" else self.fps
         for name, ch in chans.items():
@@ -154,6 +149,27 @@ class Clip:
             if isinstance(ch, Curve) and ch.frames_per_unit != scale:
                 chans[name] = ch.replace(frames_per_unit=scale)
         object.__setattr__(self, "channels", chans)
+
+    def _check_settings(self) -> None:
+        if not (isinstance(self.fps, (int, float)) and not isinstance(self.fps, bool)) or not self.fps > 0 \
+                or not np.isfinite(self.fps):
+            raise FormatError(f"fps must be a positive number, found {shown(self.fps)}", field="fps")
+        if self.time_unit not in TIME_UNITS:
+            raise FormatError(f"unknown time_unit {self.time_unit!r}; expected frame or second", field="time_unit")
+        object.__setattr__(self, "fps", float(self.fps))
+
+    @classmethod
+    def _of_checked(cls, channels: dict[str, Any], fps: float = 24.0, time_unit: str = "frame",
+                    meta: Mapping[str, Any] | None = None) -> Clip:
+        """``Clip(channels, fps, time_unit, meta)`` for channels a reader's bulk path built so that
+        the per-channel pass of ``__post_init__`` holds already: every name a non-empty string,
+        every :class:`Curve`'s ``frames_per_unit`` the clip's (1 for frames, ``fps`` for seconds).
+        ``channels`` is kept (not copied); fps and time_unit are checked as usual."""
+        self = cls.__new__(cls)
+        for name, value in (("channels", channels), ("fps", fps), ("time_unit", time_unit), ("meta", meta)):
+            object.__setattr__(self, name, value)
+        self._check_settings()
+        return self
 
     # -- names ----------------------------------------------------------------------------------
     @cached_property

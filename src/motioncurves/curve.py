@@ -423,6 +423,32 @@ class Curve:
         new = cls.__new__
         out = []
         empty: Mapping[str, Any] = {}
+        C = table.n_channels
+        pre, post = table.pre, table.post
+        if (C and bulk is None and len(set(map(id, pre))) == 1 and len(set(map(id, post))) == 1
+                and all(bool((a == a[0]).all()) for a in (table.weighted, table.smoothing, table.anti_regression,
+                                                         table.frames_per_unit))):
+            # every channel has the same settings (a reader's table): each curve's fields are a
+            # copy of one prepared dict per distinct ``extras`` mapping (the same fields, in the
+            # same order, as below)
+            base = {"weighted": bool(table.weighted[0]), "auto_smoothing": _SMOOTHING_NAMES[int(table.smoothing[0])],
+                    "anti_regression": ANTI_REGRESSION[int(table.anti_regression[0])], "pre": pre[0],
+                    "post": post[0]}
+            fpu = float(table.frames_per_unit[0])
+            made: dict[int, dict[str, Any]] = {}
+            for row, ex in enumerate(extras or [empty] * C):
+                fields = made.get(id(ex))
+                if fields is None:
+                    fields = made[id(ex)] = {**base, "unit": ex.get("unit"), "rotation_order": ex.get("rotation_order"),
+                                             "frames_per_unit": fpu, "meta": ex.get("meta"), "inner_loop": None}
+                self = new(cls)
+                d = self.__dict__
+                d.update(fields)
+                d["_src"] = (table, row)
+                out.append(self)
+            if len(out) != C:
+                raise ValueError(f"{len(out)} extras for {C} channels")
+            return out
         cols = zip(table.weighted.tolist(), table.smoothing.tolist(), table.anti_regression.tolist(), table.pre,
                    table.post, table.frames_per_unit.tolist(), extras or [empty] * table.n_channels, strict=True)
         for row, (w, sm, ar, pre, post, fpu, ex) in enumerate(cols):

@@ -910,6 +910,8 @@ def _read_doc(doc: _Doc, per_key: bool = False, fast: bool = True) -> dict[str, 
 _TYPE_WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
 _PATH_WIDTH = (3, 4, 3, 1)  # GLTF_PATHS order; weights: the morph targets
 _CUBIC = INTERPOLATIONS.index("CUBICSPLINE")
+_PATH_INDEX = {p: i for i, p in enumerate(GLTF_PATHS)}
+_INTERP_INDEX = {p: i for i, p in enumerate(INTERPOLATIONS)}
 
 
 _DICT_ONLY = {dict}
@@ -961,46 +963,53 @@ def _accessors_bulk(doc: _Doc, idx: list[int], accs: list[dict[str, Any]]) -> li
     views = _objects(doc.json, "bufferViews")
     n_views = len(views)
     placed: dict[int, tuple[bytes | memoryview, int, int, Any]] = {}  # bufferView: buffer, offset, length, stride
+    buffers: dict[Any, bytes | memoryview] = {}
     out: list[np.ndarray] = []
+    append = out.append
     for i in idx:
         a = accs[i]
-        ct, bv, typ, count = a.get("componentType"), a.get("bufferView"), a.get("type"), a.get("count")
+        get = a.get
+        ct, bv, typ, count = get("componentType"), get("bufferView"), get("type"), get("count")
+        nc = _TYPE_WIDTH.get(typ, 0) if type(typ) is str else 0
+        dt = COMPONENT_TYPES.get(ct) if type(ct) is int else None
+        norm = bool(get("normalized", False))
         if type(count) is not int or count < 1:
             raise _NotFast
-        nc = _TYPE_WIDTH.get(typ, 0) if type(typ) is str else 0
-        norm = bool(a.get("normalized", False))
-        if (not nc or type(ct) is not int or ct not in COMPONENT_TYPES or a.get("sparse") is not None
-                or type(bv) is not int or not 0 <= bv < n_views or (norm and ct not in _NORM_DIV)):
+        if (not nc or dt is None or get("sparse") is not None or type(bv) is not int or not 0 <= bv < n_views
+                or (norm and ct not in _NORM_DIV)):
             got = doc.accessor(i, f"accessors[{i}]")  # the reference decode, or its error
             if got.shape != (count, nc):
                 raise _NotFast
-            out.append(got)
+            append(got)
             continue
         where = placed.get(bv)
         if where is None:
             v = views[bv]
-            buf = doc.buffer(_uint(v.get("buffer")), f"bufferViews[{bv}]")
-            voff, vlen = _uint(v.get("byteOffset") or 0), _uint(v.get("byteLength"), 1)
-            if voff + vlen > len(buf):
+            b = v.get("buffer")
+            buf = buffers.get(b) if type(b) is int else None
+            if buf is None:
+                buf = buffers[b] = doc.buffer(_uint(b), f"bufferViews[{bv}]")
+            voff, vlen = v.get("byteOffset") or 0, v.get("byteLength")
+            if type(voff) is not int or type(vlen) is not int or voff < 0 or vlen < 1 or voff + vlen > len(buf):
                 raise _NotFast
             where = placed[bv] = (buf, voff, vlen, v.get("byteStride"))
         buf, voff, vlen, stride = where
-        dt = COMPONENT_TYPES[ct]
         isz = dt.itemsize
         elem = isz * nc
         step = elem if stride is None else _uint(stride, 4)
-        aoff = _uint(a.get("byteOffset") or 0)
-        if aoff + step * (count - 1) + elem > vlen or (voff + aoff) % isz or aoff % isz:
+        aoff = get("byteOffset") or 0
+        if (type(aoff) is not int or aoff < 0 or aoff + step * (count - 1) + elem > vlen or (voff + aoff) % isz
+                or aoff % isz):
             raise _NotFast
         if step == elem:
             arr = np.ndarray((count, nc), dt, buf, voff + aoff)
         else:
             arr = np.ndarray((count, nc), dt, buffer=buf, offset=voff + aoff, strides=(step, isz))
         if norm:  # normalized integers, as the reference scales them
-            arr = arr.astype(np.float64) / _NORM_DIV[ct]
+            arr = arr.astype(np.float64) / _NORM_DIV[cast(int, ct)]
             if ct in (5120, 5122):
                 arr = np.maximum(arr, -1.0)
-        out.append(arr)
+        append(arr)
     return out
 
 
@@ -1009,6 +1018,9 @@ def _skeleton_fast(js: Mapping[str, Any], nodes: list[dict[str, Any]], labels: l
     out = []
     n_labels = len(labels)
     for i, n in enumerate(nodes):
+        if not n or (len(n) == 1 and "name" in n):  # a node of a name alone (as most of a skeleton's)
+            out.append({"name": labels[i], "children": []})
+            continue
         node: dict[str, Any] = {"name": labels[i], "children": [labels[c] for c in (n.get("children") or [])
                                                                  if isinstance(c, int) and 0 <= c < n_labels]}
         for attr in ("translation", "rotation", "scale", "matrix"):
@@ -1045,6 +1057,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
         skipped: list[str] = []
         recs: list[tuple[int, int, int, int, int]] = []  # node, path, interpolation, input, output
         seen: set[tuple[int, int]] = set()
+        n_nodes, n_samplers = len(nodes), len(samplers)
         for ci, ch in enumerate(_objects(anim, "channels")):
             tgt = ch.get("target")
             if type(tgt) is not dict:
@@ -1053,16 +1066,17 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
             if node is None or path == "pointer":
                 skipped.append(f"channel {ci} ({'no node' if node is None else 'KHR_animation_pointer'})")
                 continue
-            if type(node) is not int or not 0 <= node < len(nodes) or path not in GLTF_PATHS:
+            p = _PATH_INDEX.get(path) if type(path) is str else None
+            if type(node) is not int or not 0 <= node < n_nodes or p is None:
                 raise _NotFast
-            p = GLTF_PATHS.index(path)
             si = ch.get("sampler")
-            if (node, p) in seen or type(si) is not int or not 0 <= si < len(samplers):
+            if (node, p) in seen or type(si) is not int or not 0 <= si < n_samplers:
                 raise _NotFast
             seen.add((node, p))
             s = samplers[si]
             interp = s.get("interpolation") or "LINEAR"
-            if interp not in INTERPOLATIONS:
+            ii = _INTERP_INDEX.get(interp) if type(interp) is str else None
+            if ii is None:
                 raise _NotFast
             if n_acc is None:
                 accs = _objects(js, "accessors")
@@ -1071,7 +1085,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
             if type(inp) is not int or type(outp) is not int or not (0 <= inp < n_acc and 0 <= outp < n_acc):
                 raise _NotFast
             used[inp] = used[outp] = None
-            recs.append((node, p, INTERPOLATIONS.index(interp), inp, outp))
+            recs.append((node, p, ii, inp, outp))
         plan.append((name, ai, anim, skipped, recs))
     idx = list(used)
     acc: dict[int, np.ndarray] = {}
@@ -1135,16 +1149,20 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
             raise _NotFast
         if len(tv) > 1:
             ok = tv[1:] > tv[:-1]
-            ok[np.cumsum([len(t) for t in distinct[:-1]], dtype=np.int64) - 1] = True  # an accessor's first time
+            if len(distinct) > 1:
+                ok[np.cumsum([len(t) for t in distinct[:-1]], dtype=np.int64) - 1] = True  # an accessor's first time
             if not ok.all():
                 raise _NotFast
         fps = _fps_of(anim.get("extras"), tv)
         # each channel's times as float64, slices of the one conversion above
-        bounds = np.cumsum([0] + [len(t) for t in distinct]).tolist()
-        t64 = {i: tv[bounds[k]:bounds[k + 1]] for k, i in enumerate(in_order)}
-        inputs = [t64[r[3]] for r in recs]
-        rec = np.array(recs, np.int64).reshape(-1, 5)
-        path_a, interp_a = rec[:, 1], rec[:, 2]
+        if len(distinct) == 1:
+            inputs = [tv] * len(recs)
+        else:
+            bounds = np.cumsum([0] + [len(t) for t in distinct]).tolist()
+            t64 = {i: tv[bounds[k]:bounds[k + 1]] for k, i in enumerate(in_order)}
+            inputs = [t64[r[3]] for r in recs]
+        path_a = np.array([r[1] for r in recs], np.int64)
+        interp_a = np.array([r[2] for r in recs], np.int64)
         rot = path_a == rot_p
         rot_curves: list[Any] = []
         if rot.any():
@@ -1167,29 +1185,38 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
                 raise _NotFast
             codes = np.repeat(np.array([1, 0, 2])[interp_a[rc]], rn)  # LINEAR, STEP, CUBICSPLINE: QUAT_INTERPS
             rot_curves = QuaternionCurve.all_of_arrays(rko, rt, q, codes, tangents, cub)
-        # scalar channels: one per component of every other channel
-        sc = [(j, c) for j in np.flatnonzero(~rot).tolist() for c in range(widths[j])]
+        # scalar channels: one per component of every other channel, in (channel, component) order;
+        # each column made by one concatenation of whole channels ((components, keys) views: a
+        # transpose, no per-component slice; the times: the input's array once per component)
+        nr = np.flatnonzero(~rot).tolist()
         scalar_curves: list[Any] = []
         scalar_names: list[str] = []
-        if sc:
-            c_ch = np.array([j for j, _ in sc], np.int64)
-            cn = np.array([len(inputs[j]) for j, _ in sc], np.int64)
-            C = len(sc)
+        if nr:
+            w_nr = [widths[j] for j in nr]
+            n_nr = [len(inputs[j]) for j in nr]
+            C = sum(w_nr)
+            cn = np.repeat(np.array(n_nr, np.int64), w_nr)
             ko = np.zeros(C + 1, np.int64)
             np.cumsum(cn, out=ko[1:])
             K = int(ko[-1])
-            cubic_c = interp_a[c_ch] == _CUBIC
-            t = _f64([inputs[j] for j, _ in sc])
-            v = _f64([vals[j][:, c] for j, c in sc])
+            kj = [w * n for w, n in zip(w_nr, n_nr, strict=True)]  # each channel's keys, all components
+            cubic_ch = interp_a[nr] == _CUBIC
+            cubic_c = np.repeat(cubic_ch, w_nr)
+            t_pieces: list[np.ndarray] = []
+            for j, w in zip(nr, w_nr, strict=True):
+                t_pieces += [inputs[j]] * w
+            t = _f64(t_pieces)
+            v = _f64_flat([vals[j].T for j in nr])
             if not np.isfinite(v).all():
                 raise _NotFast
             # no key gives handles: one read-only row of NaN for every key, in no memory
             hin = hout = columns._no_handles(K)
-            if cubic_c.any():
+            if cubic_ch.any():
                 hin, hout = np.full((K, 2), np.nan), np.full((K, 2), np.nan)
-                ck = np.repeat(cubic_c, cn)
-                a = _f64([slots[j][:, 0, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
-                b = _f64([slots[j][:, 2, c] for (j, c), cc in zip(sc, cubic_c.tolist(), strict=True) if cc])
+                ck = np.repeat(cubic_ch, kj)
+                cub_j = [j for j, cc in zip(nr, cubic_ch.tolist(), strict=True) if cc]
+                a = _f64_flat([slots[j][:, 0].T for j in cub_j])
+                b = _f64_flat([slots[j][:, 2].T for j in cub_j])
                 if not (np.isfinite(a).all() and np.isfinite(b).all()):
                     raise _NotFast
                 d = t[1:] - t[:-1]
@@ -1206,34 +1233,38 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
                 hin[ck, 0], hin[ck, 1] = din, a * din
                 hout[ck, 0], hout[ck, 1] = dout, b * dout
             icode = np.array([INTERP_CODE["linear"], INTERP_CODE["constant"], INTERP_CODE["bezier"]], np.int8)
-            tcode = np.where(cubic_c, TANGENT_CODE["free"], TANGENT_CODE["vector"]).astype(np.int8)
-            tk = np.repeat(tcode, cn)
+            tcode = np.where(cubic_ch, TANGENT_CODE["free"], TANGENT_CODE["vector"]).astype(np.int8)
+            tk = np.repeat(tcode, kj)
             table = KeyTable(
-                key_offsets=ko, t=t, v=v, vin=v, interp=np.repeat(icode[interp_a[c_ch]], cn), m_in=tk, m_out=tk,
+                key_offsets=ko, t=t, v=v, vin=v, interp=np.repeat(icode[interp_a[nr]], kj), m_in=tk, m_out=tk,
                 hin=hin, hout=hout, weighted=~cubic_c, smoothing=np.ones(C, np.int8),
                 anti_regression=np.zeros(C, np.int8), pre=(columns._HOLD,) * C, post=(columns._HOLD,) * C,
                 frames_per_unit=np.full(C, fps or 24.0))
             meter: dict[str, Any] = {"unit": "meter"}
             plain: dict[str, Any] = {}
-            extras_c = []
-            for j, c in sc:
+            extras_c: list[dict[str, Any]] = []
+            for j, w in zip(nr, w_nr, strict=True):
                 node, path = recs[j][0], recs[j][1]
-                scalar_names.append(f"{labels[node]}.{GLTF_PATHS[path]}.{_XYZ[c] if path != w_p else c}")
-                extras_c.append(meter if path == 0 else plain)
+                prefix = f"{labels[node]}.{GLTF_PATHS[path]}."
+                scalar_names += [prefix + x for x in (_XYZ if path != w_p else map(str, range(w)))]
+                extras_c += [meter if path == 0 else plain] * w
             # (no columns.check: every rule it tests holds already, checked above: times finite and
             # strictly increasing per input, values and tangents finite, at least one key; handles
             # only on CUBICSPLINE keys, in (-h/3, ...) and out (h/3, ...) with h > 0, finite)
             scalar_curves = Curve.all_of_table(table, extras_c)
         # the clip's channels in the file's order
-        it_s = iter(zip(scalar_names, scalar_curves, strict=True))
-        it_r = iter(rot_curves)
-        for (node, path, *_), w in zip(recs, widths, strict=True):
-            if path == rot_p:
-                channels[f"{labels[node]}.rotation"] = next(it_r)
-            else:
-                for _ in range(w):
-                    key, curve = next(it_s)
-                    channels[key] = curve
+        if not rot_curves:
+            channels = dict(zip(scalar_names, scalar_curves, strict=True))
+        else:
+            it_s = iter(zip(scalar_names, scalar_curves, strict=True))
+            it_r = iter(rot_curves)
+            for (node, path, *_), w in zip(recs, widths, strict=True):
+                if path == rot_p:
+                    channels[f"{labels[node]}.rotation"] = next(it_r)
+                else:
+                    for _ in range(w):
+                        key, curve = next(it_s)
+                        channels[key] = curve
     meta: dict[str, Any] = {
         "source": {"format": "gltf", "file": os.path.basename(doc.file)},
         "gltf": {"animation": ai, "name": name, "nodes": nodes_meta,
@@ -1241,12 +1272,19 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
     }
     if skipped:
         meta["gltf"]["skipped"] = skipped
-    return Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+    # (names: node labels, never empty; every curve's frames_per_unit is the table's fps or 24.0)
+    return Clip._of_checked(channels, fps=fps or 24.0, time_unit="second", meta=meta)
 
 
 def _f64(parts: list[np.ndarray]) -> np.ndarray:
     """The arrays' values as float64, one after the other (one pass)."""
     return np.concatenate(parts, dtype=np.float64)
+
+
+def _f64_flat(parts: list[np.ndarray]) -> np.ndarray:
+    """The arrays' values as float64, each read in C order (a (components, keys) transposed view:
+    component by component), one after the other (one pass)."""
+    return np.concatenate(parts, axis=None, dtype=np.float64)
 
 
 def _fps_of(extras: Any, times: np.ndarray | None) -> float | None:
