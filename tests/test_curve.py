@@ -311,7 +311,7 @@ def test_inner_loop_evaluates_as_its_expansion_and_round_trips(tmp_path: Path) -
     clip.save(out)
     saved = json.loads(out.read_text())["channels"]["c"]
     assert saved["inner_loop"]["num_post_loops"] == 2 and len(saved["keys"]) == 4
-    np.testing.assert_array_equal(mc.load(out)["c"](t), c(t))
+    np.testing.assert_array_equal(mc.load(out)["c"](t, fast=False), c(t, fast=False))  # one path: bit for bit
 
 
 def test_inner_loop_needs_a_key_at_its_start() -> None:

@@ -65,7 +65,9 @@ def test_every_bundled_example_drives_objects() -> None:
     assert [(g.channel, g.unit) for g in prop.gauges] == [("prop.spin", "degree"), ("prop.blur", None)]
 
 
-def test_pose_equals_clip_sample_for_the_examples() -> None:
+def test_pose_equals_clip_sample_for_the_examples(numpy_path: None) -> None:
+    # (numpy_path: the pose and clip.sample_dict evaluate the clip in two calls, compared bit for bit; with
+    # fast=None the kernels' background load may finish between them, ~1e-15 from numpy)
     for path in sorted(EXAMPLES.glob("*.json")):
         clip = fmt.load(path)
         s = scene.describe(clip)
@@ -248,7 +250,7 @@ def test_gltf_nodes_drive_the_file_and_compose_as_the_specification_says() -> No
             np.testing.assert_allclose(w[s.by_name[o.name], 0], ref[o.name], atol=1e-14, rtol=0)
 
 
-def test_morph_weights_and_unknown_nodes() -> None:
+def test_morph_weights_and_unknown_nodes(numpy_path: None) -> None:  # (bit for bit: one path)
     (clip,) = read_gltf(DATA / "gltf" / "SimpleMorph" / "glTF-Embedded" / "SimpleMorph.gltf").values()
     drawn = scene.describe(clip, file="/scene/SimpleMorph.gltf")
     (mesh,) = [o for o in drawn.objects if o.weights]

@@ -41,7 +41,8 @@ def test_times_that_are_not_real_numbers_are_refused(times: object) -> None:
             f(times)  # type: ignore[operator]
 
 
-def test_real_numbers_of_every_kind_still_evaluate() -> None:
+def test_real_numbers_of_every_kind_still_evaluate(numpy_path: None) -> None:
+    # (numpy_path: every call below on one evaluation path, compared bit for bit)
     c = _curve()
     want = c(np.array([0.0, 5.0, 10.0]))
     for t in ([0, 5, 10], np.array([0, 5, 10], np.int32), np.array([0, 5, 10], dtype=object),

@@ -177,7 +177,9 @@ def test_insert_errors_name_what_is_wrong() -> None:
 
 
 @pytest.mark.parametrize("seed", range(12))
-def test_delete_what_insert_added_gives_the_curve_back(seed: int) -> None:
+def test_delete_what_insert_added_gives_the_curve_back(seed: int, numpy_path: None) -> None:
+    # (numpy_path: the deviation edit.delete measured and the one measured here evaluate the curves in
+    # separate calls, compared exactly; with fast=None the kernels may load between them)
     rng = np.random.default_rng(seed)
     # smooth unweighted keys: the refit of one Hermite segment over an inserted key is exact
     t = np.cumsum(rng.uniform(1.0, 6.0, 6))
@@ -194,7 +196,9 @@ def test_delete_what_insert_added_gives_the_curve_back(seed: int) -> None:
 
 
 @pytest.mark.parametrize("seed", range(10))
-def test_delete_reports_the_measured_deviation_and_refits(seed: int) -> None:
+def test_delete_reports_the_measured_deviation_and_refits(seed: int, numpy_path: None) -> None:
+    # (numpy_path: the deviation edit.delete measured and the one measured here evaluate the curves in
+    # separate calls, compared exactly; with fast=None the kernels may load between them)
     c = random_curve(500 + seed)
     if len(c.keys) < 4:
         c = edit.insert(c, 0.5 * (c.times[0] + c.times[1]))
@@ -220,7 +224,9 @@ def test_delete_refit_beats_plain_removal_on_a_dense_take() -> None:
     assert refit.value < 0.01
 
 
-def test_delete_in_a_clip() -> None:
+def test_delete_in_a_clip(numpy_path: None) -> None:
+    # (numpy_path: the deviation edit.delete measured and the one measured here evaluate the curves in
+    # separate calls, compared exactly; with fast=None the kernels may load between them)
     clip = mc.load_example("bouncing_ball")
     kt = clip["ball.tz" if "ball.tz" in clip.channels else "ball.ty"].times
     t0 = float(kt[1])
