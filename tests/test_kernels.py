@@ -18,7 +18,8 @@ from curve_builders import MODES, channel, easing_row, rule, times_for
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from motioncurves import _kernels
+import motioncurves as mc
+from motioncurves import _kernels, museum
 from motioncurves.extrapolation import (
     CONSTANT,
     CYCLE,
@@ -131,6 +132,135 @@ def test_near_vertical_bezier_handles() -> None:
         check(p.table, np.sort(t), 0)
         check(p.table, rng.permutation(t), 0)
         check(p.table, np.sort(t), 1)
+
+
+_XP = np.longdouble  # (x86-64: a 64-bit significand, 2^-64 = 5e-20)
+
+
+def _bern(p: np.ndarray, u: np.ndarray, k: int = 0) -> np.ndarray:
+    """Rows of 4 Bernstein control values, or their k-th u-derivative (k = 1, 2), at u (de Casteljau's
+    differences: no power-basis cancellation)."""
+    if k == 1:
+        d = 3 * (p[:, 1:] - p[:, :-1])
+        return d[:, 0] * (1 - u) ** 2 + 2 * d[:, 1] * (1 - u) * u + d[:, 2] * u * u
+    if k == 2:
+        d2 = 6 * (p[:, 2:] - 2 * p[:, 1:-1] + p[:, :-2])
+        return d2[:, 0] * (1 - u) + d2[:, 1] * u
+    a, b, c = (p[:, i] + (p[:, i + 1] - p[:, i]) * u for i in range(3))
+    ab, bc = a + (b - a) * u, b + (c - b) * u
+    return ab + (bc - ab) * u
+
+
+def _bezier_truth(table: SegmentTable, t: np.ndarray, d: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A one-channel table at times t in extended precision: (the samples in BEZIER segments inside
+    the keys, their values or d-th time derivatives (d <= 2), the least x'(u) / (x3 - x0) of each
+    sample's segment). u by bisection of the Bernstein x(u) = t to 2^-72."""
+    b = table.breaks
+    n = len(table.kinds)
+    seg = np.clip(np.searchsorted(b, t, side="right") - 1, 0, n - 1)
+    coef = np.zeros((len(t), 8))
+    full = np.asarray(table.coef)[seg]
+    coef[:, :min(8, full.shape[1])] = full[:, :8]
+    x, y = coef[:, 0:4].astype(_XP), coef[:, 4:8].astype(_XP)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xs = np.zeros((n, 4))
+        xs[:, :min(4, table.coef.shape[1])] = np.asarray(table.coef)[:, :4]
+        grid = np.linspace(0, 1, 257)
+        q = (np.min([_bern(xs, np.full(n, g), 1) for g in grid], axis=0) / (xs[:, 3] - xs[:, 0]))[seg]
+        inside = (t >= b[0]) & (t < b[-1]) & (table.kinds[seg] == BEZIER) & (q >= 0)  # (x monotone)
+        tt, lo, hi = t.astype(_XP), np.zeros(len(t), _XP), np.ones(len(t), _XP)
+        for _ in range(72):
+            mid = (lo + hi) / 2
+            below = _bern(x, mid) <= tt
+            lo, hi = np.where(below, mid, lo), np.where(below, hi, mid)
+        u = (lo + hi) / 2
+        if d == 0:
+            val = _bern(y, u)
+        else:
+            x1, y1 = _bern(x, u, 1), _bern(y, u, 1)
+            val = y1 / x1 if d == 1 else (_bern(y, u, 2) * x1 - y1 * _bern(x, u, 2)) / x1**3
+    return inside, val, q
+
+
+def _weighted_curve(rng: np.random.Generator, n: int, shape: str, regression: str) -> mc.Curve:
+    """n + 1 keys with free weighted handles of one shape: extents uniform in [0, 1] of the interval
+    ('uniform'), 0 or the whole interval (handles at the interval's ends, 'ends'), zero-length handles
+    ('zero'), 1-3 intervals long (overshooting: the anti-regression rule shortens them, 'over'),
+    1e-9 of the interval (near-vertical, 'tiny'), or each handle any of these ('mixed')."""
+    t = rng.uniform(-50, 50) + np.concatenate([[0.0], np.cumsum(rng.uniform(0.1, 3.0, n))])
+    v = rng.normal(size=n + 1) * float(rng.choice([1.0, 100.0]))
+    shapes = ("uniform", "ends", "zero", "over", "tiny")
+    keys = []
+    for i in range(n + 1):
+        ext = []
+        for h in (t[i] - t[i - 1] if i > 0 else 1.0, t[i + 1] - t[i] if i < n else 1.0):
+            sh = shapes[int(rng.integers(0, len(shapes)))] if shape == "mixed" else shape
+            f = {"uniform": rng.uniform(0, 1), "ends": float(rng.choice([0.0, 1.0])), "zero": 0.0,
+                 "over": rng.uniform(1, 3), "tiny": 1e-9}[sh]
+            ext.append((f * h, 0.0 if sh == "zero" else float(rng.normal()) * 2))
+        (a, sa), (b, sb) = ext
+        keys.append(mc.Key(float(t[i]), float(v[i]), "bezier", "free", (-a, -a * sa), (b, b * sb)))
+    return mc.Curve(keys, anti_regression=regression)
+
+
+def test_bezier_solvers_against_extended_precision() -> None:
+    # the kernels' Bezier solvers (sorted runs: the direct solvers of every class and the node table;
+    # random times: the node rows; the reference's iteration where x'(u) comes near 0) against u
+    # solved by bisection and y evaluated in extended precision: the museum's weighted curves and
+    # seeded random curves of every handle shape under every anti-regression rule, on 16 points per
+    # interval plus every key and its neighbouring floats, sorted and shuffled, values and the first
+    # two derivatives. Where x'(u) / (x3 - x0) >= _WELL_CONDITIONED everywhere on the segment (the
+    # segments the vectorised solvers take) within BEZIER_RTOL of the channel's largest |value|;
+    # elsewhere (ill-conditioned: any float64 solver is off by the conditioning, here up to 2e-5)
+    # values no further from the truth than the numpy reference's plus that tolerance
+    rng = np.random.default_rng(2026)
+    cases = [(c, 16) for c in (f() for f in museum.exhibits().values()) if isinstance(c, mc.Curve)]
+    for shape in ("uniform", "ends", "zero", "over", "tiny", "mixed"):
+        for regression in ("contain", "keep_ratio", "keep_start"):
+            k = 6 if shape in ("uniform", "mixed") else 2
+            cases += [(_weighted_curve(rng, int(rng.integers(2, 25)), shape, regression), 600 if i == 0 else 16)
+                      for i in range(k)]
+    consts, guess, trial = (getattr(f, "py_func", f) for f in (_kernels._bez_consts, _kernels._direct_guess,
+                                                               _kernels._direct_steps))
+    checked = {0: 0, 1: 0, 2: 0}
+    paths: set[int] = set()
+    for cv, per in cases:
+        table = cv.piecewise.table
+        if not (table.kinds == BEZIER).any():
+            continue
+        b = table.breaks
+        t = np.unique(np.concatenate([(b[:-1, None] + np.diff(b)[:, None] * (np.arange(per) / per)).ravel(), b,
+                                      np.nextafter(b, -np.inf), np.nextafter(b, np.inf)]))
+        perm = rng.permutation(len(t))
+        for d in (0, 1, 2):
+            inside, want, q = _bezier_truth(table, t, d)
+            good = inside & (q >= _kernels._WELL_CONDITIONED)
+            sel = good if d else inside
+            if not sel.any():
+                continue
+            scale = max(float(np.max(np.abs(want[sel]))), 1e-300)
+            tol = BEZIER_RTOL[d] * scale
+            ref = evaluate(table, t, d, fast=False)[0]
+            shuffled = np.empty(len(t))
+            shuffled[perm] = evaluate(table, t[perm], d, fast=True)[0]
+            for got in (evaluate(table, t, d, fast=True)[0], shuffled):
+                err = np.abs(got.astype(_XP) - want).astype(float)
+                assert np.all(err[good] <= tol), (d, float(np.max(err[good]) / scale))
+                if d == 0:
+                    ref_err = np.abs(ref.astype(_XP) - want).astype(float)
+                    assert np.all(err[inside] <= ref_err[inside] + tol)
+            checked[d] += int(good.sum())
+        for s in np.flatnonzero((table.kinds == BEZIER) & (np.diff(b) > 0)):
+            h, c1, c2, c3 = consts(*table.coef[s, :4])
+            qs = min(c1, c1 + 2 * c2 + 3 * c3)
+            if c3 > 0 and 0 < -c2 / (3 * c3) < 1:
+                qs = min(qs, c1 - c2 * c2 / (3 * c3))
+            if qs >= _kernels._WELL_CONDITIONED:
+                paths.add(min(trial(c1, c2, c3) if guess(c1, c2, c3) <= _kernels._DIRECT_GUESS * qs else 99,
+                              _kernels._DIRECT_MAX + 1))
+    # direct solvers of 3 to _DIRECT_MAX steps and the node table (_DIRECT_MAX + 1) among the segments
+    assert set(range(3, _kernels._DIRECT_MAX + 2)) <= paths, paths
+    assert min(checked.values()) > 20_000, checked
 
 
 def test_polynomial_degrees_and_high_derivatives() -> None:
@@ -526,29 +656,34 @@ def test_row_lookup_finds_every_segment_and_rejects_what_it_did_not_find() -> No
 
 def test_sorted_bezier_runs_solve_without_nodes() -> None:
     # sorted runs of 8 or more samples in a Bezier segment whose whole-segment guess is good
-    # (_direct_guess <= _DIRECT_GUESS[1] x the least normalised x'(u)) take _bez_direct: every sample
-    # of such a segment is accepted there (none needs the reference's solver), its values are the
-    # reference's to 1e-12; the others (steep, uneven handles) keep the node table; every
+    # (_direct_guess <= _DIRECT_GUESS x the least normalised x'(u)) take the direct solver with the
+    # number of Newton steps its trial finds (_direct_steps, 2 to _DIRECT_MAX): every sample of such a
+    # segment is accepted there (none needs the reference's solver), its values and derivatives are
+    # the reference's to BEZIER_RTOL; the others (steep, uneven handles) keep the node table; every
     # derivative, exact breakpoints and their neighbours
     rng = np.random.default_rng(2024)
     chans = [channel(rng, int(rng.integers(2, 30)), "bezier", steep=i % 4 == 3, uniform=i % 2 == 0,
                      start=float(rng.uniform(-2, 2))) for i in range(8)]
     table = SegmentTable.pack(chans)
     coef = _kernels._prep(table).tb[3]
-    consts = getattr(_kernels._bez_consts, "py_func", _kernels._bez_consts)
-    guess = getattr(_kernels._direct_guess, "py_func", _kernels._direct_guess)
-    solvers = [getattr(f, "py_func", f) for f in (_kernels._bez_direct, _kernels._bez_direct5)]
+    consts, guess, trial = (getattr(f, "py_func", f) for f in (_kernels._bez_consts, _kernels._direct_guess,
+                                                               _kernels._direct_steps))
+    solvers = {k: getattr(_kernels, f"_bez_direct{k}") for k in range(2, _kernels._DIRECT_MAX + 1)}
+    assert tuple(f.__name__ for f in solvers.values()) == _kernels._DIRECT
     good, other = [], 0
     for s in np.flatnonzero(table.kinds == BEZIER):
         h, c1, c2, c3 = consts(coef[s, 0], coef[s, 1], coef[s, 2], coef[s, 3])
         qmin = min(c1, c1 + 2 * c2 + 3 * c3)
         if c3 > 0 and 0 < -c2 / (3 * c3) < 1:
             qmin = min(qmin, c1 - c2 * c2 / (3 * c3))
-        if qmin >= _kernels._WELL_CONDITIONED and guess(c1, c2, c3) <= _kernels._DIRECT_GUESS[1] * qmin:
-            good.append((int(s), h, c1, c2, c3, guess(c1, c2, c3) > _kernels._DIRECT_GUESS[0] * qmin))
+        steps = (trial(c1, c2, c3) if qmin >= _kernels._WELL_CONDITIONED
+                 and guess(c1, c2, c3) <= _kernels._DIRECT_GUESS * qmin else 99)
+        if steps <= _kernels._DIRECT_MAX:
+            good.append((int(s), h, c1, c2, c3, steps))
         else:
             other += 1
     assert len(good) > 20 and other > 5
+    assert len({g[5] for g in good}) >= 4  # (solvers of several step counts)
     lo, hi = float(table.t_first.min()), float(table.t_last.max())
     b = table.breaks
     t = np.unique(np.concatenate([np.linspace(lo - 1, hi + 1, 40_000), b, np.nextafter(b, -np.inf),
@@ -556,14 +691,18 @@ def test_sorted_bezier_runs_solve_without_nodes() -> None:
     for d in range(4):
         check(table, t, d)
     chan = np.searchsorted(table.seg_offsets, [g[0] for g in good], side="right") - 1
-    for (s, h, c1, c2, c3, extra), c in zip(good[::3], chan[::3], strict=True):
+    seen: set[int] = set()
+    for (s, h, c1, c2, c3, steps), c in zip(good, chan, strict=True):
+        if steps in seen and s % 3:
+            continue
+        seen.add(steps)
+        solve = getattr(solvers[steps], "py_func", solvers[steps])
         ts = np.linspace(coef[s, 0], coef[s, 3], 301)[:-1]
-        ref = evaluate(table, ts, fast=False)[c]
-        for d in (0, 1):
+        for d in (0, 1, 2):
+            ref = evaluate(table, ts, d, fast=False)[c]
             out = np.empty(len(ts))
-            assert solvers[int(extra)](ts, out, 0, len(ts), coef, s, d, h, c1, c2, c3) == 0
-            if d == 0:
-                np.testing.assert_allclose(out, ref, rtol=1e-12, atol=1e-12 * np.abs(ref).max())
+            assert solve(ts, out, 0, len(ts), coef, s, d, h, c1, c2, c3) == 0
+            np.testing.assert_allclose(out, ref, rtol=BEZIER_RTOL[d], atol=BEZIER_RTOL[d] * np.abs(ref).max())
 
 
 def _unprobed(m: int, lo: int) -> int:

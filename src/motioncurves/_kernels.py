@@ -43,8 +43,9 @@ How the work is done (docs/performance.md has the measurements):
   without a branch, then the steps of the sorted path's short runs (:func:`_bez_coarse`);
 * a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches.
   Where the cubic Hermite guess of u(s) over the whole segment (from u' = 1 / x' at its ends, no
-  solve) is good (:func:`_direct_guess`), one loop over the run: that guess, 4 or 5 Newton steps
-  and the acceptance test below (:func:`_bez_direct`). Elsewhere (uneven handles): a
+  solve) is good (:func:`_direct_guess`), one loop over the run: that guess, 2 to 7 Newton steps
+  (as many as a trial at 16 points needs, :func:`_direct_steps`; fused multiply-adds) and the
+  acceptance test below (:func:`_bez_direct4`), values in the same loop. Elsewhere (uneven handles): a
   few nodes u(k/K) per segment (K = 1..16 by run length), a cubic Hermite guess between them,
   a Newton step and chord steps (one division per sample), vectorised; a sample whose last step
   is above :data:`_NEWTON_ACCEPT` is re-solved by the reference's own safeguarded iteration, as
@@ -121,15 +122,20 @@ TIME_BLOCK = 1 << 16
 _NEWTON_ACCEPT = 1e-11
 #: Bezier segments whose x'(u) / (x3 - x0) falls below this somewhere use the reference's solver.
 _WELL_CONDITIONED = 0.05
-#: Sorted runs in a Bezier segment take :func:`_bez_direct` (a guess over the whole segment, then
-#: _DIRECT_NEWTON Newton steps, one more where the guess is poorer) where that guess is good: its
-#: largest residual |s(u(v)) - v| at 16 points (:func:`_direct_guess`) at most _DIRECT_GUESS[1]
-#: times the least normalised x'(u) q (about that error in u), the extra step above
-#: _DIRECT_GUESS[0] q. Measured over 20,000 random handle pairs (a, b uniform in [0, 1]) at 1,001
-#: times each: no sample then needs the reference's solver (with 4 steps up to 0.2 q, 5 up to
-#: 0.4 q). The others (steeper or more uneven handles) keep the node table of :func:`_bez_run`.
-_DIRECT_GUESS = (0.2, 0.4)
-_DIRECT_NEWTON = 4
+#: Sorted runs in a Bezier segment take a direct solver (:func:`_bez_direct4` and its siblings: a
+#: guess over the whole segment, then a fixed number of Newton steps) where that guess is good: its
+#: largest residual |s(u(v)) - v| at 16 points (:func:`_direct_guess`) at most _DIRECT_GUESS times
+#: the least normalised x'(u) q (about that error in u). How many steps (2 to _DIRECT_MAX) the
+#: segment takes is found by a trial (:func:`_direct_steps`): at the same 16 points, the steps after
+#: which the next is at most _DIRECT_TRIAL. Measured over 20,000 random handle pairs (a, b uniform
+#: in [0, 1]) at 1,001 times each, with the solver as it is (fused multiply-adds, no clipping
+#: between the steps): no sample of a segment that takes this path then needs the reference's
+#: solver; 4.40 steps on average (the earlier fixed classes by the residual alone: 4.77), 3.44 on
+#: the benchmark's segments (4.33). The others (steeper or more uneven handles, or a trial that
+#: needs more steps) keep the node table of :func:`_bez_run`.
+_DIRECT_GUESS = 1.0
+_DIRECT_TRIAL = 1e-13
+_DIRECT_MAX = 7
 _NAN = math.nan
 #: Unsorted blocks of at least this many times, and of at least _GROUP_PER_SEGMENT times per
 #: segment of the channel, are grouped by segment (:func:`_grouped`), in pieces of _GROUP_BLOCK
@@ -1173,31 +1179,66 @@ def _direct_guess(c1, c2, c3):  # type: ignore[no-untyped-def]
     return worst if worst == worst else np.inf
 
 
+def _direct_steps(c1, c2, c3):  # type: ignore[no-untyped-def]
+    """How many Newton steps the direct solver takes on a segment: from its guess at the points of
+    :func:`_direct_guess`, 8 steps of the solver's own arithmetic without a branch (so the loop over
+    the points vectorises), per point the number of steps larger than :data:`_DIRECT_TRIAL`; the
+    most over the points, at least 2. More than :data:`_DIRECT_MAX`: the node table instead."""
+    m0 = 1.0 / c1
+    m1 = 1.0 / (c1 + 2 * c2 + 3 * c3)
+    g2 = 3.0 - 2 * m0 - m1
+    g3 = m0 + m1 - 2.0
+    c3x3 = 3 * c3
+    c2x2 = 2 * c2
+    need = 2
+    for k in range(16):
+        v = (k + 0.5) / 16
+        u = ((g3 * v + g2) * v + m0) * v
+        u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
+        n = 0
+        for _ in range(8):
+            rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
+            un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
+            n += 0 if abs(un - u) <= _DIRECT_TRIAL else 1
+            u = un
+        need = n if n > need else need
+    return need
+
+
 def _direct_solver(steps):  # type: ignore[no-untyped-def]
-    """:func:`_bez_direct` with ``steps`` Newton steps (a constant of the compiled loop, unrolled)."""
+    """The direct solver with ``steps`` Newton steps (a constant of the compiled loop, unrolled)."""
 
     def direct(t, orow, i, e, coef, s, d, h, c1, c2, c3):  # type: ignore[no-untyped-def]
         """Samples t[i:e], all inside BEZIER segment s (h, c1, c2, c3: :func:`_bez_consts`), where
         the guess below is good (:data:`_DIRECT_GUESS`): one branch-free loop over the run.
 
         The guess is the cubic Hermite interpolant of u(s) over the whole segment, from what is known
-        without solving: u(0) = 0, u(1) = 1, u'(0) = 1 / s'(0) = 1 / c1, u'(1) = 1 / s'(1); then
-        ``steps`` Newton steps (one division each, clipped to [0, 1]) and a chord step with
-        the last slope whose size decides acceptance, as elsewhere (:data:`_NEWTON_ACCEPT`). No nodes,
-        no sub-runs: a run costs no solve and one loop (sub-runs of a few dozen samples cost more in
-        their setup and scalar remainders than the steps they save). Rejected samples (NaN) are
-        re-solved by the reference's iteration. Returns how many were.
+        without solving: u(0) = 0, u(1) = 1, u'(0) = 1 / s'(0) = 1 / c1, u'(1) = 1 / s'(1), clipped to
+        [0, 1]; then ``steps`` Newton steps (one division each, not clipped: in [0, 1] s(u) is monotone
+        and a step that leaves it fails the test below), and a chord step with the last slope whose
+        size decides acceptance, as elsewhere (:data:`_NEWTON_ACCEPT`; the result clipped to [0, 1]).
+        s is (t - x0) times 1 / h (within an ulp of the reference's quotient). Compiled with fused
+        multiply-adds (``fastmath={"contract"}`` only: no reassociation), which halve the loop's
+        floating-point operations. Values (d = 0) are computed in the same loop; a derivative from u
+        by :func:`_bez_y_run`. No nodes, no sub-runs. Rejected samples (NaN) are re-solved by the
+        reference's iteration. Returns how many were.
         """
         x0 = coef[s, 0]
+        ih = 1.0 / h
         m0 = 1.0 / c1
         m1 = 1.0 / (c1 + 2 * c2 + 3 * c3)
         g2 = 3.0 - 2 * m0 - m1
         g3 = m0 + m1 - 2.0
         c3x3 = 3 * c3
         c2x2 = 2 * c2
+        py0 = coef[s, 8]
+        py1 = coef[s, 9]
+        py2 = coef[s, 10]
+        py3 = coef[s, 11]
+        values = d == 0
         nbad = 0
         for k in range(np.uint64(i), np.uint64(e)):
-            v = (t[k] - x0) / h  # (as the reference: the same s, bit for bit)
+            v = (t[k] - x0) * ih
             v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
             u = ((g3 * v + g2) * v + m0) * v
             u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
@@ -1205,14 +1246,14 @@ def _direct_solver(steps):  # type: ignore[no-untyped-def]
             for _ in range(steps):
                 rp = 1.0 / ((c3x3 * u + c2x2) * u + c1)
                 u = u - (((c3 * u + c2) * u + c1) * u - v) * rp
-                u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
             un = u - (((c3 * u + c2) * u + c1) * u - v) * rp
             un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
             ok = abs(un - u) <= _NEWTON_ACCEPT
-            orow[k] = un if ok else _NAN
+            w = ((py3 * un + py2) * un + py1) * un + py0 if values else un
+            orow[k] = w if ok else _NAN
             nbad += 0 if ok else 1
-        _bez_y_run(orow, i, e, d, coef[s, 8], coef[s, 9], coef[s, 10], coef[s, 11], coef[s, 13], coef[s, 14],
-                   coef[s, 15])
+        if not values:
+            _bez_y_run(orow, i, e, d, py0, py1, py2, py3, coef[s, 13], coef[s, 14], coef[s, 15])
         if nbad:
             for k in range(i, e):
                 if orow[k] != orow[k]:
@@ -1223,8 +1264,16 @@ def _direct_solver(steps):  # type: ignore[no-untyped-def]
     return direct
 
 
-_bez_direct = _direct_solver(_DIRECT_NEWTON)
-_bez_direct5 = _direct_solver(_DIRECT_NEWTON + 1)
+_bez_direct2 = _direct_solver(2)
+_bez_direct3 = _direct_solver(3)
+_bez_direct4 = _direct_solver(4)
+_bez_direct5 = _direct_solver(5)
+_bez_direct6 = _direct_solver(6)
+_bez_direct7 = _direct_solver(7)
+#: The direct solvers, by their number of steps (2 .. :data:`_DIRECT_MAX`).
+_DIRECT = tuple(f"_bez_direct{k}" for k in range(2, _DIRECT_MAX + 1))
+#: Compiled with fused multiply-adds (``fastmath={"contract"}``): the direct solvers and their trial.
+_FMA = (*_DIRECT, "_direct_steps")
 
 
 def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
@@ -1255,12 +1304,20 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
         for k in range(i, e):
             orow[k] = _bez_eval(coef, s, t[k], d)
         return
-    res = _direct_guess(c1, c2, c3)
-    if res <= _DIRECT_GUESS[1] * qmin:
-        if res <= _DIRECT_GUESS[0] * qmin:
-            _bez_direct(t, orow, i, e, coef, s, d, h, c1, c2, c3)
-        else:
+    steps = _direct_steps(c1, c2, c3) if _direct_guess(c1, c2, c3) <= _DIRECT_GUESS * qmin else _DIRECT_MAX + 1
+    if steps <= _DIRECT_MAX:
+        if steps <= 2:
+            _bez_direct2(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+        elif steps == 3:
+            _bez_direct3(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+        elif steps == 4:
+            _bez_direct4(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+        elif steps == 5:
             _bez_direct5(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+        elif steps == 6:
+            _bez_direct6(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+        else:
+            _bez_direct7(t, orow, i, e, coef, s, d, h, c1, c2, c3)
         return
     # nodes: u at s = q / kn, by fixed Newton steps from u = s (independent: they pipeline);
     # the few that have not settled by then by the safeguarded iteration (they only seed guesses)
@@ -1538,7 +1595,7 @@ _HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", 
             "_first_ge_u", "_probe_unsorted", "_order_bad", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y",
             "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
             "_rows_buckets", "_rows_build", "_rows_lookup", "_random_run", "_bez_random", "_poly_span", "_fill_rule",
-            "_bez_y_run", "_direct_guess", "_bez_direct", "_bez_direct5", "_bez_run", "_item")
+            "_bez_y_run", "_direct_guess", "_direct_steps", *_DIRECT, "_bez_run", "_item")
 #: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
 #: of the hot loops, which LLVM then sees whole.
 _INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find")
@@ -1698,7 +1755,8 @@ def _dispatchers(numba: Any) -> tuple[dict[str, Any], str | None]:
     opts: dict[str, Any] = {"error_model": "numpy", "nogil": True}
     for name in _HELPERS:
         if not isinstance(g[name], numba.core.registry.CPUDispatcher):
-            g[name] = numba.njit(**opts, **({"inline": "always"} if name in _INLINE else {}))(g[name])
+            more = {"inline": "always"} if name in _INLINE else ({"fastmath": {"contract"}} if name in _FMA else {})
+            g[name] = numba.njit(**opts, **more)(g[name])
     disps = {"_drive": numba.njit(**opts)(_drive), "_scalar": numba.njit(error_model="numpy")(_scalar),
              "_build_buckets": numba.njit(**opts)(_build_buckets), "_build_nodes": numba.njit(**opts)(_build_nodes),
              "_tridiagonal": numba.njit(**opts)(tridiagonal._systems_kernel)}
