@@ -701,8 +701,19 @@ def test_sorted_bezier_runs_solve_without_nodes() -> None:
         for d in (0, 1, 2):
             ref = evaluate(table, ts, d, fast=False)[c]
             out = np.empty(len(ts))
-            assert solve(ts, out, 0, len(ts), coef, s, d, h, c1, c2, c3) == 0
+            assert solve(ts, out, 0, len(ts), coef, s, d, h, c1, c2, c3, 0) == (0, 0)
             np.testing.assert_allclose(out, ref, rtol=BEZIER_RTOL[d], atol=BEZIER_RTOL[d] * np.abs(ref).max())
+        # the order violations it counts in the same loop: those of _order_bad, for a run at the
+        # block's start (at 0 or later) or inside it, times in order or not, NaN first
+        order_bad = getattr(_kernels._order_bad, "py_func", _kernels._order_bad)
+        bad = ts.copy()
+        bad[[7, 150]], bad[[151, 299]] = bad[[151, 299]], bad[[7, 150]]
+        nan0 = ts.copy()
+        nan0[[0, 3, 4]] = np.nan
+        for tt in (ts, bad, nan0, nan0[::-1].copy()):
+            for i, i0 in ((0, 0), (3, 0), (3, 3), (40, 12)):
+                got = solve(tt, np.empty(len(tt)), i, len(tt), coef, s, 0, h, c1, c2, c3, i0)[1]
+                assert got == order_bad(tt, i, len(tt), i0)
 
 
 def _unprobed(m: int, lo: int) -> int:

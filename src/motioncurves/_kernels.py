@@ -38,7 +38,8 @@ How the work is done (docs/performance.md has the measurements):
   found (else the sample-by-sample path). Smaller blocks go sample by sample
   (:func:`_random_run`, :func:`_bez_random`). A weighted
   Bezier segment's parameter starts from its node row, 17 nodes of u(s) made once per table by
-  the first call with unsorted times (:func:`_build_nodes`): sample by sample the Hermite guess
+  the first call with unsorted times (found so by spread probes, :func:`_nodes`;
+  :func:`_build_nodes`): sample by sample the Hermite guess
   between the two nodes about s; grouped, that of the quarter of the segment holding s, picked
   without a branch, then the steps of the sorted path's short runs (:func:`_bez_coarse`);
 * a weighted Bezier run solves x(u) = s (s the normalised time) per sample without branches.
@@ -156,6 +157,9 @@ _ROWS_BUCKETS = 4
 #: the Hermite slopes (1 / _KB) / x'(u) there, q = 0.._KB.
 _KB = 16
 _BU = 5
+#: The node rows are made by the first call in whose times one of this many neighbouring pairs,
+#: spread evenly over them, is out of order (:func:`_nodes`).
+_NODE_PROBES = 1024
 _BM = _BU + _KB + 1
 _BW = _BM + _KB + 1
 
@@ -1114,16 +1118,30 @@ def _build_nodes(coef, brow, bnodes):  # type: ignore[no-untyped-def]
             bnodes[r, _BM + q] = w / (c1 + (c2x2 + c3x3 * u) * u)
 
 
+def _d4(coef, s, pw, d, fw):  # type: ignore[no-untyped-def]
+    """The d-th derivative's coefficients (a0, a1, a2, a3) of POLY row s of at most 4 (pw <= 4),
+    scaled by the falling factorials ``fw``. Inlined."""
+    a0 = coef[s, d] * fw[d] if d < pw else 0.0
+    a1 = coef[s, d + 1] * fw[d + 1] if d + 1 < pw else 0.0
+    a2 = coef[s, d + 2] * fw[d + 2] if d + 2 < pw else 0.0
+    a3 = coef[s, d + 3] * fw[d + 3] if d + 3 < pw else 0.0
+    return a0, a1, a2, a3
+
+
+def _d4_run(t, orow, i, e, left, coef, s, pw, d, fw):  # type: ignore[no-untyped-def]
+    """orow[i:e] = the d-th derivative of POLY row s (pw <= 4) at t[i:e] - left: the coefficients of
+    :func:`_d4`, then a branch-free Horner loop that vectorises. Inlined (the sorted path's runs and
+    :func:`_poly_span`)."""
+    a0, a1, a2, a3 = _d4(coef, s, pw, d, fw)
+    for k in range(np.uint64(i), np.uint64(e)):
+        u = t[k] - left
+        orow[k] = ((a3 * u + a2) * u + a1) * u + a0
+
+
 def _poly_span(t, orow, i, e, left, coef, s, pw, d, fw):  # type: ignore[no-untyped-def]
     """POLY segment s (left breakpoint ``left``) at t[i:e], wherever those are (EXTEND)."""
     if pw <= 4:
-        a0 = coef[s, d] * fw[d] if d < pw else 0.0
-        a1 = coef[s, d + 1] * fw[d + 1] if d + 1 < pw else 0.0
-        a2 = coef[s, d + 2] * fw[d + 2] if d + 2 < pw else 0.0
-        a3 = coef[s, d + 3] * fw[d + 3] if d + 3 < pw else 0.0
-        for k in range(np.uint64(i), np.uint64(e)):
-            u = t[k] - left
-            orow[k] = ((a3 * u + a2) * u + a1) * u + a0
+        _d4_run(t, orow, i, e, left, coef, s, pw, d, fw)
     else:
         for k in range(np.uint64(i), np.uint64(e)):
             u = t[k] - left
@@ -1208,7 +1226,7 @@ def _direct_steps(c1, c2, c3):  # type: ignore[no-untyped-def]
 def _direct_solver(steps):  # type: ignore[no-untyped-def]
     """The direct solver with ``steps`` Newton steps (a constant of the compiled loop, unrolled)."""
 
-    def direct(t, orow, i, e, coef, s, d, h, c1, c2, c3):  # type: ignore[no-untyped-def]
+    def direct(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0):  # type: ignore[no-untyped-def]
         """Samples t[i:e], all inside BEZIER segment s (h, c1, c2, c3: :func:`_bez_consts`), where
         the guess below is good (:data:`_DIRECT_GUESS`): one branch-free loop over the run.
 
@@ -1221,7 +1239,9 @@ def _direct_solver(steps):  # type: ignore[no-untyped-def]
         multiply-adds (``fastmath={"contract"}`` only: no reassociation), which halve the loop's
         floating-point operations. Values (d = 0) are computed in the same loop; a derivative from u
         by :func:`_bez_y_run`. No nodes, no sub-runs. Rejected samples (NaN) are re-solved by the
-        reference's iteration. Returns how many were.
+        reference's iteration. The same loop counts the order violations of t[i:e] in its block
+        from t[i0], as :func:`_order_bad` (so that a presumed-sorted block's times are read once).
+        Returns (how many samples were rejected, the order violations).
         """
         x0 = coef[s, 0]
         ih = 1.0 / h
@@ -1237,8 +1257,17 @@ def _direct_solver(steps):  # type: ignore[no-untyped-def]
         py3 = coef[s, 11]
         values = d == 0
         nbad = 0
-        for k in range(np.uint64(i), np.uint64(e)):
-            v = (t[k] - x0) * ih
+        order = 0
+        # each time against its predecessor (the first, in t[i - 1]; at i = 0 against itself, and
+        # the pairs are counted again below)
+        ip = i - 1 if i > 0 else 0
+        tx = t[i:e]
+        tp = t[ip:ip + (e - i)]
+        ox = orow[i:e]
+        for k in range(np.uint64(e - i)):
+            x = tx[k]
+            order += 0 if x >= tp[k] else 1
+            v = (x - x0) * ih
             v = 0.0 if v < 0.0 else (1.0 if v > 1.0 else v)
             u = ((g3 * v + g2) * v + m0) * v
             u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
@@ -1250,15 +1279,18 @@ def _direct_solver(steps):  # type: ignore[no-untyped-def]
             un = 0.0 if un < 0.0 else (1.0 if un > 1.0 else un)
             ok = abs(un - u) <= _NEWTON_ACCEPT
             w = ((py3 * un + py2) * un + py1) * un + py0 if values else un
-            orow[k] = w if ok else _NAN
+            ox[k] = w if ok else _NAN
             nbad += 0 if ok else 1
+        if i == 0 or i == i0:  # (the block's first time: NaN is the violation, as _order_bad)
+            order = _order_bad(t, i, e, i0) if i == 0 else order - (0 if t[i] >= t[i - 1] else 1) + (
+                0 if t[i] == t[i] else 1)
         if not values:
             _bez_y_run(orow, i, e, d, py0, py1, py2, py3, coef[s, 13], coef[s, 14], coef[s, 15])
         if nbad:
             for k in range(i, e):
                 if orow[k] != orow[k]:
                     orow[k] = _bez_eval(coef, s, t[k], d)
-        return nbad
+        return nbad, order
 
     direct.__name__ = direct.__qualname__ = f"_bez_direct{steps}"  # (distinct names for numba)
     return direct
@@ -1276,8 +1308,10 @@ _DIRECT = tuple(f"_bez_direct{k}" for k in range(2, _DIRECT_MAX + 1))
 _FMA = (*_DIRECT, "_direct_steps")
 
 
-def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
+def _bez_run(t, orow, i, e, coef, s, d, nodes, chk, i0):  # type: ignore[no-untyped-def]
     """Samples t[i:e], all inside BEZIER segment s: node table + fixed Newton steps (see top).
+    Returns the order violations of t[i:e] in its block from t[i0] (:func:`_order_bad`) when
+    ``chk``, else 0 (the direct solvers count them in their loop).
 
     (Hot loops run over unsigned indices: with signed ones numba must allow for negative
     indices, and LLVM then vectorises the loads and stores as gathers and scatters.)
@@ -1303,22 +1337,22 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
     if n < 8 or not qmin >= _WELL_CONDITIONED:
         for k in range(i, e):
             orow[k] = _bez_eval(coef, s, t[k], d)
-        return
+        return _order_bad(t, i, e, i0) if chk else 0
     steps = _direct_steps(c1, c2, c3) if _direct_guess(c1, c2, c3) <= _DIRECT_GUESS * qmin else _DIRECT_MAX + 1
     if steps <= _DIRECT_MAX:
         if steps <= 2:
-            _bez_direct2(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+            order = _bez_direct2(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0)[1]
         elif steps == 3:
-            _bez_direct3(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+            order = _bez_direct3(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0)[1]
         elif steps == 4:
-            _bez_direct4(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+            order = _bez_direct4(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0)[1]
         elif steps == 5:
-            _bez_direct5(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+            order = _bez_direct5(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0)[1]
         elif steps == 6:
-            _bez_direct6(t, orow, i, e, coef, s, d, h, c1, c2, c3)
+            order = _bez_direct6(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0)[1]
         else:
-            _bez_direct7(t, orow, i, e, coef, s, d, h, c1, c2, c3)
-        return
+            order = _bez_direct7(t, orow, i, e, coef, s, d, h, c1, c2, c3, i0)[1]
+        return order if chk else 0
     # nodes: u at s = q / kn, by fixed Newton steps from u = s (independent: they pipeline);
     # the few that have not settled by then by the safeguarded iteration (they only seed guesses)
     kn = 16 if n >= 512 else (8 if n >= 128 else (4 if n >= 32 else (2 if n >= 16 else 1)))
@@ -1373,6 +1407,7 @@ def _bez_run(t, orow, i, e, coef, s, d, nodes):  # type: ignore[no-untyped-def]
                 if orow[k] != orow[k]:
                     orow[k] = _bez_eval(coef, s, t[k], d)
         lo = hi
+    return _order_bad(t, i, e, i0) if chk else 0
 
 
 def _item(c, i0, i1, srt, chk, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, seg_offsets, bstart, boffs, pw,
@@ -1454,11 +1489,8 @@ def _item(c, i0, i1, srt, chk, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, 
                 left = breaks[b0 + j]
                 if kinds[s] == _POLY and pw <= 4:
                     # the derivative's coefficients, then a loop that vectorises
-                    a0 = coef[s, d] * fw[d] if d < pw else 0.0
-                    a1 = coef[s, d + 1] * fw[d + 1] if d + 1 < pw else 0.0
-                    a2 = coef[s, d + 2] * fw[d + 2] if d + 2 < pw else 0.0
-                    a3 = coef[s, d + 3] * fw[d + 3] if d + 3 < pw else 0.0
                     if chk:
+                        a0, a1, a2, a3 = _d4(coef, s, pw, d, fw)
                         # the order check in the same loop (one read of the times): each time
                         # against its predecessor, the block's first against itself (NaN)
                         k1 = i
@@ -1477,15 +1509,13 @@ def _item(c, i0, i1, srt, chk, inv_dt, t, out, d, ext, breaks, kinds, coef, kv, 
                                 ox[k] = ((a3 * u + a2) * u + a1) * u + a0
                                 bad += 0 if x >= tp[k] else 1
                     else:
-                        for k in range(np.uint64(i), np.uint64(e)):
-                            u = t[k] - left
-                            orow[k] = ((a3 * u + a2) * u + a1) * u + a0
+                        _d4_run(t, orow, i, e, left, coef, s, pw, d, fw)
+                elif kinds[s] == _BEZIER:
+                    bad += _bez_run(t, orow, i, e, coef, s, d, nodes, chk, i0)  # (it checks the order)
                 else:
                     if chk:
                         bad += _order_bad(t, i, e, i0)
-                    if kinds[s] == _BEZIER:
-                        _bez_run(t, orow, i, e, coef, s, d, nodes)
-                    elif kinds[s] == _EASING:
+                    if kinds[s] == _EASING:
                         right = breaks[b0 + j + 1]
                         for k in range(np.uint64(i), np.uint64(e)):
                             orow[k] = _ease_eval(coef, s, left, right, t[k], d)
@@ -1594,11 +1624,11 @@ def _scalar(pk, x, d):  # type: ignore[no-untyped-def]
 _HELPERS = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find", "_first_ge",
             "_first_ge_u", "_probe_unsorted", "_order_bad", "_fall_weights", "_newton_ref", "_bez_consts", "_bez_y",
             "_bez_eval", "_bounce_out", "_g_in", "_g_ease", "_elastic", "_ease_eval", "_map", "_samples", "_grouped",
-            "_rows_buckets", "_rows_build", "_rows_lookup", "_random_run", "_bez_random", "_poly_span", "_fill_rule",
-            "_bez_y_run", "_direct_guess", "_direct_steps", *_DIRECT, "_bez_run", "_item")
+            "_rows_buckets", "_rows_build", "_rows_lookup", "_random_run", "_bez_random", "_d4", "_d4_run",
+            "_poly_span", "_fill_rule", "_bez_y_run", "_direct_guess", "_direct_steps", *_DIRECT, "_bez_run", "_item")
 #: Helpers numba inlines into their callers (its IR, ``inline="always"``): the per-sample pieces
 #: of the hot loops, which LLVM then sees whole.
-_INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find")
+_INLINE = ("_node_u", "_bez_node_solve", "_bez_y01", "_bez_coarse", "_chords", "_quarter", "_find", "_d4", "_d4_run")
 
 
 # ------------------------------------------------------------------------------------------------
@@ -2107,8 +2137,16 @@ def _fast_buckets(bstart: np.ndarray, boffs: np.ndarray, seg_offsets: np.ndarray
 
 
 def _nodes(p: _Prep, t: np.ndarray) -> None:
-    """Give ``p`` its Bezier node rows once a call has unsorted times (see :func:`_bez_random`)."""
-    if not p.want_nodes or len(t) < 64 or not bool(np.any(t[1:] < t[:-1])):
+    """Give ``p`` its Bezier node rows once a call has unsorted times (see :func:`_bez_random`):
+    times in which one of :data:`_NODE_PROBES` neighbouring pairs spread over them is out of order
+    (random times, almost surely). Not a pass over all the times, which cost every sorted call of a
+    Bezier table ~0.5 ms per 10^6 (15 % of the call): times sorted but for a few pairs may get no
+    node rows, and their unsorted blocks' Bezier samples then take the per-sample path (the same
+    values, slower)."""
+    if not p.want_nodes or len(t) < 64:
+        return
+    k = np.linspace(0, len(t) - 2, min(_NODE_PROBES, len(t) - 1)).astype(np.intp)
+    if not bool(np.any(t[k + 1] < t[k])):
         return
     tb = p.tb
     brow = tb[10]
