@@ -614,6 +614,9 @@ def write_bvh(clip: Clip, path: str | os.PathLike[str],
         )
     joints = _check_joints(bvh.get("joints"), file)
     names = [f"{j['name']}.{c}" for j in joints for c in j["channels"]]
+    if not names:
+        raise FormatError("the BVH hierarchy (meta.bvh) has no joint channels, so nothing animated would be "
+                          "written; not written", file=file, field="meta.bvh")
     missing = [n for n in names if n not in clip.channels]
     if missing:
         raise FormatError(
@@ -924,6 +927,22 @@ def _metres_per_unit(clip: Clip, joints: list[dict[str, Any]]) -> float | None:
     return None
 
 
+def _nothing_written(clip: Clip) -> str:
+    """Why a clip with a node tree gives BVH nothing animated: its channels by kind (one line)."""
+    kinds: dict[str, list[str]] = {}
+    for n in clip.channels:
+        parts = n.split(".")
+        prop = parts[-2] if len(parts) >= 3 and len(parts[-1]) == 1 else parts[-1] if len(parts) > 1 else n
+        kind = {"scale": "scale", "weights": "morph weights"}.get(prop, f"{prop} (not a node's translation or "
+                                                                         "rotation)")
+        kinds.setdefault(kind, []).append(n)
+    said = "; ".join(f"{kind}: {', '.join(names[:3])}" + (f" and {len(names) - 3} more" if len(names) > 3 else "")
+                     for kind, names in kinds.items())
+    n = len(clip.channels)
+    return (f"BVH cannot hold any of the clip's {n} channel{'s' if n != 1 else ''} (it holds joint translations "
+            f"and rotations only), so nothing animated would be written ({said or 'no channels'}); not written")
+
+
 def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | str | None) -> dict[str, Any]:
     """:func:`write_bvh` of a clip with a node tree (read from glTF): the hierarchy of
     :func:`joints_of_node_tree`, every whole frame of the clip's range, Euler angles continuous
@@ -981,6 +1000,8 @@ def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | 
             e = euler_branch(q, times, order)  # degrees about X, Y, Z
             for c in rot:
                 channels[f"{name}.{c}"] = keyed_curve(tl, e[:, "XYZ".index(c[0])].tolist(), "linear")
+    if not used:  # nothing animated: a skeleton at rest only, which would mislead
+        raise FormatError(_nothing_written(clip), file=file)
     bvh_meta = {"joints": joints, "frame_time": 1.0 / clip.fps}
     flat = Clip(channels, fps=clip.fps, time_unit=clip.time_unit, meta={"bvh": bvh_meta})
     write_bvh(flat, path, "repr" if precision is None else precision)
