@@ -162,23 +162,39 @@ def test_a_killed_writers_temporary_files_are_removed_by_the_next_run(tmp_path: 
         assert mc.load(out / f"{p.stem}.json").names
 
 
-@pytest.mark.parametrize("argv, message", [
-    (["check", "@missing-list.txt"], "cannot read the list file"),
-    (["convert", "nothing-here-*.bvh", "--out-dir", "OUT"], "no file matches"),
-    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--name", "{nope}"], "bad --name pattern"),
-    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--workers", "0"], "--workers must be >= 1"),
+@pytest.mark.parametrize("argv, message, expected", [
+    (["check", "@missing-list.txt"], "cannot read the list file", 1),
+    (["convert", "nothing-here-*.bvh", "--out-dir", "OUT"], "no file matches", 1),
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "AFILE"], "--out-dir names a file, not a folder", 1),
+    # usage errors: exit 2 with the verb's usage, as argparse's own
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--name", "{nope}"], "bad --name pattern", 2),
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--name", "{nope}.json"],
+     "bad --name pattern '{nope}.json'", 2),
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "--out-dir", "OUT", "--workers", "0"], "--workers must be >= 1", 2),
+    (["convert", str(EXAMPLES / "walk_cycle.json"), "x.json", "--workers", "0"], "--workers must be >= 1", 2),
 ])
 def test_batch_mistakes_are_one_line_errors(tmp_path: Path, capsys: pytest.CaptureFixture[str], argv: list[str],
-                                            message: str) -> None:
-    argv = [a.replace("OUT", str(tmp_path / "out")) for a in argv]
+                                            message: str, expected: int) -> None:
+    (tmp_path / "afile").write_text("mine")
+    argv = [a.replace("OUT", str(tmp_path / "out")).replace("AFILE", str(tmp_path / "afile")) for a in argv]
     cwd = os.getcwd()
     os.chdir(tmp_path)
     try:
-        code = main(argv)
+        if expected == 2:
+            with pytest.raises(SystemExit) as e:
+                main(argv)
+            code = e.value.code
+        else:
+            code = main(argv)
     finally:
         os.chdir(cwd)
     err = capsys.readouterr().err
-    assert code == 1 and message in err and err.count("\n") == 1 and "Traceback" not in err
+    assert code == expected and message in err and "Traceback" not in err
+    if expected == 1:
+        assert err.count("\n") == 1
+    else:  # the usage, then the one line
+        assert err.startswith("usage: motioncurves convert") and message in err.strip().splitlines()[-1]
+    assert sorted(os.listdir(tmp_path)) == ["afile"] and (tmp_path / "afile").read_text() == "mine"  # nothing made
 
 
 def test_summary_counts_the_keys_of_every_format(tmp_path: Path) -> None:
@@ -346,3 +362,59 @@ def test_a_worker_that_always_dies_fails_its_jobs_after_two_retries(tmp_path: Pa
 
 def _always_dies(args: Any) -> int:
     os._exit(3)
+
+
+GLTF_CLIPS = Path(__file__).parent / "data" / "gltf" / "InterpolationTest" / "glTF-Binary" / "InterpolationTest.glb"
+
+
+def test_batch_convert_says_each_inputs_notes_on_stderr(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                       monkeypatch: pytest.MonkeyPatch) -> None:
+    # the notes the single-file convert prints ("holds 9 clips ... kept the first") reached only summary.txt
+    out = tmp_path / "out"
+    code = main(["convert", str(GLTF_CLIPS), str(EXAMPLES / "walk_cycle.json"), "--out-dir", str(out),
+                 "--workers", "2"])
+    err = capsys.readouterr().err
+    assert code == 0
+    alone = tmp_path / "alone.json"
+    assert main(["convert", str(GLTF_CLIPS), str(alone)]) == 0
+    single = [ln for ln in capsys.readouterr().err.splitlines() if ln.strip()]
+    assert any("holds 9 clips" in ln and "kept the first" in ln for ln in single)
+    lines = err.splitlines()
+    head = lines.index(f"motioncurves convert: {GLTF_CLIPS}:")
+    assert lines[head + 1:head + 1 + len(single)] == [f"    {ln}" for ln in single]  # as run alone
+    assert lines[-1].startswith("motioncurves convert: 2 inputs, 2 ok") and "(summary: " in lines[-1]
+    # many inputs with notes: the first few, then where the rest are
+    monkeypatch.setattr(batch, "NOTED_FILES", 0)
+    code = main(["convert", str(GLTF_CLIPS), str(EXAMPLES / "walk_cycle.json"), "--out-dir", str(out),
+                 "--workers", "2"])
+    err = capsys.readouterr().err
+    assert code == 0 and "holds 9 clips" not in err
+    assert f"motioncurves convert: 1 more input has notes: see {out / 'summary.txt'}" in err.splitlines()
+
+
+def test_a_summary_that_cannot_be_written_is_one_line_after_the_results(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    import errno
+
+    from motioncurves import format as fmt
+
+    real = fmt.write_atomic
+
+    def read_only(path: Any, data: Any) -> None:  # the folder is read-only to the summary (EROFS)
+        if Path(path).name.startswith("summary."):
+            raise OSError(errno.EROFS, os.strerror(errno.EROFS), str(path))
+        real(path, data)
+
+    monkeypatch.setattr(fmt, "write_atomic", read_only)
+    bad = tmp_path / "bad.json"
+    bad.write_text("{")
+    out = tmp_path / "out"
+    code = main(["convert", str(bad), "--out-dir", str(out)])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1 and "Traceback" not in "\n".join(err)
+    assert err[0].startswith(f"motioncurves convert: failed: {bad}")  # the per-file results first
+    assert err[1].startswith("motioncurves convert: 1 input, 0 ok, 1 failed")
+    assert err[1].endswith("(in-process, 1 worker)")  # not "1 inputs", "1 workers"
+    assert err[2] == (f"motioncurves convert: {out}: cannot write the summary summary.json there: Read-only file "
+                      "system (the per-file results are above; --summary PATH writes it elsewhere)")
+    assert len(err) == 3

@@ -105,8 +105,10 @@ class Summary:
 
     def to_text(self) -> str:
         c = self.counts
-        lines = [f"motioncurves {self.verb}: {len(self.results)} inputs, {c['ok']} ok, {c['error']} failed, "
-                 f"{c['skipped']} skipped in {self.seconds:.2f} s ({self.scheduler}, {self.workers} workers)"
+        n = len(self.results)
+        lines = [f"motioncurves {self.verb}: {n} input{'s' if n != 1 else ''}, {c['ok']} ok, {c['error']} failed, "
+                 f"{c['skipped']} skipped in {self.seconds:.2f} s ({self.scheduler}, {self.workers} "
+                 f"worker{'s' if self.workers != 1 else ''})"
                  + (" — INTERRUPTED" if self.interrupted else "")]
         for r in sorted(self.results, key=lambda r: r.input):
             keys = ""
@@ -535,7 +537,7 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
     transform = args._batch_transform
     paths: list[str] = list(args.paths)
     if args.workers is not None and args.workers < 1:
-        raise UserError("--workers must be >= 1")
+        raise UsageError(f"--workers must be >= 1, got {args.workers}")
     every_clip = bool(getattr(args, "all", False))
     if every_clip and getattr(args, "clip", None) is not None:
         raise UsageError("give --clip NAME (one clip) or --all (every clip), not both")
@@ -560,23 +562,33 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
             if len(paths) == 1:
                 raise UsageError("OUT is missing: give IN OUT (or --out-dir DIR for many inputs)")
             raise UsageError(f"expected IN OUT, got {len(paths)} paths; for many inputs give --out-dir DIR")
+    out_ext = ext or args._batch_ext
+    if args.out_dir is not None:  # a bad --name is a usage error, said before any work
+        try:
+            output_path(Path("input.json"), Path(args.out_dir), pattern, out_ext, "{clip}" if every_clip else None)
+        except BatchError as e:
+            raise UsageError(str(e)) from None
     inputs = expand_inputs(paths)
     if not inputs:
         raise UserError("no input files")
     out_dir = Path(args.out_dir) if args.out_dir else None
     if out_dir is not None:
+        if out_dir.exists() and not out_dir.is_dir():
+            raise UserError(f"{out_dir}: --out-dir names a file, not a folder: give a folder (it is made if missing)")
         try:
             out_dir.mkdir(parents=True, exist_ok=True)
         except OSError as e:
             raise UserError(f"{out_dir}: cannot create the output folder: {e.strerror}") from None
-    out_ext = ext or args._batch_ext
     writes = out_dir is not None and (transform or stdout_output)
     jobs: list[Job] = []
     skipped: list[Result] = []
     seen_out: dict[str, str] = {}
     for src in inputs:
-        dst = output_path(src, out_dir, pattern, out_ext, "{clip}" if every_clip else None) \
-            if writes and out_dir is not None else None
+        try:
+            dst = output_path(src, out_dir, pattern, out_ext, "{clip}" if every_clip else None) \
+                if writes and out_dir is not None else None
+        except BatchError as e:  # a --name that gives this input a bad file name
+            raise UsageError(str(e)) from None
         if dst is not None:
             if str(dst) in seen_out:
                 raise UserError(f"{src} and {seen_out[str(dst)]} would both write {dst}; use --name with {{parent}}")
@@ -587,16 +599,40 @@ def dispatch(args: argparse.Namespace, verb_name: str, verb: Verb, *, ext: str |
         jobs.append(Job(str(src), None if dst is None else str(dst)))
     summary = run_batch(verb_name, verb, options, jobs, workers=args.workers, scheduler=args.scheduler)
     summary.results.extend(skipped)
+    target = Path(args.summary) if args.summary else (out_dir / SUMMARY_NAME if out_dir is not None else None)
+    if target is not None:  # (otherwise the whole summary goes to stderr): each input's notes and failures
+        # first, so that they are said even when the summary cannot be written
+        _say_results(summary, verb_name, target)
     _write_summary(summary, args, out_dir)
-    if args.summary or out_dir is not None:  # (otherwise the whole summary went to stderr)
-        for r in sorted(summary.results, key=lambda r: r.input):
-            if r.status == "error":
-                print(f"motioncurves {verb_name}: failed: {_one_line(r)}", file=sys.stderr)
     if summary.interrupted:
         print(f"motioncurves {verb_name}: interrupted; complete outputs are kept, rerun with --resume",
               file=sys.stderr)
         return 130
     return 1 if summary.counts["error"] else 0
+
+
+#: how many inputs' notes a batch run with a summary file prints on stderr (the rest: see summary.txt)
+NOTED_FILES = 3
+
+
+def _say_results(summary: Summary, verb_name: str, target: Path) -> None:
+    """On stderr, for a run whose summary goes to a file: the notes of the first
+    :data:`NOTED_FILES` inputs that have notes (each input's lines as the verb says them run alone,
+    collapsed as it collapses them, under the input's name, as ``check``'s summary shows them), how
+    many more inputs have notes, then every failed input in one line."""
+    ordered = sorted(summary.results, key=lambda r: r.input)
+    noted = [r for r in ordered if r.status == "ok" and r.notes]
+    for r in noted[:NOTED_FILES]:
+        print(f"motioncurves {verb_name}: {r.input}:", file=sys.stderr)
+        for n in r.notes:
+            print(f"    {n}", file=sys.stderr)
+    if len(noted) > NOTED_FILES:
+        more = len(noted) - NOTED_FILES
+        print(f"motioncurves {verb_name}: {more} more input{'s have' if more != 1 else ' has'} notes: see "
+              f"{target.with_suffix('.txt')}", file=sys.stderr)
+    for r in ordered:
+        if r.status == "error":
+            print(f"motioncurves {verb_name}: failed: {_one_line(r)}", file=sys.stderr)
 
 
 def _check_output(path: str) -> None:
@@ -632,8 +668,17 @@ def _write_summary(summary: Summary, args: argparse.Namespace, out_dir: Path | N
     if target is None:
         sys.stderr.write(text)
         return
-    write_atomic(target, json.dumps(summary.to_dict(), indent=1) + "\n")
-    write_atomic(target.with_suffix(".txt"), text)
+    for where, data in ((target, json.dumps(summary.to_dict(), indent=1) + "\n"), (target.with_suffix(".txt"), text)):
+        try:
+            write_atomic(where, data)
+        except (OSError, FormatError) as e:
+            from .errors import UserError
+
+            why = e.strerror if isinstance(e, OSError) and e.strerror else e.message if isinstance(e, FormatError) \
+                else str(e)
+            print(text.splitlines()[0], file=sys.stderr)
+            raise UserError(f"{where.parent}: cannot write the summary {where.name} there: {why} (the per-file "
+                            "results are above; --summary PATH writes it elsewhere)") from None
     print(text.splitlines()[0] + f" (summary: {target})", file=sys.stderr)
 
 
