@@ -18,8 +18,9 @@ report sorts each case's largest difference and names the category:
   outside the knots and Ts evaluates the other side (see ``hop_rounds_outside`` in
   tests/test_conformance_usd.py);
 * ``raises``: times where Ts raised (a failed verification in its extrapolation-slope code);
-* ``hidden-knot``: beyond the baked knots of an inner loop, where Ts extrapolates from the
-  authored end knot the loop hides (not from the loop's echo, as the baked knots do);
+* ``hidden-knot``: beyond the baked knots of an inner loop (an authored end knot the loop hides
+  on the interval's end is extrapolated from by both, ``loops.hidden_end_keys``: what is left
+  here are float-step hops at copies of jump knots, see docs/interchange.md);
 * ``interior``: anything else.
 """
 
