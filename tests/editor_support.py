@@ -80,7 +80,10 @@ class Editor:
     def js(self, expr: str, arg: Any = None) -> Any:
         return self.page.evaluate(expr, arg)
 
-    def wait(self, expr: str, arg: Any = None, timeout: float = 20.0) -> Any:
+    def wait(self, expr: str, arg: Any = None, timeout: float = 60.0) -> Any:
+        """Poll the page until ``expr`` is truthy (its value), or fail after ``timeout`` seconds: a
+        condition, never a fixed time. The default is generous (CI may share its cores with other
+        work, which slows the page down many times); a condition that holds returns at once."""
         deadline = time.monotonic() + timeout
         while True:
             got = self.js(expr, arg)
