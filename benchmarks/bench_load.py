@@ -181,6 +181,7 @@ def reader_cases(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
     fbx_case(repeat, rows)
     maya_cases(repeat, rows, tmp)
     usd_case(repeat, rows, tmp)
+    usd_notes_case(repeat, rows, tmp)
 
 
 def gltf_rotation_case(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
@@ -318,6 +319,70 @@ def usd_case(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
                      "<= 2x"))
     rows.append(_row("  the same against its per-key path (USD)", ours, per_key, "Key objects per knot",
                      "(no target)"))
+
+
+def _usd_notes_by_reopening(file: str, clip: Any) -> list[Any]:
+    """The USD notes as ``motioncurves.io._notes`` gathered them before they were recorded during the
+    read (kept here, verbatim in what it does, as the old side of :func:`usd_notes_case`): the stage
+    opened again and every attribute of every prim asked for its time samples."""
+    from pxr import Usd
+
+    from motioncurves.errors import FormatError
+    from motioncurves.io.usd import _SCALAR_TYPES, _under
+
+    stage = Usd.Stage.Open(file, Usd.Stage.LoadNone)
+    out: list[Any] = []
+    have = clip.channels
+    for prim in stage.TraverseAll():
+        ppath = str(prim.GetPath())
+        if not _under(ppath, None):
+            continue
+        for attr in prim.GetAttributes():
+            name = f"{ppath}.{attr.GetName()}"
+            if name in have or attr.GetNumTimeSamples() == 0:
+                continue
+            ty = str(attr.GetTypeName())
+            why = "" if ty in _SCALAR_TYPES else ": motioncurves reads spline-valued attributes and time-sampled " \
+                f"{', '.join(_SCALAR_TYPES)} ones"
+            out.append(FormatError(f"time samples of type {ty} not read{why}", file=file, channel=name))
+    return out
+
+
+def usd_notes_case(repeat: int, rows: list[dict[str, Any]], tmp: Path) -> None:
+    """``read_clips`` of a USD shot (200 spline attributes, 100 prims with time-sampled ``double3``
+    translations it notes, each a transform op order too) against the same read with its notes
+    gathered as before, by opening the stage again (:func:`_usd_notes_by_reopening`)."""
+    try:
+        from pxr import Ts  # noqa: F401
+    except ImportError:
+        print("  read USD notes: usd-core is not installed (skipped)", flush=True)
+        return
+    from motioncurves.io import read_clips, write_any
+    from motioncurves.io.usd import read_usd
+
+    rng = np.random.default_rng(5)
+    chans = {f"/S{c}.tx": mc.Curve([mc.Key(float(a), float(b)) for a, b in
+                                    zip(np.cumsum(rng.integers(1, 5, 10)), rng.normal(size=10), strict=True)])
+             for c in range(200)}
+    splines = tmp / "splines.usda"
+    write_any(mc.Clip(chans, fps=24.0), splines)
+    text = splines.read_text() + "".join(
+        f'\ndef Xform "T{i}"\n{{\n    double3 xformOp:translate.timeSamples = {{ 0: (0, 0, 0), 10: ({i}, 2, 3) }}\n'
+        f'    uniform token[] xformOpOrder = ["xformOp:translate"]\n}}\n' for i in range(100))
+    path = tmp / "shot.usda"
+    path.write_text(text)
+    got = read_clips(path)
+    assert len(got.notes) == 100 and [str(n) for n in got.notes] == \
+        [str(n) for n in _usd_notes_by_reopening(str(path), read_usd(path))]
+
+    def before() -> object:
+        clip = read_usd(path)
+        return _usd_notes_by_reopening(str(path), clip)
+
+    (ours, old, read) = side_by_side([lambda: read_clips(path), before, lambda: read_usd(path)], repeat)
+    rows.append(_row("read_clips USD, 200 splines + 100 noted (notes in the read)", ours, old,
+                     "the stage opened again for them", "< 1x"))
+    rows.append(_row("  the same against read_usd alone (the notes' cost)", ours, read, "read_usd", "(no target)"))
 
 
 def fbx_case(repeat: int, rows: list[dict[str, Any]]) -> None:

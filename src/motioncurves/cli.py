@@ -20,6 +20,8 @@ import numpy as np
 
 from .batch import BatchError
 from .errors import FormatError, MissingExtra, UsageError, UserError
+from .io._notes import SHARED_OVER as SHARED_OVER  # (a note more than this many channels share: said once)
+from .io._notes import channels_text as channels_text  # (and the readers' notes are said with them too)
 
 # -------------------------------------------------------------------------------------------------
 # helpers
@@ -52,8 +54,6 @@ def clips_note(verb: str | None, path: str, clips: dict[str, Any], kept: str) ->
             f"{kept!r} (choose one with --clip NAME{more})")
 
 
-#: a note shared by more than this many channels is said once, with the count and the first names
-SHARED_OVER = 3
 
 
 _NUMBER = r"(?<![\w.])[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?(?![\w])"
@@ -105,39 +105,16 @@ def note_groups(items: Sequence[tuple[str | None, str]], *,
 DIFFERS = {"same": "", "names": "", "figures": "; the figures are the first's, each channel has its own"}
 
 
-def channels_text(names: Sequence[Any], shown: int = SHARED_OVER) -> str:
-    """``60 channels (a, b, c, and 57 more)``: a group's count and its first names."""
-    listed = ", ".join(str(n) for n in names[:shown])
-    return f"{len(names)} channels ({listed}{f', and {len(names) - shown} more' if len(names) > shown else ''})"
-
-
 def say_notes(verb: str | None, notes: Sequence[Any]) -> None:
     """Print a reader's notes (:attr:`motioncurves.io.Clips.notes`) on stderr as warnings, one line
-    each, ``motioncurves VERB: warning: FILE: channel C: ...``; a note more than three channels
-    share once, ``FILE: 60 channels (a, b, c, and 57 more): ...``, with the lines where the note
-    names one (Maya's)."""
-    import re
+    each, ``motioncurves VERB: warning: FILE: channel C: ...``; a note of one kind more than three
+    channels share once, ``FILE: 60 channels (a, b, c, and 57 more): ...``, with the worst figure
+    and the lines where the file has lines (:func:`motioncurves.io.note_lines`)."""
+    from .io._notes import note_lines
 
     head = f"motioncurves {verb or 'read'}: warning: "
-    items: list[tuple[str | None, str]] = []
-    lines: list[str | None] = []
-    for n in notes:
-        msg = str(getattr(n, "message", n))
-        m = re.match(r"line (\d+): ", msg)
-        lines.append(m.group(1) if m else None)
-        rest = msg[m.end():] if m else msg
-        place = "".join(f", {k} {getattr(n, k, None)}" for k in ("key", "field") if getattr(n, k, None) is not None)
-        items.append((getattr(n, "channel", None), f"{getattr(n, 'file', None) or ''}\0{place}\0{rest}"))
-    for idx, text, how in note_groups(items):
-        if len(idx) == 1:
-            print(head + str(notes[idx[0]]), file=sys.stderr)
-            continue
-        file, place, rest = text.split("\0")
-        at = [ln for ln in (lines[i] for i in idx) if ln is not None]
-        where = f"lines {', '.join(at[:3])}{', ...' if len(at) > 3 else ''}" if at else ""
-        tail = "; ".join(x for x in (where, DIFFERS[how].lstrip("; ")) if x)
-        print(f"{head}{file + ': ' if file else ''}{channels_text([items[i][0] for i in idx])}{place}: {rest}"
-              + (f" ({tail})" if tail else ""), file=sys.stderr)
+    for line in note_lines(notes):
+        print(head + line, file=sys.stderr)
 
 
 def _floats(text: str, what: str) -> list[float]:
@@ -263,7 +240,8 @@ def _extrapolation_text(e: Any) -> str:
 
 def cmd_info(args: argparse.Namespace) -> int:
     """Facts about a file's clip; a file holding several clips (and no ``--clip``) lists them all
-    by name, each with its facts (JSON: ``{"clips": {NAME: facts}}``)."""
+    by name, each with its facts (JSON: ``{"clips": {NAME: facts}, "notes": [...]}``; one clip: its facts and
+    ``"notes"``, every note of the reader as an object of its fields, :meth:`motioncurves.io.Note.as_dict`)."""
     from . import io as mcio
     from .analysis import describe_clip
 
@@ -274,18 +252,19 @@ def cmd_info(args: argparse.Namespace) -> int:
 
     clips = mcio.read_clips(Path(args.file), fmt=_format_name(args.from_format), strict=args.strict)
     say_notes("info", clips.notes)
+    notes = [n.as_dict() for n in clips.notes]  # (JSON: every note, with its fields)
     if args.clip is not None or len(clips) == 1:
         name, clip = mcio.pick_clip(clips, args.clip, args.file)
         facts = describe_clip(clip)
         if args.format == "json":
-            json.dump(_json_safe(facts), sys.stdout, indent=1, allow_nan=False)
+            json.dump(_json_safe({**facts, "notes": notes}), sys.stdout, indent=1, allow_nan=False)
             sys.stdout.write("\n")
             return 0
         _print_facts(args.file, clip, facts)
         return 0
     every = {name: describe_clip(clip) for name, clip in clips.items()}
     if args.format == "json":
-        json.dump(_json_safe({"clips": every}), sys.stdout, indent=1, allow_nan=False)
+        json.dump(_json_safe({"clips": every, "notes": notes}), sys.stdout, indent=1, allow_nan=False)
         sys.stdout.write("\n")
         return 0
     print(f"{args.file}: {len(clips)} clips: {', '.join(repr(n) for n in clips)}")

@@ -270,7 +270,9 @@ def _frame_range(clip: Any) -> tuple[float | None, float | None]:
 
 
 def read_clip(filepath: str, clip_name: str = "") -> tuple[Any, list[tuple[str, str]]]:
-    """The clip of a file (the first of several, with an INFO line naming the others)."""
+    """The clip of a file (the first of several, with an INFO line naming the others), and a
+    WARNING line per note of the reader (what it did not keep: the lines ``motioncurves convert``
+    prints, :func:`motioncurves.io.note_lines`)."""
     from .. import io as mcio
 
     suffix = Path(filepath).suffix.lower()
@@ -279,7 +281,7 @@ def read_clip(filepath: str, clip_name: str = "") -> tuple[Any, list[tuple[str, 
                            "be imported in this Blender")
     clips = mcio.read_clips(filepath)
     name, clip = mcio.pick_clip(clips, clip_name or None, filepath)
-    lines: list[tuple[str, str]] = []
+    lines: list[tuple[str, str]] = [("WARNING", line) for line in mcio.note_lines(clips.notes)]
     if not clip_name and len(clips) > 1:
         lines.append(("INFO", f"{filepath} holds {len(clips)} clips ({', '.join(clips)}); imported {name!r}"))
     return clip, lines

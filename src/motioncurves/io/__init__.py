@@ -22,13 +22,14 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from ..errors import FormatError
+from ._notes import Note, note_lines
 
 if TYPE_CHECKING:
     from collections.abc import Mapping
 
     from ..clip import Clip
 
-__all__ = ["format_of", "extensions", "read_any", "read_clips", "Clips", "write_any"]
+__all__ = ["format_of", "extensions", "read_any", "read_clips", "Clips", "Note", "note_lines", "write_any"]
 
 #: Told, in this context, of every file :func:`read_clips` reads, ``f("read", path, clips, format)``
 #: (the clips by name), and every file :func:`write_any` writes, ``f("written", path, clip, format)``
@@ -193,16 +194,18 @@ class Clips(dict):  # type: ignore[type-arg]
     ----------
     clips : mapping of str to Clip
         The clips, in the file's order.
-    notes : list of FormatError, optional
+    notes : list of Note, optional
         What the reader noticed and did not keep.
 
     Attributes
     ----------
-    notes : list of FormatError
+    notes : list of Note
         One per thing the file holds that the clips do not keep (an attribute not read, a channel
-        of a kind motioncurves does not read, a layer not read ...), each naming the file and,
-        where there is one, the channel, key and field: ``str(note)`` is its one line. Not raised
-        (``read_clips(..., strict=True)`` raises the first instead).
+        of a kind motioncurves does not read, a layer not read ...) or that the reader had to
+        assume (FBX's frame rate), each naming the file and, where there is one, the channel, key
+        and field, its ``kind`` and ``figure``: ``str(note)`` is its one line, :func:`note_lines`
+        the lines the command line prints. Not raised (``read_clips(..., strict=True)`` raises
+        the first instead).
 
     Notes
     -----
@@ -224,9 +227,9 @@ class Clips(dict):  # type: ignore[type-arg]
     ([''], [])
     """
 
-    def __init__(self, clips: Mapping[str, Clip] | None = None, notes: list[FormatError] | None = None) -> None:
+    def __init__(self, clips: Mapping[str, Clip] | None = None, notes: list[Note] | None = None) -> None:
         super().__init__(clips or {})
-        self.notes: list[FormatError] = list(notes or [])
+        self.notes: list[Note] = list(notes or [])
 
 
 def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None, strict: bool = False,
@@ -262,11 +265,14 @@ def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None, strict: 
     Notes
     -----
     The notes by format: Maya the attributes not read and a file cut short; glTF the channels not
-    read (``KHR_animation_pointer`` targets); FBX the layers not read and counted repetitions that
-    read differently; USD the time-sampled attributes of a type not read (``xformOp:translate``
-    ...); Lottie what was baked or not read. BVH, CSV and motioncurves documents refuse what they
-    cannot read, so they have none. The command line prints them, one line each (a note shared by
-    many channels once, with a count), and ``--strict`` makes them errors.
+    read (``KHR_animation_pointer`` targets); FBX the layers not read, counted repetitions that
+    read differently (by how much), the 24 fps assumed where the file records no frame rate and an
+    unknown ``UnitScaleFactor``; USD the time-sampled attributes of a type not read
+    (``xformOp:translate`` ...); Lottie what was baked or not read. BVH, CSV and motioncurves
+    documents refuse what they cannot read, so they have none. Readers record the notes while they
+    read (:class:`Note`: kind, place, figure); the command line prints them, one line each
+    (:func:`note_lines`: a note of one kind many channels share once, with the count and the worst
+    figure), and ``--strict`` makes them errors.
 
     References
     ----------
@@ -282,18 +288,19 @@ def read_clips(path: str | os.PathLike[str], *, fmt: str | None = None, strict: 
     >>> clips[""].fps, clips.notes
     (30.0, [])
     """
-    from ._notes import notes_of
+    from ._notes import collecting
 
     name = format_of(path, fmt)
     reader = _resolve(READERS[name])
-    result = reader(path, strict=strict, **options) if name == "maya" else reader(path, **options)
+    with collecting() as notes:  # what the reader records while it reads (motioncurves.io._notes)
+        result = reader(path, strict=strict, **options) if name == "maya" else reader(path, **options)
     if isinstance(result, dict):
         if not result:
             raise FormatError("the file holds no animation", file=str(path))
         clips = Clips(result)
     else:
         clips = Clips({"": result})
-    clips.notes = notes_of(name, path, clips, options)
+    clips.notes = notes
     if strict and clips.notes:
         first, more = clips.notes[0], len(clips.notes) - 1
         raise FormatError(first.message + (f" (and {more} more note{'s' if more > 1 else ''})" if more else ""),

@@ -51,6 +51,7 @@ import numpy as np
 from ..clip import Clip
 from ..errors import FormatError
 from ..extrapolation import CYCLIC_MODES, Extrapolation
+from ._notes import Note, record
 
 __all__ = ["read_ma", "read_anim"]
 
@@ -251,13 +252,17 @@ def _tangent_types(metas: list[dict[str, Any]], types: tuple[list[list[str]], li
         meta["maya"]["tangent_types"] = pairs[kol[c]:kol[c + 1]]
 
 
-def _clip(names: list[str], curves: list[Any], fps: float, fmt: str, notes: list[str] | None = None) -> Clip:
+def _clip(names: list[str], curves: list[Any], fps: float, fmt: str, notes: list[Note] | None = None) -> Clip:
     if len(set(names)) != len(names):
         raise _Fallback  # a later curve of the same name replaces an earlier one: left to the reference
+    from .maya import meta_notes
+
     meta: dict[str, Any] = {"format": fmt}
     if notes:
-        meta["notes"] = notes
-    return Clip(dict(zip(names, curves, strict=True)), fps=fps, time_unit="frame", meta={"maya": meta})
+        meta["notes"] = meta_notes(notes)
+    clip = Clip(dict(zip(names, curves, strict=True)), fps=fps, time_unit="frame", meta={"maya": meta})
+    record(notes or [])  # (here, not before: a read that falls back leaves its notes to the reference)
+    return clip
 
 
 # -------------------------------------------------------------------------------------------------
@@ -479,7 +484,7 @@ def _parse_ma(text: str, file: str, strict: bool = False) -> Clip:
     if note:
         if strict:
             raise _Fallback
-        state.notes.append(f"{file}: {note}")
+        state.notes.append(Note("maya.no-end-line", note, file=file))
     C = len(curves)
     ktv_key, tv = arrays["ktv"]
     chan = (ktv_key >> 32).astype(np.int64)

@@ -26,6 +26,11 @@ def extract(file: str) -> dict[str, Any]:
         out["unit_meters"] = float(scene.settings.unit_meters)
     except Exception:  # noqa: BLE001 - an older binding: the unit stays unknown
         pass
+    try:  # whether the file records its frame rate (GlobalSettings' TimeMode: ufbx assumes 24 fps without)
+        pl = scene.settings.props.props
+        out["time_mode_recorded"] = any(str(pl[i].name) == "TimeMode" for i in range(len(pl)))
+    except Exception:  # noqa: BLE001 - an older binding: not known
+        pass
     for st in items(scene.anim_stacks):
         layers = []
         for ly in items(st.layers):

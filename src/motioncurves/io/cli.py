@@ -112,6 +112,8 @@ def register(subparsers: Any) -> None:
     p.add_argument("--clip", help="which clip of a file holding several (default: the first)")
     p.add_argument("--from", dest="from_format", metavar="F", help="the format of IN")
     p.add_argument("--to", dest="to_format", metavar="F", help="the format of OUT")
+    p.add_argument("--strict", action="store_true",
+                   help="what the reader does not keep, said as a warning on stderr, is an error (exit 1)")
     batch.add_io_arguments(p, transform=True)
     p.set_defaults(func=cmd_to_euler_many, file=None)
 
@@ -137,8 +139,14 @@ def cmd_to_euler(args: argparse.Namespace) -> int:
     if args.max_error is not None and not (math.isfinite(args.max_error) and args.max_error > 0):
         raise UsageError(f"--max-error must be a positive number of degrees, got {args.max_error!r}")
     limit = DEFAULT_MAX_ANGLE if args.max_error is None else float(args.max_error)
+    from ..cli import clips_note, say_notes
+
     src = mcio.format_of(args.input, _format_name(args.from_format))
-    clip = mcio.read_any(args.input, clip=args.clip, fmt=src)
+    clips = mcio.read_clips(args.input, fmt=src, strict=bool(getattr(args, "strict", False)))
+    say_notes("to-euler", clips.notes)  # what the reader did not keep, as convert says it
+    name, clip = mcio.pick_clip(clips, args.clip, args.input)
+    if args.clip is None and len(clips) > 1:
+        print(clips_note("to-euler", args.input, clips, name), file=sys.stderr)
     rot = [n for n, ch in clip.channels.items() if isinstance(ch, QuaternionCurve)]
     names = rot if not args.channel else args.channel
     for n in names:

@@ -57,6 +57,7 @@ from ..extrapolation import Extrapolation
 from ..format import require_file
 from ..keys import Key
 from . import _ufbx_extract
+from ._notes import FIGURE, Note, record
 
 __all__ = ["read_fbx", "unroll", "UFBX_PIP"]
 
@@ -195,7 +196,8 @@ def unroll(keys: list[Key], pre: Extrapolation, post: Extrapolation) -> list[Key
     return out
 
 
-def _curve(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]) -> Curve:
+def _curve(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any],
+           notes: list[Note] | None = None) -> Curve:
     kf = c["keys"]
     n = len(kf)
     if n == 0:
@@ -225,7 +227,7 @@ def _curve(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]) 
             post = post if post.count is None else Extrapolation("constant")
             meta["fbx"]["unrolled_repetitions"] = True
         else:
-            meta["fbx"]["note"] = _HOLD_NOTE
+            _hold_note(keys[0].v, keys[-1].v, pre, post, file, channel, meta, notes)
     try:
         return Curve(keys, weighted=True, anti_regression="contain", pre=pre, post=post, meta=meta)
     except FormatError as e:
@@ -236,7 +238,8 @@ def _curve(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]) 
 _INTERP_CODES = np.array([columns.INTERP_CODE[_INTERP[i]] for i in range(len(_INTERP))], np.int8)
 
 
-def _columns(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]) -> dict[str, Any] | Curve:
+def _columns(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any],
+             notes: list[Note] | None = None) -> dict[str, Any] | Curve:
     """A curve's keys as columns for :func:`motioncurves.columns.curves`: the keys, handles and
     settings :func:`_curve` makes key by key. :func:`_curve` stays the reference; it also serves a
     curve whose counted repetitions are written out as keys, and one whose keys fail a check (it
@@ -244,27 +247,41 @@ def _columns(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]
     kf = c["keys"]
     n = len(kf)
     if n == 0:
-        return _curve(c, file, channel, meta)  # raises: no keys
+        return _curve(c, file, channel, meta, notes)  # raises: no keys
     a = np.array(kf, dtype=float).reshape(n, 7)
     t, v, code, ldx, ldy, rdx, rdy = a.T
     bad = ~np.isin(code, np.arange(len(_INTERP))) | ~np.isfinite(a[:, [0, 1, 3, 4, 5, 6]]).all(axis=1)
     bad[1:] |= ~(t[1:] > t[:-1])
     if bad.any():
-        return _curve(c, file, channel, meta)  # raises, naming the first bad key
+        return _curve(c, file, channel, meta, notes)  # raises, naming the first bad key
     hin = np.stack([-np.where(ldx < 0, 0.0, ldx), -ldy], axis=1)  # -max(dx, 0), -dy as _curve
     hout = np.stack([np.where(rdx < 0, 0.0, rdx), rdy], axis=1)
     pre = _extrapolation_of(c["pre"], (float(hout[0, 0]), float(hout[0, 1])), n, file, channel, "pre")
     post = _extrapolation_of(c["post"], (float(hin[-1, 0]), float(hin[-1, 1])), n, file, channel, "post")
     if n > 1 and (_holds_differently(pre) or _holds_differently(post)):
         if not (pre.forever_cyclic or post.forever_cyclic):
-            return _curve(c, file, channel, meta)  # the repetitions written out as keys
-        meta["fbx"]["note"] = _HOLD_NOTE
+            return _curve(c, file, channel, meta, notes)  # the repetitions written out as keys
+        _hold_note(float(v[0]), float(v[-1]), pre, post, file, channel, meta, notes)
     return {"t": t, "v": v, "interp": _INTERP_CODES[code.astype(np.int64)], "tangent": "free", "in": hin,
             "out": hout, "weighted": True, "anti_regression": "contain", "pre": pre, "post": post, "meta": meta}
 
 
 _HOLD_NOTE = ("past the counted repetitions motioncurves holds the end key's value, ufbx the value reached after "
               "the last repetition (the other side cycles forever, so the repetitions cannot be written out as keys)")
+
+
+def _hold_note(v0: float, v1: float, pre: Extrapolation, post: Extrapolation, file: str, channel: str,
+               meta: dict[str, Any], notes: list[Note] | None) -> None:
+    """Note (``fbx.hold-differs``) a channel whose counted repetitions ufbx holds differently past the
+    last one (:func:`_holds_differently`), with by how much: a relative repeat's N repetitions reach
+    N times the keys' rise past the end key, an odd number of mirrors the other end key's value."""
+    rise = abs(v1 - v0)
+    by = max(((e.count or 0) * rise if e.mode == "cycle_offset" else rise)
+             for e in (pre, post) if _holds_differently(e))
+    meta["fbx"]["note"] = _HOLD_NOTE
+    if notes is not None:
+        text = _HOLD_NOTE.replace(" (the other side", f", {FIGURE} apart (the other side")
+        notes.append(Note("fbx.hold-differs", text, file=file, channel=channel, figure=by))
 
 
 def _components(labels: list[str]) -> list[str | None]:
@@ -375,12 +392,19 @@ _LENGTH_UNITS = {0.01: "cm", 1.0: "m", 0.001: "mm", 1000.0: "km", 0.0254: "in", 
 _ROTATION_ORDERS = {0: "ZYX", 1: "YZX", 2: "XZY", 3: "ZXY", 4: "YXZ", 5: "XYZ"}
 
 
+def _length_unit(unit_meters: float | None) -> str | None:
+    """The channel ``unit`` of FBX's length unit in metres (None: no unit motioncurves names)."""
+    if not unit_meters:
+        return None
+    return next((n for m, n in _LENGTH_UNITS.items() if math.isclose(unit_meters, m, rel_tol=1e-9)), None)
+
+
 def _units(prop: str, order: int | None, unit_meters: float | None) -> dict[str, str]:
     """The ``unit`` and ``rotation_order`` of a channel of FBX property ``prop``: a node's
     ``Lcl Translation`` in the file's length unit, its ``Lcl Rotation`` in degrees, composed in the
     node's ``RotationOrder``."""
     if prop == "Lcl Translation" and unit_meters:
-        u = next((n for m, n in _LENGTH_UNITS.items() if math.isclose(unit_meters, m, rel_tol=1e-9)), None)
+        u = _length_unit(unit_meters)
         return {"unit": u} if u else {}
     if prop == "Lcl Rotation":
         out = {"unit": "deg"}
@@ -391,8 +415,16 @@ def _units(prop: str, order: int | None, unit_meters: float | None) -> dict[str,
 
 
 def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key: bool) -> dict[str, Clip]:
-    """The clips of a file's extracted data (:func:`motioncurves.io._ufbx_extract.extract`)."""
+    """The clips of a file's extracted data (:func:`motioncurves.io._ufbx_extract.extract`), and
+    their notes recorded (:func:`motioncurves.io._notes.record`)."""
+    notes: list[Note] = []
     fps = data["fps"] if data["fps"] and math.isfinite(data["fps"]) and data["fps"] > 0 else 24.0
+    if data.get("time_mode_recorded") is False or fps != data["fps"]:  # (ufbx's 24 without TimeMode; ours)
+        why = ("no TimeMode in its GlobalSettings" if data.get("time_mode_recorded") is False
+               else f"its TimeMode gives {data['fps']!r} fps")
+        notes.append(Note("fbx.no-frame-rate", f"the file records no frame rate ({why}): {FIGURE} fps assumed",
+                          file=file, field="GlobalSettings.TimeMode", figure=fps))
+    translations = 0
     clips: dict[str, Clip] = {}
     for st in data["stacks"]:
         sname = st["name"]
@@ -412,7 +444,8 @@ def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key:
                     if name in channels:
                         name = f"{name}#{len(channels)}"
                     meta = {"fbx": {"node": node, "property": prop, "component": comp, "layer": ly["name"]}}
-                    got = (_curve if per_key else _columns)(c, file, name, meta)
+                    got = (_curve if per_key else _columns)(c, file, name, meta, notes)
+                    translations += prop == "Lcl Translation"
                     extra = _units(prop, ap.get("rotation_order"), data.get("unit_meters"))
                     if isinstance(got, Curve):
                         if extra:
@@ -425,10 +458,23 @@ def _clips(data: Mapping[str, Any], file: str, layer: int | str | None, per_key:
                         spec_names.append(name)
         if specs:  # every channel of the stack in one key table
             channels.update(zip(spec_names, columns.curves(specs, spec_names, file), strict=True))
-        cmeta = {"fbx": {"stack": sname, "layer": None if ly is None else ly["name"],
-                         "layers": [x["name"] for x in st["layers"] if any(any(ap["curves"]) for ap in x["props"])],
+        read = None if ly is None else ly["name"]
+        holding = [x["name"] for x in st["layers"] if any(any(ap["curves"]) for ap in x["props"])]
+        cmeta = {"fbx": {"stack": sname, "layer": read, "layers": holding,
                          "time_begin": st["time_begin"], "time_end": st["time_end"]}}
+        rest = [n for n in holding if n != read]
+        if rest:
+            notes.append(Note("fbx.layers-not-read", f"stack {sname!r}: only the animation layer {read!r} is read, not "
+                              f"{', '.join(repr(n) for n in rest)}, which hold{'s' if len(rest) == 1 else ''} curves "
+                              "too (read_fbx(path, layer=NAME) reads another)", file=file))
         key = sname if sname not in clips else f"{sname}#{len(clips)}"
         clips[key] = Clip(channels, fps=fps, time_unit="second", meta=cmeta)  # type: ignore[arg-type]
+    unit = data.get("unit_meters")
+    if translations and unit and _length_unit(unit) is None:
+        notes.append(Note("fbx.unknown-unit", f"UnitScaleFactor {FIGURE} (centimetres per unit) is no length unit "
+                          f"motioncurves names ({', '.join(_LENGTH_UNITS.values())}): the {translations} Lcl "
+                          "Translation channel" + ("s are" if translations > 1 else " is") + " read without a unit",
+                          file=file, field="GlobalSettings.UnitScaleFactor", figure=unit * 100.0))
+    record(notes)
     return clips
 

@@ -74,6 +74,7 @@ from ..curve import DEFAULT_ROTATION_ORDER, Curve
 from ..errors import FormatError
 from ..piecewise import POLY
 from ..quaternion import QuaternionCurve, QuaternionKey, rotation_angle, slerp
+from ._notes import Note, collecting, record
 from .csv import read_bytes
 
 __all__ = ["read_gltf", "write_gltf", "gltf_skeleton", "GLTF_PATHS"]
@@ -590,7 +591,7 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
     channels: dict[str, Any] = {}
     seen: dict[tuple[int, str], int] = {}
     all_times: list[np.ndarray] = []
-    skipped: list[str] = []
+    skipped: list[tuple[int, bool]] = []  # (channel index, whether it targets no node)
     nodes_meta: dict[str, int] = {}
     specs: list[dict[str, Any]] = []  # the scalar channels, built together after the loop
     spec_names: list[str] = []
@@ -602,7 +603,7 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
             raise FormatError(f"animation {name!r} channel {ci} has no target", file=f, field=where)
         path = tgt.path
         if tgt.node is None or path == "pointer":
-            skipped.append(f"channel {ci} ({'no node' if tgt.node is None else 'KHR_animation_pointer'})")
+            skipped.append((ci, tgt.node is None))
             continue
         node = _int(tgt.node, f"{where}.target.node", f)
         if node >= len(doc.gltf.nodes or []):
@@ -763,8 +764,11 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
         "gltf": {"animation": ai, "name": name, "nodes": nodes_meta, "skeleton": _skeleton_meta(doc, labels)},
     }
     if skipped:
-        meta["gltf"]["skipped"] = skipped
-    return Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+        meta["gltf"]["skipped"] = [f"channel {ci} ({'no node' if no_node else 'KHR_animation_pointer'})"
+                                   for ci, no_node in skipped]  # (the notes' short form)
+    clip = Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+    record(_skip(f, name, ai, ci, no_node) for ci, no_node in skipped)
+    return clip
 
 
 def _skeleton_meta(doc: _Doc, labels: list[str]) -> dict[str, Any]:
@@ -882,13 +886,28 @@ def read_gltf(path: str | os.PathLike[str]) -> dict[str, Clip]:
     return _read_doc(doc)
 
 
+#: why a channel is not read (``gltf.channel-not-read``): it targets no node, or a KHR_animation_pointer
+_SKIP_WHY = {True: "it targets no node (an extension's target, KHR_animation_pointer's: a material, camera or light "
+                   "property), which motioncurves does not read",
+             False: "a KHR_animation_pointer target (a material, camera or light property), which motioncurves "
+                    "does not read"}
+
+
+def _skip(file: str, name: str, ai: int, ci: int, no_node: bool) -> Note:
+    """The note of animation ``ai``'s channel ``ci``, not read."""
+    return Note("gltf.channel-not-read", f"animation {name!r} channel {ci} not read: {_SKIP_WHY[no_node]}",
+                file=file, field=f"animations[{ai}].channels[{ci}].target")
+
+
 def _read_doc(doc: _Doc, per_key: bool = False, fast: bool = True) -> dict[str, Clip]:
     """Every animation of a loaded document: by :func:`_read_fast` where it reads the document
     (``fast``), else channel by channel (the scalar channels of an animation checked together in
     one key table; ``per_key``, the reference: a Key or QuaternionKey object per key)."""
     if fast and not per_key:
-        got = _read_fast(doc)
+        with collecting() as notes:  # (kept only where the fast path reads the document)
+            got = _read_fast(doc)
         if got is not None:
+            record(notes)
             return got
     labels = doc.node_labels()
     clips: dict[str, Clip] = {}
@@ -1054,7 +1073,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
             name = f"{name}[{ai}]"
         names_seen.add(name)
         samplers = _objects(anim, "samplers")
-        skipped: list[str] = []
+        skipped: list[tuple[int, bool]] = []  # (channel index, whether it targets no node)
         recs: list[tuple[int, int, int, int, int]] = []  # node, path, interpolation, input, output
         seen: set[tuple[int, int]] = set()
         n_nodes, n_samplers = len(nodes), len(samplers)
@@ -1064,7 +1083,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
                 raise _NotFast
             node, path = tgt.get("node"), tgt.get("path")
             if node is None or path == "pointer":
-                skipped.append(f"channel {ci} ({'no node' if node is None else 'KHR_animation_pointer'})")
+                skipped.append((ci, node is None))
                 continue
             p = _PATH_INDEX.get(path) if type(path) is str else None
             if type(node) is not int or not 0 <= node < n_nodes or p is None:
@@ -1099,7 +1118,7 @@ def _fast_doc(doc: _Doc) -> dict[str, Clip]:
             for name, ai, anim, skipped, recs in plan}
 
 
-def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skipped: list[str],
+def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skipped: list[tuple[int, bool]],
                     recs: list[tuple[int, int, int, int, int]], labels: list[str], nodes: list[dict[str, Any]],
                     acc: Mapping[int, np.ndarray], is_time: Mapping[int, bool],
                     float_or_norm: Mapping[int, bool]) -> Clip:
@@ -1271,9 +1290,12 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
                  "skeleton": _skeleton_fast(doc.json, nodes, labels)},
     }
     if skipped:
-        meta["gltf"]["skipped"] = skipped
+        meta["gltf"]["skipped"] = [f"channel {ci} ({'no node' if no_node else 'KHR_animation_pointer'})"
+                                   for ci, no_node in skipped]  # (the notes' short form)
     # (names: node labels, never empty; every curve's frames_per_unit is the table's fps or 24.0)
-    return Clip._of_checked(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+    clip = Clip._of_checked(channels, fps=fps or 24.0, time_unit="second", meta=meta)
+    record(_skip(doc.file, name, ai, ci, no_node) for ci, no_node in skipped)
+    return clip
 
 
 def _f64(parts: list[np.ndarray]) -> np.ndarray:

@@ -49,6 +49,7 @@ from ..curve import Curve
 from ..errors import FormatError
 from ..keys import Key
 from ..piecewise import BEZIER, POLY
+from ._notes import Note, record
 
 __all__ = ["read_lottie", "write_lottie", "looks_like_lottie"]
 
@@ -107,7 +108,11 @@ def looks_like_lottie(head: bytes) -> bool:
 class _Ctx:
     def __init__(self, file: str) -> None:
         self.file = file
-        self.notes: list[str] = []
+        self.notes: list[Note] = []
+
+    def note(self, kind: str, text: str) -> None:
+        """Record what the reader baked or did not read (``meta["lottie"]["notes"]`` and the read's notes)."""
+        self.notes.append(Note(kind, text, file=self.file))
 
     def error(self, where: str, message: str) -> FormatError:
         return FormatError(f"{where}: {message}", file=self.file)
@@ -356,8 +361,8 @@ def _baked_spatial(frames: list[Any], times: list[float], v: np.ndarray, ends: n
     pos.append(v[-1])
     vel.append(vel[-1] if vel else np.zeros(dims))
     holds.append(False)
-    ctx.notes.append(f"{where}: a spatial path (to/ti tangents), baked into keys at every frame with their "
-                     "velocities")
+    ctx.note("lottie.baked", f"{where}: a spatial path (to/ti tangents), baked into keys at every frame with their "
+             "velocities")
     tt = np.asarray(ts)
     out = []
     for j in range(dims):
@@ -460,7 +465,7 @@ def _read_doc(doc: Any, file: str, per_key: bool = False) -> Clip:
             where = f"layer {lname!r} property {'.'.join(parts[1:])}"
             first = node["k"][0].get("s", node["k"][0].get("e"))
             if isinstance(first, list) and first and not all(isinstance(x, (int, float)) for x in first):
-                ctx.notes.append(f"{where}: not numbers (an animated shape path), not read")
+                ctx.note("lottie.not-read", f"{where}: not numbers (an animated shape path), not read")
                 continue
             curves = _property_curves(node, where, float(st), float(sr), float(fps), ctx, per_key)
             base = ".".join(parts)
@@ -471,15 +476,17 @@ def _read_doc(doc: Any, file: str, per_key: bool = False) -> Clip:
                 channels[name] = cv
                 mapping[name] = {"path": jpath, "dim": j, "dims": len(curves), "st": float(st), "sr": float(sr)}
     if any(isinstance(a, Mapping) and a.get("layers") for a in doc.get("assets") or []):
-        ctx.notes.append("layers inside precompositions (assets) are not read")
+        ctx.note("lottie.not-read", "layers inside precompositions (assets) are not read")
     names = [name for name, ch in channels.items() if isinstance(ch, dict)]
     if names:  # every property's keys in one key table
         from .. import columns
 
         channels.update(zip(names, columns.curves([channels[n] for n in names], names, file), strict=True))
     meta = {"source": {"format": "lottie", "file": Path(file).name},
-            "lottie": {"document": doc, "channels": mapping, "notes": ctx.notes}}
-    return Clip(channels, fps=float(fps), time_unit="frame", meta=meta)
+            "lottie": {"document": doc, "channels": mapping, "notes": [n.text for n in ctx.notes]}}
+    clip = Clip(channels, fps=float(fps), time_unit="frame", meta=meta)
+    record(ctx.notes)
+    return clip
 
 
 # -------------------------------------------------------------------------------------------------

@@ -66,6 +66,7 @@ from ..extrapolation import CYCLIC_MODES, Extrapolation, seam_note
 from ..keys import Key
 from ..loops import set_value
 from ..quaternion import QuaternionCurve
+from ._notes import Note, record
 
 __all__ = ["read_maya", "write_maya", "TIME_UNITS", "TANGENT_CODES"]
 
@@ -304,14 +305,14 @@ class _MaState:
         self.cur: _Raw | None = None
         self.conns: dict[str, str] = {}
         self.rotate_orders: dict[str, int] = {}
-        self.notes: list[str] = []
+        self.notes: list[Note] = []
 
-    def note(self, message: str, node: str, line: int, attr: str) -> None:
+    def note(self, kind: str, message: str, node: str, line: int, attr: str) -> None:
         """Report an attribute not read: a note naming file, line, node and attribute, or with
         ``strict`` the error."""
         if self.strict:
             raise FormatError(f"line {line}: {message}", file=self.file, channel=node, field=attr)
-        self.notes.append(f"{self.file}: line {line}: node {node!r}: {message}")
+        self.notes.append(Note(kind, message, file=self.file, channel=node, line=line))
 
     def statement(self, line: int, tk: list[str]) -> None:
         """Apply one statement (its tokens, strings unquoted) begun at ``line``."""
@@ -362,7 +363,8 @@ class _MaState:
         ctx: dict[str, Any] = {"file": file, "channel": cur.name, "field": f"line {line}"}
         m = re.fullmatch(r"\.(\w+)(\[[\d:]+\])?", attr)
         if not m:
-            self.note(f"attribute {attr!r} of an {cur.kind} node not read (a form the reader does not take)",
+            self.note("maya.form-not-read", f"attribute {attr!r} of an {cur.kind} node not read (a form the reader "
+                      "does not take)",
                       cur.name, line, attr)
             return
         name, idx = m.group(1), m.group(2)
@@ -374,11 +376,13 @@ class _MaState:
                 cur.channel = _unescape(vals[0])
         elif name not in CURVE_ATTRIBUTES:
             if name in CURVE_NOT_READ:
-                self.note(f"attribute '.{name}' ({CURVE_NOT_READ[name]}) of an {cur.kind} node is not read",
+                self.note("maya.attribute-not-read",
+                          f"attribute '.{name}' ({CURVE_NOT_READ[name]}) of an {cur.kind} node is not read",
                           cur.name, line, f".{name}")
             else:
                 cur.unknown.append(f"'.{name}' (line {line})")
-                self.note(f"unknown attribute '.{name}' on an {cur.kind} node (Maya's animCurve has no such "
+                self.note("maya.unknown-attribute", f"unknown attribute '.{name}' on an {cur.kind} node (Maya's "
+                          "animCurve has no such "
                           "attribute; misspelt?), not read", cur.name, line, f".{name}")
         elif name == "tan" and vals:
             cur.default_tan = int(_num(vals[0], ctx))
@@ -456,7 +460,7 @@ class _MaState:
         if note:
             if self.strict:
                 raise FormatError(note, file=self.file)
-            self.notes.append(f"{self.file}: {note}")
+            self.notes.append(Note("maya.no-end-line", note, file=self.file))
 
 
 def end_note(text: str) -> str | None:
@@ -763,8 +767,17 @@ def _read_ma_statements(text: str, file: str, per_key: bool = False, strict: boo
                                    settings(r.kind, dest, units, state.rotate_orders))
     meta: dict[str, Any] = {"format": "ma"}
     if state.notes:
-        meta["notes"] = state.notes
-    return Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": meta})
+        meta["notes"] = meta_notes(state.notes)
+    clip = Clip(_curves(channels, file), fps=fps, time_unit="frame", meta={"maya": meta})
+    record(state.notes)
+    return clip
+
+
+def meta_notes(notes: list[Note]) -> list[str]:
+    """The notes as ``clip.meta["maya"]["notes"]`` records them: ``FILE: line L: node 'NODE': text``
+    (an attribute's), ``FILE: text`` (the file's)."""
+    return [f"{n.file}: line {n.line}: node {n.channel!r}: {n.text}" if n.line is not None else f"{n.file}: {n.text}"
+            for n in notes]
 
 
 #: Maya's linear units (``currentUnit -l`` / ``linearUnit``, long and short) as the reader names them

@@ -79,6 +79,7 @@ from ..loops import InnerLoop, expand_inner_loop, hidden_end_keys, left_limit, s
 from ..piecewise import BEZIER, EASING, POLY, EndRule, Piecewise
 from ..quaternion import QuaternionCurve
 from . import _tf
+from ._notes import Note, record
 from ._tf import message as tf_message
 from ._tf import quieted
 
@@ -1278,6 +1279,7 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
     held = stage.GetInterpolationType() == Usd.InterpolationTypeHeld
     has_splines = hasattr(Usd.Attribute, "HasSpline")
     found = set()
+    notes: list[Note] = []  # what is not read (the time samples of other types), as the read finds it
     # the attributes read, in file order: (channel, spline, type name) or (channel, None, attribute)
     entries: list[tuple[str, Any, Any]] = []
     for prim in stage.TraverseAll():
@@ -1288,8 +1290,14 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
         for attr in prim.GetAttributes():
             if has_splines and attr.HasSpline():
                 entries.append((f"{ppath}.{attr.GetName()}", attr.GetSpline(), str(attr.GetTypeName())))
-            elif str(attr.GetTypeName()) in _SCALAR_TYPES and attr.GetNumTimeSamples() > 0:
+                continue
+            ty = str(attr.GetTypeName())
+            if attr.GetNumTimeSamples() == 0:
+                continue
+            if ty in _SCALAR_TYPES:
                 entries.append((f"{ppath}.{attr.GetName()}", None, attr))
+            else:  # time samples of a type motioncurves does not read (xformOp:translate, orient ...)
+                notes.append(_samples_note(file, f"{ppath}.{attr.GetName()}", ty))
     # every spline's knots read at once; then each attribute in file order (the first refusal in
     # the file is the one raised, as knot by knot), and one key table of every plain channel
     bulk = None if per_key else _Knots([sp for _, sp, _ in entries if sp is not None])
@@ -1309,6 +1317,8 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
                 channels[name] = None  # (its place in the channel order)
             elif got is not None:
                 channels[name] = got
+            else:
+                notes.append(_samples_note(file, name, str(x.GetTypeName())))
         elif bulk is None:
             curve = spline_to_curve(spline, file=file, channel=name)
             m = dict(curve.meta or {})
@@ -1329,7 +1339,16 @@ def read_usd(path: str | os.PathLike[str], prims: Iterable[str] | None = None, *
         names = table_names + sample_names
         channels.update(zip(names, bulk.curves(table_types, names, file, samples), strict=True))
     meta = {"usd": {"timeCodesPerSecond": fps, "framesPerSecond": float(stage.GetFramesPerSecond())}}
-    return Clip(channels, fps=fps, time_unit="frame", meta=meta)
+    clip = Clip(channels, fps=fps, time_unit="frame", meta=meta)
+    record(notes)
+    return clip
+
+
+def _samples_note(file: str, channel: str, type_name: str) -> Note:
+    """The note (``usd.samples-not-read``) of an attribute whose time samples are not read."""
+    why = "" if type_name in _SCALAR_TYPES else \
+        f": motioncurves reads spline-valued attributes and time-sampled {', '.join(_SCALAR_TYPES)} ones"
+    return Note("usd.samples-not-read", f"time samples of type {type_name} not read{why}", file=file, channel=channel)
 
 
 # -------------------------------------------------------------------------------------------------
