@@ -266,8 +266,12 @@ def _columns(c: Mapping[str, Any], file: str, channel: str, meta: dict[str, Any]
             "out": hout, "weighted": True, "anti_regression": "contain", "pre": pre, "post": post, "meta": meta}
 
 
-_HOLD_NOTE = ("past the counted repetitions motioncurves holds the end key's value, ufbx the value reached after "
-              "the last repetition (the other side cycles forever, so the repetitions cannot be written out as keys)")
+#: the note of a channel whose counted repetitions ufbx holds differently (``meta["fbx"]["note"]``), and
+#: with by how much (the read's note, ``fbx.hold-differs``)
+_HOLD_NOTE, _HOLD_TEXT = (
+    f"past the counted repetitions motioncurves holds the end key's value, ufbx the value reached after the last "
+    f"repetition{apart} (the other side cycles forever, so the repetitions cannot be written out as keys)"
+    for apart in ("", f", {FIGURE} apart"))
 
 
 def _hold_note(v0: float, v1: float, pre: Extrapolation, post: Extrapolation, file: str, channel: str,
@@ -280,8 +284,7 @@ def _hold_note(v0: float, v1: float, pre: Extrapolation, post: Extrapolation, fi
              for e in (pre, post) if _holds_differently(e))
     meta["fbx"]["note"] = _HOLD_NOTE
     if notes is not None:
-        text = _HOLD_NOTE.replace(" (the other side", f", {FIGURE} apart (the other side")
-        notes.append(Note("fbx.hold-differs", text, file=file, channel=channel, figure=by))
+        notes.append(Note("fbx.hold-differs", _HOLD_TEXT, file=file, channel=channel, figure=by))
 
 
 def _components(labels: list[str]) -> list[str | None]:
