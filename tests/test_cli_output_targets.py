@@ -1,6 +1,7 @@
 """Where ``convert`` and the library's atomic saves write: an existing device, pipe or folder is
 refused (the rename would turn it into a plain file), ``-`` is a usage error, and a conversion that
-writes nothing animated says so."""
+writes nothing animated, or drops parts of the scene, says so; a missing input is a
+FileNotFoundError as well as a FormatError."""
 
 from __future__ import annotations
 
@@ -89,4 +90,20 @@ def test_gltf_to_bvh_with_nothing_animated_is_refused(capsys: pytest.CaptureFixt
     # a clip with a rotation is written as before
     code, _, err = run(capsys, "convert", INTERP_GLB, out, "--clip", "Step Rotation")
     assert code == 0 and out.exists()
+
+
+@pytest.mark.parametrize("ext", ["json", "bvh", "csv", "glb", "gltf", "usda", "ma", "anim", "fbx"])
+def test_a_missing_input_is_a_file_not_found_error(capsys: pytest.CaptureFixture[str], tmp_path: Path,
+                                                   ext: str) -> None:
+    from motioncurves.errors import MissingFile
+
+    missing = tmp_path / f"nope.{ext}"
+    for read in (mc.io.read_any, mc.io.read_clips) + ((mc.load,) if ext == "json" else ()):
+        with pytest.raises(FileNotFoundError) as e:
+            read(missing)
+        assert isinstance(e.value, FormatError) and isinstance(e.value, MissingFile)
+        assert str(e.value) == f"{missing}: no such file"
+        assert e.value.errno == 2 and e.value.filename == str(missing)
+    code, out, err = run(capsys, "convert", missing, tmp_path / "out.json")
+    assert (code, out, err) == (1, "", f"{missing}: no such file\n")
 

@@ -12,7 +12,7 @@ from . import examples, io
 from .bspline import BSplineCurve
 from .clip import Clip
 from .curve import Curve
-from .errors import FormatError
+from .errors import FormatError, MissingFile
 from .examples import load as load_example
 from .extrapolation import Extrapolation
 from .format import load, loads, save
@@ -122,8 +122,8 @@ def widget(clip: Clip | str, **kw: object) -> object:
 
 
 __all__ = [
-    "BSplineCurve", "Clip", "Curve", "Extrapolation", "FormatError", "Key", "Piecewise", "QuaternionCurve",
-    "QuaternionKey", "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads", "save", "warmup",
-    "widget",
+    "BSplineCurve", "Clip", "Curve", "Extrapolation", "FormatError", "Key", "MissingFile", "Piecewise",
+    "QuaternionCurve", "QuaternionKey", "SegmentTable", "evaluate", "examples", "io", "load", "load_example", "loads",
+    "save", "warmup", "widget",
     "__version__",
 ]

@@ -10,9 +10,11 @@ in the command line, so that library modules (``batch``, ``io``) can raise them 
 
 from __future__ import annotations
 
+import errno
+import os
 from types import ModuleType
 
-__all__ = ["FormatError", "MissingExtra", "UsageError", "UserError", "require", "shown"]
+__all__ = ["FormatError", "MissingExtra", "MissingFile", "UsageError", "UserError", "require", "shown"]
 
 
 class FormatError(ValueError):
@@ -85,6 +87,69 @@ class FormatError(ValueError):
             A new error (this one is unchanged).
         """
         return FormatError(self.message, file=self.file or file,
+                           channel=self.channel if self.channel is not None else channel,
+                           key=self.key, field=self.field)
+
+
+class MissingFile(FormatError, FileNotFoundError):
+    """An input file that does not exist: a :class:`FormatError` and a ``FileNotFoundError``.
+
+    Parameters
+    ----------
+    message : str, optional
+        What was found (default ``"no such file"``).
+    file : str, optional
+        The file that was asked for.
+    channel : str, optional
+        The channel's name, where one is known.
+    key : int, optional
+        The key's index, where one is known.
+    field : str, optional
+        The field's name, where one is known.
+
+    Notes
+    -----
+    ``str(error)`` reads ``FILE: no such file``, as every :class:`FormatError`, and the command
+    line prints that line and exits 1. Both a ``ValueError`` (through :class:`FormatError`) and an
+    ``OSError`` (``errno`` is ``ENOENT``, ``filename`` the file), so ``except FileNotFoundError``
+    catches a missing input as it catches ``open``'s, and ``except ValueError`` keeps working.
+
+    References
+    ----------
+    .. [1] Python documentation, "Built-in Exceptions: OSError, FileNotFoundError",
+       https://docs.python.org/3/library/exceptions.html#FileNotFoundError
+
+    Examples
+    --------
+    >>> import motioncurves as mc
+    >>> try:
+    ...     mc.load("no-such-take.json")
+    ... except FileNotFoundError as e:
+    ...     print(e)
+    no-such-take.json: no such file
+    """
+
+    def __init__(self, message: str = "no such file", *, file: str | None = None, channel: str | None = None,
+                 key: int | None = None, field: str | None = None) -> None:
+        super().__init__(message, file=file, channel=channel, key=key, field=field)
+        self.errno = errno.ENOENT
+        self.strerror = os.strerror(errno.ENOENT)
+        self.filename = file
+
+    def within(self, *, file: str | None = None, channel: str | None = None) -> MissingFile:
+        """The same error with the file and/or channel filled in where still unknown.
+
+        Parameters
+        ----------
+        file, channel : str, optional
+            The place to add; a place the error already names is kept.
+
+        Returns
+        -------
+        MissingFile
+            A new error (this one is unchanged), still a ``FileNotFoundError``.
+        """
+        return MissingFile(self.message, file=self.file or file,
                            channel=self.channel if self.channel is not None else channel,
                            key=self.key, field=self.field)
 

@@ -27,7 +27,7 @@ import numpy as np
 
 from .clip import TIME_UNITS, Clip
 from .curve import ANTI_REGRESSION, AUTO_SMOOTHING, Curve
-from .errors import FormatError
+from .errors import FormatError, MissingFile
 from .extrapolation import BEYOND_MODES, MODES, SEAMS, Extrapolation
 from .keys import (
     DEFAULT_AMPLITUDE,
@@ -924,10 +924,11 @@ def load(path: str | os.PathLike[str]) -> Clip:
 
 def require_file(path: str | os.PathLike[str]) -> Path:
     """The path, if it names an existing file; else a FormatError naming it (for readers that hand
-    the path to another library)."""
+    the path to another library): :class:`~motioncurves.errors.MissingFile`, a ``FileNotFoundError``
+    too, when it does not exist."""
     p = Path(path)
     if not p.exists():
-        raise FormatError("no such file", file=str(p))
+        raise MissingFile(file=str(p))  # a FileNotFoundError too
     if p.is_dir():
         raise FormatError("is a directory, not a file", file=str(p))
     return p

@@ -938,9 +938,10 @@ def _nothing_written(clip: Clip) -> str:
         kinds.setdefault(kind, []).append(n)
     said = "; ".join(f"{kind}: {', '.join(names[:3])}" + (f" and {len(names) - 3} more" if len(names) > 3 else "")
                      for kind, names in kinds.items())
-    n = len(clip.channels)
-    return (f"BVH cannot hold any of the clip's {n} channel{'s' if n != 1 else ''} (it holds joint translations "
-            f"and rotations only), so nothing animated would be written ({said or 'no channels'}); not written")
+    count = len(clip.channels)
+    return (f"BVH cannot hold any of the clip's {count} channel{'s' if count != 1 else ''} (it holds joint "
+            f"translations and rotations only), so nothing animated would be written ({said or 'no channels'}); "
+            "not written")
 
 
 def _write_node_tree(clip: Clip, path: str | os.PathLike[str], precision: int | str | None) -> dict[str, Any]:

@@ -1121,7 +1121,9 @@ def read_maya(path: str | os.PathLike[str], *, strict: bool = False) -> Clip:
     try:
         raw = p.read_bytes()
     except FileNotFoundError:
-        raise FormatError("no such file", file=file) from None
+        from ..errors import MissingFile
+
+        raise MissingFile(file=file) from None
     except IsADirectoryError:
         raise FormatError("is a directory, not a file", file=file) from None
     except OSError as e:
