@@ -331,6 +331,12 @@ def hidden_end_keys(keys: Sequence[Key], loop: InnerLoop | Mapping[str, Any]) ->
     there are (measured on usd-core 26.11; ``tests/test_usd_inner_loop_ends.py``). A key
     strictly inside the looped interval is hidden for extrapolation too.
 
+    References
+    ----------
+    .. [1] OpenUSD, ``pxr/base/ts/eval.cpp`` (the loop resolver's first and last times: looped
+       only where the interval reaches strictly beyond the authored knots),
+       https://github.com/PixarAnimationStudios/OpenUSD/blob/dev/pxr/base/ts/eval.cpp
+
     Examples
     --------
     >>> import motioncurves as mc
