@@ -41,7 +41,11 @@ def test_gltf_to_json_to_glb(capsys: pytest.CaptureFixture[str], tmp_path: Path)
     assert clip.channels["Cube.004.rotation"].keys == src.channels["Cube.004.rotation"].keys
     g = tmp_path / "back.glb"
     code, out, err = run(capsys, "convert", j, g, "--report")
-    assert code == 0 and err == ""
+    # the only note: what of the source document a write without --base does not carry
+    assert code == 0 and err == ("motioncurves convert: note: not carried from InterpolationTest.gltf: 10 meshes, "
+                                 "10 materials (written without a base model, the file holds the node tree and the "
+                                 "animation only; --base InterpolationTest.gltf, base= in Python, writes into the "
+                                 "source model and keeps them)\n")
     report = json.loads(out)
     assert report["animations"]["CubicSpline Rotation"]["channels"]["Cube.004.rotation"]["method"] == "exact"
     again = read_gltf(g)

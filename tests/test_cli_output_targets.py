@@ -107,3 +107,56 @@ def test_a_missing_input_is_a_file_not_found_error(capsys: pytest.CaptureFixture
     code, out, err = run(capsys, "convert", missing, tmp_path / "out.json")
     assert (code, out, err) == (1, "", f"{missing}: no such file\n")
 
+
+CESIUM = DATA / "gltf" / "CesiumMan" / "glTF-Embedded" / "CesiumMan.gltf"
+TRIANGLE = DATA / "gltf" / "AnimatedTriangle" / "glTF-Embedded" / "AnimatedTriangle.gltf"
+MOCAPBANK = DATA / "bvh" / "bvh-python_test_mocapbank.bvh"
+
+
+def _notes(err: str) -> list[str]:
+    return [ln for ln in err.splitlines() if ln.startswith("motioncurves convert: note: ")]
+
+
+def test_gltf_without_base_says_what_of_the_scene_is_not_carried(capsys: pytest.CaptureFixture[str],
+                                                                 tmp_path: Path) -> None:
+    code, _, err = run(capsys, "convert", CESIUM, tmp_path / "cm.glb")
+    assert code == 0
+    said = [n for n in _notes(err) if "not carried" in n]
+    assert said == ["motioncurves convert: note: not carried from CesiumMan.gltf: 1 mesh, 1 skin, 1 material, "
+                    "1 texture, 1 image (written without a base model, the file holds the node tree and the animation "
+                    "only; --base CesiumMan.gltf, base= in Python, writes into the source model and keeps them)"]
+    code, _, err = run(capsys, "convert", CESIUM, tmp_path / "cm2.glb", "--base", CESIUM)
+    assert code == 0 and not [n for n in _notes(err) if "not carried" in n]
+    report = mc.io.write_any(mc.io.read_any(CESIUM), tmp_path / "cm3.glb")
+    assert any("not carried from CesiumMan.gltf" in n for n in report["notes"])
+
+
+@pytest.mark.parametrize("src, ext, said", [
+    (MOCAPBANK, "csv", "the BVH skeleton is not written: the hierarchy and OFFSETs of its 19 joints; CSV holds the "
+                       "curves only"),
+    (MOCAPBANK, "usda", "the BVH skeleton is not written: the hierarchy and OFFSETs of its 19 joints and the length "
+                        "unit (cm); USD holds the curves only"),
+    (TRIANGLE, "usda", "the glTF node tree is not written: the hierarchy and rest transforms of its 1 node and the "
+                       "length unit (metres, glTF's); USD holds the curves only"),
+])
+def test_curves_only_targets_say_the_skeleton_is_not_written(capsys: pytest.CaptureFixture[str], tmp_path: Path,
+                                                            src: Path, ext: str, said: str) -> None:
+    if ext == "usda":
+        pytest.importorskip("pxr")
+    extra = ["--length-unit", "cm"] if ext == "usda" and src.suffix == ".bvh" else []
+    code, _, err = run(capsys, "convert", src, tmp_path / f"out.{ext}", *extra)
+    assert code == 0
+    lines = [n for n in _notes(err) if said in n]
+    assert len(lines) == 1, err  # once, not per channel
+
+
+def test_advice_names_the_command_line_flags(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    clip = mc.load(BALL)
+    with pytest.raises(FormatError) as e:
+        mc.io.write_any(clip, tmp_path / "x.fbx")
+    assert "cannot write fbx files (writable: .json" in str(e.value)
+    assert ".fbx" not in str(e.value).split("(writable:")[1]
+    code, _, err = run(capsys, "convert", BALL, tmp_path / "x.csv")
+    assert code == 0 and "sample more finely (convert --step, --frames; write_csv's step=" in err
+    with pytest.raises(FormatError, match=r"give the document \(--base DOC.json; write_lottie's base=\)"):
+        mc.io.write_lottie(clip, tmp_path / "x.json")

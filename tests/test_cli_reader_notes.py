@@ -129,7 +129,8 @@ def test_usd_attributes_not_read_are_said_once_for_many_prims(capsys: pytest.Cap
 def test_lottie_notes_are_said_by_convert_check_and_info(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     notes = [str(n) for n in read_clips(LOTTIE).notes]
     assert notes and all(n.startswith(f"{LOTTIE}: ") for n in notes)
-    assert any("baked into keys" in n for n in notes) and any("precompositions" in n for n in notes)
+    assert any("baked into keys" in n for n in notes)
+    assert not any("precompositions" in n for n in notes)  # its asset's layers animate nothing
     for verb, argv in _three(LOTTIE, tmp_path):
         code, _, err = run(capsys, *argv)
         assert code == 0, err
@@ -176,7 +177,8 @@ def test_strict_usd_and_lottie_sources_and_the_count_of_the_others(tmp_path: Pat
     r = cli("convert", LOTTIE, tmp_path / "o.json", "--strict")
     assert r.returncode == 1 and "Traceback" not in r.stderr and r.stderr.strip().count("\n") == 0
     n = len(read_clips(LOTTIE).notes)
-    assert r.stderr.startswith(f"{LOTTIE}: ") and f"(and {n - 1} more notes)" in r.stderr, r.stderr
+    more = f"(and {n - 1} more note{'s' if n != 2 else ''})"
+    assert n >= 2 and r.stderr.startswith(f"{LOTTIE}: ") and more in r.stderr, r.stderr
     f = _usda(tmp_path)
     r = cli("check", f, "--strict")
     assert r.returncode == 1 and r.stderr.strip().count("\n") == 0 and "Traceback" not in r.stderr
@@ -419,7 +421,8 @@ def test_the_readers_notes_are_structured(tmp_path: Path) -> None:
                               "channel": "ball_translateY", "key": None, "field": None, "figure": None, "line": 4,
                               "message": note.message}
     assert read_clips(m).notes == [note]  # (frozen, compared by value)
-    assert {n.kind for n in read_clips(LOTTIE).notes} == {"lottie.baked", "lottie.not-read"}
+    # (its precomposition's layers animate nothing: no "lottie.not-read", test_io_lottie has one that does)
+    assert {n.kind for n in read_clips(LOTTIE).notes} == {"lottie.baked"}
 
 
 def test_usd_notes_are_recorded_while_reading_not_by_opening_the_stage_again(tmp_path: Path,

@@ -190,3 +190,23 @@ def test_keyframes_at_the_same_time_are_a_jump(tmp_path: Path) -> None:
     assert x.keys[1].v == 100 and x.keys[1].v_in == 447  # arrives at 447, leaves from 100
     assert float(x(89.999999)) == pytest.approx(447, abs=1e-3) and float(x(90)) == 100
     assert float(x(135)) == pytest.approx(100 + (65 - 100) * 0.5)  # linear easing after the jump
+
+
+def test_precomposition_layers_are_noted_only_when_they_animate(tmp_path: Path) -> None:
+    from motioncurves.io import read_clips
+
+    doc = json.loads((Path(__file__).parent / "data" / "lottie" / "lottie-docs_auto_orient.json").read_text())
+    assert doc["assets"] and doc["assets"][0]["layers"]
+    f = tmp_path / "static.json"
+    f.write_text(json.dumps(doc))
+    assert not [n for n in read_clips(f).notes if "precompositions" in str(n)]  # static: nothing is lost
+    layer = doc["assets"][0]["layers"][0]
+    layer["ks"]["r"] = {"a": 1, "k": [{"t": 0, "s": [0], "o": {"x": [0.3], "y": [0]}, "i": {"x": [0.7], "y": [1]}},
+                                      {"t": 30, "s": [90]}]}
+    layer["ks"]["o"] = {"a": 1, "k": [{"t": 0, "s": [100]}, {"t": 10, "s": [0]}]}
+    f.write_text(json.dumps(doc))
+    said = [n for n in read_clips(f).notes if "precompositions" in str(n)]
+    assert [n.kind for n in said] == ["lottie.not-read"]
+    notes = [str(n) for n in said]
+    assert notes == [f"{f}: layers inside precompositions (assets) are not read: 2 animated properties in 1 asset "
+                     "layer skipped"]

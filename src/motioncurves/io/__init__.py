@@ -376,9 +376,10 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
     Parameters
     ----------
     clip : Clip or mapping of str to Clip
-        The clip (or, for a format that holds several, ``MULTI_CLIP``, clips by name).
+        The clip (or, for glTF, the one writable format of :data:`MULTI_CLIP`, clips by name).
     path : str or os.PathLike
-        The file; ``.json`` is motioncurves unless ``fmt="lottie"``.
+        The file; ``.json`` is motioncurves unless ``fmt="lottie"``; the writable extensions are
+        ``extensions(writable=True)`` (FBX is read only).
     fmt : str, optional
         The format (default from the extension).
     **options
@@ -419,7 +420,8 @@ def write_any(clip: Clip | Mapping[str, Clip], path: str | os.PathLike[str], *, 
     """
     name = format_of(path, fmt, reading=False)
     if name not in WRITERS:
-        raise FormatError(f"motioncurves cannot write {name} files", file=str(path))
+        raise FormatError(f"motioncurves cannot write {name} files (writable: {', '.join(extensions(writable=True))})",
+                          file=str(path))
     from ..format import refuse_special_target
     from .readback import note_renames
 

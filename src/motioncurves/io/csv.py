@@ -599,13 +599,14 @@ def write_csv(
         write_atomic(path, text)
     except OSError as e:
         raise FormatError(f"cannot write: {e.strerror or e}", file=file) from None
-    from .readback import report_of_file
+    from .readback import note_scene_not_kept, report_of_file
 
     back = read_csv(path)  # as a user reads it: the header says the time unit and fps
     report = report_of_file(clip, back, target="CSV", holds="samples at its rows, read back as linear keys "
-                            "(held beyond them): sample more finely (times=, frames=) to keep more of the curve")
+                            "(held beyond them): sample more finely (convert --step, --frames; write_csv's step=, "
+                            "times=, frames=) to keep more of the curve")
     report.update(_rotation_reports(clip, back))
-    return report
+    return note_scene_not_kept(report, clip, "CSV")
 
 
 def _hemisphere_continuous(clip: Clip, values: np.ndarray) -> np.ndarray:

@@ -763,12 +763,49 @@ def _read_animation(doc: _Doc, ai: int, labels: list[str], name: str, per_key: b
         "source": {"format": "gltf", "file": Path(f).name},
         "gltf": {"animation": ai, "name": name, "nodes": nodes_meta, "skeleton": _skeleton_meta(doc, labels)},
     }
+    parts = _scene_parts({k: getattr(doc.gltf, k, None) for k in SCENE_PARTS})
+    if parts:
+        meta["gltf"]["scene_parts"] = parts
     if skipped:
         meta["gltf"]["skipped"] = [f"channel {ci} ({'no node' if no_node else 'KHR_animation_pointer'})"
                                    for ci, no_node in skipped]  # (the notes' short form)
     clip = Clip(channels, fps=fps or 24.0, time_unit="second", meta=meta)
     record(_skip(f, name, ai, ci, no_node) for ci, no_node in skipped)
     return clip
+
+
+#: what a glTF document holds besides nodes and animations, counted in ``meta["gltf"]["scene_parts"]``
+#: (a write without ``base`` does not carry them, and says so)
+SCENE_PARTS = ("meshes", "skins", "materials", "textures", "images", "cameras")
+
+
+def _scene_parts(js: Mapping[str, Any]) -> dict[str, int]:
+    """How many of each :data:`SCENE_PARTS` a document holds (the non-zero counts)."""
+    out = {}
+    for k in SCENE_PARTS:
+        v = js.get(k)
+        if isinstance(v, list) and v:
+            out[k] = len(v)
+    return out
+
+
+def _scene_parts_note(clips: Mapping[str, Clip]) -> str | None:
+    """The note of a write without ``base`` whose source document held meshes, skins, materials ...:
+    what is not carried, and how to keep it."""
+    for c in clips.values():
+        meta = c.meta if isinstance(c.meta, Mapping) else {}
+        g = meta.get("gltf")
+        parts = g.get("scene_parts") if isinstance(g, Mapping) else None
+        if not isinstance(parts, Mapping) or not parts:
+            continue
+        said = ", ".join(f"{n} {k if n != 1 else k[:-2] if k.endswith('hes') else k[:-1]}"
+                         for k, n in parts.items() if isinstance(n, int))
+        src = meta.get("source")
+        name = src.get("file") if isinstance(src, Mapping) and isinstance(src.get("file"), str) else None
+        return (f"not carried from {name or 'the source'}: {said} (written without a base model, the file holds "
+                f"the node tree and the animation only; --base {name or 'SOURCE'}, base= in Python, writes into "
+                "the source model and keeps them)")
+    return None
 
 
 def _skeleton_meta(doc: _Doc, labels: list[str]) -> dict[str, Any]:
@@ -1289,6 +1326,9 @@ def _fast_animation(doc: _Doc, ai: int, name: str, anim: Mapping[str, Any], skip
         "gltf": {"animation": ai, "name": name, "nodes": nodes_meta,
                  "skeleton": _skeleton_fast(doc.json, nodes, labels)},
     }
+    parts = _scene_parts(doc.json)
+    if parts:
+        meta["gltf"]["scene_parts"] = parts
     if skipped:
         meta["gltf"]["skipped"] = [f"channel {ci} ({'no node' if no_node else 'KHR_animation_pointer'})"
                                    for ci, no_node in skipped]  # (the notes' short form)
@@ -2558,6 +2598,9 @@ def write_gltf(
     notes.extend(_skeleton_notes(clip_map))
     if base_doc is None:
         skeleton = _skeleton_of(clip_map, file)
+        dropped = _scene_parts_note(given)
+        if dropped:
+            notes.append(dropped)
     blob = _Blob()
     if base_doc is not None:
         doc = _base_document(base_doc, out_path, blob, set(clip_map) if keep_animations else None, binary)

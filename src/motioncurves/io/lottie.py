@@ -126,6 +126,15 @@ def _label(items: list[Any], i: int, fallback: str) -> str:
     return f"{name}[{i}]" if isinstance(nm, str) and nm and same > 1 else name
 
 
+def _count_animated(x: Any) -> int:
+    """How many animated properties (``"a": 1`` with keyframes) a JSON value holds, at any depth."""
+    if isinstance(x, Mapping):
+        return int(_animated(x)) + sum(_count_animated(v) for v in x.values())
+    if isinstance(x, list):
+        return sum(_count_animated(v) for v in x)
+    return 0
+
+
 def _animated(x: Any) -> bool:
     return isinstance(x, Mapping) and x.get("a") == 1 and isinstance(x.get("k"), list) and bool(x["k"]) \
         and all(isinstance(k, Mapping) and "t" in k for k in x["k"])
@@ -475,8 +484,13 @@ def _read_doc(doc: Any, file: str, per_key: bool = False) -> Clip:
                     name = f"{name}[{'.'.join(map(str, jpath))}]"
                 channels[name] = cv
                 mapping[name] = {"path": jpath, "dim": j, "dims": len(curves), "st": float(st), "sr": float(sr)}
-    if any(isinstance(a, Mapping) and a.get("layers") for a in doc.get("assets") or []):
-        ctx.note("lottie.not-read", "layers inside precompositions (assets) are not read")
+    inner = [lay for a in doc.get("assets") or [] if isinstance(a, Mapping) and isinstance(a.get("layers"), list)
+             for lay in a["layers"]]
+    skipped = [_count_animated(lay) for lay in inner]
+    if sum(skipped):  # (layers whose properties are all static lose nothing animated)
+        n, m = sum(skipped), sum(1 for k in skipped if k)
+        ctx.note("lottie.not-read", f"layers inside precompositions (assets) are not read: {n} animated propert"
+                 f"{'ies' if n != 1 else 'y'} in {m} asset layer{'s' if m != 1 else ''} skipped")
     names = [name for name, ch in channels.items() if isinstance(ch, dict)]
     if names:  # every property's keys in one key table
         from .. import columns
@@ -716,7 +730,7 @@ def write_lottie(clip: Clip, path: str | os.PathLike[str],
         lot = src.meta["lottie"] if isinstance(src.meta, Mapping) else None
     if lot is None or not isinstance(lot.get("document"), Mapping):
         raise FormatError("writing Lottie needs the document the channels belong to: read the clip from a "
-                          "Lottie file, or give base=", file=file)
+                          "Lottie file, or give the document (--base DOC.json; write_lottie's base=)", file=file)
     doc = copy.deepcopy(dict(lot["document"]))
     mapping = lot.get("channels") or {}
     groups: dict[tuple[Any, ...], dict[int, tuple[str, Curve]]] = {}

@@ -1193,6 +1193,36 @@ _RENAMED_BECAUSE = {"usd": "USD names a channel by its prim's absolute path and 
                     "csv": "a CSV file holds a quaternion as one column per component"}
 
 
+def note_scene_not_kept(report: dict[str, dict[str, Any]], clip: Any, target: str) -> dict[str, dict[str, Any]]:
+    """Say once, on the report's first channel, the scene a curves-only target does not keep: a BVH
+    source's skeleton (hierarchy, OFFSETs) or a glTF source's node tree (hierarchy, rest transforms),
+    and the length unit where one is known (``meta["bvh"]["length_unit"]``; glTF's metres).
+
+    ``report`` is changed in place and returned; nothing is added for a clip without a skeleton,
+    nor twice (a writer that calls itself, as the Euler split does)."""
+    meta = clip.meta if isinstance(clip.meta, Mapping) else {}
+    bvh, gltf = meta.get("bvh"), meta.get("gltf")
+    note = None
+    if isinstance(bvh, Mapping) and isinstance(bvh.get("joints"), list) and bvh["joints"]:
+        n = len(bvh["joints"])
+        unit = bvh.get("length_unit")
+        note = (f"the BVH skeleton is not written: the hierarchy and OFFSETs of its {n} joint{'s' if n != 1 else ''}"
+                + (f" and the length unit ({unit})" if isinstance(unit, str) and unit else "")
+                + f"; {target} holds the curves only")
+    elif isinstance(gltf, Mapping) and isinstance(gltf.get("skeleton"), Mapping) \
+            and isinstance(gltf["skeleton"].get("nodes"), list) and gltf["skeleton"]["nodes"]:
+        n = len(gltf["skeleton"]["nodes"])
+        note = (f"the glTF node tree is not written: the hierarchy and rest transforms of its {n} node"
+                f"{'s' if n != 1 else ''} and the length unit (metres, glTF's); {target} holds the curves only")
+    if note is None or not report:
+        return report
+    if any(note in (e.get("notes") or []) for e in report.values() if isinstance(e, dict)):
+        return report
+    first = next(iter(report))
+    report[first] = {**report[first], "notes": [*report[first].get("notes", []), note]}
+    return report
+
+
 def note_renames(report: dict[str, dict[str, Any]] | None, fmt: str, path: str | os.PathLike[str],
                  clip: Clip | Mapping[str, Clip] | None = None) -> dict[str, dict[str, Any]] | None:
     r"""Say in a writer's report which channels the file renames (nothing silently).

@@ -1709,10 +1709,11 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     file = str(path)
     Usd, Sdf, Ts = _pxr(file)
     if any(isinstance(ch, QuaternionCurve) for ch in clip.channels.values()):
+        from .readback import note_scene_not_kept
         from .rotations import write_as_euler
 
-        return write_as_euler(clip, file, fmt="usd", write=write_usd, max_angle=max_angle, tolerance=tolerance,
-                              type_name=type_name)
+        return note_scene_not_kept(write_as_euler(clip, file, fmt="usd", write=write_usd, max_angle=max_angle,
+                                                  tolerance=tolerance, type_name=type_name), clip, "USD")
     suffix = Path(file).suffix.lower()
     if suffix not in (".usda", ".usdc", ".usd"):
         raise FormatError(f"a USD file ends in .usda, .usdc or .usd, not {suffix!r}", file=file)
@@ -1841,7 +1842,9 @@ def write_usd(clip: Clip, path: str | os.PathLike[str], *, tolerance: float | No
     finally:
         if tmp is not None:
             _unlink(tmp)
-    return {name: report[name] for name in clip.channels}
+    from .readback import note_scene_not_kept
+
+    return note_scene_not_kept({name: report[name] for name in clip.channels}, clip, "USD")
 
 
 def _limit_note(reader: str, segments: list[tuple[float, float]], err: float) -> str:
