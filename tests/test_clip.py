@@ -8,6 +8,7 @@ from conftest import assert_same_values
 from scipy.spatial.transform import Rotation, Slerp
 
 import motioncurves as mc
+from motioncurves import _kernels
 from motioncurves.quaternion import QuaternionCurve, QuaternionKey
 
 
@@ -104,6 +105,7 @@ def test_notebook_display_is_a_png() -> None:
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
 
 
+@pytest.mark.skipif(not _kernels.enabled(), reason="the compiled kernels are disabled (MOTIONCURVES_KERNELS=0)")
 def test_sample_fast_parameter_is_the_engines() -> None:
     # every museum exhibit (all interpolations, tangent modes and extrapolations) plus a rotation
     # channel: fast=False (the numpy reference), fast=True (the kernels) and the default agree, and

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import motioncurves as mc
-from motioncurves import museum
+from motioncurves import _kernels, museum
 from motioncurves.analysis import overshoots
 
 
@@ -60,6 +60,7 @@ def _times(c: Any, n: int = 1500, seed: int = 0) -> np.ndarray:
     return np.sort(np.concatenate([knots(c), bounds, rng.uniform(lo - 2 * span, hi + 2 * span, n)]))
 
 
+@pytest.mark.skipif(not _kernels.enabled(), reason="the compiled kernels are disabled (MOTIONCURVES_KERNELS=0)")
 @pytest.mark.parametrize("name", sorted(museum.exhibits()))
 def test_kernels_match_the_reference_on_every_exhibit(name: str) -> None:
     from motioncurves.piecewise import evaluate
