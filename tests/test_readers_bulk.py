@@ -385,7 +385,9 @@ def test_usd_bulk_agrees_with_per_key(which: str, tmp_path: Path) -> None:
     assert paths
     for path in paths:
         bulk = read_usd(path)
-        assert any("_src" in c.__dict__ for c in bulk.channels.values())
+        if any(getattr(c, "inner_loop", None) is None for c in bulk.channels.values()):
+            # (a channel with an inner loop is built one at a time: inner_loop_ends.usda has only those)
+            assert any("_src" in c.__dict__ for c in bulk.channels.values()), path
         assert_same_clip(bulk, read_usd(path, per_key=True))
 
 
