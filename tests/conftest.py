@@ -62,3 +62,16 @@ def numpy_path(monkeypatch: pytest.MonkeyPatch) -> None:
 
     monkeypatch.setattr(_kernels, "evaluate_into", numpy_only)
     monkeypatch.setattr(_kernels, "scalar_evaluator", lambda table: None)
+
+
+@pytest.fixture
+def settled_kernels() -> None:
+    """The kernels' background load finished (ready, or failed: then numpy throughout) before the
+    test, so every ``fast=None`` evaluation in it takes one path: for tests that compare two
+    evaluations bit for bit and evaluate too much for :func:`numpy_path` (the numpy path is 10-40
+    times slower on Bezier segments: test_roundtrip_writers took 2m24 on it, 1m02 on the kernels)."""
+    from motioncurves import _kernels
+
+    if _kernels.enabled():
+        _kernels.start()
+        assert _kernels._State.done.wait(900), "the kernels' background load did not finish in 15 min"

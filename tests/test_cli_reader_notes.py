@@ -549,3 +549,22 @@ def test_fbx_frame_rate_and_length_unit_assumed_are_noted(capsys: pytest.Capture
             assert code == 0 and _warnings(err, verb) == [f"motioncurves {verb}: warning: {note}"], err
         r = cli("convert", f, tmp_path / "strict.json", "--strict")
         assert r.returncode == 1 and r.stderr.strip() == str(note), r.stderr
+
+
+def test_a_writer_note_many_channels_share_shows_the_largest_figure_first() -> None:
+    """convert's collapsed ``note:`` line for a measurement each channel has its own of (an error, a
+    distance) shows the largest one and names its channel first; before, the first channel's
+    figures were shown, which understated the loss."""
+    from motioncurves.cli import DIFFERS, note_groups
+
+    rng = np.random.default_rng(11)
+    errors = rng.uniform(0.0, 1.0, 12)
+    errors[7] = 4.5
+    items = [(f"ch{i}.x", f"error {e:.3g} at t={i} is over the tolerance 1e-06") for i, e in enumerate(errors)]
+    items.insert(3, ("other.y", "written as Maya's own tangent types"))
+    groups = note_groups(items)
+    [(idx, text, how)] = [g for g in groups if len(g[0]) > 1]
+    assert how == "figures" and text.startswith("error 4.5 at t=7 ") and items[idx[0]][0] == "ch7.x"
+    assert sorted(idx) == [i for i in range(len(items)) if i != 3]
+    assert [g[0] for g in groups][0] == idx and groups[1][0] == [3]  # in the order the notes came
+    assert "largest" in DIFFERS[how]

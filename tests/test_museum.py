@@ -108,7 +108,7 @@ def test_insert_then_simplify_keeps_every_exhibit(name: str) -> None:
 
 
 @pytest.mark.parametrize("name", sorted(museum.exhibits()))
-def test_retiming_every_exhibit(name: str, numpy_path: None) -> None:
+def test_retiming_every_exhibit(name: str, settled_kernels: None) -> None:
     """Scaled about a pivot, and run backwards (twice: the exhibit again), the exhibit is the same
     curve in the new time; backwards, a jump's own instant takes the other side's value (every
     curve is right-continuous)."""
@@ -123,18 +123,18 @@ def test_retiming_every_exhibit(name: str, numpy_path: None) -> None:
     instants = np.isin(t, knots(c))
     np.testing.assert_allclose(np.asarray(back(-t))[~instants], np.asarray(c(t))[~instants], rtol=0,
                                atol=1e-12 * span)
-    # run backwards twice: the exhibit again, bit for bit (numpy_path: both on one evaluation path)
+    # run backwards twice: the exhibit again, bit for bit (settled_kernels: both on one evaluation path)
     np.testing.assert_array_equal(edit.retime(back, reverse=True, pivot=0.0)(t), c(t))
 
 
-def test_the_museum_survives_the_file_format(tmp_path: Path, numpy_path: None) -> None:
+def test_the_museum_survives_the_file_format(tmp_path: Path, settled_kernels: None) -> None:
     clip = museum.clip()
     mc.save(clip, tmp_path / "museum.json")
     again = mc.load(tmp_path / "museum.json")
     assert again.names == clip.names
     for name in clip.names:
         t = _times(clip[name])
-        np.testing.assert_array_equal(again[name](t), clip[name](t))  # (numpy_path: bit for bit, one path)
+        np.testing.assert_array_equal(again[name](t), clip[name](t))  # (settled_kernels: bit for bit, one path)
 
 
 #: exhibits a format cannot hold, and why (the writer refuses them with a FormatError)
@@ -210,7 +210,7 @@ def test_gltf_export_evaluates_as_the_exhibit_within_its_reported_error(tmp_path
                    for w in ("stopped", "merged", "float32", "beyond the keys", "only inside")), info
 
 
-def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path, numpy_path: None) -> None:
+def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path, settled_kernels: None) -> None:
     """The museum as a CSV table at every exhibit's keys and a frame grid (huge_times' keys near
     10^7 frames included): read back, each column is the exhibit at those times, bit for bit."""
     from motioncurves.io.csv import read_csv, write_csv
@@ -220,7 +220,7 @@ def test_csv_holds_every_exhibit_exactly_at_its_sample_times(tmp_path: Path, num
     write_csv(clip, tmp_path / "m.csv", times=times)
     back = read_csv(tmp_path / "m.csv")
     assert list(back.names) == list(clip.names)
-    # the values the writer evaluated, bit for bit (numpy_path: the writer and this on one evaluation path)
+    # the values the writer evaluated, bit for bit (settled_kernels: the writer and this on one evaluation path)
     np.testing.assert_array_equal(back.sample(times), clip.sample(times))
 
 

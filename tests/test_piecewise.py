@@ -124,6 +124,9 @@ def test_bezier_roots_and_extrema() -> None:
     t = np.linspace(0, 3, 300001)
     y = np.asarray(pw(t))
     crossings = t[:-1][np.sign(y[:-1]) != np.sign(y[1:])]
+    # a root where the samples' sign is float noise (y = 0 at t = 1.5 exactly) may cross twice on
+    # the grid (CI of f083eb4: 1.49999 and 1.5 on the kernels' fused multiply-adds): one crossing
+    crossings = crossings[np.concatenate([[True], np.diff(crossings) > 1e-3])]
     np.testing.assert_allclose(pw.roots(), crossings, atol=2e-5)
     lo, hi = pw.value_range()
     assert abs(lo - y.min()) < 1e-8 and abs(hi - y.max()) < 1e-8

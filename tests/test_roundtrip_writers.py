@@ -42,8 +42,8 @@ EXAMPLES = Path(mc.__file__).parent / "examples"
 # Every test here compares a writer's own measure (or the rows it evaluated) with what it measures again:
 # two evaluations of the same curves, compared exactly (an exact writer's 0.0, CSV's rows) or to 1e-9 of
 # the figure; with fast=None the kernels' background load may finish between them (~1e-15 from numpy).
-# So the whole module evaluates on the numpy path (conftest.numpy_path).
-pytestmark = pytest.mark.usefixtures("numpy_path")
+# So the whole module waits for that load to settle first (conftest.settled_kernels): one path throughout.
+pytestmark = pytest.mark.usefixtures("settled_kernels")
 SWEEP = int(os.environ.get("MOTIONCURVES_SWEEP", "0") or 0)
 #: the writers' default tolerance, relative to the channel's range
 RELATIVE = 1e-6

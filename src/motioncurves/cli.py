@@ -74,14 +74,22 @@ def _template(channel: str | None, text: str, figures: bool = False) -> str:
     return re.sub(_NUMBER, "#", out) if figures else out
 
 
+def _leading_figure(text: str) -> float:
+    """The size of a note's first number (its measurement: ``error 3.5 at t=...``), -inf if none."""
+    import re
+
+    m = re.search(_NUMBER, text)
+    return abs(float(m.group())) if m else -math.inf
+
+
 def note_groups(items: Sequence[tuple[str | None, str]], *,
                 over: int = SHARED_OVER) -> list[tuple[list[int], str, str]]:
     """Notes as ``(channel, text)`` pairs grouped, in their order: a note more than ``over``
     channels share is one group ``(indices, text, how)`` where the first of them appears, ``how``
     saying what differs between them: ``"same"`` nothing (the text), ``"names"`` their own names
     (the text with ``<channel>`` and ``<node>``, :func:`_template`), ``"figures"`` numbers too (a
-    measurement each has its own of: the first's text). Every other note is a group of its own,
-    ``([i], text, "same")``."""
+    measurement each has its own of: the text of the one whose first figure is largest, which
+    comes first in ``indices``). Every other note is a group of its own, ``([i], text, "same")``."""
     keyed: dict[str, list[int]] = {}
     for i, (ch, text) in enumerate(items):
         keyed.setdefault(_template(ch, text, figures=True) if ch else f"\0{i}", []).append(i)
@@ -94,15 +102,17 @@ def note_groups(items: Sequence[tuple[str | None, str]], *,
                 out.append((idx, texts.pop(), "same"))
             elif len(named) == 1:
                 out.append((idx, named.pop(), "names"))
-            else:
-                out.append((idx, items[idx[0]][1], "figures"))
+            else:  # the text of the one with the largest leading figure (an error, a distance)
+                worst = max(idx, key=lambda i: _leading_figure(items[i][1]))
+                out.append(([worst] + [i for i in idx if i != worst], items[worst][1], "figures"))
         else:
             out.extend(([i], items[i][1], "same") for i in idx)
-    return sorted(out, key=lambda g: g[0][0])
+    return sorted(out, key=lambda g: min(g[0]))
 
 
 #: what a group's line adds where the channels' notes differ (:func:`note_groups`' ``how``)
-DIFFERS = {"same": "", "names": "", "figures": "; the figures are the first's, each channel has its own"}
+DIFFERS = {"same": "", "names": "", "figures": "; the figures are the first-named's, the largest; each channel has "
+           "its own"}
 
 
 def say_notes(verb: str | None, notes: Sequence[Any]) -> None:
