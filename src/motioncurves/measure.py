@@ -554,22 +554,29 @@ def refine_rows(difference: Callable[[np.ndarray, np.ndarray], np.ndarray], t: n
         v = np.asarray(difference(x.ravel(), r.ravel()), dtype=float).reshape(x.shape)
         return -v
 
+    # an improvement must exceed the float noise: a rounding-level gain is not a higher peak
+    gain = 0.0 if noise is None else np.asarray(noise, dtype=float).reshape(-1)[rows]
+    x, v, better = _maximise(negative, t[idx - 1], t[idx], t[idx + 1], rows, err[rows, idx] + gain, rtol)
+    return rows[better], x[better], v[better]
+
+
+def _maximise(negative: Any, a: np.ndarray, m: np.ndarray, b: np.ndarray, which: np.ndarray, floor: np.ndarray,
+              rtol: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Every bracket ``(a, m, b)`` searched at once for the maximum of ``-negative(x, which)``
+    (scipy's elementwise Chandrupatla; golden sections where scipy is missing: Blender's Python).
+    Returns the times, the values and which of them beat ``floor`` strictly inside their bracket."""
     try:
         from scipy.optimize import elementwise
     except ImportError:  # Blender's Python has numpy alone: the same search by golden sections
-        x, fx = _golden(negative, t[idx - 1], t[idx + 1], rows)
+        x, fx = _golden(negative, a, b, which)
     else:
         with np.errstate(all="ignore"):
-            res = elementwise.find_minimum(negative, (t[idx - 1], t[idx], t[idx + 1]), args=(rows,), maxiter=60,
+            res = elementwise.find_minimum(negative, (a, m, b), args=(which,), maxiter=60,
                                            tolerances={"xatol": 0.0, "xrtol": 4 * np.finfo(float).eps,
                                                        "fatol": 1e-300, "frtol": rtol})
         x, fx = np.asarray(res.x, dtype=float), np.asarray(res.f_x, dtype=float)
     v = -fx
-    g = err[rows, idx]
-    # an improvement must exceed the float noise: a rounding-level gain is not a higher peak
-    gain = 0.0 if noise is None else np.asarray(noise, dtype=float).reshape(-1)[rows]
-    better = np.isfinite(v) & np.isfinite(x) & (v > g + gain) & (x > t[idx - 1]) & (x < t[idx + 1])
-    return rows[better], x[better], v[better]
+    return x, v, np.isfinite(v) & np.isfinite(x) & (v > floor) & (x > a) & (x < b)
 
 
 #: What :func:`refine_many` refines: ``(difference, t, err, keep, floor, noise)``, as :func:`refine` takes them.
@@ -660,19 +667,7 @@ def refine_many(problems: Sequence[Problem], *, rtol: float = PEAK_RTOL) -> list
                 v[sel] = np.asarray(funs[f](xf[sel]), dtype=float).reshape(-1)
         return -v.reshape(x.shape)
 
-    try:
-        from scipy.optimize import elementwise
-    except ImportError:  # Blender's Python has numpy alone: the same search by golden sections
-        x, fx = _golden(negative, a, b, which)
-    else:
-        with np.errstate(all="ignore"):
-            res = elementwise.find_minimum(negative, (a, m, b), args=(which,), maxiter=60,
-                                           tolerances={"xatol": 0.0, "xrtol": 4 * np.finfo(float).eps,
-                                                       "fatol": 1e-300, "frtol": rtol})
-        x, fx = np.asarray(res.x, dtype=float), np.asarray(res.f_x, dtype=float)
-    v = -fx
-    g, noise_of = np.concatenate(grid_v), np.concatenate(gain)
-    better = np.isfinite(v) & np.isfinite(x) & (v > g + noise_of) & (x > a) & (x < b)
+    x, v, better = _maximise(negative, a, m, b, which, np.concatenate(grid_v) + np.concatenate(gain), rtol)
     cut = np.searchsorted(who, np.arange(len(problems) + 1))  # (problems in order: who is sorted)
     for k in range(len(problems)):
         sl = slice(cut[k], cut[k + 1])
